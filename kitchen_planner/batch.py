@@ -1,0 +1,226 @@
+"""Running one function over many recipes: in-process, on every core, or on a Dask cluster.
+
+Results stream: at most ``window`` items are in flight (submitted but not yet yielded),
+so memory stays flat however large the corpus.  Work is sent in small chunks to keep
+the per-item overhead of inter-process messages low.
+
+    for result in iter_analyses(paths, jobs=4):
+        if result.error: ...            # the coded message of a bad recipe
+        else: use(result.analysis)
+"""
+
+from __future__ import annotations
+
+import functools
+import os
+from collections import deque
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Callable, Iterable, Iterator, Sequence
+
+from kitchen_planner.errors import AnalysisError, KitchenPlannerError
+
+
+@dataclass(frozen=True)
+class BatchResult:
+    """One item's outcome: ``value`` (e.g. a RecipeAnalysis) or ``error`` (a coded message)."""
+
+    index: int  # position in the input
+    path: str
+    value: Any = None
+    error: str | None = None
+
+    @property
+    def analysis(self):
+        """The value, under the name ``iter_analyses`` callers expect."""
+        return self.value
+
+    @property
+    def ok(self) -> bool:
+        return self.error is None
+
+
+def default_jobs() -> int:
+    """The number of usable cores."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # pragma: no cover - not Linux
+        return max(1, os.cpu_count() or 1)
+
+
+#: How long to wait for a Dask scheduler to answer, s.
+DASK_CONNECT_TIMEOUT_S = 10.0
+
+#: Below this many items, ``jobs=0`` (automatic) stays in one process: starting workers costs more.
+SMALL_BATCH = 32
+
+
+def resolve_jobs(jobs: int, item_count: int | None = None) -> int:
+    """``jobs`` as given, or for 0 (automatic) every core, or 1 for a small batch."""
+    if jobs < 0:
+        raise AnalysisError(f"--jobs must be 0 (automatic) or more, not {jobs}", code="E901")
+    if jobs > 0:
+        return jobs
+    if item_count is not None and item_count < SMALL_BATCH:
+        return 1
+    return default_jobs()
+
+
+def _run_one(function: Callable[[Any], Any], index: int, item: Any) -> BatchResult:
+    path = str(item[0] if isinstance(item, tuple) else item)
+    try:
+        return BatchResult(index, path, function(item))
+    except KitchenPlannerError as error:
+        return BatchResult(index, path, error=str(error))
+    except Exception as error:  # a bug must not stop a 10,000-recipe batch; it is reported per item
+        return BatchResult(index, path, error=str(AnalysisError(
+            f"internal error: {type(error).__name__}: {error}", path=path, code="E399")))
+
+
+def _run_chunk(function: Callable[[Any], Any], chunk: Sequence[tuple[int, Any]]) -> list[BatchResult]:
+    return [_run_one(function, index, item) for index, item in chunk]
+
+
+def _chunks(items: Iterable[Any], size: int) -> Iterator[list[tuple[int, Any]]]:
+    chunk: list[tuple[int, Any]] = []
+    for index, item in enumerate(items):
+        chunk.append((index, item))
+        if len(chunk) == size:
+            yield chunk
+            chunk = []
+    if chunk:
+        yield chunk
+
+
+def iter_map(function: Callable[[Any], Any], items: Iterable[Any], *, jobs: int = 1,
+             scheduler: str | None = None, ordered: bool = True, chunksize: int = 4,
+             window: int | None = None) -> Iterator[BatchResult]:
+    """Apply a picklable module-level ``function`` to each item, streaming :class:`BatchResult` values.
+
+    ``jobs`` > 1 uses a process pool (0: automatic, see :func:`resolve_jobs`); ``scheduler`` (a ``dask.distributed`` address)
+    sends the chunks to a Dask cluster instead.  ``ordered`` yields in input order,
+    else as completed.  ``window`` bounds the chunks in flight (default 4 per worker).
+    Items are paths or tuples whose first element names the item in messages.
+    """
+    if jobs == 0:
+        count = len(items) if hasattr(items, "__len__") else None
+        jobs = resolve_jobs(0, count)
+    elif jobs < 0:
+        raise AnalysisError(f"--jobs must be 0 (automatic) or more, not {jobs}", code="E901")
+    if scheduler is not None:
+        yield from _iter_dask(function, items, scheduler, ordered, chunksize, window)
+        return
+    if jobs == 1:
+        for index, item in enumerate(items):
+            yield _run_one(function, index, item)
+        return
+    yield from _iter_processes(function, items, jobs, ordered, chunksize, window or 4 * jobs)
+
+
+def _iter_processes(function, items, jobs, ordered, chunksize, window) -> Iterator[BatchResult]:
+    from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+
+    task = functools.partial(_run_chunk, function)
+    pool = ProcessPoolExecutor(max_workers=jobs)
+    try:
+        chunks = _chunks(items, chunksize)
+        if ordered:
+            in_flight: deque = deque()
+            for chunk in chunks:
+                in_flight.append(pool.submit(task, chunk))
+                if len(in_flight) >= window:
+                    yield from in_flight.popleft().result()
+            while in_flight:
+                yield from in_flight.popleft().result()
+        else:
+            pending: set = set()
+            for chunk in chunks:
+                pending.add(pool.submit(task, chunk))
+                if len(pending) >= window:
+                    done, pending = wait(pending, return_when=FIRST_COMPLETED)
+                    for future in done:
+                        yield from future.result()
+            for future in _completed(pending):
+                yield from future.result()
+    finally:  # also when the consumer stops early: drop what has not started
+        pool.shutdown(wait=True, cancel_futures=True)
+
+
+def _completed(futures):
+    from concurrent.futures import as_completed
+
+    return as_completed(futures)
+
+
+def _iter_dask(function, items, scheduler, ordered, chunksize, window) -> Iterator[BatchResult]:
+    try:
+        from distributed import Client, as_completed
+    except ImportError:
+        raise AnalysisError("--scheduler needs dask.distributed: pip install 'kitchen_planner[dask]'",
+                            code="E902") from None
+    try:
+        client = Client(scheduler, timeout=f"{DASK_CONNECT_TIMEOUT_S}s", set_as_default=False)
+    except Exception as error:  # unreachable or refused address
+        raise AnalysisError(f"cannot connect to the Dask scheduler {scheduler}: {error}", code="E903") from None
+    try:
+        workers = max(1, sum(client.nthreads().values()))
+        window = window or 4 * workers
+        task = functools.partial(_run_chunk, function)
+        chunks = _chunks(items, chunksize)
+        if ordered:
+            in_flight: deque = deque()
+            for chunk in chunks:
+                in_flight.append(client.submit(task, chunk, pure=False))
+                if len(in_flight) >= window:
+                    yield from in_flight.popleft().result()
+            while in_flight:
+                yield from in_flight.popleft().result()
+        else:
+            queue = None  # made with the first future
+            count = 0
+            for chunk in chunks:
+                future = client.submit(task, chunk, pure=False)
+                if queue is None:
+                    queue = as_completed([future], loop=client.loop)
+                else:
+                    queue.add(future)
+                count += 1
+                if count >= window:
+                    yield from next(queue).result()
+                    count -= 1
+            for future in queue or ():
+                yield from future.result()
+    finally:
+        client.close()
+
+
+# --------------------------------------------------------------------------
+# Recipe analysis over many files
+
+
+@functools.lru_cache(maxsize=1)
+def worker_vocabulary():
+    """The default vocabulary, loaded once per process."""
+    from kitchen_planner.pipeline import load_default_vocabulary
+
+    return load_default_vocabulary()
+
+
+def analyze_path(path: str | Path):
+    """Analyse one recipe file with the default vocabulary (runs in a worker)."""
+    from kitchen_planner.pipeline import analyze_file
+
+    return analyze_file(Path(path), vocabulary=worker_vocabulary())
+
+
+def iter_analyses(paths: Iterable[str | Path], *, jobs: int = 1, scheduler: str | None = None,
+                  ordered: bool = True) -> Iterator[BatchResult]:
+    """Analyse recipe files, yielding a :class:`BatchResult` (``.path``, ``.analysis``, ``.error``) each.
+
+    ``jobs=0`` picks every core (one process when ``paths`` is a short sequence).
+    Raises :class:`~kitchen_planner.errors.VocabularyError` at once if the vocabulary is broken.
+    """
+    worker_vocabulary()  # a broken vocabulary is one error (E2xx) here, not one per recipe; workers inherit it
+    if jobs == 0 and hasattr(paths, "__len__"):
+        jobs = resolve_jobs(0, len(paths))
+    return iter_map(analyze_path, (str(path) for path in paths), jobs=jobs, scheduler=scheduler, ordered=ordered)

@@ -1,0 +1,592 @@
+"""Morphemes + vocabulary + the recipe's own ingredients -> motion codes per sentence.
+
+Extraction finds, in text order, every span of a sentence that is a motion
+code: vocabulary words (longest match across tokens, on UniDic lemma keys or
+on the joined spelling), the recipe's own ingredients (full names, and short
+mentions that resolve to them: 肉 for 鶏もも肉), ingredient group marks (＊,
+◎, (A), 【A】, ソースの材料) expanded to their members, references to earlier
+steps (2を, (1)の, ②の) as ``@N``, and numbers with S units (3分, 180度, 2回).
+Quantities (大さじ1, 100g) and bracketed asides ((なければ…)) give no codes.
+
+The result is a stream of :class:`Item` values, one per code, verb, particle
+or other word, that sequencing turns into tasks.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+from .morphology import tokenize, word_keys
+from .recipe import LEADING_MARKS
+from .textnorm import fold_width, katakana_to_hiragana
+from .types import Code, CodeMatch, CodeType, Ingredient, Morpheme, Recipe, Role, VocabEntry
+from .vocab import Vocabulary, surface_key
+
+# ---------------------------------------------------------------------------
+# The recipe's own vocabulary
+
+_A_HINTS = ("油", "醤", "しょうゆ", "しょう油", "酢", "塩", "糖", "ソース", "だし", "出汁", "酒", "みりん", "味醂", "味噌",
+            "みそ", "ケチャップ", "マヨ", "胡椒", "こしょう", "コショウ", "スパイス", "パウダー", "シロップ", "ジャム", "ペッパー",
+            "ドレッシング", "つゆ", "ルー", "ワイン", "ビネガー", "蜂蜜", "はちみつ", "エキス", "の素", "バター", "水", "湯",
+            "コンソメ", "ブイヨン", "粉末", "顆粒", "香辛料", "調味料", "たれ", "タレ")
+_F_OVERRIDES = ("たれ", "タレ", "煮汁", "漬け汁", "ソース")  # a recipe's own sauce is F (spec section 1) unless the vocab says A
+
+
+@dataclass(frozen=True)
+class RecipeWord:
+    """One of the recipe's ingredients as a word of its own vocabulary."""
+
+    name: str  # the listed name, cleaned of brackets and marks
+    keys: tuple[str, ...]
+    code_type: CodeType
+    vocab_id: int
+    index: int  # position in the ingredient list
+    groups: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class Lexicon:
+    """The recipe's ingredient list as vocabulary, with its groups."""
+
+    words: tuple[RecipeWord, ...]
+    groups: tuple[tuple[str, tuple[int, ...]], ...]  # group mark or name -> word indexes, list order
+
+    def group(self, name: str) -> tuple[RecipeWord, ...] | None:
+        for group_name, members in self.groups:
+            if group_name == name:
+                return tuple(self.words[i] for i in members)
+        return None
+
+
+def clean_ingredient_name(name: str) -> str:
+    name = fold_width(name)
+    name = re.sub(r"[(\[（【「][^)\]）】」]*[)\]）】」]", "", name)
+    name = name.strip(" " + LEADING_MARKS + fold_width(LEADING_MARKS))
+    return name.strip()
+
+
+def classify_food(name: str, vocabulary: Vocabulary) -> tuple[CodeType, int]:
+    """A or F for an ingredient name: the vocabulary's answer, else its head word's, else the name's hints."""
+    for entry in vocabulary.lookup_word(name):
+        if entry.type in (CodeType.A, CodeType.F):
+            return entry.type, entry.id
+    keys = word_keys(name)
+    for size in range(len(keys) - 1, 0, -1):  # the longest suffix the database knows: 薄口しょうゆ -> しょうゆ
+        suffix_surface = _suffix_surface(name, size)
+        for entry in vocabulary.lookup_word(suffix_surface) if suffix_surface else ():
+            if entry.type in (CodeType.A, CodeType.F):
+                return entry.type, -1
+    if any(name.endswith(w) for w in _F_OVERRIDES):
+        return CodeType.F, -1
+    if any(hint in name for hint in _A_HINTS):
+        return CodeType.A, -1
+    return CodeType.F, -1
+
+
+def _suffix_surface(name: str, size: int) -> str:
+    morphemes = tokenize(name)
+    if size > len(morphemes):
+        return ""
+    return "".join(m.surface for m in morphemes[-size:])
+
+
+def build_lexicon(recipe: Recipe, vocabulary: Vocabulary) -> Lexicon:
+    words = []
+    groups: dict[str, list[int]] = {}
+    for ingredient in recipe.ingredients:
+        name = clean_ingredient_name(ingredient.name)
+        if not name:
+            continue
+        code_type, vocab_id = classify_food(name, vocabulary)
+        index = len(words)
+        words.append(RecipeWord(name=name, keys=word_keys(name), code_type=code_type, vocab_id=vocab_id,
+                                index=index, groups=ingredient.groups))
+        for group in ingredient.groups:
+            groups.setdefault(fold_width(group), []).append(index)
+    return Lexicon(words=tuple(words), groups=tuple((k, tuple(v)) for k, v in groups.items()))
+
+
+# ---------------------------------------------------------------------------
+# The sentence stream
+
+
+@dataclass(frozen=True)
+class Item:
+    """One element of a sentence: a code, a verb (V candidates or another verb), or a plain token.
+
+    ``first``/``last`` index the sentence's morphemes ``[first, last)``.
+    ``particle`` is the particle right after a code (を, に, で, ...), ``""`` if none.
+    """
+
+    kind: str  # "code", "op" (V candidates), "verb" (a verb not in V), "word", "particle", "punct", "aux"
+    first: int
+    last: int
+    surface: str
+    codes: tuple[Code, ...] = ()
+    entries: tuple[VocabEntry, ...] = ()  # V rows for "op"
+    particle: str = ""
+    via: str = ""
+    noun_like: bool = False  # a noun (for relative-clause and attributive checks)
+    conj_form: str = ""  # the conjugation form of a verb's last token (連用形-一般, 連体形-一般, ...)
+
+
+@dataclass(frozen=True)
+class SentenceCodes:
+    text: str  # the normalised sentence
+    morphemes: tuple[Morpheme, ...]
+    items: tuple[Item, ...]
+    matches: tuple[CodeMatch, ...]
+
+
+_ASIDE = re.compile(r"\(([^()]*)\)")
+_S_NUMBER = re.compile(r"(?<![\d./])(\d+(?:\.\d+)?)(?:\s*[〜\-]\s*(\d+(?:\.\d+)?))?\s*(時間|分|秒|度|℃|°C|°|回)(?!の\d|\d)")
+_QUANTITY = re.compile(
+    r"(?:(?:大さじ|小さじ|大匙|小匙|大スプーン|小スプーン|カップ)\s*\d+(?:\.\d+)?(?:/\d+)?(?:\s*[〜\-]\s*\d+(?:/\d+)?)?(?:杯)?"
+    r"|(?<![\d.])\d+(?:\.\d+)?(?:/\d+)?(?:\s*[〜\-]\s*\d+(?:\.\d+)?)?\s*"
+    r"(?:kg|mg|g|cc|ml|dl|l|L|cm|mm|W|w|個|本|枚|袋|片|カップ|杯|つ|切れ|房|かけ|粒|丁|束|株|玉|缶|パック|人分|%))")
+_STEP_REF = re.compile(r"(?:(?:手順|工程|ステップ)\s*(\d{1,2})|(?<![\d./:〜\-a-zA-Z])(\d{1,2})(?=\s*(?:の|を|に|へ|で|と|は|も|、|,|$)))")
+_SPOON_BEFORE = re.compile(r"(大さじ|小さじ|大匙|小匙|カップ|大|小|約)\s*$")
+_GROUP_TAIL = ("の調味料", "の材料", "のたれ", "のタレ", "のソース", "の具材", "の合わせ調味料", "の具", "の液", "調味料", "の分量")
+_NOTE_MARKS = "※★☆"
+
+
+@dataclass
+class _Span:
+    start: int
+    end: int
+    kind: str  # aside, number, quantity, ref, group
+    codes: tuple[Code, ...] = ()
+    via: str = ""
+
+
+def _special_spans(text: str, lexicon: Lexicon, step_count: int) -> list[_Span]:
+    spans: list[_Span] = []
+
+    def free(start: int, end: int) -> bool:
+        return all(end <= s.start or start >= s.end for s in spans)
+
+    for match in _ASIDE.finditer(text):
+        inner = match.group(1).strip()
+        if inner.isdigit():
+            ref = int(inner)
+            spans.append(_Span(match.start(), match.end(), "ref",
+                               (Code(CodeType.F, -1, f"@{ref}", match.group(0), ref=ref, start=match.start()),),
+                               "reference"))
+        elif lexicon.group(inner) is not None:
+            spans.append(_Span(match.start(), match.end(), "group", _group_codes(lexicon, inner, match), "group"))
+        else:
+            spans.append(_Span(match.start(), match.end(), "aside"))
+    for match in re.finditer(r"【([^】]+)】", text):
+        if not free(match.start(), match.end()):
+            continue
+        inner = fold_width(match.group(1).strip())
+        if lexicon.group(inner) is not None:
+            spans.append(_Span(match.start(), match.end(), "group", _group_codes(lexicon, inner, match), "group"))
+        else:
+            spans.append(_Span(match.start(), match.end(), "aside"))
+    for match in _S_NUMBER.finditer(text):
+        if not free(match.start(), match.end()) or _SPOON_BEFORE.search(text[:match.start()]):
+            continue
+        unit = {"℃": "度", "°C": "度", "°": "度"}.get(match.group(3), match.group(3))
+        number = match.group(1) + (f"〜{match.group(2)}" if match.group(2) else "")
+        word = f"{number}{unit}"
+        spans.append(_Span(match.start(), match.end(), "number",
+                           (Code(CodeType.S, -1, word, match.group(0), role=Role.MODIFIER, start=match.start()),),
+                           "number"))
+    for match in _QUANTITY.finditer(text):
+        if free(match.start(), match.end()):
+            spans.append(_Span(match.start(), match.end(), "quantity"))
+    for match in _STEP_REF.finditer(text):
+        number_text = match.group(1) or match.group(2)
+        start = match.start(1) if match.group(1) else match.start(2)
+        end = match.end()
+        if not free(start, end) or (match.group(2) and _SPOON_BEFORE.search(text[:start])):
+            continue
+        ref = int(number_text)
+        if ref < 1 or ref > max(step_count, 1):
+            continue
+        spans.append(_Span(match.start(), end, "ref",
+                           (Code(CodeType.F, -1, f"@{ref}", match.group(0), ref=ref, start=match.start()),),
+                           "reference"))
+    spans.extend(_group_spans(text, lexicon, free))
+    spans.sort(key=lambda s: s.start)
+    return spans
+
+
+def _group_codes(lexicon: Lexicon, name: str, match) -> tuple[Code, ...]:
+    members = lexicon.group(name) or ()
+    return tuple(Code(w.code_type, w.vocab_id, w.name, match.group(0), start=match.start()) for w in members)
+
+
+def _group_spans(text: str, lexicon: Lexicon, free) -> list[_Span]:
+    spans = []
+    names = sorted((name for name, _ in lexicon.groups), key=len, reverse=True)
+    for name in names:
+        is_mark = len(name) == 1
+        pattern = re.escape(name)
+        if is_mark and name.isascii() and name.isalpha():
+            pattern = rf"(?<![A-Za-z]){pattern}(?![A-Za-z])"
+        for match in re.finditer(pattern, text):
+            start, end = match.start(), match.end()
+            if is_mark and name in _NOTE_MARKS and start == 0 and not text[end:end + 1] in ("の", "を", "と", "、"):
+                continue  # a note mark opening a sentence (※ ...), not the group
+            for tail in _GROUP_TAIL:
+                if text.startswith(tail, end):
+                    end += len(tail)
+                    break
+            if not free(start, end):
+                continue
+            codes = tuple(Code(w.code_type, w.vocab_id, w.name, text[start:end], start=start)
+                          for w in lexicon.group(name) or ())
+            spans.append(_Span(start, end, "group", codes, "group"))
+    return spans
+
+
+def _renyoukei(dictionary_form: str) -> str | None:
+    """The 連用形 (焼く -> 焼き) of a verb in dictionary form, for tokens UniDic took as nouns."""
+    if dictionary_form.endswith("する"):
+        return dictionary_form[:-2] + "し"
+    godan = {"う": "い", "く": "き", "ぐ": "ぎ", "す": "し", "つ": "ち", "ぬ": "に", "ぶ": "び", "む": "み", "る": "り"}
+    morphemes = tokenize(dictionary_form)
+    if not morphemes or morphemes[-1].pos1 != "動詞":
+        return None
+    last = morphemes[-1]
+    if last.conj_type.startswith("下一段") or last.conj_type.startswith("上一段"):
+        return dictionary_form[:-1]
+    if last.conj_type.startswith("五段") and dictionary_form[-1] in godan:
+        return dictionary_form[:-1] + godan[dictionary_form[-1]]
+    return None
+
+
+class Extractor:
+    """Finds codes in sentences for one recipe (its lexicon) against one vocabulary."""
+
+    def __init__(self, vocabulary: Vocabulary, recipe: Recipe):
+        self.vocabulary = vocabulary
+        self.recipe = recipe
+        self.lexicon = build_lexicon(recipe, vocabulary)
+        self.step_count = max((s.n for s in recipe.steps), default=0)
+        self._renyou = _renyou_index(vocabulary)
+        # Index the recipe's words by their key sequences and by spelling.
+        self._ingredient_by_keys: dict[tuple[str, ...], RecipeWord] = {}
+        self._ingredient_by_spelling: dict[str, RecipeWord] = {}
+        self._ingredient_by_entry: dict[tuple[CodeType, int], RecipeWord] = {}
+        for word in self.lexicon.words:
+            self._ingredient_by_keys.setdefault(word.keys, word)
+            self._ingredient_by_spelling.setdefault(surface_key(word.name), word)
+            for entry in vocabulary.lookup_word(word.name):
+                if entry.type in (CodeType.A, CodeType.F):
+                    self._ingredient_by_entry.setdefault((entry.type, entry.id), word)
+        self._partials = self._partial_mentions()
+        self._partial_spellings = self._partial_spelling_mentions()
+
+    def _partial_mentions(self) -> dict[tuple[str, ...], RecipeWord]:
+        """Key sequences that are a proper suffix or prefix of exactly one ingredient's name."""
+        found: dict[tuple[str, ...], list[RecipeWord]] = {}
+        for word in self.lexicon.words:
+            morphemes = tokenize(word.name)
+            keys = word.keys
+            for size in range(1, len(keys)):
+                suffix = keys[-size:]
+                tail = morphemes[-size:]
+                if tail[0].pos1 in ("名詞",) and sum(len(m.surface) for m in tail) >= 1:
+                    found.setdefault(suffix, []).append(word)
+                prefix = keys[:size]
+                head = morphemes[:size]
+                if all(m.pos1 == "名詞" for m in head) and sum(len(m.surface) for m in head) >= 2:
+                    found.setdefault(prefix, []).append(word)
+        return {keys: words[0] for keys, words in found.items()
+                if len({w.name for w in words}) == 1 and keys not in self._ingredient_by_keys}
+
+    def _partial_spelling_mentions(self) -> dict[str, RecipeWord]:
+        """Spellings (2+ characters) that are a proper suffix or prefix of exactly one ingredient's name.
+
+        Catches short mentions that tokenise unlike the full name (むね肉 for 鶏むね肉: 胸肉 vs 鶏胸 + 肉).
+        """
+        found: dict[str, list[RecipeWord]] = {}
+        for word in self.lexicon.words:
+            name = surface_key(word.name)
+            for size in range(2, len(name)):
+                found.setdefault(name[-size:], []).append(word)
+                found.setdefault(name[:size], []).append(word)
+        full = {surface_key(w.name) for w in self.lexicon.words}
+        return {text: words[0] for text, words in found.items()
+                if len({w.name for w in words}) == 1 and text not in full}
+
+    # -- public ------------------------------------------------------------
+
+    def extract(self, sentence: str) -> SentenceCodes:
+        text = fold_width(sentence)
+        spans = _special_spans(text, self.lexicon, self.step_count)
+        morphemes: list[Morpheme] = []
+        special: dict[int, _Span] = {}
+        position = 0
+        for span in spans:
+            if span.start > position:
+                morphemes.extend(_shift(tokenize(text[position:span.start]), position))
+            if span.kind != "aside":
+                special[len(morphemes)] = span
+                morphemes.append(Morpheme(surface=text[span.start:span.end], key=f"<{span.kind}>", lemma="",
+                                          pos1="名詞", pos2=span.kind, pos3="", conj_type="", conj_form="",
+                                          reading="", start=span.start, end=span.end))
+            position = max(position, span.end)
+        if position < len(text):
+            morphemes.extend(_shift(tokenize(text[position:]), position))
+        items, matches = self._items(text, morphemes, special)
+        return SentenceCodes(text=text, morphemes=tuple(morphemes), items=tuple(items), matches=tuple(matches))
+
+    # -- matching ----------------------------------------------------------
+
+    def _items(self, text: str, morphemes: list[Morpheme], special: dict[int, _Span]):
+        keys = [m.key for m in morphemes]
+        surfaces = [m.surface for m in morphemes]
+        items: list[Item] = []
+        matches: list[CodeMatch] = []
+        index = 0
+        while index < len(morphemes):
+            morpheme = morphemes[index]
+            if index in special:
+                span = special[index]
+                item = Item(kind="code" if span.codes else "word", first=index, last=index + 1,
+                            surface=morpheme.surface, codes=span.codes, via=span.via, noun_like=True)
+                items.append(item)
+                matches.extend(CodeMatch(code, index, index + 1, span.via) for code in span.codes)
+                index += 1
+                continue
+            length, item = self._match(morphemes, keys, surfaces, index)
+            if item is None:
+                item = self._plain(morphemes, index)
+                length = 1
+            items.append(item)
+            matches.extend(CodeMatch(code, item.first, item.last, item.via) for code in item.codes)
+            index += length
+        items = [self._with_particle(item, morphemes) for item in items]
+        return items, matches
+
+    def _match(self, morphemes, keys, surfaces, start):
+        candidates = []  # (length, priority, item)
+        # The recipe's own ingredients, by keys then by spelling.
+        for size in range(min(len(keys) - start, 8), 0, -1):
+            sequence = tuple(keys[start:start + size])
+            word = self._ingredient_by_keys.get(sequence)
+            joined = "".join(surfaces[start:start + size])
+            if word is None:
+                word = self._ingredient_by_spelling.get(surface_key(joined))
+            if word is not None and not _splits_word(morphemes, start, size):
+                candidates.append((size, 3, self._food_item(word, morphemes, start, size, "ingredient")))
+                break
+        for length, entries in self.vocabulary.matches_at(keys, surfaces, start):
+            if not _content_span(morphemes, start, length):
+                continue
+            item = self._vocab_item(entries, morphemes, start, length)
+            if item is not None:
+                candidates.append((length, 2, item))
+                break
+        for size in range(min(len(keys) - start, 6), 0, -1):
+            sequence = tuple(keys[start:start + size])
+            word = self._partials.get(sequence)
+            if word is None and morphemes[start].pos1 == "名詞" and morphemes[start + size - 1].pos1 == "名詞":
+                word = self._partial_spellings.get(surface_key("".join(surfaces[start:start + size])))
+            if word is not None and not _splits_word(morphemes, start, size):
+                candidates.append((size, 1, self._food_item(word, morphemes, start, size, "ingredient")))
+                break
+        # A verb's 連用形 that UniDic read as a noun or suffix (3分焼き、): the verb itself.
+        morpheme = morphemes[start]
+        previous = morphemes[start - 1] if start else None
+        if morpheme.pos1 != "動詞" and morpheme.surface in self._renyou and _ends_clause(morphemes, start + 1) and \
+                (previous is None or previous.pos1 in ("助詞", "名詞", "補助記号") and previous.conj_form == ""):
+            candidates.append((1, 0, Item(kind="op", first=start, last=start + 1, surface=morpheme.surface,
+                                          entries=self._renyou[morpheme.surface], via="vocab",
+                                          conj_form="連用形-一般")))
+        if not candidates:
+            return 0, None
+        candidates.sort(key=lambda c: (-c[0], -c[1]))
+        size, _, item = candidates[0]
+        # A vocabulary A/F word that names a listed ingredient resolves to it (HM -> ホットケーキミックス).
+        if item.kind == "code" and item.via == "vocab" and item.codes[0].type in (CodeType.A, CodeType.F):
+            code = item.codes[0]
+            word = self._ingredient_by_entry.get((code.type, code.id))
+            partial = self._partials.get(tuple(keys[start:start + size])) or \
+                self._partial_spellings.get(surface_key("".join(surfaces[start:start + size])))
+            resolved = word or partial
+            if resolved is not None:
+                item = self._food_item(resolved, morphemes, start, size, "ingredient")
+        return size, item
+
+    def _food_item(self, word: RecipeWord, morphemes, start, size, via) -> Item:
+        surface = "".join(m.surface for m in morphemes[start:start + size])
+        code = Code(word.code_type, word.vocab_id, word.name, surface, start=morphemes[start].start)
+        return Item(kind="code", first=start, last=start + size, surface=surface, codes=(code,), via=via,
+                    noun_like=True)
+
+    def _vocab_item(self, entries: tuple[VocabEntry, ...], morphemes, start, size) -> Item | None:
+        surface = "".join(m.surface for m in morphemes[start:start + size])
+        verbs = tuple(e for e in entries if e.type == CodeType.V)
+        others = [e for e in entries if e.type != CodeType.V and
+                  not (e.type == CodeType.S and not self.vocabulary.spelled(e, surface))]
+        if not others and not verbs:
+            return None
+        if others:
+            entry = others[0]
+            if entry.type == CodeType.C and _attributive_form(entry, surface) and \
+                    (not _noun_follows(morphemes, start + size) or not surface.endswith(("た", "だ", "の"))):
+                if verbs:
+                    return Item(kind="op", first=start, last=start + size, surface=surface, entries=verbs, via="vocab")
+                return None  # 熱したら: the verb 熱する, matched on its own
+            word = entry.attribute("heat") if entry.type == CodeType.C else entry.word
+            role = {CodeType.C: Role.HEAT, CodeType.S: Role.MODIFIER}.get(entry.type, Role.OBJECT)
+            code = Code(entry.type, entry.id, word, surface, role=role, start=morphemes[start].start)
+            last = morphemes[start + size - 1]
+            return Item(kind="code", first=start, last=start + size, surface=surface, codes=(code,), entries=(entry,),
+                        via="vocab", noun_like=last.pos1 in ("名詞", "接尾辞") or entry.type in
+                        (CodeType.E, CodeType.U, CodeType.T, CodeType.A, CodeType.F))
+        if verbs:
+            return Item(kind="op", first=start, last=start + size, surface=surface, entries=verbs, via="vocab",
+                        noun_like=morphemes[start + size - 1].pos1 in ("名詞", "接尾辞"),
+                        codes=self._embedded_codes(morphemes, start, size),
+                        conj_form=morphemes[start + size - 1].conj_form)
+        return None
+
+    def _embedded_codes(self, morphemes, start, size) -> tuple[Code, ...]:
+        """Cookware, tools and foods written inside a multi-word operation (包丁を入れる -> T:包丁)."""
+        if size < 2:
+            return ()
+        keys = [m.key for m in morphemes[start:start + size]]
+        surfaces = [m.surface for m in morphemes[start:start + size]]
+        codes = []
+        for offset in range(size - 1):
+            for length, entries in self.vocabulary.matches_at(keys, surfaces, offset):
+                if length >= size:
+                    continue
+                entry = next((e for e in entries if e.type in (CodeType.E, CodeType.U, CodeType.T)), None)
+                if entry is not None:
+                    text = "".join(surfaces[offset:offset + length])
+                    codes.append(Code(entry.type, entry.id, entry.word, text, role=Role.TOOL if entry.type ==
+                                      CodeType.T else Role.TARGET, start=morphemes[start + offset].start))
+                break
+        return tuple(codes)
+
+    def _plain(self, morphemes, index) -> Item:
+        morpheme = morphemes[index]
+        if morpheme.pos1 == "動詞" and morpheme.pos2 != "非自立可能" or \
+                (morpheme.pos1 == "動詞" and morpheme.key in ("為る", "成る") and _is_main_suru(morphemes, index)):
+            kind = "verb"
+        elif morpheme.pos1 == "動詞":
+            kind = "aux" if _after_te_or_verb(morphemes, index) else "verb"
+        elif morpheme.pos1 in ("助詞",):
+            kind = "particle"
+        elif morpheme.pos1 in ("補助記号", "空白"):
+            kind = "punct"
+        elif morpheme.pos1 == "助動詞":
+            kind = "aux"
+        else:
+            kind = "word"
+        return Item(kind=kind, first=index, last=index + 1, surface=morpheme.surface,
+                    noun_like=morpheme.pos1 in ("名詞", "代名詞", "接尾辞") and morpheme.pos2 != "数詞",
+                    conj_form=morpheme.conj_form)
+
+    def _with_particle(self, item: Item, morphemes) -> Item:
+        if item.kind != "code":
+            return item
+        particle = ""
+        index = item.last
+        if index < len(morphemes) and morphemes[index].surface in ("の",) and index + 1 < len(morphemes) and \
+                morphemes[index + 1].surface in ("上", "中", "底", "表面", "うえ", "なか", "まわり", "周り", "端"):
+            index += 2  # 豆腐の上に: a destination
+        if index < len(morphemes) and (morphemes[index].pos1 == "助詞" or morphemes[index].surface in ("、", ",", "・")):
+            particle = morphemes[index].surface
+            if particle == "に" and index + 1 < len(morphemes) and morphemes[index + 1].surface in ("は",):
+                particle = "に"
+        role_by_particle = {"を": Role.OBJECT, "に": Role.TARGET, "へ": Role.TARGET, "で": Role.TOOL}
+        codes = []
+        for code in item.codes:
+            role = code.role
+            if code.type in (CodeType.C,):
+                role = Role.HEAT
+            elif code.type == CodeType.S:
+                role = Role.MODIFIER
+            elif particle in role_by_particle:
+                role = role_by_particle[particle]
+                if role == Role.TOOL and code.type in (CodeType.E, CodeType.U):
+                    role = Role.PLACE
+                if role == Role.TOOL and code.type in (CodeType.A, CodeType.F):
+                    role = Role.OBJECT
+                if role == Role.TARGET and code.type in (CodeType.A, CodeType.F):
+                    role = Role.TARGET
+            elif code.type in (CodeType.E, CodeType.U):
+                role = Role.TARGET
+            elif code.type == CodeType.T:
+                role = Role.TOOL
+            codes.append(Code(code.type, code.id, code.word, code.surface, role=role, ref=code.ref, start=code.start))
+        return Item(kind=item.kind, first=item.first, last=item.last, surface=item.surface, codes=tuple(codes),
+                    entries=item.entries, particle=particle, via=item.via, noun_like=item.noun_like,
+                    conj_form=item.conj_form)
+
+
+def _shift(morphemes: tuple[Morpheme, ...], offset: int) -> list[Morpheme]:
+    return [Morpheme(m.surface, m.key, m.lemma, m.pos1, m.pos2, m.pos3, m.conj_type, m.conj_form, m.reading,
+                     m.start + offset, m.end + offset) for m in morphemes]
+
+
+def _renyou_index(vocabulary: Vocabulary) -> dict[str, tuple[VocabEntry, ...]]:
+    index: dict[str, list[VocabEntry]] = {}
+    for entry in vocabulary.entries(CodeType.V):
+        head = _renyoukei(entry.word)
+        for form in (entry.word, *entry.variants):
+            stem = _renyoukei(form)
+            if stem is None and head is not None and form[-1] == entry.word[-1]:
+                stem = form[:-1] + head[-1] if head[:-1] == entry.word[:-1] else None
+            if stem and len(stem) >= 2:
+                index.setdefault(stem, []).append(entry)
+    return {k: tuple(v) for k, v in index.items()}
+
+
+_FUNCTION_POS = ("助詞", "助動詞", "補助記号", "空白")
+
+
+def _content_span(morphemes, start, size) -> bool:
+    """A code starts and ends on content words: never on a particle or auxiliary (です is not 酢)."""
+    first, last = morphemes[start], morphemes[start + size - 1]
+    if first.pos1 in _FUNCTION_POS:
+        return False
+    if last.pos1 in ("助動詞", "補助記号") and size > 1 and last.surface not in ("た", "に"):
+        return False
+    return True
+
+
+def _splits_word(morphemes, start, size) -> bool:
+    """A match must not end inside a compound the tokenizer joined (it cannot; kept for clarity)."""
+    return False
+
+
+def _ends_clause(morphemes, index) -> bool:
+    if index >= len(morphemes):
+        return True
+    nxt = morphemes[index]
+    return nxt.surface in ("、", ",", "。", "!", "?", "て", "・") or nxt.pos1 == "補助記号"
+
+
+def _noun_follows(morphemes, index) -> bool:
+    if index >= len(morphemes):
+        return False
+    nxt = morphemes[index]
+    return nxt.pos1 in ("名詞", "接頭辞", "代名詞") or nxt.pos2 in ("ref", "group", "number")
+
+
+def _attributive_form(entry: VocabEntry, surface: str) -> bool:
+    """A C form built on a verb (熱した, 温めた): it qualifies a noun only when written attributively."""
+    verb_based = any(form.endswith(("た", "だ", "ている", "て", "の")) for form in (entry.word, *entry.variants))
+    return verb_based
+
+
+def _is_main_suru(morphemes, index) -> bool:
+    """する/なる as a main verb (乾煎りをする, 柔らかくなる), not an auxiliary after て."""
+    return not _after_te_or_verb(morphemes, index)
+
+
+def _after_te_or_verb(morphemes, index) -> bool:
+    if index == 0:
+        return False
+    previous = morphemes[index - 1]
+    return previous.surface in ("て", "で") and previous.pos1 == "助詞" or previous.pos1 == "動詞"

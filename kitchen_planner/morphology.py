@@ -1,0 +1,77 @@
+"""fugashi + UniDic (unidic-lite) -> Morpheme tuples.
+
+fugashi reads a node's features lazily from memory that the next parse
+reuses, so every field is copied into a :class:`Morpheme` inside the parse
+call (house style, item 1).
+"""
+
+from __future__ import annotations
+
+import functools
+import threading
+
+from .errors import AnalysisError
+from .types import Morpheme
+
+_local = threading.local()
+
+
+def _tagger():
+    tagger = getattr(_local, "tagger", None)
+    if tagger is None:
+        try:
+            import fugashi
+            tagger = fugashi.Tagger()
+        except Exception as error:  # the dictionary is missing or broken
+            raise AnalysisError(f"cannot start fugashi with UniDic: {error}; "
+                                "install it with `pip install fugashi unidic-lite`", code="E301") from None
+        _local.tagger = tagger
+    return tagger
+
+
+def lemma_key(lemma: str | None, surface: str) -> str:
+    """The matching key: the lemma without its loanword gloss, else the surface.
+
+    Width is folded; kana scripts are not (the vocabulary lists variants).
+    """
+    if lemma and lemma != "*":
+        key = lemma.split("-", 1)[0] if "-" in lemma and not lemma.startswith("-") else lemma
+    else:
+        key = surface
+    return key
+
+
+def tokenize(text: str) -> tuple[Morpheme, ...]:
+    """Tokenise one sentence; offsets index ``text``."""
+    tagger = _tagger()
+    result = []
+    position = 0
+    for node in tagger(text):
+        surface = node.surface
+        feature = node.feature
+        start = text.find(surface, position) if surface else position
+        if start < 0:
+            start = position
+        end = start + len(surface)
+        position = end
+        lemma = getattr(feature, "lemma", None) or ""
+        result.append(Morpheme(
+            surface=surface,
+            key=lemma_key(lemma, surface),
+            lemma=lemma,
+            pos1=feature.pos1 or "",
+            pos2=feature.pos2 or "",
+            pos3=feature.pos3 or "",
+            conj_type=feature.cType or "",
+            conj_form=feature.cForm or "",
+            reading=getattr(feature, "kana", None) or "",
+            start=start,
+            end=end,
+        ))
+    return tuple(result)
+
+
+@functools.lru_cache(maxsize=65536)
+def word_keys(word: str) -> tuple[str, ...]:
+    """The key sequence of a dictionary word, for building the matcher."""
+    return tuple(m.key for m in tokenize(word))

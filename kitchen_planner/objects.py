@@ -1,0 +1,756 @@
+"""The object database (the paper's Table 3), as immutable snapshots.
+
+Each :class:`ObjectState` records one object of the kitchen: where it is, whether
+the robot holds it, what it contains, its heating state and the last operation
+done with it.  :class:`ObjectDatabase` holds them and fills in what a recipe
+leaves out (spec section 2: "the planner fills them in from the object
+database"):
+
+- an add/pour with objects but no target uses the current container (the last
+  container something was put into);
+- one with a target but no objects takes the ingredients not yet used;
+- an intermediate product (生地, a food not in the ingredient list) or ``@N`` is
+  the container holding step N's result, or the current mixture;
+- heat operations with no E use the heater under the current container;
+- flip/transfer with no object act on the food on the heater.
+
+Every update returns a new database.  Drake-free: it reads only a
+:class:`kitchen_planner.planning.layout.Layout` (duck-typed here) and a
+:class:`kitchen_planner.types.RecipeAnalysis`.
+"""
+
+from __future__ import annotations
+
+import math
+import pathlib
+import re
+from dataclasses import dataclass, field, replace
+from typing import TYPE_CHECKING, Iterable
+
+from .types import CodeType, RecipeAnalysis, Role, Task
+
+if TYPE_CHECKING:  # pragma: no cover
+    from .planning.layout import Layout, PlacedObject
+
+Pose = tuple[float, float, float, float]  # x, y, z (m), yaw (rad)
+
+#: Operations whose spec motion (section 3) is ``none``: recognised, never executed.
+OPERATIONS_WITHOUT_MOTION = frozenset({
+    "microwave", "deep_fry", "cover", "drain", "skim", "cut", "trim", "wipe", "spread",
+    "shape", "peel", "grate", "crush", "knead", "wash", "crack", "wrap", "season",
+})
+#: Operations that move food from sources into a target.
+MOVING_OPERATIONS = frozenset({"add", "pour", "sprinkle"})
+#: Operations that work a container's contents with a tool.
+MIXING_OPERATIONS = frozenset({"mix", "whisk", "stir_fry", "dissolve"})
+#: Operations carried out by the heater (change heat and/or wait).
+HEATER_OPERATIONS = frozenset({"bake", "boil", "simmer", "parboil", "heat", "heat_off", "steam"})
+#: Operations that are only a wait.
+WAIT_OPERATIONS = frozenset({"rest", "marinate"})
+#: Operations that move the finished food to another container.
+TRANSFER_OPERATIONS = frozenset({"transfer", "serve"})
+#: Operations that turn the food on the heater.
+FLIP_OPERATIONS = frozenset({"flip"})
+
+#: Heat level set when a heater operation names none and the heater is off.
+DEFAULT_HEAT = "medium"
+#: Heat a heater operation sets when it names none (heat_off turns it off).
+DEFAULT_HEAT_BY_OPERATION = {"heat_off": "off"}
+
+_TOOL_WORD_FOR = {"flip": "フライ返し", "transfer": "フライ返し", "serve": "フライ返し",
+                  "mix": "泡立て器", "whisk": "泡立て器", "dissolve": "泡立て器",
+                  "stir_fry": "フライ返し"}
+_DURATION_UNITS_S = {"秒": 1.0, "分": 60.0, "時間": 3600.0}
+_DURATION_PATTERN = re.compile(r"^\s*([0-9]+(?:\.[0-9]+)?)\s*(?:[~〜～-]\s*([0-9]+(?:\.[0-9]+)?))?\s*(秒|分|時間)")
+
+
+@dataclass(frozen=True)
+class ObjectState:
+    """One row of the object database (paper Table 3).
+
+    ``code`` is the motion code the job file names it by (``U0``, ``T1``; an
+    ingredient bowl carries its ingredient's code, ``F0``/``A0``).  ``pose`` is
+    x, y, z (m) and yaw (rad) of its model frame in the world.  ``grasp``
+    names the frame it is held by when ``held``.  ``contents`` lists the
+    ingredients and intermediate products in it, ``heat`` the heat id of a
+    heater (None when it is not a heater or was never switched on),
+    ``support`` the object it stands on.
+    """
+
+    name: str
+    code: str
+    code_type: str
+    vocab_word: str | None
+    pose: Pose
+    role: str
+    held: bool = False
+    grasp: str | None = None
+    contents: tuple[str, ...] = ()
+    heat: str | None = None
+    last_operation: str | None = None
+    support: str | None = None
+
+
+@dataclass(frozen=True)
+class ResolvedTask:
+    """A task with every object named: what the database filled in is in ``filled``.
+
+    ``sources`` are the objects whose contents move (ingredient bowls or a
+    container holding an intermediate product), ``foods`` what moves, ``target``
+    where it goes or where the operation happens, ``tool`` the hand tool,
+    ``heater`` the heater involved, ``heat`` the heat id to set (None: keep),
+    ``duration_s`` the wait (s, None when the recipe gives none).
+    ``executable`` is False with a ``reason`` when the robot cannot do it.
+    """
+
+    step: int
+    index: int
+    operation: str
+    sources: tuple[str, ...] = ()
+    foods: tuple[str, ...] = ()
+    target: str | None = None
+    tool: str | None = None
+    heater: str | None = None
+    heat: str | None = None
+    duration_s: float | None = None
+    modifiers: tuple[str, ...] = ()
+    filled: tuple[str, ...] = ()
+    executable: bool = True
+    reason: str = ""
+
+
+def parse_duration_s(text: str) -> float | None:
+    """Seconds in an S code like ``3分``, ``30秒``, ``1時間``, ``2~3分`` (the lower bound); None if not a duration."""
+    match = _DURATION_PATTERN.match(text)
+    if not match:
+        return None
+    return float(match.group(1)) * _DURATION_UNITS_S[match.group(3)]
+
+
+# --------------------------------------------------------------------------
+# The vocabulary's E/U/T rows (word -> id, model).  Switches to kitchen_planner.vocab
+# when the lead's loader is there.
+
+
+@dataclass(frozen=True)
+class _CookwareRow:
+    code_type: str
+    id: int
+    word: str
+    variants: tuple[str, ...]
+    model: str | None
+    heat: bool
+    grab: bool
+
+
+def _vocab_dir() -> pathlib.Path:
+    return pathlib.Path(__file__).resolve().parent.parent / "vocab"
+
+
+def _load_cookware_rows(vocab_dir: pathlib.Path | None = None) -> tuple[_CookwareRow, ...]:
+    try:
+        from . import vocab as vocab_module  # the lead's loader
+        vocabulary = vocab_module.load_vocabulary(vocab_dir)
+    except Exception:  # the loader is not there yet (or differs): read the TSV ourselves
+        vocabulary = None
+    rows: list[_CookwareRow] = []
+    for code_type in ("E", "U", "T"):
+        if vocabulary is not None:
+            for entry in vocabulary.entries(CodeType(code_type)):
+                model = entry.attribute("model").strip()
+                rows.append(_CookwareRow(code_type, entry.id, entry.word, tuple(entry.variants),
+                                         model if model and model != "-" else None,
+                                         entry.attribute("heat") == "yes", entry.attribute("grab") == "yes"))
+            continue
+        path = (vocab_dir or _vocab_dir()) / f"{code_type}.tsv"
+        header: list[str] | None = None
+        for line in path.read_text(encoding="utf-8").splitlines():
+            if not line.strip() or line.startswith("#"):
+                continue
+            cells = line.split("\t")
+            if header is None:
+                header = cells
+                continue
+            row = dict(zip(header, cells))
+            model = row.get("model", "").strip()
+            variants = tuple(v for v in row.get("variants", "").split("|") if v and v != "-")
+            rows.append(_CookwareRow(code_type, int(row["id"]), row["word"], variants,
+                                     model if model and model != "-" else None,
+                                     row.get("heat") == "yes", row.get("grab") == "yes"))
+    return tuple(rows)
+
+
+# --------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class ObjectDatabase:
+    """The object database: objects plus the planning state that resolution needs.
+
+    ``current_container`` is the last container something was put into,
+    ``step_results`` maps a step number to the container holding its result,
+    ``ingredient_codes`` maps each recipe ingredient to its code (``F0``),
+    ``missing_ingredients`` lists ingredients the layout has no bowl for.
+    """
+
+    objects: tuple[ObjectState, ...]
+    current_container: str | None = None
+    step_results: tuple[tuple[int, str], ...] = ()
+    ingredient_codes: tuple[tuple[str, str], ...] = ()
+    missing_ingredients: tuple[str, ...] = ()
+    cookware_rows: tuple[_CookwareRow, ...] = field(default=(), repr=False, compare=False)
+
+    # ---------------------------------------------------------------- building
+
+    @classmethod
+    def from_layout(cls, layout: "Layout", analysis: RecipeAnalysis,
+                    vocab_dir: pathlib.Path | None = None) -> "ObjectDatabase":
+        """Cookware and tools from the layout; each ingredient in its own small bowl, in recipe order."""
+        rows = _load_cookware_rows(vocab_dir)
+        ingredient_types = _ingredient_types(analysis)
+        objects: list[ObjectState] = []
+        ingredient_bowls = [o for o in layout.objects if o.role == "ingredient_bowl"]
+        for placed in layout.objects:
+            if placed.role in ("robot", "table", "ingredient_bowl"):
+                continue
+            code = _layout_code(placed, rows)
+            objects.append(ObjectState(name=placed.name, code=code, code_type=placed.code_type or "",
+                                       vocab_word=placed.vocab_word, pose=tuple(placed.pose), role=placed.role))
+        counters = {"A": 0, "F": 0}
+        codes: list[tuple[str, str]] = []
+        missing: list[str] = []
+        seen: set[str] = set()
+        for ingredient in analysis.recipe.ingredients:
+            if ingredient.name in seen:
+                continue
+            seen.add(ingredient.name)
+            code_type = ingredient_types.get(ingredient.name, "F")
+            code = f"{code_type}{counters[code_type]}"
+            counters[code_type] += 1
+            codes.append((ingredient.name, code))
+            if len(codes) > len(ingredient_bowls):
+                missing.append(ingredient.name)
+                continue
+            bowl = ingredient_bowls[len(codes) - 1]
+            objects.append(ObjectState(name=bowl.name, code=code, code_type=code_type, vocab_word=ingredient.name,
+                                       pose=tuple(bowl.pose), role="ingredient_bowl", contents=(ingredient.name,)))
+        database = cls(objects=tuple(objects), ingredient_codes=tuple(codes),
+                       missing_ingredients=tuple(missing), cookware_rows=rows)
+        return database._with_supports()
+
+    def _with_supports(self) -> "ObjectDatabase":
+        heaters = [o for o in self.objects if o.role == "heater"]
+        updated = []
+        for obj in self.objects:
+            support = None
+            if obj.role != "heater" and obj.role in ("cookware",) and obj.code_type == "E":
+                support = _nearest_heater(obj, heaters)
+            updated.append(replace(obj, support=support))
+        return replace(self, objects=tuple(updated))
+
+    # ---------------------------------------------------------------- queries
+
+    def object(self, name: str) -> ObjectState:
+        for obj in self.objects:
+            if obj.name == name:
+                return obj
+        raise KeyError(name)
+
+    def find_word(self, code_type: str, word: str) -> ObjectState | None:
+        """The object realising a vocabulary word: same headword, else the same model as the word's row."""
+        for obj in self.objects:
+            if obj.role != "ingredient_bowl" and obj.vocab_word == word:
+                return obj
+        row = self._row(code_type, word)
+        if row is None or row.model is None:
+            return None
+        for obj in self.objects:
+            if obj.role != "ingredient_bowl" and obj.code in self._codes_with_model(row.model):
+                return obj
+        return None
+
+    def holding(self, food: str) -> ObjectState | None:
+        """The object whose contents include ``food`` (its ingredient bowl first)."""
+        for obj in self.objects:
+            if food in obj.contents and obj.role == "ingredient_bowl":
+                return obj
+        for obj in self.objects:
+            if food in obj.contents:
+                return obj
+        return None
+
+    def heater_for(self, name: str) -> ObjectState | None:
+        """The heater that ``name`` stands on, or ``name`` itself when it is a heater."""
+        obj = self.object(name)
+        if obj.role == "heater":
+            return obj
+        if obj.support is not None:
+            return self.object(obj.support)
+        return None
+
+    def step_result(self, step: int) -> str | None:
+        for n, name in self.step_results:
+            if n == step:
+                return name
+        return None
+
+    def code_of(self, name: str) -> str:
+        return self.object(name).code
+
+    def held_object(self) -> ObjectState | None:
+        for obj in self.objects:
+            if obj.held:
+                return obj
+        return None
+
+    def _row(self, code_type: str, word: str) -> _CookwareRow | None:
+        for row in self.cookware_rows:
+            if row.code_type == code_type and (row.word == word or word in row.variants):
+                return row
+        return None
+
+    def _codes_with_model(self, model: str) -> set[str]:
+        return {f"{row.code_type}{row.id}" for row in self.cookware_rows if row.model == model}
+
+    # ---------------------------------------------------------------- pure updates
+
+    def _replace_object(self, name: str, **changes) -> "ObjectDatabase":
+        found = False
+        updated = []
+        for obj in self.objects:
+            if obj.name == name:
+                obj = replace(obj, **changes)
+                found = True
+            updated.append(obj)
+        if not found:
+            raise KeyError(name)
+        return replace(self, objects=tuple(updated))
+
+    def grab(self, name: str, grasp: str = "grasp") -> "ObjectDatabase":
+        """The robot holds ``name`` by its ``grasp`` frame."""
+        return self._replace_object(name, held=True, grasp=grasp, last_operation="grab")
+
+    def release(self, name: str, pose: Pose | None = None) -> "ObjectDatabase":
+        """The robot puts ``name`` down at ``pose`` (default: where it was)."""
+        obj = self.object(name)
+        return self._replace_object(name, held=False, grasp=None, last_operation="release",
+                                    pose=tuple(pose) if pose is not None else obj.pose)
+
+    def move_contents(self, sources: Iterable[str], target: str, foods: Iterable[str],
+                      operation: str) -> "ObjectDatabase":
+        """Move ``foods`` out of ``sources`` into ``target``."""
+        foods = tuple(foods)
+        database = self
+        moved: list[str] = []
+        for source in sources:
+            obj = database.object(source)
+            leaving = tuple(f for f in obj.contents if f in foods) or obj.contents
+            moved.extend(f for f in leaving if f not in moved)
+            database = database._replace_object(source, contents=tuple(f for f in obj.contents if f not in leaving),
+                                                last_operation=operation)
+        target_obj = database.object(target)
+        contents = target_obj.contents + tuple(f for f in moved if f not in target_obj.contents)
+        return database._replace_object(target, contents=contents, last_operation=operation)
+
+    def set_heat(self, heater: str, heat: str) -> "ObjectDatabase":
+        return self._replace_object(heater, heat=heat, last_operation="change")
+
+    def mark(self, name: str, operation: str) -> "ObjectDatabase":
+        return self._replace_object(name, last_operation=operation)
+
+    def with_current(self, container: str | None, step: int | None = None) -> "ObjectDatabase":
+        results = self.step_results
+        if step is not None and container is not None:
+            results = tuple((n, c) for n, c in results if n != step) + ((step, container),)
+        return replace(self, current_container=container, step_results=results)
+
+    # ---------------------------------------------------------------- resolution
+
+    def resolve(self, step: int, index: int, task: Task) -> ResolvedTask:
+        """Name every object ``task`` needs, filling in what the recipe omits."""
+        return _Resolver(self, step, index, task).resolve()
+
+    def apply(self, resolved: ResolvedTask) -> "ObjectDatabase":
+        """The database after ``resolved`` was carried out (contents, heat, last operation, current container)."""
+        if not resolved.executable:
+            return self
+        op = resolved.operation
+        database = self
+        if resolved.heat is not None and resolved.heater is not None:
+            database = database.set_heat(resolved.heater, resolved.heat)
+        if op in MOVING_OPERATIONS or op in TRANSFER_OPERATIONS:
+            database = database.move_contents(resolved.sources, resolved.target, resolved.foods, op)
+            if resolved.tool:
+                database = database.mark(resolved.tool, op)
+            return database.with_current(resolved.target, resolved.step)
+        for name in (resolved.tool, resolved.target):
+            if name:
+                database = database.mark(name, op)
+        if resolved.target:
+            return database.with_current(resolved.target, resolved.step)
+        return database
+
+
+def _nearest_heater(obj: ObjectState, heaters: list[ObjectState], radius_m: float = 0.15) -> str | None:
+    best, best_distance = None, radius_m
+    for heater in heaters:
+        distance = math.hypot(obj.pose[0] - heater.pose[0], obj.pose[1] - heater.pose[1])
+        if distance <= best_distance and obj.pose[2] >= heater.pose[2] - 1e-6:
+            best, best_distance = heater.name, distance
+    return best
+
+
+def _layout_code(placed: "PlacedObject", rows: tuple[_CookwareRow, ...]) -> str:
+    if placed.code_type and placed.vocab_word:
+        for row in rows:
+            if row.code_type == placed.code_type and (row.word == placed.vocab_word or placed.vocab_word in row.variants):
+                return f"{row.code_type}{row.id}"
+    for row in rows:  # by model file
+        if row.model and row.model == placed.model_url:
+            return f"{row.code_type}{row.id}"
+    return placed.name
+
+
+def _ingredient_types(analysis: RecipeAnalysis) -> dict[str, str]:
+    """Each ingredient's code type (A or F) as the analysis coded it; F when it never appears."""
+    types: dict[str, str] = {}
+    for _, task in analysis.tasks:
+        for code in task.of_type(CodeType.A, CodeType.F):
+            types.setdefault(code.word, code.type.value)
+    return types
+
+
+class _Resolver:
+    """Resolution of one task against one database snapshot."""
+
+    def __init__(self, database: ObjectDatabase, step: int, index: int, task: Task):
+        self.db = database
+        self.step = step
+        self.index = index
+        self.task = task
+        self.op = "transfer" if task.operation == "serve" else ("mix" if task.operation == "dissolve" else task.operation)
+        self.filled: list[str] = []
+
+    def fail(self, reason: str) -> ResolvedTask:
+        return ResolvedTask(self.step, self.index, self.task.operation, executable=False, reason=reason,
+                            modifiers=self.modifiers(), filled=tuple(self.filled))
+
+    def modifiers(self) -> tuple[str, ...]:
+        return tuple(c.word for c in self.task.of_type(CodeType.S))
+
+    def duration(self) -> float | None:
+        for code in self.task.of_type(CodeType.S):
+            seconds = parse_duration_s(code.word) or parse_duration_s(code.surface)
+            if seconds is not None:
+                return seconds
+        return None
+
+    def heat(self, heater_name: str | None = None) -> str | None:
+        """The heat id to set: the C code's, with 熱した/予熱 meaning "on" (default level if the heater is off)."""
+        codes = self.task.of_type(CodeType.C)
+        if not codes:
+            return None
+        heat = codes[-1].word
+        if heat in ("heated", "preheat"):
+            if heater_name is None:
+                return None
+            current = self.db.object(heater_name).heat
+            if current in (None, "off"):
+                self.filled.append(f"heat = {DEFAULT_HEAT} ({heat})")
+                return DEFAULT_HEAT
+            return None
+        return heat
+
+    # -- cookware
+    def cookware(self, types: tuple[CodeType, ...]) -> tuple[ObjectState | None, str | None]:
+        """The first E/U (or T) code's object, or (None, reason) when the layout cannot realise it."""
+        for code in self.task.of_type(*types):
+            obj = self.db.find_word(code.type.value, code.word)
+            if obj is not None:
+                return obj, None
+            row = self.db._row(code.type.value, code.word)
+            if row is None or row.model is None:
+                return None, f"{code.word} ({code.type.value}) has no model in vocab/{code.type.value}.tsv: the robot cannot use it"
+            return None, f"the layout has no {code.word} ({row.model})"
+        return None, None
+
+    def default_tool(self) -> ObjectState | None:
+        word = _TOOL_WORD_FOR.get(self.op)
+        return self.db.find_word("T", word) if word else None
+
+    # -- foods
+    def foods(self) -> tuple[list[tuple[str, str]], str | None]:
+        """(food, source object) pairs for the task's A/F codes, or a reason."""
+        pairs: list[tuple[str, str]] = []
+        ingredient_names = {name for name, _ in self.db.ingredient_codes}
+        for code in sorted(self.task.of_type(CodeType.A, CodeType.F), key=lambda c: c.start):  # text order
+            if code.ref is not None or code.word.startswith("@"):
+                ref = code.ref if code.ref is not None else _ref_number(code.word)
+                container = self.db.step_result(ref) if ref is not None else None
+                if container is None or not self.db.object(container).contents:
+                    container = self.db.current_container
+                    if container is not None:
+                        self.filled.append(f"{code.surface or code.word}: step {ref} result taken as the current mixture")
+                if container is None:
+                    return pairs, f"{code.surface or code.word}: no container holds the result of step {ref}"
+                for food in self.db.object(container).contents or (code.word,):
+                    pairs.append((food, container))
+                continue
+            if code.word in self.db.missing_ingredients:
+                return pairs, f"{code.word}: the layout has no ingredient bowl left for it"
+            holder = self.db.holding(code.word)
+            if holder is not None:
+                pairs.append((code.word, holder.name))
+                continue
+            if code.word in ingredient_names:
+                return pairs, f"{code.word} was used up earlier and is in no container"
+            # an intermediate product (生地): the current mixture
+            container = self.db.current_container
+            if container is None or not self.db.object(container).contents:
+                return pairs, f"{code.word}: nothing has been prepared yet that it could name"
+            self.filled.append(f"{code.word} = contents of {container}")
+            for food in self.db.object(container).contents:
+                pairs.append((food, container))
+        # one entry per food, sources in first-mention order
+        unique: list[tuple[str, str]] = []
+        for pair in pairs:
+            if pair not in unique:
+                unique.append(pair)
+        return unique, None
+
+    def unused_ingredients(self) -> list[tuple[str, str]]:
+        pairs = []
+        for name, _ in self.db.ingredient_codes:
+            holder = self.db.holding(name)
+            if holder is not None and holder.role == "ingredient_bowl":
+                pairs.append((name, holder.name))
+        return pairs
+
+    def food_on_heater(self) -> tuple[str | None, str | None]:
+        """(container on a heater holding food, reason)."""
+        current = self.db.current_container
+        if current is not None and self.db.heater_for(current) is not None and self.db.object(current).contents:
+            return current, None
+        for obj in self.db.objects:
+            if obj.contents and self.db.heater_for(obj.name) is not None and obj.role != "ingredient_bowl":
+                return obj.name, None
+        if current is not None and self.db.object(current).contents:
+            return current, None
+        return None, "no food is on a heater"
+
+    # -- operations
+    def resolve(self) -> ResolvedTask:
+        op = self.op
+        if op in OPERATIONS_WITHOUT_MOTION:
+            return self.fail(f"{self.task.operation} has no motion in the motion library (spec section 3: none)")
+        if op in MOVING_OPERATIONS:
+            return self.resolve_moving()
+        if op in MIXING_OPERATIONS:
+            return self.resolve_mixing()
+        if op in HEATER_OPERATIONS:
+            return self.resolve_heater()
+        if op in WAIT_OPERATIONS:
+            return self.resolve_wait()
+        if op in FLIP_OPERATIONS:
+            return self.resolve_flip()
+        if op in TRANSFER_OPERATIONS:
+            return self.resolve_transfer()
+        return self.fail(f"unknown operation {self.task.operation!r}")
+
+    def resolve_moving(self) -> ResolvedTask:
+        target, reason = self.cookware((CodeType.E, CodeType.U))
+        if reason:
+            return self.fail(reason)
+        tool, reason = self.cookware((CodeType.T,))
+        if reason:
+            return self.fail(reason)
+        pairs, reason = self.foods()
+        if reason:
+            return self.fail(reason)
+        if target is None:
+            target_name = self.db.current_container
+            if target_name is None:
+                default = next((o for o in self.db.objects if o.role == "cookware" and o.code_type == "U"), None)
+                if default is None:
+                    return self.fail("no target named and no container in the layout")
+                target_name = default.name
+                self.filled.append(f"target = {target_name} (first container of the layout)")
+            else:
+                self.filled.append(f"target = {target_name} (current container)")
+        else:
+            target_name = target.name
+        if not pairs:
+            pairs = self.unused_ingredients()
+            if pairs:
+                self.filled.append("objects = " + ", ".join(f for f, _ in pairs) + " (ingredients not yet used)")
+            elif self.db.current_container and self.db.current_container != target_name:
+                current = self.db.current_container
+                pairs = [(f, current) for f in self.db.object(current).contents]
+                self.filled.append(f"objects = contents of {current} (current mixture)")
+            if not pairs:
+                return self.fail("nothing to put in: every ingredient is used and no mixture is ready")
+        pairs = [(f, s) for f, s in pairs if s != target_name]
+        if not pairs:
+            return self.fail(f"the food is already in {target_name}")
+        sources = tuple(dict.fromkeys(s for _, s in pairs))
+        return ResolvedTask(self.step, self.index, self.task.operation, sources=sources,
+                            foods=tuple(f for f, _ in pairs), target=target_name,
+                            tool=tool.name if tool else None, heat=self.heat(self._heater_name(target_name)),
+                            heater=self._heater_name(target_name), duration_s=self.duration(),
+                            modifiers=self.modifiers(), filled=tuple(self.filled))
+
+    def _heater_name(self, name: str | None) -> str | None:
+        if name is None:
+            return None
+        heater = self.db.heater_for(name)
+        return heater.name if heater else None
+
+    def resolve_mixing(self) -> ResolvedTask:
+        target, reason = self.cookware((CodeType.E, CodeType.U))
+        if reason:
+            return self.fail(reason)
+        tool, reason = self.cookware((CodeType.T,))
+        if reason:
+            return self.fail(reason)
+        pairs, reason = self.foods()
+        if reason:
+            return self.fail(reason)
+        if target is not None:
+            target_name = target.name
+        elif pairs:
+            target_name = pairs[0][1]
+            self.filled.append(f"container = {target_name} (holds {pairs[0][0]})")
+        elif self.db.current_container:
+            target_name = self.db.current_container
+            self.filled.append(f"container = {target_name} (current container)")
+        else:
+            return self.fail("nothing to mix: no container holds food yet")
+        if tool is None:
+            tool = self.default_tool()
+            if tool is None:
+                return self.fail(f"no tool named and the layout has no {_TOOL_WORD_FOR.get(self.op)}")
+            self.filled.append(f"tool = {tool.name}")
+        return ResolvedTask(self.step, self.index, self.task.operation, target=target_name, tool=tool.name,
+                            heater=self._heater_name(target_name), heat=self.heat(self._heater_name(target_name)),
+                            duration_s=self.duration(), modifiers=self.modifiers(), filled=tuple(self.filled))
+
+    def resolve_heater(self) -> ResolvedTask:
+        target, reason = self.cookware((CodeType.E, CodeType.U))
+        if reason:
+            return self.fail(reason)
+        if target is not None:
+            target_name = target.name
+        else:
+            target_name = self.db.current_container
+            if target_name is None:
+                return self.fail("no cookware named and nothing is on a heater")
+            self.filled.append(f"cookware = {target_name} (current container)")
+        heater = self.db.heater_for(target_name)
+        if heater is None:
+            return self.fail(f"{target_name} is not on a heater")
+        heat = self.heat(heater.name)
+        if heat is None:
+            heat = DEFAULT_HEAT_BY_OPERATION.get(self.op)
+        if heat is None and heater.heat in (None, "off"):
+            heat = DEFAULT_HEAT
+            self.filled.append(f"heat = {DEFAULT_HEAT} (heater was off)")
+        return ResolvedTask(self.step, self.index, self.task.operation, target=target_name, heater=heater.name,
+                            heat=heat, duration_s=self.duration(), modifiers=self.modifiers(),
+                            filled=tuple(self.filled))
+
+    def resolve_wait(self) -> ResolvedTask:
+        target, reason = self.cookware((CodeType.E, CodeType.U))
+        if reason:
+            return self.fail(reason)
+        target_name = target.name if target else self.db.current_container
+        return ResolvedTask(self.step, self.index, self.task.operation, target=target_name,
+                            duration_s=self.duration(), modifiers=self.modifiers(), filled=tuple(self.filled))
+
+    def resolve_flip(self) -> ResolvedTask:
+        tool, reason = self.cookware((CodeType.T,))
+        if reason:
+            return self.fail(reason)
+        target, reason = self.cookware((CodeType.E, CodeType.U))
+        if reason:
+            return self.fail(reason)
+        target_name = target.name if target else None
+        if target_name is None:
+            target_name, reason = self.food_on_heater()
+            if reason:
+                return self.fail(reason)
+            self.filled.append(f"food = contents of {target_name} (on the heater)")
+        if tool is None:
+            tool = self.default_tool()
+            if tool is None:
+                return self.fail("no turner in the layout")
+            self.filled.append(f"tool = {tool.name}")
+        foods = self.db.object(target_name).contents
+        return ResolvedTask(self.step, self.index, self.task.operation, foods=foods, target=target_name,
+                            tool=tool.name, heater=self._heater_name(target_name), modifiers=self.modifiers(),
+                            filled=tuple(self.filled))
+
+    def resolve_transfer(self) -> ResolvedTask:
+        destination, reason = self.cookware((CodeType.E, CodeType.U))
+        if reason:
+            return self.fail(reason)
+        tool, reason = self.cookware((CodeType.T,))
+        if reason:
+            return self.fail(reason)
+        pairs, reason = self.foods()
+        if reason:
+            return self.fail(reason)
+        if pairs:
+            source = pairs[0][1]
+        else:
+            source, reason = self.food_on_heater()
+            if reason:
+                return self.fail(reason)
+            self.filled.append(f"food = contents of {source}")
+            pairs = [(f, source) for f in self.db.object(source).contents]
+        if destination is None:
+            plate = next((o for o in self.db.objects if o.role == "plate"), None)
+            if plate is None:
+                return self.fail("no destination named and the layout has no plate")
+            destination = plate
+            self.filled.append(f"destination = {plate.name}")
+        if destination.name == source:
+            return self.fail(f"the food is already in {source}")
+        source_obj = self.db.object(source)
+        needs_turner = source_obj.role == "heater" or not _grabbable(self.db, source_obj)
+        if tool is None and needs_turner:
+            tool = self.default_tool()
+            if tool is None:
+                return self.fail(f"{source} cannot be lifted and the layout has no turner")
+            self.filled.append(f"tool = {tool.name}")
+        return ResolvedTask(self.step, self.index, self.task.operation, sources=(source,),
+                            foods=tuple(f for f, s in pairs if s == source), target=destination.name,
+                            tool=tool.name if tool else None, heater=self._heater_name(source),
+                            modifiers=self.modifiers(), filled=tuple(self.filled))
+
+
+def _grabbable(db: ObjectDatabase, obj: ObjectState) -> bool:
+    if obj.role == "ingredient_bowl":
+        return True
+    for row in db.cookware_rows:
+        if f"{row.code_type}{row.id}" == obj.code:
+            return row.grab
+    return obj.role in ("cookware", "plate", "tool")
+
+
+def _ref_number(word: str) -> int | None:
+    match = re.match(r"@(\d+)", word)
+    return int(match.group(1)) if match else None
+
+
+def resolve_recipe(database: ObjectDatabase, analysis: RecipeAnalysis
+                   ) -> tuple[tuple[ResolvedTask, ...], tuple[ObjectDatabase, ...]]:
+    """Resolve every task in order; returns the resolved tasks and the database before each one (and the final one)."""
+    resolved: list[ResolvedTask] = []
+    snapshots: list[ObjectDatabase] = [database]
+    for step in analysis.steps:
+        for index, task in enumerate(step.tasks):
+            item = database.resolve(step.n, index, task)
+            resolved.append(item)
+            database = database.apply(item)
+            snapshots.append(database)
+    return tuple(resolved), tuple(snapshots)

@@ -1,0 +1,140 @@
+"""RecipeAnalysis -> the paper's Fig. 8 tree, and the JSON document (docs/analysis-json.md).
+
+Library code: returns strings and plain data, never prints.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from pathlib import Path
+
+from .errors import KitchenPlannerError
+from .types import Code, CodeType, Quantity, RecipeAnalysis, Task
+
+SCHEMA = "kitchen_planner.analysis/1"
+
+
+def code_json(code: Code) -> dict:
+    return {"type": code.type.value, "id": code.id, "word": code.word, "surface": code.surface,
+            "role": code.role.value, "ref": code.ref}
+
+
+def task_json(task: Task) -> dict:
+    return {"operation": task.operation, "complemented": task.complemented,
+            "verb": code_json(task.verb) if task.verb is not None else None,
+            "codes": [code_json(c) for c in task.codes]}
+
+
+def _quantity_json(quantity: Quantity | None) -> dict | None:
+    if quantity is None:
+        return None
+    return {"text": quantity.text, "value": quantity.value, "upper": quantity.upper, "unit": quantity.unit,
+            "vague": quantity.vague, "note": quantity.note}
+
+
+def analysis_json(analysis: RecipeAnalysis) -> dict:
+    """The analysis as plain data, in the documented schema."""
+    recipe = analysis.recipe
+    steps = []
+    motion_codes = []
+    for step in analysis.steps:
+        sentences = []
+        for number, sentence in enumerate(step.sentences):
+            sentences.append({"text": sentence.text,
+                              "excluded": sentence.excluded.value if sentence.excluded else None,
+                              "note": sentence.note})
+            parent = None
+            for code in sentence.flat:
+                entry = {"step": step.n, "sentence": number, **code_json(code), "parent": None}
+                if code.type == CodeType.V:
+                    parent = len(motion_codes)
+                elif code.type in (CodeType.A, CodeType.F, CodeType.S, CodeType.T):
+                    entry["parent"] = parent
+                if code.type == CodeType.V and code.id < 0:
+                    entry["complemented"] = True
+                motion_codes.append(entry)
+        steps.append({"n": step.n,
+                      "excluded": step.excluded.value if step.excluded else None,
+                      "dropped": [reason.value for reason in step.dropped],
+                      "sentences": sentences,
+                      "tasks": [task_json(t) for t in step.tasks]})
+    return {
+        "schema": SCHEMA,
+        "source": recipe.source,
+        "recipe": {
+            "name": recipe.name,
+            "description": recipe.description,
+            "ingredients": [{"name": i.name, "quantity": _quantity_json(i.quantity), "groups": list(i.groups),
+                             "line": i.line} for i in recipe.ingredients],
+            "steps": [{"n": s.n, "text": s.text, "line": s.line} for s in recipe.steps],
+        },
+        "steps": steps,
+        "motion_codes": motion_codes,
+    }
+
+
+def analysis_json_text(analysis: RecipeAnalysis) -> str:
+    return json.dumps(analysis_json(analysis), ensure_ascii=False, indent=2) + "\n"
+
+
+def _label(code: Code) -> str:
+    ident = "" if code.id < 0 else str(code.id)
+    word = code.word
+    if code.surface and code.surface != code.word:
+        word = f"{code.word} ({code.surface})"
+    return f"{code.type.value}[{ident}] {word}"
+
+
+def motion_code_tree(analysis: RecipeAnalysis) -> str:
+    """The paper's Fig. 8: per sentence, E/U codes, C codes, then each V with └ its dependents."""
+    lines = [f"{analysis.recipe.name}  ({analysis.recipe.source})", "[Motion Codes]"]
+    for step in analysis.steps:
+        lines.append(f"step {step.n}")
+        for sentence in step.sentences:
+            if sentence.excluded is not None:
+                lines.append(f"  × {sentence.text}  [{sentence.excluded.value}]")
+                continue
+            for code in sentence.flat:
+                if code.type == CodeType.V:
+                    task = next((t for t in sentence.tasks if t.verb is code or
+                                 (t.verb is None and code.id < 0 and t.operation == code.word)), None)
+                    operation = task.operation if task else code.word
+                    if code.id < 0:
+                        lines.append(f"  V' {operation}  (complemented)")
+                    else:
+                        lines.append(f"  {_label(code)} -> {operation}")
+                elif code.type in (CodeType.A, CodeType.F, CodeType.S, CodeType.T):
+                    lines.append(f"    └ {_label(code)}")
+                else:
+                    lines.append(f"  {_label(code)}")
+    return "\n".join(lines) + "\n"
+
+
+def write_text_atomically(path: str | Path, text: str) -> Path:
+    """Write ``text`` to ``path`` via a temporary file and rename: never a partial file."""
+    path = Path(path)
+    directory = path.parent if str(path.parent) else Path(".")
+    try:
+        directory.mkdir(parents=True, exist_ok=True)
+        handle = tempfile.NamedTemporaryFile("w", encoding="utf-8", dir=directory, prefix=f".{path.name}.",
+                                             suffix=".tmp", delete=False)
+    except OSError as error:
+        raise KitchenPlannerError(f"cannot write here: {error.strerror}", path=str(path), code="E902") from None
+    try:
+        with handle:
+            handle.write(text)
+            handle.flush()
+            os.fsync(handle.fileno())
+        os.replace(handle.name, path)
+    except BaseException as error:
+        try:
+            os.unlink(handle.name)
+        except OSError:
+            pass
+        if isinstance(error, OSError):
+            raise KitchenPlannerError(f"cannot write the file: {error.strerror}", path=str(path),
+                                      code="E902") from None
+        raise
+    return path

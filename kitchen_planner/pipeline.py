@@ -1,0 +1,77 @@
+"""The analysis pipeline: recipe -> morphemes -> codes -> tasks (the paper's Fig. 1, upper half).
+
+Only this module chains the stages; each stage knows nothing of the others'
+internals.
+"""
+
+from __future__ import annotations
+
+import functools
+import re
+import time
+from pathlib import Path
+
+from .extraction import Extractor
+from .recipe import parse_recipe_text, read_recipe
+from .sequencing import Sequencer, decide_exclusion
+from .textnorm import fold_width, split_sentences
+from .types import Exclusion, Recipe, RecipeAnalysis, SentenceAnalysis, StepAnalysis
+from .vocab import Vocabulary, load_vocabulary
+
+_TITLE_MAX_CHARS = 20  # a step heading is short
+
+
+@functools.lru_cache(maxsize=4)
+def _cached_vocabulary(directory: str | None) -> Vocabulary:
+    return load_vocabulary(directory)
+
+
+def load_default_vocabulary() -> Vocabulary:
+    """The bundled motion code database (loaded once per process)."""
+    return _cached_vocabulary(None)
+
+
+def analyze_recipe(recipe: Recipe, vocabulary: Vocabulary | None = None) -> RecipeAnalysis:
+    """Analyse a parsed recipe into tasks, step by step and sentence by sentence."""
+    started = time.perf_counter()
+    vocabulary = vocabulary or load_default_vocabulary()
+    extractor = Extractor(vocabulary, recipe)
+    sequencer = Sequencer(vocabulary)
+    steps = []
+    for step in recipe.steps:
+        sentences = []
+        pieces = split_sentences(step.text)
+        for position, (text, ended) in enumerate(pieces):
+            codes = extractor.extract(text)
+            result = sequencer.sequence(codes)
+            decision = decide_exclusion(codes.text, result)
+            reason, note = decision.reason, decision.note
+            if reason is None and position == 0 and len(pieces) > 1 and _is_step_title(text, ended, result, pieces,
+                                                                                         extractor, sequencer):
+                reason, note = Exclusion.NOT_PROCEDURE, "a step heading that the step's text then carries out"
+            sentences.append(SentenceAnalysis(text=text, morphemes=codes.morphemes, matches=codes.matches,
+                                              tasks=result.tasks if reason is None else result.tasks,
+                                              excluded=reason, flat=result.flat if reason is None else (),
+                                              note=note))
+        steps.append(StepAnalysis(n=step.n, sentences=tuple(sentences)))
+    return RecipeAnalysis(recipe=recipe, steps=tuple(steps), elapsed_s=time.perf_counter() - started)
+
+
+def _is_step_title(text, ended, result, pieces, extractor, sequencer) -> bool:
+    """Spec 3a rule 9: a short heading (no closing punctuation) whose operations the step then carries out."""
+    if ended or len(fold_width(text)) > _TITLE_MAX_CHARS or not result.tasks:
+        return False
+    later = set()
+    for other, _ in pieces[1:]:
+        later.update(t.operation for t in sequencer.sequence(extractor.extract(other)).tasks)
+    return all(t.operation in later for t in result.tasks)
+
+
+def analyze_text(text: str, source: str = "<text>", vocabulary: Vocabulary | None = None) -> RecipeAnalysis:
+    """Analyse recipe text in any supported format."""
+    return analyze_recipe(parse_recipe_text(text, source), vocabulary)
+
+
+def analyze_file(path: str | Path, vocabulary: Vocabulary | None = None) -> RecipeAnalysis:
+    """Read and analyse one recipe file (recipe data, JSON-LD or HTML; UTF-8, Shift_JIS or EUC-JP)."""
+    return analyze_recipe(read_recipe(path), vocabulary)

@@ -1,0 +1,142 @@
+"""Inverse kinematics for key poses: position + orientation constraints, then collision.
+
+Following spec/drake-notes.md, each key pose is solved twice: first without
+the collision constraint (from the previous configuration and a few seeded
+alternatives), then with ``AddMinimumDistanceLowerBoundConstraint`` seeded from
+that solution.  Every constraint carries a description so that a failure
+names what could not be met.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+
+import numpy as np
+from pydrake.math import RotationMatrix
+from pydrake.multibody.inverse_kinematics import InverseKinematics
+from pydrake.solvers import Solve
+
+from ..errors import PlanningError
+
+
+@dataclass(frozen=True, eq=False)
+class AngleConstraint:
+    """The angle between a world vector and a TCP-fixed vector stays in [lower, upper] (rad)."""
+
+    na_W: np.ndarray
+    nb_T: np.ndarray
+    lower_rad: float
+    upper_rad: float
+    description: str
+
+
+@dataclass(frozen=True, eq=False)
+class IkTarget:
+    """A key pose in world terms: point Q fixed in the TCP frame goes to ``p_WQ`` (m).
+
+    ``R_WT`` fixes the TCP orientation within ``theta_bound_rad`` (None: free);
+    ``angles`` add vector-angle constraints (upright containers, tool axes).
+    """
+
+    label: str
+    p_WQ: np.ndarray
+    p_TQ: np.ndarray
+    tolerance_m: float = 0.004
+    R_WT: RotationMatrix | None = None
+    theta_bound_rad: float = 0.02
+    angles: tuple[AngleConstraint, ...] = ()
+
+
+@dataclass(frozen=True)
+class IkOptions:
+    """Inverse kinematics settings (m, rad)."""
+
+    min_distance_m: float = 0.004
+    influence_distance_m: float = 0.03
+    extra_seeds: int = 6
+    seed_spread_rad: float = 0.6
+
+
+def _add_constraints(ik: InverseKinematics, scene, target: IkTarget) -> None:
+    plant = scene.plant
+    world = plant.world_frame()
+    tcp = scene.tcp
+    tol = np.full(3, target.tolerance_m)
+    binding = ik.AddPositionConstraint(frameB=tcp, p_BQ=np.asarray(target.p_TQ, float), frameA=world,
+                                       p_AQ_lower=np.asarray(target.p_WQ) - tol,
+                                       p_AQ_upper=np.asarray(target.p_WQ) + tol)
+    binding.evaluator().set_description(f"position of {target.label}")
+    if target.R_WT is not None:
+        binding = ik.AddOrientationConstraint(world, target.R_WT, tcp, RotationMatrix(), target.theta_bound_rad)
+        binding.evaluator().set_description(f"orientation of {target.label}")
+    for angle in target.angles:
+        binding = ik.AddAngleBetweenVectorsConstraint(world, np.asarray(angle.na_W, float), tcp,
+                                                      np.asarray(angle.nb_T, float), angle.lower_rad,
+                                                      angle.upper_rad)
+        binding.evaluator().set_description(f"{angle.description} ({target.label})")
+
+
+def _solve_once(scene, target: IkTarget, seed: np.ndarray, q_nominal: np.ndarray,
+                collision: bool, options: IkOptions):
+    context = scene.diagram.CreateDefaultContext()
+    plant_context = scene.plant.GetMyMutableContextFromRoot(context)
+    ik = InverseKinematics(scene.plant, plant_context)
+    _add_constraints(ik, scene, target)
+    if collision:
+        binding = ik.AddMinimumDistanceLowerBoundConstraint(options.min_distance_m,
+                                                            options.influence_distance_m - options.min_distance_m)
+        binding.evaluator().set_description(f"clearance >= {options.min_distance_m * 1000:.0f} mm ({target.label})")
+    prog = ik.get_mutable_prog()
+    q = ik.q()
+    prog.AddQuadraticErrorCost(np.eye(len(q_nominal)), q_nominal, q)
+    prog.SetInitialGuess(q, seed)
+    result = Solve(prog)
+    return result, prog, (result.GetSolution(q) if result.is_success() else None)
+
+
+def solve_ik(scene, target: IkTarget, q_previous: np.ndarray, rng: np.random.Generator,
+             options: IkOptions = IkOptions(), *, collision: bool = True, context: str = "",
+             hints: tuple[np.ndarray, ...] = ()) -> np.ndarray:
+    """A configuration (rad) reaching ``target`` close to ``q_previous``; PlanningError naming the violated constraints.
+
+    Seeds: the previous configuration, the ``hints`` (e.g. the configuration
+    that grasped the object being put back), then ``options.extra_seeds``
+    perturbations of the previous one drawn from ``rng`` and the scene's home
+    configuration.
+    """
+    q_previous = np.asarray(q_previous, float)
+    seeds = [q_previous] + [np.asarray(h, float) for h in hints]
+    for _ in range(options.extra_seeds):
+        seeds.append(np.clip(q_previous + rng.uniform(-options.seed_spread_rad, options.seed_spread_rad,
+                                                       q_previous.shape), scene.q_lower, scene.q_upper))
+    seeds.append(np.asarray(scene.q_home, float))
+    last_failure = None
+    relaxed = dataclasses.replace(target, tolerance_m=5.0 * target.tolerance_m,
+                                  theta_bound_rad=max(0.15, 5.0 * target.theta_bound_rad))
+    for seed in seeds:
+        result, prog, q_free = _solve_once(scene, target, seed, q_previous, False, options)
+        if q_free is None:  # continuation: a looser problem first, then the exact one from its solution
+            last_failure = (result, prog)
+            _, _, q_loose = _solve_once(scene, relaxed, seed, q_previous, False, options)
+            if q_loose is None:
+                continue
+            result, prog, q_free = _solve_once(scene, target, q_loose, q_previous, False, options)
+            if q_free is None:
+                continue
+        if not collision:
+            return q_free
+        result, prog, q = _solve_once(scene, target, q_free, q_previous, True, options)
+        if q is not None:
+            return q
+        last_failure = (result, prog)
+    names = []
+    if last_failure is not None:
+        result, prog = last_failure
+        try:
+            names = list(result.GetInfeasibleConstraintNames(prog))
+        except Exception:  # pragma: no cover - solver without that information
+            names = []
+    where = f"{context}: " if context else ""
+    raise PlanningError(f"{where}no joint configuration reaches {target.label} "
+                        f"(violated: {', '.join(sorted(set(names))) or 'unknown'})", code="E601")

@@ -1,0 +1,380 @@
+"""The motion library (the paper's Table 4): operations -> primitives with key poses relative to object frames.
+
+Each executable :class:`kitchen_planner.objects.ResolvedTask` becomes a tuple of
+:class:`Primitive` values: grab, release, move, pour, add, mix, flip, wait and
+change.  Motion primitives carry :class:`KeyPose` targets given relative to a
+named frame of an object (``grasp``, ``rim``, ``spout``, ``centre``, ``handle``,
+``tip``), so the same library plans in every layout.  This module is
+Drake-free: the planner turns key poses into inverse kinematics problems.
+
+Conventions: offsets are in metres, in world axes (``+z`` up) added to the
+reference frame's origin, except ``approach_m``, which backs off along the
+reference frame's own z axis (the approach direction of a ``grasp`` frame).
+Angles are radians.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from ..objects import (FLIP_OPERATIONS, HEATER_OPERATIONS, MIXING_OPERATIONS, MOVING_OPERATIONS,
+                       OPERATIONS_WITHOUT_MOTION, TRANSFER_OPERATIONS, WAIT_OPERATIONS, ObjectDatabase,
+                       ResolvedTask)
+from ..types import SkippedTask
+
+#: Held liquid containers stay within this tilt of upright until they pour (rad).
+UPRIGHT_LIMIT_RAD = math.radians(15.0)
+#: Tilt of a container (or ladle) while pouring (rad).
+POUR_TILT_RAD = math.radians(95.0)
+#: Tolerance around the pour tilt (rad).
+POUR_TILT_TOLERANCE_RAD = math.radians(12.0)
+#: A held tool's axis stays within this angle of vertical while working (rad).
+TOOL_VERTICAL_LIMIT_RAD = math.radians(25.0)
+#: Height above a rim for transit targets (m).
+ABOVE_RIM_M = 0.08
+#: Back-off along the grasp approach axis before grasping and after releasing (m).
+APPROACH_M = 0.06
+#: Lift after grasping, before transit (m).
+LIFT_M = 0.06
+#: Height of a turner's tip frame above the cooking surface when it slides under food (m).
+TURNER_UNDER_M = 0.024
+#: Height above the cooking surface at which the turner turns the food over (m).
+FLIP_HEIGHT_M = 0.16
+#: A ladle's handle may rise this much from horizontal while its cup stays level (rad): the cup of a real
+#: ladle is bent against its handle; the model's straight shaft needs it to clear a bowl's rim.
+LADLE_HANDLE_ELEVATION_RAD = math.radians(30.0)
+#: Height of a ladle's tip above a container's centre when it scoops (m).
+LADLE_DIP_M = 0.07
+#: Mixing circles: number of points and radius as a fraction of the rim radius.
+#: The fraction leaves room for the tool's head: the model whisk's head is 0.027 m in radius, so in the
+#: 0.085 m mixing bowl a tip circle of 0.6 x rim radius would touch the wall.
+MIX_CIRCLE_POINTS = 8
+MIX_RADIUS_FRACTION = 0.4
+#: Height of the tool tip above a container's centre frame while mixing (m).
+MIX_HEIGHT_M = 0.03
+#: A tool's axis stays within this angle of vertical while mixing (rad).
+MIX_TOOL_TILT_RAD = math.radians(15.0)
+#: Rim radius used when a container has no spout frame to measure it from (m).
+DEFAULT_RIM_RADIUS_M = 0.05
+#: Waits when the recipe gives no duration (s).
+DEFAULT_WAIT_S = {"bake": 60.0, "boil": 120.0, "simmer": 300.0, "parboil": 180.0, "steam": 300.0,
+                  "rest": 60.0, "marinate": 600.0, "heat": 30.0, "heat_off": 0.0}
+#: Number of clockwise turns of the mixing motion for a strong modifier (よく, しっかり...).
+STRONG_MIX_WORDS = frozenset({"よく", "しっかり", "十分に", "丁寧に"})
+
+ORIENTATIONS = ("frame", "keep", "upright", "tilt", "tip_down", "flat", "flipped", "tool_tilt", "free")
+
+
+@dataclass(frozen=True)
+class KeyPose:
+    """A target pose for the gripper or a frame of the held object.
+
+    ``reference``/``frame`` anchor it (object name, frame name);
+    ``offset_m`` is added to that frame's origin in world axes (m);
+    ``approach_m`` backs off along the reference frame's z axis (m);
+    ``moving`` is the frame brought to the target: ``"tcp"`` or a frame of the
+    held object (``"spout"``, ``"tip"``, ``"centre"``).
+    ``orientation`` is one of :data:`ORIENTATIONS`:
+
+    - ``frame``: TCP axes equal the reference frame's axes (grasping);
+    - ``keep``: the TCP orientation of the previous key pose;
+    - ``upright``: the held object's z axis within :data:`UPRIGHT_LIMIT_RAD` of vertical;
+    - ``tilt``: the held container tilted by ``angle_rad`` towards its spout;
+    - ``tip_down``: the held tool's axis (grasp -> tip) within ``angle_rad`` of straight down;
+    - ``flat``/``flipped``: the held tool's tip-frame z axis up / down (turner blade);
+    - ``tool_tilt``: the held tool's tip-frame z axis at ``angle_rad`` from vertical (ladle pouring);
+    - ``free``: no orientation constraint.
+
+    ``fine`` marks a short motion from the previous key pose (approach, circle,
+    lift) planned as a straight joint-space step rather than free transit.
+    """
+
+    label: str
+    reference: str
+    frame: str
+    offset_m: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    approach_m: float = 0.0
+    moving: str = "tcp"
+    orientation: str = "frame"
+    angle_rad: float = 0.0
+    fine: bool = False
+    position_tolerance_m: float = 0.004
+
+    def __post_init__(self):
+        if self.orientation not in ORIENTATIONS:
+            raise ValueError(f"unknown orientation {self.orientation!r}")
+
+
+@dataclass(frozen=True)
+class Primitive:
+    """One primitive motion of the library.
+
+    ``name`` is one of grab, release, move, pour, add, mix, flip, wait, change.
+    ``key_poses`` are visited in order (motion primitives); ``held`` is the
+    object welded to the gripper during it; ``grip`` is ``"close"``/``"open"``
+    for grab/release, with ``grasp_object`` the object taken or put down;
+    ``wait_s`` the pause (s); ``change`` the instrument command
+    (``"hot_plate=low"``); ``keep_upright`` says the held object carries
+    food and must stay upright along the whole motion.
+    """
+
+    name: str
+    key_poses: tuple[KeyPose, ...] = ()
+    held: str | None = None
+    grip: str | None = None
+    grasp_object: str | None = None
+    wait_s: float = 0.0
+    change: str | None = None
+    keep_upright: bool = False
+
+
+@dataclass(frozen=True)
+class TaskMotion:
+    """The primitives of one task, with its place in the recipe."""
+
+    step: int
+    task: int
+    operation: str
+    primitives: tuple[Primitive, ...]
+
+
+def skipped_task(resolved: ResolvedTask) -> SkippedTask:
+    return SkippedTask(resolved.step, resolved.index, resolved.operation, resolved.reason)
+
+
+# --------------------------------------------------------------------------
+# Building blocks
+
+
+def _pick(name: str) -> tuple[Primitive, ...]:
+    """Approach ``name``'s grasp frame from its approach side and close the gripper."""
+    return (
+        Primitive("move", (
+            KeyPose(f"above {name}", name, "grasp", approach_m=APPROACH_M),
+            KeyPose(f"at {name} grasp", name, "grasp", fine=True),
+        )),
+        Primitive("grab", grip="close", grasp_object=name, held=name),
+    )
+
+
+def _lift(name: str, upright: bool) -> KeyPose:
+    return KeyPose(f"lift {name}", name, "grasp", offset_m=(0.0, 0.0, LIFT_M),
+                   orientation="upright" if upright else "keep", fine=True)
+
+
+def _put_back(name: str) -> tuple[Primitive, ...]:
+    """Carry ``name`` back above its place (in its original orientation), lower it, open, back off."""
+    return (
+        Primitive("move", (
+            KeyPose(f"above {name} place", name, "grasp", offset_m=(0.0, 0.0, LIFT_M)),
+            KeyPose(f"{name} place", name, "grasp", fine=True),
+        ), held=name),
+        Primitive("release", grip="open", grasp_object=name),
+        Primitive("move", (KeyPose(f"leave {name}", name, "grasp", approach_m=APPROACH_M, fine=True),)),
+    )
+
+
+def rim_radius_m(frames: "FrameQuery", container: str) -> float:
+    """The container's rim radius (m): rim -> spout distance when it has a spout, else the default."""
+    if frames is not None:
+        radius = frames.horizontal_distance(container, "rim", "spout")
+        if radius is not None and radius > 0.01:
+            return radius
+    return DEFAULT_RIM_RADIUS_M
+
+
+class FrameQuery:  # pragma: no cover - protocol
+    """What the library may ask about frames (answered by the planner from the scene)."""
+
+    def horizontal_distance(self, obj: str, frame_a: str, frame_b: str) -> float | None: ...
+
+    def has_frame(self, obj: str, frame: str) -> bool: ...
+
+
+# --------------------------------------------------------------------------
+# Operations
+
+
+def _add_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primitive]:
+    """add/pour/sprinkle without a tool: each source container is picked, poured over the target, put back."""
+    primitives: list[Primitive] = []
+    target = resolved.target
+    pour_name = "pour" if resolved.operation == "pour" else "add"
+    for source in resolved.sources:
+        primitives.extend(_pick(source))
+        primitives.append(Primitive("move", (
+            _lift(source, upright=True),
+            KeyPose(f"{source} spout above {target}", target, "rim", offset_m=(0.0, 0.0, ABOVE_RIM_M),
+                    moving="spout", orientation="upright"),
+        ), held=source, keep_upright=True))
+        primitives.append(Primitive(pour_name, (
+            KeyPose(f"tilt {source} over {target}", target, "rim", offset_m=(0.0, 0.0, 0.05), moving="spout",
+                    orientation="tilt", angle_rad=POUR_TILT_RAD, fine=True, position_tolerance_m=0.02),
+            KeyPose(f"right {source}", target, "rim", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="spout",
+                    orientation="upright", fine=True, position_tolerance_m=0.02),
+        ), held=source))
+        primitives.extend(_put_back(source))
+    return primitives
+
+
+def _mix_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primitive]:
+    """Grab the tool, tip down inside the rim, clockwise circles, lift, put the tool back."""
+    tool, container = resolved.tool, resolved.target
+    radius = MIX_RADIUS_FRACTION * rim_radius_m(frames, container)
+    turns = 2 if any(m in STRONG_MIX_WORDS for m in resolved.modifiers) else 1
+    depth_frame = "centre"
+    primitives = list(_pick(tool))
+    primitives.append(Primitive("move", (
+        _lift(tool, upright=False),
+        KeyPose(f"{tool} tip above {container}", container, "rim", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="tip",
+                orientation="tip_down", angle_rad=TOOL_VERTICAL_LIMIT_RAD),
+    ), held=tool))
+    height = MIX_HEIGHT_M
+    circle = [KeyPose(f"{tool} tip into {container}", container, depth_frame, offset_m=(0.0, 0.0, height),
+                      moving="tip", orientation="tip_down", angle_rad=MIX_TOOL_TILT_RAD, fine=True)]
+    for turn in range(turns):
+        for k in range(MIX_CIRCLE_POINTS + 1):
+            angle = -2.0 * math.pi * k / MIX_CIRCLE_POINTS  # clockwise seen from above
+            circle.append(KeyPose(f"mix {container} turn {turn + 1} point {k}", container, depth_frame,
+                                  offset_m=(radius * math.cos(angle), radius * math.sin(angle), height),
+                                  moving="tip", orientation="tip_down", angle_rad=TOOL_VERTICAL_LIMIT_RAD,
+                                  fine=True, position_tolerance_m=0.006))
+    circle.append(KeyPose(f"{tool} tip out of {container}", container, "rim", offset_m=(0.0, 0.0, ABOVE_RIM_M),
+                          moving="tip", orientation="tip_down", angle_rad=MIX_TOOL_TILT_RAD, fine=True))
+    primitives.append(Primitive("mix", tuple(circle), held=tool))
+    primitives.extend(_put_back(tool))
+    return primitives
+
+
+def _ladle_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primitive]:
+    """Grab the ladle, dip it in the source, carry it upright over the target, tilt, put it back."""
+    tool, target = resolved.tool, resolved.target
+    primitives = list(_pick(tool))
+    for source in resolved.sources:
+        primitives.append(Primitive("move", (
+            _lift(tool, upright=False),
+            KeyPose(f"{tool} above {source}", source, "rim", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="tip",
+                    orientation="flat", angle_rad=LADLE_HANDLE_ELEVATION_RAD),
+            KeyPose(f"{tool} dip in {source}", source, "centre", offset_m=(0.0, 0.0, LADLE_DIP_M), moving="tip",
+                    orientation="flat", angle_rad=LADLE_HANDLE_ELEVATION_RAD, fine=True),
+            KeyPose(f"{tool} out of {source}", source, "rim", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="tip",
+                    orientation="flat", angle_rad=LADLE_HANDLE_ELEVATION_RAD, fine=True),
+        ), held=tool))
+        primitives.append(Primitive("move", (
+            KeyPose(f"{tool} over {target}", target, "centre", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="tip",
+                    orientation="flat", angle_rad=LADLE_HANDLE_ELEVATION_RAD),
+        ), held=tool, keep_upright=True))
+        primitives.append(Primitive("pour", (
+            KeyPose(f"tilt {tool} over {target}", target, "centre", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="tip",
+                    orientation="tool_tilt", angle_rad=math.radians(80.0), fine=True, position_tolerance_m=0.02),
+            KeyPose(f"right {tool}", target, "centre", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="tip",
+                    orientation="flat", angle_rad=LADLE_HANDLE_ELEVATION_RAD, fine=True, position_tolerance_m=0.02),
+        ), held=tool))
+    primitives.extend(_put_back(tool))
+    return primitives
+
+
+def _turner_under(tool: str, surface: str) -> tuple[KeyPose, ...]:
+    return (
+        KeyPose(f"{tool} above food on {surface}", surface, "centre", offset_m=(0.0, 0.0, 0.06), moving="tip",
+                orientation="flat", angle_rad=math.radians(20.0)),
+        KeyPose(f"{tool} under food on {surface}", surface, "centre", offset_m=(0.0, 0.0, TURNER_UNDER_M), moving="tip",
+                orientation="flat", angle_rad=math.radians(20.0), fine=True),
+        KeyPose(f"{tool} lifts food", surface, "centre", offset_m=(0.0, 0.0, 0.07), moving="tip",
+                orientation="flat", angle_rad=math.radians(20.0), fine=True),
+    )
+
+
+def _flip_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primitive]:
+    """Grab the turner, slide under the food, turn the blade over (~180 deg about the tool axis), put it back."""
+    tool, surface = resolved.tool, resolved.target
+    primitives = list(_pick(tool))
+    primitives.append(Primitive("move", (_lift(tool, upright=False),) + _turner_under(tool, surface)[:1], held=tool))
+    primitives.append(Primitive("flip", _turner_under(tool, surface)[1:] + (
+        KeyPose(f"{tool} turns over", surface, "centre", offset_m=(0.0, 0.0, FLIP_HEIGHT_M), moving="tip",
+                orientation="flipped", angle_rad=math.radians(35.0), position_tolerance_m=0.02),
+        KeyPose(f"{tool} turns back", surface, "centre", offset_m=(0.0, 0.0, FLIP_HEIGHT_M), moving="tip",
+                orientation="flat", angle_rad=math.radians(20.0), position_tolerance_m=0.02),
+    ), held=tool))
+    primitives.extend(_put_back(tool))
+    return primitives
+
+
+def _transfer_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primitive]:
+    """With a turner: under the food, over the destination, tilt; without: pick the container and pour."""
+    if resolved.tool is None:
+        return _add_motion(resolved, frames)
+    tool, destination = resolved.tool, resolved.target
+    source = resolved.sources[0]
+    primitives = list(_pick(tool))
+    primitives.append(Primitive("move", (_lift(tool, upright=False),) + _turner_under(tool, source)[:1], held=tool))
+    primitives.append(Primitive("move", _turner_under(tool, source)[1:] + (
+        KeyPose(f"{tool} over {destination}", destination, "centre", offset_m=(0.0, 0.0, 0.07), moving="tip",
+                orientation="flat", angle_rad=math.radians(20.0)),
+    ), held=tool))
+    primitives.append(Primitive("pour", (
+        KeyPose(f"{tool} tilts over {destination}", destination, "centre", offset_m=(0.0, 0.0, 0.07), moving="tip",
+                orientation="tool_tilt", angle_rad=math.radians(60.0), fine=True, position_tolerance_m=0.02),
+    ), held=tool))
+    primitives.extend(_put_back(tool))
+    return primitives
+
+
+def _heater_motion(resolved: ResolvedTask) -> list[Primitive]:
+    primitives = []
+    if resolved.heat is not None and resolved.heater is not None:
+        primitives.append(Primitive("change", change=f"{resolved.heater}={resolved.heat}"))
+    wait = resolved.duration_s if resolved.duration_s is not None else DEFAULT_WAIT_S.get(resolved.operation, 60.0)
+    if wait > 0.0:
+        primitives.append(Primitive("wait", wait_s=wait))
+    return primitives
+
+
+def task_motion(resolved: ResolvedTask, frames: FrameQuery | None = None) -> TaskMotion:
+    """The primitives of one executable task (raises ValueError for a task that is not executable)."""
+    if not resolved.executable:
+        raise ValueError(f"step {resolved.step}: {resolved.operation} is not executable: {resolved.reason}")
+    op = {"serve": "transfer", "dissolve": "mix"}.get(resolved.operation, resolved.operation)
+    primitives: list[Primitive] = []
+    if op in MOVING_OPERATIONS:
+        if resolved.heat is not None and resolved.heater is not None:
+            primitives.append(Primitive("change", change=f"{resolved.heater}={resolved.heat}"))
+        if resolved.tool is not None and frames is not None and frames.has_frame(resolved.tool, "tip"):
+            primitives.extend(_ladle_motion(resolved, frames))
+        else:
+            primitives.extend(_add_motion(resolved, frames))
+    elif op in MIXING_OPERATIONS:
+        if resolved.heat is not None and resolved.heater is not None:
+            primitives.append(Primitive("change", change=f"{resolved.heater}={resolved.heat}"))
+        primitives.extend(_mix_motion(resolved, frames))
+    elif op in FLIP_OPERATIONS:
+        primitives.extend(_flip_motion(resolved, frames))
+    elif op in TRANSFER_OPERATIONS:
+        primitives.extend(_transfer_motion(resolved, frames))
+    elif op in HEATER_OPERATIONS or op in WAIT_OPERATIONS:
+        primitives.extend(_heater_motion(resolved))
+    elif op in OPERATIONS_WITHOUT_MOTION:
+        raise ValueError(f"{op} has no motion")
+    else:
+        raise ValueError(f"unknown operation {op!r}")
+    return TaskMotion(resolved.step, resolved.index, resolved.operation, tuple(primitives))
+
+
+def library_operations() -> frozenset[str]:
+    """Operation ids the library has a motion for (every spec operation whose motion is not `none`)."""
+    return (MOVING_OPERATIONS | MIXING_OPERATIONS | FLIP_OPERATIONS | TRANSFER_OPERATIONS | HEATER_OPERATIONS
+            | WAIT_OPERATIONS)
+
+
+def recipe_motions(resolved_tasks, frames: FrameQuery | None = None
+                   ) -> tuple[tuple[TaskMotion, ...], tuple[SkippedTask, ...]]:
+    """Motions for every executable task; the others as skipped with step, operation and reason."""
+    motions: list[TaskMotion] = []
+    skipped: list[SkippedTask] = []
+    for resolved in resolved_tasks:
+        if resolved.executable:
+            motions.append(task_motion(resolved, frames))
+        else:
+            skipped.append(skipped_task(resolved))
+    return tuple(motions), tuple(skipped)

@@ -1,0 +1,402 @@
+"""The Drake scene of a kitchen layout: plant, scene graph, collision checker, named frames.
+
+:func:`build_scene` turns a :class:`~kitchen_planner.planning.layout.Layout` into a
+:class:`KitchenScene`: model directives generated from the layout's values (so that moved
+objects and random layouts need no file), loaded through the ``kitchen_planner`` package map
+into a ``RobotDiagramBuilder``.  Every object is welded to the world, except a held object,
+which is welded to the gripper's ``tcp`` frame and joins the robot's bodies in the
+``SceneGraphCollisionChecker``.  The plant's only degrees of freedom are the arm's six joints.
+
+:func:`validate_layout` refuses a layout before any planning when objects overlap, the robot
+collides at home, or an object's grasp or working position is out of reach (SceneError, E51x):
+
+    E510 objects overlap                E511 an object is out of reach
+    E512 the robot collides at home     E513 unknown object or frame / bad held object
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+import numpy as np
+from pydrake.common import Parallelism
+from pydrake.common.schema import Transform
+from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
+from pydrake.multibody.inverse_kinematics import InverseKinematics
+from pydrake.multibody.parsing import (AddModel, AddWeld, ModelDirective, ModelDirectives,
+                                       ProcessModelDirectives)
+from pydrake.planning import RobotDiagramBuilder, SceneGraphCollisionChecker
+from pydrake.solvers import Solve
+
+from kitchen_planner.errors import SceneError
+from kitchen_planner.planning.layout import (GRIPPER_NAME, ROBOT_NAME, ROOT_LINK, Layout,
+                                             PlacedObject, package_xml_path)
+
+JOINT_NAMES = ("joint1", "joint2", "joint3", "joint4", "joint5", "joint6")
+
+# Home: upper arm vertical, forearm forward and level, tool pointing straight down; the TCP is
+# 0.21 m in front of the base axis and 0.395 m above the table.
+Q_HOME = np.array([0.0, 0.0, -math.pi / 2, 0.0, -math.pi / 2, 0.0])
+
+# Published geometry (spec/robot.md): shoulder (J2 axis) height and the largest J2-to-J5 distance.
+SHOULDER_HEIGHT = 0.280  # m
+MAX_SHOULDER_TO_WRIST = 0.433  # m
+FLANGE_TO_WRIST = 0.070  # m, J5 centre to flange along link6 z
+TCP_OFFSET = 0.100  # m, flange to tcp along link6 z (gripper.sdf)
+
+# How far above a container's / heater's centre frame the TCP must be able to point down for
+# the working-position reach test (m) and how far it may tilt from vertical (rad).
+WORKING_HEIGHT = 0.15
+WORKING_TILT = math.radians(30)
+
+DEFAULT_EDGE_STEP = math.radians(1.0)  # rad: the checker's edge step (1 degree, the issue's bound)
+OVERLAP_TOLERANCE = 0.001  # m: penetration below this between two objects is contact, not overlap
+
+
+def _transform_schema(x: float, y: float, z: float, yaw: float) -> Transform:
+    return Transform(RigidTransform(RollPitchYaw(0.0, 0.0, yaw), [x, y, z]))
+
+
+def _root_link(placed: PlacedObject) -> str:
+    return f"{placed.name}::{ROOT_LINK.get(placed.model_name, 'body')}"
+
+
+def _directives(layout: Layout, held: tuple[str, RigidTransform] | None, free_objects: bool = False
+                ) -> ModelDirectives:
+    """Model directives for a layout; ``free_objects`` gives objects floating joints instead of welds."""
+    directives = []
+    held_name = held[0] if held else None
+    for placed in layout.objects:
+        if placed.role == "robot":
+            directives += [ModelDirective(add_model=AddModel(name=placed.name, file=placed.model_url)),
+                           ModelDirective(add_weld=AddWeld(parent="world", child=_root_link(placed))),
+                           ModelDirective(add_model=AddModel(name=GRIPPER_NAME, file=layout.gripper_model_url)),
+                           ModelDirective(add_weld=AddWeld(parent=f"{placed.name}::link6",
+                                                           child=f"{GRIPPER_NAME}::body"))]
+            continue
+        if free_objects and placed.role != "table":
+            directives.append(ModelDirective(add_model=AddModel(
+                name=placed.name, file=placed.model_url,
+                default_free_body_pose={ROOT_LINK.get(placed.model_name, "body"): _transform_schema(*placed.pose)})))
+            continue
+        directives.append(ModelDirective(add_model=AddModel(name=placed.name, file=placed.model_url)))
+        if placed.name == held_name:
+            X_TcpObject = held[1]
+            directives.append(ModelDirective(add_weld=AddWeld(
+                parent=f"{GRIPPER_NAME}::tcp", child=_root_link(placed), X_PC=Transform(X_TcpObject))))
+        else:
+            directives.append(ModelDirective(add_weld=AddWeld(
+                parent="world", child=_root_link(placed), X_PC=_transform_schema(*placed.pose))))
+    return ModelDirectives(directives=directives)
+
+
+@dataclass(eq=False)
+class KitchenScene:
+    """One built scene (a layout, object poses and what the gripper holds).
+
+    Joint quantities are in model joint order ``joint_names``: ``q_home``, ``q_lower``,
+    ``q_upper`` (rad), ``v_max`` (rad/s), ``a_max`` (rad/s^2).  ``diagram`` is the
+    collision checker's RobotDiagram (plant + scene graph); make contexts with
+    ``diagram.CreateDefaultContext()`` (IK and trajectory optimisation need the plant context
+    taken from a diagram context).  ``tcp`` is the gripper's tool-centre-point frame.
+    """
+
+    layout: Layout
+    held: tuple[str, RigidTransform] | None
+    checker: SceneGraphCollisionChecker
+    joint_names: tuple[str, ...]
+    q_home: np.ndarray
+    q_lower: np.ndarray
+    q_upper: np.ndarray
+    v_max: np.ndarray
+    a_max: np.ndarray
+    robot_instances: tuple = ()
+    _context: object = field(default=None, repr=False)
+
+    @property
+    def diagram(self):
+        return self.checker.model()
+
+    @property
+    def plant(self):
+        return self.checker.plant()
+
+    @property
+    def scene_graph(self):
+        return self.checker.model().scene_graph()
+
+    @property
+    def robot(self):
+        """The arm's model instance."""
+        return self.plant.GetModelInstanceByName(ROBOT_NAME)
+
+    @property
+    def gripper(self):
+        return self.plant.GetModelInstanceByName(GRIPPER_NAME)
+
+    @property
+    def tcp(self):
+        """The gripper's ``tcp`` frame."""
+        return self.plant.GetFrameByName("tcp", self.gripper)
+
+    @property
+    def held_name(self) -> str | None:
+        return self.held[0] if self.held else None
+
+    def plant_context(self, q=None):
+        """This scene's own plant context (from its diagram context), at q (default: home)."""
+        plant = self.plant
+        context = plant.GetMyMutableContextFromRoot(self._context)
+        plant.SetPositions(context, self.q_home if q is None else np.asarray(q, dtype=float))
+        return context
+
+    def object_instance(self, object_name: str):
+        if not self.plant.HasModelInstanceNamed(object_name):
+            names = ", ".join(o.name for o in self.layout.objects)
+            raise SceneError(f"no object named {object_name!r} in the scene (it has: {names})",
+                             path=self.layout.path, code="E513")
+        return self.plant.GetModelInstanceByName(object_name)
+
+    def frame(self, object_name: str, frame_name: str):
+        instance = self.object_instance(object_name)
+        if not self.plant.HasFrameNamed(frame_name, instance):
+            frames = sorted(self.plant.get_frame(i).name() for i in self.plant.GetFrameIndices(instance)
+                            if not self.plant.get_frame(i).name().startswith("__")
+                            and "_welds_to_" not in self.plant.get_frame(i).name())
+            raise SceneError(f"object {object_name!r} has no frame {frame_name!r} (it has: {', '.join(frames)})",
+                             path=self.layout.path, code="E513")
+        return self.plant.GetFrameByName(frame_name, instance)
+
+    def frame_pose(self, object_name: str, frame_name: str, q=None) -> RigidTransform:
+        """X_WF: the pose in the world of frame ``frame_name`` of an object (at q for a held one)."""
+        frame = self.frame(object_name, frame_name)
+        return frame.CalcPoseInWorld(self.plant_context(q))
+
+    def tcp_pose(self, q) -> RigidTransform:
+        """X_WT: the gripper's TCP in the world at joint positions q (rad)."""
+        return self.tcp.CalcPoseInWorld(self.plant_context(q))
+
+    def inverse_kinematics(self, X_WT: RigidTransform, exact_orientation: bool = True) -> np.ndarray | None:
+        """Joint positions (rad) putting the TCP at X_WT, ignoring collisions; None when unreachable.
+
+        With ``exact_orientation=False`` only the TCP's z axis is held within 30 deg of straight
+        down (a working pose above a container).  A few seeds are tried; cheap (a few ms).
+        """
+        return _solve_reach(self, X_WT, exact_orientation)
+
+    def collision_checker(self) -> SceneGraphCollisionChecker:
+        """The checker: robot, gripper (and the held object) against the environment and themselves."""
+        return self.checker
+
+    def is_collision_free(self, q) -> bool:
+        return bool(self.checker.CheckConfigCollisionFree(np.asarray(q, dtype=float)))
+
+    def min_distance(self, q, influence_distance: float = 1.0) -> float:
+        """Smallest signed distance (m) between robot bodies and anything else (or themselves).
+
+        Pairs farther apart than ``influence_distance`` are not measured; when none is closer
+        the result is ``influence_distance``.  Negative means penetration.
+        """
+        clearance = self.checker.CalcRobotClearance(np.asarray(q, dtype=float), influence_distance)
+        distances = clearance.distances()
+        return float(np.min(distances)) if len(distances) else float(influence_distance)
+
+    def collisions(self, q, padding: float = 0.0) -> list[tuple[str, str, float]]:
+        """Body pairs closer than ``padding`` (m) at q: (robot body, other body, distance m), closest first."""
+        clearance = self.checker.CalcRobotClearance(np.asarray(q, dtype=float), max(padding, 0.0) + 0.05)
+        plant = self.plant
+        pairs = []
+        for robot_index, other_index, distance in zip(clearance.robot_indices(), clearance.other_indices(),
+                                                      clearance.distances()):
+            if distance < padding:
+                pairs.append((_body_label(plant, robot_index), _body_label(plant, other_index), float(distance)))
+        return sorted(pairs, key=lambda pair: pair[2])
+
+
+def _body_label(plant, body_index) -> str:
+    body = plant.get_body(body_index)
+    return f"{plant.GetModelInstanceName(body.model_instance())}::{body.name()}"
+
+
+def _process(layout: Layout, held, free_objects: bool = False):
+    builder = RobotDiagramBuilder(time_step=0.0)
+    parser = builder.parser()
+    parser.package_map().AddPackageXml(str(package_xml_path()))
+    try:
+        ProcessModelDirectives(_directives(layout, held, free_objects), builder.plant(), parser)
+    except RuntimeError as exc:  # Drake's parser: a broken model file, a bad frame name
+        raise SceneError(f"Drake could not load the layout: {exc}", path=layout.path, code="E505") from None
+    builder.plant().Finalize()
+    return builder
+
+
+def build_scene(layout: Layout, object_poses: Mapping[str, tuple] | None = None,
+                held: tuple[str, RigidTransform] | None = None, *,
+                collision_padding: float = 0.0, edge_step_size: float = DEFAULT_EDGE_STEP,
+                parallelism: int = 1) -> KitchenScene:
+    """Build the scene of ``layout`` with some objects moved and one possibly held.
+
+    ``object_poses`` maps object name -> (x, y, z m, yaw rad) overriding the layout's poses.
+    ``held = (object name, X_TcpObject)`` welds that object to the gripper's TCP instead.
+    ``collision_padding`` (m) pads robot-environment checks; ``edge_step_size`` (rad) is the
+    checker's step when checking an edge between two configurations; ``parallelism`` is the
+    number of threads the checker may use for edge and batch queries.
+    """
+    if object_poses:
+        layout = layout.with_poses(object_poses)
+    if held is not None:
+        held_name, X_TcpObject = held
+        placed = layout.object(held_name)
+        if placed.role in ("robot", "table", "heater"):
+            raise SceneError(f"the gripper cannot hold {held_name!r} (a {placed.role})",
+                             path=layout.path, code="E513")
+        if not isinstance(X_TcpObject, RigidTransform):
+            X_TcpObject = RigidTransform(np.asarray(X_TcpObject, dtype=float))
+        held = (held_name, X_TcpObject)
+    builder = _process(layout, held)
+    plant = builder.plant()
+    robot_instances = [plant.GetModelInstanceByName(ROBOT_NAME), plant.GetModelInstanceByName(GRIPPER_NAME)]
+    if held is not None:
+        robot_instances.append(plant.GetModelInstanceByName(held[0]))
+    robot = robot_instances[0]
+    joints = [plant.GetJointByName(name, robot) for name in JOINT_NAMES]
+    if plant.num_positions() != len(JOINT_NAMES):
+        raise SceneError(f"the scene has {plant.num_positions()} degrees of freedom, expected the arm's 6",
+                         path=layout.path, code="E513")
+    q_lower = np.array([j.position_lower_limits()[0] for j in joints])
+    q_upper = np.array([j.position_upper_limits()[0] for j in joints])
+    v_max = np.array([j.velocity_upper_limits()[0] for j in joints])
+    a_max = np.array([j.acceleration_upper_limits()[0] for j in joints])
+    diagram = builder.Build()
+    checker = SceneGraphCollisionChecker(model=diagram, robot_model_instances=robot_instances,
+                                         edge_step_size=edge_step_size,
+                                         env_collision_padding=collision_padding,
+                                         self_collision_padding=0.0,
+                                         implicit_context_parallelism=Parallelism(parallelism))
+    context = checker.model().CreateDefaultContext()
+    return KitchenScene(layout=layout, held=held, checker=checker, joint_names=JOINT_NAMES,
+                        q_home=Q_HOME.copy(), q_lower=q_lower, q_upper=q_upper, v_max=v_max, a_max=a_max,
+                        robot_instances=tuple(robot_instances), _context=context)
+
+
+# --------------------------------------------------------------------------
+# Validation
+
+
+def _check_overlaps(layout: Layout) -> None:
+    """Objects (free bodies here, so that no weld filters their collisions) must not overlap."""
+    builder = _process(layout, None, free_objects=True)
+    plant, scene_graph = builder.plant(), builder.scene_graph()
+    diagram = builder.Build()
+    context = diagram.CreateDefaultContext()
+    plant.SetPositions(plant.GetMyMutableContextFromRoot(context), plant.GetModelInstanceByName(ROBOT_NAME),
+                       Q_HOME)
+    query = scene_graph.get_query_output_port().Eval(scene_graph.GetMyContextFromRoot(context))
+    inspector = query.inspector()
+    worst: dict[tuple[str, str], float] = {}
+    for pair in query.ComputePointPairPenetration():
+        names = []
+        for geometry_id in (pair.id_A, pair.id_B):
+            body = plant.GetBodyFromFrameId(inspector.GetFrameId(geometry_id))
+            names.append(plant.GetModelInstanceName(body.model_instance()))
+        a, b = names
+        if a == b or pair.depth <= OVERLAP_TOLERANCE:
+            continue
+        key = tuple(sorted((a, b)))
+        worst[key] = max(worst.get(key, 0.0), pair.depth)
+    robot_parts = {ROBOT_NAME, GRIPPER_NAME}
+    for (a, b), depth in sorted(worst.items(), key=lambda item: -item[1]):
+        if "table" in (a, b) and not ({a, b} & robot_parts):
+            other = b if a == "table" else a
+            raise SceneError(f"object {other!r} sinks {depth * 1000:.0f} mm into the table: raise it (z >= 0)",
+                             path=layout.path, code="E510")
+        if {a, b} & robot_parts:
+            other = b if a in robot_parts else a
+            if other == "table":
+                continue  # the robot's base stands on the table
+            raise SceneError(f"object {other!r} overlaps the robot at its home pose by {depth * 1000:.0f} mm: "
+                             "move it away from the robot", path=layout.path, code="E512")
+        raise SceneError(f"objects {a!r} and {b!r} overlap by {depth * 1000:.0f} mm: move one of them",
+                         path=layout.path, code="E510")
+
+
+def _wrist_distance(X_WT: RigidTransform) -> float:
+    """Distance (m) from the J2 axis centre to the wrist centre (J5) needed for a TCP pose."""
+    p_wrist = X_WT.translation() - X_WT.rotation().matrix()[:, 2] * (FLANGE_TO_WRIST + TCP_OFFSET)
+    return float(np.linalg.norm(p_wrist - np.array([0.0, 0.0, SHOULDER_HEIGHT])))
+
+
+def _solve_reach(scene: KitchenScene, X_WT: RigidTransform, exact_orientation: bool) -> np.ndarray | None:
+    """IK for a TCP pose (exact orientation, or tool axis within WORKING_TILT of down); None if none."""
+    plant = scene.plant
+    world = plant.world_frame()
+    target = X_WT.translation()
+    yaw = math.atan2(target[1], target[0])
+    seeds = [scene.q_home.copy()]
+    for shoulder in (yaw, yaw - math.pi, yaw + math.pi):
+        if scene.q_lower[0] <= shoulder <= scene.q_upper[0]:
+            for elbow in (-1.2, -0.6):
+                seeds.append(np.array([shoulder, -0.3, elbow, 0.0, -1.2, 0.0]))
+    for seed in seeds:
+        ik = InverseKinematics(plant)
+        ik.AddPositionConstraint(scene.tcp, np.zeros(3), world, target - 0.002, target + 0.002)
+        if exact_orientation:
+            ik.AddOrientationConstraint(scene.tcp, RotationMatrix(), world, X_WT.rotation(), 0.02)
+        else:
+            ik.AddAngleBetweenVectorsConstraint(scene.tcp, [0, 0, 1], world, [0, 0, -1], 0.0, WORKING_TILT)
+        prog = ik.get_mutable_prog()
+        prog.SetInitialGuess(ik.q(), seed)
+        result = Solve(prog)
+        if result.is_success():
+            return result.GetSolution(ik.q())
+    return None
+
+
+def reach_targets(layout: Layout, scene: KitchenScene) -> list[tuple[str, str, RigidTransform, bool]]:
+    """(object, what, X_WT, exact orientation) poses the robot must reach for each object."""
+    targets = []
+    down = RotationMatrix.MakeXRotation(math.pi)
+    for placed in layout.objects:
+        if placed.role in ("robot", "table"):
+            continue
+        instance = scene.object_instance(placed.name)
+        if scene.plant.HasFrameNamed("grasp", instance):
+            targets.append((placed.name, "grasp frame", scene.frame_pose(placed.name, "grasp"), True))
+        if placed.role in ("heater", "cookware", "ingredient_bowl", "plate") and \
+                scene.plant.HasFrameNamed("centre", instance):
+            X_WC = scene.frame_pose(placed.name, "centre")
+            p = X_WC.translation() + np.array([0.0, 0.0, WORKING_HEIGHT])
+            targets.append((placed.name, f"working position {WORKING_HEIGHT:.2f} m above its centre",
+                            RigidTransform(down, p), False))
+    return targets
+
+
+def validate_layout(layout: Layout) -> None:
+    """Refuse a layout that cannot be planned in, naming the object (SceneError E510..E513).
+
+    Checks, in order: objects overlapping each other, the table or the robot at home (E510,
+    E512); the robot colliding at home (E512); every object's grasp frame, and the point
+    WORKING_HEIGHT above each container's / heater's centre with the tool pointing down, reachable
+    by the arm (a reach bound from spec/robot.md, then an IK solve; E511).
+    """
+    _check_overlaps(layout)
+    scene = build_scene(layout)
+    if not scene.is_collision_free(scene.q_home):
+        hits = scene.collisions(scene.q_home)
+        what = ", ".join(f"{a} with {b}" for a, b, _ in hits[:3]) or "unknown bodies"
+        raise SceneError(f"the robot collides at its home pose ({what})", path=layout.path, code="E512")
+    for name, what, X_WT, exact in reach_targets(layout, scene):
+        p = X_WT.translation()
+        where = f"({p[0]:.3f}, {p[1]:.3f}, {p[2]:.3f}) m"
+        needed = _wrist_distance(X_WT)
+        if exact and needed > MAX_SHOULDER_TO_WRIST:
+            raise SceneError(f"object {name!r} is out of reach: its {what} at {where} needs the wrist "
+                             f"{needed:.3f} m from the shoulder (the VP-6242 reaches {MAX_SHOULDER_TO_WRIST} m); "
+                             "move it closer to the robot", path=layout.path, code="E511")
+        if scene.inverse_kinematics(X_WT, exact) is None:
+            advice = ("move it farther from the robot's base" if math.hypot(p[0], p[1]) < 0.22
+                      else "move it closer to the robot")
+            raise SceneError(f"object {name!r} is out of reach: no arm configuration puts the gripper at its "
+                             f"{what} {where}; {advice}", path=layout.path, code="E511")

@@ -1,0 +1,72 @@
+"""Text normalisation shared by every stage: width folding and sentence splitting."""
+
+from __future__ import annotations
+
+import re
+import unicodedata
+
+def fold_width(text: str) -> str:
+    """Fold full-width ASCII (digits, letters, brackets, marks) to half-width and
+    half-width katakana to full-width (NFKC), keeping the wave dash as 〜.
+
+    Circled numbers (①) become plain digits; ~ and ～ both become 〜.
+    """
+    text = "".join(str(ord(c) - 0x2776 + 1) if "\u2776" <= c <= "\u277f" else c for c in text)  # ❶..❿
+    text = unicodedata.normalize("NFKC", text)
+    return text.replace("~", "〜").replace("〜", "〜")
+
+
+def katakana_to_hiragana(text: str) -> str:
+    return "".join(chr(ord(c) - 0x60) if "\u30a1" <= c <= "\u30f6" else c for c in text)
+
+
+_SENTENCE_END = "。！？!?．"
+_OPEN = "「（(『【［["
+_CLOSE = "」）)』】］]"
+
+
+def split_sentences(text: str) -> list[tuple[str, bool]]:
+    """Split a step into sentences at 。！？!?． and line breaks (spec 3a rule 1).
+
+    Text inside 「」, （）, () belongs to its sentence.  Returns (sentence, ended)
+    pairs: ``ended`` is True when the sentence closed with a punctuation mark
+    rather than a line break or the end of the text.
+    """
+    sentences: list[tuple[str, bool]] = []
+    depth = 0
+    current: list[str] = []
+
+    def flush(ended: bool) -> None:
+        sentence = "".join(current).strip()
+        if sentence:
+            sentences.append((sentence, ended))
+        current.clear()
+
+    for ch in text:
+        if ch in _OPEN:
+            depth += 1
+        elif ch in _CLOSE and depth:
+            depth -= 1
+        if ch in "\r\n":
+            depth = 0
+            flush(False)
+            continue
+        current.append(ch)
+        if ch in _SENTENCE_END and depth == 0:
+            flush(True)
+    flush(False)
+    # Glue runs of terminal punctuation (出来上がり!!) and lone marks to the sentence before.
+    merged: list[tuple[str, bool]] = []
+    for sentence, ended in sentences:
+        if merged and all(c in _SENTENCE_END for c in sentence):
+            merged[-1] = (merged[-1][0] + sentence, True)
+        else:
+            merged.append((sentence, ended))
+    return merged
+
+
+_JAPANESE = re.compile(r"[\u3040-\u30ff\u3400-\u9fff\uf900-\ufaff]")
+
+
+def has_japanese(text: str) -> bool:
+    return bool(_JAPANESE.search(text))

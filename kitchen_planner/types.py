@@ -1,0 +1,299 @@
+"""The frozen values passed between the pipeline's stages: read this first.
+
+Recipe analysis (the paper's Fig. 1, upper half) flows
+
+    Recipe  ->  Morpheme tuples  ->  Code tuples per sentence  ->  Task tuples
+
+and ends in a :class:`RecipeAnalysis`, which is all that motion planning and
+evaluation read.  Every value here is immutable: stages return new objects.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from enum import Enum
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:  # pragma: no cover
+    import numpy as np
+
+
+# --------------------------------------------------------------------------
+# Recipe data (the paper's Fig. 2, made precise in spec/recipe-format.md)
+
+
+@dataclass(frozen=True)
+class Quantity:
+    """A parsed ingredient quantity.
+
+    ``value`` is the amount (the lower bound of a range), ``upper`` the upper
+    bound of a range (``None`` when not a range), ``unit`` the unit as written
+    after normalisation (g, ml, 大さじ, 小さじ, カップ, 個, ...), and ``vague`` a
+    named vague amount (少々, 適量, 適宜, ひとつまみ, お好みで) when there is no
+    number.  ``text`` keeps what the recipe said.
+    """
+
+    text: str
+    value: float | None = None
+    upper: float | None = None
+    unit: str | None = None
+    vague: str | None = None
+    note: str | None = None
+
+
+@dataclass(frozen=True)
+class Ingredient:
+    """One line of the ingredient list; ``groups`` are the marks/names it answers to."""
+
+    name: str
+    quantity: Quantity | None
+    groups: tuple[str, ...] = ()
+    line: int = 0
+
+
+@dataclass(frozen=True)
+class Step:
+    """One step as the recipe numbers it; ``line`` is its first line in the file."""
+
+    n: int
+    text: str
+    line: int = 0
+
+
+@dataclass(frozen=True)
+class Recipe:
+    name: str
+    description: str
+    ingredients: tuple[Ingredient, ...]
+    steps: tuple[Step, ...]
+    source: str = ""  # the file it was read from, for messages
+
+
+# --------------------------------------------------------------------------
+# Morphology
+
+
+@dataclass(frozen=True)
+class Morpheme:
+    """One token, copied out of fugashi at once (its nodes go stale).
+
+    ``key`` is what vocabulary matching compares: the UniDic lemma with any
+    loanword gloss stripped, or the normalised surface for unknown words.
+    ``start``/``end`` are character offsets in the normalised sentence.
+    """
+
+    surface: str
+    key: str
+    lemma: str
+    pos1: str
+    pos2: str
+    pos3: str
+    conj_type: str
+    conj_form: str
+    reading: str
+    start: int
+    end: int
+
+
+# --------------------------------------------------------------------------
+# The motion code database (the paper's Table 1 and Table 2)
+
+
+class CodeType(str, Enum):
+    E = "E"  # large cookware and heaters
+    U = "U"  # small cookware and containers
+    T = "T"  # hand tools
+    A = "A"  # seasonings, liquids, oils, stocks
+    F = "F"  # ingredients and intermediate products
+    V = "V"  # cooking operations
+    C = "C"  # heat and state changes
+    S = "S"  # additional information
+
+
+@dataclass(frozen=True)
+class VocabEntry:
+    """One row of a ``vocab/<TYPE>.tsv`` table.
+
+    ``attributes`` holds the type's own columns as strings (E/U/T: model,
+    base_position, heat, grab; V: operation, depends, when, complements;
+    C: heat; S: kind, ops).  ``source`` is ``file:line`` for messages.
+    """
+
+    type: CodeType
+    id: int
+    word: str
+    variants: tuple[str, ...] = ()
+    attributes: tuple[tuple[str, str], ...] = ()
+    source: str = ""
+
+    def attribute(self, name: str, default: str = "") -> str:
+        for key, value in self.attributes:
+            if key == name:
+                return value
+        return default
+
+
+# --------------------------------------------------------------------------
+# Analysis results
+
+
+class Role(str, Enum):
+    """What a code is to its operation, decided by the particle after it."""
+
+    OBJECT = "object"  # を, or a bare list of foods
+    TARGET = "target"  # に / へ: where things go or where it happens
+    TOOL = "tool"  # で with a T
+    HEAT = "heat"  # C codes
+    MODIFIER = "modifier"  # S codes
+    PLACE = "place"  # で with an E/U
+    OPERATION = "operation"
+
+
+@dataclass(frozen=True)
+class Code:
+    """One motion code.
+
+    ``word`` is the canonical form: the vocabulary headword, the listed
+    ingredient name a mention resolves to, the heat id for C codes, ``@N``
+    for a reference to step N's result.  ``surface`` is the text as written.
+    ``id`` is the vocabulary ID (-1 for a recipe's own ingredient that the
+    database lacks, and for ``@N``).  ``ref`` is the step number of an ``@N``
+    reference attached to a food (``F:@2|キャベツ``), else ``None``.
+    """
+
+    type: CodeType
+    id: int
+    word: str
+    surface: str
+    role: Role = Role.OBJECT
+    ref: int | None = None
+    start: int = 0  # character offset in the sentence
+
+
+@dataclass(frozen=True)
+class Task:
+    """One operation with the codes it depends on (spec section 2)."""
+
+    operation: str  # canonical operation id (spec section 3)
+    codes: tuple[Code, ...]
+    complemented: bool = False  # the paper's V'
+    verb: Code | None = None  # the V code that gave it (None when complemented)
+
+    def of_type(self, *types: CodeType) -> tuple[Code, ...]:
+        return tuple(c for c in self.codes if c.type in types)
+
+
+class Exclusion(str, Enum):
+    """Why a sentence is left out (spec section 2)."""
+
+    NO_COOKING = "no-cooking"
+    CONDITIONAL = "conditional"
+    NOT_PROCEDURE = "not-procedure"
+    REFERENCE = "reference"
+    COMMENT = "comment"
+
+
+@dataclass(frozen=True)
+class CodeMatch:
+    """A vocabulary or recipe-list match over morphemes ``[first, last)``.
+
+    Kept so that evaluation can tell a word missing from the database from a
+    word that tokenised differently.
+    """
+
+    code: Code
+    first: int
+    last: int
+    via: str  # "vocab", "ingredient", "group", "reference", "number", "pattern"
+
+
+@dataclass(frozen=True)
+class SentenceAnalysis:
+    text: str
+    morphemes: tuple[Morpheme, ...]
+    matches: tuple[CodeMatch, ...]
+    tasks: tuple[Task, ...]
+    excluded: Exclusion | None = None
+    flat: tuple[Code, ...] = ()  # the paper's flat form for this sentence
+    note: str = ""  # why it was excluded, in words
+
+
+@dataclass(frozen=True)
+class StepAnalysis:
+    n: int
+    sentences: tuple[SentenceAnalysis, ...]
+
+    @property
+    def tasks(self) -> tuple[Task, ...]:
+        return tuple(t for s in self.sentences if s.excluded is None for t in s.tasks)
+
+    @property
+    def excluded(self) -> Exclusion | None:
+        """The step's exclusion: set when no sentence of it was kept."""
+        kept = [s for s in self.sentences if s.excluded is None]
+        if kept or not self.sentences:
+            return None
+        return self.sentences[0].excluded
+
+    @property
+    def dropped(self) -> tuple[Exclusion, ...]:
+        """Reasons of the sentences left out of a step that kept others."""
+        if self.excluded is not None:
+            return ()
+        return tuple(s.excluded for s in self.sentences if s.excluded is not None)
+
+
+@dataclass(frozen=True)
+class RecipeAnalysis:
+    recipe: Recipe
+    steps: tuple[StepAnalysis, ...]
+    elapsed_s: float = field(default=0.0, compare=False)  # wall time of the analysis, s
+
+    @property
+    def tasks(self) -> tuple[tuple[int, Task], ...]:
+        """Every kept task with its step number, in order."""
+        return tuple((s.n, t) for s in self.steps for t in s.tasks)
+
+
+# --------------------------------------------------------------------------
+# Motion planning results (Drake-free: what export and the CLI read)
+
+
+@dataclass(frozen=True)
+class SkippedTask:
+    """A task the robot cannot carry out, with the reason (spec section 3: motion `none`)."""
+
+    step: int
+    task: int
+    operation: str
+    reason: str
+
+
+@dataclass(frozen=True, eq=False)
+class PlanSegment:
+    """One primitive of the plan: a stretch of joint motion or an event.
+
+    ``times`` (s, from the start of the plan, increasing) and ``positions``
+    (rad, shape (N, 6), model joint order) sample the checked path; an event
+    (grip, wait, change) has a single sample.  Arrays are read-only.
+    """
+
+    step: int  # the recipe step the primitive serves
+    task: int  # index of the task within its step
+    operation: str  # canonical operation id
+    primitive: str  # home, move, grab, release, pour, add, mix, flip, wait, change
+    times: "np.ndarray"
+    positions: "np.ndarray"
+    gripper: str | None = None  # "open" / "close" for grip events
+    held_code: str | None = None  # the held object's code, e.g. "U0", "T1", "F0"
+    wait_s: float = 0.0  # pause length for wait events, s
+    change: str | None = None  # instrument command for change events, e.g. "heater=low"
+
+
+@dataclass(frozen=True, eq=False)
+class Plan:
+    recipe: str
+    layout: str
+    joint_names: tuple[str, ...]
+    segments: tuple[PlanSegment, ...]
+    skipped: tuple[SkippedTask, ...] = ()

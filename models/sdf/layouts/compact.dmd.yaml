@@ -1,0 +1,98 @@
+# A compact kitchen: the hot plate front-left turned 35 degrees, the mixing bowl front-right,
+# the plate to the right, ingredient bowls closer in on the left, tools behind on the right.
+directives:
+- add_model: {name: vp6242, file: package://kitchen_planner/vp6242.sdf}
+- add_weld: {parent: world, child: vp6242::base_link}
+- add_model: {name: gripper, file: package://kitchen_planner/gripper.sdf}
+- add_weld: {parent: vp6242::link6, child: gripper::body}
+- add_model: {name: table, file: package://kitchen_planner/table.sdf}
+- add_weld:
+    parent: world
+    child: table::body
+    X_PC:
+      translation: [0.0000, 0.0000, 0.0000]
+      rotation: !Rpy {deg: [0, 0, 0.00]}
+- add_model: {name: hot_plate, file: package://kitchen_planner/hot_plate.sdf}
+- add_weld:
+    parent: world
+    child: hot_plate::body
+    X_PC:
+      translation: [0.2376, 0.1663, 0.0000]
+      rotation: !Rpy {deg: [0, 0, 35.00]}
+- add_model: {name: mixing_bowl, file: package://kitchen_planner/mixing_bowl.sdf}
+- add_weld:
+    parent: world
+    child: mixing_bowl::body
+    X_PC:
+      translation: [0.2411, -0.0974, 0.0000]
+      rotation: !Rpy {deg: [0, 0, -22.00]}
+- add_model: {name: plate, file: package://kitchen_planner/plate.sdf}
+- add_weld:
+    parent: world
+    child: plate::body
+    X_PC:
+      translation: [0.0896, -0.2758, 0.0000]
+      rotation: !Rpy {deg: [0, 0, -72.00]}
+- add_model: {name: ingredient_bowl_1, file: package://kitchen_planner/small_bowl.sdf}
+- add_weld:
+    parent: world
+    child: ingredient_bowl_1::body
+    X_PC:
+      translation: [-0.0382, 0.2167, 0.0000]
+      rotation: !Rpy {deg: [0, 0, 100.00]}
+- add_model: {name: ingredient_bowl_2, file: package://kitchen_planner/small_bowl.sdf}
+- add_weld:
+    parent: world
+    child: ingredient_bowl_2::body
+    X_PC:
+      translation: [-0.1230, 0.1824, 0.0000]
+      rotation: !Rpy {deg: [0, 0, 124.00]}
+- add_model: {name: ingredient_bowl_3, file: package://kitchen_planner/small_bowl.sdf}
+- add_weld:
+    parent: world
+    child: ingredient_bowl_3::body
+    X_PC:
+      translation: [-0.1866, 0.1166, 0.0000]
+      rotation: !Rpy {deg: [0, 0, 148.00]}
+- add_model: {name: ingredient_bowl_4, file: package://kitchen_planner/small_bowl.sdf}
+- add_weld:
+    parent: world
+    child: ingredient_bowl_4::body
+    X_PC:
+      translation: [-0.0108, 0.3098, 0.0000]
+      rotation: !Rpy {deg: [0, 0, 92.00]}
+- add_model: {name: ingredient_bowl_5, file: package://kitchen_planner/small_bowl.sdf}
+- add_weld:
+    parent: world
+    child: ingredient_bowl_5::body
+    X_PC:
+      translation: [-0.1009, 0.2931, 0.0000]
+      rotation: !Rpy {deg: [0, 0, 109.00]}
+- add_model: {name: ingredient_bowl_6, file: package://kitchen_planner/small_bowl.sdf}
+- add_weld:
+    parent: world
+    child: ingredient_bowl_6::body
+    X_PC:
+      translation: [-0.1822, 0.2508, 0.0000]
+      rotation: !Rpy {deg: [0, 0, 126.00]}
+- add_model: {name: whisk, file: package://kitchen_planner/whisk.sdf}
+- add_weld:
+    parent: world
+    child: whisk::body
+    X_PC:
+      translation: [-0.0653, -0.2620, 0.0000]
+      rotation: !Rpy {deg: [0, 0, -104.00]}
+- add_model: {name: ladle, file: package://kitchen_planner/ladle.sdf}
+- add_weld:
+    parent: world
+    child: ladle::body
+    X_PC:
+      translation: [-0.1587, -0.2184, 0.0000]
+      rotation: !Rpy {deg: [0, 0, -126.00]}
+- add_model: {name: turner, file: package://kitchen_planner/turner.sdf}
+- add_weld:
+    parent: world
+    child: turner::body
+    X_PC:
+      translation: [-0.2290, -0.1431, 0.0000]
+      rotation: !Rpy {deg: [0, 0, -148.00]}

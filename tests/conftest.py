@@ -1,0 +1,42 @@
+"""Shared test fixtures: the repository root, the optional ../shared development set, a CLI invoker."""
+
+from __future__ import annotations
+
+import sys
+import traceback
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+if str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+
+SHARED = ROOT.parent / "shared"
+SHARED_RECIPES = SHARED / "recipes"
+
+
+@pytest.fixture
+def shared_recipes() -> Path:
+    """../shared/recipes, or skip: a user's clone does not have it."""
+    if not (SHARED_RECIPES / "gold").is_dir():
+        pytest.skip("../shared/recipes (the development set) is not beside this checkout")
+    return SHARED_RECIPES
+
+
+@pytest.fixture
+def invoke():
+    """Run the CLI in-process: invoke(args, exit_code=0) -> result; prints output when the code differs."""
+    from click.testing import CliRunner
+
+    from kitchen_planner.cli import main
+
+    def run(args, exit_code=0, **kwargs):
+        result = CliRunner().invoke(main, [str(a) for a in args], catch_exceptions=True, **kwargs)
+        if result.exit_code != exit_code:
+            detail = "".join(traceback.format_exception(*result.exc_info)) if result.exc_info else ""
+            pytest.fail(f"exit code {result.exit_code}, expected {exit_code}\nstdout:\n{result.stdout}\n"
+                        f"stderr:\n{result.stderr}\n{detail}")
+        return result
+
+    return run

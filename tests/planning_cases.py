@@ -1,0 +1,42 @@
+"""Hand-made analyses for the planning tests (independent of the recipe analysis)."""
+
+from __future__ import annotations
+
+from kitchen_planner.types import (Code, CodeType, Ingredient, Recipe, RecipeAnalysis, Role,
+                                   SentenceAnalysis, Step, StepAnalysis, Task)
+
+_ROLE_OF = {"A": Role.OBJECT, "F": Role.OBJECT, "E": Role.TARGET, "U": Role.TARGET, "T": Role.TOOL,
+            "C": Role.HEAT, "S": Role.MODIFIER}
+
+
+def code(text: str, start: int = 0) -> Code:
+    """``"U:ボウル"`` -> a Code; ``"F:@2"`` and ``"F:@2|キャベツ"`` carry the reference."""
+    kind, word = text.split(":", 1)
+    ref = None
+    if word.startswith("@"):
+        number, _, food = word[1:].partition("|")
+        ref = int(number)
+        word = food or f"@{number}"
+    return Code(type=CodeType(kind), id=-1, word=word, surface=word, role=_ROLE_OF[kind], ref=ref, start=start)
+
+
+def analysis(name: str, ingredients: list[str], steps: list[list[list[str]]]) -> RecipeAnalysis:
+    """steps: for each step, a list of tasks ``[operation, "TYPE:word", ...]``, codes in text order."""
+    step_values = []
+    for n, tasks in enumerate(steps, start=1):
+        task_values = tuple(Task(operation=t[0], codes=tuple(code(c, 2 * k) for k, c in enumerate(t[1:]))) for t in tasks)
+        sentence = SentenceAnalysis(text=f"step {n}", morphemes=(), matches=(), tasks=task_values)
+        step_values.append(StepAnalysis(n=n, sentences=(sentence,)))
+    recipe = Recipe(name=name, description="", ingredients=tuple(Ingredient(i, None) for i in ingredients),
+                    steps=tuple(Step(n, f"step {n}") for n in range(1, len(steps) + 1)))
+    return RecipeAnalysis(recipe=recipe, steps=tuple(step_values))
+
+
+def pancake_analysis() -> RecipeAnalysis:
+    """The paper's pancake recipe as the gold file lists its tasks (codes in text order: HMと水をボールに)."""
+    return analysis("ホットケーキ", ["ホットケーキミックス", "水"], [
+        [["add", "F:ホットケーキミックス", "A:水", "U:ボウル"], ["mix", "S:よく", "T:泡立て器"]],
+        [["pour", "E:ホットプレート", "C:heated", "T:お玉", "F:生地"]],
+        [["bake", "S:3分"], ["flip"]],
+        [["bake", "C:low", "S:2分"], ["transfer", "U:皿"]],
+    ])

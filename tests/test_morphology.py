@@ -1,0 +1,27 @@
+"""fugashi + UniDic: fields copied at once, lemma keys that unify script variants."""
+
+from kitchen_planner.morphology import lemma_key, tokenize
+
+
+def test_fields_survive_the_next_parse():
+    first = tokenize("玉ねぎを炒める")
+    tokenize("ホットケーキミックスと水をボールに入れ、泡立て器でよくかき混ぜる")  # reuses fugashi's buffers
+    assert [m.surface for m in first] == ["玉ねぎ", "を", "炒める"]
+    assert first[0].key == "玉葱" and first[2].key == "炒める"
+
+
+def test_script_variants_share_a_key():
+    keys = {tokenize(word)[0].key for word in ("玉ねぎ", "たまねぎ", "タマネギ", "玉葱")}
+    assert keys == {"玉葱"}
+
+
+def test_loanword_gloss_is_stripped_and_unknown_words_keep_their_surface():
+    assert tokenize("ボール")[0].key == "ボール"
+    assert lemma_key("ズッキーニ-zucchini", "ズッキーニ") == "ズッキーニ"
+    assert lemma_key(None, "HM") == "HM"
+
+
+def test_offsets_index_the_sentence():
+    text = "3分焼き、ひっくり返します"
+    for morpheme in tokenize(text):
+        assert text[morpheme.start:morpheme.end] == morpheme.surface

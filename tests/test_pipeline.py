@@ -1,0 +1,93 @@
+"""The analysis pipeline end to end: the paper's pancake (Figs. 7 and 8) and the stage contracts."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from kitchen_planner.gold import load_gold, step_matches, explain_step_mismatch
+from kitchen_planner.pipeline import analyze_file, analyze_text
+from kitchen_planner.types import CodeType, Exclusion
+
+ROOT = Path(__file__).resolve().parent.parent
+PANCAKE = ROOT / "examples" / "pancake.txt"
+
+# The paper's Fig. 8 in the spec's flat form (section 4): type, and word as the spec writes it.
+FIG8 = [
+    [("U", "ボウル")],
+    [("V", "add"), {("A", "水"), ("F", "ホットケーキミックス")}],
+    [("V", "mix"), {("S", "よく"), ("T", "泡立て器")}],
+    [("E", "ホットプレート")],
+    [("C", "heated")],
+    [("V", "pour"), {("F", "生地"), ("T", "お玉")}],
+    [("V", "bake"), {("S", "3分")}],
+    [("V", "flip"), set()],
+    [("U", "皿")],
+    [("C", "low")],
+    [("V", "bake"), {("S", "2分")}],
+    [("V", "transfer"), set()],
+]
+
+
+@pytest.fixture(scope="module")
+def pancake():
+    return analyze_file(PANCAKE)
+
+
+def _flat_groups(analysis):
+    """The flat form grouped as Fig. 8 prints it: each E/U/C code alone, each V with its dependents as a set."""
+    groups = []
+    for step in analysis.steps:
+        for sentence in step.sentences:
+            tasks = iter(sentence.tasks)
+            for code in sentence.flat:
+                if code.type == CodeType.V:
+                    task = next(tasks)
+                    groups.append([("V", task.operation), set()])
+                elif code.type in (CodeType.A, CodeType.F, CodeType.S, CodeType.T):
+                    groups[-1][1].add((code.type.value, code.word))
+                else:
+                    groups.append([(code.type.value, code.word)])
+    return groups
+
+
+def test_pancake_flat_form_is_the_papers_fig_8(pancake):
+    assert _flat_groups(pancake) == FIG8
+
+
+def test_pancake_task_form_equals_the_gold(pancake):
+    gold = load_gold(ROOT / "tests" / "data" / "fixtures" / "pancake.gold.yaml")
+    by_n = {s.n: s for s in pancake.steps}
+    for gold_step in gold.steps:
+        assert step_matches(gold_step, by_n[gold_step.n]), explain_step_mismatch(gold_step, by_n[gold_step.n])
+
+
+def test_shared_development_pancake_too(shared_recipes):
+    analysis = analyze_file(shared_recipes / "pancake.txt")
+    gold = load_gold(shared_recipes / "gold" / "pancake.yaml")
+    by_n = {s.n: s for s in analysis.steps}
+    assert all(step_matches(g, by_n[g.n]) for g in gold.steps)
+
+
+def test_codes_carry_word_surface_and_roles(pancake):
+    add = pancake.steps[0].tasks[0]
+    codes = {c.word: c for c in add.codes}
+    assert codes["ホットケーキミックス"].surface == "HM"  # the listed ingredient named by an abbreviation
+    assert codes["ボウル"].surface == "ボール" and codes["ボウル"].role.value == "target"
+    assert codes["水"].role.value == "object"
+    mix = pancake.steps[0].tasks[1]
+    assert {c.word: c.role.value for c in mix.codes}["泡立て器"] == "tool"
+
+
+def test_step_with_no_japanese_or_no_cooking_is_excluded_not_an_error():
+    analysis = analyze_text("テスト\n[steps]\n1. Mix well!\n2. 美味しくなるように念じる\n3. 鍋に水を入れる\n")
+    assert analysis.steps[0].excluded == Exclusion.NO_COOKING
+    assert analysis.steps[1].excluded == Exclusion.NO_COOKING
+    assert analysis.steps[2].excluded is None and analysis.steps[2].tasks[0].operation == "add"
+
+
+def test_default_vocabulary_is_loaded_once_per_process():
+    from kitchen_planner.pipeline import load_default_vocabulary
+
+    assert load_default_vocabulary() is load_default_vocabulary()

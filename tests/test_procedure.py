@@ -1,0 +1,67 @@
+"""The pseudo-execution code (SET / EXECUTE) and the `procedure` command."""
+
+from __future__ import annotations
+
+import pathlib
+
+import pytest
+from click.testing import CliRunner
+
+from kitchen_planner.objects import ObjectDatabase
+from kitchen_planner.planning.layout import load_layout
+from kitchen_planner.procedure import ProcedureLine, build_procedure
+from planning_cases import analysis, pancake_analysis
+
+SHARED = pathlib.Path(__file__).resolve().parents[1].parent / "shared"
+
+
+def procedure_for(recipe):
+    return build_procedure(recipe, ObjectDatabase.from_layout(load_layout(), recipe))
+
+
+def test_line_formatting():
+    assert str(ProcedureLine(1, 0, "SET", "ボウル", "mixing_bowl")) == "SET ボウル (mixing_bowl)"
+    assert str(ProcedureLine(1, 0, "EXECUTE", "add", "水 -> ボウル")) == "EXECUTE add 水 -> ボウル"
+
+
+def test_pancake_procedure():
+    procedure = procedure_for(pancake_analysis())
+    lines = [str(line) for line in procedure.lines]
+    executes = [line for line in lines if line.startswith("EXECUTE")]
+    assert [e.split()[1] for e in executes] == ["add", "mix", "pour", "bake", "flip", "bake", "transfer"]
+    assert "EXECUTE add ホットケーキミックス, 水 -> ボウル" in lines
+    assert "SET 泡立て器 (whisk)" in lines and "SET お玉 (ladle)" in lines and "SET フライ返し (turner)" in lines
+    assert lines.index("SET ボウル (mixing_bowl)") < lines.index("EXECUTE add ホットケーキミックス, 水 -> ボウル")
+    assert procedure.skipped == ()
+    assert "# step 4" in procedure.text()
+
+
+def test_skipped_tasks_carry_step_and_reason():
+    recipe = analysis("r", ["玉ねぎ", "水"], [[["cut", "F:玉ねぎ"]], [["add", "A:水", "U:ボウル"]]])
+    procedure = procedure_for(recipe)
+    assert [(s.step, s.operation) for s in procedure.skipped] == [(1, "cut")]
+    assert "spec section 3" in procedure.skipped[0].reason
+    assert any(str(line) == "EXECUTE add 水 -> ボウル" for line in procedure.lines)
+    assert "SKIP cut" in procedure.text()
+
+
+def test_procedure_command_reports_bad_layout(tmp_path):
+    from kitchen_planner.cli_planning import procedure_command
+
+    recipe = tmp_path / "r.txt"
+    recipe.write_text("x", encoding="utf-8")
+    bad = tmp_path / "bad.dmd.yaml"
+    bad.write_text("directives: [", encoding="utf-8")
+    result = CliRunner().invoke(procedure_command, [str(recipe), "--layout", str(bad)])
+    assert result.exit_code == 1, result.output
+    assert "[E502]" in result.output and "Traceback" not in result.output
+
+
+@pytest.mark.skipif(not (SHARED / "recipes" / "pancake.txt").exists(), reason="needs ../shared/recipes")
+def test_procedure_command_on_the_pancake_recipe():
+    pytest.importorskip("kitchen_planner.pipeline")
+    from kitchen_planner.cli_planning import procedure_command
+
+    result = CliRunner().invoke(procedure_command, [str(SHARED / "recipes" / "pancake.txt")])
+    assert result.exit_code == 0, result.output
+    assert "EXECUTE add" in result.output and "EXECUTE flip" in result.output

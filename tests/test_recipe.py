@@ -1,0 +1,204 @@
+"""Reading recipes: the recipe data format, schema.org JSON-LD and HTML, encodings, quantities, bad input."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from kitchen_planner.errors import RecipeError
+from kitchen_planner.recipe import parse_quantity, parse_recipe_text, read_recipe
+
+PANCAKE = """ホットケーキ
+ホットケーキミックスで作る基本のホットケーキ。
+
+[ingredients]
+ホットケーキミックス 100g
+水 100cc
+
+[steps]
+① HMと水をボールに入れ、泡立て器でよくかき混ぜる
+② 熱したホットプレートの上に、お玉で生地を流します
+"""
+
+# Every quantity form listed in spec/recipe-format.md: (text, value, upper, unit, vague)
+QUANTITIES = [
+    ("100g", 100, None, "g", None),
+    ("500cc", 500, None, "cc", None),
+    ("1/2袋", 0.5, None, "袋", None),
+    ("1/3片", 1 / 3, None, "片", None),
+    ("大さじ1", 1, None, "大さじ", None),
+    ("小さじ1/2", 0.5, None, "小さじ", None),
+    ("大1", 1, None, "大さじ", None),
+    ("小さじ2/3", 2 / 3, None, "小さじ", None),
+    ("大匙4", 4, None, "大さじ", None),
+    ("1カップ", 1, None, "カップ", None),
+    ("2〜3個", 2, 3, "個", None),
+    ("400~500g", 400, 500, "g", None),
+    ("大さじ1~", 1, None, "大さじ", None),
+    ("1個（大）", 1, None, "個", None),
+    ("少々", None, None, None, "少々"),
+    ("適量", None, None, None, "適量"),
+    ("適宜", None, None, None, "適宜"),
+    ("ひとつまみ", None, None, None, "ひとつまみ"),
+    ("お好みで", None, None, None, "お好みで"),
+    ("１００ｇ", 100, None, "g", None),
+    ("カップ1/2", 0.5, None, "カップ", None),
+    ("1と1/2カップ", 1.5, None, "カップ", None),
+]
+
+
+@pytest.mark.parametrize("text, value, upper, unit, vague", QUANTITIES, ids=[q[0] for q in QUANTITIES])
+def test_every_listed_quantity_parses(text, value, upper, unit, vague):
+    quantity = parse_quantity(text)
+    assert quantity.unit == unit and quantity.vague == vague
+    if value is None:
+        assert quantity.value is None
+    else:
+        assert quantity.value == pytest.approx(value)
+    assert quantity.upper == (pytest.approx(upper) if upper is not None else None)
+
+
+def test_recipe_data_format_sections_groups_and_numbers():
+    text = """鶏の照り焼き
+甘辛い定番。
+二行目の説明。
+
+［材料］
+鶏もも肉\u30001枚
+卵(60g 程度) 2個
+塩こしょう
+【A】
+酒 大さじ1
+しょうゆ\t大さじ1.5
+
+【☆調味料】
+砂糖 小さじ1
+
+★オレンジマーマレード 80g
+A みりん 大さじ1
+
+[作り方]
+(1) 鶏肉を切る
+2) Aを混ぜる
+３．☆を加える
+"""
+    recipe = parse_recipe_text(text, "teriyaki.txt")
+    assert recipe.name == "鶏の照り焼き"
+    assert recipe.description == "甘辛い定番。\n二行目の説明。"
+    names = [i.name for i in recipe.ingredients]
+    assert names == ["鶏もも肉", "卵(60g 程度)", "塩こしょう", "酒", "しょうゆ", "砂糖", "オレンジマーマレード", "みりん"]
+    by_name = {i.name: i for i in recipe.ingredients}
+    assert by_name["塩こしょう"].quantity is None
+    assert by_name["卵(60g 程度)"].quantity.value == 2
+    assert by_name["酒"].groups == ("A",) and by_name["しょうゆ"].groups == ("A",)
+    assert set(by_name["砂糖"].groups) == {"☆", "調味料"}
+    assert by_name["オレンジマーマレード"].groups == ("★",)  # blank line ended the ☆ group; its own mark
+    assert by_name["みりん"].groups == ("A",)
+    assert [s.n for s in recipe.steps] == [1, 2, 3]
+    assert recipe.steps[2].text == "☆を加える"
+    assert by_name["鶏もも肉"].line == 6
+
+
+def test_unnumbered_steps_and_blank_line_blocks():
+    text = "汁\n[steps]\n湯を沸かす\n\n味噌を溶く\nよく混ぜる\n"
+    recipe = parse_recipe_text(text, "x.txt")
+    assert [(s.n, s.text) for s in recipe.steps] == [(1, "湯を沸かす"), (2, "味噌を溶く\nよく混ぜる")]
+    lines = parse_recipe_text("汁\n[steps]\n湯を沸かす\n味噌を溶く\n", "y.txt")
+    assert [s.text for s in lines.steps] == ["湯を沸かす", "味噌を溶く"]
+
+
+@pytest.mark.parametrize("encoding", ["utf-8", "utf-8-sig", "cp932", "euc_jp"])
+def test_japanese_encodings_are_read(tmp_path, encoding):
+    path = tmp_path / f"pancake-{encoding}.txt"
+    text = PANCAKE if encoding != "euc_jp" else PANCAKE.replace("①", "1.").replace("②", "2.")  # EUC-JP has no ①
+    path.write_bytes(text.encode(encoding))
+    recipe = read_recipe(path)
+    assert recipe.name == "ホットケーキ"
+    assert recipe.ingredients[0].name == "ホットケーキミックス"
+    assert recipe.steps[1].text.startswith("熱したホットプレート")
+
+
+def test_json_ld_with_howto_sections_and_graph(tmp_path):
+    document = {"@context": "https://schema.org", "@graph": [
+        {"@type": "WebPage", "name": "page"},
+        {"@type": ["Recipe"], "name": "ホットケーキ", "description": "基本",
+         "recipeIngredient": ["ホットケーキミックス 100g", "水 100cc", "★砂糖 大さじ1"],
+         "recipeInstructions": [
+             {"@type": "HowToSection", "name": "生地", "itemListElement": [
+                 {"@type": "HowToStep", "text": "HMと水をボールに入れ、泡立て器でよくかき混ぜる"}]},
+             {"@type": "HowToStep", "text": "熱したホットプレートに生地を流します"},
+             "3分焼きます"]}]}
+    path = tmp_path / "pancake.json"
+    path.write_text(json.dumps(document, ensure_ascii=False), encoding="utf-8")
+    recipe = read_recipe(path)
+    assert recipe.name == "ホットケーキ"
+    assert [i.name for i in recipe.ingredients] == ["ホットケーキミックス", "水", "砂糖"]
+    assert recipe.ingredients[2].groups == ("★",)
+    assert [s.text for s in recipe.steps] == ["HMと水をボールに入れ、泡立て器でよくかき混ぜる",
+                                              "熱したホットプレートに生地を流します", "3分焼きます"]
+
+
+def test_html_page_with_ld_json(tmp_path):
+    page = """<!doctype html><html><head><title>x</title>
+<script type="application/ld+json">{"@type": "BreadcrumbList"}</script>
+<script type="application/ld+json">
+{"@context": "https://schema.org", "@type": "Recipe", "name": "味噌汁",
+ "recipeIngredient": ["味噌 大さじ2", "水 400ml"],
+ "recipeInstructions": "鍋に水を入れて沸かす。<br>味噌を溶く。"}
+</script></head><body>ignored</body></html>"""
+    path = tmp_path / "miso.html"
+    path.write_text(page, encoding="utf-8")
+    recipe = read_recipe(path)
+    assert recipe.name == "味噌汁"
+    assert recipe.ingredients[1].quantity.unit == "ml"
+    assert [s.text for s in recipe.steps] == ["鍋に水を入れて沸かす。", "味噌を溶く。"]
+
+
+BAD_INPUTS = {
+    "empty": (b"", "E101"),
+    "only-whitespace": (b"  \n\n", "E101"),
+    "no-steps": ("ホットケーキ\n[ingredients]\n水 100cc\n".encode(), "E105"),
+    "binary": (bytes(range(256)) * 4, "E102"),
+    "utf16": (PANCAKE.encode("utf-16"), "E102"),
+    "unknown-encoding": ("café crème brûlée\n[steps]\nmélanger à la cuillère\n".encode("latin-1") + b"\xff\xfe\x80",
+                         "E104"),
+    "empty-steps": ("汁\n[steps]\n\n".encode(), "E106"),
+    "bad-json-ld": (b'{"@type": "Recipe", "name": ', "E107"),
+    "json-without-recipe": (b'{"@type": "Person", "name": "x"}', "E107"),
+}
+
+
+@pytest.mark.parametrize("name", sorted(BAD_INPUTS))
+def test_bad_input_is_a_coded_error_naming_the_file(tmp_path, name):
+    data, code = BAD_INPUTS[name]
+    path = tmp_path / f"{name}.txt"
+    path.write_bytes(data)
+    with pytest.raises(RecipeError) as raised:
+        read_recipe(path)
+    assert raised.value.code == code
+    assert str(path) in str(raised.value)
+    assert str(raised.value).startswith(f"[{code}]")
+
+
+def test_a_50_megabyte_file_is_refused_without_reading_it_whole(tmp_path):
+    path = tmp_path / "huge.txt"
+    with path.open("wb") as handle:
+        handle.write(PANCAKE.encode())
+        handle.seek(50 * 1024 * 1024)
+        handle.write(b"\n")
+    with pytest.raises(RecipeError) as raised:
+        read_recipe(path)
+    assert raised.value.code == "E103" and "52.4 MB" in str(raised.value)
+
+
+def test_missing_file():
+    with pytest.raises(RecipeError) as raised:
+        read_recipe("/nonexistent/recipe.txt")
+    assert raised.value.code == "E108"
+
+
+def test_duplicate_section_names_its_line():
+    with pytest.raises(RecipeError) as raised:
+        parse_recipe_text("x\n[steps]\n1. 焼く\n[steps]\n2. 返す\n", "dup.txt")
+    assert raised.value.line == 4 and raised.value.code == "E105"

@@ -1,0 +1,177 @@
+"""The motion code database: loading, validation errors naming file and line, coverage, longest match."""
+
+from __future__ import annotations
+
+import shutil
+
+import pytest
+
+from kitchen_planner.errors import VocabularyError
+from kitchen_planner.morphology import tokenize
+from kitchen_planner.types import CodeType
+from kitchen_planner.vocab import OPERATIONS, default_vocab_dir, load_vocabulary
+
+# The forms spec/motion-codes.md section 3 lists for each operation id (the contract's own table).
+LISTED_FORMS = {
+    "add": ["入れる", "加える", "投入する", "足す", "戻し入れる"],
+    "pour": ["流す", "流し入れる", "注ぐ", "回しかける", "回し入れる", "かける"],
+    "sprinkle": ["振る", "振りかける", "まぶす", "散らす", "塗す"],
+    "mix": ["混ぜる", "かき混ぜる", "混ぜ合わせる", "和える", "溶く", "溶きほぐす", "絡める", "合わせる", "ほぐす", "転がす"],
+    "whisk": ["泡立てる", "ホイップする"],
+    "stir_fry": ["炒める", "炒め合わせる"],
+    "bake": ["焼く", "焼き色をつける", "焼き目をつける", "焼き上げる", "蒸し焼きにする", "揚げ焼きにする"],
+    "flip": ["返す", "ひっくり返す", "裏返す"],
+    "transfer": ["移す", "盛る", "盛り付ける", "取り出す", "乗せる", "載せる", "並べる", "重ねる", "寄せる", "広げる", "戻す"],
+    "boil": ["沸騰させる", "沸かす", "煮立てる", "煮立たせる"],
+    "simmer": ["煮る", "煮込む", "煮詰める", "煮からめる", "炊く"],
+    "parboil": ["茹でる", "湯がく", "下茹でする"],
+    "heat": ["熱する", "温める", "加熱する", "予熱する", "火にかける", "火を通す", "火を弱める", "火を強める"],
+    "heat_off": ["火を止める", "火から下ろす"],
+    "microwave": ["レンジでチンする", "レンジで加熱する"],
+    "steam": ["蒸す"],
+    "deep_fry": ["揚げる"],
+    "rest": ["寝かせる", "休ませる", "冷ます", "冷やす", "粗熱を取る", "蒸らす", "なじませる"],
+    "marinate": ["漬け込む", "浸す", "さらす", "くぐらせる"],
+    "cover": ["蓋をする", "ラップをする", "蓋を取る", "重しをする"],
+    "drain": ["水気を切る", "湯を切る", "油を切る", "絞る", "水を切る", "漉す"],
+    "skim": ["アクを取る", "灰汁を取る"],
+    "cut": ["切る", "刻む", "みじん切りにする", "千切りにする", "薄切りにする", "輪切りにする", "ざく切りにする", "カットする",
+            "ちぎる", "割く", "小房に分ける", "包丁を入れる"],
+    "trim": ["取り除く", "除く", "外す"],
+    "wipe": ["拭く", "拭き取る"],
+    "spread": ["塗る", "塗り広げる"],
+    "shape": ["丸める", "形を整える", "成形する", "まとめる", "のばす"],
+    "peel": ["剥く", "皮を剥く"],
+    "grate": ["すりおろす", "おろす"],
+    "crush": ["潰す", "砕く"],
+    "knead": ["揉む", "揉み込む", "こねる", "練る"],
+    "wash": ["洗う", "研ぐ"],
+    "crack": ["割る", "割り入れる"],
+    "wrap": ["包む", "巻く", "挟む"],
+    "season": ["味を調える", "味付けする", "調味する", "下味をつける"],
+    "dissolve": ["溶かす"],
+    "serve": ["添える", "飾る", "トッピングする"],
+}
+
+
+@pytest.fixture(scope="module")
+def vocabulary():
+    return load_vocabulary()
+
+
+def test_every_type_has_a_table_with_stable_ids(vocabulary):
+    for code_type in CodeType:
+        rows = vocabulary.entries(code_type)
+        assert rows, code_type
+        assert len({r.id for r in rows}) == len(rows)
+
+
+def test_every_operation_id_has_its_listed_forms(vocabulary):
+    assert set(LISTED_FORMS) == set(OPERATIONS)
+    for operation, forms in LISTED_FORMS.items():
+        for form in forms:
+            operations = {e.attribute("operation") for e in vocabulary.lookup_word(form) if e.type == CodeType.V}
+            assert operation in operations, f"{form} should be {operation}, found {operations or 'nothing'}"
+
+
+def test_v_rows_carry_operation_and_dependencies(vocabulary):
+    for entry in vocabulary.entries(CodeType.V):
+        assert entry.attribute("operation") in OPERATIONS
+        assert entry.attribute("depends"), entry.source
+
+
+def test_e_and_t_rows_carry_table_2_attributes(vocabulary):
+    hot_plate = vocabulary.lookup_word("ホットプレート")[0]
+    assert hot_plate.type == CodeType.E and hot_plate.attribute("heat") == "yes"
+    assert hot_plate.attribute("model").startswith("package://kitchen_planner/")
+    assert len(hot_plate.attribute("base_position").split(",")) == 4
+    whisk = vocabulary.lookup_word("泡立て器")[0]
+    assert whisk.type == CodeType.T and whisk.attribute("grab") == "yes"
+
+
+@pytest.mark.parametrize("text, word, code_type", [
+    ("熱したホットプレートに流す", "ホットプレート", CodeType.E),
+    ("お玉ですくう", "お玉", CodeType.T),
+    ("泡立て器で混ぜる", "泡立て器", CodeType.T),
+    ("火を止める", "火を止める", CodeType.V),
+])
+def test_multi_word_entries_match_across_tokens_by_longest_match(vocabulary, text, word, code_type):
+    morphemes = tokenize(text)
+    keys = [m.key for m in morphemes]
+    surfaces = [m.surface for m in morphemes]
+    found = []
+    index = 0
+    while index < len(morphemes):
+        length, entries = vocabulary.match_at(keys, surfaces, index)
+        if length:
+            found.extend((e.word, e.type, length) for e in entries)
+            index += length
+        else:
+            index += 1
+    assert any(w == word and t == code_type and n > 1 for w, t, n in found), found
+
+
+@pytest.mark.parametrize("variant, headword", [("たまねぎ", "玉ねぎ"), ("タマネギ", "玉ねぎ"), ("玉葱", "玉ねぎ"),
+                                              ("ボール", "ボウル"), ("かき混ぜる", "かき混ぜる")])
+def test_script_variants_meet(vocabulary, variant, headword):
+    assert headword in {e.word for e in vocabulary.lookup_word(variant)}
+
+
+def _copy_vocab(tmp_path):
+    target = tmp_path / "vocab"
+    shutil.copytree(default_vocab_dir(), target)
+    return target
+
+
+def _append(path, line):
+    with path.open("a", encoding="utf-8") as handle:
+        handle.write(line + "\n")
+
+
+def test_duplicate_id_names_file_and_line(tmp_path):
+    directory = _copy_vocab(tmp_path)
+    table = directory / "T.tsv"
+    line_count = len(table.read_text(encoding="utf-8").splitlines())
+    _append(table, "0\t新しい道具\t-\t-\t-\tno\tyes")
+    with pytest.raises(VocabularyError) as raised:
+        load_vocabulary(directory)
+    assert raised.value.code == "E203"
+    assert str(table) in str(raised.value) and raised.value.line == line_count + 1
+
+
+def test_unknown_table_is_refused(tmp_path):
+    directory = _copy_vocab(tmp_path)
+    (directory / "X.tsv").write_text("id\tword\tvariants\n0\tなにか\t-\n", encoding="utf-8")
+    with pytest.raises(VocabularyError) as raised:
+        load_vocabulary(directory)
+    assert raised.value.code == "E205" and "X.tsv" in str(raised.value)
+
+
+def test_v_row_without_operation_id(tmp_path):
+    directory = _copy_vocab(tmp_path)
+    table = directory / "V.tsv"
+    _append(table, "9999\tこがす\t-\t\tA,F\t\t")
+    with pytest.raises(VocabularyError) as raised:
+        load_vocabulary(directory)
+    assert raised.value.code == "E206" and str(table) in str(raised.value) and raised.value.line
+
+
+def test_wrong_column_count_and_bad_id(tmp_path):
+    directory = _copy_vocab(tmp_path)
+    _append(directory / "C.tsv", "x\tごく弱火\t-\tlow")
+    with pytest.raises(VocabularyError) as raised:
+        load_vocabulary(directory)
+    assert raised.value.code == "E204"
+
+
+def test_a_word_of_two_types_is_refused(tmp_path):
+    directory = _copy_vocab(tmp_path)
+    _append(directory / "U.tsv", "999\t泡立て器\t-\t-\t-\tno\tyes")
+    with pytest.raises(VocabularyError) as raised:
+        load_vocabulary(directory)
+    assert raised.value.code == "E209" and "泡立て器" in str(raised.value)
+
+
+def test_vocabulary_is_immutable(vocabulary):
+    with pytest.raises(AttributeError):
+        vocabulary.directory = "elsewhere"  # frozen dataclass

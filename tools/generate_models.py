@@ -1,0 +1,435 @@
+"""Write the SDFormat models in models/sdf/ from the dimensions below.
+
+The committed ``models/sdf/*.sdf`` files are the output of this script; edit the
+dimensions here and run ``python3 tools/generate_models.py`` to rewrite them (the
+result is deterministic, so an unchanged run leaves ``git diff`` empty).
+
+Conventions shared by every model (the motion library relies on them):
+
+* Lengths in metres, angles in radians.  Each object model has one link, ``body``,
+  whose frame is the model frame: origin on the table-top contact point (bottom
+  centre), z up.  Layouts weld ``<model>::body`` to the world.
+* Collision geometry is boxes, spheres and capsules only (SceneGraph's signed
+  distance supports every pair of them; capsules keep the optimiser smooth).
+  Containers are a bottom plate and a ring of wall boxes, so a tool can go inside
+  the rim.  Visual geometry repeats the collision shapes (with a colour per model).
+* Named frames: ``grasp`` (where the gripper's ``tcp`` goes to hold the object;
+  its z axis is the approach direction, i.e. points down for a top grasp, and its
+  y axis is the direction in which the fingers close), ``centre`` (bottom centre
+  inside a container / centre of a cooking surface), ``rim`` (centre of the rim
+  plane), ``spout`` (the pouring lip, on the rim, its x axis pointing outwards),
+  ``handle`` (on a handle's axis, x along the handle pointing away from the
+  object) and ``tip`` (a tool's working end, x along the tool pointing outwards).
+"""
+
+from __future__ import annotations
+
+import math
+import pathlib
+from dataclasses import dataclass, field
+
+MODELS_DIR = pathlib.Path(__file__).resolve().parents[1] / "models" / "sdf"
+
+# Joint speed and acceleration defaults (rad/s, rad/s^2): conservative, the real
+# controller's limits are not published (spec/robot.md).
+VELOCITY_LIMIT = 1.0
+ACCELERATION_LIMIT = 2.0
+
+PI = math.pi
+
+# Objects' collision geometry starts this far above their model frame's z = 0 (m), so that an
+# object standing on the table (or a tool the gripper has just picked up) does not touch it.
+CLEARANCE = 0.001
+
+
+def fmt(value: float) -> str:
+    text = f"{value:.6f}".rstrip("0").rstrip(".")
+    return "0" if text in ("-0", "") else text
+
+
+def pose_text(x=0.0, y=0.0, z=0.0, roll=0.0, pitch=0.0, yaw=0.0) -> str:
+    """SDFormat pose text; angles are given in rad and written in degrees (``degrees="true"``)."""
+    return " ".join([fmt(v) for v in (x, y, z)] + [fmt(math.degrees(v)) for v in (roll, pitch, yaw)])
+
+
+POSE = '<pose degrees="true"'  # every pose element: x y z (m) roll pitch yaw (deg)
+
+
+@dataclass
+class Shape:
+    kind: str  # box, sphere, capsule, cylinder (visual only)
+    dims: tuple[float, ...]
+    pose: tuple[float, ...] = (0, 0, 0, 0, 0, 0)
+    collide: bool = True
+
+    def geometry_xml(self) -> str:
+        if self.kind == "box":
+            return f"<box><size>{' '.join(fmt(v) for v in self.dims)}</size></box>"
+        if self.kind == "sphere":
+            return f"<sphere><radius>{fmt(self.dims[0])}</radius></sphere>"
+        if self.kind == "capsule":
+            return (f"<capsule><radius>{fmt(self.dims[0])}</radius>"
+                    f"<length>{fmt(self.dims[1])}</length></capsule>")
+        if self.kind == "cylinder":
+            return (f"<cylinder><radius>{fmt(self.dims[0])}</radius>"
+                    f"<length>{fmt(self.dims[1])}</length></cylinder>")
+        raise ValueError(self.kind)
+
+
+def capsule_between(p0, p1, radius, collide=True) -> Shape:
+    """A capsule whose segment (end-cap centres) runs from p0 to p1 (m)."""
+    dx, dy, dz = (b - a for a, b in zip(p0, p1))
+    length = math.sqrt(dx * dx + dy * dy + dz * dz)
+    centre = tuple((a + b) / 2 for a, b in zip(p0, p1))
+    # Rotate +z onto the segment: pitch about y, then yaw about z (extrinsic roll-pitch-yaw).
+    pitch = math.atan2(math.hypot(dx, dy), dz)
+    yaw = math.atan2(dy, dx) if math.hypot(dx, dy) > 1e-12 else 0.0
+    return Shape("capsule", (radius, length), (*centre, 0.0, pitch, yaw), collide)
+
+
+@dataclass
+class Link:
+    name: str
+    shapes: list[Shape]
+    colour: tuple[float, float, float, float]
+    mass: float = 0.2
+    pose: tuple[float, ...] | None = None  # relative to the model frame
+    pose_relative_to: str | None = None
+
+    def xml(self, indent="    ") -> str:
+        i2 = indent + "  "
+        lines = [f'{indent}<link name="{self.name}">']
+        if self.pose is not None:
+            rel = f' relative_to="{self.pose_relative_to}"' if self.pose_relative_to else ""
+            lines.append(f"{i2}{POSE}{rel}>{pose_text(*self.pose)}</pose>")
+        inertia = max(self.mass * 0.003, 1e-5)
+        lines += [f"{i2}<inertial>",
+                  f"{i2}  <mass>{fmt(self.mass)}</mass>",
+                  f"{i2}  <inertia><ixx>{fmt(inertia)}</ixx><iyy>{fmt(inertia)}</iyy>"
+                  f"<izz>{fmt(inertia)}</izz><ixy>0</ixy><ixz>0</ixz><iyz>0</iyz></inertia>",
+                  f"{i2}</inertial>"]
+        r, g, b, a = self.colour
+        colour = f"{fmt(r)} {fmt(g)} {fmt(b)} {fmt(a)}"
+        for n, shape in enumerate(self.shapes):
+            lines += [f'{i2}<visual name="visual_{n}">',
+                      f"{i2}  {POSE}>{pose_text(*shape.pose)}</pose>",
+                      f"{i2}  <geometry>{shape.geometry_xml()}</geometry>",
+                      f"{i2}  <material><diffuse>{colour}</diffuse></material>",
+                      f"{i2}</visual>"]
+        for n, shape in enumerate(s for s in self.shapes if s.collide):
+            lines += [f'{i2}<collision name="collision_{n}">',
+                      f"{i2}  {POSE}>{pose_text(*shape.pose)}</pose>",
+                      f"{i2}  <geometry>{shape.geometry_xml()}</geometry>",
+                      f"{i2}</collision>"]
+        lines.append(f"{indent}</link>")
+        return "\n".join(lines)
+
+
+@dataclass
+class Model:
+    name: str
+    description: str
+    links: list[Link]
+    joints: list[str] = field(default_factory=list)
+    frames: dict[str, tuple[str, tuple[float, ...]]] = field(default_factory=dict)
+
+    def xml(self) -> str:
+        lines = ['<?xml version="1.0"?>',
+                 f"<!-- Generated by tools/generate_models.py: edit the dimensions there. -->",
+                 f"<!-- {self.description} -->",
+                 '<sdf version="1.9" xmlns:drake="http://drake.mit.edu">',
+                 f'  <model name="{self.name}">']
+        lines += [link.xml() for link in self.links]
+        lines += self.joints
+        for frame_name, (attached_to, pose) in self.frames.items():
+            lines += [f'    <frame name="{frame_name}" attached_to="{attached_to}">',
+                      f'      {POSE} relative_to="{attached_to}">{pose_text(*pose)}</pose>',
+                      "    </frame>"]
+        lines += ["  </model>", "</sdf>", ""]
+        return "\n".join(lines)
+
+
+# --------------------------------------------------------------------------
+# Containers: a bottom and a ring of wall boxes
+
+
+def container_shapes(outer_radius, height, wall=0.006, bottom=0.006, segments=10,
+                     bottom_radius=None) -> list[Shape]:
+    """Bottom plate plus ``segments`` vertical wall boxes on a circle (m)."""
+    shapes = []
+    bottom_radius = bottom_radius if bottom_radius is not None else outer_radius
+    side = 2 * bottom_radius * math.cos(PI / 8)  # two crossed squares ~ an octagon
+    for angle in (0.0, PI / 4):
+        shapes.append(Shape("box", (side * 0.77, side * 0.77, bottom),
+                            (0, 0, CLEARANCE + bottom / 2, 0, 0, angle)))
+    mid_radius = outer_radius - wall / 2
+    width = 2 * outer_radius * math.tan(PI / segments)
+    for k in range(segments):
+        angle = 2 * PI * k / segments
+        shapes.append(Shape("box", (wall, width, height - bottom - CLEARANCE),
+                            (mid_radius * math.cos(angle), mid_radius * math.sin(angle),
+                             CLEARANCE + bottom + (height - bottom - CLEARANCE) / 2, 0, 0, angle)))
+    return shapes
+
+
+def rim_grasp_pose(radius, height, wall, depth=0.02):
+    """Top grasp on the rim at the container's -x side; fingers close radially (along x)."""
+    # tcp z down (-z), tcp y along +x (radial), tcp x = y cross z = (0, 1, 0): yaw 90 deg then roll 180.
+    return (-(radius - wall / 2), 0.0, height - depth, PI, 0.0, PI / 2)
+
+
+STEEL = (0.72, 0.74, 0.78, 1.0)
+DARK = (0.15, 0.15, 0.17, 1.0)
+
+
+def mixing_bowl() -> Model:
+    radius, height, wall = 0.085, 0.075, 0.006
+    return Model(
+        "mixing_bowl", "Mixing bowl (U ボウル): 0.17 m wide, 0.075 m deep.",
+        [Link("body", container_shapes(radius, height, wall, segments=12, bottom_radius=0.06),
+              (0.20, 0.55, 0.95, 1.0), mass=0.3)],
+        frames={"centre": ("body", (0, 0, 0.006, 0, 0, 0)),
+                "rim": ("body", (0, 0, height, 0, 0, 0)),
+                "spout": ("body", (radius, 0, height, 0, 0, 0)),
+                "grasp": ("body", rim_grasp_pose(radius, height, wall))})
+
+
+def small_bowl() -> Model:
+    radius, height, wall = 0.04, 0.045, 0.005
+    return Model(
+        "small_bowl", "Small ingredient bowl (U 小鉢): 0.08 m wide, 0.045 m deep.",
+        [Link("body", container_shapes(radius, height, wall, segments=8, bottom=0.005),
+              (0.95, 0.85, 0.10, 1.0), mass=0.1)],
+        frames={"centre": ("body", (0, 0, 0.005, 0, 0, 0)),
+                "rim": ("body", (0, 0, height, 0, 0, 0)),
+                "spout": ("body", (radius, 0, height, 0, 0, 0)),
+                "grasp": ("body", rim_grasp_pose(radius, height, wall, depth=0.015))})
+
+
+def plate() -> Model:
+    radius, thickness, lip = 0.09, 0.008, 0.016
+    shapes = []
+    for angle in (0.0, PI / 4):
+        side = 2 * radius * 0.72
+        shapes.append(Shape("box", (side, side, thickness), (0, 0, CLEARANCE + thickness / 2, 0, 0, angle)))
+    segments, wall = 12, 0.006
+    width = 2 * radius * math.tan(PI / segments)
+    for k in range(segments):
+        angle = 2 * PI * k / segments
+        shapes.append(Shape("box", (wall, width, lip - CLEARANCE),
+                            ((radius - wall / 2) * math.cos(angle), (radius - wall / 2) * math.sin(angle),
+                             CLEARANCE + (lip - CLEARANCE) / 2, 0, 0, angle)))
+    return Model(
+        "plate", "Serving plate (U 皿): 0.18 m wide, flat with a 0.016 m lip.",
+        [Link("body", shapes, (0.95, 0.95, 0.92, 1.0), mass=0.3)],
+        frames={"centre": ("body", (0, 0, thickness, 0, 0, 0)),
+                "rim": ("body", (0, 0, lip, 0, 0, 0)),
+                "grasp": ("body", rim_grasp_pose(radius, lip + 0.01, wall, depth=0.01))})
+
+
+def hot_plate() -> Model:
+    length, width, height = 0.26, 0.22, 0.035
+    lip = 0.012
+    shapes = [Shape("box", (length, width, height), (0, 0, height / 2, 0, 0, 0))]
+    # A low lip round the griddle (so that a poured batter has a rim to aim at).
+    for sign in (-1, 1):
+        shapes.append(Shape("box", (length, 0.008, lip), (0, sign * (width / 2 - 0.004), height + lip / 2, 0, 0, 0)))
+        shapes.append(Shape("box", (0.008, width, lip), (sign * (length / 2 - 0.004), 0, height + lip / 2, 0, 0, 0)))
+    return Model(
+        "hot_plate", "Electric hot plate / griddle (E ホットプレート): 0.26 x 0.22 m, surface 0.035 m high.",
+        [Link("body", shapes, (0.55, 0.10, 0.08, 1.0), mass=2.0)],
+        frames={"centre": ("body", (0, 0, height, 0, 0, 0)),
+                "rim": ("body", (0, 0, height + lip, 0, 0, 0)),
+                "knob": ("body", (-length / 2, width / 2 - 0.03, height / 2, 0, 0, PI))})
+
+
+def pan_like(name, description, radius, height, handle_length, colour, handle_height=None,
+             handle_radius=0.011, segments=12) -> Model:
+    """A round container with one straight handle along its +x axis."""
+    wall = 0.005
+    shapes = container_shapes(radius, height, wall, segments=segments, bottom_radius=radius * 0.85)
+    handle_height = handle_height if handle_height is not None else height - 0.012
+    handle_start = (radius, 0.0, handle_height)
+    handle_end = (radius + handle_length, 0.0, handle_height)
+    shapes.append(capsule_between(handle_start, handle_end, handle_radius))
+    grasp_x = radius + handle_length * 0.65
+    return Model(
+        name, description, [Link("body", shapes, colour, mass=0.8)],
+        frames={"centre": ("body", (0, 0, 0.005, 0, 0, 0)),
+                "rim": ("body", (0, 0, height, 0, 0, 0)),
+                "spout": ("body", (-radius, 0, height, 0, 0, PI)),
+                "handle": ("body", (grasp_x, 0, handle_height, 0, 0, 0)),
+                # Top grasp across the handle: tcp z down, fingers close along the body's y.
+                "grasp": ("body", (grasp_x, 0, handle_height, PI, 0, 0))})
+
+
+def frying_pan() -> Model:
+    return pan_like("frying_pan", "Frying pan (E フライパン): 0.20 m wide, 0.04 m deep, 0.12 m handle.",
+                    0.10, 0.04, 0.12, DARK)
+
+
+def pot() -> Model:
+    return pan_like("pot", "One-handled pot (E 鍋): 0.16 m wide, 0.10 m deep, 0.11 m handle.",
+                    0.08, 0.10, 0.11, (0.62, 0.64, 0.70, 1.0))
+
+
+def tool(name, description, handle_length, head_shapes, tip_x, colour, axis_height,
+         handle_radius=0.009) -> Model:
+    """A hand tool lying on the table along its +x axis: handle from x=-handle_length to 0."""
+    handle = capsule_between((-handle_length + handle_radius, 0, axis_height),
+                             (-handle_radius, 0, axis_height), handle_radius)
+    grasp_x = -handle_length * 0.55
+    return Model(
+        name, description, [Link("body", [handle, *head_shapes], colour, mass=0.08)],
+        frames={"handle": ("body", (grasp_x, 0, axis_height, 0, 0, PI)),
+                # Top grasp across the handle: tcp z down, fingers close along the tool's y.
+                "grasp": ("body", (grasp_x, 0, axis_height, PI, 0, 0)),
+                "tip": ("body", (tip_x, 0, axis_height, 0, 0, 0))})
+
+
+def whisk() -> Model:
+    axis = 0.028
+    head = [capsule_between((0.0, 0, axis), (0.06, 0, axis), 0.012),
+            capsule_between((0.07, 0, axis), (0.11, 0, axis), 0.027)]
+    return tool("whisk", "Balloon whisk (T 泡立て器) lying on the table, 0.27 m long.",
+                0.12, head, 0.135, (0.85, 0.85, 0.88, 1.0), axis)
+
+
+def ladle() -> Model:
+    axis = 0.037
+    head = [capsule_between((0.0, 0, axis), (0.08, 0, axis), 0.007),
+            Shape("sphere", (0.035,), (0.115, 0, axis, 0, 0, 0))]
+    return tool("ladle", "Ladle (T お玉) lying on the table, 0.27 m long; its cup opens upwards (+z).",
+                0.12, head, 0.115, (0.95, 0.45, 0.10, 1.0), axis)
+
+
+def turner() -> Model:
+    axis = 0.02
+    blade_z = 0.004
+    head = [capsule_between((0.0, 0, axis), (0.03, 0, blade_z + 0.004), 0.006),
+            Shape("box", (0.08, 0.07, 0.004), (0.07, 0, blade_z, 0, 0, 0))]
+    return tool("turner", "Turner / spatula (T フライ返し) lying on the table, blade flat, 0.23 m long.",
+                0.12, head, 0.07, (0.10, 0.10, 0.12, 1.0), axis)
+
+
+def table() -> Model:
+    size, thickness = 1.0, 0.04
+    return Model(
+        "table", "Table top, 1.0 x 1.0 m; its surface is the model's z = 0 (the robot stands at its centre).",
+        [Link("body", [Shape("box", (size, size, thickness), (0, 0, -thickness / 2, 0, 0, 0))],
+              (0.80, 0.68, 0.50, 1.0), mass=10.0)],
+        frames={"centre": ("body", (0, 0, 0, 0, 0, 0))})
+
+
+# --------------------------------------------------------------------------
+# The robot: DENSO VP-6242, kinematics from spec/robot.md
+
+
+ROBOT_JOINTS = [
+    # name, parent, child, origin xyz (m), axis, lower, upper (rad)
+    ("joint1", "base_link", "link1", (0, 0, 0.155), (0, 0, 1), -2.7925, 2.7925),
+    ("joint2", "link1", "link2", (0, 0, 0.125), (0, -1, 0), -2.0944, 2.0944),
+    ("joint3", "link2", "link3", (0, 0, 0.210), (0, -1, 0), -2.7925, 2.7925),
+    ("joint4", "link3", "link4", (-0.075, 0, 0), (0, 0, 1), -2.7925, 2.7925),
+    ("joint5", "link4", "link5", (0, 0, 0.210), (0, -1, 0), -2.0944, 2.0944),
+    ("joint6", "link5", "link6", (0, 0, 0.070), (0, 0, 1), -6.2832, 6.2832),
+]
+
+ROBOT_WHITE = (0.93, 0.93, 0.90, 1.0)
+
+
+def vp6242() -> Model:
+    link_shapes = {
+        "base_link": [Shape("capsule", (0.07, 0.01), (0, 0, 0.08, 0, 0, 0))],
+        "link1": [capsule_between((0, 0, 0.0), (0, 0, 0.09), 0.055),
+                  capsule_between((0, -0.03, 0.125), (0, 0.03, 0.125), 0.05)],
+        "link2": [capsule_between((0, 0, 0.03), (0, 0, 0.18), 0.04)],
+        "link3": [capsule_between((0, 0, 0), (-0.075, 0, 0), 0.045)],
+        "link4": [capsule_between((0, 0, 0.05), (0, 0, 0.15), 0.04)],
+        "link5": [capsule_between((0, -0.025, 0), (0, 0.025, 0), 0.035)],
+        "link6": [capsule_between((0, 0, -0.015), (0, 0, -0.005), 0.03)],
+    }
+    masses = {"base_link": 4.0, "link1": 2.0, "link2": 1.5, "link3": 1.0, "link4": 0.8,
+              "link5": 0.4, "link6": 0.1}
+    links = []
+    # Each link's frame is its parent joint's frame; poses chain through relative_to.
+    links.append(Link("base_link", link_shapes["base_link"], (0.35, 0.35, 0.38, 1.0), masses["base_link"]))
+    for name, parent, child, xyz, axis, lower, upper in ROBOT_JOINTS:
+        links.append(Link(child, link_shapes[child], ROBOT_WHITE, masses[child], pose=(*xyz, 0, 0, 0),
+                          pose_relative_to=parent))
+    joints = []
+    for name, parent, child, xyz, axis, lower, upper in ROBOT_JOINTS:
+        joints.append("\n".join([
+            f'    <joint name="{name}" type="revolute">',
+            f"      <parent>{parent}</parent>",
+            f"      <child>{child}</child>",
+            "      <axis>",
+            f"        <xyz>{' '.join(fmt(v) for v in axis)}</xyz>",
+            "        <limit>",
+            f"          <lower>{fmt(lower)}</lower>",
+            f"          <upper>{fmt(upper)}</upper>",
+            "          <effort>100</effort>",
+            f"          <velocity>{fmt(VELOCITY_LIMIT)}</velocity>",
+            f"          <drake:acceleration>{fmt(ACCELERATION_LIMIT)}</drake:acceleration>",
+            "        </limit>",
+            "      </axis>",
+            "    </joint>"]))
+    return Model(
+        "vp6242",
+        "DENSO VP-6242 (kinematics of EASY-SPARC/VP6242_ROS as in spec/robot.md). "
+        f"Velocity {VELOCITY_LIMIT} rad/s and acceleration {ACCELERATION_LIMIT} rad/s^2 are conservative "
+        "placeholders. Links are enclosed by capsules.",
+        links, joints,
+        frames={"flange": ("link6", (0, 0, 0, 0, 0, 0))})
+
+
+def gripper() -> Model:
+    tcp_z = 0.10
+    finger_gap = 0.05  # between the fingers' inner faces (m), the fingers are modelled fixed open
+    finger_radius = 0.008
+    y = finger_gap / 2 + finger_radius
+    shapes = [capsule_between((0, -0.03, 0.022), (0, 0.03, 0.022), 0.022)]
+    for sign in (-1, 1):
+        shapes.append(capsule_between((0, sign * y, 0.05), (0, sign * y, tcp_z - 0.005), finger_radius))
+    return Model(
+        "gripper",
+        "Two-finger gripper welded to the flange (link6). Fingers are fixed open (0.05 m between them): "
+        "the job file only commands open/close. Frame tcp is between the fingertips, z along the fingers, "
+        "y the closing direction.",
+        [Link("body", shapes, (0.30, 0.30, 0.32, 1.0), mass=0.3)],
+        frames={"tcp": ("body", (0, 0, tcp_z, 0, 0, 0))})
+
+
+MODELS = [vp6242, gripper, table, hot_plate, frying_pan, pot, mixing_bowl, small_bowl, plate,
+          whisk, ladle, turner]
+
+
+PACKAGE_XML = """<?xml version="1.0"?>
+<package format="2">
+  <name>kitchen_planner</name>
+  <version>0.1.0</version>
+  <description>SDFormat models and kitchen layouts (model directives) for kitchen_planner.</description>
+  <maintainer email="kitchen-planner@example.invalid">kitchen_planner</maintainer>
+  <license>BSD-3-Clause</license>
+</package>
+"""
+
+
+def write_models(out_dir: pathlib.Path = MODELS_DIR) -> list[pathlib.Path]:
+    """Write package.xml and every model into ``out_dir``; returns the files written."""
+    out_dir = pathlib.Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    written = [out_dir / "package.xml"]
+    written[0].write_text(PACKAGE_XML, encoding="utf-8")
+    for make in MODELS:
+        model = make()
+        path = out_dir / f"{model.name}.sdf"
+        path.write_text(model.xml(), encoding="utf-8")
+        written.append(path)
+    return written
+
+
+if __name__ == "__main__":
+    import sys
+
+    write_models(pathlib.Path(sys.argv[1]) if len(sys.argv) > 1 else MODELS_DIR)
