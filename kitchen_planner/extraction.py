@@ -354,7 +354,8 @@ class Extractor:
                 matches.extend(CodeMatch(code, index, index + 1, span.via) for code in span.codes)
                 index += 1
                 continue
-            length, item = self._match(morphemes, keys, surfaces, index)
+            previous_item = items[-1] if items else None
+            length, item = self._match(morphemes, keys, surfaces, index, previous_item)
             if item is None:
                 item = self._plain(morphemes, index)
                 length = 1
@@ -362,9 +363,13 @@ class Extractor:
             matches.extend(CodeMatch(code, item.first, item.last, item.via) for code in item.codes)
             index += length
         items = [self._with_particle(item, morphemes) for item in items]
+        items = _attach_references(items)
         return items, matches
 
-    def _match(self, morphemes, keys, surfaces, start):
+    def _match(self, morphemes, keys, surfaces, start, previous_item=None):
+        if start and morphemes[start].pos1 == "動詞" and morphemes[start].pos2 == "非自立可能" and \
+                morphemes[start - 1].surface in ("て", "で") and morphemes[start - 1].pos1 == "助詞":
+            return 0, None  # 晒しておいた, 入れている: an auxiliary verb, not 置く or 居る
         candidates = []  # (length, priority, item)
         # The recipe's own ingredients, by keys then by spelling.
         for size in range(min(len(keys) - start, 8), 0, -1):
@@ -376,8 +381,14 @@ class Extractor:
             if word is not None and not _splits_word(morphemes, start, size):
                 candidates.append((size, 3, self._food_item(word, morphemes, start, size, "ingredient")))
                 break
+        after_heat = previous_item is not None and previous_item.kind == "code" and \
+            previous_item.codes[0].type == CodeType.C
         for length, entries in self.vocabulary.matches_at(keys, surfaces, start):
-            if not _content_span(morphemes, start, length):
+            needs_heat = [e for e in entries if "after:C" in e.attribute("when")]
+            if needs_heat and len(needs_heat) == len(entries):
+                if not after_heat:
+                    continue  # 弱火にする / 中火にかける: only right after a heat level
+            elif not _content_span(morphemes, start, length):
                 continue
             item = self._vocab_item(entries, morphemes, start, length)
             if item is not None:
@@ -395,10 +406,17 @@ class Extractor:
         morpheme = morphemes[start]
         previous = morphemes[start - 1] if start else None
         if morpheme.pos1 != "動詞" and morpheme.surface in self._renyou and _ends_clause(morphemes, start + 1) and \
-                (previous is None or previous.pos1 in ("助詞", "名詞", "補助記号") and previous.conj_form == ""):
+                (previous is None or not previous.conj_form.startswith("連体形")):
             candidates.append((1, 0, Item(kind="op", first=start, last=start + 1, surface=morpheme.surface,
                                           entries=self._renyou[morpheme.surface], via="vocab",
                                           conj_form="連用形-一般")))
+        # A compound 〜入れる the database lacks takes its first verb (spec 3a rule 4: 溶かし入れる -> 溶かす).
+        if morpheme.pos1 == "動詞" and morpheme.key.endswith("入れる") and len(morpheme.key) > 3 and \
+                not any(c[0] == 1 and c[2].kind == "op" for c in candidates):
+            first_verb = self._renyou.get(morpheme.key[:-3])
+            if first_verb:
+                candidates.append((1, 0, Item(kind="op", first=start, last=start + 1, surface=morpheme.surface,
+                                              entries=first_verb, via="vocab", conj_form=morpheme.conj_form)))
         if not candidates:
             return 0, None
         candidates.sort(key=lambda c: (-c[0], -c[1]))
@@ -590,3 +608,48 @@ def _after_te_or_verb(morphemes, index) -> bool:
         return False
     previous = morphemes[index - 1]
     return previous.surface in ("て", "で") and previous.pos1 == "助詞" or previous.pos1 == "動詞"
+
+
+def _attach_references(items: list[Item]) -> list[Item]:
+    """Spec 3a rule 10: 「②のキャベツ、にんじん」 is F:@2|キャベツ and F:@2|にんじん, one code each;
+    「（１）のボウル」 keeps the container's code and F:@1."""
+    result: list[Item] = []
+    index = 0
+    while index < len(items):
+        item = items[index]
+        is_ref = item.kind == "code" and len(item.codes) == 1 and item.codes[0].ref is not None and \
+            item.codes[0].word.startswith("@") and item.particle == "の"
+        if not is_ref:
+            result.append(item)
+            index += 1
+            continue
+        ref = item.codes[0].ref
+        follower = index + 1
+        while follower < len(items) and items[follower].kind == "particle" and items[follower].surface == "の":
+            follower += 1
+        foods = []
+        scan = follower
+        while scan < len(items) and items[scan].kind == "code" and \
+                all(c.type in (CodeType.A, CodeType.F) for c in items[scan].codes):
+            foods.append(scan)
+            if items[scan].particle not in ("、", "と", "・", ","):
+                break
+            scan += 1
+            while scan < len(items) and items[scan].kind in ("particle", "punct") and \
+                    items[scan].surface in ("、", "と", "・", ","):
+                scan += 1
+        if not foods:
+            result.append(item)  # a container or nothing after it: the reference stays a code of its own
+            index += 1
+            continue
+        for position in range(index + 1, foods[-1] + 1):  # the reference itself is absorbed into the foods
+            other = items[position]
+            if position in foods:
+                codes = tuple(Code(c.type, c.id, c.word, c.surface, role=c.role, ref=ref, start=c.start)
+                              for c in other.codes)
+                other = Item(kind=other.kind, first=other.first, last=other.last, surface=other.surface, codes=codes,
+                             entries=other.entries, particle=other.particle, via=other.via,
+                             noun_like=other.noun_like, conj_form=other.conj_form)
+            result.append(other)
+        index = foods[-1] + 1
+    return result

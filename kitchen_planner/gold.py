@@ -258,7 +258,13 @@ def _step_reference(word: str) -> int | None:
 
 
 def code_matches(gold: GoldCode, code: Code) -> bool:
-    """Whether a predicted code is the gold code (same type, any alternative, references as written)."""
+    """Whether a predicted code is the gold code.
+
+    Same type, and the code's word or surface equals any ``|`` alternative after
+    :func:`normalise_word`.  C codes compare the heat id.  A bare reference
+    (word ``@N``) matches a gold ``@N`` alternative as written; a food carrying a
+    reference (``ref=2``, キャベツ) matches ``@2|キャベツ`` but not ``@3|キャベツ``.
+    """
     if gold.type != _type_name(code.type):
         return False
     if gold.type == "C":

@@ -189,7 +189,10 @@ def render_markdown(evaluation: Evaluation, images: dict[str, str] | None = None
         return "\n".join([header, rule, *body])
 
     lines = ["# Recipe analysis evaluation", "",
-             "Measures beside the paper's own figures (50 recipes, 33 after its prerequisites, 19 correct, 57.6 %).",
+             "Measures beside the paper's own figures (50 recipes, 33 after its prerequisites, 19 correct, 57.6 %;",
+             "Fig. 13: unique or ambiguous expressions 40 %, database gaps 33 %, redundant content 13 %,",
+             "word segmentation 13 %). Each task problem has a cause diagnosed from the pipeline's own",
+             "intermediate results (morphemes, code matches, exclusions) and the vocabulary.",
              "", table(evaluation.summary), "", "## Per code type", "", table(evaluation.code_types), "",
              "## Failure causes", "", table(evaluation.causes), ""]
     for name, link in (images or {}).items():

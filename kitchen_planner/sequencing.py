@@ -46,6 +46,8 @@ class _Draft:
     conditional: bool = False
     commentary: bool = False
     position: int = 0
+    ending: str = ""
+    verb_start: int = -1  # character offset of the verb in the sentence
 
 
 @dataclass(frozen=True)
@@ -104,7 +106,15 @@ class Sequencer:
             if item.kind not in ("op", "verb"):
                 continue
             had_verbs = True
-            ending, end_index = _ending(items, index)
+            verb_index = index
+            if item.kind == "op" and index + 1 < len(items) and items[index + 1].kind == "op" and \
+                    item.conj_form.startswith("連用形") and \
+                    all(e.word == "入れる" for e in items[index + 1].entries):
+                verb_index = index + 1  # 溶かし入れる, ふり入れる: the first verb is the operation (rule 4)
+                skip_until = index + 2
+            ending, end_index = _ending(items, verb_index)
+            if ending == "modifier":
+                continue  # 食べやすい大きさ: the verb only describes a noun
             entry = None
             if item.kind == "op" and ending not in ("negative", "purpose", "time", "comment"):
                 entry = self._resolve(item, items, clause_start, index, pending, carried)
@@ -116,22 +126,30 @@ class Sequencer:
                 own = [(i, c) for i, c in pending if i > relative_anchor]
                 if entry is not None:
                     depends = set(filter(None, entry.attribute("depends").split(",")))
-                    taken = [(i, c) for i, c in own if c.type.value in depends or c.type == CodeType.S]
+                    takes_target = bool(depends & {"E", "U"})
+                    # A relative clause holds its own object, tool and destination, not a food coordinated
+                    # with its head (コーンと[水気を切った]ツナ) nor a destination it cannot take
+                    # ([豆腐の上に] 刻んだねぎ).
+                    taken = [(i, c) for i, c in own
+                             if (c.type.value in depends or c.type == CodeType.S)
+                             and items[i].particle not in _COORDINATING
+                             and not (c.role == Role.TARGET and c.type in FOOD and not takes_target)]
                     codes = [c for _, c in taken] + list(item.codes) + \
                         (list(head.codes) if head is not None and head.kind == "code" else [])
                     drafts.append(_Draft(entry, entry.attribute("operation"), codes, item, conditional=conditional,
                                          position=index))
                     pending = [(i, c) for i, c in pending if (i, c) not in taken]
                 else:
-                    keep = [(i, c) for i, c in own if c.type in _CARRIED]
-                    carried.extend(c for _, c in keep)
-                    pending = [(i, c) for i, c in pending if i <= relative_anchor]
+                    # A state or other verb modifying a noun (焼き色のついた肉): its subject is not coded.
+                    subject = [(i, c) for i, c in own if items[i].particle in ("が", "の")]
+                    carried.extend(c for _, c in subject if c.type in _CARRIED)
+                    pending = [(i, c) for i, c in pending if (i, c) not in subject]
                 relative_anchor = end_index
                 continue
             if entry is not None:
                 codes = carried + [c for _, c in pending] + list(item.codes)
                 drafts.append(_Draft(entry, entry.attribute("operation"), codes, item, conditional=conditional,
-                                     commentary=ending == "comment", position=index))
+                                     commentary=ending == "comment", position=index, ending=ending))
                 carried = []
             else:
                 # Not an operation, or a state clause: foods are not coded; the rest moves on (rules 2b, 5).
@@ -161,12 +179,16 @@ class Sequencer:
                                          complemented=True, conditional=conditional, position=len(items)))
         if _DECISIVE_COMMENT.search(text):
             drafts = []  # the sentence's predicate makes all of it a remark (〜と綺麗, 〜に注意, 〜ている)
+        for draft in drafts:
+            if draft.verb_item is not None and draft.verb_item.first < len(sentence.morphemes):
+                draft.verb_start = sentence.morphemes[draft.verb_item.first].start
         drafts = [d for d in drafts if not d.commentary]
+        drafts = _merge_restatements(drafts)
         tasks = []
         for draft in drafts:
             tasks.extend(self._finish(draft))
         all_conditional = bool(drafts) and all(d.conditional for d in drafts)
-        commentary = _commentary_predicate(items, text)
+        commentary = _commentary_predicate(items, text) or bool(_DECISIVE_COMMENT.search(text))
         flat = self._flat(tasks)
         return SentenceTasks(tasks=tuple(tasks), conditional=all_conditional or (not drafts and conditional_seen),
                              commentary=commentary, had_verbs=had_verbs, flat=flat,
@@ -236,8 +258,10 @@ class Sequencer:
         codes = [c for c in codes if not (c.type in FOOD and (c.word in removed or c.surface in removed))]
         # S codes limited to some operations (vocab S `ops`).
         codes = [c for c in codes if self._s_allowed(c, operation)]
-        # The paper's sorting rule 1: an adverb S written before an A or F is removed.
-        food_starts = [c.start for c in codes if c.type in FOOD]
+        # The paper's sorting rule 1: an adverb S written before an A or F (of the clause, before its verb)
+        # is removed: 適当に紹興酒も入れる.
+        verb_start = draft.verb_start if draft.verb_start >= 0 else 1 << 30
+        food_starts = [c.start for c in codes if c.type in FOOD and c.start < verb_start]
         codes = [c for c in codes if not (self._is_adverb(c) and any(start > c.start for start in food_starts))]
         # heat_off names its heat change itself; so does a preheat verb.
         if operation in ("heat_off",):
@@ -279,6 +303,34 @@ class Sequencer:
         return tuple(flat)
 
 
+_COORDINATING = ("と", "が", "は", "、", "・", "や", "も", ",")
+
+
+def _merge_restatements(drafts: list[_Draft]) -> list[_Draft]:
+    """Spec 3a rule 2a: 焼き、焼き目がついたら返す and 焼き色が付くまで焼く hold one bake each.
+
+    Two adjacent tasks of the same operation, one of them a temporal clause (〜たら, 〜まで), are one.
+    """
+    merged: list[_Draft] = []
+    for draft in drafts:
+        previous = merged[-1] if merged else None
+        if previous is not None and previous.operation == draft.operation and not draft.complemented and \
+                not previous.complemented and (_result_state(previous) or _result_state(draft)):
+            previous.codes.extend(c for c in draft.codes if c not in previous.codes)
+            previous.ending = draft.ending
+            continue
+        merged.append(draft)
+    return merged
+
+
+def _result_state(draft: _Draft) -> bool:
+    """A clause that names an operation's result rather than instructing it: 焼き目がついたら, 〜まで焼く."""
+    if draft.ending == "until":
+        return True
+    surface = draft.verb_item.surface if draft.verb_item is not None else ""
+    return draft.ending == "temporal" and "が" in surface
+
+
 def _topic_marked(code: Code, draft: _Draft) -> bool:
     return getattr(code, "_topic", False)
 
@@ -309,6 +361,11 @@ def _ending(items: list[Item], index: int) -> tuple[str, int]:
     nxt = items[j] if j < len(items) else None
     if negative:
         return "negative", j
+    if nxt is not None and not chain and nxt.kind in ("word", "aux") and \
+            nxt.surface.startswith(("やす", "にく", "づら", "がち")):
+        return "modifier", j
+    if any(c in ("たら", "ば", "だら") for c in chain):
+        return "temporal", j
     if nxt is None:
         if chain and chain[-1] in ("いる", "います", "いた", "ている") or "い" in chain and "て" in chain and \
                 chain[-1] in ("る", "ます"):
@@ -325,7 +382,11 @@ def _ending(items: list[Item], index: int) -> tuple[str, int]:
         return "comment", j
     if nxt.kind in ("word", "code") and (nxt.surface in _TIME_NOUNS) and not (chain and chain[-1] in ("て",)):
         return "time", j
-    if nxt.kind == "particle" and nxt.surface in ("まで", "までに"):
+    if nxt.kind == "particle" and nxt.surface in ("まで",):
+        return "until", j + 1
+    if nxt.kind == "particle" and nxt.surface in ("ば",):
+        return "temporal", j + 1
+    if nxt.kind == "particle" and nxt.surface in ("までに",):
         return "time", j
     if nxt.kind == "word" and nxt.surface in _PURPOSE_NOUNS:
         return "purpose", j
@@ -384,13 +445,14 @@ _COMMENT_ENDINGS = re.compile(
     r"かった|ました|ている|ています|ていた|でも|大変)[。！？!?．.…ー〜♪☆★\s]*$")
 _COMMENT_ANYWHERE = re.compile(r"(今回は|今回|私は|我が家|ので|ため|から、|と良い|とよい|といい|ても良い|てもよい|てもいい|"
                                r"ても美味しい|てもおいしい|がおすすめ|がオススメ|に注意|気をつけ|気を付け|らしい|忘れに|忘れずに|"
-                               r"のがコツ|のがポイント|大変|好きな|美味しい|おいしい|大丈夫)")
+                               r"のがコツ|のがポイント|大変|好きな|美味しい|おいしい|大丈夫|できます|できる|保存|日持ち)")
 
 
 _DECISIVE_COMMENT = re.compile(
     r"(美味しい|おいしい|美味しく|旨い|うまい|綺麗|きれい|らしい|でしょう|かも|かもしれません|おすすめ|オススメ|お勧め|注意|"
     r"大丈夫|なんとかなる|なんとかなります|便利|簡単|ても(良い|よい|いい|OK|ok|可)(です)?|と(良い|よい|いい)(です)?|"
-    r"ば(良い|よい|いい)(です)?|ている|ています|ていた|ておく(と|の)(が)?(良い|よい|いい))[。！？!?．.…ー〜♪☆★\s]*$")
+    r"ば(良い|よい|いい)(です)?|ている|ています|ていた|ておく(と|の)(が)?(良い|よい|いい)|(美味しく|おいしく)(なる|なります)|"
+    r"保存(でき|し)(ます|る)|(でき|出来)ます)[。！？!?．.…ー〜♪☆★\s]*$")
 
 
 def _commentary_predicate(items: list[Item], text: str) -> bool:

@@ -285,6 +285,7 @@ def _entry_key_sequences(entry: VocabEntry) -> list[tuple[str, ...]]:
     written: list[tuple[str, ...]] = []
     kanji_chars: set[str] = set()
     kana_forms = []
+    forms = {fold_width(f) for f in (entry.word, *entry.variants)}
     for form in (entry.word, *entry.variants):
         folded = fold_width(form)
         if _is_hiragana_only(folded):
@@ -294,7 +295,8 @@ def _entry_key_sequences(entry: VocabEntry) -> list[tuple[str, ...]]:
         kanji_chars |= form_kanji
         for keys in (word_keys(folded), _context_keys(folded)):
             # 揚げる alone comes back as 上げる: a reading that loses every kanji of the form is another word.
-            if keys and keys not in written and (not form_kanji or form_kanji & _kanji("".join(keys))):
+            if keys and keys not in written and (not form_kanji or form_kanji & _kanji("".join(keys)) or
+                                                 "".join(keys) in forms):
                 written.append(keys)
     accepted = list(written)
     for folded in kana_forms:
@@ -302,7 +304,7 @@ def _entry_key_sequences(entry: VocabEntry) -> list[tuple[str, ...]]:
             if not keys or keys in accepted:
                 continue
             key_kanji = _kanji("".join(keys))
-            if keys in written or (key_kanji and key_kanji & kanji_chars) or \
+            if keys in written or (key_kanji and key_kanji & kanji_chars) or "".join(keys) == folded or \
                     (not kanji_chars and not written and keys == _context_keys(folded)):
                 accepted.append(keys)
     return accepted

@@ -327,3 +327,26 @@ def test_cli_evaluates_a_corpus_and_writes_a_report(tmp_path):
     recipes_table = pd.read_csv(report / "recipes.csv")
     assert list(recipes_table["recipe"]) == ["cake"] and recipes_table["error"].isna().all()
     assert int(recipes_table["gold_tasks"][0]) == 4
+
+
+SHARED_RECIPES = Path(__file__).resolve().parents[2] / "shared" / "recipes"
+
+
+@pytest.mark.shared
+@pytest.mark.skipif(not (SHARED_RECIPES / "gold").is_dir(), reason="../shared/recipes is absent")
+def test_shared_corpus_report_has_every_measure_and_a_cause_for_every_failure(tmp_path):
+    pytest.importorskip("kitchen_planner.pipeline")
+    from kitchen_planner.evaluate import evaluate_directory
+
+    evaluation = evaluate_directory(SHARED_RECIPES, SHARED_RECIPES / "gold", jobs=1)
+    measures = set(evaluation.summary["measure"])
+    for measure in ("recipe exact match (%)", "recipe exact match ignoring S and C (%)", "task precision",
+                    "task recall", "task F1", "step exclusion agreement (%)", "E F1", "V F1", "S F1"):
+        assert measure in measures
+    assert evaluation.measure("recipes evaluated") == len(list((SHARED_RECIPES / "gold").glob("*.yaml")))
+    analysed = set(evaluation.recipes.loc[evaluation.recipes["error"].isna(), "recipe"])
+    for row in evaluation.failures.itertuples():
+        if row.recipe in analysed:
+            assert row.cause and row.stage and row.detail
+    written = write_report(evaluation, tmp_path / "report")
+    assert len(written) == 11

@@ -237,14 +237,15 @@ def test_object_on_the_robot_is_refused(scene_module):
     assert raised.value.code == "E512" and "plate" in str(raised.value)
 
 
-@pytest.mark.parametrize("x, y", [(0.0, -0.46), (0.33, -0.33)])
-def test_unreachable_object_is_refused_before_planning(scene_module, x, y):
-    text = _replace_pose(DEFAULT_TEXT, "whisk", x, y, -90.0)
+@pytest.mark.parametrize("x, y, yaw_deg", [(0.42, -0.25, 0.0), (0.0, -0.47, 90.0)])
+def test_unreachable_object_is_refused_before_planning(scene_module, x, y, yaw_deg):
+    text = _replace_pose(DEFAULT_TEXT, "whisk", x, y, yaw_deg)
     layout = parse_layout(text, "far.dmd.yaml")
     with pytest.raises(SceneError) as raised:
         scene_module.validate_layout(layout)
     assert raised.value.code == "E511", str(raised.value)
     assert "whisk" in str(raised.value) and "far.dmd.yaml" in str(raised.value)
+    assert "out of reach" in str(raised.value)
 
 
 def test_scene_joint_data_and_home(default_scene):

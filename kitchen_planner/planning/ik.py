@@ -95,6 +95,21 @@ def _solve_once(scene, target: IkTarget, seed: np.ndarray, q_nominal: np.ndarray
     return result, prog, (result.GetSolution(q) if result.is_success() else None)
 
 
+def _structured_seeds(scene, target: IkTarget, q_previous: np.ndarray) -> list[np.ndarray]:
+    """Seeds that avoid the wrist singularity (joint5 near 0, where joint4 drifts to its limit):
+    the previous configuration with joint4 folded into joint6, and arm poses facing the target."""
+    seeds = []
+    folded = q_previous.copy()
+    folded[5] = folded[5] + folded[3]
+    folded[3] = 0.0
+    seeds.append(np.clip(folded, scene.q_lower, scene.q_upper))
+    yaw = float(np.arctan2(target.p_WQ[1], target.p_WQ[0]))
+    for wrist in (-1.2, 1.2):
+        seed = np.array([yaw, -0.3, -1.2, 0.0, wrist, 0.0])
+        seeds.append(np.clip(seed, scene.q_lower, scene.q_upper))
+    return seeds
+
+
 def solve_ik(scene, target: IkTarget, q_previous: np.ndarray, rng: np.random.Generator,
              options: IkOptions = IkOptions(), *, collision: bool = True, context: str = "",
              hints: tuple[np.ndarray, ...] = ()) -> np.ndarray:
@@ -106,7 +121,7 @@ def solve_ik(scene, target: IkTarget, q_previous: np.ndarray, rng: np.random.Gen
     configuration.
     """
     q_previous = np.asarray(q_previous, float)
-    seeds = [q_previous] + [np.asarray(h, float) for h in hints]
+    seeds = [q_previous] + [np.asarray(h, float) for h in hints] + _structured_seeds(scene, target, q_previous)
     for _ in range(options.extra_seeds):
         seeds.append(np.clip(q_previous + rng.uniform(-options.seed_spread_rad, options.seed_spread_rad,
                                                        q_previous.shape), scene.q_lower, scene.q_upper))

@@ -116,7 +116,8 @@ class Primitive:
     for grab/release, with ``grasp_object`` the object taken or put down;
     ``wait_s`` the pause (s); ``change`` the instrument command
     (``"hot_plate=low"``); ``keep_upright`` says the held object carries
-    food and must stay upright along the whole motion.
+    food and must stay upright (within ``upright_limit_rad``; for a tool its
+    tip frame's z axis) along the whole motion.
     """
 
     name: str
@@ -127,6 +128,7 @@ class Primitive:
     wait_s: float = 0.0
     change: str | None = None
     keep_upright: bool = False
+    upright_limit_rad: float = UPRIGHT_LIMIT_RAD
 
 
 @dataclass(frozen=True)
@@ -264,7 +266,7 @@ def _ladle_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Pri
         primitives.append(Primitive("move", (
             KeyPose(f"{tool} over {target}", target, "centre", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="tip",
                     orientation="flat", angle_rad=LADLE_HANDLE_ELEVATION_RAD),
-        ), held=tool, keep_upright=True))
+        ), held=tool, keep_upright=True, upright_limit_rad=LADLE_HANDLE_ELEVATION_RAD))
         primitives.append(Primitive("pour", (
             KeyPose(f"tilt {tool} over {target}", target, "centre", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="tip",
                     orientation="tool_tilt", angle_rad=math.radians(80.0), fine=True, position_tolerance_m=0.02),

@@ -96,6 +96,7 @@ class RecipePlanner:
         self.segments: list[PlanSegment] = []
         self.primitive_times: list[tuple[str, float]] = []  # (primitive name, planning wall time s)
         self.grasp_configurations: dict[str, np.ndarray] = {}  # object -> q at its last grasp
+        self.methods: list[str] = []  # how each joint path was found: straight, kto, kto-perturbed, kto-rrt
 
     # ------------------------------------------------------------ scenes and frames
 
@@ -186,18 +187,24 @@ class RecipePlanner:
             tolerance = min(tolerance, 0.001)
         return IkTarget(label, p_WQ, p_TQ, tolerance, R_WT, 0.03, tuple(angles))
 
-    def upright_path_constraints(self, scene: KitchenScene, held: str):
-        """Constraints on every path point that keep ``held`` within the upright limit (for KTO)."""
-        z_T = self.placement(held).R_TO[:, 2]
+    def up_axis_T(self, held: str) -> np.ndarray:
+        """The held object's "up" in the TCP frame: a container's z axis, a tool's tip-frame z axis."""
+        placement = self.placement(held)
+        if placement.role == "tool" and "tip" in placement.frames_T:
+            return placement.frames_T["tip"].rotation().matrix()[:, 2]
+        return placement.R_TO[:, 2]
+
+    def upright_path_constraints(self, scene: KitchenScene, held: str, limit_rad: float):
+        """Constraints on every path point that keep ``held`` within ``limit_rad`` of upright (for KTO)."""
         context = scene.plant.GetMyMutableContextFromRoot(scene.diagram.CreateDefaultContext())
         constraint = AngleBetweenVectorsConstraint(scene.plant, scene.plant.world_frame(), np.array([0.0, 0.0, 1.0]),
-                                                   scene.tcp, z_T, 0.0, self.options.upright_limit_rad, context)
-        constraint.set_description(f"{held} upright")
+                                                   scene.tcp, self.up_axis_T(held), 0.0, limit_rad, context)
+        constraint.set_description(f"{held} upright within {math.degrees(limit_rad):.0f} deg")
         return constraint, context
 
     def tilt_along(self, held: str, positions: np.ndarray) -> float:
         """Largest tilt (rad) of ``held`` from upright along ``positions``."""
-        z_T = self.placement(held).R_TO[:, 2]
+        z_T = self.up_axis_T(held)
         worst = 0.0
         for q in positions:
             z_W = self.base.tcp_pose(q).rotation().matrix() @ z_T
@@ -217,27 +224,25 @@ class RecipePlanner:
         elif primitive.name == "wait":
             self.t += primitive.wait_s
 
-    def _path(self, scene, q0, q1, fine: bool, held: str | None, keep_upright: bool, label: str):
-        """(times from 0, positions) from q0 to q1."""
+    def _path(self, scene, q0, q1, fine: bool, held: str | None, upright_limit: float | None, label: str):
+        """(times from 0, positions) from q0 to q1; ``upright_limit`` (rad) keeps ``held`` upright."""
         options = self.options.trajectory
         if fine:
             times, positions = straight_segment(q0, q1, scene.v_max, scene.a_max, options)
             ok = first_collision(scene.collision_checker(), positions) is None
-            if ok and keep_upright and held is not None:
-                ok = self.tilt_along(held, densify(positions, math.radians(1.0))) <= self.options.upright_limit_rad
+            if ok and upright_limit is not None and held is not None:
+                ok = self.tilt_along(held, densify(positions, math.radians(1.0))) <= upright_limit
             if ok:
+                self.methods.append("straight")
                 return times, positions
-        result = self._optimise(scene, q0, q1, held, keep_upright, label)
+        extra = check = None
+        if upright_limit is not None and held is not None:
+            extra = self.upright_path_constraints(scene, held, upright_limit)
+            check = lambda positions: self.tilt_along(held, positions) <= upright_limit + 1e-3  # noqa: E731
+        result = optimise_path(scene, q0, q1, self.rng, options, checker=scene.collision_checker(), label=label,
+                               extra_path_constraint=extra, extra_check=check)
+        self.methods.append(result.method)
         return retime_toppra(scene, result.path, options, label=label)
-
-    def _optimise(self, scene, q0, q1, held, keep_upright, label):
-        extra = None
-        if keep_upright and held is not None:
-            extra = self.upright_path_constraints(scene, held)
-        return optimise_path(scene, q0, q1, self.rng, self.options.trajectory, checker=scene.collision_checker(),
-                             label=label, extra_path_constraint=extra,
-                             extra_check=(lambda positions: self.tilt_along(held, positions)
-                                          <= self.options.upright_limit_rad + 1e-3) if extra else None)
 
     def motion(self, step, task, operation, primitive: library.Primitive, held_code, context: str):
         scene = self.scene_for(primitive.held)
@@ -251,9 +256,12 @@ class RecipePlanner:
             hints = tuple(self.grasp_configurations[n] for n in (key.reference, primitive.held)
                           if n in self.grasp_configurations)
             q_next = solve_ik(scene, target, q, self.rng, self.options.ik, context=where, hints=hints)
-            keep_upright = primitive.keep_upright and primitive.held is not None
+            upright_limit = None
+            if primitive.keep_upright and primitive.held is not None:
+                upright_limit = min(primitive.upright_limit_rad, self.options.upright_limit_rad) \
+                    if self.placement(primitive.held).role != "tool" else primitive.upright_limit_rad
             try:
-                times, positions = self._path(scene, q, q_next, key.fine, primitive.held, keep_upright, where)
+                times, positions = self._path(scene, q, q_next, key.fine, primitive.held, upright_limit, where)
             except PlanningError as error:
                 raise PlanningError(error.message if error.message.startswith(context) else f"{where}: {error.message}",
                                     code=error.code) from None
@@ -280,7 +288,7 @@ class RecipePlanner:
         q_home = np.asarray(self.base.q_home, float)
         if np.max(np.abs(self.q - q_home)) < 1e-9:
             return
-        times, positions = self._path(self.base, self.q, q_home, False, None, False, label)
+        times, positions = self._path(self.base, self.q, q_home, False, None, None, label)
         self.segments.append(PlanSegment(step=step, task=task, operation="home", primitive="home",
                                          times=_readonly(times + self.t), positions=_readonly(positions)))
         self.t += float(times[-1])

@@ -16,6 +16,8 @@ collides at home, or an object's grasp or working position is out of reach (Scen
 
 from __future__ import annotations
 
+import contextlib
+import logging
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -53,6 +55,18 @@ WORKING_TILT = math.radians(30)
 
 DEFAULT_EDGE_STEP = math.radians(1.0)  # rad: the checker's edge step (1 degree, the issue's bound)
 OVERLAP_TOLERANCE = 0.001  # m: penetration below this between two objects is contact, not overlap
+
+
+@contextlib.contextmanager
+def quiet_drake():
+    """Keep Drake's INFO log lines (context allocation, Meshcat's URL) out of library output."""
+    logger = logging.getLogger("drake")
+    level = logger.level
+    logger.setLevel(max(level, logging.WARNING))
+    try:
+        yield
+    finally:
+        logger.setLevel(level)
 
 
 def _transform_schema(x: float, y: float, z: float, yaw: float) -> Transform:
@@ -270,11 +284,12 @@ def build_scene(layout: Layout, object_poses: Mapping[str, tuple] | None = None,
     v_max = np.array([j.velocity_upper_limits()[0] for j in joints])
     a_max = np.array([j.acceleration_upper_limits()[0] for j in joints])
     diagram = builder.Build()
-    checker = SceneGraphCollisionChecker(model=diagram, robot_model_instances=robot_instances,
-                                         edge_step_size=edge_step_size,
-                                         env_collision_padding=collision_padding,
-                                         self_collision_padding=0.0,
-                                         implicit_context_parallelism=Parallelism(parallelism))
+    with quiet_drake():
+        checker = SceneGraphCollisionChecker(model=diagram, robot_model_instances=robot_instances,
+                                             edge_step_size=edge_step_size,
+                                             env_collision_padding=collision_padding,
+                                             self_collision_padding=0.0,
+                                             implicit_context_parallelism=Parallelism(parallelism))
     context = checker.model().CreateDefaultContext()
     return KitchenScene(layout=layout, held=held, checker=checker, joint_names=JOINT_NAMES,
                         q_home=Q_HOME.copy(), q_lower=q_lower, q_upper=q_upper, v_max=v_max, a_max=a_max,
