@@ -14,6 +14,7 @@ or other word, that sequencing turns into tasks.
 
 from __future__ import annotations
 
+import functools
 import re
 from dataclasses import dataclass, field
 
@@ -547,6 +548,7 @@ def _shift(morphemes: tuple[Morpheme, ...], offset: int) -> list[Morpheme]:
                      m.start + offset, m.end + offset) for m in morphemes]
 
 
+@functools.lru_cache(maxsize=8)
 def _renyou_index(vocabulary: Vocabulary) -> dict[str, tuple[VocabEntry, ...]]:
     index: dict[str, list[VocabEntry]] = {}
     for entry in vocabulary.entries(CodeType.V):

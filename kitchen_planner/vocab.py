@@ -16,6 +16,7 @@ tables and raises :class:`VocabularyError` naming file and line:
 
 from __future__ import annotations
 
+import functools
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -59,6 +60,7 @@ def default_vocab_dir() -> Path:
     return Path(__file__).resolve().parent.parent / "vocab"
 
 
+@functools.lru_cache(maxsize=262144)
 def surface_key(text: str) -> str:
     """Width-folded spelling, for matching words across token boundaries.
 

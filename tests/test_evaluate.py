@@ -350,3 +350,12 @@ def test_shared_corpus_report_has_every_measure_and_a_cause_for_every_failure(tm
             assert row.cause and row.stage and row.detail
     written = write_report(evaluation, tmp_path / "report")
     assert len(written) == 11
+
+
+def test_cli_unreachable_scheduler_exits_1(tmp_path, monkeypatch):
+    pytest.importorskip("distributed")
+    pytest.importorskip("kitchen_planner.pipeline")
+    monkeypatch.setattr("kitchen_planner.batch.DASK_CONNECT_TIMEOUT_S", 1.0)
+    recipes, gold_dir = _corpus(tmp_path)
+    result = CliRunner().invoke(evaluate_command, [str(recipes), str(gold_dir), "--scheduler", "tcp://127.0.0.1:9"])
+    assert result.exit_code == 1 and "[E903]" in result.output and "Traceback" not in result.output

@@ -274,7 +274,7 @@ def pot() -> Model:
 
 
 def tool(name, description, handle_length, head_shapes, tip_x, colour, axis_height,
-         handle_radius=0.009) -> Model:
+         handle_radius=0.009, tip_z=None) -> Model:
     """A hand tool lying on the table along its +x axis: handle from x=-handle_length to 0."""
     handle = capsule_between((-handle_length + handle_radius, 0, axis_height),
                              (-handle_radius, 0, axis_height), handle_radius)
@@ -284,7 +284,7 @@ def tool(name, description, handle_length, head_shapes, tip_x, colour, axis_heig
         frames={"handle": ("body", (grasp_x, 0, axis_height, 0, 0, PI)),
                 # Top grasp across the handle: tcp z down, fingers close along the tool's y.
                 "grasp": ("body", (grasp_x, 0, axis_height, PI, 0, 0)),
-                "tip": ("body", (tip_x, 0, axis_height, 0, 0, 0))})
+                "tip": ("body", (tip_x, 0, axis_height if tip_z is None else tip_z, 0, 0, 0))})
 
 
 def whisk() -> Model:
@@ -308,8 +308,9 @@ def turner() -> Model:
     blade_z = 0.004
     head = [capsule_between((0.0, 0, axis), (0.03, 0, blade_z + 0.004), 0.006),
             Shape("box", (0.08, 0.07, 0.004), (0.07, 0, blade_z, 0, 0, 0))]
-    return tool("turner", "Turner / spatula (T フライ返し) lying on the table, blade flat, 0.23 m long.",
-                0.12, head, 0.07, (0.10, 0.10, 0.12, 1.0), axis)
+    return tool("turner", "Turner / spatula (T フライ返し) lying on the table, blade flat, 0.23 m long; "
+                "its tip frame is the blade's centre.",
+                0.12, head, 0.07, (0.10, 0.10, 0.12, 1.0), axis, tip_z=blade_z)
 
 
 def table() -> Model:

@@ -300,6 +300,13 @@ def build_scene(layout: Layout, object_poses: Mapping[str, tuple] | None = None,
 # Validation
 
 
+def _line_of(layout: Layout, name: str) -> int | None:
+    for placed in layout.objects:
+        if placed.name == name:
+            return placed.line or None
+    return None
+
+
 def _check_overlaps(layout: Layout) -> None:
     """Objects (free bodies here, so that no weld filters their collisions) must not overlap."""
     builder = _process(layout, None, free_objects=True)
@@ -326,15 +333,17 @@ def _check_overlaps(layout: Layout) -> None:
         if "table" in (a, b) and not ({a, b} & robot_parts):
             other = b if a == "table" else a
             raise SceneError(f"object {other!r} sinks {depth * 1000:.0f} mm into the table: raise it (z >= 0)",
-                             path=layout.path, code="E510")
+                             path=layout.path, line=_line_of(layout, other), code="E510")
         if {a, b} & robot_parts:
             other = b if a in robot_parts else a
             if other == "table":
                 continue  # the robot's base stands on the table
             raise SceneError(f"object {other!r} overlaps the robot at its home pose by {depth * 1000:.0f} mm: "
-                             "move it away from the robot", path=layout.path, code="E512")
-        raise SceneError(f"objects {a!r} and {b!r} overlap by {depth * 1000:.0f} mm: move one of them",
-                         path=layout.path, code="E510")
+                             "move it away from the robot", path=layout.path, line=_line_of(layout, other),
+                             code="E512")
+        first, second = sorted((a, b), key=lambda name: _line_of(layout, name) or 0)
+        raise SceneError(f"objects {first!r} and {second!r} overlap by {depth * 1000:.0f} mm: move one of them",
+                         path=layout.path, line=_line_of(layout, second), code="E510")
 
 
 def _wrist_distance(X_WT: RigidTransform) -> float:
@@ -409,9 +418,11 @@ def validate_layout(layout: Layout) -> None:
         if exact and needed > MAX_SHOULDER_TO_WRIST:
             raise SceneError(f"object {name!r} is out of reach: its {what} at {where} needs the wrist "
                              f"{needed:.3f} m from the shoulder (the VP-6242 reaches {MAX_SHOULDER_TO_WRIST} m); "
-                             "move it closer to the robot", path=layout.path, code="E511")
+                             "move it closer to the robot", path=layout.path, line=_line_of(layout, name),
+                             code="E511")
         if scene.inverse_kinematics(X_WT, exact) is None:
             advice = ("move it farther from the robot's base" if math.hypot(p[0], p[1]) < 0.22
                       else "move it closer to the robot")
             raise SceneError(f"object {name!r} is out of reach: no arm configuration puts the gripper at its "
-                             f"{what} {where}; {advice}", path=layout.path, code="E511")
+                             f"{what} {where}; {advice}", path=layout.path, line=_line_of(layout, name),
+                             code="E511")

@@ -26,7 +26,7 @@ import numpy as np
 from pydrake.multibody.inverse_kinematics import MinimumDistanceLowerBoundConstraint
 from pydrake.multibody.optimization import CalcGridPointsOptions, Toppra
 from pydrake.planning import KinematicTrajectoryOptimization
-from pydrake.solvers import Solve
+from pydrake.solvers import SnoptSolver, Solve, SolverOptions
 from pydrake.trajectories import BsplineTrajectory, PathParameterizedTrajectory
 
 from ..errors import PlanningError
@@ -45,6 +45,8 @@ class TrajectoryOptions:
     perturbed_restarts: int = 2
     perturbation_rad: float = 0.3
     rrt_time_limit_s: float = 2.0
+    solver_time_limit_s: float = 2.0  # SNOPT's time limit for one trajectory optimisation
+    solver_major_iterations: int = 300
     velocity_scale: float = 0.95  # retime within this fraction of the joint velocity limits
     acceleration_scale: float = 0.95
     sample_step_rad: float = math.radians(0.5)  # stored samples: at most this joint motion apart
@@ -93,7 +95,10 @@ def _kto(scene, context_cache, q0, q1, guess_points: np.ndarray, options: Trajec
             named.append((s, extra_path_constraint[0]))
     initial = BsplineTrajectory(trajopt.basis(), guess_points)
     trajopt.SetInitialGuess(initial)
-    result = Solve(prog)
+    solver_options = SolverOptions()
+    solver_options.SetOption(SnoptSolver.id(), "Time limit", float(options.solver_time_limit_s))
+    solver_options.SetOption(SnoptSolver.id(), "Major iterations limit", int(options.solver_major_iterations))
+    result = Solve(prog, None, solver_options)
     return trajopt, prog, result, named
 
 

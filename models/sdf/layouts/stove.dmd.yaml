@@ -1,0 +1,112 @@
+# The default kitchen with a frying pan on the hot plate (handle to the right) and a pot on
+# the table behind the robot: an example of the pan and pot models in use.
+directives:
+- add_model: {name: vp6242, file: package://kitchen_planner/vp6242.sdf}
+- add_weld: {parent: world, child: vp6242::base_link}
+- add_model: {name: gripper, file: package://kitchen_planner/gripper.sdf}
+- add_weld: {parent: vp6242::link6, child: gripper::body}
+- add_model: {name: table, file: package://kitchen_planner/table.sdf}
+- add_weld:
+    parent: world
+    child: table::body
+    X_PC:
+      translation: [0.0000, 0.0000, 0.0000]
+      rotation: !Rpy {deg: [0, 0, 0.00]}
+- add_model: {name: hot_plate, file: package://kitchen_planner/hot_plate.sdf}
+- add_weld:
+    parent: world
+    child: hot_plate::body
+    X_PC:
+      translation: [0.3000, 0.0000, 0.0000]
+      rotation: !Rpy {deg: [0, 0, 0.00]}
+- add_model: {name: mixing_bowl, file: package://kitchen_planner/mixing_bowl.sdf}
+- add_weld:
+    parent: world
+    child: mixing_bowl::body
+    X_PC:
+      translation: [0.1141, 0.2447, 0.0000]
+      rotation: !Rpy {deg: [0, 0, 65.00]}
+- add_model: {name: plate, file: package://kitchen_planner/plate.sdf}
+- add_weld:
+    parent: world
+    child: plate::body
+    X_PC:
+      translation: [0.1141, -0.2447, 0.0000]
+      rotation: !Rpy {deg: [0, 0, -65.00]}
+- add_model: {name: ingredient_bowl_1, file: package://kitchen_planner/small_bowl.sdf}
+- add_weld:
+    parent: world
+    child: ingredient_bowl_1::body
+    X_PC:
+      translation: [-0.0621, 0.2318, 0.0000]
+      rotation: !Rpy {deg: [0, 0, 105.00]}
+- add_model: {name: ingredient_bowl_2, file: package://kitchen_planner/small_bowl.sdf}
+- add_weld:
+    parent: world
+    child: ingredient_bowl_2::body
+    X_PC:
+      translation: [-0.1444, 0.1917, 0.0000]
+      rotation: !Rpy {deg: [0, 0, 127.00]}
+- add_model: {name: ingredient_bowl_3, file: package://kitchen_planner/small_bowl.sdf}
+- add_weld:
+    parent: world
+    child: ingredient_bowl_3::body
+    X_PC:
+      translation: [-0.2057, 0.1236, 0.0000]
+      rotation: !Rpy {deg: [0, 0, 149.00]}
+- add_model: {name: ingredient_bowl_4, file: package://kitchen_planner/small_bowl.sdf}
+- add_weld:
+    parent: world
+    child: ingredient_bowl_4::body
+    X_PC:
+      translation: [-0.0473, 0.3367, 0.0000]
+      rotation: !Rpy {deg: [0, 0, 98.00]}
+- add_model: {name: ingredient_bowl_5, file: package://kitchen_planner/small_bowl.sdf}
+- add_weld:
+    parent: world
+    child: ingredient_bowl_5::body
+    X_PC:
+      translation: [-0.1490, 0.3056, 0.0000]
+      rotation: !Rpy {deg: [0, 0, 116.00]}
+- add_model: {name: ingredient_bowl_6, file: package://kitchen_planner/small_bowl.sdf}
+- add_weld:
+    parent: world
+    child: ingredient_bowl_6::body
+    X_PC:
+      translation: [-0.2362, 0.2446, 0.0000]
+      rotation: !Rpy {deg: [0, 0, 134.00]}
+- add_model: {name: whisk, file: package://kitchen_planner/whisk.sdf}
+- add_weld:
+    parent: world
+    child: whisk::body
+    X_PC:
+      translation: [-0.0469, -0.2659, 0.0000]
+      rotation: !Rpy {deg: [0, 0, -100.00]}
+- add_model: {name: ladle, file: package://kitchen_planner/ladle.sdf}
+- add_weld:
+    parent: world
+    child: ladle::body
+    X_PC:
+      translation: [-0.1431, -0.2290, 0.0000]
+      rotation: !Rpy {deg: [0, 0, -122.00]}
+- add_model: {name: turner, file: package://kitchen_planner/turner.sdf}
+- add_weld:
+    parent: world
+    child: turner::body
+    X_PC:
+      translation: [-0.2184, -0.1587, 0.0000]
+      rotation: !Rpy {deg: [0, 0, -144.00]}
+- add_model: {name: frying_pan, file: package://kitchen_planner/frying_pan.sdf}
+- add_weld:
+    parent: world
+    child: frying_pan::body
+    X_PC:
+      translation: [0.3000, 0.0000, 0.0350]
+      rotation: !Rpy {deg: [0, 0, -90.00]}
+- add_model: {name: pot, file: package://kitchen_planner/pot.sdf}
+- add_weld:
+    parent: world
+    child: pot::body
+    X_PC:
+      translation: [-0.2900, 0.0000, 0.0000]
+      rotation: !Rpy {deg: [0, 0, 90.00]}
