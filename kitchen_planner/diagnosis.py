@@ -382,12 +382,23 @@ def diagnose_extra_task(context: StepContext, predicted_index: int) -> Diagnosis
             for code in gold_task.codes:
                 if any(verb_surface and verb_surface in _fold(word) and verb_surface != _fold(word)
                        for word in code.words):
-                    return Diagnosis(Cause.SEGMENTATION, "segmentation",
-                                     f"verb {task.verb.surface} was found inside the word {code}")
+                    return _piece_of_a_longer_word(context, f"verb {task.verb.surface}", code)
         return Diagnosis(Cause.UNIQUE_EXPRESSION, "task building",
                          f"verb {task.verb.surface} gave {task.operation} where gold has no such task "
                          f"(restatement, state clause, or another sense)")
     return Diagnosis(Cause.UNIQUE_EXPRESSION, "task building", f"{task.operation} has no gold counterpart")
+
+
+def _piece_of_a_longer_word(context: StepContext, what: str, gold_code: GoldCode) -> Diagnosis:
+    """A code read from part of a gold word: the longer word is unknown (database) or was split (segmentation)."""
+    words = [word for word in gold_code.words if not word.startswith("@")]
+    known = any(gold_code.type in context.index.types_of(word) for word in words) or (
+        gold_code.type in ("A", "F") and any(in_ingredient_list(word, context.recipe) for word in words))
+    if known:
+        return Diagnosis(Cause.SEGMENTATION, "segmentation",
+                         f"{what} was read from inside the word {gold_code}, which the database has")
+    return Diagnosis(Cause.MISSING_FROM_DATABASE, "vocabulary",
+                     f"{what} was read from inside {gold_code}, a word the database lacks")
 
 
 def _code_located_elsewhere(context: StepContext, gold_code: GoldCode, except_index: int) -> str | None:
@@ -492,8 +503,7 @@ def diagnose_extra_code(context: StepContext, code: Code, gold_index: int | None
     for gold_task in context.gold.tasks:
         for gold_code in gold_task.codes:
             if any(surface and surface in _fold(word) and surface != _fold(word) for word in gold_code.words):
-                return Diagnosis(Cause.SEGMENTATION, "segmentation",
-                                 f"{format_code(code)} was found inside the word {gold_code}")
+                return _piece_of_a_longer_word(context, format_code(code), gold_code)
     return Diagnosis(Cause.UNIQUE_EXPRESSION, "attachment",
                      f"{format_code(code)} ({code.role.value}) was coded where gold codes nothing")
 

@@ -42,6 +42,7 @@ from kitchen_planner.diagnosis import (
 from kitchen_planner.errors import GoldError
 from kitchen_planner.gold import (
     GoldRecipe,
+    align_tasks,
     GoldStep,
     GoldTask,
     explain_step_mismatch,
@@ -69,43 +70,6 @@ PAPER_FIGURES = {
 
 # --------------------------------------------------------------------------
 # Alignment
-
-
-def align_tasks(gold_tasks: Sequence[GoldTask], predicted_tasks: Sequence[Task], *,
-                ignore_types: frozenset[str] = frozenset()) -> list[tuple[int, int, bool]]:
-    """In-order alignment of gold and predicted tasks as (gold index, predicted index, full match).
-
-    Pairs need the same operation.  The alignment maximises, in order of priority, the
-    number of full matches, then the number of operation pairs, then the codes they share.
-    """
-    rows, columns = len(gold_tasks), len(predicted_tasks)
-    full_weight, pair_weight = 1_000_000, 1_000
-    pair_score: dict[tuple[int, int], tuple[int, bool]] = {}
-    for i, gold in enumerate(gold_tasks):
-        for j, task in enumerate(predicted_tasks):
-            if gold.operation != task.operation:
-                continue
-            full = task_matches(gold, task, ignore_types=ignore_types)
-            shared = len(match_codes(gold.codes, task.codes))
-            pair_score[i, j] = (pair_weight + shared + (full_weight if full else 0), full)
-    best = [[0] * (columns + 1) for _ in range(rows + 1)]
-    for i in range(rows - 1, -1, -1):
-        for j in range(columns - 1, -1, -1):
-            value = max(best[i + 1][j], best[i][j + 1])
-            if (i, j) in pair_score:
-                value = max(value, pair_score[i, j][0] + best[i + 1][j + 1])
-            best[i][j] = value
-    pairs: list[tuple[int, int, bool]] = []
-    i = j = 0
-    while i < rows and j < columns:
-        if (i, j) in pair_score and best[i][j] == pair_score[i, j][0] + best[i + 1][j + 1]:
-            pairs.append((i, j, pair_score[i, j][1]))
-            i, j = i + 1, j + 1
-        elif best[i][j] == best[i + 1][j]:
-            i += 1
-        else:
-            j += 1
-    return pairs
 
 
 def count_in_order_matches(gold_tasks: Sequence[GoldTask], predicted_tasks: Sequence[Task], *,
@@ -256,7 +220,13 @@ def score_recipe(gold: GoldRecipe, analysis: RecipeAnalysis, vocabulary: Vocabul
             if full:
                 rows.append(TaskRow(gold.id, n, "match", str(gold_task), format_task(task)))
                 continue
-            diagnoses = _diagnose_codes(context, gold_task, task, gold_index, predicted_index)
+            fully_matched = {j for _, j, full in alignment if full}
+            elsewhere = [k for k, other in enumerate(predicted)
+                         if k not in fully_matched and k != predicted_index and task_matches(gold_task, other)]
+            if elsewhere:  # the same task was produced, in another place of the step
+                diagnoses = [ordering_diagnosis(gold_task, f"out of order (as task {elsewhere[0] + 1})")]
+            else:
+                diagnoses = _diagnose_codes(context, gold_task, task, gold_index, predicted_index)
             chosen = primary(diagnoses)
             rows.append(TaskRow(gold.id, n, "partial", str(gold_task), format_task(task),
                                 chosen.cause.value if chosen else None, chosen.stage if chosen else None,

@@ -141,6 +141,7 @@ class SentenceCodes:
 
 
 _ASIDE = re.compile(r"\(([^()]*)\)")
+_S_WORD_DURATION = re.compile(r"(一晩|ひと晩|一昼夜|半日|一日|丸一日)")
 _S_NUMBER = re.compile(r"(?<![\d./])(\d+(?:\.\d+)?)(?:\s*[〜\-]\s*(\d+(?:\.\d+)?))?\s*(時間|分|秒|度|℃|°C|°|回)(?!の\d|\d)")
 _QUANTITY = re.compile(
     r"(?:(?:大さじ|小さじ|大匙|小匙|大スプーン|小スプーン|カップ)\s*\d+(?:\.\d+)?(?:/\d+)?(?:\s*[〜\-]\s*\d+(?:/\d+)?)?(?:杯)?"
@@ -195,6 +196,11 @@ def _special_spans(text: str, lexicon: Lexicon, step_count: int) -> list[_Span]:
         spans.append(_Span(match.start(), match.end(), "number",
                            (Code(CodeType.S, -1, word, match.group(0), role=Role.MODIFIER, start=match.start()),),
                            "number"))
+    for match in _S_WORD_DURATION.finditer(text):
+        if free(match.start(), match.end()):
+            spans.append(_Span(match.start(), match.end(), "number",
+                               (Code(CodeType.S, -1, match.group(0), match.group(0), role=Role.MODIFIER,
+                                     start=match.start()),), "number"))
     for match in _QUANTITY.finditer(text):
         if free(match.start(), match.end()):
             spans.append(_Span(match.start(), match.end(), "quantity"))
@@ -449,7 +455,8 @@ class Extractor:
         if others:
             entry = others[0]
             if entry.type == CodeType.C and _attributive_form(entry, surface) and \
-                    (not _noun_follows(morphemes, start + size) or not surface.endswith(("た", "だ", "の"))):
+                    (not _noun_follows(morphemes, start + size) or not surface.endswith(("た", "だ", "の")) or
+                     not self._cookware_at(morphemes, start + size)):
                 if verbs:
                     return Item(kind="op", first=start, last=start + size, surface=surface, entries=verbs, via="vocab")
                 return None  # 熱したら: the verb 熱する, matched on its own
@@ -466,6 +473,15 @@ class Extractor:
                         codes=self._embedded_codes(morphemes, start, size),
                         conj_form=morphemes[start + size - 1].conj_form)
         return None
+
+    def _cookware_at(self, morphemes, start) -> bool:
+        """Whether an E or U word starts at ``start`` (熱した|フライパン), not a food (温めた|牛乳): rule 5."""
+        keys = [m.key for m in morphemes]
+        surfaces = [m.surface for m in morphemes]
+        for _, entries in self.vocabulary.matches_at(keys, surfaces, start):
+            if any(e.type in (CodeType.E, CodeType.U) for e in entries):
+                return True
+        return False
 
     def _embedded_codes(self, morphemes, start, size) -> tuple[Code, ...]:
         """Cookware, tools and foods written inside a multi-word operation (包丁を入れる -> T:包丁)."""
@@ -570,7 +586,8 @@ def _content_span(morphemes, start, size) -> bool:
     first, last = morphemes[start], morphemes[start + size - 1]
     if first.pos1 in _FUNCTION_POS:
         return False
-    if last.pos1 in ("助動詞", "補助記号") and size > 1 and last.surface not in ("た", "に"):
+    if last.pos1 in ("助動詞", "補助記号") and size > 1 and \
+            last.surface not in ("た", "に", "せる", "させる", "れる", "られる"):
         return False
     return True
 

@@ -317,6 +317,43 @@ def task_matches(gold: GoldTask, task: Task, *, ignore_types: Iterable[object] =
     return len(match_codes(gold_codes, predicted_codes)) == len(gold_codes)
 
 
+def align_tasks(gold_tasks: Sequence[GoldTask], predicted_tasks: Sequence[Task], *,
+                ignore_types: Iterable[object] = frozenset()) -> list[tuple[int, int, bool]]:
+    """In-order alignment of gold and predicted tasks as (gold index, predicted index, full match).
+
+    Pairs need the same operation.  The alignment maximises, in order of priority, the
+    number of full matches, then the number of operation pairs, then the codes they share.
+    """
+    rows, columns = len(gold_tasks), len(predicted_tasks)
+    full_weight, pair_weight = 1_000_000, 1_000
+    pair_score: dict[tuple[int, int], tuple[int, bool]] = {}
+    for i, gold in enumerate(gold_tasks):
+        for j, task in enumerate(predicted_tasks):
+            if gold.operation != task.operation:
+                continue
+            full = task_matches(gold, task, ignore_types=ignore_types)
+            shared = len(match_codes(gold.codes, task.codes))
+            pair_score[i, j] = (pair_weight + shared + (full_weight if full else 0), full)
+    best = [[0] * (columns + 1) for _ in range(rows + 1)]
+    for i in range(rows - 1, -1, -1):
+        for j in range(columns - 1, -1, -1):
+            value = max(best[i + 1][j], best[i][j + 1])
+            if (i, j) in pair_score:
+                value = max(value, pair_score[i, j][0] + best[i + 1][j + 1])
+            best[i][j] = value
+    pairs: list[tuple[int, int, bool]] = []
+    i = j = 0
+    while i < rows and j < columns:
+        if (i, j) in pair_score and best[i][j] == pair_score[i, j][0] + best[i + 1][j + 1]:
+            pairs.append((i, j, pair_score[i, j][1]))
+            i, j = i + 1, j + 1
+        elif best[i][j] == best[i + 1][j]:
+            i += 1
+        else:
+            j += 1
+    return pairs
+
+
 def _reason(exclusion: object) -> str | None:
     if exclusion is None:
         return None
@@ -360,18 +397,25 @@ def _pad(text: str, width: int) -> str:
 
 
 def explain_step_mismatch(gold_step: GoldStep, step_analysis: StepAnalysis) -> str:
-    """A side-by-side of gold and predicted tasks of one step, marking the rows that differ."""
+    """A side-by-side of gold and predicted tasks of one step, aligned in order; ``!`` marks differences."""
     predicted_tasks = step_analysis.tasks
-    gold_column = [str(task) for task in gold_step.tasks]
-    predicted_column = [format_task(task) for task in predicted_tasks]
-    width = max([len("gold"), *map(display_width, gold_column)]) + 2
+    rows: list[tuple[str, str, bool]] = []  # gold text, predicted text, same
+    gold_index = predicted_index = 0
+    for aligned_gold, aligned_predicted, full in [*align_tasks(gold_step.tasks, predicted_tasks),
+                                                  (len(gold_step.tasks), len(predicted_tasks), False)]:
+        # unpaired tasks before the next pair: side by side where both sides have some
+        gold_only = [str(task) for task in gold_step.tasks[gold_index:aligned_gold]]
+        predicted_only = [format_task(task) for task in predicted_tasks[predicted_index:aligned_predicted]]
+        for index in range(max(len(gold_only), len(predicted_only))):
+            rows.append((gold_only[index] if index < len(gold_only) else "-",
+                         predicted_only[index] if index < len(predicted_only) else "-", False))
+        if aligned_gold < len(gold_step.tasks):
+            rows.append((str(gold_step.tasks[aligned_gold]), format_task(predicted_tasks[aligned_predicted]), full))
+        gold_index, predicted_index = aligned_gold + 1, aligned_predicted + 1
+    width = max([len("gold"), *(display_width(gold_text) for gold_text, _, _ in rows)]) + 2
     lines = [f"step {gold_step.n}:", f"    {_pad('gold', width)}predicted"]
-    for index in range(max(len(gold_column), len(predicted_column))):
-        gold_text = gold_column[index] if index < len(gold_column) else "-"
-        predicted_text = predicted_column[index] if index < len(predicted_column) else "-"
-        same = (index < len(gold_step.tasks) and index < len(predicted_tasks)
-                and task_matches(gold_step.tasks[index], predicted_tasks[index]))
-        lines.append(f"  {' ' if same else '!'} {_pad(gold_text, width)}{predicted_text}")
+    lines += [f"  {' ' if same else '!'} {_pad(gold_text, width)}{predicted_text}" for gold_text, predicted_text, same
+              in rows]
     predicted_excluded = _reason(step_analysis.excluded)
     if gold_step.excluded != predicted_excluded:
         lines.append(f"  ! excluded: gold {gold_step.excluded or '-'}, predicted {predicted_excluded or '-'}")

@@ -85,8 +85,9 @@ class Sequencer:
         for index, item in enumerate(items):
             if index < skip_until:
                 continue
-            if _conditional_marker(items, index, text):
-                conditional = True
+            scope = _conditional_marker(items, index, text)
+            if scope:
+                conditional = scope
                 conditional_seen = True
             if item.kind == "code":
                 heated = item.codes[0].type == CodeType.C and item.codes[0].word == "heated"
@@ -148,9 +149,11 @@ class Sequencer:
                 continue
             if entry is not None:
                 codes = carried + [c for _, c in pending] + list(item.codes)
-                drafts.append(_Draft(entry, entry.attribute("operation"), codes, item, conditional=conditional,
+                drafts.append(_Draft(entry, entry.attribute("operation"), codes, item, conditional=bool(conditional),
                                      commentary=ending == "comment", position=index, ending=ending))
                 carried = []
+                if conditional == "clause":
+                    conditional = False  # お好みで, あれば: the option covers its own clause only
             else:
                 # Not an operation, or a state clause: foods are not coded; the rest moves on (rules 2b, 5).
                 carried.extend(c for _, c in pending if c.type in _CARRIED or
@@ -232,7 +235,7 @@ class Sequencer:
                 any(i.kind == "particle" and i.surface in ("に", "へ") and k > 0 and clause[k - 1].noun_like
                     for k, i in enumerate(clause))
         if name == "duration":
-            return any(c.type == CodeType.S and re.search(r"(分|秒|時間|晩)$", c.word) for c in codes)
+            return any(c.type == CodeType.S and re.search(r"(分|秒|時間|晩|日|昼夜)$", c.word) for c in codes)
         if name == "object":
             words = set(argument.split("|"))
             for k, i in enumerate(clause):
@@ -309,26 +312,20 @@ _COORDINATING = ("と", "が", "は", "、", "・", "や", "も", ",")
 def _merge_restatements(drafts: list[_Draft]) -> list[_Draft]:
     """Spec 3a rule 2a: 焼き、焼き目がついたら返す and 焼き色が付くまで焼く hold one bake each.
 
-    Two adjacent tasks of the same operation, one of them a temporal clause (〜たら, 〜まで), are one.
+    A temporal clause (〜たら) of the operation just instructed restates it (湯を沸かし、沸騰したら);
+    so does an until-clause before the same operation (焼き色が付くまで焼く).  An instruction in a
+    temporal clause followed by the same operation is two tasks (混ぜたら味噌を溶く).
     """
     merged: list[_Draft] = []
     for draft in drafts:
         previous = merged[-1] if merged else None
         if previous is not None and previous.operation == draft.operation and not draft.complemented and \
-                not previous.complemented and (_result_state(previous) or _result_state(draft)):
+                not previous.complemented and (previous.ending == "until" or draft.ending == "temporal"):
             previous.codes.extend(c for c in draft.codes if c not in previous.codes)
             previous.ending = draft.ending
             continue
         merged.append(draft)
     return merged
-
-
-def _result_state(draft: _Draft) -> bool:
-    """A clause that names an operation's result rather than instructing it: 焼き目がついたら, 〜まで焼く."""
-    if draft.ending == "until":
-        return True
-    surface = draft.verb_item.surface if draft.verb_item is not None else ""
-    return draft.ending == "temporal" and "が" in surface
 
 
 def _topic_marked(code: Code, draft: _Draft) -> bool:
@@ -420,23 +417,27 @@ _CONDITIONAL_PATTERNS = re.compile(
     r"^(もし(?!くは)|お好みで|好みで|お好みの|好みの|あれば|なければ|必要なら|必要に応じて|余裕が|場合|気になる|足りなければ|物足りなければ)")
 
 
-def _conditional_marker(items: list[Item], index: int, text: str) -> bool:
+def _conditional_marker(items: list[Item], index: int, text: str) -> str:
+    """"sentence" for a condition that governs the rest of the sentence (もし…ければ, 〜場合),
+    "clause" for an option that covers its own clause (お好みで, あれば), "" for none."""
     item = items[index]
     if item.surface in ("もし", "もしも"):
-        return True
+        return "sentence"
     rest = item.surface + "".join(i.surface for i in items[index + 1:index + 4])
-    if item.surface in ("お好み", "好み") or _CONDITIONAL_PATTERNS.match(rest) and item.kind in ("word", "verb", "aux"):
-        return True
-    if item.surface in ("あれ", "なけれ", "けれ") and index + 1 < len(items) and items[index + 1].surface == "ば":
-        return True
+    if item.surface in ("お好み", "好み"):
+        return "clause"
+    if _CONDITIONAL_PATTERNS.match(rest) and item.kind in ("word", "verb", "aux"):
+        return "sentence" if rest.startswith(("場合", "必要なら", "気になる", "足りなければ", "物足りなければ")) else "clause"
+    if item.surface in ("あれ", "なけれ") and index + 1 < len(items) and items[index + 1].surface == "ば":
+        return "clause"
     if item.surface.endswith("ければ") or (item.surface.endswith("けれ") and index + 1 < len(items) and
                                           items[index + 1].surface == "ば"):
-        return True
+        return "sentence"
     if item.surface == "場合":
-        return True
+        return "sentence"
     if item.surface == "なら" and index > 0:
-        return True
-    return False
+        return "sentence"
+    return ""
 
 
 _COMMENT_ENDINGS = re.compile(

@@ -113,6 +113,18 @@ def test_known_word_split_by_the_tokeniser_is_a_segmentation_failure():
     assert "鶏むね|肉" in rows[0].detail
 
 
+def test_code_read_from_inside_a_longer_word():
+    # F:卵 read out of 卵黄: 卵黄 is not in the database (the fake one lacks it) -> database
+    rows = run((gtask("spread", "F:卵黄"),), (sentence("卵黄を塗る", Task("spread", (code("F", "卵"),))),),
+               ingredients=())
+    assert rows[0].cause == Cause.MISSING_FROM_DATABASE.value
+    assert "F:卵 was read from inside F:卵黄, a word the database lacks" in rows[0].detail
+    # with 卵黄 listed as an ingredient, the shorter match is a segmentation problem
+    rows = run((gtask("spread", "F:卵黄"),), (sentence("卵黄を塗る", Task("spread", (code("F", "卵"),))),),
+               ingredients=("卵黄",))
+    assert rows[0].cause == Cause.SEGMENTATION.value
+
+
 def test_code_attached_to_another_task_is_wrong_attachment():
     rows = run((gtask("add", "F:卵"), gtask("mix")),
                (sentence("卵を入れて混ぜる", Task("add", ()), Task("mix", (code("F", "卵"),))),))
@@ -193,3 +205,40 @@ def test_every_cause_has_a_priority(cause):
     from kitchen_planner.diagnosis import CAUSE_PRIORITY
 
     assert cause in CAUSE_PRIORITY
+
+
+# --------------------------------------------------------------------------
+# With the real pipeline: take a word out of the database and see the diagnosis name it
+
+PANCAKE = ("ホットケーキ\n\n[ingredients]\nホットケーキミックス 100g\n水 100cc\n\n[steps]\n"
+           "1. HMと水をボールに入れ、泡立て器でよくかき混ぜる\n")
+PANCAKE_GOLD = GoldRecipe("cake", "cake.txt", (GoldStep(1, (
+    gtask("add", "U:ボール|ボウル", "A:水", "F:HM|ホットケーキミックス"), gtask("mix", "S:よく", "T:泡立て器")), None, ()),),
+    "cake.yaml")
+
+
+def _vocabulary_without(tmp_path, table: str, word: str):
+    from kitchen_planner.vocab import default_vocab_dir, load_vocabulary
+
+    folder = tmp_path / "vocab"
+    folder.mkdir()
+    for source in default_vocab_dir().glob("*.tsv"):
+        lines = source.read_text(encoding="utf-8").splitlines(keepends=True)
+        if source.stem == table:
+            lines = [line for line in lines if line.split("\t")[1:2] != [word]]
+        (folder / source.name).write_text("".join(lines), encoding="utf-8")
+    return load_vocabulary(folder)
+
+
+def test_a_tool_taken_out_of_the_database_is_diagnosed_as_missing_from_it(tmp_path):
+    pipeline = pytest.importorskip("kitchen_planner.pipeline")
+    full = pipeline.load_default_vocabulary()
+    if not any(entry.word == "泡立て器" for entry in full.entries(CodeType.T)):
+        pytest.skip("the T table has no 泡立て器 row")
+    reduced = _vocabulary_without(tmp_path, "T", "泡立て器")
+    analysis = pipeline.analyze_text(PANCAKE, source="cake.txt", vocabulary=reduced)
+    score = score_recipe(PANCAKE_GOLD, analysis, reduced)
+    whisk_rows = [row for row in score.rows if "泡立て器" in row.gold and row.status != "match"]
+    assert whisk_rows, "without its row the whisk cannot be coded"
+    assert whisk_rows[0].cause == Cause.MISSING_FROM_DATABASE.value
+    assert "泡立て器" in whisk_rows[0].detail

@@ -359,3 +359,24 @@ def test_cli_unreachable_scheduler_exits_1(tmp_path, monkeypatch):
     recipes, gold_dir = _corpus(tmp_path)
     result = CliRunner().invoke(evaluate_command, [str(recipes), str(gold_dir), "--scheduler", "tcp://127.0.0.1:9"])
     assert result.exit_code == 1 and "[E903]" in result.output and "Traceback" not in result.output
+
+
+def test_swapped_tasks_of_one_operation_are_ordering_not_attachment():
+    gold_recipe = gold(GoldStep(1, (gold_task("cut", "F:人参"), gold_task("cut", "F:大根")), None, ()))
+    predicted = analysis(StepAnalysis(1, (sentence(task("cut", "F:大根"), task("cut", "F:人参")),)))
+    score = score_recipe(gold_recipe, predicted)
+    problems = [row for row in score.rows if row.status != "match"]
+    assert problems and {row.cause for row in problems} == {"ordering"}
+    assert not score.exact
+
+
+def test_partial_pair_whose_task_appears_elsewhere_in_the_step_is_ordering():
+    # in order, flip is the one full match; the cuts pair up partially, each matching the other's place
+    gold_recipe = gold(GoldStep(1, (gold_task("cut", "F:人参"), gold_task("flip"), gold_task("cut", "F:大根")),
+                                None, ()))
+    predicted = analysis(StepAnalysis(1, (sentence(task("cut", "F:大根"), task("flip"), task("cut", "F:人参")),)))
+    score = score_recipe(gold_recipe, predicted)
+    problems = [row for row in score.rows if row.status != "match"]
+    assert [row.status for row in problems] == ["partial", "partial"]
+    assert {row.cause for row in problems} == {"ordering"}
+    assert "out of order (as task 3)" in problems[0].detail

@@ -246,3 +246,20 @@ def test_every_shared_gold_file_loads():
         gold = load_gold(path)
         assert gold.id == path.stem
         assert (SHARED_GOLD.parent / gold.recipe).is_file()
+
+
+def test_explain_step_mismatch_aligns_tasks_in_order():
+    gold = GoldStep(2, (gold_task("heat", "F:牛乳"), gold_task("pour", "F:牛乳"), gold_task("mix", "S:よく")), None, ())
+    predicted = StepAnalysis(2, (sentence(task("pour", code("F", "牛乳")), task("mix", code("S", "よく"))),))
+    lines = explain_step_mismatch(gold, predicted).splitlines()
+    assert lines[2].startswith("  !") and "[heat, F:牛乳]" in lines[2] and lines[2].rstrip().endswith("-")
+    assert lines[3].startswith("   ") and lines[3].count("[pour, F:牛乳]") == 2
+    assert lines[4].startswith("   ") and lines[4].count("[mix, S:よく]") == 2
+
+
+def test_align_tasks_pairs_by_operation_in_order():
+    from kitchen_planner.gold import align_tasks
+
+    gold_tasks = (gold_task("cut", "F:人参"), gold_task("boil"), gold_task("add", "F:人参"))
+    predicted = (task("boil"), task("add"), task("flip"))
+    assert align_tasks(gold_tasks, predicted) == [(1, 0, True), (2, 1, False)]

@@ -14,7 +14,7 @@ from kitchen_planner.planning.layout import (default_layout_path, footprints_ove
                                              load_layout, models_dir, parse_layout, random_layout,
                                              vocabulary_model_rows)
 
-LAYOUTS = ["default", "mirrored", "compact"]
+LAYOUTS = ["default", "mirrored", "compact", "stove"]
 LAYOUT_DIR = models_dir() / "layouts"
 DEFAULT_TEXT = default_layout_path().read_text(encoding="utf-8")
 
@@ -48,6 +48,17 @@ def test_bundled_layouts_parse_with_the_paper_kitchen(name):
     for placed in layout.objects:
         if placed.role not in ("robot", "table"):
             assert 0.15 < math.hypot(*placed.pose[:2]) < 0.40, placed.name
+
+
+def test_layout_module_does_not_import_drake():
+    import subprocess
+    import sys
+
+    code = ("import sys, kitchen_planner.planning.layout as layout; layout.load_layout(); "
+            "layout.random_layout(0); assert 'pydrake' not in sys.modules, 'pydrake imported'")
+    completed = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                               cwd=pathlib.Path(__file__).resolve().parents[1])
+    assert completed.returncode == 0, completed.stderr
 
 
 def test_vocab_mapping_aliases_and_ingredient_bowls():

@@ -104,6 +104,31 @@ def test_object_tracks_and_hidden_names_are_checked(tmp_path, short_plan):
     assert (tmp_path / "x.html").stat().st_size > 100_000
 
 
+def test_frames_skip_the_inside_of_waits(short_plan):
+    layout, scene, plan, _ = short_plan
+    q = plan.segments[-1].positions[-1]
+    wait = PlanSegment(step=2, task=0, operation="bake", primitive="wait", times=np.array([5.0, 65.0]),
+                       positions=np.array([q, q]), wait_s=60.0)
+    longer = Plan(recipe=plan.recipe, layout=plan.layout, joint_names=plan.joint_names,
+                  segments=plan.segments + (wait,))
+    times = viewer._frame_times(viewer._timeline(longer), 20.0, {})
+    assert times[0] == 0.0 and times[-1] == pytest.approx(65.0)
+    assert len(times) < 5.0 * 20 + 5  # the 60 s wait adds only its end frames
+    assert all(b > a for a, b in zip(times, times[1:]))
+
+
+def test_live_view_serves_the_scene_and_returns_its_url(short_plan, capsys):
+    import urllib.request
+
+    layout, _, plan, _ = short_plan
+    url = viewer.view(layout, plan, open_browser=False)
+    assert url.startswith("http://")
+    with urllib.request.urlopen(url, timeout=10) as response:  # the local Meshcat server
+        assert b"<html" in response.read(4096).lower()
+    captured = capsys.readouterr()
+    assert captured.out == ""  # library code prints nothing
+
+
 # --------------------------------------------------------------------------
 # Headless Chromium
 

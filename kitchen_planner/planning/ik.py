@@ -112,16 +112,21 @@ def _structured_seeds(scene, target: IkTarget, q_previous: np.ndarray) -> list[n
 
 def solve_ik(scene, target: IkTarget, q_previous: np.ndarray, rng: np.random.Generator,
              options: IkOptions = IkOptions(), *, collision: bool = True, context: str = "",
-             hints: tuple[np.ndarray, ...] = ()) -> np.ndarray:
+             hints: tuple[np.ndarray, ...] = (), prefer_hints: bool = False) -> np.ndarray:
     """A configuration (rad) reaching ``target`` close to ``q_previous``; PlanningError naming the violated constraints.
 
     Seeds: the previous configuration, the ``hints`` (e.g. the configuration
     that grasped the object being put back), then ``options.extra_seeds``
     perturbations of the previous one drawn from ``rng`` and the scene's home
-    configuration.
+    configuration.  ``prefer_hints`` tries the hints first and stays close
+    to them (putting an object back where it was grasped: the arm returns to
+    the wrist branch it grasped with, the transit before takes any rotation).
     """
     q_previous = np.asarray(q_previous, float)
-    seeds = [q_previous] + [np.asarray(h, float) for h in hints] + _structured_seeds(scene, target, q_previous)
+    hint_seeds = [np.asarray(h, float) for h in hints]
+    seeds = (hint_seeds + [q_previous] if prefer_hints else [q_previous] + hint_seeds) \
+        + _structured_seeds(scene, target, q_previous)
+    q_nominal = hint_seeds[0] if (prefer_hints and hint_seeds) else q_previous
     for _ in range(options.extra_seeds):
         seeds.append(np.clip(q_previous + rng.uniform(-options.seed_spread_rad, options.seed_spread_rad,
                                                        q_previous.shape), scene.q_lower, scene.q_upper))
@@ -130,18 +135,18 @@ def solve_ik(scene, target: IkTarget, q_previous: np.ndarray, rng: np.random.Gen
     relaxed = dataclasses.replace(target, tolerance_m=5.0 * target.tolerance_m,
                                   theta_bound_rad=max(0.15, 5.0 * target.theta_bound_rad))
     for seed in seeds:
-        result, prog, q_free = _solve_once(scene, target, seed, q_previous, False, options)
+        result, prog, q_free = _solve_once(scene, target, seed, q_nominal, False, options)
         if q_free is None:  # continuation: a looser problem first, then the exact one from its solution
             last_failure = (result, prog)
-            _, _, q_loose = _solve_once(scene, relaxed, seed, q_previous, False, options)
+            _, _, q_loose = _solve_once(scene, relaxed, seed, q_nominal, False, options)
             if q_loose is None:
                 continue
-            result, prog, q_free = _solve_once(scene, target, q_loose, q_previous, False, options)
+            result, prog, q_free = _solve_once(scene, target, q_loose, q_nominal, False, options)
             if q_free is None:
                 continue
         if not collision:
             return q_free
-        result, prog, q = _solve_once(scene, target, q_free, q_previous, True, options)
+        result, prog, q = _solve_once(scene, target, q_free, q_nominal, True, options)
         if q is not None:
             return q
         last_failure = (result, prog)

@@ -31,14 +31,16 @@ POUR_TILT_RAD = math.radians(95.0)
 POUR_TILT_TOLERANCE_RAD = math.radians(12.0)
 #: A held tool's axis stays within this angle of vertical while working (rad).
 TOOL_VERTICAL_LIMIT_RAD = math.radians(25.0)
-#: Height above a rim for transit targets (m).
+#: Height above a rim for transit targets of a held container's spout (m).
 ABOVE_RIM_M = 0.08
+#: Height above a rim for a held tool's tip before it goes in (m).
+TIP_ABOVE_RIM_M = 0.04
 #: Back-off along the grasp approach axis before grasping and after releasing (m).
 APPROACH_M = 0.06
 #: Lift after grasping, before transit (m).
 LIFT_M = 0.06
 #: Height of a turner's tip frame above the cooking surface when it slides under food (m).
-TURNER_UNDER_M = 0.024
+TURNER_UNDER_M = 0.032
 #: Height above the cooking surface at which the turner turns the food over (m).
 FLIP_HEIGHT_M = 0.16
 #: A ladle's handle may rise this much from horizontal while its cup stays level (rad): the cup of a real
@@ -229,7 +231,7 @@ def _mix_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primi
     primitives = list(_pick(tool))
     primitives.append(Primitive("move", (
         _lift(tool, upright=False),
-        KeyPose(f"{tool} tip above {container}", container, "rim", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="tip",
+        KeyPose(f"{tool} tip above {container}", container, "rim", offset_m=(0.0, 0.0, TIP_ABOVE_RIM_M), moving="tip",
                 orientation="tip_down", angle_rad=TOOL_VERTICAL_LIMIT_RAD),
     ), held=tool))
     height = MIX_HEIGHT_M
@@ -242,7 +244,7 @@ def _mix_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primi
                                   offset_m=(radius * math.cos(angle), radius * math.sin(angle), height),
                                   moving="tip", orientation="tip_down", angle_rad=TOOL_VERTICAL_LIMIT_RAD,
                                   fine=True, position_tolerance_m=0.006))
-    circle.append(KeyPose(f"{tool} tip out of {container}", container, "rim", offset_m=(0.0, 0.0, ABOVE_RIM_M),
+    circle.append(KeyPose(f"{tool} tip out of {container}", container, "rim", offset_m=(0.0, 0.0, TIP_ABOVE_RIM_M),
                           moving="tip", orientation="tip_down", angle_rad=MIX_TOOL_TILT_RAD, fine=True))
     primitives.append(Primitive("mix", tuple(circle), held=tool))
     primitives.extend(_put_back(tool))
@@ -282,7 +284,7 @@ def _turner_under(tool: str, surface: str) -> tuple[KeyPose, ...]:
         KeyPose(f"{tool} above food on {surface}", surface, "centre", offset_m=(0.0, 0.0, 0.06), moving="tip",
                 orientation="flat", angle_rad=math.radians(20.0)),
         KeyPose(f"{tool} under food on {surface}", surface, "centre", offset_m=(0.0, 0.0, TURNER_UNDER_M), moving="tip",
-                orientation="flat", angle_rad=math.radians(20.0), fine=True),
+                orientation="flat", angle_rad=math.radians(20.0), fine=True, position_tolerance_m=0.006),
         KeyPose(f"{tool} lifts food", surface, "centre", offset_m=(0.0, 0.0, 0.07), moving="tip",
                 orientation="flat", angle_rad=math.radians(20.0), fine=True),
     )

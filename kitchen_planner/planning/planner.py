@@ -255,7 +255,8 @@ class RecipePlanner:
             target = self.ik_target(key, primitive.held, q)
             hints = tuple(self.grasp_configurations[n] for n in (key.reference, primitive.held)
                           if n in self.grasp_configurations)
-            q_next = solve_ik(scene, target, q, self.rng, self.options.ik, context=where, hints=hints)
+            q_next = solve_ik(scene, target, q, self.rng, self.options.ik, context=where, hints=hints,
+                              prefer_hints=primitive.held is not None and key.reference == primitive.held)
             upright_limit = None
             if primitive.keep_upright and primitive.held is not None:
                 upright_limit = min(primitive.upright_limit_rad, self.options.upright_limit_rad) \

@@ -41,6 +41,7 @@ JOINT_NAMES = ("joint1", "joint2", "joint3", "joint4", "joint5", "joint6")
 # Home: upper arm vertical, forearm forward and level, tool pointing straight down; the TCP is
 # 0.21 m in front of the base axis and 0.395 m above the table.
 Q_HOME = np.array([0.0, 0.0, -math.pi / 2, 0.0, -math.pi / 2, 0.0])
+Q_HOME.setflags(write=False)
 
 # Published geometry (spec/robot.md): shoulder (J2 axis) height and the largest J2-to-J5 distance.
 SHOULDER_HEIGHT = 0.280  # m
@@ -234,7 +235,9 @@ def _body_label(plant, body_index) -> str:
     return f"{plant.GetModelInstanceName(body.model_instance())}::{body.name()}"
 
 
-def _process(layout: Layout, held, free_objects: bool = False):
+def make_builder(layout: Layout, held=None, free_objects: bool = False) -> RobotDiagramBuilder:
+    """A finalized RobotDiagramBuilder holding the layout (objects welded, or floating when
+    ``free_objects``; ``held`` as in build_scene), not yet built."""
     builder = RobotDiagramBuilder(time_step=0.0)
     parser = builder.parser()
     parser.package_map().AddPackageXml(str(package_xml_path()))
@@ -269,7 +272,7 @@ def build_scene(layout: Layout, object_poses: Mapping[str, tuple] | None = None,
         if not isinstance(X_TcpObject, RigidTransform):
             X_TcpObject = RigidTransform(np.asarray(X_TcpObject, dtype=float))
         held = (held_name, X_TcpObject)
-    builder = _process(layout, held)
+    builder = make_builder(layout, held)
     plant = builder.plant()
     robot_instances = [plant.GetModelInstanceByName(ROBOT_NAME), plant.GetModelInstanceByName(GRIPPER_NAME)]
     if held is not None:
@@ -292,8 +295,15 @@ def build_scene(layout: Layout, object_poses: Mapping[str, tuple] | None = None,
                                              implicit_context_parallelism=Parallelism(parallelism))
     context = checker.model().CreateDefaultContext()
     return KitchenScene(layout=layout, held=held, checker=checker, joint_names=JOINT_NAMES,
-                        q_home=Q_HOME.copy(), q_lower=q_lower, q_upper=q_upper, v_max=v_max, a_max=a_max,
+                        q_home=_readonly(Q_HOME), q_lower=_readonly(q_lower), q_upper=_readonly(q_upper),
+                        v_max=_readonly(v_max), a_max=_readonly(a_max),
                         robot_instances=tuple(robot_instances), _context=context)
+
+
+def _readonly(values) -> np.ndarray:
+    array = np.array(values, dtype=float)
+    array.setflags(write=False)
+    return array
 
 
 # --------------------------------------------------------------------------
@@ -309,7 +319,7 @@ def _line_of(layout: Layout, name: str) -> int | None:
 
 def _check_overlaps(layout: Layout) -> None:
     """Objects (free bodies here, so that no weld filters their collisions) must not overlap."""
-    builder = _process(layout, None, free_objects=True)
+    builder = make_builder(layout, None, free_objects=True)
     plant, scene_graph = builder.plant(), builder.scene_graph()
     diagram = builder.Build()
     context = diagram.CreateDefaultContext()
@@ -362,7 +372,8 @@ def _solve_reach(scene: KitchenScene, X_WT: RigidTransform, exact_orientation: b
     for shoulder in (yaw, yaw - math.pi, yaw + math.pi):
         if scene.q_lower[0] <= shoulder <= scene.q_upper[0]:
             for elbow in (-1.2, -0.6):
-                seeds.append(np.array([shoulder, -0.3, elbow, 0.0, -1.2, 0.0]))
+                seeds.append(np.array([shoulder, -0.3, elbow, 0.0, -1.2, 0.0]))  # reaching forward
+                seeds.append(np.array([shoulder, 0.3, -elbow, 0.0, 1.2, 0.0]))  # leaning over backwards
     for seed in seeds:
         ik = InverseKinematics(plant)
         ik.AddPositionConstraint(scene.tcp, np.zeros(3), world, target - 0.002, target + 0.002)

@@ -46,7 +46,7 @@ class TrajectoryOptions:
     perturbation_rad: float = 0.3
     rrt_time_limit_s: float = 2.0
     solver_time_limit_s: float = 2.0  # SNOPT's time limit for one trajectory optimisation
-    solver_major_iterations: int = 300
+    solver_major_iterations: int = 100
     velocity_scale: float = 0.95  # retime within this fraction of the joint velocity limits
     acceleration_scale: float = 0.95
     sample_step_rad: float = math.radians(0.5)  # stored samples: at most this joint motion apart

@@ -30,7 +30,7 @@ from pydrake.trajectories import PiecewisePose
 
 from kitchen_planner.errors import ExportError, SceneError
 from kitchen_planner.planning.layout import GRIPPER_NAME, ROBOT_NAME, Layout
-from kitchen_planner.planning.scene import JOINT_NAMES, Q_HOME, _process, quiet_drake
+from kitchen_planner.planning.scene import JOINT_NAMES, Q_HOME, make_builder, quiet_drake
 from kitchen_planner.types import Plan
 
 ATTACH_DISTANCE = 0.03  # m: a grip-close attaches the object whose grasp frame is this close to the TCP
@@ -83,7 +83,7 @@ class _Animator:
     """The viewing diagram and the poses of every object over time."""
 
     def __init__(self, layout: Layout, meshcat: Meshcat, fps: float, object_tracks, hidden: Iterable[str]):
-        builder = _process(layout, None, free_objects=True)
+        builder = make_builder(layout, None, free_objects=True)
         plant = builder.plant()
         params = MeshcatVisualizerParams(role=Role.kIllustration, prefix=MESHCAT_PREFIX,
                                          publish_period=1.0 / fps, delete_on_initialization_event=False)
@@ -207,6 +207,26 @@ def _track(name: str, samples: Sequence) -> "callable":
     return pose_at
 
 
+def _frame_times(timeline: _Timeline, fps: float, tracks) -> list[float]:
+    """Frame times (s) on a 1/fps grid, leaving out the inside of still stretches (waits, grips).
+
+    Meshcat interpolates between recorded frames, so a pause needs only its first and last frame;
+    this keeps recordings of plans with long waits small.
+    """
+    count = max(1, int(math.ceil(timeline.duration * fps)) + 1)
+    times = [min(k / fps, timeline.duration) for k in range(count)]
+    if tracks or count <= 2:
+        return times
+    states = np.array([timeline.q(t) for t in times])
+    still = np.all(np.abs(np.diff(states, axis=0)) < 1e-9, axis=1)  # frame k -> k+1 shows no motion
+    keep = [0]
+    for k in range(1, count - 1):
+        if not (still[k - 1] and still[k]):
+            keep.append(k)
+    keep.append(count - 1)
+    return [times[k] for k in keep]
+
+
 def _animate(layout: Layout, plan: Plan, meshcat: Meshcat, fps: float, object_tracks, hidden,
              set_transforms: bool) -> _Animator:
     if fps <= 0:
@@ -215,9 +235,7 @@ def _animate(layout: Layout, plan: Plan, meshcat: Meshcat, fps: float, object_tr
     animator = _Animator(layout, meshcat, fps, object_tracks, hidden)
     intervals = animator.prepare(timeline)
     animator.visualizer.StartRecording(set_transforms_while_recording=set_transforms)
-    frames = max(1, int(math.ceil(timeline.duration * fps)) + 1)
-    for k in range(frames):
-        t = min(k / fps, timeline.duration)
+    for t in _frame_times(timeline, fps, animator.tracks):
         animator.set_frame(t, timeline.q(t), intervals)
         animator.publish()
     animator.visualizer.StopRecording()
@@ -241,8 +259,11 @@ def record_html(layout: Layout, plan: Plan, path, *, object_tracks: Mapping | No
     try:
         with tempfile.NamedTemporaryFile("w", encoding="utf-8", dir=directory, prefix=f".{path.name}.",
                                          suffix=".tmp", delete=False) as handle:
-            handle.write(html)
             temporary = handle.name
+            handle.write(html)
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(temporary, 0o666 & ~umask)  # an ordinary file's mode, not the temporary file's 0600
         os.replace(temporary, path)
     except OSError as exc:
         with contextlib.suppress(NameError, OSError):
