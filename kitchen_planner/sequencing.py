@@ -247,6 +247,9 @@ class Sequencer:
         if name == "object-type":
             kinds = {CodeType(k) for k in argument.split("|")}
             return any(c.type in kinds and c.role == Role.OBJECT for c in codes)
+        if name == "with":
+            words = set(argument.split("|"))
+            return any(c.word in words for c in codes)
         if name == "after":
             previous = items[index - 1] if index > 0 else None
             return previous is not None and previous.kind == "code" and \
