@@ -192,7 +192,7 @@ def evaluate_benchmark(arguments) -> None:
                 yield score
 
         started = time.perf_counter()
-        evaluation = summarise(watched(iter_recipe_scores(pairs, jobs=jobs)))
+        evaluation = summarise(watched(iter_recipe_scores(pairs, jobs=jobs)), all_steps=False)
         wall_s = time.perf_counter() - started
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     child_peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024

@@ -426,7 +426,19 @@ def diagnose_missing_code(context: StepContext, gold_code: GoldCode, predicted_i
                 return Diagnosis(Cause.WRONG_ATTACHMENT, "attachment",
                                  f"{gold_code} was matched ({match.via}) but attached to no task")
 
-    # 2. heat codes: gold holds the heat id, the C table holds the words
+    # 2. a longer span was matched over it (the word and what follows read as another word)
+    if gold_code.type != "C":
+        for sentence in context.analysis.sentences:
+            for match in sentence.matches:
+                surface = _fold(match.code.surface)
+                for word in gold_code.words:
+                    folded = _fold(word)
+                    if folded and folded in surface and folded != surface and not word.startswith("@"):
+                        return Diagnosis(Cause.SEGMENTATION, "segmentation",
+                                         f"{word} was matched as part of the longer span {match.code.surface} "
+                                         f"({format_code(match.code)})")
+
+    # 3. heat codes: gold holds the heat id, the C table holds the words
     if gold_code.type == "C":
         forms = [form for heat in gold_code.words for form in context.index.heat_forms.get(heat, [])]
         for sentence in context.analysis.sentences:
@@ -453,7 +465,7 @@ def diagnose_missing_code(context: StepContext, gold_code: GoldCode, predicted_i
                                  f"{gold_code} was coded as {format_code(code)}: the database types it "
                                  f"{code.type.value}")
 
-    # 3. in neither the vocabulary nor the recipe's list
+    # 4. in neither the vocabulary nor the recipe's list
     known_types: set[str] = set()
     for word in words:
         known_types |= context.index.types_of(word)
@@ -469,7 +481,7 @@ def diagnose_missing_code(context: StepContext, gold_code: GoldCode, predicted_i
         return Diagnosis(Cause.MISSING_FROM_DATABASE, "vocabulary",
                          f"{written} (gold {gold_code}) is in neither the vocabulary nor the ingredient list")
 
-    # 4. known: are its tokens in the sentence, and with the same boundaries?
+    # 5. known: are its tokens in the sentence, and with the same boundaries?
     for sentence in context.analysis.sentences:
         for word in words:
             split = find_split(sentence.morphemes, sentence.text, word)
@@ -504,6 +516,11 @@ def diagnose_extra_code(context: StepContext, code: Code, gold_index: int | None
         for gold_code in gold_task.codes:
             if any(surface and surface in _fold(word) and surface != _fold(word) for word in gold_code.words):
                 return _piece_of_a_longer_word(context, format_code(code), gold_code)
+            for word in gold_code.words:
+                if _fold(word) and _fold(word) in surface and _fold(word) != surface and not word.startswith("@"):
+                    return Diagnosis(Cause.SEGMENTATION, "segmentation",
+                                     f"{format_code(code)} was matched over {code.surface}, a longer span than "
+                                     f"the word {word}")
     return Diagnosis(Cause.UNIQUE_EXPRESSION, "attachment",
                      f"{format_code(code)} ({code.role.value}) was coded where gold codes nothing")
 

@@ -59,6 +59,9 @@ IGNORED_FOR_RELAXED_MATCH = frozenset({"S", "C"})
 #: Exclusion reasons the paper removed before its experiment (its prerequisites).
 PAPER_PREREQUISITE_REASONS = frozenset({"no-cooking", "conditional", "not-procedure"})
 
+#: Above this many recipes the steps table keeps only steps that differ from gold.
+ALL_STEPS_LIMIT = 1000
+
 #: The paper's own figures, for comparison.
 PAPER_FIGURES = {
     "recipes collected": 50,
@@ -366,10 +369,15 @@ class Evaluation:
         return float(self.summary.set_index("measure").loc[name, "ours"])
 
 
-def summarise(scores: Iterable[RecipeScore], notes: Sequence[str] = ()) -> Evaluation:
-    """Fold recipe scores (any iterable, consumed once) into the report's tables."""
+def summarise(scores: Iterable[RecipeScore], notes: Sequence[str] = (), *, all_steps: bool = True) -> Evaluation:
+    """Fold recipe scores (any iterable, consumed once) into the report's tables.
+
+    With ``all_steps=False`` the ``steps`` table keeps only steps that differ from gold
+    (the measures still count every step), so memory grows with the problems, not the corpus.
+    """
     recipe_rows, step_rows, task_rows = [], [], []
     code_totals = {code_type: [0, 0, 0] for code_type in CODE_TYPES}
+    step_totals = Counter()
     for score in scores:
         recipe_rows.append({
             "recipe": score.recipe, "source": score.source, "steps": len(score.steps),
@@ -380,6 +388,12 @@ def summarise(scores: Iterable[RecipeScore], notes: Sequence[str] = ()) -> Evalu
             "primary_cause": score.primary_cause, "elapsed_s": score.elapsed_s, "error": score.error,
         })
         for step in score.steps:
+            agreeing, predicted_left_out, gold_left_out = step.exclusion_counts
+            step_totals.update(steps=1, exclusion_agrees=step.exclusion_agrees, dropped_agrees=step.dropped_agrees,
+                               exclusions_agreeing=agreeing, exclusions_predicted=predicted_left_out,
+                               exclusions_gold=gold_left_out)
+            if not all_steps and not step.explanation:  # the step agrees with gold in every respect
+                continue
             step_rows.append({
                 "recipe": step.recipe, "step": step.n, "gold_tasks": step.gold_tasks,
                 "predicted_tasks": step.predicted_tasks, "matched_tasks": step.matched_tasks,
@@ -409,7 +423,7 @@ def summarise(scores: Iterable[RecipeScore], notes: Sequence[str] = ()) -> Evalu
                                                 "detail"])
     code_types = _code_type_table(code_totals)
     causes = _cause_table(failures, recipes)
-    summary = _summary_table(recipes, steps, code_types)
+    summary = _summary_table(recipes, step_totals, code_types)
     return Evaluation(summary, recipes, steps, failures, code_types, causes, tuple(notes))
 
 
@@ -445,7 +459,7 @@ def _cause_table(tasks: pd.DataFrame, recipes: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def _summary_table(recipes: pd.DataFrame, steps: pd.DataFrame, code_types: pd.DataFrame) -> pd.DataFrame:
+def _summary_table(recipes: pd.DataFrame, steps: Counter, code_types: pd.DataFrame) -> pd.DataFrame:
     count = len(recipes)
     exact = int(recipes["exact"].sum()) if count else 0
     relaxed = int(recipes["exact_ignoring_s_c"].sum()) if count else 0
@@ -456,10 +470,9 @@ def _summary_table(recipes: pd.DataFrame, steps: pd.DataFrame, code_types: pd.Da
     matched_tasks = int(recipes["matched_tasks"].sum()) if count else 0
     precision = _ratio(matched_tasks, predicted_tasks)
     recall = _ratio(matched_tasks, gold_tasks)
-    step_count = len(steps)
-    agreeing = int(steps["exclusions_agreeing"].sum()) if step_count else 0
-    exclusion_precision = _ratio(agreeing, int(steps["exclusions_predicted"].sum()) if step_count else 0)
-    exclusion_recall = _ratio(agreeing, int(steps["exclusions_gold"].sum()) if step_count else 0)
+    step_count = steps["steps"]
+    exclusion_precision = _ratio(steps["exclusions_agreeing"], steps["exclusions_predicted"])
+    exclusion_recall = _ratio(steps["exclusions_agreeing"], steps["exclusions_gold"])
     rows = [
         ("recipes evaluated", count, PAPER_FIGURES["recipes collected"]),
         ("recipes meeting the paper's prerequisites", len(eligible), PAPER_FIGURES["recipes after prerequisites"]),
@@ -476,10 +489,8 @@ def _summary_table(recipes: pd.DataFrame, steps: pd.DataFrame, code_types: pd.Da
         ("task precision", precision, float("nan")),
         ("task recall", recall, float("nan")),
         ("task F1", _f1(precision, recall), float("nan")),
-        ("step exclusion agreement (%)",
-         100 * _ratio(int(steps["exclusion_agrees"].sum()) if step_count else 0, step_count), float("nan")),
-        ("step dropped-sentence agreement (%)",
-         100 * _ratio(int(steps["dropped_agrees"].sum()) if step_count else 0, step_count), float("nan")),
+        ("step exclusion agreement (%)", 100 * _ratio(steps["exclusion_agrees"], step_count), float("nan")),
+        ("step dropped-sentence agreement (%)", 100 * _ratio(steps["dropped_agrees"], step_count), float("nan")),
         ("exclusion precision (left-out sentences by reason)", exclusion_precision, float("nan")),
         ("exclusion recall (left-out sentences by reason)", exclusion_recall, float("nan")),
     ]
@@ -575,10 +586,11 @@ def iter_recipe_scores(pairs: Sequence[GoldPair], *, jobs: int = 1,
 def evaluate_directory(recipes_dir: str | Path, gold_dir: str | Path, *, jobs: int = 1,
                        scheduler: str | None = None, ignore_missing: bool = False,
                        progress: Callable[[Iterable[RecipeScore], int], Iterable[RecipeScore]] | None = None,
-                       ) -> Evaluation:
+                       all_steps: bool | None = None) -> Evaluation:
     """Evaluate every gold file of ``gold_dir`` against the analysis of its recipe.
 
     ``progress`` may wrap the stream of scores (e.g. a tqdm bar); it gets the stream and its length.
+    ``all_steps`` (default: for up to :data:`ALL_STEPS_LIMIT` recipes) keeps agreeing steps in the steps table.
     """
     from kitchen_planner.batch import worker_vocabulary
 
@@ -588,4 +600,6 @@ def evaluate_directory(recipes_dir: str | Path, gold_dir: str | Path, *, jobs: i
     scores: Iterable[RecipeScore] = iter_recipe_scores(pairs, jobs=jobs, scheduler=scheduler)
     if progress is not None:
         scores = progress(scores, len(pairs))
-    return summarise(scores, notes)
+    if all_steps is None:
+        all_steps = len(pairs) <= ALL_STEPS_LIMIT
+    return summarise(scores, notes, all_steps=all_steps)

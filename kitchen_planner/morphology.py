@@ -29,13 +29,22 @@ def _tagger():
     return tagger
 
 
-def lemma_key(lemma: str | None, surface: str) -> str:
+def _kanji(text: str) -> set[str]:
+    return {ch for ch in text if "\u4e00" <= ch <= "\u9fff"}
+
+
+def lemma_key(lemma: str | None, surface: str, written_base: str | None = None) -> str:
     """The matching key: the lemma without its loanword gloss, else the surface.
 
-    Width is folded; kana scripts are not (the vocabulary lists variants).
+    UniDic merges some words under one lemma (揚げる and 上げる are both 上げる,
+    炊く is 焚く): when the lemma shares no kanji with a kanji surface, the
+    written dictionary form (orthBase: 揚げる) is the key instead.
     """
     if lemma and lemma != "*":
         key = lemma.split("-", 1)[0] if "-" in lemma and not lemma.startswith("-") else lemma
+        surface_kanji = _kanji(surface)
+        if written_base and surface_kanji and not surface_kanji & _kanji(key):
+            key = written_base
     else:
         key = surface
     return key
@@ -55,9 +64,10 @@ def tokenize(text: str) -> tuple[Morpheme, ...]:
         end = start + len(surface)
         position = end
         lemma = getattr(feature, "lemma", None) or ""
+        written_base = getattr(feature, "orthBase", None) or ""
         result.append(Morpheme(
             surface=surface,
-            key=lemma_key(lemma, surface),
+            key=lemma_key(lemma, surface, written_base),
             lemma=lemma,
             pos1=feature.pos1 or "",
             pos2=feature.pos2 or "",

@@ -260,7 +260,13 @@ def _last_content(body: list[tuple[int, str]]) -> int:
     return last
 
 
+_CIRCLED = re.compile(r"^\s*([\u2460-\u2473\u2776-\u277f\u24f5-\u24fe])\s*")
+
+
 def _step_number(line: str) -> tuple[int | None, str]:
+    circled = _CIRCLED.match(line)
+    if circled:  # ①鶏肉は…: a circled number needs no space after it
+        return int(fold_width(circled.group(1))), line[circled.end():].strip()
     folded = fold_width(line)
     match = _STEP_NUMBER.match(folded)
     if not match:

@@ -125,6 +125,16 @@ def test_code_read_from_inside_a_longer_word():
     assert rows[0].cause == Cause.SEGMENTATION.value
 
 
+def test_a_match_over_a_longer_span_is_a_segmentation_failure():
+    # the word and the particle after it (スパゲッティ|に) read as another listed ingredient
+    wrong = code("F", "スパゲッティーニ", surface="スパゲッティに")
+    rows = run((gtask("sprinkle", "F:スパゲッティ"),),
+               (sentence("スパゲッティにふる", Task("sprinkle", (wrong,)), matches=(CodeMatch(wrong, 0, 2, "ingredient"),)),),
+               ingredients=("スパゲッティ", "スパゲッティーニ"))
+    assert [row.cause for row in rows] == [Cause.SEGMENTATION.value]
+    assert "longer span スパゲッティに" in rows[0].detail
+
+
 def test_code_attached_to_another_task_is_wrong_attachment():
     rows = run((gtask("add", "F:卵"), gtask("mix")),
                (sentence("卵を入れて混ぜる", Task("add", ()), Task("mix", (code("F", "卵"),))),))

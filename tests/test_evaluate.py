@@ -380,3 +380,14 @@ def test_partial_pair_whose_task_appears_elsewhere_in_the_step_is_ordering():
     assert [row.status for row in problems] == ["partial", "partial"]
     assert {row.cause for row in problems} == {"ordering"}
     assert "out of order (as task 3)" in problems[0].detail
+
+
+def test_summary_without_agreeing_steps_keeps_the_measures():
+    scores = [score_recipe(PANCAKE_GOLD, perfect_pancake()),
+              score_recipe(gold(GoldStep(1, (gold_task("flip"),), None, ("comment",)), recipe_id="s"),
+                           analysis(StepAnalysis(1, (sentence(task("flip")),)), name="s"))]
+    full = summarise(scores)
+    compact = summarise(scores, all_steps=False)
+    assert len(full.steps) == 3 and len(compact.steps) == 1
+    assert compact.steps["recipe"].tolist() == ["s"] and compact.steps["step"].tolist() == [1]
+    assert compact.summary.equals(full.summary)

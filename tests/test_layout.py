@@ -143,7 +143,7 @@ BAD_LAYOUTS = [
      "E504", ["plate", "saucer.sdf"]),
     ("not a package URL",
      lambda t: t.replace("package://kitchen_planner/plate.sdf", "/tmp/plate.sdf"), "E504", ["plate"]),
-    ("unknown model",
+    ("not an SDFormat file",
      lambda t: t.replace("package://kitchen_planner/plate.sdf", "package://kitchen_planner/package.xml"),
      "E504", ["plate"]),
     ("weld of an undeclared instance",

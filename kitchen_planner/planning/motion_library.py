@@ -41,6 +41,10 @@ APPROACH_M = 0.06
 LIFT_M = 0.06
 #: Height of a turner's tip frame above the cooking surface when it slides under food (m).
 TURNER_UNDER_M = 0.032
+#: The turned-over blade's normal is within this angle of straight down (rad): the blade turns past
+#: vertical (>= 110 deg), not a full 180 deg, because the VP-6242's wrist cannot roll a tool grasped
+#: from above by 180 deg over the hot plate (IK finds no configuration at 35 deg).
+FLIP_FROM_DOWN_RAD = math.radians(70.0)
 #: Height above the cooking surface at which the turner turns the food over (m).
 FLIP_HEIGHT_M = 0.16
 #: A ladle's handle may rise this much from horizontal while its cup stays level (rad): the cup of a real
@@ -297,7 +301,7 @@ def _flip_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Prim
     primitives.append(Primitive("move", (_lift(tool, upright=False),) + _turner_under(tool, surface)[:1], held=tool))
     primitives.append(Primitive("flip", _turner_under(tool, surface)[1:] + (
         KeyPose(f"{tool} turns over", surface, "centre", offset_m=(0.0, 0.0, FLIP_HEIGHT_M), moving="tip",
-                orientation="flipped", angle_rad=math.radians(35.0), position_tolerance_m=0.02),
+                orientation="flipped", angle_rad=FLIP_FROM_DOWN_RAD, position_tolerance_m=0.03),
         KeyPose(f"{tool} turns back", surface, "centre", offset_m=(0.0, 0.0, FLIP_HEIGHT_M), moving="tip",
                 orientation="flat", angle_rad=math.radians(20.0), position_tolerance_m=0.02),
     ), held=tool))

@@ -17,6 +17,7 @@ identical arrays.
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass, field
 from typing import Callable
 
@@ -311,6 +312,15 @@ def prepare(analysis: RecipeAnalysis, layout: Layout, *, validate: bool = True):
     return database, resolved
 
 
+@dataclass(frozen=True)
+class PlanningStats:
+    """How planning went: wall time per primitive (name, s), how each joint path was found, total (s)."""
+
+    primitive_times_s: tuple[tuple[str, float], ...]
+    path_methods: tuple[str, ...]
+    wall_time_s: float
+
+
 def plan_recipe(analysis: RecipeAnalysis, layout: Layout, options: PlannerOptions = PlannerOptions(),
                 progress: Progress | None = None) -> Plan:
     """Plan every executable task of ``analysis`` in ``layout``.
@@ -320,22 +330,33 @@ def plan_recipe(analysis: RecipeAnalysis, layout: Layout, options: PlannerOption
     naming the step, the task, the primitive and the violated constraints.
     ``progress(done, total, label)`` is called after each primitive.
     """
+    return plan_recipe_with_stats(analysis, layout, options, progress)[0]
+
+
+def plan_recipe_with_stats(analysis: RecipeAnalysis, layout: Layout, options: PlannerOptions = PlannerOptions(),
+                           progress: Progress | None = None) -> tuple[Plan, PlanningStats]:
+    """:func:`plan_recipe` plus timings (for benchmarks)."""
+    started_all = time.perf_counter()
     database, resolved = prepare(analysis, layout, validate=options.validate)
     planner = RecipePlanner(layout, options)
     motions, skipped = library.recipe_motions(resolved, planner.frames)
     total = sum(len(m.primitives) for m in motions) + 2
     done = 0
+
+    def report(label: str) -> None:
+        nonlocal done
+        done += 1
+        if progress:
+            progress(done, total, label)
+
     planner._event(0, 0, "home", library.Primitive("home"), None)
-    done += 1
-    if progress:
-        progress(done, total, "home")
+    report("home")
     codes = {obj.name: obj.code for obj in database.objects}
     held: str | None = None
-    import time as _time
     for motion in motions:
         for primitive in motion.primitives:
             context = f"step {motion.step} task {motion.task + 1} ({motion.operation})"
-            started = _time.perf_counter()
+            started = time.perf_counter()
             if primitive.name == "grab":
                 held = primitive.grasp_object
                 planner.grasp_configurations[held] = planner.q.copy()
@@ -348,15 +369,13 @@ def plan_recipe(analysis: RecipeAnalysis, layout: Layout, options: PlannerOption
                                codes.get(primitive.held) if primitive.held else None, context)
             else:
                 planner._event(motion.step, motion.task, motion.operation, primitive, None)
-            planner.primitive_times.append((primitive.name, _time.perf_counter() - started))  # noqa: E501
-            done += 1
-            if progress:
-                progress(done, total, f"{context}: {primitive.name}")
+            planner.primitive_times.append((primitive.name, time.perf_counter() - started))
+            report(f"{context}: {primitive.name}")
+    started = time.perf_counter()
     planner.home(0, 0, "return home")
-    done += 1
-    if progress:
-        progress(done, total, "home")
+    planner.primitive_times.append(("home", time.perf_counter() - started))
+    report("home")
     plan = Plan(recipe=analysis.recipe.name, layout=layout.path, joint_names=tuple(planner.base.joint_names),
                 segments=tuple(planner.segments), skipped=skipped)
-    plan_recipe.last_planner = planner  # for benchmarks: per-primitive timings
-    return plan
+    stats = PlanningStats(tuple(planner.primitive_times), tuple(planner.methods), time.perf_counter() - started_all)
+    return plan, stats

@@ -45,8 +45,8 @@ class TrajectoryOptions:
     perturbed_restarts: int = 2
     perturbation_rad: float = 0.3
     rrt_time_limit_s: float = 2.0
-    solver_time_limit_s: float = 2.0  # SNOPT's time limit for one trajectory optimisation
-    solver_major_iterations: int = 100
+    solver_major_iterations: int = 100  # SNOPT's cap for one trajectory optimisation (an iteration cap, not a
+    # time limit, so that results stay deterministic)
     velocity_scale: float = 0.95  # retime within this fraction of the joint velocity limits
     acceleration_scale: float = 0.95
     sample_step_rad: float = math.radians(0.5)  # stored samples: at most this joint motion apart
@@ -96,7 +96,6 @@ def _kto(scene, context_cache, q0, q1, guess_points: np.ndarray, options: Trajec
     initial = BsplineTrajectory(trajopt.basis(), guess_points)
     trajopt.SetInitialGuess(initial)
     solver_options = SolverOptions()
-    solver_options.SetOption(SnoptSolver.id(), "Time limit", float(options.solver_time_limit_s))
     solver_options.SetOption(SnoptSolver.id(), "Major iterations limit", int(options.solver_major_iterations))
     result = Solve(prog, None, solver_options)
     return trajopt, prog, result, named

@@ -1,4 +1,4 @@
-# A compact kitchen: the hot plate front-left turned 35 degrees, the mixing bowl front-right,
+# A compact kitchen: the hot plate front-left turned 38 degrees, the mixing bowl front-right,
 # the plate to the right, ingredient bowls closer in on the left, tools behind on the right.
 directives:
 - add_model: {name: vp6242, file: package://kitchen_planner/vp6242.sdf}
@@ -17,22 +17,22 @@ directives:
     parent: world
     child: hot_plate::body
     X_PC:
-      translation: [0.2376, 0.1663, 0.0000]
-      rotation: !Rpy {deg: [0, 0, 35.00]}
+      translation: [0.2285, 0.1785, 0.0000]
+      rotation: !Rpy {deg: [0, 0, 38.00]}
 - add_model: {name: mixing_bowl, file: package://kitchen_planner/mixing_bowl.sdf}
 - add_weld:
     parent: world
     child: mixing_bowl::body
     X_PC:
-      translation: [0.2411, -0.0974, 0.0000]
-      rotation: !Rpy {deg: [0, 0, -22.00]}
+      translation: [0.2290, -0.1431, 0.0000]
+      rotation: !Rpy {deg: [0, 0, -32.00]}
 - add_model: {name: plate, file: package://kitchen_planner/plate.sdf}
 - add_weld:
     parent: world
     child: plate::body
     X_PC:
-      translation: [0.0896, -0.2758, 0.0000]
-      rotation: !Rpy {deg: [0, 0, -72.00]}
+      translation: [0.0418, -0.2971, 0.0000]
+      rotation: !Rpy {deg: [0, 0, -82.00]}
 - add_model: {name: ingredient_bowl_1, file: package://kitchen_planner/small_bowl.sdf}
 - add_weld:
     parent: world

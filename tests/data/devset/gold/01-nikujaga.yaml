@@ -28,6 +28,7 @@ steps:
       - [skim]
   - n: 6
     tasks:
+      # 続いてAを。 names only ingredients: the complemented operation add (V')
       - [add, "A:醤油", "A:砂糖", "A:みりん", "A:酒"]
       - [cover]                     # 落とし蓋をする is 蓋をする
       - [simmer, "C:low", "S:15分"]

@@ -13,7 +13,7 @@ steps:
   - n: 3
     tasks:
       - [heat, "E:卵焼き器", "C:medium"]
-      - [add, "A:サラダ油"]         # 油をひく
+      - [add, "A:サラダ油"]         # 油をひく; the bracketed alternative (なければごま油) gives no code (rule 1)
   - n: 4
     tasks:
       - [pour, "F:卵液"]            # 卵液 is an intermediate product (F); 1/3量 is a quantity
@@ -31,3 +31,5 @@ steps:
     tasks:
       - [rest]                      # 粗熱が取れたら (rule 3)
       - [cut]
+  - n: 8
+    excluded: not-procedure

@@ -7,7 +7,7 @@ steps:
       - [mix, "T:泡立て器", "S:しっかり"]
   - n: 2
     tasks:
-      - [add, "F:HM|ホットケーキミックス"]
+      - [add, "U:ボウル", "F:@1", "F:HM|ホットケーキミックス"]   # （１）のボウル: the container plus @1 (rule 10)
       - [mix, "S:さっくり"]          # 粉っぽさがなくなるまで is a state clause
     dropped: [comment]               # 混ぜすぎ注意～
   - n: 3
@@ -16,7 +16,7 @@ steps:
       - [add, "A:サラダ油"]
   - n: 4
     tasks:
-      - [pour, "F:@2|生地", "T:お玉"]
+      - [pour, "E:フライパン", "C:heated", "F:@2|生地", "T:お玉"]   # 熱した before a cookware noun (rule 5)
       - [bake, "C:low", "S:3分"]
   - n: 5
     tasks:

@@ -32,7 +32,7 @@ steps:
       - [transfer, "U:天板"]
   - n: 7
     tasks:
-      - [bake, "E:オーブン", "S:170度", "S:15分"]
+      - [bake, "E:オーブン", "S:170℃|170°C|170度", "S:15分"]
   - n: 8
     tasks:
       - [transfer, "U:天板", "E:オーブン"]
