@@ -58,7 +58,7 @@ SMALL_BATCH = 32
 def resolve_jobs(jobs: int, item_count: int | None = None) -> int:
     """``jobs`` as given, or for 0 (automatic) every core, or 1 for a small batch."""
     if jobs < 0:
-        raise AnalysisError(f"--jobs must be 0 (automatic) or more, not {jobs}", code="E901")
+        raise AnalysisError(f"--jobs must be 0 (automatic) or more, not {jobs}", code="E911")
     if jobs > 0:
         return jobs
     if item_count is not None and item_count < SMALL_BATCH:
@@ -106,7 +106,7 @@ def iter_map(function: Callable[[Any], Any], items: Iterable[Any], *, jobs: int 
         count = len(items) if hasattr(items, "__len__") else None
         jobs = resolve_jobs(0, count)
     elif jobs < 0:
-        raise AnalysisError(f"--jobs must be 0 (automatic) or more, not {jobs}", code="E901")
+        raise AnalysisError(f"--jobs must be 0 (automatic) or more, not {jobs}", code="E911")
     if scheduler is not None:
         yield from _iter_dask(function, items, scheduler, ordered, chunksize, window)
         return
@@ -157,11 +157,11 @@ def _iter_dask(function, items, scheduler, ordered, chunksize, window) -> Iterat
         from distributed import Client, as_completed
     except ImportError:
         raise AnalysisError("--scheduler needs dask.distributed: pip install 'kitchen_planner[dask]'",
-                            code="E902") from None
+                            code="E912") from None
     try:
         client = Client(scheduler, timeout=f"{DASK_CONNECT_TIMEOUT_S}s", set_as_default=False)
     except Exception as error:  # unreachable or refused address
-        raise AnalysisError(f"cannot connect to the Dask scheduler {scheduler}: {error}", code="E903") from None
+        raise AnalysisError(f"cannot connect to the Dask scheduler {scheduler}: {error}", code="E913") from None
     try:
         workers = max(1, sum(client.nthreads().values()))
         window = window or 4 * workers

@@ -140,6 +140,14 @@ class SentenceCodes:
     matches: tuple[CodeMatch, ...]
 
 
+_CIRCLED_RUN = re.compile(r"[\u2460-\u2473\u2776-\u277f]{2,}")
+
+
+def _separate_circled(text: str) -> str:
+    """①②を -> ①、②を: width folding would make the run one number (12)."""
+    return _CIRCLED_RUN.sub(lambda m: "、".join(m.group(0)), text)
+
+
 _ASIDE = re.compile(r"\(([^()]*)\)")
 _S_WORD_DURATION = re.compile(r"(一晩|ひと晩|一昼夜|半日|一日|丸一日)")
 _S_NUMBER = re.compile(r"(?<![\d./])(\d+(?:\.\d+)?)(?:\s*[〜\-]\s*(\d+(?:\.\d+)?))?\s*(時間|分|秒|度|℃|°C|°|回)(?!の\d|\d)")
@@ -236,7 +244,8 @@ def _group_spans(text: str, lexicon: Lexicon, free) -> list[_Span]:
             pattern = rf"(?<![A-Za-z]){pattern}(?![A-Za-z])"
         for match in re.finditer(pattern, text):
             start, end = match.start(), match.end()
-            if is_mark and name in _NOTE_MARKS and start == 0 and not text[end:end + 1] in ("の", "を", "と", "、"):
+            if is_mark and name in _NOTE_MARKS and start == 0 and \
+                    not text[end:end + 1] in ("の", "を", "と", "、", "は", "に", "も", "で", "が"):
                 continue  # a note mark opening a sentence (※ ...), not the group
             for tail in _GROUP_TAIL:
                 if text.startswith(tail, end):
@@ -324,7 +333,7 @@ class Extractor:
     # -- public ------------------------------------------------------------
 
     def extract(self, sentence: str) -> SentenceCodes:
-        text = fold_width(sentence)
+        text = fold_width(_separate_circled(sentence))
         spans = _special_spans(text, self.lexicon, self.step_count)
         morphemes: list[Morpheme] = []
         special: dict[int, _Span] = {}
@@ -504,6 +513,9 @@ class Extractor:
 
     def _plain(self, morphemes, index) -> Item:
         morpheme = morphemes[index]
+        if morpheme.pos1 == "動詞" and morpheme.key in _SEQUENCE_VERBS and index + 1 < len(morphemes) and \
+                morphemes[index + 1].surface in ("て", "で"):
+            return Item(kind="word", first=index, last=index + 1, surface=morpheme.surface)  # 続いて, 改めて
         if morpheme.pos1 == "動詞" and morpheme.pos2 != "非自立可能" or \
                 (morpheme.pos1 == "動詞" and morpheme.key in ("為る", "成る") and _is_main_suru(morphemes, index)):
             kind = "verb"
@@ -579,6 +591,7 @@ def _renyou_index(vocabulary: Vocabulary) -> dict[str, tuple[VocabEntry, ...]]:
 
 
 _FUNCTION_POS = ("助詞", "助動詞", "補助記号", "空白")
+_SEQUENCE_VERBS = ("続く", "引き続く", "改める", "初める", "始める")
 
 
 def _content_span(morphemes, start, size) -> bool:

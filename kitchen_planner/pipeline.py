@@ -46,8 +46,8 @@ def analyze_recipe(recipe: Recipe, vocabulary: Vocabulary | None = None) -> Reci
             result = sequencer.sequence(codes)
             decision = decide_exclusion(codes.text, result)
             reason, note = decision.reason, decision.note
-            if reason is None and position == 0 and len(pieces) > 1 and _is_step_title(text, ended, result, pieces,
-                                                                                         extractor, sequencer):
+            if reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT) and position == 0 and len(pieces) > 1 and \
+                    _is_step_title(text, ended, result, pieces, extractor, sequencer):
                 reason, note = Exclusion.NOT_PROCEDURE, "a step heading that the step's text then carries out"
             sentences.append(SentenceAnalysis(text=text, morphemes=codes.morphemes, matches=codes.matches,
                                               tasks=result.tasks if reason is None else result.tasks,
@@ -59,8 +59,10 @@ def analyze_recipe(recipe: Recipe, vocabulary: Vocabulary | None = None) -> Reci
 
 def _is_step_title(text, ended, result, pieces, extractor, sequencer) -> bool:
     """Spec 3a rule 9: a short heading (no closing punctuation) whose operations the step then carries out."""
-    if ended or len(fold_width(text)) > _TITLE_MAX_CHARS or not result.tasks:
+    if ended or len(fold_width(text)) > _TITLE_MAX_CHARS:
         return False
+    if not result.tasks:
+        return not result.had_verbs and not result.codes_found  # 下ごしらえ, 仕上げ: a heading with no action
     later = set()
     for other, _ in pieces[1:]:
         later.update(t.operation for t in sequencer.sequence(extractor.extract(other)).tasks)

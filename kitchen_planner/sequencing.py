@@ -116,6 +116,10 @@ class Sequencer:
                     all(e.word == "入れる" for e in items[index + 1].entries):
                 verb_index = index + 1  # 溶かし入れる, ふり入れる: the first verb is the operation (rule 4)
                 skip_until = index + 2
+            if item.kind == "op" and item.noun_like and index + 2 < len(items) and \
+                    items[index + 1].kind == "particle" and items[index + 1].surface == "に" and \
+                    items[index + 2].kind == "op":
+                continue  # 4等分に切る, 薄切りに切る: the noun names how the next verb cuts
             ending, end_index = _ending(items, verb_index)
             if ending == "modifier":
                 continue  # 食べやすい大きさ: the verb only describes a noun
@@ -325,8 +329,10 @@ def _merge_restatements(drafts: list[_Draft]) -> list[_Draft]:
     merged: list[_Draft] = []
     for draft in drafts:
         previous = merged[-1] if merged else None
+        restates = draft.ending == "temporal" and not any(c.type in FOOD for c in draft.codes if c not in
+                                                           previous.codes) if previous is not None else False
         if previous is not None and previous.operation == draft.operation and not draft.complemented and \
-                not previous.complemented and (previous.ending == "until" or draft.ending == "temporal"):
+                not previous.complemented and (previous.ending == "until" or restates):
             previous.codes.extend(c for c in draft.codes if c not in previous.codes)
             previous.ending = draft.ending
             continue
@@ -459,7 +465,8 @@ _DECISIVE_COMMENT = re.compile(
     r"(美味しい|おいしい|美味しく|旨い|うまい|綺麗|きれい|らしい|でしょう|かも|かもしれません|おすすめ|オススメ|お勧め|注意|"
     r"大丈夫|なんとかなる|なんとかなります|便利|簡単|ても(良い|よい|いい|OK|ok|可)(です)?|と(良い|よい|いい)(です)?|"
     r"ば(良い|よい|いい)(です)?|ている|ています|ていた|ておく(と|の)(が)?(良い|よい|いい)|(美味しく|おいしく)(なる|なります)|"
-    r"保存(でき|し)(ます|る)|(でき|出来)ます|(に|く)なります|ても[◎○◯])[。！？!?．.…ー〜♪☆★\s]*$")
+    r"保存(でき|し)(ます|る)|(でき|出来)ます|(に|く)なります|ても[◎○◯]|の(が|は)(ポイント|コツ)|"
+    r"ないで(ください|下さい|ね)|ないこと|ないように(しましょう|してください|注意))[。！？!?．.…ー〜♪☆★\s]*$")
 
 
 def _commentary_predicate(items: list[Item], text: str) -> bool:
@@ -503,6 +510,6 @@ def decide_exclusion(sentence: str, result: SentenceTasks) -> ExclusionDecision:
         return ExclusionDecision(Exclusion.NOT_PROCEDURE, "names the dish or its completion, no action")
     if result.conditional:
         return ExclusionDecision(Exclusion.CONDITIONAL, "its only actions are optional or conditional")
-    if result.commentary:
+    if result.commentary or not result.had_verbs:
         return ExclusionDecision(Exclusion.COMMENT, "a remark, advice or the author's experience, no action")
     return ExclusionDecision(Exclusion.NO_COOKING, "no cooking operation the robot can carry out")

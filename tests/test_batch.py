@@ -71,7 +71,7 @@ def test_jobs_resolution():
     assert resolve_jobs(3, 1000) == 3
     assert resolve_jobs(0, 5) == 1
     assert resolve_jobs(0, 10_000) >= 1
-    with pytest.raises(KitchenPlannerError, match=r"\[E901\]"):
+    with pytest.raises(KitchenPlannerError, match=r"\[E911\]"):
         resolve_jobs(-1)
 
 
@@ -89,7 +89,7 @@ def test_dask_batch_on_a_local_cluster():
 def test_dask_unreachable_scheduler_is_a_coded_error(monkeypatch):
     pytest.importorskip("distributed")
     monkeypatch.setattr("kitchen_planner.batch.DASK_CONNECT_TIMEOUT_S", 1.0)
-    with pytest.raises(KitchenPlannerError, match=r"\[E903\]"):
+    with pytest.raises(KitchenPlannerError, match=r"\[E913\]"):
         list(iter_map(square_or_fail, ITEMS, scheduler="tcp://127.0.0.1:9"))
 
 

@@ -358,7 +358,7 @@ def test_cli_unreachable_scheduler_exits_1(tmp_path, monkeypatch):
     monkeypatch.setattr("kitchen_planner.batch.DASK_CONNECT_TIMEOUT_S", 1.0)
     recipes, gold_dir = _corpus(tmp_path)
     result = CliRunner().invoke(evaluate_command, [str(recipes), str(gold_dir), "--scheduler", "tcp://127.0.0.1:9"])
-    assert result.exit_code == 1 and "[E903]" in result.output and "Traceback" not in result.output
+    assert result.exit_code == 1 and "[E913]" in result.output and "Traceback" not in result.output
 
 
 def test_swapped_tasks_of_one_operation_are_ordering_not_attachment():
