@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import functools
 import re
+import threading
 import unicodedata
 from collections import Counter
 from dataclasses import dataclass
@@ -208,11 +209,21 @@ _WAVE_DASHES = str.maketrans({"〜": "~", "～": "~", "∼": "~", "〰": "~"})
 _GLOSS = re.compile(r"-[A-Za-z][A-Za-z0-9_ '.-]*$")
 
 
-@functools.lru_cache(maxsize=1)
-def _tagger():
-    import fugashi  # imported late: loading the dictionary takes a moment
+_thread_local = threading.local()
 
-    return fugashi.Tagger()
+
+def _tagger():
+    """One fugashi tagger per thread (a tagger is not safe to share between threads)."""
+    tagger = getattr(_thread_local, "tagger", None)
+    if tagger is None:
+        try:
+            import fugashi  # imported late: loading the dictionary takes a moment
+
+            tagger = fugashi.Tagger()
+        except Exception as error:  # the dictionary is missing or broken
+            raise GoldError(f"cannot start fugashi with UniDic to compare words: {error}", code="E409") from None
+        _thread_local.tagger = tagger
+    return tagger
 
 
 def fold_kana(text: str) -> str:

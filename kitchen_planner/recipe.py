@@ -223,8 +223,7 @@ def _split_name_quantity(line: str) -> tuple[str, str]:
 
 def _parse_step_lines(lines: list[str], start: int, stop: int, source: str) -> tuple[Step, ...]:
     body = [(i, lines[i]) for i in range(start, stop)]
-    numbered = any(_STEP_NUMBER.match(fold_width(line)) and _step_number(line)[0] is not None
-                   for _, line in body if line.strip())
+    numbered = any(_step_number(line)[0] is not None for _, line in body if line.strip())
     has_blank = any(not line.strip() for _, line in body[: _last_content(body)])
     blocks: list[tuple[int, int | None, list[str]]] = []  # (first line, number, texts)
     for index, line in body:

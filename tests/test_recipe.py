@@ -202,3 +202,8 @@ def test_duplicate_section_names_its_line():
     with pytest.raises(RecipeError) as raised:
         parse_recipe_text("x\n[steps]\n1. 焼く\n[steps]\n2. 返す\n", "dup.txt")
     assert raised.value.line == 4 and raised.value.code == "E105"
+
+
+def test_circled_step_numbers_need_no_space():
+    recipe = parse_recipe_text("丼\n[steps]\n①鶏肉は切る\n③⑤を盛る\n", "circled.txt")
+    assert [(s.n, s.text) for s in recipe.steps] == [(1, "鶏肉は切る"), (3, "⑤を盛る")]
