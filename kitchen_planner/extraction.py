@@ -225,7 +225,31 @@ def _special_spans(text: str, lexicon: Lexicon, step_count: int) -> list[_Span]:
                            (Code(CodeType.F, -1, f"@{ref}", match.group(0), ref=ref, start=match.start()),),
                            "reference"))
     spans.extend(_group_spans(text, lexicon, free))
+    spans.extend(_hiragana_ingredient_spans(text, lexicon, free))
     spans.sort(key=lambda s: s.start)
+    return spans
+
+
+_HIRAGANA_NAME = re.compile(r"^[\u3041-\u309fー]{2,}$")
+_PARTICLE_AFTER = "とにをはもでのや、,・"
+
+
+def _hiragana_ingredient_spans(text: str, lexicon: Lexicon, free) -> list[_Span]:
+    """A listed ingredient written in hiragana and fused by UniDic with the particle after it
+    (ずんだに -> ずん + だに, かぶと -> 兜): found in the text itself, before tokenising."""
+    spans = []
+    for word in sorted(lexicon.words, key=lambda w: -len(w.name)):
+        if not _HIRAGANA_NAME.match(word.name):
+            continue
+        start = text.find(word.name)
+        while start >= 0:
+            end = start + len(word.name)
+            before = text[start - 1] if start else ""
+            after = text[end] if end < len(text) else ""
+            if after in _PARTICLE_AFTER and not ("\u3041" <= before <= "\u309f") and free(start, end):
+                code = Code(word.code_type, word.vocab_id, word.name, word.name, start=start)
+                spans.append(_Span(start, end, "ingredient", (code,), "ingredient"))
+            start = text.find(word.name, end)
     return spans
 
 
@@ -338,17 +362,19 @@ class Extractor:
         morphemes: list[Morpheme] = []
         special: dict[int, _Span] = {}
         position = 0
+        after_span = False
         for span in spans:
             if span.start > position:
-                morphemes.extend(_shift(tokenize(text[position:span.start]), position))
+                morphemes.extend(_tokenize_piece(text[position:span.start], position, after_span))
             if span.kind != "aside":
                 special[len(morphemes)] = span
                 morphemes.append(Morpheme(surface=text[span.start:span.end], key=f"<{span.kind}>", lemma="",
                                           pos1="名詞", pos2=span.kind, pos3="", conj_type="", conj_form="",
                                           reading="", start=span.start, end=span.end))
             position = max(position, span.end)
+            after_span = span.kind != "aside"
         if position < len(text):
-            morphemes.extend(_shift(tokenize(text[position:]), position))
+            morphemes.extend(_tokenize_piece(text[position:], position, after_span))
         items, matches = self._items(text, morphemes, special)
         return SentenceCodes(text=text, morphemes=tuple(morphemes), items=tuple(items), matches=tuple(matches))
 
@@ -569,6 +595,20 @@ class Extractor:
         return Item(kind=item.kind, first=item.first, last=item.last, surface=item.surface, codes=tuple(codes),
                     entries=item.entries, particle=particle, via=item.via, noun_like=item.noun_like,
                     conj_form=item.conj_form)
+
+
+_NOUN_CONTEXT = "肉"
+
+
+def _tokenize_piece(piece: str, offset: int, after_noun: bool) -> list[Morpheme]:
+    """Tokenise the text between special spans.  After a noun-like span (a reference, a group, a
+    number, an ingredient) the piece is read behind a neutral noun, so that はいちょう切り is
+    は + いちょう切り and not はい + ..."""
+    if after_noun:
+        primed = tokenize(_NOUN_CONTEXT + piece)
+        if primed and primed[0].surface == _NOUN_CONTEXT:
+            return _shift(primed[1:], offset - len(_NOUN_CONTEXT))
+    return _shift(tokenize(piece), offset)
 
 
 def _shift(morphemes: tuple[Morpheme, ...], offset: int) -> list[Morpheme]:

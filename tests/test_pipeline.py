@@ -91,3 +91,13 @@ def test_default_vocabulary_is_loaded_once_per_process():
     from kitchen_planner.pipeline import load_default_vocabulary
 
     assert load_default_vocabulary() is load_default_vocabulary()
+
+
+def test_hiragana_ingredient_fused_with_a_particle_is_still_found():
+    """UniDic reads ずんだに as ずん + だに (a tick): the recipe's own list finds ずんだ in the text."""
+    analysis = analyze_text("もち\n[ingredients]\nずんだ 50g\nにんじん 1本\n[steps]\n1. ずんだにもちを入れる\n"
+                            "2. にんじんはいちょう切りにする\n")
+    add = analysis.steps[0].tasks[0]
+    assert add.operation == "add" and {c.word for c in add.codes} == {"ずんだ", "もち"}
+    cut = analysis.steps[1].tasks
+    assert [(t.operation, [c.word for c in t.codes]) for t in cut] == [("cut", ["にんじん"])]

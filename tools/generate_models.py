@@ -346,9 +346,9 @@ def vp6242() -> Model:
                   capsule_between((0, -0.03, 0.125), (0, 0.03, 0.125), 0.05)],
         "link2": [capsule_between((0, 0, 0.03), (0, 0, 0.18), 0.04)],
         "link3": [capsule_between((0, 0, 0), (-0.075, 0, 0), 0.045)],
-        "link4": [capsule_between((0, 0, 0.05), (0, 0, 0.15), 0.04)],
+        "link4": [capsule_between((0, 0, 0.05), (0, 0, 0.14), 0.04)],
         "link5": [capsule_between((0, -0.025, 0), (0, 0.025, 0), 0.035)],
-        "link6": [capsule_between((0, 0, -0.015), (0, 0, -0.005), 0.03)],
+        "link6": [capsule_between((0, 0, -0.012), (0, 0, -0.004), 0.025)],
     }
     masses = {"base_link": 4.0, "link1": 2.0, "link2": 1.5, "link3": 1.0, "link4": 0.8,
               "link5": 0.4, "link6": 0.1}

@@ -56,6 +56,8 @@ class IkOptions:
     influence_distance_m: float = 0.03
     extra_seeds: int = 6
     seed_spread_rad: float = 0.6
+    wide_seeds: int = 8  # seeds drawn over the whole joint range, tried last
+
 
 
 def _add_constraints(ik: InverseKinematics, scene, target: IkTarget) -> None:
@@ -131,6 +133,8 @@ def solve_ik(scene, target: IkTarget, q_previous: np.ndarray, rng: np.random.Gen
         seeds.append(np.clip(q_previous + rng.uniform(-options.seed_spread_rad, options.seed_spread_rad,
                                                        q_previous.shape), scene.q_lower, scene.q_upper))
     seeds.append(np.asarray(scene.q_home, float))
+    for _ in range(options.wide_seeds):
+        seeds.append(rng.uniform(scene.q_lower, scene.q_upper))
     last_failure = None
     relaxed = dataclasses.replace(target, tolerance_m=5.0 * target.tolerance_m,
                                   theta_bound_rad=max(0.15, 5.0 * target.theta_bound_rad))

@@ -53,6 +53,7 @@ class PlannerOptions:
     trajectory: TrajectoryOptions = field(default_factory=TrajectoryOptions)
     upright_limit_rad: float = library.UPRIGHT_LIMIT_RAD
     validate: bool = True
+    collision_padding_m: float = 0.001  # the planner's checks keep this margin; verification uses none
 
 
 @dataclass(frozen=True)
@@ -88,7 +89,7 @@ class RecipePlanner:
         self.layout = layout
         self.options = options
         self.rng = np.random.default_rng(options.seed)
-        self.base = build_scene(layout)
+        self.base = build_scene(layout, collision_padding=options.collision_padding_m)
         self.frames = _FrameQuery(self.base)
         self._held_scenes: dict[str, KitchenScene] = {}
         self._placements: dict[str, _Placement] = {}
@@ -121,7 +122,8 @@ class RecipePlanner:
         if held is None:
             return self.base
         if held not in self._held_scenes:
-            self._held_scenes[held] = build_scene(self.layout, held=(held, self.placement(held).X_TO))
+            self._held_scenes[held] = build_scene(self.layout, held=(held, self.placement(held).X_TO),
+                                                  collision_padding=self.options.collision_padding_m)
         return self._held_scenes[held]
 
     # ------------------------------------------------------------ key poses
@@ -243,7 +245,12 @@ class RecipePlanner:
         result = optimise_path(scene, q0, q1, self.rng, options, checker=scene.collision_checker(), label=label,
                                extra_path_constraint=extra, extra_check=check)
         self.methods.append(result.method)
-        return retime_toppra(scene, result.path, options, label=label)
+        if result.waypoints is not None:
+            return _join_straight(result.waypoints, scene, options)
+        times, positions = retime_toppra(scene, result.path, options, label=label)
+        if first_collision(scene.collision_checker(), positions) is not None:  # the samples that are exported
+            raise PlanningError(f"{label}: the retimed path's samples collide", code="E602")
+        return times, positions
 
     def motion(self, step, task, operation, primitive: library.Primitive, held_code, context: str):
         scene = self.scene_for(primitive.held)
@@ -295,6 +302,17 @@ class RecipePlanner:
                                          times=_readonly(times + self.t), positions=_readonly(positions)))
         self.t += float(times[-1])
         self.q = positions[-1].copy()
+
+
+def _join_straight(waypoints: np.ndarray, scene, options: TrajectoryOptions) -> tuple[np.ndarray, np.ndarray]:
+    """Straight time-optimal moves through ``waypoints``, at rest at each one."""
+    times_all, positions_all, t = [np.array([0.0])], [np.asarray(waypoints[:1], float)], 0.0
+    for a, b in zip(waypoints[:-1], waypoints[1:]):
+        times, positions = straight_segment(a, b, scene.v_max, scene.a_max, options)
+        times_all.append(times[1:] + t)
+        positions_all.append(positions[1:])
+        t += float(times[-1])
+    return np.concatenate(times_all), np.concatenate(positions_all)
 
 
 def _readonly(array: np.ndarray) -> np.ndarray:

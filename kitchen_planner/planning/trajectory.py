@@ -57,9 +57,10 @@ class TrajectoryOptions:
 class PathResult:
     """A path found between two configurations: the trajectory (Drake) and how it was found."""
 
-    path: object  # pydrake Trajectory with values (6,) over [start_time, end_time]
-    method: str  # "kto", "kto-perturbed", "kto-rrt"
+    path: object  # pydrake Trajectory with values (6,) over [start_time, end_time]; None for "rrt-path"
+    method: str  # "kto", "kto-perturbed", "kto-rrt", "rrt-path"
     attempts: int
+    waypoints: np.ndarray | None = None  # "rrt-path": the checked RRT-Connect polyline (K x 6), joined straight
 
 
 def _straight_guess(q0, q1, n):
@@ -70,7 +71,7 @@ def _kto(scene, context_cache, q0, q1, guess_points: np.ndarray, options: Trajec
          extra_path_constraint=None):
     plant = scene.plant
     n = plant.num_positions()
-    trajopt = KinematicTrajectoryOptimization(n, options.num_control_points, options.spline_order, 1.0)
+    trajopt = KinematicTrajectoryOptimization(n, guess_points.shape[1], options.spline_order, 1.0)
     prog = trajopt.get_mutable_prog()
     trajopt.AddDurationCost(1.0)
     trajopt.AddPathLengthCost(1.0)
@@ -137,7 +138,9 @@ def optimise_path(scene, q0, q1, rng: np.random.Generator, options: TrajectoryOp
     with perturbed inner control points, then an RRT-Connect path as the
     guess.  Each candidate is re-checked densely with ``checker`` (the scene's
     collision checker) and ``extra_check(positions) -> bool`` before it is
-    accepted; raises PlanningError naming ``label`` and the infeasible
+    accepted.  When even the RRT-Connect guess does not converge, the
+    RRT-Connect polyline itself (every edge checked) is returned as
+    ``method="rrt-path"``.  Raises PlanningError naming ``label`` and the infeasible
     constraints of the last attempt.  ``extra_path_constraint`` is a
     (constraint, context) pair added at every collision point (upright held
     containers).
@@ -157,6 +160,7 @@ def optimise_path(scene, q0, q1, rng: np.random.Generator, options: TrajectoryOp
     infeasible: list[str] = []
     attempts = 0
     rrt_tried = False
+    rrt_waypoints = None
     index = 0
     while True:
         if index < len(guesses):
@@ -171,7 +175,8 @@ def optimise_path(scene, q0, q1, rng: np.random.Generator, options: TrajectoryOp
             except PlanningError as error:
                 infeasible.append(f"RRT-Connect: {error.message}")
                 break
-            method, guess = "kto-rrt", _fit_guess(waypoints, n_cp)
+            rrt_waypoints = waypoints
+            method, guess = "kto-rrt", _fit_guess(densify(waypoints, 0.05), 3 * n_cp)
         else:
             break
         for n_collision in (options.collision_points, 2 * options.collision_points):
@@ -190,6 +195,13 @@ def optimise_path(scene, q0, q1, rng: np.random.Generator, options: TrajectoryOp
                 infeasible = [f"dense re-check found a violated path constraint with {n_collision} points"]
                 continue
             return PathResult(path, method, attempts)
+    if rrt_waypoints is not None:
+        ok = first_collision(checker, rrt_waypoints, math.radians(1.0)) is None
+        if ok and extra_check is not None:
+            ok = extra_check(densify(rrt_waypoints, math.radians(1.0)))
+        if ok:
+            return PathResult(None, "rrt-path", attempts, waypoints=np.asarray(rrt_waypoints))
+        infeasible.append("the RRT-Connect path violates a path constraint")
     where = f"{label}: " if label else ""
     raise PlanningError(f"{where}no collision-free path after {attempts} trajectory optimisations and RRT-Connect "
                         f"(violated: {', '.join(sorted(set(infeasible))[:8]) or 'unknown'})", code="E602")
