@@ -18,7 +18,7 @@ import functools
 import re
 from dataclasses import dataclass, field
 
-from .morphology import tokenize, word_keys
+from .morphology import tokenize, tokenize_word, word_keys
 from .recipe import LEADING_MARKS
 from .textnorm import fold_width, katakana_to_hiragana
 from .types import Code, CodeMatch, CodeType, Ingredient, Morpheme, Recipe, Role, VocabEntry
@@ -86,7 +86,7 @@ def classify_food(name: str, vocabulary: Vocabulary) -> tuple[CodeType, int]:
 
 
 def _suffix_surface(name: str, size: int) -> str:
-    morphemes = tokenize(name)
+    morphemes = tokenize_word(name)
     if size > len(morphemes):
         return ""
     return "".join(m.surface for m in morphemes[-size:])
@@ -288,7 +288,7 @@ def _renyoukei(dictionary_form: str) -> str | None:
     if dictionary_form.endswith("する"):
         return dictionary_form[:-2] + "し"
     godan = {"う": "い", "く": "き", "ぐ": "ぎ", "す": "し", "つ": "ち", "ぬ": "に", "ぶ": "び", "む": "み", "る": "り"}
-    morphemes = tokenize(dictionary_form)
+    morphemes = tokenize_word(dictionary_form)
     if not morphemes or morphemes[-1].pos1 != "動詞":
         return None
     last = morphemes[-1]
@@ -320,12 +320,25 @@ class Extractor:
                     self._ingredient_by_entry.setdefault((entry.type, entry.id), word)
         self._partials = self._partial_mentions()
         self._partial_spellings = self._partial_spelling_mentions()
+        self._longest_name = max((len(surface_key(w.name)) for w in self.lexicon.words), default=0)
+
+    @staticmethod
+    def _spans_within(surfaces: list[str], start: int, limit: int) -> list[str]:
+        """Folded spellings of the token runs starting at ``start`` that are at most ``limit`` characters."""
+        spans = []
+        joined = ""
+        for index in range(start, len(surfaces)):
+            joined += surfaces[index]
+            if len(joined) > limit:
+                break
+            spans.append(surface_key(joined))
+        return spans
 
     def _partial_mentions(self) -> dict[tuple[str, ...], RecipeWord]:
         """Key sequences that are a proper suffix or prefix of exactly one ingredient's name."""
         found: dict[tuple[str, ...], list[RecipeWord]] = {}
         for word in self.lexicon.words:
-            morphemes = tokenize(word.name)
+            morphemes = tokenize_word(word.name)
             keys = word.keys
             for size in range(1, len(keys)):
                 suffix = keys[-size:]
@@ -414,13 +427,11 @@ class Extractor:
             return 0, None  # 晒しておいた, 入れている: an auxiliary verb, not 置く or 居る
         candidates = []  # (length, priority, item)
         # The recipe's own ingredients, by keys then by spelling.
-        for size in range(min(len(keys) - start, 8), 0, -1):
-            sequence = tuple(keys[start:start + size])
-            word = self._ingredient_by_keys.get(sequence)
-            joined = "".join(surfaces[start:start + size])
-            if word is None:
-                word = self._ingredient_by_spelling.get(surface_key(joined))
-            if word is not None and not _splits_word(morphemes, start, size):
+        spans = self._spans_within(surfaces, start, self._longest_name)
+        for size in range(len(spans), 0, -1):
+            word = self._ingredient_by_keys.get(tuple(keys[start:start + size])) or \
+                self._ingredient_by_spelling.get(spans[size - 1])
+            if word is not None:
                 candidates.append((size, 3, self._food_item(word, morphemes, start, size, "ingredient")))
                 break
         after_heat = previous_item is not None and previous_item.kind == "code" and \
@@ -436,12 +447,11 @@ class Extractor:
             if item is not None:
                 candidates.append((length, 2, item))
                 break
-        for size in range(min(len(keys) - start, 6), 0, -1):
-            sequence = tuple(keys[start:start + size])
-            word = self._partials.get(sequence)
+        for size in range(len(spans), 0, -1):
+            word = self._partials.get(tuple(keys[start:start + size]))
             if word is None and morphemes[start].pos1 == "名詞" and morphemes[start + size - 1].pos1 == "名詞":
-                word = self._partial_spellings.get(surface_key("".join(surfaces[start:start + size])))
-            if word is not None and not _splits_word(morphemes, start, size):
+                word = self._partial_spellings.get(spans[size - 1])
+            if word is not None:
                 candidates.append((size, 1, self._food_item(word, morphemes, start, size, "ingredient")))
                 break
         # A verb's 連用形 that UniDic read as a noun or suffix (3分焼き、): the verb itself.
@@ -643,11 +653,6 @@ def _content_span(morphemes, start, size) -> bool:
             last.surface not in ("た", "に", "せる", "させる", "れる", "られる"):
         return False
     return True
-
-
-def _splits_word(morphemes, start, size) -> bool:
-    """A match must not end inside a compound the tokenizer joined (it cannot; kept for clarity)."""
-    return False
 
 
 def _ends_clause(morphemes, index) -> bool:

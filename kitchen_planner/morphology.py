@@ -82,6 +82,11 @@ def tokenize(text: str) -> tuple[Morpheme, ...]:
 
 
 @functools.lru_cache(maxsize=65536)
+def tokenize_word(word: str) -> tuple[Morpheme, ...]:
+    """Tokenise a short dictionary word or ingredient name, cached (the values are immutable)."""
+    return tokenize(word)
+
+
 def word_keys(word: str) -> tuple[str, ...]:
     """The key sequence of a dictionary word, for building the matcher."""
-    return tuple(m.key for m in tokenize(word))
+    return tuple(m.key for m in tokenize_word(word))

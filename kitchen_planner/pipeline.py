@@ -26,6 +26,11 @@ def _cached_vocabulary(directory: str | None) -> Vocabulary:
     return load_vocabulary(directory)
 
 
+@functools.lru_cache(maxsize=4)
+def _sequencer(vocabulary: Vocabulary) -> Sequencer:
+    return Sequencer(vocabulary)
+
+
 def load_default_vocabulary() -> Vocabulary:
     """The bundled motion code database (loaded once per process)."""
     return _cached_vocabulary(None)
@@ -36,7 +41,7 @@ def analyze_recipe(recipe: Recipe, vocabulary: Vocabulary | None = None) -> Reci
     started = time.perf_counter()
     vocabulary = vocabulary or load_default_vocabulary()
     extractor = Extractor(vocabulary, recipe)
-    sequencer = Sequencer(vocabulary)
+    sequencer = _sequencer(vocabulary)
     steps = []
     for step in recipe.steps:
         sentences = []
