@@ -51,6 +51,7 @@ class _Draft:
     position: int = 0
     ending: str = ""
     verb_start: int = -1  # character offset of the verb in the sentence
+    topics: tuple = ()  # (code start, item index) of foods marked with は (鶏肉は…、玉ねぎは…)
 
 
 @dataclass(frozen=True)
@@ -126,9 +127,6 @@ class Sequencer:
             entry = None
             if item.kind == "op" and ending not in ("negative", "purpose", "time", "comment"):
                 entry = self._resolve(item, items, clause_start, index, pending, carried)
-            if ending == "comment":
-                for draft in drafts:
-                    pass
             if ending == "relative":
                 head = items[end_index] if end_index < len(items) else None
                 own = [(i, c) for i, c in pending if i > relative_anchor]
@@ -144,8 +142,8 @@ class Sequencer:
                              and not (c.role == Role.TARGET and c.type in FOOD and not takes_target)]
                     codes = [c for _, c in taken] + list(item.codes) + \
                         (list(head.codes) if head is not None and head.kind == "code" else [])
-                    drafts.append(_Draft(entry, entry.attribute("operation"), codes, item, conditional=conditional,
-                                         position=index))
+                    drafts.append(_Draft(entry, entry.attribute("operation"), codes, item,
+                                         conditional=bool(conditional), position=index))
                     pending = [(i, c) for i, c in pending if (i, c) not in taken]
                 else:
                     # A state or other verb modifying a noun (焼き色のついた肉): its subject is not coded.
@@ -156,8 +154,10 @@ class Sequencer:
                 continue
             if entry is not None:
                 codes = carried + [c for _, c in pending] + list(item.codes)
+                topics = tuple((c.start, i) for i, c in pending if items[i].particle == "は" and c.type in FOOD)
                 drafts.append(_Draft(entry, entry.attribute("operation"), codes, item, conditional=bool(conditional),
-                                     commentary=ending == "comment", position=index, ending=ending))
+                                     commentary=ending == "comment", position=index, ending=ending,
+                                     topics=topics))
                 carried = []
                 if conditional == "clause":
                     conditional = False  # お好みで, あれば: the option covers its own clause only
@@ -165,8 +165,6 @@ class Sequencer:
                 # Not an operation, or a state clause: foods are not coded; the rest moves on (rules 2b, 5).
                 carried.extend(c for _, c in pending if c.type in _CARRIED or
                                (c.type == CodeType.S and not self._is_adverb(c)))
-                if ending == "comment" and drafts:
-                    pass
             pending = []
             clause_start = end_index
             relative_anchor = -1
@@ -284,12 +282,16 @@ class Sequencer:
             verb = Code(CodeType.V, draft.entry.id, draft.entry.word, draft.verb_item.surface,
                         role=Role.OPERATION, start=draft.verb_item.codes[0].start if draft.verb_item.codes else 0)
         # Rule 4: a parallel construction with an elided verb gives one task per food (鶏肉は…、玉ねぎは…).
-        topics = [c for c in codes if c.type in FOOD and c.role == Role.OBJECT and c.surface and
-                  _topic_marked(c, draft)]
-        if len(topics) >= 2:
-            others = [c for c in codes if c not in topics]
-            return [Task(operation, tuple(sorted([t] + others, key=lambda c: c.start)), draft.complemented, verb)
-                    for t in topics]
+        phrases: dict[int, list[Code]] = {}  # item index -> its foods (a group mark is one phrase)
+        starts = dict(draft.topics)
+        for code in codes:
+            if code.start in starts:
+                phrases.setdefault(starts[code.start], []).append(code)
+        if len(phrases) >= 2:
+            topical = [c for foods in phrases.values() for c in foods]
+            others = [c for c in codes if c not in topical]
+            return [Task(operation, tuple(sorted(foods + others, key=lambda c: c.start)), draft.complemented, verb)
+                    for foods in phrases.values()]
         return [Task(operation, tuple(codes), draft.complemented, verb)]
 
     def _s_allowed(self, code: Code, operation: str) -> bool:
@@ -338,10 +340,6 @@ def _merge_restatements(drafts: list[_Draft]) -> list[_Draft]:
             continue
         merged.append(draft)
     return merged
-
-
-def _topic_marked(code: Code, draft: _Draft) -> bool:
-    return getattr(code, "_topic", False)
 
 
 def _ending(items: list[Item], index: int) -> tuple[str, int]:

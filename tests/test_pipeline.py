@@ -101,3 +101,13 @@ def test_hiragana_ingredient_fused_with_a_particle_is_still_found():
     assert add.operation == "add" and {c.word for c in add.codes} == {"ずんだ", "もち"}
     cut = analysis.steps[1].tasks
     assert [(t.operation, [c.word for c in t.codes]) for t in cut] == [("cut", ["にんじん"])]
+
+
+def test_parallel_construction_with_an_elided_verb_gives_one_task_per_food():
+    """Spec 3a rule 4: 鶏肉は一口大に、玉ねぎは薄切りにする -> one cut each; a group mark with は is one phrase."""
+    analysis = analyze_text("テスト\n[ingredients]\n鶏肉 200g\n玉ねぎ 1個\n☆醤油 大さじ1\n☆砂糖 小さじ1\n[steps]\n"
+                            "1. 鶏肉は一口大に、玉ねぎは薄切りにする。\n2. ☆は混ぜ合わせておく。\n")
+    assert [(t.operation, [c.word for c in t.codes]) for t in analysis.steps[0].tasks] == \
+        [("cut", ["鶏肉"]), ("cut", ["玉ねぎ"])]
+    assert [(t.operation, [c.word for c in t.codes]) for t in analysis.steps[1].tasks] == \
+        [("mix", ["醤油", "砂糖"])]
