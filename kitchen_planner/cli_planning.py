@@ -8,7 +8,7 @@ stderr, no traceback), 2 bad usage (click).
 from __future__ import annotations
 
 import contextlib
-import pathlib
+import logging
 import sys
 
 import click
@@ -20,7 +20,8 @@ EXIT_HELP = "Exit codes: 0 success, 1 error (a coded message on stderr), 2 bad u
 
 @contextlib.contextmanager
 def _coded_errors():
-    """Turn a KitchenPlannerError into its message on stderr and exit code 1."""
+    """Turn a KitchenPlannerError into its message on stderr and exit code 1 (Drake's INFO log kept quiet)."""
+    logging.getLogger("drake").setLevel(logging.WARNING)
     try:
         yield
     except KitchenPlannerError as error:
@@ -74,7 +75,7 @@ def plan_command(recipe, job_path, layout_path, json_path, html_path, pcs_path, 
         from tqdm import tqdm
 
         from .planning.planner import PlannerOptions, plan_recipe
-        from .planning.verify import verify_plan
+        from .planning.verify import held_object_tracks, verify_plan
 
         layout, analysis = _load(recipe, layout_path)
         with tqdm(total=1, unit="primitive", file=sys.stderr, leave=False, desc="planning") as bar:
@@ -102,7 +103,7 @@ def plan_command(recipe, job_path, layout_path, json_path, html_path, pcs_path, 
         if html_path:
             from .planning import viewer
 
-            viewer.record_html(layout, plan, html_path)
+            viewer.record_html(layout, plan, html_path, object_tracks=held_object_tracks(plan, layout))
             written.append(html_path)
         duration = plan.segments[-1].times[-1] if plan.segments else 0.0
         click.echo(f"planned {len(plan.segments)} primitives, {duration:.1f} s; verified "
@@ -122,10 +123,10 @@ def view_command(recipe, layout_path, seed) -> None:
     with _coded_errors():
         from .planning import viewer
         from .planning.planner import PlannerOptions, plan_recipe
-        from .planning.verify import verify_plan
+        from .planning.verify import held_object_tracks, verify_plan
 
         layout, analysis = _load(recipe, layout_path)
         plan = plan_recipe(analysis, layout, PlannerOptions(seed=seed))
         verify_plan(plan, layout)
-        url = viewer.view(layout, plan, open_browser=True)
+        url = viewer.view(layout, plan, open_browser=True, object_tracks=held_object_tracks(plan, layout))
         click.echo(f"Meshcat: {url} (Ctrl-C to stop)")

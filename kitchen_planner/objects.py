@@ -27,7 +27,7 @@ import re
 from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING, Iterable
 
-from .types import CodeType, RecipeAnalysis, Role, Task
+from .types import CodeType, RecipeAnalysis, Task
 
 if TYPE_CHECKING:  # pragma: no cover
     from .planning.layout import Layout, PlacedObject
@@ -504,6 +504,8 @@ class _Resolver:
                 continue
             if code.word in ingredient_names:
                 return pairs, f"{code.word} was used up earlier and is in no container"
+            if code.type == CodeType.A:
+                return pairs, f"{code.word} is not in the recipe's ingredient list, so no ingredient bowl holds it"
             # an intermediate product (生地): the current mixture
             container = self.db.current_container
             if container is None or not self.db.object(container).contents:
@@ -625,6 +627,8 @@ class _Resolver:
             self.filled.append(f"container = {target_name} (current container)")
         else:
             return self.fail("nothing to mix: no container holds food yet")
+        if self.op == "stir_fry" and self.db.heater_for(target_name) is None:
+            return self.fail(f"stir_fry needs cookware on a heater; {target_name} is not on one")
         if tool is None:
             tool = self.default_tool()
             if tool is None:

@@ -40,3 +40,23 @@ def pancake_analysis() -> RecipeAnalysis:
         [["bake", "S:3分"], ["flip"]],
         [["bake", "C:low", "S:2分"], ["transfer", "U:皿"]],
     ])
+
+
+_PLANS: dict = {}
+
+
+def planned(layout_name: str = "default", seed: int = 0):
+    """(plan, stats, layout) of the pancake recipe, planned once per test session and layout."""
+    key = (layout_name, seed)
+    if key not in _PLANS:
+        import logging
+
+        from kitchen_planner.planning.layout import default_layout_path, load_layout
+        from kitchen_planner.planning.planner import PlannerOptions, plan_recipe_with_stats
+
+        logging.getLogger("drake").setLevel(logging.WARNING)
+        path = default_layout_path().parent / f"{layout_name}.dmd.yaml"
+        layout = load_layout(path)
+        plan, stats = plan_recipe_with_stats(pancake_analysis(), layout, PlannerOptions(seed=seed))
+        _PLANS[key] = (plan, stats, layout)
+    return _PLANS[key]

@@ -241,6 +241,19 @@ def test_overlapping_objects_are_refused_naming_both(scene_module):
     assert "crowded.dmd.yaml" in str(raised.value)
 
 
+def test_object_the_gripper_cannot_grasp_is_refused(scene_module):
+    # Just behind ingredient_bowl_1 and facing the robot: the fingers at its rim would hit bowl 1.
+    inner = load_layout().object("ingredient_bowl_1")
+    angle = math.atan2(inner.pose[1], inner.pose[0])
+    radius = math.hypot(*inner.pose[:2]) + 0.10
+    text = _replace_pose(DEFAULT_TEXT, "ingredient_bowl_4", round(radius * math.cos(angle), 4),
+                         round(radius * math.sin(angle), 4), round(math.degrees(angle), 2))
+    with pytest.raises(SceneError) as raised:
+        scene_module.validate_layout(parse_layout(text, "blocked.dmd.yaml"))
+    assert raised.value.code == "E514", str(raised.value)
+    assert "ingredient_bowl_4" in str(raised.value) and "ingredient_bowl_1" in str(raised.value)
+
+
 def test_object_on_the_robot_is_refused(scene_module):
     text = _replace_pose(DEFAULT_TEXT, "plate", 0.0, 0.0)
     with pytest.raises(SceneError) as raised:

@@ -109,3 +109,12 @@ def test_more_ingredients_than_bowls(layout):
                                            ("よく", None)])
 def test_durations(text, seconds):
     assert parse_duration_s(text) == seconds
+
+
+def test_seasoning_missing_from_the_ingredient_list_and_stir_fry_off_the_heater(layout):
+    recipe = analysis("r", ["人参"], [[["add", "A:油", "U:ボウル"]], [["add", "F:人参", "U:ボウル"], ["stir_fry"]]])
+    resolved, _ = resolve_recipe(database_for(layout, recipe), recipe)
+    oil, carrot, stir = resolved
+    assert not oil.executable and "ingredient list" in oil.reason
+    assert carrot.executable
+    assert not stir.executable and "heater" in stir.reason

@@ -38,8 +38,9 @@ ACCELERATION_LIMIT = 2.0
 PI = math.pi
 
 # Objects' collision geometry starts this far above their model frame's z = 0 (m), so that an
-# object standing on the table (or a tool the gripper has just picked up) does not touch it.
-CLEARANCE = 0.001
+# object standing on the table (or a tool the gripper has just picked up) keeps a margin larger
+# than the planner's collision padding plus its IK position tolerance.
+CLEARANCE = 0.004
 
 
 def fmt(value: float) -> str:
@@ -288,7 +289,7 @@ def tool(name, description, handle_length, head_shapes, tip_x, colour, axis_heig
 
 
 def whisk() -> Model:
-    axis = 0.028
+    axis = 0.027 + CLEARANCE  # the head's radius above the table
     head = [capsule_between((0.0, 0, axis), (0.06, 0, axis), 0.012),
             capsule_between((0.07, 0, axis), (0.11, 0, axis), 0.027)]
     return tool("whisk", "Balloon whisk (T 泡立て器) lying on the table, 0.27 m long.",
@@ -296,7 +297,7 @@ def whisk() -> Model:
 
 
 def ladle() -> Model:
-    axis = 0.037
+    axis = 0.035 + CLEARANCE  # the cup's radius above the table
     head = [capsule_between((0.0, 0, axis), (0.08, 0, axis), 0.007),
             Shape("sphere", (0.035,), (0.115, 0, axis, 0, 0, 0))]
     return tool("ladle", "Ladle (T お玉) lying on the table, 0.27 m long; its cup opens upwards (+z).",
@@ -304,8 +305,8 @@ def ladle() -> Model:
 
 
 def turner() -> Model:
-    axis = 0.02
-    blade_z = 0.004
+    axis = 0.022
+    blade_z = 0.002 + CLEARANCE  # the blade's mid-plane (it is 0.004 m thick)
     head = [capsule_between((0.0, 0, axis), (0.03, 0, blade_z + 0.004), 0.006),
             Shape("box", (0.08, 0.07, 0.004), (0.07, 0, blade_z, 0, 0, 0))]
     return tool("turner", "Turner / spatula (T フライ返し) lying on the table, blade flat, 0.23 m long; "

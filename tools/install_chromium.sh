@@ -3,7 +3,8 @@
 #
 # Idempotent: does nothing when /usr/bin/chromium already exists.  Otherwise it runs
 # `apt-get update && apt-get install -y chromium` as root (directly, or through sudo when
-# available) and exits non-zero with a clear message when that is impossible.
+# available) and exits non-zero with a clear message when that is impossible.  Without root
+# outside CI (env CI unset) it only warns and exits 0: the browser test then skips itself.
 set -euo pipefail
 
 CHROMIUM=/usr/bin/chromium

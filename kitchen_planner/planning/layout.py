@@ -41,6 +41,7 @@ Error codes (SceneError, E5xx), each naming the file, line and object:
 from __future__ import annotations
 
 import csv
+import functools
 import math
 import pathlib
 import random
@@ -94,6 +95,19 @@ FOOTPRINTS = {
               (0.12, 0.0, 0.03)),
     "ladle": ((-0.09, 0.0, 0.03), (-0.03, 0.0, 0.03), (0.04, 0.0, 0.03), (0.115, 0.0, 0.036)),
     "turner": ((-0.09, 0.0, 0.03), (-0.03, 0.0, 0.03), (0.05, 0.0, 0.05), (0.09, 0.0, 0.05)),
+}
+
+# Room the gripper's fingers need round each grasp frame: a circle (x, y, radius) in the model
+# frame (m) that no other object's footprint may enter (random_layout keeps them free).
+GRASP_ZONES = {
+    "frying_pan": (0.178, 0.0, 0.045),
+    "pot": (0.1515, 0.0, 0.045),
+    "mixing_bowl": (-0.082, 0.0, 0.045),
+    "small_bowl": (-0.0375, 0.0, 0.045),
+    "plate": (-0.087, 0.0, 0.045),
+    "whisk": (-0.066, 0.0, 0.045),
+    "ladle": (-0.066, 0.0, 0.045),
+    "turner": (-0.066, 0.0, 0.045),
 }
 
 
@@ -194,11 +208,22 @@ class _VocabModelRow:
 
 
 def vocabulary_model_rows(vocab_dir: pathlib.Path | None = None) -> tuple[_VocabModelRow, ...]:
-    """E/U/T rows that name a model, in file order (read straight from the TSV files)."""
+    """E/U/T rows that name a model, in file order (read straight from the TSV files).
+
+    Read directly rather than through kitchen_planner.vocab, whose full load (about 1 s, with
+    fugashi) layouts do not need; cached until a file changes.
+    """
     vocab_dir = pathlib.Path(vocab_dir) if vocab_dir is not None else VOCAB_DIR
+    paths = [vocab_dir / f"{code_type}.tsv" for code_type in ("E", "U", "T")]
+    stamp = tuple(path.stat().st_mtime_ns if path.exists() else None for path in paths)
+    return _read_model_rows(str(vocab_dir), stamp)
+
+
+@functools.lru_cache(maxsize=8)
+def _read_model_rows(vocab_dir: str, stamp: tuple) -> tuple[_VocabModelRow, ...]:
     rows = []
     for code_type in ("E", "U", "T"):
-        path = vocab_dir / f"{code_type}.tsv"
+        path = pathlib.Path(vocab_dir) / f"{code_type}.tsv"
         if not path.exists():
             continue
         lines = [line for line in path.read_text(encoding="utf-8").splitlines()
@@ -501,10 +526,28 @@ def _footprint_circles(placed: PlacedObject) -> list[tuple[float, float, float]]
     return [(x + c * cx - s * cy, y + s * cx + c * cy, r) for cx, cy, r in FOOTPRINTS.get(placed.model_name, ())]
 
 
+def _grasp_zone(placed: PlacedObject) -> list[tuple[float, float, float]]:
+    if placed.model_name not in GRASP_ZONES:
+        return []
+    x, y, _, yaw = placed.pose
+    zx, zy, r = GRASP_ZONES[placed.model_name]
+    c, s = math.cos(yaw), math.sin(yaw)
+    return [(x + c * zx - s * zy, y + s * zx + c * zy, r)]
+
+
+def _circles_overlap(first, second, margin: float) -> bool:
+    return any(math.hypot(xa - xb, ya - yb) < ra + rb + margin for xa, ya, ra in first for xb, yb, rb in second)
+
+
 def footprints_overlap(a: PlacedObject, b: PlacedObject, margin: float = 0.0) -> bool:
     """Whether two objects' table footprints (circle sets) come closer than ``margin`` (m)."""
-    return any(math.hypot(xa - xb, ya - yb) < ra + rb + margin
-               for xa, ya, ra in _footprint_circles(a) for xb, yb, rb in _footprint_circles(b))
+    return _circles_overlap(_footprint_circles(a), _footprint_circles(b), margin)
+
+
+def blocks_grasp(a: PlacedObject, b: PlacedObject) -> bool:
+    """Whether either object's footprint enters the room the gripper needs at the other's grasp."""
+    return (_circles_overlap(_grasp_zone(a), _footprint_circles(b), 0.0)
+            or _circles_overlap(_grasp_zone(b), _footprint_circles(a), 0.0))
 
 
 # Where random_layout may put things (m, rad): polar coordinates of each model's reference point
@@ -525,12 +568,12 @@ def random_layout(seed: int, restarts: int = 500, attempts: int = 200) -> Layout
     The hot plate stays in front (within +-35 deg), everything else goes anywhere round the
     robot within +-150 deg of the front, at distances the arm reaches, with containers turned so
     that their grasp side faces the robot and tools lying radially, handle inwards.  Footprints
-    keep 0.02 m apart.  Objects are placed largest first; when one finds no place the whole
+    keep 0.02 m apart and out of each other's grasp zones (GRASP_ZONES).  Objects are placed largest first; when one finds no place the whole
     layout starts again.  scene.validate_layout accepts the result (tests check this over seeds).
     """
     base = load_layout(default_layout_path())
     rng = random.Random(seed)
-    fixed = [o for o in base.objects if o.role in ("robot", "table")]
+    fixed = [replace(o, line=0) for o in base.objects if o.role in ("robot", "table")]
     movable = sorted((o for o in base.objects if o.role not in ("robot", "table")),
                      key=lambda o: _PLACEMENT_ORDER.index(o.role) if o.role in _PLACEMENT_ORDER else 99)
     for _ in range(restarts):
@@ -550,13 +593,14 @@ def _try_place(movable, rng: random.Random, attempts: int) -> list[PlacedObject]
         for _ in range(attempts):
             angle = rng.uniform(-limit, limit)
             radius = rng.uniform(low, high)
-            candidate = replace(obj, pose=(radius * math.cos(angle), radius * math.sin(angle), 0.0, angle))
+            candidate = replace(obj, pose=(radius * math.cos(angle), radius * math.sin(angle), 0.0, angle), line=0)
             circles = _footprint_circles(candidate)
             if any(math.hypot(cx, cy) < _ROBOT_KEEP_OUT + r for cx, cy, r in circles):
                 continue
             if any(math.hypot(cx, cy) + r > 0.48 for cx, cy, r in circles):
                 continue  # stay on the table (it is 1 m square round the robot)
-            if any(footprints_overlap(candidate, other, margin=0.02) for other in placed):
+            if any(footprints_overlap(candidate, other, margin=0.02) or blocks_grasp(candidate, other)
+                   for other in placed):
                 continue
             placed.append(candidate)
             break

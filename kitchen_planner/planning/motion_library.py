@@ -16,11 +16,10 @@ Angles are radians.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 from ..objects import (FLIP_OPERATIONS, HEATER_OPERATIONS, MIXING_OPERATIONS, MOVING_OPERATIONS,
-                       OPERATIONS_WITHOUT_MOTION, TRANSFER_OPERATIONS, WAIT_OPERATIONS, ObjectDatabase,
-                       ResolvedTask)
+                       OPERATIONS_WITHOUT_MOTION, TRANSFER_OPERATIONS, WAIT_OPERATIONS, ResolvedTask)
 from ..types import SkippedTask
 
 #: Held liquid containers stay within this tilt of upright until they pour (rad).

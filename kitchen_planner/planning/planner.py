@@ -22,10 +22,10 @@ from dataclasses import dataclass, field
 from typing import Callable
 
 import numpy as np
-from pydrake.math import RigidTransform, RotationMatrix
+from pydrake.math import RigidTransform
 from pydrake.multibody.inverse_kinematics import AngleBetweenVectorsConstraint
 
-from ..errors import KitchenPlannerError, PlanningError
+from ..errors import PlanningError
 from ..objects import ObjectDatabase, resolve_recipe
 from ..types import Plan, PlanSegment, RecipeAnalysis
 from . import motion_library as library
@@ -54,6 +54,19 @@ class PlannerOptions:
     upright_limit_rad: float = library.UPRIGHT_LIMIT_RAD
     validate: bool = True
     collision_padding_m: float = 0.001  # the planner's checks keep this margin; verification uses none
+
+
+@dataclass(frozen=True, eq=False)
+class Transit:
+    """One free transit planned by trajectory optimisation (for benchmarks): held object, ends (rad),
+    planning wall time including retiming (s), retimed duration (s), method."""
+
+    held: str | None
+    q0: np.ndarray
+    q1: np.ndarray
+    planning_time_s: float
+    duration_s: float
+    method: str
 
 
 @dataclass(frozen=True)
@@ -99,6 +112,7 @@ class RecipePlanner:
         self.primitive_times: list[tuple[str, float]] = []  # (primitive name, planning wall time s)
         self.grasp_configurations: dict[str, np.ndarray] = {}  # object -> q at its last grasp
         self.methods: list[str] = []  # how each joint path was found: straight, kto, kto-perturbed, kto-rrt
+        self.transits: list[Transit] = []
 
     # ------------------------------------------------------------ scenes and frames
 
@@ -238,6 +252,7 @@ class RecipePlanner:
             if ok:
                 self.methods.append("straight")
                 return times, positions
+        started = time.perf_counter()
         extra = check = None
         if upright_limit is not None and held is not None:
             extra = self.upright_path_constraints(scene, held, upright_limit)
@@ -250,6 +265,8 @@ class RecipePlanner:
         times, positions = retime_toppra(scene, result.path, options, label=label)
         if first_collision(scene.collision_checker(), positions) is not None:  # the samples that are exported
             raise PlanningError(f"{label}: the retimed path's samples collide", code="E602")
+        self.transits.append(Transit(held, np.array(q0), np.array(q1), time.perf_counter() - started,
+                                     float(times[-1]), result.method))
         return times, positions
 
     def motion(self, step, task, operation, primitive: library.Primitive, held_code, context: str):
@@ -337,6 +354,7 @@ class PlanningStats:
     primitive_times_s: tuple[tuple[str, float], ...]
     path_methods: tuple[str, ...]
     wall_time_s: float
+    transits: tuple[Transit, ...] = ()
 
 
 def plan_recipe(analysis: RecipeAnalysis, layout: Layout, options: PlannerOptions = PlannerOptions(),
@@ -395,5 +413,6 @@ def plan_recipe_with_stats(analysis: RecipeAnalysis, layout: Layout, options: Pl
     report("home")
     plan = Plan(recipe=analysis.recipe.name, layout=layout.path, joint_names=tuple(planner.base.joint_names),
                 segments=tuple(planner.segments), skipped=skipped)
-    stats = PlanningStats(tuple(planner.primitive_times), tuple(planner.methods), time.perf_counter() - started_all)
+    stats = PlanningStats(tuple(planner.primitive_times), tuple(planner.methods), time.perf_counter() - started_all,
+                          tuple(planner.transits))
     return plan, stats

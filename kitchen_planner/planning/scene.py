@@ -12,6 +12,7 @@ collides at home, or an object's grasp or working position is out of reach (Scen
 
     E510 objects overlap                E511 an object is out of reach
     E512 the robot collides at home     E513 unknown object or frame / bad held object
+    E514 an object's grasp always collides (no room for the gripper)
 """
 
 from __future__ import annotations
@@ -199,7 +200,7 @@ class KitchenScene:
         With ``exact_orientation=False`` only the TCP's z axis is held within 30 deg of straight
         down (a working pose above a container).  A few seeds are tried; cheap (a few ms).
         """
-        return _solve_reach(self, X_WT, exact_orientation)
+        return _solve_reach(self, X_WT, exact_orientation)[0]
 
     def collision_checker(self) -> SceneGraphCollisionChecker:
         """The checker: robot, gripper (and the held object) against the environment and themselves."""
@@ -362,31 +363,72 @@ def _wrist_distance(X_WT: RigidTransform) -> float:
     return float(np.linalg.norm(p_wrist - np.array([0.0, 0.0, SHOULDER_HEIGHT])))
 
 
-def _solve_reach(scene: KitchenScene, X_WT: RigidTransform, exact_orientation: bool) -> np.ndarray | None:
-    """IK for a TCP pose (exact orientation, or tool axis within WORKING_TILT of down); None if none."""
+def _reach_seeds(scene: KitchenScene, target) -> list[np.ndarray]:
+    """Structured IK seeds: home, then reaching forward, leaning back and forearm-down postures
+    towards the target, each with the last joint at 0 and +-pi (the wrist's two branches)."""
+    yaw = math.atan2(target[1], target[0])
+    postures = [(-0.3, -1.2, 0.0, -1.2), (-0.3, -0.6, 0.0, -1.2),  # reaching forward
+                (0.3, 1.2, 0.0, 1.2), (0.3, 0.6, 0.0, 1.2),  # leaning over backwards
+                (-0.8, -2.4, 0.0, 0.1)]  # forearm pointing down, close in
+    seeds = [np.array(scene.q_home)]
+    for wrist in (0.0, math.pi, -math.pi):
+        for shoulder in (yaw, yaw - math.pi, yaw + math.pi):
+            if scene.q_lower[0] <= shoulder <= scene.q_upper[0]:
+                for q2, q3, q4, q5 in postures:
+                    seeds.append(np.array([shoulder, q2, q3, q4, q5, wrist]))
+    return seeds
+
+
+def _reach_program(scene: KitchenScene, X_WT: RigidTransform, exact_orientation: bool, plant_context=None,
+                   min_distance: float | None = None):
     plant = scene.plant
     world = plant.world_frame()
     target = X_WT.translation()
-    yaw = math.atan2(target[1], target[0])
-    seeds = [scene.q_home.copy()]
-    for shoulder in (yaw, yaw - math.pi, yaw + math.pi):
-        if scene.q_lower[0] <= shoulder <= scene.q_upper[0]:
-            for elbow in (-1.2, -0.6):
-                seeds.append(np.array([shoulder, -0.3, elbow, 0.0, -1.2, 0.0]))  # reaching forward
-                seeds.append(np.array([shoulder, 0.3, -elbow, 0.0, 1.2, 0.0]))  # leaning over backwards
-    for seed in seeds:
-        ik = InverseKinematics(plant)
-        ik.AddPositionConstraint(scene.tcp, np.zeros(3), world, target - 0.002, target + 0.002)
-        if exact_orientation:
-            ik.AddOrientationConstraint(scene.tcp, RotationMatrix(), world, X_WT.rotation(), 0.02)
-        else:
-            ik.AddAngleBetweenVectorsConstraint(scene.tcp, [0, 0, 1], world, [0, 0, -1], 0.0, WORKING_TILT)
+    ik = InverseKinematics(plant, plant_context) if plant_context is not None else InverseKinematics(plant)
+    ik.AddPositionConstraint(scene.tcp, np.zeros(3), world, target - 0.002, target + 0.002)
+    if exact_orientation:
+        ik.AddOrientationConstraint(scene.tcp, RotationMatrix(), world, X_WT.rotation(), 0.02)
+    else:
+        ik.AddAngleBetweenVectorsConstraint(scene.tcp, [0, 0, 1], world, [0, 0, -1], 0.0, WORKING_TILT)
+    if min_distance is not None:
+        ik.AddMinimumDistanceLowerBoundConstraint(min_distance, min_distance + 0.02)
+    return ik
+
+
+def _solve_reach(scene: KitchenScene, X_WT: RigidTransform, exact_orientation: bool,
+                 collision_free: bool = False) -> tuple[np.ndarray | None, list]:
+    """IK for a TCP pose (exact orientation, or tool axis within WORKING_TILT of down).
+
+    Returns (q or None, blocking): with ``collision_free`` the solution must also be free of
+    collisions; ``blocking`` then lists the colliding pairs of the best collision-ignoring
+    solution when no free one was found.
+    """
+    solutions = []
+    for seed in _reach_seeds(scene, X_WT.translation()):
+        ik = _reach_program(scene, X_WT, exact_orientation)
         prog = ik.get_mutable_prog()
         prog.SetInitialGuess(ik.q(), seed)
         result = Solve(prog)
-        if result.is_success():
-            return result.GetSolution(ik.q())
-    return None
+        if not result.is_success():
+            continue
+        q = result.GetSolution(ik.q())
+        if not collision_free or scene.is_collision_free(q):
+            return q, []
+        if not any(np.max(np.abs(q - other)) < 0.05 for other in solutions):
+            solutions.append(q)
+    if not solutions:
+        return None, []
+    # Every solution collides: ask IK for clearance, seeded from (a few of) them.
+    context = scene.diagram.CreateDefaultContext()
+    plant_context = scene.plant.GetMyMutableContextFromRoot(context)
+    for seed in solutions[:4]:
+        ik = _reach_program(scene, X_WT, exact_orientation, plant_context, min_distance=0.001)
+        prog = ik.get_mutable_prog()
+        prog.SetInitialGuess(ik.q(), seed)
+        result = Solve(prog)
+        if result.is_success() and scene.is_collision_free(result.GetSolution(ik.q())):
+            return result.GetSolution(ik.q()), []
+    return None, scene.collisions(solutions[0])
 
 
 def reach_targets(layout: Layout, scene: KitchenScene) -> list[tuple[str, str, RigidTransform, bool]]:
@@ -414,7 +456,8 @@ def validate_layout(layout: Layout) -> None:
     Checks, in order: objects overlapping each other, the table or the robot at home (E510,
     E512); the robot colliding at home (E512); every object's grasp frame, and the point
     WORKING_HEIGHT above each container's / heater's centre with the tool pointing down, reachable
-    by the arm (a reach bound from spec/robot.md, then an IK solve; E511).
+    by the arm (a reach bound from spec/robot.md, then an IK solve; E511); and every grasp
+    reachable without collision (E514: a neighbour in the fingers' way).
     """
     _check_overlaps(layout)
     scene = build_scene(layout)
@@ -431,9 +474,16 @@ def validate_layout(layout: Layout) -> None:
                              f"{needed:.3f} m from the shoulder (the VP-6242 reaches {MAX_SHOULDER_TO_WRIST} m); "
                              "move it closer to the robot", path=layout.path, line=_line_of(layout, name),
                              code="E511")
-        if scene.inverse_kinematics(X_WT, exact) is None:
+        q, blocking = _solve_reach(scene, X_WT, exact, collision_free=exact)
+        if q is None and not blocking:
             advice = ("move it farther from the robot's base" if math.hypot(p[0], p[1]) < 0.22
                       else "move it closer to the robot")
             raise SceneError(f"object {name!r} is out of reach: no arm configuration puts the gripper at its "
                              f"{what} {where}; {advice}", path=layout.path, line=_line_of(layout, name),
                              code="E511")
+        if q is None:
+            others = sorted({other.split("::")[0] for _, other, _ in blocking} - {name})
+            hit = ", ".join(others) if others else ", ".join(sorted({b.split("::")[0] for b, _, _ in blocking}))
+            raise SceneError(f"object {name!r} cannot be grasped: at its {what} {where} the robot always "
+                             f"collides (with {hit}); give it more room", path=layout.path,
+                             line=_line_of(layout, name), code="E514")

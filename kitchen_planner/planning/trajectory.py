@@ -19,6 +19,7 @@ All angles rad, times s, distances m.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -40,9 +41,10 @@ class TrajectoryOptions:
     spline_order: int = 4
     collision_points: int = 25
     min_distance_m: float = 0.004
+    min_distance_floor_m: float = 0.0015  # lowest clearance bound used when an end is closer than min_distance_m
     influence_distance_m: float = 0.03
     max_duration_s: float = 30.0
-    perturbed_restarts: int = 2
+    perturbed_restarts: int = 1
     perturbation_rad: float = 0.3
     rrt_time_limit_s: float = 2.0
     solver_major_iterations: int = 100  # SNOPT's cap for one trajectory optimisation (an iteration cap, not a
@@ -148,6 +150,11 @@ def optimise_path(scene, q0, q1, rng: np.random.Generator, options: TrajectoryOp
     q0 = np.asarray(q0, float)
     q1 = np.asarray(q1, float)
     checker = checker if checker is not None else scene.collision_checker()
+    # the clearance bound cannot exceed what the ends have (an end found by IK may sit right at the bound)
+    end_clearance = min(scene.min_distance(q0, 0.1), scene.min_distance(q1, 0.1))
+    bound = min(options.min_distance_m, max(options.min_distance_floor_m, end_clearance - 0.001))
+    if bound != options.min_distance_m:
+        options = dataclasses.replace(options, min_distance_m=bound)
     diagram_context = scene.diagram.CreateDefaultContext()
     plant_context = scene.plant.GetMyMutableContextFromRoot(diagram_context)
     n_cp = options.num_control_points
@@ -196,12 +203,12 @@ def optimise_path(scene, q0, q1, rng: np.random.Generator, options: TrajectoryOp
                 continue
             return PathResult(path, method, attempts)
     if rrt_waypoints is not None:
-        ok = first_collision(checker, rrt_waypoints, math.radians(1.0)) is None
-        if ok and extra_check is not None:
-            ok = extra_check(densify(rrt_waypoints, math.radians(1.0)))
-        if ok:
+        if first_collision(checker, rrt_waypoints, math.radians(1.0)) is not None:
+            infeasible.append("the RRT-Connect path collides when checked at 1 deg")
+        elif extra_check is not None and not extra_check(densify(rrt_waypoints, math.radians(1.0))):
+            infeasible.append("the RRT-Connect path violates a path constraint")
+        else:
             return PathResult(None, "rrt-path", attempts, waypoints=np.asarray(rrt_waypoints))
-        infeasible.append("the RRT-Connect path violates a path constraint")
     where = f"{label}: " if label else ""
     raise PlanningError(f"{where}no collision-free path after {attempts} trajectory optimisations and RRT-Connect "
                         f"(violated: {', '.join(sorted(set(infeasible))[:8]) or 'unknown'})", code="E602")
@@ -236,8 +243,12 @@ def first_collision(checker, positions: np.ndarray, max_step_rad: float = math.r
 
 
 def rrt_connect_path(checker, q0, q1, lower, upper, *, seed: int = 1, time_limit_s: float = 2.0,
-                     simplify: bool = True, resolution: float = 0.005) -> np.ndarray:
-    """An RRT-Connect path (K x 6, rad) from OMPL, with ``checker`` as validity check; simplified."""
+                     simplify: bool = True, max_step_rad: float = math.radians(1.0)) -> np.ndarray:
+    """An RRT-Connect path (K x 6, rad) from OMPL, with ``checker`` as validity check; simplified.
+
+    OMPL checks each edge at ``max_step_rad`` (converted to its resolution, a
+    fraction of the space's extent), the same density the verification uses.
+    """
     from ompl import base as ob, geometric as og, util as ou  # optional dependency, imported when used
 
     ou.setLogLevel(ou.LOG_NONE)
@@ -257,13 +268,14 @@ def rrt_connect_path(checker, q0, q1, lower, upper, *, seed: int = 1, time_limit
         start[i] = float(q0[i])
         goal[i] = float(q1[i])
     setup.setStartAndGoalStates(start, goal)
-    setup.getSpaceInformation().setStateValidityCheckingResolution(resolution)
+    extent = float(np.linalg.norm(np.asarray(upper, float) - np.asarray(lower, float)))
+    setup.getSpaceInformation().setStateValidityCheckingResolution(max_step_rad / extent)
     setup.setPlanner(og.RRTConnect(setup.getSpaceInformation()))
     solved = setup.solve(float(time_limit_s))
     if not solved or not setup.haveExactSolutionPath():
         raise PlanningError(f"RRT-Connect found no path in {time_limit_s:g} s", code="E603")
     if simplify:
-        setup.simplifySolution(float(time_limit_s))
+        setup.simplifySolution()  # no time budget: the result must not depend on machine load
     path = setup.getSolutionPath()
     return np.array([[path.getState(k)[i] for i in range(dims)] for k in range(path.getStateCount())])
 

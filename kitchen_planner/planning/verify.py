@@ -196,3 +196,42 @@ def verify_plan(plan: Plan, layout: Layout, *, upright_limit_rad: float = UPRIGH
     return VerificationReport(checked_configurations=checked,
                               min_clearance_m=float(min_clearance if math.isfinite(min_clearance) else 0.1),
                               segments=len(plan.segments))
+
+
+def held_object_tracks(plan: Plan, layout: Layout, *, period_s: float = 0.1) -> dict[str, list]:
+    """Poses of every object the plan picks up, for the viewer: name -> [(time s, 4x4 X_WO)].
+
+    Held objects follow the TCP (found from the grip events as in :func:`verify_plan`), sampled
+    about every ``period_s``; before their first grasp and after each release they stay put.
+    """
+    scenes = _Scenes(layout)
+    plant = scenes.base.plant
+    tracks: dict[str, list] = {}
+    held: str | None = None
+    last_t = -math.inf
+
+    def rest_pose(name: str) -> np.ndarray:
+        body = plant.GetBodyByName("body", plant.GetModelInstanceByName(name))
+        return body.EvalPoseInWorld(scenes.base.plant_context()).GetAsMatrix4()
+
+    for segment in plan.segments:
+        times = np.asarray(segment.times, float)
+        positions = np.asarray(segment.positions, float)
+        if segment.primitive == "grab" or segment.gripper == "close":
+            held = scenes.held_at(positions[0])
+            if held is not None and held not in tracks:
+                tracks[held] = [(0.0, rest_pose(held))] if times[0] > 0.0 else []
+        elif segment.primitive == "release" or segment.gripper == "open":
+            held = None
+            continue
+        if held is None:
+            continue
+        for k, (t, q) in enumerate(zip(times, positions)):
+            if k not in (0, len(times) - 1) and t - last_t < period_s:
+                continue
+            if tracks[held] and t <= tracks[held][-1][0]:
+                continue
+            X_WO = scenes.base.tcp_pose(q) @ scenes.X_TO(held)
+            tracks[held].append((float(t), X_WO.GetAsMatrix4()))
+            last_t = t
+    return tracks

@@ -31,50 +31,50 @@ directives:
     parent: world
     child: plate::body
     X_PC:
-      translation: [0.0418, -0.2971, 0.0000]
-      rotation: !Rpy {deg: [0, 0, -82.00]}
+      translation: [0.0624, -0.2934, 0.0000]
+      rotation: !Rpy {deg: [0, 0, -78.00]}
 - add_model: {name: ingredient_bowl_1, file: package://kitchen_planner/small_bowl.sdf}
 - add_weld:
     parent: world
     child: ingredient_bowl_1::body
     X_PC:
-      translation: [-0.0382, 0.2167, 0.0000]
-      rotation: !Rpy {deg: [0, 0, 100.00]}
+      translation: [-0.0292, 0.2080, 0.0000]
+      rotation: !Rpy {deg: [0, 0, 98.00]}
 - add_model: {name: ingredient_bowl_2, file: package://kitchen_planner/small_bowl.sdf}
 - add_weld:
     parent: world
     child: ingredient_bowl_2::body
     X_PC:
-      translation: [-0.1230, 0.1824, 0.0000]
-      rotation: !Rpy {deg: [0, 0, 124.00]}
+      translation: [-0.1144, 0.1761, 0.0000]
+      rotation: !Rpy {deg: [0, 0, 123.00]}
 - add_model: {name: ingredient_bowl_3, file: package://kitchen_planner/small_bowl.sdf}
 - add_weld:
     parent: world
     child: ingredient_bowl_3::body
     X_PC:
-      translation: [-0.1866, 0.1166, 0.0000]
+      translation: [-0.1781, 0.1113, 0.0000]
       rotation: !Rpy {deg: [0, 0, 148.00]}
 - add_model: {name: ingredient_bowl_4, file: package://kitchen_planner/small_bowl.sdf}
 - add_weld:
     parent: world
     child: ingredient_bowl_4::body
     X_PC:
-      translation: [-0.0108, 0.3098, 0.0000]
-      rotation: !Rpy {deg: [0, 0, 92.00]}
+      translation: [0.0115, 0.3298, 0.0000]
+      rotation: !Rpy {deg: [0, 0, 88.00]}
 - add_model: {name: ingredient_bowl_5, file: package://kitchen_planner/small_bowl.sdf}
 - add_weld:
     parent: world
     child: ingredient_bowl_5::body
     X_PC:
-      translation: [-0.1009, 0.2931, 0.0000]
-      rotation: !Rpy {deg: [0, 0, 109.00]}
+      translation: [-0.1129, 0.3101, 0.0000]
+      rotation: !Rpy {deg: [0, 0, 110.00]}
 - add_model: {name: ingredient_bowl_6, file: package://kitchen_planner/small_bowl.sdf}
 - add_weld:
     parent: world
     child: ingredient_bowl_6::body
     X_PC:
-      translation: [-0.1822, 0.2508, 0.0000]
-      rotation: !Rpy {deg: [0, 0, 126.00]}
+      translation: [-0.2292, 0.2374, 0.0000]
+      rotation: !Rpy {deg: [0, 0, 134.00]}
 - add_model: {name: whisk, file: package://kitchen_planner/whisk.sdf}
 - add_weld:
     parent: world

@@ -38,43 +38,43 @@ directives:
     parent: world
     child: ingredient_bowl_1::body
     X_PC:
-      translation: [-0.0621, -0.2318, 0.0000]
-      rotation: !Rpy {deg: [0, 0, -105.00]}
+      translation: [-0.0382, -0.2167, 0.0000]
+      rotation: !Rpy {deg: [0, 0, -100.00]}
 - add_model: {name: ingredient_bowl_2, file: package://kitchen_planner/small_bowl.sdf}
 - add_weld:
     parent: world
     child: ingredient_bowl_2::body
     X_PC:
-      translation: [-0.1444, -0.1917, 0.0000]
-      rotation: !Rpy {deg: [0, 0, -127.00]}
+      translation: [-0.1230, -0.1824, 0.0000]
+      rotation: !Rpy {deg: [0, 0, -124.00]}
 - add_model: {name: ingredient_bowl_3, file: package://kitchen_planner/small_bowl.sdf}
 - add_weld:
     parent: world
     child: ingredient_bowl_3::body
     X_PC:
-      translation: [-0.2057, -0.1236, 0.0000]
-      rotation: !Rpy {deg: [0, 0, -149.00]}
+      translation: [-0.1866, -0.1166, 0.0000]
+      rotation: !Rpy {deg: [0, 0, -148.00]}
 - add_model: {name: ingredient_bowl_4, file: package://kitchen_planner/small_bowl.sdf}
 - add_weld:
     parent: world
     child: ingredient_bowl_4::body
     X_PC:
-      translation: [-0.0473, -0.3367, 0.0000]
-      rotation: !Rpy {deg: [0, 0, -98.00]}
+      translation: [-0.0122, -0.3498, 0.0000]
+      rotation: !Rpy {deg: [0, 0, -92.00]}
 - add_model: {name: ingredient_bowl_5, file: package://kitchen_planner/small_bowl.sdf}
 - add_weld:
     parent: world
     child: ingredient_bowl_5::body
     X_PC:
-      translation: [-0.1490, -0.3056, 0.0000]
-      rotation: !Rpy {deg: [0, 0, -116.00]}
+      translation: [-0.1424, -0.3197, 0.0000]
+      rotation: !Rpy {deg: [0, 0, -114.00]}
 - add_model: {name: ingredient_bowl_6, file: package://kitchen_planner/small_bowl.sdf}
 - add_weld:
     parent: world
     child: ingredient_bowl_6::body
     X_PC:
-      translation: [-0.2362, -0.2446, 0.0000]
-      rotation: !Rpy {deg: [0, 0, -134.00]}
+      translation: [-0.2518, -0.2431, 0.0000]
+      rotation: !Rpy {deg: [0, 0, -136.00]}
 - add_model: {name: whisk, file: package://kitchen_planner/whisk.sdf}
 - add_weld:
     parent: world

@@ -1,0 +1,102 @@
+"""The motion library: every operation with a motion has one, key poses are relative to object frames."""
+
+from __future__ import annotations
+
+import math
+import pathlib
+import re
+
+import pytest
+
+from kitchen_planner.objects import OPERATIONS_WITHOUT_MOTION, ObjectDatabase, resolve_recipe
+from kitchen_planner.planning import motion_library as library
+from kitchen_planner.planning.layout import load_layout
+from planning_cases import analysis, pancake_analysis
+
+SPEC = pathlib.Path(__file__).resolve().parents[1].parent / "shared" / "spec" / "motion-codes.md"
+WITH_MOTION = {"add", "pour", "sprinkle", "mix", "whisk", "stir_fry", "bake", "flip", "transfer", "boil", "simmer",
+               "parboil", "heat", "heat_off", "steam", "rest", "marinate", "dissolve", "serve"}
+
+
+class _Frames(library.FrameQuery):
+    """Frames as the default models have them (rim -> spout 0.085 m for the mixing bowl)."""
+
+    def has_frame(self, obj, frame):
+        return frame != "tip" or obj in ("whisk", "ladle", "turner")
+
+    def horizontal_distance(self, obj, a, b):
+        return 0.085 if obj == "mixing_bowl" else None
+
+
+def motions(recipe):
+    database = ObjectDatabase.from_layout(load_layout(), recipe)
+    resolved, _ = resolve_recipe(database, recipe)
+    return library.recipe_motions(resolved, _Frames())
+
+
+def test_library_covers_every_operation_with_a_motion():
+    for op in WITH_MOTION:
+        assert op in library.library_operations() or op in ("serve", "dissolve")
+    assert not (library.library_operations() & OPERATIONS_WITHOUT_MOTION)
+
+
+@pytest.mark.skipif(not SPEC.exists(), reason="needs ../shared/spec")
+def test_library_matches_the_spec_table():
+    text = SPEC.read_text(encoding="utf-8")
+    section = text[text.index("## 3. Canonical"):text.index("Heat levels")]
+    rows = re.findall(r"^\| ([a-z_]+) \| .* \| ([^|]+) \|$", section, re.M)
+    spec = {op: motion.strip() for op, motion in rows if op != "id"}
+    assert spec, "no operation rows found in the spec"
+    assert {op for op, motion in spec.items() if motion == "none"} == set(OPERATIONS_WITHOUT_MOTION)
+    assert {op for op, motion in spec.items() if motion != "none"} == WITH_MOTION
+
+
+def test_pancake_primitives():
+    tasks, skipped = motions(pancake_analysis())
+    assert skipped == ()
+    add, mix, pour, bake1, flip, bake2, transfer = tasks
+    names = [p.name for p in add.primitives]
+    assert names.count("grab") == 2 and names.count("add") == 2 and names.count("release") == 2
+    grabbed = [p.grasp_object for p in add.primitives if p.name == "grab"]
+    assert grabbed == ["ingredient_bowl_1", "ingredient_bowl_2"]
+    carry = [p for p in add.primitives if p.name == "move" and p.held and p.keep_upright]
+    assert len(carry) == 2 and all(k.orientation == "upright" for p in carry for k in p.key_poses)
+    tilt = [k for p in add.primitives if p.name == "add" for k in p.key_poses if k.orientation == "tilt"]
+    assert tilt and all(k.moving == "spout" and k.reference == "mixing_bowl" and k.frame == "rim" for k in tilt)
+
+    circle = [k for p in mix.primitives if p.name == "mix" for k in p.key_poses if k.label.startswith("mix ")]
+    assert len(circle) >= library.MIX_CIRCLE_POINTS
+    radii = {round(math.hypot(k.offset_m[0], k.offset_m[1]), 6) for k in circle}
+    assert len(radii) == 1 and 0.0 < radii.pop() <= 0.6 * 0.085
+    assert {p.held for p in mix.primitives if p.held} == {"whisk"}
+
+    assert [p.grasp_object for p in pour.primitives if p.name == "grab"] == ["ladle"]
+    assert any(p.name == "change" and p.change == "hot_plate=medium" for p in pour.primitives)
+    assert [(p.name, p.wait_s) for p in bake1.primitives] == [("wait", 180.0)]
+    assert [(p.name, p.change, p.wait_s) for p in bake2.primitives] == [("change", "hot_plate=low", 0.0),
+                                                                         ("wait", None, 120.0)]
+    assert any(k.orientation == "flipped" for p in flip.primitives if p.name == "flip" for k in p.key_poses)
+    assert [p.grasp_object for p in transfer.primitives if p.name == "grab"] == ["turner"]
+    assert any(k.reference == "plate" for p in transfer.primitives for k in p.key_poses)
+
+
+def test_every_motion_key_pose_names_an_object_frame():
+    tasks, _ = motions(pancake_analysis())
+    frames = {"grasp", "rim", "spout", "centre", "handle", "tip"}
+    for task in tasks:
+        for primitive in task.primitives:
+            for key in primitive.key_poses:
+                assert key.frame in frames and key.moving in frames | {"tcp"}
+                assert key.moving == "tcp" or primitive.held is not None
+
+
+def test_not_executable_tasks_are_reported_and_the_rest_plans():
+    recipe = analysis("r", ["玉ねぎ", "水"], [[["cut", "F:玉ねぎ"]], [["add", "A:水", "U:ボウル"], ["mix"]]])
+    tasks, skipped = motions(recipe)
+    assert [(s.step, s.operation) for s in skipped] == [(1, "cut")] and "none" in skipped[0].reason
+    assert [t.operation for t in tasks] == ["add", "mix"]
+
+
+def test_bad_orientation_is_refused():
+    with pytest.raises(ValueError):
+        library.KeyPose("x", "plate", "centre", orientation="sideways")
