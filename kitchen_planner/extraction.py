@@ -412,10 +412,17 @@ class Extractor:
             previous_item = items[-1] if items else None
             length, item = self._match(morphemes, keys, surfaces, index, previous_item)
             if item is None:
+                length, item = self._misspelt_verb(morphemes, index)
+            if item is None:
                 item = self._plain(morphemes, index)
                 length = 1
             items.append(item)
             matches.extend(CodeMatch(code, item.first, item.last, item.via) for code in item.codes)
+            if item.kind == "op":
+                entry = item.entries[0]
+                verb = Code(CodeType.V, entry.id, entry.word, item.surface, role=Role.OPERATION,
+                            start=morphemes[item.first].start)
+                matches.append(CodeMatch(verb, item.first, item.last, item.via))
             index += length
         items = [self._with_particle(item, morphemes) for item in items]
         items = _attach_references(items)
@@ -518,6 +525,31 @@ class Extractor:
                         codes=self._embedded_codes(morphemes, start, size),
                         conj_form=morphemes[start + size - 1].conj_form)
         return None
+
+    def _misspelt_verb(self, morphemes, start) -> tuple[int, Item | None]:
+        """The paper's proposed language-proofing step, kept narrow: a run of hiragana tokens that
+        UniDic could not read as words (a filler, or a verb stem with nothing after it), ending a
+        clause, that is one edit from exactly one operation verb's 連用形 (まふまし -> まぶし)."""
+        previous = morphemes[start - 1] if start else None
+        if previous is not None and previous.pos1 != "助詞" and previous.surface not in ("、",):
+            return 0, None
+        end = start
+        while end < len(morphemes) and end - start < 4 and _HIRAGANA_NAME.match(morphemes[end].surface + "ー"):
+            end += 1
+        for stop in range(end, start + 1, -1):
+            run = morphemes[start:stop]
+            odd = any(m.pos1 == "感動詞" or (m.pos1 == "動詞" and m.conj_form.startswith("未然形")) for m in run)
+            if not odd or not _ends_clause(morphemes, stop):
+                continue
+            written = _fold_voicing("".join(m.surface for m in run))
+            found = {stem: entries for stem, entries in self._renyou.items()
+                     if len(stem) >= 3 and _HIRAGANA_NAME.match(stem) and _within_one_edit(written, _fold_voicing(stem))}
+            operations = {e.attribute("operation") for entries in found.values() for e in entries}
+            if len(operations) == 1:
+                entries = next(iter(found.values()))
+                return stop - start, Item(kind="op", first=start, last=stop, surface="".join(m.surface for m in run),
+                                          entries=entries, via="proofread", conj_form="連用形-一般")
+        return 0, None
 
     def _cookware_at(self, morphemes, start) -> bool:
         """Whether an E or U word starts at ``start`` (熱した|フライパン), not a food (温めた|牛乳): rule 5."""
@@ -730,3 +762,24 @@ def _attach_references(items: list[Item]) -> list[Item]:
             result.append(other)
         index = foods[-1] + 1
     return result
+
+
+_VOICED = str.maketrans("がぎぐげござじずぜぞだぢづでどばびぶべぼぱぴぷぺぽ", "かきくけこさしすせそたちつてとはひふへほはひふへほ")
+
+
+def _fold_voicing(text: str) -> str:
+    return text.translate(_VOICED)
+
+
+def _within_one_edit(a: str, b: str) -> bool:
+    """Levenshtein distance of at most 1."""
+    if a == b:
+        return True
+    if abs(len(a) - len(b)) > 1:
+        return False
+    if len(a) > len(b):
+        a, b = b, a
+    for i in range(len(a)):
+        if a[i] != b[i]:
+            return a[i + 1:] == b[i + 1:] if len(a) == len(b) else a[i:] == b[i + 1:]
+    return True

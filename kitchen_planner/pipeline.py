@@ -15,7 +15,7 @@ from .extraction import Extractor
 from .recipe import parse_recipe_text, read_recipe
 from .sequencing import Sequencer, decide_exclusion
 from .textnorm import fold_width, split_sentences
-from .types import Exclusion, Recipe, RecipeAnalysis, SentenceAnalysis, StepAnalysis
+from .types import CodeMatch, CodeType, Exclusion, Recipe, RecipeAnalysis, SentenceAnalysis, StepAnalysis
 from .vocab import Vocabulary, load_vocabulary
 
 _TITLE_MAX_CHARS = 20  # a step heading is short
@@ -54,12 +54,20 @@ def analyze_recipe(recipe: Recipe, vocabulary: Vocabulary | None = None) -> Reci
             if reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT) and position == 0 and len(pieces) > 1 and \
                     _is_step_title(text, ended, result, pieces, extractor, sequencer):
                 reason, note = Exclusion.NOT_PROCEDURE, "a step heading that the step's text then carries out"
-            sentences.append(SentenceAnalysis(text=text, morphemes=codes.morphemes, matches=codes.matches,
+            sentences.append(SentenceAnalysis(text=text, morphemes=codes.morphemes,
+                                              matches=_with_task_verbs(codes.matches, result.tasks),
                                               tasks=result.tasks if reason is None else result.tasks,
                                               excluded=reason, flat=result.flat if reason is None else (),
                                               note=note))
         steps.append(StepAnalysis(n=step.n, sentences=tuple(sentences)))
     return RecipeAnalysis(recipe=recipe, steps=tuple(steps), elapsed_s=time.perf_counter() - started)
+
+
+def _with_task_verbs(matches, tasks):
+    """V matches carry the row each task resolved to (取る is trim or skim by its object)."""
+    verbs = {(t.verb.start, t.verb.surface): t.verb for t in tasks if t.verb is not None}
+    return tuple(CodeMatch(verbs.get((m.code.start, m.code.surface), m.code), m.first, m.last, m.via)
+                 if m.code.type == CodeType.V else m for m in matches)
 
 
 def _is_step_title(text, ended, result, pieces, extractor, sequencer) -> bool:

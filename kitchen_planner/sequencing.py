@@ -280,7 +280,7 @@ class Sequencer:
         verb = None
         if draft.verb_item is not None and draft.entry is not None:
             verb = Code(CodeType.V, draft.entry.id, draft.entry.word, draft.verb_item.surface,
-                        role=Role.OPERATION, start=draft.verb_item.codes[0].start if draft.verb_item.codes else 0)
+                        role=Role.OPERATION, start=max(draft.verb_start, 0))
         # Rule 4: a parallel construction with an elided verb gives one task per food (鶏肉は…、玉ねぎは…).
         phrases: dict[int, list[Code]] = {}  # item index -> its foods (a group mark is one phrase)
         starts = dict(draft.topics)
