@@ -479,6 +479,19 @@ class _Resolver:
         return self.db.find_word("T", word) if word else None
 
     # -- foods
+    def named_parts(self):
+        """The task's own target (E/U), tool (T) and (food, source) pairs, or the failed task."""
+        target, reason = self.cookware((CodeType.E, CodeType.U))
+        if reason:
+            return self.fail(reason)
+        tool, reason = self.cookware((CodeType.T,))
+        if reason:
+            return self.fail(reason)
+        pairs, reason = self.foods()
+        if reason:
+            return self.fail(reason)
+        return target, tool, pairs
+
     def foods(self) -> tuple[list[tuple[str, str]], str | None]:
         """(food, source object) pairs for the task's A/F codes, or a reason."""
         pairs: list[tuple[str, str]] = []
@@ -560,15 +573,10 @@ class _Resolver:
         return self.fail(f"unknown operation {self.task.operation!r}")
 
     def resolve_moving(self) -> ResolvedTask:
-        target, reason = self.cookware((CodeType.E, CodeType.U))
-        if reason:
-            return self.fail(reason)
-        tool, reason = self.cookware((CodeType.T,))
-        if reason:
-            return self.fail(reason)
-        pairs, reason = self.foods()
-        if reason:
-            return self.fail(reason)
+        named = self.named_parts()
+        if isinstance(named, ResolvedTask):
+            return named
+        target, tool, pairs = named
         if target is None:
             target_name = self.db.current_container
             if target_name is None:
@@ -608,15 +616,10 @@ class _Resolver:
         return heater.name if heater else None
 
     def resolve_mixing(self) -> ResolvedTask:
-        target, reason = self.cookware((CodeType.E, CodeType.U))
-        if reason:
-            return self.fail(reason)
-        tool, reason = self.cookware((CodeType.T,))
-        if reason:
-            return self.fail(reason)
-        pairs, reason = self.foods()
-        if reason:
-            return self.fail(reason)
+        named = self.named_parts()
+        if isinstance(named, ResolvedTask):
+            return named
+        target, tool, pairs = named
         if target is not None:
             target_name = target.name
         elif pairs:
@@ -694,15 +697,10 @@ class _Resolver:
                             filled=tuple(self.filled))
 
     def resolve_transfer(self) -> ResolvedTask:
-        destination, reason = self.cookware((CodeType.E, CodeType.U))
-        if reason:
-            return self.fail(reason)
-        tool, reason = self.cookware((CodeType.T,))
-        if reason:
-            return self.fail(reason)
-        pairs, reason = self.foods()
-        if reason:
-            return self.fail(reason)
+        named = self.named_parts()
+        if isinstance(named, ResolvedTask):
+            return named
+        destination, tool, pairs = named
         if pairs:
             source = pairs[0][1]
         else:

@@ -7,8 +7,10 @@ The default-layout plan is made once per session (planning_cases.planned) and sh
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
+
 import pytest
 
 from kitchen_planner.errors import PlanningError, SceneError
@@ -112,19 +114,7 @@ def test_planning_error_names_task_primitive_and_constraint():
     assert "violated:" in message and "mixing_bowl" in message
 
 
-PANCAKE_TEXT = """ホットケーキ
-ホットケーキミックスで作る基本のホットケーキ。
-
-[ingredients]
-ホットケーキミックス 100g
-水 100cc
-
-[steps]
-① HMと水をボールに入れ、泡立て器でよくかき混ぜる
-② 熱したホットプレートの上に、お玉で生地を流します
-③ 3分焼き、ひっくり返します
-④ 弱火で2分焼いたら皿に移して、出来上がり!
-"""
+PANCAKE_TEXT = (Path(__file__).resolve().parent.parent / "examples" / "pancake.txt").read_text(encoding="utf-8")
 
 
 def _recipe_file(tmp_path):
