@@ -76,7 +76,9 @@ def test_pancake_plans_in_other_layouts(layout_name):
     verify_plan(plan, layout)
 
 
-def test_same_inputs_give_identical_plans():
+def test_same_inputs_give_identical_plans(tmp_path):
+    from kitchen_planner.export import job_joint_path, parse_job_file, plan_joint_path, write_job_file
+
     plan, _, layout = planned("default")
     again = plan_recipe(pancake_analysis(), layout, PlannerOptions(seed=0))
     assert len(again.segments) == len(plan.segments)
@@ -84,6 +86,13 @@ def test_same_inputs_give_identical_plans():
         assert (a.primitive, a.step, a.held_code, a.gripper, a.change, a.wait_s) == \
             (b.primitive, b.step, b.held_code, b.gripper, b.change, b.wait_s)
         assert np.array_equal(a.times, b.times) and np.array_equal(a.positions, b.positions)
+    first, second = write_job_file(plan, tmp_path / "a.job"), write_job_file(again, tmp_path / "b.job")
+    assert first.read_bytes() == second.read_bytes()
+    # the job file of a planned trajectory parses back to the checked joint path (0.001 deg rounding)
+    commanded = job_joint_path(parse_job_file(first), joint_names=plan.joint_names)
+    expected = plan_joint_path(plan)
+    assert commanded.shape == expected.shape
+    assert np.max(np.abs(np.degrees(commanded - expected))) <= 0.0006
 
 
 def test_unreachable_object_fails_before_planning():
