@@ -249,7 +249,11 @@ def rrt_connect_path(checker, q0, q1, lower, upper, *, seed: int = 1, time_limit
     OMPL checks each edge at ``max_step_rad`` (converted to its resolution, a
     fraction of the space's extent), the same density the verification uses.
     """
-    from ompl import base as ob, geometric as og, util as ou  # optional dependency, imported when used
+    try:
+        from ompl import base as ob, geometric as og, util as ou  # imported when a retry needs it
+    except ImportError:
+        raise PlanningError("the sampling-based retry needs OMPL, which is not installed: "
+                            "run `pip install ompl` (it is a dependency of kitchen_planner)", code="E603") from None
 
     ou.setLogLevel(ou.LOG_NONE)
     ou.RNG.setSeed(int(seed))
