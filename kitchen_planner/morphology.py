@@ -29,8 +29,9 @@ def _tagger():
     return tagger
 
 
-def _kanji(text: str) -> set[str]:
-    return {ch for ch in text if "\u4e00" <= ch <= "\u9fff"}
+def kanji_in(text: str) -> set[str]:
+    """The kanji of ``text`` (CJK unified ideographs and extension A)."""
+    return {ch for ch in text if "\u4e00" <= ch <= "\u9fff" or "\u3400" <= ch <= "\u4dbf"}
 
 
 def lemma_key(lemma: str | None, surface: str, written_base: str | None = None) -> str:
@@ -42,8 +43,8 @@ def lemma_key(lemma: str | None, surface: str, written_base: str | None = None) 
     """
     if lemma and lemma != "*":
         key = lemma.split("-", 1)[0] if "-" in lemma and not lemma.startswith("-") else lemma
-        surface_kanji = _kanji(surface)
-        if written_base and surface_kanji and not surface_kanji & _kanji(key):
+        surface_kanji = kanji_in(surface)
+        if written_base and surface_kanji and not surface_kanji & kanji_in(key):
             key = written_base
     else:
         key = surface

@@ -46,19 +46,18 @@ def analyze_recipe(recipe: Recipe, vocabulary: Vocabulary | None = None) -> Reci
     for step in recipe.steps:
         sentences = []
         pieces = split_sentences(step.text)
-        for position, (text, ended) in enumerate(pieces):
-            codes = extractor.extract(text)
-            result = sequencer.sequence(codes)
+        analysed = [(text, ended, extractor.extract(text)) for text, ended in pieces]
+        results = [sequencer.sequence(codes) for _, _, codes in analysed]
+        for position, ((text, ended, codes), result) in enumerate(zip(analysed, results)):
             decision = decide_exclusion(codes.text, result)
             reason, note = decision.reason, decision.note
             if reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT) and position == 0 and len(pieces) > 1 and \
-                    _is_step_title(text, ended, result, pieces, extractor, sequencer):
+                    _is_step_title(text, ended, result, results[1:]):
                 reason, note = Exclusion.NOT_PROCEDURE, "a step heading that the step's text then carries out"
             sentences.append(SentenceAnalysis(text=text, morphemes=codes.morphemes,
                                               matches=_with_task_verbs(codes.matches, result.tasks),
-                                              tasks=result.tasks if reason is None else result.tasks,
-                                              excluded=reason, flat=result.flat if reason is None else (),
-                                              note=note))
+                                              tasks=result.tasks, excluded=reason,
+                                              flat=result.flat if reason is None else (), note=note))
         steps.append(StepAnalysis(n=step.n, sentences=tuple(sentences)))
     return RecipeAnalysis(recipe=recipe, steps=tuple(steps), elapsed_s=time.perf_counter() - started)
 
@@ -70,15 +69,13 @@ def _with_task_verbs(matches, tasks):
                  if m.code.type == CodeType.V else m for m in matches)
 
 
-def _is_step_title(text, ended, result, pieces, extractor, sequencer) -> bool:
+def _is_step_title(text, ended, result, later_results) -> bool:
     """Spec 3a rule 9: a short heading (no closing punctuation) whose operations the step then carries out."""
     if ended or len(fold_width(text)) > _TITLE_MAX_CHARS:
         return False
     if not result.tasks:
         return not result.had_verbs and not result.codes_found  # 下ごしらえ, 仕上げ: a heading with no action
-    later = set()
-    for other, _ in pieces[1:]:
-        later.update(t.operation for t in sequencer.sequence(extractor.extract(other)).tasks)
+    later = {t.operation for other in later_results for t in other.tasks}
     return all(t.operation in later for t in result.tasks)
 
 

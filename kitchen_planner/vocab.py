@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .errors import VocabularyError
-from .morphology import word_keys
+from .morphology import kanji_in, word_keys
 from .textnorm import fold_width
 from .types import CodeType, VocabEntry
 
@@ -273,10 +273,6 @@ def _is_hiragana_only(text: str) -> bool:
     return all("\u3040" <= ch <= "\u309f" or ch in "ー" for ch in text)
 
 
-def _kanji(text: str) -> set[str]:
-    return {ch for ch in text if "\u4e00" <= ch <= "\u9fff" or "\u3400" <= ch <= "\u4dbf"}
-
-
 def _entry_key_sequences(entry: VocabEntry) -> list[tuple[str, ...]]:
     """Lemma-key sequences to index an entry under, from each form alone and in a verb context.
 
@@ -293,11 +289,11 @@ def _entry_key_sequences(entry: VocabEntry) -> list[tuple[str, ...]]:
         if _is_hiragana_only(folded):
             kana_forms.append(folded)
             continue
-        form_kanji = _kanji(folded)
+        form_kanji = kanji_in(folded)
         kanji_chars |= form_kanji
         for keys in (word_keys(folded), _context_keys(folded)):
             # 揚げる alone comes back as 上げる: a reading that loses every kanji of the form is another word.
-            if keys and keys not in written and (not form_kanji or form_kanji & _kanji("".join(keys)) or
+            if keys and keys not in written and (not form_kanji or form_kanji & kanji_in("".join(keys)) or
                                                  "".join(keys) in forms):
                 written.append(keys)
     accepted = list(written)
@@ -305,7 +301,7 @@ def _entry_key_sequences(entry: VocabEntry) -> list[tuple[str, ...]]:
         for keys in (word_keys(folded), _context_keys(folded)):
             if not keys or keys in accepted:
                 continue
-            key_kanji = _kanji("".join(keys))
+            key_kanji = kanji_in("".join(keys))
             if keys in written or (key_kanji and key_kanji & kanji_chars) or "".join(keys) == folded or \
                     (not kanji_chars and not written and keys == _context_keys(folded)):
                 accepted.append(keys)
