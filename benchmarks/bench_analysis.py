@@ -6,7 +6,7 @@ Generates ``--recipes`` recipe data files (seeded; words drawn from the vocabula
 step templates in the style of web recipes) into a temporary folder, then prints:
 
 - analysis wall time and throughput (recipes/s) with ``--jobs`` workers (0: all cores),
-  streamed through :func:`kitchen_planner.batch.iter_analyses`;
+  streamed through :func:`kitchen_planner.analysis.batch.iter_analyses`;
 - the total analysis time (sum of each recipe's own wall time, s) over the time bare
   fugashi takes to tokenise the same step text in one process (the ratio is per core);
 - peak resident memory of this process and of the largest worker (MiB), and this
@@ -28,8 +28,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from kitchen_planner.batch import iter_analyses, resolve_jobs, worker_vocabulary  # noqa: E402
-from kitchen_planner.textnorm import fold_width, split_sentences  # noqa: E402
+from kitchen_planner.analysis.batch import iter_analyses, resolve_jobs, worker_vocabulary  # noqa: E402
+from kitchen_planner.analysis.textnorm import fold_width, split_sentences  # noqa: E402
 from kitchen_planner.types import CodeType  # noqa: E402
 
 FALLBACK_FOODS = ("玉ねぎ", "人参", "じゃがいも", "キャベツ", "豚肉", "鶏もも肉", "卵", "豆腐", "ブロッコリー", "しめじ")
@@ -172,7 +172,7 @@ def main() -> None:
 
 def evaluate_benchmark(arguments) -> None:
     """Score the generated corpus against its template gold, streaming; prints throughput, memory, measures."""
-    from kitchen_planner.evaluate import find_gold_pairs, iter_recipe_scores, summarise
+    from kitchen_planner.evaluation.scoring import find_gold_pairs, iter_recipe_scores, summarise
 
     with tempfile.TemporaryDirectory(prefix="kp-bench-") as folder:
         started = time.perf_counter()

@@ -259,6 +259,111 @@ class RecipeAnalysis:
 # Motion planning results (Drake-free: what export and the CLI read)
 
 
+# --------------------------------------------------------------------------
+# Extraction -> sequencing: the sentence stream
+
+
+class ItemKind(str, Enum):
+    """What one element of a sentence is, in the extraction-to-sequencing hand-off."""
+
+    CODE = "code"  # a motion code (E U T A F C S, or a group / step reference)
+    OPERATION = "op"  # a verb with V rows (its candidate operations)
+    VERB = "verb"  # a verb in no V row
+    WORD = "word"  # any other content word
+    PARTICLE = "particle"
+    PUNCTUATION = "punct"
+    AUXILIARY = "aux"
+
+
+@dataclass(frozen=True)
+class Item:
+    """One element of a sentence: a code, a verb (V candidates or another verb), or a plain token.
+
+    ``first``/``last`` index the sentence's morphemes ``[first, last)``.
+    ``particle`` is the particle right after a code (を, に, で, ...), ``""`` if none.
+    """
+
+    kind: ItemKind
+    first: int
+    last: int
+    surface: str
+    codes: tuple[Code, ...] = ()
+    entries: tuple[VocabEntry, ...] = ()  # V rows for ItemKind.OPERATION
+    particle: str = ""
+    via: str = ""
+    noun_like: bool = False  # a noun (for relative-clause and attributive checks)
+    conj_form: str = ""  # the conjugation form of a verb's last token (連用形-一般, 連体形-一般, ...)
+
+
+@dataclass(frozen=True)
+class SentenceCodes:
+    text: str  # the normalised sentence
+    morphemes: tuple[Morpheme, ...]
+    items: tuple[Item, ...]
+    matches: tuple[CodeMatch, ...]
+
+
+# --------------------------------------------------------------------------
+# The object database (planning)
+
+Pose = tuple[float, float, float, float]  # x, y, z (m), yaw (rad)
+
+
+@dataclass(frozen=True)
+class ObjectState:
+    """One row of the object database (paper Table 3).
+
+    ``code`` is the motion code the job file names it by (``U0``, ``T1``; an
+    ingredient bowl carries its ingredient's code, ``F0``/``A0``).  ``pose`` is
+    x, y, z (m) and yaw (rad) of its model frame in the world.  ``grasp``
+    names the frame it is held by when ``held``.  ``contents`` lists the
+    ingredients and intermediate products in it, ``heat`` the heat id of a
+    heater (None when it is not a heater or was never switched on),
+    ``support`` the object it stands on.
+    """
+
+    name: str
+    code: str
+    code_type: str
+    vocab_word: str | None
+    pose: Pose
+    role: str
+    held: bool = False
+    grasp: str | None = None
+    contents: tuple[str, ...] = ()
+    heat: str | None = None
+    last_operation: str | None = None
+    support: str | None = None
+
+
+@dataclass(frozen=True)
+class ResolvedTask:
+    """A task with every object named: what the database filled in is in ``filled``.
+
+    ``sources`` are the objects whose contents move (ingredient bowls or a
+    container holding an intermediate product), ``foods`` what moves, ``target``
+    where it goes or where the operation happens, ``tool`` the hand tool,
+    ``heater`` the heater involved, ``heat`` the heat id to set (None: keep),
+    ``duration_s`` the wait (s, None when the recipe gives none).
+    ``executable`` is False with a ``reason`` when the robot cannot do it.
+    """
+
+    step: int
+    index: int
+    operation: str
+    sources: tuple[str, ...] = ()
+    foods: tuple[str, ...] = ()
+    target: str | None = None
+    tool: str | None = None
+    heater: str | None = None
+    heat: str | None = None
+    duration_s: float | None = None
+    modifiers: tuple[str, ...] = ()
+    filled: tuple[str, ...] = ()
+    executable: bool = True
+    reason: str = ""
+
+
 @dataclass(frozen=True)
 class SkippedTask:
     """A task the robot cannot carry out, with the reason (spec section 3: motion `none`)."""

@@ -9,7 +9,7 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from kitchen_planner.batch import BatchResult, iter_analyses, iter_map, resolve_jobs  # noqa: E402
+from kitchen_planner.analysis.batch import BatchResult, iter_analyses, iter_map, resolve_jobs  # noqa: E402
 from kitchen_planner.errors import KitchenPlannerError, RecipeError  # noqa: E402
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
@@ -76,7 +76,7 @@ def test_jobs_resolution():
 
 
 def test_dask_batch_on_a_local_cluster():
-    distributed = pytest.importorskip("distributed")
+    import distributed
     with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=False, host="127.0.0.1",
                                   protocol="tcp://", dashboard_address=None) as cluster:
         results = list(iter_map(square_or_fail, ITEMS, scheduler=cluster.scheduler_address, chunksize=2, window=3))
@@ -87,14 +87,13 @@ def test_dask_batch_on_a_local_cluster():
 
 
 def test_dask_unreachable_scheduler_is_a_coded_error(monkeypatch):
-    pytest.importorskip("distributed")
-    monkeypatch.setattr("kitchen_planner.batch.DASK_CONNECT_TIMEOUT_S", 1.0)
+    import distributed  # noqa: F401  (declared dependency: fail, never skip)
+    monkeypatch.setattr("kitchen_planner.analysis.batch.DASK_CONNECT_TIMEOUT_S", 1.0)
     with pytest.raises(KitchenPlannerError, match=r"\[E913\]"):
         list(iter_map(square_or_fail, ITEMS, scheduler="tcp://127.0.0.1:9"))
 
 
 def test_iter_analyses_runs_the_pipeline_on_files(tmp_path):
-    pytest.importorskip("kitchen_planner.pipeline")
     recipe = ("ホットケーキ\n\n[ingredients]\nホットケーキミックス 100g\n水 100cc\n\n[steps]\n"
               "1. HMと水をボールに入れ、泡立て器でよくかき混ぜる\n2. 3分焼き、ひっくり返します\n")
     paths = []
@@ -129,9 +128,8 @@ def _small_corpus(tmp_path, copies: int = 4):
 
 
 def test_evaluation_is_the_same_on_one_process_a_pool_and_dask(tmp_path):
-    pytest.importorskip("kitchen_planner.pipeline")
-    distributed = pytest.importorskip("distributed")
-    from kitchen_planner.evaluate import evaluate_directory
+    import distributed
+    from kitchen_planner.evaluation.scoring import evaluate_directory
 
     recipes, gold_dir = _small_corpus(tmp_path)
     serial = evaluate_directory(recipes, gold_dir, jobs=1)

@@ -10,9 +10,9 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from kitchen_planner.diagnosis import Cause, find_aligned_span, find_split, primary, Diagnosis  # noqa: E402
-from kitchen_planner.evaluate import score_recipe  # noqa: E402
-from kitchen_planner.gold import GoldCode, GoldRecipe, GoldStep, GoldTask  # noqa: E402
+from kitchen_planner.evaluation.diagnosis import Cause, find_aligned_span, find_split, primary, Diagnosis  # noqa: E402
+from kitchen_planner.evaluation.scoring import score_recipe  # noqa: E402
+from kitchen_planner.evaluation.gold import GoldCode, GoldRecipe, GoldStep, GoldTask  # noqa: E402
 from kitchen_planner.types import (  # noqa: E402
     Code,
     CodeMatch,
@@ -212,7 +212,7 @@ def test_primary_takes_the_earliest_stage():
 
 @pytest.mark.parametrize("cause", list(Cause))
 def test_every_cause_has_a_priority(cause):
-    from kitchen_planner.diagnosis import CAUSE_PRIORITY
+    from kitchen_planner.evaluation.diagnosis import CAUSE_PRIORITY
 
     assert cause in CAUSE_PRIORITY
 
@@ -228,7 +228,7 @@ PANCAKE_GOLD = GoldRecipe("cake", "cake.txt", (GoldStep(1, (
 
 
 def _vocabulary_without(tmp_path, table: str, word: str):
-    from kitchen_planner.vocab import default_vocab_dir, load_vocabulary
+    from kitchen_planner.analysis.vocabulary import default_vocab_dir, load_vocabulary
 
     folder = tmp_path / "vocab"
     folder.mkdir()
@@ -241,10 +241,9 @@ def _vocabulary_without(tmp_path, table: str, word: str):
 
 
 def test_a_tool_taken_out_of_the_database_is_diagnosed_as_missing_from_it(tmp_path):
-    pipeline = pytest.importorskip("kitchen_planner.pipeline")
+    import kitchen_planner.analysis.pipeline as pipeline
     full = pipeline.load_default_vocabulary()
-    if not any(entry.word == "泡立て器" for entry in full.entries(CodeType.T)):
-        pytest.skip("the T table has no 泡立て器 row")
+    assert any(entry.word == "泡立て器" for entry in full.entries(CodeType.T)), "the T table lost its 泡立て器 row"
     reduced = _vocabulary_without(tmp_path, "T", "泡立て器")
     analysis = pipeline.analyze_text(PANCAKE, source="cake.txt", vocabulary=reduced)
     score = score_recipe(PANCAKE_GOLD, analysis, reduced)

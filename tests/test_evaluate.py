@@ -11,8 +11,8 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from kitchen_planner.evaluate import align_tasks, failed_recipe_score, score_recipe, summarise  # noqa: E402
-from kitchen_planner.gold import GoldCode, GoldRecipe, GoldStep, GoldTask  # noqa: E402
+from kitchen_planner.evaluation.scoring import align_tasks, failed_recipe_score, score_recipe, summarise  # noqa: E402
+from kitchen_planner.evaluation.gold import GoldCode, GoldRecipe, GoldStep, GoldTask  # noqa: E402
 from kitchen_planner.types import (  # noqa: E402
     Code,
     CodeType,
@@ -217,8 +217,8 @@ def test_summary_of_no_recipes_is_empty_not_an_error():
 
 from click.testing import CliRunner  # noqa: E402
 
-from kitchen_planner.cli_evaluate import evaluate_command  # noqa: E402
-from kitchen_planner.report import format_terminal, write_report  # noqa: E402
+from kitchen_planner.cli.evaluation import evaluate_command  # noqa: E402
+from kitchen_planner.evaluation.report import format_terminal, write_report  # noqa: E402
 
 PANCAKE_RECIPE = ("ホットケーキ\n\n[ingredients]\nホットケーキミックス 100g\n水 100cc\n\n[steps]\n"
                   "1. HMと水をボールに入れ、泡立て器でよくかき混ぜる\n2. 3分焼き、ひっくり返します\n")
@@ -317,7 +317,6 @@ def test_cli_absent_folders(tmp_path):
 
 
 def test_cli_evaluates_a_corpus_and_writes_a_report(tmp_path):
-    pytest.importorskip("kitchen_planner.pipeline")
     recipes, gold_dir = _corpus(tmp_path)
     report = tmp_path / "out"
     result = CliRunner().invoke(evaluate_command, [str(recipes), str(gold_dir), "--report", str(report)])
@@ -335,8 +334,7 @@ SHARED_RECIPES = Path(__file__).resolve().parents[2] / "shared" / "recipes"
 @pytest.mark.shared
 @pytest.mark.skipif(not (SHARED_RECIPES / "gold").is_dir(), reason="../shared/recipes is absent")
 def test_shared_corpus_report_has_every_measure_and_a_cause_for_every_failure(tmp_path):
-    pytest.importorskip("kitchen_planner.pipeline")
-    from kitchen_planner.evaluate import evaluate_directory
+    from kitchen_planner.evaluation.scoring import evaluate_directory
 
     evaluation = evaluate_directory(SHARED_RECIPES, SHARED_RECIPES / "gold", jobs=1)
     measures = set(evaluation.summary["measure"])
@@ -353,9 +351,8 @@ def test_shared_corpus_report_has_every_measure_and_a_cause_for_every_failure(tm
 
 
 def test_cli_unreachable_scheduler_exits_1(tmp_path, monkeypatch):
-    pytest.importorskip("distributed")
-    pytest.importorskip("kitchen_planner.pipeline")
-    monkeypatch.setattr("kitchen_planner.batch.DASK_CONNECT_TIMEOUT_S", 1.0)
+    import distributed  # noqa: F401  (declared dependency: fail, never skip)
+    monkeypatch.setattr("kitchen_planner.analysis.batch.DASK_CONNECT_TIMEOUT_S", 1.0)
     recipes, gold_dir = _corpus(tmp_path)
     result = CliRunner().invoke(evaluate_command, [str(recipes), str(gold_dir), "--scheduler", "tcp://127.0.0.1:9"])
     assert result.exit_code == 1 and "[E913]" in result.output and "Traceback" not in result.output

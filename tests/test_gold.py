@@ -10,7 +10,7 @@ import pytest
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from kitchen_planner.errors import GoldError  # noqa: E402
-from kitchen_planner.gold import (  # noqa: E402
+from kitchen_planner.evaluation.gold import (  # noqa: E402
     GoldCode,
     GoldStep,
     GoldTask,
@@ -258,7 +258,7 @@ def test_explain_step_mismatch_aligns_tasks_in_order():
 
 
 def test_align_tasks_pairs_by_operation_in_order():
-    from kitchen_planner.gold import align_tasks
+    from kitchen_planner.evaluation.gold import align_tasks
 
     gold_tasks = (gold_task("cut", "F:人参"), gold_task("boil"), gold_task("add", "F:人参"))
     predicted = (task("boil"), task("add"), task("flip"))

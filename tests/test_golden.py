@@ -18,7 +18,7 @@ import yaml
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from kitchen_planner.gold import (  # noqa: E402
+from kitchen_planner.evaluation.gold import (  # noqa: E402
     GoldCode,
     GoldStep,
     explain_step_mismatch,
@@ -95,7 +95,7 @@ def _step_text(step: StepAnalysis) -> str:
 
 @pytest.mark.parametrize("case_path", CASE_PATHS, ids=[path.stem for path in CASE_PATHS])
 def test_golden_case(case_path: Path) -> None:
-    from kitchen_planner.pipeline import analyze_text  # imported here: the file checks below run without it
+    from kitchen_planner.analysis.pipeline import analyze_text  # imported here: the file checks below run without it
 
     case = load_case(case_path)
     gold_steps = gold_steps_of(case, case_path)

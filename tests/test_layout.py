@@ -83,7 +83,7 @@ def test_vocab_comment_overrides_the_model_column():
 
 @pytest.mark.parametrize("name", LAYOUTS)
 def test_layouts_load_in_drake_with_the_same_poses(name):
-    pytest.importorskip("pydrake")
+    import pydrake  # noqa: F401  (declared dependency: fail, never skip)
     from pydrake.multibody.parsing import LoadModelDirectives, ProcessModelDirectives
     from pydrake.planning import RobotDiagramBuilder
 
@@ -122,7 +122,7 @@ def test_vocab_base_positions_agree_with_the_default_layout():
         placed = layout.find(row.word)
         where = f"vocab/{row.code_type}.tsv row {row.word}"
         if placed is None:
-            assert row.base_position == "-", f"{where}: not in the default layout, base_position must be '-'"
+            assert not row.base_position, f"{where}: not in the default layout, base_position must be '-'"
             continue
         assert placed.model_url == row.model_url, where
         x, y, z, yaw_deg = (float(v) for v in row.base_position.split(","))
@@ -210,7 +210,7 @@ def test_random_layouts_are_deterministic_and_non_overlapping():
 
 @pytest.fixture(scope="module")
 def scene_module():
-    pytest.importorskip("pydrake")
+    import pydrake  # noqa: F401  (declared dependency: fail, never skip)
     from kitchen_planner.planning import scene
 
     return scene

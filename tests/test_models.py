@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import importlib.util
-import math
 import pathlib
 import sys
 import xml.etree.ElementTree as ET
@@ -11,7 +10,6 @@ import xml.etree.ElementTree as ET
 import numpy as np
 import pytest
 
-pydrake = pytest.importorskip("pydrake")
 
 from pydrake.multibody.parsing import LoadModelDirectivesFromString, ProcessModelDirectives  # noqa: E402
 from pydrake.planning import RobotDiagramBuilder  # noqa: E402

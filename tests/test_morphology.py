@@ -1,6 +1,6 @@
 """fugashi + UniDic: fields copied at once, lemma keys that unify script variants."""
 
-from kitchen_planner.morphology import lemma_key, tokenize
+from kitchen_planner.analysis.morphology import lemma_key, tokenize
 
 
 def test_fields_survive_the_next_parse():

@@ -8,7 +8,7 @@ import re
 
 import pytest
 
-from kitchen_planner.objects import OPERATIONS_WITHOUT_MOTION, ObjectDatabase, resolve_recipe
+from kitchen_planner.planning.objects import OPERATIONS_WITHOUT_MOTION, ObjectDatabase, resolve_recipe
 from kitchen_planner.planning import motion_library as library
 from kitchen_planner.planning.layout import load_layout
 from planning_cases import analysis, pancake_analysis

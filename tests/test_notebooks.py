@@ -6,8 +6,8 @@ from pathlib import Path
 
 import pytest
 
-nbformat = pytest.importorskip("nbformat")
-nbclient = pytest.importorskip("nbclient")
+import nbformat
+import nbclient
 
 NOTEBOOKS = Path(__file__).resolve().parents[1] / "notebooks"
 SHARED = Path(__file__).resolve().parents[2] / "shared" / "recipes"
@@ -44,7 +44,6 @@ def test_notebooks_are_committed_with_outputs_cleared(name):
 
 
 def test_pancake_notebook_runs_from_recipe_to_codes(monkeypatch):
-    pytest.importorskip("kitchen_planner.pipeline")
     notebook = _execute("pancake.ipynb", monkeypatch)
     text = _text(notebook)
     assert "ホットケーキ" in text
@@ -53,7 +52,6 @@ def test_pancake_notebook_runs_from_recipe_to_codes(monkeypatch):
 
 
 def test_evaluation_notebook_reports_or_skips(monkeypatch):
-    pytest.importorskip("kitchen_planner.pipeline")
     notebook = _execute("evaluation.ipynb", monkeypatch)
     text = _text(notebook)
     if (SHARED / "gold").is_dir():

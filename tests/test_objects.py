@@ -6,7 +6,8 @@ import dataclasses
 
 import pytest
 
-from kitchen_planner.objects import ObjectDatabase, parse_duration_s, resolve_recipe
+from kitchen_planner.analysis.measures import parse_duration_s
+from kitchen_planner.planning.objects import ObjectDatabase, resolve_recipe
 from kitchen_planner.planning.layout import load_layout
 from planning_cases import analysis, pancake_analysis
 

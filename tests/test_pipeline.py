@@ -6,8 +6,8 @@ from pathlib import Path
 
 import pytest
 
-from kitchen_planner.gold import load_gold, step_matches, explain_step_mismatch
-from kitchen_planner.pipeline import analyze_file, analyze_text
+from kitchen_planner.evaluation.gold import load_gold, step_matches, explain_step_mismatch
+from kitchen_planner.analysis.pipeline import analyze_file, analyze_text
 from kitchen_planner.types import CodeType, Exclusion
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -88,7 +88,7 @@ def test_step_with_no_japanese_or_no_cooking_is_excluded_not_an_error():
 
 
 def test_default_vocabulary_is_loaded_once_per_process():
-    from kitchen_planner.pipeline import load_default_vocabulary
+    from kitchen_planner.analysis.pipeline import load_default_vocabulary
 
     assert load_default_vocabulary() is load_default_vocabulary()
 

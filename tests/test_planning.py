@@ -132,30 +132,31 @@ def _recipe_file(tmp_path):
     return path
 
 
-def test_plan_command_verifies_then_writes(tmp_path, monkeypatch):
-    pytest.importorskip("kitchen_planner.pipeline")
+def test_plan_command_plans_the_bundled_recipe_from_its_real_analysis(tmp_path):
+    """End to end, nothing stubbed: recipe file -> analysis -> procedure -> Drake plan -> verification -> files."""
     from click.testing import CliRunner
 
-    import kitchen_planner.planning.planner as planner_module
-    from kitchen_planner.cli_planning import plan_command
+    from kitchen_planner.export import parse_job_file
+    from kitchen_planner.cli.planning import plan_command
 
-    plan, _, _ = planned("default")
-    monkeypatch.setattr(planner_module, "plan_recipe", lambda *args, **kwargs: plan)
     job, data = tmp_path / "job.txt", tmp_path / "plan.json"
     result = CliRunner().invoke(plan_command, [str(_recipe_file(tmp_path)), "-o", str(job), "--json", str(data)])
     assert result.exit_code == 0, result.output
-    assert job.read_text().startswith("process=") and data.exists()
     assert "verified" in result.output
+    commands = parse_job_file(job).commands
+    assert commands[0].kind == "home"
+    assert sum(1 for c in commands if c.kind == "grip") >= 10  # bowls, whisk, ladle, turner: each grabbed and released
+    assert {c.kind for c in commands} >= {"home", "move", "grip", "wait", "change"}
+    assert data.exists()
 
 
 def test_plan_command_refuses_a_broken_plan_and_writes_nothing(tmp_path, monkeypatch):
-    pytest.importorskip("kitchen_planner.pipeline")
     import dataclasses
 
     from click.testing import CliRunner
 
     import kitchen_planner.planning.planner as planner_module
-    from kitchen_planner.cli_planning import plan_command
+    from kitchen_planner.cli.planning import plan_command
 
     plan, _, layout = planned("default")
     index = next(i for i, s in enumerate(plan.segments) if s.primitive == "move" and len(s.times) > 10)
@@ -175,7 +176,7 @@ def test_plan_command_refuses_a_broken_plan_and_writes_nothing(tmp_path, monkeyp
 def test_plan_command_bad_layout(tmp_path):
     from click.testing import CliRunner
 
-    from kitchen_planner.cli_planning import plan_command
+    from kitchen_planner.cli.planning import plan_command
 
     layout = tmp_path / "bad.dmd.yaml"
     layout.write_text("directives:\n- add_model: {name: x, file: nowhere.sdf}\n", encoding="utf-8")

@@ -7,9 +7,9 @@ import pathlib
 import pytest
 from click.testing import CliRunner
 
-from kitchen_planner.objects import ObjectDatabase
+from kitchen_planner.planning.objects import ObjectDatabase
 from kitchen_planner.planning.layout import load_layout
-from kitchen_planner.procedure import ProcedureLine, build_procedure
+from kitchen_planner.planning.procedure import ProcedureLine, build_procedure
 from planning_cases import analysis, pancake_analysis
 
 SHARED = pathlib.Path(__file__).resolve().parents[1].parent / "shared"
@@ -46,7 +46,7 @@ def test_skipped_tasks_carry_step_and_reason():
 
 
 def test_procedure_command_reports_bad_layout(tmp_path):
-    from kitchen_planner.cli_planning import procedure_command
+    from kitchen_planner.cli.planning import procedure_command
 
     recipe = tmp_path / "r.txt"
     recipe.write_text("x", encoding="utf-8")
@@ -59,8 +59,7 @@ def test_procedure_command_reports_bad_layout(tmp_path):
 
 @pytest.mark.skipif(not (SHARED / "recipes" / "pancake.txt").exists(), reason="needs ../shared/recipes")
 def test_procedure_command_on_the_pancake_recipe():
-    pytest.importorskip("kitchen_planner.pipeline")
-    from kitchen_planner.cli_planning import procedure_command
+    from kitchen_planner.cli.planning import procedure_command
 
     result = CliRunner().invoke(procedure_command, [str(SHARED / "recipes" / "pancake.txt")])
     assert result.exit_code == 0, result.output

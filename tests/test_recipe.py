@@ -7,7 +7,7 @@ import json
 import pytest
 
 from kitchen_planner.errors import RecipeError
-from kitchen_planner.recipe import parse_quantity, parse_recipe_text, read_recipe
+from kitchen_planner.analysis.reader import parse_quantity, parse_recipe_text, read_recipe
 
 PANCAKE = """ホットケーキ
 ホットケーキミックスで作る基本のホットケーキ。

@@ -8,13 +8,12 @@ from __future__ import annotations
 
 import os
 import pathlib
-import shutil
 import subprocess
 
 import numpy as np
 import pytest
 
-pytest.importorskip("pydrake")
+import pydrake  # noqa: F401  (declared dependency: fail, never skip)
 
 from kitchen_planner.errors import ExportError, SceneError  # noqa: E402
 from kitchen_planner.planning import viewer  # noqa: E402

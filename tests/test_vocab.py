@@ -7,9 +7,9 @@ import shutil
 import pytest
 
 from kitchen_planner.errors import VocabularyError
-from kitchen_planner.morphology import tokenize
+from kitchen_planner.analysis.morphology import tokenize
 from kitchen_planner.types import CodeType
-from kitchen_planner.vocab import OPERATIONS, default_vocab_dir, load_vocabulary
+from kitchen_planner.analysis.vocabulary import OPERATIONS, default_vocab_dir, load_vocabulary
 
 # The forms spec/motion-codes.md section 3 lists for each operation id (the contract's own table).
 LISTED_FORMS = {

@@ -17,7 +17,8 @@ from pydrake.math import RotationMatrix
 from pydrake.multibody.inverse_kinematics import InverseKinematics
 from pydrake.solvers import Solve
 
-from ..errors import PlanningError
+from kitchen_planner.errors import PlanningError
+from kitchen_planner.planning.clearance import DEFAULT_CLEARANCE, Clearance
 
 
 @dataclass(frozen=True, eq=False)
@@ -52,8 +53,7 @@ class IkTarget:
 class IkOptions:
     """Inverse kinematics settings (m, rad)."""
 
-    min_distance_m: float = 0.004
-    influence_distance_m: float = 0.03
+    clearance: Clearance = DEFAULT_CLEARANCE
     extra_seeds: int = 6
     seed_spread_rad: float = 0.6
     wide_seeds: int = 8  # seeds drawn over the whole joint range, tried last
@@ -86,9 +86,9 @@ def _solve_once(scene, target: IkTarget, seed: np.ndarray, q_nominal: np.ndarray
     ik = InverseKinematics(scene.plant, plant_context)
     _add_constraints(ik, scene, target)
     if collision:
-        binding = ik.AddMinimumDistanceLowerBoundConstraint(options.min_distance_m,
-                                                            options.influence_distance_m - options.min_distance_m)
-        binding.evaluator().set_description(f"clearance >= {options.min_distance_m * 1000:.0f} mm ({target.label})")
+        binding = ik.AddMinimumDistanceLowerBoundConstraint(options.clearance.min_distance_m,
+                                                            options.clearance.influence_distance_m - options.clearance.min_distance_m)
+        binding.evaluator().set_description(f"clearance >= {options.clearance.min_distance_m * 1000:.0f} mm ({target.label})")
     prog = ik.get_mutable_prog()
     q = ik.q()
     prog.AddQuadraticErrorCost(np.eye(len(q_nominal)), q_nominal, q)

@@ -40,8 +40,6 @@ Error codes (SceneError, E5xx), each naming the file, line and object:
 
 from __future__ import annotations
 
-import csv
-import functools
 import math
 import pathlib
 import random
@@ -50,14 +48,15 @@ from dataclasses import dataclass, replace
 
 import yaml
 
+from kitchen_planner.analysis.vocabulary import load_tables
 from kitchen_planner.errors import SceneError
+from kitchen_planner.paths import SDF_DIR
+from kitchen_planner.types import CodeType
 
 PACKAGE_NAME = "kitchen_planner"
 PACKAGE_PREFIX = f"package://{PACKAGE_NAME}/"
 
-REPOSITORY_ROOT = pathlib.Path(__file__).resolve().parents[2]
-MODELS_DIR = REPOSITORY_ROOT / "models" / "sdf"
-VOCAB_DIR = REPOSITORY_ROOT / "vocab"
+MODELS_DIR = SDF_DIR
 
 ROBOT_NAME = "vp6242"
 GRIPPER_NAME = "gripper"
@@ -208,31 +207,14 @@ class _VocabModelRow:
 
 
 def vocabulary_model_rows(vocab_dir: pathlib.Path | None = None) -> tuple[_VocabModelRow, ...]:
-    """E/U/T rows that name a model, in file order (read straight from the TSV files).
-
-    Read directly rather than through kitchen_planner.vocab, whose full load (about 1 s, with
-    fugashi) layouts do not need; cached until a file changes.
-    """
-    vocab_dir = pathlib.Path(vocab_dir) if vocab_dir is not None else VOCAB_DIR
-    paths = [vocab_dir / f"{code_type}.tsv" for code_type in ("E", "U", "T")]
-    stamp = tuple(path.stat().st_mtime_ns if path.exists() else None for path in paths)
-    return _read_model_rows(str(vocab_dir), stamp)
-
-
-@functools.lru_cache(maxsize=8)
-def _read_model_rows(vocab_dir: str, stamp: tuple) -> tuple[_VocabModelRow, ...]:
+    """E/U/T rows that name a model, in file order (the database's rows-only load: no tokeniser)."""
+    tables = load_tables(vocab_dir, (CodeType.E, CodeType.U, CodeType.T))
     rows = []
-    for code_type in ("E", "U", "T"):
-        path = pathlib.Path(vocab_dir) / f"{code_type}.tsv"
-        if not path.exists():
-            continue
-        lines = [line for line in path.read_text(encoding="utf-8").splitlines()
-                 if line.strip() and not line.startswith("#")]
-        for record in csv.DictReader(lines, delimiter="\t"):
-            model = (record.get("model") or "").strip()
-            if model and model != "-":
-                rows.append(_VocabModelRow(code_type, record["word"].strip(), model,
-                                           (record.get("base_position") or "").strip()))
+    for code_type in (CodeType.E, CodeType.U, CodeType.T):
+        for entry in tables[code_type]:
+            model = entry.attribute("model").strip()
+            if model:
+                rows.append(_VocabModelRow(code_type.value, entry.word, model, entry.attribute("base_position")))
     return tuple(rows)
 
 

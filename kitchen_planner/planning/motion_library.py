@@ -1,6 +1,6 @@
 """The motion library (the paper's Table 4): operations -> primitives with key poses relative to object frames.
 
-Each executable :class:`kitchen_planner.objects.ResolvedTask` becomes a tuple of
+Each executable :class:`kitchen_planner.planning.objects.ResolvedTask` becomes a tuple of
 :class:`Primitive` values: grab, release, move, pour, add, mix, flip, wait and
 change.  Motion primitives carry :class:`KeyPose` targets given relative to a
 named frame of an object (``grasp``, ``rim``, ``spout``, ``centre``, ``handle``,
@@ -18,9 +18,9 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from ..objects import (FLIP_OPERATIONS, HEATER_OPERATIONS, MIXING_OPERATIONS, MOVING_OPERATIONS,
+from kitchen_planner.planning.objects import (FLIP_OPERATIONS, HEATER_OPERATIONS, MIXING_OPERATIONS, MOVING_OPERATIONS,
                        OPERATIONS_WITHOUT_MOTION, TRANSFER_OPERATIONS, WAIT_OPERATIONS, ResolvedTask)
-from ..types import SkippedTask
+from kitchen_planner.types import SkippedTask
 
 #: Held liquid containers stay within this tilt of upright until they pour (rad).
 UPRIGHT_LIMIT_RAD = math.radians(15.0)

@@ -1,7 +1,7 @@
 """Plan a whole recipe: analysis + layout -> :class:`kitchen_planner.types.Plan`.
 
 Pipeline: validate the layout (SceneError before any planning), fill in the
-object database and resolve every task (kitchen_planner.objects), turn tasks
+object database and resolve every task (kitchen_planner.planning.objects), turn tasks
 into primitives (motion_library), then for each motion primitive solve IK for
 its key poses (ik) and join them: short ``fine`` steps as straight joint
 motions with a trapezoidal time-optimal profile, free transits by
@@ -25,14 +25,14 @@ import numpy as np
 from pydrake.math import RigidTransform
 from pydrake.multibody.inverse_kinematics import AngleBetweenVectorsConstraint
 
-from ..errors import PlanningError
-from ..objects import ObjectDatabase, resolve_recipe
-from ..types import Plan, PlanSegment, RecipeAnalysis
-from . import motion_library as library
-from .ik import AngleConstraint, IkOptions, IkTarget, solve_ik
-from .layout import Layout
-from .scene import KitchenScene, build_scene, validate_layout
-from .trajectory import (TrajectoryOptions, densify, first_collision, optimise_path, retime_toppra,
+from kitchen_planner.errors import PlanningError
+from kitchen_planner.planning.objects import ObjectDatabase, resolve_recipe
+from kitchen_planner.types import Plan, PlanSegment, RecipeAnalysis
+from kitchen_planner.planning import motion_library as library
+from kitchen_planner.planning.ik import AngleConstraint, IkOptions, IkTarget, solve_ik
+from kitchen_planner.planning.layout import Layout
+from kitchen_planner.planning.scene import KitchenScene, build_scene, validate_layout
+from kitchen_planner.planning.trajectory import (TrajectoryOptions, densify, first_collision, optimise_path, retime_toppra,
                          straight_segment)
 
 #: Time the gripper takes to open or close (s).

@@ -30,7 +30,8 @@ from pydrake.planning import KinematicTrajectoryOptimization
 from pydrake.solvers import SnoptSolver, Solve, SolverOptions
 from pydrake.trajectories import BsplineTrajectory, PathParameterizedTrajectory
 
-from ..errors import PlanningError
+from kitchen_planner.errors import PlanningError
+from kitchen_planner.planning.clearance import DEFAULT_CLEARANCE, Clearance
 
 
 @dataclass(frozen=True)
@@ -40,9 +41,8 @@ class TrajectoryOptions:
     num_control_points: int = 10
     spline_order: int = 4
     collision_points: int = 25
-    min_distance_m: float = 0.004
+    clearance: Clearance = DEFAULT_CLEARANCE
     min_distance_floor_m: float = 0.0015  # lowest clearance bound used when an end is closer than min_distance_m
-    influence_distance_m: float = 0.03
     max_duration_s: float = 30.0
     perturbed_restarts: int = 1
     perturbation_rad: float = 0.3
@@ -88,9 +88,9 @@ def _kto(scene, context_cache, q0, q1, guess_points: np.ndarray, options: Trajec
     plant_context = context_cache
     named = []  # (s, constraint) with our descriptions, to name violations after a failure
     for k, s in enumerate(np.linspace(0.0, 1.0, n_collision)):
-        constraint = MinimumDistanceLowerBoundConstraint(plant, options.min_distance_m, plant_context, None,
-                                                         options.influence_distance_m - options.min_distance_m)
-        constraint.set_description(f"clearance >= {options.min_distance_m * 1000:.0f} mm at s={s:.2f}")
+        constraint = MinimumDistanceLowerBoundConstraint(plant, options.clearance.min_distance_m, plant_context, None,
+                                                         options.clearance.influence_distance_m - options.clearance.min_distance_m)
+        constraint.set_description(f"clearance >= {options.clearance.min_distance_m * 1000:.0f} mm at s={s:.2f}")
         trajopt.AddPathPositionConstraint(constraint, s)
         named.append((s, constraint))
         if extra_path_constraint is not None:
@@ -152,9 +152,9 @@ def optimise_path(scene, q0, q1, rng: np.random.Generator, options: TrajectoryOp
     checker = checker if checker is not None else scene.collision_checker()
     # the clearance bound cannot exceed what the ends have (an end found by IK may sit right at the bound)
     end_clearance = min(scene.min_distance(q0, 0.1), scene.min_distance(q1, 0.1))
-    bound = min(options.min_distance_m, max(options.min_distance_floor_m, end_clearance - 0.001))
-    if bound != options.min_distance_m:
-        options = dataclasses.replace(options, min_distance_m=bound)
+    bound = min(options.clearance.min_distance_m, max(options.min_distance_floor_m, end_clearance - 0.001))
+    if bound != options.clearance.min_distance_m:
+        options = dataclasses.replace(options, clearance=dataclasses.replace(options.clearance, min_distance_m=bound))
     diagram_context = scene.diagram.CreateDefaultContext()
     plant_context = scene.plant.GetMyMutableContextFromRoot(diagram_context)
     n_cp = options.num_control_points

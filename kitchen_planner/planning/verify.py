@@ -23,11 +23,11 @@ from dataclasses import dataclass
 import numpy as np
 from pydrake.math import RigidTransform
 
-from ..errors import ExportError
-from ..types import Plan, PlanSegment
-from .layout import Layout
-from .motion_library import UPRIGHT_LIMIT_RAD
-from .scene import build_scene
+from kitchen_planner.errors import ExportError
+from kitchen_planner.types import Plan, PlanSegment
+from kitchen_planner.planning.layout import Layout
+from kitchen_planner.planning.motion_library import UPRIGHT_LIMIT_RAD
+from kitchen_planner.planning.scene import build_scene
 
 #: Largest joint motion between two checked configurations (rad).
 MAX_CHECK_STEP_RAD = math.radians(1.0)
@@ -43,7 +43,7 @@ POURING_PRIMITIVES = ("pour", "add")
 
 @dataclass(frozen=True)
 class VerificationReport:
-    """What was checked: configurations (after densifying), the smallest clearance (m), the longest hold."""
+    """What was checked: configurations (after densifying), the smallest clearance over every one of them (m)."""
 
     checked_configurations: int
     min_clearance_m: float
@@ -179,6 +179,7 @@ def verify_plan(plan: Plan, layout: Layout, *, upright_limit_rad: float = UPRIGH
         checker = scene.collision_checker()
         dense_t, dense_q = _dense(times, positions, max_step_rad)
         for t, q in zip(dense_t, dense_q):
+            min_clearance = min(min_clearance, scene.min_distance(q, influence_distance=0.1))
             if not checker.CheckConfigCollisionFree(q):
                 pairs = scene.collisions(q)
                 what = ", ".join(f"{a} with {b} ({d * 1000:.1f} mm)" for a, b, d in pairs[:2]) or "unknown bodies"
@@ -189,8 +190,6 @@ def verify_plan(plan: Plan, layout: Layout, *, upright_limit_rad: float = UPRIGH
                     raise ExportError(f"{_where(segment, float(t))}: held {held} is tilted {math.degrees(tilt):.1f} deg "
                                       f"before its pour (limit {math.degrees(upright_limit_rad):.0f} deg)", code="E704")
         checked += len(dense_q)
-        for q in positions[:: max(1, len(positions) // 20)]:
-            min_clearance = min(min_clearance, scene.min_distance(q, influence_distance=0.1))
         previous_end = positions[-1]
         previous_time = float(times[-1])
     return VerificationReport(checked_configurations=checked,

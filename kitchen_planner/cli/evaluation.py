@@ -1,4 +1,4 @@
-"""The ``evaluate`` command: parse options, call :mod:`kitchen_planner.evaluate`, echo the report.
+"""The ``evaluate`` command: parse options, call :mod:`kitchen_planner.evaluation.scoring`, echo the report.
 
 Registered on the main group by ``kitchen_planner.cli`` (``main.add_command(evaluate_command)``).
 Exit codes: 0 done, 1 bad input (a coded message, no traceback).
@@ -39,8 +39,8 @@ def _progress(stream, total: int):
 def evaluate_command(recipes_dir: Path, gold_dir: Path, report_dir: Path | None, jobs: int,
                      scheduler: str | None, ignore_shared_missing: bool, max_failures: int) -> None:
     """Score the analysis of RECIPES_DIR against the gold files in GOLD_DIR (spec section 5)."""
-    from kitchen_planner.evaluate import evaluate_directory
-    from kitchen_planner.report import format_terminal, write_report
+    from kitchen_planner.evaluation.scoring import evaluate_directory
+    from kitchen_planner.evaluation.report import format_terminal, write_report
 
     try:
         evaluation = evaluate_directory(recipes_dir, gold_dir, jobs=jobs, scheduler=scheduler,

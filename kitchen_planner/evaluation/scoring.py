@@ -24,7 +24,7 @@ from typing import Callable, Iterable, Iterator, Sequence
 
 import pandas as pd
 
-from kitchen_planner.diagnosis import (
+from kitchen_planner.evaluation.diagnosis import (
     PAPER_CAUSE_SHARES,
     Cause,
     Diagnosis,
@@ -40,7 +40,7 @@ from kitchen_planner.diagnosis import (
     vocabulary_index,
 )
 from kitchen_planner.errors import GoldError
-from kitchen_planner.gold import (
+from kitchen_planner.evaluation.gold import (
     GoldRecipe,
     align_tasks,
     GoldStep,
@@ -550,9 +550,9 @@ def find_gold_pairs(recipes_dir: str | Path, gold_dir: str | Path, *,
 
 def score_pair(pair: GoldPair) -> RecipeScore:
     """Analyse a pair's recipe and score it (runs in a batch worker; the analysis is not kept)."""
-    from kitchen_planner.batch import worker_vocabulary
+    from kitchen_planner.analysis.batch import worker_vocabulary
     from kitchen_planner.errors import KitchenPlannerError
-    from kitchen_planner.pipeline import analyze_file
+    from kitchen_planner.analysis.pipeline import analyze_file
 
     vocabulary = worker_vocabulary()
     try:
@@ -573,7 +573,7 @@ def _score_item(item: tuple[str, GoldPair]) -> RecipeScore:
 def iter_recipe_scores(pairs: Sequence[GoldPair], *, jobs: int = 1,
                        scheduler: str | None = None) -> Iterator[RecipeScore]:
     """Score pairs on ``jobs`` processes or a Dask scheduler, streaming, in input order."""
-    from kitchen_planner.batch import iter_map, resolve_jobs
+    from kitchen_planner.analysis.batch import iter_map, resolve_jobs
 
     jobs = resolve_jobs(jobs, len(pairs))
     for result in iter_map(_score_item, (_pair_item(pair) for pair in pairs), jobs=jobs, scheduler=scheduler):
@@ -592,7 +592,7 @@ def evaluate_directory(recipes_dir: str | Path, gold_dir: str | Path, *, jobs: i
     ``progress`` may wrap the stream of scores (e.g. a tqdm bar); it gets the stream and its length.
     ``all_steps`` (default: for up to :data:`ALL_STEPS_LIMIT` recipes) keeps agreeing steps in the steps table.
     """
-    from kitchen_planner.batch import worker_vocabulary
+    from kitchen_planner.analysis.batch import worker_vocabulary
 
     pairs, notes = find_gold_pairs(recipes_dir, gold_dir, ignore_missing=ignore_missing)
     if pairs:

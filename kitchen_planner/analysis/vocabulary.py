@@ -17,14 +17,14 @@ tables and raises :class:`VocabularyError` naming file and line:
 from __future__ import annotations
 
 import functools
-import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .errors import VocabularyError
-from .morphology import kanji_in, word_keys
-from .textnorm import fold_width
-from .types import CodeType, VocabEntry
+from kitchen_planner.errors import VocabularyError
+from kitchen_planner.paths import default_vocab_dir
+from kitchen_planner.analysis.morphology import kanji_in, word_keys
+from kitchen_planner.analysis.textnorm import fold_width
+from kitchen_planner.types import CodeType, VocabEntry
 
 #: Canonical operation ids (spec/motion-codes.md section 3) and whether the robot has a motion for them.
 OPERATIONS: dict[str, bool] = {
@@ -48,16 +48,8 @@ _COLUMNS: dict[CodeType, tuple[str, ...]] = {
     CodeType.F: ("id", "word", "variants"),
     CodeType.V: ("id", "word", "variants", "operation", "depends", "when", "complements"),
     CodeType.C: ("id", "word", "variants", "heat"),
-    CodeType.S: ("id", "word", "variants", "kind", "ops"),
+    CodeType.S: ("id", "word", "variants", "kind", "ops", "seconds"),
 }
-
-
-def default_vocab_dir() -> Path:
-    """``$KITCHEN_PLANNER_VOCAB`` or the repository's ``vocab/``."""
-    override = os.environ.get("KITCHEN_PLANNER_VOCAB")
-    if override:
-        return Path(override)
-    return Path(__file__).resolve().parent.parent / "vocab"
 
 
 @functools.lru_cache(maxsize=262144)
@@ -147,25 +139,41 @@ class Vocabulary:
 
 
 def load_vocabulary(directory: str | Path | None = None) -> Vocabulary:
-    """Load and validate every ``<TYPE>.tsv`` table in ``directory``."""
+    """Load and validate every ``<TYPE>.tsv`` table in ``directory`` and index it for matching."""
+    directory = Path(directory) if directory is not None else default_vocab_dir()
+    return _index(tuple(load_tables(directory).items()), str(directory))
+
+
+def load_tables(directory: str | Path | None = None,
+                code_types: tuple[CodeType, ...] | None = None) -> dict[CodeType, tuple[VocabEntry, ...]]:
+    """The validated rows of the tables, by code type, without the matching index (no tokeniser needed).
+
+    ``code_types`` reads only those tables (all eight by default); planning reads E, U and T this way.
+    Rows-only loads are cached until a table file changes.
+    """
     directory = Path(directory) if directory is not None else default_vocab_dir()
     if not directory.is_dir():
         raise VocabularyError("the vocabulary directory does not exist", path=str(directory), code="E201")
-    tables = []
-    for path in sorted(directory.glob("*.tsv")):
-        stem = path.stem
-        if stem not in CodeType.__members__:
-            raise VocabularyError(f"unknown table {path.name!r}: vocabulary tables are named "
-                                  f"{', '.join(t + '.tsv' for t in CodeType.__members__)}", path=str(path), code="E205")
-        tables.append((CodeType(stem), _load_table(path, CodeType(stem))))
-    present = {kind for kind, _ in tables}
-    missing = [t.value for t in CodeType if t not in present]
+    wanted = tuple(code_types) if code_types is not None else tuple(CodeType)
+    if code_types is None:
+        for path in sorted(directory.glob("*.tsv")):
+            if path.stem not in CodeType.__members__:
+                raise VocabularyError(f"unknown table {path.name!r}: vocabulary tables are named "
+                                      f"{', '.join(t + '.tsv' for t in CodeType.__members__)}", path=str(path),
+                                      code="E205")
+    missing = [t.value for t in wanted if not (directory / f"{t.value}.tsv").is_file()]
     if missing:
         raise VocabularyError(f"missing tables: {', '.join(m + '.tsv' for m in missing)}", path=str(directory),
                               code="E201")
-    order = list(CodeType)
-    tables.sort(key=lambda item: order.index(item[0]))
-    return _index(tuple(tables), str(directory))
+    stamps = tuple((directory / f"{t.value}.tsv").stat().st_mtime_ns for t in wanted)
+    return dict(_cached_tables(str(directory), wanted, stamps))
+
+
+@functools.lru_cache(maxsize=16)
+def _cached_tables(directory: str, code_types: tuple[CodeType, ...], stamps: tuple[int, ...]
+                   ) -> tuple[tuple[CodeType, tuple[VocabEntry, ...]], ...]:
+    return tuple((code_type, _load_table(Path(directory) / f"{code_type.value}.tsv", code_type))
+                 for code_type in CodeType if code_type in code_types)
 
 
 def _load_table(path: Path, code_type: CodeType) -> tuple[VocabEntry, ...]:
@@ -246,6 +254,18 @@ def _validate_entry(entry: VocabEntry, path: Path, line: int) -> None:
         if entry.attribute("kind") not in S_KINDS:
             raise VocabularyError(f"S row {entry.word!r} has kind {entry.attribute('kind')!r}; it must be one of "
                                   f"{', '.join(S_KINDS)}", code="E206", **where)
+        seconds = entry.attribute("seconds")
+        if entry.attribute("kind") == "duration":
+            try:
+                valid = float(seconds) > 0
+            except ValueError:
+                valid = False
+            if not valid:
+                raise VocabularyError(f"S duration row {entry.word!r} needs the seconds one unit stands for "
+                                      f"(a positive number), not {seconds!r}", code="E206", **where)
+        elif seconds:
+            raise VocabularyError(f"S row {entry.word!r} is not a duration: its seconds must be -", code="E206",
+                                  **where)
     elif entry.type in (CodeType.E, CodeType.U, CodeType.T):
         for name in ("heat", "grab"):
             if entry.attribute(name) not in ("yes", "no"):

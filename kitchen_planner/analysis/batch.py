@@ -201,14 +201,14 @@ def _iter_dask(function, items, scheduler, ordered, chunksize, window) -> Iterat
 @functools.lru_cache(maxsize=1)
 def worker_vocabulary():
     """The default vocabulary, loaded once per process."""
-    from kitchen_planner.pipeline import load_default_vocabulary
+    from kitchen_planner.analysis.pipeline import load_default_vocabulary
 
     return load_default_vocabulary()
 
 
 def analyze_path(path: str | Path):
     """Analyse one recipe file with the default vocabulary (runs in a worker)."""
-    from kitchen_planner.pipeline import analyze_file
+    from kitchen_planner.analysis.pipeline import analyze_file
 
     return analyze_file(Path(path), vocabulary=worker_vocabulary())
 

@@ -14,15 +14,17 @@ or other word, that sequencing turns into tasks.
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
-from .morphology import tokenize, tokenize_word, word_keys
-from .recipe import LEADING_MARKS
-from .textnorm import fold_width, katakana_to_hiragana
-from .types import Code, CodeMatch, CodeType, Ingredient, Morpheme, Recipe, Role, VocabEntry
-from .vocab import Vocabulary, surface_key
+from kitchen_planner.analysis.measures import SUnits, s_units, step_quantity_pattern
+from kitchen_planner.analysis.morphology import tokenize, tokenize_word, word_keys
+from kitchen_planner.analysis.reader import LEADING_MARKS
+from kitchen_planner.analysis.textnorm import fold_width
+from kitchen_planner.types import Item, ItemKind, SentenceCodes, Code, CodeMatch, CodeType, Morpheme, Recipe, Role, VocabEntry
+from kitchen_planner.analysis.vocabulary import Vocabulary, surface_key
 
 # ---------------------------------------------------------------------------
 # The recipe's own vocabulary
@@ -112,34 +114,6 @@ def build_lexicon(recipe: Recipe, vocabulary: Vocabulary) -> Lexicon:
 # The sentence stream
 
 
-@dataclass(frozen=True)
-class Item:
-    """One element of a sentence: a code, a verb (V candidates or another verb), or a plain token.
-
-    ``first``/``last`` index the sentence's morphemes ``[first, last)``.
-    ``particle`` is the particle right after a code (を, に, で, ...), ``""`` if none.
-    """
-
-    kind: str  # "code", "op" (V candidates), "verb" (a verb not in V), "word", "particle", "punct", "aux"
-    first: int
-    last: int
-    surface: str
-    codes: tuple[Code, ...] = ()
-    entries: tuple[VocabEntry, ...] = ()  # V rows for "op"
-    particle: str = ""
-    via: str = ""
-    noun_like: bool = False  # a noun (for relative-clause and attributive checks)
-    conj_form: str = ""  # the conjugation form of a verb's last token (連用形-一般, 連体形-一般, ...)
-
-
-@dataclass(frozen=True)
-class SentenceCodes:
-    text: str  # the normalised sentence
-    morphemes: tuple[Morpheme, ...]
-    items: tuple[Item, ...]
-    matches: tuple[CodeMatch, ...]
-
-
 _CIRCLED_RUN = re.compile(r"[\u2460-\u2473\u2776-\u277f]{2,}")
 
 
@@ -150,11 +124,7 @@ def _separate_circled(text: str) -> str:
 
 _ASIDE = re.compile(r"\(([^()]*)\)")
 _S_WORD_DURATION = re.compile(r"(一晩|ひと晩|一昼夜|半日|一日|丸一日)")
-_S_NUMBER = re.compile(r"(?<![\d./])(\d+(?:\.\d+)?)(?:\s*[〜\-]\s*(\d+(?:\.\d+)?))?\s*(時間|分|秒|度|℃|°C|°|回)(?!の\d|\d)")
-_QUANTITY = re.compile(
-    r"(?:(?:大さじ|小さじ|大匙|小匙|大スプーン|小スプーン|カップ)\s*\d+(?:\.\d+)?(?:/\d+)?(?:\s*[〜\-]\s*\d+(?:/\d+)?)?(?:杯)?"
-    r"|(?<![\d.])\d+(?:\.\d+)?(?:/\d+)?(?:\s*[〜\-]\s*\d+(?:\.\d+)?)?\s*"
-    r"(?:kg|mg|g|cc|ml|dl|l|L|cm|mm|W|w|個|本|枚|袋|片|カップ|杯|つ|切れ|房|かけ|粒|丁|束|株|玉|缶|パック|人分|%))")
+_QUANTITY = step_quantity_pattern()
 _STEP_REF = re.compile(r"(?:(?:手順|工程|ステップ)\s*(\d{1,2})|(?<![\d./:〜\-a-zA-Z])(\d{1,2})(?=\s*(?:の|を|に|へ|で|と|は|も|、|,|$)))")
 _SPOON_BEFORE = re.compile(r"(大さじ|小さじ|大匙|小匙|カップ|大|小|約)\s*$")
 _GROUP_TAIL = ("の調味料", "の材料", "のたれ", "のタレ", "のソース", "の具材", "の合わせ調味料", "の具", "の液", "調味料", "の分量")
@@ -170,7 +140,7 @@ class _Span:
     via: str = ""
 
 
-def _special_spans(text: str, lexicon: Lexicon, step_count: int) -> list[_Span]:
+def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits) -> list[_Span]:
     spans: list[_Span] = []
 
     def free(start: int, end: int) -> bool:
@@ -195,10 +165,10 @@ def _special_spans(text: str, lexicon: Lexicon, step_count: int) -> list[_Span]:
             spans.append(_Span(match.start(), match.end(), "group", _group_codes(lexicon, inner, match), "group"))
         else:
             spans.append(_Span(match.start(), match.end(), "aside"))
-    for match in _S_NUMBER.finditer(text):
+    for match in units.number_pattern.finditer(text):
         if not free(match.start(), match.end()) or _SPOON_BEFORE.search(text[:match.start()]):
             continue
-        unit = {"℃": "度", "°C": "度", "°": "度"}.get(match.group(3), match.group(3))
+        unit = units.headword(match.group(3))
         number = match.group(1) + (f"〜{match.group(2)}" if match.group(2) else "")
         word = f"{number}{unit}"
         spans.append(_Span(match.start(), match.end(), "number",
@@ -299,6 +269,12 @@ def _renyoukei(dictionary_form: str) -> str | None:
     return None
 
 
+@functools.lru_cache(maxsize=8)
+def vocabulary_s_units(vocabulary: Vocabulary) -> SUnits:
+    """The S units of one vocabulary, computed once per vocabulary."""
+    return s_units(vocabulary.entries(CodeType.S))
+
+
 class Extractor:
     """Finds codes in sentences for one recipe (its lexicon) against one vocabulary."""
 
@@ -306,6 +282,7 @@ class Extractor:
         self.vocabulary = vocabulary
         self.recipe = recipe
         self.lexicon = build_lexicon(recipe, vocabulary)
+        self.s_units = vocabulary_s_units(vocabulary)
         self.step_count = max((s.n for s in recipe.steps), default=0)
         self._renyou = _renyou_index(vocabulary)
         # Index the recipe's words by their key sequences and by spelling.
@@ -371,7 +348,7 @@ class Extractor:
 
     def extract(self, sentence: str) -> SentenceCodes:
         text = fold_width(_separate_circled(sentence))
-        spans = _special_spans(text, self.lexicon, self.step_count)
+        spans = _special_spans(text, self.lexicon, self.step_count, self.s_units)
         morphemes: list[Morpheme] = []
         special: dict[int, _Span] = {}
         position = 0
@@ -403,7 +380,7 @@ class Extractor:
             morpheme = morphemes[index]
             if index in special:
                 span = special[index]
-                item = Item(kind="code" if span.codes else "word", first=index, last=index + 1,
+                item = Item(kind=ItemKind.CODE if span.codes else ItemKind.WORD, first=index, last=index + 1,
                             surface=morpheme.surface, codes=span.codes, via=span.via, noun_like=True)
                 items.append(item)
                 matches.extend(CodeMatch(code, index, index + 1, span.via) for code in span.codes)
@@ -418,7 +395,7 @@ class Extractor:
                 length = 1
             items.append(item)
             matches.extend(CodeMatch(code, item.first, item.last, item.via) for code in item.codes)
-            if item.kind == "op":
+            if item.kind is ItemKind.OPERATION:
                 entry = item.entries[0]
                 verb = Code(CodeType.V, entry.id, entry.word, item.surface, role=Role.OPERATION,
                             start=morphemes[item.first].start)
@@ -441,7 +418,7 @@ class Extractor:
             if word is not None:
                 candidates.append((size, 3, self._food_item(word, morphemes, start, size, "ingredient")))
                 break
-        after_heat = previous_item is not None and previous_item.kind == "code" and \
+        after_heat = previous_item is not None and previous_item.kind is ItemKind.CODE and \
             previous_item.codes[0].type == CodeType.C
         for length, entries in self.vocabulary.matches_at(keys, surfaces, start):
             needs_heat = [e for e in entries if "after:C" in e.attribute("when")]
@@ -466,22 +443,22 @@ class Extractor:
         previous = morphemes[start - 1] if start else None
         if morpheme.pos1 != "動詞" and morpheme.surface in self._renyou and _ends_clause(morphemes, start + 1) and \
                 (previous is None or not previous.conj_form.startswith("連体形")):
-            candidates.append((1, 0, Item(kind="op", first=start, last=start + 1, surface=morpheme.surface,
+            candidates.append((1, 0, Item(kind=ItemKind.OPERATION, first=start, last=start + 1, surface=morpheme.surface,
                                           entries=self._renyou[morpheme.surface], via="vocab",
                                           conj_form="連用形-一般")))
         # A compound 〜入れる the database lacks takes its first verb (spec 3a rule 4: 溶かし入れる -> 溶かす).
         if morpheme.pos1 == "動詞" and morpheme.key.endswith("入れる") and len(morpheme.key) > 3 and \
-                not any(c[0] == 1 and c[2].kind == "op" for c in candidates):
+                not any(c[0] == 1 and c[2].kind is ItemKind.OPERATION for c in candidates):
             first_verb = self._renyou.get(morpheme.key[:-3])
             if first_verb:
-                candidates.append((1, 0, Item(kind="op", first=start, last=start + 1, surface=morpheme.surface,
+                candidates.append((1, 0, Item(kind=ItemKind.OPERATION, first=start, last=start + 1, surface=morpheme.surface,
                                               entries=first_verb, via="vocab", conj_form=morpheme.conj_form)))
         if not candidates:
             return 0, None
         candidates.sort(key=lambda c: (-c[0], -c[1]))
         size, _, item = candidates[0]
         # A vocabulary A/F word that names a listed ingredient resolves to it (HM -> ホットケーキミックス).
-        if item.kind == "code" and item.via == "vocab" and item.codes[0].type in (CodeType.A, CodeType.F):
+        if item.kind is ItemKind.CODE and item.via == "vocab" and item.codes[0].type in (CodeType.A, CodeType.F):
             code = item.codes[0]
             word = self._ingredient_by_entry.get((code.type, code.id))
             partial = self._partials.get(tuple(keys[start:start + size])) or \
@@ -494,7 +471,7 @@ class Extractor:
     def _food_item(self, word: RecipeWord, morphemes, start, size, via) -> Item:
         surface = "".join(m.surface for m in morphemes[start:start + size])
         code = Code(word.code_type, word.vocab_id, word.name, surface, start=morphemes[start].start)
-        return Item(kind="code", first=start, last=start + size, surface=surface, codes=(code,), via=via,
+        return Item(kind=ItemKind.CODE, first=start, last=start + size, surface=surface, codes=(code,), via=via,
                     noun_like=True)
 
     def _vocab_item(self, entries: tuple[VocabEntry, ...], morphemes, start, size) -> Item | None:
@@ -510,17 +487,17 @@ class Extractor:
                     (not _noun_follows(morphemes, start + size) or not surface.endswith(("た", "だ", "の")) or
                      not self._cookware_at(morphemes, start + size)):
                 if verbs:
-                    return Item(kind="op", first=start, last=start + size, surface=surface, entries=verbs, via="vocab")
+                    return Item(kind=ItemKind.OPERATION, first=start, last=start + size, surface=surface, entries=verbs, via="vocab")
                 return None  # 熱したら: the verb 熱する, matched on its own
             word = entry.attribute("heat") if entry.type == CodeType.C else entry.word
             role = {CodeType.C: Role.HEAT, CodeType.S: Role.MODIFIER}.get(entry.type, Role.OBJECT)
             code = Code(entry.type, entry.id, word, surface, role=role, start=morphemes[start].start)
             last = morphemes[start + size - 1]
-            return Item(kind="code", first=start, last=start + size, surface=surface, codes=(code,), entries=(entry,),
+            return Item(kind=ItemKind.CODE, first=start, last=start + size, surface=surface, codes=(code,), entries=(entry,),
                         via="vocab", noun_like=last.pos1 in ("名詞", "接尾辞") or entry.type in
                         (CodeType.E, CodeType.U, CodeType.T, CodeType.A, CodeType.F))
         if verbs:
-            return Item(kind="op", first=start, last=start + size, surface=surface, entries=verbs, via="vocab",
+            return Item(kind=ItemKind.OPERATION, first=start, last=start + size, surface=surface, entries=verbs, via="vocab",
                         noun_like=morphemes[start + size - 1].pos1 in ("名詞", "接尾辞"),
                         codes=self._embedded_codes(morphemes, start, size),
                         conj_form=morphemes[start + size - 1].conj_form)
@@ -547,7 +524,7 @@ class Extractor:
             operations = {e.attribute("operation") for entries in found.values() for e in entries}
             if len(operations) == 1:
                 entries = next(iter(found.values()))
-                return stop - start, Item(kind="op", first=start, last=stop, surface="".join(m.surface for m in run),
+                return stop - start, Item(kind=ItemKind.OPERATION, first=start, last=stop, surface="".join(m.surface for m in run),
                                           entries=entries, via="proofread", conj_form="連用形-一般")
         return 0, None
 
@@ -583,26 +560,26 @@ class Extractor:
         morpheme = morphemes[index]
         if morpheme.pos1 == "動詞" and morpheme.key in _SEQUENCE_VERBS and index + 1 < len(morphemes) and \
                 morphemes[index + 1].surface in ("て", "で"):
-            return Item(kind="word", first=index, last=index + 1, surface=morpheme.surface)  # 続いて, 改めて
+            return Item(kind=ItemKind.WORD, first=index, last=index + 1, surface=morpheme.surface)  # 続いて, 改めて
         if morpheme.pos1 == "動詞" and morpheme.pos2 != "非自立可能" or \
                 (morpheme.pos1 == "動詞" and morpheme.key in ("為る", "成る") and _is_main_suru(morphemes, index)):
-            kind = "verb"
+            kind = ItemKind.VERB
         elif morpheme.pos1 == "動詞":
-            kind = "aux" if _after_te_or_verb(morphemes, index) else "verb"
+            kind = ItemKind.AUXILIARY if _after_te_or_verb(morphemes, index) else ItemKind.VERB
         elif morpheme.pos1 in ("助詞",):
-            kind = "particle"
+            kind = ItemKind.PARTICLE
         elif morpheme.pos1 in ("補助記号", "空白"):
-            kind = "punct"
+            kind = ItemKind.PUNCTUATION
         elif morpheme.pos1 == "助動詞":
-            kind = "aux"
+            kind = ItemKind.AUXILIARY
         else:
-            kind = "word"
+            kind = ItemKind.WORD
         return Item(kind=kind, first=index, last=index + 1, surface=morpheme.surface,
                     noun_like=morpheme.pos1 in ("名詞", "代名詞", "接尾辞") and morpheme.pos2 != "数詞",
                     conj_form=morpheme.conj_form)
 
     def _with_particle(self, item: Item, morphemes) -> Item:
-        if item.kind != "code":
+        if item.kind is not ItemKind.CODE:
             return item
         particle = ""
         index = item.last
@@ -634,9 +611,7 @@ class Extractor:
             elif code.type == CodeType.T:
                 role = Role.TOOL
             codes.append(Code(code.type, code.id, code.word, code.surface, role=role, ref=code.ref, start=code.start))
-        return Item(kind=item.kind, first=item.first, last=item.last, surface=item.surface, codes=tuple(codes),
-                    entries=item.entries, particle=particle, via=item.via, noun_like=item.noun_like,
-                    conj_form=item.conj_form)
+        return dataclasses.replace(item, codes=tuple(codes), particle=particle)
 
 
 _NOUN_CONTEXT = "肉"
@@ -726,7 +701,7 @@ def _attach_references(items: list[Item]) -> list[Item]:
     index = 0
     while index < len(items):
         item = items[index]
-        is_ref = item.kind == "code" and len(item.codes) == 1 and item.codes[0].ref is not None and \
+        is_ref = item.kind is ItemKind.CODE and len(item.codes) == 1 and item.codes[0].ref is not None and \
             item.codes[0].word.startswith("@") and item.particle == "の"
         if not is_ref:
             result.append(item)
@@ -734,17 +709,17 @@ def _attach_references(items: list[Item]) -> list[Item]:
             continue
         ref = item.codes[0].ref
         follower = index + 1
-        while follower < len(items) and items[follower].kind == "particle" and items[follower].surface == "の":
+        while follower < len(items) and items[follower].kind is ItemKind.PARTICLE and items[follower].surface == "の":
             follower += 1
         foods = []
         scan = follower
-        while scan < len(items) and items[scan].kind == "code" and \
+        while scan < len(items) and items[scan].kind is ItemKind.CODE and \
                 all(c.type in (CodeType.A, CodeType.F) for c in items[scan].codes):
             foods.append(scan)
             if items[scan].particle not in ("、", "と", "・", ","):
                 break
             scan += 1
-            while scan < len(items) and items[scan].kind in ("particle", "punct") and \
+            while scan < len(items) and items[scan].kind in (ItemKind.PARTICLE, ItemKind.PUNCTUATION) and \
                     items[scan].surface in ("、", "と", "・", ","):
                 scan += 1
         if not foods:
@@ -756,9 +731,7 @@ def _attach_references(items: list[Item]) -> list[Item]:
             if position in foods:
                 codes = tuple(Code(c.type, c.id, c.word, c.surface, role=c.role, ref=ref, start=c.start)
                               for c in other.codes)
-                other = Item(kind=other.kind, first=other.first, last=other.last, surface=other.surface, codes=codes,
-                             entries=other.entries, particle=other.particle, via=other.via,
-                             noun_like=other.noun_like, conj_form=other.conj_form)
+                other = dataclasses.replace(other, codes=codes)
             result.append(other)
         index = foods[-1] + 1
     return result

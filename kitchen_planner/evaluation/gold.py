@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import functools
 import re
-import threading
 import unicodedata
 from collections import Counter
 from dataclasses import dataclass
@@ -20,6 +19,8 @@ from typing import Iterable, Sequence
 
 import yaml
 
+from kitchen_planner.analysis.morphology import tokenize
+from kitchen_planner.analysis.textnorm import fold_width, katakana_to_hiragana
 from kitchen_planner.errors import GoldError
 from kitchen_planner.types import Code, CodeType, Exclusion, StepAnalysis, Task
 
@@ -204,55 +205,22 @@ def _parse_code(raw_code: object, where: str, source: str) -> GoldCode:
 # --------------------------------------------------------------------------
 # Word normalisation
 
-_KATAKANA_TO_HIRAGANA = {code_point: code_point - 0x60 for code_point in range(0x30A1, 0x30F7)}
-_WAVE_DASHES = str.maketrans({"〜": "~", "～": "~", "∼": "~", "〰": "~"})
-_GLOSS = re.compile(r"-[A-Za-z][A-Za-z0-9_ '.-]*$")
-
-
-_thread_local = threading.local()
-
-
-def _tagger():
-    """One fugashi tagger per thread (a tagger is not safe to share between threads)."""
-    tagger = getattr(_thread_local, "tagger", None)
-    if tagger is None:
-        try:
-            import fugashi  # imported late: loading the dictionary takes a moment
-
-            tagger = fugashi.Tagger()
-        except Exception as error:  # the dictionary is missing or broken
-            raise GoldError(f"cannot start fugashi with UniDic to compare words: {error}", code="E409") from None
-        _thread_local.tagger = tagger
-    return tagger
-
-
-def fold_kana(text: str) -> str:
-    """Katakana to hiragana (ー and other marks unchanged)."""
-    return text.translate(_KATAKANA_TO_HIRAGANA)
-
-
 def _surface_form(word: str) -> str:
-    return unicodedata.normalize("NFKC", word).translate(_WAVE_DASHES).strip().casefold()
+    return fold_width(word).strip().casefold()
 
 
 @functools.lru_cache(maxsize=65536)
 def normalise_word(word: str) -> str:
-    """The comparison form of a word: NFKC, UniDic lemmas joined (glosses stripped), kana folded.
+    """The comparison form of a word: width and wave dashes folded, UniDic lemmas joined, kana folded.
 
     玉ねぎ, たまねぎ, タマネギ and 玉葱 all give the same string; unknown words keep
-    their (normalised) surface.
+    their (normalised) surface.  The analysis's own tokeniser and normaliser do the work.
     """
     surface = _surface_form(word)
     if not surface:
         return ""
-    parts: list[str] = []
-    for node in _tagger()(surface):
-        lemma = None if node.is_unk else node.feature.lemma
-        if not lemma or lemma == "*":
-            parts.append(node.surface)
-        else:
-            parts.append(_GLOSS.sub("", lemma))
-    return fold_kana(unicodedata.normalize("NFKC", "".join(parts)).casefold())
+    keys = "".join(morpheme.key for morpheme in tokenize(surface))
+    return katakana_to_hiragana(fold_width(keys).casefold())
 
 
 # --------------------------------------------------------------------------

@@ -20,8 +20,8 @@ import pandas as pd
 from matplotlib.figure import Figure
 
 from kitchen_planner.errors import ExportError
-from kitchen_planner.evaluate import Evaluation
-from kitchen_planner.gold import display_width
+from kitchen_planner.evaluation.scoring import Evaluation
+from kitchen_planner.evaluation.gold import display_width
 
 #: Per recipe bars are drawn up to this many recipes; beyond, a histogram.
 MAX_RECIPE_BARS = 60

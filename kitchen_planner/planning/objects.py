@@ -27,12 +27,13 @@ import re
 from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING, Iterable
 
-from .types import CodeType, RecipeAnalysis, Task
+from kitchen_planner.analysis.measures import parse_duration_s
+from kitchen_planner.analysis.vocabulary import load_tables
+from kitchen_planner.types import ObjectState, Pose, ResolvedTask, CodeType, RecipeAnalysis, Task
 
 if TYPE_CHECKING:  # pragma: no cover
-    from .planning.layout import Layout, PlacedObject
+    from kitchen_planner.planning.layout import Layout, PlacedObject
 
-Pose = tuple[float, float, float, float]  # x, y, z (m), yaw (rad)
 
 #: Operations whose spec motion (section 3) is ``none``: recognised, never executed.
 OPERATIONS_WITHOUT_MOTION = frozenset({
@@ -60,75 +61,10 @@ DEFAULT_HEAT_BY_OPERATION = {"heat_off": "off"}
 _TOOL_WORD_FOR = {"flip": "フライ返し", "transfer": "フライ返し", "serve": "フライ返し",
                   "mix": "泡立て器", "whisk": "泡立て器", "dissolve": "泡立て器",
                   "stir_fry": "フライ返し"}
-_DURATION_UNITS_S = {"秒": 1.0, "分": 60.0, "時間": 3600.0}
-_DURATION_PATTERN = re.compile(r"^\s*([0-9]+(?:\.[0-9]+)?)\s*(?:[~〜～-]\s*([0-9]+(?:\.[0-9]+)?))?\s*(秒|分|時間)")
-
-
-@dataclass(frozen=True)
-class ObjectState:
-    """One row of the object database (paper Table 3).
-
-    ``code`` is the motion code the job file names it by (``U0``, ``T1``; an
-    ingredient bowl carries its ingredient's code, ``F0``/``A0``).  ``pose`` is
-    x, y, z (m) and yaw (rad) of its model frame in the world.  ``grasp``
-    names the frame it is held by when ``held``.  ``contents`` lists the
-    ingredients and intermediate products in it, ``heat`` the heat id of a
-    heater (None when it is not a heater or was never switched on),
-    ``support`` the object it stands on.
-    """
-
-    name: str
-    code: str
-    code_type: str
-    vocab_word: str | None
-    pose: Pose
-    role: str
-    held: bool = False
-    grasp: str | None = None
-    contents: tuple[str, ...] = ()
-    heat: str | None = None
-    last_operation: str | None = None
-    support: str | None = None
-
-
-@dataclass(frozen=True)
-class ResolvedTask:
-    """A task with every object named: what the database filled in is in ``filled``.
-
-    ``sources`` are the objects whose contents move (ingredient bowls or a
-    container holding an intermediate product), ``foods`` what moves, ``target``
-    where it goes or where the operation happens, ``tool`` the hand tool,
-    ``heater`` the heater involved, ``heat`` the heat id to set (None: keep),
-    ``duration_s`` the wait (s, None when the recipe gives none).
-    ``executable`` is False with a ``reason`` when the robot cannot do it.
-    """
-
-    step: int
-    index: int
-    operation: str
-    sources: tuple[str, ...] = ()
-    foods: tuple[str, ...] = ()
-    target: str | None = None
-    tool: str | None = None
-    heater: str | None = None
-    heat: str | None = None
-    duration_s: float | None = None
-    modifiers: tuple[str, ...] = ()
-    filled: tuple[str, ...] = ()
-    executable: bool = True
-    reason: str = ""
-
-
-def parse_duration_s(text: str) -> float | None:
-    """Seconds in an S code like ``3分``, ``30秒``, ``1時間``, ``2~3分`` (the lower bound); None if not a duration."""
-    match = _DURATION_PATTERN.match(text)
-    if not match:
-        return None
-    return float(match.group(1)) * _DURATION_UNITS_S[match.group(3)]
 
 
 # --------------------------------------------------------------------------
-# The vocabulary's E/U/T rows (word -> id, model).  Switches to kitchen_planner.vocab
+# The vocabulary's E/U/T rows (word -> id, model).  Switches to kitchen_planner.analysis.vocabulary
 # when the lead's loader is there.
 
 
@@ -143,40 +79,16 @@ class _CookwareRow:
     grab: bool
 
 
-def _vocab_dir() -> pathlib.Path:
-    return pathlib.Path(__file__).resolve().parent.parent / "vocab"
-
-
 def _load_cookware_rows(vocab_dir: pathlib.Path | None = None) -> tuple[_CookwareRow, ...]:
-    try:
-        from . import vocab as vocab_module  # the lead's loader
-        vocabulary = vocab_module.load_vocabulary(vocab_dir)
-    except Exception:  # the loader is not there yet (or differs): read the TSV ourselves
-        vocabulary = None
+    """The E, U and T rows of the motion code database (validated; E2xx errors propagate)."""
+    tables = load_tables(vocab_dir, (CodeType.E, CodeType.U, CodeType.T))
     rows: list[_CookwareRow] = []
-    for code_type in ("E", "U", "T"):
-        if vocabulary is not None:
-            for entry in vocabulary.entries(CodeType(code_type)):
-                model = entry.attribute("model").strip()
-                rows.append(_CookwareRow(code_type, entry.id, entry.word, tuple(entry.variants),
-                                         model if model and model != "-" else None,
-                                         entry.attribute("heat") == "yes", entry.attribute("grab") == "yes"))
-            continue
-        path = (vocab_dir or _vocab_dir()) / f"{code_type}.tsv"
-        header: list[str] | None = None
-        for line in path.read_text(encoding="utf-8").splitlines():
-            if not line.strip() or line.startswith("#"):
-                continue
-            cells = line.split("\t")
-            if header is None:
-                header = cells
-                continue
-            row = dict(zip(header, cells))
-            model = row.get("model", "").strip()
-            variants = tuple(v for v in row.get("variants", "").split("|") if v and v != "-")
-            rows.append(_CookwareRow(code_type, int(row["id"]), row["word"], variants,
+    for code_type in (CodeType.E, CodeType.U, CodeType.T):
+        for entry in tables[code_type]:
+            model = entry.attribute("model").strip()
+            rows.append(_CookwareRow(code_type.value, entry.id, entry.word, tuple(entry.variants),
                                      model if model and model != "-" else None,
-                                     row.get("heat") == "yes", row.get("grab") == "yes"))
+                                     entry.attribute("heat") == "yes", entry.attribute("grab") == "yes"))
     return tuple(rows)
 
 

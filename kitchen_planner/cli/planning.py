@@ -13,7 +13,7 @@ import sys
 
 import click
 
-from .errors import KitchenPlannerError
+from kitchen_planner.errors import KitchenPlannerError
 
 EXIT_HELP = "Exit codes: 0 success, 1 error (a coded message on stderr), 2 bad usage."
 
@@ -31,11 +31,11 @@ def _coded_errors():
 
 def _load(recipe: str, layout_path: str | None):
     """Layout first (a bad layout fails before the recipe is analysed), then the analysis."""
-    from .planning.layout import load_layout
+    from kitchen_planner.planning.layout import load_layout
 
     layout = load_layout(layout_path)
     try:
-        from .pipeline import analyze_file
+        from kitchen_planner.analysis.pipeline import analyze_file
     except ImportError as error:  # the analysis stage is not installed
         raise KitchenPlannerError(f"recipe analysis is unavailable: {error}", code="E901") from None
     return layout, analyze_file(recipe)
@@ -48,8 +48,8 @@ def _load(recipe: str, layout_path: str | None):
 def procedure_command(recipe: str, layout_path: str | None) -> None:
     """Print the pseudo-execution code (SET / EXECUTE) of RECIPE in a layout."""
     with _coded_errors():
-        from .objects import ObjectDatabase
-        from .procedure import build_procedure
+        from kitchen_planner.planning.objects import ObjectDatabase
+        from kitchen_planner.planning.procedure import build_procedure
 
         layout, analysis = _load(recipe, layout_path)
         procedure = build_procedure(analysis, ObjectDatabase.from_layout(layout, analysis))
@@ -74,8 +74,8 @@ def plan_command(recipe, job_path, layout_path, json_path, html_path, pcs_path, 
     with _coded_errors():
         from tqdm import tqdm
 
-        from .planning.planner import PlannerOptions, plan_recipe
-        from .planning.verify import held_object_tracks, verify_plan
+        from kitchen_planner.planning.planner import PlannerOptions, plan_recipe
+        from kitchen_planner.planning.verify import held_object_tracks, verify_plan
 
         layout, analysis = _load(recipe, layout_path)
         with tqdm(total=1, unit="primitive", file=sys.stderr, leave=False, desc="planning") as bar:
@@ -87,7 +87,7 @@ def plan_command(recipe, job_path, layout_path, json_path, html_path, pcs_path, 
 
             plan = plan_recipe(analysis, layout, PlannerOptions(seed=seed), progress=progress)
         report = verify_plan(plan, layout)
-        from . import export
+        from kitchen_planner import export
 
         export.write_job_file(plan, job_path)
         written = [job_path]
@@ -101,13 +101,13 @@ def plan_command(recipe, job_path, layout_path, json_path, html_path, pcs_path, 
             export.write_joint_stream(plan, stream_path, period_s=0.008)
             written.append(stream_path)
         if html_path:
-            from .planning import viewer
+            from kitchen_planner.planning import viewer
 
             viewer.record_html(layout, plan, html_path, object_tracks=held_object_tracks(plan, layout))
             written.append(html_path)
         duration = plan.segments[-1].times[-1] if plan.segments else 0.0
         click.echo(f"planned {len(plan.segments)} primitives, {duration:.1f} s; verified "
-                   f"{report.checked_configurations} configurations (clearance >= {report.min_clearance_m * 1000:.1f} mm)")
+                   f"{report.checked_configurations} configurations (minimum clearance over all of them {report.min_clearance_m * 1000:.2f} mm)")
         for skipped in plan.skipped:
             click.echo(f"not executable: step {skipped.step} {skipped.operation}: {skipped.reason}")
         click.echo("wrote " + ", ".join(written))
@@ -121,9 +121,9 @@ def plan_command(recipe, job_path, layout_path, json_path, html_path, pcs_path, 
 def view_command(recipe, layout_path, seed) -> None:
     """Plan RECIPE and animate it in Meshcat in the browser."""
     with _coded_errors():
-        from .planning import viewer
-        from .planning.planner import PlannerOptions, plan_recipe
-        from .planning.verify import held_object_tracks, verify_plan
+        from kitchen_planner.planning import viewer
+        from kitchen_planner.planning.planner import PlannerOptions, plan_recipe
+        from kitchen_planner.planning.verify import held_object_tracks, verify_plan
 
         layout, analysis = _load(recipe, layout_path)
         plan = plan_recipe(analysis, layout, PlannerOptions(seed=seed))

@@ -16,11 +16,10 @@ complement V' the vocabulary names for its code types (「◎の調味料を。�
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
-from .extraction import Item, SentenceCodes
-from .types import Code, CodeType, Exclusion, Role, Task, VocabEntry
-from .vocab import Vocabulary
+from kitchen_planner.types import Item, ItemKind, SentenceCodes, Code, CodeType, Exclusion, Role, Task, VocabEntry
+from kitchen_planner.analysis.vocabulary import Vocabulary
 
 FOOD = (CodeType.A, CodeType.F)
 _CARRIED = (CodeType.E, CodeType.U, CodeType.T, CodeType.C)
@@ -91,10 +90,10 @@ class Sequencer:
             if scope:
                 conditional = scope
                 conditional_seen = True
-            if item.kind == "code":
+            if item.kind is ItemKind.CODE:
                 heated = item.codes[0].type == CodeType.C and item.codes[0].word == "heated"
                 if heated and any(c.type in FOOD and c.role == Role.OBJECT for _, c in pending) and \
-                        index + 1 < len(items) and items[index + 1].kind == "code":
+                        index + 1 < len(items) and items[index + 1].kind is ItemKind.CODE:
                     # 油を熱したフライパン: a heat task of its own before the pan is used (rule 5).
                     head = items[index + 1]
                     own = [c for i, c in pending if i > relative_anchor]
@@ -106,24 +105,24 @@ class Sequencer:
                     continue
                 pending.extend((index, code) for code in item.codes)
                 continue
-            if item.kind not in ("op", "verb"):
+            if item.kind not in (ItemKind.OPERATION, ItemKind.VERB):
                 continue
             had_verbs = True
             verb_index = index
-            if item.kind == "op" and index + 1 < len(items) and items[index + 1].kind == "op" and \
+            if item.kind is ItemKind.OPERATION and index + 1 < len(items) and items[index + 1].kind is ItemKind.OPERATION and \
                     item.conj_form.startswith("連用形") and \
                     all(e.word == "入れる" for e in items[index + 1].entries):
                 verb_index = index + 1  # 溶かし入れる, ふり入れる: the first verb is the operation (rule 4)
                 skip_until = index + 2
-            if item.kind == "op" and item.noun_like and index + 2 < len(items) and \
-                    items[index + 1].kind == "particle" and items[index + 1].surface == "に" and \
-                    items[index + 2].kind == "op":
+            if item.kind is ItemKind.OPERATION and item.noun_like and index + 2 < len(items) and \
+                    items[index + 1].kind is ItemKind.PARTICLE and items[index + 1].surface == "に" and \
+                    items[index + 2].kind is ItemKind.OPERATION:
                 continue  # 4等分に切る, 薄切りに切る: the noun names how the next verb cuts
             ending, end_index = _ending(items, verb_index)
             if ending == "modifier":
                 continue  # 食べやすい大きさ: the verb only describes a noun
             entry = None
-            if item.kind == "op" and ending not in ("negative", "purpose", "time", "comment"):
+            if item.kind is ItemKind.OPERATION and ending not in ("negative", "purpose", "time", "comment"):
                 entry = self._resolve(item, items, clause_start, index, pending, carried)
             if ending == "relative":
                 head = items[end_index] if end_index < len(items) else None
@@ -139,7 +138,7 @@ class Sequencer:
                              and items[i].particle not in _COORDINATING
                              and not (c.role == Role.TARGET and c.type in FOOD and not takes_target)]
                     codes = [c for _, c in taken] + list(item.codes) + \
-                        (list(head.codes) if head is not None and head.kind == "code" else [])
+                        (list(head.codes) if head is not None and head.kind is ItemKind.CODE else [])
                     drafts.append(_Draft(entry, entry.attribute("operation"), codes, item,
                                          conditional=bool(conditional), position=index))
                     pending = [(i, c) for i, c in pending if (i, c) not in taken]
@@ -175,7 +174,7 @@ class Sequencer:
             foods = [c for c in trailing if c.type in FOOD]
             rest = [c for c in trailing if c.type not in FOOD]
             predicate = had_verbs or any(sentence.morphemes[i.first].pos1 == "形容詞" for i in items
-                                         if i.kind == "word") or _commentary_predicate(items, text)
+                                         if i.kind is ItemKind.WORD) or _commentary_predicate(items, text)
             if drafts and not foods:
                 drafts[-1].codes.extend(carried + rest)
             elif not predicate and (foods or (not drafts and trailing)):
@@ -234,8 +233,8 @@ class Sequencer:
     def _holds(self, predicate: str, clause: list[Item], codes: list[Code], items: list[Item], index: int) -> bool:
         name, _, argument = predicate.partition(":")
         if name == "target":
-            return any(i.particle in ("に", "へ") for i in clause if i.kind == "code") or \
-                any(i.kind == "particle" and i.surface in ("に", "へ") and k > 0 and clause[k - 1].noun_like
+            return any(i.particle in ("に", "へ") for i in clause if i.kind is ItemKind.CODE) or \
+                any(i.kind is ItemKind.PARTICLE and i.surface in ("に", "へ") and k > 0 and clause[k - 1].noun_like
                     for k, i in enumerate(clause))
         if name == "duration":
             return any(c.type == CodeType.S and re.search(r"(分|秒|時間|晩|日|昼夜)$", c.word) for c in codes)
@@ -255,7 +254,7 @@ class Sequencer:
             return any(c.word in words for c in codes)
         if name == "after":
             previous = items[index - 1] if index > 0 else None
-            return previous is not None and previous.kind == "code" and \
+            return previous is not None and previous.kind is ItemKind.CODE and \
                 previous.codes[0].type.value == argument
         return False
 
@@ -351,14 +350,14 @@ def _ending(items: list[Item], index: int) -> tuple[str, int]:
     chain = []
     while j < len(items):
         item = items[j]
-        if item.kind == "aux" or (item.kind == "particle" and item.surface in ("て", "で") and not chain[-1:] == ["、"]):
+        if item.kind is ItemKind.AUXILIARY or (item.kind is ItemKind.PARTICLE and item.surface in ("て", "で") and not chain[-1:] == ["、"]):
             chain.append(item.surface)
-            if item.kind == "aux" and any(item.surface.startswith(k) for k in ("な", "ず", "ぬ", "ん")) and \
+            if item.kind is ItemKind.AUXILIARY and any(item.surface.startswith(k) for k in ("な", "ず", "ぬ", "ん")) and \
                     item.surface not in ("ながら",):
                 negative = True
             j += 1
             continue
-        if item.kind == "verb" and chain and chain[-1] in ("て", "で") and _is_aux_verb(item):
+        if item.kind is ItemKind.VERB and chain and chain[-1] in ("て", "で") and _is_aux_verb(item):
             chain.append(item.surface)
             j += 1
             continue
@@ -366,7 +365,7 @@ def _ending(items: list[Item], index: int) -> tuple[str, int]:
     nxt = items[j] if j < len(items) else None
     if negative:
         return "negative", j
-    if nxt is not None and not chain and nxt.kind in ("word", "aux") and \
+    if nxt is not None and not chain and nxt.kind in (ItemKind.WORD, ItemKind.AUXILIARY) and \
             nxt.surface.startswith(("やす", "にく", "づら", "がち")):
         return "modifier", j
     if any(c in ("たら", "ば", "だら") for c in chain):
@@ -376,30 +375,30 @@ def _ending(items: list[Item], index: int) -> tuple[str, int]:
                 chain[-1] in ("る", "ます"):
             return "comment", j
         return "final", j
-    if nxt.kind == "particle" and nxt.surface in ("ても", "でも") or \
-            (nxt.kind == "particle" and nxt.surface in ("も",) and chain[-1:] in (["て"], ["で"])):
+    if nxt.kind is ItemKind.PARTICLE and nxt.surface in ("ても", "でも") or \
+            (nxt.kind is ItemKind.PARTICLE and nxt.surface in ("も",) and chain[-1:] in (["て"], ["で"])):
         return ("comment", j) if _evaluation_follows(items, j + 1) else ("connective", j + 1)
-    if nxt.kind == "particle" and nxt.surface in ("と", "ば") and _evaluation_follows(items, j + 1):
+    if nxt.kind is ItemKind.PARTICLE and nxt.surface in ("と", "ば") and _evaluation_follows(items, j + 1):
         return "comment", j
-    if nxt.kind == "word" and nxt.surface in ("らしい", "そう"):
+    if nxt.kind is ItemKind.WORD and nxt.surface in ("らしい", "そう"):
         return "comment", j
-    if nxt.kind == "aux" and nxt.surface in ("らしい",):
+    if nxt.kind is ItemKind.AUXILIARY and nxt.surface in ("らしい",):
         return "comment", j
-    if nxt.kind in ("word", "code") and (nxt.surface in _TIME_NOUNS) and not (chain and chain[-1] in ("て",)):
+    if nxt.kind in (ItemKind.WORD, ItemKind.CODE) and (nxt.surface in _TIME_NOUNS) and not (chain and chain[-1] in ("て",)):
         return "time", j
-    if nxt.kind == "particle" and nxt.surface in ("まで",):
+    if nxt.kind is ItemKind.PARTICLE and nxt.surface in ("まで",):
         return "until", j + 1
-    if nxt.kind == "particle" and nxt.surface in ("ば",):
+    if nxt.kind is ItemKind.PARTICLE and nxt.surface in ("ば",):
         return "temporal", j + 1
-    if nxt.kind == "particle" and nxt.surface in ("までに",):
+    if nxt.kind is ItemKind.PARTICLE and nxt.surface in ("までに",):
         return "time", j
-    if nxt.kind == "word" and nxt.surface in _PURPOSE_NOUNS:
+    if nxt.kind is ItemKind.WORD and nxt.surface in _PURPOSE_NOUNS:
         return "purpose", j
-    if nxt.kind == "particle" and nxt.surface in ("ように", "ために"):
+    if nxt.kind is ItemKind.PARTICLE and nxt.surface in ("ように", "ために"):
         return "purpose", j
     ends_attributive = chain[-1:] in (["た"], ["だ"]) or (not chain and items[index].conj_form.startswith("連体形"))
     if nxt.noun_like and ends_attributive and (not chain or chain[-1] not in ("て", "で")) and \
-            items[index].kind in ("op", "verb") and not _noun_verb(items[index]):
+            items[index].kind in (ItemKind.OPERATION, ItemKind.VERB) and not _noun_verb(items[index]):
         return "relative", j
     return "connective", j
 
@@ -434,7 +433,7 @@ def _conditional_marker(items: list[Item], index: int, text: str) -> str:
     rest = item.surface + "".join(i.surface for i in items[index + 1:index + 4])
     if item.surface in ("お好み", "好み"):
         return "clause"
-    if _CONDITIONAL_PATTERNS.match(rest) and item.kind in ("word", "verb", "aux"):
+    if _CONDITIONAL_PATTERNS.match(rest) and item.kind in (ItemKind.WORD, ItemKind.VERB, ItemKind.AUXILIARY):
         return "sentence" if rest.startswith(("場合", "必要なら", "気になる", "足りなければ", "物足りなければ")) else "clause"
     if item.surface in ("あれ", "なけれ") and index + 1 < len(items) and items[index + 1].surface == "ば":
         return "clause"
@@ -491,7 +490,7 @@ def decide_exclusion(sentence: str, result: SentenceTasks) -> ExclusionDecision:
     without_url = _URL.sub("", text).strip(" :：<>()（）[]「」、。")
     if not without_url and _URL.search(text):
         return ExclusionDecision(Exclusion.COMMENT, "a link only")
-    from .textnorm import has_japanese
+    from kitchen_planner.analysis.textnorm import has_japanese
     if not has_japanese(text):
         return ExclusionDecision(Exclusion.NO_COOKING, "no Japanese text")
     if _REFERENCE.search(text):

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import click
 
-from .errors import KitchenPlannerError
+from kitchen_planner.errors import KitchenPlannerError
 
 EXIT_HELP = "Exit codes: 0 success, 1 bad input or failure (coded message [Exxx] on stderr), 2 usage error."
 RECIPE_SUFFIXES = (".txt", ".json", ".jsonld", ".html", ".htm")
@@ -48,8 +48,8 @@ def main() -> None:
 def analyze_command(recipes: tuple[str, ...], output_format: str, output_dir: Path | None, jobs: int,
                     scheduler: str | None) -> None:
     """Analyse RECIPES (files or directories) into motion codes and tasks."""
-    from .batch import iter_analyses
-    from .output import analysis_json, analysis_json_text, motion_code_tree, write_text_atomically
+    from kitchen_planner.analysis.batch import iter_analyses
+    from kitchen_planner.analysis.document import analysis_json, analysis_json_text, motion_code_tree, write_text_atomically
 
     paths = expand_recipe_paths(recipes)
     if not paths:
@@ -90,8 +90,8 @@ def _fail(message: str) -> None:
 
 def _register_optional_commands() -> None:
     """The evaluation and planning stages' commands live beside their stages."""
-    from .cli_evaluate import evaluate_command
-    from .cli_planning import plan_command, procedure_command, view_command
+    from kitchen_planner.cli.evaluation import evaluate_command
+    from kitchen_planner.cli.planning import plan_command, procedure_command, view_command
 
     for command in (evaluate_command, procedure_command, plan_command, view_command):
         main.add_command(command)

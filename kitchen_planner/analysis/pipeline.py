@@ -7,16 +7,15 @@ internals.
 from __future__ import annotations
 
 import functools
-import re
 import time
 from pathlib import Path
 
-from .extraction import Extractor
-from .recipe import parse_recipe_text, read_recipe
-from .sequencing import Sequencer, decide_exclusion
-from .textnorm import fold_width, split_sentences
-from .types import CodeMatch, CodeType, Exclusion, Recipe, RecipeAnalysis, SentenceAnalysis, StepAnalysis
-from .vocab import Vocabulary, load_vocabulary
+from kitchen_planner.analysis.extraction import Extractor
+from kitchen_planner.analysis.reader import parse_recipe_text, read_recipe
+from kitchen_planner.analysis.sequencing import Sequencer, decide_exclusion
+from kitchen_planner.analysis.textnorm import fold_width, split_sentences
+from kitchen_planner.types import CodeMatch, CodeType, Exclusion, Recipe, RecipeAnalysis, SentenceAnalysis, StepAnalysis
+from kitchen_planner.analysis.vocabulary import Vocabulary, load_vocabulary
 
 _TITLE_MAX_CHARS = 20  # a step heading is short
 

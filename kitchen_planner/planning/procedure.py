@@ -11,8 +11,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from .objects import ObjectDatabase, ResolvedTask, resolve_recipe
-from .types import RecipeAnalysis, SkippedTask
+from kitchen_planner.planning.objects import ObjectDatabase, resolve_recipe
+from kitchen_planner.types import RecipeAnalysis, ResolvedTask, SkippedTask
 
 
 @dataclass(frozen=True)

@@ -10,8 +10,8 @@ from __future__ import annotations
 import functools
 import threading
 
-from .errors import AnalysisError
-from .types import Morpheme
+from kitchen_planner.errors import AnalysisError
+from kitchen_planner.types import Morpheme
 
 _local = threading.local()
 

@@ -24,12 +24,12 @@ from dataclasses import dataclass
 from enum import Enum
 from typing import Iterable, Protocol, Sequence
 
-from kitchen_planner.gold import (
+from kitchen_planner.analysis.textnorm import fold_width, katakana_to_hiragana
+from kitchen_planner.evaluation.gold import (
     GoldCode,
     GoldStep,
     GoldTask,
     code_matches,
-    fold_kana,
     format_code,
     normalise_word,
 )
@@ -93,7 +93,7 @@ def primary(diagnoses: Sequence[Diagnosis]) -> Diagnosis | None:
 
 
 def _fold(text: str) -> str:
-    return fold_kana(unicodedata.normalize("NFKC", text).replace("〜", "~").replace("～", "~").casefold())
+    return katakana_to_hiragana(fold_width(text).casefold())
 
 
 class VocabularyIndex:

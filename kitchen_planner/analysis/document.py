@@ -10,8 +10,8 @@ import os
 import tempfile
 from pathlib import Path
 
-from .errors import KitchenPlannerError
-from .types import Code, CodeType, Quantity, RecipeAnalysis, Task
+from kitchen_planner.errors import KitchenPlannerError
+from kitchen_planner.types import Code, CodeType, Quantity, RecipeAnalysis, Task
 
 SCHEMA = "kitchen_planner.analysis/1"
 

@@ -1,4 +1,7 @@
-"""Text normalisation shared by every stage: width folding and sentence splitting."""
+"""Text normalisation shared by every stage: width and wave-dash folding, kana folding, sentence splitting.
+
+The one normaliser of the toolkit: analysis output and evaluation both fold 〜, ～, ~ and ∼ to 〜.
+"""
 
 from __future__ import annotations
 
@@ -12,12 +15,16 @@ def fold_width(text: str) -> str:
     Circled numbers (①) become plain digits; ~ and ～ both become 〜.
     """
     text = "".join(str(ord(c) - 0x2776 + 1) if "\u2776" <= c <= "\u277f" else c for c in text)  # ❶..❿
-    text = unicodedata.normalize("NFKC", text)
-    return text.replace("~", "〜").replace("〜", "〜")
+    return unicodedata.normalize("NFKC", text).translate(_WAVE_DASHES)
+
+
+_WAVE_DASHES = str.maketrans({"~": "〜", "∼": "〜", "〰": "〜"})  # after NFKC, ～ is already ~
+_KATAKANA_TO_HIRAGANA = {code_point: code_point - 0x60 for code_point in range(0x30A1, 0x30F7)}
 
 
 def katakana_to_hiragana(text: str) -> str:
-    return "".join(chr(ord(c) - 0x60) if "\u30a1" <= c <= "\u30f6" else c for c in text)
+    """Katakana to hiragana (ー and other marks unchanged)."""
+    return text.translate(_KATAKANA_TO_HIRAGANA)
 
 
 _SENTENCE_END = "。！？!?．"

@@ -18,9 +18,10 @@ import re
 from html.parser import HTMLParser
 from pathlib import Path
 
-from .errors import RecipeError
-from .textnorm import fold_width
-from .types import Ingredient, Quantity, Recipe, Step
+from kitchen_planner.errors import RecipeError
+from kitchen_planner.analysis.measures import QUANTITY_UNITS, SPOON_UNITS
+from kitchen_planner.analysis.textnorm import fold_width
+from kitchen_planner.types import Ingredient, Quantity, Recipe, Step
 
 MAX_RECIPE_BYTES = 5 * 1024 * 1024  # a real recipe is a few kB; refuse anything over 5 MiB
 
@@ -287,11 +288,8 @@ VAGUE_AMOUNTS = ("少々", "適量", "適宜", "ひとつまみ", "一つまみ"
 _SPOON = re.compile(r"(大さじ|大匙|大スプーン|小さじ|小匙|小スプーン|大|小)\s*([\d./と]+)\s*(〜|-)?\s*([\d./]+)?(杯)?")
 _NUMBER = r"(\d+(?:\.\d+)?(?:と\d+/\d+)?(?:/\d+)?|半分|半)"
 _COUNT = re.compile(_NUMBER + r"\s*(?:(〜|-)\s*" + _NUMBER + r")?\s*([A-Za-zａ-ｚ㏄]+|[^\d\s、,（(）)〜\-]{1,4})?")
-_UNITS = ("g", "kg", "mg", "cc", "ml", "l", "dl", "cm", "mm", "カップ", "個", "本", "枚", "袋", "片", "合", "丁", "束",
-          "株", "玉", "缶", "パック", "杯", "切れ", "房", "かけ", "つ", "尾", "匹", "粒", "さじ", "箱", "膳", "人分", "cup",
-          "tbsp", "tsp", "節", "切", "把", "尾分", "羽", "個分", "本分", "枚分")
-_UNIT_ALIASES = {"大さじ": "大さじ", "大匙": "大さじ", "大スプーン": "大さじ", "大": "大さじ",
-                 "小さじ": "小さじ", "小匙": "小さじ", "小スプーン": "小さじ", "小": "小さじ",
+_UNITS = QUANTITY_UNITS
+_UNIT_ALIASES = {**SPOON_UNITS,
                  "㏄": "cc", "ｃｃ": "cc", "CC": "cc", "mL": "ml", "ML": "ml", "L": "l", "G": "g", "KG": "kg"}
 
 

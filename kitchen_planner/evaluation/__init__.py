@@ -1,0 +1,2 @@
+"""Accuracy against gold annotations: gold -> scoring (with diagnosis) -> report.
+"""
