@@ -1,101 +1,170 @@
-"""Analysis throughput on a generated corpus: recipes per second, cost over bare fugashi, memory.
+"""Analysis speed on real-style recipes against bare fugashi, linearity in length, two jobs, memory.
 
-    cd /work/main && PYTHONPATH=. python3 benchmarks/bench_analysis.py [--recipes 10000] [--jobs 0]
+    cd /work/main && python3 benchmarks/bench_analysis.py [--quick]
 
-Generates ``--recipes`` recipe data files (seeded; words drawn from the vocabulary and
-step templates in the style of web recipes) into a temporary folder, then prints:
+The corpus is the real-style recipes of the repository whose step text is 200 to 2,000 characters:
+tests/data/webstyle/dev/ (.txt, .json, .html), tests/data/devset/ and ../shared/recipes/ when present
+(tests/data/webstyle/frozen/ is held out and never read), cycled to a few thousand recipes.  Four figures,
+each a ratio of two things measured in this run (the machine is shared, so absolute times are noise):
 
-- analysis wall time and throughput (recipes/s) with ``--jobs`` workers (0: all cores),
-  streamed through :func:`kitchen_planner.analysis.batch.iter_analyses`;
-- the total analysis time (sum of each recipe's own wall time, s) over the time bare
-  fugashi takes to tokenise the same step text in one process (the ratio is per core);
-- peak resident memory of this process and of the largest worker (MiB), and this
-  process's memory at 10 % and 100 % of the stream (flat when results are not kept).
+1. speed: recipes/s of ``analyze_file`` over recipes/s of bare fugashi tokenising the same step texts
+   and reading the fields analysis copies (surface, lemma, orthBase, pos1-3, cType, cForm, kana), in
+   the same process, CPU time (time.process_time), interleaved rounds;  target >= 0.5;
+2. linearity: CPU time per step character of recipes of ~2,000 characters (steps of real recipes
+   concatenated, with their ingredient lists) over that of recipes of ~200 characters, interleaved;
+   target <= 1.3 (bare fugashi's own ratio is printed beside it; for information, the same long recipes
+   with their steps run together into paragraphs of up to 1,000 characters, the reader's step limit);
+3. jobs: recipes/s (wall) of ``iter_analyses(..., jobs=2)`` over ``jobs=1``, interleaved; target >= 1.8
+   (printed beside it: the cores each run actually got, CPU s / wall s, and the CPU per recipe of both, whose
+   ratio is the workers' own overhead: a loaded machine lowers the wall ratio, not that one);
+4. memory: resident set of this process before and after streaming 10,000 recipes through
+   ``iter_analyses(..., jobs=1)`` (results dropped); flat: growth <= 16 MiB.  The stream stops at
+   ``--memory-budget-s``; fewer than ``--memory-recipes`` recipes is reported and counts as not met.
 
-``--evaluate`` also writes gold files from the templates' expected tasks and times
-``evaluate`` (analysis, scoring and diagnosis) over the same corpus.
+The last line gives the four ratios and the verdict; the exit status is 1 when any target is missed.
+Repeating the corpus warms the analysis's word caches as a long batch of one site's recipes would.
 """
 
 from __future__ import annotations
 
 import argparse
-import random
+import itertools
+import os
 import resource
 import sys
-import tempfile
 import time
+from dataclasses import dataclass, replace
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
 
-from kitchen_planner.analysis.batch import iter_analyses, resolve_jobs, worker_vocabulary  # noqa: E402
-from kitchen_planner.analysis.textnorm import fold_width, split_sentences  # noqa: E402
-from kitchen_planner.types import CodeType  # noqa: E402
+from kitchen_planner.analysis.batch import iter_analyses, worker_vocabulary
+from kitchen_planner.analysis.pipeline import analyze_file, analyze_recipe
+from kitchen_planner.analysis.reader import MAX_STEP_CHARS, read_recipe
+from kitchen_planner.errors import KitchenPlannerError
+from kitchen_planner.types import Recipe, Step
 
-FALLBACK_FOODS = ("玉ねぎ", "人参", "じゃがいも", "キャベツ", "豚肉", "鶏もも肉", "卵", "豆腐", "ブロッコリー", "しめじ")
-#: Step templates and the tasks spec/motion-codes.md gives for them (for the synthetic gold of --evaluate).
-STEP_TEMPLATES = (
-    ("{F1}は一口大に切る。", [["cut", "F:{F1}"]]),
-    ("{F1}と{F2}を{U}に入れ、{T}でよく混ぜる。",
-     [["add", "F:{F1}", "F:{F2}", "U:{U}"], ["mix", "T:{T}", "S:よく"]]),
-    ("{E}に{A1}をひき、{F1}を中火で炒める。", [["add", "E:{E}", "A:{A1}"], ["stir_fry", "F:{F1}", "C:medium"]]),
-    ("{F2}を加えてさっと炒める。", [["add", "F:{F2}"], ["stir_fry", "S:さっと"]]),
-    ("{E}に水を入れて沸騰させ、{F1}を3分茹でる。",
-     [["add", "E:{E}", "A:水"], ["boil"], ["parboil", "F:{F1}", "S:3分"]]),
-    ("{F1}の色が変わったら{F2}を加えて弱火で5分煮る。", [["add", "F:{F2}"], ["simmer", "C:low", "S:5分"]]),
-    ("ひっくり返し、蓋をして2分焼く。", [["flip"], ["cover"], ["bake", "S:2分"]]),
-    ("{U}に盛り付ける。", [["transfer", "U:{U}"]]),
-    ("今回は冷凍のものを使いました。", "comment"),
-    ("{F1}に{A1}をふり、10分ほど置く。", [["sprinkle", "F:{F1}", "A:{A1}"], ["rest", "S:10分"]]),
-)
+CORPUS_FOLDERS = (ROOT / "tests/data/webstyle/dev", ROOT / "tests/data/devset", ROOT.parent / "shared/recipes")
+RECIPE_SUFFIXES = (".txt", ".json", ".html")
+MIN_CHARS, MAX_CHARS = 200, 2000
+SHORT_CHARS, LONG_CHARS = 200, 2000  # the two lengths of the linearity test (step characters)
+
+SPEED_TARGET = 0.5
+LINEARITY_TARGET = 1.3
+JOBS_TARGET = 1.8
+MEMORY_GROWTH_LIMIT_MIB = 16.0
 
 
-def _words(vocabulary, code_type: CodeType, fallback: tuple[str, ...] = ()) -> list[str]:
-    words = [entry.word for entry in vocabulary.entries(code_type)]
-    return words or list(fallback)
+@dataclass(frozen=True)
+class CorpusRecipe:
+    path: Path
+    recipe: Recipe
+
+    @property
+    def step_texts(self) -> list[str]:
+        return [step.text for step in self.recipe.steps]
+
+    @property
+    def chars(self) -> int:
+        return sum(len(text) for text in self.step_texts)
 
 
-def generate_corpus(directory: Path, count: int, seed: int = 7, *, gold: bool = False) -> list[Path]:
-    """Write ``count`` recipe data files (and, with ``gold``, ``gold/<stem>.yaml``); returns the recipe paths."""
-    import yaml
+@dataclass(frozen=True)
+class Settings:
+    rounds: int
+    speed_recipes: int  # analysed in the speed test, over all rounds
+    linearity_long: int  # long recipes analysed in the linearity test, over all rounds (short: 10 x as many)
+    jobs_recipes: int  # per jobs run
+    jobs_rounds: int
+    memory_recipes: int
+    memory_budget_s: float
 
-    vocabulary = worker_vocabulary()
-    rng = random.Random(seed)
-    foods = _words(vocabulary, CodeType.F, FALLBACK_FOODS)
-    seasonings = [word for word in _words(vocabulary, CodeType.A, ("塩", "醤油", "砂糖")) if word != "水"]
-    large = _words(vocabulary, CodeType.E, ("フライパン", "鍋"))
-    small = _words(vocabulary, CodeType.U, ("ボウル", "皿"))
-    tools = _words(vocabulary, CodeType.T, ("菜箸",))
-    if gold:
-        (directory / "gold").mkdir(exist_ok=True)
-    paths = []
+
+DEFAULT = Settings(rounds=6, speed_recipes=1500, linearity_long=40, jobs_recipes=300, jobs_rounds=2,
+                   memory_recipes=10_000, memory_budget_s=40.0)
+QUICK = Settings(rounds=2, speed_recipes=40, linearity_long=4, jobs_recipes=40, jobs_rounds=1,
+                 memory_recipes=100, memory_budget_s=10.0)
+
+
+# ------------------------------------------------------------------ corpus
+
+def load_corpus() -> tuple[list[CorpusRecipe], list[CorpusRecipe]]:
+    """(recipes of MIN_CHARS..MAX_CHARS step characters, every readable recipe), in file order."""
+    every = []
+    for folder in CORPUS_FOLDERS:
+        if not folder.is_dir():
+            continue
+        for path in sorted(folder.iterdir()):
+            if path.suffix not in RECIPE_SUFFIXES or not path.is_file():
+                continue
+            try:
+                every.append(CorpusRecipe(path, read_recipe(path)))
+            except KitchenPlannerError:
+                continue  # not a recipe (a notes file); the reader's tests cover its errors
+    in_range = [item for item in every if MIN_CHARS <= item.chars <= MAX_CHARS]
+    return in_range, every
+
+
+def joined_recipes(pool: list[CorpusRecipe], target_chars: int, count: int, *,
+                   step_chars: int | None = None) -> list[Recipe]:
+    """``count`` recipes of about ``target_chars`` step characters: consecutive real steps (cycling through
+    ``pool``) with the ingredient lists of the recipes they come from.  ``step_chars``: consecutive steps are
+    also run together into steps of up to that many characters (one long paragraph a step)."""
+    steps = [(item, step) for item in pool for step in item.recipe.steps]
+    stream = itertools.cycle(steps)
+    made = []
     for number in range(count):
-        chosen_foods = rng.sample(foods, 2)
-        chosen_seasonings = rng.sample(seasonings, 2)
-        fill = {"F1": chosen_foods[0], "F2": chosen_foods[1], "A1": chosen_seasonings[0],
-                "A2": chosen_seasonings[1], "E": rng.choice(large), "U": rng.choice(small), "T": rng.choice(tools)}
-        templates = [rng.choice(STEP_TEMPLATES) for _ in range(rng.randint(3, 7))]
-        steps = [text.format(**fill) for text, _ in templates]
-        text = (f"{chosen_foods[0]}の簡単炒め {number}\n今日のおかずにどうぞ。\n\n[ingredients]\n"
-                f"{chosen_foods[0]} 1個\n{chosen_foods[1]} 100g\n{chosen_seasonings[0]} 大さじ1\n"
-                f"{chosen_seasonings[1]} 少々\n\n[steps]\n"
-                + "".join(f"{index}. {step}\n" for index, step in enumerate(steps, start=1)))
-        path = directory / f"recipe-{number:05d}.txt"
-        path.write_text(text, encoding="utf-8")
-        paths.append(path)
-        if gold:
-            gold_steps = []
-            for index, (_, expected) in enumerate(templates, start=1):
-                if isinstance(expected, str):
-                    gold_steps.append({"n": index, "excluded": expected})
-                else:
-                    gold_steps.append({"n": index, "tasks": [[part.format(**fill) for part in task]
-                                                            for task in expected]})
-            document = {"id": path.stem, "recipe": path.name, "steps": gold_steps}
-            (directory / "gold" / f"{path.stem}.yaml").write_text(
-                yaml.safe_dump(document, allow_unicode=True, sort_keys=False), encoding="utf-8")
-    return paths
+        chosen, chars, skipped = [], 0, 0
+        while chars < target_chars:
+            item, step = next(stream)
+            if chars + len(step.text) > target_chars * 1.15 and skipped < len(steps):
+                skipped += 1
+                continue  # keep each recipe near its target length
+            chosen.append((item, step))
+            chars += len(step.text)
+        ingredients, seen = [], set()
+        for item, _ in chosen:
+            for ingredient in item.recipe.ingredients:
+                if ingredient.name not in seen:
+                    seen.add(ingredient.name)
+                    ingredients.append(ingredient)
+        texts = [step.text for _, step in chosen]
+        if step_chars is not None:
+            merged = [""]
+            for text in texts:
+                if merged[-1] and len(merged[-1]) + len(text) > step_chars:
+                    merged.append("")
+                merged[-1] += text
+            texts = merged
+        made.append(Recipe(name=f"joined {target_chars} #{number}", description="",
+                           ingredients=tuple(ingredients),
+                           steps=tuple(Step(n=k, text=text, line=k) for k, text in enumerate(texts, start=1)),
+                           source=f"<joined {number}>"))
+    return made
 
+
+# ------------------------------------------------------------------ the reference: bare fugashi
+
+def make_bare_tokeniser():
+    import fugashi
+
+    tagger = fugashi.Tagger()
+
+    def tokenise(texts) -> int:
+        count = 0
+        for text in texts:
+            for node in tagger(text):
+                feature = node.feature
+                fields = (node.surface, feature.lemma, feature.orthBase, feature.pos1, feature.pos2, feature.pos3,
+                          feature.cType, feature.cForm, feature.kana)
+                count += len(fields)
+        return count
+
+    return tokenise
+
+
+# ------------------------------------------------------------------ measurements
 
 def _rss_mib() -> float:
     with open("/proc/self/statm") as stream:
@@ -103,108 +172,175 @@ def _rss_mib() -> float:
     return pages * resource.getpagesize() / 2**20
 
 
-def _step_text(path: Path) -> list[str]:
-    text = path.read_text(encoding="utf-8")
-    body = text.split("[steps]", 1)[1]
-    lines = [line.split(". ", 1)[1] for line in body.splitlines() if ". " in line]
-    return [sentence for line in lines for sentence, _ in split_sentences(fold_width(line))]
+def _cycled(items: list, count: int) -> list:
+    return list(itertools.islice(itertools.cycle(items), count))
 
 
-def bare_tokenisation_s(paths: list[Path]) -> float:
-    """Time for fugashi alone to tokenise every sentence of the steps, one process, s."""
-    import fugashi
+def measure_speed(corpus: list[CorpusRecipe], settings: Settings, tokenise) -> tuple[float, float]:
+    """(analysis recipes/s, fugashi recipes/s), CPU time, interleaved rounds over the same recipes."""
+    per_round = max(1, settings.speed_recipes // settings.rounds)
+    analysis_s = fugashi_s = 0.0
+    done = 0
+    for round_number in range(settings.rounds):
+        chunk = _cycled(corpus[round_number % len(corpus):] + corpus[:round_number % len(corpus)], per_round)
+        started = time.process_time()
+        for item in chunk:
+            analyze_file(item.path)
+        analysis_s += time.process_time() - started
+        started = time.process_time()
+        for item in chunk:
+            tokenise(item.step_texts)
+        fugashi_s += time.process_time() - started
+        done += len(chunk)
+    return done / analysis_s, done / fugashi_s
 
-    tagger = fugashi.Tagger()
-    sentences = [sentence for path in paths for sentence in _step_text(path)]
+
+def measure_linearity(pool: list[CorpusRecipe], settings: Settings, tokenise, *,
+                      step_chars: int | None = None) -> dict[str, float]:
+    """CPU s per step character at SHORT_CHARS and LONG_CHARS, for analysis and for bare fugashi."""
+    longs = joined_recipes(pool, LONG_CHARS, max(settings.rounds, settings.linearity_long), step_chars=step_chars)
+    shorts = joined_recipes(pool, SHORT_CHARS, 10 * len(longs))  # about the same characters on each side
+    totals = {"analysis short": 0.0, "analysis long": 0.0, "fugashi short": 0.0, "fugashi long": 0.0}
+    chars = {"short": 0, "long": 0}
+    rounds = settings.rounds
+    for round_number in range(rounds):
+        for size, recipes in (("short", shorts), ("long", longs)):
+            part = recipes[round_number::rounds]
+            texts = [[step.text for step in recipe.steps] for recipe in part]
+            chars[size] += sum(len(text) for group in texts for text in group)
+            started = time.process_time()
+            for recipe in part:
+                analyze_recipe(recipe)
+            totals[f"analysis {size}"] += time.process_time() - started
+            started = time.process_time()
+            for group in texts:
+                tokenise(group)
+            totals[f"fugashi {size}"] += time.process_time() - started
+    result = {key: value / chars[key.split()[1]] for key, value in totals.items()}
+    result["short chars"] = chars["short"] / len(shorts)
+    result["long chars"] = chars["long"] / len(longs)
+    return result
+
+
+def measure_jobs(corpus: list[CorpusRecipe], settings: Settings) -> tuple[float, float, dict[int, float]]:
+    """(recipes/s with one job, recipes/s with two jobs, {jobs: CPU s of this process and its workers}),
+    wall time, interleaved."""
+    paths = [str(item.path) for item in _cycled(corpus, settings.jobs_recipes)]
+    walls = {1: 0.0, 2: 0.0}
+    cpu = {1: 0.0, 2: 0.0}
+    for _ in range(settings.jobs_rounds):
+        for jobs in (1, 2):
+            before_self = resource.getrusage(resource.RUSAGE_SELF)
+            before_children = resource.getrusage(resource.RUSAGE_CHILDREN)
+            started = time.perf_counter()
+            failed = sum(1 for result in iter_analyses(paths, jobs=jobs) if not result.ok)
+            walls[jobs] += time.perf_counter() - started
+            if failed:
+                print(f"  note: {failed} recipes failed with --jobs {jobs}")
+            after_self = resource.getrusage(resource.RUSAGE_SELF)
+            after_children = resource.getrusage(resource.RUSAGE_CHILDREN)  # workers, once the pool has joined them
+            cpu[jobs] += sum(getattr(after, field) - getattr(before, field)
+                             for after, before in ((after_self, before_self), (after_children, before_children))
+                             for field in ("ru_utime", "ru_stime"))
+    count = len(paths) * settings.jobs_rounds
+    return count / walls[1], count / walls[2], {jobs: cpu[jobs] / walls[jobs] for jobs in cpu} | \
+        {-jobs: cpu[jobs] / count for jobs in (1, 2)}
+
+
+def measure_memory(corpus: list[CorpusRecipe], settings: Settings) -> tuple[float, float, float, int, float]:
+    """(RSS MiB at start, at 10 % of the stream, at the end, recipes streamed, wall s) over ``iter_analyses``."""
+    total = settings.memory_recipes
+    paths = (str(item.path) for item in _cycled(corpus, total))
+    start = _rss_mib()
+    at_tenth = start
+    streamed = 0
     started = time.perf_counter()
-    for sentence in sentences:
-        for node in tagger(sentence):
-            node.feature.lemma  # read a field, as analysis does
-    return time.perf_counter() - started
+    for result in iter_analyses(paths, jobs=1):
+        streamed += 1
+        del result
+        if streamed == max(1, total // 10):
+            at_tenth = _rss_mib()
+        if time.perf_counter() - started > settings.memory_budget_s:
+            break
+    return start, at_tenth, _rss_mib(), streamed, time.perf_counter() - started
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--recipes", type=int, default=10_000)
-    parser.add_argument("--jobs", type=int, default=0, help="worker processes (0: all cores)")
-    parser.add_argument("--seed", type=int, default=7)
-    parser.add_argument("--evaluate", action="store_true",
-                        help="also write synthetic gold from the templates and time `evaluate` on the corpus")
+# ------------------------------------------------------------------ main
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0],
+                                     epilog="Exit status: 0 when every target is met, 1 otherwise.")
+    parser.add_argument("--quick", action="store_true", help="a few seconds: small counts, same measurements")
+    parser.add_argument("--memory-recipes", type=int, help="recipes streamed in the memory test (default 10,000)")
+    parser.add_argument("--memory-budget-s", type=float, help="wall-time budget of the memory stream (s)")
     arguments = parser.parse_args()
-    if arguments.evaluate:
-        evaluate_benchmark(arguments)
-        return
+    settings = QUICK if arguments.quick else DEFAULT
+    if arguments.memory_recipes is not None:
+        settings = replace(settings, memory_recipes=arguments.memory_recipes)
+    if arguments.memory_budget_s is not None:
+        settings = replace(settings, memory_budget_s=arguments.memory_budget_s)
 
-    with tempfile.TemporaryDirectory(prefix="kp-bench-") as folder:
-        started = time.perf_counter()
-        paths = generate_corpus(Path(folder), arguments.recipes, arguments.seed)
-        print(f"generated {len(paths)} recipes in {time.perf_counter() - started:.1f} s")
+    corpus, every = load_corpus()
+    if not corpus:
+        print("no recipe of 200 to 2,000 step characters found under " + ", ".join(map(str, CORPUS_FOLDERS)))
+        return 1
+    lengths = sorted(item.chars for item in corpus)
+    print(f"corpus: {len(corpus)} recipes of {MIN_CHARS}-{MAX_CHARS} step characters (of {len(every)} read), "
+          f"median {lengths[len(lengths) // 2]}, max {lengths[-1]}; machine load {os.getloadavg()[0]:.1f} "
+          f"on {os.cpu_count()} cores")
 
-        jobs = resolve_jobs(arguments.jobs, len(paths))
-        analysed = failed = 0
-        total_analysis_s = 0.0
-        tasks = 0
-        rss_at_tenth = None
-        started = time.perf_counter()
-        for result in iter_analyses(paths, jobs=jobs):
-            if result.ok:
-                analysed += 1
-                total_analysis_s += result.analysis.elapsed_s
-                tasks += len(result.analysis.tasks)
-            else:
-                failed += 1
-            if rss_at_tenth is None and analysed + failed >= len(paths) // 10:
-                rss_at_tenth = _rss_mib()
-        wall_s = time.perf_counter() - started
-        rss_at_end = _rss_mib()
+    worker_vocabulary()
+    tokenise = make_bare_tokeniser()
+    for item in corpus:  # warm-up: vocabulary, tagger and word caches
+        analyze_file(item.path)
+        tokenise(item.step_texts)
 
-        tokenise_s = bare_tokenisation_s(paths)
-        self_peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
-        child_peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
+    analysis_rate, fugashi_rate = measure_speed(corpus, settings, tokenise)
+    speed = analysis_rate / fugashi_rate
+    print(f"speed: analysis {analysis_rate:.1f} recipes/s, bare fugashi {fugashi_rate:.1f} recipes/s (CPU time, "
+          f"{settings.speed_recipes} recipes each, {settings.rounds} interleaved rounds): ratio {speed:.3f} "
+          f"(target >= {SPEED_TARGET})")
 
-    print(f"analysed {analysed} recipes ({failed} failed, {tasks} tasks) with {jobs} worker(s) "
-          f"in {wall_s:.1f} s: {analysed / wall_s:.0f} recipes/s")
-    print(f"total analysis time {total_analysis_s:.1f} s (sum over recipes); bare fugashi tokenisation "
-          f"{tokenise_s:.2f} s; ratio {total_analysis_s / tokenise_s:.1f}x")
-    print(f"peak memory: this process {self_peak:.0f} MiB, largest worker {child_peak:.0f} MiB; "
-          f"this process at 10 % {rss_at_tenth or 0:.0f} MiB, at 100 % {rss_at_end:.0f} MiB")
+    linear = measure_linearity(every, settings, tokenise)
+    linearity = linear["analysis long"] / linear["analysis short"]
+    print(f"linearity: analysis {linear['analysis short'] * 1e6:.1f} us/char at {linear['short chars']:.0f} chars, "
+          f"{linear['analysis long'] * 1e6:.1f} us/char at {linear['long chars']:.0f} chars: ratio {linearity:.2f} "
+          f"(target <= {LINEARITY_TARGET}); bare fugashi {linear['fugashi short'] * 1e6:.2f} and "
+          f"{linear['fugashi long'] * 1e6:.2f} us/char: ratio {linear['fugashi long'] / linear['fugashi short']:.2f}")
 
+    paragraphs = measure_linearity(every, replace(settings, linearity_long=max(1, settings.linearity_long // 4)),
+                                   tokenise, step_chars=MAX_STEP_CHARS)
+    print(f"  (information) the long recipes run together into steps of up to {MAX_STEP_CHARS} characters: "
+          f"{paragraphs['analysis long'] * 1e6:.1f} us/char, ratio "
+          f"{paragraphs['analysis long'] / paragraphs['analysis short']:.2f} to the short recipes")
 
-def evaluate_benchmark(arguments) -> None:
-    """Score the generated corpus against its template gold, streaming; prints throughput, memory, measures."""
-    from kitchen_planner.evaluation.scoring import find_gold_pairs, iter_recipe_scores, summarise
+    one_job, two_jobs, cpu = measure_jobs(corpus, settings)
+    jobs_ratio = two_jobs / one_job
+    print(f"jobs: {one_job:.1f} recipes/s with --jobs 1, {two_jobs:.1f} with --jobs 2 (wall, {settings.jobs_recipes} "
+          f"recipes x {settings.jobs_rounds} interleaved rounds): ratio {jobs_ratio:.2f} (target >= {JOBS_TARGET})")
+    print(f"  the machine gave {cpu[1]:.2f} cores to --jobs 1 and {cpu[2]:.2f} to --jobs 2 (CPU s / wall s); CPU per "
+          f"recipe {cpu[-1] * 1000:.1f} ms with one job, {cpu[-2] * 1000:.1f} ms with two (the workers' overhead: "
+          f"x{cpu[-2] / cpu[-1]:.2f}; on two idle cores the ratio would be about {2 * cpu[-1] / cpu[-2]:.2f})")
 
-    with tempfile.TemporaryDirectory(prefix="kp-bench-") as folder:
-        started = time.perf_counter()
-        generate_corpus(Path(folder), arguments.recipes, arguments.seed, gold=True)
-        pairs, _ = find_gold_pairs(folder, Path(folder) / "gold")
-        print(f"generated {len(pairs)} recipes with template gold in {time.perf_counter() - started:.1f} s")
-        jobs = resolve_jobs(arguments.jobs, len(pairs))
-        rss_at_tenth = None
-        seen = 0
+    start, tenth, end, streamed, wall = measure_memory(corpus, settings)
+    growth = end - start
+    complete = streamed >= settings.memory_recipes
+    print(f"memory: RSS {start:.1f} MiB at start, {tenth:.1f} MiB at 10 %, {end:.1f} MiB at the end after "
+          f"{streamed} of {settings.memory_recipes} recipes streamed in {wall:.0f} s"
+          + ("" if complete else f" (stopped by the {settings.memory_budget_s:.0f} s budget)")
+          + f": growth {growth:+.1f} MiB (flat: <= {MEMORY_GROWTH_LIMIT_MIB:.0f} MiB)")
 
-        def watched(scores):
-            nonlocal rss_at_tenth, seen
-            for score in scores:
-                seen += 1
-                if rss_at_tenth is None and seen >= len(pairs) // 10:
-                    rss_at_tenth = _rss_mib()
-                yield score
-
-        started = time.perf_counter()
-        evaluation = summarise(watched(iter_recipe_scores(pairs, jobs=jobs)), all_steps=False)
-        wall_s = time.perf_counter() - started
-    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
-    child_peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
-    print(f"evaluated {seen} recipes with {jobs} worker(s) in {wall_s:.1f} s: {seen / wall_s:.0f} recipes/s")
-    print(f"peak memory: this process {peak:.0f} MiB, largest worker {child_peak:.0f} MiB; "
-          f"this process at 10 % {rss_at_tenth or 0:.0f} MiB, at 100 % {_rss_mib():.0f} MiB")
-    print("synthetic corpus (template gold, not a benchmark of accuracy on real recipes):")
-    for measure in ("recipe exact match (%)", "task precision", "task recall", "task F1"):
-        print(f"  {measure}: {evaluation.measure(measure):.4g}")
-    causes = evaluation.causes.set_index("cause")["task_problems"]
-    print("  task problems by cause: " + ", ".join(f"{cause} {count}" for cause, count in causes.items() if count))
+    checks = {
+        f"speed {speed:.3f} (>= {SPEED_TARGET})": speed >= SPEED_TARGET,
+        f"linearity {linearity:.2f} (<= {LINEARITY_TARGET})": linearity <= LINEARITY_TARGET,
+        f"jobs {jobs_ratio:.2f} (>= {JOBS_TARGET})": jobs_ratio >= JOBS_TARGET,
+        f"memory {growth:+.1f} MiB over {streamed} recipes (flat over {settings.memory_recipes})":
+            complete and growth <= MEMORY_GROWTH_LIMIT_MIB,
+    }
+    verdict = "PASS" if all(checks.values()) else "FAIL"
+    print("; ".join(f"{name} {'ok' if ok else 'MISSED'}" for name, ok in checks.items()) + f"; verdict {verdict}")
+    return 0 if verdict == "PASS" else 1
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

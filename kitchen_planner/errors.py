@@ -6,9 +6,39 @@ Codes by stage (documented in the README):
     E3xx  analysis                 E4xx  gold files and evaluation
     E5xx  scenes, layouts, models  E6xx  planning
     E7xx  export                   E9xx  the command line / environment
+
+Limits on input size (E109-E115, E409, E520) and the output set (E714-E716) are listed in the README's
+bad-input table; an interrupted run (Ctrl-C) is E903 with exit code 130.
+
+Messages are one line: :func:`printable` escapes control characters, line breaks and the undecodable
+bytes of a file name, so a name such as ``b"\\xff\\n.txt"`` cannot split or corrupt the line.
 """
 
 from __future__ import annotations
+
+import os
+import unicodedata
+
+
+def printable(text: object) -> str:
+    """``text`` as one printable line: control characters, line separators and lone surrogates escaped.
+
+    Undecodable bytes of a POSIX file name (``surrogateescape``: U+DC80-U+DCFF) are written ``\\xNN``.
+    """
+    text = os.fspath(text) if isinstance(text, os.PathLike) else str(text)
+    if text.isprintable():
+        return text
+    pieces = []
+    for character in text:
+        category = unicodedata.category(character)
+        point = ord(character)
+        if category == "Cs":
+            pieces.append(f"\\x{point - 0xDC00:02x}" if 0xDC80 <= point <= 0xDCFF else f"\\u{point:04x}")
+        elif category in ("Cc", "Zl", "Zp"):
+            pieces.append(repr(character)[1:-1] if point < 0x80 else f"\\u{point:04x}")
+        else:
+            pieces.append(character)
+    return "".join(pieces)
 
 
 class KitchenPlannerError(Exception):
@@ -28,8 +58,9 @@ class KitchenPlannerError(Exception):
     def __str__(self) -> str:
         where = ""
         if self.path:
-            where = f"{self.path}:{self.line}: " if self.line else f"{self.path}: "
-        return f"[{self.code}] {where}{self.message}"
+            shown = printable(self.path)
+            where = f"{shown}:{self.line}: " if self.line else f"{shown}: "
+        return f"[{self.code}] {where}{printable(self.message)}"
 
 
 class RecipeError(KitchenPlannerError):
@@ -72,3 +103,9 @@ class ExportError(KitchenPlannerError):
     """A trajectory failed verification or could not be written (E7xx)."""
 
     code = "E700"
+
+
+class InterruptedRun(KitchenPlannerError):
+    """The user pressed Ctrl-C (E903): the command exits 130 and leaves no partial file."""
+
+    code = "E903"

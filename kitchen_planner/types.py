@@ -158,7 +158,8 @@ class Code:
     for a reference to step N's result.  ``surface`` is the text as written.
     ``id`` is the vocabulary ID (-1 for a recipe's own ingredient that the
     database lacks, and for ``@N``).  ``ref`` is the step number of an ``@N``
-    reference attached to a food (``F:@2|キャベツ``), else ``None``.
+    reference attached to a food (``F:@2|キャベツ``), else ``None``.  ``inferred`` marks a noun no
+    table holds whose type extraction inferred (analysis/inference.py; its ``id`` is -1).
     """
 
     type: CodeType
@@ -168,6 +169,7 @@ class Code:
     role: Role = Role.OBJECT
     ref: int | None = None
     start: int = 0  # character offset in the sentence
+    inferred: bool = False  # the type was inferred for a word no table holds
 
 
 @dataclass(frozen=True)

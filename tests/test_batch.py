@@ -142,3 +142,26 @@ def test_evaluation_is_the_same_on_one_process_a_pool_and_dask(tmp_path):
         assert other.summary.equals(serial.summary)
         assert other.failures.equals(serial.failures)
         assert list(other.recipes["recipe"]) == list(serial.recipes["recipe"])
+
+
+def interrupt_handler_name(item: str) -> str:
+    """Runs in a worker: what Ctrl-C would do there."""
+    import signal
+
+    return "ignored" if signal.getsignal(signal.SIGINT) == signal.SIG_IGN else "raises"
+
+
+def test_workers_leave_ctrl_c_to_the_parent():
+    """Issue 13 item 12: no KeyboardInterrupt traceback from every worker; the parent stops them."""
+    results = list(iter_map(interrupt_handler_name, ["a", "b", "c"], jobs=2, chunksize=1))
+    assert [result.value for result in results] == ["ignored"] * 3
+
+
+def test_a_consumer_that_stops_early_does_not_wait_for_the_chunk_in_progress():
+    import time
+
+    results = iter_map(time.sleep, [0.1, 30, 30, 30], jobs=2, chunksize=1)
+    assert next(results).ok
+    started = time.perf_counter()
+    results.close()  # what Ctrl-C in the consumer does to the generator
+    assert time.perf_counter() - started < 3.0  # not the 30 s of the chunks in progress

@@ -76,3 +76,25 @@ def test_one_bad_file_does_not_stop_the_others(invoke, tmp_path):
 
 def test_help_documents_exit_codes(invoke):
     assert "Exit codes" in invoke(["analyze", "--help"]).stdout
+    assert "130" in invoke(["analyze", "--help"]).stdout
+
+
+def test_output_dir_replaces_previous_files_as_one_set(invoke, tmp_path):
+    out_dir = tmp_path / "out"
+    out_dir.mkdir()
+    (out_dir / "pancake.json").write_text("previous\n", encoding="utf-8")
+    listing = invoke(["analyze", "--output-dir", out_dir, PANCAKE]).stdout.splitlines()
+    assert listing == [str(out_dir / "pancake.json")]
+    assert json.loads((out_dir / "pancake.json").read_text(encoding="utf-8"))["schema"] == "kitchen_planner.analysis/1"
+    assert [p.name for p in out_dir.iterdir()] == ["pancake.json"]  # no temporaries left
+
+
+def test_ctrl_c_is_exit_130_with_one_coded_line(invoke, monkeypatch):
+    from kitchen_planner.analysis import batch
+
+    def interrupted(*arguments, **options):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(batch, "iter_analyses", interrupted)
+    result = invoke(["analyze", PANCAKE], exit_code=130)
+    assert result.stderr == "[E903] interrupted (Ctrl-C); no output file was changed\n"

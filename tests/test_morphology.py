@@ -25,3 +25,16 @@ def test_offsets_index_the_sentence():
     text = "3分焼き、ひっくり返します"
     for morpheme in tokenize(text):
         assert text[morpheme.start:morpheme.end] == morpheme.surface
+
+
+def test_an_offset_places_the_tokens_in_a_longer_text():
+    alone = tokenize("塩を振る")
+    placed = tokenize("塩を振る", offset=10)
+    assert [(m.start + 10, m.end + 10) for m in alone] == [(m.start, m.end) for m in placed]
+    assert [m.surface for m in alone] == [m.surface for m in placed]
+
+
+def test_a_reading_met_again_gives_the_same_fields():
+    first = tokenize("鍋に水を入れ、水を沸かす")
+    assert first[2].key == first[6].key and first[2].pos1 == first[6].pos1 == "名詞"
+    assert tokenize("鍋に水を入れ、水を沸かす") == first

@@ -113,16 +113,7 @@ def test_parallel_construction_with_an_elided_verb_gives_one_task_per_food():
         [("mix", ["醤油", "砂糖"])]
 
 
-def test_a_misspelt_verb_in_an_unparseable_run_is_read_as_the_nearest_operation():
-    """まふまし (a typo of まぶし) tokenises as filler + 踏む: one edit from sprinkle's 連用形."""
+def test_a_misspelling_is_not_guessed_at():
+    """No proofreading (issue 8 item 7): まふまし is no verb the tables know, so the sentence has no task."""
     analysis = analyze_text("x\n[ingredients]\n小麦粉 適量\n[steps]\n1. 小麦粉を両面にまふまし、余計な粉は落とします。\n")
-    assert [(t.operation, [c.word for c in t.codes]) for t in analysis.steps[0].tasks] == [("sprinkle", ["小麦粉"])]
-    proofread = [m for m in analysis.steps[0].sentences[0].matches if m.via == "proofread"]
-    assert [(m.code.type.value, m.code.surface) for m in proofread] == [("V", "まふまし")]
-
-
-@pytest.mark.parametrize("sentence", ["えーと、まあ焼く。", "鍋をふる。", "手早くまとめて丸める。"])
-def test_proofreading_leaves_well_formed_text_alone(sentence):
-    analysis = analyze_text(f"x\n[steps]\n1. {sentence}\n")
-    proofread = [m for s in analysis.steps[0].sentences for m in s.matches if m.via == "proofread"]
-    assert proofread == []
+    assert analysis.steps[0].tasks == ()

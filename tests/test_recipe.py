@@ -207,3 +207,143 @@ def test_duplicate_section_names_its_line():
 def test_circled_step_numbers_need_no_space():
     recipe = parse_recipe_text("丼\n[steps]\n①鶏肉は切る\n③⑤を盛る\n", "circled.txt")
     assert [(s.n, s.text) for s in recipe.steps] == [(1, "鶏肉は切る"), (3, "⑤を盛る")]
+
+
+# ---------------------------------------------------------------------------
+# Ingredient lists as sites write them (issue 8, item 5): one row per form, positive and negative.
+# Each row: (ingredient section, [(name, quantity text or None, groups), ...]).
+
+INGREDIENT_FORMS = {
+    "tree-drawn header": (
+        "豚肉 200g\n合わせ調味料\n├しょうゆ 大さじ2\n├酒 大さじ1\n└砂糖 小さじ1\n卵 1個",
+        [("豚肉", "200g", ()), ("しょうゆ", "大さじ2", ("合わせ調味料",)), ("酒", "大さじ1", ("合わせ調味料",)),
+         ("砂糖", "小さじ1", ("合わせ調味料",)), ("卵", "1個", ())]),
+    "indented header": (
+        "鶏肉 1枚\nソース\n  ケチャップ 大さじ2\n\u3000ウスターソース 大さじ1\nキャベツ 2枚",
+        [("鶏肉", "1枚", ()), ("ケチャップ", "大さじ2", ("ソース",)), ("ウスターソース", "大さじ1", ("ソース",)),
+         ("キャベツ", "2枚", ())]),
+    "bare line with no members is an ingredient": (
+        "塩こしょう\n鶏肉 1枚",
+        [("塩こしょう", None, ()), ("鶏肉", "1枚", ())]),
+    "every line indented is no header": (
+        "  鶏肉 1枚\n  塩 少々",
+        [("鶏肉", "1枚", ()), ("塩", "少々", ())]),
+    "letter and name in brackets": (
+        "【B 甘酢だれ】\n酢 大さじ2\n砂糖 大さじ1",
+        [("酢", "大さじ2", ("B", "甘酢だれ")), ("砂糖", "大さじ1", ("B", "甘酢だれ"))]),
+    "a note in the header is no name": (
+        "【B（※先に混ぜる）】\n片栗粉 小さじ1\n水 小さじ2",
+        [("片栗粉", "小さじ1", ("B",)), ("水", "小さじ2", ("B",))]),
+    "letter in parentheses as a header": (
+        "(b)\nごま油 少々",
+        [("ごま油", "少々", ("b",))]),
+    "letter in parentheses on the line": (
+        "(a)しょうゆ 大さじ1\n（ａ）みりん 大さじ1\n水 100ml",
+        [("しょうゆ", "大さじ1", ("A",)), ("みりん", "大さじ1", ("A",)), ("水", "100ml", ())]),
+    "header drawn with long dashes": (
+        "―たれ―\n味噌 大さじ1\n砂糖 大さじ1\n\n豆腐 1丁",
+        [("味噌", "大さじ1", ("たれ",)), ("砂糖", "大さじ1", ("たれ",)), ("豆腐", "1丁", ())]),
+    "header drawn with hyphens": (
+        "--- ソース ---\nバター 10g",
+        [("バター", "10g", ("ソース",))]),
+    "header drawn with equals signs": (
+        "＝合わせ調味料＝\n酒 大さじ1",
+        [("酒", "大さじ1", ("合わせ調味料",))]),
+    "header in double angle brackets": (
+        "《たれ》\nみりん 大さじ1",
+        [("みりん", "大さじ1", ("たれ",))]),
+    "header ending in a colon": (
+        "トッピング：\n青ねぎ 適量",
+        [("青ねぎ", "適量", ("トッピング",))]),
+    "long vowel mark at the end of a name is kept": (
+        "ーバターー\nバター 10g",
+        [("バター", "10g", ("バター",))]),
+    "a symbol on some lines is a group": (
+        "鶏肉 1枚\n♦しょうゆ 大さじ1\n♦みりん 大さじ1",
+        [("鶏肉", "1枚", ()), ("しょうゆ", "大さじ1", ("♦",)), ("みりん", "大さじ1", ("♦",))]),
+    "a symbol on every line is a bullet": (
+        "▼鶏肉 1枚\n▼しょうゆ 大さじ1",
+        [("鶏肉", "1枚", ()), ("しょうゆ", "大さじ1", ())]),
+    "a middle dot bullet is no group": (
+        "・鶏肉 1枚\n・塩 少々",
+        [("鶏肉", "1枚", ()), ("塩", "少々", ())]),
+    "two items, one amount each": (
+        "塩、こしょう 各少々",
+        [("塩", "少々", ()), ("こしょう", "少々", ())]),
+    "two items joined by a middle dot with 各": (
+        "しょうゆ・みりん 各大さじ1",
+        [("しょうゆ", "大さじ1", ()), ("みりん", "大さじ1", ())]),
+    "a middle dot inside a name without 各 is one item": (
+        "ミックス・ベジタブル 50g",
+        [("ミックス・ベジタブル", "50g", ())]),
+    "a comma list without 各 still gives each item": (
+        "塩、黒こしょう 少々",
+        [("塩", "少々", ()), ("黒こしょう", "少々", ())]),
+    "a comma inside brackets is not a list": (
+        "ミックスナッツ（くるみ、アーモンド） 30g",
+        [("ミックスナッツ（くるみ、アーモンド）", "30g", ())]),
+    "ellipsis separator": (
+        "玉ねぎ…1/2個\nにんじん……1本",
+        [("玉ねぎ", "1/2個", ()), ("にんじん", "1本", ())]),
+    "dotted leaders": (
+        "じゃがいも・・・2個\n砂糖...大さじ1\n牛乳 ‥‥ 200ml",
+        [("じゃがいも", "2個", ()), ("砂糖", "大さじ1", ()), ("牛乳", "200ml", ())]),
+    "colon separator": (
+        "キャベツ：1/4個\n水: 200ml",
+        [("キャベツ", "1/4個", ()), ("水", "200ml", ())]),
+    "quantity in brackets": (
+        "豚肉（200g）\n卵【2個】\n玉ねぎ(1/2個)\n塩（少々）",
+        [("豚肉", "200g", ()), ("卵", "2個", ()), ("玉ねぎ", "1/2個", ()), ("塩", "少々", ())]),
+    "a note in brackets is not a quantity": (
+        "鶏もも肉（皮なし）\n卵(60g 程度) 2個",
+        [("鶏もも肉（皮なし）", None, ()), ("卵(60g 程度)", "2個", ())]),
+    "spec marks still work": (
+        "☆酒 大さじ1\nA みりん 大さじ1",
+        [("酒", "大さじ1", ("☆",)), ("みりん", "大さじ1", ("A",))]),
+}
+
+
+@pytest.mark.parametrize("form", sorted(INGREDIENT_FORMS))
+def test_ingredient_list_forms(form):
+    section, expected = INGREDIENT_FORMS[form]
+    recipe = parse_recipe_text(f"テスト\n[材料]\n{section}\n[作り方]\n1. 焼く\n", "forms.txt")
+    got = [(i.name, i.quantity.text if i.quantity else None, i.groups) for i in recipe.ingredients]
+    assert got == expected
+
+
+def test_json_ld_ingredients_read_the_same_forms():
+    document = {"@type": "Recipe", "name": "x", "recipeInstructions": ["合わせ調味料で味をつける"],
+                "recipeIngredient": ["豚肉（200g）", "合わせ調味料", "├しょうゆ…大さじ2", "└砂糖 大さじ1",
+                                     "塩、こしょう 各少々"]}
+    recipe = parse_recipe_text(json.dumps(document, ensure_ascii=False), "x.json")
+    assert [(i.name, i.quantity.text, i.groups) for i in recipe.ingredients] == [
+        ("豚肉", "200g", ()), ("しょうゆ", "大さじ2", ("合わせ調味料",)), ("砂糖", "大さじ1", ("合わせ調味料",)),
+        ("塩", "少々", ()), ("こしょう", "少々", ())]
+
+
+GROUP_NAMED_IN_A_STEP = {
+    "tree-drawn header": ("合わせ調味料\n├しょうゆ 大さじ2\n└砂糖 大さじ1", "合わせ調味料を加えて炒める。",
+                          {"しょうゆ", "砂糖"}),
+    "bracket header by name": ("【B 甘酢だれ】\n酢 大さじ2\n砂糖 大さじ1", "甘酢だれを加える。", {"酢", "砂糖"}),
+    "bracket header by letter": ("【B 甘酢だれ】\n酢 大さじ2\n砂糖 大さじ1", "Bを加える。", {"酢", "砂糖"}),
+    "dash header": ("―たれ―\nしょうゆ…大さじ2\nみりん……大さじ1", "たれを回し入れる。", {"しょうゆ", "みりん"}),
+}
+
+
+@pytest.mark.parametrize("form", sorted(GROUP_NAMED_IN_A_STEP))
+def test_a_group_answers_to_its_name_in_a_step(form):
+    """「合わせ調味料で味をつける」 names every member of the group (extraction expands Ingredient.groups)."""
+    from kitchen_planner.analysis.pipeline import analyze_text
+
+    section, step, members = GROUP_NAMED_IN_A_STEP[form]
+    analysis = analyze_text(f"テスト\n[材料]\n豚肉 200g\n{section}\n[作り方]\n1. {step}\n", "group.txt")
+    named = {code.word for sentence in analysis.steps[0].sentences for code in sentence.flat}
+    assert members <= named, named
+    assert "豚肉" not in named  # only the group's members
+
+
+def test_a_group_name_not_in_the_list_names_nothing():
+    from kitchen_planner.analysis.pipeline import analyze_text
+
+    analysis = analyze_text("テスト\n[材料]\n―たれ―\nしょうゆ 大さじ2\n[作り方]\n1. ソースを加える。\n", "none.txt")
+    assert "しょうゆ" not in {code.word for sentence in analysis.steps[0].sentences for code in sentence.flat}

@@ -6,10 +6,14 @@ import shutil
 
 import pytest
 
-from kitchen_planner.errors import VocabularyError
 from kitchen_planner.analysis.morphology import tokenize
+from kitchen_planner.analysis.vocabulary import (
+    OPERATIONS,
+    default_vocab_dir,
+    load_vocabulary,
+)
+from kitchen_planner.errors import VocabularyError
 from kitchen_planner.types import CodeType
-from kitchen_planner.analysis.vocabulary import OPERATIONS, default_vocab_dir, load_vocabulary
 
 # The forms spec/motion-codes.md section 3 lists for each operation id (the contract's own table).
 LISTED_FORMS = {
@@ -175,3 +179,172 @@ def test_a_word_of_two_types_is_refused(tmp_path):
 def test_vocabulary_is_immutable(vocabulary):
     with pytest.raises(AttributeError):
         vocabulary.directory = "elsewhere"  # frozen dataclass
+
+
+def test_negative_id_is_refused(tmp_path):
+    """Issue 13 item 10: a negative ID would turn a real verb into a complemented one."""
+    directory = _copy_vocab(tmp_path)
+    table = directory / "V.tsv"
+    line_count = len(table.read_text(encoding="utf-8").splitlines())
+    _append(table, "-3\tこがす\t-\tbake\tA,F\t\t")
+    with pytest.raises(VocabularyError) as raised:
+        load_vocabulary(directory, use_cache=False)
+    assert raised.value.code == "E210" and raised.value.path == str(table) and raised.value.line == line_count + 1
+
+
+def test_a_word_twice_in_one_table_is_refused(tmp_path):
+    directory = _copy_vocab(tmp_path)
+    table = directory / "S.tsv"
+    line_count = len(table.read_text(encoding="utf-8").splitlines())
+    _append(table, "999\tしっかりめに\tよく\tdegree\t\t-")  # よく is row 0's word
+    with pytest.raises(VocabularyError) as raised:
+        load_vocabulary(directory, use_cache=False)
+    assert raised.value.code == "E211" and raised.value.line == line_count + 1 and "よく" in str(raised.value)
+
+
+def test_v_rows_may_share_a_word_as_different_senses_but_not_twice_as_one(tmp_path):
+    directory = _copy_vocab(tmp_path)
+    table = directory / "V.tsv"
+    _append(table, "9990\t焼く\t-\tbake\tA,F\tduration\t")  # another condition: a sense of its own
+    load_vocabulary(directory, use_cache=False)
+    _append(table, "9991\t焼く\t-\tbake\tA,F\tduration\t")
+    with pytest.raises(VocabularyError) as raised:
+        load_vocabulary(directory, use_cache=False)
+    assert raised.value.code == "E211"
+
+
+def test_a_malformed_row_names_file_and_line(tmp_path):
+    directory = _copy_vocab(tmp_path)
+    table = directory / "A.tsv"
+    line_count = len(table.read_text(encoding="utf-8").splitlines())
+    _append(table, "99999\t新しい塩\t-\thand\textra")
+    with pytest.raises(VocabularyError) as raised:
+        load_vocabulary(directory, use_cache=False)
+    assert raised.value.code == "E202" and raised.value.path == str(table) and raised.value.line == line_count + 1
+
+
+def test_the_compiled_index_is_cached_by_content_and_rebuilt_when_a_table_changes(tmp_path, monkeypatch):
+    cache = tmp_path / "cache"
+    monkeypatch.setenv("KITCHEN_PLANNER_CACHE", str(cache))
+    directory = _copy_vocab(tmp_path)
+    first = load_vocabulary(directory)
+    files = sorted(cache.glob("vocab-index-*.pickle"))
+    assert len(files) == 1 and not list(cache.glob(".*tmp*"))  # written whole, no temporary left
+    again = load_vocabulary(directory)
+    assert again is not first and [e.word for e in again.entries(CodeType.T)] == [e.word for e in first.entries(CodeType.T)]
+    assert again.lookup_word("泡立て器")[0].word == "泡立て器" and again.directory == str(directory)
+    _append(directory / "T.tsv", "99\t新しい道具\t-\t-\t-\tno\tyes")
+    changed = load_vocabulary(directory)
+    assert changed.lookup_word("新しい道具") and len(list(cache.glob("vocab-index-*.pickle"))) == 2
+
+
+def test_a_damaged_cache_file_is_compiled_afresh(tmp_path, monkeypatch):
+    cache = tmp_path / "cache"
+    monkeypatch.setenv("KITCHEN_PLANNER_CACHE", str(cache))
+    directory = _copy_vocab(tmp_path)
+    load_vocabulary(directory)
+    (path,) = cache.glob("vocab-index-*.pickle")
+    path.write_bytes(path.read_bytes()[:100])  # truncated by something else
+    assert load_vocabulary(directory).lookup_word("ボウル")
+    assert path.stat().st_size > 1000  # replaced by a whole index
+
+
+def test_an_unwritable_cache_directory_means_no_cache(tmp_path, monkeypatch):
+    blocker = tmp_path / "not-a-directory"
+    blocker.write_text("a file where the cache directory would be", encoding="utf-8")
+    monkeypatch.setenv("KITCHEN_PLANNER_CACHE", str(blocker / "cache"))
+    vocabulary = load_vocabulary(_copy_vocab(tmp_path))
+    assert vocabulary.lookup_word("ボウル") and blocker.is_file()
+
+
+def test_more_than_the_papers_8207_words_with_variants(vocabulary):
+    assert sum(1 + len(e.variants) for code_type in CodeType for e in vocabulary.entries(code_type)) > 8207
+
+
+def test_vocab_stats_prints_counts_beside_the_papers_with_a_total(invoke):
+    output = invoke(["vocab", "stats"]).stdout
+    lines = {line.split()[0]: line.split()[1:] for line in output.splitlines() if line.strip()}
+    assert lines["A"][2] == "2715" and lines["F"][2] == "5406" and lines["total"][2] == "8207"
+    assert int(lines["total"][1]) > 8207
+    assert sum(int(lines[t.value][1]) for t in CodeType) == int(lines["total"][1])
+
+
+def test_vocab_lookup_shows_type_id_variants_and_source(invoke):
+    output = invoke(["vocab", "lookup", "HM"]).stdout
+    assert output.startswith("F") and "ホットケーキミックス" in output and "HM" in output and "F.tsv:" in output
+    assert "MEXT 10003" in invoke(["vocab", "lookup", "マアジ"]).stdout
+    missing = invoke(["vocab", "lookup", "天ぷら鍋"], exit_code=1).stdout
+    assert "inferred E" in missing and "〜鍋" in missing
+
+
+def test_vocab_unknown_lists_nouns_and_verbs_no_table_holds(invoke, tmp_path):
+    recipe = tmp_path / "soup.txt"
+    recipe.write_text("[材料]\nロマネスコ 1個\n[作り方]\n1. ロマネスコを天ぷら鍋で横に動かす。\n", encoding="utf-8")
+    output = invoke(["vocab", "unknown", str(tmp_path)]).stdout
+    assert "天ぷら鍋\tE inferred (head 〜鍋)" in output
+    assert "動かす" in output.split("verbs in no table")[1]
+
+
+# -- per-process set-up kept beside the index (issue 9 item 4) -------------------
+
+
+def test_a_derived_value_is_built_once_per_content_and_rebuilt_when_damaged(tmp_path, monkeypatch):
+    from kitchen_planner.analysis.vocabulary import cached_derivation, content_digest
+
+    monkeypatch.setenv("KITCHEN_PLANNER_CACHE", str(tmp_path / "cache"))
+    builds = []
+
+    def build():
+        builds.append(1)
+        return {"stem": ("row",)}
+
+    digest = content_digest("table bytes", b"code bytes")
+    assert cached_derivation("probe", digest, build) == {"stem": ("row",)}
+    assert cached_derivation("probe", digest, build) == {"stem": ("row",)}
+    assert len(builds) == 1
+    (written,) = (tmp_path / "cache").glob("probe-*.pickle")
+    written.write_bytes(b"not a pickle")
+    assert cached_derivation("probe", digest, build) == {"stem": ("row",)} and len(builds) == 2
+    assert cached_derivation("probe", content_digest("other bytes", b"code bytes"), build) and len(builds) == 3
+    assert content_digest("ab", "c") != content_digest("a", "bc")
+
+
+def test_without_a_cache_a_derived_value_is_built_every_time(monkeypatch):
+    from kitchen_planner.analysis.vocabulary import cached_derivation
+
+    monkeypatch.setenv("KITCHEN_PLANNER_CACHE", "off")
+    builds = []
+    for _ in range(2):
+        cached_derivation("probe", "0" * 64, lambda: builds.append(1) or 1)
+    assert len(builds) == 2
+
+
+def test_cached_phrase_tables_and_verb_stems_equal_fresh_ones(tmp_path, monkeypatch):
+    from kitchen_planner.analysis import extraction, phrases
+
+    monkeypatch.setenv("KITCHEN_PLANNER_CACHE", str(tmp_path / "cache"))
+    directory = str(phrases.phrase_dir())
+    fresh_book = phrases._read_book(directory)
+    phrases._cached_book.cache_clear()
+    stamps = tuple(sorted((p.name, p.stat().st_mtime_ns) for p in phrases.phrase_dir().glob("*.tsv")))
+    assert phrases._cached_book(directory, stamps) == fresh_book  # written
+    phrases._cached_book.cache_clear()
+    assert phrases._cached_book(directory, stamps) == fresh_book  # read back
+    phrases._cached_book.cache_clear()
+    vocabulary = load_vocabulary()
+    assert vocabulary.digest
+    extraction._renyou_index.cache_clear()
+    built = extraction._build_renyou_index(vocabulary)
+    assert extraction._renyou_index(vocabulary) == built and built
+    extraction._renyou_index.cache_clear()
+    assert extraction._renyou_index(vocabulary) == built  # from the cache file
+    extraction._renyou_index.cache_clear()
+
+
+def test_a_spelling_that_no_form_continues_ends_the_match_and_prefixes_match_nothing(vocabulary):
+    morphemes = tokenize("フライパンにサラダ油を熱する")
+    keys, surfaces = [m.key for m in morphemes], [m.surface for m in morphemes]
+    found = {(length, entry.word) for length, entries in vocabulary.matches_at(keys, surfaces, 0)
+             for entry in entries}
+    assert (1, "フライパン") in found
+    assert vocabulary.lookup_word("フライパ") == ()  # a prefix of a form is no word

@@ -2,7 +2,8 @@
 
 Results stream: at most ``window`` items are in flight (submitted but not yet yielded),
 so memory stays flat however large the corpus.  Work is sent in small chunks to keep
-the per-item overhead of inter-process messages low.
+the per-item overhead of inter-process messages low.  Workers ignore Ctrl-C: the parent
+gets it, ends the workers at once (no wait for a chunk in progress) and lets it propagate.
 
     for result in iter_analyses(paths, jobs=4):
         if result.error: ...            # the coded message of a bad recipe
@@ -13,6 +14,7 @@ from __future__ import annotations
 
 import functools
 import os
+import signal
 from collections import deque
 from dataclasses import dataclass
 from pathlib import Path
@@ -117,11 +119,50 @@ def iter_map(function: Callable[[Any], Any], items: Iterable[Any], *, jobs: int 
     yield from _iter_processes(function, items, jobs, ordered, chunksize, window or 4 * jobs)
 
 
+def _ignore_interrupts() -> None:
+    """Worker initialiser: Ctrl-C is the parent's to handle (no traceback from every worker)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+_abandoned_pools = 0
+
+
+def stopped_pool_count() -> int:
+    """How many pools this process has ended mid-work (see :func:`workers_were_stopped`)."""
+    return _abandoned_pools
+
+
+def workers_were_stopped() -> bool:
+    """Whether a pool's workers were ended mid-work in this process.
+
+    A worker ended while sending a result leaves the pool's result thread waiting for the rest of
+    that message, and the interpreter joins that thread at exit: after Ctrl-C the command line leaves
+    with ``os._exit`` when this is true (its files are already discarded).
+    """
+    return _abandoned_pools > 0
+
+
+def _stop_workers(pool) -> None:
+    """End the workers at once (Ctrl-C, or a consumer that stopped early): no wait for a chunk in progress."""
+    global _abandoned_pools
+    for process in list((getattr(pool, "_processes", None) or {}).values()):
+        try:
+            if process.is_alive():
+                _abandoned_pools += 1
+            process.terminate()
+        except (OSError, AttributeError, ValueError):
+            pass
+    pool.shutdown(wait=False, cancel_futures=True)
+    for process in list((getattr(pool, "_processes", None) or {}).values()):
+        process.join(timeout=1.0)
+
+
 def _iter_processes(function, items, jobs, ordered, chunksize, window) -> Iterator[BatchResult]:
     from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 
     task = functools.partial(_run_chunk, function)
-    pool = ProcessPoolExecutor(max_workers=jobs)
+    pool = ProcessPoolExecutor(max_workers=jobs, initializer=_ignore_interrupts)
+    finished = False
     try:
         chunks = _chunks(items, chunksize)
         if ordered:
@@ -142,8 +183,12 @@ def _iter_processes(function, items, jobs, ordered, chunksize, window) -> Iterat
                         yield from future.result()
             for future in _completed(pending):
                 yield from future.result()
-    finally:  # also when the consumer stops early: drop what has not started
-        pool.shutdown(wait=True, cancel_futures=True)
+        finished = True
+    finally:  # Ctrl-C, an error or a consumer that stops early: stop the workers now
+        if finished:
+            pool.shutdown(wait=True)
+        else:
+            _stop_workers(pool)
 
 
 def _completed(futures):

@@ -6,19 +6,22 @@ Library code: returns strings and plain data, never prints.
 from __future__ import annotations
 
 import json
-import os
-import tempfile
+import math
 from pathlib import Path
 
-from kitchen_planner.errors import KitchenPlannerError
+from kitchen_planner.errors import printable
+from kitchen_planner.files import write_text_atomically
 from kitchen_planner.types import Code, CodeType, Quantity, RecipeAnalysis, Task
 
 SCHEMA = "kitchen_planner.analysis/1"
 
 
 def code_json(code: Code) -> dict:
-    return {"type": code.type.value, "id": code.id, "word": code.word, "surface": code.surface,
-            "role": code.role.value, "ref": code.ref}
+    document = {"type": code.type.value, "id": code.id, "word": code.word, "surface": code.surface,
+                "role": code.role.value, "ref": code.ref}
+    if code.inferred:  # a noun in no table, classified by its head or the ingredient list
+        document["inferred"] = True
+    return document
 
 
 def task_json(task: Task) -> dict:
@@ -30,8 +33,13 @@ def task_json(task: Task) -> dict:
 def _quantity_json(quantity: Quantity | None) -> dict | None:
     if quantity is None:
         return None
-    return {"text": quantity.text, "value": quantity.value, "upper": quantity.upper, "unit": quantity.unit,
-            "vague": quantity.vague, "note": quantity.note}
+    return {"text": quantity.text, "value": _finite(quantity.value), "upper": _finite(quantity.upper),
+            "unit": quantity.unit, "vague": quantity.vague, "note": quantity.note}
+
+
+def _finite(value: float | None) -> float | None:
+    """JSON has no Infinity or NaN: a value too large for a float is written null (its text is kept)."""
+    return value if value is None or math.isfinite(value) else None
 
 
 def analysis_json(analysis: RecipeAnalysis) -> dict:
@@ -62,7 +70,7 @@ def analysis_json(analysis: RecipeAnalysis) -> dict:
                       "tasks": [task_json(t) for t in step.tasks]})
     return {
         "schema": SCHEMA,
-        "source": recipe.source,
+        "source": printable(recipe.source),  # a file name need not be UTF-8: its bytes are escaped
         "recipe": {
             "name": recipe.name,
             "description": recipe.description,
@@ -76,7 +84,7 @@ def analysis_json(analysis: RecipeAnalysis) -> dict:
 
 
 def analysis_json_text(analysis: RecipeAnalysis) -> str:
-    return json.dumps(analysis_json(analysis), ensure_ascii=False, indent=2) + "\n"
+    return json.dumps(analysis_json(analysis), ensure_ascii=False, indent=2, allow_nan=False) + "\n"
 
 
 def _label(code: Code) -> str:
@@ -89,17 +97,22 @@ def _label(code: Code) -> str:
 
 def motion_code_tree(analysis: RecipeAnalysis) -> str:
     """The paper's Fig. 8: per sentence, E/U codes, C codes, then each V with └ its dependents."""
-    lines = [f"{analysis.recipe.name}  ({analysis.recipe.source})", "[Motion Codes]"]
+    lines = [f"{analysis.recipe.name}  ({printable(analysis.recipe.source)})", "[Motion Codes]"]
     for step in analysis.steps:
         lines.append(f"step {step.n}")
         for sentence in step.sentences:
             if sentence.excluded is not None:
                 lines.append(f"  × {sentence.text}  [{sentence.excluded.value}]")
                 continue
+            # one pass over the tasks, not one per verb: linear in the sentence however long
+            task_by_verb = {id(t.verb): t for t in reversed(sentence.tasks) if t.verb is not None}
+            complemented = {}
+            for t in reversed(sentence.tasks):
+                if t.verb is None:
+                    complemented[t.operation] = t
             for code in sentence.flat:
                 if code.type == CodeType.V:
-                    task = next((t for t in sentence.tasks if t.verb is code or
-                                 (t.verb is None and code.id < 0 and t.operation == code.word)), None)
+                    task = task_by_verb.get(id(code)) or (complemented.get(code.word) if code.id < 0 else None)
                     operation = task.operation if task else code.word
                     if code.id < 0:
                         lines.append(f"  V' {operation}  (complemented)")
@@ -112,29 +125,4 @@ def motion_code_tree(analysis: RecipeAnalysis) -> str:
     return "\n".join(lines) + "\n"
 
 
-def write_text_atomically(path: str | Path, text: str) -> Path:
-    """Write ``text`` to ``path`` via a temporary file and rename: never a partial file."""
-    path = Path(path)
-    directory = path.parent if str(path.parent) else Path(".")
-    try:
-        directory.mkdir(parents=True, exist_ok=True)
-        handle = tempfile.NamedTemporaryFile("w", encoding="utf-8", dir=directory, prefix=f".{path.name}.",
-                                             suffix=".tmp", delete=False)
-    except OSError as error:
-        raise KitchenPlannerError(f"cannot write here: {error.strerror}", path=str(path), code="E902") from None
-    try:
-        with handle:
-            handle.write(text)
-            handle.flush()
-            os.fsync(handle.fileno())
-        os.replace(handle.name, path)
-    except BaseException as error:
-        try:
-            os.unlink(handle.name)
-        except OSError:
-            pass
-        if isinstance(error, OSError):
-            raise KitchenPlannerError(f"cannot write the file: {error.strerror}", path=str(path),
-                                      code="E902") from None
-        raise
-    return path
+__all__ = ["analysis_json", "analysis_json_text", "motion_code_tree", "write_text_atomically"]

@@ -18,22 +18,25 @@ import dataclasses
 import functools
 import re
 from dataclasses import dataclass
+from pathlib import Path
 
+from kitchen_planner.analysis.inference import NOT_THINGS, default_heads, infer_noun
 from kitchen_planner.analysis.measures import SUnits, s_units, step_quantity_pattern
 from kitchen_planner.analysis.morphology import tokenize, tokenize_word, word_keys
+from kitchen_planner.analysis.phrases import default_phrases
 from kitchen_planner.analysis.reader import LEADING_MARKS
 from kitchen_planner.analysis.textnorm import fold_width
 from kitchen_planner.types import Item, ItemKind, SentenceCodes, Code, CodeMatch, CodeType, Morpheme, Recipe, Role, VocabEntry
-from kitchen_planner.analysis.vocabulary import Vocabulary, surface_key
+from kitchen_planner.analysis.vocabulary import Vocabulary, cached_derivation, content_digest, surface_key
 
 # ---------------------------------------------------------------------------
 # The recipe's own vocabulary
 
-_A_HINTS = ("油", "醤", "しょうゆ", "しょう油", "酢", "塩", "糖", "ソース", "だし", "出汁", "酒", "みりん", "味醂", "味噌",
-            "みそ", "ケチャップ", "マヨ", "胡椒", "こしょう", "コショウ", "スパイス", "パウダー", "シロップ", "ジャム", "ペッパー",
-            "ドレッシング", "つゆ", "ルー", "ワイン", "ビネガー", "蜂蜜", "はちみつ", "エキス", "の素", "バター", "水", "湯",
-            "コンソメ", "ブイヨン", "粉末", "顆粒", "香辛料", "調味料", "たれ", "タレ")
-_F_OVERRIDES = ("たれ", "タレ", "煮汁", "漬け汁", "ソース")  # a recipe's own sauce is F (spec section 1) unless the vocab says A
+@functools.lru_cache(maxsize=1)
+def _food_hints() -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """(A hints, F endings) of the food_hints phrase table: a recipe's own sauce is F (spec section 1)."""
+    table = default_phrases()["food_hints"]
+    return table.patterns("A"), table.patterns("F")
 
 
 @dataclass(frozen=True)
@@ -70,7 +73,8 @@ def clean_ingredient_name(name: str) -> str:
 
 
 def classify_food(name: str, vocabulary: Vocabulary) -> tuple[CodeType, int]:
-    """A or F for an ingredient name: the vocabulary's answer, else its head word's, else the name's hints."""
+    """A or F for an ingredient name: the vocabulary's answer, else its longest known ending's, else its
+    head in vocab/sources/heads.tsv (A and F rows), else the food_hints phrase table."""
     for entry in vocabulary.lookup_word(name):
         if entry.type in (CodeType.A, CodeType.F):
             return entry.type, entry.id
@@ -80,9 +84,13 @@ def classify_food(name: str, vocabulary: Vocabulary) -> tuple[CodeType, int]:
         for entry in vocabulary.lookup_word(suffix_surface) if suffix_surface else ():
             if entry.type in (CodeType.A, CodeType.F):
                 return entry.type, -1
-    if any(name.endswith(w) for w in _F_OVERRIDES):
+    for head, code_type in default_heads():  # the head of a compound: 合いびき肉 F, えごま油 A
+        if code_type in (CodeType.A, CodeType.F) and len(name) > len(head) and name.endswith(head):
+            return code_type, -1
+    a_hints, f_endings = _food_hints()
+    if name.endswith(f_endings):
         return CodeType.F, -1
-    if any(hint in name for hint in _A_HINTS):
+    if any(hint in name for hint in a_hints):
         return CodeType.A, -1
     return CodeType.F, -1
 
@@ -123,11 +131,39 @@ def _separate_circled(text: str) -> str:
 
 
 _ASIDE = re.compile(r"\(([^()]*)\)")
-_S_WORD_DURATION = re.compile(r"(一晩|ひと晩|一昼夜|半日|一日|丸一日)")
 _QUANTITY = step_quantity_pattern()
+_GODAN_FROM_RENYOU = {"い": "う", "き": "く", "ぎ": "ぐ", "し": "す", "ち": "つ", "に": "ぬ", "び": "ぶ", "み": "む", "り": "る"}
+_RENYOU_ENDINGS = set(_GODAN_FROM_RENYOU) | set("えけげせてねべめれぜでじ")
+_HALF = "半"
 _STEP_REF = re.compile(r"(?:(?:手順|工程|ステップ)\s*(\d{1,2})|(?<![\d./:〜\-a-zA-Z])(\d{1,2})(?=\s*(?:の|を|に|へ|で|と|は|も|、|,|$)))")
-_SPOON_BEFORE = re.compile(r"(大さじ|小さじ|大匙|小匙|カップ|大|小|約)\s*$")
-_GROUP_TAIL = ("の調味料", "の材料", "のたれ", "のタレ", "のソース", "の具材", "の合わせ調味料", "の具", "の液", "調味料", "の分量")
+
+
+@dataclass(frozen=True)
+class _Rules:
+    """The phrase tables extraction reads (vocab/phrases), turned into matchers once."""
+
+    word_duration: re.Pattern  # 一晩, 半日: S codes without a number
+    quantity_before: re.Pattern  # 大さじ before a number: a quantity, not S
+    group_tails: tuple[str, ...]  # Aの調味料: still the group
+    places_on_food: frozenset[str]  # 豆腐の上に: a destination
+    sequence_verbs: frozenset[str]  # 続いて, 改めて: no task
+    not_s_adverbs: frozenset[str]  # まず, たっぷり: adverbs that are no S code (spec 3a rule 7)
+    food_parts: frozenset[str]  # 軸, かさ, 皮目: a part of a food named alone is an F code
+    not_parts: tuple[str, ...]  # かさが減る: the word means something else there
+
+
+@functools.lru_cache(maxsize=1)
+def _rules() -> _Rules:
+    book = default_phrases()
+    return _Rules(word_duration=re.compile(f"(?:{book['word_durations'].alternation()})"),
+                  quantity_before=re.compile(rf"(?:{book['quantity_prefixes'].alternation()})\s*$"),
+                  group_tails=book["group_tails"].patterns(),
+                  places_on_food=frozenset(book["places_on_food"].patterns()),
+                  sequence_verbs=frozenset(book["sequence_verbs"].patterns()),
+                  not_s_adverbs=frozenset(book["not_s_adverbs"].patterns()),
+                  food_parts=frozenset(book["food_parts"].patterns("part")),
+                  not_parts=book["food_parts"].patterns("not_part"))
+
 _NOTE_MARKS = "※★☆"
 
 
@@ -161,20 +197,28 @@ def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits) 
         if not free(match.start(), match.end()):
             continue
         inner = fold_width(match.group(1).strip())
-        if lexicon.group(inner) is not None:
+        if inner.isdigit() and 1 <= int(inner) <= max(step_count, 1):
+            ref = int(inner)  # 【3】の豚肉: a step reference in lenticular brackets
+            spans.append(_Span(match.start(), match.end(), "ref",
+                               (Code(CodeType.F, -1, f"@{ref}", match.group(0), ref=ref, start=match.start()),),
+                               "reference"))
+        elif lexicon.group(inner) is not None:
             spans.append(_Span(match.start(), match.end(), "group", _group_codes(lexicon, inner, match), "group"))
         else:
             spans.append(_Span(match.start(), match.end(), "aside"))
     for match in units.number_pattern.finditer(text):
-        if not free(match.start(), match.end()) or _SPOON_BEFORE.search(text[:match.start()]):
+        if not free(match.start(), match.end()) or _rules().quantity_before.search(text[:match.start()]):
             continue
         unit = units.headword(match.group(3))
         number = match.group(1) + (f"〜{match.group(2)}" if match.group(2) else "")
         word = f"{number}{unit}"
-        spans.append(_Span(match.start(), match.end(), "number",
-                           (Code(CodeType.S, -1, word, match.group(0), role=Role.MODIFIER, start=match.start()),),
-                           "number"))
-    for match in _S_WORD_DURATION.finditer(text):
+        end = match.end()
+        if text.startswith(_HALF, end) and units.seconds(unit) is not None:
+            word, end = word + _HALF, end + len(_HALF)  # 1分半: a duration and a half
+        spans.append(_Span(match.start(), end, "number",
+                           (Code(CodeType.S, -1, word, text[match.start():end], role=Role.MODIFIER,
+                                 start=match.start()),), "number"))
+    for match in _rules().word_duration.finditer(text):
         if free(match.start(), match.end()):
             spans.append(_Span(match.start(), match.end(), "number",
                                (Code(CodeType.S, -1, match.group(0), match.group(0), role=Role.MODIFIER,
@@ -186,7 +230,7 @@ def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits) 
         number_text = match.group(1) or match.group(2)
         start = match.start(1) if match.group(1) else match.start(2)
         end = match.end()
-        if not free(start, end) or (match.group(2) and _SPOON_BEFORE.search(text[:start])):
+        if not free(start, end) or (match.group(2) and _rules().quantity_before.search(text[:start])):
             continue
         ref = int(number_text)
         if ref < 1 or ref > max(step_count, 1):
@@ -241,7 +285,7 @@ def _group_spans(text: str, lexicon: Lexicon, free) -> list[_Span]:
             if is_mark and name in _NOTE_MARKS and start == 0 and \
                     not text[end:end + 1] in ("の", "を", "と", "、", "は", "に", "も", "で", "が"):
                 continue  # a note mark opening a sentence (※ ...), not the group
-            for tail in _GROUP_TAIL:
+            for tail in _rules().group_tails:
                 if text.startswith(tail, end):
                     end += len(tail)
                     break
@@ -251,6 +295,18 @@ def _group_spans(text: str, lexicon: Lexicon, free) -> list[_Span]:
                           for w in lexicon.group(name) or ())
             spans.append(_Span(start, end, "group", codes, "group"))
     return spans
+
+
+def _prefixes(sequences) -> frozenset:
+    """Every non-empty prefix of every sequence (strings or key tuples)."""
+    return frozenset(sequence[:size] for sequence in sequences for size in range(1, len(sequence) + 1))
+
+
+def _names_the_dish(keys: tuple[str, ...], dish: str) -> bool:
+    """A prefix of an ingredient's name that the recipe's title also contains (カレー of カレールウ in
+    ポークカレー) names the dish being made: compounds are head-final, so the prefix is another thing."""
+    spelled = surface_key("".join(keys))
+    return len(spelled) >= 2 and spelled in dish
 
 
 def _renyoukei(dictionary_form: str) -> str | None:
@@ -297,23 +353,50 @@ class Extractor:
                     self._ingredient_by_entry.setdefault((entry.type, entry.id), word)
         self._partials = self._partial_mentions()
         self._partial_spellings = self._partial_spelling_mentions()
+        self._ingredient_types = {w.name: w.code_type for w in self.lexicon.words}
+        self._key_prefixes = _prefixes(tuple(self._ingredient_by_keys) + tuple(self._partials))
+        self._spelling_prefixes = _prefixes(tuple(self._ingredient_by_spelling) + tuple(self._partial_spellings))
+        self._sentence: tuple = ((), [], [], {})
+        self._sentence_text = ""
         self._longest_name = max((len(surface_key(w.name)) for w in self.lexicon.words), default=0)
 
-    @staticmethod
-    def _spans_within(surfaces: list[str], start: int, limit: int) -> list[str]:
-        """Folded spellings of the token runs starting at ``start`` that are at most ``limit`` characters."""
-        spans = []
+    def _food_mentions(self, morphemes, keys, surfaces, start):
+        """The longest run of tokens from ``start`` (at most as long as the longest ingredient name) that
+        names an ingredient in full, and the longest that is a short mention of exactly one; each as
+        (tokens, word) or None.  A name is found by its key sequence, else by its folded spelling; runs
+        stop growing as soon as no name starts with them, so the search is short at every token."""
+        limit = self._longest_name
+        full = partial = None
+        key_run: tuple[str, ...] = ()
         joined = ""
+        keys_open = spelling_open = True
+        noun_start = morphemes[start].pos1 == "名詞"
         for index in range(start, len(surfaces)):
             joined += surfaces[index]
-            if len(joined) > limit:
+            if len(joined) > limit or not (keys_open or spelling_open):
                 break
-            spans.append(surface_key(joined))
-        return spans
+            size = index - start + 1
+            if keys_open:
+                key_run += (keys[index],)
+                keys_open = key_run in self._key_prefixes
+            spelled = surface_key(joined) if spelling_open else ""
+            if spelling_open:
+                spelling_open = spelled in self._spelling_prefixes
+            word = (self._ingredient_by_keys.get(key_run) if keys_open else None) or \
+                (self._ingredient_by_spelling.get(spelled) if spelling_open else None)
+            if word is not None:
+                full = (size, word)
+            word = self._partials.get(key_run) if keys_open else None
+            if word is None and spelling_open and noun_start and morphemes[index].pos1 == "名詞":
+                word = self._partial_spellings.get(spelled)
+            if word is not None:
+                partial = (size, word)
+        return full, partial
 
     def _partial_mentions(self) -> dict[tuple[str, ...], RecipeWord]:
         """Key sequences that are a proper suffix or prefix of exactly one ingredient's name."""
         found: dict[tuple[str, ...], list[RecipeWord]] = {}
+        dish = surface_key(self.recipe.name)
         for word in self.lexicon.words:
             morphemes = tokenize_word(word.name)
             keys = word.keys
@@ -324,7 +407,8 @@ class Extractor:
                     found.setdefault(suffix, []).append(word)
                 prefix = keys[:size]
                 head = morphemes[:size]
-                if all(m.pos1 == "名詞" for m in head) and sum(len(m.surface) for m in head) >= 2:
+                if all(m.pos1 == "名詞" for m in head) and sum(len(m.surface) for m in head) >= 2 and \
+                        not _names_the_dish(prefix, dish):
                     found.setdefault(prefix, []).append(word)
         return {keys: words[0] for keys, words in found.items()
                 if len({w.name for w in words}) == 1 and keys not in self._ingredient_by_keys}
@@ -335,11 +419,13 @@ class Extractor:
         Catches short mentions that tokenise unlike the full name (むね肉 for 鶏むね肉: 胸肉 vs 鶏胸 + 肉).
         """
         found: dict[str, list[RecipeWord]] = {}
+        dish = surface_key(self.recipe.name)
         for word in self.lexicon.words:
             name = surface_key(word.name)
             for size in range(2, len(name)):
                 found.setdefault(name[-size:], []).append(word)
-                found.setdefault(name[:size], []).append(word)
+                if name[:size] not in dish:  # カレー of カレールウ in ポークカレー: the dish, not the roux
+                    found.setdefault(name[:size], []).append(word)
         full = {surface_key(w.name) for w in self.lexicon.words}
         return {text: words[0] for text, words in found.items()
                 if len({w.name for w in words}) == 1 and text not in full}
@@ -365,6 +451,7 @@ class Extractor:
             after_span = span.kind != "aside"
         if position < len(text):
             morphemes.extend(_tokenize_piece(text[position:], position, after_span))
+        self._sentence_text = text
         items, matches = self._items(text, morphemes, special)
         return SentenceCodes(text=text, morphemes=tuple(morphemes), items=tuple(items), matches=tuple(matches))
 
@@ -373,6 +460,7 @@ class Extractor:
     def _items(self, text: str, morphemes: list[Morpheme], special: dict[int, _Span]):
         keys = [m.key for m in morphemes]
         surfaces = [m.surface for m in morphemes]
+        self._sentence = (morphemes, keys, surfaces, {})  # the vocabulary's matches by start, found once
         items: list[Item] = []
         matches: list[CodeMatch] = []
         index = 0
@@ -389,10 +477,10 @@ class Extractor:
             previous_item = items[-1] if items else None
             length, item = self._match(morphemes, keys, surfaces, index, previous_item)
             if item is None:
-                length, item = self._misspelt_verb(morphemes, index)
+                item = self._noun_item(morphemes, keys, surfaces, index, special)
+                length = item.last - index if item is not None else 1
             if item is None:
                 item = self._plain(morphemes, index)
-                length = 1
             items.append(item)
             matches.extend(CodeMatch(code, item.first, item.last, item.via) for code in item.codes)
             if item.kind is ItemKind.OPERATION:
@@ -410,17 +498,14 @@ class Extractor:
                 morphemes[start - 1].surface in ("て", "で") and morphemes[start - 1].pos1 == "助詞":
             return 0, None  # 晒しておいた, 入れている: an auxiliary verb, not 置く or 居る
         candidates = []  # (length, priority, item)
-        # The recipe's own ingredients, by keys then by spelling.
-        spans = self._spans_within(surfaces, start, self._longest_name)
-        for size in range(len(spans), 0, -1):
-            word = self._ingredient_by_keys.get(tuple(keys[start:start + size])) or \
-                self._ingredient_by_spelling.get(spans[size - 1])
-            if word is not None:
-                candidates.append((size, 3, self._food_item(word, morphemes, start, size, "ingredient")))
-                break
+        # The recipe's own ingredients, by keys then by spelling; then short mentions of one (肉 for 鶏もも肉).
+        full, partial = self._food_mentions(morphemes, keys, surfaces, start)
+        if full is not None:
+            size, word = full
+            candidates.append((size, 3, self._food_item(word, morphemes, start, size, "ingredient")))
         after_heat = previous_item is not None and previous_item.kind is ItemKind.CODE and \
             previous_item.codes[0].type == CodeType.C
-        for length, entries in self.vocabulary.matches_at(keys, surfaces, start):
+        for length, entries in self._matches_at(morphemes, start):
             needs_heat = [e for e in entries if "after:C" in e.attribute("when")]
             if needs_heat and len(needs_heat) == len(entries):
                 if not after_heat:
@@ -431,13 +516,9 @@ class Extractor:
             if item is not None:
                 candidates.append((length, 2, item))
                 break
-        for size in range(len(spans), 0, -1):
-            word = self._partials.get(tuple(keys[start:start + size]))
-            if word is None and morphemes[start].pos1 == "名詞" and morphemes[start + size - 1].pos1 == "名詞":
-                word = self._partial_spellings.get(spans[size - 1])
-            if word is not None:
-                candidates.append((size, 1, self._food_item(word, morphemes, start, size, "ingredient")))
-                break
+        if partial is not None:
+            size, word = partial
+            candidates.append((size, 1, self._food_item(word, morphemes, start, size, "ingredient")))
         # A verb's 連用形 that UniDic read as a noun or suffix (3分焼き、): the verb itself.
         morpheme = morphemes[start]
         previous = morphemes[start - 1] if start else None
@@ -446,17 +527,41 @@ class Extractor:
             candidates.append((1, 0, Item(kind=ItemKind.OPERATION, first=start, last=start + 1, surface=morpheme.surface,
                                           entries=self._renyou[morpheme.surface], via="vocab",
                                           conj_form="連用形-一般")))
-        # A compound 〜入れる the database lacks takes its first verb (spec 3a rule 4: 溶かし入れる -> 溶かす).
-        if morpheme.pos1 == "動詞" and morpheme.key.endswith("入れる") and len(morpheme.key) > 3 and \
-                not any(c[0] == 1 and c[2].kind is ItemKind.OPERATION for c in candidates):
-            first_verb = self._renyou.get(morpheme.key[:-3])
-            if first_verb:
+        # A compound verb the database lacks takes its first verb, else its second (spec 3a rule 4:
+        # 割りほぐす -> 割る, 切り落とす -> 切る, すくい取る -> 取る).
+        if morpheme.pos1 == "動詞" and not any(c[0] >= 1 and c[2].kind is ItemKind.OPERATION for c in candidates):
+            entries = self._compound_entries(morpheme)
+            if entries:
                 candidates.append((1, 0, Item(kind=ItemKind.OPERATION, first=start, last=start + 1, surface=morpheme.surface,
-                                              entries=first_verb, via="vocab", conj_form=morpheme.conj_form)))
+                                              entries=entries, via="compound", conj_form=morpheme.conj_form)))
+        # Any cut style written as 〜切りにする (拍子木切りにする): the verb's 連用形 as a suffix, then にする.
+        if morpheme.pos1 in ("接尾辞", "名詞") and morpheme.surface in self._renyou and start + 2 < len(morphemes) and \
+                morphemes[start + 1].surface == "に" and morphemes[start + 2].key == "為る" and \
+                not any(c[0] >= 3 for c in candidates):
+            last = morphemes[start + 2]
+            candidates.append((3, 0, Item(kind=ItemKind.OPERATION, first=start, last=start + 3,
+                                          surface="".join(m.surface for m in morphemes[start:start + 3]),
+                                          entries=self._renyou[morpheme.surface], via="vocab", conj_form=last.conj_form)))
+        # An adverb of manner or degree that UniDic tags as one (ぎゅっと, うっすら): S unless a sequence or
+        # quantity word (spec 3a rule 7).
+        if morpheme.pos1 == "副詞" and not candidates:
+            adverb = self._adverb_item(morphemes, start)
+            if adverb is not None:
+                candidates.append((adverb.last - start, 0, adverb))
         if not candidates:
             return 0, None
         candidates.sort(key=lambda c: (-c[0], -c[1]))
         size, _, item = candidates[0]
+        after = morphemes[start + size] if start + size < len(morphemes) else None
+        if item.kind is ItemKind.CODE and item.codes[0].type in (CodeType.A, CodeType.F) and after is not None and \
+                after.pos1 == "接尾辞" and after.pos2 in ("形容詞的", "形状詞的"):
+            return 0, None  # 粉っぽさ, 油っぽい: a quality, not the food
+        if item.kind is ItemKind.CODE and size == 1 and item.codes[0].type in (CodeType.A, CodeType.F) and \
+                morpheme.surface in self._renyou and start + 1 < len(morphemes) and \
+                morphemes[start + 1].surface == "て" and morphemes[start + 1].pos1 == "助詞":
+            # 酒をふりかけて: a food word followed by て is the verb it spells (ふりかけ -> 振りかける).
+            return 1, Item(kind=ItemKind.OPERATION, first=start, last=start + 1, surface=morpheme.surface,
+                           entries=self._renyou[morpheme.surface], via="vocab", conj_form="連用形-一般")
         # A vocabulary A/F word that names a listed ingredient resolves to it (HM -> ホットケーキミックス).
         if item.kind is ItemKind.CODE and item.via == "vocab" and item.codes[0].type in (CodeType.A, CodeType.F):
             code = item.codes[0]
@@ -467,6 +572,80 @@ class Extractor:
             if resolved is not None:
                 item = self._food_item(resolved, morphemes, start, size, "ingredient")
         return size, item
+
+    def _noun_item(self, morphemes, keys, surfaces, start, special) -> Item | None:
+        """A food part (軸, かさ: the food_parts table) or a run of nouns that nothing matched, classified by
+        :func:`infer_noun`: an F (or other noun type) code with id -1 and ``via`` "part" or "inferred"."""
+        if not _thing_noun(morphemes[start]):
+            return None
+        if morphemes[start].surface in _rules().food_parts:
+            if start + 1 < len(morphemes) and morphemes[start + 1].pos1 == "名詞":
+                return None  # 茎部分の皮: the part qualifies another noun, which is what the step handles
+            if self._sentence_text.startswith(_rules().not_parts, morphemes[start].start):
+                return None  # かさが減るまで: the volume, not a mushroom's cap
+            end = start + 1
+            via = "part"
+            code_type = CodeType.F
+        else:
+            end = start + 1
+            while end < len(morphemes) and end not in special and _thing_noun(morphemes[end]) and \
+                    morphemes[end].surface not in _rules().food_parts and \
+                    self._match(morphemes, keys, surfaces, end)[1] is None:
+                end += 1
+            surface = "".join(surfaces[start:end])
+            inference = infer_noun(surface, self.vocabulary, self._ingredient_types, default_heads())
+            if inference is None or not inference.inferred or inference.reason.startswith("UniDic"):
+                return None  # a katakana loanword alone is as often a tool or a mode (ハンドミキサー, 炊飯モード)
+            via = "inferred"
+            code_type = inference.code_type
+        surface = "".join(surfaces[start:end])
+        role = Role.TOOL if code_type == CodeType.T else Role.OBJECT
+        code = Code(code_type, -1, surface, surface, role=role, start=morphemes[start].start,
+                    inferred=via == "inferred")
+        return Item(kind=ItemKind.CODE, first=start, last=end, surface=surface, codes=(code,), via=via,
+                    noun_like=True)
+
+    def _compound_entries(self, morpheme: Morpheme) -> tuple[VocabEntry, ...]:
+        """V rows of a compound verb written as one token: its first verb's where it has one, else its second's."""
+        surface = morpheme.surface
+        for split in range(2, len(surface)):
+            first, second = surface[:split], surface[split:]
+            if first[-1] not in _RENYOU_ENDINGS:
+                continue  # not a verb's 連用形 (煮 + 詰める is no split: one kana at least)
+            first_rows = self._renyou.get(first) or self._rows_of_renyou(first)
+            if first_rows:
+                return first_rows
+            rest = tokenize_word(second)
+            if len(rest) != 1 or rest[0].pos1 != "動詞":
+                continue
+            second_rows = tuple(e for e in self.vocabulary.lookup_word(rest[0].key) if e.type == CodeType.V)
+            if second_rows:
+                return second_rows
+        return ()
+
+    def _rows_of_renyou(self, stem: str) -> tuple[VocabEntry, ...]:
+        """V rows of the verb whose 連用形 is ``stem`` (割り -> 割る, 混ぜ -> 混ぜる), by dictionary form."""
+        forms = [stem + "る"]
+        if stem[-1] in _GODAN_FROM_RENYOU:
+            forms.append(stem[:-1] + _GODAN_FROM_RENYOU[stem[-1]])
+        for form in forms:
+            rows = tuple(e for e in self.vocabulary.lookup_word(form) if e.type == CodeType.V)
+            if rows:
+                return rows
+        return ()
+
+    def _adverb_item(self, morphemes, start) -> Item | None:
+        """An inferred S code for an adverb no table lists (id -1); ぎゅっ + と is one word."""
+        morpheme = morphemes[start]
+        size = 1
+        if morpheme.surface.endswith(("っ", "ッ", "ー")) and start + 1 < len(morphemes) and \
+                morphemes[start + 1].surface == "と":
+            size = 2
+        surface = "".join(m.surface for m in morphemes[start:start + size])
+        if morpheme.surface in _rules().not_s_adverbs or surface in _rules().not_s_adverbs:
+            return None
+        code = Code(CodeType.S, -1, surface, surface, role=Role.MODIFIER, start=morpheme.start)
+        return Item(kind=ItemKind.CODE, first=start, last=start + size, surface=surface, codes=(code,), via="adverb")
 
     def _food_item(self, word: RecipeWord, morphemes, start, size, via) -> Item:
         surface = "".join(m.surface for m in morphemes[start:start + size])
@@ -503,36 +682,19 @@ class Extractor:
                         conj_form=morphemes[start + size - 1].conj_form)
         return None
 
-    def _misspelt_verb(self, morphemes, start) -> tuple[int, Item | None]:
-        """The paper's proposed language-proofing step, kept narrow: a run of hiragana tokens that
-        UniDic could not read as words (a filler, or a verb stem with nothing after it), ending a
-        clause, that is one edit from exactly one operation verb's 連用形 (まふまし -> まぶし)."""
-        previous = morphemes[start - 1] if start else None
-        if previous is not None and previous.pos1 != "助詞" and previous.surface not in ("、",):
-            return 0, None
-        end = start
-        while end < len(morphemes) and end - start < 4 and _HIRAGANA_NAME.match(morphemes[end].surface + "ー"):
-            end += 1
-        for stop in range(end, start + 1, -1):
-            run = morphemes[start:stop]
-            odd = any(m.pos1 == "感動詞" or (m.pos1 == "動詞" and m.conj_form.startswith("未然形")) for m in run)
-            if not odd or not _ends_clause(morphemes, stop):
-                continue
-            written = _fold_voicing("".join(m.surface for m in run))
-            found = {stem: entries for stem, entries in self._renyou.items()
-                     if len(stem) >= 3 and _HIRAGANA_NAME.match(stem) and _within_one_edit(written, _fold_voicing(stem))}
-            operations = {e.attribute("operation") for entries in found.values() for e in entries}
-            if len(operations) == 1:
-                entries = next(iter(found.values()))
-                return stop - start, Item(kind=ItemKind.OPERATION, first=start, last=stop, surface="".join(m.surface for m in run),
-                                          entries=entries, via="proofread", conj_form="連用形-一般")
-        return 0, None
+    def _matches_at(self, morphemes, start) -> list[tuple[int, tuple[VocabEntry, ...]]]:
+        """``Vocabulary.matches_at`` over the sentence's tokens, each start looked up once a sentence."""
+        sentence_morphemes, keys, surfaces, found = self._sentence
+        if morphemes is not sentence_morphemes:
+            return self.vocabulary.matches_at([m.key for m in morphemes], [m.surface for m in morphemes], start)
+        matches = found.get(start)
+        if matches is None:
+            matches = found[start] = self.vocabulary.matches_at(keys, surfaces, start)
+        return matches
 
     def _cookware_at(self, morphemes, start) -> bool:
         """Whether an E or U word starts at ``start`` (熱した|フライパン), not a food (温めた|牛乳): rule 5."""
-        keys = [m.key for m in morphemes]
-        surfaces = [m.surface for m in morphemes]
-        for _, entries in self.vocabulary.matches_at(keys, surfaces, start):
+        for _, entries in self._matches_at(morphemes, start):
             if any(e.type in (CodeType.E, CodeType.U) for e in entries):
                 return True
         return False
@@ -558,7 +720,7 @@ class Extractor:
 
     def _plain(self, morphemes, index) -> Item:
         morpheme = morphemes[index]
-        if morpheme.pos1 == "動詞" and morpheme.key in _SEQUENCE_VERBS and index + 1 < len(morphemes) and \
+        if morpheme.pos1 == "動詞" and morpheme.surface in _rules().sequence_verbs and index + 1 < len(morphemes) and \
                 morphemes[index + 1].surface in ("て", "で"):
             return Item(kind=ItemKind.WORD, first=index, last=index + 1, surface=morpheme.surface)  # 続いて, 改めて
         if morpheme.pos1 == "動詞" and morpheme.pos2 != "非自立可能" or \
@@ -584,7 +746,7 @@ class Extractor:
         particle = ""
         index = item.last
         if index < len(morphemes) and morphemes[index].surface in ("の",) and index + 1 < len(morphemes) and \
-                morphemes[index + 1].surface in ("上", "中", "底", "表面", "うえ", "なか", "まわり", "周り", "端"):
+                morphemes[index + 1].surface in _rules().places_on_food:
             index += 2  # 豆腐の上に: a destination
         if index < len(morphemes) and (morphemes[index].pos1 == "助詞" or morphemes[index].surface in ("、", ",", "・")):
             particle = morphemes[index].surface
@@ -610,8 +772,11 @@ class Extractor:
                 role = Role.TARGET
             elif code.type == CodeType.T:
                 role = Role.TOOL
-            codes.append(Code(code.type, code.id, code.word, code.surface, role=role, ref=code.ref, start=code.start))
-        return dataclasses.replace(item, codes=tuple(codes), particle=particle)
+            codes.append(code if role == code.role else dataclasses.replace(code, role=role))
+        codes = tuple(codes)
+        if particle == item.particle and codes == item.codes:
+            return item
+        return dataclasses.replace(item, codes=codes, particle=particle)
 
 
 _NOUN_CONTEXT = "肉"
@@ -622,19 +787,20 @@ def _tokenize_piece(piece: str, offset: int, after_noun: bool) -> list[Morpheme]
     number, an ingredient) the piece is read behind a neutral noun, so that はいちょう切り is
     は + いちょう切り and not はい + ..."""
     if after_noun:
-        primed = tokenize(_NOUN_CONTEXT + piece)
+        primed = tokenize(_NOUN_CONTEXT + piece, offset - len(_NOUN_CONTEXT))
         if primed and primed[0].surface == _NOUN_CONTEXT:
-            return _shift(primed[1:], offset - len(_NOUN_CONTEXT))
-    return _shift(tokenize(piece), offset)
-
-
-def _shift(morphemes: tuple[Morpheme, ...], offset: int) -> list[Morpheme]:
-    return [Morpheme(m.surface, m.key, m.lemma, m.pos1, m.pos2, m.pos3, m.conj_type, m.conj_form, m.reading,
-                     m.start + offset, m.end + offset) for m in morphemes]
+            return list(primed[1:])
+    return list(tokenize(piece, offset))
 
 
 @functools.lru_cache(maxsize=8)
 def _renyou_index(vocabulary: Vocabulary) -> dict[str, tuple[VocabEntry, ...]]:
+    """連用形 stem -> the V rows of its verb; kept in the index cache (it tokenises every V form)."""
+    digest = content_digest(vocabulary.digest, Path(__file__).read_bytes()) if vocabulary.digest else None
+    return cached_derivation("renyou", digest, lambda: _build_renyou_index(vocabulary))
+
+
+def _build_renyou_index(vocabulary: Vocabulary) -> dict[str, tuple[VocabEntry, ...]]:
     index: dict[str, list[VocabEntry]] = {}
     for entry in vocabulary.entries(CodeType.V):
         head = _renyoukei(entry.word)
@@ -647,8 +813,15 @@ def _renyou_index(vocabulary: Vocabulary) -> dict[str, tuple[VocabEntry, ...]]:
     return {k: tuple(v) for k, v in index.items()}
 
 
+_THING_NOUNS = ("普通名詞", "固有名詞")
+
+
+def _thing_noun(morpheme: Morpheme) -> bool:
+    """A common or proper noun that can name a thing: not サ変可能 (炒め), 副詞可能 (後), 助数詞可能 (枚)."""
+    return morpheme.pos1 == "名詞" and morpheme.pos2 in _THING_NOUNS and morpheme.pos3 not in NOT_THINGS
+
+
 _FUNCTION_POS = ("助詞", "助動詞", "補助記号", "空白")
-_SEQUENCE_VERBS = ("続く", "引き続く", "改める", "初める", "始める")
 
 
 def _content_span(morphemes, start, size) -> bool:
@@ -714,7 +887,7 @@ def _attach_references(items: list[Item]) -> list[Item]:
         foods = []
         scan = follower
         while scan < len(items) and items[scan].kind is ItemKind.CODE and \
-                all(c.type in (CodeType.A, CodeType.F) for c in items[scan].codes):
+                all(c.type in (CodeType.A, CodeType.F) and c.ref is None for c in items[scan].codes):
             foods.append(scan)
             if items[scan].particle not in ("、", "と", "・", ","):
                 break
@@ -728,31 +901,15 @@ def _attach_references(items: list[Item]) -> list[Item]:
             continue
         for position in range(index + 1, foods[-1] + 1):  # the reference itself is absorbed into the foods
             other = items[position]
-            if position in foods:
-                codes = tuple(Code(c.type, c.id, c.word, c.surface, role=c.role, ref=ref, start=c.start)
-                              for c in other.codes)
+            if position == follower and other.via == "group" and len(other.codes) > 1:
+                # 2の生地: the group was made in step 2; its product is one code, F:@2|生地
+                first = other.codes[0]
+                codes = (Code(CodeType.F, -1, other.surface, other.surface, role=first.role, ref=ref,
+                              start=first.start),)
+                other = dataclasses.replace(other, codes=codes)
+            elif position in foods:
+                codes = tuple(dataclasses.replace(c, ref=ref) for c in other.codes)
                 other = dataclasses.replace(other, codes=codes)
             result.append(other)
         index = foods[-1] + 1
     return result
-
-
-_VOICED = str.maketrans("がぎぐげござじずぜぞだぢづでどばびぶべぼぱぴぷぺぽ", "かきくけこさしすせそたちつてとはひふへほはひふへほ")
-
-
-def _fold_voicing(text: str) -> str:
-    return text.translate(_VOICED)
-
-
-def _within_one_edit(a: str, b: str) -> bool:
-    """Levenshtein distance of at most 1."""
-    if a == b:
-        return True
-    if abs(len(a) - len(b)) > 1:
-        return False
-    if len(a) > len(b):
-        a, b = b, a
-    for i in range(len(a)):
-        if a[i] != b[i]:
-            return a[i + 1:] == b[i + 1:] if len(a) == len(b) else a[i:] == b[i + 1:]
-    return True

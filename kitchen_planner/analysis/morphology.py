@@ -51,34 +51,44 @@ def lemma_key(lemma: str | None, surface: str, written_base: str | None = None) 
     return key
 
 
-def tokenize(text: str) -> tuple[Morpheme, ...]:
-    """Tokenise one sentence; offsets index ``text``."""
+#: (surface, raw feature string) -> the Morpheme fields that do not depend on the position.
+_FIELDS: dict[tuple[str, str], tuple[str, ...]] = {}
+_FIELDS_LIMIT = 200_000  # distinct token readings kept (a few tens of MB at most); then started afresh
+
+
+def _fields(surface: str, node) -> tuple[str, ...]:
+    """key, lemma, pos1-3, conjugation type and form, reading of one node.  Parsing a node's features
+    costs more than the whole parse, and a text repeats few readings: each is parsed once a process."""
+    raw = node.feature_raw
+    found = _FIELDS.get((surface, raw))
+    if found is None:
+        feature = node.feature
+        lemma = getattr(feature, "lemma", None) or ""
+        written_base = getattr(feature, "orthBase", None) or ""
+        found = (lemma_key(lemma, surface, written_base), lemma, feature.pos1 or "", feature.pos2 or "",
+                 feature.pos3 or "", feature.cType or "", feature.cForm or "", getattr(feature, "kana", None) or "")
+        if len(_FIELDS) >= _FIELDS_LIMIT:
+            _FIELDS.clear()
+        _FIELDS[(surface, raw)] = found
+    return found
+
+
+def tokenize(text: str, offset: int = 0) -> tuple[Morpheme, ...]:
+    """Tokenise one sentence; offsets index ``text``, plus ``offset`` (the text's place in a longer one)."""
     tagger = _tagger()
     result = []
     position = 0
     for node in tagger(text):
         surface = node.surface
-        feature = node.feature
         start = text.find(surface, position) if surface else position
         if start < 0:
             start = position
         end = start + len(surface)
         position = end
-        lemma = getattr(feature, "lemma", None) or ""
-        written_base = getattr(feature, "orthBase", None) or ""
-        result.append(Morpheme(
-            surface=surface,
-            key=lemma_key(lemma, surface, written_base),
-            lemma=lemma,
-            pos1=feature.pos1 or "",
-            pos2=feature.pos2 or "",
-            pos3=feature.pos3 or "",
-            conj_type=feature.cType or "",
-            conj_form=feature.cForm or "",
-            reading=getattr(feature, "kana", None) or "",
-            start=start,
-            end=end,
-        ))
+        key, lemma, pos1, pos2, pos3, conj_type, conj_form, reading = _fields(surface, node)
+        result.append(Morpheme(surface=surface, key=key, lemma=lemma, pos1=pos1, pos2=pos2, pos3=pos3,
+                               conj_type=conj_type, conj_form=conj_form, reading=reading, start=start + offset,
+                               end=end + offset))
     return tuple(result)
 
 

@@ -4,10 +4,18 @@ Files are read as bytes and decoded as UTF-8 (with or without BOM),
 Shift_JIS/CP932 or EUC-JP; anything else, binary data, empty files and files
 over :data:`MAX_RECIPE_BYTES` are refused with a coded :class:`RecipeError`.
 
+Limits bound the analysis's work, not only the bytes, and are checked before it starts
+(README, bad input): :data:`MAX_STEPS`, :data:`MAX_STEP_CHARS`, :data:`MAX_LINE_CHARS`,
+:data:`MAX_INGREDIENTS`, :data:`MAX_INGREDIENT_CHARS`, :data:`~kitchen_planner.files.MAX_NUMBER_DIGITS` and
+:data:`~kitchen_planner.files.MAX_NESTING_DEPTH` (JSON-LD).
+
 Errors:
     E101 empty file            E102 binary data            E103 file too large
     E104 unknown encoding      E105 no [steps] section     E106 no steps
     E107 bad JSON-LD / no Recipe in it                     E108 file not found
+    E109 too many steps        E110 a step too long        E111 a line too long
+    E112 JSON nested too deep  E113 a number too long      E114 an ingredient line too long
+    E115 too many ingredients
 """
 
 from __future__ import annotations
@@ -15,15 +23,32 @@ from __future__ import annotations
 import html
 import json
 import re
+import unicodedata
 from html.parser import HTMLParser
 from pathlib import Path
 
 from kitchen_planner.errors import RecipeError
 from kitchen_planner.analysis.measures import QUANTITY_UNITS, SPOON_UNITS
 from kitchen_planner.analysis.textnorm import fold_width
+from kitchen_planner.files import MAX_NUMBER_DIGITS, check_json_nesting
 from kitchen_planner.types import Ingredient, Quantity, Recipe, Step
 
 MAX_RECIPE_BYTES = 5 * 1024 * 1024  # a real recipe is a few kB; refuse anything over 5 MiB
+# Limits on the analysis's work (benchmarks/bench_limits.py: the largest accepted recipe, 200 steps of
+# 1,000 characters, analyses in time linear in its size and well under 1 GB of memory).
+#: Most steps a recipe may have (real recipes have fewer than 30).
+MAX_STEPS = 200
+#: Most characters in one step (a long web step has about 400).
+MAX_STEP_CHARS = 1000
+#: Most characters on one line of a recipe file, or in one JSON-LD ingredient.
+MAX_LINE_CHARS = 2000
+#: Most ingredient lines (real lists have fewer than 40).
+MAX_INGREDIENTS = 100
+#: Most characters in one ingredient line (a long one, with its note, has about 40): the analysis's
+#: cost per ingredient grows faster than its length.
+MAX_INGREDIENT_CHARS = 100
+
+_LONG_DIGITS = re.compile(rf"\d{{{MAX_NUMBER_DIGITS + 1},}}")
 
 # ---------------------------------------------------------------------------
 # Bytes -> text
@@ -129,6 +154,8 @@ _STEP_NUMBER = re.compile(r"^\s*(?:\(\s*(\d+)\s*\)|（\s*(\d+)\s*）|([\u2460-\u
 def parse_recipe_data(text: str, source: str = "<text>") -> Recipe:
     """Parse the recipe data format (spec/recipe-format.md)."""
     lines = text.replace("\ufeff", "").splitlines()
+    for index, line in enumerate(lines):
+        _check_line(line, source, index + 1)
     sections: dict[str, int] = {}
     for index, line in enumerate(lines):
         match = _SECTION.match(line)
@@ -151,6 +178,7 @@ def parse_recipe_data(text: str, source: str = "<text>") -> Recipe:
     if "ingredients" in sections:
         start = sections["ingredients"] + 1
         stop = sections["steps"] if sections["steps"] > start else len(lines)
+        _check_ingredient_lines(lines, start, stop, source)
         ingredients = _parse_ingredient_lines(lines, start, stop)
     steps_start = sections["steps"] + 1
     steps_stop = len(lines)
@@ -159,68 +187,273 @@ def parse_recipe_data(text: str, source: str = "<text>") -> Recipe:
     steps = _parse_step_lines(lines, steps_start, steps_stop, source)
     if not steps:
         raise RecipeError("the [steps] section is empty", path=source, line=sections["steps"] + 1, code="E106")
+    _check_counts(steps, ingredients, source)
     return Recipe(name=name, description=description, ingredients=ingredients, steps=steps, source=source)
 
 
-def _split_group_header(label: str) -> tuple[str, ...]:
-    label = fold_width(label.strip())
-    names = [label]
-    if label and label[0] in fold_width(LEADING_MARKS) + LEADING_MARKS and len(label) > 1:
-        names = [label[0], label[1:].strip()]
-    return tuple(n for n in names if n)
+def _check_line(line: str, source: str, number: int | None, limit: int = MAX_LINE_CHARS) -> None:
+    digits = _LONG_DIGITS.search(line)
+    if digits:
+        raise RecipeError(f"a number of {len(digits.group(0)):,} digits; numbers have at most "
+                          f"{MAX_NUMBER_DIGITS}", path=source, line=number, code="E113")
+    if len(line) > limit:
+        raise RecipeError(f"a line of {len(line):,} characters; lines have at most {limit:,}", path=source,
+                          line=number, code="E111")
+
+
+def _check_counts(steps: tuple[Step, ...], ingredients: tuple[Ingredient, ...], source: str) -> None:
+    """Refuse a recipe whose analysis would be unbounded work (before any of it starts)."""
+    if len(steps) > MAX_STEPS:
+        raise RecipeError(f"{len(steps):,} steps; a recipe has at most {MAX_STEPS}", path=source,
+                          line=steps[MAX_STEPS].line or None, code="E109")
+    for step in steps:
+        if len(step.text) > MAX_STEP_CHARS:
+            raise RecipeError(f"step {step.n} has {len(step.text):,} characters; a step has at most "
+                              f"{MAX_STEP_CHARS:,}", path=source, line=step.line or None, code="E110")
+    if len(ingredients) > MAX_INGREDIENTS:
+        raise RecipeError(f"{len(ingredients):,} ingredients; a recipe lists at most {MAX_INGREDIENTS}",
+                          path=source, line=ingredients[MAX_INGREDIENTS].line or None, code="E115")
+
+
+def _check_ingredient_lines(lines: list[str], start: int, stop: int, source: str, line_offset: int = 0) -> None:
+    for index in range(start, stop):
+        if len(lines[index].strip()) > MAX_INGREDIENT_CHARS:
+            raise RecipeError(f"an ingredient line of {len(lines[index].strip()):,} characters; ingredient lines "
+                              f"have at most {MAX_INGREDIENT_CHARS}", path=source,
+                              line=line_offset or index + 1, code="E114")
+
+
+# Ingredient lists as sites write them.  A line is one of
+#   a group header:  【A】 【B 甘酢だれ】 【B（※先に混ぜる）】 ＜たれ＞ (b) ［ソース］ 《たれ》 『たれ』
+#                    ―たれ―  --- ソース ---  ＝合わせ調味料＝  合わせ調味料：
+#                    or a bare name (合わせ調味料, ソース) whose next lines are indented or drawn with ├/└;
+#   an item:         [mark] name [separator] quantity, the mark a group (☆, A, (a), or any leading
+#                    symbol not on every line), the separator white space, …, ……, ・・・, ：, and the
+#                    quantity possibly in brackets (豚肉（200g）); 「塩、こしょう 各少々」 is two items.
+# A header's group lasts to the next header or blank line; a bare-name header's to its last indented
+# or ├/└ line.  Group names are what Ingredient.groups holds, and what extraction expands in steps.
+
+_TREE_MARK = re.compile(r"^[├└│┣┗┃┠┖┝┕┡┞┢┟]+[─━\-ー]*\s*")
+_BULLET = re.compile(r"^[・･•‐\-–](?![・･•‐\-–])\s*")
+_DECORATION = "-―─━－=＝~〜～"
+_DECORATION_CLASS = re.escape(_DECORATION)
+_DECORATED_HEADER = re.compile(rf"^([{_DECORATION_CLASS}ー・･*＊]+)\s*([^\s{_DECORATION_CLASS}・･*＊][^{_DECORATION_CLASS}]*?)"
+                               rf"\s*([{_DECORATION_CLASS}ー・･*＊]*)$")
+_MORE_BRACKETS = re.compile(r"^\s*(?:《([^》]+)》|〈([^〉]+)〉|『([^』]+)』|\[([^\]]+)\]|〔([^〕]+)〕)\s*$")
+_LETTER_IN_BRACKETS = re.compile(r"^[(（]\s*([A-Za-zＡ-Ｚａ-ｚ])\s*[)）]\s*")
+_LEADER = re.compile(r"[…‥]+|[・･.．]{2,}|[:：]")
+_EACH = re.compile(r"^(?:各々|各|それぞれ)\s*")
+_BRACKET_TAIL = re.compile(r"^(.+?)\s*[(（\[［【]([^()（）\[\]［］【】]+)[)）\]］】]$")
+_OPEN, _CLOSE = "(（[［「【《〈『〔", ")）]］」】》〉』〕"
+_NOT_MARKS = set("・･、。，．,.…‥:：;；!！?？'\"〃々ー#%&@/\\_") | set(_DECORATION)
+
+
+def _indent(raw: str) -> int:
+    return len(raw) - len(raw.lstrip(" \t\u3000"))
+
+
+def _is_symbol_mark(character: str) -> bool:
+    """A leading character that can mark a group: a symbol (♦, ▼, ✿, 〇), not a letter, digit or punctuation."""
+    if character in LEADING_MARKS or character in _NOT_MARKS or character in _OPEN + _CLOSE:
+        return False
+    return character in "〇◯" or unicodedata.category(character) in ("So", "Sm", "Sk") or (
+        unicodedata.category(character) == "Po" and not character.isascii())
+
+
+def _group_names(label: str) -> tuple[str, ...]:
+    """The names a header answers to: 【☆調味料】 -> ☆, 調味料; 【B 甘酢だれ】 -> B, 甘酢だれ; 【B（※…）】 -> B."""
+    label = fold_width(label).strip()
+    label = re.sub(r"[(（][^)）]*[)）]", " ", label).strip()  # notes: 【B（※先に混ぜる）】
+    label = label.strip(_DECORATION + " :：")
+    if len(label) > 1 and label[0] == label[-1] == "ー":
+        label = label.strip("ー").strip()
+    if not label:
+        return ()
+    first, rest = label[0], label[1:].strip(" ・:：")
+    if (first in fold_width(LEADING_MARKS) + LEADING_MARKS or _is_symbol_mark(first)) and rest:
+        return first, rest
+    letter = re.match(r"^([A-Za-z])(?:[\s:：・.)の]+(.*)|$)", label)
+    if letter:
+        return tuple(n for n in (letter.group(1), (letter.group(2) or "").strip()) if n)
+    return (label,)
+
+
+def _header_label(line: str) -> str | None:
+    """The label of a line that is a group header by its own form (brackets, dashes, a trailing colon)."""
+    for pattern in (_GROUP_HEADER, _MORE_BRACKETS):
+        match = pattern.match(line)
+        if match:
+            return next(g for g in match.groups() if g)
+    stripped = line.strip()
+    decorated = _DECORATED_HEADER.match(stripped)
+    if decorated and not re.search(r"\d", decorated.group(2)):
+        lead, name, tail = decorated.groups()
+        if not lead.strip("ー"):  # ー is also a letter (バター): only as many as lead the name close it
+            if not stripped.endswith(lead) or len(stripped) <= 2 * len(lead):
+                return None
+            return stripped[len(lead):-len(lead)].strip() or None
+        if tail or len(lead) >= 2:
+            return name
+    colon = re.match(r"^([^:：\d]+?)\s*[:：]$", stripped)
+    if colon and not _LEADING_MARK.match(stripped):
+        return colon.group(1)
+    return None
+
+
+def _item_text(raw: str) -> tuple[str, bool]:
+    """An item line without its indentation, tree drawing and bullet; and whether it was drawn (├/└)."""
+    line = raw.strip(" \t\u3000")
+    tree = _TREE_MARK.match(line)
+    if tree:
+        line = line[tree.end():]
+    bullet = _BULLET.match(line)
+    if bullet and line[bullet.end():]:
+        line = line[bullet.end():]
+    return line.strip(" \t\u3000"), bool(tree)
+
+
+def _bare_header_ends(lines: list[str], start: int, stop: int) -> dict[int, int]:
+    """Bare-name headers (合わせ調味料 over indented or ├/└ lines): header index -> index after its last member."""
+    headers: dict[int, int] = {}
+    index = start
+    while index < stop:
+        raw = lines[index]
+        following = index + 1
+        if (raw.strip() and _header_label(raw) is None and not _TREE_MARK.match(raw.strip())
+                and not _split_name_quantity(_item_text(raw)[0])[1] and following < stop):
+            end = following
+            while end < stop and lines[end].strip() and (
+                    _TREE_MARK.match(lines[end].strip()) or _indent(lines[end]) > _indent(raw)):
+                end += 1
+            if end > following:
+                headers[index] = end
+                index = end
+                continue
+        index += 1
+    return headers
+
+
+def _consistent_marks(lines: list[str], start: int, stop: int) -> set[str]:
+    """Leading symbols beyond LEADING_MARKS that mark a group: on some item lines, but not on every one."""
+    firsts = [_item_text(lines[i])[0][:1] for i in range(start, stop)
+              if lines[i].strip() and _header_label(lines[i]) is None]
+    marks = {c for c in firsts if c and _is_symbol_mark(c)}
+    return {mark for mark in marks if len(firsts) == 1 or firsts.count(mark) < len(firsts)}
 
 
 def _parse_ingredient_lines(lines: list[str], start: int, stop: int) -> tuple[Ingredient, ...]:
-    result = []
+    result: list[Ingredient] = []
     group: tuple[str, ...] = ()
+    bare_headers = _bare_header_ends(lines, start, stop)
+    marks = _consistent_marks(lines, start, stop)
+    bare_group: tuple[str, ...] = ()
+    bare_end = -1
     for index in range(start, stop):
         raw = lines[index]
+        if index >= bare_end:
+            bare_group = ()
         if not raw.strip():
             group = ()
             continue
-        header = _GROUP_HEADER.match(raw)
-        if header:
-            label = next(g for g in header.groups() if g)
-            group = _split_group_header(label)
+        label = _header_label(raw)
+        if label is not None:
+            group = _group_names(label)
             continue
-        line = raw.strip()
-        groups = list(group)
+        if index in bare_headers:
+            bare_group = _group_names(_item_text(raw)[0])
+            bare_end = bare_headers[index]
+            continue
+        line, _ = _item_text(raw)
+        groups = [*group, *bare_group]
         mark = _LEADING_MARK.match(line)
+        letter = _LEADING_LETTER.match(line) or _LETTER_IN_BRACKETS.match(line)
         if mark:
             groups.append(fold_width(mark.group(1)))
             line = line[mark.end():]
-        else:
-            letter = _LEADING_LETTER.match(line)
-            if letter and len(line) > letter.end():
-                groups.append(fold_width(letter.group(1)).upper())
-                line = line[letter.end():]
-        name, quantity_text = _split_name_quantity(line)
-        if not name:
-            continue
-        quantity = parse_quantity(quantity_text) if quantity_text else None
-        result.append(Ingredient(name=name, quantity=quantity, groups=tuple(dict.fromkeys(groups)),
-                                 line=index + 1))
+        elif line[:1] in marks or (line[:1] and _is_symbol_mark(line[:1])):
+            if line[:1] in marks:
+                groups.append(fold_width(line[:1]))
+            line = line[1:].lstrip(" \t\u3000")
+        elif letter and len(line) > letter.end():
+            groups.append(fold_width(letter.group(1)).upper())
+            line = line[letter.end():]
+        for name, quantity_text in _split_items(line):
+            quantity = parse_quantity(quantity_text) if quantity_text else None
+            result.append(Ingredient(name=name, quantity=quantity, groups=tuple(dict.fromkeys(groups)),
+                                     line=index + 1))
     return tuple(result)
 
 
+def _split_items(line: str) -> list[tuple[str, str]]:
+    """(name, quantity text) of each item on a line: 「塩、こしょう 各少々」 -> 塩 少々, こしょう 少々."""
+    name, quantity_text = _split_name_quantity(line)
+    if not name:
+        return []
+    each = _EACH.match(quantity_text)
+    if each:
+        quantity_text = quantity_text[each.end():]
+    separators = "、，,・･" if each else "、，,"
+    names = [n.strip() for n in _split_outside_brackets(name, separators)]
+    names = [n for n in names if n]
+    if len(names) < 2:
+        return [(name, quantity_text)]
+    return [(n, quantity_text) for n in names]
+
+
+def _split_outside_brackets(text: str, separators: str) -> list[str]:
+    pieces, depth, current = [], 0, []
+    for ch in text:
+        if ch in _OPEN:
+            depth += 1
+        elif ch in _CLOSE:
+            depth = max(0, depth - 1)
+        elif ch in separators and depth == 0:
+            pieces.append("".join(current))
+            current = []
+            continue
+        current.append(ch)
+    pieces.append("".join(current))
+    return pieces
+
+
 def _split_name_quantity(line: str) -> tuple[str, str]:
-    """Split at the last run of white space outside brackets (卵(60g 程度) 2個)."""
+    """Split a name from its quantity: at a leader (…, ……, ・・・, ：) or else the last white space outside
+    brackets (卵(60g 程度) 2個); a quantity in closing brackets (豚肉（200g）) when there is no other."""
     depth = 0
     split_at = -1
-    for position, ch in enumerate(line):
-        if ch in "(（[［「【":
+    leader: tuple[int, int] | None = None
+    position = 0
+    while position < len(line):
+        ch = line[position]
+        if ch in _OPEN:
             depth += 1
-        elif ch in ")）]］」】":
+        elif ch in _CLOSE:
             depth = max(0, depth - 1)
-        elif ch in " \t\u3000" and depth == 0:
-            split_at = position
-    if split_at < 0:
-        return line.strip(), ""
-    name, quantity = line[:split_at].strip(), line[split_at:].strip()
-    if not name:
+        elif depth == 0:
+            found = _LEADER.match(line, position)
+            if found and position > 0:
+                leader = (position, found.end())
+                position = found.end()
+                continue
+            if ch in " \t\u3000":
+                split_at = position
+        position += 1
+    if leader is not None:
+        name, quantity = line[:leader[0]].strip(), line[leader[1]:].strip()
+        if name:
+            return name, quantity
+    if split_at >= 0:
+        name, quantity = line[:split_at].strip(), line[split_at:].strip()
+        if name:
+            return name, quantity
         return quantity, ""
-    return name, quantity
-
+    name = line.strip()
+    bracketed = _BRACKET_TAIL.match(name)
+    if bracketed:
+        inside = parse_quantity(bracketed.group(2))
+        if inside.value is not None or inside.vague is not None:
+            return bracketed.group(1).strip(), bracketed.group(2).strip()
+    return name, ""
 
 def _parse_step_lines(lines: list[str], start: int, stop: int, source: str) -> tuple[Step, ...]:
     body = [(i, lines[i]) for i in range(start, stop)]
@@ -413,42 +646,62 @@ def parse_html(text: str, source: str = "<text>") -> Recipe:
 
 def parse_json_ld(text: str, source: str = "<text>", line_offset: int = 0) -> Recipe:
     """Parse a schema.org ``Recipe`` from JSON-LD (object, list, or ``@graph``)."""
+    check_json_nesting(text, source, RecipeError, "E112", line_offset)
     try:
-        data = json.loads(text)
+        data = json.loads(text, parse_int=_json_integer, parse_constant=lambda name: None)
+    except RecipeError as error:
+        raise RecipeError(error.message, path=source, line=line_offset or None, code=error.code) from None
     except json.JSONDecodeError as error:
         raise RecipeError(f"invalid JSON: {error.msg}", path=source,
                           line=error.lineno + max(0, line_offset - 1), code="E107") from None
+    except ValueError as error:  # a number json cannot convert
+        raise RecipeError(f"invalid JSON: {error}", path=source, line=line_offset or None, code="E107") from None
     recipe = _find_recipe_node(data)
     if recipe is None:
         raise RecipeError('no object with "@type": "Recipe" in the JSON-LD', path=source,
                           line=line_offset or None, code="E107")
     name = _plain(recipe.get("name", ""))
     description = _plain(recipe.get("description", ""))
-    ingredients = []
     raw_ingredients = recipe.get("recipeIngredient") or recipe.get("ingredients") or []
     if isinstance(raw_ingredients, str):
         raw_ingredients = [raw_ingredients]
-    for position, item in enumerate(raw_ingredients):
-        line = _plain(item if isinstance(item, str) else str(item))
-        if not line:
-            continue
-        mark = _LEADING_MARK.match(line)
-        groups: tuple[str, ...] = ()
-        if mark:
-            groups = (fold_width(mark.group(1)),)
-            line = line[mark.end():]
-        ingredient_name, quantity_text = _split_name_quantity(line)
-        ingredients.append(Ingredient(name=ingredient_name,
-                                      quantity=parse_quantity(quantity_text) if quantity_text else None,
-                                      groups=groups, line=position + 1))
+    if not isinstance(raw_ingredients, list):
+        raise RecipeError(f"recipeIngredient must be a list of text, not {_json_kind(raw_ingredients)}",
+                          path=source, line=line_offset or None, code="E107")
+    lines: list[str] = []
+    for position, item in enumerate(raw_ingredients, start=1):
+        if not isinstance(item, str):
+            raise RecipeError(f"recipeIngredient item {position} must be text, not {_json_kind(item)}",
+                              path=source, line=line_offset or None, code="E107")
+        for line in (_plain(item).splitlines() or [""]):
+            _check_line(line, source, line_offset or None)
+            lines.append(line)
+    _check_ingredient_lines(lines, 0, len(lines), source, line_offset)
+    ingredients = _parse_ingredient_lines(lines, 0, len(lines))
     steps = []
     for text_item in _instruction_texts(recipe.get("recipeInstructions")):
+        _check_line(text_item, source, line_offset or None, limit=max(MAX_LINE_CHARS, MAX_STEP_CHARS))
         number, body = _step_number(text_item)
         steps.append(Step(n=len(steps) + 1, text=body if number is not None else text_item, line=0))
+        if len(steps) > MAX_STEPS:
+            break
     if not steps:
         raise RecipeError("the Recipe has no recipeInstructions", path=source, code="E106")
-    return Recipe(name=name, description=description, ingredients=tuple(ingredients), steps=tuple(steps),
+    _check_counts(tuple(steps), ingredients, source)
+    return Recipe(name=name, description=description, ingredients=ingredients, steps=tuple(steps),
                   source=source)
+
+
+def _json_integer(text: str) -> int:
+    if len(text.lstrip("-")) > MAX_NUMBER_DIGITS:  # Python converts at most 4,300 digits; no recipe needs 41
+        raise RecipeError(f"a number of {len(text):,} digits; numbers have at most {MAX_NUMBER_DIGITS}",
+                          code="E113")
+    return int(text)
+
+
+def _json_kind(value) -> str:
+    return {dict: "an object", list: "a list", bool: "true/false", int: "a number", float: "a number",
+            type(None): "null"}.get(type(value), "text")
 
 
 def _find_recipe_node(data):
@@ -490,9 +743,13 @@ def _instruction_texts(node) -> list[str]:
     return []
 
 
+_LONE_SURROGATE = re.compile(r"[\ud800-\udfff]")
+
+
 def _plain(value) -> str:
     if not isinstance(value, str):
         return ""
+    value = _LONE_SURROGATE.sub("\ufffd", value)  # "\\ud800" in JSON is no character: it cannot be written out
     text = re.sub(r"<br\s*/?>", "\n", value, flags=re.IGNORECASE)
     text = re.sub(r"<[^>]+>", "", text)
     return html.unescape(text).strip()

@@ -11,29 +11,83 @@ sentence into its flat form: E and U codes, C codes, then each V with the
 A, F, S and T codes that it depends on; rule 1 drops an adverb S written
 before an A or F.  A sentence with codes but no operation gets the
 complement V' the vocabulary names for its code types (「◎の調味料を。」 -> add).
+
+The phrases these rules look for (clause endings, conditional markers, comment endings, what drain
+removes, ...) are the reviewed tables of vocab/phrases (see :mod:`kitchen_planner.analysis.phrases`),
+read once into :class:`_Rules`.  Sequencing one sentence is a loop over its items with a
+:class:`_ClauseState` and one handler per item kind or situation.
 """
 
 from __future__ import annotations
 
+import dataclasses
+import functools
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from kitchen_planner.types import Item, ItemKind, SentenceCodes, Code, CodeType, Exclusion, Role, Task, VocabEntry
+from kitchen_planner.analysis.phrases import CLOSING_MARKS, TABLE_MEANINGS, PhraseTable, default_phrases
 from kitchen_planner.analysis.vocabulary import Vocabulary
 
 FOOD = (CodeType.A, CodeType.F)
 _CARRIED = (CodeType.E, CodeType.U, CodeType.T, CodeType.C)
 _ADVERB_KINDS = ("manner", "degree")
-_REMOVED_BY = {"drain": ("汁", "油", "水気", "汁気", "水分", "水", "湯", "余分な油", "油分"),
-               "wipe": ("油", "水気", "汁気", "水分", "水", "汚れ"),
-               "skim": ("アク", "灰汁", "あく"),
-               # what trimming removes is a part, not a food of the task (余分な脂を取り除く)
-               "trim": ("脂", "油", "余分な脂", "筋", "スジ", "すじ", "種", "タネ", "ワタ", "わた", "背ワタ", "背わた",
-                        "ヘタ", "へた", "芯", "根", "ひげ根", "石づき", "皮", "軸")}
-_TIME_NOUNS = ("時", "とき", "前", "まえ", "際", "うち", "内", "間", "まで")
-_PURPOSE_NOUNS = ("様", "よう", "為", "ため")
-_EVALUATIONS = ("◎", "○", "◯", "美味しい", "おいしい", "旨い", "うまい", "良い", "よい", "いい", "綺麗", "きれい", "楽", "便利", "可", "OK",
-                "ok", "大丈夫", "構う", "お勧め", "おすすめ", "オススメ", "簡単", "ベスト", "good")
+_SHEET_COVERING_OPERATIONS = ("cover", "wrap")  # spec section 1: a sheet that covers or wraps is U
+
+
+@dataclass(frozen=True)
+class _Rules:
+    """The phrase tables sequencing and exclusion read (vocab/phrases), turned into matchers once."""
+
+    removed_by: dict[str, frozenset[str]]  # operation -> what it removes (rule 6)
+    time_nouns: frozenset[str]
+    purpose_nouns: frozenset[str]
+    comment_words: frozenset[str]
+    modifier_prefixes: tuple[str, ...]
+    auxiliary_verbs: frozenset[str]
+    evaluations: tuple[str, ...]
+    conditionals: PhraseTable
+    comment_endings: re.Pattern
+    comment_anywhere: re.Pattern
+    decisive_comment: re.Pattern
+    not_procedure_start: re.Pattern
+    not_procedure_end: re.Pattern
+    make_dish: re.Pattern
+    reference: re.Pattern
+    intransitive: dict[str, str]  # UniDic key -> operation (rule 14)
+    word_durations: frozenset[str]
+    tips: re.Pattern  # POINT, コツ: a tips line
+    sheets: dict[str, str]  # word -> sheet | cloth
+
+
+@functools.lru_cache(maxsize=1)
+def _rules() -> _Rules:
+    book = default_phrases()
+    removed = book["removed"]
+    endings = book["clause_endings"]
+    comments = book["comments"]
+    not_procedure = book["not_procedure"]
+    return _Rules(
+        removed_by={op: frozenset(removed.patterns(op)) for op in TABLE_MEANINGS["removed"]},
+        time_nouns=frozenset(endings.patterns("time")),
+        purpose_nouns=frozenset(endings.patterns("purpose")),
+        comment_words=frozenset(endings.patterns("comment")),
+        modifier_prefixes=endings.patterns("modifier"),
+        auxiliary_verbs=frozenset(book["auxiliary_verbs"].patterns()),
+        evaluations=book["evaluations"].patterns(),
+        conditionals=book["conditionals"],
+        comment_endings=comments.ending_pattern("ending"),
+        comment_anywhere=re.compile(comments.alternation("anywhere")),
+        decisive_comment=comments.ending_pattern("decisive"),
+        not_procedure_start=re.compile(rf"^(?:{not_procedure.alternation('start')})"),
+        not_procedure_end=re.compile(rf"(?:{not_procedure.alternation('end')})(?:です|[{re.escape(CLOSING_MARKS)}])*$"),
+        make_dish=not_procedure.ending_pattern("dish"),
+        reference=re.compile(book["references"].alternation()),
+        intransitive={r.pattern: r.meaning for r in book["intransitive_verbs"].rows},
+        word_durations=frozenset(book["word_durations"].patterns()),
+        tips=re.compile(rf"^(?:{book['tips'].alternation()})(?![A-Za-z\u3040-\u30ff\u4e00-\u9fff])"),
+        sheets={r.pattern: r.meaning for r in book["sheets"].rows},
+    )
 
 
 @dataclass
@@ -51,6 +105,24 @@ class _Draft:
     topics: tuple = ()  # (code start, item index) of foods marked with は (鶏肉は…、玉ねぎは…)
 
 
+@dataclass
+class _ClauseState:
+    """What sequencing one sentence carries from item to item."""
+
+    items: list[Item]
+    text: str
+    morphemes: tuple = ()
+    drafts: list[_Draft] = field(default_factory=list)
+    pending: list[tuple[int, Code]] = field(default_factory=list)  # (item index, code) of the open clause
+    carried: list[Code] = field(default_factory=list)  # E/U/T/C/S of clauses without an operation (rule 5)
+    clause_start: int = 0  # item index where the open clause starts
+    relative_anchor: int = -1  # item index of the last relative clause's head
+    conditional: str | bool = False  # "sentence", "clause" or False (see _conditional_marker)
+    conditional_seen: bool = False
+    had_verbs: bool = False
+    skip_until: int = -1  # items before this index were consumed by a compound verb
+
+
 @dataclass(frozen=True)
 class SentenceTasks:
     tasks: tuple[Task, ...]
@@ -59,6 +131,7 @@ class SentenceTasks:
     had_verbs: bool  # any verb at all (an operation or another)
     flat: tuple[Code, ...]
     codes_found: bool
+    opening_restatement: str = ""  # operation of a first task from a temporal clause (rule 13: バターが溶けたら)
 
 
 class Sequencer:
@@ -68,149 +141,231 @@ class Sequencer:
         for entry in vocabulary.entries(CodeType.V):
             for kind in filter(None, entry.attribute("complements").split(",")):
                 self._complements.setdefault(CodeType(kind.strip()), entry)
+        units = [form for e in vocabulary.entries(CodeType.S) if e.attribute("kind") == "duration"
+                 for form in (e.word, *e.variants)]
+        alternatives = "|".join(re.escape(u) for u in sorted(units, key=len, reverse=True)) or "(?!)"
+        self._duration_units = re.compile(rf"^\d.*(?:{alternatives})半?$")
+        counts = [form for e in vocabulary.entries(CodeType.S) if e.attribute("kind") == "count"
+                  for form in (e.word, *e.variants) if form != "-"]
+        self._count_units = re.compile(rf"^\d.*(?:{'|'.join(re.escape(u) for u in counts) or '(?!)'})$")
 
     # ------------------------------------------------------------------
 
     def sequence(self, sentence: SentenceCodes) -> SentenceTasks:
-        items = list(sentence.items)
-        drafts: list[_Draft] = []
-        pending: list[tuple[int, Code]] = []  # (item index, code)
-        carried: list[Code] = []
-        clause_start = 0
-        relative_anchor = -1  # item index of the last relative clause's head
-        conditional = False
-        conditional_seen = False
-        had_verbs = False
-        text = sentence.text
-        skip_until = -1
-        for index, item in enumerate(items):
-            if index < skip_until:
+        """One sentence's items -> its tasks, in text order (spec section 3a)."""
+        state = _ClauseState(items=list(sentence.items), text=sentence.text, morphemes=sentence.morphemes)
+        for index, item in enumerate(state.items):
+            if index < state.skip_until:
                 continue
-            scope = _conditional_marker(items, index, text)
+            scope = _conditional_marker(state.items, index, state.text)
             if scope:
-                conditional = scope
-                conditional_seen = True
+                if scope == "sentence":
+                    _condition_clause_drafts(state, index)  # 温め直す場合は: its own clause is the condition
+                if state.conditional != "sentence":
+                    state.conditional = scope
+                state.conditional_seen = True
             if item.kind is ItemKind.CODE:
-                heated = item.codes[0].type == CodeType.C and item.codes[0].word == "heated"
-                if heated and any(c.type in FOOD and c.role == Role.OBJECT for _, c in pending) and \
-                        index + 1 < len(items) and items[index + 1].kind is ItemKind.CODE:
-                    # 油を熱したフライパン: a heat task of its own before the pan is used (rule 5).
-                    head = items[index + 1]
-                    own = [c for i, c in pending if i > relative_anchor]
-                    entry = self._heat_entry()
-                    drafts.append(_Draft(entry, "heat", own + list(head.codes), item, conditional=conditional,
-                                         position=index))
-                    pending = [(i, c) for i, c in pending if i <= relative_anchor]
-                    relative_anchor = index + 1
-                    continue
-                pending.extend((index, code) for code in item.codes)
-                continue
-            if item.kind not in (ItemKind.OPERATION, ItemKind.VERB):
-                continue
-            had_verbs = True
-            verb_index = index
-            if item.kind is ItemKind.OPERATION and index + 1 < len(items) and items[index + 1].kind is ItemKind.OPERATION and \
-                    item.conj_form.startswith("連用形") and \
-                    all(e.word == "入れる" for e in items[index + 1].entries):
-                verb_index = index + 1  # 溶かし入れる, ふり入れる: the first verb is the operation (rule 4)
-                skip_until = index + 2
-            if item.kind is ItemKind.OPERATION and item.noun_like and index + 2 < len(items) and \
-                    items[index + 1].kind is ItemKind.PARTICLE and items[index + 1].surface == "に" and \
-                    items[index + 2].kind is ItemKind.OPERATION:
-                continue  # 4等分に切る, 薄切りに切る: the noun names how the next verb cuts
-            ending, end_index = _ending(items, verb_index)
-            if ending == "modifier":
-                continue  # 食べやすい大きさ: the verb only describes a noun
-            entry = None
-            if item.kind is ItemKind.OPERATION and ending not in ("negative", "purpose", "time", "comment"):
-                entry = self._resolve(item, items, clause_start, index, pending, carried)
-            if ending == "relative":
-                head = items[end_index] if end_index < len(items) else None
-                own = [(i, c) for i, c in pending if i > relative_anchor]
-                if entry is not None:
-                    depends = set(filter(None, entry.attribute("depends").split(",")))
-                    takes_target = bool(depends & {"E", "U"})
-                    # A relative clause holds its own object, tool and destination, not a food coordinated
-                    # with its head (コーンと[水気を切った]ツナ) nor a destination it cannot take
-                    # ([豆腐の上に] 刻んだねぎ).
-                    taken = [(i, c) for i, c in own
-                             if (c.type.value in depends or c.type == CodeType.S)
-                             and items[i].particle not in _COORDINATING
-                             and not (c.role == Role.TARGET and c.type in FOOD and not takes_target)]
-                    codes = [c for _, c in taken] + list(item.codes) + \
-                        (list(head.codes) if head is not None and head.kind is ItemKind.CODE else [])
-                    drafts.append(_Draft(entry, entry.attribute("operation"), codes, item,
-                                         conditional=bool(conditional), position=index))
-                    pending = [(i, c) for i, c in pending if (i, c) not in taken]
-                else:
-                    # A state or other verb modifying a noun (焼き色のついた肉): its subject is not coded.
-                    subject = [(i, c) for i, c in own if items[i].particle in ("が", "の")]
-                    carried.extend(c for _, c in subject if c.type in _CARRIED)
-                    pending = [(i, c) for i, c in pending if (i, c) not in subject]
-                relative_anchor = end_index
-                continue
-            if entry is not None:
-                codes = carried + [c for _, c in pending] + list(item.codes)
-                topics = tuple((c.start, i) for i, c in pending if items[i].particle == "は" and c.type in FOOD)
-                drafts.append(_Draft(entry, entry.attribute("operation"), codes, item, conditional=bool(conditional),
-                                     commentary=ending == "comment", position=index, ending=ending,
-                                     topics=topics))
-                carried = []
-                if conditional == "clause":
-                    conditional = False  # お好みで, あれば: the option covers its own clause only
-            else:
-                # Not an operation, or a state clause: foods are not coded; the rest moves on (rules 2b, 5).
-                carried.extend(c for _, c in pending if c.type in _CARRIED or
-                               (c.type == CodeType.S and not self._is_adverb(c)))
-            pending = []
-            clause_start = end_index
-            relative_anchor = -1
-            if ending == "comment":
-                # 〜かけても美味しい: the verb before the evaluation is no action.
-                if entry is not None:
-                    drafts[-1].commentary = True
-        trailing = [c for _, c in pending]
-        if trailing:
-            foods = [c for c in trailing if c.type in FOOD]
-            rest = [c for c in trailing if c.type not in FOOD]
-            predicate = had_verbs or any(sentence.morphemes[i.first].pos1 == "形容詞" for i in items
-                                         if i.kind is ItemKind.WORD) or _commentary_predicate(items, text)
-            if drafts and not foods:
-                drafts[-1].codes.extend(carried + rest)
-            elif not predicate and (foods or (not drafts and trailing)):
-                complement = self._complement(trailing)
-                if complement is not None:
-                    drafts.append(_Draft(complement, complement.attribute("operation"), carried + trailing, None,
-                                         complemented=True, conditional=conditional, position=len(items)))
-        if _DECISIVE_COMMENT.search(text):
-            drafts = []  # the sentence's predicate makes all of it a remark (〜と綺麗, 〜に注意, 〜ている)
+                self._on_code(state, index, item)
+            elif item.kind in (ItemKind.OPERATION, ItemKind.VERB):
+                self._on_verb(state, index, item)
+        self._on_trailing_codes(state, sentence)
+        return self._result(state, sentence)
+
+    # -- handlers, one per item kind or situation ---------------------------
+
+    def _on_code(self, state: _ClauseState, index: int, item: Item) -> None:
+        """A code joins the open clause; 油を熱したフライパン is a heat task of its own (rule 5)."""
+        items = state.items
+        heated = item.codes[0].type == CodeType.C and item.codes[0].word == "heated"
+        if heated and any(c.type in FOOD and c.role == Role.OBJECT for _, c in state.pending) and \
+                index + 1 < len(items) and items[index + 1].kind is ItemKind.CODE:
+            head = items[index + 1]
+            own = [c for i, c in state.pending if i > state.relative_anchor]
+            state.drafts.append(_Draft(self._heat_entry(), "heat", own + list(head.codes), item,
+                                       conditional=state.conditional, position=index))
+            state.pending = [(i, c) for i, c in state.pending if i <= state.relative_anchor]
+            state.relative_anchor = index + 1  # the cookware itself stays for the main clause
+            return
+        state.pending.extend((index, code) for code in item.codes)
+
+    def _on_verb(self, state: _ClauseState, index: int, item: Item) -> None:
+        """A verb closes a clause: as a relative clause, an operation, or another verb (rules 2-5)."""
+        items = state.items
+        state.had_verbs = True
+        verb_index = index
+        if _first_verb_of_iru_compound(items, index):
+            verb_index = index + 1  # 溶かし入れる, ふり入れる: the first verb is the operation (rule 4)
+            state.skip_until = index + 2
+        if _cut_style_before_verb(items, index):
+            return  # 4等分に切る, 薄切りに切る: the noun names how the next verb cuts
+        if item.kind is ItemKind.VERB and self._after_portion_count(items, index):
+            return  # 2回に分けて加える: the verb only says how the next one is done
+        ending, end_index = _ending(items, verb_index)
+        if ending == "modifier":
+            return  # 食べやすい大きさ: the verb only describes a noun
+        entry = None
+        if item.kind is ItemKind.OPERATION and ending not in ("negative", "purpose", "time", "comment"):
+            entry = self._resolve(item, items, state.clause_start, index, state.pending, state.carried)
+        elif item.kind is ItemKind.VERB and (ending == "temporal" or (
+                ending == "connective" and index + 1 < len(items) and items[index + 1].surface in ("て", "で") and
+                any(items[i].particle == "が" for i, _ in state.pending))):
+            entry = self._intransitive_entry(state, item)  # チーズが溶けたら, バターが溶けて…たら: rule 14
+        if ending == "relative":
+            self._on_relative_clause(state, index, item, entry, end_index)
+            return
+        survivors: list[tuple[int, Code]] = []
+        if entry is not None:
+            self._on_operation(state, index, item, entry, ending)
+        else:
+            survivors = self._on_other_verb(state, item, ending)
+        state.pending = survivors
+        state.clause_start = end_index
+        state.relative_anchor = -1
+
+    def _on_relative_clause(self, state: _ClauseState, index: int, item: Item, entry: VocabEntry | None,
+                            end_index: int) -> None:
+        """切った玉ねぎ: the clause's own codes and its head noun make a task; the head stays (rule 12)."""
+        items = state.items
+        head = items[end_index] if end_index < len(items) else None
+        own = [(i, c) for i, c in state.pending if i > state.relative_anchor]
+        if entry is not None:
+            depends = set(filter(None, entry.attribute("depends").split(",")))
+            takes_target = bool(depends & {"E", "U"})
+            # A relative clause holds its own object, tool and destination, not a food coordinated
+            # with its head (コーンと[水気を切った]ツナ) nor a destination it cannot take
+            # ([豆腐の上に] 刻んだねぎ).
+            taken = [(i, c) for i, c in own
+                     if (c.type.value in depends or c.type == CodeType.S)
+                     and items[i].particle not in _COORDINATING
+                     and not (c.role == Role.TARGET and c.type in FOOD and not takes_target)]
+            codes = [c for _, c in taken] + list(item.codes) + \
+                (list(head.codes) if head is not None and head.kind is ItemKind.CODE else [])
+            state.drafts.append(_Draft(entry, entry.attribute("operation"), codes, item,
+                                       conditional=bool(state.conditional), position=index))
+            state.pending = [(i, c) for i, c in state.pending if (i, c) not in taken]
+        else:
+            # A state or other verb modifying a noun (焼き色のついた肉): its subject is not coded.
+            subject = [(i, c) for i, c in own if items[i].particle in ("が", "の")]
+            state.carried.extend(c for _, c in subject if c.type in _CARRIED)
+            state.pending = [(i, c) for i, c in state.pending if (i, c) not in subject]
+        state.relative_anchor = end_index
+
+    def _on_operation(self, state: _ClauseState, index: int, item: Item, entry: VocabEntry, ending: str) -> None:
+        """An operation verb: a task with the carried codes and the clause's own (rules 2, 5)."""
+        items = state.items
+        codes = state.carried + [c for _, c in state.pending] + list(item.codes)
+        topics = tuple((c.start, i) for i, c in state.pending if items[i].particle == "は" and c.type in FOOD)
+        # 〜かけても美味しい: the verb before the evaluation is no action.
+        state.drafts.append(_Draft(entry, entry.attribute("operation"), codes, item,
+                                   conditional=bool(state.conditional), commentary=ending == "comment",
+                                   position=index, ending=ending, topics=topics))
+        state.carried = []
+        if state.conditional == "clause":
+            state.conditional = False  # お好みで, あれば: the option covers its own clause only
+
+    def _on_other_verb(self, state: _ClauseState, item: Item, ending: str) -> list[tuple[int, Code]]:
+        """Not an operation, or a state clause: foods are not coded; the rest moves on (rules 2b, 5).
+
+        An object written before a state clause with its own subject (②を[色が変わるまで]炒める) belongs
+        to the verb after that clause: the を-marked foods are returned to stay pending.
+        """
+        items = state.items
+        own_subject = any(items[i].particle == "が" for i, _ in state.pending)
+        intransitive = item.kind is ItemKind.VERB or (item.first < len(state.morphemes) and
+                                                      state.morphemes[item.first].key in _rules().intransitive)
+        survivors = [(i, c) for i, c in state.pending if c.type in FOOD and items[i].particle == "は" and
+                     item.kind is ItemKind.VERB and ending == "connective"]  # 玉ねぎは根元を残して…切る
+        if ending in ("until", "time", "negative") and (own_subject or intransitive):
+            survivors += [(i, c) for i, c in state.pending if c.type in FOOD and items[i].particle == "を"]
+        elif ending == "purpose":  # 白身を切るように混ぜる, ご飯の上にすべらせるようにのせる: the main verb's
+            survivors += [(i, c) for i, c in state.pending if c.type in FOOD and (i, c) not in survivors]
+        state.carried.extend(c for i, c in state.pending if (i, c) not in survivors and (c.type in _CARRIED or
+                             (c.type == CodeType.S and not self._is_adverb(c))))
+        return survivors
+
+    def _intransitive_entry(self, state: _ClauseState, item: Item) -> VocabEntry | None:
+        """The V row of the operation an intransitive verb's temporal clause reports (溶けたら -> dissolve)."""
+        if item.first >= len(state.morphemes):
+            return None
+        operation = _rules().intransitive.get(state.morphemes[item.first].key)
+        return self._operation_entry(operation) if operation else None
+
+    def _on_trailing_codes(self, state: _ClauseState, sentence: SentenceCodes) -> None:
+        """Codes after the last verb join its task, or make a complemented one (「◎の調味料を。」 -> add)."""
+        trailing = [c for _, c in state.pending]
+        if not trailing:
+            return
+        items = state.items
+        foods = [c for c in trailing if c.type in FOOD]
+        rest = [c for c in trailing if c.type not in FOOD]
+        predicate = state.had_verbs or any(sentence.morphemes[i.first].pos1 == "形容詞" for i in items
+                                           if i.kind is ItemKind.WORD) or _commentary_predicate(items, state.text)
+        if state.drafts and not foods:
+            state.drafts[-1].codes.extend(state.carried + rest)
+        elif not predicate and (foods or (not state.drafts and trailing)):
+            complement = self._complement(trailing)
+            if complement is not None:
+                state.drafts.append(_Draft(complement, complement.attribute("operation"), state.carried + trailing,
+                                           None, complemented=True, conditional=state.conditional,
+                                           position=len(items)))
+
+    def _result(self, state: _ClauseState, sentence: SentenceCodes) -> SentenceTasks:
+        """Drop remarks, merge restatements (rule 2a) and finish each draft into tasks."""
+        text = state.text
+        decisive = bool(_rules().decisive_comment.search(text))
+        drafts = [] if decisive else state.drafts  # 〜と綺麗, 〜に注意, 〜ている
+        explained = _explanation_drafts(drafts)
+        for draft in explained:
+            draft.commentary = True
         for draft in drafts:
             if draft.verb_item is not None and draft.verb_item.first < len(sentence.morphemes):
                 draft.verb_start = sentence.morphemes[draft.verb_item.first].start
-        drafts = [d for d in drafts if not d.commentary]
-        drafts = _merge_restatements(drafts)
-        tasks = []
-        for draft in drafts:
-            tasks.extend(self._finish(draft))
+        drafts = _merge_restatements([d for d in drafts if not d.commentary])
+        tasks = [task for draft in drafts for task in self._finish(draft)]
         all_conditional = bool(drafts) and all(d.conditional for d in drafts)
-        commentary = _commentary_predicate(items, text) or bool(_DECISIVE_COMMENT.search(text))
-        flat = self._flat(tasks)
-        return SentenceTasks(tasks=tuple(tasks), conditional=all_conditional or (not drafts and conditional_seen),
-                             commentary=commentary, had_verbs=had_verbs, flat=flat,
-                             codes_found=bool(sentence.matches))
+        commentary = _commentary_predicate(state.items, text) or decisive or bool(explained)
+        first = drafts[0] if drafts else None
+        opening = first.operation if first is not None and not first.complemented and (
+            first.ending == "temporal" or first.ending == "connective" and first.verb_item is not None and
+            first.verb_item.kind is ItemKind.VERB) else ""  # バターが溶けて…たら: an intransitive restating
+        return SentenceTasks(tasks=tuple(tasks),
+                             conditional=all_conditional or (not drafts and state.conditional_seen),
+                             commentary=commentary, had_verbs=state.had_verbs, flat=self.flat(tasks),
+                             codes_found=bool(sentence.matches), opening_restatement=opening)
 
     # ------------------------------------------------------------------
 
     def _heat_entry(self) -> VocabEntry:
-        for entry in self.vocabulary.entries(CodeType.V):
-            if entry.attribute("operation") == "heat":
-                return entry
-        raise LookupError("the V table has no heat operation")
+        entry = self._operation_entry("heat")
+        if entry is None:
+            raise LookupError("the V table has no heat operation")
+        return entry
+
+    def _operation_entry(self, operation: str) -> VocabEntry | None:
+        """The first V row of ``operation`` (its headword names the task's verb)."""
+        return next((e for e in self.vocabulary.entries(CodeType.V) if e.attribute("operation") == operation
+                     and not e.attribute("when")), None)
 
     def _is_adverb(self, code: Code) -> bool:
-        if code.type != CodeType.S or code.id < 0:
+        if code.type != CodeType.S:
             return False
+        if code.id < 0:  # inferred: an adverb UniDic tags as one, not a number or a word duration
+            return not code.word[:1].isdigit() and code.word not in _rules().word_durations
         return self.vocabulary.entry(CodeType.S, code.id).attribute("kind") in _ADVERB_KINDS
+
+    def _after_portion_count(self, items: list[Item], index: int) -> bool:
+        """A count with に right before the verb (2回に分けて): the verb is a manner of the next one."""
+        previous = items[index - 2] if index >= 2 and items[index - 1].kind is ItemKind.PARTICLE else None
+        return previous is not None and previous.kind is ItemKind.CODE and previous.particle == "に" and \
+            any(c.type == CodeType.S and self._count_units.search(c.word) for c in previous.codes)
+
+    def _is_duration(self, code: Code) -> bool:
+        """3分, 1〜2時間, 1分半, 一晩, しばらく: an S code naming a time span (rule 11)."""
+        if code.type != CodeType.S:
+            return False
+        if code.word in _rules().word_durations:
+            return True
+        return bool(self._duration_units.search(code.word))
 
     def _complement(self, codes: list[Code]) -> VocabEntry | None:
         for kind in (CodeType.A, CodeType.F, CodeType.T, CodeType.S, CodeType.E, CodeType.U, CodeType.C):
@@ -237,7 +392,7 @@ class Sequencer:
                 any(i.kind is ItemKind.PARTICLE and i.surface in ("に", "へ") and k > 0 and clause[k - 1].noun_like
                     for k, i in enumerate(clause))
         if name == "duration":
-            return any(c.type == CodeType.S and re.search(r"(分|秒|時間|晩|日|昼夜)$", c.word) for c in codes)
+            return any(self._is_duration(c) for c in codes)
         if name == "object":
             words = set(argument.split("|"))
             for k, i in enumerate(clause):
@@ -262,15 +417,16 @@ class Sequencer:
         operation = draft.operation
         codes = sorted(draft.codes, key=lambda c: c.start)
         # Rule 6: what drain, wipe and skim remove is not coded.
-        removed = _REMOVED_BY.get(operation, ())
+        removed = _rules().removed_by.get(operation, frozenset())
         codes = [c for c in codes if not (c.type in FOOD and (c.word in removed or c.surface in removed))]
         # S codes limited to some operations (vocab S `ops`).
         codes = [c for c in codes if self._s_allowed(c, operation)]
         # The paper's sorting rule 1: an adverb S written before an A or F (of the clause, before its verb)
         # is removed: 適当に紹興酒も入れる.
         verb_start = draft.verb_start if draft.verb_start >= 0 else 1 << 30
-        food_starts = [c.start for c in codes if c.type in FOOD and c.start < verb_start]
+        food_starts = [c.start for c in codes if c.type in FOOD and c.start < verb_start and c.role == Role.OBJECT]
         codes = [c for c in codes if not (self._is_adverb(c) and any(start > c.start for start in food_starts))]
+        codes = [self._typed_by_use(c, operation) for c in codes]
         # heat_off names its heat change itself; so does a preheat verb.
         if operation in ("heat_off",):
             codes = [c for c in codes if not (c.type == CodeType.C and c.word == "off")]
@@ -291,6 +447,23 @@ class Sequencer:
                     for foods in phrases.values()]
         return [Task(operation, tuple(codes), draft.complemented, verb)]
 
+    def _typed_by_use(self, code: Code, operation: str) -> Code:
+        """Spec section 1: a sheet or cloth is U when it covers, wraps or lines, T when it is the tool (で)
+        of another operation (キッチンペーパーで拭く, アルミホイルでこそげる)."""
+        kind = _rules().sheets.get(code.word)
+        if code.type not in (CodeType.U, CodeType.T) or kind is None:
+            return code
+        if kind == "cloth":  # ふきん, キッチンペーパー: T, unless it covers, wraps or lines (を敷く)
+            as_tool = operation not in _SHEET_COVERING_OPERATIONS and not \
+                (code.role == Role.OBJECT and operation in ("add", "transfer"))
+        else:  # ラップ, アルミ箔: U, unless it is the tool (で) of another operation
+            as_tool = code.role in (Role.TOOL, Role.PLACE) and operation not in _SHEET_COVERING_OPERATIONS
+        wanted = CodeType.T if as_tool else CodeType.U
+        if wanted == code.type:
+            return code
+        role = Role.TOOL if wanted == CodeType.T else Role.TARGET
+        return dataclasses.replace(code, type=wanted, id=-1, role=role)
+
     def _s_allowed(self, code: Code, operation: str) -> bool:
         if code.type != CodeType.S or code.id < 0:
             return True
@@ -303,7 +476,7 @@ class Sequencer:
             return False
         return not allowed or operation in allowed
 
-    def _flat(self, tasks: list[Task]) -> tuple[Code, ...]:
+    def flat(self, tasks) -> tuple[Code, ...]:
         """The paper's Fig. 8 order: E and U (text order), C, then each V with its A, F, S, T."""
         places = [c for t in tasks for c in t.codes if c.type in (CodeType.E, CodeType.U)]
         heats = [c for t in tasks for c in t.codes if c.type == CodeType.C]
@@ -318,6 +491,41 @@ class Sequencer:
 _COORDINATING = ("と", "が", "は", "、", "・", "や", "も", ",")
 
 
+def _condition_clause_drafts(state: _ClauseState, marker: int) -> None:
+    """A condition written before its marker (〜を温め直す場合は, 〜ていたら): the drafts of that clause,
+    back to the last comma, are part of the condition."""
+    start = max((i for i in range(marker) if state.items[i].kind is ItemKind.PUNCTUATION), default=-1)
+    for draft in state.drafts:
+        if draft.position > start:
+            draft.conditional = True
+
+
+def _first_verb_of_iru_compound(items: list[Item], index: int) -> bool:
+    """溶かし入れる, ふり入れる written as two operation items: the first verb is the operation (rule 4)."""
+    item = items[index]
+    return item.kind is ItemKind.OPERATION and index + 1 < len(items) and \
+        items[index + 1].kind is ItemKind.OPERATION and item.conj_form.startswith("連用形") and \
+        all(e.word == "入れる" for e in items[index + 1].entries)
+
+
+def _cut_style_before_verb(items: list[Item], index: int) -> bool:
+    """4等分に切る, 薄切りに切る: a cut style written as a noun before the verb that cuts."""
+    item = items[index]
+    return item.kind is ItemKind.OPERATION and item.noun_like and index + 2 < len(items) and \
+        items[index + 1].kind is ItemKind.PARTICLE and items[index + 1].surface in ("に", "の") and \
+        items[index + 2].kind is ItemKind.OPERATION and \
+        {e.attribute("operation") for e in item.entries} & {e.attribute("operation") for e in items[index + 2].entries}
+
+
+def _explanation_drafts(drafts: list[_Draft]) -> list[_Draft]:
+    """切ると火の通りが早い, 焼きつけることで…: drafts of a hypothetical clause that no operation follows
+    explain a consequence; they are no instructions."""
+    last = max((k for k, d in enumerate(drafts) if d.ending == "hypothetical"), default=-1)
+    if last < 0 or any(not d.commentary for d in drafts[last + 1:]):
+        return []
+    return drafts[:last + 1]
+
+
 def _merge_restatements(drafts: list[_Draft]) -> list[_Draft]:
     """Spec 3a rule 2a: 焼き、焼き目がついたら返す and 焼き色が付くまで焼く hold one bake each.
 
@@ -328,8 +536,10 @@ def _merge_restatements(drafts: list[_Draft]) -> list[_Draft]:
     merged: list[_Draft] = []
     for draft in drafts:
         previous = merged[-1] if merged else None
-        restates = draft.ending == "temporal" and not any(c.type in FOOD for c in draft.codes if c not in
-                                                           previous.codes) if previous is not None else False
+        new_codes = [c for c in draft.codes if previous is not None and c not in previous.codes]
+        adds_nothing = not any(c.type in FOOD or c.type == CodeType.S and c.word[:1].isdigit() for c in new_codes)
+        # 湯を沸かし、沸騰したら: a temporal clause of the same operation on nothing new.
+        restates = previous is not None and adds_nothing and draft.ending == "temporal"
         if previous is not None and previous.operation == draft.operation and not draft.complemented and \
                 not previous.complemented and (previous.ending == "until" or restates):
             previous.codes.extend(c for c in draft.codes if c not in previous.codes)
@@ -366,10 +576,12 @@ def _ending(items: list[Item], index: int) -> tuple[str, int]:
     if negative:
         return "negative", j
     if nxt is not None and not chain and nxt.kind in (ItemKind.WORD, ItemKind.AUXILIARY) and \
-            nxt.surface.startswith(("やす", "にく", "づら", "がち")):
+            nxt.surface.startswith(_rules().modifier_prefixes):
         return "modifier", j
-    if any(c in ("たら", "ば", "だら") for c in chain):
+    if any(c in ("たら", "だら") for c in chain):
         return "temporal", j
+    if "ば" in chain:
+        return "hypothetical", j  # 包めば…持ちます: an instruction only if one follows
     if nxt is None:
         if chain and chain[-1] in ("いる", "います", "いた", "ている") or "い" in chain and "て" in chain and \
                 chain[-1] in ("る", "ます"):
@@ -377,22 +589,24 @@ def _ending(items: list[Item], index: int) -> tuple[str, int]:
         return "final", j
     if nxt.kind is ItemKind.PARTICLE and nxt.surface in ("ても", "でも") or \
             (nxt.kind is ItemKind.PARTICLE and nxt.surface in ("も",) and chain[-1:] in (["て"], ["で"])):
-        return ("comment", j) if _evaluation_follows(items, j + 1) else ("connective", j + 1)
+        return ("comment", j) if _evaluation_follows(items, j + 1) else ("hypothetical", j + 1)  # 煮込んでも
     if nxt.kind is ItemKind.PARTICLE and nxt.surface in ("と", "ば") and _evaluation_follows(items, j + 1):
         return "comment", j
-    if nxt.kind is ItemKind.WORD and nxt.surface in ("らしい", "そう"):
+    if nxt.kind is ItemKind.PARTICLE and nxt.surface == "と" and not chain[-1:] in (["て"], ["で"], ["た"], ["だ"]):
+        return "hypothetical", j + 1  # 小さめに切ると火の通りが早い: an instruction only if one follows
+    if nxt.surface == "こと" and j + 1 < len(items) and items[j + 1].surface in ("で", "により", "によって"):
+        return "hypothetical", j + 2  # 焼きつけることで…生まれます
+    if nxt.kind in (ItemKind.WORD, ItemKind.AUXILIARY) and nxt.surface in _rules().comment_words:
         return "comment", j
-    if nxt.kind is ItemKind.AUXILIARY and nxt.surface in ("らしい",):
-        return "comment", j
-    if nxt.kind in (ItemKind.WORD, ItemKind.CODE) and (nxt.surface in _TIME_NOUNS) and not (chain and chain[-1] in ("て",)):
+    if nxt.kind in (ItemKind.WORD, ItemKind.CODE) and (nxt.surface in _rules().time_nouns) and not (chain and chain[-1] in ("て",)):
         return "time", j
     if nxt.kind is ItemKind.PARTICLE and nxt.surface in ("まで",):
         return "until", j + 1
     if nxt.kind is ItemKind.PARTICLE and nxt.surface in ("ば",):
-        return "temporal", j + 1
+        return "hypothetical", j + 1
     if nxt.kind is ItemKind.PARTICLE and nxt.surface in ("までに",):
         return "time", j
-    if nxt.kind is ItemKind.WORD and nxt.surface in _PURPOSE_NOUNS:
+    if nxt.kind is ItemKind.WORD and nxt.surface in _rules().purpose_nouns:
         return "purpose", j
     if nxt.kind is ItemKind.PARTICLE and nxt.surface in ("ように", "ために"):
         return "purpose", j
@@ -409,37 +623,34 @@ def _noun_verb(item: Item) -> bool:
 
 
 def _is_aux_verb(item: Item) -> bool:
-    return item.surface in ("おく", "おい", "おき", "いる", "い", "おいた", "くる", "き", "しまう", "しまっ", "みる", "み",
-                            "ある", "あっ", "いく", "いっ", "ください", "下さい")
+    return item.surface in _rules().auxiliary_verbs
 
 
 def _evaluation_follows(items: list[Item], j: int) -> bool:
     for item in items[j:j + 3]:
-        if any(item.surface.startswith(e) for e in _EVALUATIONS):
+        if item.surface.startswith(_rules().evaluations):
             return True
     return False
-
-
-_CONDITIONAL_PATTERNS = re.compile(
-    r"^(もし(?!くは)|お好みで|好みで|お好みの|好みの|あれば|なければ|必要なら|必要に応じて|余裕が|場合|気になる|足りなければ|物足りなければ)")
 
 
 def _conditional_marker(items: list[Item], index: int, text: str) -> str:
     """"sentence" for a condition that governs the rest of the sentence (もし…ければ, 〜場合),
     "clause" for an option that covers its own clause (お好みで, あれば), "" for none."""
     item = items[index]
-    if item.surface in ("もし", "もしも"):
-        return "sentence"
-    rest = item.surface + "".join(i.surface for i in items[index + 1:index + 4])
-    if item.surface in ("お好み", "好み"):
-        return "clause"
-    if _CONDITIONAL_PATTERNS.match(rest) and item.kind in (ItemKind.WORD, ItemKind.VERB, ItemKind.AUXILIARY):
-        return "sentence" if rest.startswith(("場合", "必要なら", "気になる", "足りなければ", "物足りなければ")) else "clause"
+    if item.kind in (ItemKind.CODE, ItemKind.OPERATION, ItemKind.PUNCTUATION):
+        return ""
+    conditionals = _rules().conditionals
+    row = None
+    if not item.surface or conditionals.may_start(item.surface[0]):
+        rest = item.surface + "".join(i.surface for i in items[index + 1:index + 4])
+        row = conditionals.longest_prefix(rest)
+    if row is not None:
+        return "" if row.meaning == "none" else row.meaning
     if item.surface in ("あれ", "なけれ") and index + 1 < len(items) and items[index + 1].surface == "ば":
         return "clause"
     if item.surface.endswith("ければ") or (item.surface.endswith("けれ") and index + 1 < len(items) and
                                           items[index + 1].surface == "ば"):
-        return "sentence"
+        return "clause"  # 大きければ一口大に切り、…: the clause it heads (もし makes it the sentence's)
     if item.surface == "場合":
         return "sentence"
     if item.surface == "なら" and index > 0:
@@ -447,25 +658,9 @@ def _conditional_marker(items: list[Item], index: int, text: str) -> str:
     return ""
 
 
-_COMMENT_ENDINGS = re.compile(
-    r"(美味しい|おいしい|美味しく|旨い|うまい|綺麗|きれい|らしい|でしょう|かも|良い|よい|いい|ok|OK|オッケー|です|でした|だった|"
-    r"おすすめ|オススメ|お勧め|注意|大丈夫|なんとかなる|なんとかなります|便利|簡単|ポイント|コツ|気をつけ|気を付け|可能|可|ません|"
-    r"かった|ました|ている|ています|ていた|でも|大変)[。！？!?．.…ー〜♪☆★\s]*$")
-_COMMENT_ANYWHERE = re.compile(r"(今回は|今回|私は|我が家|ので|ため|から、|と良い|とよい|といい|ても良い|てもよい|てもいい|"
-                               r"ても美味しい|てもおいしい|がおすすめ|がオススメ|に注意|気をつけ|気を付け|らしい|忘れに|忘れずに|"
-                               r"のがコツ|のがポイント|大変|好きな|美味しい|おいしい|大丈夫|できます|できる|保存|日持ち)")
-
-
-_DECISIVE_COMMENT = re.compile(
-    r"(美味しい|おいしい|美味しく|旨い|うまい|綺麗|きれい|らしい|でしょう|かも|かもしれません|おすすめ|オススメ|お勧め|注意|"
-    r"大丈夫|なんとかなる|なんとかなります|便利|簡単|ても(良い|よい|いい|OK|ok|可)(です)?|と(良い|よい|いい)(です)?|"
-    r"ば(良い|よい|いい)(です)?|ている|ています|ていた|ておく(と|の)(が)?(良い|よい|いい)|(美味しく|おいしく)(なる|なります)|"
-    r"保存(でき|し)(ます|る)|(でき|出来)ます|(に|く)なります|ても[◎○◯]|の(が|は)(ポイント|コツ)|"
-    r"ないで(ください|下さい|ね)|ないこと|ないように(しましょう|してください|注意))[。！？!?．.…ー〜♪☆★\s]*$")
-
-
 def _commentary_predicate(items: list[Item], text: str) -> bool:
-    return bool(_COMMENT_ENDINGS.search(text) or _COMMENT_ANYWHERE.search(text))
+    rules = _rules()
+    return bool(rules.comment_endings.search(text) or rules.comment_anywhere.search(text))
 
 
 @dataclass(frozen=True)
@@ -474,13 +669,22 @@ class ExclusionDecision:
     note: str
 
 
-_NOT_PROCEDURE = re.compile(r"^(完成|出来上がり|できあがり|出来あがり|でき上がり|焼き上がり|焼きあがり|仕上がり|召し上がれ|"
-                            r"めしあがれ|いただきます|おしまい|終わり|以上|盛り付けて完成)")
-_NOT_PROCEDURE_END = re.compile(r"(完成|出来上がり|できあがり|出来あがり|でき上がり|焼き上がり|焼きあがり|仕上がり|"
-                                r"召し上がれ|めしあがれ|ば完成|で完成|の完成)(です|!|！|。|です。|♪|☆|\s)*$")
-_MAKE_DISH = re.compile(r"(を作る|を作ります|を作ろう|を作りましょう|の作り方|を作っていきます|を仕上げる)[。!！]*$")
-_REFERENCE = re.compile(r"(参照|参考に|レシピID|レシピid|ID:|ID：|こちらのレシピ|別レシピ|過去のレシピ|のレシピで|のレシピを|"
-                        r"レシピはこちら|詳しくは)")
+_NOTE_MARKS = ("※", "★", "☆", "*", "＊")  # a note line (spec 3a rule 8)
+_QUOTE_OPEN, _QUOTE_CLOSE = "「『", "」』"
+_SPEAKER_MAX_CHARS = 15  # 「…」と料理家の先生。: what may follow a quote that is the whole sentence
+
+
+def _is_quoted_remark(text: str) -> bool:
+    """The sentence is a quotation (「…」, 「…」と先生): the cook's commentary, not an instruction."""
+    if not text.startswith(tuple(_QUOTE_OPEN)):
+        return False
+    close = max(text.rfind(c) for c in _QUOTE_CLOSE)
+    if close < 0:
+        return True  # a quote that runs on over the next sentences
+    tail = text[close + 1:].strip(CLOSING_MARKS + "、,")
+    return len(tail) <= _SPEAKER_MAX_CHARS and (not tail or tail.startswith(("と", "って", "by", "(")))
+
+
 _URL = re.compile(r"https?://\S+|www\.\S+")
 
 
@@ -493,18 +697,33 @@ def decide_exclusion(sentence: str, result: SentenceTasks) -> ExclusionDecision:
     from kitchen_planner.analysis.textnorm import has_japanese
     if not has_japanese(text):
         return ExclusionDecision(Exclusion.NO_COOKING, "no Japanese text")
-    if _REFERENCE.search(text):
+    if _rules().reference.search(text):
         return ExclusionDecision(Exclusion.REFERENCE, "refers to another recipe or page")
+    if _rules().tips.search(text):
+        return ExclusionDecision(Exclusion.COMMENT, "a tips line (POINT, コツ)")
+    if text.startswith(_NOTE_MARKS) and (result.commentary or result.conditional or not result.tasks):
+        return ExclusionDecision(Exclusion.COMMENT, "advice in a note")
+    if _is_quoted_remark(text):
+        return ExclusionDecision(Exclusion.COMMENT, "the cook's words in quotes")
+    rules = _rules()
+    names_completion = bool(rules.not_procedure_start.search(text) or rules.not_procedure_end.search(text) or
+                            rules.make_dish.search(text))
+    completion = rules.not_procedure_end.search(text)
+    if result.tasks and names_completion and all(t.complemented or (completion is not None and t.verb is not None and
+                                                  t.verb.start >= completion.start()) for t in result.tasks):
+        return ExclusionDecision(Exclusion.NOT_PROCEDURE, "names the dish or its completion, no action")
+    if not result.tasks and result.commentary and result.had_verbs and _rules().decisive_comment.search(text):
+        return ExclusionDecision(Exclusion.COMMENT, "a remark, advice or the author's experience, no action")
     if result.tasks:
         if result.conditional:
             return ExclusionDecision(Exclusion.CONDITIONAL, "its only actions are optional or conditional")
-        if text.lstrip().startswith(("※", "★", "☆")) and result.commentary:
+        if text.lstrip().startswith(_NOTE_MARKS) and result.commentary:
             return ExclusionDecision(Exclusion.COMMENT, "advice in a note")
         return ExclusionDecision(None, "")
-    if _NOT_PROCEDURE.search(text) or _NOT_PROCEDURE_END.search(text) or _MAKE_DISH.search(text):
+    if names_completion:
         return ExclusionDecision(Exclusion.NOT_PROCEDURE, "names the dish or its completion, no action")
     if result.conditional:
         return ExclusionDecision(Exclusion.CONDITIONAL, "its only actions are optional or conditional")
-    if result.commentary or not result.had_verbs:
+    if result.commentary or not result.had_verbs or text.startswith(_NOTE_MARKS):
         return ExclusionDecision(Exclusion.COMMENT, "a remark, advice or the author's experience, no action")
     return ExclusionDecision(Exclusion.NO_COOKING, "no cooking operation the robot can carry out")

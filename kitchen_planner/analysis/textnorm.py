@@ -5,8 +5,8 @@ The one normaliser of the toolkit: analysis output and evaluation both fold 〜,
 
 from __future__ import annotations
 
-import re
 import unicodedata
+
 
 def fold_width(text: str) -> str:
     """Fold full-width ASCII (digits, letters, brackets, marks) to half-width and
@@ -72,8 +72,6 @@ def split_sentences(text: str) -> list[tuple[str, bool]]:
     return merged
 
 
-_JAPANESE = re.compile(r"[\u3040-\u30ff\u3400-\u9fff\uf900-\ufaff]")
-
-
 def has_japanese(text: str) -> bool:
-    return bool(_JAPANESE.search(text))
+    """Whether ``text`` has kana or a CJK ideograph (a character class this wide takes ms to compile)."""
+    return any("\u3040" <= c <= "\u30ff" or "\u3400" <= c <= "\u9fff" or "\uf900" <= c <= "\ufaff" for c in text)

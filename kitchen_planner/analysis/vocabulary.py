@@ -7,23 +7,40 @@ columns are the type's own (see each file's header).  Loading validates the
 tables and raises :class:`VocabularyError` naming file and line:
 
     E201 unreadable file / missing table      E202 bad header or column count
-    E203 duplicate ID                          E204 non-integer ID / empty word
+    E203 duplicate ID in a table               E204 non-integer ID / empty word
     E205 unknown table (file name not a code type)
     E206 V row without a known operation id, or with unknown depends/when
     E207 C row without a known heat id         E208 bad E/U/T attribute
     E209 the same word in two tables of different types
+    E210 a negative ID (negative IDs mark complemented V' codes in the output, never a table row)
+    E211 the same word twice in one table (in V: twice with the same operation and condition)
+    (tools/build_vocab.py adds E212, a source missing or unreadable, and E213, a malformed rule or record)
+
+IDs are per table: E0 and U0 are different codes (the job file names objects so).
+
+The matching index tokenises every form with UniDic, which takes seconds at this size, so it is
+compiled once and kept in the user's cache directory (``$KITCHEN_PLANNER_CACHE``, ``off`` for none;
+else ``$XDG_CACHE_HOME/kitchen_planner`` or ``~/.cache/kitchen_planner``) under the SHA-256 of the
+tables' bytes, the code that builds and holds the index (this module, the tokeniser, the text
+normaliser, types.py) and the UniDic dictionary: a changed table compiles a new index, an
+unwritable cache directory means compiling every time, and the file is written whole or not at all.  The tables were validated when their index was compiled, so a cache
+hit is a load of the same validated bytes.
 """
 
 from __future__ import annotations
 
 import functools
+import gc
+import hashlib
+import os
+import pickle
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from kitchen_planner.errors import VocabularyError
-from kitchen_planner.paths import default_vocab_dir
 from kitchen_planner.analysis.morphology import kanji_in, word_keys
 from kitchen_planner.analysis.textnorm import fold_width
+from kitchen_planner.errors import KitchenPlannerError, VocabularyError
+from kitchen_planner.paths import default_vocab_dir
 from kitchen_planner.types import CodeType, VocabEntry
 
 #: Canonical operation ids (spec/motion-codes.md section 3) and whether the robot has a motion for them.
@@ -44,12 +61,15 @@ _COLUMNS: dict[CodeType, tuple[str, ...]] = {
     CodeType.E: ("id", "word", "variants", "model", "base_position", "heat", "grab"),
     CodeType.U: ("id", "word", "variants", "model", "base_position", "heat", "grab"),
     CodeType.T: ("id", "word", "variants", "model", "base_position", "heat", "grab"),
-    CodeType.A: ("id", "word", "variants"),
-    CodeType.F: ("id", "word", "variants"),
+    CodeType.A: ("id", "word", "variants", "source"),
+    CodeType.F: ("id", "word", "variants", "source"),
     CodeType.V: ("id", "word", "variants", "operation", "depends", "when", "complements"),
     CodeType.C: ("id", "word", "variants", "heat"),
     CodeType.S: ("id", "word", "variants", "kind", "ops", "seconds"),
 }
+#: Headers also accepted: A and F tables written before the build added the source column.
+_LEGACY_COLUMNS: dict[CodeType, tuple[str, ...]] = {CodeType.A: ("id", "word", "variants"),
+                                                     CodeType.F: ("id", "word", "variants")}
 
 
 @functools.lru_cache(maxsize=262144)
@@ -61,22 +81,23 @@ def surface_key(text: str) -> str:
     return fold_width(text).replace(" ", "")
 
 
-@dataclass(frozen=True)
-class _TrieNode:
-    children: dict = field(default_factory=dict)
-    entries: list = field(default_factory=list)
-
-
 @dataclass(frozen=True, eq=False)
 class Vocabulary:
-    """The immutable motion code database with a longest-match index over lemma keys."""
+    """The immutable motion code database with a longest-match index over lemma keys.
+
+    ``_by_keys`` maps every lemma-key sequence a form tokenises to, and every prefix of one, to the
+    entries whose form ends there (an empty tuple for a prefix only): a trie flattened into one dict,
+    which unpickles several times faster than nested nodes.  ``_by_surface`` does the same for folded
+    spellings, so that a match stops growing as soon as no form starts with the text.
+    """
 
     tables: tuple[tuple[CodeType, tuple[VocabEntry, ...]], ...]
     directory: str
-    _trie: _TrieNode = field(repr=False, default_factory=_TrieNode)
+    _by_keys: dict = field(repr=False, default_factory=dict)
     _by_surface: dict = field(repr=False, default_factory=dict)
     _by_id: dict = field(repr=False, default_factory=dict)
     max_tokens: int = 1
+    digest: str = ""  # what the compiled index depends on (tables_digest), "" when loaded without the cache
 
     def entries(self, code_type: CodeType) -> tuple[VocabEntry, ...]:
         for kind, rows in self.tables:
@@ -96,13 +117,7 @@ class Vocabulary:
     def lookup_word(self, word: str) -> tuple[VocabEntry, ...]:
         """Entries whose headword or a variant is ``word`` (by lemma keys or spelling)."""
         found = list(self._by_surface.get(surface_key(word), ()))
-        node = self._trie
-        for key in word_keys(fold_width(word)):
-            node = node.children.get(key)
-            if node is None:
-                break
-        else:
-            found.extend(e for e in node.entries if e not in found)
+        found.extend(e for e in self._by_keys.get(word_keys(fold_width(word)), ()) if e not in found)
         return tuple(found)
 
     def match_at(self, keys: list[str], surfaces: list[str], start: int) -> tuple[int, tuple[VocabEntry, ...]]:
@@ -113,21 +128,24 @@ class Vocabulary:
     def matches_at(self, keys: list[str], surfaces: list[str], start: int) -> list[tuple[int, tuple[VocabEntry, ...]]]:
         """Every match starting at token ``start``, longest first: (number of tokens, entries).
 
-        Compares UniDic lemma keys through the trie, and the folded spelling of
-        the joined surfaces (so a word tokenised differently still meets).
+        Compares UniDic lemma keys through the key index, and the folded spelling
+        of the joined surfaces (so a word tokenised differently still meets).
         """
         by_length: dict[int, list[VocabEntry]] = {}
-        node = self._trie
+        key_run: tuple[str, ...] = ()
         for index in range(start, min(len(keys), start + self.max_tokens)):
-            node = node.children.get(keys[index])
-            if node is None:
+            key_run += (keys[index],)
+            ending = self._by_keys.get(key_run)
+            if ending is None:
                 break
-            if node.entries:
-                by_length.setdefault(index - start + 1, []).extend(node.entries)
+            if ending:
+                by_length.setdefault(index - start + 1, []).extend(ending)
         joined = ""
         for index in range(start, min(len(surfaces), start + self.max_tokens + 2)):
             joined += surfaces[index]
             hits = self._by_surface.get(surface_key(joined))
+            if hits is None:
+                break  # no form is spelled starting with this text
             if hits:
                 bucket = by_length.setdefault(index - start + 1, [])
                 bucket.extend(e for e in hits if e not in bucket)
@@ -138,10 +156,196 @@ class Vocabulary:
         return surface_key(text) in {surface_key(f) for f in (entry.word, *entry.variants)}
 
 
-def load_vocabulary(directory: str | Path | None = None) -> Vocabulary:
-    """Load and validate every ``<TYPE>.tsv`` table in ``directory`` and index it for matching."""
+def load_vocabulary(directory: str | Path | None = None, *, use_cache: bool = True) -> Vocabulary:
+    """Load and validate every ``<TYPE>.tsv`` table in ``directory`` and index it for matching.
+
+    The compiled index comes from the on-disk cache when the tables' bytes are unchanged (module
+    docstring); ``use_cache=False`` compiles it afresh and writes nothing.
+    """
     directory = Path(directory) if directory is not None else default_vocab_dir()
-    return _index(tuple(load_tables(directory).items()), str(directory))
+    digest = tables_digest(directory) if use_cache else None
+    cache_file = _cache_file(digest) if digest else None
+    if cache_file is not None:
+        cached = _read_cached_index(cache_file, str(directory))
+        if cached is not None:
+            object.__setattr__(cached, "digest", digest)
+            return cached
+    tables = tuple(load_tables(directory).items())
+    check_across_tables(tables, directory)
+    vocabulary = _index(tables, str(directory))
+    if cache_file is not None:
+        _write_cached_index(cache_file, vocabulary)
+        object.__setattr__(vocabulary, "digest", digest)
+    return vocabulary
+
+
+def validate_directory(directory: str | Path) -> dict[CodeType, tuple[VocabEntry, ...]]:
+    """Every load-time check (E201-E211) of a vocabulary directory, without compiling the index."""
+    tables = load_tables(directory)
+    check_across_tables(tuple(tables.items()), Path(directory))
+    return tables
+
+
+# ---------------------------------------------------------------------------
+# The compiled-index cache
+
+#: Bump when the pickled layout of :class:`Vocabulary` changes.
+_INDEX_FORMAT = 3
+
+
+def cache_directory() -> Path | None:
+    """Where compiled indexes are kept: ``$KITCHEN_PLANNER_CACHE`` (``off``: nowhere), else the user cache dir."""
+    override = os.environ.get("KITCHEN_PLANNER_CACHE")
+    if override is not None:
+        return None if override.strip().lower() in ("", "off", "0", "none") else Path(override)
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    return Path(base) / "kitchen_planner"
+
+
+def tables_digest(directory: str | Path) -> str | None:
+    """SHA-256 of what the compiled index depends on: the table files, this code, the tokeniser and UniDic."""
+    directory = Path(directory)
+    digest = hashlib.sha256(f"index-format {_INDEX_FORMAT}\n".encode())
+    try:
+        for path in sorted(directory.glob("*.tsv")):
+            digest.update(path.name.encode() + b"\0" + path.read_bytes() + b"\0")
+        for module in (__file__, _morphology_file(), _textnorm_file(), _types_file()):
+            digest.update(Path(module).read_bytes())
+        digest.update(_dictionary_identity().encode())
+    except OSError:
+        return None  # unreadable: the uncached load reports it with its code
+    return digest.hexdigest()
+
+
+def _morphology_file() -> str:
+    from kitchen_planner.analysis import morphology
+    return morphology.__file__
+
+
+def _types_file() -> str:
+    from kitchen_planner import types
+    return types.__file__
+
+
+def _textnorm_file() -> str:
+    from kitchen_planner.analysis import textnorm
+    return textnorm.__file__
+
+
+@functools.lru_cache(maxsize=1)
+def _dictionary_identity() -> str:
+    """The tokeniser's identity: fugashi's and the UniDic dictionary's files (size, mtime), read without
+    starting a tagger or scanning package metadata (both cost more than the whole cached load)."""
+    parts = []
+    for module_name, relative in (("fugashi", None), ("unidic_lite", "dicdir/sys.dic"), ("unidic", "dicdir/sys.dic")):
+        try:
+            module = __import__(module_name)
+            path = Path(module.__file__)
+            path = path.parent / relative if relative else path
+            stat = path.stat()
+            parts.append(f"{module_name} {path} {stat.st_size} {stat.st_mtime_ns}")
+        except (ImportError, OSError, AttributeError, TypeError):
+            continue
+    return "; ".join(parts)
+
+
+def _cache_file(digest: str) -> Path | None:
+    directory = cache_directory()
+    return None if directory is None else directory / f"vocab-index-{digest[:32]}.pickle"
+
+
+def _read_cached_index(path: Path, directory: str) -> Vocabulary | None:
+    collecting = gc.isenabled()
+    gc.disable()  # unpickling ~30,000 small objects: the collector would double the time
+    try:
+        with open(path, "rb") as stream:
+            vocabulary = pickle.load(stream)
+    except FileNotFoundError:
+        return None
+    except (OSError, EOFError, pickle.UnpicklingError, AttributeError, ImportError, IndexError, KeyError,
+            TypeError, ValueError, RecursionError):  # a damaged or foreign file: compile afresh, overwrite it
+        return None
+    finally:
+        if collecting:
+            gc.enable()
+    if not isinstance(vocabulary, Vocabulary):
+        return None
+    object.__setattr__(vocabulary, "directory", directory)
+    return vocabulary
+
+
+def _write_cached_index(path: Path, vocabulary: Vocabulary) -> None:
+    """Write the index whole (temporary file, rename) or not at all: a cache is never required."""
+    from kitchen_planner.files import OutputSet
+
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        data = pickle.dumps(vocabulary, protocol=pickle.HIGHEST_PROTOCOL)
+        with OutputSet([path]) as outputs:
+            outputs.write_bytes(path, data)
+    except (OSError, KitchenPlannerError, pickle.PicklingError, RecursionError):
+        return
+    _prune_cache(path)
+
+
+def cached_derivation(kind: str, digest: str | None, build):
+    """``build()``, or the value a process computed before under the same ``digest`` (a SHA-256 of
+    everything the value depends on), from the same cache directory as the compiled index.
+
+    For per-process set-up derived from files (the phrase tables, the extractor's verb-stem index): a
+    damaged, foreign or missing file means building afresh; a failed write is ignored.
+    """
+    directory = cache_directory()
+    if not digest or directory is None:
+        return build()
+    path = directory / f"{kind}-{digest[:32]}.pickle"
+    collecting = gc.isenabled()
+    gc.disable()
+    try:
+        with open(path, "rb") as stream:
+            return pickle.load(stream)
+    except (OSError, EOFError, pickle.UnpicklingError, AttributeError, ImportError, IndexError, KeyError,
+            TypeError, ValueError, RecursionError):
+        pass
+    finally:
+        if collecting:
+            gc.enable()
+    value = build()
+    from kitchen_planner.files import OutputSet
+
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        data = pickle.dumps(value, protocol=pickle.HIGHEST_PROTOCOL)
+        with OutputSet([path]) as outputs:
+            outputs.write_bytes(path, data)
+    except (OSError, KitchenPlannerError, pickle.PicklingError, RecursionError):
+        return value
+    _prune_cache(path, f"{kind}-*.pickle")
+    return value
+
+
+def content_digest(*parts: bytes | str) -> str:
+    """SHA-256 over ``parts`` (each separated, so that ("ab", "c") differs from ("a", "bc"))."""
+    digest = hashlib.sha256()
+    for part in parts:
+        data = part.encode() if isinstance(part, str) else part
+        digest.update(len(data).to_bytes(8, "little") + data)
+    return digest.hexdigest()
+
+
+#: Compiled indexes kept at once (one per vocabulary directory state; each about 1 MB).
+_CACHE_KEEP = 8
+
+
+def _prune_cache(current: Path, pattern: str = "vocab-index-*.pickle") -> None:
+    """Delete all but the most recently used files matching ``pattern`` (never ``current``)."""
+    try:
+        others = sorted((p for p in current.parent.glob(pattern) if p != current),
+                        key=lambda p: p.stat().st_mtime, reverse=True)
+        for stale in others[_CACHE_KEEP - 1:]:
+            stale.unlink()
+    except OSError:
+        pass
 
 
 def load_tables(directory: str | Path | None = None,
@@ -165,12 +369,18 @@ def load_tables(directory: str | Path | None = None,
     if missing:
         raise VocabularyError(f"missing tables: {', '.join(m + '.tsv' for m in missing)}", path=str(directory),
                               code="E201")
-    stamps = tuple((directory / f"{t.value}.tsv").stat().st_mtime_ns for t in wanted)
+    stamps = tuple(_stamp(directory / f"{t.value}.tsv") for t in wanted)
     return dict(_cached_tables(str(directory), wanted, stamps))
 
 
+def _stamp(path: Path) -> tuple[int, int, int]:
+    """What tells a changed file without reading it: mtime, size and inode (mtimes alone can tie)."""
+    stat = path.stat()
+    return stat.st_mtime_ns, stat.st_size, stat.st_ino
+
+
 @functools.lru_cache(maxsize=16)
-def _cached_tables(directory: str, code_types: tuple[CodeType, ...], stamps: tuple[int, ...]
+def _cached_tables(directory: str, code_types: tuple[CodeType, ...], stamps: tuple
                    ) -> tuple[tuple[CodeType, tuple[VocabEntry, ...]], ...]:
     return tuple((code_type, _load_table(Path(directory) / f"{code_type.value}.tsv", code_type))
                  for code_type in CodeType if code_type in code_types)
@@ -184,6 +394,7 @@ def _load_table(path: Path, code_type: CodeType) -> tuple[VocabEntry, ...]:
     header: tuple[str, ...] | None = None
     rows: list[VocabEntry] = []
     seen_ids: dict[int, int] = {}
+    seen_forms: dict[str, list[tuple[int, VocabEntry]]] = {}
     expected = _COLUMNS[code_type]
     for number, line in enumerate(lines, start=1):
         if not line.strip() or line.lstrip().startswith("#"):
@@ -191,7 +402,9 @@ def _load_table(path: Path, code_type: CodeType) -> tuple[VocabEntry, ...]:
         cells = [c.strip() for c in line.split("\t")]
         if header is None:
             header = tuple(cells)
-            if header != expected:
+            if header == _LEGACY_COLUMNS.get(code_type):
+                expected = header
+            elif header != expected:
                 raise VocabularyError(f"the header must be {' / '.join(expected)} (tab-separated), "
                                       f"not {' / '.join(header)}", path=str(path), line=number, code="E202")
             continue
@@ -207,6 +420,10 @@ def _load_table(path: Path, code_type: CodeType) -> tuple[VocabEntry, ...]:
         except ValueError:
             raise VocabularyError(f"the id {cells[0]!r} is not an integer", path=str(path), line=number,
                                   code="E204") from None
+        if entry_id < 0:
+            raise VocabularyError(f"the id {entry_id} is negative: negative IDs mark complemented operations "
+                                  "(V') in the output; a table row needs an ID of 0 or more", path=str(path),
+                                  line=number, code="E210")
         if entry_id in seen_ids:
             raise VocabularyError(f"duplicate id {entry_id} (first on line {seen_ids[entry_id]})", path=str(path),
                                   line=number, code="E203")
@@ -220,10 +437,26 @@ def _load_table(path: Path, code_type: CodeType) -> tuple[VocabEntry, ...]:
         entry = VocabEntry(type=code_type, id=entry_id, word=word, variants=variants, attributes=attributes,
                            source=f"{path.name}:{number}")
         _validate_entry(entry, path, number)
+        _check_repeated_forms(entry, seen_forms, path, number)
         rows.append(entry)
     if header is None:
         raise VocabularyError("the table has no header line", path=str(path), code="E202")
     return tuple(rows)
+
+
+def _check_repeated_forms(entry: VocabEntry, seen: dict[str, list[tuple[int, VocabEntry]]], path: Path,
+                          line: int) -> None:
+    """E211: a word written in two rows of one table.  V rows may share a word as different senses
+    (取る: transfer, trim; 置く with a duration: rest), told apart by operation or condition."""
+    sense = (entry.attribute("operation"), entry.attribute("when"))
+    for form in dict.fromkeys(surface_key(f) for f in (entry.word, *entry.variants)):
+        for first_line, first in seen.get(form, ()):
+            if entry.type == CodeType.V and (first.attribute("operation"), first.attribute("when")) != sense:
+                continue
+            raise VocabularyError(f"{form!r} is already a word of line {first_line} ({first.word}); a word has one "
+                                  "row" + (" per operation and condition" if entry.type == CodeType.V else ""),
+                                  path=str(path), line=line, code="E211")
+        seen.setdefault(form, []).append((line, entry))
 
 
 def _validate_entry(entry: VocabEntry, path: Path, line: int) -> None:
@@ -341,17 +574,13 @@ def _context_keys(form: str) -> tuple[str, ...]:
 _MAY_SHARE = {frozenset({CodeType.V, CodeType.C}), frozenset({CodeType.V, CodeType.S})}
 
 
-def _index(tables: tuple[tuple[CodeType, tuple[VocabEntry, ...]], ...], directory: str) -> Vocabulary:
-    trie = _TrieNode()
-    by_surface: dict[str, list[VocabEntry]] = {}
-    by_id: dict = {}
+def check_across_tables(tables: tuple[tuple[CodeType, tuple[VocabEntry, ...]], ...], directory: str | Path) -> None:
+    """E209: a word in two tables of different code types (V with C, and V with S units, may share)."""
     owner: dict[str, VocabEntry] = {}
-    max_tokens = 1
     for code_type, rows in tables:
         for entry in rows:
-            by_id[(code_type, entry.id)] = entry
             if code_type == CodeType.S and entry.attribute("kind") in ("duration", "temperature", "count"):
-                continue  # units: matched with their numbers by the extractor, never alone
+                continue
             for form in (entry.word, *entry.variants):
                 spelling = surface_key(form)
                 previous = owner.get(spelling)
@@ -362,15 +591,31 @@ def _index(tables: tuple[tuple[CodeType, tuple[VocabEntry, ...]], ...], director
                         "a word has one code type", path=str(Path(directory) / f"{code_type.value}.tsv"),
                         line=int(entry.source.rsplit(":", 1)[1]), code="E209")
                 owner.setdefault(spelling, entry)
+
+
+def _index(tables: tuple[tuple[CodeType, tuple[VocabEntry, ...]], ...], directory: str) -> Vocabulary:
+    by_keys: dict[tuple[str, ...], list[VocabEntry]] = {}
+    by_surface: dict[str, list[VocabEntry]] = {}
+    by_id: dict = {}
+    max_tokens = 1
+    for code_type, rows in tables:
+        for entry in rows:
+            by_id[(code_type, entry.id)] = entry
+            if code_type == CodeType.S and entry.attribute("kind") in ("duration", "temperature", "count"):
+                continue  # units: matched with their numbers by the extractor, never alone
+            for form in (entry.word, *entry.variants):
+                spelling = surface_key(form)
+                for size in range(1, len(spelling)):
+                    by_surface.setdefault(spelling[:size], [])
                 bucket = by_surface.setdefault(spelling, [])
                 if entry not in bucket:
                     bucket.append(entry)
             for keys in _entry_key_sequences(entry):
                 max_tokens = max(max_tokens, len(keys))
-                node = trie
-                for key in keys:
-                    node = node.children.setdefault(key, _TrieNode())
-                if entry not in node.entries:
-                    node.entries.append(entry)
-    return Vocabulary(tables=tables, directory=directory, _trie=trie, _by_surface=by_surface, _by_id=by_id,
-                      max_tokens=max_tokens)
+                for size in range(1, len(keys)):
+                    by_keys.setdefault(keys[:size], [])
+                ending = by_keys.setdefault(keys, [])
+                if entry not in ending:
+                    ending.append(entry)
+    return Vocabulary(tables=tables, directory=directory, _by_keys={k: tuple(v) for k, v in by_keys.items()},
+                      _by_surface={k: tuple(v) for k, v in by_surface.items()}, _by_id=by_id, max_tokens=max_tokens)

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import click
 
-from kitchen_planner.errors import KitchenPlannerError
+from kitchen_planner.errors import KitchenPlannerError, printable
 
 
 def _progress(stream, total: int):
@@ -40,15 +40,27 @@ def evaluate_command(recipes_dir: Path, gold_dir: Path, report_dir: Path | None,
                      scheduler: str | None, ignore_shared_missing: bool, max_failures: int) -> None:
     """Score the analysis of RECIPES_DIR against the gold files in GOLD_DIR (spec section 5)."""
     from kitchen_planner.evaluation.scoring import evaluate_directory
-    from kitchen_planner.evaluation.report import format_terminal, write_report
+    from kitchen_planner.evaluation.report import format_terminal, prepare_report, write_report
 
+    outputs, created = None, False
     try:
+        if report_dir is not None:  # the report's paths are checked before the evaluation runs
+            outputs, created = prepare_report(report_dir)
         evaluation = evaluate_directory(recipes_dir, gold_dir, jobs=jobs, scheduler=scheduler,
                                         ignore_missing=ignore_shared_missing, progress=_progress)
         click.echo(format_terminal(evaluation, max_failures=max_failures))
-        if report_dir is not None:
-            written = write_report(evaluation, report_dir)
-            click.echo(f"report: {len(written)} files in {report_dir}")
-    except KitchenPlannerError as error:
-        click.echo(str(error), err=True)
-        sys.exit(1)
+        if outputs is not None:
+            written = write_report(evaluation, report_dir, outputs)
+            click.echo(f"report: {len(written)} files in {printable(report_dir)}")
+    except BaseException as error:  # a coded error or Ctrl-C: the previous report stays as it was
+        if outputs is not None:
+            outputs.discard()
+            if created:
+                try:
+                    report_dir.rmdir()
+                except OSError:
+                    pass
+        if isinstance(error, KitchenPlannerError):
+            click.echo(str(error), err=True)
+            sys.exit(1)
+        raise

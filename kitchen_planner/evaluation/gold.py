@@ -22,6 +22,7 @@ import yaml
 from kitchen_planner.analysis.morphology import tokenize
 from kitchen_planner.analysis.textnorm import fold_width, katakana_to_hiragana
 from kitchen_planner.errors import GoldError
+from kitchen_planner.files import check_yaml_limits
 from kitchen_planner.types import Code, CodeType, Exclusion, StepAnalysis, Task
 
 #: Canonical operation ids (spec section 3); a gold task naming anything else is a typo.
@@ -38,6 +39,9 @@ EXCLUSION_REASONS = frozenset(reason.value for reason in Exclusion)
 CODE_TYPES = frozenset(code_type.value for code_type in CodeType)
 
 _STEP_REFERENCE = re.compile(r"^@(\d+)$")
+
+#: Largest gold file read (a real one is a few kB).
+MAX_GOLD_BYTES = 5 * 1024 * 1024
 
 
 # --------------------------------------------------------------------------
@@ -97,24 +101,47 @@ class GoldRecipe:
 
 
 def load_gold(path: str | Path) -> GoldRecipe:
-    """Read and check one gold YAML file; raises :class:`GoldError` (E401-E406)."""
+    """Read and check one gold YAML file; raises :class:`GoldError` (E401-E406, E409 over a limit)."""
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
+        with path.open("rb") as handle:
+            data = handle.read(MAX_GOLD_BYTES + 1)
     except FileNotFoundError:
         raise GoldError("gold file not found", path=str(path), code="E401") from None
-    except (OSError, UnicodeDecodeError) as error:
-        raise GoldError(f"cannot read gold file: {error}", path=str(path), code="E401") from None
+    except OSError as error:
+        raise GoldError(f"cannot read gold file: {error.strerror or error}", path=str(path), code="E401") from None
+    if len(data) > MAX_GOLD_BYTES:
+        raise GoldError(f"the gold file is over {MAX_GOLD_BYTES // (1024 * 1024)} MiB", path=str(path), code="E409")
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as error:
+        raise GoldError(f"cannot read gold file: not UTF-8 (byte {error.start})", path=str(path),
+                        code="E401") from None
+    return parse_gold_text(text, str(path))
+
+
+def parse_gold_text(text: str, source: str = "<gold>") -> GoldRecipe:
+    """Parse the text of a gold file (limits first: nesting, aliases, long numbers are E409)."""
+    check_yaml_limits(text, source, GoldError, "E409")
+    path = source
     try:
         data = yaml.safe_load(text)
+    except (ValueError, TypeError, OverflowError) as error:  # e.g. a date that does not exist
+        raise GoldError(f"not valid YAML: {error}", path=path, code="E401") from None
     except yaml.YAMLError as error:
         line = None
         mark = getattr(error, "problem_mark", None)
         if mark is not None:
             line = mark.line + 1
         problem = getattr(error, "problem", None) or "invalid YAML"
-        raise GoldError(f"not valid YAML: {problem}", path=str(path), line=line, code="E401") from None
-    return parse_gold(data, str(path))
+        raise GoldError(f"not valid YAML: {problem}", path=path, line=line, code="E401") from None
+    return parse_gold(data, path)
+
+
+def _shown(value: object, limit: int = 60) -> str:
+    """A value for a message, clipped: a bad value may be a large structure."""
+    text = repr(value)
+    return text if len(text) <= limit else text[:limit] + "..."
 
 
 def parse_gold(data: dict, source: str) -> GoldRecipe:
@@ -159,8 +186,8 @@ def _parse_step(raw_step: object, position: int, source: str) -> GoldStep:
                   for index, raw_task in enumerate(raw_tasks, start=1))
     excluded = raw_step.get("excluded")
     if excluded is not None:
-        if excluded not in EXCLUSION_REASONS:
-            raise GoldError(f"{where}: unknown exclusion {excluded!r} (one of {', '.join(sorted(EXCLUSION_REASONS))})",
+        if not isinstance(excluded, str) or excluded not in EXCLUSION_REASONS:
+            raise GoldError(f"{where}: unknown exclusion {_shown(excluded)} (one of {', '.join(sorted(EXCLUSION_REASONS))})",
                             path=source, code="E403")
         if tasks:
             raise GoldError(f"{where}: an excluded step cannot have tasks", path=source, code="E403")
@@ -168,8 +195,8 @@ def _parse_step(raw_step: object, position: int, source: str) -> GoldStep:
     if not isinstance(raw_dropped, list):
         raise GoldError(f"{where}: 'dropped' must be a list of reasons", path=source, code="E403")
     for reason in raw_dropped:
-        if reason not in EXCLUSION_REASONS:
-            raise GoldError(f"{where}: unknown dropped reason {reason!r}", path=source, code="E403")
+        if not isinstance(reason, str) or reason not in EXCLUSION_REASONS:
+            raise GoldError(f"{where}: unknown dropped reason {_shown(reason)}", path=source, code="E403")
     if excluded is not None and raw_dropped:
         raise GoldError(f"{where}: a step excluded as a whole has no 'dropped' sentences", path=source, code="E403")
     return GoldStep(n=number, tasks=tasks, excluded=excluded, dropped=tuple(raw_dropped))
@@ -179,14 +206,14 @@ def _parse_task(raw_task: object, where: str, source: str) -> GoldTask:
     if not isinstance(raw_task, list) or not raw_task:
         raise GoldError(f"{where}: a task is a list [operation, \"TYPE:word\", ...]", path=source, code="E404")
     operation, *raw_codes = raw_task
-    if operation not in CANONICAL_OPERATIONS:
-        raise GoldError(f"{where}: unknown operation {operation!r}", path=source, code="E404")
+    if not isinstance(operation, str) or operation not in CANONICAL_OPERATIONS:
+        raise GoldError(f"{where}: unknown operation {_shown(operation)}", path=source, code="E404")
     return GoldTask(operation=operation, codes=tuple(_parse_code(raw, where, source) for raw in raw_codes))
 
 
 def _parse_code(raw_code: object, where: str, source: str) -> GoldCode:
     if not isinstance(raw_code, str) or ":" not in raw_code:
-        raise GoldError(f"{where}: code {raw_code!r} must be written \"TYPE:word\"", path=source, code="E405")
+        raise GoldError(f"{where}: code {_shown(raw_code)} must be written \"TYPE:word\"", path=source, code="E405")
     code_type, _, written = raw_code.partition(":")
     code_type = code_type.strip()
     if code_type not in CODE_TYPES or code_type == "V":

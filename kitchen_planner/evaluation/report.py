@@ -3,7 +3,9 @@
 :func:`format_terminal` returns text (the CLI echoes it); :func:`write_report` writes
 ``summary.md``, ``summary.html`` (plots embedded, opens from disk), CSV tables and PNG plots:
 failure causes beside the paper's Fig. 13, F1 per code type, and per recipe results.
-Every file is written to a temporary name and renamed, so no partial file is left.
+The files are one :class:`~kitchen_planner.files.OutputSet`: checked before the evaluation runs
+(:func:`prepare_report`), written to temporaries, and renamed only when all were written, so a failed
+or interrupted run leaves the previous report as it was.
 """
 
 from __future__ import annotations
@@ -12,14 +14,13 @@ import base64
 import html
 import io
 import math
-import os
-import tempfile
 from pathlib import Path
 
 import pandas as pd
 from matplotlib.figure import Figure
 
 from kitchen_planner.errors import ExportError
+from kitchen_planner.files import OutputSet
 from kitchen_planner.evaluation.scoring import Evaluation
 from kitchen_planner.evaluation.gold import display_width
 
@@ -158,18 +159,31 @@ PLOTS = {"causes.png": plot_causes, "code_type_f1.png": plot_code_type_f1, "reci
 # Files
 
 
-def _write_atomically(path: Path, data: bytes) -> None:
-    handle, temporary = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
-    try:
-        with os.fdopen(handle, "wb") as stream:
-            stream.write(data)
-        os.replace(temporary, path)
-    except BaseException:
+CSV_TABLES = ("summary", "recipes", "steps", "failures", "code_types", "causes")
+
+
+def report_file_names() -> tuple[str, ...]:
+    """The files a report folder holds."""
+    return (*(f"{name}.csv" for name in CSV_TABLES), *PLOTS, "summary.md", "summary.html")
+
+
+def prepare_report(directory: str | Path) -> tuple[OutputSet, bool]:
+    """Check (and create, if missing) the report folder before any work: its output set, and whether it was made.
+
+    E710 when the folder cannot be made or is a file; E714 when it is not writable.
+    """
+    directory = Path(directory)
+    created = False
+    if directory.exists() and not directory.is_dir():
+        raise ExportError("the report path is not a folder", path=str(directory), code="E710")
+    if not directory.exists():
         try:
-            os.unlink(temporary)
-        except FileNotFoundError:
-            pass
-        raise
+            directory.mkdir(parents=True)
+        except OSError as error:
+            raise ExportError(f"cannot create the report folder: {error.strerror}", path=str(directory),
+                              code="E710") from None
+        created = True
+    return OutputSet(directory / name for name in report_file_names()), created
 
 
 def figure_png(figure: Figure) -> bytes:
@@ -225,31 +239,31 @@ Fig. 13: 40 / 33 / 13 / 13 %).</p>
 """
 
 
-def write_report(evaluation: Evaluation, directory: str | Path) -> tuple[Path, ...]:
-    """Write CSV tables, PNG plots, ``summary.md`` and ``summary.html`` into ``directory``; return the paths."""
+def write_report(evaluation: Evaluation, directory: str | Path, outputs: OutputSet | None = None) -> tuple[Path, ...]:
+    """Write CSV tables, PNG plots, ``summary.md`` and ``summary.html`` into ``directory``; return the paths.
+
+    ``outputs`` is the set :func:`prepare_report` checked before the evaluation (made here when None);
+    the files replace the previous ones together, or, on any error, not at all.
+    """
     directory = Path(directory)
+    created = False
+    if outputs is None:
+        outputs, created = prepare_report(directory)
     try:
-        directory.mkdir(parents=True, exist_ok=True)
-    except OSError as error:
-        raise ExportError(f"cannot create the report folder: {error.strerror}", path=str(directory),
-                          code="E710") from None
-    if not directory.is_dir():
-        raise ExportError("the report path is not a folder", path=str(directory), code="E710")
-    written: list[Path] = []
-    try:
-        for name in ("summary", "recipes", "steps", "failures", "code_types", "causes"):
-            path = directory / f"{name}.csv"
-            _write_atomically(path, getattr(evaluation, name).to_csv(index=False).encode("utf-8"))
-            written.append(path)
+        for name in CSV_TABLES:
+            outputs.write_text(directory / f"{name}.csv", getattr(evaluation, name).to_csv(index=False))
         pngs = {}
         for name, plot in PLOTS.items():
             pngs[name] = figure_png(plot(evaluation))
-            _write_atomically(directory / name, pngs[name])
-            written.append(directory / name)
-        markdown = render_markdown(evaluation, {name: name for name in PLOTS})
-        _write_atomically(directory / "summary.md", markdown.encode("utf-8"))
-        _write_atomically(directory / "summary.html", render_html(evaluation, pngs).encode("utf-8"))
-        written += [directory / "summary.md", directory / "summary.html"]
-    except OSError as error:
-        raise ExportError(f"cannot write the report: {error.strerror}", path=str(directory), code="E711") from None
-    return tuple(written)
+            outputs.write_bytes(directory / name, pngs[name])
+        outputs.write_text(directory / "summary.md", render_markdown(evaluation, {name: name for name in PLOTS}))
+        outputs.write_text(directory / "summary.html", render_html(evaluation, pngs))
+        return outputs.commit()
+    except BaseException:
+        outputs.discard()
+        if created:
+            try:
+                directory.rmdir()
+            except OSError:
+                pass
+        raise

@@ -1,0 +1,197 @@
+"""Where the time goes, by stage: cProfile of analysis (the slowest dev recipes) and of the plan command.
+
+    cd /work/main && python3 benchmarks/profile_stages.py analysis [--recipes 4] [--repeat 15]
+    cd /work/main && python3 benchmarks/profile_stages.py plan [-- kitchen-planner plan arguments]
+    cd /work/main && python3 benchmarks/profile_stages.py plan-stages
+
+``analysis`` times every recipe of tests/data/webstyle/dev/ once, then profiles ``analyze_file`` on the
+``--recipes`` slowest (per recipe), ``--repeat`` times each after a warm-up.  ``plan`` profiles
+``kitchen-planner plan examples/pancake.txt -o /tmp/p.job`` in this process (main process only).
+Both print the share of each stage (cumulative time of the functions that make it up; sub-stages are
+indented) and the functions with the most own time, on the CPU clock by default (``--timer wall``
+otherwise).  cProfile slows pure-Python code more than compiled calls, so the Python shares are upper
+bounds.  ``plan-stages`` times the command's top-level stages in CPU without a profiler.
+benchmarks/PROFILE.md reads these figures.
+"""
+
+from __future__ import annotations
+
+import argparse
+import cProfile
+import pstats
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+#: (label, indent, (file suffix, function name)) of each stage, in pipeline order.
+ANALYSIS_STAGES = (
+    ("read and parse (reader.read_recipe)", 0, ("analysis/reader.py", "read_recipe")),
+    ("extraction (Extractor.extract)", 0, ("analysis/extraction.py", "extract")),
+    ("span matching (Extractor._items)", 1, ("analysis/extraction.py", "_items")),
+    ("Extractor._match", 2, ("analysis/extraction.py", "_match")),
+    ("Vocabulary.matches_at", 3, ("analysis/vocabulary.py", "matches_at")),
+    ("Extractor._spans_within", 3, ("analysis/extraction.py", "_spans_within")),
+    ("tokenising pieces (_tokenize_piece)", 1, ("analysis/extraction.py", "_tokenize_piece")),
+    ("morphology.tokenize", 2, ("analysis/morphology.py", "tokenize")),
+    ("_shift (dataclasses.replace per morpheme)", 2, ("analysis/extraction.py", "_shift")),
+    ("sequencing (Sequencer.sequence)", 0, ("analysis/sequencing.py", "sequence")),
+    ("_conditional_marker", 1, ("analysis/sequencing.py", "_conditional_marker")),
+    ("step headings (pipeline.split_heading, re-extracts)", 0, ("analysis/pipeline.py", "split_heading")),
+)
+PLAN_STAGES = (
+    ("recipe analysis (cli _analyse)", 0, ("cli/planning.py", "_analyse")),
+    ("kitchen composition (kitchen.compose_kitchen)", 0, ("planning/kitchen.py", "compose_kitchen")),
+    ("planning (plan_recipe_with_stats)", 0, ("planning/planner.py", "plan_recipe_with_stats")),
+    ("layout validation (scene.validate_layout)", 1, ("planning/scene.py", "validate_layout")),
+    ("scene builds (scene.build_scene)", 1, ("planning/scene.py", "build_scene")),
+    ("ProcessModelDirectives", 2, ("~", "<built-in method pydrake.multibody.parsing.ProcessModelDirectives>")),
+    ("key poses (ik.solve_ik)", 1, ("planning/ik.py", "solve_ik")),
+    ("joint paths (RecipePlanner._path)", 1, ("planning/planner.py", "_path")),
+    ("trajectory optimisation (trajectory._kto)", 2, ("planning/trajectory.py", "_kto")),
+    ("RRT-Connect (trajectory.rrt_connect_path)", 2, ("planning/trajectory.py", "rrt_connect_path")),
+    ("Toppra (trajectory.retime_toppra)", 2, ("planning/trajectory.py", "retime_toppra")),
+    ("dense collision loops (trajectory.first_collision)", 2, ("planning/trajectory.py", "first_collision")),
+    ("verification (verify.verify_plan)", 0, ("planning/verify.py", "verify_plan")),
+    ("export (export.write_job_file)", 0, ("export/job_file.py", "write_job_file")),
+    ("all Solve calls (SNOPT/IPOPT)", 0, ("~", "<built-in method pydrake.solvers.Solve>")),
+    ("all CheckConfigCollisionFree calls", 0, ("~", "<built-in method pydrake.planning.CheckConfigCollisionFree>")),
+)
+
+
+def _cumulative(stats: pstats.Stats, suffix: str, name: str) -> tuple[float, int]:
+    total, calls = 0.0, 0
+    for (filename, _, function), (_, ncalls, _, cumtime, _) in stats.stats.items():
+        if function == name and (filename.endswith(suffix) or suffix == "~" == filename):
+            total += cumtime
+            calls += ncalls
+    return total, calls
+
+
+def report(stats: pstats.Stats, stages, whole_s: float, top: int = 20) -> None:
+    print(f"{'stage':<58} {'s':>8} {'share':>6} {'calls':>7}")
+    for label, indent, (suffix, name) in stages:
+        seconds, calls = _cumulative(stats, suffix, name)
+        if calls:
+            print(f"{'  ' * indent + label:<58} {seconds:>8.2f} {100 * seconds / whole_s:>5.0f}% {calls:>7}")
+        else:
+            print(f"{'  ' * indent + label:<58} {'(not called)':>8}")
+    print(f"\nfunctions with the most own time (of {whole_s:.1f} s profiled):")
+    stats.sort_stats("tottime").print_stats(top)
+
+
+_TIMER = {"wall": time.perf_counter, "cpu": time.process_time}
+_timer_name = "cpu"
+
+
+def _profiler() -> cProfile.Profile:
+    """cProfile with the chosen clock: CPU (the default: immune to the machine's load, but each reading costs
+    about a microsecond, which inflates functions called very often) or wall (cheaper, but load shows)."""
+    return cProfile.Profile(_TIMER[_timer_name])
+
+
+def profile_analysis(count: int, repeat: int) -> None:
+    from kitchen_planner.analysis.batch import worker_vocabulary
+    from kitchen_planner.analysis.pipeline import analyze_file
+
+    worker_vocabulary()
+    paths = sorted(p for p in (ROOT / "tests/data/webstyle/dev").iterdir() if p.suffix in (".txt", ".json", ".html"))
+    timed = []
+    for path in paths:
+        analyze_file(path)  # warm-up
+        started = time.process_time()
+        analysis = analyze_file(path)
+        timed.append((time.process_time() - started, path, sum(len(s.text) for s in analysis.recipe.steps)))
+    slowest = sorted(timed, reverse=True)[:count]
+    for seconds, path, chars in slowest:
+        print(f"slow recipe {path.name}: {seconds * 1000:.1f} ms CPU, {chars} step characters "
+              f"({seconds / chars * 1e6:.0f} us/char)")
+    profile = _profiler()
+    started = time.process_time()
+    profile.enable()
+    for _ in range(repeat):
+        for _, path, _ in slowest:
+            analyze_file(path)
+    profile.disable()
+    whole = time.process_time() - started
+    stats = pstats.Stats(profile)
+    whole_s, _ = _cumulative(stats, "analysis/pipeline.py", "analyze_file")
+    print(f"profiled {repeat} x {len(slowest)} analyses: {whole:.1f} s CPU under cProfile ({_timer_name} clock)\n")
+    report(stats, ANALYSIS_STAGES, whole_s)
+
+
+def profile_plan(cli_arguments: list[str]) -> None:
+    from kitchen_planner.cli import main as cli_main
+
+    arguments = cli_arguments or ["plan", str(ROOT / "examples/pancake.txt"), "-o", "/tmp/p.job"]
+    profile = _profiler()
+    started = time.process_time()
+    profile.enable()
+    try:
+        cli_main.main(args=arguments, prog_name="kitchen-planner", standalone_mode=False)
+    except SystemExit as stop:  # a coded error: the profile up to it is still worth reading
+        print(f"(the command exited with status {stop.code})")
+    finally:
+        profile.disable()
+    whole = time.process_time() - started
+    print(f"kitchen-planner {' '.join(arguments)}: {whole:.1f} s CPU under cProfile ({_timer_name} clock)\n")
+    report(pstats.Stats(profile), PLAN_STAGES, whole)
+
+
+def time_plan_stages() -> None:
+    """The plan command's top-level stages timed in CPU without a profiler (what the profile's shares scale)."""
+    import logging
+
+    from kitchen_planner import export
+    from kitchen_planner.analysis.pipeline import analyze_file
+    from kitchen_planner.errors import KitchenPlannerError
+    from kitchen_planner.planning.kitchen import compose_kitchen
+    from kitchen_planner.planning.planner import PlannerOptions, plan_recipe_with_stats
+    from kitchen_planner.planning.verify import verify_plan
+
+    logging.getLogger("drake").setLevel(logging.WARNING)
+    rows = []
+
+    def stage(label, function):
+        started = time.process_time()
+        try:
+            return function()
+        finally:
+            rows.append((label, time.process_time() - started))
+
+    try:
+        analysis = stage("recipe analysis", lambda: analyze_file(ROOT / "examples/pancake.txt"))
+        layout = stage("kitchen composition", lambda: compose_kitchen(analysis, seed=0).layout)
+        plan, _ = stage("planning", lambda: plan_recipe_with_stats(analysis, layout, PlannerOptions(seed=0)))
+        stage("verification", lambda: verify_plan(plan, layout))
+        stage("export (job file)", lambda: export.write_job_file(plan, "/tmp/p.job"))
+    except KitchenPlannerError as error:
+        print(f"(stopped: {error})")
+    total = sum(seconds for _, seconds in rows)
+    for label, seconds in rows:
+        print(f"{label:<24} {seconds:>7.2f} s CPU {100 * seconds / total:>4.0f}%")
+    print(f"{'total':<24} {total:>7.2f} s CPU (imports not counted)")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("what", choices=("analysis", "plan", "plan-stages"))
+    parser.add_argument("--recipes", type=int, default=4, help="analysis: how many of the slowest dev recipes")
+    parser.add_argument("--repeat", type=int, default=15, help="analysis: profiled runs of each")
+    parser.add_argument("--timer", choices=tuple(_TIMER), default="cpu", help="the profiler's clock")
+    parser.add_argument("cli", nargs="*", help="plan: the command's arguments (after --)")
+    arguments = parser.parse_args()
+    global _timer_name
+    _timer_name = arguments.timer
+    if arguments.what == "analysis":
+        profile_analysis(arguments.recipes, arguments.repeat)
+    elif arguments.what == "plan-stages":
+        time_plan_stages()
+    else:
+        profile_plan(arguments.cli)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,225 @@
+"""The phrase tables (vocab/phrases/*.tsv): the analysis's rules written as data.
+
+Each table lists phrases that one rule of extraction, sequencing or exclusion
+looks for (comment endings, conditional markers, what drain removes, ...).
+A row is ``pattern, meaning, rule, example, source``: the phrase, what it
+means to the rule (a value from the table's own list), the spec section, a
+sentence it occurs in and where that sentence came from.  Patterns and
+examples are width-folded on loading, as sentences are before analysis, and
+every example must contain its pattern: a row that cannot be checked is
+refused with a coded error naming file and line (E220-E224).
+
+The tables are read once per process from ``$KITCHEN_PLANNER_VOCAB/phrases``
+when that folder exists, else from the bundled ``vocab/phrases``.
+"""
+
+from __future__ import annotations
+
+import functools
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+from kitchen_planner.analysis.textnorm import fold_width
+from kitchen_planner.errors import VocabularyError
+from kitchen_planner.paths import REPOSITORY_ROOT, default_vocab_dir
+
+COLUMNS = ("pattern", "meaning", "rule", "example", "source")
+
+# table name -> the meanings its rows may have
+TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
+    "removed": ("drain", "wipe", "skim", "trim"),
+    "clause_endings": ("time", "purpose", "comment", "modifier"),
+    "auxiliary_verbs": ("auxiliary",),
+    "evaluations": ("evaluation",),
+    "conditionals": ("sentence", "clause", "none"),
+    "comments": ("ending", "anywhere", "decisive"),
+    "not_procedure": ("start", "end", "dish"),
+    "references": ("reference",),
+    "food_hints": ("A", "F"),
+    "food_parts": ("part", "not_part"),
+    "group_tails": ("group",),
+    "word_durations": ("duration",),
+    "quantity_prefixes": ("quantity",),
+    "places_on_food": ("place",),
+    "sequence_verbs": ("sequence",),
+    "headings": ("heading",),
+    "not_s_adverbs": ("sequence", "quantity", "attitude"),
+    "intransitive_verbs": tuple(sorted({"dissolve", "simmer", "rest", "boil", "heat", "bake", "parboil", "steam",
+                                        "deep_fry"})),
+    "tips": ("label",),
+    "sheets": ("sheet", "cloth"),
+}
+
+# Tables whose rows are UniDic lemma keys: the example must contain a token with that key.
+LEMMA_TABLES = ("intransitive_verbs",)
+
+# Polite and sentence-final particles that may follow a sentence-final phrase (美味しいですよ).
+FINAL_PARTICLES = "です|ですよ|ですね|よ|ね|な|わ|ー"
+
+# Closing marks that may follow a sentence-final phrase (美味しい♪, 完成！).
+CLOSING_MARKS = "。！？!?．.…ー〜♪☆★ \t\u3000"
+
+
+@dataclass(frozen=True)
+class PhraseRow:
+    pattern: str
+    meaning: str
+    rule: str
+    example: str
+    source: str
+    line: int  # line number in its file
+
+
+@dataclass(frozen=True)
+class PhraseTable:
+    name: str
+    path: str
+    rows: tuple[PhraseRow, ...]
+
+    def patterns(self, *meanings: str) -> tuple[str, ...]:
+        """The patterns with one of ``meanings`` (all patterns when none is given), longest first."""
+        chosen = [r.pattern for r in self.rows if not meanings or r.meaning in meanings]
+        return tuple(sorted(dict.fromkeys(chosen), key=len, reverse=True))
+
+    def meaning(self, pattern: str) -> str | None:
+        return next((r.meaning for r in self.rows if r.pattern == pattern), None)
+
+    def longest_prefix(self, text: str) -> PhraseRow | None:
+        """The row with the longest pattern that ``text`` starts with."""
+        best = None
+        for row in self._by_first_char().get(text[:1], ()):
+            if text.startswith(row.pattern) and (best is None or len(row.pattern) > len(best.pattern)):
+                best = row
+        return best
+
+    def may_start(self, first: str) -> bool:
+        """Whether some pattern starts with the character ``first`` (a cheap test before building a text)."""
+        return first in self._by_first_char()
+
+    def _by_first_char(self) -> dict[str, tuple[PhraseRow, ...]]:
+        index = self.__dict__.get("_index")
+        if index is None:
+            grouped: dict[str, list[PhraseRow]] = {}
+            for row in self.rows:
+                grouped.setdefault(row.pattern[:1], []).append(row)
+            index = {k: tuple(v) for k, v in grouped.items()}
+            object.__setattr__(self, "_index", index)  # a cache of the frozen rows, computed once
+        return index
+
+    def alternation(self, *meanings: str) -> str:
+        """A regular-expression alternation of the patterns (escaped), for building matchers."""
+        return "|".join(re.escape(p) for p in self.patterns(*meanings))
+
+    def ending_pattern(self, *meanings: str) -> re.Pattern:
+        """The text ends with one of the patterns, then only polite or final particles and closing marks
+        (美味しいですよ♪, 完成！)."""
+        return re.compile(rf"(?:{self.alternation(*meanings)})(?:{FINAL_PARTICLES})*[{re.escape(CLOSING_MARKS)}]*$")
+
+
+@dataclass(frozen=True)
+class PhraseBook:
+    directory: str
+    tables: tuple[PhraseTable, ...]
+
+    def __getitem__(self, name: str) -> PhraseTable:
+        for table in self.tables:
+            if table.name == name:
+                return table
+        raise KeyError(name)
+
+
+def phrase_dir() -> Path:
+    """``$KITCHEN_PLANNER_VOCAB/phrases`` when it exists, else the bundled tables."""
+    own = default_vocab_dir() / "phrases"
+    return own if own.is_dir() else REPOSITORY_ROOT / "vocab" / "phrases"
+
+
+def load_phrases(directory: str | Path | None = None) -> PhraseBook:
+    """Load and check every table of TABLE_MEANINGS from ``directory`` (default: :func:`phrase_dir`)."""
+    directory = Path(directory) if directory is not None else phrase_dir()
+    if not directory.is_dir():
+        raise VocabularyError("the phrase table directory does not exist", path=str(directory), code="E220")
+    stamps = tuple(sorted((p.name, p.stat().st_mtime_ns) for p in directory.glob("*.tsv")))
+    return _cached_book(str(directory), stamps)
+
+
+@functools.lru_cache(maxsize=4)
+def _cached_book(directory: str, stamps: tuple) -> PhraseBook:
+    """The checked tables, from the on-disk cache when their bytes and this module are unchanged."""
+    from kitchen_planner.analysis.vocabulary import cached_derivation, content_digest
+
+    folder = Path(directory)
+    try:
+        parts = [directory, Path(__file__).read_bytes()]
+        for path in sorted(folder.glob("*.tsv")):
+            parts += [path.name, path.read_bytes()]
+        digest = content_digest(*parts)
+    except OSError:
+        digest = None  # unreadable: the uncached read reports it with its code
+    return cached_derivation("phrases", digest, lambda: _read_book(directory))
+
+
+def _read_book(directory: str) -> PhraseBook:
+    folder = Path(directory)
+    known = set(TABLE_MEANINGS)
+    for path in folder.glob("*.tsv"):
+        if path.stem not in known:
+            raise VocabularyError(f"unknown phrase table (known: {', '.join(sorted(known))})", path=str(path),
+                                  code="E220")
+    tables = []
+    for name in TABLE_MEANINGS:
+        path = folder / f"{name}.tsv"
+        if not path.is_file():
+            raise VocabularyError(f"missing phrase table {name}.tsv", path=str(folder), code="E220")
+        tables.append(PhraseTable(name, str(path), _read_table(path, TABLE_MEANINGS[name])))
+    return PhraseBook(directory, tuple(tables))
+
+
+def _read_table(path: Path, meanings: tuple[str, ...]) -> tuple[PhraseRow, ...]:
+    name = path.stem
+    rows: list[PhraseRow] = []
+    seen: dict[tuple[str, str], int] = {}
+    header_seen = False
+    for number, raw in enumerate(path.read_text(encoding="utf-8").splitlines(), start=1):
+        if not raw.strip() or raw.startswith("#"):
+            continue
+        fields = raw.split("\t")
+        if not header_seen:
+            if tuple(fields) != COLUMNS:
+                raise VocabularyError(f"the header must be {' | '.join(COLUMNS)}", path=str(path), line=number,
+                                      code="E221")
+            header_seen = True
+            continue
+        if len(fields) != len(COLUMNS):
+            raise VocabularyError(f"{len(fields)} columns, expected {len(COLUMNS)} ({', '.join(COLUMNS)})",
+                                  path=str(path), line=number, code="E221")
+        pattern, meaning, rule, example, source = (fold_width(f.strip()) if i in (0, 3) else f.strip()
+                                                   for i, f in enumerate(fields))
+        if meaning not in meanings:
+            raise VocabularyError(f"meaning {meaning!r} is not one of {', '.join(meanings)}", path=str(path),
+                                  line=number, code="E222")
+        if not pattern or not example or not source or not rule:
+            raise VocabularyError("pattern, rule, example and source must not be empty", path=str(path),
+                                  line=number, code="E223")
+        if name in LEMMA_TABLES:
+            from kitchen_planner.analysis.morphology import tokenize
+            contained = pattern in {m.key for m in tokenize(example)}
+        else:
+            contained = pattern in example
+        if not contained:
+            raise VocabularyError(f"the example {example!r} does not contain the pattern {pattern!r}",
+                                  path=str(path), line=number, code="E223")
+        if (pattern, meaning) in seen:
+            raise VocabularyError(f"{pattern!r} ({meaning}) repeats line {seen[(pattern, meaning)]}",
+                                  path=str(path), line=number, code="E224")
+        seen[(pattern, meaning)] = number
+        rows.append(PhraseRow(pattern, meaning, rule, example, source, number))
+    if not header_seen:
+        raise VocabularyError("no header row", path=str(path), code="E221")
+    return tuple(rows)
+
+
+def default_phrases() -> PhraseBook:
+    """The phrase tables in force (see :func:`phrase_dir`)."""
+    return load_phrases()

@@ -1,0 +1,304 @@
+"""Stage-level table tests: a small input and the table it must give, for extraction, sequencing and
+exclusion (issue 8 item 9), positive and negative cases side by side.
+
+Every sentence here was written for these tests in the style of real recipe pages; none is taken from
+the development corpora.  Each stage is run on its own: extraction's codes, sequencing's tasks,
+exclusion's reason.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from kitchen_planner.analysis.extraction import Extractor
+from kitchen_planner.analysis.pipeline import analyze_text, load_default_vocabulary
+from kitchen_planner.analysis.reader import parse_recipe_text
+from kitchen_planner.analysis.sequencing import Sequencer, decide_exclusion
+from kitchen_planner.types import CodeType, Exclusion
+
+INGREDIENTS = ("豚肉 200g", "玉ねぎ 1個", "にんじん 1本", "じゃがいも 2個", "卵 2個", "牛乳 200ml", "チーズ 30g",
+               "バター 10g", "塩 少々", "油 大さじ1", "キャベツ 1/4個", "しいたけ 4枚", "生地 1枚")
+
+
+@pytest.fixture(scope="module")
+def stages():
+    vocabulary = load_default_vocabulary()
+    text = "テスト\n[ingredients]\n" + "\n".join(INGREDIENTS) + "\n[steps]\n" + \
+        "\n".join(f"{n}. 下ごしらえをする。" for n in range(1, 6)) + "\n"
+    recipe = parse_recipe_text(text, "<stage tables>")
+    return Extractor(vocabulary, recipe), Sequencer(vocabulary)
+
+
+def codes_of(stages, sentence: str, *types: CodeType) -> list[tuple[str, str]]:
+    extractor, _ = stages
+    found = extractor.extract(sentence)
+    return [(m.code.type.value, m.code.word) for m in found.matches if not types or m.code.type in types]
+
+
+def tasks_of(stages, sentence: str) -> list[tuple[str, set[str]]]:
+    extractor, sequencer = stages
+    result = sequencer.sequence(extractor.extract(sentence))
+    return [(t.operation, {f"{c.type.value}:{c.word}" + (f"@{c.ref}" if c.ref and c.word[0] != "@" else "")
+                           for c in t.codes})
+            for t in result.tasks]
+
+
+def reason_of(stages, sentence: str) -> Exclusion | None:
+    extractor, sequencer = stages
+    codes = extractor.extract(sentence)
+    return decide_exclusion(codes.text, sequencer.sequence(codes)).reason
+
+
+# --------------------------------------------------------------------------
+# Extraction: S codes (spec 3a rule 7; issue 8 item 6)
+
+S_CODES = [
+    ("約3分煮る。", ["3分"]),  # 約 is an approximation, not a quantity
+    ("10分程煮る。", ["10分"]),
+    ("5分ほど置く。", ["5分"]),
+    ("1分半焼く。", ["1分半"]),
+    ("一晩置く。", ["一晩"]),
+    ("しばらく置く。", ["しばらく"]),
+    ("ぎゅっと絞る。", ["ぎゅっと"]),  # adverbs UniDic tags as adverbs are S
+    ("うっすら焼き色をつける。", ["うっすら"]),
+    ("ぐるぐる混ぜる。", ["ぐるぐる"]),
+    ("ムラなく混ぜる。", ["ムラなく"]),
+    ("綺麗に並べる。", ["綺麗に"]),
+    # negatives: sequence words, quantities and attitude words are no S
+    ("まず玉ねぎを切る。", []),
+    ("再び火にかける。", []),
+    ("さらに炒める。", []),
+    ("たっぷりの湯で茹でる。", []),
+    ("少し水を足す。", []),
+    ("なるべく弱火で焼く。", []),
+    ("大さじ1の油をひく。", []),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", S_CODES)
+def test_s_codes(stages, sentence, expected):
+    assert [word for _, word in codes_of(stages, sentence, CodeType.S)] == expected
+
+
+# Extraction: verbs as real recipes write them (issue 8 item 3; spec 3a rule 4)
+
+VERB_OPERATIONS = [
+    ("卵を割りほぐす。", ["crack"]),  # compound: the first verb's operation
+    ("生地を練り混ぜる。", ["knead"]),
+    ("しいたけの軸を切り落とす。", ["cut"]),
+    ("じゃがいもを洗い流す。", ["wash"]),
+    ("じゃがいもをスライスする。", ["cut"]),  # noun + する
+    ("キャベツを水洗いする。", ["wash"]),
+    ("豚肉は油切りをする。", ["drain"]),
+    ("じゃがいもは拍子木切りにする。", ["cut"]),  # every 〜切りにする
+    ("にんじんは短冊切りにする。", ["cut"]),
+    ("しいたけに切り込みを入れる。", ["cut"]),  # idioms whose noun changes the operation
+    ("ラップをかける。", ["cover"]),
+    ("蓋を外す。", ["cover"]),
+    ("電子レンジにかける。", ["microwave"]),
+    ("ザルにあげる。", ["drain"]),
+    # negatives: sequence verbs and state verbs give no operation
+    ("続いて玉ねぎを用意する。", []),
+    ("色が変わる。", []),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", VERB_OPERATIONS)
+def test_verb_operations(stages, sentence, expected):
+    assert [operation for operation, _ in tasks_of(stages, sentence)] == expected
+
+
+def test_a_reference_in_lenticular_brackets_is_a_step_reference(stages):
+    extractor, _ = stages
+    refs = [m.code.ref for m in extractor.extract("【2】の豚肉を取り分ける。").matches if m.code.ref]
+    assert refs == [2]
+
+
+def test_lenticular_brackets_with_a_word_stay_an_aside(stages):
+    assert codes_of(stages, "【ポイント】豚肉を焼く。", CodeType.F) == [("F", "豚肉")]
+
+
+# --------------------------------------------------------------------------
+# Sequencing: tasks per sentence
+
+SEQUENCING = [
+    # rule 14: intransitive temporal clauses of listed operations are tasks and code their subject
+    ("チーズが溶けたら火を止める。", [("dissolve", {"F:チーズ"}), ("heat_off", set())]),
+    ("じゃがいもが煮えたら器に盛る。", [("simmer", {"F:じゃがいも"}), ("transfer", {"U:皿"})]),
+    ("味がなじんだら器に盛る。", [("rest", set()), ("transfer", {"U:皿"})]),
+    # rule 2b: state clauses are not
+    ("色が変わったら火を止める。", [("heat_off", set())]),
+    ("火が通ったら器に盛る。", [("transfer", {"U:皿"})]),
+    # issue 8 item 4: an object survives a state clause between it and its verb
+    ("2を色が変わるまで炒める。", [("stir_fry", {"F:@2"})]),
+    ("【2】の豚肉を冷めないうちに取り分ける。", [("transfer", {"F:豚肉@2"})]),
+    # ... but not a clause of its own operation
+    ("豚肉を焼く前に塩をふる。", [("sprinkle", {"A:塩"})]),
+    ("玉ねぎを入れずに炒める。", [("stir_fry", set())]),
+    # rule 4: compounds give one task
+    ("卵を割りほぐす。", [("crack", {"F:卵"})]),
+    ("アクをすくい取る。", [("skim", set())]),
+    # rule 11: 置く with a duration is rest, with a place transfer
+    ("しばらく置く。", [("rest", {"S:しばらく"})]),
+    ("約10分置く。", [("rest", {"S:10分"})]),
+    ("皿に置く。", [("transfer", {"U:皿"})]),
+    # section 1: sheets and cloths by use
+    ("キッチンペーパーで水気を拭き取る。", [("wipe", {"T:キッチンペーパー"})]),
+    ("ラップで包む。", [("wrap", {"U:ラップ"})]),
+    ("ふきんをかけて休ませる。", [("cover", {"U:ふきん"}), ("rest", set())]),
+    ("ぬれぶきんの上にフライパンを置く。", [("transfer", {"T:ぬれぶきん", "E:フライパン"})]),
+    ("バットにキッチンペーパーを敷く。", [("transfer", {"U:バット", "U:キッチンペーパー"})]),
+    # explanations: an operation in a と/ば/ても/ことで clause that no instruction follows is no task
+    ("小さめに切ると火の通りが早い。", []),
+    ("ラップで包めば冷凍庫で2週間ほど持ちます。", []),
+    ("下味をつけておくと、煮込んでも味がぼやけません。", []),
+    ("焼きつけることで香ばしさが生まれます。", []),
+    # ... while a hypothetical clause followed by an instruction is kept
+    ("火を止めると余熱が残るので、すぐに器に盛る。", [("heat_off", set()), ("transfer", {"U:皿"})]),
+    # 2回に分けて: the verb only says how the next one is done
+    ("卵白に砂糖を2回に分けて加える。", [("add", {"F:卵白", "A:砂糖", "S:2回"})]),
+    ("卵は卵黄と卵白に分ける。", []),
+    # a purpose clause's foods belong to the main verb
+    ("菜箸で卵白を切るように混ぜる。", [("mix", {"T:菜箸", "F:卵白"})]),
+    # a topic (は) survives a clause whose verb is no operation
+    ("玉ねぎは根元を残してくし形切りにする。", [("cut", {"F:玉ねぎ"})]),
+    # a food word followed by て is the verb it spells (ふりかけ + て)
+    ("塩をふりかけて10分置く。", [("sprinkle", {"A:塩"}), ("rest", {"S:10分"})]),
+    # a quality suffix after a food is no food (粉っぽさ)
+    ("生地を粉っぽさが残る程度に混ぜる。", [("mix", {"F:生地"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", SEQUENCING)
+def test_sequencing(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# Exclusion: the reason a sentence is left out, or None to keep it (spec section 2)
+
+EXCLUSION = [
+    # tips lines and notes
+    ("POINT 弱火でじっくり焼く。", Exclusion.COMMENT),
+    ("コツ：強火にしない。", Exclusion.COMMENT),
+    ("※焦げやすいので注意。", Exclusion.COMMENT),
+    # explanations and advice
+    ("こうすることで味がしみ込みます。", Exclusion.COMMENT),
+    ("ふんわりという感じです。", Exclusion.COMMENT),
+    ("ぜひ試してみてください。", Exclusion.COMMENT),
+    ("チーズをのせて焼いてみてね。", Exclusion.COMMENT),
+    # the cook's words in quotes
+    ("「ここで焦がさないのがコツです。」と料理家の先生。", Exclusion.COMMENT),
+    # plugs and links (rule 16)
+    ("他のレシピもどうぞ！", Exclusion.REFERENCE),
+    ("たれの作り方はブログで紹介しています。", Exclusion.REFERENCE),
+    ("レシピID:1234567もどうぞ。", Exclusion.REFERENCE),
+    # conditionals beyond お好みで
+    ("固いようなら水を足す。", Exclusion.CONDITIONAL),
+    ("時間がない場合は電子レンジで加熱する。", Exclusion.CONDITIONAL),
+    ("焦げていたら弱火にする。", Exclusion.CONDITIONAL),
+    ("お好みでねぎを散らす。", Exclusion.CONDITIONAL),
+    ("一晩置いたカレーを温め直す場合は、水を足して温める。", Exclusion.CONDITIONAL),
+    ("大きければ半分に切る。", Exclusion.CONDITIONAL),
+    # a conditional advice in a note, and a remark whose condition is no action
+    ("※生地がべたつく場合は、手を水で濡らすと扱いやすくなります。", Exclusion.COMMENT),
+    ("冷蔵で2日ほど、冷凍なら1か月ほど保存できます。", Exclusion.COMMENT),
+    ("熱いうちに召し上がれ！", Exclusion.COMMENT),
+    ("焼いても美味しいですよ。", Exclusion.COMMENT),
+    ("残った汁はスープに使えますよ♪", Exclusion.COMMENT),
+    # completion lines
+    ("完成です！", Exclusion.NOT_PROCEDURE),
+    ("肉じゃがの完成！", Exclusion.NOT_PROCEDURE),
+    # negatives: instructions are kept
+    ("焦げないように弱火で焼く。", None),
+    ("フライパンが温まったら豚肉を焼く。", None),
+    ("色が変わったら火を止める。", None),
+    ("ボウルに卵を割り入れる。", None),
+    ("塩をふって10分置く。", None),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", EXCLUSION)
+def test_exclusion(stages, sentence, expected):
+    assert reason_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# Step headings (spec 3a rule 9; issue 8 item 1): a whole step in, its sentences and reasons out
+
+HEADINGS = [
+    ("野菜を炒める 鍋に油を熱し、玉ねぎを炒める。",
+     [("野菜を炒める", Exclusion.NOT_PROCEDURE), ("鍋に油を熱し、玉ねぎを炒める。", None)]),
+    ("野菜を炒める\u3000鍋に油を熱し、玉ねぎを炒める。",
+     [("野菜を炒める", Exclusion.NOT_PROCEDURE), ("鍋に油を熱し、玉ねぎを炒める。", None)]),
+    ("牛乳を加えて煮る牛乳を加えて弱火で煮る。",
+     [("牛乳を加えて煮る", Exclusion.NOT_PROCEDURE), ("牛乳を加えて弱火で煮る。", None)]),
+    ("(3)カリッと焼く フライパンに豚肉を入れて焼く。",
+     [("カリッと焼く", Exclusion.NOT_PROCEDURE), ("フライパンに豚肉を入れて焼く。", None)]),
+    ("準備 じゃがいもは皮をむく。", [("準備", Exclusion.NOT_PROCEDURE), ("じゃがいもは皮をむく。", None)]),
+    ("下ごしらえ：玉ねぎは薄切りにする。",
+     [("下ごしらえ", Exclusion.NOT_PROCEDURE), ("玉ねぎは薄切りにする。", None)]),
+    ("4. 卵を割りほぐす。", [("卵を割りほぐす。", None)]),  # a repeated step number
+    ("焼き加減を確認 竹串を刺して透明な汁が出たら取り出す。",
+     [("焼き加減を確認", Exclusion.NOT_PROCEDURE), ("竹串を刺して透明な汁が出たら取り出す。", None)]),
+    # negatives: no heading
+    ("塩 こしょうをふる。", [("塩 こしょうをふる。", None)]),
+    ("炒めた野菜を皿に盛る。", [("炒めた野菜を皿に盛る。", None)]),
+    ("(1)のボウルに卵を割り入れる。", [("(1)のボウルに卵を割り入れる。", None)]),
+    ("玉ねぎを切る。", [("玉ねぎを切る。", None)]),
+]
+
+
+@pytest.mark.parametrize("step, expected", HEADINGS)
+def test_step_headings(step, expected):
+    text = "テスト\n[ingredients]\n" + "\n".join(INGREDIENTS) + "\n[steps]\n1. 玉ねぎを切る。\n2. " + step + "\n"
+    analysis = analyze_text(text)
+    got = [(s.text, s.excluded) for s in analysis.steps[1].sentences]
+    assert got == expected
+
+
+def test_a_heading_gives_no_task_and_its_foods_do_not_leak(stages):
+    analysis = analyze_text("テスト\n[ingredients]\n" + "\n".join(INGREDIENTS) +
+                            "\n[steps]\n1. 野菜を炒める 鍋に油を熱し、玉ねぎを炒める。\n")
+    tasks = analysis.steps[0].tasks
+    assert [t.operation for t in tasks] == ["heat", "stir_fry"]
+    assert all("野菜" not in {c.word for c in t.codes} for t in tasks)
+
+
+def test_a_reference_to_a_mixed_group_is_one_product():
+    """Spec 3a rule 10: 「2の生地」 after the group 生地 was mixed in step 2 is F:@2|生地, not its members."""
+    analysis = analyze_text("テスト\n[ingredients]\n(生地)\n薄力粉 100g\n卵 1個\n[steps]\n1. 下ごしらえをする。\n"
+                            "2. 生地の材料を混ぜる。\n3. 2の生地を流し入れる。\n")
+    pour = analysis.steps[2].tasks[0]
+    assert pour.operation == "pour"
+    assert [(c.type.value, c.word, c.ref) for c in pour.codes] == [("F", "生地", 2)]
+
+
+def test_a_temporal_clause_restates_the_operation_of_the_sentence_before():
+    """Spec 3a rule 13: 「…煮る。」 then 「煮えたら器に盛る」 is one simmer, then transfer."""
+    analysis = analyze_text("テスト\n[ingredients]\n" + "\n".join(INGREDIENTS) +
+                            "\n[steps]\n1. じゃがいもを鍋で煮る。\n2. じゃがいもが煮えたら器に盛る。\n")
+    assert [t.operation for t in analysis.steps[1].tasks] == ["transfer"]
+
+
+def test_with_another_operation_between_the_temporal_clause_is_a_task_again():
+    analysis = analyze_text("テスト\n[ingredients]\n" + "\n".join(INGREDIENTS) +
+                            "\n[steps]\n1. じゃがいもを鍋で煮て、塩をふる。\n2. じゃがいもが煮えたら器に盛る。\n")
+    assert [t.operation for t in analysis.steps[1].tasks] == ["simmer", "transfer"]
+
+
+
+def test_each_reference_in_a_list_keeps_its_own_step():
+    """「1の玉ねぎ、2のパン粉」: F:@1|玉ねぎ and F:@2|パン粉, not パン粉 under step 1."""
+    analysis = analyze_text("テスト\n[ingredients]\n玉ねぎ 1個\nパン粉 10g\n[steps]\n1. 玉ねぎを切る。\n2. パン粉を浸す。\n"
+                            "3. 1の玉ねぎ、2のパン粉を加える。\n")
+    add = analysis.steps[2].tasks[0]
+    assert sorted((c.word, c.ref) for c in add.codes) == [("パン粉", 2), ("玉ねぎ", 1)]
+
+
+@pytest.mark.parametrize("title, expected", [("ポークカレー", [("F", "カレー")]), ("肉じゃが", [("A", "カレールウ")])])
+def test_a_prefix_that_names_the_dish_is_not_the_ingredient(title, expected):
+    """カレー is a prefix of カレールウ: in ポークカレー it is the dish being made (head-final compounds)."""
+    analysis = analyze_text(f"{title}\n[ingredients]\nカレールウ 1箱\n[steps]\n1. カレーを器に盛る。\n")
+    codes = [(c.type.value, c.word) for t in analysis.steps[0].tasks for c in t.codes if c.type.value in "AF"]
+    assert codes == expected
