@@ -217,16 +217,7 @@ def _make_durable(paths: list[Path]) -> None:
         os.sync()
         return
     for path in paths:
-        try:
-            handle = os.open(path, os.O_RDONLY)
-        except OSError:
-            continue
-        try:
-            os.fsync(handle)
-        except OSError:
-            pass
-        finally:
-            os.close(handle)
+        _fsync_path(path)
 
 
 @contextlib.contextmanager
@@ -288,9 +279,10 @@ def _unlink(path: Path | None) -> None:
         pass
 
 
-def _fsync_directory(directory: Path) -> None:
+def _fsync_path(path: Path) -> None:
+    """fsync a file or a directory (a directory makes a rename in it durable); quietly where a platform cannot."""
     try:
-        handle = os.open(directory, os.O_RDONLY)
+        handle = os.open(path, os.O_RDONLY)
     except OSError:
         return
     try:
@@ -299,6 +291,9 @@ def _fsync_directory(directory: Path) -> None:
         pass
     finally:
         os.close(handle)
+
+
+_fsync_directory = _fsync_path
 
 
 def unique_names(stems: Iterable[str], suffix: str) -> list[str]:

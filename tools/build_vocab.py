@@ -34,6 +34,7 @@ if str(REPOSITORY) not in sys.path:
     sys.path.insert(0, str(REPOSITORY))
 
 from kitchen_planner.analysis.textnorm import fold_width
+from kitchen_planner.analysis.vocabulary import parse_row_id
 from kitchen_planner.errors import KitchenPlannerError, VocabularyError
 
 MEXT_PACKAGE = "fooddb-jp"
@@ -204,14 +205,7 @@ def read_curated(path: Path) -> tuple[list[str], list[Row]]:
         if len(cells) != 4:
             raise VocabularyError(f"{len(cells)} columns; a curated row has 4 (id, word, variants, source)",
                                   path=str(path), line=number, code="E202")
-        try:
-            entry_id = int(cells[0])
-        except ValueError:
-            raise VocabularyError(f"the id {cells[0]!r} is not an integer", path=str(path), line=number,
-                                  code="E204") from None
-        if entry_id < 0:
-            raise VocabularyError(f"the id {entry_id} is negative: negative IDs mark complemented operations",
-                                  path=str(path), line=number, code="E210")
+        entry_id = parse_row_id(cells[0], path, number)
         if entry_id in ids:
             raise VocabularyError(f"duplicate id {entry_id} (first on line {ids[entry_id]})", path=str(path),
                                   line=number, code="E203")

@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import json
 import math
-from pathlib import Path
 
 from kitchen_planner.errors import printable
 from kitchen_planner.files import write_text_atomically

@@ -182,30 +182,24 @@ def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits) 
     def free(start: int, end: int) -> bool:
         return all(end <= s.start or start >= s.end for s in spans)
 
+    def bracketed(match, inner: str, is_reference: bool) -> _Span:
+        """(2) or 【3】 is a step reference, (A) or 【A】 a group, anything else an aside that gives no codes."""
+        if is_reference:
+            ref = int(inner)
+            return _Span(match.start(), match.end(), "ref",
+                         (Code(CodeType.F, -1, f"@{ref}", match.group(0), ref=ref, start=match.start()),), "reference")
+        if lexicon.group(inner) is not None:
+            return _Span(match.start(), match.end(), "group", _group_codes(lexicon, inner, match), "group")
+        return _Span(match.start(), match.end(), "aside")
+
     for match in _ASIDE.finditer(text):
         inner = match.group(1).strip()
-        if inner.isdigit():
-            ref = int(inner)
-            spans.append(_Span(match.start(), match.end(), "ref",
-                               (Code(CodeType.F, -1, f"@{ref}", match.group(0), ref=ref, start=match.start()),),
-                               "reference"))
-        elif lexicon.group(inner) is not None:
-            spans.append(_Span(match.start(), match.end(), "group", _group_codes(lexicon, inner, match), "group"))
-        else:
-            spans.append(_Span(match.start(), match.end(), "aside"))
+        spans.append(bracketed(match, inner, inner.isdigit()))
     for match in re.finditer(r"【([^】]+)】", text):
         if not free(match.start(), match.end()):
             continue
-        inner = fold_width(match.group(1).strip())
-        if inner.isdigit() and 1 <= int(inner) <= max(step_count, 1):
-            ref = int(inner)  # 【3】の豚肉: a step reference in lenticular brackets
-            spans.append(_Span(match.start(), match.end(), "ref",
-                               (Code(CodeType.F, -1, f"@{ref}", match.group(0), ref=ref, start=match.start()),),
-                               "reference"))
-        elif lexicon.group(inner) is not None:
-            spans.append(_Span(match.start(), match.end(), "group", _group_codes(lexicon, inner, match), "group"))
-        else:
-            spans.append(_Span(match.start(), match.end(), "aside"))
+        inner = fold_width(match.group(1).strip())  # 【3】の豚肉: a step reference in lenticular brackets
+        spans.append(bracketed(match, inner, inner.isdigit() and 1 <= int(inner) <= max(step_count, 1)))
     for match in units.number_pattern.finditer(text):
         if not free(match.start(), match.end()) or _rules().quantity_before.search(text[:match.start()]):
             continue

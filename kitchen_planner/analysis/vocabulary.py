@@ -156,6 +156,19 @@ class Vocabulary:
         return surface_key(text) in {surface_key(f) for f in (entry.word, *entry.variants)}
 
 
+def parse_row_id(text: str, path: Path, line: int) -> int:
+    """A table row's ID: an integer of 0 or more (E204, E210)."""
+    try:
+        entry_id = int(text)
+    except ValueError:
+        raise VocabularyError(f"the id {text!r} is not an integer", path=str(path), line=line, code="E204") from None
+    if entry_id < 0:
+        raise VocabularyError(f"the id {entry_id} is negative: negative IDs mark complemented operations (V') in "
+                              "the output; a table row needs an ID of 0 or more", path=str(path), line=line,
+                              code="E210")
+    return entry_id
+
+
 def load_vocabulary(directory: str | Path | None = None, *, use_cache: bool = True) -> Vocabulary:
     """Load and validate every ``<TYPE>.tsv`` table in ``directory`` and index it for matching.
 
@@ -415,15 +428,7 @@ def _load_table(path: Path, code_type: CodeType) -> tuple[VocabEntry, ...]:
             raise VocabularyError(f"{len(cells)} columns; the table has {len(expected)}", path=str(path),
                                   line=number, code="E202")
         cells += [""] * (len(expected) - len(cells))
-        try:
-            entry_id = int(cells[0])
-        except ValueError:
-            raise VocabularyError(f"the id {cells[0]!r} is not an integer", path=str(path), line=number,
-                                  code="E204") from None
-        if entry_id < 0:
-            raise VocabularyError(f"the id {entry_id} is negative: negative IDs mark complemented operations "
-                                  "(V') in the output; a table row needs an ID of 0 or more", path=str(path),
-                                  line=number, code="E210")
+        entry_id = parse_row_id(cells[0], path, number)
         if entry_id in seen_ids:
             raise VocabularyError(f"duplicate id {entry_id} (first on line {seen_ids[entry_id]})", path=str(path),
                                   line=number, code="E203")
