@@ -267,20 +267,40 @@ def _cache_file(digest: str) -> Path | None:
     return None if directory is None else directory / f"vocab-index-{digest[:32]}.pickle"
 
 
-def _read_cached_index(path: Path, directory: str) -> Vocabulary | None:
+_MISSING = object()
+
+
+def _read_pickle(path: Path):
+    """The value pickled at ``path``, or ``_MISSING`` when the file is absent, damaged or foreign."""
     collecting = gc.isenabled()
     gc.disable()  # unpickling ~30,000 small objects: the collector would double the time
     try:
         with open(path, "rb") as stream:
-            vocabulary = pickle.load(stream)
-    except FileNotFoundError:
-        return None
+            return pickle.load(stream)
     except (OSError, EOFError, pickle.UnpicklingError, AttributeError, ImportError, IndexError, KeyError,
-            TypeError, ValueError, RecursionError):  # a damaged or foreign file: compile afresh, overwrite it
-        return None
+            TypeError, ValueError, RecursionError):  # compile afresh, overwrite it
+        return _MISSING
     finally:
         if collecting:
             gc.enable()
+
+
+def _write_pickle(path: Path, value, pattern: str) -> None:
+    """Write ``value`` whole (temporary file, rename) or not at all: a cache is never required."""
+    from kitchen_planner.files import OutputSet
+
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        data = pickle.dumps(value, protocol=pickle.HIGHEST_PROTOCOL)
+        with OutputSet([path]) as outputs:
+            outputs.write_bytes(path, data)
+    except (OSError, KitchenPlannerError, pickle.PicklingError, RecursionError):
+        return
+    _prune_cache(path, pattern)
+
+
+def _read_cached_index(path: Path, directory: str) -> Vocabulary | None:
+    vocabulary = _read_pickle(path)
     if not isinstance(vocabulary, Vocabulary):
         return None
     object.__setattr__(vocabulary, "directory", directory)
@@ -288,17 +308,7 @@ def _read_cached_index(path: Path, directory: str) -> Vocabulary | None:
 
 
 def _write_cached_index(path: Path, vocabulary: Vocabulary) -> None:
-    """Write the index whole (temporary file, rename) or not at all: a cache is never required."""
-    from kitchen_planner.files import OutputSet
-
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        data = pickle.dumps(vocabulary, protocol=pickle.HIGHEST_PROTOCOL)
-        with OutputSet([path]) as outputs:
-            outputs.write_bytes(path, data)
-    except (OSError, KitchenPlannerError, pickle.PicklingError, RecursionError):
-        return
-    _prune_cache(path)
+    _write_pickle(path, vocabulary, "vocab-index-*.pickle")
 
 
 def cached_derivation(kind: str, digest: str | None, build):
@@ -312,28 +322,10 @@ def cached_derivation(kind: str, digest: str | None, build):
     if not digest or directory is None:
         return build()
     path = directory / f"{kind}-{digest[:32]}.pickle"
-    collecting = gc.isenabled()
-    gc.disable()
-    try:
-        with open(path, "rb") as stream:
-            return pickle.load(stream)
-    except (OSError, EOFError, pickle.UnpicklingError, AttributeError, ImportError, IndexError, KeyError,
-            TypeError, ValueError, RecursionError):
-        pass
-    finally:
-        if collecting:
-            gc.enable()
-    value = build()
-    from kitchen_planner.files import OutputSet
-
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        data = pickle.dumps(value, protocol=pickle.HIGHEST_PROTOCOL)
-        with OutputSet([path]) as outputs:
-            outputs.write_bytes(path, data)
-    except (OSError, KitchenPlannerError, pickle.PicklingError, RecursionError):
-        return value
-    _prune_cache(path, f"{kind}-*.pickle")
+    value = _read_pickle(path)
+    if value is _MISSING:
+        value = build()
+        _write_pickle(path, value, f"{kind}-*.pickle")
     return value
 
 
