@@ -94,11 +94,17 @@ def test_the_same_file_twice_is_refused(tmp_path):
     assert raised.value.code == "E715"
 
 
-@pytest.mark.skipif(os.geteuid() == 0, reason="root may write into a read-only directory")
-def test_a_read_only_directory_is_refused(tmp_path):
+def test_a_read_only_directory_is_refused(tmp_path, monkeypatch):
+    import stat
+
+    import kitchen_planner.files as files
+
     locked = tmp_path / "locked"
     locked.mkdir()
     locked.chmod(0o500)
+    if os.geteuid() == 0:  # root may write anywhere: answer as the directory's mode bits do for its owner
+        monkeypatch.setattr(files.os, "access",
+                            lambda path, mode: not (mode & os.W_OK) or bool(os.stat(path).st_mode & stat.S_IWUSR))
     try:
         with pytest.raises(ExportError) as raised:
             OutputSet([locked / "a.json"])
