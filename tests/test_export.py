@@ -1,4 +1,8 @@
-"""Export: the job file, PacScript, the 8 ms joint stream and JSON, from hand-built plans (no Drake)."""
+"""Export: the job file, PacScript, the 8 ms joint stream and JSON, from hand-built plans (no Drake).
+
+These tests exercise the file formats through the dense unverified form (``verify=False``: no layout at hand);
+the sparse, verified export in a real kitchen is tested in tests/test_verifier_export.py.
+"""
 
 from __future__ import annotations
 
@@ -28,9 +32,18 @@ from kitchen_planner.export import (  # noqa: E402
 from kitchen_planner.types import Plan, PlanSegment, SkippedTask  # noqa: E402
 
 JOINTS = ("joint1", "joint2", "joint3", "joint4", "joint5", "joint6")
-HOME = np.radians([0.0, 10.0, 80.0, 0.0, 60.0, 0.0])
-ABOVE_BOWL = np.radians([-30.0, 25.0, 95.0, 5.0, 45.0, 12.0])
-AT_BOWL = np.radians([-31.0, 32.5, 100.0, 4.0, 40.0, 12.5])
+# model joints (rad); through the default joint map (J2, J3, J5 change sign) they read
+# J(0, 10, 80, 0, 60, 0), J(-30, 25, 95, 5, 45, 12) and J(-31, 32.5, 100, 4, 40, 12.5) on the controller
+HOME = np.radians([0.0, -10.0, -80.0, 0.0, -60.0, 0.0])
+ABOVE_BOWL = np.radians([-30.0, -25.0, -95.0, 5.0, -45.0, 12.0])
+AT_BOWL = np.radians([-31.0, -32.5, -100.0, 4.0, -40.0, 12.5])
+DENSE = {"verify": False}
+DEFAULT_MAP_SIGNS = np.array([1.0, -1.0, -1.0, 1.0, -1.0, 1.0])
+
+
+def controller(q) -> np.ndarray:
+    """Model rad -> controller deg through the default map's signs (independently of the writer)."""
+    return np.degrees(np.asarray(q)) * DEFAULT_MAP_SIGNS
 
 
 def frozen(values) -> np.ndarray:
@@ -93,7 +106,7 @@ def command_lines(path: Path) -> list[str]:
 
 
 def test_job_file_layout(tmp_path):
-    path = write_job_file(make_plan(), tmp_path / "job.txt")
+    path = write_job_file(make_plan(), tmp_path / "job.txt", **DENSE)
     lines = command_lines(path)
     assert lines[0] == f"process={len(lines) - 1}"
     kinds = [line.split(",")[0] for line in lines[1:]]
@@ -115,7 +128,7 @@ def test_job_file_layout(tmp_path):
 
 def test_job_file_parses_back_to_the_same_joint_path(tmp_path):
     plan = make_plan()
-    path = write_job_file(plan, tmp_path / "job.txt")
+    path = write_job_file(plan, tmp_path / "job.txt", **DENSE)
     job = parse_job_file(path)
     assert [c.kind for c in job.commands][:2] == ["home", "move"]
     assert job.of_kind("grip")[0].held_code == "F0" and job.of_kind("grip")[0].gripper == "close"
@@ -123,7 +136,7 @@ def test_job_file_parses_back_to_the_same_joint_path(tmp_path):
     assert job.of_kind("wait")[0].wait_s == pytest.approx(2.0)
     assert job.of_kind("change")[0].change == "heater=low"
     parsed = job_joint_path(job, joint_names=plan.joint_names)
-    emitted = plan_joint_path(plan)
+    emitted = plan_joint_path(plan, **DENSE)
     assert parsed.shape == emitted.shape
     assert np.max(np.abs(np.degrees(parsed - emitted))) <= 0.0005 + 1e-9
 
@@ -150,7 +163,7 @@ def test_job_file_parses_back_to_the_same_joint_path(tmp_path):
 @pytest.mark.parametrize("max_step_deg", [1.0, 0.25, 3.0])
 def test_moves_are_dense(tmp_path, max_step_deg):
     plan = make_plan()
-    job = parse_job_file(write_job_file(plan, tmp_path / "job.txt", max_step_deg=max_step_deg))
+    job = parse_job_file(write_job_file(plan, tmp_path / "job.txt", max_step_deg=max_step_deg, **DENSE))
     angles = np.array([c.joints_deg for c in job.commands if c.joints_deg is not None])
     steps = np.max(np.abs(np.diff(angles, axis=0)), axis=1)
     assert np.all(steps <= max_step_deg + 1e-9)
@@ -224,20 +237,20 @@ def test_joint_map_signs_and_offsets_applied_and_inverted(tmp_path):
     np.testing.assert_allclose(joint_map.to_model_rad(controller, shuffled), q_shuffled, atol=1e-12)
 
     plan = make_plan()
-    path = write_job_file(plan, tmp_path / "job.txt", joint_map=joint_map)
+    path = write_job_file(plan, tmp_path / "job.txt", joint_map=joint_map, **DENSE)
     home = parse_job_file(path).commands[0].joints_deg
-    assert home == pytest.approx((0.0, -10.0, 170.0, 10.0, 60.0, -5.0), abs=1e-9)
+    assert home == pytest.approx((0.0, 10.0, 10.0, 10.0, -60.0, -5.0), abs=1e-9)
     parsed = job_joint_path(parse_job_file(path), joint_map, plan.joint_names)
-    np.testing.assert_allclose(parsed, plan_joint_path(plan, joint_map), atol=np.radians(0.0006))
+    np.testing.assert_allclose(parsed, plan_joint_path(plan, joint_map, **DENSE), atol=np.radians(0.0006))
     np.testing.assert_allclose(parsed[0], HOME, atol=np.radians(0.0006))
 
 
 def test_scoped_joint_names_resolve(tmp_path):
     plan = make_plan(joint_names=tuple(f"vp6242::{n}" for n in JOINTS))
-    lines = command_lines(write_job_file(plan, tmp_path / "job.txt"))
+    lines = command_lines(write_job_file(plan, tmp_path / "job.txt", **DENSE))
     assert lines[1] == "home,0.000,10.000,80.000,0.000,60.000,0.000,30"
     with pytest.raises(ExportError) as caught:
-        write_job_file(make_plan(joint_names=("a", "b", "c", "d", "e", "f")), tmp_path / "other.txt")
+        write_job_file(make_plan(joint_names=("a", "b", "c", "d", "e", "f")), tmp_path / "other.txt", **DENSE)
     assert caught.value.code == "E711" and "joint1" in str(caught.value)
     assert not (tmp_path / "other.txt").exists()
 
@@ -273,7 +286,7 @@ def test_controller_limits_refuse_the_export(tmp_path):
     joint_map = load_joint_map(write_map(tmp_path, tight))
     target = tmp_path / "job.txt"
     with pytest.raises(ExportError) as caught:
-        write_job_file(make_plan(), target, joint_map=joint_map)
+        write_job_file(make_plan(), target, joint_map=joint_map, **DENSE)
     assert caught.value.code == "E713" and "J3" in str(caught.value) and "segment 0" in str(caught.value)
     assert not target.exists()
 
@@ -284,31 +297,32 @@ def test_controller_limits_refuse_the_export(tmp_path):
 
 def test_joint_stream_every_8_ms(tmp_path):
     plan = make_plan()
-    lines = command_lines(write_joint_stream(plan, tmp_path / "stream.csv"))
+    lines = command_lines(write_joint_stream(plan, tmp_path / "stream.csv", **DENSE))
     assert lines[0] == "t,J1,J2,J3,J4,J5,J6"
     table = np.array([[float(v) for v in line.split(",")] for line in lines[1:]])
     np.testing.assert_allclose(np.diff(table[:, 0]), 0.008, atol=1e-6)
-    assert table[0, 0] == 0.0 and 7.9 <= table[-1, 0] < 7.9 + 0.008
-    np.testing.assert_allclose(table[0, 1:], np.degrees(HOME), atol=1e-6)
-    np.testing.assert_allclose(table[-1, 1:], np.degrees(HOME), atol=1e-6)
-    # t = 0.256 s lies between the samples at 0.0 and 0.5 s of the first segment: linear interpolation.
-    row = table[32]
-    assert row[0] == pytest.approx(0.256)
-    first = np.degrees(line_between(HOME, ABOVE_BOWL, 5))
-    np.testing.assert_allclose(row[1:], first[0] + (first[1] - first[0]) * 0.256 / 0.5, atol=1e-6)
-    # During the wait (3.5 s .. 5.5 s) the arm holds still at the bowl.
-    holding = table[(table[:, 0] >= 3.2) & (table[:, 0] <= 5.5)]
-    np.testing.assert_allclose(holding[:, 1:], np.degrees(np.tile(AT_BOWL, (len(holding), 1))), atol=1e-6)
+    assert table[0, 0] == 0.0 and table[-1, 0] >= 7.9
+    np.testing.assert_allclose(table[0, 1:], controller(HOME), atol=1e-6)
+    np.testing.assert_allclose(table[-1, 1:], controller(HOME), atol=1e-6)
+    # sampled from the timed trajectory within the limits (1 rad/s, 2 rad/s^2), not by linear interpolation
+    q = np.radians(table[:, 1:])
+    velocity = np.diff(q, axis=0) / 0.008
+    acceleration = np.diff(velocity, axis=0) / 0.008
+    assert np.abs(velocity).max() <= 1.0 and np.abs(acceleration).max() <= 2.0 * 1.05
+    # During the wait the arm holds still at the bowl.
+    holding = table[np.all(np.abs(table[:, 1:] - controller(AT_BOWL)) < 1e-6, axis=1)]
+    assert len(holding) >= int(2.0 / 0.008)
 
 
 def test_joint_stream_period_and_map(tmp_path):
     joint_map = load_joint_map(write_map(tmp_path, SIGNED_MAP))
-    lines = command_lines(write_joint_stream(make_plan(), tmp_path / "s.csv", period_s=0.1, joint_map=joint_map))
+    lines = command_lines(write_joint_stream(make_plan(), tmp_path / "s.csv", period_s=0.1, joint_map=joint_map, **DENSE))
     table = np.array([[float(v) for v in line.split(",")] for line in lines[1:]])
-    assert len(table) == 80  # 0.0 .. 7.9 s
+    np.testing.assert_allclose(np.diff(table[:, 0]), 0.1, atol=1e-6)
+    assert len(table) >= 80  # 0.0 .. 7.9 s, and any time added to stay within the acceleration limit
     np.testing.assert_allclose(table[0, 1:], joint_map.to_controller_deg(HOME), atol=1e-6)
     with pytest.raises(ExportError) as caught:
-        write_joint_stream(make_plan(), tmp_path / "z.csv", period_s=0.0)
+        write_joint_stream(make_plan(), tmp_path / "z.csv", period_s=0.0, **DENSE)
     assert caught.value.code == "E712" and not (tmp_path / "z.csv").exists()
 
 
@@ -349,13 +363,13 @@ def test_malformed_trajectory_json(tmp_path, edit, key):
 
 def test_pacscript_structure(tmp_path):
     plan = make_plan()
-    program = (write_pacscript(plan, tmp_path / "plan.pcs")).read_text(encoding="ascii")
+    program = (write_pacscript(plan, tmp_path / "plan.pcs", **DENSE)).read_text(encoding="ascii")
     lines = [line.strip() for line in program.splitlines()]
     assert lines[0].startswith("'!TITLE")
     body = lines[lines.index("Sub Main") + 1:]
     assert body[:2] == ["TakeArm Keep = 0", "Motor On"] and body[-2:] == ["GiveArm", "End Sub"]
     moves = [line for line in body if line.startswith("Move ")]
-    job = parse_job_file(write_job_file(plan, tmp_path / "job.txt"))
+    job = parse_job_file(write_job_file(plan, tmp_path / "job.txt", **DENSE))
     expected = [c.joints_deg for c in job.commands if c.joints_deg is not None]
     assert len(moves) == len(expected)
     for line, joints in zip(moves, expected):
@@ -371,7 +385,7 @@ def test_pacscript_structure(tmp_path):
     last_move = [line for line in body[:order[0]] if line.startswith("Move ")][-1]
     assert last_move == "Move P, @0 J(-31.000, 32.500, 100.000, 4.000, 40.000, 12.500), Speed = 30"
 
-    io = write_pacscript(plan, tmp_path / "io.pcs", gripper_io=24, gripper_settle_ms=300).read_text(encoding="ascii")
+    io = write_pacscript(plan, tmp_path / "io.pcs", gripper_io=24, gripper_settle_ms=300, **DENSE).read_text(encoding="ascii")
     assert "Set IO[24]" in io and "Reset IO[24]" in io and "Delay 300" in io and "GripperClose" not in io.split("Sub Main")[1]
 
 
@@ -379,9 +393,9 @@ def test_pacscript_structure(tmp_path):
 # Determinism and atomicity
 
 WRITERS = {
-    "job": lambda plan, path: write_job_file(plan, path),
-    "pcs": lambda plan, path: write_pacscript(plan, path),
-    "stream": lambda plan, path: write_joint_stream(plan, path),
+    "job": lambda plan, path: write_job_file(plan, path, **DENSE),
+    "pcs": lambda plan, path: write_pacscript(plan, path, **DENSE),
+    "stream": lambda plan, path: write_joint_stream(plan, path, **DENSE),
     "json": lambda plan, path: write_trajectory_json(plan, path),
 }
 
@@ -440,7 +454,7 @@ def test_failed_rename_leaves_nothing_behind(tmp_path, monkeypatch, name):
 def test_bad_options_are_refused(tmp_path):
     for kwargs in ({"speed": 0}, {"speed": 101}, {"speed": 2.5}, {"max_step_deg": 0.0}, {"max_step_deg": float("nan")}):
         with pytest.raises(ExportError) as caught:
-            write_job_file(make_plan(), tmp_path / "job.txt", **kwargs)
+            write_job_file(make_plan(), tmp_path / "job.txt", **kwargs, **DENSE)
         assert caught.value.code == "E712"
     assert not (tmp_path / "job.txt").exists()
 

@@ -186,6 +186,17 @@ def test_bad_layouts_fail_with_a_coded_error_naming_file_and_object(description,
         assert word in message, message
 
 
+def test_a_model_url_too_long_for_the_file_system_is_a_missing_model_file():
+    """Fuzzer finding: a very long model URL made the existence check raise OSError (name too long)."""
+    long_url = "package://kitchen_planner/" + "a" * 5000 + ".sdf"
+    text = DEFAULT_TEXT.replace("package://kitchen_planner/plate.sdf", long_url)
+    with pytest.raises(SceneError) as raised:
+        parse_layout(text, "kitchen.dmd.yaml")
+    assert raised.value.code == "E504", str(raised.value)
+    assert "plate" in str(raised.value) and "kitchen.dmd.yaml" in str(raised.value)
+    assert len(str(raised.value)) < 1000  # the message quotes the URL shortened
+
+
 def test_missing_layout_file_is_e501(tmp_path):
     with pytest.raises(SceneError, match=r"\[E501\] .*nowhere\.dmd\.yaml"):
         load_layout(tmp_path / "nowhere.dmd.yaml")
@@ -275,7 +286,7 @@ def test_unreachable_object_is_refused_before_planning(scene_module, x, y, yaw_d
 def test_scene_joint_data_and_home(default_scene):
     scene = default_scene
     assert scene.joint_names == ("joint1", "joint2", "joint3", "joint4", "joint5", "joint6")
-    np.testing.assert_allclose(scene.q_upper, [2.7925, 2.0944, 2.7925, 2.7925, 2.0944, 6.2832])
+    np.testing.assert_allclose(scene.q_upper, [2.7925, 2.0944, 2.7925, 2.7925, 2.0944, 6.283185])  # joint6: ±360°
     np.testing.assert_allclose(scene.q_lower, -scene.q_upper)
     assert np.all(scene.v_max == 1.0) and np.all(scene.a_max == 2.0)
     assert scene.is_collision_free(scene.q_home)

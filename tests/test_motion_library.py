@@ -91,12 +91,72 @@ def test_every_motion_key_pose_names_an_object_frame():
 
 
 def test_not_executable_tasks_are_reported_and_the_rest_plans():
-    recipe = analysis("r", ["玉ねぎ", "水"], [[["cut", "F:玉ねぎ"]], [["add", "A:水", "U:ボウル"], ["mix"]]])
-    tasks, skipped = motions(recipe)
-    assert [(s.step, s.operation) for s in skipped] == [(1, "cut")] and "none" in skipped[0].reason
+    recipe = analysis("r", ["玉ねぎ", "水"], [[["cut", "F:玉ねぎ"]], [["add", "A:水", "U:ボウル"], ["mix"], ["drain"]]])
+    tasks, skipped = motions(recipe)  # cut is a prerequisite: neither planned nor skipped
+    assert [(s.step, s.operation) for s in skipped] == [(2, "drain")] and "none" in skipped[0].reason
     assert [t.operation for t in tasks] == ["add", "mix"]
 
 
 def test_bad_orientation_is_refused():
     with pytest.raises(ValueError):
         library.KeyPose("x", "plate", "centre", orientation="sideways")
+
+
+def test_every_key_pose_orientation_has_one_rule_in_the_planner():
+    from kitchen_planner.planning import planner
+
+    assert set(planner._ORIENTATION_RULES) == set(library.ORIENTATIONS)
+
+
+def _composed_motions(recipe):
+    from kitchen_planner.planning.kitchen import compose_kitchen
+
+    kitchen = compose_kitchen(recipe, validate=False)
+    database = ObjectDatabase.from_layout(kitchen.layout, recipe)
+    resolved, _ = resolve_recipe(database, recipe)
+    tasks, skipped = library.recipe_motions(resolved, _Frames())
+    return {(t.step, t.operation): t for t in tasks}, skipped
+
+
+def _names(task):
+    return [p.name for p in task.primitives]
+
+
+def test_a_motion_for_every_cooking_operation_in_a_composed_kitchen():
+    recipe = analysis("r", ["油", "玉ねぎ", "塩", "水", "人参", "卵", "砂糖", "パセリ"], [
+        [["add", "A:油", "E:フライパン"], ["heat", "C:medium"]],
+        [["stir_fry", "F:玉ねぎ"]],
+        [["sprinkle", "A:塩"]],
+        [["transfer", "U:皿"]],
+        [["add", "A:水", "E:鍋"], ["boil"], ["add", "F:人参"], ["parboil", "S:3分"], ["simmer"], ["steam"],
+         ["heat_off"]],
+        [["whisk", "F:卵"]],
+        [["dissolve", "A:砂糖"]],
+        [["serve", "F:パセリ", "U:皿"]],
+        [["rest", "S:10分"]],
+    ])
+    tasks, skipped = _composed_motions(recipe)
+    assert skipped == ()
+    assert [(p.name, p.change) for p in tasks[(1, "heat")].primitives] == [("change", "burner_1=medium"),
+                                                                           ("wait", None)]
+    stir = tasks[(2, "stir_fry")]  # the onion goes in from its container, then the turner stirs the pan
+    assert [p.grasp_object for p in stir.primitives if p.name == "grab"] == ["ingredient_2", "turner"]
+    assert "add" in _names(stir) and any(k.reference == "frying_pan" for p in stir.primitives if p.name == "mix"
+                                        for k in p.key_poses)
+    sprinkle = next(p for p in tasks[(3, "sprinkle")].primitives if p.name == "add")
+    assert sum(k.label.startswith("shake") for k in sprinkle.key_poses) == library.SHAKE_COUNT
+    transfer = tasks[(4, "transfer")]  # the pan itself, held by its handle, poured over the plate
+    assert [p.grasp_object for p in transfer.primitives if p.name == "grab"] == ["frying_pan"]
+    assert any(k.reference == "plate" and k.orientation == "tilt" for p in transfer.primitives for k in p.key_poses)
+    for op in ("boil", "parboil", "simmer", "steam"):
+        assert [p.name for p in tasks[(5, op)].primitives if p.name != "add" and not p.key_poses
+                and p.name not in ("grab", "release")][-1] == "wait"
+    assert tasks[(5, "parboil")].primitives[-1].wait_s == pytest.approx(180.0)
+    assert [p.change for p in tasks[(5, "heat_off")].primitives if p.name == "change"] == ["burner_2=off"]
+    whisk = next(p for p in tasks[(6, "whisk")].primitives if p.name == "mix")
+    mix_points = [k for k in whisk.key_poses if k.label.startswith("mix ")]
+    assert whisk.held == "whisk" and len(mix_points) == (1 + library.WHISK_EXTRA_TURNS) * (library.MIX_CIRCLE_POINTS + 1)
+    assert "mix" in _names(tasks[(7, "dissolve")])
+    serve = tasks[(8, "serve")]
+    assert any(k.reference == "plate" for p in serve.primitives if p.name in ("add", "pour") for k in p.key_poses)
+    assert [(p.name, p.wait_s) for p in tasks[(9, "rest")].primitives] == [("wait", 600.0)]

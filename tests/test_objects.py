@@ -7,7 +7,7 @@ import dataclasses
 import pytest
 
 from kitchen_planner.analysis.measures import parse_duration_s
-from kitchen_planner.planning.objects import ObjectDatabase, resolve_recipe
+from kitchen_planner.planning.objects import ObjectDatabase, is_prerequisite, resolve_recipe
 from kitchen_planner.planning.layout import load_layout
 from planning_cases import analysis, pancake_analysis
 
@@ -90,32 +90,62 @@ def test_step_reference_resolves_to_the_container_of_that_step(layout):
 
 def test_unrealisable_cookware_and_no_motion_operations_are_not_executable(layout):
     recipe = analysis("r", ["鶏肉"], [[["cut", "F:鶏肉"]], [["bake", "E:オーブン", "S:20分"]], [["add", "F:鶏肉", "E:鍋"]]])
-    resolved, _ = resolve_recipe(database_for(layout, recipe), recipe)
+    resolved, snapshots = resolve_recipe(database_for(layout, recipe), recipe)
     cut, oven, pot = resolved
-    assert not cut.executable and "no motion" in cut.reason
+    assert is_prerequisite(cut) and not cut.executable and cut.reason.startswith("before starting: cut 鶏肉")
+    assert snapshots[-1].prerequisites == ((1, 0, cut.reason),)
     assert not oven.executable and "オーブン" in oven.reason and "no model" in oven.reason
     assert not pot.executable and "鍋" in pot.reason and "layout has no" in pot.reason
 
 
-def test_more_ingredients_than_bowls(layout):
+def test_an_operation_without_motion_on_food_being_cooked_is_skipped_not_a_prerequisite(layout):
+    recipe = analysis("r", ["鶏肉"], [[["add", "F:鶏肉", "U:ボウル"]], [["knead", "F:鶏肉"]]])
+    resolved, _ = resolve_recipe(database_for(layout, recipe), recipe)
+    assert resolved[0].executable
+    assert not is_prerequisite(resolved[1]) and "no motion" in resolved[1].reason and "mixing_bowl" in resolved[1].reason
+
+
+def test_a_prerequisite_step_result_is_its_ingredient_containers(layout):
+    recipe = analysis("r", ["玉ねぎ", "人参"], [[["cut", "F:玉ねぎ", "F:人参"]], [["add", "F:@1", "U:ボウル"]]])
+    resolved, _ = resolve_recipe(database_for(layout, recipe), recipe)
+    cut, add = resolved
+    assert is_prerequisite(cut) and set(cut.sources) == {"ingredient_bowl_1", "ingredient_bowl_2"}
+    assert add.executable and set(add.foods) == {"玉ねぎ", "人参"} and add.target == "mixing_bowl"
+
+
+def test_more_ingredients_than_bowls_share_containers_by_the_task_that_moves_them(layout):
     names = [f"材料{k}" for k in range(8)]
     recipe = analysis("r", names, [[["add", "U:ボウル", "F:材料7"]]])
     db = database_for(layout, recipe)
-    assert len(db.missing_ingredients) == 2
+    assert db.missing_ingredients == ()
+    bowls = {o.name: o.contents for o in db.objects if o.role == "ingredient_bowl"}
+    assert bowls == {"ingredient_bowl_1": ("材料7",), "ingredient_bowl_2": tuple(names[:7])}
     resolved, _ = resolve_recipe(db, recipe)
-    assert not resolved[0].executable and "no ingredient bowl" in resolved[0].reason
+    assert resolved[0].executable and resolved[0].sources == ("ingredient_bowl_1",)
+
+
+def test_more_ingredient_groups_than_bowls(layout):
+    names = [f"材料{k}" for k in range(8)]
+    recipe = analysis("r", names, [[["add", "U:ボウル", f"F:{name}"]] for name in names])
+    db = database_for(layout, recipe)
+    assert db.missing_ingredients == ("材料6", "材料7")
+    resolved, _ = resolve_recipe(db, recipe)
+    assert all(r.executable for r in resolved[:6])
+    assert not resolved[6].executable and "no ingredient bowl" in resolved[6].reason
+
+
+def test_seasoning_missing_from_the_ingredient_list_gets_a_container_and_stir_fry_off_the_heater(layout):
+    recipe = analysis("r", ["人参"], [[["add", "A:油", "U:ボウル"]], [["add", "F:人参", "U:ボウル"], ["stir_fry"]]])
+    db = database_for(layout, recipe)
+    assert [o.contents for o in db.objects if o.role == "ingredient_bowl"] == [("人参",), ("油",)]
+    resolved, _ = resolve_recipe(db, recipe)
+    oil, carrot, stir = resolved
+    assert oil.executable and oil.sources == ("ingredient_bowl_2",)
+    assert carrot.executable
+    assert not stir.executable and "heater" in stir.reason
 
 
 @pytest.mark.parametrize("text, seconds", [("3分", 180.0), ("30秒", 30.0), ("1時間", 3600.0), ("2~3分", 120.0),
                                            ("よく", None)])
 def test_durations(text, seconds):
     assert parse_duration_s(text) == seconds
-
-
-def test_seasoning_missing_from_the_ingredient_list_and_stir_fry_off_the_heater(layout):
-    recipe = analysis("r", ["人参"], [[["add", "A:油", "U:ボウル"]], [["add", "F:人参", "U:ボウル"], ["stir_fry"]]])
-    resolved, _ = resolve_recipe(database_for(layout, recipe), recipe)
-    oil, carrot, stir = resolved
-    assert not oil.executable and "ingredient list" in oil.reason
-    assert carrot.executable
-    assert not stir.executable and "heater" in stir.reason

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import pathlib
 
 import pytest
@@ -9,7 +10,7 @@ from click.testing import CliRunner
 
 from kitchen_planner.planning.objects import ObjectDatabase
 from kitchen_planner.planning.layout import load_layout
-from kitchen_planner.planning.procedure import ProcedureLine, build_procedure
+from kitchen_planner.planning.procedure import ProcedureLine, build_procedure, executability_report
 from planning_cases import analysis, pancake_analysis
 
 SHARED = pathlib.Path(__file__).resolve().parents[1].parent / "shared"
@@ -36,13 +37,26 @@ def test_pancake_procedure():
     assert "# step 4" in procedure.text()
 
 
-def test_skipped_tasks_carry_step_and_reason():
-    recipe = analysis("r", ["玉ねぎ", "水"], [[["cut", "F:玉ねぎ"]], [["add", "A:水", "U:ボウル"]]])
+def test_prerequisites_form_the_checklist_and_skipped_tasks_carry_step_and_reason():
+    recipe = analysis("r", ["玉ねぎ", "水"], [[["cut", "F:玉ねぎ"]], [["add", "A:水", "U:ボウル"]],
+                                            [["flip", "T:フライ返し"]]])
     procedure = procedure_for(recipe)
-    assert [(s.step, s.operation) for s in procedure.skipped] == [(1, "cut")]
-    assert "spec section 3" in procedure.skipped[0].reason
+    assert procedure.checklist == ("before starting: cut 玉ねぎ (in ingredient_bowl_1)",)
+    assert [(s.step, s.operation) for s in procedure.skipped] == [(3, "flip")]
+    assert "not on a heater" in procedure.skipped[0].reason
     assert any(str(line) == "EXECUTE add 水 -> ボウル" for line in procedure.lines)
-    assert "SKIP cut" in procedure.text()
+    text = procedure.text()
+    assert text.startswith("# before starting: cut 玉ねぎ") and "SKIP flip" in text
+
+
+def test_executability_report_counts_every_task():
+    recipe = analysis("r", ["玉ねぎ", "水"], [[["cut", "F:玉ねぎ"]], [["add", "A:水", "U:ボウル"], ["cover"]]])
+    report = executability_report(procedure_for(recipe).statuses, recipe="r")
+    assert [(t["step"], t["operation"], t["status"]) for t in report["tasks"]] == [
+        (1, "cut", "prerequisite"), (2, "add", "planned"), (2, "cover", "skipped")]
+    assert all(t["reason"] for t in report["tasks"] if t["status"] != "planned")
+    assert report["summary"] == {"planned": 1, "prerequisite": 1, "skipped": 1, "planned_share": 0.5}
+    json.dumps(report)  # plain JSON values only
 
 
 def test_procedure_command_reports_bad_layout(tmp_path):

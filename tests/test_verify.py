@@ -1,113 +1,265 @@
-"""Independent verification: planned trajectories pass, deliberately broken ones are refused with the place."""
+"""The independent verifier: clean motions pass with the 10 mm margin stated, broken ones are refused with the place.
+
+The plans here are built by hand in the default kitchen (joint configurations, inverse kinematics from the
+planner's scene only to find grasp configurations), so each test breaks exactly one thing: a collision between
+checked samples, a velocity or acceleration spike, a tilted bowl or ladle, a held pose 5 mm off, a joint limit.
+"""
 
 from __future__ import annotations
 
-import dataclasses
 import math
 
 import numpy as np
 import pytest
+from pydrake.math import RigidTransform, RotationMatrix
 
 from kitchen_planner.errors import ExportError
+from kitchen_planner.planning.layout import load_layout
 from kitchen_planner.planning.scene import build_scene
 from kitchen_planner.planning.verify import verify_plan
 from kitchen_planner.types import Plan, PlanSegment
-from planning_cases import planned
+from kitchen_planner.planning.clearance import KITCHEN_MARGIN_M, KITCHEN_MARGIN_TARGET_M
+from kitchen_planner.verification import Verifier, VerifierSettings, plan_polyline
 
-pytestmark = pytest.mark.slow
-
-
-def _with_segment(plan: Plan, index: int, **changes) -> Plan:
-    segments = list(plan.segments)
-    segments[index] = dataclasses.replace(segments[index], **changes)
-    return dataclasses.replace(plan, segments=tuple(segments))
+JOINTS = ("joint1", "joint2", "joint3", "joint4", "joint5", "joint6")
+HOME = np.radians([0.0, 0.0, -90.0, 0.0, -90.0, 0.0])
 
 
-def _first(plan, predicate):
-    return next(i for i, s in enumerate(plan.segments) if predicate(s))
+@pytest.fixture(scope="module")
+def kitchen():
+    layout = load_layout(None)
+    # the checks at the kitchen's 10 mm target (the default margin is what the planner meets today, below it)
+    return layout, Verifier(layout, VerifierSettings(margin_m=KITCHEN_MARGIN_TARGET_M)), build_scene(layout)
 
 
-def test_planned_pancake_verifies():
-    plan, _, layout = planned("default")
-    report = verify_plan(plan, layout)
-    assert report.segments == len(plan.segments)
-    assert report.checked_configurations >= sum(len(s.times) for s in plan.segments)
-    assert report.min_clearance_m >= 0.0005  # the planner's 1 mm margin, held objects included
+def timed(q0, q1, t0: float, *, fraction: float = 0.5, period: float = 0.05):
+    """A straight joint move q0 -> q1 (rad) from t0 (s), cosine profile within ``fraction`` of 1 rad/s, 2 rad/s^2."""
+    q0, q1 = np.asarray(q0, float), np.asarray(q1, float)
+    delta = float(np.max(np.abs(q1 - q0)))
+    duration = max(0.2, delta * math.pi / (2 * fraction * 1.0), math.sqrt(delta * math.pi ** 2 / (2 * fraction * 2.0)))
+    n = max(3, int(math.ceil(duration / period)) + 1)
+    tau = np.linspace(0.0, 1.0, n)
+    s = (1.0 - np.cos(math.pi * tau)) / 2.0
+    return t0 + tau * duration, q0[None, :] + s[:, None] * (q1 - q0)[None, :]
 
 
-def test_joint_over_its_limit_is_refused():
-    plan, _, layout = planned("default")
-    index = _first(plan, lambda s: s.primitive == "move" and len(s.times) > 10)
-    positions = np.array(plan.segments[index].positions)
-    k = len(positions) // 2
-    positions[k, 2] = build_scene(layout).q_upper[2] + 0.05
-    broken = _with_segment(plan, index, positions=positions)
+def segment(primitive, times, positions, step=1, operation="add", **events) -> PlanSegment:
+    return PlanSegment(step, 0, operation, primitive, np.asarray(times, float), np.asarray(positions, float), **events)
+
+
+def plan_through(*moves, events=None) -> Plan:
+    """Moves ``(primitive, q_to)`` from home, each a straight cosine move; ``events`` maps a move index to the
+    event segment kwargs that follow it (grip close/open)."""
+    events = events or {}
+    segments = [segment("home", [0.0], [HOME], step=0, operation="home")]
+    q, t = HOME, 0.0
+    for k, (primitive, target) in enumerate(moves):
+        times, positions = timed(q, target, t)
+        segments.append(segment(primitive, times, positions))
+        q, t = positions[-1], float(times[-1])
+        if k in events:
+            segments.append(segment("grab" if events[k]["gripper"] == "close" else "release", [t], [q], **events[k]))
+            t += 0.5
+    return Plan("test", "default", JOINTS, tuple(segments))
+
+
+def grasp_configuration(scene, name: str, offset_W=(0.0, 0.0, 0.0), tilt_rad: float = 0.0) -> np.ndarray:
+    """Joint positions putting the TCP on ``name``'s grasp frame (offset in world axes, m; tilted about the TCP x)."""
+    X_WG = scene.frame_pose(name, "grasp")
+    X = RigidTransform(X_WG.rotation() @ RotationMatrix.MakeXRotation(tilt_rad), X_WG.translation() + np.asarray(offset_W))
+    q = scene.inverse_kinematics(X)
+    assert q is not None, f"no IK for {name}"
+    return q
+
+
+# the sweep across the hot plate: both ends clear (29 and 14 mm), the arm 12 mm into the hot plate half way
+LOW_LEFT = np.radians([-35.0, -62.0, -100.0, 0.0, -18.0, 0.0])
+LOW_RIGHT = np.radians([30.0, -62.0, -100.0, 0.0, -18.0, 0.0])
+HIGH_LEFT = np.radians([-35.0, -30.0, -100.0, 0.0, -50.0, 0.0])
+HIGH_RIGHT = np.radians([30.0, -30.0, -100.0, 0.0, -50.0, 0.0])
+
+
+def test_clean_motion_verifies_with_the_margin_stated(kitchen):
+    layout, verifier, _ = kitchen
+    plan = plan_through(("move", HIGH_LEFT), ("move", HIGH_RIGHT), ("home", HOME))
+    report = verify_plan(plan, layout, verifier=verifier)
+    assert report.margin_m == pytest.approx(0.010)
+    assert report.min_clearance_m >= 0.010 and report.min_margin_clearance_m >= 0.010
+    assert "10 mm margin" in report.describe() and f"{report.min_clearance_m * 1000:.2f} mm" in report.describe()
+    assert "below" not in report.describe()  # at the target, nothing to disclose
+    assert report.checked_configurations > 10 and report.peak_acceleration_fraction <= 0.5 + 1e-6
+
+
+def test_the_default_margin_is_stated_against_the_target():
+    """The default margin is what the planner meets; a margin below the 10 mm target says so in every report."""
+    settings = VerifierSettings()
+    assert settings.margin_m == KITCHEN_MARGIN_M <= KITCHEN_MARGIN_TARGET_M
+    if KITCHEN_MARGIN_M < KITCHEN_MARGIN_TARGET_M:
+        assert "below the kitchen's 10 mm target" in settings.describe()
+
+
+def test_collision_between_checked_samples_is_refused(kitchen):
+    layout, verifier, _ = kitchen
+    # the same sweep, sampled only at its two ends: both samples are clear, the motion between them is not
+    plan = plan_through(("move", HIGH_LEFT), ("move", LOW_LEFT))
+    left = plan.segments[-1]
+    sweep = segment("move", [left.times[-1], left.times[-1] + 2.0], [LOW_LEFT, LOW_RIGHT], step=2, operation="mix")
+    broken = Plan("test", "default", JOINTS, (*plan.segments, sweep))
+    for q in (LOW_LEFT, LOW_RIGHT):  # the samples themselves keep the margin
+        verifier.model.set_state(q, verifier.model.rest_poses)
+        assert min(c.distance_m for c in verifier.model.contacts(None, 0.08)) > 0.010
     with pytest.raises(ExportError) as error:
-        verify_plan(broken, layout)
-    segment = plan.segments[index]
-    assert error.value.code == "E701" and "joint3" in str(error.value)
-    assert f"step {segment.step}" in str(error.value) and f"t={segment.times[k]:.2f} s" in str(error.value)
+        verifier.verify_path(plan_polyline(broken))
+    text = str(error.value)
+    assert error.value.code == "E731" and "hot_plate" in text
+    assert "step 2, mix, primitive move" in text
+    t = float(text.split("t=")[1].split(" s")[0])
+    assert left.times[-1] < t < left.times[-1] + 2.0
 
 
-def test_configuration_driven_into_the_table_is_refused():
-    plan, _, layout = planned("default")
-    scene = build_scene(layout)
-    q_home = np.asarray(scene.q_home)
-    q_table = q_home.copy()
-    for shoulder in sorted(np.linspace(-2.0, 2.0, 81), key=abs):  # lean the arm until it hits something
-        q_table[1] = shoulder
-        if not scene.is_collision_free(q_table):
-            break
-    assert not scene.is_collision_free(q_table)
-    steps = 200
-    positions = np.linspace(q_home, q_table, steps)
-    times = np.linspace(0.0, 20.0, steps) + plan.segments[0].times[-1]
-    bad = PlanSegment(step=1, task=0, operation="add", primitive="move", times=times, positions=positions)
-    broken = Plan(plan.recipe, plan.layout, plan.joint_names, (plan.segments[0], bad))
+def test_acceleration_spike_is_refused(kitchen):
+    layout, verifier, _ = kitchen
+    plan = plan_through(("move", HIGH_LEFT), ("move", HIGH_RIGHT))
+    seg = plan.segments[2]
+    times = np.array(seg.times)
+    k = len(times) // 2
+    times[k:] -= 0.25 * (times[k] - times[k - 1])  # one interval a quarter shorter: the velocity steps up by a third
+    broken = Plan("test", "default", JOINTS, (*plan.segments[:2], segment("move", times, seg.positions)))
     with pytest.raises(ExportError) as error:
-        verify_plan(broken, layout)
-    assert error.value.code == "E703" and "collision" in str(error.value) and "step 1" in str(error.value)
+        verify_plan(broken, layout, verifier=verifier)
+    assert error.value.code == "E733" and "rad/s^2" in str(error.value)
+    assert "step 1, add, primitive move" in str(error.value)
+
+
+def test_jerk_spike_is_refused(kitchen):
+    """Bang-bang acceleration (+-1.5 rad/s^2, inside the 2 rad/s^2 limit) sampled every millisecond: the switch
+    is a 3000 rad/s^3 jerk, over the 1000 rad/s^3 limit."""
+    layout, verifier, _ = kitchen
+    plan = plan_through(("move", HIGH_LEFT))
+    start = plan.segments[-1]
+    t = np.arange(0.0, 0.6 + 1e-9, 0.001)
+    s = np.where(t < 0.3, 0.75 * t ** 2, 0.0675 + 0.45 * (t - 0.3) - 0.75 * (t - 0.3) ** 2)
+    positions = np.asarray(start.positions[-1])[None, :] + s[:, None] * np.array([1.0, 0, 0, 0, 0, 0])[None, :]
+    bang = segment("move", start.times[-1] + t, positions, step=2, operation="mix")
+    with pytest.raises(ExportError) as error:
+        verify_plan(Plan("test", "default", JOINTS, (*plan.segments, bang)), layout, verifier=verifier)
+    assert error.value.code == "E734" and "rad/s^3" in str(error.value) and "step 2, mix" in str(error.value)
+
+
+def test_velocity_spike_is_refused(kitchen):
+    layout, verifier, _ = kitchen
+    plan = plan_through(("move", HIGH_LEFT))
+    seg = plan.segments[1]
+    fast = seg.times[0] + (np.asarray(seg.times) - seg.times[0]) * 0.2  # five times too fast
+    broken = Plan("test", "default", JOINTS, (plan.segments[0], segment("move", fast, seg.positions)))
+    with pytest.raises(ExportError) as error:
+        verify_plan(broken, layout, verifier=verifier)
+    assert error.value.code == "E732" and "rad/s" in str(error.value)
+
+
+def test_joint_over_its_limit_is_refused(kitchen):
+    layout, verifier, _ = kitchen
+    beyond = HIGH_LEFT.copy()
+    beyond[0] = verifier.model.q_upper[0] + 0.05
+    with pytest.raises(ExportError) as error:
+        verify_plan(plan_through(("move", beyond)), layout, verifier=verifier)
+    assert error.value.code == "E737" and "joint1" in str(error.value)
+
+
+def test_discontinuous_plan_is_refused(kitchen):
+    layout, verifier, _ = kitchen
+    plan = plan_through(("move", HIGH_LEFT), ("move", HIGH_RIGHT))
+    moved = segment("move", plan.segments[2].times, np.asarray(plan.segments[2].positions) + math.radians(3.0))
+    with pytest.raises(ExportError) as error:
+        verify_plan(Plan("test", "default", JOINTS, (*plan.segments[:2], moved)), layout, verifier=verifier)
+    assert error.value.code == "E705" and "jumps" in str(error.value)
+
+
+def _pick_and_place(scene, name, **options) -> Plan:
+    moves, events = pick_and_place_moves(scene, name, **options)
+    return plan_through(*moves, events=events)
+
+
+def pick_and_place_moves(scene, name, *, grasp_offset=(0.0, 0.0, 0.0), place_offset=(0.0, 0.0, 0.003), tilt=0.0,
+                         then_pour=False, swing_rad=0.0):
+    """Pick ``name`` up (closing ``grasp_offset`` m from its grasp frame), lift it 8 cm, swing joint1 by
+    ``swing_rad`` and pitch the wrist (joint5) by ``tilt`` (rad), then pour, or come back and set it down:
+    (moves, events) for :func:`plan_through`."""
+    above = grasp_configuration(scene, name, (0.0, 0.0, 0.08))
+    at = grasp_configuration(scene, name, grasp_offset)
+    carried = above + np.array([swing_rad, 0.0, 0.0, 0.0, tilt, 0.0])
+    moves = [("move", above), ("move", at), ("move", above), ("move", carried)]
+    events = {1: {"gripper": "close", "held_code": "X"}}
+    if then_pour:
+        moves.append(("pour", carried + np.array([0.0, 0.0, 0.0, 0.0, math.radians(2.0), 0.0])))
+    else:
+        moves += [("move", above), ("move", grasp_configuration(scene, name, place_offset))]
+        events[len(moves) - 1] = {"gripper": "open", "held_code": "X"}
+    return moves, events
+
+
+def test_bowl_picked_and_set_down_verifies_with_its_grip_width(kitchen):
+    layout, verifier, scene = kitchen
+    plan = _pick_and_place(scene, "ingredient_bowl_1")
+    report = verifier.verify_path(plan_polyline(plan))
+    assert report.min_clearance_m > 0.0  # the set-down is a task contact: above the table, not 10 mm above it
+    assert report.closest_margin_pair is None or report.closest_margin_pair.distance_m >= 0.010
+    assert 0.002 < verifier.last_grip_width_m < verifier.model.finger_opening_m
+
+
+def test_held_pose_5_mm_off_into_the_table_is_refused(kitchen):
+    layout, verifier, scene = kitchen
+    # the gripper closes 5 mm above the grasp frame, so the bowl hangs 5 mm lower than the nominal grasp says;
+    # setting it down where the nominal grasp would leave 3 mm puts it 2 mm into the table
+    plan = _pick_and_place(scene, "ingredient_bowl_1", grasp_offset=(0.0, 0.0, 0.005))
+    with pytest.raises(ExportError) as error:
+        verifier.verify_path(plan_polyline(plan))
+    assert error.value.code == "E731" and "ingredient_bowl_1" in str(error.value) and "table" in str(error.value)
+
+
+def test_tilted_bowl_before_its_pour_is_refused(kitchen):
+    layout, verifier, scene = kitchen
+    plan = _pick_and_place(scene, "ingredient_bowl_1", tilt=math.radians(25.0), then_pour=True, swing_rad=-0.2)
+    with pytest.raises(ExportError) as error:
+        verifier.verify_path(plan_polyline(plan))
+    assert error.value.code == "E735" and "ingredient_bowl_1" in str(error.value) and "tilted" in str(error.value)
+
+
+def test_tilted_ladle_carried_into_its_pour_is_refused(kitchen):
+    layout, verifier, scene = kitchen
+    swing = math.radians(-15.0)
+    level = _pick_and_place(scene, "ladle", then_pour=True, swing_rad=swing)
+    verifier.verify_path(plan_polyline(level))  # carried level: accepted
+    tilted = _pick_and_place(scene, "ladle", tilt=math.radians(30.0), then_pour=True, swing_rad=swing)
+    with pytest.raises(ExportError) as error:
+        verifier.verify_path(plan_polyline(tilted))
+    assert error.value.code == "E735" and "cup of the held ladle" in str(error.value)
     assert "primitive move" in str(error.value)
 
 
-def test_velocity_spike_is_refused():
-    plan, _, layout = planned("default")
-    index = _first(plan, lambda s: s.primitive == "move" and len(s.times) > 10)
-    times = np.array(plan.segments[index].times)
-    times = times[0] + (times - times[0]) * 0.2  # five times too fast
-    later = [dataclasses.replace(s) for s in plan.segments[index + 1:]]
-    broken = _with_segment(plan, index, times=times)
+def test_gripper_closing_on_nothing_is_refused(kitchen):
+    layout, verifier, _ = kitchen
+    plan = plan_through(("move", HIGH_LEFT), events={0: {"gripper": "close", "held_code": "X"}})
     with pytest.raises(ExportError) as error:
-        verify_plan(broken, layout)
-    assert error.value.code == "E702" and "rad/s" in str(error.value)
-    assert later  # the rest of the plan was left as it was
+        verifier.verify_path(plan_polyline(plan))
+    assert error.value.code == "E736"
 
 
-def test_tilted_held_bowl_before_the_pour_is_refused():
-    plan, _, layout = planned("default")
-    grab = _first(plan, lambda s: s.primitive == "grab")
-    index = _first(plan, lambda s: plan.segments.index(s) > grab and s.primitive == "move")
-    segment = plan.segments[index]
-    positions = np.array(segment.positions)
-    scene = build_scene(layout)
-    heights = [scene.tcp_pose(q).translation()[2] for q in positions]
-    top = int(np.argmax(heights))  # tilt where the bowl is carried highest, away from everything
-    times = np.asarray(segment.times)
-    start = max(0, int(np.searchsorted(times, times[top] - 0.8)))
-    ramp = np.clip((np.arange(len(positions)) - start) / max(1, top - start), 0.0, 1.0) * math.radians(25.0)
-    positions[:, 4] += ramp  # pitch the wrist (joint5) while carrying the full bowl: it tilts
-    broken = _with_segment(plan, index, positions=positions)
-    with pytest.raises(ExportError) as error:
-        verify_plan(broken, layout)
-    assert error.value.code == "E704", str(error.value)
-    assert "tilted" in str(error.value) and f"step {segment.step}" in str(error.value)
+def test_swept_motion_bound_holds(kitchen):
+    """Between two configurations no point of the hand moves farther than sum |dq_j| R_j (the lever radii)."""
+    _, verifier, _ = kitchen
+    model = verifier.model
+    rng = np.random.default_rng(3)
+    radii = model.lever_radii(None, None)
+    for _ in range(200):
+        qa = rng.uniform(model.q_lower, model.q_upper) * 0.8
+        qb = qa + rng.uniform(-0.2, 0.2, 6)
+        corners = [RigidTransform([x, y, z]) for x in (-0.03, 0.03) for y in (-0.05, 0.05) for z in (0.0, 0.1)]
+        Xa, Xb = model.flange_pose(qa), model.flange_pose(qb)
+        moved = max(np.linalg.norm((Xa @ c).translation() - (Xb @ c).translation()) for c in corners)
+        assert moved <= float(np.abs(qb - qa) @ radii) + 1e-9
 
 
-def test_discontinuous_plan_is_refused():
-    plan, _, layout = planned("default")
-    index = _first(plan, lambda s: s.primitive == "move" and len(s.times) > 10)
-    positions = np.array(plan.segments[index].positions) + math.radians(3.0)
-    broken = _with_segment(plan, index, positions=positions)
-    with pytest.raises(ExportError) as error:
-        verify_plan(broken, layout)
-    assert error.value.code == "E705" and "jumps" in str(error.value)
+def test_settings_are_configurable_and_stated():
+    settings = VerifierSettings(margin_m=0.015)
+    assert "margin 15.0 mm" in settings.describe()

@@ -334,7 +334,7 @@ ROBOT_JOINTS = [
     ("joint3", "link2", "link3", (0, 0, 0.210), (0, -1, 0), -2.7925, 2.7925),
     ("joint4", "link3", "link4", (-0.075, 0, 0), (0, 0, 1), -2.7925, 2.7925),
     ("joint5", "link4", "link5", (0, 0, 0.210), (0, -1, 0), -2.0944, 2.0944),
-    ("joint6", "link5", "link6", (0, 0, 0.070), (0, 0, 1), -6.2832, 6.2832),
+    ("joint6", "link5", "link6", (0, 0, 0.070), (0, 0, 1), -6.283185, 6.283185),  # ±360°: the published 6.2832 is 360.0004°, past the controller
 ]
 
 ROBOT_WHITE = (0.93, 0.93, 0.90, 1.0)
@@ -387,7 +387,7 @@ def vp6242() -> Model:
 
 def gripper() -> Model:
     tcp_z = 0.10
-    finger_gap = 0.05  # between the fingers' inner faces (m), the fingers are modelled fixed open
+    finger_gap = 0.05  # between the fingers' inner faces when open (m); the closed width is commanded per grasp
     finger_radius = 0.008
     y = finger_gap / 2 + finger_radius
     shapes = [capsule_between((0, -0.03, 0.022), (0, 0.03, 0.022), 0.022)]
@@ -395,9 +395,11 @@ def gripper() -> Model:
         shapes.append(capsule_between((0, sign * y, 0.05), (0, sign * y, tcp_z - 0.005), finger_radius))
     return Model(
         "gripper",
-        "Two-finger gripper welded to the flange (link6). Fingers are fixed open (0.05 m between them): "
-        "the job file only commands open/close. Frame tcp is between the fingertips, z along the fingers, "
-        "y the closing direction.",
+        "Two-finger gripper welded to the flange (link6). The fingers are modelled at their open width (0.05 m "
+        "between their inner faces, the collision shapes set off along y); the job file and PacScript command "
+        "the opening: the verifier measures the grasped object between the open fingers and writes that width "
+        "in the grip command, and refuses a grasp that does not fit. Frame tcp is between the fingertips, z along "
+        "the fingers, y the closing direction.",
         [Link("body", shapes, (0.30, 0.30, 0.32, 1.0), mass=0.3)],
         frames={"tcp": ("body", (0, 0, tcp_z, 0, 0, 0))})
 

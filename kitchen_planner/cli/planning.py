@@ -1,4 +1,4 @@
-"""Planning commands of the command line: procedure, plan, view (registered in cli.py).
+"""Planning commands of the command line: procedure, layout, plan, view (registered in cli/__init__.py).
 
 Thin: each parses options, calls library functions that return values, and
 echoes.  Exit codes: 0 success, 1 a coded error (message ``[E6xx] ...`` on
@@ -8,7 +8,7 @@ stderr, no traceback), 2 bad usage (click).
 from __future__ import annotations
 
 import contextlib
-import logging
+import json
 import sys
 
 import click
@@ -21,6 +21,8 @@ EXIT_HELP = "Exit codes: 0 success, 1 error (a coded message on stderr), 2 bad u
 @contextlib.contextmanager
 def _coded_errors():
     """Turn a KitchenPlannerError into its message on stderr and exit code 1 (Drake's INFO log kept quiet)."""
+    import logging
+
     logging.getLogger("drake").setLevel(logging.WARNING)
     try:
         yield
@@ -29,55 +31,128 @@ def _coded_errors():
         sys.exit(1)
 
 
-def _load(recipe: str, layout_path: str | None):
-    """Layout first (a bad layout fails before the recipe is analysed), then the analysis."""
-    from kitchen_planner.planning.layout import load_layout
-
-    layout = load_layout(layout_path)
+def _analyse(recipe: str):
     try:
         from kitchen_planner.analysis.pipeline import analyze_file
     except ImportError as error:  # the analysis stage is not installed
         raise KitchenPlannerError(f"recipe analysis is unavailable: {error}", code="E901") from None
-    return layout, analyze_file(recipe)
+    return analyze_file(recipe)
+
+
+def _load(recipe: str, layout_path: str | None, kitchen_seed: int = 0):
+    """(layout, analysis): a given layout is read first (a bad layout fails before the recipe is analysed);
+    without one, the kitchen the recipe needs is composed (and checked by IK and collision)."""
+    from kitchen_planner.planning.layout import load_layout
+
+    if layout_path is not None:
+        layout = load_layout(layout_path)
+        return layout, _analyse(recipe)
+    from kitchen_planner.planning.kitchen import compose_kitchen
+
+    analysis = _analyse(recipe)
+    return compose_kitchen(analysis, seed=kitchen_seed).layout, analysis
+
+
+def _report_lacks(analysis, layout, layout_path: str | None) -> None:
+    """For a given layout: each step whose needs it lacks (and a composed kitchen would meet), before planning."""
+    if layout_path is None:
+        return
+    from kitchen_planner.planning.kitchen import layout_needs
+
+    for step, operation, reason in layout_needs(analysis, layout):
+        click.echo(f"layout {layout_path} lacks what step {step} ({operation}) needs: {reason}", err=True)
+
+
+LAYOUT_HELP = "Kitchen layout (*.dmd.yaml); default: the kitchen the recipe needs, composed."
+SEED_HELP = "Seed of the composed kitchen's arrangement (without --layout)."
+#: Seeds are unsigned 32-bit integers (numpy's generators and the kitchen composer take no more).
+SEED_RANGE = click.IntRange(min=0, max=2**32 - 1)
 
 
 @click.command("procedure", epilog=EXIT_HELP)
 @click.argument("recipe", type=click.Path(dir_okay=False))
-@click.option("--layout", "layout_path", type=click.Path(dir_okay=False), default=None,
-              help="Kitchen layout (*.dmd.yaml); default: the bundled default layout.")
-def procedure_command(recipe: str, layout_path: str | None) -> None:
-    """Print the pseudo-execution code (SET / EXECUTE) of RECIPE in a layout."""
+@click.option("--layout", "layout_path", type=click.Path(dir_okay=False), default=None, help=LAYOUT_HELP)
+@click.option("--format", "output_format", type=click.Choice(["text", "json"]), default="text", show_default=True,
+              help="text: the SET / EXECUTE code; json: every task's status (planned, prerequisite, skipped).")
+@click.option("--kitchen-seed", type=SEED_RANGE, default=0, show_default=True, help=SEED_HELP)
+def procedure_command(recipe: str, layout_path: str | None, output_format: str, kitchen_seed: int) -> None:
+    """Print the pseudo-execution code (SET / EXECUTE) of RECIPE, or its executability report (JSON)."""
     with _coded_errors():
+        from kitchen_planner.planning.objects import ObjectDatabase
+        from kitchen_planner.planning.procedure import build_procedure, executability_report
+
+        layout, analysis = _load(recipe, layout_path, kitchen_seed)
+        _report_lacks(analysis, layout, layout_path)
+        procedure = build_procedure(analysis, ObjectDatabase.from_layout(layout, analysis))
+        if output_format == "json":
+            report = executability_report(procedure.statuses, recipe=analysis.recipe.name, layout=layout.path)
+            click.echo(json.dumps(report, ensure_ascii=False, indent=2))
+        else:
+            click.echo(procedure.text(), nl=False)
+
+
+@click.command("layout", epilog=EXIT_HELP)
+@click.argument("recipe", type=click.Path(dir_okay=False))
+@click.option("-o", "--output", "output_path", type=click.Path(dir_okay=False), required=True,
+              help="Layout file to write (*.dmd.yaml): edit it and pass it back with --layout.")
+@click.option("--kitchen-seed", type=SEED_RANGE, default=0, show_default=True, help="Seed of the arrangement.")
+def layout_command(recipe: str, output_path: str, kitchen_seed: int) -> None:
+    """Compose the kitchen RECIPE needs and write it as Drake model directives."""
+    with _coded_errors():
+        from kitchen_planner.files import write_text_atomically
+        from kitchen_planner.planning.kitchen import compose_kitchen
         from kitchen_planner.planning.objects import ObjectDatabase
         from kitchen_planner.planning.procedure import build_procedure
 
-        layout, analysis = _load(recipe, layout_path)
-        procedure = build_procedure(analysis, ObjectDatabase.from_layout(layout, analysis))
-        click.echo(procedure.text(), nl=False)
+        analysis = _analyse(recipe)
+        kitchen = compose_kitchen(analysis, seed=kitchen_seed)
+        procedure = build_procedure(analysis, ObjectDatabase.from_layout(kitchen.layout, analysis))
+        header = [f"The kitchen for {analysis.recipe.name}, composed by kitchen-planner layout (seed {kitchen_seed}).",
+                  "Edit positions (metres, yaw in degrees) and pass it back with --layout; the contents",
+                  "comments say what each ingredient container holds when cooking starts.", ""]
+        header += list(procedure.checklist) or ["nothing to prepare before starting"]
+        write_text_atomically(output_path, kitchen.yaml("\n".join(header)))
+        click.echo(f"wrote {output_path}: {len(kitchen.pieces)} pieces, "
+                   f"{len(kitchen.ingredient_groups)} ingredient containers")
 
 
 @click.command("plan", epilog=EXIT_HELP)
 @click.argument("recipe", type=click.Path(dir_okay=False))
 @click.option("-o", "--output", "job_path", type=click.Path(dir_okay=False), required=True,
               help="Job file to write (the paper's Fig. 6 format).")
-@click.option("--layout", "layout_path", type=click.Path(dir_okay=False), default=None,
-              help="Kitchen layout (*.dmd.yaml); default: the bundled default layout.")
+@click.option("--layout", "layout_path", type=click.Path(dir_okay=False), default=None, help=LAYOUT_HELP)
 @click.option("--json", "json_path", type=click.Path(dir_okay=False), default=None, help="JSON trajectory.")
 @click.option("--html", "html_path", type=click.Path(dir_okay=False), default=None,
               help="Self-contained Meshcat recording.")
 @click.option("--pcs", "pcs_path", type=click.Path(dir_okay=False), default=None, help="DENSO PacScript program.")
 @click.option("--stream", "stream_path", type=click.Path(dir_okay=False), default=None,
               help="Joint stream sampled every 8 ms (b-CAP slave mode).")
-@click.option("--seed", type=int, default=0, show_default=True, help="Seed of the planner's retries.")
-def plan_command(recipe, job_path, layout_path, json_path, html_path, pcs_path, stream_path, seed) -> None:
-    """Plan RECIPE in a layout, verify the trajectory, and write the job file (and optional exports)."""
+@click.option("--report", "report_path", type=click.Path(dir_okay=False), default=None,
+              help="Executability report of the planned result (JSON, as procedure --format json).")
+@click.option("--allow-partial", is_flag=True, default=False,
+              help="Skip a task that cannot be planned (its reason reported) and plan the rest.")
+@click.option("--seed", type=SEED_RANGE, default=0, show_default=True, help="Seed of the planner's retries.")
+@click.option("--kitchen-seed", type=SEED_RANGE, default=0, show_default=True, help=SEED_HELP)
+def plan_command(recipe, job_path, layout_path, json_path, html_path, pcs_path, stream_path, report_path,
+                 allow_partial, seed, kitchen_seed) -> None:
+    """Plan RECIPE in a kitchen, verify the trajectory, and write the job file (and optional exports)."""
     with _coded_errors():
         from tqdm import tqdm
 
-        from kitchen_planner.planning.planner import PlannerOptions, plan_recipe
+        from kitchen_planner.errors import PlanningError
+        from kitchen_planner.planning.objects import ObjectDatabase
+        from kitchen_planner.planning.planner import PlannerOptions, plan_recipe_with_stats
+        from kitchen_planner.planning.procedure import PLANNED, build_procedure, executability_report
         from kitchen_planner.planning.verify import held_object_tracks, verify_plan
+        from kitchen_planner.files import OutputSet
 
-        layout, analysis = _load(recipe, layout_path)
+        # every output path is checked before any work (E714/E715); all are written together or none
+        outputs = OutputSet([p for p in (job_path, json_path, pcs_path, stream_path, html_path, report_path) if p])
+        layout, analysis = _load(recipe, layout_path, kitchen_seed)
+        _report_lacks(analysis, layout, layout_path)
+        before = build_procedure(analysis, ObjectDatabase.from_layout(layout, analysis))
+        if not any(s.status == PLANNED for s in before.statuses):
+            raise PlanningError(_nothing_executable(before.statuses), path=recipe, code="E606")
         with tqdm(total=1, unit="primitive", file=sys.stderr, leave=False, desc="planning") as bar:
             def progress(done: int, total: int, label: str) -> None:
                 bar.total = total
@@ -85,47 +160,64 @@ def plan_command(recipe, job_path, layout_path, json_path, html_path, pcs_path, 
                 bar.set_postfix_str(label[:40])
                 bar.refresh()
 
-            plan = plan_recipe(analysis, layout, PlannerOptions(seed=seed), progress=progress)
+            plan, stats = plan_recipe_with_stats(analysis, layout,
+                                                 PlannerOptions(seed=seed, skip_unplannable=allow_partial),
+                                                 progress=progress)
+        if not any(s.status == PLANNED for s in stats.statuses):
+            raise PlanningError(_nothing_executable(stats.statuses), path=recipe, code="E606")
         report = verify_plan(plan, layout)
         from kitchen_planner import export
 
-        export.write_job_file(plan, job_path)
-        written = [job_path]
-        if json_path:
-            export.write_trajectory_json(plan, json_path)
-            written.append(json_path)
-        if pcs_path:
-            export.write_pacscript(plan, pcs_path)
-            written.append(pcs_path)
-        if stream_path:
-            export.write_joint_stream(plan, stream_path, period_s=0.008)
-            written.append(stream_path)
-        if html_path:
-            from kitchen_planner.planning import viewer
+        with outputs:
+            export.write_job_file(plan, outputs.temporary(job_path))
+            if json_path:
+                export.write_trajectory_json(plan, outputs.temporary(json_path))
+            if pcs_path:
+                export.write_pacscript(plan, outputs.temporary(pcs_path))
+            if stream_path:
+                export.write_joint_stream(plan, outputs.temporary(stream_path), period_s=0.008)
+            if html_path:
+                from kitchen_planner.planning import viewer
 
-            viewer.record_html(layout, plan, html_path, object_tracks=held_object_tracks(plan, layout))
-            written.append(html_path)
+                viewer.record_html(layout, plan, outputs.temporary(html_path),
+                                   object_tracks=held_object_tracks(plan, layout))
+            if report_path:
+                document = executability_report(stats.statuses, recipe=analysis.recipe.name, layout=layout.path)
+                outputs.write_text(report_path, json.dumps(document, ensure_ascii=False, indent=2) + "\n")
+        written = [str(p) for p in outputs.targets]
         duration = plan.segments[-1].times[-1] if plan.segments else 0.0
-        click.echo(f"planned {len(plan.segments)} primitives, {duration:.1f} s; verified "
-                   f"{report.checked_configurations} configurations (minimum clearance over all of them {report.min_clearance_m * 1000:.2f} mm)")
+        for line in before.checklist:
+            click.echo(line)
+        click.echo(f"planned {len(plan.segments)} primitives, {duration:.1f} s")
+        click.echo(report.describe())
         for skipped in plan.skipped:
             click.echo(f"not executable: step {skipped.step} {skipped.operation}: {skipped.reason}")
         click.echo("wrote " + ", ".join(written))
 
 
+def _nothing_executable(statuses) -> str:
+    from kitchen_planner.planning.procedure import SKIPPED
+
+    skipped = [s for s in statuses if s.status == SKIPPED]
+    shown = "; ".join(f"step {s.step} {s.operation}: {s.reason}" for s in skipped[:5])
+    more = f" (and {len(skipped) - 5} more)" if len(skipped) > 5 else ""
+    return (f"nothing executable remains: no job file written ({len(skipped)} tasks skipped"
+            f"{': ' + shown if shown else ''}{more})")
+
+
 @click.command("view", epilog=EXIT_HELP)
 @click.argument("recipe", type=click.Path(dir_okay=False))
-@click.option("--layout", "layout_path", type=click.Path(dir_okay=False), default=None,
-              help="Kitchen layout (*.dmd.yaml); default: the bundled default layout.")
-@click.option("--seed", type=int, default=0, show_default=True, help="Seed of the planner's retries.")
-def view_command(recipe, layout_path, seed) -> None:
+@click.option("--layout", "layout_path", type=click.Path(dir_okay=False), default=None, help=LAYOUT_HELP)
+@click.option("--seed", type=SEED_RANGE, default=0, show_default=True, help="Seed of the planner's retries.")
+@click.option("--kitchen-seed", type=SEED_RANGE, default=0, show_default=True, help=SEED_HELP)
+def view_command(recipe, layout_path, seed, kitchen_seed) -> None:
     """Plan RECIPE and animate it in Meshcat in the browser."""
     with _coded_errors():
         from kitchen_planner.planning import viewer
         from kitchen_planner.planning.planner import PlannerOptions, plan_recipe
         from kitchen_planner.planning.verify import held_object_tracks, verify_plan
 
-        layout, analysis = _load(recipe, layout_path)
+        layout, analysis = _load(recipe, layout_path, kitchen_seed)
         plan = plan_recipe(analysis, layout, PlannerOptions(seed=seed))
         verify_plan(plan, layout)
         url = viewer.view(layout, plan, open_browser=True, object_tracks=held_object_tracks(plan, layout))

@@ -23,11 +23,11 @@ UTF-8, ``\n`` line ends::
     outside knowledge of where home is.  Fig. 9 prints several commands on one line and spaces after commas:
     those are typesetting; we write one command a line and the parser strips spaces around fields.
 
-    Dense moves: ``move`` lines follow every sample of every segment, and between two samples further apart
-    than ``max_step_deg`` (largest axis change, deg; default 1.0, the verifier's resolution) evenly spaced
-    points on the straight joint-space segment between them are inserted, so that no two consecutive
-    configurations differ by more than ``max_step_deg`` after rounding.  A point that rounds to the previous
-    one is not repeated.  A grip, wait or change event follows the moves to its sample.
+    Sparse timed moves (the default, ``verify=True``): the points of :mod:`kitchen_planner.export.sparse`, each
+    ``move`` with its own speed, verified as parsed back from the text (:mod:`kitchen_planner.export`).
+    Dense moves (``verify=False``): ``move`` lines follow every sample of every segment, with points inserted so
+    that no two consecutive configurations differ by more than ``max_step_deg`` after rounding, all at ``speed``.
+    A grip, wait or change event follows the move to its configuration.
 
 """
 
@@ -46,6 +46,8 @@ from kitchen_planner.errors import ExportError
 from kitchen_planner.files import write_text_atomically
 from kitchen_planner.types import Plan
 from kitchen_planner.export.joint_map import JointMap, _joint_map
+from kitchen_planner.export.program import controller_program, resolve_verifier, verify_written
+from kitchen_planner.export.sparse import DEFAULT_CORRIDOR_DEG
 from kitchen_planner.export.plan_path import (DEFAULT_SPEED_PERCENT, GRIP_CLOSED_VALUE, GRIP_OPEN_VALUE,
     JOB_ANGLE_DECIMALS, VERIFIER_STEP_DEG, _CHANGE, _TOKEN, _Action, _actions, _check_max_step, _check_speed,
     _number, validate_plan)
@@ -67,6 +69,7 @@ class JobCommand:
     held_code: str | None = None  # grip close: the object now held
     wait_s: float = 0.0  # wait: pause (s)
     change: str | None = None  # change: "instrument=value"
+    width_mm: float | None = None  # grip: the finger opening after the command (mm); 0.0 in old files
 
 
 @dataclass(frozen=True)
@@ -82,9 +85,13 @@ def _job_line(action: _Action, speed: int) -> str:
     zeros = ",".join(["0.000"] * 4)
     if action.kind in ("home", "move"):
         fields = [_number(v, JOB_ANGLE_DECIMALS) for v in action.joints_deg]
-        return f"{action.kind},{','.join(fields)},{speed}"
+        move_speed = getattr(action, "speed", speed) if action.kind == "move" else speed
+        return f"{action.kind},{','.join(fields)},{move_speed}"
     if action.kind == "grip":
         value = GRIP_CLOSED_VALUE if action.gripper == "close" else GRIP_OPEN_VALUE
+        width = getattr(action, "width_m", None)
+        if width is not None:
+            return f"grip,{value:.3f},{action.held_code or ''},{width * 1000.0:.3f},0.000,0.000,0.000,{speed}"
         return f"grip,{value:.3f},{action.held_code or ''},{zeros},{speed}"
     if action.kind == "wait":
         return f"wait,{_number(action.wait_s, 3)},0.000,{zeros},{speed}"
@@ -93,30 +100,61 @@ def _job_line(action: _Action, speed: int) -> str:
     raise AssertionError(action.kind)  # pragma: no cover
 
 
-def write_job_file(plan: Plan, path: str | os.PathLike, *, joint_map: JointMap | str | os.PathLike | None = None,
-                   speed: int = DEFAULT_SPEED_PERCENT, max_step_deg: float = VERIFIER_STEP_DEG) -> Path:
-    """Write the paper's job file (module docstring) for ``plan``; returns the path."""
+def job_file_text(plan: Plan, *, joint_map: JointMap | str | os.PathLike | None = None,
+                  speed: int = DEFAULT_SPEED_PERCENT, max_step_deg: float = VERIFIER_STEP_DEG,
+                  verify=True, corridor_deg: float = DEFAULT_CORRIDOR_DEG, source: str = "<job file>"):
+    """The job file's text and the verifier's report of the path parsed back from that text (None unverified).
+
+    ``verify``: a :class:`~kitchen_planner.verification.Verifier` or True (built from ``plan.layout``): sparse
+    timed moves, verified as written; False: the dense unverified form (every sample, at most ``max_step_deg``
+    apart, all at ``speed``), for plans whose layout is not at hand.
+    """
     validate_plan(plan)
     speed = _check_speed(speed)
     jm = _joint_map(joint_map)
-    actions = _actions(plan, jm, _check_max_step(max_step_deg))
-    lines = [_job_line(a, speed) for a in actions]
-    return write_text_atomically(path, "".join(f"{line}\n" for line in [f"process={len(lines)}", *lines]))
+    if verify is False:
+        actions = _actions(plan, jm, _check_max_step(max_step_deg))
+        lines = [_job_line(a, speed) for a in actions]
+        return "".join(f"{line}\n" for line in [f"process={len(lines)}", *lines]), None
+    verifier = resolve_verifier(plan, verify)
+    program = controller_program(plan, jm, verifier, corridor_deg=corridor_deg)
+    lines = [_job_line(a, speed) for a in program.actions]
+    text = "".join(f"{line}\n" for line in [f"process={len(lines)}", *lines])
+    parsed = parse_job_text(text, source)
+    moves = [c.joints_deg for c in parsed.commands if c.joints_deg is not None]
+    grips = [(c.gripper, None if c.width_mm is None else c.width_mm / 1000.0) for c in parsed.of_kind("grip")]
+    # PTP moves in the job file: the path between points is the straight joint segment, stopping at each point
+    report = verify_written(program, moves, [False] * len(moves), grips, jm, plan.joint_names, verifier)
+    return text, report
+
+
+def write_job_file(plan: Plan, path: str | os.PathLike, *, joint_map: JointMap | str | os.PathLike | None = None,
+                   speed: int = DEFAULT_SPEED_PERCENT, max_step_deg: float = VERIFIER_STEP_DEG,
+                   verify=True, corridor_deg: float = DEFAULT_CORRIDOR_DEG) -> Path:
+    """Write the paper's job file (module docstring) for ``plan``, verified as written; returns the path."""
+    text, _ = job_file_text(plan, joint_map=joint_map, speed=speed, max_step_deg=max_step_deg, verify=verify,
+                            corridor_deg=corridor_deg, source=str(path))
+    return write_text_atomically(path, text)
 
 
 def parse_job_file(path: str | os.PathLike) -> JobFile:
     """Read a job file back; ExportError E720 naming the file and line on any malformed line."""
     source = str(path)
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except OSError as error:
+        raise ExportError(f"cannot read the job file: {error.strerror or error}", path=source, code="E720") from None
+    except UnicodeDecodeError:
+        raise ExportError("the job file is not UTF-8 text", path=source, code="E720") from None
+    return parse_job_text(text, source)
+
+
+def parse_job_text(text: str, source: str = "<job file>") -> JobFile:
+    """Parse a job file's text; ExportError E720 naming ``source`` and the line on any malformed line."""
 
     def fail(line: int | None, message: str) -> ExportError:
         return ExportError(message, path=source, line=line, code="E720")
 
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except OSError as error:
-        raise fail(None, f"cannot read the job file: {error.strerror or error}") from None
-    except UnicodeDecodeError:
-        raise fail(None, "the job file is not UTF-8 text") from None
     lines = text.splitlines()
     if not lines or not re.fullmatch(r"\s*process\s*=\s*\d+\s*", lines[0]):
         raise fail(1, "the first line must be 'process=N' (N = the number of commands)")
@@ -160,8 +198,12 @@ def parse_job_file(path: str | os.PathLike) -> JobFile:
                 raise fail(number_of_line, f"bad held object code {code!r}")
             for s in slots[2:]:
                 number(s, number_of_line, "a grip slot")
+            width = number(slots[2], number_of_line, "the finger opening (mm)") if len(slots) > 2 else None
+            if width is not None and width < 0:
+                raise fail(number_of_line, f"the finger opening must be >= 0 mm, got {slots[2]!r}")
             gripper = "close" if value == GRIP_CLOSED_VALUE else "open"
-            commands.append(JobCommand(kind, number_of_line, speed, gripper=gripper, held_code=code))
+            commands.append(JobCommand(kind, number_of_line, speed, gripper=gripper, held_code=code,
+                                       width_mm=width))
         elif kind == "wait":
             seconds = number(slots[0], number_of_line, "the wait time")
             if seconds < 0:

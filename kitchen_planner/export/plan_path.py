@@ -196,12 +196,18 @@ def _actions(plan: Plan, joint_map: JointMap, max_step_deg: float) -> list[_Acti
 
 
 def plan_joint_path(plan: Plan, joint_map: JointMap | str | os.PathLike | None = None, *,
-                    max_step_deg: float = VERIFIER_STEP_DEG) -> np.ndarray:
+                    max_step_deg: float = VERIFIER_STEP_DEG, verify=True) -> np.ndarray:
     """The (N, 6) configurations (rad, ``plan.joint_names`` order) that the job file and PacScript command, in
-    order: the home configuration then every move, after rounding to 0.001 controller deg."""
+    order: the home configuration then every move, after rounding to 0.001 controller deg (``verify`` as for
+    :func:`~kitchen_planner.export.write_job_file`: the sparse verified points, or False: the dense form)."""
     validate_plan(plan)
     jm = _joint_map(joint_map)
-    actions = _actions(plan, jm, _check_max_step(max_step_deg))
+    if verify is False:
+        actions = _actions(plan, jm, _check_max_step(max_step_deg))
+    else:
+        from kitchen_planner.export.program import controller_program, resolve_verifier
+
+        actions = controller_program(plan, jm, resolve_verifier(plan, verify)).actions
     degrees = np.array([a.joints_deg for a in actions if a.joints_deg is not None])
     return jm.to_model_rad(degrees, plan.joint_names)
 

@@ -94,7 +94,11 @@ def _solve_once(scene, target: IkTarget, seed: np.ndarray, q_nominal: np.ndarray
     prog.AddQuadraticErrorCost(np.eye(len(q_nominal)), q_nominal, q)
     prog.SetInitialGuess(q, seed)
     result = Solve(prog)
-    return result, prog, (result.GetSolution(q) if result.is_success() else None)
+    if not result.is_success():
+        return result, prog, None
+    # the solver meets bounds to its tolerance (~1e-6 rad): a solution at a joint limit is put back on it, so that
+    # the exported path never leaves the controller's range (J6 = 360.001 deg)
+    return result, prog, np.clip(result.GetSolution(q), scene.q_lower, scene.q_upper)
 
 
 def _structured_seeds(scene, target: IkTarget, q_previous: np.ndarray) -> list[np.ndarray]:

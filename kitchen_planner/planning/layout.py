@@ -35,7 +35,10 @@ Error codes (SceneError, E5xx), each naming the file, line and object:
     E503 unknown key or unsupported directive   E504 model file missing / not a package URL
     E505 unknown model or model instance        E506 duplicate instance name
     E507 bad pose (not numbers, not upright)    E508 missing or misplaced weld / required object
-    E509 bad ``# vocab:`` comment               (E510..E519 are raised by scene.validate_layout)
+    E509 bad ``# vocab:`` or ``# contents:`` comment  (E510..E519 are raised by scene.validate_layout)
+
+A comment line ``# contents: NAME = FOOD, FOOD`` says what ingredient container NAME holds when
+cooking starts (the mise-en-place of ``kitchen-planner layout``).
 """
 
 from __future__ import annotations
@@ -49,7 +52,7 @@ from dataclasses import dataclass, replace
 import yaml
 
 from kitchen_planner.analysis.vocabulary import load_tables
-from kitchen_planner.errors import SceneError
+from kitchen_planner.errors import SceneError, printable
 from kitchen_planner.paths import SDF_DIR
 from kitchen_planner.types import CodeType
 
@@ -117,6 +120,8 @@ class PlacedObject:
     ``pose`` is x, y, z (m) and yaw (rad) of the model frame in the world (robot base at the
     origin).  ``aliases`` lists every vocabulary headword the model realises (vocab_word first).
     ``line`` is the line of its ``add_model`` directive in the layout file (0 when generated).
+    ``contents`` lists the prepared ingredients an ingredient container holds when cooking starts
+    (a ``# contents: NAME = 玉ねぎ, にんじん`` comment; empty: the planner assigns them).
     """
 
     name: str
@@ -127,6 +132,7 @@ class PlacedObject:
     role: str
     aliases: tuple[str, ...] = ()
     line: int = 0
+    contents: tuple[str, ...] = ()
 
     @property
     def model_name(self) -> str:
@@ -194,6 +200,14 @@ def model_file(model_url: str) -> pathlib.Path:
     return MODELS_DIR / model_url.removeprefix(PACKAGE_PREFIX)
 
 
+def _is_model_file(model_url: str) -> bool:
+    """Whether the URL names an existing file; a name the system cannot look up (too long, a NUL) names none."""
+    try:
+        return model_file(model_url).is_file()
+    except (OSError, ValueError):
+        return False
+
+
 # --------------------------------------------------------------------------
 # The vocabulary's model column
 
@@ -256,7 +270,10 @@ def _convert(node: yaml.Node) -> _Node:
         return _Node([_convert(item) for item in node.value], line, tag)
     if tag is not None:  # a tagged scalar (e.g. "!Rpy 5") keeps its text; callers reject it
         return _Node(node.value, line, tag)
-    return _Node(_SCALARS.construct_object(node, deep=True), line, tag)
+    try:
+        return _Node(_SCALARS.construct_object(node, deep=True), line, tag)
+    except (ValueError, OverflowError, yaml.YAMLError) as exc:  # e.g. 2024-13-45 is no date
+        raise _LayoutSyntax(f"cannot read the value {node.value[:40]!r}: {exc}", line, "E502") from None
 
 
 class _LayoutSyntax(Exception):
@@ -342,6 +359,26 @@ def _parse_vocab_comments(text: str, path: str) -> dict[str, tuple[str | None, s
     return overrides
 
 
+_CONTENTS_COMMENT = re.compile(r"^\s*#\s*contents\s*:(.*)$")
+
+
+def _parse_contents_comments(text: str, path: str) -> dict[str, tuple[tuple[str, ...], int]]:
+    """``# contents: NAME = FOOD, FOOD`` lines: NAME -> (foods, line)."""
+    contents = {}
+    for number, line in enumerate(text.splitlines(), start=1):
+        match = _CONTENTS_COMMENT.match(line)
+        if not match:
+            continue
+        name, sep, foods = (part.strip() for part in match.group(1).partition("="))
+        items = tuple(f.strip() for f in foods.split(",") if f.strip())
+        if not sep or not name or not items:
+            raise _error(path, number, "E509", "a contents comment reads '# contents: NAME = FOOD, FOOD'")
+        if name in contents:
+            raise _error(path, number, "E509", f"contents of {name!r} given twice (first on line {contents[name][1]})")
+        contents[name] = (items, number)
+    return contents
+
+
 def load_layout(path: str | pathlib.Path | None = None) -> Layout:
     """Read a ``*.dmd.yaml`` layout (None: the default one); SceneError E5xx on bad input."""
     layout_path = pathlib.Path(path) if path is not None else default_layout_path()
@@ -357,6 +394,9 @@ def load_layout(path: str | pathlib.Path | None = None) -> Layout:
 
 def parse_layout(text: str, path: str = "<layout>") -> Layout:
     """Parse layout text (see the module docstring); ``path`` is used in messages."""
+    from kitchen_planner.files import check_yaml_limits
+
+    check_yaml_limits(text, path, SceneError, "E520")  # nesting, alias expansion, long numbers: before any work
     try:
         root_node = yaml.compose(text, Loader=yaml.SafeLoader)
     except yaml.YAMLError as exc:
@@ -392,9 +432,10 @@ def parse_layout(text: str, path: str = "<layout>") -> Layout:
                 raise _error(path, fields["file"].line, "E504",
                              f"model {name!r}: file must be a {PACKAGE_PREFIX}<model>.sdf URL (got {url!r})")
             stem = url.removeprefix(PACKAGE_PREFIX).removesuffix(".sdf")
-            if not model_file(url).is_file():
+            if not _is_model_file(url):
                 raise _error(path, fields["file"].line, "E504",
-                             f"model {name!r}: {url} does not exist (looked for {model_file(url)})")
+                             f"model {name!r}: {printable(url[:200])} does not exist (looked for "
+                             f"{printable(str(model_file(url))[:300])})")
             if stem not in MODEL_ROLES and stem != GRIPPER_MODEL:
                 raise _error(path, fields["file"].line, "E505",
                              f"model {name!r}: unknown model {stem!r} (known: {', '.join(sorted(MODEL_ROLES))}, gripper)")
@@ -420,10 +461,14 @@ def parse_layout(text: str, path: str = "<layout>") -> Layout:
                          f"unsupported directive {kind!r}: layouts use only add_model and add_weld")
 
     overrides = _parse_vocab_comments(text, path)
-    return _assemble(path, models, welds, overrides)
+    return _assemble(path, models, welds, overrides, _parse_contents_comments(text, path))
 
 
-def _assemble(path, models, welds, overrides) -> Layout:
+def _assemble(path, models, welds, overrides, contents=None) -> Layout:
+    contents = contents or {}
+    for name, (_, line) in contents.items():
+        if name not in models:
+            raise _error(path, line, "E509", f"contents comment names {name!r}, which the layout does not add")
     by_model = _vocab_by_model()
     for name, (_, _, line) in overrides.items():
         if name not in models:
@@ -467,8 +512,14 @@ def _assemble(path, models, welds, overrides) -> Layout:
                 role = "cookware"
         if role in ("robot", "table"):
             code_type, vocab_word, aliases = None, None, ()
+        held_foods = ()
+        if name in contents:
+            held_foods, contents_line = contents[name]
+            if role != "ingredient_bowl":
+                raise _error(path, contents_line, "E509",
+                             f"contents comment names {name!r}, which is not an ingredient container ({role})")
         objects.append(PlacedObject(name=name, model_url=url, code_type=code_type, vocab_word=vocab_word,
-                                    pose=pose, role=role, aliases=aliases, line=line))
+                                    pose=pose, role=role, aliases=aliases, line=line, contents=held_foods))
     return Layout(path=path, objects=tuple(objects), gripper_model_url=gripper_url)
 
 
@@ -486,6 +537,9 @@ def layout_to_yaml(layout: Layout, header: str = "") -> str:
         if placed.role not in ("robot", "table") and placed.vocab_word != default_word:
             target = f"{placed.code_type}:{placed.vocab_word}" if placed.vocab_word else "none"
             lines.append(f"# vocab: {placed.name} = {target}")
+    for placed in layout.objects:
+        if placed.contents:
+            lines.append(f"# contents: {placed.name} = {', '.join(placed.contents)}")
     lines.append("directives:")
     for placed in layout.objects:
         link = ROOT_LINK.get(placed.model_name, "body")

@@ -19,11 +19,18 @@ import math
 from dataclasses import dataclass
 
 from kitchen_planner.planning.objects import (FLIP_OPERATIONS, HEATER_OPERATIONS, MIXING_OPERATIONS, MOVING_OPERATIONS,
-                       OPERATIONS_WITHOUT_MOTION, TRANSFER_OPERATIONS, WAIT_OPERATIONS, ResolvedTask)
+                       OPERATIONS_WITHOUT_MOTION, TRANSFER_OPERATIONS, WAIT_OPERATIONS, ResolvedTask,
+                       is_prerequisite)
 from kitchen_planner.types import SkippedTask
 
 #: Held liquid containers stay within this tilt of upright until they pour (rad).
 UPRIGHT_LIMIT_RAD = math.radians(15.0)
+#: Planned poses and paths keep held contents this much inside :data:`UPRIGHT_LIMIT_RAD` (rad), so that what is
+#: executed (checked continuously by the verifier, which measures the same axes of the grasp as it closed) stays
+#: strictly within the limit.
+UPRIGHT_MARGIN_RAD = math.radians(0.5)
+#: A ladle carrying liquid keeps its cup (tip frame z) this level (rad).
+LADLE_CARRY_TILT_RAD = UPRIGHT_LIMIT_RAD - UPRIGHT_MARGIN_RAD
 #: Tilt of a container (or ladle) while pouring (rad).
 POUR_TILT_RAD = math.radians(95.0)
 #: Tolerance around the pour tilt (rad).
@@ -60,11 +67,18 @@ MIX_RADIUS_FRACTION = 0.4
 MIX_HEIGHT_M = 0.03
 #: A tool's axis stays within this angle of vertical while mixing (rad).
 MIX_TOOL_TILT_RAD = math.radians(15.0)
+#: ... and within this angle while stirring a pan (stir_fry): a turner is worked leaning over (rad).
+STIR_TOOL_TILT_RAD = math.radians(50.0)
 #: Rim radius used when a container has no spout frame to measure it from (m).
 DEFAULT_RIM_RADIUS_M = 0.05
 #: Waits when the recipe gives no duration (s).
 DEFAULT_WAIT_S = {"bake": 60.0, "boil": 120.0, "simmer": 300.0, "parboil": 180.0, "steam": 300.0,
                   "rest": 60.0, "marinate": 600.0, "heat": 30.0, "heat_off": 0.0}
+#: Sprinkling: to-and-fro moves of the tilted container over the target, and their amplitude (m).
+SHAKE_COUNT = 4
+SHAKE_AMPLITUDE_M = 0.015
+#: Whisking (泡立てる) is mixing with this many more turns.
+WHISK_EXTRA_TURNS = 2
 #: Number of clockwise turns of the mixing motion for a strong modifier (よく, しっかり...).
 STRONG_MIX_WORDS = frozenset({"よく", "しっかり", "十分に", "丁寧に"})
 
@@ -215,9 +229,10 @@ def _add_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primi
             KeyPose(f"{source} spout above {target}", target, "rim", offset_m=(0.0, 0.0, ABOVE_RIM_M),
                     moving="spout", orientation="upright"),
         ), held=source, keep_upright=True))
-        primitives.append(Primitive(pour_name, (
-            KeyPose(f"tilt {source} over {target}", target, "rim", offset_m=(0.0, 0.0, 0.05), moving="spout",
-                    orientation="tilt", angle_rad=POUR_TILT_RAD, fine=True, position_tolerance_m=0.02),
+        tilt = KeyPose(f"tilt {source} over {target}", target, "rim", offset_m=(0.0, 0.0, 0.05), moving="spout",
+                       orientation="tilt", angle_rad=POUR_TILT_RAD, fine=True, position_tolerance_m=0.02)
+        shakes = _shakes(source, target) if resolved.operation == "sprinkle" else ()
+        primitives.append(Primitive(pour_name, (tilt,) + shakes + (
             KeyPose(f"right {source}", target, "rim", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="spout",
                     orientation="upright", fine=True, position_tolerance_m=0.02),
         ), held=source))
@@ -225,12 +240,28 @@ def _add_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primi
     return primitives
 
 
+def _shakes(source: str, target: str) -> tuple[KeyPose, ...]:
+    """Sprinkling: the tilted container moved to and fro over the target, SHAKE_COUNT times."""
+    keys = []
+    for k in range(SHAKE_COUNT):
+        dx = SHAKE_AMPLITUDE_M if k % 2 == 0 else -SHAKE_AMPLITUDE_M
+        keys.append(KeyPose(f"shake {source} over {target} {k + 1}", target, "rim", offset_m=(dx, 0.0, 0.05),
+                            moving="spout", orientation="tilt", angle_rad=POUR_TILT_RAD, fine=True,
+                            position_tolerance_m=0.02))
+    return tuple(keys)
+
+
 def _mix_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primitive]:
     """Grab the tool, tip down inside the rim, clockwise circles, lift, put the tool back."""
     tool, container = resolved.tool, resolved.target
     radius = MIX_RADIUS_FRACTION * rim_radius_m(frames, container)
     turns = 2 if any(m in STRONG_MIX_WORDS for m in resolved.modifiers) else 1
+    if resolved.operation == "whisk":
+        turns += WHISK_EXTRA_TURNS
     depth_frame = "centre"
+    # a pan is stirred with the tool leaning (a turner's blade is worked at a slant), a bowl with it upright
+    into_tilt, circle_tilt = (STIR_TOOL_TILT_RAD, STIR_TOOL_TILT_RAD) if resolved.operation == "stir_fry" \
+        else (MIX_TOOL_TILT_RAD, TOOL_VERTICAL_LIMIT_RAD)
     primitives = list(_pick(tool))
     primitives.append(Primitive("move", (
         _lift(tool, upright=False),
@@ -239,16 +270,16 @@ def _mix_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primi
     ), held=tool))
     height = MIX_HEIGHT_M
     circle = [KeyPose(f"{tool} tip into {container}", container, depth_frame, offset_m=(0.0, 0.0, height),
-                      moving="tip", orientation="tip_down", angle_rad=MIX_TOOL_TILT_RAD, fine=True)]
+                      moving="tip", orientation="tip_down", angle_rad=into_tilt, fine=True)]
     for turn in range(turns):
         for k in range(MIX_CIRCLE_POINTS + 1):
             angle = -2.0 * math.pi * k / MIX_CIRCLE_POINTS  # clockwise seen from above
             circle.append(KeyPose(f"mix {container} turn {turn + 1} point {k}", container, depth_frame,
                                   offset_m=(radius * math.cos(angle), radius * math.sin(angle), height),
-                                  moving="tip", orientation="tip_down", angle_rad=TOOL_VERTICAL_LIMIT_RAD,
+                                  moving="tip", orientation="tip_down", angle_rad=circle_tilt,
                                   fine=True, position_tolerance_m=0.006))
     circle.append(KeyPose(f"{tool} tip out of {container}", container, "rim", offset_m=(0.0, 0.0, TIP_ABOVE_RIM_M),
-                          moving="tip", orientation="tip_down", angle_rad=MIX_TOOL_TILT_RAD, fine=True))
+                          moving="tip", orientation="tip_down", angle_rad=into_tilt, fine=True))
     primitives.append(Primitive("mix", tuple(circle), held=tool))
     primitives.extend(_put_back(tool))
     return primitives
@@ -266,12 +297,12 @@ def _ladle_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Pri
             KeyPose(f"{tool} dip in {source}", source, "centre", offset_m=(0.0, 0.0, LADLE_DIP_M), moving="tip",
                     orientation="flat", angle_rad=LADLE_HANDLE_ELEVATION_RAD, fine=True),
             KeyPose(f"{tool} out of {source}", source, "rim", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="tip",
-                    orientation="flat", angle_rad=LADLE_HANDLE_ELEVATION_RAD, fine=True),
+                    orientation="flat", angle_rad=LADLE_CARRY_TILT_RAD, fine=True),
         ), held=tool))
-        primitives.append(Primitive("move", (
+        primitives.append(Primitive("move", (  # full: the cup level as a held container is upright
             KeyPose(f"{tool} over {target}", target, "centre", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="tip",
-                    orientation="flat", angle_rad=LADLE_HANDLE_ELEVATION_RAD),
-        ), held=tool, keep_upright=True, upright_limit_rad=LADLE_HANDLE_ELEVATION_RAD))
+                    orientation="flat", angle_rad=LADLE_CARRY_TILT_RAD),
+        ), held=tool, keep_upright=True, upright_limit_rad=UPRIGHT_LIMIT_RAD))
         primitives.append(Primitive("pour", (
             KeyPose(f"tilt {tool} over {target}", target, "centre", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="tip",
                     orientation="tool_tilt", angle_rad=math.radians(80.0), fine=True, position_tolerance_m=0.02),
@@ -354,12 +385,14 @@ def task_motion(resolved: ResolvedTask, frames: FrameQuery | None = None) -> Tas
     elif op in MIXING_OPERATIONS:
         if resolved.heat is not None and resolved.heater is not None:
             primitives.append(Primitive("change", change=f"{resolved.heater}={resolved.heat}"))
+        primitives.extend(_add_motion(resolved, frames))  # foods still in their containers go in first
         primitives.extend(_mix_motion(resolved, frames))
     elif op in FLIP_OPERATIONS:
         primitives.extend(_flip_motion(resolved, frames))
     elif op in TRANSFER_OPERATIONS:
         primitives.extend(_transfer_motion(resolved, frames))
     elif op in HEATER_OPERATIONS or op in WAIT_OPERATIONS:
+        primitives.extend(_add_motion(resolved, frames))  # foods still in their containers go in first
         primitives.extend(_heater_motion(resolved))
     elif op in OPERATIONS_WITHOUT_MOTION:
         raise ValueError(f"{op} has no motion")
@@ -376,12 +409,13 @@ def library_operations() -> frozenset[str]:
 
 def recipe_motions(resolved_tasks, frames: FrameQuery | None = None
                    ) -> tuple[tuple[TaskMotion, ...], tuple[SkippedTask, ...]]:
-    """Motions for every executable task; the others as skipped with step, operation and reason."""
+    """Motions for every executable task; the others (but the prerequisites a person does first) as skipped
+    with step, operation and reason."""
     motions: list[TaskMotion] = []
     skipped: list[SkippedTask] = []
     for resolved in resolved_tasks:
         if resolved.executable:
             motions.append(task_motion(resolved, frames))
-        else:
+        elif not is_prerequisite(resolved):
             skipped.append(skipped_task(resolved))
     return tuple(motions), tuple(skipped)

@@ -11,8 +11,19 @@ database"):
 - one with a target but no objects takes the ingredients not yet used;
 - an intermediate product (生地, a food not in the ingredient list) or ``@N`` is
   the container holding step N's result, or the current mixture;
-- heat operations with no E use the heater under the current container;
-- flip/transfer with no object act on the food on the heater.
+- heat operations with no E use the heater under the current container, or the
+  cookware the operation implies (:data:`IMPLIED_COOKWARE`: 炒める, a frying pan);
+- foods a mixing or heating task names that are still in their ingredient
+  containers are put in first (「玉ねぎを炒める」: add, then stir);
+- flip/transfer with no object act on the food on the heater;
+- an operation without a motion (spec section 3: ``none``) that acts only on
+  ingredients still in their containers is a prerequisite
+  (:class:`PrerequisiteTask`): a person does it before cooking starts, and its
+  result is in place when the plan starts.
+
+Every task the resolver fills in is then checked against the tracked state
+(:mod:`kitchen_planner.planning.preconditions`): a task whose preconditions do
+not hold is refused with the reason, never executed on another container.
 
 Every update returns a new database.  Drake-free: it reads only a
 :class:`kitchen_planner.planning.layout.Layout` (duck-typed here) and a
@@ -29,6 +40,7 @@ from typing import TYPE_CHECKING, Iterable
 
 from kitchen_planner.analysis.measures import parse_duration_s
 from kitchen_planner.analysis.vocabulary import load_tables
+from kitchen_planner.planning.preconditions import unmet
 from kitchen_planner.types import ObjectState, Pose, ResolvedTask, CodeType, RecipeAnalysis, Task
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -53,6 +65,14 @@ TRANSFER_OPERATIONS = frozenset({"transfer", "serve"})
 #: Operations that turn the food on the heater.
 FLIP_OPERATIONS = frozenset({"flip"})
 
+#: ``last_operation`` of a container that a prerequisite filled (a person, before cooking).
+PREPARED = "prepared"
+
+#: The cookware an operation implies when a recipe names none (「豚肉を炒める」 happens in a frying pan).
+IMPLIED_COOKWARE = {"stir_fry": "フライパン", "bake": "フライパン", "heat": "フライパン",
+                    "boil": "鍋", "simmer": "鍋", "parboil": "鍋", "steam": "鍋",
+                    "mix": "ボウル", "whisk": "ボウル", "dissolve": "ボウル"}
+
 #: Heat level set when a heater operation names none and the heater is off.
 DEFAULT_HEAT = "medium"
 #: Heat a heater operation sets when it names none (heat_off turns it off).
@@ -61,6 +81,20 @@ DEFAULT_HEAT_BY_OPERATION = {"heat_off": "off"}
 _TOOL_WORD_FOR = {"flip": "フライ返し", "transfer": "フライ返し", "serve": "フライ返し",
                   "mix": "泡立て器", "whisk": "泡立て器", "dissolve": "泡立て器",
                   "stir_fry": "フライ返し"}
+
+
+@dataclass(frozen=True)
+class PrerequisiteTask(ResolvedTask):
+    """A task without a motion that a person does before cooking starts (the paper's prerequisites).
+
+    It acts only on ingredients still in their containers (``sources``); ``reason`` is its line of the
+    mise-en-place checklist.  ``executable`` is False: the robot does not do it.
+    """
+
+
+def is_prerequisite(task: ResolvedTask) -> bool:
+    """Whether ``task`` is done by a person before cooking starts."""
+    return isinstance(task, PrerequisiteTask)
 
 
 # --------------------------------------------------------------------------
@@ -102,7 +136,11 @@ class ObjectDatabase:
     ``current_container`` is the last container something was put into,
     ``step_results`` maps a step number to the container holding its result,
     ``ingredient_codes`` maps each recipe ingredient to its code (``F0``),
-    ``missing_ingredients`` lists ingredients the layout has no bowl for.
+    ``missing_ingredients`` lists ingredients the layout has no bowl for,
+    ``model_names`` maps each object to its model's stem (``turner``), and
+    ``prerequisites`` lists the tasks done by a person before cooking starts
+    (step, task index, checklist line), as :meth:`apply` recorded them, and
+    ``skipped_steps`` the steps with a task the robot could not do.
     """
 
     objects: tuple[ObjectState, ...]
@@ -111,13 +149,23 @@ class ObjectDatabase:
     ingredient_codes: tuple[tuple[str, str], ...] = ()
     missing_ingredients: tuple[str, ...] = ()
     cookware_rows: tuple[_CookwareRow, ...] = field(default=(), repr=False, compare=False)
+    model_names: tuple[tuple[str, str], ...] = ()
+    prerequisites: tuple[tuple[int, int, str], ...] = ()
+    prerequisite_pairs: tuple[tuple[tuple[str, str], ...], ...] = ()
+    skipped_steps: tuple[int, ...] = ()
 
     # ---------------------------------------------------------------- building
 
     @classmethod
     def from_layout(cls, layout: "Layout", analysis: RecipeAnalysis,
                     vocab_dir: pathlib.Path | None = None) -> "ObjectDatabase":
-        """Cookware and tools from the layout; each ingredient in its own small bowl, in recipe order."""
+        """Cookware and tools from the layout; the recipe's ingredients in its ingredient containers.
+
+        The ingredients are the recipe's list plus the seasonings (A codes) its steps name that the
+        list leaves out (水, 油).  A container's ``# contents:`` comment says what it holds; without
+        them, each ingredient has its own container in recipe order when there are enough, else each
+        group of ingredients that leave their containers together (:func:`ingredient_groups`) shares one.
+        """
         rows = _load_cookware_rows(vocab_dir)
         ingredient_types = _ingredient_types(analysis)
         objects: list[ObjectState] = []
@@ -128,26 +176,27 @@ class ObjectDatabase:
             code = _layout_code(placed, rows)
             objects.append(ObjectState(name=placed.name, code=code, code_type=placed.code_type or "",
                                        vocab_word=placed.vocab_word, pose=tuple(placed.pose), role=placed.role))
+        names = kitchen_ingredients(analysis)
         counters = {"A": 0, "F": 0}
         codes: list[tuple[str, str]] = []
-        missing: list[str] = []
-        seen: set[str] = set()
-        for ingredient in analysis.recipe.ingredients:
-            if ingredient.name in seen:
-                continue
-            seen.add(ingredient.name)
-            code_type = ingredient_types.get(ingredient.name, "F")
-            code = f"{code_type}{counters[code_type]}"
+        for name in names:
+            code_type = ingredient_types.get(name, "F")
+            codes.append((name, f"{code_type}{counters[code_type]}"))
             counters[code_type] += 1
-            codes.append((ingredient.name, code))
-            if len(codes) > len(ingredient_bowls):
-                missing.append(ingredient.name)
+        code_of = dict(codes)
+        assignment = _assign_ingredients(layout, analysis, names, ingredient_bowls)
+        placed_foods = {food for foods in assignment.values() for food in foods}
+        for bowl in ingredient_bowls:
+            foods = assignment.get(bowl.name, ())
+            if not foods:  # an empty ingredient container takes no part in the recipe
                 continue
-            bowl = ingredient_bowls[len(codes) - 1]
-            objects.append(ObjectState(name=bowl.name, code=code, code_type=code_type, vocab_word=ingredient.name,
-                                       pose=tuple(bowl.pose), role="ingredient_bowl", contents=(ingredient.name,)))
-        database = cls(objects=tuple(objects), ingredient_codes=tuple(codes),
-                       missing_ingredients=tuple(missing), cookware_rows=rows)
+            code = code_of.get(foods[0], "F")
+            objects.append(ObjectState(name=bowl.name, code=code, code_type=code[:1], vocab_word=foods[0],
+                                       pose=tuple(bowl.pose), role="ingredient_bowl", contents=tuple(foods)))
+        missing = tuple(name for name in names if name not in placed_foods)
+        model_names = tuple((o.name, o.model_name) for o in layout.objects)
+        database = cls(objects=tuple(objects), ingredient_codes=tuple(codes), missing_ingredients=missing,
+                       cookware_rows=rows, model_names=model_names)
         return database._with_supports()
 
     def _with_supports(self) -> "ObjectDatabase":
@@ -205,6 +254,19 @@ class ObjectDatabase:
             if n == step:
                 return name
         return None
+
+    def step_result_containers(self, step: int) -> tuple[str, ...]:
+        """Every container holding a result of step ``step`` (several after a mise-en-place step)."""
+        return tuple(name for n, name in self.step_results if n == step)
+
+    def default_tool_for(self, operation: str) -> ObjectState | None:
+        """The tool an operation uses when the recipe names none (flip: the turner), if the kitchen has it."""
+        word = _TOOL_WORD_FOR.get(operation)
+        return self.find_word("T", word) if word else None
+
+    def model_of(self, name: str) -> str:
+        """The stem of the model realising object ``name`` (``""`` when unknown)."""
+        return dict(self.model_names).get(name, "")
 
     def code_of(self, name: str) -> str:
         return self.object(name).code
@@ -284,12 +346,18 @@ class ObjectDatabase:
 
     def apply(self, resolved: ResolvedTask) -> "ObjectDatabase":
         """The database after ``resolved`` was carried out (contents, heat, last operation, current container)."""
+        if isinstance(resolved, PrerequisiteTask):
+            return self._after_prerequisite(resolved)
         if not resolved.executable:
-            return self
+            if resolved.step in self.skipped_steps:
+                return self
+            return replace(self, skipped_steps=self.skipped_steps + (resolved.step,))
         op = resolved.operation
         database = self
         if resolved.heat is not None and resolved.heater is not None:
             database = database.set_heat(resolved.heater, resolved.heat)
+        if resolved.sources and (op in MIXING_OPERATIONS or op in HEATER_OPERATIONS):
+            database = database.move_contents(resolved.sources, resolved.target, resolved.foods, op)
         if op in MOVING_OPERATIONS or op in TRANSFER_OPERATIONS:
             database = database.move_contents(resolved.sources, resolved.target, resolved.foods, op)
             if resolved.tool:
@@ -301,6 +369,45 @@ class ObjectDatabase:
         if resolved.target:
             return database.with_current(resolved.target, resolved.step)
         return database
+
+
+    def _after_prerequisite(self, resolved: "PrerequisiteTask") -> "ObjectDatabase":
+        """A person did it before cooking: its foods stay in their containers, which hold the step's result."""
+        results = tuple((n, c) for n, c in self.step_results if n != resolved.step)
+        if resolved.target is not None:
+            database = self.move_contents(resolved.sources, resolved.target, resolved.foods, PREPARED)
+            results += ((resolved.step, resolved.target),)
+            pairs = tuple((food, resolved.target) for food in resolved.foods)
+        else:
+            database = self
+            results += tuple((resolved.step, source) for source in resolved.sources)
+            pairs = tuple((food, source) for food in resolved.foods for source in resolved.sources
+                          if food in self.object(source).contents)
+        return replace(database, step_results=results,
+                       prerequisites=self.prerequisites + ((resolved.step, resolved.index, resolved.reason),),
+                       prerequisite_pairs=self.prerequisite_pairs + (pairs,))
+
+
+def kitchen_ingredients(analysis: RecipeAnalysis) -> tuple[str, ...]:
+    """The recipe's ingredients (list order, once each), then the A codes its steps name that the list lacks."""
+    names = list(dict.fromkeys(i.name for i in analysis.recipe.ingredients))
+    for _, task in analysis.tasks:
+        for code in task.of_type(CodeType.A):
+            if code.ref is None and not code.word.startswith("@") and code.word not in names:
+                names.append(code.word)
+    return tuple(names)
+
+
+def _assign_ingredients(layout, analysis, names, bowls) -> dict[str, tuple[str, ...]]:
+    """Container name -> the ingredients it holds when cooking starts."""
+    declared = {b.name: tuple(b.contents) for b in bowls if b.contents}
+    if declared:
+        return declared
+    if len(names) <= len(bowls):
+        return {bowl.name: (name,) for bowl, name in zip(bowls, names)}
+    from kitchen_planner.planning.kitchen import ingredient_groups
+
+    return {bowl.name: group for bowl, group in zip(bowls, ingredient_groups(analysis))}
 
 
 def _nearest_heater(obj: ObjectState, heaters: list[ObjectState], radius_m: float = 0.15) -> str | None:
@@ -386,6 +493,20 @@ class _Resolver:
             return None, f"the layout has no {code.word} ({row.model})"
         return None, None
 
+    def tool(self) -> tuple[ObjectState | None, str | None]:
+        """The task's T code's object; a hand tool with no model is replaced by the layout's tool for the
+        operation (菜箸 mixing: the whisk), noted in ``filled``; (None, reason) when neither exists."""
+        tool, reason = self.cookware((CodeType.T,))
+        if reason is None:
+            return tool, None
+        code = self.task.of_type(CodeType.T)[0]
+        row = self.db._row("T", code.word)
+        substitute = self.default_tool() if row is None or row.model is None else None
+        if substitute is None:
+            return None, reason
+        self.filled.append(f"tool = {substitute.name} in place of {code.word} (no model)")
+        return substitute, None
+
     def default_tool(self) -> ObjectState | None:
         word = _TOOL_WORD_FOR.get(self.op)
         return self.db.find_word("T", word) if word else None
@@ -396,7 +517,7 @@ class _Resolver:
         target, reason = self.cookware((CodeType.E, CodeType.U))
         if reason:
             return self.fail(reason)
-        tool, reason = self.cookware((CodeType.T,))
+        tool, reason = self.tool()
         if reason:
             return self.fail(reason)
         pairs, reason = self.foods()
@@ -411,7 +532,18 @@ class _Resolver:
         for code in sorted(self.task.of_type(CodeType.A, CodeType.F), key=lambda c: c.start):  # text order
             if code.ref is not None or code.word.startswith("@"):
                 ref = code.ref if code.ref is not None else _ref_number(code.word)
-                container = self.db.step_result(ref) if ref is not None else None
+                containers = [c for c in self.db.step_result_containers(ref) if self.db.object(c).contents] \
+                    if ref is not None else []
+                if len(containers) > 1:  # a mise-en-place step: its foods in their own containers
+                    named = code.word if code.ref is not None and not code.word.startswith("@") else None
+                    for container in containers:
+                        for food in self.db.object(container).contents:
+                            if named is None or food == named:
+                                pairs.append((food, container))
+                    continue
+                container = containers[0] if containers else None
+                if container is None and ref in self.db.skipped_steps:
+                    return pairs, f"{code.surface or code.word}: step {ref}'s result was not made (its tasks were skipped)"
                 if container is None or not self.db.object(container).contents:
                     container = self.db.current_container
                     if container is not None:
@@ -467,9 +599,44 @@ class _Resolver:
 
     # -- operations
     def resolve(self) -> ResolvedTask:
+        resolved = self.resolve_operation()
+        if not resolved.executable:
+            return resolved
+        reason = unmet(self.db, resolved)
+        return self.fail(reason) if reason else resolved
+
+    def resolve_prerequisite(self) -> ResolvedTask:
+        """An operation without a motion: a prerequisite when it acts only on foods still in their containers."""
+        no_motion = (f"{self.task.operation} has no motion in the motion library (spec section 3: none)"
+                     if self.op in OPERATIONS_WITHOUT_MOTION else f"{self.task.operation} before cooking starts")
+        pairs, reason = self.foods()
+        if not reason and not pairs and self.db.prerequisites and self.db.prerequisites[-1][0] == self.step:
+            pairs = self.db.prerequisite_pairs[-1] if self.db.prerequisite_pairs else []
+            if pairs:
+                self.filled.append("foods = those of the step's previous preparation")
+        if reason or not pairs:
+            return self.fail(f"{no_motion}; {reason or 'it names no food'}")
+        cooking = sorted({s for _, s in pairs if self.db.object(s).role != "ingredient_bowl"})
+        if cooking:
+            return self.fail(f"{no_motion}, and it acts on food already in {', '.join(cooking)}")
+        sources = tuple(dict.fromkeys(s for _, s in pairs))
+        foods = tuple(dict.fromkeys(f for f, _ in pairs))
+        target, _ = self.cookware((CodeType.E, CodeType.U))
+        if target is not None and target.role in ("cookware", "plate") and self.db.heater_for(target.name) is None \
+                and all(self.db.object(s).role == "ingredient_bowl" for s in sources) \
+                and target.last_operation in (None, PREPARED):
+            # 「ボウルに卵を割り入れる」: the person leaves the result in that container
+            line = f"before starting: {self.task.operation} {', '.join(foods)} into {target.name} ({target.vocab_word})"
+            return PrerequisiteTask(self.step, self.index, self.task.operation, sources=sources, foods=foods,
+                                    target=target.name, modifiers=self.modifiers(), executable=False, reason=line)
+        line = f"before starting: {self.task.operation} {', '.join(foods)} (in {', '.join(sources)})"
+        return PrerequisiteTask(self.step, self.index, self.task.operation, sources=sources, foods=foods,
+                                modifiers=self.modifiers(), executable=False, reason=line)
+
+    def resolve_operation(self) -> ResolvedTask:
         op = self.op
         if op in OPERATIONS_WITHOUT_MOTION:
-            return self.fail(f"{self.task.operation} has no motion in the motion library (spec section 3: none)")
+            return self.resolve_prerequisite()
         if op in MOVING_OPERATIONS:
             return self.resolve_moving()
         if op in MIXING_OPERATIONS:
@@ -527,29 +694,72 @@ class _Resolver:
         heater = self.db.heater_for(name)
         return heater.name if heater else None
 
+    def implied_cookware(self, on_heater: bool) -> ObjectState | None:
+        """The cookware an operation implies when the recipe names none (炒める: a frying pan), if the kitchen has it."""
+        word = IMPLIED_COOKWARE.get(self.op)
+        obj = self.db.find_word("E" if word in ("フライパン", "鍋") else "U", word) if word else None
+        if obj is None or (on_heater and self.db.heater_for(obj.name) is None):
+            return None
+        self.filled.append(f"cookware = {obj.name} ({self.task.operation} implies {word})")
+        return obj
+
+    def working_container(self, pairs, heated: bool) -> str | None:
+        """Where an operation on ``pairs`` happens when no container is named: the container already holding
+        them, else the current cookware (on a heater when ``heated``), else the cookware the operation implies."""
+        raw = [s for _, s in pairs if self.db.object(s).role == "ingredient_bowl"]
+        cooking = [s for _, s in pairs if s not in raw]
+        if cooking and (not heated or self.db.heater_for(cooking[0]) is not None):
+            self.filled.append(f"container = {cooking[0]} (holds {pairs[0][0]})")
+            return cooking[0]
+        current = self.db.current_container
+        if current is not None and self.db.object(current).role != "ingredient_bowl" and \
+                (not heated or self.db.heater_for(current) is not None):
+            self.filled.append(f"container = {current} (current container)")
+            return current
+        if not heated and len(set(raw)) == 1 and not cooking:
+            self.filled.append(f"container = {raw[0]} (holds {pairs[0][0]})")
+            return raw[0]
+        implied = self.implied_cookware(on_heater=heated)
+        return implied.name if implied is not None else None
+
+    def incoming(self, pairs, target_name: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
+        """(sources, foods) of ``pairs`` still in ingredient containers other than the target: put in first."""
+        moving = [(f, s) for f, s in pairs if s != target_name and self.db.object(s).role == "ingredient_bowl"]
+        if moving:
+            self.filled.append("first puts in " + ", ".join(f for f, _ in moving))
+        return tuple(dict.fromkeys(s for _, s in moving)), tuple(f for f, _ in moving)
+
     def resolve_mixing(self) -> ResolvedTask:
         named = self.named_parts()
         if isinstance(named, ResolvedTask):
             return named
         target, tool, pairs = named
+        heated = self.op == "stir_fry"
         if target is not None:
             target_name = target.name
         elif pairs:
-            target_name = pairs[0][1]
-            self.filled.append(f"container = {target_name} (holds {pairs[0][0]})")
+            target_name = self.working_container(pairs, heated)
+            if target_name is None:
+                return self.fail(f"no container named for {self.task.operation} and none holds "
+                                 f"{', '.join(f for f, _ in pairs)}{' on a heater' if heated else ''}")
         elif self.db.current_container:
             target_name = self.db.current_container
             self.filled.append(f"container = {target_name} (current container)")
         else:
-            return self.fail("nothing to mix: no container holds food yet")
-        if self.op == "stir_fry" and self.db.heater_for(target_name) is None:
+            implied = self.implied_cookware(on_heater=heated)
+            if implied is None:
+                return self.fail("nothing to mix: no container holds food yet")
+            target_name = implied.name
+        if heated and self.db.heater_for(target_name) is None:
             return self.fail(f"stir_fry needs cookware on a heater; {target_name} is not on one")
+        sources, foods = self.incoming(pairs, target_name)
         if tool is None:
             tool = self.default_tool()
             if tool is None:
                 return self.fail(f"no tool named and the layout has no {_TOOL_WORD_FOR.get(self.op)}")
             self.filled.append(f"tool = {tool.name}")
-        return ResolvedTask(self.step, self.index, self.task.operation, target=target_name, tool=tool.name,
+        return ResolvedTask(self.step, self.index, self.task.operation, sources=sources, foods=foods,
+                            target=target_name, tool=tool.name,
                             heater=self._heater_name(target_name), heat=self.heat(self._heater_name(target_name)),
                             duration_s=self.duration(), modifiers=self.modifiers(), filled=tuple(self.filled))
 
@@ -557,23 +767,36 @@ class _Resolver:
         target, reason = self.cookware((CodeType.E, CodeType.U))
         if reason:
             return self.fail(reason)
+        pairs, reason = self.foods() if self.op not in ("heat", "heat_off") else ([], None)
+        if reason:
+            pairs = []
         if target is not None:
             target_name = target.name
+        elif pairs:
+            target_name = self.working_container(pairs, heated=True)
+            if target_name is None:
+                return self.fail(f"no cookware named and none on a heater holds {', '.join(f for f, _ in pairs)}")
         else:
             target_name = self.db.current_container
             if target_name is None:
-                return self.fail("no cookware named and nothing is on a heater")
-            self.filled.append(f"cookware = {target_name} (current container)")
+                implied = self.implied_cookware(on_heater=True)
+                if implied is None:
+                    return self.fail("no cookware named and nothing is on a heater")
+                target_name = implied.name
+            else:
+                self.filled.append(f"cookware = {target_name} (current container)")
         heater = self.db.heater_for(target_name)
         if heater is None:
             return self.fail(f"{target_name} is not on a heater")
+        sources, foods = self.incoming(pairs, target_name)
         heat = self.heat(heater.name)
         if heat is None:
             heat = DEFAULT_HEAT_BY_OPERATION.get(self.op)
         if heat is None and heater.heat in (None, "off"):
             heat = DEFAULT_HEAT
             self.filled.append(f"heat = {DEFAULT_HEAT} (heater was off)")
-        return ResolvedTask(self.step, self.index, self.task.operation, target=target_name, heater=heater.name,
+        return ResolvedTask(self.step, self.index, self.task.operation, sources=sources, foods=foods,
+                            target=target_name, heater=heater.name,
                             heat=heat, duration_s=self.duration(), modifiers=self.modifiers(),
                             filled=tuple(self.filled))
 
@@ -581,12 +804,17 @@ class _Resolver:
         target, reason = self.cookware((CodeType.E, CodeType.U))
         if reason:
             return self.fail(reason)
+        if target is None:
+            pairs, reason = self.foods()
+            raw = bool(pairs) and all(self.db.object(s).role == "ingredient_bowl" for _, s in pairs)
+            if raw or (not reason and not pairs and self.db.current_container is None):
+                return self.resolve_prerequisite()  # soaking or resting an ingredient is mise-en-place
         target_name = target.name if target else self.db.current_container
         return ResolvedTask(self.step, self.index, self.task.operation, target=target_name,
                             duration_s=self.duration(), modifiers=self.modifiers(), filled=tuple(self.filled))
 
     def resolve_flip(self) -> ResolvedTask:
-        tool, reason = self.cookware((CodeType.T,))
+        tool, reason = self.tool()
         if reason:
             return self.fail(reason)
         target, reason = self.cookware((CodeType.E, CodeType.U))
@@ -621,6 +849,11 @@ class _Resolver:
                 return self.fail(reason)
             self.filled.append(f"food = contents of {source}")
             pairs = [(f, source) for f in self.db.object(source).contents]
+        current = self.db.current_container
+        if destination is None and self.db.object(source).role == "ingredient_bowl" and current is not None \
+                and current != source and self.db.object(current).role != "ingredient_bowl":
+            destination = self.db.object(current)  # 肉を並べる: an ingredient goes into the cookware in use
+            self.filled.append(f"destination = {current} (current container)")
         if destination is None:
             plate = next((o for o in self.db.objects if o.role == "plate"), None)
             if plate is None:

@@ -16,6 +16,7 @@ identical arrays.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from dataclasses import dataclass, field
@@ -26,20 +27,28 @@ from pydrake.math import RigidTransform
 from pydrake.multibody.inverse_kinematics import AngleBetweenVectorsConstraint
 
 from kitchen_planner.errors import PlanningError
-from kitchen_planner.planning.objects import ObjectDatabase, resolve_recipe
-from kitchen_planner.types import Plan, PlanSegment, RecipeAnalysis
+from kitchen_planner.planning.objects import ObjectDatabase, is_prerequisite, resolve_recipe
+from kitchen_planner.planning.procedure import TaskStatus, task_statuses
+from kitchen_planner.types import Plan, PlanSegment, RecipeAnalysis, SkippedTask
 from kitchen_planner.planning import motion_library as library
+from kitchen_planner.planning.clearance import TASK_CONTACT_PRIMITIVES
 from kitchen_planner.planning.ik import AngleConstraint, IkOptions, IkTarget, solve_ik
 from kitchen_planner.planning.layout import Layout
 from kitchen_planner.planning.scene import KitchenScene, build_scene, validate_layout
 from kitchen_planner.planning.trajectory import (TrajectoryOptions, densify, first_collision, optimise_path, retime_toppra,
                          straight_segment)
 
+#: Key poses and free transits keep a held container this much more upright than the verified limit (rad).
+UPRIGHT_PLANNING_MARGIN_RAD = library.UPRIGHT_MARGIN_RAD
+#: The re-check of a path refuses it past the limit itself (rad): it is planned UPRIGHT_PLANNING_MARGIN_RAD inside.
+UPRIGHT_CHECK_TOLERANCE_RAD = 0.0
 #: Time the gripper takes to open or close (s).
 GRIP_TIME_S = 0.5
 #: Objects are set down this far above where they stood, so that IK tolerance never presses them into
 #: their support (m).
 PLACE_CLEARANCE_M = 0.003
+#: A held object is set down within this rotation of where it stood (rad).
+SET_DOWN_ORIENTATION_TOLERANCE_RAD = 0.003
 
 Progress = Callable[[int, int, str], None]
 
@@ -54,6 +63,7 @@ class PlannerOptions:
     upright_limit_rad: float = library.UPRIGHT_LIMIT_RAD
     validate: bool = True
     collision_padding_m: float = 0.001  # the planner's checks keep this margin; verification uses none
+    skip_unplannable: bool = False  # a task that cannot be planned is skipped (its reason given), not fatal
 
 
 @dataclass(frozen=True, eq=False)
@@ -95,6 +105,95 @@ class _FrameQuery(library.FrameQuery):
         return float(np.hypot(*(b - a)[:2]))
 
 
+_UP = np.array([0.0, 0.0, 1.0])
+#: Tolerance round a held tool's tilted pose (ladle or turner pouring) (rad).
+TOOL_TILT_TOLERANCE_RAD = math.radians(10.0)
+
+
+@dataclass(frozen=True, eq=False)
+class _OrientationQuery:
+    """What an orientation rule reads: the key pose, the held object's placement, the reference frame."""
+
+    key: library.KeyPose
+    held: str | None
+    placement: "_Placement | None"
+    X_WF: RigidTransform
+    planner: "RecipePlanner"
+    q_previous: np.ndarray
+
+    def tip_z_T(self) -> np.ndarray:
+        return self.placement.frames_T["tip"].rotation().matrix()[:, 2]
+
+    def degrees(self) -> str:
+        return f"{math.degrees(self.key.angle_rad):.0f} deg"
+
+
+def _frame_orientation(q: _OrientationQuery):
+    """The TCP along the reference frame; for the held object's own frame (setting it down where it stood), the
+    TCP where it holds the object when that frame is back in place (the grasp as it actually closed)."""
+    if q.held is not None and q.key.reference == q.held and q.key.frame in q.placement.frames_T:
+        return q.X_WF.rotation() @ q.placement.frames_T[q.key.frame].rotation().inverse(), []
+    return q.X_WF.rotation(), []
+
+
+def _keep_orientation(q: _OrientationQuery):
+    return q.planner.base.tcp_pose(q.q_previous).rotation(), []
+
+
+def _upright(q: _OrientationQuery):
+    limit = q.planner.options.upright_limit_rad - UPRIGHT_PLANNING_MARGIN_RAD  # the paths' limit: see _path
+    return None, [AngleConstraint(_UP, q.placement.R_TO[:, 2], 0.0, limit,
+                                  f"{q.held} upright within {math.degrees(limit):.0f} deg")]
+
+
+def _tilt(q: _OrientationQuery):
+    """The container tilted by ``angle_rad``, its spout the lowest point of the rim."""
+    z_T = q.placement.R_TO[:, 2]
+    tol = library.POUR_TILT_TOLERANCE_RAD
+    angles = [AngleConstraint(_UP, z_T, q.key.angle_rad - tol, q.key.angle_rad + tol,
+                              f"{q.held} tilted {q.degrees()}")]
+    spout = q.placement.frames_T.get("spout")
+    centre = q.placement.frames_T.get("rim") or q.placement.frames_T.get("centre")
+    if spout is not None and centre is not None:
+        d_T = spout.translation() - centre.translation()
+        d_T = d_T - z_T * float(d_T @ z_T)
+        if np.linalg.norm(d_T) > 1e-6:
+            off = abs(math.pi / 2 - q.key.angle_rad)
+            angles.append(AngleConstraint(-_UP, d_T, max(0.0, off - tol), off + tol, f"{q.held} spout lowest"))
+    return None, angles
+
+
+def _tip_down(q: _OrientationQuery):
+    tip = q.placement.frames_T["tip"].translation()
+    return None, [AngleConstraint(-_UP, tip / np.linalg.norm(tip), 0.0, q.key.angle_rad,
+                                  f"{q.held} tip down within {q.degrees()}")]
+
+
+def _flat(q: _OrientationQuery):
+    return None, [AngleConstraint(_UP, q.tip_z_T(), 0.0, q.key.angle_rad, f"{q.held} blade/cup level")]
+
+
+def _flipped(q: _OrientationQuery):
+    return None, [AngleConstraint(-_UP, q.tip_z_T(), 0.0, q.key.angle_rad, f"{q.held} turned over")]
+
+
+def _tool_tilt(q: _OrientationQuery):
+    tol = TOOL_TILT_TOLERANCE_RAD
+    return None, [AngleConstraint(_UP, q.tip_z_T(), q.key.angle_rad - tol, q.key.angle_rad + tol,
+                                  f"{q.held} tilted {q.degrees()}")]
+
+
+def _free(q: _OrientationQuery):
+    return None, []
+
+
+#: KeyPose.orientation -> rule giving (TCP rotation or None, angle constraints); one per library.ORIENTATIONS.
+_ORIENTATION_RULES = {
+    "frame": _frame_orientation, "keep": _keep_orientation, "upright": _upright, "tilt": _tilt,
+    "tip_down": _tip_down, "flat": _flat, "flipped": _flipped, "tool_tilt": _tool_tilt, "free": _free,
+}
+
+
 class RecipePlanner:
     """Plans primitives one after another, keeping the current configuration and time."""
 
@@ -102,10 +201,13 @@ class RecipePlanner:
         self.layout = layout
         self.options = options
         self.rng = np.random.default_rng(options.seed)
-        self.base = build_scene(layout, collision_padding=options.collision_padding_m)
-        self.frames = _FrameQuery(self.base)
+        self.base = build_scene(layout, collision_padding=options.collision_padding_m)  # objects where they are now
+        self.reference = self.base  # objects where the layout puts them (where they are set down again)
+        self.current_layout = layout
+        self.frames = _FrameQuery(self.reference)
         self._held_scenes: dict[str, KitchenScene] = {}
         self._placements: dict[str, _Placement] = {}
+        self._released: dict[str, RigidTransform] = {}  # object -> X_WO where the gripper last let go of it
         self.q = np.asarray(self.base.q_home, float).copy()
         self.t = 0.0
         self.segments: list[PlanSegment] = []
@@ -117,38 +219,70 @@ class RecipePlanner:
     # ------------------------------------------------------------ scenes and frames
 
     def placement(self, name: str) -> _Placement:
+        """``name`` relative to the TCP: as grasped (:meth:`grasp`), else with its grasp frame at the TCP."""
         if name not in self._placements:
-            plant = self.base.plant
-            instance = plant.GetModelInstanceByName(name)
-            X_WG = self.base.frame_pose(name, "grasp")
-            body = plant.GetBodyByName("body", instance)
-            X_WO = body.EvalPoseInWorld(self.base.plant_context())
-            X_TO = X_WG.inverse() @ X_WO
-            frames = {}
-            for frame_name in ("grasp", "rim", "spout", "centre", "handle", "tip", "body"):
-                if plant.HasFrameNamed(frame_name, instance):
-                    frames[frame_name] = X_WG.inverse() @ self.base.frame_pose(name, frame_name)
-            role = self.layout.object(name).role
-            self._placements[name] = _Placement(X_TO, X_TO.rotation().matrix(), frames, role)
+            self._placements[name] = self._placement_from(name, self.reference.frame_pose(name, "grasp"))
         return self._placements[name]
+
+    def _placement_from(self, name: str, X_WT: RigidTransform) -> _Placement:
+        """The object's frames relative to a TCP at X_WT, the object standing where the layout puts it."""
+        plant = self.reference.plant
+        instance = plant.GetModelInstanceByName(name)
+        body = plant.GetBodyByName("body", instance)
+        X_WO_layout = body.EvalPoseInWorld(self.reference.plant_context())
+        X_WO = self._released.get(name, X_WO_layout)  # where it was last set down, else where the layout has it
+        X_TW = X_WT.inverse() @ X_WO @ X_WO_layout.inverse()  # frames move with the body
+        X_TO = X_TW @ X_WO_layout
+        frames = {frame_name: X_TW @ self.reference.frame_pose(name, frame_name)
+                  for frame_name in ("grasp", "rim", "spout", "centre", "handle", "tip", "body")
+                  if plant.HasFrameNamed(frame_name, instance)}
+        return _Placement(X_TO, X_TO.rotation().matrix(), frames, self.layout.object(name).role)
+
+    def grasp(self, name: str, q: np.ndarray) -> None:
+        """The gripper closes on ``name`` at q: from now on it is held where the TCP actually is at q (IK leaves
+        the TCP up to its tolerance from the grasp frame), the pose the verifier derives from the same grasp."""
+        self.grasp_configurations[name] = np.asarray(q, float).copy()
+        self._placements[name] = self._placement_from(name, self.base.tcp_pose(q))
+        self._held_scenes.pop(name, None)
+
+    def release(self, name: str, q: np.ndarray) -> None:
+        """The gripper opens at q: ``name`` stays where the TCP holds it (for its next grasp, and in the collision
+        scenes from now on: the set-down leaves it up to PLACE_CLEARANCE_M above where it stood)."""
+        X_WO = self.base.tcp_pose(q) @ self.placement(name).X_TO
+        self._released[name] = X_WO
+        R = X_WO.rotation().matrix()
+        pose = (*X_WO.translation(), math.atan2(R[1, 0], R[0, 0]))  # upright within the set-down tolerance
+        self._use_layout(self.current_layout.with_poses({name: pose}))
+
+    def _use_layout(self, layout: Layout) -> None:
+        """Collision scenes with the objects where ``layout`` has them (rebuilt only when that changes)."""
+        if layout is self.current_layout and self.base is not None:
+            return
+        self.current_layout = layout
+        self.base = build_scene(layout, collision_padding=self.options.collision_padding_m)
+        self._held_scenes.clear()
 
     def scene_for(self, held: str | None) -> KitchenScene:
         if held is None:
             return self.base
         if held not in self._held_scenes:
-            self._held_scenes[held] = build_scene(self.layout, held=(held, self.placement(held).X_TO),
+            self._held_scenes[held] = build_scene(self.current_layout, held=(held, self.placement(held).X_TO),
                                                   collision_padding=self.options.collision_padding_m)
         return self._held_scenes[held]
 
     # ------------------------------------------------------------ key poses
 
     def ik_target(self, key: library.KeyPose, held: str | None, q_previous: np.ndarray) -> IkTarget:
-        X_WF = self.base.frame_pose(key.reference, key.frame)
+        # targets at other objects where they are now; the held object's own frames where it is set down again
+        X_WF = (self.reference if key.reference == held else self.base).frame_pose(key.reference, key.frame)
         p_WQ = X_WF.translation() + np.asarray(key.offset_m) - key.approach_m * X_WF.rotation().matrix()[:, 2]
         if key.frame == "grasp" and key.approach_m == 0.0 and key.orientation == "frame":
             p_WQ = p_WQ + np.array([0.0, 0.0, PLACE_CLEARANCE_M])
         label = key.label
-        if key.moving == "tcp":
+        if (key.moving == "tcp" and held is not None and key.reference == held and key.orientation == "frame"
+                and key.frame in self.placement(held).frames_T):
+            p_TQ = self.placement(held).frames_T[key.frame].translation()  # the held object's frame goes back
+        elif key.moving == "tcp":
             p_TQ = np.zeros(3)
         else:
             if held is None:
@@ -158,51 +292,18 @@ class RecipePlanner:
             if key.moving not in frames:
                 raise PlanningError(f"{label}: {held} has no frame {key.moving!r}", code="E605")
             p_TQ = frames[key.moving].translation()
-        R_WT = None
-        angles: list[AngleConstraint] = []
-        up = np.array([0.0, 0.0, 1.0])
         placement = self.placement(held) if held else None
-        if key.orientation == "frame":
-            R_WT = X_WF.rotation()
-        elif key.orientation == "keep":
-            R_WT = self.base.tcp_pose(q_previous).rotation()
-        elif key.orientation in ("upright", "tilt"):
-            z_T = placement.R_TO[:, 2]
-            if key.orientation == "upright":
-                angles.append(AngleConstraint(up, z_T, 0.0, self.options.upright_limit_rad,
-                                              f"{held} upright within {math.degrees(self.options.upright_limit_rad):.0f} deg"))
-            else:
-                tol = library.POUR_TILT_TOLERANCE_RAD
-                angles.append(AngleConstraint(up, z_T, key.angle_rad - tol, key.angle_rad + tol,
-                                              f"{held} tilted {math.degrees(key.angle_rad):.0f} deg"))
-                spout = placement.frames_T.get("spout")
-                centre = placement.frames_T.get("rim") or placement.frames_T.get("centre")
-                if spout is not None and centre is not None:
-                    d_T = spout.translation() - centre.translation()
-                    d_T = d_T - z_T * float(d_T @ z_T)
-                    if np.linalg.norm(d_T) > 1e-6:
-                        off = abs(math.pi / 2 - key.angle_rad)
-                        angles.append(AngleConstraint(-up, d_T, max(0.0, off - tol), off + tol,
-                                                      f"{held} spout lowest"))
-        elif key.orientation == "tip_down":
-            tip = placement.frames_T["tip"].translation()
-            axis_T = tip / np.linalg.norm(tip)
-            angles.append(AngleConstraint(-up, axis_T, 0.0, key.angle_rad,
-                                          f"{held} tip down within {math.degrees(key.angle_rad):.0f} deg"))
-        elif key.orientation in ("flat", "flipped", "tool_tilt"):
-            tip_z_T = placement.frames_T["tip"].rotation().matrix()[:, 2]
-            if key.orientation == "flat":
-                angles.append(AngleConstraint(up, tip_z_T, 0.0, key.angle_rad, f"{held} blade/cup level"))
-            elif key.orientation == "flipped":
-                angles.append(AngleConstraint(-up, tip_z_T, 0.0, key.angle_rad, f"{held} turned over"))
-            else:
-                tol = math.radians(10.0)
-                angles.append(AngleConstraint(up, tip_z_T, key.angle_rad - tol, key.angle_rad + tol,
-                                              f"{held} tilted {math.degrees(key.angle_rad):.0f} deg"))
+        orient = _ORIENTATION_RULES[key.orientation]
+        R_WT, angles = orient(_OrientationQuery(key, held, placement, X_WF, self, q_previous))
         tolerance = key.position_tolerance_m
         if key.frame == "grasp" and key.approach_m == 0.0:
             tolerance = min(tolerance, 0.001)
-        return IkTarget(label, p_WQ, p_TQ, tolerance, R_WT, 0.03, tuple(angles))
+        theta = 0.03
+        if held is not None and key.reference == held and key.orientation == "frame":
+            # setting it down where it stood: the scenes keep it there, so the release must put it there closely
+            # (a 0.03 rad error moves the far end of a 0.3 m ladle by 9 mm)
+            theta = SET_DOWN_ORIENTATION_TOLERANCE_RAD
+        return IkTarget(label, p_WQ, p_TQ, tolerance, R_WT, theta, tuple(angles))
 
     def up_axis_T(self, held: str) -> np.ndarray:
         """The held object's "up" in the TCP frame: a container's z axis, a tool's tip-frame z axis."""
@@ -228,6 +329,25 @@ class RecipePlanner:
             worst = max(worst, math.acos(max(-1.0, min(1.0, float(z_W[2])))))
         return worst
 
+    # ------------------------------------------------------------ checkpoints
+
+    def checkpoint(self):
+        """The planner's state between tasks (nothing held), to return to when a task cannot be planned."""
+        return (self.q.copy(), self.t, len(self.segments), dict(self.grasp_configurations), dict(self._released),
+                dict(self._placements), self.current_layout)
+
+    def restore(self, checkpoint) -> None:
+        q, t, segments, grasps, released, placements, layout = checkpoint
+        self._use_layout(layout)
+        self.q, self.t = q.copy(), t
+        del self.segments[segments:]
+        self.grasp_configurations = dict(grasps)
+        self._released = dict(released)
+        for name in set(self._placements) | set(placements):
+            if self._placements.get(name) is not placements.get(name):
+                self._held_scenes.pop(name, None)
+        self._placements = dict(placements)
+
     # ------------------------------------------------------------ primitives
 
     def _event(self, step, task, operation, primitive: library.Primitive, held_code):
@@ -241,12 +361,30 @@ class RecipePlanner:
         elif primitive.name == "wait":
             self.t += primitive.wait_s
 
+    def _check_upright(self, held: str | None, positions: np.ndarray, upright_limit: float | None, label: str) -> None:
+        """The held object within ``upright_limit`` (rad) at every configuration 1 deg apart (as verified)."""
+        if upright_limit is None or held is None:
+            return
+        tilt = self.tilt_along(held, densify(positions, math.radians(1.0)))
+        if tilt > upright_limit + UPRIGHT_CHECK_TOLERANCE_RAD:
+            raise PlanningError(f"{label}: the path tilts {held} {math.degrees(tilt):.1f} deg "
+                                f"(limit {math.degrees(upright_limit):.0f} deg)", code="E602")
+
+    def _keeps_clearance(self, scene, positions: np.ndarray) -> bool:
+        """A straight move keeps the clearance bound (the kitchen margin, lowered to what its ends have less
+        1 mm, as optimised paths are) at every configuration 1 deg apart."""
+        clearance = self.options.trajectory.clearance
+        ends = min(scene.min_distance(positions[0], 0.1), scene.min_distance(positions[-1], 0.1))
+        bound = min(clearance.min_distance_m, max(self.options.trajectory.min_distance_floor_m, ends - 0.001))
+        return all(scene.min_distance(q, 0.1) >= bound for q in densify(positions, math.radians(1.0)))
+
     def _path(self, scene, q0, q1, fine: bool, held: str | None, upright_limit: float | None, label: str):
         """(times from 0, positions) from q0 to q1; ``upright_limit`` (rad) keeps ``held`` upright."""
         options = self.options.trajectory
         if fine:
             times, positions = straight_segment(q0, q1, scene.v_max, scene.a_max, options)
-            ok = first_collision(scene.collision_checker(), positions) is None
+            ok = first_collision(scene.collision_checker(), positions, options.check_step_rad) is None \
+                and self._keeps_clearance(scene, positions)
             if ok and upright_limit is not None and held is not None:
                 ok = self.tilt_along(held, densify(positions, math.radians(1.0))) <= upright_limit
             if ok:
@@ -255,19 +393,35 @@ class RecipePlanner:
         started = time.perf_counter()
         extra = check = None
         if upright_limit is not None and held is not None:
-            extra = self.upright_path_constraints(scene, held, upright_limit)
-            check = lambda positions: self.tilt_along(held, positions) <= upright_limit + 1e-3  # noqa: E731
+            planned_limit = max(0.0, upright_limit - UPRIGHT_PLANNING_MARGIN_RAD)  # as the key poses
+            extra = self.upright_path_constraints(scene, held, planned_limit)
+            check = lambda positions: self.tilt_along(held, positions) <= planned_limit + 1e-3  # noqa: E731
         result = optimise_path(scene, q0, q1, self.rng, options, checker=scene.collision_checker(), label=label,
                                extra_path_constraint=extra, extra_check=check)
         self.methods.append(result.method)
         if result.waypoints is not None:
-            return _join_straight(result.waypoints, scene, options)
+            times, positions = _join_straight(result.waypoints, scene, options)
+            self._check_upright(held, positions, upright_limit, label)
+            return times, positions
         times, positions = retime_toppra(scene, result.path, options, label=label)
-        if first_collision(scene.collision_checker(), positions) is not None:  # the samples that are exported
+        if first_collision(scene.collision_checker(), positions, options.check_step_rad) is not None:  # as exported
             raise PlanningError(f"{label}: the retimed path's samples collide", code="E602")
+        self._check_upright(held, positions, upright_limit, label)
         self.transits.append(Transit(held, np.array(q0), np.array(q1), time.perf_counter() - started,
                                      float(times[-1]), result.method))
         return times, positions
+
+    def _ik_options(self, primitive: library.Primitive, key: library.KeyPose) -> IkOptions:
+        """The key pose's clearance: the contact bound for a task contact (the grasp frame itself: grasping or
+        setting down; a working primitive), else the kitchen margin (clearance.py's one rule)."""
+        options = self.options.ik
+        contact = (key.frame == "grasp" and key.approach_m == 0.0 and all(o == 0.0 for o in key.offset_m)) \
+            or primitive.name in TASK_CONTACT_PRIMITIVES
+        if not contact:
+            return options
+        clearance = options.clearance
+        return dataclasses.replace(options, clearance=dataclasses.replace(
+            clearance, min_distance_m=min(clearance.min_distance_m, clearance.contact_distance_m)))
 
     def motion(self, step, task, operation, primitive: library.Primitive, held_code, context: str):
         scene = self.scene_for(primitive.held)
@@ -280,7 +434,7 @@ class RecipePlanner:
             target = self.ik_target(key, primitive.held, q)
             hints = tuple(self.grasp_configurations[n] for n in (key.reference, primitive.held)
                           if n in self.grasp_configurations)
-            q_next = solve_ik(scene, target, q, self.rng, self.options.ik, context=where, hints=hints,
+            q_next = solve_ik(scene, target, q, self.rng, self._ik_options(primitive, key), context=where, hints=hints,
                               prefer_hints=primitive.held is not None and key.reference == primitive.held)
             upright_limit = None
             if primitive.keep_upright and primitive.held is not None:
@@ -349,55 +503,105 @@ def prepare(analysis: RecipeAnalysis, layout: Layout, *, validate: bool = True):
 
 @dataclass(frozen=True)
 class PlanningStats:
-    """How planning went: wall time per primitive (name, s), how each joint path was found, total (s)."""
+    """How planning went: wall time per primitive (name, s), how each joint path was found, total (s),
+    and each task's status (planned, prerequisite, skipped with the reason)."""
 
     primitive_times_s: tuple[tuple[str, float], ...]
     path_methods: tuple[str, ...]
     wall_time_s: float
     transits: tuple[Transit, ...] = ()
+    statuses: tuple[TaskStatus, ...] = ()
 
 
 def plan_recipe(analysis: RecipeAnalysis, layout: Layout, options: PlannerOptions = PlannerOptions(),
                 progress: Progress | None = None) -> Plan:
     """Plan every executable task of ``analysis`` in ``layout``.
 
-    Not executable tasks (motion ``none``, cookware the layout lacks) are in
-    ``Plan.skipped``; a primitive that cannot be planned raises PlanningError
-    naming the step, the task, the primitive and the violated constraints.
-    ``progress(done, total, label)`` is called after each primitive.
+    Not executable tasks (motion ``none``, cookware the layout lacks, unmet preconditions) are in
+    ``Plan.skipped``; prerequisites (done by a person before cooking) are in neither.  A primitive
+    that cannot be planned raises PlanningError naming the step, the task, the primitive and the
+    violated constraints, unless ``options.skip_unplannable``: then that task is skipped with the
+    error as its reason, the arm stays where the task began, and the later tasks are resolved as if
+    it had not happened.  ``progress(done, total, label)`` is called after each primitive.
     """
     return plan_recipe_with_stats(analysis, layout, options, progress)[0]
 
 
+class _TaskFailed(Exception):
+    def __init__(self, error: PlanningError):
+        super().__init__(error.message)
+        self.error = error
+
+
 def plan_recipe_with_stats(analysis: RecipeAnalysis, layout: Layout, options: PlannerOptions = PlannerOptions(),
                            progress: Progress | None = None) -> tuple[Plan, PlanningStats]:
-    """:func:`plan_recipe` plus timings (for benchmarks)."""
+    """:func:`plan_recipe` plus timings and task statuses (for reports and benchmarks)."""
     started_all = time.perf_counter()
-    database, resolved = prepare(analysis, layout, validate=options.validate)
+    database, first_pass = prepare(analysis, layout, validate=options.validate)
     planner = RecipePlanner(layout, options)
-    motions, skipped = library.recipe_motions(resolved, planner.frames)
-    total = sum(len(m.primitives) for m in motions) + 2
+    estimate = sum(len(library.task_motion(r, planner.frames).primitives) for r in first_pass if r.executable)
+    total = estimate + 2
     done = 0
 
     def report(label: str) -> None:
         nonlocal done
         done += 1
         if progress:
-            progress(done, total, label)
+            progress(done, max(total, done), label)
 
     planner._event(0, 0, "home", library.Primitive("home"), None)
     report("home")
     codes = {obj.name: obj.code for obj in database.objects}
+    resolved_all: list = []
+    skipped: list[SkippedTask] = []
+    failed: list[SkippedTask] = []
+    for step in analysis.steps:
+        for index, task in enumerate(step.tasks):
+            resolved = database.resolve(step.n, index, task)
+            resolved_all.append(resolved)
+            if not resolved.executable:
+                if not is_prerequisite(resolved):
+                    skipped.append(library.skipped_task(resolved))
+                database = database.apply(resolved)
+                continue
+            motion = library.task_motion(resolved, planner.frames)
+            checkpoint = planner.checkpoint()
+            try:
+                _plan_task(planner, motion, codes, report)
+            except _TaskFailed as failure:
+                if not options.skip_unplannable:
+                    raise failure.error from None
+                planner.restore(checkpoint)
+                entry = SkippedTask(resolved.step, resolved.index, resolved.operation,
+                                    f"could not be planned: {failure.error}")
+                skipped.append(entry)
+                failed.append(entry)
+                continue
+            database = database.apply(resolved)
+    started = time.perf_counter()
+    planner.home(0, 0, "return home")
+    planner.primitive_times.append(("home", time.perf_counter() - started))
+    report("home")
+    plan = Plan(recipe=analysis.recipe.name, layout=layout.path, joint_names=tuple(planner.base.joint_names),
+                segments=tuple(planner.segments), skipped=tuple(skipped))
+    stats = PlanningStats(tuple(planner.primitive_times), tuple(planner.methods), time.perf_counter() - started_all,
+                          tuple(planner.transits), task_statuses(tuple(resolved_all), tuple(failed)))
+    return plan, stats
+
+
+def _plan_task(planner: RecipePlanner, motion: library.TaskMotion, codes: dict, report) -> None:
+    """Plan one task's primitives; a PlanningError becomes _TaskFailed (the caller decides)."""
     held: str | None = None
-    for motion in motions:
-        for primitive in motion.primitives:
-            context = f"step {motion.step} task {motion.task + 1} ({motion.operation})"
-            started = time.perf_counter()
+    for primitive in motion.primitives:
+        context = f"step {motion.step} task {motion.task + 1} ({motion.operation})"
+        started = time.perf_counter()
+        try:
             if primitive.name == "grab":
                 held = primitive.grasp_object
-                planner.grasp_configurations[held] = planner.q.copy()
+                planner.grasp(held, planner.q)
                 planner._event(motion.step, motion.task, motion.operation, primitive, codes.get(held, held))
             elif primitive.name == "release":
+                planner.release(held, planner.q)
                 planner._event(motion.step, motion.task, motion.operation, primitive, codes.get(held, held))
                 held = None
             elif primitive.key_poses:
@@ -405,14 +609,7 @@ def plan_recipe_with_stats(analysis: RecipeAnalysis, layout: Layout, options: Pl
                                codes.get(primitive.held) if primitive.held else None, context)
             else:
                 planner._event(motion.step, motion.task, motion.operation, primitive, None)
-            planner.primitive_times.append((primitive.name, time.perf_counter() - started))
-            report(f"{context}: {primitive.name}")
-    started = time.perf_counter()
-    planner.home(0, 0, "return home")
-    planner.primitive_times.append(("home", time.perf_counter() - started))
-    report("home")
-    plan = Plan(recipe=analysis.recipe.name, layout=layout.path, joint_names=tuple(planner.base.joint_names),
-                segments=tuple(planner.segments), skipped=skipped)
-    stats = PlanningStats(tuple(planner.primitive_times), tuple(planner.methods), time.perf_counter() - started_all,
-                          tuple(planner.transits))
-    return plan, stats
+        except PlanningError as error:
+            raise _TaskFailed(error) from None
+        planner.primitive_times.append((primitive.name, time.perf_counter() - started))
+        report(f"{context}: {primitive.name}")

@@ -2,17 +2,35 @@
 
 The paper's "Planning robot motion" section: ``SET Arg`` sets the arm's target
 points to an ingredient or cookware, ``EXECUTE Arg`` runs a cooking operation
-of the motion library.  Tasks whose operation has no motion (spec section 3:
-``none``), or that the layout cannot realise, are listed as skipped with the
-reason.  Drake-free.
+of the motion library.  Tasks without a motion that act on ingredients still in
+their containers are the paper's prerequisites: a person does them before
+cooking starts (the mise-en-place checklist).  Tasks whose operation has no
+motion otherwise, or whose preconditions the kitchen cannot meet, are listed as
+skipped with the reason.  :func:`executability_report` gives every task's
+status as the JSON of ``kitchen-planner procedure --format json``.  Drake-free.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-from kitchen_planner.planning.objects import ObjectDatabase, resolve_recipe
+from kitchen_planner.planning.objects import ObjectDatabase, is_prerequisite, resolve_recipe
 from kitchen_planner.types import RecipeAnalysis, ResolvedTask, SkippedTask
+
+#: The statuses of a task in the executability report.
+PLANNED, PREREQUISITE, SKIPPED = "planned", "prerequisite", "skipped"
+
+
+@dataclass(frozen=True)
+class TaskStatus:
+    """One task's executability: ``status`` is planned, prerequisite or skipped; ``reason`` says why
+    (the checklist line of a prerequisite, what is missing for a skipped task)."""
+
+    step: int
+    task: int
+    operation: str
+    status: str
+    reason: str = ""
 
 
 @dataclass(frozen=True)
@@ -44,10 +62,16 @@ class Procedure:
     lines: tuple[ProcedureLine, ...]
     skipped: tuple[SkippedTask, ...]
     resolved: tuple[ResolvedTask, ...]
+    statuses: tuple[TaskStatus, ...] = ()
+
+    @property
+    def checklist(self) -> tuple[str, ...]:
+        """The mise-en-place: what a person does before cooking starts, in recipe order."""
+        return tuple(s.reason for s in self.statuses if s.status == PREREQUISITE)
 
     def text(self) -> str:
-        """The procedure as printed by ``kitchen-planner procedure``: a step header, then one line each."""
-        out: list[str] = []
+        """The procedure as printed by ``kitchen-planner procedure``: the checklist, a step header, then one line each."""
+        out: list[str] = [f"# {line}" for line in self.checklist]
         current_step = None
         skipped_by_step = {}
         for item in self.skipped:
@@ -118,8 +142,41 @@ def build_procedure(analysis: RecipeAnalysis, database: ObjectDatabase) -> Proce
     lines: list[ProcedureLine] = []
     skipped: list[SkippedTask] = []
     for item, before in zip(resolved, snapshots):
+        if is_prerequisite(item):
+            continue
         if not item.executable:
             skipped.append(SkippedTask(item.step, item.index, item.operation, item.reason))
             continue
         lines.extend(task_lines(before, item))
-    return Procedure(recipe=analysis.recipe.name, lines=tuple(lines), skipped=tuple(skipped), resolved=resolved)
+    return Procedure(recipe=analysis.recipe.name, lines=tuple(lines), skipped=tuple(skipped), resolved=resolved,
+                     statuses=task_statuses(resolved))
+
+
+def task_statuses(resolved: tuple[ResolvedTask, ...], skipped: tuple[SkippedTask, ...] = ()) -> tuple[TaskStatus, ...]:
+    """Each task's status; ``skipped`` adds tasks that were executable but could not be planned (step, task)."""
+    failed = {(s.step, s.task): s.reason for s in skipped}
+    statuses = []
+    for item in resolved:
+        if is_prerequisite(item):
+            statuses.append(TaskStatus(item.step, item.index, item.operation, PREREQUISITE, item.reason))
+        elif not item.executable:
+            statuses.append(TaskStatus(item.step, item.index, item.operation, SKIPPED, item.reason))
+        elif (item.step, item.index) in failed:
+            statuses.append(TaskStatus(item.step, item.index, item.operation, SKIPPED, failed[(item.step, item.index)]))
+        else:
+            statuses.append(TaskStatus(item.step, item.index, item.operation, PLANNED, ""))
+    return tuple(statuses)
+
+
+def executability_report(statuses: tuple[TaskStatus, ...], **extra) -> dict:
+    """``{"tasks": [{"step", "task", "operation", "status", "reason"}], "summary": {planned, prerequisite, skipped}}``.
+
+    ``extra`` adds top-level entries (the recipe, the layout).  ``summary`` also gives ``planned_share``:
+    planned tasks over the tasks that are not prerequisites (None when there are none).
+    """
+    summary = {name: sum(1 for s in statuses if s.status == name) for name in (PLANNED, PREREQUISITE, SKIPPED)}
+    robot_tasks = summary[PLANNED] + summary[SKIPPED]
+    summary["planned_share"] = round(summary[PLANNED] / robot_tasks, 4) if robot_tasks else None
+    tasks = [{"step": s.step, "task": s.task + 1, "operation": s.operation, "status": s.status, "reason": s.reason}
+             for s in statuses]
+    return {**extra, "tasks": tasks, "summary": summary}

@@ -42,6 +42,9 @@ class TrajectoryOptions:
     spline_order: int = 4
     collision_points: int = 25
     clearance: Clearance = DEFAULT_CLEARANCE
+    #: Paths are re-checked with no two configurations more than this apart (rad): a 1 deg step moves the far
+    #: end of a held turner about 10 mm, which the verifier's swept check sees and sampled checks miss.
+    check_step_rad: float = math.radians(0.25)
     min_distance_floor_m: float = 0.0015  # lowest clearance bound used when an end is closer than min_distance_m
     max_duration_s: float = 30.0
     perturbed_restarts: int = 1
@@ -195,7 +198,7 @@ def optimise_path(scene, q0, q1, rng: np.random.Generator, options: TrajectoryOp
                 break
             path = trajopt.ReconstructTrajectory(result)
             positions = _sample_path(path, math.radians(1.0))
-            if first_collision(checker, positions, math.radians(1.0)) is not None:
+            if first_collision(checker, positions, options.check_step_rad) is not None:
                 infeasible = [f"dense re-check found a collision with {n_collision} collision points"]
                 continue
             if extra_check is not None and not extra_check(positions):
@@ -203,7 +206,7 @@ def optimise_path(scene, q0, q1, rng: np.random.Generator, options: TrajectoryOp
                 continue
             return PathResult(path, method, attempts)
     if rrt_waypoints is not None:
-        if first_collision(checker, rrt_waypoints, math.radians(1.0)) is not None:
+        if first_collision(checker, rrt_waypoints, options.check_step_rad) is not None:
             infeasible.append("the RRT-Connect path collides when checked at 1 deg")
         elif extra_check is not None and not extra_check(densify(rrt_waypoints, math.radians(1.0))):
             infeasible.append("the RRT-Connect path violates a path constraint")

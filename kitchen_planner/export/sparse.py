@@ -1,0 +1,193 @@
+"""Sparse, timed controller points: the fewest points whose joint-linear moves stay in the verified corridor.
+
+The controller's ``move`` (job file) and ``Move P, J(...)`` (PacScript) are PTP moves: every joint interpolates
+linearly from the previous point to the next, so the arm's path is the straight joint-space segment (a chord)
+between consecutive points, apart from the corner a blend (``@P``) cuts.  :func:`sparse_points` keeps, along every
+stretch of motion between events, the fewest of the plan's timed samples such that each chord
+
+- deviates from the planned samples it skips by at most ``corridor_deg`` (any joint, deg), and
+- passes the independent verifier's continuous check in its own model (clearance margin over the swept motion,
+  held contents upright), with the hold state of that moment,
+
+choosing greedily the farthest sample that passes (an exponential then binary search on the end sample, each
+candidate checked).  Each point keeps the plan's time, so each move's duration is the retimed trajectory's.
+
+Speed (DENSO's ``Speed``, a percentage of the joint speed limits): a PTP move at speed s moves its slowest axis
+(the one needing the most time, ``|dq_j| / v_max_j``) at s % of that axis's limit; the speed written is the
+smallest integer percentage at which the move takes no longer than the plan's duration for it,
+``ceil(100 * max_j(|dq_j| / v_max_j) / T)`` within 1..100 (accelerations excluded: with pass-through moves the
+controller does not stop between points).
+
+Blend (``@P``) or exact stop (``@0``): every event (grip, wait, change) and both ends stop exactly; an interior
+point blends when the corner the controller may cut fits in the verifier's local budget
+(:meth:`Verifier.blend_budgets`).  The whole result is verified again as written (:mod:`plan_path`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from kitchen_planner.errors import KitchenPlannerError
+from kitchen_planner.types import Plan
+from kitchen_planner.verification.path import ExecutedPath, GripEvent, PathPoint, segment_labels
+
+DEFAULT_CORRIDOR_DEG = 3.0
+
+
+@dataclass(frozen=True, eq=False)
+class SparsePoint:
+    """One commanded configuration (model rad) at the plan's time (s), its segment, blend flag, speed (%)."""
+
+    q: np.ndarray
+    time_s: float
+    segment: int
+    blend: bool
+    speed: int
+    events: tuple[int, ...] = ()  # the plan's event segments (grip, change, wait) that happen at this point
+    grip_widths: tuple[tuple[int, float], ...] = ()  # (event segment, finger opening m after the grip)
+
+
+def speed_percent(q_from: np.ndarray, q_to: np.ndarray, duration_s: float, v_max: np.ndarray) -> int:
+    """DENSO's speed (integer %) at which a PTP move from q_from to q_to (rad) takes ``duration_s`` (s)."""
+    needed = float(np.max(np.abs(np.asarray(q_to) - np.asarray(q_from)) / np.asarray(v_max)))
+    if duration_s <= 0.0:
+        return 100
+    return int(min(100, max(1, math.ceil(100.0 * needed / duration_s - 1e-9))))
+
+
+def _runs(plan: Plan):
+    """Stretches of motion between events: lists of (segment index, times, positions) and the event segments."""
+    samples = []  # (t, q, segment)
+    stops = set()  # sample indices where the arm must stop exactly
+    events = []  # (sample index, segment index)
+    for i, seg in enumerate(plan.segments):
+        times = np.asarray(seg.times, float)
+        positions = np.asarray(seg.positions, float)
+        for t, q in zip(times, positions):
+            if samples and np.array_equal(samples[-1][1], q):
+                continue
+            samples.append((float(t), q, i))
+        is_event = seg.gripper is not None or seg.change is not None or seg.primitive == "wait" or seg.wait_s > 0
+        if is_event:
+            stops.add(len(samples) - 1)
+            events.append((len(samples) - 1, i))
+    stops.add(0)
+    stops.add(len(samples) - 1)
+    return samples, sorted(stops), events
+
+
+def _deviation_limit(positions: np.ndarray, start: int, corridor_rad: float) -> int:
+    """The largest end index j > start (within ``positions``) such that every chord start -> j' <= j keeps the
+    samples between within ``corridor_rad`` (L-infinity, after projecting on the chord) and meets them in the
+    plan's order (their projections never move backwards along the chord: a motion out and back again is not
+    one chord)."""
+    j = start + 1
+    n = len(positions)
+    a = positions[start]
+    while j + 1 < n:
+        b = positions[j + 1]
+        d = b - a
+        inner = positions[start + 1:j + 1] - a
+        length2 = float(d @ d)
+        if length2 <= 0.0:
+            break
+        raw = inner @ d / length2
+        lam = np.clip(raw, 0.0, 1.0)
+        deviation = np.max(np.abs(inner - lam[:, None] * d[None, :])) if len(inner) else 0.0
+        backwards = len(raw) > 1 and float(np.min(np.diff(np.r_[0.0, raw, 1.0]))) < -1e-9
+        if deviation > corridor_rad or backwards or np.any(raw > 1.0 + 1e-9):
+            break
+        j += 1
+    return j
+
+
+def sparse_points(plan: Plan, verifier, *, corridor_deg: float = DEFAULT_CORRIDOR_DEG) -> tuple[list[SparsePoint], ExecutedPath]:
+    """The sparse points (module docstring) and the executed path they make (blends chosen)."""
+    samples, stops, events = _runs(plan)
+    labels = segment_labels(plan)
+    corridor = math.radians(corridor_deg)
+    times = np.array([s[0] for s in samples])
+    positions = np.array([s[1] for s in samples])
+    segments = [s[2] for s in samples]
+    event_at = {}
+    for index, i in events:
+        seg = plan.segments[i]
+        if seg.gripper is not None:
+            event_at.setdefault(index, []).append(GripEvent(index, seg.gripper, i, float(seg.times[0])))
+    chosen = [0]
+    walker = verifier.walker(labels)
+    walker.start(positions[0], times[0], segments[0])
+    opens = sorted(k for k, es in event_at.items() for e in es if e.action == "open")
+
+    def release_q(k: int):
+        later = [x for x in opens if x >= k]
+        return positions[later[0]] if later else None
+
+    widths: dict[int, float] = {}
+
+    def do_events(k: int) -> None:
+        for e in event_at.get(k, []):
+            verifier.last_grip_width_m = None
+            walker.event(e, positions[k], release_q(k))
+            widths[e.segment] = verifier.last_grip_width_m if e.action == "close" else verifier.model.finger_opening_m
+
+    do_events(0)
+    for a_stop, b_stop in zip(stops[:-1], stops[1:]):
+        i = a_stop
+        while i < b_stop:
+            limit = min(b_stop, i + 1 + _deviation_limit(positions[i:b_stop + 1], 0, corridor) - 1)
+            j = _farthest_passing(walker, positions, times, segments, i, limit)
+            walker.commit(positions[i], positions[j], times[i], times[j], segments[j])
+            chosen.append(j)
+            i = j
+        do_events(b_stop)
+    # path with exact stops everywhere, then blends where the verifier's budget allows
+    stop_set = set(stops)
+    path_points = [PathPoint(positions[k], float(times[k]), segments[k]) for k in chosen]
+    grip_events = []
+    for n, k in enumerate(chosen):
+        for e in event_at.get(k, []):
+            grip_events.append(GripEvent(n, e.action, e.segment, e.time_s, widths.get(e.segment)))
+    events_by_sample: dict[int, list[int]] = {}
+    for index, i in events:
+        events_by_sample.setdefault(index, []).append(i)
+    exact = ExecutedPath(tuple(path_points), tuple(grip_events), labels)
+    budgets = verifier.verify_path(exact, measure_blends=True).blend_budgets
+    points = []
+    for n, k in enumerate(chosen):
+        blend = k not in stop_set and budgets[n] >= 0.0
+        speed = 100 if n == 0 else speed_percent(positions[chosen[n - 1]], positions[k],
+                                                  float(times[k] - times[chosen[n - 1]]), verifier.model.v_max)
+        here = tuple(events_by_sample.get(k, ()))
+        points.append(SparsePoint(positions[k], float(times[k]), segments[k], blend, speed, here,
+                                  tuple((i, widths[i]) for i in here if i in widths)))
+    final = ExecutedPath(tuple(PathPoint(p.q, p.time_s, p.segment, p.blend) for p in points), tuple(grip_events), labels)
+    return points, final
+
+
+def _farthest_passing(walker, positions, times, segments, i: int, limit: int) -> int:
+    """The farthest j in (i, limit] whose chord i -> j the verifier accepts (i + 1 must pass: it is the plan's own
+    step; if it does not, the verifier's error is raised)."""
+    def ok(j: int) -> bool:
+        try:
+            walker.try_chord(positions[i], positions[j], times[i], times[j], segments[j])
+            return True
+        except KitchenPlannerError:
+            return False
+
+    if ok(limit):
+        return limit
+    if limit == i + 1 or not ok(i + 1):
+        walker.try_chord(positions[i], positions[i + 1], times[i], times[i + 1], segments[i + 1])  # raises
+        return i + 1
+    good, bad = i + 1, limit
+    while bad - good > 1:
+        mid = (good + bad) // 2
+        if ok(mid):
+            good = mid
+        else:
+            bad = mid
+    return good

@@ -1,0 +1,322 @@
+"""A kitchen composed from what a recipe needs (``plan`` without ``--layout``; ``kitchen-planner layout``).
+
+Pipeline: resolve the recipe in a *virtual kitchen* holding one of every piece the motion library can
+use (two burners with a frying pan and a pot on them, a hot plate, a mixing bowl, a small dish, a
+plate, the tools) and one container per ingredient; keep the pieces that some executable task uses
+(and the burner under used cookware); group the ingredients that leave their containers together
+(:func:`ingredient_groups`: one container per prepared ingredient or group); then place everything
+round the robot where the arm reaches it with clearance, checking each candidate with
+``scene.validate_layout`` (inverse kinematics and collision) before any planning.  The result is an
+ordinary :class:`~kitchen_planner.planning.layout.Layout`: ``layout_to_yaml`` writes it as model
+directives a user can edit and pass back with ``--layout`` (its ``# contents:`` comments keep the
+mise-en-place).
+
+Placement is deterministic per ``seed``; seeds 1, 2, ... give other valid arrangements of the same
+kitchen (the "generated layouts" the measurements use).
+"""
+
+from __future__ import annotations
+
+import math
+import random
+from dataclasses import dataclass, replace
+
+from kitchen_planner.errors import SceneError
+from kitchen_planner.planning.layout import (GRIPPER_MODEL, PACKAGE_PREFIX, Layout, PlacedObject, blocks_grasp, footprints_overlap,
+                                             parse_layout, layout_to_yaml, _footprint_circles)
+from kitchen_planner.types import RecipeAnalysis
+
+#: Height of a burner's cooking surface, where cookware on it stands (m; hot_plate.sdf).
+BURNER_SURFACE_M = 0.035
+#: Distance ranges (m) from the robot's base axis for each model's reference point.
+PLACEMENT_RADIUS = {"hot_plate": (0.27, 0.33), "mixing_bowl": (0.21, 0.34), "plate": (0.21, 0.34),
+                    "small_bowl": (0.19, 0.38), "whisk": (0.24, 0.32), "ladle": (0.24, 0.32),
+                    "turner": (0.24, 0.32)}
+#: Largest |angle| from the front (rad) for heaters, and for everything else (joint1 turns +-160 deg).
+HEATER_ANGLE_RAD = math.radians(45.0)
+OTHER_ANGLE_RAD = math.radians(155.0)
+#: No footprint closer than this to the base axis, none beyond the table's edge (m).
+ROBOT_KEEP_OUT_M = 0.11
+TABLE_EDGE_M = 0.48
+#: Gap kept between footprints (m).
+FOOTPRINT_GAP_M = 0.015
+#: Greedy placements tried, arrangements checked by IK and collision at most, the placement grid's step (m).
+PLACEMENT_TRIES = 100
+ARRANGEMENTS = 12
+GRID_STEP_M = 0.02
+
+_ROBOT_PARTS = (
+    PlacedObject("vp6242", PACKAGE_PREFIX + "vp6242.sdf", None, None, (0.0, 0.0, 0.0, 0.0), "robot"),
+    PlacedObject("table", PACKAGE_PREFIX + "table.sdf", None, None, (0.0, 0.0, 0.0, 0.0), "table"),
+)
+
+
+@dataclass(frozen=True)
+class _Piece:
+    """A piece of the virtual kitchen: instance name, model stem, vocabulary word (None: the model's own)."""
+
+    name: str
+    model: str
+    code_type: str | None = None
+    word: str | None = None
+    on: str | None = None  # the burner it stands on
+
+
+#: Every piece the motion library can use, in placement order.
+VIRTUAL_PIECES = (
+    _Piece("burner_1", "hot_plate", "E", "コンロ"),
+    _Piece("burner_2", "hot_plate", "E", "コンロ"),
+    _Piece("hot_plate", "hot_plate", "E", "ホットプレート"),
+    _Piece("frying_pan", "frying_pan", on="burner_1"),
+    _Piece("pot", "pot", on="burner_2"),
+    _Piece("mixing_bowl", "mixing_bowl"),
+    _Piece("small_dish", "small_bowl", "U", "小鉢"),
+    _Piece("plate", "plate"),
+    _Piece("whisk", "whisk"),
+    _Piece("ladle", "ladle"),
+    _Piece("turner", "turner"),
+)
+
+
+@dataclass(frozen=True)
+class Kitchen:
+    """A composed kitchen: the layout, what went into it and why, and the mise-en-place."""
+
+    layout: Layout
+    pieces: tuple[str, ...]
+    ingredient_groups: tuple[tuple[str, ...], ...]
+    seed: int
+
+    def yaml(self, header: str = "") -> str:
+        """The kitchen as model directives (``kitchen-planner layout``)."""
+        return layout_to_yaml(self.layout, header)
+
+
+def _placed(piece: _Piece, vocab: dict, pose=(0.0, 0.0, 0.0, 0.0), contents=()) -> PlacedObject:
+    from kitchen_planner.planning.layout import MODEL_ROLES
+
+    url = f"{PACKAGE_PREFIX}{piece.model}.sdf"
+    role = MODEL_ROLES[piece.model]
+    rows = vocab.get(url, [])
+    code_type, word = (piece.code_type, piece.word) if piece.word else \
+        ((rows[0].code_type, rows[0].word) if rows and role != "ingredient_bowl" else (None, None))
+    if piece.word and role == "ingredient_bowl":
+        role = "cookware"
+    aliases = (word,) if piece.word else tuple(r.word for r in rows) if word else ()
+    return PlacedObject(piece.name, url, code_type, word, tuple(pose), role, aliases, 0, tuple(contents))
+
+
+def _vocab():
+    from kitchen_planner.planning.layout import _vocab_by_model
+
+    return _vocab_by_model()
+
+
+def _virtual_layout(pieces, groups: tuple[tuple[str, ...], ...]) -> Layout:
+    """Pieces and ingredient containers at abstract poses (cookware on its burner): for resolution only."""
+    vocab = _vocab()
+    objects = list(_ROBOT_PARTS)
+    poses = {}
+    for k, piece in enumerate(pieces):
+        if piece.on is not None and piece.on in poses:
+            x, y, _, _ = poses[piece.on]
+            pose = (x, y, BURNER_SURFACE_M, 0.0)
+        else:
+            pose = (1.0 * (k + 1), 0.0, 0.0, 0.0)  # far apart: nothing stands on anything else
+        poses[piece.name] = pose
+        objects.append(_placed(piece, vocab, pose))
+    for k, group in enumerate(groups, start=1):
+        objects.append(_placed(_Piece(f"ingredient_{k}", "small_bowl"), vocab, (-1.0 * k, 0.0, 0.0, 0.0), group))
+    return Layout(path="<virtual kitchen>", objects=tuple(objects))
+
+
+def _resolve(layout: Layout, analysis: RecipeAnalysis):
+    from kitchen_planner.planning.objects import ObjectDatabase, resolve_recipe
+
+    database = ObjectDatabase.from_layout(layout, analysis)
+    return resolve_recipe(database, analysis)
+
+
+def ingredient_groups(analysis: RecipeAnalysis) -> tuple[tuple[str, ...], ...]:
+    """The ingredients grouped by the task that first takes them out of their containers.
+
+    Resolved in the virtual kitchen with one container each: ingredients that the same task moves
+    first (「Aを加える」 moving 醤油, みりん, 砂糖) can share a container; ingredients no executable task
+    moves share one last group.  In recipe order.
+    """
+    from kitchen_planner.planning.objects import kitchen_ingredients
+
+    names = kitchen_ingredients(analysis)
+    layout = _virtual_layout(VIRTUAL_PIECES, tuple((n,) for n in names))
+    resolved, _ = _resolve(layout, analysis)
+    container_of = {f"ingredient_{k}": name for k, name in enumerate(names, start=1)}
+    first_move: dict[str, tuple[int, int]] = {}
+    for task in resolved:
+        if not task.executable:
+            continue
+        for source in task.sources:
+            name = container_of.get(source)
+            if name is not None and name not in first_move:
+                first_move[name] = (task.step, task.index)
+    groups: dict[object, list[str]] = {}
+    for name in names:
+        groups.setdefault(first_move.get(name, "unmoved"), []).append(name)
+    ordered = [tuple(g) for key, g in groups.items() if key != "unmoved"]
+    if "unmoved" in groups:
+        ordered.append(tuple(groups["unmoved"]))
+    return tuple(ordered)
+
+
+def needed_pieces(analysis: RecipeAnalysis, groups) -> tuple[_Piece, ...]:
+    """The virtual kitchen's pieces the recipe names (its E, U and T words), those some executable task
+    uses (implied cookware, default tools), and the burners under used cookware."""
+    from kitchen_planner.types import CodeType
+
+    layout = _virtual_layout(VIRTUAL_PIECES, groups)
+    resolved, snapshots = _resolve(layout, analysis)
+    used: set[str] = set()
+    for task in resolved:
+        if task.executable:
+            used.update(n for n in (task.target, task.tool, task.heater, *task.sources) if n)
+    database = snapshots[0]
+    for _, task in analysis.tasks:
+        default_tool = database.default_tool_for(task.operation)
+        if default_tool is not None:
+            used.add(default_tool.name)
+        for code in task.of_type(CodeType.E, CodeType.U, CodeType.T):
+            named = database.find_word(code.type.value, code.word)
+            if named is not None:
+                used.add(named.name)
+    by_name = {p.name: p for p in VIRTUAL_PIECES}
+    for name in list(used):
+        piece = by_name.get(name)
+        if piece is not None and piece.on:
+            used.add(piece.on)
+    return tuple(p for p in VIRTUAL_PIECES if p.name in used)
+
+
+def compose_kitchen(analysis: RecipeAnalysis, seed: int = 0, *, validate: bool = True) -> Kitchen:
+    """The kitchen ``analysis`` needs, placed round the robot (SceneError E515 when no arrangement fits)."""
+    groups = ingredient_groups(analysis)
+    pieces = needed_pieces(analysis, groups)
+    rng = random.Random(seed)
+    vocab = _vocab()
+    last_error: SceneError | None = None
+    checked = 0
+    for attempt in range(PLACEMENT_TRIES):
+        if checked == ARRANGEMENTS:
+            break
+        objects = _arrange(pieces, groups, vocab, rng)
+        if objects is None:
+            continue
+        checked += 1
+        layout = Layout(path=f"composed:{analysis.recipe.name}:{seed}", objects=tuple(_ROBOT_PARTS) + tuple(objects),
+                        gripper_model_url=f"{PACKAGE_PREFIX}{GRIPPER_MODEL}.sdf")
+        layout = _reloaded(layout)
+        if not validate:
+            return Kitchen(layout, tuple(p.name for p in pieces), groups, seed)
+        try:
+            from kitchen_planner.planning.scene import validate_layout
+
+            validate_layout(layout)
+        except SceneError as error:
+            last_error = error
+            continue
+        return Kitchen(layout, tuple(p.name for p in pieces), groups, seed)
+    why = f" (last check: {last_error.message})" if last_error else ""
+    raise SceneError(f"no arrangement of the {len(pieces)} pieces and {len(groups)} ingredient containers that "
+                     f"{analysis.recipe.name} needs fits round the robot{why}", path=f"composed:{seed}", code="E515")
+
+
+def _reloaded(layout: Layout) -> Layout:
+    """The layout as ``--layout`` would read it back (lines numbered, names checked by the reader)."""
+    text = layout_to_yaml(layout)
+    reread = parse_layout(text, layout.path)
+    return reread
+
+
+def _candidates(obj: PlacedObject, rng: random.Random, limit: float, packed: str | None,
+                side: float = 1.0) -> list[PlacedObject]:
+    """Poses on a polar grid (radius step GRID_STEP_M, arc step GRID_STEP_M) within ``limit`` of the front,
+    facing the robot.  ``packed``: ``"rings"`` ring by ring from the inside, sweeping from a random side
+    (ingredient containers fill the table densely); ``"sweep"`` angle first from ``side`` (-1: the right,
+    +1: the left; burners side by side); None: random order (pieces spread differently per seed)."""
+    low, high = PLACEMENT_RADIUS[obj.model_name]
+    poses = []
+    radius = low
+    while radius <= high + 1e-9:
+        count = int(2 * limit * radius / GRID_STEP_M)
+        offset = rng.uniform(0.0, 1.0)
+        for k in range(count + 1):
+            angle = -limit + 2 * limit * min(1.0, (k + offset) / max(count, 1))
+            poses.append((radius, angle))
+        radius += GRID_STEP_M
+    if packed == "rings":
+        poses.sort(key=lambda pose: (round(pose[0], 4), side * pose[1]))
+    elif packed == "sweep":
+        poses.sort(key=lambda pose: (round(-side * pose[1], 2), pose[0]))
+    else:
+        rng.shuffle(poses)
+    return [replace(obj, pose=(r * math.cos(a), r * math.sin(a), 0.0, a)) for r, a in poses]
+
+
+def _fits(candidate: PlacedObject, placed: list[PlacedObject], ignore=()) -> bool:
+    circles = _footprint_circles(candidate)
+    if any(math.hypot(cx, cy) < ROBOT_KEEP_OUT_M + r or math.hypot(cx, cy) + r > TABLE_EDGE_M for cx, cy, r in circles):
+        return False
+    return not any((footprints_overlap(candidate, other, FOOTPRINT_GAP_M) or blocks_grasp(candidate, other))
+                   for other in placed if other.name not in ignore)
+
+
+def _on_burner(cookware: PlacedObject, burner: PlacedObject, rng: random.Random, placed) -> PlacedObject | None:
+    """Cookware centred on its burner, handle turned along the table's edge (either way) so the arm reaches it."""
+    x, y, _, yaw = burner.pose
+    outward = math.copysign(math.pi / 2, yaw) if abs(yaw) > 1e-6 else rng.choice((math.pi / 2, -math.pi / 2))
+    for turn in (outward, -outward):  # the handle away from the front first
+        candidate = replace(cookware, pose=(x, y, BURNER_SURFACE_M, yaw + turn))
+        if _fits(candidate, placed, ignore=(burner.name,)):
+            return candidate
+    return None
+
+
+def _arrange(pieces, groups, vocab, rng: random.Random) -> list[PlacedObject] | None:
+    """Greedy placement: each burner together with the cookware standing on it, then the other pieces,
+    then the ingredient containers packed ring by ring; None when something finds no place."""
+    placed: list[PlacedObject] = []
+    on_burner = {piece.on: piece for piece in pieces if piece.on is not None}
+    units = [(piece, on_burner.get(piece.name)) for piece in pieces if piece.on is None]
+    units += [(_Piece(f"ingredient_{k}", "small_bowl"), None) for k in range(1, len(groups) + 1)]
+    contents = {f"ingredient_{k}": group for k, group in enumerate(groups, start=1)}
+    side = rng.choice((-1.0, 1.0))
+    for piece, standing in units:
+        obj = _placed(piece, vocab, contents=contents.get(piece.name, ()))
+        limit = HEATER_ANGLE_RAD if obj.role == "heater" else OTHER_ANGLE_RAD
+        packed = "rings" if piece.name in contents else ("sweep" if obj.role == "heater" else None)
+        chosen = None
+        for candidate in _candidates(obj, rng, limit, packed, side):
+            if not _fits(candidate, placed):
+                continue
+            if standing is None:
+                chosen = (candidate,)
+                break
+            cookware = _on_burner(_placed(standing, vocab), candidate, rng, placed)
+            if cookware is not None:
+                chosen = (candidate, cookware)
+                break
+        if chosen is None:
+            return None
+        placed.extend(chosen)
+    return placed
+
+
+def layout_needs(analysis: RecipeAnalysis, layout: Layout) -> tuple[tuple[int, str, str], ...]:
+    """(step, operation, what is missing) for each task the given layout cannot serve but the composed kitchen can."""
+    groups = ingredient_groups(analysis)
+    ideal, _ = _resolve(_virtual_layout(VIRTUAL_PIECES, groups), analysis)
+    given, _ = _resolve(layout, analysis)
+    lacking = []
+    for want, have in zip(ideal, given):
+        if want.executable and not have.executable:
+            lacking.append((have.step, have.operation, have.reason))
+    return tuple(lacking)
+

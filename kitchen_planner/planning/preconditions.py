@@ -1,0 +1,162 @@
+"""What must hold before an operation is carried out, checked against the object database's tracked state.
+
+Each executable operation states its preconditions (issue 10, item 4): flip needs food on a heated
+surface and a turner; mix needs a container holding food and a mixing tool; pour needs a source
+holding food and a target that accepts it; and so on.  :func:`unmet` returns the first one that
+does not hold, as a sentence naming the objects, or None.  The resolver (objects.py) calls it on
+every task it has filled in, so a task is refused with its reason rather than executed on
+whatever container is at hand.  Drake-free.
+
+What a model can do is data about the model (its shape), kept here beside the rules that read it:
+:data:`TOOL_USES` (which operations a hand tool's head is made for) and :data:`ACCEPTING_ROLES`
+(which kinds of object food may be put into).
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from kitchen_planner.types import ResolvedTask
+
+if TYPE_CHECKING:  # pragma: no cover
+    from kitchen_planner.planning.objects import ObjectDatabase
+
+#: Operations each tool model is made for (models/sdf/<model>.sdf): a turner's flat blade goes under
+#: food and stirs a pan; a whisk's wire head beats and mixes; a ladle's cup scoops and pours liquids.
+TOOL_USES = {
+    "turner": frozenset({"flip", "transfer", "serve", "stir_fry", "mix", "dissolve"}),
+    "whisk": frozenset({"mix", "whisk", "dissolve"}),
+    "ladle": frozenset({"add", "pour", "transfer", "serve", "mix", "dissolve", "stir_fry", "simmer"}),
+}
+#: Object roles that accept food put into them (an ingredient container is a source only: it holds one
+#: prepared ingredient or group, as the mise-en-place left it).
+ACCEPTING_ROLES = frozenset({"cookware", "plate", "heater"})
+#: Object roles whose contents a tool can work (mix, whisk, dissolve); a plate is flat.
+MIXING_ROLES = frozenset({"cookware", "ingredient_bowl", "heater"})
+#: Heat ids that mean a heater is on.
+HEAT_ON = frozenset({"high", "medium", "low", "simmer", "heated", "preheat"})
+
+
+def unmet(database: "ObjectDatabase", task: ResolvedTask) -> str | None:
+    """The first precondition of ``task`` that the state in ``database`` does not meet, or None."""
+    check = _CHECKS.get(task.operation)
+    return check(database, task) if check is not None else None
+
+
+def tool_can(database: "ObjectDatabase", tool: str, operation: str) -> bool:
+    """Whether the tool object ``tool`` (by its model) is made for ``operation``."""
+    return operation in TOOL_USES.get(database.model_of(tool), frozenset())
+
+
+def _label(database: "ObjectDatabase", name: str) -> str:
+    obj = database.object(name)
+    word = obj.vocab_word if obj.role != "ingredient_bowl" else None
+    return f"{name} ({word})" if word and word != name else name
+
+
+def _heated_surface(database: "ObjectDatabase", name: str) -> str | None:
+    """Why ``name`` is not a heated surface (None when it is one)."""
+    heater = database.heater_for(name)
+    if heater is None:
+        return f"{_label(database, name)} is not on a heater"
+    if heater.heat not in HEAT_ON:
+        return f"{heater.name} under {name} is not switched on"
+    return None
+
+
+def _tool_check(database: "ObjectDatabase", task: ResolvedTask, needed: str) -> str | None:
+    if task.tool is None:
+        return f"{task.operation} needs {needed} and none is given"
+    if not tool_can(database, task.tool, task.operation):
+        return f"{_label(database, task.tool)} is not {needed}: it cannot {task.operation}"
+    return None
+
+
+def _holds_food(database: "ObjectDatabase", name: str | None, operation: str,
+                incoming: tuple[str, ...] = ()) -> str | None:
+    """Why ``name`` holds no food (None when it does, or when ``incoming`` sources put some in first)."""
+    if name is None:
+        return f"{operation} needs a container and none is known"
+    if not database.object(name).contents and not any(database.object(s).contents for s in incoming):
+        return f"{_label(database, name)} holds no food to {operation}"
+    return None
+
+
+def _flip(database, task):
+    return (_holds_food(database, task.target, "flip") or _heated_surface(database, task.target)
+            or _tool_check(database, task, "a turner"))
+
+
+def _mix(database, task):
+    reason = _holds_food(database, task.target, task.operation, task.sources)
+    if reason:
+        return reason
+    if database.object(task.target).role not in MIXING_ROLES:
+        return f"{_label(database, task.target)} is not a container food can be mixed in"
+    return _tool_check(database, task, "a mixing tool")
+
+
+def _stir_fry(database, task):
+    return (_holds_food(database, task.target, "stir_fry", task.sources) or _heated_on(database, task)
+            or _tool_check(database, task, "a tool that stirs a pan"))
+
+
+def _accepts(database, task) -> str | None:
+    if task.target is None:
+        return f"{task.operation} needs a target and none is known"
+    target = database.object(task.target)
+    if target.role not in ACCEPTING_ROLES:
+        holding = ", ".join(target.contents)
+        what = f"the ingredient container of {holding}" if target.role == "ingredient_bowl" and holding \
+            else f"{_label(database, task.target)}"
+        return f"{what} does not accept other food ({task.operation} {', '.join(task.foods)})"
+    return None
+
+
+def _moving(database, task):
+    if not task.sources:
+        return f"{task.operation} needs a source holding food"
+    for source in task.sources:
+        if not database.object(source).contents:
+            return f"{_label(database, source)} is empty: nothing to {task.operation}"
+    reason = _accepts(database, task)
+    if reason:
+        return reason
+    if task.tool is not None and not tool_can(database, task.tool, task.operation):
+        return f"{_label(database, task.tool)} cannot {task.operation}"
+    return None
+
+
+def _transfer(database, task):
+    reason = _moving(database, task)
+    if reason:
+        return reason
+    if task.target in task.sources:
+        return f"the food is already in {task.target}"
+    return None
+
+
+def _heated_on(database, task) -> str | None:
+    """A heated surface, or one this task switches on."""
+    if task.heat in HEAT_ON and database.heater_for(task.target) is not None:
+        return None
+    return _heated_surface(database, task.target)
+
+
+def _heater(database, task):
+    if task.heater is None:
+        return f"{task.operation} needs a heater and none is known"
+    if task.sources and database.object(task.target).role not in ACCEPTING_ROLES:
+        return f"{_label(database, task.target)} does not accept other food ({task.operation} {', '.join(task.foods)})"
+    return None
+
+
+_CHECKS = {
+    "flip": _flip,
+    "mix": _mix, "whisk": _mix, "dissolve": _mix,
+    "stir_fry": _stir_fry,
+    "add": _moving, "pour": _moving, "sprinkle": _moving,
+    "transfer": _transfer, "serve": _transfer,
+    "bake": _heater, "boil": _heater, "simmer": _heater, "parboil": _heater, "steam": _heater,
+    "heat": _heater, "heat_off": _heater,
+}

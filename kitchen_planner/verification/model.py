@@ -1,0 +1,310 @@
+"""The verifier's own collision model of a kitchen: a Drake plant it builds itself from the layout.
+
+Independent of the planner's scene builder (:mod:`kitchen_planner.planning.scene`): the arm and the gripper are
+welded as the layout says, the table is welded, and every other object is a *free body* whose pose the verifier
+sets itself at every check: where the layout puts it, where the plan set it down after a release, or carried at
+the pose the gripper had when it closed on it.  Distances are exact signed distances between the models'
+collision shapes (SceneGraph); the verifier's padding is its clearance margin (settings), not the planner's.
+
+Lengths m, angles rad.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from pydrake.geometry import Box, Capsule, CollisionFilterDeclaration, Cylinder, Ellipsoid, GeometrySet, Sphere
+from pydrake.math import RigidTransform, RollPitchYaw
+from pydrake.multibody.parsing import Parser
+from pydrake.multibody.plant import AddMultibodyPlantSceneGraph
+from pydrake.multibody.tree import BodyIndex
+from pydrake.systems.framework import DiagramBuilder
+
+from kitchen_planner.errors import ExportError
+from kitchen_planner.planning.layout import Layout, model_file, package_xml_path
+
+ARM_JOINTS = ("joint1", "joint2", "joint3", "joint4", "joint5", "joint6")
+FIXED_ROLES = ("robot", "table")
+#: Robot body pairs this close in the chain are never checked against each other (their shapes overlap by design).
+SELF_PAIR_CHAIN_GAP = 3
+
+
+@dataclass(frozen=True)
+class Contact:
+    """One measured pair: the moving body (arm link, gripper or held object), the other body, distance (m)."""
+
+    moving: str
+    other: str
+    distance_m: float
+    moving_is_held: bool
+    other_is_robot: bool
+    other_object: str | None  # the object's name when the other body is an object
+
+
+def _bounding_radius(shape) -> float:
+    if isinstance(shape, Box):
+        return 0.5 * math.sqrt(shape.width() ** 2 + shape.depth() ** 2 + shape.height() ** 2)
+    if isinstance(shape, Capsule):
+        return shape.radius() + 0.5 * shape.length()
+    if isinstance(shape, Sphere):
+        return shape.radius()
+    if isinstance(shape, Cylinder):
+        return math.hypot(shape.radius(), 0.5 * shape.length())
+    if isinstance(shape, Ellipsoid):
+        return max(shape.a(), shape.b(), shape.c())
+    raise ExportError(f"the verifier's model has no bound for shape {type(shape).__name__}", code="E738")
+
+
+class KitchenModel:
+    """The layout as the verifier sees it; the robot's joint positions are model radians (``ARM_JOINTS``)."""
+
+    def __init__(self, layout: Layout):
+        self.layout = layout
+        builder = DiagramBuilder()
+        plant, scene_graph = AddMultibodyPlantSceneGraph(builder, 0.0)
+        parser = Parser(plant)
+        parser.package_map().AddPackageXml(str(package_xml_path()))
+        robot = layout.robot
+        (self.robot,) = parser.AddModels(str(model_file(robot.model_url)))
+        plant.RenameModelInstance(self.robot, "arm")
+        plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("base_link", self.robot), _pose(robot.pose))
+        (self.gripper,) = parser.AddModels(str(model_file(layout.gripper_model_url)))
+        plant.RenameModelInstance(self.gripper, "hand")
+        plant.WeldFrames(plant.GetFrameByName("link6", self.robot), plant.GetFrameByName("body", self.gripper))
+        self.objects: dict[str, object] = {}
+        self.roles: dict[str, str] = {}
+        self.model_names: dict[str, str] = {}
+        for placed in layout.objects:
+            if placed.role == "robot":
+                continue
+            (instance,) = parser.AddModels(str(model_file(placed.model_url)))
+            plant.RenameModelInstance(instance, placed.name)
+            body_name = "body" if plant.HasBodyNamed("body", instance) else plant.get_body(
+                plant.GetBodyIndices(instance)[0]).name()
+            if placed.role in FIXED_ROLES:
+                plant.WeldFrames(plant.world_frame(), plant.GetFrameByName(body_name, instance), _pose(placed.pose))
+            else:
+                self.objects[placed.name] = plant.GetBodyByName(body_name, instance)
+            self.roles[placed.name] = placed.role
+            self.model_names[placed.name] = placed.model_name
+        plant.Finalize()
+        self.plant, self.scene_graph = plant, scene_graph
+        self.diagram = builder.Build()
+        self.context = self.diagram.CreateDefaultContext()
+        self.plant_context = plant.GetMyMutableContextFromRoot(self.context)
+        self.sg_context = scene_graph.GetMyContextFromRoot(self.context)
+        self.joints = [plant.GetJointByName(n, self.robot) for n in ARM_JOINTS]
+        self.q_lower = np.array([j.position_lower_limits()[0] for j in self.joints])
+        self.q_upper = np.array([j.position_upper_limits()[0] for j in self.joints])
+        self.v_max = np.array([j.velocity_upper_limits()[0] for j in self.joints])
+        self.a_max = np.array([j.acceleration_upper_limits()[0] for j in self.joints])
+        self.tcp = plant.GetFrameByName("tcp", self.gripper)
+        self.flange = plant.GetFrameByName("link6", self.robot)
+        self.rest_poses = {name: _pose(layout.object(name).pose) for name in self.objects}
+        self._body_owner = {}
+        for index in range(plant.num_bodies()):
+            body = plant.get_body(BodyIndex(index))
+            self._body_owner[body.index()] = plant.GetModelInstanceName(body.model_instance())
+        self._chain_index = {}
+        for k, name in enumerate(("base_link", "link1", "link2", "link3", "link4", "link5", "link6")):
+            self._chain_index[plant.GetBodyByName(name, self.robot).index()] = k
+        self._chain_index[plant.GetBodyByName("body", self.gripper).index()] = 7
+        self._radii_arm = self._arm_lever_radii()
+        self._info: dict = {}
+        # Objects never move against each other while checked: only pairs with a moving side are measured.
+        manager = scene_graph.collision_filter_manager(scene_graph.GetMyMutableContextFromRoot(self.context))
+        self._filters = manager
+        self._geometry = {name: GeometrySet(plant.GetCollisionGeometriesForBody(body))
+                          for name, body in self.objects.items()}
+        environment = [g for name in self.roles for g in plant.GetCollisionGeometriesForBody(
+            plant.GetBodyByName("body", plant.GetModelInstanceByName(name)))]
+        self._environment_ids = environment
+        manager.Apply(CollisionFilterDeclaration().ExcludeWithin(GeometrySet(environment)))
+        # robot bodies close in the chain overlap by design: never measured against each other
+        chain_bodies = {index: plant.get_body(index) for index in self._chain_index}
+        for ia, ba in chain_bodies.items():
+            for ib, bb in chain_bodies.items():
+                if self._chain_index[ia] < self._chain_index[ib] < self._chain_index[ia] + SELF_PAIR_CHAIN_GAP:
+                    manager.Apply(CollisionFilterDeclaration().ExcludeBetween(
+                        GeometrySet(plant.GetCollisionGeometriesForBody(ba)),
+                        GeometrySet(plant.GetCollisionGeometriesForBody(bb))))
+        self._holding_hand = GeometrySet(
+            list(plant.GetCollisionGeometriesForBody(plant.GetBodyByName("body", self.gripper)))
+            + list(plant.GetCollisionGeometriesForBody(plant.GetBodyByName("link6", self.robot))))
+        self._held_filter = None
+        self._held_name = None
+        self.set_state(np.zeros(6), dict(self.rest_poses))
+
+    # ------------------------------------------------------------------ state
+
+    def set_state(self, q: np.ndarray, object_poses: dict[str, RigidTransform]) -> None:
+        """Arm joints (rad) and every free object's pose in the world."""
+        self.plant.SetPositions(self.plant_context, self.robot, np.asarray(q, float))
+        for name, body in self.objects.items():
+            self.plant.SetFreeBodyPose(self.plant_context, body, object_poses[name])
+
+    def set_arm(self, q: np.ndarray) -> None:
+        self.plant.SetPositions(self.plant_context, self.robot, np.asarray(q, float))
+
+    def tcp_pose(self, q: np.ndarray | None = None) -> RigidTransform:
+        if q is not None:
+            self.set_arm(q)
+        return self.tcp.CalcPoseInWorld(self.plant_context)
+
+    def flange_pose(self, q: np.ndarray | None = None) -> RigidTransform:
+        if q is not None:
+            self.set_arm(q)
+        return self.flange.CalcPoseInWorld(self.plant_context)
+
+    def object_frame_in_body(self, name: str, frame: str) -> RigidTransform | None:
+        instance = self.objects[name].model_instance()
+        if not self.plant.HasFrameNamed(frame, instance):
+            return None
+        return self.plant.GetFrameByName(frame, instance).GetFixedPoseInBodyFrame()
+
+    # ------------------------------------------------------------------ distances
+
+    def _hold(self, held: str | None) -> None:
+        """Measure ``held`` against the other objects (a transient filter change), nothing else when None."""
+        if held == self._held_name:
+            return
+        if self._held_filter is not None:
+            self._filters.RemoveDeclaration(self._held_filter)
+            self._held_filter = None
+        if held is not None:
+            own = set(self.plant.GetCollisionGeometriesForBody(self.objects[held]))
+            others = GeometrySet([g for g in self._environment_ids if g not in own])
+            self._held_filter = self._filters.ApplyTransient(
+                CollisionFilterDeclaration().AllowBetween(self._geometry[held], others)
+                .ExcludeBetween(self._geometry[held], self._holding_hand))
+        self._held_name = held
+
+    def _geometry_info(self, gid):
+        """(owner, body label, chain index or None) of a collision geometry, cached."""
+        info = self._info.get(gid)
+        if info is None:
+            inspector = self.scene_graph.model_inspector()
+            body = self.plant.GetBodyFromFrameId(inspector.GetFrameId(gid))
+            owner = self._body_owner[body.index()]
+            chain = self._chain_index.get(body.index())
+            info = (owner, f"{owner}::{body.name()}", chain, owner in ("arm", "hand"),
+                    owner == "hand" or (owner == "arm" and body.name() == "link6"))
+            self._info[gid] = info
+        return info
+
+    def contacts(self, held: str | None, within_m: float) -> list[Contact]:
+        """Every body pair closer than ``within_m`` with a moving side (arm, gripper, held object), at the set
+        state, with the smallest distance between their shapes."""
+        self._hold(held)
+        query = self.scene_graph.get_query_output_port().Eval(self.sg_context)
+        best: dict[tuple[str, str], Contact] = {}
+        for pair in query.ComputeSignedDistancePairwiseClosestPoints(within_m):
+            a = self._geometry_info(pair.id_A)
+            b = self._geometry_info(pair.id_B)
+            held_a = held is not None and a[0] == held
+            held_b = held is not None and b[0] == held
+            if not (a[3] or b[3] or held_a or held_b):
+                continue
+            if a[3] and b[3] and abs(a[2] - b[2]) < SELF_PAIR_CHAIN_GAP:
+                continue
+            if (held_a and b[4]) or (held_b and a[4]):
+                continue  # the held object against the hand that holds it
+            if held_b or (b[3] and not a[3] and not held_a):
+                a, b, held_a, held_b = b, a, held_b, held_a
+            key = (a[1], b[1])
+            distance = float(pair.distance)
+            if key in best and best[key].distance_m <= distance:
+                continue
+            best[key] = Contact(moving=a[1], other=b[1], distance_m=distance, moving_is_held=held_a,
+                                other_is_robot=b[3] or held_b, other_object=b[0] if b[0] in self.roles else None)
+        return list(best.values())
+
+    # ------------------------------------------------------------------ fingers
+
+    def _fingers(self) -> list:
+        """The gripper's finger shapes: its collision geometries set off along the closing axis (y)."""
+        inspector = self.scene_graph.model_inspector()
+        hand = self.plant.GetBodyByName("body", self.gripper)
+        return [g for g in self.plant.GetCollisionGeometriesForBody(hand)
+                if abs(inspector.GetPoseInFrame(g).translation()[1]) > 1e-3]
+
+    @property
+    def finger_opening_m(self) -> float:
+        """Distance (m) between the open fingers' inner faces (along y, from the finger shapes)."""
+        inspector = self.scene_graph.model_inspector()
+        faces = []
+        for g in self._fingers():
+            y = inspector.GetPoseInFrame(g).translation()[1]
+            shape = inspector.GetShape(g)
+            half = shape.radius() if isinstance(shape, (Capsule, Sphere, Cylinder)) else 0.5 * shape.depth()
+            faces.append(abs(y) - half)
+        return float(sum(faces)) if len(faces) == 2 else 0.0
+
+    def finger_gaps(self, name: str) -> tuple[float, float] | None:
+        """Signed distance (m) from each open finger to object ``name`` at the set state; None without two fingers."""
+        fingers = self._fingers()
+        if len(fingers) != 2:
+            return None
+        query = self.scene_graph.get_query_output_port().Eval(self.sg_context)
+        own = self.plant.GetCollisionGeometriesForBody(self.objects[name])
+        gaps = []
+        for f in fingers:
+            gaps.append(min(query.ComputeSignedDistancePairClosestPoints(f, g).distance for g in own))
+        return gaps[0], gaps[1]
+
+    # ------------------------------------------------------------------ swept-motion bound
+
+    def _arm_lever_radii(self) -> np.ndarray:
+        """For joint k, a bound (m) on the distance from its axis to any point of the arm and hand beyond it,
+        over every configuration: the chain of joint-origin distances plus each body's geometry radius."""
+        plant = self.plant
+        self.set_arm(np.zeros(6))
+        origins = [j.frame_on_child().CalcPoseInWorld(self.plant_context).translation() for j in self.joints]
+        bodies = [plant.GetBodyByName(f"link{k}", self.robot) for k in range(1, 7)]
+        hand = plant.GetBodyByName("body", self.gripper)
+        link_reach = []
+        for k, body in enumerate(bodies):
+            offset = np.linalg.norm(body.EvalPoseInWorld(self.plant_context).translation() - origins[k])
+            link_reach.append(offset + self._geometry_radius(body))
+        hand_reach = self._geometry_radius(hand) + float(np.linalg.norm(
+            hand.EvalPoseInWorld(self.plant_context).translation() - origins[5]))
+        self._hand_reach = hand_reach
+        self._origins = origins
+        radii = np.zeros(6)
+        for k in range(6):
+            chain = 0.0
+            best = 0.0
+            for m in range(k, 6):
+                best = max(best, chain + link_reach[m])
+                if m < 5:
+                    chain += float(np.linalg.norm(origins[m + 1] - origins[m]))
+            radii[k] = max(best, chain + hand_reach)
+        self._chain_to_flange = [float(sum(np.linalg.norm(origins[m + 1] - origins[m]) for m in range(k, 5)))
+                                 for k in range(6)]
+        return radii
+
+    def _geometry_radius(self, body, X_BO: RigidTransform | None = None) -> float:
+        """Largest distance (m) from the body's origin to any point of its collision shapes (shapes of an object
+        carried at X_BO in this body's frame when given)."""
+        inspector = self.scene_graph.model_inspector()
+        radius = 0.0
+        for gid in self.plant.GetCollisionGeometriesForBody(body):
+            X_FG = inspector.GetPoseInFrame(gid)
+            if X_BO is not None:
+                X_FG = X_BO @ X_FG
+            radius = max(radius, float(np.linalg.norm(X_FG.translation())) + _bounding_radius(inspector.GetShape(gid)))
+        return radius
+
+    def lever_radii(self, held: str | None, X_6O: RigidTransform | None) -> np.ndarray:
+        """Per joint (m): a bound on how far any moving point travels per radian of that joint (arm, hand, held)."""
+        if held is None:
+            return self._radii_arm
+        held_reach = self._geometry_radius(self.objects[held], X_6O)
+        return np.maximum(self._radii_arm, np.array(self._chain_to_flange) + held_reach)
+
+
+def _pose(pose: tuple[float, float, float, float]) -> RigidTransform:
+    x, y, z, yaw = pose
+    return RigidTransform(RollPitchYaw(0.0, 0.0, yaw), [x, y, z])

@@ -1,0 +1,474 @@
+"""The independent verifier: what the controller will execute, checked in the verifier's own model.
+
+Inputs: an :class:`~kitchen_planner.verification.path.ExecutedPath` (the points the controller moves through,
+joint-linear between them, exact stops or blends) and the layout; for timing, the timed samples the controller
+or the stream follows.  Nothing of the planner is used: not its scenes, checker, interpolation or held-object
+poses (:mod:`kitchen_planner.verification.model` builds the verifier's own plant).
+
+Checks, each refused with an :class:`~kitchen_planner.errors.ExportError` naming step, primitive and time:
+
+E731 clearance
+    Every pair of a moving body (arm link, gripper, held object) and anything else stays at least
+    ``margin_m`` apart (clearance.KITCHEN_MARGIN_M by default: 1 mm, below the 10 mm target), over the *swept* motion: between checked configurations the verifier
+    advances by at most the local slack divided by a bound on how far any moving point travels per radian
+    (:meth:`KitchenModel.lever_radii`), so no point between two checks can close the gap (conservative
+    advancement).  Declared task contacts keep ``contact_margin_m`` instead (0: no penetration): the gripper
+    and the object whose grasp frame is within ``contact_zone_m`` of the TCP (approach, grasp, release), the
+    held object and the other objects within ``contact_zone_m`` of where it was picked up or set down, and the
+    held object and the other objects during working primitives (mix, flip, pour, add), and a held tool and an
+    object whose centre frame its tip is within ``tool_work_zone_m`` of (a turner sliding under food).
+E732 / E733 / E734 velocity, acceleration, jerk of timed samples (finite differences) within the joint limits
+    (jerk: ``jerk_limit`` rad/s^3).
+E735 tilt
+    Held containers (``container_roles``) stay within ``upright_limit_rad`` of upright from their grasp until
+    their pour or add; held tools whose contents spill (``spill_tools``: ladle, spoon) keep their cup (tip frame
+    z) within the same limit while they carry into a pour.  Checked continuously like clearance (a joint motion of
+    dq turns any body by at most sum |dq|).
+E736 grasp
+    The gripper closes only where an object's grasp frame is at the TCP, and only on an object that fits
+    between the open fingers and is wider than the closed fingers (finger widths from the gripper model).
+E737 joint position limits at every point.
+A blend point (``@P``) is accepted only where the corner the controller may cut (the parallelogram spanned by
+the deceleration of the move into it and the acceleration of the move out of it) fits in the local slack and
+tilt budget; events (grip, wait, change) and the ends are exact stops.
+
+Lengths m, angles rad, times s.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from pydrake.math import RigidTransform
+
+from kitchen_planner.errors import ExportError
+from kitchen_planner.planning.clearance import KITCHEN_MARGIN_M, KITCHEN_MARGIN_TARGET_M, TASK_CONTACT_PRIMITIVES
+from kitchen_planner.verification.model import Contact, KitchenModel
+from kitchen_planner.verification.path import ExecutedPath, SegmentLabel
+
+
+@dataclass(frozen=True)
+class VerifierSettings:
+    """What the verifier demands (m, rad, s); every report states them."""
+
+    margin_m: float = KITCHEN_MARGIN_M
+    contact_margin_m: float = 0.0
+    contact_zone_m: float = 0.08
+    working_primitives: tuple[str, ...] = TASK_CONTACT_PRIMITIVES
+    tool_work_zone_m: float = 0.15  # a held tool's tip this close to an object's centre frame works on it
+    measure_within_m: float = 0.06  # pairs farther apart are not measured (slack capped there)
+    min_advance_m: float = 0.0002  # smallest advance between checks (the swept bound may undershoot by this)
+    upright_limit_rad: float = math.radians(15.0)
+    tilt_tolerance_rad: float = math.radians(1.0)
+    container_roles: tuple[str, ...] = ("ingredient_bowl", "cookware")
+    spill_tools: tuple[str, ...] = ("ladle", "spoon")  # model names of tools that carry liquid in a cup
+    pour_primitives: tuple[str, ...] = ("pour", "add")
+    grasp_capture_m: float = 0.02
+    min_grip_width_m: float = 0.002  # the closed fingers' smallest opening
+    velocity_tolerance: float = 0.02  # fraction over the limit still accepted (finite-difference noise)
+    acceleration_tolerance: float = 0.05
+    jerk_limit: float = 1000.0  # rad/s^3: placeholder, as the joint limits are (a full 2 rad/s^2 reversal in 4 ms)
+    position_tolerance_rad: float = 1e-6
+
+    def describe(self) -> str:
+        below = (f", below the kitchen's {KITCHEN_MARGIN_TARGET_M * 1000:.0f} mm target"
+                 if self.margin_m < KITCHEN_MARGIN_TARGET_M else "")
+        return (f"margin {self.margin_m * 1000:.1f} mm{below} (task contacts {self.contact_margin_m * 1000:.1f} mm within "
+                f"{self.contact_zone_m * 1000:.0f} mm of a grasp or placement and while {'/'.join(self.working_primitives)}), "
+                f"held contents upright within {math.degrees(self.upright_limit_rad):.0f} deg "
+                f"(+{math.degrees(self.tilt_tolerance_rad):g} deg tolerance), "
+                f"jerk <= {self.jerk_limit:g} rad/s^3")
+
+
+@dataclass(frozen=True)
+class ClosestPair:
+    moving: str
+    other: str
+    distance_m: float
+    where: str
+    contact: bool
+
+
+@dataclass(frozen=True)
+class PathReport:
+    """What :func:`verify_path` checked: configurations, the true minimum clearance over them (m), the closest
+    pair outside task contacts and inside them, blends accepted and refused, the settings."""
+
+    checked_configurations: int
+    min_clearance_m: float
+    closest_margin_pair: ClosestPair | None
+    closest_contact_pair: ClosestPair | None
+    swept_shortfall_m: float  # the swept motion keeps every pair at least its threshold minus this (m)
+    max_tilt_rad: float
+    blend_budgets: tuple[float, ...]
+    settings: VerifierSettings = field(default_factory=VerifierSettings)
+
+    @property
+    def min_margin_clearance_m(self) -> float:
+        return self.closest_margin_pair.distance_m if self.closest_margin_pair else self.settings.measure_within_m
+
+
+def where(label: SegmentLabel, t: float) -> str:
+    return f"step {label.step}, {label.operation}, primitive {label.primitive}, t={t:.2f} s"
+
+
+@dataclass
+class _Hold:
+    name: str
+    X_6O: RigidTransform  # the object in the flange frame, from the flange pose at the grasp
+    upright_axis_O: np.ndarray | None  # the axis that must stay up (object frame), None: no tilt rule
+    rule: str  # "container", "spill tool" or ""
+    grasp_tcp: np.ndarray
+    release_tcp: np.ndarray | None = None
+    poured: bool = False
+
+
+class Verifier:
+    """Checks executed paths in one layout; build once, verify many (the model is built in the constructor)."""
+
+    def __init__(self, layout, settings: VerifierSettings = VerifierSettings()):
+        self.layout = layout
+        self.settings = settings
+        self.model = KitchenModel(layout)
+        self.last_grip_width_m: float | None = None  # the object width between the fingers at the last grasp (m)
+
+    # ------------------------------------------------------------------ grasps
+
+    def _grasp_at(self, q: np.ndarray, poses: dict[str, RigidTransform], label: SegmentLabel, t: float,
+                  width_m: float | None) -> tuple[str, RigidTransform]:
+        m = self.model
+        m.set_state(q, poses)
+        X_WT = m.tcp_pose()
+        best, best_distance = None, self.settings.grasp_capture_m
+        for name in m.objects:
+            X_BG = m.object_frame_in_body(name, "grasp")
+            if X_BG is None:
+                continue
+            distance = float(np.linalg.norm((poses[name] @ X_BG).translation() - X_WT.translation()))
+            if distance < best_distance:
+                best, best_distance = name, distance
+        if best is None:
+            raise ExportError(f"{where(label, t)}: the gripper closes where no object's grasp frame is "
+                              f"(none within {self.settings.grasp_capture_m * 1000:.0f} mm of the TCP)", code="E736")
+        self._check_width(best, label, t, width_m)
+        X_6O = m.flange_pose().inverse() @ poses[best]
+        return best, X_6O
+
+    def _check_width(self, name: str, label: SegmentLabel, t: float, width_m: float | None) -> None:
+        """The object must fit between the open fingers and be wider than the closed ones (at the set state)."""
+        m = self.model
+        gaps = m.finger_gaps(name)
+        if gaps is None:
+            return
+        open_width = m.finger_opening_m
+        object_width = open_width - sum(max(0.0, g) for g in gaps)
+        if min(gaps) < 0.0:
+            raise ExportError(f"{where(label, t)}: the open fingers cut into {name} ({min(gaps) * 1000:.1f} mm) as the "
+                              "gripper closes", code="E736")
+        if object_width < self.settings.min_grip_width_m:
+            raise ExportError(f"{where(label, t)}: {name} is {object_width * 1000:.1f} mm wide between the fingers, "
+                              f"narrower than the closed gripper ({self.settings.min_grip_width_m * 1000:.1f} mm)",
+                              code="E736")
+        if width_m is not None and abs(width_m - object_width) > 0.003:
+            raise ExportError(f"{where(label, t)}: the commanded grip width {width_m * 1000:.1f} mm does not match "
+                              f"{name}'s {object_width * 1000:.1f} mm between the fingers", code="E736")
+        self.last_grip_width_m = object_width
+
+    def _hold_rule(self, name: str) -> tuple[np.ndarray | None, str]:
+        m = self.model
+        if m.roles.get(name) in self.settings.container_roles:
+            return np.array([0.0, 0.0, 1.0]), "container"
+        if m.model_names.get(name) in self.settings.spill_tools:
+            X_BT = m.object_frame_in_body(name, "tip")
+            if X_BT is not None:
+                return X_BT.rotation().matrix()[:, 2], "spill tool"
+        return None, ""
+
+    # ------------------------------------------------------------------ the path
+
+    def walker(self, labels: tuple[SegmentLabel, ...]) -> "Walk":
+        """An incremental check along a path being built (the exporter's point selection)."""
+        return Walk(self, labels)
+
+    def verify_path(self, path: ExecutedPath, *, measure_blends: bool = False) -> PathReport:
+        """Check ``path``; ExportError E73x at the first violation.  ``measure_blends``: report every interior
+        point's blend budget instead of refusing blends (the exporter's first pass)."""
+        s = self.settings
+        m = self.model
+        points = path.points
+        if not points:
+            raise ExportError("nothing to verify: the path has no points", code="E738")
+        for p in points:
+            low = p.q < m.q_lower - s.position_tolerance_rad
+            high = p.q > m.q_upper + s.position_tolerance_rad
+            if np.any(low | high):
+                j = int(np.argmax(low | high))
+                raise ExportError(f"{where(path.segments[p.segment], p.time_s)}: joint{j + 1} at "
+                                  f"{math.degrees(p.q[j]):.2f} deg is outside [{math.degrees(m.q_lower[j]):.1f}, "
+                                  f"{math.degrees(m.q_upper[j]):.1f}] deg", code="E737")
+        events_at: dict[int, list] = {}
+        for e in path.events:
+            events_at.setdefault(e.at_point, []).append(e)
+        walk = Walk(self, path.segments)
+        walk.start(points[0].q, points[0].time_s, points[0].segment)
+        for k, p in enumerate(points):
+            if k > 0:
+                walk.commit(points[k - 1].q, p.q, points[k - 1].time_s, p.time_s, p.segment)
+            for e in events_at.get(k, []):
+                release_q = next((points[x.at_point].q for x in path.events
+                                  if x.action == "open" and x.at_point >= k), None)
+                walk.event(e, p.q, release_q)
+        budgets = self.blend_budgets(path, walk.point_budget)
+        if not measure_blends:
+            for k, p in enumerate(points):
+                if p.blend and budgets[k] < 0.0:
+                    raise ExportError(f"{where(path.segments[p.segment], p.time_s)}: the controller may not blend "
+                                      f"through point {k}: the corner it may cut leaves the checked clearance or "
+                                      "tilt budget", code="E731")
+        st = walk.stats
+        return PathReport(checked_configurations=st.checked, min_clearance_m=st.min_distance,
+                          closest_margin_pair=st.margin_pair, closest_contact_pair=st.contact_pair,
+                          swept_shortfall_m=max(0.0, st.shortfall), max_tilt_rad=st.max_tilt,
+                          blend_budgets=tuple(budgets), settings=s)
+
+    # ------------------------------------------------------------------ blends
+
+    def blend_budgets(self, path: ExecutedPath, point_budget: dict) -> list[float]:
+        """Per point, what is left (m) of the local slack after the corner the controller may cut when it blends
+        through the point (negative: it must stop exactly).  The corner: with the move into point k covering the
+        fraction f1 of its chord while it decelerates and the move out covering f2 while it accelerates (f = the
+        largest |dq_j| / (2 a_j T^2), at most 1/2, T the move's planned duration), the blended path stays in
+        q_k + [-f1, 0] (q_k - q_{k-1}) + [0, f2] (q_{k+1} - q_k), so no moving point leaves q_k's by more than
+        sum_j R_j (f1 |dq1_j| + f2 |dq2_j|) and no body turns more than sum_j (f1 |dq1_j| + f2 |dq2_j|)."""
+        points = path.points
+        events = {e.at_point for e in path.events}
+        a_max = self.model.a_max
+        out = [-1.0] * len(points)
+        for k in range(1, len(points) - 1):
+            if k in events or k not in point_budget:
+                continue
+            slack, tilt_budget, radii = point_budget[k]
+            corner = np.zeros(6)
+            for a, b in ((points[k - 1], points[k]), (points[k], points[k + 1])):
+                dq = np.abs(b.q - a.q)
+                duration = max(b.time_s - a.time_s, 1e-6)
+                f = min(0.5, float(np.max(dq / (2.0 * a_max * duration ** 2))))
+                corner += f * dq
+            left = slack - float(corner @ radii)
+            if tilt_budget is not None:
+                left = min(left, (tilt_budget - float(np.sum(corner))) * 0.1)  # rad, scaled to be comparable
+            out[k] = left
+        return out
+
+
+class Walk:
+    """The verifier's state along a path: where every object is, what is held, the statistics."""
+
+    def __init__(self, verifier: Verifier, labels: tuple[SegmentLabel, ...]):
+        self.verifier = verifier
+        self.model = verifier.model
+        self.settings = verifier.settings
+        self.labels = labels
+        self.poses = dict(self.model.rest_poses)
+        self.hold: _Hold | None = None
+        self.stats = _Stats()
+        self.point_budget: dict[int, tuple] = {}
+        self.pour_segments = {i for i, lab in enumerate(labels) if lab.primitive in self.settings.pour_primitives}
+        self.count = 0  # points committed so far
+
+    def start(self, q, t: float, segment: int) -> None:
+        self.point_budget[0] = self._budget(q, self.labels[segment], t, segment)
+
+    def try_chord(self, qa, qb, ta: float, tb: float, segment: int) -> None:
+        """Check the chord without committing it (ExportError when it fails); a passing trial is kept for
+        :meth:`commit` of the same chord."""
+        saved = self.stats
+        self.stats = _Stats()
+        try:
+            result = self._chord(qa, qb, ta, tb, segment)
+            self._trial = ((qa.tobytes(), qb.tobytes(), ta, tb, segment), self.stats, result)
+        finally:
+            self.stats = saved
+
+    def commit(self, qa, qb, ta: float, tb: float, segment: int) -> None:
+        self.count += 1
+        trial = getattr(self, "_trial", None)
+        if trial is not None and trial[0] == (qa.tobytes(), qb.tobytes(), ta, tb, segment):
+            self.stats.merge(trial[1])
+            self.point_budget[self.count] = trial[2]
+            return
+        self.point_budget[self.count] = self._chord(qa, qb, ta, tb, segment)
+
+    def event(self, e, q, release_q=None) -> None:
+        v, m = self.verifier, self.model
+        label = self.labels[e.segment]
+        if e.action == "close":
+            if self.hold is not None:
+                raise ExportError(f"{where(label, e.time_s)}: the gripper closes while holding {self.hold.name}",
+                                  code="E736")
+            name, X_6O = v._grasp_at(q, self.poses, label, e.time_s, e.width_m)
+            axis, rule = v._hold_rule(name)
+            release = m.tcp_pose(release_q).translation() if release_q is not None else None
+            self.hold = _Hold(name, X_6O, axis, rule, m.tcp_pose(q).translation(), release)
+        else:
+            if self.hold is not None:
+                self.poses[self.hold.name] = m.flange_pose(q) @ self.hold.X_6O
+            self.hold = None
+
+    def _budget(self, q, label, t, segment):
+        hold = self.hold
+        next_pours = (segment + 1) in self.pour_segments and label.primitive not in self.settings.pour_primitives
+        slack = self._measure(q, label, t)
+        tilt = self._tilt(q, label, next_pours)
+        radii = self.model.lever_radii(hold.name if hold else None, hold.X_6O if hold else None)
+        return slack, (tilt[0] if tilt is not None else None), radii
+
+    # ------------------------------------------------------------------ one straight joint move
+
+    def _thresholds(self, contact: Contact, label: SegmentLabel, p_WT: np.ndarray) -> tuple[float, bool]:
+        hold, poses = self.hold, self.poses
+        s = self.settings
+        obj = contact.other_object
+        if obj is not None and obj != "table" and contact.moving.startswith("hand::"):
+            X_BG = self.model.object_frame_in_body(obj, "grasp") if obj in self.model.objects else None
+            if X_BG is not None and np.linalg.norm((poses[obj] @ X_BG).translation() - p_WT) <= s.contact_zone_m:
+                return s.contact_margin_m, True
+        if contact.moving_is_held and not contact.other_is_robot:
+            if label.primitive in s.working_primitives:
+                return s.contact_margin_m, True
+            if obj in self.model.objects and self.model.roles.get(hold.name) == "tool" and self._tool_at(obj):
+                return s.contact_margin_m, True
+            near = [hold.grasp_tcp] + ([hold.release_tcp] if hold.release_tcp is not None else [])
+            if any(np.linalg.norm(p_WT - x) <= s.contact_zone_m for x in near):
+                return s.contact_margin_m, True
+        return s.margin_m, False
+
+    def _tool_at(self, obj: str) -> bool:
+        """Whether the held tool's tip is within ``tool_work_zone_m`` of ``obj``'s centre frame (it works there:
+        a turner sliding over the hot plate, a ladle in the pot)."""
+        m = self.model
+        X_tip = m.object_frame_in_body(self.hold.name, "tip")
+        X_centre = m.object_frame_in_body(obj, "centre")
+        if X_tip is None or X_centre is None:
+            return False
+        p_tip = (self.poses[self.hold.name] @ X_tip).translation()
+        return float(np.linalg.norm(p_tip - (self.poses[obj] @ X_centre).translation())) <= self.settings.tool_work_zone_m
+
+    def _measure(self, q, label, t):
+        """(slack m, smallest distance m, the closest pair) at q: slack = min over pairs of distance - threshold
+        (halved for pairs where both sides move)."""
+        m, s = self.model, self.settings
+        hold, poses = self.hold, self.poses
+        if hold is not None:
+            poses[hold.name] = m.flange_pose(q) @ hold.X_6O
+        m.set_state(q, poses)
+        p_WT = m.tcp_pose().translation()
+        contacts = m.contacts(hold.name if hold else None, s.measure_within_m)
+        slack = s.measure_within_m - s.margin_m
+        st = self.stats
+        st.checked += 1
+        for c in contacts:
+            threshold, is_contact = self._thresholds(c, label, p_WT)
+            gap = c.distance_m - threshold
+            if c.other_is_robot:
+                gap *= 0.5
+            st.note(c, is_contact, label, t)
+            if c.distance_m < threshold:
+                kind = "task contact" if is_contact else "margin"
+                raise ExportError(f"{where(label, t)}: {c.moving} is {c.distance_m * 1000:.2f} mm from {c.other} "
+                                  f"({kind} {threshold * 1000:.1f} mm)", code="E731")
+            slack = min(slack, gap)
+        return slack
+
+    def _tilt(self, q, label: SegmentLabel, next_segment_pours: bool):
+        """(tilt budget left, tilt) (rad), None when no tilt rule applies."""
+        hold = self.hold
+        if hold is None or hold.upright_axis_O is None:
+            return None
+        s = self.settings
+        if hold.rule == "container" and label.primitive in s.pour_primitives:
+            return None
+        if hold.rule == "container" and getattr(hold, "poured", False):
+            return None
+        if hold.rule == "spill tool" and not next_segment_pours:
+            return None
+        X_WO = self.model.flange_pose(q) @ hold.X_6O
+        z = X_WO.rotation().matrix() @ hold.upright_axis_O
+        tilt = math.acos(max(-1.0, min(1.0, float(z[2]))))
+        self.stats.max_tilt = max(self.stats.max_tilt, tilt)
+        return s.upright_limit_rad + s.tilt_tolerance_rad - tilt, tilt
+
+    def _chord(self, qa, qb, ta: float, tb: float, segment: int):
+        """Check the straight joint move qa -> qb continuously; returns the end point's budget."""
+        s = self.settings
+        hold = self.hold
+        label = self.labels[segment]
+        pour_segments = self.pour_segments
+        if hold is not None and hold.rule == "container" and label.primitive in s.pour_primitives:
+            hold.poured = True
+        next_pours = (segment + 1) in pour_segments and label.primitive not in s.pour_primitives
+        dq = qb - qa
+        radii = self.model.lever_radii(hold.name if hold else None, hold.X_6O if hold else None)
+        sweep = float(np.abs(dq) @ radii)  # m per unit of the chord parameter
+        turn = float(np.sum(np.abs(dq)))  # rad per unit
+        u = 0.0
+        st = self.stats
+        while True:
+            q = qa + u * dq
+            t = ta + u * (tb - ta)
+            slack = self._measure(q, label, t)
+            du = 1.0
+            if sweep > 0.0:
+                advance = max(slack, s.min_advance_m)
+                du = advance / sweep
+                st.shortfall = max(st.shortfall, advance - slack)
+            tilt = self._tilt(q, label, next_pours)
+            if tilt is not None:
+                budget, value = tilt
+                if budget < 0.0:
+                    what = "held container" if hold.rule == "container" else "cup of the held"
+                    raise ExportError(f"{where(label, t)}: {what} {hold.name} is tilted {math.degrees(value):.1f} deg "
+                                      f"(limit {math.degrees(s.upright_limit_rad):.0f} deg)", code="E735")
+                if turn > 0.0:
+                    du = min(du, max(budget, math.radians(0.05)) / turn)
+            if u >= 1.0:
+                return slack, (tilt[0] if tilt is not None else None), radii
+            u = min(1.0, u + du)
+
+
+@dataclass
+class _Stats:
+    checked: int = 0
+    min_distance: float = math.inf
+    margin_pair: ClosestPair | None = None
+    contact_pair: ClosestPair | None = None
+    shortfall: float = 0.0
+    max_tilt: float = 0.0
+
+    def merge(self, other: "_Stats") -> None:
+        self.checked += other.checked
+        self.min_distance = min(self.min_distance, other.min_distance)
+        for pair in (other.margin_pair, other.contact_pair):
+            if pair is not None:
+                current = self.contact_pair if pair.contact else self.margin_pair
+                if current is None or pair.distance_m < current.distance_m:
+                    if pair.contact:
+                        self.contact_pair = pair
+                    else:
+                        self.margin_pair = pair
+        self.shortfall = max(self.shortfall, other.shortfall)
+        self.max_tilt = max(self.max_tilt, other.max_tilt)
+
+    def note(self, c: Contact, is_contact: bool, label: SegmentLabel, t: float) -> None:
+        if c.distance_m < self.min_distance:
+            self.min_distance = c.distance_m
+        current = self.contact_pair if is_contact else self.margin_pair
+        if current is not None and current.distance_m <= c.distance_m:
+            return
+        pair = ClosestPair(c.moving, c.other, c.distance_m, where(label, t), is_contact)
+        if is_contact:
+            self.contact_pair = pair
+        else:
+            self.margin_pair = pair

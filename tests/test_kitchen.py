@@ -1,0 +1,109 @@
+"""The kitchen composed from a recipe's needs, written as model directives and read back."""
+
+from __future__ import annotations
+
+import json
+import pathlib
+
+import pytest
+from click.testing import CliRunner
+
+from kitchen_planner.planning.kitchen import compose_kitchen, ingredient_groups, layout_needs
+from kitchen_planner.planning.layout import load_layout, parse_layout
+from kitchen_planner.planning.objects import ObjectDatabase
+from kitchen_planner.planning.procedure import build_procedure
+from planning_cases import analysis, pancake_analysis
+
+PANCAKE = pathlib.Path(__file__).resolve().parents[1] / "examples" / "pancake.txt"
+
+
+def statuses(layout, recipe):
+    return [(s.step, s.operation, s.status) for s in
+            build_procedure(recipe, ObjectDatabase.from_layout(layout, recipe)).statuses]
+
+
+def test_ingredients_share_a_container_with_those_the_same_task_takes_first():
+    recipe = analysis("r", ["玉ねぎ", "醤油", "みりん", "塩"], [
+        [["cut", "F:玉ねぎ"]], [["add", "A:醤油", "A:みりん", "E:鍋"]], [["add", "F:玉ねぎ"]]])
+    assert ingredient_groups(recipe) == (("玉ねぎ",), ("醤油", "みりん"), ("塩",))  # in recipe order
+
+
+def test_pancake_kitchen_has_what_the_recipe_names_and_implies():
+    kitchen = compose_kitchen(pancake_analysis(), validate=False)
+    assert set(kitchen.pieces) == {"hot_plate", "mixing_bowl", "plate", "whisk", "ladle", "turner"}
+    bowls = [o for o in kitchen.layout.objects if o.role == "ingredient_bowl"]
+    assert [o.contents for o in bowls] == [("ホットケーキミックス", "水")]  # added together: one container
+    assert all(s == "planned" for *_, s in statuses(kitchen.layout, pancake_analysis()))
+
+
+def test_a_pan_stands_on_a_burner_and_the_kitchen_passes_the_reach_and_collision_check():
+    recipe = analysis("r", ["玉ねぎ", "油"], [[["add", "A:油", "E:フライパン"], ["heat"]],
+                                             [["stir_fry", "F:玉ねぎ"]], [["transfer", "U:皿"]]])
+    kitchen = compose_kitchen(recipe, seed=1)  # validate_layout: IK and collision for every object
+    pan, burner = kitchen.layout.object("frying_pan"), kitchen.layout.object("burner_1")
+    assert pan.pose[:2] == burner.pose[:2] and pan.pose[2] > 0.0 and burner.vocab_word == "コンロ"
+    procedure = build_procedure(recipe, ObjectDatabase.from_layout(kitchen.layout, recipe))
+    stir = next(r for r in procedure.resolved if r.operation == "stir_fry")
+    assert stir.executable and stir.target == "frying_pan" and stir.tool == "turner"
+    assert stir.sources and stir.foods == ("玉ねぎ",)  # put in from its container first
+
+
+@pytest.mark.slow
+def test_a_twenty_ingredient_recipe_fits():
+    names = [f"材料{k}" for k in range(20)]
+    recipe = analysis("twenty", names, [[["add", f"F:{name}", "E:鍋"]] for name in names] + [[["simmer"]]])
+    kitchen = compose_kitchen(recipe)
+    bowls = [o for o in kitchen.layout.objects if o.role == "ingredient_bowl"]
+    assert len(bowls) == 20 and {f for o in bowls for f in o.contents} == set(names)
+    assert all(s == "planned" for *_, s in statuses(kitchen.layout, recipe))
+
+
+def test_the_written_kitchen_reads_back_with_its_mise_en_place():
+    recipe = analysis("r", ["玉ねぎ", "水"], [[["cut", "F:玉ねぎ"]], [["add", "F:玉ねぎ", "A:水", "E:鍋"], ["boil"]]])
+    kitchen = compose_kitchen(recipe, validate=False)
+    text = kitchen.yaml("a header")
+    assert "# contents: ingredient_1 = 玉ねぎ, 水" in text and "# vocab: burner_2 = E:コンロ" in text
+    back = parse_layout(text, "kitchen.dmd.yaml")
+    assert [(o.name, o.pose, o.contents, o.vocab_word) for o in back.objects] == \
+           [(o.name, o.pose, o.contents, o.vocab_word) for o in kitchen.layout.objects]
+    assert statuses(back, recipe) == statuses(kitchen.layout, recipe)
+
+
+def test_a_contents_comment_for_an_unknown_instance_is_refused():
+    from kitchen_planner.errors import SceneError
+
+    text = compose_kitchen(pancake_analysis(), validate=False).yaml() + "# contents: nowhere = 塩\n"
+    with pytest.raises(SceneError, match=r"E509.*nowhere"):
+        parse_layout(text, "k.dmd.yaml")
+
+
+def test_a_given_layout_lacking_a_pot_is_reported_per_step():
+    recipe = analysis("r", ["じゃがいも", "水"], [[["add", "F:じゃがいも", "A:水", "E:鍋"]], [["boil"]]])
+    lacks = layout_needs(recipe, load_layout())
+    assert [(step, op) for step, op, _ in lacks] == [(1, "add"), (2, "boil")]
+    assert "鍋" in lacks[0][2]
+
+
+def test_layout_command_writes_a_kitchen_that_plan_and_procedure_accept(tmp_path):
+    from kitchen_planner.cli.planning import layout_command, procedure_command
+
+    target = tmp_path / "kitchen.dmd.yaml"
+    result = CliRunner().invoke(layout_command, [str(PANCAKE), "-o", str(target)])
+    assert result.exit_code == 0, result.output
+    assert load_layout(target).object("hot_plate").role == "heater"
+    result = CliRunner().invoke(procedure_command, [str(PANCAKE), "--layout", str(target), "--format", "json"])
+    assert result.exit_code == 0, result.output
+    report = json.loads(result.output)
+    assert report["summary"]["planned"] == 7 and report["summary"]["skipped"] == 0
+    assert {t["status"] for t in report["tasks"]} == {"planned"}
+
+
+def test_plan_refuses_a_recipe_with_nothing_executable(tmp_path):
+    from kitchen_planner.cli.planning import plan_command
+
+    recipe = tmp_path / "cut.txt"
+    recipe.write_text("玉ねぎを切る\n\n[材料]\n玉ねぎ 1個\n\n[作り方]\n1. 玉ねぎを薄切りにする。\n", encoding="utf-8")
+    job = tmp_path / "cut.job"
+    result = CliRunner().invoke(plan_command, [str(recipe), "-o", str(job)])
+    assert result.exit_code == 1 and "[E606]" in result.output and "nothing executable" in result.output
+    assert not job.exists()

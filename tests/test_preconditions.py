@@ -1,0 +1,70 @@
+"""Preconditions against the tracked state: nonsense is refused with its reason, never executed elsewhere."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import pytest
+
+from kitchen_planner.planning.layout import load_layout
+from kitchen_planner.planning.objects import ObjectDatabase, resolve_recipe
+from planning_cases import analysis
+
+
+@pytest.fixture(scope="module")
+def layout():
+    return load_layout()
+
+
+def resolve(layout, recipe):
+    resolved, _ = resolve_recipe(ObjectDatabase.from_layout(layout, recipe), recipe)
+    return resolved
+
+
+def test_flip_without_a_hot_plate_is_refused_not_done_in_the_mixing_bowl(layout):
+    no_heater = replace(layout, objects=tuple(o for o in layout.objects if o.role != "heater"))
+    recipe = analysis("r", ["ホットケーキミックス", "水"], [
+        [["add", "F:ホットケーキミックス", "A:水", "U:ボウル"], ["mix", "T:泡立て器"]], [["flip"]]])
+    add, mix, flip = resolve(no_heater, recipe)
+    assert add.executable and mix.executable and mix.target == "mixing_bowl"
+    assert not flip.executable and "not on a heater" in flip.reason and flip.target is None
+
+
+def test_flip_needs_a_turner(layout):
+    recipe = analysis("r", ["ホットケーキミックス"], [
+        [["pour", "F:ホットケーキミックス", "E:ホットプレート", "C:heated"]], [["flip", "T:お玉"]]])
+    pour, flip = resolve(layout, recipe)
+    assert pour.executable and pour.target == "hot_plate"
+    assert not flip.executable and "ladle" in flip.reason and "not a turner" in flip.reason
+
+
+def test_mixing_an_empty_plate_is_refused(layout):
+    recipe = analysis("r", ["卵"], [[["mix", "U:皿", "T:泡立て器"]]])
+    (mix,) = resolve(layout, recipe)
+    assert not mix.executable and "plate" in mix.reason and "holds no food" in mix.reason
+
+
+def test_a_plate_holding_food_is_not_a_mixing_container(layout):
+    recipe = analysis("r", ["卵"], [[["add", "F:卵", "U:皿"]], [["mix", "U:皿", "T:泡立て器"]]])
+    add, mix = resolve(layout, recipe)
+    assert add.executable and add.target == "plate"
+    assert not mix.executable and "not a container food can be mixed in" in mix.reason
+
+
+def test_rice_is_not_added_into_the_eggs_container(layout):
+    recipe = analysis("r", ["卵", "ご飯"], [[["mix", "F:卵"]], [["add", "F:ご飯"]]])
+    beat, add = resolve(layout, recipe)
+    assert beat.executable and beat.target == "ingredient_bowl_1"  # beaten in its own container
+    assert not add.executable and "ingredient container of 卵 does not accept other food" in add.reason
+
+
+def test_pour_needs_a_target_that_accepts_food(layout):
+    recipe = analysis("r", ["牛乳", "卵"], [[["mix", "F:卵"]], [["pour", "F:牛乳"]]])
+    _, pour = resolve(layout, recipe)
+    assert not pour.executable and "does not accept" in pour.reason
+
+
+def test_stir_fry_needs_a_heated_pan(layout):
+    recipe = analysis("r", ["玉ねぎ"], [[["add", "F:玉ねぎ", "U:ボウル"]], [["stir_fry", "U:ボウル"]]])
+    _, stir = resolve(layout, recipe)
+    assert not stir.executable and "heater" in stir.reason

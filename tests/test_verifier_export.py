@@ -1,0 +1,143 @@
+"""Sparse, timed, verified export in the default kitchen: few points, speeds from the timing, blends only where
+the verifier allows them, grip widths, an 8 ms stream within the limits, and refusal of what it cannot verify."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from kitchen_planner.errors import ExportError
+from kitchen_planner.export import load_joint_map, parse_job_file, write_job_file, write_joint_stream, write_pacscript
+from kitchen_planner.export.job_file import job_file_text
+from kitchen_planner.export.sparse import DEFAULT_CORRIDOR_DEG
+from kitchen_planner.planning.layout import load_layout
+from kitchen_planner.planning.scene import build_scene
+from kitchen_planner.planning.clearance import KITCHEN_MARGIN_TARGET_M
+from kitchen_planner.verification import ExecutedPath, GripEvent, PathPoint, Verifier, VerifierSettings
+from kitchen_planner.verification.path import segment_labels
+from test_verify import HIGH_LEFT, HIGH_RIGHT, HOME, JOINTS, LOW_LEFT, LOW_RIGHT, pick_and_place_moves, plan_through
+
+
+@pytest.fixture(scope="module")
+def kitchen():
+    layout = load_layout(None)
+    # the checks at the kitchen's 10 mm target (the default margin is what the planner meets today, below it)
+    return layout, Verifier(layout, VerifierSettings(margin_m=KITCHEN_MARGIN_TARGET_M)), build_scene(layout)
+
+
+@pytest.fixture(scope="module")
+def pick_plan(kitchen):
+    """Pick a bowl up, swing it, set it down again, then a tour in front of the robot and back home."""
+    _, _, scene = kitchen
+    moves, events = pick_and_place_moves(scene, "ingredient_bowl_1", swing_rad=0.3)
+    retreat = ("move", moves[0][1])  # back up above the bowl before moving on
+    return plan_through(*moves, retreat, ("move", HIGH_LEFT), ("move", HIGH_RIGHT), ("home", HOME), events=events)
+
+
+def test_sparse_job_file_is_short_timed_and_verified_as_written(tmp_path, kitchen, pick_plan):
+    _, verifier, _ = kitchen
+    samples = sum(len(s.times) for s in pick_plan.segments)
+    path = write_job_file(pick_plan, tmp_path / "job.txt", verify=verifier)
+    job = parse_job_file(path)
+    moves = job.of_kind("move")
+    assert job.commands[0].kind == "home" and 4 <= len(moves) < samples / 5
+    speeds = [c.speed for c in moves]
+    assert all(1 <= s <= 100 for s in speeds) and len(set(speeds)) > 2  # speeds vary with the motion
+    grips = job.of_kind("grip")
+    assert [g.gripper for g in grips] == ["close", "open"]
+    assert 2.0 < grips[0].width_mm < verifier.model.finger_opening_m * 1000 and grips[1].width_mm == pytest.approx(
+        verifier.model.finger_opening_m * 1000, abs=0.01)
+
+    # each speed is the smallest integer percentage at which the PTP move is no slower than the plan's timing
+    jm = load_joint_map()
+    q = jm.to_model_rad(np.array([c.joints_deg for c in job.commands if c.joints_deg is not None]), JOINTS)
+    samples_t = np.concatenate([s.times for s in pick_plan.segments])
+    samples_q = np.concatenate([s.positions for s in pick_plan.segments])
+    times, index = [], 0
+    for row in q:  # the plan sample each point is (in order: the path comes back to some configurations)
+        while np.max(np.abs(samples_q[index] - row)) > math.radians(0.001):
+            index += 1
+        times.append(samples_t[index])
+    for k, command in enumerate(moves, start=1):
+        needed = float(np.max(np.abs(q[k] - q[k - 1]) / verifier.model.v_max))
+        duration = times[k] - times[k - 1]
+        assert needed / (command.speed / 100.0) <= duration + 1e-3
+        if command.speed > 1:
+            assert needed / ((command.speed - 1) / 100.0) > duration - 1e-3
+
+    # every skipped plan sample lies within the corridor of the chord the controller drives
+    corridor = math.radians(DEFAULT_CORRIDOR_DEG) + math.radians(0.001)
+    for k in range(1, len(q)):
+        inside = (samples_t > times[k - 1]) & (samples_t < times[k])
+        d = q[k] - q[k - 1]
+        for row in samples_q[inside]:
+            lam = np.clip((row - q[k - 1]) @ d / (d @ d), 0.0, 1.0) if d @ d > 0 else 0.0
+            assert np.max(np.abs(row - (q[k - 1] + lam * d))) <= corridor
+
+
+def test_the_report_is_of_the_written_path(kitchen, pick_plan):
+    _, verifier, _ = kitchen
+    text, report = job_file_text(pick_plan, verify=verifier)
+    assert report.settings.margin_m == pytest.approx(0.010)
+    # rebuild the executed path from the text alone (plus the plan's times) and verify it again: same result
+    import kitchen_planner.export.job_file as job_file
+
+    job = job_file.parse_job_text(text)
+    jm = load_joint_map()
+    points, events = [], []
+    labels = segment_labels(pick_plan)
+    samples_t = np.concatenate([s.times for s in pick_plan.segments])
+    samples_q = np.concatenate([s.positions for s in pick_plan.segments])
+    owner = np.concatenate([[i] * len(s.times) for i, s in enumerate(pick_plan.segments)])
+    k = 0
+    for c in job.commands:
+        if c.joints_deg is not None:
+            q = jm.to_model_rad(np.array(c.joints_deg), JOINTS)
+            while np.max(np.abs(samples_q[k] - q)) > math.radians(0.001):
+                k += 1
+            points.append(PathPoint(q, float(samples_t[k]), int(owner[k])))
+        elif c.kind == "grip":
+            index = next(i for i, s in enumerate(pick_plan.segments) if s.gripper == c.gripper)
+            events.append(GripEvent(len(points) - 1, c.gripper, index, float(pick_plan.segments[index].times[0]),
+                                    c.width_mm / 1000.0))
+    again = verifier.verify_path(ExecutedPath(tuple(points), tuple(events), labels))
+    assert again.min_clearance_m == pytest.approx(report.min_clearance_m, abs=1e-9)
+    assert again.checked_configurations == report.checked_configurations
+
+
+def test_pacscript_blends_only_where_allowed(tmp_path, kitchen, pick_plan):
+    _, verifier, _ = kitchen
+    program = write_pacscript(pick_plan, tmp_path / "p.pcs", verify=verifier).read_text(encoding="ascii")
+    lines = [line.strip() for line in program.splitlines()]
+    moves = [line for line in lines if line.startswith("Move P, @")]
+    job = parse_job_file(write_job_file(pick_plan, tmp_path / "job.txt", verify=verifier))
+    assert len(moves) == len([c for c in job.commands if c.joints_deg is not None])
+    assert all(line.startswith(("Move P, @P J(", "Move P, @0 J(")) for line in moves)
+    assert moves[0].startswith("Move P, @0") and moves[-1].startswith("Move P, @0")
+    close = lines.index(next(line for line in lines if line.startswith("Call GripperClose(")))
+    before = [line for line in lines[:close] if line.startswith("Move P")][-1]
+    assert before.startswith("Move P, @0")  # the arm stops exactly where the gripper closes
+    assert "Call GripperOpen(" in program
+
+
+def test_stream_from_the_timed_trajectory_is_within_the_limits(tmp_path, kitchen, pick_plan):
+    _, verifier, _ = kitchen
+    lines = write_joint_stream(pick_plan, tmp_path / "s.csv", verify=verifier).read_text().splitlines()[1:]
+    table = np.array([[float(v) for v in line.split(",")] for line in lines])
+    q = load_joint_map().to_model_rad(table[:, 1:], JOINTS)
+    velocity = np.diff(q, axis=0) / 0.008
+    acceleration = np.diff(velocity, axis=0) / 0.008
+    assert np.abs(velocity).max() <= 1.0 + 1e-6
+    assert np.abs(acceleration).max() <= 2.0 * 1.05
+
+
+def test_export_refuses_what_it_cannot_verify(tmp_path, kitchen):
+    _, verifier, _ = kitchen
+    plan = plan_through(("move", HIGH_LEFT), ("move", LOW_LEFT), ("move", LOW_RIGHT))  # sweeps through the hot plate
+    for writer in (write_job_file, write_pacscript, write_joint_stream):  # the stream's rows are verified too
+        with pytest.raises(ExportError) as error:
+            writer(plan, tmp_path / "out.txt", verify=verifier)
+        assert error.value.code == "E731" and "primitive move" in str(error.value)
+    assert not (tmp_path / "out.txt").exists()
