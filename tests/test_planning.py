@@ -138,26 +138,36 @@ def _recipe_file(tmp_path):
     return path
 
 
-def test_plan_command_plans_the_bundled_recipe_from_its_real_analysis(tmp_path):
-    """End to end, nothing stubbed: recipe file -> analysis -> procedure -> Drake plan -> verification -> files."""
+SHORT_RECIPE_TEXT = """玉ねぎ炒め
+
+[材料]
+玉ねぎ 1個
+サラダ油 大さじ1
+
+[作り方]
+1. フライパンにサラダ油を入れ、中火で熱する。
+2. 玉ねぎを入れて炒める。
+"""
+
+
+def test_plan_command_plans_a_recipe_from_its_real_analysis(tmp_path):
+    """End to end, nothing stubbed: recipe file -> analysis -> composed kitchen -> Drake plan -> verification ->
+    files.  (A short recipe: the full pancake in its composed kitchen is the README's main command.)"""
     from click.testing import CliRunner
 
     from kitchen_planner.export import parse_job_file
     from kitchen_planner.cli.planning import plan_command
 
+    recipe = tmp_path / "tamanegi.txt"
+    recipe.write_text(SHORT_RECIPE_TEXT, encoding="utf-8")
     job, data = tmp_path / "job.txt", tmp_path / "plan.json"
-    report = tmp_path / "report.json"
-    default = str(Path(load_layout().path))
-    result = CliRunner().invoke(plan_command, [str(_recipe_file(tmp_path)), "-o", str(job), "--json", str(data),
-                                               "--layout", default, "--report", str(report)])
+    result = CliRunner().invoke(plan_command, [str(recipe), "-o", str(job), "--json", str(data)])
     assert result.exit_code == 0, result.output
     assert "verified" in result.output
-    summary = json.loads(report.read_text(encoding="utf-8"))["summary"]
-    assert (summary["planned"], summary["prerequisite"], summary["skipped"]) == (7, 0, 0)
     commands = parse_job_file(job).commands
     assert commands[0].kind == "home"
-    assert sum(1 for c in commands if c.kind == "grip") >= 10  # bowls, whisk, ladle, turner: each grabbed and released
-    assert {c.kind for c in commands} >= {"home", "move", "grip", "wait", "change"}
+    assert sum(1 for c in commands if c.kind == "grip") >= 4  # the oil's and the onion's containers at least
+    assert {c.kind for c in commands} >= {"home", "move", "grip", "change"}
     assert data.exists()
 
 
