@@ -92,8 +92,13 @@ def _is_step_title(text, ended, result, later_results) -> bool:
         return False
     if not result.tasks:
         return not result.had_verbs and not result.codes_found  # 下ごしらえ, 仕上げ: a heading with no action
+    return _carried_out_later(result, later_results)
+
+
+def _carried_out_later(heading_result, later_results) -> bool:
+    """Whether every operation of a heading is one the step's later text instructs."""
     later = {t.operation for other in later_results for t in other.tasks}
-    return all(t.operation in later for t in result.tasks)
+    return all(t.operation in later for t in heading_result.tasks)
 
 
 # -- step headings (spec 3a rule 9) ---------------------------------------------
@@ -129,9 +134,8 @@ def split_heading(analysed, results, extractor, sequencer):
         tail_codes = extractor.extract(tail)
         tail_result = sequencer.sequence(tail_codes)
         if not by_form:
-            later = {t.operation for r in [tail_result] + results[1:] for t in r.tasks}
-            if not head_result.tasks or not all(t.operation in later for t in head_result.tasks) or \
-                    not tail_result.tasks:
+            if not head_result.tasks or not tail_result.tasks or \
+                    not _carried_out_later(head_result, [tail_result] + results[1:]):
                 continue
         return ([(head, False, head_codes), (tail, ended, tail_codes)] + analysed[1:],
                 [head_result, tail_result] + results[1:], True)
