@@ -30,8 +30,9 @@ steps:
       - [heat_off]
   - n: 6
     tasks:
-      # よそう is not in the table: no task, its U word attaches to the next task, its food ご飯 is not coded (rule 2b)
-      - [transfer, "U:どんぶり|丼", "F:@4"]      # たっぷり is a quantity
+      # よそう means 盛る (spec 3a rule 15, added after this gold was first written): transfer with its destination
+      - [transfer, "U:どんぶり|丼", "F:ご飯"]
+      - [transfer, "F:@4"]      # たっぷり is a quantity
   - n: 7
     # names only an ingredient (would be a complemented add), but optional: conditional (rule 8)
     excluded: conditional
