@@ -23,7 +23,10 @@ def vocabulary():
     ("黒にんにく油", CodeType.A, "head 〜油"),
     ("すだち酢", CodeType.A, "head 〜酢"),
     ("しじみ汁", CodeType.F, "head 〜汁"),
-    ("天ぷら鍋", CodeType.E, "head 〜鍋"),
+    ("タジン鍋", CodeType.E, "head 〜鍋"),
+    ("ワッフル焼き器", CodeType.E, "head 〜焼き器"),
+    ("ジップ袋", CodeType.U, "head 〜袋"),
+    ("焼き串", CodeType.T, "head 〜串"),
     ("ゆず胡椒ソース", CodeType.A, "head 〜ソース"),
 ])
 def test_a_word_in_no_table_is_typed_by_its_head(vocabulary, word, code_type, reason):
@@ -73,6 +76,21 @@ def test_a_bad_head_row_names_file_and_line(tmp_path):
     with pytest.raises(VocabularyError) as raised:
         read_heads(table)
     assert raised.value.code == "E202" and raised.value.line == 3
+
+
+def test_a_head_listed_twice_names_file_and_both_lines(tmp_path):
+    table = tmp_path / "heads.tsv"
+    table.write_text("head\ttype\texample\n肉\tF\t合いびき肉\n油\tA\tラー油\n肉\tA\t肉みそ\n", encoding="utf-8")
+    with pytest.raises(VocabularyError) as raised:
+        read_heads(table)
+    assert raised.value.code == "E211" and raised.value.line == 4 and "line 2" in str(raised.value)
+
+
+def test_the_committed_head_table_reads():
+    from kitchen_planner.analysis.inference import default_heads
+
+    heads = dict(default_heads())
+    assert heads["袋"] == CodeType.U and heads["串"] == CodeType.T and heads["肉"] == CodeType.F
 
 
 def _ingredient_types_against_gold(gold_dir, vocabulary):

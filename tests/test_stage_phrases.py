@@ -10,7 +10,7 @@ import shutil
 
 import pytest
 
-from kitchen_planner.analysis.phrases import COLUMNS, TABLE_MEANINGS, load_phrases, phrase_dir
+from kitchen_planner.analysis.phrases import COLUMNS, RESPELLING_TABLES, TABLE_MEANINGS, load_phrases, phrase_dir
 from kitchen_planner.errors import VocabularyError
 
 
@@ -33,7 +33,10 @@ def test_every_table_loads_with_rows_and_sources():
         assert table.rows, f"{table.name}.tsv has no rows"
         for row in table.rows:
             assert row.example and row.source and row.rule, (table.name, row.line)
-            assert row.meaning in TABLE_MEANINGS[table.name]
+            if table.name in RESPELLING_TABLES:
+                assert len(row.meaning) == len(row.pattern) and row.meaning != row.pattern, (table.name, row.line)
+            else:
+                assert row.meaning in TABLE_MEANINGS[table.name]
 
 
 def test_the_header_is_the_documented_one():

@@ -147,7 +147,43 @@ SEQUENCING = [
     ("ラップで包む。", [("wrap", {"U:ラップ"})]),
     ("ふきんをかけて休ませる。", [("cover", {"U:ふきん"}), ("rest", set())]),
     ("ぬれぶきんの上にフライパンを置く。", [("transfer", {"T:ぬれぶきん", "E:フライパン"})]),
-    ("バットにキッチンペーパーを敷く。", [("transfer", {"U:バット", "U:キッチンペーパー"})]),
+    ("バットにキッチンペーパーを敷く。", [("transfer", {"U:バット", "T:キッチンペーパー"})]),
+    # rule 2b: the adverbs of an action in no table move on with its tool; rule 11: not those of a state clause
+    ("ヘラでぎゅっと押しつけながら3分焼く。", [("bake", {"T:ヘラ", "S:ぎゅっと", "S:3分"})]),
+    ("パチパチと音が変わったら蓋を取る。", [("cover", set())]),
+    # a list of objects is the relative clause's own (酢、しょうゆを合わせたたれ); a comparison (より) and an
+    # ordinal (2回目) give no code
+    ("しょうゆ、砂糖、酢を合わせたたれを添える。", [("mix", {"A:醤油", "A:砂糖", "A:酢", "F:たれ"}), ("serve", {"F:たれ"})]),
+    ("鍋よりひと回り小さい皿をのせる。", [("transfer", {"U:皿"})]),
+    ("2回目以降は卵を奥に寄せる。", [("transfer", {"F:卵"})]),
+    ("好みの大きさに切る。", [("cut", set())]),
+    # rule 4: the elided verb of a parallel phrase whose food an earlier verb took (…取って半分に、Yは…)
+    ("しいたけは軸を取って半分に、キャベツはざく切りにする。",
+     [("trim", {"F:しいたけ"}), ("cut", set()), ("cut", {"F:キャベツ"})]),
+    ("ボウルに、キャベツは入れる。", [("add", {"U:ボウル", "F:キャベツ"})]),
+    # a verb with no を-object acts on the subject of the state clause before it (アクが出たら取る: skim)
+    ("アクが出たら取る。", [("skim", set())]),
+    ("色が変わったら取り出す。", [("transfer", set())]),
+    # an intransitive form of a listed operation (焼き色がつく) is a task as 〜たら or 〜まで only (rules 3, 14)
+    ("焼き色がついたら裏返す。", [("bake", set()), ("flip", set())]),
+    ("両面に焼き色がつき、火が通ったら取り出す。", [("transfer", set())]),
+    ("キャベツはささがきにする。", [("cut", {"F:キャベツ"})]),  # が inside a word is no subject
+    # a verb naming the result of the operation before it is that one act (result_verbs.tsv)
+    ("しいたけは水に浸して戻す。", [("marinate", {"F:しいたけ", "A:水"})]),
+    ("豚肉を焼いて、フライパンに戻す。", [("bake", {"F:豚肉"}), ("transfer", {"E:フライパン"})]),
+    # a grip with a hand tool before another operation is part of it (grips.tsv); alone, 挟む is wrap
+    ("トングで豚肉を挟んで裏返す。", [("flip", {"T:トング", "F:豚肉"})]),
+    ("パンにキャベツを挟む。", [("wrap", {"F:パン", "F:キャベツ"})]),
+    # rule 11: the adverbs of a state in a relative clause are not coded
+    ("ぷくっとふくらんだところは菜箸でつぶす。", [("crush", {"T:菜箸"})]),
+    # two removal idioms in one て-chain are one act (rule 2a): ザルにあげて水気を切る is one drain
+    ("キャベツはザルにあげてしっかり水気を切る。", [("drain", {"F:キャベツ", "U:ザル", "S:しっかり"})]),
+    ("玉ねぎは水気を切り、キャベツは水気を切る。", [("drain", {"F:玉ねぎ"}), ("drain", {"F:キャベツ"})]),
+    # a verb measuring the noun after it (かぶるくらいの水) keeps a food coordinated before it
+    ("鍋に豚肉とかぶるくらいの水を入れる。", [("add", {"E:鍋", "F:豚肉", "A:水"})]),
+    ("キャベツとひたひたになるぐらいの水を鍋に入れる。", [("add", {"F:キャベツ", "A:水", "E:鍋"})]),
+    ("玉ねぎが透き通るくらいまで炒める。", [("stir_fry", set())]),
+    ("豆腐はキッチンペーパーで包む。", [("wrap", {"F:豆腐", "T:キッチンペーパー"})]),
     # explanations: an operation in a と/ば/ても/ことで clause that no instruction follows is no task
     ("小さめに切ると火の通りが早い。", []),
     ("ラップで包めば冷凍庫で2週間ほど持ちます。", []),
@@ -209,7 +245,30 @@ EXCLUSION = [
     # completion lines
     ("完成です！", Exclusion.NOT_PROCEDURE),
     ("肉じゃがの完成！", Exclusion.NOT_PROCEDURE),
+    # explanations: a nominalised operation (〜のが/のは) that a remark is about, 〜ほど, results (仕上がります)
+    ("あまり触らずに焼くのが、崩れないコツです。", Exclusion.COMMENT),
+    ("肉を一度取り出すのは、かたくなるのを防ぐためです。", Exclusion.COMMENT),
+    ("翌日はルウを足してカレーにするのもアリ！", Exclusion.COMMENT),
+    ("ひだは5か所作ると、形がきれいに決まります。", Exclusion.COMMENT),
+    ("白菜を使っても、同じようにおいしく作れます。", Exclusion.COMMENT),
+    ("冷めても美味しいので、お弁当にもどうぞ。", Exclusion.COMMENT),
+    ("細かく刻むほど、香りがよく移ります。", Exclusion.COMMENT),
+    ("片栗粉をまぶしておくと、しっとり仕上がります。", Exclusion.COMMENT),
+    ("水は指先につけて塗る程度で十分です。", Exclusion.COMMENT),
+    ("加熱して酸味をとばすことで、味に丸みが出ます。", Exclusion.COMMENT),
+    ("えびマヨのレシピもあわせてどうぞ。", Exclusion.REFERENCE),
+    # contingencies and options inside a noun phrase
+    ("皮が破れてしまったら、水をつけて貼り合わせる。", Exclusion.CONDITIONAL),
+    ("お好みでしょうがのせん切りをのせる。", Exclusion.CONDITIONAL),
+    ("辛いのが苦手な方は豆板醤を減らしてください。", Exclusion.CONDITIONAL),
+    ("時間がある方は一晩寝かせてください。", Exclusion.CONDITIONAL),
+    ("温め直すときは、鍋に移して中火にかける。", Exclusion.CONDITIONAL),
+    ("お好みでどうぞ。", Exclusion.COMMENT),  # an option with no action is a remark
+    ("あれば大葉を。", Exclusion.CONDITIONAL),  # ... an optional complemented add is conditional
+    ("豚肉を焼くときに塩をふる。", None),
     # negatives: instructions are kept
+    ("玉ねぎを炒め、火が通ると甘みが出ます。", None),
+    ("強火で一気に炒めるのがポイントです。", Exclusion.COMMENT),
     ("焦げないように弱火で焼く。", None),
     ("フライパンが温まったら豚肉を焼く。", None),
     ("色が変わったら火を止める。", None),
@@ -246,6 +305,30 @@ HEADINGS = [
     ("炒めた野菜を皿に盛る。", [("炒めた野菜を皿に盛る。", None)]),
     ("(1)のボウルに卵を割り入れる。", [("(1)のボウルに卵を割り入れる。", None)]),
     ("玉ねぎを切る。", [("玉ねぎを切る。", None)]),
+    # fused headings (no separator): a verb heading followed at once by another verb, an adnominal,
+    # an adverb, a step reference, or a heading noun followed at once by the text
+    ("鍋を用意する同じ鍋に油を入れる。", [("鍋を用意する", Exclusion.NOT_PROCEDURE), ("同じ鍋に油を入れる。", None)]),
+    ("野菜を切るキャベツはざく切りにする。",
+     [("野菜を切る", Exclusion.NOT_PROCEDURE), ("キャベツはざく切りにする。", None)]),
+    ("形を整える巻き終わったら皿に取り出す。",
+     [("形を整える", Exclusion.NOT_PROCEDURE), ("巻き終わったら皿に取り出す。", None)]),
+    ("仕上げる2の玉ねぎを加える。", [("仕上げる", Exclusion.NOT_PROCEDURE), ("2の玉ねぎを加える。", None)]),
+    ("たれを作るしょうゆと砂糖を混ぜる。", [("たれを作る", Exclusion.NOT_PROCEDURE), ("しょうゆと砂糖を混ぜる。", None)]),
+    ("卵の下ごしらえ卵は溶いておく。", [("卵の下ごしらえ", Exclusion.NOT_PROCEDURE), ("卵は溶いておく。", None)]),
+    ("味付け 塩をふる。", [("味付け", Exclusion.NOT_PROCEDURE), ("塩をふる。", None)]),
+    # headings in brackets or between two marks, with or without a space
+    ("【下ごしらえ】キャベツはざく切りにする。",
+     [("【下ごしらえ】", Exclusion.NOT_PROCEDURE), ("キャベツはざく切りにする。", None)]),
+    ("＜煮る＞鍋に水を入れて火にかける。", [("＜煮る＞", Exclusion.NOT_PROCEDURE), ("鍋に水を入れて火にかける。", None)]),
+    ("～盛り付け～ 器に盛る。", [("～盛り付け～", Exclusion.NOT_PROCEDURE), ("器に盛る。", None)]),
+    ("★下味をつける★豚肉に塩をふる。", [("★下味をつける★", Exclusion.NOT_PROCEDURE), ("豚肉に塩をふる。", None)]),
+    # ... a bracket followed by a particle is a group mark or a step reference
+    ("【1】のキャベツを炒める。", [("【1】のキャベツを炒める。", None)]),
+    # ... but a verb modifying a time, formal or cookware noun is a relative clause, not a heading
+    ("豚肉を焼く場合は、弱火にする。", [("豚肉を焼く場合は、弱火にする。", Exclusion.CONDITIONAL)]),
+    ("卵を焼くフライパンに油をひく。", [("卵を焼くフライパンに油をひく。", None)]),
+    ("キャベツをゆでる湯に塩を入れる。", [("キャベツをゆでる湯に塩を入れる。", None)]),
+    ("玉ねぎを炒める時間を計る。", [("玉ねぎを炒める時間を計る。", None)]),
 ]
 
 
@@ -302,3 +385,57 @@ def test_a_prefix_that_names_the_dish_is_not_the_ingredient(title, expected):
     analysis = analyze_text(f"{title}\n[ingredients]\nカレールウ 1箱\n[steps]\n1. カレーを器に盛る。\n")
     codes = [(c.type.value, c.word) for t in analysis.steps[0].tasks for c in t.codes if c.type.value in "AF"]
     assert codes == expected
+
+
+# --------------------------------------------------------------------------
+# Alternatives over several sentences (spec 3a rule 8) and kana verbs UniDic splits (respellings.tsv)
+
+def _step_reasons(step: str) -> list[Exclusion | None]:
+    text = "テスト\n[ingredients]\n" + "\n".join(INGREDIENTS) + "\n[steps]\n1. " + step + "\n"
+    return [s.excluded for s in analyze_text(text).steps[0].sentences]
+
+
+@pytest.mark.parametrize("step, expected", [
+    ("豚肉を焼く。量が多い場合は、2回に分けて焼く。その際は、1回目をバットに取り出しておく。",
+     [None, Exclusion.CONDITIONAL, Exclusion.CONDITIONAL]),
+    ("豚肉を焼く。ホットプレートで焼く場合は、200℃に予熱する。あとは同様に焼く。",
+     [None, Exclusion.CONDITIONAL, Exclusion.CONDITIONAL]),
+    # ... a continuation word after an instruction is an instruction
+    ("豚肉を焼く。キャベツも同様に焼く。", [None, None]),
+])
+def test_an_alternative_runs_over_the_sentences_that_continue_it(step, expected):
+    assert _step_reasons(step) == expected
+
+
+@pytest.mark.parametrize("sentence, expected", [
+    ("キャベツに塩をふって軽くもみ、10分置く。", "キャベツに塩をふって軽く揉み、10分置く。"),
+    ("手でもみます。", "手で揉みます。"),
+    ("よくもんでおく。", "よく揉んでおく。"),
+    # negatives: a word that only contains the kana, and a verb UniDic reads right
+    ("もみじおろしを添える。", "もみじおろしを添える。"),
+    ("もみのりを散らす。", "もみのりを散らす。"),
+    ("よくもみ込む。", "よくもみ込む。"),
+])
+def test_kana_verbs_that_unidic_splits_are_respelled(sentence, expected):
+    from kitchen_planner.analysis.pipeline import respell
+    assert respell(sentence) == expected
+
+
+def test_a_respelled_verb_gives_its_task():
+    text = "テスト\n[ingredients]\n" + "\n".join(INGREDIENTS) + "\n[steps]\n1. キャベツに塩をふって軽くもみ、10分置く。\n"
+    sentence = analyze_text(text).steps[0].sentences[0]
+    assert [t.operation for t in sentence.tasks] == ["sprinkle", "knead", "rest"]
+    assert sentence.text == "キャベツに塩をふって軽くもみ、10分置く。"  # the text as written
+
+
+@pytest.mark.parametrize("step", [
+    "強火で炒めるほうが香ばしく仕上がる。",  # ほう: the head of a relative clause
+    "豚肉を焼く目安は3分。",
+    "鍋に入れる順番は、キャベツ、玉ねぎの順。",  # a list completed as add' does not carry a heading out
+    "キャベツをゆでる湯に塩を入れる。",  # a food followed by に: the medium of a relative clause
+    "豚肉を焼くたびに油をひく。",
+])
+def test_a_verb_modifying_the_next_noun_is_no_fused_heading(step):
+    text = "テスト\n[ingredients]\n" + "\n".join(INGREDIENTS) + "\n[steps]\n1. " + step + "\n"
+    assert [s.text for s in analyze_text(text).steps[0].sentences] == [step]
+

@@ -196,7 +196,7 @@ def test_a_word_twice_in_one_table_is_refused(tmp_path):
     directory = _copy_vocab(tmp_path)
     table = directory / "S.tsv"
     line_count = len(table.read_text(encoding="utf-8").splitlines())
-    _append(table, "999\tしっかりめに\tよく\tdegree\t\t-")  # よく is row 0's word
+    _append(table, "999\tよくよく\tよく\tdegree\t\t-")  # よく is row 0's word
     with pytest.raises(VocabularyError) as raised:
         load_vocabulary(directory, use_cache=False)
     assert raised.value.code == "E211" and raised.value.line == line_count + 1 and "よく" in str(raised.value)
@@ -273,15 +273,15 @@ def test_vocab_lookup_shows_type_id_variants_and_source(invoke):
     output = invoke(["vocab", "lookup", "HM"]).stdout
     assert output.startswith("F") and "ホットケーキミックス" in output and "HM" in output and "F.tsv:" in output
     assert "MEXT 10003" in invoke(["vocab", "lookup", "マアジ"]).stdout
-    missing = invoke(["vocab", "lookup", "天ぷら鍋"], exit_code=1).stdout
+    missing = invoke(["vocab", "lookup", "タジン鍋"], exit_code=1).stdout
     assert "inferred E" in missing and "〜鍋" in missing
 
 
 def test_vocab_unknown_lists_nouns_and_verbs_no_table_holds(invoke, tmp_path):
     recipe = tmp_path / "soup.txt"
-    recipe.write_text("[材料]\nロマネスコ 1個\n[作り方]\n1. ロマネスコを天ぷら鍋で横に動かす。\n", encoding="utf-8")
+    recipe.write_text("[材料]\nロマネスコ 1個\n[作り方]\n1. ロマネスコをタジン鍋で横に動かす。\n", encoding="utf-8")
     output = invoke(["vocab", "unknown", str(tmp_path)]).stdout
-    assert "天ぷら鍋\tE inferred (head 〜鍋)" in output
+    assert "タジン鍋\tE inferred (head 〜鍋)" in output
     assert "動かす" in output.split("verbs in no table")[1]
 
 
@@ -348,3 +348,166 @@ def test_a_spelling_that_no_form_continues_ends_the_match_and_prefixes_match_not
              for entry in entries}
     assert (1, "フライパン") in found
     assert vocabulary.lookup_word("フライパ") == ()  # a prefix of a form is no word
+
+
+# ---------------------------------------------------------------------------
+# Words real recipe sites use (issue 9, item 2): cookware and tools, operation forms, S adverbs.
+# Each row was written for this test; positive and negative cases.
+
+COOKWARE_AND_TOOLS = [
+    # (sentence, the word as written, code type, headword)
+    ("巻きすで巻く", "巻きす", CodeType.T, "巻きす"),
+    ("計量カップに水を入れる", "計量カップ", CodeType.U, "計量カップ"),  # not マグカップ through カップ
+    ("穴あきお玉ですくう", "穴あきお玉", CodeType.T, "穴あきお玉"),  # not お玉
+    ("網じゃくしで引き上げる", "網じゃくし", CodeType.T, "穴あきお玉"),
+    ("ハンドミキサーで泡立てる", "ハンドミキサー", CodeType.T, "ハンドミキサー"),  # not the E ミキサー
+    ("ミキサーにかける", "ミキサー", CodeType.E, "ミキサー"),
+    ("フードプロセッサーで撹拌する", "フードプロセッサー", CodeType.E, "フードプロセッサー"),
+    ("スケッパーで切り分ける", "スケッパー", CodeType.T, "スケッパー"),
+    ("ゴムべらで混ぜる", "ゴムべら", CodeType.T, "ゴムベラ"),
+    ("キッチンばさみで切る", "キッチンばさみ", CodeType.T, "キッチンバサミ"),
+    ("菜ばしで混ぜる", "菜ばし", CodeType.T, "菜箸"),
+    ("ペーパータオルで拭く", "ペーパータオル", CodeType.T, "キッチンペーパー"),
+    ("保存容器に移す", "保存容器", CodeType.U, "タッパー"),
+    ("密閉容器に入れる", "密閉容器", CodeType.U, "タッパー"),
+    ("フリーザーバッグに入れる", "フリーザーバッグ", CodeType.U, "ポリ袋"),
+    ("網にのせて冷ます", "網", CodeType.U, "網"),
+    ("焼き網で焼く", "焼き網", CodeType.E, "焼き網"),  # the grill over the flame, not the cooling rack
+    ("天ぷら鍋に油を入れる", "天ぷら鍋", CodeType.E, "天ぷら鍋"),
+    ("お弁当箱に詰める", "お弁当箱", CodeType.U, "弁当箱"),
+    ("裏ごし器でこす", "裏ごし器", CodeType.T, "茶こし"),
+    ("バーナーであぶる", "バーナー", CodeType.T, "バーナー"),  # not a loanword food
+    ("たこ焼き器を熱する", "たこ焼き器", CodeType.E, "たこ焼き器"),  # not U through the ending 器
+]
+
+
+@pytest.mark.parametrize("text, written, code_type, headword", COOKWARE_AND_TOOLS)
+def test_cookware_and_tools_sites_use_match_as_one_entry(vocabulary, text, written, code_type, headword):
+    morphemes = tokenize(text)
+    keys, surfaces = [m.key for m in morphemes], [m.surface for m in morphemes]
+    length, entries = vocabulary.match_at(keys, surfaces, 0)
+    assert "".join(surfaces[:length]) == written
+    assert [(e.type, e.word) for e in entries] == [(code_type, headword)]
+
+
+@pytest.mark.parametrize("word", ["袋", "タイマー", "落とし蓋"])
+def test_words_reviewed_out_of_the_cookware_tables(vocabulary, word):
+    """Bare 袋 names the package as often as a bag; a timer is no code; a drop lid is named by the cover verb
+    (vocab/sources/proposed_EUT.tsv gives each reason)."""
+    assert not [e for e in vocabulary.lookup_word(word) if e.type in (CodeType.E, CodeType.U, CodeType.T)]
+
+
+# (step text, an operation it must give).  Compounds take their first verb's operation (spec 3a rule 4), synonyms
+# the listed operation (rule 15), noun + する forms and idioms the operation their noun names.
+OPERATION_FORMS = [
+    ("ボウルに卵を割りほぐす。", "crack"),
+    ("ひき肉を粘りが出るまで練り混ぜる。", "knead"),
+    ("なすのヘタを切り落とす。", "cut"),
+    ("ほうれん草を流水で洗い流す。", "wash"),
+    ("浮いてきたアクをすくい取る。", "skim"),
+    ("ご飯を茶碗によそう。", "transfer"),
+    ("鍋から取り上げて器に盛る。", "transfer"),
+    ("スープを温め直す。", "heat"),
+    ("きゅうりを塩もみする。", "knead"),
+    ("トマトを湯むきする。", "peel"),
+    ("ごぼうの皮を包丁の背でこそげる。", "peel"),
+    ("ゴーヤの種とワタをスプーンでこそげ取る。", "trim"),
+    ("ピーマンの種を抜く。", "trim"),
+    ("大根を拍子木切りにする。", "cut"),
+    ("玉ねぎを粗みじん切りにする。", "cut"),
+    ("絹さやを塩ゆでする。", "parboil"),
+    ("油揚げを湯通しする。", "parboil"),
+    ("パスタを湯切りする。", "drain"),
+    ("スープを裏ごしする。", "drain"),
+    ("ラップを外す。", "cover"),
+    ("落とし蓋をして弱火で煮る。", "cover"),
+    ("耐熱皿にのせて電子レンジに2分かける。", "microwave"),
+    ("材料をミキサーにかける。", "mix"),
+    ("干ししいたけを水で戻す。", "marinate"),
+    ("乾燥わかめを水につける。", "marinate"),
+    ("ご飯を弁当箱に詰める。", "add"),
+    ("全体に酢をかけ回す。", "pour"),
+    ("表面をバーナーで炙る。", "bake"),
+    ("なすを素揚げする。", "deep_fry"),
+    ("冷蔵庫で冷やし固める。", "rest"),
+    ("卵液を溶き入れる。", "mix"),
+    ("キッチンペーパーで水気を拭う。", "wipe"),
+    ("甘辛く煮付ける。", "simmer"),
+    ("ボウルに水を張る。", "add"),
+    ("きゅうりを麺棒でたたく。", "crush"),
+    ("梅干しを包丁でたたく。", "cut"),
+    ("大根を面取りする。", "cut"),
+    ("ラップをかぶせて冷蔵庫で冷やす。", "cover"),
+    ("重しをのせて一晩置く。", "cover"),
+    ("仕上げにごま油をたらす。", "pour"),
+    ("バターは室温に戻しておく。", "rest"),
+    ("型で生地を抜く。", "cut"),
+    ("ゼラチンを煮溶かす。", "simmer"),
+    ("出てきた脂をキッチンペーパーで吸い取る。", "wipe"),
+    ("浮いてきたアクを取り除く。", "skim"),
+    ("豚肉は包丁の先で筋切りする。", "cut"),
+    ("ラップをふんわりかけて冷蔵庫に入れる。", "cover"),
+    ("キャベツを蒸し煮にする。", "steam"),
+]
+
+
+@pytest.mark.parametrize("text, operation", OPERATION_FORMS)
+def test_operation_forms_real_recipes_use(text, operation):
+    from kitchen_planner.analysis.pipeline import analyze_text
+
+    analysis = analyze_text(f"テスト\n[材料]\n卵 1個\n[作り方]\n1. {text}\n", "forms.txt")
+    assert operation in [task.operation for _, task in analysis.tasks], text
+
+
+def test_a_skewer_taken_out_is_no_trim():
+    """外す trims only what a trim removes (ヘタ, 芯, 種, 筋, ...): 竹串を外す gives no trim task."""
+    from kitchen_planner.analysis.pipeline import analyze_text
+
+    analysis = analyze_text("テスト\n[材料]\n鶏肉 1枚\n[作り方]\n1. 竹串を外す。\n2. ヘタを外す。\n", "skewer.txt")
+    assert [(n, task.operation) for n, task in analysis.tasks] == [(2, "trim")]
+
+
+@pytest.mark.parametrize("text, word", [("強めに焼く", "強めに"), ("静かに入れる", "静かに"), ("大きく混ぜる", "大きく"),
+                                        ("軽めに焼く", "軽く"), ("しっかりめに焼く", "しっかり")])
+def test_s_adverbs_of_manner_and_degree(vocabulary, text, word):
+    morphemes = tokenize(text)
+    keys, surfaces = [m.key for m in morphemes], [m.surface for m in morphemes]
+    _, entries = vocabulary.match_at(keys, surfaces, 0)
+    assert [(e.type, e.word) for e in entries] == [(CodeType.S, word)]
+
+
+def test_big_is_a_manner_only_of_mixing_not_a_cut_size(vocabulary):
+    row = next(e for e in vocabulary.lookup_word("大きく") if e.type == CodeType.S)
+    assert "cut" not in row.attribute("ops").split(",") and "mix" in row.attribute("ops").split(",")
+
+
+@pytest.mark.parametrize("text, not_coded", [("水を計量カップ1杯注ぐ。", "計量カップ"), ("ご飯を茶碗1杯分入れる。", "茶碗"),
+                                             ("牛乳をコップ1杯加える。", "コップ")])
+def test_a_measuring_tool_before_a_number_is_a_quantity_not_a_code(text, not_coded):
+    """Spec section 1: quantities written inside a step are no codes; 計量カップ1杯 is a quantity like 大さじ1."""
+    from kitchen_planner.analysis.pipeline import analyze_text
+
+    analysis = analyze_text(f"テスト\n[材料]\n砂糖 大さじ1\n[作り方]\n1. {text}\n", "measure.txt")
+    codes = [c for _, task in analysis.tasks for c in task.codes]
+    assert analysis.tasks and not [c for c in codes if not_coded in (c.word, c.surface)], codes
+
+
+def test_a_measuring_tool_without_a_number_is_still_a_code():
+    from kitchen_planner.analysis.pipeline import analyze_text
+
+    for step in ("お玉で煮汁をかける。", "生地をお玉1杯分流し入れる。"):  # the ladle pours: a tool (gold dev b12)
+        analysis = analyze_text(f"テスト\n[材料]\n砂糖 大さじ1\n[作り方]\n1. {step}\n", "ladle.txt")
+        assert ("T", "お玉") in [(c.type.value, c.word) for _, task in analysis.tasks for c in task.codes], step
+
+
+@pytest.mark.parametrize("word, code_type", [("たれ", CodeType.F), ("合わせ調味料", CodeType.F), ("煮汁", CodeType.F),
+                                             ("しいたけの戻し汁", CodeType.F), ("白身", CodeType.F), ("流水", CodeType.A),
+                                             ("しいたけだし", CodeType.A), ("白髪ねぎ", CodeType.F)])
+def test_made_intermediates_and_parts_are_f_and_water_is_a(vocabulary, word, code_type):
+    """Spec section 1: a recipe's own たれ, 煮汁 and soaking liquid are F (a bought stock is A); water is A."""
+    assert {e.type for e in vocabulary.lookup_word(word)} == {code_type}
+
+
+def test_salt_and_pepper_written_as_two_items_are_not_the_blend(vocabulary):
+    """「塩・こしょう」 names two list items (gold webstyle dev b10); 「塩こしょう」 is the blend."""
+    assert not vocabulary.lookup_word("塩・こしょう") and vocabulary.lookup_word("塩こしょう")

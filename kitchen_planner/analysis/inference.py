@@ -117,13 +117,15 @@ def _goshu(surface: str) -> str:
 
 
 def read_heads(path: str | Path) -> tuple[tuple[str, CodeType], ...]:
-    """The head table (head, type, example), longest head first; E2xx errors name file and line."""
+    """The head table (head, type, example), longest head first; E2xx errors name file and line (E202 a
+    malformed row, E211 a head listed twice)."""
     path = Path(path)
     try:
         lines = path.read_text(encoding="utf-8").splitlines()
     except (OSError, UnicodeDecodeError) as error:
         raise VocabularyError(f"cannot read the head table: {error}", path=str(path), code="E201") from None
     heads: list[tuple[str, CodeType]] = []
+    numbers: list[int] = []  # the line of each head
     header = None
     for number, line in enumerate(lines, start=1):
         if not line.strip() or line.startswith("#"):
@@ -138,7 +140,12 @@ def read_heads(path: str | Path) -> tuple[tuple[str, CodeType], ...]:
         if len(cells) != 3 or not cells[0] or cells[1] not in {t.value for t in NOUN_TYPES}:
             raise VocabularyError("a head row is head, a type of E U T A F, and an example", path=str(path),
                                   line=number, code="E202")
+        earlier = next((n for n, (h, _) in zip(numbers, heads) if h == cells[0]), None)
+        if earlier is not None:
+            raise VocabularyError(f"the head {cells[0]!r} is already listed on line {earlier}; a head has one row",
+                                  path=str(path), line=number, code="E211")
         heads.append((cells[0], CodeType(cells[1])))
+        numbers.append(number)
     return tuple(sorted(heads, key=lambda h: -len(h[0])))
 
 

@@ -22,6 +22,10 @@ QUANTITY_UNITS = ("g", "kg", "mg", "cc", "ml", "l", "dl", "cm", "mm", "カップ
 #: Spoon measures, written before their number (大さじ1).
 SPOON_UNITS = {"大さじ": "大さじ", "大匙": "大さじ", "大スプーン": "大さじ", "大": "大さじ",
                "小さじ": "小さじ", "小匙": "小さじ", "小スプーン": "小さじ", "小": "小さじ"}
+#: Measuring containers before a number (計量カップ1杯, 茶碗1杯分): the span is a quantity, not a U or T code
+#: (spec section 1: quantities inside a step are no codes).  A ladle or spoon before a number stays a tool:
+#: 「生地をお玉1杯分流し入れる」 pours with the ladle (gold webstyle dev b12: T:お玉).
+MEASURE_WORDS = ("計量カップ", "計量スプーン", "カップ", "お茶碗", "茶碗", "コップ")
 #: Units that only appear inside steps and are never codes: power and percentages.
 STEP_ONLY_UNITS = ("W", "w", "%")
 
@@ -82,11 +86,12 @@ def parse_duration_s(text: str, units: SUnits | None = None) -> float | None:
 
 
 def step_quantity_pattern() -> re.Pattern[str]:
-    """Quantities written inside a step (大さじ1, 100g, 2〜3個, 600W): spans that give no code."""
+    """Quantities written inside a step (大さじ1, 100g, 2〜3個, 600W, お玉1杯): spans that give no code."""
     spoons = "|".join(re.escape(s) for s in sorted((s for s in SPOON_UNITS if len(s) > 1), key=len, reverse=True))
     units = sorted({*QUANTITY_UNITS, *(u.upper() for u in QUANTITY_UNITS if u.isascii()), *STEP_ONLY_UNITS},
                    key=len, reverse=True)
     unit_alternatives = "|".join(re.escape(u) for u in units)
+    measures = "|".join(re.escape(m) for m in sorted(MEASURE_WORDS, key=len, reverse=True))
     return re.compile(
-        rf"(?:(?:{spoons}|カップ)\s*\d+(?:\.\d+)?(?:/\d+)?(?:\s*[〜\-]\s*\d+(?:/\d+)?)?(?:杯)?"
+        rf"(?:(?:{spoons}|{measures})\s*\d+(?:\.\d+)?(?:/\d+)?(?:\s*[〜\-]\s*\d+(?:/\d+)?)?(?:杯)?"
         rf"|(?<![\d.])\d+(?:\.\d+)?(?:/\d+)?(?:\s*[〜\-]\s*\d+(?:\.\d+)?)?\s*(?:{unit_alternatives}))")

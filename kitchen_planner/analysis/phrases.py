@@ -29,7 +29,7 @@ COLUMNS = ("pattern", "meaning", "rule", "example", "source")
 # table name -> the meanings its rows may have
 TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
     "removed": ("drain", "wipe", "skim", "trim"),
-    "clause_endings": ("time", "purpose", "comment", "modifier"),
+    "clause_endings": ("time", "purpose", "comment", "modifier", "nominal", "proportion", "formal", "degree"),
     "auxiliary_verbs": ("auxiliary",),
     "evaluations": ("evaluation",),
     "conditionals": ("sentence", "clause", "none"),
@@ -49,7 +49,15 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
                                         "deep_fry"})),
     "tips": ("label",),
     "sheets": ("sheet", "cloth"),
+    "continuations": ("continued",),
+    "grips": ("grip",),
+    "result_verbs": ("marinate", "rest", "parboil", "simmer", "bake", "steam", "boil"),
+    "respellings": (),  # the meaning is the spelling to write instead (see RESPELLING_TABLES)
 }
+
+# Tables whose meaning is free text: the spelling that replaces the pattern, of the same length (offsets
+# stay valid), and different from it.
+RESPELLING_TABLES = ("respellings",)
 
 # Tables whose rows are UniDic lemma keys: the example must contain a token with that key.
 LEMMA_TABLES = ("intransitive_verbs",)
@@ -196,7 +204,11 @@ def _read_table(path: Path, meanings: tuple[str, ...]) -> tuple[PhraseRow, ...]:
                                   path=str(path), line=number, code="E221")
         pattern, meaning, rule, example, source = (fold_width(f.strip()) if i in (0, 3) else f.strip()
                                                    for i, f in enumerate(fields))
-        if meaning not in meanings:
+        if name in RESPELLING_TABLES:
+            if len(meaning) != len(pattern) or meaning == pattern:
+                raise VocabularyError(f"the respelling {meaning!r} must differ from {pattern!r} and have its length",
+                                      path=str(path), line=number, code="E222")
+        elif meaning not in meanings:
             raise VocabularyError(f"meaning {meaning!r} is not one of {', '.join(meanings)}", path=str(path),
                                   line=number, code="E222")
         if not pattern or not example or not source or not rule:

@@ -43,7 +43,7 @@ def analyze_recipe(recipe: Recipe, vocabulary: Vocabulary | None = None) -> Reci
     """Analyse a parsed recipe into tasks, step by step and sentence by sentence."""
     started = time.perf_counter()
     vocabulary = vocabulary or load_default_vocabulary()
-    extractor = Extractor(vocabulary, recipe)
+    extractor = _RespellingExtractor(Extractor(vocabulary, recipe))
     sequencer = _sequencer(vocabulary)
     steps = []
     last_operation = ""  # the operation instructed last, across sentences and steps (spec 3a rule 13)
@@ -54,9 +54,12 @@ def analyze_recipe(recipe: Recipe, vocabulary: Vocabulary | None = None) -> Reci
         results = [sequencer.sequence(codes) for _, _, codes in analysed]
         analysed, results, heading = split_heading(analysed, results, extractor, sequencer)
         quoted = _quoted_run(text for text, _, _ in analysed)
+        previous_reason = None
         for position, ((text, ended, codes), result) in enumerate(zip(analysed, results)):
             decision = decide_exclusion(codes.text, result)
             reason, note = decision.reason, decision.note
+            if reason is None and previous_reason is Exclusion.CONDITIONAL and _continues_condition(codes.text):
+                reason, note = Exclusion.CONDITIONAL, "continues the alternative of the sentence before"
             if position == 0 and heading:
                 reason, note = Exclusion.NOT_PROCEDURE, "a step heading written before the step's text"
             elif reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT) and position == 0 and len(analysed) > 1 \
@@ -71,12 +74,52 @@ def analyze_recipe(recipe: Recipe, vocabulary: Vocabulary | None = None) -> Reci
                 result = dataclasses.replace(result, tasks=tasks, flat=sequencer.flat(tasks))
             if reason is None and tasks:
                 last_operation = tasks[-1].operation
+            previous_reason = reason
             sentences.append(SentenceAnalysis(text=text, morphemes=codes.morphemes,
                                               matches=_with_task_verbs(codes.matches, result.tasks),
                                               tasks=result.tasks, excluded=reason,
                                               flat=result.flat if reason is None else (), note=note))
         steps.append(StepAnalysis(n=step.n, sentences=tuple(sentences)))
     return RecipeAnalysis(recipe=recipe, steps=tuple(steps), elapsed_s=time.perf_counter() - started)
+
+
+class _RespellingExtractor:
+    """The extractor, reading each sentence with the respellings of vocab/phrases/respellings.tsv applied."""
+
+    def __init__(self, extractor: Extractor):
+        self._extractor = extractor
+
+    def extract(self, text: str):
+        return self._extractor.extract(respell(text))
+
+
+def respell(text: str) -> str:
+    """Write in kanji the kana verbs UniDic splits into other words (軽くもみ、 → 軽く揉み、).
+
+    A kana form is replaced only where UniDic's tokens begin and end with it (も|み, もん) and the
+    respelled sentence has a verb token starting there: もみじおろし (one noun token) stays as written.
+    """
+    rows = [row for row in _respellings() if row.pattern in text]
+    if not rows:
+        return text
+    for row in rows:
+        start = text.find(row.pattern)
+        while start >= 0:
+            end = start + len(row.pattern)
+            tokens = tokenize(text)
+            starts, ends = {m.start for m in tokens}, {m.end for m in tokens}
+            covering = [m for m in tokens if m.start < end and m.end > start]
+            if start in starts and end in ends and not (len(covering) == 1 and covering[0].pos1 == "動詞"):
+                candidate = text[:start] + row.meaning + text[end:]
+                if any(m.start == start and m.pos1 == "動詞" and m.end >= end for m in tokenize(candidate)):
+                    text = candidate
+            start = text.find(row.pattern, end)
+    return text
+
+
+@functools.lru_cache(maxsize=1)
+def _respellings():
+    return default_phrases()["respellings"].rows
 
 
 def _with_task_verbs(matches, tasks):
@@ -97,7 +140,7 @@ def _is_step_title(text, ended, result, later_results) -> bool:
 
 def _carried_out_later(heading_result, later_results) -> bool:
     """Whether every operation of a heading is one the step's later text instructs."""
-    later = {t.operation for other in later_results for t in other.tasks}
+    later = {t.operation for other in later_results for t in other.tasks if not t.complemented}
     return all(t.operation in later for t in heading_result.tasks)
 
 
@@ -142,8 +185,19 @@ def split_heading(analysed, results, extractor, sequencer):
     return analysed, results, False
 
 
+_BRACKETED_HEADING = re.compile(
+    r"^\s*(【[^】]{1,20}】|[<＜][^<>＜＞]{1,20}[>＞]|[\[［][^\[\]［］]{1,20}[\]］]|〈[^〈〉]{1,20}〉|《[^《》]{1,20}》|"
+    r"〔[^〔〕]{1,20}〕|[〜～~][^〜～~]{1,20}[〜～~]|"
+    r"([■□●○◆◇▼▽▲△★☆♦])[^■□●○◆◇▼▽▲△★☆♦\s]{1,20}\2)(?=\s*[^\sのをにとではもがや、,.。])")
+
+
 def _heading_candidates(text: str, codes):
     """(head, tail, by_form) splits of a first sentence, most certain first."""
+    bracketed = _BRACKETED_HEADING.match(text)
+    if bracketed and text[bracketed.end():].strip():
+        # 【下ごしらえ】玉ねぎは…, <たれを作る>ボウルに…, ★下味をつける★肉に…: a heading in brackets or
+        # between two marks; 【A】を加える and 【2】の豚肉 (a particle follows) are a group and a reference.
+        yield bracketed.group(1).strip(), text[bracketed.end():].strip(), True
     headings = _heading_words()
     space = _SPACE.search(text)
     if space and 0 < space.start() <= _TITLE_MAX_CHARS and text[space.end():].strip():
@@ -155,13 +209,76 @@ def _heading_candidates(text: str, codes):
         head, found, tail = text.partition(separator)
         if found and head.strip() in headings and tail.strip():
             yield head.strip(), tail.strip(), True
-    for index, morpheme in enumerate(codes.morphemes[:-1]):
+    morphemes = codes.morphemes
+    for index, morpheme in enumerate(morphemes[:-1]):
         if morpheme.end > _TITLE_MAX_CHARS:
             break
-        following = codes.morphemes[index + 1]
-        if _is_plain_verb(morpheme) and following.pos1 in ("名詞", "接頭辞", "代名詞") and \
-                following.pos2 not in ("数詞",) and following.start == morpheme.end:
-            yield text[:morpheme.end], text[morpheme.end:], False
+        following = morphemes[index + 1]
+        if following.start != morpheme.end or "、" in text[:morpheme.end]:
+            continue
+        if _is_plain_verb(morpheme) and following.pos1 in _STARTS_A_CLAUSE and \
+                not _heads_a_relative_clause(following):
+            # 「牛乳を加えて煮る牛乳を…」, 「ルウを溶かす一度火を止めて…」, 「形を整える巻き終わったら…」: a verb in
+            # its dictionary form followed at once by a word that starts a clause.  Before another noun it may be
+            # a relative clause (卵を焼くフライパンに, 茹でる湯に): then only by content (the step carries it out).
+            certain = _names_a_food(codes, following) and not _names_a_medium(codes, following) or \
+                following.pos1 in _CERTAIN_CLAUSE_STARTS or \
+                following.pos2 == "数詞" and _is_step_reference(morphemes, index + 1)
+            yield text[:morpheme.end], text[morpheme.end:], certain
+        elif _is_fused_heading_noun(morphemes, index) and following.pos1 not in _CONTINUES_A_PHRASE:
+            yield text[:morpheme.end], text[morpheme.end:], True  # 「牛肉の下ごしらえ牛肉は…」, 「仕上げ2の…」
+
+
+_STARTS_A_CLAUSE = ("名詞", "接頭辞", "代名詞", "連体詞", "動詞", "副詞")
+# After a verb in its dictionary form, an adnominal (同じ鍋に), a verb (巻き終わったら) or an adverb (一気に) cannot
+# continue a clause: the verb ended a heading.  A noun may be the head of a relative clause (焼く目安は): only a food
+# (煮る牛乳を…) or a step reference (仕上げる2の…) starts the text for certain.
+_CERTAIN_CLAUSE_STARTS = ("連体詞", "動詞", "副詞")
+_CONTINUES_A_PHRASE = ("助詞", "助動詞", "補助記号", "空白", "接尾辞")
+
+
+def _names_a_food(codes, morpheme) -> bool:
+    """Whether an A or F code (a food or group) starts at ``morpheme``."""
+    return any(m.code.type in (CodeType.A, CodeType.F) and m.first < len(codes.morphemes) and
+               codes.morphemes[m.first].start == morpheme.start for m in codes.matches)
+
+
+def _names_a_medium(codes, morpheme) -> bool:
+    """パスタを茹でる[お湯に]塩を入れる: a food followed by に/で/へ may be the medium of a relative clause."""
+    for match in codes.matches:
+        if match.code.type in (CodeType.A, CodeType.F) and match.first < len(codes.morphemes) and \
+                codes.morphemes[match.first].start == morpheme.start:
+            after = codes.morphemes[match.last] if match.last < len(codes.morphemes) else None
+            return after is not None and after.surface in ("に", "で", "へ")
+    return False
+
+
+def _is_step_reference(morphemes, index: int) -> bool:
+    """「仕上げる2のブロッコリーを…」: a number followed by の/を/は is a step reference starting a clause."""
+    return index + 1 < len(morphemes) and morphemes[index + 1].surface in ("の", "を", "は")
+
+
+def _is_fused_heading_noun(morphemes, index: int) -> bool:
+    """A heading word (準備, 下ごしらえ, 盛り付け) ending at ``index``, alone or after 「…の」 (牛肉の下ごしらえ)."""
+    words = _heading_words()
+    for first in range(index + 1):
+        if "".join(m.surface for m in morphemes[first:index + 1]) in words:
+            before = morphemes[:first]
+            return not before or (before[-1].surface == "の" and
+                                  all(m.pos1 in ("名詞", "接頭辞", "接尾辞", "助詞") for m in before) and
+                                  sum(m.pos1 == "助詞" for m in before) == 1)
+    return False
+
+
+def _heads_a_relative_clause(noun) -> bool:
+    """焼く場合は, 焼くときに, 焼く時間, 焼くことで: a time or formal noun after a verb is what the verb modifies,
+    not the first word of the step's text."""
+    return noun.pos3 in ("副詞可能", "助数詞可能") or noun.surface in _formal_nouns()
+
+
+@functools.lru_cache(maxsize=1)
+def _formal_nouns() -> frozenset[str]:
+    return frozenset(default_phrases()["clause_endings"].patterns("time", "purpose", "formal"))
 
 
 @functools.lru_cache(maxsize=1)
@@ -183,6 +300,20 @@ def _ends_like_a_heading(head: str) -> bool:
         return True
     return morphemes[-1].pos1 == "名詞" and any(m.pos1 == "助詞" and m.surface in ("を", "の", "に", "で")
                                                for m in morphemes[1:-1])
+
+
+# -- alternatives over several sentences ----------------------------------------
+
+
+def _continues_condition(text: str) -> bool:
+    """「…場合は、…。その際は、…」: a sentence that goes on with the alternative of a conditional one
+    (vocab/phrases/continuations.tsv)."""
+    return any(pattern in text for pattern in _continuation_words())
+
+
+@functools.lru_cache(maxsize=1)
+def _continuation_words() -> tuple[str, ...]:
+    return default_phrases()["continuations"].patterns()
 
 
 # -- quotations over several sentences --------------------------------------------

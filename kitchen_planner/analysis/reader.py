@@ -147,7 +147,7 @@ _SECTION = re.compile(r"^\s*[\[［]\s*(ingredients|steps|材料|作り方)\s*[\]
 _GROUP_HEADER = re.compile(r"^\s*(?:【([^】]+)】|＜([^＞]+)＞|<([^>]+)>|（([^）]+)）|\(([^)]+)\)|［([^］]+)］)\s*$")
 LEADING_MARKS = "＊*◎○●☆★■□◆◇▲△※♪♥♡"
 _LEADING_MARK = re.compile(rf"^\s*([{re.escape(LEADING_MARKS)}])\s*")
-_LEADING_LETTER = re.compile(r"^\s*([A-Za-zＡ-Ｚａ-ｚ])[\s\u3000]+")
+_LEADING_LETTER = re.compile(r"^\s*([A-Za-zＡ-Ｚａ-ｚ])(?:[\s\u3000]+|\s*[:：.．]\s*)")
 _STEP_NUMBER = re.compile(r"^\s*(?:\(\s*(\d+)\s*\)|（\s*(\d+)\s*）|([\u2460-\u2473\u2776-\u277f])|(\d+)\s*[\.．](?!\d)|(\d+)\s*[\)）:：、]|(\d+)[\s\u3000]+)\s*")
 
 
@@ -240,12 +240,17 @@ _DECORATION_CLASS = re.escape(_DECORATION)
 _DECORATED_HEADER = re.compile(rf"^([{_DECORATION_CLASS}ー・･*＊]+)\s*([^\s{_DECORATION_CLASS}・･*＊][^{_DECORATION_CLASS}]*?)"
                                rf"\s*([{_DECORATION_CLASS}ー・･*＊]*)$")
 _MORE_BRACKETS = re.compile(r"^\s*(?:《([^》]+)》|〈([^〉]+)〉|『([^』]+)』|\[([^\]]+)\]|〔([^〕]+)〕)\s*$")
-_LETTER_IN_BRACKETS = re.compile(r"^[(（]\s*([A-Za-zＡ-Ｚａ-ｚ])\s*[)）]\s*")
+_LETTER_IN_BRACKETS = re.compile(r"^[(（【\[［〈＜<《〔]\s*([A-Za-zＡ-Ｚａ-ｚ])\s*[)）】\]］〉＞>》〕]\s*")
+#: A group mark in brackets at the start of an item line (【☆】しょうゆ, [★]酒): the mark is the group.
+_MARK_IN_BRACKETS = re.compile(r"^[(（【\[［〈＜<《〔]\s*(\S)\s*[)）】\]］〉＞>》〕]\s*(?=\S)")
 _LEADER = re.compile(r"[…‥]+|[・･.．]{2,}|[:：]")
 _EACH = re.compile(r"^(?:各々|各|それぞれ)\s*")
 _BRACKET_TAIL = re.compile(r"^(.+?)\s*[(（\[［【]([^()（）\[\]［］【】]+)[)）\]］】]$")
 _OPEN, _CLOSE = "(（[［「【《〈『〔", ")）]］」】》〉』〕"
 _NOT_MARKS = set("・･、。，．,.…‥:：;；!！?？'\"〃々ー#%&@/\\_") | set(_DECORATION)
+#: A bracketed line that gives the servings or the yield (（2人分）, 【4〜5人前】, (作りやすい分量)), not a group.
+_SERVINGS = re.compile(r"^(?:約\s*)?[\d０-９]+(?:\s*[〜~～\-－]\s*[\d０-９]+)?\s*(?:人|人分|人前|個分|枚分|本分|台分|皿分|杯分|食分|名分)"
+                       r"(?:\s*[(（][^)）]*[)）])?$|^作りやすい分量$|^分量$")
 
 
 def _indent(raw: str) -> int:
@@ -357,14 +362,22 @@ def _parse_ingredient_lines(lines: list[str], start: int, stop: int) -> tuple[In
             continue
         label = _header_label(raw)
         if label is not None:
-            group = _group_names(label)
+            # A servings line names no group; any header ends the group before it (members belong to one).
+            group = () if _SERVINGS.match(fold_width(label).strip()) else _group_names(label)
+            bare_group, bare_end = (), -1
             continue
         if index in bare_headers:
+            group = ()
             bare_group = _group_names(_item_text(raw)[0])
             bare_end = bare_headers[index]
             continue
         line, _ = _item_text(raw)
         groups = [*group, *bare_group]
+        bracketed = _MARK_IN_BRACKETS.match(line)
+        if bracketed and (bracketed.group(1) in LEADING_MARKS + fold_width(LEADING_MARKS) or
+                          _is_symbol_mark(bracketed.group(1))):
+            groups.append(fold_width(bracketed.group(1)))
+            line = line[bracketed.end():]
         mark = _LEADING_MARK.match(line)
         letter = _LEADING_LETTER.match(line) or _LETTER_IN_BRACKETS.match(line)
         if mark:

@@ -33,6 +33,9 @@ FOOD = (CodeType.A, CodeType.F)
 _CARRIED = (CodeType.E, CodeType.U, CodeType.T, CodeType.C)
 _ADVERB_KINDS = ("manner", "degree")
 _SHEET_COVERING_OPERATIONS = ("cover", "wrap")  # spec section 1: a sheet that covers or wraps is U
+# Operations that remove something (rule 6) whose idioms pair up in a て-chain for one act (rule 2a):
+# ザルにあげて水気を切る, 押さえて水気を拭き取る, アクをすくって取り除く.  Not trim: ヘタを取り、種を除く is two.
+_ONE_ACT_IN_A_CHAIN = ("drain", "wipe", "skim")
 
 
 @dataclass(frozen=True)
@@ -44,6 +47,9 @@ class _Rules:
     purpose_nouns: frozenset[str]
     comment_words: frozenset[str]
     modifier_prefixes: tuple[str, ...]
+    nominal_endings: frozenset[str]  # 焼くのが(コツ): a nominalised clause that a remark is about
+    proportion_words: frozenset[str]  # 刻むほど(香りが移る): the more one does it, the more ...
+    degree_words: frozenset[str]  # かぶるくらいの(水): a verb that measures the noun after it
     auxiliary_verbs: frozenset[str]
     evaluations: tuple[str, ...]
     conditionals: PhraseTable
@@ -58,6 +64,8 @@ class _Rules:
     word_durations: frozenset[str]
     tips: re.Pattern  # POINT, コツ: a tips line
     sheets: dict[str, str]  # word -> sheet | cloth
+    grips: frozenset[str]  # V headwords that, with a hand tool, hold for the next operation (挟む)
+    result_verbs: dict[str, str]  # V headword -> the operation whose result it names (戻す -> marinate)
 
 
 @functools.lru_cache(maxsize=1)
@@ -73,6 +81,9 @@ def _rules() -> _Rules:
         purpose_nouns=frozenset(endings.patterns("purpose")),
         comment_words=frozenset(endings.patterns("comment")),
         modifier_prefixes=endings.patterns("modifier"),
+        nominal_endings=frozenset(endings.patterns("nominal")),
+        proportion_words=frozenset(endings.patterns("proportion")),
+        degree_words=frozenset(endings.patterns("degree")),
         auxiliary_verbs=frozenset(book["auxiliary_verbs"].patterns()),
         evaluations=book["evaluations"].patterns(),
         conditionals=book["conditionals"],
@@ -87,6 +98,8 @@ def _rules() -> _Rules:
         word_durations=frozenset(book["word_durations"].patterns()),
         tips=re.compile(rf"^(?:{book['tips'].alternation()})(?![A-Za-z\u3040-\u30ff\u4e00-\u9fff])"),
         sheets={r.pattern: r.meaning for r in book["sheets"].rows},
+        grips=frozenset(book["grips"].patterns()),
+        result_verbs={r.pattern: r.meaning for r in book["result_verbs"].rows},
     )
 
 
@@ -121,6 +134,9 @@ class _ClauseState:
     conditional_seen: bool = False
     had_verbs: bool = False
     skip_until: int = -1  # items before this index were consumed by a compound verb
+    hypothetical_upto: int = 0  # drafts before this index lie in a hypothetical clause (酸味をとばすことで)
+    hypothetical_seen: bool = False  # a verb closed a と/ば/ことで clause (ひだを作ると…決まります)
+    state_subjects: list[Item] = field(default_factory=list)  # が-subjects of the state clause just closed (アクが出たら)
 
 
 @dataclass(frozen=True)
@@ -186,6 +202,11 @@ class Sequencer:
             state.pending = [(i, c) for i, c in state.pending if i <= state.relative_anchor]
             state.relative_anchor = index + 1  # the cookware itself stays for the main clause
             return
+        if item.particle == "より" and item.codes[0].type in (CodeType.E, CodeType.U, CodeType.T):
+            return  # フライパンよりひと回り大きい皿: a comparison names no cookware of the task
+        following = items[index + 1] if index + 1 < len(items) else None
+        if following is not None and following.surface.startswith("目") and item.codes[0].type == CodeType.S:
+            return  # 2回目, 3枚目: an ordinal, not a count
         state.pending.extend((index, code) for code in item.codes)
 
     def _on_verb(self, state: _ClauseState, index: int, item: Item) -> None:
@@ -201,11 +222,16 @@ class Sequencer:
         if item.kind is ItemKind.VERB and self._after_portion_count(items, index):
             return  # 2回に分けて加える: the verb only says how the next one is done
         ending, end_index = _ending(items, verb_index)
+        state.hypothetical_seen = state.hypothetical_seen or ending == "hypothetical"
         if ending == "modifier":
             return  # 食べやすい大きさ: the verb only describes a noun
         entry = None
-        if item.kind is ItemKind.OPERATION and ending not in ("negative", "purpose", "time", "comment"):
-            entry = self._resolve(item, items, state.clause_start, index, state.pending, state.carried)
+        if item.kind is ItemKind.OPERATION and ending not in ("negative", "purpose", "time", "comment", "nominal"):
+            entry = self._resolve(item, items, state.clause_start, index, state.pending, state.carried,
+                                  state.state_subjects)
+            has_subject = any(m.surface == "が" and m.pos1 == "助詞" for m in state.morphemes[item.first:item.last])
+            if entry is not None and has_subject and ending in ("connective", "final", "hypothetical"):
+                entry = None  # 焼き色がつき、はがれやすくなる: a state described, a task only as 〜たら/〜まで (rules 3, 14)
         elif item.kind is ItemKind.VERB and (ending == "temporal" or (
                 ending == "connective" and index + 1 < len(items) and items[index + 1].surface in ("て", "で") and
                 any(items[i].particle == "が" for i, _ in state.pending))):
@@ -214,13 +240,36 @@ class Sequencer:
             self._on_relative_clause(state, index, item, entry, end_index)
             return
         survivors: list[tuple[int, Code]] = []
-        if entry is not None:
+        if entry is not None and self._grips_for_the_next(state, index, entry, ending):
+            # トングで肉を挟んで裏返す: holding with a hand tool is part of the next operation; the tool and
+            # the object move on to it.
+            state.carried.extend(c for _, c in state.pending if c.type not in FOOD)
+            survivors = [(i, c) for i, c in state.pending if c.type in FOOD]
+        elif entry is not None:
             self._on_operation(state, index, item, entry, ending)
+            state.state_subjects = []
         else:
-            survivors = self._on_other_verb(state, item, ending)
+            if ending == "nominal" or ending == "hypothetical" and not _clause_has_subject(state, index):
+                # ルウを足してカレーにするのもアリ (the chain before a nominalised clause is what a remark is about),
+                # 加熱して酸味をとばすことで…出ます (the means of a consequence): explanations unless an
+                # instruction follows.
+                state.hypothetical_upto = len(state.drafts)
+            subjects = [items[k] for k in range(state.clause_start, index) if items[k].kind is not ItemKind.PARTICLE and
+                        (items[k].particle == "が" or k + 1 < index and items[k + 1].surface == "が")]
+            survivors = self._on_other_verb(state, item, ending, _clause_has_subject(state, index))
+            state.state_subjects = subjects if ending in ("temporal", "connective") else []
         state.pending = survivors
         state.clause_start = end_index
         state.relative_anchor = -1
+
+    def _grips_for_the_next(self, state: _ClauseState, index: int, entry: VocabEntry, ending: str) -> bool:
+        """挟む, つまむ (vocab/phrases/grips.tsv) with a hand tool of their clause (トングで, 菜箸で), in a chain
+        before another operation: a grip, not the operation the verb names alone (パンにハムを挟む: wrap)."""
+        if ending != "connective" or entry.word not in _rules().grips:
+            return False
+        with_tool = any(c.type == CodeType.T and state.items[i].particle == "で" for i, c in state.pending) or \
+            any(c.type == CodeType.T for c in state.carried)
+        return with_tool and any(later.kind is ItemKind.OPERATION for later in state.items[index + 1:])
 
     def _on_relative_clause(self, state: _ClauseState, index: int, item: Item, entry: VocabEntry | None,
                             end_index: int) -> None:
@@ -234,9 +283,12 @@ class Sequencer:
             # A relative clause holds its own object, tool and destination, not a food coordinated
             # with its head (コーンと[水気を切った]ツナ) nor a destination it cannot take
             # ([豆腐の上に] 刻んだねぎ).
+            # A list of objects (酢、しょうゆ、ラー油を[合わせた]たれ) is the clause's own: a coordinated food
+            # belongs to it when the list ends in a を-marked food of the clause.
+            listed = _coordinated_with_object(items, own)
             taken = [(i, c) for i, c in own
                      if (c.type.value in depends or c.type == CodeType.S)
-                     and items[i].particle not in _COORDINATING
+                     and (items[i].particle not in _COORDINATING or i in listed)
                      and not (c.role == Role.TARGET and c.type in FOOD and not takes_target)]
             codes = [c for _, c in taken] + list(item.codes) + \
                 (list(head.codes) if head is not None and head.kind is ItemKind.CODE else [])
@@ -247,23 +299,40 @@ class Sequencer:
             # A state or other verb modifying a noun (焼き色のついた肉): its subject is not coded.
             subject = [(i, c) for i, c in own if items[i].particle in ("が", "の")]
             state.carried.extend(c for _, c in subject if c.type in _CARRIED)
-            state.pending = [(i, c) for i, c in state.pending if (i, c) not in subject]
+            # Rule 11: its adverbs (ぷくっとふくらんだところ) qualify the state, not an operation.
+            adverbs = [(i, c) for i, c in own if self._is_adverb(c)]
+            state.pending = [(i, c) for i, c in state.pending if (i, c) not in subject and (i, c) not in adverbs]
         state.relative_anchor = end_index
 
     def _on_operation(self, state: _ClauseState, index: int, item: Item, entry: VocabEntry, ending: str) -> None:
         """An operation verb: a task with the carried codes and the clause's own (rules 2, 5)."""
         items = state.items
-        codes = state.carried + [c for _, c in state.pending] + list(item.codes)
+        # 器に玉ねぎを切って盛る: a destination of an operation that takes none (cut depends on no E or U)
+        # belongs to the next verb of the chain (rule 5).
+        depends = set(filter(None, entry.attribute("depends").split(",")))
+        moved = [(i, c) for i, c in state.pending if c.type in (CodeType.E, CodeType.U) and
+                 not depends & {"E", "U"} and items[i].particle in ("に", "へ") and
+                 any(later.kind is ItemKind.OPERATION for later in items[index + 1:])]
+        codes = state.carried + [c for i, c in state.pending if (i, c) not in moved] + list(item.codes)
         topics = tuple((c.start, i) for i, c in state.pending if items[i].particle == "は" and c.type in FOOD)
+        if topics and _elided_before_topics(items, state.clause_start, min(i for _, i in topics)):
+            # マッシュルームは石づきを取って[半分に、]にんにくはみじん切りにする: the elided verb of the first
+            # phrase, whose food the clause before took, is this operation too (rule 4).
+            state.drafts.append(_Draft(entry, entry.attribute("operation"), [], item,
+                                       conditional=bool(state.conditional), position=index, ending=ending))
         # 〜かけても美味しい: the verb before the evaluation is no action.
         state.drafts.append(_Draft(entry, entry.attribute("operation"), codes, item,
                                    conditional=bool(state.conditional), commentary=ending == "comment",
                                    position=index, ending=ending, topics=topics))
-        state.carried = []
-        if state.conditional == "clause":
+        state.carried = [c for _, c in moved]
+        following = items[index + 1] if index + 1 < len(items) else None
+        in_noun_phrase = item.noun_like and following is not None and following.kind is ItemKind.PARTICLE and \
+            following.surface in _NOUN_PHRASE_PARTICLES  # お好みでしょうがのせん切りをのせる: a food, not a clause
+        if state.conditional == "clause" and not in_noun_phrase:
             state.conditional = False  # お好みで, あれば: the option covers its own clause only
 
-    def _on_other_verb(self, state: _ClauseState, item: Item, ending: str) -> list[tuple[int, Code]]:
+    def _on_other_verb(self, state: _ClauseState, item: Item, ending: str,
+                       has_subject: bool = False) -> list[tuple[int, Code]]:
         """Not an operation, or a state clause: foods are not coded; the rest moves on (rules 2b, 5).
 
         An object written before a state clause with its own subject (②を[色が変わるまで]炒める) belongs
@@ -279,8 +348,11 @@ class Sequencer:
             survivors += [(i, c) for i, c in state.pending if c.type in FOOD and items[i].particle == "を"]
         elif ending == "purpose":  # 白身を切るように混ぜる, ご飯の上にすべらせるようにのせる: the main verb's
             survivors += [(i, c) for i, c in state.pending if c.type in FOOD and (i, c) not in survivors]
+        # Rule 11: adverbs inside a state clause (ふんわりするまで, 色がさっと変わったら) are not coded; those of an
+        # action in no table (ヘラでぎゅっと押しつけながら焼く) move on with its tools (rule 2b).
+        state_clause = own_subject or has_subject or ending in ("until", "temporal", "time", "negative", "purpose")
         state.carried.extend(c for i, c in state.pending if (i, c) not in survivors and (c.type in _CARRIED or
-                             (c.type == CodeType.S and not self._is_adverb(c))))
+                             (c.type == CodeType.S and (not state_clause or not self._is_adverb(c)))))
         return survivors
 
     def _intransitive_entry(self, state: _ClauseState, item: Item) -> VocabEntry | None:
@@ -314,7 +386,7 @@ class Sequencer:
         text = state.text
         decisive = bool(_rules().decisive_comment.search(text))
         drafts = [] if decisive else state.drafts  # 〜と綺麗, 〜に注意, 〜ている
-        explained = _explanation_drafts(drafts)
+        explained = _explanation_drafts(drafts, state.hypothetical_upto)
         for draft in explained:
             draft.commentary = True
         for draft in drafts:
@@ -323,7 +395,9 @@ class Sequencer:
         drafts = _merge_restatements([d for d in drafts if not d.commentary])
         tasks = [task for draft in drafts for task in self._finish(draft)]
         all_conditional = bool(drafts) and all(d.conditional for d in drafts)
-        commentary = _commentary_predicate(state.items, text) or decisive or bool(explained)
+        # 〜と/〜ば/〜ことで…(結果): a consequence explained, with no instruction left, is a remark.
+        commentary = _commentary_predicate(state.items, text) or decisive or bool(explained) or \
+            (not drafts and state.hypothetical_seen)
         first = drafts[0] if drafts else None
         opening = first.operation if first is not None and not first.complemented and (
             first.ending == "temporal" or first.ending == "connective" and first.verb_item is not None and
@@ -374,9 +448,16 @@ class Sequencer:
         return None
 
     def _resolve(self, item: Item, items: list[Item], clause_start: int, index: int,
-                 pending: list[tuple[int, Code]], carried: list[Code]) -> VocabEntry | None:
-        """Pick the V row whose `when` conditions hold in this clause (rows with conditions first)."""
+                 pending: list[tuple[int, Code]], carried: list[Code],
+                 state_subjects: list[Item] = ()) -> VocabEntry | None:
+        """Pick the V row whose `when` conditions hold in this clause (rows with conditions first).
+
+        A clause with no を-object of its own acts on the subject of the state clause before it: アクが出たら
+        取る is 取る with アク (skim)."""
         clause = items[clause_start:index]
+        if state_subjects and not any(i.particle == "を" or i.kind is ItemKind.PARTICLE and i.surface == "を"
+                                      for i in clause):
+            clause = [dataclasses.replace(i, particle="を") for i in state_subjects] + clause
         codes = carried + [c for _, c in pending]
         conditional_rows = [e for e in item.entries if e.attribute("when")]
         plain_rows = [e for e in item.entries if not e.attribute("when")]
@@ -448,14 +529,14 @@ class Sequencer:
         return [Task(operation, tuple(codes), draft.complemented, verb)]
 
     def _typed_by_use(self, code: Code, operation: str) -> Code:
-        """Spec section 1: a sheet or cloth is U when it covers, wraps or lines, T when it is the tool (で)
-        of another operation (キッチンペーパーで拭く, アルミホイルでこそげる)."""
+        """Spec section 1: a sheet is U when it covers, wraps or lines, T when it is the tool (で) of another
+        operation (アルミホイルでこそげる); a cloth is T (it wipes, blots or holds: キッチンペーパーで拭く, 豆腐を
+        キッチンペーパーで包む, キッチンペーパーを敷いたバット) unless it covers (ふきんをかける)."""
         kind = _rules().sheets.get(code.word)
         if code.type not in (CodeType.U, CodeType.T) or kind is None:
             return code
-        if kind == "cloth":  # ふきん, キッチンペーパー: T, unless it covers, wraps or lines (を敷く)
-            as_tool = operation not in _SHEET_COVERING_OPERATIONS and not \
-                (code.role == Role.OBJECT and operation in ("add", "transfer"))
+        if kind == "cloth":  # ふきん, キッチンペーパー: T (it wipes, blots or holds: 包む, 敷いたバット), unless it covers
+            as_tool = operation != "cover"
         else:  # ラップ, アルミ箔: U, unless it is the tool (で) of another operation
             as_tool = code.role in (Role.TOOL, Role.PLACE) and operation not in _SHEET_COVERING_OPERATIONS
         wanted = CodeType.T if as_tool else CodeType.U
@@ -489,6 +570,44 @@ class Sequencer:
 
 
 _COORDINATING = ("と", "が", "は", "、", "・", "や", "も", ",")
+_NOUN_PHRASE_PARTICLES = ("を", "が", "は", "の", "と", "や", "も")  # after a cut style used as a noun (せん切りを)
+
+
+def _elided_before_topics(items: list[Item], start: int, first_topic: int) -> bool:
+    """「…取って半分に、にんにくは…」: a phrase ending in に、 with no food of its own opens the clause
+    before the first topic (は) of a parallel construction."""
+    for k in range(start + 2, first_topic):
+        if items[k].kind is ItemKind.PUNCTUATION and items[k].surface == "、" and \
+                items[k - 1].kind is ItemKind.PARTICLE and items[k - 1].surface == "に" and \
+                items[k - 2].kind is not ItemKind.CODE and \
+                not any(items[j].kind is ItemKind.CODE for j in range(start, k)):
+            return True
+    return False
+
+
+def _coordinated_with_object(items: list[Item], own: list[tuple[int, Code]]) -> set[int]:
+    """Item indices of foods joined by 、/と/や to a later を-marked food of the same clause (酢、しょうゆ、ラー油を)."""
+    listed: set[int] = set()
+    indices = sorted({i for i, c in own if c.type in FOOD})
+    run: list[int] = []
+    for i in indices:
+        if run and any(items[k].kind not in (ItemKind.PARTICLE, ItemKind.PUNCTUATION) for k in range(run[-1] + 1, i)):
+            run = []  # something other than a list mark stands between: a new phrase
+        run.append(i)
+        if items[i].particle == "を":
+            listed.update(run[:-1])
+            run = []
+        elif items[i].particle not in _COORDINATING and not (
+                not items[i].particle and i + 1 < len(items) and items[i + 1].kind is ItemKind.CODE):
+            run = []  # (a code with no particle right before another code is one phrase with it)
+    return listed
+
+
+def _clause_has_subject(state: _ClauseState, index: int) -> bool:
+    """Whether the open clause before ``index`` has a が-marked subject (音が変わり, 火が通ると): a state."""
+    items = state.items
+    return any(items[k].particle == "が" or items[k].kind is ItemKind.PARTICLE and items[k].surface == "が"
+               for k in range(state.clause_start, index))
 
 
 def _condition_clause_drafts(state: _ClauseState, marker: int) -> None:
@@ -517,10 +636,12 @@ def _cut_style_before_verb(items: list[Item], index: int) -> bool:
         {e.attribute("operation") for e in item.entries} & {e.attribute("operation") for e in items[index + 2].entries}
 
 
-def _explanation_drafts(drafts: list[_Draft]) -> list[_Draft]:
+def _explanation_drafts(drafts: list[_Draft], hypothetical_upto: int = 0) -> list[_Draft]:
     """切ると火の通りが早い, 焼きつけることで…: drafts of a hypothetical clause that no operation follows
-    explain a consequence; they are no instructions."""
+    explain a consequence; they are no instructions.  ``hypothetical_upto`` counts the drafts before a
+    hypothetical clause closed by a verb that is no operation (加熱して酸味をとばすことで…)."""
     last = max((k for k, d in enumerate(drafts) if d.ending == "hypothetical"), default=-1)
+    last = max(last, hypothetical_upto - 1)
     if last < 0 or any(not d.commentary for d in drafts[last + 1:]):
         return []
     return drafts[:last + 1]
@@ -540,8 +661,18 @@ def _merge_restatements(drafts: list[_Draft]) -> list[_Draft]:
         adds_nothing = not any(c.type in FOOD or c.type == CodeType.S and c.word[:1].isdigit() for c in new_codes)
         # 湯を沸かし、沸騰したら: a temporal clause of the same operation on nothing new.
         restates = previous is not None and adds_nothing and draft.ending == "temporal"
+        # ザルにあげて水気を切る: the next clause of a て-chain names the same operation on nothing new.
+        restates = restates or (previous is not None and adds_nothing and previous.ending == "connective" and
+                                previous.operation in _ONE_ACT_IN_A_CHAIN)
         if previous is not None and previous.operation == draft.operation and not draft.complemented and \
                 not previous.complemented and (previous.ending == "until" or restates):
+            previous.codes.extend(c for c in draft.codes if c not in previous.codes)
+            previous.ending = draft.ending
+            continue
+        # 干ししいたけは水につけて戻す: a verb that names the result of the operation before it in the chain
+        # (vocab/phrases/result_verbs.tsv) is that one act.
+        if previous is not None and adds_nothing and previous.ending == "connective" and draft.entry is not None and \
+                not previous.complemented and _rules().result_verbs.get(draft.entry.word) == previous.operation:
             previous.codes.extend(c for c in draft.codes if c not in previous.codes)
             previous.ending = draft.ending
             continue
@@ -598,6 +729,12 @@ def _ending(items: list[Item], index: int) -> tuple[str, int]:
         return "hypothetical", j + 2  # 焼きつけることで…生まれます
     if nxt.kind in (ItemKind.WORD, ItemKind.AUXILIARY) and nxt.surface in _rules().comment_words:
         return "comment", j
+    if j + 1 < len(items) and nxt.surface + items[j + 1].surface in _rules().nominal_endings:
+        return "nominal", j  # 焼くのがコツ, 取り出すのは…ためです: the clause is what a remark is about
+    if nxt.surface in _rules().degree_words and j + 1 < len(items) and items[j + 1].surface == "の":
+        return "modifier", j  # 大根とかぶるくらいの水を入れる: the clause measures a noun; 大根と stays
+    if nxt.kind is ItemKind.PARTICLE and nxt.surface in _rules().proportion_words:
+        return "hypothetical", j + 1  # 細かく刻むほど香りが移る: an instruction only if one follows
     if nxt.kind in (ItemKind.WORD, ItemKind.CODE) and (nxt.surface in _rules().time_nouns) and not (chain and chain[-1] in ("て",)):
         return "time", j
     if nxt.kind is ItemKind.PARTICLE and nxt.surface in ("まで",):
@@ -722,6 +859,8 @@ def decide_exclusion(sentence: str, result: SentenceTasks) -> ExclusionDecision:
         return ExclusionDecision(None, "")
     if names_completion:
         return ExclusionDecision(Exclusion.NOT_PROCEDURE, "names the dish or its completion, no action")
+    if result.commentary and not result.had_verbs:
+        return ExclusionDecision(Exclusion.COMMENT, "a remark with no action, optional or not (お好みでどうぞ)")
     if result.conditional:
         return ExclusionDecision(Exclusion.CONDITIONAL, "its only actions are optional or conditional")
     if result.commentary or not result.had_verbs or text.startswith(_NOTE_MARKS):
