@@ -286,8 +286,10 @@ def test_unreachable_object_is_refused_before_planning(scene_module, x, y, yaw_d
 def test_scene_joint_data_and_home(default_scene):
     scene = default_scene
     assert scene.joint_names == ("joint1", "joint2", "joint3", "joint4", "joint5", "joint6")
-    np.testing.assert_allclose(scene.q_upper, [2.7925, 2.0944, 2.7925, 2.7925, 2.0944, 6.283185])  # joint6: ±360°
-    np.testing.assert_allclose(scene.q_lower, -scene.q_upper)
+    model_upper = np.array([2.7925, 2.0944, 2.7925, 2.7925, 2.0944, 6.283185])  # joint6: ±360°
+    # joint3 narrowed to the controller's J3 range (19..160 deg, sign -1 in the joint map: -160..-19 deg)
+    np.testing.assert_allclose(scene.q_upper, [2.7925, 2.0944, -np.radians(19.0), 2.7925, 2.0944, 6.283185], atol=1e-5)
+    np.testing.assert_allclose(scene.q_lower, -model_upper, atol=1e-5)
     assert np.all(scene.v_max == 1.0) and np.all(scene.a_max == 2.0)
     assert scene.is_collision_free(scene.q_home)
     assert scene.min_distance(scene.q_home) > 0.005

@@ -50,14 +50,14 @@ def _check_complete(plan, layout):
             assert np.max(np.abs(np.diff(segment.positions, axis=0))) <= math.radians(1.0)
 
 
-@pytest.mark.xfail(strict=True, raises=PlanningError,
-                   reason="known regression of this round: since held objects are planned at their actual grasp "
-                          "pose, the default layout's final transfer finds no path for 'above turner place' (E602); "
-                          "the composed kitchen and the compact and mirrored layouts plan and verify")
 def test_pancake_plans_completely_in_the_default_layout():
+    from kitchen_planner.planning.verify import verify_plan
+
     plan, stats, layout = planned("default")
     _check_complete(plan, layout)
-    assert stats.path_methods.count("straight") > 0 and any(m.startswith("kto") for m in stats.path_methods)
+    # the straight joint line where it is free, a sampled path where it is not
+    assert stats.path_methods.count("straight") > 0 and any(m != "straight" for m in stats.path_methods)
+    verify_plan(plan, layout)
 
 
 def test_plan_keeps_clearance():
@@ -82,11 +82,21 @@ def test_pancake_plans_in_other_layouts(layout_name):
     verify_plan(plan, layout)
 
 
+def _short_case():
+    """One bowl poured into the mixing bowl: its first transit needs a sampled path (the straight line collides)."""
+    from planning_cases import analysis
+
+    return analysis("r", ["水"], [[["add", "A:水", "U:ボウル"]]])
+
+
 def test_same_inputs_give_identical_plans(tmp_path):
+    """Planned twice in one process, the same input gives the same arrays (every budget is a count, not a time)."""
     from kitchen_planner.export import job_joint_path, parse_job_file, plan_joint_path, write_job_file
 
-    plan, _, layout = planned("compact")
-    again = plan_recipe(pancake_analysis(), layout, PlannerOptions(seed=0))
+    layout = load_layout()
+    plan, stats = plan_recipe_with_stats(_short_case(), layout, PlannerOptions(seed=0))
+    again = plan_recipe(_short_case(), layout, PlannerOptions(seed=0))
+    assert any(m.startswith("rrt") for m in stats.path_methods)  # the sampled path is part of what is compared
     assert len(again.segments) == len(plan.segments)
     for a, b in zip(plan.segments, again.segments):
         assert (a.primitive, a.step, a.held_code, a.gripper, a.change, a.wait_s) == \
@@ -99,6 +109,32 @@ def test_same_inputs_give_identical_plans(tmp_path):
     expected = plan_joint_path(plan)
     assert commanded.shape == expected.shape
     assert np.max(np.abs(np.degrees(commanded - expected))) <= 0.0006
+
+
+def test_rrt_connect_gives_the_same_path_on_a_slow_machine():
+    """RRT-Connect's budget is iterations: a checker ten times slower (a loaded machine) finds the same path."""
+    import time
+
+    from kitchen_planner.planning.trajectory import rrt_connect_path
+
+    scene = build_scene(load_layout())
+    checker = scene.collision_checker()
+    rng = np.random.default_rng(7)
+    pairs = ((rng.uniform(scene.q_lower, scene.q_upper), rng.uniform(scene.q_lower, scene.q_upper)) for _ in range(3000))
+    q0, q1 = next((a, b) for a, b in pairs if scene.is_collision_free(a) and scene.is_collision_free(b)
+                  and not checker.CheckEdgeCollisionFree(a, b))  # two free configurations the straight line cannot join
+
+    class SlowChecker:
+        def CheckConfigCollisionFree(self, q):
+            started = time.perf_counter()
+            while time.perf_counter() - started < 1e-4:
+                pass
+            return checker.CheckConfigCollisionFree(q)
+
+    fast = rrt_connect_path(checker, q0, q1, scene.q_lower, scene.q_upper, seed=5, max_iterations=5000)
+    slow = rrt_connect_path(SlowChecker(), q0, q1, scene.q_lower, scene.q_upper, seed=5, max_iterations=5000)
+    assert np.array_equal(fast, slow)
+    assert np.allclose(fast[0], q0) and np.allclose(fast[-1], q1)
 
 
 def test_unreachable_object_fails_before_planning():

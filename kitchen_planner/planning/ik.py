@@ -1,9 +1,9 @@
 """Inverse kinematics for key poses: position + orientation constraints, then collision.
 
-Following spec/drake-notes.md, each key pose is solved twice: first without
-the collision constraint (from the previous configuration and a few seeded
-alternatives), then with ``AddMinimumDistanceLowerBoundConstraint`` seeded from
-that solution.  Every constraint carries a description so that a failure
+Following spec/drake-notes.md, each key pose is solved first without the
+collision constraint (from the previous configuration and a few seeded
+alternatives), then, unless that solution already keeps the clearance, with
+``AddMinimumDistanceLowerBoundConstraint`` seeded from it.  Every constraint carries a description so that a failure
 names what could not be met.
 """
 
@@ -57,6 +57,7 @@ class IkOptions:
     extra_seeds: int = 6
     seed_spread_rad: float = 0.6
     wide_seeds: int = 8  # seeds drawn over the whole joint range, tried last
+    retry_wide_seeds: int = 24  # when every seed fails: this many more over the whole range (a second round)
 
 
 
@@ -91,6 +92,7 @@ def _solve_once(scene, target: IkTarget, seed: np.ndarray, q_nominal: np.ndarray
         binding.evaluator().set_description(f"clearance >= {options.clearance.min_distance_m * 1000:.0f} mm ({target.label})")
     prog = ik.get_mutable_prog()
     q = ik.q()
+    prog.AddBoundingBoxConstraint(scene.q_lower, scene.q_upper, q)  # the controller's ranges, within the model's
     prog.AddQuadraticErrorCost(np.eye(len(q_nominal)), q_nominal, q)
     prog.SetInitialGuess(q, seed)
     result = Solve(prog)
@@ -118,7 +120,7 @@ def _structured_seeds(scene, target: IkTarget, q_previous: np.ndarray) -> list[n
 
 def solve_ik(scene, target: IkTarget, q_previous: np.ndarray, rng: np.random.Generator,
              options: IkOptions = IkOptions(), *, collision: bool = True, context: str = "",
-             hints: tuple[np.ndarray, ...] = (), prefer_hints: bool = False) -> np.ndarray:
+             hints: tuple[np.ndarray, ...] = (), prefer_hints: bool = False, retry: bool = False) -> np.ndarray:
     """A configuration (rad) reaching ``target`` close to ``q_previous``; PlanningError naming the violated constraints.
 
     Seeds: the previous configuration, the ``hints`` (e.g. the configuration
@@ -127,6 +129,9 @@ def solve_ik(scene, target: IkTarget, q_previous: np.ndarray, rng: np.random.Gen
     configuration.  ``prefer_hints`` tries the hints first and stays close
     to them (putting an object back where it was grasped: the arm returns to
     the wrist branch it grasped with, the transit before takes any rotation).
+    When every seed fails, a second round tries ``options.retry_wide_seeds``
+    more over the whole joint range.  Solutions stay within ``scene.q_lower``
+    .. ``scene.q_upper`` (the controller's ranges).
     """
     q_previous = np.asarray(q_previous, float)
     hint_seeds = [np.asarray(h, float) for h in hints]
@@ -154,10 +159,19 @@ def solve_ik(scene, target: IkTarget, q_previous: np.ndarray, rng: np.random.Gen
                 continue
         if not collision:
             return q_free
+        if scene.min_distance(q_free, options.clearance.influence_distance_m) >= options.clearance.min_distance_m:
+            return q_free  # already clear (the checker's padded distances): the collision solve would keep it
         result, prog, q = _solve_once(scene, target, q_free, q_nominal, True, options)
         if q is not None:
             return q
         last_failure = (result, prog)
+    if not retry:
+        retry_options = dataclasses.replace(options, extra_seeds=0, wide_seeds=options.retry_wide_seeds)
+        try:  # wide seeds only: an unusual branch of the arm (the next path joins it however far it is)
+            return solve_ik(scene, target, q_previous, rng, retry_options, collision=collision, context=context,
+                            hints=hints, prefer_hints=prefer_hints, retry=True)
+        except PlanningError:
+            pass
     names = []
     if last_failure is not None:
         result, prog = last_failure

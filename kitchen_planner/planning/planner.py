@@ -3,15 +3,19 @@
 Pipeline: validate the layout (SceneError before any planning), fill in the
 object database and resolve every task (kitchen_planner.planning.objects), turn tasks
 into primitives (motion_library), then for each motion primitive solve IK for
-its key poses (ik) and join them: short ``fine`` steps as straight joint
-motions with a trapezoidal time-optimal profile, free transits by
-KinematicTrajectoryOptimization with collision constraints and Toppra
-retiming (trajectory).  A held object is welded to the gripper in its own
-scene (scene.build_scene(held=...)), so it is part of every collision check.
+its key poses (ik) and join them: the straight joint line with a trapezoidal
+time-optimal profile wherever it passes the checks (collision at the dense step,
+clearance, upright), else a sampled path (RRT-Connect, smoothed and retimed by
+Toppra; trajectory optimisation first for an upright held container), then the
+straight moves inside a primitive blended into one where that passes the same
+checks and the verifier's timing bounds.  A held object is welded to the
+gripper in its own scene (scene.build_scene(held=...)), so it is part of every
+collision check.
 
 Deterministic: every random choice comes from one generator seeded with
-``PlannerOptions.seed``; the same analysis, layout and options give
-identical arrays.
+``PlannerOptions.seed`` and every budget is a count (solver iterations,
+RRT-Connect iterations, seeds, retries), never a time: the same analysis,
+layout and options give identical arrays on a quiet or a loaded machine.
 """
 
 from __future__ import annotations
@@ -24,24 +28,30 @@ from typing import Callable
 
 import numpy as np
 from pydrake.math import RigidTransform
+from pydrake.trajectories import PiecewisePolynomial
 from pydrake.multibody.inverse_kinematics import AngleBetweenVectorsConstraint
 
-from kitchen_planner.errors import PlanningError
+from kitchen_planner.errors import ExportError, PlanningError
 from kitchen_planner.planning.objects import ObjectDatabase, is_prerequisite, resolve_recipe
 from kitchen_planner.planning.procedure import TaskStatus, task_statuses
+from kitchen_planner.verification.timing import check_timed_samples
 from kitchen_planner.types import Plan, PlanSegment, RecipeAnalysis, SkippedTask
 from kitchen_planner.planning import motion_library as library
 from kitchen_planner.planning.clearance import TASK_CONTACT_PRIMITIVES
 from kitchen_planner.planning.ik import AngleConstraint, IkOptions, IkTarget, solve_ik
 from kitchen_planner.planning.layout import Layout
 from kitchen_planner.planning.scene import KitchenScene, build_scene, validate_layout
-from kitchen_planner.planning.trajectory import (TrajectoryOptions, densify, first_collision, optimise_path, retime_toppra,
-                         straight_segment)
+from kitchen_planner.planning.trajectory import (TrajectoryOptions, check_polyline, collision_free, densify, first_collision,
+                                                 optimise_path, retime_toppra, straight_segment)
 
 #: Key poses and free transits keep a held container this much more upright than the verified limit (rad).
 UPRIGHT_PLANNING_MARGIN_RAD = library.UPRIGHT_MARGIN_RAD
 #: The re-check of a path refuses it past the limit itself (rad): it is planned UPRIGHT_PLANNING_MARGIN_RAD inside.
 UPRIGHT_CHECK_TOLERANCE_RAD = 0.0
+#: Toppra's grid on a blended move (at least): its curvature changes quickly between key poses.
+BLEND_GRID_POINTS = 400
+#: Fractions of the acceleration limit a curved path is retimed at, in turn, until its samples keep the limit.
+BLEND_ACCELERATION_SCALES = (1.0, 0.8, 0.6)
 #: Time the gripper takes to open or close (s).
 GRIP_TIME_S = 0.5
 #: Objects are set down this far above where they stood, so that IK tolerance never presses them into
@@ -64,12 +74,13 @@ class PlannerOptions:
     validate: bool = True
     collision_padding_m: float = 0.001  # the planner's checks keep this margin; verification uses none
     skip_unplannable: bool = False  # a task that cannot be planned is skipped (its reason given), not fatal
+    blend_key_poses: bool = True  # a primitive's straight moves joined into one, at rest only at its ends, if it checks
 
 
 @dataclass(frozen=True, eq=False)
 class Transit:
-    """One free transit planned by trajectory optimisation (for benchmarks): held object, ends (rad),
-    planning wall time including retiming (s), retimed duration (s), method."""
+    """One free transit (for benchmarks): held object, ends (rad), planning wall time including retiming (s),
+    retimed duration (s), method (straight, rrt-smooth, rrt-path, kto, ...)."""
 
     held: str | None
     q0: np.ndarray
@@ -213,7 +224,7 @@ class RecipePlanner:
         self.segments: list[PlanSegment] = []
         self.primitive_times: list[tuple[str, float]] = []  # (primitive name, planning wall time s)
         self.grasp_configurations: dict[str, np.ndarray] = {}  # object -> q at its last grasp
-        self.methods: list[str] = []  # how each joint path was found: straight, kto, kto-perturbed, kto-rrt
+        self.methods: list[str] = []  # how each joint path was found: straight, rrt-smooth, rrt-path, kto, kto-rrt
         self.transits: list[Transit] = []
 
     # ------------------------------------------------------------ scenes and frames
@@ -374,41 +385,80 @@ class RecipePlanner:
         """A straight move keeps the clearance bound (the kitchen margin, lowered to what its ends have less
         1 mm, as optimised paths are) at every configuration 1 deg apart."""
         clearance = self.options.trajectory.clearance
-        ends = min(scene.min_distance(positions[0], 0.1), scene.min_distance(positions[-1], 0.1))
+        influence = max(clearance.influence_distance_m, clearance.min_distance_m + 0.002)  # pairs farther are clear
+        ends = min(scene.min_distance(positions[0], influence), scene.min_distance(positions[-1], influence))
         bound = min(clearance.min_distance_m, max(self.options.trajectory.min_distance_floor_m, ends - 0.001))
-        return all(scene.min_distance(q, 0.1) >= bound for q in densify(positions, math.radians(1.0)))
+        return all(scene.min_distance(q, influence) >= bound for q in densify(positions, math.radians(1.0)))
+
+    def _straight_line_ok(self, scene, positions: np.ndarray, held: str | None, upright_limit: float | None) -> bool:
+        """The straight joint line passes the acceptance test of every path: free at the dense check step (one
+        batched check), ``held`` within ``upright_limit`` (rad) and the clearance bound at every degree."""
+        options = self.options.trajectory
+        if not collision_free(scene.collision_checker(), positions, options.check_step_rad):
+            return False
+        if upright_limit is not None and held is not None and \
+                self.tilt_along(held, densify(positions, math.radians(1.0))) > upright_limit:
+            return False
+        return self._keeps_clearance(scene, positions)
+
+    def _samples_ok(self, scene, timed: tuple[np.ndarray, np.ndarray], check) -> bool:
+        """Timed samples as exported (joined straight): within the verifier's velocity, acceleration and jerk
+        bounds, free at the dense check step, ``check`` true at 1 deg."""
+        times, positions = timed
+        try:
+            check_timed_samples(times, positions, scene.v_max, scene.a_max)
+        except ExportError:
+            return False
+        if first_collision(scene.collision_checker(), positions, self.options.trajectory.check_step_rad) is not None:
+            return False
+        return check is None or check(densify(positions, math.radians(1.0)))
 
     def _path(self, scene, q0, q1, fine: bool, held: str | None, upright_limit: float | None, label: str):
-        """(times from 0, positions) from q0 to q1; ``upright_limit`` (rad) keeps ``held`` upright."""
+        """(times from 0, positions) from q0 to q1; ``upright_limit`` (rad) keeps ``held`` upright.
+
+        The straight joint line first (every path, fine or free; time-optimal trapezoidal profile), else
+        :func:`optimise_path`'s retry policy (RRT-Connect, smoothed and retimed by Toppra, its samples checked as
+        exported; the checked polyline when they do not pass)."""
         options = self.options.trajectory
-        if fine:
-            times, positions = straight_segment(q0, q1, scene.v_max, scene.a_max, options)
-            ok = first_collision(scene.collision_checker(), positions, options.check_step_rad) is None \
-                and self._keeps_clearance(scene, positions)
-            if ok and upright_limit is not None and held is not None:
-                ok = self.tilt_along(held, densify(positions, math.radians(1.0))) <= upright_limit
-            if ok:
-                self.methods.append("straight")
-                return times, positions
         started = time.perf_counter()
-        extra = check = None
+        times, positions = straight_segment(q0, q1, scene.v_max, scene.a_max, options)
+        if self._straight_line_ok(scene, positions, held, upright_limit):
+            self.methods.append("straight")
+            if not fine:
+                self.transits.append(Transit(held, np.array(q0), np.array(q1), time.perf_counter() - started,
+                                             float(times[-1]), "straight"))
+            return times, positions
+        extra = check = valid = None
         if upright_limit is not None and held is not None:
             planned_limit = max(0.0, upright_limit - UPRIGHT_PLANNING_MARGIN_RAD)  # as the key poses
+            # an end already tilted closer to the limit (a grasp as it closed) must still be a valid sampled state
+            ends = self.tilt_along(held, np.array([q0, q1]))
+            planned_limit = min(upright_limit, max(planned_limit, ends + 1e-4))
             extra = self.upright_path_constraints(scene, held, planned_limit)
             check = lambda positions: self.tilt_along(held, positions) <= planned_limit + 1e-3  # noqa: E731
+            valid = lambda q: self.tilt_along(held, q[None, :]) <= planned_limit  # noqa: E731
         result = optimise_path(scene, q0, q1, self.rng, options, checker=scene.collision_checker(), label=label,
-                               extra_path_constraint=extra, extra_check=check)
-        self.methods.append(result.method)
-        if result.waypoints is not None:
-            times, positions = _join_straight(result.waypoints, scene, options)
-            self._check_upright(held, positions, upright_limit, label)
-            return times, positions
-        times, positions = retime_toppra(scene, result.path, options, label=label)
-        if first_collision(scene.collision_checker(), positions, options.check_step_rad) is not None:  # as exported
-            raise PlanningError(f"{label}: the retimed path's samples collide", code="E602")
+                               extra_path_constraint=extra, extra_check=check, extra_valid=valid)
+        method, timed = result.method, None
+        if result.path is not None:
+            if result.method == "rrt-smooth":
+                timed = _retime_within_limits(scene, result.path, options)
+            else:
+                timed = retime_toppra(scene, result.path, options, label=label)
+            if timed is not None and not self._samples_ok(scene, timed, check):
+                if result.waypoints is None:
+                    raise PlanningError(f"{label}: the retimed path's samples collide", code="E602")  # as exported
+                timed = None
+            if timed is None:  # the smoothed path fails: the polyline it follows, checked
+                problem = check_polyline(scene.collision_checker(), result.waypoints, options, check)
+                if problem is not None:
+                    raise PlanningError(f"{label}: no collision-free path ({problem})", code="E602")
+                method = "rrt-path"
+        times, positions = timed if timed is not None else _join_straight(result.waypoints, scene, options)
         self._check_upright(held, positions, upright_limit, label)
+        self.methods.append(method)
         self.transits.append(Transit(held, np.array(q0), np.array(q1), time.perf_counter() - started,
-                                     float(times[-1]), result.method))
+                                     float(times[-1]), method))
         return times, positions
 
     def _ik_options(self, primitive: library.Primitive, key: library.KeyPose) -> IkOptions:
@@ -426,9 +476,12 @@ class RecipePlanner:
     def motion(self, step, task, operation, primitive: library.Primitive, held_code, context: str):
         scene = self.scene_for(primitive.held)
         times_all: list[np.ndarray] = []
-        positions_all: list[np.ndarray] = []
-        t_local = 0.0
+        pieces: list[tuple[np.ndarray, np.ndarray, bool]] = []  # (times from 0, positions, a straight line)
         q = self.q
+        upright_limit = None
+        if primitive.keep_upright and primitive.held is not None:
+            upright_limit = min(primitive.upright_limit_rad, self.options.upright_limit_rad) \
+                if self.placement(primitive.held).role != "tool" else primitive.upright_limit_rad
         for key in primitive.key_poses:
             where = f"{context}, primitive {primitive.name}, key pose '{key.label}'"
             target = self.ik_target(key, primitive.held, q)
@@ -436,22 +489,25 @@ class RecipePlanner:
                           if n in self.grasp_configurations)
             q_next = solve_ik(scene, target, q, self.rng, self._ik_options(primitive, key), context=where, hints=hints,
                               prefer_hints=primitive.held is not None and key.reference == primitive.held)
-            upright_limit = None
-            if primitive.keep_upright and primitive.held is not None:
-                upright_limit = min(primitive.upright_limit_rad, self.options.upright_limit_rad) \
-                    if self.placement(primitive.held).role != "tool" else primitive.upright_limit_rad
             try:
                 times, positions = self._path(scene, q, q_next, key.fine, primitive.held, upright_limit, where)
             except PlanningError as error:
                 raise PlanningError(error.message if error.message.startswith(context) else f"{where}: {error.message}",
                                     code=error.code) from None
+            pieces.append((times, positions, self.methods[-1] == "straight"))
+            q = q_next
+        if self.options.blend_key_poses:
+            pieces = self._blend_straight_runs(scene, pieces, primitive.held, upright_limit)
+        times_all: list[np.ndarray] = []
+        positions_all: list[np.ndarray] = []
+        t_local = 0.0
+        for times, positions, _ in pieces:
             if positions_all:
                 times, positions = times[1:], positions[1:]
             times_all.append(times + t_local)
             positions_all.append(positions)
             if len(times):
                 t_local = float(times_all[-1][-1])
-            q = q_next
         if not positions_all:
             return
         times = np.concatenate(times_all)
@@ -463,6 +519,74 @@ class RecipePlanner:
         self.segments.append(segment)
         self.t += float(times[-1])
         self.q = positions[-1].copy()
+
+    def _blend_straight_runs(self, scene, pieces, held: str | None, upright_limit: float | None):
+        """Consecutive straight moves of one primitive (at rest at each key pose) replaced, where that passes every
+        check, by one move through the same key configurations (:meth:`_blend`), at rest only at its ends."""
+        out, run = [], []
+
+        def flush():
+            if len(run) >= 2:
+                blended = self._blend(scene, [run[0][1][0]] + [piece[1][-1] for piece in run], held, upright_limit,
+                                      sum(float(piece[0][-1]) for piece in run))
+                if blended is not None:
+                    out.append((*blended, True))
+                    run.clear()
+                    return
+            out.extend(run)
+            run.clear()
+
+        for piece in pieces:
+            if piece[2]:
+                run.append(piece)
+            else:
+                flush()
+                out.append(piece)
+        flush()
+        return out
+
+    def _blend(self, scene, configs: list[np.ndarray], held: str | None, upright_limit: float | None,
+               at_rest_s: float):
+        """(times, positions) through ``configs`` (rad) on a cubic spline with continuous second derivatives
+        (chord-length breaks), retimed by Toppra; None unless it is faster than ``at_rest_s`` (s), its samples pass
+        the verifier's timing check (velocity, acceleration, jerk) and it keeps every check of a straight move:
+        joint limits, free at the dense check step, ``held`` within ``upright_limit`` (rad), and the clearance bound
+        lowered to what the key configurations have less 1 mm."""
+        kept = [np.asarray(configs[0], float)]
+        for q in configs[1:]:
+            if np.max(np.abs(np.asarray(q) - kept[-1])) > 1e-6:
+                kept.append(np.asarray(q, float))
+        if len(kept) < 3:
+            return None
+        samples = np.array(kept).T
+        chords = np.linalg.norm(np.diff(samples, axis=1), axis=0)
+        breaks = np.r_[0.0, np.cumsum(chords)] / float(np.sum(chords))
+        start = (samples[:, 1] - samples[:, 0]) / breaks[1]
+        end = (samples[:, -1] - samples[:, -2]) / (1.0 - breaks[-2])
+        options = self.options.trajectory
+        try:
+            spline = PiecewisePolynomial.CubicWithContinuousSecondDerivatives(
+                list(breaks), samples, start[:, None], end[:, None])
+        except RuntimeError:
+            return None
+        timed = _retime_within_limits(scene, spline, options)
+        if timed is None:
+            return None
+        times, positions = timed
+        if times[-1] >= at_rest_s or np.any(positions < scene.q_lower) or np.any(positions > scene.q_upper):
+            return None
+        if first_collision(scene.collision_checker(), positions, options.check_step_rad) is not None:
+            return None
+        dense = densify(positions, math.radians(1.0))
+        if upright_limit is not None and held is not None and self.tilt_along(held, dense) > upright_limit:
+            return None
+        clearance = options.clearance
+        influence = max(clearance.influence_distance_m, clearance.min_distance_m + 0.002)
+        weakest = min(scene.min_distance(q, influence) for q in kept)
+        bound = min(clearance.min_distance_m, max(options.min_distance_floor_m, weakest - 0.001))
+        if any(scene.min_distance(q, influence) < bound for q in dense):
+            return None
+        return times, positions
 
     def home(self, step: int, task: int, label: str):
         q_home = np.asarray(self.base.q_home, float)
@@ -484,6 +608,21 @@ def _join_straight(waypoints: np.ndarray, scene, options: TrajectoryOptions) -> 
         positions_all.append(positions[1:])
         t += float(times[-1])
     return np.concatenate(times_all), np.concatenate(positions_all)
+
+
+def _retime_within_limits(scene, path, options: TrajectoryOptions) -> tuple[np.ndarray, np.ndarray] | None:
+    """Toppra on a curved path (a dense grid), its samples within the verifier's velocity, acceleration and jerk
+    bounds: Toppra meets the acceleration limit at its grid points only, so where the samples between exceed it
+    the path is retimed again at a lower acceleration (BLEND_ACCELERATION_SCALES); None when none passes."""
+    for scale in BLEND_ACCELERATION_SCALES:
+        retime_options = dataclasses.replace(options, acceleration_scale=options.acceleration_scale * scale)
+        try:
+            times, positions = retime_toppra(scene, path, retime_options, min_grid_points=BLEND_GRID_POINTS)
+            check_timed_samples(times, positions, scene.v_max, scene.a_max)
+        except (PlanningError, ExportError, RuntimeError):
+            continue
+        return times, positions
+    return None
 
 
 def _readonly(array: np.ndarray) -> np.ndarray:

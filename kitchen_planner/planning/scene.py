@@ -20,6 +20,7 @@ from __future__ import annotations
 import contextlib
 import logging
 import math
+import re
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 
@@ -34,8 +35,8 @@ from pydrake.planning import RobotDiagramBuilder, SceneGraphCollisionChecker
 from pydrake.solvers import Solve
 
 from kitchen_planner.errors import SceneError
-from kitchen_planner.planning.layout import (GRIPPER_NAME, ROBOT_NAME, ROOT_LINK, Layout,
-                                             PlacedObject, package_xml_path)
+from kitchen_planner.planning.layout import (GRIPPER_NAME, PACKAGE_PREFIX, ROBOT_NAME, ROOT_LINK, Layout,
+                                             PlacedObject, model_file, package_xml_path)
 
 JOINT_NAMES = ("joint1", "joint2", "joint3", "joint4", "joint5", "joint6")
 
@@ -238,16 +239,72 @@ def _body_label(plant, body_index) -> str:
 
 def make_builder(layout: Layout, held=None, free_objects: bool = False) -> RobotDiagramBuilder:
     """A finalized RobotDiagramBuilder holding the layout (objects welded, or floating when
-    ``free_objects``; ``held`` as in build_scene), not yet built."""
+    ``free_objects``; ``held`` as in build_scene), not yet built.
+
+    Each model is parsed from its file's text, read once per process (:func:`_model_text`): Drake parses an SDF
+    text in a few ms, the same file by name in about 50 ms, and a plan builds a scene for every object it holds
+    and every object it sets down.  A model whose file cannot be read that way goes through model directives."""
     builder = RobotDiagramBuilder(time_step=0.0)
     parser = builder.parser()
     parser.package_map().AddPackageXml(str(package_xml_path()))
+    plant = builder.plant()
     try:
-        ProcessModelDirectives(_directives(layout, held, free_objects), builder.plant(), parser)
+        texts = {url: _model_text(url) for url in {o.model_url for o in layout.objects} | {layout.gripper_model_url}}
+        if any(text is None for text in texts.values()):
+            ProcessModelDirectives(_directives(layout, held, free_objects), plant, parser)
+        else:
+            _add_models(layout, held, free_objects, plant, parser, texts)
     except RuntimeError as exc:  # Drake's parser: a broken model file, a bad frame name
         raise SceneError(f"Drake could not load the layout: {exc}", path=layout.path, code="E505") from None
-    builder.plant().Finalize()
+    plant.Finalize()
     return builder
+
+
+_MODEL_NAME = re.compile(r'(<model\s+name\s*=\s*)(["\'])[^"\']*\2')
+_MODEL_TEXTS: dict[str, str | None] = {}
+
+
+def _model_text(model_url: str) -> str | None:
+    """The SDF text of a ``package://kitchen_planner/`` model with one top-level model (None otherwise)."""
+    if model_url not in _MODEL_TEXTS:
+        text = None
+        if model_url.startswith(PACKAGE_PREFIX) and model_url.endswith(".sdf"):
+            try:
+                text = model_file(model_url).read_text(encoding="utf-8")
+            except (OSError, ValueError):
+                text = None
+            if text is not None and (len(_MODEL_NAME.findall(text)) != 1 or "<include" in text
+                                     or "uri>" in text):
+                text = None  # nested models or relative references: let Drake read the file itself
+        _MODEL_TEXTS[model_url] = text
+    return _MODEL_TEXTS[model_url]
+
+
+def _add_model(parser, text: str, name: str):
+    (instance,) = parser.AddModelsFromString(_MODEL_NAME.sub(lambda m: f'{m.group(1)}"{name}"', text, count=1), "sdf")
+    return instance
+
+
+def _add_models(layout: Layout, held, free_objects: bool, plant, parser, texts: dict[str, str]) -> None:
+    """What :func:`_directives` describes, added from the model texts: the same names, welds and free bodies."""
+    world = plant.world_frame()
+    held_name = held[0] if held else None
+    for placed in layout.objects:
+        instance = _add_model(parser, texts[placed.model_url], placed.name)
+        root = plant.GetFrameByName(ROOT_LINK.get(placed.model_name, "body"), instance)
+        if placed.role == "robot":
+            plant.WeldFrames(world, root)
+            gripper = _add_model(parser, texts[layout.gripper_model_url], GRIPPER_NAME)
+            plant.WeldFrames(plant.GetFrameByName("link6", instance), plant.GetFrameByName("body", gripper))
+            continue
+        x, y, z, yaw = placed.pose
+        X_WO = RigidTransform(RollPitchYaw(0.0, 0.0, yaw), [x, y, z])
+        if free_objects and placed.role != "table":
+            plant.SetDefaultFloatingBaseBodyPose(root.body(), X_WO)
+        elif placed.name == held_name:
+            plant.WeldFrames(plant.GetFrameByName("tcp", plant.GetModelInstanceByName(GRIPPER_NAME)), root, held[1])
+        else:
+            plant.WeldFrames(world, root, X_WO)
 
 
 def build_scene(layout: Layout, object_poses: Mapping[str, tuple] | None = None,
@@ -285,6 +342,7 @@ def build_scene(layout: Layout, object_poses: Mapping[str, tuple] | None = None,
                          path=layout.path, code="E513")
     q_lower = np.array([j.position_lower_limits()[0] for j in joints])
     q_upper = np.array([j.position_upper_limits()[0] for j in joints])
+    q_lower, q_upper = _within_controller_limits(q_lower, q_upper)
     v_max = np.array([j.velocity_upper_limits()[0] for j in joints])
     a_max = np.array([j.acceleration_upper_limits()[0] for j in joints])
     diagram = builder.Build()
@@ -299,6 +357,34 @@ def build_scene(layout: Layout, object_poses: Mapping[str, tuple] | None = None,
                         q_home=_readonly(Q_HOME), q_lower=_readonly(q_lower), q_upper=_readonly(q_upper),
                         v_max=_readonly(v_max), a_max=_readonly(a_max),
                         robot_instances=tuple(robot_instances), _context=context)
+
+
+_CONTROLLER_LIMITS: list = []
+
+
+def _within_controller_limits(q_lower: np.ndarray, q_upper: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The model's joint ranges (rad) narrowed to the controller's (the default joint map, read once): a plan the
+    controller cannot run is no plan (the VP-6242's J3 runs 19..160 deg, less than the model's joint3)."""
+    if not _CONTROLLER_LIMITS:
+        from kitchen_planner.errors import ExportError
+        from kitchen_planner.export.joint_map import load_joint_map
+
+        try:
+            axes = load_joint_map().axes
+        except ExportError:
+            axes = ()
+        limits = {}
+        for axis in axes:
+            if axis.lower_deg is not None and axis.upper_deg is not None:
+                ends = sorted(math.radians((d - axis.offset_deg) / axis.sign) for d in (axis.lower_deg, axis.upper_deg))
+                limits[axis.joint] = ends
+        _CONTROLLER_LIMITS.append(limits)
+    limits = _CONTROLLER_LIMITS[0]
+    lower, upper = np.array(q_lower, float), np.array(q_upper, float)
+    for k, name in enumerate(JOINT_NAMES):
+        if name in limits:
+            lower[k], upper[k] = max(lower[k], limits[name][0]), min(upper[k], limits[name][1])
+    return lower, upper
 
 
 def _readonly(values) -> np.ndarray:

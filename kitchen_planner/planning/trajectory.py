@@ -2,17 +2,23 @@
 
 - :func:`optimise_path`: KinematicTrajectoryOptimization from q0 to q1 with
   ``MinimumDistanceLowerBoundConstraint`` at path points (collision through
-  SceneGraph), retried from perturbed control points and from an OMPL
-  RRT-Connect path when the straight-line guess fails;
+  SceneGraph), retried from an OMPL RRT-Connect path when the straight-line
+  guess fails;
 - :func:`rrt_connect_path`: OMPL RRT-Connect with the scene's collision checker
-  as validity checker, simplified (the retry guess and the benchmark baseline);
+  (and an optional extra test, e.g. an upright held container) as validity
+  checker, simplified (the retry guess and the benchmark baseline);
 - :func:`retime_toppra`: time-optimal retiming within joint velocity and
   acceleration limits (Toppra), sampled densely;
 - :func:`straight_segment`: a short straight joint-space motion with the
   time-optimal trapezoidal profile under the same limits (what Toppra gives on
   a straight path), for approaches, lifts and mixing circles;
-- :func:`first_collision`: dense collision check (no two checked
-  configurations more than ``max_step_rad`` apart).
+- :func:`first_collision` / :func:`collision_free`: dense collision check (no
+  two checked configurations more than ``max_step_rad`` apart), batched in
+  Drake's ``CheckConfigsCollisionFree``.
+
+Deterministic: every budget is a count (SNOPT's major iterations, RRT-Connect's
+iterations, OMPL's seed), never a wall-clock time, so the same input gives the
+same path however loaded the machine is.
 
 All angles rad, times s, distances m.
 """
@@ -20,14 +26,17 @@ All angles rad, times s, distances m.
 from __future__ import annotations
 
 import dataclasses
+import logging
 import math
 from dataclasses import dataclass
 
 import numpy as np
+from pydrake.common import Parallelism
 from pydrake.multibody.inverse_kinematics import MinimumDistanceLowerBoundConstraint
 from pydrake.multibody.optimization import CalcGridPointsOptions, Toppra
 from pydrake.planning import KinematicTrajectoryOptimization
 from pydrake.solvers import SnoptSolver, Solve, SolverOptions
+from pydrake.math import BsplineBasis, KnotVectorType
 from pydrake.trajectories import BsplineTrajectory, PathParameterizedTrajectory
 
 from kitchen_planner.errors import PlanningError
@@ -47,11 +56,17 @@ class TrajectoryOptions:
     check_step_rad: float = math.radians(0.25)
     min_distance_floor_m: float = 0.0015  # lowest clearance bound used when an end is closer than min_distance_m
     max_duration_s: float = 30.0
-    perturbed_restarts: int = 1
+    #: KinematicTrajectoryOptimization from the straight guess before RRT-Connect (slower: most of its cost is in
+    #: solves that fail), and from the RRT-Connect guess when its smoothed path collides.
+    optimise_first: bool = False
+    optimise_rrt_guess: bool = False
+    perturbed_restarts: int = 0  # KTO guesses with perturbed control points after the straight one (before RRT)
     perturbation_rad: float = 0.3
-    rrt_time_limit_s: float = 2.0
+    #: RRT-Connect's budget: iterations of its loop (a count, not a time limit: deterministic under any load).
+    rrt_max_iterations: int = 20000
     solver_major_iterations: int = 100  # SNOPT's cap for one trajectory optimisation (an iteration cap, not a
     # time limit, so that results stay deterministic)
+    smoothing_spacing_rad: float = 0.05  # control points of the smoothed RRT-Connect path at most this far apart
     velocity_scale: float = 0.95  # retime within this fraction of the joint velocity limits
     acceleration_scale: float = 0.95
     sample_step_rad: float = math.radians(0.5)  # stored samples: at most this joint motion apart
@@ -63,9 +78,11 @@ class PathResult:
     """A path found between two configurations: the trajectory (Drake) and how it was found."""
 
     path: object  # pydrake Trajectory with values (6,) over [start_time, end_time]; None for "rrt-path"
-    method: str  # "kto", "kto-perturbed", "kto-rrt", "rrt-path"
+    method: str  # "kto", "kto-perturbed", "rrt-smooth", "kto-rrt", "rrt-path"
     attempts: int
-    waypoints: np.ndarray | None = None  # "rrt-path": the checked RRT-Connect polyline (K x 6), joined straight
+    #: "rrt-path": the checked RRT-Connect polyline (K x 6), joined straight; "rrt-smooth": the same polyline, the
+    #: fallback (to check with check_polyline) when the smoothed path's samples do not pass
+    waypoints: np.ndarray | None = None
 
 
 def _straight_guess(q0, q1, n):
@@ -136,85 +153,154 @@ def _fit_guess(waypoints: np.ndarray, num_control_points: int) -> np.ndarray:
 
 
 def optimise_path(scene, q0, q1, rng: np.random.Generator, options: TrajectoryOptions = TrajectoryOptions(),
-                  *, checker=None, label: str = "", extra_path_constraint=None, extra_check=None) -> PathResult:
-    """A collision-free path from q0 to q1 (rad) by KinematicTrajectoryOptimization, with the retry policy.
+                  *, checker=None, label: str = "", extra_path_constraint=None, extra_check=None,
+                  extra_valid=None) -> PathResult:
+    """A collision-free path from q0 to q1 (rad) when the straight joint line is not, with the retry policy.
 
-    Tries the straight-line guess, then ``options.perturbed_restarts`` guesses
-    with perturbed inner control points, then an RRT-Connect path as the
-    guess.  Each candidate is re-checked densely with ``checker`` (the scene's
-    collision checker) and ``extra_check(positions) -> bool`` before it is
-    accepted.  When even the RRT-Connect guess does not converge, the
-    RRT-Connect polyline itself (every edge checked) is returned as
-    ``method="rrt-path"``.  Raises PlanningError naming ``label`` and the infeasible
-    constraints of the last attempt.  ``extra_path_constraint`` is a
-    (constraint, context) pair added at every collision point (upright held
-    containers).
+    With ``options.optimise_first``, and always for a transit with an extra
+    constraint (``extra_valid`` and ``extra_path_constraint``: an upright held
+    container, a thin valid set that uniform sampling rarely hits),
+    KinematicTrajectoryOptimization from the straight-line guess (then
+    ``options.perturbed_restarts`` perturbed guesses) comes first.  Then RRT-Connect (``extra_valid(q) -> bool`` part of its
+    validity check), its simplified polyline smoothed into a B-spline whose
+    control points follow it ("rrt-smooth", retimed by Toppra; the caller checks
+    its samples and falls back on the polyline, :func:`check_polyline`); with
+    ``options.optimise_rrt_guess`` that failing, trajectory optimisation from the
+    RRT-Connect guess ("kto-rrt"); last the polyline itself ("rrt-path", joined
+    by straight moves at rest).  When RRT-Connect finds no path within its
+    budget (a thin valid set: an upright held container), optimisation from the
+    straight guess, then from an RRT-Connect path that ignores ``extra_valid``
+    (the optimisation keeps the constraint).  Every candidate is re-checked densely with
+    ``checker`` (the scene's collision checker) and ``extra_check(positions) ->
+    bool`` before it is accepted.  Raises PlanningError (E602) naming ``label``
+    and what the last attempts violated.  ``extra_path_constraint`` is a
+    (constraint, context) pair added at every collision point of an
+    optimisation (upright held containers).
     """
     q0 = np.asarray(q0, float)
     q1 = np.asarray(q1, float)
     checker = checker if checker is not None else scene.collision_checker()
-    # the clearance bound cannot exceed what the ends have (an end found by IK may sit right at the bound)
-    end_clearance = min(scene.min_distance(q0, 0.1), scene.min_distance(q1, 0.1))
-    bound = min(options.clearance.min_distance_m, max(options.min_distance_floor_m, end_clearance - 0.001))
-    if bound != options.clearance.min_distance_m:
-        options = dataclasses.replace(options, clearance=dataclasses.replace(options.clearance, min_distance_m=bound))
-    diagram_context = scene.diagram.CreateDefaultContext()
-    plant_context = scene.plant.GetMyMutableContextFromRoot(diagram_context)
-    n_cp = options.num_control_points
-    guesses = [("kto", _straight_guess(q0, q1, n_cp))]
-    for _ in range(options.perturbed_restarts):
-        guess = _straight_guess(q0, q1, n_cp)
-        guess[:, 1:-1] += rng.uniform(-options.perturbation_rad, options.perturbation_rad, (len(q0), n_cp - 2))
-        guess = np.clip(guess, np.asarray(scene.q_lower)[:, None], np.asarray(scene.q_upper)[:, None])
-        guesses.append(("kto-perturbed", guess))
     infeasible: list[str] = []
     attempts = 0
-    rrt_tried = False
-    rrt_waypoints = None
-    index = 0
-    while True:
-        if index < len(guesses):
-            method, guess = guesses[index]
-            index += 1
-        elif not rrt_tried:
-            rrt_tried = True
-            try:
-                waypoints = rrt_connect_path(checker, q0, q1, scene.q_lower, scene.q_upper,
-                                             seed=int(rng.integers(1, 2**31 - 1)),
-                                             time_limit_s=options.rrt_time_limit_s)
-            except PlanningError as error:
-                infeasible.append(f"RRT-Connect: {error.message}")
-                break
-            rrt_waypoints = waypoints
-            method, guess = "kto-rrt", _fit_guess(densify(waypoints, 0.05), 3 * n_cp)
-        else:
-            break
-        for n_collision in (options.collision_points, 2 * options.collision_points):
-            attempts += 1
-            trajopt, prog, result, named = _kto(scene, plant_context, q0, q1, guess, options, n_collision,
-                                                extra_path_constraint)
-            if not result.is_success():
-                infeasible = _violations(trajopt, result, named, prog)
-                break
-            path = trajopt.ReconstructTrajectory(result)
-            positions = _sample_path(path, math.radians(1.0))
-            if first_collision(checker, positions, options.check_step_rad) is not None:
-                infeasible = [f"dense re-check found a collision with {n_collision} collision points"]
-                continue
-            if extra_check is not None and not extra_check(positions):
-                infeasible = [f"dense re-check found a violated path constraint with {n_collision} points"]
-                continue
-            return PathResult(path, method, attempts)
-    if rrt_waypoints is not None:
-        if first_collision(checker, rrt_waypoints, options.check_step_rad) is not None:
-            infeasible.append("the RRT-Connect path collides when checked at 1 deg")
-        elif extra_check is not None and not extra_check(densify(rrt_waypoints, math.radians(1.0))):
-            infeasible.append("the RRT-Connect path violates a path constraint")
-        else:
-            return PathResult(None, "rrt-path", attempts, waypoints=np.asarray(rrt_waypoints))
+
+    def accepted(positions: np.ndarray, what: str) -> bool:
+        if first_collision(checker, positions, options.check_step_rad) is not None:
+            infeasible.append(f"dense re-check found a collision on {what}")
+            return False
+        if extra_check is not None and not extra_check(densify(positions, math.radians(1.0))):
+            infeasible.append(f"dense re-check found a violated path constraint on {what}")
+            return False
+        return True
+
+    def optimise(guesses):
+        nonlocal attempts, infeasible
+        for method, guess in guesses:
+            for n_collision in (options.collision_points, 2 * options.collision_points):
+                attempts += 1
+                trajopt, prog, result, named = _kto(scene, plant_context, q0, q1, guess, kto_options, n_collision,
+                                                    extra_path_constraint)
+                if not result.is_success():
+                    infeasible = _violations(trajopt, result, named, prog)
+                    break
+                path = trajopt.ReconstructTrajectory(result)
+                if accepted(_sample_path(path, math.radians(1.0)), f"an optimised path ({n_collision} points)"):
+                    return PathResult(path, method, attempts)
+        return None
+
+    # optimisation first for a constrained transit: it follows a thin valid set that uniform sampling rarely hits
+    optimise_first = options.optimise_first or (extra_valid is not None and extra_path_constraint is not None)
+    if optimise_first or options.optimise_rrt_guess:
+        kto_options = _kto_options(scene, q0, q1, options)
+        plant_context = scene.plant.GetMyMutableContextFromRoot(scene.diagram.CreateDefaultContext())
+    if optimise_first:
+        n_cp = options.num_control_points
+        guesses = [("kto", _straight_guess(q0, q1, n_cp))]
+        for _ in range(options.perturbed_restarts):
+            guess = _straight_guess(q0, q1, n_cp)
+            guess[:, 1:-1] += rng.uniform(-options.perturbation_rad, options.perturbation_rad, (len(q0), n_cp - 2))
+            guesses.append(("kto-perturbed", np.clip(guess, np.asarray(scene.q_lower)[:, None],
+                                                     np.asarray(scene.q_upper)[:, None])))
+        found = optimise(guesses)
+        if found is not None:
+            return found
     where = f"{label}: " if label else ""
-    raise PlanningError(f"{where}no collision-free path after {attempts} trajectory optimisations and RRT-Connect "
-                        f"(violated: {', '.join(sorted(set(infeasible))[:8]) or 'unknown'})", code="E602")
+
+    def rrt(validity):
+        return rrt_connect_path(checker, q0, q1, scene.q_lower, scene.q_upper, seed=int(rng.integers(1, 2**31 - 1)),
+                                max_iterations=options.rrt_max_iterations, max_step_rad=options.check_step_rad,
+                                extra_valid=validity)  # edges checked as densely as every path
+
+    try:
+        waypoints = rrt(extra_valid)
+    except PlanningError as error:
+        # a thin valid set (an upright held container) can defeat uniform sampling: optimisation with the same
+        # constraints, from the straight guess, then from a path that ignores the extra test
+        infeasible.append(f"RRT-Connect: {error.message}")
+        if not (optimise_first or options.optimise_rrt_guess):
+            kto_options = _kto_options(scene, q0, q1, options)
+            plant_context = scene.plant.GetMyMutableContextFromRoot(scene.diagram.CreateDefaultContext())
+            found = optimise([("kto", _straight_guess(q0, q1, options.num_control_points))])
+            if found is not None:
+                return found
+        if extra_valid is not None:
+            try:
+                guess = rrt(None)
+            except PlanningError:
+                guess = None
+            if guess is not None:
+                found = optimise([("kto-rrt", _fit_guess(densify(guess, 0.05), 3 * options.num_control_points))])
+                if found is not None:
+                    return found
+        raise PlanningError(f"{where}no collision-free path after {attempts} trajectory optimisations and "
+                            f"RRT-Connect (violated: {', '.join(sorted(set(infeasible))[:8]) or 'unknown'})",
+                            code="E602") from None
+    attempts += 1
+    if options.optimise_rrt_guess:
+        smooth = smooth_through(waypoints, options.smoothing_spacing_rad, options.spline_order)
+        if accepted(_sample_path(smooth, math.radians(1.0)), "the smoothed RRT-Connect path"):
+            return PathResult(smooth, "rrt-smooth", attempts, waypoints=np.asarray(waypoints))
+        found = optimise([("kto-rrt", _fit_guess(densify(waypoints, 0.05), 3 * options.num_control_points))])
+        if found is not None:
+            return found
+        if accepted(waypoints, "the RRT-Connect polyline"):
+            return PathResult(None, "rrt-path", attempts, waypoints=np.asarray(waypoints))
+        raise PlanningError(f"{where}no collision-free path after {attempts} attempts with trajectory optimisation "
+                            f"and RRT-Connect (violated: {', '.join(sorted(set(infeasible))[:8]) or 'unknown'})",
+                            code="E602")
+    # the caller checks the smoothed path as it samples it, and falls back on the polyline (check_polyline)
+    return PathResult(smooth_through(waypoints, options.smoothing_spacing_rad, options.spline_order), "rrt-smooth",
+                      attempts, waypoints=np.asarray(waypoints))
+
+
+def check_polyline(checker, waypoints: np.ndarray, options: TrajectoryOptions, extra_check=None) -> str | None:
+    """What is wrong with an RRT-Connect polyline joined by straight moves (None: free at the dense check step and
+    ``extra_check(positions)`` true at every degree)."""
+    if first_collision(checker, waypoints, options.check_step_rad) is not None:
+        return "the RRT-Connect polyline collides at the dense check step"
+    if extra_check is not None and not extra_check(densify(waypoints, math.radians(1.0))):
+        return "the RRT-Connect polyline violates a path constraint"
+    return None
+
+
+def _kto_options(scene, q0, q1, options: TrajectoryOptions) -> TrajectoryOptions:
+    """The clearance bound cannot exceed what the ends have (an end found by IK may sit right at the bound)."""
+    end_clearance = min(scene.min_distance(q0, 0.1), scene.min_distance(q1, 0.1))
+    bound = min(options.clearance.min_distance_m, max(options.min_distance_floor_m, end_clearance - 0.001))
+    if bound == options.clearance.min_distance_m:
+        return options
+    return dataclasses.replace(options, clearance=dataclasses.replace(options.clearance, min_distance_m=bound))
+
+
+def smooth_through(waypoints: np.ndarray, spacing_rad: float, order: int = 4) -> BsplineTrajectory:
+    """A clamped B-spline over s in [0, 1] whose control points lie along the polyline ``waypoints`` (K x 6) at
+    most ``spacing_rad`` apart: it starts and ends on the polyline's ends and cuts each corner by about the
+    spacing (the local convex-hull property keeps it near the checked polyline)."""
+    waypoints = np.asarray(waypoints, float)
+    length = float(np.sum(np.linalg.norm(np.diff(waypoints, axis=0), axis=1)))
+    count = max(order + 2, int(math.ceil(length / spacing_rad)) + 1)
+    control = _fit_guess(waypoints, count)
+    basis = BsplineBasis(order, count, KnotVectorType.kClampedUniform, 0.0, 1.0)
+    return BsplineTrajectory(basis, [control[:, k:k + 1] for k in range(count)])
 
 
 def _sample_path(path, max_step_rad: float) -> np.ndarray:
@@ -239,18 +325,31 @@ def densify(positions: np.ndarray, max_step_rad: float) -> np.ndarray:
 def first_collision(checker, positions: np.ndarray, max_step_rad: float = math.radians(1.0)) -> int | None:
     """Index (into the densified path) of the first configuration in collision, None when all are free."""
     dense = densify(positions, max_step_rad)
-    for k, q in enumerate(dense):
-        if not checker.CheckConfigCollisionFree(q):
+    free = checker.CheckConfigsCollisionFree(list(dense), parallelize=Parallelism(1))
+    for k, ok in enumerate(free):
+        if not ok:
             return k
     return None
 
 
-def rrt_connect_path(checker, q0, q1, lower, upper, *, seed: int = 1, time_limit_s: float = 2.0,
-                     simplify: bool = True, max_step_rad: float = math.radians(1.0)) -> np.ndarray:
+def collision_free(checker, positions: np.ndarray, max_step_rad: float = math.radians(1.0)) -> bool:
+    """Whether every configuration of ``positions`` densified to ``max_step_rad`` is free (one batched call)."""
+    return first_collision(checker, positions, max_step_rad) is None
+
+
+def rrt_connect_path(checker, q0, q1, lower, upper, *, seed: int = 1, max_iterations: int = 20000,
+                     simplify: bool = True, shortcut_rounds: int = 8, max_step_rad: float = math.radians(1.0),
+                     extra_valid=None) -> np.ndarray:
     """An RRT-Connect path (K x 6, rad) from OMPL, with ``checker`` as validity check; simplified.
 
     OMPL checks each edge at ``max_step_rad`` (converted to its resolution, a
     fraction of the space's extent), the same density the verification uses.
+    ``extra_valid(q) -> bool`` adds a test of each configuration (an upright
+    held container).  The budget is ``max_iterations`` of RRT-Connect's loop,
+    and OMPL's generator is seeded with ``seed`` for every call: the same
+    problem gives the same path in any process and under any load.  The
+    simplification is at most ``shortcut_rounds`` rounds of OMPL's shortcutting
+    (``reduceVertices`` + ``collapseCloseVertices``), until nothing changes.
     """
     try:
         from ompl import base as ob, geometric as og, util as ou  # imported when a retry needs it
@@ -259,7 +358,7 @@ def rrt_connect_path(checker, q0, q1, lower, upper, *, seed: int = 1, time_limit
                             "run `pip install ompl` (it is a dependency of kitchen_planner)", code="E603") from None
 
     ou.setLogLevel(ou.LOG_NONE)
-    ou.RNG.setSeed(int(seed))
+    ou.RNG.setSeed(int(seed))  # before the planner, sampler and simplifier draw their own generators
     space = ob.RealVectorStateSpace(0)
     for lo, hi in zip(lower, upper):
         space.addDimension(float(lo), float(hi))
@@ -267,7 +366,8 @@ def rrt_connect_path(checker, q0, q1, lower, upper, *, seed: int = 1, time_limit
     dims = len(q0)
 
     def valid(state) -> bool:
-        return bool(checker.CheckConfigCollisionFree(np.array([state[i] for i in range(dims)])))
+        q = np.array([state[i] for i in range(dims)])
+        return bool(checker.CheckConfigCollisionFree(q)) and (extra_valid is None or bool(extra_valid(q)))
 
     setup.setStateValidityChecker(valid)
     start, goal = space.allocState(), space.allocState()
@@ -278,30 +378,50 @@ def rrt_connect_path(checker, q0, q1, lower, upper, *, seed: int = 1, time_limit
     extent = float(np.linalg.norm(np.asarray(upper, float) - np.asarray(lower, float)))
     setup.getSpaceInformation().setStateValidityCheckingResolution(max_step_rad / extent)
     setup.setPlanner(og.RRTConnect(setup.getSpaceInformation()))
-    solved = setup.solve(float(time_limit_s))
+    iterations = [0]
+
+    def budget_spent() -> bool:  # OMPL asks once per iteration of RRT-Connect's loop
+        iterations[0] += 1
+        return iterations[0] > max_iterations
+
+    solved = setup.solve(ob.PlannerTerminationCondition(budget_spent))
     if not solved or not setup.haveExactSolutionPath():
-        raise PlanningError(f"RRT-Connect found no path in {time_limit_s:g} s", code="E603")
-    if simplify:
-        setup.simplifySolution()  # no time budget: the result must not depend on machine load
-    path = setup.getSolutionPath()
+        raise PlanningError(f"RRT-Connect found no path in {max_iterations} iterations", code="E603")
+    path = og.PathGeometric(setup.getSolutionPath())
+    if simplify:  # shortcutting in rounds, a count (a time budget would make the result depend on machine load)
+        simplifier = og.PathSimplifier(setup.getSpaceInformation())
+        for _ in range(shortcut_rounds):
+            changed = simplifier.reduceVertices(path)
+            changed = simplifier.collapseCloseVertices(path) or changed
+            if not changed:
+                break
     return np.array([[path.getState(k)[i] for i in range(dims)] for k in range(path.getStateCount())])
 
 
-def retime_toppra(scene, path, options: TrajectoryOptions = TrajectoryOptions(), *, label: str = ""
-                  ) -> tuple[np.ndarray, np.ndarray]:
-    """Time-optimal retiming of ``path`` within scaled joint limits: (times from 0 (s), positions N x 6 (rad))."""
+def retime_toppra(scene, path, options: TrajectoryOptions = TrajectoryOptions(), *, label: str = "",
+                  min_grid_points: int = 100) -> tuple[np.ndarray, np.ndarray]:
+    """Time-optimal retiming of ``path`` within scaled joint limits: (times from 0 (s), positions N x 6 (rad)).
+
+    Toppra meets the limits at its grid points (at least ``min_grid_points``); a sharply curved path needs more
+    of them for the samples between to stay within the limits too."""
     grid_options = CalcGridPointsOptions()
     grid_options.max_err = 1e-3
     grid_options.max_iter = 100
-    grid_options.max_seg_length = 0.02
-    grid_options.min_points = 100
+    grid_options.max_seg_length = min(0.02, 1.0 / max(1, min_grid_points))
+    grid_options.min_points = int(min_grid_points)
     gridpoints = Toppra.CalcGridPoints(path, grid_options)
     toppra = Toppra(path, scene.plant, gridpoints)
     v = np.asarray(scene.v_max) * options.velocity_scale
     a = np.asarray(scene.a_max) * options.acceleration_scale
     toppra.AddJointVelocityLimit(-v, v)
     toppra.AddJointAccelerationLimit(-a, a)
-    s_trajectory = toppra.SolvePathParameterization()
+    logger = logging.getLogger("drake")
+    level = logger.level
+    logger.setLevel(logging.CRITICAL)  # a failure is reported below as E604, not as Drake's log line
+    try:
+        s_trajectory = toppra.SolvePathParameterization()
+    finally:
+        logger.setLevel(level)
     if s_trajectory is None:
         raise PlanningError(f"{label}: Toppra found no time parameterisation within the joint limits", code="E604")
     timed = PathParameterizedTrajectory(path, s_trajectory)
