@@ -1,11 +1,13 @@
 """Start-up time of `kitchen-planner analyze` on one recipe against a bare fugashi process, side by side.
 
-    python3 benchmarks/bench_startup.py [--runs 5] [--limit 3] [RECIPE]
+    python3 benchmarks/bench_startup.py [--runs 5] [--limit 3] [--stages] [RECIPE]
 
 Runs, alternately, ``python -c "import fugashi; fugashi.Tagger()"`` and ``kitchen-planner analyze RECIPE``
 (as ``python -m kitchen_planner.cli``, the same interpreter), after one warm-up run of each that also
 fills the vocabulary's index cache and the bytecode cache (in a scratch directory); prints the median wall time of each and their ratio, and exits 1
-when the ratio is above ``--limit`` (issue 9: at most 3).
+when the ratio is above ``--limit`` (issue 9: at most 3).  ``--stages`` then prints where one run's CPU time
+goes (imports by module group, the vocabulary load, the first analysis), each the least over ``--runs`` fresh
+interpreters: for the owners of the modules, not part of the verdict.
 """
 
 from __future__ import annotations
@@ -34,11 +36,60 @@ def wall_time(command: list[str], environment: dict[str, str]) -> float:
     return elapsed
 
 
+#: One `analyze` run cut into stages, timed in CPU inside a fresh interpreter (what `main` does, in order).
+STAGE_PROBE = r"""
+import sys, time
+marks, names = [time.process_time()], []
+def mark(name):
+    marks.append(time.process_time()); names.append(name)
+import click; mark("import click")
+import kitchen_planner.cli; mark("import kitchen_planner.cli")
+import kitchen_planner.types; mark("import types (its dataclasses)")
+import kitchen_planner.analysis.vocabulary; mark("import vocabulary, morphology, textnorm, errors, paths")
+import kitchen_planner.analysis.reader; mark("import reader")
+import kitchen_planner.analysis.inference, kitchen_planner.analysis.phrases, kitchen_planner.analysis.measures
+mark("import inference, phrases, measures")
+import kitchen_planner.analysis.extraction; mark("import extraction")
+import kitchen_planner.analysis.sequencing; mark("import sequencing")
+import kitchen_planner.analysis.pipeline, kitchen_planner.analysis.batch, kitchen_planner.analysis.document
+mark("import pipeline, batch, document")
+import fugashi; mark("import fugashi (the reference pays it too)")
+from kitchen_planner.analysis.vocabulary import _cache_file, _read_cached_index, default_vocab_dir, tables_digest
+digest = tables_digest(default_vocab_dir()); mark("vocabulary: tables digest")
+from kitchen_planner.analysis.batch import worker_vocabulary
+worker_vocabulary(); mark("vocabulary: compiled index from the cache")
+from kitchen_planner.analysis.morphology import tokenize
+tokenize("塩"); mark("fugashi.Tagger() (the reference pays it too)")
+from kitchen_planner.analysis.reader import read_recipe
+recipe = read_recipe(sys.argv[1]); mark("read the recipe")
+from kitchen_planner.analysis.pipeline import analyze_recipe
+analysis = analyze_recipe(recipe); mark("first analysis (phrase tables, rules compiled on first use)")
+from kitchen_planner.analysis.document import motion_code_tree
+motion_code_tree(analysis); mark("output")
+print(";".join(f"{name}={marks[i + 1] - marks[i]}" for i, name in enumerate(names)))
+"""
+
+
+def stage_times(recipe: str, runs: int, environment: dict[str, str]) -> dict[str, float]:
+    """CPU seconds of each stage of STAGE_PROBE: the least over ``runs`` fresh interpreters."""
+    least: dict[str, float] = {}
+    for _ in range(max(1, runs)):
+        completed = subprocess.run([sys.executable, "-c", STAGE_PROBE, recipe], capture_output=True, text=True,
+                                   cwd=REPOSITORY, env=environment, check=False)
+        if completed.returncode != 0:
+            raise SystemExit(f"the stage probe failed: {completed.stderr.strip()}")
+        for part in completed.stdout.strip().splitlines()[-1].split(";"):
+            name, seconds = part.rsplit("=", 1)
+            least[name] = min(least.get(name, float("inf")), float(seconds))
+    return least
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("recipe", nargs="?", default=str(REPOSITORY / "examples" / "pancake.txt"))
     parser.add_argument("--runs", type=int, default=5, help="timed runs of each command")
     parser.add_argument("--limit", type=float, default=3.0, help="the largest acceptable ratio")
+    parser.add_argument("--stages", action="store_true", help="also print where one run's CPU time goes")
     arguments = parser.parse_args(argv)
     analyze = [sys.executable, "-c", "import sys; from kitchen_planner.cli import main; sys.exit(main())",
                "analyze", arguments.recipe]
@@ -53,6 +104,12 @@ def main(argv: list[str] | None = None) -> int:
         for _ in range(max(1, arguments.runs)):
             bare.append(wall_time(BARE_FUGASHI, environment))
             ours.append(wall_time(analyze, environment))
+        stages = stage_times(arguments.recipe, arguments.runs, environment) if arguments.stages else {}
+    if stages:
+        print("CPU of one run by stage (least of each over the runs; imports include their module-level set-up):")
+        for name, seconds in stages.items():
+            print(f"  {name:<62} {seconds * 1000:6.1f} ms")
+        print(f"  {'sum (the interpreter start-up comes on top)':<62} {sum(stages.values()) * 1000:6.1f} ms")
     bare_median, ours_median = statistics.median(bare), statistics.median(ours)
     ratio = ours_median / bare_median
     print(f"bare fugashi.Tagger()      {bare_median * 1000:8.1f} ms (median of {len(bare)})")

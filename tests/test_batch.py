@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import subprocess
 import sys
 from pathlib import Path
 
@@ -165,3 +166,16 @@ def test_a_consumer_that_stops_early_does_not_wait_for_the_chunk_in_progress():
     started = time.perf_counter()
     results.close()  # what Ctrl-C in the consumer does to the generator
     assert time.perf_counter() - started < 3.0  # not the 30 s of the chunks in progress
+
+
+def test_analysing_from_the_command_line_imports_no_planning_code():
+    """`kitchen-planner analyze` (this runner, one recipe) loads no other command's module, no Drake, numpy or
+    pandas: the other commands are imported when named."""
+    root = Path(__file__).resolve().parents[1]
+    probe = ("import sys; from kitchen_planner.cli import main\n"
+             "try:\n    main(['analyze', sys.argv[1]])\nexcept SystemExit:\n    pass\n"
+             "print(sorted(m for m in sys.modules if m.startswith('kitchen_planner.cli.') or "
+             "m.split('.')[0] in ('pydrake', 'numpy', 'pandas')))")
+    completed = subprocess.run([sys.executable, "-c", probe, str(root / "examples" / "pancake.txt")],
+                               capture_output=True, text=True, cwd=root, check=True)
+    assert completed.stdout.strip().splitlines()[-1] == "[]"

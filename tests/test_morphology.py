@@ -38,3 +38,23 @@ def test_a_reading_met_again_gives_the_same_fields():
     first = tokenize("鍋に水を入れ、水を沸かす")
     assert first[2].key == first[6].key and first[2].pos1 == first[6].pos1 == "名詞"
     assert tokenize("鍋に水を入れ、水を沸かす") == first
+
+
+def test_every_field_is_the_one_fugashi_gives():
+    """The per-reading cache and the positional construction put each UniDic field in its own place."""
+    import fugashi
+
+    text = "フライパンにバターを溶かし、ひと口大に切った鶏もも肉を皮目から焼く。HMを加えて混ぜる"
+    nodes = [(node.surface, node.feature) for node in fugashi.Tagger()(text)]
+    tokenize(text)  # the second call reads every field from the cache
+    morphemes = tokenize(text, offset=5)
+    assert len(morphemes) == len(nodes)
+    for morpheme, (surface, feature) in zip(morphemes, nodes):
+        assert morpheme.surface == surface
+        assert (morpheme.pos1, morpheme.pos2, morpheme.pos3) == (feature.pos1, feature.pos2, feature.pos3)
+        assert (morpheme.conj_type, morpheme.conj_form) == (feature.cType or "", feature.cForm or "")
+        assert morpheme.lemma == (getattr(feature, "lemma", None) or "")
+        assert morpheme.reading == (getattr(feature, "kana", None) or "")
+        assert morpheme.key == lemma_key(morpheme.lemma, surface, getattr(feature, "orthBase", None) or "")
+        assert text[morpheme.start - 5:morpheme.end - 5] == surface
+

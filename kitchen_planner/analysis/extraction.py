@@ -64,7 +64,24 @@ class Lexicon:
                 return tuple(self.words[i] for i in members)
         return None
 
+    @functools.cached_property
+    def hiragana_words(self) -> tuple[RecipeWord, ...]:
+        """The words written in hiragana only, longest first (searched in each sentence's text)."""
+        return tuple(w for w in sorted(self.words, key=lambda w: -len(w.name)) if _HIRAGANA_NAME.match(w.name))
 
+    @functools.cached_property
+    def group_patterns(self) -> tuple[tuple[str, re.Pattern], ...]:
+        """(group name, its pattern in a sentence), longest name first: a one-letter mark (A) stands alone."""
+        patterns = []
+        for name in sorted((name for name, _ in self.groups), key=len, reverse=True):
+            pattern = re.escape(name)
+            if len(name) == 1 and name.isascii() and name.isalpha():
+                pattern = rf"(?<![A-Za-z]){pattern}(?![A-Za-z])"
+            patterns.append((name, re.compile(pattern)))
+        return tuple(patterns)
+
+
+@functools.lru_cache(maxsize=65536)
 def clean_ingredient_name(name: str) -> str:
     name = fold_width(name)
     name = re.sub(r"[(\[（【「][^)\]）】」]*[)\]）】」]", "", name)
@@ -72,6 +89,7 @@ def clean_ingredient_name(name: str) -> str:
     return name.strip()
 
 
+@functools.lru_cache(maxsize=65536)  # ingredient names repeat from recipe to recipe (塩, 砂糖, 豚肉)
 def classify_food(name: str, vocabulary: Vocabulary) -> tuple[CodeType, int]:
     """A or F for an ingredient name: the vocabulary's answer, else its longest known ending's, else its
     head in vocab/sources/heads.tsv (A and F rows), else the food_hints phrase table."""
@@ -246,9 +264,7 @@ def _hiragana_ingredient_spans(text: str, lexicon: Lexicon, free) -> list[_Span]
     """A listed ingredient written in hiragana and fused by UniDic with the particle after it
     (ずんだに -> ずん + だに, かぶと -> 兜): found in the text itself, before tokenising."""
     spans = []
-    for word in sorted(lexicon.words, key=lambda w: -len(w.name)):
-        if not _HIRAGANA_NAME.match(word.name):
-            continue
+    for word in lexicon.hiragana_words:
         start = text.find(word.name)
         while start >= 0:
             end = start + len(word.name)
@@ -268,13 +284,9 @@ def _group_codes(lexicon: Lexicon, name: str, match) -> tuple[Code, ...]:
 
 def _group_spans(text: str, lexicon: Lexicon, free) -> list[_Span]:
     spans = []
-    names = sorted((name for name, _ in lexicon.groups), key=len, reverse=True)
-    for name in names:
+    for name, pattern in lexicon.group_patterns:
         is_mark = len(name) == 1
-        pattern = re.escape(name)
-        if is_mark and name.isascii() and name.isalpha():
-            pattern = rf"(?<![A-Za-z]){pattern}(?![A-Za-z])"
-        for match in re.finditer(pattern, text):
+        for match in pattern.finditer(text):
             start, end = match.start(), match.end()
             if is_mark and name in _NOTE_MARKS and start == 0 and \
                     not text[end:end + 1] in ("の", "を", "と", "、", "は", "に", "も", "で", "が"):
@@ -468,24 +480,39 @@ class Extractor:
                 matches.extend(CodeMatch(code, index, index + 1, span.via) for code in span.codes)
                 index += 1
                 continue
-            previous_item = items[-1] if items else None
-            length, item = self._match(morphemes, keys, surfaces, index, previous_item)
-            if item is None:
-                item = self._noun_item(morphemes, keys, surfaces, index, special)
-                length = item.last - index if item is not None else 1
-            if item is None:
-                item = self._plain(morphemes, index)
+            if not self._may_start_code(morpheme) and not _thing_noun(morpheme):
+                length, item = 1, self._plain(morphemes, index)  # a particle, a mark: nothing starts here
+            else:
+                previous_item = items[-1] if items else None
+                length, item = self._match(morphemes, keys, surfaces, index, previous_item)
+                if item is None:
+                    item = self._noun_item(morphemes, keys, surfaces, index, special)
+                    length = item.last - index if item is not None else 1
+                if item is None:
+                    item = self._plain(morphemes, index)
             items.append(item)
-            matches.extend(CodeMatch(code, item.first, item.last, item.via) for code in item.codes)
+            if item.codes:
+                matches.extend(CodeMatch(code, item.first, item.last, item.via) for code in item.codes)
             if item.kind is ItemKind.OPERATION:
                 entry = item.entries[0]
                 verb = Code(CodeType.V, entry.id, entry.word, item.surface, role=Role.OPERATION,
                             start=morphemes[item.first].start)
                 matches.append(CodeMatch(verb, item.first, item.last, item.via))
             index += length
-        items = [self._with_particle(item, morphemes) for item in items]
+        items = [self._with_particle(item, morphemes) if item.kind is ItemKind.CODE else item for item in items]
         items = _attach_references(items)
         return items, matches
+
+    def _may_start_code(self, morpheme: Morpheme) -> bool:
+        """Whether :meth:`_match` could find anything at this token: a verb or adverb, a verb stem, or the
+        first token of a vocabulary form or of an ingredient name.  False for most particles and marks,
+        which then skip the search (the answer is the same, only faster)."""
+        if morpheme.pos1 in ("動詞", "副詞") or morpheme.surface in self._renyou:
+            return True
+        if len(morpheme.surface) <= self._longest_name and \
+                ((morpheme.key,) in self._key_prefixes or surface_key(morpheme.surface) in self._spelling_prefixes):
+            return True
+        return self.vocabulary.may_start_at(morpheme.key, morpheme.surface)
 
     def _match(self, morphemes, keys, surfaces, start, previous_item=None):
         if start and morphemes[start].pos1 == "動詞" and morphemes[start].pos2 == "非自立可能" and \

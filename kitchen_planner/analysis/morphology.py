@@ -75,20 +75,17 @@ def _fields(surface: str, node) -> tuple[str, ...]:
 
 def tokenize(text: str, offset: int = 0) -> tuple[Morpheme, ...]:
     """Tokenise one sentence; offsets index ``text``, plus ``offset`` (the text's place in a longer one)."""
-    tagger = _tagger()
     result = []
     position = 0
-    for node in tagger(text):
+    for node in _tagger()(text):
         surface = node.surface
         start = text.find(surface, position) if surface else position
         if start < 0:
             start = position
-        end = start + len(surface)
-        position = end
-        key, lemma, pos1, pos2, pos3, conj_type, conj_form, reading = _fields(surface, node)
-        result.append(Morpheme(surface=surface, key=key, lemma=lemma, pos1=pos1, pos2=pos2, pos3=pos3,
-                               conj_type=conj_type, conj_form=conj_form, reading=reading, start=start + offset,
-                               end=end + offset))
+        position = start + len(surface)
+        fields = _FIELDS.get((surface, node.feature_raw)) or _fields(surface, node)
+        # Positional: Morpheme's fields in order (surface, then the eight of _fields, then start and end).
+        result.append(Morpheme(surface, *fields, start + offset, position + offset))
     return tuple(result)
 
 

@@ -29,6 +29,7 @@ hit is a load of the same validated bytes.
 
 from __future__ import annotations
 
+import bisect
 import functools
 import gc
 import hashlib
@@ -81,35 +82,89 @@ def surface_key(text: str) -> str:
     return fold_width(text).replace(" ", "")
 
 
+#: What a Vocabulary caches (its rows made into entries, answers about starts of forms): never pickled.
+_ENTRY_CACHES = ("_made", "_by_type", "_by_id", "_starts", "_begins")
+_STARTS_LIMIT = 200_000  # distinct tokens or texts answered; then started afresh
+
+#: One table row as the compiled index keeps it: (code type, id, word, variants, attributes, source).
+RowTuple = tuple[str, int, str, tuple[str, ...], tuple[tuple[str, str], ...], str]
+
+
 @dataclass(frozen=True, eq=False)
 class Vocabulary:
     """The immutable motion code database with a longest-match index over lemma keys.
 
-    ``_by_keys`` maps every lemma-key sequence a form tokenises to, and every prefix of one, to the
-    entries whose form ends there (an empty tuple for a prefix only): a trie flattened into one dict,
-    which unpickles several times faster than nested nodes.  ``_by_surface`` does the same for folded
-    spellings, so that a match stops growing as soon as no form starts with the text.
+    ``rows`` holds every table row, table after table, as plain tuples; each becomes a
+    :class:`VocabEntry` the first time it is asked for (always the same object), so loading the compiled
+    index builds no entry that an analysis does not meet.  The index refers to rows by their number:
+    ``_by_keys`` maps every lemma-key sequence a form tokenises to, and every prefix of one, to the rows
+    whose form ends there (empty for a prefix only): a trie flattened into one dict, which unpickles
+    several times faster than nested nodes.  ``_by_surface`` maps each folded spelling to its rows, and
+    ``_spellings`` (the same spellings, sorted) tells whether some form starts with a text, so that a match
+    stops growing as soon as none does.
     """
 
-    tables: tuple[tuple[CodeType, tuple[VocabEntry, ...]], ...]
+    rows: tuple[RowTuple, ...]
     directory: str
+    _tables: tuple[tuple[CodeType, int, int], ...] = field(repr=False, default=())  # type, first row, end
     _by_keys: dict = field(repr=False, default_factory=dict)
     _by_surface: dict = field(repr=False, default_factory=dict)
-    _by_id: dict = field(repr=False, default_factory=dict)
+    _spellings: tuple[str, ...] = field(repr=False, default=())
     max_tokens: int = 1
     digest: str = ""  # what the compiled index depends on (tables_digest), "" when loaded without the cache
 
+    def __post_init__(self) -> None:
+        self._forget_entries()
+
+    # The caches (entries made so far, answers given) are never pickled: started afresh when unpickled.
+    def __getstate__(self) -> dict:
+        return {name: value for name, value in self.__dict__.items() if name not in _ENTRY_CACHES}
+
+    def __setstate__(self, state: dict) -> None:
+        self.__dict__.update(state)
+        self._forget_entries()
+
+    def _forget_entries(self) -> None:
+        object.__setattr__(self, "_made", [None] * len(self.rows))
+        object.__setattr__(self, "_by_type", {})
+        object.__setattr__(self, "_by_id", {})
+        object.__setattr__(self, "_starts", {})
+        object.__setattr__(self, "_begins", {})
+
+    def _entry(self, row: int) -> VocabEntry:
+        """The entry of row number ``row``, made once."""
+        entry = self._made[row]
+        if entry is None:
+            code_type, entry_id, word, variants, attributes, source = self.rows[row]
+            entry = self._made[row] = VocabEntry(type=CodeType(code_type), id=entry_id, word=word,
+                                                 variants=variants, attributes=attributes, source=source)
+        return entry
+
+    @property
+    def tables(self) -> tuple[tuple[CodeType, tuple[VocabEntry, ...]], ...]:
+        return tuple((code_type, self.entries(code_type)) for code_type, _, _ in self._tables)
+
     def entries(self, code_type: CodeType) -> tuple[VocabEntry, ...]:
-        for kind, rows in self.tables:
-            if kind == code_type:
-                return rows
-        return ()
+        found = self._by_type.get(code_type)
+        if found is None:
+            found = ()
+            for kind, first, end in self._tables:
+                if kind == code_type:
+                    found = tuple(self._entry(row) for row in range(first, end))
+            self._by_type[code_type] = found
+        return found
 
     def entry(self, code_type: CodeType, entry_id: int) -> VocabEntry:
-        return self._by_id[(code_type, entry_id)]
+        numbers = self._by_id.get(code_type)
+        if numbers is None:  # id -> row number, for this table
+            numbers = self._by_id[code_type] = {self.rows[row][1]: row for kind, first, end in self._tables
+                                                if kind == code_type for row in range(first, end)}
+        if entry_id not in numbers:
+            raise KeyError((code_type, entry_id))
+        return self._entry(numbers[entry_id])
 
     def __len__(self) -> int:
-        return sum(len(rows) for _, rows in self.tables)
+        return len(self.rows)
 
     def forms(self, entry: VocabEntry) -> tuple[str, ...]:
         return (entry.word, *entry.variants)
@@ -117,8 +172,8 @@ class Vocabulary:
     def lookup_word(self, word: str) -> tuple[VocabEntry, ...]:
         """Entries whose headword or a variant is ``word`` (by lemma keys or spelling)."""
         found = list(self._by_surface.get(surface_key(word), ()))
-        found.extend(e for e in self._by_keys.get(word_keys(fold_width(word)), ()) if e not in found)
-        return tuple(found)
+        found.extend(row for row in self._by_keys.get(word_keys(fold_width(word)), ()) if row not in found)
+        return tuple(self._entry(row) for row in found)
 
     def match_at(self, keys: list[str], surfaces: list[str], start: int) -> tuple[int, tuple[VocabEntry, ...]]:
         """Longest match starting at token ``start``: (number of tokens, entries)."""
@@ -131,25 +186,57 @@ class Vocabulary:
         Compares UniDic lemma keys through the key index, and the folded spelling
         of the joined surfaces (so a word tokenised differently still meets).
         """
-        by_length: dict[int, list[VocabEntry]] = {}
+        by_length: dict[int, list[int]] = {}  # rows, by the number of tokens they span
+        by_keys = self._by_keys
         key_run: tuple[str, ...] = ()
         for index in range(start, min(len(keys), start + self.max_tokens)):
             key_run += (keys[index],)
-            ending = self._by_keys.get(key_run)
+            ending = by_keys.get(key_run)
             if ending is None:
-                break
+                break  # no form's key sequence starts with this run
             if ending:
-                by_length.setdefault(index - start + 1, []).extend(ending)
+                by_length[index - start + 1] = list(ending)
+        by_surface = self._by_surface
         joined = ""
         for index in range(start, min(len(surfaces), start + self.max_tokens + 2)):
             joined += surfaces[index]
-            hits = self._by_surface.get(surface_key(joined))
+            spelled = surface_key(joined)
+            hits = by_surface.get(spelled)
             if hits is None:
+                if self._begins_a_spelling(spelled):
+                    continue
                 break  # no form is spelled starting with this text
-            if hits:
-                bucket = by_length.setdefault(index - start + 1, [])
-                bucket.extend(e for e in hits if e not in bucket)
-        return [(length, tuple(by_length[length])) for length in sorted(by_length, reverse=True)]
+            bucket = by_length.setdefault(index - start + 1, [])
+            bucket.extend(row for row in hits if row not in bucket)
+        if not by_length:
+            return []
+        made = self._made
+        return [(length, tuple(made[row] or self._entry(row) for row in by_length[length]))
+                for length in sorted(by_length, reverse=True)]
+
+    def _begins_a_spelling(self, text: str) -> bool:
+        """Whether ``text`` is the start of a longer folded spelling of some form (answered once per text)."""
+        found = self._begins.get(text)
+        if found is None:
+            spellings = self._spellings
+            after = bisect.bisect_right(spellings, text)  # the spellings that start with text follow it in order
+            found = bool(text) and after < len(spellings) and spellings[after].startswith(text)
+            if len(self._begins) >= _STARTS_LIMIT:
+                self._begins.clear()
+            self._begins[text] = found
+        return found
+
+    def may_start_at(self, key: str, surface: str) -> bool:
+        """Whether some form could start at a token with this key and surface: what ``matches_at`` looks
+        at first (a token for which this is false starts no match at all).  Answered once per token."""
+        found = self._starts.get((key, surface))
+        if found is None:
+            spelled = surface_key(surface)
+            found = (key,) in self._by_keys or spelled in self._by_surface or self._begins_a_spelling(spelled)
+            if len(self._starts) >= _STARTS_LIMIT:
+                self._starts.clear()
+            self._starts[(key, surface)] = found
+        return found
 
     def spelled(self, entry: VocabEntry, text: str) -> bool:
         """Whether ``text`` is one of the entry's forms as spelled (width and kana folded)."""
@@ -203,7 +290,7 @@ def validate_directory(directory: str | Path) -> dict[CodeType, tuple[VocabEntry
 # The compiled-index cache
 
 #: Bump when the pickled layout of :class:`Vocabulary` changes.
-_INDEX_FORMAT = 3
+_INDEX_FORMAT = 4
 
 
 def cache_directory() -> Path | None:
@@ -591,28 +678,33 @@ def check_across_tables(tables: tuple[tuple[CodeType, tuple[VocabEntry, ...]], .
 
 
 def _index(tables: tuple[tuple[CodeType, tuple[VocabEntry, ...]], ...], directory: str) -> Vocabulary:
-    by_keys: dict[tuple[str, ...], list[VocabEntry]] = {}
-    by_surface: dict[str, list[VocabEntry]] = {}
-    by_id: dict = {}
+    rows: list[RowTuple] = []
+    spans: list[tuple[CodeType, int, int]] = []
+    by_keys: dict[tuple[str, ...], list[int]] = {}
+    by_surface: dict[str, list[int]] = {}
     max_tokens = 1
-    for code_type, rows in tables:
-        for entry in rows:
-            by_id[(code_type, entry.id)] = entry
+    for code_type, entries in tables:
+        first = len(rows)
+        for entry in entries:
+            row = len(rows)
+            rows.append((entry.type.value, entry.id, entry.word, entry.variants, entry.attributes, entry.source))
             if code_type == CodeType.S and entry.attribute("kind") in ("duration", "temperature", "count"):
                 continue  # units: matched with their numbers by the extractor, never alone
             for form in (entry.word, *entry.variants):
-                spelling = surface_key(form)
-                for size in range(1, len(spelling)):
-                    by_surface.setdefault(spelling[:size], [])
-                bucket = by_surface.setdefault(spelling, [])
-                if entry not in bucket:
-                    bucket.append(entry)
+                bucket = by_surface.setdefault(surface_key(form), [])
+                if row not in bucket:
+                    bucket.append(row)
             for keys in _entry_key_sequences(entry):
                 max_tokens = max(max_tokens, len(keys))
                 for size in range(1, len(keys)):
                     by_keys.setdefault(keys[:size], [])
                 ending = by_keys.setdefault(keys, [])
-                if entry not in ending:
-                    ending.append(entry)
-    return Vocabulary(tables=tables, directory=directory, _by_keys={k: tuple(v) for k, v in by_keys.items()},
-                      _by_surface={k: tuple(v) for k, v in by_surface.items()}, _by_id=by_id, max_tokens=max_tokens)
+                if row not in ending:
+                    ending.append(row)
+        spans.append((code_type, first, len(rows)))
+    vocabulary = Vocabulary(rows=tuple(rows), directory=directory, _tables=tuple(spans),
+                            _by_keys={k: tuple(v) for k, v in by_keys.items()},
+                            _by_surface={k: tuple(v) for k, v in by_surface.items()},
+                            _spellings=tuple(sorted(by_surface)), max_tokens=max_tokens)
+    vocabulary._made[:] = [entry for _, entries in tables for entry in entries]  # the rows just read
+    return vocabulary

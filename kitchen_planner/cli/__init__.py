@@ -7,6 +7,7 @@ stderr, no traceback); 2 wrong usage; 130 interrupted by Ctrl-C (one line,
 
 from __future__ import annotations
 
+import importlib
 import json
 import os
 import sys
@@ -34,8 +35,32 @@ def expand_recipe_paths(arguments: tuple[str, ...]) -> list[Path]:
     return paths
 
 
+#: Commands that live beside their stages, imported only when named (or listed by --help): `analyze` on
+#: one recipe then loads neither the planning nor the evaluation command modules.
+LAZY_COMMANDS: dict[str, tuple[str, str]] = {
+    "evaluate": ("kitchen_planner.cli.evaluation", "evaluate_command"),
+    "procedure": ("kitchen_planner.cli.planning", "procedure_command"),
+    "layout": ("kitchen_planner.cli.planning", "layout_command"),
+    "plan": ("kitchen_planner.cli.planning", "plan_command"),
+    "view": ("kitchen_planner.cli.planning", "view_command"),
+    "vocab": ("kitchen_planner.cli.vocab", "vocab_command"),
+}
+
+
 class _Commands(click.Group):
-    """The main group: Ctrl-C in any command is one line on stderr and exit code 130, never a traceback."""
+    """The main group: Ctrl-C in any command is one line on stderr and exit code 130, never a traceback.
+    The commands of :data:`LAZY_COMMANDS` are imported when first asked for."""
+
+    def list_commands(self, ctx: click.Context) -> list[str]:
+        return sorted(set(super().list_commands(ctx)) | set(LAZY_COMMANDS))
+
+    def get_command(self, ctx: click.Context, name: str) -> click.Command | None:
+        command = super().get_command(ctx, name)
+        if command is None and name in LAZY_COMMANDS:
+            module_name, attribute = LAZY_COMMANDS[name]
+            command = getattr(importlib.import_module(module_name), attribute)
+            self.add_command(command, name)
+        return command
 
     def invoke(self, ctx: click.Context):
         stopped_before = _stopped_pools()
@@ -167,20 +192,6 @@ def _discard(outputs, created_dir: Path | None) -> None:
 def _fail(message: str) -> None:
     click.echo(message, err=True)
     sys.exit(1)
-
-
-def _register_optional_commands() -> None:
-    """The evaluation and planning stages' commands live beside their stages."""
-    from kitchen_planner.cli.evaluation import evaluate_command
-    from kitchen_planner.cli.planning import layout_command, plan_command, procedure_command, view_command
-
-    for command in (evaluate_command, procedure_command, layout_command, plan_command, view_command):
-        main.add_command(command)
-    from kitchen_planner.cli.vocab import vocab_command
-    main.add_command(vocab_command)
-
-
-_register_optional_commands()
 
 
 if __name__ == "__main__":  # pragma: no cover
