@@ -202,6 +202,14 @@ SEQUENCING = [
     ("塩をふりかけて10分置く。", [("sprinkle", {"A:塩"}), ("rest", {"S:10分"})]),
     # a quality suffix after a food is no food (粉っぽさ)
     ("生地を粉っぽさが残る程度に混ぜる。", [("mix", {"F:生地"})]),
+    # a verb after the instrumental で or after a conjunctive て that is no auxiliary keeps its task
+    ("キャベツを包丁で切る。", [("cut", {"F:キャベツ", "T:包丁"})]),
+    ("バターをスプーンでかけながら焼く。", [("pour", {"A:バター", "T:スプーン"}), ("bake", set())]),
+    ("しいたけは軸に沿って切る。", [("cut", {"F:しいたけ"})]),
+    # ... while an auxiliary after て gives none (入れておく is one add)
+    ("玉ねぎを入れておく。", [("add", {"F:玉ねぎ"})]),
+    # a one-token word only spelled like a compound verb is none (こしらえる is not 漉し + らえる)
+    ("生地をこしらえる。", []),
 ]
 
 

@@ -516,7 +516,8 @@ class Extractor:
 
     def _match(self, morphemes, keys, surfaces, start, previous_item=None):
         if start and morphemes[start].pos1 == "動詞" and morphemes[start].pos2 == "非自立可能" and \
-                morphemes[start - 1].surface in ("て", "で") and morphemes[start - 1].pos1 == "助詞":
+                morphemes[start - 1].surface in ("て", "で") and morphemes[start - 1].pos2 == "接続助詞" and \
+                morphemes[start].surface in _aux_verbs():
             return 0, None  # 晒しておいた, 入れている: an auxiliary verb, not 置く or 居る
         candidates = []  # (length, priority, item)
         # The recipe's own ingredients, by keys then by spelling; then short mentions of one (肉 for 鶏もも肉).
@@ -634,7 +635,7 @@ class Extractor:
             if first[-1] not in _RENYOU_ENDINGS:
                 continue  # not a verb's 連用形 (煮 + 詰める is no split: one kana at least)
             first_rows = self._renyou.get(first) or self._rows_of_renyou(first)
-            if first_rows:
+            if first_rows and _lemma_begins_with_verb(morpheme.lemma, first, first_rows):
                 return first_rows
             rest = tokenize_word(second)
             if len(rest) != 1 or rest[0].pos1 != "動詞":
@@ -821,6 +822,15 @@ def _renyou_index(vocabulary: Vocabulary) -> dict[str, tuple[VocabEntry, ...]]:
     return cached_derivation("renyou", digest, lambda: _build_renyou_index(vocabulary))
 
 
+def _lemma_begins_with_verb(lemma: str, stem: str, rows: tuple[VocabEntry, ...]) -> bool:
+    """Whether a one-token compound's UniDic lemma starts with the verb ``stem`` spells (割り解す: 割り), so that
+    a word merely spelled like one (こしらえる, lemma 拵える, is not 漉し + らえる) is not taken for it."""
+    if not lemma or lemma.startswith(stem):
+        return True
+    return any(lemma.startswith(renyou) for row in rows for form in (row.word, *row.variants)
+               if (renyou := _renyoukei(form)))
+
+
 def _build_renyou_index(vocabulary: Vocabulary) -> dict[str, tuple[VocabEntry, ...]]:
     index: dict[str, list[VocabEntry]] = {}
     for entry in vocabulary.entries(CodeType.V):
@@ -885,7 +895,8 @@ def _after_te_or_verb(morphemes, index) -> bool:
     if index == 0:
         return False
     previous = morphemes[index - 1]
-    return previous.surface in ("て", "で") and previous.pos1 == "助詞" or previous.pos1 == "動詞"
+    return previous.surface in ("て", "で") and previous.pos2 == "接続助詞" and \
+        morphemes[index].surface in _aux_verbs() or previous.pos1 == "動詞"
 
 
 def _attach_references(items: list[Item]) -> list[Item]:
@@ -934,3 +945,9 @@ def _attach_references(items: list[Item]) -> list[Item]:
             result.append(other)
         index = foods[-1] + 1
     return result
+
+
+@functools.lru_cache(maxsize=1)
+def _aux_verbs() -> frozenset[str]:
+    from kitchen_planner.analysis.phrases import default_phrases
+    return frozenset(default_phrases()["auxiliary_verbs"].patterns())
