@@ -15,7 +15,7 @@ from kitchen_planner.export.sparse import DEFAULT_CORRIDOR_DEG
 from kitchen_planner.planning.layout import load_layout
 from kitchen_planner.planning.scene import build_scene
 from kitchen_planner.planning.clearance import KITCHEN_MARGIN_TARGET_M
-from kitchen_planner.verification import ExecutedPath, GripEvent, PathPoint, Verifier, VerifierSettings
+from kitchen_planner.verification import ExecutedPath, GripEvent, PathPoint, Verifier, VerifierSettings, plan_polyline
 from kitchen_planner.verification.path import segment_labels
 from test_verify import HIGH_LEFT, HIGH_RIGHT, HOME, JOINTS, LOW_LEFT, LOW_RIGHT, pick_and_place_moves, plan_through
 
@@ -23,7 +23,7 @@ from test_verify import HIGH_LEFT, HIGH_RIGHT, HOME, JOINTS, LOW_LEFT, LOW_RIGHT
 @pytest.fixture(scope="module")
 def kitchen():
     layout = load_layout(None)
-    # the checks at the kitchen's 10 mm target (the default margin is what the planner meets today, below it)
+    # the checks at the kitchen's 10 mm target (the default margin)
     return layout, Verifier(layout, VerifierSettings(margin_m=KITCHEN_MARGIN_TARGET_M)), build_scene(layout)
 
 
@@ -141,3 +141,78 @@ def test_export_refuses_what_it_cannot_verify(tmp_path, kitchen):
             writer(plan, tmp_path / "out.txt", verify=verifier)
         assert error.value.code == "E731" and "primitive move" in str(error.value)
     assert not (tmp_path / "out.txt").exists()
+
+
+# ---------------------------------------------------------------- the task-contact table (planning/clearance.py)
+
+
+def _relabelled(plan, kind_from: str, kind_to: str):
+    """The same motion with every ``kind_from`` primitive labelled ``kind_to``."""
+    import dataclasses
+
+    from kitchen_planner.types import Plan
+
+    segments = tuple(dataclasses.replace(s, primitive=kind_to) if s.primitive == kind_from else s
+                     for s in plan.segments)
+    return Plan(plan.recipe, plan.layout, plan.joint_names, segments)
+
+
+@pytest.fixture(scope="module")
+def set_down_plan(kitchen):
+    from test_verify import plan_through as through
+
+    _, _, scene = kitchen
+    moves, events = pick_and_place_moves(scene, "ingredient_bowl_1")
+    return through(*moves, events=events)
+
+
+def test_table_lists_each_task_contact_by_primitive():
+    from kitchen_planner.planning.clearance import TASK_CONTACTS, task_contact_bound
+
+    pour = task_contact_bound("pour", "held", "ingredient_bowl", "small_bowl", "cookware")
+    assert pour is not None and pour.bound_m < KITCHEN_MARGIN_TARGET_M and "pours" in pour.example
+    # the same pair outside its primitive keeps the margin; so do pairs the table does not name
+    assert task_contact_bound("move", "held", "ingredient_bowl", "small_bowl", "cookware") is None
+    assert task_contact_bound("pour", "held", "ingredient_bowl", "small_bowl", "table") is None
+    assert task_contact_bound("scoop", "held", "tool", "ladle", "cookware") is not None
+    assert task_contact_bound("scoop", "held", "tool", "whisk", "cookware") is None  # only a ladle or turner scoops
+    assert task_contact_bound("approach", "gripper", None, None, "ingredient_bowl", other_is_grasped=True) is not None
+    assert task_contact_bound("approach", "gripper", None, None, "ingredient_bowl") is None  # a neighbour: margin
+    assert task_contact_bound("mix", "held", "tool", "whisk", None) is None  # the robot itself is never a task contact
+    assert all(c.example and c.bound_m < KITCHEN_MARGIN_TARGET_M for c in TASK_CONTACTS)
+
+
+def test_a_pair_outside_its_primitive_is_refused_at_the_margin(kitchen, set_down_plan):
+    """Setting a bowl down brings it to 3 mm above the table: allowed while 'place' (a task contact at its bound),
+    refused at the 10 mm margin when the same motion is labelled a plain 'move'."""
+    _, verifier, _ = kitchen
+    report = verifier.verify_path(plan_polyline(set_down_plan))
+    assert report.closest_contact_pair is not None and report.closest_contact_pair.distance_m < 0.010
+    assert report.min_margin_clearance_m >= 0.010
+    with pytest.raises(ExportError) as error:
+        verifier.verify_path(plan_polyline(_relabelled(set_down_plan, "place", "move")))
+    text = str(error.value)
+    assert error.value.code == "E731" and "ingredient_bowl_1" in text and "margin 10.0 mm" in text
+    assert "primitive move" in text
+
+
+def test_the_planner_reads_the_same_table_into_its_checker(kitchen):
+    """The planner's collision checker holds each pair's bound (plus the planner's allowance) during a primitive:
+    the held bowl against the mixing bowl at its contact bound while pouring, at the margin while carried."""
+    from kitchen_planner.planning.clearance import DEFAULT_CLEARANCE, apply_pair_bounds
+
+    layout, _, base = kitchen
+    X_TO = base.frame_pose("ingredient_bowl_1", "grasp").inverse() @ base.frame_pose("ingredient_bowl_1", "body")
+    scene = build_scene(layout, held=("ingredient_bowl_1", X_TO))  # held as grasped at its grasp frame
+    plant = scene.plant
+    bowl = plant.GetBodyByName("body", plant.GetModelInstanceByName("ingredient_bowl_1"))
+    target = plant.GetBodyByName("body", plant.GetModelInstanceByName("mixing_bowl"))
+    table = plant.GetBodyByName("body", plant.GetModelInstanceByName("table"))
+    allowance, margin = DEFAULT_CLEARANCE.allowance_m, DEFAULT_CLEARANCE.margin_m
+    apply_pair_bounds(scene, "pour")
+    padding = scene.checker.GetPaddingMatrix()
+    assert padding[int(bowl.index()), int(target.index())] == pytest.approx(allowance)
+    assert padding[int(bowl.index()), int(table.index())] == pytest.approx(margin + allowance)
+    apply_pair_bounds(scene, "move")
+    padding = scene.checker.GetPaddingMatrix()
+    assert padding[int(bowl.index()), int(target.index())] == pytest.approx(margin + allowance)

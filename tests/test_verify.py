@@ -188,12 +188,12 @@ def pick_and_place_moves(scene, name, *, grasp_offset=(0.0, 0.0, 0.0), place_off
     above = grasp_configuration(scene, name, (0.0, 0.0, 0.08))
     at = grasp_configuration(scene, name, grasp_offset)
     carried = above + np.array([swing_rad, 0.0, 0.0, 0.0, tilt, 0.0])
-    moves = [("move", above), ("move", at), ("move", above), ("move", carried)]
+    moves = [("move", above), ("approach", at), ("lift", above), ("move", carried)]  # the library's primitive kinds
     events = {1: {"gripper": "close", "held_code": "X"}}
     if then_pour:
         moves.append(("pour", carried + np.array([0.0, 0.0, 0.0, 0.0, math.radians(2.0), 0.0])))
     else:
-        moves += [("move", above), ("move", grasp_configuration(scene, name, place_offset))]
+        moves += [("move", above), ("place", grasp_configuration(scene, name, place_offset))]
         events[len(moves) - 1] = {"gripper": "open", "held_code": "X"}
     return moves, events
 

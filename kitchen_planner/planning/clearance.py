@@ -1,12 +1,22 @@
-"""The clearance kept between the arm (gripper and what it holds) and everything else: one contact-aware rule.
+"""The clearance kept between the arm (gripper and what it holds) and everything else, as data: one margin and a
+table of task contacts.
 
-Shared by inverse kinematics, trajectory optimisation and the independent verifier
-(:mod:`kitchen_planner.verification`): outside task contacts every moving body keeps :data:`KITCHEN_MARGIN_M`
-from everything else; a task contact (the gripper at the object it grasps, an object being set down on its
-support, the primitives of :data:`TASK_CONTACT_PRIMITIVES` working in or over a container) may touch but not
-penetrate.  The planner solves key poses of task contacts against ``contact_distance_m`` and every other key pose
-and every path against ``min_distance_m`` (lowered only to what the ends of a path have, for the paths leaving or
-reaching a task contact).
+Outside task contacts every moving body (arm link, gripper, held object) keeps :data:`KITCHEN_MARGIN_M` (10 mm)
+from everything else.  A *task contact* is a pair that a primitive brings close on purpose (a held bowl's spout
+over the container it pours into, a ladle in the pot it scoops from, a turner's blade on the hot plate under the
+food, the whisk in the bowl, the fingers round the object they close on): :data:`TASK_CONTACTS` lists them per
+primitive kind, each with its own smaller bound, valid during that primitive only.
+
+Both sides read the same table and check it with their own code:
+
+- the planner (:func:`apply_pair_bounds`) writes every pair's bound, plus :data:`PLANNER_ALLOWANCE_M`, into the
+  padding of its scene's collision checker before it plans a primitive, so that its minimum-distance constraints
+  (:func:`distance_constraint`, bound 0 over distance minus padding), dense re-checks and RRT-Connect all keep
+  each pair's own bound;
+- the independent verifier (:mod:`kitchen_planner.verification`) looks the pair up with :func:`task_contact_bound`
+  in its own model and geometry and refuses a pair that comes closer than its bound.
+
+Lengths m.
 """
 
 from __future__ import annotations
@@ -15,29 +25,214 @@ from dataclasses import dataclass
 
 #: The margin a kitchen needs between the arm, the gripper, held objects and everything else (m): the target.
 KITCHEN_MARGIN_TARGET_M = 0.010
-#: The margin the verifier demands by default (m): the largest the planner meets today, below the target.  On
-#: the pancake recipe the executed motion keeps 1.27 mm outside task contacts in the composed kitchen (the ladle's
-#: shaft and the mixing bowl's rim as it leaves the batter: the dip is a ``move``, and a path from an end closer
-#: than PLANNER_MARGIN_M keeps only that end's clearance less 1 mm); see the README's planning limits.
-KITCHEN_MARGIN_M = 0.001
-#: The bound the planner solves against outside task contacts (m), at its key poses and sampled paths.  Not yet
-#: the target: with 10 mm, inverse kinematics finds no configuration for the pancake's first transit
-#: ("ingredient_1 spout above mixing_bowl", the bowl held over the mixing bowl's rim).
-PLANNER_MARGIN_M = 0.004
-#: Primitives whose held object or tool works in or over other objects (task contacts throughout).
-TASK_CONTACT_PRIMITIVES = ("mix", "flip", "pour", "add")
+#: The margin the verifier demands by default outside task contacts (m): the target.
+KITCHEN_MARGIN_M = KITCHEN_MARGIN_TARGET_M
+#: The margin between the robot's own bodies (arm links, gripper, the held object against the arm) (m): no kitchen
+#: object is involved, the bodies move in one known relation, and the wrist folds close to the shoulder to reach
+#: containers near the base (the pancake's ladle dipping in the mixing bowl: 3.3 mm between link1 and the gripper;
+#: at 2 or 3 mm inverse kinematics finds no pose for that dip).
+SELF_MARGIN_M = 0.001
+#: What the planner adds to every verified bound (m): its constraints hold at collision points and its re-check at
+#: configurations 0.25 deg apart, and a 0.25 deg step moves the far end of a held tool by up to 2.6 mm, so the
+#: distance between two checked configurations may dip by about half of that below what they have.
+PLANNER_ALLOWANCE_M = 0.0015
+#: The bound the planner solves against outside task contacts (m).
+PLANNER_MARGIN_M = KITCHEN_MARGIN_M + PLANNER_ALLOWANCE_M
+
+#: Roles of objects that hold food (what is poured into, scooped from, mixed in).
+CONTAINERS = ("cookware", "ingredient_bowl", "plate")
+#: Held-object tokens of :class:`TaskContact`: a role, a model name, or ``*`` (anything held).
+ANY = "*"
+#: The ``others`` token for the object the gripper closes on or lets go of (the grasp frame the primitive reaches).
+GRASPED = "grasped"
+
+
+@dataclass(frozen=True)
+class TaskContact:
+    """A pair a primitive brings close on purpose, and the bound it keeps during that primitive only.
+
+    ``primitive`` is the primitive kind (``PlanSegment.primitive``); ``moving`` is ``"held"`` (the held object) or
+    ``"gripper"`` (the hand and its fingers); ``held`` names which held objects (roles or model names, ``*`` any;
+    ignored for the gripper); ``others`` the other side: roles, ``*`` (any object but the robot) or
+    :data:`GRASPED`; ``bound_m`` the smallest distance allowed (0: may touch, never penetrate); ``example`` where the
+    recipe needs it.
+    """
+
+    primitive: str
+    moving: str
+    held: tuple[str, ...]
+    others: tuple[str, ...]
+    bound_m: float
+    example: str
+
+
+#: Task contacts, per primitive kind (motion_library's primitive names).  Every pair not listed keeps the margin.
+TASK_CONTACTS: tuple[TaskContact, ...] = (
+    TaskContact("approach", "gripper", (), (GRASPED,), 0.0, "the open fingers round a bowl's rim as they reach it"),
+    TaskContact("grab", "gripper", (), (GRASPED,), 0.0, "the fingers closing on the object"),
+    TaskContact("release", "gripper", (), (GRASPED,), 0.0, "the fingers opening round the object set down"),
+    TaskContact("leave", "gripper", (), (GRASPED,), 0.0, "the open fingers backing off the object let go of"),
+    TaskContact("grab", "held", (ANY,), (ANY,), 0.0, "the object on its place while the fingers close on it"),
+    TaskContact("release", "held", (ANY,), (ANY,), 0.0, "the object set down while the fingers open"),
+    TaskContact("lift", "held", (ANY,), (ANY,), 0.0, "a bowl leaving the table (and its neighbours) it stood on"),
+    TaskContact("place", "held", (ANY,), (ANY,), 0.0, "a bowl set down on the table between its neighbours"),
+    TaskContact("pour", "held", ("ingredient_bowl", "cookware", "ladle", "turner"), CONTAINERS, 0.0,
+                "a held bowl's spout over the container it pours into; a ladle or turner emptied over it"),
+    TaskContact("add", "held", ("ingredient_bowl", "cookware"), CONTAINERS, 0.0,
+                "a held bowl's spout over the container it adds to"),
+    TaskContact("scoop", "held", ("ladle",), CONTAINERS + ("table",), 0.0,
+                "a ladle in the pot it scoops from (its cup at the bottom, a bowl's thickness above the table)"),
+    TaskContact("scoop", "gripper", (), CONTAINERS, 0.003,
+                "the hand holding the (short, straight) model ladle over the rim of the pot it scoops from"),
+    TaskContact("scoop", "held", ("turner",), CONTAINERS + ("heater",), 0.0,
+                "a turner's blade on the hot plate, sliding under the food"),
+    TaskContact("flip", "held", ("turner",), CONTAINERS + ("heater",), 0.0,
+                "the turner's blade under the food as it turns it over"),
+    TaskContact("mix", "held", ("whisk", "turner", "ladle", "spoon"), CONTAINERS, 0.0,
+                "the whisk in the bowl; a turner stirring the pan"),
+)
+
+
+def task_contact_bound(primitive: str, moving: str, held_role: str | None, held_model: str | None,
+                       other_role: str | None, other_is_grasped: bool = False,
+                       table: tuple[TaskContact, ...] = TASK_CONTACTS) -> TaskContact | None:
+    """The task contact (smallest bound) covering this pair during ``primitive``, None when the margin applies.
+
+    ``moving``: ``"held"`` or ``"gripper"``; ``held_role``/``held_model`` the held object's role and model name;
+    ``other_role`` the other object's role (None: the robot itself, never a task contact); ``other_is_grasped``:
+    the other object is the one the gripper closes on or lets go of in this primitive.
+    """
+    if other_role is None:
+        return None
+    best = None
+    for contact in table:
+        if contact.primitive != primitive or contact.moving != moving:
+            continue
+        if moving == "held" and not (ANY in contact.held or held_role in contact.held or held_model in contact.held):
+            continue
+        grasped = other_is_grasped and GRASPED in contact.others
+        if not (ANY in contact.others or other_role in contact.others or grasped):
+            continue
+        if best is None or contact.bound_m < best.bound_m:
+            best = contact
+    return best
 
 
 @dataclass(frozen=True)
 class Clearance:
-    """Collision bounds (m): the smallest distance allowed outside task contacts, the bound for task contacts (a
-    gripper at the object it grasps, an object set down on its support, working primitives), the distance beyond
-    which pairs are ignored, and the margin the verifier demands."""
+    """Collision bounds of the planner (m).
 
-    min_distance_m: float = PLANNER_MARGIN_M
+    The per-pair bounds (margin, task contacts) live in the collision checker's padding (:func:`apply_pair_bounds`);
+    ``min_distance_m`` is the lower bound on distance minus padding that IK and trajectory optimisation impose
+    (0: every pair at its own bound), ``contact_distance_m`` the same for key poses the planner treats as contacts
+    (0: the table already lowers those pairs), ``influence_distance_m`` how far beyond its bound a pair is
+    considered, ``margin_m`` the margin outside task contacts, ``allowance_m`` what the planner adds to each bound,
+    ``self_margin_m`` the margin between the robot's own bodies.
+    """
+
+    min_distance_m: float = 0.0
     influence_distance_m: float = 0.03
-    contact_distance_m: float = 0.0015
+    contact_distance_m: float = 0.0
     margin_m: float = KITCHEN_MARGIN_M
+    allowance_m: float = PLANNER_ALLOWANCE_M
+    self_margin_m: float = SELF_MARGIN_M
 
 
 DEFAULT_CLEARANCE = Clearance()
+
+_CHAIN = ("base_link", "link1", "link2", "link3", "link4", "link5", "link6")
+
+
+def _objects_of(layout) -> dict[str, tuple[str, str]]:
+    return {placed.name: (placed.role, placed.model_name) for placed in layout.objects}
+
+
+def grasped_objects(primitive) -> frozenset[str]:
+    """Objects whose grasp frame the primitive's key poses reach, or that it grabs or releases (not the held one)."""
+    names = {key.reference for key in getattr(primitive, "key_poses", ()) if key.frame == "grasp"}
+    if getattr(primitive, "grasp_object", None):
+        names.add(primitive.grasp_object)
+    held = getattr(primitive, "held", None)
+    return frozenset(n for n in names if n != held) if getattr(primitive, "name", "") not in ("lift", "place") \
+        else frozenset(names)
+
+
+def pair_bounds(scene, primitive_name: str, grasped: frozenset[str] = frozenset(),
+                clearance: Clearance = DEFAULT_CLEARANCE):
+    """The planner's padding matrix for ``scene`` (a KitchenScene) during a primitive: every pair of a moving body
+    (arm, gripper, held object) and anything else at the margin or its task contact's bound, the robot's own pairs
+    at the self margin, each plus the allowance; the held object against the hand holding it at 0."""
+    import numpy as np
+    from pydrake.multibody.tree import BodyIndex
+
+    plant = scene.plant
+    objects = _objects_of(scene.layout)
+    robot_name, gripper_name = plant.GetModelInstanceName(scene.robot), plant.GetModelInstanceName(scene.gripper)
+    held = scene.held_name
+    held_role, held_model = objects.get(held, (None, None)) if held else (None, None)
+    n = plant.num_bodies()
+    owner, chain = [], []
+    for i in range(n):
+        body = plant.get_body(BodyIndex(i))
+        name = plant.GetModelInstanceName(body.model_instance())
+        owner.append(name)
+        if name == robot_name and body.name() in _CHAIN:
+            chain.append(_CHAIN.index(body.name()))
+        elif name == gripper_name:
+            chain.append(len(_CHAIN))
+        else:
+            chain.append(None)
+    margin = clearance.margin_m + clearance.allowance_m
+    self_margin = clearance.self_margin_m + clearance.allowance_m
+    padding = np.zeros((n, n))
+    for a in range(n):
+        for b in range(a + 1, n):
+            robot_a = owner[a] in (robot_name, gripper_name)
+            robot_b = owner[b] in (robot_name, gripper_name)
+            held_a, held_b = held is not None and owner[a] == held, held is not None and owner[b] == held
+            moving_a, moving_b = robot_a or held_a, robot_b or held_b
+            if not (moving_a or moving_b):
+                continue
+            value = margin
+            if moving_a and moving_b:  # the robot against itself or the held object
+                if robot_a and robot_b:
+                    value = self_margin  # (the checker filters adjacent links; the verifier also skips near ones)
+                else:
+                    arm = a if robot_a else b
+                    value = 0.0 if chain[arm] >= len(_CHAIN) - 1 else self_margin  # the hand holding it: 0
+            else:
+                mover, other = (a, b) if moving_a else (b, a)
+                other_role = objects.get(owner[other], (None, None))[0]
+                contact = task_contact_bound(primitive_name, "held" if owner[mover] == held else "gripper",
+                                             held_role, held_model, other_role, owner[other] in grasped)
+                if contact is not None:
+                    value = contact.bound_m + clearance.allowance_m
+            padding[a, b] = padding[b, a] = value
+    return padding
+
+
+def apply_pair_bounds(scene, primitive, clearance: Clearance = DEFAULT_CLEARANCE) -> None:
+    """Write the bounds of ``primitive`` (a motion_library Primitive, or a primitive kind such as ``"home"``) into
+    the padding of ``scene``'s collision checker; every check and constraint of the planner then keeps them."""
+    name = primitive if isinstance(primitive, str) else primitive.name
+    grasped = frozenset() if isinstance(primitive, str) else grasped_objects(primitive)
+    key = (name, grasped, clearance)
+    if getattr(scene, "_pair_bounds_key", None) == key:
+        return
+    scene.checker.SetPaddingMatrix(pair_bounds(scene, name, grasped, clearance))
+    scene._pair_bounds_key = key
+
+
+def distance_constraint(scene, clearance: Clearance = DEFAULT_CLEARANCE, bound_m: float | None = None):
+    """A MinimumDistanceLowerBoundConstraint over ``scene``'s collision checker: every pair's distance less its
+    padding (its bound, :func:`apply_pair_bounds`) at least ``bound_m`` (default ``clearance.min_distance_m``)."""
+    from pydrake.multibody.inverse_kinematics import MinimumDistanceLowerBoundConstraint
+
+    bound = clearance.min_distance_m if bound_m is None else bound_m
+    context = getattr(scene, "_clearance_context", None)
+    if context is None:  # one per scene, kept alive with it (constraints are evaluated one at a time)
+        context = scene._clearance_context = scene.checker.MakeStandaloneModelContext()
+    return MinimumDistanceLowerBoundConstraint(scene.checker, bound, context, None, clearance.influence_distance_m)
+
+#: Primitive kinds with task contacts of a held object (what the planner's key poses treat as contacts).
+TASK_CONTACT_PRIMITIVES = tuple(sorted({c.primitive for c in TASK_CONTACTS}))

@@ -18,7 +18,7 @@ from pydrake.multibody.inverse_kinematics import InverseKinematics
 from pydrake.solvers import Solve
 
 from kitchen_planner.errors import PlanningError
-from kitchen_planner.planning.clearance import DEFAULT_CLEARANCE, Clearance
+from kitchen_planner.planning.clearance import DEFAULT_CLEARANCE, Clearance, distance_constraint
 
 
 @dataclass(frozen=True, eq=False)
@@ -86,9 +86,8 @@ def _solve_once(scene, target: IkTarget, seed: np.ndarray, q_nominal: np.ndarray
     ik = InverseKinematics(scene.plant, plant_context)
     _add_constraints(ik, scene, target)
     if collision:
-        binding = ik.AddMinimumDistanceLowerBoundConstraint(options.clearance.min_distance_m,
-                                                            options.clearance.influence_distance_m - options.clearance.min_distance_m)
-        binding.evaluator().set_description(f"clearance >= {options.clearance.min_distance_m * 1000:.0f} mm ({target.label})")
+        binding = ik.get_mutable_prog().AddConstraint(distance_constraint(scene, options.clearance), ik.q())
+        binding.evaluator().set_description(f"clearance: every pair at its bound ({target.label})")
     prog = ik.get_mutable_prog()
     q = ik.q()
     prog.AddQuadraticErrorCost(np.eye(len(q_nominal)), q_nominal, q)

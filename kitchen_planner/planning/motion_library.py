@@ -43,14 +43,20 @@ ABOVE_RIM_M = 0.08
 TIP_ABOVE_RIM_M = 0.04
 #: Back-off along the grasp approach axis before grasping and after releasing (m).
 APPROACH_M = 0.06
-#: Lift after grasping, before transit (m).
-LIFT_M = 0.06
+#: Lift after grasping, before transit (m): high enough that a lifted bowl clears its neighbours' rims by the
+#: 10 mm margin on the way (at 0.06 m no path carries the pancake's first bowl over the mixing bowl's rim).
+LIFT_M = 0.10
+#: Lift of a tool after grasping (m): tools lie flat, their neighbours are low.
+TOOL_LIFT_M = 0.06
 #: Height of a turner's tip frame above the cooking surface when it slides under food (m).
 TURNER_UNDER_M = 0.032
 #: The turned-over blade's normal is within this angle of straight down (rad): the blade turns past
 #: vertical (>= 110 deg), not a full 180 deg, because the VP-6242's wrist cannot roll a tool grasped
 #: from above by 180 deg over the hot plate (IK finds no configuration at 35 deg).
 FLIP_FROM_DOWN_RAD = math.radians(70.0)
+#: Height of a turner's tip above the destination's centre when it carries food there and tilts (m): its handle
+#: then clears tools lying beside the destination by the 10 mm margin.
+TRANSFER_HEIGHT_M = 0.10
 #: Height above the cooking surface at which the turner turns the food over (m).
 FLIP_HEIGHT_M = 0.16
 #: A ladle's handle may rise this much from horizontal while its cup stays level (rad): the cup of a real
@@ -171,28 +177,27 @@ def skipped_task(resolved: ResolvedTask) -> SkippedTask:
 def _pick(name: str) -> tuple[Primitive, ...]:
     """Approach ``name``'s grasp frame from its approach side and close the gripper."""
     return (
-        Primitive("move", (
-            KeyPose(f"above {name}", name, "grasp", approach_m=APPROACH_M),
-            KeyPose(f"at {name} grasp", name, "grasp", fine=True),
-        )),
+        Primitive("move", (KeyPose(f"above {name}", name, "grasp", approach_m=APPROACH_M),)),
+        Primitive("approach", (KeyPose(f"at {name} grasp", name, "grasp", fine=True),)),  # a task contact
         Primitive("grab", grip="close", grasp_object=name, held=name),
     )
 
 
-def _lift(name: str, upright: bool) -> KeyPose:
-    return KeyPose(f"lift {name}", name, "grasp", offset_m=(0.0, 0.0, LIFT_M),
-                   orientation="upright" if upright else "keep", fine=True)
+def _lift(name: str, upright: bool) -> Primitive:
+    """Lift the object just grasped off its place (a task contact with what it stood on and beside)."""
+    height = LIFT_M if upright else TOOL_LIFT_M
+    return Primitive("lift", (KeyPose(f"lift {name}", name, "grasp", offset_m=(0.0, 0.0, height),
+                                      orientation="upright" if upright else "keep", fine=True),),
+                     held=name, keep_upright=upright)
 
 
 def _put_back(name: str) -> tuple[Primitive, ...]:
     """Carry ``name`` back above its place (in its original orientation), lower it, open, back off."""
     return (
-        Primitive("move", (
-            KeyPose(f"above {name} place", name, "grasp", offset_m=(0.0, 0.0, LIFT_M)),
-            KeyPose(f"{name} place", name, "grasp", fine=True),
-        ), held=name),
+        Primitive("move", (KeyPose(f"above {name} place", name, "grasp", offset_m=(0.0, 0.0, LIFT_M)),), held=name),
+        Primitive("place", (KeyPose(f"{name} place", name, "grasp", fine=True),), held=name),  # a task contact
         Primitive("release", grip="open", grasp_object=name),
-        Primitive("move", (KeyPose(f"leave {name}", name, "grasp", approach_m=APPROACH_M, fine=True),)),
+        Primitive("leave", (KeyPose(f"leave {name}", name, "grasp", approach_m=APPROACH_M, fine=True),)),
     )
 
 
@@ -224,8 +229,8 @@ def _add_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primi
     pour_name = "pour" if resolved.operation == "pour" else "add"
     for source in resolved.sources:
         primitives.extend(_pick(source))
+        primitives.append(_lift(source, upright=True))
         primitives.append(Primitive("move", (
-            _lift(source, upright=True),
             KeyPose(f"{source} spout above {target}", target, "rim", offset_m=(0.0, 0.0, ABOVE_RIM_M),
                     moving="spout", orientation="upright"),
         ), held=source, keep_upright=True))
@@ -263,8 +268,8 @@ def _mix_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primi
     into_tilt, circle_tilt = (STIR_TOOL_TILT_RAD, STIR_TOOL_TILT_RAD) if resolved.operation == "stir_fry" \
         else (MIX_TOOL_TILT_RAD, TOOL_VERTICAL_LIMIT_RAD)
     primitives = list(_pick(tool))
+    primitives.append(_lift(tool, upright=False))
     primitives.append(Primitive("move", (
-        _lift(tool, upright=False),
         KeyPose(f"{tool} tip above {container}", container, "rim", offset_m=(0.0, 0.0, TIP_ABOVE_RIM_M), moving="tip",
                 orientation="tip_down", angle_rad=TOOL_VERTICAL_LIMIT_RAD),
     ), held=tool))
@@ -289,9 +294,9 @@ def _ladle_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Pri
     """Grab the ladle, dip it in the source, carry it upright over the target, tilt, put it back."""
     tool, target = resolved.tool, resolved.target
     primitives = list(_pick(tool))
+    primitives.append(_lift(tool, upright=False))
     for source in resolved.sources:
-        primitives.append(Primitive("move", (
-            _lift(tool, upright=False),
+        primitives.append(Primitive("scoop", (  # into the pot, dip, out: a task contact of the ladle and the pot
             KeyPose(f"{tool} above {source}", source, "rim", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="tip",
                     orientation="flat", angle_rad=LADLE_HANDLE_ELEVATION_RAD),
             KeyPose(f"{tool} dip in {source}", source, "centre", offset_m=(0.0, 0.0, LADLE_DIP_M), moving="tip",
@@ -328,7 +333,8 @@ def _flip_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Prim
     """Grab the turner, slide under the food, turn the blade over (~180 deg about the tool axis), put it back."""
     tool, surface = resolved.tool, resolved.target
     primitives = list(_pick(tool))
-    primitives.append(Primitive("move", (_lift(tool, upright=False),) + _turner_under(tool, surface)[:1], held=tool))
+    primitives.append(_lift(tool, upright=False))
+    primitives.append(Primitive("move", _turner_under(tool, surface)[:1], held=tool))
     primitives.append(Primitive("flip", _turner_under(tool, surface)[1:] + (
         KeyPose(f"{tool} turns over", surface, "centre", offset_m=(0.0, 0.0, FLIP_HEIGHT_M), moving="tip",
                 orientation="flipped", angle_rad=FLIP_FROM_DOWN_RAD, position_tolerance_m=0.03),
@@ -346,13 +352,16 @@ def _transfer_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[
     tool, destination = resolved.tool, resolved.target
     source = resolved.sources[0]
     primitives = list(_pick(tool))
-    primitives.append(Primitive("move", (_lift(tool, upright=False),) + _turner_under(tool, source)[:1], held=tool))
-    primitives.append(Primitive("move", _turner_under(tool, source)[1:] + (
-        KeyPose(f"{tool} over {destination}", destination, "centre", offset_m=(0.0, 0.0, 0.07), moving="tip",
-                orientation="flat", angle_rad=math.radians(20.0)),
+    primitives.append(_lift(tool, upright=False))
+    primitives.append(Primitive("move", _turner_under(tool, source)[:1], held=tool))
+    primitives.append(Primitive("scoop", _turner_under(tool, source)[1:], held=tool))  # under the food: a contact
+    primitives.append(Primitive("move", (
+        KeyPose(f"{tool} over {destination}", destination, "centre", offset_m=(0.0, 0.0, TRANSFER_HEIGHT_M),
+                moving="tip", orientation="flat", angle_rad=math.radians(20.0)),
     ), held=tool))
     primitives.append(Primitive("pour", (
-        KeyPose(f"{tool} tilts over {destination}", destination, "centre", offset_m=(0.0, 0.0, 0.07), moving="tip",
+        KeyPose(f"{tool} tilts over {destination}", destination, "centre", offset_m=(0.0, 0.0, TRANSFER_HEIGHT_M),
+                moving="tip",
                 orientation="tool_tilt", angle_rad=math.radians(60.0), fine=True, position_tolerance_m=0.02),
     ), held=tool))
     primitives.extend(_put_back(tool))

@@ -31,7 +31,7 @@ from kitchen_planner.planning.objects import ObjectDatabase, is_prerequisite, re
 from kitchen_planner.planning.procedure import TaskStatus, task_statuses
 from kitchen_planner.types import Plan, PlanSegment, RecipeAnalysis, SkippedTask
 from kitchen_planner.planning import motion_library as library
-from kitchen_planner.planning.clearance import TASK_CONTACT_PRIMITIVES
+from kitchen_planner.planning.clearance import TASK_CONTACT_PRIMITIVES, apply_pair_bounds
 from kitchen_planner.planning.ik import AngleConstraint, IkOptions, IkTarget, solve_ik
 from kitchen_planner.planning.layout import Layout
 from kitchen_planner.planning.scene import KitchenScene, build_scene, validate_layout
@@ -425,6 +425,7 @@ class RecipePlanner:
 
     def motion(self, step, task, operation, primitive: library.Primitive, held_code, context: str):
         scene = self.scene_for(primitive.held)
+        apply_pair_bounds(scene, primitive, self.options.trajectory.clearance)  # margin and this primitive's contacts
         times_all: list[np.ndarray] = []
         positions_all: list[np.ndarray] = []
         t_local = 0.0
@@ -468,6 +469,7 @@ class RecipePlanner:
         q_home = np.asarray(self.base.q_home, float)
         if np.max(np.abs(self.q - q_home)) < 1e-9:
             return
+        apply_pair_bounds(self.base, "home", self.options.trajectory.clearance)
         times, positions = self._path(self.base, self.q, q_home, False, None, None, label)
         self.segments.append(PlanSegment(step=step, task=task, operation="home", primitive="home",
                                          times=_readonly(times + self.t), positions=_readonly(positions)))

@@ -31,7 +31,7 @@ from pydrake.solvers import SnoptSolver, Solve, SolverOptions
 from pydrake.trajectories import BsplineTrajectory, PathParameterizedTrajectory
 
 from kitchen_planner.errors import PlanningError
-from kitchen_planner.planning.clearance import DEFAULT_CLEARANCE, Clearance
+from kitchen_planner.planning.clearance import DEFAULT_CLEARANCE, Clearance, distance_constraint
 
 
 @dataclass(frozen=True)
@@ -91,9 +91,8 @@ def _kto(scene, context_cache, q0, q1, guess_points: np.ndarray, options: Trajec
     plant_context = context_cache
     named = []  # (s, constraint) with our descriptions, to name violations after a failure
     for k, s in enumerate(np.linspace(0.0, 1.0, n_collision)):
-        constraint = MinimumDistanceLowerBoundConstraint(plant, options.clearance.min_distance_m, plant_context, None,
-                                                         options.clearance.influence_distance_m - options.clearance.min_distance_m)
-        constraint.set_description(f"clearance >= {options.clearance.min_distance_m * 1000:.0f} mm at s={s:.2f}")
+        constraint = distance_constraint(scene, options.clearance)  # each pair at its bound (clearance.py)
+        constraint.set_description(f"clearance: every pair at its bound at s={s:.2f}")
         trajopt.AddPathPositionConstraint(constraint, s)
         named.append((s, constraint))
         if extra_path_constraint is not None:

@@ -43,6 +43,7 @@ class VerificationReport:
     peak_acceleration_fraction: float = 0.0
     peak_jerk: float = 0.0
     settings_text: str = ""
+    binding: str = ""  # the closest pair outside task contacts, in a task contact, between the robot's own bodies
 
     def describe(self) -> str:
         """One line for a report: the margin demanded, the true minima, what came closest."""
@@ -52,9 +53,11 @@ class VerificationReport:
                  "meet yet)" if self.margin_m < KITCHEN_MARGIN_TARGET_M else "")
         return (f"verified {self.checked_configurations} configurations against a {self.margin_m * 1000:g} mm "
                 f"margin{below}: minimum clearance {self.min_clearance_m * 1000:.2f} mm over everything checked, "
-                f"{self.min_margin_clearance_m * 1000:.2f} mm outside task contacts ({self.closest}); "
+                f"{self.min_margin_clearance_m * 1000:.2f} mm between moving bodies and the kitchen outside task "
+                f"contacts ({self.closest}); "
                 f"peak velocity {self.peak_velocity_fraction * 100:.0f} %, acceleration "
-                f"{self.peak_acceleration_fraction * 100:.0f} % of the limits")
+                f"{self.peak_acceleration_fraction * 100:.0f} % of the limits"
+                + (f"\nclosest pairs: {self.binding}" if self.binding else ""))
 
 
 def _where(segment: PlanSegment, t: float) -> str:
@@ -104,6 +107,7 @@ def verify_plan(plan: Plan, layout: Layout, *, settings=None, verifier=None) -> 
 
     remember_verifier(plan, v)  # the exporters verify what they write in the same model
     closest = report.closest_margin_pair
+    binding = report.describe_pairs()
     return VerificationReport(
         checked_configurations=report.checked_configurations, min_clearance_m=float(report.min_clearance_m),
         segments=len(plan.segments), margin_m=v.settings.margin_m,
@@ -111,7 +115,7 @@ def verify_plan(plan: Plan, layout: Layout, *, settings=None, verifier=None) -> 
         closest=f"{closest.moving} and {closest.other} at {closest.where}" if closest else "nothing within "
                 f"{v.settings.measure_within_m * 1000:.0f} mm",
         peak_velocity_fraction=peaks["velocity"], peak_acceleration_fraction=peaks["acceleration"],
-        peak_jerk=peaks["jerk"], settings_text=v.settings.describe())
+        peak_jerk=peaks["jerk"], settings_text=v.settings.describe(), binding=binding)
 
 
 class _Scenes:

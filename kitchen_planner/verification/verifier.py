@@ -9,14 +9,16 @@ Checks, each refused with an :class:`~kitchen_planner.errors.ExportError` naming
 
 E731 clearance
     Every pair of a moving body (arm link, gripper, held object) and anything else stays at least
-    ``margin_m`` apart (clearance.KITCHEN_MARGIN_M by default: 1 mm, below the 10 mm target), over the *swept* motion: between checked configurations the verifier
-    advances by at most the local slack divided by a bound on how far any moving point travels per radian
-    (:meth:`KitchenModel.lever_radii`), so no point between two checks can close the gap (conservative
-    advancement).  Declared task contacts keep ``contact_margin_m`` instead (0: no penetration): the gripper
-    and the object whose grasp frame is within ``contact_zone_m`` of the TCP (approach, grasp, release), the
-    held object and the other objects within ``contact_zone_m`` of where it was picked up or set down, and the
-    held object and the other objects during working primitives (mix, flip, pour, add), and a held tool and an
-    object whose centre frame its tip is within ``tool_work_zone_m`` of (a turner sliding under food).
+    ``margin_m`` apart (clearance.KITCHEN_MARGIN_M: 10 mm by default, configurable, stated in every report), over
+    the *swept* motion: between checked configurations the verifier advances by at most the local slack divided by
+    a bound on how far any moving point travels per radian (:meth:`KitchenModel.lever_radii`), so no point between
+    two checks can close the gap (conservative advancement).  Pairs a primitive brings close on purpose keep their
+    own bound instead, during that primitive only: the table ``task_contacts`` (clearance.TASK_CONTACTS, read as
+    data and checked here with the verifier's own model and geometry), keyed by the primitive of the point's
+    segment, the moving side (held object or gripper), the held object's role or model and the other object's
+    role; the object the fingers close on or let go of is the one whose grasp frame the verifier finds within
+    ``contact_zone_m`` of the TCP.  The report gives the true minimum over everything checked and the closest pair
+    outside task contacts.
 E732 / E733 / E734 velocity, acceleration, jerk of timed samples (finite differences) within the joint limits
     (jerk: ``jerk_limit`` rad/s^3).
 E735 tilt
@@ -44,7 +46,9 @@ import numpy as np
 from pydrake.math import RigidTransform
 
 from kitchen_planner.errors import ExportError
-from kitchen_planner.planning.clearance import KITCHEN_MARGIN_M, KITCHEN_MARGIN_TARGET_M, TASK_CONTACT_PRIMITIVES
+from kitchen_planner.planning.clearance import (KITCHEN_MARGIN_M, KITCHEN_MARGIN_TARGET_M, SELF_MARGIN_M, TASK_CONTACTS,
+                                                TaskContact,
+                                                task_contact_bound)
 from kitchen_planner.verification.model import Contact, KitchenModel
 from kitchen_planner.verification.path import ExecutedPath, SegmentLabel
 
@@ -54,10 +58,10 @@ class VerifierSettings:
     """What the verifier demands (m, rad, s); every report states them."""
 
     margin_m: float = KITCHEN_MARGIN_M
-    contact_margin_m: float = 0.0
-    contact_zone_m: float = 0.08
-    working_primitives: tuple[str, ...] = TASK_CONTACT_PRIMITIVES
-    tool_work_zone_m: float = 0.15  # a held tool's tip this close to an object's centre frame works on it
+    self_margin_m: float = SELF_MARGIN_M  # between the robot's own bodies (and the held object against the arm)
+    contact_margin_m: float = 0.0  # the least any task contact keeps, whatever the table says
+    contact_zone_m: float = 0.08  # the gripper's task contacts: with the object whose grasp frame is this near the TCP
+    task_contacts: tuple[TaskContact, ...] = TASK_CONTACTS  # pairs close on purpose, per primitive (clearance.py)
     measure_within_m: float = 0.06  # pairs farther apart are not measured (slack capped there)
     min_advance_m: float = 0.0002  # smallest advance between checks (the swept bound may undershoot by this)
     upright_limit_rad: float = math.radians(15.0)
@@ -75,8 +79,12 @@ class VerifierSettings:
     def describe(self) -> str:
         below = (f", below the kitchen's {KITCHEN_MARGIN_TARGET_M * 1000:.0f} mm target"
                  if self.margin_m < KITCHEN_MARGIN_TARGET_M else "")
-        return (f"margin {self.margin_m * 1000:.1f} mm{below} (task contacts {self.contact_margin_m * 1000:.1f} mm within "
-                f"{self.contact_zone_m * 1000:.0f} mm of a grasp or placement and while {'/'.join(self.working_primitives)}), "
+        kinds = sorted({c.primitive for c in self.task_contacts})
+        least = min((max(c.bound_m, self.contact_margin_m) for c in self.task_contacts), default=self.margin_m)
+        return (f"margin {self.margin_m * 1000:.1f} mm{below} between the arm, the gripper, held objects and "
+                f"everything else ({self.self_margin_m * 1000:.1f} mm between the robot's own bodies); task contacts "
+                f"(clearance.TASK_CONTACTS: {len(self.task_contacts)} pairs during {'/'.join(kinds)}) keep at least "
+                f"{least * 1000:.1f} mm, "
                 f"held contents upright within {math.degrees(self.upright_limit_rad):.0f} deg "
                 f"(+{math.degrees(self.tilt_tolerance_rad):g} deg tolerance), "
                 f"jerk <= {self.jerk_limit:g} rad/s^3")
@@ -104,10 +112,26 @@ class PathReport:
     max_tilt_rad: float
     blend_budgets: tuple[float, ...]
     settings: VerifierSettings = field(default_factory=VerifierSettings)
+    closest_self_pair: ClosestPair | None = None  # the robot's own bodies (held to ``self_margin_m``)
 
     @property
     def min_margin_clearance_m(self) -> float:
+        """The smallest distance (m) between a moving body and the kitchen outside task contacts."""
         return self.closest_margin_pair.distance_m if self.closest_margin_pair else self.settings.measure_within_m
+
+    @property
+    def min_self_clearance_m(self) -> float:
+        return self.closest_self_pair.distance_m if self.closest_self_pair else self.settings.measure_within_m
+
+    def describe_pairs(self) -> str:
+        """Which pairs bind: the closest outside task contacts, the closest task contact, the robot's own bodies."""
+        parts = []
+        for what, pair in (("outside task contacts", self.closest_margin_pair),
+                           ("task contact", self.closest_contact_pair),
+                           ("the robot's own bodies", self.closest_self_pair)):
+            if pair is not None:
+                parts.append(f"{what}: {pair.distance_m * 1000:.2f} mm, {pair.moving} and {pair.other} at {pair.where}")
+        return "; ".join(parts) or f"nothing within {self.settings.measure_within_m * 1000:.0f} mm"
 
 
 def where(label: SegmentLabel, t: float) -> str:
@@ -230,6 +254,7 @@ class Verifier:
         st = walk.stats
         return PathReport(checked_configurations=st.checked, min_clearance_m=st.min_distance,
                           closest_margin_pair=st.margin_pair, closest_contact_pair=st.contact_pair,
+                          closest_self_pair=st.self_pair,
                           swept_shortfall_m=max(0.0, st.shortfall), max_tilt_rad=st.max_tilt,
                           blend_budgets=tuple(budgets), settings=s)
 
@@ -328,33 +353,34 @@ class Walk:
     # ------------------------------------------------------------------ one straight joint move
 
     def _thresholds(self, contact: Contact, label: SegmentLabel, p_WT: np.ndarray) -> tuple[float, bool]:
-        hold, poses = self.hold, self.poses
+        """(the bound for this pair now (m), whether it is a task contact): the pair's entry in the task-contact
+        table for the primitive being executed, else the margin.  Which object is grasped (for the fingers'
+        contacts) the verifier decides itself: the object whose grasp frame is within ``contact_zone_m`` of the
+        TCP, measured in its own model."""
         s = self.settings
         obj = contact.other_object
-        if obj is not None and obj != "table" and contact.moving.startswith("hand::"):
-            X_BG = self.model.object_frame_in_body(obj, "grasp") if obj in self.model.objects else None
-            if X_BG is not None and np.linalg.norm((poses[obj] @ X_BG).translation() - p_WT) <= s.contact_zone_m:
-                return s.contact_margin_m, True
-        if contact.moving_is_held and not contact.other_is_robot:
-            if label.primitive in s.working_primitives:
-                return s.contact_margin_m, True
-            if obj in self.model.objects and self.model.roles.get(hold.name) == "tool" and self._tool_at(obj):
-                return s.contact_margin_m, True
-            near = [hold.grasp_tcp] + ([hold.release_tcp] if hold.release_tcp is not None else [])
-            if any(np.linalg.norm(p_WT - x) <= s.contact_zone_m for x in near):
-                return s.contact_margin_m, True
-        return s.margin_m, False
-
-    def _tool_at(self, obj: str) -> bool:
-        """Whether the held tool's tip is within ``tool_work_zone_m`` of ``obj``'s centre frame (it works there:
-        a turner sliding over the hot plate, a ladle in the pot)."""
+        if contact.other_is_robot:
+            return s.self_margin_m, False  # the robot against itself (and the held object against the arm)
+        if obj is None:
+            return s.margin_m, False
+        if contact.moving_is_held:
+            moving = "held"
+        elif contact.moving.startswith("hand::"):
+            moving = "gripper"
+        else:
+            return s.margin_m, False  # the arm's links are never in a task contact
         m = self.model
-        X_tip = m.object_frame_in_body(self.hold.name, "tip")
-        X_centre = m.object_frame_in_body(obj, "centre")
-        if X_tip is None or X_centre is None:
-            return False
-        p_tip = (self.poses[self.hold.name] @ X_tip).translation()
-        return float(np.linalg.norm(p_tip - (self.poses[obj] @ X_centre).translation())) <= self.settings.tool_work_zone_m
+        held = self.hold.name if self.hold is not None else None
+        grasped = False
+        if moving == "gripper" and obj in m.objects:
+            X_BG = m.object_frame_in_body(obj, "grasp")
+            grasped = X_BG is not None and float(np.linalg.norm(
+                (self.poses[obj] @ X_BG).translation() - p_WT)) <= s.contact_zone_m
+        entry = task_contact_bound(label.primitive, moving, m.roles.get(held), m.model_names.get(held),
+                                   m.roles.get(obj), grasped, table=s.task_contacts)
+        if entry is None:
+            return s.margin_m, False
+        return max(entry.bound_m, s.contact_margin_m), True
 
     def _measure(self, q, label, t):
         """(slack m, smallest distance m, the closest pair) at q: slack = min over pairs of distance - threshold
@@ -442,33 +468,31 @@ class Walk:
 class _Stats:
     checked: int = 0
     min_distance: float = math.inf
-    margin_pair: ClosestPair | None = None
-    contact_pair: ClosestPair | None = None
+    margin_pair: ClosestPair | None = None  # closest pair held to the margin (a moving body and the kitchen)
+    contact_pair: ClosestPair | None = None  # closest task contact
+    self_pair: ClosestPair | None = None  # closest pair of the robot's own bodies (and the held object and the arm)
     shortfall: float = 0.0
     max_tilt: float = 0.0
+
+    def _keep(self, kind: str, pair: ClosestPair) -> None:
+        current = getattr(self, kind)
+        if current is None or pair.distance_m < current.distance_m:
+            setattr(self, kind, pair)
 
     def merge(self, other: "_Stats") -> None:
         self.checked += other.checked
         self.min_distance = min(self.min_distance, other.min_distance)
-        for pair in (other.margin_pair, other.contact_pair):
-            if pair is not None:
-                current = self.contact_pair if pair.contact else self.margin_pair
-                if current is None or pair.distance_m < current.distance_m:
-                    if pair.contact:
-                        self.contact_pair = pair
-                    else:
-                        self.margin_pair = pair
+        for kind in ("margin_pair", "contact_pair", "self_pair"):
+            if getattr(other, kind) is not None:
+                self._keep(kind, getattr(other, kind))
         self.shortfall = max(self.shortfall, other.shortfall)
         self.max_tilt = max(self.max_tilt, other.max_tilt)
 
     def note(self, c: Contact, is_contact: bool, label: SegmentLabel, t: float) -> None:
         if c.distance_m < self.min_distance:
             self.min_distance = c.distance_m
-        current = self.contact_pair if is_contact else self.margin_pair
+        kind = "contact_pair" if is_contact else "self_pair" if c.other_is_robot else "margin_pair"
+        current = getattr(self, kind)
         if current is not None and current.distance_m <= c.distance_m:
             return
-        pair = ClosestPair(c.moving, c.other, c.distance_m, where(label, t), is_contact)
-        if is_contact:
-            self.contact_pair = pair
-        else:
-            self.margin_pair = pair
+        setattr(self, kind, ClosestPair(c.moving, c.other, c.distance_m, where(label, t), is_contact))
