@@ -14,6 +14,7 @@ import sys
 import click
 
 from kitchen_planner.errors import KitchenPlannerError
+from kitchen_planner.planning.clearance import KITCHEN_MARGIN_M
 
 EXIT_HELP = "Exit codes: 0 success, 1 error (a coded message on stderr), 2 bad usage."
 
@@ -133,15 +134,18 @@ def layout_command(recipe: str, output_path: str, kitchen_seed: int) -> None:
               help="Skip a task that cannot be planned (its reason reported) and plan the rest.")
 @click.option("--seed", type=SEED_RANGE, default=0, show_default=True, help="Seed of the planner's retries.")
 @click.option("--kitchen-seed", type=SEED_RANGE, default=0, show_default=True, help=SEED_HELP)
+@click.option("--margin-mm", type=click.FloatRange(min=0.0, max=50.0), default=KITCHEN_MARGIN_M * 1000.0,
+              show_default=True, help="Clearance (mm) the planner keeps and the verifier demands between the arm, "
+              "the gripper, held objects and everything else outside task contacts (docs/clearance.md).")
 def plan_command(recipe, job_path, layout_path, json_path, html_path, pcs_path, stream_path, report_path,
-                 allow_partial, seed, kitchen_seed) -> None:
+                 allow_partial, seed, kitchen_seed, margin_mm) -> None:
     """Plan RECIPE in a kitchen, verify the trajectory, and write the job file (and optional exports)."""
     with _coded_errors():
         from tqdm import tqdm
 
         from kitchen_planner.errors import PlanningError
         from kitchen_planner.planning.objects import ObjectDatabase
-        from kitchen_planner.planning.planner import PlannerOptions, plan_recipe_with_stats
+        from kitchen_planner.planning.planner import plan_recipe_with_stats
         from kitchen_planner.planning.procedure import PLANNED, build_procedure, executability_report
         from kitchen_planner.planning.verify import held_object_tracks, verify_plan
         from kitchen_planner.files import OutputSet
@@ -160,12 +164,13 @@ def plan_command(recipe, job_path, layout_path, json_path, html_path, pcs_path, 
                 bar.set_postfix_str(label[:40])
                 bar.refresh()
 
-            plan, stats = plan_recipe_with_stats(analysis, layout,
-                                                 PlannerOptions(seed=seed, skip_unplannable=allow_partial),
+            plan, stats = plan_recipe_with_stats(analysis, layout, _planner_options(seed, allow_partial, margin_mm),
                                                  progress=progress)
         if not any(s.status == PLANNED for s in stats.statuses):
             raise PlanningError(_nothing_executable(stats.statuses), path=recipe, code="E606")
-        report = verify_plan(plan, layout)
+        from kitchen_planner.verification import VerifierSettings
+
+        report = verify_plan(plan, layout, settings=VerifierSettings(margin_m=margin_mm / 1000.0))
         from kitchen_planner import export
 
         with outputs:
@@ -193,6 +198,19 @@ def plan_command(recipe, job_path, layout_path, json_path, html_path, pcs_path, 
         for skipped in plan.skipped:
             click.echo(f"not executable: step {skipped.step} {skipped.operation}: {skipped.reason}")
         click.echo("wrote " + ", ".join(written))
+
+
+def _planner_options(seed: int, allow_partial: bool, margin_mm: float):
+    """The planner's options with the kitchen margin set to ``margin_mm`` (mm)."""
+    import dataclasses
+
+    from kitchen_planner.planning.planner import PlannerOptions
+    from kitchen_planner.planning.trajectory import TrajectoryOptions
+
+    trajectory = TrajectoryOptions()
+    clearance = dataclasses.replace(trajectory.clearance, margin_m=margin_mm / 1000.0)
+    return PlannerOptions(seed=seed, skip_unplannable=allow_partial,
+                          trajectory=dataclasses.replace(trajectory, clearance=clearance))
 
 
 def _nothing_executable(statuses) -> str:
