@@ -101,3 +101,19 @@ def test_export_through_the_identity_map_with_the_range_is_refused(tmp_path):
     with pytest.raises(ExportError) as error:
         write_job_file(plan, tmp_path / "job.txt", joint_map=path, verify=False)
     assert error.value.code == "E713" and "J3" in str(error.value)
+
+
+def test_an_angle_at_a_limit_within_the_written_resolution_is_at_it_and_beyond_it_is_refused():
+    """A solver leaves a joint a few micro-degrees past its bound: written with 3 decimals that is the limit itself;
+    a thousandth of a degree past it is what the controller would see, and is refused."""
+    jm = load_joint_map()
+    axis = next(a for a in jm.axes if a.lower_deg is not None)
+    k = jm.axes.index(axis)
+    inside = np.array([[(a.lower_deg + a.upper_deg) / 2.0 if a.lower_deg is not None else 0.0 for a in jm.axes]])
+    assert jm.limit_violation(inside) is None
+    at_limit = inside.copy()
+    at_limit[0, k] = axis.lower_deg - 0.0002
+    assert jm.limit_violation(at_limit) is None
+    beyond = inside.copy()
+    beyond[0, k] = axis.lower_deg - 0.001
+    assert jm.limit_violation(beyond) == (0, axis.axis, pytest.approx(axis.lower_deg - 0.001))

@@ -151,10 +151,18 @@ class JointMap:
         for k, a in enumerate(self.axes):
             if a.lower_deg is None:
                 continue
-            bad = np.nonzero((controller_deg[:, k] < a.lower_deg - 1e-9) | (controller_deg[:, k] > a.upper_deg + 1e-9))[0]
+            tolerance = LIMIT_TOLERANCE_DEG
+            bad = np.nonzero((controller_deg[:, k] < a.lower_deg - tolerance) |
+                             (controller_deg[:, k] > a.upper_deg + tolerance))[0]
             if bad.size:
                 return int(bad[0]), a.axis, float(controller_deg[bad[0], k])
         return None
+
+
+#: How far past a controller limit a joint may lie and still count as at it (deg): half the job file's written
+#: resolution (3 decimals), so an angle the planner's solver left a few micro-degrees beyond its bound is written as
+#: the limit itself, and anything the controller would see as beyond it is refused.
+LIMIT_TOLERANCE_DEG = 0.0005
 
 
 def _yaml_number(value: Any, fail) -> float:
