@@ -107,3 +107,66 @@ def test_plan_refuses_a_recipe_with_nothing_executable(tmp_path):
     result = CliRunner().invoke(plan_command, [str(recipe), "-o", str(job)])
     assert result.exit_code == 1 and "[E606]" in result.output and "nothing executable" in result.output
     assert not job.exists()
+
+
+def test_a_named_hand_tool_without_its_own_row_model_gets_its_model_and_works():
+    """菜箸 has no model in vocab/T.tsv; vocab/planning/models.tsv gives it the tongs, which the kitchen then holds."""
+    recipe = analysis("r", ["卵"], [[["add", "F:卵", "U:ボウル"], ["mix", "T:菜箸"]]])
+    kitchen = compose_kitchen(recipe, validate=False)
+    assert "tongs" in kitchen.pieces
+    procedure = build_procedure(recipe, ObjectDatabase.from_layout(kitchen.layout, recipe))
+    mix = procedure.resolved[-1]
+    assert mix.executable and mix.tool == "tongs" and mix.target == "mixing_bowl"
+
+
+def test_part_of_a_pans_contents_is_lifted_out_with_a_tool_not_poured():
+    recipe = analysis("r", ["鶏肉", "酒"], [[["add", "F:鶏肉", "E:フライパン"], ["add", "A:酒"], ["heat"]],
+                                           [["transfer", "F:鶏肉", "U:皿"]]])
+    kitchen = compose_kitchen(recipe, validate=False)
+    procedure = build_procedure(recipe, ObjectDatabase.from_layout(kitchen.layout, recipe))
+    take = procedure.resolved[-1]
+    assert take.executable and take.sources == ("frying_pan",) and take.foods == ("鶏肉",)
+    assert take.tool == "turner"  # the sake stays in the pan
+
+
+def test_a_stew_kitchen_has_the_pot_lid_placed_clear_of_everything():
+    recipe = analysis("stew", ["水", "人参"], [[["add", "A:水", "E:鍋"], ["boil"], ["add", "F:人参"], ["cover"],
+                                               ["simmer", "S:10分"]]])
+    from test_objects import _with_verbs
+
+    recipe = _with_verbs(recipe, {(1, 3): "蓋をする"})
+    kitchen = compose_kitchen(recipe, validate=False)
+    assert {"pot", "pot_lid", "burner_2"} <= set(kitchen.pieces)
+    lid = kitchen.layout.object("pot_lid")
+    assert lid.role == "lid" and lid.pose[2] == 0.0  # on the table beside, not on the pot yet
+    assert all(s == "planned" for *_, s in statuses(kitchen.layout, recipe))
+
+
+STEW_TEXT = """人参のスープ
+
+[材料]
+人参 1本
+水 300ml
+
+[作り方]
+1. 鍋に水を入れて火にかける。
+2. 人参を加え、蓋をして弱火で10分煮る。
+"""
+
+
+@pytest.mark.slow
+def test_END_TO_END_a_short_stew_with_a_lid_plans_and_verifies_in_its_composed_kitchen(tmp_path):
+    """END TO END (Drake planning and the independent verifier; about 1-2 min on an idle machine): a real analysis of
+    a short stew, its composed kitchen with the pot and its lid, the lid put on by the robot, all planned and verified."""
+    from kitchen_planner.cli.planning import plan_command
+
+    recipe = tmp_path / "stew.txt"
+    recipe.write_text(STEW_TEXT, encoding="utf-8")
+    job, report = tmp_path / "job.txt", tmp_path / "report.json"
+    result = CliRunner().invoke(plan_command, [str(recipe), "-o", str(job), "--report", str(report)])
+    assert result.exit_code == 0, result.output
+    assert "verified" in result.output
+    document = json.loads(report.read_text(encoding="utf-8"))
+    operations = {t["operation"]: t["status"] for t in document["tasks"]}
+    assert operations.get("cover") == "planned" and operations.get("simmer") == "planned"
+    assert document["summary"]["skipped"] == 0

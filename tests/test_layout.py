@@ -119,6 +119,8 @@ def test_vocab_base_positions_agree_with_the_default_layout():
     rows = vocabulary_model_rows()
     assert rows, "no vocab rows with a model"
     for row in rows:
+        if row.stand_in:  # a model from vocab/planning/models.tsv: the vocab row itself gives no position
+            continue
         placed = layout.find(row.word)
         where = f"vocab/{row.code_type}.tsv row {row.word}"
         if placed is None:

@@ -31,6 +31,8 @@ EXPECTED_FRAMES = [
     ("whisk", {"grasp", "handle", "tip"}),
     ("ladle", {"grasp", "handle", "tip"}),
     ("turner", {"grasp", "handle", "tip"}),
+    ("pot_lid", {"grasp", "handle", "rim"}),
+    ("pan_lid", {"grasp", "handle", "rim"}),
 ]
 
 # spec/robot.md: joint origin (m), axis, lower, upper (rad)
@@ -108,7 +110,7 @@ def test_grasp_frames_point_down_and_containers_open_upwards():
         approach = grasp.rotation().matrix()[:, 2]
         np.testing.assert_allclose(approach, [0, 0, -1], atol=1e-9, err_msg=model_name)
         assert grasp.translation()[2] > 0.01, f"{model_name}: grasp too close to the table"
-        if plant.HasFrameNamed("rim", instance):
+        if plant.HasFrameNamed("rim", instance) and plant.HasFrameNamed("centre", instance):  # a container
             rim = plant.GetFrameByName("rim", instance).GetFixedPoseInBodyFrame().translation()
             centre = plant.GetFrameByName("centre", instance).GetFixedPoseInBodyFrame().translation()
             assert rim[2] > centre[2], model_name

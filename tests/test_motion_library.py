@@ -47,8 +47,10 @@ def test_library_matches_the_spec_table():
     rows = re.findall(r"^\| ([a-z_]+) \| .* \| ([^|]+) \|$", section, re.M)
     spec = {op: motion.strip() for op, motion in rows if op != "id"}
     assert spec, "no operation rows found in the spec"
-    assert {op for op, motion in spec.items() if motion == "none"} == set(OPERATIONS_WITHOUT_MOTION)
+    # issue 10 gives cover (spec: none) a motion where a lid exists: the lid on or off
+    assert {op for op, motion in spec.items() if motion == "none"} == set(OPERATIONS_WITHOUT_MOTION) | {"cover"}
     assert {op for op, motion in spec.items() if motion != "none"} == WITH_MOTION
+    assert "cover" in library.library_operations()
 
 
 def test_pancake_primitives():
@@ -160,3 +162,43 @@ def test_a_motion_for_every_cooking_operation_in_a_composed_kitchen():
     serve = tasks[(8, "serve")]
     assert any(k.reference == "plate" for p in serve.primitives if p.name in ("add", "pour") for k in p.key_poses)
     assert [(p.name, p.wait_s) for p in tasks[(9, "rest")].primitives] == [("wait", 600.0)]
+
+
+def _lid_task(**fields):
+    from kitchen_planner.planning.objects import LiddedTask
+
+    return LiddedTask(1, 0, fields.pop("operation", "cover"), **fields)
+
+
+def test_cover_lowers_the_lid_onto_the_rim_and_lets_go():
+    motion = library.task_motion(_lid_task(target="pot", tool="pot_lid", lid_on=(("pot_lid", "pot"),)), _Frames())
+    names = _names(motion)
+    assert names[:2] == ["move", "grab"] and names[-2:] == ["release", "move"]
+    assert motion.primitives[1].grasp_object == "pot_lid" and motion.primitives[-2].grasp_object == "pot_lid"
+    seat = next(p for p in motion.primitives if p.name == "cover")
+    (key,) = seat.key_poses
+    assert seat.held == "pot_lid" and key.reference == "pot" and key.frame == "rim" and key.moving == "rim"
+    assert key.orientation == "upright" and key.fine and 0.0 < key.offset_m[2] < 0.015  # set down over the rim
+    carry = motion.primitives[2]
+    assert carry.key_poses[-1].offset_m[2] == pytest.approx(library.LID_ABOVE_RIM_M)  # carried over the rim first
+
+
+def test_uncover_lifts_the_lid_off_the_rim_and_puts_it_back_in_its_place():
+    motion = library.task_motion(_lid_task(target="pot", tool="pot_lid", lid_off=(("pot_lid", "pot"),)), _Frames())
+    lift = next(p for p in motion.primitives if p.name == "cover")
+    assert lift.key_poses[0].reference == "pot" and lift.key_poses[0].offset_m[2] == pytest.approx(library.LID_ABOVE_RIM_M)
+    place = [k for p in motion.primitives for k in p.key_poses if k.label == "pot_lid place"]
+    assert place and place[0].reference == "pot_lid" and place[0].frame == "grasp"  # where it stood
+    assert _names(motion)[-2:] == ["release", "move"]
+
+
+def test_a_task_in_a_covered_pot_opens_it_first():
+    motion = library.task_motion(_lid_task(operation="add", sources=("ingredient_1",), foods=("人参",), target="pot",
+                                           lid_off=(("pot_lid", "pot"),)), _Frames())
+    grabs = [p.grasp_object for p in motion.primitives if p.name == "grab"]
+    assert grabs == ["pot_lid", "ingredient_1"]  # the lid off, then the carrot in
+
+
+def test_a_cover_that_moves_no_lid_is_refused():
+    with pytest.raises(ValueError):
+        library.task_motion(_lid_task(target="pot", tool="pot_lid"), _Frames())

@@ -149,3 +149,149 @@ def test_seasoning_missing_from_the_ingredient_list_gets_a_container_and_stir_fr
                                            ("よく", None)])
 def test_durations(text, seconds):
     assert parse_duration_s(text) == seconds
+
+
+# ---------------------------------------------------------------- lids, names, preparations (issue 10)
+
+
+def _with_verbs(recipe, verbs):
+    """``recipe`` with the V headword of task (step, index) set: verbs maps (step, index) -> headword."""
+    from kitchen_planner.types import Code, CodeType
+
+    steps = []
+    for step in recipe.steps:
+        sentences = []
+        for sentence in step.sentences:
+            tasks = tuple(dataclasses.replace(task, verb=Code(CodeType.V, 0, verbs[(step.n, k)], verbs[(step.n, k)]))
+                          if (step.n, k) in verbs else task for k, task in enumerate(sentence.tasks))
+            sentences.append(dataclasses.replace(sentence, tasks=tasks))
+        steps.append(dataclasses.replace(step, sentences=tuple(sentences)))
+    return dataclasses.replace(recipe, steps=tuple(steps))
+
+
+def _stew():
+    from kitchen_planner.planning.kitchen import compose_kitchen
+
+    recipe = _with_verbs(analysis("stew", ["水", "人参", "キャベツ"], [
+        [["add", "A:水", "E:鍋"], ["boil"], ["add", "F:人参"], ["cover"], ["simmer", "C:low", "S:20分"]],
+        [["add", "F:キャベツ"], ["simmer", "S:10分"], ["cover"], ["transfer", "U:皿"]],
+    ]), {(1, 3): "蓋をする", (2, 2): "蓋を取る"})
+    kitchen = compose_kitchen(recipe, validate=False)
+    return recipe, kitchen, resolve_recipe(ObjectDatabase.from_layout(kitchen.layout, recipe), recipe)
+
+
+def test_a_lid_goes_on_the_pot_and_comes_off_before_food_goes_in():
+    recipe, kitchen, (resolved, snapshots) = _stew()
+    assert "pot_lid" in kitchen.pieces
+    by_step = {(r.step, r.index): r for r in resolved}
+    cover = by_step[(1, 3)]
+    assert cover.executable and cover.tool == "pot_lid" and cover.lid_on == (("pot_lid", "pot"),)
+    assert snapshots[5].lids_on == (("pot_lid", "pot"),)  # after the cover, before the simmer
+    simmer = by_step[(1, 4)]
+    assert simmer.executable and not getattr(simmer, "lid_off", ())  # the lid stays on while it simmers
+    cabbage = by_step[(2, 0)]
+    assert cabbage.executable and cabbage.lid_off == (("pot_lid", "pot"),)  # opened first
+    assert "first takes pot_lid off pot" in cabbage.filled
+    uncover = by_step[(2, 2)]  # 蓋を取る with the lid already off: refused with the reason
+    assert not uncover.executable and "not covered" in uncover.reason
+
+
+def test_cover_with_film_is_not_a_lid_motion(layout):
+    recipe = _with_verbs(analysis("r", ["卵"], [[["add", "F:卵", "U:ボウル"], ["cover"]]]), {(1, 1): "ラップをかける"})
+    add, film = resolve_recipe(database_for(layout, recipe), recipe)[0]
+    assert add.executable and not film.executable and "no model" in film.reason
+
+
+def test_a_short_name_finds_its_listed_ingredient_but_not_another_food(layout):
+    recipe = analysis("r", ["豚こま切れ肉", "餃子の皮"], [[["add", "F:豚肉", "E:フライパン"]], [["add", "F:餃子"]]])
+    db = database_for(layout, recipe)
+    assert db.ingredient_named("豚肉") == "豚こま切れ肉"
+    assert db.ingredient_named("ひき肉") == "ひき肉"  # no listed name ends so
+    assert db.ingredient_named("餃子") == "餃子"  # the wrapper is not the dumpling
+
+
+def test_every_preparation_of_a_step_is_its_result():
+    from kitchen_planner.planning.kitchen import compose_kitchen
+
+    recipe = analysis("r", ["じゃがいも", "水", "玉ねぎ"], [
+        [["peel", "F:じゃがいも"], ["cut"], ["cut", "F:玉ねぎ"]],
+        [["add", "A:水", "E:鍋"], ["boil"]],
+        [["add", "F:@1"]],
+    ])
+    kitchen = compose_kitchen(recipe, validate=False)
+    resolved, _ = resolve_recipe(ObjectDatabase.from_layout(kitchen.layout, recipe), recipe)
+    add = resolved[-1]
+    assert add.executable and set(add.foods) == {"じゃがいも", "玉ねぎ"}  # both, not the last one prepared
+
+
+def test_oil_named_with_heat_goes_into_the_pan_first(layout):
+    from kitchen_planner.planning.kitchen import compose_kitchen
+
+    recipe = analysis("r", ["サラダ油", "玉ねぎ"], [[["heat", "E:フライパン", "A:サラダ油"], ["stir_fry", "F:玉ねぎ"]]])
+    kitchen = compose_kitchen(recipe, validate=False)
+    heat, stir = resolve_recipe(ObjectDatabase.from_layout(kitchen.layout, recipe), recipe)[0]
+    assert heat.executable and heat.foods == ("サラダ油",) and heat.target == "frying_pan"
+    assert stir.executable and stir.foods == ("玉ねぎ",)
+
+
+def test_implied_cookware_and_cover_senses_are_data_with_examples():
+    from kitchen_planner.planning.objects import cover_sense, implied_cookware, lid_models_for, planning_table
+
+    assert implied_cookware("stir_fry") == ("E", "フライパン") and implied_cookware("cut") is None
+    assert cover_sense("蓋をする") == "on" and cover_sense("蓋を外す") == "off" and cover_sense("重しをする") == "none"
+    assert lid_models_for("pot") == ("pot_lid",)
+    for name in ("implied_cookware.tsv", "cover_senses.tsv", "lids.tsv"):
+        assert all(row["example"] and row["source"] for row in planning_table(name))
+
+
+def test_a_malformed_planning_table_is_refused_with_file_and_line(tmp_path):
+    from kitchen_planner.errors import VocabularyError
+    from kitchen_planner.planning.objects import planning_table
+
+    (tmp_path / "planning").mkdir()
+    (tmp_path / "planning" / "lids.tsv").write_text("container\tlid\texample\tsource\npot\tpot_lid\t\tx\n",
+                                                    encoding="utf-8")
+    with pytest.raises(VocabularyError) as error:
+        planning_table("lids.tsv", tmp_path)
+    assert error.value.code == "E225" and error.value.line == 2
+
+
+def test_a_food_things_are_put_on_names_the_target(layout):
+    from kitchen_planner.planning.kitchen import compose_kitchen
+    from kitchen_planner.types import Role
+
+    recipe = analysis("r", ["ご飯", "卵"], [[["transfer", "F:ご飯", "U:皿"]], [["pour", "F:ご飯", "F:卵"]]])
+    pour = recipe.steps[1].sentences[0].tasks[0]
+    rice = dataclasses.replace(pour.codes[0], role=Role.TARGET)  # ご飯に卵をかける
+    recipe = dataclasses.replace(recipe, steps=(recipe.steps[0], dataclasses.replace(recipe.steps[1], sentences=(
+        dataclasses.replace(recipe.steps[1].sentences[0], tasks=(dataclasses.replace(pour, codes=(rice, pour.codes[1])),)),))))
+    kitchen = compose_kitchen(recipe, validate=False)
+    serve, egg = resolve_recipe(ObjectDatabase.from_layout(kitchen.layout, recipe), recipe)[0]
+    assert serve.executable and serve.target == "plate"
+    assert egg.executable and egg.target == "plate" and egg.foods == ("卵",)  # onto the rice, not the rice moved
+
+
+def test_put_in_with_no_object_takes_what_the_step_just_prepared_not_every_ingredient():
+    from kitchen_planner.planning.kitchen import compose_kitchen
+
+    recipe = analysis("r", ["えび", "塩", "片栗粉", "長ねぎ"], [
+        [["trim", "F:えび"], ["add", "U:ボウル"], ["sprinkle", "A:塩", "A:片栗粉"]], [["cut", "F:長ねぎ"]]])
+    kitchen = compose_kitchen(recipe, validate=False)
+    _, add, sprinkle, _ = resolve_recipe(ObjectDatabase.from_layout(kitchen.layout, recipe), recipe)[0]
+    assert add.executable and add.foods == ("えび",) and add.target == "mixing_bowl"  # not 長ねぎ too
+    assert sprinkle.executable and set(sprinkle.foods) == {"塩", "片栗粉"}
+
+
+def test_an_intermediate_poured_into_the_pan_in_use_is_the_other_mixture():
+    from kitchen_planner.planning.kitchen import compose_kitchen
+
+    recipe = analysis("r", ["卵", "玉ねぎ", "油"], [
+        [["add", "F:卵", "U:ボウル"], ["mix"]],
+        [["add", "A:油", "E:フライパン"], ["heat"], ["stir_fry", "F:玉ねぎ"]],
+        [["pour", "F:溶き卵"]],
+    ])
+    kitchen = compose_kitchen(recipe, validate=False)
+    pour = resolve_recipe(ObjectDatabase.from_layout(kitchen.layout, recipe), recipe)[0][-1]
+    assert pour.executable and pour.sources == ("mixing_bowl",) and pour.target == "frying_pan"
+    assert pour.foods == ("卵",) and "溶き卵 = contents of mixing_bowl" in pour.filled
+    assert not any(line.endswith("= contents of frying_pan") for line in pour.filled)

@@ -68,3 +68,19 @@ def test_stir_fry_needs_a_heated_pan(layout):
     recipe = analysis("r", ["玉ねぎ"], [[["add", "F:玉ねぎ", "U:ボウル"]], [["stir_fry", "U:ボウル"]]])
     _, stir = resolve(layout, recipe)
     assert not stir.executable and "heater" in stir.reason
+
+
+def test_a_lid_is_not_put_on_a_covered_pot_nor_taken_off_an_open_one():
+    from kitchen_planner.planning.objects import LiddedTask
+    from kitchen_planner.planning.preconditions import unmet
+
+    from test_objects import _stew
+
+    _, _, (resolved, snapshots) = _stew()
+    covered = snapshots[5]  # the pot covered, before the simmer
+    again = LiddedTask(1, 5, "cover", target="pot", tool="pot_lid", lid_on=(("pot_lid", "pot"),))
+    assert "already on pot" in unmet(covered, again)
+    opened = snapshots[0]
+    off = LiddedTask(1, 5, "cover", target="pot", tool="pot_lid", lid_off=(("pot_lid", "pot"),))
+    assert "not covered" in unmet(opened, off)
+    assert unmet(covered, off) is None

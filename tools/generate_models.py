@@ -314,6 +314,66 @@ def turner() -> Model:
                 0.12, head, 0.07, (0.10, 0.10, 0.12, 1.0), axis, tip_z=blade_z)
 
 
+def tongs() -> Model:
+    """Closed kitchen tongs (also standing in for 菜箸): two arms side by side, their tips together."""
+    axis = 0.012 + CLEARANCE
+    head = [capsule_between((0.0, -0.008, axis), (0.10, -0.004, axis - 0.006), 0.006),
+            capsule_between((0.0, 0.008, axis), (0.10, 0.004, axis - 0.006), 0.006)]
+    return tool("tongs", "Kitchen tongs (T トング; 菜箸 too) lying on the table, closed, 0.22 m long; its tip frame is "
+                "where the arms meet.", 0.12, head, 0.10, (0.75, 0.20, 0.15, 1.0), axis, handle_radius=0.008,
+                tip_z=axis - 0.006)
+
+
+def rubber_spatula() -> Model:
+    axis = 0.012 + CLEARANCE
+    blade_z = 0.003 + CLEARANCE
+    head = [capsule_between((0.0, 0, axis), (0.03, 0, blade_z + 0.003), 0.005),
+            Shape("box", (0.06, 0.045, 0.006), (0.06, 0, blade_z, 0, 0, 0))]
+    return tool("rubber_spatula", "Rubber spatula (T ゴムベラ) lying on the table, blade flat, 0.21 m long; its tip "
+                "frame is the blade's centre.", 0.12, head, 0.06, (0.90, 0.30, 0.35, 1.0), axis,
+                handle_radius=0.008, tip_z=blade_z)
+
+
+def spoon() -> Model:
+    axis = 0.012 + CLEARANCE
+    head = [capsule_between((0.0, 0, axis), (0.05, 0, axis), 0.005),
+            Shape("sphere", (0.018,), (0.068, 0, 0.018 + CLEARANCE, 0, 0, 0))]
+    return tool("spoon", "Spoon (T スプーン) lying on the table, 0.21 m long; its bowl opens upwards (+z).",
+                0.12, head, 0.068, (0.80, 0.80, 0.82, 1.0), axis, handle_radius=0.007, tip_z=0.018 + CLEARANCE)
+
+
+def lid(name, description, radius) -> Model:
+    """A flat lid with a bar knob on top: it rests on a container's rim with its ``rim`` frame (the seat, its
+    bottom centre) on the container's ``rim`` frame; grasped from above across the knob (along body x)."""
+    thickness, knob_height, knob_radius, knob_half = 0.006, 0.03, 0.008, 0.02
+    z = CLEARANCE + thickness / 2
+    side = 2 * radius * math.cos(PI / 8)  # two crossed squares ~ an octagon, then a ring of flat boxes to the edge
+    shapes = [Shape("box", (side * 0.77, side * 0.77, thickness), (0, 0, z, 0, 0, angle)) for angle in (0.0, PI / 4)]
+    segments, ring = 12, 0.35 * radius
+    for k in range(segments):
+        angle = 2 * PI * k / segments
+        middle = radius - ring / 2
+        shapes.append(Shape("box", (ring, 2 * radius * math.tan(PI / segments), thickness),
+                            (middle * math.cos(angle), middle * math.sin(angle), z, 0, 0, angle)))
+    shapes.append(capsule_between((0, 0, CLEARANCE + thickness), (0, 0, knob_height - knob_radius), 0.006))
+    shapes.append(capsule_between((-knob_half, 0, knob_height), (knob_half, 0, knob_height), knob_radius))
+    return Model(
+        name, description, [Link("body", shapes, (0.70, 0.72, 0.76, 1.0), mass=0.3)],
+        frames={"rim": ("body", (0, 0, 0, 0, 0, 0)),  # the seat: on a container's rim frame when it covers it
+                "handle": ("body", (0, 0, knob_height, 0, 0, 0)),
+                # Top grasp across the knob: tcp z down, fingers close along the body's y.
+                "grasp": ("body", (0, 0, knob_height, PI, 0, 0))})
+
+
+def pot_lid() -> Model:
+    return lid("pot_lid", "Lid of the pot (蓋): 0.176 m wide, a bar knob 0.03 m high; rests on the pot's rim.", 0.088)
+
+
+def pan_lid() -> Model:
+    return lid("pan_lid", "Lid of the frying pan (蓋): 0.216 m wide, a bar knob 0.03 m high; rests on the pan's rim.",
+               0.108)
+
+
 def table() -> Model:
     size, thickness = 1.0, 0.04
     return Model(
@@ -405,7 +465,7 @@ def gripper() -> Model:
 
 
 MODELS = [vp6242, gripper, table, hot_plate, frying_pan, pot, mixing_bowl, small_bowl, plate,
-          whisk, ladle, turner]
+          whisk, ladle, turner, tongs, rubber_spatula, spoon, pot_lid, pan_lid]
 
 
 PACKAGE_XML = """<?xml version="1.0"?>

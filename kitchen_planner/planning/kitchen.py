@@ -2,9 +2,10 @@
 
 Pipeline: resolve the recipe in a *virtual kitchen* holding one of every piece the motion library can
 use (two burners with a frying pan and a pot on them, a hot plate, a mixing bowl, a small dish, a
-plate, the tools) and one container per ingredient; keep the pieces that some executable task uses
-(and the burner under used cookware); group the ingredients that leave their containers together
-(:func:`ingredient_groups`: one container per prepared ingredient or group); then place everything
+plate, the tools, a lid for the pot and one for the pan) and one container per ingredient; keep the
+pieces that some executable task uses (and the burner under used cookware); group the ingredients that
+leave their containers together (:func:`ingredient_groups`: one container per prepared ingredient or
+group); then place everything
 round the robot where the arm reaches it with clearance, checking each candidate with
 ``scene.validate_layout`` (inverse kinematics and collision) before any planning.  The result is an
 ordinary :class:`~kitchen_planner.planning.layout.Layout`: ``layout_to_yaml`` writes it as model
@@ -30,8 +31,9 @@ from kitchen_planner.types import RecipeAnalysis
 BURNER_SURFACE_M = 0.035
 #: Distance ranges (m) from the robot's base axis for each model's reference point.
 PLACEMENT_RADIUS = {"hot_plate": (0.27, 0.33), "mixing_bowl": (0.21, 0.34), "plate": (0.21, 0.34),
-                    "small_bowl": (0.19, 0.38), "whisk": (0.24, 0.32), "ladle": (0.24, 0.32),
-                    "turner": (0.24, 0.32)}
+                    "small_bowl": (0.19, 0.42), "whisk": (0.24, 0.32), "ladle": (0.24, 0.32),
+                    "turner": (0.24, 0.32), "tongs": (0.24, 0.32), "rubber_spatula": (0.24, 0.32),
+                    "spoon": (0.24, 0.32), "pot_lid": (0.30, 0.38), "pan_lid": (0.30, 0.38)}
 #: Largest |angle| from the front (rad) for heaters, and for everything else (joint1 turns +-160 deg).
 HEATER_ANGLE_RAD = math.radians(45.0)
 OTHER_ANGLE_RAD = math.radians(155.0)
@@ -42,6 +44,8 @@ TABLE_EDGE_M = 0.48
 FOOTPRINT_GAP_M = 0.015
 #: Greedy placements tried, arrangements checked by IK and collision at most, the placement grid's step (m).
 PLACEMENT_TRIES = 100
+#: Ingredient containers fill the table in sectors of this angle, the front one first (rad).
+RING_SECTOR_RAD = math.radians(60.0)
 ARRANGEMENTS = 12
 GRID_STEP_M = 0.02
 
@@ -75,6 +79,11 @@ VIRTUAL_PIECES = (
     _Piece("whisk", "whisk"),
     _Piece("ladle", "ladle"),
     _Piece("turner", "turner"),
+    _Piece("tongs", "tongs"),
+    _Piece("rubber_spatula", "rubber_spatula"),
+    _Piece("spoon", "spoon"),
+    _Piece("pot_lid", "pot_lid"),
+    _Piece("pan_lid", "pan_lid"),
 )
 
 
@@ -238,9 +247,10 @@ def _reloaded(layout: Layout) -> Layout:
 def _candidates(obj: PlacedObject, rng: random.Random, limit: float, packed: str | None,
                 side: float = 1.0) -> list[PlacedObject]:
     """Poses on a polar grid (radius step GRID_STEP_M, arc step GRID_STEP_M) within ``limit`` of the front,
-    facing the robot.  ``packed``: ``"rings"`` ring by ring from the inside, sweeping from a random side
-    (ingredient containers fill the table densely); ``"sweep"`` angle first from ``side`` (-1: the right,
-    +1: the left; burners side by side); None: random order (pieces spread differently per seed)."""
+    facing the robot.  ``packed``: ``"rings"`` sector by sector of RING_SECTOR_RAD from the front, each from
+    the inside out (ingredient containers fill the table densely, the first ones near the heaters in front);
+    ``"sweep"`` angle first from ``side`` (-1: the right, +1: the left; burners side by side); None: random
+    order (pieces spread differently per seed)."""
     low, high = PLACEMENT_RADIUS[obj.model_name]
     poses = []
     radius = low
@@ -252,7 +262,7 @@ def _candidates(obj: PlacedObject, rng: random.Random, limit: float, packed: str
             poses.append((radius, angle))
         radius += GRID_STEP_M
     if packed == "rings":
-        poses.sort(key=lambda pose: (round(pose[0], 4), side * pose[1]))
+        poses.sort(key=lambda pose: (int(abs(pose[1]) / RING_SECTOR_RAD), round(pose[0], 4), side * pose[1]))
     elif packed == "sweep":
         poses.sort(key=lambda pose: (round(-side * pose[1], 2), pose[0]))
     else:

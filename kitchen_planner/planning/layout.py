@@ -80,6 +80,11 @@ MODEL_ROLES = {
     "whisk": "tool",
     "ladle": "tool",
     "turner": "tool",
+    "tongs": "tool",
+    "rubber_spatula": "tool",
+    "spoon": "tool",
+    "pot_lid": "lid",
+    "pan_lid": "lid",
 }
 ROOT_LINK = {"vp6242": "base_link"}  # every other model's root link is "body"
 
@@ -97,6 +102,11 @@ FOOTPRINTS = {
               (0.12, 0.0, 0.03)),
     "ladle": ((-0.09, 0.0, 0.03), (-0.03, 0.0, 0.03), (0.04, 0.0, 0.03), (0.115, 0.0, 0.036)),
     "turner": ((-0.09, 0.0, 0.03), (-0.03, 0.0, 0.03), (0.05, 0.0, 0.05), (0.09, 0.0, 0.05)),
+    "tongs": ((-0.09, 0.0, 0.03), (-0.03, 0.0, 0.03), (0.03, 0.0, 0.03), (0.09, 0.0, 0.03)),
+    "rubber_spatula": ((-0.09, 0.0, 0.03), (-0.03, 0.0, 0.03), (0.04, 0.0, 0.035), (0.08, 0.0, 0.035)),
+    "spoon": ((-0.09, 0.0, 0.03), (-0.03, 0.0, 0.03), (0.03, 0.0, 0.03), (0.07, 0.0, 0.03)),
+    "pot_lid": ((0.0, 0.0, 0.092),),
+    "pan_lid": ((0.0, 0.0, 0.112),),
 }
 
 # Room the gripper's fingers need round each grasp frame: a circle (x, y, radius) in the model
@@ -110,6 +120,11 @@ GRASP_ZONES = {
     "whisk": (-0.066, 0.0, 0.045),
     "ladle": (-0.066, 0.0, 0.045),
     "turner": (-0.066, 0.0, 0.045),
+    "tongs": (-0.066, 0.0, 0.045),
+    "rubber_spatula": (-0.066, 0.0, 0.045),
+    "spoon": (-0.066, 0.0, 0.045),
+    "pot_lid": (0.0, 0.0, 0.045),
+    "pan_lid": (0.0, 0.0, 0.045),
 }
 
 
@@ -218,17 +233,22 @@ class _VocabModelRow:
     word: str
     model_url: str
     base_position: str
+    stand_in: bool = False  # the model comes from vocab/planning/models.tsv (the row's own column names none)
 
 
 def vocabulary_model_rows(vocab_dir: pathlib.Path | None = None) -> tuple[_VocabModelRow, ...]:
     """E/U/T rows that name a model, in file order (the database's rows-only load: no tokeniser)."""
+    from kitchen_planner.planning.objects import planned_model  # the planning tables' models for rows naming none
+
     tables = load_tables(vocab_dir, (CodeType.E, CodeType.U, CodeType.T))
     rows = []
     for code_type in (CodeType.E, CodeType.U, CodeType.T):
         for entry in tables[code_type]:
-            model = entry.attribute("model").strip()
+            own = entry.attribute("model").strip()
+            model = planned_model(code_type.value, entry.word, own)
             if model:
-                rows.append(_VocabModelRow(code_type.value, entry.word, model, entry.attribute("base_position")))
+                rows.append(_VocabModelRow(code_type.value, entry.word, model, entry.attribute("base_position"),
+                                           stand_in=model != own))
     return tuple(rows)
 
 

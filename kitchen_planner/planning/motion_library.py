@@ -1,8 +1,8 @@
 """The motion library (the paper's Table 4): operations -> primitives with key poses relative to object frames.
 
 Each executable :class:`kitchen_planner.planning.objects.ResolvedTask` becomes a tuple of
-:class:`Primitive` values: grab, release, move, pour, add, mix, flip, wait and
-change.  Motion primitives carry :class:`KeyPose` targets given relative to a
+:class:`Primitive` values: grab, release, move, pour, add, mix, flip, cover (a lid lowered onto a
+rim or lifted off it), wait and change.  Motion primitives carry :class:`KeyPose` targets given relative to a
 named frame of an object (``grasp``, ``rim``, ``spout``, ``centre``, ``handle``,
 ``tip``), so the same library plans in every layout.  This module is
 Drake-free: the planner turns key poses into inverse kinematics problems.
@@ -18,9 +18,9 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from kitchen_planner.planning.objects import (FLIP_OPERATIONS, HEATER_OPERATIONS, MIXING_OPERATIONS, MOVING_OPERATIONS,
-                       OPERATIONS_WITHOUT_MOTION, TRANSFER_OPERATIONS, WAIT_OPERATIONS, ResolvedTask,
-                       is_prerequisite)
+from kitchen_planner.planning.objects import (COVER_OPERATIONS, FLIP_OPERATIONS, HEATER_OPERATIONS, MIXING_OPERATIONS,
+                                             MOVING_OPERATIONS, OPERATIONS_WITHOUT_MOTION, TRANSFER_OPERATIONS,
+                                             WAIT_OPERATIONS, ResolvedTask, is_prerequisite, lid_moves)
 from kitchen_planner.types import SkippedTask
 
 #: Held liquid containers stay within this tilt of upright until they pour (rad).
@@ -69,11 +69,19 @@ MIX_HEIGHT_M = 0.03
 MIX_TOOL_TILT_RAD = math.radians(15.0)
 #: ... and within this angle while stirring a pan (stir_fry): a turner is worked leaning over (rad).
 STIR_TOOL_TILT_RAD = math.radians(50.0)
+#: Height of the tool tip above a pan's centre frame while stirring (m): a turner's blade leaning by
+#: STIR_TOOL_TILT_RAD reaches 0.03 m below its centre (the tip frame), so its edge stays 8 mm off the pan.
+STIR_HEIGHT_M = 0.038
 #: Rim radius used when a container has no spout frame to measure it from (m).
 DEFAULT_RIM_RADIUS_M = 0.05
 #: Waits when the recipe gives no duration (s).
 DEFAULT_WAIT_S = {"bake": 60.0, "boil": 120.0, "simmer": 300.0, "parboil": 180.0, "steam": 300.0,
                   "rest": 60.0, "marinate": 600.0, "heat": 30.0, "heat_off": 0.0}
+#: A lid's seat (its rim frame) is carried this high over a container's rim, and set down this high above it (m):
+#: the lid's collision shapes start 4 mm above its seat, so it is let go 12 mm over the walls, outside the planner's
+#: clearance bound (a set-down is not a task contact of clearance.py; the lid drops onto the rim when released).
+LID_ABOVE_RIM_M = 0.06
+LID_SEAT_M = 0.008
 #: Sprinkling: to-and-fro moves of the tilted container over the target, and their amplitude (m).
 SHAKE_COUNT = 4
 SHAKE_AMPLITUDE_M = 0.015
@@ -268,7 +276,7 @@ def _mix_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primi
         KeyPose(f"{tool} tip above {container}", container, "rim", offset_m=(0.0, 0.0, TIP_ABOVE_RIM_M), moving="tip",
                 orientation="tip_down", angle_rad=TOOL_VERTICAL_LIMIT_RAD),
     ), held=tool))
-    height = MIX_HEIGHT_M
+    height = STIR_HEIGHT_M if resolved.operation == "stir_fry" else MIX_HEIGHT_M
     circle = [KeyPose(f"{tool} tip into {container}", container, depth_frame, offset_m=(0.0, 0.0, height),
                       moving="tip", orientation="tip_down", angle_rad=into_tilt, fine=True)]
     for turn in range(turns):
@@ -359,6 +367,34 @@ def _transfer_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[
     return primitives
 
 
+def _lid_on_motion(lid: str, container: str) -> list[Primitive]:
+    """Pick the lid, carry it level over the container, lower its seat onto the rim, let go, back off."""
+    primitives = list(_pick(lid))
+    primitives.append(Primitive("move", (
+        _lift(lid, upright=True),
+        KeyPose(f"{lid} above {container}", container, "rim", offset_m=(0.0, 0.0, LID_ABOVE_RIM_M), moving="rim",
+                orientation="upright"),
+    ), held=lid))
+    primitives.append(Primitive("cover", (
+        KeyPose(f"{lid} on {container}", container, "rim", offset_m=(0.0, 0.0, LID_SEAT_M), moving="rim",
+                orientation="upright", fine=True, position_tolerance_m=0.003),
+    ), held=lid))
+    primitives.append(Primitive("release", grip="open", grasp_object=lid))
+    primitives.append(Primitive("move", (KeyPose(f"leave {lid}", lid, "grasp", approach_m=APPROACH_M, fine=True),)))
+    return primitives
+
+
+def _lid_off_motion(lid: str, container: str) -> list[Primitive]:
+    """Pick the lid where it rests on the container, lift it straight up, put it back in its place."""
+    primitives = list(_pick(lid))
+    primitives.append(Primitive("cover", (
+        KeyPose(f"lift {lid} off {container}", container, "rim", offset_m=(0.0, 0.0, LID_ABOVE_RIM_M), moving="rim",
+                orientation="upright", fine=True, position_tolerance_m=0.01),
+    ), held=lid))
+    primitives.extend(_put_back(lid))
+    return primitives
+
+
 def _heater_motion(resolved: ResolvedTask) -> list[Primitive]:
     primitives = []
     if resolved.heat is not None and resolved.heater is not None:
@@ -374,8 +410,14 @@ def task_motion(resolved: ResolvedTask, frames: FrameQuery | None = None) -> Tas
     if not resolved.executable:
         raise ValueError(f"step {resolved.step}: {resolved.operation} is not executable: {resolved.reason}")
     op = {"serve": "transfer", "dissolve": "mix"}.get(resolved.operation, resolved.operation)
+    lid_off, lid_on = lid_moves(resolved)
     primitives: list[Primitive] = []
-    if op in MOVING_OPERATIONS:
+    for lid, container in lid_off:  # a covered container is opened before the task works in it
+        primitives.extend(_lid_off_motion(lid, container))
+    if op in COVER_OPERATIONS:
+        if not lid_off and not lid_on:
+            raise ValueError(f"step {resolved.step}: {op} moves no lid")
+    elif op in MOVING_OPERATIONS:
         if resolved.heat is not None and resolved.heater is not None:
             primitives.append(Primitive("change", change=f"{resolved.heater}={resolved.heat}"))
         if resolved.tool is not None and frames is not None and frames.has_frame(resolved.tool, "tip"):
@@ -398,13 +440,15 @@ def task_motion(resolved: ResolvedTask, frames: FrameQuery | None = None) -> Tas
         raise ValueError(f"{op} has no motion")
     else:
         raise ValueError(f"unknown operation {op!r}")
+    for lid, container in lid_on:
+        primitives.extend(_lid_on_motion(lid, container))
     return TaskMotion(resolved.step, resolved.index, resolved.operation, tuple(primitives))
 
 
 def library_operations() -> frozenset[str]:
     """Operation ids the library has a motion for (every spec operation whose motion is not `none`)."""
     return (MOVING_OPERATIONS | MIXING_OPERATIONS | FLIP_OPERATIONS | TRANSFER_OPERATIONS | HEATER_OPERATIONS
-            | WAIT_OPERATIONS)
+            | WAIT_OPERATIONS | COVER_OPERATIONS)
 
 
 def recipe_motions(resolved_tasks, frames: FrameQuery | None = None

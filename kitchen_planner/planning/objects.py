@@ -32,16 +32,19 @@ Every update returns a new database.  Drake-free: it reads only a
 
 from __future__ import annotations
 
+import functools
 import math
 import pathlib
 import re
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field, fields, replace
 from typing import TYPE_CHECKING, Iterable
 
 from kitchen_planner.analysis.measures import parse_duration_s
 from kitchen_planner.analysis.vocabulary import load_tables
+from kitchen_planner.errors import VocabularyError
+from kitchen_planner.paths import REPOSITORY_ROOT, default_vocab_dir
 from kitchen_planner.planning.preconditions import unmet
-from kitchen_planner.types import ObjectState, Pose, ResolvedTask, CodeType, RecipeAnalysis, Task
+from kitchen_planner.types import CodeType, ObjectState, Pose, RecipeAnalysis, ResolvedTask, Role, Task
 
 if TYPE_CHECKING:  # pragma: no cover
     from kitchen_planner.planning.layout import Layout, PlacedObject
@@ -49,7 +52,7 @@ if TYPE_CHECKING:  # pragma: no cover
 
 #: Operations whose spec motion (section 3) is ``none``: recognised, never executed.
 OPERATIONS_WITHOUT_MOTION = frozenset({
-    "microwave", "deep_fry", "cover", "drain", "skim", "cut", "trim", "wipe", "spread",
+    "microwave", "deep_fry", "drain", "skim", "cut", "trim", "wipe", "spread",
     "shape", "peel", "grate", "crush", "knead", "wash", "crack", "wrap", "season",
 })
 #: Operations that move food from sources into a target.
@@ -64,14 +67,102 @@ WAIT_OPERATIONS = frozenset({"rest", "marinate"})
 TRANSFER_OPERATIONS = frozenset({"transfer", "serve"})
 #: Operations that turn the food on the heater.
 FLIP_OPERATIONS = frozenset({"flip"})
+#: Operations that put a lid on a container or take it off (vocab/planning/cover_senses.tsv says which).
+COVER_OPERATIONS = frozenset({"cover"})
 
 #: ``last_operation`` of a container that a prerequisite filled (a person, before cooking).
 PREPARED = "prepared"
 
-#: The cookware an operation implies when a recipe names none (「豚肉を炒める」 happens in a frying pan).
-IMPLIED_COOKWARE = {"stir_fry": "フライパン", "bake": "フライパン", "heat": "フライパン",
-                    "boil": "鍋", "simmer": "鍋", "parboil": "鍋", "steam": "鍋",
-                    "mix": "ボウル", "whisk": "ボウル", "dissolve": "ボウル"}
+#: The planning tables (vocab/planning/*.tsv): their columns, each row with an example and its source.
+PLANNING_TABLES = {
+    "implied_cookware.tsv": ("operation", "type", "word", "example", "source"),
+    "cover_senses.tsv": ("verb", "sense", "example", "source"),
+    "lids.tsv": ("container", "lid", "example", "source"),
+    "models.tsv": ("type", "word", "model", "example", "source"),
+    "transfer_senses.tsv": ("verb", "sense", "example", "source"),
+}
+#: What a cover verb may do with a lid (cover_senses.tsv).
+COVER_SENSES = ("on", "off", "none")
+#: Where a transfer verb puts food when no destination is named (transfer_senses.tsv).
+TRANSFER_SENSES = ("into", "out")
+
+
+def planning_table(name: str, vocab_dir: pathlib.Path | None = None) -> tuple[dict[str, str], ...]:
+    """The rows of ``vocab/planning/<name>`` as dicts by column (VocabularyError E225 naming file and line)."""
+    directory = pathlib.Path(vocab_dir) if vocab_dir is not None else default_vocab_dir()
+    path = directory / "planning" / name
+    if not path.is_file() and vocab_dir is None:
+        path = REPOSITORY_ROOT / "vocab" / "planning" / name  # another E..V database without planning tables
+    return _read_planning_table(str(path), PLANNING_TABLES[name])
+
+
+@functools.lru_cache(maxsize=None)
+def _read_planning_table(path: str, columns: tuple[str, ...]) -> tuple[dict[str, str], ...]:
+    try:
+        lines = pathlib.Path(path).read_text(encoding="utf-8").splitlines()
+    except OSError as error:
+        raise VocabularyError(f"cannot read the planning table: {error.strerror}", path=path, code="E225") from None
+    rows: list[dict[str, str]] = []
+    header_seen = False
+    for number, line in enumerate(lines, start=1):
+        if not line.strip() or line.startswith("#"):
+            continue
+        cells = line.split("\t")
+        if not header_seen:
+            if tuple(cells) != columns:
+                raise VocabularyError(f"header must be {' '.join(columns)}", path=path, line=number, code="E225")
+            header_seen = True
+            continue
+        if len(cells) != len(columns) or any(not cell.strip() for cell in cells):
+            raise VocabularyError(f"a row needs {len(columns)} non-empty cells ({', '.join(columns)})",
+                                  path=path, line=number, code="E225")
+        row = dict(zip(columns, (cell.strip() for cell in cells)))
+        if row.get("sense", "on") not in COVER_SENSES + TRANSFER_SENSES or \
+                row.get("type", "E") not in (("E", "U", "T") if "model" in columns else ("E", "U")):
+            raise VocabularyError(f"unknown sense or type in {line!r}", path=path, line=number, code="E225")
+        rows.append(row)
+    return tuple(rows)
+
+
+def implied_cookware(operation: str) -> tuple[str, str] | None:
+    """(code type, headword) of the cookware ``operation`` implies when a recipe names none (「豚肉を炒める」 happens
+    in a frying pan; vocab/planning/implied_cookware.tsv), or None."""
+    for row in planning_table("implied_cookware.tsv"):
+        if row["operation"] == operation:
+            return row["type"], row["word"]
+    return None
+
+
+def cover_sense(verb: str | None) -> str:
+    """What the cover verb ``verb`` (a V headword) does with a lid: on, off, or none (no lid: film, a weight)."""
+    for row in planning_table("cover_senses.tsv"):
+        if row["verb"] == verb:
+            return row["sense"]
+    return "none"
+
+
+def planned_model(code_type: str, word: str, model: str) -> str:
+    """The model URL realising an E/U/T row: its own ``model`` column, else vocab/planning/models.tsv's
+    (菜箸: tongs), else ``model`` as it was (``-`` or empty: none)."""
+    if model and model != "-":
+        return model
+    for row in planning_table("models.tsv"):
+        if row["type"] == code_type and row["word"] == word:
+            return f"package://kitchen_planner/{row['model']}.sdf"
+    return model
+
+
+def transfer_sense(verb: str | None) -> str | None:
+    """Where the transfer verb ``verb`` puts food when no destination is named: into, out, or None (not listed)."""
+    for row in planning_table("transfer_senses.tsv"):
+        if row["verb"] == verb:
+            return row["sense"]
+    return None
+
+
+def lid_models_for(container_model: str) -> tuple[str, ...]:
+    """The lid models that fit a container model (vocab/planning/lids.tsv)."""
+    return tuple(row["lid"] for row in planning_table("lids.tsv") if row["container"] == container_model)
 
 #: Heat level set when a heater operation names none and the heater is off.
 DEFAULT_HEAT = "medium"
@@ -81,6 +172,20 @@ DEFAULT_HEAT_BY_OPERATION = {"heat_off": "off"}
 _TOOL_WORD_FOR = {"flip": "フライ返し", "transfer": "フライ返し", "serve": "フライ返し",
                   "mix": "泡立て器", "whisk": "泡立て器", "dissolve": "泡立て器",
                   "stir_fry": "フライ返し"}
+
+
+@dataclass(frozen=True)
+class LiddedTask(ResolvedTask):
+    """An executable task that moves lids: ``lid_off`` (lid, container) pairs come off first (the task works in
+    a covered container; 蓋を取る), ``lid_on`` pairs go on after it (蓋をする)."""
+
+    lid_off: tuple[tuple[str, str], ...] = ()
+    lid_on: tuple[tuple[str, str], ...] = ()
+
+
+def lid_moves(task: ResolvedTask) -> tuple[tuple[tuple[str, str], ...], tuple[tuple[str, str], ...]]:
+    """(lid_off, lid_on) of a task (both empty for a task that moves no lid)."""
+    return (getattr(task, "lid_off", ()), getattr(task, "lid_on", ()))
 
 
 @dataclass(frozen=True)
@@ -119,7 +224,7 @@ def _load_cookware_rows(vocab_dir: pathlib.Path | None = None) -> tuple[_Cookwar
     rows: list[_CookwareRow] = []
     for code_type in (CodeType.E, CodeType.U, CodeType.T):
         for entry in tables[code_type]:
-            model = entry.attribute("model").strip()
+            model = planned_model(code_type.value, entry.word, entry.attribute("model").strip())
             rows.append(_CookwareRow(code_type.value, entry.id, entry.word, tuple(entry.variants),
                                      model if model and model != "-" else None,
                                      entry.attribute("heat") == "yes", entry.attribute("grab") == "yes"))
@@ -153,6 +258,7 @@ class ObjectDatabase:
     prerequisites: tuple[tuple[int, int, str], ...] = ()
     prerequisite_pairs: tuple[tuple[tuple[str, str], ...], ...] = ()
     skipped_steps: tuple[int, ...] = ()
+    lids_on: tuple[tuple[str, str], ...] = ()  # (lid, the container it covers)
 
     # ---------------------------------------------------------------- building
 
@@ -249,11 +355,50 @@ class ObjectDatabase:
             return self.object(obj.support)
         return None
 
+    def latest_mixture(self, exclude: str | None = None) -> str | None:
+        """The container other than ``exclude`` that last received a step's result and still holds food (not an
+        ingredient container), or None."""
+        for _, name in reversed(self.step_results):
+            obj = self.object(name)
+            if name != exclude and obj.contents and obj.role != "ingredient_bowl":
+                return name
+        return None
+
+    def lid_covering(self, container: str) -> str | None:
+        """The lid on ``container`` (None when it is uncovered)."""
+        return next((lid for lid, covered in self.lids_on if covered == container), None)
+
+    def lid_for(self, container: str) -> ObjectState | None:
+        """A lid of the kitchen that fits ``container`` (by model: vocab/planning/lids.tsv), free or on it."""
+        fitting = lid_models_for(self.model_of(container))
+        for obj in self.objects:
+            if obj.role == "lid" and self.model_of(obj.name) in fitting:
+                on = dict(self.lids_on).get(obj.name)
+                if on in (None, container):
+                    return obj
+        return None
+
+    def ingredient_named(self, word: str) -> str:
+        """The ingredient a food word names: itself when listed, else the one listed name it is a short form
+        of (豚肉 for 豚こま切れ肉, ひき肉 for 豚ひき肉: the listed name ends as it does and starts with it or with its
+        first character; 餃子 is not 餃子の皮), else ``word``."""
+        names = [name for name, _ in self.ingredient_codes]
+        if word in names or len(word) < 2:
+            return word
+        matches = [n for n in names if len(n) > len(word) and n.endswith(word[-1])
+                   and (n[0] == word[0] or n.endswith(word))]
+        return matches[0] if len(matches) == 1 else word
+
     def step_result(self, step: int) -> str | None:
         for n, name in self.step_results:
             if n == step:
                 return name
         return None
+
+    def prerequisite_containers(self, step: int) -> frozenset[str]:
+        """The containers a person's preparations of step ``step`` left their results in."""
+        return frozenset(source for (n, _, _), pairs in zip(self.prerequisites, self.prerequisite_pairs)
+                         if n == step for _, source in pairs)
 
     def step_result_containers(self, step: int) -> tuple[str, ...]:
         """Every container holding a result of step ``step`` (several after a mise-en-place step)."""
@@ -353,7 +498,13 @@ class ObjectDatabase:
                 return self
             return replace(self, skipped_steps=self.skipped_steps + (resolved.step,))
         op = resolved.operation
+        lid_off, lid_on = lid_moves(resolved)
         database = self
+        if lid_off or lid_on:
+            lids = tuple(pair for pair in self.lids_on if pair not in lid_off) + lid_on
+            database = replace(database, lids_on=lids)
+            for lid, _ in lid_off + lid_on:
+                database = database.mark(lid, op)
         if resolved.heat is not None and resolved.heater is not None:
             database = database.set_heat(resolved.heater, resolved.heat)
         if resolved.sources and (op in MIXING_OPERATIONS or op in HEATER_OPERATIONS):
@@ -373,14 +524,18 @@ class ObjectDatabase:
 
     def _after_prerequisite(self, resolved: "PrerequisiteTask") -> "ObjectDatabase":
         """A person did it before cooking: its foods stay in their containers, which hold the step's result."""
-        results = tuple((n, c) for n, c in self.step_results if n != resolved.step)
+        # the step's earlier preparations stay among its results (「皮をむいて切り、…玉ねぎは…」: each one's
+        # container holds part of the step's result); a container that cooked something in it does not
+        earlier = self.prerequisite_containers(resolved.step)
+        results = tuple((n, c) for n, c in self.step_results if n != resolved.step or c in earlier)
         if resolved.target is not None:
             database = self.move_contents(resolved.sources, resolved.target, resolved.foods, PREPARED)
-            results += ((resolved.step, resolved.target),)
+            results += ((resolved.step, resolved.target),) if (resolved.step, resolved.target) not in results else ()
             pairs = tuple((food, resolved.target) for food in resolved.foods)
         else:
             database = self
-            results += tuple((resolved.step, source) for source in resolved.sources)
+            results += tuple((resolved.step, source) for source in resolved.sources
+                             if (resolved.step, source) not in results)
             pairs = tuple((food, source) for food in resolved.foods for source in resolved.sources
                           if food in self.object(source).contents)
         return replace(database, step_results=results,
@@ -525,17 +680,23 @@ class _Resolver:
             return self.fail(reason)
         return target, tool, pairs
 
-    def foods(self) -> tuple[list[tuple[str, str]], str | None]:
-        """(food, source object) pairs for the task's A/F codes, or a reason."""
+    def foods(self, media: bool = True, avoid: str | None = None) -> tuple[list[tuple[str, str]], str | None]:
+        """(food, source object) pairs for the task's A/F codes, or a reason.  ``media=False`` leaves out the
+        foods the task happens in (a に complement: 「水にさらす」 soaks something in the water); ``avoid``: an
+        intermediate product is not in that container (the task's target) but in the latest other mixture."""
         pairs: list[tuple[str, str]] = []
         ingredient_names = {name for name, _ in self.db.ingredient_codes}
-        for code in sorted(self.task.of_type(CodeType.A, CodeType.F), key=lambda c: c.start):  # text order
+        codes = self.task.of_type(CodeType.A, CodeType.F)
+        if not media:
+            codes = tuple(c for c in codes if c.role != Role.TARGET)
+        for code in sorted(codes, key=lambda c: c.start):  # text order
             if code.ref is not None or code.word.startswith("@"):
                 ref = code.ref if code.ref is not None else _ref_number(code.word)
                 containers = [c for c in self.db.step_result_containers(ref) if self.db.object(c).contents] \
                     if ref is not None else []
                 if len(containers) > 1:  # a mise-en-place step: its foods in their own containers
-                    named = code.word if code.ref is not None and not code.word.startswith("@") else None
+                    named = self.db.ingredient_named(code.word) \
+                        if code.ref is not None and not code.word.startswith("@") else None
                     for container in containers:
                         for food in self.db.object(container).contents:
                             if named is None or food == named:
@@ -553,18 +714,23 @@ class _Resolver:
                 for food in self.db.object(container).contents or (code.word,):
                     pairs.append((food, container))
                 continue
-            if code.word in self.db.missing_ingredients:
-                return pairs, f"{code.word}: the layout has no ingredient bowl left for it"
-            holder = self.db.holding(code.word)
+            word = self.db.ingredient_named(code.word)
+            if word != code.word:
+                self.filled.append(f"{code.word} = {word} (the ingredient list's name)")
+            if word in self.db.missing_ingredients:
+                return pairs, f"{word}: the layout has no ingredient bowl left for it"
+            holder = self.db.holding(word)
             if holder is not None:
-                pairs.append((code.word, holder.name))
+                pairs.append((word, holder.name))
                 continue
-            if code.word in ingredient_names:
-                return pairs, f"{code.word} was used up earlier and is in no container"
+            if word in ingredient_names:
+                return pairs, f"{word} was used up earlier and is in no container"
             if code.type == CodeType.A:
                 return pairs, f"{code.word} is not in the recipe's ingredient list, so no ingredient bowl holds it"
-            # an intermediate product (生地): the current mixture
+            # an intermediate product (生地): the current mixture (the latest other one when that is the target)
             container = self.db.current_container
+            if avoid is not None and container == avoid:
+                container = self.db.latest_mixture(exclude=avoid)
             if container is None or not self.db.object(container).contents:
                 return pairs, f"{code.word}: nothing has been prepared yet that it could name"
             self.filled.append(f"{code.word} = contents of {container}")
@@ -603,13 +769,67 @@ class _Resolver:
         if not resolved.executable:
             return resolved
         reason = unmet(self.db, resolved)
-        return self.fail(reason) if reason else resolved
+        if reason:
+            return self.fail(reason)
+        return self.uncovering(resolved)
+
+    def uncovering(self, resolved: ResolvedTask) -> ResolvedTask:
+        """``resolved`` taking off first the lids of the covered containers it works in (a heater operation
+        or a wait on a covered pot leaves the lid on)."""
+        op = resolved.operation
+        reached = []
+        if op in MOVING_OPERATIONS or op in MIXING_OPERATIONS or op in FLIP_OPERATIONS or op in TRANSFER_OPERATIONS \
+                or ((op in HEATER_OPERATIONS or op in WAIT_OPERATIONS) and resolved.sources):
+            reached = [n for n in (*resolved.sources, resolved.target) if n]
+        pairs = tuple(dict.fromkeys((lid, n) for n in reached if (lid := self.db.lid_covering(n)) is not None))
+        if not pairs:
+            return resolved
+        self.filled.extend(f"first takes {lid} off {container}" for lid, container in pairs)
+        lid_off, lid_on = lid_moves(resolved)
+        values = {f.name: getattr(resolved, f.name) for f in fields(ResolvedTask)}
+        values["filled"] = tuple(self.filled)
+        return LiddedTask(**values, lid_off=pairs + lid_off, lid_on=lid_on)
+
+    def resolve_cover(self) -> ResolvedTask:
+        """蓋をする: the container's lid goes on; 蓋を取る: it comes off; film, cloth or a weight (no model): as an
+        operation without a motion."""
+        verb = self.task.verb.word if self.task.verb is not None else None
+        sense = cover_sense(verb)
+        if sense == "none":
+            return self.resolve_prerequisite()
+        target, reason = self.cookware((CodeType.E, CodeType.U))
+        if reason:
+            return self.fail(reason)
+        if target is not None:
+            container = target.name
+        elif sense == "off" and self.db.lids_on:
+            current = self.db.current_container
+            container = current if current is not None and self.db.lid_covering(current) else self.db.lids_on[-1][1]
+            self.filled.append(f"container = {container} (covered)")
+        else:
+            container, reason = self.food_on_heater()
+            if container is None:
+                return self.fail(f"nothing to {'cover' if sense == 'on' else 'uncover'}: {reason}")
+            self.filled.append(f"container = {container} (holds the food)")
+        lid = self.db.lid_for(container)
+        if lid is None:
+            return self.fail(f"the kitchen has no lid that fits {container}")
+        pair = ((lid.name, container),)
+        return LiddedTask(self.step, self.index, self.task.operation, foods=self.db.object(container).contents,
+                          target=container, tool=lid.name, heater=self._heater_name(container),
+                          modifiers=self.modifiers(), filled=tuple(self.filled),
+                          lid_on=pair if sense == "on" else (), lid_off=pair if sense == "off" else ())
 
     def resolve_prerequisite(self) -> ResolvedTask:
         """An operation without a motion: a prerequisite when it acts only on foods still in their containers."""
-        no_motion = (f"{self.task.operation} has no motion in the motion library (spec section 3: none)"
-                     if self.op in OPERATIONS_WITHOUT_MOTION else f"{self.task.operation} before cooking starts")
-        pairs, reason = self.foods()
+        if self.op in OPERATIONS_WITHOUT_MOTION:
+            no_motion = f"{self.task.operation} has no motion in the motion library (spec section 3: none)"
+        elif self.op in COVER_OPERATIONS:
+            verb = self.task.verb.word if self.task.verb is not None else self.task.operation
+            no_motion = f"{self.task.operation} ({verb}) covers with something the kitchen has no model for"
+        else:
+            no_motion = f"{self.task.operation} before cooking starts"
+        pairs, reason = self.foods(media=self.op not in WAIT_OPERATIONS)
         if not reason and not pairs and self.db.prerequisites and self.db.prerequisites[-1][0] == self.step:
             pairs = self.db.prerequisite_pairs[-1] if self.db.prerequisite_pairs else []
             if pairs:
@@ -649,6 +869,8 @@ class _Resolver:
             return self.resolve_flip()
         if op in TRANSFER_OPERATIONS:
             return self.resolve_transfer()
+        if op in COVER_OPERATIONS:
+            return self.resolve_cover()
         return self.fail(f"unknown operation {self.task.operation!r}")
 
     def resolve_moving(self) -> ResolvedTask:
@@ -656,6 +878,18 @@ class _Resolver:
         if isinstance(named, ResolvedTask):
             return named
         target, tool, pairs = named
+        if target is None and self.task.of_type(CodeType.A, CodeType.F):
+            # 「ご飯に卵をかける」: a food the task puts things on (a に complement) names the target, its container
+            saved = list(self.filled)
+            onto, reason = self.foods(media=True)
+            moved, _ = self.foods(media=False)
+            self.filled[:] = saved
+            receiving = [s for pair in onto if pair not in moved for s in (pair[1],)
+                         if self.db.object(s).role != "ingredient_bowl"]
+            if not reason and moved and receiving:
+                target = self.db.object(receiving[0])
+                pairs = moved
+                self.filled.append(f"target = {target.name} (holds {', '.join(f for f, s in onto if s == target.name)})")
         if target is None:
             target_name = self.db.current_container
             if target_name is None:
@@ -668,6 +902,12 @@ class _Resolver:
                 self.filled.append(f"target = {target_name} (current container)")
         else:
             target_name = target.name
+        if not pairs and self.db.prerequisites and self.db.prerequisites[-1][0] == self.step \
+                and self.db.prerequisite_pairs and self.db.prerequisite_pairs[-1]:
+            # 「えびは背ワタを取り、ボウルに入れる」: what the step has just prepared
+            pairs = [(f, s) for f, s in self.db.prerequisite_pairs[-1] if food_in(self.db, f, s)]
+            if pairs:
+                self.filled.append("objects = " + ", ".join(f for f, _ in pairs) + " (the step's previous preparation)")
         if not pairs:
             pairs = self.unused_ingredients()
             if pairs:
@@ -679,6 +919,14 @@ class _Resolver:
             if not pairs:
                 return self.fail("nothing to put in: every ingredient is used and no mixture is ready")
         pairs = [(f, s) for f, s in pairs if s != target_name]
+        if not pairs and named[2]:
+            # 「溶き卵を流し入れる」 into the pan in use: the beaten egg is the other mixture, not the pan's contents
+            saved = list(self.filled)
+            again, reason = self.foods(avoid=target_name)
+            pairs = [(f, s) for f, s in again if s != target_name] if not reason else []
+            first_guess = f"= contents of {target_name}"
+            self.filled[:] = saved if not pairs else \
+                [line for line in self.filled if not line.endswith(first_guess) or line not in saved]
         if not pairs:
             return self.fail(f"the food is already in {target_name}")
         sources = tuple(dict.fromkeys(s for _, s in pairs))
@@ -696,8 +944,9 @@ class _Resolver:
 
     def implied_cookware(self, on_heater: bool) -> ObjectState | None:
         """The cookware an operation implies when the recipe names none (炒める: a frying pan), if the kitchen has it."""
-        word = IMPLIED_COOKWARE.get(self.op)
-        obj = self.db.find_word("E" if word in ("フライパン", "鍋") else "U", word) if word else None
+        implied = implied_cookware(self.op)
+        code_type, word = implied if implied is not None else (None, None)
+        obj = self.db.find_word(code_type, word) if word else None
         if obj is None or (on_heater and self.db.heater_for(obj.name) is None):
             return None
         self.filled.append(f"cookware = {obj.name} ({self.task.operation} implies {word})")
@@ -767,7 +1016,8 @@ class _Resolver:
         target, reason = self.cookware((CodeType.E, CodeType.U))
         if reason:
             return self.fail(reason)
-        pairs, reason = self.foods() if self.op not in ("heat", "heat_off") else ([], None)
+        # 「鍋に油を熱する」 puts the oil in first; heat_off acts on the heater only
+        pairs, reason = self.foods() if self.op != "heat_off" else ([], None)
         if reason:
             pairs = []
         if target is not None:
@@ -850,9 +1100,11 @@ class _Resolver:
             self.filled.append(f"food = contents of {source}")
             pairs = [(f, source) for f in self.db.object(source).contents]
         current = self.db.current_container
-        if destination is None and self.db.object(source).role == "ingredient_bowl" and current is not None \
+        sense = transfer_sense(self.task.verb.word if self.task.verb is not None else None)
+        into = sense == "into" or (sense is None and self.db.object(source).role == "ingredient_bowl")
+        if destination is None and into and current is not None \
                 and current != source and self.db.object(current).role != "ingredient_bowl":
-            destination = self.db.object(current)  # 肉を並べる: an ingredient goes into the cookware in use
+            destination = self.db.object(current)  # 肉を並べる, 戻し入れる: into the cookware in use
             self.filled.append(f"destination = {current} (current container)")
         if destination is None:
             plate = next((o for o in self.db.objects if o.role == "plate"), None)
@@ -863,7 +1115,10 @@ class _Resolver:
         if destination.name == source:
             return self.fail(f"the food is already in {source}")
         source_obj = self.db.object(source)
-        needs_turner = source_obj.role == "heater" or not _grabbable(self.db, source_obj)
+        taken = {f for f, s in pairs if s == source}
+        # a pan is poured out whole; some of what it holds (鶏肉を取り出す) is lifted out with a tool
+        some_of = source_obj.role != "ingredient_bowl" and bool(taken) and taken < set(source_obj.contents)
+        needs_turner = source_obj.role == "heater" or not _grabbable(self.db, source_obj) or some_of
         if tool is None and needs_turner:
             tool = self.default_tool()
             if tool is None:
@@ -873,6 +1128,11 @@ class _Resolver:
                             foods=tuple(f for f, s in pairs if s == source), target=destination.name,
                             tool=tool.name if tool else None, heater=self._heater_name(source),
                             modifiers=self.modifiers(), filled=tuple(self.filled))
+
+
+def food_in(db: ObjectDatabase, food: str, container: str) -> bool:
+    """Whether ``container`` still holds ``food``."""
+    return food in db.object(container).contents
 
 
 def _grabbable(db: ObjectDatabase, obj: ObjectState) -> bool:

@@ -1,7 +1,8 @@
 """What must hold before an operation is carried out, checked against the object database's tracked state.
 
 Each executable operation states its preconditions (issue 10, item 4): flip needs food on a heated
-surface and a turner; mix needs a container holding food and a mixing tool; pour needs a source
+surface and a turner; cover needs a free lid that fits an uncovered container (or, to uncover, the lid on
+it); mix needs a container holding food and a mixing tool; pour needs a source
 holding food and a target that accepts it; and so on.  :func:`unmet` returns the first one that
 does not hold, as a sentence naming the objects, or None.  The resolver (objects.py) calls it on
 every task it has filled in, so a task is refused with its reason rather than executed on
@@ -22,11 +23,16 @@ if TYPE_CHECKING:  # pragma: no cover
     from kitchen_planner.planning.objects import ObjectDatabase
 
 #: Operations each tool model is made for (models/sdf/<model>.sdf): a turner's flat blade goes under
-#: food and stirs a pan; a whisk's wire head beats and mixes; a ladle's cup scoops and pours liquids.
+#: food and stirs a pan; a whisk's wire head beats and mixes; a ladle's cup scoops and pours liquids; tongs
+#: (菜箸 too) stir a pan, turn food over and lift it out; a rubber spatula folds and scrapes; a spoon stirs
+#: and spoons small amounts.
 TOOL_USES = {
     "turner": frozenset({"flip", "transfer", "serve", "stir_fry", "mix", "dissolve"}),
     "whisk": frozenset({"mix", "whisk", "dissolve"}),
     "ladle": frozenset({"add", "pour", "transfer", "serve", "mix", "dissolve", "stir_fry", "simmer"}),
+    "tongs": frozenset({"mix", "stir_fry", "transfer", "serve", "flip"}),
+    "rubber_spatula": frozenset({"mix", "dissolve", "stir_fry", "transfer", "serve"}),
+    "spoon": frozenset({"mix", "dissolve", "add", "pour", "sprinkle", "serve"}),
 }
 #: Object roles that accept food put into them (an ingredient container is a source only: it holds one
 #: prepared ingredient or group, as the mise-en-place left it).
@@ -151,7 +157,24 @@ def _heater(database, task):
     return None
 
 
+def _cover(database, task):
+    """Lid on: the lid is free and the container uncovered; lid off: the lid is on that container."""
+    for lid, container in getattr(task, "lid_on", ()):
+        on = dict(database.lids_on).get(lid)
+        if on is not None:
+            return f"{lid} is already on {on}"
+        if database.lid_covering(container) is not None:
+            return f"{_label(database, container)} is already covered"
+    for lid, container in getattr(task, "lid_off", ()):
+        if dict(database.lids_on).get(lid) != container:
+            return f"{_label(database, container)} is not covered: no lid to take off"
+    if not getattr(task, "lid_on", ()) and not getattr(task, "lid_off", ()):
+        return f"{task.operation} needs a lid and none is given"
+    return None
+
+
 _CHECKS = {
+    "cover": _cover,
     "flip": _flip,
     "mix": _mix, "whisk": _mix, "dissolve": _mix,
     "stir_fry": _stir_fry,

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from kitchen_planner.planning.objects import ObjectDatabase, is_prerequisite, resolve_recipe
+from kitchen_planner.planning.objects import ObjectDatabase, is_prerequisite, lid_moves, resolve_recipe
 from kitchen_planner.types import RecipeAnalysis, ResolvedTask, SkippedTask
 
 #: The statuses of a task in the executability report.
@@ -116,6 +116,16 @@ def task_lines(database: ObjectDatabase, resolved: ResolvedTask) -> tuple[Proced
     target_word = _word(database, resolved.target) if resolved.target else ""
     foods = ", ".join(resolved.foods)
 
+    lid_off, lid_on = lid_moves(resolved)
+    for lid, container in lid_off:  # a covered container is opened first
+        set_line(lid)
+        lines.append(ProcedureLine(step, index, "EXECUTE", "cover", f"lid off {_word(database, container)}"))
+    if op == "cover":
+        for lid, container in lid_on:
+            set_line(lid)
+            set_line(container)
+            execute(f"lid on {_word(database, container)}")
+        return tuple(lines)
     if resolved.heat is not None and resolved.heater and resolved.sources:
         set_line(resolved.heater)
     set_line(resolved.tool)
