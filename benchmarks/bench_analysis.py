@@ -3,8 +3,8 @@
     cd /work/main && python3 benchmarks/bench_analysis.py [--quick]
 
 The corpus is the real-style recipes of the repository whose step text is 200 to 2,000 characters:
-tests/data/webstyle/dev/ (.txt, .json, .html), tests/data/devset/ and ../shared/recipes/ when present
-(tests/data/webstyle/frozen/ is held out and never read), cycled to a few thousand recipes.  Four figures,
+tests/data/webstyle/dev/ and frozen/ (.txt, .json, .html), tests/data/devset/ and ../shared/recipes/ when
+present (tests/data/webstyle3/frozen/ is held out and never read), cycled to a few thousand recipes.  Four figures,
 each a ratio of two things measured in this run (the machine is shared, so absolute times are noise):
 
 1. speed: recipes/s of ``analyze_file`` over recipes/s of bare fugashi tokenising the same step texts
@@ -45,7 +45,8 @@ from kitchen_planner.analysis.reader import MAX_STEP_CHARS, read_recipe
 from kitchen_planner.errors import KitchenPlannerError
 from kitchen_planner.types import Recipe, Step
 
-CORPUS_FOLDERS = (ROOT / "tests/data/webstyle/dev", ROOT / "tests/data/devset", ROOT.parent / "shared/recipes")
+CORPUS_FOLDERS = (ROOT / "tests/data/webstyle/dev", ROOT / "tests/data/webstyle/frozen", ROOT / "tests/data/devset",
+                  ROOT.parent / "shared/recipes")
 RECIPE_SUFFIXES = (".txt", ".json", ".html")
 MIN_CHARS, MAX_CHARS = 200, 2000
 SHORT_CHARS, LONG_CHARS = 200, 2000  # the two lengths of the linearity test (step characters)

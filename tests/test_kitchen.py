@@ -155,7 +155,7 @@ STEW_TEXT = """人参のスープ
 
 
 @pytest.mark.slow
-def test_END_TO_END_a_short_stew_with_a_lid_plans_and_verifies_in_its_composed_kitchen(tmp_path):
+def test_a_short_stew_with_a_lid_plans_and_verifies_end_to_end_in_its_composed_kitchen(tmp_path):
     """END TO END (Drake planning and the independent verifier; about 1-2 min on an idle machine): a real analysis of
     a short stew, its composed kitchen with the pot and its lid, the lid put on by the robot, all planned and verified."""
     from kitchen_planner.cli.planning import plan_command

@@ -173,13 +173,13 @@ def _lid_task(**fields):
 def test_cover_lowers_the_lid_onto_the_rim_and_lets_go():
     motion = library.task_motion(_lid_task(target="pot", tool="pot_lid", lid_on=(("pot_lid", "pot"),)), _Frames())
     names = _names(motion)
-    assert names[:2] == ["move", "grab"] and names[-2:] == ["release", "move"]
-    assert motion.primitives[1].grasp_object == "pot_lid" and motion.primitives[-2].grasp_object == "pot_lid"
+    assert names[:3] == ["move", "approach", "grab"] and names[-2:] == ["release", "leave"]
+    assert motion.primitives[2].grasp_object == "pot_lid" and motion.primitives[-2].grasp_object == "pot_lid"
     seat = next(p for p in motion.primitives if p.name == "cover")
     (key,) = seat.key_poses
     assert seat.held == "pot_lid" and key.reference == "pot" and key.frame == "rim" and key.moving == "rim"
     assert key.orientation == "upright" and key.fine and 0.0 < key.offset_m[2] < 0.015  # set down over the rim
-    carry = motion.primitives[2]
+    carry = next(p for p in motion.primitives if p.name == "move" and p.held == "pot_lid")
     assert carry.key_poses[-1].offset_m[2] == pytest.approx(library.LID_ABOVE_RIM_M)  # carried over the rim first
 
 
@@ -189,7 +189,7 @@ def test_uncover_lifts_the_lid_off_the_rim_and_puts_it_back_in_its_place():
     assert lift.key_poses[0].reference == "pot" and lift.key_poses[0].offset_m[2] == pytest.approx(library.LID_ABOVE_RIM_M)
     place = [k for p in motion.primitives for k in p.key_poses if k.label == "pot_lid place"]
     assert place and place[0].reference == "pot_lid" and place[0].frame == "grasp"  # where it stood
-    assert _names(motion)[-2:] == ["release", "move"]
+    assert _names(motion)[-2:] == ["release", "leave"]
 
 
 def test_a_task_in_a_covered_pot_opens_it_first():

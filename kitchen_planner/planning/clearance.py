@@ -34,8 +34,10 @@ KITCHEN_MARGIN_M = KITCHEN_MARGIN_TARGET_M
 SELF_MARGIN_M = 0.001
 #: What the planner adds to every verified bound (m): its constraints hold at collision points and its re-check at
 #: configurations 0.25 deg apart, and a 0.25 deg step moves the far end of a held tool by up to 2.6 mm, so the
-#: distance between two checked configurations may dip by about half of that below what they have.
-PLANNER_ALLOWANCE_M = 0.0015
+#: distance between two checked configurations may dip by about half of that below what they have; and the
+#: verifier's own geometry differs from the planner's (the mirrored layout's scoop: link3 at 9.98 mm from the
+#: mixing bowl in the verifier with 1.5 mm here), so 2.5 mm.
+PLANNER_ALLOWANCE_M = 0.0025
 #: The bound the planner solves against outside task contacts (m).
 PLANNER_MARGIN_M = KITCHEN_MARGIN_M + PLANNER_ALLOWANCE_M
 
@@ -88,8 +90,10 @@ TASK_CONTACTS: tuple[TaskContact, ...] = (
                 "a turner's blade on the hot plate, sliding under the food"),
     TaskContact("flip", "held", ("turner",), CONTAINERS + ("heater",), 0.0,
                 "the turner's blade under the food as it turns it over"),
-    TaskContact("mix", "held", ("whisk", "turner", "ladle", "spoon"), CONTAINERS, 0.0,
-                "the whisk in the bowl; a turner stirring the pan"),
+    TaskContact("mix", "held", ("whisk", "turner", "ladle", "spoon", "tongs", "rubber_spatula"), CONTAINERS, 0.0,
+                "the whisk in the bowl; a turner, tongs or spatula stirring the pan"),
+    TaskContact("cover", "held", ("lid",), ("cookware",), 0.0,
+                "a lid lowered onto (or lifted off) the rim of the pot or pan it covers"),
 )
 
 

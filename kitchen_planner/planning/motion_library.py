@@ -378,9 +378,8 @@ def _transfer_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[
 
 def _lid_on_motion(lid: str, container: str) -> list[Primitive]:
     """Pick the lid, carry it level over the container, lower its seat onto the rim, let go, back off."""
-    primitives = list(_pick(lid))
+    primitives = [*_pick(lid), _lift(lid, upright=True)]
     primitives.append(Primitive("move", (
-        _lift(lid, upright=True),
         KeyPose(f"{lid} above {container}", container, "rim", offset_m=(0.0, 0.0, LID_ABOVE_RIM_M), moving="rim",
                 orientation="upright"),
     ), held=lid))
@@ -389,7 +388,7 @@ def _lid_on_motion(lid: str, container: str) -> list[Primitive]:
                 orientation="upright", fine=True, position_tolerance_m=0.003),
     ), held=lid))
     primitives.append(Primitive("release", grip="open", grasp_object=lid))
-    primitives.append(Primitive("move", (KeyPose(f"leave {lid}", lid, "grasp", approach_m=APPROACH_M, fine=True),)))
+    primitives.append(Primitive("leave", (KeyPose(f"leave {lid}", lid, "grasp", approach_m=APPROACH_M, fine=True),)))
     return primitives
 
 
