@@ -74,12 +74,7 @@ def test_plan_keeps_clearance():
     assert checked > 100
 
 
-COMPACT_AT_10_MM = pytest.mark.xfail(strict=True, raises=PlanningError, reason=(
-    "known limit: at the 10 mm kitchen margin inverse kinematics finds no pose for the ladle's dip into the "
-    "mixing bowl placed this close to the robot's base (E601); it planned at the old 4 mm margin"))
-
-
-@pytest.mark.parametrize("layout_name", [pytest.param("compact", marks=COMPACT_AT_10_MM), "mirrored"])
+@pytest.mark.parametrize("layout_name", ["compact", "mirrored"])
 def test_pancake_plans_in_other_layouts(layout_name):
     from kitchen_planner.planning.verify import verify_plan
 
