@@ -222,15 +222,26 @@ def _make_durable(paths: list[Path]) -> None:
 
 @contextlib.contextmanager
 def interrupts_deferred():
-    """Hold Ctrl-C (SIGINT) until the block is done; it is delivered right after.  Main thread only."""
-    if threading.current_thread() is not threading.main_thread() or not hasattr(signal, "pthread_sigmask"):
+    """Hold Ctrl-C (SIGINT) until the block is done; it is delivered right after.  Main thread only.
+
+    A Python-level handler records the signal instead of blocking it with a thread mask: a signal sent to the
+    process may be taken by any thread (a process pool's manager thread among them), and Python then runs its
+    handler in the main thread wherever that is, mask or not.
+    """
+    if threading.current_thread() is not threading.main_thread():
         yield
         return
-    previous = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    received: list[int] = []
+    previous = signal.signal(signal.SIGINT, lambda signum, frame: received.append(signum))
     try:
         yield
     finally:
-        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
+        signal.signal(signal.SIGINT, previous)
+        if received:
+            if callable(previous):
+                previous(signal.SIGINT, None)  # the default handler raises KeyboardInterrupt
+            elif previous == signal.SIG_DFL:
+                raise KeyboardInterrupt
 
 
 def _keep_mode(target: Path, temporary: Path) -> None:

@@ -191,3 +191,43 @@ def test_json_nesting_counts_brackets_outside_strings():
     with pytest.raises(GoldError) as raised:
         check_json_nesting('{"a":\n' + "[" * 1000 + "]" * 1000 + "}", "x.json", GoldError, "E112")
     assert raised.value.line == 2
+
+
+def test_a_ctrl_c_taken_by_another_thread_is_held_until_the_block_is_done():
+    """SIGINT sent to the process while a block is deferred, taken by whichever thread: the block finishes, and
+    KeyboardInterrupt comes right after it (a pool's manager thread once let it through mid-block)."""
+    import os
+    import signal
+    import threading
+    import time
+
+    from kitchen_planner.files import interrupts_deferred
+
+    steps = []
+    go = threading.Event()
+
+    def send_when_told():  # a thread that exists before the block, as a pool's manager thread does
+        go.wait(10.0)
+        os.kill(os.getpid(), signal.SIGINT)
+
+    sender = threading.Thread(target=send_when_told)
+    sender.start()
+    with pytest.raises(KeyboardInterrupt):
+        with interrupts_deferred():
+            go.set()
+            sender.join()
+            for _ in range(50):  # give the interpreter many chances to run a pending handler mid-block
+                time.sleep(0.001)
+            steps.append("block finished")
+    assert steps == ["block finished"]
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
+def test_without_a_ctrl_c_the_deferred_block_leaves_the_handler_as_it_was():
+    import signal
+
+    from kitchen_planner.files import interrupts_deferred
+
+    with interrupts_deferred():
+        pass
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
