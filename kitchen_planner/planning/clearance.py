@@ -221,10 +221,10 @@ def apply_pair_bounds(scene, primitive, clearance: Clearance = DEFAULT_CLEARANCE
     name = primitive if isinstance(primitive, str) else primitive.name
     grasped = frozenset() if isinstance(primitive, str) else grasped_objects(primitive)
     key = (name, grasped, clearance)
-    if getattr(scene, "_pair_bounds_key", None) == key:
+    if scene.pair_bounds_key == key:
         return
     scene.checker.SetPaddingMatrix(pair_bounds(scene, name, grasped, clearance))
-    scene._pair_bounds_key = key
+    scene.pair_bounds_key = key
 
 
 def distance_constraint(scene, clearance: Clearance = DEFAULT_CLEARANCE, bound_m: float | None = None):
@@ -233,10 +233,11 @@ def distance_constraint(scene, clearance: Clearance = DEFAULT_CLEARANCE, bound_m
     from pydrake.multibody.inverse_kinematics import MinimumDistanceLowerBoundConstraint
 
     bound = clearance.min_distance_m if bound_m is None else bound_m
-    context = getattr(scene, "_clearance_context", None)
-    if context is None:  # one per scene, kept alive with it (constraints are evaluated one at a time)
-        context = scene._clearance_context = scene.checker.MakeStandaloneModelContext()
+    if scene.clearance_context is None:  # one per scene, kept alive with it (constraints are evaluated one at a time)
+        scene.clearance_context = scene.checker.MakeStandaloneModelContext()
+    context = scene.clearance_context
     return MinimumDistanceLowerBoundConstraint(scene.checker, bound, context, None, clearance.influence_distance_m)
+
 
 #: Primitive kinds with task contacts of a held object (what the planner's key poses treat as contacts).
 TASK_CONTACT_PRIMITIVES = tuple(sorted({c.primitive for c in TASK_CONTACTS}))

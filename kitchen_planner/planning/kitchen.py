@@ -44,10 +44,10 @@ TABLE_EDGE_M = 0.48
 FOOTPRINT_GAP_M = 0.015
 #: Greedy placements tried, arrangements checked by IK and collision at most, the placement grid's step (m).
 PLACEMENT_TRIES = 100
-#: Ingredient containers fill the table in sectors of this angle, the front one first (rad).
-RING_SECTOR_RAD = math.radians(60.0)
 ARRANGEMENTS = 12
 GRID_STEP_M = 0.02
+#: Ingredient containers fill the table in sectors of this angle, the front one first (rad).
+RING_SECTOR_RAD = math.radians(60.0)
 
 _ROBOT_PARTS = (
     PlacedObject("vp6242", PACKAGE_PREFIX + "vp6242.sdf", None, None, (0.0, 0.0, 0.0, 0.0), "robot"),

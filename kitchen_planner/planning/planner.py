@@ -41,7 +41,8 @@ from kitchen_planner.planning.clearance import TASK_CONTACT_PRIMITIVES, apply_pa
 from kitchen_planner.planning.ik import AngleConstraint, IkOptions, IkTarget, solve_ik
 from kitchen_planner.planning.layout import Layout
 from kitchen_planner.planning.scene import KitchenScene, build_scene, validate_layout
-from kitchen_planner.planning.trajectory import (TrajectoryOptions, check_polyline, collision_free, densify, first_collision,
+from kitchen_planner.planning.trajectory import (TrajectoryOptions, check_polyline, clearance_bound,
+                                                 clearance_influence_m, collision_free, densify, first_collision,
                                                  optimise_path, retime_toppra, straight_segment)
 
 #: Key poses and free transits keep a held container this much more upright than the verified limit (rad).
@@ -381,25 +382,21 @@ class RecipePlanner:
             raise PlanningError(f"{label}: the path tilts {held} {math.degrees(tilt):.1f} deg "
                                 f"(limit {math.degrees(upright_limit):.0f} deg)", code="E602")
 
-    def _keeps_clearance(self, scene, positions: np.ndarray) -> bool:
-        """A straight move keeps the clearance bound (the kitchen margin, lowered to what its ends have less
-        1 mm, as optimised paths are) at every configuration 1 deg apart."""
-        clearance = self.options.trajectory.clearance
-        influence = max(clearance.influence_distance_m, clearance.min_distance_m + 0.002)  # pairs farther are clear
-        ends = min(scene.min_distance(positions[0], influence), scene.min_distance(positions[-1], influence))
-        bound = min(clearance.min_distance_m, max(self.options.trajectory.min_distance_floor_m, ends - 0.001))
-        return all(scene.min_distance(q, influence) >= bound for q in densify(positions, math.radians(1.0)))
-
-    def _straight_line_ok(self, scene, positions: np.ndarray, held: str | None, upright_limit: float | None) -> bool:
-        """The straight joint line passes the acceptance test of every path: free at the dense check step (one
-        batched check), ``held`` within ``upright_limit`` (rad) and the clearance bound at every degree."""
+    def _passes_path_checks(self, scene, positions: np.ndarray, held: str | None, upright_limit: float | None,
+                            reference: list[np.ndarray]) -> bool:
+        """The acceptance test of a straight or blended move: free at the dense check step (one batched check),
+        ``held`` within ``upright_limit`` (rad) and the clearance bound at every configuration 1 deg apart; the
+        bound is the kitchen margin lowered to what the ``reference`` configurations (its ends, or the key
+        configurations it passes through) have less 1 mm, as optimised paths are (:func:`clearance_bound`)."""
         options = self.options.trajectory
         if not collision_free(scene.collision_checker(), positions, options.check_step_rad):
             return False
-        if upright_limit is not None and held is not None and \
-                self.tilt_along(held, densify(positions, math.radians(1.0))) > upright_limit:
+        dense = densify(positions, math.radians(1.0))
+        if upright_limit is not None and held is not None and self.tilt_along(held, dense) > upright_limit:
             return False
-        return self._keeps_clearance(scene, positions)
+        influence = clearance_influence_m(options.clearance)
+        bound = clearance_bound(options, min(scene.min_distance(q, influence) for q in reference))
+        return all(scene.min_distance(q, influence) >= bound for q in dense)
 
     def _samples_ok(self, scene, timed: tuple[np.ndarray, np.ndarray], check) -> bool:
         """Timed samples as exported (joined straight): within the verifier's velocity, acceleration and jerk
@@ -422,7 +419,7 @@ class RecipePlanner:
         options = self.options.trajectory
         started = time.perf_counter()
         times, positions = straight_segment(q0, q1, scene.v_max, scene.a_max, options)
-        if self._straight_line_ok(scene, positions, held, upright_limit):
+        if self._passes_path_checks(scene, positions, held, upright_limit, [positions[0], positions[-1]]):
             self.methods.append("straight")
             if not fine:
                 self.transits.append(Transit(held, np.array(q0), np.array(q1), time.perf_counter() - started,
@@ -576,16 +573,7 @@ class RecipePlanner:
         times, positions = timed
         if times[-1] >= at_rest_s or np.any(positions < scene.q_lower) or np.any(positions > scene.q_upper):
             return None
-        if first_collision(scene.collision_checker(), positions, options.check_step_rad) is not None:
-            return None
-        dense = densify(positions, math.radians(1.0))
-        if upright_limit is not None and held is not None and self.tilt_along(held, dense) > upright_limit:
-            return None
-        clearance = options.clearance
-        influence = max(clearance.influence_distance_m, clearance.min_distance_m + 0.002)
-        weakest = min(scene.min_distance(q, influence) for q in kept)
-        bound = min(clearance.min_distance_m, max(options.min_distance_floor_m, weakest - 0.001))
-        if any(scene.min_distance(q, influence) < bound for q in dense):
+        if not self._passes_path_checks(scene, positions, held, upright_limit, kept):
             return None
         return times, positions
 

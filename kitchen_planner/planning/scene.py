@@ -131,6 +131,10 @@ class KitchenScene:
     a_max: np.ndarray
     robot_instances: tuple = ()
     _context: object = field(default=None, repr=False)
+    #: What the checker's padding holds now (clearance.apply_pair_bounds), and the standalone context of its
+    #: minimum-distance constraints (clearance.distance_constraint).
+    pair_bounds_key: object = field(default=None, repr=False)
+    clearance_context: object = field(default=None, repr=False)
 
     @property
     def diagram(self):

@@ -1,9 +1,10 @@
 """Joint-space paths between key poses and their timing.
 
-- :func:`optimise_path`: KinematicTrajectoryOptimization from q0 to q1 with
-  ``MinimumDistanceLowerBoundConstraint`` at path points (collision through
-  SceneGraph), retried from an OMPL RRT-Connect path when the straight-line
-  guess fails;
+- :func:`optimise_path`: a path from q0 to q1 where the straight joint line is
+  not free: OMPL RRT-Connect smoothed into a B-spline, with
+  KinematicTrajectoryOptimization (minimum-distance constraints at path points,
+  every pair at its bound: clearance.py) first for a constrained transit and as
+  the retry;
 - :func:`rrt_connect_path`: OMPL RRT-Connect with the scene's collision checker
   (and an optional extra test, e.g. an upright held container) as validity
   checker, simplified (the retry guess and the benchmark baseline);
@@ -32,7 +33,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from pydrake.common import Parallelism
-from pydrake.multibody.inverse_kinematics import MinimumDistanceLowerBoundConstraint
 from pydrake.multibody.optimization import CalcGridPointsOptions, Toppra
 from pydrake.planning import KinematicTrajectoryOptimization
 from pydrake.solvers import SnoptSolver, Solve, SolverOptions
@@ -89,7 +89,7 @@ def _straight_guess(q0, q1, n):
     return np.linspace(q0, q1, n).T
 
 
-def _kto(scene, context_cache, q0, q1, guess_points: np.ndarray, options: TrajectoryOptions, n_collision: int,
+def _kto(scene, q0, q1, guess_points: np.ndarray, options: TrajectoryOptions, n_collision: int,
          extra_path_constraint=None):
     plant = scene.plant
     n = plant.num_positions()
@@ -105,7 +105,6 @@ def _kto(scene, context_cache, q0, q1, guess_points: np.ndarray, options: Trajec
         binding.evaluator().set_description("start configuration" if s == 0.0 else "goal configuration")
         binding = trajopt.AddPathVelocityConstraint(np.zeros(n), np.zeros(n), s)
         binding.evaluator().set_description("rest at start" if s == 0.0 else "rest at goal")
-    plant_context = context_cache
     named = []  # (s, constraint) with our descriptions, to name violations after a failure
     for k, s in enumerate(np.linspace(0.0, 1.0, n_collision)):
         constraint = distance_constraint(scene, options.clearance)  # each pair at its bound (clearance.py)
@@ -196,7 +195,7 @@ def optimise_path(scene, q0, q1, rng: np.random.Generator, options: TrajectoryOp
         for method, guess in guesses:
             for n_collision in (options.collision_points, 2 * options.collision_points):
                 attempts += 1
-                trajopt, prog, result, named = _kto(scene, plant_context, q0, q1, guess, kto_options, n_collision,
+                trajopt, prog, result, named = _kto(scene, q0, q1, guess, kto_options, n_collision,
                                                     extra_path_constraint)
                 if not result.is_success():
                     infeasible = _violations(trajopt, result, named, prog)
@@ -210,7 +209,6 @@ def optimise_path(scene, q0, q1, rng: np.random.Generator, options: TrajectoryOp
     optimise_first = options.optimise_first or (extra_valid is not None and extra_path_constraint is not None)
     if optimise_first or options.optimise_rrt_guess:
         kto_options = _kto_options(scene, q0, q1, options)
-        plant_context = scene.plant.GetMyMutableContextFromRoot(scene.diagram.CreateDefaultContext())
     if optimise_first:
         n_cp = options.num_control_points
         guesses = [("kto", _straight_guess(q0, q1, n_cp))]
@@ -237,7 +235,6 @@ def optimise_path(scene, q0, q1, rng: np.random.Generator, options: TrajectoryOp
         infeasible.append(f"RRT-Connect: {error.message}")
         if not (optimise_first or options.optimise_rrt_guess):
             kto_options = _kto_options(scene, q0, q1, options)
-            plant_context = scene.plant.GetMyMutableContextFromRoot(scene.diagram.CreateDefaultContext())
             found = optimise([("kto", _straight_guess(q0, q1, options.num_control_points))])
             if found is not None:
                 return found
@@ -281,10 +278,28 @@ def check_polyline(checker, waypoints: np.ndarray, options: TrajectoryOptions, e
     return None
 
 
+#: A path's clearance bound sits this far below what its closest end has (m): an end found by IK may sit right
+#: at the bound.
+END_CLEARANCE_SLACK_M = 0.001
+
+
+def clearance_bound(options: TrajectoryOptions, weakest_end_m: float) -> float:
+    """The clearance bound (m) a path keeps: ``options.clearance.min_distance_m``, lowered to
+    :data:`END_CLEARANCE_SLACK_M` below ``weakest_end_m`` (what its closest end or kept configuration has),
+    never below ``options.min_distance_floor_m``."""
+    return min(options.clearance.min_distance_m,
+               max(options.min_distance_floor_m, weakest_end_m - END_CLEARANCE_SLACK_M))
+
+
+def clearance_influence_m(clearance: Clearance) -> float:
+    """How far apart (m) a pair may be and still be measured by a path's clearance check: farther pairs are clear."""
+    return max(clearance.influence_distance_m, clearance.min_distance_m + 0.002)
+
+
 def _kto_options(scene, q0, q1, options: TrajectoryOptions) -> TrajectoryOptions:
-    """The clearance bound cannot exceed what the ends have (an end found by IK may sit right at the bound)."""
+    """The clearance bound cannot exceed what the ends have (:func:`clearance_bound`)."""
     end_clearance = min(scene.min_distance(q0, 0.1), scene.min_distance(q1, 0.1))
-    bound = min(options.clearance.min_distance_m, max(options.min_distance_floor_m, end_clearance - 0.001))
+    bound = clearance_bound(options, end_clearance)
     if bound == options.clearance.min_distance_m:
         return options
     return dataclasses.replace(options, clearance=dataclasses.replace(options.clearance, min_distance_m=bound))

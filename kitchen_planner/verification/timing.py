@@ -14,12 +14,12 @@ import numpy as np
 from kitchen_planner.errors import ExportError
 
 
-
 def _largest_share(values: np.ndarray, limits) -> tuple[float, int, int]:
     """The largest |value| / limit over samples x joints, and where it is (sample, joint)."""
     ratio = np.abs(values) / np.asarray(limits)[None, :]
     k, j = np.unravel_index(int(np.argmax(ratio)), ratio.shape)
     return float(ratio[k, j]), int(k), int(j)
+
 
 def check_timed_samples(times: np.ndarray, positions: np.ndarray, v_max: np.ndarray, a_max: np.ndarray, *,
                         settings=None, label: Callable[[float], str] = lambda t: f"t={t:.2f} s",
