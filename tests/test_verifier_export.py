@@ -130,7 +130,7 @@ def test_stream_from_the_timed_trajectory_is_within_the_limits(tmp_path, kitchen
     velocity = np.diff(q, axis=0) / 0.008
     acceleration = np.diff(velocity, axis=0) / 0.008
     assert np.abs(velocity).max() <= 1.0 + 1e-6
-    assert np.abs(acceleration).max() <= 2.0 * 1.05
+    assert np.abs(acceleration).max() <= 2.0  # the limit itself: no finite-difference allowance
 
 
 def test_export_refuses_what_it_cannot_verify(tmp_path, kitchen):

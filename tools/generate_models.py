@@ -445,14 +445,21 @@ def vp6242() -> Model:
         frames={"flange": ("link6", (0, 0, 0, 0, 0, 0))})
 
 
+GRIPPER_TCP_Z = 0.10  # flange to tcp (m)
+GRIPPER_OPEN_GAP = 0.05  # between the fingers' inner faces when open (m); the closed width is commanded per grasp
+GRIPPER_FINGER_RADIUS = 0.008
+GRIPPER_FINGER_Z = (0.05, GRIPPER_TCP_Z - 0.005)  # the finger capsule's segment along the body z (m)
+GRIPPER_PALM = capsule_between((0, -0.03, 0.022), (0, 0.03, 0.022), 0.022)
+
+
 def gripper() -> Model:
-    tcp_z = 0.10
-    finger_gap = 0.05  # between the fingers' inner faces when open (m); the closed width is commanded per grasp
-    finger_radius = 0.008
-    y = finger_gap / 2 + finger_radius
-    shapes = [capsule_between((0, -0.03, 0.022), (0, 0.03, 0.022), 0.022)]
+    tcp_z = GRIPPER_TCP_Z
+    finger_radius = GRIPPER_FINGER_RADIUS
+    y = GRIPPER_OPEN_GAP / 2 + finger_radius
+    shapes = [GRIPPER_PALM]
     for sign in (-1, 1):
-        shapes.append(capsule_between((0, sign * y, 0.05), (0, sign * y, tcp_z - 0.005), finger_radius))
+        shapes.append(capsule_between((0, sign * y, GRIPPER_FINGER_Z[0]), (0, sign * y, GRIPPER_FINGER_Z[1]),
+                                      finger_radius))
     return Model(
         "gripper",
         "Two-finger gripper welded to the flange (link6). The fingers are modelled at their open width (0.05 m "
@@ -464,7 +471,46 @@ def gripper() -> Model:
         frames={"tcp": ("body", (0, 0, tcp_z, 0, 0, 0))})
 
 
-MODELS = [vp6242, gripper, table, hot_plate, frying_pan, pot, mixing_bowl, small_bowl, plate,
+def gripper_fingers() -> Model:
+    """The same gripper with its fingers on prismatic joints (the verifier's model, docs/clearance.md).
+
+    Joint ``finger_left_joint`` moves link ``finger_left`` along the body's +y, ``finger_right_joint`` moves
+    link ``finger_right`` along -y;
+    each joint's position is the distance (m) from the tcp's x-z plane to that finger's inner face, so the
+    opening between the fingers is the sum of the two positions: 0 (closed on nothing) to GRIPPER_OPEN_GAP."""
+    half = GRIPPER_OPEN_GAP / 2
+    links = [Link("body", [GRIPPER_PALM], (0.30, 0.30, 0.32, 1.0), mass=0.2)]
+    joints = []
+    for side, sign in (("left", 1), ("right", -1)):
+        finger = capsule_between((0, sign * GRIPPER_FINGER_RADIUS, GRIPPER_FINGER_Z[0]),
+                                 (0, sign * GRIPPER_FINGER_RADIUS, GRIPPER_FINGER_Z[1]), GRIPPER_FINGER_RADIUS)
+        links.append(Link(f"finger_{side}", [finger], (0.30, 0.30, 0.32, 1.0), mass=0.05, pose=(0, 0, 0, 0, 0, 0),
+                          pose_relative_to="body"))
+        joints.append("\n".join([
+            f'    <joint name="finger_{side}_joint" type="prismatic">',
+            "      <parent>body</parent>",
+            f"      <child>finger_{side}</child>",
+            "      <axis>",
+            f"        <xyz>0 {sign} 0</xyz>",
+            "        <limit>",
+            "          <lower>0</lower>",
+            f"          <upper>{fmt(half)}</upper>",
+            "          <effort>50</effort>",
+            "          <velocity>0.05</velocity>",
+            "        </limit>",
+            "      </axis>",
+            "    </joint>"]))
+    return Model(
+        "gripper_fingers",
+        "The two-finger gripper of gripper.sdf with its fingers on prismatic joints, for the verifier (the planner "
+        "keeps gripper.sdf, the fingers fixed at their open width, an envelope of every closed position). Joint "
+        "finger_left_joint (finger_right_joint) moves its finger along +y (-y); its position is the distance (m) "
+        "from the tcp's x-z plane to the finger's inner face, 0 to 0.025, so the opening is their sum. The palm, "
+        "the finger shapes and the tcp frame are gripper.sdf's.",
+        links, joints, frames={"tcp": ("body", (0, 0, GRIPPER_TCP_Z, 0, 0, 0))})
+
+
+MODELS = [vp6242, gripper, gripper_fingers, table, hot_plate, frying_pan, pot, mixing_bowl, small_bowl, plate,
           whisk, ladle, turner, tongs, rubber_spatula, spoon, pot_lid, pan_lid]
 
 

@@ -4,9 +4,14 @@ The plan stores Toppra's (or the trapezoidal profile's) timed samples.  Each mot
 rest, so it is rebuilt as a clamped cubic spline through its samples (zero velocity at both ends, continuous
 velocity and acceleration inside): positions are the plan's at every sample, velocity and acceleration those of a
 twice-differentiable curve instead of the steps that linear interpolation makes.  Where the spline's
-acceleration or velocity would exceed the joint limits, that segment is slowed uniformly by the smallest factor
-that brings it back inside (velocity scales with 1/k, acceleration with 1/k^2), and everything after it is
-shifted by the added time; :class:`TimedTrajectory` records each segment's start and stretch so that the stream
+acceleration or velocity would exceed ``headroom`` (98 %) of the joint limits, that segment is slowed uniformly
+by the smallest factor that brings it back inside (velocity scales with 1/k, acceleration with 1/k^2), and
+everything after it is shifted by the added time.  The peaks are exact, not probed: a cubic spline's
+acceleration is linear between knots (its extremes are at knots) and its velocity quadratic (extremes at knots
+or where the acceleration crosses zero), :meth:`_Piece.peaks`.  So the rebuilt trajectory stays within the
+headroom everywhere, and the finite differences of any samples of it (the 8 ms stream) do too: a difference
+quotient is a mean of the velocity, a second difference a mean of the acceleration.  The 2 % left covers
+rounding the stream to 6 decimals of a degree (at 8 ms at most 5.5e-4 rad/s^2 of acceleration); :class:`TimedTrajectory` records each segment's start and stretch so that the stream
 and the job file can say so.  Times s, angles rad.
 """
 
@@ -47,6 +52,22 @@ class _Piece:
     @property
     def t1(self) -> float:
         return self.t0 + float(self.knots[-1])
+
+    def peaks(self) -> tuple[np.ndarray, np.ndarray]:
+        """(largest |velocity|, largest |acceleration|) per joint over the whole piece (rad/s, rad/s^2), exact."""
+        h = np.diff(self.knots)[:, None]
+        m0, m1 = self.second[:-1], self.second[1:]
+        y0, y1 = self.values[:-1], self.values[1:]
+        slope = (y1 - y0) / h
+        v_start = slope - h * (2 * m0 + m1) / 6
+        v_end = slope + h * (m0 + 2 * m1) / 6
+        # inside an interval the velocity is extreme where the (linear) acceleration a m0 + b m1 is zero
+        crossing = (m0 * m1) < 0
+        b = np.where(crossing, m0 / np.where(crossing, m0 - m1, 1.0), 0.0)
+        a = 1.0 - b
+        v_inside = slope + (-(3 * a ** 2 - 1) * m0 + (3 * b ** 2 - 1) * m1) * h / 6
+        velocity = np.max(np.abs(np.vstack([v_start, v_end, np.where(crossing, v_inside, 0.0)])), axis=0)
+        return velocity, np.max(np.abs(self.second), axis=0)
 
     def evaluate(self, t: np.ndarray, derivative: int = 0) -> np.ndarray:
         x = np.clip(np.asarray(t, float) - self.t0, 0.0, float(self.knots[-1]))
@@ -108,12 +129,9 @@ def timed_trajectory(plan: Plan, v_max: np.ndarray, a_max: np.ndarray, *, headro
         knots = times - times[0]
         second = _clamped_cubic(knots, positions)
         piece = _Piece(start, knots, positions, second, 1.0)
-        probe = np.linspace(0.0, knots[-1], max(50, 8 * len(knots))) + start
-        v_peak = np.max(np.abs(piece.evaluate(probe, 1)) / v_lim)
-        a_peak = np.max(np.abs(piece.evaluate(probe, 2)) / a_lim)
-        stretch = max(1.0, float(v_peak), math.sqrt(float(a_peak)))
+        velocity, acceleration = piece.peaks()
+        stretch = max(1.0, float(np.max(velocity / v_lim)), math.sqrt(float(np.max(acceleration / a_lim))))
         if stretch > 1.0:
-            stretch *= 1.0005
             knots = knots * stretch
             piece = _Piece(start, knots, positions, _clamped_cubic(knots, positions), stretch)
             shift += float(knots[-1]) - float(times[-1] - times[0])

@@ -3,7 +3,9 @@
 Independent of the planner's scene builder (:mod:`kitchen_planner.planning.scene`): the arm and the gripper are
 welded as the layout says, the table is welded, and every other object is a *free body* whose pose the verifier
 sets itself at every check: where the layout puts it, where the plan set it down after a release, or carried at
-the pose the gripper had when it closed on it.  Distances are exact signed distances between the models'
+the pose the gripper had when it closed on it.  The gripper is the layout's gripper with its fingers on prismatic
+joints (``<stem>_fingers.sdf`` beside the layout's ``<stem>.sdf``; the planner keeps the fixed open fingers): the
+verifier sets the opening from the grip commands it checks (:meth:`KitchenModel.set_opening`).  Distances are exact signed distances between the models'
 collision shapes (SceneGraph); the verifier's padding is its clearance margin (settings), not the planner's.
 
 Lengths m, angles rad.
@@ -26,6 +28,10 @@ from kitchen_planner.errors import ExportError
 from kitchen_planner.planning.layout import Layout, model_file, package_xml_path
 
 ARM_JOINTS = ("joint1", "joint2", "joint3", "joint4", "joint5", "joint6")
+#: The articulated gripper's finger joints; each position is the distance (m) from the tcp's x-z plane to that
+#: finger's inner face, so the opening is their sum (models/sdf/gripper_fingers.sdf).
+FINGER_JOINTS = ("finger_left_joint", "finger_right_joint")
+FINGER_MODEL_SUFFIX = "_fingers"
 FIXED_ROLES = ("robot", "table")
 #: Robot body pairs this close in the chain are never checked against each other (their shapes overlap by design).
 SELF_PAIR_CHAIN_GAP = 3
@@ -41,6 +47,12 @@ class Contact:
     moving_is_held: bool
     other_is_robot: bool
     other_object: str | None  # the object's name when the other body is an object
+
+
+def finger_model_url(gripper_url: str) -> str:
+    """The articulated variant of a gripper model: ``.../gripper.sdf`` -> ``.../gripper_fingers.sdf``."""
+    stem = gripper_url.removesuffix(".sdf")
+    return f"{stem}{FINGER_MODEL_SUFFIX}.sdf"
 
 
 def _bounding_radius(shape) -> float:
@@ -70,7 +82,11 @@ class KitchenModel:
         (self.robot,) = parser.AddModels(str(model_file(robot.model_url)))
         plant.RenameModelInstance(self.robot, "arm")
         plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("base_link", self.robot), _pose(robot.pose))
-        (self.gripper,) = parser.AddModels(str(model_file(layout.gripper_model_url)))
+        fingered = model_file(finger_model_url(layout.gripper_model_url))
+        if not fingered.is_file():
+            raise ExportError(f"the verifier needs the gripper's articulated model {fingered.name} beside "
+                              f"{layout.gripper_model_url}", code="E738")
+        (self.gripper,) = parser.AddModels(str(fingered))
         plant.RenameModelInstance(self.gripper, "hand")
         plant.WeldFrames(plant.GetFrameByName("link6", self.robot), plant.GetFrameByName("body", self.gripper))
         self.objects: dict[str, object] = {}
@@ -100,6 +116,10 @@ class KitchenModel:
         self.q_upper = np.array([j.position_upper_limits()[0] for j in self.joints])
         self.v_max = np.array([j.velocity_upper_limits()[0] for j in self.joints])
         self.a_max = np.array([j.acceleration_upper_limits()[0] for j in self.joints])
+        self.finger_joints = [plant.GetJointByName(n, self.gripper) for n in FINGER_JOINTS]
+        self.finger_bodies = [j.child_body() for j in self.finger_joints]
+        #: the opening (m) between the fingers' inner faces when fully open
+        self.finger_opening_m = float(sum(j.position_upper_limits()[0] for j in self.finger_joints))
         self.tcp = plant.GetFrameByName("tcp", self.gripper)
         self.flange = plant.GetFrameByName("link6", self.robot)
         self.rest_poses = {name: _pose(layout.object(name).pose) for name in self.objects}
@@ -111,6 +131,8 @@ class KitchenModel:
         for k, name in enumerate(("base_link", "link1", "link2", "link3", "link4", "link5", "link6")):
             self._chain_index[plant.GetBodyByName(name, self.robot).index()] = k
         self._chain_index[plant.GetBodyByName("body", self.gripper).index()] = 7
+        for finger in self.finger_bodies:
+            self._chain_index[finger.index()] = 7
         self._radii_arm = self._arm_lever_radii()
         self._info: dict = {}
         # Objects never move against each other while checked: only pairs with a moving side are measured.
@@ -131,13 +153,29 @@ class KitchenModel:
                         GeometrySet(plant.GetCollisionGeometriesForBody(ba)),
                         GeometrySet(plant.GetCollisionGeometriesForBody(bb))))
         self._holding_hand = GeometrySet(
-            list(plant.GetCollisionGeometriesForBody(plant.GetBodyByName("body", self.gripper)))
+            [g for body in (plant.GetBodyByName("body", self.gripper), *self.finger_bodies)
+             for g in plant.GetCollisionGeometriesForBody(body)]
             + list(plant.GetCollisionGeometriesForBody(plant.GetBodyByName("link6", self.robot))))
         self._held_filter = None
         self._held_name = None
         self.set_state(np.zeros(6), dict(self.rest_poses))
 
     # ------------------------------------------------------------------ state
+
+    def set_opening(self, width_m: float) -> None:
+        """Set the fingers to ``width_m`` (m) between their inner faces, symmetric about the tcp (the opening a
+        grip command gives), within the joints' range."""
+        half = min(max(0.5 * float(width_m), 0.0), 0.5 * self.finger_opening_m)
+        self.plant.SetPositions(self.plant_context, self.gripper, np.array([half, half]))
+
+    def set_finger_positions(self, left_m: float, right_m: float) -> None:
+        """Each finger's inner face at this distance (m) from the tcp's x-z plane."""
+        self.plant.SetPositions(self.plant_context, self.gripper, np.array([left_m, right_m], float))
+
+    @property
+    def opening_m(self) -> float:
+        """The fingers' current opening (m) between their inner faces."""
+        return float(np.sum(self.plant.GetPositions(self.plant_context, self.gripper)))
 
     def set_state(self, q: np.ndarray, object_poses: dict[str, RigidTransform]) -> None:
         """Arm joints (rad) and every free object's pose in the world."""
@@ -223,36 +261,71 @@ class KitchenModel:
 
     # ------------------------------------------------------------------ fingers
 
-    def _fingers(self) -> list:
-        """The gripper's finger shapes: its collision geometries set off along the closing axis (y)."""
-        inspector = self.scene_graph.model_inspector()
-        hand = self.plant.GetBodyByName("body", self.gripper)
-        return [g for g in self.plant.GetCollisionGeometriesForBody(hand)
-                if abs(inspector.GetPoseInFrame(g).translation()[1]) > 1e-3]
+    def _finger_geometries(self) -> list[list]:
+        """Each finger's collision geometries (left, right)."""
+        return [list(self.plant.GetCollisionGeometriesForBody(b)) for b in self.finger_bodies]
 
-    @property
-    def finger_opening_m(self) -> float:
-        """Distance (m) between the open fingers' inner faces (along y, from the finger shapes)."""
-        inspector = self.scene_graph.model_inspector()
-        faces = []
-        for g in self._fingers():
-            y = inspector.GetPoseInFrame(g).translation()[1]
-            shape = inspector.GetShape(g)
-            half = shape.radius() if isinstance(shape, (Capsule, Sphere, Cylinder)) else 0.5 * shape.depth()
-            faces.append(abs(y) - half)
-        return float(sum(faces)) if len(faces) == 2 else 0.0
-
-    def finger_gaps(self, name: str) -> tuple[float, float] | None:
-        """Signed distance (m) from each open finger to object ``name`` at the set state; None without two fingers."""
-        fingers = self._fingers()
-        if len(fingers) != 2:
-            return None
+    def finger_distances(self, name: str) -> tuple[float, float]:
+        """Signed distance (m) from each finger (left, right) to object ``name`` at the set state."""
         query = self.scene_graph.get_query_output_port().Eval(self.sg_context)
         own = self.plant.GetCollisionGeometriesForBody(self.objects[name])
-        gaps = []
-        for f in fingers:
-            gaps.append(min(query.ComputeSignedDistancePairClosestPoints(f, g).distance for g in own))
-        return gaps[0], gaps[1]
+        return tuple(min(query.ComputeSignedDistancePairClosestPoints(f, g).distance for f in fingers for g in own)
+                     for fingers in self._finger_geometries())
+
+    def finger_contact(self, name: str, *, tolerance_m: float = 1e-5) -> tuple[float, float] | None:
+        """Where each finger, closing from its present position, first touches object ``name`` (its joint
+        position, m: the inner face's distance from the tcp's x-z plane), at the set arm and object state; None
+        for a finger that closes fully without touching.  Each finger closes on its own (a signed-distance
+        advance: a finger moving by d along its axis comes at most d closer), the other left where it is."""
+        start = self.plant.GetPositions(self.plant_context, self.gripper).copy()
+        found = []
+        for k in range(2):
+            position = float(start[k])
+            contact = None
+            for _ in range(200):
+                positions = start.copy()
+                positions[k] = position
+                self.plant.SetPositions(self.plant_context, self.gripper, positions)
+                gap = self.finger_distances(name)[k]
+                if gap <= tolerance_m:
+                    contact = position
+                    break
+                if position <= 0.0:
+                    break
+                position = max(0.0, position - gap)
+            found.append(contact)
+        self.plant.SetPositions(self.plant_context, self.gripper, start)
+        if found[0] is None or found[1] is None:
+            return None
+        return found[0], found[1]
+
+    def grasp_width_m(self, name: str) -> float | None:
+        """Object ``name``'s width across its grasp (m), from its model alone: the extent of its collision shapes
+        along the ``grasp`` frame's y axis (the fingers' closing direction) through the frame's origin -- the
+        stretch of that line inside the shapes which holds the origin, or the one nearest it.  None without a
+        grasp frame or with no shape on that line."""
+        X_BG = self.object_frame_in_body(name, "grasp")
+        if X_BG is None:
+            return None
+        inspector = self.scene_graph.model_inspector()
+        origin, axis = X_BG.translation(), X_BG.rotation().matrix()[:, 1]
+        spans = []
+        for gid in self.plant.GetCollisionGeometriesForBody(self.objects[name]):
+            X_GB = inspector.GetPoseInFrame(gid).inverse()
+            span = _line_span(inspector.GetShape(gid), X_GB @ origin, X_GB.rotation().matrix() @ axis)
+            if span is not None:
+                spans.append(span)
+        if not spans:
+            return None
+        spans.sort()
+        merged = [list(spans[0])]
+        for lo, hi in spans[1:]:
+            if lo <= merged[-1][1]:
+                merged[-1][1] = max(merged[-1][1], hi)
+            else:
+                merged.append([lo, hi])
+        lo, hi = min(merged, key=lambda span: 0.0 if span[0] <= 0.0 <= span[1] else min(abs(span[0]), abs(span[1])))
+        return float(hi - lo)
 
     # ------------------------------------------------------------------ swept-motion bound
 
@@ -263,13 +336,14 @@ class KitchenModel:
         self.set_arm(np.zeros(6))
         origins = [j.frame_on_child().CalcPoseInWorld(self.plant_context).translation() for j in self.joints]
         bodies = [plant.GetBodyByName(f"link{k}", self.robot) for k in range(1, 7)]
-        hand = plant.GetBodyByName("body", self.gripper)
+        hand_bodies = [plant.GetBodyByName("body", self.gripper), *self.finger_bodies]
         link_reach = []
         for k, body in enumerate(bodies):
             offset = np.linalg.norm(body.EvalPoseInWorld(self.plant_context).translation() - origins[k])
             link_reach.append(offset + self._geometry_radius(body))
-        hand_reach = self._geometry_radius(hand) + float(np.linalg.norm(
-            hand.EvalPoseInWorld(self.plant_context).translation() - origins[5]))
+        self.set_opening(self.finger_opening_m)  # open: the fingers' farthest from the wrist
+        hand_reach = max(self._geometry_radius(b) + float(np.linalg.norm(
+            b.EvalPoseInWorld(self.plant_context).translation() - origins[5])) for b in hand_bodies)
         self._hand_reach = hand_reach
         self._origins = origins
         radii = np.zeros(6)
@@ -303,6 +377,53 @@ class KitchenModel:
             return self._radii_arm
         held_reach = self._geometry_radius(self.objects[held], X_6O)
         return np.maximum(self._radii_arm, np.array(self._chain_to_flange) + held_reach)
+
+
+def _inside_measure(shape, p: np.ndarray) -> float:
+    """A convex function of the point p (shape frame, m) that is at most 1 exactly inside ``shape``."""
+    if isinstance(shape, Box):
+        return float(np.max(np.abs(p) / (0.5 * np.array([shape.width(), shape.depth(), shape.height()]))))
+    if isinstance(shape, Sphere):
+        return float(np.linalg.norm(p)) / shape.radius()
+    if isinstance(shape, Capsule):
+        z = min(max(float(p[2]), -0.5 * shape.length()), 0.5 * shape.length())
+        return float(np.linalg.norm(p - np.array([0.0, 0.0, z]))) / shape.radius()
+    if isinstance(shape, Cylinder):
+        return max(math.hypot(p[0], p[1]) / shape.radius(), abs(float(p[2])) / (0.5 * shape.length()))
+    if isinstance(shape, Ellipsoid):
+        return float(np.linalg.norm(p / np.array([shape.a(), shape.b(), shape.c()])))
+    raise ExportError(f"the verifier's model has no line test for shape {type(shape).__name__}", code="E738")
+
+
+def _line_span(shape, origin: np.ndarray, axis: np.ndarray, reach_m: float = 0.2,
+               tolerance_m: float = 1e-7) -> tuple[float, float] | None:
+    """The parameters (m) where the line origin + s axis (shape frame, |axis| = 1, |s| <= reach_m) enters and
+    leaves the convex ``shape``, None when it misses: the convex measure's minimum along the line (golden
+    section), then bisection to its level 1 on either side."""
+    def f(s: float) -> float:
+        return _inside_measure(shape, origin + s * axis)
+
+    lo, hi = -reach_m, reach_m
+    ratio = (math.sqrt(5.0) - 1.0) / 2.0
+    while hi - lo > tolerance_m:
+        a, b = hi - ratio * (hi - lo), lo + ratio * (hi - lo)
+        if f(a) <= f(b):
+            hi = b
+        else:
+            lo = a
+    centre = 0.5 * (lo + hi)
+    if f(centre) > 1.0:
+        return None
+
+    def boundary(inside: float, outside: float) -> float:
+        if f(outside) <= 1.0:
+            return outside
+        while abs(outside - inside) > tolerance_m:
+            mid = 0.5 * (inside + outside)
+            inside, outside = (mid, outside) if f(mid) <= 1.0 else (inside, mid)
+        return 0.5 * (inside + outside)
+
+    return boundary(centre, -reach_m), boundary(centre, reach_m)
 
 
 def _pose(pose: tuple[float, float, float, float]) -> RigidTransform:

@@ -1,7 +1,9 @@
 """Timing checks on timed joint samples: velocity, acceleration and jerk within the joint limits.
 
 Finite differences of the samples (any spacing): velocity between consecutive samples, acceleration between
-consecutive velocities, jerk between consecutive accelerations.  The first violation raises ExportError naming
+consecutive velocities, jerk between consecutive accelerations.  Velocity and acceleration may exceed their limits
+by the relative ``limit_tolerance`` only (float rounding, 1e-6 by default): the finite differences of a
+trajectory within its limits are within them at any spacing (:mod:`kitchen_planner.verification.verifier`, E732).  The first violation raises ExportError naming
 step, primitive and time (E732 velocity, E733 acceleration, E734 jerk).  Times s, angles rad.
 """
 
@@ -36,7 +38,7 @@ def check_timed_samples(times: np.ndarray, positions: np.ndarray, v_max: np.ndar
     dt = np.diff(t)
     v = np.diff(q, axis=0) / dt[:, None]
     peaks["velocity"], k, j = _largest_share(v, v_max)
-    if peaks["velocity"] > 1.0 + s.velocity_tolerance:
+    if peaks["velocity"] > 1.0 + s.limit_tolerance:
         raise ExportError(f"{label(float(t[k]))}: {what} moves joint{j + 1} at {abs(v[k, j]):.3f} rad/s, over its "
                           f"limit {v_max[j]:.3f} rad/s", code="E732")
     if len(t) < 3:
@@ -44,7 +46,7 @@ def check_timed_samples(times: np.ndarray, positions: np.ndarray, v_max: np.ndar
     mid = 0.5 * (t[1:] + t[:-1])
     a = np.diff(v, axis=0) / np.diff(mid)[:, None]
     peaks["acceleration"], k, j = _largest_share(a, a_max)
-    if peaks["acceleration"] > 1.0 + s.acceleration_tolerance:
+    if peaks["acceleration"] > 1.0 + s.limit_tolerance:
         raise ExportError(f"{label(float(t[k + 1]))}: {what} accelerates joint{j + 1} at {abs(a[k, j]):.2f} rad/s^2, "
                           f"over its limit {a_max[j]:.2f} rad/s^2", code="E733")
     if len(t) < 4:

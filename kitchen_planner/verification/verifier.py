@@ -20,15 +20,28 @@ E731 clearance
     ``contact_zone_m`` of the TCP.  The report gives the true minimum over everything checked and the closest pair
     outside task contacts.
 E732 / E733 / E734 velocity, acceleration, jerk of timed samples (finite differences) within the joint limits
-    (jerk: ``jerk_limit`` rad/s^3).
+    (jerk: ``jerk_limit`` rad/s^3), up to ``limit_tolerance`` (relative, 1e-6: float rounding, not a margin).
+    For a trajectory whose velocity stays within V and whose acceleration within A, the finite differences of any
+    samples of it stay within V and A (a difference quotient of positions is a mean velocity; a difference of two
+    such means over the distance of their midpoints is a mean acceleration), so an exactly limited trajectory passes
+    at any sample spacing and nothing over the limit is "finite-difference noise".
 E735 tilt
     Held containers (``container_roles``) stay within ``upright_limit_rad`` of upright from their grasp until
     their pour or add; held tools whose contents spill (``spill_tools``: ladle, spoon) keep their cup (tip frame
     z) within the same limit while they carry into a pour.  Checked continuously like clearance (a joint motion of
     dq turns any body by at most sum |dq|).
-E736 grasp
-    The gripper closes only where an object's grasp frame is at the TCP, and only on an object that fits
-    between the open fingers and is wider than the closed fingers (finger widths from the gripper model).
+E736 grasp and finger widths
+    The verifier's gripper has its fingers on prismatic joints (:mod:`kitchen_planner.verification.model`), set
+    from the grip commands: fully open until the first command, then each command's opening (the job file's width;
+    a plan's stored samples carry none: open fully, close until the fingers touch).  The gripper closes only where
+    an object's grasp frame is within ``grasp_capture_m`` of the TCP, the fingers at their opening must not cut
+    into it, and closing each finger until it touches the object (in the verifier's own geometry, at the object's
+    actual pose) gives the object's width between the fingers: the commanded close width must match it within
+    ``grip_width_tolerance_m`` (wider: the fingers would not hold it; narrower: they would press into it), and an
+    object the fully closed fingers do not touch is refused.  The symmetric fingers centre the object between
+    them: it is held where they push it (at most ``grip_centring_limit_m`` off the TCP, else refused).  An open
+    command must clear the held object's sides.  While moving, the fingers are at their commanded opening in
+    every clearance check.
 E737 joint position limits at every point.
 A blend point (``@P``) is accepted only where the corner the controller may cut (the parallelogram spanned by
 the deceleration of the move into it and the acceleration of the move out of it) fits in the local slack and
@@ -70,9 +83,9 @@ class VerifierSettings:
     spill_tools: tuple[str, ...] = ("ladle", "spoon")  # model names of tools that carry liquid in a cup
     pour_primitives: tuple[str, ...] = ("pour", "add")
     grasp_capture_m: float = 0.02
-    min_grip_width_m: float = 0.002  # the closed fingers' smallest opening
-    velocity_tolerance: float = 0.02  # fraction over the limit still accepted (finite-difference noise)
-    acceleration_tolerance: float = 0.05
+    grip_width_tolerance_m: float = 0.0005  # a commanded close width and the object's width between the fingers
+    grip_centring_limit_m: float = 0.005  # how far the closing fingers may push an object to centre it
+    limit_tolerance: float = 1e-6  # relative: velocity/acceleration over the limit by float rounding only
     jerk_limit: float = 1000.0  # rad/s^3: placeholder, as the joint limits are (a full 2 rad/s^2 reversal in 4 ms)
     position_tolerance_rad: float = 1e-6
 
@@ -157,13 +170,18 @@ class Verifier:
         self.settings = settings
         self.model = KitchenModel(layout)
         self.last_grip_width_m: float | None = None  # the object width between the fingers at the last grasp (m)
+        self.last_grip_shift_m: float = 0.0  # how far the fingers pushed the object at the last grasp (m)
 
     # ------------------------------------------------------------------ grasps
 
     def _grasp_at(self, q: np.ndarray, poses: dict[str, RigidTransform], label: SegmentLabel, t: float,
-                  width_m: float | None) -> tuple[str, RigidTransform]:
+                  width_m: float | None, opening_m: float) -> tuple[str, RigidTransform, float]:
+        """(the object grasped, its pose in the flange frame as the fingers hold it, the fingers' opening m) when
+        the gripper closes at q with the fingers at ``opening_m``, commanded to ``width_m`` (None: until they
+        touch)."""
         m = self.model
         m.set_state(q, poses)
+        m.set_opening(opening_m)
         X_WT = m.tcp_pose()
         best, best_distance = None, self.settings.grasp_capture_m
         for name in m.objects:
@@ -176,29 +194,45 @@ class Verifier:
         if best is None:
             raise ExportError(f"{where(label, t)}: the gripper closes where no object's grasp frame is "
                               f"(none within {self.settings.grasp_capture_m * 1000:.0f} mm of the TCP)", code="E736")
-        self._check_width(best, label, t, width_m)
-        X_6O = m.flange_pose().inverse() @ poses[best]
-        return best, X_6O
+        shift, closed = self._check_width(best, label, t, width_m, opening_m)
+        X_WO = RigidTransform(X_WT.rotation().matrix()[:, 1] * shift) @ poses[best]  # pushed to the fingers' centre
+        X_6O = m.flange_pose().inverse() @ X_WO
+        return best, X_6O, closed
 
-    def _check_width(self, name: str, label: SegmentLabel, t: float, width_m: float | None) -> None:
-        """The object must fit between the open fingers and be wider than the closed ones (at the set state)."""
-        m = self.model
-        gaps = m.finger_gaps(name)
-        if gaps is None:
-            return
-        open_width = m.finger_opening_m
-        object_width = open_width - sum(max(0.0, g) for g in gaps)
-        if min(gaps) < 0.0:
-            raise ExportError(f"{where(label, t)}: the open fingers cut into {name} ({min(gaps) * 1000:.1f} mm) as the "
-                              "gripper closes", code="E736")
-        if object_width < self.settings.min_grip_width_m:
-            raise ExportError(f"{where(label, t)}: {name} is {object_width * 1000:.1f} mm wide between the fingers, "
-                              f"narrower than the closed gripper ({self.settings.min_grip_width_m * 1000:.1f} mm)",
-                              code="E736")
-        if width_m is not None and abs(width_m - object_width) > 0.003:
-            raise ExportError(f"{where(label, t)}: the commanded grip width {width_m * 1000:.1f} mm does not match "
-                              f"{name}'s {object_width * 1000:.1f} mm between the fingers", code="E736")
+    def _check_width(self, name: str, label: SegmentLabel, t: float, width_m: float | None,
+                     opening_m: float) -> tuple[float, float]:
+        """Close the fingers on ``name`` (at the set state): (how far m they push it along the TCP's y to centre
+        it, the opening m they hold it at).  ExportError E736 when the open fingers cut into it, the closed fingers
+        miss it, or the commanded width does not match its width between the fingers."""
+        m, s = self.model, self.settings
+        gaps = m.finger_distances(name)
+        if min(gaps) < -s.grip_width_tolerance_m:
+            raise ExportError(f"{where(label, t)}: the fingers, open {opening_m * 1000:.1f} mm, cut into {name} "
+                              f"({min(gaps) * 1000:.1f} mm) as the gripper closes", code="E736")
+        contact = m.finger_contact(name)
+        if contact is None:
+            raise ExportError(f"{where(label, t)}: the closing fingers do not touch {name}: it is narrower between "
+                              "them than the fully closed gripper", code="E736")
+        left, right = contact
+        object_width = left + right
+        # the object spans [-right, left] along the TCP's y: the symmetric fingers push it by this to centre it (m)
+        shift = 0.5 * (right - left)
+        if abs(shift) > s.grip_centring_limit_m:
+            raise ExportError(f"{where(label, t)}: {name} sits {abs(shift) * 1000:.1f} mm off the fingers' centre: "
+                              f"closing would push it more than {s.grip_centring_limit_m * 1000:.0f} mm", code="E736")
+        if width_m is not None:
+            if width_m > object_width + s.grip_width_tolerance_m:
+                raise ExportError(f"{where(label, t)}: the gripper closes to {width_m * 1000:.1f} mm, wider than "
+                                  f"{name}'s {object_width * 1000:.1f} mm between the fingers: they would not hold it "
+                                  f"(tolerance {s.grip_width_tolerance_m * 1000:.1f} mm)", code="E736")
+            if width_m < object_width - s.grip_width_tolerance_m:
+                raise ExportError(f"{where(label, t)}: the gripper closes to {width_m * 1000:.1f} mm, narrower than "
+                                  f"{name}'s {object_width * 1000:.1f} mm between the fingers: they would press "
+                                  f"{(object_width - width_m) * 1000:.1f} mm into it (tolerance "
+                                  f"{s.grip_width_tolerance_m * 1000:.1f} mm)", code="E736")
         self.last_grip_width_m = object_width
+        self.last_grip_shift_m = shift
+        return shift, object_width if width_m is None else width_m
 
     def _hold_rule(self, name: str) -> tuple[np.ndarray | None, str]:
         m = self.model
@@ -298,6 +332,7 @@ class Walk:
         self.labels = labels
         self.poses = dict(self.model.rest_poses)
         self.hold: _Hold | None = None
+        self.opening_m = self.model.finger_opening_m  # the fingers' opening (m): fully open until a grip command
         self.stats = _Stats()
         self.point_budget: dict[int, tuple] = {}
         self.pour_segments = {i for i, lab in enumerate(labels) if lab.primitive in self.settings.pour_primitives}
@@ -333,13 +368,26 @@ class Walk:
             if self.hold is not None:
                 raise ExportError(f"{where(label, e.time_s)}: the gripper closes while holding {self.hold.name}",
                                   code="E736")
-            name, X_6O = v._grasp_at(q, self.poses, label, e.time_s, e.width_m)
+            name, X_6O, closed = v._grasp_at(q, self.poses, label, e.time_s, e.width_m, self.opening_m)
             axis, rule = v._hold_rule(name)
             release = m.tcp_pose(release_q).translation() if release_q is not None else None
             self.hold = _Hold(name, X_6O, axis, rule, m.tcp_pose(q).translation(), release)
+            self.opening_m = closed
         else:
+            opening = m.finger_opening_m if e.width_m is None else e.width_m
+            if not 0.0 <= opening <= m.finger_opening_m + 1e-9:
+                raise ExportError(f"{where(label, e.time_s)}: the gripper opens to {opening * 1000:.1f} mm, outside "
+                                  f"its range 0..{m.finger_opening_m * 1000:.1f} mm", code="E736")
             if self.hold is not None:
                 self.poses[self.hold.name] = m.flange_pose(q) @ self.hold.X_6O
+                m.set_state(q, self.poses)
+                m.set_opening(opening)
+                gap = min(m.finger_distances(self.hold.name))
+                if gap < 0.0:
+                    raise ExportError(f"{where(label, e.time_s)}: the gripper opens to {opening * 1000:.1f} mm, "
+                                      f"not clear of {self.hold.name} ({gap * 1000:.1f} mm): it would not let go",
+                                      code="E736")
+            self.opening_m = opening
             self.hold = None
 
     def _budget(self, q, label, t, segment):
@@ -390,6 +438,7 @@ class Walk:
         if hold is not None:
             poses[hold.name] = m.flange_pose(q) @ hold.X_6O
         m.set_state(q, poses)
+        m.set_opening(self.opening_m)
         p_WT = m.tcp_pose().translation()
         contacts = m.contacts(hold.name if hold else None, s.measure_within_m)
         slack = s.measure_within_m - s.margin_m
