@@ -23,7 +23,7 @@ import numpy as np
 from kitchen_planner.errors import ExportError
 from kitchen_planner.types import Plan
 from kitchen_planner.export.joint_map import JointMap
-from kitchen_planner.export.plan_path import _Action, _check_limits, _rounded
+from kitchen_planner.export.plan_path import JOB_ANGLE_DECIMALS, _Action, _check_limits, _rounded
 from kitchen_planner.export.sparse import DEFAULT_CORRIDOR_DEG, sparse_points
 from kitchen_planner.verification.path import ExecutedPath, GripEvent, PathPoint, segment_labels
 
@@ -91,7 +91,8 @@ def controller_program(plan: Plan, joint_map: JointMap, verifier, *,
     actions: list[TimedAction] = []
     labels = segment_labels(plan)
     for n, p in enumerate(points):
-        joints = _rounded(joint_map.to_controller_deg(p.q, plan.joint_names))
+        joints = _rounded(joint_map.to_controller_deg(_inside_by_a_written_unit(p.q, verifier.model),
+                                                      plan.joint_names))
         actions.append(TimedAction("home" if n == 0 else "move", joints, p.segment, speed=p.speed, blend=p.blend,
                                    time_s=p.time_s))
         widths = dict(p.grip_widths)
@@ -107,6 +108,17 @@ def controller_program(plan: Plan, joint_map: JointMap, verifier, *,
             if seg.primitive == "wait" or seg.wait_s > 0:
                 actions.append(TimedAction("wait", segment=i, wait_s=float(seg.wait_s), time_s=t))
     return Program(tuple(actions), labels)
+
+
+#: The job file's and PacScript's angle resolution (controller deg): 3 decimals.
+WRITTEN_UNIT_RAD = float(np.radians(10.0 ** -JOB_ANGLE_DECIMALS))
+
+
+def _inside_by_a_written_unit(q: np.ndarray, model) -> np.ndarray:
+    """``q`` (rad) kept one written unit inside the model's joint range, so that rounding it to the written
+    resolution (half a unit at most) cannot carry a configuration the planner put at a joint limit past it (the
+    verifier checks the written angles against the range to 1e-6 rad)."""
+    return np.clip(np.asarray(q, float), model.q_lower + WRITTEN_UNIT_RAD, model.q_upper - WRITTEN_UNIT_RAD)
 
 
 def verify_written(program: Program, moves_deg: list[tuple[float, ...]], blends: list[bool],

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from kitchen_planner.errors import ExportError, KitchenPlannerError
+from kitchen_planner.errors import KitchenPlannerError
 from kitchen_planner.types import Plan
 from kitchen_planner.verification.path import ExecutedPath, GripEvent, PathPoint, segment_labels
 
@@ -47,7 +47,8 @@ class SparsePoint:
     blend: bool
     speed: int
     events: tuple[int, ...] = ()  # the plan's event segments (grip, change, wait) that happen at this point
-    grip_widths: tuple[tuple[int, float], ...] = ()  # (event segment, commanded finger opening m: command_width)
+    grip_widths: tuple[tuple[int, float], ...] = ()  # (event segment, commanded opening m: where the fingers
+    # touch the object closing on it in the verifier's model; fully open for an open)
 
 
 def speed_percent(q_from: np.ndarray, q_to: np.ndarray, duration_s: float, v_max: np.ndarray) -> int:
@@ -131,7 +132,7 @@ def sparse_points(plan: Plan, verifier, *, corridor_deg: float = DEFAULT_CORRIDO
     def do_events(k: int) -> None:
         for e in event_at.get(k, []):
             walker.event(e, positions[k], release_q(k))
-            widths[e.segment] = command_width(verifier.model, walker.hold.name if e.action == "close" else None)
+            widths[e.segment] = verifier.last_grip_width_m if e.action == "close" else verifier.model.finger_opening_m
 
     do_events(0)
     for a_stop, b_stop in zip(stops[:-1], stops[1:]):
@@ -165,18 +166,6 @@ def sparse_points(plan: Plan, verifier, *, corridor_deg: float = DEFAULT_CORRIDO
                                   tuple((i, widths[i]) for i in here if i in widths)))
     final = ExecutedPath(tuple(PathPoint(p.q, p.time_s, p.segment, p.blend) for p in points), tuple(grip_events), labels)
     return points, final
-
-
-def command_width(model, grasped: str | None) -> float:
-    """The finger opening (m) a grip command gives: closing on ``grasped``, the object's width across its grasp
-    from its model (:meth:`KitchenModel.grasp_width_m`, the fingers' contact width in a flat grasp); opening
-    (None), fully open.  The verifier checks the commanded width against the fingers closing on the object."""
-    if grasped is None:
-        return model.finger_opening_m
-    width = model.grasp_width_m(grasped)
-    if width is None:
-        raise ExportError(f"{grasped} has no shape across its grasp frame: no grip width to command", code="E736")
-    return width
 
 
 def _farthest_passing(walker, positions, times, segments, i: int, limit: int) -> int:

@@ -274,13 +274,16 @@ class KitchenModel:
 
     def finger_contact(self, name: str, *, tolerance_m: float = 1e-5) -> tuple[float, float] | None:
         """Where each finger, closing from its present position, first touches object ``name`` (its joint
-        position, m: the inner face's distance from the tcp's x-z plane), at the set arm and object state; None
-        for a finger that closes fully without touching.  Each finger closes on its own (a signed-distance
-        advance: a finger moving by d along its axis comes at most d closer), the other left where it is."""
+        position, m: the inner face's distance from the tcp's x-z plane, negative past it), at the set arm and
+        object state; None when a finger meets nothing before the other finger's open position.  Each finger
+        closes on its own (a signed-distance advance: a finger moving by d along its axis comes at most d closer),
+        the other left where it is; past the tcp plane, where the real finger cannot go, it measures how far the
+        other finger must push an object lying on one side."""
         start = self.plant.GetPositions(self.plant_context, self.gripper).copy()
         found = []
         for k in range(2):
             position = float(start[k])
+            floor = -float(start[1 - k])
             contact = None
             for _ in range(200):
                 positions = start.copy()
@@ -290,9 +293,9 @@ class KitchenModel:
                 if gap <= tolerance_m:
                     contact = position
                     break
-                if position <= 0.0:
+                if position <= floor:
                     break
-                position = max(0.0, position - gap)
+                position = max(floor, position - gap)
             found.append(contact)
         self.plant.SetPositions(self.plant_context, self.gripper, start)
         if found[0] is None or found[1] is None:

@@ -211,8 +211,8 @@ class Verifier:
                               f"({min(gaps) * 1000:.1f} mm) as the gripper closes", code="E736")
         contact = m.finger_contact(name)
         if contact is None:
-            raise ExportError(f"{where(label, t)}: the closing fingers do not touch {name}: it is narrower between "
-                              "them than the fully closed gripper", code="E736")
+            raise ExportError(f"{where(label, t)}: the closing fingers do not touch {name}: it is not between them",
+                              code="E736")
         left, right = contact
         object_width = left + right
         # the object spans [-right, left] along the TCP's y: the symmetric fingers push it by this to centre it (m)
