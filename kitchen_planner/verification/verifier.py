@@ -37,8 +37,10 @@ E736 grasp and finger widths
     an object's grasp frame is within ``grasp_capture_m`` of the TCP, the fingers at their opening must not cut
     into it, and closing each finger until it touches the object (in the verifier's own geometry, at the object's
     actual pose) gives the object's width between the fingers: the commanded close width must match it within
-    ``grip_width_tolerance_m`` (wider: the fingers would not hold it; narrower: they would press into it), and an
-    object the fully closed fingers do not touch is refused.  The symmetric fingers centre the object between
+    ``grip_width_tolerance_m`` (wider: the fingers would not hold it; narrower: they would press into it), the
+    fingers may not stop wider than the object's width across its grasp frame from its model alone
+    (:meth:`KitchenModel.grasp_width_m`: they would be closing on something else), and an object the closing
+    fingers do not touch is refused.  The symmetric fingers centre the object between
     them: it is held where they push it (at most ``grip_centring_limit_m`` off the TCP, else refused).  An open
     command must clear the held object's sides.  While moving, the fingers are at their commanded opening in
     every clearance check.
@@ -215,6 +217,11 @@ class Verifier:
                               code="E736")
         left, right = contact
         object_width = left + right
+        across = m.grasp_width_m(name)
+        if across is not None and object_width > across + s.grip_width_tolerance_m:
+            raise ExportError(f"{where(label, t)}: the fingers stop {object_width * 1000:.1f} mm apart on {name}, "
+                              f"wider than its {across * 1000:.1f} mm across its grasp frame: the grasp is not on "
+                              "its grasp frame", code="E736")
         # the object spans [-right, left] along the TCP's y: the symmetric fingers push it by this to centre it (m)
         shift = 0.5 * (right - left)
         if abs(shift) > s.grip_centring_limit_m:
