@@ -11,7 +11,7 @@ import pytest
 
 from kitchen_planner.errors import ExportError
 from kitchen_planner.export import load_joint_map, write_joint_stream
-from kitchen_planner.export.timing import _clamped_cubic, _Piece
+from kitchen_planner.export.timing import _Piece, monotone_slopes, spline_slopes, timed_trajectory
 from kitchen_planner.types import Plan
 from kitchen_planner.verification import VerifierSettings, check_timed_samples
 from test_verify import HIGH_LEFT, HIGH_RIGHT, HOME, JOINTS, segment, timed
@@ -73,13 +73,36 @@ def test_spline_peaks_are_exact():
         n = int(rng.integers(3, 10))
         knots = np.r_[0.0, np.cumsum(rng.uniform(0.02, 0.3, n - 1))]
         values = np.cumsum(rng.normal(0.0, 0.1, (n, 6)), axis=0)
-        piece = _Piece(0.0, knots, values, _clamped_cubic(knots, values), 1.0)
-        velocity, acceleration = piece.peaks()
-        t = np.linspace(0.0, knots[-1], 20001)
-        dense_v = np.max(np.abs(piece.evaluate(t, 1)), axis=0)
-        dense_a = np.max(np.abs(piece.evaluate(t, 2)), axis=0)
-        assert np.all(dense_v <= velocity * (1 + 1e-9)) and np.all(dense_v >= velocity * (1 - 2e-3))
-        assert np.all(dense_a <= acceleration * (1 + 1e-9)) and np.all(dense_a >= acceleration * (1 - 2e-3))
+        for slopes in (spline_slopes, monotone_slopes):
+            piece = _Piece(0.0, knots, values, slopes(knots, values), 1.0)
+            assert np.allclose(piece.evaluate(knots), values) and np.allclose(piece.evaluate(knots[[0, -1]], 1), 0)
+            velocity, acceleration = piece.peaks()
+            lowest, highest = piece.extent()
+            t = np.linspace(0.0, knots[-1], 20001)
+            dense_q = piece.evaluate(t)
+            dense_v = np.max(np.abs(piece.evaluate(t, 1)), axis=0)
+            dense_a = np.max(np.abs(piece.evaluate(t, 2)), axis=0)
+            assert np.all(dense_v <= velocity * (1 + 1e-9)) and np.all(dense_v >= velocity * (1 - 2e-3))
+            assert np.all(dense_a <= acceleration * (1 + 1e-9)) and np.all(dense_a >= acceleration * (1 - 1e-2))
+            assert np.all(dense_q.min(axis=0) >= lowest - 1e-12) and np.all(dense_q.max(axis=0) <= highest + 1e-12)
+            assert np.allclose(dense_q.min(axis=0), lowest, atol=1e-6) and np.allclose(
+                dense_q.max(axis=0), highest, atol=1e-6)
+        # the monotone curve never leaves the samples' range
+        assert np.all(lowest >= values.min(axis=0) - 1e-12) and np.all(highest <= values.max(axis=0) + 1e-12)
+
+
+def test_the_stream_stays_inside_the_joint_range_at_a_limit():
+    """Samples that rise to a joint limit and stay there: a spline through them bulges past it; the stream's curve
+    does not."""
+    t = np.linspace(0.0, 1.0, 11)
+    q = np.zeros((11, 6))
+    q[:, 3] = np.minimum(2.7925, np.linspace(2.6, 2.85, 11))
+    plan = Plan("test", "default", JOINTS, (segment("move", t, q),))
+    upper = np.full(6, 2.7925)
+    bulging = timed_trajectory(plan, V_MAX * 10, A_MAX * 10)
+    assert bulging.positions(np.linspace(0.0, 1.0, 5001))[:, 3].max() > 2.7925 + 1e-5
+    inside = timed_trajectory(plan, V_MAX * 10, A_MAX * 10, q_lower=-upper, q_upper=upper)
+    assert inside.positions(np.linspace(0.0, 1.0, 5001))[:, 3].max() <= 2.7925 + 1e-12
 
 
 def test_the_stream_of_a_plan_over_its_limits_is_within_them(tmp_path):

@@ -2,8 +2,8 @@
 
     ``t,J1,J2,J3,J4,J5,J6``: one row every ``period_s`` (default 0.008 s, what b-CAP slave mode takes) from the
     plan's first time to the first grid time at or after its end.  The rows sample the plan's timed trajectory
-    rebuilt as clamped cubic splines through its samples (:mod:`kitchen_planner.export.timing`), so velocity and
-    acceleration are continuous within each primitive; a primitive whose spline would exceed the joint velocity or
+    rebuilt as clamped cubic splines through its samples (:mod:`kitchen_planner.export.timing`; monotone cubics
+    where a spline would bulge past a joint limit), so velocity is continuous and acceleration bounded; a primitive whose spline would exceed the joint velocity or
     acceleration limits is slowed uniformly until it does not (later rows shift by the time added).  Before
     writing, the rows themselves are checked: finite-difference velocity, acceleration and jerk within the limits
     (E732-E734, naming step, primitive and time).  t in s with 6 decimals, angles in controller degrees with 6
@@ -58,11 +58,13 @@ MODEL_V_MAX = np.full(6, 1.0)
 MODEL_A_MAX = np.full(6, 2.0)
 
 
-def stream_rows(plan: Plan, period_s: float = B_CAP_PERIOD_S, *, v_max=None, a_max=None):
-    """(times s, model positions rad) of the stream: the timed trajectory sampled every ``period_s``."""
+def stream_rows(plan: Plan, period_s: float = B_CAP_PERIOD_S, *, v_max=None, a_max=None, q_lower=None,
+                q_upper=None):
+    """(times s, model positions rad) of the stream: the timed trajectory sampled every ``period_s`` (kept in
+    the joint range [q_lower, q_upper] rad when given)."""
     v = MODEL_V_MAX if v_max is None else np.asarray(v_max, float)
     a = MODEL_A_MAX if a_max is None else np.asarray(a_max, float)
-    trajectory = timed_trajectory(plan, v, a)
+    trajectory = timed_trajectory(plan, v, a, q_lower=q_lower, q_upper=q_upper)
     count = max(0, math.ceil((trajectory.end_s - trajectory.start_s) / period_s - 1e-9))
     grid = trajectory.start_s + period_s * np.arange(count + 1)
     return grid, trajectory.positions(grid), trajectory
@@ -78,14 +80,16 @@ def write_joint_stream(plan: Plan, path: str | os.PathLike, period_s: float = B_
         raise ExportError(f"period_s must be between 0.0001 and 1 s, got {period_s!r}", code="E712")
     jm = _joint_map(joint_map)
     _check_limits(plan, jm)
-    v_max = a_max = None
+    v_max = a_max = q_lower = q_upper = None
     settings = verifier = None
     if verify is not False:
         from kitchen_planner.export.program import resolve_verifier
 
         verifier = resolve_verifier(plan, verify)
         v_max, a_max, settings = verifier.model.v_max, verifier.model.a_max, verifier.settings
-    grid, positions, trajectory = stream_rows(plan, period_s, v_max=v_max, a_max=a_max)
+        q_lower, q_upper = verifier.model.q_lower, verifier.model.q_upper
+    grid, positions, trajectory = stream_rows(plan, period_s, v_max=v_max, a_max=a_max, q_lower=q_lower,
+                                              q_upper=q_upper)
     from kitchen_planner.verification.timing import check_timed_samples
 
     starts = np.array(trajectory.segment_starts)
