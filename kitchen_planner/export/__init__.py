@@ -45,8 +45,9 @@ The job file (the paper's Fig. 6 and Fig. 9), UTF-8, ``\n`` line ends::
     carry the ``speed`` option, Fig. 9's 30).  Our reading of Fig. 9: every command has the same shape, a name,
     six value slots and the speed.  ``grip`` puts the hand state in the first slot (1.000 closed, 0.000 open),
     the code of the object held after the command in the second (empty when open, as in Fig. 9's
-    ``grip,0.000,,...``) and the finger opening in the third (Fig. 9 has 0.000 there; we write the width the
-    verifier measured between the open fingers on the grasped object, and the open width); ``wait`` puts its
+    ``grip,0.000,,...``) and the finger opening in the third, mm (Fig. 9 has 0.000 there, read as "not given"; we
+    write where the fingers stop on the grasped object in the verifier's articulated gripper, and the full open
+    width, which the verifier checks as written: docs/clearance.md, "Fingers"); ``wait`` puts its
     seconds in the first slot; ``change`` puts ``instrument=value`` in the first slot.  Fig. 9's close line has
     six zeros after ``F0``, two more than its open line: we read that as a misprint, write four, and accept both.
     ``home`` is the configuration the plan starts from.  The job file's ``move`` is read as a PTP move that

@@ -5,8 +5,8 @@ UTF-8, ``\n`` line ends::
     process=N                                   N = the number of command lines that follow
     home,j1,j2,j3,j4,j5,j6,speed                always the first command: the plan's first configuration
     move,j1,j2,j3,j4,j5,j6,speed                one configuration of the checked path
-    grip,1.000,F0,0.000,0.000,0.000,0.000,speed close; the hand now holds F0 (the plan's held_code)
-    grip,0.000,,0.000,0.000,0.000,0.000,speed   open; the hand holds nothing, so the code slot is empty
+    grip,1.000,F0,w,0.000,0.000,0.000,speed     close to w mm; the hand now holds F0 (the plan's held_code)
+    grip,0.000,,w,0.000,0.000,0.000,speed       open to w mm; the hand holds nothing, so the code slot is empty
     wait,2.000,0.000,0.000,0.000,0.000,0.000,speed          pause 2.000 s
     change,heater=low,0.000,0.000,0.000,0.000,0.000,speed   operate an instrument (instrument=value)
 
@@ -15,7 +15,8 @@ UTF-8, ``\n`` line ends::
     Our reading of Fig. 9: every command has the same shape, a name, six value slots and the speed
     (``home``/``move``/``wait`` lines all show six numbers then ``30``).  ``grip`` puts the hand state in the
     first slot (1.000 closed, 0.000 open), the code of the object held after the command in the second (empty
-    when open, as in Fig. 9's ``grip,0.000,,...``) and zeros in the rest; ``wait`` puts its seconds in the first
+    when open, as in Fig. 9's ``grip,0.000,,...``), the finger opening (mm; Fig. 9's 0.000 reads as not given) in
+    the third and zeros in the rest; ``wait`` puts its seconds in the first
     slot (Fig. 9's ``wait,0.000,...`` is a zero-length pause); ``change`` (not shown in Fig. 9) puts
     ``instrument=value`` in the first slot.  Fig. 9's close line ``grip,1.000,F0,`` is followed by six zeros, two
     more than its open line: we read that as a misprint, write four, and accept both when parsing.  Fig. 9's
