@@ -47,7 +47,8 @@ class SparsePoint:
     blend: bool
     speed: int
     events: tuple[int, ...] = ()  # the plan's event segments (grip, change, wait) that happen at this point
-    grip_widths: tuple[tuple[int, float], ...] = ()  # (event segment, finger opening m after the grip)
+    grip_widths: tuple[tuple[int, float], ...] = ()  # (event segment, commanded opening m: where the fingers
+    # touch the object closing on it in the verifier's model; fully open for an open)
 
 
 def speed_percent(q_from: np.ndarray, q_to: np.ndarray, duration_s: float, v_max: np.ndarray) -> int:
@@ -130,7 +131,6 @@ def sparse_points(plan: Plan, verifier, *, corridor_deg: float = DEFAULT_CORRIDO
 
     def do_events(k: int) -> None:
         for e in event_at.get(k, []):
-            verifier.last_grip_width_m = None
             walker.event(e, positions[k], release_q(k))
             widths[e.segment] = verifier.last_grip_width_m if e.action == "close" else verifier.model.finger_opening_m
 
