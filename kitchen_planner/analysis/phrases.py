@@ -119,10 +119,62 @@ class PhraseTable:
         """A regular-expression alternation of the patterns (escaped), for building matchers."""
         return "|".join(re.escape(p) for p in self.patterns(*meanings))
 
-    def ending_pattern(self, *meanings: str) -> re.Pattern:
-        """The text ends with one of the patterns, then only polite or final particles and closing marks
-        (美味しいですよ♪, 完成！)."""
-        return re.compile(rf"(?:{self.alternation(*meanings)})(?:{FINAL_PARTICLES})*[{re.escape(CLOSING_MARKS)}]*$")
+    def ending_pattern(self, *meanings: str) -> PhraseEnding:
+        """Whether a text ends with one of the patterns, then only polite or final particles and closing
+        marks (美味しいですよ♪, 完成！): see :class:`PhraseEnding`."""
+        return PhraseEnding(self.patterns(*meanings))
+
+
+class PhraseEnding:
+    """A sentence-final phrase test: ``search(text)`` is true when ``text`` ends with one of ``phrases``
+    followed by nothing but :data:`FINAL_PARTICLES` and then :data:`CLOSING_MARKS` (美味しいですよ♪).
+
+    The text the regular expression ``(?:P1|P2|…)(?:です|…)*[。！…]*$`` finds (the same test, a line
+    break at the very end included), by string comparison: a table of a few hundred phrases would cost
+    each process milliseconds to compile as a regular expression; this costs nothing to build (nor does
+    its class: a matcher, not a value passed between stages, it is a plain class).
+    """
+
+    __slots__ = ("phrases",)
+
+    def __init__(self, phrases: tuple[str, ...]) -> None:
+        self.phrases = tuple(phrases)
+
+    def __repr__(self) -> str:
+        return f"PhraseEnding({len(self.phrases)} phrases)"
+
+    def search(self, text: str) -> bool:
+        ends = [len(text)]
+        if text.endswith("\n"):  # `$` also matches before a final line break
+            ends.append(len(text) - 1)
+        phrases = self.phrases or ("",)  # no phrase: the empty alternation, which always matches
+        for end in ends:
+            for position in _particle_tail_starts(text, end):
+                if text.endswith(phrases, 0, position):
+                    return True
+        return False
+
+
+#: FINAL_PARTICLES as strings, and CLOSING_MARKS as a set, for :class:`PhraseEnding`.
+_FINAL_PARTICLES = tuple(FINAL_PARTICLES.split("|"))
+_CLOSING_MARKS = frozenset(CLOSING_MARKS)
+
+
+def _particle_tail_starts(text: str, end: int) -> list[int]:
+    """Every position from which ``text[:end]`` is only final particles, then only closing marks."""
+    start = end
+    while start > 0 and text[start - 1] in _CLOSING_MARKS:
+        start -= 1
+    found = list(range(start, end + 1))  # inside the closing marks (an empty tail included)
+    pending = list(found)
+    while pending:  # step back over one more particle before a position already found
+        position = pending.pop()
+        for particle in _FINAL_PARTICLES:
+            before = position - len(particle)
+            if before >= 0 and text.startswith(particle, before) and before not in found:
+                found.append(before)
+                pending.append(before)
+    return found
 
 
 @dataclass(frozen=True)

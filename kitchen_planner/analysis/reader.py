@@ -16,15 +16,16 @@ Errors:
     E109 too many steps        E110 a step too long        E111 a line too long
     E112 JSON nested too deep  E113 a number too long      E114 an ingredient line too long
     E115 too many ingredients
+
+A recipe data file (``.txt``) needs neither the JSON decoder nor the HTML parser: they are imported by
+the JSON-LD and HTML readers, when a file turns out to be one.
 """
 
 from __future__ import annotations
 
-import html
-import json
+import functools
 import re
 import unicodedata
-from html.parser import HTMLParser
 from pathlib import Path
 
 from kitchen_planner.errors import RecipeError
@@ -76,7 +77,7 @@ def decode_recipe_bytes(data: bytes, source: str) -> str:
         if encoding == "utf-8":
             candidates.append((1.0, encoding, text))
             break  # valid UTF-8 is never a coincidence for Japanese text
-        if _PLAUSIBLE_LEGACY.search(text) is None and _japanese_score(text) > 0.05:
+        if _plausible_legacy().search(text) is None and _japanese_score(text) > 0.05:
             candidates.append((_japanese_score(text), encoding, text))
     if not candidates:
         raise RecipeError("the file is not UTF-8, Shift_JIS/CP932 or EUC-JP text; "
@@ -90,9 +91,11 @@ def decode_recipe_bytes(data: bytes, source: str) -> str:
     return text
 
 
-# Characters a legacy decoding produces only from bytes that were never Japanese text:
-# C1 controls, the vendor private-use area, and half-width katakana runs.
-_PLAUSIBLE_LEGACY = re.compile(r"[\u0080-\u009f\ue000-\uf8ff]|[\uff61-\uff9f]{4,}")
+@functools.cache
+def _plausible_legacy() -> re.Pattern:
+    """Characters a legacy decoding produces only from bytes that were never Japanese text: C1 controls,
+    the vendor private-use area, and half-width katakana runs (compiled for the first non-UTF-8 file)."""
+    return re.compile(r"[\u0080-\u009f\ue000-\uf8ff]|[\uff61-\uff9f]{4,}")
 
 
 def _japanese_score(text: str) -> float:
@@ -131,7 +134,8 @@ def parse_recipe_text(text: str, source: str = "<text>") -> Recipe:
     if stripped.startswith("{") or stripped.startswith("["):
         if not _looks_like_recipe_data(stripped):
             return parse_json_ld(stripped, source)
-    if re.search(r"<(html|script|head|body|!doctype)\b", stripped[:20000], re.IGNORECASE):
+    head = stripped[:20000]
+    if "<" in head and re.search(r"<(html|script|head|body|!doctype)\b", head, re.IGNORECASE):
         return parse_html(stripped, source)
     return parse_recipe_data(text, source)
 
@@ -614,41 +618,16 @@ def parse_quantity(text: str) -> Quantity:
 # schema.org Recipe: JSON-LD and HTML
 
 
-class _LdJsonExtractor(HTMLParser):
-    def __init__(self) -> None:
-        super().__init__(convert_charrefs=True)
-        self.blocks: list[tuple[int, str]] = []
-        self._inside = False
-        self._line = 0
-        self._buffer: list[str] = []
-
-    def handle_starttag(self, tag, attrs):
-        if tag == "script" and any(k == "type" and (v or "").strip().lower() == "application/ld+json"
-                                   for k, v in attrs):
-            self._inside = True
-            self._line = self.getpos()[0]
-            self._buffer = []
-
-    def handle_endtag(self, tag):
-        if tag == "script" and self._inside:
-            self.blocks.append((self._line, "".join(self._buffer)))
-            self._inside = False
-
-    def handle_data(self, data):
-        if self._inside:
-            self._buffer.append(data)
-
-
 def parse_html(text: str, source: str = "<text>") -> Recipe:
     """Find the schema.org Recipe in an HTML page's ``application/ld+json`` blocks."""
-    extractor = _LdJsonExtractor()
-    extractor.feed(text)
-    extractor.close()
-    if not extractor.blocks:
+    from kitchen_planner.analysis.html_blocks import ld_json_blocks
+
+    blocks = ld_json_blocks(text)
+    if not blocks:
         raise RecipeError('the HTML page has no <script type="application/ld+json"> block with a Recipe',
                           path=source, code="E107")
     errors = []
-    for line, block in extractor.blocks:
+    for line, block in blocks:
         try:
             return parse_json_ld(block, source, line_offset=line)
         except RecipeError as error:
@@ -659,6 +638,8 @@ def parse_html(text: str, source: str = "<text>") -> Recipe:
 
 def parse_json_ld(text: str, source: str = "<text>", line_offset: int = 0) -> Recipe:
     """Parse a schema.org ``Recipe`` from JSON-LD (object, list, or ``@graph``)."""
+    import json
+
     check_json_nesting(text, source, RecipeError, "E112", line_offset)
     try:
         data = json.loads(text, parse_int=_json_integer, parse_constant=lambda name: None)
@@ -756,13 +737,12 @@ def _instruction_texts(node) -> list[str]:
     return []
 
 
-_LONE_SURROGATE = re.compile(r"[\ud800-\udfff]")
-
-
 def _plain(value) -> str:
+    import html
+
     if not isinstance(value, str):
         return ""
-    value = _LONE_SURROGATE.sub("\ufffd", value)  # "\\ud800" in JSON is no character: it cannot be written out
+    value = re.sub(r"[\ud800-\udfff]", "\ufffd", value)  # "\\ud800" in JSON is no character: it cannot be written out
     text = re.sub(r"<br\s*/?>", "\n", value, flags=re.IGNORECASE)
     text = re.sub(r"<[^>]+>", "", text)
     return html.unescape(text).strip()

@@ -1,0 +1,41 @@
+"""The ``application/ld+json`` blocks of an HTML page, for the HTML recipe reader.
+
+A module of its own so that :mod:`html.parser` is imported for HTML input only, not for every recipe.
+"""
+
+from __future__ import annotations
+
+from html.parser import HTMLParser
+
+
+class _LdJsonExtractor(HTMLParser):
+    def __init__(self) -> None:
+        super().__init__(convert_charrefs=True)
+        self.blocks: list[tuple[int, str]] = []
+        self._inside = False
+        self._line = 0
+        self._buffer: list[str] = []
+
+    def handle_starttag(self, tag, attrs):
+        if tag == "script" and any(k == "type" and (v or "").strip().lower() == "application/ld+json"
+                                   for k, v in attrs):
+            self._inside = True
+            self._line = self.getpos()[0]
+            self._buffer = []
+
+    def handle_endtag(self, tag):
+        if tag == "script" and self._inside:
+            self.blocks.append((self._line, "".join(self._buffer)))
+            self._inside = False
+
+    def handle_data(self, data):
+        if self._inside:
+            self._buffer.append(data)
+
+
+def ld_json_blocks(text: str) -> list[tuple[int, str]]:
+    """(first line, text) of every ``<script type="application/ld+json">`` block of the page, in order."""
+    extractor = _LdJsonExtractor()
+    extractor.feed(text)
+    extractor.close()
+    return extractor.blocks

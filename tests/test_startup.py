@@ -1,0 +1,139 @@
+"""What `kitchen-planner analyze` loads at start-up (issue 9 item 4; speed itself is benchmarks/bench_startup.py).
+
+A recipe data file is read without the JSON-LD and HTML readers' modules, planning's types are not created
+for analysis, the phrase tables' ending tests are string tests equal to the regular expressions they
+replace, and the phrase tables' on-disk cache follows their content.
+"""
+
+from __future__ import annotations
+
+import random
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from kitchen_planner.analysis.phrases import (CLOSING_MARKS, FINAL_PARTICLES, PhraseEnding, default_phrases,
+                                              load_phrases, phrase_dir)
+
+ROOT = Path(__file__).resolve().parents[1]
+
+#: Modules the analysis of a recipe data (.txt) file has no use for.
+NOT_FOR_TEXT = ("html", "html.parser", "kitchen_planner.analysis.html_blocks", "kitchen_planner.plan_types")
+
+
+def _modules_after_analyze(recipe: Path) -> set[str]:
+    probe = ("import sys; from kitchen_planner.cli import main\n"
+             "try:\n    main(['analyze', sys.argv[1]])\nexcept SystemExit:\n    pass\n"
+             "print(' '.join(sorted(sys.modules)))")
+    completed = subprocess.run([sys.executable, "-c", probe, str(recipe)], capture_output=True, text=True,
+                               cwd=ROOT, check=True)
+    return set(completed.stdout.strip().splitlines()[-1].split())
+
+
+def test_analysing_a_recipe_data_file_imports_no_html_parser_nor_planning_types():
+    loaded = _modules_after_analyze(ROOT / "examples" / "pancake.txt")
+    assert "kitchen_planner.analysis.pipeline" in loaded  # the probe did analyse
+    assert not loaded & set(NOT_FOR_TEXT)
+    assert not {m for m in loaded if m.startswith("kitchen_planner.cli.")}
+
+
+def test_an_html_recipe_still_loads_the_html_reader():
+    html_recipes = sorted((ROOT / "tests" / "data" / "devset").glob("*.html"))
+    assert html_recipes
+    loaded = _modules_after_analyze(html_recipes[0])
+    assert {"html.parser", "kitchen_planner.analysis.html_blocks"} <= loaded
+
+
+def test_planning_types_are_importable_from_types_as_the_same_classes():
+    from kitchen_planner import plan_types, types
+    from kitchen_planner.types import Plan, PlanSegment  # the import every planning module uses
+
+    assert Plan is plan_types.Plan and PlanSegment is plan_types.PlanSegment
+    for name in types.PLANNING_TYPES:
+        assert getattr(types, name) is getattr(plan_types, name)
+    with pytest.raises(AttributeError):
+        types.NoSuchType  # noqa: B018
+
+
+# -- the ending tests (comment endings, decisive comments, 〜を作る lines) ----------------------------
+
+
+def _regex_it_replaces(phrases: tuple[str, ...]) -> re.Pattern:
+    alternation = "|".join(re.escape(p) for p in phrases)
+    return re.compile(rf"(?:{alternation})(?:{FINAL_PARTICLES})*[{re.escape(CLOSING_MARKS)}]*$")
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("ごまを振っても美味しい。", True),
+    ("美味しいですよ♪", True),  # final particles, then closing marks
+    ("美味しいですね！！", True),
+    ("美味しい\n", True),  # `$` before a final line break
+    ("美味しい♪です", False),  # a particle after a closing mark
+    ("美味しいものを作る", False),  # the phrase is not at the end
+    ("", False),
+])
+def test_an_ending_test_decides_like_its_regular_expression(text, expected):
+    ending = PhraseEnding(("美味しい", "おいしい"))
+    assert ending.search(text) is expected
+    assert bool(_regex_it_replaces(ending.phrases).search(text)) is expected
+
+
+def test_the_ending_tests_of_every_phrase_table_agree_with_their_regular_expressions():
+    """Random sentences built from the tables' own phrases, the particles, the closing marks and other text."""
+    book = default_phrases()
+    pieces = [*FINAL_PARTICLES.split("|"), *CLOSING_MARKS, "\n", "あ", "す", "で", "焼いて", "ですよ", "ー"]
+    randomness = random.Random(20261217)
+    checked = 0
+    for table, meaning in (("comments", "ending"), ("comments", "decisive"), ("not_procedure", "dish"),
+                           ("not_procedure", "end")):
+        ending = book[table].ending_pattern(meaning)
+        assert ending.phrases
+        expected = _regex_it_replaces(ending.phrases)
+        for _ in range(3000):
+            phrase = randomness.choice(ending.phrases)
+            parts = [randomness.choice(pieces) for _ in range(randomness.randint(0, 2))]
+            if randomness.random() < 0.8:
+                parts.append(phrase[randomness.randint(0, 1):])  # the phrase, or all of it but its first character
+            parts += [randomness.choice(pieces) for _ in range(randomness.randint(0, 4))]
+            text = "".join(parts)
+            assert ending.search(text) == bool(expected.search(text)), (table, meaning, text)
+            checked += 1
+    assert checked == 12000
+
+
+def test_an_ending_test_without_phrases_matches_like_the_empty_alternation():
+    assert PhraseEnding(()).search("なんでも") and _regex_it_replaces(()).search("なんでも")
+
+
+# -- the phrase tables' cache ---------------------------------------------------------------------------
+
+
+@pytest.fixture
+def copied(tmp_path):
+    target = tmp_path / "phrases"
+    shutil.copytree(phrase_dir(), target)
+    return target
+
+
+def test_the_phrase_cache_is_rebuilt_when_a_table_changes(copied, tmp_path, monkeypatch):
+    cache = tmp_path / "cache"
+    monkeypatch.setenv("KITCHEN_PLANNER_CACHE", str(cache))
+    before = load_phrases(copied)
+    assert len(list(cache.glob("phrases-*.pickle"))) == 1
+    assert load_phrases(copied) == before  # read back (the same content, the same cache file)
+    with (copied / "tips.tsv").open("a", encoding="utf-8") as handle:
+        handle.write("ワンポイント\tlabel\ttips\tワンポイント：焼きすぎない\twritten for this test\n")
+    after = load_phrases(copied)
+    assert "ワンポイント" in after["tips"].patterns() and "ワンポイント" not in before["tips"].patterns()
+    assert len(list(cache.glob("phrases-*.pickle"))) == 2
+
+
+def test_the_phrase_tables_write_no_cache_when_it_is_off(copied, tmp_path, monkeypatch):
+    monkeypatch.setenv("KITCHEN_PLANNER_CACHE", "off")
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "xdg"))
+    assert load_phrases(copied)["comments"].rows
+    assert not (tmp_path / "xdg").exists()
