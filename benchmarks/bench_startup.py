@@ -4,7 +4,9 @@
 
 Runs, alternately, ``python -c "import fugashi; fugashi.Tagger()"`` and ``kitchen-planner analyze RECIPE``
 (as ``python -m kitchen_planner.cli``, the same interpreter), after one warm-up run of each that also
-fills the vocabulary's index cache and the bytecode cache (in a scratch directory); prints the median wall time of each and their ratio, and exits 1
+fills the bytecode cache and the vocabulary's caches (each in a scratch directory of its own: the user's
+cache directory is shared with other checkouts, whose runs may prune its files mid-benchmark); prints the
+median wall time of each and their ratio, and exits 1
 when the ratio is above ``--limit`` (issue 9: at most 3).  ``--stages`` then prints where one run's CPU time
 goes (imports by module group, the vocabulary load, the first analysis), each the least over ``--runs`` fresh
 interpreters: for the owners of the modules, not part of the verdict.
@@ -93,11 +95,12 @@ def main(argv: list[str] | None = None) -> int:
     arguments = parser.parse_args(argv)
     analyze = [sys.executable, "-c", "import sys; from kitchen_planner.cli import main; sys.exit(main())",
                "analyze", arguments.recipe]
-    with tempfile.TemporaryDirectory() as bytecode:
+    with tempfile.TemporaryDirectory() as bytecode, tempfile.TemporaryDirectory() as caches:
         # As an installed package runs: compiled bytecode is kept (here in a scratch directory, so that a
         # PYTHONDONTWRITEBYTECODE in the caller's environment does not make every run recompile every module).
         environment = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
         environment["PYTHONPYCACHEPREFIX"] = bytecode
+        environment["KITCHEN_PLANNER_CACHE"] = caches
         wall_time(BARE_FUGASHI, environment)
         wall_time(analyze, environment)  # compiles the bytecode, and the vocabulary index if its cache is cold
         bare, ours = [], []

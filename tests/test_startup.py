@@ -137,3 +137,30 @@ def test_the_phrase_tables_write_no_cache_when_it_is_off(copied, tmp_path, monke
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "xdg"))
     assert load_phrases(copied)["comments"].rows
     assert not (tmp_path / "xdg").exists()
+
+
+# -- the ingredient list's rare line shapes, compiled only for a line that could be one ------------------
+
+
+@pytest.mark.parametrize("name, example", [
+    ("_TREE_MARK", "├ しょうゆ 大さじ1"),
+    ("_BULLET", "・しょうゆ 大さじ1"),
+    ("_DECORATED_HEADER", "―たれ―"),
+    ("_LETTER_IN_BRACKETS", "(A) しょうゆ 大さじ1"),
+    ("_MARK_IN_BRACKETS", "【☆】しょうゆ 大さじ1"),
+])
+def test_a_rare_line_pattern_is_skipped_only_for_lines_it_could_not_match(name, example):
+    """The first characters a pattern is tried for are exactly those its regular expression can start
+    with: the example line, with any other first character (every one of the BMP), does not match."""
+    from kitchen_planner.analysis import reader
+
+    rare = getattr(reader, name)
+    assert rare.match(example)
+    full = re.compile(rare._source)
+    assert full.match(example)
+    for point in range(1, 0x10000):
+        character = chr(point)
+        if 0xD800 <= point <= 0xDFFF or character in rare._first:
+            continue
+        assert full.match(character + example[1:]) is None, (name, character)  # in place of the first
+        assert full.match(character + example) is None, (name, character)  # before the whole line

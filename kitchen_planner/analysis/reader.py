@@ -237,23 +237,45 @@ def _check_ingredient_lines(lines: list[str], start: int, stop: int, source: str
 # A header's group lasts to the next header or blank line; a bare-name header's to its last indented
 # or ├/└ line.  Group names are what Ingredient.groups holds, and what extraction expands in steps.
 
-_TREE_MARK = re.compile(r"^[├└│┣┗┃┠┖┝┕┡┞┢┟]+[─━\-ー]*\s*")
-_BULLET = re.compile(r"^[・･•‐\-–](?![・･•‐\-–])\s*")
+class _RarePattern:
+    """A pattern few lines match, compiled when first needed: ``match(text)`` is None at once unless
+    ``text`` starts with one of ``first`` (as every match does), so a recipe without such lines never
+    compiles it (each CJK character class costs a process most of a millisecond to compile)."""
+
+    __slots__ = ("_source", "_first", "_compiled")
+
+    def __init__(self, source: str, first: str | None = None) -> None:
+        self._source = source
+        self._first = frozenset(first) if first is not None else None
+        self._compiled: re.Pattern | None = None
+
+    def match(self, text: str) -> re.Match | None:
+        if self._first is not None and text[:1] not in self._first:
+            return None
+        if self._compiled is None:
+            self._compiled = re.compile(self._source)
+        return self._compiled.match(text)
+
+
+_TREE_CHARS = "├└│┣┗┃┠┖┝┕┡┞┢┟"
+_TREE_MARK = _RarePattern(rf"^[{_TREE_CHARS}]+[─━\-ー]*\s*", first=_TREE_CHARS)
+_BULLET = _RarePattern(r"^[・･•‐\-–](?![・･•‐\-–])\s*", first="・･•‐-–")
 _DECORATION = "-―─━－=＝~〜～"
 _DECORATION_CLASS = re.escape(_DECORATION)
-_DECORATED_HEADER = re.compile(rf"^([{_DECORATION_CLASS}ー・･*＊]+)\s*([^\s{_DECORATION_CLASS}・･*＊][^{_DECORATION_CLASS}]*?)"
-                               rf"\s*([{_DECORATION_CLASS}ー・･*＊]*)$")
+_DECORATED_HEADER = _RarePattern(rf"^([{_DECORATION_CLASS}ー・･*＊]+)\s*([^\s{_DECORATION_CLASS}・･*＊][^{_DECORATION_CLASS}]*?)"
+                               rf"\s*([{_DECORATION_CLASS}ー・･*＊]*)$", first=_DECORATION + "ー・･*＊")
 _MORE_BRACKETS = re.compile(r"^\s*(?:《([^》]+)》|〈([^〉]+)〉|『([^』]+)』|\[([^\]]+)\]|〔([^〕]+)〕)\s*$")
-_LETTER_IN_BRACKETS = re.compile(r"^[(（【\[［〈＜<《〔]\s*([A-Za-zＡ-Ｚａ-ｚ])\s*[)）】\]］〉＞>》〕]\s*")
+_ITEM_OPENERS = "(（【[［〈＜<《〔"
+_LETTER_IN_BRACKETS = _RarePattern(r"^[(（【\[［〈＜<《〔]\s*([A-Za-zＡ-Ｚａ-ｚ])\s*[)）】\]］〉＞>》〕]\s*", first=_ITEM_OPENERS)
 #: A group mark in brackets at the start of an item line (【☆】しょうゆ, [★]酒): the mark is the group.
-_MARK_IN_BRACKETS = re.compile(r"^[(（【\[［〈＜<《〔]\s*(\S)\s*[)）】\]］〉＞>》〕]\s*(?=\S)")
+_MARK_IN_BRACKETS = _RarePattern(r"^[(（【\[［〈＜<《〔]\s*(\S)\s*[)）】\]］〉＞>》〕]\s*(?=\S)", first=_ITEM_OPENERS)
 _LEADER = re.compile(r"[…‥]+|[・･.．]{2,}|[:：]")
 _EACH = re.compile(r"^(?:各々|各|それぞれ)\s*")
-_BRACKET_TAIL = re.compile(r"^(.+?)\s*[(（\[［【]([^()（）\[\]［］【】]+)[)）\]］】]$")
+_BRACKET_TAIL = _RarePattern(r"^(.+?)\s*[(（\[［【]([^()（）\[\]［］【】]+)[)）\]］】]$")
 _OPEN, _CLOSE = "(（[［「【《〈『〔", ")）]］」】》〉』〕"
 _NOT_MARKS = set("・･、。，．,.…‥:：;；!！?？'\"〃々ー#%&@/\\_") | set(_DECORATION)
 #: A bracketed line that gives the servings or the yield (（2人分）, 【4〜5人前】, (作りやすい分量)), not a group.
-_SERVINGS = re.compile(r"^(?:約\s*)?[\d０-９]+(?:\s*[〜~～\-－]\s*[\d０-９]+)?\s*(?:人|人分|人前|個分|枚分|本分|台分|皿分|杯分|食分|名分)"
+_SERVINGS = _RarePattern(r"^(?:約\s*)?[\d０-９]+(?:\s*[〜~～\-－]\s*[\d０-９]+)?\s*(?:人|人分|人前|個分|枚分|本分|台分|皿分|杯分|食分|名分)"
                        r"(?:\s*[(（][^)）]*[)）])?$|^作りやすい分量$|^分量$")
 
 
