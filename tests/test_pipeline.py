@@ -117,3 +117,12 @@ def test_a_misspelling_is_not_guessed_at():
     """No proofreading (issue 8 item 7): まふまし is no verb the tables know, so the sentence has no task."""
     analysis = analyze_text("x\n[ingredients]\n小麦粉 適量\n[steps]\n1. 小麦粉を両面にまふまし、余計な粉は落とします。\n")
     assert analysis.steps[0].tasks == ()
+
+
+def test_fold_width_reads_negative_circled_numbers_as_digits():
+    """❶..❿ (U+2776..U+277F, which NFKC keeps) are the step numbers 1..10; ～ and ~ stay the wave dash 〜."""
+    from kitchen_planner.analysis.textnorm import fold_width
+
+    assert fold_width("❶❷❸❹❺❻❼❽❾❿") == "12345678910"
+    assert fold_width("❸のボウルに１００ｇ～２００ｇ") == "3のボウルに100g〜200g"
+    assert fold_width("①ｶﾞ") == "1ガ"

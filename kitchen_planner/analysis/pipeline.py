@@ -49,10 +49,7 @@ def analyze_recipe(recipe: Recipe, vocabulary: Vocabulary | None = None) -> Reci
     last_operation = ""  # the operation instructed last, across sentences and steps (spec 3a rule 13)
     for step in recipe.steps:
         sentences = []
-        pieces = split_sentences(step.text)
-        analysed = [(text, ended, extractor.extract(text)) for text, ended in pieces]
-        results = [sequencer.sequence(codes) for _, _, codes in analysed]
-        analysed, results, heading = split_heading(analysed, results, extractor, sequencer)
+        analysed, results, heading = split_heading(split_sentences(step.text), extractor, sequencer)
         quoted = _quoted_run(text for text, _, _ in analysed)
         previous_reason = None
         for position, ((text, ended, codes), result) in enumerate(zip(analysed, results)):
@@ -151,25 +148,37 @@ _SPACE = re.compile(r"[ \u3000\t]+")
 _HEADING_MARKS = "：:】」』"
 
 
-def split_heading(analysed, results, extractor, sequencer):
-    """Split a heading off the step's first sentence (spec 3a rule 9), wherever it stands.
+def split_heading(pieces, extractor, sequencer):
+    """Extract and sequence a step's sentences, splitting a heading off the first (spec 3a rule 9), wherever
+    it stands.
 
     A repeated step number (「4. 4. …」, 「(3)カリッと焼く」) is dropped.  A heading is then the text
     before the first space when it is a listed heading word (準備) or ends with a verb in its
     dictionary form (「野菜を炒める 鍋に…」), or, with no separator at all, the text up to such a verb
     followed by a word, when the rest of the step carries out every operation of the heading
-    (「牛乳を加えて煮る牛乳を加えて…」).  Returns the new (text, ended, codes) list, its results,
-    and whether the first sentence is now a heading by form.
+    (「牛乳を加えて煮る牛乳を加えて…」).  ``pieces`` are the step's (text, ended) sentences.  Returns the
+    (text, ended, codes) list, its results, and whether the first sentence is now a heading by form.
+
+    The first sentence is extracted only when its codes are needed: a heading found in its text alone (in
+    brackets, before a space or a colon) is extracted as its two parts, never as the whole sentence.
     """
-    if not analysed:
-        return analysed, results, False
-    text, ended, codes = analysed[0]
+    if not pieces:
+        return [], [], False
+    analysed = [(text, ended, extractor.extract(text)) for text, ended in pieces[1:]]
+    later_results = [sequencer.sequence(codes) for _, _, codes in analysed]
+    text, ended = pieces[0]
     stripped = _ENUMERATOR.sub("", text, count=1)
     if stripped != text and stripped:
-        text, codes = stripped, extractor.extract(stripped)
-        analysed = [(text, ended, codes)] + analysed[1:]
-        results = [sequencer.sequence(codes)] + results[1:]
-    for head, tail, by_form in _heading_candidates(text, codes):
+        text = stripped
+    first: list = []  # the whole first sentence's (codes, result), once asked for
+
+    def whole():
+        if not first:
+            codes = extractor.extract(text)
+            first.append((codes, sequencer.sequence(codes)))
+        return first[0]
+
+    for head, tail, by_form in _heading_candidates(text, lambda: whole()[0]):
         head_codes = extractor.extract(head)
         head_result = sequencer.sequence(head_codes)
         if not by_form and not head_result.tasks:
@@ -178,11 +187,12 @@ def split_heading(analysed, results, extractor, sequencer):
         tail_result = sequencer.sequence(tail_codes)
         if not by_form:
             if not head_result.tasks or not tail_result.tasks or \
-                    not _carried_out_later(head_result, [tail_result] + results[1:]):
+                    not _carried_out_later(head_result, [tail_result] + later_results):
                 continue
-        return ([(head, False, head_codes), (tail, ended, tail_codes)] + analysed[1:],
-                [head_result, tail_result] + results[1:], True)
-    return analysed, results, False
+        return ([(head, False, head_codes), (tail, ended, tail_codes)] + analysed,
+                [head_result, tail_result] + later_results, True)
+    codes, result = whole()
+    return [(text, ended, codes)] + analysed, [result] + later_results, False
 
 
 _BRACKETED_HEADING = re.compile(
@@ -191,8 +201,9 @@ _BRACKETED_HEADING = re.compile(
     r"([■□●○◆◇▼▽▲△★☆♦])[^■□●○◆◇▼▽▲△★☆♦\s]{1,20}\2)(?=\s*[^\sのをにとではもがや、,.。])")
 
 
-def _heading_candidates(text: str, codes):
-    """(head, tail, by_form) splits of a first sentence, most certain first."""
+def _heading_candidates(text: str, codes_of):
+    """(head, tail, by_form) splits of a first sentence, most certain first; ``codes_of()`` gives the
+    sentence's codes, asked for only after the splits its text alone shows."""
     bracketed = _BRACKETED_HEADING.match(text)
     if bracketed and text[bracketed.end():].strip():
         # 【下ごしらえ】玉ねぎは…, <たれを作る>ボウルに…, ★下味をつける★肉に…: a heading in brackets or
@@ -209,6 +220,7 @@ def _heading_candidates(text: str, codes):
         head, found, tail = text.partition(separator)
         if found and head.strip() in headings and tail.strip():
             yield head.strip(), tail.strip(), True
+    codes = codes_of()
     morphemes = codes.morphemes
     for index, morpheme in enumerate(morphemes[:-1]):
         if morpheme.end > _TITLE_MAX_CHARS:

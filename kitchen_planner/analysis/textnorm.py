@@ -14,10 +14,10 @@ def fold_width(text: str) -> str:
 
     Circled numbers (①) become plain digits; ~ and ～ both become 〜.
     """
-    text = "".join(str(ord(c) - 0x2776 + 1) if "\u2776" <= c <= "\u277f" else c for c in text)  # ❶..❿
-    return unicodedata.normalize("NFKC", text).translate(_WAVE_DASHES)
+    return unicodedata.normalize("NFKC", text.translate(_NEGATIVE_CIRCLED)).translate(_WAVE_DASHES)
 
 
+_NEGATIVE_CIRCLED = {0x2776 + number: str(number + 1) for number in range(10)}  # ❶..❿ -> 1..10 (NFKC keeps them)
 _WAVE_DASHES = str.maketrans({"~": "〜", "∼": "〜", "〰": "〜"})  # after NFKC, ～ is already ~
 _KATAKANA_TO_HIRAGANA = {code_point: code_point - 0x60 for code_point in range(0x30A1, 0x30F7)}
 
