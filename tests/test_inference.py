@@ -40,6 +40,18 @@ def test_the_recipes_ingredient_list_comes_before_the_head(vocabulary):
     assert inference.code_type == CodeType.A and inference.reason == "ingredient 特製だれの材料"
 
 
+def test_the_same_word_follows_each_recipes_own_list(vocabulary):
+    """The answers kept per word (table, head, UniDic) never stand in for the recipe's ingredient list: one word
+    asked for three recipes in turn gets each recipe's answer."""
+    assert infer_noun("黒にんにく油", vocabulary).reason == "head 〜油"
+    mine = infer_noun("黒にんにく油", vocabulary, {"黒にんにく油だれ": CodeType.F})
+    assert mine.code_type == CodeType.F and mine.reason == "ingredient 黒にんにく油だれ"
+    other = infer_noun("黒にんにく油", vocabulary, {"ごま油": CodeType.A})
+    assert other.code_type == CodeType.A and other.reason == "head 〜油"
+    heads = ((("にんにく油", CodeType.F)),)
+    assert infer_noun("黒にんにく油", vocabulary, heads=heads).reason == "head 〜にんにく油"
+
+
 def test_a_table_word_is_not_inferred(vocabulary):
     inference = infer_noun("ホットケーキミックス", vocabulary)
     assert not inference.inferred and inference.code_type == CodeType.F and inference.entry_id >= 0

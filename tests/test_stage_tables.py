@@ -447,3 +447,25 @@ def test_a_verb_modifying_the_next_noun_is_no_fused_heading(step):
     text = "テスト\n[ingredients]\n" + "\n".join(INGREDIENTS) + "\n[steps]\n1. " + step + "\n"
     assert [s.text for s in analyze_text(text).steps[0].sentences] == [step]
 
+
+
+def test_the_field_by_field_copies_of_codes_and_items_keep_every_other_field():
+    """extraction._with_role and _with_codes are dataclasses.replace written out: with every field set to a
+    value other than its default, each changes only what it is given (a field added to Code or Item and not to
+    them fails here)."""
+    import dataclasses
+
+    from kitchen_planner.analysis import extraction
+    from kitchen_planner.types import Code, Item, ItemKind, Role, VocabEntry
+
+    code = Code(CodeType.F, 7, "鶏肉", "肉", role=Role.TARGET, ref=2, start=5, inferred=True)
+    assert [f.name for f in dataclasses.fields(Code)] == \
+        ["type", "id", "word", "surface", "role", "ref", "start", "inferred"]
+    assert extraction._with_role(code, Role.TOOL) == dataclasses.replace(code, role=Role.TOOL)
+    entry = VocabEntry(CodeType.V, 3, "焼く")
+    item = Item(kind=ItemKind.CODE, first=1, last=3, surface="肉を", codes=(code,), entries=(entry,),
+                particle="を", via="ingredient", noun_like=True, conj_form="連用形-一般")
+    assert [f.name for f in dataclasses.fields(Item)] == \
+        ["kind", "first", "last", "surface", "codes", "entries", "particle", "via", "noun_like", "conj_form"]
+    other = (dataclasses.replace(code, word="豚肉"),)
+    assert extraction._with_codes(item, other, "に") == dataclasses.replace(item, codes=other, particle="に")

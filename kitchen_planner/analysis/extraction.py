@@ -794,11 +794,26 @@ class Extractor:
                 role = Role.TARGET
             elif code.type == CodeType.T:
                 role = Role.TOOL
-            codes.append(code if role == code.role else dataclasses.replace(code, role=role))
+            codes.append(code if role == code.role else _with_role(code, role))
         codes = tuple(codes)
         if particle == item.particle and codes == item.codes:
             return item
-        return dataclasses.replace(item, codes=codes, particle=particle)
+        return _with_codes(item, codes, particle)
+
+
+# Every code item of every sentence passes through _with_particle: its copies are built field by field, which
+# costs a third of dataclasses.replace.  Both list every field of Code and Item (tests/test_stage_tables.py
+# checks that they keep every other field).
+
+def _with_role(code: Code, role: Role) -> Code:
+    """``dataclasses.replace(code, role=role)``."""
+    return Code(code.type, code.id, code.word, code.surface, role, code.ref, code.start, code.inferred)
+
+
+def _with_codes(item: Item, codes: tuple[Code, ...], particle: str) -> Item:
+    """``dataclasses.replace(item, codes=codes, particle=particle)``."""
+    return Item(item.kind, item.first, item.last, item.surface, codes, item.entries, particle, item.via,
+                item.noun_like, item.conj_form)
 
 
 _NOUN_CONTEXT = "肉"

@@ -55,13 +55,29 @@ def infer_noun(word: str, vocabulary: Vocabulary, ingredients: Mapping[str, Code
     word = fold_width(word).strip()
     if not word:
         return None
-    for entry in vocabulary.lookup_word(word):
-        if entry.type in NOUN_TYPES:
-            return Inference(word, entry.type, False, f"table {entry.source}", entry.id)
+    found = _by_table(word, vocabulary)
+    if found is not None:
+        return found
     found = _by_ingredients(word, ingredients or {})
     if found is not None:
         return found
-    for head, code_type in (heads if heads is not None else default_heads()):
+    return _by_form(word, vocabulary, heads if heads is not None else default_heads())
+
+
+# Steps 1, 3 and 4 depend on the word and the tables only: answered once per word (nouns such as 全体, 表面,
+# 生地 recur from recipe to recipe); step 2 depends on the recipe.
+
+@functools.lru_cache(maxsize=65536)
+def _by_table(word: str, vocabulary: Vocabulary) -> Inference | None:
+    for entry in vocabulary.lookup_word(word):
+        if entry.type in NOUN_TYPES:
+            return Inference(word, entry.type, False, f"table {entry.source}", entry.id)
+    return None
+
+
+@functools.lru_cache(maxsize=65536)
+def _by_form(word: str, vocabulary: Vocabulary, heads: tuple[tuple[str, CodeType], ...]) -> Inference | None:
+    for head, code_type in heads:
         if len(word) > len(head) and word.endswith(head):
             return Inference(word, code_type, True, f"head 〜{head}")
     found = _by_table_ending(word, vocabulary)

@@ -272,14 +272,20 @@ def _is_step_reference(morphemes, index: int) -> bool:
 
 def _is_fused_heading_noun(morphemes, index: int) -> bool:
     """A heading word (準備, 下ごしらえ, 盛り付け) ending at ``index``, alone or after 「…の」 (牛肉の下ごしらえ)."""
-    words = _heading_words()
-    for first in range(index + 1):
-        if "".join(m.surface for m in morphemes[first:index + 1]) in words:
-            before = morphemes[:first]
-            return not before or (before[-1].surface == "の" and
-                                  all(m.pos1 in ("名詞", "接頭辞", "接尾辞", "助詞") for m in before) and
-                                  sum(m.pos1 == "助詞" for m in before) == 1)
-    return False
+    words, longest = _heading_words(), _longest_heading_word()
+    joined, found = "", None
+    for first in range(index, -1, -1):  # the runs ending at ``index``, shortest first; the longest listed wins
+        joined = morphemes[first].surface + joined
+        if len(joined) > longest:
+            break
+        if joined in words:
+            found = first
+    if found is None:
+        return False
+    before = morphemes[:found]
+    return not before or (before[-1].surface == "の" and
+                          all(m.pos1 in ("名詞", "接頭辞", "接尾辞", "助詞") for m in before) and
+                          sum(m.pos1 == "助詞" for m in before) == 1)
 
 
 def _heads_a_relative_clause(noun) -> bool:
@@ -296,6 +302,11 @@ def _formal_nouns() -> frozenset[str]:
 @functools.lru_cache(maxsize=1)
 def _heading_words() -> frozenset[str]:
     return frozenset(default_phrases()["headings"].patterns())
+
+
+@functools.lru_cache(maxsize=1)
+def _longest_heading_word() -> int:
+    return max(map(len, _heading_words()), default=0)
 
 
 def _is_plain_verb(morpheme) -> bool:
