@@ -149,6 +149,7 @@ def _separate_circled(text: str) -> str:
 
 
 _ASIDE = re.compile(r"\(([^()]*)\)")
+_LENTICULAR = re.compile(r"【([^】]+)】")
 _QUANTITY = step_quantity_pattern()
 _GODAN_FROM_RENYOU = {"い": "う", "き": "く", "ぎ": "ぐ", "し": "す", "ち": "つ", "に": "ぬ", "び": "ぶ", "み": "む", "り": "る"}
 _RENYOU_ENDINGS = set(_GODAN_FROM_RENYOU) | set("えけげせてねべめれぜでじ")
@@ -213,7 +214,7 @@ def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits) 
     for match in _ASIDE.finditer(text):
         inner = match.group(1).strip()
         spans.append(bracketed(match, inner, inner.isdigit()))
-    for match in re.finditer(r"【([^】]+)】", text):
+    for match in _LENTICULAR.finditer(text):
         if not free(match.start(), match.end()):
             continue
         inner = fold_width(match.group(1).strip())  # 【3】の豚肉: a step reference in lenticular brackets
@@ -480,11 +481,12 @@ class Extractor:
                 matches.extend(CodeMatch(code, index, index + 1, span.via) for code in span.codes)
                 index += 1
                 continue
-            if not self._may_start_code(morpheme) and not _thing_noun(morpheme):
+            may_start = self._may_start_code(morpheme)
+            if not may_start and not _thing_noun(morpheme):
                 length, item = 1, self._plain(morphemes, index)  # a particle, a mark: nothing starts here
             else:
                 previous_item = items[-1] if items else None
-                length, item = self._match(morphemes, keys, surfaces, index, previous_item)
+                length, item = self._match(morphemes, keys, surfaces, index, previous_item) if may_start else (0, None)
                 if item is None:
                     item = self._noun_item(morphemes, keys, surfaces, index, special)
                     length = item.last - index if item is not None else 1
@@ -612,7 +614,7 @@ class Extractor:
             end = start + 1
             while end < len(morphemes) and end not in special and _thing_noun(morphemes[end]) and \
                     morphemes[end].surface not in _rules().food_parts and \
-                    self._match(morphemes, keys, surfaces, end)[1] is None:
+                    (not self._may_start_code(morphemes[end]) or self._match(morphemes, keys, surfaces, end)[1] is None):
                 end += 1
             surface = "".join(surfaces[start:end])
             inference = infer_noun(surface, self.vocabulary, self._ingredient_types, default_heads())

@@ -53,6 +53,7 @@ class _Rules:
     auxiliary_verbs: frozenset[str]
     evaluations: tuple[str, ...]
     conditionals: PhraseTable
+    conditional_starts: frozenset[str]  # their first characters (PhraseTable.may_start, asked for every item)
     comment_endings: re.Pattern
     comment_anywhere: re.Pattern
     decisive_comment: re.Pattern
@@ -87,6 +88,7 @@ def _rules() -> _Rules:
         auxiliary_verbs=frozenset(book["auxiliary_verbs"].patterns()),
         evaluations=book["evaluations"].patterns(),
         conditionals=book["conditionals"],
+        conditional_starts=frozenset(row.pattern[:1] for row in book["conditionals"].rows),
         comment_endings=comments.ending_pattern("ending"),
         comment_anywhere=re.compile(comments.alternation("anywhere")),
         decisive_comment=comments.ending_pattern("decisive"),
@@ -776,11 +778,11 @@ def _conditional_marker(items: list[Item], index: int, text: str) -> str:
     item = items[index]
     if item.kind in (ItemKind.CODE, ItemKind.OPERATION, ItemKind.PUNCTUATION):
         return ""
-    conditionals = _rules().conditionals
     row = None
-    if not item.surface or conditionals.may_start(item.surface[0]):
+    rules = _rules()
+    if not item.surface or item.surface[0] in rules.conditional_starts:
         rest = item.surface + "".join(i.surface for i in items[index + 1:index + 4])
-        row = conditionals.longest_prefix(rest)
+        row = rules.conditionals.longest_prefix(rest)
     if row is not None:
         return "" if row.meaning == "none" else row.meaning
     if item.surface in ("あれ", "なけれ") and index + 1 < len(items) and items[index + 1].surface == "ば":
