@@ -366,6 +366,7 @@ class Extractor:
         self._sentence: tuple = ((), [], [], {})
         self._sentence_text = ""
         self._longest_name = max((len(surface_key(w.name)) for w in self.lexicon.words), default=0)
+        self._starts: dict[tuple[str, str], bool] = {}  # (key, surface) -> _may_start_code, past its part of speech
 
     def _food_mentions(self, morphemes, keys, surfaces, start):
         """The longest run of tokens from ``start`` (at most as long as the longest ingredient name) that
@@ -509,12 +510,16 @@ class Extractor:
         """Whether :meth:`_match` could find anything at this token: a verb or adverb, a verb stem, or the
         first token of a vocabulary form or of an ingredient name.  False for most particles and marks,
         which then skip the search (the answer is the same, only faster)."""
-        if morpheme.pos1 in ("動詞", "副詞") or morpheme.surface in self._renyou:
+        if morpheme.pos1 in ("動詞", "副詞"):
             return True
-        if len(morpheme.surface) <= self._longest_name and \
-                ((morpheme.key,) in self._key_prefixes or surface_key(morpheme.surface) in self._spelling_prefixes):
-            return True
-        return self.vocabulary.may_start_at(morpheme.key, morpheme.surface)
+        key, surface = morpheme.key, morpheme.surface
+        found = self._starts.get((key, surface))  # the rest depends on key and surface only: once per recipe
+        if found is None:
+            found = self._starts[key, surface] = surface in self._renyou or \
+                len(surface) <= self._longest_name and \
+                ((key,) in self._key_prefixes or surface_key(surface) in self._spelling_prefixes) or \
+                self.vocabulary.may_start_at(key, surface)
+        return found
 
     def _match(self, morphemes, keys, surfaces, start, previous_item=None):
         if start and morphemes[start].pos1 == "動詞" and morphemes[start].pos2 == "非自立可能" and \

@@ -197,13 +197,14 @@ class Vocabulary:
             if ending:
                 by_length[index - start + 1] = list(ending)
         by_surface = self._by_surface
+        begins = self._begins
         joined = ""
         for index in range(start, min(len(surfaces), start + self.max_tokens + 2)):
             joined += surfaces[index]
             spelled = surface_key(joined)
             hits = by_surface.get(spelled)
             if hits is None:
-                if self._begins_a_spelling(spelled):
+                if begins.get(spelled) or begins.get(spelled) is None and self._begins_a_spelling(spelled):
                     continue
                 break  # no form is spelled starting with this text
             bucket = by_length.setdefault(index - start + 1, [])
