@@ -23,6 +23,7 @@ each a ratio of two things measured in this run (the machine is shared, so absol
 
 The last line gives the four ratios and the verdict; the exit status is 1 when any target is missed.
 Repeating the corpus warms the analysis's word caches as a long batch of one site's recipes would.
+``bench_instructions.py`` makes the speed comparison in CPU instructions (callgrind), which load cannot disturb.
 """
 
 from __future__ import annotations
