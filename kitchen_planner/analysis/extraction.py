@@ -149,6 +149,7 @@ def _separate_circled(text: str) -> str:
 
 
 _ASIDE = re.compile(r"\(([^()]*)\)")
+_LENTICULAR = re.compile(r"【([^】]+)】")
 _QUANTITY = step_quantity_pattern()
 _GODAN_FROM_RENYOU = {"い": "う", "き": "く", "ぎ": "ぐ", "し": "す", "ち": "つ", "に": "ぬ", "び": "ぶ", "み": "む", "り": "る"}
 _RENYOU_ENDINGS = set(_GODAN_FROM_RENYOU) | set("えけげせてねべめれぜでじ")
@@ -213,7 +214,7 @@ def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits) 
     for match in _ASIDE.finditer(text):
         inner = match.group(1).strip()
         spans.append(bracketed(match, inner, inner.isdigit()))
-    for match in re.finditer(r"【([^】]+)】", text):
+    for match in _LENTICULAR.finditer(text):
         if not free(match.start(), match.end()):
             continue
         inner = fold_width(match.group(1).strip())  # 【3】の豚肉: a step reference in lenticular brackets
@@ -365,6 +366,7 @@ class Extractor:
         self._sentence: tuple = ((), [], [], {})
         self._sentence_text = ""
         self._longest_name = max((len(surface_key(w.name)) for w in self.lexicon.words), default=0)
+        self._starts: dict[tuple[str, str], bool] = {}  # (key, surface) -> _may_start_code, past its part of speech
 
     def _food_mentions(self, morphemes, keys, surfaces, start):
         """The longest run of tokens from ``start`` (at most as long as the longest ingredient name) that
@@ -480,11 +482,12 @@ class Extractor:
                 matches.extend(CodeMatch(code, index, index + 1, span.via) for code in span.codes)
                 index += 1
                 continue
-            if not self._may_start_code(morpheme) and not _thing_noun(morpheme):
+            may_start = self._may_start_code(morpheme)
+            if not may_start and not _thing_noun(morpheme):
                 length, item = 1, self._plain(morphemes, index)  # a particle, a mark: nothing starts here
             else:
                 previous_item = items[-1] if items else None
-                length, item = self._match(morphemes, keys, surfaces, index, previous_item)
+                length, item = self._match(morphemes, keys, surfaces, index, previous_item) if may_start else (0, None)
                 if item is None:
                     item = self._noun_item(morphemes, keys, surfaces, index, special)
                     length = item.last - index if item is not None else 1
@@ -507,12 +510,16 @@ class Extractor:
         """Whether :meth:`_match` could find anything at this token: a verb or adverb, a verb stem, or the
         first token of a vocabulary form or of an ingredient name.  False for most particles and marks,
         which then skip the search (the answer is the same, only faster)."""
-        if morpheme.pos1 in ("動詞", "副詞") or morpheme.surface in self._renyou:
+        if morpheme.pos1 in ("動詞", "副詞"):
             return True
-        if len(morpheme.surface) <= self._longest_name and \
-                ((morpheme.key,) in self._key_prefixes or surface_key(morpheme.surface) in self._spelling_prefixes):
-            return True
-        return self.vocabulary.may_start_at(morpheme.key, morpheme.surface)
+        key, surface = morpheme.key, morpheme.surface
+        found = self._starts.get((key, surface))  # the rest depends on key and surface only: once per recipe
+        if found is None:
+            found = self._starts[key, surface] = surface in self._renyou or \
+                len(surface) <= self._longest_name and \
+                ((key,) in self._key_prefixes or surface_key(surface) in self._spelling_prefixes) or \
+                self.vocabulary.may_start_at(key, surface)
+        return found
 
     def _match(self, morphemes, keys, surfaces, start, previous_item=None):
         if start and morphemes[start].pos1 == "動詞" and morphemes[start].pos2 == "非自立可能" and \
@@ -612,7 +619,7 @@ class Extractor:
             end = start + 1
             while end < len(morphemes) and end not in special and _thing_noun(morphemes[end]) and \
                     morphemes[end].surface not in _rules().food_parts and \
-                    self._match(morphemes, keys, surfaces, end)[1] is None:
+                    (not self._may_start_code(morphemes[end]) or self._match(morphemes, keys, surfaces, end)[1] is None):
                 end += 1
             surface = "".join(surfaces[start:end])
             inference = infer_noun(surface, self.vocabulary, self._ingredient_types, default_heads())
@@ -794,11 +801,26 @@ class Extractor:
                 role = Role.TARGET
             elif code.type == CodeType.T:
                 role = Role.TOOL
-            codes.append(code if role == code.role else dataclasses.replace(code, role=role))
+            codes.append(code if role == code.role else _with_role(code, role))
         codes = tuple(codes)
         if particle == item.particle and codes == item.codes:
             return item
-        return dataclasses.replace(item, codes=codes, particle=particle)
+        return _with_codes(item, codes, particle)
+
+
+# Every code item of every sentence passes through _with_particle: its copies are built field by field, which
+# costs a third of dataclasses.replace.  Both list every field of Code and Item (tests/test_stage_tables.py
+# checks that they keep every other field).
+
+def _with_role(code: Code, role: Role) -> Code:
+    """``dataclasses.replace(code, role=role)``."""
+    return Code(code.type, code.id, code.word, code.surface, role, code.ref, code.start, code.inferred)
+
+
+def _with_codes(item: Item, codes: tuple[Code, ...], particle: str) -> Item:
+    """``dataclasses.replace(item, codes=codes, particle=particle)``."""
+    return Item(item.kind, item.first, item.last, item.surface, codes, item.entries, particle, item.via,
+                item.noun_like, item.conj_form)
 
 
 _NOUN_CONTEXT = "肉"
