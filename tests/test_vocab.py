@@ -309,6 +309,70 @@ def test_a_derived_value_is_built_once_per_content_and_rebuilt_when_damaged(tmp_
     assert content_digest("ab", "c") != content_digest("a", "bc")
 
 
+def _aged(path, seconds=60.0):
+    """Set ``path``'s mtime ``seconds`` into the past (older than the racily-clean window)."""
+    import os
+    import time
+
+    past = time.time() - seconds
+    os.utime(path, (past, past))
+
+
+def test_a_stamped_digest_is_reused_until_a_file_or_the_context_changes(tmp_path, monkeypatch):
+    from kitchen_planner.analysis.vocabulary import content_digest, stamped_digest
+
+    monkeypatch.setenv("KITCHEN_PLANNER_CACHE", str(tmp_path / "cache"))
+    table = tmp_path / "T.tsv"
+    table.write_text("id\tword\n1\t箸\n", encoding="utf-8")
+    _aged(table)
+    computed = []
+
+    def compute():
+        computed.append(1)
+        return content_digest(table.read_bytes())
+
+    first = stamped_digest("probe", [table], "ctx", compute)
+    assert stamped_digest("probe", [table], "ctx", compute) == first and len(computed) == 1  # stat only
+    assert stamped_digest("probe", [table], "other ctx", compute) == first and len(computed) == 2
+    table.write_text("id\tword\n1\t菜箸\n", encoding="utf-8")  # new size and mtime
+    _aged(table, 30.0)
+    changed = stamped_digest("probe", [table], "other ctx", compute)
+    assert changed != first and len(computed) == 3
+    assert stamped_digest("probe", [table], "other ctx", compute) == changed and len(computed) == 3
+
+
+def test_a_file_changed_just_now_is_hashed_again_next_time(tmp_path, monkeypatch):
+    """An edit within the file system's clock tick keeps size and mtime: such a file is never stamped."""
+    from kitchen_planner.analysis.vocabulary import stamped_digest
+
+    monkeypatch.setenv("KITCHEN_PLANNER_CACHE", str(tmp_path / "cache"))
+    table = tmp_path / "T.tsv"
+    table.write_text("fresh", encoding="utf-8")
+    computed = []
+    for _ in range(2):
+        stamped_digest("probe", [table], "ctx", lambda: computed.append(1) or "0" * 64)
+    assert len(computed) == 2 and not list((tmp_path / "cache").glob("probe-stamp-*"))
+
+
+def test_a_damaged_stamp_or_no_cache_means_hashing(tmp_path, monkeypatch):
+    from kitchen_planner.analysis.vocabulary import stamped_digest
+
+    table = tmp_path / "T.tsv"
+    table.write_text("x", encoding="utf-8")
+    _aged(table)
+    computed = []
+    monkeypatch.setenv("KITCHEN_PLANNER_CACHE", "off")
+    for _ in range(2):
+        stamped_digest("probe", [table], "ctx", lambda: computed.append(1) or "a" * 64)
+    assert len(computed) == 2
+    monkeypatch.setenv("KITCHEN_PLANNER_CACHE", str(tmp_path / "cache"))
+    stamped_digest("probe", [table], "ctx", lambda: computed.append(1) or "a" * 64)
+    (stamp,) = (tmp_path / "cache").glob("probe-stamp-*.txt")
+    stamp.write_bytes(b"\xff\xfe damaged")
+    assert stamped_digest("probe", [table], "ctx", lambda: computed.append(1) or "a" * 64) == "a" * 64
+    assert len(computed) == 4
+
+
 def test_without_a_cache_a_derived_value_is_built_every_time(monkeypatch):
     from kitchen_planner.analysis.vocabulary import cached_derivation
 

@@ -27,7 +27,8 @@ from kitchen_planner.analysis.phrases import default_phrases
 from kitchen_planner.analysis.reader import LEADING_MARKS
 from kitchen_planner.analysis.textnorm import fold_width
 from kitchen_planner.types import Item, ItemKind, SentenceCodes, Code, CodeMatch, CodeType, Morpheme, Recipe, Role, VocabEntry
-from kitchen_planner.analysis.vocabulary import Vocabulary, cached_derivation, content_digest, surface_key
+from kitchen_planner.analysis.vocabulary import (Vocabulary, cached_derivation, content_digest, stamped_digest,
+                                                 surface_key)
 
 # ---------------------------------------------------------------------------
 # The recipe's own vocabulary
@@ -840,7 +841,9 @@ def _tokenize_piece(piece: str, offset: int, after_noun: bool) -> list[Morpheme]
 @functools.lru_cache(maxsize=8)
 def _renyou_index(vocabulary: Vocabulary) -> dict[str, tuple[VocabEntry, ...]]:
     """連用形 stem -> the V rows of its verb; kept in the index cache (it tokenises every V form)."""
-    digest = content_digest(vocabulary.digest, Path(__file__).read_bytes()) if vocabulary.digest else None
+    digest = stamped_digest("renyou", [Path(__file__)], vocabulary.digest,
+                            lambda: content_digest(vocabulary.digest, Path(__file__).read_bytes())
+                            ) if vocabulary.digest else None
     return cached_derivation("renyou", digest, lambda: _build_renyou_index(vocabulary))
 
 

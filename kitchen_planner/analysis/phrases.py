@@ -207,16 +207,21 @@ def load_phrases(directory: str | Path | None = None) -> PhraseBook:
 @functools.lru_cache(maxsize=4)
 def _cached_book(directory: str, stamps: tuple) -> PhraseBook:
     """The checked tables, from the on-disk cache when their bytes and this module are unchanged."""
-    from kitchen_planner.analysis.vocabulary import cached_derivation, content_digest
+    from kitchen_planner.analysis.vocabulary import cached_derivation, content_digest, stamped_digest
 
     folder = Path(directory)
-    try:
-        parts = [directory, Path(__file__).read_bytes()]
-        for path in sorted(folder.glob("*.tsv")):
-            parts += [path.name, path.read_bytes()]
-        digest = content_digest(*parts)
-    except OSError:
-        digest = None  # unreadable: the uncached read reports it with its code
+    tables = sorted(folder.glob("*.tsv"))
+
+    def digest_of_bytes() -> str | None:
+        try:
+            parts = [directory, Path(__file__).read_bytes()]
+            for path in tables:
+                parts += [path.name, path.read_bytes()]
+            return content_digest(*parts)
+        except OSError:
+            return None  # unreadable: the uncached read reports it with its code
+
+    digest = stamped_digest("phrases", [Path(__file__), *tables], directory, digest_of_bytes)
     return cached_derivation("phrases", digest, lambda: _read_book(directory))
 
 

@@ -32,9 +32,10 @@ from __future__ import annotations
 import bisect
 import functools
 import gc
-import hashlib
 import os
 import pickle
+import time
+import zlib
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -264,7 +265,7 @@ def load_vocabulary(directory: str | Path | None = None, *, use_cache: bool = Tr
     docstring); ``use_cache=False`` compiles it afresh and writes nothing.
     """
     directory = Path(directory) if directory is not None else default_vocab_dir()
-    digest = tables_digest(directory) if use_cache else None
+    digest = _stamped_tables_digest(directory) if use_cache else None
     cache_file = _cache_file(digest) if digest else None
     if cache_file is not None:
         cached = _read_cached_index(cache_file, str(directory))
@@ -305,6 +306,8 @@ def cache_directory() -> Path | None:
 
 def tables_digest(directory: str | Path) -> str | None:
     """SHA-256 of what the compiled index depends on: the table files, this code, the tokeniser and UniDic."""
+    import hashlib
+
     directory = Path(directory)
     digest = hashlib.sha256(f"index-format {_INDEX_FORMAT}\n".encode())
     try:
@@ -316,6 +319,63 @@ def tables_digest(directory: str | Path) -> str | None:
     except OSError:
         return None  # unreadable: the uncached load reports it with its code
     return digest.hexdigest()
+
+
+def _stamped_tables_digest(directory: Path) -> str | None:
+    """:func:`tables_digest`, taken from the stamp of an earlier process when no file it reads has changed."""
+    files = [*sorted(directory.glob("*.tsv")), Path(__file__), Path(_morphology_file()), Path(_textnorm_file()),
+             Path(_types_file())]
+    return stamped_digest("vocab-index", files, f"index-format {_INDEX_FORMAT}; {_dictionary_identity()}",
+                          lambda: tables_digest(directory))
+
+
+#: A file changed less than this long before its stamp is taken is hashed again next time (seconds): the
+#: file system's clock is coarse, so an edit in the same tick could leave size and mtime unchanged.
+_RACY_STAMP_S = 2.0
+
+
+def stamped_digest(kind: str, files, context: str, compute):
+    """``compute()`` (a content digest of ``files`` and ``context``), or the digest an earlier process
+    recorded for them when every file has the same path, size, mtime and inode as then (and ``context``,
+    e.g. the digest of what they build on, is the same).
+
+    Reading and hashing the files costs more than the rest of a cached start-up; a stat does not.  The
+    stamp is a text file in the cache directory, written whole or not at all, and never for a file
+    modified within :data:`_RACY_STAMP_S` of now (the racily-clean case: it is hashed again next time).
+    """
+    directory = cache_directory()
+    if directory is None:
+        return compute()
+    try:
+        stats = [(str(path), os.stat(path)) for path in files]
+    except OSError:
+        return compute()  # unreadable: compute() reports it its own way
+    names = "\0".join(name for name, _ in stats)
+    stamp_file = directory / f"{kind}-stamp-{zlib.crc32(names.encode()):08x}.txt"
+    key = "\n".join([context, *(f"{name}\t{st.st_size}\t{st.st_mtime_ns}\t{st.st_ino}" for name, st in stats)])
+    try:
+        recorded_key, _, digest = stamp_file.read_text(encoding="utf-8").rpartition("\n\n")
+        if recorded_key == key and len(digest) == 64:
+            return digest
+    except (OSError, UnicodeDecodeError):
+        pass
+    digest = compute()
+    newest_ns = max((st.st_mtime_ns for _, st in stats), default=0)
+    if digest is not None and newest_ns < (time.time() - _RACY_STAMP_S) * 1e9:
+        _write_stamp(stamp_file, key + "\n\n" + digest, f"{kind}-stamp-*.txt")
+    return digest
+
+
+def _write_stamp(path: Path, text: str, pattern: str) -> None:
+    from kitchen_planner.files import OutputSet
+
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        with OutputSet([path]) as outputs:
+            outputs.write_bytes(path, text.encode("utf-8"))
+    except (OSError, KitchenPlannerError):
+        return
+    _prune_cache(path, pattern)
 
 
 def _morphology_file() -> str:
@@ -419,6 +479,8 @@ def cached_derivation(kind: str, digest: str | None, build):
 
 def content_digest(*parts: bytes | str) -> str:
     """SHA-256 over ``parts`` (each separated, so that ("ab", "c") differs from ("a", "bc"))."""
+    import hashlib
+
     digest = hashlib.sha256()
     for part in parts:
         data = part.encode() if isinstance(part, str) else part
