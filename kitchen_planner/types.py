@@ -398,9 +398,23 @@ class PlanSegment:
 
 
 @dataclass(frozen=True, eq=False)
+class FoodTrack:
+    """A food body's poses over the plan (a pancake poured, turned over, served): ``name`` (its model instance),
+    ``model_url``, ``surfaces`` (time s, object it rests on, or "" while carried), and ``times`` (s, increasing,
+    from its appearance) with ``poses`` (N x 4 x 4, its model frame in the world).  Arrays are read-only."""
+
+    name: str
+    model_url: str
+    times: "np.ndarray"
+    poses: "np.ndarray"
+    surfaces: tuple[tuple[float, str], ...] = ()
+
+
+@dataclass(frozen=True, eq=False)
 class Plan:
     recipe: str
     layout: str
     joint_names: tuple[str, ...]
     segments: tuple[PlanSegment, ...]
     skipped: tuple[SkippedTask, ...] = ()
+    foods: tuple[FoodTrack, ...] = ()  # food bodies (planning/food.py); exporters ignore them

@@ -33,6 +33,7 @@ EXPECTED_FRAMES = [
     ("turner", {"grasp", "handle", "tip"}),
     ("pot_lid", {"grasp", "handle", "rim"}),
     ("pan_lid", {"grasp", "handle", "rim"}),
+    ("pancake", {"centre", "rim", "edge"}),
 ]
 
 # spec/robot.md: joint origin (m), axis, lower, upper (rad)

@@ -60,6 +60,57 @@ def test_pancake_plans_completely_in_the_default_layout():
     verify_plan(plan, layout)
 
 
+def _pose_at(track, t, last=True):
+    """The food track's pose (4x4) recorded at time t: the last one (after an event) or the first (before it)."""
+    (indices,) = np.nonzero(np.isclose(track.times, t))
+    return track.poses[indices[-1] if last else indices[0]]
+
+
+def _lower_face_z(pose, thickness=0.01):
+    """Height (m) of a disc's lower face centre: its origin when its z points up, else its other face."""
+    return pose[2, 3] + (thickness * pose[2, 2] if pose[2, 2] < 0.0 else 0.0)
+
+
+def test_the_flip_turns_the_pancake_body_over_and_the_turner_serves_it():
+    """The batter poured on the hot plate is a pancake body; the turner's blade goes in under it (a few mm above the
+    surface), carries it through the blade's turn and lets it land turned over by 180 deg; the turner then serves the
+    same body onto the plate."""
+    plan, _, layout = planned("default")
+    (pancake,) = plan.foods
+    assert [s for _, s in pancake.surfaces] == ["hot_plate", "", "hot_plate", "", "plate"]
+    (t_poured, _), (t_loaded, _), (t_turned, _), (t_served, _), (t_landed, _) = pancake.surfaces
+    scene = build_scene(layout)
+    surface = scene.frame_pose("hot_plate", "centre").translation()
+    pour_end = max(s.times[-1] for s in plan.segments if s.operation == "pour")
+    flip_start = min(s.times[0] for s in plan.segments if s.operation == "flip")
+    assert pour_end <= t_poured <= flip_start  # there after the pour, before the flip
+    lying = _pose_at(pancake, t_poured)
+    assert lying[2, 2] == pytest.approx(1.0) and lying[:2, 3] == pytest.approx(surface[:2], abs=1e-6)
+    assert _lower_face_z(lying) == pytest.approx(surface[2], abs=0.002)
+    # the blade went in between the disc and the surface: the disc rides on it, its lower face a blade's thickness
+    # (4 mm) and at most 12 mm above the surface, where it lay
+    on_blade = _pose_at(pancake, t_loaded)
+    assert 0.004 <= _lower_face_z(on_blade) - surface[2] <= 0.016
+    assert on_blade[:2, 3] == pytest.approx(lying[:2, 3], abs=0.003)
+    # carried through the turn: the blade turned it past vertical before letting go
+    released = _pose_at(pancake, t_turned, last=False)
+    blade_turn = math.degrees(math.acos(np.clip(on_blade[:3, 2] @ released[:3, 2], -1.0, 1.0)))
+    assert blade_turn >= 105.0
+    assert released[2, 3] > surface[2] + 0.1
+    # landed turned over where it lay: its z axis points down, its other face on the surface
+    turned = _pose_at(pancake, t_turned)
+    assert math.degrees(math.acos(np.clip(lying[:3, 2] @ turned[:3, 2], -1.0, 1.0))) == pytest.approx(180.0, abs=3.0)
+    assert turned[2, 2] < math.cos(math.radians(177.0))
+    assert _lower_face_z(turned) == pytest.approx(surface[2], abs=0.002)
+    assert turned[:2, 3] == pytest.approx(lying[:2, 3], abs=0.001)
+    # served: the same body on the plate, still turned over
+    plate = scene.frame_pose("plate", "centre").translation()
+    served = _pose_at(pancake, t_landed)
+    assert t_served < t_landed and served[2, 2] < -0.99
+    assert served[:2, 3] == pytest.approx(plate[:2], abs=1e-6)
+    assert _lower_face_z(served) == pytest.approx(plate[2], abs=0.002)
+
+
 def test_plan_keeps_clearance():
     """Every empty-handed sample clears 0.5 mm over all pairs (the robot's own bodies keep 1 mm, the kitchen
     10 mm outside task contacts, which the verifier checks with its own model)."""

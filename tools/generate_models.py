@@ -314,6 +314,36 @@ def turner() -> Model:
                 0.12, head, 0.07, (0.10, 0.10, 0.12, 1.0), axis, tip_z=blade_z)
 
 
+#: The pancake disc a batter poured on a cooking surface becomes (m): 12 cm across, 1 cm thick.
+PANCAKE_RADIUS = 0.06
+PANCAKE_THICKNESS = 0.01
+
+
+def pancake() -> Model:
+    """Food as a body: a thin disc, drawn as a cylinder, its collision a row of parallel capsules (the disc's
+    thickness their diameter) whose ends stay inside its circle.  The model frame is the centre of the underside,
+    z out of the side that lay on the surface; ``edge`` is on the rim at -x (the side a turner's blade goes in,
+    the planner turns -x towards the robot)."""
+    r, t = PANCAKE_RADIUS, PANCAKE_THICKNESS
+    radius = t / 2
+    shapes = [Shape("cylinder", (r, t), (0, 0, t / 2, 0, 0, 0), collide=False)]
+    rows = 13
+    for k in range(rows):
+        y = -(r - radius) + k * 2 * (r - radius) / (rows - 1)
+        half = math.sqrt(max(r * r - y * y, 0.0)) - radius
+        if half > 1e-4:
+            shapes.append(capsule_between((-half, y, t / 2), (half, y, t / 2), radius))
+        else:
+            shapes.append(Shape("sphere", (radius,), (0, y, t / 2, 0, 0, 0)))
+    return Model(
+        "pancake", "Pancake (ホットケーキ): the batter poured on a cooking surface as a body, 0.12 m across and "
+        "0.01 m thick; centre is the underside's centre, rim the top face's, edge the rim at -x.",
+        [Link("body", shapes, (0.85, 0.62, 0.30, 1.0), mass=0.05)],
+        frames={"centre": ("body", (0, 0, 0, 0, 0, 0)),
+                "rim": ("body", (0, 0, t, 0, 0, 0)),
+                "edge": ("body", (-r, 0, 0, 0, 0, 0))})
+
+
 def tongs() -> Model:
     """Closed kitchen tongs (also standing in for 菜箸): two arms side by side, their tips together."""
     axis = 0.012 + CLEARANCE
@@ -465,7 +495,7 @@ def gripper() -> Model:
 
 
 MODELS = [vp6242, gripper, table, hot_plate, frying_pan, pot, mixing_bowl, small_bowl, plate,
-          whisk, ladle, turner, tongs, rubber_spatula, spoon, pot_lid, pan_lid]
+          whisk, ladle, turner, tongs, rubber_spatula, spoon, pot_lid, pan_lid, pancake]
 
 
 PACKAGE_XML = """<?xml version="1.0"?>

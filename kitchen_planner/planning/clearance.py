@@ -147,8 +147,14 @@ DEFAULT_CLEARANCE = Clearance()
 _CHAIN = ("base_link", "link1", "link2", "link3", "link4", "link5", "link6")
 
 
-def _objects_of(layout) -> dict[str, tuple[str, str]]:
-    return {placed.name: (placed.role, placed.model_name) for placed in layout.objects}
+#: The role of a food body in a scene (a pancake on the hot plate: scene.FoodBody).
+FOOD = "food"
+
+
+def _objects_of(layout, foods=()) -> dict[str, tuple[str, str]]:
+    objects = {placed.name: (placed.role, placed.model_name) for placed in layout.objects}
+    objects.update({food.name: (FOOD, food.model_url.rsplit("/", 1)[-1].removesuffix(".sdf")) for food in foods})
+    return objects
 
 
 def grasped_objects(primitive) -> frozenset[str]:
@@ -170,7 +176,8 @@ def pair_bounds(scene, primitive_name: str, grasped: frozenset[str] = frozenset(
     from pydrake.multibody.tree import BodyIndex
 
     plant = scene.plant
-    objects = _objects_of(scene.layout)
+    objects = _objects_of(scene.layout, getattr(scene, "foods", ()))
+    carried = set(getattr(scene, "carried_foods", ()))  # food riding on the held object: checked as part of it
     robot_name, gripper_name = plant.GetModelInstanceName(scene.robot), plant.GetModelInstanceName(scene.gripper)
     held = scene.held_name
     held_role, held_model = objects.get(held, (None, None)) if held else (None, None)
@@ -193,13 +200,16 @@ def pair_bounds(scene, primitive_name: str, grasped: frozenset[str] = frozenset(
         for b in range(a + 1, n):
             robot_a = owner[a] in (robot_name, gripper_name)
             robot_b = owner[b] in (robot_name, gripper_name)
-            held_a, held_b = held is not None and owner[a] == held, held is not None and owner[b] == held
+            held_a = held is not None and (owner[a] == held or owner[a] in carried)
+            held_b = held is not None and (owner[b] == held or owner[b] in carried)
             moving_a, moving_b = robot_a or held_a, robot_b or held_b
             if not (moving_a or moving_b):
                 continue
             value = margin
             if moving_a and moving_b:  # the robot against itself or the held object
-                if robot_a and robot_b:
+                if not (robot_a or robot_b):
+                    value = 0.0  # the held object and the food it carries (welded: filtered)
+                elif robot_a and robot_b:
                     value = self_margin  # (the checker filters adjacent links; the verifier also skips near ones)
                 else:
                     arm = a if robot_a else b
@@ -207,7 +217,7 @@ def pair_bounds(scene, primitive_name: str, grasped: frozenset[str] = frozenset(
             else:
                 mover, other = (a, b) if moving_a else (b, a)
                 other_role = objects.get(owner[other], (None, None))[0]
-                contact = task_contact_bound(primitive_name, "held" if owner[mover] == held else "gripper",
+                contact = task_contact_bound(primitive_name, "held" if owner[mover] in carried | {held} else "gripper",
                                              held_role, held_model, other_role, owner[other] in grasped)
                 if contact is not None:
                     value = contact.bound_m + clearance.allowance_m

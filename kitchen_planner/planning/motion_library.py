@@ -48,11 +48,29 @@ APPROACH_M = 0.06
 LIFT_M = 0.10
 #: Lift of a tool after grasping (m): tools lie flat, their neighbours are low.
 TOOL_LIFT_M = 0.06
-#: Height of a turner's tip frame above the cooking surface when it slides under food (m).
+#: Height of a turner's tip frame above the cooking surface when it works over food tracked as contents only, with
+#: no body (m).
 TURNER_UNDER_M = 0.032
+#: The model turner's blade is this thick (m; tools/generate_models.py): food it carries rests on its top face.
+TURNER_BLADE_THICKNESS_M = 0.004
+#: Height of a turner's tip frame (the blade's mid-plane; the model blade is 4 mm thick) above the surface when it
+#: slides in between a food body and the surface (m).  The blade is held leading edge down, as a turner is worked:
+#: flat, the gripper holding the handle 0.136 m behind the blade's centre comes within 10 mm of the hot plate's lip
+#: (IK finds no pose with the blade's mid-plane 8 mm up and within 5 or 8 deg of level); tilted by up to
+#: TURNER_SLIDE_TILT_RAD its leading edge is 3.1 mm above the surface (the planner's 2.5 mm allowance over the task
+#: contact's bound 0) and its underside 10 mm under the food's centre.
+TURNER_SLIDE_M = 0.012
+#: The sliding blade's normal stays within this angle of vertical (rad): a 0.08 m blade tilted 10 deg has its edges
+#: 6.9 mm above and below its centre.
+TURNER_SLIDE_TILT_RAD = math.radians(10.0)
+#: Height of the turner's tip above the surface when it has lifted food off it (m).
+TURNER_LIFT_M = 0.07
 #: The turned-over blade's normal is within this angle of straight down (rad): the blade turns past
 #: vertical (>= 110 deg), not a full 180 deg, because the VP-6242's wrist cannot roll a tool grasped
-#: from above by 180 deg over the hot plate (IK finds no configuration at 35 deg).
+#: from above by 180 deg over the hot plate (the turner is held with the TCP's z axis along the blade's normal, so a
+#: 180 deg turn about any horizontal axis points the gripper straight up: IK finds no configuration at 35 deg).
+#: The food body on the blade is carried through that turn; past vertical it falls off onto its other face, so it
+#: lands turned over by 180 deg (food.landing_pose).
 FLIP_FROM_DOWN_RAD = math.radians(70.0)
 #: Height of a turner's tip above the destination's centre when it carries food there and tilts (m): its handle
 #: then clears tools lying beside the destination by the 10 mm margin.
@@ -139,6 +157,25 @@ class KeyPose:
             raise ValueError(f"unknown orientation {self.orientation!r}")
 
 
+FOOD_ACTIONS = ("appear", "load", "land")
+
+
+@dataclass(frozen=True)
+class FoodEvent:
+    """A change of a food body (planning/food.py), between motion primitives: it ``appear``s on ``surface``
+    (a batter poured there becomes a body of ``model``), the held tool's blade under it ``load``s it (carries it
+    from now on), or it is let go and ``land``s on ``surface``."""
+
+    action: str
+    food: str
+    surface: str | None = None
+    model: str | None = None
+
+    def __post_init__(self):
+        if self.action not in FOOD_ACTIONS:
+            raise ValueError(f"unknown food action {self.action!r}")
+
+
 @dataclass(frozen=True)
 class Primitive:
     """One primitive motion of the library.
@@ -150,7 +187,9 @@ class Primitive:
     ``wait_s`` the pause (s); ``change`` the instrument command
     (``"hot_plate=low"``); ``keep_upright`` says the held object carries
     food and must stay upright (within ``upright_limit_rad``; for a tool its
-    tip frame's z axis) along the whole motion.
+    tip frame's z axis) along the whole motion.  ``food_event`` makes the primitive (named ``food``) a change of a
+    food body, not a motion; ``under_food`` names the resting food body the held tool's blade slides in under
+    during a motion (that pair is a task contact left out of the checks: clearance.py, docs/clearance.md).
     """
 
     name: str
@@ -162,6 +201,8 @@ class Primitive:
     change: str | None = None
     keep_upright: bool = False
     upright_limit_rad: float = UPRIGHT_LIMIT_RAD
+    food_event: FoodEvent | None = None
+    under_food: str | None = None
 
 
 @dataclass(frozen=True)
@@ -225,6 +266,14 @@ class FrameQuery:  # pragma: no cover - protocol
 
     def has_frame(self, obj: str, frame: str) -> bool: ...
 
+    def model_name(self, obj: str) -> str | None:
+        """The model stem of ``obj`` (``hot_plate``), None when unknown."""
+        return None
+
+    def food_on(self, surface: str) -> str | None:
+        """The food body resting on ``surface``, None when there is none (food tracked as contents only)."""
+        return None
+
 
 # --------------------------------------------------------------------------
 # Operations
@@ -250,7 +299,21 @@ def _add_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primi
                     orientation="upright", fine=True, position_tolerance_m=0.02),
         ), held=source))
         primitives.extend(_put_back(source))
+    primitives.extend(_food_appears(resolved, frames))
     return primitives
+
+
+def _food_appears(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primitive]:
+    """A batter poured on a flat cooking surface becomes a food body there (vocab/planning/food_bodies.tsv)."""
+    from kitchen_planner.planning.food import food_model_for
+
+    if frames is None or resolved.target is None:
+        return []
+    model = food_model_for(resolved.operation, frames.model_name(resolved.target))
+    if model is None:
+        return []
+    name = f"{model}_{resolved.step}_{resolved.index + 1}"
+    return [Primitive("food", food_event=FoodEvent("appear", name, surface=resolved.target, model=model))]
 
 
 def _shakes(source: str, target: str) -> tuple[KeyPose, ...]:
@@ -323,10 +386,12 @@ def _ladle_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Pri
                     orientation="flat", angle_rad=LADLE_HANDLE_ELEVATION_RAD, fine=True, position_tolerance_m=0.02),
         ), held=tool))
     primitives.extend(_put_back(tool))
+    primitives.extend(_food_appears(resolved, frames))
     return primitives
 
 
 def _turner_under(tool: str, surface: str) -> tuple[KeyPose, ...]:
+    """Over food tracked as contents only (no body): above the surface, near it, lifted."""
     return (
         KeyPose(f"{tool} above food on {surface}", surface, "centre", offset_m=(0.0, 0.0, 0.06), moving="tip",
                 orientation="flat", angle_rad=math.radians(20.0)),
@@ -337,32 +402,67 @@ def _turner_under(tool: str, surface: str) -> tuple[KeyPose, ...]:
     )
 
 
+def _turner_under_body(tool: str, food: str, surface: str, kind: str) -> list[Primitive]:
+    """The turner's blade slides in between food body ``food`` and ``surface`` (from the food's edge on the robot's
+    side to under its centre, the blade's underside a few mm above the surface), takes it on, lifts it."""
+    return [
+        Primitive("move", (KeyPose(f"{tool} above the edge of {food}", food, "edge", offset_m=(0.0, 0.0, 0.05),
+                                   moving="tip", orientation="flat", angle_rad=math.radians(20.0)),), held=tool),
+        Primitive(kind, (
+            KeyPose(f"{tool} at the edge of {food}", food, "edge", offset_m=(0.0, 0.0, TURNER_SLIDE_M), moving="tip",
+                    orientation="flat", angle_rad=TURNER_SLIDE_TILT_RAD, fine=True, position_tolerance_m=0.002),
+            KeyPose(f"{tool} under {food}", food, "centre", offset_m=(0.0, 0.0, TURNER_SLIDE_M), moving="tip",
+                    orientation="flat", angle_rad=TURNER_SLIDE_TILT_RAD, fine=True, position_tolerance_m=0.002),
+        ), held=tool, under_food=food),
+        Primitive("food", held=tool, food_event=FoodEvent("load", food)),
+        Primitive(kind, (KeyPose(f"{tool} lifts {food}", surface, "centre", offset_m=(0.0, 0.0, TURNER_LIFT_M),
+                                 moving="tip", orientation="flat", angle_rad=math.radians(20.0), fine=True),),
+                  held=tool),
+    ]
+
+
 def _flip_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primitive]:
-    """Grab the turner, slide under the food, turn the blade over (~180 deg about the tool axis), put it back."""
+    """Grab the turner, slide under the food, turn the blade over (past vertical), put it back.
+
+    With a food body on the surface (a pancake: planning/food.py) the blade goes in under it, carries it through
+    the turn and lets it fall onto its other face where it lay; with food tracked as contents only the blade turns
+    over above the surface."""
     tool, surface = resolved.tool, resolved.target
+    food = frames.food_on(surface) if frames is not None else None
     primitives = list(_pick(tool))
     primitives.append(_lift(tool, upright=False))
-    primitives.append(Primitive("move", _turner_under(tool, surface)[:1], held=tool))
-    primitives.append(Primitive("flip", _turner_under(tool, surface)[1:] + (
-        KeyPose(f"{tool} turns over", surface, "centre", offset_m=(0.0, 0.0, FLIP_HEIGHT_M), moving="tip",
-                orientation="flipped", angle_rad=FLIP_FROM_DOWN_RAD, position_tolerance_m=0.03),
-        KeyPose(f"{tool} turns back", surface, "centre", offset_m=(0.0, 0.0, FLIP_HEIGHT_M), moving="tip",
-                orientation="flat", angle_rad=math.radians(20.0), position_tolerance_m=0.02),
-    ), held=tool))
+    turn_over = KeyPose(f"{tool} turns over", surface, "centre", offset_m=(0.0, 0.0, FLIP_HEIGHT_M), moving="tip",
+                        orientation="flipped", angle_rad=FLIP_FROM_DOWN_RAD, position_tolerance_m=0.03)
+    turn_back = KeyPose(f"{tool} turns back", surface, "centre", offset_m=(0.0, 0.0, FLIP_HEIGHT_M), moving="tip",
+                        orientation="flat", angle_rad=math.radians(20.0), position_tolerance_m=0.02)
+    if food is None:
+        primitives.append(Primitive("move", _turner_under(tool, surface)[:1], held=tool))
+        primitives.append(Primitive("flip", _turner_under(tool, surface)[1:] + (turn_over, turn_back), held=tool))
+    else:
+        primitives.extend(_turner_under_body(tool, food, surface, "flip"))
+        primitives.append(Primitive("flip", (turn_over,), held=tool))
+        primitives.append(Primitive("food", held=tool, food_event=FoodEvent("land", food, surface=surface)))
+        primitives.append(Primitive("flip", (turn_back,), held=tool))
     primitives.extend(_put_back(tool))
     return primitives
 
 
 def _transfer_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primitive]:
-    """With a turner: under the food, over the destination, tilt; without: pick the container and pour."""
+    """With a turner: under the food, over the destination, tilt; without: pick the container and pour.
+
+    A food body on the source (a pancake) rides on the blade and slides off onto the destination's centre."""
     if resolved.tool is None:
         return _add_motion(resolved, frames)
     tool, destination = resolved.tool, resolved.target
     source = resolved.sources[0]
+    food = frames.food_on(source) if frames is not None else None
     primitives = list(_pick(tool))
     primitives.append(_lift(tool, upright=False))
-    primitives.append(Primitive("move", _turner_under(tool, source)[:1], held=tool))
-    primitives.append(Primitive("scoop", _turner_under(tool, source)[1:], held=tool))  # under the food: a contact
+    if food is None:
+        primitives.append(Primitive("move", _turner_under(tool, source)[:1], held=tool))
+        primitives.append(Primitive("scoop", _turner_under(tool, source)[1:], held=tool))  # under the food: a contact
+    else:
+        primitives.extend(_turner_under_body(tool, food, source, "scoop"))
     primitives.append(Primitive("move", (
         KeyPose(f"{tool} over {destination}", destination, "centre", offset_m=(0.0, 0.0, TRANSFER_HEIGHT_M),
                 moving="tip", orientation="flat", angle_rad=math.radians(20.0)),
@@ -372,6 +472,8 @@ def _transfer_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[
                 moving="tip",
                 orientation="tool_tilt", angle_rad=math.radians(60.0), fine=True, position_tolerance_m=0.02),
     ), held=tool))
+    if food is not None:
+        primitives.append(Primitive("food", held=tool, food_event=FoodEvent("land", food, surface=destination)))
     primitives.extend(_put_back(tool))
     return primitives
 

@@ -80,6 +80,7 @@ PLANNING_TABLES = {
     "lids.tsv": ("container", "lid", "example", "source"),
     "models.tsv": ("type", "word", "model", "example", "source"),
     "transfer_senses.tsv": ("verb", "sense", "example", "source"),
+    "food_bodies.tsv": ("operation", "surface", "model", "example", "source"),
 }
 #: What a cover verb may do with a lid (cover_senses.tsv).
 COVER_SENSES = ("on", "off", "none")

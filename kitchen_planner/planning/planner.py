@@ -38,6 +38,7 @@ from kitchen_planner.verification.timing import check_timed_samples
 from kitchen_planner.types import Plan, PlanSegment, RecipeAnalysis, SkippedTask
 from kitchen_planner.planning import motion_library as library
 from kitchen_planner.planning.clearance import TASK_CONTACT_PRIMITIVES, apply_pair_bounds
+from kitchen_planner.planning.food import FoodTracker, onto_blade
 from kitchen_planner.planning.ik import AngleConstraint, IkOptions, IkTarget, solve_ik
 from kitchen_planner.planning.layout import Layout
 from kitchen_planner.planning.scene import KitchenScene, build_scene, validate_layout
@@ -102,8 +103,16 @@ class _Placement:
 
 
 class _FrameQuery(library.FrameQuery):
-    def __init__(self, scene: KitchenScene):
+    def __init__(self, scene: KitchenScene, planner: "RecipePlanner | None" = None):
         self.scene = scene
+        self.planner = planner
+
+    def model_name(self, obj: str) -> str | None:
+        names = {o.name: o.model_name for o in self.scene.layout.objects}
+        return names.get(obj)
+
+    def food_on(self, surface: str) -> str | None:
+        return self.planner.food.on(surface) if self.planner is not None else None
 
     def has_frame(self, obj: str, frame: str) -> bool:
         instance = self.scene.plant.GetModelInstanceByName(obj)
@@ -216,7 +225,8 @@ class RecipePlanner:
         self.base = build_scene(layout, collision_padding=options.collision_padding_m)  # objects where they are now
         self.reference = self.base  # objects where the layout puts them (where they are set down again)
         self.current_layout = layout
-        self.frames = _FrameQuery(self.reference)
+        self.food = FoodTracker()  # food bodies: a pancake poured on the hot plate, turned over, served
+        self.frames = _FrameQuery(self.reference, planner=self)
         self._held_scenes: dict[str, KitchenScene] = {}
         self._placements: dict[str, _Placement] = {}
         self._released: dict[str, RigidTransform] = {}  # object -> X_WO where the gripper last let go of it
@@ -271,7 +281,12 @@ class RecipePlanner:
         if layout is self.current_layout and self.base is not None:
             return
         self.current_layout = layout
-        self.base = build_scene(layout, collision_padding=self.options.collision_padding_m)
+        self._rebuild_scenes()
+
+    def _rebuild_scenes(self) -> None:
+        """The collision scenes again, with the food bodies where they are now."""
+        self.base = build_scene(self.current_layout, collision_padding=self.options.collision_padding_m,
+                                foods=self.food.scene_bodies(None))
         self._held_scenes.clear()
 
     def scene_for(self, held: str | None) -> KitchenScene:
@@ -279,7 +294,8 @@ class RecipePlanner:
             return self.base
         if held not in self._held_scenes:
             self._held_scenes[held] = build_scene(self.current_layout, held=(held, self.placement(held).X_TO),
-                                                  collision_padding=self.options.collision_padding_m)
+                                                  collision_padding=self.options.collision_padding_m,
+                                                  foods=self.food.scene_bodies(held))
         return self._held_scenes[held]
 
     # ------------------------------------------------------------ key poses
@@ -346,11 +362,15 @@ class RecipePlanner:
     def checkpoint(self):
         """The planner's state between tasks (nothing held), to return to when a task cannot be planned."""
         return (self.q.copy(), self.t, len(self.segments), dict(self.grasp_configurations), dict(self._released),
-                dict(self._placements), self.current_layout)
+                dict(self._placements), self.current_layout, self.food.copy())
 
     def restore(self, checkpoint) -> None:
-        q, t, segments, grasps, released, placements, layout = checkpoint
+        q, t, segments, grasps, released, placements, layout, food = checkpoint
+        had_food = bool(self.food.names())
+        self.food = food
         self._use_layout(layout)
+        if had_food or food.names():
+            self._rebuild_scenes()
         self.q, self.t = q.copy(), t
         del self.segments[segments:]
         self.grasp_configurations = dict(grasps)
@@ -359,6 +379,40 @@ class RecipePlanner:
             if self._placements.get(name) is not placements.get(name):
                 self._held_scenes.pop(name, None)
         self._placements = dict(placements)
+
+    # ------------------------------------------------------------ food bodies
+
+    def food_event(self, primitive: library.Primitive) -> None:
+        """A food body appears where a batter was poured, is taken on by the held tool's blade, or lands
+        (planning/food.py); the collision scenes are rebuilt with it where it is now."""
+        event = primitive.food_event
+        if event.action == "appear":
+            X_WS = self.base.frame_pose(event.surface, "centre")
+            self.food.appear(event.food, event.model, event.surface, X_WS, self.t)
+            self._rebuild_scenes()
+            rim = self.base.frame_pose(event.food, "rim").translation()
+            self.food.set_thickness(event.food, float(np.linalg.norm(rim - self.base.frame_pose(event.food, "centre")
+                                                                     .translation())))
+            return
+        held = primitive.held
+        if held is None:
+            raise PlanningError(f"{event.action} of {event.food}: nothing is held", code="E605")
+        scene = self.scene_for(held)
+        X_WH = scene.frame_pose(held, "body", self.q)
+        if event.action == "load":
+            X_WF = onto_blade(self.food.pose(event.food), self.food.thickness(event.food),
+                              scene.frame_pose(held, "tip", self.q), library.TURNER_BLADE_THICKNESS_M / 2)
+            self.food.load(event.food, held, X_WH, X_WF, self.t)
+        else:
+            self.food.land(event.food, event.surface, self.base.frame_pose(event.surface, "centre"), X_WH, self.t)
+        self._rebuild_scenes()
+
+    def _follow_food(self, scene: KitchenScene, held: str | None, times: np.ndarray, positions: np.ndarray) -> None:
+        """Poses of the food the held object carries along a motion (for Plan.foods), about every 0.1 s."""
+        for food in scene.carried_foods:
+            picks = sorted(set(range(0, len(times), max(1, len(times) // max(1, int(10 * (times[-1] - times[0])))))
+                               ) | {len(times) - 1})
+            self.food.follow(food, times[picks], [scene.frame_pose(held, "body", positions[k]) for k in picks])
 
     # ------------------------------------------------------------ primitives
 
@@ -472,6 +526,15 @@ class RecipePlanner:
 
     def motion(self, step, task, operation, primitive: library.Primitive, held_code, context: str):
         scene = self.scene_for(primitive.held)
+        if primitive.under_food is None:
+            return self._motion(scene, step, task, operation, primitive, held_code, context)
+        scene.filter_food_contact(primitive.under_food, True)  # the blade slides in under it: a task contact
+        try:
+            return self._motion(scene, step, task, operation, primitive, held_code, context)
+        finally:
+            scene.filter_food_contact(primitive.under_food, False)
+
+    def _motion(self, scene, step, task, operation, primitive: library.Primitive, held_code, context: str):
         apply_pair_bounds(scene, primitive, self.options.trajectory.clearance)  # margin and this primitive's contacts
         times_all: list[np.ndarray] = []
         pieces: list[tuple[np.ndarray, np.ndarray, bool]] = []  # (times from 0, positions, a straight line)
@@ -515,6 +578,7 @@ class RecipePlanner:
         segment = PlanSegment(step=step, task=task, operation=operation, primitive=primitive.name,
                               times=_readonly(times + self.t), positions=_readonly(positions), held_code=held_code)
         self.segments.append(segment)
+        self._follow_food(scene, primitive.held, times + self.t, positions)
         self.t += float(times[-1])
         self.q = positions[-1].copy()
 
@@ -712,7 +776,7 @@ def plan_recipe_with_stats(analysis: RecipeAnalysis, layout: Layout, options: Pl
     planner.primitive_times.append(("home", time.perf_counter() - started))
     report("home")
     plan = Plan(recipe=analysis.recipe.name, layout=layout.path, joint_names=tuple(planner.base.joint_names),
-                segments=tuple(planner.segments), skipped=tuple(skipped))
+                segments=tuple(planner.segments), skipped=tuple(skipped), foods=planner.food.tracks())
     stats = PlanningStats(tuple(planner.primitive_times), tuple(planner.methods), time.perf_counter() - started_all,
                           tuple(planner.transits), task_statuses(tuple(resolved_all), tuple(failed)))
     return plan, stats
@@ -733,6 +797,8 @@ def _plan_task(planner: RecipePlanner, motion: library.TaskMotion, codes: dict, 
                 planner.release(held, planner.q)
                 planner._event(motion.step, motion.task, motion.operation, primitive, codes.get(held, held))
                 held = None
+            elif primitive.food_event is not None:
+                planner.food_event(primitive)
             elif primitive.key_poses:
                 planner.motion(motion.step, motion.task, motion.operation, primitive,
                                codes.get(primitive.held) if primitive.held else None, context)

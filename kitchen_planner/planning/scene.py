@@ -6,6 +6,8 @@ objects and random layouts need no file), loaded through the ``kitchen_planner``
 into a ``RobotDiagramBuilder``.  Every object is welded to the world, except a held object,
 which is welded to the gripper's ``tcp`` frame and joins the robot's bodies in the
 ``SceneGraphCollisionChecker``.  The plant's only degrees of freedom are the arm's six joints.
+Food bodies (:class:`FoodBody`: a pancake poured on the hot plate) rest welded to the world, or ride welded to
+the held object's body (a disc on the turner's blade), then one of the robot's bodies too.
 
 :func:`validate_layout` refuses a layout before any planning when objects overlap, the robot
 collides at home, or an object's grasp or working position is out of reach (SceneError, E51x):
@@ -109,6 +111,37 @@ def _directives(layout: Layout, held: tuple[str, RigidTransform] | None, free_ob
     return ModelDirectives(directives=directives)
 
 
+@dataclass(frozen=True, eq=False)
+class FoodBody:
+    """A food body in a scene: model instance ``name``, its ``model_url``, and where it is: resting at ``X_WF``
+    (its model frame in the world), or carried on the held object ``carried_by`` at ``X_HF`` (its model frame in
+    that object's body frame)."""
+
+    name: str
+    model_url: str
+    X_WF: RigidTransform | None = None
+    carried_by: str | None = None
+    X_HF: RigidTransform | None = None
+
+
+def _add_foods(plant, parser, foods, free_objects: bool) -> None:
+    """Each food body from its model text: welded where it rests (a free body with ``free_objects``), or to the
+    body of the held object carrying it."""
+    for food in foods:
+        text = _model_text(food.model_url)
+        if text is None:
+            raise SceneError(f"food model {food.model_url!r} cannot be read", code="E505")
+        instance = _add_model(parser, text, food.name)
+        root = plant.GetFrameByName("body", instance)
+        if food.carried_by is not None:
+            carrier = plant.GetFrameByName("body", plant.GetModelInstanceByName(food.carried_by))
+            plant.WeldFrames(carrier, root, food.X_HF)
+        elif free_objects:
+            plant.SetDefaultFloatingBaseBodyPose(root.body(), food.X_WF)
+        else:
+            plant.WeldFrames(plant.world_frame(), root, food.X_WF)
+
+
 @dataclass(eq=False)
 class KitchenScene:
     """One built scene (a layout, object poses and what the gripper holds).
@@ -135,6 +168,23 @@ class KitchenScene:
     #: minimum-distance constraints (clearance.distance_constraint).
     pair_bounds_key: object = field(default=None, repr=False)
     clearance_context: object = field(default=None, repr=False)
+    #: The food bodies in the scene (resting, or carried on the held object).
+    foods: tuple = ()
+
+    @property
+    def carried_foods(self) -> tuple[str, ...]:
+        """Food bodies riding on the held object: they move with it and are checked as part of it."""
+        return tuple(f.name for f in self.foods if f.carried_by is not None)
+
+    def filter_food_contact(self, food_name: str, filtered: bool) -> None:
+        """Leave the pair held object - resting food ``food_name`` out of every check (``filtered``), or back in:
+        a turner's blade sliding in between a pancake and the surface it lies on (clearance.py's task contact)."""
+        if self.held is None:
+            return
+        plant = self.plant
+        food = plant.GetBodyByName("body", self.object_instance(food_name))
+        for index in plant.GetBodyIndices(plant.GetModelInstanceByName(self.held[0])):
+            self.checker.SetCollisionFilteredBetween(plant.get_body(index), food, filtered)
 
     @property
     def diagram(self):
@@ -241,9 +291,9 @@ def _body_label(plant, body_index) -> str:
     return f"{plant.GetModelInstanceName(body.model_instance())}::{body.name()}"
 
 
-def make_builder(layout: Layout, held=None, free_objects: bool = False) -> RobotDiagramBuilder:
+def make_builder(layout: Layout, held=None, free_objects: bool = False, foods=()) -> RobotDiagramBuilder:
     """A finalized RobotDiagramBuilder holding the layout (objects welded, or floating when
-    ``free_objects``; ``held`` as in build_scene), not yet built.
+    ``free_objects``; ``held`` as in build_scene) and the food bodies ``foods``, not yet built.
 
     Each model is parsed from its file's text, read once per process (:func:`_model_text`): Drake parses an SDF
     text in a few ms, the same file by name in about 50 ms, and a plan builds a scene for every object it holds
@@ -258,6 +308,7 @@ def make_builder(layout: Layout, held=None, free_objects: bool = False) -> Robot
             ProcessModelDirectives(_directives(layout, held, free_objects), plant, parser)
         else:
             _add_models(layout, held, free_objects, plant, parser, texts)
+        _add_foods(plant, parser, foods, free_objects)
     except RuntimeError as exc:  # Drake's parser: a broken model file, a bad frame name
         raise SceneError(f"Drake could not load the layout: {exc}", path=layout.path, code="E505") from None
     plant.Finalize()
@@ -314,14 +365,15 @@ def _add_models(layout: Layout, held, free_objects: bool, plant, parser, texts: 
 def build_scene(layout: Layout, object_poses: Mapping[str, tuple] | None = None,
                 held: tuple[str, RigidTransform] | None = None, *,
                 collision_padding: float = 0.0, edge_step_size: float = DEFAULT_EDGE_STEP,
-                parallelism: int = 1) -> KitchenScene:
+                parallelism: int = 1, foods: tuple[FoodBody, ...] = ()) -> KitchenScene:
     """Build the scene of ``layout`` with some objects moved and one possibly held.
 
     ``object_poses`` maps object name -> (x, y, z m, yaw rad) overriding the layout's poses.
     ``held = (object name, X_TcpObject)`` welds that object to the gripper's TCP instead.
     ``collision_padding`` (m) pads robot-environment checks; ``edge_step_size`` (rad) is the
     checker's step when checking an edge between two configurations; ``parallelism`` is the
-    number of threads the checker may use for edge and batch queries.
+    number of threads the checker may use for edge and batch queries.  ``foods`` are the food bodies
+    (:class:`FoodBody`); one carried on the held object joins the robot's bodies.
     """
     if object_poses:
         layout = layout.with_poses(object_poses)
@@ -334,11 +386,17 @@ def build_scene(layout: Layout, object_poses: Mapping[str, tuple] | None = None,
         if not isinstance(X_TcpObject, RigidTransform):
             X_TcpObject = RigidTransform(np.asarray(X_TcpObject, dtype=float))
         held = (held_name, X_TcpObject)
-    builder = make_builder(layout, held)
+    foods = tuple(foods)
+    for food in foods:
+        if food.carried_by is not None and food.carried_by != (held[0] if held else None):
+            raise SceneError(f"food {food.name!r} rides on {food.carried_by!r}, which the gripper does not hold",
+                             path=layout.path, code="E513")
+    builder = make_builder(layout, held, foods=foods)
     plant = builder.plant()
     robot_instances = [plant.GetModelInstanceByName(ROBOT_NAME), plant.GetModelInstanceByName(GRIPPER_NAME)]
     if held is not None:
         robot_instances.append(plant.GetModelInstanceByName(held[0]))
+    robot_instances += [plant.GetModelInstanceByName(f.name) for f in foods if f.carried_by is not None]
     robot = robot_instances[0]
     joints = [plant.GetJointByName(name, robot) for name in JOINT_NAMES]
     if plant.num_positions() != len(JOINT_NAMES):
@@ -360,7 +418,7 @@ def build_scene(layout: Layout, object_poses: Mapping[str, tuple] | None = None,
     return KitchenScene(layout=layout, held=held, checker=checker, joint_names=JOINT_NAMES,
                         q_home=_readonly(Q_HOME), q_lower=_readonly(q_lower), q_upper=_readonly(q_upper),
                         v_max=_readonly(v_max), a_max=_readonly(a_max),
-                        robot_instances=tuple(robot_instances), _context=context)
+                        robot_instances=tuple(robot_instances), _context=context, foods=foods)
 
 
 _CONTROLLER_LIMITS: list = []

@@ -10,6 +10,9 @@ linearly in position and by slerp in orientation) moves objects explicitly.  Obj
 track follow the gripper automatically: at each ``grip close`` event of the plan the object
 whose ``grasp`` frame is nearest the TCP (within ``ATTACH_DISTANCE``) is attached with its
 current offset, and it stays where it is released at the next ``grip open``.
+
+Food bodies (``Plan.foods``: a pancake poured on the hot plate, turned over, served) follow their planned poses;
+before a body appears it is drawn inside the table top (:data:`FOOD_HIDDEN_Z`), out of sight.
 """
 
 from __future__ import annotations
@@ -30,11 +33,12 @@ from pydrake.trajectories import PiecewisePose
 
 from kitchen_planner.errors import ExportError, SceneError
 from kitchen_planner.planning.layout import GRIPPER_NAME, ROBOT_NAME, Layout
-from kitchen_planner.planning.scene import JOINT_NAMES, Q_HOME, make_builder, quiet_drake
+from kitchen_planner.planning.scene import JOINT_NAMES, Q_HOME, FoodBody, make_builder, quiet_drake
 from kitchen_planner.types import Plan
 
 ATTACH_DISTANCE = 0.03  # m: a grip-close attaches the object whose grasp frame is this close to the TCP
 DEFAULT_FPS = 20.0  # frames per second of recordings
+FOOD_HIDDEN_Z = -0.025  # m: a food body not there yet is drawn at this height, inside the 0.04 m table top
 MESHCAT_PREFIX = "kitchen"  # meshcat path of the scene: /drake/kitchen/<model instance>/...
 
 # Camera: front-right, above the table, looking at the workspace (m).
@@ -82,8 +86,10 @@ def _timeline(plan: Plan) -> _Timeline:
 class _Animator:
     """The viewing diagram and the poses of every object over time."""
 
-    def __init__(self, layout: Layout, meshcat: Meshcat, fps: float, object_tracks, hidden: Iterable[str]):
-        builder = make_builder(layout, None, free_objects=True)
+    def __init__(self, layout: Layout, meshcat: Meshcat, fps: float, object_tracks, hidden: Iterable[str],
+                 foods=()):
+        food_bodies = [FoodBody(f.name, f.model_url, X_WF=_hidden_pose(f)) for f in foods]
+        builder = make_builder(layout, None, free_objects=True, foods=food_bodies)
         plant = builder.plant()
         params = MeshcatVisualizerParams(role=Role.kIllustration, prefix=MESHCAT_PREFIX,
                                          publish_period=1.0 / fps, delete_on_initialization_event=False)
@@ -104,8 +110,10 @@ class _Animator:
             self.bodies[placed.name] = plant.GetBodyByName("body", instance)
             if plant.HasFrameNamed("grasp", instance):
                 self.grasps[placed.name] = plant.GetFrameByName("grasp", instance).GetFixedPoseInBodyFrame()
+        for food in foods:
+            self.bodies[food.name] = plant.GetBodyByName("body", plant.GetModelInstanceByName(food.name))
         self.rest = {name: body.EvalPoseInWorld(self.plant_context) for name, body in self.bodies.items()}
-        self.tracks = {}
+        self.tracks = {food.name: _track(food.name, _food_samples(food)) for food in foods}
         for name, samples in (object_tracks or {}).items():
             if name not in self.bodies:
                 raise SceneError(f"object_tracks names {name!r}, which the layout does not have",
@@ -182,6 +190,23 @@ class _Animator:
             self.meshcat.SetProperty(f"/drake/{MESHCAT_PREFIX}/{name}", "visible", False)
 
 
+def _hidden_pose(food) -> RigidTransform:
+    """Where a food body is drawn before it appears: at its first pose, sunk into the table top."""
+    matrix = np.array(food.poses[0], float)
+    matrix[2, 3] = FOOD_HIDDEN_Z
+    return RigidTransform(matrix)
+
+
+def _food_samples(food) -> list:
+    """A food body's track: hidden until it appears, then its planned poses."""
+    samples = []
+    if len(food.times) and food.times[0] > 0.0:
+        samples += [(0.0, _hidden_pose(food).GetAsMatrix4()),
+                    (max(0.0, float(food.times[0]) - 1e-3), _hidden_pose(food).GetAsMatrix4())]
+    samples += [(float(t), pose) for t, pose in zip(food.times, food.poses)]
+    return samples
+
+
 def _track(name: str, samples: Sequence) -> "callable":
     times, poses = [], []
     for time, pose in samples:
@@ -232,7 +257,7 @@ def _animate(layout: Layout, plan: Plan, meshcat: Meshcat, fps: float, object_tr
     if fps <= 0:
         raise ValueError("fps must be positive")
     timeline = _timeline(plan)
-    animator = _Animator(layout, meshcat, fps, object_tracks, hidden)
+    animator = _Animator(layout, meshcat, fps, object_tracks, hidden, foods=getattr(plan, "foods", ()))
     intervals = animator.prepare(timeline)
     animator.visualizer.StartRecording(set_transforms_while_recording=set_transforms)
     for t in _frame_times(timeline, fps, animator.tracks):
