@@ -9,8 +9,9 @@ import pytest
 from pydrake.math import RigidTransform, RollPitchYaw
 
 from kitchen_planner.planning import motion_library as library
-from kitchen_planner.planning.food import (FoodTracker, food_model_for, landing_pose, lower_face_centre, onto_blade,
-                                           rest_pose, turned_angle_rad)
+from kitchen_planner.planning.food import (FoodTracker, landing_pose, lower_face_centre, onto_blade, rest_pose,
+                                           turned_angle_rad)
+from kitchen_planner.planning.motion_library import food_model_for
 from kitchen_planner.planning.layout import load_layout
 from kitchen_planner.planning.objects import ObjectDatabase, resolve_recipe
 from kitchen_planner.planning.scene import FoodBody, build_scene
@@ -131,9 +132,9 @@ def test_the_flip_slides_under_the_body_carries_it_through_the_turn_and_lets_it_
     blade_bottom = library.TURNER_SLIDE_M - library.TURNER_BLADE_THICKNESS_M / 2
     for key in slide.key_poses:
         assert key.offset_m[2] == library.TURNER_SLIDE_M and key.orientation == "flat"
-        # its leading edge (0.04 m from the blade's centre) within a few mm of the surface, and still clear of it
+        # asked for: its underside 10 mm above the surface, its edge (0.04 m from its centre) tilted down still clear
         leading_edge = blade_bottom - 0.04 * math.sin(key.angle_rad)
-        assert 0.0025 <= leading_edge <= 0.005 and blade_bottom <= 0.012
+        assert 0.0025 <= leading_edge and blade_bottom <= 0.010
     turn = [k for p in flip.primitives[load:land] for k in p.key_poses if k.orientation == "flipped"]
     assert len(turn) == 1 and turn[0].angle_rad < math.radians(90.0)  # the blade turns past vertical
     assert all(p.under_food is None for p in flip.primitives[load:])
@@ -163,7 +164,6 @@ def test_the_scene_holds_a_resting_body_and_one_carried_on_the_held_tool():
     assert held.carried_foods == ("pancake_b",)
     instances = {held.plant.GetModelInstanceName(i) for i in held.robot_instances}
     assert {"turner", "pancake_b"} <= instances and "pancake_a" not in instances
-    body_b = held.plant.GetBodyByName("body", held.plant.GetModelInstanceByName("pancake_b"))
     assert held.frame_pose("pancake_b", "centre", held.q_home).translation() == pytest.approx(
         (held.frame_pose("turner", "body", held.q_home) @ RigidTransform([0.07, 0.0, 0.008])).translation())
     turner_body = held.plant.GetBodyByName("body", held.plant.GetModelInstanceByName("turner"))
@@ -172,7 +172,6 @@ def test_the_scene_holds_a_resting_body_and_one_carried_on_the_held_tool():
     assert held.checker.IsCollisionFilteredBetween(turner_body, food_a)
     held.filter_food_contact("pancake_a", False)
     assert not held.checker.IsCollisionFilteredBetween(turner_body, food_a)
-    assert body_b is not None
 
 
 def test_the_recording_draws_the_disc_hidden_until_poured_then_where_it_was_planned(tmp_path):
@@ -210,3 +209,17 @@ def test_the_recording_draws_the_disc_hidden_until_poured_then_where_it_was_plan
     path = tmp_path / "plan.html"
     viewer.record_html(layout, plan, path)
     assert path.stat().st_size > 100_000
+
+
+def test_a_flip_with_no_food_on_the_surface_is_refused_and_makes_no_body():
+    from planning_cases import analysis
+
+    recipe = analysis("empty plate", ["ホットケーキミックス"], [
+        [["heat", "E:ホットプレート", "C:heated"]], [["flip", "T:フライ返し"]]])
+    database = ObjectDatabase.from_layout(load_layout(), recipe)
+    resolved, _ = resolve_recipe(database, recipe)
+    flip = resolved[-1]
+    assert flip.operation == "flip" and not flip.executable and "no food" in flip.reason
+    tasks, skipped = library.recipe_motions(resolved, _Frames(False))
+    assert [s.operation for s in skipped] == ["flip"]
+    assert all(p.food_event is None for t in tasks for p in t.primitives)

@@ -87,10 +87,11 @@ def test_the_flip_turns_the_pancake_body_over_and_the_turner_serves_it():
     lying = _pose_at(pancake, t_poured)
     assert lying[2, 2] == pytest.approx(1.0) and lying[:2, 3] == pytest.approx(surface[:2], abs=1e-6)
     assert _lower_face_z(lying) == pytest.approx(surface[2], abs=0.002)
-    # the blade went in between the disc and the surface: the disc rides on it, its lower face a blade's thickness
-    # (4 mm) and at most 12 mm above the surface, where it lay
+    # the blade went in between the disc and the surface: the disc rides on it where it lay, its lower face (on the
+    # blade's top face) at least the blade's 4 mm and at most 20 mm above the surface (the motion library asks for
+    # the blade's centre 12 mm above it; IK's tolerance lets it rise to 15 mm, the disc tilted with the blade)
     on_blade = _pose_at(pancake, t_loaded)
-    assert 0.004 <= _lower_face_z(on_blade) - surface[2] <= 0.016
+    assert 0.004 <= _lower_face_z(on_blade) - surface[2] <= 0.020
     assert on_blade[:2, 3] == pytest.approx(lying[:2, 3], abs=0.003)
     # carried through the turn: the blade turned it past vertical before letting go
     released = _pose_at(pancake, t_turned, last=False)

@@ -1,7 +1,7 @@
 """Food as bodies where a motion acts on it: a batter poured on a flat cooking surface becomes a disc.
 
 ``vocab/planning/food_bodies.tsv`` says which operation onto which surface model makes which food model (a pour
-onto the hot plate or into a frying pan: ``pancake``).  :class:`FoodTracker` is the planner's record of every
+onto the hot plate or into a frying pan: ``pancake``; motion_library.food_model_for).  :class:`FoodTracker` is the planner's record of every
 food body: where it rests (welded to the world in the collision scenes), when a held turner's blade has gone under
 it and carries it (welded to the turner's body, checked as part of it), and where it lands when let go (turned
 over when the blade turned it past vertical).  Its :meth:`FoodTracker.tracks` are the bodies' poses over the plan
@@ -20,22 +20,11 @@ import numpy as np
 from pydrake.math import RigidTransform, RotationMatrix
 
 from kitchen_planner.planning.layout import PACKAGE_PREFIX
-from kitchen_planner.planning.objects import planning_table
 from kitchen_planner.planning.scene import FoodBody
 from kitchen_planner.types import FoodTrack
 
 #: A landed food body rests this far above the surface (m), so that its collision shapes clear it.
 REST_CLEARANCE_M = 0.001
-
-
-def food_model_for(operation: str, surface_model: str | None) -> str | None:
-    """The food model that ``operation`` (pour) onto a surface of model ``surface_model`` makes, or None."""
-    if surface_model is None:
-        return None
-    for row in planning_table("food_bodies.tsv"):
-        if row["operation"] == operation and row["surface"] == surface_model:
-            return row["model"]
-    return None
 
 
 def rest_pose(X_WS: RigidTransform, upside_down: bool = False, thickness_m: float = 0.0,

@@ -2,7 +2,9 @@
 
 Each executable :class:`kitchen_planner.planning.objects.ResolvedTask` becomes a tuple of
 :class:`Primitive` values: grab, release, move, pour, add, mix, flip, cover (a lid lowered onto a
-rim or lifted off it), wait and change.  Motion primitives carry :class:`KeyPose` targets given relative to a
+rim or lifted off it), wait and change, and ``food`` events (:class:`FoodEvent`: a batter poured on the hot plate
+becomes a pancake body, a turner's blade takes it on, it lands turned over or served; planning/food.py).
+Motion primitives carry :class:`KeyPose` targets given relative to a
 named frame of an object (``grasp``, ``rim``, ``spout``, ``centre``, ``handle``,
 ``tip``), so the same library plans in every layout.  This module is
 Drake-free: the planner turns key poses into inverse kinematics problems.
@@ -20,7 +22,7 @@ from dataclasses import dataclass
 
 from kitchen_planner.planning.objects import (COVER_OPERATIONS, FLIP_OPERATIONS, HEATER_OPERATIONS, MIXING_OPERATIONS,
                                              MOVING_OPERATIONS, OPERATIONS_WITHOUT_MOTION, TRANSFER_OPERATIONS,
-                                             WAIT_OPERATIONS, ResolvedTask, is_prerequisite, lid_moves)
+                                             WAIT_OPERATIONS, ResolvedTask, is_prerequisite, lid_moves, planning_table)
 from kitchen_planner.types import SkippedTask
 
 #: Held liquid containers stay within this tilt of upright until they pour (rad).
@@ -54,14 +56,16 @@ TURNER_UNDER_M = 0.032
 #: The model turner's blade is this thick (m; tools/generate_models.py): food it carries rests on its top face.
 TURNER_BLADE_THICKNESS_M = 0.004
 #: Height of a turner's tip frame (the blade's mid-plane; the model blade is 4 mm thick) above the surface when it
-#: slides in between a food body and the surface (m).  The blade is held leading edge down, as a turner is worked:
-#: flat, the gripper holding the handle 0.136 m behind the blade's centre comes within 10 mm of the hot plate's lip
-#: (IK finds no pose with the blade's mid-plane 8 mm up and within 5 or 8 deg of level); tilted by up to
-#: TURNER_SLIDE_TILT_RAD its leading edge is 3.1 mm above the surface (the planner's 2.5 mm allowance over the task
-#: contact's bound 0) and its underside 10 mm under the food's centre.
+#: slides in between a food body and the surface (m), the blade within TURNER_SLIDE_TILT_RAD of level.  Lower is
+#: refused by the hand's 10 mm margin from the hot plate's lip: the model turner's handle runs only 16 mm above its
+#: blade, and the gripper holds it 0.136 m behind the blade's centre, over the lip (IK finds no pose at 8 mm within
+#: 5 deg, or 10 mm within 8 deg, of level).  Measured in the README's composed kitchen: the blade's centre 15 mm
+#: above the surface (IK's tolerance), tilted 3.5 deg, its lowest corner 10 mm above it.
 TURNER_SLIDE_M = 0.012
+#: Position tolerance of the sliding blade's centre (m).
+TURNER_SLIDE_TOLERANCE_M = 0.002
 #: The sliding blade's normal stays within this angle of vertical (rad): a 0.08 m blade tilted 10 deg has its edges
-#: 6.9 mm above and below its centre.
+#: 6.9 mm above and below its centre (the planner keeps them 2.5 mm off the surface).
 TURNER_SLIDE_TILT_RAD = math.radians(10.0)
 #: Height of the turner's tip above the surface when it has lifted food off it (m).
 TURNER_LIFT_M = 0.07
@@ -303,10 +307,19 @@ def _add_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primi
     return primitives
 
 
+def food_model_for(operation: str, surface_model: str | None) -> str | None:
+    """The food model that ``operation`` onto a surface of model ``surface_model`` makes (a pour onto the hot plate:
+    ``pancake``; vocab/planning/food_bodies.tsv), or None: the food stays contents."""
+    if surface_model is None:
+        return None
+    for row in planning_table("food_bodies.tsv"):
+        if row["operation"] == operation and row["surface"] == surface_model:
+            return row["model"]
+    return None
+
+
 def _food_appears(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primitive]:
     """A batter poured on a flat cooking surface becomes a food body there (vocab/planning/food_bodies.tsv)."""
-    from kitchen_planner.planning.food import food_model_for
-
     if frames is None or resolved.target is None:
         return []
     model = food_model_for(resolved.operation, frames.model_name(resolved.target))
@@ -410,9 +423,9 @@ def _turner_under_body(tool: str, food: str, surface: str, kind: str) -> list[Pr
                                    moving="tip", orientation="flat", angle_rad=math.radians(20.0)),), held=tool),
         Primitive(kind, (
             KeyPose(f"{tool} at the edge of {food}", food, "edge", offset_m=(0.0, 0.0, TURNER_SLIDE_M), moving="tip",
-                    orientation="flat", angle_rad=TURNER_SLIDE_TILT_RAD, fine=True, position_tolerance_m=0.002),
+                    orientation="flat", angle_rad=TURNER_SLIDE_TILT_RAD, fine=True, position_tolerance_m=TURNER_SLIDE_TOLERANCE_M),
             KeyPose(f"{tool} under {food}", food, "centre", offset_m=(0.0, 0.0, TURNER_SLIDE_M), moving="tip",
-                    orientation="flat", angle_rad=TURNER_SLIDE_TILT_RAD, fine=True, position_tolerance_m=0.002),
+                    orientation="flat", angle_rad=TURNER_SLIDE_TILT_RAD, fine=True, position_tolerance_m=TURNER_SLIDE_TOLERANCE_M),
         ), held=tool, under_food=food),
         Primitive("food", held=tool, food_event=FoodEvent("load", food)),
         Primitive(kind, (KeyPose(f"{tool} lifts {food}", surface, "centre", offset_m=(0.0, 0.0, TURNER_LIFT_M),

@@ -59,6 +59,8 @@ GRIP_TIME_S = 0.5
 #: Objects are set down this far above where they stood, so that IK tolerance never presses them into
 #: their support (m).
 PLACE_CLEARANCE_M = 0.003
+#: Poses a second of a carried food body's track (Plan.foods, drawn by the viewer).
+FOOD_SAMPLES_PER_S = 10
 #: A held object is set down within this rotation of where it stood (rad).
 SET_DOWN_ORIENTATION_TOLERANCE_RAD = 0.003
 
@@ -409,10 +411,13 @@ class RecipePlanner:
 
     def _follow_food(self, scene: KitchenScene, held: str | None, times: np.ndarray, positions: np.ndarray) -> None:
         """Poses of the food the held object carries along a motion (for Plan.foods), about every 0.1 s."""
+        if not scene.carried_foods or len(times) == 0:
+            return
+        count = max(1, int(FOOD_SAMPLES_PER_S * (times[-1] - times[0])))
+        picks = sorted(set(range(0, len(times), max(1, len(times) // count))) | {len(times) - 1})
+        X_WHs = [scene.frame_pose(held, "body", positions[k]) for k in picks]
         for food in scene.carried_foods:
-            picks = sorted(set(range(0, len(times), max(1, len(times) // max(1, int(10 * (times[-1] - times[0])))))
-                               ) | {len(times) - 1})
-            self.food.follow(food, times[picks], [scene.frame_pose(held, "body", positions[k]) for k in picks])
+            self.food.follow(food, times[picks], X_WHs)
 
     # ------------------------------------------------------------ primitives
 
