@@ -223,3 +223,26 @@ def test_a_flip_with_no_food_on_the_surface_is_refused_and_makes_no_body():
     tasks, skipped = library.recipe_motions(resolved, _Frames(False))
     assert [s.operation for s in skipped] == ["flip"]
     assert all(p.food_event is None for t in tasks for p in t.primitives)
+
+
+def test_a_carried_body_keeps_the_held_objects_bounds_and_a_resting_one_the_margin():
+    from kitchen_planner.planning.clearance import DEFAULT_CLEARANCE, PLANNER_MARGIN_M, pair_bounds
+
+    layout = load_layout()
+    X_WS = build_scene(layout).frame_pose("hot_plate", "centre")
+    resting = FoodBody("pancake_a", PANCAKE_URL, X_WF=rest_pose(X_WS))
+    carried = FoodBody("pancake_b", PANCAKE_URL, carried_by="turner", X_HF=RigidTransform([0.07, 0.0, 0.008]))
+    X_TO = RigidTransform(RollPitchYaw(math.pi, 0.0, 0.0), [0.0, 0.0, -0.022]).inverse()
+    scene = build_scene(layout, held=("turner", X_TO), foods=(resting, carried))
+    plant = scene.plant
+
+    def index(name):
+        return int(plant.GetBodyByName("body", plant.GetModelInstanceByName(name)).index())
+
+    moving = pair_bounds(scene, "move", clearance=DEFAULT_CLEARANCE)
+    flipping = pair_bounds(scene, "flip", clearance=DEFAULT_CLEARANCE)
+    assert moving[index("pancake_b"), index("hot_plate")] == pytest.approx(PLANNER_MARGIN_M)
+    # while flipping, the carried disc near the hot plate is the turner's task contact (bound 0 plus the allowance)
+    assert flipping[index("pancake_b"), index("hot_plate")] == pytest.approx(DEFAULT_CLEARANCE.allowance_m)
+    assert moving[index("pancake_b"), index("turner")] == 0.0  # it lies on the blade
+    assert flipping[index("turner"), index("pancake_a")] == pytest.approx(PLANNER_MARGIN_M)  # resting: the margin
