@@ -246,3 +246,19 @@ def test_a_carried_body_keeps_the_held_objects_bounds_and_a_resting_one_the_marg
     assert flipping[index("pancake_b"), index("hot_plate")] == pytest.approx(DEFAULT_CLEARANCE.allowance_m)
     assert moving[index("pancake_b"), index("turner")] == 0.0  # it lies on the blade
     assert flipping[index("turner"), index("pancake_a")] == pytest.approx(PLANNER_MARGIN_M)  # resting: the margin
+
+
+def test_where_the_blade_cannot_slide_under_the_body_the_task_has_the_contents_motion():
+    from kitchen_planner.planning.planner import PlannerOptions, RecipePlanner, _contents_only
+
+    layout = load_layout()
+    database = ObjectDatabase.from_layout(layout, pancake_analysis())
+    resolved, _ = resolve_recipe(database, pancake_analysis())
+    by_operation = {r.operation: r for r in resolved}
+    planner = RecipePlanner(layout, PlannerOptions(validate=False))
+    flip = by_operation["flip"]
+    fallback = _contents_only(flip, library.task_motion(flip, _Frames(True)), planner)
+    assert fallback is not None and _events(fallback) == []
+    assert any(k.orientation == "flipped" for p in fallback.primitives for k in p.key_poses)
+    pour = by_operation["pour"]  # a motion that takes no body on a blade has none
+    assert _contents_only(pour, library.task_motion(pour, _Frames(False)), planner) is None

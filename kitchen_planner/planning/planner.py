@@ -709,6 +709,7 @@ class PlanningStats:
     wall_time_s: float
     transits: tuple[Transit, ...] = ()
     statuses: tuple[TaskStatus, ...] = ()
+    food_fallbacks: tuple[str, ...] = ()  # tasks whose blade could not go under a food body (planned over contents)
 
 
 def plan_recipe(analysis: RecipeAnalysis, layout: Layout, options: PlannerOptions = PlannerOptions(),
@@ -751,6 +752,7 @@ def plan_recipe_with_stats(analysis: RecipeAnalysis, layout: Layout, options: Pl
     report("home")
     codes = {obj.name: obj.code for obj in database.objects}
     resolved_all: list = []
+    food_fallbacks: list[str] = []
     skipped: list[SkippedTask] = []
     failed: list[SkippedTask] = []
     for step in analysis.steps:
@@ -765,7 +767,17 @@ def plan_recipe_with_stats(analysis: RecipeAnalysis, layout: Layout, options: Pl
             motion = library.task_motion(resolved, planner.frames)
             checkpoint = planner.checkpoint()
             try:
-                _plan_task(planner, motion, codes, report)
+                try:
+                    _plan_task(planner, motion, codes, report)
+                except _TaskFailed as failure:
+                    fallback = _contents_only(resolved, motion, planner)
+                    if fallback is None:
+                        raise
+                    planner.restore(checkpoint)
+                    _plan_task(planner, fallback, codes, report)
+                    food_fallbacks.append(f"step {resolved.step} {resolved.operation}: the blade could not go under "
+                                          f"the food body ({failure.error.message}); planned over its contents, "
+                                          "the body left as it lay")
             except _TaskFailed as failure:
                 if not options.skip_unplannable:
                     raise failure.error from None
@@ -783,8 +795,17 @@ def plan_recipe_with_stats(analysis: RecipeAnalysis, layout: Layout, options: Pl
     plan = Plan(recipe=analysis.recipe.name, layout=layout.path, joint_names=tuple(planner.base.joint_names),
                 segments=tuple(planner.segments), skipped=tuple(skipped), foods=planner.food.tracks())
     stats = PlanningStats(tuple(planner.primitive_times), tuple(planner.methods), time.perf_counter() - started_all,
-                          tuple(planner.transits), task_statuses(tuple(resolved_all), tuple(failed)))
+                          tuple(planner.transits), task_statuses(tuple(resolved_all), tuple(failed)),
+                          tuple(food_fallbacks))
     return plan, stats
+
+
+def _contents_only(resolved, motion: library.TaskMotion, planner: RecipePlanner) -> library.TaskMotion | None:
+    """The task's motion as for food tracked as contents only, when its motion takes a food body on a blade (a
+    flip or serving the blade cannot slide in under in this kitchen); None otherwise."""
+    if not any(p.food_event is not None and p.food_event.action == "load" for p in motion.primitives):
+        return None
+    return library.task_motion(resolved, _FrameQuery(planner.reference))
 
 
 def _plan_task(planner: RecipePlanner, motion: library.TaskMotion, codes: dict, report) -> None:
