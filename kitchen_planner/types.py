@@ -303,7 +303,7 @@ class SentenceCodes:
 
 #: Planning's values, defined in :mod:`kitchen_planner.plan_types` and importable from here as well:
 #: analysis never builds them, so ``kitchen-planner analyze`` does not create their classes.
-PLANNING_TYPES = ("Pose", "ObjectState", "ResolvedTask", "SkippedTask", "PlanSegment", "Plan")
+PLANNING_TYPES = ("Pose", "ObjectState", "ResolvedTask", "SkippedTask", "PlanSegment", "FoodTrack", "Plan")
 
 
 def __getattr__(name: str):
