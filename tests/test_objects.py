@@ -146,7 +146,8 @@ def test_seasoning_missing_from_the_ingredient_list_gets_a_container_and_stir_fr
 
 
 @pytest.mark.parametrize("text, seconds", [("3分", 180.0), ("30秒", 30.0), ("1時間", 3600.0), ("2~3分", 120.0),
-                                           ("よく", None)])
+                                           ("1分30秒", 90.0), ("1時間30分", 5400.0), ("1時間20分30秒", 4830.0),
+                                           ("30秒1分", None), ("よく", None)])
 def test_durations(text, seconds):
     assert parse_duration_s(text) == seconds
 

@@ -220,6 +220,12 @@ def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits) 
             continue
         inner = fold_width(match.group(1).strip())  # 【3】の豚肉: a step reference in lenticular brackets
         spans.append(bracketed(match, inner, inner.isdigit() and 1 <= int(inner) <= max(step_count, 1)))
+    for match in units.compound_duration_pattern.finditer(text):  # 1分30秒: one duration, not 30秒 alone
+        parts = units.compound_duration(match.group(0))
+        if parts and free(match.start(), match.end()) and not _rules().quantity_before.search(text[:match.start()]):
+            spans.append(_Span(match.start(), match.end(), "number",
+                               (Code(CodeType.S, -1, "".join(number + unit for number, unit in parts),
+                                     match.group(0), role=Role.MODIFIER, start=match.start()),), "number"))
     for match in units.number_pattern.finditer(text):
         if not free(match.start(), match.end()) or _rules().quantity_before.search(text[:match.start()]):
             continue

@@ -46,6 +46,25 @@ class SUnits:
         alternatives = "|".join(re.escape(form) for form in forms) or r"(?!)"
         return re.compile(rf"(?<![\d./])(\d+(?:\.\d+)?)(?:\s*[〜\-]\s*(\d+(?:\.\d+)?))?\s*({alternatives})(?!の\d|\d)")
 
+    @functools.cached_property
+    def compound_duration_pattern(self) -> re.Pattern[str]:
+        """Durations written as one, each number with its unit: 1分30秒, 1時間30分, 1時間20分30秒."""
+        forms = sorted((form for form, head in self.headword_by_form if self.seconds(head) is not None),
+                       key=len, reverse=True)
+        part = rf"\d+(?:\.\d+)?\s*(?:{'|'.join(re.escape(form) for form in forms) or '(?!)'})"
+        return re.compile(rf"(?<![\d./]){part}(?:\s*{part})+(?!\d)")
+
+    def compound_duration(self, text: str) -> tuple[tuple[str, str], ...] | None:
+        """(number, unit headword) of each part of a compound duration, larger units first; None otherwise."""
+        match = self.compound_duration_pattern.fullmatch(text.strip())
+        if not match:
+            return None
+        units = "|".join(re.escape(form) for form, _ in sorted(self.headword_by_form, key=lambda f: -len(f[0])))
+        parts = tuple((number, self.headword(unit))
+                      for number, unit in re.findall(rf"(\d+(?:\.\d+)?)\s*({units})", match.group(0)))
+        sizes = [self.seconds(unit) or 0.0 for _, unit in parts]
+        return parts if all(a > b for a, b in zip(sizes, sizes[1:])) else None
+
     def headword(self, form: str) -> str:
         return dict(self.headword_by_form).get(form, form)
 
@@ -76,8 +95,12 @@ def default_s_units() -> SUnits:
 
 
 def parse_duration_s(text: str, units: SUnits | None = None) -> float | None:
-    """Seconds in an S code like ``3分``, ``30秒``, ``1時間``, ``2〜3分`` (the lower bound); None if not a duration."""
+    """Seconds in an S code like ``3分``, ``30秒``, ``1時間``, ``2〜3分`` (the lower bound), ``1分30秒`` (the sum);
+    None if not a duration."""
     units = units if units is not None else default_s_units()
+    parts = units.compound_duration(text)
+    if parts:
+        return sum(float(number) * (units.seconds(unit) or 0.0) for number, unit in parts)
     match = units.number_pattern.match(text.strip().replace("~", "〜").replace("～", "〜"))
     if not match:
         return None
