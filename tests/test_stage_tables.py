@@ -193,6 +193,14 @@ SEQUENCING = [
     ("焼きつけることで香ばしさが生まれます。", []),
     # ... while a hypothetical clause followed by an instruction is kept
     ("火を止めると余熱が残るので、すぐに器に盛る。", [("heat_off", set()), ("transfer", {"U:皿"})]),
+    # which side faces where (orientations.tsv: 皮目を下にして) is a manner of the next verb: the side is no
+    # object, the food before it is the next verb's (webstyle3 dev c03 step 5)
+    ("キャベツを皮目を下にして並べる。", [("transfer", {"F:キャベツ"})]),
+    ("豚肉は皮目を上にして皿に盛る。", [("transfer", {"F:豚肉", "U:皿"})]),
+    ("キャベツを下にして豚肉をのせる。", [("transfer", {"F:キャベツ", "F:豚肉"})]),  # no part named: nothing dropped
+    # a part marked から says which side goes first (webstyle4 dev t02 step 3, webstyle frozen b08 step 3)
+    ("豚肉を皮目から入れる。", [("add", {"F:豚肉"})]),
+    ("皮目に切り込みを入れる。", [("cut", {"F:皮目"})]),  # a part as a destination stays coded
     # 2回に分けて: the verb only says how the next one is done
     ("卵白に砂糖を2回に分けて加える。", [("add", {"F:卵白", "A:砂糖", "S:2回"})]),
     ("卵は卵黄と卵白に分ける。", []),

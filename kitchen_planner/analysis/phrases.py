@@ -51,6 +51,7 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
     "sheets": ("sheet", "cloth"),
     "continuations": ("continued",),
     "grips": ("grip",),
+    "orientations": ("facing",),
     "result_verbs": ("marinate", "rest", "parboil", "simmer", "bake", "steam", "boil"),
     "respellings": (),  # the meaning is the spelling to write instead (see RESPELLING_TABLES)
 }

@@ -67,6 +67,8 @@ class _Rules:
     sheets: dict[str, str]  # word -> sheet | cloth
     grips: frozenset[str]  # V headwords that, with a hand tool, hold for the next operation (挟む)
     result_verbs: dict[str, str]  # V headword -> the operation whose result it names (戻す -> marinate)
+    facing_nouns: frozenset[str]  # 下, 上: 皮目を下にして (which side faces where) is a manner of the next verb
+    food_parts: frozenset[str]  # 皮目, 軸: parts of a food (皮目から入れる: the side first, not an object)
 
 
 @functools.lru_cache(maxsize=1)
@@ -102,6 +104,8 @@ def _rules() -> _Rules:
         sheets={r.pattern: r.meaning for r in book["sheets"].rows},
         grips=frozenset(book["grips"].patterns()),
         result_verbs={r.pattern: r.meaning for r in book["result_verbs"].rows},
+        facing_nouns=frozenset(book["orientations"].patterns("facing")),
+        food_parts=frozenset(book["food_parts"].patterns("part")),
     )
 
 
@@ -223,6 +227,13 @@ class Sequencer:
             return  # 4等分に切る, 薄切りに切る: the noun names how the next verb cuts
         if item.kind is ItemKind.VERB and self._after_portion_count(items, index):
             return  # 2回に分けて加える: the verb only says how the next one is done
+        if item.kind is ItemKind.VERB and self._facing_phrase(state, index):
+            return  # なすを皮目を下にして並べる: which side faces down; なす is the next verb's object
+        if item.kind is ItemKind.OPERATION:
+            # 鶏肉を皮目から入れる: a part of the food marked から says which side goes first; it is no object
+            state.pending = [(i, c) for i, c in state.pending
+                             if not (items[i].particle == "から" and c.type is CodeType.F and c.ref is None and
+                                     c.word in _rules().food_parts)]
         ending, end_index = _ending(items, verb_index)
         state.hypothetical_seen = state.hypothetical_seen or ending == "hypothetical"
         if ending == "modifier":
@@ -428,6 +439,23 @@ class Sequencer:
         if code.id < 0:  # inferred: an adverb UniDic tags as one, not a number or a word duration
             return not code.word[:1].isdigit() and code.word not in _rules().word_durations
         return self.vocabulary.entry(CodeType.S, code.id).attribute("kind") in _ADVERB_KINDS
+
+    def _facing_phrase(self, state: _ClauseState, index: int) -> bool:
+        """「(を) 下 に して」 (vocab/phrases/orientations.tsv) in a て-chain: which side of a food faces where.
+
+        The side named with を right before the position noun (皮目, a food part) is dropped; every other
+        pending code stays for the next verb."""
+        items = state.items
+        if index < 3 or index + 1 >= len(items) or items[index + 1].surface not in ("て", "で"):
+            return False
+        particle, position = items[index - 1], items[index - 2]
+        if particle.surface != "に" or position.surface not in _rules().facing_nouns or \
+                position.kind not in (ItemKind.WORD, ItemKind.CODE):
+            return False
+        side = index - 4 if items[index - 3].kind is ItemKind.PARTICLE else index - 3
+        state.pending = [(i, c) for i, c in state.pending
+                         if not (i == side and items[i].particle == "を" and c.word in _rules().food_parts)]
+        return True
 
     def _after_portion_count(self, items: list[Item], index: int) -> bool:
         """A count with に right before the verb (2回に分けて): the verb is a manner of the next one."""
