@@ -295,3 +295,124 @@ def test_an_intermediate_poured_into_the_pan_in_use_is_the_other_mixture():
     assert pour.executable and pour.sources == ("mixing_bowl",) and pour.target == "frying_pan"
     assert pour.foods == ("卵",) and "溶き卵 = contents of mixing_bowl" in pour.filled
     assert not any(line.endswith("= contents of frying_pan") for line in pour.filled)
+
+
+# ---------------------------------------------------------------- portions: part of a food, the rest of it
+
+
+def worded_analysis(ingredients, steps):
+    """An analysis whose sentences carry real text: ``steps`` is a list of (sentence, tasks), each task
+    ``[operation, "TYPE:word", ...]`` whose words are found in the sentence (their offsets are the codes' starts)."""
+    from kitchen_planner.types import Ingredient, Recipe, RecipeAnalysis, SentenceAnalysis, Step, StepAnalysis, Task
+    from planning_cases import code
+
+    step_values = []
+    for n, (text, tasks) in enumerate(steps, start=1):
+        values, searched = [], 0
+        for task in tasks:
+            codes = []
+            for item in task[1:]:
+                kind, word = item.split(":", 1)
+                if kind == "C":  # a heat id, not the text's word
+                    codes.append(code(item, 0))
+                    continue
+                start = text.find(word, searched)
+                assert start >= 0, (word, text)
+                searched = start + len(word)
+                codes.append(code(item, start))
+            values.append(Task(operation=task[0], codes=tuple(codes)))
+        step_values.append(StepAnalysis(n=n, sentences=(SentenceAnalysis(text, (), (), tuple(values)),)))
+    recipe = Recipe(name="portions", description="", ingredients=tuple(Ingredient(i, None) for i in ingredients),
+                    steps=tuple(Step(n, text) for n, (text, _) in enumerate(steps, start=1)))
+    return RecipeAnalysis(recipe=recipe, steps=tuple(step_values))
+
+
+def composed_resolution(recipe):
+    from kitchen_planner.planning.kitchen import compose_kitchen
+
+    kitchen = compose_kitchen(recipe, validate=False)
+    return resolve_recipe(ObjectDatabase.from_layout(kitchen.layout, recipe), recipe)
+
+
+def test_portion_words_beside_a_food_say_part_or_rest_and_are_data_with_examples():
+    from kitchen_planner.planning.objects import food_portion, planning_table
+
+    def portion(sentence, word):
+        return food_portion(sentence, sentence.find(word), word)
+
+    assert portion("卵の2/3を回し入れる。", "卵") == "part"
+    assert portion("溶き卵の１／３量を流し入れる。", "溶き卵") == "part"
+    assert portion("バターの半量とにんにくを入れる。", "バター") == "part"
+    assert portion("お玉1杯分の生地を流し入れる。", "生地") == "part"
+    assert portion("残りの卵も入れて火を止める。", "卵") == "rest"
+    assert portion("残りの卵液の半量を流し入れる。", "卵液") == "part"  # half of the rest: some still stays
+    assert portion("卵を割り入れる。", "卵") is None
+    assert portion("食パンを半分に切る。", "食パン") is None  # cut in half: not a portion of the food
+    rows = planning_table("portions.tsv")
+    assert rows and all(row["example"] and row["source"] for row in rows)
+    for row in rows:  # every example sentence is read by its own row
+        assert any(food_portion(row["example"], k, row["example"][k:k + 1]) == row["portion"]
+                   for k in range(len(row["example"])))
+
+
+def test_a_portion_row_with_a_bad_pattern_or_portion_is_refused_with_file_and_line(tmp_path):
+    from kitchen_planner.errors import VocabularyError
+    from kitchen_planner.planning.objects import planning_table
+
+    (tmp_path / "planning").mkdir()
+    header = "side\tpattern\tportion\texample\tsource\n"
+    for bad in ("after\t^の(半量\tpart\tx\ty\n", "after\t^の半量\tmost\tx\ty\n", "inside\t^の半量\tpart\tx\ty\n"):
+        (tmp_path / "planning" / "portions.tsv").write_text(header + bad, encoding="utf-8")
+        with pytest.raises(VocabularyError) as error:
+            planning_table("portions.tsv", tmp_path)
+        assert error.value.code == "E225" and error.value.line == 2
+
+
+def test_two_thirds_then_the_rest_of_a_food_are_two_executable_adds():
+    recipe = worded_analysis(["鶏肉", "卵"], [
+        ("フライパンに鶏肉を入れる。", [["add", "E:フライパン", "F:鶏肉"]]),
+        ("卵の2/3を回し入れ、残りの卵も入れる。", [["pour", "F:卵"], ["add", "F:卵"]]),
+    ])
+    resolved, snapshots = composed_resolution(recipe)
+    first, part, rest = resolved
+    assert all(task.executable for task in resolved), [task.reason for task in resolved]
+    bowl = part.sources[0]
+    assert part.target == rest.target == first.target and rest.sources == (bowl,)
+    after_part, after_rest = snapshots[2], snapshots[3]
+    assert "卵" in after_part.object(bowl).contents and "卵" in after_part.object(part.target).contents
+    assert after_part.remainder_of("卵") == bowl
+    assert "卵" not in after_rest.object(bowl).contents and after_rest.remainder_of("卵") is None
+
+
+def test_the_whole_food_added_twice_is_still_refused_without_a_portion_word():
+    recipe = worded_analysis(["鶏肉", "卵"], [
+        ("フライパンに鶏肉を入れる。", [["add", "E:フライパン", "F:鶏肉"]]),
+        ("卵を回し入れ、卵も入れる。", [["pour", "F:卵"], ["add", "F:卵"]]),
+    ])
+    resolved, _ = composed_resolution(recipe)
+    assert resolved[1].executable and not resolved[2].executable
+    assert "already in" in resolved[2].reason
+
+
+def test_a_food_later_called_the_rest_was_used_in_part_before():
+    """「サラダ油を熱し…残りのサラダ油を足す」: the first use took only part of the oil."""
+    recipe = worded_analysis(["サラダ油", "豚肉"], [
+        ("フライパンにサラダ油を入れ、中火で豚肉を炒める。",
+         [["add", "E:フライパン", "A:サラダ油"], ["stir_fry", "C:medium", "F:豚肉"]]),
+        ("残りのサラダ油を足す。", [["add", "A:サラダ油"]]),
+    ])
+    resolved, snapshots = composed_resolution(recipe)
+    assert all(task.executable for task in resolved), [task.reason for task in resolved]
+    oil_bowl = resolved[0].sources[0]
+    assert "サラダ油" in snapshots[1].object(oil_bowl).contents
+    assert "サラダ油" not in snapshots[-1].object(oil_bowl).contents
+
+
+def test_the_rest_left_in_its_container_is_not_an_unused_ingredient():
+    """An add naming no food takes the ingredients not yet used: the rest of a food used in part is not one."""
+    recipe = worded_analysis(["バター", "きのこ"], [
+        ("フライパンにバターの半量を入れる。", [["add", "E:フライパン", "A:バター"]]),
+        ("加える。", [["add"]]),
+    ])
+    resolved, _ = composed_resolution(recipe)
+    assert resolved[1].executable and resolved[1].foods == ("きのこ",)

@@ -80,11 +80,16 @@ PLANNING_TABLES = {
     "lids.tsv": ("container", "lid", "example", "source"),
     "models.tsv": ("type", "word", "model", "example", "source"),
     "transfer_senses.tsv": ("verb", "sense", "example", "source"),
+    "portions.tsv": ("side", "pattern", "portion", "example", "source"),
 }
 #: What a cover verb may do with a lid (cover_senses.tsv).
 COVER_SENSES = ("on", "off", "none")
 #: Where a transfer verb puts food when no destination is named (transfer_senses.tsv).
 TRANSFER_SENSES = ("into", "out")
+#: How much of a food a task moves (portions.tsv): ``part`` leaves the rest in its container, ``rest`` takes what is
+#: left; the side of the food word the pattern is read on.
+PORTIONS = ("part", "rest")
+PORTION_SIDES = ("before", "after")
 
 
 def planning_table(name: str, vocab_dir: pathlib.Path | None = None) -> tuple[dict[str, str], ...]:
@@ -117,11 +122,49 @@ def _read_planning_table(path: str, columns: tuple[str, ...]) -> tuple[dict[str,
             raise VocabularyError(f"a row needs {len(columns)} non-empty cells ({', '.join(columns)})",
                                   path=path, line=number, code="E225")
         row = dict(zip(columns, (cell.strip() for cell in cells)))
+        if "portion" in row:
+            try:
+                re.compile(row["pattern"])
+            except re.error as error:
+                raise VocabularyError(f"pattern {row['pattern']!r} is not a regular expression: {error}",
+                                      path=path, line=number, code="E225") from None
+            if row["portion"] not in PORTIONS or row["side"] not in PORTION_SIDES:
+                raise VocabularyError(f"side must be {' or '.join(PORTION_SIDES)} and portion {' or '.join(PORTIONS)}"
+                                      f" in {line!r}", path=path, line=number, code="E225")
         if row.get("sense", "on") not in COVER_SENSES + TRANSFER_SENSES or \
                 row.get("type", "E") not in (("E", "U", "T") if "model" in columns else ("E", "U")):
             raise VocabularyError(f"unknown sense or type in {line!r}", path=path, line=number, code="E225")
         rows.append(row)
     return tuple(rows)
+
+
+def food_portion(sentence: str, start: int, surface: str) -> str | None:
+    """``part`` or ``rest`` when the words beside the food written ``surface`` at offset ``start`` of ``sentence``
+    say how much of it is used (卵の2/3, 残りのバター: vocab/planning/portions.tsv; after the word wins), else None."""
+    before, after = sentence[:start], sentence[start + len(surface):]
+    found = {}
+    for row in planning_table("portions.tsv"):
+        text = before if row["side"] == "before" else after
+        if row["side"] not in found and re.search(row["pattern"], text):
+            found[row["side"]] = row["portion"]
+    return found.get("after") or found.get("before")
+
+
+def _code_portions(analysis: RecipeAnalysis) -> tuple[tuple[tuple[int, int, int, str], str], ...]:
+    """((step, task index in the step, code offset, word), portion) for every food code with a portion word."""
+    portions = []
+    for step in analysis.steps:
+        index = 0
+        for sentence in step.sentences:
+            if sentence.excluded is not None:
+                continue
+            for task in sentence.tasks:
+                for code in task.of_type(CodeType.A, CodeType.F):
+                    portion = food_portion(sentence.text, code.start, code.surface)
+                    if portion is not None:
+                        portions.append(((step.n, index, code.start, code.word), portion))
+                index += 1
+    return tuple(portions)
 
 
 def implied_cookware(operation: str) -> tuple[str, str] | None:
@@ -175,7 +218,19 @@ _TOOL_WORD_FOR = {"flip": "フライ返し", "transfer": "フライ返し", "ser
 
 
 @dataclass(frozen=True)
-class LiddedTask(ResolvedTask):
+class PortionedTask(ResolvedTask):
+    """An executable task that moves only part of some foods (``parts``): the rest stays in its source."""
+
+    parts: tuple[str, ...] = ()
+
+
+def parts_of(task: ResolvedTask) -> tuple[str, ...]:
+    """The foods ``task`` moves only part of (empty for most tasks)."""
+    return getattr(task, "parts", ())
+
+
+@dataclass(frozen=True)
+class LiddedTask(PortionedTask):
     """An executable task that moves lids: ``lid_off`` (lid, container) pairs come off first (the task works in
     a covered container; 蓋を取る), ``lid_on`` pairs go on after it (蓋をする)."""
 
@@ -259,6 +314,9 @@ class ObjectDatabase:
     prerequisite_pairs: tuple[tuple[tuple[str, str], ...], ...] = ()
     skipped_steps: tuple[int, ...] = ()
     lids_on: tuple[tuple[str, str], ...] = ()  # (lid, the container it covers)
+    code_portions: tuple[tuple[tuple[int, int, int, str], str], ...] = ()  # food codes with a portion word
+    in_parts: tuple[str, ...] = ()  # foods a task calls the rest of (残りの X): used in parts before that
+    partial: tuple[tuple[str, str], ...] = ()  # (food, the container holding the rest of it after a part moved)
 
     # ---------------------------------------------------------------- building
 
@@ -302,8 +360,10 @@ class ObjectDatabase:
         missing = tuple(name for name in names if name not in placed_foods)
         model_names = tuple((o.name, o.model_name) for o in layout.objects)
         database = cls(objects=tuple(objects), ingredient_codes=tuple(codes), missing_ingredients=missing,
-                       cookware_rows=rows, model_names=model_names)
-        return database._with_supports()
+                       cookware_rows=rows, model_names=model_names, code_portions=_code_portions(analysis))
+        in_parts = tuple(dict.fromkeys(database.ingredient_named(word) for (_, _, _, word), portion
+                                       in database.code_portions if portion == "rest"))
+        return replace(database, in_parts=in_parts)._with_supports()
 
     def _with_supports(self) -> "ObjectDatabase":
         heaters = [o for o in self.objects if o.role == "heater"]
@@ -362,6 +422,13 @@ class ObjectDatabase:
             obj = self.object(name)
             if name != exclude and obj.contents and obj.role != "ingredient_bowl":
                 return name
+        return None
+
+    def remainder_of(self, food: str) -> str | None:
+        """The container holding the rest of ``food`` after part of it was moved out (None when none does)."""
+        for name, container in reversed(self.partial):
+            if name == food and food in self.object(container).contents:
+                return container
         return None
 
     def lid_covering(self, container: str) -> str | None:
@@ -456,17 +523,21 @@ class ObjectDatabase:
                                     pose=tuple(pose) if pose is not None else obj.pose)
 
     def move_contents(self, sources: Iterable[str], target: str, foods: Iterable[str],
-                      operation: str) -> "ObjectDatabase":
-        """Move ``foods`` out of ``sources`` into ``target``."""
-        foods = tuple(foods)
+                      operation: str, parts: Iterable[str] = ()) -> "ObjectDatabase":
+        """Move ``foods`` out of ``sources`` into ``target``; of the foods in ``parts`` only some moves: the rest
+        stays in its source (recorded in ``partial``)."""
+        foods, parts = tuple(foods), frozenset(parts)
         database = self
         moved: list[str] = []
         for source in sources:
             obj = database.object(source)
             leaving = tuple(f for f in obj.contents if f in foods) or obj.contents
             moved.extend(f for f in leaving if f not in moved)
-            database = database._replace_object(source, contents=tuple(f for f in obj.contents if f not in leaving),
-                                                last_operation=operation)
+            staying = tuple(f for f in obj.contents if f not in leaving or f in parts)
+            partial = tuple(p for p in database.partial if not (p[1] == source and p[0] in leaving))
+            partial += tuple((f, source) for f in leaving if f in parts)
+            database = replace(database._replace_object(source, contents=staying, last_operation=operation),
+                               partial=partial)
         target_obj = database.object(target)
         contents = target_obj.contents + tuple(f for f in moved if f not in target_obj.contents)
         return database._replace_object(target, contents=contents, last_operation=operation)
@@ -508,9 +579,9 @@ class ObjectDatabase:
         if resolved.heat is not None and resolved.heater is not None:
             database = database.set_heat(resolved.heater, resolved.heat)
         if resolved.sources and (op in MIXING_OPERATIONS or op in HEATER_OPERATIONS):
-            database = database.move_contents(resolved.sources, resolved.target, resolved.foods, op)
+            database = database.move_contents(resolved.sources, resolved.target, resolved.foods, op, parts_of(resolved))
         if op in MOVING_OPERATIONS or op in TRANSFER_OPERATIONS:
-            database = database.move_contents(resolved.sources, resolved.target, resolved.foods, op)
+            database = database.move_contents(resolved.sources, resolved.target, resolved.foods, op, parts_of(resolved))
             if resolved.tool:
                 database = database.mark(resolved.tool, op)
             return database.with_current(resolved.target, resolved.step)
@@ -604,6 +675,9 @@ class _Resolver:
         self.task = task
         self.op = "transfer" if task.operation == "serve" else ("mix" if task.operation == "dissolve" else task.operation)
         self.filled: list[str] = []
+        self.portions = {(start, word): portion for (n, i, start, word), portion in database.code_portions
+                         if (n, i) == (step, index)}
+        self.parts: list[str] = []  # foods of which this task moves only part
 
     def fail(self, reason: str) -> ResolvedTask:
         return ResolvedTask(self.step, self.index, self.task.operation, executable=False, reason=reason,
@@ -689,7 +763,9 @@ class _Resolver:
         codes = self.task.of_type(CodeType.A, CodeType.F)
         if not media:
             codes = tuple(c for c in codes if c.role != Role.TARGET)
+        starts: list[tuple[int, object]] = []  # (first pair, code) of each code, to find the pairs it gave
         for code in sorted(codes, key=lambda c: c.start):  # text order
+            starts.append((len(pairs), code))
             if code.ref is not None or code.word.startswith("@"):
                 ref = code.ref if code.ref is not None else _ref_number(code.word)
                 containers = [c for c in self.db.step_result_containers(ref) if self.db.object(c).contents] \
@@ -719,7 +795,7 @@ class _Resolver:
                 self.filled.append(f"{code.word} = {word} (the ingredient list's name)")
             if word in self.db.missing_ingredients:
                 return pairs, f"{word}: the layout has no ingredient bowl left for it"
-            holder = self.db.holding(word)
+            holder = self.portion_holder(code, word)
             if holder is not None:
                 pairs.append((word, holder.name))
                 continue
@@ -737,17 +813,47 @@ class _Resolver:
             for food in self.db.object(container).contents:
                 pairs.append((food, container))
         # one entry per food, sources in first-mention order
+        self.parts = self.part_foods(starts, pairs)
         unique: list[tuple[str, str]] = []
         for pair in pairs:
             if pair not in unique:
                 unique.append(pair)
         return unique, None
 
+    def portion_holder(self, code, word: str) -> ObjectState | None:
+        """The container a food code takes ``word`` from: for 残りの X, the container holding the rest of it; for
+        a plain mention of a food part of which moved before, the cookware the part went to (where the recipe
+        works it), except when the task moves it again (the rest, from its container); else :meth:`holding`."""
+        remainder = self.db.remainder_of(word)
+        if remainder is not None:
+            if self.portions.get((code.start, code.word)) is None and self.op not in MOVING_OPERATIONS:
+                cooking = next((o for o in self.db.objects if word in o.contents and o.name != remainder
+                                and o.role != "ingredient_bowl"), None)
+                if cooking is not None:
+                    return cooking
+            return self.db.object(remainder)
+        return self.db.holding(word)
+
+    def part_foods(self, starts, pairs) -> list[str]:
+        """The foods of ``pairs`` that move only in part: those of a code a portion word marks (卵の2/3; every food
+        of a marked mixture), and a food some later task calls the rest of, taken from its own ingredient
+        container.  ``starts``: (index of the first pair, code) per code, in order."""
+        parts: list[str] = []
+        ends = [n for n, _ in starts[1:]] + [len(pairs)]
+        for (first, code), end in zip(starts, ends):
+            portion = self.portions.get((code.start, code.word))
+            for food, source in pairs[first:end]:
+                if portion == "part" or (portion is None and food in self.db.in_parts
+                                         and self.db.object(source).role == "ingredient_bowl"):
+                    parts.append(food)
+        return list(dict.fromkeys(parts))
+
     def unused_ingredients(self) -> list[tuple[str, str]]:
         pairs = []
+        partial = {food for food, _ in self.db.partial}
         for name, _ in self.db.ingredient_codes:
             holder = self.db.holding(name)
-            if holder is not None and holder.role == "ingredient_bowl":
+            if holder is not None and holder.role == "ingredient_bowl" and name not in partial:
                 pairs.append((name, holder.name))
         return pairs
 
@@ -771,6 +877,12 @@ class _Resolver:
         reason = unmet(self.db, resolved)
         if reason:
             return self.fail(reason)
+        parts = tuple(f for f in self.parts if f in resolved.foods)
+        if parts and not parts_of(resolved):
+            self.filled.extend(f"part of {food} (the rest stays in its container)" for food in parts)
+            values = {f.name: getattr(resolved, f.name) for f in fields(resolved)}
+            values.update(filled=tuple(self.filled), parts=parts)
+            resolved = (type(resolved) if isinstance(resolved, PortionedTask) else PortionedTask)(**values)
         return self.uncovering(resolved)
 
     def uncovering(self, resolved: ResolvedTask) -> ResolvedTask:
@@ -788,7 +900,7 @@ class _Resolver:
         lid_off, lid_on = lid_moves(resolved)
         values = {f.name: getattr(resolved, f.name) for f in fields(ResolvedTask)}
         values["filled"] = tuple(self.filled)
-        return LiddedTask(**values, lid_off=pairs + lid_off, lid_on=lid_on)
+        return LiddedTask(**values, lid_off=pairs + lid_off, lid_on=lid_on, parts=parts_of(resolved))
 
     def resolve_cover(self) -> ResolvedTask:
         """蓋をする: the container's lid goes on; 蓋を取る: it comes off; film, cloth or a weight (no model): as an
