@@ -170,3 +170,61 @@ def test_a_short_stew_with_a_lid_plans_and_verifies_end_to_end_in_its_composed_k
     operations = {t["operation"]: t["status"] for t in document["tasks"]}
     assert operations.get("cover") == "planned" and operations.get("simmer") == "planned"
     assert document["summary"]["skipped"] == 0
+
+
+def crowded_recipe():
+    """Two burners (frying pan with its lid, pot), a mixing bowl with a whisk, a turner, a plate and nine
+    ingredients each moved on its own: more than the table round the robot holds."""
+    from test_objects import _with_verbs
+
+    names = [f"材料{k}" for k in range(9)]
+    return _with_verbs(analysis("crowded", names, [
+        [["add", f"F:{name}", "U:ボウル"] for name in names[:3]] + [["mix", "T:泡立て器"]],
+        [["add", f"F:{name}", "E:鍋"] for name in names[3:6]] + [["simmer", "C:low"]],
+        [["add", f"F:{name}", "E:フライパン"] for name in names[6:]] + [["stir_fry", "C:medium", "T:フライ返し"]],
+        [["cover", "E:フライパン"], ["bake", "C:low", "S:2分"]],
+        [["transfer", "U:皿"]],
+    ]), {(4, 0): "蓋をする"})
+
+
+def test_a_kitchen_with_no_room_for_every_piece_leaves_out_the_cheapest_and_says_why():
+    from kitchen_planner.planning.kitchen import needed_pieces, ingredient_groups, roomier
+
+    recipe = crowded_recipe()
+    groups = ingredient_groups(recipe)
+    pieces = needed_pieces(recipe, groups)
+    assert {"pan_lid", "plate", "whisk", "turner", "mixing_bowl"} <= {p.name for p in pieces}
+    kitchen = compose_kitchen(recipe, validate=False)
+    assert kitchen.left_out, "this kitchen fits as a whole: the test no longer crowds the table"
+    left = [name for name, _ in kitchen.left_out]
+    assert not set(left) & {"burner_1", "burner_2", "frying_pan", "pot"}  # heaters and cookware on them stay
+    assert all("no room on the table" in why for _, why in kitchen.left_out)
+    assert not set(left) & {o.name for o in kitchen.layout.objects}
+    # what is left out costs the fewest tasks: the lid's cover task here, not the plate's transfer
+    smaller, first, why = roomier(recipe, pieces, groups)
+    assert first == left[0] == "pan_lid" and "1 task" in why
+    by_status = {}
+    for status in statuses(kitchen.layout, recipe):
+        by_status.setdefault(status[-1], []).append(status)
+    skipped = by_status.get("skipped", [])
+    assert [s[1] for s in skipped] == ["cover"]
+    assert len(by_status["planned"]) == len(recipe.tasks) - 1
+
+
+def test_a_piece_whose_tasks_another_piece_does_goes_first_and_its_tasks_still_run():
+    """菜箸 (tongs) stirring a pan: without room for them the turner stirs, and the procedure says so."""
+    from kitchen_planner.planning.kitchen import ingredient_groups, needed_pieces, roomier
+
+    recipe = analysis("r", ["豚肉", "キャベツ"], [
+        [["add", "F:豚肉", "E:フライパン"], ["stir_fry", "C:medium", "T:菜箸"]],
+        [["add", "F:キャベツ"], ["flip"], ["transfer", "U:皿"]],
+    ])
+    groups = ingredient_groups(recipe)
+    pieces = needed_pieces(recipe, groups)
+    assert {"tongs", "turner"} <= {p.name for p in pieces}
+    smaller, name, why = roomier(recipe, pieces, groups)
+    assert name == "tongs" and "the rest of the kitchen does its tasks" in why
+    database = ObjectDatabase.from_layout(__import__("kitchen_planner.planning.kitchen", fromlist=["x"])
+                                          ._virtual_layout(smaller, groups), recipe)
+    stir = build_procedure(recipe, database).resolved[1]
+    assert stir.executable and stir.tool == "turner" and any("in place of 菜箸" in f for f in stir.filled)

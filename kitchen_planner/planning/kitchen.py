@@ -46,6 +46,10 @@ FOOTPRINT_GAP_M = 0.015
 PLACEMENT_TRIES = 100
 ARRANGEMENTS = 12
 GRID_STEP_M = 0.02
+#: When the table has no room for every piece: at most this many pieces are left out, and each smaller kitchen
+#: gets this many greedy placements (counts, not times: placement stays deterministic per seed).
+MAX_LEFT_OUT = 3
+SHRINK_TRIES = 30
 #: Ingredient containers fill the table in sectors of this angle, the front one first (rad).
 RING_SECTOR_RAD = math.radians(60.0)
 
@@ -95,6 +99,7 @@ class Kitchen:
     pieces: tuple[str, ...]
     ingredient_groups: tuple[tuple[str, ...], ...]
     seed: int
+    left_out: tuple[tuple[str, str], ...] = ()  # (piece, why) left out because the table had no room
 
     def yaml(self, header: str = "") -> str:
         """The kitchen as model directives (``kitchen-planner layout``)."""
@@ -205,14 +210,72 @@ def needed_pieces(analysis: RecipeAnalysis, groups) -> tuple[_Piece, ...]:
 
 
 def compose_kitchen(analysis: RecipeAnalysis, seed: int = 0, *, validate: bool = True) -> Kitchen:
-    """The kitchen ``analysis`` needs, placed round the robot (SceneError E515 when no arrangement fits)."""
+    """The kitchen ``analysis`` needs, placed round the robot (SceneError E515 when no arrangement fits).
+
+    When the table has no room for every piece, pieces are left out one at a time (:func:`roomier`), those
+    whose tasks the rest of the kitchen can still do first (tongs when the turner stirs the pan), then those
+    costing the fewest tasks (a lid: its cover steps are skipped with the reason); ``Kitchen.left_out`` says
+    which and why (at most MAX_LEFT_OUT pieces).  E515, with the first arrangement's reason, when even that
+    kitchen does not fit."""
     groups = ingredient_groups(analysis)
     pieces = needed_pieces(analysis, groups)
+    left_out: list[tuple[str, str]] = []
+    first_error: SceneError | None = None
+    while True:
+        try:
+            kitchen = _placed_kitchen(analysis, pieces, groups, seed, validate,
+                                      PLACEMENT_TRIES if not left_out else SHRINK_TRIES)
+            return replace(kitchen, left_out=tuple(left_out))
+        except SceneError as error:
+            first_error = first_error or error
+            smaller = roomier(analysis, pieces, groups) if len(left_out) < MAX_LEFT_OUT else None
+            if smaller is None:
+                raise first_error from None
+            pieces, dropped, why = smaller
+            left_out.append((dropped, why))
+
+
+def _executable_tasks(analysis: RecipeAnalysis, pieces, groups) -> frozenset[tuple[int, int]]:
+    """(step, task index) of the tasks executable in a kitchen of ``pieces``."""
+    resolved, _ = _resolve(_virtual_layout(pieces, groups), analysis)
+    return frozenset((task.step, task.index) for task in resolved if task.executable)
+
+
+def roomier(analysis: RecipeAnalysis, pieces, groups):
+    """(pieces without one, its name, why) for a table with no room for all of ``pieces``: the piece whose
+    absence costs the fewest executable tasks (ties: the largest footprint), never a heater or the cookware
+    on one; None when no piece can go without losing every task."""
+    from kitchen_planner.planning.layout import FOOTPRINTS
+
+    full = _executable_tasks(analysis, pieces, groups)
+    burners = {p.on for p in pieces if p.on}
+    choices = []
+    for piece in pieces:
+        if piece.on is not None or piece.name in burners or piece.model == "hot_plate":
+            continue
+        rest = tuple(p for p in pieces if p is not piece)
+        kept = _executable_tasks(analysis, rest, groups)
+        area = sum(r * r for _, _, r in FOOTPRINTS.get(piece.model, ()))
+        choices.append((len(full - kept), -area, piece.name, rest, kept & full))  # tasks lost, not net change
+    choices = [c for c in choices if c[4]]
+    if not choices:
+        return None
+    cost, _, name, rest, _ = min(choices, key=lambda c: c[:3])
+    why = ("no room on the table; the rest of the kitchen does its tasks" if cost == 0 else
+           f"no room on the table; the {cost} task{'s' if cost != 1 else ''} needing it "
+           f"{'are' if cost != 1 else 'is'} skipped")
+    return rest, name, why
+
+
+def _placed_kitchen(analysis: RecipeAnalysis, pieces, groups, seed: int, validate: bool,
+                    tries: int = PLACEMENT_TRIES) -> Kitchen:
+    """``pieces`` and the ingredient containers placed round the robot (SceneError E515 when nothing fits
+    in ``tries`` greedy placements)."""
     rng = random.Random(seed)
     vocab = _vocab()
     last_error: SceneError | None = None
     checked = 0
-    for attempt in range(PLACEMENT_TRIES):
+    for attempt in range(tries):
         if checked == ARRANGEMENTS:
             break
         objects = _arrange(pieces, groups, vocab, rng)

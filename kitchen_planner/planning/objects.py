@@ -723,17 +723,21 @@ class _Resolver:
         return None, None
 
     def tool(self) -> tuple[ObjectState | None, str | None]:
-        """The task's T code's object; a hand tool with no model is replaced by the layout's tool for the
-        operation (菜箸 mixing: the whisk), noted in ``filled``; (None, reason) when neither exists."""
+        """The task's T code's object; a hand tool with no model, or not in the layout, is replaced by the
+        layout's tool for the operation (菜箸 mixing: the whisk), noted in ``filled``; (None, reason) when
+        neither exists."""
         tool, reason = self.cookware((CodeType.T,))
         if reason is None:
             return tool, None
         code = self.task.of_type(CodeType.T)[0]
         row = self.db._row("T", code.word)
-        substitute = self.default_tool() if row is None or row.model is None else None
+        substitute = self.default_tool()
         if substitute is None:
             return None, reason
-        self.filled.append(f"tool = {substitute.name} in place of {code.word} (no model)")
+        # a hand tool with no model, or one the kitchen left out (no room: kitchen.py), is replaced by the
+        # kitchen's tool for the operation
+        why = "no model" if row is None or row.model is None else "not in the kitchen"
+        self.filled.append(f"tool = {substitute.name} in place of {code.word} ({why})")
         return substitute, None
 
     def default_tool(self) -> ObjectState | None:
