@@ -416,3 +416,24 @@ def test_the_rest_left_in_its_container_is_not_an_unused_ingredient():
     ])
     resolved, _ = composed_resolution(recipe)
     assert resolved[1].executable and resolved[1].foods == ("きのこ",)
+
+
+def test_a_food_part_named_alone_is_of_the_food_the_step_just_prepared():
+    """「鶏肉は皮を取り除き、身を2cm角に切る」: 身 is the chicken's, still in its container: mise-en-place."""
+    recipe = analysis("r", ["鶏肉", "玉ねぎ"], [
+        [["add", "F:玉ねぎ", "E:フライパン"], ["stir_fry", "C:medium"]],
+        [["trim", "F:鶏肉"], ["cut", "F:身"]],
+    ])
+    resolved, _ = composed_resolution(recipe)
+    trim, cut = resolved[2:]
+    assert is_prerequisite(trim) and is_prerequisite(cut), cut.reason
+    assert cut.foods == ("鶏肉",) and cut.sources == trim.sources  # not the onion cooking in the pan
+
+
+def test_an_operation_without_motion_on_food_cooking_is_skipped_as_a_persons_task_during_cooking():
+    """「煮立ったらアクを取る」 names no food: it is the pot's; a person skims during cooking, never before."""
+    recipe = analysis("r", ["水", "人参"], [[["add", "A:水", "F:人参", "E:鍋"], ["boil"], ["skim"]]])
+    resolved, _ = composed_resolution(recipe)
+    skim = resolved[-1]
+    assert not skim.executable and not is_prerequisite(skim)
+    assert "already in pot" in skim.reason and "during cooking" in skim.reason

@@ -758,7 +758,8 @@ class _Resolver:
             return self.fail(reason)
         return target, tool, pairs
 
-    def foods(self, media: bool = True, avoid: str | None = None) -> tuple[list[tuple[str, str]], str | None]:
+    def foods(self, media: bool = True, avoid: str | None = None,
+              parts: bool = True) -> tuple[list[tuple[str, str]], str | None]:
         """(food, source object) pairs for the task's A/F codes, or a reason.  ``media=False`` leaves out the
         foods the task happens in (a に complement: 「水にさらす」 soaks something in the water); ``avoid``: an
         intermediate product is not in that container (the task's target) but in the latest other mixture."""
@@ -767,6 +768,8 @@ class _Resolver:
         codes = self.task.of_type(CodeType.A, CodeType.F)
         if not media:
             codes = tuple(c for c in codes if c.role != Role.TARGET)
+        if not parts:  # a food part named alone (身, 軸: vocab/phrases/food_parts.tsv) is of the food just prepared
+            codes = tuple(c for c in codes if c.word in ingredient_names or c.word not in _food_part_words())
         starts: list[tuple[int, object]] = []  # (first pair, code) of each code, to find the pairs it gave
         for code in sorted(codes, key=lambda c: c.start):  # text order
             starts.append((len(pairs), code))
@@ -945,16 +948,25 @@ class _Resolver:
             no_motion = f"{self.task.operation} ({verb}) covers with something the kitchen has no model for"
         else:
             no_motion = f"{self.task.operation} before cooking starts"
-        pairs, reason = self.foods(media=self.op not in WAIT_OPERATIONS)
+        pairs, reason = self.foods(media=self.op not in WAIT_OPERATIONS, parts=False)
         if not reason and not pairs and self.db.prerequisites and self.db.prerequisites[-1][0] == self.step:
             pairs = self.db.prerequisite_pairs[-1] if self.db.prerequisite_pairs else []
             if pairs:
                 self.filled.append("foods = those of the step's previous preparation")
+        if not reason and not pairs and self.db.current_container is not None \
+                and self.db.object(self.db.current_container).role != "ingredient_bowl" \
+                and self.db.object(self.db.current_container).contents:
+            current = self.db.current_container  # 「アクを取る」, 「水気を切る」: the food cooking now
+            pairs = [(f, current) for f in self.db.object(current).contents]
+            self.filled.append(f"foods = contents of {current} (current container)")
         if reason or not pairs:
             return self.fail(f"{no_motion}; {reason or 'it names no food'}")
         cooking = sorted({s for _, s in pairs if self.db.object(s).role != "ingredient_bowl"})
         if cooking:
-            return self.fail(f"{no_motion}, and it acts on food already in {', '.join(cooking)}")
+            # it cannot be done before starting (its food is cooked or mixed by then): a person does it during
+            # cooking, so the robot's plan skips it with this reason rather than listing it as mise-en-place
+            return self.fail(f"{no_motion}, and it acts on food already in {', '.join(cooking)}: "
+                             "a person must do it during cooking, not before starting")
         sources = tuple(dict.fromkeys(s for _, s in pairs))
         foods = tuple(dict.fromkeys(f for f, _ in pairs))
         target, _ = self.cookware((CodeType.E, CodeType.U))
@@ -1244,6 +1256,14 @@ class _Resolver:
                             foods=tuple(f for f, s in pairs if s == source), target=destination.name,
                             tool=tool.name if tool else None, heater=self._heater_name(source),
                             modifiers=self.modifiers(), filled=tuple(self.filled))
+
+
+@functools.lru_cache(maxsize=1)
+def _food_part_words() -> frozenset[str]:
+    """Parts of a food a step names alone (軸, かさ, 身: vocab/phrases/food_parts.tsv)."""
+    from kitchen_planner.analysis.phrases import default_phrases
+
+    return frozenset(default_phrases()["food_parts"].patterns("part"))
 
 
 def food_in(db: ObjectDatabase, food: str, container: str) -> bool:
