@@ -49,6 +49,14 @@ def recipe_files(paths) -> list[Path]:
     return files
 
 
+def _corpus_of(path: Path) -> str:
+    """The corpus a recipe file belongs to: its directory relative to the repository (or the shared recipes)."""
+    try:
+        return str(path.parent.relative_to(ROOT))
+    except ValueError:
+        return str(path.parent)
+
+
 def reason_template(reason: str, names) -> str:
     """A skip reason with its objects, foods and numbers replaced by placeholders (so reasons group)."""
     text = reason
@@ -112,6 +120,7 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     logging.getLogger("drake").setLevel(logging.WARNING)
     from kitchen_planner.errors import KitchenPlannerError
+    from kitchen_planner.planning.objects import DURING_COOKING
     from kitchen_planner.planning.procedure import SKIPPED
 
     files = recipe_files(args.paths)
@@ -123,6 +132,8 @@ def main(argv=None) -> int:
     examples: dict[str, str] = {}
     executable = robot = prerequisites = 0
     per_recipe: dict[Path, tuple[int, int]] = {}
+    per_corpus: dict[str, list[int]] = {}  # corpus -> [executable, non-prerequisite, a person's tasks during cooking]
+    during_cooking = 0
     started = time.perf_counter()
     for path in files:
         label = f"{path.parent.name}/{path.name}"
@@ -137,6 +148,12 @@ def main(argv=None) -> int:
         executable += done
         robot += total
         prerequisites += sum(1 for s in statuses if s.status == "prerequisite")
+        corpus = per_corpus.setdefault(_corpus_of(path), [0, 0, 0])
+        corpus[0] += done
+        corpus[1] += total
+        persons = sum(1 for s in statuses if s.status == SKIPPED and s.reason.endswith(DURING_COOKING))
+        corpus[2] += persons
+        during_cooking += persons
         names = {o.name for o in kitchen.layout.objects} | {o.vocab_word or "" for o in kitchen.layout.objects}
         names |= {i.name for i in analysis.recipe.ingredients}
         names |= {code.word for _, task in analysis.tasks for code in task.codes}
@@ -159,6 +176,12 @@ def main(argv=None) -> int:
     if robot:
         print(f"executable share of non-prerequisite tasks (procedure level): {executable}/{robot} = "
               f"{100.0 * executable / robot:.1f} %   ({elapsed:.0f} s)")
+        print(f"  leaving out the {during_cooking} tasks without a motion that a person must do during cooking: "
+              f"{executable}/{robot - during_cooking} = {100.0 * executable / max(robot - during_cooking, 1):.1f} %")
+        for name, (done, total, persons) in per_corpus.items():
+            if total:
+                print(f"  {name:40s} {done:4d}/{total:4d} = {100.0 * done / total:5.1f} %   "
+                      f"(without a person's tasks during cooking: {100.0 * done / max(total - persons, 1):5.1f} %)")
     print()
     print("skipped, by operation: " + ", ".join(f"{op} {n}" for op, n in by_operation.most_common()))
     print(f"skip reasons (top {args.top}):")

@@ -70,6 +70,10 @@ FLIP_OPERATIONS = frozenset({"flip"})
 #: Operations that put a lid on a container or take it off (vocab/planning/cover_senses.tsv says which).
 COVER_OPERATIONS = frozenset({"cover"})
 
+#: The end of the reason of a task without a motion whose food is already cooked or mixed: it cannot be done before
+#: starting (not a prerequisite), and the robot cannot do it (skipped).
+DURING_COOKING = "a person must do it during cooking, not before starting"
+
 #: ``last_operation`` of a container that a prerequisite filled (a person, before cooking).
 PREPARED = "prepared"
 
@@ -965,8 +969,7 @@ class _Resolver:
         if cooking:
             # it cannot be done before starting (its food is cooked or mixed by then): a person does it during
             # cooking, so the robot's plan skips it with this reason rather than listing it as mise-en-place
-            return self.fail(f"{no_motion}, and it acts on food already in {', '.join(cooking)}: "
-                             "a person must do it during cooking, not before starting")
+            return self.fail(f"{no_motion}, and it acts on food already in {', '.join(cooking)}: {DURING_COOKING}")
         sources = tuple(dict.fromkeys(s for _, s in pairs))
         foods = tuple(dict.fromkeys(f for f, _ in pairs))
         target, _ = self.cookware((CodeType.E, CodeType.U))
