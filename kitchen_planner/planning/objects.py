@@ -19,7 +19,16 @@ database"):
 - an operation without a motion (spec section 3: ``none``) that acts only on
   ingredients still in their containers is a prerequisite
   (:class:`PrerequisiteTask`): a person does it before cooking starts, and its
-  result is in place when the plan starts.
+  result is in place when the plan starts; a food part named alone (身, 軸) is
+  of the food the step just prepared;
+- one that acts on food already cooked or mixed (アクを取る, 煮た肉を切る; with
+  no food named: the current container's) cannot be done before starting and
+  the robot cannot do it: it is skipped, its reason ending with
+  :data:`DURING_COOKING` (a person's task during cooking), never listed as
+  mise-en-place;
+- a task that moves part of a food (卵の2/3, バターの半量: vocab/planning/portions.tsv)
+  leaves the rest in its container (``partial``); 残りの X takes the rest, and a
+  food a later task calls the rest of was used in parts before.
 
 Every task the resolver fills in is then checked against the tracked state
 (:mod:`kitchen_planner.planning.preconditions`): a task whose preconditions do
