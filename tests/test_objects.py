@@ -437,3 +437,34 @@ def test_an_operation_without_motion_on_food_cooking_is_skipped_as_a_persons_tas
     skim = resolved[-1]
     assert not skim.executable and not is_prerequisite(skim)
     assert "already in pot" in skim.reason and "during cooking" in skim.reason
+
+
+def test_a_mix_naming_no_container_after_something_was_plated_works_the_pot_not_the_plate():
+    """「ローリエを取り出す」 puts the bay leaf on the plate; the next step's 「混ぜる」 is still the pot's."""
+    recipe = analysis("r", ["水", "ローリエ"], [
+        [["add", "A:水", "F:ローリエ", "E:鍋"], ["boil"]],
+        [["transfer", "F:ローリエ", "U:皿"]],
+        [["mix"]],
+    ])
+    resolved, _ = composed_resolution(recipe)
+    mix = resolved[-1]
+    assert mix.executable and mix.target == "pot", mix.reason
+    assert any("the latest mixture" in line for line in mix.filled)
+
+
+def test_seasonings_mixed_after_serving_are_mixed_in_an_empty_bowl_never_on_the_plate():
+    """「器に盛り、混ぜ合わせた☆をかける」: the ☆ seasonings, each in its container, are mixed in a bowl."""
+    recipe = analysis("r", ["ほうれん草", "めんつゆ", "水"], [
+        [["add", "F:ほうれん草", "E:鍋"], ["boil"], ["transfer", "U:皿"]],
+        [["mix", "A:めんつゆ", "A:水"], ["pour", "E:皿"]],
+    ])
+    from kitchen_planner.planning.kitchen import compose_kitchen
+
+    kitchen = compose_kitchen(recipe, validate=False)
+    database = ObjectDatabase.from_layout(kitchen.layout, recipe)
+    resolved, snapshots = resolve_recipe(database, recipe)
+    mix = resolved[3]
+    assert mix.executable and mix.target != "plate", mix.reason
+    bowl = snapshots[3].object(mix.target)  # the ☆ container when they share one, else an empty bowl
+    assert bowl.role in ("ingredient_bowl", "cookware") and snapshots[3].heater_for(mix.target) is None
+    assert {"めんつゆ", "水"} <= set(snapshots[4].object(mix.target).contents)

@@ -1102,14 +1102,41 @@ class _Resolver:
             return cooking[0]
         current = self.db.current_container
         if current is not None and self.db.object(current).role != "ingredient_bowl" and \
-                (not heated or self.db.heater_for(current) is not None):
+                (not heated or self.db.heater_for(current) is not None) and self.mixable(current):
             self.filled.append(f"container = {current} (current container)")
             return current
         if not heated and len(set(raw)) == 1 and not cooking:
             self.filled.append(f"container = {raw[0]} (holds {pairs[0][0]})")
             return raw[0]
+        if not heated and raw and not cooking and self.op in MIXING_OPERATIONS:
+            bowl = self.free_bowl()  # 「混ぜ合わせた☆」 after serving: the seasonings are mixed in a bowl
+            if bowl is not None:
+                return bowl
         implied = self.implied_cookware(on_heater=heated)
         return implied.name if implied is not None else None
+
+    def mixable(self, name: str) -> bool:
+        """Whether a tool can work food in ``name`` (a plate is flat: preconditions.MIXING_ROLES)."""
+        from kitchen_planner.planning.preconditions import MIXING_ROLES
+
+        return self.db.object(name).role in MIXING_ROLES
+
+    def latest_mixable(self) -> str | None:
+        """The container a tool can work in that last received a step's result and still holds food."""
+        for _, name in reversed(self.db.step_results):
+            obj = self.db.object(name)
+            if obj.contents and obj.role != "ingredient_bowl" and self.mixable(name):
+                return name
+        return None
+
+    def free_bowl(self) -> str | None:
+        """An empty container not on a heater that food can be mixed in (the mixing bowl), noted in ``filled``."""
+        for obj in self.db.objects:
+            if obj.role == "cookware" and not obj.contents and self.db.heater_for(obj.name) is None \
+                    and self.mixable(obj.name) and self.db.lid_covering(obj.name) is None:
+                self.filled.append(f"container = {obj.name} (an empty bowl: the foods are in their own containers)")
+                return obj.name
+        return None
 
     def incoming(self, pairs, target_name: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
         """(sources, foods) of ``pairs`` still in ingredient containers other than the target: put in first."""
@@ -1131,9 +1158,12 @@ class _Resolver:
             if target_name is None:
                 return self.fail(f"no container named for {self.task.operation} and none holds "
                                  f"{', '.join(f for f, _ in pairs)}{' on a heater' if heated else ''}")
-        elif self.db.current_container:
+        elif self.db.current_container and self.mixable(self.db.current_container):
             target_name = self.db.current_container
             self.filled.append(f"container = {target_name} (current container)")
+        elif self.db.current_container and self.latest_mixable() is not None:
+            target_name = self.latest_mixable()  # the food was served: the mixture still being made
+            self.filled.append(f"container = {target_name} (the latest mixture; {self.db.current_container} is flat)")
         else:
             implied = self.implied_cookware(on_heater=heated)
             if implied is None:
