@@ -296,3 +296,176 @@ def test_an_intermediate_poured_into_the_pan_in_use_is_the_other_mixture():
     assert pour.executable and pour.sources == ("mixing_bowl",) and pour.target == "frying_pan"
     assert pour.foods == ("卵",) and "溶き卵 = contents of mixing_bowl" in pour.filled
     assert not any(line.endswith("= contents of frying_pan") for line in pour.filled)
+
+
+# ---------------------------------------------------------------- portions: part of a food, the rest of it
+
+
+def worded_analysis(ingredients, steps):
+    """An analysis whose sentences carry real text: ``steps`` is a list of (sentence, tasks), each task
+    ``[operation, "TYPE:word", ...]`` whose words are found in the sentence (their offsets are the codes' starts)."""
+    from kitchen_planner.types import Ingredient, Recipe, RecipeAnalysis, SentenceAnalysis, Step, StepAnalysis, Task
+    from planning_cases import code
+
+    step_values = []
+    for n, (text, tasks) in enumerate(steps, start=1):
+        values, searched = [], 0
+        for task in tasks:
+            codes = []
+            for item in task[1:]:
+                kind, word = item.split(":", 1)
+                if kind == "C":  # a heat id, not the text's word
+                    codes.append(code(item, 0))
+                    continue
+                start = text.find(word, searched)
+                assert start >= 0, (word, text)
+                searched = start + len(word)
+                codes.append(code(item, start))
+            values.append(Task(operation=task[0], codes=tuple(codes)))
+        step_values.append(StepAnalysis(n=n, sentences=(SentenceAnalysis(text, (), (), tuple(values)),)))
+    recipe = Recipe(name="portions", description="", ingredients=tuple(Ingredient(i, None) for i in ingredients),
+                    steps=tuple(Step(n, text) for n, (text, _) in enumerate(steps, start=1)))
+    return RecipeAnalysis(recipe=recipe, steps=tuple(step_values))
+
+
+def composed_resolution(recipe):
+    from kitchen_planner.planning.kitchen import compose_kitchen
+
+    kitchen = compose_kitchen(recipe, validate=False)
+    return resolve_recipe(ObjectDatabase.from_layout(kitchen.layout, recipe), recipe)
+
+
+def test_portion_words_beside_a_food_say_part_or_rest_and_are_data_with_examples():
+    from kitchen_planner.planning.objects import food_portion, planning_table
+
+    def portion(sentence, word):
+        return food_portion(sentence, sentence.find(word), word)
+
+    assert portion("卵の2/3を回し入れる。", "卵") == "part"
+    assert portion("溶き卵の１／３量を流し入れる。", "溶き卵") == "part"
+    assert portion("バターの半量とにんにくを入れる。", "バター") == "part"
+    assert portion("お玉1杯分の生地を流し入れる。", "生地") == "part"
+    assert portion("残りの卵も入れて火を止める。", "卵") == "rest"
+    assert portion("残りの卵液の半量を流し入れる。", "卵液") == "part"  # half of the rest: some still stays
+    assert portion("卵を割り入れる。", "卵") is None
+    assert portion("食パンを半分に切る。", "食パン") is None  # cut in half: not a portion of the food
+    rows = planning_table("portions.tsv")
+    assert rows and all(row["example"] and row["source"] for row in rows)
+    for row in rows:  # every example sentence is read by its own row
+        assert any(food_portion(row["example"], k, row["example"][k:k + 1]) == row["portion"]
+                   for k in range(len(row["example"])))
+
+
+def test_a_portion_row_with_a_bad_pattern_or_portion_is_refused_with_file_and_line(tmp_path):
+    from kitchen_planner.errors import VocabularyError
+    from kitchen_planner.planning.objects import planning_table
+
+    (tmp_path / "planning").mkdir()
+    header = "side\tpattern\tportion\texample\tsource\n"
+    for bad in ("after\t^の(半量\tpart\tx\ty\n", "after\t^の半量\tmost\tx\ty\n", "inside\t^の半量\tpart\tx\ty\n"):
+        (tmp_path / "planning" / "portions.tsv").write_text(header + bad, encoding="utf-8")
+        with pytest.raises(VocabularyError) as error:
+            planning_table("portions.tsv", tmp_path)
+        assert error.value.code == "E225" and error.value.line == 2
+
+
+def test_two_thirds_then_the_rest_of_a_food_are_two_executable_adds():
+    recipe = worded_analysis(["鶏肉", "卵"], [
+        ("フライパンに鶏肉を入れる。", [["add", "E:フライパン", "F:鶏肉"]]),
+        ("卵の2/3を回し入れ、残りの卵も入れる。", [["pour", "F:卵"], ["add", "F:卵"]]),
+    ])
+    resolved, snapshots = composed_resolution(recipe)
+    first, part, rest = resolved
+    assert all(task.executable for task in resolved), [task.reason for task in resolved]
+    bowl = part.sources[0]
+    assert part.target == rest.target == first.target and rest.sources == (bowl,)
+    after_part, after_rest = snapshots[2], snapshots[3]
+    assert "卵" in after_part.object(bowl).contents and "卵" in after_part.object(part.target).contents
+    assert after_part.remainder_of("卵") == bowl
+    assert "卵" not in after_rest.object(bowl).contents and after_rest.remainder_of("卵") is None
+
+
+def test_the_whole_food_added_twice_is_still_refused_without_a_portion_word():
+    recipe = worded_analysis(["鶏肉", "卵"], [
+        ("フライパンに鶏肉を入れる。", [["add", "E:フライパン", "F:鶏肉"]]),
+        ("卵を回し入れ、卵も入れる。", [["pour", "F:卵"], ["add", "F:卵"]]),
+    ])
+    resolved, _ = composed_resolution(recipe)
+    assert resolved[1].executable and not resolved[2].executable
+    assert "already in" in resolved[2].reason
+
+
+def test_a_food_later_called_the_rest_was_used_in_part_before():
+    """「サラダ油を熱し…残りのサラダ油を足す」: the first use took only part of the oil."""
+    recipe = worded_analysis(["サラダ油", "豚肉"], [
+        ("フライパンにサラダ油を入れ、中火で豚肉を炒める。",
+         [["add", "E:フライパン", "A:サラダ油"], ["stir_fry", "C:medium", "F:豚肉"]]),
+        ("残りのサラダ油を足す。", [["add", "A:サラダ油"]]),
+    ])
+    resolved, snapshots = composed_resolution(recipe)
+    assert all(task.executable for task in resolved), [task.reason for task in resolved]
+    oil_bowl = resolved[0].sources[0]
+    assert "サラダ油" in snapshots[1].object(oil_bowl).contents
+    assert "サラダ油" not in snapshots[-1].object(oil_bowl).contents
+
+
+def test_the_rest_left_in_its_container_is_not_an_unused_ingredient():
+    """An add naming no food takes the ingredients not yet used: the rest of a food used in part is not one."""
+    recipe = worded_analysis(["バター", "きのこ"], [
+        ("フライパンにバターの半量を入れる。", [["add", "E:フライパン", "A:バター"]]),
+        ("加える。", [["add"]]),
+    ])
+    resolved, _ = composed_resolution(recipe)
+    assert resolved[1].executable and resolved[1].foods == ("きのこ",)
+
+
+def test_a_food_part_named_alone_is_of_the_food_the_step_just_prepared():
+    """「鶏肉は皮を取り除き、身を2cm角に切る」: 身 is the chicken's, still in its container: mise-en-place."""
+    recipe = analysis("r", ["鶏肉", "玉ねぎ"], [
+        [["add", "F:玉ねぎ", "E:フライパン"], ["stir_fry", "C:medium"]],
+        [["trim", "F:鶏肉"], ["cut", "F:身"]],
+    ])
+    resolved, _ = composed_resolution(recipe)
+    trim, cut = resolved[2:]
+    assert is_prerequisite(trim) and is_prerequisite(cut), cut.reason
+    assert cut.foods == ("鶏肉",) and cut.sources == trim.sources  # not the onion cooking in the pan
+
+
+def test_an_operation_without_motion_on_food_cooking_is_skipped_as_a_persons_task_during_cooking():
+    """「煮立ったらアクを取る」 names no food: it is the pot's; a person skims during cooking, never before."""
+    recipe = analysis("r", ["水", "人参"], [[["add", "A:水", "F:人参", "E:鍋"], ["boil"], ["skim"]]])
+    resolved, _ = composed_resolution(recipe)
+    skim = resolved[-1]
+    assert not skim.executable and not is_prerequisite(skim)
+    assert "already in pot" in skim.reason and "during cooking" in skim.reason
+
+
+def test_a_mix_naming_no_container_after_something_was_plated_works_the_pot_not_the_plate():
+    """「ローリエを取り出す」 puts the bay leaf on the plate; the next step's 「混ぜる」 is still the pot's."""
+    recipe = analysis("r", ["水", "ローリエ"], [
+        [["add", "A:水", "F:ローリエ", "E:鍋"], ["boil"]],
+        [["transfer", "F:ローリエ", "U:皿"]],
+        [["mix"]],
+    ])
+    resolved, _ = composed_resolution(recipe)
+    mix = resolved[-1]
+    assert mix.executable and mix.target == "pot", mix.reason
+    assert any("the latest mixture" in line for line in mix.filled)
+
+
+def test_seasonings_mixed_after_serving_are_mixed_in_an_empty_bowl_never_on_the_plate():
+    """「器に盛り、混ぜ合わせた☆をかける」: the ☆ seasonings, each in its container, are mixed in a bowl."""
+    recipe = analysis("r", ["ほうれん草", "めんつゆ", "水"], [
+        [["add", "F:ほうれん草", "E:鍋"], ["boil"], ["transfer", "U:皿"]],
+        [["mix", "A:めんつゆ", "A:水"], ["pour", "E:皿"]],
+    ])
+    from kitchen_planner.planning.kitchen import compose_kitchen
+
+    kitchen = compose_kitchen(recipe, validate=False)
+    database = ObjectDatabase.from_layout(kitchen.layout, recipe)
+    resolved, snapshots = resolve_recipe(database, recipe)
+    mix = resolved[3]
+    assert mix.executable and mix.target != "plate", mix.reason
+    bowl = snapshots[3].object(mix.target)  # the ☆ container when they share one, else an empty bowl
+    assert bowl.role in ("ingredient_bowl", "cookware") and snapshots[3].heater_for(mix.target) is None
+    assert {"めんつゆ", "水"} <= set(snapshots[4].object(mix.target).contents)

@@ -19,7 +19,16 @@ database"):
 - an operation without a motion (spec section 3: ``none``) that acts only on
   ingredients still in their containers is a prerequisite
   (:class:`PrerequisiteTask`): a person does it before cooking starts, and its
-  result is in place when the plan starts.
+  result is in place when the plan starts; a food part named alone (身, 軸) is
+  of the food the step just prepared;
+- one that acts on food already cooked or mixed (アクを取る, 煮た肉を切る; with
+  no food named: the current container's) cannot be done before starting and
+  the robot cannot do it: it is skipped, its reason ending with
+  :data:`DURING_COOKING` (a person's task during cooking), never listed as
+  mise-en-place;
+- a task that moves part of a food (卵の2/3, バターの半量: vocab/planning/portions.tsv)
+  leaves the rest in its container (``partial``); 残りの X takes the rest, and a
+  food a later task calls the rest of was used in parts before.
 
 Every task the resolver fills in is then checked against the tracked state
 (:mod:`kitchen_planner.planning.preconditions`): a task whose preconditions do
@@ -70,6 +79,10 @@ FLIP_OPERATIONS = frozenset({"flip"})
 #: Operations that put a lid on a container or take it off (vocab/planning/cover_senses.tsv says which).
 COVER_OPERATIONS = frozenset({"cover"})
 
+#: The end of the reason of a task without a motion whose food is already cooked or mixed: it cannot be done before
+#: starting (not a prerequisite), and the robot cannot do it (skipped).
+DURING_COOKING = "a person must do it during cooking, not before starting"
+
 #: ``last_operation`` of a container that a prerequisite filled (a person, before cooking).
 PREPARED = "prepared"
 
@@ -81,11 +94,16 @@ PLANNING_TABLES = {
     "models.tsv": ("type", "word", "model", "example", "source"),
     "transfer_senses.tsv": ("verb", "sense", "example", "source"),
     "food_bodies.tsv": ("operation", "surface", "model", "example", "source"),
+    "portions.tsv": ("side", "pattern", "portion", "example", "source"),
 }
 #: What a cover verb may do with a lid (cover_senses.tsv).
 COVER_SENSES = ("on", "off", "none")
 #: Where a transfer verb puts food when no destination is named (transfer_senses.tsv).
 TRANSFER_SENSES = ("into", "out")
+#: How much of a food a task moves (portions.tsv): ``part`` leaves the rest in its container, ``rest`` takes what is
+#: left; the side of the food word the pattern is read on.
+PORTIONS = ("part", "rest")
+PORTION_SIDES = ("before", "after")
 
 
 def planning_table(name: str, vocab_dir: pathlib.Path | None = None) -> tuple[dict[str, str], ...]:
@@ -118,11 +136,49 @@ def _read_planning_table(path: str, columns: tuple[str, ...]) -> tuple[dict[str,
             raise VocabularyError(f"a row needs {len(columns)} non-empty cells ({', '.join(columns)})",
                                   path=path, line=number, code="E225")
         row = dict(zip(columns, (cell.strip() for cell in cells)))
+        if "portion" in row:
+            try:
+                re.compile(row["pattern"])
+            except re.error as error:
+                raise VocabularyError(f"pattern {row['pattern']!r} is not a regular expression: {error}",
+                                      path=path, line=number, code="E225") from None
+            if row["portion"] not in PORTIONS or row["side"] not in PORTION_SIDES:
+                raise VocabularyError(f"side must be {' or '.join(PORTION_SIDES)} and portion {' or '.join(PORTIONS)}"
+                                      f" in {line!r}", path=path, line=number, code="E225")
         if row.get("sense", "on") not in COVER_SENSES + TRANSFER_SENSES or \
                 row.get("type", "E") not in (("E", "U", "T") if "model" in columns else ("E", "U")):
             raise VocabularyError(f"unknown sense or type in {line!r}", path=path, line=number, code="E225")
         rows.append(row)
     return tuple(rows)
+
+
+def food_portion(sentence: str, start: int, surface: str) -> str | None:
+    """``part`` or ``rest`` when the words beside the food written ``surface`` at offset ``start`` of ``sentence``
+    say how much of it is used (卵の2/3, 残りのバター: vocab/planning/portions.tsv; after the word wins), else None."""
+    before, after = sentence[:start], sentence[start + len(surface):]
+    found = {}
+    for row in planning_table("portions.tsv"):
+        text = before if row["side"] == "before" else after
+        if row["side"] not in found and re.search(row["pattern"], text):
+            found[row["side"]] = row["portion"]
+    return found.get("after") or found.get("before")
+
+
+def _code_portions(analysis: RecipeAnalysis) -> tuple[tuple[tuple[int, int, int, str], str], ...]:
+    """((step, task index in the step, code offset, word), portion) for every food code with a portion word."""
+    portions = []
+    for step in analysis.steps:
+        index = 0
+        for sentence in step.sentences:
+            if sentence.excluded is not None:
+                continue
+            for task in sentence.tasks:
+                for code in task.of_type(CodeType.A, CodeType.F):
+                    portion = food_portion(sentence.text, code.start, code.surface)
+                    if portion is not None:
+                        portions.append(((step.n, index, code.start, code.word), portion))
+                index += 1
+    return tuple(portions)
 
 
 def implied_cookware(operation: str) -> tuple[str, str] | None:
@@ -176,7 +232,19 @@ _TOOL_WORD_FOR = {"flip": "フライ返し", "transfer": "フライ返し", "ser
 
 
 @dataclass(frozen=True)
-class LiddedTask(ResolvedTask):
+class PortionedTask(ResolvedTask):
+    """An executable task that moves only part of some foods (``parts``): the rest stays in its source."""
+
+    parts: tuple[str, ...] = ()
+
+
+def parts_of(task: ResolvedTask) -> tuple[str, ...]:
+    """The foods ``task`` moves only part of (empty for most tasks)."""
+    return getattr(task, "parts", ())
+
+
+@dataclass(frozen=True)
+class LiddedTask(PortionedTask):
     """An executable task that moves lids: ``lid_off`` (lid, container) pairs come off first (the task works in
     a covered container; 蓋を取る), ``lid_on`` pairs go on after it (蓋をする)."""
 
@@ -260,6 +328,9 @@ class ObjectDatabase:
     prerequisite_pairs: tuple[tuple[tuple[str, str], ...], ...] = ()
     skipped_steps: tuple[int, ...] = ()
     lids_on: tuple[tuple[str, str], ...] = ()  # (lid, the container it covers)
+    code_portions: tuple[tuple[tuple[int, int, int, str], str], ...] = ()  # food codes with a portion word
+    in_parts: tuple[str, ...] = ()  # foods a task calls the rest of (残りの X): used in parts before that
+    partial: tuple[tuple[str, str], ...] = ()  # (food, the container holding the rest of it after a part moved)
 
     # ---------------------------------------------------------------- building
 
@@ -303,8 +374,10 @@ class ObjectDatabase:
         missing = tuple(name for name in names if name not in placed_foods)
         model_names = tuple((o.name, o.model_name) for o in layout.objects)
         database = cls(objects=tuple(objects), ingredient_codes=tuple(codes), missing_ingredients=missing,
-                       cookware_rows=rows, model_names=model_names)
-        return database._with_supports()
+                       cookware_rows=rows, model_names=model_names, code_portions=_code_portions(analysis))
+        in_parts = tuple(dict.fromkeys(database.ingredient_named(word) for (_, _, _, word), portion
+                                       in database.code_portions if portion == "rest"))
+        return replace(database, in_parts=in_parts)._with_supports()
 
     def _with_supports(self) -> "ObjectDatabase":
         heaters = [o for o in self.objects if o.role == "heater"]
@@ -363,6 +436,13 @@ class ObjectDatabase:
             obj = self.object(name)
             if name != exclude and obj.contents and obj.role != "ingredient_bowl":
                 return name
+        return None
+
+    def remainder_of(self, food: str) -> str | None:
+        """The container holding the rest of ``food`` after part of it was moved out (None when none does)."""
+        for name, container in reversed(self.partial):
+            if name == food and food in self.object(container).contents:
+                return container
         return None
 
     def lid_covering(self, container: str) -> str | None:
@@ -457,17 +537,21 @@ class ObjectDatabase:
                                     pose=tuple(pose) if pose is not None else obj.pose)
 
     def move_contents(self, sources: Iterable[str], target: str, foods: Iterable[str],
-                      operation: str) -> "ObjectDatabase":
-        """Move ``foods`` out of ``sources`` into ``target``."""
-        foods = tuple(foods)
+                      operation: str, parts: Iterable[str] = ()) -> "ObjectDatabase":
+        """Move ``foods`` out of ``sources`` into ``target``; of the foods in ``parts`` only some moves: the rest
+        stays in its source (recorded in ``partial``)."""
+        foods, parts = tuple(foods), frozenset(parts)
         database = self
         moved: list[str] = []
         for source in sources:
             obj = database.object(source)
             leaving = tuple(f for f in obj.contents if f in foods) or obj.contents
             moved.extend(f for f in leaving if f not in moved)
-            database = database._replace_object(source, contents=tuple(f for f in obj.contents if f not in leaving),
-                                                last_operation=operation)
+            staying = tuple(f for f in obj.contents if f not in leaving or f in parts)
+            partial = tuple(p for p in database.partial if not (p[1] == source and p[0] in leaving))
+            partial += tuple((f, source) for f in leaving if f in parts)
+            database = replace(database._replace_object(source, contents=staying, last_operation=operation),
+                               partial=partial)
         target_obj = database.object(target)
         contents = target_obj.contents + tuple(f for f in moved if f not in target_obj.contents)
         return database._replace_object(target, contents=contents, last_operation=operation)
@@ -509,9 +593,9 @@ class ObjectDatabase:
         if resolved.heat is not None and resolved.heater is not None:
             database = database.set_heat(resolved.heater, resolved.heat)
         if resolved.sources and (op in MIXING_OPERATIONS or op in HEATER_OPERATIONS):
-            database = database.move_contents(resolved.sources, resolved.target, resolved.foods, op)
+            database = database.move_contents(resolved.sources, resolved.target, resolved.foods, op, parts_of(resolved))
         if op in MOVING_OPERATIONS or op in TRANSFER_OPERATIONS:
-            database = database.move_contents(resolved.sources, resolved.target, resolved.foods, op)
+            database = database.move_contents(resolved.sources, resolved.target, resolved.foods, op, parts_of(resolved))
             if resolved.tool:
                 database = database.mark(resolved.tool, op)
             return database.with_current(resolved.target, resolved.step)
@@ -605,6 +689,9 @@ class _Resolver:
         self.task = task
         self.op = "transfer" if task.operation == "serve" else ("mix" if task.operation == "dissolve" else task.operation)
         self.filled: list[str] = []
+        self.portions = {(start, word): portion for (n, i, start, word), portion in database.code_portions
+                         if (n, i) == (step, index)}
+        self.parts: list[str] = []  # foods of which this task moves only part
 
     def fail(self, reason: str) -> ResolvedTask:
         return ResolvedTask(self.step, self.index, self.task.operation, executable=False, reason=reason,
@@ -650,17 +737,21 @@ class _Resolver:
         return None, None
 
     def tool(self) -> tuple[ObjectState | None, str | None]:
-        """The task's T code's object; a hand tool with no model is replaced by the layout's tool for the
-        operation (菜箸 mixing: the whisk), noted in ``filled``; (None, reason) when neither exists."""
+        """The task's T code's object; a hand tool with no model, or not in the layout, is replaced by the
+        layout's tool for the operation (菜箸 mixing: the whisk), noted in ``filled``; (None, reason) when
+        neither exists."""
         tool, reason = self.cookware((CodeType.T,))
         if reason is None:
             return tool, None
         code = self.task.of_type(CodeType.T)[0]
         row = self.db._row("T", code.word)
-        substitute = self.default_tool() if row is None or row.model is None else None
+        substitute = self.default_tool()
         if substitute is None:
             return None, reason
-        self.filled.append(f"tool = {substitute.name} in place of {code.word} (no model)")
+        # a hand tool with no model, or one the kitchen left out (no room: kitchen.py), is replaced by the
+        # kitchen's tool for the operation
+        why = "no model" if row is None or row.model is None else "not in the kitchen"
+        self.filled.append(f"tool = {substitute.name} in place of {code.word} ({why})")
         return substitute, None
 
     def default_tool(self) -> ObjectState | None:
@@ -681,7 +772,8 @@ class _Resolver:
             return self.fail(reason)
         return target, tool, pairs
 
-    def foods(self, media: bool = True, avoid: str | None = None) -> tuple[list[tuple[str, str]], str | None]:
+    def foods(self, media: bool = True, avoid: str | None = None,
+              parts: bool = True) -> tuple[list[tuple[str, str]], str | None]:
         """(food, source object) pairs for the task's A/F codes, or a reason.  ``media=False`` leaves out the
         foods the task happens in (a に complement: 「水にさらす」 soaks something in the water); ``avoid``: an
         intermediate product is not in that container (the task's target) but in the latest other mixture."""
@@ -690,7 +782,11 @@ class _Resolver:
         codes = self.task.of_type(CodeType.A, CodeType.F)
         if not media:
             codes = tuple(c for c in codes if c.role != Role.TARGET)
+        if not parts:  # a food part named alone (身, 軸: vocab/phrases/food_parts.tsv) is of the food just prepared
+            codes = tuple(c for c in codes if c.word in ingredient_names or c.word not in _food_part_words())
+        starts: list[tuple[int, object]] = []  # (first pair, code) of each code, to find the pairs it gave
         for code in sorted(codes, key=lambda c: c.start):  # text order
+            starts.append((len(pairs), code))
             if code.ref is not None or code.word.startswith("@"):
                 ref = code.ref if code.ref is not None else _ref_number(code.word)
                 containers = [c for c in self.db.step_result_containers(ref) if self.db.object(c).contents] \
@@ -720,7 +816,7 @@ class _Resolver:
                 self.filled.append(f"{code.word} = {word} (the ingredient list's name)")
             if word in self.db.missing_ingredients:
                 return pairs, f"{word}: the layout has no ingredient bowl left for it"
-            holder = self.db.holding(word)
+            holder = self.portion_holder(code, word)
             if holder is not None:
                 pairs.append((word, holder.name))
                 continue
@@ -738,17 +834,47 @@ class _Resolver:
             for food in self.db.object(container).contents:
                 pairs.append((food, container))
         # one entry per food, sources in first-mention order
+        self.parts = self.part_foods(starts, pairs)
         unique: list[tuple[str, str]] = []
         for pair in pairs:
             if pair not in unique:
                 unique.append(pair)
         return unique, None
 
+    def portion_holder(self, code, word: str) -> ObjectState | None:
+        """The container a food code takes ``word`` from: for 残りの X, the container holding the rest of it; for
+        a plain mention of a food part of which moved before, the cookware the part went to (where the recipe
+        works it), except when the task moves it again (the rest, from its container); else :meth:`holding`."""
+        remainder = self.db.remainder_of(word)
+        if remainder is not None:
+            if self.portions.get((code.start, code.word)) is None and self.op not in MOVING_OPERATIONS:
+                cooking = next((o for o in self.db.objects if word in o.contents and o.name != remainder
+                                and o.role != "ingredient_bowl"), None)
+                if cooking is not None:
+                    return cooking
+            return self.db.object(remainder)
+        return self.db.holding(word)
+
+    def part_foods(self, starts, pairs) -> list[str]:
+        """The foods of ``pairs`` that move only in part: those of a code a portion word marks (卵の2/3; every food
+        of a marked mixture), and a food some later task calls the rest of, taken from its own ingredient
+        container.  ``starts``: (index of the first pair, code) per code, in order."""
+        parts: list[str] = []
+        ends = [n for n, _ in starts[1:]] + [len(pairs)]
+        for (first, code), end in zip(starts, ends):
+            portion = self.portions.get((code.start, code.word))
+            for food, source in pairs[first:end]:
+                if portion == "part" or (portion is None and food in self.db.in_parts
+                                         and self.db.object(source).role == "ingredient_bowl"):
+                    parts.append(food)
+        return list(dict.fromkeys(parts))
+
     def unused_ingredients(self) -> list[tuple[str, str]]:
         pairs = []
+        partial = {food for food, _ in self.db.partial}
         for name, _ in self.db.ingredient_codes:
             holder = self.db.holding(name)
-            if holder is not None and holder.role == "ingredient_bowl":
+            if holder is not None and holder.role == "ingredient_bowl" and name not in partial:
                 pairs.append((name, holder.name))
         return pairs
 
@@ -772,6 +898,12 @@ class _Resolver:
         reason = unmet(self.db, resolved)
         if reason:
             return self.fail(reason)
+        parts = tuple(f for f in self.parts if f in resolved.foods)
+        if parts and not parts_of(resolved):
+            self.filled.extend(f"part of {food} (the rest stays in its container)" for food in parts)
+            values = {f.name: getattr(resolved, f.name) for f in fields(resolved)}
+            values.update(filled=tuple(self.filled), parts=parts)
+            resolved = (type(resolved) if isinstance(resolved, PortionedTask) else PortionedTask)(**values)
         return self.uncovering(resolved)
 
     def uncovering(self, resolved: ResolvedTask) -> ResolvedTask:
@@ -789,7 +921,7 @@ class _Resolver:
         lid_off, lid_on = lid_moves(resolved)
         values = {f.name: getattr(resolved, f.name) for f in fields(ResolvedTask)}
         values["filled"] = tuple(self.filled)
-        return LiddedTask(**values, lid_off=pairs + lid_off, lid_on=lid_on)
+        return LiddedTask(**values, lid_off=pairs + lid_off, lid_on=lid_on, parts=parts_of(resolved))
 
     def resolve_cover(self) -> ResolvedTask:
         """蓋をする: the container's lid goes on; 蓋を取る: it comes off; film, cloth or a weight (no model): as an
@@ -830,16 +962,24 @@ class _Resolver:
             no_motion = f"{self.task.operation} ({verb}) covers with something the kitchen has no model for"
         else:
             no_motion = f"{self.task.operation} before cooking starts"
-        pairs, reason = self.foods(media=self.op not in WAIT_OPERATIONS)
+        pairs, reason = self.foods(media=self.op not in WAIT_OPERATIONS, parts=False)
         if not reason and not pairs and self.db.prerequisites and self.db.prerequisites[-1][0] == self.step:
             pairs = self.db.prerequisite_pairs[-1] if self.db.prerequisite_pairs else []
             if pairs:
                 self.filled.append("foods = those of the step's previous preparation")
+        if not reason and not pairs and self.db.current_container is not None \
+                and self.db.object(self.db.current_container).role != "ingredient_bowl" \
+                and self.db.object(self.db.current_container).contents:
+            current = self.db.current_container  # 「アクを取る」, 「水気を切る」: the food cooking now
+            pairs = [(f, current) for f in self.db.object(current).contents]
+            self.filled.append(f"foods = contents of {current} (current container)")
         if reason or not pairs:
             return self.fail(f"{no_motion}; {reason or 'it names no food'}")
         cooking = sorted({s for _, s in pairs if self.db.object(s).role != "ingredient_bowl"})
         if cooking:
-            return self.fail(f"{no_motion}, and it acts on food already in {', '.join(cooking)}")
+            # it cannot be done before starting (its food is cooked or mixed by then): a person does it during
+            # cooking, so the robot's plan skips it with this reason rather than listing it as mise-en-place
+            return self.fail(f"{no_motion}, and it acts on food already in {', '.join(cooking)}: {DURING_COOKING}")
         sources = tuple(dict.fromkeys(s for _, s in pairs))
         foods = tuple(dict.fromkeys(f for f, _ in pairs))
         target, _ = self.cookware((CodeType.E, CodeType.U))
@@ -963,14 +1103,41 @@ class _Resolver:
             return cooking[0]
         current = self.db.current_container
         if current is not None and self.db.object(current).role != "ingredient_bowl" and \
-                (not heated or self.db.heater_for(current) is not None):
+                (not heated or self.db.heater_for(current) is not None) and self.mixable(current):
             self.filled.append(f"container = {current} (current container)")
             return current
         if not heated and len(set(raw)) == 1 and not cooking:
             self.filled.append(f"container = {raw[0]} (holds {pairs[0][0]})")
             return raw[0]
+        if not heated and raw and not cooking and self.op in MIXING_OPERATIONS:
+            bowl = self.free_bowl()  # 「混ぜ合わせた☆」 after serving: the seasonings are mixed in a bowl
+            if bowl is not None:
+                return bowl
         implied = self.implied_cookware(on_heater=heated)
         return implied.name if implied is not None else None
+
+    def mixable(self, name: str) -> bool:
+        """Whether a tool can work food in ``name`` (a plate is flat: preconditions.MIXING_ROLES)."""
+        from kitchen_planner.planning.preconditions import MIXING_ROLES
+
+        return self.db.object(name).role in MIXING_ROLES
+
+    def latest_mixable(self) -> str | None:
+        """The container a tool can work in that last received a step's result and still holds food."""
+        for _, name in reversed(self.db.step_results):
+            obj = self.db.object(name)
+            if obj.contents and obj.role != "ingredient_bowl" and self.mixable(name):
+                return name
+        return None
+
+    def free_bowl(self) -> str | None:
+        """An empty container not on a heater that food can be mixed in (the mixing bowl), noted in ``filled``."""
+        for obj in self.db.objects:
+            if obj.role == "cookware" and not obj.contents and self.db.heater_for(obj.name) is None \
+                    and self.mixable(obj.name) and self.db.lid_covering(obj.name) is None:
+                self.filled.append(f"container = {obj.name} (an empty bowl: the foods are in their own containers)")
+                return obj.name
+        return None
 
     def incoming(self, pairs, target_name: str) -> tuple[tuple[str, ...], tuple[str, ...]]:
         """(sources, foods) of ``pairs`` still in ingredient containers other than the target: put in first."""
@@ -992,9 +1159,12 @@ class _Resolver:
             if target_name is None:
                 return self.fail(f"no container named for {self.task.operation} and none holds "
                                  f"{', '.join(f for f, _ in pairs)}{' on a heater' if heated else ''}")
-        elif self.db.current_container:
+        elif self.db.current_container and self.mixable(self.db.current_container):
             target_name = self.db.current_container
             self.filled.append(f"container = {target_name} (current container)")
+        elif self.db.current_container and self.latest_mixable() is not None:
+            target_name = self.latest_mixable()  # the food was served: the mixture still being made
+            self.filled.append(f"container = {target_name} (the latest mixture; {self.db.current_container} is flat)")
         else:
             implied = self.implied_cookware(on_heater=heated)
             if implied is None:
@@ -1129,6 +1299,14 @@ class _Resolver:
                             foods=tuple(f for f, s in pairs if s == source), target=destination.name,
                             tool=tool.name if tool else None, heater=self._heater_name(source),
                             modifiers=self.modifiers(), filled=tuple(self.filled))
+
+
+@functools.lru_cache(maxsize=1)
+def _food_part_words() -> frozenset[str]:
+    """Parts of a food a step names alone (軸, かさ, 身: vocab/phrases/food_parts.tsv)."""
+    from kitchen_planner.analysis.phrases import default_phrases
+
+    return frozenset(default_phrases()["food_parts"].patterns("part"))
 
 
 def food_in(db: ObjectDatabase, food: str, container: str) -> bool:
