@@ -42,7 +42,7 @@ from kitchen_planner.planning.ik import AngleConstraint, IkOptions, IkTarget, so
 from kitchen_planner.planning.layout import Layout
 from kitchen_planner.planning.scene import KitchenScene, build_scene, validate_layout
 from kitchen_planner.planning.trajectory import (TrajectoryOptions, check_polyline, clearance_bound,
-                                                 clearance_influence_m, collision_free, densify, first_collision,
+                                                 clearance_influence_m, collision_free, densify,
                                                  optimise_path, retime_toppra, straight_segment)
 
 #: Key poses and free transits keep a held container this much more upright than the verified limit (rad).
@@ -384,16 +384,23 @@ class RecipePlanner:
 
     def _passes_path_checks(self, scene, positions: np.ndarray, held: str | None, upright_limit: float | None,
                             reference: list[np.ndarray]) -> bool:
-        """The acceptance test of a straight or blended move: free at the dense check step (one batched check),
+        """The acceptance test of a straight or blended move: free at the dense check step (batched checks),
         ``held`` within ``upright_limit`` (rad) and the clearance bound at every configuration 1 deg apart; the
         bound is the kitchen margin lowered to what the ``reference`` configurations (its ends, or the key
-        configurations it passes through) have less 1 mm, as optimised paths are (:func:`clearance_bound`)."""
+        configurations it passes through) have less 1 mm, as optimised paths are (:func:`clearance_bound`).
+
+        A bound at or below 0 (the default: every pair at its own bound, the checker's padding) holds wherever
+        the padded collision check passes (the checker's distances are net of padding), so the configurations
+        1 deg apart are collision-checked with the rest (every one of them is in the dense set) instead of
+        measured one by one."""
         options = self.options.trajectory
-        if not collision_free(scene.collision_checker(), positions, options.check_step_rad):
-            return False
         dense = densify(positions, math.radians(1.0))
+        if not collision_free(scene.collision_checker(), dense, options.check_step_rad):
+            return False
         if upright_limit is not None and held is not None and self.tilt_along(held, dense) > upright_limit:
             return False
+        if options.clearance.min_distance_m <= 0.0:
+            return True  # clearance_bound() is at most min_distance_m: implied by the padded check above
         influence = clearance_influence_m(options.clearance)
         bound = clearance_bound(options, min(scene.min_distance(q, influence) for q in reference))
         return all(scene.min_distance(q, influence) >= bound for q in dense)
@@ -406,16 +413,40 @@ class RecipePlanner:
             check_timed_samples(times, positions, scene.v_max, scene.a_max)
         except ExportError:
             return False
-        if first_collision(scene.collision_checker(), positions, self.options.trajectory.check_step_rad) is not None:
+        if not collision_free(scene.collision_checker(), positions, self.options.trajectory.check_step_rad):
             return False
         return check is None or check(densify(positions, math.radians(1.0)))
+
+    def _timed_result(self, scene, result, check, label: str):
+        """(method, timed samples or None for the polyline joined straight) of :func:`optimise_path`'s result: the
+        path retimed by Toppra, its samples checked as exported, else the polyline it follows, checked; E602 when
+        neither passes."""
+        options = self.options.trajectory
+        method, timed = result.method, None
+        if result.path is None:
+            return method, None
+        if result.method == "rrt-smooth":
+            timed = _retime_within_limits(scene, result.path, options)
+        else:
+            timed = retime_toppra(scene, result.path, options, label=label)
+        if timed is not None and not self._samples_ok(scene, timed, check):
+            if result.waypoints is None:
+                raise PlanningError(f"{label}: the retimed path's samples collide", code="E602")  # as exported
+            timed = None
+        if timed is None:  # the smoothed path fails: the polyline it follows, checked
+            problem = check_polyline(scene.collision_checker(), result.waypoints, options, check)
+            if problem is not None:
+                raise PlanningError(f"{label}: no collision-free path ({problem})", code="E602")
+            method = "rrt-path"
+        return method, timed
 
     def _path(self, scene, q0, q1, fine: bool, held: str | None, upright_limit: float | None, label: str):
         """(times from 0, positions) from q0 to q1; ``upright_limit`` (rad) keeps ``held`` upright.
 
         The straight joint line first (every path, fine or free; time-optimal trapezoidal profile), else
         :func:`optimise_path`'s retry policy (RRT-Connect, smoothed and retimed by Toppra, its samples checked as
-        exported; the checked polyline when they do not pass)."""
+        exported; the checked polyline when they do not pass; RRT-Connect explores at ``rrt_step_rad``, and again at
+        ``check_step_rad`` when neither passes)."""
         options = self.options.trajectory
         started = time.perf_counter()
         times, positions = straight_segment(q0, q1, scene.v_max, scene.a_max, options)
@@ -434,23 +465,18 @@ class RecipePlanner:
             extra = self.upright_path_constraints(scene, held, planned_limit)
             check = lambda positions: self.tilt_along(held, positions) <= planned_limit + 1e-3  # noqa: E731
             valid = lambda q: self.tilt_along(held, q[None, :]) <= planned_limit  # noqa: E731
-        result = optimise_path(scene, q0, q1, self.rng, options, checker=scene.collision_checker(), label=label,
-                               extra_path_constraint=extra, extra_check=check, extra_valid=valid)
-        method, timed = result.method, None
-        if result.path is not None:
-            if result.method == "rrt-smooth":
-                timed = _retime_within_limits(scene, result.path, options)
-            else:
-                timed = retime_toppra(scene, result.path, options, label=label)
-            if timed is not None and not self._samples_ok(scene, timed, check):
-                if result.waypoints is None:
-                    raise PlanningError(f"{label}: the retimed path's samples collide", code="E602")  # as exported
-                timed = None
-            if timed is None:  # the smoothed path fails: the polyline it follows, checked
-                problem = check_polyline(scene.collision_checker(), result.waypoints, options, check)
-                if problem is not None:
-                    raise PlanningError(f"{label}: no collision-free path ({problem})", code="E602")
-                method = "rrt-path"
+        explorations = [options]  # RRT-Connect's exploration step, then (when nothing made of it passes) the check's
+        if options.rrt_step_rad > options.check_step_rad:
+            explorations.append(dataclasses.replace(options, rrt_step_rad=options.check_step_rad))
+        for attempt, path_options in enumerate(explorations):
+            result = optimise_path(scene, q0, q1, self.rng, path_options, checker=scene.collision_checker(),
+                                   label=label, extra_path_constraint=extra, extra_check=check, extra_valid=valid)
+            try:
+                method, timed = self._timed_result(scene, result, check, label)
+                break
+            except PlanningError:
+                if attempt == len(explorations) - 1 or result.method != "rrt-smooth":
+                    raise
         times, positions = timed if timed is not None else _join_straight(result.waypoints, scene, options)
         self._check_upright(held, positions, upright_limit, label)
         self.methods.append(method)

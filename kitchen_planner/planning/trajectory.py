@@ -7,7 +7,8 @@
   the retry;
 - :func:`rrt_connect_path`: OMPL RRT-Connect with the scene's collision checker
   (and an optional extra test, e.g. an upright held container) as validity
-  checker, simplified (the retry guess and the benchmark baseline);
+  checker, simplified (the retry guess and the benchmark baseline); it explores
+  at ``rrt_step_rad`` and its path is checked at ``check_step_rad``;
 - :func:`retime_toppra`: time-optimal retiming within joint velocity and
   acceleration limits (Toppra), sampled densely;
 - :func:`straight_segment`: a short straight joint-space motion with the
@@ -64,6 +65,10 @@ class TrajectoryOptions:
     perturbation_rad: float = 0.3
     #: RRT-Connect's budget: iterations of its loop (a count, not a time limit: deterministic under any load).
     rrt_max_iterations: int = 20000
+    #: RRT-Connect explores and shortcuts with its edges checked this far apart (rad); what is made of its path is
+    #: checked at ``check_step_rad`` like every path, and the planner explores again at ``check_step_rad`` when
+    #: neither the smoothed path nor the polyline passes.
+    rrt_step_rad: float = math.radians(1.0)
     solver_major_iterations: int = 100  # SNOPT's cap for one trajectory optimisation (an iteration cap, not a
     # time limit, so that results stay deterministic)
     smoothing_spacing_rad: float = 0.05  # control points of the smoothed RRT-Connect path at most this far apart
@@ -182,7 +187,7 @@ def optimise_path(scene, q0, q1, rng: np.random.Generator, options: TrajectoryOp
     attempts = 0
 
     def accepted(positions: np.ndarray, what: str) -> bool:
-        if first_collision(checker, positions, options.check_step_rad) is not None:
+        if not collision_free(checker, positions, options.check_step_rad):
             infeasible.append(f"dense re-check found a collision on {what}")
             return False
         if extra_check is not None and not extra_check(densify(positions, math.radians(1.0))):
@@ -223,9 +228,14 @@ def optimise_path(scene, q0, q1, rng: np.random.Generator, options: TrajectoryOp
     where = f"{label}: " if label else ""
 
     def rrt(validity):
+        # edges checked at the exploration step; every use of the polyline checks it at check_step_rad
         return rrt_connect_path(checker, q0, q1, scene.q_lower, scene.q_upper, seed=int(rng.integers(1, 2**31 - 1)),
-                                max_iterations=options.rrt_max_iterations, max_step_rad=options.check_step_rad,
-                                extra_valid=validity)  # edges checked as densely as every path
+                                max_iterations=options.rrt_max_iterations,
+                                max_step_rad=max(options.rrt_step_rad, options.check_step_rad), extra_valid=validity)
+        path = explore(options.rrt_step_rad)
+        if check_polyline(checker, path, options, extra_check if validity is not None else None) is None:
+            return path
+        return explore(options.check_step_rad)
 
     try:
         waypoints = rrt(extra_valid)
@@ -271,7 +281,7 @@ def optimise_path(scene, q0, q1, rng: np.random.Generator, options: TrajectoryOp
 def check_polyline(checker, waypoints: np.ndarray, options: TrajectoryOptions, extra_check=None) -> str | None:
     """What is wrong with an RRT-Connect polyline joined by straight moves (None: free at the dense check step and
     ``extra_check(positions)`` true at every degree)."""
-    if first_collision(checker, waypoints, options.check_step_rad) is not None:
+    if not collision_free(checker, waypoints, options.check_step_rad):
         return "the RRT-Connect polyline collides at the dense check step"
     if extra_check is not None and not extra_check(densify(waypoints, math.radians(1.0))):
         return "the RRT-Connect polyline violates a path constraint"
@@ -328,12 +338,14 @@ def _sample_path(path, max_step_rad: float) -> np.ndarray:
 def densify(positions: np.ndarray, max_step_rad: float) -> np.ndarray:
     """Linear interpolation so that no two consecutive rows differ by more than ``max_step_rad`` in any joint."""
     positions = np.asarray(positions, float)
-    rows = [positions[0]]
-    for a, b in zip(positions[:-1], positions[1:]):
-        steps = max(1, int(math.ceil(np.max(np.abs(b - a)) / max_step_rad)))
-        for k in range(1, steps + 1):
-            rows.append(a + (b - a) * (k / steps))
-    return np.array(rows)
+    if len(positions) < 2:
+        return positions.copy()
+    delta = np.diff(positions, axis=0)
+    steps = np.maximum(1, np.ceil(np.max(np.abs(delta), axis=1) / max_step_rad)).astype(int)
+    row = np.repeat(np.arange(len(delta)), steps)  # the segment of each new row
+    k = np.arange(len(row)) - np.repeat(np.cumsum(steps) - steps, steps) + 1  # 1..steps within its segment
+    rows = positions[:-1][row] + delta[row] * (k / steps[row])[:, None]
+    return np.vstack([positions[:1], rows])
 
 
 def first_collision(checker, positions: np.ndarray, max_step_rad: float = math.radians(1.0)) -> int | None:
@@ -346,9 +358,23 @@ def first_collision(checker, positions: np.ndarray, max_step_rad: float = math.r
     return None
 
 
+#: :func:`collision_free` checks every this many-th configuration first (a colliding path is usually refused by
+#: that sparser pass alone), then the rest.
+COARSE_PASS_STRIDE = 4
+
+
 def collision_free(checker, positions: np.ndarray, max_step_rad: float = math.radians(1.0)) -> bool:
-    """Whether every configuration of ``positions`` densified to ``max_step_rad`` is free (one batched call)."""
-    return first_collision(checker, positions, max_step_rad) is None
+    """Whether every configuration of ``positions`` densified to ``max_step_rad`` is free: the same configurations as
+    :func:`first_collision`, in two batched calls (every COARSE_PASS_STRIDE-th, then the others) so that a path that
+    collides is refused at about a quarter of the cost."""
+    dense = densify(positions, max_step_rad)
+    coarse = np.zeros(len(dense), bool)
+    coarse[::COARSE_PASS_STRIDE] = True
+    coarse[-1] = True
+    for part in (dense[coarse], dense[~coarse]):
+        if len(part) and not all(checker.CheckConfigsCollisionFree(list(part), parallelize=Parallelism(1))):
+            return False
+    return True
 
 
 def rrt_connect_path(checker, q0, q1, lower, upper, *, seed: int = 1, max_iterations: int = 20000,

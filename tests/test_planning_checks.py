@@ -1,0 +1,90 @@
+"""The planner's dense path checks: what the cheaper forms (vectorised densify, two-pass batched collision check,
+the padded check standing for a clearance bound at or below 0) decide is what the direct forms decide."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from kitchen_planner.planning.clearance import apply_pair_bounds
+from kitchen_planner.planning.layout import load_layout
+from kitchen_planner.planning.planner import PlannerOptions, RecipePlanner
+from kitchen_planner.planning.trajectory import (clearance_bound, clearance_influence_m, collision_free, densify,
+                                                 first_collision, straight_segment)
+
+
+def _loop_densify(positions, step):
+    rows = [positions[0]]
+    for a, b in zip(positions[:-1], positions[1:]):
+        steps = max(1, int(math.ceil(np.max(np.abs(b - a)) / step)))
+        rows.extend(a + (b - a) * (k / steps) for k in range(1, steps + 1))
+    return np.array(rows)
+
+
+def test_densify_keeps_every_row_and_steps_no_farther_than_asked():
+    rng = np.random.default_rng(3)
+    for n in (1, 2, 3, 40):
+        positions = np.cumsum(rng.normal(0.0, 0.03, (n, 6)), axis=0)
+        if n > 2:
+            positions[2] = positions[1]  # a repeated row stays one row per segment
+        dense = densify(positions, 0.01)
+        assert np.array_equal(dense, _loop_densify(positions, 0.01))
+        assert np.array_equal(dense[0], positions[0]) and np.array_equal(dense[-1], positions[-1])
+        if n > 1:
+            assert np.max(np.abs(np.diff(dense, axis=0))) <= 0.01 + 1e-12
+            for row in positions:  # every given configuration is one of the checked ones
+                assert np.min(np.max(np.abs(dense - row), axis=1)) == 0.0
+
+
+@pytest.fixture(scope="module")
+def planner():
+    return RecipePlanner(load_layout(), PlannerOptions(seed=0, validate=False))
+
+
+def _random_segments(scene, count, seed):
+    rng = np.random.default_rng(seed)
+    found = []
+    while len(found) < count:
+        q0 = rng.uniform(scene.q_lower, scene.q_upper)
+        if scene.is_collision_free(q0):
+            q1 = np.clip(q0 + rng.uniform(-0.6, 0.6, 6), scene.q_lower, scene.q_upper)
+            found.append((q0, q1))
+    return found
+
+
+def test_two_pass_collision_check_decides_as_the_single_batch(planner):
+    scene = planner.base
+    apply_pair_bounds(scene, "move", planner.options.trajectory.clearance)
+    checker = scene.collision_checker()
+    verdicts = []
+    for q0, q1 in _random_segments(scene, 20, 1):
+        positions = np.array([q0, 0.5 * (q0 + q1), q1])
+        two_pass = collision_free(checker, positions, math.radians(0.25))
+        verdicts.append(two_pass)
+        assert two_pass == (first_collision(checker, positions, math.radians(0.25)) is None)
+    assert any(verdicts) and not all(verdicts)  # both outcomes were compared
+
+
+def test_straight_move_check_keeps_the_clearance_bound_it_no_longer_measures(planner):
+    """With the default bound (every pair at its own padded bound) the planner's acceptance test of a straight move
+    measures no distances; every configuration 1 deg apart it accepts still clears the bound when measured."""
+    scene = planner.base
+    options = planner.options.trajectory
+    apply_pair_bounds(scene, "move", options.clearance)
+    influence = clearance_influence_m(options.clearance)
+    accepted = refused = 0
+    for q0, q1 in _random_segments(scene, 15, 2):
+        _, positions = straight_segment(q0, q1, scene.v_max, scene.a_max, options)
+        ok = planner._passes_path_checks(scene, positions, None, None, [positions[0], positions[-1]])
+        dense = densify(positions, math.radians(1.0))
+        bound = clearance_bound(options, min(scene.min_distance(q, influence) for q in (positions[0], positions[-1])))
+        measured = all(scene.min_distance(q, influence) >= bound for q in dense)
+        if ok:
+            accepted += 1
+            assert measured
+        else:
+            refused += 1
+            assert not collision_free(scene.collision_checker(), positions, options.check_step_rad)
+    assert accepted and refused
