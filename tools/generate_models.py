@@ -223,7 +223,7 @@ def plate() -> Model:
     return Model(
         "plate", "Serving plate (U 皿): 0.18 m wide, flat with a 0.016 m lip.",
         [Link("body", shapes, (0.95, 0.95, 0.92, 1.0), mass=0.3)],
-        frames={"centre": ("body", (0, 0, thickness, 0, 0, 0)),
+        frames={"centre": ("body", (0, 0, CLEARANCE + thickness, 0, 0, 0)),  # its flat top, where food lies
                 "rim": ("body", (0, 0, lip, 0, 0, 0)),
                 "grasp": ("body", rim_grasp_pose(radius, lip + 0.01, wall, depth=0.01))})
 
