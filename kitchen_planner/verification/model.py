@@ -33,6 +33,10 @@ ARM_JOINTS = ("joint1", "joint2", "joint3", "joint4", "joint5", "joint6")
 FINGER_JOINTS = ("finger_left_joint", "finger_right_joint")
 FINGER_MODEL_SUFFIX = "_fingers"
 FIXED_ROLES = ("robot", "table")
+#: The role of a food body (a pancake poured on the hot plate, Plan.foods): a free body like the layout's objects.
+FOOD_ROLE = "food"
+#: Where a food body waits before it appears (m): far below the kitchen, farther than any measured distance.
+FOOD_PARKING_Z_M = -50.0
 #: Robot body pairs this close in the chain are never checked against each other (their shapes overlap by design).
 SELF_PAIR_CHAIN_GAP = 3
 
@@ -70,9 +74,12 @@ def _bounding_radius(shape) -> float:
 
 
 class KitchenModel:
-    """The layout as the verifier sees it; the robot's joint positions are model radians (``ARM_JOINTS``)."""
+    """The layout as the verifier sees it; the robot's joint positions are model radians (``ARM_JOINTS``).
 
-    def __init__(self, layout: Layout):
+    ``foods``: (name, model_url) of the plan's food bodies (Plan.foods), each a free body of role
+    :data:`FOOD_ROLE` from its own model file, parked far below the kitchen until the verifier places it."""
+
+    def __init__(self, layout: Layout, foods: tuple[tuple[str, str], ...] = ()):
         self.layout = layout
         builder = DiagramBuilder()
         plant, scene_graph = AddMultibodyPlantSceneGraph(builder, 0.0)
@@ -105,6 +112,21 @@ class KitchenModel:
                 self.objects[placed.name] = plant.GetBodyByName(body_name, instance)
             self.roles[placed.name] = placed.role
             self.model_names[placed.name] = placed.model_name
+        self.food_names: tuple[str, ...] = tuple(name for name, _ in foods)
+        self.food_urls = dict(foods)
+        for name, url in foods:
+            if name in self.roles:
+                raise ExportError(f"food body {name!r} has the name of a layout object", code="E730")
+            path = model_file(url)
+            if not path.is_file():
+                raise ExportError(f"food body {name!r}: its model {url} is not in the package", code="E730")
+            (instance,) = parser.AddModels(str(path))
+            plant.RenameModelInstance(instance, name)
+            if not plant.HasBodyNamed("body", instance):
+                raise ExportError(f"food body {name!r}: its model {url} has no link 'body'", code="E730")
+            self.objects[name] = plant.GetBodyByName("body", instance)
+            self.roles[name] = FOOD_ROLE
+            self.model_names[name] = url.rsplit("/", 1)[-1].removesuffix(".sdf")
         plant.Finalize()
         self.plant, self.scene_graph = plant, scene_graph
         self.diagram = builder.Build()
@@ -122,7 +144,9 @@ class KitchenModel:
         self.finger_opening_m = float(sum(j.position_upper_limits()[0] for j in self.finger_joints))
         self.tcp = plant.GetFrameByName("tcp", self.gripper)
         self.flange = plant.GetFrameByName("link6", self.robot)
-        self.rest_poses = {name: _pose(layout.object(name).pose) for name in self.objects}
+        self.rest_poses = {name: _pose(layout.object(name).pose) for name in self.objects if name not in self.food_urls}
+        for k, name in enumerate(self.food_names):
+            self.rest_poses[name] = RigidTransform([float(k), 0.0, FOOD_PARKING_Z_M])
         self._body_owner = {}
         for index in range(plant.num_bodies()):
             body = plant.get_body(BodyIndex(index))
@@ -157,7 +181,7 @@ class KitchenModel:
              for g in plant.GetCollisionGeometriesForBody(body)]
             + list(plant.GetCollisionGeometriesForBody(plant.GetBodyByName("link6", self.robot))))
         self._held_filter = None
-        self._held_name = None
+        self._held_name = None  # (held, carried food bodies) the transient filter is set for
         self.set_state(np.zeros(6), dict(self.rest_poses))
 
     # ------------------------------------------------------------------ state
@@ -204,20 +228,26 @@ class KitchenModel:
 
     # ------------------------------------------------------------------ distances
 
-    def _hold(self, held: str | None) -> None:
-        """Measure ``held`` against the other objects (a transient filter change), nothing else when None."""
-        if held == self._held_name:
+    def _hold(self, held: str | None, carried: tuple[str, ...] = ()) -> None:
+        """Measure ``held`` and the food bodies ``carried`` on it against the other objects (a transient filter
+        change), nothing else when None; ``held`` is not measured against the hand holding it, nor a carried body
+        against ``held``."""
+        key = (held, tuple(carried))
+        if key == self._held_name:
             return
         if self._held_filter is not None:
             self._filters.RemoveDeclaration(self._held_filter)
             self._held_filter = None
         if held is not None:
-            own = set(self.plant.GetCollisionGeometriesForBody(self.objects[held]))
+            moving = (held, *carried)
+            own = {g for name in moving for g in self.plant.GetCollisionGeometriesForBody(self.objects[name])}
             others = GeometrySet([g for g in self._environment_ids if g not in own])
-            self._held_filter = self._filters.ApplyTransient(
-                CollisionFilterDeclaration().AllowBetween(self._geometry[held], others)
-                .ExcludeBetween(self._geometry[held], self._holding_hand))
-        self._held_name = held
+            declaration = CollisionFilterDeclaration()
+            for name in moving:
+                declaration.AllowBetween(self._geometry[name], others)
+            declaration.ExcludeBetween(self._geometry[held], self._holding_hand)
+            self._held_filter = self._filters.ApplyTransient(declaration)
+        self._held_name = key
 
     def _geometry_info(self, gid):
         """(owner, body label, chain index or None) of a collision geometry, cached."""
@@ -232,22 +262,25 @@ class KitchenModel:
             self._info[gid] = info
         return info
 
-    def contacts(self, held: str | None, within_m: float) -> list[Contact]:
-        """Every body pair closer than ``within_m`` with a moving side (arm, gripper, held object), at the set
-        state, with the smallest distance between their shapes."""
-        self._hold(held)
+    def contacts(self, held: str | None, within_m: float, carried: tuple[str, ...] = ()) -> list[Contact]:
+        """Every body pair closer than ``within_m`` with a moving side (arm, gripper, held object and the food
+        bodies ``carried`` on it), at the set state, with the smallest distance between their shapes."""
+        self._hold(held, carried)
+        moving = {held, *carried} if held is not None else set()
         query = self.scene_graph.get_query_output_port().Eval(self.sg_context)
         best: dict[tuple[str, str], Contact] = {}
         for pair in query.ComputeSignedDistancePairwiseClosestPoints(within_m):
             a = self._geometry_info(pair.id_A)
             b = self._geometry_info(pair.id_B)
-            held_a = held is not None and a[0] == held
-            held_b = held is not None and b[0] == held
+            held_a = a[0] in moving
+            held_b = b[0] in moving
             if not (a[3] or b[3] or held_a or held_b):
                 continue
+            if held_a and held_b:
+                continue  # the held object and the food it carries
             if a[3] and b[3] and abs(a[2] - b[2]) < SELF_PAIR_CHAIN_GAP:
                 continue
-            if (held_a and b[4]) or (held_b and a[4]):
+            if (a[0] == held and b[4]) or (b[0] == held and a[4]):
                 continue  # the held object against the hand that holds it
             if held_b or (b[3] and not a[3] and not held_a):
                 a, b, held_a, held_b = b, a, held_b, held_a
@@ -374,13 +407,37 @@ class KitchenModel:
             radius = max(radius, float(np.linalg.norm(X_FG.translation())) + _bounding_radius(inspector.GetShape(gid)))
         return radius
 
-    def lever_radii(self, held: str | None, X_6O: RigidTransform | None) -> np.ndarray:
-        """Per joint (m): a bound on how far any moving point travels per radian of that joint (arm, hand, held)."""
+    def lever_radii(self, held: str | None, X_6O: RigidTransform | None,
+                    carried: tuple[tuple[str, RigidTransform], ...] = ()) -> np.ndarray:
+        """Per joint (m): a bound on how far any moving point travels per radian of that joint (arm, hand, held,
+        and the food bodies ``carried`` on it: (name, its pose in the flange frame))."""
         if held is None:
             return self._radii_arm
         held_reach = self._geometry_radius(self.objects[held], X_6O)
+        for name, X_6F in carried:
+            held_reach = max(held_reach, self._geometry_radius(self.objects[name], X_6F))
         return np.maximum(self._radii_arm, np.array(self._chain_to_flange) + held_reach)
 
+    def body_radius(self, name: str) -> float:
+        """Largest distance (m) from object ``name``'s frame to any point of its collision shapes."""
+        return self._geometry_radius(self.objects[name])
+
+    def distance_between(self, a: str, b: str) -> float:
+        """Signed distance (m) between objects ``a`` and ``b`` at the set state (a transient filter change: objects
+        are otherwise never measured against each other); negative: they intersect by that depth."""
+        ids_a, ids_b = self._geometry_ids(a), self._geometry_ids(b)
+        token = self._filters.ApplyTransient(
+            CollisionFilterDeclaration().AllowBetween(GeometrySet(ids_a), GeometrySet(ids_b)))
+        try:
+            query = self.scene_graph.get_query_output_port().Eval(self.sg_context)
+            return float(min(query.ComputeSignedDistancePairClosestPoints(ga, gb).distance
+                             for ga in ids_a for gb in ids_b))
+        finally:
+            self._filters.RemoveDeclaration(token)
+
+    def _geometry_ids(self, name: str) -> list:
+        body = self.objects.get(name) or self.plant.GetBodyByName("body", self.plant.GetModelInstanceByName(name))
+        return list(self.plant.GetCollisionGeometriesForBody(body))
 
 def _inside_measure(shape, p: np.ndarray) -> float:
     """A convex function of the point p (shape frame, m) that is at most 1 exactly inside ``shape``."""

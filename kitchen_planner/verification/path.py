@@ -49,9 +49,13 @@ class GripEvent:
 
 @dataclass(frozen=True, eq=False)
 class ExecutedPath:
+    """The points, grip events and primitives; ``foods`` the plan's food bodies (Plan.foods: FoodTracks, on the
+    path's times) that the verifier places itself (:mod:`kitchen_planner.verification.food`)."""
+
     points: tuple[PathPoint, ...]
     events: tuple[GripEvent, ...]
     segments: tuple[SegmentLabel, ...]
+    foods: tuple = ()
 
 
 def segment_labels(plan: Plan) -> tuple[SegmentLabel, ...]:
@@ -59,7 +63,8 @@ def segment_labels(plan: Plan) -> tuple[SegmentLabel, ...]:
 
 
 def plan_polyline(plan: Plan) -> ExecutedPath:
-    """The plan's stored samples as exact-stop points joined by straight joint moves, with its grip events."""
+    """The plan's stored samples as exact-stop points joined by straight joint moves, with its grip events and
+    food bodies."""
     points: list[PathPoint] = []
     events: list[GripEvent] = []
     for i, seg in enumerate(plan.segments):
@@ -71,4 +76,4 @@ def plan_polyline(plan: Plan) -> ExecutedPath:
             points.append(PathPoint(np.array(q, float), float(t), i))
         if seg.gripper in ("open", "close"):
             events.append(GripEvent(len(points) - 1, seg.gripper, i, float(times[0])))
-    return ExecutedPath(tuple(points), tuple(events), segment_labels(plan))
+    return ExecutedPath(tuple(points), tuple(events), segment_labels(plan), tuple(plan.foods))

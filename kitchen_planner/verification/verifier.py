@@ -45,6 +45,19 @@ E736 grasp and finger widths
     command must clear the held object's sides.  While moving, the fingers are at their commanded opening in
     every clearance check.
 E737 joint position limits at every point.
+E730 food bodies (``ExecutedPath.foods``, from Plan.foods: :mod:`kitchen_planner.verification.food`)
+    Each food body is a free body of the verifier's model from its own model file, present from its track's first
+    time on.  Resting, it lies still where its interval's first sample puts it (a resting body that moves more than
+    ``food_track_tolerance_m`` is refused) and is an obstacle of role ``food``: the arm, the gripper and the held
+    object keep the margin from it, except the pairs of the verifier's own table ``food_contacts`` (the held
+    turner sliding in under the body it takes on at the end of that primitive: not measured, as the planner leaves
+    it out).  Carried (its surface ``""``), it rides rigidly on the held object at the pose it had relative to it
+    at the pick-up, in the verifier's own held-object pose, and is checked as part of it (its task contacts, the
+    margin; against the hand at the self margin); every carried sample of the track must lie within
+    ``food_track_tolerance_m`` of that pose (else it "jumps away" from the tool).  Each time it comes to rest (poured
+    or let go) it must lie on its surface: at most ``food_rest_float_m`` above it and no more than
+    ``food_rest_sink_m`` into it, measured between its shapes and the surface's, and lie on one of its faces (its z
+    axis within ``food_rest_tilt_rad`` of vertical).
 A blend point (``@P``) is accepted only where the corner the controller may cut (the parallelogram spanned by
 the deceleration of the move into it and the acceleration of the move out of it) fits in the local slack and
 tilt budget; events (grip, wait, change) and the ends are exact stops.
@@ -62,10 +75,22 @@ from pydrake.math import RigidTransform
 
 from kitchen_planner.errors import ExportError
 from kitchen_planner.planning.clearance import (KITCHEN_MARGIN_M, KITCHEN_MARGIN_TARGET_M, SELF_MARGIN_M, TASK_CONTACTS,
-                                                TaskContact,
-                                                task_contact_bound)
-from kitchen_planner.verification.model import Contact, KitchenModel
+                                                ANY, TaskContact, task_contact_bound)
+from kitchen_planner.verification.food import FoodBodyTrack, food_intervals, pose_deviation_m
+from kitchen_planner.verification.model import FOOD_ROLE, Contact, KitchenModel
 from kitchen_planner.verification.path import ExecutedPath, SegmentLabel
+
+#: The ``others`` token of :data:`FOOD_CONTACTS`: the food body the held tool takes on at the end of the primitive.
+TAKEN_ON = "taken on"
+#: The verifier's own table of food task contacts (its copy of the intent of the planner's ``under_food`` filter,
+#: docs/clearance.md): primitive kind, held tool, the food body, bound (-inf: the pair is not measured).
+FOOD_CONTACTS: tuple[TaskContact, ...] = (
+    TaskContact("flip", "held", ("turner",), (TAKEN_ON,), -math.inf,
+                "the turner's blade sliding in under the pancake it then turns over (the rigid model disc lies on "
+                "the hot plate; the real one rides up onto the blade)"),
+    TaskContact("scoop", "held", ("turner",), (TAKEN_ON,), -math.inf,
+                "the turner's blade sliding in under the pancake it then carries to the plate"),
+)
 
 
 @dataclass(frozen=True)
@@ -90,6 +115,11 @@ class VerifierSettings:
     limit_tolerance: float = 1e-6  # relative: velocity/acceleration over the limit by float rounding only
     jerk_limit: float = 1000.0  # rad/s^3: placeholder, as the joint limits are (a full 2 rad/s^2 reversal in 4 ms)
     position_tolerance_rad: float = 1e-6
+    food_contacts: tuple[TaskContact, ...] = FOOD_CONTACTS  # held tool - the food body it takes on (verifier's own)
+    food_track_tolerance_m: float = 0.002  # a food body's sample and where the verifier has it (resting, carried)
+    food_rest_float_m: float = 0.003  # a food body come to rest at most this above its surface
+    food_rest_sink_m: float = 0.001  # ... and at most this into it
+    food_rest_tilt_rad: float = math.radians(10.0)  # ... lying on one face: its z axis this near vertical
 
     def describe(self) -> str:
         below = (f", below the kitchen's {KITCHEN_MARGIN_TARGET_M * 1000:.0f} mm target"
@@ -102,7 +132,9 @@ class VerifierSettings:
                 f"{least * 1000:.1f} mm, "
                 f"held contents upright within {math.degrees(self.upright_limit_rad):.0f} deg "
                 f"(+{math.degrees(self.tilt_tolerance_rad):g} deg tolerance), "
-                f"jerk <= {self.jerk_limit:g} rad/s^3")
+                f"jerk <= {self.jerk_limit:g} rad/s^3; food bodies checked as obstacles resting and as part of the "
+                f"held tool carried, within {self.food_track_tolerance_m * 1000:.0f} mm of their track, come to rest "
+                f"on their surface within +{self.food_rest_float_m * 1000:.0f}/-{self.food_rest_sink_m * 1000:.0f} mm")
 
 
 @dataclass(frozen=True)
@@ -128,6 +160,7 @@ class PathReport:
     blend_budgets: tuple[float, ...]
     settings: VerifierSettings = field(default_factory=VerifierSettings)
     closest_self_pair: ClosestPair | None = None  # the robot's own bodies (held to ``self_margin_m``)
+    closest_food_pair: ClosestPair | None = None  # the closest measured pair with a food body on either side
 
     @property
     def min_margin_clearance_m(self) -> float:
@@ -143,7 +176,8 @@ class PathReport:
         parts = []
         for what, pair in (("outside task contacts", self.closest_margin_pair),
                            ("task contact", self.closest_contact_pair),
-                           ("the robot's own bodies", self.closest_self_pair)):
+                           ("the robot's own bodies", self.closest_self_pair),
+                           ("a food body", self.closest_food_pair)):
             if pair is not None:
                 parts.append(f"{what}: {pair.distance_m * 1000:.2f} mm, {pair.moving} and {pair.other} at {pair.where}")
         return "; ".join(parts) or f"nothing within {self.settings.measure_within_m * 1000:.0f} mm"
@@ -171,6 +205,7 @@ class Verifier:
         self.layout = layout
         self.settings = settings
         self.model = KitchenModel(layout)
+        self._food_models: dict[tuple, KitchenModel] = {(): self.model}
         self.last_grip_width_m: float | None = None  # the object width between the fingers at the last grasp (m)
         self.last_grip_shift_m: float = 0.0  # how far the fingers pushed the object at the last grasp (m)
 
@@ -253,9 +288,23 @@ class Verifier:
 
     # ------------------------------------------------------------------ the path
 
-    def walker(self, labels: tuple[SegmentLabel, ...]) -> "Walk":
-        """An incremental check along a path being built (the exporter's point selection)."""
-        return Walk(self, labels)
+    def use_foods(self, foods) -> tuple[FoodBodyTrack, ...]:
+        """Read the food tracks (E730 when malformed) and make :attr:`model` one that holds their bodies (built once
+        per set of bodies; a model holding more keeps the others parked far below the kitchen)."""
+        tracks = tuple(food_intervals(f) for f in foods)
+        key = tuple(sorted((t.name, t.model_url) for t in tracks))
+        names = set(self.model.food_names)
+        if not all(name in names and self.model.food_urls[name] == url for name, url in key):
+            if key not in self._food_models:
+                self._food_models[key] = KitchenModel(self.layout, key)
+            self.model = self._food_models[key]
+        return tracks
+
+    def walker(self, labels: tuple[SegmentLabel, ...], foods=(), segment_spans=None) -> "Walk":
+        """An incremental check along a path being built (the exporter's point selection); ``foods``: the plan's
+        FoodTracks; ``segment_spans``: {segment: [first, last time s]}, which the food table needs to know which
+        primitive ends at a pick-up (without it the blade keeps the margin from the food it slides under)."""
+        return Walk(self, labels, self.use_foods(foods), segment_spans)
 
     def verify_path(self, path: ExecutedPath, *, measure_blends: bool = False) -> PathReport:
         """Check ``path``; ExportError E73x at the first violation.  ``measure_blends``: report every interior
@@ -276,7 +325,11 @@ class Verifier:
         events_at: dict[int, list] = {}
         for e in path.events:
             events_at.setdefault(e.at_point, []).append(e)
-        walk = Walk(self, path.segments)
+        spans: dict[int, list[float]] = {}
+        for p in points:
+            span = spans.setdefault(p.segment, [p.time_s, p.time_s])
+            span[0], span[1] = min(span[0], p.time_s), max(span[1], p.time_s)
+        walk = Walk(self, path.segments, self.use_foods(getattr(path, "foods", ())), spans)
         walk.start(points[0].q, points[0].time_s, points[0].segment)
         for k, p in enumerate(points):
             if k > 0:
@@ -295,7 +348,7 @@ class Verifier:
         st = walk.stats
         return PathReport(checked_configurations=st.checked, min_clearance_m=st.min_distance,
                           closest_margin_pair=st.margin_pair, closest_contact_pair=st.contact_pair,
-                          closest_self_pair=st.self_pair,
+                          closest_self_pair=st.self_pair, closest_food_pair=st.food_pair,
                           swept_shortfall_m=max(0.0, st.shortfall), max_tilt_rad=st.max_tilt,
                           blend_budgets=tuple(budgets), settings=s)
 
@@ -332,7 +385,8 @@ class Verifier:
 class Walk:
     """The verifier's state along a path: where every object is, what is held, the statistics."""
 
-    def __init__(self, verifier: Verifier, labels: tuple[SegmentLabel, ...]):
+    def __init__(self, verifier: Verifier, labels: tuple[SegmentLabel, ...],
+                 foods: tuple[FoodBodyTrack, ...] = (), segment_spans: dict[int, list[float]] | None = None):
         self.verifier = verifier
         self.model = verifier.model
         self.settings = verifier.settings
@@ -344,6 +398,109 @@ class Walk:
         self.point_budget: dict[int, tuple] = {}
         self.pour_segments = {i for i, lab in enumerate(labels) if lab.primitive in self.settings.pour_primitives}
         self.count = 0  # points committed so far
+        # food bodies: what happens to each when (interval starts, carried samples to compare), in time order
+        self.foods = {f.name: f for f in foods}
+        self.segment_spans = segment_spans or {}
+        pending = []
+        for f in foods:
+            for k, interval in enumerate(f.intervals):
+                pending.append((interval.start_s, 0, f.name, k, None))
+                if interval.carried:
+                    pending.extend((float(f.times[i]), 1, f.name, k, i) for i in interval.samples[1:])
+        self.food_pending = sorted(pending, key=lambda e: (e[0], e[3], e[1]))  # time, interval, its start first
+        self.food_next = 0  # index of the next pending food event
+        self.food_interval: dict[str, int] = {}  # the interval each food body is in (absent: not there yet)
+        self.food_carried: dict[str, tuple[str, RigidTransform]] = {}  # carried: (by, its pose in the flange frame)
+        self.pickups = {f.name: [iv.start_s for iv in f.intervals if iv.carried] for f in foods}
+        self.food_radius = {name: self.model.body_radius(name) for name in self.foods}
+
+    # ------------------------------------------------------------------ food bodies
+
+    def _food_snapshot(self):
+        return self.food_next, dict(self.food_interval), dict(self.food_carried), {n: self.poses[n] for n in self.foods}
+
+    def _food_restore(self, snapshot) -> None:
+        self.food_next, self.food_interval, self.food_carried, poses = snapshot[0], dict(snapshot[1]), \
+            dict(snapshot[2]), snapshot[3]
+        self.poses.update(poses)
+
+    def _next_food_time(self) -> float:
+        return self.food_pending[self.food_next][0] if self.food_next < len(self.food_pending) else math.inf
+
+    def _food_events(self, q, label: SegmentLabel, t: float) -> None:
+        """Apply every food event due by time ``t`` with the arm at q (the chord stops at each event's time)."""
+        s, m = self.settings, self.model
+        while self.food_next < len(self.food_pending) and self.food_pending[self.food_next][0] <= t + 1e-7:
+            _, kind, name, k, index = self.food_pending[self.food_next]
+            self.food_next += 1
+            track = self.foods[name]
+            interval = track.intervals[k]
+            radius = self.food_radius[name]
+            if kind == 1:  # a carried sample: where the verifier has it, riding on the held tool
+                by, X_6F = self.food_carried[name]
+                expected = m.flange_pose(q) @ X_6F
+                off = pose_deviation_m(expected, track.pose(index), radius)
+                if off > s.food_track_tolerance_m:
+                    raise ExportError(f"{where(label, t)}: food body {name} is {off * 1000:.1f} mm away from where "
+                                      f"it rides on {by} (tolerance {s.food_track_tolerance_m * 1000:.0f} mm): it "
+                                      "jumps off the tool", code="E730")
+                continue
+            self.food_interval[name] = k
+            first = track.pose(interval.samples[0])
+            if interval.carried:
+                if self.hold is None:
+                    raise ExportError(f"{where(label, t)}: food body {name} is carried while the gripper holds "
+                                      "nothing", code="E730")
+                self.food_carried[name] = (self.hold.name, m.flange_pose(q).inverse() @ first)
+                self.poses[name] = first
+                continue
+            self.food_carried.pop(name, None)
+            if interval.surface not in m.roles or m.roles[interval.surface] == FOOD_ROLE:
+                raise ExportError(f"{where(label, t)}: food body {name} rests on {interval.surface!r}, which is no "
+                                  "object of the layout", code="E730")
+            for i in interval.samples[1:]:
+                off = pose_deviation_m(first, track.pose(i), radius)
+                if off > s.food_track_tolerance_m:
+                    raise ExportError(f"{where(label, t)}: food body {name} moves (its sample at "
+                                      f"t={track.times[i]:.2f} s) {off * 1000:.1f} mm while it rests on {interval.surface} (tolerance "
+                                      f"{s.food_track_tolerance_m * 1000:.0f} mm)", code="E730")
+            self.poses[name] = first
+            how = "comes to rest" if k == 0 else "is let go"
+            tilt = math.acos(min(1.0, abs(float(first.rotation().matrix()[2, 2]))))
+            if tilt > s.food_rest_tilt_rad:
+                raise ExportError(f"{where(label, t)}: food body {name} {how} on {interval.surface} tilted "
+                                  f"{math.degrees(tilt):.0f} deg off either face (at most "
+                                  f"{math.degrees(s.food_rest_tilt_rad):.0f} deg)", code="E730")
+            m.set_state(q, self._poses_now(q))
+            gap = m.distance_between(name, interval.surface)
+            if gap > s.food_rest_float_m:
+                raise ExportError(f"{where(label, t)}: food body {name} {how} {gap * 1000:.1f} mm above "
+                                  f"{interval.surface} (at most {s.food_rest_float_m * 1000:.0f} mm): it floats",
+                                  code="E730")
+            if gap < -s.food_rest_sink_m:
+                raise ExportError(f"{where(label, t)}: food body {name} {how} {-gap * 1000:.1f} mm into "
+                                  f"{interval.surface} (at most {s.food_rest_sink_m * 1000:.0f} mm): it sinks in",
+                                  code="E730")
+
+    def _poses_now(self, q) -> dict:
+        """Every free object's pose with the arm at q: the held one and the food carried on it where they ride."""
+        m, hold, poses = self.model, self.hold, self.poses
+        if hold is not None:
+            poses[hold.name] = m.flange_pose(q) @ hold.X_6O
+        for name, (by, X_6F) in self.food_carried.items():
+            if hold is None or hold.name != by:
+                raise ExportError(f"food body {name} is carried by {by}, which the gripper no longer holds: it would "
+                                  "fall", code="E730")
+            poses[name] = m.flange_pose(q) @ X_6F
+        return poses
+
+    def _carried_radii(self):
+        return tuple((name, X_6F) for name, (_, X_6F) in self.food_carried.items())
+
+    def _taken_on(self, food: str, segment: int) -> bool:
+        """Whether the held tool takes ``food`` on at the end of ``segment`` (a pick-up within its time span)."""
+        span = self.segment_spans.get(segment)
+        return span is not None and any(span[0] - 1e-7 <= t <= span[1] + 1e-7 for t in self.pickups.get(food, ()))
 
     def start(self, q, t: float, segment: int) -> None:
         self.point_budget[0] = self._budget(q, self.labels[segment], t, segment)
@@ -353,11 +510,13 @@ class Walk:
         :meth:`commit` of the same chord."""
         saved = self.stats
         self.stats = _Stats()
+        before = self._food_snapshot()
         try:
             result = self._chord(qa, qb, ta, tb, segment)
-            self._trial = ((qa.tobytes(), qb.tobytes(), ta, tb, segment), self.stats, result)
+            self._trial = ((qa.tobytes(), qb.tobytes(), ta, tb, segment), self.stats, result, self._food_snapshot())
         finally:
             self.stats = saved
+            self._food_restore(before)
 
     def commit(self, qa, qb, ta: float, tb: float, segment: int) -> None:
         self.count += 1
@@ -365,6 +524,7 @@ class Walk:
         if trial is not None and trial[0] == (qa.tobytes(), qb.tobytes(), ta, tb, segment):
             self.stats.merge(trial[1])
             self.point_budget[self.count] = trial[2]
+            self._food_restore(trial[3])
             return
         self.point_budget[self.count] = self._chord(qa, qb, ta, tb, segment)
 
@@ -398,11 +558,12 @@ class Walk:
             self.hold = None
 
     def _budget(self, q, label, t, segment):
+        self._segment = segment
         hold = self.hold
         next_pours = (segment + 1) in self.pour_segments and label.primitive not in self.settings.pour_primitives
         slack = self._measure(q, label, t)
         tilt = self._tilt(q, label, next_pours)
-        radii = self.model.lever_radii(hold.name if hold else None, hold.X_6O if hold else None)
+        radii = self.model.lever_radii(hold.name if hold else None, hold.X_6O if hold else None, self._carried_radii())
         return slack, (tilt[0] if tilt is not None else None), radii
 
     # ------------------------------------------------------------------ one straight joint move
@@ -426,6 +587,11 @@ class Walk:
             return s.margin_m, False  # the arm's links are never in a task contact
         m = self.model
         held = self.hold.name if self.hold is not None else None
+        if m.roles.get(obj) == FOOD_ROLE and moving == "held" and self._taken_on(obj, self._segment):
+            for row in s.food_contacts:
+                if row.primitive == label.primitive and row.moving == "held" and TAKEN_ON in row.others and (
+                        ANY in row.held or m.roles.get(held) in row.held or m.model_names.get(held) in row.held):
+                    return max(row.bound_m, s.contact_margin_m) if math.isfinite(row.bound_m) else -math.inf, True
         grasped = False
         if moving == "gripper" and obj in m.objects:
             X_BG = m.object_frame_in_body(obj, "grasp")
@@ -441,22 +607,27 @@ class Walk:
         """(slack m, smallest distance m, the closest pair) at q: slack = min over pairs of distance - threshold
         (halved for pairs where both sides move)."""
         m, s = self.model, self.settings
-        hold, poses = self.hold, self.poses
-        if hold is not None:
-            poses[hold.name] = m.flange_pose(q) @ hold.X_6O
+        hold = self.hold
+        if self.foods:
+            self._food_events(q, label, t)
+        poses = self._poses_now(q)
         m.set_state(q, poses)
         m.set_opening(self.opening_m)
         p_WT = m.tcp_pose().translation()
-        contacts = m.contacts(hold.name if hold else None, s.measure_within_m)
+        contacts = m.contacts(hold.name if hold else None, s.measure_within_m, tuple(self.food_carried))
         slack = s.measure_within_m - s.margin_m
         st = self.stats
         st.checked += 1
         for c in contacts:
             threshold, is_contact = self._thresholds(c, label, p_WT)
+            if threshold == -math.inf:
+                continue  # a pair the food table leaves unmeasured (the blade sliding in under the food body)
             gap = c.distance_m - threshold
             if c.other_is_robot:
                 gap *= 0.5
             st.note(c, is_contact, label, t)
+            if self.foods and (c.other_object in self.foods or c.moving.split("::")[0] in self.foods):
+                st.note_food(c, is_contact, label, t)
             if c.distance_m < threshold:
                 kind = "task contact" if is_contact else "margin"
                 raise ExportError(f"{where(label, t)}: {c.moving} is {c.distance_m * 1000:.2f} mm from {c.other} "
@@ -491,16 +662,21 @@ class Walk:
         if hold is not None and hold.rule == "container" and label.primitive in s.pour_primitives:
             hold.poured = True
         next_pours = (segment + 1) in pour_segments and label.primitive not in s.pour_primitives
+        self._segment = segment
         dq = qb - qa
-        radii = self.model.lever_radii(hold.name if hold else None, hold.X_6O if hold else None)
-        sweep = float(np.abs(dq) @ radii)  # m per unit of the chord parameter
         turn = float(np.sum(np.abs(dq)))  # rad per unit
         u = 0.0
         st = self.stats
+        carried = None
         while True:
             q = qa + u * dq
             t = ta + u * (tb - ta)
             slack = self._measure(q, label, t)
+            if carried != tuple(self.food_carried):  # a food body taken on or let go: the moving bodies change
+                carried = tuple(self.food_carried)
+                radii = self.model.lever_radii(hold.name if hold else None, hold.X_6O if hold else None,
+                                               self._carried_radii())
+                sweep = float(np.abs(dq) @ radii)  # m per unit of the chord parameter
             du = 1.0
             if sweep > 0.0:
                 advance = max(slack, s.min_advance_m)
@@ -517,7 +693,11 @@ class Walk:
                     du = min(du, max(budget, math.radians(0.05)) / turn)
             if u >= 1.0:
                 return slack, (tilt[0] if tilt is not None else None), radii
-            u = min(1.0, u + du)
+            u_next = min(1.0, u + du)
+            t_food = self._next_food_time()
+            if tb > ta and t_food < ta + u_next * (tb - ta):  # stop where a food body appears, is taken on, lands
+                u_next = max(min(u_next, (t_food - ta) / (tb - ta)), u)
+            u = u_next
 
 
 @dataclass
@@ -527,6 +707,7 @@ class _Stats:
     margin_pair: ClosestPair | None = None  # closest pair held to the margin (a moving body and the kitchen)
     contact_pair: ClosestPair | None = None  # closest task contact
     self_pair: ClosestPair | None = None  # closest pair of the robot's own bodies (and the held object and the arm)
+    food_pair: ClosestPair | None = None  # closest measured pair with a food body on either side
     shortfall: float = 0.0
     max_tilt: float = 0.0
 
@@ -538,11 +719,15 @@ class _Stats:
     def merge(self, other: "_Stats") -> None:
         self.checked += other.checked
         self.min_distance = min(self.min_distance, other.min_distance)
-        for kind in ("margin_pair", "contact_pair", "self_pair"):
+        for kind in ("margin_pair", "contact_pair", "self_pair", "food_pair"):
             if getattr(other, kind) is not None:
                 self._keep(kind, getattr(other, kind))
         self.shortfall = max(self.shortfall, other.shortfall)
         self.max_tilt = max(self.max_tilt, other.max_tilt)
+
+    def note_food(self, c: Contact, is_contact: bool, label: SegmentLabel, t: float) -> None:
+        if self.food_pair is None or c.distance_m < self.food_pair.distance_m:
+            self.food_pair = ClosestPair(c.moving, c.other, c.distance_m, where(label, t), is_contact)
 
     def note(self, c: Contact, is_contact: bool, label: SegmentLabel, t: float) -> None:
         if c.distance_m < self.min_distance:
