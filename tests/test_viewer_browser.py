@@ -146,7 +146,11 @@ def _screenshot(html: pathlib.Path, png: pathlib.Path, profile: pathlib.Path) ->
     command = [str(CHROMIUM), "--headless", "--no-sandbox", "--disable-gpu", "--use-gl=swiftshader",
                "--enable-unsafe-swiftshader", "--disable-background-networking", "--disable-component-update",
                "--disable-sync", "--no-first-run", f"--user-data-dir={profile}", f"--screenshot={png}",
-               "--window-size=640,480", "--hide-scrollbars", "--virtual-time-budget=8000", html.as_uri()]
+               "--window-size=640,480", "--hide-scrollbars", "--timeout=20000", html.as_uri()]
+    # --timeout (real time, the page's load then the screenshot) rather than --virtual-time-budget: with a
+    # WebGL page that keeps requesting frames, Chromium 156's virtual time sometimes never runs out (the
+    # screenshot hung past 180 s in 4 of 5 runs here); a screenshot taken before the scene is drawn fails the
+    # colour checks below, it cannot pass them.
     completed = subprocess.run(command, capture_output=True, text=True, timeout=180)
     assert png.exists(), f"chromium wrote no screenshot (exit {completed.returncode}):\n{completed.stderr[-2000:]}"
     return np.asarray(Image.open(png).convert("RGB")).astype(int)
