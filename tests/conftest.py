@@ -1,4 +1,5 @@
-"""Shared test fixtures: the repository root, the optional ../shared development set, a CLI invoker."""
+"""Shared test fixtures: the repository root, the optional ../shared development set, a CLI invoker, the default
+kitchen with a verifier at the 10 mm target."""
 
 from __future__ import annotations
 
@@ -40,3 +41,16 @@ def invoke():
         return result
 
     return run
+
+
+@pytest.fixture(scope="module")
+def kitchen():
+    """(layout, verifier, scene) of the bundled default layout, the verifier checking at the kitchen's 10 mm target
+    (the default margin); built once per test module."""
+    from kitchen_planner.planning.clearance import KITCHEN_MARGIN_TARGET_M
+    from kitchen_planner.planning.layout import load_layout
+    from kitchen_planner.planning.scene import build_scene
+    from kitchen_planner.verification import Verifier, VerifierSettings
+
+    layout = load_layout(None)
+    return layout, Verifier(layout, VerifierSettings(margin_m=KITCHEN_MARGIN_TARGET_M)), build_scene(layout)

@@ -16,22 +16,13 @@ from pydrake.multibody.tree import PrismaticJoint
 
 from kitchen_planner.errors import ExportError
 from kitchen_planner.export import parse_job_file, write_job_file
-from kitchen_planner.planning.clearance import KITCHEN_MARGIN_TARGET_M
-from kitchen_planner.planning.layout import load_layout
-from kitchen_planner.planning.scene import build_scene
-from kitchen_planner.verification import Verifier, VerifierSettings, plan_polyline
+from kitchen_planner.verification import plan_polyline
 from kitchen_planner.verification.verifier import Walk
 from test_verify import pick_and_place_moves, plan_through
 
 SMALL_BOWL_WALL_M = 0.005
 HANDLE_DIAMETER_M = 2 * 0.009
 MIXING_BOWL_WALL_M = 0.006
-
-
-@pytest.fixture(scope="module")
-def kitchen():
-    layout = load_layout(None)
-    return layout, Verifier(layout, VerifierSettings(margin_m=KITCHEN_MARGIN_TARGET_M)), build_scene(layout)
 
 
 @pytest.fixture(scope="module")

@@ -12,19 +12,11 @@ from kitchen_planner.errors import ExportError
 from kitchen_planner.export import load_joint_map, parse_job_file, write_job_file, write_joint_stream, write_pacscript
 from kitchen_planner.export.job_file import job_file_text
 from kitchen_planner.export.sparse import DEFAULT_CORRIDOR_DEG
-from kitchen_planner.planning.layout import load_layout
 from kitchen_planner.planning.scene import build_scene
 from kitchen_planner.planning.clearance import KITCHEN_MARGIN_TARGET_M
-from kitchen_planner.verification import ExecutedPath, GripEvent, PathPoint, Verifier, VerifierSettings, plan_polyline
+from kitchen_planner.verification import ExecutedPath, GripEvent, PathPoint, plan_polyline
 from kitchen_planner.verification.path import segment_labels
 from test_verify import HIGH_LEFT, HIGH_RIGHT, HOME, JOINTS, LOW_LEFT, LOW_RIGHT, pick_and_place_moves, plan_through
-
-
-@pytest.fixture(scope="module")
-def kitchen():
-    layout = load_layout(None)
-    # the checks at the kitchen's 10 mm target (the default margin)
-    return layout, Verifier(layout, VerifierSettings(margin_m=KITCHEN_MARGIN_TARGET_M)), build_scene(layout)
 
 
 @pytest.fixture(scope="module")

@@ -14,22 +14,13 @@ import pytest
 from pydrake.math import RigidTransform, RotationMatrix
 
 from kitchen_planner.errors import ExportError
-from kitchen_planner.planning.layout import load_layout
-from kitchen_planner.planning.scene import build_scene
 from kitchen_planner.planning.verify import verify_plan
 from kitchen_planner.types import Plan, PlanSegment
 from kitchen_planner.planning.clearance import KITCHEN_MARGIN_M, KITCHEN_MARGIN_TARGET_M
-from kitchen_planner.verification import Verifier, VerifierSettings, plan_polyline
+from kitchen_planner.verification import VerifierSettings, plan_polyline
 
 JOINTS = ("joint1", "joint2", "joint3", "joint4", "joint5", "joint6")
 HOME = np.radians([0.0, 0.0, -90.0, 0.0, -90.0, 0.0])
-
-
-@pytest.fixture(scope="module")
-def kitchen():
-    layout = load_layout(None)
-    # the checks at the kitchen's 10 mm target (the default margin is what the planner meets today, below it)
-    return layout, Verifier(layout, VerifierSettings(margin_m=KITCHEN_MARGIN_TARGET_M)), build_scene(layout)
 
 
 def timed(q0, q1, t0: float, *, fraction: float = 0.5, period: float = 0.05):
