@@ -47,11 +47,16 @@ class SUnits:
         return re.compile(rf"(?<![\d./])(\d+(?:\.\d+)?)(?:\s*[〜\-]\s*(\d+(?:\.\d+)?))?\s*({alternatives})(?!の\d|\d)")
 
     @functools.cached_property
-    def compound_duration_pattern(self) -> re.Pattern[str]:
-        """Durations written as one, each number with its unit: 1分30秒, 1時間30分, 1時間20分30秒."""
+    def duration_part_pattern(self) -> re.Pattern[str]:
+        """One number with a duration unit (groups: number, unit as written): 1分, 30秒, 1.5時間."""
         forms = sorted((form for form, head in self.headword_by_form if self.seconds(head) is not None),
                        key=len, reverse=True)
-        part = rf"\d+(?:\.\d+)?\s*(?:{'|'.join(re.escape(form) for form in forms) or '(?!)'})"
+        return re.compile(rf"(\d+(?:\.\d+)?)\s*({'|'.join(re.escape(form) for form in forms) or '(?!)'})")
+
+    @functools.cached_property
+    def compound_duration_pattern(self) -> re.Pattern[str]:
+        """Durations written as one, each number with its unit: 1分30秒, 1時間30分, 1時間20分30秒."""
+        part = self.duration_part_pattern.pattern
         return re.compile(rf"(?<![\d./]){part}(?:\s*{part})+(?!\d)")
 
     def compound_duration(self, text: str) -> tuple[tuple[str, str], ...] | None:
@@ -59,9 +64,8 @@ class SUnits:
         match = self.compound_duration_pattern.fullmatch(text.strip())
         if not match:
             return None
-        units = "|".join(re.escape(form) for form, _ in sorted(self.headword_by_form, key=lambda f: -len(f[0])))
         parts = tuple((number, self.headword(unit))
-                      for number, unit in re.findall(rf"(\d+(?:\.\d+)?)\s*({units})", match.group(0)))
+                      for number, unit in self.duration_part_pattern.findall(match.group(0)))
         sizes = [self.seconds(unit) or 0.0 for _, unit in parts]
         return parts if all(a > b for a, b in zip(sizes, sizes[1:])) else None
 
