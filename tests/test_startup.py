@@ -2,7 +2,8 @@
 
 A recipe data file is read without the JSON-LD and HTML readers' modules, planning's types are not created
 for analysis, the phrase tables' ending tests are string tests equal to the regular expressions they
-replace, and the phrase tables' on-disk cache follows their content.
+replace, the phrase tables' on-disk cache follows their content, the compiled index is decoded on use and
+checked when read, and the console entry runs a plain ``analyze`` without click, printing what click would.
 """
 
 from __future__ import annotations
@@ -164,3 +165,81 @@ def test_a_rare_line_pattern_is_skipped_only_for_lines_it_could_not_match(name, 
             continue
         assert full.match(character + example[1:]) is None, (name, character)  # in place of the first
         assert full.match(character + example) is None, (name, character)  # before the whole line
+
+
+# -- the compiled index: decoded on use, checked when read ---------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def default_index():
+    from kitchen_planner.analysis.vocabulary import load_vocabulary
+
+    return load_vocabulary()
+
+
+def _written_and_read(vocabulary, path: Path):
+    from kitchen_planner.analysis.vocabulary import _read_cached_index, _write_cached_index
+
+    _write_cached_index(path, vocabulary)
+    return _read_cached_index(path, vocabulary.directory)
+
+
+def _answers(vocabulary, texts):
+    from kitchen_planner.analysis.morphology import tokenize
+
+    found = []
+    for text in texts:
+        found.append([(e.type, e.id) for e in vocabulary.lookup_word(text)])
+        tokens = tokenize(text)
+        keys, surfaces = [t.key for t in tokens], [t.surface for t in tokens]
+        for start in range(len(tokens)):
+            found.append((vocabulary.may_start_at(keys[start], surfaces[start]),
+                          [(n, [(e.type, e.id) for e in entries]) for n, entries in
+                           vocabulary.matches_at(keys, surfaces, start)]))
+    return found
+
+
+def test_an_index_read_from_its_cache_file_answers_as_the_one_written(default_index, tmp_path):
+    """Every row's forms alone and run together in sentences, looked up and matched: the same entries."""
+    from kitchen_planner.types import CodeType
+
+    read = _written_and_read(default_index, tmp_path / "vocab-index-test.pickle")
+    assert read is not None and read is not default_index and len(read) == len(default_index)
+    forms = [form for _, entries in default_index.tables for entry in entries for form in (entry.word, *entry.variants)]
+    randomness = random.Random(9)
+    sentences = ["".join(randomness.choice(forms) for _ in range(3)) + "を入れる" for _ in range(300)]
+    assert _answers(read, forms[::7] + sentences) == _answers(default_index, forms[::7] + sentences)
+    for code_type in CodeType:
+        assert read.entries(code_type) == default_index.entries(code_type)
+
+
+def test_a_read_index_decodes_only_the_parts_a_lookup_needs(default_index, tmp_path):
+    from kitchen_planner.analysis.vocabulary import ROW_BLOCK
+
+    read = _written_and_read(default_index, tmp_path / "vocab-index-test.pickle")
+    assert not read._opened and not any(read._blocks) and not any(read._made)  # nothing decoded yet
+    (pot,) = [e for e in read.lookup_word("鍋") if e.word == "鍋"]
+    assert set(read._opened) == {"鍋"}  # the spelling's shard, which is also its lemma key's
+    assert len(read.shards) > 100
+    rows = [number for number, entry in enumerate(read._made) if entry is not None]
+    assert read._made[rows[0]] is pot
+    assert [n for n, block in enumerate(read._blocks) if block is not None] == sorted({r // ROW_BLOCK for r in rows})
+
+
+@pytest.mark.parametrize("damage", ["a byte changed", "truncated", "empty"])
+def test_a_damaged_index_file_is_not_read(default_index, tmp_path, damage):
+    """The shards are decoded later, on use: the whole file is checked (CRC-32) when it is read, so a
+    changed byte anywhere means compiling afresh, never a wrong or undecodable shard mid-analysis."""
+    from kitchen_planner.analysis.vocabulary import _read_cached_index
+
+    path = tmp_path / "vocab-index-test.pickle"
+    assert _written_and_read(default_index, path) is not None
+    data = bytearray(path.read_bytes())
+    if damage == "a byte changed":
+        data[len(data) // 2] ^= 0x01
+    elif damage == "truncated":
+        data = data[:-1]
+    else:
+        data = bytearray()
+    path.write_bytes(bytes(data))
+    assert _read_cached_index(path, default_index.directory) is None

@@ -22,8 +22,9 @@ The matching index tokenises every form with UniDic, which takes seconds at this
 compiled once and kept in the user's cache directory (``$KITCHEN_PLANNER_CACHE``, ``off`` for none;
 else ``$XDG_CACHE_HOME/kitchen_planner`` or ``~/.cache/kitchen_planner``) under the SHA-256 of the
 tables' bytes, the code that builds and holds the index (this module, the tokeniser, the text
-normaliser, types.py) and the UniDic dictionary: a changed table compiles a new index, an
-unwritable cache directory means compiling every time, and the file is written whole or not at all.  The tables were validated when their index was compiled, so a cache
+normaliser, types.py), the interpreter's version and the UniDic dictionary: a changed table compiles a new
+index, an unwritable cache directory means compiling every time, and the file is written whole or not at
+all and checked against its CRC-32 when read (its parts are decoded later, on use: see :class:`Vocabulary`).  The tables were validated when their index was compiled, so a cache
 hit is a load of the same validated bytes.
 """
 
@@ -32,8 +33,10 @@ from __future__ import annotations
 import bisect
 import functools
 import gc
+import marshal
 import os
 import pickle
+import sys
 import time
 import zlib
 from dataclasses import dataclass, field
@@ -83,34 +86,40 @@ def surface_key(text: str) -> str:
     return fold_width(text).replace(" ", "")
 
 
-#: What a Vocabulary caches (its rows made into entries, answers about starts of forms): never pickled.
-_ENTRY_CACHES = ("_made", "_by_type", "_by_id", "_starts", "_begins")
+#: What a Vocabulary caches (rows and shards decoded, rows made into entries, answers about starts of
+#: forms): never pickled.
+_ENTRY_CACHES = ("_blocks", "_opened", "_made", "_by_type", "_by_id", "_starts", "_begins")
 _STARTS_LIMIT = 200_000  # distinct tokens or texts answered; then started afresh
 
 #: One table row as the compiled index keeps it: (code type, id, word, variants, attributes, source).
 RowTuple = tuple[str, int, str, tuple[str, ...], tuple[tuple[str, str], ...], str]
+#: Rows per encoded block: a match decodes the 16 rows around the one it needs, not a whole table.
+ROW_BLOCK = 16
+#: One shard decoded: (lemma-key runs -> rows, folded spellings -> rows, those spellings sorted).
+Shard = tuple[dict, dict, tuple[str, ...]]
+_NO_SHARD: Shard = ({}, {}, ())
 
 
 @dataclass(frozen=True, eq=False)
 class Vocabulary:
     """The immutable motion code database with a longest-match index over lemma keys.
 
-    ``rows`` holds every table row, table after table, as plain tuples; each becomes a
-    :class:`VocabEntry` the first time it is asked for (always the same object), so loading the compiled
-    index builds no entry that an analysis does not meet.  The index refers to rows by their number:
-    ``_by_keys`` maps every lemma-key sequence a form tokenises to, and every prefix of one, to the rows
-    whose form ends there (empty for a prefix only): a trie flattened into one dict, which unpickles
-    several times faster than nested nodes.  ``_by_surface`` maps each folded spelling to its rows, and
-    ``_spellings`` (the same spellings, sorted) tells whether some form starts with a text, so that a match
-    stops growing as soon as none does.
+    Loading the compiled index decodes almost nothing: the rows (every table row, table after table, as
+    plain tuples) are kept in ``row_blocks`` of :data:`ROW_BLOCK` rows, and the index in ``shards``, one
+    per first character, each ``marshal``-encoded and decoded the first time a lookup needs it (an
+    analysis meets a few hundred of the thousand first characters).  A row becomes a :class:`VocabEntry`
+    the first time it is asked for (always the same object).  The index refers to rows by their number:
+    a shard maps every lemma-key sequence whose first key starts with its character, and every prefix of
+    one, to the rows whose form ends there (empty for a prefix only), and each folded spelling starting
+    with its character to its rows; its sorted spellings tell whether some form starts with a text, so
+    that a match stops growing as soon as none does.
     """
 
-    rows: tuple[RowTuple, ...]
+    row_blocks: tuple[bytes, ...]
+    row_count: int
     directory: str
     _tables: tuple[tuple[CodeType, int, int], ...] = field(repr=False, default=())  # type, first row, end
-    _by_keys: dict = field(repr=False, default_factory=dict)
-    _by_surface: dict = field(repr=False, default_factory=dict)
-    _spellings: tuple[str, ...] = field(repr=False, default=())
+    shards: dict = field(repr=False, default_factory=dict)  # first character -> marshal of a Shard
     max_tokens: int = 1
     digest: str = ""  # what the compiled index depends on (tables_digest), "" when loaded without the cache
 
@@ -126,17 +135,34 @@ class Vocabulary:
         self._forget_entries()
 
     def _forget_entries(self) -> None:
-        object.__setattr__(self, "_made", [None] * len(self.rows))
+        object.__setattr__(self, "_blocks", [None] * len(self.row_blocks))
+        object.__setattr__(self, "_opened", {})
+        object.__setattr__(self, "_made", [None] * self.row_count)
         object.__setattr__(self, "_by_type", {})
         object.__setattr__(self, "_by_id", {})
         object.__setattr__(self, "_starts", {})
         object.__setattr__(self, "_begins", {})
 
+    def _row(self, row: int) -> RowTuple:
+        """Row number ``row`` as a plain tuple (its block decoded once)."""
+        block = self._blocks[row // ROW_BLOCK]
+        if block is None:
+            block = self._blocks[row // ROW_BLOCK] = marshal.loads(self.row_blocks[row // ROW_BLOCK])
+        return block[row % ROW_BLOCK]
+
+    def _shard(self, first: str) -> Shard:
+        """The index part of forms whose key run or spelling starts with the character ``first``."""
+        shard = self._opened.get(first)
+        if shard is None:
+            blob = self.shards.get(first)
+            shard = self._opened[first] = _NO_SHARD if blob is None else marshal.loads(blob)
+        return shard
+
     def _entry(self, row: int) -> VocabEntry:
         """The entry of row number ``row``, made once."""
         entry = self._made[row]
         if entry is None:
-            code_type, entry_id, word, variants, attributes, source = self.rows[row]
+            code_type, entry_id, word, variants, attributes, source = self._row(row)
             entry = self._made[row] = VocabEntry(type=CodeType(code_type), id=entry_id, word=word,
                                                  variants=variants, attributes=attributes, source=source)
         return entry
@@ -158,22 +184,25 @@ class Vocabulary:
     def entry(self, code_type: CodeType, entry_id: int) -> VocabEntry:
         numbers = self._by_id.get(code_type)
         if numbers is None:  # id -> row number, for this table
-            numbers = self._by_id[code_type] = {self.rows[row][1]: row for kind, first, end in self._tables
+            numbers = self._by_id[code_type] = {self._row(row)[1]: row for kind, first, end in self._tables
                                                 if kind == code_type for row in range(first, end)}
         if entry_id not in numbers:
             raise KeyError((code_type, entry_id))
         return self._entry(numbers[entry_id])
 
     def __len__(self) -> int:
-        return len(self.rows)
+        return self.row_count
 
     def forms(self, entry: VocabEntry) -> tuple[str, ...]:
         return (entry.word, *entry.variants)
 
     def lookup_word(self, word: str) -> tuple[VocabEntry, ...]:
         """Entries whose headword or a variant is ``word`` (by lemma keys or spelling)."""
-        found = list(self._by_surface.get(surface_key(word), ()))
-        found.extend(row for row in self._by_keys.get(word_keys(fold_width(word)), ()) if row not in found)
+        spelled = surface_key(word)
+        found = list(self._shard(spelled[:1])[1].get(spelled, ()))
+        keys = word_keys(fold_width(word))
+        if keys:
+            found.extend(row for row in self._shard(keys[0][:1])[0].get(keys, ()) if row not in found)
         return tuple(self._entry(row) for row in found)
 
     def match_at(self, keys: list[str], surfaces: list[str], start: int) -> tuple[int, tuple[VocabEntry, ...]]:
@@ -188,22 +217,23 @@ class Vocabulary:
         of the joined surfaces (so a word tokenised differently still meets).
         """
         by_length: dict[int, list[int]] = {}  # rows, by the number of tokens they span
-        by_keys = self._by_keys
-        key_run: tuple[str, ...] = ()
-        for index in range(start, min(len(keys), start + self.max_tokens)):
-            key_run += (keys[index],)
-            ending = by_keys.get(key_run)
-            if ending is None:
-                break  # no form's key sequence starts with this run
-            if ending:
-                by_length[index - start + 1] = list(ending)
-        by_surface = self._by_surface
+        if start < len(keys):
+            by_keys = self._shard(keys[start][:1])[0]  # every run from here starts with this key
+            key_run: tuple[str, ...] = ()
+            for index in range(start, min(len(keys), start + self.max_tokens)):
+                key_run += (keys[index],)
+                ending = by_keys.get(key_run)
+                if ending is None:
+                    break  # no form's key sequence starts with this run
+                if ending:
+                    by_length[index - start + 1] = list(ending)
+        opened = self._opened
         begins = self._begins
         joined = ""
         for index in range(start, min(len(surfaces), start + self.max_tokens + 2)):
             joined += surfaces[index]
             spelled = surface_key(joined)
-            hits = by_surface.get(spelled)
+            hits = (opened.get(spelled[:1]) or self._shard(spelled[:1]))[1].get(spelled)
             if hits is None:
                 if begins.get(spelled) or begins.get(spelled) is None and self._begins_a_spelling(spelled):
                     continue
@@ -220,8 +250,8 @@ class Vocabulary:
         """Whether ``text`` is the start of a longer folded spelling of some form (answered once per text)."""
         found = self._begins.get(text)
         if found is None:
-            spellings = self._spellings
-            after = bisect.bisect_right(spellings, text)  # the spellings that start with text follow it in order
+            spellings = self._shard(text[:1])[2]  # the spellings that start with text are in its shard
+            after = bisect.bisect_right(spellings, text)  # and follow it in order
             found = bool(text) and after < len(spellings) and spellings[after].startswith(text)
             if len(self._begins) >= _STARTS_LIMIT:
                 self._begins.clear()
@@ -234,7 +264,8 @@ class Vocabulary:
         found = self._starts.get((key, surface))
         if found is None:
             spelled = surface_key(surface)
-            found = (key,) in self._by_keys or spelled in self._by_surface or self._begins_a_spelling(spelled)
+            found = (key,) in self._shard(key[:1])[0] or spelled in self._shard(spelled[:1])[1] or \
+                self._begins_a_spelling(spelled)
             if len(self._starts) >= _STARTS_LIMIT:
                 self._starts.clear()
             self._starts[(key, surface)] = found
@@ -292,7 +323,11 @@ def validate_directory(directory: str | Path) -> dict[CodeType, tuple[VocabEntry
 # The compiled-index cache
 
 #: Bump when the pickled layout of :class:`Vocabulary` changes.
-_INDEX_FORMAT = 4
+_INDEX_FORMAT = 5
+#: What else the compiled index's bytes depend on: its blocks and shards are ``marshal`` data, whose format
+#: may change between Python versions.
+_INDEX_ENCODING = (f"index-format {_INDEX_FORMAT}; marshal {marshal.version}; "
+                   f"python {sys.version_info[0]}.{sys.version_info[1]}")
 
 
 def cache_directory() -> Path | None:
@@ -309,7 +344,7 @@ def tables_digest(directory: str | Path) -> str | None:
     import hashlib
 
     directory = Path(directory)
-    digest = hashlib.sha256(f"index-format {_INDEX_FORMAT}\n".encode())
+    digest = hashlib.sha256(f"{_INDEX_ENCODING}\n".encode())
     try:
         for path in sorted(directory.glob("*.tsv")):
             digest.update(path.name.encode() + b"\0" + path.read_bytes() + b"\0")
@@ -325,7 +360,7 @@ def _stamped_tables_digest(directory: Path) -> str | None:
     """:func:`tables_digest`, taken from the stamp of an earlier process when no file it reads has changed."""
     files = [*sorted(directory.glob("*.tsv")), Path(__file__), Path(_morphology_file()), Path(_textnorm_file()),
              Path(_types_file())]
-    return stamped_digest("vocab-index", files, f"index-format {_INDEX_FORMAT}; {_dictionary_identity()}",
+    return stamped_digest("vocab-index", files, f"{_INDEX_ENCODING}; {_dictionary_identity()}",
                           lambda: tables_digest(directory))
 
 
@@ -420,26 +455,38 @@ _MISSING = object()
 
 def _read_pickle(path: Path):
     """The value pickled at ``path``, or ``_MISSING`` when the file is absent, damaged or foreign."""
-    collecting = gc.isenabled()
-    gc.disable()  # unpickling ~30,000 small objects: the collector would double the time
     try:
         with open(path, "rb") as stream:
-            return pickle.load(stream)
-    except (OSError, EOFError, pickle.UnpicklingError, AttributeError, ImportError, IndexError, KeyError,
-            TypeError, ValueError, RecursionError):  # compile afresh, overwrite it
+            data = stream.read()
+    except OSError:
+        return _MISSING
+    return _unpickled(data)
+
+
+def _unpickled(data):
+    """The value pickled in ``data`` (bytes), or ``_MISSING`` when it is damaged or foreign."""
+    collecting = gc.isenabled()
+    gc.disable()  # unpickling thousands of small objects: the collector would double the time
+    try:
+        return pickle.loads(data)
+    except (EOFError, pickle.UnpicklingError, AttributeError, ImportError, IndexError, KeyError,
+            TypeError, ValueError, RecursionError, MemoryError):  # compile afresh, overwrite it
         return _MISSING
     finally:
         if collecting:
             gc.enable()
 
 
-def _write_pickle(path: Path, value, pattern: str) -> None:
-    """Write ``value`` whole (temporary file, rename) or not at all: a cache is never required."""
+def _write_pickle(path: Path, value, pattern: str, *, checksum: bool = False) -> None:
+    """Write ``value`` whole (temporary file, rename) or not at all: a cache is never required.
+    With ``checksum`` the pickle is followed by its CRC-32 (4 bytes, little-endian)."""
     from kitchen_planner.files import OutputSet
 
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         data = pickle.dumps(value, protocol=pickle.HIGHEST_PROTOCOL)
+        if checksum:
+            data += zlib.crc32(data).to_bytes(4, "little")
         with OutputSet([path]) as outputs:
             outputs.write_bytes(path, data)
     except (OSError, KitchenPlannerError, pickle.PicklingError, RecursionError):
@@ -448,7 +495,17 @@ def _write_pickle(path: Path, value, pattern: str) -> None:
 
 
 def _read_cached_index(path: Path, directory: str) -> Vocabulary | None:
-    vocabulary = _read_pickle(path)
+    """The index written by :func:`_write_cached_index`, or None when absent, damaged or foreign: its
+    blocks and shards are decoded later, on use, so the whole file is checked against its CRC-32 first."""
+    try:
+        with open(path, "rb") as stream:
+            data = stream.read()
+    except OSError:
+        return None
+    body = memoryview(data)[:-4]
+    if len(data) < 4 or zlib.crc32(body) != int.from_bytes(data[-4:], "little"):
+        return None
+    vocabulary = _unpickled(body)
     if not isinstance(vocabulary, Vocabulary):
         return None
     object.__setattr__(vocabulary, "directory", directory)
@@ -456,7 +513,7 @@ def _read_cached_index(path: Path, directory: str) -> Vocabulary | None:
 
 
 def _write_cached_index(path: Path, vocabulary: Vocabulary) -> None:
-    _write_pickle(path, vocabulary, "vocab-index-*.pickle")
+    _write_pickle(path, vocabulary, "vocab-index-*.pickle", checksum=True)
 
 
 def cached_derivation(kind: str, digest: str | None, build):
@@ -765,9 +822,24 @@ def _index(tables: tuple[tuple[CodeType, tuple[VocabEntry, ...]], ...], director
                 if row not in ending:
                     ending.append(row)
         spans.append((code_type, first, len(rows)))
-    vocabulary = Vocabulary(rows=tuple(rows), directory=directory, _tables=tuple(spans),
-                            _by_keys={k: tuple(v) for k, v in by_keys.items()},
-                            _by_surface={k: tuple(v) for k, v in by_surface.items()},
-                            _spellings=tuple(sorted(by_surface)), max_tokens=max_tokens)
+    vocabulary = Vocabulary(row_blocks=_encoded_blocks(rows), row_count=len(rows), directory=directory,
+                            _tables=tuple(spans), shards=_encoded_shards(by_keys, by_surface),
+                            max_tokens=max_tokens)
     vocabulary._made[:] = [entry for _, entries in tables for entry in entries]  # the rows just read
     return vocabulary
+
+
+def _encoded_blocks(rows: list[RowTuple]) -> tuple[bytes, ...]:
+    """The rows, :data:`ROW_BLOCK` to a ``marshal`` block."""
+    return tuple(marshal.dumps(tuple(rows[first:first + ROW_BLOCK])) for first in range(0, len(rows), ROW_BLOCK))
+
+
+def _encoded_shards(by_keys: dict[tuple[str, ...], list[int]], by_surface: dict[str, list[int]]) -> dict[str, bytes]:
+    """The index split by first character (of the first key, of the spelling), each part ``marshal``-encoded."""
+    parts: dict[str, tuple[dict, dict]] = {}
+    for run, rows in by_keys.items():
+        parts.setdefault(run[0][:1], ({}, {}))[0][run] = tuple(rows)
+    for spelling, rows in by_surface.items():
+        parts.setdefault(spelling[:1], ({}, {}))[1][spelling] = tuple(rows)
+    return {first: marshal.dumps((keys, spellings, tuple(sorted(spellings))))
+            for first, (keys, spellings) in parts.items()}
