@@ -3,7 +3,8 @@
     python3 benchmarks/bench_startup.py [--runs 5] [--limit 3] [--stages] [RECIPE]
 
 Runs, alternately, ``python -c "import fugashi; fugashi.Tagger()"`` and ``kitchen-planner analyze RECIPE``
-(as ``python -m kitchen_planner.cli``, the same interpreter), after one warm-up run of each that also
+(the console entry of pyproject.toml's ``[project.scripts]`` called as its installed script calls it, with
+the same interpreter), after one warm-up run of each that also
 fills the bytecode cache and the vocabulary's caches (each in a scratch directory of its own: the user's
 cache directory is shared with other checkouts, whose runs may prune its files mid-benchmark); prints the
 median wall time of each and their ratio, and exits 1
@@ -16,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import re
 import statistics
 import subprocess
 import sys
@@ -25,6 +27,15 @@ from pathlib import Path
 
 REPOSITORY = Path(__file__).resolve().parents[1]
 BARE_FUGASHI = [sys.executable, "-c", "import fugashi; fugashi.Tagger()"]
+
+
+def console_entry() -> tuple[str, str]:
+    """(module, function) of the ``kitchen-planner`` script in pyproject.toml (what pip's script imports)."""
+    text = (REPOSITORY / "pyproject.toml").read_text(encoding="utf-8")
+    found = re.search(r'^kitchen-planner\s*=\s*"([\w.]+):(\w+)"', text, re.MULTILINE)
+    if found is None:
+        raise SystemExit("pyproject.toml names no kitchen-planner script")
+    return found.group(1), found.group(2)
 
 
 def wall_time(command: list[str], environment: dict[str, str]) -> float:
@@ -44,24 +55,23 @@ import sys, time
 marks, names = [time.process_time()], []
 def mark(name):
     marks.append(time.process_time()); names.append(name)
-import click; mark("import click")
-import kitchen_planner.cli; mark("import kitchen_planner.cli")
-import kitchen_planner.types; mark("import types (its dataclasses)")
-import kitchen_planner.analysis.vocabulary; mark("import vocabulary, morphology, textnorm, errors, paths")
+import gc; gc.disable()  # as the console entry runs
+import kitchen_planner.console; mark("import kitchen_planner.console (errors, json)")
+import kitchen_planner.types; mark("import types (its dataclasses, with dataclasses, enum, typing)")
+import kitchen_planner.analysis.vocabulary; mark("import vocabulary, morphology, textnorm, paths")
 import kitchen_planner.analysis.reader; mark("import reader")
 import kitchen_planner.analysis.inference, kitchen_planner.analysis.phrases, kitchen_planner.analysis.measures
 mark("import inference, phrases, measures")
 import kitchen_planner.analysis.extraction; mark("import extraction")
 import kitchen_planner.analysis.sequencing; mark("import sequencing")
 import kitchen_planner.analysis.pipeline, kitchen_planner.analysis.batch, kitchen_planner.analysis.document
-mark("import pipeline, batch, document")
+import kitchen_planner.files
+mark("import pipeline, batch, document, files")
 import fugashi; mark("import fugashi (the reference pays it too)")
-from kitchen_planner.analysis.vocabulary import _cache_file, _read_cached_index, default_vocab_dir, tables_digest
-digest = tables_digest(default_vocab_dir()); mark("vocabulary: tables digest")
-from kitchen_planner.analysis.batch import worker_vocabulary
-worker_vocabulary(); mark("vocabulary: compiled index from the cache")
 from kitchen_planner.analysis.morphology import tokenize
 tokenize("塩"); mark("fugashi.Tagger() (the reference pays it too)")
+from kitchen_planner.analysis.batch import worker_vocabulary
+worker_vocabulary(); mark("vocabulary: digest stamp, compiled index from the cache")
 from kitchen_planner.analysis.reader import read_recipe
 recipe = read_recipe(sys.argv[1]); mark("read the recipe")
 from kitchen_planner.analysis.pipeline import analyze_recipe
@@ -93,8 +103,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--limit", type=float, default=3.0, help="the largest acceptable ratio")
     parser.add_argument("--stages", action="store_true", help="also print where one run's CPU time goes")
     arguments = parser.parse_args(argv)
-    analyze = [sys.executable, "-c", "import sys; from kitchen_planner.cli import main; sys.exit(main())",
+    module, function = console_entry()
+    analyze = [sys.executable, "-c", f"import sys; from {module} import {function}; sys.exit({function}())",
                "analyze", arguments.recipe]
+    load_before = os.getloadavg()[0]
     with tempfile.TemporaryDirectory() as bytecode, tempfile.TemporaryDirectory() as caches:
         # As an installed package runs: compiled bytecode is kept (here in a scratch directory, so that a
         # PYTHONDONTWRITEBYTECODE in the caller's environment does not make every run recompile every module).
@@ -117,7 +129,9 @@ def main(argv: list[str] | None = None) -> int:
     ratio = ours_median / bare_median
     print(f"bare fugashi.Tagger()      {bare_median * 1000:8.1f} ms (median of {len(bare)})")
     print(f"kitchen-planner analyze    {ours_median * 1000:8.1f} ms (median of {len(ours)}, {Path(arguments.recipe).name})")
-    print(f"ratio                      {ratio:8.2f} (limit {arguments.limit:g})")
+    print(f"ratio                      {ratio:8.2f} (limit {arguments.limit:g}; runs {min(o / b for o, b in zip(ours, bare)):.2f}"
+          f" to {max(o / b for o, b in zip(ours, bare)):.2f} against the bare run before each)")
+    print(f"machine load (1 min)       {load_before:8.2f} before, {os.getloadavg()[0]:.2f} after, on {os.cpu_count()} cores")
     return 0 if ratio <= arguments.limit else 1
 
 

@@ -243,3 +243,122 @@ def test_a_damaged_index_file_is_not_read(default_index, tmp_path, damage):
         data = bytearray()
     path.write_bytes(bytes(data))
     assert _read_cached_index(path, default_index.directory) is None
+
+
+# -- the console entry (pyproject.toml [project.scripts]) -------------------------------------------------
+
+CONSOLE = [sys.executable, "-c", "import sys; from kitchen_planner.console import main; sys.exit(main())"]
+CLICK_GROUP = [sys.executable, "-c", "import sys; from kitchen_planner.cli import main; sys.exit(main())"]
+PANCAKE = str(ROOT / "examples" / "pancake.txt")
+
+
+def test_the_console_script_is_the_light_entry():
+    text = (ROOT / "pyproject.toml").read_text(encoding="utf-8")
+    assert 'kitchen-planner = "kitchen_planner.console:main"' in text
+
+
+@pytest.mark.parametrize("arguments, expected", [
+    (["analyze", "a.txt"], (("a.txt",), "tree", 1)),
+    (["analyze", "a.txt", "b"], (("a.txt", "b"), "tree", 1)),
+    (["analyze", "--format", "json", "a.txt"], (("a.txt",), "json", 1)),
+    (["analyze", "a.txt", "--format=tree", "--jobs", "2"], (("a.txt",), "tree", 2)),
+    (["analyze", "--jobs=0", "a.txt"], (("a.txt",), "tree", 0)),
+    (["analyze"], None),  # no recipe: click's usage error
+    (["analyze", "--help"], None),
+    (["--help"], None),
+    (["plan", "a.txt"], None),
+    (["analyze", "--format", "xml", "a.txt"], None),
+    (["analyze", "--format", "json", "--format", "tree", "a.txt"], None),  # repeated: click decides
+    (["analyze", "--jobs", "-1", "a.txt"], None),
+    (["analyze", "--jobs", "２", "a.txt"], None),  # a full-width digit: not an ASCII number
+    (["analyze", "--jobs"], None),
+    (["analyze", "--output-dir", "out", "a.txt"], None),
+    (["analyze", "--scheduler", "tcp://x:1", "a.txt"], None),
+    (["analyze", "--", "-a.txt"], None),
+    (["analyze", "-"], None),
+    (["analyze", "--form", "json", "a.txt"], None),
+])
+def test_only_a_plain_analyze_command_line_skips_click(arguments, expected):
+    from kitchen_planner.console import plain_analyze_request
+
+    assert plain_analyze_request(arguments) == expected
+
+
+def _empty_and_mixed_folders(tmp_path: Path) -> tuple[Path, Path]:
+    empty, mixed = tmp_path / "empty", tmp_path / "mixed"
+    empty.mkdir()
+    mixed.mkdir()
+    for path in sorted((ROOT / "tests" / "data" / "devset").glob("*.txt"))[:2]:
+        shutil.copyfile(path, mixed / path.name)
+    (mixed / "notes.md").write_text("not a recipe\n", encoding="utf-8")
+    (mixed / "broken.txt").write_bytes(b"\xff\xfe\x00broken")
+    return empty, mixed
+
+
+@pytest.mark.parametrize("case", ["tree", "json", "json=", "folder json", "folder tree", "missing", "one missing",
+                                  "empty folder", "bad format", "negative jobs", "help", "no recipe"])
+def test_the_console_entry_prints_what_the_click_group_prints(case, tmp_path):
+    """The same stdout and stderr bytes and exit code, whether the plain path or click runs the command."""
+    empty, mixed = _empty_and_mixed_folders(tmp_path)
+    arguments = {"tree": ["analyze", PANCAKE], "json": ["analyze", "--format", "json", PANCAKE],
+                 "json=": ["analyze", PANCAKE, "--format=json", "--jobs=1"],
+                 "folder json": ["analyze", "--format", "json", str(mixed)], "folder tree": ["analyze", str(mixed)],
+                 "missing": ["analyze", str(tmp_path / "none.txt")],
+                 "one missing": ["analyze", str(tmp_path / "none.txt"), PANCAKE],
+                 "empty folder": ["analyze", str(empty)], "bad format": ["analyze", "--format", "xml", PANCAKE],
+                 "negative jobs": ["analyze", "--jobs", "-1", PANCAKE], "help": ["analyze", "--help"],
+                 "no recipe": ["analyze"]}[case]
+    plain = subprocess.run([*CONSOLE, *arguments], capture_output=True, cwd=ROOT, timeout=120)
+    through_click = subprocess.run([*CLICK_GROUP, *arguments], capture_output=True, cwd=ROOT, timeout=120)
+    assert (plain.returncode, plain.stdout, plain.stderr) == \
+        (through_click.returncode, through_click.stdout, through_click.stderr)
+    assert b"Traceback" not in plain.stderr
+    if case in ("tree", "json", "json="):
+        assert plain.returncode == 0 and plain.stdout
+    if case in ("folder json", "folder tree", "one missing"):  # the readable recipes, then exit 1
+        assert plain.returncode == 1 and plain.stdout and b"[E" in plain.stderr  # coded
+    if case in ("missing", "empty folder"):
+        assert plain.returncode == 1 and not plain.stdout and b"[E" in plain.stderr
+
+
+def test_a_plain_analyze_imports_no_click_and_turns_the_collector_back_on():
+    probe = ("import gc, sys\nfrom kitchen_planner.console import main\n"
+             "code = main(['analyze', sys.argv[1]])\n"
+             "print(code, 'click' in sys.modules, gc.isenabled(), gc.get_freeze_count() > 0)")
+    completed = subprocess.run([sys.executable, "-c", probe, PANCAKE], capture_output=True, text=True, cwd=ROOT,
+                               check=True)
+    assert completed.stdout.strip().splitlines()[-1] == "0 False True True"
+
+
+def test_a_command_for_click_runs_with_the_collector_on():
+    probe = ("import gc, sys\nfrom kitchen_planner.console import main\n"
+             "try:\n    main(['analyze', '--help'])\nexcept SystemExit as leaving:\n"
+             "    print(leaving.code, 'click' in sys.modules, gc.isenabled())")
+    completed = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, cwd=ROOT, check=True)
+    assert completed.stdout.strip().splitlines()[-1] == "0 True True"
+
+
+@pytest.mark.parametrize("jobs", ["1", "2"])
+def test_ctrl_c_in_a_plain_analyze_exits_130_with_one_line(tmp_path, jobs):
+    import os
+    import signal
+    import time
+
+    recipes = tmp_path / "recipes"
+    recipes.mkdir()
+    for copy in range(120):
+        for path in sorted((ROOT / "tests" / "data" / "devset").glob("*.txt")):
+            shutil.copyfile(path, recipes / f"{copy:03d}-{path.name}")
+    process = subprocess.Popen([*CONSOLE, "analyze", "--jobs", jobs, str(recipes)], stdout=subprocess.DEVNULL,
+                               stderr=subprocess.PIPE, cwd=ROOT, start_new_session=True)
+    try:
+        time.sleep(3.0)  # past start-up, in the middle of the batch
+        assert process.poll() is None, "the batch finished before the interrupt: make it larger"
+        os.killpg(process.pid, signal.SIGINT)  # as a terminal does: the whole process group
+        _, stderr = process.communicate(timeout=60)
+    finally:
+        if process.poll() is None:
+            os.killpg(process.pid, signal.SIGKILL)
+            process.wait()
+    assert process.returncode == 130, stderr.decode()
+    assert stderr.decode("utf-8").splitlines() == ["[E903] interrupted (Ctrl-C); no output file was changed"]
