@@ -199,11 +199,14 @@ class Vocabulary:
     def lookup_word(self, word: str) -> tuple[VocabEntry, ...]:
         """Entries whose headword or a variant is ``word`` (by lemma keys or spelling)."""
         spelled = surface_key(word)
-        found = list(self._shard(spelled[:1])[1].get(spelled, ()))
+        opened = self._opened
+        found = list((opened.get(spelled[:1]) or self._shard(spelled[:1]))[1].get(spelled, ()))
         keys = word_keys(fold_width(word))
         if keys:
-            found.extend(row for row in self._shard(keys[0][:1])[0].get(keys, ()) if row not in found)
-        return tuple(self._entry(row) for row in found)
+            by_keys = (opened.get(keys[0][:1]) or self._shard(keys[0][:1]))[0]
+            found.extend(row for row in by_keys.get(keys, ()) if row not in found)
+        made = self._made
+        return tuple(made[row] or self._entry(row) for row in found)
 
     def match_at(self, keys: list[str], surfaces: list[str], start: int) -> tuple[int, tuple[VocabEntry, ...]]:
         """Longest match starting at token ``start``: (number of tokens, entries)."""
@@ -218,7 +221,8 @@ class Vocabulary:
         """
         by_length: dict[int, list[int]] = {}  # rows, by the number of tokens they span
         if start < len(keys):
-            by_keys = self._shard(keys[start][:1])[0]  # every run from here starts with this key
+            first = keys[start][:1]  # every run from here starts with this key
+            by_keys = (self._opened.get(first) or self._shard(first))[0]
             key_run: tuple[str, ...] = ()
             for index in range(start, min(len(keys), start + self.max_tokens)):
                 key_run += (keys[index],)
@@ -227,13 +231,16 @@ class Vocabulary:
                     break  # no form's key sequence starts with this run
                 if ending:
                     by_length[index - start + 1] = list(ending)
-        opened = self._opened
         begins = self._begins
-        joined = ""
+        joined = first = ""
+        by_surface = None
         for index in range(start, min(len(surfaces), start + self.max_tokens + 2)):
             joined += surfaces[index]
             spelled = surface_key(joined)
-            hits = (opened.get(spelled[:1]) or self._shard(spelled[:1]))[1].get(spelled)
+            if by_surface is None or spelled[:1] != first:  # NFKC may fold a mark into the first letter
+                first = spelled[:1]
+                by_surface = self._shard(first)[1]
+            hits = by_surface.get(spelled)
             if hits is None:
                 if begins.get(spelled) or begins.get(spelled) is None and self._begins_a_spelling(spelled):
                     continue
