@@ -2,7 +2,8 @@
 
 A recipe data file is read without the JSON-LD and HTML readers' modules, planning's types are not created
 for analysis, the phrase tables' ending tests are string tests equal to the regular expressions they
-replace, and the phrase tables' on-disk cache follows their content.
+replace, the phrase tables' on-disk cache follows their content, the compiled index is decoded on use and
+checked when read, and the console entry runs a plain ``analyze`` without click, printing what click would.
 """
 
 from __future__ import annotations
@@ -164,3 +165,200 @@ def test_a_rare_line_pattern_is_skipped_only_for_lines_it_could_not_match(name, 
             continue
         assert full.match(character + example[1:]) is None, (name, character)  # in place of the first
         assert full.match(character + example) is None, (name, character)  # before the whole line
+
+
+# -- the compiled index: decoded on use, checked when read ---------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def default_index():
+    from kitchen_planner.analysis.vocabulary import load_vocabulary
+
+    return load_vocabulary()
+
+
+def _written_and_read(vocabulary, path: Path):
+    from kitchen_planner.analysis.vocabulary import _read_cached_index, _write_cached_index
+
+    _write_cached_index(path, vocabulary)
+    return _read_cached_index(path, vocabulary.directory)
+
+
+def _answers(vocabulary, texts):
+    from kitchen_planner.analysis.morphology import tokenize
+
+    found = []
+    for text in texts:
+        found.append([(e.type, e.id) for e in vocabulary.lookup_word(text)])
+        tokens = tokenize(text)
+        keys, surfaces = [t.key for t in tokens], [t.surface for t in tokens]
+        for start in range(len(tokens)):
+            found.append((vocabulary.may_start_at(keys[start], surfaces[start]),
+                          [(n, [(e.type, e.id) for e in entries]) for n, entries in
+                           vocabulary.matches_at(keys, surfaces, start)]))
+    return found
+
+
+def test_an_index_read_from_its_cache_file_answers_as_the_one_written(default_index, tmp_path):
+    """Every row's forms alone and run together in sentences, looked up and matched: the same entries."""
+    from kitchen_planner.types import CodeType
+
+    read = _written_and_read(default_index, tmp_path / "vocab-index-test.pickle")
+    assert read is not None and read is not default_index and len(read) == len(default_index)
+    forms = [form for _, entries in default_index.tables for entry in entries for form in (entry.word, *entry.variants)]
+    randomness = random.Random(9)
+    sentences = ["".join(randomness.choice(forms) for _ in range(3)) + "を入れる" for _ in range(300)]
+    assert _answers(read, forms[::7] + sentences) == _answers(default_index, forms[::7] + sentences)
+    for code_type in CodeType:
+        assert read.entries(code_type) == default_index.entries(code_type)
+
+
+def test_a_read_index_decodes_only_the_parts_a_lookup_needs(default_index, tmp_path):
+    from kitchen_planner.analysis.vocabulary import ROW_BLOCK
+
+    read = _written_and_read(default_index, tmp_path / "vocab-index-test.pickle")
+    assert not read._opened and not any(read._blocks) and not any(read._made)  # nothing decoded yet
+    (pot,) = [e for e in read.lookup_word("鍋") if e.word == "鍋"]
+    assert set(read._opened) == {"鍋"}  # the spelling's shard, which is also its lemma key's
+    assert len(read.shards) > 100
+    rows = [number for number, entry in enumerate(read._made) if entry is not None]
+    assert read._made[rows[0]] is pot
+    assert [n for n, block in enumerate(read._blocks) if block is not None] == sorted({r // ROW_BLOCK for r in rows})
+
+
+@pytest.mark.parametrize("damage", ["a byte changed", "truncated", "empty"])
+def test_a_damaged_index_file_is_not_read(default_index, tmp_path, damage):
+    """The shards are decoded later, on use: the whole file is checked (CRC-32) when it is read, so a
+    changed byte anywhere means compiling afresh, never a wrong or undecodable shard mid-analysis."""
+    from kitchen_planner.analysis.vocabulary import _read_cached_index
+
+    path = tmp_path / "vocab-index-test.pickle"
+    assert _written_and_read(default_index, path) is not None
+    data = bytearray(path.read_bytes())
+    if damage == "a byte changed":
+        data[len(data) // 2] ^= 0x01
+    elif damage == "truncated":
+        data = data[:-1]
+    else:
+        data = bytearray()
+    path.write_bytes(bytes(data))
+    assert _read_cached_index(path, default_index.directory) is None
+
+
+# -- the console entry (pyproject.toml [project.scripts]) -------------------------------------------------
+
+CONSOLE = [sys.executable, "-c", "import sys; from kitchen_planner.console import main; sys.exit(main())"]
+CLICK_GROUP = [sys.executable, "-c", "import sys; from kitchen_planner.cli import main; sys.exit(main())"]
+PANCAKE = str(ROOT / "examples" / "pancake.txt")
+
+
+def test_the_console_script_is_the_light_entry():
+    text = (ROOT / "pyproject.toml").read_text(encoding="utf-8")
+    assert 'kitchen-planner = "kitchen_planner.console:main"' in text
+
+
+@pytest.mark.parametrize("arguments, expected", [
+    (["analyze", "a.txt"], (("a.txt",), "tree", 1)),
+    (["analyze", "a.txt", "b"], (("a.txt", "b"), "tree", 1)),
+    (["analyze", "--format", "json", "a.txt"], (("a.txt",), "json", 1)),
+    (["analyze", "a.txt", "--format=tree", "--jobs", "2"], (("a.txt",), "tree", 2)),
+    (["analyze", "--jobs=0", "a.txt"], (("a.txt",), "tree", 0)),
+    (["analyze"], None),  # no recipe: click's usage error
+    (["analyze", "--help"], None),
+    (["--help"], None),
+    (["plan", "a.txt"], None),
+    (["analyze", "--format", "xml", "a.txt"], None),
+    (["analyze", "--format", "json", "--format", "tree", "a.txt"], None),  # repeated: click decides
+    (["analyze", "--jobs", "-1", "a.txt"], None),
+    (["analyze", "--jobs", "２", "a.txt"], None),  # a full-width digit: not an ASCII number
+    (["analyze", "--jobs"], None),
+    (["analyze", "--output-dir", "out", "a.txt"], None),
+    (["analyze", "--scheduler", "tcp://x:1", "a.txt"], None),
+    (["analyze", "--", "-a.txt"], None),
+    (["analyze", "-"], None),
+    (["analyze", "--form", "json", "a.txt"], None),
+])
+def test_only_a_plain_analyze_command_line_skips_click(arguments, expected):
+    from kitchen_planner.console import plain_analyze_request
+
+    assert plain_analyze_request(arguments) == expected
+
+
+def _empty_and_mixed_folders(tmp_path: Path) -> tuple[Path, Path]:
+    empty, mixed = tmp_path / "empty", tmp_path / "mixed"
+    empty.mkdir()
+    mixed.mkdir()
+    for path in sorted((ROOT / "tests" / "data" / "devset").glob("*.txt"))[:2]:
+        shutil.copyfile(path, mixed / path.name)
+    (mixed / "notes.md").write_text("not a recipe\n", encoding="utf-8")
+    (mixed / "broken.txt").write_bytes(b"\xff\xfe\x00broken")
+    return empty, mixed
+
+
+@pytest.mark.parametrize("case", ["tree", "json", "json=", "folder json", "folder tree", "missing", "one missing",
+                                  "empty folder", "bad format", "negative jobs", "help", "no recipe"])
+def test_the_console_entry_prints_what_the_click_group_prints(case, tmp_path):
+    """The same stdout and stderr bytes and exit code, whether the plain path or click runs the command."""
+    empty, mixed = _empty_and_mixed_folders(tmp_path)
+    arguments = {"tree": ["analyze", PANCAKE], "json": ["analyze", "--format", "json", PANCAKE],
+                 "json=": ["analyze", PANCAKE, "--format=json", "--jobs=1"],
+                 "folder json": ["analyze", "--format", "json", str(mixed)], "folder tree": ["analyze", str(mixed)],
+                 "missing": ["analyze", str(tmp_path / "none.txt")],
+                 "one missing": ["analyze", str(tmp_path / "none.txt"), PANCAKE],
+                 "empty folder": ["analyze", str(empty)], "bad format": ["analyze", "--format", "xml", PANCAKE],
+                 "negative jobs": ["analyze", "--jobs", "-1", PANCAKE], "help": ["analyze", "--help"],
+                 "no recipe": ["analyze"]}[case]
+    plain = subprocess.run([*CONSOLE, *arguments], capture_output=True, cwd=ROOT, timeout=120)
+    through_click = subprocess.run([*CLICK_GROUP, *arguments], capture_output=True, cwd=ROOT, timeout=120)
+    assert (plain.returncode, plain.stdout, plain.stderr) == \
+        (through_click.returncode, through_click.stdout, through_click.stderr)
+    assert b"Traceback" not in plain.stderr
+    if case in ("tree", "json", "json="):
+        assert plain.returncode == 0 and plain.stdout
+    if case in ("folder json", "folder tree", "one missing"):  # the readable recipes, then exit 1
+        assert plain.returncode == 1 and plain.stdout and b"[E" in plain.stderr  # coded
+    if case in ("missing", "empty folder"):
+        assert plain.returncode == 1 and not plain.stdout and b"[E" in plain.stderr
+
+
+def test_a_plain_analyze_imports_no_click_and_turns_the_collector_back_on():
+    probe = ("import gc, sys\nfrom kitchen_planner.console import main\n"
+             "code = main(['analyze', sys.argv[1]])\n"
+             "print(code, 'click' in sys.modules, gc.isenabled(), gc.get_freeze_count() > 0)")
+    completed = subprocess.run([sys.executable, "-c", probe, PANCAKE], capture_output=True, text=True, cwd=ROOT,
+                               check=True)
+    assert completed.stdout.strip().splitlines()[-1] == "0 False True True"
+
+
+def test_a_command_for_click_runs_with_the_collector_on():
+    probe = ("import gc, sys\nfrom kitchen_planner.console import main\n"
+             "try:\n    main(['analyze', '--help'])\nexcept SystemExit as leaving:\n"
+             "    print(leaving.code, 'click' in sys.modules, gc.isenabled())")
+    completed = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, cwd=ROOT, check=True)
+    assert completed.stdout.strip().splitlines()[-1] == "0 True True"
+
+
+@pytest.mark.parametrize("jobs", ["1", "2"])
+def test_ctrl_c_in_a_plain_analyze_exits_130_with_one_line(tmp_path, jobs):
+    import os
+    import signal
+    import time
+
+    recipes = tmp_path / "recipes"
+    recipes.mkdir()
+    for copy in range(120):
+        for path in sorted((ROOT / "tests" / "data" / "devset").glob("*.txt")):
+            shutil.copyfile(path, recipes / f"{copy:03d}-{path.name}")
+    process = subprocess.Popen([*CONSOLE, "analyze", "--jobs", jobs, str(recipes)], stdout=subprocess.DEVNULL,
+                               stderr=subprocess.PIPE, cwd=ROOT, start_new_session=True)
+    try:
+        time.sleep(3.0)  # past start-up, in the middle of the batch
+        assert process.poll() is None, "the batch finished before the interrupt: make it larger"
+        os.killpg(process.pid, signal.SIGINT)  # as a terminal does: the whole process group
+        _, stderr = process.communicate(timeout=60)
+    finally:
+        if process.poll() is None:
+            os.killpg(process.pid, signal.SIGKILL)
+            process.wait()
+    assert process.returncode == 130, stderr.decode()
+    assert stderr.decode("utf-8").splitlines() == ["[E903] interrupted (Ctrl-C); no output file was changed"]
