@@ -10,7 +10,7 @@ import shutil
 
 import pytest
 
-from kitchen_planner.analysis.phrases import COLUMNS, RESPELLING_TABLES, TABLE_MEANINGS, load_phrases, phrase_dir
+from kitchen_planner.analysis.phrases import COLUMNS, FREE_TABLES, RESPELLING_TABLES, TABLE_MEANINGS, load_phrases, phrase_dir
 from kitchen_planner.errors import VocabularyError
 
 
@@ -35,8 +35,16 @@ def test_every_table_loads_with_rows_and_sources():
             assert row.example and row.source and row.rule, (table.name, row.line)
             if table.name in RESPELLING_TABLES:
                 assert len(row.meaning) == len(row.pattern) and row.meaning != row.pattern, (table.name, row.line)
+            elif table.name in FREE_TABLES:  # a verb's headword: some V row's
+                assert row.meaning in _v_headwords(), (table.name, row.line, row.meaning)
             else:
                 assert row.meaning in TABLE_MEANINGS[table.name]
+
+
+def _v_headwords() -> set[str]:
+    from kitchen_planner.analysis.pipeline import load_default_vocabulary
+    from kitchen_planner.types import CodeType
+    return {entry.word for entry in load_default_vocabulary().entries(CodeType.V)}
 
 
 def test_the_header_is_the_documented_one():

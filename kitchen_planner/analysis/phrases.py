@@ -54,11 +54,16 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
     "orientations": ("facing",),
     "result_verbs": ("marinate", "rest", "parboil", "simmer", "bake", "steam", "boil"),
     "respellings": (),  # the meaning is the spelling to write instead (see RESPELLING_TABLES)
+    "object_senses": (),  # the meaning is the V headword whose operation the object cancels (see FREE_TABLES)
 }
 
 # Tables whose meaning is free text: the spelling that replaces the pattern, of the same length (offsets
 # stay valid), and different from it.
 RESPELLING_TABLES = ("respellings",)
+
+# Tables whose meaning is free text naming a V row's headword (a dictionary form, checked non-empty here; the
+# sequencer compares it with the headword of the row a verb resolved to).
+FREE_TABLES = ("object_senses",)
 
 # Tables whose rows are UniDic lemma keys: the example must contain a token with that key.
 LEMMA_TABLES = ("intransitive_verbs",)
@@ -265,6 +270,10 @@ def _read_table(path: Path, meanings: tuple[str, ...]) -> tuple[PhraseRow, ...]:
         if name in RESPELLING_TABLES:
             if len(meaning) != len(pattern) or meaning == pattern:
                 raise VocabularyError(f"the respelling {meaning!r} must differ from {pattern!r} and have its length",
+                                      path=str(path), line=number, code="E222")
+        elif name in FREE_TABLES:
+            if not meaning or meaning == pattern:
+                raise VocabularyError(f"the meaning {meaning!r} must name a verb's headword other than the pattern",
                                       path=str(path), line=number, code="E222")
         elif meaning not in meanings:
             raise VocabularyError(f"meaning {meaning!r} is not one of {', '.join(meanings)}", path=str(path),

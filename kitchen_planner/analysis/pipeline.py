@@ -93,8 +93,9 @@ class _RespellingExtractor:
 def respell(text: str) -> str:
     """Write in kanji the kana verbs UniDic splits into other words (軽くもみ、 → 軽く揉み、).
 
-    A kana form is replaced only where UniDic's tokens begin and end with it (も|み, もん) and the
-    respelled sentence has a verb token starting there: もみじおろし (one noun token) stays as written.
+    A kana form is replaced only where UniDic's tokens begin and end with it (も|み, もん), not right after a
+    noun (一度きり: the suffix 〜きり), and the respelled sentence has a verb token starting there: もみじおろし
+    (one noun token) stays as written.
     """
     rows = [row for row in _respellings() if row.pattern in text]
     if not rows:
@@ -106,7 +107,10 @@ def respell(text: str) -> str:
             tokens = tokenize(text)
             starts, ends = {m.start for m in tokens}, {m.end for m in tokens}
             covering = [m for m in tokens if m.start < end and m.end > start]
-            if start in starts and end in ends and not (len(covering) == 1 and covering[0].pos1 == "動詞"):
+            before = [m for m in tokens if m.end == start]
+            after_noun = bool(before) and before[-1].pos1 == "名詞"  # 一度きり (only once): a noun's suffix
+            if start in starts and end in ends and not after_noun and \
+                    not (len(covering) == 1 and covering[0].pos1 == "動詞"):
                 candidate = text[:start] + row.meaning + text[end:]
                 if any(m.start == start and m.pos1 == "動詞" and m.end >= end for m in tokenize(candidate)):
                     text = candidate
@@ -132,7 +136,16 @@ def _is_step_title(text, ended, result, later_results) -> bool:
         return False
     if not result.tasks:
         return not result.had_verbs and not result.codes_found  # 下ごしらえ, 仕上げ: a heading with no action
+    if all(t.complemented for t in result.tasks) and _names_a_preparation(text):
+        return True  # 「牛肉の下ごしらえ」: a heading word after 「…の」, not a list of foods to add (V')
     return _carried_out_later(result, later_results)
+
+
+def _names_a_preparation(text: str) -> bool:
+    """A line that is a heading word of vocab/phrases/headings.tsv, alone or after 「…の」 (牛肉の下ごしらえ,
+    ソースの準備), with nothing after it but closing marks."""
+    morphemes = [m for m in tokenize(text) if m.pos1 not in ("補助記号", "空白")]
+    return bool(morphemes) and _is_fused_heading_noun(morphemes, len(morphemes) - 1)
 
 
 def _carried_out_later(heading_result, later_results) -> bool:

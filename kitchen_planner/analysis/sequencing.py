@@ -69,6 +69,7 @@ class _Rules:
     result_verbs: dict[str, str]  # V headword -> the operation whose result it names (戻す -> marinate)
     facing_nouns: frozenset[str]  # 下, 上: 皮目を下にして (which side faces where) is a manner of the next verb
     food_parts: frozenset[str]  # 皮目, 軸: parts of a food (皮目から入れる: the side first, not an object)
+    object_senses: dict[str, frozenset[str]]  # V headword -> objects that give it another sense (時間をかける)
 
 
 @functools.lru_cache(maxsize=1)
@@ -106,6 +107,8 @@ def _rules() -> _Rules:
         result_verbs={r.pattern: r.meaning for r in book["result_verbs"].rows},
         facing_nouns=frozenset(book["orientations"].patterns("facing")),
         food_parts=frozenset(book["food_parts"].patterns("part")),
+        object_senses={verb: frozenset(r.pattern for r in book["object_senses"].rows if r.meaning == verb)
+                       for verb in {r.meaning for r in book["object_senses"].rows}},
     )
 
 
@@ -183,6 +186,9 @@ class Sequencer:
             if scope:
                 if scope == "sentence":
                     _condition_clause_drafts(state, index)  # 温め直す場合は: its own clause is the condition
+                    # 肉が煮汁から出てしまうようなら水を足す: the foods of the condition are a state described,
+                    # not the objects of the action after it (rule 2b); its other codes move on (rule 5).
+                    state.pending = [(i, c) for i, c in state.pending if c.type not in FOOD or i >= index]
                 if state.conditional != "sentence":
                     state.conditional = scope
                 state.conditional_seen = True
@@ -238,10 +244,12 @@ class Sequencer:
         state.hypothetical_seen = state.hypothetical_seen or ending == "hypothetical"
         if ending == "modifier":
             return  # 食べやすい大きさ: the verb only describes a noun
-        entry = None
+        entry, other_sense = None, False
         if item.kind is ItemKind.OPERATION and ending not in ("negative", "purpose", "time", "comment", "nominal"):
             entry = self._resolve(item, items, state.clause_start, index, state.pending, state.carried,
                                   state.state_subjects)
+            if entry is not None and self._in_other_sense(entry, items[state.clause_start:index]):
+                entry, other_sense = None, True  # 時間をかける: not pour (vocab/phrases/object_senses.tsv)
             has_subject = any(m.surface == "が" and m.pos1 == "助詞" for m in state.morphemes[item.first:item.last])
             if entry is not None and has_subject and ending in ("connective", "final", "hypothetical"):
                 entry = None  # 焼き色がつき、はがれやすくなる: a state described, a task only as 〜たら/〜まで (rules 3, 14)
@@ -269,7 +277,7 @@ class Sequencer:
                 state.hypothetical_upto = len(state.drafts)
             subjects = [items[k] for k in range(state.clause_start, index) if items[k].kind is not ItemKind.PARTICLE and
                         (items[k].particle == "が" or k + 1 < index and items[k + 1].surface == "が")]
-            survivors = self._on_other_verb(state, item, ending, _clause_has_subject(state, index))
+            survivors = self._on_other_verb(state, item, ending, _clause_has_subject(state, index), other_sense)
             state.state_subjects = subjects if ending in ("temporal", "connective") else []
         state.pending = survivors
         state.clause_start = end_index
@@ -345,7 +353,7 @@ class Sequencer:
             state.conditional = False  # お好みで, あれば: the option covers its own clause only
 
     def _on_other_verb(self, state: _ClauseState, item: Item, ending: str,
-                       has_subject: bool = False) -> list[tuple[int, Code]]:
+                       has_subject: bool = False, other_sense: bool = False) -> list[tuple[int, Code]]:
         """Not an operation, or a state clause: foods are not coded; the rest moves on (rules 2b, 5).
 
         An object written before a state clause with its own subject (②を[色が変わるまで]炒める) belongs
@@ -356,7 +364,7 @@ class Sequencer:
         intransitive = item.kind is ItemKind.VERB or (item.first < len(state.morphemes) and
                                                       state.morphemes[item.first].key in _rules().intransitive)
         survivors = [(i, c) for i, c in state.pending if c.type in FOOD and items[i].particle == "は" and
-                     item.kind is ItemKind.VERB and ending == "connective"]  # 玉ねぎは根元を残して…切る
+                     (item.kind is ItemKind.VERB or other_sense) and ending == "connective"]  # 玉ねぎは根元を残して…切る
         if ending in ("until", "time", "negative") and (own_subject or intransitive):
             survivors += [(i, c) for i, c in state.pending if c.type in FOOD and items[i].particle == "を"]
         elif ending == "purpose":  # 白身を切るように混ぜる, ご飯の上にすべらせるようにのせる: the main verb's
@@ -496,6 +504,21 @@ class Sequencer:
                 return entry
         return plain_rows[0] if plain_rows else None
 
+    @staticmethod
+    def _in_other_sense(entry: VocabEntry, clause: list[Item]) -> bool:
+        """Whether the clause's object (marked を, は or も, or the word right before the verb) is one that
+        gives the verb ``entry`` another sense (spec 3a rule 15: 時間をかける is no pour)."""
+        objects = _rules().object_senses.get(entry.word)
+        if not objects:
+            return False
+        for k, item in enumerate(clause):
+            following = clause[k + 1] if k + 1 < len(clause) else None
+            marked = item.particle in ("を", "は", "も") or following is None or \
+                following.kind is ItemKind.PARTICLE and following.surface in ("を", "は", "も")
+            if marked and (item.surface in objects or any(c.word in objects for c in item.codes)):
+                return True
+        return False
+
     def _holds(self, predicate: str, clause: list[Item], codes: list[Code], items: list[Item], index: int) -> bool:
         name, _, argument = predicate.partition(":")
         if name == "target":
@@ -609,8 +632,8 @@ def _elided_before_topics(items: list[Item], start: int, first_topic: int) -> bo
     for k in range(start + 2, first_topic):
         if items[k].kind is ItemKind.PUNCTUATION and items[k].surface == "、" and \
                 items[k - 1].kind is ItemKind.PARTICLE and items[k - 1].surface == "に" and \
-                items[k - 2].kind is not ItemKind.CODE and \
-                not any(items[j].kind is ItemKind.CODE for j in range(start, k)):
+                items[k - 2].kind is not ItemKind.CODE and items[k - 2].surface not in _rules().time_nouns and \
+                not any(items[j].kind is ItemKind.CODE for j in range(start, k)):  # 煮込む間に、: a time
             return True
     return False
 

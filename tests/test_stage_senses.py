@@ -1,0 +1,139 @@
+"""Error classes that held on the recipes in view but not on unseen pages (session 5): one named pattern per
+block, each backed by a vocab row, with positive and negative cases side by side.
+
+Every sentence here was written for these tests in the style of real recipe pages; the development corpora
+only showed which class to look for.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.test_stage_tables import INGREDIENTS, reason_of, stages, tasks_of  # noqa: F401 (a fixture)
+
+from kitchen_planner.analysis.pipeline import analyze_text
+from kitchen_planner.types import Exclusion
+
+# --------------------------------------------------------------------------
+# A verb whose object gives it another sense (vocab/phrases/object_senses.tsv; spec 3a rules 15, 2b):
+# 時間をかける is taking time, not pouring; the verb gives no task, its S/T words go to the next task.
+
+OBJECT_SENSES = [
+    ("玉ねぎは時間をかけてじっくり炒める。", [("stir_fry", {"S:じっくり", "F:玉ねぎ"})]),
+    ("ひと手間かけて豚肉の筋を切る。", [("cut", {"F:豚肉"})]),
+    ("焼き上がったら家族に声をかけて皿に盛る。", [("bake", set()), ("transfer", {"U:皿"})]),
+    # negatives: with a food as object かける is pour; with ラップ it is cover (V rows)
+    ("豚肉に牛乳をかける。", [("pour", {"F:豚肉", "F:牛乳"})]),
+    ("ラップをかけて休ませる。", [("cover", {"U:ラップ"}), ("rest", set())]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", OBJECT_SENSES)
+def test_an_object_that_gives_a_verb_another_sense_cancels_its_task(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+def test_a_sentence_of_only_an_idiom_with_a_listed_verb_gives_no_task(stages):
+    assert tasks_of(stages, "ここはしっかり時間をかけて。") == []
+    assert reason_of(stages, "ここはしっかり時間をかけて。") is not None
+
+
+# --------------------------------------------------------------------------
+# こそげる is peel only on a skin or a food (V rows 512, 693: when object:皮 / object-type:F); scraping the pan
+# (鍋底, うまみ, 焦げ) is no operation of section 3 (spec 3a rule 15).
+
+SCRAPING = [
+    ("ごぼうの皮を包丁の背でこそげる。", [("peel", {"F:牛蒡", "T:包丁"})]),
+    ("にんじんは包丁の背でこそげて洗う。", [("peel", {"F:にんじん", "T:包丁"}), ("wash", set())]),
+    ("木べらで鍋底をこそげるようにして玉ねぎを炒める。", [("stir_fry", {"T:木べら", "E:鍋", "F:玉ねぎ"})]),
+    ("鍋底のうまみを木べらでこそげて溶かす。", [("dissolve", {"T:木べら", "E:鍋"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", SCRAPING)
+def test_scraping_is_peel_only_on_a_skin_or_a_food(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# A verb before a time noun of vocab/phrases/clause_endings.tsv (焼く直前に, 盛る寸前に) says when the next
+# action happens: no task of its own (spec 3a rule 5).
+
+@pytest.mark.parametrize("sentence, expected", [
+    ("焼く直前に豚肉に塩をふる。", [("sprinkle", {"F:豚肉", "A:塩"})]),
+    ("盛り付ける寸前にチーズをのせる。", [("transfer", {"F:チーズ"})]),
+    ("豚肉を焼き、直前に塩をふる。", [("bake", {"F:豚肉"}), ("sprinkle", {"A:塩"})]),  # the noun alone: no clause
+])
+def test_a_verb_before_a_time_noun_is_no_task(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# The foods of a condition (〜ようなら, 〜場合は: vocab/phrases/conditionals.tsv, scope sentence) are a state
+# described, not objects of the action after it (spec 3a rule 2b).
+
+@pytest.mark.parametrize("sentence, expected", [
+    ("玉ねぎを炒め、豚肉が固いようなら牛乳を足す。", [("stir_fry", {"F:玉ねぎ"}), ("add", {"F:牛乳"})]),
+    ("豚肉を焼き、煮汁が減ってしまうようなら水を足す。", [("bake", {"F:豚肉"}), ("add", {"A:水"})]),
+    # the condition's tool or place still goes to the next task (rule 5); the action's own foods stay
+    ("玉ねぎを炒め、焦げる場合は鍋に牛乳を足す。", [("stir_fry", {"F:玉ねぎ"}), ("add", {"E:鍋", "F:牛乳"})]),
+])
+def test_the_foods_of_a_condition_are_not_coded_on_the_action(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# A heading word after 「…の」 on a step's first line (牛肉の下ごしらえ: vocab/phrases/headings.tsv) is a step
+# title, not a list of foods to add (spec 3a rule 9; no complemented V').
+
+def _first_step(step: str):
+    text = "テスト\n[ingredients]\n" + "\n".join(INGREDIENTS) + "\n[steps]\n1. " + step + "\n2. 皿に盛る。\n"
+    return analyze_text(text).steps[0]
+
+
+def test_a_food_with_a_heading_word_is_a_title():
+    step = _first_step("豚肉の下ごしらえ\n豚肉は一口大に切り、塩をふる。")
+    assert [(s.text, s.excluded) for s in step.sentences] == [
+        ("豚肉の下ごしらえ", Exclusion.NOT_PROCEDURE), ("豚肉は一口大に切り、塩をふる。", None)]
+    assert [t.operation for t in step.tasks] == ["cut", "sprinkle"]
+
+
+def test_a_line_naming_only_foods_is_still_a_complemented_add():
+    step = _first_step("玉ねぎとにんじん\n鍋で煮る。")
+    first = step.sentences[0]
+    assert first.excluded is None and [(t.operation, t.complemented) for t in first.tasks] == [("add", True)]
+
+
+# --------------------------------------------------------------------------
+# A time noun before に、 (煮込む間に、 その間に、: vocab/phrases/clause_endings.tsv, time) is no elided
+# cut style of a parallel construction (半分に、にんにくは…: rule 4): no extra task.
+
+@pytest.mark.parametrize("sentence, expected", [
+    ("豚肉を煮込んでいる間に、キャベツは小房に分ける。", [("cut", {"F:キャベツ"})]),
+    ("その間に、キャベツはざく切りにする。", [("cut", {"F:キャベツ"})]),
+    # the elided verb of a real parallel construction is still one task per phrase
+    ("しいたけは石づきを取って半分に、キャベツはざく切りにする。",
+     [("trim", {"F:しいたけ"}), ("cut", set()), ("cut", {"F:キャベツ"})]),
+])
+def test_a_time_noun_before_a_comma_is_no_elided_phrase(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# 水けを(しっかり)きる: UniDic reads きり after an adverb as the particle 〜きり; it is respelled 切り
+# (vocab/phrases/respellings.tsv) except after a noun (一度きり), and the を-object 水け is a spelling of
+# 水気 in the drain row of 切る (V row 388, when object:…).
+
+def _tasks(step: str):
+    text = "テスト\n[ingredients]\n" + "\n".join(INGREDIENTS) + "\n[steps]\n1. " + step + "\n"
+    return [(t.operation, {f"{c.type.value}:{c.word}" for c in t.codes}) for t in analyze_text(text).steps[0].tasks]
+
+
+@pytest.mark.parametrize("step, expected", [
+    ("キャベツは水けをしっかりきり、皿に盛る。", [("drain", {"F:キャベツ", "S:しっかり"}), ("transfer", {"U:皿"})]),
+    ("キャベツは汁けをよくきる。", [("drain", {"F:キャベツ", "S:よく"})]),
+    ("キャベツは水けをきる。", [("drain", {"F:キャベツ"})]),
+    ("豚肉は一度きり返す。", [("flip", {"F:豚肉"})]),  # 〜きり after a noun: no cut
+])
+def test_a_kana_verb_read_as_a_particle_is_respelled(step, expected):
+    assert _tasks(step) == expected
