@@ -137,3 +137,58 @@ def _tasks(step: str):
 ])
 def test_a_kana_verb_read_as_a_particle_is_respelled(step, expected):
     assert _tasks(step) == expected
+
+
+# --------------------------------------------------------------------------
+# A ば-condition set off by a comma (セロリがあれば、…: vocab/phrases/conditionals.tsv, framing) governs the
+# rest of the sentence; without the comma it covers its own clause (spec 3a rule 8).
+
+@pytest.mark.parametrize("sentence, expected", [
+    ("キャベツがあれば、芯を取ってざく切りにする。", Exclusion.CONDITIONAL),
+    ("豚肉が固ければ、牛乳を足して煮る。", Exclusion.CONDITIONAL),
+    ("あればキャベツを加える。", Exclusion.CONDITIONAL),
+    # another action before the condition keeps the sentence
+    ("豚肉を焼き、固ければ、牛乳を足して煮る。", None),
+])
+def test_a_condition_set_off_by_a_comma_governs_the_rest(stages, sentence, expected):
+    assert reason_of(stages, sentence) is expected
+
+
+def test_without_the_comma_the_option_covers_its_own_clause_only(stages):
+    extractor, sequencer = stages
+    result = sequencer.sequence(extractor.extract("大きければ一口大に切り、鍋に入れる。"))
+    assert [t.operation for t in result.tasks] == ["cut", "add"] and not result.conditional
+
+
+# --------------------------------------------------------------------------
+# A ※ note (※ then a word, not a particle) is advice even when worded as an instruction (spec 3a rule 8);
+# ※の材料 is a group mark.
+
+@pytest.mark.parametrize("sentence, expected", [
+    ("※途中で煮汁が少なくなったら、水を足してください。", Exclusion.COMMENT),
+    ("※ 牛乳は温めておくと混ざりやすい。", Exclusion.COMMENT),
+    ("※の材料を加える。", None),
+])
+def test_a_note_line_is_advice(stages, sentence, expected):
+    assert reason_of(stages, sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# A food the recipe makes (ソースを作る, たれ作り: vocab/phrases/making_words.tsv, or a step headed by the word)
+# is the made intermediate when named later (F:ソース), not the one ingredient whose name ends with it.
+
+def _last_step_codes(ingredients: str, steps: str):
+    analysis = analyze_text("テスト\n[ingredients]\n" + ingredients + "\n[steps]\n" + steps + "\n")
+    return [(t.operation, [f"{c.type.value}:{c.word}" for c in t.codes]) for t in analysis.steps[-1].tasks]
+
+
+def test_a_made_sauce_is_not_the_ingredient_whose_name_ends_with_it():
+    assert _last_step_codes("豚肉 200g\n中濃ソース 大さじ3\nケチャップ 大さじ2",
+                            "1. ソースを作る 中濃ソースとケチャップを混ぜる。\n2. 器に豚肉を盛ってソースをかける。") == \
+        [("transfer", ["U:皿", "F:豚肉"]), ("pour", ["F:ソース"])]
+
+
+def test_a_sauce_the_recipe_does_not_make_is_the_bottled_one():
+    assert _last_step_codes("豚肉 200g\n中濃ソース 大さじ3",
+                            "1. 豚肉を焼く。\n2. 器に豚肉を盛ってソースをかける。") == \
+        [("transfer", ["U:皿", "F:豚肉"]), ("pour", ["A:中濃ソース"])]

@@ -345,6 +345,11 @@ def vocabulary_s_units(vocabulary: Vocabulary) -> SUnits:
     return s_units(vocabulary.entries(CodeType.S))
 
 
+@functools.lru_cache(maxsize=1)
+def _making_words() -> tuple[str, ...]:
+    return default_phrases()["making_words"].patterns("making")
+
+
 class Extractor:
     """Finds codes in sentences for one recipe (its lexicon) against one vocabulary."""
 
@@ -425,8 +430,10 @@ class Extractor:
                 if all(m.pos1 == "名詞" for m in head) and sum(len(m.surface) for m in head) >= 2 and \
                         not _names_the_dish(prefix, dish):
                     found.setdefault(prefix, []).append(word)
+        made = self._made_components()
         return {keys: words[0] for keys, words in found.items()
-                if len({w.name for w in words}) == 1 and keys not in self._ingredient_by_keys}
+                if len({w.name for w in words}) == 1 and keys not in self._ingredient_by_keys and
+                "".join(keys) not in made}
 
     def _partial_spelling_mentions(self) -> dict[str, RecipeWord]:
         """Spellings (2+ characters) that are a proper suffix or prefix of exactly one ingredient's name.
@@ -442,8 +449,32 @@ class Extractor:
                 if name[:size] not in dish:  # カレー of カレールウ in ポークカレー: the dish, not the roux
                     found.setdefault(name[:size], []).append(word)
         full = {surface_key(w.name) for w in self.lexicon.words}
+        made = self._made_components()
         return {text: words[0] for text, words in found.items()
-                if len({w.name for w in words}) == 1 and text not in full}
+                if len({w.name for w in words}) == 1 and text not in full and text not in made}
+
+    def _made_components(self) -> frozenset[str]:
+        """Food words of the vocabulary that the recipe says it makes (ソースを作る, たれ作り: vocab/phrases/
+        making_words.tsv) or that head a step (「5. ソース」), spelled and keyed: a later short mention of
+        one is that made intermediate, not the one ingredient whose name ends with it (中濃ソース)."""
+        cached = self.__dict__.get("_made")
+        if cached is not None:
+            return cached
+        texts = [fold_width(step.text) for step in self.recipe.steps]
+        lines = {line.strip(" \u3000.．:：") for text in texts for line in text.splitlines()[:1]}
+        endings = _making_words()
+        made = set()
+        for word in self.lexicon.words:
+            morphemes = tokenize_word(word.name)
+            for size in range(1, len(morphemes)):
+                tail = "".join(m.surface for m in morphemes[-size:])
+                if not any(e.type in (CodeType.A, CodeType.F) for e in self.vocabulary.lookup_word(tail)):
+                    continue
+                if tail in lines or any(tail + ending in text for text in texts for ending in endings):
+                    made.add(surface_key(tail))
+                    made.add("".join(m.key for m in morphemes[-size:]))
+        self._made = frozenset(made)
+        return self._made
 
     # -- public ------------------------------------------------------------
 

@@ -32,7 +32,7 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
     "clause_endings": ("time", "purpose", "comment", "modifier", "nominal", "proportion", "formal", "degree"),
     "auxiliary_verbs": ("auxiliary",),
     "evaluations": ("evaluation",),
-    "conditionals": ("sentence", "clause", "none"),
+    "conditionals": ("sentence", "clause", "framing", "none"),
     "comments": ("ending", "anywhere", "decisive"),
     "not_procedure": ("start", "end", "dish"),
     "references": ("reference",),
@@ -54,6 +54,7 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
     "orientations": ("facing",),
     "result_verbs": ("marinate", "rest", "parboil", "simmer", "bake", "steam", "boil"),
     "respellings": (),  # the meaning is the spelling to write instead (see RESPELLING_TABLES)
+    "making_words": ("making",),
     "object_senses": (),  # the meaning is the V headword whose operation the object cancels (see FREE_TABLES)
 }
 

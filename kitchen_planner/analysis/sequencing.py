@@ -189,6 +189,8 @@ class Sequencer:
                     # 肉が煮汁から出てしまうようなら水を足す: the foods of the condition are a state described,
                     # not the objects of the action after it (rule 2b); its other codes move on (rule 5).
                     state.pending = [(i, c) for i, c in state.pending if c.type not in FOOD or i >= index]
+                elif scope == "framing":
+                    scope = "sentence"  # セロリがあれば、…: the food whose presence is asked is what is acted on
                 if state.conditional != "sentence":
                     state.conditional = scope
                 state.conditional_seen = True
@@ -825,7 +827,8 @@ def _evaluation_follows(items: list[Item], j: int) -> bool:
 
 def _conditional_marker(items: list[Item], index: int, text: str) -> str:
     """"sentence" for a condition that governs the rest of the sentence (もし…ければ, 〜場合),
-    "clause" for an option that covers its own clause (お好みで, あれば), "" for none."""
+    "clause" for an option that covers its own clause (お好みで, あれば), "framing" for a ば-condition set
+    off by a comma (セロリがあれば、…: the rest of the sentence, its subject kept), "" for none."""
     item = items[index]
     if item.kind in (ItemKind.CODE, ItemKind.OPERATION, ItemKind.PUNCTUATION):
         return ""
@@ -835,17 +838,32 @@ def _conditional_marker(items: list[Item], index: int, text: str) -> str:
         rest = item.surface + "".join(i.surface for i in items[index + 1:index + 4])
         row = rules.conditionals.longest_prefix(rest)
     if row is not None:
+        if row.meaning == "framing":  # セロリがあれば、筋を取って切る: with a comma, the rest of the sentence
+            return "framing" if _comma_after(items, index, len(row.pattern)) else "clause"
         return "" if row.meaning == "none" else row.meaning
     if item.surface in ("あれ", "なけれ") and index + 1 < len(items) and items[index + 1].surface == "ば":
-        return "clause"
+        return "framing" if _comma_after(items, index, len(item.surface) + 1) else "clause"
     if item.surface.endswith("ければ") or (item.surface.endswith("けれ") and index + 1 < len(items) and
                                           items[index + 1].surface == "ば"):
-        return "clause"  # 大きければ一口大に切り、…: the clause it heads (もし makes it the sentence's)
+        # 大きければ一口大に切り、…: the clause it heads (もし makes it the sentence's); 固ければ、…: the rest
+        width = len(item.surface) + (0 if item.surface.endswith("ば") else 1)
+        return "framing" if _comma_after(items, index, width) else "clause"
     if item.surface == "場合":
         return "sentence"
     if item.surface == "なら" and index > 0:
         return "sentence"
     return ""
+
+
+def _comma_after(items: list[Item], index: int, width: int) -> bool:
+    """Whether the ``width`` characters of item text from ``index`` (a marker such as あれば) are followed
+    by 、: a ば-condition set off by a comma governs the rest of the sentence."""
+    covered = 0
+    for k in range(index, len(items)):
+        if covered >= width:
+            return items[k].kind is ItemKind.PUNCTUATION and items[k].surface in ("、", ",")
+        covered += len(items[k].surface)
+    return False
 
 
 def _commentary_predicate(items: list[Item], text: str) -> bool:
@@ -860,6 +878,9 @@ class ExclusionDecision:
 
 
 _NOTE_MARKS = ("※", "★", "☆", "*", "＊")  # a note line (spec 3a rule 8)
+# ※ then a word (not a particle: ※の材料を加える is a group mark): a note line; its instructions are advice
+# (spec 3a rule 8).
+_NOTE_LINE = re.compile(r"^\s*※\s*(?![のをにへでとはもがや、,])\S")
 _QUOTE_OPEN, _QUOTE_CLOSE = "「『", "」』"
 _SPEAKER_MAX_CHARS = 15  # 「…」と料理家の先生。: what may follow a quote that is the whole sentence
 
@@ -893,6 +914,10 @@ def decide_exclusion(sentence: str, result: SentenceTasks) -> ExclusionDecision:
         return ExclusionDecision(Exclusion.COMMENT, "a tips line (POINT, コツ)")
     if text.startswith(_NOTE_MARKS) and (result.commentary or result.conditional or not result.tasks):
         return ExclusionDecision(Exclusion.COMMENT, "advice in a note")
+    if _NOTE_LINE.match(text):  # ※途中で煮汁が少なくなったら、だし汁を足してください: a note, not a step
+        if result.conditional:
+            return ExclusionDecision(Exclusion.CONDITIONAL, "a note whose only actions are conditional")
+        return ExclusionDecision(Exclusion.COMMENT, "advice worded as an instruction in a ※ note")
     if _is_quoted_remark(text):
         return ExclusionDecision(Exclusion.COMMENT, "the cook's words in quotes")
     rules = _rules()
