@@ -192,3 +192,31 @@ def test_a_sauce_the_recipe_does_not_make_is_the_bottled_one():
     assert _last_step_codes("豚肉 200g\n中濃ソース 大さじ3",
                             "1. 豚肉を焼く。\n2. 器に豚肉を盛ってソースをかける。") == \
         [("transfer", ["U:皿", "F:豚肉"]), ("pour", ["A:中濃ソース"])]
+
+
+# --------------------------------------------------------------------------
+# A step reference as the subject of an intransitive temporal clause (3が冷めたら: spec 3a rules 10, 14) is
+# coded on that clause's task; a state clause (2が色づいたら, rule 2b) still codes nothing.
+
+@pytest.mark.parametrize("sentence, expected", [
+    ("3が冷めたら、4を加えて混ぜる。", [("rest", {"F:@3"}), ("add", {"F:@4"}), ("mix", set())]),
+    ("2が溶けたら火を止める。", [("dissolve", {"F:@2"}), ("heat_off", set())]),
+    ("2が色づいたら裏返す。", [("flip", set())]),
+])
+def test_a_step_reference_as_a_subject(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# A verb in no table in 〜ながら form (伝わせながら, 押さえながら) is a manner of the main action, done to the
+# same food: its を-object (also 牛乳の半量を) is the main verb's object (rules 2, 2b); a subject is not.
+
+@pytest.mark.parametrize("sentence, expected", [
+    ("牛乳の半量を菜箸に伝わせながら回し入れる。", [("pour", {"F:牛乳", "T:菜箸"})]),
+    ("豚肉をヘラで押さえながら焼く。", [("bake", {"F:豚肉", "T:ヘラ"})]),
+    ("鍋をゆすりながら煮る。", [("simmer", {"E:鍋"})]),
+    # without ながら the food of a verb in no table is not coded (rule 2b)
+    ("豚肉をヘラで押さえて焼く。", [("bake", {"T:ヘラ"})]),
+])
+def test_a_manner_verb_with_nagara_passes_its_food_on(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected

@@ -279,7 +279,9 @@ class Sequencer:
                 state.hypothetical_upto = len(state.drafts)
             subjects = [items[k] for k in range(state.clause_start, index) if items[k].kind is not ItemKind.PARTICLE and
                         (items[k].particle == "が" or k + 1 < index and items[k + 1].surface == "が")]
-            survivors = self._on_other_verb(state, item, ending, _clause_has_subject(state, index), other_sense)
+            simultaneous = any(items[k].surface == "ながら" for k in range(index + 1, min(end_index + 1, len(items))))
+            survivors = self._on_other_verb(state, item, ending, _clause_has_subject(state, index), other_sense,
+                                            simultaneous)
             state.state_subjects = subjects if ending in ("temporal", "connective") else []
         state.pending = survivors
         state.clause_start = end_index
@@ -355,7 +357,8 @@ class Sequencer:
             state.conditional = False  # お好みで, あれば: the option covers its own clause only
 
     def _on_other_verb(self, state: _ClauseState, item: Item, ending: str,
-                       has_subject: bool = False, other_sense: bool = False) -> list[tuple[int, Code]]:
+                       has_subject: bool = False, other_sense: bool = False,
+                       simultaneous: bool = False) -> list[tuple[int, Code]]:
         """Not an operation, or a state clause: foods are not coded; the rest moves on (rules 2b, 5).
 
         An object written before a state clause with its own subject (②を[色が変わるまで]炒める) belongs
@@ -369,6 +372,10 @@ class Sequencer:
                      (item.kind is ItemKind.VERB or other_sense) and ending == "connective"]  # 玉ねぎは根元を残して…切る
         if ending in ("until", "time", "negative") and (own_subject or intransitive):
             survivors += [(i, c) for i, c in state.pending if c.type in FOOD and items[i].particle == "を"]
+        elif simultaneous and not own_subject and item.kind is ItemKind.VERB:
+            # 牛乳を菜箸に伝わせながら回し入れる, 肉をヘラで押さえながら焼く: a manner of the main action, done
+            # to the same food; the food is the main verb's object.
+            survivors += [(i, c) for i, c in state.pending if c.type in FOOD and _marked_object(items, i)]
         elif ending == "purpose":  # 白身を切るように混ぜる, ご飯の上にすべらせるようにのせる: the main verb's
             survivors += [(i, c) for i, c in state.pending if c.type in FOOD and (i, c) not in survivors]
         # Rule 11: adverbs inside a state clause (ふんわりするまで, 色がさっと変わったら) are not coded; those of an
@@ -853,6 +860,20 @@ def _conditional_marker(items: list[Item], index: int, text: str) -> str:
     if item.surface == "なら" and index > 0:
         return "sentence"
     return ""
+
+
+def _marked_object(items: list[Item], index: int) -> bool:
+    """The food at ``index`` is marked を, directly or through a part or portion of it (牛乳の2/3量を, 卵の半量を)."""
+    if items[index].particle == "を":
+        return True
+    if items[index].particle != "の":
+        return False
+    for k in range(index + 2, min(index + 7, len(items))):
+        if items[k].kind is ItemKind.PARTICLE:
+            return items[k].surface == "を" and k > index + 2
+        if items[k].kind not in (ItemKind.WORD, ItemKind.PUNCTUATION) or items[k].surface in ("、", "。"):
+            return False
+    return False
 
 
 def _comma_after(items: list[Item], index: int, width: int) -> bool:
