@@ -220,3 +220,30 @@ def test_a_step_reference_as_a_subject(stages, sentence, expected):
 ])
 def test_a_manner_verb_with_nagara_passes_its_food_on(stages, sentence, expected):
     assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# A compound verb that is a word of its own (繰り返す: repeat; vocab/phrases/own_compounds.tsv) is not the
+# operation of its second part (返す: flip) (spec 3a rules 4, 15).
+
+@pytest.mark.parametrize("sentence, expected", [
+    ("これをもう一度繰り返す。", []),
+    ("豚肉をひっくり返す。", [("flip", {"F:豚肉"})]),  # a listed compound stays listed
+])
+def test_a_compound_of_its_own_is_no_operation(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# A hypothetical clause (〜ば, 〜と) whose consequence is the dish done (の完成, 出来上がり: vocab/phrases/
+# not_procedure.tsv, end) is the last instruction, not an explanation (spec 2: a sentence with an action is
+# kept); a consequence that is no completion still makes it a remark.
+
+@pytest.mark.parametrize("sentence, expected, reason", [
+    ("キャベツを器に盛れば完成です。", [("transfer", {"U:皿", "F:キャベツ"})], None),
+    ("チーズをのせると出来上がり！", [("transfer", {"F:チーズ"})], None),
+    ("小さめに切ると火の通りが早い。", [], Exclusion.COMMENT),
+])
+def test_a_clause_whose_consequence_is_completion_is_an_instruction(stages, sentence, expected, reason):
+    assert tasks_of(stages, sentence) == expected
+    assert reason_of(stages, sentence) is reason

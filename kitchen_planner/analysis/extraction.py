@@ -346,6 +346,11 @@ def vocabulary_s_units(vocabulary: Vocabulary) -> SUnits:
 
 
 @functools.lru_cache(maxsize=1)
+def _own_compounds() -> frozenset[str]:
+    return frozenset(default_phrases()["own_compounds"].patterns("word"))
+
+
+@functools.lru_cache(maxsize=1)
 def _making_words() -> tuple[str, ...]:
     return default_phrases()["making_words"].patterns("making")
 
@@ -675,6 +680,8 @@ class Extractor:
     def _compound_entries(self, morpheme: Morpheme) -> tuple[VocabEntry, ...]:
         """V rows of a compound verb written as one token: its first verb's where it has one, else its second's."""
         surface = morpheme.surface
+        if morpheme.key in _own_compounds():
+            return ()  # 繰り返す (repeat): a word of its own, not 返す (vocab/phrases/own_compounds.tsv)
         for split in range(2, len(surface)):
             first, second = surface[:split], surface[split:]
             if first[-1] not in _RENYOU_ENDINGS:

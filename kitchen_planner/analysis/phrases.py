@@ -55,6 +55,7 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
     "result_verbs": ("marinate", "rest", "parboil", "simmer", "bake", "steam", "boil"),
     "respellings": (),  # the meaning is the spelling to write instead (see RESPELLING_TABLES)
     "making_words": ("making",),
+    "own_compounds": ("word",),
     "object_senses": (),  # the meaning is the V headword whose operation the object cancels (see FREE_TABLES)
 }
 
@@ -67,7 +68,7 @@ RESPELLING_TABLES = ("respellings",)
 FREE_TABLES = ("object_senses",)
 
 # Tables whose rows are UniDic lemma keys: the example must contain a token with that key.
-LEMMA_TABLES = ("intransitive_verbs",)
+LEMMA_TABLES = ("intransitive_verbs", "own_compounds")
 
 # Polite and sentence-final particles that may follow a sentence-final phrase (美味しいですよ).
 FINAL_PARTICLES = "です|ですよ|ですね|よ|ね|な|わ|ー"

@@ -416,7 +416,9 @@ class Sequencer:
         text = state.text
         decisive = bool(_rules().decisive_comment.search(text))
         drafts = [] if decisive else state.drafts  # 〜と綺麗, 〜に注意, 〜ている
-        explained = _explanation_drafts(drafts, state.hypothetical_upto)
+        # 広げれば…の完成, 切ると出来上がり: the consequence is the dish done, so the clause is the last instruction
+        explained = [] if _rules().not_procedure_end.search(text) else \
+            _explanation_drafts(drafts, state.hypothetical_upto)
         for draft in explained:
             draft.commentary = True
         for draft in drafts:
