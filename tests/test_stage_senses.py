@@ -247,3 +247,18 @@ def test_a_compound_of_its_own_is_no_operation(stages, sentence, expected):
 def test_a_clause_whose_consequence_is_completion_is_an_instruction(stages, sentence, expected, reason):
     assert tasks_of(stages, sentence) == expected
     assert reason_of(stages, sentence) is reason
+
+
+# --------------------------------------------------------------------------
+# A compound verb UniDic reads as one noun before する (こすり洗いする, 手洗いする) is one task: its first
+# verb's operation where it has one, else its last part's (spec 3a rule 4); a noun of no listed verb
+# (炒め物にする) stays no task.  たわし is a hand tool (T row 43).
+
+@pytest.mark.parametrize("sentence, expected", [
+    ("キャベツはたわしでこすり洗いし、ざく切りにする。", [("wash", {"F:キャベツ", "T:たわし"}), ("cut", set())]),
+    ("キャベツは手洗いする。", [("wash", {"F:キャベツ"})]),
+    ("キャベツはもみ洗いする。", [("knead", {"F:キャベツ"})]),  # the first verb 揉む has an operation
+    ("キャベツは炒め物にする。", []),
+])
+def test_a_compound_verb_read_as_a_noun_before_suru(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected

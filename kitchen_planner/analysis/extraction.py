@@ -561,7 +561,8 @@ class Extractor:
             found = self._starts[key, surface] = surface in self._renyou or \
                 len(surface) <= self._longest_name and \
                 ((key,) in self._key_prefixes or surface_key(surface) in self._spelling_prefixes) or \
-                self.vocabulary.may_start_at(key, surface)
+                self.vocabulary.may_start_at(key, surface) or \
+                morpheme.pos1 == "名詞" and any(surface[k:] in self._renyou for k in range(1, len(surface) - 1))
         return found
 
     def _match(self, morphemes, keys, surfaces, start, previous_item=None):
@@ -614,6 +615,17 @@ class Extractor:
             candidates.append((3, 0, Item(kind=ItemKind.OPERATION, first=start, last=start + 3,
                                           surface="".join(m.surface for m in morphemes[start:start + 3]),
                                           entries=self._renyou[morpheme.surface], via="vocab", conj_form=last.conj_form)))
+        # A compound verb UniDic reads as one noun, then する (こすり洗いする, 水洗いする): one task, its first verb's
+        # operation where it has one, else its last part's (spec 3a rule 4).
+        if morpheme.pos1 == "名詞" and start + 1 < len(morphemes) and morphemes[start + 1].key == "為る" and \
+                morphemes[start + 1].pos1 == "動詞" and not any(c[0] >= 1 and c[2].kind is ItemKind.OPERATION
+                                                               for c in candidates):
+            entries = self._nominal_compound_entries(morpheme.surface)
+            if entries:
+                last = morphemes[start + 1]
+                candidates.append((2, 0, Item(kind=ItemKind.OPERATION, first=start, last=start + 2,
+                                              surface=morpheme.surface + last.surface, entries=entries,
+                                              via="compound", conj_form=last.conj_form)))
         # An adverb of manner or degree that UniDic tags as one (ぎゅっと, うっすら): S unless a sequence or
         # quantity word (spec 3a rule 7).
         if morpheme.pos1 == "副詞" and not candidates:
@@ -695,6 +707,19 @@ class Extractor:
             second_rows = tuple(e for e in self.vocabulary.lookup_word(rest[0].key) if e.type == CodeType.V)
             if second_rows:
                 return second_rows
+        return ()
+
+    def _nominal_compound_entries(self, surface: str) -> tuple[VocabEntry, ...]:
+        """V rows of a noun that ends in a listed verb's 連用形 of 2+ characters after a prefix (こすり|洗い,
+        水|洗い): the prefix's rows where it is a verb's 連用形 with some (rule 4), else the last part's."""
+        for split in range(1, len(surface) - 1):
+            prefix, last = surface[:split], surface[split:]
+            rows = self._renyou.get(last)
+            if not rows:
+                continue
+            first_rows = self._renyou.get(prefix) or (self._rows_of_renyou(prefix)
+                                                      if prefix[-1] in _RENYOU_ENDINGS else ())
+            return first_rows or rows
         return ()
 
     def _rows_of_renyou(self, stem: str) -> tuple[VocabEntry, ...]:
