@@ -262,3 +262,25 @@ def test_a_clause_whose_consequence_is_completion_is_an_instruction(stages, sent
 ])
 def test_a_compound_verb_read_as_a_noun_before_suru(stages, sentence, expected):
     assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# A food's part (vocab/phrases/food_parts.tsv: 茎, 葉) named after 「food の」 is one food, not two codes; alone it
+# is a code of its own.  A part spelled with its food as one vocabulary form (キャベツの芯) still selects the
+# verb's sense by the part (芯を取る is trim: V row 144, when object:…).
+
+@pytest.mark.parametrize("sentence, expected", [
+    ("鍋にキャベツの茎を入れて炒め、葉を加えてさっと炒める。",
+     [("add", {"E:鍋", "F:キャベツ"}), ("stir_fry", set()), ("add", {"F:葉"}), ("stir_fry", {"S:さっと"})]),
+    ("キャベツは茎を切る。", [("cut", {"F:キャベツ", "F:茎"})]),
+    ("キャベツの芯を取る。", [("trim", {"F:キャベツ"})]),
+])
+def test_a_part_of_a_food(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+def test_one_mention_is_one_code_when_an_ingredient_is_listed_twice():
+    text = "テスト\n[ingredients]\n酢、しょうゆ、ラー油 各適量\nしょうゆ 大さじ1\n[steps]\n1. 酢、しょうゆ、ラー油を合わせる。\n"
+    tasks = analyze_text(text).steps[0].tasks
+    assert [(t.operation, [f"{c.type.value}:{c.word}" for c in t.codes]) for t in tasks] == \
+        [("mix", ["A:酢", "A:しょうゆ", "A:ラー油"])]

@@ -221,6 +221,10 @@ class Sequencer:
         following = items[index + 1] if index + 1 < len(items) else None
         if following is not None and following.surface.startswith("目") and item.codes[0].type == CodeType.S:
             return  # 2回目, 3枚目: an ordinal, not a count
+        if item.via == "part" and index >= 2 and items[index - 1].kind is ItemKind.PARTICLE and \
+                items[index - 1].surface == "の" and items[index - 2].kind is ItemKind.CODE and \
+                all(c.type in FOOD for c in items[index - 2].codes):
+            return  # チンゲン菜の茎 (vocab/phrases/food_parts.tsv): one food, named by the food before の
         state.pending.extend((index, code) for code in item.codes)
 
     def _on_verb(self, state: _ClauseState, index: int, item: Item) -> None:
@@ -543,7 +547,8 @@ class Sequencer:
             for k, i in enumerate(clause):
                 nxt = clause[k + 1] if k + 1 < len(clause) else None
                 marked = i.particle == "を" or (nxt is not None and nxt.surface == "を")
-                if marked and (i.surface in words or any(c.word in words for c in i.codes)):
+                if marked and (i.surface in words or any(c.word in words for c in i.codes) or
+                               _names_part_with_its_food(i.surface, words)):
                     return True
             return False
         if name == "object-type":
@@ -561,6 +566,11 @@ class Sequencer:
     def _finish(self, draft: _Draft) -> list[Task]:
         operation = draft.operation
         codes = sorted(draft.codes, key=lambda c: c.start)
+        # One mention is one code: a word matched twice at the same place (しょうゆ of 「酢、しょうゆ、ラー油」
+        # listed as an ingredient and again on a line of its own) is coded once.
+        codes = [c for k, c in enumerate(codes)
+                 if not any(o.start == c.start and o.type == c.type and o.word == c.word and o.ref == c.ref
+                            for o in codes[:k])]
         # Rule 6: what drain, wipe and skim remove is not coded.
         removed = _rules().removed_by.get(operation, frozenset())
         codes = [c for c in codes if not (c.type in FOOD and (c.word in removed or c.surface in removed))]
@@ -862,6 +872,12 @@ def _conditional_marker(items: list[Item], index: int, text: str) -> str:
     if item.surface == "なら" and index > 0:
         return "sentence"
     return ""
+
+
+def _names_part_with_its_food(surface: str, words: set[str]) -> bool:
+    """キャベツの芯 (a vocabulary form of キャベツ): the part after 〜の is one of ``words`` (芯を取る is trim)."""
+    head, particle, part = surface.rpartition("の")
+    return bool(head) and bool(particle) and part in words
 
 
 def _marked_object(items: list[Item], index: int) -> bool:
