@@ -22,7 +22,9 @@ OBJECT_SENSES = [
     ("玉ねぎは時間をかけてじっくり炒める。", [("stir_fry", {"S:じっくり", "F:玉ねぎ"})]),
     ("ひと手間かけて豚肉の筋を切る。", [("cut", {"F:豚肉"})]),
     ("焼き上がったら家族に声をかけて皿に盛る。", [("bake", set()), ("transfer", {"U:皿"})]),
-    # negatives: with a food as object かける is pour; with ラップ it is cover (V rows)
+    ("豚肉に小麦粉をまぶし、余分な粉を軽くはたく。", [("sprinkle", {"F:豚肉", "F:小麦粉"})]),  # はたく is 叩く
+    # negatives: with a food as object かける is pour; with ラップ it is cover (V rows); 叩く a food is crush
+    ("きゅうりを麺棒でたたく。", [("crush", {"F:きゅうり", "T:麺棒"})]),
     ("豚肉に牛乳をかける。", [("pour", {"F:豚肉", "F:牛乳"})]),
     ("ラップをかけて休ませる。", [("cover", {"U:ラップ"}), ("rest", set())]),
 ]
@@ -284,3 +286,28 @@ def test_one_mention_is_one_code_when_an_ingredient_is_listed_twice():
     tasks = analyze_text(text).steps[0].tasks
     assert [(t.operation, [f"{c.type.value}:{c.word}" for c in t.codes]) for t in tasks] == \
         [("mix", ["A:酢", "A:しょうゆ", "A:ラー油"])]
+
+
+# --------------------------------------------------------------------------
+# A heading word fused to the text where UniDic reads the next code word as its suffix (盛り付け|器に盛る:
+# headings.tsv, spec 3a rule 9) is still split off as the step's title.
+
+def test_a_fused_heading_before_a_code_word_read_as_a_suffix():
+    step = _first_step("盛り付け器に盛り、チーズを散らす。")
+    assert [(s.text, s.excluded) for s in step.sentences] == [
+        ("盛り付け", Exclusion.NOT_PROCEDURE), ("器に盛り、チーズを散らす。", None)]
+    assert [t.operation for t in step.tasks] == ["transfer", "sprinkle"]
+
+
+# --------------------------------------------------------------------------
+# A temporal clause of a verb that names an operation's result (戻したら after 水につけて戻す: result_verbs.tsv)
+# restates that operation when it was the one instructed just before (spec 3a rule 13): no task of its own.
+
+def test_a_temporal_clause_of_a_result_verb_restates_the_operation_before():
+    step = _first_step("しいたけは水につけて戻す。戻したら軸を取り、薄切りにする。")
+    assert [t.operation for t in step.tasks] == ["marinate", "trim", "cut"]
+
+
+def test_with_another_operation_before_a_result_verb_is_its_own_task():
+    step = _first_step("しいたけを炒める。ボウルに戻したら塩をふる。")
+    assert [t.operation for t in step.tasks] == ["stir_fry", "transfer", "sprinkle"]

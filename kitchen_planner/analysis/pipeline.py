@@ -65,8 +65,8 @@ def analyze_recipe(recipe: Recipe, vocabulary: Vocabulary | None = None) -> Reci
             elif position in quoted:
                 reason, note = Exclusion.COMMENT, "the cook's words in quotes"
             tasks = result.tasks
-            if reason is None and result.opening_restatement and tasks and \
-                    result.opening_restatement == last_operation and len(tasks) > 1:
+            if reason is None and result.opening_restatement and tasks and len(tasks) > 1 and last_operation and \
+                    last_operation in (result.opening_restatement, _result_named(tasks[0])):
                 tasks = tasks[1:]  # 「…煮る。」「煮えたら器に盛る」: one simmer (spec 3a rule 13)
                 result = dataclasses.replace(result, tasks=tasks, flat=sequencer.flat(tasks))
             if reason is None and tasks:
@@ -121,6 +121,19 @@ def respell(text: str) -> str:
 @functools.lru_cache(maxsize=1)
 def _respellings():
     return default_phrases()["respellings"].rows
+
+
+def _result_named(task) -> str:
+    """The operation whose result the task's verb names (戻す: marinate; vocab/phrases/result_verbs.tsv), or ""
+    (「水につけて戻す。」「戻したら軸を取る」: the temporal clause restates the soak, spec 3a rule 13)."""
+    if task.verb is None:
+        return ""
+    return _result_verbs().get(task.verb.word, "")
+
+
+@functools.lru_cache(maxsize=1)
+def _result_verbs() -> dict[str, str]:
+    return {row.pattern: row.meaning for row in default_phrases()["result_verbs"].rows}
 
 
 def _with_task_verbs(matches, tasks):
@@ -250,8 +263,11 @@ def _heading_candidates(text: str, codes_of):
                 following.pos1 in _CERTAIN_CLAUSE_STARTS or \
                 following.pos2 == "数詞" and _is_step_reference(morphemes, index + 1)
             yield text[:morpheme.end], text[morpheme.end:], certain
-        elif _is_fused_heading_noun(morphemes, index) and following.pos1 not in _CONTINUES_A_PHRASE:
-            yield text[:morpheme.end], text[morpheme.end:], True  # 「牛肉の下ごしらえ牛肉は…」, 「仕上げ2の…」
+        elif _is_fused_heading_noun(morphemes, index) and (following.pos1 not in _CONTINUES_A_PHRASE or
+                                                           following.pos1 == "接尾辞" and _starts_a_code(codes, following)):
+            # 「牛肉の下ごしらえ牛肉は…」, 「仕上げ2の…」; 「盛り付け器に盛り」: UniDic reads 器 as a suffix of
+            # 盛り付け, but it is the code word (U) that starts the text
+            yield text[:morpheme.end], text[morpheme.end:], True
 
 
 _STARTS_A_CLAUSE = ("名詞", "接頭辞", "代名詞", "連体詞", "動詞", "副詞")
@@ -265,6 +281,12 @@ _CONTINUES_A_PHRASE = ("助詞", "助動詞", "補助記号", "空白", "接尾�
 def _names_a_food(codes, morpheme) -> bool:
     """Whether an A or F code (a food or group) starts at ``morpheme``."""
     return any(m.code.type in (CodeType.A, CodeType.F) and m.first < len(codes.morphemes) and
+               codes.morphemes[m.first].start == morpheme.start for m in codes.matches)
+
+
+def _starts_a_code(codes, morpheme) -> bool:
+    """Whether a code of any type other than V starts at ``morpheme`` (器 of 盛り付け器に: U)."""
+    return any(m.code.type != CodeType.V and m.first < len(codes.morphemes) and
                codes.morphemes[m.first].start == morpheme.start for m in codes.matches)
 
 
