@@ -311,3 +311,21 @@ def test_a_temporal_clause_of_a_result_verb_restates_the_operation_before():
 def test_with_another_operation_before_a_result_verb_is_its_own_task():
     step = _first_step("しいたけを炒める。ボウルに戻したら塩をふる。")
     assert [t.operation for t in step.tasks] == ["stir_fry", "transfer", "sprinkle"]
+
+
+def test_a_heading_word_done_as_a_verb_is_a_title():
+    step = _first_step("下ごしらえをする\n豚肉は一口大に切る。")
+    assert [(s.text, s.excluded) for s in step.sentences] == [
+        ("下ごしらえをする", Exclusion.NOT_PROCEDURE), ("豚肉は一口大に切る。", None)]
+
+
+# --------------------------------------------------------------------------
+# Step labels of real pages (STEP1, Step 2:, ステップ3, 手順4) number a step like 「1.」 (the reader); 手順1の…
+# (a particle after the number) is a step reference in the text, not a label.
+
+def test_step_labels_number_the_steps():
+    from kitchen_planner.analysis.reader import parse_recipe_text
+    recipe = parse_recipe_text("テスト\n[材料]\n豚肉 100g\n[作り方]\nSTEP1 豚肉を切る。\nStep 2: 豚肉を焼く。\n"
+                               "ステップ３　器に盛る。\n手順1の豚肉に塩をふる。\n", "<labels>")
+    assert [(s.n, s.text) for s in recipe.steps] == [
+        (1, "豚肉を切る。"), (2, "豚肉を焼く。"), (3, "器に盛る。\n手順1の豚肉に塩をふる。")]

@@ -148,7 +148,8 @@ def _is_step_title(text, ended, result, later_results) -> bool:
     if ended or len(fold_width(text)) > _TITLE_MAX_CHARS:
         return False
     if not result.tasks:
-        return not result.had_verbs and not result.codes_found  # 下ごしらえ, 仕上げ: a heading with no action
+        # 下ごしらえ, 仕上げ: a heading with no action; 下ごしらえをする: a heading word done as a verb
+        return not result.had_verbs and not result.codes_found or _names_a_preparation(text)
     if all(t.complemented for t in result.tasks) and _names_a_preparation(text):
         return True  # 「牛肉の下ごしらえ」: a heading word after 「…の」, not a list of foods to add (V')
     return _carried_out_later(result, later_results)
@@ -156,8 +157,10 @@ def _is_step_title(text, ended, result, later_results) -> bool:
 
 def _names_a_preparation(text: str) -> bool:
     """A line that is a heading word of vocab/phrases/headings.tsv, alone or after 「…の」 (牛肉の下ごしらえ,
-    ソースの準備), with nothing after it but closing marks."""
+    ソースの準備), with nothing after it but closing marks or をする (下ごしらえをする)."""
     morphemes = [m for m in tokenize(text) if m.pos1 not in ("補助記号", "空白")]
+    if len(morphemes) > 2 and morphemes[-1].key == "為る" and morphemes[-2].surface == "を":
+        morphemes = morphemes[:-2]  # 下ごしらえをする, 準備をする
     return bool(morphemes) and _is_fused_heading_noun(morphemes, len(morphemes) - 1)
 
 

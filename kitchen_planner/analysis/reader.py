@@ -152,7 +152,8 @@ _GROUP_HEADER = re.compile(r"^\s*(?:【([^】]+)】|＜([^＞]+)＞|<([^>]+)>|�
 LEADING_MARKS = "＊*◎○●☆★■□◆◇▲△※♪♥♡"
 _LEADING_MARK = re.compile(rf"^\s*([{re.escape(LEADING_MARKS)}])\s*")
 _LEADING_LETTER = re.compile(r"^\s*([A-Za-zＡ-Ｚａ-ｚ])(?:[\s\u3000]+|\s*[:：.．]\s*)")
-_STEP_NUMBER = re.compile(r"^\s*(?:\(\s*(\d+)\s*\)|（\s*(\d+)\s*）|([\u2460-\u2473\u2776-\u277f])|(\d+)\s*[\.．](?!\d)|(\d+)\s*[\)）:：、]|(\d+)[\s\u3000]+)\s*")
+# A step label (STEP1, Step 2:, ステップ3, 手順4, 工程5) is a step number too, unless a particle follows (手順1の…).
+_STEP_NUMBER = re.compile(r"^\s*(?:(?:[Ss][Tt][Ee][Pp]|ステップ|手順|工程)\s*(\d+)(?!\d)\s*[\.．:：)）]?(?![のをにへでとはもがや])|\(\s*(\d+)\s*\)|（\s*(\d+)\s*）|([\u2460-\u2473\u2776-\u277f])|(\d+)\s*[\.．](?!\d)|(\d+)\s*[\)）:：、]|(\d+)[\s\u3000]+)\s*")
 
 
 def parse_recipe_data(text: str, source: str = "<text>") -> Recipe:
