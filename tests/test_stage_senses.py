@@ -151,6 +151,10 @@ def test_a_kana_verb_read_as_a_particle_is_respelled(step, expected):
     ("あればキャベツを加える。", Exclusion.CONDITIONAL),
     # another action before the condition keeps the sentence
     ("豚肉を焼き、固ければ、牛乳を足して煮る。", None),
+    # a judgement of the cook (conditionals.tsv: と感じたら, と思ったら) governs the sentence like もし…ければ
+    ("味が薄いと感じたら塩を足す。", Exclusion.CONDITIONAL),
+    ("豚肉を焼き、固いと思ったら牛乳を足す。", None),
+    ("キャベツを入れたら塩を足す。", None),  # a temporal clause is no condition (spec 2)
 ])
 def test_a_condition_set_off_by_a_comma_governs_the_rest(stages, sentence, expected):
     assert reason_of(stages, sentence) is expected
