@@ -951,11 +951,13 @@ def decide_exclusion(sentence: str, result: SentenceTasks) -> ExclusionDecision:
         return ExclusionDecision(Exclusion.REFERENCE, "refers to another recipe or page")
     if _rules().tips.search(text):
         return ExclusionDecision(Exclusion.COMMENT, "a tips line (POINT, コツ)")
+    if (text.startswith(_NOTE_MARKS) or _NOTE_LINE.match(text)) and result.conditional and result.tasks and \
+            not result.commentary:
+        # ＊豚肉で作る場合は…炒めてください: a note's alternative under a condition (rule 8)
+        return ExclusionDecision(Exclusion.CONDITIONAL, "a note whose only actions are conditional")
     if text.startswith(_NOTE_MARKS) and (result.commentary or result.conditional or not result.tasks):
         return ExclusionDecision(Exclusion.COMMENT, "advice in a note")
     if _NOTE_LINE.match(text):  # ※途中で煮汁が少なくなったら、だし汁を足してください: a note, not a step
-        if result.conditional:
-            return ExclusionDecision(Exclusion.CONDITIONAL, "a note whose only actions are conditional")
         return ExclusionDecision(Exclusion.COMMENT, "advice worded as an instruction in a ※ note")
     if _is_quoted_remark(text):
         return ExclusionDecision(Exclusion.COMMENT, "the cook's words in quotes")
