@@ -155,7 +155,7 @@ _QUANTITY = step_quantity_pattern()
 _GODAN_FROM_RENYOU = {"い": "う", "き": "く", "ぎ": "ぐ", "し": "す", "ち": "つ", "に": "ぬ", "び": "ぶ", "み": "む", "り": "る"}
 _RENYOU_ENDINGS = set(_GODAN_FROM_RENYOU) | set("えけげせてねべめれぜでじ")
 _HALF = "半"
-_STEP_REF = re.compile(r"(?:(?:手順|工程|ステップ)\s*(\d{1,2})|(?<![\d./:〜\-a-zA-Z])(\d{1,2})(?=\s*(?:の|を|に|へ|で|と|は|も|、|,|$)))")
+_STEP_REF = re.compile(r"(?:(?:手順|工程|ステップ)\s*(\d{1,2})|(?<![\d./:〜\-a-zA-Z])(\d{1,2})(?=\s*(?:の|を|に|へ|で|と|は|も|が|、|,|$)))")
 
 
 @dataclass(frozen=True)
@@ -345,6 +345,16 @@ def vocabulary_s_units(vocabulary: Vocabulary) -> SUnits:
     return s_units(vocabulary.entries(CodeType.S))
 
 
+@functools.lru_cache(maxsize=1)
+def _own_compounds() -> frozenset[str]:
+    return frozenset(default_phrases()["own_compounds"].patterns("word"))
+
+
+@functools.lru_cache(maxsize=1)
+def _making_words() -> tuple[str, ...]:
+    return default_phrases()["making_words"].patterns("making")
+
+
 class Extractor:
     """Finds codes in sentences for one recipe (its lexicon) against one vocabulary."""
 
@@ -425,8 +435,10 @@ class Extractor:
                 if all(m.pos1 == "名詞" for m in head) and sum(len(m.surface) for m in head) >= 2 and \
                         not _names_the_dish(prefix, dish):
                     found.setdefault(prefix, []).append(word)
+        made = self._made_components()
         return {keys: words[0] for keys, words in found.items()
-                if len({w.name for w in words}) == 1 and keys not in self._ingredient_by_keys}
+                if len({w.name for w in words}) == 1 and keys not in self._ingredient_by_keys and
+                "".join(keys) not in made}
 
     def _partial_spelling_mentions(self) -> dict[str, RecipeWord]:
         """Spellings (2+ characters) that are a proper suffix or prefix of exactly one ingredient's name.
@@ -442,8 +454,32 @@ class Extractor:
                 if name[:size] not in dish:  # カレー of カレールウ in ポークカレー: the dish, not the roux
                     found.setdefault(name[:size], []).append(word)
         full = {surface_key(w.name) for w in self.lexicon.words}
+        made = self._made_components()
         return {text: words[0] for text, words in found.items()
-                if len({w.name for w in words}) == 1 and text not in full}
+                if len({w.name for w in words}) == 1 and text not in full and text not in made}
+
+    def _made_components(self) -> frozenset[str]:
+        """Food words of the vocabulary that the recipe says it makes (ソースを作る, たれ作り: vocab/phrases/
+        making_words.tsv) or that head a step (「5. ソース」), spelled and keyed: a later short mention of
+        one is that made intermediate, not the one ingredient whose name ends with it (中濃ソース)."""
+        cached = self.__dict__.get("_made")
+        if cached is not None:
+            return cached
+        texts = [fold_width(step.text) for step in self.recipe.steps]
+        lines = {line.strip(" \u3000.．:：") for text in texts for line in text.splitlines()[:1]}
+        endings = _making_words()
+        made = set()
+        for word in self.lexicon.words:
+            morphemes = tokenize_word(word.name)
+            for size in range(1, len(morphemes)):
+                tail = "".join(m.surface for m in morphemes[-size:])
+                if not any(e.type in (CodeType.A, CodeType.F) for e in self.vocabulary.lookup_word(tail)):
+                    continue
+                if tail in lines or any(tail + ending in text for text in texts for ending in endings):
+                    made.add(surface_key(tail))
+                    made.add("".join(m.key for m in morphemes[-size:]))
+        self._made = frozenset(made)
+        return self._made
 
     # -- public ------------------------------------------------------------
 
@@ -525,7 +561,8 @@ class Extractor:
             found = self._starts[key, surface] = surface in self._renyou or \
                 len(surface) <= self._longest_name and \
                 ((key,) in self._key_prefixes or surface_key(surface) in self._spelling_prefixes) or \
-                self.vocabulary.may_start_at(key, surface)
+                self.vocabulary.may_start_at(key, surface) or \
+                morpheme.pos1 == "名詞" and any(surface[k:] in self._renyou for k in range(1, len(surface) - 1))
         return found
 
     def _match(self, morphemes, keys, surfaces, start, previous_item=None):
@@ -578,6 +615,17 @@ class Extractor:
             candidates.append((3, 0, Item(kind=ItemKind.OPERATION, first=start, last=start + 3,
                                           surface="".join(m.surface for m in morphemes[start:start + 3]),
                                           entries=self._renyou[morpheme.surface], via="vocab", conj_form=last.conj_form)))
+        # A compound verb UniDic reads as one noun, then する (こすり洗いする, 水洗いする): one task, its first verb's
+        # operation where it has one, else its last part's (spec 3a rule 4).
+        if morpheme.pos1 == "名詞" and start + 1 < len(morphemes) and morphemes[start + 1].key == "為る" and \
+                morphemes[start + 1].pos1 == "動詞" and not any(c[0] >= 1 and c[2].kind is ItemKind.OPERATION
+                                                               for c in candidates):
+            entries = self._nominal_compound_entries(morpheme.surface)
+            if entries:
+                last = morphemes[start + 1]
+                candidates.append((2, 0, Item(kind=ItemKind.OPERATION, first=start, last=start + 2,
+                                              surface=morpheme.surface + last.surface, entries=entries,
+                                              via="compound", conj_form=last.conj_form)))
         # An adverb of manner or degree that UniDic tags as one (ぎゅっと, うっすら): S unless a sequence or
         # quantity word (spec 3a rule 7).
         if morpheme.pos1 == "副詞" and not candidates:
@@ -644,6 +692,8 @@ class Extractor:
     def _compound_entries(self, morpheme: Morpheme) -> tuple[VocabEntry, ...]:
         """V rows of a compound verb written as one token: its first verb's where it has one, else its second's."""
         surface = morpheme.surface
+        if morpheme.key in _own_compounds():
+            return ()  # 繰り返す (repeat): a word of its own, not 返す (vocab/phrases/own_compounds.tsv)
         for split in range(2, len(surface)):
             first, second = surface[:split], surface[split:]
             if first[-1] not in _RENYOU_ENDINGS:
@@ -657,6 +707,19 @@ class Extractor:
             second_rows = tuple(e for e in self.vocabulary.lookup_word(rest[0].key) if e.type == CodeType.V)
             if second_rows:
                 return second_rows
+        return ()
+
+    def _nominal_compound_entries(self, surface: str) -> tuple[VocabEntry, ...]:
+        """V rows of a noun that ends in a listed verb's 連用形 of 2+ characters after a prefix (こすり|洗い,
+        水|洗い): the prefix's rows where it is a verb's 連用形 with some (rule 4), else the last part's."""
+        for split in range(1, len(surface) - 1):
+            prefix, last = surface[:split], surface[split:]
+            rows = self._renyou.get(last)
+            if not rows:
+                continue
+            first_rows = self._renyou.get(prefix) or (self._rows_of_renyou(prefix)
+                                                      if prefix[-1] in _RENYOU_ENDINGS else ())
+            return first_rows or rows
         return ()
 
     def _rows_of_renyou(self, stem: str) -> tuple[VocabEntry, ...]:

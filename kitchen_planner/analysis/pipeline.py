@@ -65,8 +65,8 @@ def analyze_recipe(recipe: Recipe, vocabulary: Vocabulary | None = None) -> Reci
             elif position in quoted:
                 reason, note = Exclusion.COMMENT, "the cook's words in quotes"
             tasks = result.tasks
-            if reason is None and result.opening_restatement and tasks and \
-                    result.opening_restatement == last_operation and len(tasks) > 1:
+            if reason is None and result.opening_restatement and tasks and len(tasks) > 1 and last_operation and \
+                    last_operation in (result.opening_restatement, _result_named(tasks[0])):
                 tasks = tasks[1:]  # 「…煮る。」「煮えたら器に盛る」: one simmer (spec 3a rule 13)
                 result = dataclasses.replace(result, tasks=tasks, flat=sequencer.flat(tasks))
             if reason is None and tasks:
@@ -93,8 +93,9 @@ class _RespellingExtractor:
 def respell(text: str) -> str:
     """Write in kanji the kana verbs UniDic splits into other words (軽くもみ、 → 軽く揉み、).
 
-    A kana form is replaced only where UniDic's tokens begin and end with it (も|み, もん) and the
-    respelled sentence has a verb token starting there: もみじおろし (one noun token) stays as written.
+    A kana form is replaced only where UniDic's tokens begin and end with it (も|み, もん), not right after a
+    noun (一度きり: the suffix 〜きり), and the respelled sentence has a verb token starting there: もみじおろし
+    (one noun token) stays as written.
     """
     rows = [row for row in _respellings() if row.pattern in text]
     if not rows:
@@ -106,7 +107,10 @@ def respell(text: str) -> str:
             tokens = tokenize(text)
             starts, ends = {m.start for m in tokens}, {m.end for m in tokens}
             covering = [m for m in tokens if m.start < end and m.end > start]
-            if start in starts and end in ends and not (len(covering) == 1 and covering[0].pos1 == "動詞"):
+            before = [m for m in tokens if m.end == start]
+            after_noun = bool(before) and before[-1].pos1 == "名詞"  # 一度きり (only once): a noun's suffix
+            if start in starts and end in ends and not after_noun and \
+                    not (len(covering) == 1 and covering[0].pos1 == "動詞"):
                 candidate = text[:start] + row.meaning + text[end:]
                 if any(m.start == start and m.pos1 == "動詞" and m.end >= end for m in tokenize(candidate)):
                     text = candidate
@@ -117,6 +121,19 @@ def respell(text: str) -> str:
 @functools.lru_cache(maxsize=1)
 def _respellings():
     return default_phrases()["respellings"].rows
+
+
+def _result_named(task) -> str:
+    """The operation whose result the task's verb names (戻す: marinate; vocab/phrases/result_verbs.tsv), or ""
+    (「水につけて戻す。」「戻したら軸を取る」: the temporal clause restates the soak, spec 3a rule 13)."""
+    if task.verb is None:
+        return ""
+    return _result_verbs().get(task.verb.word, "")
+
+
+@functools.lru_cache(maxsize=1)
+def _result_verbs() -> dict[str, str]:
+    return {row.pattern: row.meaning for row in default_phrases()["result_verbs"].rows}
 
 
 def _with_task_verbs(matches, tasks):
@@ -131,8 +148,20 @@ def _is_step_title(text, ended, result, later_results) -> bool:
     if ended or len(fold_width(text)) > _TITLE_MAX_CHARS:
         return False
     if not result.tasks:
-        return not result.had_verbs and not result.codes_found  # 下ごしらえ, 仕上げ: a heading with no action
+        # 下ごしらえ, 仕上げ: a heading with no action; 下ごしらえをする: a heading word done as a verb
+        return not result.had_verbs and not result.codes_found or _names_a_preparation(text)
+    if all(t.complemented for t in result.tasks) and _names_a_preparation(text):
+        return True  # 「牛肉の下ごしらえ」: a heading word after 「…の」, not a list of foods to add (V')
     return _carried_out_later(result, later_results)
+
+
+def _names_a_preparation(text: str) -> bool:
+    """A line that is a heading word of vocab/phrases/headings.tsv, alone or after 「…の」 (牛肉の下ごしらえ,
+    ソースの準備), with nothing after it but closing marks or をする (下ごしらえをする)."""
+    morphemes = [m for m in tokenize(text) if m.pos1 not in ("補助記号", "空白")]
+    if len(morphemes) > 2 and morphemes[-1].key == "為る" and morphemes[-2].surface == "を":
+        morphemes = morphemes[:-2]  # 下ごしらえをする, 準備をする
+    return bool(morphemes) and _is_fused_heading_noun(morphemes, len(morphemes) - 1)
 
 
 def _carried_out_later(heading_result, later_results) -> bool:
@@ -237,8 +266,11 @@ def _heading_candidates(text: str, codes_of):
                 following.pos1 in _CERTAIN_CLAUSE_STARTS or \
                 following.pos2 == "数詞" and _is_step_reference(morphemes, index + 1)
             yield text[:morpheme.end], text[morpheme.end:], certain
-        elif _is_fused_heading_noun(morphemes, index) and following.pos1 not in _CONTINUES_A_PHRASE:
-            yield text[:morpheme.end], text[morpheme.end:], True  # 「牛肉の下ごしらえ牛肉は…」, 「仕上げ2の…」
+        elif _is_fused_heading_noun(morphemes, index) and (following.pos1 not in _CONTINUES_A_PHRASE or
+                                                           following.pos1 == "接尾辞" and _starts_a_code(codes, following)):
+            # 「牛肉の下ごしらえ牛肉は…」, 「仕上げ2の…」; 「盛り付け器に盛り」: UniDic reads 器 as a suffix of
+            # 盛り付け, but it is the code word (U) that starts the text
+            yield text[:morpheme.end], text[morpheme.end:], True
 
 
 _STARTS_A_CLAUSE = ("名詞", "接頭辞", "代名詞", "連体詞", "動詞", "副詞")
@@ -252,6 +284,12 @@ _CONTINUES_A_PHRASE = ("助詞", "助動詞", "補助記号", "空白", "接尾�
 def _names_a_food(codes, morpheme) -> bool:
     """Whether an A or F code (a food or group) starts at ``morpheme``."""
     return any(m.code.type in (CodeType.A, CodeType.F) and m.first < len(codes.morphemes) and
+               codes.morphemes[m.first].start == morpheme.start for m in codes.matches)
+
+
+def _starts_a_code(codes, morpheme) -> bool:
+    """Whether a code of any type other than V starts at ``morpheme`` (器 of 盛り付け器に: U)."""
+    return any(m.code.type != CodeType.V and m.first < len(codes.morphemes) and
                codes.morphemes[m.first].start == morpheme.start for m in codes.matches)
 
 

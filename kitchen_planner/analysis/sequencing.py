@@ -69,6 +69,7 @@ class _Rules:
     result_verbs: dict[str, str]  # V headword -> the operation whose result it names (戻す -> marinate)
     facing_nouns: frozenset[str]  # 下, 上: 皮目を下にして (which side faces where) is a manner of the next verb
     food_parts: frozenset[str]  # 皮目, 軸: parts of a food (皮目から入れる: the side first, not an object)
+    object_senses: dict[str, frozenset[str]]  # V headword -> objects that give it another sense (時間をかける)
 
 
 @functools.lru_cache(maxsize=1)
@@ -106,6 +107,8 @@ def _rules() -> _Rules:
         result_verbs={r.pattern: r.meaning for r in book["result_verbs"].rows},
         facing_nouns=frozenset(book["orientations"].patterns("facing")),
         food_parts=frozenset(book["food_parts"].patterns("part")),
+        object_senses={verb: frozenset(r.pattern for r in book["object_senses"].rows if r.meaning == verb)
+                       for verb in {r.meaning for r in book["object_senses"].rows}},
     )
 
 
@@ -183,6 +186,11 @@ class Sequencer:
             if scope:
                 if scope == "sentence":
                     _condition_clause_drafts(state, index)  # 温め直す場合は: its own clause is the condition
+                    # 肉が煮汁から出てしまうようなら水を足す: the foods of the condition are a state described,
+                    # not the objects of the action after it (rule 2b); its other codes move on (rule 5).
+                    state.pending = [(i, c) for i, c in state.pending if c.type not in FOOD or i >= index]
+                elif scope == "framing":
+                    scope = "sentence"  # セロリがあれば、…: the food whose presence is asked is what is acted on
                 if state.conditional != "sentence":
                     state.conditional = scope
                 state.conditional_seen = True
@@ -213,6 +221,10 @@ class Sequencer:
         following = items[index + 1] if index + 1 < len(items) else None
         if following is not None and following.surface.startswith("目") and item.codes[0].type == CodeType.S:
             return  # 2回目, 3枚目: an ordinal, not a count
+        if item.via == "part" and index >= 2 and items[index - 1].kind is ItemKind.PARTICLE and \
+                items[index - 1].surface == "の" and items[index - 2].kind is ItemKind.CODE and \
+                all(c.type in FOOD for c in items[index - 2].codes):
+            return  # チンゲン菜の茎 (vocab/phrases/food_parts.tsv): one food, named by the food before の
         state.pending.extend((index, code) for code in item.codes)
 
     def _on_verb(self, state: _ClauseState, index: int, item: Item) -> None:
@@ -238,10 +250,12 @@ class Sequencer:
         state.hypothetical_seen = state.hypothetical_seen or ending == "hypothetical"
         if ending == "modifier":
             return  # 食べやすい大きさ: the verb only describes a noun
-        entry = None
+        entry, other_sense = None, False
         if item.kind is ItemKind.OPERATION and ending not in ("negative", "purpose", "time", "comment", "nominal"):
             entry = self._resolve(item, items, state.clause_start, index, state.pending, state.carried,
                                   state.state_subjects)
+            if entry is not None and self._in_other_sense(entry, items[state.clause_start:index]):
+                entry, other_sense = None, True  # 時間をかける: not pour (vocab/phrases/object_senses.tsv)
             has_subject = any(m.surface == "が" and m.pos1 == "助詞" for m in state.morphemes[item.first:item.last])
             if entry is not None and has_subject and ending in ("connective", "final", "hypothetical"):
                 entry = None  # 焼き色がつき、はがれやすくなる: a state described, a task only as 〜たら/〜まで (rules 3, 14)
@@ -269,7 +283,9 @@ class Sequencer:
                 state.hypothetical_upto = len(state.drafts)
             subjects = [items[k] for k in range(state.clause_start, index) if items[k].kind is not ItemKind.PARTICLE and
                         (items[k].particle == "が" or k + 1 < index and items[k + 1].surface == "が")]
-            survivors = self._on_other_verb(state, item, ending, _clause_has_subject(state, index))
+            simultaneous = any(items[k].surface == "ながら" for k in range(index + 1, min(end_index + 1, len(items))))
+            survivors = self._on_other_verb(state, item, ending, _clause_has_subject(state, index), other_sense,
+                                            simultaneous)
             state.state_subjects = subjects if ending in ("temporal", "connective") else []
         state.pending = survivors
         state.clause_start = end_index
@@ -345,7 +361,8 @@ class Sequencer:
             state.conditional = False  # お好みで, あれば: the option covers its own clause only
 
     def _on_other_verb(self, state: _ClauseState, item: Item, ending: str,
-                       has_subject: bool = False) -> list[tuple[int, Code]]:
+                       has_subject: bool = False, other_sense: bool = False,
+                       simultaneous: bool = False) -> list[tuple[int, Code]]:
         """Not an operation, or a state clause: foods are not coded; the rest moves on (rules 2b, 5).
 
         An object written before a state clause with its own subject (②を[色が変わるまで]炒める) belongs
@@ -356,9 +373,13 @@ class Sequencer:
         intransitive = item.kind is ItemKind.VERB or (item.first < len(state.morphemes) and
                                                       state.morphemes[item.first].key in _rules().intransitive)
         survivors = [(i, c) for i, c in state.pending if c.type in FOOD and items[i].particle == "は" and
-                     item.kind is ItemKind.VERB and ending == "connective"]  # 玉ねぎは根元を残して…切る
+                     (item.kind is ItemKind.VERB or other_sense) and ending == "connective"]  # 玉ねぎは根元を残して…切る
         if ending in ("until", "time", "negative") and (own_subject or intransitive):
             survivors += [(i, c) for i, c in state.pending if c.type in FOOD and items[i].particle == "を"]
+        elif simultaneous and not own_subject and item.kind is ItemKind.VERB:
+            # 牛乳を菜箸に伝わせながら回し入れる, 肉をヘラで押さえながら焼く: a manner of the main action, done
+            # to the same food; the food is the main verb's object.
+            survivors += [(i, c) for i, c in state.pending if c.type in FOOD and _marked_object(items, i)]
         elif ending == "purpose":  # 白身を切るように混ぜる, ご飯の上にすべらせるようにのせる: the main verb's
             survivors += [(i, c) for i, c in state.pending if c.type in FOOD and (i, c) not in survivors]
         # Rule 11: adverbs inside a state clause (ふんわりするまで, 色がさっと変わったら) are not coded; those of an
@@ -399,7 +420,9 @@ class Sequencer:
         text = state.text
         decisive = bool(_rules().decisive_comment.search(text))
         drafts = [] if decisive else state.drafts  # 〜と綺麗, 〜に注意, 〜ている
-        explained = _explanation_drafts(drafts, state.hypothetical_upto)
+        # 広げれば…の完成, 切ると出来上がり: the consequence is the dish done, so the clause is the last instruction
+        explained = [] if _rules().not_procedure_end.search(text) else \
+            _explanation_drafts(drafts, state.hypothetical_upto)
         for draft in explained:
             draft.commentary = True
         for draft in drafts:
@@ -496,6 +519,21 @@ class Sequencer:
                 return entry
         return plain_rows[0] if plain_rows else None
 
+    @staticmethod
+    def _in_other_sense(entry: VocabEntry, clause: list[Item]) -> bool:
+        """Whether the clause's object (marked を, は or も, or the word right before the verb) is one that
+        gives the verb ``entry`` another sense (spec 3a rule 15: 時間をかける is no pour)."""
+        objects = _rules().object_senses.get(entry.word)
+        if not objects:
+            return False
+        for k, item in enumerate(clause):
+            following = clause[k + 1] if k + 1 < len(clause) else None
+            marked = item.particle in ("を", "は", "も") or following is None or \
+                following.kind is ItemKind.PARTICLE and following.surface in ("を", "は", "も")
+            if marked and (item.surface in objects or any(c.word in objects for c in item.codes)):
+                return True
+        return False
+
     def _holds(self, predicate: str, clause: list[Item], codes: list[Code], items: list[Item], index: int) -> bool:
         name, _, argument = predicate.partition(":")
         if name == "target":
@@ -509,7 +547,8 @@ class Sequencer:
             for k, i in enumerate(clause):
                 nxt = clause[k + 1] if k + 1 < len(clause) else None
                 marked = i.particle == "を" or (nxt is not None and nxt.surface == "を")
-                if marked and (i.surface in words or any(c.word in words for c in i.codes)):
+                if marked and (i.surface in words or any(c.word in words for c in i.codes) or
+                               _names_part_with_its_food(i.surface, words)):
                     return True
             return False
         if name == "object-type":
@@ -527,6 +566,11 @@ class Sequencer:
     def _finish(self, draft: _Draft) -> list[Task]:
         operation = draft.operation
         codes = sorted(draft.codes, key=lambda c: c.start)
+        # One mention is one code: a word matched twice at the same place (しょうゆ of 「酢、しょうゆ、ラー油」
+        # listed as an ingredient and again on a line of its own) is coded once.
+        codes = [c for k, c in enumerate(codes)
+                 if not any(o.start == c.start and o.type == c.type and o.word == c.word and o.ref == c.ref
+                            for o in codes[:k])]
         # Rule 6: what drain, wipe and skim remove is not coded.
         removed = _rules().removed_by.get(operation, frozenset())
         codes = [c for c in codes if not (c.type in FOOD and (c.word in removed or c.surface in removed))]
@@ -609,8 +653,8 @@ def _elided_before_topics(items: list[Item], start: int, first_topic: int) -> bo
     for k in range(start + 2, first_topic):
         if items[k].kind is ItemKind.PUNCTUATION and items[k].surface == "、" and \
                 items[k - 1].kind is ItemKind.PARTICLE and items[k - 1].surface == "に" and \
-                items[k - 2].kind is not ItemKind.CODE and \
-                not any(items[j].kind is ItemKind.CODE for j in range(start, k)):
+                items[k - 2].kind is not ItemKind.CODE and items[k - 2].surface not in _rules().time_nouns and \
+                not any(items[j].kind is ItemKind.CODE for j in range(start, k)):  # 煮込む間に、: a time
             return True
     return False
 
@@ -802,7 +846,8 @@ def _evaluation_follows(items: list[Item], j: int) -> bool:
 
 def _conditional_marker(items: list[Item], index: int, text: str) -> str:
     """"sentence" for a condition that governs the rest of the sentence (もし…ければ, 〜場合),
-    "clause" for an option that covers its own clause (お好みで, あれば), "" for none."""
+    "clause" for an option that covers its own clause (お好みで, あれば), "framing" for a ば-condition set
+    off by a comma (セロリがあれば、…: the rest of the sentence, its subject kept), "" for none."""
     item = items[index]
     if item.kind in (ItemKind.CODE, ItemKind.OPERATION, ItemKind.PUNCTUATION):
         return ""
@@ -812,17 +857,52 @@ def _conditional_marker(items: list[Item], index: int, text: str) -> str:
         rest = item.surface + "".join(i.surface for i in items[index + 1:index + 4])
         row = rules.conditionals.longest_prefix(rest)
     if row is not None:
+        if row.meaning == "framing":  # セロリがあれば、筋を取って切る: with a comma, the rest of the sentence
+            return "framing" if _comma_after(items, index, len(row.pattern)) else "clause"
         return "" if row.meaning == "none" else row.meaning
     if item.surface in ("あれ", "なけれ") and index + 1 < len(items) and items[index + 1].surface == "ば":
-        return "clause"
+        return "framing" if _comma_after(items, index, len(item.surface) + 1) else "clause"
     if item.surface.endswith("ければ") or (item.surface.endswith("けれ") and index + 1 < len(items) and
                                           items[index + 1].surface == "ば"):
-        return "clause"  # 大きければ一口大に切り、…: the clause it heads (もし makes it the sentence's)
+        # 大きければ一口大に切り、…: the clause it heads (もし makes it the sentence's); 固ければ、…: the rest
+        width = len(item.surface) + (0 if item.surface.endswith("ば") else 1)
+        return "framing" if _comma_after(items, index, width) else "clause"
     if item.surface == "場合":
         return "sentence"
     if item.surface == "なら" and index > 0:
         return "sentence"
     return ""
+
+
+def _names_part_with_its_food(surface: str, words: set[str]) -> bool:
+    """キャベツの芯 (a vocabulary form of キャベツ): the part after 〜の is one of ``words`` (芯を取る is trim)."""
+    head, particle, part = surface.rpartition("の")
+    return bool(head) and bool(particle) and part in words
+
+
+def _marked_object(items: list[Item], index: int) -> bool:
+    """The food at ``index`` is marked を, directly or through a part or portion of it (牛乳の2/3量を, 卵の半量を)."""
+    if items[index].particle == "を":
+        return True
+    if items[index].particle != "の":
+        return False
+    for k in range(index + 2, min(index + 7, len(items))):
+        if items[k].kind is ItemKind.PARTICLE:
+            return items[k].surface == "を" and k > index + 2
+        if items[k].kind not in (ItemKind.WORD, ItemKind.PUNCTUATION) or items[k].surface in ("、", "。"):
+            return False
+    return False
+
+
+def _comma_after(items: list[Item], index: int, width: int) -> bool:
+    """Whether the ``width`` characters of item text from ``index`` (a marker such as あれば) are followed
+    by 、: a ば-condition set off by a comma governs the rest of the sentence."""
+    covered = 0
+    for k in range(index, len(items)):
+        if covered >= width:
+            return items[k].kind is ItemKind.PUNCTUATION and items[k].surface in ("、", ",")
+        covered += len(items[k].surface)
+    return False
 
 
 def _commentary_predicate(items: list[Item], text: str) -> bool:
@@ -837,6 +917,9 @@ class ExclusionDecision:
 
 
 _NOTE_MARKS = ("※", "★", "☆", "*", "＊")  # a note line (spec 3a rule 8)
+# ※ then a word (not a particle: ※の材料を加える is a group mark): a note line; its instructions are advice
+# (spec 3a rule 8).
+_NOTE_LINE = re.compile(r"^\s*※\s*(?![のをにへでとはもがや、,])\S")
 _QUOTE_OPEN, _QUOTE_CLOSE = "「『", "」』"
 _SPEAKER_MAX_CHARS = 15  # 「…」と料理家の先生。: what may follow a quote that is the whole sentence
 
@@ -868,8 +951,14 @@ def decide_exclusion(sentence: str, result: SentenceTasks) -> ExclusionDecision:
         return ExclusionDecision(Exclusion.REFERENCE, "refers to another recipe or page")
     if _rules().tips.search(text):
         return ExclusionDecision(Exclusion.COMMENT, "a tips line (POINT, コツ)")
+    if (text.startswith(_NOTE_MARKS) or _NOTE_LINE.match(text)) and result.conditional and result.tasks and \
+            not result.commentary:
+        # ＊豚肉で作る場合は…炒めてください: a note's alternative under a condition (rule 8)
+        return ExclusionDecision(Exclusion.CONDITIONAL, "a note whose only actions are conditional")
     if text.startswith(_NOTE_MARKS) and (result.commentary or result.conditional or not result.tasks):
         return ExclusionDecision(Exclusion.COMMENT, "advice in a note")
+    if _NOTE_LINE.match(text):  # ※途中で煮汁が少なくなったら、だし汁を足してください: a note, not a step
+        return ExclusionDecision(Exclusion.COMMENT, "advice worded as an instruction in a ※ note")
     if _is_quoted_remark(text):
         return ExclusionDecision(Exclusion.COMMENT, "the cook's words in quotes")
     rules = _rules()

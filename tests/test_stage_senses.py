@@ -1,0 +1,338 @@
+"""Error classes that held on the recipes in view but not on unseen pages (session 5): one named pattern per
+block, each backed by a vocab row, with positive and negative cases side by side.
+
+Every sentence here was written for these tests in the style of real recipe pages; the development corpora
+only showed which class to look for.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.test_stage_tables import INGREDIENTS, reason_of, stages, tasks_of  # noqa: F401 (a fixture)
+
+from kitchen_planner.analysis.pipeline import analyze_text
+from kitchen_planner.types import Exclusion
+
+# --------------------------------------------------------------------------
+# A verb whose object gives it another sense (vocab/phrases/object_senses.tsv; spec 3a rules 15, 2b):
+# 時間をかける is taking time, not pouring; the verb gives no task, its S/T words go to the next task.
+
+OBJECT_SENSES = [
+    ("玉ねぎは時間をかけてじっくり炒める。", [("stir_fry", {"S:じっくり", "F:玉ねぎ"})]),
+    ("ひと手間かけて豚肉の筋を切る。", [("cut", {"F:豚肉"})]),
+    ("焼き上がったら家族に声をかけて皿に盛る。", [("bake", set()), ("transfer", {"U:皿"})]),
+    ("豚肉に小麦粉をまぶし、余分な粉を軽くはたく。", [("sprinkle", {"F:豚肉", "F:小麦粉"})]),  # はたく is 叩く
+    # negatives: with a food as object かける is pour; with ラップ it is cover (V rows); 叩く a food is crush
+    ("きゅうりを麺棒でたたく。", [("crush", {"F:きゅうり", "T:麺棒"})]),
+    ("豚肉に牛乳をかける。", [("pour", {"F:豚肉", "F:牛乳"})]),
+    ("ラップをかけて休ませる。", [("cover", {"U:ラップ"}), ("rest", set())]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", OBJECT_SENSES)
+def test_an_object_that_gives_a_verb_another_sense_cancels_its_task(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+def test_a_sentence_of_only_an_idiom_with_a_listed_verb_gives_no_task(stages):
+    assert tasks_of(stages, "ここはしっかり時間をかけて。") == []
+    assert reason_of(stages, "ここはしっかり時間をかけて。") is not None
+
+
+# --------------------------------------------------------------------------
+# こそげる is peel only on a skin or a food (V rows 512, 693: when object:皮 / object-type:F); scraping the pan
+# (鍋底, うまみ, 焦げ) is no operation of section 3 (spec 3a rule 15).
+
+SCRAPING = [
+    ("ごぼうの皮を包丁の背でこそげる。", [("peel", {"F:牛蒡", "T:包丁"})]),
+    ("にんじんは包丁の背でこそげて洗う。", [("peel", {"F:にんじん", "T:包丁"}), ("wash", set())]),
+    ("木べらで鍋底をこそげるようにして玉ねぎを炒める。", [("stir_fry", {"T:木べら", "E:鍋", "F:玉ねぎ"})]),
+    ("鍋底のうまみを木べらでこそげて溶かす。", [("dissolve", {"T:木べら", "E:鍋"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", SCRAPING)
+def test_scraping_is_peel_only_on_a_skin_or_a_food(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# A verb before a time noun of vocab/phrases/clause_endings.tsv (焼く直前に, 盛る寸前に) says when the next
+# action happens: no task of its own (spec 3a rule 5).
+
+@pytest.mark.parametrize("sentence, expected", [
+    ("焼く直前に豚肉に塩をふる。", [("sprinkle", {"F:豚肉", "A:塩"})]),
+    ("盛り付ける寸前にチーズをのせる。", [("transfer", {"F:チーズ"})]),
+    ("豚肉を焼き、直前に塩をふる。", [("bake", {"F:豚肉"}), ("sprinkle", {"A:塩"})]),  # the noun alone: no clause
+])
+def test_a_verb_before_a_time_noun_is_no_task(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# The foods of a condition (〜ようなら, 〜場合は: vocab/phrases/conditionals.tsv, scope sentence) are a state
+# described, not objects of the action after it (spec 3a rule 2b).
+
+@pytest.mark.parametrize("sentence, expected", [
+    ("玉ねぎを炒め、豚肉が固いようなら牛乳を足す。", [("stir_fry", {"F:玉ねぎ"}), ("add", {"F:牛乳"})]),
+    ("豚肉を焼き、煮汁が減ってしまうようなら水を足す。", [("bake", {"F:豚肉"}), ("add", {"A:水"})]),
+    # the condition's tool or place still goes to the next task (rule 5); the action's own foods stay
+    ("玉ねぎを炒め、焦げる場合は鍋に牛乳を足す。", [("stir_fry", {"F:玉ねぎ"}), ("add", {"E:鍋", "F:牛乳"})]),
+])
+def test_the_foods_of_a_condition_are_not_coded_on_the_action(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# A heading word after 「…の」 on a step's first line (牛肉の下ごしらえ: vocab/phrases/headings.tsv) is a step
+# title, not a list of foods to add (spec 3a rule 9; no complemented V').
+
+def _first_step(step: str):
+    text = "テスト\n[ingredients]\n" + "\n".join(INGREDIENTS) + "\n[steps]\n1. " + step + "\n2. 皿に盛る。\n"
+    return analyze_text(text).steps[0]
+
+
+def test_a_food_with_a_heading_word_is_a_title():
+    step = _first_step("豚肉の下ごしらえ\n豚肉は一口大に切り、塩をふる。")
+    assert [(s.text, s.excluded) for s in step.sentences] == [
+        ("豚肉の下ごしらえ", Exclusion.NOT_PROCEDURE), ("豚肉は一口大に切り、塩をふる。", None)]
+    assert [t.operation for t in step.tasks] == ["cut", "sprinkle"]
+
+
+def test_a_line_naming_only_foods_is_still_a_complemented_add():
+    step = _first_step("玉ねぎとにんじん\n鍋で煮る。")
+    first = step.sentences[0]
+    assert first.excluded is None and [(t.operation, t.complemented) for t in first.tasks] == [("add", True)]
+
+
+# --------------------------------------------------------------------------
+# A time noun before に、 (煮込む間に、 その間に、: vocab/phrases/clause_endings.tsv, time) is no elided
+# cut style of a parallel construction (半分に、にんにくは…: rule 4): no extra task.
+
+@pytest.mark.parametrize("sentence, expected", [
+    ("豚肉を煮込んでいる間に、キャベツは小房に分ける。", [("cut", {"F:キャベツ"})]),
+    ("その間に、キャベツはざく切りにする。", [("cut", {"F:キャベツ"})]),
+    # the elided verb of a real parallel construction is still one task per phrase
+    ("しいたけは石づきを取って半分に、キャベツはざく切りにする。",
+     [("trim", {"F:しいたけ"}), ("cut", set()), ("cut", {"F:キャベツ"})]),
+])
+def test_a_time_noun_before_a_comma_is_no_elided_phrase(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# 水けを(しっかり)きる: UniDic reads きり after an adverb as the particle 〜きり; it is respelled 切り
+# (vocab/phrases/respellings.tsv) except after a noun (一度きり), and the を-object 水け is a spelling of
+# 水気 in the drain row of 切る (V row 388, when object:…).
+
+def _tasks(step: str):
+    text = "テスト\n[ingredients]\n" + "\n".join(INGREDIENTS) + "\n[steps]\n1. " + step + "\n"
+    return [(t.operation, {f"{c.type.value}:{c.word}" for c in t.codes}) for t in analyze_text(text).steps[0].tasks]
+
+
+@pytest.mark.parametrize("step, expected", [
+    ("キャベツは水けをしっかりきり、皿に盛る。", [("drain", {"F:キャベツ", "S:しっかり"}), ("transfer", {"U:皿"})]),
+    ("キャベツは汁けをよくきる。", [("drain", {"F:キャベツ", "S:よく"})]),
+    ("キャベツは水けをきる。", [("drain", {"F:キャベツ"})]),
+    ("豚肉は一度きり返す。", [("flip", {"F:豚肉"})]),  # 〜きり after a noun: no cut
+])
+def test_a_kana_verb_read_as_a_particle_is_respelled(step, expected):
+    assert _tasks(step) == expected
+
+
+# --------------------------------------------------------------------------
+# A ば-condition set off by a comma (セロリがあれば、…: vocab/phrases/conditionals.tsv, framing) governs the
+# rest of the sentence; without the comma it covers its own clause (spec 3a rule 8).
+
+@pytest.mark.parametrize("sentence, expected", [
+    ("キャベツがあれば、芯を取ってざく切りにする。", Exclusion.CONDITIONAL),
+    ("豚肉が固ければ、牛乳を足して煮る。", Exclusion.CONDITIONAL),
+    ("あればキャベツを加える。", Exclusion.CONDITIONAL),
+    # another action before the condition keeps the sentence
+    ("豚肉を焼き、固ければ、牛乳を足して煮る。", None),
+    # a judgement of the cook (conditionals.tsv: と感じたら, と思ったら) governs the sentence like もし…ければ
+    ("味が薄いと感じたら塩を足す。", Exclusion.CONDITIONAL),
+    ("豚肉を焼き、固いと思ったら牛乳を足す。", None),
+    ("キャベツを入れたら塩を足す。", None),  # a temporal clause is no condition (spec 2)
+])
+def test_a_condition_set_off_by_a_comma_governs_the_rest(stages, sentence, expected):
+    assert reason_of(stages, sentence) is expected
+
+
+def test_without_the_comma_the_option_covers_its_own_clause_only(stages):
+    extractor, sequencer = stages
+    result = sequencer.sequence(extractor.extract("大きければ一口大に切り、鍋に入れる。"))
+    assert [t.operation for t in result.tasks] == ["cut", "add"] and not result.conditional
+
+
+# --------------------------------------------------------------------------
+# A ※ note (※ then a word, not a particle) is advice even when worded as an instruction (spec 3a rule 8);
+# ※の材料 is a group mark.
+
+@pytest.mark.parametrize("sentence, expected", [
+    ("※途中で煮汁が少なくなったら、水を足してください。", Exclusion.COMMENT),
+    # a note's alternative under a condition is conditional; 〜場合でも (even if) is a concession, no condition
+    ("＊豚肉で作る場合は、キャベツと同じタイミングで炒めてください。", Exclusion.CONDITIONAL),
+    ("※すぐに食べる場合でも、10分ほど置くだけでずいぶん違います。", Exclusion.COMMENT),
+    ("※ 牛乳は温めておくと混ざりやすい。", Exclusion.COMMENT),
+    ("※の材料を加える。", None),
+])
+def test_a_note_line_is_advice(stages, sentence, expected):
+    assert reason_of(stages, sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# A food the recipe makes (ソースを作る, たれ作り: vocab/phrases/making_words.tsv, or a step headed by the word)
+# is the made intermediate when named later (F:ソース), not the one ingredient whose name ends with it.
+
+def _last_step_codes(ingredients: str, steps: str):
+    analysis = analyze_text("テスト\n[ingredients]\n" + ingredients + "\n[steps]\n" + steps + "\n")
+    return [(t.operation, [f"{c.type.value}:{c.word}" for c in t.codes]) for t in analysis.steps[-1].tasks]
+
+
+def test_a_made_sauce_is_not_the_ingredient_whose_name_ends_with_it():
+    assert _last_step_codes("豚肉 200g\n中濃ソース 大さじ3\nケチャップ 大さじ2",
+                            "1. ソースを作る 中濃ソースとケチャップを混ぜる。\n2. 器に豚肉を盛ってソースをかける。") == \
+        [("transfer", ["U:皿", "F:豚肉"]), ("pour", ["F:ソース"])]
+
+
+def test_a_sauce_the_recipe_does_not_make_is_the_bottled_one():
+    assert _last_step_codes("豚肉 200g\n中濃ソース 大さじ3",
+                            "1. 豚肉を焼く。\n2. 器に豚肉を盛ってソースをかける。") == \
+        [("transfer", ["U:皿", "F:豚肉"]), ("pour", ["A:中濃ソース"])]
+
+
+# --------------------------------------------------------------------------
+# A step reference as the subject of an intransitive temporal clause (3が冷めたら: spec 3a rules 10, 14) is
+# coded on that clause's task; a state clause (2が色づいたら, rule 2b) still codes nothing.
+
+@pytest.mark.parametrize("sentence, expected", [
+    ("3が冷めたら、4を加えて混ぜる。", [("rest", {"F:@3"}), ("add", {"F:@4"}), ("mix", set())]),
+    ("2が溶けたら火を止める。", [("dissolve", {"F:@2"}), ("heat_off", set())]),
+    ("2が色づいたら裏返す。", [("flip", set())]),
+])
+def test_a_step_reference_as_a_subject(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# A verb in no table in 〜ながら form (伝わせながら, 押さえながら) is a manner of the main action, done to the
+# same food: its を-object (also 牛乳の半量を) is the main verb's object (rules 2, 2b); a subject is not.
+
+@pytest.mark.parametrize("sentence, expected", [
+    ("牛乳の半量を菜箸に伝わせながら回し入れる。", [("pour", {"F:牛乳", "T:菜箸"})]),
+    ("豚肉をヘラで押さえながら焼く。", [("bake", {"F:豚肉", "T:ヘラ"})]),
+    ("鍋をゆすりながら煮る。", [("simmer", {"E:鍋"})]),
+    # without ながら the food of a verb in no table is not coded (rule 2b)
+    ("豚肉をヘラで押さえて焼く。", [("bake", {"T:ヘラ"})]),
+])
+def test_a_manner_verb_with_nagara_passes_its_food_on(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# A compound verb that is a word of its own (繰り返す: repeat; vocab/phrases/own_compounds.tsv) is not the
+# operation of its second part (返す: flip) (spec 3a rules 4, 15).
+
+@pytest.mark.parametrize("sentence, expected", [
+    ("これをもう一度繰り返す。", []),
+    ("豚肉をひっくり返す。", [("flip", {"F:豚肉"})]),  # a listed compound stays listed
+])
+def test_a_compound_of_its_own_is_no_operation(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# A hypothetical clause (〜ば, 〜と) whose consequence is the dish done (の完成, 出来上がり: vocab/phrases/
+# not_procedure.tsv, end) is the last instruction, not an explanation (spec 2: a sentence with an action is
+# kept); a consequence that is no completion still makes it a remark.
+
+@pytest.mark.parametrize("sentence, expected, reason", [
+    ("キャベツを器に盛れば完成です。", [("transfer", {"U:皿", "F:キャベツ"})], None),
+    ("チーズをのせると出来上がり！", [("transfer", {"F:チーズ"})], None),
+    ("小さめに切ると火の通りが早い。", [], Exclusion.COMMENT),
+])
+def test_a_clause_whose_consequence_is_completion_is_an_instruction(stages, sentence, expected, reason):
+    assert tasks_of(stages, sentence) == expected
+    assert reason_of(stages, sentence) is reason
+
+
+# --------------------------------------------------------------------------
+# A compound verb UniDic reads as one noun before する (こすり洗いする, 手洗いする) is one task: its first
+# verb's operation where it has one, else its last part's (spec 3a rule 4); a noun of no listed verb
+# (炒め物にする) stays no task.  たわし is a hand tool (T row 43).
+
+@pytest.mark.parametrize("sentence, expected", [
+    ("キャベツはたわしでこすり洗いし、ざく切りにする。", [("wash", {"F:キャベツ", "T:たわし"}), ("cut", set())]),
+    ("キャベツは手洗いする。", [("wash", {"F:キャベツ"})]),
+    ("キャベツはもみ洗いする。", [("knead", {"F:キャベツ"})]),  # the first verb 揉む has an operation
+    ("キャベツは炒め物にする。", []),
+])
+def test_a_compound_verb_read_as_a_noun_before_suru(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# A food's part (vocab/phrases/food_parts.tsv: 茎, 葉) named after 「food の」 is one food, not two codes; alone it
+# is a code of its own.  A part spelled with its food as one vocabulary form (キャベツの芯) still selects the
+# verb's sense by the part (芯を取る is trim: V row 144, when object:…).
+
+@pytest.mark.parametrize("sentence, expected", [
+    ("鍋にキャベツの茎を入れて炒め、葉を加えてさっと炒める。",
+     [("add", {"E:鍋", "F:キャベツ"}), ("stir_fry", set()), ("add", {"F:葉"}), ("stir_fry", {"S:さっと"})]),
+    ("キャベツは茎を切る。", [("cut", {"F:キャベツ", "F:茎"})]),
+    ("キャベツの芯を取る。", [("trim", {"F:キャベツ"})]),
+])
+def test_a_part_of_a_food(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+def test_one_mention_is_one_code_when_an_ingredient_is_listed_twice():
+    text = "テスト\n[ingredients]\n酢、しょうゆ、ラー油 各適量\nしょうゆ 大さじ1\n[steps]\n1. 酢、しょうゆ、ラー油を合わせる。\n"
+    tasks = analyze_text(text).steps[0].tasks
+    assert [(t.operation, [f"{c.type.value}:{c.word}" for c in t.codes]) for t in tasks] == \
+        [("mix", ["A:酢", "A:しょうゆ", "A:ラー油"])]
+
+
+# --------------------------------------------------------------------------
+# A heading word fused to the text where UniDic reads the next code word as its suffix (盛り付け|器に盛る:
+# headings.tsv, spec 3a rule 9) is still split off as the step's title.
+
+def test_a_fused_heading_before_a_code_word_read_as_a_suffix():
+    step = _first_step("盛り付け器に盛り、チーズを散らす。")
+    assert [(s.text, s.excluded) for s in step.sentences] == [
+        ("盛り付け", Exclusion.NOT_PROCEDURE), ("器に盛り、チーズを散らす。", None)]
+    assert [t.operation for t in step.tasks] == ["transfer", "sprinkle"]
+
+
+# --------------------------------------------------------------------------
+# A temporal clause of a verb that names an operation's result (戻したら after 水につけて戻す: result_verbs.tsv)
+# restates that operation when it was the one instructed just before (spec 3a rule 13): no task of its own.
+
+def test_a_temporal_clause_of_a_result_verb_restates_the_operation_before():
+    step = _first_step("しいたけは水につけて戻す。戻したら軸を取り、薄切りにする。")
+    assert [t.operation for t in step.tasks] == ["marinate", "trim", "cut"]
+
+
+def test_with_another_operation_before_a_result_verb_is_its_own_task():
+    step = _first_step("しいたけを炒める。ボウルに戻したら塩をふる。")
+    assert [t.operation for t in step.tasks] == ["stir_fry", "transfer", "sprinkle"]
+
+
+def test_a_heading_word_done_as_a_verb_is_a_title():
+    step = _first_step("下ごしらえをする\n豚肉は一口大に切る。")
+    assert [(s.text, s.excluded) for s in step.sentences] == [
+        ("下ごしらえをする", Exclusion.NOT_PROCEDURE), ("豚肉は一口大に切る。", None)]
+
+
+# --------------------------------------------------------------------------
+# Step labels of real pages (STEP1, Step 2:, ステップ3, 手順4) number a step like 「1.」 (the reader); 手順1の…
+# (a particle after the number) is a step reference in the text, not a label.
+
+def test_step_labels_number_the_steps():
+    from kitchen_planner.analysis.reader import parse_recipe_text
+    recipe = parse_recipe_text("テスト\n[材料]\n豚肉 100g\n[作り方]\nSTEP1 豚肉を切る。\nStep 2: 豚肉を焼く。\n"
+                               "ステップ３　器に盛る。\n手順1の豚肉に塩をふる。\n", "<labels>")
+    assert [(s.n, s.text) for s in recipe.steps] == [
+        (1, "豚肉を切る。"), (2, "豚肉を焼く。"), (3, "器に盛る。\n手順1の豚肉に塩をふる。")]
