@@ -254,3 +254,26 @@ def test_swept_motion_bound_holds(kitchen):
 def test_settings_are_configurable_and_stated():
     settings = VerifierSettings(margin_m=0.015)
     assert "margin 15.0 mm" in settings.describe()
+
+
+def test_a_configuration_measured_once_reports_what_measuring_it_twice_reports(kitchen, monkeypatch):
+    """Every chord's start is the previous chord's end: remembered, it is not measured again, and the report (closest
+    pairs and where, blend budgets, tilt, the swept bound's shortfall) is the same as measuring every time."""
+    from kitchen_planner.verification import verifier as verifier_module
+
+    layout, verifier, scene = kitchen
+    plan = _pick_and_place(scene, "ingredient_bowl_1")
+    path = plan_polyline(plan)
+    once = verifier.verify_path(path, measure_blends=True)
+    monkeypatch.setattr(verifier_module, "MEASURED_KEPT", 0)
+    every = verifier.verify_path(path, measure_blends=True)
+    for field in ("min_clearance_m", "closest_margin_pair", "closest_contact_pair", "closest_self_pair",
+                  "swept_shortfall_m", "max_tilt_rad", "blend_budgets"):
+        assert getattr(once, field) == getattr(every, field), field
+    events = {e.at_point for e in path.events}
+    repeated = sum(1 for k in range(len(path.points) - 1)
+                   if k not in events and path.points[k].segment == path.points[k + 1].segment)
+    assert repeated > 10
+    # a chord's end is its start plus the whole difference: where float rounding leaves it a bit off the next
+    # chord's start, that one is measured (it is another configuration); most are not
+    assert 0.5 * repeated <= every.checked_configurations - once.checked_configurations <= repeated

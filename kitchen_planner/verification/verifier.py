@@ -93,6 +93,10 @@ FOOD_CONTACTS: tuple[TaskContact, ...] = (
 )
 
 
+#: How many measured configurations a walk remembers (to not measure one twice); cleared when full; 0: none.
+MEASURED_KEPT = 4096
+
+
 @dataclass(frozen=True)
 class VerifierSettings:
     """What the verifier demands (m, rad, s); every report states them."""
@@ -413,6 +417,11 @@ class Walk:
         self.food_carried: dict[str, tuple[str, RigidTransform]] = {}  # carried: (by, its pose in the flange frame)
         self.pickups = {f.name: [iv.start_s for iv in f.intervals if iv.carried] for f in foods}
         self.food_radius = {name: self.model.body_radius(name) for name in self.foods}
+        self._events = 0  # grip events so far (part of the state a measurement depends on)
+        self._segment = 0
+        self._radii_key = None  # (events, food events) the lever radii were computed for
+        self._radii_now = None
+        self._measured: dict[tuple, tuple] = {}  # state key -> (slack, (contact, is task contact, food pair))
 
     # ------------------------------------------------------------------ food bodies
 
@@ -494,6 +503,25 @@ class Walk:
             poses[name] = m.flange_pose(q) @ X_6F
         return poses
 
+    def _radii(self) -> np.ndarray:
+        """The lever radii (m per rad, :meth:`KitchenModel.lever_radii`) of what moves now: the arm, the held object
+        and the food carried on it, which change only at grip and food events (kept per event count)."""
+        key = (self._events, self._food_state())
+        if self._radii_key != key:
+            hold = self.hold
+            self._radii_now = self.model.lever_radii(hold.name if hold else None, hold.X_6O if hold else None,
+                                                     self._carried_radii())
+            self._radii_key = key
+        return self._radii_now
+
+    def _food_state(self) -> tuple:
+        """What the food bodies' state depends on: the food events applied, and where each carried body rides (a
+        pick-up's pose in the flange frame comes from the arm's configuration when the chord reached it)."""
+        if not self.food_carried:
+            return (self.food_next,)
+        return (self.food_next, *((name, by, X.GetAsMatrix34().tobytes())
+                                  for name, (by, X) in sorted(self.food_carried.items())))
+
     def _carried_radii(self):
         return tuple((name, X_6F) for name, (_, X_6F) in self.food_carried.items())
 
@@ -530,6 +558,7 @@ class Walk:
 
     def event(self, e, q, release_q=None) -> None:
         v, m = self.verifier, self.model
+        self._events += 1  # what is held, where objects lie and the fingers' opening may change
         label = self.labels[e.segment]
         if e.action == "close":
             if self.hold is not None:
@@ -563,7 +592,7 @@ class Walk:
         next_pours = (segment + 1) in self.pour_segments and label.primitive not in self.settings.pour_primitives
         slack = self._measure(q, label, t)
         tilt = self._tilt(q, label, next_pours)
-        radii = self.model.lever_radii(hold.name if hold else None, hold.X_6O if hold else None, self._carried_radii())
+        radii = self._radii()
         return slack, (tilt[0] if tilt is not None else None), radii
 
     # ------------------------------------------------------------------ one straight joint move
@@ -604,12 +633,26 @@ class Walk:
         return max(entry.bound_m, s.contact_margin_m), True
 
     def _measure(self, q, label, t):
-        """(slack m, smallest distance m, the closest pair) at q: slack = min over pairs of distance - threshold
-        (halved for pairs where both sides move)."""
+        """slack (m) at q: min over pairs of distance - threshold (halved for pairs where both sides move).
+
+        A configuration measured before in the same state (the same q, time, segment, events and food events so
+        far: a chord's start is the previous chord's end, and the exporter's trial chords share their start and
+        are committed again) is not measured again: its pairs are noted again from :attr:`_measured`."""
         m, s = self.model, self.settings
         hold = self.hold
         if self.foods:
             self._food_events(q, label, t)
+        key = (np.asarray(q, float).tobytes(), t, self._segment, self._events, self._food_state(),
+               hold.poured if hold is not None else None)
+        known = self._measured.get(key)
+        if known is not None:
+            slack, notes = known
+            for c, is_contact, food in notes:
+                self.stats.note(c, is_contact, label, t)
+                if food:
+                    self.stats.note_food(c, is_contact, label, t)
+            return slack
+        notes = []
         poses = self._poses_now(q)
         m.set_state(q, poses)
         m.set_opening(self.opening_m)
@@ -626,13 +669,19 @@ class Walk:
             if c.other_is_robot:
                 gap *= 0.5
             st.note(c, is_contact, label, t)
-            if self.foods and (c.other_object in self.foods or c.moving.split("::")[0] in self.foods):
+            food = bool(self.foods) and (c.other_object in self.foods or c.moving.split("::")[0] in self.foods)
+            if food:
                 st.note_food(c, is_contact, label, t)
             if c.distance_m < threshold:
                 kind = "task contact" if is_contact else "margin"
                 raise ExportError(f"{where(label, t)}: {c.moving} is {c.distance_m * 1000:.2f} mm from {c.other} "
                                   f"({kind} {threshold * 1000:.1f} mm)", code="E731")
+            notes.append((c, is_contact, food))
             slack = min(slack, gap)
+        if len(self._measured) >= MEASURED_KEPT:
+            self._measured.clear()
+        if MEASURED_KEPT:
+            self._measured[key] = (slack, tuple(notes))
         return slack
 
     def _tilt(self, q, label: SegmentLabel, next_segment_pours: bool):
@@ -674,8 +723,7 @@ class Walk:
             slack = self._measure(q, label, t)
             if carried != tuple(self.food_carried):  # a food body taken on or let go: the moving bodies change
                 carried = tuple(self.food_carried)
-                radii = self.model.lever_radii(hold.name if hold else None, hold.X_6O if hold else None,
-                                               self._carried_radii())
+                radii = self._radii()
                 sweep = float(np.abs(dq) @ radii)  # m per unit of the chord parameter
             du = 1.0
             if sweep > 0.0:
