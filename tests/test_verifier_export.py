@@ -208,3 +208,18 @@ def test_the_planner_reads_the_same_table_into_its_checker(kitchen):
     apply_pair_bounds(scene, "move")
     padding = scene.checker.GetPaddingMatrix()
     assert padding[int(bowl.index()), int(target.index())] == pytest.approx(margin + allowance)
+
+
+def test_sparse_blends_are_those_the_exact_stop_path_allows(kitchen, pick_plan):
+    """The exporter's walker checked the chosen chords as it chose them; the blend budgets it keeps are the ones a
+    fresh verification of the exact-stop path through the same points gives (so it need not verify that path)."""
+    from kitchen_planner.export.sparse import sparse_points
+
+    _, verifier, _ = kitchen
+    points, final = sparse_points(pick_plan, verifier)
+    exact = ExecutedPath(tuple(PathPoint(p.q, p.time_s, p.segment) for p in final.points), final.events,
+                         final.segments)
+    budgets = verifier.verify_path(exact, measure_blends=True).blend_budgets
+    stops = {e.at_point for e in final.events} | {0, len(points) - 1}
+    assert [p.blend for p in points] == [k not in stops and budgets[k] >= 0.0 for k in range(len(points))]
+    assert any(p.blend for p in points) and not all(p.blend for p in points[1:-1])

@@ -155,7 +155,8 @@ def sparse_points(plan: Plan, verifier, *, corridor_deg: float = DEFAULT_CORRIDO
     for index, i in events:
         events_by_sample.setdefault(index, []).append(i)
     exact = ExecutedPath(tuple(path_points), tuple(grip_events), labels)
-    budgets = verifier.verify_path(exact, measure_blends=True).blend_budgets
+    # the walker checked exactly these chords, with these events, as it chose them: its budgets are the exact path's
+    budgets = verifier.blend_budgets(exact, walker.point_budget)
     points = []
     for n, k in enumerate(chosen):
         blend = k not in stop_set and budgets[n] >= 0.0
