@@ -465,3 +465,29 @@ def test_joint_map_from_dict_matches_file(tmp_path):
     from_file = load_joint_map(write_map(tmp_path, SIGNED_MAP))
     from_dict = JointMap.from_dict(yaml.safe_load(SIGNED_MAP), source="inline")
     assert from_file.axes == from_dict.axes
+
+
+def test_plan_profile_prints_the_cpu_seconds_of_each_stage(capsys):
+    """``kitchen-planner plan --profile``: each stage's CPU seconds and share on stderr, in the order they ran;
+    nothing without the flag."""
+    from click.testing import CliRunner
+
+    from kitchen_planner.cli.planning import _StageClock, plan_command
+
+    clock = _StageClock(True)
+    with clock.stage("busy stage"):
+        sum(k * k for k in range(300_000))
+    with clock.stage("idle stage"):
+        pass
+    clock.report()
+    lines = capsys.readouterr().err.splitlines()
+    busy, idle, total = (next(line for line in lines if line.startswith(label))
+                         for label in ("busy stage", "idle stage", "total"))
+    assert lines.index(busy) < lines.index(idle) < lines.index(total)
+    assert float(busy.split()[2]) > 0.0 and busy.split()[3] in ("100", "99")
+    quiet = _StageClock(False)
+    with quiet.stage("x"):
+        pass
+    quiet.report()
+    assert capsys.readouterr().err == ""
+    assert "--profile" in CliRunner().invoke(plan_command, ["--help"]).output

@@ -32,6 +32,33 @@ def _coded_errors():
         sys.exit(1)
 
 
+class _StageClock:
+    """CPU seconds (user + system, this process) per stage of a command, for ``--profile``; off: no output."""
+
+    def __init__(self, on: bool):
+        self.on = on
+        self.rows: list[tuple[str, float, float]] = []  # (stage, CPU s, wall s)
+
+    @contextlib.contextmanager
+    def stage(self, label: str):
+        import time
+
+        cpu, wall = time.process_time(), time.perf_counter()
+        try:
+            yield
+        finally:
+            self.rows.append((label, time.process_time() - cpu, time.perf_counter() - wall))
+
+    def report(self) -> None:
+        if not self.on or not self.rows:
+            return
+        total = sum(cpu for _, cpu, _ in self.rows)
+        click.echo("stage                          CPU s   share   wall s", err=True)
+        for label, cpu, wall in self.rows:
+            click.echo(f"{label:<28} {cpu:>8.2f} {100 * cpu / total if total else 0:>6.0f} % {wall:>8.2f}", err=True)
+        click.echo(f"{'total (imports not counted)':<28} {total:>8.2f}", err=True)
+
+
 def _analyse(recipe: str):
     try:
         from kitchen_planner.analysis.pipeline import analyze_file
@@ -137,67 +164,87 @@ def layout_command(recipe: str, output_path: str, kitchen_seed: int) -> None:
 @click.option("--margin-mm", type=click.FloatRange(min=0.0, max=50.0), default=KITCHEN_MARGIN_M * 1000.0,
               show_default=True, help="Clearance (mm) the planner keeps and the verifier demands between the arm, "
               "the gripper, held objects and everything else outside task contacts (docs/clearance.md).")
+@click.option("--profile", is_flag=True, default=False,
+              help="Print the CPU seconds of each stage (analysis and kitchen, planning, verification, each export) "
+                   "on stderr.")
 def plan_command(recipe, job_path, layout_path, json_path, html_path, pcs_path, stream_path, report_path,
-                 allow_partial, seed, kitchen_seed, margin_mm) -> None:
+                 allow_partial, seed, kitchen_seed, margin_mm, profile) -> None:
     """Plan RECIPE in a kitchen, verify the trajectory, and write the job file (and optional exports)."""
+    clock = _StageClock(profile)
     with _coded_errors():
-        from tqdm import tqdm
+        _plan(clock, recipe, job_path, layout_path, json_path, html_path, pcs_path, stream_path, report_path,
+              allow_partial, seed, kitchen_seed, margin_mm)
+    clock.report()
 
-        from kitchen_planner.errors import PlanningError
-        from kitchen_planner.planning.objects import ObjectDatabase
-        from kitchen_planner.planning.planner import plan_recipe_with_stats
-        from kitchen_planner.planning.procedure import PLANNED, build_procedure, executability_report
-        from kitchen_planner.planning.verify import held_object_tracks, verify_plan
-        from kitchen_planner.files import OutputSet
 
-        # every output path is checked before any work (E714/E715); all are written together or none
-        outputs = OutputSet([p for p in (job_path, json_path, pcs_path, stream_path, html_path, report_path) if p])
+def _plan(clock, recipe, job_path, layout_path, json_path, html_path, pcs_path, stream_path, report_path,
+          allow_partial, seed, kitchen_seed, margin_mm) -> None:
+    """The plan command's work, each stage timed by ``clock``."""
+    from tqdm import tqdm
+
+    from kitchen_planner.errors import PlanningError
+    from kitchen_planner.planning.objects import ObjectDatabase
+    from kitchen_planner.planning.planner import plan_recipe_with_stats
+    from kitchen_planner.planning.procedure import PLANNED, build_procedure, executability_report
+    from kitchen_planner.planning.verify import held_object_tracks, verify_plan
+    from kitchen_planner.files import OutputSet
+
+    # every output path is checked before any work (E714/E715); all are written together or none
+    outputs = OutputSet([p for p in (job_path, json_path, pcs_path, stream_path, html_path, report_path) if p])
+    with clock.stage("analysis and kitchen"):
         layout, analysis = _load(recipe, layout_path, kitchen_seed)
         _report_lacks(analysis, layout, layout_path)
         before = build_procedure(analysis, ObjectDatabase.from_layout(layout, analysis))
-        if not any(s.status == PLANNED for s in before.statuses):
-            raise PlanningError(_nothing_executable(before.statuses), path=recipe, code="E606")
-        with tqdm(total=1, unit="primitive", file=sys.stderr, leave=False, desc="planning") as bar:
-            def progress(done: int, total: int, label: str) -> None:
-                bar.total = total
-                bar.n = done
-                bar.set_postfix_str(label[:40])
-                bar.refresh()
+    if not any(s.status == PLANNED for s in before.statuses):
+        raise PlanningError(_nothing_executable(before.statuses), path=recipe, code="E606")
+    with clock.stage("planning"), tqdm(total=1, unit="primitive", file=sys.stderr, leave=False,
+                                       desc="planning") as bar:
+        def progress(done: int, total: int, label: str) -> None:
+            bar.total = total
+            bar.n = done
+            bar.set_postfix_str(label[:40])
+            bar.refresh()
 
-            plan, stats = plan_recipe_with_stats(analysis, layout, _planner_options(seed, allow_partial, margin_mm),
-                                                 progress=progress)
-        if not any(s.status == PLANNED for s in stats.statuses):
-            raise PlanningError(_nothing_executable(stats.statuses), path=recipe, code="E606")
-        from kitchen_planner.verification import VerifierSettings
+        plan, stats = plan_recipe_with_stats(analysis, layout, _planner_options(seed, allow_partial, margin_mm),
+                                             progress=progress)
+    if not any(s.status == PLANNED for s in stats.statuses):
+        raise PlanningError(_nothing_executable(stats.statuses), path=recipe, code="E606")
+    from kitchen_planner.verification import VerifierSettings
 
+    with clock.stage("verification"):
         report = verify_plan(plan, layout, settings=VerifierSettings(margin_m=margin_mm / 1000.0))
-        from kitchen_planner import export
+    from kitchen_planner import export
 
-        with outputs:
+    with outputs:
+        with clock.stage("job file (sparse, verified)"):
             export.write_job_file(plan, outputs.temporary(job_path))
-            if json_path:
+        if json_path:
+            with clock.stage("trajectory JSON"):
                 export.write_trajectory_json(plan, outputs.temporary(json_path))
-            if pcs_path:
+        if pcs_path:
+            with clock.stage("PacScript (verified)"):
                 export.write_pacscript(plan, outputs.temporary(pcs_path))
-            if stream_path:
+        if stream_path:
+            with clock.stage("joint stream"):
                 export.write_joint_stream(plan, outputs.temporary(stream_path), period_s=0.008)
-            if html_path:
-                from kitchen_planner.planning import viewer
+        if html_path:
+            from kitchen_planner.planning import viewer
 
+            with clock.stage("Meshcat recording"):
                 viewer.record_html(layout, plan, outputs.temporary(html_path),
                                    object_tracks=held_object_tracks(plan, layout))
-            if report_path:
-                document = executability_report(stats.statuses, recipe=analysis.recipe.name, layout=layout.path)
-                outputs.write_text(report_path, json.dumps(document, ensure_ascii=False, indent=2) + "\n")
-        written = [str(p) for p in outputs.targets]
-        duration = plan.segments[-1].times[-1] if plan.segments else 0.0
-        for line in before.checklist:
-            click.echo(line)
-        click.echo(f"planned {len(plan.segments)} primitives, {duration:.1f} s")
-        click.echo(report.describe())
-        for skipped in plan.skipped:
-            click.echo(f"not executable: step {skipped.step} {skipped.operation}: {skipped.reason}")
-        click.echo("wrote " + ", ".join(written))
+        if report_path:
+            document = executability_report(stats.statuses, recipe=analysis.recipe.name, layout=layout.path)
+            outputs.write_text(report_path, json.dumps(document, ensure_ascii=False, indent=2) + "\n")
+    written = [str(p) for p in outputs.targets]
+    duration = plan.segments[-1].times[-1] if plan.segments else 0.0
+    for line in before.checklist:
+        click.echo(line)
+    click.echo(f"planned {len(plan.segments)} primitives, {duration:.1f} s")
+    click.echo(report.describe())
+    for skipped in plan.skipped:
+        click.echo(f"not executable: step {skipped.step} {skipped.operation}: {skipped.reason}")
+    click.echo("wrote " + ", ".join(written))
 
 
 def _planner_options(seed: int, allow_partial: bool, margin_mm: float):
