@@ -10,7 +10,8 @@
 Both print the share of each stage (cumulative time of the functions that make it up; sub-stages are
 indented) and the functions with the most own time, on the CPU clock by default (``--timer wall``
 otherwise).  cProfile slows pure-Python code more than compiled calls, so the Python shares are upper
-bounds.  ``plan-stages`` times the command's top-level stages in CPU without a profiler.
+bounds.  ``plan-stages`` times the command's top-level stages in CPU without a profiler, with the verifier's
+signed-distance queries of each (``kitchen-planner plan --profile`` prints the same stages' CPU seconds).
 benchmarks/PROFILE.md reads these figures.
 """
 
@@ -155,15 +156,25 @@ def time_plan_stages() -> None:
     from kitchen_planner.planning.planner import PlannerOptions, plan_recipe_with_stats
     from kitchen_planner.planning.verify import verify_plan
 
+    from kitchen_planner.verification.model import KitchenModel
+
     logging.getLogger("drake").setLevel(logging.WARNING)
     rows = []
+    queries = [0]  # the verifier's signed-distance queries (one a measured configuration)
+    contacts = KitchenModel.contacts
+
+    def counted(self, *args, **kwargs):
+        queries[0] += 1
+        return contacts(self, *args, **kwargs)
+
+    KitchenModel.contacts = counted
 
     def stage(label, function):
-        started = time.process_time()
+        started, before = time.process_time(), queries[0]
         try:
             return function()
         finally:
-            rows.append((label, time.process_time() - started))
+            rows.append((label, time.process_time() - started, queries[0] - before))
 
     try:
         analysis = stage("recipe analysis", lambda: analyze_file(ROOT / "examples/pancake.txt"))
@@ -173,9 +184,10 @@ def time_plan_stages() -> None:
         stage("export (job file)", lambda: export.write_job_file(plan, "/tmp/p.job"))
     except KitchenPlannerError as error:
         print(f"(stopped: {error})")
-    total = sum(seconds for _, seconds in rows)
-    for label, seconds in rows:
-        print(f"{label:<24} {seconds:>7.2f} s CPU {100 * seconds / total:>4.0f}%")
+    total = sum(seconds for _, seconds, _ in rows)
+    for label, seconds, count in rows:
+        print(f"{label:<24} {seconds:>7.2f} s CPU {100 * seconds / total:>4.0f}%"
+              + (f"  {count:>6} verifier signed-distance queries" if count else ""))
     print(f"{'total':<24} {total:>7.2f} s CPU (imports not counted)")
 
 
