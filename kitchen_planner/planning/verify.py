@@ -74,7 +74,13 @@ def verify_plan(plan: Plan, layout: Layout, *, settings=None, verifier=None) -> 
     from kitchen_planner.verification.verifier import where
     from kitchen_planner.verification.path import SegmentLabel
 
-    v = verifier or Verifier(layout, settings or VerifierSettings())
+    v = verifier
+    if v is None:
+        try:  # the model with the plan's food bodies at once (not a model without them first, then another)
+            v = Verifier(layout, settings or VerifierSettings(), foods=plan.foods)
+        except (ExportError, AttributeError, TypeError):  # a food body it cannot hold: refused where the tracks are
+            # read, as before
+            v = Verifier(layout, settings or VerifierSettings())
     if tuple(plan.joint_names) != ("joint1", "joint2", "joint3", "joint4", "joint5", "joint6"):
         raise ExportError(f"plan joints {plan.joint_names} do not match the robot's joint1..joint6", code="E705")
     previous_end = None

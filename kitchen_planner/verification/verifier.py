@@ -205,11 +205,14 @@ class _Hold:
 class Verifier:
     """Checks executed paths in one layout; build once, verify many (the model is built in the constructor)."""
 
-    def __init__(self, layout, settings: VerifierSettings = VerifierSettings()):
+    def __init__(self, layout, settings: VerifierSettings = VerifierSettings(), *, foods=()):
+        """``foods``: the FoodTracks of the plan to be verified, whose bodies the first model holds (else it is
+        built again holding them at the first :meth:`use_foods`)."""
         self.layout = layout
         self.settings = settings
-        self.model = KitchenModel(layout)
-        self._food_models: dict[tuple, KitchenModel] = {(): self.model}
+        key = tuple(sorted((f.name, f.model_url) for f in foods))
+        self.model = KitchenModel(layout, key)
+        self._food_models: dict[tuple, KitchenModel] = {key: self.model}
         self.last_grip_width_m: float | None = None  # the object width between the fingers at the last grasp (m)
         self.last_grip_shift_m: float = 0.0  # how far the fingers pushed the object at the last grasp (m)
 
