@@ -21,7 +21,7 @@ def pancake():
     """(plan, its disc's track, a verifier) of the README pancake in the default layout, planned once a session."""
     plan, _, layout = planned("default")
     (track,) = plan.foods
-    return plan, track, Verifier(layout)
+    return plan, track, Verifier(layout, foods=plan.foods)
 
 
 def _with_poses(plan, track: FoodTrack, edit) -> object:
@@ -33,7 +33,7 @@ def _with_poses(plan, track: FoodTrack, edit) -> object:
 
 def _verify(verifier, plan, **settings):
     if settings:
-        verifier = Verifier(verifier.layout, VerifierSettings(**settings))
+        verifier = Verifier(verifier.layout, VerifierSettings(**settings), foods=plan.foods)
     return verifier.verify_path(plan_polyline(plan), measure_blends=True)
 
 
