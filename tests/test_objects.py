@@ -63,12 +63,42 @@ def test_pancake_resolution(layout):
     assert final.object("ingredient_bowl_1").contents == ()
 
 
-def test_target_without_objects_takes_unused_ingredients(layout):
+def with_texts(recipe, texts: dict[int, str]):
+    """``recipe`` with the sentence of each step in ``texts`` worded as given (the tasks stay as they are)."""
+    steps = tuple(dataclasses.replace(step, sentences=tuple(dataclasses.replace(sentence, text=texts[step.n])
+                                                            for sentence in step.sentences))
+                  if step.n in texts else step for step in recipe.steps)
+    return dataclasses.replace(recipe, steps=steps)
+
+
+def test_a_target_without_objects_takes_the_unused_ingredients_only_when_its_sentence_names_them_together(layout):
+    """「規定量入れる」 names every ingredient (collective_words.tsv): the ones not yet used go in."""
     recipe = analysis("r", ["小麦粉", "砂糖", "牛乳"], [[["add", "A:砂糖", "U:ボウル"]], [["add", "U:ボウル"]]])
+    recipe = with_texts(recipe, {2: "規定量入れる。"})
     resolved, _ = resolve_recipe(database_for(layout, recipe), recipe)
     assert resolved[1].executable and set(resolved[1].foods) == {"小麦粉", "牛乳"}
     assert resolved[1].target == "mixing_bowl"
     assert any("not yet used" in note for note in resolved[1].filled)
+
+
+def test_a_moving_task_naming_no_food_never_takes_everything_left(layout):
+    """「ここは時間をかけて」 read as pour names no food: it pours nothing rather than the whole ingredient list."""
+    recipe = analysis("r", ["小麦粉", "砂糖", "牛乳"], [[["add", "A:砂糖", "U:ボウル"]], [["pour", "U:ボウル"]]])
+    recipe = with_texts(recipe, {2: "ここは時間をかけて。"})
+    resolved, _ = resolve_recipe(database_for(layout, recipe), recipe)
+    pour = resolved[1]
+    assert not pour.executable and pour.foods == ()
+    assert "names no food" in pour.reason
+
+
+def test_a_moving_task_naming_no_food_moves_the_mixture_just_made_into_another_container():
+    """「Aを混ぜ、フライパンに加える」: the mixture in the bowl, not the unused ingredients."""
+    recipe = analysis("r", ["小麦粉", "砂糖", "牛乳"], [[["add", "A:砂糖", "F:牛乳", "U:ボウル"], ["mix"],
+                                                      ["add", "E:フライパン"]]])
+    resolved, _ = composed_resolution(recipe)
+    add = resolved[2]
+    assert add.executable and add.sources == ("mixing_bowl",) and set(add.foods) == {"砂糖", "牛乳"}
+    assert "小麦粉" not in add.foods
 
 
 def test_objects_without_target_use_the_current_container(layout):
@@ -193,8 +223,33 @@ def test_a_lid_goes_on_the_pot_and_comes_off_before_food_goes_in():
     cabbage = by_step[(2, 0)]
     assert cabbage.executable and cabbage.lid_off == (("pot_lid", "pot"),)  # opened first
     assert "first takes pot_lid off pot" in cabbage.filled
-    uncover = by_step[(2, 2)]  # 蓋を取る with the lid already off: refused with the reason
-    assert not uncover.executable and "not covered" in uncover.reason
+    # the pot simmers on covered: the lid goes back on after the cabbage, so 蓋を取る later takes it off
+    assert cabbage.lid_on == (("pot_lid", "pot"),)
+    uncover = by_step[(2, 2)]
+    assert uncover.executable and uncover.lid_off == (("pot_lid", "pot"),), uncover.reason
+    assert snapshots[-1].lids_on == ()
+
+
+def test_a_lid_taken_off_that_is_not_on_is_refused_with_the_reason():
+    recipe = _with_verbs(analysis("r", ["水", "人参"], [
+        [["add", "A:水", "F:人参", "E:鍋"], ["cover"], ["simmer", "S:10分"]],
+        [["cover"], ["cover"]],
+    ]), {(1, 1): "蓋をする", (2, 0): "蓋を取る", (2, 1): "蓋を取る"})
+    resolved, _ = composed_resolution(recipe)
+    assert resolved[-2].executable
+    assert not resolved[-1].executable and "not covered" in resolved[-1].reason
+
+
+def test_a_task_taking_food_out_of_a_covered_pot_leaves_the_lid_off():
+    """「蓋をして煮る。器に盛る」: the lid comes off and stays off; nothing cooks on in the pot."""
+    recipe = _with_verbs(analysis("r", ["水", "人参"], [
+        [["add", "A:水", "F:人参", "E:鍋"], ["cover"], ["simmer", "S:10分"]],
+        [["transfer", "U:皿"]],
+    ]), {(1, 1): "蓋をする"})
+    resolved, snapshots = composed_resolution(recipe)
+    serve = resolved[-1]
+    assert serve.executable and serve.lid_off == (("pot_lid", "pot"),) and serve.lid_on == ()
+    assert snapshots[-1].lids_on == ()
 
 
 def test_cover_with_film_is_not_a_lid_motion(layout):
@@ -413,7 +468,7 @@ def test_the_rest_left_in_its_container_is_not_an_unused_ingredient():
     """An add naming no food takes the ingredients not yet used: the rest of a food used in part is not one."""
     recipe = worded_analysis(["バター", "きのこ"], [
         ("フライパンにバターの半量を入れる。", [["add", "E:フライパン", "A:バター"]]),
-        ("加える。", [["add"]]),
+        ("残りの材料を加える。", [["add"]]),
     ])
     resolved, _ = composed_resolution(recipe)
     assert resolved[1].executable and resolved[1].foods == ("きのこ",)
@@ -469,3 +524,119 @@ def test_seasonings_mixed_after_serving_are_mixed_in_an_empty_bowl_never_on_the_
     bowl = snapshots[3].object(mix.target)  # the ☆ container when they share one, else an empty bowl
     assert bowl.role in ("ingredient_bowl", "cookware") and snapshots[3].heater_for(mix.target) is None
     assert {"めんつゆ", "水"} <= set(snapshots[4].object(mix.target).contents)
+
+
+# ---------------------------------------------------------------- issue 10: tracked food, no nonsense
+
+
+def test_a_short_food_word_names_the_listed_ingredient_without_its_bracketed_note_and_with_rendaku(layout):
+    recipe = analysis("r", ["牛すね肉（カレー・シチュー用）", "パセリ（みじん切り）", "合いびき肉"], [[["add", "F:牛肉", "U:ボウル"]]])
+    db = database_for(layout, recipe)
+    assert db.ingredient_named("牛肉") == "牛すね肉（カレー・シチュー用）"  # the note is not part of the name
+    assert db.ingredient_named("パセリ") == "パセリ（みじん切り）"
+    assert db.ingredient_named("ひき肉") == "合いびき肉"  # 合い + ひき: the second part voiced
+    assert db.ingredient_named("豚肉") == "豚肉"  # no listed name it is a short form of
+
+
+def test_an_a_code_naming_a_listed_ingredient_by_its_short_name_gets_no_second_container():
+    from kitchen_planner.planning.objects import kitchen_ingredients
+
+    recipe = analysis("r", ["パセリ（みじん切り）", "水"], [[["sprinkle", "A:パセリ", "U:皿"], ["add", "A:湯"]]])
+    assert kitchen_ingredients(recipe) == ("パセリ（みじん切り）", "水", "湯")
+
+
+def test_food_taken_out_to_wait_leaves_the_pan_in_use_and_food_served_makes_the_plate_the_place():
+    """「取り出す」 sets food aside (transfer_senses.tsv aside): the next 「焼く」 is the pan's, not the plate's;
+    「盛る」 serves it: the next 「散らす」 is onto the plate."""
+    recipe = _with_verbs(analysis("r", ["鶏肉", "玉ねぎ", "パセリ"], [
+        [["add", "F:鶏肉", "E:フライパン"], ["bake"], ["transfer"]],
+        [["add", "F:玉ねぎ"], ["bake"], ["transfer"], ["sprinkle", "F:パセリ"]],
+    ]), {(1, 2): "取り出す", (2, 2): "盛る"})
+    resolved, snapshots = composed_resolution(recipe)
+    aside, onion, bake = resolved[2], resolved[3], resolved[4]
+    assert aside.executable and aside.sources == ("frying_pan",) and aside.target == "plate"
+    assert onion.executable and onion.target == "frying_pan", onion.reason
+    assert bake.executable and bake.target == "frying_pan", bake.reason
+    sprinkle = resolved[-1]
+    assert sprinkle.executable and sprinkle.target == "plate"
+
+
+def test_a_task_refused_in_the_cookware_it_names_leaves_that_cookware_in_use():
+    """「フライパンにバター（分量外）を溶かし、マッシュルームを入れる」: the butter is used up, so the melting is
+    refused, but the mushrooms still go into the frying pan, not the pot in use before."""
+    recipe = analysis("r", ["水", "人参", "バター", "マッシュルーム"], [
+        [["add", "A:水", "F:人参", "A:バター", "E:鍋"], ["boil"]],
+        [["dissolve", "E:フライパン", "A:バター"], ["add", "F:マッシュルーム"], ["stir_fry", "C:medium"]],
+    ])
+    resolved, _ = composed_resolution(recipe)
+    melt, add, fry = resolved[2:]
+    assert not melt.executable and melt.target == "frying_pan"
+    assert add.executable and add.target == "frying_pan", add.reason
+    assert fry.executable and fry.target == "frying_pan" and fry.tool == "turner"
+
+
+def test_a_step_done_meanwhile_uses_a_second_pot_and_the_work_then_goes_on_in_the_first():
+    """「煮込んでいる間に、ブロッコリーは塩を加えた熱湯でゆでる」 (parallel_cues.tsv): the stew pot is busy, so the
+    salted water goes into the second pot; the next step adds to the stew again."""
+    recipe = analysis("r", ["水", "牛肉", "ブロッコリー", "塩", "湯", "じゃがいも"], [
+        [["add", "A:水", "F:牛肉", "E:鍋"], ["simmer", "C:low", "S:90分"]],
+        [["cut", "F:ブロッコリー"], ["add", "A:塩", "A:湯"], ["parboil", "S:2分"]],
+        [["add", "F:じゃがいも"], ["simmer", "S:20分"]],
+    ])
+    recipe = with_texts(recipe, {2: "煮込んでいる間に、ブロッコリーは小房に分け、塩を加えた熱湯で2分ほどゆでる。"})
+    resolved, snapshots = composed_resolution(recipe)
+    salt, boil = resolved[3], resolved[4]
+    assert salt.executable and salt.target not in ("pot", None) and snapshots[0].model_of(salt.target) == "pot"
+    assert boil.executable and boil.target == salt.target, boil.reason
+    assert "ブロッコリー" in boil.foods  # the food the step just prepared is what is boiled
+    assert "still cooking" in " ".join(salt.filled)
+    potato, simmer = resolved[5], resolved[6]
+    assert potato.executable and potato.target == "pot" and simmer.target == "pot"
+    assert "牛肉" in snapshots[-1].object("pot").contents and "ブロッコリー" not in snapshots[-1].object("pot").contents
+
+
+def test_without_a_meanwhile_cue_the_pot_in_use_takes_the_food():
+    recipe = analysis("r", ["水", "牛肉", "塩"], [
+        [["add", "A:水", "F:牛肉", "E:鍋"], ["simmer", "S:90分"]],
+        [["add", "A:塩"], ["simmer", "S:2分"]],
+    ])
+    resolved, _ = composed_resolution(recipe)
+    assert resolved[2].executable and resolved[2].target == "pot"
+
+
+def test_seasonings_sprinkled_on_a_food_just_prepared_are_part_of_its_preparation():
+    """「牛肉は一口大に切り、塩、こしょうをふる」: no container named; the seasonings go on the cut beef in its own
+    container, before cooking starts, never into an empty bowl."""
+    recipe = analysis("r", ["牛肉", "塩", "こしょう", "サラダ油"], [
+        [["cut", "F:牛肉"], ["sprinkle", "A:塩", "A:こしょう"]],
+        [["heat", "A:サラダ油", "E:鍋"], ["transfer", "F:@1|牛肉"]],
+    ])
+    resolved, snapshots = composed_resolution(recipe)
+    cut, season = resolved[0], resolved[1]
+    assert is_prerequisite(cut) and is_prerequisite(season), season.reason
+    assert season.target == cut.sources[0] and "on 牛肉" in season.reason
+    assert set(snapshots[2].object(season.target).contents) == {"牛肉", "塩", "こしょう"}
+    beef = resolved[-1]
+    assert beef.executable and beef.target == "pot" and set(beef.foods) == {"牛肉", "塩", "こしょう"}
+
+
+def test_a_mix_in_cookware_on_a_heater_uses_the_turner_not_the_whisk():
+    recipe = analysis("r", ["玉ねぎ", "卵", "牛乳"], [
+        [["add", "F:玉ねぎ", "E:フライパン"], ["mix"]],
+        [["add", "F:卵", "F:牛乳", "U:ボウル"], ["mix"]],
+    ])
+    resolved, _ = composed_resolution(recipe)
+    assert resolved[1].tool == "turner" and resolved[3].tool == "whisk"
+
+
+def test_a_referenced_food_not_in_that_steps_container_is_taken_where_it_is():
+    """「7のブロッコリーを添える」 after step 7 set the mushrooms aside on the plate: the broccoli, from where it is,
+    not everything on the plate."""
+    recipe = analysis("r", ["ブロッコリー", "マッシュルーム", "バター"], [
+        [["add", "A:バター", "F:マッシュルーム", "E:フライパン"], ["stir_fry", "C:medium"], ["transfer", "U:皿"]],
+        [["serve", "F:@1|ブロッコリー"]],
+    ])
+    resolved, snapshots = composed_resolution(recipe)
+    serve = resolved[-1]
+    assert serve.foods == ("ブロッコリー",), serve.reason
+    assert serve.sources != ("plate",)

@@ -70,6 +70,12 @@ class _Piece:
     on: str | None = None  # the burner it stands on
 
 
+#: Heaters the table has room for in front of the robot (within HEATER_ANGLE_RAD), and the piece that a third
+#: one would carry: the second pot, used only where it needs no third heater.
+MAX_HEATERS = 2
+SECOND_POT = "pot_2"
+
+
 #: Every piece the motion library can use, in placement order.
 VIRTUAL_PIECES = (
     _Piece("burner_1", "hot_plate", "E", "コンロ"),
@@ -88,6 +94,8 @@ VIRTUAL_PIECES = (
     _Piece("spoon", "spoon"),
     _Piece("pot_lid", "pot_lid"),
     _Piece("pan_lid", "pan_lid"),
+    # a second pot, for a step done while the first pot cooks on (煮込んでいる間に…ゆでる; objects.ObjectDatabase.entering)
+    _Piece("pot_2", "pot", on="hot_plate"),
 )
 
 
@@ -181,6 +189,28 @@ def ingredient_groups(analysis: RecipeAnalysis) -> tuple[tuple[str, ...], ...]:
     return tuple(ordered)
 
 
+def ingredient_groups_by_step(analysis: RecipeAnalysis, groups) -> tuple[tuple[str, ...], ...]:
+    """``groups`` with those first taken out in the same step merged (fewer containers, for a table with no room
+    for one per group); the unmoved group stays last.  Each task still takes only the foods it names."""
+    names = [n for g in groups for n in g]
+    resolved, _ = _resolve(_virtual_layout(VIRTUAL_PIECES, groups), analysis)
+    container_of = {f"ingredient_{k}": k - 1 for k in range(1, len(groups) + 1)}
+    step_of: dict[int, int] = {}
+    for task in resolved:
+        if task.executable:
+            for source in task.sources:
+                if source in container_of:
+                    step_of.setdefault(container_of[source], task.step)
+    merged: dict[object, list[str]] = {}
+    for k, group in enumerate(groups):
+        merged.setdefault(step_of.get(k, "unmoved"), []).extend(group)
+    ordered = [tuple(g) for key, g in merged.items() if key != "unmoved"]
+    if "unmoved" in merged:
+        ordered.append(tuple(merged["unmoved"]))
+    assert sorted(n for g in ordered for n in g) == sorted(names)
+    return tuple(ordered)
+
+
 def needed_pieces(analysis: RecipeAnalysis, groups) -> tuple[_Piece, ...]:
     """The virtual kitchen's pieces the recipe names (its E, U and T words), those some executable task
     uses (implied cookware, default tools), and the burners under used cookware."""
@@ -206,6 +236,10 @@ def needed_pieces(analysis: RecipeAnalysis, groups) -> tuple[_Piece, ...]:
         piece = by_name.get(name)
         if piece is not None and piece.on:
             used.add(piece.on)
+    heaters = [p for p in VIRTUAL_PIECES if p.name in used and p.model == "hot_plate"]
+    if SECOND_POT in used and len(heaters) > MAX_HEATERS:
+        # no room in front of the robot for a third heater: no second pot (its tasks are skipped with the reason)
+        used -= {SECOND_POT, by_name[SECOND_POT].on}
     return tuple(p for p in VIRTUAL_PIECES if p.name in used)
 
 
@@ -221,6 +255,7 @@ def compose_kitchen(analysis: RecipeAnalysis, seed: int = 0, *, validate: bool =
     pieces = needed_pieces(analysis, groups)
     left_out: list[tuple[str, str]] = []
     first_error: SceneError | None = None
+    merged = False
     while True:
         try:
             kitchen = _placed_kitchen(analysis, pieces, groups, seed, validate,
@@ -230,7 +265,13 @@ def compose_kitchen(analysis: RecipeAnalysis, seed: int = 0, *, validate: bool =
             first_error = first_error or error
             smaller = roomier(analysis, pieces, groups) if len(left_out) < MAX_LEFT_OUT else None
             if smaller is None:
-                raise first_error from None
+                fewer = None if merged else ingredient_groups_by_step(analysis, groups)
+                if fewer is None or len(fewer) == len(groups):
+                    raise first_error from None
+                # more containers than the table holds: the ingredients first used in one step share one
+                groups, merged = fewer, True
+                pieces, left_out = needed_pieces(analysis, groups), []
+                continue
             pieces, dropped, why = smaller
             left_out.append((dropped, why))
 

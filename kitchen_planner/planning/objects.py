@@ -26,6 +26,15 @@ database"):
   the robot cannot do it: it is skipped, its reason ending with
   :data:`DURING_COOKING` (a person's task during cooking), never listed as
   mise-en-place;
+- an add/pour/sprinkle naming no food takes the ingredients not yet used only when its sentence names them
+  together (規定量: vocab/planning/collective_words.tsv), else the mixture just made, else it is refused;
+- seasonings sprinkled, with no container named, on the food the step has just prepared are part of its
+  preparation (a prerequisite whose result is in that food's container);
+- food set aside (取り出す: transfer_senses.tsv ``aside``) leaves the cookware it came from in use; a task
+  refused in the cookware it names leaves that cookware in use;
+- a step done meanwhile (煮込んでいる間に: parallel_cues.tsv) finds the cookware in use ``busy``: its tasks use
+  another instance (a second pot) or are refused with the reason, and the next step works in it again;
+- a task that reaches into a covered pot cooking on puts the lid back on after it;
 - a task that moves part of a food (卵の2/3, バターの半量: vocab/planning/portions.tsv)
   leaves the rest in its container (``partial``); 残りの X takes the rest, and a
   food a later task calls the rest of was used in parts before.
@@ -95,11 +104,15 @@ PLANNING_TABLES = {
     "transfer_senses.tsv": ("verb", "sense", "example", "source"),
     "food_bodies.tsv": ("operation", "surface", "model", "example", "source"),
     "portions.tsv": ("side", "pattern", "portion", "example", "source"),
+    "collective_words.tsv": ("pattern", "example", "source"),
+    "parallel_cues.tsv": ("pattern", "example", "source"),
 }
 #: What a cover verb may do with a lid (cover_senses.tsv).
 COVER_SENSES = ("on", "off", "none")
-#: Where a transfer verb puts food when no destination is named (transfer_senses.tsv).
-TRANSFER_SENSES = ("into", "out")
+#: Where a transfer verb puts food when no destination is named (transfer_senses.tsv): ``into`` the cookware in
+#: use, ``out`` onto the plate (served: the plate is where the next task works), ``aside`` onto the plate to wait
+#: (取り出す: the cookware it came out of stays the one in use).
+TRANSFER_SENSES = ("into", "out", "aside")
 #: How much of a food a task moves (portions.tsv): ``part`` leaves the rest in its container, ``rest`` takes what is
 #: left; the side of the food word the pattern is read on.
 PORTIONS = ("part", "rest")
@@ -136,12 +149,13 @@ def _read_planning_table(path: str, columns: tuple[str, ...]) -> tuple[dict[str,
             raise VocabularyError(f"a row needs {len(columns)} non-empty cells ({', '.join(columns)})",
                                   path=path, line=number, code="E225")
         row = dict(zip(columns, (cell.strip() for cell in cells)))
-        if "portion" in row:
+        if "pattern" in row:
             try:
                 re.compile(row["pattern"])
             except re.error as error:
                 raise VocabularyError(f"pattern {row['pattern']!r} is not a regular expression: {error}",
                                       path=path, line=number, code="E225") from None
+        if "portion" in row:
             if row["portion"] not in PORTIONS or row["side"] not in PORTION_SIDES:
                 raise VocabularyError(f"side must be {' or '.join(PORTION_SIDES)} and portion {' or '.join(PORTIONS)}"
                                       f" in {line!r}", path=path, line=number, code="E225")
@@ -162,6 +176,68 @@ def food_portion(sentence: str, start: int, surface: str) -> str | None:
         if row["side"] not in found and re.search(row["pattern"], text):
             found[row["side"]] = row["portion"]
     return found.get("after") or found.get("before")
+
+
+def _indexed_tasks(analysis: RecipeAnalysis):
+    """(step, task index in the step, task) of every kept task, as :func:`resolve_recipe` numbers them."""
+    for step in analysis.steps:
+        for index, task in enumerate(step.tasks):
+            yield step.n, index, task
+
+
+def _collective_tasks(analysis: RecipeAnalysis) -> tuple[tuple[int, int], ...]:
+    """(step, task index) of the tasks in a sentence that names the ingredients together (規定量, 材料をすべて:
+    vocab/planning/collective_words.tsv)."""
+    patterns = [re.compile(row["pattern"]) for row in planning_table("collective_words.tsv")]
+    found = []
+    for step in analysis.steps:
+        index = 0
+        for sentence in step.sentences:
+            if sentence.excluded is not None:
+                continue
+            named = any(p.search(sentence.text) for p in patterns)
+            for _ in sentence.tasks:
+                if named:
+                    found.append((step.n, index))
+                index += 1
+    return tuple(found)
+
+
+def _parallel_steps(analysis: RecipeAnalysis) -> tuple[int, ...]:
+    """The steps whose first kept sentence starts with a cue that they are done meanwhile (煮込んでいる間に:
+    vocab/planning/parallel_cues.tsv)."""
+    patterns = [re.compile(row["pattern"]) for row in planning_table("parallel_cues.tsv")]
+    steps = []
+    for step in analysis.steps:
+        first = next((s for s in step.sentences if s.excluded is None), None)
+        if first is not None and any(p.search(first.text) for p in patterns):
+            steps.append(step.n)
+    return tuple(steps)
+
+
+def _upcoming_heater_operations(analysis: RecipeAnalysis) -> tuple[tuple[tuple[int, int], str], ...]:
+    """((step, index), operation) for each task followed later in its sentence by a heater operation naming no
+    cookware: the first such operation (「塩を加えた熱湯でゆでる」: the salt goes where the parboiling happens)."""
+    found = []
+    for step in analysis.steps:
+        index = 0
+        for sentence in step.sentences:
+            if sentence.excluded is not None:
+                continue
+            tasks = sentence.tasks
+            for k in range(len(tasks)):
+                later = next((t.operation for t in tasks[k + 1:] if t.operation in HEATER_OPERATIONS
+                              and implied_cookware(t.operation) is not None and not t.of_type(CodeType.E, CodeType.U)),
+                             None)
+                if later is not None:
+                    found.append(((step.n, index), later))
+                index += 1
+    return tuple(found)
+
+
+def _verb(task: Task) -> str | None:
+    """The V headword of ``task`` (None when it has no verb)."""
+    return task.verb.word if task.verb is not None else None
 
 
 def _code_portions(analysis: RecipeAnalysis) -> tuple[tuple[tuple[int, int, int, str], str], ...]:
@@ -229,6 +305,9 @@ DEFAULT_HEAT_BY_OPERATION = {"heat_off": "off"}
 _TOOL_WORD_FOR = {"flip": "フライ返し", "transfer": "フライ返し", "serve": "フライ返し",
                   "mix": "泡立て器", "whisk": "泡立て器", "dissolve": "泡立て器",
                   "stir_fry": "フライ返し"}
+#: The tool mixing uses in cookware on a heater when the recipe names none: a turner's flat blade stirs a pan or a
+#: pot (木べらで混ぜる), where a whisk's wire head is for beating in a bowl.
+_TOOL_WORD_ON_HEATER = {"mix": "フライ返し", "dissolve": "フライ返し"}
 
 
 @dataclass(frozen=True)
@@ -331,6 +410,11 @@ class ObjectDatabase:
     code_portions: tuple[tuple[tuple[int, int, int, str], str], ...] = ()  # food codes with a portion word
     in_parts: tuple[str, ...] = ()  # foods a task calls the rest of (残りの X): used in parts before that
     partial: tuple[tuple[str, str], ...] = ()  # (food, the container holding the rest of it after a part moved)
+    set_aside: tuple[tuple[int, int], ...] = ()  # (step, task index) of the transfers that set food aside (取り出す)
+    collective: tuple[tuple[int, int], ...] = ()  # (step, task index) of tasks whose sentence names every ingredient
+    parallel_steps: tuple[int, ...] = ()  # steps done while the previous cooking goes on (煮込んでいる間に)
+    busy: str | None = None  # the cookware cooking on while a parallel step uses other cookware
+    upcoming: tuple[tuple[tuple[int, int], str], ...] = ()  # ((step, index), the step's next heater operation)
 
     # ---------------------------------------------------------------- building
 
@@ -374,7 +458,11 @@ class ObjectDatabase:
         missing = tuple(name for name in names if name not in placed_foods)
         model_names = tuple((o.name, o.model_name) for o in layout.objects)
         database = cls(objects=tuple(objects), ingredient_codes=tuple(codes), missing_ingredients=missing,
-                       cookware_rows=rows, model_names=model_names, code_portions=_code_portions(analysis))
+                       cookware_rows=rows, model_names=model_names, code_portions=_code_portions(analysis),
+                       set_aside=tuple((n, index) for n, index, task in _indexed_tasks(analysis)
+                                       if task.operation == "transfer" and transfer_sense(_verb(task)) == "aside"),
+                       collective=_collective_tasks(analysis), parallel_steps=_parallel_steps(analysis),
+                       upcoming=_upcoming_heater_operations(analysis))
         in_parts = tuple(dict.fromkeys(database.ingredient_named(word) for (_, _, _, word), portion
                                        in database.code_portions if portion == "rest"))
         return replace(database, in_parts=in_parts)._with_supports()
@@ -409,6 +497,18 @@ class ObjectDatabase:
             if obj.role != "ingredient_bowl" and obj.code in self._codes_with_model(row.model):
                 return obj
         return None
+
+    def all_realising(self, code_type: str, word: str) -> tuple[ObjectState, ...]:
+        """Every object realising a vocabulary word (:meth:`find_word`'s first), in layout order."""
+        first = self.find_word(code_type, word)
+        if first is None:
+            return ()
+        row = self._row(code_type, word)
+        codes = self._codes_with_model(row.model) if row is not None and row.model else set()
+        others = tuple(o for o in self.objects if o.name != first.name and o.role == first.role
+                       and (o.vocab_word == first.vocab_word or o.code in codes)
+                       and self.model_of(o.name) == self.model_of(first.name))
+        return (first,) + others
 
     def holding(self, food: str) -> ObjectState | None:
         """The object whose contents include ``food`` (its ingredient bowl first)."""
@@ -462,13 +562,13 @@ class ObjectDatabase:
     def ingredient_named(self, word: str) -> str:
         """The ingredient a food word names: itself when listed, else the one listed name it is a short form
         of (豚肉 for 豚こま切れ肉, ひき肉 for 豚ひき肉: the listed name ends as it does and starts with it or with its
-        first character; 餃子 is not 餃子の皮), else ``word``."""
-        names = [name for name, _ in self.ingredient_codes]
-        if word in names or len(word) < 2:
+        first character; 餃子 is not 餃子の皮), else ``word``.  A listed name is compared without its bracketed
+        notes (牛すね肉（カレー・シチュー用）: 牛肉; パセリ（みじん切り）: パセリ), and a compound's second part may
+        begin voiced (合いびき肉: ひき肉, rendaku)."""
+        names = tuple(name for name, _ in self.ingredient_codes)
+        if word in names:
             return word
-        matches = [n for n in names if len(n) > len(word) and n.endswith(word[-1])
-                   and (n[0] == word[0] or n.endswith(word))]
-        return matches[0] if len(matches) == 1 else word
+        return _listed_name(word, names) or word
 
     def step_result(self, step: int) -> str | None:
         for n, name in self.step_results:
@@ -572,16 +672,34 @@ class ObjectDatabase:
 
     def resolve(self, step: int, index: int, task: Task) -> ResolvedTask:
         """Name every object ``task`` needs, filling in what the recipe omits."""
-        return _Resolver(self, step, index, task).resolve()
+        return _Resolver(self.entering(step), step, index, task).resolve()
+
+    def entering(self, step: int) -> "ObjectDatabase":
+        """The database as step ``step`` starts: a step done meanwhile (parallel_cues.tsv) leaves the cookware in
+        use cooking (``busy``: its tasks use other cookware); the first step after it works in that cookware
+        again.  Unchanged within a step."""
+        if step in self.parallel_steps:
+            current = self.current_container
+            if self.busy is None and current is not None and self.object(current).contents \
+                    and self.object(current).role != "ingredient_bowl" and self.heater_for(current) is not None:
+                return replace(self, busy=current, current_container=None)
+            return self
+        if self.busy is not None:
+            return replace(self, current_container=self.busy, busy=None)
+        return self
 
     def apply(self, resolved: ResolvedTask) -> "ObjectDatabase":
         """The database after ``resolved`` was carried out (contents, heat, last operation, current container)."""
+        self = self.entering(resolved.step)
         if isinstance(resolved, PrerequisiteTask):
             return self._after_prerequisite(resolved)
         if not resolved.executable:
+            database = self
+            if resolved.target is not None and resolved.target != self.current_container:
+                database = replace(database, current_container=resolved.target)  # the container it names is in use
             if resolved.step in self.skipped_steps:
-                return self
-            return replace(self, skipped_steps=self.skipped_steps + (resolved.step,))
+                return database
+            return replace(database, skipped_steps=self.skipped_steps + (resolved.step,))
         op = resolved.operation
         lid_off, lid_on = lid_moves(resolved)
         database = self
@@ -598,7 +716,13 @@ class ObjectDatabase:
             database = database.move_contents(resolved.sources, resolved.target, resolved.foods, op, parts_of(resolved))
             if resolved.tool:
                 database = database.mark(resolved.tool, op)
-            return database.with_current(resolved.target, resolved.step)
+            database = database.with_current(resolved.target, resolved.step)
+            source = resolved.sources[0] if resolved.sources else None
+            if (resolved.step, resolved.index) in self.set_aside and source is not None \
+                    and self.object(source).role != "ingredient_bowl":
+                # 取り出す: the food waits on the plate (the step's result); the cookware stays the one in use
+                database = replace(database, current_container=source)
+            return database
         for name in (resolved.tool, resolved.target):
             if name:
                 database = database.mark(name, op)
@@ -616,7 +740,7 @@ class ObjectDatabase:
         if resolved.target is not None:
             database = self.move_contents(resolved.sources, resolved.target, resolved.foods, PREPARED)
             results += ((resolved.step, resolved.target),) if (resolved.step, resolved.target) not in results else ()
-            pairs = tuple((food, resolved.target) for food in resolved.foods)
+            pairs = tuple((food, resolved.target) for food in database.object(resolved.target).contents)
         else:
             database = self
             results += tuple((resolved.step, source) for source in resolved.sources
@@ -631,11 +755,21 @@ class ObjectDatabase:
 def kitchen_ingredients(analysis: RecipeAnalysis) -> tuple[str, ...]:
     """The recipe's ingredients (list order, once each), then the A codes its steps name that the list lacks."""
     names = list(dict.fromkeys(i.name for i in analysis.recipe.ingredients))
+    listed = tuple(names)
     for _, task in analysis.tasks:
         for code in task.of_type(CodeType.A):
-            if code.ref is None and not code.word.startswith("@") and code.word not in names:
+            if code.ref is None and not code.word.startswith("@") and code.word not in names \
+                    and _listed_name(code.word, listed) is None:
                 names.append(code.word)
     return tuple(names)
+
+
+def _listed_name(word: str, names: tuple[str, ...]) -> str | None:
+    """The one listed ingredient name ``word`` is a short form of (:meth:`ObjectDatabase.ingredient_named`)."""
+    if len(word) < 2:
+        return None
+    matches = [n for n in names if _without_notes(n) == word or _short_form_of(word, _without_notes(n))]
+    return matches[0] if len(matches) == 1 else None
 
 
 def _assign_ingredients(layout, analysis, names, bowls) -> dict[str, tuple[str, ...]]:
@@ -692,10 +826,21 @@ class _Resolver:
         self.portions = {(start, word): portion for (n, i, start, word), portion in database.code_portions
                          if (n, i) == (step, index)}
         self.parts: list[str] = []  # foods of which this task moves only part
+        self.substituted: tuple[int, str, str] | None = None  # (filled line, tool word, why) of a replaced tool
+        self.busy_reason: str | None = None  # why the cookware the task implies cannot be used (it is busy)
 
     def fail(self, reason: str) -> ResolvedTask:
+        """The task refused with ``reason``; its ``target`` is the cookware it names, if the kitchen has it (the
+        sentence's container stays the one in use: 「フライパンにバターを溶かし、マッシュルームを入れ」)."""
         return ResolvedTask(self.step, self.index, self.task.operation, executable=False, reason=reason,
-                            modifiers=self.modifiers(), filled=tuple(self.filled))
+                            target=self.named_cookware(), modifiers=self.modifiers(), filled=tuple(self.filled))
+
+    def named_cookware(self) -> str | None:
+        """The cookware, heater or plate the task's first E/U code names, if the kitchen has one (else None)."""
+        for code in self.task.of_type(CodeType.E, CodeType.U):
+            obj = self.db.find_word(code.type.value, code.word)
+            return obj.name if obj is not None and obj.role in ("cookware", "heater", "plate") else None
+        return None
 
     def modifiers(self) -> tuple[str, ...]:
         return tuple(c.word for c in self.task.of_type(CodeType.S))
@@ -752,9 +897,15 @@ class _Resolver:
         # kitchen's tool for the operation
         why = "no model" if row is None or row.model is None else "not in the kitchen"
         self.filled.append(f"tool = {substitute.name} in place of {code.word} ({why})")
+        self.substituted = (len(self.filled) - 1, code.word, why)
         return substitute, None
 
-    def default_tool(self) -> ObjectState | None:
+    def default_tool(self, on_heater: bool = False) -> ObjectState | None:
+        """The kitchen's tool for the operation (in cookware on a heater: :data:`_TOOL_WORD_ON_HEATER`'s)."""
+        word = _TOOL_WORD_ON_HEATER.get(self.op) if on_heater else None
+        tool = self.db.find_word("T", word) if word else None
+        if tool is not None:
+            return tool
         word = _TOOL_WORD_FOR.get(self.op)
         return self.db.find_word("T", word) if word else None
 
@@ -800,6 +951,16 @@ class _Resolver:
                                 pairs.append((food, container))
                     continue
                 container = containers[0] if containers else None
+                named = self.db.ingredient_named(code.word) if not code.word.startswith("@") else None
+                if named is not None and named in {n for n, _ in self.db.ingredient_codes} and \
+                        (container is None or named not in self.db.object(container).contents) and \
+                        self.db.holding(named) is not None:
+                    # 「7のブロッコリー」 not in what step 7 left in its container: that food, where the tracked
+                    # state has it (not everything the step's container holds)
+                    holder = self.portion_holder(code, named).name
+                    self.filled.append(f"{code.surface or code.word}: {named} is in {holder}")
+                    pairs.append((named, holder))
+                    continue
                 if container is None and ref in self.db.skipped_steps:
                     return pairs, f"{code.surface or code.word}: step {ref}'s result was not made (its tasks were skipped)"
                 if container is None or not self.db.object(container).contents:
@@ -884,7 +1045,8 @@ class _Resolver:
         if current is not None and self.db.heater_for(current) is not None and self.db.object(current).contents:
             return current, None
         for obj in self.db.objects:
-            if obj.contents and self.db.heater_for(obj.name) is not None and obj.role != "ingredient_bowl":
+            if obj.contents and self.db.heater_for(obj.name) is not None and obj.role != "ingredient_bowl" \
+                    and obj.name != self.db.busy:  # not the pot simmering on while a step is done meanwhile
                 return obj.name, None
         if current is not None and self.db.object(current).contents:
             return current, None
@@ -918,10 +1080,20 @@ class _Resolver:
         if not pairs:
             return resolved
         self.filled.extend(f"first takes {lid} off {container}" for lid, container in pairs)
+        # the covered cooking goes on (蓋をして煮込む…時々混ぜる): a task that works in the pot on a switched-on
+        # heater, taking nothing out of it, puts the lid back on after it
+        from kitchen_planner.planning.preconditions import HEAT_ON
+
+        back_on = tuple((lid, container) for lid, container in pairs
+                        if container == resolved.target and container not in resolved.sources
+                        and op not in TRANSFER_OPERATIONS and op not in FLIP_OPERATIONS
+                        and (heater := self.db.heater_for(container)) is not None
+                        and (resolved.heat if resolved.heat is not None else heater.heat) in HEAT_ON)
+        self.filled.extend(f"puts {lid} back on {container} (it cooks on covered)" for lid, container in back_on)
         lid_off, lid_on = lid_moves(resolved)
         values = {f.name: getattr(resolved, f.name) for f in fields(ResolvedTask)}
         values["filled"] = tuple(self.filled)
-        return LiddedTask(**values, lid_off=pairs + lid_off, lid_on=lid_on, parts=parts_of(resolved))
+        return LiddedTask(**values, lid_off=pairs + lid_off, lid_on=lid_on + back_on, parts=parts_of(resolved))
 
     def resolve_cover(self) -> ResolvedTask:
         """蓋をする: the container's lid goes on; 蓋を取る: it comes off; film, cloth or a weight (no model): as an
@@ -1014,6 +1186,27 @@ class _Resolver:
             return self.resolve_cover()
         return self.fail(f"unknown operation {self.task.operation!r}")
 
+    def seasoning_prepared(self, pairs) -> ResolvedTask | None:
+        """「牛肉は一口大に切り、塩、こしょうをふる」: seasonings sprinkled, with no container named, on the food the
+        step has just prepared, still in its ingredient container, are part of its preparation: a prerequisite
+        whose result is in that container (an ingredient container accepts no food from the robot)."""
+        if not (self.db.prerequisites and self.db.prerequisites[-1][0] == self.step and self.db.prerequisite_pairs):
+            return None
+        prepared = [(f, s) for f, s in self.db.prerequisite_pairs[-1]
+                    if food_in(self.db, f, s) and self.db.object(s).role == "ingredient_bowl"]
+        if not prepared or not all(self.db.object(s).role == "ingredient_bowl" for _, s in pairs):
+            return None
+        container = prepared[0][1]
+        moving = [(f, s) for f, s in pairs if s != container]
+        if not moving:
+            return None
+        foods = tuple(dict.fromkeys(f for f, _ in moving))
+        on = ", ".join(dict.fromkeys(f for f, s in prepared if s == container))
+        line = f"before starting: {self.task.operation} {', '.join(foods)} on {on} (in {container})"
+        return PrerequisiteTask(self.step, self.index, self.task.operation,
+                                sources=tuple(dict.fromkeys(s for _, s in moving)), foods=foods, target=container,
+                                modifiers=self.modifiers(), executable=False, reason=line)
+
     def resolve_moving(self) -> ResolvedTask:
         named = self.named_parts()
         if isinstance(named, ResolvedTask):
@@ -1031,6 +1224,26 @@ class _Resolver:
                 target = self.db.object(receiving[0])
                 pairs = moved
                 self.filled.append(f"target = {target.name} (holds {', '.join(f for f, s in onto if s == target.name)})")
+        if target is None and self.op == "sprinkle" and pairs:
+            seasoned = self.seasoning_prepared(pairs)
+            if seasoned is not None:
+                return seasoned
+        if self.db.busy is not None and (target is None or target.name != self.db.busy):
+            # a step done meanwhile takes nothing out of the pot cooking on (塩 stirred into the stew stays there)
+            kept = [(f, s) for f, s in pairs if s != self.db.busy]
+            if pairs and not kept:
+                return self.fail(f"{', '.join(f for f, _ in pairs)}: already in {self.db.busy}, which is still cooking")
+            if len(kept) < len(pairs):
+                self.filled.append(f"not taken from {self.db.busy} (still cooking): "
+                                   + ", ".join(f for f, s in pairs if s == self.db.busy))
+            pairs = kept
+        upcoming = dict(self.db.upcoming).get((self.step, self.index))
+        if target is None and self.db.current_container is None and upcoming is not None:
+            target = self.implied_by(upcoming, on_heater=True)  # 「塩を加えた熱湯でゆでる」: where it is parboiled
+            if target is not None:
+                self.filled[-1] += f"; the step {upcoming}s there next"
+            elif self.busy_reason:
+                return self.fail(self.busy_reason)
         if target is None:
             target_name = self.db.current_container
             if target_name is None:
@@ -1050,7 +1263,10 @@ class _Resolver:
             if pairs:
                 self.filled.append("objects = " + ", ".join(f for f, _ in pairs) + " (the step's previous preparation)")
         if not pairs:
-            pairs = self.unused_ingredients()
+            # naming no food, a task takes every ingredient not yet used only when its sentence says so (規定量,
+            # 材料をすべて: collective_words.tsv); else the food just worked on, the current mixture
+            collective = (self.step, self.index) in self.db.collective
+            pairs = self.unused_ingredients() if collective else []
             if pairs:
                 self.filled.append("objects = " + ", ".join(f for f, _ in pairs) + " (ingredients not yet used)")
             elif self.db.current_container and self.db.current_container != target_name:
@@ -1058,7 +1274,10 @@ class _Resolver:
                 pairs = [(f, current) for f in self.db.object(current).contents]
                 self.filled.append(f"objects = contents of {current} (current mixture)")
             if not pairs:
-                return self.fail("nothing to put in: every ingredient is used and no mixture is ready")
+                if collective:
+                    return self.fail("nothing to put in: every ingredient is used and no mixture is ready")
+                return self.fail(f"{self.task.operation} names no food, and no food was just worked on in another "
+                                 f"container than {target_name}")
         pairs = [(f, s) for f, s in pairs if s != target_name]
         if not pairs and named[2]:
             # 「溶き卵を流し入れる」 into the pan in use: the beaten egg is the other mixture, not the pan's contents
@@ -1085,12 +1304,21 @@ class _Resolver:
 
     def implied_cookware(self, on_heater: bool) -> ObjectState | None:
         """The cookware an operation implies when the recipe names none (炒める: a frying pan), if the kitchen has it."""
-        implied = implied_cookware(self.op)
+        return self.implied_by(self.op, on_heater)
+
+    def implied_by(self, operation: str, on_heater: bool) -> ObjectState | None:
+        """The cookware ``operation`` implies, the first one of the kitchen not ``busy`` (a second pot while the
+        first simmers on), noted in ``filled``."""
+        implied = implied_cookware(operation)
         code_type, word = implied if implied is not None else (None, None)
-        obj = self.db.find_word(code_type, word) if word else None
+        candidates = self.db.all_realising(code_type, word) if word else ()
+        obj = next((o for o in candidates if o.name != self.db.busy), None)
+        if obj is None and candidates:
+            self.busy_reason = f"{self.db.busy} is still cooking and the kitchen has no other {word} ({operation})"
         if obj is None or (on_heater and self.db.heater_for(obj.name) is None):
             return None
-        self.filled.append(f"cookware = {obj.name} ({self.task.operation} implies {word})")
+        busy = f"; {self.db.busy} is still cooking" if self.db.busy in {o.name for o in candidates} else ""
+        self.filled.append(f"cookware = {obj.name} ({operation} implies {word}{busy})")
         return obj
 
     def working_container(self, pairs, heated: bool) -> str | None:
@@ -1173,8 +1401,15 @@ class _Resolver:
         if heated and self.db.heater_for(target_name) is None:
             return self.fail(f"stir_fry needs cookware on a heater; {target_name} is not on one")
         sources, foods = self.incoming(pairs, target_name)
+        on_heater = self.db.heater_for(target_name) is not None
+        if self.substituted is not None and on_heater:  # 木べらで混ぜる in a pot: the turner stands in, not the whisk
+            line, word, why = self.substituted
+            heated_tool = self.default_tool(on_heater=True)
+            if heated_tool is not None and heated_tool != tool:
+                tool = heated_tool
+                self.filled[line] = f"tool = {tool.name} in place of {word} ({why})"
         if tool is None:
-            tool = self.default_tool()
+            tool = self.default_tool(on_heater=on_heater)
             if tool is None:
                 return self.fail(f"no tool named and the layout has no {_TOOL_WORD_FOR.get(self.op)}")
             self.filled.append(f"tool = {tool.name}")
@@ -1191,18 +1426,27 @@ class _Resolver:
         pairs, reason = self.foods() if self.op != "heat_off" else ([], None)
         if reason:
             pairs = []
+        if self.op == "parboil" and all(self.db.object(s).role != "ingredient_bowl" for _, s in pairs) \
+                and self.db.prerequisites and self.db.prerequisites[-1][0] == self.step:
+            # 「ブロッコリーは小房に分け、熱湯でゆでる」: what is boiled is the food the step has just prepared
+            prepared = [(f, s) for f, s in self.db.prerequisite_pairs[-1]
+                        if food_in(self.db, f, s) and self.db.object(s).role == "ingredient_bowl"]
+            if prepared:
+                self.filled.append("food = " + ", ".join(f for f, _ in prepared) + " (the step's previous preparation)")
+                pairs = list(pairs) + prepared
         if target is not None:
             target_name = target.name
         elif pairs:
             target_name = self.working_container(pairs, heated=True)
             if target_name is None:
-                return self.fail(f"no cookware named and none on a heater holds {', '.join(f for f, _ in pairs)}")
+                return self.fail(self.busy_reason or
+                                 f"no cookware named and none on a heater holds {', '.join(f for f, _ in pairs)}")
         else:
             target_name = self.db.current_container
             if target_name is None:
                 implied = self.implied_cookware(on_heater=True)
                 if implied is None:
-                    return self.fail("no cookware named and nothing is on a heater")
+                    return self.fail(self.busy_reason or "no cookware named and nothing is on a heater")
                 target_name = implied.name
             else:
                 self.filled.append(f"cookware = {target_name} (current container)")
@@ -1273,6 +1517,8 @@ class _Resolver:
         current = self.db.current_container
         sense = transfer_sense(self.task.verb.word if self.task.verb is not None else None)
         into = sense == "into" or (sense is None and self.db.object(source).role == "ingredient_bowl")
+        if sense == "aside":
+            self.filled.append("set aside: the cookware stays in use")
         if destination is None and into and current is not None \
                 and current != source and self.db.object(current).role != "ingredient_bowl":
             destination = self.db.object(current)  # 肉を並べる, 戻し入れる: into the cookware in use
@@ -1307,6 +1553,31 @@ def _food_part_words() -> frozenset[str]:
     from kitchen_planner.analysis.phrases import default_phrases
 
     return frozenset(default_phrases()["food_parts"].patterns("part"))
+
+
+#: Text in brackets after an ingredient's name: a note on its cut or use (（みじん切り）, (カレー用)), not its name.
+_NAME_NOTE = re.compile(r"[（(［\[【][^）)］\]】]*[）)］\]】]")
+
+
+def _without_notes(name: str) -> str:
+    """An ingredient's listed name without its bracketed notes (牛すね肉（カレー・シチュー用）: 牛すね肉)."""
+    return _NAME_NOTE.sub("", name).strip() or name
+
+
+def _voiced(character: str) -> str:
+    """The kana with the voicing mark (ひ: び; rendaku in compounds), or the character itself."""
+    import unicodedata
+
+    voiced = unicodedata.normalize("NFC", character + "\u3099")
+    return voiced if len(voiced) == 1 else character
+
+
+def _short_form_of(word: str, name: str) -> bool:
+    """Whether food word ``word`` is a short form of listed name ``name`` (longer, same last character, and the
+    same first character or the name ends with the word, its first kana voiced or not)."""
+    if len(name) <= len(word) or not name.endswith(word[-1]):
+        return False
+    return name[0] == word[0] or name.endswith(word) or name.endswith(_voiced(word[0]) + word[1:])
 
 
 def food_in(db: ObjectDatabase, food: str, container: str) -> bool:

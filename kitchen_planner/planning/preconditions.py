@@ -149,11 +149,18 @@ def _heated_on(database, task) -> str | None:
     return _heated_surface(database, task.target)
 
 
+#: Heater operations that cook food, so need some in the cookware (heat and heat_off may act on an empty pan:
+#: フライパンを熱する).
+COOKING_OPERATIONS = frozenset({"bake", "boil", "simmer", "parboil", "steam"})
+
+
 def _heater(database, task):
     if task.heater is None:
         return f"{task.operation} needs a heater and none is known"
     if task.sources and database.object(task.target).role not in ACCEPTING_ROLES:
         return f"{_label(database, task.target)} does not accept other food ({task.operation} {', '.join(task.foods)})"
+    if task.operation in COOKING_OPERATIONS and task.target is not None:
+        return _holds_food(database, task.target, task.operation, task.sources)
     return None
 
 

@@ -143,6 +143,9 @@ def task_lines(database: ObjectDatabase, resolved: ResolvedTask) -> tuple[Proced
     else:
         set_line(resolved.target)
         execute(f"{target_word}{suffix}".strip())
+    for lid, container in lid_on:  # a covered container that cooks on is closed again
+        set_line(lid)
+        lines.append(ProcedureLine(step, index, "EXECUTE", "cover", f"lid on {_word(database, container)}"))
     return tuple(lines)
 
 
