@@ -640,3 +640,81 @@ def test_a_referenced_food_not_in_that_steps_container_is_taken_where_it_is():
     serve = resolved[-1]
     assert serve.foods == ("ブロッコリー",), serve.reason
     assert serve.sources != ("plate",)
+
+
+def test_a_step_done_meanwhile_with_no_free_burner_for_a_second_pot_is_refused_with_the_reason():
+    """The pan and the stew pot take both burners: no third heater fits in front of the robot, so the broccoli is
+    not boiled in the stew (the tasks are refused, naming the busy pot)."""
+    recipe = analysis("r", ["水", "牛肉", "ブロッコリー", "塩", "湯", "きのこ"], [
+        [["add", "A:水", "F:牛肉", "E:鍋"], ["simmer", "C:low", "S:90分"]],
+        [["cut", "F:ブロッコリー"], ["add", "A:塩", "A:湯"], ["parboil", "S:2分"],
+         ["add", "F:きのこ", "E:フライパン"], ["stir_fry", "C:medium"]],
+    ])
+    recipe = with_texts(recipe, {2: "煮込んでいる間に、ブロッコリーは塩を加えた熱湯でゆで、フライパンできのこを炒める。"})
+    from kitchen_planner.planning.kitchen import compose_kitchen
+
+    kitchen = compose_kitchen(recipe, validate=False)
+    assert "pot_2" not in kitchen.pieces
+    resolved, snapshots = resolve_recipe(ObjectDatabase.from_layout(kitchen.layout, recipe), recipe)
+    salt, boil, mushrooms = resolved[3], resolved[4], resolved[5]
+    assert not salt.executable and "pot is still cooking" in salt.reason
+    assert not boil.executable and "pot is still cooking" in boil.reason
+    assert mushrooms.executable and mushrooms.target == "frying_pan"
+    assert "ブロッコリー" not in snapshots[-1].object("pot").contents
+
+
+def test_ingredient_groups_first_used_in_one_step_can_share_a_container():
+    """For a table with no room for a container per group: the groups first taken out in the same step merge."""
+    from kitchen_planner.planning.kitchen import ingredient_groups, ingredient_groups_by_step
+
+    recipe = analysis("r", ["水", "人参", "玉ねぎ", "塩", "パセリ"], [
+        [["add", "A:水", "E:鍋"], ["add", "F:人参"], ["add", "F:玉ねぎ"]],
+        [["sprinkle", "A:塩"]],
+    ])
+    groups = ingredient_groups(recipe)
+    assert len(groups) == 5
+    merged = ingredient_groups_by_step(recipe, groups)
+    assert merged == (("水", "人参", "玉ねぎ"), ("塩",), ("パセリ",))
+
+
+def test_oil_put_in_before_the_sentence_cooks_goes_into_the_pan_not_the_mixing_bowl():
+    """「規定量入れる」 (the listed ingredients, not the oil only a step names), then 「油をしいて焼く」: the oil goes where
+    the sentence bakes, the frying pan."""
+    recipe = analysis("r", ["卵", "砂糖"], [
+        [["add", "F:卵", "U:ボウル"], ["add"], ["mix"]],
+        [["add", "A:油"], ["bake"]],
+    ])
+    recipe = with_texts(recipe, {1: "ボウルに卵を割り、規定量入れる。"})
+    resolved, _ = composed_resolution(recipe)
+    assert resolved[1].foods == ("砂糖",)
+    oil, bake = resolved[3], resolved[4]
+    assert oil.executable and oil.target == "frying_pan", oil.reason
+    assert bake.executable and bake.target == "frying_pan"
+
+
+def test_taking_food_out_of_an_appliance_moves_nothing():
+    """「レンジで加熱する。取り出して粗熱を取る」: 取り出す with nothing named, the food in a bowl on no heater: refused
+    with that reason, and the cabbage stays in the bowl for the next 「和える」."""
+    recipe = _with_verbs(analysis("r", ["キャベツ", "ツナ"], [
+        [["add", "F:キャベツ", "U:ボウル"], ["microwave"]],
+        [["transfer"], ["rest"]],
+        [["add", "F:ツナ"], ["mix"]],
+    ]), {(2, 0): "取り出す"})
+    resolved, snapshots = composed_resolution(recipe)
+    out = resolved[2]
+    assert not out.executable and "taken out of an appliance" in out.reason
+    mix = resolved[-1]
+    assert mix.executable and set(snapshots[-1].object(mix.target).contents) == {"キャベツ", "ツナ"}
+
+
+def test_a_mixture_put_into_the_pan_in_use_is_the_other_mixture_not_the_pans_oil():
+    """「フライパンに油を熱し、タネを並べ入れる」: タネ (no listed ingredient) is the mixture in the bowl; the oil stays."""
+    recipe = _with_verbs(analysis("r", ["ひき肉", "玉ねぎ", "サラダ油"], [
+        [["add", "F:ひき肉", "F:玉ねぎ", "U:ボウル"], ["mix"]],
+        [["add", "A:サラダ油", "E:フライパン"], ["heat", "C:medium"], ["transfer", "F:タネ"], ["bake", "S:2分"]],
+    ]), {(2, 2): "並べ入れる"})
+    resolved, _ = composed_resolution(recipe)
+    put, bake = resolved[4], resolved[5]
+    assert put.executable and put.sources == ("mixing_bowl",) and put.target == "frying_pan", put.reason
+    assert set(put.foods) == {"ひき肉", "玉ねぎ"}
+    assert bake.executable and bake.target == "frying_pan"

@@ -412,6 +412,7 @@ class ObjectDatabase:
     partial: tuple[tuple[str, str], ...] = ()  # (food, the container holding the rest of it after a part moved)
     set_aside: tuple[tuple[int, int], ...] = ()  # (step, task index) of the transfers that set food aside (取り出す)
     collective: tuple[tuple[int, int], ...] = ()  # (step, task index) of tasks whose sentence names every ingredient
+    unlisted: tuple[str, ...] = ()  # ingredients only the steps name (水, 油), not in the recipe's list
     parallel_steps: tuple[int, ...] = ()  # steps done while the previous cooking goes on (煮込んでいる間に)
     busy: str | None = None  # the cookware cooking on while a parallel step uses other cookware
     upcoming: tuple[tuple[tuple[int, int], str], ...] = ()  # ((step, index), the step's next heater operation)
@@ -462,6 +463,7 @@ class ObjectDatabase:
                        set_aside=tuple((n, index) for n, index, task in _indexed_tasks(analysis)
                                        if task.operation == "transfer" and transfer_sense(_verb(task)) == "aside"),
                        collective=_collective_tasks(analysis), parallel_steps=_parallel_steps(analysis),
+                       unlisted=tuple(n for n in names if n not in {i.name for i in analysis.recipe.ingredients}),
                        upcoming=_upcoming_heater_operations(analysis))
         in_parts = tuple(dict.fromkeys(database.ingredient_named(word) for (_, _, _, word), portion
                                        in database.code_portions if portion == "rest"))
@@ -1031,9 +1033,12 @@ class _Resolver:
         return list(dict.fromkeys(parts))
 
     def unused_ingredients(self) -> list[tuple[str, str]]:
+        """The listed ingredients still whole in their containers (not the seasonings only the steps name)."""
         pairs = []
         partial = {food for food, _ in self.db.partial}
         for name, _ in self.db.ingredient_codes:
+            if name in self.db.unlisted:
+                continue
             holder = self.db.holding(name)
             if holder is not None and holder.role == "ingredient_bowl" and name not in partial:
                 pairs.append((name, holder.name))
@@ -1238,7 +1243,9 @@ class _Resolver:
                                    + ", ".join(f for f, s in pairs if s == self.db.busy))
             pairs = kept
         upcoming = dict(self.db.upcoming).get((self.step, self.index))
-        if target is None and self.db.current_container is None and upcoming is not None:
+        current = self.db.current_container
+        if target is None and upcoming is not None and (current is None or self.db.heater_for(current) is None):
+            # 「油をしいて焼く」 after mixing in a bowl: the oil goes where the sentence cooks next, not into the bowl
             target = self.implied_by(upcoming, on_heater=True)  # 「塩を加えた熱湯でゆでる」: where it is parboiled
             if target is not None:
                 self.filled[-1] += f"; the step {upcoming}s there next"
@@ -1506,12 +1513,29 @@ class _Resolver:
         if isinstance(named, ResolvedTask):
             return named
         destination, tool, pairs = named
+        current = self.db.current_container
+        if pairs and transfer_sense(_verb(self.task)) == "into" and current is not None \
+                and all(s == current for _, s in pairs) and (destination is None or destination.name == current):
+            # 「タネを並べ入れる」 into the pan in use: the patty mixture is the other mixture, not the pan's oil
+            saved = list(self.filled)
+            again, reason = self.foods(avoid=current)
+            if not reason and again and all(s != current for _, s in again):
+                pairs = again
+                self.filled[:] = [line for line in saved if not line.endswith(f"= contents of {current}")] \
+                    + self.filled[len(saved):]
+            else:
+                self.filled[:] = saved
         if pairs:
             source = pairs[0][1]
         else:
             source, reason = self.food_on_heater()
             if reason:
                 return self.fail(reason)
+            sense = transfer_sense(_verb(self.task))
+            if destination is None and sense == "aside" and self.db.heater_for(source) is None:
+                # 「(レンジから)取り出して粗熱を取る」: out of an appliance, in its container; no cooking to take it from
+                return self.fail(f"{self.task.operation} names no food and no destination, and the food in {source} "
+                                 f"is on no heater: it is taken out of an appliance in its container, nothing to move")
             self.filled.append(f"food = contents of {source}")
             pairs = [(f, source) for f in self.db.object(source).contents]
         current = self.db.current_container
