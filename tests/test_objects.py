@@ -566,13 +566,14 @@ def test_a_task_refused_in_the_cookware_it_names_leaves_that_cookware_in_use():
     refused, but the mushrooms still go into the frying pan, not the pot in use before."""
     recipe = analysis("r", ["水", "人参", "バター", "マッシュルーム"], [
         [["add", "A:水", "F:人参", "A:バター", "E:鍋"], ["boil"]],
-        [["dissolve", "E:フライパン", "A:バター"], ["add", "F:マッシュルーム"], ["stir_fry", "C:medium"]],
+        [["dissolve", "E:フライパン", "A:バター"], ["add", "F:マッシュルーム"], ["stir_fry"]],
     ])
     resolved, _ = composed_resolution(recipe)
     melt, add, fry = resolved[2:]
     assert not melt.executable and melt.target == "frying_pan"
     assert add.executable and add.target == "frying_pan", add.reason
-    assert fry.executable and fry.target == "frying_pan" and fry.tool == "turner"
+    assert fry.executable and fry.target == "frying_pan" and fry.tool == "turner", fry.reason
+    assert fry.heat == "medium"  # 炒める on a burner that is off switches it on, as a heater operation does
 
 
 def test_a_step_done_meanwhile_uses_a_second_pot_and_the_work_then_goes_on_in_the_first():
@@ -718,3 +719,15 @@ def test_a_mixture_put_into_the_pan_in_use_is_the_other_mixture_not_the_pans_oil
     assert put.executable and put.sources == ("mixing_bowl",) and put.target == "frying_pan", put.reason
     assert set(put.foods) == {"ひき肉", "玉ねぎ"}
     assert bake.executable and bake.target == "frying_pan"
+
+
+def test_a_referenced_food_taken_out_of_the_pot_it_cooked_in_moves_alone_with_a_tool():
+    """「【1】の豚肉を取り出す」: the pork leaves the pot on the turner; the water and the leek stay."""
+    recipe = _with_verbs(analysis("r", ["豚肉", "長ねぎ", "水"], [
+        [["add", "A:水", "F:豚肉", "F:長ねぎ", "E:鍋"], ["parboil", "S:20分"]],
+        [["transfer", "F:@1|豚肉"]],
+    ]), {(2, 0): "取り出す"})
+    resolved, snapshots = composed_resolution(recipe)
+    out = resolved[-1]
+    assert out.executable and out.foods == ("豚肉",) and out.sources == ("pot",) and out.tool == "turner", out.reason
+    assert set(snapshots[-1].object("pot").contents) == {"水", "長ねぎ"}

@@ -954,6 +954,14 @@ class _Resolver:
                     continue
                 container = containers[0] if containers else None
                 named = self.db.ingredient_named(code.word) if not code.word.startswith("@") else None
+                if named is not None and named in {n for n, _ in self.db.ingredient_codes} and container is not None \
+                        and named in self.db.object(container).contents and self.op in TRANSFER_OPERATIONS \
+                        and self.db.object(container).role != "ingredient_bowl" \
+                        and self.db.object(container).last_operation != PREPARED:
+                    # 「【1】の豚肉を取り出す」 from the pot it boiled in: the pork, not the water (prepared food in its
+                    # own container, 1の牛肉 with the salt on it, moves as prepared)
+                    pairs.append((named, container))
+                    continue
                 if named is not None and named in {n for n, _ in self.db.ingredient_codes} and \
                         (container is None or named not in self.db.object(container).contents) and \
                         self.db.holding(named) is not None:
@@ -1420,9 +1428,13 @@ class _Resolver:
             if tool is None:
                 return self.fail(f"no tool named and the layout has no {_TOOL_WORD_FOR.get(self.op)}")
             self.filled.append(f"tool = {tool.name}")
+        heater_name = self._heater_name(target_name)
+        heat = self.heat(heater_name)
+        if heated and heat is None and heater_name is not None and self.db.object(heater_name).heat in (None, "off"):
+            heat = DEFAULT_HEAT  # 炒める is mixing on a heated pan: as a heater operation, it switches the heater on
+            self.filled.append(f"heat = {DEFAULT_HEAT} (heater was off)")
         return ResolvedTask(self.step, self.index, self.task.operation, sources=sources, foods=foods,
-                            target=target_name, tool=tool.name,
-                            heater=self._heater_name(target_name), heat=self.heat(self._heater_name(target_name)),
+                            target=target_name, tool=tool.name, heater=heater_name, heat=heat,
                             duration_s=self.duration(), modifiers=self.modifiers(), filled=tuple(self.filled))
 
     def resolve_heater(self) -> ResolvedTask:
