@@ -84,3 +84,11 @@ def test_a_lid_is_not_put_on_a_covered_pot_nor_taken_off_an_open_one():
     off = LiddedTask(1, 5, "cover", target="pot", tool="pot_lid", lid_off=(("pot_lid", "pot"),))
     assert "not covered" in unmet(opened, off)
     assert unmet(covered, off) is None
+
+
+def test_cooking_needs_food_in_the_cookware_but_heating_an_empty_pan_is_fine(layout):
+    """「焼く直前に…」 read as bake with nothing in the hot plate's reach: refused; 「ホットプレートを熱する」 is fine."""
+    recipe = analysis("r", ["卵"], [[["heat", "E:ホットプレート", "C:medium"], ["bake", "E:ホットプレート", "S:2分"]]])
+    heat, bake = resolve(layout, recipe)
+    assert heat.executable
+    assert not bake.executable and "holds no food to bake" in bake.reason

@@ -78,3 +78,26 @@ def test_procedure_command_on_the_pancake_recipe():
     result = CliRunner().invoke(procedure_command, [str(SHARED / "recipes" / "pancake.txt")])
     assert result.exit_code == 0, result.output
     assert "EXECUTE add" in result.output and "EXECUTE flip" in result.output
+
+
+def test_a_lid_put_back_after_a_task_is_printed_after_it():
+    """「蓋をして煮込む。時々混ぜる」: lid off, mix, lid back on, in that order."""
+    import dataclasses
+
+    from kitchen_planner.planning.kitchen import compose_kitchen
+    from kitchen_planner.types import Code, CodeType
+    from planning_cases import analysis
+
+    recipe = analysis("r", ["水", "人参"], [[["add", "A:水", "F:人参", "E:鍋"], ["cover"], ["simmer", "C:low", "S:20分"],
+                                          ["mix"]]])
+    step = recipe.steps[0]
+    sentence = step.sentences[0]
+    tasks = list(sentence.tasks)
+    tasks[1] = dataclasses.replace(tasks[1], verb=Code(CodeType.V, 0, "蓋をする", "蓋をする"))
+    step = dataclasses.replace(step, sentences=(dataclasses.replace(sentence, tasks=tuple(tasks)),))
+    recipe = dataclasses.replace(recipe, steps=(step,))
+    kitchen = compose_kitchen(recipe, validate=False)
+    text = build_procedure(recipe, ObjectDatabase.from_layout(kitchen.layout, recipe)).text().splitlines()
+    executes = [line for line in text if line.startswith("EXECUTE")]
+    mix = next(k for k, line in enumerate(executes) if line.startswith("EXECUTE mix"))
+    assert executes[mix - 1] == "EXECUTE cover lid off 鍋" and executes[mix + 1] == "EXECUTE cover lid on 鍋"
