@@ -731,3 +731,17 @@ def test_a_referenced_food_taken_out_of_the_pot_it_cooked_in_moves_alone_with_a_
     out = resolved[-1]
     assert out.executable and out.foods == ("豚肉",) and out.sources == ("pot",) and out.tool == "turner", out.reason
     assert set(snapshots[-1].object("pot").contents) == {"水", "長ねぎ"}
+
+
+def test_a_batter_ladled_with_no_destination_goes_from_its_bowl_into_the_heated_pan():
+    """「フライパンに油をひいて熱し、生地をお玉で落とす」: 生地 is what was mixed in the bowl (not the pan's oil), and a
+    mixture not yet cooked goes into the pan in use, not onto the plate."""
+    recipe = analysis("r", ["卵", "小麦粉", "サラダ油"], [
+        [["add", "F:卵", "F:小麦粉", "U:ボウル"], ["mix"]],
+        [["heat", "E:フライパン", "C:medium"], ["add", "A:サラダ油"], ["transfer", "F:生地", "T:お玉"], ["bake"]],
+    ])
+    resolved, _ = composed_resolution(recipe)
+    drop, bake = resolved[4], resolved[5]
+    assert drop.executable and drop.sources == ("mixing_bowl",) and drop.target == "frying_pan", drop.reason
+    assert set(drop.foods) == {"卵", "小麦粉"}
+    assert bake.executable and bake.target == "frying_pan"

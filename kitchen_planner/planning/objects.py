@@ -999,6 +999,9 @@ class _Resolver:
             container = self.db.current_container
             if avoid is not None and container == avoid:
                 container = self.db.latest_mixture(exclude=avoid)
+            mixed = self.mixed_elsewhere(container)
+            if mixed is not None:
+                container = mixed
             if container is None or not self.db.object(container).contents:
                 return pairs, f"{code.word}: nothing has been prepared yet that it could name"
             self.filled.append(f"{code.word} = contents of {container}")
@@ -1011,6 +1014,18 @@ class _Resolver:
             if pair not in unique:
                 unique.append(pair)
         return unique, None
+
+    def mixed_elsewhere(self, current: str | None) -> str | None:
+        """For an intermediate product (生地, タネ) while the cookware in use was not mixed in (a pan with oil just
+        heated): the latest container food was mixed in that still holds food, else None (the current one)."""
+        if current is None or self.db.object(current).last_operation in MIXING_OPERATIONS:
+            return None
+        for _, name in reversed(self.db.step_results):
+            obj = self.db.object(name)
+            if name != current and obj.contents and obj.role != "ingredient_bowl" \
+                    and obj.last_operation in MIXING_OPERATIONS:
+                return name
+        return None
 
     def portion_holder(self, code, word: str) -> ObjectState | None:
         """The container a food code takes ``word`` from: for 残りの X, the container holding the rest of it; for
@@ -1552,7 +1567,11 @@ class _Resolver:
             pairs = [(f, source) for f in self.db.object(source).contents]
         current = self.db.current_container
         sense = transfer_sense(self.task.verb.word if self.task.verb is not None else None)
-        into = sense == "into" or (sense is None and self.db.object(source).role == "ingredient_bowl")
+        # not listed: an ingredient, or a mixture not yet cooked (from no heater) into the cookware in use when
+        # that is on a heater (生地をお玉で落とす: into the pan); cooked food onto the plate
+        uncooked = self.db.object(source).role != "ingredient_bowl" and self.db.heater_for(source) is None \
+            and current is not None and self.db.heater_for(current) is not None
+        into = sense == "into" or (sense is None and (self.db.object(source).role == "ingredient_bowl" or uncooked))
         if sense == "aside":
             self.filled.append("set aside: the cookware stays in use")
         if destination is None and into and current is not None \
