@@ -745,3 +745,15 @@ def test_a_batter_ladled_with_no_destination_goes_from_its_bowl_into_the_heated_
     assert drop.executable and drop.sources == ("mixing_bowl",) and drop.target == "frying_pan", drop.reason
     assert set(drop.foods) == {"卵", "小麦粉"}
     assert bake.executable and bake.target == "frying_pan"
+
+
+def test_a_lid_the_step_puts_on_itself_later_is_not_put_back_by_the_task_before():
+    """「残りの卵も入れて火を止め、蓋をする」: the add leaves the lid off; the step's own 蓋をする puts it on."""
+    recipe = _with_verbs(analysis("r", ["だし汁", "卵"], [
+        [["add", "A:だし汁", "E:フライパン"], ["heat", "C:medium"], ["cover"], ["simmer", "S:5分"]],
+        [["add", "F:卵"], ["heat_off"], ["cover"]],
+    ]), {(1, 2): "蓋をする", (2, 2): "蓋をする"})
+    resolved, _ = composed_resolution(recipe)
+    egg, cover = resolved[4], resolved[6]
+    assert egg.executable and egg.lid_off == (("pan_lid", "frying_pan"),) and egg.lid_on == ()
+    assert cover.executable and cover.lid_on == (("pan_lid", "frying_pan"),), cover.reason

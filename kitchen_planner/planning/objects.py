@@ -416,6 +416,7 @@ class ObjectDatabase:
     parallel_steps: tuple[int, ...] = ()  # steps done while the previous cooking goes on (煮込んでいる間に)
     busy: str | None = None  # the cookware cooking on while a parallel step uses other cookware
     upcoming: tuple[tuple[tuple[int, int], str], ...] = ()  # ((step, index), the step's next heater operation)
+    covered_later: tuple[tuple[int, int], ...] = ()  # (step, index) of tasks a later 蓋をする of their step follows
 
     # ---------------------------------------------------------------- building
 
@@ -464,7 +465,10 @@ class ObjectDatabase:
                                        if task.operation == "transfer" and transfer_sense(_verb(task)) == "aside"),
                        collective=_collective_tasks(analysis), parallel_steps=_parallel_steps(analysis),
                        unlisted=tuple(n for n in names if n not in {i.name for i in analysis.recipe.ingredients}),
-                       upcoming=_upcoming_heater_operations(analysis))
+                       upcoming=_upcoming_heater_operations(analysis),
+                       covered_later=tuple((n, index) for n, index, _ in _indexed_tasks(analysis)
+                                           if any(t.operation in COVER_OPERATIONS and cover_sense(_verb(t)) == "on" for t in
+                                                  next(s for s in analysis.steps if s.n == n).tasks[index + 1:])))
         in_parts = tuple(dict.fromkeys(database.ingredient_named(word) for (_, _, _, word), portion
                                        in database.code_portions if portion == "rest"))
         return replace(database, in_parts=in_parts)._with_supports()
@@ -1112,8 +1116,9 @@ class _Resolver:
         # heater, taking nothing out of it, puts the lid back on after it
         from kitchen_planner.planning.preconditions import HEAT_ON
 
+        later = (resolved.step, resolved.index) in self.db.covered_later  # 「…入れて火を止め、蓋をする」: that task does it
         back_on = tuple((lid, container) for lid, container in pairs
-                        if container == resolved.target and container not in resolved.sources
+                        if not later and container == resolved.target and container not in resolved.sources
                         and op not in TRANSFER_OPERATIONS and op not in FLIP_OPERATIONS
                         and (heater := self.db.heater_for(container)) is not None
                         and (resolved.heat if resolved.heat is not None else heater.heat) in HEAT_ON)
