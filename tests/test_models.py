@@ -27,6 +27,8 @@ EXPECTED_FRAMES = [
     ("pot", {"grasp", "centre", "rim", "spout", "handle"}),
     ("mixing_bowl", {"grasp", "centre", "rim", "spout"}),
     ("small_bowl", {"grasp", "centre", "rim", "spout"}),
+    ("prep_cup", {"grasp", "centre", "rim", "spout"}),
+    ("ingredient_tray", {"centre", "slot_1", "slot_2", "slot_3"}),
     ("plate", {"grasp", "centre", "rim"}),
     ("whisk", {"grasp", "handle", "tip"}),
     ("ladle", {"grasp", "handle", "tip"}),
@@ -115,6 +117,62 @@ def test_grasp_frames_point_down_and_containers_open_upwards():
             rim = plant.GetFrameByName("rim", instance).GetFixedPoseInBodyFrame().translation()
             centre = plant.GetFrameByName("centre", instance).GetFixedPoseInBodyFrame().translation()
             assert rim[2] > centre[2], model_name
+
+
+def _collision_points(model_name):
+    """Corners and end points of a model's collision shapes in its body frame (box corners, capsule and sphere
+    extents along x and y), and the plant and instance."""
+    from pydrake.geometry import Box, Capsule, Role, Sphere
+
+    builder = RobotDiagramBuilder(time_step=0.0)
+    builder.parser().package_map().AddPackageXml(str(package_xml_path()))
+    (instance,) = builder.parser().AddModels(url=f"package://kitchen_planner/{model_name}.sdf")
+    plant, inspector = builder.plant(), builder.scene_graph().model_inspector()
+    points = []
+    body = plant.GetBodyByName("body", instance)
+    for geometry_id in inspector.GetGeometries(plant.GetBodyFrameIdOrThrow(body.index()), Role.kProximity):
+        shape, X_BG = inspector.GetShape(geometry_id), inspector.GetPoseInFrame(geometry_id)
+        if isinstance(shape, Box):
+            half = np.array([shape.width(), shape.depth(), shape.height()]) / 2
+            local = [half * np.array([sx, sy, sz]) for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]
+        elif isinstance(shape, Capsule):
+            r, h = shape.radius(), shape.length() / 2
+            local = [np.array([dx, dy, dz]) for dz in (-h, h) for dx, dy in ((r, 0), (-r, 0), (0, r), (0, -r))]
+        else:
+            assert isinstance(shape, Sphere)
+            r = shape.radius()
+            local = [np.array([dx, dy, 0.0]) for dx, dy in ((r, 0), (-r, 0), (0, r), (0, -r))]
+        points += [X_BG.multiply(p) for p in local]
+    return points, plant, instance
+
+
+@pytest.mark.parametrize("model_name", ["prep_cup", "ingredient_tray", "small_bowl"])
+def test_layout_footprints_enclose_the_collision_geometry(model_name):
+    """layout.FOOTPRINTS (the composed kitchen's table areas) hold every collision shape seen from above."""
+    from kitchen_planner.planning.layout import FOOTPRINTS
+
+    points, _, _ = _collision_points(model_name)
+    for p in points:
+        assert any(np.hypot(p[0] - cx, p[1] - cy) <= r + 1e-6 for cx, cy, r in FOOTPRINTS[model_name]), \
+            f"{model_name}: collision point {p[:2]} outside its footprint"
+
+
+def test_tray_slots_in_the_layout_module_are_the_models_slot_frames():
+    """A cup welded at layout.slot_pose stands on the tray's top, in its slot frame, above the board (not in it)."""
+    from kitchen_planner.planning.layout import TRAY_SLOTS, TRAY_TOP_M, slot_pose
+
+    points, plant, instance = _collision_points("ingredient_tray")
+    top = max(p[2] for p in points)
+    assert TRAY_TOP_M == pytest.approx(top, abs=1e-9)
+    for k, (x, y) in enumerate(TRAY_SLOTS, start=1):
+        slot = plant.GetFrameByName(f"slot_{k}", instance).GetFixedPoseInBodyFrame().translation()
+        np.testing.assert_allclose(slot, [x, y, TRAY_TOP_M], atol=1e-9)
+        wx, wy, wz, _ = slot_pose((0.3, 0.1, 0.0, 0.0), k - 1)
+        assert (wx, wy, wz) == pytest.approx((0.3 + x, 0.1 + y, TRAY_TOP_M))
+    cup_points, _, _ = _collision_points("prep_cup")
+    assert min(p[2] for p in cup_points) > 0.0  # a cup in a slot keeps its clearance above the board
+    half_pitch = min(abs(a[1] - b[1]) for a, b in zip(TRAY_SLOTS, TRAY_SLOTS[1:])) / 2
+    assert max(np.hypot(p[0], p[1]) for p in cup_points) < half_pitch  # neighbouring cups do not touch
 
 
 def test_robot_joints_match_the_published_kinematics():

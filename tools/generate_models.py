@@ -207,6 +207,46 @@ def small_bowl() -> Model:
                 "grasp": ("body", rim_grasp_pose(radius, height, wall, depth=0.015))})
 
 
+#: The prep cup (m): narrower than the small bowl, for one or two prepared ingredients on an ingredient tray.
+PREP_CUP_RADIUS, PREP_CUP_HEIGHT, PREP_CUP_WALL = 0.035, 0.045, 0.005
+
+
+def prep_cup() -> Model:
+    radius, height, wall = PREP_CUP_RADIUS, PREP_CUP_HEIGHT, PREP_CUP_WALL
+    bottom = 0.005
+    return Model(
+        "prep_cup", "Prep cup for one prepared ingredient (stands in an ingredient tray's slot): 0.07 m wide, "
+        "0.045 m deep.",
+        [Link("body", container_shapes(radius, height, wall, segments=8, bottom=bottom),
+              (0.98, 0.70, 0.20, 1.0), mass=0.08)],
+        frames={"centre": ("body", (0, 0, CLEARANCE + bottom, 0, 0, 0)),  # the inner floor
+                "rim": ("body", (0, 0, height, 0, 0, 0)),
+                "spout": ("body", (radius, 0, height, 0, 0, 0)),
+                "grasp": ("body", rim_grasp_pose(radius, height, wall, depth=0.015))})
+
+
+#: The ingredient tray (m): a flat board whose slots hold prep cups in one row along its y axis (its x axis
+#: points away from the robot, so every cup's grasp side, its -x, faces the robot).
+TRAY_SLOTS, TRAY_PITCH, TRAY_DEPTH, TRAY_THICKNESS = 3, 0.08, 0.08, 0.006
+
+
+def tray_slot_y(k: int) -> float:
+    """y (m) of slot ``k`` (1-based) on the ingredient tray."""
+    return (k - (TRAY_SLOTS + 1) / 2) * TRAY_PITCH
+
+
+def ingredient_tray() -> Model:
+    length = TRAY_SLOTS * TRAY_PITCH
+    top = CLEARANCE + TRAY_THICKNESS
+    shapes = [Shape("box", (TRAY_DEPTH, length, TRAY_THICKNESS), (0, 0, CLEARANCE + TRAY_THICKNESS / 2, 0, 0, 0))]
+    return Model(
+        "ingredient_tray", f"Ingredient tray: a {TRAY_DEPTH:.2f} x {length:.2f} m board whose {TRAY_SLOTS} slots "
+        "(frames slot_1..) hold prep cups in a row; the cups are objects of their own, standing on its top.",
+        [Link("body", shapes, (0.45, 0.30, 0.18, 1.0), mass=0.4)],
+        frames={"centre": ("body", (0, 0, top, 0, 0, 0)),
+                **{f"slot_{k}": ("body", (0, tray_slot_y(k), top, 0, 0, 0)) for k in range(1, TRAY_SLOTS + 1)}})
+
+
 def plate() -> Model:
     radius, thickness, lip = 0.09, 0.008, 0.016
     shapes = []
@@ -540,8 +580,8 @@ def gripper_fingers() -> Model:
         links, joints, frames={"tcp": ("body", (0, 0, GRIPPER_TCP_Z, 0, 0, 0))})
 
 
-MODELS = [vp6242, gripper, gripper_fingers, table, hot_plate, frying_pan, pot, mixing_bowl, small_bowl, plate,
-          whisk, ladle, turner, tongs, rubber_spatula, spoon, pot_lid, pan_lid, pancake]
+MODELS = [vp6242, gripper, gripper_fingers, table, hot_plate, frying_pan, pot, mixing_bowl, small_bowl, prep_cup,
+          ingredient_tray, plate, whisk, ladle, turner, tongs, rubber_spatula, spoon, pot_lid, pan_lid, pancake]
 
 
 PACKAGE_XML = """<?xml version="1.0"?>

@@ -5,8 +5,8 @@ use (two burners with a frying pan and a pot on them, a hot plate, a mixing bowl
 plate, the tools, a lid for the pot and one for the pan) and one container per ingredient; keep the
 pieces that some executable task uses (and the burner under used cookware); group the ingredients that
 leave their containers together (:func:`ingredient_groups`: one container per prepared ingredient or
-group); then place everything
-round the robot where the arm reaches it with clearance, checking each candidate with
+group; on a crowded table the small groups go into prep cups standing in the slots of ingredient trays); then
+place everything round the robot where the arm reaches it with clearance, checking each candidate with
 ``scene.validate_layout`` (inverse kinematics and collision) before any planning.  The result is an
 ordinary :class:`~kitchen_planner.planning.layout.Layout`: ``layout_to_yaml`` writes it as model
 directives a user can edit and pass back with ``--layout`` (its ``# contents:`` comments keep the
@@ -23,8 +23,9 @@ import random
 from dataclasses import dataclass, replace
 
 from kitchen_planner.errors import SceneError
-from kitchen_planner.planning.layout import (GRIPPER_MODEL, PACKAGE_PREFIX, Layout, PlacedObject, blocks_grasp, footprints_overlap,
-                                             parse_layout, layout_to_yaml, _footprint_circles)
+from kitchen_planner.planning.layout import (GRIPPER_MODEL, MODEL_ROLES, PACKAGE_PREFIX, TRAY_SLOTS, Layout,
+                                             PlacedObject, blocks_grasp, footprints_overlap, parse_layout,
+                                             layout_to_yaml, slot_pose, _footprint_circles)
 from kitchen_planner.types import RecipeAnalysis
 
 #: Height of a burner's cooking surface, where cookware on it stands (m; hot_plate.sdf).
@@ -33,7 +34,8 @@ BURNER_SURFACE_M = 0.035
 PLACEMENT_RADIUS = {"hot_plate": (0.27, 0.33), "mixing_bowl": (0.21, 0.34), "plate": (0.21, 0.34),
                     "small_bowl": (0.19, 0.42), "whisk": (0.24, 0.32), "ladle": (0.24, 0.32),
                     "turner": (0.24, 0.32), "tongs": (0.24, 0.32), "rubber_spatula": (0.24, 0.32),
-                    "spoon": (0.24, 0.32), "pot_lid": (0.30, 0.38), "pan_lid": (0.30, 0.38)}
+                    "spoon": (0.24, 0.32), "pot_lid": (0.30, 0.38), "pan_lid": (0.30, 0.38),
+                    "prep_cup": (0.21, 0.42), "ingredient_tray": (0.22, 0.40)}
 #: Largest |angle| from the front (rad) for heaters, and for everything else (joint1 turns +-160 deg).
 HEATER_ANGLE_RAD = math.radians(45.0)
 OTHER_ANGLE_RAD = math.radians(155.0)
@@ -50,6 +52,17 @@ GRID_STEP_M = 0.02
 #: gets this many greedy placements (counts, not times: placement stays deterministic per seed).
 MAX_LEFT_OUT = 3
 SHRINK_TRIES = 30
+#: Up to this many ingredient containers stand on the table as small bowls of their own (the paper's kitchen has six);
+#: more, or a table with no room for the bowls, and the containers holding at most CUP_MAX_INGREDIENTS prepared
+#: ingredients become prep cups in ingredient trays (a row of cups per tray: less table area per container), larger
+#: groups keep a small bowl.
+FREE_CONTAINERS_MAX = 6
+CUP_MAX_INGREDIENTS = 2
+#: The placing order on a crowded table (ingredient trays in use), by role: heaters with their cookware, the tools
+#: (long: they need a free radial strip each), the large round pieces, the trays, the bowls; every piece packed ring
+#: by ring from the front.  (Measured on tests/data/fixtures/twenty_ingredients.txt: tools last, 0 of 10 greedy
+#: placements fitted everything; in this order 6 of 10.)
+CROWDED_ORDER = {"heater": 0, "tool": 1, "plate": 2, "lid": 2, "cookware": 2, "tray": 3, "ingredient_bowl": 4}
 #: Ingredient containers fill the table in sectors of this angle, the front one first (rad).
 RING_SECTOR_RAD = math.radians(60.0)
 
@@ -212,7 +225,9 @@ def needed_pieces(analysis: RecipeAnalysis, groups) -> tuple[_Piece, ...]:
 def compose_kitchen(analysis: RecipeAnalysis, seed: int = 0, *, validate: bool = True) -> Kitchen:
     """The kitchen ``analysis`` needs, placed round the robot (SceneError E515 when no arrangement fits).
 
-    When the table has no room for every piece, pieces are left out one at a time (:func:`roomier`), those
+    More than FREE_CONTAINERS_MAX ingredient containers, or no room for them as small bowls, and the small groups
+    go into prep cups on ingredient trays (:func:`_container_units`).  When the table has no room for every piece
+    even so, pieces are left out one at a time (:func:`roomier`), those
     whose tasks the rest of the kitchen can still do first (tongs when the turner stirs the pan), then those
     costing the fewest tasks (a lid: its cover steps are skipped with the reason); ``Kitchen.left_out`` says
     which and why (at most MAX_LEFT_OUT pieces).  E515, with the first arrangement's reason, when even that
@@ -221,10 +236,15 @@ def compose_kitchen(analysis: RecipeAnalysis, seed: int = 0, *, validate: bool =
     pieces = needed_pieces(analysis, groups)
     left_out: list[tuple[str, str]] = []
     first_error: SceneError | None = None
+    if len(groups) <= FREE_CONTAINERS_MAX:
+        try:
+            return _placed_kitchen(analysis, pieces, groups, seed, validate, PLACEMENT_TRIES, trays=False)
+        except SceneError as error:
+            first_error = error
     while True:
         try:
             kitchen = _placed_kitchen(analysis, pieces, groups, seed, validate,
-                                      PLACEMENT_TRIES if not left_out else SHRINK_TRIES)
+                                      PLACEMENT_TRIES if not left_out else SHRINK_TRIES, trays=True)
             return replace(kitchen, left_out=tuple(left_out))
         except SceneError as error:
             first_error = first_error or error
@@ -268,9 +288,9 @@ def roomier(analysis: RecipeAnalysis, pieces, groups):
 
 
 def _placed_kitchen(analysis: RecipeAnalysis, pieces, groups, seed: int, validate: bool,
-                    tries: int = PLACEMENT_TRIES) -> Kitchen:
+                    tries: int = PLACEMENT_TRIES, trays: bool = False) -> Kitchen:
     """``pieces`` and the ingredient containers placed round the robot (SceneError E515 when nothing fits
-    in ``tries`` greedy placements)."""
+    in ``tries`` greedy placements); ``trays``: small groups in prep cups on ingredient trays."""
     rng = random.Random(seed)
     vocab = _vocab()
     last_error: SceneError | None = None
@@ -278,7 +298,7 @@ def _placed_kitchen(analysis: RecipeAnalysis, pieces, groups, seed: int, validat
     for attempt in range(tries):
         if checked == ARRANGEMENTS:
             break
-        objects = _arrange(pieces, groups, vocab, rng)
+        objects = _arrange(pieces, groups, vocab, rng, trays)
         if objects is None:
             continue
         checked += 1
@@ -296,7 +316,8 @@ def _placed_kitchen(analysis: RecipeAnalysis, pieces, groups, seed: int, validat
             continue
         return Kitchen(layout, tuple(p.name for p in pieces), groups, seed)
     why = f" (last check: {last_error.message})" if last_error else ""
-    raise SceneError(f"no arrangement of the {len(pieces)} pieces and {len(groups)} ingredient containers that "
+    how = " (small groups in prep cups on ingredient trays)" if trays else ""
+    raise SceneError(f"no arrangement of the {len(pieces)} pieces and {len(groups)} ingredient containers{how} that "
                      f"{analysis.recipe.name} needs fits round the robot{why}", path=f"composed:{seed}", code="E515")
 
 
@@ -352,19 +373,52 @@ def _on_burner(cookware: PlacedObject, burner: PlacedObject, rng: random.Random,
     return None
 
 
-def _arrange(pieces, groups, vocab, rng: random.Random) -> list[PlacedObject] | None:
+def _container_units(groups, trays: bool) -> list[tuple[_Piece | None, tuple[_Piece, ...]]]:
+    """(tray or None, the containers it holds) for the ingredient groups: ``ingredient_k`` holds group k.
+
+    Without ``trays`` each group has a small bowl of its own; with them, the groups of at most
+    CUP_MAX_INGREDIENTS ingredients go into prep cups, in recipe order, a tray of len(TRAY_SLOTS) slots at a time,
+    and the larger groups keep a small bowl."""
+    bowls = [_Piece(f"ingredient_{k}", "small_bowl") for k, group in enumerate(groups, start=1)
+             if not trays or len(group) > CUP_MAX_INGREDIENTS]
+    cups = [_Piece(f"ingredient_{k}", "prep_cup") for k, group in enumerate(groups, start=1)
+            if trays and len(group) <= CUP_MAX_INGREDIENTS]
+    slots = len(TRAY_SLOTS)
+    units: list[tuple[_Piece | None, tuple[_Piece, ...]]] = [
+        (_Piece(f"tray_{n + 1}", "ingredient_tray"), tuple(cups[n * slots:(n + 1) * slots]))
+        for n in range((len(cups) + slots - 1) // slots)]
+    return units + [(None, (bowl,)) for bowl in bowls]
+
+
+def _on_tray(tray: PlacedObject, cups, placed) -> list[PlacedObject] | None:
+    """The cups standing in the tray's slots, in order, or None when one of them is out of the reach ranges
+    (PLACEMENT_RADIUS of a prep cup, OTHER_ANGLE_RAD) or its footprint or grasp room clashes with what is placed."""
+    standing = [replace(cup, pose=slot_pose(tray.pose, k)) for k, cup in enumerate(cups)]
+    low, high = PLACEMENT_RADIUS["prep_cup"]
+    if all(low <= math.hypot(*cup.pose[:2]) <= high and abs(math.atan2(cup.pose[1], cup.pose[0])) <= OTHER_ANGLE_RAD
+           and _fits(cup, placed) for cup in standing):  # each cup where a bowl of its own could stand
+        return standing
+    return None
+
+
+def _arrange(pieces, groups, vocab, rng: random.Random, trays: bool = False) -> list[PlacedObject] | None:
     """Greedy placement: each burner together with the cookware standing on it, then the other pieces,
-    then the ingredient containers packed ring by ring; None when something finds no place."""
+    then the ingredient containers packed ring by ring; with ``trays`` (prep cups on ingredient trays, a
+    crowded table) in CROWDED_ORDER, everything packed ring by ring.  None when something finds no place."""
     placed: list[PlacedObject] = []
     on_burner = {piece.on: piece for piece in pieces if piece.on is not None}
-    units = [(piece, on_burner.get(piece.name)) for piece in pieces if piece.on is None]
-    units += [(_Piece(f"ingredient_{k}", "small_bowl"), None) for k in range(1, len(groups) + 1)]
     contents = {f"ingredient_{k}": group for k, group in enumerate(groups, start=1)}
+    units: list[tuple[_Piece, object]] = [(piece, on_burner.get(piece.name)) for piece in pieces if piece.on is None]
+    for tray, held in _container_units(groups, trays):
+        units.append((tray, held) if tray is not None else (held[0], None))
+    if trays:  # a crowded table: the large round pieces first, then the containers, the thin tools last (in the gaps)
+        units.sort(key=lambda unit: CROWDED_ORDER.get(MODEL_ROLES[unit[0].model], len(CROWDED_ORDER)))
     side = rng.choice((-1.0, 1.0))
     for piece, standing in units:
         obj = _placed(piece, vocab, contents=contents.get(piece.name, ()))
         limit = HEATER_ANGLE_RAD if obj.role == "heater" else OTHER_ANGLE_RAD
-        packed = "rings" if piece.name in contents else ("sweep" if obj.role == "heater" else None)
+        packed = "sweep" if obj.role == "heater" else \
+            ("rings" if trays or piece.name in contents else None)
         chosen = None
         for candidate in _candidates(obj, rng, limit, packed, side):
             if not _fits(candidate, placed):
@@ -372,6 +426,13 @@ def _arrange(pieces, groups, vocab, rng: random.Random) -> list[PlacedObject] | 
             if standing is None:
                 chosen = (candidate,)
                 break
+            if obj.role == "tray":
+                cups = _on_tray(candidate, [_placed(cup, vocab, contents=contents[cup.name]) for cup in standing],
+                                placed)
+                if cups is not None:
+                    chosen = (candidate, *cups)
+                    break
+                continue
             cookware = _on_burner(_placed(standing, vocab), candidate, rng, placed)
             if cookware is not None:
                 chosen = (candidate, cookware)

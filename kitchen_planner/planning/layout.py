@@ -76,6 +76,8 @@ MODEL_ROLES = {
     "pot": "cookware",
     "mixing_bowl": "cookware",
     "small_bowl": "ingredient_bowl",
+    "prep_cup": "ingredient_bowl",
+    "ingredient_tray": "tray",
     "plate": "plate",
     "whisk": "tool",
     "ladle": "tool",
@@ -97,6 +99,7 @@ FOOTPRINTS = {
     "pot": ((0.0, 0.0, 0.08), (0.13, 0.0, 0.03), (0.19, 0.0, 0.03)),
     "mixing_bowl": ((0.0, 0.0, 0.089),),
     "small_bowl": ((0.0, 0.0, 0.044),),
+    "prep_cup": ((0.0, 0.0, 0.038),),
     "plate": ((0.0, 0.0, 0.094),),
     "whisk": ((-0.09, 0.0, 0.03), (-0.03, 0.0, 0.03), (0.03, 0.0, 0.03), (0.09, 0.0, 0.03),
               (0.12, 0.0, 0.03)),
@@ -109,6 +112,23 @@ FOOTPRINTS = {
     "pan_lid": ((0.0, 0.0, 0.112),),
 }
 
+# The ingredient tray's slots (tools/generate_models.py ingredient_tray; its slot_k frames): the (x, y) of each slot
+# in the tray's frame (m), in order, and the height of its top, where a prep cup's model frame stands (m).
+TRAY_SLOT_COUNT, TRAY_PITCH_M, TRAY_DEPTH_M = 3, 0.08, 0.08
+TRAY_SLOTS = tuple((0.0, (k - (TRAY_SLOT_COUNT - 1) / 2) * TRAY_PITCH_M) for k in range(TRAY_SLOT_COUNT))
+TRAY_TOP_M = 0.010
+#: The tray's footprint: one circle round each slot's square of the board (its cup stands inside it).
+FOOTPRINTS["ingredient_tray"] = tuple((x, y, math.hypot(TRAY_DEPTH_M, TRAY_PITCH_M) / 2 + 0.001) for x, y in TRAY_SLOTS)
+
+
+def slot_pose(tray_pose: tuple[float, float, float, float], slot: int) -> tuple[float, float, float, float]:
+    """World pose (x, y, z m, yaw rad) of a cup standing in slot ``slot`` (0-based) of a tray at ``tray_pose``."""
+    x, y, z, yaw = tray_pose
+    sx, sy = TRAY_SLOTS[slot]
+    c, s = math.cos(yaw), math.sin(yaw)
+    return (x + c * sx - s * sy, y + s * sx + c * sy, z + TRAY_TOP_M, yaw)
+
+
 # Room the gripper's fingers need round each grasp frame: a circle (x, y, radius) in the model
 # frame (m) that no other object's footprint may enter (random_layout keeps them free).
 GRASP_ZONES = {
@@ -116,6 +136,7 @@ GRASP_ZONES = {
     "pot": (0.1515, 0.0, 0.045),
     "mixing_bowl": (-0.082, 0.0, 0.045),
     "small_bowl": (-0.0375, 0.0, 0.045),
+    "prep_cup": (-0.0325, 0.0, 0.045),
     "plate": (-0.087, 0.0, 0.045),
     "whisk": (-0.066, 0.0, 0.045),
     "ladle": (-0.066, 0.0, 0.045),
