@@ -15,6 +15,7 @@ from kitchen_planner.planning.procedure import build_procedure
 from planning_cases import analysis, pancake_analysis
 
 PANCAKE = pathlib.Path(__file__).resolve().parents[1] / "examples" / "pancake.txt"
+TWENTY = pathlib.Path(__file__).resolve().parent / "data" / "fixtures" / "twenty_ingredients.txt"
 
 
 def statuses(layout, recipe):
@@ -228,3 +229,82 @@ def test_a_piece_whose_tasks_another_piece_does_goes_first_and_its_tasks_still_r
                                           ._virtual_layout(smaller, groups), recipe)
     stir = build_procedure(recipe, database).resolved[1]
     assert stir.executable and stir.tool == "turner" and any("in place of 菜箸" in f for f in stir.filled)
+
+
+def test_small_groups_go_into_prep_cups_on_trays_and_large_ones_keep_a_bowl():
+    from kitchen_planner.planning.kitchen import CUP_MAX_INGREDIENTS, _container_units
+    from kitchen_planner.planning.layout import TRAY_SLOTS
+
+    groups = (("a",), tuple("bcdefg"), ("h",), ("i", "j"), ("k",), ("l",), ("m",))
+    free = _container_units(groups, trays=False)
+    assert [(t, [c.model for c in cups]) for t, cups in free] == [(None, ["small_bowl"])] * len(groups)
+    units = _container_units(groups, trays=True)
+    trays = [(t.name, [c.name for c in cups]) for t, cups in units if t is not None]
+    small = [k for k, g in enumerate(groups, start=1) if len(g) <= CUP_MAX_INGREDIENTS]
+    names = [f"ingredient_{k}" for k in small]
+    slots = len(TRAY_SLOTS)
+    assert trays == [(f"tray_{n + 1}", names[n * slots:(n + 1) * slots]) for n in range(-(-len(names) // slots))]
+    assert [(t, [(c.name, c.model) for c in cups]) for t, cups in units if t is None] == \
+           [(None, [("ingredient_2", "small_bowl")])]
+    assert all(c.model == "prep_cup" for t, cups in units if t is not None for c in cups)
+
+
+def test_a_kitchen_with_few_containers_has_no_trays():
+    kitchen = compose_kitchen(pancake_analysis(), validate=False)
+    assert not [o for o in kitchen.layout.objects if o.role == "tray" or o.model_name == "prep_cup"]
+
+
+def _twenty():
+    from kitchen_planner.analysis.pipeline import analyze_file
+
+    return analyze_file(TWENTY)
+
+
+@pytest.fixture(scope="module")
+def twenty_kitchen():
+    recipe = _twenty()
+    return recipe, compose_kitchen(recipe)  # validate_layout: IK and collision for every object
+
+
+@pytest.mark.slow
+def test_a_twenty_ingredient_recipe_places_every_piece_with_its_cups_on_trays(twenty_kitchen):
+    from kitchen_planner.planning.layout import FOOTPRINTS, TRAY_SLOTS, slot_pose
+    from kitchen_planner.planning.objects import kitchen_ingredients
+
+    recipe, kitchen = twenty_kitchen
+    assert len(recipe.recipe.ingredients) == 20 and kitchen.left_out == ()
+    layout = kitchen.layout
+    placed = {o.name for o in layout.objects}
+    assert set(kitchen.pieces) <= placed and {"pot", "pot_lid", "plate"} <= set(kitchen.pieces)
+    containers = [o for o in layout.objects if o.role == "ingredient_bowl"]
+    assert len(containers) == len(kitchen.ingredient_groups)
+    assert sorted(f for o in containers for f in o.contents) == sorted(kitchen_ingredients(recipe))
+    trays = [o for o in layout.objects if o.role == "tray"]
+    cups = [o for o in containers if o.model_name == "prep_cup"]
+    assert trays and len(cups) > len(trays)
+    slots = {slot_pose(t.pose, k)[:2]: t.name for t in trays for k in range(len(TRAY_SLOTS))}
+    for cup in cups:  # each cup stands in a slot of a tray, on its top
+        assert any(abs(cup.pose[0] - x) < 5e-4 and abs(cup.pose[1] - y) < 5e-4 for x, y in slots), cup.name  # mm: 4 decimals
+        assert cup.pose[2] > 0.0
+    assert all(o.model_name in FOOTPRINTS for o in layout.objects if o.role not in ("robot", "table"))
+    assert layout_needs(recipe, layout) == ()  # every task the full virtual kitchen can do, this one does
+
+
+@pytest.mark.slow
+def test_the_twenty_ingredient_kitchen_round_trips_through_layout_and_procedure(twenty_kitchen, tmp_path):
+    from kitchen_planner.cli.planning import layout_command, procedure_command
+
+    recipe, kitchen = twenty_kitchen
+    target = tmp_path / "kitchen.dmd.yaml"
+    result = CliRunner().invoke(layout_command, [str(TWENTY), "-o", str(target)])
+    assert result.exit_code == 0, result.output
+    back = load_layout(target)
+    assert [(o.name, o.model_name, o.contents) for o in back.objects] == \
+           [(o.name, o.model_name, o.contents) for o in kitchen.layout.objects]
+    for mine, theirs in zip(kitchen.layout.objects, back.objects):
+        assert theirs.pose == pytest.approx(mine.pose, abs=1e-4)
+    given = CliRunner().invoke(procedure_command, [str(TWENTY), "--layout", str(target), "--format", "json"])
+    composed = CliRunner().invoke(procedure_command, [str(TWENTY), "--format", "json"])
+    assert given.exit_code == 0 and composed.exit_code == 0, given.output + composed.output
+    assert json.loads(given.output)["tasks"] == json.loads(composed.output)["tasks"]
+    assert json.loads(given.output)["summary"]["planned"] > 10
