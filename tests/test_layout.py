@@ -361,3 +361,29 @@ def test_moved_and_held_objects(scene_module):
                for robot, other, _ in held.collisions(q))
     q_up = plain.inverse_kinematics(_down_at(0.30, 0.0, 0.12))
     assert held.is_collision_free(q_up)
+
+
+def _with_tray(text: str, contents_on: str = "cup_a") -> str:
+    """The default layout plus an ingredient tray behind the robot holding two prep cups in its slots."""
+    from kitchen_planner.planning.layout import Layout, PlacedObject, slot_pose
+
+    tray = PlacedObject("tray_1", "package://kitchen_planner/ingredient_tray.sdf", None, None,
+                        (-0.05, -0.30, 0.0, -math.pi / 2), "tray")
+    cups = [PlacedObject(name, "package://kitchen_planner/prep_cup.sdf", None, None, slot_pose(tray.pose, k),
+                         "ingredient_bowl") for k, name in enumerate(("cup_a", "cup_b"))]
+    base = parse_layout(text, "kitchen.dmd.yaml")
+    extra = layout_to_yaml(Layout("x", base.objects + (tray, *cups), base.gripper_model_url))
+    return f"# contents: {contents_on} = 塩\n" + extra
+
+
+def test_a_tray_and_its_prep_cups_read_back_as_a_fixed_board_and_ingredient_containers():
+    back = parse_layout(_with_tray(DEFAULT_TEXT), "kitchen.dmd.yaml")
+    assert back.object("tray_1").role == "tray" and back.object("tray_1").vocab_word is None
+    cup = back.object("cup_a")
+    assert cup.role == "ingredient_bowl" and cup.contents == ("塩",) and cup.pose[2] == pytest.approx(0.010)
+
+
+def test_a_contents_comment_on_a_tray_is_refused():
+    with pytest.raises(SceneError) as raised:
+        parse_layout(_with_tray(DEFAULT_TEXT, contents_on="tray_1"), "kitchen.dmd.yaml")
+    assert raised.value.code == "E509" and "tray_1" in str(raised.value)
