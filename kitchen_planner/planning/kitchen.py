@@ -58,11 +58,14 @@ SHRINK_TRIES = 30
 #: groups keep a small bowl.
 FREE_CONTAINERS_MAX = 6
 CUP_MAX_INGREDIENTS = 2
-#: The placing order on a crowded table (ingredient trays in use), by role: heaters with their cookware, the tools
-#: (long: they need a free radial strip each), the large round pieces, the trays, the bowls; every piece packed ring
-#: by ring from the front.  (Measured on tests/data/fixtures/twenty_ingredients.txt: tools last, 0 of 10 greedy
-#: placements fitted everything; in this order 6 of 10.)
-CROWDED_ORDER = {"heater": 0, "tool": 1, "plate": 2, "lid": 2, "cookware": 2, "tray": 3, "ingredient_bowl": 4}
+#: The placing orders on a crowded table (ingredient trays in use), by role, the greedy placements alternating
+#: between them: heaters with their cookware first, then the tools (long: each needs a free radial strip) before the
+#: large round pieces, the trays and the bowls, or after them (in the gaps); every piece packed ring by ring from the
+#: front.  (Measured, seed 0, 10 greedy placements each: the one-pot tests/data/fixtures/twenty_ingredients.txt fits
+#: everything 6 times with the tools first, never with them last; a two-burner twenty-ingredient kitchen gets
+#: further with them last.)
+CROWDED_ORDERS = ({"heater": 0, "tool": 1, "plate": 2, "lid": 2, "cookware": 2, "tray": 3, "ingredient_bowl": 4},
+                  {"heater": 0, "plate": 1, "lid": 1, "cookware": 1, "tray": 2, "ingredient_bowl": 3, "tool": 4})
 #: Ingredient containers fill the table in sectors of this angle, the front one first (rad).
 RING_SECTOR_RAD = math.radians(60.0)
 
@@ -225,9 +228,9 @@ def needed_pieces(analysis: RecipeAnalysis, groups) -> tuple[_Piece, ...]:
 def compose_kitchen(analysis: RecipeAnalysis, seed: int = 0, *, validate: bool = True) -> Kitchen:
     """The kitchen ``analysis`` needs, placed round the robot (SceneError E515 when no arrangement fits).
 
-    More than FREE_CONTAINERS_MAX ingredient containers, or no room for them as small bowls, and the small groups
-    go into prep cups on ingredient trays (:func:`_container_units`).  When the table has no room for every piece
-    even so, pieces are left out one at a time (:func:`roomier`), those
+    Up to FREE_CONTAINERS_MAX ingredient containers are small bowls, then (no room for them) the small groups go
+    into prep cups on ingredient trays (:func:`_container_units`); more containers, trays first, then bowls.  When
+    the table has no room for every piece either way, pieces are left out one at a time (:func:`roomier`), those
     whose tasks the rest of the kitchen can still do first (tongs when the turner stirs the pan), then those
     costing the fewest tasks (a lid: its cover steps are skipped with the reason); ``Kitchen.left_out`` says
     which and why (at most MAX_LEFT_OUT pieces).  E515, with the first arrangement's reason, when even that
@@ -236,23 +239,20 @@ def compose_kitchen(analysis: RecipeAnalysis, seed: int = 0, *, validate: bool =
     pieces = needed_pieces(analysis, groups)
     left_out: list[tuple[str, str]] = []
     first_error: SceneError | None = None
-    if len(groups) <= FREE_CONTAINERS_MAX:
-        try:
-            return _placed_kitchen(analysis, pieces, groups, seed, validate, PLACEMENT_TRIES, trays=False)
-        except SceneError as error:
-            first_error = error
+    modes = (False, True) if len(groups) <= FREE_CONTAINERS_MAX else (True, False)  # trays: prep cups on trays
     while True:
-        try:
-            kitchen = _placed_kitchen(analysis, pieces, groups, seed, validate,
-                                      PLACEMENT_TRIES if not left_out else SHRINK_TRIES, trays=True)
-            return replace(kitchen, left_out=tuple(left_out))
-        except SceneError as error:
-            first_error = first_error or error
-            smaller = roomier(analysis, pieces, groups) if len(left_out) < MAX_LEFT_OUT else None
-            if smaller is None:
-                raise first_error from None
-            pieces, dropped, why = smaller
-            left_out.append((dropped, why))
+        for trays in modes:
+            try:
+                kitchen = _placed_kitchen(analysis, pieces, groups, seed, validate,
+                                          PLACEMENT_TRIES if not left_out else SHRINK_TRIES, trays=trays)
+                return replace(kitchen, left_out=tuple(left_out))
+            except SceneError as error:
+                first_error = first_error or error
+        smaller = roomier(analysis, pieces, groups) if len(left_out) < MAX_LEFT_OUT else None
+        if smaller is None:
+            raise first_error from None
+        pieces, dropped, why = smaller
+        left_out.append((dropped, why))
 
 
 def _executable_tasks(analysis: RecipeAnalysis, pieces, groups) -> frozenset[tuple[int, int]]:
@@ -298,7 +298,7 @@ def _placed_kitchen(analysis: RecipeAnalysis, pieces, groups, seed: int, validat
     for attempt in range(tries):
         if checked == ARRANGEMENTS:
             break
-        objects = _arrange(pieces, groups, vocab, rng, trays)
+        objects = _arrange(pieces, groups, vocab, rng, trays, CROWDED_ORDERS[attempt % len(CROWDED_ORDERS)])
         if objects is None:
             continue
         checked += 1
@@ -401,10 +401,11 @@ def _on_tray(tray: PlacedObject, cups, placed) -> list[PlacedObject] | None:
     return None
 
 
-def _arrange(pieces, groups, vocab, rng: random.Random, trays: bool = False) -> list[PlacedObject] | None:
+def _arrange(pieces, groups, vocab, rng: random.Random, trays: bool = False,
+             order: dict[str, int] = CROWDED_ORDERS[0]) -> list[PlacedObject] | None:
     """Greedy placement: each burner together with the cookware standing on it, then the other pieces,
     then the ingredient containers packed ring by ring; with ``trays`` (prep cups on ingredient trays, a
-    crowded table) in CROWDED_ORDER, everything packed ring by ring.  None when something finds no place."""
+    crowded table) in ``order`` (one of CROWDED_ORDERS), everything packed ring by ring.  None when something finds no place."""
     placed: list[PlacedObject] = []
     on_burner = {piece.on: piece for piece in pieces if piece.on is not None}
     contents = {f"ingredient_{k}": group for k, group in enumerate(groups, start=1)}
@@ -412,7 +413,7 @@ def _arrange(pieces, groups, vocab, rng: random.Random, trays: bool = False) -> 
     for tray, held in _container_units(groups, trays):
         units.append((tray, held) if tray is not None else (held[0], None))
     if trays:  # a crowded table: the large round pieces first, then the containers, the thin tools last (in the gaps)
-        units.sort(key=lambda unit: CROWDED_ORDER.get(MODEL_ROLES[unit[0].model], len(CROWDED_ORDER)))
+        units.sort(key=lambda unit: order[MODEL_ROLES[unit[0].model]])
     side = rng.choice((-1.0, 1.0))
     for piece, standing in units:
         obj = _placed(piece, vocab, contents=contents.get(piece.name, ()))
