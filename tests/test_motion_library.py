@@ -202,3 +202,25 @@ def test_a_task_in_a_covered_pot_opens_it_first():
 def test_a_cover_that_moves_no_lid_is_refused():
     with pytest.raises(ValueError):
         library.task_motion(_lid_task(target="pot", tool="pot_lid"), _Frames())
+
+
+def test_stir_fry_works_the_tool_leaning_in_the_pan_and_a_bowl_is_mixed_upright():
+    """Stirring a pan (stir_fry) leans the turner inside a window (its blade's end then clears the pan's bottom);
+    mixing a bowl keeps the whisk near vertical."""
+    recipe = analysis("r", ["油", "玉ねぎ", "卵"], [
+        [["add", "A:油", "E:フライパン"], ["heat", "C:medium"]],
+        [["stir_fry", "F:玉ねぎ"]],
+        [["whisk", "F:卵"]],
+    ])
+    tasks, _ = _composed_motions(recipe)
+    stir = next(p for p in tasks[(2, "stir_fry")].primitives if p.name == "mix")
+    in_pan = [k for k in stir.key_poses if k.reference == "frying_pan"]
+    assert stir.held == "turner" and len(in_pan) == len(stir.key_poses)
+    assert {k.orientation for k in in_pan} == {"lean"}
+    for key in in_pan:  # the lean window stays off vertical
+        assert key.angle_rad - library.STIR_LEAN_TOLERANCE_RAD >= math.radians(45.0)
+    carry = next(p for p in tasks[(2, "stir_fry")].primitives if p.name == "move" and p.held == "turner")
+    assert carry.key_poses[-1].orientation == "lean"  # already leaning above the pan: the way in is short
+    whisk = next(p for p in tasks[(3, "whisk")].primitives if p.name == "mix")
+    assert {k.orientation for k in whisk.key_poses} == {"tip_down"}
+    assert max(k.angle_rad for k in whisk.key_poses) <= library.TOOL_VERTICAL_LIMIT_RAD

@@ -88,3 +88,42 @@ def test_straight_move_check_keeps_the_clearance_bound_it_no_longer_measures(pla
             refused += 1
             assert not collision_free(scene.collision_checker(), positions, options.check_step_rad)
     assert accepted and refused
+
+
+def test_rrt_connect_that_cannot_succeed_stops_at_its_deadline_with_a_coded_failure(planner):
+    """An impossible search (a wall of invalid states between the ends) ends at the move's deadline, E607, however
+    many iterations its count budget would still allow."""
+    import time
+
+    from kitchen_planner.errors import PlanningError
+    from kitchen_planner.planning.trajectory import rrt_connect_path
+
+    scene = planner.base
+    q0 = np.asarray(scene.q_home, float)
+    q1 = q0.copy()
+    q1[0] += 0.6
+    wall = q0[0] + 0.3
+    started = time.perf_counter()
+    with pytest.raises(PlanningError) as failure:
+        rrt_connect_path(scene.collision_checker(), q0, q1, scene.q_lower, scene.q_upper, seed=3,
+                         max_iterations=10**9, extra_valid=lambda q: abs(q[0] - wall) > 0.05,
+                         deadline=started + 1.0)
+    assert failure.value.code == "E607" and "time budget" in failure.value.message
+    assert time.perf_counter() - started < 30.0
+
+
+def test_a_move_out_of_its_time_budget_fails_with_its_reason_and_its_task_is_skipped_when_allowed():
+    import dataclasses
+
+    from kitchen_planner.errors import PlanningError
+    from kitchen_planner.planning.planner import plan_recipe_with_stats
+    from planning_cases import analysis
+
+    recipe = analysis("r", ["水"], [[["add", "A:水", "U:ボウル"]]])
+    options = PlannerOptions(seed=0, move_budget_s=0.0)
+    with pytest.raises(PlanningError) as failure:
+        plan_recipe_with_stats(recipe, load_layout(), options)
+    assert failure.value.code == "E607" and "step 1 task 1 (add)" in failure.value.message
+    plan, stats = plan_recipe_with_stats(recipe, load_layout(), dataclasses.replace(options, skip_unplannable=True))
+    assert [s.status for s in stats.statuses] == ["skipped"]
+    assert "E607" in plan.skipped[0].reason and "time budget" in plan.skipped[0].reason

@@ -10,12 +10,13 @@ names what could not be met.
 from __future__ import annotations
 
 import dataclasses
+import time
 from dataclasses import dataclass
 
 import numpy as np
 from pydrake.math import RotationMatrix
 from pydrake.multibody.inverse_kinematics import InverseKinematics
-from pydrake.solvers import Solve
+from pydrake.solvers import SnoptSolver, Solve, SolverOptions
 
 from kitchen_planner.errors import PlanningError
 from kitchen_planner.planning.clearance import DEFAULT_CLEARANCE, Clearance, distance_constraint
@@ -58,7 +59,20 @@ class IkOptions:
     seed_spread_rad: float = 0.6
     wide_seeds: int = 8  # seeds drawn over the whole joint range, tried last
     retry_wide_seeds: int = 24  # when every seed fails: this many more over the whole range (a second round)
+    #: SNOPT's cap for one collision-constrained solve (an iteration count: deterministic under any load).  A solve
+    #: that cannot meet the clearance from its seed otherwise runs to SNOPT's default limit: 29 s for one turner
+    #: pose in a frying pan, and a key pose tries up to 40 seeds.
+    collision_major_iterations: int = 100
 
+
+#: Code of a move (a key pose's IK, a path) that found nothing within its wall-clock budget.
+BUDGET_CODE = "E607"
+
+
+def check_deadline(deadline: float | None, what: str) -> None:
+    """PlanningError (E607) once ``time.perf_counter()`` has passed ``deadline`` (None: no budget)."""
+    if deadline is not None and time.perf_counter() > deadline:
+        raise PlanningError(f"{what}: nothing found within the move's time budget", code=BUDGET_CODE)
 
 
 def _add_constraints(ik: InverseKinematics, scene, target: IkTarget) -> None:
@@ -94,12 +108,19 @@ def _solve_once(scene, target: IkTarget, seed: np.ndarray, q_nominal: np.ndarray
     prog.AddBoundingBoxConstraint(scene.q_lower, scene.q_upper, q)  # the controller's ranges, within the model's
     prog.AddQuadraticErrorCost(np.eye(len(q_nominal)), q_nominal, q)
     prog.SetInitialGuess(q, seed)
-    result = Solve(prog)
+    solver_options = SolverOptions()
+    if collision:
+        solver_options.SetOption(SnoptSolver.id(), "Major iterations limit", int(options.collision_major_iterations))
+    result = Solve(prog, None, solver_options)
     if not result.is_success():
         return result, prog, None
     # the solver meets bounds to its tolerance (~1e-6 rad): a solution at a joint limit is put back on it, so that
     # the exported path never leaves the controller's range (J6 = 360.001 deg)
     return result, prog, np.clip(result.GetSolution(q), scene.q_lower, scene.q_upper)
+
+
+#: Two solutions without collision this close in every joint (rad) start the collision solve at the same point.
+SAME_SOLUTION_RAD = 1e-3
 
 
 def _structured_seeds(scene, target: IkTarget, q_previous: np.ndarray) -> list[np.ndarray]:
@@ -119,7 +140,8 @@ def _structured_seeds(scene, target: IkTarget, q_previous: np.ndarray) -> list[n
 
 def solve_ik(scene, target: IkTarget, q_previous: np.ndarray, rng: np.random.Generator,
              options: IkOptions = IkOptions(), *, collision: bool = True, context: str = "",
-             hints: tuple[np.ndarray, ...] = (), prefer_hints: bool = False, retry: bool = False) -> np.ndarray:
+             hints: tuple[np.ndarray, ...] = (), prefer_hints: bool = False, retry: bool = False,
+             deadline: float | None = None) -> np.ndarray:
     """A configuration (rad) reaching ``target`` close to ``q_previous``; PlanningError naming the violated constraints.
 
     Seeds: the previous configuration, the ``hints`` (e.g. the configuration
@@ -130,7 +152,9 @@ def solve_ik(scene, target: IkTarget, q_previous: np.ndarray, rng: np.random.Gen
     the wrist branch it grasped with, the transit before takes any rotation).
     When every seed fails, a second round tries ``options.retry_wide_seeds``
     more over the whole joint range.  Solutions stay within ``scene.q_lower``
-    .. ``scene.q_upper`` (the controller's ranges).
+    .. ``scene.q_upper`` (the controller's ranges).  Seeds whose solution without collision is one already tried
+    (within :data:`SAME_SOLUTION_RAD`) are not solved with collision again.  ``deadline`` (a
+    ``time.perf_counter()`` value) bounds the wall time: past it, PlanningError E607 (:func:`check_deadline`).
     """
     q_previous = np.asarray(q_previous, float)
     hint_seeds = [np.asarray(h, float) for h in hints]
@@ -146,7 +170,12 @@ def solve_ik(scene, target: IkTarget, q_previous: np.ndarray, rng: np.random.Gen
     last_failure = None
     relaxed = dataclasses.replace(target, tolerance_m=5.0 * target.tolerance_m,
                                   theta_bound_rad=max(0.15, 5.0 * target.theta_bound_rad))
+    tried: list[np.ndarray] = []  # solutions without collision already solved with collision
+    out_of_time = False
     for seed in seeds:
+        if deadline is not None and time.perf_counter() > deadline:
+            out_of_time = True
+            break
         result, prog, q_free = _solve_once(scene, target, seed, q_nominal, False, options)
         if q_free is None:  # continuation: a looser problem first, then the exact one from its solution
             last_failure = (result, prog)
@@ -160,17 +189,21 @@ def solve_ik(scene, target: IkTarget, q_previous: np.ndarray, rng: np.random.Gen
             return q_free
         if scene.min_distance(q_free, options.clearance.influence_distance_m) >= options.clearance.min_distance_m:
             return q_free  # already clear (the checker's padded distances): the collision solve would keep it
+        if any(np.max(np.abs(q_free - other)) < SAME_SOLUTION_RAD for other in tried):
+            continue  # the same start as a collision solve that failed: it would fail again
+        tried.append(q_free)
         result, prog, q = _solve_once(scene, target, q_free, q_nominal, True, options)
         if q is not None:
             return q
         last_failure = (result, prog)
-    if not retry:
+    if not retry and not out_of_time:
         retry_options = dataclasses.replace(options, extra_seeds=0, wide_seeds=options.retry_wide_seeds)
         try:  # wide seeds only: an unusual branch of the arm (the next path joins it however far it is)
             return solve_ik(scene, target, q_previous, rng, retry_options, collision=collision, context=context,
-                            hints=hints, prefer_hints=prefer_hints, retry=True)
-        except PlanningError:
-            pass
+                            hints=hints, prefer_hints=prefer_hints, retry=True, deadline=deadline)
+        except PlanningError as error:
+            if error.code == BUDGET_CODE:
+                raise
     names = []
     if last_failure is not None:
         result, prog = last_failure
@@ -179,5 +212,7 @@ def solve_ik(scene, target: IkTarget, q_previous: np.ndarray, rng: np.random.Gen
         except Exception:  # pragma: no cover - solver without that information
             names = []
     where = f"{context}: " if context else ""
-    raise PlanningError(f"{where}no joint configuration reaches {target.label} "
-                        f"(violated: {', '.join(sorted(set(names))) or 'unknown'})", code="E601")
+    budget = " within the move's time budget" if out_of_time else ""
+    raise PlanningError(f"{where}no joint configuration reaches {target.label}{budget} "
+                        f"(violated: {', '.join(sorted(set(names))) or 'unknown'})",
+                        code=BUDGET_CODE if out_of_time else "E601")

@@ -95,11 +95,18 @@ MIX_RADIUS_FRACTION = 0.4
 MIX_HEIGHT_M = 0.03
 #: A tool's axis stays within this angle of vertical while mixing (rad).
 MIX_TOOL_TILT_RAD = math.radians(15.0)
-#: ... and within this angle while stirring a pan (stir_fry): a turner is worked leaning over (rad).
-STIR_TOOL_TILT_RAD = math.radians(50.0)
-#: Height of the tool tip above a pan's centre frame while stirring (m): a turner's blade leaning by
-#: STIR_TOOL_TILT_RAD reaches 0.03 m below its centre (the tip frame), so its edge stays 8 mm off the pan.
-STIR_HEIGHT_M = 0.038
+#: A tool stirring a pan (stir_fry) leans this far from vertical (rad), within STIR_LEAN_TOLERANCE_RAD: a turner
+#: is worked leaning over, its blade's width level (within STIR_BLADE_ROLL_RAD).  Not upright: a vertical turner's
+#: blade end reaches 0.04 m below its centre (the tip frame), through the pan's bottom, and from there the
+#: collision-constrained IK rarely finds the lean (one such pose tried 29 s per seed and failed).
+STIR_TOOL_TILT_RAD = math.radians(57.5)
+STIR_LEAN_TOLERANCE_RAD = math.radians(7.5)
+#: The stirring blade's width (the tip frame's y axis) stays within this angle of level (rad).
+STIR_BLADE_ROLL_RAD = math.radians(10.0)
+#: Height of the tool tip above a pan's centre frame while stirring (m): a turner's 0.08 x 0.07 m blade leaning by
+#: 50 to 65 deg, its width within 10 deg of level, reaches at most 0.033 m below its centre (the tip frame), and
+#: the model pan's bottom is 0.005 m above its centre frame, so its lowest corner stays about 2 mm off the pan.
+STIR_HEIGHT_M = 0.040
 #: Rim radius used when a container has no spout frame to measure it from (m).
 DEFAULT_RIM_RADIUS_M = 0.05
 #: Waits when the recipe gives no duration (s).
@@ -118,7 +125,7 @@ WHISK_EXTRA_TURNS = 2
 #: Number of clockwise turns of the mixing motion for a strong modifier (よく, しっかり...).
 STRONG_MIX_WORDS = frozenset({"よく", "しっかり", "十分に", "丁寧に"})
 
-ORIENTATIONS = ("frame", "keep", "upright", "tilt", "tip_down", "flat", "flipped", "tool_tilt", "free")
+ORIENTATIONS = ("frame", "keep", "upright", "tilt", "tip_down", "lean", "flat", "flipped", "tool_tilt", "free")
 
 
 @dataclass(frozen=True)
@@ -137,6 +144,8 @@ class KeyPose:
     - ``upright``: the held object's z axis within :data:`UPRIGHT_LIMIT_RAD` of vertical;
     - ``tilt``: the held container tilted by ``angle_rad`` towards its spout;
     - ``tip_down``: the held tool's axis (grasp -> tip) within ``angle_rad`` of straight down;
+    - ``lean``: the held tool's axis at ``angle_rad`` from straight down (within :data:`STIR_LEAN_TOLERANCE_RAD`),
+      its tip frame's y axis (a blade's width) within :data:`STIR_BLADE_ROLL_RAD` of level (stirring a pan);
     - ``flat``/``flipped``: the held tool's tip-frame z axis up / down (turner blade);
     - ``tool_tilt``: the held tool's tip-frame z axis at ``angle_rad`` from vertical (ladle pouring);
     - ``free``: no orientation constraint.
@@ -349,26 +358,28 @@ def _mix_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primi
         turns += WHISK_EXTRA_TURNS
     depth_frame = "centre"
     # a pan is stirred with the tool leaning (a turner's blade is worked at a slant), a bowl with it upright
-    into_tilt, circle_tilt = (STIR_TOOL_TILT_RAD, STIR_TOOL_TILT_RAD) if resolved.operation == "stir_fry" \
+    stirring = resolved.operation == "stir_fry"
+    work = "lean" if stirring else "tip_down"
+    into_tilt, circle_tilt = (STIR_TOOL_TILT_RAD, STIR_TOOL_TILT_RAD) if stirring \
         else (MIX_TOOL_TILT_RAD, TOOL_VERTICAL_LIMIT_RAD)
     primitives = list(_pick(tool))
     primitives.append(_lift(tool, upright=False))
     primitives.append(Primitive("move", (
         KeyPose(f"{tool} tip above {container}", container, "rim", offset_m=(0.0, 0.0, TIP_ABOVE_RIM_M), moving="tip",
-                orientation="tip_down", angle_rad=TOOL_VERTICAL_LIMIT_RAD),
+                orientation=work, angle_rad=into_tilt if stirring else TOOL_VERTICAL_LIMIT_RAD),
     ), held=tool))
     height = STIR_HEIGHT_M if resolved.operation == "stir_fry" else MIX_HEIGHT_M
     circle = [KeyPose(f"{tool} tip into {container}", container, depth_frame, offset_m=(0.0, 0.0, height),
-                      moving="tip", orientation="tip_down", angle_rad=into_tilt, fine=True)]
+                      moving="tip", orientation=work, angle_rad=into_tilt, fine=True)]
     for turn in range(turns):
         for k in range(MIX_CIRCLE_POINTS + 1):
             angle = -2.0 * math.pi * k / MIX_CIRCLE_POINTS  # clockwise seen from above
             circle.append(KeyPose(f"mix {container} turn {turn + 1} point {k}", container, depth_frame,
                                   offset_m=(radius * math.cos(angle), radius * math.sin(angle), height),
-                                  moving="tip", orientation="tip_down", angle_rad=circle_tilt,
+                                  moving="tip", orientation=work, angle_rad=circle_tilt,
                                   fine=True, position_tolerance_m=0.006))
     circle.append(KeyPose(f"{tool} tip out of {container}", container, "rim", offset_m=(0.0, 0.0, TIP_ABOVE_RIM_M),
-                          moving="tip", orientation="tip_down", angle_rad=into_tilt, fine=True))
+                          moving="tip", orientation=work, angle_rad=into_tilt, fine=True))
     primitives.append(Primitive("mix", tuple(circle), held=tool))
     primitives.extend(_put_back(tool))
     return primitives

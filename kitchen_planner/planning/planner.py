@@ -79,6 +79,11 @@ class PlannerOptions:
     collision_padding_m: float = 0.001  # the planner's checks keep this margin; verification uses none
     skip_unplannable: bool = False  # a task that cannot be planned is skipped (its reason given), not fatal
     blend_key_poses: bool = True  # a primitive's straight moves joined into one, at rest only at its ends, if it checks
+    #: Wall-clock budget of one move (a key pose's IK and the path to it) (s; None: none).  The count budgets
+    #: (seeds, solver and RRT-Connect iterations) decide every move of a normal plan, the same under any load; this
+    #: one bounds the rare search that would run for many minutes (a collision solve that cannot succeed from any
+    #: seed): past it the move fails with E607 and its reason, and with ``skip_unplannable`` its task is skipped.
+    move_budget_s: float | None = 90.0
 
 
 @dataclass(frozen=True, eq=False)
@@ -192,6 +197,17 @@ def _tip_down(q: _OrientationQuery):
                                   f"{q.held} tip down within {q.degrees()}")]
 
 
+def _lean(q: _OrientationQuery):
+    """The held tool leaning ``angle_rad`` from vertical (tip below the hand), its blade's width level."""
+    tip = q.placement.frames_T["tip"]
+    axis = tip.translation() / np.linalg.norm(tip.translation())
+    lean, roll = library.STIR_LEAN_TOLERANCE_RAD, library.STIR_BLADE_ROLL_RAD
+    return None, [AngleConstraint(-_UP, axis, max(0.0, q.key.angle_rad - lean), q.key.angle_rad + lean,
+                                  f"{q.held} leaning {q.degrees()}"),
+                  AngleConstraint(_UP, tip.rotation().matrix()[:, 1], math.pi / 2 - roll, math.pi / 2 + roll,
+                                  f"{q.held} blade width level")]
+
+
 def _flat(q: _OrientationQuery):
     return None, [AngleConstraint(_UP, q.tip_z_T(), 0.0, q.key.angle_rad, f"{q.held} blade/cup level")]
 
@@ -213,7 +229,7 @@ def _free(q: _OrientationQuery):
 #: KeyPose.orientation -> rule giving (TCP rotation or None, angle constraints); one per library.ORIENTATIONS.
 _ORIENTATION_RULES = {
     "frame": _frame_orientation, "keep": _keep_orientation, "upright": _upright, "tilt": _tilt,
-    "tip_down": _tip_down, "flat": _flat, "flipped": _flipped, "tool_tilt": _tool_tilt, "free": _free,
+    "tip_down": _tip_down, "lean": _lean, "flat": _flat, "flipped": _flipped, "tool_tilt": _tool_tilt, "free": _free,
 }
 
 
@@ -499,7 +515,13 @@ class RecipePlanner:
             method = "rrt-path"
         return method, timed
 
-    def _path(self, scene, q0, q1, fine: bool, held: str | None, upright_limit: float | None, label: str):
+    def _deadline(self) -> float | None:
+        """The ``time.perf_counter()`` value at which a move started now runs out of its budget (None: no budget)."""
+        budget = self.options.move_budget_s
+        return None if budget is None else time.perf_counter() + budget
+
+    def _path(self, scene, q0, q1, fine: bool, held: str | None, upright_limit: float | None, label: str,
+              deadline: float | None = None):
         """(times from 0, positions) from q0 to q1; ``upright_limit`` (rad) keeps ``held`` upright.
 
         The straight joint line first (every path, fine or free; time-optimal trapezoidal profile), else
@@ -529,7 +551,8 @@ class RecipePlanner:
             explorations.append(dataclasses.replace(options, rrt_step_rad=options.check_step_rad))
         for attempt, path_options in enumerate(explorations):
             result = optimise_path(scene, q0, q1, self.rng, path_options, checker=scene.collision_checker(),
-                                   label=label, extra_path_constraint=extra, extra_check=check, extra_valid=valid)
+                                   label=label, extra_path_constraint=extra, extra_check=check, extra_valid=valid,
+                                   deadline=deadline)
             try:
                 method, timed = self._timed_result(scene, result, check, label)
                 break
@@ -579,10 +602,13 @@ class RecipePlanner:
             target = self.ik_target(key, primitive.held, q)
             hints = tuple(self.grasp_configurations[n] for n in (key.reference, primitive.held)
                           if n in self.grasp_configurations)
+            deadline = self._deadline()
             q_next = solve_ik(scene, target, q, self.rng, self._ik_options(primitive, key), context=where, hints=hints,
-                              prefer_hints=primitive.held is not None and key.reference == primitive.held)
+                              prefer_hints=primitive.held is not None and key.reference == primitive.held,
+                              deadline=deadline)
             try:
-                times, positions = self._path(scene, q, q_next, key.fine, primitive.held, upright_limit, where)
+                times, positions = self._path(scene, q, q_next, key.fine, primitive.held, upright_limit, where,
+                                              deadline=deadline)
             except PlanningError as error:
                 raise PlanningError(error.message if error.message.startswith(context) else f"{where}: {error.message}",
                                     code=error.code) from None
@@ -677,7 +703,7 @@ class RecipePlanner:
         if np.max(np.abs(self.q - q_home)) < 1e-9:
             return
         apply_pair_bounds(self.base, "home", self.options.trajectory.clearance)
-        times, positions = self._path(self.base, self.q, q_home, False, None, None, label)
+        times, positions = self._path(self.base, self.q, q_home, False, None, None, label, deadline=self._deadline())
         self.segments.append(PlanSegment(step=step, task=task, operation="home", primitive="home",
                                          times=_readonly(times + self.t), positions=_readonly(positions)))
         self.t += float(times[-1])

@@ -30,6 +30,7 @@ from __future__ import annotations
 import dataclasses
 import logging
 import math
+import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -42,6 +43,9 @@ from pydrake.trajectories import BsplineTrajectory, PathParameterizedTrajectory
 
 from kitchen_planner.errors import PlanningError
 from kitchen_planner.planning.clearance import DEFAULT_CLEARANCE, Clearance, distance_constraint
+
+#: Code of a path that was not found within its move's wall-clock budget (as ik.BUDGET_CODE).
+BUDGET_CODE = "E607"
 
 
 @dataclass(frozen=True)
@@ -157,7 +161,7 @@ def _fit_guess(waypoints: np.ndarray, num_control_points: int) -> np.ndarray:
 
 def optimise_path(scene, q0, q1, rng: np.random.Generator, options: TrajectoryOptions = TrajectoryOptions(),
                   *, checker=None, label: str = "", extra_path_constraint=None, extra_check=None,
-                  extra_valid=None) -> PathResult:
+                  extra_valid=None, deadline: float | None = None) -> PathResult:
     """A collision-free path from q0 to q1 (rad) when the straight joint line is not, with the retry policy.
 
     With ``options.optimise_first``, and always for a transit with an extra
@@ -178,7 +182,9 @@ def optimise_path(scene, q0, q1, rng: np.random.Generator, options: TrajectoryOp
     bool`` before it is accepted.  Raises PlanningError (E602) naming ``label``
     and what the last attempts violated.  ``extra_path_constraint`` is a
     (constraint, context) pair added at every collision point of an
-    optimisation (upright held containers).
+    optimisation (upright held containers).  ``deadline`` (a ``time.perf_counter()`` value, None: none) bounds
+    the wall time: no optimisation starts after it and RRT-Connect stops at it; past it, PlanningError E607
+    naming what the attempts so far violated.
     """
     q0 = np.asarray(q0, float)
     q1 = np.asarray(q1, float)
@@ -195,10 +201,19 @@ def optimise_path(scene, q0, q1, rng: np.random.Generator, options: TrajectoryOp
             return False
         return True
 
+    where = f"{label}: " if label else ""
+
+    def out_of_time() -> None:
+        if deadline is not None and time.perf_counter() > deadline:
+            raise PlanningError(f"{where}no collision-free path within the move's time budget after {attempts} "
+                                f"attempts (violated: {', '.join(sorted(set(infeasible))[:8]) or 'unknown'})",
+                                code=BUDGET_CODE)
+
     def optimise(guesses):
         nonlocal attempts, infeasible
         for method, guess in guesses:
             for n_collision in (options.collision_points, 2 * options.collision_points):
+                out_of_time()
                 attempts += 1
                 trajopt, prog, result, named = _kto(scene, q0, q1, guess, kto_options, n_collision,
                                                     extra_path_constraint)
@@ -225,21 +240,20 @@ def optimise_path(scene, q0, q1, rng: np.random.Generator, options: TrajectoryOp
         found = optimise(guesses)
         if found is not None:
             return found
-    where = f"{label}: " if label else ""
 
     def rrt(validity):
         # edges checked at the exploration step; every use of the polyline checks it at check_step_rad
         return rrt_connect_path(checker, q0, q1, scene.q_lower, scene.q_upper, seed=int(rng.integers(1, 2**31 - 1)),
                                 max_iterations=options.rrt_max_iterations,
-                                max_step_rad=max(options.rrt_step_rad, options.check_step_rad), extra_valid=validity)
-        path = explore(options.rrt_step_rad)
-        if check_polyline(checker, path, options, extra_check if validity is not None else None) is None:
-            return path
-        return explore(options.check_step_rad)
+                                max_step_rad=max(options.rrt_step_rad, options.check_step_rad), extra_valid=validity,
+                                deadline=deadline)
 
     try:
         waypoints = rrt(extra_valid)
     except PlanningError as error:
+        if error.code == BUDGET_CODE:
+            infeasible.append(f"RRT-Connect: {error.message}")
+            out_of_time()
         # a thin valid set (an upright held container) can defeat uniform sampling: optimisation with the same
         # constraints, from the straight guess, then from a path that ignores the extra test
         infeasible.append(f"RRT-Connect: {error.message}")
@@ -252,6 +266,7 @@ def optimise_path(scene, q0, q1, rng: np.random.Generator, options: TrajectoryOp
             try:
                 guess = rrt(None)
             except PlanningError:
+                out_of_time()
                 guess = None
             if guess is not None:
                 found = optimise([("kto-rrt", _fit_guess(densify(guess, 0.05), 3 * options.num_control_points))])
@@ -379,7 +394,7 @@ def collision_free(checker, positions: np.ndarray, max_step_rad: float = math.ra
 
 def rrt_connect_path(checker, q0, q1, lower, upper, *, seed: int = 1, max_iterations: int = 20000,
                      simplify: bool = True, shortcut_rounds: int = 8, max_step_rad: float = math.radians(1.0),
-                     extra_valid=None) -> np.ndarray:
+                     extra_valid=None, deadline: float | None = None) -> np.ndarray:
     """An RRT-Connect path (K x 6, rad) from OMPL, with ``checker`` as validity check; simplified.
 
     OMPL checks each edge at ``max_step_rad`` (converted to its resolution, a
@@ -389,7 +404,9 @@ def rrt_connect_path(checker, q0, q1, lower, upper, *, seed: int = 1, max_iterat
     and OMPL's generator is seeded with ``seed`` for every call: the same
     problem gives the same path in any process and under any load.  The
     simplification is at most ``shortcut_rounds`` rounds of OMPL's shortcutting
-    (``reduceVertices`` + ``collapseCloseVertices``), until nothing changes.
+    (``reduceVertices`` + ``collapseCloseVertices``), until nothing changes.  ``deadline`` (a
+    ``time.perf_counter()`` value) also ends the search: PlanningError E607 when it does (the only budget that
+    depends on the machine's load; it bounds a search that would otherwise run for minutes).
     """
     try:
         from ompl import base as ob, geometric as og, util as ou  # imported when a retry needs it
@@ -420,12 +437,19 @@ def rrt_connect_path(checker, q0, q1, lower, upper, *, seed: int = 1, max_iterat
     setup.setPlanner(og.RRTConnect(setup.getSpaceInformation()))
     iterations = [0]
 
+    timed_out = [False]
+
     def budget_spent() -> bool:  # OMPL asks once per iteration of RRT-Connect's loop
         iterations[0] += 1
-        return iterations[0] > max_iterations
+        if deadline is not None and iterations[0] % 64 == 0 and time.perf_counter() > deadline:
+            timed_out[0] = True
+        return iterations[0] > max_iterations or timed_out[0]
 
     solved = setup.solve(ob.PlannerTerminationCondition(budget_spent))
     if not solved or not setup.haveExactSolutionPath():
+        if timed_out[0]:
+            raise PlanningError(f"RRT-Connect found no path in the move's time budget ({iterations[0]} iterations)",
+                                code=BUDGET_CODE)
         raise PlanningError(f"RRT-Connect found no path in {max_iterations} iterations", code="E603")
     path = og.PathGeometric(setup.getSolutionPath())
     if simplify:  # shortcutting in rounds, a count (a time budget would make the result depend on machine load)
