@@ -27,6 +27,9 @@ class _Frames(library.FrameQuery):
     def horizontal_distance(self, obj, a, b):
         return 0.085 if obj == "mixing_bowl" else None
 
+    def vertical_distance(self, obj, a, b):
+        return 0.095 if (obj, a, b) == ("pot", "centre", "spout") else None  # the model pot's depth
+
 
 def motions(recipe):
     database = ObjectDatabase.from_layout(load_layout(), recipe)
@@ -224,3 +227,12 @@ def test_stir_fry_works_the_tool_leaning_in_the_pan_and_a_bowl_is_mixed_upright(
     whisk = next(p for p in tasks[(3, "whisk")].primitives if p.name == "mix")
     assert {k.orientation for k in whisk.key_poses} == {"tip_down"}
     assert max(k.angle_rad for k in whisk.key_poses) <= library.TOOL_VERTICAL_LIMIT_RAD
+
+
+def test_a_deep_container_is_carried_high_enough_over_its_target_for_its_bottom_to_clear_the_rim():
+    recipe = analysis("r", ["水", "塩"], [[["add", "A:水", "E:鍋"]], [["transfer", "U:皿"]], [["add", "A:塩", "U:皿"]]])
+    tasks, _ = _composed_motions(recipe)
+    pot_over = next(k for p in tasks[(2, "transfer")].primitives for k in p.key_poses if k.label == "pot spout above plate")
+    assert pot_over.offset_m[2] == pytest.approx(0.095 + library.BOTTOM_ABOVE_RIM_M)
+    bowl_over = next(k for p in tasks[(3, "add")].primitives for k in p.key_poses if "spout above plate" in k.label)
+    assert bowl_over.offset_m[2] == pytest.approx(library.ABOVE_RIM_M)  # a shallow bowl: the usual height

@@ -127,3 +127,46 @@ def test_a_move_out_of_its_time_budget_fails_with_its_reason_and_its_task_is_ski
     plan, stats = plan_recipe_with_stats(recipe, load_layout(), dataclasses.replace(options, skip_unplannable=True))
     assert [s.status for s in stats.statuses] == ["skipped"]
     assert "E607" in plan.skipped[0].reason and "time budget" in plan.skipped[0].reason
+
+
+def test_a_solve_stops_at_the_moves_deadline():
+    """stop_at ends a long SNOPT solve (a 200-variable Rosenbrock chain, about 10 s here) at its deadline."""
+    import time
+
+    from pydrake.solvers import MathematicalProgram, Solve
+
+    from kitchen_planner.planning.ik import past, stop_at
+
+    prog = MathematicalProgram()
+    x = prog.NewContinuousVariables(200)
+    prog.AddCost(sum(100.0 * (x[i + 1] - x[i] ** 2) ** 2 + (1.0 - x[i]) ** 2 for i in range(199)))
+    prog.SetInitialGuess(x, np.full(200, -1.2))
+    started = time.perf_counter()
+    deadline = started + 0.3
+    stop_at(prog, deadline)
+    with pytest.raises(RuntimeError):
+        Solve(prog)
+    assert past(deadline) and time.perf_counter() - started < 5.0
+
+
+def test_a_round_container_may_be_taken_anywhere_along_its_rim(planner):
+    """Bowls and plates (a rim, no handle) are round; the turned grasp frame stays on the rim at the same height,
+    turned about the container's vertical axis; a tool (a handle) is not round."""
+    import math as _math
+
+    assert planner.is_round("ingredient_bowl_1") and planner.is_round("plate")
+    assert not planner.is_round("turner")
+    scene = planner.base
+    X_WG = scene.frame_pose("ingredient_bowl_1", "grasp")
+    centre = scene.frame_pose("ingredient_bowl_1", "centre").translation()
+    planner._grasp_turns["ingredient_bowl_1"] = _math.radians(90.0)
+    try:
+        X_turned = planner._turned("ingredient_bowl_1", X_WG, scene)
+    finally:
+        planner._grasp_turns.pop("ingredient_bowl_1")
+    r0, r1 = X_WG.translation() - centre, X_turned.translation() - centre
+    assert np.hypot(*r1[:2]) == pytest.approx(np.hypot(*r0[:2]), abs=1e-9) and r1[2] == pytest.approx(r0[2])
+    assert float(np.dot(r0[:2], r1[:2])) == pytest.approx(0.0, abs=1e-9)  # a quarter turn along the rim
+    z0, z1 = X_WG.rotation().matrix()[:, 2], X_turned.rotation().matrix()[:, 2]
+    assert z1[2] == pytest.approx(z0[2]) and float(np.dot(z0[:2], z1[:2])) == pytest.approx(0.0, abs=1e-9)
+    assert planner._turned("ingredient_bowl_1", X_WG, scene) is X_WG  # no turn recorded: the frame itself

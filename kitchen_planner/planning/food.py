@@ -188,6 +188,19 @@ class FoodTracker:
         self._record(food, t, X_WF, surface)
         return X_WF
 
+    def resting_on(self, surface: str) -> tuple[str, ...]:
+        """Every food body resting on ``surface`` (in a pan the gripper is about to lift by its handle)."""
+        return tuple(f.name for f in self._foods.values() if f.surface == surface and f.carried_by is None)
+
+    def put_down(self, name: str, X_WH: RigidTransform, t: float) -> RigidTransform:
+        """The container carrying ``name`` (its body at X_WH) is set down: the body rests in it where it rode."""
+        food = self._foods[name]
+        X_WF = X_WH @ food.X_HF
+        surface = food.carried_by
+        food.X_WF, food.surface, food.carried_by, food.X_HF = X_WF, surface, None, None
+        self._record(food, t, X_WF, surface)
+        return X_WF
+
     def tracks(self) -> tuple[FoodTrack, ...]:
         out = []
         for f in self._foods.values():

@@ -69,10 +69,26 @@ class IkOptions:
 BUDGET_CODE = "E607"
 
 
-def check_deadline(deadline: float | None, what: str) -> None:
-    """PlanningError (E607) once ``time.perf_counter()`` has passed ``deadline`` (None: no budget)."""
-    if deadline is not None and time.perf_counter() > deadline:
-        raise PlanningError(f"{what}: nothing found within the move's time budget", code=BUDGET_CODE)
+class _OutOfTime(Exception):
+    """Raised inside a solve (its visualization callback) once the move's deadline has passed."""
+
+
+def stop_at(prog, deadline: float | None) -> None:
+    """Make SNOPT stop ``prog``'s solve once ``time.perf_counter()`` passes ``deadline`` (None: never): a callback
+    evaluated with its costs raises, Drake stops SNOPT and ``Solve`` raises RuntimeError (:func:`past`)."""
+    if deadline is None:
+        return
+
+    def callback(_values) -> None:
+        if time.perf_counter() > deadline:
+            raise _OutOfTime("the move's time budget is spent")
+
+    prog.AddVisualizationCallback(callback, prog.decision_variables()[:1])
+
+
+def past(deadline: float | None) -> bool:
+    """Whether ``deadline`` (a ``time.perf_counter()`` value, None: none) has passed."""
+    return deadline is not None and time.perf_counter() > deadline
 
 
 def _add_constraints(ik: InverseKinematics, scene, target: IkTarget) -> None:
@@ -95,7 +111,7 @@ def _add_constraints(ik: InverseKinematics, scene, target: IkTarget) -> None:
 
 
 def _solve_once(scene, target: IkTarget, seed: np.ndarray, q_nominal: np.ndarray,
-                collision: bool, options: IkOptions):
+                collision: bool, options: IkOptions, deadline: float | None = None):
     context = scene.diagram.CreateDefaultContext()
     plant_context = scene.plant.GetMyMutableContextFromRoot(context)
     ik = InverseKinematics(scene.plant, plant_context)
@@ -111,7 +127,13 @@ def _solve_once(scene, target: IkTarget, seed: np.ndarray, q_nominal: np.ndarray
     solver_options = SolverOptions()
     if collision:
         solver_options.SetOption(SnoptSolver.id(), "Major iterations limit", int(options.collision_major_iterations))
-    result = Solve(prog, None, solver_options)
+    stop_at(prog, deadline)
+    try:
+        result = Solve(prog, None, solver_options)
+    except RuntimeError:
+        if past(deadline):
+            return None, prog, None  # stopped at the deadline: the caller reports the budget
+        raise
     if not result.is_success():
         return result, prog, None
     # the solver meets bounds to its tolerance (~1e-6 rad): a solution at a joint limit is put back on it, so that
@@ -173,7 +195,7 @@ def solve_ik(scene, target: IkTarget, q_previous: np.ndarray, rng: np.random.Gen
     tried: list[np.ndarray] = []  # solutions without collision already solved with collision
     out_of_time = False
     for seed in seeds:
-        if deadline is not None and time.perf_counter() > deadline:
+        if past(deadline):
             out_of_time = True
             break
         result, prog, q_free = _solve_once(scene, target, seed, q_nominal, False, options)
@@ -192,10 +214,14 @@ def solve_ik(scene, target: IkTarget, q_previous: np.ndarray, rng: np.random.Gen
         if any(np.max(np.abs(q_free - other)) < SAME_SOLUTION_RAD for other in tried):
             continue  # the same start as a collision solve that failed: it would fail again
         tried.append(q_free)
-        result, prog, q = _solve_once(scene, target, q_free, q_nominal, True, options)
+        result, prog, q = _solve_once(scene, target, q_free, q_nominal, True, options, deadline)
         if q is not None:
             return q
-        last_failure = (result, prog)
+        if result is not None:
+            last_failure = (result, prog)
+        elif past(deadline):
+            out_of_time = True
+            break
     if not retry and not out_of_time:
         retry_options = dataclasses.replace(options, extra_seeds=0, wide_seeds=options.retry_wide_seeds)
         try:  # wide seeds only: an unusual branch of the arm (the next path joins it however far it is)

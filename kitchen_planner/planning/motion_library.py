@@ -41,6 +41,9 @@ POUR_TILT_TOLERANCE_RAD = math.radians(12.0)
 TOOL_VERTICAL_LIMIT_RAD = math.radians(25.0)
 #: Height above a rim for transit targets of a held container's spout (m).
 ABOVE_RIM_M = 0.08
+#: A held container carried over a target keeps its bottom (its centre frame) at least this far above the target's
+#: rim (m): a deep pot's spout then goes higher than ABOVE_RIM_M (its bottom would otherwise meet the plate).
+BOTTOM_ABOVE_RIM_M = 0.03
 #: Height above a rim for a held tool's tip before it goes in (m).
 TIP_ABOVE_RIM_M = 0.04
 #: Back-off along the grasp approach axis before grasping and after releasing (m).
@@ -272,10 +275,21 @@ def rim_radius_m(frames: "FrameQuery", container: str) -> float:
     return DEFAULT_RIM_RADIUS_M
 
 
+def spout_above_rim_m(frames: "FrameQuery | None", container: str) -> float:
+    """How high (m) a held container's spout is carried over a target's rim: ABOVE_RIM_M, or higher for a deep
+    container, so that its bottom (centre frame, BOTTOM_ABOVE_RIM_M) clears the rim too."""
+    depth = frames.vertical_distance(container, "centre", "spout") if frames is not None else None
+    return ABOVE_RIM_M if depth is None else max(ABOVE_RIM_M, depth + BOTTOM_ABOVE_RIM_M)
+
+
 class FrameQuery:  # pragma: no cover - protocol
     """What the library may ask about frames (answered by the planner from the scene)."""
 
     def horizontal_distance(self, obj: str, frame_a: str, frame_b: str) -> float | None: ...
+
+    def vertical_distance(self, obj: str, frame_a: str, frame_b: str) -> float | None:
+        """How far (m) ``frame_b`` of ``obj`` is above ``frame_a``, None when either is missing."""
+        return None
 
     def has_frame(self, obj: str, frame: str) -> bool: ...
 
@@ -300,17 +314,21 @@ def _add_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primi
     for source in resolved.sources:
         primitives.extend(_pick(source))
         primitives.append(_lift(source, upright=True))
+        above = spout_above_rim_m(frames, source)
         primitives.append(Primitive("move", (
-            KeyPose(f"{source} spout above {target}", target, "rim", offset_m=(0.0, 0.0, ABOVE_RIM_M),
+            KeyPose(f"{source} spout above {target}", target, "rim", offset_m=(0.0, 0.0, above),
                     moving="spout", orientation="upright"),
         ), held=source, keep_upright=True))
         tilt = KeyPose(f"tilt {source} over {target}", target, "rim", offset_m=(0.0, 0.0, 0.05), moving="spout",
                        orientation="tilt", angle_rad=POUR_TILT_RAD, fine=True, position_tolerance_m=0.02)
         shakes = _shakes(source, target) if resolved.operation == "sprinkle" else ()
+        riding = frames.food_on(source) if frames is not None else None  # a body in the source slides out
         primitives.append(Primitive(pour_name, (tilt,) + shakes + (
-            KeyPose(f"right {source}", target, "rim", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="spout",
+            KeyPose(f"right {source}", target, "rim", offset_m=(0.0, 0.0, above), moving="spout",
                     orientation="upright", fine=True, position_tolerance_m=0.02),
         ), held=source))
+        if riding is not None:  # it rode in the source through the tilt and lands on the target
+            primitives.append(Primitive("food", held=source, food_event=FoodEvent("land", riding, surface=target)))
         primitives.extend(_put_back(source))
     primitives.extend(_food_appears(resolved, frames))
     return primitives

@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 from typing import Callable
 
 import numpy as np
-from pydrake.math import RigidTransform
+from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.trajectories import PiecewisePolynomial
 from pydrake.multibody.inverse_kinematics import AngleBetweenVectorsConstraint
 
@@ -39,7 +39,7 @@ from kitchen_planner.types import Plan, PlanSegment, RecipeAnalysis, SkippedTask
 from kitchen_planner.planning import motion_library as library
 from kitchen_planner.planning.clearance import TASK_CONTACT_PRIMITIVES, apply_pair_bounds
 from kitchen_planner.planning.food import FoodTracker, onto_blade
-from kitchen_planner.planning.ik import AngleConstraint, IkOptions, IkTarget, solve_ik
+from kitchen_planner.planning.ik import BUDGET_CODE, AngleConstraint, IkOptions, IkTarget, solve_ik
 from kitchen_planner.planning.layout import Layout
 from kitchen_planner.planning.scene import KitchenScene, build_scene, validate_layout
 from kitchen_planner.planning.trajectory import (TrajectoryOptions, check_polyline, clearance_bound,
@@ -125,6 +125,12 @@ class _FrameQuery(library.FrameQuery):
         instance = self.scene.plant.GetModelInstanceByName(obj)
         return self.scene.plant.HasFrameNamed(frame, instance)
 
+    def vertical_distance(self, obj: str, frame_a: str, frame_b: str) -> float | None:
+        if not (self.has_frame(obj, frame_a) and self.has_frame(obj, frame_b)):
+            return None
+        return float(self.scene.frame_pose(obj, frame_b).translation()[2]
+                     - self.scene.frame_pose(obj, frame_a).translation()[2])
+
     def horizontal_distance(self, obj: str, frame_a: str, frame_b: str) -> float | None:
         if not (self.has_frame(obj, frame_a) and self.has_frame(obj, frame_b)):
             return None
@@ -134,6 +140,9 @@ class _FrameQuery(library.FrameQuery):
 
 
 _UP = np.array([0.0, 0.0, 1.0])
+#: Where else along its rim a round container (bowl, plate) is taken when the gripper cannot reach its grasp frame
+#: (a neighbour in the way), in turn: turns of the grasp frame about the container's vertical axis (rad).
+ROUND_GRASP_TURNS_RAD = tuple(math.radians(a) for a in (45.0, -45.0, 90.0, -90.0, 135.0, -135.0, 180.0))
 #: Tolerance round a held tool's tilted pose (ladle or turner pouring) (rad).
 TOOL_TILT_TOLERANCE_RAD = math.radians(10.0)
 
@@ -248,6 +257,7 @@ class RecipePlanner:
         self._held_scenes: dict[str, KitchenScene] = {}
         self._placements: dict[str, _Placement] = {}
         self._released: dict[str, RigidTransform] = {}  # object -> X_WO where the gripper last let go of it
+        self._grasp_turns: dict[str, float] = {}  # round container -> where along its rim it is taken (rad)
         self.q = np.asarray(self.base.q_home, float).copy()
         self.t = 0.0
         self.segments: list[PlanSegment] = []
@@ -284,11 +294,22 @@ class RecipePlanner:
         self.grasp_configurations[name] = np.asarray(q, float).copy()
         self._placements[name] = self._placement_from(name, self.base.tcp_pose(q))
         self._held_scenes.pop(name, None)
+        resting = self.food.resting_on(name)  # a food body in a container lifted with it rides in it
+        if resting:
+            X_WH = self.base.frame_pose(name, "body")
+            for food in resting:
+                self.food.load(food, name, X_WH, self.food.pose(food), self.t)
+            self._rebuild_scenes()
 
     def release(self, name: str, q: np.ndarray) -> None:
         """The gripper opens at q: ``name`` stays where the TCP holds it (for its next grasp, and in the collision
         scenes from now on: the set-down leaves it up to PLACE_CLEARANCE_M above where it stood)."""
         X_WO = self.base.tcp_pose(q) @ self.placement(name).X_TO
+        carried = self.food.carried_by(name)
+        if carried:  # what rode in the container rests in it where it is set down
+            X_WH = self.scene_for(name).frame_pose(name, "body", q)
+            for food in carried:
+                self.food.put_down(food, X_WH, self.t)
         self._released[name] = X_WO
         R = X_WO.rotation().matrix()
         pose = (*X_WO.translation(), math.atan2(R[1, 0], R[0, 0]))  # upright within the set-down tolerance
@@ -318,9 +339,30 @@ class RecipePlanner:
 
     # ------------------------------------------------------------ key poses
 
+    def is_round(self, name: str) -> bool:
+        """Whether ``name`` is a round container grasped at its rim (a centre, a rim, a grasp frame and no handle:
+        bowls and plates), which the gripper may take anywhere along that rim."""
+        return all(self.frames.has_frame(name, f) for f in ("centre", "rim", "grasp")) \
+            and not self.frames.has_frame(name, "handle")
+
+    def _turned(self, name: str, X_WF: RigidTransform, scene: KitchenScene) -> RigidTransform:
+        """X_WF turned by the object's grasp turn (:data:`ROUND_GRASP_TURNS_RAD`) about the vertical axis through its
+        centre: where the gripper takes a round container along its rim."""
+        turn = self._grasp_turns.get(name, 0.0)
+        if turn == 0.0:
+            return X_WF
+        p_centre = scene.frame_pose(name, "centre").translation()
+        R = RotationMatrix.MakeZRotation(turn)
+        return RigidTransform(R @ X_WF.rotation(), p_centre + R @ (X_WF.translation() - p_centre))
+
     def ik_target(self, key: library.KeyPose, held: str | None, q_previous: np.ndarray) -> IkTarget:
         # targets at other objects where they are now; the held object's own frames where it is set down again
-        X_WF = (self.reference if key.reference == held else self.base).frame_pose(key.reference, key.frame)
+        source = self.reference if key.reference == held else self.base
+        X_WF = source.frame_pose(key.reference, key.frame)
+        own_frame = (held is not None and key.reference == held and key.orientation == "frame"
+                     and key.frame in self.placement(held).frames_T)  # placed back by its frames as grasped
+        if key.frame == "grasp" and not own_frame:
+            X_WF = self._turned(key.reference, X_WF, source)
         p_WQ = X_WF.translation() + np.asarray(key.offset_m) - key.approach_m * X_WF.rotation().matrix()[:, 2]
         if key.frame == "grasp" and key.approach_m == 0.0 and key.orientation == "frame":
             p_WQ = p_WQ + np.array([0.0, 0.0, PLACE_CLEARANCE_M])
@@ -380,10 +422,11 @@ class RecipePlanner:
     def checkpoint(self):
         """The planner's state between tasks (nothing held), to return to when a task cannot be planned."""
         return (self.q.copy(), self.t, len(self.segments), dict(self.grasp_configurations), dict(self._released),
-                dict(self._placements), self.current_layout, self.food.copy())
+                dict(self._placements), self.current_layout, self.food.copy(), dict(self._grasp_turns))
 
     def restore(self, checkpoint) -> None:
-        q, t, segments, grasps, released, placements, layout, food = checkpoint
+        q, t, segments, grasps, released, placements, layout, food, turns = checkpoint
+        self._grasp_turns = dict(turns)
         had_food = bool(self.food.names())
         self.food = food
         self._use_layout(layout)
@@ -861,10 +904,21 @@ def _contents_only(resolved, motion: library.TaskMotion, planner: RecipePlanner)
 
 
 def _plan_task(planner: RecipePlanner, motion: library.TaskMotion, codes: dict, report) -> None:
-    """Plan one task's primitives; a PlanningError becomes _TaskFailed (the caller decides)."""
+    """Plan one task's primitives; a PlanningError becomes _TaskFailed (the caller decides).
+
+    A round container (:meth:`RecipePlanner.is_round`) whose grasp cannot be reached (the move above it or the
+    approach fails: a neighbour in the way) is taken elsewhere along its rim, ROUND_GRASP_TURNS_RAD in turn."""
     held: str | None = None
-    for primitive in motion.primitives:
-        context = f"step {motion.step} task {motion.task + 1} ({motion.operation})"
+    context = f"step {motion.step} task {motion.task + 1} ({motion.operation})"
+    primitives = motion.primitives
+    k = 0
+    while k < len(primitives):
+        primitive = primitives[k]
+        picked = _round_pick(planner, primitives, k)
+        if picked is not None:
+            _plan_round_pick(planner, motion, primitives[k:k + 2], picked, codes, report, context)
+            k += 2
+            continue
         started = time.perf_counter()
         try:
             if primitive.name == "grab":
@@ -886,3 +940,44 @@ def _plan_task(planner: RecipePlanner, motion: library.TaskMotion, codes: dict, 
             raise _TaskFailed(error) from None
         planner.primitive_times.append((primitive.name, time.perf_counter() - started))
         report(f"{context}: {primitive.name}")
+        k += 1
+
+
+def _round_pick(planner: RecipePlanner, primitives, k: int) -> str | None:
+    """The round container that primitives k, k+1 (the move above its grasp, the approach) pick, else None."""
+    if k + 1 >= len(primitives):
+        return None
+    move, approach = primitives[k], primitives[k + 1]
+    if move.name != "move" or approach.name != "approach" or move.held is not None or len(move.key_poses) != 1:
+        return None
+    key = move.key_poses[0]
+    if key.frame != "grasp" or key.approach_m <= 0.0 or not planner.is_round(key.reference):
+        return None
+    return key.reference
+
+
+def _plan_round_pick(planner: RecipePlanner, motion, pick, name: str, codes: dict, report, context: str) -> None:
+    """The move above ``name``'s grasp and the approach, its grasp frame turned along the rim until both plan."""
+    first_error = None
+    for turn in (0.0,) + ROUND_GRASP_TURNS_RAD:
+        planner._grasp_turns[name] = turn
+        q, t, counts = planner.q.copy(), planner.t, (len(planner.segments), len(planner.methods),
+                                                     len(planner.transits), len(planner.primitive_times))
+        try:
+            for primitive in pick:
+                started = time.perf_counter()
+                planner.motion(motion.step, motion.task, motion.operation, primitive, None, context)
+                planner.primitive_times.append((primitive.name, time.perf_counter() - started))
+        except PlanningError as error:
+            if error.code == BUDGET_CODE:
+                raise _TaskFailed(error) from None
+            first_error = first_error or error
+            planner.q, planner.t = q, t
+            del planner.segments[counts[0]:], planner.methods[counts[1]:], planner.transits[counts[2]:]
+            del planner.primitive_times[counts[3]:]
+            continue
+        for primitive in pick:
+            report(f"{context}: {primitive.name}")
+        return
+    planner._grasp_turns.pop(name, None)
+    raise _TaskFailed(first_error) from None

@@ -43,6 +43,7 @@ from pydrake.trajectories import BsplineTrajectory, PathParameterizedTrajectory
 
 from kitchen_planner.errors import PlanningError
 from kitchen_planner.planning.clearance import DEFAULT_CLEARANCE, Clearance, distance_constraint
+from kitchen_planner.planning.ik import past, stop_at
 
 #: Code of a path that was not found within its move's wall-clock budget (as ik.BUDGET_CODE).
 BUDGET_CODE = "E607"
@@ -99,7 +100,7 @@ def _straight_guess(q0, q1, n):
 
 
 def _kto(scene, q0, q1, guess_points: np.ndarray, options: TrajectoryOptions, n_collision: int,
-         extra_path_constraint=None):
+         extra_path_constraint=None, deadline: float | None = None):
     plant = scene.plant
     n = plant.num_positions()
     trajopt = KinematicTrajectoryOptimization(n, guess_points.shape[1], options.spline_order, 1.0)
@@ -127,7 +128,13 @@ def _kto(scene, q0, q1, guess_points: np.ndarray, options: TrajectoryOptions, n_
     trajopt.SetInitialGuess(initial)
     solver_options = SolverOptions()
     solver_options.SetOption(SnoptSolver.id(), "Major iterations limit", int(options.solver_major_iterations))
-    result = Solve(prog, None, solver_options)
+    stop_at(prog, deadline)  # one solve can run for minutes in a crowded scene: it stops at the move's deadline
+    try:
+        result = Solve(prog, None, solver_options)
+    except RuntimeError:
+        if past(deadline):
+            return trajopt, prog, None, named
+        raise
     return trajopt, prog, result, named
 
 
@@ -204,7 +211,7 @@ def optimise_path(scene, q0, q1, rng: np.random.Generator, options: TrajectoryOp
     where = f"{label}: " if label else ""
 
     def out_of_time() -> None:
-        if deadline is not None and time.perf_counter() > deadline:
+        if past(deadline):
             raise PlanningError(f"{where}no collision-free path within the move's time budget after {attempts} "
                                 f"attempts (violated: {', '.join(sorted(set(infeasible))[:8]) or 'unknown'})",
                                 code=BUDGET_CODE)
@@ -216,7 +223,10 @@ def optimise_path(scene, q0, q1, rng: np.random.Generator, options: TrajectoryOp
                 out_of_time()
                 attempts += 1
                 trajopt, prog, result, named = _kto(scene, q0, q1, guess, kto_options, n_collision,
-                                                    extra_path_constraint)
+                                                    extra_path_constraint, deadline)
+                if result is None:
+                    infeasible.append("trajectory optimisation stopped at the deadline")
+                    out_of_time()
                 if not result.is_success():
                     infeasible = _violations(trajopt, result, named, prog)
                     break
