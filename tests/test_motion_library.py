@@ -28,7 +28,7 @@ class _Frames(library.FrameQuery):
         return 0.085 if obj == "mixing_bowl" else None
 
     def vertical_distance(self, obj, a, b):
-        return 0.095 if (obj, a, b) == ("pot", "centre", "spout") else None  # the model pot's depth
+        return 0.095 if obj == "pot" and a == "centre" and b in ("spout", "rim") else None  # the model pot's depth
 
 
 def motions(recipe):
@@ -236,3 +236,20 @@ def test_a_deep_container_is_carried_high_enough_over_its_target_for_its_bottom_
     assert pot_over.offset_m[2] == pytest.approx(0.095 + library.BOTTOM_ABOVE_RIM_M)
     bowl_over = next(k for p in tasks[(3, "add")].primitives for k in p.key_poses if "spout above plate" in k.label)
     assert bowl_over.offset_m[2] == pytest.approx(library.ABOVE_RIM_M)  # a shallow bowl: the usual height
+
+
+def test_a_deep_pot_is_stirred_with_the_tool_more_upright_and_its_tip_higher_than_a_pan():
+    class Pan(_Frames):
+        def vertical_distance(self, obj, a, b):
+            return 0.035
+
+        def horizontal_distance(self, obj, a, b):
+            return 0.1
+
+    pan_lean, pan_height = library.stir_lean_and_height(Pan(), "frying_pan")
+    pot_lean, pot_height = library.stir_lean_and_height(_Frames(), "pot")
+    assert pan_lean == pytest.approx(library.STIR_TOOL_TILT_RAD) and pan_height == pytest.approx(library.STIR_HEIGHT_M, abs=1e-4)
+    assert library.STIR_LEAN_MIN_RAD <= pot_lean < pan_lean and pot_height > pan_height
+    for lean, height in ((pan_lean, pan_height), (pot_lean, pot_height)):  # the blade's end clears the bottom
+        low = lean - library.STIR_LEAN_TOLERANCE_RAD
+        assert height >= library.STIR_BLADE_HALF_LENGTH_M * math.cos(low) + library.STIR_BLADE_OFFSET_M - 1e-12

@@ -110,6 +110,39 @@ STIR_BLADE_ROLL_RAD = math.radians(10.0)
 #: 50 to 65 deg, its width within 10 deg of level, reaches at most 0.033 m below its centre (the tip frame), and
 #: the model pan's bottom is 0.005 m above its centre frame, so its lowest corner stays about 2 mm off the pan.
 STIR_HEIGHT_M = 0.040
+#: The stirring blade's reach below its centre (the tip frame) is STIR_BLADE_HALF_LENGTH_M x cos(lean) plus
+#: STIR_BLADE_OFFSET_M (its 0.07 m width rolled by STIR_BLADE_ROLL_RAD: 6 mm, half its thickness, a container's
+#: bottom 5 mm above its centre frame, 1 mm to spare) (m): the model turner's 0.08 m blade.
+STIR_BLADE_HALF_LENGTH_M = 0.04
+STIR_BLADE_OFFSET_M = 0.0143
+#: The stirring tool's shaft passes a container's rim this high above it (m): the model turner's 9 mm handle and the
+#: planner's allowance.
+STIR_SHAFT_ABOVE_RIM_M = 0.015
+#: The least lean a deep container leaves a stirring tool (rad).
+STIR_LEAN_MIN_RAD = math.radians(20.0)
+
+
+def stir_lean_and_height(frames: "FrameQuery | None", container: str) -> tuple[float, float]:
+    """(lean from vertical (rad), tip height above the centre frame (m)) of a tool stirring ``container``.
+
+    STIR_TOOL_TILT_RAD and STIR_HEIGHT_M in a pan; in a deep container (a pot) the lean at which the shaft,
+    leaning over the container's centre, still passes the rim (its radius away, STIR_SHAFT_ABOVE_RIM_M above it),
+    and the tip raised so that the blade's end clears the bottom at the lean window's least angle."""
+    depth = frames.vertical_distance(container, "centre", "rim") if frames is not None else None
+    radius = rim_radius_m(frames, container)
+
+    def height(lean: float) -> float:
+        low = max(0.0, lean - STIR_LEAN_TOLERANCE_RAD)
+        return max(STIR_HEIGHT_M, STIR_BLADE_HALF_LENGTH_M * math.cos(low) + STIR_BLADE_OFFSET_M)
+
+    lean = STIR_TOOL_TILT_RAD
+    if depth is None:
+        return lean, STIR_HEIGHT_M
+    while lean > STIR_LEAN_MIN_RAD and \
+            height(lean) + radius / math.tan(lean + STIR_LEAN_TOLERANCE_RAD) < depth + STIR_SHAFT_ABOVE_RIM_M:
+        lean -= math.radians(2.5)
+    lean = max(lean, STIR_LEAN_MIN_RAD)
+    return lean, height(lean)
 #: Rim radius used when a container has no spout frame to measure it from (m).
 DEFAULT_RIM_RADIUS_M = 0.05
 #: Waits when the recipe gives no duration (s).
@@ -378,7 +411,8 @@ def _mix_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primi
     # a pan is stirred with the tool leaning (a turner's blade is worked at a slant), a bowl with it upright
     stirring = resolved.operation == "stir_fry"
     work = "lean" if stirring else "tip_down"
-    into_tilt, circle_tilt = (STIR_TOOL_TILT_RAD, STIR_TOOL_TILT_RAD) if stirring \
+    stir_lean, stir_height = stir_lean_and_height(frames, container)
+    into_tilt, circle_tilt = (stir_lean, stir_lean) if stirring \
         else (MIX_TOOL_TILT_RAD, TOOL_VERTICAL_LIMIT_RAD)
     primitives = list(_pick(tool))
     primitives.append(_lift(tool, upright=False))
@@ -386,7 +420,7 @@ def _mix_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primi
         KeyPose(f"{tool} tip above {container}", container, "rim", offset_m=(0.0, 0.0, TIP_ABOVE_RIM_M), moving="tip",
                 orientation=work, angle_rad=into_tilt if stirring else TOOL_VERTICAL_LIMIT_RAD),
     ), held=tool))
-    height = STIR_HEIGHT_M if resolved.operation == "stir_fry" else MIX_HEIGHT_M
+    height = stir_height if stirring else MIX_HEIGHT_M
     circle = [KeyPose(f"{tool} tip into {container}", container, depth_frame, offset_m=(0.0, 0.0, height),
                       moving="tip", orientation=work, angle_rad=into_tilt, fine=True)]
     for turn in range(turns):
