@@ -170,3 +170,21 @@ def test_a_round_container_may_be_taken_anywhere_along_its_rim(planner):
     z0, z1 = X_WG.rotation().matrix()[:, 2], X_turned.rotation().matrix()[:, 2]
     assert z1[2] == pytest.approx(z0[2]) and float(np.dot(z0[:2], z1[:2])) == pytest.approx(0.0, abs=1e-9)
     assert planner._turned("ingredient_bowl_1", X_WG, scene) is X_WG  # no turn recorded: the frame itself
+
+
+def test_a_held_object_keeps_only_a_small_allowance_from_what_it_is_lifted_off(planner):
+    """During a lift (a straight move up off the support) the planner adds LIFT_ALLOWANCE_M to the contact bound,
+    elsewhere the full allowance; outside task contacts the margin."""
+    from kitchen_planner.planning.clearance import (DEFAULT_CLEARANCE, LIFT_ALLOWANCE_M, PLANNER_ALLOWANCE_M,
+                                                    PLANNER_MARGIN_M, pair_bounds)
+
+    scene = planner.scene_for("ingredient_bowl_1")
+    plant = scene.plant
+    bowl = plant.GetBodyByName("body", plant.GetModelInstanceByName("ingredient_bowl_1")).index()
+    table = plant.GetBodyByName("body", plant.GetModelInstanceByName("table")).index() \
+        if plant.HasBodyNamed("body", plant.GetModelInstanceByName("table")) else None
+    assert table is not None
+    assert pair_bounds(scene, "lift", clearance=DEFAULT_CLEARANCE)[bowl, table] == pytest.approx(LIFT_ALLOWANCE_M)
+    assert pair_bounds(scene, "place", clearance=DEFAULT_CLEARANCE)[bowl, table] == pytest.approx(LIFT_ALLOWANCE_M)
+    assert pair_bounds(scene, "move", clearance=DEFAULT_CLEARANCE)[bowl, table] == pytest.approx(PLANNER_MARGIN_M)
+    assert LIFT_ALLOWANCE_M < PLANNER_ALLOWANCE_M

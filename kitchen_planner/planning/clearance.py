@@ -38,6 +38,11 @@ SELF_MARGIN_M = 0.001
 #: verifier's own geometry differs from the planner's (the mirrored layout's scoop: link3 at 9.98 mm from the
 #: mixing bowl in the verifier with 1.5 mm here), so 2.5 mm.
 PLANNER_ALLOWANCE_M = 0.0025
+#: What the planner adds to the bound of a held object and what it is lifted off or set down on (m): that distance
+#: only grows along a straight lift (shrinks along a set-down), so the sampling allowance is not needed between the
+#: checked configurations; what is kept covers the verifier's geometry.  A pan grasped at the end of its handle
+#: stands 2 mm over its burner (a 0.007 rad grasp tilt over its 0.28 m): the full allowance refused every lift.
+LIFT_ALLOWANCE_M = 0.0005
 #: The bound the planner solves against outside task contacts (m).
 PLANNER_MARGIN_M = KITCHEN_MARGIN_M + PLANNER_ALLOWANCE_M
 
@@ -66,6 +71,9 @@ class TaskContact:
     others: tuple[str, ...]
     bound_m: float
     example: str
+    #: What the planner adds to this bound (m; None: PLANNER_ALLOWANCE_M): less where the pair's distance only
+    #: grows or shrinks along the primitive's straight move (a lift off the support, a set-down onto it).
+    allowance_m: float | None = None
 
 
 #: Task contacts, per primitive kind (motion_library's primitive names).  Every pair not listed keeps the margin.
@@ -76,8 +84,11 @@ TASK_CONTACTS: tuple[TaskContact, ...] = (
     TaskContact("leave", "gripper", (), (GRASPED,), 0.0, "the open fingers backing off the object let go of"),
     TaskContact("grab", "held", (ANY,), (ANY,), 0.0, "the object on its place while the fingers close on it"),
     TaskContact("release", "held", (ANY,), (ANY,), 0.0, "the object set down while the fingers open"),
-    TaskContact("lift", "held", (ANY,), (ANY,), 0.0, "a bowl leaving the table (and its neighbours) it stood on"),
-    TaskContact("place", "held", (ANY,), (ANY,), 0.0, "a bowl set down on the table between its neighbours"),
+    TaskContact("lift", "held", (ANY,), (ANY,), 0.0, "a bowl leaving the table (and its neighbours) it stood on; "
+                "a pan lifted by its handle off the burner, its far side 2 mm above it as grasped",
+                allowance_m=LIFT_ALLOWANCE_M),
+    TaskContact("place", "held", (ANY,), (ANY,), 0.0, "a bowl set down on the table between its neighbours",
+                allowance_m=LIFT_ALLOWANCE_M),
     TaskContact("pour", "held", ("ingredient_bowl", "cookware", "ladle", "turner"), CONTAINERS, 0.0,
                 "a held bowl's spout over the container it pours into; a ladle or turner emptied over it"),
     TaskContact("add", "held", ("ingredient_bowl", "cookware"), CONTAINERS, 0.0,
@@ -220,7 +231,8 @@ def pair_bounds(scene, primitive_name: str, grasped: frozenset[str] = frozenset(
                 contact = task_contact_bound(primitive_name, "held" if owner[mover] in carried | {held} else "gripper",
                                              held_role, held_model, other_role, owner[other] in grasped)
                 if contact is not None:
-                    value = contact.bound_m + clearance.allowance_m
+                    value = contact.bound_m + (clearance.allowance_m if contact.allowance_m is None
+                                               else min(contact.allowance_m, clearance.allowance_m))
             padding[a, b] = padding[b, a] = value
     return padding
 
