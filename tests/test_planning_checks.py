@@ -127,6 +127,10 @@ def test_a_move_out_of_its_time_budget_fails_with_its_reason_and_its_task_is_ski
     plan, stats = plan_recipe_with_stats(recipe, load_layout(), dataclasses.replace(options, skip_unplannable=True))
     assert [s.status for s in stats.statuses] == ["skipped"]
     assert "E607" in plan.skipped[0].reason and "time budget" in plan.skipped[0].reason
+    task_only = PlannerOptions(seed=0, move_budget_s=None, task_budget_s=0.0)  # the task's budget bounds its moves
+    with pytest.raises(PlanningError) as failure:
+        plan_recipe_with_stats(recipe, load_layout(), task_only)
+    assert failure.value.code == "E607"
 
 
 def test_a_solve_stops_at_the_moves_deadline():

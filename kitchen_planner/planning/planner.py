@@ -84,6 +84,9 @@ class PlannerOptions:
     #: one bounds the rare search that would run for many minutes (a collision solve that cannot succeed from any
     #: seed): past it the move fails with E607 and its reason, and with ``skip_unplannable`` its task is skipped.
     move_budget_s: float | None = 90.0
+    #: ... and of one task, all its moves together (s; None: none): a stir of a dozen key poses, each just inside the
+    #: move budget, would otherwise run for a quarter of an hour.
+    task_budget_s: float | None = 240.0
 
 
 @dataclass(frozen=True, eq=False)
@@ -258,6 +261,7 @@ class RecipePlanner:
         self._placements: dict[str, _Placement] = {}
         self._released: dict[str, RigidTransform] = {}  # object -> X_WO where the gripper last let go of it
         self._grasp_turns: dict[str, float] = {}  # round container -> where along its rim it is taken (rad)
+        self.task_deadline: float | None = None  # time.perf_counter() at which the task being planned runs out
         self.q = np.asarray(self.base.q_home, float).copy()
         self.t = 0.0
         self.segments: list[PlanSegment] = []
@@ -561,7 +565,10 @@ class RecipePlanner:
     def _deadline(self) -> float | None:
         """The ``time.perf_counter()`` value at which a move started now runs out of its budget (None: no budget)."""
         budget = self.options.move_budget_s
-        return None if budget is None else time.perf_counter() + budget
+        deadline = None if budget is None else time.perf_counter() + budget
+        if self.task_deadline is not None:
+            deadline = self.task_deadline if deadline is None else min(deadline, self.task_deadline)
+        return deadline
 
     def _path(self, scene, q0, q1, fine: bool, held: str | None, upright_limit: float | None, label: str,
               deadline: float | None = None):
@@ -907,9 +914,19 @@ def _plan_task(planner: RecipePlanner, motion: library.TaskMotion, codes: dict, 
     """Plan one task's primitives; a PlanningError becomes _TaskFailed (the caller decides).
 
     A round container (:meth:`RecipePlanner.is_round`) whose grasp cannot be reached (the move above it or the
-    approach fails: a neighbour in the way) is taken elsewhere along its rim, ROUND_GRASP_TURNS_RAD in turn."""
-    held: str | None = None
+    approach fails: a neighbour in the way) is taken elsewhere along its rim, ROUND_GRASP_TURNS_RAD in turn.
+    Every move of the task ends by ``options.task_budget_s`` after it starts."""
     context = f"step {motion.step} task {motion.task + 1} ({motion.operation})"
+    budget = planner.options.task_budget_s
+    planner.task_deadline = None if budget is None else time.perf_counter() + budget
+    try:
+        _plan_primitives(planner, motion, codes, report, context)
+    finally:
+        planner.task_deadline = None
+
+
+def _plan_primitives(planner: RecipePlanner, motion: library.TaskMotion, codes: dict, report, context: str) -> None:
+    held: str | None = None
     primitives = motion.primitives
     k = 0
     while k < len(primitives):
