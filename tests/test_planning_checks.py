@@ -174,6 +174,14 @@ def test_a_round_container_may_be_taken_anywhere_along_its_rim(planner):
     z0, z1 = X_WG.rotation().matrix()[:, 2], X_turned.rotation().matrix()[:, 2]
     assert z1[2] == pytest.approx(z0[2]) and float(np.dot(z0[:2], z1[:2])) == pytest.approx(0.0, abs=1e-9)
     assert planner._turned("ingredient_bowl_1", X_WG, scene) is X_WG  # no turn recorded: the frame itself
+    from kitchen_planner.planning.planner import ROUND_GRASP_SHIFT_M
+
+    turns = planner.grasp_turns("ingredient_bowl_1")
+    assert len(turns) == 4  # both ways along the rim, half and all of ROUND_GRASP_SHIFT_M
+    radius = float(np.hypot(*r0[:2]))
+    for turn in turns:  # each keeps the grasp within the verifier's reach of the grasp frame
+        assert 2.0 * radius * abs(_math.sin(turn / 2.0)) <= ROUND_GRASP_SHIFT_M + 1e-9
+    assert max(2.0 * radius * abs(_math.sin(t / 2.0)) for t in turns) == pytest.approx(ROUND_GRASP_SHIFT_M)
 
 
 def test_a_held_object_keeps_only_a_small_allowance_from_what_it_is_lifted_off(planner):

@@ -144,8 +144,12 @@ class _FrameQuery(library.FrameQuery):
 
 _UP = np.array([0.0, 0.0, 1.0])
 #: Where else along its rim a round container (bowl, plate) is taken when the gripper cannot reach its grasp frame
-#: (a neighbour in the way), in turn: turns of the grasp frame about the container's vertical axis (rad).
-ROUND_GRASP_TURNS_RAD = tuple(math.radians(a) for a in (45.0, -45.0, 90.0, -90.0, 135.0, -135.0, 180.0))
+#: (a neighbour in the way): the grasp frame turned about the container's vertical axis so that it moves by these
+#: fractions of ROUND_GRASP_SHIFT_M along the rim, in turn.
+ROUND_GRASP_SHIFTS = (0.5, -0.5, 1.0, -1.0)
+#: The farthest a turned grasp moves from the grasp frame (m): the verifier finds what the gripper closes on by its
+#: grasp frame within 20 mm of the TCP (VerifierSettings.grasp_capture_m).
+ROUND_GRASP_SHIFT_M = 0.015
 #: Tolerance round a held tool's tilted pose (ladle or turner pouring) (rad).
 TOOL_TILT_TOLERANCE_RAD = math.radians(10.0)
 
@@ -349,9 +353,18 @@ class RecipePlanner:
         return all(self.frames.has_frame(name, f) for f in ("centre", "rim", "grasp")) \
             and not self.frames.has_frame(name, "handle")
 
+    def grasp_turns(self, name: str) -> tuple[float, ...]:
+        """The turns (rad) of a round container's grasp frame about its centre tried after its own grasp frame:
+        the ones that move it by ROUND_GRASP_SHIFTS x ROUND_GRASP_SHIFT_M along its rim."""
+        radius = self.frames.horizontal_distance(name, "centre", "grasp")
+        if radius is None or radius < 1e-3:
+            return ()
+        turn = 2.0 * math.asin(min(1.0, ROUND_GRASP_SHIFT_M / (2.0 * radius)))
+        return tuple(fraction * turn for fraction in ROUND_GRASP_SHIFTS)
+
     def _turned(self, name: str, X_WF: RigidTransform, scene: KitchenScene) -> RigidTransform:
-        """X_WF turned by the object's grasp turn (:data:`ROUND_GRASP_TURNS_RAD`) about the vertical axis through its
-        centre: where the gripper takes a round container along its rim."""
+        """X_WF turned by the object's grasp turn (:meth:`grasp_turns`) about the vertical axis through its centre:
+        where the gripper takes a round container along its rim."""
         turn = self._grasp_turns.get(name, 0.0)
         if turn == 0.0:
             return X_WF
@@ -914,7 +927,7 @@ def _plan_task(planner: RecipePlanner, motion: library.TaskMotion, codes: dict, 
     """Plan one task's primitives; a PlanningError becomes _TaskFailed (the caller decides).
 
     A round container (:meth:`RecipePlanner.is_round`) whose grasp cannot be reached (the move above it or the
-    approach fails: a neighbour in the way) is taken elsewhere along its rim, ROUND_GRASP_TURNS_RAD in turn.
+    approach fails: a neighbour in the way) is taken a little farther along its rim (:meth:`RecipePlanner.grasp_turns`).
     Every move of the task ends by ``options.task_budget_s`` after it starts."""
     context = f"step {motion.step} task {motion.task + 1} ({motion.operation})"
     budget = planner.options.task_budget_s
@@ -976,7 +989,7 @@ def _round_pick(planner: RecipePlanner, primitives, k: int) -> str | None:
 def _plan_round_pick(planner: RecipePlanner, motion, pick, name: str, codes: dict, report, context: str) -> None:
     """The move above ``name``'s grasp and the approach, its grasp frame turned along the rim until both plan."""
     first_error = None
-    for turn in (0.0,) + ROUND_GRASP_TURNS_RAD:
+    for turn in (0.0,) + planner.grasp_turns(name):
         planner._grasp_turns[name] = turn
         q, t, counts = planner.q.copy(), planner.t, (len(planner.segments), len(planner.methods),
                                                      len(planner.transits), len(planner.primitive_times))
