@@ -200,3 +200,23 @@ def test_a_held_object_keeps_only_a_small_allowance_from_what_it_is_lifted_off(p
     assert pair_bounds(scene, "place", clearance=DEFAULT_CLEARANCE)[bowl, table] == pytest.approx(LIFT_ALLOWANCE_M)
     assert pair_bounds(scene, "move", clearance=DEFAULT_CLEARANCE)[bowl, table] == pytest.approx(PLANNER_MARGIN_M)
     assert LIFT_ALLOWANCE_M < PLANNER_ALLOWANCE_M
+
+
+def test_a_food_body_rides_in_a_container_lifted_with_it_and_rests_in_it_where_it_is_set_down():
+    from pydrake.math import RigidTransform, RotationMatrix
+
+    from kitchen_planner.planning.food import FoodTracker
+
+    food = FoodTracker()
+    X_WS = RigidTransform([0.3, 0.1, 0.05])  # the pan's centre frame
+    X_WF = food.appear("pancake_1_1", "pancake", "frying_pan", X_WS, t=1.0)
+    assert food.resting_on("frying_pan") == ("pancake_1_1",) and food.resting_on("plate") == ()
+    X_WH = RigidTransform([0.3, 0.1, 0.045])  # the pan's body as it rests, grasped
+    food.load("pancake_1_1", "frying_pan", X_WH, X_WF, t=2.0)
+    assert food.carried_by("frying_pan") == ("pancake_1_1",) and food.resting_on("frying_pan") == ()
+    moved = RigidTransform(RotationMatrix.MakeZRotation(0.5), [0.1, -0.2, 0.045])  # set down elsewhere, turned
+    X_rest = food.put_down("pancake_1_1", moved, t=3.0)
+    assert food.resting_on("frying_pan") == ("pancake_1_1",) and food.carried_by("frying_pan") == ()
+    expected = moved @ X_WH.inverse() @ X_WF  # where it rode in the pan
+    assert np.allclose(X_rest.GetAsMatrix4(), expected.GetAsMatrix4())
+    assert np.allclose(food.pose("pancake_1_1").GetAsMatrix4(), expected.GetAsMatrix4())
