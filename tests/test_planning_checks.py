@@ -153,37 +153,6 @@ def test_a_solve_stops_at_the_moves_deadline():
     assert past(deadline) and time.perf_counter() - started < 5.0
 
 
-def test_a_round_container_may_be_taken_anywhere_along_its_rim(planner):
-    """Bowls and plates (a rim, no handle) are round; the turned grasp frame stays on the rim at the same height,
-    turned about the container's vertical axis; a tool (a handle) is not round."""
-    import math as _math
-
-    assert planner.is_round("ingredient_bowl_1") and planner.is_round("plate")
-    assert not planner.is_round("turner")
-    scene = planner.base
-    X_WG = scene.frame_pose("ingredient_bowl_1", "grasp")
-    centre = scene.frame_pose("ingredient_bowl_1", "centre").translation()
-    planner._grasp_turns["ingredient_bowl_1"] = _math.radians(90.0)
-    try:
-        X_turned = planner._turned("ingredient_bowl_1", X_WG, scene)
-    finally:
-        planner._grasp_turns.pop("ingredient_bowl_1")
-    r0, r1 = X_WG.translation() - centre, X_turned.translation() - centre
-    assert np.hypot(*r1[:2]) == pytest.approx(np.hypot(*r0[:2]), abs=1e-9) and r1[2] == pytest.approx(r0[2])
-    assert float(np.dot(r0[:2], r1[:2])) == pytest.approx(0.0, abs=1e-9)  # a quarter turn along the rim
-    z0, z1 = X_WG.rotation().matrix()[:, 2], X_turned.rotation().matrix()[:, 2]
-    assert z1[2] == pytest.approx(z0[2]) and float(np.dot(z0[:2], z1[:2])) == pytest.approx(0.0, abs=1e-9)
-    assert planner._turned("ingredient_bowl_1", X_WG, scene) is X_WG  # no turn recorded: the frame itself
-    from kitchen_planner.planning.planner import ROUND_GRASP_SHIFT_M
-
-    turns = planner.grasp_turns("ingredient_bowl_1")
-    assert len(turns) == 4  # both ways along the rim, half and all of ROUND_GRASP_SHIFT_M
-    radius = float(np.hypot(*r0[:2]))
-    for turn in turns:  # each keeps the grasp within the verifier's reach of the grasp frame
-        assert 2.0 * radius * abs(_math.sin(turn / 2.0)) <= ROUND_GRASP_SHIFT_M + 1e-9
-    assert max(2.0 * radius * abs(_math.sin(t / 2.0)) for t in turns) == pytest.approx(ROUND_GRASP_SHIFT_M)
-
-
 def test_a_held_object_keeps_only_a_small_allowance_from_what_it_is_lifted_off(planner):
     """During a lift (a straight move up off the support) the planner adds LIFT_ALLOWANCE_M to the contact bound,
     elsewhere the full allowance; outside task contacts the margin."""

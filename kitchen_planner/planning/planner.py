@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 from typing import Callable
 
 import numpy as np
-from pydrake.math import RigidTransform, RotationMatrix
+from pydrake.math import RigidTransform
 from pydrake.trajectories import PiecewisePolynomial
 from pydrake.multibody.inverse_kinematics import AngleBetweenVectorsConstraint
 
@@ -39,7 +39,7 @@ from kitchen_planner.types import Plan, PlanSegment, RecipeAnalysis, SkippedTask
 from kitchen_planner.planning import motion_library as library
 from kitchen_planner.planning.clearance import TASK_CONTACT_PRIMITIVES, apply_pair_bounds
 from kitchen_planner.planning.food import FoodTracker, onto_blade
-from kitchen_planner.planning.ik import BUDGET_CODE, AngleConstraint, IkOptions, IkTarget, solve_ik
+from kitchen_planner.planning.ik import AngleConstraint, IkOptions, IkTarget, solve_ik
 from kitchen_planner.planning.layout import Layout
 from kitchen_planner.planning.scene import KitchenScene, build_scene, validate_layout
 from kitchen_planner.planning.trajectory import (TrajectoryOptions, check_polyline, clearance_bound,
@@ -143,13 +143,6 @@ class _FrameQuery(library.FrameQuery):
 
 
 _UP = np.array([0.0, 0.0, 1.0])
-#: Where else along its rim a round container (bowl, plate) is taken when the gripper cannot reach its grasp frame
-#: (a neighbour in the way): the grasp frame turned about the container's vertical axis so that it moves by these
-#: fractions of ROUND_GRASP_SHIFT_M along the rim, in turn.
-ROUND_GRASP_SHIFTS = (0.5, -0.5, 1.0, -1.0)
-#: The farthest a turned grasp moves from the grasp frame (m): the verifier finds what the gripper closes on by its
-#: grasp frame within 20 mm of the TCP (VerifierSettings.grasp_capture_m).
-ROUND_GRASP_SHIFT_M = 0.015
 #: Tolerance round a held tool's tilted pose (ladle or turner pouring) (rad).
 TOOL_TILT_TOLERANCE_RAD = math.radians(10.0)
 
@@ -264,7 +257,6 @@ class RecipePlanner:
         self._held_scenes: dict[str, KitchenScene] = {}
         self._placements: dict[str, _Placement] = {}
         self._released: dict[str, RigidTransform] = {}  # object -> X_WO where the gripper last let go of it
-        self._grasp_turns: dict[str, float] = {}  # round container -> where along its rim it is taken (rad)
         self.task_deadline: float | None = None  # time.perf_counter() at which the task being planned runs out
         self.q = np.asarray(self.base.q_home, float).copy()
         self.t = 0.0
@@ -347,39 +339,9 @@ class RecipePlanner:
 
     # ------------------------------------------------------------ key poses
 
-    def is_round(self, name: str) -> bool:
-        """Whether ``name`` is a round container grasped at its rim (a centre, a rim, a grasp frame and no handle:
-        bowls and plates), which the gripper may take anywhere along that rim."""
-        return all(self.frames.has_frame(name, f) for f in ("centre", "rim", "grasp")) \
-            and not self.frames.has_frame(name, "handle")
-
-    def grasp_turns(self, name: str) -> tuple[float, ...]:
-        """The turns (rad) of a round container's grasp frame about its centre tried after its own grasp frame:
-        the ones that move it by ROUND_GRASP_SHIFTS x ROUND_GRASP_SHIFT_M along its rim."""
-        radius = self.frames.horizontal_distance(name, "centre", "grasp")
-        if radius is None or radius < 1e-3:
-            return ()
-        turn = 2.0 * math.asin(min(1.0, ROUND_GRASP_SHIFT_M / (2.0 * radius)))
-        return tuple(fraction * turn for fraction in ROUND_GRASP_SHIFTS)
-
-    def _turned(self, name: str, X_WF: RigidTransform, scene: KitchenScene) -> RigidTransform:
-        """X_WF turned by the object's grasp turn (:meth:`grasp_turns`) about the vertical axis through its centre:
-        where the gripper takes a round container along its rim."""
-        turn = self._grasp_turns.get(name, 0.0)
-        if turn == 0.0:
-            return X_WF
-        p_centre = scene.frame_pose(name, "centre").translation()
-        R = RotationMatrix.MakeZRotation(turn)
-        return RigidTransform(R @ X_WF.rotation(), p_centre + R @ (X_WF.translation() - p_centre))
-
     def ik_target(self, key: library.KeyPose, held: str | None, q_previous: np.ndarray) -> IkTarget:
         # targets at other objects where they are now; the held object's own frames where it is set down again
-        source = self.reference if key.reference == held else self.base
-        X_WF = source.frame_pose(key.reference, key.frame)
-        own_frame = (held is not None and key.reference == held and key.orientation == "frame"
-                     and key.frame in self.placement(held).frames_T)  # placed back by its frames as grasped
-        if key.frame == "grasp" and not own_frame:
-            X_WF = self._turned(key.reference, X_WF, source)
+        X_WF = (self.reference if key.reference == held else self.base).frame_pose(key.reference, key.frame)
         p_WQ = X_WF.translation() + np.asarray(key.offset_m) - key.approach_m * X_WF.rotation().matrix()[:, 2]
         if key.frame == "grasp" and key.approach_m == 0.0 and key.orientation == "frame":
             p_WQ = p_WQ + np.array([0.0, 0.0, PLACE_CLEARANCE_M])
@@ -439,11 +401,10 @@ class RecipePlanner:
     def checkpoint(self):
         """The planner's state between tasks (nothing held), to return to when a task cannot be planned."""
         return (self.q.copy(), self.t, len(self.segments), dict(self.grasp_configurations), dict(self._released),
-                dict(self._placements), self.current_layout, self.food.copy(), dict(self._grasp_turns))
+                dict(self._placements), self.current_layout, self.food.copy())
 
     def restore(self, checkpoint) -> None:
-        q, t, segments, grasps, released, placements, layout, food, turns = checkpoint
-        self._grasp_turns = dict(turns)
+        q, t, segments, grasps, released, placements, layout, food = checkpoint
         had_food = bool(self.food.names())
         self.food = food
         self._use_layout(layout)
@@ -924,11 +885,8 @@ def _contents_only(resolved, motion: library.TaskMotion, planner: RecipePlanner)
 
 
 def _plan_task(planner: RecipePlanner, motion: library.TaskMotion, codes: dict, report) -> None:
-    """Plan one task's primitives; a PlanningError becomes _TaskFailed (the caller decides).
-
-    A round container (:meth:`RecipePlanner.is_round`) whose grasp cannot be reached (the move above it or the
-    approach fails: a neighbour in the way) is taken a little farther along its rim (:meth:`RecipePlanner.grasp_turns`).
-    Every move of the task ends by ``options.task_budget_s`` after it starts."""
+    """Plan one task's primitives; a PlanningError becomes _TaskFailed (the caller decides).  Every move of the
+    task ends by ``options.task_budget_s`` after it starts."""
     context = f"step {motion.step} task {motion.task + 1} ({motion.operation})"
     budget = planner.options.task_budget_s
     planner.task_deadline = None if budget is None else time.perf_counter() + budget
@@ -940,15 +898,7 @@ def _plan_task(planner: RecipePlanner, motion: library.TaskMotion, codes: dict, 
 
 def _plan_primitives(planner: RecipePlanner, motion: library.TaskMotion, codes: dict, report, context: str) -> None:
     held: str | None = None
-    primitives = motion.primitives
-    k = 0
-    while k < len(primitives):
-        primitive = primitives[k]
-        picked = _round_pick(planner, primitives, k)
-        if picked is not None:
-            _plan_round_pick(planner, motion, primitives[k:k + 2], picked, codes, report, context)
-            k += 2
-            continue
+    for primitive in motion.primitives:
         started = time.perf_counter()
         try:
             if primitive.name == "grab":
@@ -970,44 +920,3 @@ def _plan_primitives(planner: RecipePlanner, motion: library.TaskMotion, codes: 
             raise _TaskFailed(error) from None
         planner.primitive_times.append((primitive.name, time.perf_counter() - started))
         report(f"{context}: {primitive.name}")
-        k += 1
-
-
-def _round_pick(planner: RecipePlanner, primitives, k: int) -> str | None:
-    """The round container that primitives k, k+1 (the move above its grasp, the approach) pick, else None."""
-    if k + 1 >= len(primitives):
-        return None
-    move, approach = primitives[k], primitives[k + 1]
-    if move.name != "move" or approach.name != "approach" or move.held is not None or len(move.key_poses) != 1:
-        return None
-    key = move.key_poses[0]
-    if key.frame != "grasp" or key.approach_m <= 0.0 or not planner.is_round(key.reference):
-        return None
-    return key.reference
-
-
-def _plan_round_pick(planner: RecipePlanner, motion, pick, name: str, codes: dict, report, context: str) -> None:
-    """The move above ``name``'s grasp and the approach, its grasp frame turned along the rim until both plan."""
-    first_error = None
-    for turn in (0.0,) + planner.grasp_turns(name):
-        planner._grasp_turns[name] = turn
-        q, t, counts = planner.q.copy(), planner.t, (len(planner.segments), len(planner.methods),
-                                                     len(planner.transits), len(planner.primitive_times))
-        try:
-            for primitive in pick:
-                started = time.perf_counter()
-                planner.motion(motion.step, motion.task, motion.operation, primitive, None, context)
-                planner.primitive_times.append((primitive.name, time.perf_counter() - started))
-        except PlanningError as error:
-            if error.code == BUDGET_CODE:
-                raise _TaskFailed(error) from None
-            first_error = first_error or error
-            planner.q, planner.t = q, t
-            del planner.segments[counts[0]:], planner.methods[counts[1]:], planner.transits[counts[2]:]
-            del planner.primitive_times[counts[3]:]
-            continue
-        for primitive in pick:
-            report(f"{context}: {primitive.name}")
-        return
-    planner._grasp_turns.pop(name, None)
-    raise _TaskFailed(first_error) from None
