@@ -15,7 +15,9 @@ collision check.
 Deterministic: every random choice comes from one generator seeded with
 ``PlannerOptions.seed`` and every budget is a count (solver iterations,
 RRT-Connect iterations, seeds, retries), never a time: the same analysis,
-layout and options give identical arrays on a quiet or a loaded machine.
+layout and options give identical arrays on a quiet or a loaded machine.  One exception bounds the rare search
+that would run for many minutes: a wall-clock budget per move and per task (``PlannerOptions.move_budget_s``,
+``task_budget_s``); a move that runs out of it fails with E607 and its reason.
 """
 
 from __future__ import annotations

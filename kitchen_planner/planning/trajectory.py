@@ -20,7 +20,8 @@
 
 Deterministic: every budget is a count (SNOPT's major iterations, RRT-Connect's
 iterations, OMPL's seed), never a wall-clock time, so the same input gives the
-same path however loaded the machine is.
+same path however loaded the machine is; a move's optional ``deadline`` (the planner's wall-clock budget) only
+ends a search that would otherwise run for minutes (E607).
 
 All angles rad, times s, distances m.
 """
