@@ -27,6 +27,9 @@ class _Frames(library.FrameQuery):
     def horizontal_distance(self, obj, a, b):
         return 0.085 if obj == "mixing_bowl" else None
 
+    def vertical_distance(self, obj, a, b):
+        return 0.095 if obj == "pot" and a == "centre" and b in ("spout", "rim") else None  # the model pot's depth
+
 
 def motions(recipe):
     database = ObjectDatabase.from_layout(load_layout(), recipe)
@@ -202,3 +205,51 @@ def test_a_task_in_a_covered_pot_opens_it_first():
 def test_a_cover_that_moves_no_lid_is_refused():
     with pytest.raises(ValueError):
         library.task_motion(_lid_task(target="pot", tool="pot_lid"), _Frames())
+
+
+def test_stir_fry_works_the_tool_leaning_in_the_pan_and_a_bowl_is_mixed_upright():
+    """Stirring a pan (stir_fry) leans the turner inside a window (its blade's end then clears the pan's bottom);
+    mixing a bowl keeps the whisk near vertical."""
+    recipe = analysis("r", ["油", "玉ねぎ", "卵"], [
+        [["add", "A:油", "E:フライパン"], ["heat", "C:medium"]],
+        [["stir_fry", "F:玉ねぎ"]],
+        [["whisk", "F:卵"]],
+    ])
+    tasks, _ = _composed_motions(recipe)
+    stir = next(p for p in tasks[(2, "stir_fry")].primitives if p.name == "mix")
+    in_pan = [k for k in stir.key_poses if k.reference == "frying_pan"]
+    assert stir.held == "turner" and len(in_pan) == len(stir.key_poses)
+    assert {k.orientation for k in in_pan} == {"lean"}
+    for key in in_pan:  # the lean window stays off vertical
+        assert key.angle_rad - library.STIR_LEAN_TOLERANCE_RAD >= math.radians(45.0)
+    carry = next(p for p in tasks[(2, "stir_fry")].primitives if p.name == "move" and p.held == "turner")
+    assert carry.key_poses[-1].orientation == "lean"  # already leaning above the pan: the way in is short
+    whisk = next(p for p in tasks[(3, "whisk")].primitives if p.name == "mix")
+    assert {k.orientation for k in whisk.key_poses} == {"tip_down"}
+    assert max(k.angle_rad for k in whisk.key_poses) <= library.TOOL_VERTICAL_LIMIT_RAD
+
+
+def test_a_deep_container_is_carried_high_enough_over_its_target_for_its_bottom_to_clear_the_rim():
+    recipe = analysis("r", ["水", "塩"], [[["add", "A:水", "E:鍋"]], [["transfer", "U:皿"]], [["add", "A:塩", "U:皿"]]])
+    tasks, _ = _composed_motions(recipe)
+    pot_over = next(k for p in tasks[(2, "transfer")].primitives for k in p.key_poses if k.label == "pot spout above plate")
+    assert pot_over.offset_m[2] == pytest.approx(0.095 + library.BOTTOM_ABOVE_RIM_M)
+    bowl_over = next(k for p in tasks[(3, "add")].primitives for k in p.key_poses if "spout above plate" in k.label)
+    assert bowl_over.offset_m[2] == pytest.approx(library.ABOVE_RIM_M)  # a shallow bowl: the usual height
+
+
+def test_a_deep_pot_is_stirred_with_the_tool_more_upright_and_its_tip_higher_than_a_pan():
+    class Pan(_Frames):
+        def vertical_distance(self, obj, a, b):
+            return 0.035
+
+        def horizontal_distance(self, obj, a, b):
+            return 0.1
+
+    pan_lean, pan_height = library.stir_lean_and_height(Pan(), "frying_pan")
+    pot_lean, pot_height = library.stir_lean_and_height(_Frames(), "pot")
+    assert pan_lean == pytest.approx(library.STIR_TOOL_TILT_RAD) and pan_height == pytest.approx(library.STIR_HEIGHT_M, abs=1e-4)
+    assert library.STIR_LEAN_MIN_RAD <= pot_lean < pan_lean and pot_height > pan_height
+    for lean, height in ((pan_lean, pan_height), (pot_lean, pot_height)):  # the blade's end clears the bottom
+        low = lean - library.STIR_LEAN_TOLERANCE_RAD
+        assert height >= library.STIR_BLADE_HALF_LENGTH_M * math.cos(low) + library.STIR_BLADE_OFFSET_M - 1e-12

@@ -88,3 +88,104 @@ def test_straight_move_check_keeps_the_clearance_bound_it_no_longer_measures(pla
             refused += 1
             assert not collision_free(scene.collision_checker(), positions, options.check_step_rad)
     assert accepted and refused
+
+
+def test_rrt_connect_that_cannot_succeed_stops_at_its_deadline_with_a_coded_failure(planner):
+    """An impossible search (a wall of invalid states between the ends) ends at the move's deadline, E607, however
+    many iterations its count budget would still allow."""
+    import time
+
+    from kitchen_planner.errors import PlanningError
+    from kitchen_planner.planning.trajectory import rrt_connect_path
+
+    scene = planner.base
+    q0 = np.asarray(scene.q_home, float)
+    q1 = q0.copy()
+    q1[0] += 0.6
+    wall = q0[0] + 0.3
+    started = time.perf_counter()
+    with pytest.raises(PlanningError) as failure:
+        rrt_connect_path(scene.collision_checker(), q0, q1, scene.q_lower, scene.q_upper, seed=3,
+                         max_iterations=10**9, extra_valid=lambda q: abs(q[0] - wall) > 0.05,
+                         deadline=started + 1.0)
+    assert failure.value.code == "E607" and "time budget" in failure.value.message
+    assert time.perf_counter() - started < 30.0
+
+
+def test_a_move_out_of_its_time_budget_fails_with_its_reason_and_its_task_is_skipped_when_allowed():
+    import dataclasses
+
+    from kitchen_planner.errors import PlanningError
+    from kitchen_planner.planning.planner import plan_recipe_with_stats
+    from planning_cases import analysis
+
+    recipe = analysis("r", ["水"], [[["add", "A:水", "U:ボウル"]]])
+    options = PlannerOptions(seed=0, move_budget_s=0.0)
+    with pytest.raises(PlanningError) as failure:
+        plan_recipe_with_stats(recipe, load_layout(), options)
+    assert failure.value.code == "E607" and "step 1 task 1 (add)" in failure.value.message
+    plan, stats = plan_recipe_with_stats(recipe, load_layout(), dataclasses.replace(options, skip_unplannable=True))
+    assert [s.status for s in stats.statuses] == ["skipped"]
+    assert "E607" in plan.skipped[0].reason and "time budget" in plan.skipped[0].reason
+    task_only = PlannerOptions(seed=0, move_budget_s=None, task_budget_s=0.0)  # the task's budget bounds its moves
+    with pytest.raises(PlanningError) as failure:
+        plan_recipe_with_stats(recipe, load_layout(), task_only)
+    assert failure.value.code == "E607"
+
+
+def test_a_solve_stops_at_the_moves_deadline():
+    """stop_at ends a long SNOPT solve (a 200-variable Rosenbrock chain, about 10 s here) at its deadline."""
+    import time
+
+    from pydrake.solvers import MathematicalProgram, Solve
+
+    from kitchen_planner.planning.ik import past, stop_at
+
+    prog = MathematicalProgram()
+    x = prog.NewContinuousVariables(200)
+    prog.AddCost(sum(100.0 * (x[i + 1] - x[i] ** 2) ** 2 + (1.0 - x[i]) ** 2 for i in range(199)))
+    prog.SetInitialGuess(x, np.full(200, -1.2))
+    started = time.perf_counter()
+    deadline = started + 0.3
+    stop_at(prog, deadline)
+    with pytest.raises(RuntimeError):
+        Solve(prog)
+    assert past(deadline) and time.perf_counter() - started < 5.0
+
+
+def test_a_held_object_keeps_only_a_small_allowance_from_what_it_is_lifted_off(planner):
+    """During a lift (a straight move up off the support) the planner adds LIFT_ALLOWANCE_M to the contact bound,
+    elsewhere the full allowance; outside task contacts the margin."""
+    from kitchen_planner.planning.clearance import (DEFAULT_CLEARANCE, LIFT_ALLOWANCE_M, PLANNER_ALLOWANCE_M,
+                                                    PLANNER_MARGIN_M, pair_bounds)
+
+    scene = planner.scene_for("ingredient_bowl_1")
+    plant = scene.plant
+    bowl = plant.GetBodyByName("body", plant.GetModelInstanceByName("ingredient_bowl_1")).index()
+    table = plant.GetBodyByName("body", plant.GetModelInstanceByName("table")).index() \
+        if plant.HasBodyNamed("body", plant.GetModelInstanceByName("table")) else None
+    assert table is not None
+    assert pair_bounds(scene, "lift", clearance=DEFAULT_CLEARANCE)[bowl, table] == pytest.approx(LIFT_ALLOWANCE_M)
+    assert pair_bounds(scene, "place", clearance=DEFAULT_CLEARANCE)[bowl, table] == pytest.approx(LIFT_ALLOWANCE_M)
+    assert pair_bounds(scene, "move", clearance=DEFAULT_CLEARANCE)[bowl, table] == pytest.approx(PLANNER_MARGIN_M)
+    assert LIFT_ALLOWANCE_M < PLANNER_ALLOWANCE_M
+
+
+def test_a_food_body_rides_in_a_container_lifted_with_it_and_rests_in_it_where_it_is_set_down():
+    from pydrake.math import RigidTransform, RotationMatrix
+
+    from kitchen_planner.planning.food import FoodTracker
+
+    food = FoodTracker()
+    X_WS = RigidTransform([0.3, 0.1, 0.05])  # the pan's centre frame
+    X_WF = food.appear("pancake_1_1", "pancake", "frying_pan", X_WS, t=1.0)
+    assert food.resting_on("frying_pan") == ("pancake_1_1",) and food.resting_on("plate") == ()
+    X_WH = RigidTransform([0.3, 0.1, 0.045])  # the pan's body as it rests, grasped
+    food.load("pancake_1_1", "frying_pan", X_WH, X_WF, t=2.0)
+    assert food.carried_by("frying_pan") == ("pancake_1_1",) and food.resting_on("frying_pan") == ()
+    moved = RigidTransform(RotationMatrix.MakeZRotation(0.5), [0.1, -0.2, 0.045])  # set down elsewhere, turned
+    X_rest = food.put_down("pancake_1_1", moved, t=3.0)
+    assert food.resting_on("frying_pan") == ("pancake_1_1",) and food.carried_by("frying_pan") == ()
+    expected = moved @ X_WH.inverse() @ X_WF  # where it rode in the pan
+    assert np.allclose(X_rest.GetAsMatrix4(), expected.GetAsMatrix4())
+    assert np.allclose(food.pose("pancake_1_1").GetAsMatrix4(), expected.GetAsMatrix4())

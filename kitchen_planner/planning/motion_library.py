@@ -41,6 +41,9 @@ POUR_TILT_TOLERANCE_RAD = math.radians(12.0)
 TOOL_VERTICAL_LIMIT_RAD = math.radians(25.0)
 #: Height above a rim for transit targets of a held container's spout (m).
 ABOVE_RIM_M = 0.08
+#: A held container carried over a target keeps its bottom (its centre frame) at least this far above the target's
+#: rim (m): a deep pot's spout then goes higher than ABOVE_RIM_M (its bottom would otherwise meet the plate).
+BOTTOM_ABOVE_RIM_M = 0.03
 #: Height above a rim for a held tool's tip before it goes in (m).
 TIP_ABOVE_RIM_M = 0.04
 #: Back-off along the grasp approach axis before grasping and after releasing (m).
@@ -95,11 +98,51 @@ MIX_RADIUS_FRACTION = 0.4
 MIX_HEIGHT_M = 0.03
 #: A tool's axis stays within this angle of vertical while mixing (rad).
 MIX_TOOL_TILT_RAD = math.radians(15.0)
-#: ... and within this angle while stirring a pan (stir_fry): a turner is worked leaning over (rad).
-STIR_TOOL_TILT_RAD = math.radians(50.0)
-#: Height of the tool tip above a pan's centre frame while stirring (m): a turner's blade leaning by
-#: STIR_TOOL_TILT_RAD reaches 0.03 m below its centre (the tip frame), so its edge stays 8 mm off the pan.
-STIR_HEIGHT_M = 0.038
+#: A tool stirring a pan (stir_fry) leans this far from vertical (rad), within STIR_LEAN_TOLERANCE_RAD: a turner
+#: is worked leaning over, its blade's width level (within STIR_BLADE_ROLL_RAD).  Not upright: a vertical turner's
+#: blade end reaches 0.04 m below its centre (the tip frame), through the pan's bottom, and from there the
+#: collision-constrained IK rarely finds the lean (one such pose tried 29 s per seed and failed).
+STIR_TOOL_TILT_RAD = math.radians(57.5)
+STIR_LEAN_TOLERANCE_RAD = math.radians(7.5)
+#: The stirring blade's width (the tip frame's y axis) stays within this angle of level (rad).
+STIR_BLADE_ROLL_RAD = math.radians(10.0)
+#: Height of the tool tip above a pan's centre frame while stirring (m): a turner's 0.08 x 0.07 m blade leaning by
+#: 50 to 65 deg, its width within 10 deg of level, reaches at most 0.033 m below its centre (the tip frame), and
+#: the model pan's bottom is 0.005 m above its centre frame, so its lowest corner stays about 2 mm off the pan.
+STIR_HEIGHT_M = 0.040
+#: The stirring blade's reach below its centre (the tip frame) is STIR_BLADE_HALF_LENGTH_M x cos(lean) plus
+#: STIR_BLADE_OFFSET_M (its 0.07 m width rolled by STIR_BLADE_ROLL_RAD: 6 mm, half its thickness, a container's
+#: bottom 5 mm above its centre frame, 1 mm to spare) (m): the model turner's 0.08 m blade.
+STIR_BLADE_HALF_LENGTH_M = 0.04
+STIR_BLADE_OFFSET_M = 0.0143
+#: The stirring tool's shaft passes a container's rim this high above it (m): the model turner's 9 mm handle and the
+#: planner's allowance.
+STIR_SHAFT_ABOVE_RIM_M = 0.015
+#: The least lean a deep container leaves a stirring tool (rad).
+STIR_LEAN_MIN_RAD = math.radians(20.0)
+
+
+def stir_lean_and_height(frames: "FrameQuery | None", container: str) -> tuple[float, float]:
+    """(lean from vertical (rad), tip height above the centre frame (m)) of a tool stirring ``container``.
+
+    STIR_TOOL_TILT_RAD and STIR_HEIGHT_M in a pan; in a deep container (a pot) the lean at which the shaft,
+    leaning over the container's centre, still passes the rim (its radius away, STIR_SHAFT_ABOVE_RIM_M above it),
+    and the tip raised so that the blade's end clears the bottom at the lean window's least angle."""
+    depth = frames.vertical_distance(container, "centre", "rim") if frames is not None else None
+    radius = rim_radius_m(frames, container)
+
+    def height(lean: float) -> float:
+        low = max(0.0, lean - STIR_LEAN_TOLERANCE_RAD)
+        return max(STIR_HEIGHT_M, STIR_BLADE_HALF_LENGTH_M * math.cos(low) + STIR_BLADE_OFFSET_M)
+
+    lean = STIR_TOOL_TILT_RAD
+    if depth is None:
+        return lean, STIR_HEIGHT_M
+    while lean > STIR_LEAN_MIN_RAD and \
+            height(lean) + radius / math.tan(lean + STIR_LEAN_TOLERANCE_RAD) < depth + STIR_SHAFT_ABOVE_RIM_M:
+        lean -= math.radians(2.5)
+    lean = max(lean, STIR_LEAN_MIN_RAD)
+    return lean, height(lean)
 #: Rim radius used when a container has no spout frame to measure it from (m).
 DEFAULT_RIM_RADIUS_M = 0.05
 #: Waits when the recipe gives no duration (s).
@@ -118,7 +161,7 @@ WHISK_EXTRA_TURNS = 2
 #: Number of clockwise turns of the mixing motion for a strong modifier (よく, しっかり...).
 STRONG_MIX_WORDS = frozenset({"よく", "しっかり", "十分に", "丁寧に"})
 
-ORIENTATIONS = ("frame", "keep", "upright", "tilt", "tip_down", "flat", "flipped", "tool_tilt", "free")
+ORIENTATIONS = ("frame", "keep", "upright", "tilt", "tip_down", "lean", "flat", "flipped", "tool_tilt", "free")
 
 
 @dataclass(frozen=True)
@@ -137,6 +180,8 @@ class KeyPose:
     - ``upright``: the held object's z axis within :data:`UPRIGHT_LIMIT_RAD` of vertical;
     - ``tilt``: the held container tilted by ``angle_rad`` towards its spout;
     - ``tip_down``: the held tool's axis (grasp -> tip) within ``angle_rad`` of straight down;
+    - ``lean``: the held tool's axis at ``angle_rad`` from straight down (within :data:`STIR_LEAN_TOLERANCE_RAD`),
+      its tip frame's y axis (a blade's width) within :data:`STIR_BLADE_ROLL_RAD` of level (stirring a pan);
     - ``flat``/``flipped``: the held tool's tip-frame z axis up / down (turner blade);
     - ``tool_tilt``: the held tool's tip-frame z axis at ``angle_rad`` from vertical (ladle pouring);
     - ``free``: no orientation constraint.
@@ -263,10 +308,21 @@ def rim_radius_m(frames: "FrameQuery", container: str) -> float:
     return DEFAULT_RIM_RADIUS_M
 
 
+def spout_above_rim_m(frames: "FrameQuery | None", container: str) -> float:
+    """How high (m) a held container's spout is carried over a target's rim: ABOVE_RIM_M, or higher for a deep
+    container, so that its bottom (centre frame, BOTTOM_ABOVE_RIM_M) clears the rim too."""
+    depth = frames.vertical_distance(container, "centre", "spout") if frames is not None else None
+    return ABOVE_RIM_M if depth is None else max(ABOVE_RIM_M, depth + BOTTOM_ABOVE_RIM_M)
+
+
 class FrameQuery:  # pragma: no cover - protocol
     """What the library may ask about frames (answered by the planner from the scene)."""
 
     def horizontal_distance(self, obj: str, frame_a: str, frame_b: str) -> float | None: ...
+
+    def vertical_distance(self, obj: str, frame_a: str, frame_b: str) -> float | None:
+        """How far (m) ``frame_b`` of ``obj`` is above ``frame_a``, None when either is missing."""
+        return None
 
     def has_frame(self, obj: str, frame: str) -> bool: ...
 
@@ -291,17 +347,21 @@ def _add_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primi
     for source in resolved.sources:
         primitives.extend(_pick(source))
         primitives.append(_lift(source, upright=True))
+        above = spout_above_rim_m(frames, source)
         primitives.append(Primitive("move", (
-            KeyPose(f"{source} spout above {target}", target, "rim", offset_m=(0.0, 0.0, ABOVE_RIM_M),
+            KeyPose(f"{source} spout above {target}", target, "rim", offset_m=(0.0, 0.0, above),
                     moving="spout", orientation="upright"),
         ), held=source, keep_upright=True))
         tilt = KeyPose(f"tilt {source} over {target}", target, "rim", offset_m=(0.0, 0.0, 0.05), moving="spout",
                        orientation="tilt", angle_rad=POUR_TILT_RAD, fine=True, position_tolerance_m=0.02)
         shakes = _shakes(source, target) if resolved.operation == "sprinkle" else ()
+        riding = frames.food_on(source) if frames is not None else None  # a body in the source slides out
         primitives.append(Primitive(pour_name, (tilt,) + shakes + (
-            KeyPose(f"right {source}", target, "rim", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="spout",
+            KeyPose(f"right {source}", target, "rim", offset_m=(0.0, 0.0, above), moving="spout",
                     orientation="upright", fine=True, position_tolerance_m=0.02),
         ), held=source))
+        if riding is not None:  # it rode in the source through the tilt and lands on the target
+            primitives.append(Primitive("food", held=source, food_event=FoodEvent("land", riding, surface=target)))
         primitives.extend(_put_back(source))
     primitives.extend(_food_appears(resolved, frames))
     return primitives
@@ -349,26 +409,29 @@ def _mix_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primi
         turns += WHISK_EXTRA_TURNS
     depth_frame = "centre"
     # a pan is stirred with the tool leaning (a turner's blade is worked at a slant), a bowl with it upright
-    into_tilt, circle_tilt = (STIR_TOOL_TILT_RAD, STIR_TOOL_TILT_RAD) if resolved.operation == "stir_fry" \
+    stirring = resolved.operation == "stir_fry"
+    work = "lean" if stirring else "tip_down"
+    stir_lean, stir_height = stir_lean_and_height(frames, container)
+    into_tilt, circle_tilt = (stir_lean, stir_lean) if stirring \
         else (MIX_TOOL_TILT_RAD, TOOL_VERTICAL_LIMIT_RAD)
     primitives = list(_pick(tool))
     primitives.append(_lift(tool, upright=False))
     primitives.append(Primitive("move", (
         KeyPose(f"{tool} tip above {container}", container, "rim", offset_m=(0.0, 0.0, TIP_ABOVE_RIM_M), moving="tip",
-                orientation="tip_down", angle_rad=TOOL_VERTICAL_LIMIT_RAD),
+                orientation=work, angle_rad=into_tilt if stirring else TOOL_VERTICAL_LIMIT_RAD),
     ), held=tool))
-    height = STIR_HEIGHT_M if resolved.operation == "stir_fry" else MIX_HEIGHT_M
+    height = stir_height if stirring else MIX_HEIGHT_M
     circle = [KeyPose(f"{tool} tip into {container}", container, depth_frame, offset_m=(0.0, 0.0, height),
-                      moving="tip", orientation="tip_down", angle_rad=into_tilt, fine=True)]
+                      moving="tip", orientation=work, angle_rad=into_tilt, fine=True)]
     for turn in range(turns):
         for k in range(MIX_CIRCLE_POINTS + 1):
             angle = -2.0 * math.pi * k / MIX_CIRCLE_POINTS  # clockwise seen from above
             circle.append(KeyPose(f"mix {container} turn {turn + 1} point {k}", container, depth_frame,
                                   offset_m=(radius * math.cos(angle), radius * math.sin(angle), height),
-                                  moving="tip", orientation="tip_down", angle_rad=circle_tilt,
+                                  moving="tip", orientation=work, angle_rad=circle_tilt,
                                   fine=True, position_tolerance_m=0.006))
     circle.append(KeyPose(f"{tool} tip out of {container}", container, "rim", offset_m=(0.0, 0.0, TIP_ABOVE_RIM_M),
-                          moving="tip", orientation="tip_down", angle_rad=into_tilt, fine=True))
+                          moving="tip", orientation=work, angle_rad=into_tilt, fine=True))
     primitives.append(Primitive("mix", tuple(circle), held=tool))
     primitives.extend(_put_back(tool))
     return primitives

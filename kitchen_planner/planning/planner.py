@@ -15,7 +15,9 @@ collision check.
 Deterministic: every random choice comes from one generator seeded with
 ``PlannerOptions.seed`` and every budget is a count (solver iterations,
 RRT-Connect iterations, seeds, retries), never a time: the same analysis,
-layout and options give identical arrays on a quiet or a loaded machine.
+layout and options give identical arrays on a quiet or a loaded machine.  One exception bounds the rare search
+that would run for many minutes: a wall-clock budget per move and per task (``PlannerOptions.move_budget_s``,
+``task_budget_s``); a move that runs out of it fails with E607 and its reason.
 """
 
 from __future__ import annotations
@@ -79,6 +81,14 @@ class PlannerOptions:
     collision_padding_m: float = 0.001  # the planner's checks keep this margin; verification uses none
     skip_unplannable: bool = False  # a task that cannot be planned is skipped (its reason given), not fatal
     blend_key_poses: bool = True  # a primitive's straight moves joined into one, at rest only at its ends, if it checks
+    #: Wall-clock budget of one move (a key pose's IK and the path to it) (s; None: none).  The count budgets
+    #: (seeds, solver and RRT-Connect iterations) decide every move of a normal plan, the same under any load; this
+    #: one bounds the rare search that would run for many minutes (a collision solve that cannot succeed from any
+    #: seed): past it the move fails with E607 and its reason, and with ``skip_unplannable`` its task is skipped.
+    move_budget_s: float | None = 90.0
+    #: ... and of one task, all its moves together (s; None: none): a stir of a dozen key poses, each just inside the
+    #: move budget, would otherwise run for a quarter of an hour.
+    task_budget_s: float | None = 240.0
 
 
 @dataclass(frozen=True, eq=False)
@@ -119,6 +129,12 @@ class _FrameQuery(library.FrameQuery):
     def has_frame(self, obj: str, frame: str) -> bool:
         instance = self.scene.plant.GetModelInstanceByName(obj)
         return self.scene.plant.HasFrameNamed(frame, instance)
+
+    def vertical_distance(self, obj: str, frame_a: str, frame_b: str) -> float | None:
+        if not (self.has_frame(obj, frame_a) and self.has_frame(obj, frame_b)):
+            return None
+        return float(self.scene.frame_pose(obj, frame_b).translation()[2]
+                     - self.scene.frame_pose(obj, frame_a).translation()[2])
 
     def horizontal_distance(self, obj: str, frame_a: str, frame_b: str) -> float | None:
         if not (self.has_frame(obj, frame_a) and self.has_frame(obj, frame_b)):
@@ -192,6 +208,17 @@ def _tip_down(q: _OrientationQuery):
                                   f"{q.held} tip down within {q.degrees()}")]
 
 
+def _lean(q: _OrientationQuery):
+    """The held tool leaning ``angle_rad`` from vertical (tip below the hand), its blade's width level."""
+    tip = q.placement.frames_T["tip"]
+    axis = tip.translation() / np.linalg.norm(tip.translation())
+    lean, roll = library.STIR_LEAN_TOLERANCE_RAD, library.STIR_BLADE_ROLL_RAD
+    return None, [AngleConstraint(-_UP, axis, max(0.0, q.key.angle_rad - lean), q.key.angle_rad + lean,
+                                  f"{q.held} leaning {q.degrees()}"),
+                  AngleConstraint(_UP, tip.rotation().matrix()[:, 1], math.pi / 2 - roll, math.pi / 2 + roll,
+                                  f"{q.held} blade width level")]
+
+
 def _flat(q: _OrientationQuery):
     return None, [AngleConstraint(_UP, q.tip_z_T(), 0.0, q.key.angle_rad, f"{q.held} blade/cup level")]
 
@@ -213,7 +240,7 @@ def _free(q: _OrientationQuery):
 #: KeyPose.orientation -> rule giving (TCP rotation or None, angle constraints); one per library.ORIENTATIONS.
 _ORIENTATION_RULES = {
     "frame": _frame_orientation, "keep": _keep_orientation, "upright": _upright, "tilt": _tilt,
-    "tip_down": _tip_down, "flat": _flat, "flipped": _flipped, "tool_tilt": _tool_tilt, "free": _free,
+    "tip_down": _tip_down, "lean": _lean, "flat": _flat, "flipped": _flipped, "tool_tilt": _tool_tilt, "free": _free,
 }
 
 
@@ -232,6 +259,7 @@ class RecipePlanner:
         self._held_scenes: dict[str, KitchenScene] = {}
         self._placements: dict[str, _Placement] = {}
         self._released: dict[str, RigidTransform] = {}  # object -> X_WO where the gripper last let go of it
+        self.task_deadline: float | None = None  # time.perf_counter() at which the task being planned runs out
         self.q = np.asarray(self.base.q_home, float).copy()
         self.t = 0.0
         self.segments: list[PlanSegment] = []
@@ -268,11 +296,22 @@ class RecipePlanner:
         self.grasp_configurations[name] = np.asarray(q, float).copy()
         self._placements[name] = self._placement_from(name, self.base.tcp_pose(q))
         self._held_scenes.pop(name, None)
+        resting = self.food.resting_on(name)  # a food body in a container lifted with it rides in it
+        if resting:
+            X_WH = self.base.frame_pose(name, "body")
+            for food in resting:
+                self.food.load(food, name, X_WH, self.food.pose(food), self.t)
+            self._rebuild_scenes()
 
     def release(self, name: str, q: np.ndarray) -> None:
         """The gripper opens at q: ``name`` stays where the TCP holds it (for its next grasp, and in the collision
         scenes from now on: the set-down leaves it up to PLACE_CLEARANCE_M above where it stood)."""
         X_WO = self.base.tcp_pose(q) @ self.placement(name).X_TO
+        carried = self.food.carried_by(name)
+        if carried:  # what rode in the container rests in it where it is set down
+            X_WH = self.scene_for(name).frame_pose(name, "body", q)
+            for food in carried:
+                self.food.put_down(food, X_WH, self.t)
         self._released[name] = X_WO
         R = X_WO.rotation().matrix()
         pose = (*X_WO.translation(), math.atan2(R[1, 0], R[0, 0]))  # upright within the set-down tolerance
@@ -499,7 +538,16 @@ class RecipePlanner:
             method = "rrt-path"
         return method, timed
 
-    def _path(self, scene, q0, q1, fine: bool, held: str | None, upright_limit: float | None, label: str):
+    def _deadline(self) -> float | None:
+        """The ``time.perf_counter()`` value at which a move started now runs out of its budget (None: no budget)."""
+        budget = self.options.move_budget_s
+        deadline = None if budget is None else time.perf_counter() + budget
+        if self.task_deadline is not None:
+            deadline = self.task_deadline if deadline is None else min(deadline, self.task_deadline)
+        return deadline
+
+    def _path(self, scene, q0, q1, fine: bool, held: str | None, upright_limit: float | None, label: str,
+              deadline: float | None = None):
         """(times from 0, positions) from q0 to q1; ``upright_limit`` (rad) keeps ``held`` upright.
 
         The straight joint line first (every path, fine or free; time-optimal trapezoidal profile), else
@@ -529,7 +577,8 @@ class RecipePlanner:
             explorations.append(dataclasses.replace(options, rrt_step_rad=options.check_step_rad))
         for attempt, path_options in enumerate(explorations):
             result = optimise_path(scene, q0, q1, self.rng, path_options, checker=scene.collision_checker(),
-                                   label=label, extra_path_constraint=extra, extra_check=check, extra_valid=valid)
+                                   label=label, extra_path_constraint=extra, extra_check=check, extra_valid=valid,
+                                   deadline=deadline)
             try:
                 method, timed = self._timed_result(scene, result, check, label)
                 break
@@ -579,10 +628,13 @@ class RecipePlanner:
             target = self.ik_target(key, primitive.held, q)
             hints = tuple(self.grasp_configurations[n] for n in (key.reference, primitive.held)
                           if n in self.grasp_configurations)
+            deadline = self._deadline()
             q_next = solve_ik(scene, target, q, self.rng, self._ik_options(primitive, key), context=where, hints=hints,
-                              prefer_hints=primitive.held is not None and key.reference == primitive.held)
+                              prefer_hints=primitive.held is not None and key.reference == primitive.held,
+                              deadline=deadline)
             try:
-                times, positions = self._path(scene, q, q_next, key.fine, primitive.held, upright_limit, where)
+                times, positions = self._path(scene, q, q_next, key.fine, primitive.held, upright_limit, where,
+                                              deadline=deadline)
             except PlanningError as error:
                 raise PlanningError(error.message if error.message.startswith(context) else f"{where}: {error.message}",
                                     code=error.code) from None
@@ -677,7 +729,7 @@ class RecipePlanner:
         if np.max(np.abs(self.q - q_home)) < 1e-9:
             return
         apply_pair_bounds(self.base, "home", self.options.trajectory.clearance)
-        times, positions = self._path(self.base, self.q, q_home, False, None, None, label)
+        times, positions = self._path(self.base, self.q, q_home, False, None, None, label, deadline=self._deadline())
         self.segments.append(PlanSegment(step=step, task=task, operation="home", primitive="home",
                                          times=_readonly(times + self.t), positions=_readonly(positions)))
         self.t += float(times[-1])
@@ -835,10 +887,20 @@ def _contents_only(resolved, motion: library.TaskMotion, planner: RecipePlanner)
 
 
 def _plan_task(planner: RecipePlanner, motion: library.TaskMotion, codes: dict, report) -> None:
-    """Plan one task's primitives; a PlanningError becomes _TaskFailed (the caller decides)."""
+    """Plan one task's primitives; a PlanningError becomes _TaskFailed (the caller decides).  Every move of the
+    task ends by ``options.task_budget_s`` after it starts."""
+    context = f"step {motion.step} task {motion.task + 1} ({motion.operation})"
+    budget = planner.options.task_budget_s
+    planner.task_deadline = None if budget is None else time.perf_counter() + budget
+    try:
+        _plan_primitives(planner, motion, codes, report, context)
+    finally:
+        planner.task_deadline = None
+
+
+def _plan_primitives(planner: RecipePlanner, motion: library.TaskMotion, codes: dict, report, context: str) -> None:
     held: str | None = None
     for primitive in motion.primitives:
-        context = f"step {motion.step} task {motion.task + 1} ({motion.operation})"
         started = time.perf_counter()
         try:
             if primitive.name == "grab":
