@@ -22,11 +22,20 @@ THICKNESS = 0.01
 
 
 def test_a_batter_poured_on_a_flat_cooking_surface_becomes_a_pancake():
-    assert food_model_for("pour", "hot_plate") == "pancake"
-    assert food_model_for("pour", "frying_pan") == "pancake"
-    assert food_model_for("add", "hot_plate") is None  # adding is not spreading a batter
-    assert food_model_for("pour", "mixing_bowl") is None  # in a bowl it stays contents
-    assert food_model_for("pour", None) is None
+    batter = ("ホットケーキミックス", "卵", "牛乳")
+    assert food_model_for("pour", "hot_plate", batter) == "pancake"
+    assert food_model_for("pour", "frying_pan", ("小麦粉", "水")) == "pancake"
+    assert food_model_for("pour", "frying_pan", ("生地",)) == "pancake"
+    assert food_model_for("add", "hot_plate", batter) is None  # adding is not spreading a batter
+    assert food_model_for("pour", "mixing_bowl", batter) is None  # in a bowl it stays contents
+    assert food_model_for("pour", None, batter) is None
+
+
+def test_a_poured_food_that_is_no_batter_stays_contents():
+    """A sauce (しょうゆ, 酒, 砂糖) or beaten egg poured into a frying pan is no disc a turner goes under."""
+    assert food_model_for("pour", "frying_pan", ("しょうゆ", "酒", "砂糖", "片栗粉")) is None  # a starch thickens
+    assert food_model_for("pour", "frying_pan", ("しょうゆ", "酒", "砂糖")) is None
+    assert food_model_for("pour", "frying_pan", ("卵",)) is None
 
 
 def test_a_disc_lies_level_facing_away_from_the_robot_and_turned_over_points_down():

@@ -367,14 +367,17 @@ def _add_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primi
     return primitives
 
 
-def food_model_for(operation: str, surface_model: str | None) -> str | None:
-    """The food model that ``operation`` onto a surface of model ``surface_model`` makes (a pour onto the hot plate:
-    ``pancake``; vocab/planning/food_bodies.tsv), or None: the food stays contents."""
+def food_model_for(operation: str, surface_model: str | None, foods: tuple[str, ...]) -> str | None:
+    """The food model that ``operation`` of ``foods`` onto a surface of model ``surface_model`` makes (a batter of
+    ホットケーキミックス poured onto the hot plate: ``pancake``; vocab/planning/food_bodies.tsv, whose ``batter``
+    endings one of the foods must end in), or None: the food stays contents (a sauce poured into a pan)."""
     if surface_model is None:
         return None
     for row in planning_table("food_bodies.tsv"):
         if row["operation"] == operation and row["surface"] == surface_model:
-            return row["model"]
+            endings = tuple(row["batter"].split("|"))
+            if any(food.endswith(endings) for food in foods):
+                return row["model"]
     return None
 
 
@@ -382,7 +385,7 @@ def _food_appears(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Pri
     """A batter poured on a flat cooking surface becomes a food body there (vocab/planning/food_bodies.tsv)."""
     if frames is None or resolved.target is None:
         return []
-    model = food_model_for(resolved.operation, frames.model_name(resolved.target))
+    model = food_model_for(resolved.operation, frames.model_name(resolved.target), resolved.foods)
     if model is None:
         return []
     name = f"{model}_{resolved.step}_{resolved.index + 1}"

@@ -102,7 +102,7 @@ PLANNING_TABLES = {
     "lids.tsv": ("container", "lid", "example", "source"),
     "models.tsv": ("type", "word", "model", "example", "source"),
     "transfer_senses.tsv": ("verb", "sense", "example", "source"),
-    "food_bodies.tsv": ("operation", "surface", "model", "example", "source"),
+    "food_bodies.tsv": ("operation", "surface", "batter", "model", "example", "source"),
     "portions.tsv": ("side", "pattern", "portion", "example", "source"),
     "collective_words.tsv": ("pattern", "example", "source"),
     "parallel_cues.tsv": ("pattern", "example", "source"),
