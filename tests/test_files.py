@@ -210,17 +210,22 @@ def test_a_ctrl_c_taken_by_another_thread_is_held_until_the_block_is_done():
         go.wait(10.0)
         os.kill(os.getpid(), signal.SIGINT)
 
-    sender = threading.Thread(target=send_when_told)
-    sender.start()
-    with pytest.raises(KeyboardInterrupt):
-        with interrupts_deferred():
-            go.set()
-            sender.join()
-            for _ in range(50):  # give the interpreter many chances to run a pending handler mid-block
-                time.sleep(0.001)
-            steps.append("block finished")
-    assert steps == ["block finished"]
-    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    # Python's own Ctrl-C handler, as in a terminal (a process started in the background has SIGINT ignored)
+    before = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        sender = threading.Thread(target=send_when_told)
+        sender.start()
+        with pytest.raises(KeyboardInterrupt):
+            with interrupts_deferred():
+                go.set()
+                sender.join()
+                for _ in range(50):  # give the interpreter many chances to run a pending handler mid-block
+                    time.sleep(0.001)
+                steps.append("block finished")
+        assert steps == ["block finished"]
+        assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    finally:
+        signal.signal(signal.SIGINT, before)
 
 
 def test_without_a_ctrl_c_the_deferred_block_leaves_the_handler_as_it_was():
@@ -228,6 +233,15 @@ def test_without_a_ctrl_c_the_deferred_block_leaves_the_handler_as_it_was():
 
     from kitchen_planner.files import interrupts_deferred
 
+    before = signal.getsignal(signal.SIGINT)  # Python's handler in a terminal, SIG_IGN when started in the background
     with interrupts_deferred():
         pass
-    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    assert signal.getsignal(signal.SIGINT) is before
+    for handler in (signal.default_int_handler, signal.SIG_IGN):
+        signal.signal(signal.SIGINT, handler)
+        try:
+            with interrupts_deferred():
+                pass
+            assert signal.getsignal(signal.SIGINT) is handler
+        finally:
+            signal.signal(signal.SIGINT, before)
