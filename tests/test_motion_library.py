@@ -213,7 +213,7 @@ def test_stir_fry_works_the_tool_leaning_in_the_pan_and_a_bowl_is_mixed_upright(
     recipe = analysis("r", ["油", "玉ねぎ", "卵"], [
         [["add", "A:油", "E:フライパン"], ["heat", "C:medium"]],
         [["stir_fry", "F:玉ねぎ"]],
-        [["whisk", "F:卵"]],
+        [["whisk", "F:卵", "U:ボウル"]],
     ])
     tasks, _ = _composed_motions(recipe)
     stir = next(p for p in tasks[(2, "stir_fry")].primitives if p.name == "mix")
@@ -227,6 +227,20 @@ def test_stir_fry_works_the_tool_leaning_in_the_pan_and_a_bowl_is_mixed_upright(
     whisk = next(p for p in tasks[(3, "whisk")].primitives if p.name == "mix")
     assert {k.orientation for k in whisk.key_poses} == {"tip_down"}
     assert max(k.angle_rad for k in whisk.key_poses) <= library.TOOL_VERTICAL_LIMIT_RAD
+
+
+def test_mixing_in_a_pan_on_the_heater_leans_the_tool_as_stirring_does():
+    """混ぜる in a frying pan on a lit burner is worked like 炒める: the turner leans (upright, its blade cannot get
+    down into the pan: IK found no pose, a01-yasai-itame step 4)."""
+    recipe = analysis("r", ["油", "玉ねぎ", "しょうゆ"], [
+        [["add", "A:油", "E:フライパン"], ["heat", "C:medium"]],
+        [["stir_fry", "F:玉ねぎ"]],
+        [["add", "A:しょうゆ"], ["mix"]],
+    ])
+    tasks, _ = _composed_motions(recipe)
+    mix = next(p for p in tasks[(3, "mix")].primitives if p.name == "mix")
+    in_pan = [k for k in mix.key_poses if k.reference == "frying_pan"]
+    assert in_pan and {k.orientation for k in in_pan} == {"lean"}
 
 
 def test_a_deep_container_is_carried_high_enough_over_its_target_for_its_bottom_to_clear_the_rim():

@@ -411,8 +411,9 @@ def _mix_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primi
     if resolved.operation == "whisk":
         turns += WHISK_EXTRA_TURNS
     depth_frame = "centre"
-    # a pan is stirred with the tool leaning (a turner's blade is worked at a slant), a bowl with it upright
-    stirring = resolved.operation == "stir_fry"
+    # cookware on a heater is stirred with the tool leaning (a turner's blade is worked at a slant), whether the
+    # recipe says 炒める or 混ぜる there; a bowl off the heat is mixed with the tool upright
+    stirring = resolved.operation == "stir_fry" or resolved.heater is not None
     work = "lean" if stirring else "tip_down"
     stir_lean, stir_height = stir_lean_and_height(frames, container)
     into_tilt, circle_tilt = (stir_lean, stir_lean) if stirring \
