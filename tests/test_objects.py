@@ -312,6 +312,23 @@ def test_a_malformed_planning_table_is_refused_with_file_and_line(tmp_path):
     assert error.value.code == "E225" and error.value.line == 2
 
 
+def test_default_tools_are_data_and_cookware_on_a_heater_takes_its_own_row(tmp_path):
+    """default_tools.tsv: mixing in a bowl takes the whisk, in cookware on a heater the turner; an operation with no
+    heater row keeps its own tool there; a bad `where` is refused with file and line."""
+    from kitchen_planner.errors import VocabularyError
+    from kitchen_planner.planning.objects import default_tool_word, planning_table
+
+    assert default_tool_word("mix") == "泡立て器" and default_tool_word("mix", on_heater=True) == "フライ返し"
+    assert default_tool_word("flip", on_heater=True) == "フライ返し" and default_tool_word("cut") is None
+    assert all(row["example"] and row["source"] for row in planning_table("default_tools.tsv"))
+    (tmp_path / "planning").mkdir()
+    (tmp_path / "planning" / "default_tools.tsv").write_text(
+        "operation\twhere\tword\texample\tsource\nmix\toven\t泡立て器\tx\ty\n", encoding="utf-8")
+    with pytest.raises(VocabularyError) as error:
+        planning_table("default_tools.tsv", tmp_path)
+    assert error.value.code == "E225" and error.value.line == 2
+
+
 def test_a_food_things_are_put_on_names_the_target(layout):
     from kitchen_planner.planning.kitchen import compose_kitchen
     from kitchen_planner.types import Role

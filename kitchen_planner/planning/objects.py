@@ -106,6 +106,7 @@ PLANNING_TABLES = {
     "portions.tsv": ("side", "pattern", "portion", "example", "source"),
     "collective_words.tsv": ("pattern", "example", "source"),
     "parallel_cues.tsv": ("pattern", "example", "source"),
+    "default_tools.tsv": ("operation", "where", "word", "example", "source"),
 }
 #: What a cover verb may do with a lid (cover_senses.tsv).
 COVER_SENSES = ("on", "off", "none")
@@ -159,6 +160,9 @@ def _read_planning_table(path: str, columns: tuple[str, ...]) -> tuple[dict[str,
             if row["portion"] not in PORTIONS or row["side"] not in PORTION_SIDES:
                 raise VocabularyError(f"side must be {' or '.join(PORTION_SIDES)} and portion {' or '.join(PORTIONS)}"
                                       f" in {line!r}", path=path, line=number, code="E225")
+        if row.get("where", "any") not in TOOL_PLACES:
+            raise VocabularyError(f"where must be {' or '.join(TOOL_PLACES)} in {line!r}", path=path, line=number,
+                                  code="E225")
         if row.get("sense", "on") not in COVER_SENSES + TRANSFER_SENSES or \
                 row.get("type", "E") not in (("E", "U", "T") if "model" in columns else ("E", "U")):
             raise VocabularyError(f"unknown sense or type in {line!r}", path=path, line=number, code="E225")
@@ -302,12 +306,19 @@ DEFAULT_HEAT = "medium"
 #: Heat a heater operation sets when it names none (heat_off turns it off).
 DEFAULT_HEAT_BY_OPERATION = {"heat_off": "off"}
 
-_TOOL_WORD_FOR = {"flip": "フライ返し", "transfer": "フライ返し", "serve": "フライ返し",
-                  "mix": "泡立て器", "whisk": "泡立て器", "dissolve": "泡立て器",
-                  "stir_fry": "フライ返し"}
-#: The tool mixing uses in cookware on a heater when the recipe names none: a turner's flat blade stirs a pan or a
-#: pot (木べらで混ぜる), where a whisk's wire head is for beating in a bowl.
-_TOOL_WORD_ON_HEATER = {"mix": "フライ返し", "dissolve": "フライ返し"}
+#: Where a default tool row applies (default_tools.tsv): anywhere, or in cookware on a heater.
+TOOL_PLACES = ("any", "heater")
+
+
+def default_tool_word(operation: str, on_heater: bool = False) -> str | None:
+    """The T word of the tool ``operation`` uses when the recipe names none (vocab/planning/default_tools.tsv: flip
+    フライ返し; mix 泡立て器, in cookware on a heater フライ返し), or None."""
+    rows = planning_table("default_tools.tsv")
+    for place in (("heater", "any") if on_heater else ("any",)):
+        for row in rows:
+            if row["operation"] == operation and row["where"] == place:
+                return row["word"]
+    return None
 
 
 @dataclass(frozen=True)
@@ -593,7 +604,7 @@ class ObjectDatabase:
 
     def default_tool_for(self, operation: str) -> ObjectState | None:
         """The tool an operation uses when the recipe names none (flip: the turner), if the kitchen has it."""
-        word = _TOOL_WORD_FOR.get(operation)
+        word = default_tool_word(operation)
         return self.find_word("T", word) if word else None
 
     def model_of(self, name: str) -> str:
@@ -907,12 +918,13 @@ class _Resolver:
         return substitute, None
 
     def default_tool(self, on_heater: bool = False) -> ObjectState | None:
-        """The kitchen's tool for the operation (in cookware on a heater: :data:`_TOOL_WORD_ON_HEATER`'s)."""
-        word = _TOOL_WORD_ON_HEATER.get(self.op) if on_heater else None
+        """The kitchen's tool for the operation (default_tools.tsv; in cookware on a heater its `heater` row first,
+        then, when the kitchen lacks that tool, the operation's `any` row)."""
+        word = default_tool_word(self.op, on_heater=True) if on_heater else None
         tool = self.db.find_word("T", word) if word else None
         if tool is not None:
             return tool
-        word = _TOOL_WORD_FOR.get(self.op)
+        word = default_tool_word(self.op)
         return self.db.find_word("T", word) if word else None
 
     # -- foods
@@ -1446,7 +1458,7 @@ class _Resolver:
         if tool is None:
             tool = self.default_tool(on_heater=on_heater)
             if tool is None:
-                return self.fail(f"no tool named and the layout has no {_TOOL_WORD_FOR.get(self.op)}")
+                return self.fail(f"no tool named and the layout has no {default_tool_word(self.op)}")
             self.filled.append(f"tool = {tool.name}")
         heater_name = self._heater_name(target_name)
         heat = self.heat(heater_name)
