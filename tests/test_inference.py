@@ -28,7 +28,8 @@ def vocabulary():
     ("ジップ袋", CodeType.U, "head 〜袋"),
     ("焼き串", CodeType.T, "head 〜串"),
     ("ゆず胡椒ソース", CodeType.A, "head 〜ソース"),
-    ("しょうがの皮", CodeType.F, "head 〜皮"),  # a food's skin named as an ingredient (webstyle/frozen b22)
+    ("しょうがの皮", CodeType.F, "head 〜皮"),
+    ("デミグラスソース缶", CodeType.F, "head 〜缶"),  # spec 1 borderline: canned foods are F (webstyle3/dev d04)  # a food's skin named as an ingredient (webstyle/frozen b22)
 ])
 def test_a_word_in_no_table_is_typed_by_its_head(vocabulary, word, code_type, reason):
     assert not vocabulary.lookup_word(word)
