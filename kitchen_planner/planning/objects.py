@@ -189,21 +189,25 @@ def _indexed_tasks(analysis: RecipeAnalysis):
             yield step.n, index, task
 
 
+def _kept_sentences(analysis: RecipeAnalysis):
+    """(step, task index in the step of the sentence's first task, sentence) of every kept sentence, its tasks
+    numbered as :func:`_indexed_tasks` numbers them."""
+    for step in analysis.steps:
+        index = 0
+        for sentence in step.sentences:
+            if sentence.excluded is None:
+                yield step.n, index, sentence
+                index += len(sentence.tasks)
+
+
 def _collective_tasks(analysis: RecipeAnalysis) -> tuple[tuple[int, int], ...]:
     """(step, task index) of the tasks in a sentence that names the ingredients together (規定量, 材料をすべて:
     vocab/planning/collective_words.tsv)."""
     patterns = [re.compile(row["pattern"]) for row in planning_table("collective_words.tsv")]
     found = []
-    for step in analysis.steps:
-        index = 0
-        for sentence in step.sentences:
-            if sentence.excluded is not None:
-                continue
-            named = any(p.search(sentence.text) for p in patterns)
-            for _ in sentence.tasks:
-                if named:
-                    found.append((step.n, index))
-                index += 1
+    for n, first, sentence in _kept_sentences(analysis):
+        if any(p.search(sentence.text) for p in patterns):
+            found.extend((n, first + k) for k in range(len(sentence.tasks)))
     return tuple(found)
 
 
@@ -223,19 +227,14 @@ def _upcoming_heater_operations(analysis: RecipeAnalysis) -> tuple[tuple[tuple[i
     """((step, index), operation) for each task followed later in its sentence by a heater operation naming no
     cookware: the first such operation (「塩を加えた熱湯でゆでる」: the salt goes where the parboiling happens)."""
     found = []
-    for step in analysis.steps:
-        index = 0
-        for sentence in step.sentences:
-            if sentence.excluded is not None:
-                continue
-            tasks = sentence.tasks
-            for k in range(len(tasks)):
-                later = next((t.operation for t in tasks[k + 1:] if t.operation in HEATER_OPERATIONS
-                              and implied_cookware(t.operation) is not None and not t.of_type(CodeType.E, CodeType.U)),
-                             None)
-                if later is not None:
-                    found.append(((step.n, index), later))
-                index += 1
+    for n, first, sentence in _kept_sentences(analysis):
+        tasks = sentence.tasks
+        for k in range(len(tasks)):
+            later = next((t.operation for t in tasks[k + 1:] if t.operation in HEATER_OPERATIONS
+                          and implied_cookware(t.operation) is not None and not t.of_type(CodeType.E, CodeType.U)),
+                         None)
+            if later is not None:
+                found.append(((n, first + k), later))
     return tuple(found)
 
 
@@ -247,17 +246,12 @@ def _verb(task: Task) -> str | None:
 def _code_portions(analysis: RecipeAnalysis) -> tuple[tuple[tuple[int, int, int, str], str], ...]:
     """((step, task index in the step, code offset, word), portion) for every food code with a portion word."""
     portions = []
-    for step in analysis.steps:
-        index = 0
-        for sentence in step.sentences:
-            if sentence.excluded is not None:
-                continue
-            for task in sentence.tasks:
-                for code in task.of_type(CodeType.A, CodeType.F):
-                    portion = food_portion(sentence.text, code.start, code.surface)
-                    if portion is not None:
-                        portions.append(((step.n, index, code.start, code.word), portion))
-                index += 1
+    for n, first, sentence in _kept_sentences(analysis):
+        for k, task in enumerate(sentence.tasks):
+            for code in task.of_type(CodeType.A, CodeType.F):
+                portion = food_portion(sentence.text, code.start, code.surface)
+                if portion is not None:
+                    portions.append(((n, first + k, code.start, code.word), portion))
     return tuple(portions)
 
 
@@ -922,10 +916,7 @@ class _Resolver:
         then, when the kitchen lacks that tool, the operation's `any` row)."""
         word = default_tool_word(self.op, on_heater=True) if on_heater else None
         tool = self.db.find_word("T", word) if word else None
-        if tool is not None:
-            return tool
-        word = default_tool_word(self.op)
-        return self.db.find_word("T", word) if word else None
+        return tool if tool is not None else self.db.default_tool_for(self.op)
 
     # -- foods
     def named_parts(self):
