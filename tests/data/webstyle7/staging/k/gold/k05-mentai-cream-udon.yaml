@@ -16,7 +16,7 @@ steps:
       - [mix, "S:よく"]             # ? 溶けるまで: an until-clause, read as a state (no dissolve task)
   - n: 4
     tasks:
-      - [microwave, "F:冷凍うどん|うどん", "E:電子レンジ|レンジ", "S:3分"]   # 解凍する has no row; 袋のまま: no code; (600W) gives no code
+      - [microwave, "F:冷凍うどん|うどん", "E:電子レンジ|レンジ", "S:3分"]   # 解凍する has no row; 袋のまま: no code; the brackets (600W), (500Wなら…) give no code (rule 1)
   - n: 5
     tasks:
       - [add, "U:ボウル|ボール|耐熱ボウル", "F:@3", "F:うどん|冷凍うどん"]   # a container with a reference (rule 10)

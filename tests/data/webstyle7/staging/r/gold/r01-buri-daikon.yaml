@@ -1,5 +1,6 @@
 # Gold for r01-buri-daikon.txt (webstyle7, writer r: a restaurant chef's column; written and annotated blind from
-# the spec; CC0-1.0). Steps are blocks numbered ①…⑩; one line per block, several sentences each.
+# the spec; CC0-1.0). Steps are blocks numbered ①…⑪; one line per block, several sentences each;
+# the long recipe of the set (about 1,000 step-text characters); step ⑪ is an editorial line.
 id: r01-buri-daikon
 recipe: r01-buri-daikon.txt
 steps:
@@ -8,7 +9,7 @@ steps:
       - [cut, "F:大根"]
       - [peel]                      # 厚めに: a size, not S
       - [cut]                       # ? 面取りする (bevel the edges): a cut style not listed, read as cut (rule 15); 角 is a part
-    dropped: [comment]              # 〜ことで…なります: a reason
+    dropped: [comment, comment, conditional]   # 〜ことで…なります: a reason; ? …むいてください restates the peel with a reason (webstyle6 NOTES 5); ? 〜場合は…入れておくとよいでしょう: an option (webstyle6 NOTES 6)
   - n: 2
     tasks:
       - [add, "E:鍋", "F:大根"]
@@ -18,6 +19,7 @@ steps:
       # 茹で上がったら restates the parboil just instructed (rule 13)
       - [wash, "A:水"]
       # ? ぬめりを落とす: 落とす is listed only as "into"; removing slime gives no task (webstyle6 NOTES 9)
+    dropped: [comment, conditional] # a reason; 〜がない場合は…茹でても: an alternative
   - n: 3
     tasks:
       - [cut, "F:ぶりのアラ|ぶり"]
@@ -26,7 +28,7 @@ steps:
       # 表面が白くなったら: a state
       - [transfer, "A:冷水|水"]     # 冷水に取る (webstyle6 NOTES 10); すぐに: not S
       - [wash, "S:丁寧に"]          # 洗い流す (rule 4); 血合い, うろこ: parts, not coded; fingertips are no tool
-    dropped: [comment]              # この霜降りのひと手間で…消えます
+    dropped: [comment, comment]     # この霜降りのひと手間で…消えます; a guide and a warning (かけすぎると is hypothetical)
   - n: 4
     tasks:
       - [cut, "F:しょうが"]         # 皮つきのまま: no code
@@ -38,6 +40,7 @@ steps:
       - [boil, "C:high"]            # 煮立てる
       - [boil]                      # アルコールを飛ばす; アルコール is not an ingredient, not coded
       - [add, "A:砂糖", "A:みりん"]
+    dropped: [comment]              # a reason (〜と…なります)
   - n: 6
     tasks:
       - [add, "F:大根", "F:ぶり|ぶりのアラ", "F:しょうが"]   # 薄切りの: a cut noun, no task
@@ -57,6 +60,7 @@ steps:
       # ? すくっては: すくう (ladle) is not the listed skim sense here, no task
       - [pour, "F:煮汁"]            # かけながら; the recipe's own 煮汁 is F
       - [simmer]                    # 煮詰める; 照りが出るまで: a state
+    dropped: [comment]              # ? a warning whose verbs (離れる, 傾ける, 集める, 仕上げる) have no row (webstyle6 NOTES 5)
   - n: 9
     tasks:
       - [heat_off]
@@ -67,3 +71,6 @@ steps:
       - [transfer, "U:器", "F:大根", "F:ぶり|ぶりのアラ"]
       - [pour, "F:煮汁"]
       - [serve, "F:針しょうが|しょうが"]   # ? 天盛りにする read as トッピングする (rule 15)
+    dropped: [conditional, comment] # 翌日に温め直すときは (an option, webstyle6 NOTES 6); a reason (強火にかけると is hypothetical)
+  - n: 11
+    excluded: comment               # an editorial line, 〜より転載 (rule 16)

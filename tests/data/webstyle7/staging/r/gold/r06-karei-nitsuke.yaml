@@ -1,5 +1,6 @@
 # Gold for r06-karei-nitsuke.txt (webstyle7, writer r: a restaurant chef's column; written and annotated blind from
-# the spec; CC0-1.0). Steps are blocks numbered 「1.」; simmered fish (煮切る, 落としぶた).
+# the spec; CC0-1.0). Steps are blocks numbered 「1.」; full-width digits in the text (S codes half-width, rule 7);
+# simmered fish (煮切る, 落としぶた).
 id: r06-karei-nitsuke
 recipe: r06-karei-nitsuke.txt
 steps:
