@@ -37,4 +37,5 @@ steps:
       - [rest]                      # ? 冷めたら after another operation: rule 14, no subject written
       - [cut]                       # 切り分ける (rule 4)
       - [add, "U:お弁当箱|弁当箱"]  # ? 詰める read as 入れる (rule 15); 詰めたらできあがり
-    dropped: [conditional]          # 〜なかったら…追加してね
+      # ? 😊 does not end the sentence (NOTES 2), so 加熱が足りなかったら…追加してね is an optional clause inside a
+      # sentence with actions (rule 8: kept); its 追加する adds heating time, not a food: no task (rule 15)
