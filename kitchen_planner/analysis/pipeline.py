@@ -12,6 +12,7 @@ import re
 import time
 from pathlib import Path
 
+from kitchen_planner.analysis.exclusions import refine_exclusion
 from kitchen_planner.analysis.extraction import Extractor
 from kitchen_planner.analysis.morphology import tokenize
 from kitchen_planner.analysis.phrases import default_phrases
@@ -53,7 +54,7 @@ def analyze_recipe(recipe: Recipe, vocabulary: Vocabulary | None = None) -> Reci
         quoted = _quoted_run(text for text, _, _ in analysed)
         previous_reason = None
         for position, ((text, ended, codes), result) in enumerate(zip(analysed, results)):
-            decision = decide_exclusion(codes.text, result)
+            decision = refine_exclusion(codes.text, codes.morphemes, result, decide_exclusion(codes.text, result))
             reason, note = decision.reason, decision.note
             if reason is None and previous_reason is Exclusion.CONDITIONAL and _continues_condition(codes.text):
                 reason, note = Exclusion.CONDITIONAL, "continues the alternative of the sentence before"

@@ -1,0 +1,146 @@
+"""Exclusion reasons from the shape of a sentence (spec section 2, 3a rule 8).
+
+Sequencing decides first (:func:`kitchen_planner.analysis.sequencing.decide_exclusion`): which sentences carry
+tasks, which are remarks, options or notes.  This stage looks at the sentence's shape, read from its UniDic
+tokens against ``vocab/phrases/remark_shapes.tsv``, and settles what that first decision leaves open:
+
+- a sentence with no operation that makes a statement to the reader (a noun, adjective, adverb or nominalised
+  clause before a final particle or copula: 「…がいちばんよ」, 「…が目安じゃね」, 「…抜けるんよ」, 「…ようにな」) or gives
+  a reason (〜ので, 〜から, 〜けん) is a ``comment``, not an action that is no cooking;
+- a sentence whose every task lies in reason clauses (「…冷めたら…なるけん、手早うな」), or that ends on a reason
+  (「…入れたら固まってしまうけんね」), explains and instructs nothing: ``comment``;
+- a sentence with no operation framed by an act (「洗うときは、…ようにしてな」, 「〜する際は」) is advice on doing that act,
+  a ``comment``, not an option that hangs on a judgement;
+- tasting on its own (「ここで味見を。」) is ``no-cooking`` (rule 8), not a remark.
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+
+from kitchen_planner.analysis.phrases import default_phrases
+from kitchen_planner.analysis.sequencing import ExclusionDecision, SentenceTasks
+from kitchen_planner.analysis.textnorm import has_japanese
+from kitchen_planner.types import Exclusion, Morpheme
+
+_SYMBOLS = ("補助記号", "記号", "空白")
+# The parts of speech a statement's predicate has before its final particle or copula (noun, adjective,
+# adverb, a nominalised clause 〜ん/〜の, or a fragment ending on a particle 〜までね); a verb, an auxiliary such as
+# ない/た/ます or the request form 〜て makes it an instruction or an account instead.
+_STATEMENT_POS = ("名詞", "代名詞", "形状詞", "形容詞", "副詞", "接尾辞", "連体詞")
+_NOT_STATEMENT_PARTICLES = ("接続助詞", "終助詞")
+
+
+@dataclass(frozen=True)
+class _Shapes:
+    finals: frozenset[str]
+    reasons: tuple[str, ...]  # longest first
+    advice: frozenset[str]
+    tasting: tuple[str, ...]
+
+
+@functools.lru_cache(maxsize=1)
+def _shapes() -> _Shapes:
+    table = default_phrases()["remark_shapes"]
+    return _Shapes(finals=frozenset(table.patterns("final")), reasons=table.patterns("reason"),
+                   advice=frozenset(table.patterns("advice")), tasting=table.patterns("tasting"))
+
+
+def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: SentenceTasks,
+                     decision: ExclusionDecision) -> ExclusionDecision:
+    """The exclusion of one sentence, its reason settled by the sentence's shape (see the module's rules)."""
+    reason = decision.reason
+    if reason is None:
+        if not result.tasks:
+            return decision
+        if _ends_on_reason(morphemes):
+            return ExclusionDecision(Exclusion.COMMENT, "ends on a reason: it explains the step, no instruction")
+        last_reason = _last_reason_end(morphemes)
+        if last_reason >= 0 and all(t.verb is not None and t.verb.start < last_reason for t in result.tasks):
+            return ExclusionDecision(Exclusion.COMMENT, "every action lies in a reason clause")
+        return decision
+    if result.tasks:
+        return decision
+    shapes = _shapes()
+    if reason is Exclusion.CONDITIONAL and _framed_by_an_act(morphemes):
+        return ExclusionDecision(Exclusion.COMMENT, "advice on doing an act (〜するときは), no option judged")
+    if reason in (Exclusion.COMMENT, Exclusion.NO_COOKING) and any(word in text for word in shapes.tasting):
+        return ExclusionDecision(Exclusion.NO_COOKING, "tasting on its own (spec 3a rule 8)")
+    if reason is Exclusion.NO_COOKING and has_japanese(text):
+        if _last_reason_end(morphemes) >= 0:
+            return ExclusionDecision(Exclusion.COMMENT, "gives a reason, no cooking operation")
+        if _is_statement(morphemes):
+            return ExclusionDecision(Exclusion.COMMENT, "a statement to the reader, no action")
+    return decision
+
+
+def _content_end(morphemes: tuple[Morpheme, ...]) -> int:
+    """The number of tokens before the closing marks and emoji at the sentence's end."""
+    end = len(morphemes)
+    while end > 0 and morphemes[end - 1].pos1 in _SYMBOLS:
+        end -= 1
+    return end
+
+
+def _is_statement(morphemes: tuple[Morpheme, ...]) -> bool:
+    """A predicate that is no verb, before at least one final particle or copula (…がいちばんよ, …目安じゃね)."""
+    finals = _shapes().finals
+    end = _content_end(morphemes)
+    stripped = 0
+    while end > 0 and morphemes[end - 1].surface in finals and \
+            (morphemes[end - 1].pos1 in ("助詞", "助動詞") or morphemes[end - 1].surface == "ねえ"):
+        end -= 1
+        stripped += 1
+    if not stripped or end == 0:
+        return False
+    last = morphemes[end - 1]
+    if last.pos1 == "助詞":
+        return last.pos2 not in _NOT_STATEMENT_PARTICLES  # 〜んよ (準体助詞), 〜までね (副助詞)
+    return last.pos1 in _STATEMENT_POS
+
+
+def _reason_spans(morphemes: tuple[Morpheme, ...]):
+    """(first token, end token) of each reason connective (ので, から, けん): whole tokens, none a case particle."""
+    reasons = _shapes().reasons
+    for i, first in enumerate(morphemes):
+        if first.pos1 not in ("助詞", "助動詞"):
+            continue
+        for pattern in reasons:
+            joined, k = "", i
+            while k < len(morphemes) and len(joined) < len(pattern):
+                joined += morphemes[k].surface
+                k += 1
+            if joined == pattern and all(m.pos2 != "格助詞" and m.pos1 in ("助詞", "助動詞")
+                                         for m in morphemes[i:k]):
+                yield i, k
+                break
+
+
+def _last_reason_end(morphemes: tuple[Morpheme, ...]) -> int:
+    """The character offset where the last reason clause ends, or -1."""
+    ends = [morphemes[k - 1].end for _, k in _reason_spans(morphemes)]
+    return max(ends, default=-1)
+
+
+def _ends_on_reason(morphemes: tuple[Morpheme, ...]) -> bool:
+    """The sentence's last words are a reason connective, then only final particles (…固まってしまうけんね)."""
+    finals = _shapes().finals
+    end = _content_end(morphemes)
+    while end > 0 and morphemes[end - 1].surface in finals and morphemes[end - 1].pos2 == "終助詞":
+        end -= 1
+    return any(k == end for _, k in _reason_spans(morphemes)) and end > 0
+
+
+def _framed_by_an_act(morphemes: tuple[Morpheme, ...]) -> bool:
+    """The sentence's first clause is 「<verb>とき/時/際は」: advice on doing that act."""
+    advice = _shapes().advice
+    for i in range(1, len(morphemes) - 1):
+        if morphemes[i].surface in advice and morphemes[i].pos1 == "名詞" and morphemes[i + 1].surface == "は":
+            before = morphemes[i - 1]
+            if before.pos1 == "助動詞" and before.lemma == "た" and i >= 2:
+                before = morphemes[i - 2]
+            return before.pos1 == "動詞"
+        if morphemes[i].surface in ("、", ","):
+            return False
+    return False

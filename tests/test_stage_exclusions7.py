@@ -1,0 +1,155 @@
+"""Exclusion reasons decided by the shape of a sentence (spec section 2, 3a rule 8; session 7).
+
+One named pattern per block, each backed by rows of vocab/phrases (remark_shapes.tsv, conditionals.tsv,
+comments.tsv, references.tsv), with positive and negative cases side by side. Every sentence here was written
+for these tests; the corpus (webstyle6/dev) only showed which class of sentence to look for.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from kitchen_planner.analysis.pipeline import analyze_text
+from kitchen_planner.types import Exclusion
+
+_RECIPE = "テスト\n[材料]\n卵 2個\n塩 少々\n砂糖 大さじ1\n水 200ml\nごはん 300g\n[作り方]\n1. 鍋に水を入れる。{}\n"
+
+
+def analysed(sentence: str):
+    """The sentence as the pipeline leaves it: the second sentence of a step (the first is an instruction)."""
+    analysis = analyze_text(_RECIPE.format(sentence))
+    sentences = analysis.steps[0].sentences
+    assert len(sentences) == 2, [s.text for s in sentences]
+    return sentences[1]
+
+
+def reason(sentence: str) -> Exclusion | None:
+    return analysed(sentence).excluded
+
+
+# --------------------------------------------------------------------------
+# A statement to the reader (remark_shapes.tsv, final): a sentence with no operation whose predicate is a noun,
+# adjective, adverb or nominalised clause before a final particle or copula is a comment, not an action that is
+# no cooking. An instruction of no cooking (a verb, 〜てな) stays no-cooking.
+
+STATEMENTS = [
+    ("ごはんは小さめに握るほうが食べやすいんよ。", Exclusion.COMMENT),  # 〜んよ: a nominalised clause
+    ("裏返すのは、ふちが乾いてきたくらいがちょうどええ頃じゃね。", Exclusion.COMMENT),  # noun + dialect copula + ね
+    ("これを田舎では「だんご汁」いうて、昔からのごちそうじゃねえ。", Exclusion.COMMENT),  # じゃねえ
+    ("煮汁がとろっとするまでね♪", Exclusion.COMMENT),  # a fragment ending on a particle
+    ("手を水でぬらしといてな。", Exclusion.NO_COOKING),  # negative: a request, no cooking operation
+    ("指で押して、弾力があったら火が通っとるよ。", Exclusion.NO_COOKING),  # negative: a check, its verb predicate
+]
+
+
+@pytest.mark.parametrize("sentence, expected", STATEMENTS)
+def test_a_statement_to_the_reader_is_a_comment(sentence, expected):
+    assert reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# A reason (remark_shapes.tsv, reason: 〜ので, 〜から, 〜けん): with no operation the sentence is a comment;
+# when every task lies in reason clauses, or the sentence ends on a reason, it explains and instructs nothing.
+# A reason before an instruction keeps the instruction; 〜てから (after) is no reason.
+
+REASONS = [
+    ("鍋の取っ手は熱うなるけん、ふきんで持ってな。", Exclusion.COMMENT, 0),
+    ("油がはねるから、顔を近づけないでね。", Exclusion.COMMENT, 0),
+    ("皮が破れやすいきに、そっと扱うてな。", Exclusion.COMMENT, 0),
+    ("冷めたら固うなるけん、急いでな。", Exclusion.COMMENT, 0),  # the rest task of 冷めたら lies in the reason
+    ("先に卵を入れたら固まってしまうけんね。", Exclusion.COMMENT, 0),  # ends on a reason
+    ("焦げやすいけん、弱火で焼いてな。", None, 1),  # negative: the instruction after the reason is kept
+    ("砂糖を炒めてから塩を加える。", None, 2),  # negative: 〜てから is a case particle, not a reason
+]
+
+
+@pytest.mark.parametrize("sentence, expected, tasks", REASONS)
+def test_a_reason_with_no_instruction_is_a_comment(sentence, expected, tasks):
+    result = analysed(sentence)
+    assert result.excluded is expected
+    if expected is None:
+        assert len(result.tasks) == tasks
+
+
+# --------------------------------------------------------------------------
+# Advice on doing an act (remark_shapes.tsv, advice: 〜するときは, 〜する際は): a sentence with no operation framed
+# by an act is a comment, not an option hanging on a judgement; a frame that is a state (〜が小さいときは) stays
+# conditional.
+
+ADVICE_FRAMES = [
+    ("卵を割るときは、平らなところに打ちつけるようにしてな。", Exclusion.COMMENT),
+    ("ごはんを握る際は、手のひらで包むようにするときれいに仕上がります。", Exclusion.COMMENT),
+    ("鍋が小さいときは、2回に分けてな。", Exclusion.CONDITIONAL),  # negative: a state, judged
+]
+
+
+@pytest.mark.parametrize("sentence, expected", ADVICE_FRAMES)
+def test_advice_framed_by_an_act_is_a_comment(sentence, expected):
+    assert reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# Tasting on its own (remark_shapes.tsv, tasting; spec 3a rule 8) is no-cooking, also when written as a bare noun;
+# tasting inside a sentence with an action keeps the action.
+
+TASTING = [
+    ("最後にもう一度味見を♪", Exclusion.NO_COOKING, 0),  # a bare noun: no verb at all
+    ("スープの味を確かめてね。", Exclusion.NO_COOKING, 0),
+    ("味をみて、塩で味を調える。", None, 1),  # negative: season is kept
+]
+
+
+@pytest.mark.parametrize("sentence, expected, tasks", TASTING)
+def test_tasting_on_its_own_is_no_cooking(sentence, expected, tasks):
+    result = analysed(sentence)
+    assert result.excluded is expected
+    assert len(result.tasks) == tasks if expected is None else True
+
+
+# --------------------------------------------------------------------------
+# An alternative for a cook who lacks a tool or food (conditionals.tsv: 〜がない人は, 〜がなかったら, as 〜ない方は
+# and 〜なければ): the sentence's only actions hang on the condition. なくなったら (has run out) is a temporal
+# clause, not a condition.
+
+LACKING = [
+    ("蒸し器がない人は、鍋に湯を張って蒸す。", Exclusion.CONDITIONAL),
+    ("すりこぎがなかったら、ボウルの底でつぶす。", Exclusion.CONDITIONAL),
+    ("辛いのが苦手な人は、塩を減らして煮てな。", Exclusion.CONDITIONAL),
+    ("水分がなくなったら火を止める。", None),  # negative: temporal
+]
+
+
+@pytest.mark.parametrize("sentence, expected", LACKING)
+def test_an_alternative_for_a_missing_tool_is_conditional(sentence, expected):
+    assert reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# Dialect remarks (comments.tsv, decisive: 〜んでええ, 〜てもええ, 〜とええ, as 〜てもいい and 〜といい): the
+# sentence is a remark even where it names an operation; the instruction form 〜といてな keeps its task.
+
+DIALECT_REMARKS = [
+    ("ここは混ぜんでええよ。", Exclusion.COMMENT),
+    ("ラップをかけといたら、乾かんでええよ。", Exclusion.COMMENT),
+    ("仕上げに塩をふってもええよ。", Exclusion.COMMENT),
+    ("ラップをかけといてな。", None),  # negative: an instruction
+]
+
+
+@pytest.mark.parametrize("sentence, expected", DIALECT_REMARKS)
+def test_dialect_remarks_are_comments(sentence, expected):
+    assert reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# Another recipe named by its title in brackets (references.tsv: レシピ「…」, spec 3a rule 16) is a reference.
+
+REFERENCES = [
+    ("たれのアレンジは、レシピ「ねぎ塩だれ」もどうぞ。", Exclusion.REFERENCE),
+    ("「おいしくなあれ」と声をかける。", Exclusion.COMMENT),  # negative: a quote, no recipe named
+]
+
+
+@pytest.mark.parametrize("sentence, expected", REFERENCES)
+def test_a_recipe_named_in_brackets_is_a_reference(sentence, expected):
+    assert reason(sentence) is expected
