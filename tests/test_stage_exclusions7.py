@@ -96,6 +96,7 @@ TASTING = [
     ("最後にもう一度味見を♪", Exclusion.NO_COOKING, 0),  # a bare noun: no verb at all
     ("スープの味を確かめてね。", Exclusion.NO_COOKING, 0),
     ("味をみて、塩で味を調える。", None, 1),  # negative: season is kept
+    ("塩の量は味をみながら加減するとよいでしょう。", Exclusion.COMMENT, 0),  # negative: a remark stays a comment
 ]
 
 
@@ -152,4 +153,24 @@ REFERENCES = [
 
 @pytest.mark.parametrize("sentence, expected", REFERENCES)
 def test_a_recipe_named_in_brackets_is_a_reference(sentence, expected):
+    assert reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# A shortage or a risk that may arise while cooking, with its remedy (conditionals.tsv: 〜が少なくなったら,
+# 〜が減ったら, 〜が足りなくなったら, 〜そうになったら): the action hangs on what the cook sees, so the sentence is
+# conditional; in a ※ note too. Until-clauses (少なくなるまで) and state clauses of the procedure stay tasks.
+
+SHORTAGES = [
+    ("煮ている間に湯が少なくなったら、熱湯を足す。", Exclusion.CONDITIONAL),
+    ("※途中で煮汁が減ってきたら、水を少し加えてください。", Exclusion.CONDITIONAL),
+    ("焼いている間に油が足りなくなったら、少し足してな。", Exclusion.CONDITIONAL),
+    ("焦げそうになったら、水を大さじ1加える。", Exclusion.CONDITIONAL),
+    ("煮汁が少なくなるまで煮る。", None),  # negative: until
+    ("色が変わったら水を加える。", None),  # negative: a state clause of the procedure (spec section 2)
+]
+
+
+@pytest.mark.parametrize("sentence, expected", SHORTAGES)
+def test_a_remedy_for_a_shortage_is_conditional(sentence, expected):
     assert reason(sentence) is expected

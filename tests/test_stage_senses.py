@@ -171,8 +171,10 @@ def test_without_the_comma_the_option_covers_its_own_clause_only(stages):
 # ※の材料 is a group mark.
 
 @pytest.mark.parametrize("sentence, expected", [
-    ("※途中で煮汁が少なくなったら、水を足してください。", Exclusion.COMMENT),
-    # a note's alternative under a condition is conditional; 〜場合でも (even if) is a concession, no condition
+    ("※途中で一度、煮汁を全体に回しかけてください。", Exclusion.COMMENT),
+    # a note's alternative under a condition is conditional (also a remedy for a shortage, 〜が少なくなったら:
+    # conditionals.tsv, test_stage_exclusions7); 〜場合でも (even if) is a concession, no condition
+    ("※途中で煮汁が少なくなったら、水を足してください。", Exclusion.CONDITIONAL),
     ("＊豚肉で作る場合は、キャベツと同じタイミングで炒めてください。", Exclusion.CONDITIONAL),
     ("※すぐに食べる場合でも、10分ほど置くだけでずいぶん違います。", Exclusion.COMMENT),
     ("※ 牛乳は温めておくと混ざりやすい。", Exclusion.COMMENT),

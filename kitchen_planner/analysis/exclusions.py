@@ -65,7 +65,8 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
     shapes = _shapes()
     if reason is Exclusion.CONDITIONAL and _framed_by_an_act(morphemes):
         return ExclusionDecision(Exclusion.COMMENT, "advice on doing an act (〜するときは), no option judged")
-    if reason in (Exclusion.COMMENT, Exclusion.NO_COOKING) and any(word in text for word in shapes.tasting):
+    if (reason is Exclusion.NO_COOKING or reason is Exclusion.COMMENT and not result.commentary) and \
+            any(word in text for word in shapes.tasting):  # 〜味をみながら加減するとよいでしょう stays a remark
         return ExclusionDecision(Exclusion.NO_COOKING, "tasting on its own (spec 3a rule 8)")
     if reason is Exclusion.NO_COOKING and has_japanese(text):
         if _last_reason_end(morphemes) >= 0:
