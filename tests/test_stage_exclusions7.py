@@ -59,6 +59,7 @@ REASONS = [
     ("冷めたら固うなるけん、急いでな。", Exclusion.COMMENT, 0),  # the rest task of 冷めたら lies in the reason
     ("先に卵を入れたら固まってしまうけんね。", Exclusion.COMMENT, 0),  # ends on a reason
     ("焦げやすいけん、弱火で焼いてな。", None, 1),  # negative: the instruction after the reason is kept
+    ("味がしみるまで、ことこと20分ほど煮るけん。", None, 1),  # negative: ends on a reason whose verb is the task
     ("砂糖を炒めてから塩を加える。", None, 2),  # negative: 〜てから is a case particle, not a reason
 ]
 
@@ -173,4 +174,57 @@ SHORTAGES = [
 
 @pytest.mark.parametrize("sentence, expected", SHORTAGES)
 def test_a_remedy_for_a_shortage_is_conditional(sentence, expected):
+    assert reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# A description of what happens (exclusions.py: the last clause's verb has a subject marked が and no を-object,
+# and no action comes before it): a sentence with no operation is a comment, not an instruction of no cooking.
+# An instruction with an object (濃さを確かめる-like) and a check after an action (指で押して、…) stay no-cooking.
+
+DESCRIPTIONS = [
+    ("このひと手間で、仕上がりがまるで違います。", Exclusion.COMMENT),
+    ("ここでだいたいの味が決まります。", Exclusion.COMMENT),
+    ("しばらくすると、甘い香りが漂ってきます♪", Exclusion.COMMENT),
+    ("使った道具を片付けておく。", Exclusion.NO_COOKING),  # negative: an object, an instruction of no cooking
+    ("竹串で刺して、透き通った汁が出てきたら大丈夫。", Exclusion.COMMENT),  # 大丈夫: an evaluation (comments.tsv)
+]
+
+
+@pytest.mark.parametrize("sentence, expected", DESCRIPTIONS)
+def test_a_description_of_what_happens_is_a_comment(sentence, expected):
+    assert reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# Tips lines (tips.tsv): a label as the topic (ポイントは、…こと) or in brackets (【ポイント】…, text right after the
+# bracket) makes the line a comment even where it names operations; a tip word inside an instruction does not.
+
+TIPS_LINES = [
+    ("ポイントは、強火で手早く炒めること。", Exclusion.COMMENT),
+    ("【ポイント】卵は常温に戻してから溶いてください。", Exclusion.COMMENT),
+    ("【コツ】焼く前に生地を30分休ませる。", Exclusion.COMMENT),
+    ("ポイントを押さえて、卵を溶いて加える。", None),  # negative: no label
+]
+
+
+@pytest.mark.parametrize("sentence, expected", TIPS_LINES)
+def test_tips_lines_under_a_label_are_comments(sentence, expected):
+    assert reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# Storage notes (comments.tsv, decisive: 〜もちます, 〜日持ちします) are comments even where they name an
+# operation; a pointer to another article (references.tsv: 記事) is a reference.
+
+STORAGE_AND_POINTERS = [
+    ("保存容器に入れて、冷蔵で3日ほどもちます。", Exclusion.COMMENT),
+    ("瓶に詰めておけば、冷蔵庫で2週間日持ちします。", Exclusion.COMMENT),
+    ("ゆで卵の作り方は、以前の記事で紹介しています。", Exclusion.REFERENCE),
+    ("保存容器に入れて冷蔵庫で冷やす。", None),  # negative: an instruction
+]
+
+
+@pytest.mark.parametrize("sentence, expected", STORAGE_AND_POINTERS)
+def test_storage_notes_and_pointers_to_articles(sentence, expected):
     assert reason(sentence) is expected

@@ -9,8 +9,12 @@ tokens against ``vocab/phrases/remark_shapes.tsv``, and settles what that first 
   a reason (〜ので, 〜から, 〜けん) is a ``comment``, not an action that is no cooking;
 - a sentence whose every task lies in reason clauses (「…冷めたら…なるけん、手早うな」), or that ends on a reason
   (「…入れたら固まってしまうけんね」), explains and instructs nothing: ``comment``;
+- a sentence with no operation whose last clause tells what happens to a subject marked が, with no を-object
+  (「このひと手間で仕上がりが全然違います」), describes: ``comment``, not an instruction of no cooking;
 - a sentence with no operation framed by an act (「洗うときは、…ようにしてな」, 「〜する際は」) is advice on doing that act,
   a ``comment``, not an option that hangs on a judgement;
+- a line under a bracketed tips label (「【ポイント】…」, vocab/phrases/tips.tsv) is a ``comment``, text right after
+  the bracket too;
 - tasting on its own (「ここで味見を。」) is ``no-cooking`` (rule 8), not a remark.
 """
 
@@ -30,6 +34,7 @@ _SYMBOLS = ("補助記号", "記号", "空白")
 # ない/た/ます or the request form 〜て makes it an instruction or an account instead.
 _STATEMENT_POS = ("名詞", "代名詞", "形状詞", "形容詞", "副詞", "接尾辞", "連体詞")
 _NOT_STATEMENT_PARTICLES = ("接続助詞", "終助詞")
+_CLOSING_BRACKETS = "】]］>＞》〉"
 
 
 @dataclass(frozen=True)
@@ -38,24 +43,32 @@ class _Shapes:
     reasons: tuple[str, ...]  # longest first
     advice: frozenset[str]
     tasting: tuple[str, ...]
+    bracketed_tips: tuple[str, ...]  # tips.tsv labels written in brackets (【ポイント】): text may follow at once
 
 
 @functools.lru_cache(maxsize=1)
 def _shapes() -> _Shapes:
     table = default_phrases()["remark_shapes"]
     return _Shapes(finals=frozenset(table.patterns("final")), reasons=table.patterns("reason"),
-                   advice=frozenset(table.patterns("advice")), tasting=table.patterns("tasting"))
+                   advice=frozenset(table.patterns("advice")), tasting=table.patterns("tasting"),
+                   bracketed_tips=tuple(p for p in default_phrases()["tips"].patterns() if p[-1:] in _CLOSING_BRACKETS))
 
 
 def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: SentenceTasks,
                      decision: ExclusionDecision) -> ExclusionDecision:
     """The exclusion of one sentence, its reason settled by the sentence's shape (see the module's rules)."""
     reason = decision.reason
+    if reason is not Exclusion.COMMENT and text.lstrip().startswith(_shapes().bracketed_tips):
+        return ExclusionDecision(Exclusion.COMMENT, "a tips line under a bracketed label (【ポイント】)")
     if reason is None:
         if not result.tasks:
             return decision
-        if _ends_on_reason(morphemes):
-            return ExclusionDecision(Exclusion.COMMENT, "ends on a reason: it explains the step, no instruction")
+        final_reason = _final_reason_start(morphemes)
+        if final_reason >= 0:  # …固まってしまうけんね explains; …20分ほど煮るけん。 instructs (its verb is a task)
+            predicate = _predicate_start(morphemes, final_reason)
+            if all(t.verb is None or t.verb.start != predicate for t in result.tasks):
+                return ExclusionDecision(Exclusion.COMMENT, "ends on a reason: it explains the step, no instruction")
+            return decision
         last_reason = _last_reason_end(morphemes)
         if last_reason >= 0 and all(t.verb is not None and t.verb.start < last_reason for t in result.tasks):
             return ExclusionDecision(Exclusion.COMMENT, "every action lies in a reason clause")
@@ -73,6 +86,8 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
             return ExclusionDecision(Exclusion.COMMENT, "gives a reason, no cooking operation")
         if _is_statement(morphemes):
             return ExclusionDecision(Exclusion.COMMENT, "a statement to the reader, no action")
+        if _describes_a_subject(morphemes):
+            return ExclusionDecision(Exclusion.COMMENT, "describes what happens to a subject (〜が…), no action")
     return decision
 
 
@@ -101,6 +116,23 @@ def _is_statement(morphemes: tuple[Morpheme, ...]) -> bool:
     return last.pos1 in _STATEMENT_POS
 
 
+def _describes_a_subject(morphemes: tuple[Morpheme, ...]) -> bool:
+    """The last clause ends on a verb whose subject is marked が and that has no を-object, and no action (a
+    て-form verb) comes before it: a description of what happens (仕上がりが全然違います, 味が決まります), not an
+    instruction to the cook (濃さを確かめます) nor a check (指で押して、火が通っとるよ)."""
+    end = _content_end(morphemes)
+    if end == 0 or morphemes[end - 1].pos1 not in ("動詞", "助動詞", "助詞"):
+        return False
+    start = max((i + 1 for i in range(end) if morphemes[i].surface in ("、", ",")), default=0)
+    clause = morphemes[start:end]
+    if any(m.pos1 in ("名詞", "代名詞") for m in clause[-1:]):
+        return False
+    particles = [m.surface for m in clause if m.pos1 == "助詞" and m.pos2 == "格助詞"]
+    acted = any(morphemes[i].pos1 == "動詞" and morphemes[i + 1].surface in ("て", "で") and
+                morphemes[i + 1].pos2 == "接続助詞" for i in range(start - 1))  # 指で押して、…通っとるよ: a check
+    return "が" in particles and "を" not in particles and not acted
+
+
 def _reason_spans(morphemes: tuple[Morpheme, ...]):
     """(first token, end token) of each reason connective (ので, から, けん): whole tokens, none a case particle."""
     reasons = _shapes().reasons
@@ -124,13 +156,24 @@ def _last_reason_end(morphemes: tuple[Morpheme, ...]) -> int:
     return max(ends, default=-1)
 
 
-def _ends_on_reason(morphemes: tuple[Morpheme, ...]) -> bool:
-    """The sentence's last words are a reason connective, then only final particles (…固まってしまうけんね)."""
+def _final_reason_start(morphemes: tuple[Morpheme, ...]) -> int:
+    """The token index where a reason connective starts that ends the sentence (then only final particles:
+    …固まってしまうけんね), or -1."""
     finals = _shapes().finals
     end = _content_end(morphemes)
     while end > 0 and morphemes[end - 1].surface in finals and morphemes[end - 1].pos2 == "終助詞":
         end -= 1
-    return any(k == end for _, k in _reason_spans(morphemes)) and end > 0
+    return next((i for i, k in _reason_spans(morphemes) if k == end and end > 0), -1)
+
+
+def _predicate_start(morphemes: tuple[Morpheme, ...], before: int) -> int:
+    """The character offset of the verb that the auxiliaries and bound verbs before token ``before`` hang on
+    (固まっ|て|しまう|けん: 固まっ)."""
+    k = before - 1
+    while k > 0 and (morphemes[k].pos1 == "助動詞" or morphemes[k].pos2 in ("接続助詞", "非自立可能") and
+                     morphemes[k - 1].pos1 in ("動詞", "助詞", "助動詞")):
+        k -= 1
+    return morphemes[k].start if k >= 0 else -1
 
 
 def _framed_by_an_act(morphemes: tuple[Morpheme, ...]) -> bool:
