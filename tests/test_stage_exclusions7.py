@@ -228,3 +228,43 @@ STORAGE_AND_POINTERS = [
 @pytest.mark.parametrize("sentence, expected", STORAGE_AND_POINTERS)
 def test_storage_notes_and_pointers_to_articles(sentence, expected):
     assert reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# The author's account and warnings (exclusions.py; remark_shapes.tsv, warning; comments.tsv, ending): a sentence
+# with no operation in the past tense (〜た, dialect 〜よった) or with a negative purpose (〜ないように, 〜んように)
+# is a comment; so are 〜てもかまわない/〜かまわん and what the dish goes with (〜に合います). An instruction of no
+# cooking in the present stays no-cooking; a negative purpose before an operation keeps the operation.
+
+ACCOUNTS_AND_WARNINGS = [
+    ("昔は正月になると、どこの家でもよう作りよった。", Exclusion.COMMENT, 0),
+    ("初めて作った日は、家族みんなで取り合いになった。", Exclusion.COMMENT, 0),
+    ("鍋底が焦げつかんように、ときどき鍋をゆすってやってな。", Exclusion.COMMENT, 0),
+    ("形はそろわんでもかまわんよ。", Exclusion.COMMENT, 0),
+    ("パンにもご飯にもよく合います。", Exclusion.COMMENT, 0),
+    ("使った道具を片付けておく。", Exclusion.NO_COOKING, 0),  # negative: present, an instruction
+    ("焦げないように、弱火で混ぜる。", None, 1),  # negative: the operation is kept
+]
+
+
+@pytest.mark.parametrize("sentence, expected, tasks", ACCOUNTS_AND_WARNINGS)
+def test_accounts_and_warnings_are_comments(sentence, expected, tasks):
+    result = analysed(sentence)
+    assert result.excluded is expected
+    assert len(result.tasks) == tasks
+
+
+# --------------------------------------------------------------------------
+# Page furniture: an announcement of the next post (comments.tsv: 次回, 〜を紹介します) is a comment; a related-recipe
+# line (references.tsv: 関連：) is a reference.
+
+PAGE_LINES = [
+    ("次回は、このたれを使ったアレンジを紹介します。", Exclusion.COMMENT),
+    ("関連：豚こま肉のしょうが焼き", Exclusion.REFERENCE),
+    ("関連する話は、また別の機会に。", Exclusion.COMMENT),  # negative: no related-recipe label, a remark
+]
+
+
+@pytest.mark.parametrize("sentence, expected", PAGE_LINES)
+def test_page_lines(sentence, expected):
+    assert reason(sentence) is expected

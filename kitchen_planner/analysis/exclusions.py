@@ -11,6 +11,8 @@ tokens against ``vocab/phrases/remark_shapes.tsv``, and settles what that first 
   (「…入れたら固まってしまうけんね」), explains and instructs nothing: ``comment``;
 - a sentence with no operation whose last clause tells what happens to a subject marked が, with no を-object
   (「このひと手間で仕上がりが全然違います」), describes: ``comment``, not an instruction of no cooking;
+- a sentence with no operation in the past tense (「…よう作りよった」) is the author's account, and one with a
+  negative purpose (「焦げつかんように、…ゆすってやってな」) a warning: both ``comment``;
 - a sentence with no operation framed by an act (「洗うときは、…ようにしてな」, 「〜する際は」) is advice on doing that act,
   a ``comment``, not an option that hangs on a judgement;
 - a line under a bracketed tips label (「【ポイント】…」, vocab/phrases/tips.tsv) is a ``comment``, text right after
@@ -43,6 +45,7 @@ class _Shapes:
     reasons: tuple[str, ...]  # longest first
     advice: frozenset[str]
     tasting: tuple[str, ...]
+    warnings: tuple[str, ...]
     bracketed_tips: tuple[str, ...]  # tips.tsv labels written in brackets (【ポイント】): text may follow at once
 
 
@@ -51,6 +54,7 @@ def _shapes() -> _Shapes:
     table = default_phrases()["remark_shapes"]
     return _Shapes(finals=frozenset(table.patterns("final")), reasons=table.patterns("reason"),
                    advice=frozenset(table.patterns("advice")), tasting=table.patterns("tasting"),
+                   warnings=table.patterns("warning"),
                    bracketed_tips=tuple(p for p in default_phrases()["tips"].patterns() if p[-1:] in _CLOSING_BRACKETS))
 
 
@@ -88,6 +92,10 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
             return ExclusionDecision(Exclusion.COMMENT, "a statement to the reader, no action")
         if _describes_a_subject(morphemes):
             return ExclusionDecision(Exclusion.COMMENT, "describes what happens to a subject (〜が…), no action")
+        if _ends_in_the_past(morphemes):
+            return ExclusionDecision(Exclusion.COMMENT, "an account in the past tense (〜た), no action")
+        if any(word in text for word in shapes.warnings):
+            return ExclusionDecision(Exclusion.COMMENT, "a warning (〜ないように), no cooking operation")
     return decision
 
 
@@ -114,6 +122,15 @@ def _is_statement(morphemes: tuple[Morpheme, ...]) -> bool:
     if last.pos1 == "助詞":
         return last.pos2 not in _NOT_STATEMENT_PARTICLES  # 〜んよ (準体助詞), 〜までね (副助詞)
     return last.pos1 in _STATEMENT_POS
+
+
+def _ends_in_the_past(morphemes: tuple[Morpheme, ...]) -> bool:
+    """The sentence's predicate is past tense (…よう作りよった, …便利になったわ): the author's account."""
+    finals = _shapes().finals
+    end = _content_end(morphemes)
+    while end > 0 and morphemes[end - 1].surface in finals and morphemes[end - 1].pos2 == "終助詞":
+        end -= 1
+    return end > 0 and morphemes[end - 1].pos1 == "助動詞" and morphemes[end - 1].lemma == "た"
 
 
 def _describes_a_subject(morphemes: tuple[Morpheme, ...]) -> bool:
