@@ -268,3 +268,19 @@ PAGE_LINES = [
 @pytest.mark.parametrize("sentence, expected", PAGE_LINES)
 def test_page_lines(sentence, expected):
     assert reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# How a result varies (comments.tsv, decisive: 〜によって異なります/違います): a remark even where a noun of the
+# sentence names an operation (焼き時間); an instruction that depends on the appliance is kept.
+
+VARIES = [
+    ("トースターの機種によって焼き時間は異なります。", Exclusion.COMMENT),
+    ("煮る時間は鍋の厚さによって違います。", Exclusion.COMMENT),
+    ("トースターで5分焼く。", None),  # negative
+]
+
+
+@pytest.mark.parametrize("sentence, expected", VARIES)
+def test_how_a_result_varies_is_a_comment(sentence, expected):
+    assert reason(sentence) is expected
