@@ -284,3 +284,39 @@ VARIES = [
 @pytest.mark.parametrize("sentence, expected", VARIES)
 def test_how_a_result_varies_is_a_comment(sentence, expected):
     assert reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# An alternative remarked on (remark_shapes.tsv, concession: 〜ても/〜でも after a verb): when every task lies
+# before the concession and the main clause says what results, the sentence is a comment; an operation after
+# the concession is an instruction and keeps the sentence.
+
+CONCESSIONS = [
+    ("ラップを広げて、その上で包んでも形がきれいにまとまるよ。", Exclusion.COMMENT, 0),
+    ("鍋に入れて煮込んでも、形は崩れません。", Exclusion.COMMENT, 0),
+    ("よく混ぜても粉っぽさが残るときは、水を少し加える。", Exclusion.CONDITIONAL, 0),  # negative: an action after
+    ("冷めても固くならないように、片栗粉を加える。", None, 2),  # negative: the task after the concession is kept
+]
+
+
+@pytest.mark.parametrize("sentence, expected, tasks", CONCESSIONS)
+def test_an_alternative_remarked_on_is_a_comment(sentence, expected, tasks):
+    result = analysed(sentence)
+    assert result.excluded is expected
+    assert len(result.tasks) == tasks if expected is None else True
+
+
+# --------------------------------------------------------------------------
+# 〜なら is a condition only as the copula's conditional (甘めが好きなら); the verb なる in 〜ならないように is no
+# condition (sequencing._conditional_marker), so the operation after it is an instruction.
+
+NARU_IS_NO_CONDITION = [
+    ("固くならないように、弱火で混ぜる。", None),
+    ("だまにならないよう、少しずつ加える。", None),
+    ("甘めが好きなら、砂糖を足す。", Exclusion.CONDITIONAL),  # negative: the conditional なら
+]
+
+
+@pytest.mark.parametrize("sentence, expected", NARU_IS_NO_CONDITION)
+def test_the_verb_naru_is_no_condition(sentence, expected):
+    assert reason(sentence) is expected

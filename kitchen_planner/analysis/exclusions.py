@@ -13,6 +13,8 @@ tokens against ``vocab/phrases/remark_shapes.tsv``, and settles what that first 
   (「このひと手間で仕上がりが全然違います」), describes: ``comment``, not an instruction of no cooking;
 - a sentence with no operation in the past tense (「…よう作りよった」) is the author's account, and one with a
   negative purpose (「焦げつかんように、…ゆすってやってな」) a warning: both ``comment``;
+- a sentence whose every task lies before a concession 〜ても (「…ふきんを広げて、その上でやっても形がきれいに
+  まとまるよ」) remarks on an alternative: ``comment``;
 - a sentence with no operation framed by an act (「洗うときは、…ようにしてな」, 「〜する際は」) is advice on doing that act,
   a ``comment``, not an option that hangs on a judgement;
 - a line under a bracketed tips label (「【ポイント】…」, vocab/phrases/tips.tsv) is a ``comment``, text right after
@@ -46,6 +48,7 @@ class _Shapes:
     advice: frozenset[str]
     tasting: tuple[str, ...]
     warnings: tuple[str, ...]
+    concessions: tuple[str, ...]
     bracketed_tips: tuple[str, ...]  # tips.tsv labels written in brackets (【ポイント】): text may follow at once
 
 
@@ -54,7 +57,7 @@ def _shapes() -> _Shapes:
     table = default_phrases()["remark_shapes"]
     return _Shapes(finals=frozenset(table.patterns("final")), reasons=table.patterns("reason"),
                    advice=frozenset(table.patterns("advice")), tasting=table.patterns("tasting"),
-                   warnings=table.patterns("warning"),
+                   warnings=table.patterns("warning"), concessions=table.patterns("concession"),
                    bracketed_tips=tuple(p for p in default_phrases()["tips"].patterns() if p[-1:] in _CLOSING_BRACKETS))
 
 
@@ -76,6 +79,9 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
         last_reason = _last_reason_end(morphemes)
         if last_reason >= 0 and all(t.verb is not None and t.verb.start < last_reason for t in result.tasks):
             return ExclusionDecision(Exclusion.COMMENT, "every action lies in a reason clause")
+        concession = _last_concession_end(morphemes)
+        if concession >= 0 and all(t.verb is not None and t.verb.start < concession for t in result.tasks):
+            return ExclusionDecision(Exclusion.COMMENT, "every action lies before 〜ても: an alternative remarked on")
         return decision
     if result.tasks:
         return decision
@@ -151,12 +157,17 @@ def _describes_a_subject(morphemes: tuple[Morpheme, ...]) -> bool:
 
 
 def _reason_spans(morphemes: tuple[Morpheme, ...]):
-    """(first token, end token) of each reason connective (ので, から, けん): whole tokens, none a case particle."""
-    reasons = _shapes().reasons
+    """(first token, end token) of each reason connective (ので, から, けん)."""
+    return _spans(morphemes, _shapes().reasons)
+
+
+def _spans(morphemes: tuple[Morpheme, ...], patterns: tuple[str, ...]):
+    """(first token, end token) of each run of whole particle or auxiliary tokens spelling one of ``patterns``
+    (longest first), none of them a case particle (炒めてから: から is 'after', no reason)."""
     for i, first in enumerate(morphemes):
         if first.pos1 not in ("助詞", "助動詞"):
             continue
-        for pattern in reasons:
+        for pattern in patterns:
             joined, k = "", i
             while k < len(morphemes) and len(joined) < len(pattern):
                 joined += morphemes[k].surface
@@ -171,6 +182,16 @@ def _last_reason_end(morphemes: tuple[Morpheme, ...]) -> int:
     """The character offset where the last reason clause ends, or -1."""
     ends = [morphemes[k - 1].end for _, k in _reason_spans(morphemes)]
     return max(ends, default=-1)
+
+
+def _last_concession_end(morphemes: tuple[Morpheme, ...]) -> int:
+    """The character offset after the last concession 〜ても/〜でも after a verb (remark_shapes.tsv) that another
+    verb follows (…その上でやっても形がきれいにまとまるよ), or -1."""
+    last = -1
+    for i, k in _spans(morphemes, _shapes().concessions):
+        if i > 0 and morphemes[i - 1].pos1 in ("動詞", "助動詞") and any(m.pos1 == "動詞" for m in morphemes[k:]):
+            last = morphemes[k - 1].end
+    return last
 
 
 def _final_reason_start(morphemes: tuple[Morpheme, ...]) -> int:

@@ -962,7 +962,7 @@ def _conditional_marker(items: list[Item], index: int, text: str) -> str:
         return "framing" if _comma_after(items, index, width) else "clause"
     if item.surface == "場合":
         return "sentence"
-    if item.surface == "なら" and index > 0:
+    if item.surface == "なら" and index > 0 and item.kind is not ItemKind.VERB:  # 固くならないように: the verb なる
         return "sentence"
     return ""
 
