@@ -320,3 +320,22 @@ NARU_IS_NO_CONDITION = [
 @pytest.mark.parametrize("sentence, expected", NARU_IS_NO_CONDITION)
 def test_the_verb_naru_is_no_condition(sentence, expected):
     assert reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# Casual asides (comments.tsv, ending: 笑, w, (^^), 〜になる, 〜だけ): a sentence with no operation that ends in
+# laughter, an emoticon, what the dish becomes or "all that is left" is a comment; with an operation it is kept.
+
+CASUAL_ASIDES = [
+    ("ついつい食べすぎちゃう笑", Exclusion.COMMENT),
+    ("気づいたら半分なくなってたw", Exclusion.COMMENT),
+    ("とっても簡単です(^^)", Exclusion.COMMENT),
+    ("生地はふわっふわになるよ〜♪", Exclusion.COMMENT),
+    ("あとはみんなで食べるだけ♪", Exclusion.COMMENT),
+    ("あとは180℃のオーブンで20分焼くだけ！", None),  # negative: an operation
+]
+
+
+@pytest.mark.parametrize("sentence, expected", CASUAL_ASIDES)
+def test_casual_asides_are_comments(sentence, expected):
+    assert reason(sentence) is expected
