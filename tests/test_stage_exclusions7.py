@@ -339,3 +339,19 @@ CASUAL_ASIDES = [
 @pytest.mark.parametrize("sentence, expected", CASUAL_ASIDES)
 def test_casual_asides_are_comments(sentence, expected):
     assert reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# 〜場合がある/〜場合もある (there are cases where; conditionals.tsv, none) remarks on a risk and puts no condition on
+# the action after it; 〜場合は is the condition.
+
+CASES_WHERE = [
+    ("弱火でも焦げる場合があるので、様子を見ながら焼く。", None),
+    ("鍋によっては吹きこぼれる場合もあるので、蓋をずらして煮る。", None),
+    ("焦げそうな場合は、弱火にして焼く。", Exclusion.CONDITIONAL),  # negative: 〜場合は
+]
+
+
+@pytest.mark.parametrize("sentence, expected", CASES_WHERE)
+def test_there_are_cases_where_is_no_condition(sentence, expected):
+    assert reason(sentence) is expected
