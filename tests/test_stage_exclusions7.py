@@ -355,3 +355,21 @@ CASES_WHERE = [
 @pytest.mark.parametrize("sentence, expected", CASES_WHERE)
 def test_there_are_cases_where_is_no_condition(sentence, expected):
     assert reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# Cleaning up (remark_shapes.tsv, cleanup): washing or tidying the cook's hands and tools, with no food among the
+# tasks' codes, is no-cooking; washing a food in the same sentence keeps it.
+
+CLEANING_UP = [
+    ("使い終わった道具は、すぐに洗っておこう。", Exclusion.NO_COOKING),
+    ("始める前に、手をよく洗ってください。", Exclusion.NO_COOKING),
+    ("洗った鍋は拭いて片付けておく。", Exclusion.NO_COOKING),
+    ("手を洗って、米を研ぐ。", None),  # negative: a food is washed
+    ("鍋をさっと洗って、再び火にかける。", None),  # negative: no cleanup word, the pan is used again
+]
+
+
+@pytest.mark.parametrize("sentence, expected", CLEANING_UP)
+def test_cleaning_up_is_no_cooking(sentence, expected):
+    assert reason(sentence) is expected

@@ -19,6 +19,8 @@ tokens against ``vocab/phrases/remark_shapes.tsv``, and settles what that first 
   a ``comment``, not an option that hangs on a judgement;
 - a line under a bracketed tips label (「【ポイント】…」, vocab/phrases/tips.tsv) is a ``comment``, text right after
   the bracket too;
+- washing or tidying the cook's hands and tools (「使った道具は洗っておく」, remark_shapes.tsv cleanup), with no food
+  among the tasks' codes, is ``no-cooking``;
 - tasting on its own (「ここで味見を。」) is ``no-cooking`` (rule 8), not a remark.
 """
 
@@ -30,7 +32,7 @@ from dataclasses import dataclass
 from kitchen_planner.analysis.phrases import default_phrases
 from kitchen_planner.analysis.sequencing import ExclusionDecision, SentenceTasks
 from kitchen_planner.analysis.textnorm import has_japanese
-from kitchen_planner.types import Exclusion, Morpheme
+from kitchen_planner.types import CodeType, Exclusion, Morpheme
 
 _SYMBOLS = ("補助記号", "記号", "空白")
 # The parts of speech a statement's predicate has before its final particle or copula (noun, adjective,
@@ -39,6 +41,7 @@ _SYMBOLS = ("補助記号", "記号", "空白")
 _STATEMENT_POS = ("名詞", "代名詞", "形状詞", "形容詞", "副詞", "接尾辞", "連体詞")
 _NOT_STATEMENT_PARTICLES = ("接続助詞", "終助詞")
 _CLOSING_BRACKETS = "】]］>＞》〉"
+_FOOD_TYPES = (CodeType.A, CodeType.F)
 
 
 @dataclass(frozen=True)
@@ -49,6 +52,7 @@ class _Shapes:
     tasting: tuple[str, ...]
     warnings: tuple[str, ...]
     concessions: tuple[str, ...]
+    cleanup: tuple[str, ...]
     bracketed_tips: tuple[str, ...]  # tips.tsv labels written in brackets (【ポイント】): text may follow at once
 
 
@@ -58,6 +62,7 @@ def _shapes() -> _Shapes:
     return _Shapes(finals=frozenset(table.patterns("final")), reasons=table.patterns("reason"),
                    advice=frozenset(table.patterns("advice")), tasting=table.patterns("tasting"),
                    warnings=table.patterns("warning"), concessions=table.patterns("concession"),
+                   cleanup=table.patterns("cleanup"),
                    bracketed_tips=tuple(p for p in default_phrases()["tips"].patterns() if p[-1:] in _CLOSING_BRACKETS))
 
 
@@ -70,6 +75,9 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
     if reason is None:
         if not result.tasks:
             return decision
+        if any(word in text for word in _shapes().cleanup) and \
+                not any(c.type in _FOOD_TYPES for t in result.tasks for c in t.codes):
+            return ExclusionDecision(Exclusion.NO_COOKING, "cleaning the cook's hands or tools, no food acted on")
         final_reason = _final_reason_start(morphemes)
         if final_reason >= 0:  # …固まってしまうけんね explains; …20分ほど煮るけん。 instructs (its verb is a task)
             predicate = _predicate_start(morphemes, final_reason)
