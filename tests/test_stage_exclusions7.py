@@ -373,3 +373,19 @@ CLEANING_UP = [
 @pytest.mark.parametrize("sentence, expected", CLEANING_UP)
 def test_cleaning_up_is_no_cooking(sentence, expected):
     assert reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# A maker recommending its product (comments.tsv, ending: 〜をお使いください, 〜をご使用ください): choosing what to use
+# is no operation (spec section 2: 今回は冷凍のものを使った is a comment); an instruction that uses it is kept.
+
+PRODUCT_CHOICE = [
+    ("酢は「まろやか米酢」をお使いください。", Exclusion.COMMENT),
+    ("ゼラチンは顆粒タイプをご使用ください。", Exclusion.COMMENT),
+    ("鍋に米酢と砂糖を入れて混ぜる。", None),  # negative
+]
+
+
+@pytest.mark.parametrize("sentence, expected", PRODUCT_CHOICE)
+def test_a_product_recommendation_is_a_comment(sentence, expected):
+    assert reason(sentence) is expected
