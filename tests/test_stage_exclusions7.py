@@ -389,3 +389,21 @@ PRODUCT_CHOICE = [
 @pytest.mark.parametrize("sentence, expected", PRODUCT_CHOICE)
 def test_a_product_recommendation_is_a_comment(sentence, expected):
     assert reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# Reader comments and replies (remark_shapes.tsv, reader: コメント：, つくれぽ, お返事：) are comments, also where they
+# name a recipe or a page; a pointer to another post of the blog (references.tsv: 前に書いた, 以前紹介した) is a
+# reference.
+
+READERS_AND_POSTS = [
+    ("コメント：いつもレシピを参考にしています♪", Exclusion.COMMENT),
+    ("お返事：記事を読んでもらえて嬉しいです。", Exclusion.COMMENT),
+    ("前に書いた「だしのとり方」も見てみてね。", Exclusion.REFERENCE),
+    ("焼き方は前回のレシピを参考にしてください。", Exclusion.REFERENCE),  # negative: no reader label
+]
+
+
+@pytest.mark.parametrize("sentence, expected", READERS_AND_POSTS)
+def test_reader_comments_and_pointers_to_posts(sentence, expected):
+    assert reason(sentence) is expected

@@ -19,6 +19,8 @@ tokens against ``vocab/phrases/remark_shapes.tsv``, and settles what that first 
   a ``comment``, not an option that hangs on a judgement;
 - a line under a bracketed tips label (「【ポイント】…」, vocab/phrases/tips.tsv) is a ``comment``, text right after
   the bracket too;
+- a line under a reader's-comment label (「コメント：いつも参考にしています」) is a ``comment``, also where it names a
+  recipe or a page;
 - washing or tidying the cook's hands and tools (「使った道具は洗っておく」, remark_shapes.tsv cleanup), with no food
   among the tasks' codes, is ``no-cooking``;
 - tasting on its own (「ここで味見を。」) is ``no-cooking`` (rule 8), not a remark.
@@ -53,6 +55,7 @@ class _Shapes:
     warnings: tuple[str, ...]
     concessions: tuple[str, ...]
     cleanup: tuple[str, ...]
+    reader_labels: tuple[str, ...]
     bracketed_tips: tuple[str, ...]  # tips.tsv labels written in brackets (【ポイント】): text may follow at once
 
 
@@ -62,7 +65,7 @@ def _shapes() -> _Shapes:
     return _Shapes(finals=frozenset(table.patterns("final")), reasons=table.patterns("reason"),
                    advice=frozenset(table.patterns("advice")), tasting=table.patterns("tasting"),
                    warnings=table.patterns("warning"), concessions=table.patterns("concession"),
-                   cleanup=table.patterns("cleanup"),
+                   cleanup=table.patterns("cleanup"), reader_labels=table.patterns("reader"),
                    bracketed_tips=tuple(p for p in default_phrases()["tips"].patterns() if p[-1:] in _CLOSING_BRACKETS))
 
 
@@ -72,6 +75,8 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
     reason = decision.reason
     if reason is not Exclusion.COMMENT and text.lstrip().startswith(_shapes().bracketed_tips):
         return ExclusionDecision(Exclusion.COMMENT, "a tips line under a bracketed label (【ポイント】)")
+    if reason is not Exclusion.COMMENT and text.lstrip().startswith(_shapes().reader_labels):
+        return ExclusionDecision(Exclusion.COMMENT, "a reader's comment or its reply (コメント：…)")
     if reason is None:
         if not result.tasks:
             return decision

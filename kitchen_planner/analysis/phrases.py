@@ -59,7 +59,7 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
     "own_compounds": ("word",),
     "not_objects": ("along", "except", "purpose"),
     "object_senses": (),  # the meaning is the V headword whose operation the object cancels (see FREE_TABLES)
-    "remark_shapes": ("final", "reason", "advice", "tasting", "warning", "concession", "cleanup"),
+    "remark_shapes": ("final", "reason", "advice", "tasting", "warning", "concession", "cleanup", "reader"),
 }
 
 # Tables whose meaning is free text: the spelling that replaces the pattern, of the same length (offsets
