@@ -333,3 +333,121 @@ def test_a_remark_with_no_break_before_it_stays_a_comment(stages, sentence):
 def test_a_group_mark_is_no_break(stages):
     # ☆ before の names a group: were it a break, the add before it would stay a task
     assert tasks_of(stages, "鍋に油を入れて☆の調味料を加え、焦がさないように注意。") == []
+
+
+# --------------------------------------------------------------------------
+# A food named with a step reference is that step's intermediate product (spec 3a rule 10): F:@3|だし汁 even
+# where the word alone is an A (だし汁). Negative: without the reference だし汁 stays A.
+
+REFERENCED_SEASONINGS = [
+    ("3のだし汁を鍋に注ぐ。", [("pour", {"F:だし@3", "E:鍋"})]),
+    ("2の牛乳とだしを加える。", [("add", {"F:牛乳@2", "F:だし@2"})]),
+    ("だし汁を鍋に注ぐ。", [("pour", {"A:だし", "E:鍋"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", REFERENCED_SEASONINGS)
+def test_a_referenced_food_is_an_intermediate_product(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# Noodles boiled "N minutes shorter/longer than the packet says" (表示時間より1分短く): the number after より is a
+# difference from another time, not the operation's duration (spec 3a rule 7; quantity_prefixes row より).
+# Negative: a plain duration stays S.
+
+PACKET_TIME_DIFFERENCES = [
+    ("うどんは袋の表示時間より30秒短くゆでる。", [("parboil", {"F:うどん"})]),
+    ("そばを表示より1分長めにゆでる。", [("parboil", {"F:そば"})]),
+    ("うどんを3分ゆでる。", [("parboil", {"F:うどん", "S:3分"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", PACKET_TIME_DIFFERENCES)
+def test_a_difference_from_the_packet_time_is_no_duration(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# Wetting the hands or a tool (手に水をつける) is no operation (spec 3a rule 15; object_senses row 水/付ける):
+# nothing is soaked. Negative: soaking a food in water (水につける: the water is the target) stays marinate.
+
+WETTING_HANDS = [
+    ("手に水をつけてご飯を丸める。", [("shape", {"F:ご飯"})]),
+    ("スプーンに水をつけて生地をすくう。", [("transfer", {"T:スプーン", "F:生地"})]),
+    ("わかめは水につけて戻す。", [("marinate", {"F:わかめ", "A:水"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", WETTING_HANDS)
+def test_wetting_the_hands_is_no_marinate(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# 出す as taking out (spec 3a rule 15, as 取り出す: transfer), V rows 702/703: only with a から phrase (冷蔵庫から
+# 出す) or a destination (器に出す, turning out a pudding); the place it comes from is coded. Negative: 香りを出す
+# (bringing out a flavour) has neither and gives no task.
+
+TAKING_OUT = [
+    ("バターは冷蔵庫から出しておく。", [("transfer", {"A:バター", "E:冷蔵庫"})]),
+    ("ケーキを型から出して網にのせる。", [("transfer", {"F:ケーキ", "U:型"}), ("transfer", {"U:網"})]),
+    ("プリンを器に出す。", [("transfer", {"F:プリン", "U:皿"})]),  # 器 is a form of the U row 皿
+    ("香りを出す。", []),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", TAKING_OUT)
+def test_dasu_from_or_onto_a_place_is_transfer(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# Pouring off the cooking liquid: 煮汁/ゆで汁を切る is drain like 湯を切る (V row 388 objects), and what is
+# poured off is not coded (spec 3a rule 6; removed row 煮汁). Negative: 煮汁を回しかける uses it: F:煮汁.
+
+POURING_OFF_THE_LIQUID = [
+    ("ゆで汁をきる。", [("drain", set())]),
+    ("豆が煮えたら煮汁をきる。", [("simmer", {"F:豆"}), ("drain", set())]),
+    ("煮汁を回しかける。", [("pour", {"F:煮汁"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", POURING_OFF_THE_LIQUID)
+def test_cutting_the_cooking_liquid_is_drain(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# Casual writers double a verb's stem (もみもみ, こねこね, まぜまぜ): the verb itself (spec 3a rule 15; variants of
+# V rows 570, 572, 60), with or without する; UniDic tags the doubled stem as an adverb, which was an S code.
+
+DOUBLED_STEMS = [
+    ("袋の上からもみもみする。", [("knead", set())]),
+    ("ひき肉をこねこねして丸める。", [("knead", {"F:ひき肉"}), ("shape", set())]),
+    ("たれをまぜまぜ。", [("mix", {"F:たれ"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", DOUBLED_STEMS)
+def test_a_doubled_verb_stem_is_the_verb(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# Frying in two stages: 180℃に上げる (raise the oil to a temperature, no 温度 object) is heat (V row 704:
+# after an S code that is no duration and its に); 揚げる written in kana with a duration (2分あげる) is
+# deep_fry (V row 705). Negatives: ザルにあげる stays drain; a bare あげる is no task.
+
+TWO_STAGE_FRYING = [
+    ("油を180℃に上げ、2分揚げる。", [("heat", {"A:油", "S:180度"}), ("deep_fry", {"S:2分"})]),
+    ("最後に180℃に上げる。", [("heat", {"S:180度"})]),
+    ("さらに2分あげる。", [("deep_fry", {"S:2分"})]),
+    ("ザルにあげて10分おく。", [("drain", {"U:ザル"}), ("rest", {"S:10分"})]),
+    ("手をあげる。", []),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", TWO_STAGE_FRYING)
+def test_raising_to_a_temperature_and_kana_ageru(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected

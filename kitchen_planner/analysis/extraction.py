@@ -1093,7 +1093,9 @@ def _attach_references(items: list[Item]) -> list[Item]:
                               start=first.start),)
                 other = dataclasses.replace(other, codes=codes)
             elif position in foods:
-                codes = tuple(dataclasses.replace(c, ref=ref) for c in other.codes)
+                # a food named with a reference is that step's intermediate product: an F code even where the
+                # word alone is an A (「1のだし汁」 is F:@1|だし汁)
+                codes = tuple(dataclasses.replace(c, ref=ref, type=CodeType.F) for c in other.codes)
                 other = dataclasses.replace(other, codes=codes)
             result.append(other)
         index = foods[-1] + 1

@@ -559,9 +559,10 @@ class Sequencer:
 
     def _holds(self, predicate: str, clause: list[Item], codes: list[Code], items: list[Item], index: int) -> bool:
         name, _, argument = predicate.partition(":")
-        if name == "target":
-            return any(i.particle in ("に", "へ") for i in clause if i.kind is ItemKind.CODE) or \
-                any(i.kind is ItemKind.PARTICLE and i.surface in ("に", "へ") and k > 0 and clause[k - 1].noun_like
+        if name in ("target", "source"):  # a に/へ phrase (where to), a から phrase (where from)
+            marks = ("に", "へ") if name == "target" else ("から",)
+            return any(i.particle in marks for i in clause if i.kind is ItemKind.CODE) or \
+                any(i.kind is ItemKind.PARTICLE and i.surface in marks and k > 0 and clause[k - 1].noun_like
                     for k, i in enumerate(clause))
         if name == "duration":
             return any(self._is_duration(c) for c in codes)
@@ -580,10 +581,13 @@ class Sequencer:
         if name == "with":
             words = set(argument.split("|"))
             return any(c.word in words for c in codes)
-        if name == "after":
-            previous = items[index - 1] if index > 0 else None
+        if name == "after":  # directly after the code, or after it and its に (180℃に上げる)
+            back = 2 if index > 1 and items[index - 1].kind is ItemKind.PARTICLE and items[index - 1].surface == "に" \
+                else 1
+            previous = items[index - back] if index >= back else None
+            # after:S is a temperature (180℃に上げる), never a duration (3分あげる is 揚げる written in kana)
             return previous is not None and previous.kind is ItemKind.CODE and \
-                previous.codes[0].type.value == argument
+                previous.codes[0].type.value == argument and not self._is_duration(previous.codes[0])
         return False
 
     def _finish(self, draft: _Draft) -> list[Task]:

@@ -60,7 +60,7 @@ OPERATIONS: dict[str, bool] = {
 #: Heat ids that C codes carry (spec section 3, "Heat levels").
 HEAT_IDS = ("high", "medium", "low", "simmer", "off", "heated", "preheat")
 S_KINDS = ("manner", "degree", "duration", "temperature", "count")
-_WHEN_PREDICATES = ("target", "duration", "object", "object-type", "after", "with")
+_WHEN_PREDICATES = ("target", "source", "duration", "object", "object-type", "after", "with")
 
 _COLUMNS: dict[CodeType, tuple[str, ...]] = {
     CodeType.E: ("id", "word", "variants", "model", "base_position", "heat", "grab"),
