@@ -451,3 +451,61 @@ TWO_STAGE_FRYING = [
 @pytest.mark.parametrize("sentence, expected", TWO_STAGE_FRYING)
 def test_raising_to_a_temperature_and_kana_ageru(stages, sentence, expected):
     assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# Boiling off what is not wanted: 酸味/水気を飛ばす is boil like アルコールを飛ばす (spec section 3; V row 174
+# objects). Negative: a 飛ばす with another object (粉を飛ばす, blowing off flour) gives no task.
+
+BOILING_OFF = [
+    ("1分ほど煮詰めて酸味を飛ばす。", [("simmer", {"S:1分"}), ("boil", set())]),
+    ("強火で水気を飛ばす。", [("boil", {"C:high"})]),
+    ("粉を飛ばす。", []),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", BOILING_OFF)
+def test_boiling_off_sourness_or_moisture_is_boil(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# 絡む, the intransitive of 絡める (mix), in a temporal clause is a mix task coding its subject (spec 3a rule 14;
+# intransitive_verbs row). Negative: in an until-clause (絡むまで炒める) it is the end of the main operation.
+
+COATED_WITH_SAUCE = [
+    ("全体にたれが絡んだら火を止める。", [("mix", {"F:たれ"}), ("heat_off", set())]),
+    ("たれが絡むまで炒める。", [("stir_fry", set())]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", COATED_WITH_SAUCE)
+def test_a_sauce_that_has_coated_is_mix(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# A group mark with の and the names of some of its members (Aの砂糖と水, 【A】の熱湯) names those members only, not
+# the whole group (spec section 2). Negatives: the mark alone and the mark with a tail (Aの調味料) are every
+# member; a member whose name runs on into a longer listed word (水 of 水溶き片栗粉) is that word.
+
+from kitchen_planner.analysis.pipeline import analyze_text  # noqa: E402
+
+NAMED_GROUP = ("【A】", "砂糖 大さじ2", "水 大さじ1", "熱湯 大さじ1", "【B】", "卵 2個", "卵黄 1個", "牛乳 100ml",
+               "水溶き片栗粉 適量")
+
+NAMED_MEMBERS = [
+    ("鍋にAの砂糖と水を入れる。", [("add", ["E:鍋", "A:砂糖", "A:水"])]),
+    ("【A】の熱湯を注ぐ。", [("pour", ["A:熱湯"])]),
+    ("Bの卵と卵黄をボウルに入れ、Bの牛乳を加える。", [("add", ["F:卵", "F:卵黄", "U:ボウル"]), ("add", ["F:牛乳"])]),
+    ("Bの水溶き片栗粉を加える。", [("add", ["F:水溶き片栗粉"])]),
+    ("Aを加える。", [("add", ["A:砂糖", "A:水", "A:熱湯"])]),
+    ("Aの調味料を加える。", [("add", ["A:砂糖", "A:水", "A:熱湯"])]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", NAMED_MEMBERS)
+def test_a_group_mark_naming_members_is_those_members(sentence, expected):
+    text = "テスト\n[ingredients]\n" + "\n".join(NAMED_GROUP) + "\n[steps]\n1. " + sentence + "\n"
+    tasks = analyze_text(text).steps[0].tasks
+    assert [(t.operation, [f"{c.type.value}:{c.word}" for c in t.codes]) for t in tasks] == expected

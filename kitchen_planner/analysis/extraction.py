@@ -216,6 +216,7 @@ def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits) 
                          (_code(CodeType.F, -1, f"@{ref}", match.group(0), ref=ref, start=match.start()),), "reference")
         if lexicon.group(inner) is not None:
             members, end = _left_out_of_group(text, match.end(), lexicon.group(inner))
+            members, end = _named_members(text, end, members)
             end = _after_group_tail(text, end)
             codes = tuple(_code(w.code_type, w.vocab_id, w.name, match.group(0), start=match.start()) for w in members)
             return _Span(match.start(), end, "group", codes, "group")
@@ -311,6 +312,7 @@ def _group_spans(text: str, lexicon: Lexicon, free) -> list[_Span]:
                 continue  # a note mark opening a sentence (※ ...), not the group
             members = lexicon.group(name) or ()
             members, end = _left_out_of_group(text, end, members)
+            members, end = _named_members(text, end, members)
             end = _after_group_tail(text, end)
             if not free(start, end):
                 continue
@@ -339,6 +341,29 @@ def _left_out_of_group(text: str, end: int, members):
         if len(left) == 1 and len(members) > 1:
             return tuple(w for w in members if w is not left[0]), found.end()
     return members, end
+
+
+def _named_members(text: str, end: int, members):
+    """Aのグラニュー糖と水: a group mark, の and the names of some of its members names those members only, not
+    the whole group (spec section 2); the members and the span's new end, else both unchanged."""
+    if len(members) < 2 or not text.startswith("の", end):
+        return members, end
+    longest_first = sorted(members, key=lambda w: -len(w.name))
+    named, position, new_end = [], end + 1, end
+    while True:
+        word = next((w for w in longest_first if w.name and w not in named and text.startswith(w.name, position)),
+                    None)
+        after = position + len(word.name) if word is not None else position
+        if word is None or after < len(text) and text[after] not in _PARTICLE_AFTER + "。":
+            break  # no member here, or the name goes on as a longer word (Aの水 of 水分)
+        named.append(word)
+        new_end = after
+        if text[after:after + 1] not in ("と", "、", "・"):
+            break
+        position = after + 1
+    if not named:
+        return members, end
+    return tuple(w for w in members if w in named), new_end
 
 
 def _prefixes(sequences) -> frozenset:

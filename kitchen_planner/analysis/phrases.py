@@ -46,7 +46,7 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
     "headings": ("heading",),
     "not_s_adverbs": ("sequence", "quantity", "attitude"),
     "intransitive_verbs": tuple(sorted({"dissolve", "simmer", "rest", "boil", "heat", "bake", "parboil", "steam",
-                                        "deep_fry", "stir_fry"})),
+                                        "deep_fry", "stir_fry", "mix"})),
     "sentence_breaks": ("break",),
     "tips": ("label",),
     "sheets": ("sheet", "cloth"),
