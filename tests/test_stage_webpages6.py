@@ -509,3 +509,59 @@ def test_a_group_mark_naming_members_is_those_members(sentence, expected):
     text = "テスト\n[ingredients]\n" + "\n".join(NAMED_GROUP) + "\n[steps]\n1. " + sentence + "\n"
     tasks = analyze_text(text).steps[0].tasks
     assert [(t.operation, [f"{c.type.value}:{c.word}" for c in t.codes]) for t in tasks] == expected
+
+
+# --------------------------------------------------------------------------
+# A range of step references (1〜3を, 手順2～4を) is each step of the range as written (spec 3a rule 10:
+# F:@1, F:@2, F:@3). Negatives: a range with a unit is a duration; a range past the recipe's steps (5 here)
+# is no reference.
+
+STEP_RANGES = [
+    ("1〜3を鍋に入れる。", [("add", {"F:@1", "F:@2", "F:@3", "E:鍋"})]),
+    ("手順2～4を混ぜる。", [("mix", {"F:@2", "F:@3", "F:@4"})]),
+    ("2〜3分煮る。", [("simmer", {"S:2〜3分"})]),
+    ("1〜9を混ぜる。", [("mix", set())]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", STEP_RANGES)
+def test_a_range_of_step_references_is_each_step(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# Dialect writers use the ウ音便 of an adverbial adjective (薄う, 軽う, 手早う for 薄く, 軽く, 手早く): the S row's
+# variants (spec 3a rule 7; S rows 1, 12, 15, 17, 24, 25, 26, 44), coded as the standard word.
+
+DIALECT_ADVERBS = [
+    ("鶏肉に小麦粉を薄うまぶす。", [("sprinkle", {"F:鶏肉", "F:小麦粉", "S:薄く"})]),
+    ("フライパンで軽う炒める。", [("stir_fry", {"E:フライパン", "S:軽く"})]),
+    ("卵を手早う混ぜる。", [("mix", {"F:卵", "S:手早く"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", DIALECT_ADVERBS)
+def test_a_dialect_adverb_is_its_s_row(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# Restatement across sentences (spec 3a rule 13) drops a sentence's first task only when that clause itself is
+# temporal (煮えたら器に盛る after 煮る): an instruction whose own temporal clause restates it (ししとうも焼いて、
+# 焼けたら) is a task of its own even after another bake. Negatives: the cross-sentence restatement stays.
+
+def _recipe_tasks(ingredients, sentence):
+    text = "テスト\n[ingredients]\n" + "\n".join(ingredients) + "\n[steps]\n1. " + sentence + "\n"
+    return [(t.operation, [f"{c.type.value}:{c.word}" for c in t.codes]) for t in analyze_text(text).steps[0].tasks]
+
+
+RESTATED_INSTRUCTIONS = [
+    ("鮭を入れて焼く。しいたけも一緒に焼いて、焼けたら取り出す。",
+     [("add", ["F:鮭"]), ("bake", []), ("bake", ["F:しいたけ"]), ("transfer", [])]),
+    ("鍋で煮る。煮えたら器に盛る。", [("simmer", ["E:鍋"]), ("transfer", ["U:皿"])]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", RESTATED_INSTRUCTIONS)
+def test_an_instruction_restated_by_its_own_clause_stays_a_task(sentence, expected):
+    assert _recipe_tasks(("鮭 2切れ", "しいたけ 4枚"), sentence) == expected

@@ -161,6 +161,8 @@ _QUANTITY = step_quantity_pattern()
 _GODAN_FROM_RENYOU = {"い": "う", "き": "く", "ぎ": "ぐ", "し": "す", "ち": "つ", "に": "ぬ", "び": "ぶ", "み": "む", "り": "る"}
 _RENYOU_ENDINGS = set(_GODAN_FROM_RENYOU) | set("えけげせてねべめれぜでじ")
 _HALF = "半"
+_STEP_RANGE = re.compile(r"(?:手順|工程|ステップ)?(?<![\d./:〜\-a-zA-Z])(\d{1,2})\s*[〜～~]\s*(\d{1,2})"
+                         r"(?=\s*(?:の|を|に|へ|で|と|は|も|が|、|,|$))")  # 1〜3を: steps 1, 2 and 3
 _STEP_REF = re.compile(r"(?:(?:手順|工程|ステップ)\s*(\d{1,2})|(?<![\d./:〜\-a-zA-Z])(\d{1,2})(?=\s*(?:の|を|に|へ|で|と|は|も|が|、|,|$)))")
 
 
@@ -256,6 +258,12 @@ def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits) 
     for match in _QUANTITY.finditer(text):
         if free(match.start(), match.end()):
             spans.append(_Span(match.start(), match.end(), "quantity"))
+    for match in _STEP_RANGE.finditer(text):  # spec 3a rule 10: each step of the range, as written
+        first, last = int(match.group(1)), int(match.group(2))
+        if free(match.start(), match.end()) and 1 <= first < last <= max(step_count, 1):
+            spans.append(_Span(match.start(), match.end(), "ref",
+                               tuple(_code(CodeType.F, -1, f"@{ref}", match.group(0), ref=ref, start=match.start())
+                                     for ref in range(first, last + 1)), "reference"))
     for match in _STEP_REF.finditer(text):
         number_text = match.group(1) or match.group(2)
         start = match.start(1) if match.group(1) else match.start(2)

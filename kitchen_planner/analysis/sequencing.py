@@ -127,6 +127,7 @@ class _Draft:
     commentary: bool = False
     position: int = 0
     ending: str = ""
+    own_ending: str = ""  # the ending of the draft's own verb, kept when a restatement merges into it
     verb_start: int = -1  # character offset of the verb in the sentence
     topics: tuple = ()  # (code start, item index) of foods marked with は (鶏肉は…、玉ねぎは…)
     segments: tuple = ()  # (first, end) character spans of parallel を-phrases with their own S (Xを4分、Yを2分)
@@ -458,8 +459,10 @@ class Sequencer:
             (not drafts and state.hypothetical_seen)
         commentary = commentary and not (sufficient and tasks)
         first = drafts[0] if drafts else None
+        # the first clause's own ending: ししとうも焼いて、焼けたら is an instruction its temporal clause restates
+        own = first.own_ending or first.ending if first is not None else ""
         opening = first.operation if first is not None and not first.complemented and (
-            first.ending == "temporal" or first.ending == "connective" and first.verb_item is not None and
+            own == "temporal" or own == "connective" and first.verb_item is not None and
             first.verb_item.kind is ItemKind.VERB) else ""  # バターが溶けて…たら: an intransitive restating
         return SentenceTasks(tasks=tuple(tasks),
                              conditional=all_conditional or (not drafts and state.conditional_seen),
@@ -835,6 +838,7 @@ def _merge_restatements(drafts: list[_Draft]) -> list[_Draft]:
         if previous is not None and previous.operation == draft.operation and not draft.complemented and \
                 not previous.complemented and (previous.ending == "until" or restates):
             previous.codes.extend(c for c in draft.codes if c not in previous.codes)
+            previous.own_ending = previous.own_ending or previous.ending
             previous.ending = draft.ending
             continue
         # 干ししいたけは水につけて戻す: a verb that names the result of the operation before it in the chain
@@ -842,6 +846,7 @@ def _merge_restatements(drafts: list[_Draft]) -> list[_Draft]:
         if previous is not None and adds_nothing and previous.ending == "connective" and draft.entry is not None and \
                 not previous.complemented and _rules().result_verbs.get(draft.entry.word) == previous.operation:
             previous.codes.extend(c for c in draft.codes if c not in previous.codes)
+            previous.own_ending = previous.own_ending or previous.ending
             previous.ending = draft.ending
             continue
         merged.append(draft)
