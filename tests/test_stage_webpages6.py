@@ -565,3 +565,37 @@ RESTATED_INSTRUCTIONS = [
 @pytest.mark.parametrize("sentence, expected", RESTATED_INSTRUCTIONS)
 def test_an_instruction_restated_by_its_own_clause_stays_a_task(sentence, expected):
     assert _recipe_tasks(("鮭 2切れ", "しいたけ 4枚"), sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# A mould (型) is typed by use (spec section 1, like sheets; sheets.tsv row 型, kind mould): U where it holds what
+# is poured or baked in it, T where it is the cutter (で) of a cut (型で抜く). Negatives: 型に流し入れる, 型から出す.
+
+MOULD_OR_CUTTER = [
+    ("好みの型で抜き、天板に並べる。", [("cut", {"T:型"}), ("transfer", {"U:天板"})]),
+    ("生地を型に流し入れる。", [("pour", {"F:生地", "U:型"})]),
+    ("型から出す。", [("transfer", {"U:型"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", MOULD_OR_CUTTER)
+def test_a_mould_is_a_tool_only_as_a_cutter(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# A relative clause whose head is a food named with a step reference (水気を切った2の豚肉): the head is coded on the
+# relative clause's task too (spec 3a rules 10 and 12); the reference's の no longer stands between them.
+# Negatives: the reference alone, a list after it, and a container named with it are as before.
+
+REFERENCED_RELATIVE_HEADS = [
+    ("水気を切った2の豚肉を加える。", [("drain", {"F:豚肉@2"}), ("add", {"F:豚肉@2"})]),
+    ("2の豚肉を加える。", [("add", {"F:豚肉@2"})]),
+    ("2のキャベツ、玉ねぎを炒める。", [("stir_fry", {"F:キャベツ@2", "F:玉ねぎ@2"})]),
+    ("1のボウルに卵を入れる。", [("add", {"U:ボウル", "F:@1", "F:卵"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", REFERENCED_RELATIVE_HEADS)
+def test_a_referenced_food_heads_its_relative_clause(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected

@@ -1117,7 +1117,8 @@ def _attach_references(items: list[Item]) -> list[Item]:
             result.append(item)  # a container or nothing after it: the reference stays a code of its own
             index += 1
             continue
-        for position in range(index + 1, foods[-1] + 1):  # the reference itself is absorbed into the foods
+        # the reference and its の are absorbed into the foods (切った2の豚肉: the relative clause's head is the food)
+        for position in range(follower, foods[-1] + 1):
             other = items[position]
             if position == follower and other.via == "group" and len(other.codes) > 1:
                 # 2の生地: the group was made in step 2; its product is one code, F:@2|生地

@@ -677,6 +677,8 @@ class Sequencer:
             return code
         if kind == "cloth":  # ふきん, キッチンペーパー: T (it wipes, blots or holds: 包む, 敷いたバット), unless it covers
             as_tool = operation != "cover"
+        elif kind == "mould":  # 型: U (it holds what is poured or baked in it), T as the cutter (で) of a cut
+            as_tool = code.role in (Role.TOOL, Role.PLACE) and operation == "cut"
         else:  # ラップ, アルミ箔: U, unless it is the tool (で) of another operation
             as_tool = code.role in (Role.TOOL, Role.PLACE) and operation not in _SHEET_COVERING_OPERATIONS
         wanted = CodeType.T if as_tool else CodeType.U
