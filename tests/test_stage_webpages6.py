@@ -599,3 +599,41 @@ REFERENCED_RELATIVE_HEADS = [
 @pytest.mark.parametrize("sentence, expected", REFERENCED_RELATIVE_HEADS)
 def test_a_referenced_food_heads_its_relative_clause(stages, sentence, expected):
     assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# Sweets and vegetable prep as pages word them: ヘタ/芯を落とす is trim like ヘタを取る (spec section 3 trim; V row 706,
+# only with those objects); 型から外す (out of the mould) is transfer like 取り出す (V row 707, only with a から
+# phrase); 八分立て/七分立てにする (whipping cream to a stage) is whisk (V row 708). Negatives: 余分な粉を落とす is no
+# task, 卵を鍋に落とす stays add, 種を外す stays trim.
+
+SWEETS_AND_PREP_WORDING = [
+    ("なすはヘタを落として縦半分に切る。", [("trim", {"F:茄子"}), ("cut", set())]),
+    ("余分な粉を落とす。", []),
+    ("卵を鍋に落とす。", [("add", {"F:卵", "E:鍋"})]),
+    ("粗熱が取れたら型から外す。", [("rest", set()), ("transfer", {"U:型"})]),
+    ("ピーマンは種を外す。", [("trim", {"F:ピーマン"})]),
+    ("生クリームを八分立てにする。", [("whisk", {"F:生クリーム"})]),
+    ("生クリームを七分立てに泡立てる。", [("whisk", {"F:生クリーム"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", SWEETS_AND_PREP_WORDING)
+def test_sweets_and_prep_wording_gives_the_listed_operation(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# Coating (衣/パン粉をつける, V row 697, sprinkle) is tried before soaking in a liquid (V row 316, marinate, which
+# needs a に phrase and a liquid in the clause): 「…の順に衣をつける」 names both, and coats. Negative: えびを溶き卵に
+# つける (the food dipped in the liquid) stays marinate.
+
+COATING_BEFORE_SOAKING = [
+    ("小麦粉、溶き卵、パン粉の順に衣をつける。", [("sprinkle", {"F:小麦粉", "F:溶き卵", "F:パン粉", "F:衣"})]),
+    ("えびを溶き卵につける。", [("marinate", {"F:海老", "F:溶き卵"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", COATING_BEFORE_SOAKING)
+def test_a_coating_is_sprinkle_even_with_a_liquid_named(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
