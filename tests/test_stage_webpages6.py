@@ -637,3 +637,30 @@ COATING_BEFORE_SOAKING = [
 @pytest.mark.parametrize("sentence, expected", COATING_BEFORE_SOAKING)
 def test_a_coating_is_sprinkle_even_with_a_liquid_named(stages, sentence, expected):
     assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# One table of the characters that make a mark beside them a group mark (vocab/phrases/group_mark_neighbours.tsv),
+# read both where a note mark may open a sentence (※…) and where a casual mark may break one (…焼く♪…): ☆・★を,
+# ☆、★を and ☆へ name the groups at the start of a sentence too. Negative: ※ before a word is a note mark.
+
+MARKED_GROUPS = ("☆砂糖 大さじ1", "☆しょうゆ 大さじ1", "★酢 大さじ1", "卵 1個")
+
+GROUP_MARK_NEIGHBOURS = [
+    ("☆・★を混ぜる。", [("mix", ["A:砂糖", "A:しょうゆ", "A:酢"])]),
+    ("☆、★を順に加える。", [("add", ["A:砂糖", "A:しょうゆ", "A:酢"])]),
+    ("☆へ卵を入れる。", [("add", ["A:砂糖", "A:しょうゆ", "F:卵"])]),
+    ("※焦がさないように注意。", []),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", GROUP_MARK_NEIGHBOURS)
+def test_a_mark_beside_a_particle_or_list_mark_is_a_group(sentence, expected):
+    assert _recipe_tasks(MARKED_GROUPS, sentence) == expected
+
+
+def test_a_part_and_its_region_noun_is_the_part(stages):
+    # 茎の部分 / 軸のところ still name the part (food_parts.tsv, region); 茎の皮: the part qualifies 皮
+    assert tasks_of(stages, "茎の部分は薄切りにする。") == [("cut", {"F:茎"})]
+    assert tasks_of(stages, "軸のところは手で割く。") == [("cut", {"F:軸"})]
+    assert tasks_of(stages, "茎の皮をむく。") == [("peel", set())]

@@ -178,6 +178,8 @@ class _Rules:
     not_s_adverbs: frozenset[str]  # まず, たっぷり: adverbs that are no S code (spec 3a rule 7)
     food_parts: frozenset[str]  # 軸, かさ, 皮目: a part of a food named alone is an F code
     not_parts: tuple[str, ...]  # かさが減る: the word means something else there
+    part_regions: frozenset[str]  # 茎の部分: a noun after a part's の that still names the part
+    group_mark_neighbours: frozenset[str]  # ☆を, ※印の: a mark with one of these beside it is a group mark
 
 
 @functools.lru_cache(maxsize=1)
@@ -190,7 +192,9 @@ def _rules() -> _Rules:
                   sequence_verbs=frozenset(book["sequence_verbs"].patterns()),
                   not_s_adverbs=frozenset(book["not_s_adverbs"].patterns()),
                   food_parts=frozenset(book["food_parts"].patterns("part")),
-                  not_parts=book["food_parts"].patterns("not_part"))
+                  not_parts=book["food_parts"].patterns("not_part"),
+                  part_regions=frozenset(book["food_parts"].patterns("region")),
+                  group_mark_neighbours=frozenset(book["group_mark_neighbours"].patterns()))
 
 _NOTE_MARKS = "※★☆"
 
@@ -316,7 +320,7 @@ def _group_spans(text: str, lexicon: Lexicon, free) -> list[_Span]:
         for match in pattern.finditer(text):
             start, end = match.start(), match.end()
             if is_mark and name in _NOTE_MARKS and start == 0 and \
-                    not text[end:end + 1] in ("の", "を", "と", "、", "は", "に", "も", "で", "が", "印"):
+                    text[end:end + 1] not in _rules().group_mark_neighbours:
                 continue  # a note mark opening a sentence (※ ...), not the group
             members = lexicon.group(name) or ()
             members, end = _left_out_of_group(text, end, members)
@@ -740,7 +744,7 @@ class Extractor:
         if morphemes[start].surface in _rules().food_parts:
             if start + 1 < len(morphemes) and morphemes[start + 1].pos1 == "名詞" or \
                     start + 2 < len(morphemes) and morphemes[start + 1].surface == "の" and \
-                    morphemes[start + 2].pos1 == "名詞" and morphemes[start + 2].surface not in ("部分", "ところ"):
+                    morphemes[start + 2].pos1 == "名詞" and morphemes[start + 2].surface not in _rules().part_regions:
                 return None  # 茎部分の皮, 茎の皮: the part qualifies another noun, which is what the step handles
             if self._sentence_text.startswith(_rules().not_parts, morphemes[start].start):
                 return None  # かさが減るまで: the volume, not a mushroom's cap

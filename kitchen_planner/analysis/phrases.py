@@ -37,7 +37,7 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
     "not_procedure": ("start", "end", "dish"),
     "references": ("reference",),
     "food_hints": ("A", "F"),
-    "food_parts": ("part", "not_part"),
+    "food_parts": ("part", "not_part", "region"),
     "group_tails": ("group",),
     "word_durations": ("duration",),
     "quantity_prefixes": ("quantity",),
@@ -58,6 +58,7 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
     "making_words": ("making",),
     "own_compounds": ("word",),
     "not_objects": ("along", "except", "purpose"),
+    "group_mark_neighbours": ("neighbour",),
     "object_senses": (),  # the meaning is the V headword whose operation the object cancels (see FREE_TABLES)
 }
 

@@ -72,6 +72,7 @@ class _Rules:
     facing_nouns: frozenset[str]  # 下, 上: 皮目を下にして (which side faces where) is a manner of the next verb
     food_parts: frozenset[str]  # 皮目, 軸: parts of a food (皮目から入れる: the side first, not an object)
     object_senses: dict[str, frozenset[str]]  # V headword -> objects that give it another sense (時間をかける)
+    group_mark_neighbours: frozenset[str]  # ☆を, 鍋に☆の: a mark with one of these beside it is a group mark
 
 
 @functools.lru_cache(maxsize=1)
@@ -113,6 +114,7 @@ def _rules() -> _Rules:
         food_parts=frozenset(book["food_parts"].patterns("part")),
         object_senses={verb: frozenset(r.pattern for r in book["object_senses"].rows if r.meaning == verb)
                        for verb in {r.meaning for r in book["object_senses"].rows}},
+        group_mark_neighbours=frozenset(book["group_mark_neighbours"].patterns()),
     )
 
 
@@ -782,7 +784,6 @@ def _cut_style_before_verb(items: list[Item], index: int) -> bool:
     return bool(own & following) or items[index + 1].surface == "に" and "cut" in own and "cut" not in following
 
 
-_GROUP_MARK_NEIGHBOURS = frozenset("のをにへでとはもがや、,・")  # ☆を加える, 鍋に☆の材料を: a group mark
 _EMOJI_START = 0x1F300
 
 
@@ -798,7 +799,8 @@ def _remark_after_break(text: str) -> int:
         if not _is_break_mark(ch):
             continue
         before, after = text[k - 1], text[k + 1]
-        if before in _GROUP_MARK_NEIGHBOURS or after in _GROUP_MARK_NEIGHBOURS or after in CLOSING_MARKS or \
+        neighbours = rules.group_mark_neighbours  # ☆を加える, 鍋に☆の材料を: a group mark, no break
+        if before in neighbours or after in neighbours or after in CLOSING_MARKS or \
                 _is_break_mark(after) or ch in text[:k]:
             continue
         return k + 1 if rules.decisive_comment.search(text[k + 1:]) else -1
