@@ -664,3 +664,21 @@ def test_a_part_and_its_region_noun_is_the_part(stages):
     assert tasks_of(stages, "茎の部分は薄切りにする。") == [("cut", {"F:茎"})]
     assert tasks_of(stages, "軸のところは手で割く。") == [("cut", {"F:軸"})]
     assert tasks_of(stages, "茎の皮をむく。") == [("peel", set())]
+
+
+# --------------------------------------------------------------------------
+# Casual writers' verbs of putting in and pouring over (spec 3a rule 15): 放り込む/放り入れる/ぶち込む are add (V row
+# 710), ぶっかける (the intensifier ぶっ + かける) is pour (V row 711). Negative: 時間をかける keeps its other sense.
+
+CASUAL_ADD_AND_POUR = [
+    ("鍋に豚肉をぶち込む。", [("add", {"E:鍋", "F:豚肉"})]),
+    ("キャベツを鍋に放り込む。", [("add", {"F:キャベツ", "E:鍋"})]),
+    ("キャベツを鍋に放り入れる。", [("add", {"F:キャベツ", "E:鍋"})]),
+    ("たれをぶっかけて食べる。", [("pour", {"F:たれ"})]),
+    ("時間をかけて炒める。", [("stir_fry", set())]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", CASUAL_ADD_AND_POUR)
+def test_casual_verbs_of_adding_and_pouring(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
