@@ -682,3 +682,38 @@ CASUAL_ADD_AND_POUR = [
 @pytest.mark.parametrize("sentence, expected", CASUAL_ADD_AND_POUR)
 def test_casual_verbs_of_adding_and_pouring(stages, sentence, expected):
     assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# Measures against another food (湯の1%の塩, 米の1.2倍の水): the food before の, a number and の is the basis of the
+# measure, not a thing acted on (spec section 1: quantities give no code; extraction._drop_measure_bases).
+# Negatives: a share of the food itself (豚肉の半量を, 豚肉の1/3を) is the object.
+
+MEASURE_BASES = [
+    ("湯の1%の塩を入れる。", [("add", {"A:塩"})]),
+    ("ご飯の2倍の水を入れる。", [("add", {"A:水"})]),
+    ("鍋に湯を沸かし、湯の1%の塩を入れる。", [("boil", {"E:鍋", "A:湯"}), ("add", {"A:塩"})]),
+    ("豚肉の半量を入れる。", [("add", {"F:豚肉"})]),
+    ("豚肉の1/3を入れる。", [("add", {"F:豚肉"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", MEASURE_BASES)
+def test_the_basis_of_a_measure_is_no_object(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# A size adjective before a container (小さい器, 小さな器) is no code (spec 3a rule 7 sizes): the container's own row
+# (器, a form of 皿), not the small-bowl row (小さい器/小さな器 removed from U row 小鉢's variants). Negative: 小皿 is
+# a word of that row.
+
+SIZED_CONTAINERS = [
+    ("小さな器に盛る。", [("transfer", {"U:皿"})]),
+    ("小皿に取り分ける。", [("transfer", {"U:小鉢"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", SIZED_CONTAINERS)
+def test_a_size_adjective_leaves_the_container_row(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected

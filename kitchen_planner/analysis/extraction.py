@@ -622,7 +622,7 @@ class Extractor:
                 matches.append(_code_match(verb, item.first, item.last, item.via))
             index += length
         items = [self._with_particle(item, morphemes) if item.kind is ItemKind.CODE else item for item in items]
-        items = _attach_references(items)
+        items = _drop_measure_bases(_attach_references(items))
         return items, matches
 
     def _may_start_code(self, morpheme: Morpheme) -> bool:
@@ -1087,6 +1087,27 @@ def _after_te_or_verb(morphemes, index) -> bool:
     previous = morphemes[index - 1]
     return previous.surface in ("て", "で") and previous.pos2 == "接続助詞" and \
         morphemes[index].surface in _aux_verbs() or previous.pos1 == "動詞"
+
+
+def _drop_measure_bases(items: list[Item]) -> list[Item]:
+    """湯の1%の塩, 米の1.2倍の水: a food before の, a number and の another food is the basis of that food's
+    measure, not a thing the step acts on (spec section 1: quantities are no codes): its code is dropped."""
+    result = list(items)
+    for k, item in enumerate(items):
+        if not (item.kind is ItemKind.CODE and item.particle == "の" and
+                all(c.type in (CodeType.A, CodeType.F) and c.ref is None for c in item.codes)):
+            continue
+        j = k + 1
+        while j < len(items) and items[j].kind is ItemKind.PARTICLE and items[j].surface == "の":
+            j += 1
+        if j >= len(items) or items[j].kind is not ItemKind.WORD or not items[j].surface[:1].isdigit():
+            continue
+        while j < len(items) and items[j].kind in (ItemKind.WORD, ItemKind.PUNCTUATION) and items[j].surface not in "、。":
+            j += 1
+        if j + 1 < len(items) and items[j].kind is ItemKind.PARTICLE and items[j].surface == "の" and \
+                items[j + 1].kind is ItemKind.CODE and all(c.type in (CodeType.A, CodeType.F) for c in items[j + 1].codes):
+            result[k] = dataclasses.replace(item, kind=ItemKind.WORD, codes=())
+    return result
 
 
 def _attach_references(items: list[Item]) -> list[Item]:
