@@ -717,3 +717,21 @@ SIZED_CONTAINERS = [
 @pytest.mark.parametrize("sentence, expected", SIZED_CONTAINERS)
 def test_a_size_adjective_leaves_the_container_row(stages, sentence, expected):
     assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# A thing that only measures a level (型の高さの半分まで, 器の深さの半分まで) is not coded (spec section 2; not_objects
+# rows 高さ/深さ, meaning measure, matched after the thing's の). Negatives: 鍋の半分まで names the pot the water goes
+# in, and 型に流す the mould poured into.
+
+LEVEL_MEASURES = [
+    ("バットにぬるま湯を型の高さの半分まで注ぐ。", [("pour", {"U:バット", "A:ぬるま湯"})]),
+    ("鍋に湯を器の深さの半分まで張る。", [("add", {"E:鍋", "A:湯"})]),
+    ("鍋の半分まで水を入れる。", [("add", {"E:鍋", "A:水"})]),
+    ("型に生地を流す。", [("pour", {"U:型", "F:生地"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", LEVEL_MEASURES)
+def test_a_thing_that_measures_a_level_is_no_code(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected

@@ -414,7 +414,12 @@ def vocabulary_s_units(vocabulary: Vocabulary) -> SUnits:
 
 @functools.lru_cache(maxsize=1)
 def _not_object_words() -> frozenset[str]:
-    return frozenset(default_phrases()["not_objects"].patterns())
+    return frozenset(default_phrases()["not_objects"].patterns("along", "except", "purpose"))
+
+
+@functools.lru_cache(maxsize=1)
+def _measure_words() -> tuple[str, ...]:
+    return default_phrases()["not_objects"].patterns("measure")
 
 
 @functools.lru_cache(maxsize=1)
@@ -612,6 +617,10 @@ class Extractor:
             if item.kind is ItemKind.CODE and item.codes[0].type in (CodeType.A, CodeType.F) and \
                     item.last < len(morphemes) and morphemes[item.last].surface in _not_object_words():
                 item = dataclasses.replace(item, kind=ItemKind.WORD, codes=())  # 缶汁ごと, 長ねぎ以外: no object
+            elif item.kind is ItemKind.CODE and item.last + 1 < len(morphemes) and \
+                    morphemes[item.last].surface == "の" and \
+                    self._sentence_text.startswith(_measure_words(), morphemes[item.last + 1].start):
+                item = dataclasses.replace(item, kind=ItemKind.WORD, codes=())  # 型の高さの半分まで: a level only
             items.append(item)
             if item.codes:
                 matches.extend(_code_match(code, item.first, item.last, item.via) for code in item.codes)

@@ -57,7 +57,7 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
     "respellings": (),  # the meaning is the spelling to write instead (see RESPELLING_TABLES)
     "making_words": ("making",),
     "own_compounds": ("word",),
-    "not_objects": ("along", "except", "purpose"),
+    "not_objects": ("along", "except", "purpose", "measure"),
     "group_mark_neighbours": ("neighbour",),
     "object_senses": (),  # the meaning is the V headword whose operation the object cancels (see FREE_TABLES)
 }
