@@ -735,3 +735,20 @@ LEVEL_MEASURES = [
 @pytest.mark.parametrize("sentence, expected", LEVEL_MEASURES)
 def test_a_thing_that_measures_a_level_is_no_code(stages, sentence, expected):
     assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# An intransitive compound of a listed verb (焼き上がる, 煮上がる: intransitive_verbs rows) is not the first verb's
+# transitive act (rule 4 compounds): a task only in its temporal clause (rule 14), none in a relative clause
+# (焼き上がったものから漬ける). Negatives: the temporal clauses stay tasks.
+
+INTRANSITIVE_COMPOUNDS = [
+    ("焼き上がったものから漬け汁に漬ける。", [("marinate", ["F:漬け汁"])]),
+    ("焼き上がったら網にのせる。", [("bake", []), ("transfer", ["U:網"])]),
+    ("蒸し上がったら取り出す。", [("steam", []), ("transfer", [])]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", INTRANSITIVE_COMPOUNDS)
+def test_an_intransitive_compound_is_a_task_only_when_temporal(sentence, expected):
+    assert _recipe_tasks(("鮭 2切れ",), sentence) == expected

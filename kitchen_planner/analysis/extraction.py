@@ -423,6 +423,11 @@ def _measure_words() -> tuple[str, ...]:
 
 
 @functools.lru_cache(maxsize=1)
+def _intransitive_verbs() -> frozenset[str]:
+    return frozenset(default_phrases()["intransitive_verbs"].patterns())
+
+
+@functools.lru_cache(maxsize=1)
 def _own_compounds() -> frozenset[str]:
     return frozenset(default_phrases()["own_compounds"].patterns("word"))
 
@@ -784,6 +789,8 @@ class Extractor:
         surface = morpheme.surface
         if morpheme.key in _own_compounds():
             return ()  # 繰り返す (repeat): a word of its own, not 返す (vocab/phrases/own_compounds.tsv)
+        if morpheme.key in _intransitive_verbs():
+            return ()  # 焼き上がる: an intransitive (rule 14), a task only in a temporal clause, not 焼く's transitive act
         for split in range(2, len(surface)):
             first, second = surface[:split], surface[split:]
             if first[-1] not in _RENYOU_ENDINGS:
