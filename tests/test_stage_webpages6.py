@@ -752,3 +752,20 @@ INTRANSITIVE_COMPOUNDS = [
 @pytest.mark.parametrize("sentence, expected", INTRANSITIVE_COMPOUNDS)
 def test_an_intransitive_compound_is_a_task_only_when_temporal(sentence, expected):
     assert _recipe_tasks(("鮭 2切れ",), sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# An S adverb directly before する (色を均一にする, 軽くする) is what する makes of the thing, not the manner of another
+# operation (spec 3a rule 7): no S code, even carried to the next task. Negatives: 均一に混ぜる and しっかりと切る keep
+# their S.
+
+ADVERB_BEFORE_SURU = [
+    ("鍋を回して色を均一にし、火を止める。", [("heat_off", {"E:鍋"})]),
+    ("均一に混ぜる。", [("mix", {"S:均一に"})]),
+    ("しっかりと水気を切る。", [("drain", {"S:しっかり"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", ADVERB_BEFORE_SURU)
+def test_an_adverb_made_by_suru_is_no_s(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected

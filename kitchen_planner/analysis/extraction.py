@@ -626,6 +626,9 @@ class Extractor:
                     morphemes[item.last].surface == "の" and \
                     self._sentence_text.startswith(_measure_words(), morphemes[item.last + 1].start):
                 item = dataclasses.replace(item, kind=ItemKind.WORD, codes=())  # 型の高さの半分まで: a level only
+            elif item.kind is ItemKind.CODE and item.codes[0].type is CodeType.S and item.last < len(morphemes) and \
+                    morphemes[item.last].key == "為る":
+                item = dataclasses.replace(item, kind=ItemKind.WORD, codes=())  # 色を均一にする: する's result, no manner
             items.append(item)
             if item.codes:
                 matches.extend(_code_match(code, item.first, item.last, item.via) for code in item.codes)
