@@ -161,6 +161,8 @@ _QUANTITY = step_quantity_pattern()
 _GODAN_FROM_RENYOU = {"い": "う", "き": "く", "ぎ": "ぐ", "し": "す", "ち": "つ", "に": "ぬ", "び": "ぶ", "み": "む", "り": "る"}
 _RENYOU_ENDINGS = set(_GODAN_FROM_RENYOU) | set("えけげせてねべめれぜでじ")
 _HALF = "半"
+_STEP_RANGE = re.compile(r"(?:手順|工程|ステップ)?(?<![\d./:〜\-a-zA-Z])(\d{1,2})\s*[〜～~]\s*(\d{1,2})"
+                         r"(?=\s*(?:の|を|に|へ|で|と|は|も|が|、|,|$))")  # 1〜3を: steps 1, 2 and 3
 _STEP_REF = re.compile(r"(?:(?:手順|工程|ステップ)\s*(\d{1,2})|(?<![\d./:〜\-a-zA-Z])(\d{1,2})(?=\s*(?:の|を|に|へ|で|と|は|も|が|、|,|$)))")
 
 
@@ -176,6 +178,8 @@ class _Rules:
     not_s_adverbs: frozenset[str]  # まず, たっぷり: adverbs that are no S code (spec 3a rule 7)
     food_parts: frozenset[str]  # 軸, かさ, 皮目: a part of a food named alone is an F code
     not_parts: tuple[str, ...]  # かさが減る: the word means something else there
+    part_regions: frozenset[str]  # 茎の部分: a noun after a part's の that still names the part
+    group_mark_neighbours: frozenset[str]  # ☆を, ※印の: a mark with one of these beside it is a group mark
 
 
 @functools.lru_cache(maxsize=1)
@@ -188,7 +192,9 @@ def _rules() -> _Rules:
                   sequence_verbs=frozenset(book["sequence_verbs"].patterns()),
                   not_s_adverbs=frozenset(book["not_s_adverbs"].patterns()),
                   food_parts=frozenset(book["food_parts"].patterns("part")),
-                  not_parts=book["food_parts"].patterns("not_part"))
+                  not_parts=book["food_parts"].patterns("not_part"),
+                  part_regions=frozenset(book["food_parts"].patterns("region")),
+                  group_mark_neighbours=frozenset(book["group_mark_neighbours"].patterns()))
 
 _NOTE_MARKS = "※★☆"
 
@@ -216,6 +222,7 @@ def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits) 
                          (_code(CodeType.F, -1, f"@{ref}", match.group(0), ref=ref, start=match.start()),), "reference")
         if lexicon.group(inner) is not None:
             members, end = _left_out_of_group(text, match.end(), lexicon.group(inner))
+            members, end = _named_members(text, end, members)
             end = _after_group_tail(text, end)
             codes = tuple(_code(w.code_type, w.vocab_id, w.name, match.group(0), start=match.start()) for w in members)
             return _Span(match.start(), end, "group", codes, "group")
@@ -255,6 +262,12 @@ def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits) 
     for match in _QUANTITY.finditer(text):
         if free(match.start(), match.end()):
             spans.append(_Span(match.start(), match.end(), "quantity"))
+    for match in _STEP_RANGE.finditer(text):  # spec 3a rule 10: each step of the range, as written
+        first, last = int(match.group(1)), int(match.group(2))
+        if free(match.start(), match.end()) and 1 <= first < last <= max(step_count, 1):
+            spans.append(_Span(match.start(), match.end(), "ref",
+                               tuple(_code(CodeType.F, -1, f"@{ref}", match.group(0), ref=ref, start=match.start())
+                                     for ref in range(first, last + 1)), "reference"))
     for match in _STEP_REF.finditer(text):
         number_text = match.group(1) or match.group(2)
         start = match.start(1) if match.group(1) else match.start(2)
@@ -307,10 +320,11 @@ def _group_spans(text: str, lexicon: Lexicon, free) -> list[_Span]:
         for match in pattern.finditer(text):
             start, end = match.start(), match.end()
             if is_mark and name in _NOTE_MARKS and start == 0 and \
-                    not text[end:end + 1] in ("の", "を", "と", "、", "は", "に", "も", "で", "が", "印"):
+                    text[end:end + 1] not in _rules().group_mark_neighbours:
                 continue  # a note mark opening a sentence (※ ...), not the group
             members = lexicon.group(name) or ()
             members, end = _left_out_of_group(text, end, members)
+            members, end = _named_members(text, end, members)
             end = _after_group_tail(text, end)
             if not free(start, end):
                 continue
@@ -339,6 +353,29 @@ def _left_out_of_group(text: str, end: int, members):
         if len(left) == 1 and len(members) > 1:
             return tuple(w for w in members if w is not left[0]), found.end()
     return members, end
+
+
+def _named_members(text: str, end: int, members):
+    """Aのグラニュー糖と水: a group mark, の and the names of some of its members names those members only, not
+    the whole group (spec section 2); the members and the span's new end, else both unchanged."""
+    if len(members) < 2 or not text.startswith("の", end):
+        return members, end
+    longest_first = sorted(members, key=lambda w: -len(w.name))
+    named, position, new_end = [], end + 1, end
+    while True:
+        word = next((w for w in longest_first if w.name and w not in named and text.startswith(w.name, position)),
+                    None)
+        after = position + len(word.name) if word is not None else position
+        if word is None or after < len(text) and text[after] not in _PARTICLE_AFTER + "。":
+            break  # no member here, or the name goes on as a longer word (Aの水 of 水分)
+        named.append(word)
+        new_end = after
+        if text[after:after + 1] not in ("と", "、", "・"):
+            break
+        position = after + 1
+    if not named:
+        return members, end
+    return tuple(w for w in members if w in named), new_end
 
 
 def _prefixes(sequences) -> frozenset:
@@ -377,7 +414,17 @@ def vocabulary_s_units(vocabulary: Vocabulary) -> SUnits:
 
 @functools.lru_cache(maxsize=1)
 def _not_object_words() -> frozenset[str]:
-    return frozenset(default_phrases()["not_objects"].patterns())
+    return frozenset(default_phrases()["not_objects"].patterns("along", "except", "purpose"))
+
+
+@functools.lru_cache(maxsize=1)
+def _measure_words() -> tuple[str, ...]:
+    return default_phrases()["not_objects"].patterns("measure")
+
+
+@functools.lru_cache(maxsize=1)
+def _intransitive_verbs() -> frozenset[str]:
+    return frozenset(default_phrases()["intransitive_verbs"].patterns())
 
 
 @functools.lru_cache(maxsize=1)
@@ -575,6 +622,13 @@ class Extractor:
             if item.kind is ItemKind.CODE and item.codes[0].type in (CodeType.A, CodeType.F) and \
                     item.last < len(morphemes) and morphemes[item.last].surface in _not_object_words():
                 item = dataclasses.replace(item, kind=ItemKind.WORD, codes=())  # 缶汁ごと, 長ねぎ以外: no object
+            elif item.kind is ItemKind.CODE and item.last + 1 < len(morphemes) and \
+                    morphemes[item.last].surface == "の" and \
+                    self._sentence_text.startswith(_measure_words(), morphemes[item.last + 1].start):
+                item = dataclasses.replace(item, kind=ItemKind.WORD, codes=())  # 型の高さの半分まで: a level only
+            elif item.kind is ItemKind.CODE and item.codes[0].type is CodeType.S and item.last < len(morphemes) and \
+                    morphemes[item.last].key == "為る":
+                item = dataclasses.replace(item, kind=ItemKind.WORD, codes=())  # 色を均一にする: する's result, no manner
             items.append(item)
             if item.codes:
                 matches.extend(_code_match(code, item.first, item.last, item.via) for code in item.codes)
@@ -585,7 +639,7 @@ class Extractor:
                 matches.append(_code_match(verb, item.first, item.last, item.via))
             index += length
         items = [self._with_particle(item, morphemes) if item.kind is ItemKind.CODE else item for item in items]
-        items = _attach_references(items)
+        items = _drop_measure_bases(_attach_references(items))
         return items, matches
 
     def _may_start_code(self, morpheme: Morpheme) -> bool:
@@ -707,7 +761,7 @@ class Extractor:
         if morphemes[start].surface in _rules().food_parts:
             if start + 1 < len(morphemes) and morphemes[start + 1].pos1 == "名詞" or \
                     start + 2 < len(morphemes) and morphemes[start + 1].surface == "の" and \
-                    morphemes[start + 2].pos1 == "名詞" and morphemes[start + 2].surface not in ("部分", "ところ"):
+                    morphemes[start + 2].pos1 == "名詞" and morphemes[start + 2].surface not in _rules().part_regions:
                 return None  # 茎部分の皮, 茎の皮: the part qualifies another noun, which is what the step handles
             if self._sentence_text.startswith(_rules().not_parts, morphemes[start].start):
                 return None  # かさが減るまで: the volume, not a mushroom's cap
@@ -738,6 +792,8 @@ class Extractor:
         surface = morpheme.surface
         if morpheme.key in _own_compounds():
             return ()  # 繰り返す (repeat): a word of its own, not 返す (vocab/phrases/own_compounds.tsv)
+        if morpheme.key in _intransitive_verbs():
+            return ()  # 焼き上がる: an intransitive (rule 14), a task only in a temporal clause, not 焼く's transitive act
         for split in range(2, len(surface)):
             first, second = surface[:split], surface[split:]
             if first[-1] not in _RENYOU_ENDINGS:
@@ -1052,6 +1108,27 @@ def _after_te_or_verb(morphemes, index) -> bool:
         morphemes[index].surface in _aux_verbs() or previous.pos1 == "動詞"
 
 
+def _drop_measure_bases(items: list[Item]) -> list[Item]:
+    """湯の1%の塩, 米の1.2倍の水: a food before の, a number and の another food is the basis of that food's
+    measure, not a thing the step acts on (spec section 1: quantities are no codes): its code is dropped."""
+    result = list(items)
+    for k, item in enumerate(items):
+        if not (item.kind is ItemKind.CODE and item.particle == "の" and
+                all(c.type in (CodeType.A, CodeType.F) and c.ref is None for c in item.codes)):
+            continue
+        j = k + 1
+        while j < len(items) and items[j].kind is ItemKind.PARTICLE and items[j].surface == "の":
+            j += 1
+        if j >= len(items) or items[j].kind is not ItemKind.WORD or not items[j].surface[:1].isdigit():
+            continue
+        while j < len(items) and items[j].kind in (ItemKind.WORD, ItemKind.PUNCTUATION) and items[j].surface not in "、。":
+            j += 1
+        if j + 1 < len(items) and items[j].kind is ItemKind.PARTICLE and items[j].surface == "の" and \
+                items[j + 1].kind is ItemKind.CODE and all(c.type in (CodeType.A, CodeType.F) for c in items[j + 1].codes):
+            result[k] = dataclasses.replace(item, kind=ItemKind.WORD, codes=())
+    return result
+
+
 def _attach_references(items: list[Item]) -> list[Item]:
     """Spec 3a rule 10: 「②のキャベツ、にんじん」 is F:@2|キャベツ and F:@2|にんじん, one code each;
     「（１）のボウル」 keeps the container's code and F:@1."""
@@ -1084,7 +1161,8 @@ def _attach_references(items: list[Item]) -> list[Item]:
             result.append(item)  # a container or nothing after it: the reference stays a code of its own
             index += 1
             continue
-        for position in range(index + 1, foods[-1] + 1):  # the reference itself is absorbed into the foods
+        # the reference and its の are absorbed into the foods (切った2の豚肉: the relative clause's head is the food)
+        for position in range(follower, foods[-1] + 1):
             other = items[position]
             if position == follower and other.via == "group" and len(other.codes) > 1:
                 # 2の生地: the group was made in step 2; its product is one code, F:@2|生地
@@ -1093,7 +1171,9 @@ def _attach_references(items: list[Item]) -> list[Item]:
                               start=first.start),)
                 other = dataclasses.replace(other, codes=codes)
             elif position in foods:
-                codes = tuple(dataclasses.replace(c, ref=ref) for c in other.codes)
+                # a food named with a reference is that step's intermediate product: an F code even where the
+                # word alone is an A (「1のだし汁」 is F:@1|だし汁)
+                codes = tuple(dataclasses.replace(c, ref=ref, type=CodeType.F) for c in other.codes)
                 other = dataclasses.replace(other, codes=codes)
             result.append(other)
         index = foods[-1] + 1

@@ -37,7 +37,7 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
     "not_procedure": ("start", "end", "dish"),
     "references": ("reference",),
     "food_hints": ("A", "F"),
-    "food_parts": ("part", "not_part"),
+    "food_parts": ("part", "not_part", "region"),
     "group_tails": ("group",),
     "word_durations": ("duration",),
     "quantity_prefixes": ("quantity",),
@@ -46,10 +46,10 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
     "headings": ("heading",),
     "not_s_adverbs": ("sequence", "quantity", "attitude"),
     "intransitive_verbs": tuple(sorted({"dissolve", "simmer", "rest", "boil", "heat", "bake", "parboil", "steam",
-                                        "deep_fry", "stir_fry"})),
+                                        "deep_fry", "stir_fry", "mix"})),
     "sentence_breaks": ("break",),
     "tips": ("label",),
-    "sheets": ("sheet", "cloth"),
+    "sheets": ("sheet", "cloth", "mould"),
     "continuations": ("continued",),
     "grips": ("grip",),
     "orientations": ("facing",),
@@ -57,7 +57,8 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
     "respellings": (),  # the meaning is the spelling to write instead (see RESPELLING_TABLES)
     "making_words": ("making",),
     "own_compounds": ("word",),
-    "not_objects": ("along", "except", "purpose"),
+    "not_objects": ("along", "except", "purpose", "measure"),
+    "group_mark_neighbours": ("neighbour",),
     "object_senses": (),  # the meaning is the V headword whose operation the object cancels (see FREE_TABLES)
     "remark_shapes": ("final", "reason", "advice", "tasting", "warning", "concession", "cleanup", "reader"),
 }

@@ -72,6 +72,7 @@ class _Rules:
     facing_nouns: frozenset[str]  # 下, 上: 皮目を下にして (which side faces where) is a manner of the next verb
     food_parts: frozenset[str]  # 皮目, 軸: parts of a food (皮目から入れる: the side first, not an object)
     object_senses: dict[str, frozenset[str]]  # V headword -> objects that give it another sense (時間をかける)
+    group_mark_neighbours: frozenset[str]  # ☆を, 鍋に☆の: a mark with one of these beside it is a group mark
 
 
 @functools.lru_cache(maxsize=1)
@@ -113,6 +114,7 @@ def _rules() -> _Rules:
         food_parts=frozenset(book["food_parts"].patterns("part")),
         object_senses={verb: frozenset(r.pattern for r in book["object_senses"].rows if r.meaning == verb)
                        for verb in {r.meaning for r in book["object_senses"].rows}},
+        group_mark_neighbours=frozenset(book["group_mark_neighbours"].patterns()),
     )
 
 
@@ -127,6 +129,7 @@ class _Draft:
     commentary: bool = False
     position: int = 0
     ending: str = ""
+    own_ending: str = ""  # the ending of the draft's own verb, kept when a restatement merges into it
     verb_start: int = -1  # character offset of the verb in the sentence
     topics: tuple = ()  # (code start, item index) of foods marked with は (鶏肉は…、玉ねぎは…)
     segments: tuple = ()  # (first, end) character spans of parallel を-phrases with their own S (Xを4分、Yを2分)
@@ -458,8 +461,10 @@ class Sequencer:
             (not drafts and state.hypothetical_seen)
         commentary = commentary and not (sufficient and tasks)
         first = drafts[0] if drafts else None
+        # the first clause's own ending: ししとうも焼いて、焼けたら is an instruction its temporal clause restates
+        own = first.own_ending or first.ending if first is not None else ""
         opening = first.operation if first is not None and not first.complemented and (
-            first.ending == "temporal" or first.ending == "connective" and first.verb_item is not None and
+            own == "temporal" or own == "connective" and first.verb_item is not None and
             first.verb_item.kind is ItemKind.VERB) else ""  # バターが溶けて…たら: an intransitive restating
         return SentenceTasks(tasks=tuple(tasks),
                              conditional=all_conditional or (not drafts and state.conditional_seen),
@@ -559,9 +564,10 @@ class Sequencer:
 
     def _holds(self, predicate: str, clause: list[Item], codes: list[Code], items: list[Item], index: int) -> bool:
         name, _, argument = predicate.partition(":")
-        if name == "target":
-            return any(i.particle in ("に", "へ") for i in clause if i.kind is ItemKind.CODE) or \
-                any(i.kind is ItemKind.PARTICLE and i.surface in ("に", "へ") and k > 0 and clause[k - 1].noun_like
+        if name in ("target", "source"):  # a に/へ phrase (where to), a から phrase (where from)
+            marks = ("に", "へ") if name == "target" else ("から",)
+            return any(i.particle in marks for i in clause if i.kind is ItemKind.CODE) or \
+                any(i.kind is ItemKind.PARTICLE and i.surface in marks and k > 0 and clause[k - 1].noun_like
                     for k, i in enumerate(clause))
         if name == "duration":
             return any(self._is_duration(c) for c in codes)
@@ -580,10 +586,13 @@ class Sequencer:
         if name == "with":
             words = set(argument.split("|"))
             return any(c.word in words for c in codes)
-        if name == "after":
-            previous = items[index - 1] if index > 0 else None
+        if name == "after":  # directly after the code, or after it and its に (180℃に上げる)
+            back = 2 if index > 1 and items[index - 1].kind is ItemKind.PARTICLE and items[index - 1].surface == "に" \
+                else 1
+            previous = items[index - back] if index >= back else None
+            # after:S is a temperature (180℃に上げる), never a duration (3分あげる is 揚げる written in kana)
             return previous is not None and previous.kind is ItemKind.CODE and \
-                previous.codes[0].type.value == argument
+                previous.codes[0].type.value == argument and not self._is_duration(previous.codes[0])
         return False
 
     def _finish(self, draft: _Draft) -> list[Task]:
@@ -670,6 +679,8 @@ class Sequencer:
             return code
         if kind == "cloth":  # ふきん, キッチンペーパー: T (it wipes, blots or holds: 包む, 敷いたバット), unless it covers
             as_tool = operation != "cover"
+        elif kind == "mould":  # 型: U (it holds what is poured or baked in it), T as the cutter (で) of a cut
+            as_tool = code.role in (Role.TOOL, Role.PLACE) and operation == "cut"
         else:  # ラップ, アルミ箔: U, unless it is the tool (で) of another operation
             as_tool = code.role in (Role.TOOL, Role.PLACE) and operation not in _SHEET_COVERING_OPERATIONS
         wanted = CodeType.T if as_tool else CodeType.U
@@ -773,7 +784,6 @@ def _cut_style_before_verb(items: list[Item], index: int) -> bool:
     return bool(own & following) or items[index + 1].surface == "に" and "cut" in own and "cut" not in following
 
 
-_GROUP_MARK_NEIGHBOURS = frozenset("のをにへでとはもがや、,・")  # ☆を加える, 鍋に☆の材料を: a group mark
 _EMOJI_START = 0x1F300
 
 
@@ -789,7 +799,8 @@ def _remark_after_break(text: str) -> int:
         if not _is_break_mark(ch):
             continue
         before, after = text[k - 1], text[k + 1]
-        if before in _GROUP_MARK_NEIGHBOURS or after in _GROUP_MARK_NEIGHBOURS or after in CLOSING_MARKS or \
+        neighbours = rules.group_mark_neighbours  # ☆を加える, 鍋に☆の材料を: a group mark, no break
+        if before in neighbours or after in neighbours or after in CLOSING_MARKS or \
                 _is_break_mark(after) or ch in text[:k]:
             continue
         return k + 1 if rules.decisive_comment.search(text[k + 1:]) else -1
@@ -831,6 +842,7 @@ def _merge_restatements(drafts: list[_Draft]) -> list[_Draft]:
         if previous is not None and previous.operation == draft.operation and not draft.complemented and \
                 not previous.complemented and (previous.ending == "until" or restates):
             previous.codes.extend(c for c in draft.codes if c not in previous.codes)
+            previous.own_ending = previous.own_ending or previous.ending
             previous.ending = draft.ending
             continue
         # 干ししいたけは水につけて戻す: a verb that names the result of the operation before it in the chain
@@ -838,6 +850,7 @@ def _merge_restatements(drafts: list[_Draft]) -> list[_Draft]:
         if previous is not None and adds_nothing and previous.ending == "connective" and draft.entry is not None and \
                 not previous.complemented and _rules().result_verbs.get(draft.entry.word) == previous.operation:
             previous.codes.extend(c for c in draft.codes if c not in previous.codes)
+            previous.own_ending = previous.own_ending or previous.ending
             previous.ending = draft.ending
             continue
         merged.append(draft)
