@@ -8,6 +8,13 @@ joints (``<stem>_fingers.sdf`` beside the layout's ``<stem>.sdf``; the planner k
 verifier sets the opening from the grip commands it checks (:meth:`KitchenModel.set_opening`).  Distances are exact signed distances between the models'
 collision shapes (SceneGraph); the verifier's padding is its clearance margin (settings), not the planner's.
 
+A free body carries its object's shapes only while the object moves with the hand (held, or carried on the held
+object: ``moving`` of :meth:`KitchenModel.set_state`).  While it rests, its shapes are anchored copies on the world
+frame at the world poses its free body would give them (the body's pose as the plant evaluates it times each
+shape's, so the same numbers to the bit), and the free body's own shapes are out of the queries: SceneGraph
+neither moves anchored shapes nor pairs them with each other, so the resting kitchen costs a query nothing
+beyond its pairs with what moves (about a quarter less per query for the pancake's kitchen).
+
 Lengths m, angles rad.
 """
 
@@ -17,7 +24,8 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from pydrake.geometry import Box, Capsule, CollisionFilterDeclaration, Cylinder, Ellipsoid, GeometrySet, Sphere
+from pydrake.geometry import (Box, Capsule, CollisionFilterDeclaration, Cylinder, Ellipsoid, GeometryInstance, GeometrySet,
+                             ProximityProperties, Role, Sphere)
 from pydrake.math import RigidTransform, RollPitchYaw
 from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import AddMultibodyPlantSceneGraph
@@ -132,6 +140,8 @@ class KitchenModel:
         self.diagram = builder.Build()
         self.context = self.diagram.CreateDefaultContext()
         self.plant_context = plant.GetMyMutableContextFromRoot(self.context)
+        self._arm_set: bytes | None = None  # the arm's joints last set (bytes of the float array)
+        self._fingers_set: tuple[float, float] | None = None  # the finger positions last set (m)
         self.sg_context = scene_graph.GetMyContextFromRoot(self.context)
         self.joints = [plant.GetJointByName(n, self.robot) for n in ARM_JOINTS]
         self.q_lower = np.array([j.position_lower_limits()[0] for j in self.joints])
@@ -184,6 +194,20 @@ class KitchenModel:
             + list(plant.GetCollisionGeometriesForBody(plant.GetBodyByName("link6", self.robot))))
         self._held_filter = None
         self._held_name = None  # (held, carried food bodies) the transient filter is set for
+        self._pair_roles: dict[tuple, dict] = {}  # (held, carried) -> {(id_A, id_B): what the pair is}
+        # A resting object's shapes are anchored copies on the world frame where it rests: SceneGraph never pairs
+        # anchored shapes with each other nor moves them, so the resting kitchen costs nothing between queries.  Its
+        # free body's shapes are out of the queries meanwhile; they stand for it while it moves with the hand.
+        self._sg_context = scene_graph.GetMyMutableContextFromRoot(self.context)
+        self._source = plant.get_source_id()
+        self._world_frame = scene_graph.model_inspector().world_frame_id()
+        self._copies_made = 0  # anchored copies registered so far (each one's name is unique)
+        self._anchored: dict[str, tuple[RigidTransform, list]] = {}  # name -> (the pose it rests at, its shapes)
+        self._roleless: set[str] = set()  # objects whose free body's shapes are out of the queries (resting)
+        fixed = [g for name, role in self.roles.items() if role in FIXED_ROLES
+                 for g in plant.GetCollisionGeometriesForBody(plant.GetBodyByName("body",
+                                                                                  plant.GetModelInstanceByName(name)))]
+        self._fixed_environment = GeometrySet(fixed)
         self.set_state(np.zeros(6), dict(self.rest_poses))
 
     # ------------------------------------------------------------------ state
@@ -192,30 +216,117 @@ class KitchenModel:
         """Set the fingers to ``width_m`` (m) between their inner faces, symmetric about the tcp (the opening a
         grip command gives), within the joints' range."""
         half = min(max(0.5 * float(width_m), 0.0), 0.5 * self.finger_opening_m)
-        self.plant.SetPositions(self.plant_context, self.gripper, np.array([half, half]))
+        self._set_fingers(half, half)
 
     def set_finger_positions(self, left_m: float, right_m: float) -> None:
         """Each finger's inner face at this distance (m) from the tcp's x-z plane."""
-        self.plant.SetPositions(self.plant_context, self.gripper, np.array([left_m, right_m], float))
+        self._set_fingers(float(left_m), float(right_m))
+
+    def _set_fingers(self, left_m: float, right_m: float) -> None:
+        # the plant's context is changed (and its kinematics invalidated) only when the fingers move
+        if self._fingers_set != (left_m, right_m):
+            self.plant.SetPositions(self.plant_context, self.gripper, np.array([left_m, right_m]))
+            self._fingers_set = (left_m, right_m)
 
     @property
     def opening_m(self) -> float:
         """The fingers' current opening (m) between their inner faces."""
         return float(np.sum(self.plant.GetPositions(self.plant_context, self.gripper)))
 
-    def set_state(self, q: np.ndarray, object_poses: dict[str, RigidTransform]) -> None:
-        """Arm joints (rad) and every free object's pose in the world (a pose object set last time is not set
-        again: the context holds it; every pose of a free body is set here)."""
-        self.plant.SetPositions(self.plant_context, self.robot, np.asarray(q, float))
+    def set_state(self, q: np.ndarray, object_poses: dict[str, RigidTransform], moving: tuple[str, ...] = ()) -> None:
+        """Arm joints (rad) and every free object's pose in the world; ``moving``: the objects that move with the
+        hand (held, and carried on the held one), whose free bodies carry their shapes; every other object rests,
+        its shapes anchored where it lies (a pose object set last time is not set again: the context holds it)."""
+        self.set_arm(q)
         placed = self._placed
         for name, body in self.objects.items():
             pose = object_poses[name]
-            if placed.get(name) is not pose:
-                self.plant.SetFreeBodyPose(self.plant_context, body, pose)
-                placed[name] = pose
+            if name in moving:
+                if name in self._anchored:
+                    self._unanchor(name)
+                if placed.get(name) is not pose:
+                    self.plant.SetFreeBodyPose(self.plant_context, body, pose)
+                    placed[name] = pose
+            else:
+                anchored = self._anchored.get(name)
+                if anchored is None or anchored[0] is not pose:
+                    self._anchor(name, pose)
+
+    def _anchor(self, name: str, pose: RigidTransform) -> None:
+        """Object ``name`` rests at ``pose``: its shapes as anchored copies where its free body at that pose puts
+        them (the same world poses, to the bit: the body's pose as the plant evaluates it, times each shape's)."""
+        self._unanchor(name)
+        self._drop_held_filter()
+        body = self.objects[name]
+        self.plant.SetFreeBodyPose(self.plant_context, body, pose)
+        self._placed[name] = pose
+        X_WB = body.EvalPoseInWorld(self.plant_context)
+        inspector = self.scene_graph.model_inspector()
+        copies = []
+        for g in self.plant.GetCollisionGeometriesForBody(body):
+            self._copies_made += 1
+            instance = GeometryInstance(X_WB @ inspector.GetPoseInFrame(g), inspector.GetShape(g).Clone(),
+                                        f"{name}::{inspector.GetName(g)}@rest{self._copies_made}")
+            instance.set_proximity_properties(ProximityProperties(inspector.GetProximityProperties(g)))
+            copy = self.scene_graph.RegisterGeometry(self._sg_context, self._source, self._world_frame, instance)
+            self._info[copy] = self._geometry_info(g)
+            copies.append(copy)
+        # the kitchen's welded bodies (the table) are not measured against resting objects either (as before)
+        self._filters.Apply(CollisionFilterDeclaration().ExcludeBetween(GeometrySet(copies), self._fixed_environment))
+        self._anchored[name] = (pose, copies)
+        if name not in self._roleless:  # the free body's own shapes leave the queries while the copies stand in
+            for g in self.plant.GetCollisionGeometriesForBody(body):
+                self.scene_graph.RemoveRole(self._sg_context, self._source, g, Role.kProximity)
+            self._roleless.add(name)
+
+    def _drop_held_filter(self) -> None:
+        """Remove the transient filter of what is held (SceneGraph changes its geometry only without one); the next
+        :meth:`contacts` declares it again."""
+        if self._held_filter is not None:
+            self._filters.RemoveDeclaration(self._held_filter)
+            self._held_filter = None
+        self._held_name = None
+
+    def _unanchor(self, name: str) -> None:
+        anchored = self._anchored.pop(name, None)
+        if anchored is not None:
+            self._drop_held_filter()
+            for g in anchored[1]:
+                self.scene_graph.RemoveGeometry(self._sg_context, self._source, g)
+                self._info.pop(g, None)
+        if name in self._roleless:  # the free body carries the object's shapes again
+            self._drop_held_filter()
+            inspector = self.scene_graph.model_inspector()
+            own = self.plant.GetCollisionGeometriesForBody(self.objects[name])
+            for g in own:
+                self.scene_graph.AssignRole(self._sg_context, self._source, g,
+                                            ProximityProperties(inspector.GetProximityProperties(g)))
+            self._roleless.discard(name)
+            # as before it rested: not measured against the other objects' free bodies, nor the welded kitchen
+            # unless held (the held filter allows that)
+            others = [g for other in self.objects if other != name and other not in self._roleless
+                      for g in self.plant.GetCollisionGeometriesForBody(self.objects[other])]
+            declaration = CollisionFilterDeclaration().ExcludeBetween(GeometrySet(own), self._fixed_environment)
+            if others:
+                declaration.ExcludeBetween(GeometrySet(own), GeometrySet(others))
+            self._filters.Apply(declaration)
+
+    def shape_ids(self, name: str) -> list:
+        """The collision shapes that stand for object ``name`` now: anchored copies while it rests, its free body's
+        while it moves; a fixed object's own."""
+        anchored = self._anchored.get(name)
+        if anchored is not None:
+            return list(anchored[1])
+        return self._geometry_ids(name)
 
     def set_arm(self, q: np.ndarray) -> None:
-        self.plant.SetPositions(self.plant_context, self.robot, np.asarray(q, float))
+        """The arm's joints (rad); the plant's context is changed (and its kinematics invalidated) only when they
+        change."""
+        q = np.asarray(q, float)
+        key = q.tobytes()
+        if key != self._arm_set:
+            self.plant.SetPositions(self.plant_context, self.robot, q)
+            self._arm_set = key
 
     def tcp_pose(self, q: np.ndarray | None = None) -> RigidTransform:
         if q is not None:
@@ -250,7 +361,8 @@ class KitchenModel:
         if held is not None:
             moving = (held, *carried)
             own = {g for name in moving for g in self.plant.GetCollisionGeometriesForBody(self.objects[name])}
-            others = GeometrySet([g for g in self._environment_ids if g not in own])
+            resting = {g for name in self._roleless for g in self.plant.GetCollisionGeometriesForBody(self.objects[name])}
+            others = GeometrySet([g for g in self._environment_ids if g not in own and g not in resting])
             declaration = CollisionFilterDeclaration()
             for name in moving:
                 declaration.AllowBetween(self._geometry[name], others)
@@ -275,31 +387,49 @@ class KitchenModel:
         """Every body pair closer than ``within_m`` with a moving side (arm, gripper, held object and the food
         bodies ``carried`` on it), at the set state, with the smallest distance between their shapes."""
         self._hold(held, carried)
-        moving = {held, *carried} if held is not None else set()
         query = self.scene_graph.get_query_output_port().Eval(self.sg_context)
-        best: dict[tuple[str, str], Contact] = {}
+        roles = self._pair_roles.get(self._held_name)
+        if roles is None:
+            if len(self._pair_roles) >= 64:
+                self._pair_roles.clear()
+            roles = self._pair_roles[self._held_name] = {}
+        elif len(roles) >= 16384:  # resting objects' copies get new ids each time they are set down
+            roles.clear()
+        best: dict[tuple[str, str], tuple] = {}
         for pair in query.ComputeSignedDistancePairwiseClosestPoints(within_m):
-            a = self._geometry_info(pair.id_A)
-            b = self._geometry_info(pair.id_B)
-            held_a = a[0] in moving
-            held_b = b[0] in moving
-            if not (a[3] or b[3] or held_a or held_b):
+            ids = (pair.id_A, pair.id_B)
+            role = roles.get(ids)
+            if role is None:
+                role = roles[ids] = self._pair_role(pair.id_A, pair.id_B, held, carried)
+            if role is False:
                 continue
-            if held_a and held_b:
-                continue  # the held object and the food it carries
-            if a[3] and b[3] and abs(a[2] - b[2]) < SELF_PAIR_CHAIN_GAP:
-                continue
-            if (a[0] == held and b[4]) or (b[0] == held and a[4]):
-                continue  # the held object against the hand that holds it
-            if held_b or (b[3] and not a[3] and not held_a):
-                a, b, held_a, held_b = b, a, held_b, held_a
-            key = (a[1], b[1])
             distance = float(pair.distance)
-            if key in best and best[key].distance_m <= distance:
+            known = best.get(role[0])
+            if known is not None and known[1] <= distance:
                 continue
-            best[key] = Contact(moving=a[1], other=b[1], distance_m=distance, moving_is_held=held_a,
-                                other_is_robot=b[3] or held_b, other_object=b[0] if b[0] in self.roles else None)
-        return list(best.values())
+            best[role[0]] = (role, distance)
+        return [Contact(moving=role[0][0], other=role[0][1], distance_m=distance, moving_is_held=role[1],
+                        other_is_robot=role[2], other_object=role[3]) for role, distance in best.values()]
+
+    def _pair_role(self, id_A, id_B, held: str | None, carried: tuple[str, ...]):
+        """What a measured geometry pair is, given what is held: False when it is not reported, else ((moving body
+        label, other body label), moving_is_held, other_is_robot, other_object)."""
+        moving = {held, *carried} if held is not None else set()
+        a = self._geometry_info(id_A)
+        b = self._geometry_info(id_B)
+        held_a = a[0] in moving
+        held_b = b[0] in moving
+        if not (a[3] or b[3] or held_a or held_b):
+            return False
+        if held_a and held_b:
+            return False  # the held object and the food it carries
+        if a[3] and b[3] and abs(a[2] - b[2]) < SELF_PAIR_CHAIN_GAP:
+            return False
+        if (a[0] == held and b[4]) or (b[0] == held and a[4]):
+            return False  # the held object against the hand that holds it
+        if held_b or (b[3] and not a[3] and not held_a):
+            a, b, held_a, held_b = b, a, held_b, held_a
+        return (a[1], b[1]), held_a, b[3] or held_b, b[0] if b[0] in self.roles else None
 
     # ------------------------------------------------------------------ fingers
 
@@ -310,7 +440,7 @@ class KitchenModel:
     def finger_distances(self, name: str) -> tuple[float, float]:
         """Signed distance (m) from each finger (left, right) to object ``name`` at the set state."""
         query = self.scene_graph.get_query_output_port().Eval(self.sg_context)
-        own = self.plant.GetCollisionGeometriesForBody(self.objects[name])
+        own = self.shape_ids(name)
         return tuple(min(query.ComputeSignedDistancePairClosestPoints(f, g).distance for f in fingers for g in own)
                      for fingers in self._finger_geometries())
 
@@ -330,7 +460,7 @@ class KitchenModel:
             for _ in range(200):
                 positions = start.copy()
                 positions[k] = position
-                self.plant.SetPositions(self.plant_context, self.gripper, positions)
+                self._set_fingers(float(positions[0]), float(positions[1]))
                 gap = self.finger_distances(name)[k]
                 if gap <= tolerance_m:
                     contact = position
@@ -339,7 +469,7 @@ class KitchenModel:
                     break
                 position = max(floor, position - gap)
             found.append(contact)
-        self.plant.SetPositions(self.plant_context, self.gripper, start)
+        self._set_fingers(float(start[0]), float(start[1]))
         if found[0] is None or found[1] is None:
             return None
         return found[0], found[1]
@@ -432,17 +562,11 @@ class KitchenModel:
         return self._geometry_radius(self.objects[name])
 
     def distance_between(self, a: str, b: str) -> float:
-        """Signed distance (m) between objects ``a`` and ``b`` at the set state (a transient filter change: objects
-        are otherwise never measured against each other); negative: they intersect by that depth."""
-        ids_a, ids_b = self._geometry_ids(a), self._geometry_ids(b)
-        token = self._filters.ApplyTransient(
-            CollisionFilterDeclaration().AllowBetween(GeometrySet(ids_a), GeometrySet(ids_b)))
-        try:
-            query = self.scene_graph.get_query_output_port().Eval(self.sg_context)
-            return float(min(query.ComputeSignedDistancePairClosestPoints(ga, gb).distance
-                             for ga in ids_a for gb in ids_b))
-        finally:
-            self._filters.RemoveDeclaration(token)
+        """Signed distance (m) between objects ``a`` and ``b`` at the set state (a query of those shapes alone:
+        objects are otherwise never measured against each other); negative: they intersect by that depth."""
+        ids_a, ids_b = self.shape_ids(a), self.shape_ids(b)
+        query = self.scene_graph.get_query_output_port().Eval(self.sg_context)
+        return float(min(query.ComputeSignedDistancePairClosestPoints(ga, gb).distance for ga in ids_a for gb in ids_b))
 
     def _geometry_ids(self, name: str) -> list:
         body = self.objects.get(name) or self.plant.GetBodyByName("body", self.plant.GetModelInstanceByName(name))

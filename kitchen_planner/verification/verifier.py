@@ -534,7 +534,7 @@ class Walk:
                 raise ExportError(f"{where(label, t)}: food body {name} {how} on {interval.surface} tilted "
                                   f"{math.degrees(tilt):.0f} deg off either face (at most "
                                   f"{math.degrees(s.food_rest_tilt_rad):.0f} deg)", code="E730")
-            m.set_state(q, self._poses_now(q))
+            m.set_state(q, self._poses_now(q), self._moving())
             gap = m.distance_between(name, interval.surface)
             if gap > s.food_rest_float_m:
                 raise ExportError(f"{where(label, t)}: food body {name} {how} {gap * 1000:.1f} mm above "
@@ -544,6 +544,10 @@ class Walk:
                 raise ExportError(f"{where(label, t)}: food body {name} {how} {-gap * 1000:.1f} mm into "
                                   f"{interval.surface} (at most {s.food_rest_sink_m * 1000:.0f} mm): it sinks in",
                                   code="E730")
+
+    def _moving(self) -> tuple[str, ...]:
+        """The objects that move with the hand now: the held one and the food bodies carried on it."""
+        return (self.hold.name, *self.food_carried) if self.hold is not None else ()
 
     def _poses_now(self, q) -> dict:
         """Every free object's pose with the arm at q: the held one and the food carried on it where they ride."""
@@ -736,7 +740,7 @@ class Walk:
             return slack
         notes = []
         poses = self._poses_now(q)
-        m.set_state(q, poses)
+        m.set_state(q, poses, self._moving())
         m.set_opening(self.opening_m)
         tcp = []
 
