@@ -82,7 +82,7 @@ class Lexicon:
             pattern = re.escape(name)
             if len(name) == 1 and name.isascii() and name.isalpha():
                 pattern = rf"(?<![A-Za-z]){pattern}(?![A-Za-z])"
-            elif name in default_phrases()["headings"].patterns():
+            elif name in _heading_words():
                 pattern = rf"{pattern}(?!に)"  # 仕上げにごまをふる: the adverb 'as a finish', not the group 〈仕上げ〉
             patterns.append((name, re.compile(pattern)))
         return tuple(patterns)
@@ -330,8 +330,7 @@ def _after_group_tail(text: str, end: int) -> int:
 def _left_out_of_group(text: str, end: int, members):
     """【A】のみそ以外(の材料): the group but the one member named before 以外 (not_objects.tsv, except), and the
     span's new end; the members and ``end`` unchanged when no member is named so."""
-    for word in default_phrases()["not_objects"].patterns("except"):
-        found = re.compile(r"の([^、。\s]{1,12}?)" + re.escape(word)).match(text, end)
+    for found in (pattern.match(text, end) for pattern in _except_patterns()):
         if not found:
             continue
         named = surface_key(found.group(1))
@@ -339,6 +338,19 @@ def _left_out_of_group(text: str, end: int, members):
         if len(left) == 1 and len(members) > 1:
             return tuple(w for w in members if w is not left[0]), found.end()
     return members, end
+
+
+@functools.lru_cache(maxsize=1)
+def _except_patterns() -> tuple[re.Pattern, ...]:
+    """Per word of not_objects.tsv (except), the pattern of 〜の<member><word> after a group mark, compiled once."""
+    return tuple(re.compile(r"の([^、。\s]{1,12}?)" + re.escape(word))
+                 for word in default_phrases()["not_objects"].patterns("except"))
+
+
+@functools.lru_cache(maxsize=1)
+def _heading_words() -> frozenset[str]:
+    """The heading words (vocab/phrases/headings.tsv), read once."""
+    return frozenset(default_phrases()["headings"].patterns())
 
 
 def _prefixes(sequences) -> frozenset:
