@@ -52,23 +52,27 @@ def lemma_key(lemma: str | None, surface: str, written_base: str | None = None) 
     return key
 
 
-#: (surface, raw feature string) -> the Morpheme fields that do not depend on the position.
-_FIELDS: dict[tuple[str, str], tuple[str, ...]] = {}
+#: (surface, raw feature string) -> a Morpheme's ``__dict__`` for that reading (start and end 0): the fields that
+#: do not depend on the position, in field order, copied for each token.
+_FIELDS: dict[tuple[str, str], dict] = {}
 _FIELDS_LIMIT = 200_000  # distinct token readings kept (a few tens of MB at most); then started afresh
-_morpheme = builder(Morpheme)  # Morpheme(...), one per token: built without the per-field __setattr__
+_new, _set_dict = object.__new__, object.__setattr__
+_morpheme = builder(Morpheme)  # the template of a reading's fields (one per reading, not per token)
 
 
-def _fields(surface: str, node) -> tuple[str, ...]:
-    """key, lemma, pos1-3, conjugation type and form, reading of one node.  Parsing a node's features
-    costs more than the whole parse, and a text repeats few readings: each is parsed once a process."""
+def _fields(surface: str, node) -> dict:
+    """The position-free ``__dict__`` of one node's Morpheme (key, lemma, pos1-3, conjugation type and form,
+    reading).  Parsing a node's features costs more than the whole parse, and a text repeats few readings: each
+    is parsed once a process."""
     raw = node.feature_raw
     found = _FIELDS.get((surface, raw))
     if found is None:
         feature = node.feature
         lemma = getattr(feature, "lemma", None) or ""
         written_base = getattr(feature, "orthBase", None) or ""
-        found = (lemma_key(lemma, surface, written_base), lemma, feature.pos1 or "", feature.pos2 or "",
-                 feature.pos3 or "", feature.cType or "", feature.cForm or "", getattr(feature, "kana", None) or "")
+        found = _morpheme(surface, lemma_key(lemma, surface, written_base), lemma, feature.pos1 or "",
+                          feature.pos2 or "", feature.pos3 or "", feature.cType or "", feature.cForm or "",
+                          getattr(feature, "kana", None) or "", 0, 0).__dict__
         if len(_FIELDS) >= _FIELDS_LIMIT:
             _FIELDS.clear()
         _FIELDS[(surface, raw)] = found
@@ -79,15 +83,21 @@ def tokenize(text: str, offset: int = 0) -> tuple[Morpheme, ...]:
     """Tokenise one sentence; offsets index ``text``, plus ``offset`` (the text's place in a longer one)."""
     result = []
     position = 0
+    fields_of = _FIELDS.get
     for node in _tagger()(text):
         surface = node.surface
         start = text.find(surface, position) if surface else position
         if start < 0:
             start = position
         position = start + len(surface)
-        fields = _FIELDS.get((surface, node.feature_raw)) or _fields(surface, node)
-        # Positional: Morpheme's fields in order (surface, then the eight of _fields, then start and end).
-        result.append(_morpheme(surface, *fields, start + offset, position + offset))
+        # The reading's fields copied (a dict copy in C), then the two positional ones: the same value as
+        # Morpheme(...), without a call per field.
+        fields = (fields_of((surface, node.feature_raw)) or _fields(surface, node)).copy()
+        fields["start"] = start + offset
+        fields["end"] = position + offset
+        morpheme = _new(Morpheme)
+        _set_dict(morpheme, "__dict__", fields)
+        result.append(morpheme)
     return tuple(result)
 
 
