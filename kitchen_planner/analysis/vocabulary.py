@@ -88,7 +88,8 @@ def surface_key(text: str) -> str:
 
 #: What a Vocabulary caches (rows and shards decoded, rows made into entries, answers about starts of
 #: forms): never pickled.
-_ENTRY_CACHES = ("_blocks", "_opened", "_made", "_by_type", "_by_id", "_starts", "_begins", "_spellings")
+_ENTRY_CACHES = ("_blocks", "_opened", "_made", "_by_type", "_by_id", "_starts", "_begins", "_spellings",
+                 "_entries_of")
 _STARTS_LIMIT = 200_000  # distinct tokens or texts answered; then started afresh
 
 #: One table row as the compiled index keeps it: (code type, id, word, variants, attributes, source).
@@ -143,6 +144,7 @@ class Vocabulary:
         object.__setattr__(self, "_starts", {})
         object.__setattr__(self, "_begins", {})
         object.__setattr__(self, "_spellings", {})
+        object.__setattr__(self, "_entries_of", {})  # rows of one match -> their entries
 
     def _row(self, row: int) -> RowTuple:
         """Row number ``row`` as a plain tuple (its block decoded once)."""
@@ -220,7 +222,10 @@ class Vocabulary:
         Compares UniDic lemma keys through the key index, and the folded spelling
         of the joined surfaces (so a word tokenised differently still meets).
         """
-        if start >= len(keys) or not self.may_start_at(keys[start], surfaces[start]):
+        if start >= len(keys):
+            return []
+        may_start = self._starts.get((keys[start], surfaces[start]))
+        if not (may_start or may_start is None and self.may_start_at(keys[start], surfaces[start])):
             return []  # what both searches below look at first: no form starts with this token (most tokens)
         by_length: dict[int, list[int]] = {}  # rows, by the number of tokens they span
         if start < len(keys):
@@ -247,9 +252,15 @@ class Vocabulary:
             bucket.extend(row for row in hits if row not in bucket)
         if not by_length:
             return []
-        made = self._made
-        return [(length, tuple(made[row] or self._entry(row) for row in by_length[length]))
-                for length in sorted(by_length, reverse=True)]
+        entries_of = self._entries_of
+        found = []
+        for length in sorted(by_length, reverse=True):
+            rows = tuple(by_length[length])
+            entries = entries_of.get(rows)
+            if entries is None:  # the entries of a set of rows, made once (a vocabulary has few such sets)
+                entries = entries_of[rows] = tuple(self._made[row] or self._entry(row) for row in rows)
+            found.append((length, entries))
+        return found
 
     def _spelling_state(self, joined: str) -> tuple[tuple[int, ...] | None, bool]:
         """(rows of the forms spelled ``joined`` once folded, or None; whether some longer form's spelling starts
