@@ -562,6 +562,8 @@ class Extractor:
         self._sentence = (morphemes, keys, surfaces, {})  # the vocabulary's matches by start, found once
         items: list[Item] = []
         matches: list[CodeMatch] = []
+        not_objects = _not_object_words()
+        starts = self._starts
         index = 0
         while index < len(morphemes):
             morpheme = morphemes[index]
@@ -573,7 +575,10 @@ class Extractor:
                 matches.extend(_code_match(code, index, index + 1, span.via) for code in span.codes)
                 index += 1
                 continue
-            may_start = self._may_start_code(morpheme)
+            # _may_start_code, its answer per (key, surface) read here first (the same answer)
+            may_start = morpheme.pos1 in ("動詞", "副詞") or starts.get((morpheme.key, morpheme.surface))
+            if may_start is None:
+                may_start = self._may_start_code(morpheme)
             if not may_start and not _thing_noun(morpheme):
                 length, item = 1, self._plain(morphemes, index)  # a particle, a mark: nothing starts here
             else:
@@ -585,7 +590,7 @@ class Extractor:
                 if item is None:
                     item = self._plain(morphemes, index)
             if item.kind is ItemKind.CODE and item.codes[0].type in (CodeType.A, CodeType.F) and \
-                    item.last < len(morphemes) and morphemes[item.last].surface in _not_object_words():
+                    item.last < len(morphemes) and morphemes[item.last].surface in not_objects:
                 item = dataclasses.replace(item, kind=ItemKind.WORD, codes=())  # 缶汁ごと, 長ねぎ以外: no object
             items.append(item)
             if item.codes:
