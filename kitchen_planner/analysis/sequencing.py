@@ -151,6 +151,7 @@ class _ClauseState:
     hypothetical_upto: int = 0  # drafts before this index lie in a hypothetical clause (酸味をとばすことで)
     hypothetical_seen: bool = False  # a verb closed a と/ば/ことで clause (ひだを作ると…決まります)
     state_subjects: list[Item] = field(default_factory=list)  # が-subjects of the state clause just closed (アクが出たら)
+    commentary: bool | None = None  # _commentary_predicate of the sentence, once asked
 
 
 @dataclass(frozen=True)
@@ -178,16 +179,37 @@ class Sequencer:
         counts = [form for e in vocabulary.entries(CodeType.S) if e.attribute("kind") == "count"
                   for form in (e.word, *e.variants) if form != "-"]
         self._count_units = re.compile(rf"^\d.*(?:{'|'.join(re.escape(u) for u in counts) or '(?!)'})$")
+        # Per-row answers read for every verb and S code, made once from the tables: the first V row of each
+        # operation without a condition (what _operation_entry names), and per S id its kind and its `ops`
+        # as (excluded, allowed) operations.
+        self._plain_row_of: dict[str, VocabEntry] = {}
+        for entry in vocabulary.entries(CodeType.V):
+            if not entry.attribute("when"):
+                self._plain_row_of.setdefault(entry.attribute("operation"), entry)
+        self._depends_of: dict[tuple, frozenset[str]] = {}  # a V row's attributes -> its depends, parsed once
+        self._s_kind: dict[int, str] = {}
+        self._s_ops: dict[int, tuple[frozenset[str], frozenset[str]]] = {}
+        for entry in vocabulary.entries(CodeType.S):
+            ops = [o.strip() for o in entry.attribute("ops").split(",") if o.strip()]
+            self._s_kind[entry.id] = entry.attribute("kind")
+            self._s_ops[entry.id] = (frozenset(o[1:] for o in ops if o.startswith("!")),
+                                     frozenset(o for o in ops if not o.startswith("!")))
 
     # ------------------------------------------------------------------
 
     def sequence(self, sentence: SentenceCodes) -> SentenceTasks:
         """One sentence's items -> its tasks, in text order (spec section 3a)."""
         state = _ClauseState(items=list(sentence.items), text=sentence.text, morphemes=sentence.morphemes)
+        starts = _rules().conditional_starts
         for index, item in enumerate(state.items):
             if index < state.skip_until:
                 continue
-            scope = _conditional_marker(state.items, index, state.text)
+            surface = item.surface
+            # _conditional_marker answers "" for most items: the ones it could answer otherwise, by kind and text
+            might_mark = item.kind not in _NEVER_MARKERS and (not surface or surface[0] in starts or
+                                                             surface in _OTHER_MARKERS or
+                                                             surface.endswith(_MARKER_ENDINGS))
+            scope = _conditional_marker(state.items, index, state.text) if might_mark else ""
             if scope:
                 if scope == "sentence":
                     _condition_clause_drafts(state, index)  # 温め直す場合は: its own clause is the condition
@@ -312,7 +334,7 @@ class Sequencer:
         head = items[end_index] if end_index < len(items) else None
         own = [(i, c) for i, c in state.pending if i > state.relative_anchor]
         if entry is not None:
-            depends = set(filter(None, entry.attribute("depends").split(",")))
+            depends = self._depends(entry)
             takes_target = bool(depends & {"E", "U"})
             # A relative clause holds its own object, tool and destination, not a food coordinated
             # with its head (コーンと[水気を切った]ツナ) nor a destination it cannot take
@@ -350,7 +372,7 @@ class Sequencer:
         items = state.items
         # 器に玉ねぎを切って盛る: a destination of an operation that takes none (cut depends on no E or U)
         # belongs to the next verb of the chain (rule 5).
-        depends = set(filter(None, entry.attribute("depends").split(",")))
+        depends = self._depends(entry)
         moved = [(i, c) for i, c in state.pending if c.type in (CodeType.E, CodeType.U) and
                  not depends & {"E", "U"} and items[i].particle in ("に", "へ") and
                  any(later.kind is ItemKind.OPERATION for later in items[index + 1:])]
@@ -419,7 +441,7 @@ class Sequencer:
         foods = [c for c in trailing if c.type in FOOD]
         rest = [c for c in trailing if c.type not in FOOD]
         predicate = state.had_verbs or any(sentence.morphemes[i.first].pos1 == "形容詞" for i in items
-                                           if i.kind is ItemKind.WORD) or _commentary_predicate(items, state.text)
+                                           if i.kind is ItemKind.WORD) or _sentence_is_commentary(state)
         if state.drafts and not foods:
             state.drafts[-1].codes.extend(state.carried + rest)
         elif not predicate and (foods or (not state.drafts and trailing)):
@@ -454,7 +476,7 @@ class Sequencer:
         tasks = [task for draft in drafts for task in self._finish(draft)]
         all_conditional = bool(drafts) and all(d.conditional for d in drafts)
         # 〜と/〜ば/〜ことで…(結果): a consequence explained, with no instruction left, is a remark.
-        commentary = _commentary_predicate(state.items, text) or decisive or bool(explained) or \
+        commentary = _sentence_is_commentary(state) or decisive or bool(explained) or \
             (not drafts and state.hypothetical_seen)
         commentary = commentary and not (sufficient and tasks)
         first = drafts[0] if drafts else None
@@ -474,17 +496,27 @@ class Sequencer:
             raise LookupError("the V table has no heat operation")
         return entry
 
+    def _depends(self, entry: VocabEntry) -> frozenset[str]:
+        """The code types a V row depends on (its `depends` column), parsed once per row's attributes."""
+        found = self._depends_of.get(entry.attributes)
+        if found is None:
+            found = frozenset(filter(None, entry.attribute("depends").split(",")))
+            self._depends_of[entry.attributes] = found
+        return found
+
     def _operation_entry(self, operation: str) -> VocabEntry | None:
         """The first V row of ``operation`` (its headword names the task's verb)."""
-        return next((e for e in self.vocabulary.entries(CodeType.V) if e.attribute("operation") == operation
-                     and not e.attribute("when")), None)
+        return self._plain_row_of.get(operation)
 
     def _is_adverb(self, code: Code) -> bool:
         if code.type != CodeType.S:
             return False
         if code.id < 0:  # inferred: an adverb UniDic tags as one, not a number or a word duration
             return not code.word[:1].isdigit() and code.word not in _rules().word_durations
-        return self.vocabulary.entry(CodeType.S, code.id).attribute("kind") in _ADVERB_KINDS
+        kind = self._s_kind.get(code.id)
+        if kind is None:
+            self.vocabulary.entry(CodeType.S, code.id)  # an id no S row has: the KeyError it always gave
+        return kind in _ADVERB_KINDS
 
     def _facing_phrase(self, state: _ClauseState, index: int) -> bool:
         """「(を) 下 に して」 (vocab/phrases/orientations.tsv) in a て-chain: which side of a food faces where.
@@ -681,11 +713,12 @@ class Sequencer:
     def _s_allowed(self, code: Code, operation: str) -> bool:
         if code.type != CodeType.S or code.id < 0:
             return True
-        ops = [o.strip() for o in self.vocabulary.entry(CodeType.S, code.id).attribute("ops").split(",") if o.strip()]
-        if not ops:
+        found = self._s_ops.get(code.id)
+        if found is None:
+            self.vocabulary.entry(CodeType.S, code.id)  # an id no S row has: the KeyError it always gave
+        excluded, allowed = found
+        if not excluded and not allowed:
             return True
-        excluded = {o[1:] for o in ops if o.startswith("!")}
-        allowed = {o for o in ops if not o.startswith("!")}
         if operation in excluded:
             return False
         return not allowed or operation in allowed
@@ -937,6 +970,13 @@ def _evaluation_follows(items: list[Item], j: int) -> bool:
     return False
 
 
+#: What :func:`_conditional_marker` looks at besides the conditionals table's first characters: an item of
+#: these kinds is never a marker, and a word is one only when it is, or ends with, one of these.
+_NEVER_MARKERS = (ItemKind.CODE, ItemKind.OPERATION, ItemKind.PUNCTUATION)
+_OTHER_MARKERS = frozenset({"あれ", "なけれ", "場合", "なら"})
+_MARKER_ENDINGS = ("ければ", "けれ")
+
+
 def _conditional_marker(items: list[Item], index: int, text: str) -> str:
     """"sentence" for a condition that governs the rest of the sentence (もし…ければ, 〜場合),
     "clause" for an option that covers its own clause (お好みで, あれば), "framing" for a ば-condition set
@@ -1007,6 +1047,13 @@ def _makes_a_state(morphemes, first: int) -> bool:
     if before.surface == "と" and before.pos1 == "助詞" and first >= 2:
         before = morphemes[first - 2]
     return before.pos1 == "副詞"
+
+
+def _sentence_is_commentary(state: _ClauseState) -> bool:
+    """:func:`_commentary_predicate` of the sentence being sequenced, found once (it reads the text only)."""
+    if state.commentary is None:
+        state.commentary = _commentary_predicate(state.items, state.text)
+    return state.commentary
 
 
 def _commentary_predicate(items: list[Item], text: str) -> bool:
