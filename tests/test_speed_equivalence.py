@@ -3,7 +3,9 @@
 - ``fold_width`` translates only when a character to translate is there: equal to translating always;
 - ``Vocabulary.matches_at`` returns at once at a token that ``may_start_at`` says starts nothing: equal to the
   full search there; and its search, which stops growing a run as soon as no form starts with it and keeps
-  what it learnt of each run of surfaces, finds what looking up every run of every length finds.
+  what it learnt of each run of surfaces, finds what looking up every run of every length finds;
+- the Sequencer's per-row tables (made once from the vocabulary) answer as parsing the rows did, and its
+  conditional-marker pre-filter skips only items that have no marker.
 """
 
 from __future__ import annotations
@@ -12,6 +14,8 @@ import random
 import sys
 import unicodedata
 from pathlib import Path
+
+import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
@@ -41,14 +45,24 @@ _SENTENCES = ("フライパンにサラダ油を熱し、中火で玉ねぎを�
               "弱火にして蓋をし、10分ほど蒸し焼きにする。")
 
 
+class _SaysYes(dict):
+    """A may-start cache whose every answer is yes (matches_at reads its answers there before asking)."""
+
+    def get(self, key, default=None):
+        return True
+
+
 def _full_search(vocabulary: Vocabulary, keys, surfaces, start):
-    """matches_at without its shortcut: the same search on a vocabulary whose may_start_at always says yes."""
-    original = vocabulary.may_start_at
+    """matches_at without its shortcut: the same search on a vocabulary whose may_start_at, and the cache of its
+    answers, always say yes."""
+    original, answers = vocabulary.may_start_at, vocabulary._starts
     object.__setattr__(vocabulary, "may_start_at", lambda key, surface: True)
+    object.__setattr__(vocabulary, "_starts", _SaysYes())
     try:
         return vocabulary.matches_at(keys, surfaces, start)
     finally:
         object.__delattr__(vocabulary, "may_start_at")
+        object.__setattr__(vocabulary, "_starts", answers)
         assert vocabulary.may_start_at == original
 
 
@@ -95,3 +109,67 @@ def test_matches_at_finds_what_every_run_finds():
             assert fast == _every_run(vocabulary, keys, surfaces, start), (sentence, start)
             found += bool(fast)
     assert found > 20
+
+
+# -- sequencing: per-row answers made once, and the conditional-marker pre-filter ---------------------------------
+
+def test_sequencer_row_tables_give_what_parsing_each_row_gives():
+    """The Sequencer's tables made at load (first unconditioned V row per operation, S kind and ops per id, V
+    depends per row) answer as reading the rows' attributes on every call did."""
+    from kitchen_planner.analysis.sequencing import Sequencer
+    from kitchen_planner.types import Code, CodeType
+
+    vocabulary = load_default_vocabulary()
+    sequencer = Sequencer(vocabulary)
+    v_rows = vocabulary.entries(CodeType.V)
+    for operation in {e.attribute("operation") for e in v_rows} | {"no-such-operation"}:
+        scanned = next((e for e in v_rows if e.attribute("operation") == operation and not e.attribute("when")), None)
+        assert sequencer._operation_entry(operation) is scanned, operation
+    for entry in v_rows:
+        assert sequencer._depends(entry) == set(filter(None, entry.attribute("depends").split(","))), entry.word
+    s_rows = vocabulary.entries(CodeType.S)
+    assert any(e.attribute("ops") for e in s_rows), "some S rows limit their operations"
+    for entry in s_rows:
+        code = Code(CodeType.S, entry.id, entry.word, entry.word)
+        ops = [o.strip() for o in entry.attribute("ops").split(",") if o.strip()]
+        for operation in ("add", "bake", "cut", "mix", "simmer", "stir_fry"):
+            excluded = {o[1:] for o in ops if o.startswith("!")}
+            allowed = {o for o in ops if not o.startswith("!")}
+            parsed = not ops or (operation not in excluded and (not allowed or operation in allowed))
+            assert sequencer._s_allowed(code, operation) == parsed, (entry.word, operation)
+        assert sequencer._is_adverb(code) == (entry.attribute("kind") in ("manner", "degree")), entry.word
+
+
+@pytest.mark.parametrize("table_starts", [True, False], ids=["table-first-characters", "no-table-rows"])
+def test_conditional_marker_prefilter_skips_only_items_without_a_marker(monkeypatch, table_starts):
+    """Sequencer.sequence asks _conditional_marker only of items its pre-filter lets through; every item it
+    skips is one for which _conditional_marker answers ''.  Also with a conditionals table that starts no
+    item (then the words and endings _conditional_marker names alone are what the filter must let through)."""
+    import dataclasses
+
+    from kitchen_planner.analysis import sequencing
+    from kitchen_planner.analysis.extraction import Extractor
+    from kitchen_planner.analysis.reader import parse_recipe_text
+
+    if not table_starts:
+        rules = dataclasses.replace(sequencing._rules(), conditional_starts=frozenset())
+        monkeypatch.setattr(sequencing, "_rules", lambda: rules)
+
+    texts = _SENTENCES + ("もし固ければ、水を足す。", "お好みで七味をふる。", "時間があれば一晩寝かせる。",
+                          "焦げそうな場合は火を弱める。", "ゆるければ片栗粉を足し、なければ小麦粉でよい。",
+                          "セロリがあれば、筋を取って切る。", "辛いのが好きなら唐辛子を加える。")
+    recipe = parse_recipe_text("[材料]\n水 100ml\n\n[作り方]\n1. " + "\n2. ".join(texts) + "\n", "<test>")
+    extractor = Extractor(load_default_vocabulary(), recipe)
+    starts = sequencing._rules().conditional_starts
+    marked = 0
+    for text in texts:
+        items = list(extractor.extract(text).items)
+        for index, item in enumerate(items):
+            surface = item.surface
+            let_through = item.kind not in sequencing._NEVER_MARKERS and (
+                not surface or surface[0] in starts or surface in sequencing._OTHER_MARKERS or
+                surface.endswith(sequencing._MARKER_ENDINGS))
+            answer = sequencing._conditional_marker(items, index, text)
+            marked += bool(answer)
+            assert let_through or answer == "", (text, surface, answer)
+    assert marked >= (5 if table_starts else 3), "the sentences have conditional markers"
