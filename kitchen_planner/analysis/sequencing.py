@@ -980,7 +980,11 @@ _MARKER_ENDINGS = ("ければ", "けれ")
 def _conditional_marker(items: list[Item], index: int, text: str) -> str:
     """"sentence" for a condition that governs the rest of the sentence (もし…ければ, 〜場合),
     "clause" for an option that covers its own clause (お好みで, あれば), "framing" for a ば-condition set
-    off by a comma (セロリがあれば、…: the rest of the sentence, its subject kept), "" for none."""
+    off by a comma (セロリがあれば、…: the rest of the sentence, its subject kept), "" for none.
+
+    Sequencer.sequence asks this only of items that pass its pre-filter (kind, the table's first characters,
+    _OTHER_MARKERS, _MARKER_ENDINGS): a word tested below besides the table goes into those too
+    (tests/test_speed_equivalence.py checks the filter against this function)."""
     item = items[index]
     if item.kind in (ItemKind.CODE, ItemKind.OPERATION, ItemKind.PUNCTUATION):
         return ""
