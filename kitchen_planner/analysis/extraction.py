@@ -82,7 +82,7 @@ class Lexicon:
             pattern = re.escape(name)
             if len(name) == 1 and name.isascii() and name.isalpha():
                 pattern = rf"(?<![A-Za-z]){pattern}(?![A-Za-z])"
-            elif name in default_phrases()["headings"].patterns():
+            elif name in _heading_words():
                 pattern = rf"{pattern}(?!に)"  # 仕上げにごまをふる: the adverb 'as a finish', not the group 〈仕上げ〉
             patterns.append((name, re.compile(pattern)))
         return tuple(patterns)
@@ -344,8 +344,7 @@ def _after_group_tail(text: str, end: int) -> int:
 def _left_out_of_group(text: str, end: int, members):
     """【A】のみそ以外(の材料): the group but the one member named before 以外 (not_objects.tsv, except), and the
     span's new end; the members and ``end`` unchanged when no member is named so."""
-    for word in default_phrases()["not_objects"].patterns("except"):
-        found = re.compile(r"の([^、。\s]{1,12}?)" + re.escape(word)).match(text, end)
+    for found in (pattern.match(text, end) for pattern in _except_patterns()):
         if not found:
             continue
         named = surface_key(found.group(1))
@@ -376,6 +375,19 @@ def _named_members(text: str, end: int, members):
     if not named:
         return members, end
     return tuple(w for w in members if w in named), new_end
+
+
+@functools.lru_cache(maxsize=1)
+def _except_patterns() -> tuple[re.Pattern, ...]:
+    """Per word of not_objects.tsv (except), the pattern of 〜の<member><word> after a group mark, compiled once."""
+    return tuple(re.compile(r"の([^、。\s]{1,12}?)" + re.escape(word))
+                 for word in default_phrases()["not_objects"].patterns("except"))
+
+
+@functools.lru_cache(maxsize=1)
+def _heading_words() -> frozenset[str]:
+    """The heading words (vocab/phrases/headings.tsv), read once."""
+    return frozenset(default_phrases()["headings"].patterns())
 
 
 def _prefixes(sequences) -> frozenset:
@@ -597,6 +609,8 @@ class Extractor:
         self._sentence = (morphemes, keys, surfaces, {})  # the vocabulary's matches by start, found once
         items: list[Item] = []
         matches: list[CodeMatch] = []
+        not_objects = _not_object_words()
+        starts = self._starts
         index = 0
         while index < len(morphemes):
             morpheme = morphemes[index]
@@ -608,7 +622,10 @@ class Extractor:
                 matches.extend(_code_match(code, index, index + 1, span.via) for code in span.codes)
                 index += 1
                 continue
-            may_start = self._may_start_code(morpheme)
+            # _may_start_code, its answer per (key, surface) read here first (the same answer)
+            may_start = morpheme.pos1 in ("動詞", "副詞") or starts.get((morpheme.key, morpheme.surface))
+            if may_start is None:
+                may_start = self._may_start_code(morpheme)
             if not may_start and not _thing_noun(morpheme):
                 length, item = 1, self._plain(morphemes, index)  # a particle, a mark: nothing starts here
             else:
@@ -620,7 +637,7 @@ class Extractor:
                 if item is None:
                     item = self._plain(morphemes, index)
             if item.kind is ItemKind.CODE and item.codes[0].type in (CodeType.A, CodeType.F) and \
-                    item.last < len(morphemes) and morphemes[item.last].surface in _not_object_words():
+                    item.last < len(morphemes) and morphemes[item.last].surface in not_objects:
                 item = dataclasses.replace(item, kind=ItemKind.WORD, codes=())  # 缶汁ごと, 長ねぎ以外: no object
             elif item.kind is ItemKind.CODE and item.last + 1 < len(morphemes) and \
                     morphemes[item.last].surface == "の" and \
