@@ -55,7 +55,7 @@ def _random_segments(scene, count, seed):
 
 
 def test_the_sparse_to_dense_passes_check_every_configuration_once():
-    """collision_free's passes (every 16th, every 4th of the rest, the others) partition the densified path."""
+    """collision_free's plain passes (every 16th, every 4th of the rest, the others) partition the densified path."""
     class Recording:
         def __init__(self):
             self.rows = []
@@ -69,7 +69,7 @@ def test_the_sparse_to_dense_passes_check_every_configuration_once():
         positions = np.array([np.zeros(6), np.full(6, 0.0099 * (n_dense - 1))]) if n_dense > 1 else np.zeros((1, 6))
         positions[:, 0] += rng.normal()
         checker = Recording()
-        assert collision_free(checker, positions, 0.01)
+        assert collision_free(checker, positions, 0.01, swept=False)
         dense = densify(positions, 0.01)
         assert len(checker.rows) == len(dense)
         assert sorted(map(tuple, checker.rows)) == sorted(map(tuple, dense))

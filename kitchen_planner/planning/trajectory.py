@@ -15,8 +15,10 @@
   time-optimal trapezoidal profile under the same limits (what Toppra gives on
   a straight path), for approaches, lifts and mixing circles;
 - :func:`first_collision` / :func:`collision_free`: dense collision check (no
-  two checked configurations more than ``max_step_rad`` apart), batched in
-  Drake's ``CheckConfigsCollisionFree``.
+  two checked configurations more than ``max_step_rad`` apart); collision_free
+  measures some configurations and proves the rest by a swept bound
+  (planning/sweep.py: the same verdict), else batches Drake's
+  ``CheckConfigsCollisionFree``.
 
 Deterministic: every budget is a count (SNOPT's major iterations, RRT-Connect's
 iterations, OMPL's seed), never a wall-clock time, so the same input gives the
@@ -45,6 +47,7 @@ from pydrake.trajectories import BsplineTrajectory, PathParameterizedTrajectory
 from kitchen_planner.errors import PlanningError
 from kitchen_planner.planning.clearance import DEFAULT_CLEARANCE, Clearance, distance_constraint
 from kitchen_planner.planning.ik import past, stop_at
+from kitchen_planner.planning.sweep import swept_checker
 
 #: Code of a path that was not found within its move's wall-clock budget (as ik.BUDGET_CODE).
 BUDGET_CODE = "E607"
@@ -402,11 +405,17 @@ def first_collision(checker, positions: np.ndarray, max_step_rad: float = math.r
 COARSE_PASS_STRIDES = (16, 4)
 
 
-def collision_free(checker, positions: np.ndarray, max_step_rad: float = math.radians(1.0)) -> bool:
+def collision_free(checker, positions: np.ndarray, max_step_rad: float = math.radians(1.0), *,
+                   swept: bool = True) -> bool:
     """Whether every configuration of ``positions`` densified to ``max_step_rad`` is free: the same configurations as
-    :func:`first_collision`, in batched calls from sparse to dense (:data:`COARSE_PASS_STRIDES`, then the others),
-    so that a path that collides is refused at a fraction of the cost."""
+    :func:`first_collision`.  With ``swept`` (and a scene it covers), :class:`~kitchen_planner.planning.sweep.SweptChecker`
+    measures some of them and proves the others free by a swept bound (the same answer; far less work away from
+    obstacles); else in batched calls from sparse to dense (:data:`COARSE_PASS_STRIDES`, then the others), so that a
+    path that collides is refused at a fraction of the cost."""
     dense = densify(positions, max_step_rad)
+    checked = swept_checker(checker) if swept else None
+    if checked is not None:
+        return checked.all_free(dense)
     unchecked = np.ones(len(dense), bool)
     for stride in (*COARSE_PASS_STRIDES, 1):
         part = np.zeros(len(dense), bool)
