@@ -374,3 +374,17 @@ def test_a_task_that_cannot_be_planned_is_skipped_with_its_reason_when_allowed(m
     assert [(s.step, s.status) for s in stats.statuses] == [(1, "skipped"), (2, "planned")]
     assert "could not be planned" in plan.skipped[0].reason and "E601" in plan.skipped[0].reason
     assert {s.step for s in plan.segments if s.operation == "add"} == {2}  # nothing of step 1 is left
+
+
+def test_a_plan_past_its_whole_budget_ends_with_a_coded_error_naming_the_primitive():
+    """The whole plan's wall-clock budget (PlannerOptions.plan_budget_s) ends it with E607 at the move that runs out,
+    naming step, task and primitive, even when tasks that cannot be planned would be skipped."""
+    from planning_cases import analysis
+
+    recipe = analysis("r", ["水", "塩"], [[["add", "A:水", "U:ボウル"]], [["add", "A:塩", "U:ボウル"]]])
+    for skip in (False, True):
+        with pytest.raises(PlanningError) as error:
+            plan_recipe(recipe, load_layout(), PlannerOptions(seed=0, validate=False, skip_unplannable=skip,
+                                                              plan_budget_s=0.0))
+        message = str(error.value)
+        assert message.startswith("[E607]") and "step 1 task 1 (add)" in message and "primitive" in message

@@ -89,6 +89,10 @@ class PlannerOptions:
     #: ... and of one task, all its moves together (s; None: none): a stir of a dozen key poses, each just inside the
     #: move budget, would otherwise run for a quarter of an hour.
     task_budget_s: float | None = 240.0
+    #: ... and of the whole plan (s; None: none): a recipe of many tasks, each just inside its budget, would otherwise
+    #: run for hours.  Past it the move being planned fails with E607 naming its step, task, primitive and key pose,
+    #: and the plan ends there with that error, ``skip_unplannable`` or not (the later tasks have no time left).
+    plan_budget_s: float | None = 1200.0
 
 
 @dataclass(frozen=True, eq=False)
@@ -260,6 +264,7 @@ class RecipePlanner:
         self._placements: dict[str, _Placement] = {}
         self._released: dict[str, RigidTransform] = {}  # object -> X_WO where the gripper last let go of it
         self.task_deadline: float | None = None  # time.perf_counter() at which the task being planned runs out
+        self.plan_deadline: float | None = None  # ... and the whole plan
         self.q = np.asarray(self.base.q_home, float).copy()
         self.t = 0.0
         self.segments: list[PlanSegment] = []
@@ -542,8 +547,9 @@ class RecipePlanner:
         """The ``time.perf_counter()`` value at which a move started now runs out of its budget (None: no budget)."""
         budget = self.options.move_budget_s
         deadline = None if budget is None else time.perf_counter() + budget
-        if self.task_deadline is not None:
-            deadline = self.task_deadline if deadline is None else min(deadline, self.task_deadline)
+        for limit in (self.task_deadline, self.plan_deadline):
+            if limit is not None:
+                deadline = limit if deadline is None else min(deadline, limit)
         return deadline
 
     def _path(self, scene, q0, q1, fine: bool, held: str | None, upright_limit: float | None, label: str,
@@ -806,6 +812,8 @@ def plan_recipe_with_stats(analysis: RecipeAnalysis, layout: Layout, options: Pl
     started_all = time.perf_counter()
     database, first_pass = prepare(analysis, layout, validate=options.validate)
     planner = RecipePlanner(layout, options)
+    if options.plan_budget_s is not None:
+        planner.plan_deadline = started_all + options.plan_budget_s
     estimate = sum(len(library.task_motion(r, planner.frames).primitives) for r in first_pass if r.executable)
     total = estimate + 2
     done = 0
@@ -847,7 +855,7 @@ def plan_recipe_with_stats(analysis: RecipeAnalysis, layout: Layout, options: Pl
                                           f"the food body ({failure.error.message}); planned over its contents, "
                                           "the body left as it lay")
             except _TaskFailed as failure:
-                if not options.skip_unplannable:
+                if not options.skip_unplannable or _plan_out_of_time(planner, failure.error):
                     raise failure.error from None
                 planner.restore(checkpoint)
                 entry = SkippedTask(resolved.step, resolved.index, resolved.operation,
@@ -866,6 +874,13 @@ def plan_recipe_with_stats(analysis: RecipeAnalysis, layout: Layout, options: Pl
                           tuple(planner.transits), task_statuses(tuple(resolved_all), tuple(failed)),
                           tuple(food_fallbacks))
     return plan, stats
+
+
+def _plan_out_of_time(planner: RecipePlanner, error: PlanningError) -> bool:
+    """Whether ``error`` is a move that ran out of time because the whole plan's budget is spent."""
+    from kitchen_planner.planning.ik import BUDGET_CODE, past
+
+    return error.code == BUDGET_CODE and planner.plan_deadline is not None and past(planner.plan_deadline)
 
 
 def _contents_only(resolved, motion: library.TaskMotion, planner: RecipePlanner) -> library.TaskMotion | None:
