@@ -36,7 +36,16 @@ EXPECTED_FRAMES = [
     ("pot_lid", {"grasp", "handle", "rim"}),
     ("pan_lid", {"grasp", "handle", "rim"}),
     ("pancake", {"centre", "rim", "edge"}),
+    ("heatproof_dish", {"grasp", "centre", "rim", "spout", "handle"}),
+    ("mug", {"grasp", "centre", "rim", "spout", "handle"}),
+    ("ramekin", {"grasp", "centre", "rim", "spout", "handle"}),
+    ("colander", {"grasp", "centre", "rim", "spout"}),
+    ("baking_tray", {"grasp", "centre", "rim"}),
+    ("microwave", {"centre", "load_grasp", "opening", "rim"}),
 ]
+#: Containers held by a side handle (the robot loads them into an appliance): their grasp approaches from the side
+#: and above (tests/test_appliances.py checks it), not straight down.
+SIDE_GRASPED = ("heatproof_dish", "mug", "ramekin")
 
 # spec/robot.md: joint origin (m), axis, lower, upper (rad)
 PUBLISHED_JOINTS = {
@@ -107,7 +116,7 @@ def test_grasp_frames_point_down_and_containers_open_upwards():
     builder.parser().package_map().AddPackageXml(str(package_xml_path()))
     plant = builder.plant()
     instances = {m: builder.parser().AddModels(url=f"package://kitchen_planner/{m}.sdf")[0]
-                 for m, frames in EXPECTED_FRAMES if "grasp" in frames}
+                 for m, frames in EXPECTED_FRAMES if "grasp" in frames and m not in SIDE_GRASPED}
     for model_name, instance in instances.items():
         grasp = plant.GetFrameByName("grasp", instance).GetFixedPoseInBodyFrame()
         approach = grasp.rotation().matrix()[:, 2]
@@ -119,7 +128,8 @@ def test_grasp_frames_point_down_and_containers_open_upwards():
             assert rim[2] > centre[2], model_name
 
 
-CONTAINERS_WITH_FLOORS = ("small_bowl", "prep_cup", "mixing_bowl", "frying_pan", "pot", "plate")
+CONTAINERS_WITH_FLOORS = ("small_bowl", "prep_cup", "mixing_bowl", "frying_pan", "pot", "plate", "heatproof_dish", "mug",
+                          "ramekin", "colander", "baking_tray")
 
 
 @pytest.mark.parametrize("model_name", CONTAINERS_WITH_FLOORS)
@@ -174,7 +184,8 @@ def _collision_points(model_name):
     return points, plant, instance
 
 
-@pytest.mark.parametrize("model_name", ["prep_cup", "ingredient_tray", "small_bowl"])
+@pytest.mark.parametrize("model_name", ["prep_cup", "ingredient_tray", "small_bowl", "heatproof_dish", "mug", "ramekin",
+                                        "colander", "baking_tray", "microwave"])
 def test_layout_footprints_enclose_the_collision_geometry(model_name):
     """layout.FOOTPRINTS (the composed kitchen's table areas) hold every collision shape seen from above."""
     from kitchen_planner.planning.layout import FOOTPRINTS

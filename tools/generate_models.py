@@ -579,8 +579,130 @@ def gripper_fingers() -> Model:
         links, joints, frames={"tcp": ("body", (0, 0, GRIPPER_TCP_Z, 0, 0, 0))})
 
 
+# --------------------------------------------------------------------------
+# Side-handled containers (the robot loads them into an appliance) and the appliances
+
+
+def side_handle_shapes(radius, height, handle_z, reach=0.035, fin=0.008, fin_height=0.04) -> list[Shape]:
+    """A vertical fin on the container's -x side (a mug's handle, a dish's side grip): ``reach`` (m) out from the
+    wall, ``fin`` thick along y, ``fin_height`` tall round ``handle_z``."""
+    return [Shape("box", (reach, fin, fin_height), (-(radius + reach / 2) + 0.001, 0, handle_z, 0, 0, 0))]
+
+
+#: A side grasp approaches the handle from above and outside, this far below horizontal (rad).  Level, or 45 deg down,
+#: the wrist comes 0.17 m (0.12 m) back towards the robot's base: measured with the VP-6242 alone on the table, a
+#: handle at 0.26-0.30 m from the base axis was reached but not the point 0.06 m back along the approach (collisions
+#: of link4 with link2); 60 deg down both are reached from 0.26 m out, at 0.043 and 0.08 m high.  The gripper still
+#: passes an appliance's front opening with the wrist outside (a top grasp brings the wrist 0.17 m above the rim).
+SIDE_GRASP_DOWN = PI / 3
+
+
+def side_grasp_pose(radius, handle_z, reach=0.035):
+    """A side grasp on the fin: tcp z (the approach direction) towards the container's centre (+x) and
+    SIDE_GRASP_DOWN below horizontal, tcp y along the body's y (the fingers close across the fin)."""
+    # tcp z = (cos d, 0, -sin d), tcp y = +y: a pitch of 90 deg + d about y.
+    return (-(radius + reach / 2), 0.0, handle_z, 0.0, PI / 2 + SIDE_GRASP_DOWN, 0.0)
+
+
+def side_handled(name, description, radius, height, colour, wall=0.005, bottom=0.005, segments=10) -> Model:
+    """A round container with a side handle at -x (grasped from the side, :func:`side_grasp_pose`), its spout at
+    +x opposite the handle."""
+    handle_z = min(height * 0.6, height - 0.02) + CLEARANCE
+    shapes = container_shapes(radius, height, wall, bottom=bottom, segments=segments) + \
+        side_handle_shapes(radius, height, handle_z)
+    frames = bowl_frames(radius, height, wall, bottom)
+    frames["grasp"] = ("body", side_grasp_pose(radius, handle_z))
+    frames["handle"] = ("body", (-(radius + 0.0175), 0, handle_z, 0, 0, PI))
+    return Model(name, description, [Link("body", shapes, colour, mass=0.2)], frames=frames)
+
+
+def heatproof_dish() -> Model:
+    return side_handled("heatproof_dish", "Heat-proof dish (U 耐熱容器, 耐熱ボウル): 0.15 m wide, 0.065 m deep, a side "
+                        "handle at -x (grasped from the side so that it can be loaded into the microwave).",
+                        0.075, 0.065, (0.85, 0.92, 0.95, 1.0), segments=12)
+
+
+def mug() -> Model:
+    return side_handled("mug", "Mug (U マグカップ): 0.085 m wide, 0.095 m tall, a handle at -x grasped from the side.",
+                        0.0425, 0.095, (0.92, 0.88, 0.80, 1.0), segments=8)
+
+
+def ramekin() -> Model:
+    return side_handled("ramekin", "Ramekin / pudding cup (U プリンカップ, ココット): 0.08 m wide, 0.05 m deep, a tab at "
+                        "-x grasped from the side.", 0.04, 0.05, (0.96, 0.96, 0.93, 1.0), segments=8)
+
+
+def colander() -> Model:
+    """A colander: a bowl of wall boxes with a rim grasp (its holes are not modelled: the robot does not drain)."""
+    radius, height, wall, bottom = 0.09, 0.07, 0.006, 0.006
+    return Model(
+        "colander", "Colander (U ザル): 0.18 m wide, 0.07 m deep; the holes are not modelled.",
+        [Link("body", container_shapes(radius, height, wall, bottom=bottom, segments=12, bottom_radius=0.065),
+              (0.80, 0.82, 0.70, 1.0), mass=0.2)],
+        frames=bowl_frames(radius, height, wall, bottom))
+
+
+def baking_tray() -> Model:
+    """An oven's baking tray: a flat sheet with a low lip, grasped from above on its -x lip."""
+    length, width, thickness, lip = 0.26, 0.20, 0.004, 0.015
+    shapes = [Shape("box", (length, width, thickness), (0, 0, CLEARANCE + thickness / 2, 0, 0, 0))]
+    for sign in (-1, 1):
+        shapes.append(Shape("box", (length, 0.006, lip), (0, sign * (width / 2 - 0.003), CLEARANCE + lip / 2, 0, 0, 0)))
+        shapes.append(Shape("box", (0.006, width, lip), (sign * (length / 2 - 0.003), 0, CLEARANCE + lip / 2, 0, 0, 0)))
+    return Model(
+        "baking_tray", f"Baking tray (U 天板): {length:.2f} x {width:.2f} m, a {lip:.3f} m lip.",
+        [Link("body", shapes, (0.40, 0.40, 0.42, 1.0), mass=0.5)],
+        frames={"centre": ("body", (0, 0, CLEARANCE + thickness, 0, 0, 0)),
+                "rim": ("body", (0, 0, CLEARANCE + lip, 0, 0, 0)),
+                "grasp": ("body", (-(length / 2 - 0.003), 0, CLEARANCE + lip + 0.005, PI, 0, PI / 2))})
+
+
+#: The microwave (m): a compact counter-top model, its front opening at -x facing the robot.  Outer box, wall
+#: thickness, the inner cavity's height, the turntable's radius and thickness.
+MICROWAVE_DEPTH, MICROWAVE_WIDTH, MICROWAVE_HEIGHT = 0.26, 0.34, 0.32
+MICROWAVE_WALL, MICROWAVE_FLOOR = 0.02, 0.025
+TURNTABLE_RADIUS, TURNTABLE_THICKNESS = 0.11, 0.005
+
+
+def microwave() -> Model:
+    """A counter-top microwave (E 電子レンジ) whose door is open: a shell of boxes (floor, top, back, two sides)
+    round a cavity open at -x, and a turntable on the floor.  The door is not a body: a person or the appliance
+    (a powered door) opens it before the robot loads and closes it for heating; opened, a side door is assumed
+    swung clear of the arm.  Frames: ``centre`` on the turntable's top (where a container stands), ``load_grasp``
+    there with a side grasp's axes (z into the cavity, SIDE_GRASP_DOWN below horizontal: the gripper's orientation
+    holding a side-handled container on the turntable, its handle towards the opening), ``opening`` the front
+    opening's centre (z into the cavity), ``rim`` the cavity's ceiling over the turntable."""
+    d, w, h = MICROWAVE_DEPTH, MICROWAVE_WIDTH, MICROWAVE_HEIGHT
+    t, f = MICROWAVE_WALL, MICROWAVE_FLOOR
+    inner_h = h - t - f
+    table_top = CLEARANCE + f + TURNTABLE_THICKNESS
+    cx = -t / 2  # the cavity's centre along x (the back wall is at +x)
+    shapes = [Shape("box", (d, w, f), (0, 0, CLEARANCE + f / 2, 0, 0, 0)),  # floor
+              Shape("box", (d, w, t), (0, 0, h - t / 2, 0, 0, 0)),  # top
+              Shape("box", (t, w, h - CLEARANCE), (d / 2 - t / 2, 0, CLEARANCE + (h - CLEARANCE) / 2, 0, 0, 0))]
+    for sign in (-1, 1):
+        shapes.append(Shape("box", (d, t, h - CLEARANCE), (0, sign * (w / 2 - t / 2), CLEARANCE + (h - CLEARANCE) / 2,
+                                                            0, 0, 0)))
+    side = 2 * TURNTABLE_RADIUS * math.cos(PI / 8)
+    for angle in (0.0, PI / 4):
+        shapes.append(Shape("box", (side * 0.77, side * 0.77, TURNTABLE_THICKNESS),
+                            (cx, 0, CLEARANCE + f + TURNTABLE_THICKNESS / 2, 0, 0, angle)))
+    return Model(
+        "microwave", f"Counter-top microwave (E 電子レンジ), door open: {d:.2f} x {w:.2f} x {h:.2f} m outside, a cavity "
+        f"{d - t:.2f} deep, {w - 2 * t:.2f} wide, {inner_h:.3f} high open at -x, a turntable {2 * TURNTABLE_RADIUS:.2f} m "
+        "across; the door is opened and closed by a person or the appliance, not by the robot.",
+        [Link("body", shapes, (0.88, 0.88, 0.86, 1.0), mass=12.0)],
+        frames={"centre": ("body", (cx, 0, table_top, 0, 0, 0)),
+                # a side grasp's orientation (SIDE_GRASP_DOWN) over the turntable's centre, the handle towards the
+                # opening: the gripper holds a container standing there, and slides it in and out, with these axes
+                "load_grasp": ("body", (cx, 0, table_top, 0, PI / 2 + SIDE_GRASP_DOWN, 0)),
+                "opening": ("body", (-d / 2, 0, table_top + inner_h / 2, 0, PI / 2, 0)),
+                "rim": ("body", (cx, 0, h - t, 0, 0, 0))})
+
+
 MODELS = [vp6242, gripper, gripper_fingers, table, hot_plate, frying_pan, pot, mixing_bowl, small_bowl, prep_cup,
-          ingredient_tray, plate, whisk, ladle, turner, tongs, rubber_spatula, spoon, pot_lid, pan_lid, pancake]
+          ingredient_tray, plate, whisk, ladle, turner, tongs, rubber_spatula, spoon, pot_lid, pan_lid, pancake,
+          heatproof_dish, mug, ramekin, colander, baking_tray, microwave]
 
 
 PACKAGE_XML = """<?xml version="1.0"?>

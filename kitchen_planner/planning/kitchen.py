@@ -36,13 +36,24 @@ PLACEMENT_RADIUS = {"hot_plate": (0.27, 0.33), "mixing_bowl": (0.21, 0.34), "pla
                     "small_bowl": (0.19, 0.42), "whisk": (0.24, 0.32), "ladle": (0.24, 0.32),
                     "turner": (0.24, 0.32), "tongs": (0.24, 0.32), "rubber_spatula": (0.24, 0.32),
                     "spoon": (0.24, 0.32), "pot_lid": (0.30, 0.38), "pan_lid": (0.30, 0.38),
-                    "prep_cup": (0.21, 0.42), "ingredient_tray": (0.22, 0.40)}
+                    "prep_cup": (0.21, 0.42), "ingredient_tray": (0.22, 0.40),
+                    "heatproof_dish": (0.35, 0.39), "mug": (0.32, 0.40), "ramekin": (0.32, 0.40),
+                    "colander": (0.21, 0.34), "baking_tray": (0.24, 0.32), "microwave": (0.36, 0.38)}
 #: Largest |angle| from the front (rad) for heaters, and for everything else (joint1 turns +-160 deg).
 HEATER_ANGLE_RAD = math.radians(45.0)
 OTHER_ANGLE_RAD = math.radians(155.0)
 #: No footprint closer than this to the base axis, none beyond the table's edge (m).
 ROBOT_KEEP_OUT_M = 0.11
 TABLE_EDGE_M = 0.48
+#: An appliance (role ``appliance``: a microwave 0.28 m deep) is too deep for the radial edge: its footprint need only
+#: stay on the square table (1.0 m, half of it each side of the robot, less FOOTPRINT_GAP_M), which leaves it room
+#: towards the table's corners.
+TABLE_HALF_M = 0.5
+#: An appliance's opening faces this far (rad) from the robot's base: facing the base, its front is 0.25 m from the
+#: base axis and a container held by its side handle (0.09 m from its centre) can be neither outside the opening
+#: nor set down inside it within the arm's reach; turned aside by 60 deg, the container slides in along the table
+#: with the gripper 0.31-0.33 m from the base (planning/appliances.py).
+APPLIANCE_TURN_RAD = math.radians(60.0)
 #: Gap kept between footprints (m).
 FOOTPRINT_GAP_M = 0.015
 #: Greedy placements tried, arrangements checked by IK and collision at most, the placement grid's step (m).
@@ -113,6 +124,12 @@ VIRTUAL_PIECES = (
     _Piece("pan_lid", "pan_lid"),
     # a second pot, for a step done while the first pot cooks on (煮込んでいる間に…ゆでる; objects.ObjectDatabase.entering)
     _Piece("pot_2", "pot", on="hot_plate"),
+    # side-handled containers (a microwave is loaded with them) and the appliance the robot loads
+    _Piece("heatproof_dish", "heatproof_dish"),
+    _Piece("mug", "mug"),
+    _Piece("ramekin", "ramekin"),
+    _Piece("colander", "colander"),
+    _Piece("microwave", "microwave", "E", "電子レンジ"),
 )
 
 
@@ -452,7 +469,10 @@ class _Table:
                 math.hypot(pose[0] - other.x, pose[1] - other.y) < _model_shapes(model)[2] + other.radius
                 + FOOTPRINT_GAP_M]  # bounding circles apart: no clash
         candidate = _table_shapes(name, model, pose)
-        if any(math.hypot(cx, cy) < ROBOT_KEEP_OUT_M + r or math.hypot(cx, cy) + r > TABLE_EDGE_M
+        square = MODEL_ROLES.get(model) == "appliance"
+        if any(math.hypot(cx, cy) < ROBOT_KEEP_OUT_M + r or
+               (max(abs(cx), abs(cy)) + r > TABLE_HALF_M - FOOTPRINT_GAP_M if square
+                else math.hypot(cx, cy) + r > TABLE_EDGE_M)
                for cx, cy, r in candidate.footprint):
             return False
         for other in near:
@@ -523,7 +543,10 @@ def _arrange(pieces, groups, vocab, rng: random.Random, trays: bool = False,
         packed = "sweep" if obj.role == "heater" else \
             ("rings" if trays or piece.name in contents else None)
         chosen = None
-        for pose in _candidates(obj, rng, limit, packed, side):
+        poses = _candidates(obj, rng, limit, packed, side)
+        if obj.role == "appliance":  # its opening turned aside: the arm loads it along the table, not from the base
+            poses = [(x, y, z, yaw + turn) for x, y, z, yaw in poses for turn in (APPLIANCE_TURN_RAD, -APPLIANCE_TURN_RAD)]
+        for pose in poses:
             if not table.fits(obj.name, obj.model_name, pose):
                 continue
             candidate = replace(obj, pose=pose)

@@ -87,6 +87,14 @@ MODEL_ROLES = {
     "spoon": "tool",
     "pot_lid": "lid",
     "pan_lid": "lid",
+    # side-handled containers (grasped from the side: they go into an appliance's front opening)
+    "heatproof_dish": "cookware",
+    "mug": "cookware",
+    "ramekin": "cookware",
+    "colander": "cookware",
+    "baking_tray": "cookware",
+    # an appliance the robot loads (planning/appliances.py): not a heater under cookware, not grasped
+    "microwave": "appliance",
 }
 ROOT_LINK = {"vp6242": "base_link"}  # every other model's root link is "body"
 
@@ -110,6 +118,12 @@ FOOTPRINTS = {
     "spoon": ((-0.09, 0.0, 0.03), (-0.03, 0.0, 0.03), (0.03, 0.0, 0.03), (0.07, 0.0, 0.03)),
     "pot_lid": ((0.0, 0.0, 0.092),),
     "pan_lid": ((0.0, 0.0, 0.112),),
+    "heatproof_dish": ((0.0, 0.0, 0.079), (-0.095, 0.0, 0.025)),
+    "mug": ((0.0, 0.0, 0.047), (-0.06, 0.0, 0.022)),
+    "ramekin": ((0.0, 0.0, 0.044), (-0.058, 0.0, 0.022)),
+    "colander": ((0.0, 0.0, 0.094),),
+    "baking_tray": ((-0.065, -0.05, 0.085), (-0.065, 0.05, 0.085), (0.065, -0.05, 0.085), (0.065, 0.05, 0.085)),
+    "microwave": ((-0.065, -0.085, 0.108), (-0.065, 0.085, 0.108), (0.065, -0.085, 0.108), (0.065, 0.085, 0.108)),
 }
 
 # The ingredient tray's slots (tools/generate_models.py ingredient_tray; its slot_k frames): the (x, y) of each slot
@@ -146,7 +160,16 @@ GRASP_ZONES = {
     "spoon": (-0.066, 0.0, 0.045),
     "pot_lid": (0.0, 0.0, 0.045),
     "pan_lid": (0.0, 0.0, 0.045),
+    # a side grasp: the room is behind the handle, where the fingers come from (along the model's -x)
+    "heatproof_dish": (-0.13, 0.0, 0.045),
+    "mug": (-0.095, 0.0, 0.045),
+    "ramekin": (-0.093, 0.0, 0.045),
+    "colander": (-0.087, 0.0, 0.045),
+    "baking_tray": (-0.127, 0.0, 0.045),
 }
+#: Room the arm needs in front of an appliance it loads (planning/appliances.py): a circle (x, y, radius) in the
+#: model frame (m) before its opening at -x, where the container waits and the gripper reaches in.
+LOADING_ROOMS = {"microwave": (-0.19, 0.0, 0.07)}
 #: The open fingers at a grasp (tools/generate_models.py gripper): each finger's axis lies this far (m) to either
 #: side of the grasp frame along the direction the fingers close (the grasp frame's y axis), a capsule of
 #: GRIPPER_FINGER_RADIUS_M.  Either finger keeps the planner's 10 mm margin plus its 2.5 mm allowance
@@ -156,7 +179,8 @@ GRIPPER_FINGER_RADIUS_M = 0.008
 FINGER_ROOM_M = GRIPPER_FINGER_RADIUS_M + 0.010 + 0.0025
 #: The model axis (of the object's own frame) along which the fingers close at its grasp frame: across a container's
 #: rim radially (``x``: rim_grasp_pose), across a handle or a knob (``y``).
-GRASP_CLOSING_AXIS = {"mixing_bowl": "x", "small_bowl": "x", "prep_cup": "x", "plate": "x"}
+GRASP_CLOSING_AXIS = {"mixing_bowl": "x", "small_bowl": "x", "prep_cup": "x", "plate": "x", "colander": "x",
+                      "baking_tray": "x"}
 
 
 @dataclass(frozen=True)
@@ -615,6 +639,8 @@ def footprint_circles_at(model: str, pose) -> list[tuple[float, float, float]]:
 
 
 def _grasp_zone_in_model(model: str) -> tuple[tuple[float, float, float], ...]:
+    if model in LOADING_ROOMS:
+        return (LOADING_ROOMS[model],)
     if model not in GRASP_ZONES:
         return ()
     zx, zy, r = GRASP_ZONES[model]

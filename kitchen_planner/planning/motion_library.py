@@ -617,6 +617,10 @@ def task_motion(resolved: ResolvedTask, frames: FrameQuery | None = None) -> Tas
     """The primitives of one executable task (raises ValueError for a task that is not executable)."""
     if not resolved.executable:
         raise ValueError(f"step {resolved.step}: {resolved.operation} is not executable: {resolved.reason}")
+    from kitchen_planner.planning.appliances import LoadedTask, loading_motion
+
+    if isinstance(resolved, LoadedTask):  # into an appliance, run it, out (planning/appliances.py)
+        return TaskMotion(resolved.step, resolved.index, resolved.operation, tuple(loading_motion(resolved, frames)))
     op = {"serve": "transfer", "dissolve": "mix"}.get(resolved.operation, resolved.operation)
     lid_off, lid_on = lid_moves(resolved)
     primitives: list[Primitive] = []

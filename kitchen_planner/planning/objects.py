@@ -1301,6 +1301,12 @@ class _Resolver:
     def resolve_operation(self) -> ResolvedTask:
         op = self.op
         appliance = self.appliance()
+        if appliance is not None:
+            from kitchen_planner.planning.appliances import resolve_loading
+
+            loaded = resolve_loading(self, appliance)  # the robot loads it (a microwave in the kitchen)
+            if loaded is not None:
+                return loaded
         if appliance is not None:  # a person loads it: before starting when the food is raw, else during cooking
             why = f"{self.task.operation} in {appliance}, a closed appliance the robot does not load " \
                   f"(vocab/planning/appliances.tsv)"

@@ -1,0 +1,206 @@
+"""Appliances the robot loads (a microwave): the container goes in, the appliance heats, the container comes out.
+
+``vocab/planning/loaded_appliances.tsv`` names each appliance the robot loads (its E headword, its model, the
+operations done in it, the containers that go in, the power when the recipe gives none).  A task in such an
+appliance (「電子レンジ(600W)で3分加熱する」) resolves, when the kitchen has the appliance's model, to a
+:class:`LoadedTask`: the container holding the food is carried in through the front opening and set on the
+turntable, the appliance runs (a ``change`` to its power, a ``wait`` of the task's time, a ``change`` to off),
+and the container is carried out and set down where it stood.  The tracked state is the container's: its
+food stays in it, heated.
+
+Assumptions, stated once: the door is opened and closed by a person or by the appliance itself (a powered
+door); the model is the appliance with its door open and out of the arm's way, and the job's ``change``
+commands mark when it is closed and run.  Only containers held from the side (a side handle: 耐熱容器, マグカップ,
+プリンカップ) go in: a top grasp puts the wrist 0.17 m above the rim, which no cavity admits.
+
+Appliances in ``appliances.tsv`` that this table does not name (the oven, the fridge, the rice cooker), or a
+kitchen without the model, stay a person's task (objects.py).  Drake-free.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass
+
+from kitchen_planner.types import CodeType, ResolvedTask
+
+#: The table and its columns (each row with an example and its source, validated on load: E225).
+TABLE = "loaded_appliances.tsv"
+COLUMNS = ("word", "model", "operations", "containers", "power", "example", "source")
+#: A power (W) written among a task's modifiers (600W, 500Ｗ after normalisation).
+POWER_PATTERN = re.compile(r"^(\d{3,4})\s*[WＷ]$")
+#: A container goes in this far above the turntable (m, its model frame over the turntable's top; its bottom then keeps the
+#: 10 mm margin with the 3 mm tolerance of the key pose), is set down
+#: from there; the carry through the opening keeps it at this height.
+LOAD_HOVER_M = 0.025
+#: The container waits in front of the opening with its wall this far (m) outside the opening's plane (the held
+#: container keeps the 10 mm margin from the appliance while it is carried).
+LOAD_FRONT_GAP_M = 0.02
+#: The carry from the table ends this far (m) above the pose in front of the opening, in open space (an upright
+#: carry straight to the opening's height ran out of RRT-Connect's budget on a loaded machine); the container then
+#: goes down to it in a straight line.
+LOAD_ABOVE_FRONT_M = 0.08
+#: Used when the frames are not known (m from the turntable's centre, along the loading axis).
+LOAD_FRONT_M = 0.22
+#: Lift off the turntable before sliding out (m): the cavity leaves no room for the table's LIFT_M.
+LOAD_LIFT_M = 0.025
+#: The container is let go this far (m) above the turntable's top (its model frame; its collision shapes start 4 mm
+#: above that).
+LOAD_SET_DOWN_M = 0.003
+#: A side grasp's approach below horizontal (rad): tools/generate_models.py SIDE_GRASP_DOWN, the angle of every
+#: side-handled container's grasp frame and of an appliance's load_grasp frame.
+LOAD_GRASP_DOWN_RAD = math.pi / 3
+
+
+@dataclass(frozen=True)
+class LoadedTask(ResolvedTask):
+    """A task done in an appliance the robot loads: ``target`` (the container holding the food) goes into
+    ``appliance``, which runs at ``heat`` (its power, e.g. ``600W``) for ``duration_s``, then comes out."""
+
+    appliance: str = ""
+
+
+def rows(vocab_dir=None) -> tuple[dict[str, str], ...]:
+    """The rows of vocab/planning/loaded_appliances.tsv (E225 naming file and line when malformed)."""
+    from kitchen_planner.paths import REPOSITORY_ROOT, default_vocab_dir
+    from kitchen_planner.planning.objects import _read_planning_table
+
+    directory = default_vocab_dir() if vocab_dir is None else vocab_dir
+    path = directory / "planning" / TABLE
+    if not path.is_file() and vocab_dir is None:
+        path = REPOSITORY_ROOT / "vocab" / "planning" / TABLE
+    return _read_planning_table(str(path), COLUMNS)
+
+
+def loaded_row(word: str) -> dict[str, str] | None:
+    """The row of the appliance with E headword ``word``, None when the robot does not load it."""
+    return next((row for row in rows() if row["word"] == word), None)
+
+
+def appliance_models() -> frozenset[str]:
+    """Model stems of the appliances the robot loads."""
+    return frozenset(row["model"] for row in rows())
+
+
+def _power(resolver, row: dict[str, str]) -> str:
+    for word in resolver.modifiers():
+        match = POWER_PATTERN.match(word.strip())
+        if match:
+            return f"{match.group(1)}W"
+    return row["power"]
+
+
+def _container(resolver):
+    """(container holding the task's food, None) or (None, reason); (None, None) when the food is still in its
+    ingredient containers (raw: a person does it before starting, objects.py)."""
+    db = resolver.db
+    for code in resolver.task.of_type(CodeType.U):
+        obj = db.find_word("U", code.word)
+        if obj is not None and obj.contents:
+            return obj, None
+    if resolver.task.of_type(CodeType.A, CodeType.F):
+        saved = list(resolver.filled)
+        pairs, reason = resolver.foods(media=False, parts=False)
+        resolver.filled[:] = saved
+        if reason:
+            return None, reason
+        holders = list(dict.fromkeys(source for _, source in pairs))
+        if all(db.object(s).role == "ingredient_bowl" for s in holders):
+            return None, None
+        cooking = [s for s in holders if db.object(s).role != "ingredient_bowl"]
+        return db.object(cooking[0]), None
+    current = db.current_container
+    if current is not None and db.object(current).contents and db.object(current).role != "ingredient_bowl":
+        resolver.filled.append(f"container = {current} (current container)")
+        return db.object(current), None
+    return None, "it names no food and no container holds the food being cooked"
+
+
+def resolve_loading(resolver, word: str) -> ResolvedTask | None:
+    """The task of ``resolver`` in the appliance with E headword ``word`` as a :class:`LoadedTask`, a refusal
+    with the reason, or None when the robot does not load it here (no row, no model in the kitchen, an operation
+    not done in it, food still raw in its ingredient containers: objects.py's person's task)."""
+    row = loaded_row(word)
+    if row is None or resolver.task.operation not in row["operations"].split("|"):
+        return None
+    appliance = next((o for o in resolver.db.objects if o.role == "appliance"
+                      and resolver.db.model_of(o.name) == row["model"]), None)
+    if appliance is None:
+        return None
+    container, reason = _container(resolver)
+    if container is None:
+        return resolver.fail(f"{resolver.task.operation} in {word}: {reason}") if reason else None
+    model = resolver.db.model_of(container.name)
+    if model not in row["containers"].split("|"):
+        return resolver.fail(
+            f"{container.name} ({container.vocab_word}) cannot go into {appliance.name}: the gripper holds it from "
+            f"above, and the wrist would not pass the opening; a side-handled container goes in "
+            f"({', '.join(row['containers'].split('|'))})")
+    if resolver.db.heater_for(container.name) is not None:
+        return resolver.fail(f"{container.name} is on a heater: it does not go into {appliance.name}")
+    power = _power(resolver, row)
+    resolver.filled.append(f"{container.name} into {appliance.name} at {power}")
+    return LoadedTask(resolver.step, resolver.index, resolver.task.operation, foods=container.contents,
+                      target=container.name, heater=appliance.name, heat=power, duration_s=resolver.duration(),
+                      modifiers=resolver.modifiers(), filled=tuple(resolver.filled), appliance=appliance.name)
+
+
+#: Waits when the recipe gives no time (s): a microwave task names its time almost always.
+DEFAULT_RUN_S = 60.0
+
+
+def loading_motion(resolved: LoadedTask, frames) -> list:
+    """Pick the container by its side handle, carry it in through the opening onto the turntable, let go and back
+    out; the appliance runs at its power for the task's time and stops; pick the container again, slide it out,
+    set it down where it stood.
+
+    Every pose in and at the appliance is the gripper's at the appliance's ``load_grasp`` frame (a side grasp's
+    axes over the turntable), moved out along the loading axis and up: the container keeps its handle towards the
+    opening and its axes through the slide.  The appliance's frame gives the direction; the container's own frames
+    give where its grasp is (``grasp`` from ``centre`` along the table, from ``body`` up)."""
+    from kitchen_planner.planning.motion_library import APPROACH_M, KeyPose, Primitive, _lift, _pick, _put_back, \
+        rim_radius_m
+
+    container, appliance = resolved.target, resolved.appliance
+    reach = frames.horizontal_distance(container, "centre", "grasp") if frames is not None else None
+    height = frames.vertical_distance(container, "body", "grasp") if frames is not None else None
+    depth = frames.horizontal_distance(appliance, "centre", "opening") if frames is not None else None
+    if reach is None or height is None:
+        raise ValueError(f"{container} has no side grasp the appliance's frames can place")
+    front = LOAD_FRONT_M if depth is None else depth + rim_radius_m(frames, container) + LOAD_FRONT_GAP_M
+    down = LOAD_GRASP_DOWN_RAD
+
+    def at(label: str, out_m: float, up_m: float, fine: bool = True) -> KeyPose:
+        # along the frame's z (into the cavity, ``down`` below horizontal) back by ``along``, then straight up so
+        # that the tcp is (reach + out_m) out of the turntable's centre and (height + up_m) above its top
+        along = (reach + out_m) / math.cos(down)
+        return KeyPose(label, appliance, "load_grasp", offset_m=(0.0, 0.0, height + up_m - along * math.sin(down)),
+                       approach_m=along, orientation="frame", fine=fine, position_tolerance_m=0.003)
+
+    primitives = [*_pick(container), _lift(container, upright=True)]
+    # in front of the opening, then in: each pose solved afresh and joined by a planned path (a straight joint
+    # line from the pose in front rarely stays clear of the opening's edges)
+    primitives.append(Primitive("move", (at(f"{container} above the front of {appliance}", front,
+                                            LOAD_HOVER_M + LOAD_ABOVE_FRONT_M, False),), held=container,
+                                keep_upright=True))
+    primitives.append(Primitive("move", (at(f"{container} in front of {appliance}", front, LOAD_HOVER_M),),
+                                held=container, keep_upright=True))
+    primitives.append(Primitive("move", (at(f"{container} into {appliance}", 0.0, LOAD_HOVER_M, False),),
+                                held=container, keep_upright=True))
+    primitives.append(Primitive("place", (at(f"{container} on the turntable", 0.0, LOAD_SET_DOWN_M),), held=container))
+    primitives.append(Primitive("release", grip="open", grasp_object=container))
+    primitives.append(Primitive("leave", (KeyPose(f"leave {container}", container, "grasp", approach_m=APPROACH_M,
+                                                  fine=True),)))
+    primitives.append(Primitive("change", change=f"{appliance}={resolved.heat}"))
+    wait = resolved.duration_s if resolved.duration_s is not None else DEFAULT_RUN_S
+    primitives.append(Primitive("wait", wait_s=wait))
+    primitives.append(Primitive("change", change=f"{appliance}=off"))
+    primitives.extend(_pick(container))
+    # off the turntable: relative to the appliance (a held object's own frames are where it stood on the table)
+    primitives.append(Primitive("lift", (at(f"lift {container} off the turntable", 0.0, LOAD_SET_DOWN_M + LOAD_LIFT_M),),
+                                held=container, keep_upright=True))
+    primitives.append(Primitive("move", (at(f"{container} out of {appliance}", front, LOAD_SET_DOWN_M + LOAD_LIFT_M,
+                                            False),), held=container, keep_upright=True))
+    primitives.extend(_put_back(container))
+    return primitives
