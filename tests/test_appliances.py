@@ -153,3 +153,13 @@ def test_a_microwave_task_plans_and_verifies(tmp_path):
     assert [s.status for s in stats.statuses] == ["planned", "planned"]
     assert any(seg.change == "microwave=600W" for seg in plan.segments)
     verify_plan(plan, kitchen.layout)
+
+
+def test_a_crowded_kitchen_places_the_microwave_first_with_the_heaters():
+    """Past six ingredient containers (prep cups on trays) the microwave is placed among the first pieces."""
+    names = [f"材料{k}" for k in range(8)]
+    recipe = analysis("crowded", names, [[["add", f"F:{name}", "U:耐熱容器"]] for name in names]
+                      + [[["microwave", "E:電子レンジ", "S:2分"]]])
+    kitchen = compose_kitchen(recipe, validate=False)
+    assert "microwave" in kitchen.pieces and not kitchen.left_out
+    assert any(o.model_name == "prep_cup" for o in kitchen.layout.objects)

@@ -45,7 +45,7 @@ OTHER_ANGLE_RAD = math.radians(155.0)
 #: No footprint closer than this to the base axis, none beyond the table's edge (m).
 ROBOT_KEEP_OUT_M = 0.11
 TABLE_EDGE_M = 0.48
-#: An appliance (role ``appliance``: a microwave 0.28 m deep) is too deep for the radial edge: its footprint need only
+#: An appliance (role ``appliance``: a microwave 0.26 m deep) is too deep for the radial edge: its footprint need only
 #: stay on the square table (1.0 m, half of it each side of the robot, less FOOTPRINT_GAP_M), which leaves it room
 #: towards the table's corners.
 TABLE_HALF_M = 0.5
@@ -54,6 +54,10 @@ TABLE_HALF_M = 0.5
 #: nor set down inside it within the arm's reach; turned aside by 60 deg, the container slides in along the table
 #: with the gripper 0.31-0.33 m from the base (planning/appliances.py).
 APPLIANCE_TURN_RAD = math.radians(60.0)
+#: Largest |angle| from the front (rad) of an appliance's reference point: its opening turned aside, the pose in front
+#: of it lies up to about 35 deg farther round, which must stay within joint1's +-160 deg (placed at 178 deg, the
+#: webstyle dev a22 microwave's front pose had no IK).
+APPLIANCE_ANGLE_RAD = math.radians(100.0)
 #: Gap kept between footprints (m).
 FOOTPRINT_GAP_M = 0.015
 #: Greedy placements tried, arrangements checked by IK and collision at most, the placement grid's step (m).
@@ -71,13 +75,16 @@ SHRINK_TRIES = 30
 FREE_CONTAINERS_MAX = 6
 CUP_MAX_INGREDIENTS = 2
 #: The placing orders on a crowded table (ingredient trays in use), by role, the greedy placements alternating
-#: between them: heaters with their cookware first, then the tools (long: each needs a free radial strip) before the
+#: between them: heaters with their cookware first (and an appliance: the largest footprint), then the tools (long:
+#: each needs a free radial strip) before the
 #: large round pieces, the trays and the bowls, or after them (in the gaps); every piece packed ring by ring from the
 #: front.  (Measured, seed 0, 10 greedy placements each: the one-pot tests/data/fixtures/twenty_ingredients.txt fits
 #: everything 6 times with the tools first, never with them last; a two-burner twenty-ingredient kitchen gets
 #: further with them last.)
-CROWDED_ORDERS = ({"heater": 0, "tool": 1, "plate": 2, "lid": 2, "cookware": 2, "tray": 3, "ingredient_bowl": 4},
-                  {"heater": 0, "plate": 1, "lid": 1, "cookware": 1, "tray": 2, "ingredient_bowl": 3, "tool": 4})
+CROWDED_ORDERS = ({"heater": 0, "appliance": 0, "tool": 1, "plate": 2, "lid": 2, "cookware": 2, "tray": 3,
+                   "ingredient_bowl": 4},
+                  {"heater": 0, "appliance": 0, "plate": 1, "lid": 1, "cookware": 1, "tray": 2, "ingredient_bowl": 3,
+                   "tool": 4})
 #: Ingredient containers fill the table in sectors of this angle, the front one first (rad).
 RING_SECTOR_RAD = math.radians(60.0)
 
@@ -539,7 +546,8 @@ def _arrange(pieces, groups, vocab, rng: random.Random, trays: bool = False,
     side = rng.choice((-1.0, 1.0))
     for piece, standing in units:
         obj = _placed(piece, vocab, contents=contents.get(piece.name, ()))
-        limit = HEATER_ANGLE_RAD if obj.role == "heater" else OTHER_ANGLE_RAD
+        limit = HEATER_ANGLE_RAD if obj.role == "heater" else \
+            (APPLIANCE_ANGLE_RAD if obj.role == "appliance" else OTHER_ANGLE_RAD)
         packed = "sweep" if obj.role == "heater" else \
             ("rings" if trays or piece.name in contents else None)
         chosen = None
