@@ -139,6 +139,8 @@ def test_the_loading_motion_puts_the_container_in_runs_the_appliance_and_takes_i
     assert placed_in.key_poses[0].frame == "load_grasp"
     put_back = motion.primitives[-3]
     assert put_back.name == "place" and put_back.key_poses[0].reference == "heatproof_dish"  # where it stood
+    carries = [p for p in motion.primitives if p.name in ("move", "lift") and p.held == "heatproof_dish"]
+    assert len(carries) >= 6 and all(p.keep_upright for p in carries)  # full the whole way, back to the table too
 
 
 @pytest.mark.slow
