@@ -41,11 +41,9 @@ LOAD_FRONT_GAP_M = 0.02
 #: carry straight to the opening's height ran out of RRT-Connect's budget on a loaded machine); the container then
 #: goes down to it in a straight line.
 LOAD_ABOVE_FRONT_M = 0.08
-#: The container carried to and from the appliance, full, stays this level (rad; the planner's 14.5 deg for held
-#: food is the limit, this leaves room for the grasp's and the load pose's 0.03 rad orientation tolerances).  The
-#: carry back to the table had no upright constraint at first (the library's put-back carries an emptied container):
-#: the independent verifier refused it at 16.0 deg (E735).
-LOAD_UPRIGHT_RAD = math.radians(8.0)
+#: (The full container is carried upright the whole way, at the planner's limit for held food, back to the table too:
+#: the library's put-back carries a container it has emptied, and without the constraint the independent verifier
+#: refused the carry back at 16.0 deg, E735.)
 #: Used when the frames are not known (m from the turntable's centre, along the loading axis).
 LOAD_FRONT_M = 0.22
 #: Lift off the turntable before sliding out (m): the cavity leaves no room for the table's LIFT_M.
@@ -188,13 +186,11 @@ def loading_motion(resolved: LoadedTask, frames) -> list:
     # line from the pose in front rarely stays clear of the opening's edges)
     primitives.append(Primitive("move", (at(f"{container} above the front of {appliance}", front,
                                             LOAD_HOVER_M + LOAD_ABOVE_FRONT_M, False),), held=container,
-                                keep_upright=True, upright_limit_rad=LOAD_UPRIGHT_RAD))
+                                keep_upright=True))
     primitives.append(Primitive("move", (at(f"{container} in front of {appliance}", front, LOAD_HOVER_M),),
-                                held=container, keep_upright=True,
-                                upright_limit_rad=LOAD_UPRIGHT_RAD))
+                                held=container, keep_upright=True))
     primitives.append(Primitive("move", (at(f"{container} into {appliance}", 0.0, LOAD_HOVER_M, False),),
-                                held=container, keep_upright=True,
-                                upright_limit_rad=LOAD_UPRIGHT_RAD))
+                                held=container, keep_upright=True))
     primitives.append(Primitive("place", (at(f"{container} on the turntable", 0.0, LOAD_SET_DOWN_M),), held=container))
     primitives.append(Primitive("release", grip="open", grasp_object=container))
     primitives.append(Primitive("leave", (KeyPose(f"leave {container}", container, "grasp", approach_m=APPROACH_M,
@@ -206,13 +202,11 @@ def loading_motion(resolved: LoadedTask, frames) -> list:
     primitives.extend(_pick(container))
     # off the turntable: relative to the appliance (a held object's own frames are where it stood on the table)
     primitives.append(Primitive("lift", (at(f"lift {container} off the turntable", 0.0, LOAD_SET_DOWN_M + LOAD_LIFT_M),),
-                                held=container, keep_upright=True,
-                                upright_limit_rad=LOAD_UPRIGHT_RAD))
+                                held=container, keep_upright=True))
     primitives.append(Primitive("move", (at(f"{container} out of {appliance}", front, LOAD_SET_DOWN_M + LOAD_LIFT_M,
-                                            False),), held=container, keep_upright=True,
-                                upright_limit_rad=LOAD_UPRIGHT_RAD))
+                                            False),), held=container, keep_upright=True))
     # back where it stood, full: carried upright (motion_library's put-back carries a container it has emptied)
     back = list(_put_back(container))
-    back[0] = Primitive("move", back[0].key_poses, held=container, keep_upright=True, upright_limit_rad=LOAD_UPRIGHT_RAD)
+    back[0] = Primitive("move", back[0].key_poses, held=container, keep_upright=True)
     primitives.extend(back)
     return primitives
