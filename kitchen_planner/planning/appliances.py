@@ -41,9 +41,6 @@ LOAD_FRONT_GAP_M = 0.02
 #: carry straight to the opening's height ran out of RRT-Connect's budget on a loaded machine); the container then
 #: goes down to it in a straight line.
 LOAD_ABOVE_FRONT_M = 0.08
-#: (The full container is carried upright the whole way, at the planner's limit for held food, back to the table too:
-#: the library's put-back carries a container it has emptied, and without the constraint the independent verifier
-#: refused the carry back at 16.0 deg, E735.)
 #: Used when the frames are not known (m from the turntable's centre, along the loading axis).
 LOAD_FRONT_M = 0.22
 #: Lift off the turntable before sliding out (m): the cavity leaves no room for the table's LIFT_M.
@@ -161,7 +158,9 @@ def loading_motion(resolved: LoadedTask, frames) -> list:
     Every pose in and at the appliance is the gripper's at the appliance's ``load_grasp`` frame (a side grasp's
     axes over the turntable), moved out along the loading axis and up: the container keeps its handle towards the
     opening and its axes through the slide.  The appliance's frame gives the direction; the container's own frames
-    give where its grasp is (``grasp`` from ``centre`` along the table, from ``body`` up)."""
+    give where its grasp is (``grasp`` from ``centre`` along the table, from ``body`` up).  The full container is
+    carried upright the whole way, at the planner's limit for held food, back to the table too (the library's
+    put-back carries a container it has emptied: without the constraint the verifier refused it at 16.0 deg, E735)."""
     from kitchen_planner.planning.motion_library import APPROACH_M, KeyPose, Primitive, _lift, _pick, _put_back, \
         rim_radius_m
 
