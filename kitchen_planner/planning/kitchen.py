@@ -134,8 +134,7 @@ VIRTUAL_PIECES = (
     # side-handled containers (a microwave is loaded with them) and the appliance the robot loads
     _Piece("heatproof_dish", "heatproof_dish"),
     _Piece("mug", "mug"),
-    _Piece("ramekin", "ramekin"),
-    _Piece("colander", "colander"),
+    _Piece("ramekin", "ramekin"),  # (the colander has a model for a given layout, no piece: the robot does not drain)
     _Piece("microwave", "microwave", "E", "電子レンジ"),
 )
 
