@@ -151,7 +151,8 @@ def test_a_microwave_task_plans_and_verifies(tmp_path):
 
     recipe = analysis("r", ["鶏肉"], [[["add", "F:鶏肉", "U:耐熱容器"]], [["microwave", "E:電子レンジ", "S:3分"]]])
     kitchen = compose_kitchen(recipe)
-    plan, stats = plan_recipe_with_stats(recipe, kitchen.layout, PlannerOptions())
+    # the count budgets only: the wall-clock safety stops (E607) depend on the machine's load, not on the motion
+    plan, stats = plan_recipe_with_stats(recipe, kitchen.layout, PlannerOptions(move_budget_s=None, task_budget_s=None))
     assert [s.status for s in stats.statuses] == ["planned", "planned"]
     assert any(seg.change == "microwave=600W" for seg in plan.segments)
     verify_plan(plan, kitchen.layout)
