@@ -204,6 +204,9 @@ def main(argv=None) -> int:
             procedure_done += per_recipe[path][0]
             print(f"planned+verified {label:44s} {done:3d}/{per_recipe[path][1]:3d}  {verdict[:90]}  "
                   f"({time.perf_counter() - t0:.0f} s)", flush=True)
+            for status in statuses:
+                if status.status == SKIPPED:
+                    print(f"    skip step {status.step} {status.operation}: {status.reason[:160]}", flush=True)
         if robot_total:
             print(f"planned and verified share ({min(args.plan, len(per_recipe))} recipes): {planned_total}/{robot_total} "
                   f"= {100.0 * planned_total / robot_total:.1f} % (procedure level on the same recipes: "

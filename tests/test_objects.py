@@ -967,3 +967,71 @@ def test_a_garnish_sharing_the_seasonings_container_is_still_sprinkled_onto_the_
     resolved, _ = resolve_recipe(ObjectDatabase.from_layout(layout, recipe), recipe)
     sprinkle = resolved[-1]
     assert sprinkle.executable and sprinkle.target == "plate" and sprinkle.foods == ("パセリ",), sprinkle.reason
+
+
+def _grouped(recipe, groups, surfaces):
+    """``recipe`` with ingredient lines in groups (index -> group marks) and food codes written as a group's mark
+    ((step, task, word) -> surface), as the analysis writes 「Bを加える」."""
+    ingredients = tuple(dataclasses.replace(i, groups=groups.get(k, ())) for k, i in enumerate(recipe.recipe.ingredients))
+    steps = []
+    for step in recipe.steps:
+        sentences = []
+        for sentence in step.sentences:
+            tasks = tuple(dataclasses.replace(task, codes=tuple(
+                dataclasses.replace(c, surface=surfaces.get((step.n, k, c.word), c.surface)) for c in task.codes))
+                for k, task in enumerate(sentence.tasks))
+            sentences.append(dataclasses.replace(sentence, tasks=tasks))
+        steps.append(dataclasses.replace(step, sentences=tuple(sentences)))
+    return dataclasses.replace(recipe, recipe=dataclasses.replace(recipe.recipe, ingredients=ingredients),
+                               steps=tuple(steps))
+
+
+def _two_group_recipe():
+    """【A】酒 ねぎ, 豚肉, 【B】味噌 酒: 「Aと豚肉を鍋に入れてゆでる」「Bは混ぜ合わせておく」「フライパンで…Bを加える」."""
+    recipe = analysis("r", ["酒", "ねぎ", "豚肉", "味噌", "酒"], [
+        [["add", "A:酒", "F:ねぎ", "F:豚肉", "E:鍋"], ["parboil"]],
+        [["mix", "A:味噌", "A:酒"]],
+        [["add", "A:味噌", "A:酒", "E:フライパン"], ["stir_fry"]],
+    ])
+    return _grouped(recipe, {0: ("A",), 1: ("A",), 3: ("B",), 4: ("B",)},
+                    {(1, 0, "酒"): "A", (1, 0, "ねぎ"): "A", (2, 0, "味噌"): "B", (2, 0, "酒"): "B",
+                     (3, 0, "味噌"): "B", (3, 0, "酒"): "B"})
+
+
+def test_a_name_listed_in_two_groups_is_two_ingredients_each_named_by_its_group():
+    """酒 in 【A】 and in 【B】: 「Aを入れる」 takes group A's 酒, 「Bを加える」 group B's (``酒（B）``), each whole from its
+    own container (not one 酒 used twice, the second group's mixed where the first one went)."""
+    from kitchen_planner.planning.objects import kitchen_ingredients, listed_entries
+
+    recipe = _two_group_recipe()
+    assert kitchen_ingredients(recipe) == ("酒", "ねぎ", "豚肉", "味噌", "酒（B）")
+    assert [e[2] for e in listed_entries(recipe)] == [("A",), ("A",), (), ("B",), ("B",)]
+    resolved, snapshots = composed_resolution(recipe)
+    add_a, _, _, add_b, _ = resolved
+    assert add_a.executable and "酒" in add_a.foods and "酒（B）" not in add_a.foods and not parts_of(add_a)
+    assert add_b.executable and set(add_b.foods) == {"味噌", "酒（B）"} and add_b.target == "frying_pan", add_b
+    pot = snapshots[-1].object("pot")
+    assert "酒" in pot.contents and "酒（B）" not in pot.contents
+
+
+def test_raw_foods_mixed_together_while_a_pot_cooks_are_mixed_apart_from_it():
+    """「Bは混ぜ合わせておく」 while the pork boils in the pot (the current container): B's seasonings are mixed in their
+    own shared container, never in the pot; in separate containers with no empty bowl, refused with the reason."""
+    recipe = _two_group_recipe()
+    resolved, snapshots = composed_resolution(recipe)
+    mix = resolved[2]
+    assert mix.executable and mix.target.startswith("ingredient") and mix.target != "pot", mix
+    assert set(snapshots[3].object(mix.target).contents) == {"味噌", "酒（B）"}
+    assert "味噌" not in snapshots[3].object("pot").contents
+
+    # each food in its own container and no empty bowl: refused, not mixed in the pot
+    from kitchen_planner.planning.layout import load_layout
+
+    layout = load_layout()
+    kept = tuple(o for o in layout.objects if o.role != "cookware" or o.name != "mixing_bowl")
+    recipe = analysis("r", ["豚肉", "味噌", "酒"], [[["add", "F:豚肉", "E:ホットプレート"], ["bake"]],
+                                                  [["mix", "A:味噌", "A:酒"]]])
+    resolved, _ = resolve_recipe(ObjectDatabase.from_layout(dataclasses.replace(layout, objects=kept), recipe), recipe)
+    assert resolved[1].executable, resolved[1]
+    mix = resolved[-1]
+    assert not mix.executable and "no empty bowl" in mix.reason and "hot_plate" in mix.reason, mix

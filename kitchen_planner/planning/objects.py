@@ -263,7 +263,7 @@ def _seasonings_put_in_twice(analysis: RecipeAnalysis, ingredient_named) -> tupl
     for _, task in analysis.tasks:
         if task.operation not in _PUTTING_IN:
             continue
-        named = {ingredient_named(c.word) for c in task.of_type(CodeType.A)
+        named = {ingredient_named(c) for c in task.of_type(CodeType.A)
                  if c.ref is None and not c.word.startswith("@") and c.role != Role.TARGET}
         for name in named:
             counts[name] = counts.get(name, 0) + 1
@@ -496,6 +496,8 @@ class ObjectDatabase:
     container_refs: tuple[tuple[int, int, int], ...] = ()  # (step, index, offset) of @N codes naming a container (2の鍋)
     stirred_first: tuple[tuple[int, int], ...] = ()  # (step, index) of mixes the next task puts in (混ぜてから回し入れる)
     stirred: tuple[int, int, str] | None = None  # (step, index, container) of the last such mix, in its own container
+    grouped_entries: tuple[tuple[str, str, tuple[str, ...]], ...] = ()  # (kitchen name, listed name, groups) of the
+    # lines of a name listed in several groups (listed_entries)
 
     # ---------------------------------------------------------------- building
 
@@ -520,10 +522,11 @@ class ObjectDatabase:
             objects.append(ObjectState(name=placed.name, code=code, code_type=placed.code_type or "",
                                        vocab_word=placed.vocab_word, pose=tuple(placed.pose), role=placed.role))
         names = kitchen_ingredients(analysis)
+        entries = listed_entries(analysis)
         counters = {"A": 0, "F": 0}
         codes: list[tuple[str, str]] = []
         for name in names:
-            code_type = ingredient_types.get(name, "F")
+            code_type = ingredient_types.get(name, ingredient_types.get(_without_notes(name), "F"))
             codes.append((name, f"{code_type}{counters[code_type]}"))
             counters[code_type] += 1
         code_of = dict(codes)
@@ -543,7 +546,8 @@ class ObjectDatabase:
                        set_aside=tuple((n, index) for n, index, task in _indexed_tasks(analysis)
                                        if task.operation == "transfer" and transfer_sense(_verb(task)) == "aside"),
                        collective=_collective_tasks(analysis), parallel_steps=_parallel_steps(analysis),
-                       unlisted=tuple(n for n in names if n not in {i.name for i in analysis.recipe.ingredients}),
+                       unlisted=tuple(n for n in names if n not in {e for e, _, _ in entries}),
+                       grouped_entries=tuple(e for e in entries if sum(1 for o in entries if o[1] == e[1]) > 1),
                        upcoming=_upcoming_heater_operations(analysis), container_refs=_container_refs(analysis),
                        stirred_first=_stirred_then_put_in(analysis),
                        covered_later=tuple((n, index) for n, index, _ in _indexed_tasks(analysis)
@@ -551,7 +555,7 @@ class ObjectDatabase:
                                                   next(s for s in analysis.steps if s.n == n).tasks[index + 1:])))
         in_parts = tuple(dict.fromkeys(database.ingredient_named(word) for (_, _, _, word), portion
                                        in database.code_portions if portion == "rest"))
-        in_parts += tuple(name for name in _seasonings_put_in_twice(analysis, database.ingredient_named)
+        in_parts += tuple(name for name in _seasonings_put_in_twice(analysis, database.ingredient_of)
                           if name not in in_parts)
         return replace(database, in_parts=in_parts)._with_supports()
 
@@ -657,6 +661,16 @@ class ObjectDatabase:
         if word in names:
             return word
         return _listed_name(word, names) or word
+
+    def ingredient_of(self, code) -> str:
+        """The ingredient a food code names: :meth:`ingredient_named`, except that a code written as a group's mark
+        (「Bを加える」: surface ``B``) names that group's line of an ingredient listed in several groups (酒 in 【A】
+        and 【B】: ``酒（B）``, :func:`listed_entries`)."""
+        name = self.ingredient_named(code.word)
+        for entry, listed, groups in self.grouped_entries:
+            if code.surface in groups and (listed == name or _without_notes(listed) == _without_notes(name)):
+                return entry
+        return name
 
     def step_result(self, step: int) -> str | None:
         for n, name in self.step_results:
@@ -844,9 +858,28 @@ class ObjectDatabase:
                        prerequisite_pairs=self.prerequisite_pairs + (pairs,))
 
 
+def listed_entries(analysis: RecipeAnalysis) -> tuple[tuple[str, str, tuple[str, ...]], ...]:
+    """(kitchen name, listed name, groups) of each ingredient line, once per name and group: a name listed again
+    under another group (酒 in 【A】 and in 【B】) is a second ingredient, named with its group's mark in brackets
+    (``酒（B）``), so that each group's container holds its own (the steps name it by the group: 「Bを加える」)."""
+    entries: list[tuple[str, str, tuple[str, ...]]] = []
+    seen: dict[str, set[tuple[str, ...]]] = {}
+    for ingredient in analysis.recipe.ingredients:
+        groups = tuple(ingredient.groups)
+        if groups in seen.get(ingredient.name, set()):
+            continue
+        name = ingredient.name
+        if ingredient.name in seen:
+            name = f"{ingredient.name}（{groups[0] if groups else len(seen[ingredient.name]) + 1}）"
+        seen.setdefault(ingredient.name, set()).add(groups)
+        entries.append((name, ingredient.name, groups))
+    return tuple(entries)
+
+
 def kitchen_ingredients(analysis: RecipeAnalysis) -> tuple[str, ...]:
-    """The recipe's ingredients (list order, once each), then the A codes its steps name that the list lacks."""
-    names = list(dict.fromkeys(i.name for i in analysis.recipe.ingredients))
+    """The recipe's ingredients (list order, once each per group: :func:`listed_entries`), then the A codes its
+    steps name that the list lacks."""
+    names = [name for name, _, _ in listed_entries(analysis)]
     listed = tuple(names)
     for _, task in analysis.tasks:
         for code in task.of_type(CodeType.A):
@@ -861,7 +894,8 @@ def _listed_name(word: str, names: tuple[str, ...]) -> str | None:
     if len(word) < 2:
         return None
     matches = [n for n in names if _without_notes(n) == word or _short_form_of(word, _without_notes(n))]
-    return matches[0] if len(matches) == 1 else None
+    # one listed name, or one name listed under several groups (its first line: 料理酒 and 料理酒（B）)
+    return matches[0] if len({_without_notes(n) for n in matches}) == 1 else None
 
 
 def _assign_ingredients(layout, analysis, names, bowls) -> dict[str, tuple[str, ...]]:
@@ -1071,7 +1105,7 @@ class _Resolver:
                 for food in self.db.object(container).contents or (code.word,):
                     pairs.append((food, container))
                 continue
-            word = self.db.ingredient_named(code.word)
+            word = self.db.ingredient_of(code)
             if word != code.word:
                 self.filled.append(f"{code.word} = {word} (the ingredient list's name)")
             if word in self.db.missing_ingredients:
@@ -1483,6 +1517,19 @@ class _Resolver:
             self.filled.append(f"container = {cooking[0]} (holds {pairs[0][0]})")
             return cooking[0]
         current = self.db.current_container
+        foods = {f for f, _ in pairs}
+        if not heated and raw and not cooking and len(foods) >= 2 and self.op in MIXING_OPERATIONS \
+                and current is not None and self.db.heater_for(current) is not None:
+            # 「Bは混ぜ合わせておく」 while the pork boils: raw foods named together are mixed with each other, apart
+            # from what cooks (in their shared container, else an empty bowl), never into the pot in use
+            if len(set(raw)) == 1:
+                self.filled.append(f"container = {raw[0]} (holds {', '.join(sorted(foods))}; {current} is cooking)")
+                return raw[0]
+            bowl = self.free_bowl()
+            if bowl is None:
+                self.busy_reason = (f"{', '.join(f for f, _ in pairs)} are in separate containers and the kitchen has "
+                                    f"no empty bowl to mix them in ({current} is cooking)")
+            return bowl
         if current is not None and self.db.object(current).role != "ingredient_bowl" and \
                 (not heated or self.db.heater_for(current) is not None) and self.mixable(current):
             self.filled.append(f"container = {current} (current container)")
@@ -1542,7 +1589,7 @@ class _Resolver:
         elif pairs:
             target_name = self.working_container(pairs, heated)
             if target_name is None:
-                return self.fail(f"no container named for {self.task.operation} and none holds "
+                return self.fail(self.busy_reason or f"no container named for {self.task.operation} and none holds "
                                  f"{', '.join(f for f, _ in pairs)}{' on a heater' if heated else ''}")
         elif self.db.current_container and self.mixable(self.db.current_container):
             target_name = self.db.current_container
