@@ -244,11 +244,14 @@ def test_mixing_in_a_pan_on_the_heater_leans_the_tool_as_stirring_does():
 
 
 def test_a_deep_container_is_carried_high_enough_over_its_target_for_its_bottom_to_clear_the_rim():
-    recipe = analysis("r", ["水", "塩"], [[["add", "A:水", "E:鍋"]], [["transfer", "U:皿"]], [["add", "A:塩", "U:皿"]]])
+    from kitchen_planner.types import ResolvedTask
+
+    recipe = analysis("r", ["水", "塩"], [[["add", "A:水", "E:鍋"]], [["add", "A:塩", "U:皿"]]])
     tasks, _ = _composed_motions(recipe)
-    pot_over = next(k for p in tasks[(2, "transfer")].primitives for k in p.key_poses if k.label == "pot spout above plate")
+    pour = library.task_motion(ResolvedTask(2, 0, "pour", sources=("pot",), foods=("水",), target="plate"), _Frames())
+    pot_over = next(k for p in pour.primitives for k in p.key_poses if k.label == "pot spout above plate")
     assert pot_over.offset_m[2] == pytest.approx(0.090 + library.BOTTOM_ABOVE_RIM_M)
-    bowl_over = next(k for p in tasks[(3, "add")].primitives for k in p.key_poses if "spout above plate" in k.label)
+    bowl_over = next(k for p in tasks[(2, "add")].primitives for k in p.key_poses if "spout above plate" in k.label)
     assert bowl_over.offset_m[2] == pytest.approx(library.ABOVE_RIM_M)  # a shallow bowl: the usual height
 
 
@@ -315,3 +318,63 @@ def test_every_point_of_a_stirring_circle_in_the_deep_pot_is_reachable():
         assert math.hypot(*key.offset_m[:2]) == pytest.approx(radius)
         q = solve_ik(scene, planner.ik_target(key, "turner", q), q, planner.rng, planner._ik_options(mix, key))
         assert scene.min_distance(q) >= -1e-6
+
+
+class _PotFrames(_Frames):
+    """_Frames with model stems (the ladle's cup scoops)."""
+
+    def model_name(self, obj):
+        return {"ladle": "ladle", "turner": "turner", "pot": "pot", "plate": "plate"}.get(obj)
+
+
+def test_food_served_out_of_a_pot_is_scooped_with_the_ladle_not_the_pot_carried_full_over_the_plate():
+    """「器に盛る」 from the pot naming no tool: default_tools.tsv's ``from:pot`` row gives the ladle; its cup dips into
+    the pot (a task contact), is carried level over the plate and tilted there; the pot stays on its burner."""
+    recipe = analysis("r", ["水", "じゃがいも"], [[["add", "A:水", "F:じゃがいも", "E:鍋"], ["simmer"]],
+                                               [["transfer", "U:皿"]]])
+    from kitchen_planner.planning.kitchen import compose_kitchen
+
+    kitchen = compose_kitchen(recipe, validate=False)
+    assert "ladle" in {o.name for o in kitchen.layout.objects}  # the kitchen composed for it has one
+    database = ObjectDatabase.from_layout(kitchen.layout, recipe)
+    resolved, _ = resolve_recipe(database, recipe)
+    serve = resolved[-1]
+    assert serve.executable and serve.sources == ("pot",) and serve.target == "plate" and serve.tool == "ladle", serve
+    motion = library.task_motion(serve, _PotFrames())
+    assert [p.grasp_object for p in motion.primitives if p.name == "grab"] == ["ladle"]  # never the pot
+    scoop = next(p for p in motion.primitives if p.name == "scoop")
+    assert {k.reference for k in scoop.key_poses} == {"pot"}
+    carry = next(p for p in motion.primitives if p.name == "move" and p.keep_upright)
+    assert carry.held == "ladle" and carry.key_poses[-1].reference == "plate"
+    assert any(k.orientation == "tool_tilt" and k.reference == "plate" for p in motion.primitives if p.name == "pour"
+               for k in p.key_poses)
+
+
+def test_a_transfer_with_a_named_ladle_scoops_and_one_with_a_turner_slides_under():
+    from kitchen_planner.types import ResolvedTask
+
+    ladle = library.task_motion(ResolvedTask(1, 0, "transfer", sources=("pot",), foods=("x",), target="plate",
+                                             tool="ladle"), _PotFrames())
+    turner = library.task_motion(ResolvedTask(1, 0, "transfer", sources=("hot_plate",), foods=("x",),
+                                              target="plate", tool="turner"), _PotFrames())
+    assert "scoop" in _names(ladle) and any(k.label.startswith("ladle dip in pot") for p in ladle.primitives
+                                            for k in p.key_poses)
+    assert not any("under food" in k.label for p in ladle.primitives for k in p.key_poses)
+    assert any("under food" in k.label for p in turner.primitives for k in p.key_poses)
+
+
+def test_a_serving_tool_row_names_its_source_model_and_a_missing_tool_is_a_stated_refusal():
+    from kitchen_planner.planning.objects import serving_tool_word
+
+    assert serving_tool_word("transfer", "pot") == "お玉" and serving_tool_word("serve", "pot") == "お玉"
+    assert serving_tool_word("transfer", "frying_pan") is None  # a pan is poured out by its handle
+    import dataclasses
+
+    from kitchen_planner.planning.kitchen import compose_kitchen
+
+    recipe = analysis("r", ["水", "じゃがいも"], [[["add", "A:水", "F:じゃがいも", "E:鍋"], ["simmer"]],
+                                               [["transfer", "U:皿"]]])
+    layout = compose_kitchen(recipe, validate=False).layout
+    without = dataclasses.replace(layout, objects=tuple(o for o in layout.objects if o.name != "ladle"))
+    resolved, _ = resolve_recipe(ObjectDatabase.from_layout(without, recipe), recipe)
+    assert not resolved[-1].executable and "お玉" in resolved[-1].reason and "pot" in resolved[-1].reason

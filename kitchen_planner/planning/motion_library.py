@@ -613,6 +613,16 @@ def _heater_motion(resolved: ResolvedTask) -> list[Primitive]:
     return primitives
 
 
+#: Tool models whose head is a cup that carries food (scooped from a source, carried level, poured).
+SCOOPING_MODELS = frozenset({"ladle"})
+
+
+def _scoops(tool: str | None, frames: FrameQuery | None) -> bool:
+    """Whether ``tool`` is a scooping tool (:data:`SCOOPING_MODELS`, with a tip frame at its cup)."""
+    return tool is not None and frames is not None and frames.model_name(tool) in SCOOPING_MODELS \
+        and frames.has_frame(tool, "tip")
+
+
 def task_motion(resolved: ResolvedTask, frames: FrameQuery | None = None) -> TaskMotion:
     """The primitives of one executable task (raises ValueError for a task that is not executable)."""
     if not resolved.executable:
@@ -640,7 +650,10 @@ def task_motion(resolved: ResolvedTask, frames: FrameQuery | None = None) -> Tas
     elif op in FLIP_OPERATIONS:
         primitives.extend(_flip_motion(resolved, frames))
     elif op in TRANSFER_OPERATIONS:
-        primitives.extend(_transfer_motion(resolved, frames))
+        if _scoops(resolved.tool, frames):  # served out with a ladle: scooped, carried level, poured
+            primitives.extend(_ladle_motion(resolved, frames))
+        else:
+            primitives.extend(_transfer_motion(resolved, frames))
     elif op in HEATER_OPERATIONS or op in WAIT_OPERATIONS:
         primitives.extend(_add_motion(resolved, frames))  # foods still in their containers go in first
         primitives.extend(_heater_motion(resolved))

@@ -169,7 +169,7 @@ def _read_planning_table(path: str, columns: tuple[str, ...]) -> tuple[dict[str,
             if row["portion"] not in PORTIONS or row["side"] not in PORTION_SIDES:
                 raise VocabularyError(f"side must be {' or '.join(PORTION_SIDES)} and portion {' or '.join(PORTIONS)}"
                                       f" in {line!r}", path=path, line=number, code="E225")
-        if row.get("where", "any") not in TOOL_PLACES:
+        if row.get("where", "any") not in TOOL_PLACES and not row.get("where", "").startswith(TOOL_FROM_PREFIX):
             raise VocabularyError(f"where must be {' or '.join(TOOL_PLACES)} in {line!r}", path=path, line=number,
                                   code="E225")
         if row.get("sense", "on") not in COVER_SENSES + TRANSFER_SENSES or \
@@ -370,8 +370,11 @@ DEFAULT_HEAT = "medium"
 #: Heat a heater operation sets when it names none (heat_off turns it off).
 DEFAULT_HEAT_BY_OPERATION = {"heat_off": "off"}
 
-#: Where a default tool row applies (default_tools.tsv): anywhere, or in cookware on a heater.
+#: Where a default tool row applies (default_tools.tsv): anywhere, in cookware on a heater, or (``from:<model>``)
+#: taking food out of a container of that model (from a deep pot, food is served with a ladle: a turner's blade
+#: does not reach its floor and a full pot is not carried over the plate).
 TOOL_PLACES = ("any", "heater")
+TOOL_FROM_PREFIX = "from:"
 
 
 def default_tool_word(operation: str, on_heater: bool = False) -> str | None:
@@ -382,6 +385,15 @@ def default_tool_word(operation: str, on_heater: bool = False) -> str | None:
         for row in rows:
             if row["operation"] == operation and row["where"] == place:
                 return row["word"]
+    return None
+
+
+def serving_tool_word(operation: str, source_model: str) -> str | None:
+    """The T word of the tool ``operation`` takes food out of a container of model ``source_model`` with
+    (default_tools.tsv ``from:<model>`` rows: from a pot, the ladle), or None."""
+    for row in planning_table("default_tools.tsv"):
+        if row["operation"] == operation and row["where"] == f"{TOOL_FROM_PREFIX}{source_model}":
+            return row["word"]
     return None
 
 
@@ -1796,6 +1808,13 @@ class _Resolver:
         # a pan is poured out whole; some of what it holds (鶏肉を取り出す) is lifted out with a tool
         some_of = source_obj.role != "ingredient_bowl" and bool(taken) and taken < set(source_obj.contents)
         needs_turner = source_obj.role == "heater" or not _grabbable(self.db, source_obj) or some_of
+        serving = serving_tool_word(self.op, self.db.model_of(source)) if tool is None else None
+        if serving is not None:  # 「器に盛る」 from the pot: a ladle, not the whole pot carried over the plate
+            tool = self.db.find_word("T", serving)
+            if tool is None:
+                return self.fail(f"food is served out of {_label_of(self.db, source)} with {serving}, and the "
+                                 f"kitchen has none")
+            self.filled.append(f"tool = {tool.name} (served out of {source})")
         if tool is None and needs_turner:
             tool = self.default_tool()
             if tool is None:
@@ -1838,6 +1857,12 @@ def _short_form_of(word: str, name: str) -> bool:
     if len(name) <= len(word) or not name.endswith(word[-1]):
         return False
     return name[0] == word[0] or name.endswith(word) or name.endswith(_voiced(word[0]) + word[1:])
+
+
+def _label_of(db: ObjectDatabase, name: str) -> str:
+    """``name (word)`` of an object with a vocabulary word, else its name."""
+    word = db.object(name).vocab_word
+    return f"{name} ({word})" if word and word != name else name
 
 
 def food_in(db: ObjectDatabase, food: str, container: str) -> bool:
