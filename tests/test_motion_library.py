@@ -378,3 +378,39 @@ def test_a_serving_tool_row_names_its_source_model_and_a_missing_tool_is_a_state
     without = dataclasses.replace(layout, objects=tuple(o for o in layout.objects if o.name != "ladle"))
     resolved, _ = resolve_recipe(ObjectDatabase.from_layout(without, recipe), recipe)
     assert not resolved[-1].executable and "お玉" in resolved[-1].reason and "pot" in resolved[-1].reason
+
+
+class _HeightFrames(_PotFrames):
+    """World heights of the frames (m): a bowl's spout at 0.05 on the table, the pot's rim on its burner at 0.135,
+    the frying pan's spout at 0.075, the plate's rim at 0.016, the mixing bowl's rim at 0.08."""
+
+    HEIGHTS = {("ingredient_1", "spout"): 0.05, ("pot", "rim"): 0.135, ("frying_pan", "spout"): 0.075,
+               ("plate", "rim"): 0.016, ("mixing_bowl", "rim"): 0.08, ("pot", "spout"): 0.135}
+
+    def height(self, obj, frame):
+        return self.HEIGHTS.get((obj, frame))
+
+
+def test_a_held_container_is_carried_level_rising_first_onto_a_tall_pot_and_lowered_last_onto_the_plate():
+    """A diagonal carry passes through a tall pot's wall or the bowls beside the plate: onto the pot the bowl first
+    rises above its own place to the pour's height, then goes across level; a pan poured onto the plate goes across
+    at its lifted height, then down; a level carry (a bowl into the mixing bowl) has no extra waypoint."""
+    from kitchen_planner.types import ResolvedTask
+
+    def carry(source, target):
+        motion = library.task_motion(ResolvedTask(1, 0, "add", sources=(source,), foods=("x",), target=target),
+                                     _HeightFrames())
+        return next(p for p in motion.primitives if p.name == "move" and p.held == source and p.keep_upright)
+
+    onto_pot = carry("ingredient_1", "pot")
+    raised, final = onto_pot.key_poses
+    assert raised.reference == "ingredient_1" and raised.moving == "spout" and raised.orientation == "upright"
+    assert 0.05 + raised.offset_m[2] == pytest.approx(0.135 + final.offset_m[2])  # level with the pour
+    assert final.label == "ingredient_1 spout above pot"
+    onto_plate = carry("frying_pan", "plate")
+    level, final = onto_plate.key_poses
+    assert level.reference == "plate" and level.orientation == "upright"
+    assert 0.016 + level.offset_m[2] == pytest.approx(0.075 + library.LIFT_M)  # at the lifted height
+    assert final.offset_m[2] < level.offset_m[2]
+    assert [k.label for k in carry("ingredient_1", "mixing_bowl").key_poses] == ["ingredient_1 spout above mixing_bowl"]
+    assert onto_plate.keep_upright and onto_pot.keep_upright

@@ -1035,3 +1035,17 @@ def test_raw_foods_mixed_together_while_a_pot_cooks_are_mixed_apart_from_it():
     assert resolved[1].executable, resolved[1]
     mix = resolved[-1]
     assert not mix.executable and "no empty bowl" in mix.reason and "hot_plate" in mix.reason, mix
+
+
+def test_raw_foods_mixed_in_a_sentence_that_stir_fries_them_next_are_mixed_in_the_pan():
+    """「フライパンに油を熱し、1をほぐしながら炒める」: the mix is part of the stir-fry (the sentence cooks next with no
+    cookware named), so the foods go into the pan in use, not mixed apart in their own container."""
+    recipe = analysis("r", ["豚肉", "酒", "片栗粉", "油"], [
+        [["add", "A:油", "E:フライパン"], ["heat", "C:medium"]],
+        [["mix", "F:豚肉", "A:酒", "A:片栗粉"], ["stir_fry"]],
+    ])
+    resolved, snapshots = composed_resolution(recipe)
+    mix, fry = resolved[2:]
+    assert mix.executable and mix.target == "frying_pan", mix
+    assert fry.executable and fry.target == "frying_pan", fry.reason
+    assert {"豚肉", "酒", "片栗粉"} <= set(snapshots[-1].object("frying_pan").contents)

@@ -92,3 +92,18 @@ def test_cooking_needs_food_in_the_cookware_but_heating_an_empty_pan_is_fine(lay
     heat, bake = resolve(layout, recipe)
     assert heat.executable
     assert not bake.executable and "holds no food to bake" in bake.reason
+
+
+def test_seasonings_mixed_on_the_named_plate_are_mixed_in_their_own_container_and_food_on_a_plate_is_refused():
+    """「Bは小さめの器に合わせておく」 with 器 read as the (empty, flat) plate: the seasonings named together, sharing one
+    ingredient container, are mixed there, the plate left empty; food already on the plate still cannot be mixed."""
+    from kitchen_planner.planning.kitchen import compose_kitchen
+
+    recipe = analysis("r", ["醤油", "砂糖", "卵"], [[["mix", "A:醤油", "A:砂糖", "U:皿"]], [["add", "F:卵", "U:皿"]],
+                                                  [["mix", "U:皿", "T:泡立て器"]]])
+    layout = compose_kitchen(recipe, validate=False).layout
+    resolved, snapshots = resolve_recipe(ObjectDatabase.from_layout(layout, recipe), recipe)
+    mix, _, on_plate = resolved
+    assert mix.executable and mix.target.startswith("ingredient") and mix.target != "plate", mix
+    assert not snapshots[1].object("plate").contents
+    assert not on_plate.executable and "not a container food can be mixed in" in on_plate.reason

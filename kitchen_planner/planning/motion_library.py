@@ -344,6 +344,10 @@ class FrameQuery:  # pragma: no cover - protocol
 
     def has_frame(self, obj: str, frame: str) -> bool: ...
 
+    def height(self, obj: str, frame: str) -> float | None:
+        """How high (m) ``frame`` of ``obj`` is above the world origin where it stands, None when it has none."""
+        return None
+
     def model_name(self, obj: str) -> str | None:
         """The model stem of ``obj`` (``hot_plate``), None when unknown."""
         return None
@@ -366,7 +370,7 @@ def _add_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primi
         primitives.extend(_pick(source))
         primitives.append(_lift(source, upright=True))
         above = spout_above_rim_m(frames, source)
-        primitives.append(Primitive("move", (
+        primitives.append(Primitive("move", _carry_keys(source, target, frames, above) + (
             KeyPose(f"{source} spout above {target}", target, "rim", offset_m=(0.0, 0.0, above),
                     moving="spout", orientation="upright"),
         ), held=source, keep_upright=True))
@@ -383,6 +387,36 @@ def _add_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primi
         primitives.extend(_put_back(source))
     primitives.extend(_food_appears(resolved, frames))
     return primitives
+
+
+#: A held container's carry goes through level waypoints when its spout's height after the lift and over the
+#: target differ by more than this (m): the straight joint line of a diagonal carry (a bowl rising onto a tall pot,
+#: a pan lowered onto the plate beside the bowls) passes through the target's wall or the bowls on the way, and an
+#: upright path around them is a constrained search (E602/E607 in devset/01-nikujaga, 10-chinjao-rosu).
+CARRY_LEVEL_STEP_M = 0.03
+
+
+def _carry_keys(source: str, target: str, frames: FrameQuery | None, above: float) -> tuple[KeyPose, ...]:
+    """Waypoints of a held container's carry to its pour over ``target`` (spout ``above`` the target's rim): up to
+    the carry height above its own place first when the pour is higher than the lift (onto a tall pot), over the
+    target at the carry height then down when it is lower (a pan onto the plate); none when they are level
+    (within CARRY_LEVEL_STEP_M) or the heights are unknown.  The carry height is the higher of the two."""
+    lifted = frames.height(source, "spout") if frames is not None else None
+    rim = frames.height(target, "rim") if frames is not None else None
+    if lifted is None or rim is None:
+        return ()
+    lifted += LIFT_M
+    pour = rim + above
+    carry = max(lifted, pour)
+    keys = []
+    if carry - lifted > CARRY_LEVEL_STEP_M:
+        keys.append(KeyPose(f"{source} raised to its carry height", source, "spout",
+                            offset_m=(0.0, 0.0, carry - lifted + LIFT_M), moving="spout", orientation="upright",
+                            fine=True))
+    if carry - pour > CARRY_LEVEL_STEP_M:
+        keys.append(KeyPose(f"{source} carried level over {target}", target, "rim", offset_m=(0.0, 0.0, carry - rim),
+                            moving="spout", orientation="upright"))
+    return tuple(keys)
 
 
 def food_model_for(operation: str, surface_model: str | None, foods: tuple[str, ...]) -> str | None:

@@ -1531,9 +1531,11 @@ class _Resolver:
         current = self.db.current_container
         foods = {f for f, _ in pairs}
         if not heated and raw and not cooking and len(foods) >= 2 and self.op in MIXING_OPERATIONS \
-                and current is not None and self.db.heater_for(current) is not None:
+                and current is not None and self.db.heater_for(current) is not None \
+                and (self.step, self.index) not in dict(self.db.upcoming):
             # 「Bは混ぜ合わせておく」 while the pork boils: raw foods named together are mixed with each other, apart
-            # from what cooks (in their shared container, else an empty bowl), never into the pot in use
+            # from what cooks (in their shared container, else an empty bowl), never into the pot in use; not when
+            # the sentence cooks them next (「1をほぐしながら炒める」: mixed in the pan it stir-fries in)
             if len(set(raw)) == 1:
                 self.filled.append(f"container = {raw[0]} (holds {', '.join(sorted(foods))}; {current} is cooking)")
                 return raw[0]
@@ -1592,7 +1594,15 @@ class _Resolver:
             return named
         target, tool, pairs = named
         heated = self.op == "stir_fry"
-        if target is not None:
+        shared = {s for _, s in pairs}
+        if target is not None and not self.mixable(target.name) and len(shared) == 1 and not target.contents \
+                and self.db.object(next(iter(shared))).role == "ingredient_bowl" and len(pairs) >= 2:
+            # 「Bは小さめの器に合わせておく」 with 器 read as the plate, which is flat: the foods named together are
+            # mixed in the container they share (a vessel of their own), the empty plate left for serving
+            target_name = next(iter(shared))
+            self.filled.append(f"container = {target_name} (holds {', '.join(f for f, _ in pairs)}; {target.name} "
+                               f"is flat: they are mixed in their own container)")
+        elif target is not None:
             target_name = target.name
         elif pairs and (self.step, self.index) in self.db.stirred_first and len({s for _, s in pairs}) == 1 \
                 and self.db.object(pairs[0][1]).role == "ingredient_bowl":

@@ -136,6 +136,9 @@ class _FrameQuery(library.FrameQuery):
         return float(self.scene.frame_pose(obj, frame_b).translation()[2]
                      - self.scene.frame_pose(obj, frame_a).translation()[2])
 
+    def height(self, obj: str, frame: str) -> float | None:
+        return float(self.scene.frame_pose(obj, frame).translation()[2]) if self.has_frame(obj, frame) else None
+
     def horizontal_distance(self, obj: str, frame_a: str, frame_b: str) -> float | None:
         if not (self.has_frame(obj, frame_a) and self.has_frame(obj, frame_b)):
             return None
