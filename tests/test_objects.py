@@ -1049,3 +1049,28 @@ def test_raw_foods_mixed_in_a_sentence_that_stir_fries_them_next_are_mixed_in_th
     assert mix.executable and mix.target == "frying_pan", mix
     assert fry.executable and fry.target == "frying_pan", fry.reason
     assert {"豚肉", "酒", "片栗粉"} <= set(snapshots[-1].object("frying_pan").contents)
+
+
+def test_a_drain_done_by_a_person_leaves_the_liquid_behind_and_the_food_goes_on_alone():
+    """「スパゲッティはザルで湯を切り、フライパンに加える」: the drain is a person's task during cooking (skipped, the reason
+    says what it pours away); after it the pot's 湯 (drained_liquids.tsv) is gone, so the add moves the pasta alone,
+    never the boiling water into the pan.  A drain of food with no drained liquid changes nothing."""
+    from kitchen_planner.planning.objects import drained_liquid
+
+    recipe = analysis("r", ["湯", "スパゲッティ", "油"], [
+        [["add", "A:湯", "E:鍋"], ["boil"], ["add", "F:スパゲッティ"], ["parboil"]],
+        [["add", "A:油", "E:フライパン"], ["heat"]],
+        [["drain", "F:スパゲッティ"], ["add", "F:@1", "E:フライパン"]],
+    ])
+    resolved, snapshots = composed_resolution(recipe)
+    drain, add = resolved[-2:]
+    assert not drain.executable and "poured away" in drain.reason and "湯" in drain.reason, drain
+    assert add.executable and "湯" not in add.foods and "スパゲッティ" in add.foods, add
+    assert "湯" not in snapshots[-1].object("frying_pan").contents
+    assert drained_liquid("湯") and drained_liquid("水") and not drained_liquid("スパゲッティ")
+
+    fried = analysis("r", ["豚肉", "油"], [[["add", "A:油", "E:フライパン"], ["heat"], ["stir_fry", "F:豚肉"]],
+                                         [["drain", "F:豚肉"]]])
+    resolved, snapshots = composed_resolution(fried)
+    assert not resolved[-1].executable and "poured away" not in resolved[-1].reason
+    assert snapshots[-1].object("frying_pan").contents == snapshots[-2].object("frying_pan").contents

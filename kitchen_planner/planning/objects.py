@@ -114,6 +114,7 @@ PLANNING_TABLES = {
     "parallel_cues.tsv": ("pattern", "example", "source"),
     "default_tools.tsv": ("operation", "where", "word", "example", "source"),
     "appliances.tsv": ("word", "example", "source"),
+    "drained_liquids.tsv": ("word", "example", "source"),
 }
 #: What a cover verb may do with a lid (cover_senses.tsv).
 COVER_SENSES = ("on", "off", "none")
@@ -421,6 +422,21 @@ class LiddedTask(PortionedTask):
 def lid_moves(task: ResolvedTask) -> tuple[tuple[tuple[str, str], ...], tuple[tuple[str, str], ...]]:
     """(lid_off, lid_on) of a task (both empty for a task that moves no lid)."""
     return (getattr(task, "lid_off", ()), getattr(task, "lid_on", ()))
+
+
+def drained_liquid(food: str) -> bool:
+    """Whether ``food`` (an ingredient name or headword) is a liquid that draining pours away (湯を切る, 水気を切る:
+    vocab/planning/drained_liquids.tsv), compared without its bracketed notes."""
+    return any(row["word"] in (food, _without_notes(food)) for row in planning_table("drained_liquids.tsv"))
+
+
+@dataclass(frozen=True)
+class DrainedTask(ResolvedTask):
+    """A drain the robot cannot do (spec section 3: ``none``), done by a person during cooking: ``drained`` lists the
+    (container, liquid) pairs it pours away, which the tracked state leaves out after it (the pasta goes on, its
+    boiling water does not)."""
+
+    drained: tuple[tuple[str, str], ...] = ()
 
 
 @dataclass(frozen=True)
@@ -811,6 +827,9 @@ class ObjectDatabase:
             database = self
             if resolved.target is not None and resolved.target != self.current_container:
                 database = replace(database, current_container=resolved.target)  # the container it names is in use
+            for container, liquid in getattr(resolved, "drained", ()):  # a person drained it: the liquid is gone
+                obj = database.object(container)
+                database = database._replace_object(container, contents=tuple(f for f in obj.contents if f != liquid))
             if resolved.step in self.skipped_steps:
                 return database
             return replace(database, skipped_steps=self.skipped_steps + (resolved.step,))
@@ -1328,7 +1347,16 @@ class _Resolver:
         if cooking:
             # it cannot be done before starting (its food is cooked or mixed by then): a person does it during
             # cooking, so the robot's plan skips it with this reason rather than listing it as mise-en-place
-            return self.fail(f"{no_motion}, and it acts on food already in {', '.join(cooking)}: {DURING_COOKING}")
+            failed = self.fail(f"{no_motion}, and it acts on food already in {', '.join(cooking)}: {DURING_COOKING}")
+            drained = tuple((c, f) for c in cooking for f in self.db.object(c).contents if drained_liquid(f)) \
+                if self.op == "drain" else ()
+            if drained and len(drained) < sum(len(self.db.object(c).contents) for c in cooking):
+                # the liquid is poured away, the food stays for the next task (not the pot's water with the pasta)
+                values = {f.name: getattr(failed, f.name) for f in fields(ResolvedTask)}
+                values["reason"] = (f"{failed.reason}; after it {', '.join(f for _, f in drained)} is no longer in "
+                                    f"{', '.join(dict.fromkeys(c for c, _ in drained))} (poured away)")
+                return DrainedTask(**values, drained=drained)
+            return failed
         sources = tuple(dict.fromkeys(s for _, s in pairs))
         foods = tuple(dict.fromkeys(f for f, _ in pairs))
         target, _ = self.cookware((CodeType.E, CodeType.U))
