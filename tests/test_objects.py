@@ -1074,3 +1074,24 @@ def test_a_drain_done_by_a_person_leaves_the_liquid_behind_and_the_food_goes_on_
     resolved, snapshots = composed_resolution(fried)
     assert not resolved[-1].executable and "poured away" not in resolved[-1].reason
     assert snapshots[-1].object("frying_pan").contents == snapshots[-2].object("frying_pan").contents
+
+
+def test_serving_then_pouring_the_liquid_takes_the_pieces_first_and_the_liquid_after_both_ladled_out_of_the_pot():
+    """「器に盛り、煮汁をかける」 from the pot: the serving takes the solid pieces (F) with the ladle, the liquid (water
+    and seasonings, A) stays in the pot, and 煮汁 (content_parts.tsv) names it there: ladled over the plate, never
+    「already on the plate」 and never the pot carried full over it.  Served alone, the dish goes out whole."""
+    from kitchen_planner.planning.objects import content_part
+
+    simmered = [["add", "A:水", "A:醤油", "F:かぼちゃ", "E:鍋"], ["simmer"]]
+    recipe = analysis("r", ["水", "醤油", "かぼちゃ"], [simmered, [["transfer", "U:皿"], ["pour", "F:煮汁"]]])
+    resolved, snapshots = composed_resolution(recipe)
+    serve, pour = resolved[-2:]
+    assert serve.executable and serve.foods == ("かぼちゃ",) and serve.tool == "ladle", serve
+    assert pour.executable and pour.sources == ("pot",) and set(pour.foods) == {"水", "醤油"}, pour
+    assert pour.target == "plate" and pour.tool == "ladle"
+    assert set(snapshots[-1].object("plate").contents) == {"水", "醤油", "かぼちゃ"}
+    assert content_part("煮汁") == "liquid" and content_part("具") == "solid" and content_part("かぼちゃ") is None
+
+    whole = analysis("r", ["水", "醤油", "かぼちゃ"], [simmered, [["transfer", "U:皿"]]])
+    resolved, _ = composed_resolution(whole)
+    assert set(resolved[-1].foods) == {"水", "醤油", "かぼちゃ"}

@@ -115,7 +115,11 @@ PLANNING_TABLES = {
     "default_tools.tsv": ("operation", "where", "word", "example", "source"),
     "appliances.tsv": ("word", "example", "source"),
     "drained_liquids.tsv": ("word", "example", "source"),
+    "content_parts.tsv": ("word", "part", "example", "source"),
 }
+#: Which part of a cooked dish's contents a word names (content_parts.tsv): the ``solid`` pieces (具材: the foods,
+#: F codes) or the ``liquid`` they cooked in (煮汁, スープ: water, stock and seasonings, A codes).
+CONTENT_PARTS = ("solid", "liquid")
 #: What a cover verb may do with a lid (cover_senses.tsv).
 COVER_SENSES = ("on", "off", "none")
 #: Where a transfer verb puts food when no destination is named (transfer_senses.tsv): ``into`` the cookware in
@@ -172,6 +176,9 @@ def _read_planning_table(path: str, columns: tuple[str, ...]) -> tuple[dict[str,
                                       f" in {line!r}", path=path, line=number, code="E225")
         if row.get("where", "any") not in TOOL_PLACES and not row.get("where", "").startswith(TOOL_FROM_PREFIX):
             raise VocabularyError(f"where must be {' or '.join(TOOL_PLACES)} in {line!r}", path=path, line=number,
+                                  code="E225")
+        if row.get("part", "solid") not in CONTENT_PARTS:
+            raise VocabularyError(f"part must be {' or '.join(CONTENT_PARTS)} in {line!r}", path=path, line=number,
                                   code="E225")
         if row.get("sense", "on") not in COVER_SENSES + TRANSFER_SENSES or \
                 row.get("type", "E") not in (("E", "U", "T") if "model" in columns else ("E", "U")):
@@ -424,6 +431,30 @@ def lid_moves(task: ResolvedTask) -> tuple[tuple[tuple[str, str], ...], tuple[tu
     return (getattr(task, "lid_off", ()), getattr(task, "lid_on", ()))
 
 
+def content_part(word: str) -> str | None:
+    """``solid`` or ``liquid`` when the F headword ``word`` names that part of a cooked dish (具材; 煮汁, スープ:
+    vocab/planning/content_parts.tsv), else None."""
+    for row in planning_table("content_parts.tsv"):
+        if row["word"] == word:
+            return row["part"]
+    return None
+
+
+def _liquid_poured_after(analysis: RecipeAnalysis) -> tuple[tuple[int, int], ...]:
+    """(step, task index) of each transfer followed later in its step by a pour or add of a word naming the liquid
+    (「器に盛り、煮汁をかける」): the serving takes the solid pieces, the liquid is poured over them after."""
+    found = []
+    for step in analysis.steps:
+        tasks = step.tasks
+        for k, task in enumerate(tasks):
+            if task.operation in TRANSFER_OPERATIONS and any(
+                    later.operation in MOVING_OPERATIONS
+                    and any(content_part(c.word) == "liquid" for c in later.of_type(CodeType.F))
+                    for later in tasks[k + 1:]):
+                found.append((step.n, k))
+    return tuple(found)
+
+
 def drained_liquid(food: str) -> bool:
     """Whether ``food`` (an ingredient name or headword) is a liquid that draining pours away (湯を切る, 水気を切る:
     vocab/planning/drained_liquids.tsv), compared without its bracketed notes."""
@@ -524,6 +555,7 @@ class ObjectDatabase:
     container_refs: tuple[tuple[int, int, int], ...] = ()  # (step, index, offset) of @N codes naming a container (2の鍋)
     stirred_first: tuple[tuple[int, int], ...] = ()  # (step, index) of mixes the next task puts in (混ぜてから回し入れる)
     stirred: tuple[int, int, str] | None = None  # (step, index, container) of the last such mix, in its own container
+    liquid_after: tuple[tuple[int, int], ...] = ()  # (step, index) of servings whose liquid is poured after them
     grouped_entries: tuple[tuple[str, str, tuple[str, ...]], ...] = ()  # (kitchen name, listed name, groups) of the
     # lines of a name listed in several groups (listed_entries)
 
@@ -576,6 +608,7 @@ class ObjectDatabase:
                        collective=_collective_tasks(analysis), parallel_steps=_parallel_steps(analysis),
                        unlisted=tuple(n for n in names if n not in {e for e, _, _ in entries}),
                        grouped_entries=tuple(e for e in entries if sum(1 for o in entries if o[1] == e[1]) > 1),
+                       liquid_after=_liquid_poured_after(analysis),
                        upcoming=_upcoming_heater_operations(analysis), container_refs=_container_refs(analysis),
                        stirred_first=_stirred_then_put_in(analysis),
                        covered_later=tuple((n, index) for n, index, _ in _indexed_tasks(analysis)
@@ -1149,6 +1182,14 @@ class _Resolver:
                 return pairs, f"{word} was used up earlier and is in no container"
             if code.type == CodeType.A:
                 return pairs, f"{code.word} is not in the recipe's ingredient list, so no ingredient bowl holds it"
+            part = content_part(code.word)
+            if part is not None:  # 具材 / 煮汁: that part of the latest dish cooked in cookware
+                found = self.dish_part(part)
+                if not found:
+                    return pairs, f"{code.word}: no cookware holds the {part} part of a dish"
+                self.filled.append(f"{code.word} = the {part} part of {found[0][1]}")
+                pairs.extend(found)
+                continue
             # an intermediate product (生地): the current mixture (the latest other one when that is the target)
             container = self.db.current_container
             if avoid is not None and container == avoid:
@@ -1168,6 +1209,24 @@ class _Resolver:
             if pair not in unique:
                 unique.append(pair)
         return unique, None
+
+    def is_solid(self, food: str) -> bool:
+        """Whether ``food`` is one of a dish's solid pieces (an F-coded ingredient; water, stock and seasonings,
+        A codes, are its liquid)."""
+        return dict(self.db.ingredient_codes).get(food, "F").startswith("F") and not drained_liquid(food)
+
+    def dish_part(self, part: str) -> list[tuple[str, str]]:
+        """(food, container) of the ``part`` (solid or liquid) of the latest dish in cookware (not a plate, not an
+        ingredient container) that still holds some of it."""
+        names = [n for _, n in reversed(self.db.step_results)] + [o.name for o in self.db.objects]
+        for name in dict.fromkeys(names):
+            obj = self.db.object(name)
+            if obj.role != "cookware":
+                continue
+            foods = [f for f in obj.contents if self.is_solid(f) == (part == "solid")]
+            if foods:
+                return [(f, name) for f in foods]
+        return []
 
     def mixed_elsewhere(self, current: str | None) -> str | None:
         """For an intermediate product (生地, タネ) while the cookware in use was not mixed in (a pan with oil just
@@ -1517,6 +1576,14 @@ class _Resolver:
         if not pairs:
             return self.fail(f"the food is already in {target_name}")
         sources = tuple(dict.fromkeys(s for _, s in pairs))
+        serving = serving_tool_word(self.op, self.db.model_of(sources[0])) if tool is None and len(sources) == 1 \
+            else None
+        if serving is not None:  # 「煮汁をかける」 out of the pot: ladled, not the pot carried full over the plate
+            tool = self.db.find_word("T", serving)
+            if tool is None:
+                return self.fail(f"{self.task.operation} out of {_label_of(self.db, sources[0])} is done with "
+                                 f"{serving}, and the kitchen has none")
+            self.filled.append(f"tool = {tool.name} ({self.task.operation} out of {sources[0]})")
         return ResolvedTask(self.step, self.index, self.task.operation, sources=sources,
                             foods=tuple(f for f, _ in pairs), target=target_name,
                             tool=tool.name if tool else None, heat=self.heat(self._heater_name(target_name)),
@@ -1841,6 +1908,11 @@ class _Resolver:
             self.filled.append(f"destination = {plate.name}")
         if destination.name == source:
             return self.fail(f"the food is already in {source}")
+        if (self.step, self.index) in self.db.liquid_after and self.db.object(source).role == "cookware":
+            solids = [(f, s) for f, s in pairs if s != source or self.is_solid(f)]
+            if solids and len(solids) < len(pairs):  # 「器に盛り、煮汁をかける」: the pieces now, the liquid after
+                self.filled.append(f"the solid pieces only: the liquid stays in {source} to be poured after")
+                pairs = solids
         source_obj = self.db.object(source)
         taken = {f for f, s in pairs if s == source}
         # a pan is poured out whole; some of what it holds (鶏肉を取り出す) is lifted out with a tool
