@@ -741,14 +741,15 @@ def test_a_mixture_put_into_the_pan_in_use_is_the_other_mixture_not_the_pans_oil
 
 
 def test_a_referenced_food_taken_out_of_the_pot_it_cooked_in_moves_alone_with_a_tool():
-    """「【1】の豚肉を取り出す」: the pork leaves the pot on the turner; the water and the leek stay."""
+    """「【1】の豚肉を取り出す」: the pork leaves the pot with a tool, the ladle (default_tools.tsv from:pot: a turner's
+    blade does not reach a deep pot's floor); the water and the leek stay."""
     recipe = _with_verbs(analysis("r", ["豚肉", "長ねぎ", "水"], [
         [["add", "A:水", "F:豚肉", "F:長ねぎ", "E:鍋"], ["parboil", "S:20分"]],
         [["transfer", "F:@1|豚肉"]],
     ]), {(2, 0): "取り出す"})
     resolved, snapshots = composed_resolution(recipe)
     out = resolved[-1]
-    assert out.executable and out.foods == ("豚肉",) and out.sources == ("pot",) and out.tool == "turner", out.reason
+    assert out.executable and out.foods == ("豚肉",) and out.sources == ("pot",) and out.tool == "ladle", out.reason
     assert set(snapshots[-1].object("pot").contents) == {"水", "長ねぎ"}
 
 
