@@ -414,3 +414,24 @@ def test_a_held_container_is_carried_level_rising_first_onto_a_tall_pot_and_lowe
     assert final.offset_m[2] < level.offset_m[2]
     assert [k.label for k in carry("ingredient_1", "mixing_bowl").key_poses] == ["ingredient_1 spout above mixing_bowl"]
     assert onto_plate.keep_upright and onto_pot.keep_upright
+
+
+def test_a_full_ladle_out_of_a_tall_pot_is_carried_across_at_its_height_then_lowered_over_the_plate():
+    from kitchen_planner.types import ResolvedTask
+
+    motion = library.task_motion(ResolvedTask(1, 0, "transfer", sources=("pot",), foods=("x",), target="plate",
+                                              tool="ladle"), _LadleHeights())
+    carry = next(p for p in motion.primitives if p.name == "move" and p.held == "ladle" and p.keep_upright)
+    level, over = carry.key_poses
+    assert level.reference == "plate" and level.orientation == over.orientation == "flat"
+    assert 0.012 + level.offset_m[2] == pytest.approx(0.135 + library.ABOVE_RIM_M)  # the height it left the pot at
+    assert over.offset_m[2] == pytest.approx(library.ABOVE_RIM_M)
+    pancake = library.task_motion(ResolvedTask(1, 0, "pour", sources=("mixing_bowl",), foods=("x",),
+                                               target="hot_plate", tool="ladle"), _LadleHeights())
+    carry = next(p for p in pancake.primitives if p.name == "move" and p.held == "ladle" and p.keep_upright)
+    assert len(carry.key_poses) == 1  # out of a low bowl onto the hot plate: level already
+
+
+class _LadleHeights(_HeightFrames):
+    HEIGHTS = {**_HeightFrames.HEIGHTS, ("plate", "centre"): 0.012, ("mixing_bowl", "rim"): 0.08,
+               ("hot_plate", "centre"): 0.035}

@@ -396,6 +396,13 @@ def _add_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primi
 CARRY_LEVEL_STEP_M = 0.03
 
 
+#: A full ladle goes across level, then down, when the rim it came out of is this much higher than the target's
+#: centre (m): out of the pot onto the plate 0.12 m (E607 'ladle over plate' at load 10 in devset/01-nikujaga's
+#: kitchen, the bowls between them); the mixing bowl onto the hot plate (0.04 m, the README's pancake) plans
+#: directly.
+LADLE_LEVEL_STEP_M = 0.06
+
+
 def _carry_keys(source: str, target: str, frames: FrameQuery | None, above: float) -> tuple[KeyPose, ...]:
     """Waypoints of a held container's carry to its pour over ``target`` (spout ``above`` the target's rim): up to
     the carry height above its own place first when the pour is higher than the lift (onto a tall pot), over the
@@ -507,7 +514,15 @@ def _ladle_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Pri
             KeyPose(f"{tool} out of {source}", source, "rim", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="tip",
                     orientation="flat", angle_rad=LADLE_CARRY_TILT_RAD, fine=True),
         ), held=tool))
-        primitives.append(Primitive("move", (  # full: the cup level as a held container is upright
+        out_of = frames.height(source, "rim") if frames is not None else None
+        over = frames.height(target, "centre") if frames is not None else None
+        level = ()
+        if out_of is not None and over is not None and out_of - over > LADLE_LEVEL_STEP_M:
+            # out of a tall pot: across at the height it came out at, then down (not diagonally past the bowls)
+            level = (KeyPose(f"{tool} carried level over {target}", target, "centre",
+                             offset_m=(0.0, 0.0, out_of - over + ABOVE_RIM_M), moving="tip", orientation="flat",
+                             angle_rad=LADLE_CARRY_TILT_RAD),)
+        primitives.append(Primitive("move", level + (  # full: the cup level as a held container is upright
             KeyPose(f"{tool} over {target}", target, "centre", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="tip",
                     orientation="flat", angle_rad=LADLE_CARRY_TILT_RAD),
         ), held=tool, keep_upright=True, upright_limit_rad=UPRIGHT_LIMIT_RAD))
