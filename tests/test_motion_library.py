@@ -435,3 +435,14 @@ def test_a_full_ladle_out_of_a_tall_pot_is_carried_across_at_its_height_then_low
 class _LadleHeights(_HeightFrames):
     HEIGHTS = {**_HeightFrames.HEIGHTS, ("plate", "centre"): 0.012, ("mixing_bowl", "rim"): 0.08,
                ("hot_plate", "centre"): 0.035}
+
+
+def test_the_planners_frame_query_gives_world_heights_of_frames():
+    """The carry waypoints read frame heights from the scene: the default kitchen's mixing bowl rim stands above the
+    table, the hot plate's surface below it; an object with no such frame gives None."""
+    from kitchen_planner.planning.planner import PlannerOptions, RecipePlanner
+
+    frames = RecipePlanner(load_layout(), PlannerOptions()).frames
+    rim, surface = frames.height("mixing_bowl", "rim"), frames.height("hot_plate", "centre")
+    assert 0.03 < rim < 0.15 and 0.0 < surface < rim
+    assert frames.height("whisk", "spout") is None
