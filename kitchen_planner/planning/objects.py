@@ -43,7 +43,12 @@ database"):
   refused with the reason when the food is already there, never served onto the plate;
 - a step reference before a container (「1の鍋に」: spec section 3a rule 10) names the container, not a food;
 - a task in a closed appliance (オーブン, 電子レンジ, 冷蔵庫: vocab/planning/appliances.tsv) is a person's: the
-  robot does not load it (mise-en-place when its food is raw, else during cooking).
+  robot does not load it (mise-en-place when its food is raw, else during cooking);
+- a name listed under two groups (酒 in 【A】 and 【B】) is two ingredients, a code written as a group's mark naming
+  its group's line (``酒（B）``); raw foods named together and mixed while a pot cooks are mixed apart from it;
+- food is taken out of a pot with the ladle (default_tools.tsv ``from:pot``), not the full pot carried over the
+  plate; 「器に盛り、煮汁をかける」 serves the solid pieces and leaves the liquid for the pour (content_parts.tsv);
+- a drain a person does during cooking pours away the container's liquid (drained_liquids.tsv).
 
 Every task the resolver fills in is then checked against the tracked state
 (:mod:`kitchen_planner.planning.preconditions`): a task whose preconditions do
@@ -263,7 +268,7 @@ def _upcoming_heater_operations(analysis: RecipeAnalysis) -> tuple[tuple[tuple[i
 _PUTTING_IN = MOVING_OPERATIONS | (HEATER_OPERATIONS - {"heat_off"})
 
 
-def _seasonings_put_in_twice(analysis: RecipeAnalysis, ingredient_named) -> tuple[str, ...]:
+def _seasonings_put_in_twice(analysis: RecipeAnalysis, ingredient_of) -> tuple[str, ...]:
     """The seasonings (A codes: oil, water, salt) that two or more tasks put in (フライパンに油をひき…再び油をひく,
     塩をふる twice): the ingredient list gives their total, so each task takes part of it and the rest stays in its
     container for the next (a food, F, named again is the same food referred to again, not a second portion)."""
@@ -271,7 +276,7 @@ def _seasonings_put_in_twice(analysis: RecipeAnalysis, ingredient_named) -> tupl
     for _, task in analysis.tasks:
         if task.operation not in _PUTTING_IN:
             continue
-        named = {ingredient_named(c) for c in task.of_type(CodeType.A)
+        named = {ingredient_of(c) for c in task.of_type(CodeType.A)
                  if c.ref is None and not c.word.startswith("@") and c.role != Role.TARGET}
         for name in named:
             counts[name] = counts.get(name, 0) + 1
