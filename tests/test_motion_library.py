@@ -415,6 +415,20 @@ def test_a_held_container_is_carried_level_rising_first_onto_a_tall_pot_and_lowe
     assert [k.label for k in carry("ingredient_1", "mixing_bowl").key_poses] == ["ingredient_1 spout above mixing_bowl"]
     assert onto_plate.keep_upright and onto_pot.keep_upright
 
+    def way_back(source, target):
+        motion = library.task_motion(ResolvedTask(1, 0, "add", sources=(source,), foods=("x",), target=target),
+                                     _HeightFrames())
+        names = [p.name for p in motion.primitives]
+        after_pour = motion.primitives[names.index("add") + 1:]
+        return [k for p in after_pour if p.name == "move" and p.held == source for k in p.key_poses]
+
+    back_from_pot = way_back("ingredient_1", "pot")  # across at the pour's height, then down above its place
+    assert [k.reference for k in back_from_pot] == ["ingredient_1", "ingredient_1"]
+    assert back_from_pot[0].offset_m == raised.offset_m and back_from_pot[0].label.endswith("back level above its place")
+    back_from_plate = way_back("frying_pan", "plate")  # up over the plate first, then across to above its place
+    assert back_from_plate[0].reference == "plate" and back_from_plate[0].offset_m == level.offset_m
+    assert [k.label for k in way_back("ingredient_1", "mixing_bowl")] == ["above ingredient_1 place"]
+
 
 def test_a_full_ladle_out_of_a_tall_pot_is_carried_across_at_its_height_then_lowered_over_the_plate():
     from kitchen_planner.types import ResolvedTask

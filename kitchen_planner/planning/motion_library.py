@@ -384,6 +384,9 @@ def _add_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primi
         ), held=source))
         if riding is not None:  # it rode in the source through the tilt and lands on the target
             primitives.append(Primitive("food", held=source, food_event=FoodEvent("land", riding, surface=target)))
+        back = _return_keys(source, target, frames, above)
+        if back:  # back the way it came: level at the carry height, not diagonally through the pot's wall
+            primitives.append(Primitive("move", back, held=source))
         primitives.extend(_put_back(source))
     primitives.extend(_food_appears(resolved, frames))
     return primitives
@@ -424,6 +427,22 @@ def _carry_keys(source: str, target: str, frames: FrameQuery | None, above: floa
         keys.append(KeyPose(f"{source} carried level over {target}", target, "rim", offset_m=(0.0, 0.0, carry - rim),
                             moving="spout", orientation="upright"))
     return tuple(keys)
+
+
+def _return_keys(source: str, target: str, frames: FrameQuery | None, above: float) -> tuple[KeyPose, ...]:
+    """Waypoints of an emptied container's way back from its pour over ``target`` to above its place, the carry of
+    :func:`_carry_keys` reversed: up over the target to the carry height when it came down to pour, or across
+    level to above its place when it went up (then :func:`_put_back` goes down); none for a level carry."""
+    keys = _carry_keys(source, target, frames, above)
+    back = []
+    for key in reversed(keys):
+        if key.reference == target:  # it came down over the target: up there first
+            back.append(KeyPose(f"{source} up over {target}", target, key.frame, offset_m=key.offset_m,
+                                moving=key.moving, orientation="upright", fine=True))
+        else:  # it went up above its place: across at that height
+            back.append(KeyPose(f"{source} back level above its place", source, key.frame, offset_m=key.offset_m,
+                                moving=key.moving, orientation="upright"))
+    return tuple(back)
 
 
 def food_model_for(operation: str, surface_model: str | None, foods: tuple[str, ...]) -> str | None:
