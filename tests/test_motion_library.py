@@ -460,3 +460,18 @@ def test_the_planners_frame_query_gives_world_heights_of_frames():
     rim, surface = frames.height("mixing_bowl", "rim"), frames.height("hot_plate", "centre")
     assert 0.03 < rim < 0.15 and 0.0 < surface < rim
     assert frames.height("whisk", "spout") is None
+
+
+def test_a_ladle_dips_into_a_deep_pot_within_a_wider_tolerance_than_into_the_mixing_bowl():
+    """The pot's rim stands above the dipping cup, the handle passing close over it: the dip's position tolerance is
+    LADLE_DEEP_DIP_TOLERANCE_M there (b10-pot-au-feu's E601 at 4 mm), the default in the shallower mixing bowl."""
+    from kitchen_planner.types import ResolvedTask
+
+    def dip(source):
+        motion = library.task_motion(ResolvedTask(1, 0, "transfer", sources=(source,), foods=("x",), target="plate",
+                                                  tool="ladle"), _PotFrames())
+        return next(k for p in motion.primitives if p.name == "scoop" for k in p.key_poses if "dip" in k.label)
+
+    assert dip("pot").position_tolerance_m == pytest.approx(library.LADLE_DEEP_DIP_TOLERANCE_M)
+    assert dip("mixing_bowl").position_tolerance_m == pytest.approx(0.004)
+    assert library.LADLE_DEEP_DIP_TOLERANCE_M < library.LADLE_DIP_M - 0.035  # the cup (35 mm) stays off the floor

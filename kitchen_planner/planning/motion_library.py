@@ -529,7 +529,8 @@ def _ladle_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Pri
             KeyPose(f"{tool} above {source}", source, "rim", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="tip",
                     orientation="flat", angle_rad=LADLE_HANDLE_ELEVATION_RAD),
             KeyPose(f"{tool} dip in {source}", source, "centre", offset_m=(0.0, 0.0, LADLE_DIP_M), moving="tip",
-                    orientation="flat", angle_rad=LADLE_HANDLE_ELEVATION_RAD, fine=True),
+                    orientation="flat", angle_rad=LADLE_HANDLE_ELEVATION_RAD, fine=True,
+                    position_tolerance_m=_dip_tolerance_m(frames, source)),
             KeyPose(f"{tool} out of {source}", source, "rim", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="tip",
                     orientation="flat", angle_rad=LADLE_CARRY_TILT_RAD, fine=True),
         ), held=tool))
@@ -554,6 +555,22 @@ def _ladle_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Pri
     primitives.extend(_put_back(tool))
     primitives.extend(_food_appears(resolved, frames))
     return primitives
+
+
+#: Position tolerance of a ladle's dip in a container deeper than LADLE_DIP_M (its rim above the dipping cup: the
+#: pot), where the handle passes close over the rim (m).  Measured in tests/data/webstyle/dev/b10-pot-au-feu's
+#: composed kitchen at load 12: at the default 4 mm no configuration reaches the dip (the solver's nearest put the
+#: tip 7 mm higher, the clearance and the cup's level at their bounds: E601, also in shared puripuri-6); at 15 mm it
+#: solves in 16 s, the cup still wholly below the rim.
+LADLE_DEEP_DIP_TOLERANCE_M = 0.015
+
+
+def _dip_tolerance_m(frames: FrameQuery | None, source: str) -> float:
+    """The ladle dip's position tolerance in ``source`` (m): LADLE_DEEP_DIP_TOLERANCE_M in a container deeper than
+    the dip (the pot), else KeyPose's default (the mixing bowl: the pancake's batter)."""
+    depth = frames.vertical_distance(source, "centre", "rim") if frames is not None else None
+    deep = depth is not None and depth > LADLE_DIP_M
+    return LADLE_DEEP_DIP_TOLERANCE_M if deep else KeyPose.__dataclass_fields__["position_tolerance_m"].default
 
 
 def _turner_under(tool: str, surface: str) -> tuple[KeyPose, ...]:
