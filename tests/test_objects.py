@@ -1065,7 +1065,9 @@ def test_a_drain_done_by_a_person_leaves_the_liquid_behind_and_the_food_goes_on_
     ])
     resolved, snapshots = composed_resolution(recipe)
     drain, add = resolved[-2:]
-    assert not drain.executable and "poured away" in drain.reason and "湯" in drain.reason, drain
+    from kitchen_planner.planning.objects import DURING_COOKING
+
+    assert not drain.executable and "pours away 湯" in drain.reason and drain.reason.endswith(DURING_COOKING), drain
     assert add.executable and "湯" not in add.foods and "スパゲッティ" in add.foods, add
     assert "湯" not in snapshots[-1].object("frying_pan").contents
     assert drained_liquid("湯") and drained_liquid("水") and not drained_liquid("スパゲッティ")
@@ -1073,7 +1075,7 @@ def test_a_drain_done_by_a_person_leaves_the_liquid_behind_and_the_food_goes_on_
     fried = analysis("r", ["豚肉", "油"], [[["add", "A:油", "E:フライパン"], ["heat"], ["stir_fry", "F:豚肉"]],
                                          [["drain", "F:豚肉"]]])
     resolved, snapshots = composed_resolution(fried)
-    assert not resolved[-1].executable and "poured away" not in resolved[-1].reason
+    assert not resolved[-1].executable and "pours away" not in resolved[-1].reason
     assert snapshots[-1].object("frying_pan").contents == snapshots[-2].object("frying_pan").contents
 
 

@@ -1417,8 +1417,9 @@ class _Resolver:
             if drained and len(drained) < sum(len(self.db.object(c).contents) for c in cooking):
                 # the liquid is poured away, the food stays for the next task (not the pot's water with the pasta)
                 values = {f.name: getattr(failed, f.name) for f in fields(ResolvedTask)}
-                values["reason"] = (f"{failed.reason}; after it {', '.join(f for _, f in drained)} is no longer in "
-                                    f"{', '.join(dict.fromkeys(c for c, _ in drained))} (poured away)")
+                values["reason"] = (f"{no_motion}, and it acts on food already in {', '.join(cooking)} (it pours away "
+                                    f"{', '.join(f for _, f in drained)}, no longer in "
+                                    f"{', '.join(dict.fromkeys(c for c, _ in drained))} after it): {DURING_COOKING}")
                 return DrainedTask(**values, drained=drained)
             return failed
         sources = tuple(dict.fromkeys(s for _, s in pairs))
