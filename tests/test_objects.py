@@ -1098,3 +1098,16 @@ def test_serving_then_pouring_the_liquid_takes_the_pieces_first_and_the_liquid_a
     whole = analysis("r", ["水", "醤油", "かぼちゃ"], [simmered, [["transfer", "U:皿"]]])
     resolved, _ = composed_resolution(whole)
     assert set(resolved[-1].foods) == {"水", "醤油", "かぼちゃ"}
+
+
+def test_boiled_food_added_from_the_pot_into_a_bowl_is_ladled_out_without_its_water():
+    """「ゆでたブロッコリーをボウルに入れる」 from the pot: default_tools.tsv ``from:pot`` gives the ladle for the add too,
+    and only the named food moves; the water stays in the pot (not the full pot poured into the bowl)."""
+    recipe = analysis("r", ["水", "ブロッコリー", "ツナ"], [
+        [["add", "A:水", "F:ブロッコリー", "E:鍋"], ["parboil", "S:3分"]],
+        [["add", "F:ブロッコリー", "U:ボウル"], ["add", "F:ツナ"], ["mix"]],
+    ])
+    resolved, snapshots = composed_resolution(recipe)
+    out = resolved[2]
+    assert out.executable and out.sources == ("pot",) and out.foods == ("ブロッコリー",) and out.tool == "ladle", out
+    assert snapshots[3].object("pot").contents == ("水",)
