@@ -244,11 +244,14 @@ def test_mixing_in_a_pan_on_the_heater_leans_the_tool_as_stirring_does():
 
 
 def test_a_deep_container_is_carried_high_enough_over_its_target_for_its_bottom_to_clear_the_rim():
-    recipe = analysis("r", ["水", "塩"], [[["add", "A:水", "E:鍋"]], [["transfer", "U:皿"]], [["add", "A:塩", "U:皿"]]])
+    from kitchen_planner.types import ResolvedTask
+
+    recipe = analysis("r", ["水", "塩"], [[["add", "A:水", "E:鍋"]], [["add", "A:塩", "U:皿"]]])
     tasks, _ = _composed_motions(recipe)
-    pot_over = next(k for p in tasks[(2, "transfer")].primitives for k in p.key_poses if k.label == "pot spout above plate")
+    pour = library.task_motion(ResolvedTask(2, 0, "pour", sources=("pot",), foods=("水",), target="plate"), _Frames())
+    pot_over = next(k for p in pour.primitives for k in p.key_poses if k.label == "pot spout above plate")
     assert pot_over.offset_m[2] == pytest.approx(0.090 + library.BOTTOM_ABOVE_RIM_M)
-    bowl_over = next(k for p in tasks[(3, "add")].primitives for k in p.key_poses if "spout above plate" in k.label)
+    bowl_over = next(k for p in tasks[(2, "add")].primitives for k in p.key_poses if "spout above plate" in k.label)
     assert bowl_over.offset_m[2] == pytest.approx(library.ABOVE_RIM_M)  # a shallow bowl: the usual height
 
 
@@ -315,3 +318,160 @@ def test_every_point_of_a_stirring_circle_in_the_deep_pot_is_reachable():
         assert math.hypot(*key.offset_m[:2]) == pytest.approx(radius)
         q = solve_ik(scene, planner.ik_target(key, "turner", q), q, planner.rng, planner._ik_options(mix, key))
         assert scene.min_distance(q) >= -1e-6
+
+
+class _PotFrames(_Frames):
+    """_Frames with model stems (the ladle's cup scoops)."""
+
+    def model_name(self, obj):
+        return {"ladle": "ladle", "turner": "turner", "pot": "pot", "plate": "plate"}.get(obj)
+
+
+def test_food_served_out_of_a_pot_is_scooped_with_the_ladle_not_the_pot_carried_full_over_the_plate():
+    """「器に盛る」 from the pot naming no tool: default_tools.tsv's ``from:pot`` row gives the ladle; its cup dips into
+    the pot (a task contact), is carried level over the plate and tilted there; the pot stays on its burner."""
+    recipe = analysis("r", ["水", "じゃがいも"], [[["add", "A:水", "F:じゃがいも", "E:鍋"], ["simmer"]],
+                                               [["transfer", "U:皿"]]])
+    from kitchen_planner.planning.kitchen import compose_kitchen
+
+    kitchen = compose_kitchen(recipe, validate=False)
+    assert "ladle" in {o.name for o in kitchen.layout.objects}  # the kitchen composed for it has one
+    database = ObjectDatabase.from_layout(kitchen.layout, recipe)
+    resolved, _ = resolve_recipe(database, recipe)
+    serve = resolved[-1]
+    assert serve.executable and serve.sources == ("pot",) and serve.target == "plate" and serve.tool == "ladle", serve
+    motion = library.task_motion(serve, _PotFrames())
+    assert [p.grasp_object for p in motion.primitives if p.name == "grab"] == ["ladle"]  # never the pot
+    scoop = next(p for p in motion.primitives if p.name == "scoop")
+    assert {k.reference for k in scoop.key_poses} == {"pot"}
+    carry = next(p for p in motion.primitives if p.name == "move" and p.keep_upright)
+    assert carry.held == "ladle" and carry.key_poses[-1].reference == "plate"
+    assert any(k.orientation == "tool_tilt" and k.reference == "plate" for p in motion.primitives if p.name == "pour"
+               for k in p.key_poses)
+
+
+def test_a_transfer_with_a_named_ladle_scoops_and_one_with_a_turner_slides_under():
+    from kitchen_planner.types import ResolvedTask
+
+    ladle = library.task_motion(ResolvedTask(1, 0, "transfer", sources=("pot",), foods=("x",), target="plate",
+                                             tool="ladle"), _PotFrames())
+    turner = library.task_motion(ResolvedTask(1, 0, "transfer", sources=("hot_plate",), foods=("x",),
+                                              target="plate", tool="turner"), _PotFrames())
+    assert "scoop" in _names(ladle) and any(k.label.startswith("ladle dip in pot") for p in ladle.primitives
+                                            for k in p.key_poses)
+    assert not any("under food" in k.label for p in ladle.primitives for k in p.key_poses)
+    assert any("under food" in k.label for p in turner.primitives for k in p.key_poses)
+
+
+def test_a_serving_tool_row_names_its_source_model_and_a_missing_tool_is_a_stated_refusal():
+    from kitchen_planner.planning.objects import serving_tool_word
+
+    assert serving_tool_word("transfer", "pot") == "お玉" and serving_tool_word("serve", "pot") == "お玉"
+    assert serving_tool_word("transfer", "frying_pan") is None  # a pan is poured out by its handle
+    import dataclasses
+
+    from kitchen_planner.planning.kitchen import compose_kitchen
+
+    recipe = analysis("r", ["水", "じゃがいも"], [[["add", "A:水", "F:じゃがいも", "E:鍋"], ["simmer"]],
+                                               [["transfer", "U:皿"]]])
+    layout = compose_kitchen(recipe, validate=False).layout
+    without = dataclasses.replace(layout, objects=tuple(o for o in layout.objects if o.name != "ladle"))
+    resolved, _ = resolve_recipe(ObjectDatabase.from_layout(without, recipe), recipe)
+    assert not resolved[-1].executable and "お玉" in resolved[-1].reason and "pot" in resolved[-1].reason
+
+
+class _HeightFrames(_PotFrames):
+    """World heights of the frames (m): a bowl's spout at 0.05 on the table, the pot's rim on its burner at 0.135,
+    the frying pan's spout at 0.075, the plate's rim at 0.016, the mixing bowl's rim at 0.08."""
+
+    HEIGHTS = {("ingredient_1", "spout"): 0.05, ("pot", "rim"): 0.135, ("frying_pan", "spout"): 0.075,
+               ("plate", "rim"): 0.016, ("mixing_bowl", "rim"): 0.08, ("pot", "spout"): 0.135}
+
+    def height(self, obj, frame):
+        return self.HEIGHTS.get((obj, frame))
+
+
+def test_a_held_container_is_carried_level_rising_first_onto_a_tall_pot_and_lowered_last_onto_the_plate():
+    """A diagonal carry passes through a tall pot's wall or the bowls beside the plate: onto the pot the bowl first
+    rises above its own place to the pour's height, then goes across level; a pan poured onto the plate goes across
+    at its lifted height, then down; a level carry (a bowl into the mixing bowl) has no extra waypoint."""
+    from kitchen_planner.types import ResolvedTask
+
+    def carry(source, target):
+        motion = library.task_motion(ResolvedTask(1, 0, "add", sources=(source,), foods=("x",), target=target),
+                                     _HeightFrames())
+        return next(p for p in motion.primitives if p.name == "move" and p.held == source and p.keep_upright)
+
+    onto_pot = carry("ingredient_1", "pot")
+    raised, final = onto_pot.key_poses
+    assert raised.reference == "ingredient_1" and raised.moving == "spout" and raised.orientation == "upright"
+    assert 0.05 + raised.offset_m[2] == pytest.approx(0.135 + final.offset_m[2])  # level with the pour
+    assert final.label == "ingredient_1 spout above pot"
+    onto_plate = carry("frying_pan", "plate")
+    level, final = onto_plate.key_poses
+    assert level.reference == "plate" and level.orientation == "upright"
+    assert 0.016 + level.offset_m[2] == pytest.approx(0.075 + library.LIFT_M)  # at the lifted height
+    assert final.offset_m[2] < level.offset_m[2]
+    assert [k.label for k in carry("ingredient_1", "mixing_bowl").key_poses] == ["ingredient_1 spout above mixing_bowl"]
+    assert onto_plate.keep_upright and onto_pot.keep_upright
+
+    def way_back(source, target):
+        motion = library.task_motion(ResolvedTask(1, 0, "add", sources=(source,), foods=("x",), target=target),
+                                     _HeightFrames())
+        names = [p.name for p in motion.primitives]
+        after_pour = motion.primitives[names.index("add") + 1:]
+        return [k for p in after_pour if p.name == "move" and p.held == source for k in p.key_poses]
+
+    back_from_pot = way_back("ingredient_1", "pot")  # across at the pour's height, then down above its place
+    assert [k.reference for k in back_from_pot] == ["ingredient_1", "ingredient_1"]
+    assert back_from_pot[0].offset_m == raised.offset_m and back_from_pot[0].label.endswith("back level above its place")
+    back_from_plate = way_back("frying_pan", "plate")  # up over the plate first, then across to above its place
+    assert back_from_plate[0].reference == "plate" and back_from_plate[0].offset_m == level.offset_m
+    assert [k.label for k in way_back("ingredient_1", "mixing_bowl")] == ["above ingredient_1 place"]
+
+
+def test_a_full_ladle_out_of_a_tall_pot_is_carried_across_at_its_height_then_lowered_over_the_plate():
+    from kitchen_planner.types import ResolvedTask
+
+    motion = library.task_motion(ResolvedTask(1, 0, "transfer", sources=("pot",), foods=("x",), target="plate",
+                                              tool="ladle"), _LadleHeights())
+    carry = next(p for p in motion.primitives if p.name == "move" and p.held == "ladle" and p.keep_upright)
+    level, over = carry.key_poses
+    assert level.reference == "plate" and level.orientation == over.orientation == "flat"
+    assert 0.012 + level.offset_m[2] == pytest.approx(0.135 + library.ABOVE_RIM_M)  # the height it left the pot at
+    assert over.offset_m[2] == pytest.approx(library.ABOVE_RIM_M)
+    pancake = library.task_motion(ResolvedTask(1, 0, "pour", sources=("mixing_bowl",), foods=("x",),
+                                               target="hot_plate", tool="ladle"), _LadleHeights())
+    carry = next(p for p in pancake.primitives if p.name == "move" and p.held == "ladle" and p.keep_upright)
+    assert len(carry.key_poses) == 1  # out of a low bowl onto the hot plate: level already
+
+
+class _LadleHeights(_HeightFrames):
+    HEIGHTS = {**_HeightFrames.HEIGHTS, ("plate", "centre"): 0.012, ("mixing_bowl", "rim"): 0.08,
+               ("hot_plate", "centre"): 0.035}
+
+
+def test_the_planners_frame_query_gives_world_heights_of_frames():
+    """The carry waypoints read frame heights from the scene: the default kitchen's mixing bowl rim stands above the
+    table, the hot plate's surface below it; an object with no such frame gives None."""
+    from kitchen_planner.planning.planner import PlannerOptions, RecipePlanner
+
+    frames = RecipePlanner(load_layout(), PlannerOptions()).frames
+    rim, surface = frames.height("mixing_bowl", "rim"), frames.height("hot_plate", "centre")
+    assert 0.03 < rim < 0.15 and 0.0 < surface < rim
+    assert frames.height("whisk", "spout") is None
+
+
+def test_a_ladle_dips_into_a_deep_pot_within_a_wider_tolerance_than_into_the_mixing_bowl():
+    """The pot's rim stands above the dipping cup, the handle passing close over it: the dip's position tolerance is
+    LADLE_DEEP_DIP_TOLERANCE_M there (b10-pot-au-feu's E601 at 4 mm), the default in the shallower mixing bowl."""
+    from kitchen_planner.types import ResolvedTask
+
+    def dip(source):
+        motion = library.task_motion(ResolvedTask(1, 0, "transfer", sources=(source,), foods=("x",), target="plate",
+                                                  tool="ladle"), _PotFrames())
+        return next(k for p in motion.primitives if p.name == "scoop" for k in p.key_poses if "dip" in k.label)
+
+    assert dip("pot").position_tolerance_m == pytest.approx(library.LADLE_DEEP_DIP_TOLERANCE_M)
+    assert dip("mixing_bowl").position_tolerance_m == pytest.approx(0.004)
+    assert library.LADLE_DEEP_DIP_TOLERANCE_M < library.LADLE_DIP_M - 0.035  # the cup (35 mm) stays off the floor

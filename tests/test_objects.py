@@ -741,14 +741,15 @@ def test_a_mixture_put_into_the_pan_in_use_is_the_other_mixture_not_the_pans_oil
 
 
 def test_a_referenced_food_taken_out_of_the_pot_it_cooked_in_moves_alone_with_a_tool():
-    """「【1】の豚肉を取り出す」: the pork leaves the pot on the turner; the water and the leek stay."""
+    """「【1】の豚肉を取り出す」: the pork leaves the pot with a tool, the ladle (default_tools.tsv from:pot: a turner's
+    blade does not reach a deep pot's floor); the water and the leek stay."""
     recipe = _with_verbs(analysis("r", ["豚肉", "長ねぎ", "水"], [
         [["add", "A:水", "F:豚肉", "F:長ねぎ", "E:鍋"], ["parboil", "S:20分"]],
         [["transfer", "F:@1|豚肉"]],
     ]), {(2, 0): "取り出す"})
     resolved, snapshots = composed_resolution(recipe)
     out = resolved[-1]
-    assert out.executable and out.foods == ("豚肉",) and out.sources == ("pot",) and out.tool == "turner", out.reason
+    assert out.executable and out.foods == ("豚肉",) and out.sources == ("pot",) and out.tool == "ladle", out.reason
     assert set(snapshots[-1].object("pot").contents) == {"水", "長ねぎ"}
 
 
@@ -967,3 +968,146 @@ def test_a_garnish_sharing_the_seasonings_container_is_still_sprinkled_onto_the_
     resolved, _ = resolve_recipe(ObjectDatabase.from_layout(layout, recipe), recipe)
     sprinkle = resolved[-1]
     assert sprinkle.executable and sprinkle.target == "plate" and sprinkle.foods == ("パセリ",), sprinkle.reason
+
+
+def _grouped(recipe, groups, surfaces):
+    """``recipe`` with ingredient lines in groups (index -> group marks) and food codes written as a group's mark
+    ((step, task, word) -> surface), as the analysis writes 「Bを加える」."""
+    ingredients = tuple(dataclasses.replace(i, groups=groups.get(k, ())) for k, i in enumerate(recipe.recipe.ingredients))
+    steps = []
+    for step in recipe.steps:
+        sentences = []
+        for sentence in step.sentences:
+            tasks = tuple(dataclasses.replace(task, codes=tuple(
+                dataclasses.replace(c, surface=surfaces.get((step.n, k, c.word), c.surface)) for c in task.codes))
+                for k, task in enumerate(sentence.tasks))
+            sentences.append(dataclasses.replace(sentence, tasks=tasks))
+        steps.append(dataclasses.replace(step, sentences=tuple(sentences)))
+    return dataclasses.replace(recipe, recipe=dataclasses.replace(recipe.recipe, ingredients=ingredients),
+                               steps=tuple(steps))
+
+
+def _two_group_recipe():
+    """【A】酒 ねぎ, 豚肉, 【B】味噌 酒: 「Aと豚肉を鍋に入れてゆでる」「Bは混ぜ合わせておく」「フライパンで…Bを加える」."""
+    recipe = analysis("r", ["酒", "ねぎ", "豚肉", "味噌", "酒"], [
+        [["add", "A:酒", "F:ねぎ", "F:豚肉", "E:鍋"], ["parboil"]],
+        [["mix", "A:味噌", "A:酒"]],
+        [["add", "A:味噌", "A:酒", "E:フライパン"], ["stir_fry"]],
+    ])
+    return _grouped(recipe, {0: ("A",), 1: ("A",), 3: ("B",), 4: ("B",)},
+                    {(1, 0, "酒"): "A", (1, 0, "ねぎ"): "A", (2, 0, "味噌"): "B", (2, 0, "酒"): "B",
+                     (3, 0, "味噌"): "B", (3, 0, "酒"): "B"})
+
+
+def test_a_name_listed_in_two_groups_is_two_ingredients_each_named_by_its_group():
+    """酒 in 【A】 and in 【B】: 「Aを入れる」 takes group A's 酒, 「Bを加える」 group B's (``酒（B）``), each whole from its
+    own container (not one 酒 used twice, the second group's mixed where the first one went)."""
+    from kitchen_planner.planning.objects import kitchen_ingredients, listed_entries
+
+    recipe = _two_group_recipe()
+    assert kitchen_ingredients(recipe) == ("酒", "ねぎ", "豚肉", "味噌", "酒（B）")
+    assert [e[2] for e in listed_entries(recipe)] == [("A",), ("A",), (), ("B",), ("B",)]
+    resolved, snapshots = composed_resolution(recipe)
+    add_a, _, _, add_b, _ = resolved
+    assert add_a.executable and "酒" in add_a.foods and "酒（B）" not in add_a.foods and not parts_of(add_a)
+    assert add_b.executable and set(add_b.foods) == {"味噌", "酒（B）"} and add_b.target == "frying_pan", add_b
+    pot = snapshots[-1].object("pot")
+    assert "酒" in pot.contents and "酒（B）" not in pot.contents
+
+
+def test_raw_foods_mixed_together_while_a_pot_cooks_are_mixed_apart_from_it():
+    """「Bは混ぜ合わせておく」 while the pork boils in the pot (the current container): B's seasonings are mixed in their
+    own shared container, never in the pot; in separate containers with no empty bowl, refused with the reason."""
+    recipe = _two_group_recipe()
+    resolved, snapshots = composed_resolution(recipe)
+    mix = resolved[2]
+    assert mix.executable and mix.target.startswith("ingredient") and mix.target != "pot", mix
+    assert set(snapshots[3].object(mix.target).contents) == {"味噌", "酒（B）"}
+    assert "味噌" not in snapshots[3].object("pot").contents
+
+    # each food in its own container and no empty bowl: refused, not mixed in the pot
+    from kitchen_planner.planning.layout import load_layout
+
+    layout = load_layout()
+    kept = tuple(o for o in layout.objects if o.role != "cookware" or o.name != "mixing_bowl")
+    recipe = analysis("r", ["豚肉", "味噌", "酒"], [[["add", "F:豚肉", "E:ホットプレート"], ["bake"]],
+                                                  [["mix", "A:味噌", "A:酒"]]])
+    resolved, _ = resolve_recipe(ObjectDatabase.from_layout(dataclasses.replace(layout, objects=kept), recipe), recipe)
+    assert resolved[1].executable, resolved[1]
+    mix = resolved[-1]
+    assert not mix.executable and "no empty bowl" in mix.reason and "hot_plate" in mix.reason, mix
+
+
+def test_raw_foods_mixed_in_a_sentence_that_stir_fries_them_next_are_mixed_in_the_pan():
+    """「フライパンに油を熱し、1をほぐしながら炒める」: the mix is part of the stir-fry (the sentence cooks next with no
+    cookware named), so the foods go into the pan in use, not mixed apart in their own container."""
+    recipe = analysis("r", ["豚肉", "酒", "片栗粉", "油"], [
+        [["add", "A:油", "E:フライパン"], ["heat", "C:medium"]],
+        [["mix", "F:豚肉", "A:酒", "A:片栗粉"], ["stir_fry"]],
+    ])
+    resolved, snapshots = composed_resolution(recipe)
+    mix, fry = resolved[2:]
+    assert mix.executable and mix.target == "frying_pan", mix
+    assert fry.executable and fry.target == "frying_pan", fry.reason
+    assert {"豚肉", "酒", "片栗粉"} <= set(snapshots[-1].object("frying_pan").contents)
+
+
+def test_a_drain_done_by_a_person_leaves_the_liquid_behind_and_the_food_goes_on_alone():
+    """「スパゲッティはザルで湯を切り、フライパンに加える」: the drain is a person's task during cooking (skipped, the reason
+    says what it pours away); after it the pot's 湯 (drained_liquids.tsv) is gone, so the add moves the pasta alone,
+    never the boiling water into the pan.  A drain of food with no drained liquid changes nothing."""
+    from kitchen_planner.planning.objects import drained_liquid
+
+    recipe = analysis("r", ["湯", "スパゲッティ", "油"], [
+        [["add", "A:湯", "E:鍋"], ["boil"], ["add", "F:スパゲッティ"], ["parboil"]],
+        [["add", "A:油", "E:フライパン"], ["heat"]],
+        [["drain", "F:スパゲッティ"], ["add", "F:@1", "E:フライパン"]],
+    ])
+    resolved, snapshots = composed_resolution(recipe)
+    drain, add = resolved[-2:]
+    from kitchen_planner.planning.objects import DURING_COOKING
+
+    assert not drain.executable and "pours away 湯" in drain.reason and drain.reason.endswith(DURING_COOKING), drain
+    assert add.executable and "湯" not in add.foods and "スパゲッティ" in add.foods, add
+    assert "湯" not in snapshots[-1].object("frying_pan").contents
+    assert drained_liquid("湯") and drained_liquid("水") and not drained_liquid("スパゲッティ")
+
+    fried = analysis("r", ["豚肉", "油"], [[["add", "A:油", "E:フライパン"], ["heat"], ["stir_fry", "F:豚肉"]],
+                                         [["drain", "F:豚肉"]]])
+    resolved, snapshots = composed_resolution(fried)
+    assert not resolved[-1].executable and "pours away" not in resolved[-1].reason
+    assert snapshots[-1].object("frying_pan").contents == snapshots[-2].object("frying_pan").contents
+
+
+def test_serving_then_pouring_the_liquid_takes_the_pieces_first_and_the_liquid_after_both_ladled_out_of_the_pot():
+    """「器に盛り、煮汁をかける」 from the pot: the serving takes the solid pieces (F) with the ladle, the liquid (water
+    and seasonings, A) stays in the pot, and 煮汁 (content_parts.tsv) names it there: ladled over the plate, never
+    「already on the plate」 and never the pot carried full over it.  Served alone, the dish goes out whole."""
+    from kitchen_planner.planning.objects import content_part
+
+    simmered = [["add", "A:水", "A:醤油", "F:かぼちゃ", "E:鍋"], ["simmer"]]
+    recipe = analysis("r", ["水", "醤油", "かぼちゃ"], [simmered, [["transfer", "U:皿"], ["pour", "F:煮汁"]]])
+    resolved, snapshots = composed_resolution(recipe)
+    serve, pour = resolved[-2:]
+    assert serve.executable and serve.foods == ("かぼちゃ",) and serve.tool == "ladle", serve
+    assert pour.executable and pour.sources == ("pot",) and set(pour.foods) == {"水", "醤油"}, pour
+    assert pour.target == "plate" and pour.tool == "ladle"
+    assert set(snapshots[-1].object("plate").contents) == {"水", "醤油", "かぼちゃ"}
+    assert content_part("煮汁") == "liquid" and content_part("具") == "solid" and content_part("かぼちゃ") is None
+
+    whole = analysis("r", ["水", "醤油", "かぼちゃ"], [simmered, [["transfer", "U:皿"]]])
+    resolved, _ = composed_resolution(whole)
+    assert set(resolved[-1].foods) == {"水", "醤油", "かぼちゃ"}
+
+
+def test_boiled_food_added_from_the_pot_into_a_bowl_is_ladled_out_without_its_water():
+    """「ゆでたブロッコリーをボウルに入れる」 from the pot: default_tools.tsv ``from:pot`` gives the ladle for the add too,
+    and only the named food moves; the water stays in the pot (not the full pot poured into the bowl)."""
+    recipe = analysis("r", ["水", "ブロッコリー", "ツナ"], [
+        [["add", "A:水", "F:ブロッコリー", "E:鍋"], ["parboil", "S:3分"]],
+        [["add", "F:ブロッコリー", "U:ボウル"], ["add", "F:ツナ"], ["mix"]],
+    ])
+    resolved, snapshots = composed_resolution(recipe)
+    out = resolved[2]
+    assert out.executable and out.sources == ("pot",) and out.foods == ("ブロッコリー",) and out.tool == "ladle", out
+    assert snapshots[3].object("pot").contents == ("水",)

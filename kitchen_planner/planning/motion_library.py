@@ -344,6 +344,10 @@ class FrameQuery:  # pragma: no cover - protocol
 
     def has_frame(self, obj: str, frame: str) -> bool: ...
 
+    def height(self, obj: str, frame: str) -> float | None:
+        """How high (m) ``frame`` of ``obj`` is above the world origin where it stands, None when it has none."""
+        return None
+
     def model_name(self, obj: str) -> str | None:
         """The model stem of ``obj`` (``hot_plate``), None when unknown."""
         return None
@@ -366,7 +370,7 @@ def _add_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primi
         primitives.extend(_pick(source))
         primitives.append(_lift(source, upright=True))
         above = spout_above_rim_m(frames, source)
-        primitives.append(Primitive("move", (
+        primitives.append(Primitive("move", _carry_keys(source, target, frames, above) + (
             KeyPose(f"{source} spout above {target}", target, "rim", offset_m=(0.0, 0.0, above),
                     moving="spout", orientation="upright"),
         ), held=source, keep_upright=True))
@@ -380,9 +384,65 @@ def _add_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primi
         ), held=source))
         if riding is not None:  # it rode in the source through the tilt and lands on the target
             primitives.append(Primitive("food", held=source, food_event=FoodEvent("land", riding, surface=target)))
+        back = _return_keys(source, target, frames, above)
+        if back:  # back the way it came: level at the carry height, not diagonally through the pot's wall
+            primitives.append(Primitive("move", back, held=source))
         primitives.extend(_put_back(source))
     primitives.extend(_food_appears(resolved, frames))
     return primitives
+
+
+#: A held container's carry goes through level waypoints when its spout's height after the lift and over the
+#: target differ by more than this (m): the straight joint line of a diagonal carry (a bowl rising onto a tall pot,
+#: a pan lowered onto the plate beside the bowls) passes through the target's wall or the bowls on the way, and an
+#: upright path around them is a constrained search (E602/E607 in devset/01-nikujaga, 10-chinjao-rosu).
+CARRY_LEVEL_STEP_M = 0.03
+
+
+#: A full ladle goes across level, then down, when the rim it came out of is this much higher than the target's
+#: centre (m): out of the pot onto the plate 0.12 m (E607 'ladle over plate' at load 10 in devset/01-nikujaga's
+#: kitchen, the bowls between them); the mixing bowl onto the hot plate (0.04 m, the README's pancake) plans
+#: directly.
+LADLE_LEVEL_STEP_M = 0.06
+
+
+def _carry_keys(source: str, target: str, frames: FrameQuery | None, above: float) -> tuple[KeyPose, ...]:
+    """Waypoints of a held container's carry to its pour over ``target`` (spout ``above`` the target's rim): up to
+    the carry height above its own place first when the pour is higher than the lift (onto a tall pot), over the
+    target at the carry height then down when it is lower (a pan onto the plate); none when they are level
+    (within CARRY_LEVEL_STEP_M) or the heights are unknown.  The carry height is the higher of the two."""
+    lifted = frames.height(source, "spout") if frames is not None else None
+    rim = frames.height(target, "rim") if frames is not None else None
+    if lifted is None or rim is None:
+        return ()
+    lifted += LIFT_M
+    pour = rim + above
+    carry = max(lifted, pour)
+    keys = []
+    if carry - lifted > CARRY_LEVEL_STEP_M:
+        keys.append(KeyPose(f"{source} raised to its carry height", source, "spout",
+                            offset_m=(0.0, 0.0, carry - lifted + LIFT_M), moving="spout", orientation="upright",
+                            fine=True))
+    if carry - pour > CARRY_LEVEL_STEP_M:
+        keys.append(KeyPose(f"{source} carried level over {target}", target, "rim", offset_m=(0.0, 0.0, carry - rim),
+                            moving="spout", orientation="upright"))
+    return tuple(keys)
+
+
+def _return_keys(source: str, target: str, frames: FrameQuery | None, above: float) -> tuple[KeyPose, ...]:
+    """Waypoints of an emptied container's way back from its pour over ``target`` to above its place, the carry of
+    :func:`_carry_keys` reversed: up over the target to the carry height when it came down to pour, or across
+    level to above its place when it went up (then :func:`_put_back` goes down); none for a level carry."""
+    keys = _carry_keys(source, target, frames, above)
+    back = []
+    for key in reversed(keys):
+        if key.reference == target:  # it came down over the target: up there first
+            back.append(KeyPose(f"{source} up over {target}", target, key.frame, offset_m=key.offset_m,
+                                moving=key.moving, orientation="upright", fine=True))
+        else:  # it went up above its place: across at that height
+            back.append(KeyPose(f"{source} back level above its place", source, key.frame, offset_m=key.offset_m,
+                                moving=key.moving, orientation="upright"))
+    return tuple(back)
 
 
 def food_model_for(operation: str, surface_model: str | None, foods: tuple[str, ...]) -> str | None:
@@ -469,11 +529,20 @@ def _ladle_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Pri
             KeyPose(f"{tool} above {source}", source, "rim", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="tip",
                     orientation="flat", angle_rad=LADLE_HANDLE_ELEVATION_RAD),
             KeyPose(f"{tool} dip in {source}", source, "centre", offset_m=(0.0, 0.0, LADLE_DIP_M), moving="tip",
-                    orientation="flat", angle_rad=LADLE_HANDLE_ELEVATION_RAD, fine=True),
+                    orientation="flat", angle_rad=LADLE_HANDLE_ELEVATION_RAD, fine=True,
+                    position_tolerance_m=_dip_tolerance_m(frames, source)),
             KeyPose(f"{tool} out of {source}", source, "rim", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="tip",
                     orientation="flat", angle_rad=LADLE_CARRY_TILT_RAD, fine=True),
         ), held=tool))
-        primitives.append(Primitive("move", (  # full: the cup level as a held container is upright
+        out_of = frames.height(source, "rim") if frames is not None else None
+        over = frames.height(target, "centre") if frames is not None else None
+        level = ()
+        if out_of is not None and over is not None and out_of - over > LADLE_LEVEL_STEP_M:
+            # out of a tall pot: across at the height it came out at, then down (not diagonally past the bowls)
+            level = (KeyPose(f"{tool} carried level over {target}", target, "centre",
+                             offset_m=(0.0, 0.0, out_of - over + ABOVE_RIM_M), moving="tip", orientation="flat",
+                             angle_rad=LADLE_CARRY_TILT_RAD),)
+        primitives.append(Primitive("move", level + (  # full: the cup level as a held container is upright
             KeyPose(f"{tool} over {target}", target, "centre", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="tip",
                     orientation="flat", angle_rad=LADLE_CARRY_TILT_RAD),
         ), held=tool, keep_upright=True, upright_limit_rad=UPRIGHT_LIMIT_RAD))
@@ -486,6 +555,22 @@ def _ladle_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Pri
     primitives.extend(_put_back(tool))
     primitives.extend(_food_appears(resolved, frames))
     return primitives
+
+
+#: Position tolerance of a ladle's dip in a container deeper than LADLE_DIP_M (its rim above the dipping cup: the
+#: pot), where the handle passes close over the rim (m).  Measured in tests/data/webstyle/dev/b10-pot-au-feu's
+#: composed kitchen at load 12: at the default 4 mm no configuration reaches the dip (the solver's nearest put the
+#: tip 7 mm higher, the clearance and the cup's level at their bounds: E601, also in shared puripuri-6); at 15 mm it
+#: solves in 16 s, the cup still wholly below the rim.
+LADLE_DEEP_DIP_TOLERANCE_M = 0.015
+
+
+def _dip_tolerance_m(frames: FrameQuery | None, source: str) -> float:
+    """The ladle dip's position tolerance in ``source`` (m): LADLE_DEEP_DIP_TOLERANCE_M in a container deeper than
+    the dip (the pot), else KeyPose's default (the mixing bowl: the pancake's batter)."""
+    depth = frames.vertical_distance(source, "centre", "rim") if frames is not None else None
+    deep = depth is not None and depth > LADLE_DIP_M
+    return LADLE_DEEP_DIP_TOLERANCE_M if deep else KeyPose.__dataclass_fields__["position_tolerance_m"].default
 
 
 def _turner_under(tool: str, surface: str) -> tuple[KeyPose, ...]:
@@ -613,6 +698,16 @@ def _heater_motion(resolved: ResolvedTask) -> list[Primitive]:
     return primitives
 
 
+#: Tool models whose head is a cup that carries food (scooped from a source, carried level, poured).
+SCOOPING_MODELS = frozenset({"ladle"})
+
+
+def _scoops(tool: str | None, frames: FrameQuery | None) -> bool:
+    """Whether ``tool`` is a scooping tool (:data:`SCOOPING_MODELS`, with a tip frame at its cup)."""
+    return tool is not None and frames is not None and frames.model_name(tool) in SCOOPING_MODELS \
+        and frames.has_frame(tool, "tip")
+
+
 def task_motion(resolved: ResolvedTask, frames: FrameQuery | None = None) -> TaskMotion:
     """The primitives of one executable task (raises ValueError for a task that is not executable)."""
     if not resolved.executable:
@@ -644,7 +739,10 @@ def task_motion(resolved: ResolvedTask, frames: FrameQuery | None = None) -> Tas
     elif op in FLIP_OPERATIONS:
         primitives.extend(_flip_motion(resolved, frames))
     elif op in TRANSFER_OPERATIONS:
-        primitives.extend(_transfer_motion(resolved, frames))
+        if _scoops(resolved.tool, frames):  # served out with a ladle: scooped, carried level, poured
+            primitives.extend(_ladle_motion(resolved, frames))
+        else:
+            primitives.extend(_transfer_motion(resolved, frames))
     elif op in HEATER_OPERATIONS or op in WAIT_OPERATIONS:
         primitives.extend(_add_motion(resolved, frames))  # foods still in their containers go in first
         primitives.extend(_heater_motion(resolved))

@@ -43,7 +43,12 @@ database"):
   refused with the reason when the food is already there, never served onto the plate;
 - a step reference before a container (「1の鍋に」: spec section 3a rule 10) names the container, not a food;
 - a task in a closed appliance (オーブン, 電子レンジ, 冷蔵庫: vocab/planning/appliances.tsv) is a person's: the
-  robot does not load it (mise-en-place when its food is raw, else during cooking).
+  robot does not load it (mise-en-place when its food is raw, else during cooking);
+- a name listed under two groups (酒 in 【A】 and 【B】) is two ingredients, a code written as a group's mark naming
+  its group's line (``酒（B）``); raw foods named together and mixed while a pot cooks are mixed apart from it;
+- food is taken out of a pot with the ladle (default_tools.tsv ``from:pot``), not the full pot carried over the
+  plate; 「器に盛り、煮汁をかける」 serves the solid pieces and leaves the liquid for the pour (content_parts.tsv);
+- a drain a person does during cooking pours away the container's liquid (drained_liquids.tsv).
 
 Every task the resolver fills in is then checked against the tracked state
 (:mod:`kitchen_planner.planning.preconditions`): a task whose preconditions do
@@ -114,7 +119,12 @@ PLANNING_TABLES = {
     "parallel_cues.tsv": ("pattern", "example", "source"),
     "default_tools.tsv": ("operation", "where", "word", "example", "source"),
     "appliances.tsv": ("word", "example", "source"),
+    "drained_liquids.tsv": ("word", "example", "source"),
+    "content_parts.tsv": ("word", "part", "example", "source"),
 }
+#: Which part of a cooked dish's contents a word names (content_parts.tsv): the ``solid`` pieces (具材: the foods,
+#: F codes) or the ``liquid`` they cooked in (煮汁, スープ: water, stock and seasonings, A codes).
+CONTENT_PARTS = ("solid", "liquid")
 #: What a cover verb may do with a lid (cover_senses.tsv).
 COVER_SENSES = ("on", "off", "none")
 #: Where a transfer verb puts food when no destination is named (transfer_senses.tsv): ``into`` the cookware in
@@ -169,8 +179,11 @@ def _read_planning_table(path: str, columns: tuple[str, ...]) -> tuple[dict[str,
             if row["portion"] not in PORTIONS or row["side"] not in PORTION_SIDES:
                 raise VocabularyError(f"side must be {' or '.join(PORTION_SIDES)} and portion {' or '.join(PORTIONS)}"
                                       f" in {line!r}", path=path, line=number, code="E225")
-        if row.get("where", "any") not in TOOL_PLACES:
+        if row.get("where", "any") not in TOOL_PLACES and not row.get("where", "").startswith(TOOL_FROM_PREFIX):
             raise VocabularyError(f"where must be {' or '.join(TOOL_PLACES)} in {line!r}", path=path, line=number,
+                                  code="E225")
+        if row.get("part", "solid") not in CONTENT_PARTS:
+            raise VocabularyError(f"part must be {' or '.join(CONTENT_PARTS)} in {line!r}", path=path, line=number,
                                   code="E225")
         if row.get("sense", "on") not in COVER_SENSES + TRANSFER_SENSES or \
                 row.get("type", "E") not in (("E", "U", "T") if "model" in columns else ("E", "U")):
@@ -255,7 +268,7 @@ def _upcoming_heater_operations(analysis: RecipeAnalysis) -> tuple[tuple[tuple[i
 _PUTTING_IN = MOVING_OPERATIONS | (HEATER_OPERATIONS - {"heat_off"})
 
 
-def _seasonings_put_in_twice(analysis: RecipeAnalysis, ingredient_named) -> tuple[str, ...]:
+def _seasonings_put_in_twice(analysis: RecipeAnalysis, ingredient_of) -> tuple[str, ...]:
     """The seasonings (A codes: oil, water, salt) that two or more tasks put in (フライパンに油をひき…再び油をひく,
     塩をふる twice): the ingredient list gives their total, so each task takes part of it and the rest stays in its
     container for the next (a food, F, named again is the same food referred to again, not a second portion)."""
@@ -263,7 +276,7 @@ def _seasonings_put_in_twice(analysis: RecipeAnalysis, ingredient_named) -> tupl
     for _, task in analysis.tasks:
         if task.operation not in _PUTTING_IN:
             continue
-        named = {ingredient_named(c.word) for c in task.of_type(CodeType.A)
+        named = {ingredient_of(c) for c in task.of_type(CodeType.A)
                  if c.ref is None and not c.word.startswith("@") and c.role != Role.TARGET}
         for name in named:
             counts[name] = counts.get(name, 0) + 1
@@ -370,8 +383,11 @@ DEFAULT_HEAT = "medium"
 #: Heat a heater operation sets when it names none (heat_off turns it off).
 DEFAULT_HEAT_BY_OPERATION = {"heat_off": "off"}
 
-#: Where a default tool row applies (default_tools.tsv): anywhere, or in cookware on a heater.
+#: Where a default tool row applies (default_tools.tsv): anywhere, in cookware on a heater, or (``from:<model>``)
+#: taking food out of a container of that model (from a deep pot, food is served with a ladle: a turner's blade
+#: does not reach its floor and a full pot is not carried over the plate).
 TOOL_PLACES = ("any", "heater")
+TOOL_FROM_PREFIX = "from:"
 
 
 def default_tool_word(operation: str, on_heater: bool = False) -> str | None:
@@ -382,6 +398,15 @@ def default_tool_word(operation: str, on_heater: bool = False) -> str | None:
         for row in rows:
             if row["operation"] == operation and row["where"] == place:
                 return row["word"]
+    return None
+
+
+def serving_tool_word(operation: str, source_model: str) -> str | None:
+    """The T word of the tool ``operation`` takes food out of a container of model ``source_model`` with
+    (default_tools.tsv ``from:<model>`` rows: from a pot, the ladle), or None."""
+    for row in planning_table("default_tools.tsv"):
+        if row["operation"] == operation and row["where"] == f"{TOOL_FROM_PREFIX}{source_model}":
+            return row["word"]
     return None
 
 
@@ -409,6 +434,45 @@ class LiddedTask(PortionedTask):
 def lid_moves(task: ResolvedTask) -> tuple[tuple[tuple[str, str], ...], tuple[tuple[str, str], ...]]:
     """(lid_off, lid_on) of a task (both empty for a task that moves no lid)."""
     return (getattr(task, "lid_off", ()), getattr(task, "lid_on", ()))
+
+
+def content_part(word: str) -> str | None:
+    """``solid`` or ``liquid`` when the F headword ``word`` names that part of a cooked dish (具材; 煮汁, スープ:
+    vocab/planning/content_parts.tsv), else None."""
+    for row in planning_table("content_parts.tsv"):
+        if row["word"] == word:
+            return row["part"]
+    return None
+
+
+def _liquid_poured_after(analysis: RecipeAnalysis) -> tuple[tuple[int, int], ...]:
+    """(step, task index) of each transfer followed later in its step by a pour or add of a word naming the liquid
+    (「器に盛り、煮汁をかける」): the serving takes the solid pieces, the liquid is poured over them after."""
+    found = []
+    for step in analysis.steps:
+        tasks = step.tasks
+        for k, task in enumerate(tasks):
+            if task.operation in TRANSFER_OPERATIONS and any(
+                    later.operation in MOVING_OPERATIONS
+                    and any(content_part(c.word) == "liquid" for c in later.of_type(CodeType.F))
+                    for later in tasks[k + 1:]):
+                found.append((step.n, k))
+    return tuple(found)
+
+
+def drained_liquid(food: str) -> bool:
+    """Whether ``food`` (an ingredient name or headword) is a liquid that draining pours away (湯を切る, 水気を切る:
+    vocab/planning/drained_liquids.tsv), compared without its bracketed notes."""
+    return any(row["word"] in (food, _without_notes(food)) for row in planning_table("drained_liquids.tsv"))
+
+
+@dataclass(frozen=True)
+class DrainedTask(ResolvedTask):
+    """A drain the robot cannot do (spec section 3: ``none``), done by a person during cooking: ``drained`` lists the
+    (container, liquid) pairs it pours away, which the tracked state leaves out after it (the pasta goes on, its
+    boiling water does not)."""
+
+    drained: tuple[tuple[str, str], ...] = ()
 
 
 @dataclass(frozen=True)
@@ -496,6 +560,9 @@ class ObjectDatabase:
     container_refs: tuple[tuple[int, int, int], ...] = ()  # (step, index, offset) of @N codes naming a container (2の鍋)
     stirred_first: tuple[tuple[int, int], ...] = ()  # (step, index) of mixes the next task puts in (混ぜてから回し入れる)
     stirred: tuple[int, int, str] | None = None  # (step, index, container) of the last such mix, in its own container
+    liquid_after: tuple[tuple[int, int], ...] = ()  # (step, index) of servings whose liquid is poured after them
+    grouped_entries: tuple[tuple[str, str, tuple[str, ...]], ...] = ()  # (kitchen name, listed name, groups) of the
+    # lines of a name listed in several groups (listed_entries)
 
     # ---------------------------------------------------------------- building
 
@@ -520,10 +587,11 @@ class ObjectDatabase:
             objects.append(ObjectState(name=placed.name, code=code, code_type=placed.code_type or "",
                                        vocab_word=placed.vocab_word, pose=tuple(placed.pose), role=placed.role))
         names = kitchen_ingredients(analysis)
+        entries = listed_entries(analysis)
         counters = {"A": 0, "F": 0}
         codes: list[tuple[str, str]] = []
         for name in names:
-            code_type = ingredient_types.get(name, "F")
+            code_type = ingredient_types.get(name, ingredient_types.get(_without_notes(name), "F"))
             codes.append((name, f"{code_type}{counters[code_type]}"))
             counters[code_type] += 1
         code_of = dict(codes)
@@ -543,7 +611,9 @@ class ObjectDatabase:
                        set_aside=tuple((n, index) for n, index, task in _indexed_tasks(analysis)
                                        if task.operation == "transfer" and transfer_sense(_verb(task)) == "aside"),
                        collective=_collective_tasks(analysis), parallel_steps=_parallel_steps(analysis),
-                       unlisted=tuple(n for n in names if n not in {i.name for i in analysis.recipe.ingredients}),
+                       unlisted=tuple(n for n in names if n not in {e for e, _, _ in entries}),
+                       grouped_entries=tuple(e for e in entries if sum(1 for o in entries if o[1] == e[1]) > 1),
+                       liquid_after=_liquid_poured_after(analysis),
                        upcoming=_upcoming_heater_operations(analysis), container_refs=_container_refs(analysis),
                        stirred_first=_stirred_then_put_in(analysis),
                        covered_later=tuple((n, index) for n, index, _ in _indexed_tasks(analysis)
@@ -551,7 +621,7 @@ class ObjectDatabase:
                                                   next(s for s in analysis.steps if s.n == n).tasks[index + 1:])))
         in_parts = tuple(dict.fromkeys(database.ingredient_named(word) for (_, _, _, word), portion
                                        in database.code_portions if portion == "rest"))
-        in_parts += tuple(name for name in _seasonings_put_in_twice(analysis, database.ingredient_named)
+        in_parts += tuple(name for name in _seasonings_put_in_twice(analysis, database.ingredient_of)
                           if name not in in_parts)
         return replace(database, in_parts=in_parts)._with_supports()
 
@@ -657,6 +727,16 @@ class ObjectDatabase:
         if word in names:
             return word
         return _listed_name(word, names) or word
+
+    def ingredient_of(self, code) -> str:
+        """The ingredient a food code names: :meth:`ingredient_named`, except that a code written as a group's mark
+        (「Bを加える」: surface ``B``) names that group's line of an ingredient listed in several groups (酒 in 【A】
+        and 【B】: ``酒（B）``, :func:`listed_entries`)."""
+        name = self.ingredient_named(code.word)
+        for entry, listed, groups in self.grouped_entries:
+            if code.surface in groups and (listed == name or _without_notes(listed) == _without_notes(name)):
+                return entry
+        return name
 
     def step_result(self, step: int) -> str | None:
         for n, name in self.step_results:
@@ -785,6 +865,9 @@ class ObjectDatabase:
             database = self
             if resolved.target is not None and resolved.target != self.current_container:
                 database = replace(database, current_container=resolved.target)  # the container it names is in use
+            for container, liquid in getattr(resolved, "drained", ()):  # a person drained it: the liquid is gone
+                obj = database.object(container)
+                database = database._replace_object(container, contents=tuple(f for f in obj.contents if f != liquid))
             if resolved.step in self.skipped_steps:
                 return database
             return replace(database, skipped_steps=self.skipped_steps + (resolved.step,))
@@ -844,9 +927,28 @@ class ObjectDatabase:
                        prerequisite_pairs=self.prerequisite_pairs + (pairs,))
 
 
+def listed_entries(analysis: RecipeAnalysis) -> tuple[tuple[str, str, tuple[str, ...]], ...]:
+    """(kitchen name, listed name, groups) of each ingredient line, once per name and group: a name listed again
+    under another group (酒 in 【A】 and in 【B】) is a second ingredient, named with its group's mark in brackets
+    (``酒（B）``), so that each group's container holds its own (the steps name it by the group: 「Bを加える」)."""
+    entries: list[tuple[str, str, tuple[str, ...]]] = []
+    seen: dict[str, set[tuple[str, ...]]] = {}
+    for ingredient in analysis.recipe.ingredients:
+        groups = tuple(ingredient.groups)
+        if groups in seen.get(ingredient.name, set()):
+            continue
+        name = ingredient.name
+        if ingredient.name in seen:
+            name = f"{ingredient.name}（{groups[0] if groups else len(seen[ingredient.name]) + 1}）"
+        seen.setdefault(ingredient.name, set()).add(groups)
+        entries.append((name, ingredient.name, groups))
+    return tuple(entries)
+
+
 def kitchen_ingredients(analysis: RecipeAnalysis) -> tuple[str, ...]:
-    """The recipe's ingredients (list order, once each), then the A codes its steps name that the list lacks."""
-    names = list(dict.fromkeys(i.name for i in analysis.recipe.ingredients))
+    """The recipe's ingredients (list order, once each per group: :func:`listed_entries`), then the A codes its
+    steps name that the list lacks."""
+    names = [name for name, _, _ in listed_entries(analysis)]
     listed = tuple(names)
     for _, task in analysis.tasks:
         for code in task.of_type(CodeType.A):
@@ -861,7 +963,8 @@ def _listed_name(word: str, names: tuple[str, ...]) -> str | None:
     if len(word) < 2:
         return None
     matches = [n for n in names if _without_notes(n) == word or _short_form_of(word, _without_notes(n))]
-    return matches[0] if len(matches) == 1 else None
+    # one listed name, or one name listed under several groups (its first line: 料理酒 and 料理酒（B）)
+    return matches[0] if len({_without_notes(n) for n in matches}) == 1 else None
 
 
 def _assign_ingredients(layout, analysis, names, bowls) -> dict[str, tuple[str, ...]]:
@@ -1071,7 +1174,7 @@ class _Resolver:
                 for food in self.db.object(container).contents or (code.word,):
                     pairs.append((food, container))
                 continue
-            word = self.db.ingredient_named(code.word)
+            word = self.db.ingredient_of(code)
             if word != code.word:
                 self.filled.append(f"{code.word} = {word} (the ingredient list's name)")
             if word in self.db.missing_ingredients:
@@ -1084,6 +1187,14 @@ class _Resolver:
                 return pairs, f"{word} was used up earlier and is in no container"
             if code.type == CodeType.A:
                 return pairs, f"{code.word} is not in the recipe's ingredient list, so no ingredient bowl holds it"
+            part = content_part(code.word)
+            if part is not None:  # 具材 / 煮汁: that part of the latest dish cooked in cookware
+                found = self.dish_part(part)
+                if not found:
+                    return pairs, f"{code.word}: no cookware holds the {part} part of a dish"
+                self.filled.append(f"{code.word} = the {part} part of {found[0][1]}")
+                pairs.extend(found)
+                continue
             # an intermediate product (生地): the current mixture (the latest other one when that is the target)
             container = self.db.current_container
             if avoid is not None and container == avoid:
@@ -1103,6 +1214,24 @@ class _Resolver:
             if pair not in unique:
                 unique.append(pair)
         return unique, None
+
+    def is_solid(self, food: str) -> bool:
+        """Whether ``food`` is one of a dish's solid pieces (an F-coded ingredient; water, stock and seasonings,
+        A codes, are its liquid)."""
+        return dict(self.db.ingredient_codes).get(food, "F").startswith("F") and not drained_liquid(food)
+
+    def dish_part(self, part: str) -> list[tuple[str, str]]:
+        """(food, container) of the ``part`` (solid or liquid) of the latest dish in cookware (not a plate, not an
+        ingredient container) that still holds some of it."""
+        names = [n for _, n in reversed(self.db.step_results)] + [o.name for o in self.db.objects]
+        for name in dict.fromkeys(names):
+            obj = self.db.object(name)
+            if obj.role != "cookware":
+                continue
+            foods = [f for f in obj.contents if self.is_solid(f) == (part == "solid")]
+            if foods:
+                return [(f, name) for f in foods]
+        return []
 
     def mixed_elsewhere(self, current: str | None) -> str | None:
         """For an intermediate product (生地, タネ) while the cookware in use was not mixed in (a pan with oil just
@@ -1282,7 +1411,17 @@ class _Resolver:
         if cooking:
             # it cannot be done before starting (its food is cooked or mixed by then): a person does it during
             # cooking, so the robot's plan skips it with this reason rather than listing it as mise-en-place
-            return self.fail(f"{no_motion}, and it acts on food already in {', '.join(cooking)}: {DURING_COOKING}")
+            failed = self.fail(f"{no_motion}, and it acts on food already in {', '.join(cooking)}: {DURING_COOKING}")
+            drained = tuple((c, f) for c in cooking for f in self.db.object(c).contents if drained_liquid(f)) \
+                if self.op == "drain" else ()
+            if drained and len(drained) < sum(len(self.db.object(c).contents) for c in cooking):
+                # the liquid is poured away, the food stays for the next task (not the pot's water with the pasta)
+                values = {f.name: getattr(failed, f.name) for f in fields(ResolvedTask)}
+                values["reason"] = (f"{no_motion}, and it acts on food already in {', '.join(cooking)} (it pours away "
+                                    f"{', '.join(f for _, f in drained)}, no longer in "
+                                    f"{', '.join(dict.fromkeys(c for c, _ in drained))} after it): {DURING_COOKING}")
+                return DrainedTask(**values, drained=drained)
+            return failed
         sources = tuple(dict.fromkeys(s for _, s in pairs))
         foods = tuple(dict.fromkeys(f for f, _ in pairs))
         target, _ = self.cookware((CodeType.E, CodeType.U))
@@ -1449,6 +1588,14 @@ class _Resolver:
         if not pairs:
             return self.fail(f"the food is already in {target_name}")
         sources = tuple(dict.fromkeys(s for _, s in pairs))
+        serving = serving_tool_word(self.op, self.db.model_of(sources[0])) if tool is None and len(sources) == 1 \
+            else None
+        if serving is not None:  # 「煮汁をかける」 out of the pot: ladled, not the pot carried full over the plate
+            tool = self.db.find_word("T", serving)
+            if tool is None:
+                return self.fail(f"{self.task.operation} out of {_label_of(self.db, sources[0])} is done with "
+                                 f"{serving}, and the kitchen has none")
+            self.filled.append(f"tool = {tool.name} ({self.task.operation} out of {sources[0]})")
         return ResolvedTask(self.step, self.index, self.task.operation, sources=sources,
                             foods=tuple(f for f, _ in pairs), target=target_name,
                             tool=tool.name if tool else None, heat=self.heat(self._heater_name(target_name)),
@@ -1489,6 +1636,21 @@ class _Resolver:
             self.filled.append(f"container = {cooking[0]} (holds {pairs[0][0]})")
             return cooking[0]
         current = self.db.current_container
+        foods = {f for f, _ in pairs}
+        if not heated and raw and not cooking and len(foods) >= 2 and self.op in MIXING_OPERATIONS \
+                and current is not None and self.db.heater_for(current) is not None \
+                and (self.step, self.index) not in dict(self.db.upcoming):
+            # 「Bは混ぜ合わせておく」 while the pork boils: raw foods named together are mixed with each other, apart
+            # from what cooks (in their shared container, else an empty bowl), never into the pot in use; not when
+            # the sentence cooks them next (「1をほぐしながら炒める」: mixed in the pan it stir-fries in)
+            if len(set(raw)) == 1:
+                self.filled.append(f"container = {raw[0]} (holds {', '.join(sorted(foods))}; {current} is cooking)")
+                return raw[0]
+            bowl = self.free_bowl()
+            if bowl is None:
+                self.busy_reason = (f"{', '.join(f for f, _ in pairs)} are in separate containers and the kitchen has "
+                                    f"no empty bowl to mix them in ({current} is cooking)")
+            return bowl
         if current is not None and self.db.object(current).role != "ingredient_bowl" and \
                 (not heated or self.db.heater_for(current) is not None) and self.mixable(current):
             self.filled.append(f"container = {current} (current container)")
@@ -1539,7 +1701,15 @@ class _Resolver:
             return named
         target, tool, pairs = named
         heated = self.op == "stir_fry"
-        if target is not None:
+        shared = {s for _, s in pairs}
+        if target is not None and not self.mixable(target.name) and len(shared) == 1 and not target.contents \
+                and self.db.object(next(iter(shared))).role == "ingredient_bowl" and len(pairs) >= 2:
+            # 「Bは小さめの器に合わせておく」 with 器 read as the plate, which is flat: the foods named together are
+            # mixed in the container they share (a vessel of their own), the empty plate left for serving
+            target_name = next(iter(shared))
+            self.filled.append(f"container = {target_name} (holds {', '.join(f for f, _ in pairs)}; {target.name} "
+                               f"is flat: they are mixed in their own container)")
+        elif target is not None:
             target_name = target.name
         elif pairs and (self.step, self.index) in self.db.stirred_first and len({s for _, s in pairs}) == 1 \
                 and self.db.object(pairs[0][1]).role == "ingredient_bowl":
@@ -1548,7 +1718,7 @@ class _Resolver:
         elif pairs:
             target_name = self.working_container(pairs, heated)
             if target_name is None:
-                return self.fail(f"no container named for {self.task.operation} and none holds "
+                return self.fail(self.busy_reason or f"no container named for {self.task.operation} and none holds "
                                  f"{', '.join(f for f, _ in pairs)}{' on a heater' if heated else ''}")
         elif self.db.current_container and self.mixable(self.db.current_container):
             target_name = self.db.current_container
@@ -1750,11 +1920,23 @@ class _Resolver:
             self.filled.append(f"destination = {plate.name}")
         if destination.name == source:
             return self.fail(f"the food is already in {source}")
+        if (self.step, self.index) in self.db.liquid_after and self.db.object(source).role == "cookware":
+            solids = [(f, s) for f, s in pairs if s != source or self.is_solid(f)]
+            if solids and len(solids) < len(pairs):  # 「器に盛り、煮汁をかける」: the pieces now, the liquid after
+                self.filled.append(f"the solid pieces only: the liquid stays in {source} to be poured after")
+                pairs = solids
         source_obj = self.db.object(source)
         taken = {f for f, s in pairs if s == source}
         # a pan is poured out whole; some of what it holds (鶏肉を取り出す) is lifted out with a tool
         some_of = source_obj.role != "ingredient_bowl" and bool(taken) and taken < set(source_obj.contents)
         needs_turner = source_obj.role == "heater" or not _grabbable(self.db, source_obj) or some_of
+        serving = serving_tool_word(self.op, self.db.model_of(source)) if tool is None else None
+        if serving is not None:  # 「器に盛る」 from the pot: a ladle, not the whole pot carried over the plate
+            tool = self.db.find_word("T", serving)
+            if tool is None:
+                return self.fail(f"food is served out of {_label_of(self.db, source)} with {serving}, and the "
+                                 f"kitchen has none")
+            self.filled.append(f"tool = {tool.name} (served out of {source})")
         if tool is None and needs_turner:
             tool = self.default_tool()
             if tool is None:
@@ -1797,6 +1979,12 @@ def _short_form_of(word: str, name: str) -> bool:
     if len(name) <= len(word) or not name.endswith(word[-1]):
         return False
     return name[0] == word[0] or name.endswith(word) or name.endswith(_voiced(word[0]) + word[1:])
+
+
+def _label_of(db: ObjectDatabase, name: str) -> str:
+    """``name (word)`` of an object with a vocabulary word, else its name."""
+    word = db.object(name).vocab_word
+    return f"{name} ({word})" if word and word != name else name
 
 
 def food_in(db: ObjectDatabase, food: str, container: str) -> bool:
