@@ -188,6 +188,30 @@ def crowded_recipe():
     ]), {(4, 0): "蓋をする"})
 
 
+def test_a_kitchen_of_thirteen_pieces_leaves_out_more_than_three_rather_than_failing():
+    """Two burners (pan, lid, pot), a microwave with its heat-proof dish, a ladle, tongs, a rubber spatula, a
+    whisk, a turner, a bowl, a plate and ten ingredients: leaving out three pieces is not enough, and the recipe
+    must still get a kitchen (E515 for the whole recipe loses every task), each piece left out with its reason."""
+    from test_objects import _with_verbs
+
+    names = [f"材料{k}" for k in range(10)]
+    recipe = _with_verbs(analysis("crowded13", names, [
+        [["add", f"F:{name}", "U:ボウル"] for name in names[:3]] + [["mix", "T:泡立て器"]],
+        [["add", f"F:{name}", "E:鍋"] for name in names[3:6]] + [["simmer", "C:low"], ["mix", "T:お玉"]],
+        [["add", f"F:{name}", "E:フライパン"] for name in names[6:9]]
+        + [["stir_fry", "C:medium", "T:フライ返し"], ["mix", "T:ゴムベラ"], ["mix", "T:菜箸"]],
+        [["cover", "E:フライパン"], ["bake", "C:low", "S:2分"]],
+        [["add", f"F:{names[9]}", "U:耐熱容器"], ["microwave", "E:電子レンジ", "S:3分"]],
+        [["transfer", "U:皿"]],
+    ]), {(3, 0): "蓋をする"})
+    kitchen = compose_kitchen(recipe, validate=False)
+    left = [name for name, _ in kitchen.left_out]
+    assert len(left) > 3, "this kitchen fits with three left out: the test no longer needs more"
+    assert not set(left) & {"burner_1", "burner_2", "frying_pan", "pot"}
+    assert all("no room on the table" in why for _, why in kitchen.left_out)
+    assert not set(left) & {o.name for o in kitchen.layout.objects}
+
+
 def test_a_kitchen_with_no_room_for_every_piece_leaves_out_the_cheapest_and_says_why():
     from kitchen_planner.planning.kitchen import needed_pieces, ingredient_groups, roomier
 

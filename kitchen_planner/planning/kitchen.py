@@ -65,8 +65,11 @@ PLACEMENT_TRIES = 100
 ARRANGEMENTS = 12
 GRID_STEP_M = 0.02
 #: When the table has no room for every piece: at most this many pieces are left out, and each smaller kitchen
-#: gets this many greedy placements (counts, not times: placement stays deterministic per seed).
-MAX_LEFT_OUT = 3
+#: gets this many greedy placements (counts, not times: placement stays deterministic per seed).  Five: a kitchen
+#: of two burners with pan, lid and pot, the microwave with its heat-proof dish, a ladle and four more tools is
+#: thirteen pieces, and leaving out three of them did not fit (webstyle3 dev c07's hamburg steak gave E515 once the
+#: ladle and the microwave joined its kitchen; it fits with four left out).
+MAX_LEFT_OUT = 5
 SHRINK_TRIES = 30
 #: Up to this many ingredient containers stand on the table as small bowls of their own (the paper's kitchen has six);
 #: more, or a table with no room for the bowls, and the containers holding at most CUP_MAX_INGREDIENTS prepared
