@@ -143,12 +143,19 @@ def _is_statement(morphemes: tuple[Morpheme, ...]) -> bool:
     return last.pos1 in _STATEMENT_POS
 
 
-def _ends_in_the_past(morphemes: tuple[Morpheme, ...]) -> bool:
-    """The sentence's predicate is past tense (…よう作りよった, …便利になったわ): the author's account."""
+def _predicate_end(morphemes: tuple[Morpheme, ...]) -> int:
+    """The number of tokens before the final particles (remark_shapes.tsv final; …けんね, …よったわ) and the closing
+    marks at the sentence's end."""
     finals = _shapes().finals
     end = _content_end(morphemes)
     while end > 0 and morphemes[end - 1].surface in finals and morphemes[end - 1].pos2 == "終助詞":
         end -= 1
+    return end
+
+
+def _ends_in_the_past(morphemes: tuple[Morpheme, ...]) -> bool:
+    """The sentence's predicate is past tense (…よう作りよった, …便利になったわ): the author's account."""
+    end = _predicate_end(morphemes)
     return end > 0 and morphemes[end - 1].pos1 == "助動詞" and morphemes[end - 1].lemma == "た"
 
 
@@ -210,10 +217,7 @@ def _last_concession_end(morphemes: tuple[Morpheme, ...]) -> int:
 def _final_reason_start(morphemes: tuple[Morpheme, ...]) -> int:
     """The token index where a reason connective starts that ends the sentence (then only final particles:
     …固まってしまうけんね), or -1."""
-    finals = _shapes().finals
-    end = _content_end(morphemes)
-    while end > 0 and morphemes[end - 1].surface in finals and morphemes[end - 1].pos2 == "終助詞":
-        end -= 1
+    end = _predicate_end(morphemes)
     return next((i for i, k in _reason_spans(morphemes) if k == end and end > 0), -1)
 
 

@@ -25,9 +25,8 @@ from dataclasses import dataclass
 
 from kitchen_planner.types import CodeType, ResolvedTask
 
-#: The table and its columns (each row with an example and its source, validated on load: E225).
+#: The table (its columns in objects.PLANNING_TABLES; each row with an example and its source, validated on load: E225).
 TABLE = "loaded_appliances.tsv"
-COLUMNS = ("word", "model", "operations", "containers", "power", "example", "source")
 #: A power (W) written among a task's modifiers (600W, 500Ｗ after normalisation).
 POWER_PATTERN = re.compile(r"^(\d{3,4})\s*[WＷ]$")
 #: A container goes in this far above the turntable (m, its model frame over the turntable's top; its bottom then keeps the
@@ -61,26 +60,11 @@ class LoadedTask(ResolvedTask):
     appliance: str = ""
 
 
-def rows(vocab_dir=None) -> tuple[dict[str, str], ...]:
-    """The rows of vocab/planning/loaded_appliances.tsv (E225 naming file and line when malformed)."""
-    from kitchen_planner.paths import REPOSITORY_ROOT, default_vocab_dir
-    from kitchen_planner.planning.objects import _read_planning_table
-
-    directory = default_vocab_dir() if vocab_dir is None else vocab_dir
-    path = directory / "planning" / TABLE
-    if not path.is_file() and vocab_dir is None:
-        path = REPOSITORY_ROOT / "vocab" / "planning" / TABLE
-    return _read_planning_table(str(path), COLUMNS)
-
-
 def loaded_row(word: str) -> dict[str, str] | None:
     """The row of the appliance with E headword ``word``, None when the robot does not load it."""
-    return next((row for row in rows() if row["word"] == word), None)
+    from kitchen_planner.planning.objects import planning_table
 
-
-def appliance_models() -> frozenset[str]:
-    """Model stems of the appliances the robot loads."""
-    return frozenset(row["model"] for row in rows())
+    return next((row for row in planning_table(TABLE) if row["word"] == word), None)
 
 
 def _power(resolver, row: dict[str, str]) -> str:

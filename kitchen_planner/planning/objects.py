@@ -121,6 +121,7 @@ PLANNING_TABLES = {
     "appliances.tsv": ("word", "example", "source"),
     "drained_liquids.tsv": ("word", "example", "source"),
     "content_parts.tsv": ("word", "part", "example", "source"),
+    "loaded_appliances.tsv": ("word", "model", "operations", "containers", "power", "example", "source"),
 }
 #: Which part of a cooked dish's contents a word names (content_parts.tsv): the ``solid`` pieces (具材: the foods,
 #: F codes) or the ``liquid`` they cooked in (煮汁, スープ: water, stock and seasonings, A codes).
