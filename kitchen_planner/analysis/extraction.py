@@ -161,9 +161,15 @@ _QUANTITY = step_quantity_pattern()
 _GODAN_FROM_RENYOU = {"い": "う", "き": "く", "ぎ": "ぐ", "し": "す", "ち": "つ", "に": "ぬ", "び": "ぶ", "み": "む", "り": "る"}
 _RENYOU_ENDINGS = set(_GODAN_FROM_RENYOU) | set("えけげせてねべめれぜでじ")
 _HALF = "半"
-_STEP_RANGE = re.compile(r"(?:手順|工程|ステップ)?(?<![\d./:〜\-a-zA-Z])(\d{1,2})\s*[〜～~]\s*(\d{1,2})"
-                         r"(?=\s*(?:の|を|に|へ|で|と|は|も|が|、|,|$))")  # 1〜3を: steps 1, 2 and 3
-_STEP_REF = re.compile(r"(?:(?:手順|工程|ステップ)\s*(\d{1,2})|(?<![\d./:〜\-a-zA-Z])(\d{1,2})(?=\s*(?:の|を|に|へ|で|と|は|も|が|、|,|$)))")
+# A step reference's parts: its label (手順2), a number no other number, date or word runs into, and the particle
+# after it (2の鍋, 1〜3を).
+_STEP_LABEL = r"(?:手順|工程|ステップ)"
+_STEP_NUMBER_START = r"(?<![\d./:〜\-a-zA-Z])"
+_STEP_FOLLOWER = r"(?=\s*(?:の|を|に|へ|で|と|は|も|が|、|,|$))"
+_STEP_RANGE = re.compile(_STEP_LABEL + "?" + _STEP_NUMBER_START + r"(\d{1,2})\s*[〜～~]\s*(\d{1,2})"
+                         + _STEP_FOLLOWER)  # 1〜3を: steps 1, 2 and 3
+_STEP_REF = re.compile(r"(?:" + _STEP_LABEL + r"\s*(\d{1,2})|" + _STEP_NUMBER_START + r"(\d{1,2})" + _STEP_FOLLOWER
+                       + ")")
 
 
 @dataclass(frozen=True)
