@@ -242,6 +242,9 @@ def stopped_pools() -> int:
 def leave_now_if_workers_were_stopped(stopped_before: int) -> None:
     """After Ctrl-C stopped this command's worker processes mid-result, exit at once: the interpreter would
     wait on their pipe.  Pools stopped by earlier calls in the same process (a library user, a test) do not count."""
+    batch = sys.modules.get("kitchen_planner.analysis.batch")
+    if batch is not None:  # a batch suspended in the consumer when Ctrl-C came: end its workers now
+        batch.stop_running_pools()
     if stopped_pools() <= stopped_before:
         return
     for stream in (sys.stdout, sys.stderr):

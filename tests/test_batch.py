@@ -189,6 +189,27 @@ def test_a_consumer_that_stops_early_does_not_wait_for_the_chunk_in_progress():
     assert time.perf_counter() - started < 3.0  # not the 30 s of the chunks in progress
 
 
+def test_ctrl_c_in_the_consumer_can_end_a_suspended_batch_before_leaving():
+    """Ctrl-C can land in the consumer while the batch's generator is suspended, and the traceback keeps the
+    generator alive: the command line's handler ends the running pool's workers itself, or the interpreter
+    would join the pool's threads at exit (an "Exception ignored in threading" after the one E903 line)."""
+    import time
+
+    from kitchen_planner.analysis import batch
+
+    results = iter_map(time.sleep, [0.1, 30, 30, 30], jobs=2, chunksize=1)
+    assert next(results).ok  # suspended: the generator still holds its pool
+    stopped_before = batch.stopped_pool_count()
+    started = time.perf_counter()
+    batch.stop_running_pools()
+    assert time.perf_counter() - started < 3.0  # not the 30 s of the chunks in progress
+    assert batch.stopped_pool_count() > stopped_before
+    assert not batch._running_pools
+    stopped_by_the_handler = batch.stopped_pool_count()
+    results.close()  # the generator's own cleanup later finds nothing left to stop
+    assert batch.stopped_pool_count() == stopped_by_the_handler
+
+
 def test_analysing_from_the_command_line_imports_no_planning_code():
     """`kitchen-planner analyze` (this runner, one recipe) loads no other command's module, no Drake, numpy or
     pandas: the other commands are imported when named."""

@@ -126,6 +126,9 @@ def _ignore_interrupts() -> None:
 
 
 _abandoned_pools = 0
+#: Pools whose batch is running: Ctrl-C can land in the consumer while the batch's generator is suspended,
+#: and the generator's cleanup would then wait until its frame is freed (at interpreter exit, joining threads).
+_running_pools: set = set()
 
 
 def stopped_pool_count() -> int:
@@ -141,6 +144,14 @@ def workers_were_stopped() -> bool:
     with ``os._exit`` when this is true (its files are already discarded).
     """
     return _abandoned_pools > 0
+
+
+def stop_running_pools() -> None:
+    """End the workers of every batch still running in this process (the command line's Ctrl-C handler
+    calls this before deciding how to leave)."""
+    for pool in list(_running_pools):
+        _running_pools.discard(pool)
+        _stop_workers(pool)
 
 
 def _stop_workers(pool) -> None:
@@ -164,6 +175,7 @@ def _iter_processes(function, items, jobs, ordered, chunksize, window) -> Iterat
     _register_compact_sentences()
     task = functools.partial(_run_chunk, function)
     pool = ProcessPoolExecutor(max_workers=jobs, initializer=_ignore_interrupts)
+    _running_pools.add(pool)
     finished = False
     try:
         chunks = _chunks(items, chunksize)
@@ -187,10 +199,12 @@ def _iter_processes(function, items, jobs, ordered, chunksize, window) -> Iterat
                 yield from future.result()
         finished = True
     finally:  # Ctrl-C, an error or a consumer that stops early: stop the workers now
-        if finished:
-            pool.shutdown(wait=True)
-        else:
-            _stop_workers(pool)
+        if pool in _running_pools:
+            _running_pools.discard(pool)
+            if finished:
+                pool.shutdown(wait=True)
+            else:
+                _stop_workers(pool)
 
 
 def _completed(futures):
