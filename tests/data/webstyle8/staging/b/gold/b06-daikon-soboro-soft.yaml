@@ -22,7 +22,7 @@ steps:
     dropped: [conditional]            # ? アクが出たら取り除きます: hangs on what is seen (webstyle7 NOTES 5)
   - n: 3
     tasks:
-      - [add, "F:@1|大根"]            # 1の大根: one code (rule 10)
+      - [add, "E:鍋", "F:@2", "F:@1|大根"]   # 2の鍋: the container plus F:@2; 1の大根: one code (rule 10)
       - [cover]                       # 落としぶたをする (webstyle7 NOTES 11a)
       - [simmer, "C:low", "S:20分"]
       - [add, "A:しょうゆ"]

@@ -32,7 +32,8 @@ steps:
     tasks:
       - [add, "F:あさり|あさり（砂抜き済み）", "F:ミニトマト", "F:オリーブ|ブラックオリーブ", "A:白ワイン", "A:水"]
       - [cover]                       # ふたする
-      - [boil, "C:high"]              # ? 強火 (no verb) attaches to the next task (rule 5): 沸いたら, intransitive of 沸かす (rule 14)
+      - [heat, "C:high"]              # ? 「ふたして強火。」: 強火(にする) with the verb left out (webstyle7 NOTES 12)
+      - [boil]                        # 沸いたら: intransitive of 沸かす (rule 14)
       - [heat, "C:medium"]            # ? 中火に落とす as 中火にする (rule 15)
       - [bake, "S:8分"]               # 蒸し焼きにする
   - n: 6

@@ -18,7 +18,7 @@ steps:
       - [mix, "T:泡立て器"]           # ダマがないように: no code
   - n: 4
     tasks:
-      - [add, "F:@3", "F:@1", "F:@2"] # 3に: a reference as destination
+      - [add, "F:生地", "F:@1", "F:@2"]   # 生地に: a food (the batter of step 3) as destination (rule 5)
       - [mix, "S:ざっくり"]           # 合わせる
   - n: 5
     tasks:

@@ -38,7 +38,7 @@ steps:
       - [stir_fry, "S:1分"]
   - n: 7
     tasks:
-      - [pour, "F:@3"]                # 回し入れる
+      - [pour, "E:フライパン", "F:@3"]   # 回し入れる
       - [stir_fry]                    # ? 絡めるように: a simile (as 切るように), no mix task
       - [heat_off]
       - [cut, "F:バジルの葉|バジル"]  # ちぎる; fresh herbs are F
