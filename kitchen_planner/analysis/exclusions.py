@@ -23,7 +23,21 @@ tokens against ``vocab/phrases/remark_shapes.tsv``, and settles what that first 
   recipe or a page;
 - washing or tidying the cook's hands and tools (「使った道具は洗っておく」, remark_shapes.tsv cleanup), with no food
   among the tasks' codes, is ``no-cooking``;
-- tasting on its own (「ここで味見を。」) is ``no-cooking`` (rule 8), not a remark.
+- tasting on its own (「ここで味見を。」) is ``no-cooking`` (rule 8), not a remark;
+- a sentence whose every task follows a judgement of a state (an adjective or ない/たい in a conditional form:
+  「かたかったら水を足してね」, 「薄ければ塩を足す」, 「よかったらねぎを散らして」) is ``conditional`` (rule 8), not a
+  temporal clause (焼き目がついたら) as sequencing reads 〜たら;
+- a sentence with no operation whose predicate changes an amount to taste (「甘さは砂糖の量で調整してください」,
+  「辛いのが好きな方は豆板醤を増やしてね」) remarks on the quantities, and one whose predicate tells the reader to eat
+  (「熱いうちにお召し上がりください」) suggests how to serve: both ``comment``, not no-cooking or conditional;
+- a sentence with no verb that offers a named food as an option (「紅しょうがはお好みでどうぞ」) is that food added
+  as an option: ``conditional`` (rule 8; 「お好みでどうぞ」 alone, naming no food, stays a remark);
+- a credit line (a copyright line in Latin letters, 「©2025 …」; a byline, 「この記事を書いた人：…」) is a ``comment``
+  (rule 16), not text with no cooking nor a pointer;
+- a sentence whose tasks explain a consequence (a clause in 〜と/〜ば, then a predicate that is no operation, with no
+  を-object, and no request: 「よく冷やしてから切ると、きれいに切れます」) is a ``comment``;
+- a sentence whose predicate is a noun or adjective in the past (「…焼きすぎて、…という大失敗でした」) is the author's
+  account, a ``comment``, whatever operations its clauses name.
 """
 
 from __future__ import annotations
@@ -34,7 +48,7 @@ from dataclasses import dataclass
 from kitchen_planner.analysis.phrases import default_phrases
 from kitchen_planner.analysis.sequencing import ExclusionDecision, SentenceTasks
 from kitchen_planner.analysis.textnorm import has_japanese
-from kitchen_planner.types import CodeType, Exclusion, Morpheme
+from kitchen_planner.types import CodeMatch, CodeType, Exclusion, Morpheme
 
 _SYMBOLS = ("補助記号", "記号", "空白")
 # The parts of speech a statement's predicate has before its final particle or copula (noun, adjective,
@@ -57,6 +71,15 @@ class _Shapes:
     cleanup: tuple[str, ...]
     reader_labels: tuple[str, ...]
     bracketed_tips: tuple[str, ...]  # tips.tsv labels written in brackets (【ポイント】): text may follow at once
+    judgement: frozenset[str]
+    obligation: frozenset[str]
+    adjust: frozenset[str]
+    eating: frozenset[str]
+    serving: frozenset[str]
+    editorial: tuple[str, ...]
+    byline: tuple[str, ...]
+    requests: tuple[str, ...]
+    options: tuple[str, ...]  # conditionals.tsv clause and framing markers (お好みで, あれば)
 
 
 @functools.lru_cache(maxsize=1)
@@ -66,13 +89,24 @@ def _shapes() -> _Shapes:
                    advice=frozenset(table.patterns("advice")), tasting=table.patterns("tasting"),
                    warnings=table.patterns("warning"), concessions=table.patterns("concession"),
                    cleanup=table.patterns("cleanup"), reader_labels=table.patterns("reader"),
-                   bracketed_tips=tuple(p for p in default_phrases()["tips"].patterns() if p[-1:] in _CLOSING_BRACKETS))
+                   bracketed_tips=tuple(p for p in default_phrases()["tips"].patterns() if p[-1:] in _CLOSING_BRACKETS),
+                   judgement=frozenset(table.patterns("judgement")), obligation=frozenset(table.patterns("obligation")),
+                   adjust=frozenset(table.patterns("adjust")), eating=frozenset(table.patterns("eating")),
+                   serving=frozenset(table.patterns("serving")), editorial=table.patterns("editorial"),
+                   byline=table.patterns("byline"), requests=table.patterns("consequence"),
+                   options=default_phrases()["conditionals"].patterns("clause", "framing"))
 
 
 def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: SentenceTasks,
-                     decision: ExclusionDecision) -> ExclusionDecision:
-    """The exclusion of one sentence, its reason settled by the sentence's shape (see the module's rules)."""
+                     decision: ExclusionDecision, matches: tuple[CodeMatch, ...] = ()) -> ExclusionDecision:
+    """The exclusion of one sentence, its reason settled by the sentence's shape (see the module's rules);
+    ``matches`` are the sentence's codes (to see whether it names a food)."""
     reason = decision.reason
+    shapes = _shapes()
+    if reason is Exclusion.NO_COOKING and not has_japanese(text) and any(p in text for p in shapes.editorial):
+        return ExclusionDecision(Exclusion.COMMENT, "a copyright or credit line (spec 3a rule 16)")
+    if reason is Exclusion.REFERENCE and any(p in text for p in shapes.byline):
+        return ExclusionDecision(Exclusion.COMMENT, "a byline, a credit (spec 3a rule 16)")
     if reason is not Exclusion.COMMENT and text.lstrip().startswith(_shapes().bracketed_tips):
         return ExclusionDecision(Exclusion.COMMENT, "a tips line under a bracketed label (【ポイント】)")
     if reason is not Exclusion.COMMENT and text.lstrip().startswith(_shapes().reader_labels):
@@ -95,10 +129,27 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
         concession = _last_concession_end(morphemes)
         if concession >= 0 and all(t.verb is not None and t.verb.start < concession for t in result.tasks):
             return ExclusionDecision(Exclusion.COMMENT, "every action lies before 〜ても: an alternative remarked on")
+        if _past_statement(morphemes):
+            return ExclusionDecision(Exclusion.COMMENT, "the author's account: a noun or adjective in the past (〜でした)")
+        judged = _judgement_end(morphemes)
+        if judged >= 0 and all(t.verb is None or judged <= t.verb.start < _clause_end(morphemes, judged)
+                               for t in result.tasks):
+            return ExclusionDecision(Exclusion.CONDITIONAL, "every action follows a judgement of a state (〜かったら, 〜ければ)")
+        if _explains_a_consequence(morphemes, result):
+            return ExclusionDecision(Exclusion.COMMENT, "a consequence explained (〜と/〜ば, then no operation)")
         return decision
     if result.tasks:
+        if reason is Exclusion.CONDITIONAL and _past_statement(morphemes):
+            return ExclusionDecision(Exclusion.COMMENT, "the author's account: a noun or adjective in the past (〜でした)")
         return decision
-    shapes = _shapes()
+    head = _predicate_head(morphemes)
+    if reason in (Exclusion.NO_COOKING, Exclusion.CONDITIONAL) and head is not None and head.key in shapes.adjust:
+        return ExclusionDecision(Exclusion.COMMENT, "changes an amount to taste: a remark on the quantities")
+    if reason is Exclusion.NO_COOKING and head is not None and head.key in shapes.eating:
+        return ExclusionDecision(Exclusion.COMMENT, "tells the reader to eat: a serving suggestion")
+    if reason is Exclusion.COMMENT and not result.had_verbs and any(m.surface in shapes.serving for m in morphemes) and \
+            any(p in text for p in shapes.options) and any(m.code.type in _FOOD_TYPES for m in matches):
+        return ExclusionDecision(Exclusion.CONDITIONAL, "a named food offered as an option (〜はお好みでどうぞ)")
     if reason is Exclusion.CONDITIONAL and _framed_by_an_act(morphemes):
         return ExclusionDecision(Exclusion.COMMENT, "advice on doing an act (〜するときは), no option judged")
     if (reason is Exclusion.NO_COOKING or reason is Exclusion.COMMENT and not result.commentary) and \
@@ -243,3 +294,94 @@ def _framed_by_an_act(morphemes: tuple[Morpheme, ...]) -> bool:
         if morphemes[i].surface in ("、", ","):
             return False
     return False
+
+
+def _predicate_head(morphemes: tuple[Morpheme, ...]) -> Morpheme | None:
+    """The word the sentence's predicate hangs on: the last verb before auxiliaries, 〜て, bound verbs after 〜て
+    (ください, いる) and final particles; for a verbal noun with する (調整してください), the noun."""
+    k = _predicate_end(morphemes) - 1
+    while k >= 0:
+        m = morphemes[k]
+        bound = m.pos1 == "動詞" and m.pos2 == "非自立可能" and k > 0 and \
+            (morphemes[k - 1].surface in ("て", "で") and morphemes[k - 1].pos2 == "接続助詞" or m.key == "下さる")
+        if m.pos1 in ("助動詞", "接頭辞") or m.pos1 == "助詞" and m.pos2 in ("接続助詞", "終助詞") or bound:
+            k -= 1
+            continue
+        break
+    if k < 0:
+        return None
+    if morphemes[k].key == "為る" and k > 0 and morphemes[k - 1].pos1 == "名詞":
+        return morphemes[k - 1]
+    return morphemes[k]
+
+
+def _judgement_end(morphemes: tuple[Morpheme, ...]) -> int:
+    """The character offset after the first conditional form of an adjective or of ない/たい (かたかったら,
+    薄ければ, 通らなければ, 辛くしたければ, 固いなら; remark_shapes.tsv judgement), or -1; 〜なければならない
+    (obligation) is no condition."""
+    shapes = _shapes()
+    for i in range(len(morphemes) - 1):
+        m, following = morphemes[i], morphemes[i + 1]
+        if not (m.pos1 == "形容詞" or m.pos1 == "助動詞" and m.lemma in ("ない", "たい", "ぬ")):
+            continue
+        if following.surface not in shapes.judgement:
+            continue
+        if following.surface == "ば" and not (following.pos2 == "接続助詞" and m.conj_form.startswith("仮定形")):
+            continue
+        if following.surface != "ば" and following.pos1 != "助動詞":
+            continue
+        after = morphemes[i + 2] if i + 2 < len(morphemes) else None
+        if after is not None and any(after.surface.startswith(p) for p in shapes.obligation):
+            continue
+        return following.end
+    return -1
+
+
+def _clause_end(morphemes: tuple[Morpheme, ...], start: int) -> int:
+    """The character offset of the first comma after the first verb from ``start`` on (the judged clause:
+    豚肉は大きければ一口大に切り、塩をふる judges the cut only), or past the sentence's end."""
+    verb_seen = False
+    for m in morphemes:
+        if m.start < start:
+            continue
+        if m.pos1 == "動詞":
+            verb_seen = True
+        elif verb_seen and m.surface in ("、", ","):
+            return m.start
+    return morphemes[-1].end + 1 if morphemes else start
+
+
+def _past_statement(morphemes: tuple[Morpheme, ...]) -> bool:
+    """The predicate is a noun or adjective in the past (…大失敗でした, …固かった): an account, not an instruction."""
+    end = _predicate_end(morphemes)
+    if end >= 2 and morphemes[end - 1].surface in ("です",) and morphemes[end - 2].lemma == "た":
+        end -= 1  # 美味しかったです
+    if end < 2 or morphemes[end - 1].pos1 != "助動詞" or morphemes[end - 1].lemma != "た":
+        return False
+    before = morphemes[end - 2]
+    return before.pos1 == "形容詞" or before.pos1 == "助動詞" and before.lemma in ("です", "だ")
+
+
+def _explains_a_consequence(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+    """A hypothetical clause (〜と, 〜ば after a verb) and then a predicate verb that is no task, with no を-object
+    after the clause and no request at the end (remark_shapes.tsv consequence): 「よく冷やしてから切ると、きれいに
+    切れます」, 「固めに握っとくと、焼いてる途中で崩れへんよ」."""
+    end = _content_end(morphemes)
+    connective = -1
+    for i in range(1, end):
+        m, before = morphemes[i], morphemes[i - 1]
+        if m.pos2 == "接続助詞" and (m.surface == "と" and before.pos1 in ("動詞", "助動詞") and
+                                     before.surface not in ("て", "で", "た", "だ") or
+                                     m.surface == "ば" and before.conj_form.startswith("仮定形")):
+            connective = i
+    if connective < 0:
+        return False
+    if any(m.surface == "を" and m.pos2 == "格助詞" for m in morphemes[connective + 1:end]):
+        return False
+    ending = "".join(m.surface for m in morphemes[connective + 1:end])
+    if ending.endswith(_shapes().requests):
+        return False
+    head = _predicate_head(morphemes)
+    if head is None or head.pos1 != "動詞" or head.start < morphemes[connective].end:
+        return False
+    return all(t.verb is None or t.verb.start != head.start for t in result.tasks)

@@ -54,7 +54,8 @@ def analyze_recipe(recipe: Recipe, vocabulary: Vocabulary | None = None) -> Reci
         quoted = _quoted_run(text for text, _, _ in analysed)
         previous_reason = None
         for position, ((text, ended, codes), result) in enumerate(zip(analysed, results)):
-            decision = refine_exclusion(codes.text, codes.morphemes, result, decide_exclusion(codes.text, result))
+            decision = refine_exclusion(codes.text, codes.morphemes, result, decide_exclusion(codes.text, result),
+                                        codes.matches)
             reason, note = decision.reason, decision.note
             if reason is None and previous_reason is Exclusion.CONDITIONAL and _continues_condition(codes.text):
                 reason, note = Exclusion.CONDITIONAL, "continues the alternative of the sentence before"

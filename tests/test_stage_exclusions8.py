@@ -1,0 +1,168 @@
+"""Exclusion reasons decided by the shape of a sentence, session 8 (spec section 2, 3a rules 8, 9 and 16).
+
+One named pattern per block, each backed by rows of vocab/phrases (remark_shapes.tsv: judgement, obligation,
+adjust, eating, serving, editorial, byline, consequence; references.tsv; comments.tsv; headings.tsv), with
+negative cases beside the positive ones. Every sentence here was written for these tests; the development corpora
+(webstyle7/dev, webstyle6/dev and the older ones) only showed which class of sentence to look for, and the classes
+real pages carry that the corpora under-represent (serving suggestions, variations, equipment notes, allergy
+notes, credits) were written from the brief.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from kitchen_planner.analysis.pipeline import analyze_text
+from kitchen_planner.types import Exclusion
+
+_RECIPE = ("テスト\n[材料]\n卵 2個\n塩 少々\n砂糖 大さじ1\n水 200ml\nごはん 300g\n鶏もも肉 1枚\n紅しょうが 適量\n"
+           "[作り方]\n1. 鍋に水を入れる。{}\n")
+
+
+def analysed(sentence: str):
+    """The sentence as the pipeline leaves it: the second sentence of a step (the first is an instruction)."""
+    analysis = analyze_text(_RECIPE.format(sentence))
+    sentences = analysis.steps[0].sentences
+    assert len(sentences) == 2, [s.text for s in sentences]
+    return sentences[1]
+
+
+def reason(sentence: str) -> Exclusion | None:
+    return analysed(sentence).excluded
+
+
+# --------------------------------------------------------------------------
+# A judgement of a state (remark_shapes.tsv, judgement and obligation): an adjective or ない/たい in a conditional
+# form (〜かったら, 〜ければ, 〜いなら) judges the food's state, so the actions of its clause are conditional (rule 8),
+# not a temporal clause (焼き色がついたら, a verb); a judgement inside a topic covers its own clause only, and
+# 〜なければならない is no condition.
+
+JUDGEMENTS = [
+    ("生地がゆるかったら粉を少し足してね。", Exclusion.CONDITIONAL),
+    ("よかったら、仕上げにごまを散らしてください。", Exclusion.CONDITIONAL),  # 良い: an offer
+    ("甘めが好きで物足りないなら、砂糖を足す。", Exclusion.CONDITIONAL),  # ない + なら
+    ("中まで火が通らなかったら、もう1分焼いて。", Exclusion.CONDITIONAL),  # ない + たら after a verb
+    ("焼き色がついたら裏返す。", None),  # negative: a verb in 〜たら is temporal
+    ("鶏肉は厚ければ半分に切り、塩をふってなじませる。", None),  # negative: the judgement covers the cut only
+]
+
+
+@pytest.mark.parametrize("sentence, expected", JUDGEMENTS)
+def test_a_judged_state_makes_its_clause_conditional(sentence, expected):
+    assert reason(sentence) is expected
+
+
+def test_a_judgement_inside_a_topic_keeps_the_other_actions():
+    result = analysed("鶏肉は厚ければ半分に切り、塩をふってなじませる。")
+    assert [t.operation for t in result.tasks][-2:] == ["sprinkle", "rest"]
+
+
+# --------------------------------------------------------------------------
+# Changing an amount to taste (remark_shapes.tsv, adjust): a sentence with no operation whose predicate adjusts a
+# quantity is a remark on the quantities, a comment, also under a condition of taste; a real operation under the
+# same condition stays conditional.
+
+ADJUSTING = [
+    ("酸味はお好みで酢の量を調節してください。", Exclusion.COMMENT),  # 調節する: verbal noun before する
+    ("ピリ辛が好みなら、ラー油を増やしてね。", Exclusion.COMMENT),
+    ("甘いのが苦手な人は、砂糖を減らしてね。", Exclusion.COMMENT),  # under a condition: still a remark
+    ("塩気は控えめにして、最後に加減してください。", Exclusion.COMMENT),
+    ("辛いのが苦手な人は、一味をふらずに盛ってね。", Exclusion.CONDITIONAL),  # negative: an operation (盛る)
+]
+
+
+@pytest.mark.parametrize("sentence, expected", ADJUSTING)
+def test_adjusting_an_amount_is_a_remark(sentence, expected):
+    assert reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# Telling the reader to eat (remark_shapes.tsv, eating): a serving suggestion, a comment, not an action of no
+# cooking; 〜ていただく after a verb is no eating, and an eating sentence with an operation keeps it.
+
+EATING = [
+    ("焼きたてのうちにお召し上がりください。", Exclusion.COMMENT, 0),
+    ("冷たく冷えたところをいただきましょう。", Exclusion.COMMENT, 0),
+    ("最後の一滴までゆっくり味わってね。", Exclusion.COMMENT, 0),
+    ("器に盛って、熱々を食べてください。", None, 1),  # negative: 盛る is kept
+]
+
+
+@pytest.mark.parametrize("sentence, expected, tasks", EATING)
+def test_telling_the_reader_to_eat_is_a_serving_suggestion(sentence, expected, tasks):
+    result = analysed(sentence)
+    assert result.excluded is expected
+    if expected is None:
+        assert len(result.tasks) == tasks
+
+
+# --------------------------------------------------------------------------
+# A named food offered as an option (remark_shapes.tsv, serving; conditionals.tsv, clause and framing): with no
+# verb, 〜はお好みでどうぞ is that food added as an option, conditional (rule 8); the bare invitation, naming no
+# food, and one naming no option, stay remarks.
+
+OFFERS = [
+    ("紅しょうがはお好みでどうぞ♪", Exclusion.CONDITIONAL),
+    ("卵黄もあればどうぞ。", Exclusion.CONDITIONAL),  # あれば: a framing option
+    ("お好みでどうぞ。", Exclusion.COMMENT),  # negative: no food named
+    ("温かいごはんと一緒にどうぞ。", Exclusion.COMMENT),  # negative: no option, a serving suggestion
+]
+
+
+@pytest.mark.parametrize("sentence, expected", OFFERS)
+def test_a_named_food_offered_as_an_option_is_conditional(sentence, expected):
+    assert reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# Credits (rule 16; remark_shapes.tsv, editorial and byline): a copyright line in Latin letters and a byline are
+# comments, not text with no cooking nor a pointer; a real pointer stays a reference.
+
+CREDITS = [
+    ("© 2026 Tanaka Kitchen", Exclusion.COMMENT),
+    ("Copyright (C) Example Foods, All rights reserved.", Exclusion.COMMENT),
+    ("この記事を書いた人：フードコーディネーター 森", Exclusion.COMMENT),
+    ("Enjoy!", Exclusion.NO_COOKING),  # negative: no Japanese and no credit mark
+    ("関連記事：鶏むね肉のやわらか照り焼き", Exclusion.REFERENCE),  # negative: a pointer
+]
+
+
+@pytest.mark.parametrize("sentence, expected", CREDITS)
+def test_credits_are_comments(sentence, expected):
+    assert reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# A consequence explained (remark_shapes.tsv, consequence): a clause in 〜と/〜ば and then a predicate that is no
+# operation, with no を-object after the clause and no request, explains what happens: a comment, whatever
+# operation the clause names. A request or an operation as the predicate keeps the tasks.
+
+CONSEQUENCES = [
+    ("形をしっかり押さえとくと、煮てる途中で崩れへんよ。", Exclusion.COMMENT),  # simmer in a time phrase
+    ("生地を冷やしてから型で抜くと、きれいに抜けます。", Exclusion.COMMENT),  # rest before the clause
+    ("強めに握っておけば、焼いても崩れへんよ。", Exclusion.COMMENT),  # 〜ば; the negative predicate
+    ("冷めると固くなるので、熱いうちに切ってください。", None),  # negative: the predicate is the cut
+    ("水を加えると、すぐ煮立つので蓋をしてね。", None),  # negative: a request, and an operation
+]
+
+
+@pytest.mark.parametrize("sentence, expected", CONSEQUENCES)
+def test_a_consequence_explained_is_a_comment(sentence, expected):
+    assert reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# The author's account (exclusions.py, past statement): a predicate that is a noun or adjective in the past
+# (〜でした, 〜かった) tells what happened, a comment, even where its clauses name operations or a 〜ときは frame
+# (which would make it conditional); a past verb (〜ました) may be a blog's instruction and is left alone.
+
+ACCOUNTS = [
+    ("前に作ったときは砂糖を入れすぎて、甘すぎる失敗作でした。", Exclusion.COMMENT),
+    ("去年は鍋で煮たけど、ちょっと固かった。", Exclusion.COMMENT),
+    ("鶏肉を焼きました。", None),  # negative: a past verb, kept
+]
+
+
+@pytest.mark.parametrize("sentence, expected", ACCOUNTS)
+def test_an_account_in_the_past_is_a_comment(sentence, expected):
+    assert reason(sentence) is expected
