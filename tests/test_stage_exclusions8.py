@@ -166,3 +166,72 @@ ACCOUNTS = [
 @pytest.mark.parametrize("sentence, expected", ACCOUNTS)
 def test_an_account_in_the_past_is_a_comment(sentence, expected):
     assert reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# Pointers (references.tsv: 〜のページへ, 〜レシピもチェック, 〜のリンクから, レシピ集; rule 16) are references.
+
+POINTERS = [
+    ("たれの作り方は「万能だれ」のページへ。", Exclusion.REFERENCE),
+    ("おすすめの副菜レシピもチェックしてみてね♪", Exclusion.REFERENCE),
+    ("手順の動画はプロフィールのリンクから見られます。", Exclusion.REFERENCE),
+    ("ページを押さえながら卵を割り入れる。", None),  # negative: no pointer phrase, an action
+]
+
+
+@pytest.mark.parametrize("sentence, expected", POINTERS)
+def test_pointers_to_other_pages_are_references(sentence, expected):
+    assert reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# Information lines (exclusions.py; remark_shapes.tsv, information): a short label and a colon with no verb after
+# it, or an allergy, nutrition or cost note, is a comment, also where it lists foods (which alone would be a
+# complemented add); a label that names a food over a list of foods stays an add, and a decorated tips label
+# (★ポイント★, tips.tsv) opens a comment line as a bracketed one does.
+
+INFORMATION = [
+    ("使用した型：直径15cmの丸型", Exclusion.COMMENT),  # a verb in the label only
+    ("アレルギー表示：卵、小麦、乳", Exclusion.COMMENT),  # foods listed under a label naming none
+    ("特定原材料の使用：なし", Exclusion.COMMENT),
+    ("エネルギー 410kcal（1人分）", Exclusion.COMMENT),
+    ("★ポイント★ 卵は火を止めてから加えること。", Exclusion.COMMENT),
+    ("■コツ　強火で一気に焼き上げる。", Exclusion.COMMENT),
+    ("仕上げ：砂糖を加えてよく混ぜる。", None),  # negative: a verb after the colon (and a heading)
+]
+
+
+@pytest.mark.parametrize("sentence, expected", INFORMATION)
+def test_information_lines_are_comments(sentence, expected):
+    assert reason(sentence) is expected
+
+
+def test_a_food_label_over_foods_stays_an_add():
+    result = analysed("卵液：卵、砂糖、塩")
+    assert result.excluded is None and result.tasks and all(t.complemented for t in result.tasks)
+
+
+# --------------------------------------------------------------------------
+# Step headings (spec 3a rule 9; headings.tsv): a heading word after a decoration mark and a space (■仕上げ …), and a
+# heading ending in a plain verb before a colon (キャベツを切る：…) are their own sentence, not-procedure; a colon
+# inside a ratio (1:1.2) is no heading.
+
+_STEP_RECIPE = "テスト\n[材料]\n卵 2個\n砂糖 大さじ1\nキャベツ 1/4個\n[作り方]\n1. ボウルに卵を割り入れる。\n2. {}\n"
+
+
+def step_reasons(text: str) -> list[Exclusion | None]:
+    return [s.excluded for s in analyze_text(_STEP_RECIPE.format(text)).steps[1].sentences]
+
+
+HEADINGS = [
+    ("■仕上げ 器に盛って砂糖をふる。", [Exclusion.NOT_PROCEDURE, None]),
+    ("◆下準備 キャベツはざく切りにする。", [Exclusion.NOT_PROCEDURE, None]),
+    ("キャベツを切る：キャベツは芯を除いてざく切りにする。", [Exclusion.NOT_PROCEDURE, None]),
+    ("卵液を作る：卵に砂糖を加えて溶きほぐす。", [Exclusion.NOT_PROCEDURE, None]),
+    ("卵と砂糖の割合は1:2くらいで混ぜる。", [None]),  # negative: a ratio's colon
+]
+
+
+@pytest.mark.parametrize("text, expected", HEADINGS)
+def test_marked_and_colon_headings_are_their_own_sentence(text, expected):
+    assert step_reasons(text) == expected

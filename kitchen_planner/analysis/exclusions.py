@@ -43,6 +43,7 @@ tokens against ``vocab/phrases/remark_shapes.tsv``, and settles what that first 
 from __future__ import annotations
 
 import functools
+import re
 from dataclasses import dataclass
 
 from kitchen_planner.analysis.phrases import default_phrases
@@ -58,6 +59,11 @@ _STATEMENT_POS = ("名詞", "代名詞", "形状詞", "形容詞", "副詞", "�
 _NOT_STATEMENT_PARTICLES = ("接続助詞", "終助詞")
 _CLOSING_BRACKETS = "】]］>＞》〉"
 _FOOD_TYPES = (CodeType.A, CodeType.F)
+# Marks that decorate a label at a line's start (★ポイント★, ■コツ, ◆MEMO); a group mark before an ingredient
+# (★を加える) is no label, and a tips label is no ingredient.
+_DECORATIONS = "★☆■□●○◆◇▼▽▲△♦◎＊*※♪・"
+_LABEL_SEPARATORS = "：:"
+_LABEL_MAX_CHARS = 12
 
 
 @dataclass(frozen=True)
@@ -78,8 +84,10 @@ class _Shapes:
     serving: frozenset[str]
     editorial: tuple[str, ...]
     byline: tuple[str, ...]
+    information: tuple[str, ...]
     requests: tuple[str, ...]
     options: tuple[str, ...]  # conditionals.tsv clause and framing markers (お好みで, あれば)
+    marked_tips: re.Pattern  # a tips.tsv label after decoration marks (★ポイント★, ■コツ)
 
 
 @functools.lru_cache(maxsize=1)
@@ -93,8 +101,11 @@ def _shapes() -> _Shapes:
                    judgement=frozenset(table.patterns("judgement")), obligation=frozenset(table.patterns("obligation")),
                    adjust=frozenset(table.patterns("adjust")), eating=frozenset(table.patterns("eating")),
                    serving=frozenset(table.patterns("serving")), editorial=table.patterns("editorial"),
-                   byline=table.patterns("byline"), requests=table.patterns("consequence"),
-                   options=default_phrases()["conditionals"].patterns("clause", "framing"))
+                   byline=table.patterns("byline"), information=table.patterns("information"),
+                   requests=table.patterns("consequence"),
+                   options=default_phrases()["conditionals"].patterns("clause", "framing"),
+                   marked_tips=re.compile(rf"^[{re.escape(_DECORATIONS)}\s]+(?:{default_phrases()['tips'].alternation()})"
+                                          r"(?![A-Za-z\u3040-\u30ff\u4e00-\u9fff])"))
 
 
 def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: SentenceTasks,
@@ -111,6 +122,13 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
         return ExclusionDecision(Exclusion.COMMENT, "a tips line under a bracketed label (【ポイント】)")
     if reason is not Exclusion.COMMENT and text.lstrip().startswith(_shapes().reader_labels):
         return ExclusionDecision(Exclusion.COMMENT, "a reader's comment or its reply (コメント：…)")
+    if reason is not Exclusion.COMMENT and shapes.marked_tips.match(text):
+        return ExclusionDecision(Exclusion.COMMENT, "a tips line under a decorated label (★ポイント★)")
+    if reason in (None, Exclusion.NO_COOKING) and _is_information_line(text, morphemes, result, matches):
+        return ExclusionDecision(Exclusion.COMMENT, "an information line under a label (使う道具：…), no action")
+    if reason in (None, Exclusion.NO_COOKING, Exclusion.CONDITIONAL) and any(p in text for p in shapes.information) \
+            and all(t.complemented for t in result.tasks):
+        return ExclusionDecision(Exclusion.COMMENT, "an allergy, nutrition or cost note (アレルギー, kcal), no action")
     if reason is None:
         if not result.tasks:
             return decision
@@ -385,3 +403,21 @@ def _explains_a_consequence(morphemes: tuple[Morpheme, ...], result: SentenceTas
     if head is None or head.pos1 != "動詞" or head.start < morphemes[connective].end:
         return False
     return all(t.verb is None or t.verb.start != head.start for t in result.tasks)
+
+
+def _is_information_line(text: str, morphemes: tuple[Morpheme, ...], result: SentenceTasks,
+                         matches: tuple[CodeMatch, ...]) -> bool:
+    """「使う道具：フライパン、菜箸」, 「アレルギー表示：卵、乳」: a short label and a colon, then no verb, and no task but
+    the complemented add of a list of foods, the label naming no food (「たれ：しょうゆ、みりん」 may list what to add)."""
+    head, colon, tail = text.strip().partition(next((c for c in text if c in _LABEL_SEPARATORS), "\0"))
+    if not colon or not tail.strip() or not head.strip() or len(head.strip()) > _LABEL_MAX_CHARS or \
+            any(c in head for c in "、。,"):
+        return False
+    colon_at = len(text) - len(text.lstrip()) + len(head)
+    if any(m.pos1 == "動詞" and m.start > colon_at for m in morphemes):
+        return False
+    if any(not t.complemented for t in result.tasks):
+        return False
+    label_food = any(m.code.type in _FOOD_TYPES and m.first < len(morphemes) and morphemes[m.first].start < colon_at
+                     for m in matches)
+    return not (result.tasks and label_food)

@@ -184,6 +184,7 @@ def _carried_out_later(heading_result, later_results) -> bool:
 _ENUMERATOR = re.compile(r"^\s*(?:\d{1,2}[.．)）](?!\d)|[(（]\d{1,2}[)）]|[①-⑳])\s*(?![のをにへでとはもがや、])")
 _SPACE = re.compile(r"[ \u3000\t]+")
 _HEADING_MARKS = "：:】」』"
+_HEADING_DECORATIONS = "■□●○◆◇▼▽▲△♦・"  # a mark before a heading word (■仕上げ); ★ and ☆ are group marks too
 
 
 def split_heading(pieces, extractor, sequencer):
@@ -252,12 +253,14 @@ def _heading_candidates(text: str, codes_of):
     if space and 0 < space.start() <= _TITLE_MAX_CHARS and text[space.end():].strip():
         head, tail = text[:space.start()].strip(), text[space.end():].strip()
         if "、" not in head and "。" not in head and \
-                (head.rstrip(_HEADING_MARKS) in headings or _ends_like_a_heading(head)):
-            yield head, tail, True
+                (head.rstrip(_HEADING_MARKS).lstrip(_HEADING_DECORATIONS) in headings or _ends_like_a_heading(head)):
+            yield head, tail, True  # 「■仕上げ 器に盛る」: a heading word after a decoration mark, then a space
     for separator in "：:":
         head, found, tail = text.partition(separator)
-        if found and head.strip() in headings and tail.strip():
-            yield head.strip(), tail.strip(), True
+        if found and tail.strip() and (head.strip().lstrip(_HEADING_DECORATIONS) in headings or
+                                       not any(c in head for c in "、，,。") and
+                                       0 < len(head.strip()) <= _TITLE_MAX_CHARS and _ends_in_a_plain_verb(head)):
+            yield head.strip(), tail.strip(), True  # 「下準備：…」, 「キャベツを切る：キャベツは…」
     codes = codes_of()
     morphemes = codes.morphemes
     for index, morpheme in enumerate(morphemes[:-1]):
@@ -358,6 +361,12 @@ def _longest_heading_word() -> int:
 
 def _is_plain_verb(morpheme) -> bool:
     return morpheme.pos1 == "動詞" and morpheme.conj_form.startswith(("終止形", "連体形"))
+
+
+def _ends_in_a_plain_verb(head: str) -> bool:
+    """「キャベツを切る」 before a colon: a verb in its dictionary form ends the text."""
+    morphemes = [m for m in tokenize(head) if m.pos1 not in ("補助記号", "空白")]
+    return bool(morphemes) and _is_plain_verb(morphemes[-1])
 
 
 def _ends_like_a_heading(head: str) -> bool:
