@@ -235,3 +235,45 @@ HEADINGS = [
 @pytest.mark.parametrize("text, expected", HEADINGS)
 def test_marked_and_colon_headings_are_their_own_sentence(text, expected):
     assert step_reasons(text) == expected
+
+
+# --------------------------------------------------------------------------
+# Addressing the reader as a reader (remark_shapes.tsv, address): a request with no operation that asks for
+# feedback, a subscription or care (教えてね, お願いします, ご注意ください) is a comment, not an action of no cooking;
+# an instruction to the cook with no operation stays no-cooking.
+
+ADDRESSES = [
+    ("作ってみたら感想を教えてくださいね。", Exclusion.COMMENT),
+    ("よかったら高評価ボタンもお願いします！", Exclusion.COMMENT),
+    ("鍋の縁は熱いのでご注意ください。", Exclusion.COMMENT),
+    ("手を水でぬらしておきます。", Exclusion.NO_COOKING),  # negative: the cook's act
+]
+
+
+@pytest.mark.parametrize("sentence, expected", ADDRESSES)
+def test_addressing_the_reader_is_a_comment(sentence, expected):
+    assert reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# A tip named as the topic (remark_shapes.tsv, tip: 〜のコツは, 〜のポイントは, 〜の決め手は), a recommendation
+# (comments.tsv, decisive: 〜ことをおすすめします) and a noun predicate after a nominaliser with no copula
+# (remark_shapes.tsv, nominal: 〜のが基本) are comments, also where the tip names an operation; an operation before
+# the topic keeps its sentence.
+
+TIPS_AND_STATEMENTS = [
+    ("ふわふわに焼くコツは、卵白をしっかり泡立てておくこと。", Exclusion.COMMENT),
+    ("このたれの決め手は、最後に加える酢です。", Exclusion.COMMENT),
+    ("弱めの中火で時間をかけて焼くことをおすすめします。", Exclusion.COMMENT),
+    ("焦らずに待つのがいちばんの近道。", Exclusion.COMMENT),
+    ("砂糖を加えて混ぜ、混ぜ方のポイントは底から返すように。", None),  # negative: operations before the topic
+]
+
+
+@pytest.mark.parametrize("sentence, expected", TIPS_AND_STATEMENTS)
+def test_tips_and_statements_are_comments(sentence, expected):
+    assert reason(sentence) is expected
+
+
+def test_eating_under_a_condition_is_a_serving_suggestion():
+    assert reason("甘いものが好きな子なら、これならぺろりと食べます。") is Exclusion.COMMENT

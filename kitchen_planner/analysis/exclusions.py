@@ -85,6 +85,9 @@ class _Shapes:
     editorial: tuple[str, ...]
     byline: tuple[str, ...]
     information: tuple[str, ...]
+    address: frozenset[str]
+    tips_as_topic: tuple[str, ...]
+    nominalisers: frozenset[str]
     requests: tuple[str, ...]
     options: tuple[str, ...]  # conditionals.tsv clause and framing markers (お好みで, あれば)
     marked_tips: re.Pattern  # a tips.tsv label after decoration marks (★ポイント★, ■コツ)
@@ -102,6 +105,8 @@ def _shapes() -> _Shapes:
                    adjust=frozenset(table.patterns("adjust")), eating=frozenset(table.patterns("eating")),
                    serving=frozenset(table.patterns("serving")), editorial=table.patterns("editorial"),
                    byline=table.patterns("byline"), information=table.patterns("information"),
+                   address=frozenset(table.patterns("address")), tips_as_topic=table.patterns("tip"),
+                   nominalisers=frozenset(table.patterns("nominal")),
                    requests=table.patterns("consequence"),
                    options=default_phrases()["conditionals"].patterns("clause", "framing"),
                    marked_tips=re.compile(rf"^[{re.escape(_DECORATIONS)}\s]+(?:{default_phrases()['tips'].alternation()})"
@@ -149,6 +154,10 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
             return ExclusionDecision(Exclusion.COMMENT, "every action lies before 〜ても: an alternative remarked on")
         if _past_statement(morphemes):
             return ExclusionDecision(Exclusion.COMMENT, "the author's account: a noun or adjective in the past (〜でした)")
+        tip = min((text.find(p) for p in shapes.tips_as_topic if p in text), default=-1)
+        if tip >= 0 and all(t.verb is None or t.verb.start > tip or "、" not in text[t.verb.start:tip]
+                            for t in result.tasks):  # ふわふわに焼くコツは…: the relative clause of the topic
+            return ExclusionDecision(Exclusion.COMMENT, "a tip named as the topic (〜のコツは…)")
         judged = _judgement_end(morphemes)
         if judged >= 0 and all(t.verb is None or judged <= t.verb.start < _clause_end(morphemes, judged)
                                for t in result.tasks):
@@ -163,8 +172,14 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
     head = _predicate_head(morphemes)
     if reason in (Exclusion.NO_COOKING, Exclusion.CONDITIONAL) and head is not None and head.key in shapes.adjust:
         return ExclusionDecision(Exclusion.COMMENT, "changes an amount to taste: a remark on the quantities")
-    if reason is Exclusion.NO_COOKING and head is not None and head.key in shapes.eating:
+    if reason in (Exclusion.NO_COOKING, Exclusion.CONDITIONAL) and head is not None and head.key in shapes.eating:
         return ExclusionDecision(Exclusion.COMMENT, "tells the reader to eat: a serving suggestion")
+    if reason is Exclusion.NO_COOKING and head is not None and _spelled(morphemes, head) & shapes.address:
+        return ExclusionDecision(Exclusion.COMMENT, "asks something of the reader (教えてね, ご注意ください), no cooking")
+    if reason is Exclusion.NO_COOKING and any(p in text for p in shapes.tips_as_topic):
+        return ExclusionDecision(Exclusion.COMMENT, "a tip named as the topic (〜のコツは…)")
+    if reason is Exclusion.NO_COOKING and _nominal_statement(morphemes):
+        return ExclusionDecision(Exclusion.COMMENT, "a statement with a noun predicate (〜のが基本)")
     if reason is Exclusion.COMMENT and not result.had_verbs and any(m.surface in shapes.serving for m in morphemes) and \
             any(p in text for p in shapes.options) and any(m.code.type in _FOOD_TYPES for m in matches):
         return ExclusionDecision(Exclusion.CONDITIONAL, "a named food offered as an option (〜はお好みでどうぞ)")
@@ -328,8 +343,9 @@ def _predicate_head(morphemes: tuple[Morpheme, ...]) -> Morpheme | None:
         break
     if k < 0:
         return None
-    if morphemes[k].key == "為る" and k > 0 and morphemes[k - 1].pos1 == "名詞":
-        return morphemes[k - 1]
+    if morphemes[k].key == "為る" and k > 0 and (morphemes[k - 1].pos1 == "名詞" or
+                                                 k > 1 and morphemes[k - 2].pos1 == "接頭辞"):
+        return morphemes[k - 1]  # 調整します; お願いします (お + a verb's stem + する)
     return morphemes[k]
 
 
@@ -421,3 +437,22 @@ def _is_information_line(text: str, morphemes: tuple[Morpheme, ...], result: Sen
     label_food = any(m.code.type in _FOOD_TYPES and m.first < len(morphemes) and morphemes[m.first].start < colon_at
                      for m in matches)
     return not (result.tasks and label_food)
+
+
+def _spelled(morphemes: tuple[Morpheme, ...], word: Morpheme) -> set[str]:
+    """The ways a word may be listed: its dictionary form, its surface, and with the prefix before it (お願い)."""
+    forms = {word.key, word.surface}
+    index = morphemes.index(word)
+    if index > 0 and morphemes[index - 1].pos1 == "接頭辞":
+        forms.add(morphemes[index - 1].surface + word.surface)
+    return forms
+
+
+def _nominal_statement(morphemes: tuple[Morpheme, ...]) -> bool:
+    """A noun predicate with no copula after a nominalised clause (…生かすのが和食の基本, 大切なのは火加減)."""
+    end = _content_end(morphemes)
+    if end < 3 or morphemes[end - 1].pos1 not in ("名詞", "代名詞"):
+        return False
+    nominalisers = _shapes().nominalisers
+    return any(morphemes[i].surface + morphemes[i + 1].surface in nominalisers and morphemes[i + 1].pos1 == "助詞"
+               for i in range(end - 2))
