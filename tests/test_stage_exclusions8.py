@@ -277,3 +277,51 @@ def test_tips_and_statements_are_comments(sentence, expected):
 
 def test_eating_under_a_condition_is_a_serving_suggestion():
     assert reason("甘いものが好きな子なら、これならぺろりと食べます。") is Exclusion.COMMENT
+
+
+# --------------------------------------------------------------------------
+# Advice on an operation instructed before (remark_shapes.tsv, proverb and state): a predicate that stands for
+# that operation (行う, やる) with every task in a reason clause or in the state to act in (〜した状態で, 〜したまま)
+# is a comment; an operation of its own before the pro-verb keeps the sentence.
+
+PRO_VERBS = [
+    ("沸いた湯に入れると跳ねるので、必ず火を止めた状態で行ってください。", Exclusion.COMMENT),
+    ("生地がだれるけん、冷やしたままやってな。", Exclusion.COMMENT),
+    ("砂糖を加えて、同じように残りも行ってください。", None),  # negative: add is an instruction
+]
+
+
+@pytest.mark.parametrize("sentence, expected", PRO_VERBS)
+def test_advice_on_an_operation_done_before_is_a_comment(sentence, expected):
+    assert reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# In context (exclusions.refine_in_context, the sentence before in the step): a reason and a repeat of the
+# operations and foods just instructed explain that instruction, a comment; a new operation or food keeps the
+# sentence. After a test whose outcome hangs on 〜ば, a state clause then more of an operation (remark_shapes.tsv,
+# more: さらに, もう少し) is the other outcome, conditional; with no test before, it is a temporal clause.
+
+def second_reason(first: str, second: str) -> Exclusion | None:
+    return reason_in_step(first + second)[1]
+
+
+def reason_in_step(text: str) -> list[Exclusion | None]:
+    recipe = "テスト\n[材料]\n卵 2個\n砂糖 大さじ1\n鶏もも肉 1枚\n[作り方]\n1. {}\n".format(text)
+    return [s.excluded for s in analyze_text(recipe).steps[0].sentences]
+
+
+IN_CONTEXT = [
+    ("鍋に砂糖を入れて弱火で溶かす。", "砂糖は焦げやすいので、必ず弱火で溶かしてね。", Exclusion.COMMENT),
+    ("鶏もも肉を皮目から焼く。", "脂が出やすいので、鶏もも肉は皮目から焼くこと。", Exclusion.COMMENT),
+    ("鶏もも肉を皮目から焼く。", "火が通りにくいので、蓋をして焼く。", None),  # negative: cover is new
+    ("鶏もも肉を皮目から焼く。", "卵は焦げやすいので、弱火で焼く。", None),  # negative: a new food
+    ("竹串を刺して、何もついてこなければ焼き上がり。", "生地がついてきたら、もう少し焼いてください。",
+     Exclusion.CONDITIONAL),
+    ("蓋をして弱火で焼く。", "生地が膨らんできたら、さらに2分焼く。", None),  # negative: no test before
+]
+
+
+@pytest.mark.parametrize("first, second, expected", IN_CONTEXT)
+def test_the_sentence_before_settles_a_repeat_or_an_outcome(first, second, expected):
+    assert second_reason(first, second) is expected

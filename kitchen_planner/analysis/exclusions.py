@@ -36,6 +36,14 @@ tokens against ``vocab/phrases/remark_shapes.tsv``, and settles what that first 
   (rule 16), not text with no cooking nor a pointer;
 - a sentence whose tasks explain a consequence (a clause in 〜と/〜ば, then a predicate that is no operation, with no
   を-object, and no request: 「よく冷やしてから切ると、きれいに切れます」) is a ``comment``;
+- a sentence whose predicate stands for an operation instructed before (行う, やる) and whose every task lies in a
+  reason clause or in the state it is to be done in (「…ので、必ず火から下ろした状態で行ってください」) advises on
+  that operation: ``comment``;
+- in context (:func:`refine_in_context`, the sentence before in the step): a sentence that gives a reason and
+  repeats operations and foods of the sentence just before (「…弱火で炒める。」「豆板醤は焦げやすいので、必ず弱火で
+  炒めてください。」) is that instruction's explanation, a ``comment``; after a test whose outcome hangs on 〜ば
+  (「竹串を刺して何もついてこなければ焼き上がり。」), a sentence that opens on a state clause and asks for more
+  (「生地がついてきたら、さらに30秒焼いて」) is the other outcome, ``conditional``;
 - a sentence whose predicate is a noun or adjective in the past (「…焼きすぎて、…という大失敗でした」) is the author's
   account, a ``comment``, whatever operations its clauses name.
 """
@@ -88,6 +96,9 @@ class _Shapes:
     address: frozenset[str]
     tips_as_topic: tuple[str, ...]
     nominalisers: frozenset[str]
+    proverbs: frozenset[str]
+    states: frozenset[str]
+    more: tuple[str, ...]
     requests: tuple[str, ...]
     options: tuple[str, ...]  # conditionals.tsv clause and framing markers (お好みで, あれば)
     marked_tips: re.Pattern  # a tips.tsv label after decoration marks (★ポイント★, ■コツ)
@@ -106,7 +117,8 @@ def _shapes() -> _Shapes:
                    serving=frozenset(table.patterns("serving")), editorial=table.patterns("editorial"),
                    byline=table.patterns("byline"), information=table.patterns("information"),
                    address=frozenset(table.patterns("address")), tips_as_topic=table.patterns("tip"),
-                   nominalisers=frozenset(table.patterns("nominal")),
+                   nominalisers=frozenset(table.patterns("nominal")), proverbs=frozenset(table.patterns("proverb")),
+                   states=frozenset(table.patterns("state")), more=table.patterns("more"),
                    requests=table.patterns("consequence"),
                    options=default_phrases()["conditionals"].patterns("clause", "framing"),
                    marked_tips=re.compile(rf"^[{re.escape(_DECORATIONS)}\s]+(?:{default_phrases()['tips'].alternation()})"
@@ -162,6 +174,8 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
         if judged >= 0 and all(t.verb is None or judged <= t.verb.start < _clause_end(morphemes, judged)
                                for t in result.tasks):
             return ExclusionDecision(Exclusion.CONDITIONAL, "every action follows a judgement of a state (〜かったら, 〜ければ)")
+        if _advises_on_an_operation(morphemes, result):
+            return ExclusionDecision(Exclusion.COMMENT, "advice on an operation instructed before (〜した状態で行う)")
         if _explains_a_consequence(morphemes, result):
             return ExclusionDecision(Exclusion.COMMENT, "a consequence explained (〜と/〜ば, then no operation)")
         return decision
@@ -456,3 +470,56 @@ def _nominal_statement(morphemes: tuple[Morpheme, ...]) -> bool:
     nominalisers = _shapes().nominalisers
     return any(morphemes[i].surface + morphemes[i + 1].surface in nominalisers and morphemes[i + 1].pos1 == "助詞"
                for i in range(end - 2))
+
+
+def _advises_on_an_operation(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+    """The predicate is a verb that stands for an operation already instructed (行う, やる, 作業する; remark_shapes.tsv
+    proverb), and every task lies in a reason clause or in a relative clause naming the state to act in (〜した状態で,
+    〜したまま; state): 「火にかけたままにすると…ので、必ず火から下ろした状態で行ってください」."""
+    head = _predicate_head(morphemes)
+    if head is None or not _spelled(morphemes, head) & _shapes().proverbs:
+        return False
+    reason_end = _last_reason_end(morphemes)
+    states = _shapes().states
+
+    def in_a_state(task) -> bool:
+        if task.verb is None:
+            return False
+        verb_end = task.verb.start + len(task.verb.surface)  # 火から下ろし: the verb's words end at 下ろし
+        k = next((i for i, m in enumerate(morphemes) if m.start >= verb_end), len(morphemes))
+        while k < len(morphemes) and (morphemes[k].pos1 == "助動詞" or morphemes[k].pos2 == "接尾辞"):
+            k += 1
+        return k < len(morphemes) and morphemes[k].surface in states
+
+    return bool(result.tasks) and all(t.verb is not None and (t.verb.start < reason_end or in_a_state(t))
+                                      for t in result.tasks)
+
+
+def refine_in_context(morphemes: tuple[Morpheme, ...], result: SentenceTasks, reason: Exclusion | None, note: str,
+                      previous) -> tuple[Exclusion | None, str]:
+    """The exclusion of a sentence settled by the sentence before it in the step (``previous``, a
+    :class:`kitchen_planner.types.SentenceAnalysis` or ``None``): see the module's rules."""
+    if reason is not None or not result.tasks or previous is None:
+        return reason, note
+    if previous.excluded is None and previous.tasks and _reason_spans_any(morphemes) and \
+            _repeats(result.tasks, previous.tasks):
+        return Exclusion.COMMENT, "repeats the instruction before with its reason: an explanation"
+    if previous.excluded is not None and any(m.surface == "ば" and m.pos2 == "接続助詞" for m in previous.morphemes):
+        text = "".join(m.surface for m in morphemes)
+        opening = next((m.end for m in morphemes if m.surface in ("たら", "だら") and m.pos1 == "助動詞"), -1)
+        if opening >= 0 and any(p in text for p in _shapes().more) and \
+                all(t.verb is not None and t.verb.start >= opening for t in result.tasks):
+            return Exclusion.CONDITIONAL, "the other outcome of the test before (〜ば…。〜たら、さらに…)"
+    return reason, note
+
+
+def _reason_spans_any(morphemes: tuple[Morpheme, ...]) -> bool:
+    return next(iter(_reason_spans(morphemes)), None) is not None
+
+
+def _repeats(tasks, previous_tasks) -> bool:
+    """Every task's operation is one of ``previous_tasks``, on foods they name (no new food)."""
+    operations = {t.operation for t in previous_tasks}
+    foods = {c.word for t in previous_tasks for c in t.codes if c.type in _FOOD_TYPES}
+    return all(t.operation in operations and all(c.word in foods for c in t.codes if c.type in _FOOD_TYPES)
+               for t in tasks)

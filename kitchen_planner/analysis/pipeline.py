@@ -12,7 +12,7 @@ import re
 import time
 from pathlib import Path
 
-from kitchen_planner.analysis.exclusions import refine_exclusion
+from kitchen_planner.analysis.exclusions import refine_exclusion, refine_in_context
 from kitchen_planner.analysis.extraction import Extractor
 from kitchen_planner.analysis.morphology import tokenize
 from kitchen_planner.analysis.phrases import default_phrases
@@ -59,6 +59,7 @@ def analyze_recipe(recipe: Recipe, vocabulary: Vocabulary | None = None) -> Reci
             reason, note = decision.reason, decision.note
             if reason is None and previous_reason is Exclusion.CONDITIONAL and _continues_condition(codes.text):
                 reason, note = Exclusion.CONDITIONAL, "continues the alternative of the sentence before"
+            reason, note = refine_in_context(codes.morphemes, result, reason, note, sentences[-1] if sentences else None)
             if position == 0 and heading:
                 reason, note = Exclusion.NOT_PROCEDURE, "a step heading written before the step's text"
             elif reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT) and position == 0 and len(analysed) > 1 \
