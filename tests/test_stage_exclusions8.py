@@ -325,3 +325,9 @@ IN_CONTEXT = [
 @pytest.mark.parametrize("first, second, expected", IN_CONTEXT)
 def test_the_sentence_before_settles_a_repeat_or_an_outcome(first, second, expected):
     assert second_reason(first, second) is expected
+
+
+def test_a_tip_word_in_a_reason_keeps_the_instruction():
+    # the predicate is an operation (火にかける): the tip word is no topic of the sentence
+    result = analysed("コツは特にいらないので、鍋をそのまま火にかける。")
+    assert result.excluded is None and result.tasks

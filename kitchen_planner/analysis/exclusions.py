@@ -167,7 +167,9 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
         if _past_statement(morphemes):
             return ExclusionDecision(Exclusion.COMMENT, "the author's account: a noun or adjective in the past (〜でした)")
         tip = min((text.find(p) for p in shapes.tips_as_topic if p in text), default=-1)
-        if tip >= 0 and all(t.verb is None or t.verb.start > tip or "、" not in text[t.verb.start:tip]
+        head = _predicate_head(morphemes)
+        tip_is_the_topic = head is not None and not _carries_a_task(result.tasks, head)
+        if tip >= 0 and tip_is_the_topic and all(t.verb is None or t.verb.start > tip or "、" not in text[t.verb.start:tip]
                             for t in result.tasks):  # ふわふわに焼くコツは…: the relative clause of the topic
             return ExclusionDecision(Exclusion.COMMENT, "a tip named as the topic (〜のコツは…)")
         judged = _judgement_end(morphemes)
@@ -432,7 +434,12 @@ def _explains_a_consequence(morphemes: tuple[Morpheme, ...], result: SentenceTas
     head = _predicate_head(morphemes)
     if head is None or head.pos1 != "動詞" or head.start < morphemes[connective].end:
         return False
-    return all(t.verb is None or t.verb.start != head.start for t in result.tasks)
+    return not _carries_a_task(result.tasks, head)
+
+
+def _carries_a_task(tasks, token: Morpheme) -> bool:
+    """Whether ``token`` lies inside the words of a task's verb (火にかける: かける)."""
+    return any(t.verb is not None and t.verb.start <= token.start < t.verb.start + len(t.verb.surface) for t in tasks)
 
 
 def _is_information_line(text: str, morphemes: tuple[Morpheme, ...], result: SentenceTasks,
