@@ -331,3 +331,20 @@ def test_a_tip_word_in_a_reason_keeps_the_instruction():
     # the predicate is an operation (火にかける): the tip word is no topic of the sentence
     result = analysed("コツは特にいらないので、鍋をそのまま火にかける。")
     assert result.excluded is None and result.tasks
+
+
+# --------------------------------------------------------------------------
+# A choice of what to use (remark_shapes.tsv, use: 使う, 用いる, 使用する): with every task in a relative clause of
+# the thing used, the sentence chooses a food or tool, a comment (spec section 2: 今回は冷凍のものを使った); an
+# operation of its own keeps the sentence.
+
+CHOICES = [
+    ("卵は冷蔵庫から出したばかりの冷たいものを使ってください。", Exclusion.COMMENT),
+    ("衣には一度ふるった薄力粉を用いる。", Exclusion.COMMENT),
+    ("鶏もも肉を切り、ボウルに入れて、塩を使ってもみ込む。", None),  # negative: operations of their own
+]
+
+
+@pytest.mark.parametrize("sentence, expected", CHOICES)
+def test_a_choice_of_what_to_use_is_a_comment(sentence, expected):
+    assert reason(sentence) is expected

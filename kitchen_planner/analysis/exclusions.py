@@ -36,6 +36,8 @@ tokens against ``vocab/phrases/remark_shapes.tsv``, and settles what that first 
   (rule 16), not text with no cooking nor a pointer;
 - a sentence whose tasks explain a consequence (a clause in 〜と/〜ば, then a predicate that is no operation, with no
   を-object, and no request: 「よく冷やしてから切ると、きれいに切れます」) is a ``comment``;
+- a sentence whose predicate says which food or tool to use (使う, 用いる) and whose every task lies in a relative
+  clause of the thing used (「ひき肉は冷蔵庫から出したばかりの冷たいものを使ってください」) chooses: ``comment``;
 - a sentence whose predicate stands for an operation instructed before (行う, やる) and whose every task lies in a
   reason clause or in the state it is to be done in (「…ので、必ず火から下ろした状態で行ってください」) advises on
   that operation: ``comment``;
@@ -99,6 +101,7 @@ class _Shapes:
     proverbs: frozenset[str]
     states: frozenset[str]
     more: tuple[str, ...]
+    uses: frozenset[str]
     requests: tuple[str, ...]
     options: tuple[str, ...]  # conditionals.tsv clause and framing markers (お好みで, あれば)
     marked_tips: re.Pattern  # a tips.tsv label after decoration marks (★ポイント★, ■コツ)
@@ -119,6 +122,7 @@ def _shapes() -> _Shapes:
                    address=frozenset(table.patterns("address")), tips_as_topic=table.patterns("tip"),
                    nominalisers=frozenset(table.patterns("nominal")), proverbs=frozenset(table.patterns("proverb")),
                    states=frozenset(table.patterns("state")), more=table.patterns("more"),
+                   uses=frozenset(table.patterns("use")),
                    requests=table.patterns("consequence"),
                    options=default_phrases()["conditionals"].patterns("clause", "framing"),
                    marked_tips=re.compile(rf"^[{re.escape(_DECORATIONS)}\s]+(?:{default_phrases()['tips'].alternation()})"
@@ -176,6 +180,8 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
         if judged >= 0 and all(t.verb is None or judged <= t.verb.start < _clause_end(morphemes, judged)
                                for t in result.tasks):
             return ExclusionDecision(Exclusion.CONDITIONAL, "every action follows a judgement of a state (〜かったら, 〜ければ)")
+        if _chooses_what_to_use(morphemes, result):
+            return ExclusionDecision(Exclusion.COMMENT, "says which food or tool to use (〜ものを使う), no action")
         if _advises_on_an_operation(morphemes, result):
             return ExclusionDecision(Exclusion.COMMENT, "advice on an operation instructed before (〜した状態で行う)")
         if _explains_a_consequence(morphemes, result):
@@ -192,6 +198,8 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
         return ExclusionDecision(Exclusion.COMMENT, "tells the reader to eat: a serving suggestion")
     if reason is Exclusion.NO_COOKING and head is not None and _spelled(morphemes, head) & shapes.address:
         return ExclusionDecision(Exclusion.COMMENT, "asks something of the reader (教えてね, ご注意ください), no cooking")
+    if reason is Exclusion.NO_COOKING and head is not None and _spelled(morphemes, head) & shapes.uses:
+        return ExclusionDecision(Exclusion.COMMENT, "says which food or tool to use (〜を用いる), no action")
     if reason is Exclusion.NO_COOKING and any(p in text for p in shapes.tips_as_topic):
         return ExclusionDecision(Exclusion.COMMENT, "a tip named as the topic (〜のコツは…)")
     if reason is Exclusion.NO_COOKING and _nominal_statement(morphemes):
@@ -530,3 +538,22 @@ def _repeats(tasks, previous_tasks) -> bool:
     foods = {c.word for t in previous_tasks for c in t.codes if c.type in _FOOD_TYPES}
     return all(t.operation in operations and all(c.word in foods for c in t.codes if c.type in _FOOD_TYPES)
                for t in tasks)
+
+
+def _chooses_what_to_use(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+    """The predicate is a verb of using (remark_shapes.tsv use) and every task lies in a relative clause, its verb
+    followed (after auxiliaries) by a noun or by ばかり/だけ: 「…出したばかりの冷たいものを使ってください」."""
+    head = _predicate_head(morphemes)
+    if head is None or not _spelled(morphemes, head) & _shapes().uses or _carries_a_task(result.tasks, head):
+        return False
+
+    def relative(task) -> bool:
+        if task.verb is None:
+            return False
+        verb_end = task.verb.start + len(task.verb.surface)
+        k = next((i for i, m in enumerate(morphemes) if m.start >= verb_end), len(morphemes))
+        while k < len(morphemes) and morphemes[k].pos1 == "助動詞":
+            k += 1
+        return k < len(morphemes) and (morphemes[k].pos1 == "名詞" or morphemes[k].pos2 == "副助詞")
+
+    return bool(result.tasks) and all(relative(t) for t in result.tasks)
