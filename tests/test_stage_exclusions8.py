@@ -348,3 +348,28 @@ CHOICES = [
 @pytest.mark.parametrize("sentence, expected", CHOICES)
 def test_a_choice_of_what_to_use_is_a_comment(sentence, expected):
     assert reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# A heading on its own line (spec 3a rule 9; remark_shapes.tsv steplabel; headings.tsv): a step label (STEP 3), a
+# heading in brackets (【仕上げ】, ＜たれを作る＞) or a heading word (下準備) alone is not-procedure, not a remark; a
+# tips label in brackets stays a comment (＜POINT＞, 【コツ】), and a bracketed group mark (【A】) is no heading.
+
+BARE_HEADINGS = [
+    ("STEP 4", Exclusion.NOT_PROCEDURE),
+    ("手順2：", Exclusion.NOT_PROCEDURE),
+    ("【盛り付け】", Exclusion.NOT_PROCEDURE),
+    ("＜甘酢だれを作る＞", Exclusion.NOT_PROCEDURE),
+    ("◆下ごしらえ", Exclusion.NOT_PROCEDURE),
+    ("＜POINT＞", Exclusion.COMMENT),
+    ("【コツ】", Exclusion.COMMENT),
+]
+
+
+@pytest.mark.parametrize("line, expected", BARE_HEADINGS)
+def test_a_heading_on_its_own_is_not_procedure(line, expected):
+    assert step_reasons(line) == [expected]
+
+
+def test_a_bracketed_group_mark_is_no_heading():
+    assert step_reasons("【A】") != [Exclusion.NOT_PROCEDURE]

@@ -23,6 +23,8 @@ tokens against ``vocab/phrases/remark_shapes.tsv``, and settles what that first 
   recipe or a page;
 - washing or tidying the cook's hands and tools (「使った道具は洗っておく」, remark_shapes.tsv cleanup), with no food
   among the tasks' codes, is ``no-cooking``;
+- a heading on its own line (a step label 「STEP 3」; a heading in brackets 「【仕上げ】」, 「＜たれを作る＞」; a heading
+  word of vocab/phrases/headings.tsv 「下準備」) is ``not-procedure`` (rule 9), not a remark or no cooking;
 - tasting on its own (「ここで味見を。」) is ``no-cooking`` (rule 8), not a remark;
 - a sentence whose every task follows a judgement of a state (an adjective or ない/たい in a conditional form:
   「かたかったら水を足してね」, 「薄ければ塩を足す」, 「よかったらねぎを散らして」) is ``conditional`` (rule 8), not a
@@ -58,7 +60,7 @@ from dataclasses import dataclass
 
 from kitchen_planner.analysis.phrases import default_phrases
 from kitchen_planner.analysis.sequencing import ExclusionDecision, SentenceTasks
-from kitchen_planner.analysis.textnorm import has_japanese
+from kitchen_planner.analysis.textnorm import fold_width, has_japanese
 from kitchen_planner.types import CodeMatch, CodeType, Exclusion, Morpheme
 
 _SYMBOLS = ("補助記号", "記号", "空白")
@@ -72,6 +74,7 @@ _FOOD_TYPES = (CodeType.A, CodeType.F)
 # Marks that decorate a label at a line's start (★ポイント★, ■コツ, ◆MEMO); a group mark before an ingredient
 # (★を加える) is no label, and a tips label is no ingredient.
 _DECORATIONS = "★☆■□●○◆◇▼▽▲△♦◎＊*※♪・"
+_OPENING_BRACKETS = "＜<《〈［[〔"  # ＜POINT＞: a tips label in brackets other than 【】 (tips.tsv lists 【ポイント】)
 _LABEL_SEPARATORS = "：:"
 _LABEL_MAX_CHARS = 12
 
@@ -102,6 +105,8 @@ class _Shapes:
     states: frozenset[str]
     more: tuple[str, ...]
     uses: frozenset[str]
+    step_label: re.Pattern  # 「STEP 3」, 「手順2」 alone on a line
+    headings: frozenset[str]  # headings.tsv: 下準備, 仕上げ
     requests: tuple[str, ...]
     options: tuple[str, ...]  # conditionals.tsv clause and framing markers (お好みで, あれば)
     marked_tips: re.Pattern  # a tips.tsv label after decoration marks (★ポイント★, ■コツ)
@@ -123,9 +128,11 @@ def _shapes() -> _Shapes:
                    nominalisers=frozenset(table.patterns("nominal")), proverbs=frozenset(table.patterns("proverb")),
                    states=frozenset(table.patterns("state")), more=table.patterns("more"),
                    uses=frozenset(table.patterns("use")),
+                   step_label=re.compile(rf"^\s*(?:{table.alternation('steplabel')})[\s\d.．:：#＃\-－)）]*$"),
+                   headings=frozenset(default_phrases()["headings"].patterns()),
                    requests=table.patterns("consequence"),
                    options=default_phrases()["conditionals"].patterns("clause", "framing"),
-                   marked_tips=re.compile(rf"^[{re.escape(_DECORATIONS)}\s]+(?:{default_phrases()['tips'].alternation()})"
+                   marked_tips=re.compile(rf"^[{re.escape(_DECORATIONS + _OPENING_BRACKETS)}\s]+(?:{default_phrases()['tips'].alternation()})"
                                           r"(?![A-Za-z\u3040-\u30ff\u4e00-\u9fff])"))
 
 
@@ -137,6 +144,11 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
     shapes = _shapes()
     if reason is Exclusion.NO_COOKING and not has_japanese(text) and any(p in text for p in shapes.editorial):
         return ExclusionDecision(Exclusion.COMMENT, "a copyright or credit line (spec 3a rule 16)")
+    if reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT) and all(t.complemented for t in result.tasks) and \
+            shapes.step_label.match(fold_width(text)):  # 手順2: read as a step reference, a complemented add
+        return ExclusionDecision(Exclusion.NOT_PROCEDURE, "a step label on its own (STEP 3): a heading")
+    if reason is not Exclusion.NOT_PROCEDURE and all(t.complemented for t in result.tasks) and _is_bare_heading(text):
+        return ExclusionDecision(Exclusion.NOT_PROCEDURE, "a heading on its own (【仕上げ】, 下準備): a heading")
     if reason is Exclusion.REFERENCE and any(p in text for p in shapes.byline):
         return ExclusionDecision(Exclusion.COMMENT, "a byline, a credit (spec 3a rule 16)")
     if reason is not Exclusion.COMMENT and text.lstrip().startswith(_shapes().bracketed_tips):
@@ -557,3 +569,19 @@ def _chooses_what_to_use(morphemes: tuple[Morpheme, ...], result: SentenceTasks)
         return k < len(morphemes) and (morphemes[k].pos1 == "名詞" or morphemes[k].pos2 == "副助詞")
 
     return bool(result.tasks) and all(relative(t) for t in result.tasks)
+
+
+_BRACKETS = (("【", "】"), ("＜", "＞"), ("<", ">"), ("［", "］"), ("[", "]"), ("《", "》"), ("〈", "〉"), ("〔", "〕"))
+
+
+def _is_bare_heading(text: str) -> bool:
+    """A line that is only a heading: bracketed words with Japanese in them (【仕上げ】, ＜ソースを作る＞; not a
+    tips label, handled before), or a heading word of headings.tsv after a decoration mark or alone (■下準備)."""
+    line = text.strip().rstrip("。.！!：:")
+    for opening, closing in _BRACKETS:
+        if line.startswith(opening) and line.endswith(closing) and line.count(closing) == 1:
+            inner = line[len(opening):-len(closing)].strip()
+            tips = default_phrases()["tips"].patterns()
+            return 2 <= len(inner) <= 20 and has_japanese(inner) and inner not in tips and \
+                not line.startswith(_shapes().bracketed_tips + _shapes().reader_labels)
+    return line.lstrip(_DECORATIONS + " 　") in _shapes().headings
