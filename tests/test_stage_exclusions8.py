@@ -373,3 +373,21 @@ def test_a_heading_on_its_own_is_not_procedure(line, expected):
 
 def test_a_bracketed_group_mark_is_no_heading():
     assert step_reasons("【A】") != [Exclusion.NOT_PROCEDURE]
+
+
+# --------------------------------------------------------------------------
+# When or how to make a part (remark_shapes.tsv, make: 作る as the predicate of a sentence with no operation) is a
+# remark, a comment, not no-cooking; naming the dish stays not-procedure. できれば (conditionals.tsv, framing) is an
+# option as あれば is.
+
+MAKING = [
+    ("たれは食べる直前に作る。", Exclusion.COMMENT),
+    ("小さな子ども用には、こしょうを入れずに作ってください。", Exclusion.COMMENT),
+    ("今日は親子丼を作ります。", Exclusion.NOT_PROCEDURE),  # negative: the dish named
+    ("できれば、ひと晩置いて味をなじませてください。", Exclusion.CONDITIONAL),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", MAKING)
+def test_making_a_part_is_a_remark_and_if_possible_is_an_option(sentence, expected):
+    assert reason(sentence) is expected

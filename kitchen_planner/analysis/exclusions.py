@@ -105,6 +105,7 @@ class _Shapes:
     states: frozenset[str]
     more: tuple[str, ...]
     uses: frozenset[str]
+    makes: frozenset[str]
     step_label: re.Pattern  # 「STEP 3」, 「手順2」 alone on a line
     headings: frozenset[str]  # headings.tsv: 下準備, 仕上げ
     requests: tuple[str, ...]
@@ -127,7 +128,7 @@ def _shapes() -> _Shapes:
                    address=frozenset(table.patterns("address")), tips_as_topic=table.patterns("tip"),
                    nominalisers=frozenset(table.patterns("nominal")), proverbs=frozenset(table.patterns("proverb")),
                    states=frozenset(table.patterns("state")), more=table.patterns("more"),
-                   uses=frozenset(table.patterns("use")),
+                   uses=frozenset(table.patterns("use")), makes=frozenset(table.patterns("make")),
                    step_label=re.compile(rf"^\s*(?:{table.alternation('steplabel')})[\s\d.．:：#＃\-－)）]*$"),
                    headings=frozenset(default_phrases()["headings"].patterns()),
                    requests=table.patterns("consequence"),
@@ -212,6 +213,8 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
         return ExclusionDecision(Exclusion.COMMENT, "asks something of the reader (教えてね, ご注意ください), no cooking")
     if reason is Exclusion.NO_COOKING and head is not None and _spelled(morphemes, head) & shapes.uses:
         return ExclusionDecision(Exclusion.COMMENT, "says which food or tool to use (〜を用いる), no action")
+    if reason is Exclusion.NO_COOKING and head is not None and _spelled(morphemes, head) & shapes.makes:
+        return ExclusionDecision(Exclusion.COMMENT, "says when or how to make the dish or a part (〜直前に作る)")
     if reason is Exclusion.NO_COOKING and any(p in text for p in shapes.tips_as_topic):
         return ExclusionDecision(Exclusion.COMMENT, "a tip named as the topic (〜のコツは…)")
     if reason is Exclusion.NO_COOKING and _nominal_statement(morphemes):
