@@ -391,3 +391,24 @@ MAKING = [
 @pytest.mark.parametrize("sentence, expected", MAKING)
 def test_making_a_part_is_a_remark_and_if_possible_is_an_option(sentence, expected):
     assert reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# A column's explanations (remark_shapes.tsv, question, hearsay, depends; exclusions._describes_an_act): a question
+# to the reader, what is said and what varies are comments; an act named by a relative clause whose head is the
+# subject of a predicate that is no operation is described, a comment. A relative clause whose head is the topic
+# of an instruction keeps its task (rule 12).
+
+COLUMN = [
+    ("どうして先に砂糖を入れるのか。", Exclusion.COMMENT),
+    ("週末に作ってみませんか？", Exclusion.COMMENT),
+    ("炒め物は強火が命、とよく言われます。", Exclusion.COMMENT),
+    ("季節によって、大根の甘さがかなり違います。", Exclusion.COMMENT),
+    ("卵を加える順番が、仕上がりを左右します。", Exclusion.COMMENT),
+    ("切った鶏もも肉は塩をふってなじませる。", None),  # negative: the relative clause's head is a topic
+]
+
+
+@pytest.mark.parametrize("sentence, expected", COLUMN)
+def test_a_columns_explanations_are_comments(sentence, expected):
+    assert reason(sentence) is expected

@@ -38,6 +38,10 @@ tokens against ``vocab/phrases/remark_shapes.tsv``, and settles what that first 
   (rule 16), not text with no cooking nor a pointer;
 - a sentence whose tasks explain a consequence (a clause in 〜と/〜ば, then a predicate that is no operation, with no
   を-object, and no request: 「よく冷やしてから切ると、きれいに切れます」) is a ``comment``;
+- a question to the reader (「なぜ最初に塩を振るのか。」, 「作ってみませんか？」) is a ``comment``, whatever it names;
+  with no operation, what is said (〜と言われます) and what varies (〜によって) are comments too;
+- a sentence whose every task lies in a relative clause whose head is the subject (が) of a predicate that is no
+  operation (「塩を振るタイミングが、味を左右します」) describes that act: ``comment``;
 - a sentence whose predicate says which food or tool to use (使う, 用いる) and whose every task lies in a relative
   clause of the thing used (「ひき肉は冷蔵庫から出したばかりの冷たいものを使ってください」) chooses: ``comment``;
 - a sentence whose predicate stands for an operation instructed before (行う, やる) and whose every task lies in a
@@ -106,6 +110,9 @@ class _Shapes:
     more: tuple[str, ...]
     uses: frozenset[str]
     makes: frozenset[str]
+    questions: frozenset[str]
+    hearsay: tuple[str, ...]
+    depends: tuple[str, ...]
     step_label: re.Pattern  # 「STEP 3」, 「手順2」 alone on a line
     headings: frozenset[str]  # headings.tsv: 下準備, 仕上げ
     requests: tuple[str, ...]
@@ -129,6 +136,8 @@ def _shapes() -> _Shapes:
                    nominalisers=frozenset(table.patterns("nominal")), proverbs=frozenset(table.patterns("proverb")),
                    states=frozenset(table.patterns("state")), more=table.patterns("more"),
                    uses=frozenset(table.patterns("use")), makes=frozenset(table.patterns("make")),
+                   questions=frozenset(table.patterns("question")), hearsay=table.patterns("hearsay"),
+                   depends=table.patterns("depends"),
                    step_label=re.compile(rf"^\s*(?:{table.alternation('steplabel')})[\s\d.．:：#＃\-－)）]*$"),
                    headings=frozenset(default_phrases()["headings"].patterns()),
                    requests=table.patterns("consequence"),
@@ -150,6 +159,8 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
         return ExclusionDecision(Exclusion.NOT_PROCEDURE, "a step label on its own (STEP 3): a heading")
     if reason is not Exclusion.NOT_PROCEDURE and all(t.complemented for t in result.tasks) and _is_bare_heading(text):
         return ExclusionDecision(Exclusion.NOT_PROCEDURE, "a heading on its own (【仕上げ】, 下準備): a heading")
+    if reason in (None, Exclusion.NO_COOKING, Exclusion.CONDITIONAL) and _asks(morphemes):
+        return ExclusionDecision(Exclusion.COMMENT, "a question to the reader (〜のか, 〜ませんか)")
     if reason is Exclusion.REFERENCE and any(p in text for p in shapes.byline):
         return ExclusionDecision(Exclusion.COMMENT, "a byline, a credit (spec 3a rule 16)")
     if reason is not Exclusion.COMMENT and text.lstrip().startswith(_shapes().bracketed_tips):
@@ -193,6 +204,8 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
         if judged >= 0 and all(t.verb is None or judged <= t.verb.start < _clause_end(morphemes, judged)
                                for t in result.tasks):
             return ExclusionDecision(Exclusion.CONDITIONAL, "every action follows a judgement of a state (〜かったら, 〜ければ)")
+        if _describes_an_act(morphemes, result):
+            return ExclusionDecision(Exclusion.COMMENT, "describes an act named by a relative clause (塩を振るタイミングが…)")
         if _chooses_what_to_use(morphemes, result):
             return ExclusionDecision(Exclusion.COMMENT, "says which food or tool to use (〜ものを使う), no action")
         if _advises_on_an_operation(morphemes, result):
@@ -215,6 +228,8 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
         return ExclusionDecision(Exclusion.COMMENT, "says which food or tool to use (〜を用いる), no action")
     if reason is Exclusion.NO_COOKING and head is not None and _spelled(morphemes, head) & shapes.makes:
         return ExclusionDecision(Exclusion.COMMENT, "says when or how to make the dish or a part (〜直前に作る)")
+    if reason is Exclusion.NO_COOKING and any(p in text for p in shapes.hearsay + shapes.depends):
+        return ExclusionDecision(Exclusion.COMMENT, "what is said, or what varies (〜と言われます, 〜によって), no action")
     if reason is Exclusion.NO_COOKING and any(p in text for p in shapes.tips_as_topic):
         return ExclusionDecision(Exclusion.COMMENT, "a tip named as the topic (〜のコツは…)")
     if reason is Exclusion.NO_COOKING and _nominal_statement(morphemes):
@@ -588,3 +603,35 @@ def _is_bare_heading(text: str) -> bool:
             return 2 <= len(inner) <= 20 and has_japanese(inner) and inner not in tips and \
                 not line.startswith(_shapes().bracketed_tips + _shapes().reader_labels)
     return line.lstrip(_DECORATIONS + " 　") in _shapes().headings
+
+
+def _asks(morphemes: tuple[Morpheme, ...]) -> bool:
+    """The sentence ends on a final particle that asks (remark_shapes.tsv question: …振るのか, …作ろうかな)."""
+    end = _content_end(morphemes)
+    return end > 0 and morphemes[end - 1].pos2 == "終助詞" and morphemes[end - 1].surface in _shapes().questions
+
+
+def _relative_head(morphemes: tuple[Morpheme, ...], task) -> int:
+    """The index of the noun a task's verb modifies (塩を振る|タイミング), or -1 when the verb ends no relative clause."""
+    if task.verb is None:
+        return -1
+    verb_end = task.verb.start + len(task.verb.surface)
+    k = next((i for i, m in enumerate(morphemes) if m.start >= verb_end), len(morphemes))
+    while k < len(morphemes) and morphemes[k].pos1 == "助動詞":
+        k += 1
+    return k if k < len(morphemes) and morphemes[k].pos1 == "名詞" else -1
+
+
+def _describes_an_act(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+    """Every task ends a relative clause, one of whose head nouns is the subject (が) of the sentence, and the
+    predicate is no task: 「塩を振るタイミングが、味を左右します」 (not 切った玉ねぎは取っておく: は marks the topic of
+    an instruction, rule 12)."""
+    if not result.tasks:
+        return False
+    heads = [_relative_head(morphemes, t) for t in result.tasks]
+    if any(h < 0 for h in heads):
+        return False
+    subject = any(h + 1 < len(morphemes) and morphemes[h + 1].surface == "が" and morphemes[h + 1].pos2 == "格助詞"
+                  for h in heads)
+    head = _predicate_head(morphemes)
+    return subject and head is not None and not _carries_a_task(result.tasks, head)

@@ -62,7 +62,8 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
     "object_senses": (),  # the meaning is the V headword whose operation the object cancels (see FREE_TABLES)
     "remark_shapes": ("final", "reason", "advice", "tasting", "warning", "concession", "cleanup", "reader", "judgement",
                       "obligation", "adjust", "eating", "serving", "editorial", "byline", "information",
-                      "address", "tip", "nominal", "proverb", "state", "more", "use", "make", "steplabel",
+                      "address", "tip", "nominal", "proverb", "state", "more", "use", "make", "question",
+                      "hearsay", "depends", "steplabel",
                       "consequence"),
 }
 
