@@ -412,3 +412,23 @@ COLUMN = [
 @pytest.mark.parametrize("sentence, expected", COLUMN)
 def test_a_columns_explanations_are_comments(sentence, expected):
     assert reason(sentence) is expected
+
+
+def test_a_group_mark_over_its_foods_is_no_information_line():
+    result = analysed("A：砂糖、塩")
+    assert result.excluded is None and result.tasks
+
+
+# --------------------------------------------------------------------------
+# An alternative remarked on (remark_shapes.tsv, alternative: a noun with でも) with no operation is a comment.
+
+ALTERNATIVES = [
+    ("魚焼きグリルでも焼けます。", Exclusion.COMMENT),
+    ("冷凍のいんげんでも大丈夫。", Exclusion.COMMENT),
+    ("手を水でぬらしておきます。", Exclusion.NO_COOKING),  # negative: で without も, an act
+]
+
+
+@pytest.mark.parametrize("sentence, expected", ALTERNATIVES)
+def test_an_alternative_remarked_on_is_a_comment(sentence, expected):
+    assert reason(sentence) is expected

@@ -113,6 +113,7 @@ class _Shapes:
     questions: frozenset[str]
     hearsay: tuple[str, ...]
     depends: tuple[str, ...]
+    alternatives: frozenset[str]
     step_label: re.Pattern  # 「STEP 3」, 「手順2」 alone on a line
     headings: frozenset[str]  # headings.tsv: 下準備, 仕上げ
     requests: tuple[str, ...]
@@ -137,7 +138,7 @@ def _shapes() -> _Shapes:
                    states=frozenset(table.patterns("state")), more=table.patterns("more"),
                    uses=frozenset(table.patterns("use")), makes=frozenset(table.patterns("make")),
                    questions=frozenset(table.patterns("question")), hearsay=table.patterns("hearsay"),
-                   depends=table.patterns("depends"),
+                   depends=table.patterns("depends"), alternatives=frozenset(table.patterns("alternative")),
                    step_label=re.compile(rf"^\s*(?:{table.alternation('steplabel')})[\s\d.．:：#＃\-－)）]*$"),
                    headings=frozenset(default_phrases()["headings"].patterns()),
                    requests=table.patterns("consequence"),
@@ -232,6 +233,10 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
         return ExclusionDecision(Exclusion.COMMENT, "what is said, or what varies (〜と言われます, 〜によって), no action")
     if reason is Exclusion.NO_COOKING and any(p in text for p in shapes.tips_as_topic):
         return ExclusionDecision(Exclusion.COMMENT, "a tip named as the topic (〜のコツは…)")
+    if reason is Exclusion.NO_COOKING and any(
+            morphemes[i - 1].pos1 == "名詞" and morphemes[i].pos2 == "格助詞" and
+            morphemes[i].surface + morphemes[i + 1].surface in shapes.alternatives for i in range(1, len(morphemes) - 1)):
+        return ExclusionDecision(Exclusion.COMMENT, "an alternative remarked on (〜でも…), no action")
     if reason is Exclusion.NO_COOKING and _nominal_statement(morphemes):
         return ExclusionDecision(Exclusion.COMMENT, "a statement with a noun predicate (〜のが基本)")
     if reason is Exclusion.COMMENT and not result.had_verbs and any(m.surface in shapes.serving for m in morphemes) and \
@@ -485,9 +490,9 @@ def _is_information_line(text: str, morphemes: tuple[Morpheme, ...], result: Sen
     """「使う道具：フライパン、菜箸」, 「アレルギー表示：卵、乳」: a short label and a colon, then no verb, and no task but
     the complemented add of a list of foods, the label naming no food (「たれ：しょうゆ、みりん」 may list what to add)."""
     head, colon, tail = text.strip().partition(next((c for c in text if c in _LABEL_SEPARATORS), "\0"))
-    if not colon or not tail.strip() or not head.strip() or len(head.strip()) > _LABEL_MAX_CHARS or \
+    if not colon or not tail.strip() or not has_japanese(head) or len(head.strip()) > _LABEL_MAX_CHARS or \
             any(c in head for c in "、。,"):
-        return False
+        return False  # 「A：しょうゆ、みりん」: a group's mark over its foods, no label
     colon_at = len(text) - len(text.lstrip()) + len(head)
     if any(m.pos1 == "動詞" and m.start > colon_at for m in morphemes):
         return False

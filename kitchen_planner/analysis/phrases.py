@@ -63,7 +63,7 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
     "remark_shapes": ("final", "reason", "advice", "tasting", "warning", "concession", "cleanup", "reader", "judgement",
                       "obligation", "adjust", "eating", "serving", "editorial", "byline", "information",
                       "address", "tip", "nominal", "proverb", "state", "more", "use", "make", "question",
-                      "hearsay", "depends", "steplabel",
+                      "hearsay", "depends", "alternative", "steplabel",
                       "consequence"),
 }
 
