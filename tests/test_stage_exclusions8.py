@@ -432,3 +432,8 @@ ALTERNATIVES = [
 @pytest.mark.parametrize("sentence, expected", ALTERNATIVES)
 def test_an_alternative_remarked_on_is_a_comment(sentence, expected):
     assert reason(sentence) is expected
+
+
+def test_an_adverbial_phrase_before_a_colon_is_no_label():
+    result = analysed("最後に：砂糖、塩")
+    assert result.excluded is None and result.tasks

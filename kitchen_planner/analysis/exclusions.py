@@ -494,6 +494,9 @@ def _is_information_line(text: str, morphemes: tuple[Morpheme, ...], result: Sen
             any(c in head for c in "、。,"):
         return False  # 「A：しょうゆ、みりん」: a group's mark over its foods, no label
     colon_at = len(text) - len(text.lstrip()) + len(head)
+    before = [m for m in morphemes if m.end <= colon_at and m.pos1 not in _SYMBOLS]
+    if not before or before[-1].pos1 not in ("名詞", "接尾辞"):
+        return False  # 「仕上げに：ねぎ、ごま」: an adverbial phrase, no label
     if any(m.pos1 == "動詞" and m.start > colon_at for m in morphemes):
         return False
     if any(not t.complemented for t in result.tasks):
