@@ -437,3 +437,20 @@ def test_an_alternative_remarked_on_is_a_comment(sentence, expected):
 def test_an_adverbial_phrase_before_a_colon_is_no_label():
     result = analysed("最後に：砂糖、塩")
     assert result.excluded is None and result.tasks
+
+
+# --------------------------------------------------------------------------
+# A possibility stated (remark_shapes.tsv, potential: 〜られます as the predicate) says what can be done, a comment,
+# though the verb names an operation; what is left after the meal (leftover: 残ったら) with no operation is advice
+# after the fact, a comment (rule 8).
+
+AFTER_THE_FACT = [
+    ("焼いたものは、そのまま冷凍庫に入れられます。", Exclusion.COMMENT),
+    ("残ったら小分けにして冷凍しておきましょう。", Exclusion.COMMENT),
+    ("鍋に入れて中火で煮る。", None),  # negative: no potential
+]
+
+
+@pytest.mark.parametrize("sentence, expected", AFTER_THE_FACT)
+def test_possibilities_and_leftovers_are_comments(sentence, expected):
+    assert reason(sentence) is expected

@@ -114,6 +114,8 @@ class _Shapes:
     hearsay: tuple[str, ...]
     depends: tuple[str, ...]
     alternatives: frozenset[str]
+    potential: frozenset[str]
+    leftovers: tuple[str, ...]
     step_label: re.Pattern  # 「STEP 3」, 「手順2」 alone on a line
     headings: frozenset[str]  # headings.tsv: 下準備, 仕上げ
     requests: tuple[str, ...]
@@ -139,6 +141,7 @@ def _shapes() -> _Shapes:
                    uses=frozenset(table.patterns("use")), makes=frozenset(table.patterns("make")),
                    questions=frozenset(table.patterns("question")), hearsay=table.patterns("hearsay"),
                    depends=table.patterns("depends"), alternatives=frozenset(table.patterns("alternative")),
+                   potential=frozenset(table.patterns("potential")), leftovers=table.patterns("leftover"),
                    step_label=re.compile(rf"^\s*(?:{table.alternation('steplabel')})[\s\d.．:：#＃\-－)）]*$"),
                    headings=frozenset(default_phrases()["headings"].patterns()),
                    requests=table.patterns("consequence"),
@@ -205,6 +208,8 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
         if judged >= 0 and all(t.verb is None or judged <= t.verb.start < _clause_end(morphemes, judged)
                                for t in result.tasks):
             return ExclusionDecision(Exclusion.CONDITIONAL, "every action follows a judgement of a state (〜かったら, 〜ければ)")
+        if head is not None and _carries_a_task(result.tasks, head) and _is_potential(morphemes, head):
+            return ExclusionDecision(Exclusion.COMMENT, "a possibility stated (〜られます), no instruction")
         if _describes_an_act(morphemes, result):
             return ExclusionDecision(Exclusion.COMMENT, "describes an act named by a relative clause (塩を振るタイミングが…)")
         if _chooses_what_to_use(morphemes, result):
@@ -237,6 +242,8 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
             morphemes[i - 1].pos1 == "名詞" and morphemes[i].pos2 == "格助詞" and
             morphemes[i].surface + morphemes[i + 1].surface in shapes.alternatives for i in range(1, len(morphemes) - 1)):
         return ExclusionDecision(Exclusion.COMMENT, "an alternative remarked on (〜でも…), no action")
+    if reason is Exclusion.NO_COOKING and any(p in text for p in shapes.leftovers):
+        return ExclusionDecision(Exclusion.COMMENT, "advice on what is left, after the fact (残ったら…)")
     if reason is Exclusion.NO_COOKING and _nominal_statement(morphemes):
         return ExclusionDecision(Exclusion.COMMENT, "a statement with a noun predicate (〜のが基本)")
     if reason is Exclusion.COMMENT and not result.had_verbs and any(m.surface in shapes.serving for m in morphemes) and \
@@ -643,3 +650,16 @@ def _describes_an_act(morphemes: tuple[Morpheme, ...], result: SentenceTasks) ->
                   for h in heads)
     head = _predicate_head(morphemes)
     return subject and head is not None and not _carries_a_task(result.tasks, head)
+
+
+def _is_potential(morphemes: tuple[Morpheme, ...], head: Morpheme) -> bool:
+    """The predicate's verb is followed by a potential auxiliary (remark_shapes.tsv potential: 入れ|られ|ます) and the
+    sentence makes no request (〜られるようにしてください stays an instruction)."""
+    index = morphemes.index(head)
+    if index + 1 >= len(morphemes):
+        return False
+    following = morphemes[index + 1]
+    if following.pos1 != "助動詞" or following.lemma not in _shapes().potential:
+        return False
+    ending = "".join(m.surface for m in morphemes[index:_content_end(morphemes)])
+    return not ending.endswith(_shapes().requests)

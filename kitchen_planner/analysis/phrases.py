@@ -63,7 +63,8 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
     "remark_shapes": ("final", "reason", "advice", "tasting", "warning", "concession", "cleanup", "reader", "judgement",
                       "obligation", "adjust", "eating", "serving", "editorial", "byline", "information",
                       "address", "tip", "nominal", "proverb", "state", "more", "use", "make", "question",
-                      "hearsay", "depends", "alternative", "steplabel",
+                      "hearsay", "depends", "alternative", "potential", "leftover",
+                      "steplabel",
                       "consequence"),
 }
 
