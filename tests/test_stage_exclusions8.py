@@ -454,3 +454,7 @@ AFTER_THE_FACT = [
 @pytest.mark.parametrize("sentence, expected", AFTER_THE_FACT)
 def test_possibilities_and_leftovers_are_comments(sentence, expected):
     assert reason(sentence) is expected
+
+
+def test_a_pointer_to_an_earlier_post_is_a_reference():
+    assert reason("合わせ酢は前回の投稿で作ったものを使います。") is Exclusion.REFERENCE
