@@ -23,18 +23,49 @@ tokens against ``vocab/phrases/remark_shapes.tsv``, and settles what that first 
   recipe or a page;
 - washing or tidying the cook's hands and tools (「使った道具は洗っておく」, remark_shapes.tsv cleanup), with no food
   among the tasks' codes, is ``no-cooking``;
-- tasting on its own (「ここで味見を。」) is ``no-cooking`` (rule 8), not a remark.
+- a heading on its own line (a step label 「STEP 3」; a heading in brackets 「【仕上げ】」, 「＜たれを作る＞」; a heading
+  word of vocab/phrases/headings.tsv 「下準備」) is ``not-procedure`` (rule 9), not a remark or no cooking;
+- tasting on its own (「ここで味見を。」) is ``no-cooking`` (rule 8), not a remark;
+- a sentence whose every task follows a judgement of a state (an adjective or ない/たい in a conditional form:
+  「かたかったら水を足してね」, 「薄ければ塩を足す」, 「よかったらねぎを散らして」) is ``conditional`` (rule 8), not a
+  temporal clause (焼き目がついたら) as sequencing reads 〜たら;
+- a sentence with no operation whose predicate changes an amount to taste (「甘さは砂糖の量で調整してください」,
+  「辛いのが好きな方は豆板醤を増やしてね」) remarks on the quantities, and one whose predicate tells the reader to eat
+  (「熱いうちにお召し上がりください」) suggests how to serve: both ``comment``, not no-cooking or conditional;
+- a sentence with no verb that offers a named food as an option (「紅しょうがはお好みでどうぞ」) is that food added
+  as an option: ``conditional`` (rule 8; 「お好みでどうぞ」 alone, naming no food, stays a remark);
+- a credit line (a copyright line in Latin letters, 「©2025 …」; a byline, 「この記事を書いた人：…」) is a ``comment``
+  (rule 16), not text with no cooking nor a pointer;
+- a sentence whose tasks explain a consequence (a clause in 〜と/〜ば, then a predicate that is no operation, with no
+  を-object, and no request: 「よく冷やしてから切ると、きれいに切れます」) is a ``comment``;
+- a question to the reader (「なぜ最初に塩を振るのか。」, 「作ってみませんか？」) is a ``comment``, whatever it names;
+  with no operation, what is said (〜と言われます) and what varies (〜によって) are comments too;
+- a sentence whose every task lies in a relative clause whose head is the subject (が) of a predicate that is no
+  operation (「塩を振るタイミングが、味を左右します」) describes that act: ``comment``;
+- a sentence whose predicate says which food or tool to use (使う, 用いる) and whose every task lies in a relative
+  clause of the thing used (「ひき肉は冷蔵庫から出したばかりの冷たいものを使ってください」) chooses: ``comment``;
+- a sentence whose predicate stands for an operation instructed before (行う, やる) and whose every task lies in a
+  reason clause or in the state it is to be done in (「…ので、必ず火から下ろした状態で行ってください」) advises on
+  that operation: ``comment``;
+- in context (:func:`refine_in_context`, the sentence before in the step): a sentence that gives a reason and
+  repeats operations and foods of the sentence just before (「…弱火で炒める。」「豆板醤は焦げやすいので、必ず弱火で
+  炒めてください。」) is that instruction's explanation, a ``comment``; after a test whose outcome hangs on 〜ば
+  (「竹串を刺して何もついてこなければ焼き上がり。」), a sentence that opens on a state clause and asks for more
+  (「生地がついてきたら、さらに30秒焼いて」) is the other outcome, ``conditional``;
+- a sentence whose predicate is a noun or adjective in the past (「…焼きすぎて、…という大失敗でした」) is the author's
+  account, a ``comment``, whatever operations its clauses name.
 """
 
 from __future__ import annotations
 
 import functools
+import re
 from dataclasses import dataclass
 
 from kitchen_planner.analysis.phrases import default_phrases
 from kitchen_planner.analysis.sequencing import ExclusionDecision, SentenceTasks
-from kitchen_planner.analysis.textnorm import has_japanese
-from kitchen_planner.types import CodeType, Exclusion, Morpheme
+from kitchen_planner.analysis.textnorm import fold_width, has_japanese
+from kitchen_planner.types import CodeMatch, CodeType, Exclusion, Morpheme
 
 _SYMBOLS = ("補助記号", "記号", "空白")
 # The parts of speech a statement's predicate has before its final particle or copula (noun, adjective,
@@ -44,6 +75,12 @@ _STATEMENT_POS = ("名詞", "代名詞", "形状詞", "形容詞", "副詞", "�
 _NOT_STATEMENT_PARTICLES = ("接続助詞", "終助詞")
 _CLOSING_BRACKETS = "】]］>＞》〉"
 _FOOD_TYPES = (CodeType.A, CodeType.F)
+# Marks that decorate a label at a line's start (★ポイント★, ■コツ, ◆MEMO); a group mark before an ingredient
+# (★を加える) is no label, and a tips label is no ingredient.
+_DECORATIONS = "★☆■□●○◆◇▼▽▲△♦◎＊*※♪・"
+_OPENING_BRACKETS = "＜<《〈［[〔"  # ＜POINT＞: a tips label in brackets other than 【】 (tips.tsv lists 【ポイント】)
+_LABEL_SEPARATORS = "：:"
+_LABEL_MAX_CHARS = 12
 
 
 @dataclass(frozen=True)
@@ -57,6 +94,33 @@ class _Shapes:
     cleanup: tuple[str, ...]
     reader_labels: tuple[str, ...]
     bracketed_tips: tuple[str, ...]  # tips.tsv labels written in brackets (【ポイント】): text may follow at once
+    judgement: frozenset[str]
+    obligation: frozenset[str]
+    adjust: frozenset[str]
+    eating: frozenset[str]
+    serving: frozenset[str]
+    editorial: tuple[str, ...]
+    byline: tuple[str, ...]
+    information: tuple[str, ...]
+    address: frozenset[str]
+    tips_as_topic: tuple[str, ...]
+    nominalisers: frozenset[str]
+    proverbs: frozenset[str]
+    states: frozenset[str]
+    more: tuple[str, ...]
+    uses: frozenset[str]
+    makes: frozenset[str]
+    questions: frozenset[str]
+    hearsay: tuple[str, ...]
+    depends: tuple[str, ...]
+    alternatives: frozenset[str]
+    potential: frozenset[str]
+    leftovers: tuple[str, ...]
+    step_label: re.Pattern  # 「STEP 3」, 「手順2」 alone on a line
+    headings: frozenset[str]  # headings.tsv: 下準備, 仕上げ
+    requests: tuple[str, ...]
+    options: tuple[str, ...]  # conditionals.tsv clause and framing markers (お好みで, あれば)
+    marked_tips: re.Pattern  # a tips.tsv label after decoration marks (★ポイント★, ■コツ)
 
 
 @functools.lru_cache(maxsize=1)
@@ -66,17 +130,54 @@ def _shapes() -> _Shapes:
                    advice=frozenset(table.patterns("advice")), tasting=table.patterns("tasting"),
                    warnings=table.patterns("warning"), concessions=table.patterns("concession"),
                    cleanup=table.patterns("cleanup"), reader_labels=table.patterns("reader"),
-                   bracketed_tips=tuple(p for p in default_phrases()["tips"].patterns() if p[-1:] in _CLOSING_BRACKETS))
+                   bracketed_tips=tuple(p for p in default_phrases()["tips"].patterns() if p[-1:] in _CLOSING_BRACKETS),
+                   judgement=frozenset(table.patterns("judgement")), obligation=frozenset(table.patterns("obligation")),
+                   adjust=frozenset(table.patterns("adjust")), eating=frozenset(table.patterns("eating")),
+                   serving=frozenset(table.patterns("serving")), editorial=table.patterns("editorial"),
+                   byline=table.patterns("byline"), information=table.patterns("information"),
+                   address=frozenset(table.patterns("address")), tips_as_topic=table.patterns("tip"),
+                   nominalisers=frozenset(table.patterns("nominal")), proverbs=frozenset(table.patterns("proverb")),
+                   states=frozenset(table.patterns("state")), more=table.patterns("more"),
+                   uses=frozenset(table.patterns("use")), makes=frozenset(table.patterns("make")),
+                   questions=frozenset(table.patterns("question")), hearsay=table.patterns("hearsay"),
+                   depends=table.patterns("depends"), alternatives=frozenset(table.patterns("alternative")),
+                   potential=frozenset(table.patterns("potential")), leftovers=table.patterns("leftover"),
+                   step_label=re.compile(rf"^\s*(?:{table.alternation('steplabel')})[\s\d.．:：#＃\-－)）]*$"),
+                   headings=frozenset(default_phrases()["headings"].patterns()),
+                   requests=table.patterns("consequence"),
+                   options=default_phrases()["conditionals"].patterns("clause", "framing"),
+                   marked_tips=re.compile(rf"^[{re.escape(_DECORATIONS + _OPENING_BRACKETS)}\s]+(?:{default_phrases()['tips'].alternation()})"
+                                          r"(?![A-Za-z\u3040-\u30ff\u4e00-\u9fff])"))
 
 
 def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: SentenceTasks,
-                     decision: ExclusionDecision) -> ExclusionDecision:
-    """The exclusion of one sentence, its reason settled by the sentence's shape (see the module's rules)."""
+                     decision: ExclusionDecision, matches: tuple[CodeMatch, ...] = ()) -> ExclusionDecision:
+    """The exclusion of one sentence, its reason settled by the sentence's shape (see the module's rules);
+    ``matches`` are the sentence's codes (to see whether it names a food)."""
     reason = decision.reason
+    shapes = _shapes()
+    if reason is Exclusion.NO_COOKING and not has_japanese(text) and any(p in text for p in shapes.editorial):
+        return ExclusionDecision(Exclusion.COMMENT, "a copyright or credit line (spec 3a rule 16)")
+    if reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT) and all(t.complemented for t in result.tasks) and \
+            shapes.step_label.match(fold_width(text)):  # 手順2: read as a step reference, a complemented add
+        return ExclusionDecision(Exclusion.NOT_PROCEDURE, "a step label on its own (STEP 3): a heading")
+    if reason is not Exclusion.NOT_PROCEDURE and all(t.complemented for t in result.tasks) and _is_bare_heading(text):
+        return ExclusionDecision(Exclusion.NOT_PROCEDURE, "a heading on its own (【仕上げ】, 下準備): a heading")
+    if reason in (None, Exclusion.NO_COOKING, Exclusion.CONDITIONAL) and _asks(morphemes):
+        return ExclusionDecision(Exclusion.COMMENT, "a question to the reader (〜のか, 〜ませんか)")
+    if reason is Exclusion.REFERENCE and any(p in text for p in shapes.byline):
+        return ExclusionDecision(Exclusion.COMMENT, "a byline, a credit (spec 3a rule 16)")
     if reason is not Exclusion.COMMENT and text.lstrip().startswith(_shapes().bracketed_tips):
         return ExclusionDecision(Exclusion.COMMENT, "a tips line under a bracketed label (【ポイント】)")
     if reason is not Exclusion.COMMENT and text.lstrip().startswith(_shapes().reader_labels):
         return ExclusionDecision(Exclusion.COMMENT, "a reader's comment or its reply (コメント：…)")
+    if reason is not Exclusion.COMMENT and shapes.marked_tips.match(text):
+        return ExclusionDecision(Exclusion.COMMENT, "a tips line under a decorated label (★ポイント★)")
+    if reason in (None, Exclusion.NO_COOKING) and _is_information_line(text, morphemes, result, matches):
+        return ExclusionDecision(Exclusion.COMMENT, "an information line under a label (使う道具：…), no action")
+    if reason in (None, Exclusion.NO_COOKING, Exclusion.CONDITIONAL) and any(p in text for p in shapes.information) \
+            and all(t.complemented for t in result.tasks):
+        return ExclusionDecision(Exclusion.COMMENT, "an allergy, nutrition or cost note (アレルギー, kcal), no action")
     if reason is None:
         if not result.tasks:
             return decision
@@ -95,10 +196,59 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
         concession = _last_concession_end(morphemes)
         if concession >= 0 and all(t.verb is not None and t.verb.start < concession for t in result.tasks):
             return ExclusionDecision(Exclusion.COMMENT, "every action lies before 〜ても: an alternative remarked on")
+        if _past_statement(morphemes):
+            return ExclusionDecision(Exclusion.COMMENT, "the author's account: a noun or adjective in the past (〜でした)")
+        tip = min((text.find(p) for p in shapes.tips_as_topic if p in text), default=-1)
+        head = _predicate_head(morphemes)
+        tip_is_the_topic = head is not None and not _carries_a_task(result.tasks, head)
+        if tip >= 0 and tip_is_the_topic and all(t.verb is None or t.verb.start > tip or "、" not in text[t.verb.start:tip]
+                            for t in result.tasks):  # ふわふわに焼くコツは…: the relative clause of the topic
+            return ExclusionDecision(Exclusion.COMMENT, "a tip named as the topic (〜のコツは…)")
+        judged = _judgement_end(morphemes)
+        if judged >= 0 and all(t.verb is None or judged <= t.verb.start < _clause_end(morphemes, judged)
+                               for t in result.tasks):
+            return ExclusionDecision(Exclusion.CONDITIONAL, "every action follows a judgement of a state (〜かったら, 〜ければ)")
+        if head is not None and _carries_a_task(result.tasks, head) and _is_potential(morphemes, head):
+            return ExclusionDecision(Exclusion.COMMENT, "a possibility stated (〜られます), no instruction")
+        if _describes_an_act(morphemes, result):
+            return ExclusionDecision(Exclusion.COMMENT, "describes an act named by a relative clause (塩を振るタイミングが…)")
+        if _chooses_what_to_use(morphemes, result):
+            return ExclusionDecision(Exclusion.COMMENT, "says which food or tool to use (〜ものを使う), no action")
+        if _advises_on_an_operation(morphemes, result):
+            return ExclusionDecision(Exclusion.COMMENT, "advice on an operation instructed before (〜した状態で行う)")
+        if _explains_a_consequence(morphemes, result):
+            return ExclusionDecision(Exclusion.COMMENT, "a consequence explained (〜と/〜ば, then no operation)")
         return decision
     if result.tasks:
+        if reason is Exclusion.CONDITIONAL and _past_statement(morphemes):
+            return ExclusionDecision(Exclusion.COMMENT, "the author's account: a noun or adjective in the past (〜でした)")
         return decision
-    shapes = _shapes()
+    head = _predicate_head(morphemes)
+    if reason in (Exclusion.NO_COOKING, Exclusion.CONDITIONAL) and head is not None and head.key in shapes.adjust:
+        return ExclusionDecision(Exclusion.COMMENT, "changes an amount to taste: a remark on the quantities")
+    if reason in (Exclusion.NO_COOKING, Exclusion.CONDITIONAL) and head is not None and head.key in shapes.eating:
+        return ExclusionDecision(Exclusion.COMMENT, "tells the reader to eat: a serving suggestion")
+    if reason is Exclusion.NO_COOKING and head is not None and _spelled(morphemes, head) & shapes.address:
+        return ExclusionDecision(Exclusion.COMMENT, "asks something of the reader (教えてね, ご注意ください), no cooking")
+    if reason is Exclusion.NO_COOKING and head is not None and _spelled(morphemes, head) & shapes.uses:
+        return ExclusionDecision(Exclusion.COMMENT, "says which food or tool to use (〜を用いる), no action")
+    if reason is Exclusion.NO_COOKING and head is not None and _spelled(morphemes, head) & shapes.makes:
+        return ExclusionDecision(Exclusion.COMMENT, "says when or how to make the dish or a part (〜直前に作る)")
+    if reason is Exclusion.NO_COOKING and any(p in text for p in shapes.hearsay + shapes.depends):
+        return ExclusionDecision(Exclusion.COMMENT, "what is said, or what varies (〜と言われます, 〜によって), no action")
+    if reason is Exclusion.NO_COOKING and any(p in text for p in shapes.tips_as_topic):
+        return ExclusionDecision(Exclusion.COMMENT, "a tip named as the topic (〜のコツは…)")
+    if reason is Exclusion.NO_COOKING and any(
+            morphemes[i - 1].pos1 == "名詞" and morphemes[i].pos2 == "格助詞" and
+            morphemes[i].surface + morphemes[i + 1].surface in shapes.alternatives for i in range(1, len(morphemes) - 1)):
+        return ExclusionDecision(Exclusion.COMMENT, "an alternative remarked on (〜でも…), no action")
+    if reason is Exclusion.NO_COOKING and any(p in text for p in shapes.leftovers):
+        return ExclusionDecision(Exclusion.COMMENT, "advice on what is left, after the fact (残ったら…)")
+    if reason is Exclusion.NO_COOKING and _nominal_statement(morphemes):
+        return ExclusionDecision(Exclusion.COMMENT, "a statement with a noun predicate (〜のが基本)")
+    if reason is Exclusion.COMMENT and not result.had_verbs and any(m.surface in shapes.serving for m in morphemes) and \
+            any(p in text for p in shapes.options) and any(m.code.type in _FOOD_TYPES for m in matches):
+        return ExclusionDecision(Exclusion.CONDITIONAL, "a named food offered as an option (〜はお好みでどうぞ)")
     if reason is Exclusion.CONDITIONAL and _framed_by_an_act(morphemes):
         return ExclusionDecision(Exclusion.COMMENT, "advice on doing an act (〜するときは), no option judged")
     if (reason is Exclusion.NO_COOKING or reason is Exclusion.COMMENT and not result.commentary) and \
@@ -243,3 +393,273 @@ def _framed_by_an_act(morphemes: tuple[Morpheme, ...]) -> bool:
         if morphemes[i].surface in ("、", ","):
             return False
     return False
+
+
+def _predicate_head(morphemes: tuple[Morpheme, ...]) -> Morpheme | None:
+    """The word the sentence's predicate hangs on: the last verb before auxiliaries, 〜て, bound verbs after 〜て
+    (ください, いる) and final particles; for a verbal noun with する (調整してください), the noun."""
+    k = _predicate_end(morphemes) - 1
+    while k >= 0:
+        m = morphemes[k]
+        bound = m.pos1 == "動詞" and m.pos2 == "非自立可能" and k > 0 and \
+            (morphemes[k - 1].surface in ("て", "で") and morphemes[k - 1].pos2 == "接続助詞" or m.key == "下さる")
+        if m.pos1 in ("助動詞", "接頭辞") or m.pos1 == "助詞" and m.pos2 in ("接続助詞", "終助詞") or bound:
+            k -= 1
+            continue
+        break
+    if k < 0:
+        return None
+    if morphemes[k].key == "為る" and k > 0 and (morphemes[k - 1].pos1 == "名詞" or
+                                                 k > 1 and morphemes[k - 2].pos1 == "接頭辞"):
+        return morphemes[k - 1]  # 調整します; お願いします (お + a verb's stem + する)
+    return morphemes[k]
+
+
+def _judgement_end(morphemes: tuple[Morpheme, ...]) -> int:
+    """The character offset after the first conditional form of an adjective or of ない/たい (かたかったら,
+    薄ければ, 通らなければ, 辛くしたければ, 固いなら; remark_shapes.tsv judgement), or -1; 〜なければならない
+    (obligation) is no condition."""
+    shapes = _shapes()
+    for i in range(len(morphemes) - 1):
+        m, following = morphemes[i], morphemes[i + 1]
+        if not (m.pos1 == "形容詞" or m.pos1 == "助動詞" and m.lemma in ("ない", "たい", "ぬ")):
+            continue
+        if following.surface not in shapes.judgement:
+            continue
+        if following.surface == "ば" and not (following.pos2 == "接続助詞" and m.conj_form.startswith("仮定形")):
+            continue
+        if following.surface != "ば" and following.pos1 != "助動詞":
+            continue
+        after = morphemes[i + 2] if i + 2 < len(morphemes) else None
+        if after is not None and any(after.surface.startswith(p) for p in shapes.obligation):
+            continue
+        return following.end
+    return -1
+
+
+def _clause_end(morphemes: tuple[Morpheme, ...], start: int) -> int:
+    """The character offset of the first comma after the first verb from ``start`` on (the judged clause:
+    豚肉は大きければ一口大に切り、塩をふる judges the cut only), or past the sentence's end."""
+    verb_seen = False
+    for m in morphemes:
+        if m.start < start:
+            continue
+        if m.pos1 == "動詞":
+            verb_seen = True
+        elif verb_seen and m.surface in ("、", ","):
+            return m.start
+    return morphemes[-1].end + 1 if morphemes else start
+
+
+def _past_statement(morphemes: tuple[Morpheme, ...]) -> bool:
+    """The predicate is a noun or adjective in the past (…大失敗でした, …固かった): an account, not an instruction."""
+    end = _predicate_end(morphemes)
+    if end >= 2 and morphemes[end - 1].surface in ("です",) and morphemes[end - 2].lemma == "た":
+        end -= 1  # 美味しかったです
+    if end < 2 or morphemes[end - 1].pos1 != "助動詞" or morphemes[end - 1].lemma != "た":
+        return False
+    before = morphemes[end - 2]
+    return before.pos1 == "形容詞" or before.pos1 == "助動詞" and before.lemma in ("です", "だ")
+
+
+def _explains_a_consequence(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+    """A hypothetical clause (〜と, 〜ば after a verb) and then a predicate verb that is no task, with no を-object
+    after the clause and no request at the end (remark_shapes.tsv consequence): 「よく冷やしてから切ると、きれいに
+    切れます」, 「固めに握っとくと、焼いてる途中で崩れへんよ」."""
+    end = _content_end(morphemes)
+    connective = -1
+    for i in range(1, end):
+        m, before = morphemes[i], morphemes[i - 1]
+        if m.pos2 == "接続助詞" and (m.surface == "と" and before.pos1 in ("動詞", "助動詞") and
+                                     before.surface not in ("て", "で", "た", "だ") or
+                                     m.surface == "ば" and before.conj_form.startswith("仮定形")):
+            connective = i
+    if connective < 0:
+        return False
+    if any(m.surface == "を" and m.pos2 == "格助詞" for m in morphemes[connective + 1:end]):
+        return False
+    ending = "".join(m.surface for m in morphemes[connective + 1:end])
+    if ending.endswith(_shapes().requests):
+        return False
+    head = _predicate_head(morphemes)
+    if head is None or head.pos1 != "動詞" or head.start < morphemes[connective].end:
+        return False
+    return not _carries_a_task(result.tasks, head)
+
+
+def _carries_a_task(tasks, token: Morpheme) -> bool:
+    """Whether ``token`` lies inside the words of a task's verb (火にかける: かける)."""
+    return any(t.verb is not None and t.verb.start <= token.start < t.verb.start + len(t.verb.surface) for t in tasks)
+
+
+def _is_information_line(text: str, morphemes: tuple[Morpheme, ...], result: SentenceTasks,
+                         matches: tuple[CodeMatch, ...]) -> bool:
+    """「使う道具：フライパン、菜箸」, 「アレルギー表示：卵、乳」: a short label and a colon, then no verb, and no task but
+    the complemented add of a list of foods, the label naming no food (「たれ：しょうゆ、みりん」 may list what to add)."""
+    head, colon, tail = text.strip().partition(next((c for c in text if c in _LABEL_SEPARATORS), "\0"))
+    if not colon or not tail.strip() or not has_japanese(head) or len(head.strip()) > _LABEL_MAX_CHARS or \
+            any(c in head for c in "、。,"):
+        return False  # 「A：しょうゆ、みりん」: a group's mark over its foods, no label
+    colon_at = len(text) - len(text.lstrip()) + len(head)
+    before = [m for m in morphemes if m.end <= colon_at and m.pos1 not in _SYMBOLS]
+    if not before or before[-1].pos1 not in ("名詞", "接尾辞"):
+        return False  # 「仕上げに：ねぎ、ごま」: an adverbial phrase, no label
+    if any(m.pos1 == "動詞" and m.start > colon_at for m in morphemes):
+        return False
+    if any(not t.complemented for t in result.tasks):
+        return False
+    label_food = any(m.code.type in _FOOD_TYPES and m.first < len(morphemes) and morphemes[m.first].start < colon_at
+                     for m in matches)
+    return not (result.tasks and label_food)
+
+
+def _spelled(morphemes: tuple[Morpheme, ...], word: Morpheme) -> set[str]:
+    """The ways a word may be listed: its dictionary form, its surface, and with the prefix before it (お願い)."""
+    forms = {word.key, word.surface}
+    index = morphemes.index(word)
+    if index > 0 and morphemes[index - 1].pos1 == "接頭辞":
+        forms.add(morphemes[index - 1].surface + word.surface)
+    return forms
+
+
+def _nominal_statement(morphemes: tuple[Morpheme, ...]) -> bool:
+    """A noun predicate with no copula after a nominalised clause (…生かすのが和食の基本, 大切なのは火加減)."""
+    end = _content_end(morphemes)
+    if end < 3 or morphemes[end - 1].pos1 not in ("名詞", "代名詞"):
+        return False
+    nominalisers = _shapes().nominalisers
+    return any(morphemes[i].surface + morphemes[i + 1].surface in nominalisers and morphemes[i + 1].pos1 == "助詞"
+               for i in range(end - 2))
+
+
+def _advises_on_an_operation(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+    """The predicate is a verb that stands for an operation already instructed (行う, やる, 作業する; remark_shapes.tsv
+    proverb), and every task lies in a reason clause or in a relative clause naming the state to act in (〜した状態で,
+    〜したまま; state): 「火にかけたままにすると…ので、必ず火から下ろした状態で行ってください」."""
+    head = _predicate_head(morphemes)
+    if head is None or not _spelled(morphemes, head) & _shapes().proverbs:
+        return False
+    reason_end = _last_reason_end(morphemes)
+    states = _shapes().states
+
+    def in_a_state(task) -> bool:
+        if task.verb is None:
+            return False
+        verb_end = task.verb.start + len(task.verb.surface)  # 火から下ろし: the verb's words end at 下ろし
+        k = next((i for i, m in enumerate(morphemes) if m.start >= verb_end), len(morphemes))
+        while k < len(morphemes) and (morphemes[k].pos1 == "助動詞" or morphemes[k].pos2 == "接尾辞"):
+            k += 1
+        return k < len(morphemes) and morphemes[k].surface in states
+
+    return bool(result.tasks) and all(t.verb is not None and (t.verb.start < reason_end or in_a_state(t))
+                                      for t in result.tasks)
+
+
+def refine_in_context(morphemes: tuple[Morpheme, ...], result: SentenceTasks, reason: Exclusion | None, note: str,
+                      previous) -> tuple[Exclusion | None, str]:
+    """The exclusion of a sentence settled by the sentence before it in the step (``previous``, a
+    :class:`kitchen_planner.types.SentenceAnalysis` or ``None``): see the module's rules."""
+    if reason is not None or not result.tasks or previous is None:
+        return reason, note
+    if previous.excluded is None and previous.tasks and _reason_spans_any(morphemes) and \
+            _repeats(result.tasks, previous.tasks):
+        return Exclusion.COMMENT, "repeats the instruction before with its reason: an explanation"
+    if previous.excluded is not None and any(m.surface == "ば" and m.pos2 == "接続助詞" for m in previous.morphemes):
+        text = "".join(m.surface for m in morphemes)
+        opening = next((m.end for m in morphemes if m.surface in ("たら", "だら") and m.pos1 == "助動詞"), -1)
+        if opening >= 0 and any(p in text for p in _shapes().more) and \
+                all(t.verb is not None and t.verb.start >= opening for t in result.tasks):
+            return Exclusion.CONDITIONAL, "the other outcome of the test before (〜ば…。〜たら、さらに…)"
+    return reason, note
+
+
+def _reason_spans_any(morphemes: tuple[Morpheme, ...]) -> bool:
+    return next(iter(_reason_spans(morphemes)), None) is not None
+
+
+def _repeats(tasks, previous_tasks) -> bool:
+    """Every task's operation is one of ``previous_tasks``, on foods they name (no new food)."""
+    operations = {t.operation for t in previous_tasks}
+    foods = {c.word for t in previous_tasks for c in t.codes if c.type in _FOOD_TYPES}
+    return all(t.operation in operations and all(c.word in foods for c in t.codes if c.type in _FOOD_TYPES)
+               for t in tasks)
+
+
+def _chooses_what_to_use(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+    """The predicate is a verb of using (remark_shapes.tsv use) and every task lies in a relative clause, its verb
+    followed (after auxiliaries) by a noun or by ばかり/だけ: 「…出したばかりの冷たいものを使ってください」."""
+    head = _predicate_head(morphemes)
+    if head is None or not _spelled(morphemes, head) & _shapes().uses or _carries_a_task(result.tasks, head):
+        return False
+
+    def relative(task) -> bool:
+        if task.verb is None:
+            return False
+        verb_end = task.verb.start + len(task.verb.surface)
+        k = next((i for i, m in enumerate(morphemes) if m.start >= verb_end), len(morphemes))
+        while k < len(morphemes) and morphemes[k].pos1 == "助動詞":
+            k += 1
+        return k < len(morphemes) and (morphemes[k].pos1 == "名詞" or morphemes[k].pos2 == "副助詞")
+
+    return bool(result.tasks) and all(relative(t) for t in result.tasks)
+
+
+_BRACKETS = (("【", "】"), ("＜", "＞"), ("<", ">"), ("［", "］"), ("[", "]"), ("《", "》"), ("〈", "〉"), ("〔", "〕"))
+
+
+def _is_bare_heading(text: str) -> bool:
+    """A line that is only a heading: bracketed words with Japanese in them (【仕上げ】, ＜ソースを作る＞; not a
+    tips label, handled before), or a heading word of headings.tsv after a decoration mark or alone (■下準備)."""
+    line = text.strip().rstrip("。.！!：:")
+    for opening, closing in _BRACKETS:
+        if line.startswith(opening) and line.endswith(closing) and line.count(closing) == 1:
+            inner = line[len(opening):-len(closing)].strip()
+            tips = default_phrases()["tips"].patterns()
+            return 2 <= len(inner) <= 20 and has_japanese(inner) and inner not in tips and \
+                not line.startswith(_shapes().bracketed_tips + _shapes().reader_labels)
+    return line.lstrip(_DECORATIONS + " 　") in _shapes().headings
+
+
+def _asks(morphemes: tuple[Morpheme, ...]) -> bool:
+    """The sentence ends on a final particle that asks (remark_shapes.tsv question: …振るのか, …作ろうかな)."""
+    end = _content_end(morphemes)
+    return end > 0 and morphemes[end - 1].pos2 == "終助詞" and morphemes[end - 1].surface in _shapes().questions
+
+
+def _relative_head(morphemes: tuple[Morpheme, ...], task) -> int:
+    """The index of the noun a task's verb modifies (塩を振る|タイミング), or -1 when the verb ends no relative clause."""
+    if task.verb is None:
+        return -1
+    verb_end = task.verb.start + len(task.verb.surface)
+    k = next((i for i, m in enumerate(morphemes) if m.start >= verb_end), len(morphemes))
+    while k < len(morphemes) and morphemes[k].pos1 == "助動詞":
+        k += 1
+    return k if k < len(morphemes) and morphemes[k].pos1 == "名詞" else -1
+
+
+def _describes_an_act(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+    """Every task ends a relative clause, one of whose head nouns is the subject (が) of the sentence, and the
+    predicate is no task: 「塩を振るタイミングが、味を左右します」 (not 切った玉ねぎは取っておく: は marks the topic of
+    an instruction, rule 12)."""
+    if not result.tasks:
+        return False
+    heads = [_relative_head(morphemes, t) for t in result.tasks]
+    if any(h < 0 for h in heads):
+        return False
+    subject = any(h + 1 < len(morphemes) and morphemes[h + 1].surface == "が" and morphemes[h + 1].pos2 == "格助詞"
+                  for h in heads)
+    head = _predicate_head(morphemes)
+    return subject and head is not None and not _carries_a_task(result.tasks, head)
+
+
+def _is_potential(morphemes: tuple[Morpheme, ...], head: Morpheme) -> bool:
+    """The predicate's verb is followed by a potential auxiliary (remark_shapes.tsv potential: 入れ|られ|ます) and the
+    sentence makes no request (〜られるようにしてください stays an instruction)."""
+    index = morphemes.index(head)
+    if index + 1 >= len(morphemes):
+        return False
+    following = morphemes[index + 1]
+    if following.pos1 != "助動詞" or following.lemma not in _shapes().potential:
+        return False
+    ending = "".join(m.surface for m in morphemes[index:_content_end(morphemes)])
+    return not ending.endswith(_shapes().requests)

@@ -12,7 +12,7 @@ import re
 import time
 from pathlib import Path
 
-from kitchen_planner.analysis.exclusions import refine_exclusion
+from kitchen_planner.analysis.exclusions import refine_exclusion, refine_in_context
 from kitchen_planner.analysis.extraction import Extractor
 from kitchen_planner.analysis.morphology import tokenize
 from kitchen_planner.analysis.phrases import default_phrases
@@ -54,10 +54,12 @@ def analyze_recipe(recipe: Recipe, vocabulary: Vocabulary | None = None) -> Reci
         quoted = _quoted_run(text for text, _, _ in analysed)
         previous_reason = None
         for position, ((text, ended, codes), result) in enumerate(zip(analysed, results)):
-            decision = refine_exclusion(codes.text, codes.morphemes, result, decide_exclusion(codes.text, result))
+            decision = refine_exclusion(codes.text, codes.morphemes, result, decide_exclusion(codes.text, result),
+                                        codes.matches)
             reason, note = decision.reason, decision.note
             if reason is None and previous_reason is Exclusion.CONDITIONAL and _continues_condition(codes.text):
                 reason, note = Exclusion.CONDITIONAL, "continues the alternative of the sentence before"
+            reason, note = refine_in_context(codes.morphemes, result, reason, note, sentences[-1] if sentences else None)
             if position == 0 and heading:
                 reason, note = Exclusion.NOT_PROCEDURE, "a step heading written before the step's text"
             elif reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT) and position == 0 and len(analysed) > 1 \
@@ -183,6 +185,7 @@ def _carried_out_later(heading_result, later_results) -> bool:
 _ENUMERATOR = re.compile(r"^\s*(?:\d{1,2}[.．)）](?!\d)|[(（]\d{1,2}[)）]|[①-⑳])\s*(?![のをにへでとはもがや、])")
 _SPACE = re.compile(r"[ \u3000\t]+")
 _HEADING_MARKS = "：:】」』"
+_HEADING_DECORATIONS = "■□●○◆◇▼▽▲△♦・"  # a mark before a heading word (■仕上げ); ★ and ☆ are group marks too
 
 
 def split_heading(pieces, extractor, sequencer):
@@ -251,12 +254,14 @@ def _heading_candidates(text: str, codes_of):
     if space and 0 < space.start() <= _TITLE_MAX_CHARS and text[space.end():].strip():
         head, tail = text[:space.start()].strip(), text[space.end():].strip()
         if "、" not in head and "。" not in head and \
-                (head.rstrip(_HEADING_MARKS) in headings or _ends_like_a_heading(head)):
-            yield head, tail, True
+                (head.rstrip(_HEADING_MARKS).lstrip(_HEADING_DECORATIONS) in headings or _ends_like_a_heading(head)):
+            yield head, tail, True  # 「■仕上げ 器に盛る」: a heading word after a decoration mark, then a space
     for separator in "：:":
         head, found, tail = text.partition(separator)
-        if found and head.strip() in headings and tail.strip():
-            yield head.strip(), tail.strip(), True
+        if found and tail.strip() and (head.strip().lstrip(_HEADING_DECORATIONS) in headings or
+                                       not any(c in head for c in "、，,。") and
+                                       0 < len(head.strip()) <= _TITLE_MAX_CHARS and _ends_in_a_plain_verb(head)):
+            yield head.strip(), tail.strip(), True  # 「下準備：…」, 「キャベツを切る：キャベツは…」
     codes = codes_of()
     morphemes = codes.morphemes
     for index, morpheme in enumerate(morphemes[:-1]):
@@ -357,6 +362,12 @@ def _longest_heading_word() -> int:
 
 def _is_plain_verb(morpheme) -> bool:
     return morpheme.pos1 == "動詞" and morpheme.conj_form.startswith(("終止形", "連体形"))
+
+
+def _ends_in_a_plain_verb(head: str) -> bool:
+    """「キャベツを切る」 before a colon: a verb in its dictionary form ends the text."""
+    morphemes = [m for m in tokenize(head) if m.pos1 not in ("補助記号", "空白")]
+    return bool(morphemes) and _is_plain_verb(morphemes[-1])
 
 
 def _ends_like_a_heading(head: str) -> bool:
