@@ -288,14 +288,15 @@ def test_permission_advice_and_a_state_before_ok_stay_comments(stages, sentence)
 
 
 # --------------------------------------------------------------------------
-# ふつふつしてきたら, ぐつぐつしてきたら: a sound word with する is a state clause (spec 3a rule 2b: the verb is in no
-# table, like 色が変わったら): no task, its adverb not coded (rule 11), and the main clause keeps its tasks.
+# ふつふつしてきたら, ぐつぐつしてきたら: a sound word of bubbling with する is 煮立ったら (spec 3a rules 3 and 15: boil;
+# vocab/phrases/intransitive_verbs.tsv since session 8, where webstyle6/dev c07, m06 and webstyle7/dev h07 read it
+# so and webstyle/dev a10 as a state), its sound word no S (rule 11), and the main clause keeps its tasks.
 # 煮立ったら, with or without ふつふつと, is the operation's temporal clause (rule 3): boil.
 
 SOUND_STATES = [
-    ("ふつふつしてきたら豚肉を入れる。", [("add", {"F:豚肉"})]),
-    ("ぐつぐつしてきたら弱火にして、チーズを加える！！", [("heat", {"C:low"}), ("add", {"F:チーズ"})]),
-    ("牛乳を温め、ふつふつしてきたら火を止める。", [("heat", {"F:牛乳"}), ("heat_off", set())]),
+    ("ふつふつしてきたら豚肉を入れる。", [("boil", set()), ("add", {"F:豚肉"})]),
+    ("ぐつぐつしてきたら弱火にして、チーズを加える！！", [("boil", set()), ("heat", {"C:low"}), ("add", {"F:チーズ"})]),
+    ("牛乳を温め、ふつふつしてきたら火を止める。", [("heat", {"F:牛乳"}), ("boil", set()), ("heat_off", set())]),
     ("ふつふつと煮立ったらバターを加える。", [("boil", {"S:ふつふつ"}), ("add", {"A:バター"})]),
 ]
 

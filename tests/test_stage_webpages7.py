@@ -106,3 +106,114 @@ COMPARED_ACTS = [
 @pytest.mark.parametrize("sentence, expected", COMPARED_ACTS)
 def test_a_verb_before_hou_ga_is_compared_not_instructed(stages, sentence, expected):
     assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# A verbless duration after a て-form operation, set off by 、 (「加えて2分、…」): the elided verb is that
+# operation's, so the duration is its own (rule 4; webstyle6 NOTES 10). Negatives: without the comma the duration
+# belongs to the verb after it.
+
+DURATIONS_AFTER_A_CHAIN = [
+    ("豆腐を加えて2分、最後にねぎをのせる。", [("add", {"F:豆腐", "S:2分"}), ("transfer", {"F:玉ねぎ"})]),
+    ("玉ねぎを加えて3分ほど、さらに肉を加える。", [("add", {"F:玉ねぎ", "S:3分"}), ("add", {"F:肉"})]),
+    ("肉を加えて2分煮る。", [("add", {"F:肉"}), ("simmer", {"S:2分"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", DURATIONS_AFTER_A_CHAIN)
+def test_a_duration_after_a_te_form_goes_with_it(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# A state kept (〜たまま, 〜た状態で; vocab/phrases/clause_endings.tsv, kept): ラップをしたまま置く keeps the wrap
+# on, no cover now, and the wrap is no code of the rest (webstyle7 NOTES 10); 火から下ろした状態で is off the heat
+# already. The sentence's topic and a を-food before the clause's own を-object stay for the next verb.
+# Negative: ラップをして置く covers.
+
+STATES_KEPT = [
+    ("ラップをしたまま10分置く。", [("rest", {"S:10分"})]),
+    ("火から下ろした状態で卵を加える。", [("add", {"F:卵"})]),
+    ("キャベツは芯をつけたまま4等分に切る。", [("cut", {"F:キャベツ"})]),
+    ("キャベツを芯をつけたまま切る。", [("cut", {"F:キャベツ"})]),
+    ("ラップをして10分置く。", [("cover", {"U:ラップ"}), ("rest", {"S:10分"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", STATES_KEPT)
+def test_a_state_kept_is_no_act(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# Compound adjectives (noun + 良い: 彩りよく, 色よく, バランスよく) are no S よく (spec 3a rule 7 codes よく as the
+# degree of the act); よく on its own, or after a particle, stays S.
+
+COMPOUND_ADJECTIVES = [
+    ("具を彩りよくのせる。", [("transfer", {"F:具"})]),
+    ("にんじんを色よくゆでる。", [("parboil", {"F:にんじん"})]),
+    ("卵をよく混ぜる。", [("mix", {"F:卵", "S:よく"})]),
+    ("水気をよく切る。", [("drain", {"S:よく"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", COMPOUND_ADJECTIVES)
+def test_noun_plus_yoku_is_no_manner(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# Two を-phrases before a verb in no table (しゅうまいを間隔をあけて並べる): a clause has one を-object, so the first
+# is the object of the operation after it. Negative: one を-phrase before such a verb stays its own (not coded,
+# rule 2b).
+
+DOUBLE_WO = [
+    ("しゅうまいを間隔をあけて並べる。", [("transfer", {"F:焼売"})]),
+    ("肉を少し持ち上げて下に油を流す。", [("pour", {"A:油"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", DOUBLE_WO)
+def test_the_first_of_two_wo_objects_is_the_next_verbs(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# 取る with a destination of its own after a state clause (皮がむけたら氷水に取る: 取る into something, transfer,
+# spec section 3): the state's subject (皮) is no object it removes. Negative: アクが出たら取る stays skim.
+
+TAKEN_INTO = [
+    ("皮がめくれたらすぐに氷水に取る。", [("transfer", {"A:氷水"})]),
+    ("アクが出たら取る。", [("skim", set())]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", TAKEN_INTO)
+def test_taken_into_a_liquid_is_transfer(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# Sound words of boiling with する in a temporal clause (ふつふつしてきたら, フツフツとしてきたら, ぐつぐつしてきたら) are
+# 煮立ったら: boil (spec 3a rule 3; vocab/phrases/intransitive_verbs.tsv); the sound word is the verb, no S.
+# Negatives: ぐつぐつ before a verb stays its manner; an until-clause is a state (webstyle7 NOTES 13).
+
+BUBBLING = [
+    ("煮汁がふつふつしてきたら肉を入れる。", [("boil", {"F:煮汁"}), ("add", {"F:肉"})]),
+    ("フツフツとしてきたら弱火にする。", [("boil", set()), ("heat", {"C:low"})]),
+    ("ぐつぐつ煮る。", [("simmer", {"S:グツグツ"})]),
+    ("ふつふつするまで煮る。", [("simmer", set())]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", BUBBLING)
+def test_bubbling_with_suru_is_boil(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# A division before a cut's shape (6等分のくし形に切る): the division qualifies the shape, one cut (as 4等分に切る).
+
+def test_a_division_of_a_cut_shape_is_one_cut(stages):
+    assert tasks_of(stages, "トマトは6等分のくし形に切る。") == [("cut", {"F:トマト"})]
+    assert tasks_of(stages, "4等分に切る。") == [("cut", set())]

@@ -652,6 +652,9 @@ class Extractor:
             elif item.kind is ItemKind.CODE and item.codes[0].type is CodeType.S and item.last < len(morphemes) and \
                     morphemes[item.last].key == "為る":
                 item = dataclasses.replace(item, kind=ItemKind.WORD, codes=())  # 色を均一にする: する's result, no manner
+            elif item.kind is ItemKind.CODE and item.codes[0].type is CodeType.S and _compound_adjective_tail(
+                    morphemes, item.first, special):
+                item = dataclasses.replace(item, kind=ItemKind.WORD, codes=())  # 彩りよく: noun + 良い, no よく
             items.append(item)
             if item.codes:
                 matches.extend(_code_match(code, item.first, item.last, item.via) for code in item.codes)
@@ -1084,6 +1087,16 @@ def _fitting_word_class(entries: tuple[VocabEntry, ...], morphemes, start, size)
     if size == 1 and morphemes[start].pos1 == "動詞":
         return tuple(e for e in entries if e.type not in _THING_TYPES)
     return entries
+
+
+def _compound_adjective_tail(morphemes, first, special) -> bool:
+    """彩りよく, 色よく, バランスよく: an adjective written right after a common noun, with no particle between,
+    is the second half of a compound adjective (noun + 良い: colourfully, evenly), not the S adverb it spells
+    (spec 3a rule 7 codes よく, 軽く as manner or degree of the act)."""
+    if first == 0 or morphemes[first].pos1 != "形容詞" or (first - 1) in special:
+        return False
+    before = morphemes[first - 1]
+    return before.pos1 == "名詞" and before.pos2 == "普通名詞"
 
 
 def _content_span(morphemes, start, size) -> bool:

@@ -29,7 +29,7 @@ COLUMNS = ("pattern", "meaning", "rule", "example", "source")
 # table name -> the meanings its rows may have
 TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
     "removed": ("drain", "wipe", "skim", "trim"),
-    "clause_endings": ("time", "purpose", "comment", "modifier", "nominal", "proportion", "formal", "degree"),
+    "clause_endings": ("time", "purpose", "comment", "modifier", "nominal", "proportion", "formal", "degree", "kept"),
     "auxiliary_verbs": ("auxiliary",),
     "evaluations": ("evaluation",),
     "conditionals": ("sentence", "clause", "framing", "none"),

@@ -44,6 +44,7 @@ class _Rules:
 
     removed_by: dict[str, frozenset[str]]  # operation -> what it removes (rule 6)
     time_nouns: frozenset[str]
+    kept_nouns: frozenset[str]  # ラップをしたまま, 火から下ろした状態で: a state kept, no act
     purpose_nouns: frozenset[str]
     comment_words: frozenset[str]
     modifier_prefixes: tuple[str, ...]
@@ -85,6 +86,7 @@ def _rules() -> _Rules:
     return _Rules(
         removed_by={op: frozenset(removed.patterns(op)) for op in TABLE_MEANINGS["removed"]},
         time_nouns=frozenset(endings.patterns("time")),
+        kept_nouns=frozenset(endings.patterns("kept")),
         purpose_nouns=frozenset(endings.patterns("purpose")),
         comment_words=frozenset(endings.patterns("comment")),
         modifier_prefixes=endings.patterns("modifier"),
@@ -281,7 +283,7 @@ class Sequencer:
         if ending == "modifier":
             return  # 食べやすい大きさ: the verb only describes a noun
         entry, other_sense = None, False
-        if item.kind is ItemKind.OPERATION and ending not in ("negative", "purpose", "time", "comment", "nominal"):
+        if item.kind is ItemKind.OPERATION and ending not in ("negative", "purpose", "time", "comment", "nominal", "kept"):
             entry = self._resolve(item, items, state.clause_start, index, state.pending, state.carried,
                                   state.state_subjects)
             if entry is not None and self._in_other_sense(entry, items[state.clause_start:index]):
@@ -373,6 +375,7 @@ class Sequencer:
     def _on_operation(self, state: _ClauseState, index: int, item: Item, entry: VocabEntry, ending: str) -> None:
         """An operation verb: a task with the carried codes and the clause's own (rules 2, 5)."""
         items = state.items
+        self._duration_after_chain(state)
         # 器に玉ねぎを切って盛る: a destination of an operation that takes none (cut depends on no E or U)
         # belongs to the next verb of the chain (rule 5).
         depends = self._depends(entry)
@@ -398,6 +401,26 @@ class Sequencer:
         if state.conditional == "clause" and not in_noun_phrase:
             state.conditional = False  # お好みで, あれば: the option covers its own clause only
 
+    def _duration_after_chain(self, state: _ClauseState) -> None:
+        """「加えて2分、…のせる」: a verbless duration set off by 、 right after a て-form operation is how long
+        that operation goes on (its elided verb, rule 4); it moves from the open clause to that task."""
+        items, drafts = state.items, state.drafts
+        if not drafts or drafts[-1].ending != "connective" or drafts[-1].verb_item is None:
+            return
+        first = state.clause_start
+        for i, code in state.pending:
+            if i != first or not self._is_duration(code):
+                continue
+            after = i + 1
+            if items[i].particle in ("ほど", "くらい", "ぐらい") and after < len(items) and \
+                    items[after].kind is ItemKind.PARTICLE:
+                after += 1  # 2分ほど、
+            if items[i].particle == "、" or after < len(items) and items[after].kind is ItemKind.PUNCTUATION and \
+                    items[after].surface in ("、", ","):
+                drafts[-1].codes.append(code)
+                state.pending = [(k, c) for k, c in state.pending if (k, c) != (i, code)]
+            return
+
     def _on_other_verb(self, state: _ClauseState, item: Item, ending: str,
                        has_subject: bool = False, other_sense: bool = False,
                        simultaneous: bool = False) -> list[tuple[int, Code]]:
@@ -407,6 +430,11 @@ class Sequencer:
         to the verb after that clause: the を-marked foods are returned to stay pending.
         """
         items = state.items
+        if ending == "kept":  # ラップをしたまま: the sheet stays where it is; the clause names nothing the next act
+            # uses but a topic (キャベツは芯をつけたまま切る) or a を-food before its own を-object (キャベツを芯を
+            # つけたまま切る: a clause has one を-object)
+            return [(i, c) for i, c in state.pending if c.type in FOOD and (items[i].particle == "は" or
+                    items[i].particle == "を" and _later_object(items, i, item.first))]
         own_subject = any(items[i].particle == "が" for i, _ in state.pending)
         intransitive = item.kind is ItemKind.VERB or (item.first < len(state.morphemes) and
                                                       state.morphemes[item.first].key in _rules().intransitive)
@@ -420,6 +448,11 @@ class Sequencer:
             survivors += [(i, c) for i, c in state.pending if c.type in FOOD and _marked_object(items, i)]
         elif ending == "purpose":  # 白身を切るように混ぜる, ご飯の上にすべらせるようにのせる: the main verb's
             survivors += [(i, c) for i, c in state.pending if c.type in FOOD and (i, c) not in survivors]
+        elif ending == "connective" and item.kind is ItemKind.VERB:
+            # しゅうまいを間隔をあけて並べる: a clause has one を-object, so a を-food before the verb's own
+            # を-object (間隔を) is the object of the operation after it.
+            survivors += [(i, c) for i, c in state.pending if c.type in FOOD and items[i].particle == "を" and
+                          _later_object(items, i, item.first)]
         # Rule 11: adverbs inside a state clause (ふんわりするまで, 色がさっと変わったら) are not coded; those of an
         # action in no table (ヘラでぎゅっと押しつけながら焼く) move on with its tools (rule 2b).
         state_clause = own_subject or has_subject or ending in ("until", "temporal", "time", "negative", "purpose") or \
@@ -430,9 +463,20 @@ class Sequencer:
 
     def _intransitive_entry(self, state: _ClauseState, item: Item) -> VocabEntry | None:
         """The V row of the operation an intransitive verb's temporal clause reports (溶けたら -> dissolve)."""
-        if item.first >= len(state.morphemes):
+        morphemes = state.morphemes
+        if item.first >= len(morphemes):
             return None
-        operation = _rules().intransitive.get(state.morphemes[item.first].key)
+        operation = _rules().intransitive.get(morphemes[item.first].key)
+        if operation is None and morphemes[item.first].key == "為る":
+            # ふつふつしてきたら, フツフツとしてきたら: a sound word with する is the intransitive verb (the table
+            # lists the word); the word is the verb, no manner of it.
+            word = item.first - 1
+            if word > 0 and morphemes[word].surface == "と" and morphemes[word].pos1 == "助詞":
+                word -= 1
+            operation = _rules().intransitive.get(morphemes[word].key) if word >= 0 else None
+            if operation is not None:
+                start = morphemes[word].start
+                state.pending = [(i, c) for i, c in state.pending if not (c.type is CodeType.S and c.start == start)]
         return self._operation_entry(operation) if operation else None
 
     def _on_trailing_codes(self, state: _ClauseState, sentence: SentenceCodes) -> None:
@@ -568,8 +612,10 @@ class Sequencer:
         A clause with no を-object of its own acts on the subject of the state clause before it: アクが出たら
         取る is 取る with アク (skim)."""
         clause = items[clause_start:index]
-        if state_subjects and not any(i.particle == "を" or i.kind is ItemKind.PARTICLE and i.surface == "を"
-                                      for i in clause):
+        # 皮がめくれたら氷水に取る: a clause with a destination of its own (に/へ) moves something there; the
+        # subject of the state before it is no object it removes.
+        if state_subjects and not any(i.particle == "を" or i.kind is ItemKind.PARTICLE and i.surface == "を" or
+                                      i.kind is ItemKind.CODE and i.particle in ("に", "へ") for i in clause):
             clause = [dataclasses.replace(i, particle="を") for i in state_subjects] + clause
         codes = carried + [c for _, c in pending]
         conditional_rows = [e for e in item.entries if e.attribute("when")]
@@ -780,6 +826,18 @@ def _coordinated_with_object(items: list[Item], own: list[tuple[int, Code]]) -> 
     return listed
 
 
+def _later_object(items: list[Item], index: int, verb_first: int) -> bool:
+    """Whether another を-marked phrase stands between the item at ``index`` and the verb starting at token
+    ``verb_first`` (間隔を in しゅうまいを間隔をあけて)."""
+    for k in range(index + 1, len(items)):
+        item = items[k]
+        if item.first >= verb_first:
+            return False
+        if item.kind is ItemKind.PARTICLE and item.surface == "を" and k - 1 != index or item.particle == "を":
+            return True  # (the を right after the food is its own)
+    return False
+
+
 def _clause_has_subject(state: _ClauseState, index: int) -> bool:
     """Whether the open clause before ``index`` has a が-marked subject (音が変わり, 火が通ると): a state."""
     items = state.items
@@ -808,6 +866,12 @@ def _cut_style_before_verb(items: list[Item], index: int) -> bool:
     """4等分に切る, 薄切りに切る: a cut style written as a noun before the verb that cuts; 等分に流し入れる: a
     division as the manner of another operation (pour it into equal parts), no cut of its own."""
     item = items[index]
+    if item.kind is ItemKind.OPERATION and item.noun_like and index + 4 < len(items) and \
+            items[index + 1].surface == "の" and items[index + 2].kind is ItemKind.WORD and items[index + 2].noun_like \
+            and items[index + 3].surface == "に" and items[index + 4].kind is ItemKind.OPERATION:
+        # 6等分のくし形に切る: the division qualifies the shape the cut gives (one cut)
+        own = {e.attribute("operation") for e in item.entries}
+        return bool(own & {e.attribute("operation") for e in items[index + 4].entries})
     if not (item.kind is ItemKind.OPERATION and item.noun_like and index + 2 < len(items) and
             items[index + 1].kind is ItemKind.PARTICLE and items[index + 1].surface in ("に", "の") and
             items[index + 2].kind is ItemKind.OPERATION):
@@ -948,6 +1012,8 @@ def _ending(items: list[Item], index: int) -> tuple[str, int]:
         return "modifier", j  # 大根とかぶるくらいの水を入れる: the clause measures a noun; 大根と stays
     if nxt.kind is ItemKind.PARTICLE and nxt.surface in _rules().proportion_words:
         return "hypothetical", j + 1  # 細かく刻むほど香りが移る: an instruction only if one follows
+    if nxt.kind is ItemKind.WORD and chain[-1:] in (["た"], ["だ"]) and nxt.surface in _rules().kept_nouns:
+        return "kept", j  # ラップをしたまま置く, 火から下ろした状態で混ぜる: a state kept, not an act now
     if nxt.kind in (ItemKind.WORD, ItemKind.CODE) and (nxt.surface in _rules().time_nouns) and not (chain and chain[-1] in ("て",)):
         return "time", j
     if nxt.kind is ItemKind.PARTICLE and nxt.surface in ("まで",):
