@@ -191,8 +191,10 @@ SEQUENCING = [
     ("ラップで包めば冷凍庫で2週間ほど持ちます。", []),
     ("下味をつけておくと、煮込んでも味がぼやけません。", []),
     ("焼きつけることで香ばしさが生まれます。", []),
-    # ... while a hypothetical clause followed by an instruction is kept
-    ("火を止めると余熱が残るので、すぐに器に盛る。", [("heat_off", set()), ("transfer", {"U:皿"})]),
+    # ... while a hypothetical clause followed by an instruction is kept, unless a consequence given as a
+    # reason (〜ので, 〜から) stands between: then it explains the instruction (clause_endings.tsv reason)
+    ("卵を入れると、すぐに火を止める。", [("add", {"F:卵"}), ("heat_off", set())]),
+    ("火を止めると余熱が残るので、すぐに器に盛る。", [("transfer", {"U:皿"})]),
     # which side faces where (orientations.tsv: 皮目を下にして) is a manner of the next verb: the side is no
     # object, the food before it is the next verb's (webstyle3 dev c03 step 5)
     ("キャベツを皮目を下にして並べる。", [("transfer", {"F:キャベツ"})]),

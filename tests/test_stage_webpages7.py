@@ -217,3 +217,110 @@ def test_bubbling_with_suru_is_boil(stages, sentence, expected):
 def test_a_division_of_a_cut_shape_is_one_cut(stages):
     assert tasks_of(stages, "トマトは6等分のくし形に切る。") == [("cut", {"F:トマト"})]
     assert tasks_of(stages, "4等分に切る。") == [("cut", set())]
+
+
+# --------------------------------------------------------------------------
+# Group-qualified names written as short mentions (Bのチーズとパン粉 for ピザ用チーズ, Aのビネガー、はちみつ、塩 for
+# 白ワインビネガー): the named members only, each once (webstyle7 NOTES 3); a member is named by its full name or an
+# ending of it that no other member's name ends with. Negative: the group alone stands for every member.
+
+from kitchen_planner.analysis.pipeline import analyze_text  # noqa: E402
+
+GROUPED_RECIPE = ("テスト\n[材料]\n玉ねぎ 1個\n【A】\n白ワインビネガー 大さじ2\nはちみつ 小さじ1\n塩 少々\n"
+                  "オリーブオイル 大さじ3\n＜B＞\nピザ用チーズ 40g\nパン粉 大さじ2\n＜たれ＞\nしょうゆ 大さじ1\n"
+                  "砂糖 小さじ1\n[作り方]\n1. {}\n")
+
+
+def _step_tasks(step: str) -> list[tuple[str, list[str]]]:
+    analysis = analyze_text(GROUPED_RECIPE.format(step), "grouped.txt")
+    return [(t.operation, [f"{c.type.value}:{c.word}" for c in t.codes]) for t in analysis.steps[0].tasks]
+
+
+GROUP_QUALIFIED = [
+    ("ボウルにAのビネガー、はちみつ、塩を入れて混ぜる。",
+     [("add", ["U:ボウル", "A:白ワインビネガー", "A:はちみつ", "A:塩"]), ("mix", [])]),
+    ("Bのチーズとパン粉を散らす。", [("sprinkle", ["F:ピザ用チーズ", "F:パン粉"])]),
+    ("Bを散らす。", [("sprinkle", ["F:ピザ用チーズ", "F:パン粉"])]),
+]
+
+
+@pytest.mark.parametrize("step, expected", GROUP_QUALIFIED)
+def test_members_named_after_a_group_by_a_short_mention(step, expected):
+    assert _step_tasks(step) == expected
+
+
+# --------------------------------------------------------------------------
+# A group named in its brackets in a step (＜たれ＞の材料を合わせる, as the ingredient list writes it): the bracketed
+# name and its tail (の材料, group_tails.tsv) are the group, no other food (材料 is no 食材 of its own).
+
+def test_a_bracketed_group_name_with_its_tail_is_the_group():
+    assert _step_tasks("鍋に＜たれ＞の材料を入れる。") == [("add", ["E:鍋", "A:しょうゆ", "A:砂糖"])]
+
+
+# --------------------------------------------------------------------------
+# 絶えず (S row 46, a frequency like 時々, webstyle7 NOTES 16) is written as the verb 絶える and the negative ず: a code
+# may end on ず. Negative: a verb in the negative (入れずに) stays no task.
+
+ADVERBS_ENDING_IN_ZU = [
+    ("木べらで絶えず混ぜる。", [("mix", {"T:木べら", "S:絶えず"})]),
+    ("肉を入れずに焼く。", [("bake", set())]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", ADVERBS_ENDING_IN_ZU)
+def test_taezu_is_an_s_adverb(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# A hypothetical act before a consequence given as a reason (強火で煮立てると分離するから、…; 一度に入れると固まるので、
+# …; vocab/phrases/clause_endings.tsv, reason) explains the act after it: no task (webstyle7 NOTES 10,
+# hypothetical 〜と clauses). Negatives: 〜てから is "after", and a state before ので leaves the acts after it.
+
+REASONS = [
+    ("強火で煮立てると牛乳が分離するから、弱火にする。", [("heat", {"C:low"})]),
+    ("一度に入れると固まるので、少しずつ加える。", [("add", {"S:少しずつ"})]),
+    ("一度に入れると固まるけん、少しずつ加えてな。", [("add", {"S:少しずつ"})]),
+    ("肉を焼いてから、玉ねぎを加える。", [("bake", {"F:肉"}), ("add", {"F:玉ねぎ"})]),
+    ("油がはねるので、ふたをして焼く。", [("cover", set()), ("bake", set())]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", REASONS)
+def test_an_act_explained_by_a_reason_is_no_task(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# A verbal noun ending a sentence or clause with する left out (「レンジで1分加熱。」, webstyle7 NOTES 12): the verb
+# with する (V rows 232, 262: microwave with the microwave named). Negatives: the noun before a particle
+# (加熱時間は, 加熱が) is no act.
+
+VERBAL_NOUNS = [
+    ("ラップをしてレンジで1分加熱。", [("cover", {"U:ラップ"}), ("microwave", {"E:電子レンジ", "S:1分"})]),
+    ("弱火で3分加熱、火を止める。", [("heat", {"C:low", "S:3分"}), ("heat_off", set())]),
+    ("加熱時間は3分。", []),
+    ("加熱が足りなければ10秒追加する。", []),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", VERBAL_NOUNS)
+def test_a_verbal_noun_without_suru_is_the_verb(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# 割れた is the intransitive 割れる (broken), which UniDic files under 割る's lemma: no crack
+# (vocab/phrases/intransitive_forms.tsv). Negatives: every form of 割る stays crack.
+
+BROKEN = [
+    ("割れた豆を取り除く。", [("trim", {"F:豆"})]),
+    ("卵を割る。", [("crack", {"F:卵"})]),
+    ("卵を割ってほぐす。", [("crack", {"F:卵"}), ("mix", set())]),
+    ("卵をボウルに割り入れる。", [("crack", {"F:卵", "U:ボウル"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", BROKEN)
+def test_wareta_is_broken_not_crack(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected

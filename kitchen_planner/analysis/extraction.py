@@ -186,6 +186,7 @@ class _Rules:
     not_parts: tuple[str, ...]  # かさが減る: the word means something else there
     part_regions: frozenset[str]  # 茎の部分: a noun after a part's の that still names the part
     group_mark_neighbours: frozenset[str]  # ☆を, ※印の: a mark with one of these beside it is a group mark
+    intransitive_forms: tuple[str, ...]  # 割れた: an intransitive verb UniDic files under the transitive's lemma
 
 
 @functools.lru_cache(maxsize=1)
@@ -200,7 +201,8 @@ def _rules() -> _Rules:
                   food_parts=frozenset(book["food_parts"].patterns("part")),
                   not_parts=book["food_parts"].patterns("not_part"),
                   part_regions=frozenset(book["food_parts"].patterns("region")),
-                  group_mark_neighbours=frozenset(book["group_mark_neighbours"].patterns()))
+                  group_mark_neighbours=frozenset(book["group_mark_neighbours"].patterns()),
+                  intransitive_forms=book["intransitive_forms"].patterns())
 
 _NOTE_MARKS = "※★☆"
 
@@ -319,12 +321,18 @@ def _group_codes(lexicon: Lexicon, name: str, match) -> tuple[Code, ...]:
     return tuple(_code(w.code_type, w.vocab_id, w.name, match.group(0), start=match.start()) for w in members)
 
 
+#: Brackets a group's name is written in, in a step as in the ingredient list (＜スープ＞の材料, 【A】を)
+_GROUP_BRACKETS = frozenset({"<>", "＜＞", "【】", "〈〉", "《》", "()", "（）", "[]", "［］", "『』"})
+
+
 def _group_spans(text: str, lexicon: Lexicon, free) -> list[_Span]:
     spans = []
     for name, pattern in lexicon.group_patterns:
         is_mark = len(name) == 1
         for match in pattern.finditer(text):
             start, end = match.start(), match.end()
+            if 0 < start and end < len(text) and text[start - 1] + text[end] in _GROUP_BRACKETS:
+                start, end = start - 1, end + 1  # ＜スープ＞の材料: the name in its brackets, then the tail
             if is_mark and name in _NOTE_MARKS and start == 0 and \
                     text[end:end + 1] not in _rules().group_mark_neighbours:
                 continue  # a note mark opening a sentence (※ ...), not the group
@@ -365,12 +373,12 @@ def _named_members(text: str, end: int, members):
     the whole group (spec section 2); the members and the span's new end, else both unchanged."""
     if len(members) < 2 or not text.startswith("の", end):
         return members, end
-    longest_first = sorted(members, key=lambda w: -len(w.name))
+    spellings = _member_spellings(members)
     named, position, new_end = [], end + 1, end
     while True:
-        word = next((w for w in longest_first if w.name and w not in named and text.startswith(w.name, position)),
-                    None)
-        after = position + len(word.name) if word is not None else position
+        word, size = next(((w, len(s)) for s, w in spellings if w not in named and text.startswith(s, position)),
+                          (None, 0))
+        after = position + size
         if word is None or after < len(text) and text[after] not in _PARTICLE_AFTER + "。":
             break  # no member here, or the name goes on as a longer word (Aの水 of 水分)
         named.append(word)
@@ -381,6 +389,18 @@ def _named_members(text: str, end: int, members):
     if not named:
         return members, end
     return tuple(w for w in members if w in named), new_end
+
+
+def _member_spellings(members) -> list[tuple[str, object]]:
+    """(spelling, member) for each member's name and each ending of it of 2+ characters that no other member's
+    name ends with (Bのチーズ for ピザ用チーズ, Aのビネガー for 白ワインビネガー), longest first."""
+    endings: dict[str, list] = {}
+    for word in members:
+        for size in range(2, len(word.name)):
+            endings.setdefault(word.name[-size:], []).append(word)
+    found = [(w.name, w) for w in members if w.name]
+    found += [(text, words[0]) for text, words in endings.items() if len(words) == 1]
+    return sorted(found, key=lambda pair: -len(pair[0]))
 
 
 @functools.lru_cache(maxsize=1)
@@ -722,6 +742,16 @@ class Extractor:
             candidates.append((1, 0, _item(kind=ItemKind.OPERATION, first=start, last=start + 1, surface=morpheme.surface,
                                           entries=self._renyou[morpheme.surface], via="vocab",
                                           conj_form="連用形-一般")))
+        # A verbal noun ending the sentence or a clause with する left out (「レンジで1分加熱。」, 「オーブンを予熱、」):
+        # the verb it names with する (webstyle7 NOTES 12).
+        if morpheme.pos3 == "サ変可能" and morpheme.pos1 == "名詞" and (
+                start + 1 == len(morphemes) or morphemes[start + 1].surface in _CLAUSE_END_MARKS) and \
+                not any(c[2].kind is ItemKind.OPERATION for c in candidates):
+            rows = tuple(e for e in self.vocabulary.lookup_word(morpheme.surface + "する") if e.type == CodeType.V)
+            if rows:
+                candidates.append((1, 0, _item(kind=ItemKind.OPERATION, first=start, last=start + 1,
+                                              surface=morpheme.surface, entries=rows, via="vocab",
+                                              conj_form="終止形-一般")))
         # A compound verb the database lacks takes its first verb, else its second (spec 3a rule 4:
         # 割りほぐす -> 割る, 切り落とす -> 切る, すくい取る -> 取る).
         if morpheme.pos1 == "動詞" and not any(c[0] >= 1 and c[2].kind is ItemKind.OPERATION for c in candidates):
@@ -1065,6 +1095,7 @@ def _build_renyou_index(vocabulary: Vocabulary) -> dict[str, tuple[VocabEntry, .
 
 
 _THING_NOUNS = ("普通名詞", "固有名詞")
+_CLAUSE_END_MARKS = frozenset("。、，,！!？?")  # what may follow a verbal noun that ends a clause with する left out
 
 
 def _thing_noun(morpheme: Morpheme) -> bool:
@@ -1085,6 +1116,8 @@ def _fitting_word_class(entries: tuple[VocabEntry, ...], morphemes, start, size)
     """The rows a span may be: one verb token (出し of 冷蔵庫から出して, lemma 出す) names no thing, though a
     noun row spells a form the same (だし's 出し); the rows of things are left out for it."""
     if size == 1 and morphemes[start].pos1 == "動詞":
+        if morphemes[start].surface.startswith(_rules().intransitive_forms):
+            return ()  # 割れた豆: the intransitive 割れる (broken), which UniDic gives 割る's lemma; no crack
         return tuple(e for e in entries if e.type not in _THING_TYPES)
     return entries
 
@@ -1101,11 +1134,12 @@ def _compound_adjective_tail(morphemes, first, special) -> bool:
 
 def _content_span(morphemes, start, size) -> bool:
     """A code starts and ends on content words: never on a particle or auxiliary (です is not 酢), except
-    た, に and the causative or passive auxiliary, whose conjugated stems (せ, させ, れ, られ) end verb forms."""
+    た, に, ず (絶えず, an adverb of a verb and its negative) and the causative or passive auxiliary, whose
+    conjugated stems (せ, させ, れ, られ) end verb forms."""
     first, last = morphemes[start], morphemes[start + size - 1]
     if first.pos1 in _FUNCTION_POS:
         return False
-    if last.pos1 in ("助動詞", "補助記号") and size > 1 and last.surface not in ("た", "に") and \
+    if last.pos1 in ("助動詞", "補助記号") and size > 1 and last.surface not in ("た", "に", "ず") and \
             not (last.pos1 == "助動詞" and last.key in _VERB_FORMING_AUXILIARIES):
         return False
     return True

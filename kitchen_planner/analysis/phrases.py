@@ -29,7 +29,7 @@ COLUMNS = ("pattern", "meaning", "rule", "example", "source")
 # table name -> the meanings its rows may have
 TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
     "removed": ("drain", "wipe", "skim", "trim"),
-    "clause_endings": ("time", "purpose", "comment", "modifier", "nominal", "proportion", "formal", "degree", "kept"),
+    "clause_endings": ("time", "purpose", "comment", "modifier", "nominal", "proportion", "formal", "degree", "kept", "reason"),
     "auxiliary_verbs": ("auxiliary",),
     "evaluations": ("evaluation",),
     "conditionals": ("sentence", "clause", "framing", "none"),
@@ -60,6 +60,7 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
     "not_objects": ("along", "except", "purpose", "measure"),
     "group_mark_neighbours": ("neighbour",),
     "object_senses": (),  # the meaning is the V headword whose operation the object cancels (see FREE_TABLES)
+    "intransitive_forms": ("intransitive",),
     "remark_shapes": ("final", "reason", "advice", "tasting", "warning", "concession", "cleanup", "reader"),
 }
 

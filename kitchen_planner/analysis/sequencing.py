@@ -45,6 +45,7 @@ class _Rules:
     removed_by: dict[str, frozenset[str]]  # operation -> what it removes (rule 6)
     time_nouns: frozenset[str]
     kept_nouns: frozenset[str]  # ラップをしたまま, 火から下ろした状態で: a state kept, no act
+    reason_particles: frozenset[str]  # 分離するから, 固くなるので: a consequence given as a reason
     purpose_nouns: frozenset[str]
     comment_words: frozenset[str]
     modifier_prefixes: tuple[str, ...]
@@ -87,6 +88,7 @@ def _rules() -> _Rules:
         removed_by={op: frozenset(removed.patterns(op)) for op in TABLE_MEANINGS["removed"]},
         time_nouns=frozenset(endings.patterns("time")),
         kept_nouns=frozenset(endings.patterns("kept")),
+        reason_particles=frozenset(endings.patterns("reason")),
         purpose_nouns=frozenset(endings.patterns("purpose")),
         comment_words=frozenset(endings.patterns("comment")),
         modifier_prefixes=endings.patterns("modifier"),
@@ -313,6 +315,13 @@ class Sequencer:
                 # 加熱して酸味をとばすことで…出ます (the means of a consequence): explanations unless an
                 # instruction follows.
                 state.hypothetical_upto = len(state.drafts)
+            if ending == "reason":
+                # ぐらぐら沸騰させると豆乳が分離するから、…: the hypothetical acts before a consequence given as
+                # a reason explain it; they are no instructions (the act after the reason is).
+                for draft in reversed(state.drafts):
+                    if draft.ending != "hypothetical":
+                        break
+                    draft.commentary = True
             subjects = [items[k] for k in range(state.clause_start, index) if items[k].kind is not ItemKind.PARTICLE and
                         (items[k].particle == "が" or k + 1 < index and items[k + 1].surface == "が")]
             simultaneous = any(items[k].surface == "ながら" for k in range(index + 1, min(end_index + 1, len(items))))
@@ -1012,6 +1021,12 @@ def _ending(items: list[Item], index: int) -> tuple[str, int]:
         return "modifier", j  # 大根とかぶるくらいの水を入れる: the clause measures a noun; 大根と stays
     if nxt.kind is ItemKind.PARTICLE and nxt.surface in _rules().proportion_words:
         return "hypothetical", j + 1  # 細かく刻むほど香りが移る: an instruction only if one follows
+    if items[index].kind is ItemKind.VERB and chain[-1:] not in (["て"], ["で"]) and nxt.kind is ItemKind.PARTICLE:
+        reasons = _rules().reason_particles  # (豆乳が)分離するから, 固まるので (の + で): a consequence as a reason
+        if nxt.surface in reasons:
+            return "reason", j + 1
+        if j + 1 < len(items) and nxt.surface + items[j + 1].surface in reasons:
+            return "reason", j + 2
     if nxt.kind is ItemKind.WORD and chain[-1:] in (["た"], ["だ"]) and nxt.surface in _rules().kept_nouns:
         return "kept", j  # ラップをしたまま置く, 火から下ろした状態で混ぜる: a state kept, not an act now
     if nxt.kind in (ItemKind.WORD, ItemKind.CODE) and (nxt.surface in _rules().time_nouns) and not (chain and chain[-1] in ("て",)):
