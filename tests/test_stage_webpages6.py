@@ -740,11 +740,12 @@ def test_a_thing_that_measures_a_level_is_no_code(stages, sentence, expected):
 
 # --------------------------------------------------------------------------
 # An intransitive compound of a listed verb (焼き上がる, 煮上がる: intransitive_verbs rows) is not the first verb's
-# transitive act (rule 4 compounds): a task only in its temporal clause (rule 14), none in a relative clause
-# (焼き上がったものから漬ける). Negatives: the temporal clauses stay tasks.
+# transitive act (rule 4 compounds): a task in its temporal clause (rule 14), and in a relative clause none right
+# after its operation (焼いて、焼き上がったものから漬ける restates the bake, rule 13; since session 8 the relative
+# clause is a task elsewhere, tests/test_stage_webpages7.py). Negatives: the temporal clauses stay tasks.
 
 INTRANSITIVE_COMPOUNDS = [
-    ("焼き上がったものから漬け汁に漬ける。", [("marinate", ["F:漬け汁"])]),
+    ("鮭を焼き、焼き上がったものから漬け汁に漬ける。", [("bake", ["F:鮭"]), ("marinate", ["F:漬け汁"])]),
     ("焼き上がったら網にのせる。", [("bake", []), ("transfer", ["U:網"])]),
     ("蒸し上がったら取り出す。", [("steam", []), ("transfer", [])]),
 ]

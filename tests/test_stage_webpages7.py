@@ -324,3 +324,20 @@ BROKEN = [
 @pytest.mark.parametrize("sentence, expected", BROKEN)
 def test_wareta_is_broken_not_crack(stages, sentence, expected):
     assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# A relative clause of an intransitive result verb (ゆで上がったスパゲッティ, 炊き上がったご飯;
+# vocab/phrases/intransitive_verbs.tsv) reports its operation like 〜たら (rule 14) and codes its head (rule 12);
+# right after that operation it restates it and gives no task (rule 13, webstyle7 NOTES 9).
+
+RESULT_RELATIVES = [
+    ("ゆで上がったスパゲッティをフライパンに移す。",
+     [("parboil", {"F:スパゲッティ"}), ("transfer", {"F:スパゲッティ", "E:フライパン"})]),
+    ("パスタを茹で、ゆで上がったパスタをザルにあげる。", [("parboil", {"F:パスタ"}), ("drain", {"F:パスタ", "U:ザル"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", RESULT_RELATIVES)
+def test_a_result_verb_in_a_relative_clause_reports_its_operation(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected

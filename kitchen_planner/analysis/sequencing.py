@@ -137,6 +137,7 @@ class _Draft:
     verb_start: int = -1  # character offset of the verb in the sentence
     topics: tuple = ()  # (code start, item index) of foods marked with は (鶏肉は…、玉ねぎは…)
     segments: tuple = ()  # (first, end) character spans of parallel を-phrases with their own S (Xを4分、Yを2分)
+    result_of: bool = False  # a relative clause of an intransitive result verb (ゆで上がったパスタ): rule 14
 
 
 @dataclass
@@ -293,7 +294,7 @@ class Sequencer:
             has_subject = any(m.surface == "が" and m.pos1 == "助詞" for m in state.morphemes[item.first:item.last])
             if entry is not None and has_subject and ending in ("connective", "final", "hypothetical"):
                 entry = None  # 焼き色がつき、はがれやすくなる: a state described, a task only as 〜たら/〜まで (rules 3, 14)
-        elif item.kind is ItemKind.VERB and (ending == "temporal" or (
+        elif item.kind is ItemKind.VERB and (ending in ("temporal", "relative") or (
                 ending == "connective" and index + 1 < len(items) and items[index + 1].surface in ("て", "で") and
                 any(items[i].particle == "が" for i, _ in state.pending))):
             entry = self._intransitive_entry(state, item)  # チーズが溶けたら, バターが溶けて…たら: rule 14
@@ -369,8 +370,12 @@ class Sequencer:
                      and not (c.role == Role.TARGET and c.type in FOOD and not takes_target)]
             codes = [c for _, c in taken] + list(item.codes) + \
                 (list(head.codes) if head is not None and head.kind is ItemKind.CODE else [])
+            # ゆで上がったスパゲッティ: an intransitive result verb reports its operation like 〜たら (rule 14);
+            # right after that operation it restates it (rule 13, webstyle7 NOTES 9)
+            result_of = item.kind is ItemKind.VERB
             state.drafts.append(_Draft(entry, entry.attribute("operation"), codes, item,
-                                       conditional=bool(state.conditional), position=index))
+                                       conditional=bool(state.conditional), position=index,
+                                       ending="temporal" if result_of else "", result_of=result_of))
             state.pending = [(i, c) for i, c in state.pending if (i, c) not in taken]
         else:
             # A state or other verb modifying a noun (焼き色のついた肉): its subject is not coded.
@@ -938,6 +943,8 @@ def _merge_restatements(drafts: list[_Draft]) -> list[_Draft]:
     merged: list[_Draft] = []
     for draft in drafts:
         previous = merged[-1] if merged else None
+        if draft.result_of and previous is not None and previous.operation == draft.operation:
+            continue  # 茹でて、ゆで上がったパスタを…: its head is coded on the main task, the act was just instructed
         new_codes = [c for c in draft.codes if previous is not None and c not in previous.codes]
         adds_nothing = not any(c.type in FOOD or c.type == CodeType.S and c.word[:1].isdigit() for c in new_codes)
         # 湯を沸かし、沸騰したら: a temporal clause of the same operation on nothing new.
