@@ -341,3 +341,35 @@ RESULT_RELATIVES = [
 @pytest.mark.parametrize("sentence, expected", RESULT_RELATIVES)
 def test_a_result_verb_in_a_relative_clause_reports_its_operation(stages, sentence, expected):
     assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# 〜ている途中で (焼いてる途中で): a time within an act under way, like 〜ときに (vocab/phrases/clause_endings.tsv,
+# time): no task of its own (spec 3a rule 2, webstyle7 NOTES 10). Negative: 途中で before an act keeps it.
+
+WHILE_UNDER_WAY = [
+    ("焼いている途中で一度裏返す。", [("flip", set())]),
+    ("途中でアクを取る。", [("skim", set())]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", WHILE_UNDER_WAY)
+def test_an_act_under_way_before_tochu_is_no_task(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# ラップをふんわりとする (the adverb inside the cover phrase; V row 331 forms): cover, with the adverb as its S as in
+# ふんわりとラップをする (webstyle7 NOTES 16).
+
+COVER_WITH_AN_ADVERB_INSIDE = [
+    ("ラップをふんわりとしてレンジで加熱する。",
+     [("cover", {"U:ラップ", "S:ふんわり"}), ("microwave", {"E:電子レンジ"})]),
+    ("ふんわりとラップをしてレンジで加熱する。",
+     [("cover", {"U:ラップ", "S:ふんわり"}), ("microwave", {"E:電子レンジ"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", COVER_WITH_AN_ADVERB_INSIDE)
+def test_a_cover_phrase_with_an_adverb_inside_is_cover(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected

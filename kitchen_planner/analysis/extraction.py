@@ -955,7 +955,8 @@ class Extractor:
         return False
 
     def _embedded_codes(self, morphemes, start, size) -> tuple[Code, ...]:
-        """Cookware, tools and foods written inside a multi-word operation (包丁を入れる -> T:包丁)."""
+        """Cookware, tools and S adverbs written inside a multi-word operation (包丁を入れる -> T:包丁, ラップをふんわりと
+        する -> S:ふんわり)."""
         if size < 2:
             return ()
         keys = [m.key for m in morphemes[start:start + size]]
@@ -965,11 +966,12 @@ class Extractor:
             for length, entries in self.vocabulary.matches_at(keys, surfaces, offset):
                 if length >= size:
                     continue
-                entry = next((e for e in entries if e.type in (CodeType.E, CodeType.U, CodeType.T)), None)
-                if entry is not None:
+                entry = next((e for e in entries if e.type in (CodeType.E, CodeType.U, CodeType.T, CodeType.S)), None)
+                if entry is not None:  # (an S adverb inside: ラップをふんわりとする)
                     text = "".join(surfaces[offset:offset + length])
-                    codes.append(_code(entry.type, entry.id, entry.word, text, role=Role.TOOL if entry.type ==
-                                      CodeType.T else Role.TARGET, start=morphemes[start + offset].start))
+                    role = {CodeType.T: Role.TOOL, CodeType.S: Role.MODIFIER}.get(entry.type, Role.TARGET)
+                    codes.append(_code(entry.type, entry.id, entry.word, text, role=role,
+                                      start=morphemes[start + offset].start))
                 break
         return tuple(codes)
 
