@@ -42,13 +42,14 @@ def test_a_sentence_of_only_an_idiom_with_a_listed_verb_gives_no_task(stages):
 
 # --------------------------------------------------------------------------
 # こそげる is peel only on a skin or a food (V rows 512, 693: when object:皮 / object-type:F); scraping the pan
-# (鍋底, うまみ, 焦げ) is no operation of section 3 (spec 3a rule 15).
+# (鍋底, うまみ, 焦げ) is no operation of section 3 (spec 3a rule 15). 鍋底 (the pot's bottom, a place on it) is no E
+# code since session 8 (webstyle5/dev n03 and webstyle7/dev r04 code nothing for it).
 
 SCRAPING = [
     ("ごぼうの皮を包丁の背でこそげる。", [("peel", {"F:牛蒡", "T:包丁"})]),
     ("にんじんは包丁の背でこそげて洗う。", [("peel", {"F:にんじん", "T:包丁"}), ("wash", set())]),
-    ("木べらで鍋底をこそげるようにして玉ねぎを炒める。", [("stir_fry", {"T:木べら", "E:鍋", "F:玉ねぎ"})]),
-    ("鍋底のうまみを木べらでこそげて溶かす。", [("dissolve", {"T:木べら", "E:鍋"})]),
+    ("木べらで鍋底をこそげるようにして玉ねぎを炒める。", [("stir_fry", {"T:木べら", "F:玉ねぎ"})]),
+    ("鍋底のうまみを木べらでこそげて溶かす。", [("dissolve", {"T:木べら"})]),
 ]
 
 

@@ -373,3 +373,22 @@ COVER_WITH_AN_ADVERB_INSIDE = [
 @pytest.mark.parametrize("sentence, expected", COVER_WITH_AN_ADVERB_INSIDE)
 def test_a_cover_phrase_with_an_adverb_inside_is_cover(stages, sentence, expected):
     assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# Places on cookware are no cookware code: 鍋底 (the pot's bottom, E row 2 no longer lists it: webstyle5/dev n03 and
+# webstyle7/dev r04 code nothing), and cookware qualifying a noun of a state clause (鍋のふちに泡が出てきたら,
+# spec 3a rule 2b: the state is no task; the cookware only locates it). Negatives: cookware as a state's subject
+# (フライパンが温まったら) and as a destination stay coded.
+
+PLACES_ON_COOKWARE = [
+    ("鍋底をこするように混ぜる。", [("mix", set())]),
+    ("鍋のふちに小さな泡が出てきたら火を止める。", [("heat_off", set())]),
+    ("フライパンが温まったら油をひく。", [("heat", {"E:フライパン"}), ("add", {"A:油"})]),
+    ("鍋に水を入れる。", [("add", {"E:鍋", "A:水"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", PLACES_ON_COOKWARE)
+def test_places_on_cookware_are_no_cookware_code(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected

@@ -471,7 +471,11 @@ class Sequencer:
         # action in no table (ヘラでぎゅっと押しつけながら焼く) move on with its tools (rule 2b).
         state_clause = own_subject or has_subject or ending in ("until", "temporal", "time", "negative", "purpose") or \
             _makes_a_state(state.morphemes, item.first)
-        state.carried.extend(c for i, c in state.pending if (i, c) not in survivors and (c.type in _CARRIED or
+        # 鍋のふちに泡が出て, フライパンの温度が下がったら: cookware qualifying a noun of a state only locates it
+        located = {(i, c) for i, c in state.pending if c.type in (CodeType.E, CodeType.U) and
+                   _qualifies_a_noun(items, i)} if state_clause else set()
+        state.carried.extend(c for i, c in state.pending if (i, c) not in survivors and (i, c) not in located and
+                             (c.type in _CARRIED or
                              (c.type == CodeType.S and (not state_clause or not self._is_adverb(c)))))
         return survivors
 
@@ -838,6 +842,12 @@ def _coordinated_with_object(items: list[Item], own: list[tuple[int, Code]]) -> 
                 not items[i].particle and i + 1 < len(items) and items[i + 1].kind is ItemKind.CODE):
             run = []  # (a code with no particle right before another code is one phrase with it)
     return listed
+
+
+def _qualifies_a_noun(items: list[Item], index: int) -> bool:
+    """The code at ``index`` is followed by の and a plain noun (鍋のふち, フライパンの温度): it qualifies that noun."""
+    return items[index].particle == "の" and index + 2 < len(items) and items[index + 1].surface == "の" and \
+        items[index + 2].kind is ItemKind.WORD and items[index + 2].noun_like
 
 
 def _later_object(items: list[Item], index: int, verb_first: int) -> bool:
