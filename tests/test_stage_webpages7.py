@@ -392,3 +392,34 @@ PLACES_ON_COOKWARE = [
 @pytest.mark.parametrize("sentence, expected", PLACES_ON_COOKWARE)
 def test_places_on_cookware_are_no_cookware_code(stages, sentence, expected):
     assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# 薄皮 (the thin skin of roe or a segment) is a part of a food (vocab/phrases/food_parts.tsv): where the food is
+# coded it only locates the act (明太子は薄皮に切り込みを入れる: no F:薄皮). Negative: named alone it is the food.
+
+PARTS_THAT_LOCATE = [
+    ("明太子は薄皮に切り込みを入れる。", [("cut", {"F:明太子"})]),
+    ("薄皮をむく。", [("peel", {"F:薄皮"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", PARTS_THAT_LOCATE)
+def test_a_thin_skin_only_locates_the_act(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# UniDic files グラス (a glass) under the lemma ガラス (glass, the material): a katakana loanword names a table row only
+# as that row spells it, so ガラスの器 is the 器 (U row 皿) alone. Negatives: グラス and the listed ボール stay.
+
+LOANWORDS = [
+    ("ガラスの器に白玉を盛る。", [("transfer", {"U:皿", "F:白玉"})]),
+    ("グラスにサイダーを注ぐ。", [("pour", {"U:グラス", "F:サイダー"})]),
+    ("ボールに卵を割り入れる。", [("crack", {"U:ボウル", "F:卵"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", LOANWORDS)
+def test_a_loanword_names_a_row_only_as_it_spells_it(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected

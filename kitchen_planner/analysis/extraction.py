@@ -913,6 +913,10 @@ class Extractor:
         verbs = tuple(e for e in entries if e.type == CodeType.V)
         others = [e for e in entries if e.type != CodeType.V and
                   not (e.type == CodeType.S and not self.vocabulary.spelled(e, surface))]
+        if others and size == 1 and _merged_loanword(morphemes[start]):
+            # ガラス (glass, the material) and グラス (a glass) are one UniDic lemma: a loanword names a row
+            # only as that row spells it
+            others = [e for e in others if self.vocabulary.spelled(e, surface)]
         if not others and not verbs:
             return None
         if others:
@@ -1122,6 +1126,12 @@ def _fitting_word_class(entries: tuple[VocabEntry, ...], morphemes, start, size)
             return ()  # 割れた豆: the intransitive 割れる (broken), which UniDic gives 割る's lemma; no crack
         return tuple(e for e in entries if e.type not in _THING_TYPES)
     return entries
+
+
+def _merged_loanword(morpheme: Morpheme) -> bool:
+    """A katakana loanword token (its UniDic lemma glossed: ガラス-glass): UniDic files loanwords of one origin under
+    one lemma (グラス, a glass, under ガラス, the material), so the lemma alone may name another thing."""
+    return "-" in morpheme.lemma and all("\u30a0" <= ch <= "\u30ff" for ch in morpheme.surface)
 
 
 def _compound_adjective_tail(morphemes, first, special) -> bool:
