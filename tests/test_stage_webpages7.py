@@ -423,3 +423,33 @@ LOANWORDS = [
 @pytest.mark.parametrize("sentence, expected", LOANWORDS)
 def test_a_loanword_names_a_row_only_as_it_spells_it(stages, sentence, expected):
     assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# A に after a time noun (熱いうちに, 食べる直前に) is a time, no destination: 出す (V row 703, transfer with a target)
+# stays no task there (お出しする, serving at table, has no row: webstyle7 NOTES 13). Negatives: a real destination.
+
+TIMES_ARE_NO_PLACES = [
+    ("熱いうちにお出しします。", []),
+    ("熱いうちに皿に出す。", [("transfer", {"U:皿"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", TIMES_ARE_NO_PLACES)
+def test_a_time_before_ni_is_no_destination(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# A sheet a food is shaped in wraps it (spec section 1: ラップ that covers, wraps or lines is U): ラップでにぎる is
+# U:ラップ. Negative: a sheet used as the tool of another operation stays T.
+
+SHEETS_THAT_SHAPE = [
+    ("ご飯をラップで三角ににぎる。", [("shape", {"F:ご飯", "U:ラップ"})]),
+    ("アルミホイルで皮をこそげる。", [("peel", {"T:アルミ箔"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", SHEETS_THAT_SHAPE)
+def test_a_sheet_food_is_shaped_in_is_u(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected

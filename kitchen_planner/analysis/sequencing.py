@@ -32,7 +32,8 @@ from kitchen_planner.analysis.vocabulary import Vocabulary
 FOOD = (CodeType.A, CodeType.F)
 _CARRIED = (CodeType.E, CodeType.U, CodeType.T, CodeType.C)
 _ADVERB_KINDS = ("manner", "degree")
-_SHEET_COVERING_OPERATIONS = ("cover", "wrap")  # spec section 1: a sheet that covers or wraps is U
+_SHEET_COVERING_OPERATIONS = ("cover", "wrap", "shape")  # spec section 1: a sheet that covers or wraps is U (so is
+# a sheet a food is shaped in: ラップで丸める wraps it)
 # Operations that remove something (rule 6) whose idioms pair up in a て-chain for one act (rule 2a):
 # ザルにあげて水気を切る, 押さえて水気を拭き取る, アクをすくって取り除く.  Not trim: ヘタを取り、種を除く is two.
 _ONE_ACT_IN_A_CHAIN = ("drain", "wipe", "skim")
@@ -662,9 +663,10 @@ class Sequencer:
         name, _, argument = predicate.partition(":")
         if name in ("target", "source"):  # a に/へ phrase (where to), a から phrase (where from)
             marks = ("に", "へ") if name == "target" else ("から",)
+            # (熱いうちに, 食べる直前に: a time, no place)
             return any(i.particle in marks for i in clause if i.kind is ItemKind.CODE) or \
-                any(i.kind is ItemKind.PARTICLE and i.surface in marks and k > 0 and clause[k - 1].noun_like
-                    for k, i in enumerate(clause))
+                any(i.kind is ItemKind.PARTICLE and i.surface in marks and k > 0 and clause[k - 1].noun_like and
+                    clause[k - 1].surface not in _rules().time_nouns for k, i in enumerate(clause))
         if name == "duration":
             return any(self._is_duration(c) for c in codes)
         if name == "object":
