@@ -453,3 +453,18 @@ SHEETS_THAT_SHAPE = [
 @pytest.mark.parametrize("sentence, expected", SHEETS_THAT_SHAPE)
 def test_a_sheet_food_is_shaped_in_is_u(stages, sentence, expected):
     assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# The dialect adverb よう (= よく, webstyle6 NOTES 13) after で, which UniDic reads as the stem of ようだ
+# (キッチンペーパーでよう拭いて): an S adverb when a verb follows it directly. Negatives: 〜ように stays a purpose.
+
+DIALECT_YOU = [
+    ("水気をキッチンペーパーでよう拭く。", [("wipe", {"T:キッチンペーパー", "S:よう"})]),
+    ("焦げないように混ぜる。", [("mix", set())]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", DIALECT_YOU)
+def test_dialect_you_before_a_verb_is_an_adverb(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected

@@ -780,6 +780,13 @@ class Extractor:
                                               via="compound", conj_form=last.conj_form)))
         # An adverb of manner or degree that UniDic tags as one (ぎゅっと, うっすら): S unless a sequence or
         # quantity word (spec 3a rule 7).
+        # The dialect adverb よう (= よく) that UniDic reads as the stem of ようだ after で (キッチンペーパーでよう拭いて):
+        # an adverb when a verb follows it directly (ように, ような are followed by their endings).
+        if morpheme.pos2 == "助動詞語幹" and morpheme.pos1 == "形状詞" and not candidates and \
+                start + 1 < len(morphemes) and morphemes[start + 1].pos1 == "動詞":
+            adverb = self._adverb_item(morphemes, start)
+            if adverb is not None:
+                candidates.append((adverb.last - start, 0, adverb))
         if morpheme.pos1 == "副詞" and not candidates:
             adverb = self._adverb_item(morphemes, start)
             if adverb is not None:
