@@ -288,14 +288,15 @@ def test_permission_advice_and_a_state_before_ok_stay_comments(stages, sentence)
 
 
 # --------------------------------------------------------------------------
-# ふつふつしてきたら, ぐつぐつしてきたら: a sound word with する is a state clause (spec 3a rule 2b: the verb is in no
-# table, like 色が変わったら): no task, its adverb not coded (rule 11), and the main clause keeps its tasks.
+# ふつふつしてきたら, ぐつぐつしてきたら: a sound word of bubbling with する is 煮立ったら (spec 3a rules 3 and 15: boil;
+# vocab/phrases/intransitive_verbs.tsv since session 8, where webstyle6/dev c07, m06 and webstyle7/dev h07 read it
+# so and webstyle/dev a10 as a state), its sound word no S (rule 11), and the main clause keeps its tasks.
 # 煮立ったら, with or without ふつふつと, is the operation's temporal clause (rule 3): boil.
 
 SOUND_STATES = [
-    ("ふつふつしてきたら豚肉を入れる。", [("add", {"F:豚肉"})]),
-    ("ぐつぐつしてきたら弱火にして、チーズを加える！！", [("heat", {"C:low"}), ("add", {"F:チーズ"})]),
-    ("牛乳を温め、ふつふつしてきたら火を止める。", [("heat", {"F:牛乳"}), ("heat_off", set())]),
+    ("ふつふつしてきたら豚肉を入れる。", [("boil", set()), ("add", {"F:豚肉"})]),
+    ("ぐつぐつしてきたら弱火にして、チーズを加える！！", [("boil", set()), ("heat", {"C:low"}), ("add", {"F:チーズ"})]),
+    ("牛乳を温め、ふつふつしてきたら火を止める。", [("heat", {"F:牛乳"}), ("boil", set()), ("heat_off", set())]),
     ("ふつふつと煮立ったらバターを加える。", [("boil", {"S:ふつふつ"}), ("add", {"A:バター"})]),
 ]
 
@@ -739,11 +740,12 @@ def test_a_thing_that_measures_a_level_is_no_code(stages, sentence, expected):
 
 # --------------------------------------------------------------------------
 # An intransitive compound of a listed verb (焼き上がる, 煮上がる: intransitive_verbs rows) is not the first verb's
-# transitive act (rule 4 compounds): a task only in its temporal clause (rule 14), none in a relative clause
-# (焼き上がったものから漬ける). Negatives: the temporal clauses stay tasks.
+# transitive act (rule 4 compounds): a task in its temporal clause (rule 14), and in a relative clause none right
+# after its operation (焼いて、焼き上がったものから漬ける restates the bake, rule 13; since session 8 the relative
+# clause is a task elsewhere, tests/test_stage_webpages7.py). Negatives: the temporal clauses stay tasks.
 
 INTRANSITIVE_COMPOUNDS = [
-    ("焼き上がったものから漬け汁に漬ける。", [("marinate", ["F:漬け汁"])]),
+    ("鮭を焼き、焼き上がったものから漬け汁に漬ける。", [("bake", ["F:鮭"]), ("marinate", ["F:漬け汁"])]),
     ("焼き上がったら網にのせる。", [("bake", []), ("transfer", ["U:網"])]),
     ("蒸し上がったら取り出す。", [("steam", []), ("transfer", [])]),
 ]

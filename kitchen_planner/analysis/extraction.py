@@ -186,6 +186,7 @@ class _Rules:
     not_parts: tuple[str, ...]  # かさが減る: the word means something else there
     part_regions: frozenset[str]  # 茎の部分: a noun after a part's の that still names the part
     group_mark_neighbours: frozenset[str]  # ☆を, ※印の: a mark with one of these beside it is a group mark
+    intransitive_forms: tuple[str, ...]  # 割れた: an intransitive verb UniDic files under the transitive's lemma
 
 
 @functools.lru_cache(maxsize=1)
@@ -200,7 +201,8 @@ def _rules() -> _Rules:
                   food_parts=frozenset(book["food_parts"].patterns("part")),
                   not_parts=book["food_parts"].patterns("not_part"),
                   part_regions=frozenset(book["food_parts"].patterns("region")),
-                  group_mark_neighbours=frozenset(book["group_mark_neighbours"].patterns()))
+                  group_mark_neighbours=frozenset(book["group_mark_neighbours"].patterns()),
+                  intransitive_forms=book["intransitive_forms"].patterns())
 
 _NOTE_MARKS = "※★☆"
 
@@ -319,12 +321,18 @@ def _group_codes(lexicon: Lexicon, name: str, match) -> tuple[Code, ...]:
     return tuple(_code(w.code_type, w.vocab_id, w.name, match.group(0), start=match.start()) for w in members)
 
 
+#: Brackets a group's name is written in, in a step as in the ingredient list (＜スープ＞の材料, 【A】を)
+_GROUP_BRACKETS = frozenset({"<>", "＜＞", "【】", "〈〉", "《》", "()", "（）", "[]", "［］", "『』"})
+
+
 def _group_spans(text: str, lexicon: Lexicon, free) -> list[_Span]:
     spans = []
     for name, pattern in lexicon.group_patterns:
         is_mark = len(name) == 1
         for match in pattern.finditer(text):
             start, end = match.start(), match.end()
+            if 0 < start and end < len(text) and text[start - 1] + text[end] in _GROUP_BRACKETS:
+                start, end = start - 1, end + 1  # ＜スープ＞の材料: the name in its brackets, then the tail
             if is_mark and name in _NOTE_MARKS and start == 0 and \
                     text[end:end + 1] not in _rules().group_mark_neighbours:
                 continue  # a note mark opening a sentence (※ ...), not the group
@@ -365,12 +373,12 @@ def _named_members(text: str, end: int, members):
     the whole group (spec section 2); the members and the span's new end, else both unchanged."""
     if len(members) < 2 or not text.startswith("の", end):
         return members, end
-    longest_first = sorted(members, key=lambda w: -len(w.name))
+    spellings = _member_spellings(members)
     named, position, new_end = [], end + 1, end
     while True:
-        word = next((w for w in longest_first if w.name and w not in named and text.startswith(w.name, position)),
-                    None)
-        after = position + len(word.name) if word is not None else position
+        word, size = next(((w, len(s)) for s, w in spellings if w not in named and text.startswith(s, position)),
+                          (None, 0))
+        after = position + size
         if word is None or after < len(text) and text[after] not in _PARTICLE_AFTER + "。":
             break  # no member here, or the name goes on as a longer word (Aの水 of 水分)
         named.append(word)
@@ -381,6 +389,18 @@ def _named_members(text: str, end: int, members):
     if not named:
         return members, end
     return tuple(w for w in members if w in named), new_end
+
+
+def _member_spellings(members) -> list[tuple[str, object]]:
+    """(spelling, member) for each member's name and each ending of it of 2+ characters that no other member's
+    name ends with (Bのチーズ for ピザ用チーズ, Aのビネガー for 白ワインビネガー), longest first."""
+    endings: dict[str, list] = {}
+    for word in members:
+        for size in range(2, len(word.name)):
+            endings.setdefault(word.name[-size:], []).append(word)
+    found = [(w.name, w) for w in members if w.name]
+    found += [(text, words[0]) for text, words in endings.items() if len(words) == 1]
+    return sorted(found, key=lambda pair: -len(pair[0]))
 
 
 @functools.lru_cache(maxsize=1)
@@ -652,6 +672,9 @@ class Extractor:
             elif item.kind is ItemKind.CODE and item.codes[0].type is CodeType.S and item.last < len(morphemes) and \
                     morphemes[item.last].key == "為る":
                 item = dataclasses.replace(item, kind=ItemKind.WORD, codes=())  # 色を均一にする: する's result, no manner
+            elif item.kind is ItemKind.CODE and item.codes[0].type is CodeType.S and _compound_adjective_tail(
+                    morphemes, item.first, special):
+                item = dataclasses.replace(item, kind=ItemKind.WORD, codes=())  # 彩りよく: noun + 良い, no よく
             items.append(item)
             if item.codes:
                 matches.extend(_code_match(code, item.first, item.last, item.via) for code in item.codes)
@@ -719,6 +742,16 @@ class Extractor:
             candidates.append((1, 0, _item(kind=ItemKind.OPERATION, first=start, last=start + 1, surface=morpheme.surface,
                                           entries=self._renyou[morpheme.surface], via="vocab",
                                           conj_form="連用形-一般")))
+        # A verbal noun ending the sentence or a clause with する left out (「レンジで1分加熱。」, 「オーブンを予熱、」):
+        # the verb it names with する (webstyle7 NOTES 12).
+        if morpheme.pos3 == "サ変可能" and morpheme.pos1 == "名詞" and (
+                start + 1 == len(morphemes) or morphemes[start + 1].surface in _CLAUSE_END_MARKS) and \
+                not any(c[2].kind is ItemKind.OPERATION for c in candidates):
+            rows = tuple(e for e in self.vocabulary.lookup_word(morpheme.surface + "する") if e.type == CodeType.V)
+            if rows:
+                candidates.append((1, 0, _item(kind=ItemKind.OPERATION, first=start, last=start + 1,
+                                              surface=morpheme.surface, entries=rows, via="vocab",
+                                              conj_form="終止形-一般")))
         # A compound verb the database lacks takes its first verb, else its second (spec 3a rule 4:
         # 割りほぐす -> 割る, 切り落とす -> 切る, すくい取る -> 取る).
         if morpheme.pos1 == "動詞" and not any(c[0] >= 1 and c[2].kind is ItemKind.OPERATION for c in candidates):
@@ -747,6 +780,13 @@ class Extractor:
                                               via="compound", conj_form=last.conj_form)))
         # An adverb of manner or degree that UniDic tags as one (ぎゅっと, うっすら): S unless a sequence or
         # quantity word (spec 3a rule 7).
+        # The dialect adverb よう (= よく) that UniDic reads as the stem of ようだ after で (キッチンペーパーでよう拭いて):
+        # an adverb when a verb follows it directly (ように, ような are followed by their endings).
+        if morpheme.pos2 == "助動詞語幹" and morpheme.pos1 == "形状詞" and not candidates and \
+                start + 1 < len(morphemes) and morphemes[start + 1].pos1 == "動詞":
+            adverb = self._adverb_item(morphemes, start)
+            if adverb is not None:
+                candidates.append((adverb.last - start, 0, adverb))
         if morpheme.pos1 == "副詞" and not candidates:
             adverb = self._adverb_item(morphemes, start)
             if adverb is not None:
@@ -880,6 +920,10 @@ class Extractor:
         verbs = tuple(e for e in entries if e.type == CodeType.V)
         others = [e for e in entries if e.type != CodeType.V and
                   not (e.type == CodeType.S and not self.vocabulary.spelled(e, surface))]
+        if others and size == 1 and _merged_loanword(morphemes[start]):
+            # ガラス (glass, the material) and グラス (a glass) are one UniDic lemma: a loanword names a row
+            # only as that row spells it
+            others = [e for e in others if self.vocabulary.spelled(e, surface)]
         if not others and not verbs:
             return None
         if others:
@@ -922,7 +966,8 @@ class Extractor:
         return False
 
     def _embedded_codes(self, morphemes, start, size) -> tuple[Code, ...]:
-        """Cookware, tools and foods written inside a multi-word operation (包丁を入れる -> T:包丁)."""
+        """Cookware, tools and S adverbs written inside a multi-word operation (包丁を入れる -> T:包丁, ラップをふんわりと
+        する -> S:ふんわり)."""
         if size < 2:
             return ()
         keys = [m.key for m in morphemes[start:start + size]]
@@ -932,11 +977,12 @@ class Extractor:
             for length, entries in self.vocabulary.matches_at(keys, surfaces, offset):
                 if length >= size:
                     continue
-                entry = next((e for e in entries if e.type in (CodeType.E, CodeType.U, CodeType.T)), None)
-                if entry is not None:
+                entry = next((e for e in entries if e.type in (CodeType.E, CodeType.U, CodeType.T, CodeType.S)), None)
+                if entry is not None:  # (an S adverb inside: ラップをふんわりとする)
                     text = "".join(surfaces[offset:offset + length])
-                    codes.append(_code(entry.type, entry.id, entry.word, text, role=Role.TOOL if entry.type ==
-                                      CodeType.T else Role.TARGET, start=morphemes[start + offset].start))
+                    role = {CodeType.T: Role.TOOL, CodeType.S: Role.MODIFIER}.get(entry.type, Role.TARGET)
+                    codes.append(_code(entry.type, entry.id, entry.word, text, role=role,
+                                      start=morphemes[start + offset].start))
                 break
         return tuple(codes)
 
@@ -1062,6 +1108,7 @@ def _build_renyou_index(vocabulary: Vocabulary) -> dict[str, tuple[VocabEntry, .
 
 
 _THING_NOUNS = ("普通名詞", "固有名詞")
+_CLAUSE_END_MARKS = frozenset("。、，,！!？?")  # what may follow a verbal noun that ends a clause with する left out
 
 
 def _thing_noun(morpheme: Morpheme) -> bool:
@@ -1082,17 +1129,36 @@ def _fitting_word_class(entries: tuple[VocabEntry, ...], morphemes, start, size)
     """The rows a span may be: one verb token (出し of 冷蔵庫から出して, lemma 出す) names no thing, though a
     noun row spells a form the same (だし's 出し); the rows of things are left out for it."""
     if size == 1 and morphemes[start].pos1 == "動詞":
+        if morphemes[start].surface.startswith(_rules().intransitive_forms):
+            return ()  # 割れた豆: the intransitive 割れる (broken), which UniDic gives 割る's lemma; no crack
         return tuple(e for e in entries if e.type not in _THING_TYPES)
     return entries
 
 
+def _merged_loanword(morpheme: Morpheme) -> bool:
+    """A katakana loanword token (its UniDic lemma glossed: ガラス-glass): UniDic files loanwords of one origin under
+    one lemma (グラス, a glass, under ガラス, the material), so the lemma alone may name another thing."""
+    return "-" in morpheme.lemma and all("\u30a0" <= ch <= "\u30ff" for ch in morpheme.surface)
+
+
+def _compound_adjective_tail(morphemes, first, special) -> bool:
+    """彩りよく, 色よく, バランスよく: an adjective written right after a common noun, with no particle between,
+    is the second half of a compound adjective (noun + 良い: colourfully, evenly), not the S adverb it spells
+    (spec 3a rule 7 codes よく, 軽く as manner or degree of the act)."""
+    if first == 0 or morphemes[first].pos1 != "形容詞" or (first - 1) in special:
+        return False
+    before = morphemes[first - 1]
+    return before.pos1 == "名詞" and before.pos2 == "普通名詞"
+
+
 def _content_span(morphemes, start, size) -> bool:
     """A code starts and ends on content words: never on a particle or auxiliary (です is not 酢), except
-    た, に and the causative or passive auxiliary, whose conjugated stems (せ, させ, れ, られ) end verb forms."""
+    た, に, ず (絶えず, an adverb of a verb and its negative) and the causative or passive auxiliary, whose
+    conjugated stems (せ, させ, れ, られ) end verb forms."""
     first, last = morphemes[start], morphemes[start + size - 1]
     if first.pos1 in _FUNCTION_POS:
         return False
-    if last.pos1 in ("助動詞", "補助記号") and size > 1 and last.surface not in ("た", "に") and \
+    if last.pos1 in ("助動詞", "補助記号") and size > 1 and last.surface not in ("た", "に", "ず") and \
             not (last.pos1 == "助動詞" and last.key in _VERB_FORMING_AUXILIARIES):
         return False
     return True
