@@ -328,3 +328,133 @@ def test_the_swept_bound_skips_no_refusal(kitchen, monkeypatch):
                 verifier.verify_path(plan_polyline(plan))
             messages.append(str(error.value))
         assert messages[0] == messages[1]
+
+
+def _shape_points(model, gid) -> np.ndarray:
+    """Points of a collision shape in its frame (m): a box's corners, a capsule's or cylinder's rims and caps, a
+    sphere's or ellipsoid's poles."""
+    from pydrake.geometry import Box, Capsule, Cylinder, Ellipsoid, Sphere
+
+    shape = model.scene_graph.model_inspector().GetShape(gid)
+    if isinstance(shape, Box):
+        half = np.array([shape.width(), shape.depth(), shape.height()]) / 2
+        return np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]) * half
+    unit = np.vstack([np.eye(3), -np.eye(3)])
+    if isinstance(shape, (Capsule, Cylinder)):
+        ends = [np.array([0.0, 0.0, e * shape.length() / 2]) for e in (-1, 1)]
+        cap = shape.radius() if isinstance(shape, Capsule) else 0.0
+        return np.vstack([end + shape.radius() * unit[[0, 1, 3, 4]] for end in ends]
+                         + [end + cap * np.sign(end[2] or 1.0) * np.array([[0.0, 0.0, 1.0]]) for end in ends])
+    if isinstance(shape, Sphere):
+        return shape.radius() * unit
+    if isinstance(shape, Ellipsoid):
+        return unit * np.array([shape.a(), shape.b(), shape.c()])
+    raise AssertionError(type(shape).__name__)
+
+
+def _moving_points(model, q, held=None):
+    """World positions (N x 3) of points of every shape joint k moves, with the chain index of their body (0..5 the
+    links, 6 the hand, 7 the held object at X_6O in the flange frame)."""
+    plant, inspector = model.plant, model.scene_graph.model_inspector()
+    model.set_arm(q)
+    bodies = [(plant.GetBodyByName(f"link{k}", model.robot), k - 1) for k in range(1, 7)]
+    bodies += [(plant.GetBodyByName("body", model.gripper), 6)] + [(b, 6) for b in model.finger_bodies]
+    points, groups = [], []
+    for body, group in bodies:
+        X_WB = body.EvalPoseInWorld(model.plant_context)
+        for gid in plant.GetCollisionGeometriesForBody(body):
+            X_WG = X_WB @ inspector.GetPoseInFrame(gid)
+            points += [X_WG @ p for p in _shape_points(model, gid)]
+            groups += [group] * len(_shape_points(model, gid))
+    if held is not None:
+        name, X_6O = held
+        X_WO = model.flange_pose(q) @ X_6O
+        for gid in plant.GetCollisionGeometriesForBody(model.objects[name]):
+            X_WG = X_WO @ inspector.GetPoseInFrame(gid)
+            points += [X_WG @ p for p in _shape_points(model, gid)]
+            groups += [7] * len(_shape_points(model, gid))
+    return np.array(points), np.array(groups)
+
+
+def test_axis_radii_bound_every_moving_points_distance_from_each_axis(kitchen):
+    """axis_radii: at the set configuration, no point of a link joint k moves, of the hand (at any finger opening)
+    or of the held object is farther from joint k's axis than its k-th value."""
+    _, verifier, _ = kitchen
+    model = verifier.model
+    rng = np.random.default_rng(11)
+    X_6O = RigidTransform(RotationMatrix.MakeXRotation(0.4), [0.01, -0.02, 0.16])
+    for opening in (0.0, model.finger_opening_m):
+        model.set_opening(opening)
+        for _ in range(40):
+            q = rng.uniform(model.q_lower, model.q_upper)
+            for held in (None, ("ladle", X_6O)):
+                model.set_arm(q)
+                radii = model.axis_radii(() if held is None else (held,))
+                points, groups = _moving_points(model, q, held)
+                for k, joint in enumerate(model.joints):
+                    X_WJ = joint.frame_on_child().CalcPoseInWorld(model.plant_context)
+                    axis = X_WJ.rotation().matrix() @ np.asarray(joint.revolute_axis(), float)
+                    v = points[groups >= k] - X_WJ.translation()
+                    distance = np.linalg.norm(v - np.outer(v @ axis, axis), axis=1)
+                    assert np.max(distance) <= radii[k] + 1e-12
+                    assert radii[k] <= model.lever_radii(*(held or (None, None)))[k] + 1e-9
+
+
+def test_the_tight_step_bounds_every_points_travel_along_a_chord(kitchen):
+    """Walk._travel: from a measured configuration, no moving point travels farther along a chord than the bound
+    from the axis radii there (nor than the lever radii's), and the axis radii it hands on hold at the chord's end."""
+    from kitchen_planner.verification.verifier import Walk
+
+    _, verifier, _ = kitchen
+    model = verifier.model
+    model.set_opening(model.finger_opening_m)
+    rng = np.random.default_rng(5)
+    X_6O = RigidTransform([0.0, 0.03, 0.15])
+    walk = verifier.walker(())
+    for _ in range(60):
+        qa = rng.uniform(model.q_lower, model.q_upper) * 0.9
+        dq = rng.uniform(-0.3, 0.3, 6) * rng.integers(0, 2, 6)
+        held = ("ladle", X_6O) if rng.random() < 0.5 else None
+        radii = model.lever_radii(*(held or (None, None)))
+        model.set_arm(qa)
+        axis = model.axis_radii(() if held is None else (held,))
+        bound, axis_end = walk._travel(dq, axis, radii)
+        assert bound <= float(np.abs(dq) @ radii) + 1e-12
+        start, _ = _moving_points(model, qa, held)
+        moved = max(float(np.max(np.linalg.norm(_moving_points(model, qa + s * dq, held)[0] - start, axis=1)))
+                    for s in np.linspace(0.0, 1.0, 21))
+        assert moved <= bound + 1e-9
+        model.set_arm(qa + dq)
+        assert np.all(model.axis_radii(() if held is None else (held,)) <= axis_end + 1e-9)
+    assert isinstance(walk, Walk)
+
+
+def test_tight_steps_measure_fewer_configurations_with_the_same_verdicts(kitchen, monkeypatch):
+    """Steps from the axis radii (TIGHT_STEPS) measure fewer configurations than the lever radii alone; clean paths
+    still pass, broken ones are still refused with the same code and pair."""
+    from kitchen_planner.verification import verifier as verifier_module
+
+    layout, verifier, scene = kitchen
+    clean = (_pick_and_place(scene, "ingredient_bowl_1"),
+             _pick_and_place(scene, "ladle", then_pour=True, swing_rad=math.radians(-15.0)),
+             plan_through(("move", HIGH_LEFT), ("move", HIGH_RIGHT), ("home", HOME)))
+    totals = [0, 0]
+    for plan in clean:
+        counts = []
+        for tight in (False, True):
+            monkeypatch.setattr(verifier_module, "TIGHT_STEPS", tight)
+            counts.append(verifier.verify_path(plan_polyline(plan)).checked_configurations)
+        assert counts[1] <= counts[0]
+        totals = [totals[0] + counts[0], totals[1] + counts[1]]
+    assert totals[1] < totals[0]
+    plan = plan_through(("move", HIGH_LEFT), ("move", LOW_LEFT))
+    left = plan.segments[-1]
+    sweep = segment("move", [left.times[-1], left.times[-1] + 2.0], [LOW_LEFT, LOW_RIGHT], step=2, operation="mix")
+    broken = Plan("test", "default", JOINTS, (*plan.segments, sweep))
+    refusals = []
+    for tight in (False, True):
+        monkeypatch.setattr(verifier_module, "TIGHT_STEPS", tight)
+        with pytest.raises(ExportError) as error:
+            verifier.verify_path(plan_polyline(broken))
+        refusals.append((error.value.code, str(error.value).split(":")[1].split(" is ")[0]))
+    assert refusals[0] == refusals[1] and refusals[0][0] == "E731"

@@ -557,6 +557,88 @@ class KitchenModel:
             held_reach = max(held_reach, self._geometry_radius(self.objects[name], X_6F))
         return np.maximum(self._radii_arm, np.array(self._chain_to_flange) + held_reach)
 
+    def _shape_spheres(self, body, X_BO: RigidTransform | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Spheres (centres K x 3 in the body's frame, radii K, m) that contain the body's collision shapes (shapes
+        of an object carried at X_BO in this body's frame when given), one a shape round its frame's origin."""
+        inspector = self.scene_graph.model_inspector()
+        centres, radii = [], []
+        for gid in self.plant.GetCollisionGeometriesForBody(body):
+            X_FG = inspector.GetPoseInFrame(gid)
+            if X_BO is not None:
+                X_FG = X_BO @ X_FG
+            centres.append(X_FG.translation())
+            radii.append(_bounding_radius(inspector.GetShape(gid)))
+        return np.array(centres, float).reshape(-1, 3), np.array(radii, float)
+
+    def _axis_setup(self) -> None:
+        """What :meth:`axis_radii` reads: each link's sphere round its origin that holds its shapes, the hand's shapes'
+        spheres in the flange frame (each finger's at the middle of its travel, grown by half the travel: every
+        opening lies inside), and each joint's axis in its child link (joint k's child is link k)."""
+        plant = self.plant
+        self._axis_links = [plant.GetBodyByName(f"link{k}", self.robot) for k in range(1, 7)]
+        self._axis_link_radii = np.array([self._geometry_radius(body) for body in self._axis_links])
+        origins, axes = [], []
+        for joint in self.joints:
+            X_CM = joint.frame_on_child().GetFixedPoseInBodyFrame()
+            axis = np.asarray(joint.revolute_axis(), float)
+            origins.append(X_CM.translation())
+            axes.append(X_CM.rotation().matrix() @ (axis / np.linalg.norm(axis)))
+        self._axis_local = np.array(origins), np.array(axes)
+        context = self.plant_context
+        X_6W = self._axis_links[5].EvalPoseInWorld(context).inverse()
+        hand = plant.GetBodyByName("body", self.gripper)
+        spheres = [self._shape_spheres(hand, X_6W @ hand.EvalPoseInWorld(context))]
+        saved = plant.GetPositions(context, self.gripper).copy()
+        low = np.array([j.position_lower_limits()[0] for j in self.finger_joints])
+        high = np.array([j.position_upper_limits()[0] for j in self.finger_joints])
+        plant.SetPositions(context, self.gripper, 0.5 * (low + high))
+        for finger, travel in zip(self.finger_bodies, high - low):
+            centres, radii = self._shape_spheres(finger, X_6W @ finger.EvalPoseInWorld(context))
+            spheres.append((centres, radii + 0.5 * float(travel)))
+        plant.SetPositions(context, self.gripper, saved)
+        self._axis_hand = np.vstack([c for c, _ in spheres]), np.concatenate([r for _, r in spheres])
+        self._axis_held: dict[tuple, tuple[np.ndarray, np.ndarray]] = {}
+
+    def _axis_points(self, moving: tuple[tuple[str, RigidTransform], ...]):
+        """(spheres' centres in the flange frame K x 3, their radii K) of what moves with the flange: the hand's
+        shapes, then ``moving``'s; kept per what moves."""
+        key = tuple((name, X.GetAsMatrix34().tobytes()) for name, X in moving)
+        arrays = self._axis_held.get(key)
+        if arrays is None:
+            centres, radii = [self._axis_hand[0]], [self._axis_hand[1]]
+            for name, X_6O in moving:
+                c, r = self._shape_spheres(self.objects[name], X_6O)
+                centres.append(c)
+                radii.append(r)
+            if len(self._axis_held) >= 64:
+                self._axis_held.clear()
+            arrays = self._axis_held[key] = (np.vstack(centres), np.concatenate(radii))
+        return arrays
+
+    def axis_radii(self, moving: tuple[tuple[str, RigidTransform], ...] = ()) -> np.ndarray:
+        """Per joint k (m), at the set state: a bound on the distance from joint k's axis of any point joint k moves
+        (links k..6, the hand, and ``moving``: the held object and the food carried on it, each (name, its pose in
+        the flange frame)): the farthest of the spheres that hold them.  Each point's speed is at most
+        sum_k |dq_k| times its distance from axis k, so near the set configuration this bounds the swept motion
+        more tightly than :meth:`lever_radii` (which holds over every configuration)."""
+        if not hasattr(self, "_axis_links"):
+            self._axis_setup()
+        context = self.plant_context
+        X = np.array([body.EvalPoseInWorld(context).GetAsMatrix34() for body in self._axis_links])  # 6 x 3 x 4
+        R, p = X[:, :, :3], X[:, :, 3]
+        p_CM, a_C = self._axis_local
+        origins = np.einsum("kij,kj->ki", R, p_CM) + p  # each joint's axis through its origin, in the world
+        axes = np.einsum("kij,kj->ki", R, a_C)
+        centres, radii = self._axis_points(moving)
+        flange = centres @ R[5].T + p[5]
+        points = np.vstack([p, flange])  # links 1..6 (their origins), the hand and what it holds
+        v = points[None, :, :] - origins[:, None, :]
+        along = np.einsum("kmi,ki->km", v, axes)
+        off = np.sqrt(np.maximum(np.einsum("kmi,kmi->km", v, v) - along * along, 0.0))
+        off += np.concatenate([self._axis_link_radii, radii])[None, :]
+        off[np.arange(6)[:, None] > np.arange(len(points))[None, :]] = 0.0  # joint k moves links k.. and the hand
+        return np.max(off, axis=1) * (1.0 + 1e-9) + 1e-9  # the rounding of the products above, generously
+
     def body_radius(self, name: str) -> float:
         """Largest distance (m) from object ``name``'s frame to any point of its collision shapes."""
         return self._geometry_radius(self.objects[name])
