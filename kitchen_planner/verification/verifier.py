@@ -100,9 +100,6 @@ FOOD_CONTACTS: tuple[TaskContact, ...] = (
 #: How many measured configurations a walk remembers (to not measure one twice); cleared when full; 0: none.
 #: (The exporter's point selection and the check of what it wrote share one table: about 7,600 for the pancake.)
 MEASURED_KEPT = 32768
-#: Whether the step between measured configurations uses the distances from each joint axis at the configuration
-#: measured (Walk._tight_step) where they allow a longer one than the lever radii; False: the lever radii alone.
-TIGHT_STEPS = True
 #: Whether path points the swept bound of a measured configuration covers are left unmeasured (Walk._reach_of);
 #: False measures every one (the same verdicts and reported minima, more signed-distance queries).
 BOUND_SKIPS = True
@@ -473,8 +470,7 @@ class Walk:
         self._state = (0, self._fingerprint())  # grip events so far and what they left (part of a measurement's key)
         self._kept = self.stats  # the walk's own statistics (a trial chord notes into its own until committed)
         # the swept bound from the last measured configuration: (segment, metres of sweep it still covers), None
-        # and the axis radii that hold where the walk is (Walk._travel; None: the lever radii alone)
-        self._reach: tuple[int, float, np.ndarray | None] | None = None
+        self._reach: tuple[int, float] | None = None
         self._last_tilt: tuple[bytes, float | None] | None = None  # (q, tilt budget rad) at the last point passed
         s = self.settings
         self._contact_primitives = {c.primitive for c in (*s.task_contacts, *s.food_contacts)}
@@ -732,7 +728,7 @@ class Walk:
                hold.poured if hold is not None else None)
         known = self._measured.get(key)
         if known is not None:
-            slack, notes, reach, axis = known
+            slack, notes, reach = known
             if key not in self._noted:  # measured by an earlier walk sharing the memo: checked here all the same
                 self._noted.add(key)
                 self.stats.checked += 1
@@ -740,7 +736,7 @@ class Walk:
                 self.stats.note(c, is_contact, label, t)
                 if food:
                     self.stats.note_food(c, is_contact, label, t)
-            self._reach = (self._segment, reach, axis)
+            self._reach = (self._segment, reach)
             return slack
         notes = []
         poses = self._poses_now(q)
@@ -775,12 +771,11 @@ class Walk:
             notes.append((c, is_contact, food))
             slack = min(slack, gap)
         reach = self._reach_of(notes, label)
-        axis = m.axis_radii(self._moving_frames()) if TIGHT_STEPS else None
-        self._reach = (self._segment, reach, axis)
+        self._reach = (self._segment, reach)
         if len(self._measured) >= MEASURED_KEPT:
             self._measured.clear()
         if MEASURED_KEPT:
-            self._measured[key] = (slack, tuple(notes), reach, axis)
+            self._measured[key] = (slack, tuple(notes), reach)
             self._noted.add(key)
         return slack
 
@@ -840,7 +835,7 @@ class Walk:
             return None
         dq = np.asarray(qb, float) - q
         radii = self._radii()
-        sweep, axis = self._travel(dq, reach[2], radii)
+        sweep = float(np.abs(dq) @ radii)
         if sweep > reach[1]:
             return None
         s, hold, label = self.settings, self.hold, self.labels[segment]
@@ -851,54 +846,10 @@ class Walk:
         if tilt is not None and (tilt_budget is None or tilt_budget < float(np.sum(np.abs(dq))) or tilt[0] < 0.0):
             return None  # the tilt budget at q does not cover the turn to qb: measured and checked by _chord
         self._segment = segment
-        self._reach = (segment, reach[1] - sweep, axis)
+        self._reach = (segment, reach[1] - sweep)
         self._last_tilt = (np.asarray(qb, float).tobytes(), tilt[0] if tilt is not None else None)
         self.stats.bounded += 1
         return reach[1] - sweep, (tilt[0] if tilt is not None else None), radii
-
-    def _moving_frames(self) -> tuple[tuple[str, RigidTransform], ...]:
-        """What moves with the flange now, each (name, its pose in the flange frame): the held object and the food
-        bodies carried on it."""
-        hold = self.hold
-        if hold is None:
-            return ()
-        return ((hold.name, hold.X_6O), *self._carried_radii())
-
-    @staticmethod
-    def _growth(a: np.ndarray, radii: np.ndarray) -> np.ndarray:
-        """G_k = sum_{j>k} a_j R_j (m per unit of the chord parameter): how fast any moving point's distance from
-        axis k can change along a chord of |dq| = a (only the joints after k move a point relative to axis k:
-        those before it move both together, joint k turns the point about it)."""
-        return np.r_[np.cumsum((a * radii)[::-1])[::-1][1:], 0.0]
-
-    def _travel(self, dq: np.ndarray, axis: np.ndarray | None, radii: np.ndarray):
-        """(bound m on how far any moving point travels along the chord dq from where the axis radii ``axis``
-        hold (None: the lever radii alone), the axis radii that hold at its end).
-
-        A point's speed is at most sum_k |dq_k| d_k, d_k its distance from axis k; along the chord d_k stays within
-        min(R_k, r_k + s G_k) (:meth:`_growth`; R_k the lever radii, which hold over every configuration), so the
-        point travels at most min(sum_k |dq_k| R_k, sum_k |dq_k| r_k + A / 2), A = sum_k |dq_k| G_k."""
-        a = np.abs(dq)
-        whole = float(a @ radii)
-        if axis is None:
-            return whole, None
-        growth = self._growth(a, radii)
-        return min(whole, float(a @ axis) + 0.5 * float(a @ growth)), np.minimum(radii, axis + growth)
-
-    def _tight_step(self, dq: np.ndarray, advance: float, radii: np.ndarray) -> float:
-        """The largest step (a fraction of the chord dq) over which no moving point can travel more than
-        ``advance`` (m), by the axis radii where the walk is (:meth:`KitchenModel.axis_radii` at the configuration
-        just measured) rather than the lever radii: over a step s a point travels at most b s + A s^2 / 2 with
-        b = sum_k |dq_k| r_k and A = sum_k |dq_k| G_k (:meth:`_travel`), so the step is the root of
-        b s + A s^2 / 2 = advance.  0 without axis radii (the lever radii's step then holds)."""
-        axis = self._reach[2] if self._reach is not None else None
-        if axis is None:
-            return 0.0
-        a = np.abs(dq)
-        b = float(a @ axis)
-        A = float(a @ self._growth(a, radii))
-        root = b + math.sqrt(b * b + 2.0 * A * advance)
-        return 2.0 * advance / root if root > 0.0 else 0.0
 
     def _tilt(self, q, label: SegmentLabel, next_segment_pours: bool):
         """(tilt budget left, tilt) (rad), None when no tilt rule applies."""
@@ -944,7 +895,7 @@ class Walk:
             du = 1.0
             if sweep > 0.0:
                 advance = max(slack, s.min_advance_m)
-                du = max(advance / sweep, self._tight_step(dq, advance, radii))
+                du = advance / sweep
                 st.shortfall = max(st.shortfall, advance - slack)
             tilt = self._tilt(q, label, next_pours)
             if tilt is not None:
