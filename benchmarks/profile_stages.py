@@ -2,7 +2,8 @@
 
     cd /work/main && python3 benchmarks/profile_stages.py analysis [--recipes 4] [--repeat 15]
     cd /work/main && python3 benchmarks/profile_stages.py plan [-- kitchen-planner plan arguments]
-    cd /work/main && python3 benchmarks/profile_stages.py plan-stages
+    cd /work/main && python3 benchmarks/profile_stages.py plan-stages [--save /tmp/pancake.pkl]
+    cd /work/main && python3 benchmarks/profile_stages.py verify-stages /tmp/pancake.pkl [--repeat 3]
 
 ``analysis`` times every recipe of tests/data/webstyle/dev/ once, then profiles ``analyze_file`` on the
 ``--recipes`` slowest (per recipe), ``--repeat`` times each after a warm-up.  ``plan`` profiles
@@ -11,7 +12,11 @@ Both print the share of each stage (cumulative time of the functions that make i
 indented) and the functions with the most own time, on the CPU clock by default (``--timer wall``
 otherwise).  cProfile slows pure-Python code more than compiled calls, so the Python shares are upper
 bounds.  ``plan-stages`` times the command's top-level stages in CPU without a profiler, with the verifier's
-signed-distance queries of each (``kitchen-planner plan --profile`` prints the same stages' CPU seconds).
+signed-distance queries of each (``kitchen-planner plan --profile`` prints the same stages' CPU seconds);
+``--save`` keeps the plan and its layout (pickle).  ``verify-stages`` times verification and the job file's point
+selection and check on a saved plan, ``--repeat`` times in one process with one verifier, so that a change to the
+verifier can be compared without planning again (on this shared machine compare runs of one process, interleaved:
+CPU seconds move by 15 % with the other sessions' load).
 benchmarks/PROFILE.md reads these figures.
 """
 
@@ -148,7 +153,49 @@ def profile_plan(cli_arguments: list[str]) -> None:
     report(pstats.Stats(profile), PLAN_STAGES, whole)
 
 
-def time_plan_stages() -> None:
+def _count_queries(counts: list[int]) -> None:
+    """Count the verifier's signed-distance queries (one a measured configuration) into counts[0]."""
+    from kitchen_planner.verification.model import KitchenModel
+
+    contacts = KitchenModel.contacts
+
+    def counted(self, *args, **kwargs):
+        counts[0] += 1
+        return contacts(self, *args, **kwargs)
+
+    KitchenModel.contacts = counted
+
+
+def time_verify_stages(path: str, repeat: int) -> None:
+    """Verification and the job file's selection and check of a saved plan (plan-stages --save), ``repeat`` times."""
+    import logging
+    import pickle
+
+    from kitchen_planner.export import program
+    from kitchen_planner.export.job_file import job_file_text
+    from kitchen_planner.planning.verify import verify_plan
+    from kitchen_planner.verification import Verifier, VerifierSettings
+
+    logging.getLogger("drake").setLevel(logging.WARNING)
+    with open(path, "rb") as stream:
+        plan, layout = pickle.load(stream)
+    verifier = Verifier(layout, VerifierSettings(), foods=plan.foods)
+    queries = [0]
+    _count_queries(queries)
+    rows = []
+    for run in range(repeat):
+        program._CACHE.clear()  # the job file's selection is cached per plan: select again
+        started, before = time.process_time(), queries[0]
+        verify_plan(plan, layout, verifier=verifier)
+        middle, between = time.process_time(), queries[0]
+        job_file_text(plan, verify=verifier)
+        rows.append((middle - started, between - before, time.process_time() - middle, queries[0] - between))
+        print(f"run {run + 1}: verification {rows[-1][0]:6.2f} s CPU ({rows[-1][1]} queries), "
+              f"job file {rows[-1][2]:6.2f} s CPU ({rows[-1][3]} queries)", flush=True)
+    print(f"least: verification {min(r[0] for r in rows):.2f} s, job file {min(r[2] for r in rows):.2f} s")
+
+
+def time_plan_stages(save: str | None = None) -> None:
     """The plan command's top-level stages timed in CPU without a profiler (what the profile's shares scale)."""
     import logging
 
@@ -159,18 +206,10 @@ def time_plan_stages() -> None:
     from kitchen_planner.planning.planner import PlannerOptions, plan_recipe_with_stats
     from kitchen_planner.planning.verify import verify_plan
 
-    from kitchen_planner.verification.model import KitchenModel
-
     logging.getLogger("drake").setLevel(logging.WARNING)
     rows = []
     queries = [0]  # the verifier's signed-distance queries (one a measured configuration)
-    contacts = KitchenModel.contacts
-
-    def counted(self, *args, **kwargs):
-        queries[0] += 1
-        return contacts(self, *args, **kwargs)
-
-    KitchenModel.contacts = counted
+    _count_queries(queries)
 
     def stage(label, function):
         started, before = time.process_time(), queries[0]
@@ -183,6 +222,11 @@ def time_plan_stages() -> None:
         analysis = stage("recipe analysis", lambda: analyze_file(ROOT / "examples/pancake.txt"))
         layout = stage("kitchen composition", lambda: compose_kitchen(analysis, seed=0).layout)
         plan, _ = stage("planning", lambda: plan_recipe_with_stats(analysis, layout, PlannerOptions(seed=0)))
+        if save:
+            import pickle
+
+            with open(save, "wb") as stream:
+                pickle.dump((plan, layout), stream)
         stage("verification", lambda: verify_plan(plan, layout))
         stage("export (job file)", lambda: export.write_job_file(plan, "/tmp/p.job"))
     except KitchenPlannerError as error:
@@ -196,18 +240,24 @@ def time_plan_stages() -> None:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("what", choices=("analysis", "plan", "plan-stages"))
+    parser.add_argument("what", choices=("analysis", "plan", "plan-stages", "verify-stages"))
+    parser.add_argument("--save", default=None, help="plan-stages: keep the plan and layout in this file (pickle)")
     parser.add_argument("--recipes", type=int, default=4, help="analysis: how many of the slowest dev recipes")
-    parser.add_argument("--repeat", type=int, default=15, help="analysis: profiled runs of each")
+    parser.add_argument("--repeat", type=int, default=None,
+                        help="analysis: profiled runs of each (15); verify-stages: runs (3)")
     parser.add_argument("--timer", choices=tuple(_TIMER), default="cpu", help="the profiler's clock")
     parser.add_argument("cli", nargs="*", help="plan: the command's arguments (after --)")
     arguments = parser.parse_args()
     global _timer_name
     _timer_name = arguments.timer
     if arguments.what == "analysis":
-        profile_analysis(arguments.recipes, arguments.repeat)
+        profile_analysis(arguments.recipes, arguments.repeat or 15)
     elif arguments.what == "plan-stages":
-        time_plan_stages()
+        time_plan_stages(arguments.save)
+    elif arguments.what == "verify-stages":
+        if len(arguments.cli) != 1:
+            parser.error("verify-stages needs the file plan-stages --save wrote")
+        time_verify_stages(arguments.cli[0], arguments.repeat or 3)
     else:
         profile_plan(arguments.cli)
 
