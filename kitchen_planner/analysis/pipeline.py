@@ -12,6 +12,7 @@ import re
 import time
 from pathlib import Path
 
+from kitchen_planner.analysis.collector import collector_paused
 from kitchen_planner.analysis.exclusions import refine_exclusion
 from kitchen_planner.analysis.extraction import Extractor
 from kitchen_planner.analysis.morphology import tokenize
@@ -40,6 +41,7 @@ def load_default_vocabulary() -> Vocabulary:
     return _cached_vocabulary(None)
 
 
+@collector_paused
 def analyze_recipe(recipe: Recipe, vocabulary: Vocabulary | None = None) -> RecipeAnalysis:
     """Analyse a parsed recipe into tasks, step by step and sentence by sentence."""
     started = time.perf_counter()
@@ -407,6 +409,7 @@ def analyze_text(text: str, source: str = "<text>", vocabulary: Vocabulary | Non
     return analyze_recipe(parse_recipe_text(text, source), vocabulary)
 
 
+@collector_paused
 def analyze_file(path: str | Path, vocabulary: Vocabulary | None = None) -> RecipeAnalysis:
     """Read and analyse one recipe file (recipe data, JSON-LD or HTML; UTF-8, Shift_JIS or EUC-JP)."""
     return analyze_recipe(read_recipe(path), vocabulary)
