@@ -179,6 +179,19 @@ def test_workers_leave_ctrl_c_to_the_parent():
     assert [result.value for result in results] == ["ignored"] * 3
 
 
+def frozen_and_collecting(item: str) -> tuple[bool, bool]:
+    """Runs in a worker: (whether what it inherited is out of the collector's reach, whether it still collects)."""
+    import gc
+
+    return gc.get_freeze_count() > 0, gc.isenabled()
+
+
+def test_workers_keep_what_they_inherit_out_of_the_collector_and_still_collect():
+    """A forked worker's collector walking the inherited heap copies the parent's pages: it is frozen at start."""
+    results = list(iter_map(frozen_and_collecting, ["a", "b", "c"], jobs=2, chunksize=1))
+    assert [result.value for result in results] == [(True, True)] * 3
+
+
 def test_a_consumer_that_stops_early_does_not_wait_for_the_chunk_in_progress():
     import time
 

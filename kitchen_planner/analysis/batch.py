@@ -121,8 +121,20 @@ def iter_map(function: Callable[[Any], Any], items: Iterable[Any], *, jobs: int 
 
 
 def _ignore_interrupts() -> None:
-    """Worker initialiser: Ctrl-C is the parent's to handle (no traceback from every worker)."""
+    """Ctrl-C is the parent's to handle (no traceback from every worker)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def _start_worker() -> None:
+    """Worker initialiser: Ctrl-C ignored, and what the worker inherited from the parent (the vocabulary, the
+    word caches, the modules) moved out of the cyclic collector's reach (``gc.freeze``).  A forked worker
+    shares those pages with the parent until it writes to them; the collector's passes would walk every
+    inherited object, writing to each one's header, and so copy the parent's heap page by page and pay for it
+    in every worker.  The worker's own values are collected as before."""
+    import gc
+
+    _ignore_interrupts()
+    gc.freeze()
 
 
 _abandoned_pools = 0
@@ -174,7 +186,7 @@ def _iter_processes(function, items, jobs, ordered, chunksize, window) -> Iterat
 
     _register_compact_sentences()
     task = functools.partial(_run_chunk, function)
-    pool = ProcessPoolExecutor(max_workers=jobs, initializer=_ignore_interrupts)
+    pool = ProcessPoolExecutor(max_workers=jobs, initializer=_start_worker)
     _running_pools.add(pool)
     finished = False
     try:
