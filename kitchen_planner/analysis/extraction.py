@@ -158,6 +158,7 @@ def _separate_circled(text: str) -> str:
 _ASIDE = re.compile(r"\(([^()]*)\)")
 _LENTICULAR = re.compile(r"【([^】]+)】")
 _QUANTITY = step_quantity_pattern()
+_DIGIT = re.compile(r"\d")  # the S-number, quantity and step-reference patterns all need one (\d, as they write it)
 _GODAN_FROM_RENYOU = {"い": "う", "き": "く", "ぎ": "ぐ", "し": "す", "ち": "つ", "に": "ぬ", "び": "ぶ", "み": "む", "り": "る"}
 _RENYOU_ENDINGS = set(_GODAN_FROM_RENYOU) | set("えけげせてねべめれぜでじ")
 _HALF = "半"
@@ -216,6 +217,7 @@ class _Span:
 
 def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits) -> list[_Span]:
     spans: list[_Span] = []
+    numbered = text if _DIGIT.search(text) else ""  # what the number patterns search: each needs a digit
 
     def free(start: int, end: int) -> bool:
         return all(end <= s.start or start >= s.end for s in spans)
@@ -242,13 +244,13 @@ def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits) 
             continue
         inner = fold_width(match.group(1).strip())  # 【3】の豚肉: a step reference in lenticular brackets
         spans.append(bracketed(match, inner, inner.isdigit() and 1 <= int(inner) <= max(step_count, 1)))
-    for match in units.compound_duration_pattern.finditer(text):  # 1分30秒: one duration, not 30秒 alone
+    for match in units.compound_duration_pattern.finditer(numbered):  # 1分30秒: one duration, not 30秒 alone
         parts = units.compound_duration(match.group(0))
         if parts and free(match.start(), match.end()) and not _rules().quantity_before.search(text[:match.start()]):
             spans.append(_Span(match.start(), match.end(), "number",
                                (_code(CodeType.S, -1, "".join(number + unit for number, unit in parts),
                                      match.group(0), role=Role.MODIFIER, start=match.start()),), "number"))
-    for match in units.number_pattern.finditer(text):
+    for match in units.number_pattern.finditer(numbered):
         if not free(match.start(), match.end()) or _rules().quantity_before.search(text[:match.start()]):
             continue
         unit = units.headword(match.group(3))
@@ -265,16 +267,16 @@ def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits) 
             spans.append(_Span(match.start(), match.end(), "number",
                                (_code(CodeType.S, -1, match.group(0), match.group(0), role=Role.MODIFIER,
                                      start=match.start()),), "number"))
-    for match in _QUANTITY.finditer(text):
+    for match in _QUANTITY.finditer(numbered):
         if free(match.start(), match.end()):
             spans.append(_Span(match.start(), match.end(), "quantity"))
-    for match in _STEP_RANGE.finditer(text):  # spec 3a rule 10: each step of the range, as written
+    for match in _STEP_RANGE.finditer(numbered):  # spec 3a rule 10: each step of the range, as written
         first, last = int(match.group(1)), int(match.group(2))
         if free(match.start(), match.end()) and 1 <= first < last <= max(step_count, 1):
             spans.append(_Span(match.start(), match.end(), "ref",
                                tuple(_code(CodeType.F, -1, f"@{ref}", match.group(0), ref=ref, start=match.start())
                                      for ref in range(first, last + 1)), "reference"))
-    for match in _STEP_REF.finditer(text):
+    for match in _STEP_REF.finditer(numbered):
         number_text = match.group(1) or match.group(2)
         start = match.start(1) if match.group(1) else match.start(2)
         end = match.end()
