@@ -23,6 +23,7 @@ from pathlib import Path
 from kitchen_planner.analysis.inference import NOT_THINGS, default_heads, infer_noun
 from kitchen_planner.analysis.measures import SUnits, s_units, step_quantity_pattern
 from kitchen_planner.analysis.morphology import tokenize, tokenize_word, word_keys
+from kitchen_planner.analysis.namecache import food_tails, mention_runs
 from kitchen_planner.analysis.phrases import default_phrases
 from kitchen_planner.analysis.reader import LEADING_MARKS
 from kitchen_planner.analysis.textnorm import fold_width
@@ -526,18 +527,9 @@ class Extractor:
         found: dict[tuple[str, ...], list[RecipeWord]] = {}
         dish = surface_key(self.recipe.name)
         for word in self.lexicon.words:
-            morphemes = tokenize_word(word.name)
-            keys = word.keys
-            for size in range(1, len(keys)):
-                suffix = keys[-size:]
-                tail = morphemes[-size:]
-                if tail[0].pos1 in ("名詞",) and sum(len(m.surface) for m in tail) >= 1:
-                    found.setdefault(suffix, []).append(word)
-                prefix = keys[:size]
-                head = morphemes[:size]
-                if all(m.pos1 == "名詞" for m in head) and sum(len(m.surface) for m in head) >= 2 and \
-                        not _names_the_dish(prefix, dish):
-                    found.setdefault(prefix, []).append(word)
+            for run, is_prefix in mention_runs(word.name):  # suffixes on a noun, prefixes of nouns (namecache.py)
+                if not (is_prefix and _names_the_dish(run, dish)):
+                    found.setdefault(run, []).append(word)
         made = self._made_components()
         return {keys: words[0] for keys, words in found.items()
                 if len({w.name for w in words}) == 1 and keys not in self._ingredient_by_keys and
@@ -573,14 +565,10 @@ class Extractor:
         endings = _making_words()
         made = set()
         for word in self.lexicon.words:
-            morphemes = tokenize_word(word.name)
-            for size in range(1, len(morphemes)):
-                tail = "".join(m.surface for m in morphemes[-size:])
-                if not any(e.type in (CodeType.A, CodeType.F) for e in self.vocabulary.lookup_word(tail)):
-                    continue
+            for tail, spelled, keyed in food_tails(word.name, self.vocabulary):  # suffixes the vocabulary has
                 if tail in lines or any(tail + ending in text for text in texts for ending in endings):
-                    made.add(surface_key(tail))
-                    made.add("".join(m.key for m in morphemes[-size:]))
+                    made.add(spelled)
+                    made.add(keyed)
         self._made = frozenset(made)
         return self._made
 
