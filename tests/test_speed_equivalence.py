@@ -5,7 +5,9 @@
   full search there; and its search, which stops growing a run as soon as no form starts with it and keeps
   what it learnt of each run of surfaces, finds what looking up every run of every length finds;
 - the Sequencer's per-row tables (made once from the vocabulary) answer as parsing the rows did, and its
-  conditional-marker pre-filter skips only items that have no marker.
+  conditional-marker pre-filter skips only items that have no marker;
+- (session 8) the sentence-ending tables' particle-tail memo, the digit gate of the number patterns, the
+  per-name walks of ingredient names and ``lookup_word``'s per-word answers give what computing afresh gives.
 """
 
 from __future__ import annotations
@@ -173,3 +175,79 @@ def test_conditional_marker_prefilter_skips_only_items_without_a_marker(monkeypa
             marked += bool(answer)
             assert let_through or answer == "", (text, surface, answer)
     assert marked >= (5 if table_starts else 3), "the sentences have conditional markers"
+
+
+# -- session 8 shortcuts ------------------------------------------------------------------------------------
+
+def test_particle_tail_memo_answers_as_computing_afresh():
+    """The last (text, end) answer of ``_particle_tail_starts`` is given again only for the same text and end."""
+    from kitchen_planner.analysis import phrases
+
+    rng = random.Random(8)
+    pieces = ["ね", "よ", "です", "ますよ", "ね♪", "！", "。", "\n", "焼く", "美味しい", "か"]
+    texts = ["".join(rng.choice(pieces) for _ in range(rng.randint(0, 6))) for _ in range(300)]
+    for text in texts + texts[::-1]:
+        for end in (len(text), max(0, len(text) - 1), len(text)):
+            assert phrases._particle_tail_starts(text, end) == tuple(phrases._tail_starts(text, end))
+    phrases_ending = ("美味しい", "焼く")
+    ending = phrases.PhraseEnding(phrases_ending)
+
+    def afresh(text):
+        ends = [len(text)] + ([len(text) - 1] if text.endswith("\n") else [])
+        return any(text.endswith(phrases_ending, 0, position) for end in ends
+                   for position in phrases._tail_starts(text, end))
+
+    for text in texts:  # asked twice in a row, then after another text: the answer computed afresh each time
+        assert ending.search(text) == ending.search(text) == afresh(text)
+        ending.search("美味しいですよ♪")
+        assert ending.search(text) == afresh(text)
+    assert any(afresh(text) for text in texts) and not all(afresh(text) for text in texts)
+
+
+def test_digit_gate_skips_only_sentences_the_number_patterns_cannot_match():
+    """_special_spans searches its number, quantity and step patterns only in text with a digit: none of them
+    matches anywhere in a text without one."""
+    from kitchen_planner.analysis import extraction
+
+    units = extraction.vocabulary_s_units(load_default_vocabulary())
+    patterns = (units.compound_duration_pattern, units.number_pattern, extraction._QUANTITY,
+                extraction._STEP_RANGE, extraction._STEP_REF)
+    rng = random.Random(12)
+    alphabet = "大さじ小分秒時間度回個枚杯〜-~ のをに手順工程ステップ( )【】%gml.半/" + "一二三十"
+    for _ in range(3000):
+        text = "".join(rng.choice(alphabet) for _ in range(rng.randint(1, 20)))
+        assert not extraction._DIGIT.search(text)
+        assert not any(pattern.search(text) for pattern in patterns), text
+    for text in ("大さじ1", "3分", "1分30秒", "2の鍋", "手順2", "1〜3を", "１０分"):  # and with one they do
+        folded = extraction.fold_width(text)
+        assert extraction._DIGIT.search(folded) and any(pattern.search(folded) for pattern in patterns)
+
+
+def test_per_name_walks_equal_walking_the_name_again():
+    """namecache's short-mention runs and food tails, kept per name, are what the extractor's walk gives."""
+    from kitchen_planner.analysis.extraction import CodeType
+    from kitchen_planner.analysis.morphology import tokenize_word
+    from kitchen_planner.analysis.namecache import food_tails, mention_runs
+
+    vocabulary = load_default_vocabulary()
+    for name in ("鶏もも肉", "中濃ソース", "薄口しょうゆ", "ホットケーキミックス", "塩", "合いびき肉", "カレールウ",
+                 "豚バラ薄切り肉", "トマトケチャップ", "むね肉"):
+        morphemes = tokenize_word(name)
+        keys = tuple(m.key for m in morphemes)
+        walked = []
+        for size in range(1, len(keys)):
+            tail = morphemes[-size:]
+            if tail[0].pos1 == "名詞" and sum(len(m.surface) for m in tail) >= 1:
+                walked.append((keys[-size:], False))
+            head = morphemes[:size]
+            if all(m.pos1 == "名詞" for m in head) and sum(len(m.surface) for m in head) >= 2:
+                walked.append((keys[:size], True))
+        assert mention_runs(name) == tuple(walked)
+        tails = []
+        for size in range(1, len(morphemes)):
+            tail = "".join(m.surface for m in morphemes[-size:])
+            if any(e.type in (CodeType.A, CodeType.F) for e in vocabulary.lookup_word(tail)):
+                tails.append((tail, surface_key(tail), "".join(m.key for m in morphemes[-size:])))
+        assert food_tails(name, vocabulary) == tuple(tails)
+    assert any(food_tails(name, vocabulary) for name in ("中濃ソース", "薄口しょうゆ"))  # the walk finds some
+

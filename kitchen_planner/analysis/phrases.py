@@ -172,8 +172,23 @@ _FINAL_PARTICLES = tuple(FINAL_PARTICLES.split("|"))
 _CLOSING_MARKS = frozenset(CLOSING_MARKS)
 
 
-def _particle_tail_starts(text: str, end: int) -> list[int]:
-    """Every position from which ``text[:end]`` is only final particles, then only closing marks."""
+def _particle_tail_starts(text: str, end: int) -> tuple[int, ...]:
+    """Every position from which ``text[:end]`` is only final particles, then only closing marks.
+
+    Several ending tables ask this of the same sentence one after the other (sufficient, decisive comment,
+    not-procedure end): the last answer is kept and given again for the same text and end."""
+    last = _last_tail_starts[0]
+    if last[1] == end and last[0] == text:
+        return last[2]
+    found = tuple(_tail_starts(text, end))
+    _last_tail_starts[0] = (text, end, found)
+    return found
+
+
+_last_tail_starts: list = [("", -1, ())]  # one (text, end, answer), replaced whole (no torn read across threads)
+
+
+def _tail_starts(text: str, end: int) -> list[int]:
     start = end
     while start > 0 and text[start - 1] in _CLOSING_MARKS:
         start -= 1
