@@ -251,3 +251,15 @@ def test_per_name_walks_equal_walking_the_name_again():
         assert food_tails(name, vocabulary) == tuple(tails)
     assert any(food_tails(name, vocabulary) for name in ("中濃ソース", "薄口しょうゆ"))  # the walk finds some
 
+
+def test_lookup_word_answers_once_per_word_as_looking_up_afresh():
+    """Vocabulary.lookup_word keeps its answer per word: the same entries as the look-up it skips, and the kept
+    answers are not pickled with the vocabulary."""
+    import pickle
+
+    vocabulary = load_default_vocabulary()
+    words = ("塩", "しょうゆ", "醤油", "フライパン", "切る", "きる", "焼き", "中濃ソース", "ソース", "ＨＭ", "存在しない語", "")
+    for word in words + words:
+        assert vocabulary.lookup_word(word) == vocabulary._lookup_word(word)
+    assert any(vocabulary.lookup_word(word) for word in words) and not vocabulary.lookup_word("存在しない語")
+    assert "_words" not in pickle.loads(pickle.dumps(vocabulary)).__getstate__()

@@ -89,7 +89,7 @@ def surface_key(text: str) -> str:
 #: What a Vocabulary caches (rows and shards decoded, rows made into entries, answers about starts of
 #: forms): never pickled.
 _ENTRY_CACHES = ("_blocks", "_opened", "_made", "_by_type", "_by_id", "_starts", "_begins", "_spellings",
-                 "_entries_of")
+                 "_entries_of", "_words")
 _STARTS_LIMIT = 200_000  # distinct tokens or texts answered; then started afresh
 
 #: One table row as the compiled index keeps it: (code type, id, word, variants, attributes, source).
@@ -145,6 +145,7 @@ class Vocabulary:
         object.__setattr__(self, "_begins", {})
         object.__setattr__(self, "_spellings", {})
         object.__setattr__(self, "_entries_of", {})  # rows of one match -> their entries
+        object.__setattr__(self, "_words", {})  # word -> lookup_word's answer
 
     def _row(self, row: int) -> RowTuple:
         """Row number ``row`` as a plain tuple (its block decoded once)."""
@@ -200,7 +201,14 @@ class Vocabulary:
         return (entry.word, *entry.variants)
 
     def lookup_word(self, word: str) -> tuple[VocabEntry, ...]:
-        """Entries whose headword or a variant is ``word`` (by lemma keys or spelling)."""
+        """Entries whose headword or a variant is ``word`` (by lemma keys or spelling), answered once per word
+        (ingredient names, compound verbs' parts and inferred nouns are asked again and again)."""
+        found = self._words.get(word)
+        if found is None:
+            found = _kept(self._words, word, self._lookup_word(word))
+        return found
+
+    def _lookup_word(self, word: str) -> tuple[VocabEntry, ...]:
         spelled = surface_key(word)
         opened = self._opened
         found = list((opened.get(spelled[:1]) or self._shard(spelled[:1]))[1].get(spelled, ()))
