@@ -23,6 +23,7 @@ from pathlib import Path
 from kitchen_planner.analysis.inference import NOT_THINGS, default_heads, infer_noun
 from kitchen_planner.analysis.measures import SUnits, s_units, step_quantity_pattern
 from kitchen_planner.analysis.morphology import tokenize, tokenize_word, word_keys
+from kitchen_planner.analysis.namecache import food_tails, mention_runs
 from kitchen_planner.analysis.phrases import default_phrases
 from kitchen_planner.analysis.reader import LEADING_MARKS
 from kitchen_planner.analysis.textnorm import fold_width
@@ -158,6 +159,7 @@ def _separate_circled(text: str) -> str:
 _ASIDE = re.compile(r"\(([^()]*)\)")
 _LENTICULAR = re.compile(r"【([^】]+)】")
 _QUANTITY = step_quantity_pattern()
+_DIGIT = re.compile(r"\d")  # the S-number, quantity and step-reference patterns all need one (\d, as they write it)
 _GODAN_FROM_RENYOU = {"い": "う", "き": "く", "ぎ": "ぐ", "し": "す", "ち": "つ", "に": "ぬ", "び": "ぶ", "み": "む", "り": "る"}
 _RENYOU_ENDINGS = set(_GODAN_FROM_RENYOU) | set("えけげせてねべめれぜでじ")
 _HALF = "半"
@@ -218,6 +220,7 @@ class _Span:
 
 def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits) -> list[_Span]:
     spans: list[_Span] = []
+    numbered = text if _DIGIT.search(text) else ""  # what the number patterns search: each needs a digit
 
     def free(start: int, end: int) -> bool:
         return all(end <= s.start or start >= s.end for s in spans)
@@ -244,13 +247,13 @@ def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits) 
             continue
         inner = fold_width(match.group(1).strip())  # 【3】の豚肉: a step reference in lenticular brackets
         spans.append(bracketed(match, inner, inner.isdigit() and 1 <= int(inner) <= max(step_count, 1)))
-    for match in units.compound_duration_pattern.finditer(text):  # 1分30秒: one duration, not 30秒 alone
+    for match in units.compound_duration_pattern.finditer(numbered):  # 1分30秒: one duration, not 30秒 alone
         parts = units.compound_duration(match.group(0))
         if parts and free(match.start(), match.end()) and not _rules().quantity_before.search(text[:match.start()]):
             spans.append(_Span(match.start(), match.end(), "number",
                                (_code(CodeType.S, -1, "".join(number + unit for number, unit in parts),
                                      match.group(0), role=Role.MODIFIER, start=match.start()),), "number"))
-    for match in units.number_pattern.finditer(text):
+    for match in units.number_pattern.finditer(numbered):
         if not free(match.start(), match.end()) or _rules().quantity_before.search(text[:match.start()]):
             continue
         unit = units.headword(match.group(3))
@@ -267,16 +270,16 @@ def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits) 
             spans.append(_Span(match.start(), match.end(), "number",
                                (_code(CodeType.S, -1, match.group(0), match.group(0), role=Role.MODIFIER,
                                      start=match.start()),), "number"))
-    for match in _QUANTITY.finditer(text):
+    for match in _QUANTITY.finditer(numbered):
         if free(match.start(), match.end()):
             spans.append(_Span(match.start(), match.end(), "quantity"))
-    for match in _STEP_RANGE.finditer(text):  # spec 3a rule 10: each step of the range, as written
+    for match in _STEP_RANGE.finditer(numbered):  # spec 3a rule 10: each step of the range, as written
         first, last = int(match.group(1)), int(match.group(2))
         if free(match.start(), match.end()) and 1 <= first < last <= max(step_count, 1):
             spans.append(_Span(match.start(), match.end(), "ref",
                                tuple(_code(CodeType.F, -1, f"@{ref}", match.group(0), ref=ref, start=match.start())
                                      for ref in range(first, last + 1)), "reference"))
-    for match in _STEP_REF.finditer(text):
+    for match in _STEP_REF.finditer(numbered):
         number_text = match.group(1) or match.group(2)
         start = match.start(1) if match.group(1) else match.start(2)
         end = match.end()
@@ -544,18 +547,9 @@ class Extractor:
         found: dict[tuple[str, ...], list[RecipeWord]] = {}
         dish = surface_key(self.recipe.name)
         for word in self.lexicon.words:
-            morphemes = tokenize_word(word.name)
-            keys = word.keys
-            for size in range(1, len(keys)):
-                suffix = keys[-size:]
-                tail = morphemes[-size:]
-                if tail[0].pos1 in ("名詞",) and sum(len(m.surface) for m in tail) >= 1:
-                    found.setdefault(suffix, []).append(word)
-                prefix = keys[:size]
-                head = morphemes[:size]
-                if all(m.pos1 == "名詞" for m in head) and sum(len(m.surface) for m in head) >= 2 and \
-                        not _names_the_dish(prefix, dish):
-                    found.setdefault(prefix, []).append(word)
+            for run, is_prefix in mention_runs(word.name):  # suffixes on a noun, prefixes of nouns (namecache.py)
+                if not (is_prefix and _names_the_dish(run, dish)):
+                    found.setdefault(run, []).append(word)
         made = self._made_components()
         return {keys: words[0] for keys, words in found.items()
                 if len({w.name for w in words}) == 1 and keys not in self._ingredient_by_keys and
@@ -591,14 +585,10 @@ class Extractor:
         endings = _making_words()
         made = set()
         for word in self.lexicon.words:
-            morphemes = tokenize_word(word.name)
-            for size in range(1, len(morphemes)):
-                tail = "".join(m.surface for m in morphemes[-size:])
-                if not any(e.type in (CodeType.A, CodeType.F) for e in self.vocabulary.lookup_word(tail)):
-                    continue
+            for tail, spelled, keyed in food_tails(word.name, self.vocabulary):  # suffixes the vocabulary has
                 if tail in lines or any(tail + ending in text for text in texts for ending in endings):
-                    made.add(surface_key(tail))
-                    made.add("".join(m.key for m in morphemes[-size:]))
+                    made.add(spelled)
+                    made.add(keyed)
         self._made = frozenset(made)
         return self._made
 
