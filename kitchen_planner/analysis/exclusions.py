@@ -218,6 +218,8 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
             return ExclusionDecision(Exclusion.COMMENT, "advice on an operation instructed before (〜した状態で行う)")
         if _explains_a_consequence(morphemes, result):
             return ExclusionDecision(Exclusion.COMMENT, "a consequence explained (〜と/〜ば, then no operation)")
+        if _eats_what_its_clauses_describe(morphemes, result):
+            return ExclusionDecision(Exclusion.COMMENT, "tells the reader to eat the food its clauses describe")
         return decision
     if result.tasks:
         if reason is Exclusion.CONDITIONAL and _past_statement(morphemes):
@@ -650,6 +652,16 @@ def _describes_an_act(morphemes: tuple[Morpheme, ...], result: SentenceTasks) ->
                   for h in heads)
     head = _predicate_head(morphemes)
     return subject and head is not None and not _carries_a_task(result.tasks, head)
+
+
+def _eats_what_its_clauses_describe(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+    """The predicate tells the reader to eat (remark_shapes.tsv eating) and every task ends a relative clause of
+    what is eaten or when: 「冷たく冷えたところをいただきましょう」 (rule 14's 冷えた is a task only before an
+    instruction); 「器に盛って、熱々を食べてください」 keeps its 盛る (a て-form, no relative clause)."""
+    head = _predicate_head(morphemes)
+    if not result.tasks or head is None or head.key not in _shapes().eating or _carries_a_task(result.tasks, head):
+        return False
+    return all(_relative_head(morphemes, t) >= 0 for t in result.tasks)
 
 
 def _is_potential(morphemes: tuple[Morpheme, ...], head: Morpheme) -> bool:
