@@ -475,3 +475,51 @@ def test_a_ladle_dips_into_a_deep_pot_within_a_wider_tolerance_than_into_the_mix
     assert dip("pot").position_tolerance_m == pytest.approx(library.LADLE_DEEP_DIP_TOLERANCE_M)
     assert dip("mixing_bowl").position_tolerance_m == pytest.approx(0.004)
     assert library.LADLE_DEEP_DIP_TOLERANCE_M < library.LADLE_DIP_M - 0.035  # the cup (35 mm) stays off the floor
+
+
+@pytest.mark.slow
+def test_a_ladle_dips_into_the_pot_beside_the_robot_from_the_pose_above_it():
+    """Boiled food ladled out of the pot into a bowl (「ゆでたブロッコリーを容器に入れる」, shared puripuri-7): the pot
+    stands on the burner 0.27 m from the robot's base, so the configuration nearest the one above the pot puts the
+    arm through the pot's wall, and every seed pulled towards it converged on it (E601 'ladle dip in pot').  The
+    second IK round solves each wide seed staying near that seed, another branch of the arm: the dip is reached,
+    the cup inside the pot within the key pose's tolerance, level within the dip's angle, clear at the scoop's
+    bounds."""
+    import numpy as np
+
+    from kitchen_planner.planning.clearance import apply_pair_bounds
+    from kitchen_planner.planning.ik import solve_ik
+    from kitchen_planner.planning.kitchen import compose_kitchen
+    from kitchen_planner.planning.planner import PlannerOptions, RecipePlanner
+
+    recipe = analysis("r", ["水", "ブロッコリー"], [
+        [["add", "A:水", "F:ブロッコリー", "E:鍋"], ["parboil", "S:3分"]],
+        [["add", "F:ブロッコリー", "U:容器"]]])
+    kitchen = compose_kitchen(recipe)
+    resolved, _ = resolve_recipe(ObjectDatabase.from_layout(kitchen.layout, recipe), recipe)
+    task = resolved[-1]
+    assert task.executable and task.sources == ("pot",) and task.tool == "ladle", task
+    planner = RecipePlanner(kitchen.layout, PlannerOptions())
+    motion = library.task_motion(task, planner.frames)
+    scoop = next(p for p in motion.primitives if p.name == "scoop")
+    for primitive in motion.primitives[:motion.primitives.index(scoop)]:
+        if primitive.name == "grab":
+            planner.grasp(primitive.grasp_object, planner.q)
+        elif primitive.key_poses:
+            planner.motion(2, 0, "add", primitive, None, "add")
+    above, dip = scoop.key_poses[:2]
+    assert dip.reference == "pot" and dip.frame == "centre" and dip.moving == "tip"
+    scene = planner.scene_for("ladle")
+    apply_pair_bounds(scene, scoop, planner.options.trajectory.clearance)
+    options = planner._ik_options(scoop, dip)
+    q_above = solve_ik(scene, planner.ik_target(above, "ladle", planner.q), planner.q, planner.rng, options)
+    target = planner.ik_target(dip, "ladle", q_above)
+    q = solve_ik(scene, target, q_above, planner.rng, options)
+    X_WT = scene.tcp_pose(q)
+    cup = X_WT.multiply(np.asarray(target.p_TQ))
+    assert np.max(np.abs(cup - target.p_WQ)) <= dip.position_tolerance_m + 1e-6
+    rim = scene.frame_pose("pot", "rim").translation()
+    assert math.hypot(*(cup - rim)[:2]) < 0.04 and cup[2] < rim[2]  # inside the pot, below its rim
+    cup_z = X_WT.rotation().matrix() @ planner.placement("ladle").frames_T["tip"].rotation().matrix()[:, 2]
+    assert math.degrees(math.acos(min(1.0, cup_z[2]))) <= math.degrees(dip.angle_rad) + 0.1
+    assert scene.min_distance(q) >= -1e-6

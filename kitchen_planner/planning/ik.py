@@ -173,7 +173,8 @@ def solve_ik(scene, target: IkTarget, q_previous: np.ndarray, rng: np.random.Gen
     to them (putting an object back where it was grasped: the arm returns to
     the wrist branch it grasped with, the transit before takes any rotation).
     When every seed fails, a second round tries ``options.retry_wide_seeds``
-    more over the whole joint range.  Solutions stay within ``scene.q_lower``
+    more over the whole joint range, each solved without collision staying near its own seed (another
+    branch of the arm), then, unless already clear, with collision from there.  Solutions stay within ``scene.q_lower``
     .. ``scene.q_upper`` (the controller's ranges).  Seeds whose solution without collision is one already tried
     (within :data:`SAME_SOLUTION_RAD`) are not solved with collision again.  ``deadline`` (a
     ``time.perf_counter()`` value) bounds the wall time: past it, PlanningError E607 (:func:`check_deadline`).
@@ -198,13 +199,19 @@ def solve_ik(scene, target: IkTarget, q_previous: np.ndarray, rng: np.random.Gen
         if past(deadline):
             out_of_time = True
             break
-        result, prog, q_free = _solve_once(scene, target, seed, q_nominal, False, options)
+        # the second round explores other branches of the arm: each wide seed's solve without collision stays near
+        # the seed itself (a collision solve from there still comes as close to q_previous as it can).  Pulled
+        # towards q_previous, they all converged on the one configuration nearest it (in a deep pot the ladle's dip
+        # from the pose above it: 50 solutions without collision, 4 distinct, all in collision, E601), and a
+        # configuration already tried is not solved with collision again
+        nominal = seed if retry else q_nominal
+        result, prog, q_free = _solve_once(scene, target, seed, nominal, False, options)
         if q_free is None:  # continuation: a looser problem first, then the exact one from its solution
             last_failure = (result, prog)
-            _, _, q_loose = _solve_once(scene, relaxed, seed, q_nominal, False, options)
+            _, _, q_loose = _solve_once(scene, relaxed, seed, nominal, False, options)
             if q_loose is None:
                 continue
-            result, prog, q_free = _solve_once(scene, target, q_loose, q_nominal, False, options)
+            result, prog, q_free = _solve_once(scene, target, q_loose, nominal, False, options)
             if q_free is None:
                 continue
         if not collision:
