@@ -1111,3 +1111,25 @@ def test_boiled_food_added_from_the_pot_into_a_bowl_is_ladled_out_without_its_wa
     out = resolved[2]
     assert out.executable and out.sources == ("pot",) and out.foods == ("ブロッコリー",) and out.tool == "ladle", out
     assert snapshots[3].object("pot").contents == ("水",)
+
+
+def test_an_add_naming_a_tool_that_cannot_add_pours_its_source_without_the_tool():
+    """「箸がささる程度になったらこんにゃくを入れる」: 箸 stands in a state clause and attaches to the add (spec 3a rule 5);
+    tongs have no adding motion (preconditions.TOOL_USES), so the source is poured as with no tool named, the tool
+    left out with a note, never the task refused.  A tool that can add (the spoon) is kept."""
+    recipe = analysis("r", ["水", "こんにゃく"], [
+        [["add", "A:水", "E:鍋"], ["boil"]],
+        [["add", "F:こんにゃく", "T:菜箸"]],
+    ])
+    resolved, snapshots = composed_resolution(recipe)
+    add = resolved[-1]
+    assert add.executable and add.tool is None and add.sources and add.target == "pot", add
+    assert any("tongs (菜箸) not used: it cannot add" in line for line in add.filled), add.filled
+    assert "こんにゃく" in snapshots[-1].object("pot").contents
+
+    spooned = analysis("r", ["水", "砂糖"], [
+        [["add", "A:水", "E:鍋"], ["boil"]],
+        [["add", "F:砂糖", "T:スプーン"]],
+    ])
+    resolved, _ = composed_resolution(spooned)
+    assert resolved[-1].executable and resolved[-1].tool == "spoon", resolved[-1]

@@ -48,7 +48,9 @@ database"):
   its group's line (``酒（B）``); raw foods named together and mixed while a pot cooks are mixed apart from it;
 - food is taken out of a pot with the ladle (default_tools.tsv ``from:pot``), not the full pot carried over the
   plate; 「器に盛り、煮汁をかける」 serves the solid pieces and leaves the liquid for the pour (content_parts.tsv);
-- a drain a person does during cooking pours away the container's liquid (drained_liquids.tsv).
+- a drain a person does during cooking pours away the container's liquid (drained_liquids.tsv);
+- an add, pour or sprinkle naming a tool that cannot do it (菜箸 in 「箸がささるようになったら…入れる」) pours the
+  source without the tool (noted), rather than being refused.
 
 Every task the resolver fills in is then checked against the tracked state
 (:mod:`kitchen_planner.planning.preconditions`): a task whose preconditions do
@@ -72,7 +74,7 @@ from kitchen_planner.analysis.measures import parse_duration_s
 from kitchen_planner.analysis.vocabulary import load_tables
 from kitchen_planner.errors import VocabularyError
 from kitchen_planner.paths import REPOSITORY_ROOT, default_vocab_dir
-from kitchen_planner.planning.preconditions import unmet
+from kitchen_planner.planning.preconditions import tool_can, unmet
 from kitchen_planner.types import CodeType, ObjectState, Pose, RecipeAnalysis, ResolvedTask, Role, Task
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -1589,6 +1591,12 @@ class _Resolver:
         if not pairs:
             return self.fail(f"the food is already in {target_name}")
         sources = tuple(dict.fromkeys(s for _, s in pairs))
+        if tool is not None and not tool_can(self.db, tool.name, self.op):
+            # the source is poured, which needs no tool: a T word attached to the task from a state clause
+            # (「箸がささる程度になったらこんにゃくを入れ」: spec 3a rule 5) names no tool the robot must use
+            self.filled.append(f"tool {_label_of(self.db, tool.name)} not used: it cannot {self.op}, the source is "
+                               "poured")
+            tool = None
         serving = serving_tool_word(self.op, self.db.model_of(sources[0])) if tool is None and len(sources) == 1 \
             else None
         if serving is not None:  # 「煮汁をかける」 out of the pot: ladled, not the pot carried full over the plate
