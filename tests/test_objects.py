@@ -1133,3 +1133,23 @@ def test_an_add_naming_a_tool_that_cannot_add_pours_its_source_without_the_tool(
     ])
     resolved, _ = composed_resolution(spooned)
     assert resolved[-1].executable and resolved[-1].tool == "spoon", resolved[-1]
+
+
+def test_a_part_of_a_listed_food_named_alone_moves_that_food_from_where_it_is():
+    """「大葉を皿に乗せ、そのうえに梅肉を載せる」 with 梅干し listed: 梅肉 is part of 梅干し (food_wholes.tsv), so the
+    transfer takes the 梅干し out of its ingredient container, never 「the food is already in plate」 (the current
+    mixture).  A part whose whole is not listed is still refused with the reason."""
+    from kitchen_planner.planning.objects import whole_of
+
+    recipe = analysis("r", ["梅干し", "大葉"], [[["transfer", "F:大葉", "U:皿"], ["transfer", "F:梅肉"]]])
+    resolved, snapshots = composed_resolution(recipe)
+    leaf, plum = resolved
+    assert leaf.executable and plum.executable, (leaf, plum)
+    assert plum.foods == ("梅干し",) and plum.target == "plate" and plum.sources != ("plate",), plum
+    assert any(line.startswith("梅肉 = part of 梅干し") for line in plum.filled), plum.filled
+    assert set(snapshots[-1].object("plate").contents) == {"大葉", "梅干し"}
+    assert whole_of("梅肉") == "梅干し" and whole_of("卵黄") == "卵" and whole_of("大葉") is None
+
+    unlisted = analysis("r", ["大葉"], [[["transfer", "F:梅肉", "U:皿"]]])
+    resolved, _ = composed_resolution(unlisted)
+    assert not resolved[-1].executable and "梅肉" in resolved[-1].reason, resolved[-1]

@@ -49,6 +49,7 @@ database"):
 - food is taken out of a pot with the ladle (default_tools.tsv ``from:pot``), not the full pot carried over the
   plate; 「器に盛り、煮汁をかける」 serves the solid pieces and leaves the liquid for the pour (content_parts.tsv);
 - a drain a person does during cooking pours away the container's liquid (drained_liquids.tsv);
+- a part of a food listed whole (梅肉 of 梅干し: food_wholes.tsv), named alone, is that ingredient where it is;
 - an add, pour or sprinkle naming a tool that cannot do it (菜箸 in 「箸がささるようになったら…入れる」) pours the
   source without the tool (noted), rather than being refused.
 
@@ -123,6 +124,7 @@ PLANNING_TABLES = {
     "appliances.tsv": ("word", "example", "source"),
     "drained_liquids.tsv": ("word", "example", "source"),
     "content_parts.tsv": ("word", "part", "example", "source"),
+    "food_wholes.tsv": ("word", "whole", "example", "source"),
     "loaded_appliances.tsv": ("word", "model", "operations", "containers", "power", "example", "source"),
 }
 #: Which part of a cooked dish's contents a word names (content_parts.tsv): the ``solid`` pieces (具材: the foods,
@@ -445,6 +447,15 @@ def content_part(word: str) -> str | None:
     for row in planning_table("content_parts.tsv"):
         if row["word"] == word:
             return row["part"]
+    return None
+
+
+def whole_of(word: str) -> str | None:
+    """The headword of the food ``word`` (an F headword) is a part of (卵白: 卵, 梅肉: 梅干し:
+    vocab/planning/food_wholes.tsv), else None."""
+    for row in planning_table("food_wholes.tsv"):
+        if row["word"] == word:
+            return row["whole"]
     return None
 
 
@@ -1190,6 +1201,13 @@ class _Resolver:
                 return pairs, f"{word} was used up earlier and is in no container"
             if code.type == CodeType.A:
                 return pairs, f"{code.word} is not in the recipe's ingredient list, so no ingredient bowl holds it"
+            whole = whole_of(code.word)
+            whole_name = self.db.ingredient_named(whole) if whole is not None else None
+            whole_holder = self.db.holding(whole_name) if whole_name in ingredient_names else None
+            if whole_holder is not None:  # 白身を切る with 卵 listed: the eggs, where they are
+                self.filled.append(f"{code.word} = part of {whole_name} (in {whole_holder.name})")
+                pairs.append((whole_name, whole_holder.name))
+                continue
             part = content_part(code.word)
             if part is not None:  # 具材 / 煮汁: that part of the latest dish cooked in cookware
                 found = self.dish_part(part)
