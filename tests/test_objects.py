@@ -1134,6 +1134,20 @@ def test_an_add_naming_a_tool_that_cannot_add_pours_its_source_without_the_tool(
     resolved, _ = composed_resolution(spooned)
     assert resolved[-1].executable and resolved[-1].tool == "spoon", resolved[-1]
 
+    # 「竹串がすっと通るようになったら絹さやを加え」: 竹串 has no model (vocab/T.tsv) and no tool stands in for adding
+    skewered = analysis("r", ["水", "絹さや"], [
+        [["add", "A:水", "E:鍋"], ["boil"]],
+        [["add", "F:絹さや", "T:竹串"]],
+    ])
+    resolved, _ = composed_resolution(skewered)
+    add = resolved[-1]
+    assert add.executable and add.tool is None and add.target == "pot", add
+    assert "tool 竹串 not used (no model): the source is poured" in add.filled, add.filled
+    # a mix naming a tool with no model still takes the kitchen's tool for mixing, or is refused: it needs one
+    stirred = analysis("r", ["水", "砂糖"], [[["add", "A:水", "F:砂糖", "U:ボウル"], ["mix", "T:竹串"]]])
+    resolved, _ = composed_resolution(stirred)
+    assert resolved[-1].tool is not None or not resolved[-1].executable, resolved[-1]
+
 
 def test_a_part_of_a_listed_food_named_alone_moves_that_food_from_where_it_is():
     """「大葉を皿に乗せ、そのうえに梅肉を載せる」 with 梅干し listed: 梅肉 is part of 梅干し (food_wholes.tsv), so the

@@ -50,8 +50,9 @@ database"):
   plate; 「器に盛り、煮汁をかける」 serves the solid pieces and leaves the liquid for the pour (content_parts.tsv);
 - a drain a person does during cooking pours away the container's liquid (drained_liquids.tsv);
 - a part of a food listed whole (梅肉 of 梅干し: food_wholes.tsv), named alone, is that ingredient where it is;
-- an add, pour or sprinkle naming a tool that cannot do it (菜箸 in 「箸がささるようになったら…入れる」) pours the
-  source without the tool (noted), rather than being refused.
+- an add, pour or sprinkle naming a tool that cannot do it (菜箸 in 「箸がささるようになったら…入れる」), or one with no
+  model (竹串 in 「竹串がすっと通るようになったら…加え」), pours the source without the tool (noted), rather than
+  being refused.
 
 Every task the resolver fills in is then checked against the tracked state
 (:mod:`kitchen_planner.planning.preconditions`): a task whose preconditions do
@@ -1100,11 +1101,14 @@ class _Resolver:
         code = self.task.of_type(CodeType.T)[0]
         row = self.db._row("T", code.word)
         substitute = self.default_tool()
+        why = "no model" if row is None or row.model is None else "not in the kitchen"
         if substitute is None:
+            if self.op in MOVING_OPERATIONS:  # the source is poured, which needs no tool (竹串 from a state clause)
+                self.filled.append(f"tool {code.word} not used ({why}): the source is poured")
+                return None, None
             return None, reason
         # a hand tool with no model, or one the kitchen left out (no room: kitchen.py), is replaced by the
         # kitchen's tool for the operation
-        why = "no model" if row is None or row.model is None else "not in the kitchen"
         self.filled.append(f"tool = {substitute.name} in place of {code.word} ({why})")
         self.substituted = (len(self.filled) - 1, code.word, why)
         return substitute, None
