@@ -1111,3 +1111,59 @@ def test_boiled_food_added_from_the_pot_into_a_bowl_is_ladled_out_without_its_wa
     out = resolved[2]
     assert out.executable and out.sources == ("pot",) and out.foods == ("ブロッコリー",) and out.tool == "ladle", out
     assert snapshots[3].object("pot").contents == ("水",)
+
+
+def test_an_add_naming_a_tool_that_cannot_add_pours_its_source_without_the_tool():
+    """「箸がささる程度になったらこんにゃくを入れる」: 箸 stands in a state clause and attaches to the add (spec 3a rule 5);
+    tongs have no adding motion (preconditions.TOOL_USES), so the source is poured as with no tool named, the tool
+    left out with a note, never the task refused.  A tool that can add (the spoon) is kept."""
+    recipe = analysis("r", ["水", "こんにゃく"], [
+        [["add", "A:水", "E:鍋"], ["boil"]],
+        [["add", "F:こんにゃく", "T:菜箸"]],
+    ])
+    resolved, snapshots = composed_resolution(recipe)
+    add = resolved[-1]
+    assert add.executable and add.tool is None and add.sources and add.target == "pot", add
+    assert any("tongs (菜箸) not used: it cannot add" in line for line in add.filled), add.filled
+    assert "こんにゃく" in snapshots[-1].object("pot").contents
+
+    spooned = analysis("r", ["水", "砂糖"], [
+        [["add", "A:水", "E:鍋"], ["boil"]],
+        [["add", "F:砂糖", "T:スプーン"]],
+    ])
+    resolved, _ = composed_resolution(spooned)
+    assert resolved[-1].executable and resolved[-1].tool == "spoon", resolved[-1]
+
+    # 「竹串がすっと通るようになったら絹さやを加え」: 竹串 has no model (vocab/T.tsv) and no tool stands in for adding
+    skewered = analysis("r", ["水", "絹さや"], [
+        [["add", "A:水", "E:鍋"], ["boil"]],
+        [["add", "F:絹さや", "T:竹串"]],
+    ])
+    resolved, _ = composed_resolution(skewered)
+    add = resolved[-1]
+    assert add.executable and add.tool is None and add.target == "pot", add
+    assert "tool 竹串 not used (no model): the source is poured" in add.filled, add.filled
+    # a mix naming a tool with no model still takes the kitchen's tool for mixing, or is refused: it needs one
+    stirred = analysis("r", ["水", "砂糖"], [[["add", "A:水", "F:砂糖", "U:ボウル"], ["mix", "T:竹串"]]])
+    resolved, _ = composed_resolution(stirred)
+    assert resolved[-1].tool is not None or not resolved[-1].executable, resolved[-1]
+
+
+def test_a_part_of_a_listed_food_named_alone_moves_that_food_from_where_it_is():
+    """「大葉を皿に乗せ、そのうえに梅肉を載せる」 with 梅干し listed: 梅肉 is part of 梅干し (food_wholes.tsv), so the
+    transfer takes the 梅干し out of its ingredient container, never 「the food is already in plate」 (the current
+    mixture).  A part whose whole is not listed is still refused with the reason."""
+    from kitchen_planner.planning.objects import whole_of
+
+    recipe = analysis("r", ["梅干し", "大葉"], [[["transfer", "F:大葉", "U:皿"], ["transfer", "F:梅肉"]]])
+    resolved, snapshots = composed_resolution(recipe)
+    leaf, plum = resolved
+    assert leaf.executable and plum.executable, (leaf, plum)
+    assert plum.foods == ("梅干し",) and plum.target == "plate" and plum.sources != ("plate",), plum
+    assert any(line.startswith("梅肉 = part of 梅干し") for line in plum.filled), plum.filled
+    assert set(snapshots[-1].object("plate").contents) == {"大葉", "梅干し"}
+    assert whole_of("梅肉") == "梅干し" and whole_of("卵黄") == "卵" and whole_of("大葉") is None
+
+    unlisted = analysis("r", ["大葉"], [[["transfer", "F:梅肉", "U:皿"]]])
+    resolved, _ = composed_resolution(unlisted)
+    assert not resolved[-1].executable and "梅肉" in resolved[-1].reason, resolved[-1]

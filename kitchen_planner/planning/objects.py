@@ -48,7 +48,11 @@ database"):
   its group's line (``酒（B）``); raw foods named together and mixed while a pot cooks are mixed apart from it;
 - food is taken out of a pot with the ladle (default_tools.tsv ``from:pot``), not the full pot carried over the
   plate; 「器に盛り、煮汁をかける」 serves the solid pieces and leaves the liquid for the pour (content_parts.tsv);
-- a drain a person does during cooking pours away the container's liquid (drained_liquids.tsv).
+- a drain a person does during cooking pours away the container's liquid (drained_liquids.tsv);
+- a part of a food listed whole (梅肉 of 梅干し: food_wholes.tsv), named alone, is that ingredient where it is;
+- an add, pour or sprinkle naming a tool that cannot do it (菜箸 in 「箸がささるようになったら…入れる」), or one with no
+  model (竹串 in 「竹串がすっと通るようになったら…加え」), pours the source without the tool (noted), rather than
+  being refused.
 
 Every task the resolver fills in is then checked against the tracked state
 (:mod:`kitchen_planner.planning.preconditions`): a task whose preconditions do
@@ -72,7 +76,7 @@ from kitchen_planner.analysis.measures import parse_duration_s
 from kitchen_planner.analysis.vocabulary import load_tables
 from kitchen_planner.errors import VocabularyError
 from kitchen_planner.paths import REPOSITORY_ROOT, default_vocab_dir
-from kitchen_planner.planning.preconditions import unmet
+from kitchen_planner.planning.preconditions import tool_can, unmet
 from kitchen_planner.types import CodeType, ObjectState, Pose, RecipeAnalysis, ResolvedTask, Role, Task
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -121,6 +125,7 @@ PLANNING_TABLES = {
     "appliances.tsv": ("word", "example", "source"),
     "drained_liquids.tsv": ("word", "example", "source"),
     "content_parts.tsv": ("word", "part", "example", "source"),
+    "food_wholes.tsv": ("word", "whole", "example", "source"),
     "loaded_appliances.tsv": ("word", "model", "operations", "containers", "power", "example", "source"),
 }
 #: Which part of a cooked dish's contents a word names (content_parts.tsv): the ``solid`` pieces (具材: the foods,
@@ -443,6 +448,15 @@ def content_part(word: str) -> str | None:
     for row in planning_table("content_parts.tsv"):
         if row["word"] == word:
             return row["part"]
+    return None
+
+
+def whole_of(word: str) -> str | None:
+    """The headword of the food ``word`` (an F headword) is a part of (卵白: 卵, 梅肉: 梅干し:
+    vocab/planning/food_wholes.tsv), else None."""
+    for row in planning_table("food_wholes.tsv"):
+        if row["word"] == word:
+            return row["whole"]
     return None
 
 
@@ -1087,11 +1101,14 @@ class _Resolver:
         code = self.task.of_type(CodeType.T)[0]
         row = self.db._row("T", code.word)
         substitute = self.default_tool()
+        why = "no model" if row is None or row.model is None else "not in the kitchen"
         if substitute is None:
+            if self.op in MOVING_OPERATIONS:  # the source is poured, which needs no tool (竹串 from a state clause)
+                self.filled.append(f"tool {code.word} not used ({why}): the source is poured")
+                return None, None
             return None, reason
         # a hand tool with no model, or one the kitchen left out (no room: kitchen.py), is replaced by the
         # kitchen's tool for the operation
-        why = "no model" if row is None or row.model is None else "not in the kitchen"
         self.filled.append(f"tool = {substitute.name} in place of {code.word} ({why})")
         self.substituted = (len(self.filled) - 1, code.word, why)
         return substitute, None
@@ -1188,6 +1205,13 @@ class _Resolver:
                 return pairs, f"{word} was used up earlier and is in no container"
             if code.type == CodeType.A:
                 return pairs, f"{code.word} is not in the recipe's ingredient list, so no ingredient bowl holds it"
+            whole = whole_of(code.word)
+            whole_name = self.db.ingredient_named(whole) if whole is not None else None
+            whole_holder = self.db.holding(whole_name) if whole_name in ingredient_names else None
+            if whole_holder is not None:  # 白身を切る with 卵 listed: the eggs, where they are
+                self.filled.append(f"{code.word} = part of {whole_name} (in {whole_holder.name})")
+                pairs.append((whole_name, whole_holder.name))
+                continue
             part = content_part(code.word)
             if part is not None:  # 具材 / 煮汁: that part of the latest dish cooked in cookware
                 found = self.dish_part(part)
@@ -1589,6 +1613,12 @@ class _Resolver:
         if not pairs:
             return self.fail(f"the food is already in {target_name}")
         sources = tuple(dict.fromkeys(s for _, s in pairs))
+        if tool is not None and not tool_can(self.db, tool.name, self.op):
+            # the source is poured, which needs no tool: a T word attached to the task from a state clause
+            # (「箸がささる程度になったらこんにゃくを入れ」: spec 3a rule 5) names no tool the robot must use
+            self.filled.append(f"tool {_label_of(self.db, tool.name)} not used: it cannot {self.op}, the source is "
+                               "poured")
+            tool = None
         serving = serving_tool_word(self.op, self.db.model_of(sources[0])) if tool is None and len(sources) == 1 \
             else None
         if serving is not None:  # 「煮汁をかける」 out of the pot: ladled, not the pot carried full over the plate
