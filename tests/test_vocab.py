@@ -439,7 +439,7 @@ COOKWARE_AND_TOOLS = [
     ("焼き網で焼く", "焼き網", CodeType.E, "焼き網"),  # the grill over the flame, not the cooling rack
     ("天ぷら鍋に油を入れる", "天ぷら鍋", CodeType.E, "天ぷら鍋"),
     ("お弁当箱に詰める", "お弁当箱", CodeType.U, "弁当箱"),
-    ("裏ごし器でこす", "裏ごし器", CodeType.T, "茶こし"),
+    ("裏ごし器でこす", "裏ごし器", CodeType.U, "裏ごし器"),  # a sieve food is pressed through, U like ザル
     ("バーナーであぶる", "バーナー", CodeType.T, "バーナー"),  # not a loanword food
     ("たこ焼き器を熱する", "たこ焼き器", CodeType.E, "たこ焼き器"),  # not U through the ending 器
 ]

@@ -757,11 +757,30 @@ def _instruction_texts(node) -> list[str]:
     if isinstance(node, dict):
         kind = node.get("@type")
         kinds = kind if isinstance(kind, list) else [kind]
+        if "HowToStep" in kinds and "text" not in node and _is_step_parts(node.get("itemListElement")):
+            # schema.org: a HowToStep's itemListElement holds its HowToDirection and HowToTip parts, one step
+            parts = _instruction_texts(node.get("itemListElement"))
+            return ["\n".join(parts)] if parts else []
         if "HowToSection" in kinds or ("itemListElement" in node and "text" not in node):
             return _instruction_texts(node.get("itemListElement"))
         text = node.get("text") or node.get("name") or ""
         return [_plain(text)] if _plain(text) else []
     return []
+
+
+_STEP_PARTS = frozenset({"HowToDirection", "HowToTip"})
+
+
+def _is_step_parts(items) -> bool:
+    """True when ITEMS (a HowToStep's itemListElement) are all HowToDirection / HowToTip parts of that one step."""
+    if not isinstance(items, list) or not items:
+        return False
+    for item in items:
+        kind = item.get("@type") if isinstance(item, dict) else None
+        kinds = kind if isinstance(kind, list) else [kind]
+        if not any(isinstance(k, str) and k.split("/")[-1] in _STEP_PARTS for k in kinds):
+            return False
+    return True
 
 
 def _plain(value) -> str:
