@@ -114,3 +114,21 @@ def test_howto_step_parts_are_one_step(tmp_path):
     steps = read_recipe(path).steps
     assert [s.text for s in steps] == ["かぼちゃを一口大に切る。\n皮は残してもよい。", "鍋に水とかぼちゃを入れる。",
                                        "弱火で10分煮る。"]
+
+
+# --------------------------------------------------------------------------
+# Heat in other words: 弱い火 / 強い火 are 弱火 / 強火 (C rows 0, 2); 〜火に落とす lowers the heat (heat; V row 723,
+# directly after a C code) while 落とす into a pan stays add (row 5); 粗熱取る with を dropped is rest (row 294).
+
+HEAT_IN_OTHER_WORDS = [
+    ("鍋に油を入れて、弱い火にかける。", [("add", {"E:鍋", "A:油"}), ("heat", {"C:low"})]),
+    ("強い火で一気に炒める。", [("stir_fry", {"C:high", "S:一気に"})]),
+    ("沸いたら中火に落として5分煮る。", [("boil", set()), ("heat", {"C:medium"}), ("simmer", {"S:5分"})]),
+    ("鍋にバターを落とす。", [("add", {"A:バター", "E:鍋"})]),
+    ("取り出して粗熱取ったら切る。", [("transfer", set()), ("rest", set()), ("cut", set())]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", HEAT_IN_OTHER_WORDS)
+def test_heat_in_other_words(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
