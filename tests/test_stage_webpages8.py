@@ -132,3 +132,14 @@ HEAT_IN_OTHER_WORDS = [
 @pytest.mark.parametrize("sentence, expected", HEAT_IN_OTHER_WORDS)
 def test_heat_in_other_words(stages, sentence, expected):
     assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# A counted noun form of a listed operation, as ひと混ぜする (row 73): ひと巻きする is 巻く (wrap; V row 724).
+
+@pytest.mark.parametrize("sentence, expected", [
+    ("手前からひと巻きしてください。", [("wrap", set())]),
+    ("生地でチーズをひと巻きし、端を押さえる。", [("wrap", {"F:チーズ", "F:生地"})]),
+])
+def test_a_counted_noun_form_of_wrap(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
