@@ -219,21 +219,42 @@ def test_a_kitchen_with_no_room_for_every_piece_leaves_out_the_cheapest_and_says
     groups = ingredient_groups(recipe)
     pieces = needed_pieces(recipe, groups)
     assert {"pan_lid", "plate", "whisk", "turner", "mixing_bowl"} <= {p.name for p in pieces}
-    kitchen = compose_kitchen(recipe, validate=False)
-    assert kitchen.left_out, "this kitchen fits as a whole: the test no longer crowds the table"
-    left = [name for name, _ in kitchen.left_out]
-    assert not set(left) & {"burner_1", "burner_2", "frying_pan", "pot"}  # heaters and cookware on them stay
-    assert all("no room on the table" in why for _, why in kitchen.left_out)
-    assert not set(left) & {o.name for o in kitchen.layout.objects}
     # what is left out costs the fewest tasks: the lid's cover task here, not the plate's transfer
     smaller, first, why = roomier(recipe, pieces, groups)
-    assert first == left[0] == "pan_lid" and "1 task" in why
-    by_status = {}
-    for status in statuses(kitchen.layout, recipe):
-        by_status.setdefault(status[-1], []).append(status)
-    skipped = by_status.get("skipped", [])
-    assert [s[1] for s in skipped] == ["cover"]
-    assert len(by_status["planned"]) == len(recipe.tasks) - 1
+    assert first == "pan_lid" and "1 task" in why and "no room on the table" in why
+    assert "pan_lid" not in {p.name for p in smaller}
+
+
+def test_a_crowded_kitchen_merges_containers_when_that_keeps_more_tasks_than_leaving_a_piece_out():
+    """The nine ingredient containers do not fit beside every piece: leaving the pan's lid out loses its cover
+    task, putting the ingredients first used in one step into one container loses none, so the kitchen merges
+    (before session 8 it left the lid out first, whatever that cost: webstyle3 dev d04's beef stew 38 -> 32)."""
+    from kitchen_planner.planning.kitchen import ingredient_groups_by_step
+
+    recipe = crowded_recipe()
+    kitchen = compose_kitchen(recipe, validate=False)
+    assert kitchen.left_out == ()
+    assert kitchen.ingredient_groups == ingredient_groups_by_step(recipe, ingredient_groups(recipe))
+    assert all(s == "planned" for *_, s in statuses(kitchen.layout, recipe))
+
+
+def test_smaller_kitchens_come_best_first_by_the_tasks_they_keep():
+    """The kitchens compose_kitchen tries, in order: the whole one, then by executable tasks kept (most first),
+    from either ingredient grouping, each with its pieces left out and why."""
+    from kitchen_planner.planning.kitchen import _executable_tasks, _smaller_kitchens, ingredient_groups
+
+    recipe = crowded_recipe()
+    tried = []
+    for groups, pieces, left_out in _smaller_kitchens(recipe):
+        tried.append((len(_executable_tasks(recipe, pieces, groups)), groups, [n for n, _ in left_out]))
+        if len(tried) == 5:
+            break
+    assert tried[0][1] == ingredient_groups(recipe) and tried[0][2] == []  # the whole kitchen first
+    kept = [k for k, *_ in tried[1:]]
+    assert kept == sorted(kept, reverse=True)  # then best first
+    assert tried[1][2] == [] and len(tried[1][1]) < len(tried[0][1])  # merged, nothing left out: every task kept
+    assert tried[1][0] == tried[0][0] > tried[2][0]  # the next one loses a task (a piece left out)
+    assert any(groups == tried[0][1] and left for _, groups, left in tried[2:])  # leaving out is still tried
 
 
 def test_a_piece_whose_tasks_another_piece_does_goes_first_and_its_tasks_still_run():

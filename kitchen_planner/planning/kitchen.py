@@ -64,12 +64,8 @@ FOOTPRINT_GAP_M = 0.015
 PLACEMENT_TRIES = 100
 ARRANGEMENTS = 12
 GRID_STEP_M = 0.02
-#: When the table has no room for every piece: at most this many pieces are left out, and each smaller kitchen
-#: gets this many greedy placements (counts, not times: placement stays deterministic per seed).  Five: a kitchen
-#: of two burners with pan, lid and pot, the microwave with its heat-proof dish, a ladle and four more tools is
-#: thirteen pieces, and leaving out three of them did not fit (webstyle3 dev c07's hamburg steak gave E515 once the
-#: ladle and the microwave joined its kitchen; it fits with four left out).
-MAX_LEFT_OUT = 5
+#: When the table has no room for every piece, each smaller kitchen (a piece left out, or the ingredient containers
+#: merged) gets this many greedy placements (counts, not times: placement stays deterministic per seed).
 SHRINK_TRIES = 30
 #: Up to this many ingredient containers stand on the table as small bowls of their own (the paper's kitchen has six);
 #: more, or a table with no room for the bowls, and the containers holding at most CUP_MAX_INGREDIENTS prepared
@@ -291,18 +287,16 @@ def compose_kitchen(analysis: RecipeAnalysis, seed: int = 0, *, validate: bool =
 
     Up to FREE_CONTAINERS_MAX ingredient containers are small bowls, then (no room for them) the small groups go
     into prep cups on ingredient trays (:func:`_container_units`); more containers, trays first, then bowls.  When
-    the table has no room for every piece either way, pieces are left out one at a time (:func:`roomier`), those
-    whose tasks the rest of the kitchen can still do first (tongs when the turner stirs the pan), then those
-    costing the fewest tasks (a lid: its cover steps are skipped with the reason); ``Kitchen.left_out`` says
-    which and why (at most MAX_LEFT_OUT pieces).  Past that, the containers of the ingredients first used in
-    one step are merged (:func:`ingredient_groups_by_step`) and the kitchen composed again.  E515, with the first
-    arrangement's reason, when even that kitchen does not fit."""
-    groups = ingredient_groups(analysis)
-    pieces = needed_pieces(analysis, groups)
-    left_out: list[tuple[str, str]] = []
+    the table has no room for every piece either way, there are two ways to a smaller kitchen: leave pieces out one
+    at a time (:func:`roomier`: those whose tasks the rest of the kitchen can still do first, tongs when the turner
+    stirs the pan, then those costing the fewest tasks, a lid: its cover steps are skipped with the reason), or
+    merge the containers of the ingredients first used in one step (:func:`ingredient_groups_by_step`) and leave
+    pieces out of that kitchen the same way.  The kitchens are tried best first (:func:`_smaller_kitchens`): the
+    one keeping the most executable tasks, on a tie the one with containers unmerged and fewer pieces left out;
+    ``Kitchen.left_out`` says which pieces went and why.  E515, with the first arrangement's reason, when no
+    kitchen either way fits."""
     first_error: SceneError | None = None
-    merged = False
-    while True:
+    for groups, pieces, left_out in _smaller_kitchens(analysis):
         modes = (False, True) if len(groups) <= FREE_CONTAINERS_MAX else (True, False)  # trays: prep cups on trays
         for trays in modes:
             try:
@@ -311,17 +305,40 @@ def compose_kitchen(analysis: RecipeAnalysis, seed: int = 0, *, validate: bool =
                 return replace(kitchen, left_out=tuple(left_out))
             except SceneError as error:
                 first_error = first_error or error
-        smaller = roomier(analysis, pieces, groups) if len(left_out) < MAX_LEFT_OUT else None
-        if smaller is None:
-            fewer = None if merged else ingredient_groups_by_step(analysis, groups)
-            if fewer is None or len(fewer) == len(groups):
-                raise first_error from None
-            # more containers than the table holds: the ingredients first used in one step share one
-            groups, merged = fewer, True
-            pieces, left_out = needed_pieces(analysis, groups), []
-            continue
-        pieces, dropped, why = smaller
-        left_out.append((dropped, why))
+    raise first_error
+
+
+def _smaller_kitchens(analysis: RecipeAnalysis):
+    """(ingredient groups, pieces, pieces left out with why) to place, best first: the full kitchen, then, in order
+    of the executable tasks each keeps (most first; ties: containers unmerged, then fewer pieces left out), the
+    kitchens with one more piece left out (:func:`roomier`) of either ingredient grouping: one container per group
+    (:func:`ingredient_groups`) or one per step that first takes them out (:func:`ingredient_groups_by_step`).  A
+    kitchen's task count only falls as pieces go, so the first one that fits keeps the most tasks of them all."""
+    groups = ingredient_groups(analysis)
+    pieces = needed_pieces(analysis, groups)
+    yield groups, pieces, []  # the whole kitchen first: nothing more to work out when it fits
+    chains = [[groups, pieces, [], len(_executable_tasks(analysis, pieces, groups)), 0]]  # groups, pieces, left
+    merged = ingredient_groups_by_step(analysis, groups)                                  # out, tasks kept, merged
+    if len(merged) < len(groups):
+        pieces = needed_pieces(analysis, merged)
+        chains.append([merged, pieces, [], len(_executable_tasks(analysis, pieces, merged)), 1])
+    advanced = {0}  # chains whose current kitchen has been tried
+    while chains:
+        for k in advanced:  # the next kitchen of each chain whose last one was tried
+            chain = chains[k]
+            smaller = roomier(analysis, chain[1], chain[0])
+            if smaller is None:
+                chain[3] = -1  # exhausted
+                continue
+            chain[1], dropped, why = smaller
+            chain[2] = chain[2] + [(dropped, why)]
+            chain[3] = len(_executable_tasks(analysis, chain[1], chain[0]))
+        chains = [c for c in chains if c[3] >= 0]
+        if not chains:
+            return
+        best = min(range(len(chains)), key=lambda k: (-chains[k][3], chains[k][4], len(chains[k][2])))
+        yield chains[best][0], chains[best][1], list(chains[best][2])
+        advanced = {best}
 
 
 def _executable_tasks(analysis: RecipeAnalysis, pieces, groups) -> frozenset[tuple[int, int]]:
