@@ -166,3 +166,22 @@ def test_a_crowded_kitchen_places_the_microwave_first_with_the_heaters():
     kitchen = compose_kitchen(recipe, validate=False)
     assert "microwave" in kitchen.pieces and not kitchen.left_out
     assert any(o.model_name == "prep_cup" for o in kitchen.layout.objects)
+
+
+def test_a_microwave_whose_inside_the_arm_cannot_reach_is_refused_before_planning_naming_it():
+    """validate_layout checks the poses of the loading motion in and in front of the appliance (the container on
+    the turntable, at the opening), not only the outside: the composed kitchen passes, the same microwave turned
+    round (its opening away from the robot) is refused with a coded error naming it and the pose."""
+    from kitchen_planner.errors import SceneError
+    from kitchen_planner.planning.scene import build_scene, reach_targets, validate_layout
+
+    recipe = analysis("r", ["鶏肉"], [[["add", "F:鶏肉", "U:耐熱容器"]], [["microwave", "E:電子レンジ", "S:3分"]]])
+    kitchen = compose_kitchen(recipe)  # validated, the loading poses among the targets
+    layout = kitchen.layout
+    loading = [what for name, what, _, exact in reach_targets(layout, build_scene(layout))
+               if name == "microwave" and exact]
+    assert any("on the turntable" in what for what in loading) and any("in front of" in what for what in loading)
+    x, y, z, yaw = layout.object("microwave").pose
+    turned = layout.with_poses({"microwave": (x, y, z, yaw + math.pi)})
+    with pytest.raises(SceneError, match=r"E51[14].*'microwave'.*loading pose"):
+        validate_layout(turned)

@@ -62,9 +62,7 @@ class LoadedTask(ResolvedTask):
 
 def loaded_row(word: str) -> dict[str, str] | None:
     """The row of the appliance with E headword ``word``, None when the robot does not load it."""
-    from kitchen_planner.planning.objects import planning_table
-
-    return next((row for row in planning_table(TABLE) if row["word"] == word), None)
+    return next((row for row in _rows() if row["word"] == word), None)
 
 
 def _power(resolver, row: dict[str, str]) -> str:
@@ -193,3 +191,45 @@ def loading_motion(resolved: LoadedTask, frames) -> list:
     back[0] = Primitive("move", back[0].key_poses, held=container, keep_upright=True)
     primitives.extend(back)
     return primitives
+
+
+def loading_reach_targets(layout, scene) -> list:
+    """(appliance, what, X_WT, exact) TCP poses inside and in front of each appliance the robot loads, for every
+    container in ``layout`` that goes into it: the poses of :func:`loading_motion` at the appliance (the container
+    set on the turntable, in front of the opening), for ``scene.validate_layout``'s reach and collision check (the
+    gripper alone: the poses where it holds the container's handle).  An appliance placed where the arm reaches
+    its outside but not into it is refused before planning, naming it."""
+    import numpy as np
+    from pydrake.math import RigidTransform
+
+    from kitchen_planner.planning.planner import _FrameQuery
+
+    frames = _FrameQuery(scene)
+    targets = []
+    for appliance in (o for o in layout.objects if o.role == "appliance"):
+        rows = [row for row in _rows() if row["model"] == appliance.model_name]
+        if not rows or not frames.has_frame(appliance.name, "load_grasp"):
+            continue
+        models = {model for row in rows for model in row["containers"].split("|")}
+        for container in (o for o in layout.objects if o.model_name in models):
+            if not (frames.has_frame(container.name, "grasp") and frames.has_frame(container.name, "centre")):
+                continue
+            task = LoadedTask(0, 0, "microwave", target=container.name, heater=appliance.name, heat="on",
+                              appliance=appliance.name)
+            X_WF = scene.frame_pose(appliance.name, "load_grasp")
+            seen = set()
+            for primitive in loading_motion(task, frames):
+                for key in primitive.key_poses:
+                    if key.reference != appliance.name or key.label in seen:
+                        continue
+                    seen.add(key.label)
+                    p = X_WF.translation() + np.asarray(key.offset_m) - key.approach_m * X_WF.rotation().matrix()[:, 2]
+                    targets.append((appliance.name, f"loading pose '{key.label}'", RigidTransform(X_WF.rotation(), p),
+                                    True))
+    return targets
+
+
+def _rows():
+    from kitchen_planner.planning.objects import planning_table
+
+    return planning_table(TABLE)

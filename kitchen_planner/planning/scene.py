@@ -595,7 +595,9 @@ def reach_targets(layout: Layout, scene: KitchenScene) -> list[tuple[str, str, R
             p = X_WC.translation() + np.array([0.0, 0.0, WORKING_HEIGHT])
             targets.append((placed.name, f"working position {WORKING_HEIGHT:.2f} m above its centre",
                             RigidTransform(down, p), False))
-    return targets
+    from kitchen_planner.planning.appliances import loading_reach_targets  # into an appliance the robot loads
+
+    return targets + loading_reach_targets(layout, scene)
 
 
 def validate_layout(layout: Layout) -> None:
