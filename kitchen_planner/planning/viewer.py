@@ -13,6 +13,12 @@ current offset, and it stays where it is released at the next ``grip open``.
 
 Food bodies (``Plan.foods``: a pancake poured on the hot plate, turned over, served) follow their planned poses;
 before a body appears it is drawn inside the table top (:data:`FOOD_HIDDEN_Z`), out of sight.
+
+Keyframes: Meshcat's player interpolates every body's pose between recorded frames (three.js keyframe
+tracks: position linearly, orientation by quaternion slerp), so the recording keeps only the frames that
+hold the played picture within :data:`TOLERANCE_M` of the plan (:class:`KeyframeLimits`,
+:func:`_keyframe_ticks`) and those on both sides of every grip event and every start or stop of motion.
+``fps`` is the recording's clock: keyframes fall on its ticks, so 1/fps is the finest spacing of keyframes.
 """
 
 from __future__ import annotations
@@ -37,7 +43,14 @@ from kitchen_planner.planning.scene import JOINT_NAMES, Q_HOME, FoodBody, make_b
 from kitchen_planner.types import Plan
 
 ATTACH_DISTANCE = 0.03  # m: a grip-close attaches the object whose grasp frame is this close to the TCP
-DEFAULT_FPS = 20.0  # frames per second of recordings
+DEFAULT_FPS = 60.0  # 1/s: the recording's clock, the finest spacing of keyframes (an upper bound of the frame rate)
+TOLERANCE_M = 0.003  # m: bound on how far the player's interpolated picture strays from the planned motion
+# A point of the arm, gripper or held utensil is at most LEVER_M from any joint axis: joint 2's axis to the
+# flange is at most 0.210 + hypot(0.075, 0.210) + 0.070 = 0.503 m (robot.md), the flange to the TCP 0.100 m
+# (gripper.sdf), the TCP to the far end of a held utensil about 0.22 m (ladle.sdf: grasp -0.066 m, bowl
+# 0.115 + 0.035 m), 0.82 m in all; joint 1's axis is nearer every point than that.
+LEVER_M = 0.82
+OBJECT_EXTENT_M = 0.25  # m: bound on the distance of a tracked object's points from its body frame
 FOOD_HIDDEN_Z = -0.025  # m: a food body not there yet is drawn at this height, inside the 0.04 m table top
 MESHCAT_PREFIX = "kitchen"  # meshcat path of the scene: /drake/kitchen/<model instance>/...
 
@@ -155,8 +168,9 @@ class _Animator:
             intervals.append((start, math.inf, name, X_TO))
         return intervals
 
-    def set_frame(self, t: float, q, intervals) -> None:
-        self.context.SetTime(t)
+    def set_frame(self, t: float, q, intervals, clock_s: float | None = None) -> None:
+        """Pose everything as the plan has it at ``t`` s; the recording files it at ``clock_s`` (default ``t``)."""
+        self.context.SetTime(t if clock_s is None else clock_s)
         X_WT = self.tcp_pose(q)
         poses = dict(self.rest)
         for start, end, name, X_TO in intervals:  # in time order: later releases override
@@ -207,7 +221,108 @@ def _food_samples(food) -> list:
     return samples
 
 
-def _track(name: str, samples: Sequence) -> "callable":
+class _Track:
+    """An object's poses over time: linear in position and slerp in orientation between knots, held at the ends.
+
+    Called with a time (s) it returns the pose (RigidTransform); ``times`` (s), ``positions`` (m) and
+    ``quaternions`` (w, x, y, z; each on the near side of the one before) are its knots, for choosing keyframes.
+    """
+
+    def __init__(self, times: list, poses: list):
+        self.times = np.asarray(times, float)
+        self.positions = np.array([pose.translation() for pose in poses])
+        quaternions = []
+        for pose in poses:
+            q = pose.rotation().ToQuaternion()
+            w = np.array([q.w(), q.x(), q.y(), q.z()])
+            if quaternions and np.dot(w, quaternions[-1]) < 0.0:
+                w = -w
+            quaternions.append(w)
+        self.quaternions = np.array(quaternions)
+        self._poses = poses
+        self._trajectory = PiecewisePose.MakeLinear(list(times), poses) if len(times) > 1 else None
+
+    def __call__(self, t: float) -> RigidTransform:
+        if self._trajectory is None:
+            return self._poses[0]
+        return self._trajectory.GetPose(min(max(t, self.times[0]), self.times[-1]))
+
+    def sample(self, times: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Positions (len(times), 3) m and quaternions (len(times), 4) at ``times`` s, as the track interpolates."""
+        times = np.clip(np.asarray(times, float), self.times[0], self.times[-1])
+        k = np.clip(np.searchsorted(self.times, times, side="right") - 1, 0, max(0, len(self.times) - 2))
+        if len(self.times) == 1:
+            return np.repeat(self.positions, len(times), axis=0), np.repeat(self.quaternions, len(times), axis=0)
+        span = self.times[k + 1] - self.times[k]
+        s = np.where(span > 0, (times - self.times[k]) / np.where(span > 0, span, 1.0), 1.0)
+        positions = self.positions[k] + s[:, None] * (self.positions[k + 1] - self.positions[k])
+        return positions, _slerp_pairs(self.quaternions[k], self.quaternions[k + 1], s)
+
+    def change_times(self) -> list[float]:
+        """Knot times where the object starts or stops moving (a jump, as a food body's appearance, is both)."""
+        if len(self.times) < 2:
+            return []
+        moving = ((np.abs(np.diff(self.positions, axis=0)).max(axis=1) > 1e-9)
+                  | (np.abs(np.diff(self.quaternions, axis=0)).max(axis=1) > 1e-9))
+        changes = np.flatnonzero(np.diff(moving.astype(int))) + 1  # knot k: interval k-1 and interval k differ
+        times = [float(self.times[k]) for k in changes]
+        if moving[0]:
+            times.append(float(self.times[0]))
+        if moving[-1]:
+            times.append(float(self.times[-1]))
+        return times
+
+    def deviation(self, ta: float, tb: float, ends=None, inside: slice | None = None) -> float:
+        """Largest distance (m) of the track's knots inside (ta, tb) from the player's interpolation between ta
+        and tb: position error plus the orientation error (rad) times :data:`OBJECT_EXTENT_M`.
+
+        ``ends`` ((position, quaternion) at ta and at tb) and ``inside`` (the knots strictly inside), if the
+        caller has them."""
+        if inside is None:
+            inside = slice(int(np.searchsorted(self.times, ta, side="right")),
+                           int(np.searchsorted(self.times, tb, side="left")))
+        times = self.times[inside]
+        if not len(times):
+            return 0.0
+        if ends is None:
+            positions, quaternions = self.sample(np.array([ta, tb]))
+            ends = ((positions[0], quaternions[0]), (positions[1], quaternions[1]))
+        (pa, qa), (pb, qb) = ends
+        s = (times - ta) / (tb - ta)
+        position_error = np.linalg.norm(self.positions[inside] - (pa + s[:, None] * (pb - pa)), axis=1)
+        dots = np.abs(np.sum(self.quaternions[inside] * _slerp(qa, qb, s), axis=1))
+        angle_error = 2.0 * np.arccos(np.clip(dots, 0.0, 1.0))
+        return float(np.max(position_error + OBJECT_EXTENT_M * angle_error))
+
+
+def _slerp_pairs(q0: np.ndarray, q1: np.ndarray, s: np.ndarray) -> np.ndarray:
+    """Row-wise slerp from q0[i] (s = 0) to q1[i] (s = 1), unit quaternions (n, 4)."""
+    dots = np.sum(q0 * q1, axis=1)
+    q1 = np.where(dots[:, None] < 0.0, -q1, q1)
+    dots = np.abs(dots)
+    theta = np.arccos(np.clip(dots, -1.0, 1.0))
+    near = dots > 1.0 - 1e-12
+    sin_theta = np.where(near, 1.0, np.sin(theta))
+    w0 = np.where(near, 1.0 - s, np.sin((1.0 - s) * theta) / sin_theta)
+    w1 = np.where(near, s, np.sin(s * theta) / sin_theta)
+    out = w0[:, None] * q0 + w1[:, None] * q1
+    return out / np.linalg.norm(out, axis=1, keepdims=True)
+
+
+def _slerp(q0: np.ndarray, q1: np.ndarray, s: np.ndarray) -> np.ndarray:
+    """Unit quaternions (len(s), 4) along the shorter arc from q0 (s = 0) to q1 (s = 1)."""
+    dot = float(np.dot(q0, q1))
+    if dot < 0.0:
+        q1, dot = -q1, -dot
+    if dot > 1.0 - 1e-12:
+        out = q0 + s[:, None] * (q1 - q0)
+    else:
+        theta = math.acos(dot)
+        out = (np.sin((1.0 - s) * theta)[:, None] * q0 + np.sin(s * theta)[:, None] * q1) / math.sin(theta)
+    return out / np.linalg.norm(out, axis=1, keepdims=True)
+
+
+def _track(name: str, samples: Sequence) -> _Track:
     times, poses = [], []
     for time, pose in samples:
         matrix = np.asarray(pose.GetAsMatrix4() if isinstance(pose, RigidTransform) else pose, dtype=float)
@@ -222,34 +337,126 @@ def _track(name: str, samples: Sequence) -> "callable":
         poses.append(RigidTransform(matrix))
     if not times:
         raise SceneError(f"object_tracks[{name!r}] is empty", code="E513")
-    if len(times) == 1:
-        return lambda t: poses[0]
-    trajectory = PiecewisePose.MakeLinear(times, poses)
-
-    def pose_at(t: float) -> RigidTransform:
-        return trajectory.GetPose(min(max(t, times[0]), times[-1]))
-
-    return pose_at
+    return _Track(times, poses)
 
 
-def _frame_times(timeline: _Timeline, fps: float, tracks) -> list[float]:
-    """Frame times (s) on a 1/fps grid, leaving out the inside of still stretches (waits, grips).
+@dataclass(frozen=True)
+class KeyframeLimits:
+    """What the keyframes guarantee, derived from :data:`TOLERANCE_M` and :data:`LEVER_M`.
 
-    Meshcat interpolates between recorded frames, so a pause needs only its first and last frame;
-    this keeps recordings of plans with long waits small.
+    Meshcat's player draws every body between two keyframes by interpolating its pose (position
+    linearly, orientation by slerp).  Between keyframes a and b the arm's picture differs from the plan by
+    at most LEVER_M * (S**2 / 8 + D) where S = sum over joints of |q_b - q_a| (rad) and D (rad) is the largest
+    sum over joints of the plan's deviation from the straight joint-space line from q_a to q_b, timed linearly:
+    a point's second derivative along a joint-space line is bounded by LEVER_M * S**2 (each mixed second
+    derivative of a revolute chain is at most the point's distance to an axis), so its path leaves its chord
+    by at most an eighth of that (single joint: r * (1 - cos(S / 2)) ~ r * S**2 / 8), and a joint-space
+    deviation dq moves a point by at most LEVER_M * sum |dq|.  Half the tolerance goes to each term.
+    Tracked objects (held objects, food bodies) keep their knots within TOLERANCE_M of the interpolation.
     """
-    count = max(1, int(math.ceil(timeline.duration * fps)) + 1)
-    times = [min(k / fps, timeline.duration) for k in range(count)]
-    if tracks or count <= 2:
-        return times
-    states = np.array([timeline.q(t) for t in times])
-    still = np.all(np.abs(np.diff(states, axis=0)) < 1e-9, axis=1)  # frame k -> k+1 shows no motion
-    keep = [0]
-    for k in range(1, count - 1):
-        if not (still[k - 1] and still[k]):
-            keep.append(k)
-    keep.append(count - 1)
-    return [times[k] for k in keep]
+
+    tolerance_m: float = TOLERANCE_M
+    lever_m: float = LEVER_M
+
+    @property
+    def max_joint_change(self) -> float:
+        """S: rad, summed over the joints, between consecutive keyframes."""
+        return math.sqrt(8.0 * 0.5 * self.tolerance_m / self.lever_m)
+
+    @property
+    def max_joint_deviation(self) -> float:
+        """D: rad, summed over the joints, of the plan from the line between consecutive keyframes."""
+        return 0.5 * self.tolerance_m / self.lever_m
+
+    def error_bound_m(self, joint_change: float, joint_deviation: float) -> float:
+        """Bound (m) on the arm's picture error between two keyframes with these S and D (rad)."""
+        return self.lever_m * (joint_change ** 2 / 8.0 + joint_deviation)
+
+
+def _frame_times(timeline: _Timeline, fps: float, tracks, limits: KeyframeLimits = KeyframeLimits()) -> list[float]:
+    """Keyframe times (s): :func:`_keyframe_ticks` on the recording's clock."""
+    return [min(k / fps, timeline.duration) for k in _keyframe_ticks(timeline, fps, tracks, limits)]
+
+
+def _keyframe_ticks(timeline: _Timeline, fps: float, tracks, limits: KeyframeLimits = KeyframeLimits()) -> list[int]:
+    """Keyframes as ticks k of the recording's 1/fps clock (frame k shows the plan at min(k / fps, duration)),
+    as few as keep the picture within ``limits``.
+
+    Meshcat interpolates between recorded frames, so a keyframe is needed only where the interpolation
+    would stray from the plan by more than the tolerance (see :class:`KeyframeLimits`), and on both clock
+    ticks around every instant where something starts or stops moving: the arm (the ends of still
+    stretches: waits, grips), a grip event (grab, release), a tracked object or food body (appearing,
+    flipping, being picked up).  Where one clock tick is too long for the tolerance (motion faster
+    than fps allows), every tick is a keyframe.
+    """
+    duration = timeline.duration
+    last = max(1, int(math.ceil(duration * fps - 1e-9)))
+    grid = np.minimum(np.arange(last + 1) / fps, duration)
+    if len(timeline.times) == 0:
+        return list(range(last + 1))
+    samples, positions = timeline.times, timeline.positions
+    at_grid = np.column_stack([np.interp(grid, samples, positions[:, j]) for j in range(positions.shape[1])])
+    track_list = [track for track in (tracks or {}).values() if isinstance(track, _Track)]
+
+    changes = [time for time, _ in timeline.events]
+    moving = np.abs(np.diff(positions, axis=0)).max(axis=1) > 1e-9
+    flips = np.flatnonzero(np.diff(moving.astype(int))) + 1
+    changes += [float(samples[k]) for k in flips]
+    for track in track_list:
+        changes += track.change_times()
+    required = {0, last}
+    for time in changes:
+        tick = time * fps
+        required.update(k for k in (int(math.floor(tick + 1e-9)), int(math.ceil(tick - 1e-9))) if 0 <= k <= last)
+    required = sorted(required)
+
+    max_change, max_deviation, tolerance = limits.max_joint_change, limits.max_joint_deviation, limits.tolerance_m
+
+    after = np.searchsorted(samples, grid, side="right").tolist()  # first sample after tick k
+    before = np.searchsorted(samples, grid, side="left").tolist()  # first sample at or after tick k
+    track_knots = [(track, *track.sample(grid), np.searchsorted(track.times, grid, side="right").tolist(),
+                    np.searchsorted(track.times, grid, side="left").tolist()) for track in track_list]
+
+    def fits(a: int, b: int) -> bool:
+        qa, qb = at_grid[a], at_grid[b]
+        if float(np.abs(qb - qa).sum()) > max_change:
+            return False
+        ta, tb = grid[a], grid[b]
+        first, stop = after[a], before[b]
+        if stop > first:
+            s = (samples[first:stop] - ta) / (tb - ta)
+            line = qa + s[:, None] * (qb - qa)
+            if float(np.abs(positions[first:stop] - line).sum(axis=1).max()) > max_deviation:
+                return False
+        for track, track_positions, track_quaternions, knots_after, knots_before in track_knots:
+            if knots_before[b] > knots_after[a] and track.deviation(
+                    ta, tb, ((track_positions[a], track_quaternions[a]), (track_positions[b], track_quaternions[b])),
+                    slice(knots_after[a], knots_before[b])) > tolerance:
+                return False
+        return True
+
+    keep, length = [0], 1
+    for stop in required[1:]:
+        a = keep[-1]
+        while a < stop:
+            # The longest interval from a that fits (one tick always: the clock allows no finer), searched from
+            # the last interval's length: double the reach while it fits, then halve the gap to the first misfit.
+            good, bad, trial = a + 1, None, min(a + length, stop)
+            while good < stop:
+                if not fits(a, trial):
+                    bad = trial
+                    break
+                good, trial = trial, min(a + 2 * (trial - a), stop)
+            if bad is not None:
+                while bad - good > 1:
+                    middle = (good + bad) // 2
+                    if fits(a, middle):
+                        good = middle
+                    else:
+                        bad = middle
+            keep.append(good)
+            length, a = good - a, good
+    return keep
 
 
 def _animate(layout: Layout, plan: Plan, meshcat: Meshcat, fps: float, object_tracks, hidden,
@@ -260,8 +467,9 @@ def _animate(layout: Layout, plan: Plan, meshcat: Meshcat, fps: float, object_tr
     animator = _Animator(layout, meshcat, fps, object_tracks, hidden, foods=getattr(plan, "foods", ()))
     intervals = animator.prepare(timeline)
     animator.visualizer.StartRecording(set_transforms_while_recording=set_transforms)
-    for t in _frame_times(timeline, fps, animator.tracks):
-        animator.set_frame(t, timeline.q(t), intervals)
+    for k in _keyframe_ticks(timeline, fps, animator.tracks):
+        t = min(k / fps, timeline.duration)
+        animator.set_frame(t, timeline.q(t), intervals, clock_s=(k + 0.5) / fps)  # Meshcat files it at floor(fps t)
         animator.publish()
     animator.visualizer.StopRecording()
     animator.visualizer.PublishRecording()
@@ -273,6 +481,7 @@ def record_html(layout: Layout, plan: Plan, path, *, object_tracks: Mapping | No
                 fps: float = DEFAULT_FPS, hidden: Iterable[str] = ()) -> None:
     """Write the animated plan as a self-contained Meshcat HTML file (opens offline), atomically.
 
+    ``fps`` (1/s): the recording's clock; keyframes are chosen among its ticks (at most ``fps`` a second).
     ``hidden`` names model instances (objects, ``vp6242``, ``gripper``, ``table``) drawn invisible.
     """
     path = pathlib.Path(path)
