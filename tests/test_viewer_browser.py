@@ -110,7 +110,10 @@ def test_frames_skip_the_inside_of_waits(short_plan):
                        positions=np.array([q, q]), wait_s=60.0)
     longer = Plan(recipe=plan.recipe, layout=plan.layout, joint_names=plan.joint_names,
                   segments=plan.segments + (wait,))
-    times = viewer._frame_times(viewer._timeline(longer), 20.0, {})
+    from pydrake.geometry import Meshcat
+
+    arm = viewer._ArmModel(viewer._Animator(layout, Meshcat(port=0), 20.0, None, ()))
+    times = viewer._frame_times(viewer._timeline(longer), 20.0, {}, arm)
     assert times[0] == 0.0 and times[-1] == pytest.approx(65.0)
     assert len(times) < 5.0 * 20 + 5  # the 60 s wait adds only its end frames
     assert all(b > a for a, b in zip(times, times[1:]))

@@ -2,7 +2,8 @@
 
 The recordings are decoded from the written HTML (msgpack commands in data URIs, as Meshcat's player reads
 them) and played back here as Meshcat does (position linear, orientation slerp between keyframes); the
-played picture is compared with the plan's at every plan sample and between clock ticks.
+played picture is compared with the plan's (Drake's plant, not the viewer's own kinematics) at every plan
+sample and half clock tick, finer than the viewer's own check (at the ticks).
 """
 
 from __future__ import annotations
@@ -21,8 +22,8 @@ from kitchen_planner.planning.layout import GRIPPER_NAME, ROBOT_NAME, load_layou
 from kitchen_planner.planning.scene import build_scene
 from kitchen_planner.types import Plan, PlanSegment
 
-PROBE_M = 0.15  # m: probe points this far from each body's origin along its axes
-HELD_REACH_M = 0.22  # m: a held utensil's far end from the TCP (see viewer.LEVER_M)
+PROBE_M = viewer.PROBE_M  # m: probe points this far from each body's origin along its axes
+HELD_REACH_M = viewer.HELD_REACH_M  # m: a held utensil's far end from the TCP
 
 
 # --------------------------------------------------------------------------
@@ -156,7 +157,8 @@ def short_plan(layout):
 
     recipe = analysis("short", ["ホットケーキミックス"], [[["add", "F:ホットケーキミックス", "U:ボウル"]]])
     plan = plan_recipe(recipe, layout, PlannerOptions(seed=0))
-    assert any(s.gripper == "close" for s in plan.segments) and any(s.gripper == "open" for s in plan.segments)
+    grippers = {segment.gripper for segment in plan.segments}
+    assert {"close", "open"} <= grippers
     return plan, held_object_tracks(plan, layout)
 
 
@@ -164,31 +166,38 @@ def short_plan(layout):
 # Tests
 
 
-def test_the_tolerance_bounds_the_arm_by_its_lever():
-    limits = viewer.KeyframeLimits()
-    assert limits.error_bound_m(limits.max_joint_change, limits.max_joint_deviation) == \
-        pytest.approx(viewer.TOLERANCE_M)
-    # One joint turning S: a point LEVER_M from its axis leaves the chord by r (1 - cos(S / 2)) <= r S^2 / 8.
-    S = limits.max_joint_change
-    assert viewer.LEVER_M * (1 - math.cos(S / 2)) <= viewer.LEVER_M * S ** 2 / 8 <= viewer.TOLERANCE_M / 2 + 1e-12
+def test_the_arm_model_matches_the_plant(layout):
+    from pydrake.geometry import Meshcat
+
+    animator = viewer._Animator(layout, Meshcat(port=0), 30.0, None, ())
+    arm = viewer._ArmModel(animator)
+    rng = np.random.default_rng(0)
+    q = rng.uniform(-2.0, 2.0, size=(20, 6))
+    rotations, origins = arm.poses(q)
+    bodies = [joint.child_body() for joint in arm.joints] + [animator.tcp.body()]
+    for n in range(len(q)):
+        animator.plant.SetPositions(animator.plant_context, animator.robot, q[n])
+        for b, body in enumerate(bodies):
+            X = body.EvalPoseInWorld(animator.plant_context)
+            np.testing.assert_allclose(rotations[n, b], X.rotation().matrix(), atol=1e-12)
+            np.testing.assert_allclose(origins[n, b], X.translation(), atol=1e-12)
 
 
-def test_a_fast_trajectory_plays_within_the_tolerance_where_the_fixed_grid_did_not(layout, tmp_path, monkeypatch):
+def test_a_fast_trajectory_plays_within_the_tolerance(layout, tmp_path, monkeypatch):
     plan = _fast_plan(layout)
     html = tmp_path / "fast.html"
     viewer.record_html(layout, plan, html)
     error, fps = _played_error(layout, plan, html)
     assert fps == viewer.DEFAULT_FPS
     assert error <= viewer.TOLERANCE_M, error
-    adaptive_frames = len(_recording(html)[1][f"/drake/{viewer.MESHCAT_PREFIX}/{ROBOT_NAME}/link6"][0])
-    # The former recording: every tick of a 20 fps clock.
-    monkeypatch.setattr(viewer, "_keyframe_ticks", lambda timeline, fps, tracks: list(
-        range(int(math.ceil(timeline.duration * fps)) + 1)))
-    fixed = tmp_path / "fixed.html"
-    viewer.record_html(layout, plan, fixed, fps=20.0)
-    fixed_error, _ = _played_error(layout, plan, fixed)
-    assert fixed_error > error
-    assert adaptive_frames > 4.0 * 20  # faster than 20 fps where the motion needs it
+    # A tighter tolerance takes more keyframes and keeps to it.
+    monkeypatch.setattr(viewer, "TOLERANCE_M", viewer.TOLERANCE_M / 6)
+    tight = tmp_path / "tight.html"
+    viewer.record_html(layout, plan, tight)
+    tight_error, _ = _played_error(layout, plan, tight)
+    assert tight_error <= viewer.TOLERANCE_M, tight_error
+    link6 = f"/drake/{viewer.MESHCAT_PREFIX}/{ROBOT_NAME}/link6"
+    assert len(_recording(tight)[1][link6][0]) > len(_recording(html)[1][link6][0])
 
 
 def test_a_real_plan_plays_within_the_tolerance_and_its_grips_land_on_keyframes(layout, short_plan, tmp_path):
@@ -207,7 +216,7 @@ def test_a_real_plan_plays_within_the_tolerance_and_its_grips_land_on_keyframes(
     assert len(frames) < 0.7 * duration * fps  # fewer than the clock's ticks
 
 
-def test_a_long_slow_stretch_needs_few_frames_even_with_tracked_objects(layout):
+def test_a_long_slow_stretch_needs_few_frames_even_with_tracked_objects(layout, tmp_path):
     scene = build_scene(layout)
     q0 = scene.q_home
     q1 = q0 + np.array([0.6, 0.2, -0.2, 0.0, 0.1, 0.3])
@@ -217,14 +226,22 @@ def test_a_long_slow_stretch_needs_few_frames_even_with_tracked_objects(layout):
                 segments=(PlanSegment(step=1, task=0, operation="mix", primitive="move", times=times,
                                       positions=positions),))
     timeline = viewer._timeline(plan)
+    arm = _arm(layout)
     still_plate = viewer._track("plate", [(0.0, np.eye(4)), (60.0, np.eye(4))])
     for tracks in ({}, {"plate": still_plate}):
-        ticks = viewer._frame_times(timeline, 20.0, tracks)
+        ticks = viewer._frame_times(timeline, 20.0, tracks, arm)
         assert ticks[0] == 0.0 and ticks[-1] == pytest.approx(60.0)
-        assert len(ticks) < (60 * 20 + 1) / 50, len(ticks)  # the fixed grid had 1201
-        # ... and still within the limits: the joints change by at most S between keyframes.
-        q = np.array([timeline.q(t) for t in ticks])
-        assert np.abs(np.diff(q, axis=0)).sum(axis=1).max() <= viewer.KeyframeLimits().max_joint_change
+        assert len(ticks) < (60 * 20 + 1) / 50, len(ticks)  # the fixed 20 fps grid had 1201
+    html = tmp_path / "slow.html"
+    viewer.record_html(layout, plan, html)
+    error, _ = _played_error(layout, plan, html)
+    assert error <= viewer.TOLERANCE_M, error
+
+
+def _arm(layout):
+    from pydrake.geometry import Meshcat
+
+    return viewer._ArmModel(viewer._Animator(layout, Meshcat(port=0), 30.0, None, ()))
 
 
 def test_food_appearing_and_turning_over_lands_on_keyframes(layout):
@@ -241,7 +258,7 @@ def test_food_appearing_and_turning_over_lands_on_keyframes(layout):
                                       times=np.array([0.0, 10.0]), positions=np.array([q, q])),))
     fps = 60.0
     tracks = {food.name: viewer._track(food.name, viewer._food_samples(food))}
-    ticks = set(viewer._keyframe_ticks(viewer._timeline(plan), fps, tracks))
+    ticks = set(viewer._keyframe_ticks(viewer._timeline(plan), fps, tracks, _arm(layout)))
     for time in (2.0 - 1e-3, 2.0, 3.0, 4.0):  # appears (a jump from inside the table), starts and ends turning
         assert {math.floor(time * fps + 1e-9), math.ceil(time * fps - 1e-9)} <= ticks, time
     assert len(ticks) < 20  # the still arm and the still food need nothing else in 10 s (600 ticks)
@@ -251,7 +268,7 @@ def test_the_recording_animates_the_same_bodies_as_the_fixed_grid(layout, short_
     plan, object_tracks = short_plan
     adaptive = tmp_path / "adaptive.html"
     viewer.record_html(layout, plan, adaptive, object_tracks=object_tracks)
-    monkeypatch.setattr(viewer, "_keyframe_ticks", lambda timeline, fps, tracks: list(
+    monkeypatch.setattr(viewer, "_keyframe_ticks", lambda timeline, fps, tracks, arm: list(
         range(int(math.ceil(timeline.duration * fps)) + 1)))
     fixed = tmp_path / "fixed.html"
     viewer.record_html(layout, plan, fixed, object_tracks=object_tracks)

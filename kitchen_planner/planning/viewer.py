@@ -16,9 +16,9 @@ before a body appears it is drawn inside the table top (:data:`FOOD_HIDDEN_Z`), 
 
 Keyframes: Meshcat's player interpolates every body's pose between recorded frames (three.js keyframe
 tracks: position linearly, orientation by quaternion slerp), so the recording keeps only the frames that
-hold the played picture within :data:`TOLERANCE_M` of the plan (:class:`KeyframeLimits`,
-:func:`_keyframe_ticks`) and those on both sides of every grip event and every start or stop of motion.
-``fps`` is the recording's clock: keyframes fall on its ticks, so 1/fps is the finest spacing of keyframes.
+hold the played picture within :data:`TOLERANCE_M` of the plan (:func:`_keyframe_ticks`) and those on
+both sides of every grip event and every start or stop of motion.  ``fps`` is the recording's clock:
+keyframes fall on its ticks, so 1/fps is the finest spacing of keyframes (at most fps frames a second).
 """
 
 from __future__ import annotations
@@ -43,13 +43,10 @@ from kitchen_planner.planning.scene import JOINT_NAMES, Q_HOME, FoodBody, make_b
 from kitchen_planner.types import Plan
 
 ATTACH_DISTANCE = 0.03  # m: a grip-close attaches the object whose grasp frame is this close to the TCP
-DEFAULT_FPS = 60.0  # 1/s: the recording's clock, the finest spacing of keyframes (an upper bound of the frame rate)
-TOLERANCE_M = 0.003  # m: bound on how far the player's interpolated picture strays from the planned motion
-# A point of the arm, gripper or held utensil is at most LEVER_M from any joint axis: joint 2's axis to the
-# flange is at most 0.210 + hypot(0.075, 0.210) + 0.070 = 0.503 m (robot.md), the flange to the TCP 0.100 m
-# (gripper.sdf), the TCP to the far end of a held utensil about 0.22 m (ladle.sdf: grasp -0.066 m, bowl
-# 0.115 + 0.035 m), 0.82 m in all; joint 1's axis is nearer every point than that.
-LEVER_M = 0.82
+DEFAULT_FPS = 30.0  # 1/s: the recording's clock; keyframes fall on its ticks (an upper bound of the frame rate)
+TOLERANCE_M = 0.003  # m: how far the player's interpolated picture may stray from the plan (at the clock's ticks)
+PROBE_M = 0.15  # m: the arm's links are checked at their origin and this far from it along each axis
+HELD_REACH_M = 0.22  # m: the gripper is checked at its TCP and this far beyond it (a held utensil's far end)
 OBJECT_EXTENT_M = 0.25  # m: bound on the distance of a tracked object's points from its body frame
 FOOD_HIDDEN_Z = -0.025  # m: a food body not there yet is drawn at this height, inside the 0.04 m table top
 MESHCAT_PREFIX = "kitchen"  # meshcat path of the scene: /drake/kitchen/<model instance>/...
@@ -340,55 +337,114 @@ def _track(name: str, samples: Sequence) -> _Track:
     return _Track(times, poses)
 
 
-@dataclass(frozen=True)
-class KeyframeLimits:
-    """What the keyframes guarantee, derived from :data:`TOLERANCE_M` and :data:`LEVER_M`.
-
-    Meshcat's player draws every body between two keyframes by interpolating its pose (position
-    linearly, orientation by slerp).  Between keyframes a and b the arm's picture differs from the plan by
-    at most LEVER_M * (S**2 / 8 + D) where S = sum over joints of |q_b - q_a| (rad) and D (rad) is the largest
-    sum over joints of the plan's deviation from the straight joint-space line from q_a to q_b, timed linearly:
-    a point's second derivative along a joint-space line is bounded by LEVER_M * S**2 (each mixed second
-    derivative of a revolute chain is at most the point's distance to an axis), so its path leaves its chord
-    by at most an eighth of that (single joint: r * (1 - cos(S / 2)) ~ r * S**2 / 8), and a joint-space
-    deviation dq moves a point by at most LEVER_M * sum |dq|.  Half the tolerance goes to each term.
-    Tracked objects (held objects, food bodies) keep their knots within TOLERANCE_M of the interpolation.
-    """
-
-    tolerance_m: float = TOLERANCE_M
-    lever_m: float = LEVER_M
-
-    @property
-    def max_joint_change(self) -> float:
-        """S: rad, summed over the joints, between consecutive keyframes."""
-        return math.sqrt(8.0 * 0.5 * self.tolerance_m / self.lever_m)
-
-    @property
-    def max_joint_deviation(self) -> float:
-        """D: rad, summed over the joints, of the plan from the line between consecutive keyframes."""
-        return 0.5 * self.tolerance_m / self.lever_m
-
-    def error_bound_m(self, joint_change: float, joint_deviation: float) -> float:
-        """Bound (m) on the arm's picture error between two keyframes with these S and D (rad)."""
-        return self.lever_m * (joint_change ** 2 / 8.0 + joint_deviation)
+def _rotations(axes: np.ndarray, angles: np.ndarray) -> np.ndarray:
+    """Rotation matrices (..., 3, 3) by ``angles`` (...) rad about unit ``axes`` (..., 3) (Rodrigues)."""
+    x, y, z = axes[..., 0], axes[..., 1], axes[..., 2]
+    zero = np.zeros_like(x)
+    K = np.stack([np.stack([zero, -z, y], -1), np.stack([z, zero, -x], -1), np.stack([-y, x, zero], -1)], -2)
+    sin, cos = np.sin(angles)[..., None, None], np.cos(angles)[..., None, None]
+    return np.eye(3) + sin * K + (1.0 - cos) * (K @ K)
 
 
-def _frame_times(timeline: _Timeline, fps: float, tracks, limits: KeyframeLimits = KeyframeLimits()) -> list[float]:
+class _ArmModel:
+    """The arm's moving bodies (links, gripper) as the recording draws them, with forward kinematics for many
+    configurations at once, and the probe points (body frame, m) where the played picture is checked."""
+
+    def __init__(self, animator: "_Animator"):
+        plant, context = animator.plant, animator.plant_context
+        self.joints = [plant.GetJointByName(name, animator.robot) for name in JOINT_NAMES]
+        parent = self.joints[0].parent_body()
+        X = parent.EvalPoseInWorld(context)
+        self.X_W_base = (X.rotation().matrix(), X.translation())
+        self.steps = []  # (R_PF, p_PF, axis, R_CM^T, -R_CM^T p_CM) of each joint, in chain order
+        for joint in self.joints:
+            X_PF = joint.frame_on_parent().GetFixedPoseInBodyFrame()
+            X_MC = joint.frame_on_child().GetFixedPoseInBodyFrame().inverse()
+            self.steps.append((X_PF.rotation().matrix(), X_PF.translation(), np.asarray(joint.revolute_axis(), float),
+                               X_MC.rotation().matrix(), X_MC.translation()))
+        link6 = self.joints[-1].child_body()
+        gripper = animator.tcp.body()
+        X_6G = link6.EvalPoseInWorld(context).inverse() @ gripper.EvalPoseInWorld(context)
+        self.X_6G = (X_6G.rotation().matrix(), X_6G.translation())
+        axes = [sign * PROBE_M * axis for axis in np.eye(3) for sign in (1.0, -1.0)]
+        link_probes = np.array([np.zeros(3)] + axes)
+        tcp = animator.tcp.GetFixedPoseInBodyFrame().translation()
+        gripper_probes = np.array([np.zeros(3), tcp] + [tcp + HELD_REACH_M / PROBE_M * a for a in axes])
+        width = max(len(link_probes), len(gripper_probes))
+        pad = lambda points: np.vstack([points, np.repeat(points[:1], width - len(points), axis=0)])  # noqa: E731
+        self.probes = np.array([pad(link_probes)] * len(self.joints) + [pad(gripper_probes)])  # (B, P, 3)
+        self._probes_t = np.swapaxes(self.probes, 1, 2)  # (B, 3, P)
+
+    def poses(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """World rotations (N, B, 3, 3) and origins (N, B, 3) of link1..link6 and the gripper for q (N, 6)."""
+        n = len(q)
+        R = np.broadcast_to(self.X_W_base[0], (n, 3, 3))
+        p = np.broadcast_to(self.X_W_base[1], (n, 3))
+        rotations, origins = [], []
+        for j, (R_PF, p_PF, axis, R_MC, p_MC) in enumerate(self.steps):
+            R_F = R @ R_PF
+            p = p + np.einsum("nij,j->ni", R, p_PF)
+            R_M = R_F @ _rotations(np.broadcast_to(axis, (n, 3)), q[:, j])
+            p = p + np.einsum("nij,j->ni", R_M, p_MC)
+            R = R_M @ R_MC
+            rotations.append(R)
+            origins.append(p)
+        rotations.append(R @ self.X_6G[0])
+        origins.append(p + np.einsum("nij,j->ni", R, self.X_6G[1]))
+        return np.stack(rotations, axis=1), np.stack(origins, axis=1)
+
+    def points(self, rotations: np.ndarray, origins: np.ndarray) -> np.ndarray:
+        """World positions (N, B, 3, P) of the probe points (coordinates in axis 2)."""
+        return rotations @ self._probes_t + origins[..., None]
+
+    def played_error(self, a, b, s: np.ndarray, truth: np.ndarray) -> float:
+        """Largest distance (m) between ``truth`` (n, B, 3, P) and the probe points as the player draws them at
+        fractions ``s`` (n,) of the way from keyframe pose ``a`` to ``b`` ((rotations, origins) of one frame):
+        origins linearly, rotations by slerp (the shortest rotation from a's to b's, a share s of it)."""
+        (Ra, pa), (Rb, pb) = a, b
+        relative = np.swapaxes(Ra, -1, -2) @ Rb  # (B, 3, 3), in a's body frame
+        cos = np.clip((np.trace(relative, axis1=-2, axis2=-1) - 1.0) / 2.0, -1.0, 1.0)
+        angle = np.arccos(cos)
+        if float(angle.max()) > 3.0:  # near a half turn the shortest rotation is ambiguous: split the interval
+            return math.inf
+        vee = np.stack([relative[:, 2, 1] - relative[:, 1, 2], relative[:, 0, 2] - relative[:, 2, 0],
+                        relative[:, 1, 0] - relative[:, 0, 1]], axis=-1)
+        norm = np.linalg.norm(vee, axis=-1, keepdims=True)
+        axis = np.where(norm > 1e-12, vee / np.where(norm > 1e-12, norm, 1.0), np.array([0.0, 0.0, 1.0]))
+        # Slerp: R(s) = Ra (I + sin(s angle) K + (1 - cos(s angle)) K^2), K the axis' cross-product matrix.
+        K = np.zeros(axis.shape[:-1] + (3, 3))
+        K[..., 0, 1], K[..., 0, 2], K[..., 1, 2] = -axis[..., 2], axis[..., 1], -axis[..., 0]
+        K = K - np.swapaxes(K, -1, -2)
+        RaK = Ra @ K
+        A0, A1, A2 = Ra @ self._probes_t, RaK @ self._probes_t, (RaK @ K) @ self._probes_t  # (B, 3, P)
+        turn = s[:, None] * angle  # (n, B)
+        shown = (A0 + np.sin(turn)[:, :, None, None] * A1 + (1.0 - np.cos(turn))[:, :, None, None] * A2
+                 + (pa + s[:, None, None] * (pb - pa))[..., None])  # (n, B, 3, P)
+        return float(np.sqrt(((shown - truth) ** 2).sum(axis=-2)).max())
+
+
+def _frame_times(timeline: _Timeline, fps: float, tracks, arm: _ArmModel,
+                 tolerance_m: float | None = None) -> list[float]:
     """Keyframe times (s): :func:`_keyframe_ticks` on the recording's clock."""
-    return [min(k / fps, timeline.duration) for k in _keyframe_ticks(timeline, fps, tracks, limits)]
+    return [min(k / fps, timeline.duration) for k in _keyframe_ticks(timeline, fps, tracks, arm, tolerance_m)]
 
 
-def _keyframe_ticks(timeline: _Timeline, fps: float, tracks, limits: KeyframeLimits = KeyframeLimits()) -> list[int]:
+def _keyframe_ticks(timeline: _Timeline, fps: float, tracks, arm: _ArmModel,
+                    tolerance_m: float | None = None) -> list[int]:
     """Keyframes as ticks k of the recording's 1/fps clock (frame k shows the plan at min(k / fps, duration)),
-    as few as keep the picture within ``limits``.
+    few enough, and keeping the played picture within ``tolerance_m`` (m; default :data:`TOLERANCE_M`) of the plan.
 
-    Meshcat interpolates between recorded frames, so a keyframe is needed only where the interpolation
-    would stray from the plan by more than the tolerance (see :class:`KeyframeLimits`), and on both clock
-    ticks around every instant where something starts or stops moving: the arm (the ends of still
-    stretches: waits, grips), a grip event (grab, release), a tracked object or food body (appearing,
-    flipping, being picked up).  Where one clock tick is too long for the tolerance (motion faster
-    than fps allows), every tick is a keyframe.
+    Meshcat interpolates every body's pose between recorded frames, so a keyframe is needed only where
+    that interpolation would stray from the plan by more than the tolerance: the arm's links and gripper
+    (``arm``'s probe points, the gripper's reaching a held utensil's far end) are played back between two
+    candidate keyframes and compared with the plan (forward kinematics) at every clock tick in between; a
+    tracked object or food body at its knots (position error plus orientation error times
+    :data:`OBJECT_EXTENT_M`).  Keyframes are also put on both clock ticks around every instant where
+    something starts or stops moving: the arm (the ends of still stretches: waits, grips), a grip event
+    (grab, release), a tracked object or food body (appearing, flipping, being picked up).  Where one
+    tick is already too long for the tolerance (motion faster than fps allows), every tick is a keyframe.
     """
+    tolerance_m = TOLERANCE_M if tolerance_m is None else tolerance_m
     duration = timeline.duration
     last = max(1, int(math.ceil(duration * fps - 1e-9)))
     grid = np.minimum(np.arange(last + 1) / fps, duration)
@@ -410,28 +466,25 @@ def _keyframe_ticks(timeline: _Timeline, fps: float, tracks, limits: KeyframeLim
         required.update(k for k in (int(math.floor(tick + 1e-9)), int(math.ceil(tick - 1e-9))) if 0 <= k <= last)
     required = sorted(required)
 
-    max_change, max_deviation, tolerance = limits.max_joint_change, limits.max_joint_deviation, limits.tolerance_m
-
+    tick_rotations, tick_origins = arm.poses(at_grid)
+    tick_points = arm.points(tick_rotations, tick_origins)
+    tick_moves = np.concatenate([[0], np.cumsum(np.abs(np.diff(at_grid, axis=0)).max(axis=1) > 1e-12)]).tolist()
     after = np.searchsorted(samples, grid, side="right").tolist()  # first sample after tick k
     before = np.searchsorted(samples, grid, side="left").tolist()  # first sample at or after tick k
     track_knots = [(track, *track.sample(grid), np.searchsorted(track.times, grid, side="right").tolist(),
                     np.searchsorted(track.times, grid, side="left").tolist()) for track in track_list]
 
     def fits(a: int, b: int) -> bool:
-        qa, qb = at_grid[a], at_grid[b]
-        if float(np.abs(qb - qa).sum()) > max_change:
-            return False
         ta, tb = grid[a], grid[b]
-        first, stop = after[a], before[b]
-        if stop > first:
-            s = (samples[first:stop] - ta) / (tb - ta)
-            line = qa + s[:, None] * (qb - qa)
-            if float(np.abs(positions[first:stop] - line).sum(axis=1).max()) > max_deviation:
+        ends = (tick_rotations[a], tick_origins[a]), (tick_rotations[b], tick_origins[b])
+        if tick_moves[b] > tick_moves[a] and b > a + 1:  # the arm moves: play it back at the ticks in between
+            s = (grid[a + 1:b] - ta) / (tb - ta)
+            if arm.played_error(*ends, s, tick_points[a + 1:b]) > tolerance_m:
                 return False
         for track, track_positions, track_quaternions, knots_after, knots_before in track_knots:
             if knots_before[b] > knots_after[a] and track.deviation(
                     ta, tb, ((track_positions[a], track_quaternions[a]), (track_positions[b], track_quaternions[b])),
-                    slice(knots_after[a], knots_before[b])) > tolerance:
+                    slice(knots_after[a], knots_before[b])) > tolerance_m:
                 return False
         return True
 
@@ -439,21 +492,23 @@ def _keyframe_ticks(timeline: _Timeline, fps: float, tracks, limits: KeyframeLim
     for stop in required[1:]:
         a = keep[-1]
         while a < stop:
-            # The longest interval from a that fits (one tick always: the clock allows no finer), searched from
-            # the last interval's length: double the reach while it fits, then halve the gap to the first misfit.
-            good, bad, trial = a + 1, None, min(a + length, stop)
-            while good < stop:
-                if not fits(a, trial):
-                    bad = trial
-                    break
-                good, trial = trial, min(a + 2 * (trial - a), stop)
-            if bad is not None:
-                while bad - good > 1:
-                    middle = (good + bad) // 2
-                    if fits(a, middle):
-                        good = middle
-                    else:
-                        bad = middle
+            # A long interval from a that fits (one tick always: the clock allows no finer), searched from the
+            # last interval's length in steps of 2 and one of 1.5 (within 2/3 of the longest, few trials).
+            trial = min(a + length, stop)
+            if fits(a, trial):
+                good = trial
+                while good < stop and fits(a, min(a + 2 * (good - a), stop)):
+                    good = min(a + 2 * (good - a), stop)
+                middle = min(a + (3 * (good - a)) // 2, stop)
+                if good < middle < min(a + 2 * (good - a), stop) and fits(a, middle):
+                    good = middle
+            else:
+                good = a + max(1, (trial - a) // 2)
+                while good > a + 1 and not fits(a, good):
+                    good = a + max(1, (good - a) // 2)
+                middle = a + (3 * (good - a)) // 2
+                if good < middle < trial and fits(a, middle):
+                    good = middle
             keep.append(good)
             length, a = good - a, good
     return keep
@@ -467,7 +522,7 @@ def _animate(layout: Layout, plan: Plan, meshcat: Meshcat, fps: float, object_tr
     animator = _Animator(layout, meshcat, fps, object_tracks, hidden, foods=getattr(plan, "foods", ()))
     intervals = animator.prepare(timeline)
     animator.visualizer.StartRecording(set_transforms_while_recording=set_transforms)
-    for k in _keyframe_ticks(timeline, fps, animator.tracks):
+    for k in _keyframe_ticks(timeline, fps, animator.tracks, _ArmModel(animator)):
         t = min(k / fps, timeline.duration)
         animator.set_frame(t, timeline.q(t), intervals, clock_s=(k + 0.5) / fps)  # Meshcat files it at floor(fps t)
         animator.publish()
