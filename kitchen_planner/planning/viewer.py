@@ -13,6 +13,12 @@ current offset, and it stays where it is released at the next ``grip open``.
 
 Food bodies (``Plan.foods``: a pancake poured on the hot plate, turned over, served) follow their planned poses;
 before a body appears it is drawn inside the table top (:data:`FOOD_HIDDEN_Z`), out of sight.
+
+Keyframes: Meshcat's player interpolates every body's pose between recorded frames (three.js keyframe
+tracks: position linearly, orientation by quaternion slerp), so the recording keeps only the frames that
+hold the played picture within :data:`TOLERANCE_M` of the plan (:func:`_keyframe_ticks`) and those on
+both sides of every grip event and every start or stop of motion.  ``fps`` is the recording's clock:
+keyframes fall on its ticks, so 1/fps is the finest spacing of keyframes (at most fps frames a second).
 """
 
 from __future__ import annotations
@@ -37,7 +43,11 @@ from kitchen_planner.planning.scene import JOINT_NAMES, Q_HOME, FoodBody, make_b
 from kitchen_planner.types import Plan
 
 ATTACH_DISTANCE = 0.03  # m: a grip-close attaches the object whose grasp frame is this close to the TCP
-DEFAULT_FPS = 20.0  # frames per second of recordings
+DEFAULT_FPS = 30.0  # 1/s: the recording's clock; keyframes fall on its ticks (an upper bound of the frame rate)
+TOLERANCE_M = 0.003  # m: how far the player's interpolated picture may stray from the plan (at the clock's ticks)
+PROBE_M = 0.15  # m: the arm's links are checked at their origin and this far from it along each axis
+HELD_REACH_M = 0.22  # m: the gripper is checked at its TCP and this far beyond it (a held utensil's far end)
+OBJECT_EXTENT_M = 0.25  # m: bound on the distance of a tracked object's points from its body frame
 FOOD_HIDDEN_Z = -0.025  # m: a food body not there yet is drawn at this height, inside the 0.04 m table top
 MESHCAT_PREFIX = "kitchen"  # meshcat path of the scene: /drake/kitchen/<model instance>/...
 
@@ -155,8 +165,9 @@ class _Animator:
             intervals.append((start, math.inf, name, X_TO))
         return intervals
 
-    def set_frame(self, t: float, q, intervals) -> None:
-        self.context.SetTime(t)
+    def set_frame(self, t: float, q, intervals, clock_s: float | None = None) -> None:
+        """Pose everything as the plan has it at ``t`` s; the recording files it at ``clock_s`` (default ``t``)."""
+        self.context.SetTime(t if clock_s is None else clock_s)
         X_WT = self.tcp_pose(q)
         poses = dict(self.rest)
         for start, end, name, X_TO in intervals:  # in time order: later releases override
@@ -207,7 +218,108 @@ def _food_samples(food) -> list:
     return samples
 
 
-def _track(name: str, samples: Sequence) -> "callable":
+class _Track:
+    """An object's poses over time: linear in position and slerp in orientation between knots, held at the ends.
+
+    Called with a time (s) it returns the pose (RigidTransform); ``times`` (s), ``positions`` (m) and
+    ``quaternions`` (w, x, y, z; each on the near side of the one before) are its knots, for choosing keyframes.
+    """
+
+    def __init__(self, times: list, poses: list):
+        self.times = np.asarray(times, float)
+        self.positions = np.array([pose.translation() for pose in poses])
+        quaternions = []
+        for pose in poses:
+            q = pose.rotation().ToQuaternion()
+            w = np.array([q.w(), q.x(), q.y(), q.z()])
+            if quaternions and np.dot(w, quaternions[-1]) < 0.0:
+                w = -w
+            quaternions.append(w)
+        self.quaternions = np.array(quaternions)
+        self._poses = poses
+        self._trajectory = PiecewisePose.MakeLinear(list(times), poses) if len(times) > 1 else None
+
+    def __call__(self, t: float) -> RigidTransform:
+        if self._trajectory is None:
+            return self._poses[0]
+        return self._trajectory.GetPose(min(max(t, self.times[0]), self.times[-1]))
+
+    def sample(self, times: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Positions (len(times), 3) m and quaternions (len(times), 4) at ``times`` s, as the track interpolates."""
+        times = np.clip(np.asarray(times, float), self.times[0], self.times[-1])
+        k = np.clip(np.searchsorted(self.times, times, side="right") - 1, 0, max(0, len(self.times) - 2))
+        if len(self.times) == 1:
+            return np.repeat(self.positions, len(times), axis=0), np.repeat(self.quaternions, len(times), axis=0)
+        span = self.times[k + 1] - self.times[k]
+        s = np.where(span > 0, (times - self.times[k]) / np.where(span > 0, span, 1.0), 1.0)
+        positions = self.positions[k] + s[:, None] * (self.positions[k + 1] - self.positions[k])
+        return positions, _slerp_pairs(self.quaternions[k], self.quaternions[k + 1], s)
+
+    def change_times(self) -> list[float]:
+        """Knot times where the object starts or stops moving (a jump, as a food body's appearance, is both)."""
+        if len(self.times) < 2:
+            return []
+        moving = ((np.abs(np.diff(self.positions, axis=0)).max(axis=1) > 1e-9)
+                  | (np.abs(np.diff(self.quaternions, axis=0)).max(axis=1) > 1e-9))
+        changes = np.flatnonzero(np.diff(moving.astype(int))) + 1  # knot k: interval k-1 and interval k differ
+        times = [float(self.times[k]) for k in changes]
+        if moving[0]:
+            times.append(float(self.times[0]))
+        if moving[-1]:
+            times.append(float(self.times[-1]))
+        return times
+
+    def deviation(self, ta: float, tb: float, ends=None, inside: slice | None = None) -> float:
+        """Largest distance (m) of the track's knots inside (ta, tb) from the player's interpolation between ta
+        and tb: position error plus the orientation error (rad) times :data:`OBJECT_EXTENT_M`.
+
+        ``ends`` ((position, quaternion) at ta and at tb) and ``inside`` (the knots strictly inside), if the
+        caller has them."""
+        if inside is None:
+            inside = slice(int(np.searchsorted(self.times, ta, side="right")),
+                           int(np.searchsorted(self.times, tb, side="left")))
+        times = self.times[inside]
+        if not len(times):
+            return 0.0
+        if ends is None:
+            positions, quaternions = self.sample(np.array([ta, tb]))
+            ends = ((positions[0], quaternions[0]), (positions[1], quaternions[1]))
+        (pa, qa), (pb, qb) = ends
+        s = (times - ta) / (tb - ta)
+        position_error = np.linalg.norm(self.positions[inside] - (pa + s[:, None] * (pb - pa)), axis=1)
+        dots = np.abs(np.sum(self.quaternions[inside] * _slerp(qa, qb, s), axis=1))
+        angle_error = 2.0 * np.arccos(np.clip(dots, 0.0, 1.0))
+        return float(np.max(position_error + OBJECT_EXTENT_M * angle_error))
+
+
+def _slerp_pairs(q0: np.ndarray, q1: np.ndarray, s: np.ndarray) -> np.ndarray:
+    """Row-wise slerp from q0[i] (s = 0) to q1[i] (s = 1), unit quaternions (n, 4)."""
+    dots = np.sum(q0 * q1, axis=1)
+    q1 = np.where(dots[:, None] < 0.0, -q1, q1)
+    dots = np.abs(dots)
+    theta = np.arccos(np.clip(dots, -1.0, 1.0))
+    near = dots > 1.0 - 1e-12
+    sin_theta = np.where(near, 1.0, np.sin(theta))
+    w0 = np.where(near, 1.0 - s, np.sin((1.0 - s) * theta) / sin_theta)
+    w1 = np.where(near, s, np.sin(s * theta) / sin_theta)
+    out = w0[:, None] * q0 + w1[:, None] * q1
+    return out / np.linalg.norm(out, axis=1, keepdims=True)
+
+
+def _slerp(q0: np.ndarray, q1: np.ndarray, s: np.ndarray) -> np.ndarray:
+    """Unit quaternions (len(s), 4) along the shorter arc from q0 (s = 0) to q1 (s = 1)."""
+    dot = float(np.dot(q0, q1))
+    if dot < 0.0:
+        q1, dot = -q1, -dot
+    if dot > 1.0 - 1e-12:
+        out = q0 + s[:, None] * (q1 - q0)
+    else:
+        theta = math.acos(dot)
+        out = (np.sin((1.0 - s) * theta)[:, None] * q0 + np.sin(s * theta)[:, None] * q1) / math.sin(theta)
+    return out / np.linalg.norm(out, axis=1, keepdims=True)
+
+
+def _track(name: str, samples: Sequence) -> _Track:
     times, poses = [], []
     for time, pose in samples:
         matrix = np.asarray(pose.GetAsMatrix4() if isinstance(pose, RigidTransform) else pose, dtype=float)
@@ -222,34 +334,184 @@ def _track(name: str, samples: Sequence) -> "callable":
         poses.append(RigidTransform(matrix))
     if not times:
         raise SceneError(f"object_tracks[{name!r}] is empty", code="E513")
-    if len(times) == 1:
-        return lambda t: poses[0]
-    trajectory = PiecewisePose.MakeLinear(times, poses)
-
-    def pose_at(t: float) -> RigidTransform:
-        return trajectory.GetPose(min(max(t, times[0]), times[-1]))
-
-    return pose_at
+    return _Track(times, poses)
 
 
-def _frame_times(timeline: _Timeline, fps: float, tracks) -> list[float]:
-    """Frame times (s) on a 1/fps grid, leaving out the inside of still stretches (waits, grips).
+def _rotations(axes: np.ndarray, angles: np.ndarray) -> np.ndarray:
+    """Rotation matrices (..., 3, 3) by ``angles`` (...) rad about unit ``axes`` (..., 3) (Rodrigues)."""
+    x, y, z = axes[..., 0], axes[..., 1], axes[..., 2]
+    zero = np.zeros_like(x)
+    K = np.stack([np.stack([zero, -z, y], -1), np.stack([z, zero, -x], -1), np.stack([-y, x, zero], -1)], -2)
+    sin, cos = np.sin(angles)[..., None, None], np.cos(angles)[..., None, None]
+    return np.eye(3) + sin * K + (1.0 - cos) * (K @ K)
 
-    Meshcat interpolates between recorded frames, so a pause needs only its first and last frame;
-    this keeps recordings of plans with long waits small.
+
+class _ArmModel:
+    """The arm's moving bodies (links, gripper) as the recording draws them, with forward kinematics for many
+    configurations at once, and the probe points (body frame, m) where the played picture is checked."""
+
+    def __init__(self, animator: "_Animator"):
+        plant, context = animator.plant, animator.plant_context
+        self.joints = [plant.GetJointByName(name, animator.robot) for name in JOINT_NAMES]
+        parent = self.joints[0].parent_body()
+        X = parent.EvalPoseInWorld(context)
+        self.X_W_base = (X.rotation().matrix(), X.translation())
+        self.steps = []  # (R_PF, p_PF, axis, R_CM^T, -R_CM^T p_CM) of each joint, in chain order
+        for joint in self.joints:
+            X_PF = joint.frame_on_parent().GetFixedPoseInBodyFrame()
+            X_MC = joint.frame_on_child().GetFixedPoseInBodyFrame().inverse()
+            self.steps.append((X_PF.rotation().matrix(), X_PF.translation(), np.asarray(joint.revolute_axis(), float),
+                               X_MC.rotation().matrix(), X_MC.translation()))
+        link6 = self.joints[-1].child_body()
+        gripper = animator.tcp.body()
+        X_6G = link6.EvalPoseInWorld(context).inverse() @ gripper.EvalPoseInWorld(context)
+        self.X_6G = (X_6G.rotation().matrix(), X_6G.translation())
+        axes = [sign * PROBE_M * axis for axis in np.eye(3) for sign in (1.0, -1.0)]
+        link_probes = np.array([np.zeros(3)] + axes)
+        tcp = animator.tcp.GetFixedPoseInBodyFrame().translation()
+        gripper_probes = np.array([np.zeros(3), tcp] + [tcp + HELD_REACH_M / PROBE_M * a for a in axes])
+        width = max(len(link_probes), len(gripper_probes))
+        pad = lambda points: np.vstack([points, np.repeat(points[:1], width - len(points), axis=0)])  # noqa: E731
+        self.probes = np.array([pad(link_probes)] * len(self.joints) + [pad(gripper_probes)])  # (B, P, 3)
+        self._probes_t = np.swapaxes(self.probes, 1, 2)  # (B, 3, P)
+
+    def poses(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """World rotations (N, B, 3, 3) and origins (N, B, 3) of link1..link6 and the gripper for q (N, 6)."""
+        n = len(q)
+        R = np.broadcast_to(self.X_W_base[0], (n, 3, 3))
+        p = np.broadcast_to(self.X_W_base[1], (n, 3))
+        rotations, origins = [], []
+        for j, (R_PF, p_PF, axis, R_MC, p_MC) in enumerate(self.steps):
+            R_F = R @ R_PF
+            p = p + np.einsum("nij,j->ni", R, p_PF)
+            R_M = R_F @ _rotations(np.broadcast_to(axis, (n, 3)), q[:, j])
+            p = p + np.einsum("nij,j->ni", R_M, p_MC)
+            R = R_M @ R_MC
+            rotations.append(R)
+            origins.append(p)
+        rotations.append(R @ self.X_6G[0])
+        origins.append(p + np.einsum("nij,j->ni", R, self.X_6G[1]))
+        return np.stack(rotations, axis=1), np.stack(origins, axis=1)
+
+    def points(self, rotations: np.ndarray, origins: np.ndarray) -> np.ndarray:
+        """World positions (N, B, 3, P) of the probe points (coordinates in axis 2)."""
+        return rotations @ self._probes_t + origins[..., None]
+
+    def played_error(self, a, b, s: np.ndarray, truth: np.ndarray) -> float:
+        """Largest distance (m) between ``truth`` (n, B, 3, P) and the probe points as the player draws them at
+        fractions ``s`` (n,) of the way from keyframe pose ``a`` to ``b`` ((rotations, origins) of one frame):
+        origins linearly, rotations by slerp (the shortest rotation from a's to b's, a share s of it)."""
+        (Ra, pa), (Rb, pb) = a, b
+        relative = np.swapaxes(Ra, -1, -2) @ Rb  # (B, 3, 3), in a's body frame
+        cos = np.clip((np.trace(relative, axis1=-2, axis2=-1) - 1.0) / 2.0, -1.0, 1.0)
+        angle = np.arccos(cos)
+        if float(angle.max()) > 3.0:  # near a half turn the shortest rotation is ambiguous: split the interval
+            return math.inf
+        vee = np.stack([relative[:, 2, 1] - relative[:, 1, 2], relative[:, 0, 2] - relative[:, 2, 0],
+                        relative[:, 1, 0] - relative[:, 0, 1]], axis=-1)
+        norm = np.linalg.norm(vee, axis=-1, keepdims=True)
+        axis = np.where(norm > 1e-12, vee / np.where(norm > 1e-12, norm, 1.0), np.array([0.0, 0.0, 1.0]))
+        # Slerp: R(s) = Ra (I + sin(s angle) K + (1 - cos(s angle)) K^2), K the axis' cross-product matrix.
+        K = np.zeros(axis.shape[:-1] + (3, 3))
+        K[..., 0, 1], K[..., 0, 2], K[..., 1, 2] = -axis[..., 2], axis[..., 1], -axis[..., 0]
+        K = K - np.swapaxes(K, -1, -2)
+        RaK = Ra @ K
+        A0, A1, A2 = Ra @ self._probes_t, RaK @ self._probes_t, (RaK @ K) @ self._probes_t  # (B, 3, P)
+        turn = s[:, None] * angle  # (n, B)
+        shown = (A0 + np.sin(turn)[:, :, None, None] * A1 + (1.0 - np.cos(turn))[:, :, None, None] * A2
+                 + (pa + s[:, None, None] * (pb - pa))[..., None])  # (n, B, 3, P)
+        return float(np.sqrt(((shown - truth) ** 2).sum(axis=-2)).max())
+
+
+def _frame_times(timeline: _Timeline, fps: float, tracks, arm: _ArmModel,
+                 tolerance_m: float | None = None) -> list[float]:
+    """Keyframe times (s): :func:`_keyframe_ticks` on the recording's clock."""
+    return [min(k / fps, timeline.duration) for k in _keyframe_ticks(timeline, fps, tracks, arm, tolerance_m)]
+
+
+def _keyframe_ticks(timeline: _Timeline, fps: float, tracks, arm: _ArmModel,
+                    tolerance_m: float | None = None) -> list[int]:
+    """Keyframes as ticks k of the recording's 1/fps clock (frame k shows the plan at min(k / fps, duration)),
+    few enough, and keeping the played picture within ``tolerance_m`` (m; default :data:`TOLERANCE_M`) of the plan.
+
+    Meshcat interpolates every body's pose between recorded frames, so a keyframe is needed only where
+    that interpolation would stray from the plan by more than the tolerance: the arm's links and gripper
+    (``arm``'s probe points, the gripper's reaching a held utensil's far end) are played back between two
+    candidate keyframes and compared with the plan (forward kinematics) at every clock tick in between; a
+    tracked object or food body at its knots (position error plus orientation error times
+    :data:`OBJECT_EXTENT_M`).  Keyframes are also put on both clock ticks around every instant where
+    something starts or stops moving: the arm (the ends of still stretches: waits, grips), a grip event
+    (grab, release), a tracked object or food body (appearing, flipping, being picked up).  Where one
+    tick is already too long for the tolerance (motion faster than fps allows), every tick is a keyframe.
     """
-    count = max(1, int(math.ceil(timeline.duration * fps)) + 1)
-    times = [min(k / fps, timeline.duration) for k in range(count)]
-    if tracks or count <= 2:
-        return times
-    states = np.array([timeline.q(t) for t in times])
-    still = np.all(np.abs(np.diff(states, axis=0)) < 1e-9, axis=1)  # frame k -> k+1 shows no motion
-    keep = [0]
-    for k in range(1, count - 1):
-        if not (still[k - 1] and still[k]):
-            keep.append(k)
-    keep.append(count - 1)
-    return [times[k] for k in keep]
+    tolerance_m = TOLERANCE_M if tolerance_m is None else tolerance_m
+    duration = timeline.duration
+    last = max(1, int(math.ceil(duration * fps - 1e-9)))
+    grid = np.minimum(np.arange(last + 1) / fps, duration)
+    if len(timeline.times) == 0:
+        return list(range(last + 1))
+    samples, positions = timeline.times, timeline.positions
+    at_grid = np.column_stack([np.interp(grid, samples, positions[:, j]) for j in range(positions.shape[1])])
+    track_list = [track for track in (tracks or {}).values() if isinstance(track, _Track)]
+
+    changes = [time for time, _ in timeline.events]
+    moving = np.abs(np.diff(positions, axis=0)).max(axis=1) > 1e-9
+    flips = np.flatnonzero(np.diff(moving.astype(int))) + 1
+    changes += [float(samples[k]) for k in flips]
+    for track in track_list:
+        changes += track.change_times()
+    required = {0, last}
+    for time in changes:
+        tick = time * fps
+        required.update(k for k in (int(math.floor(tick + 1e-9)), int(math.ceil(tick - 1e-9))) if 0 <= k <= last)
+    required = sorted(required)
+
+    tick_rotations, tick_origins = arm.poses(at_grid)
+    tick_points = arm.points(tick_rotations, tick_origins)
+    tick_moves = np.concatenate([[0], np.cumsum(np.abs(np.diff(at_grid, axis=0)).max(axis=1) > 1e-12)]).tolist()
+    after = np.searchsorted(samples, grid, side="right").tolist()  # first sample after tick k
+    before = np.searchsorted(samples, grid, side="left").tolist()  # first sample at or after tick k
+    track_knots = [(track, *track.sample(grid), np.searchsorted(track.times, grid, side="right").tolist(),
+                    np.searchsorted(track.times, grid, side="left").tolist()) for track in track_list]
+
+    def fits(a: int, b: int) -> bool:
+        ta, tb = grid[a], grid[b]
+        ends = (tick_rotations[a], tick_origins[a]), (tick_rotations[b], tick_origins[b])
+        if tick_moves[b] > tick_moves[a] and b > a + 1:  # the arm moves: play it back at the ticks in between
+            s = (grid[a + 1:b] - ta) / (tb - ta)
+            if arm.played_error(*ends, s, tick_points[a + 1:b]) > tolerance_m:
+                return False
+        for track, track_positions, track_quaternions, knots_after, knots_before in track_knots:
+            if knots_before[b] > knots_after[a] and track.deviation(
+                    ta, tb, ((track_positions[a], track_quaternions[a]), (track_positions[b], track_quaternions[b])),
+                    slice(knots_after[a], knots_before[b])) > tolerance_m:
+                return False
+        return True
+
+    keep, length = [0], 1
+    for stop in required[1:]:
+        a = keep[-1]
+        while a < stop:
+            # A long interval from a that fits (one tick always: the clock allows no finer), searched from the
+            # last interval's length in steps of 2 and one of 1.5 (within 2/3 of the longest, few trials).
+            trial = min(a + length, stop)
+            if fits(a, trial):
+                good = trial
+                while good < stop and fits(a, min(a + 2 * (good - a), stop)):
+                    good = min(a + 2 * (good - a), stop)
+                middle = min(a + (3 * (good - a)) // 2, stop)
+                if good < middle < min(a + 2 * (good - a), stop) and fits(a, middle):
+                    good = middle
+            else:
+                good = a + max(1, (trial - a) // 2)
+                while good > a + 1 and not fits(a, good):
+                    good = a + max(1, (good - a) // 2)
+                middle = a + (3 * (good - a)) // 2
+                if good < middle < trial and fits(a, middle):
+                    good = middle
+            keep.append(good)
+            length, a = good - a, good
+    return keep
 
 
 def _animate(layout: Layout, plan: Plan, meshcat: Meshcat, fps: float, object_tracks, hidden,
@@ -260,8 +522,9 @@ def _animate(layout: Layout, plan: Plan, meshcat: Meshcat, fps: float, object_tr
     animator = _Animator(layout, meshcat, fps, object_tracks, hidden, foods=getattr(plan, "foods", ()))
     intervals = animator.prepare(timeline)
     animator.visualizer.StartRecording(set_transforms_while_recording=set_transforms)
-    for t in _frame_times(timeline, fps, animator.tracks):
-        animator.set_frame(t, timeline.q(t), intervals)
+    for k in _keyframe_ticks(timeline, fps, animator.tracks, _ArmModel(animator)):
+        t = min(k / fps, timeline.duration)
+        animator.set_frame(t, timeline.q(t), intervals, clock_s=(k + 0.5) / fps)  # Meshcat files it at floor(fps t)
         animator.publish()
     animator.visualizer.StopRecording()
     animator.visualizer.PublishRecording()
@@ -273,6 +536,7 @@ def record_html(layout: Layout, plan: Plan, path, *, object_tracks: Mapping | No
                 fps: float = DEFAULT_FPS, hidden: Iterable[str] = ()) -> None:
     """Write the animated plan as a self-contained Meshcat HTML file (opens offline), atomically.
 
+    ``fps`` (1/s): the recording's clock; keyframes are chosen among its ticks (at most ``fps`` a second).
     ``hidden`` names model instances (objects, ``vp6242``, ``gripper``, ``table``) drawn invisible.
     """
     path = pathlib.Path(path)
