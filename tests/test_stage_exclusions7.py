@@ -9,22 +9,18 @@ from __future__ import annotations
 
 import pytest
 
-from kitchen_planner.analysis.pipeline import analyze_text
 from kitchen_planner.types import Exclusion
+from sentence_cases import second_sentence, second_sentence_reason
 
 _RECIPE = "テスト\n[材料]\n卵 2個\n塩 少々\n砂糖 大さじ1\n水 200ml\nごはん 300g\n[作り方]\n1. 鍋に水を入れる。{}\n"
 
 
 def analysed(sentence: str):
-    """The sentence as the pipeline leaves it: the second sentence of a step (the first is an instruction)."""
-    analysis = analyze_text(_RECIPE.format(sentence))
-    sentences = analysis.steps[0].sentences
-    assert len(sentences) == 2, [s.text for s in sentences]
-    return sentences[1]
+    return second_sentence(_RECIPE, sentence)
 
 
 def reason(sentence: str) -> Exclusion | None:
-    return analysed(sentence).excluded
+    return second_sentence_reason(_RECIPE, sentence)
 
 
 # --------------------------------------------------------------------------

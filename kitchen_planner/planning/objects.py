@@ -445,19 +445,18 @@ def lid_moves(task: ResolvedTask) -> tuple[tuple[tuple[str, str], ...], tuple[tu
 def content_part(word: str) -> str | None:
     """``solid`` or ``liquid`` when the F headword ``word`` names that part of a cooked dish (具材; 煮汁, スープ:
     vocab/planning/content_parts.tsv), else None."""
-    for row in planning_table("content_parts.tsv"):
-        if row["word"] == word:
-            return row["part"]
-    return None
+    return _column_of("content_parts.tsv", word, "part")
 
 
 def whole_of(word: str) -> str | None:
     """The headword of the food ``word`` (an F headword) is a part of (卵白: 卵, 梅肉: 梅干し:
     vocab/planning/food_wholes.tsv), else None."""
-    for row in planning_table("food_wholes.tsv"):
-        if row["word"] == word:
-            return row["whole"]
-    return None
+    return _column_of("food_wholes.tsv", word, "whole")
+
+
+def _column_of(table: str, word: str, column: str) -> str | None:
+    """``column`` of the first row of the planning table ``table`` whose word is ``word``, else None."""
+    return next((row[column] for row in planning_table(table) if row["word"] == word), None)
 
 
 def _liquid_poured_after(analysis: RecipeAnalysis) -> tuple[tuple[int, int], ...]:
