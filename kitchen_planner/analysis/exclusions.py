@@ -545,13 +545,8 @@ def _advises_on_an_operation(morphemes: tuple[Morpheme, ...], result: SentenceTa
     states = _shapes().states
 
     def in_a_state(task) -> bool:
-        if task.verb is None:
-            return False
-        verb_end = task.verb.start + len(task.verb.surface)  # 火から下ろし: the verb's words end at 下ろし
-        k = next((i for i, m in enumerate(morphemes) if m.start >= verb_end), len(morphemes))
-        while k < len(morphemes) and (morphemes[k].pos1 == "助動詞" or morphemes[k].pos2 == "接尾辞"):
-            k += 1
-        return k < len(morphemes) and morphemes[k].surface in states
+        k = _after_verb(morphemes, task, past_suffixes=True)  # 火から下ろし: the verb's words end at 下ろし
+        return 0 <= k < len(morphemes) and morphemes[k].surface in states
 
     return bool(result.tasks) and all(t.verb is not None and (t.verb.start < reason_end or in_a_state(t))
                                       for t in result.tasks)
@@ -595,13 +590,8 @@ def _chooses_what_to_use(morphemes: tuple[Morpheme, ...], result: SentenceTasks)
         return False
 
     def relative(task) -> bool:
-        if task.verb is None:
-            return False
-        verb_end = task.verb.start + len(task.verb.surface)
-        k = next((i for i, m in enumerate(morphemes) if m.start >= verb_end), len(morphemes))
-        while k < len(morphemes) and morphemes[k].pos1 == "助動詞":
-            k += 1
-        return k < len(morphemes) and (morphemes[k].pos1 == "名詞" or morphemes[k].pos2 == "副助詞")
+        k = _after_verb(morphemes, task)
+        return 0 <= k < len(morphemes) and (morphemes[k].pos1 == "名詞" or morphemes[k].pos2 == "副助詞")
 
     return bool(result.tasks) and all(relative(t) for t in result.tasks)
 
@@ -630,13 +620,20 @@ def _asks(morphemes: tuple[Morpheme, ...]) -> bool:
 
 def _relative_head(morphemes: tuple[Morpheme, ...], task) -> int:
     """The index of the noun a task's verb modifies (塩を振る|タイミング), or -1 when the verb ends no relative clause."""
+    k = _after_verb(morphemes, task)
+    return k if 0 <= k < len(morphemes) and morphemes[k].pos1 == "名詞" else -1
+
+
+def _after_verb(morphemes: tuple[Morpheme, ...], task, *, past_suffixes: bool = False) -> int:
+    """The index of the first morpheme after a task's verb words and the auxiliaries (and, with ``past_suffixes``,
+    suffixes) that follow them; ``len(morphemes)`` at the sentence's end, -1 for a task with no verb."""
     if task.verb is None:
         return -1
     verb_end = task.verb.start + len(task.verb.surface)
     k = next((i for i, m in enumerate(morphemes) if m.start >= verb_end), len(morphemes))
-    while k < len(morphemes) and morphemes[k].pos1 == "助動詞":
+    while k < len(morphemes) and (morphemes[k].pos1 == "助動詞" or past_suffixes and morphemes[k].pos2 == "接尾辞"):
         k += 1
-    return k if k < len(morphemes) and morphemes[k].pos1 == "名詞" else -1
+    return k
 
 
 def _describes_an_act(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
