@@ -40,6 +40,7 @@ from pydrake.trajectories import PiecewisePose
 from kitchen_planner.errors import ExportError, SceneError
 from kitchen_planner.planning.layout import GRIPPER_NAME, ROBOT_NAME, Layout
 from kitchen_planner.planning.scene import JOINT_NAMES, Q_HOME, FoodBody, make_builder, quiet_drake
+from kitchen_planner.planning.sweep import ChainKinematics
 from kitchen_planner.types import Plan
 
 ATTACH_DISTANCE = 0.03  # m: a grip-close attaches the object whose grasp frame is this close to the TCP
@@ -337,35 +338,18 @@ def _track(name: str, samples: Sequence) -> _Track:
     return _Track(times, poses)
 
 
-def _rotations(axes: np.ndarray, angles: np.ndarray) -> np.ndarray:
-    """Rotation matrices (..., 3, 3) by ``angles`` (...) rad about unit ``axes`` (..., 3) (Rodrigues)."""
-    x, y, z = axes[..., 0], axes[..., 1], axes[..., 2]
-    zero = np.zeros_like(x)
-    K = np.stack([np.stack([zero, -z, y], -1), np.stack([z, zero, -x], -1), np.stack([-y, x, zero], -1)], -2)
-    sin, cos = np.sin(angles)[..., None, None], np.cos(angles)[..., None, None]
-    return np.eye(3) + sin * K + (1.0 - cos) * (K @ K)
-
-
 class _ArmModel:
     """The arm's moving bodies (links, gripper) as the recording draws them, with forward kinematics for many
-    configurations at once, and the probe points (body frame, m) where the played picture is checked."""
+    configurations at once (:class:`kitchen_planner.planning.sweep.ChainKinematics`), and the probe points
+    (body frame, m) where the played picture is checked."""
 
     def __init__(self, animator: "_Animator"):
-        plant, context = animator.plant, animator.plant_context
+        plant = animator.plant
         self.joints = [plant.GetJointByName(name, animator.robot) for name in JOINT_NAMES]
-        parent = self.joints[0].parent_body()
-        X = parent.EvalPoseInWorld(context)
-        self.X_W_base = (X.rotation().matrix(), X.translation())
-        self.steps = []  # (R_PF, p_PF, axis, R_CM^T, -R_CM^T p_CM) of each joint, in chain order
-        for joint in self.joints:
-            X_PF = joint.frame_on_parent().GetFixedPoseInBodyFrame()
-            X_MC = joint.frame_on_child().GetFixedPoseInBodyFrame().inverse()
-            self.steps.append((X_PF.rotation().matrix(), X_PF.translation(), np.asarray(joint.revolute_axis(), float),
-                               X_MC.rotation().matrix(), X_MC.translation()))
-        link6 = self.joints[-1].child_body()
-        gripper = animator.tcp.body()
-        X_6G = link6.EvalPoseInWorld(context).inverse() @ gripper.EvalPoseInWorld(context)
-        self.X_6G = (X_6G.rotation().matrix(), X_6G.translation())
+        self._bodies = [int(joint.child_body().index()) for joint in self.joints] + [int(animator.tcp.body().index())]
+        self._kinematics = ChainKinematics(plant, plant.CreateDefaultContext(), self._bodies)
+        self._positions = plant.num_positions()
+        self._starts = [joint.position_start() for joint in self.joints]
         axes = [sign * PROBE_M * axis for axis in np.eye(3) for sign in (1.0, -1.0)]
         link_probes = np.array([np.zeros(3)] + axes)
         tcp = animator.tcp.GetFixedPoseInBodyFrame().translation()
@@ -377,21 +361,11 @@ class _ArmModel:
 
     def poses(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """World rotations (N, B, 3, 3) and origins (N, B, 3) of link1..link6 and the gripper for q (N, 6)."""
-        n = len(q)
-        R = np.broadcast_to(self.X_W_base[0], (n, 3, 3))
-        p = np.broadcast_to(self.X_W_base[1], (n, 3))
-        rotations, origins = [], []
-        for j, (R_PF, p_PF, axis, R_MC, p_MC) in enumerate(self.steps):
-            R_F = R @ R_PF
-            p = p + np.einsum("nij,j->ni", R, p_PF)
-            R_M = R_F @ _rotations(np.broadcast_to(axis, (n, 3)), q[:, j])
-            p = p + np.einsum("nij,j->ni", R_M, p_MC)
-            R = R_M @ R_MC
-            rotations.append(R)
-            origins.append(p)
-        rotations.append(R @ self.X_6G[0])
-        origins.append(p + np.einsum("nij,j->ni", R, self.X_6G[1]))
-        return np.stack(rotations, axis=1), np.stack(origins, axis=1)
+        full = np.zeros((len(q), self._positions))
+        full[:, self._starts] = q
+        poses = self._kinematics.poses(full, self._bodies)
+        return (np.stack([poses[b][0] for b in self._bodies], axis=1),
+                np.stack([poses[b][1] for b in self._bodies], axis=1))
 
     def points(self, rotations: np.ndarray, origins: np.ndarray) -> np.ndarray:
         """World positions (N, B, 3, P) of the probe points (coordinates in axis 2)."""
