@@ -309,15 +309,8 @@ def _slerp_pairs(q0: np.ndarray, q1: np.ndarray, s: np.ndarray) -> np.ndarray:
 
 def _slerp(q0: np.ndarray, q1: np.ndarray, s: np.ndarray) -> np.ndarray:
     """Unit quaternions (len(s), 4) along the shorter arc from q0 (s = 0) to q1 (s = 1)."""
-    dot = float(np.dot(q0, q1))
-    if dot < 0.0:
-        q1, dot = -q1, -dot
-    if dot > 1.0 - 1e-12:
-        out = q0 + s[:, None] * (q1 - q0)
-    else:
-        theta = math.acos(dot)
-        out = (np.sin((1.0 - s) * theta)[:, None] * q0 + np.sin(s * theta)[:, None] * q1) / math.sin(theta)
-    return out / np.linalg.norm(out, axis=1, keepdims=True)
+    shape = (len(s), 4)
+    return _slerp_pairs(np.broadcast_to(q0, shape), np.broadcast_to(q1, shape), s)
 
 
 def _track(name: str, samples: Sequence) -> _Track:
