@@ -317,28 +317,41 @@ def _smaller_kitchens(analysis: RecipeAnalysis):
     groups = ingredient_groups(analysis)
     pieces = needed_pieces(analysis, groups)
     yield groups, pieces, []  # the whole kitchen first: nothing more to work out when it fits
-    chains = [[groups, pieces, [], len(_executable_tasks(analysis, pieces, groups)), 0]]  # groups, pieces, left
-    merged = ingredient_groups_by_step(analysis, groups)                                  # out, tasks kept, merged
+    chains = [_KitchenChain(groups, pieces, [], len(_executable_tasks(analysis, pieces, groups)), merged=False)]
+    merged = ingredient_groups_by_step(analysis, groups)
     if len(merged) < len(groups):
         pieces = needed_pieces(analysis, merged)
-        chains.append([merged, pieces, [], len(_executable_tasks(analysis, pieces, merged)), 1])
+        chains.append(_KitchenChain(merged, pieces, [], len(_executable_tasks(analysis, pieces, merged)), merged=True))
     advanced = {0}  # chains whose current kitchen has been tried
     while chains:
         for k in advanced:  # the next kitchen of each chain whose last one was tried
             chain = chains[k]
-            smaller = roomier(analysis, chain[1], chain[0])
+            smaller = roomier(analysis, chain.pieces, chain.groups)
             if smaller is None:
-                chain[3] = -1  # exhausted
+                chain.tasks_kept = -1  # exhausted
                 continue
-            chain[1], dropped, why = smaller
-            chain[2] = chain[2] + [(dropped, why)]
-            chain[3] = len(_executable_tasks(analysis, chain[1], chain[0]))
-        chains = [c for c in chains if c[3] >= 0]
+            chain.pieces, dropped, why = smaller
+            chain.left_out = chain.left_out + [(dropped, why)]
+            chain.tasks_kept = len(_executable_tasks(analysis, chain.pieces, chain.groups))
+        chains = [c for c in chains if c.tasks_kept >= 0]
         if not chains:
             return
-        best = min(range(len(chains)), key=lambda k: (-chains[k][3], chains[k][4], len(chains[k][2])))
-        yield chains[best][0], chains[best][1], list(chains[best][2])
+        best = min(range(len(chains)), key=lambda k: (-chains[k].tasks_kept, chains[k].merged, len(chains[k].left_out)))
+        yield chains[best].groups, chains[best].pieces, list(chains[best].left_out)
         advanced = {best}
+
+
+@dataclass
+class _KitchenChain:
+    """One way to a smaller kitchen as :func:`_smaller_kitchens` walks it: its ingredient grouping, the pieces of
+    its current kitchen, the pieces left out so far (with why), the executable tasks that kitchen keeps (-1 once
+    no piece more can go) and whether the ingredient containers are merged by step."""
+
+    groups: list
+    pieces: list
+    left_out: list
+    tasks_kept: int
+    merged: bool
 
 
 def _executable_tasks(analysis: RecipeAnalysis, pieces, groups) -> frozenset[tuple[int, int]]:
