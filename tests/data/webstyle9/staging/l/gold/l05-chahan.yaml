@@ -5,8 +5,7 @@ recipe: l05-chahan.json
 steps:
   - n: 1
     tasks:
-      - [cut, "F:ねぎ|長ねぎ"]        # 刻む; 5mm角くらい: a size
-      - [cut, "F:焼豚"]               # ? two foods joined by と with one verb: one cut each (as a parallel construction, rule 4)
+      - [cut, "F:ねぎ|長ねぎ", "F:焼豚"]   # 刻む; two foods, one verb: one task (as webstyle8 t04); 5mm角くらい: a size
     dropped: [comment]                # a reason (〜ので)
   - n: 2
     tasks:
