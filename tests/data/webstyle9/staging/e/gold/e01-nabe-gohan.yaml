@@ -34,4 +34,4 @@ steps:
       - [mix, "T:しゃもじ", "S:大きく"]   # ? 大きく: a manner adverb; 底から: no code
       - [transfer, "U:茶わん"]        # ? よそう as 盛る (rule 15); 茶わん typed U
   - n: 7
-    dropped: [no-cooking, comment]    # 【試食・片付け】 a label opening the sentence; tasting and writing; a cleaning tip (〜と洗いやすい)
+    dropped: [not-procedure, no-cooking, comment]   # ? 【試食・片付け】 a step title the step carries out (rule 9, its own sentence); tasting and writing; a cleaning tip (〜と洗いやすい)

@@ -42,4 +42,4 @@ steps:
       - [boil, "S:軽く"]              # 煮立てる
       - [pour, "F:ハンバーグ"]        # かける; ハンバーグに: a food as destination (rule 5)
   - n: 8
-    excluded: no-cooking              # 【ふり返り】 a discussion prompt
+    dropped: [not-procedure, no-cooking]   # ? 【ふり返り】 a step title (rule 9, its own sentence); a discussion prompt

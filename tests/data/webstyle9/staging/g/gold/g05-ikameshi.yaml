@@ -26,7 +26,7 @@ steps:
       # ? 詰める and (つまようじで) とめる have no row: no task; 7分目まで: a quantity
   - n: 5
     tasks:
-      - [add, "E:鍋", "A:水", "A:しょうゆ", "A:砂糖", "A:酒", "A:みりん"]   # 煮汁の材料: the group 【煮汁】
+      - [add, "E:鍋", "A:水", "A:しょうゆ", "A:砂糖", "A:酒", "A:みりん"]   # A: the group 【A】 (its liquid is called 煮汁 from then on, F)
       - [boil]                        # 煮立てる
       - [transfer, "F:いか|するめいか"]   # 並べ入れる (rule 4)
   - n: 6

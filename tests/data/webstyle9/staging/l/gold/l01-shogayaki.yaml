@@ -1,13 +1,14 @@
 # Gold for l01-shogayaki.txt (webstyle9, writer l: a live cooking-class stream, transcribed; written and annotated
 # blind from the spec; CC0-1.0). Spoken wording: fillers (はい, じゃあ, えーと, ね), a correction inside a sentence
-# (中火で…あ、ちょっと強めの中火で), a viewer's question read out.
+# (中火で…あ、ちょっと強めの中火で), a viewer's question read out. The group is 【A】, so that the mixture たれ is
+# not a group name (webstyle8 NOTES 3).
 id: l01-shogayaki
 recipe: l01-shogayaki.txt
 steps:
   - n: 1
     tasks:
       - [grate, "F:しょうが"]
-      - [mix, "U:ボウル", "A:しょうゆ", "A:みりん", "A:酒", "A:砂糖"]   # たれの材料: the group 【たれ】; 〜ておく
+      - [mix, "U:ボウル", "A:しょうゆ", "A:みりん", "A:酒", "A:砂糖"]   # A: the group 【A】; たれを作る: 作る has no row; 〜ておく
     dropped: [not-procedure]          # はい、じゃあ始めていきますね。
   - n: 2
     tasks:
