@@ -171,8 +171,9 @@ def test_exclusion_counts_by_reason():
                          StepAnalysis(2, (sentence(excluded=Exclusion.NOT_PROCEDURE),
                                           sentence(excluded=Exclusion.NOT_PROCEDURE))))
     evaluation = summarise([score_recipe(gold_recipe, predicted)])
-    assert evaluation.measure("exclusion precision (left-out sentences by reason)") == 1.0  # comment, not-procedure
-    assert evaluation.measure("exclusion recall (left-out sentences by reason)") == pytest.approx(2 / 3)
+    # per sentence (spec section 5): comment and both not-procedure sentences agree; gold's conditional is missed
+    assert evaluation.measure("exclusion precision (left-out sentences by reason)") == 1.0
+    assert evaluation.measure("exclusion recall (left-out sentences by reason)") == pytest.approx(3 / 4)
     assert evaluation.measure("step exclusion agreement (%)") == 100.0
 
 

@@ -12,7 +12,8 @@ Measures (spec/motion-codes.md section 5):
 - task precision/recall/F1: tasks aligned in order (longest common subsequence of
   matching tasks); a task matches when its operation and its multiset of codes match;
 - per code type precision/recall/F1 over tasks aligned by operation (V counts the operations);
-- exclusion agreement per step (whole-step exclusion and dropped reasons).
+- exclusion agreement per step (whole-step exclusion and dropped reasons), and exclusion precision/recall
+  per sentence (each left-out sentence by its reason, in a step excluded as a whole too).
 """
 
 from __future__ import annotations
@@ -113,6 +114,8 @@ class StepScore:
     gold_dropped: tuple[str, ...]
     predicted_dropped: tuple[str, ...]
     explanation: str = ""
+    predicted_left_out: tuple[str, ...] = ()  # the reason of every sentence the analysis left out, in order
+    sentences: int = 0  # the sentences the analysis read in the step (spec 3a rule 1)
 
     @property
     def exclusion_agrees(self) -> bool:
@@ -124,10 +127,16 @@ class StepScore:
 
     @property
     def exclusion_counts(self) -> tuple[int, int, int]:
-        """Left-out sentences by reason: (agreeing, predicted, gold); a whole-step exclusion counts once."""
-        gold = Counter(self.gold_dropped) + Counter([self.gold_excluded] if self.gold_excluded else [])
-        predicted = Counter(self.predicted_dropped) + Counter([self.predicted_excluded] if self.predicted_excluded
-                                                             else [])
+        """Left-out sentences by reason: (agreeing, predicted, gold), counted per sentence (spec section 5).
+
+        The analysis gives every sentence it leaves out its own reason, in a step excluded as a whole too.  A
+        gold step excluded as a whole (``excluded: comment``: no sentence of it has an action) leaves out each of
+        the step's sentences with that reason, as many as the analysis read in it (at least one); a gold step
+        that lists ``dropped`` reasons leaves out one sentence a reason."""
+        gold = Counter(self.gold_dropped)
+        if self.gold_excluded:
+            gold[self.gold_excluded] += max(1, self.sentences)
+        predicted = Counter(self.predicted_left_out)
         return sum((gold & predicted).values()), sum(predicted.values()), sum(gold.values())
 
 
@@ -209,6 +218,9 @@ def score_recipe(gold: GoldRecipe, analysis: RecipeAnalysis, vocabulary: Vocabul
             matched_tasks=matched, tasks_equal=tasks_equal, tasks_equal_ignoring_s_c=tasks_equal_relaxed,
             gold_excluded=gold_step.excluded, predicted_excluded=predicted_excluded,
             gold_dropped=gold_step.dropped, predicted_dropped=predicted_dropped,
+            predicted_left_out=tuple(sentence.excluded.value for sentence in step.sentences
+                                     if sentence.excluded is not None),
+            sentences=len(step.sentences),
         )
         if not (score.tasks_equal and score.exclusion_agrees and score.dropped_agrees):
             score = replace(score, explanation=explain_step_mismatch(gold_step, step))
