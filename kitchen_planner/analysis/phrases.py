@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import functools
 import re
+import unicodedata
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -66,7 +67,7 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
                       "address", "tip", "nominal", "proverb", "state", "more", "use", "make", "question",
                       "hearsay", "depends", "alternative", "potential", "leftover",
                       "steplabel",
-                      "consequence"),
+                      "consequence", "event", "aftermeal", "also"),
 }
 
 # Tables whose meaning is free text: the spelling that replaces the pattern, of the same length (offsets
@@ -194,9 +195,15 @@ def _particle_tail_starts(text: str, end: int) -> tuple[int, ...]:
 _last_tail_starts: list = [("", -1, ())]  # one (text, end, answer), replaced whole (no torn read across threads)
 
 
+def _is_closing(ch: str) -> bool:
+    """A closing mark of CLOSING_MARKS, or an emoji or other pictograph with its joiners (完成🎉, OK🙆‍♀️, 映える📸):
+    casual writing closes a sentence with them as with ♪."""
+    return ch in _CLOSING_MARKS or ch in "\u200d\ufe0f" or unicodedata.category(ch) == "So"
+
+
 def _tail_starts(text: str, end: int) -> list[int]:
     start = end
-    while start > 0 and text[start - 1] in _CLOSING_MARKS:
+    while start > 0 and _is_closing(text[start - 1]):
         start -= 1
     found = list(range(start, end + 1))  # inside the closing marks (an empty tail included)
     pending = list(found)

@@ -531,7 +531,8 @@ class Sequencer:
             drafts = [d for d in state.drafts if d.verb_item is not None and d.verb_item.first < len(sentence.morphemes)
                       and sentence.morphemes[d.verb_item.first].start < remark_from]
         # 広げれば…の完成, 切ると出来上がり: the consequence is the dish done, so the clause is the last instruction
-        explained = [] if sufficient or _rules().not_procedure_end.search(text) else \
+        # …完成🎉 マヨは描くと映える: a consequence in the remark after a break explains nothing before the break
+        explained = [] if sufficient or remark_from >= 0 or _rules().not_procedure_end.search(text) else \
             _explanation_drafts(drafts, state.hypothetical_upto)
         for draft in explained:
             draft.commentary = True
@@ -921,7 +922,7 @@ def _remark_after_break(text: str) -> int:
         ch = text[k]
         if not _is_break_mark(ch):
             continue
-        before, after = text[k - 1], text[k + 1]
+        before, after = text[k - 1], (text[k + 1:].lstrip(" \u3000") or " ")[0]  # 完成🎉 マヨは…: a space after
         neighbours = rules.group_mark_neighbours  # ☆を加える, 鍋に☆の材料を: a group mark, no break
         if before in neighbours or after in neighbours or after in CLOSING_MARKS or \
                 _is_break_mark(after) or ch in text[:k]:
