@@ -380,6 +380,11 @@ def _ends_like_a_heading(head: str) -> bool:
         return False
     if _is_plain_verb(morphemes[-1]):
         return True
+    if len(morphemes) > 1 and morphemes[-2].pos1 == "動詞" and morphemes[-1].lemma in ("せる", "させる") and \
+            morphemes[-1].conj_form.startswith("終止形"):
+        return True  # 「味を含ませる」, 「生地を休ませる」: a causative in its dictionary form
+    if any(m.pos1 == "助動詞" or m.pos2 == "接続助詞" for m in morphemes):
+        return False  # 「一晩漬けたら完成🎉 …」, 「焼いて完成 …」: a clause with a verb before the noun, a sentence
     return morphemes[-1].pos1 == "名詞" and any(m.pos1 == "助詞" and m.surface in ("を", "の", "に", "で")
                                                for m in morphemes[1:-1])
 
