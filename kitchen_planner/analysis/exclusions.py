@@ -65,7 +65,7 @@ from dataclasses import dataclass
 from kitchen_planner.analysis.phrases import default_phrases
 from kitchen_planner.analysis.sequencing import ExclusionDecision, SentenceTasks
 from kitchen_planner.analysis.textnorm import fold_width, has_japanese
-from kitchen_planner.types import CodeMatch, CodeType, Exclusion, Morpheme
+from kitchen_planner.types import CodeMatch, CodeType, Exclusion, Morpheme, Role
 
 _SYMBOLS = ("補助記号", "記号", "空白")
 # The parts of speech a statement's predicate has before its final particle or copula (noun, adjective,
@@ -116,6 +116,9 @@ class _Shapes:
     alternatives: frozenset[str]
     potential: frozenset[str]
     leftovers: tuple[str, ...]
+    events: frozenset[str]  # 〜たら, 〜ば, 〜場合は after a verb: what is seen happening
+    after_meal: tuple[str, ...]  # 食べ終わった, 食後: after the fact
+    also: tuple[str, ...]  # にも after a food the dish goes into: another use suggested
     step_label: re.Pattern  # 「STEP 3」, 「手順2」 alone on a line
     headings: frozenset[str]  # headings.tsv: 下準備, 仕上げ
     requests: tuple[str, ...]
@@ -142,6 +145,8 @@ def _shapes() -> _Shapes:
                    questions=frozenset(table.patterns("question")), hearsay=table.patterns("hearsay"),
                    depends=table.patterns("depends"), alternatives=frozenset(table.patterns("alternative")),
                    potential=frozenset(table.patterns("potential")), leftovers=table.patterns("leftover"),
+                   events=frozenset(table.patterns("event")), after_meal=table.patterns("aftermeal"),
+                   also=table.patterns("also"),
                    step_label=re.compile(rf"^\s*(?:{table.alternation('steplabel')})[\s\d.．:：#＃\-－)）]*$"),
                    headings=frozenset(default_phrases()["headings"].patterns()),
                    requests=table.patterns("consequence"),
@@ -165,6 +170,11 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
         return ExclusionDecision(Exclusion.NOT_PROCEDURE, "a heading on its own (【仕上げ】, 下準備): a heading")
     if reason in (None, Exclusion.NO_COOKING, Exclusion.CONDITIONAL) and _asks(morphemes):
         return ExclusionDecision(Exclusion.COMMENT, "a question to the reader (〜のか, 〜ませんか)")
+    if reason in (None, Exclusion.NO_COOKING) and all(t.complemented for t in result.tasks) and \
+            text.rstrip(" 　").endswith(("？", "?")):
+        return ExclusionDecision(Exclusion.COMMENT, "a question to the reader with no verb (卵はとろとろ派？)")
+    if reason in (None, Exclusion.NO_COOKING) and _nominal_predicate(morphemes, result):
+        return ExclusionDecision(Exclusion.COMMENT, "a statement with a noun predicate after its subject (〜くらいがベスト)")
     if reason is Exclusion.REFERENCE and any(p in text for p in shapes.byline):
         return ExclusionDecision(Exclusion.COMMENT, "a byline, a credit (spec 3a rule 16)")
     if reason is not Exclusion.COMMENT and text.lstrip().startswith(_shapes().bracketed_tips):
@@ -178,6 +188,10 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
     if reason in (None, Exclusion.NO_COOKING, Exclusion.CONDITIONAL) and any(p in text for p in shapes.information) \
             and all(t.complemented for t in result.tasks):
         return ExclusionDecision(Exclusion.COMMENT, "an allergy, nutrition or cost note (アレルギー, kcal), no action")
+    if reason in (None, Exclusion.NO_COOKING) and any(p in text for p in shapes.after_meal):
+        return ExclusionDecision(Exclusion.COMMENT, "care or advice after the meal (食べ終わった鍋は…), after the fact")
+    if reason is None and _suggests_a_use(text, result):
+        return ExclusionDecision(Exclusion.COMMENT, "suggests another use of the dish (お弁当にも入れてね), no food acted on")
     if reason is None:
         if not result.tasks:
             return decision
@@ -256,6 +270,10 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
     if (reason is Exclusion.NO_COOKING or reason is Exclusion.COMMENT and not result.commentary) and \
             any(word in text for word in shapes.tasting):  # 〜味をみながら加減するとよいでしょう stays a remark
         return ExclusionDecision(Exclusion.NO_COOKING, "tasting on its own (spec 3a rule 8)")
+    if reason is Exclusion.NO_COOKING and any(m.pos1 == "動詞" and m.key in shapes.eating for m in morphemes):
+        return ExclusionDecision(Exclusion.COMMENT, "advice on eating (食べないで, 食べさせる前に), no cooking operation")
+    if reason is Exclusion.NO_COOKING and _asks_to_act_on_an_event(morphemes):
+        return ExclusionDecision(Exclusion.CONDITIONAL, "asks to act if something is seen (〜たら、…待て), no operation")
     if reason is Exclusion.NO_COOKING and has_japanese(text):
         if _last_reason_end(morphemes) >= 0:
             return ExclusionDecision(Exclusion.COMMENT, "gives a reason, no cooking operation")
@@ -324,7 +342,8 @@ def _describes_a_subject(morphemes: tuple[Morpheme, ...]) -> bool:
         return False
     particles = [m.surface for m in clause if m.pos1 == "助詞" and m.pos2 == "格助詞"]
     acted = any(morphemes[i].pos1 == "動詞" and morphemes[i + 1].surface in ("て", "で") and
-                morphemes[i + 1].pos2 == "接続助詞" for i in range(start - 1))  # 指で押して、…通っとるよ: a check
+                morphemes[i + 1].pos2 == "接続助詞" and not _is_degree(morphemes, i)
+                for i in range(start - 1))  # 指で押して、…通っとるよ: a check; 温度が高すぎて、…: a degree
     return "が" in particles and "を" not in particles and not acted
 
 
@@ -621,6 +640,8 @@ def _asks(morphemes: tuple[Morpheme, ...]) -> bool:
 def _relative_head(morphemes: tuple[Morpheme, ...], task) -> int:
     """The index of the noun a task's verb modifies (塩を振る|タイミング), or -1 when the verb ends no relative clause."""
     k = _after_verb(morphemes, task)
+    if k > 0 and morphemes[k - 1].conj_form.startswith("仮定形"):
+        return -1  # 漬けたら|完成: a conditional form ends a clause, not a relative one
     return k if 0 <= k < len(morphemes) and morphemes[k].pos1 == "名詞" else -1
 
 
@@ -672,3 +693,59 @@ def _is_potential(morphemes: tuple[Morpheme, ...], head: Morpheme) -> bool:
         return False
     ending = "".join(m.surface for m in morphemes[index:_content_end(morphemes)])
     return not ending.endswith(_shapes().requests)
+
+
+def _asks_to_act_on_an_event(morphemes: tuple[Morpheme, ...]) -> bool:
+    """A conditional form after a verb (remark_shapes.tsv event: 〜たら, 〜ば, 〜場合は) and then a predicate verb that
+    asks the reader to act (an imperative, or a request of remark_shapes.tsv consequence): 「皮がくっついたら、無理に
+    はがさずにもう少し待て」, 「水が減ったら、差し水をしてな」; 「すっとつぶれたら煮えとるよ」 states a result."""
+    head = _predicate_head(morphemes)
+    if head is None or head.pos1 not in ("動詞", "名詞"):
+        return False
+    events = _shapes().events
+    seen = any(m.surface in events and m.start < head.start and morphemes[i - 1].pos1 in ("動詞", "助動詞") and
+               (m.pos1 == "助動詞" and m.conj_form.startswith("仮定形") or m.pos2 == "接続助詞" or m.pos1 == "名詞")
+               for i, m in enumerate(morphemes) if i > 0)
+    if not seen:
+        return False
+    index = morphemes.index(head)
+    ending = "".join(m.surface for m in morphemes[index + 1:_content_end(morphemes)])
+    return head.conj_form.startswith("命令形") and not ending or ending.endswith(_shapes().requests)
+
+
+def _is_degree(morphemes: tuple[Morpheme, ...], index: int) -> bool:
+    """A bound verb after an adjective's stem (高|すぎ: 過ぎる) tells a degree of a state, not an act of the cook."""
+    return index > 0 and morphemes[index].pos2 == "非自立可能" and morphemes[index - 1].pos1 == "形容詞"
+
+
+def _nominal_predicate(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+    """The sentence ends on a noun or adjectival noun with no copula, right after its subject (a が-phrase or a
+    pronoun): 「…落ち着いたくらいがベスト」, 「←これ大事」, and no task but a verb fused into that noun
+    (「…くらいが焼きどき」: 焼き|どき) or a complemented one; 「塩を少々」 (after を) lists what to add."""
+    end = _content_end(morphemes)
+    if end < 2:
+        return False
+    last = morphemes[end - 1]
+    if last.pos1 not in ("名詞", "形状詞") or last.pos2 in ("数詞", "固有名詞"):
+        return False
+    before = end - 2
+    fused = None
+    if morphemes[before].pos1 == "動詞" and morphemes[before].conj_form.startswith("連用形") and \
+            morphemes[before].end == last.start and before > 0:
+        fused = morphemes[before]  # 焼き|どき: a verb's stem compounded into the predicate noun
+        before -= 1
+    subject = morphemes[before]
+    if not (subject.surface == "が" and subject.pos2 == "格助詞" or subject.pos1 == "代名詞"):
+        return False
+    return all(t.complemented or fused is not None and t.verb is not None and t.verb.start == fused.start
+               for t in result.tasks)
+
+
+def _suggests_a_use(text: str, result: SentenceTasks) -> bool:
+    """Every task acts on no food and one puts the dish into a food marked 〜にも ("also"): 「お弁当にも入れてね」,
+    「うどんにものせてみて」 suggest another use of the dish, not a step; 「鍋にも油を塗る」 acts on oil."""
+    if not result.tasks or any(t.complemented or any(c.type in _FOOD_TYPES and c.role is not Role.TARGET
+                                                     for c in t.codes) for t in result.tasks):
+        return False
+    return any(c.type in _FOOD_TYPES and c.role is Role.TARGET and
+               text.startswith(_shapes().also, c.start + len(c.surface)) for t in result.tasks for c in t.codes)
