@@ -201,11 +201,12 @@ def test_a_side_dish_named_in_a_sentence_is_no_heading():
     assert len(step.sentences) == 1 and step.sentences[0].excluded is None
 
 
-# After the meal (remark_shapes.tsv aftermeal): care of a tool or advice once the meal is eaten (食べ終わった…, 食後)
+# After the meal (remark_shapes.tsv aftermeal): care of a tool or advice once the meal is eaten (食べ終わった…)
 # is after the fact (rule 8), a comment, whatever operations it names; the same care during the cooking is kept.
 def test_care_after_the_meal_is_a_comment():
     assert _reason("食べ終わった鍋は、熱いうちにお湯を入れて汚れを落とし、油を薄く塗っておく。") is Exclusion.COMMENT
-    assert _reason("食後のフライパンは、湯を入れて火にかけておく。") is Exclusion.COMMENT
+    assert _reason("食べ終わったら、フライパンに湯を入れて火にかけておく。") is Exclusion.COMMENT
+    assert _operations("食後のデザートに、いちごを器に盛る。") == ["transfer"]  # a dessert for after the meal
     assert _operations("フライパンを洗ったら、油を薄く塗る。") == ["wash", "spread"]  # during the cooking
 
 

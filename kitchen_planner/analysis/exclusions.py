@@ -53,7 +53,17 @@ tokens against ``vocab/phrases/remark_shapes.tsv``, and settles what that first 
   (「竹串を刺して何もついてこなければ焼き上がり。」), a sentence that opens on a state clause and asks for more
   (「生地がついてきたら、さらに30秒焼いて」) is the other outcome, ``conditional``;
 - a sentence whose predicate is a noun or adjective in the past (「…焼きすぎて、…という大失敗でした」) is the author's
-  account, a ``comment``, whatever operations its clauses name.
+  account, a ``comment``, whatever operations its clauses name;
+- a sentence with no operation whose predicate asks the reader to act after a conditional form of a verb (an event
+  seen: 「皮がくっついたら、無理にはがさずにもう少し待て」, remark_shapes.tsv event and consequence) is an action that
+  hangs on it, ``conditional``; one that states a result (「すっとつぶれたら煮えとるよ」) stays no-cooking;
+- a sentence that ends on a noun right after its subject, with no copula (「…くらいがベスト」, 「←これ大事」,
+  「…くらいが焼きどき」, a verb fused into the noun giving no task), states: ``comment``; so does a question naming
+  foods with no verb (「みんなは卵とろとろ派？」) and a sentence with no operation that names eating (「ハーブは食べないで、
+  よけてください」, remark_shapes.tsv eating);
+- care after the meal (「食べ終わったスキレットは、…油を塗っておく」, remark_shapes.tsv aftermeal) is after the fact
+  (rule 8), and a use of the dish suggested, its tasks acting on no food but putting it into a food marked 〜にも
+  (「お弁当にも入れてね」, remark_shapes.tsv also), is no step: both ``comment``, whatever operations they name.
 """
 
 from __future__ import annotations
@@ -117,7 +127,7 @@ class _Shapes:
     potential: frozenset[str]
     leftovers: tuple[str, ...]
     events: frozenset[str]  # 〜たら, 〜ば, 〜場合は after a verb: what is seen happening
-    after_meal: tuple[str, ...]  # 食べ終わった, 食後: after the fact
+    after_meal: tuple[str, ...]  # 食べ終わった: after the fact
     also: tuple[str, ...]  # にも after a food the dish goes into: another use suggested
     step_label: re.Pattern  # 「STEP 3」, 「手順2」 alone on a line
     headings: frozenset[str]  # headings.tsv: 下準備, 仕上げ
