@@ -218,3 +218,14 @@ def test_another_use_of_the_dish_suggested_is_a_comment():
     assert _operations("卵をお弁当に入れてね。") == ["add"]
     assert _operations("ごはんにのせてね #丼") == ["transfer"]
     assert _operations("鍋にも油を塗る。") == ["spread"]
+
+
+# Hashtags closing a line are no part of its ending (phrases.PhraseEnding): 「卵を入れる #簡単」 ends on 入れる, an
+# instruction, not on 簡単 (a decisive remark); a line of tags alone is read as written.
+def test_hashtags_closing_a_line_are_no_part_of_its_ending():
+    assert _operations("卵を入れる #簡単 #時短") == ["add"]
+    assert _reason("焼くだけで美味しい #おうちごはん") is Exclusion.COMMENT  # 美味しい ends it before the tag
+    assert _operations("器に盛る #1") == ["transfer"]  # #1 is no tag
+    from kitchen_planner.analysis.phrases import default_phrases
+    decisive = default_phrases()["comments"].ending_pattern("decisive")
+    assert not decisive.search("卵を入れる #簡単") and decisive.search("とても簡単 #時短") and decisive.search("#簡単")

@@ -146,7 +146,8 @@ class PhraseTable:
 
 class PhraseEnding:
     """A sentence-final phrase test: ``search(text)`` is true when ``text`` ends with one of ``phrases``
-    followed by nothing but :data:`FINAL_PARTICLES` and then :data:`CLOSING_MARKS` (美味しいですよ♪).
+    followed by nothing but :data:`FINAL_PARTICLES` and then :data:`CLOSING_MARKS` (美味しいですよ♪), emoji too, before
+    any hashtags that close the line (卵を入れる #簡単 ends on 入れる).
 
     The text the regular expression ``(?:P1|P2|…)(?:です|…)*[。！…]*$`` finds (the same test, a line
     break at the very end included), by string comparison: a table of a few hundred phrases would cost
@@ -166,6 +167,9 @@ class PhraseEnding:
         ends = [len(text)]
         if text.endswith("\n"):  # `$` also matches before a final line break
             ends.append(len(text) - 1)
+        tags = _HASHTAG_TAIL.search(text)
+        if tags is not None and tags.start() > 0:  # 卵を入れる #簡単: the tags are no part of the ending
+            ends = [tags.start()]
         phrases = self.phrases or ("",)  # no phrase: the empty alternation, which always matches
         for end in ends:
             for position in _particle_tail_starts(text, end):
@@ -173,6 +177,9 @@ class PhraseEnding:
                     return True
         return False
 
+
+#: Hashtags that close a line (…入れてね〜 #きんぴら #作り置き): a # and a word that is no number (#1 is no tag).
+_HASHTAG_TAIL = re.compile(r"(?:[\s\u3000]*[#＃](?![0-9０-９])[^\s\u3000#＃]+)+[\s\u3000]*$")
 
 #: FINAL_PARTICLES as strings, and CLOSING_MARKS as a set, for :class:`PhraseEnding`.
 _FINAL_PARTICLES = tuple(FINAL_PARTICLES.split("|"))
