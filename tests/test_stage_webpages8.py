@@ -143,3 +143,125 @@ def test_heat_in_other_words(stages, sentence, expected):
 ])
 def test_a_counted_noun_form_of_wrap(stages, sentence, expected):
     assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# Session 9: classes left open by webstyle8/dev (docs/analysis-errors-webstyle8.md), each looked for in every
+# development corpus.
+
+# The aspect tail of a compound written as two tokens (aspect_tails.tsv; rule 4): 〜きる after a verb's 連用形 is
+# "to finish", not 切る cut (webstyle6 m03, webstyle7 r07, webstyle8 n02, webstyle/frozen b11 end with 食べきる);
+# 〜すぎる, 〜続ける add no task either, and the first verb keeps its own. 切る alone and 水気をきる stay as they were.
+
+ASPECT_TAILS = [
+    ("冷蔵で3日以内に食べきってください。", []),
+    ("使いきれない分は冷凍用の袋に入れる。", [("add", set())]),
+    ("水気をしっかり絞りきる。", [("drain", {"S:しっかり"})]),
+    ("とろみがつくまで混ぜ続ける。", [("mix", set())]),
+    ("にんじんを切る。", [("cut", {"F:にんじん"})]),
+    ("キャベツの水気をきる。", [("drain", {"F:キャベツ"})]),
+    ("煮きったみりんを加える。", [("boil", {"A:みりん"}), ("add", {"A:みりん"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", ASPECT_TAILS)
+def test_an_aspect_tail_adds_no_task(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# Two operation verbs written together, the first in its 連用形 (揉み混ぜる, 溶かし入れる): one compound, the first
+# verb's operation (rule 4; webstyle8 n02). A 入れ before another verb is a chain with its comma left out, two tasks
+# (../shared/recipes puripuri-6: 鍋に入れ混ぜながら).
+
+TWO_TOKEN_COMPOUNDS = [
+    ("袋に塩を入れて揉み混ぜる。", [("add", {"A:塩"}), ("knead", set())]),
+    ("全体をもみ混ぜたら5分置く。", [("knead", set()), ("rest", {"S:5分"})]),
+    ("ひき肉を鍋に入れ混ぜながら炒める。", [("add", {"F:ひき肉", "E:鍋"}), ("mix", set()), ("stir_fry", set())]),
+    ("袋に塩を入れて揉んで混ぜる。", [("add", {"A:塩"}), ("knead", set()), ("mix", set())]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", TWO_TOKEN_COMPOUNDS)
+def test_two_verbs_written_together_are_one_compound(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# An intransitive verb of rule 14 in a non-past relative clause describes its head noun (冷蔵庫の一番冷えるところ, the
+# coldest spot; webstyle8 c02): no task, and its adverb is not coded (rule 11). The past relative (冷えた牛乳) and the
+# temporal clause (冷えたら) still report the operation.
+
+INTRANSITIVE_RELATIVES = [
+    ("冷蔵庫の一番冷えるところに置く。", [("transfer", {"E:冷蔵庫"})]),
+    ("冷えた牛乳を注ぐ。", [("rest", {"F:牛乳"}), ("pour", {"F:牛乳"})]),
+    ("冷えたら切る。", [("rest", set()), ("cut", set())]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", INTRANSITIVE_RELATIVES)
+def test_a_non_past_intransitive_relative_is_no_task(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# A sentence that ends on a container marked へ or に after its last verb, the verb of moving left out (焼いたらお皿へ;
+# webstyle8 n06): a complemented transfer to it. A container before a verb stays that verb's; a place that is no
+# code (食卓へ) gives nothing.
+
+BARE_DESTINATIONS = [
+    ("4分焼いたらお皿へ！", [("bake", {"S:4分"}), ("transfer", {"U:皿"})]),
+    ("さっと焼いて器に。", [("bake", {"S:さっと"}), ("transfer", {"U:皿"})]),
+    ("焼いたら皿に盛る。", [("bake", set()), ("transfer", {"U:皿"})]),
+    ("焼き色がつくまで焼く、フライパンで。", [("bake", {"E:フライパン"})]),
+    ("鍋ごと食卓へ！", []),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", BARE_DESTINATIONS)
+def test_a_container_with_its_verb_left_out_is_a_transfer(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# A thing named as not used (ラップなしで, ふた無しで: not_objects.tsv, absent; webstyle8 n01) is not coded; the
+# same word used is.
+
+ABSENT_THINGS = [
+    ("ラップなしでさらに1分加熱する。", [("heat", {"S:1分"})]),
+    ("ふた無しで5分焼く。", [("bake", {"S:5分"})]),
+    ("塩なしのバターを入れる。", [("add", {"A:バター"})]),
+    ("ラップをして1分加熱する。", [("cover", {"U:ラップ"}), ("heat", {"S:1分"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", ABSENT_THINGS)
+def test_a_thing_named_as_absent_is_not_coded(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# A lid moved with another verb before it is put on (ふたを少しずらしてのせる; webstyle8 t05 and b07): the を-object of
+# the unlisted verb chained before のせる chooses のせる's row, cover (V row 720), as a state's subject does. A food
+# spread and put on stays transfer.
+
+LID_PUT_ON_AFTER_ANOTHER_VERB = [
+    ("フタを少しずらしてのせ、弱火で20分煮込む。", [("cover", set()), ("simmer", {"C:low", "S:20分"})]),
+    ("ふたをずらしてのせて弱火で12分加熱する。", [("cover", set()), ("heat", {"C:low", "S:12分"})]),
+    ("キャベツを広げてのせる。", [("transfer", {"F:キャベツ"}), ("transfer", set())]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", LID_PUT_ON_AFTER_ANOTHER_VERB)
+def test_a_lid_moved_then_put_on_is_cover(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# A heat level alone ends the sentence after its last verb, the verb left out (ふたして強火。; webstyle8 c02): a
+# complemented heat with that level, as 強火にする. A heat level before a verb stays that verb's.
+
+HEAT_LEVEL_LEFT_ALONE = [
+    ("あさりと水を入れたら、ふたして強火。", [("add", {"A:水", "F:浅蜊"}), ("cover", set()), ("heat", {"C:high"})]),
+    ("焼いたら強火！", [("bake", set()), ("heat", {"C:high"})]),
+    ("弱火で5分焼く。", [("bake", {"C:low", "S:5分"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", HEAT_LEVEL_LEFT_ALONE)
+def test_a_heat_level_with_its_verb_left_out_is_heat(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected

@@ -469,6 +469,16 @@ def _intransitive_verbs() -> frozenset[str]:
 
 
 @functools.lru_cache(maxsize=1)
+def _absent_words() -> frozenset[str]:
+    return frozenset(default_phrases()["not_objects"].patterns("absent"))
+
+
+@functools.lru_cache(maxsize=1)
+def _aspect_tails() -> frozenset[str]:
+    return frozenset(default_phrases()["aspect_tails"].patterns("aspect"))
+
+
+@functools.lru_cache(maxsize=1)
 def _own_compounds() -> frozenset[str]:
     return frozenset(default_phrases()["own_compounds"].patterns("word"))
 
@@ -655,6 +665,9 @@ class Extractor:
             if item.kind is ItemKind.CODE and item.codes[0].type in (CodeType.A, CodeType.F) and \
                     item.last < len(morphemes) and morphemes[item.last].surface in not_objects:
                 item = dataclasses.replace(item, kind=ItemKind.WORD, codes=())  # 缶汁ごと, 長ねぎ以外: no object
+            elif item.kind is ItemKind.CODE and item.codes[0].type not in (CodeType.S, CodeType.C) and \
+                    item.last < len(morphemes) and morphemes[item.last].surface in _absent_words():
+                item = dataclasses.replace(item, kind=ItemKind.WORD, codes=())  # ラップなしで: named as not used
             elif item.kind is ItemKind.CODE and item.last + 1 < len(morphemes) and \
                     morphemes[item.last].surface == "の" and \
                     self._sentence_text.startswith(_measure_words(), morphemes[item.last + 1].start):
@@ -699,6 +712,10 @@ class Extractor:
                 morphemes[start - 1].surface in ("て", "で") and morphemes[start - 1].pos2 == "接続助詞" and \
                 morphemes[start].surface in _aux_verbs():
             return 0, None  # 晒しておいた, 入れている: an auxiliary verb, not 置く or 居る
+        if start and morphemes[start].pos1 == "動詞" and morphemes[start].pos2 == "非自立可能" and \
+                morphemes[start - 1].pos1 == "動詞" and morphemes[start - 1].conj_form.startswith("連用形") and \
+                morphemes[start].key in _aspect_tails():
+            return 0, None  # 食べきる, 焼きすぎる: the second verb adds aspect, the first is the compound (rule 4)
         candidates = []  # (length, priority, item)
         # The recipe's own ingredients, by keys then by spelling; then short mentions of one (肉 for 鶏もも肉).
         full, partial = self._food_mentions(morphemes, keys, surfaces, start)

@@ -57,7 +57,8 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
     "respellings": (),  # the meaning is the spelling to write instead (see RESPELLING_TABLES)
     "making_words": ("making",),
     "own_compounds": ("word",),
-    "not_objects": ("along", "except", "purpose", "measure"),
+    "aspect_tails": ("aspect",),
+    "not_objects": ("along", "except", "purpose", "measure", "absent"),
     "group_mark_neighbours": ("neighbour",),
     "object_senses": (),  # the meaning is the V headword whose operation the object cancels (see FREE_TABLES)
     "intransitive_forms": ("intransitive",),
@@ -78,7 +79,7 @@ RESPELLING_TABLES = ("respellings",)
 FREE_TABLES = ("object_senses",)
 
 # Tables whose rows are UniDic lemma keys: the example must contain a token with that key.
-LEMMA_TABLES = ("intransitive_verbs", "own_compounds")
+LEMMA_TABLES = ("intransitive_verbs", "own_compounds", "aspect_tails")
 
 # Polite and sentence-final particles that may follow a sentence-final phrase (美味しいですよ).
 FINAL_PARTICLES = "です|ですよ|ですね|よ|ね|な|わ|ー"

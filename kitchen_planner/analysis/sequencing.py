@@ -297,8 +297,11 @@ class Sequencer:
                 entry = None  # 焼き色がつき、はがれやすくなる: a state described, a task only as 〜たら/〜まで (rules 3, 14)
         elif item.kind is ItemKind.VERB and (ending in ("temporal", "relative") or (
                 ending == "connective" and index + 1 < len(items) and items[index + 1].surface in ("て", "で") and
-                any(items[i].particle == "が" for i, _ in state.pending))):
-            entry = self._intransitive_entry(state, item)  # チーズが溶けたら, バターが溶けて…たら: rule 14
+                any(items[i].particle == "が" for i, _ in state.pending))) and \
+                not (ending == "relative" and item.conj_form.startswith("連体形")):
+            # チーズが溶けたら, バターが溶けて…たら, 冷えた牛乳: rule 14; a non-past relative clause (一番冷えるところ,
+            # バターが溶ける温度) describes its head noun and reports no operation
+            entry = self._intransitive_entry(state, item)
         if ending == "relative":
             self._on_relative_clause(state, index, item, entry, end_index)
             return
@@ -329,6 +332,12 @@ class Sequencer:
             simultaneous = any(items[k].surface == "ながら" for k in range(index + 1, min(end_index + 1, len(items))))
             survivors = self._on_other_verb(state, item, ending, _clause_has_subject(state, index), other_sense,
                                             simultaneous)
+            if item.kind is ItemKind.VERB and ending == "connective" and not subjects:
+                # ふたを少しずらしてのせる: the を-object of an unlisted verb chained before an operation is what
+                # that operation acts on too; it chooses the operation's row (のせる with 蓋 is cover), as a state's
+                # subject does (rule 2b: the unlisted verb itself gives no task)
+                subjects = [items[k] for k in range(state.clause_start, index) if items[k].kind is not ItemKind.PARTICLE
+                            and (items[k].particle == "を" or k + 1 < index and items[k + 1].surface == "を")]
             state.state_subjects = subjects if ending in ("temporal", "connective") else []
         state.pending = survivors
         state.clause_start = end_index
@@ -508,7 +517,14 @@ class Sequencer:
         rest = [c for c in trailing if c.type not in FOOD]
         predicate = state.had_verbs or any(sentence.morphemes[i.first].pos1 == "形容詞" for i in items
                                            if i.kind is ItemKind.WORD) or _sentence_is_commentary(state)
-        if state.drafts and not foods:
+        left_out = self._left_out_verb(state)
+        if left_out:
+            # 焼いたらお皿へ。, ふたして強火。: a container marked へ/に or a heat level ends the sentence with its verb
+            # left out; the thing moves there, or the heat is set (a complemented transfer or heat, spec section 2's V')
+            entry = self._operation_entry(left_out)
+            state.drafts.append(_Draft(entry, left_out, state.carried + trailing, None, complemented=True,
+                                       conditional=state.conditional, position=len(items)))
+        elif state.drafts and not foods:
             state.drafts[-1].codes.extend(state.carried + rest)
         elif not predicate and (foods or (not state.drafts and trailing)):
             complement = self._complement(trailing)
@@ -516,6 +532,26 @@ class Sequencer:
                 state.drafts.append(_Draft(complement, complement.attribute("operation"), state.carried + trailing,
                                            None, complemented=True, conditional=state.conditional,
                                            position=len(items)))
+
+    @staticmethod
+    def _left_out_verb(state: _ClauseState) -> str:
+        """The operation of a sentence that ends, after its last verb, on one container marked へ or に (お皿へ！,
+        器に。: transfer) or on one heat level alone (ふたして強火。: heat), nothing after it but closing marks;
+        else ""."""
+        items, pending = state.items, state.pending
+        if not state.had_verbs or len(pending) != 1:
+            return ""
+        index, code = pending[0]
+        if code.type in (CodeType.E, CodeType.U) and items[index].particle in ("へ", "に"):
+            operation = "transfer"
+        elif code.type is CodeType.C and not items[index].particle:
+            operation = "heat"
+        else:
+            return ""
+        rest = items[index + 1:]
+        if rest and rest[0].kind is ItemKind.PARTICLE and rest[0].surface == items[index].particle:
+            rest = rest[1:]
+        return operation if all(i.kind is ItemKind.PUNCTUATION for i in rest) else ""
 
     def _result(self, state: _ClauseState, sentence: SentenceCodes) -> SentenceTasks:
         """Drop remarks, merge restatements (rule 2a) and finish each draft into tasks."""
@@ -881,11 +917,13 @@ def _condition_clause_drafts(state: _ClauseState, marker: int) -> None:
 
 
 def _first_verb_of_iru_compound(items: list[Item], index: int) -> bool:
-    """溶かし入れる, ふり入れる written as two operation items: the first verb is the operation (rule 4)."""
+    """A compound verb written as two operation items, the first in its 連用形 and nothing between (溶かし入れる,
+    ふり入れる, 揉み混ぜる): one task, the first verb's operation (rule 4).  入れる is the second verb of its
+    compounds (rule 4's 〜入れる); a 入れ before another verb is a chain with its comma left out (鍋に入れ混ぜながら)."""
     item = items[index]
     return item.kind is ItemKind.OPERATION and index + 1 < len(items) and \
         items[index + 1].kind is ItemKind.OPERATION and item.conj_form.startswith("連用形") and \
-        all(e.word == "入れる" for e in items[index + 1].entries)
+        items[index + 1].first == item.last and not all(e.word == "入れる" for e in item.entries)
 
 
 def _cut_style_before_verb(items: list[Item], index: int) -> bool:
