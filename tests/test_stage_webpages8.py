@@ -12,6 +12,7 @@ import json
 
 import pytest
 
+from kitchen_planner.analysis.pipeline import analyze_text
 from kitchen_planner.analysis.reader import read_recipe
 from tests.test_stage_tables import reason_of, stages, tasks_of  # noqa: F401 (a fixture)
 
@@ -264,4 +265,98 @@ HEAT_LEVEL_LEFT_ALONE = [
 
 @pytest.mark.parametrize("sentence, expected", HEAT_LEVEL_LEFT_ALONE)
 def test_a_heat_level_with_its_verb_left_out_is_heat(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# A past relative clause of the operation just instructed on the same food restates it (rule 13, webstyle7 NOTES 9;
+# webstyle8 c02 「…拭き取る。…拭いた鯛は」): no task, its head coded on the main task; on another food it is a task
+# (rule 12: ../shared/recipes puripuri-1 「ひと口大に切る。」「半分に切った大葉」, devset 21 「油を切ったツナ」).
+
+RESTATING_RELATIVES = [
+    ("鯛の水気を拭き取り、拭いた鯛をラップで包む。", [("wipe", {"F:鯛"}), ("wrap", {"F:鯛", "U:ラップ"})]),
+    ("キャベツを拭き、拭いた鯛を包む。", [("wipe", {"F:キャベツ"}), ("wipe", {"F:鯛"}), ("wrap", {"F:鯛"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", RESTATING_RELATIVES)
+def test_a_relative_clause_restating_the_last_act(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+def test_a_relative_clause_restates_across_sentences_only_on_the_same_food():
+    text = ("テスト\n[ingredients]\n鯛 1尾\n大葉 4枚\n鶏むね肉 1枚\n[steps]\n"
+            "1. 鯛の水気を拭く。ここが大事です。拭いた鯛をラップで包む。\n"
+            "2. 鶏むね肉をひと口大に切る。\n3. 半分に切った大葉を鶏むね肉にのせる。\n")
+    analysis = analyze_text(text)
+    tasks = [[(t.operation, sorted(f"{c.type.value}:{c.word}" for c in t.codes)) for s in step.sentences
+              for t in s.tasks] for step in analysis.steps]
+    assert tasks == [[("wipe", ["F:鯛"]), ("wrap", ["F:鯛", "U:ラップ"])],
+                     [("cut", ["F:鶏むね肉"])],
+                     [("cut", ["F:大葉"]), ("transfer", ["F:大葉", "F:鶏むね肉"])]]
+
+
+# A dry cloth (ふきん) is typed by use like a sheet (sheets.tsv; spec section 1): U where it lines a pan, wraps a lid or
+# covers (webstyle6 b02, b05; webstyle8 b03, b07 in the development gold, never T there), T as the tool of another
+# operation (ふきんで拭く). Paper stays T where it lines to blot.
+
+CLOTHS_BY_USE = [
+    ("フライパンにふきんを敷き、器を並べる。", [("transfer", {"E:フライパン", "U:ふきん"}), ("transfer", {"U:皿"})]),
+    ("ふたをふきんで包む。", [("wrap", {"U:ふきん"})]),
+    ("ふきんで水気を拭く。", [("wipe", {"T:ふきん"})]),
+    ("キッチンペーパーを敷いたバットに取り出す。", [("transfer", {"T:キッチンペーパー", "U:バット"}),
+                                                ("transfer", {"U:バット"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", CLOTHS_BY_USE)
+def test_a_cloth_is_typed_by_use(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# A noun UniDic marks adverbial (副詞可能: まま, うち) ends its phrase, so the adjective after it is the S adverb (袋の
+# まま軽くもむ; webstyle8 c05), not the tail of a compound adjective as in 彩りよく.
+
+ADVERB_AFTER_AN_ADVERBIAL_NOUN = [
+    ("麺は袋のまま軽く揉む。", [("knead", {"S:軽く", "F:麺"})]),
+    ("そのまま軽く混ぜる。", [("mix", {"S:軽く"})]),
+    ("彩りよく盛り付ける。", [("transfer", set())]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", ADVERB_AFTER_AN_ADVERBIAL_NOUN)
+def test_an_adverb_after_an_adverbial_noun_is_s(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# A topic (は) and a medium (で) written before a state clause (〜になるまで, 色が変わるまで) belong to the main verb:
+# the state holds neither (webstyle8 b07 「バナナはフォークの背でなめらかになるまでつぶす」, t07 「…湯で色が変わるまで
+# ゆでる」). The state's own subject is still not coded.
+
+BEFORE_A_STATE_CLAUSE = [
+    ("バナナはフォークの背でなめらかになるまでつぶす。", [("crush", {"F:バナナ", "T:フォーク"})]),
+    ("じゃがいもは塩を入れた湯で柔らかくなるまでゆでる。", [("add", {"A:塩", "A:湯"}),
+                                                        ("parboil", {"A:湯", "F:じゃがいも"})]),
+    ("玉ねぎがしんなりするまで炒める。", [("stir_fry", set())]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", BEFORE_A_STATE_CLAUSE)
+def test_a_topic_before_a_state_clause_is_the_main_verbs(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# Taking the foam off the top (表面の泡を取り除く, すくい取る) is skim like アクを取る (rule 15; V rows 160, 372-374 with the
+# object 泡; webstyle6 m03, webstyle8 b03, b07). A row's object condition reads a topic (泡は, アクは) as the object in a
+# clause with no を-object; ヘタは取り除く stays trim.
+
+FOAM_SKIMMED = [
+    ("表面の泡はスプーンで取り除く。", [("skim", {"T:スプーン"})]),
+    ("表面の泡をスプーンで取り除く。", [("skim", {"T:スプーン"})]),
+    ("アクはていねいに取り除く。", [("skim", {"S:丁寧に"})]),
+    ("へたは取り除く。", [("trim", set())]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", FOAM_SKIMMED)
+def test_foam_taken_off_is_skim(stages, sentence, expected):
     assert tasks_of(stages, sentence) == expected

@@ -1151,11 +1151,12 @@ def _merged_loanword(morpheme: Morpheme) -> bool:
 def _compound_adjective_tail(morphemes, first, special) -> bool:
     """彩りよく, 色よく, バランスよく: an adjective written right after a common noun, with no particle between,
     is the second half of a compound adjective (noun + 良い: colourfully, evenly), not the S adverb it spells
-    (spec 3a rule 7 codes よく, 軽く as manner or degree of the act)."""
+    (spec 3a rule 7 codes よく, 軽く as manner or degree of the act).  A noun UniDic marks as adverbial (副詞可能:
+    まま, うち) ends its own phrase: 袋のまま軽くもむ codes 軽く."""
     if first == 0 or morphemes[first].pos1 != "形容詞" or (first - 1) in special:
         return False
     before = morphemes[first - 1]
-    return before.pos1 == "名詞" and before.pos2 == "普通名詞"
+    return before.pos1 == "名詞" and before.pos2 == "普通名詞" and before.pos3 != "副詞可能"
 
 
 def _content_span(morphemes, start, size) -> bool:

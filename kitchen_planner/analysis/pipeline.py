@@ -50,8 +50,10 @@ def analyze_recipe(recipe: Recipe, vocabulary: Vocabulary | None = None) -> Reci
     sequencer = _sequencer(vocabulary)
     steps = []
     last_operation = ""  # the operation instructed last, across sentences and steps (spec 3a rule 13)
+    foods_done: dict[str, set[str]] = {}  # operation -> the foods coded on its tasks so far
     for step in recipe.steps:
         sentences = []
+        instructed_here = False  # whether last_operation was instructed in this step
         analysed, results, heading = split_heading(split_sentences(step.text), extractor, sequencer)
         quoted = _quoted_run(text for text, _, _ in analysed)
         previous_reason = None
@@ -72,11 +74,19 @@ def analyze_recipe(recipe: Recipe, vocabulary: Vocabulary | None = None) -> Reci
                 reason, note = Exclusion.COMMENT, "the cook's words in quotes"
             tasks = result.tasks
             if reason is None and result.opening_restatement and tasks and len(tasks) > 1 and last_operation and \
-                    last_operation in (result.opening_restatement, _result_named(tasks[0])):
-                tasks = tasks[1:]  # 「…煮る。」「煮えたら器に盛る」: one simmer (spec 3a rule 13)
+                    last_operation in (result.opening_restatement, _result_named(tasks[0])) and \
+                    (not result.opening_relative or instructed_here and
+                     _foods(tasks[0]) <= foods_done.get(tasks[0].operation, set())):
+                # 「…煮る。」「煮えたら器に盛る」: one simmer (spec 3a rule 13); 「鯛を拭く。…拭いた鯛を包む」: one wipe
+                # in one step, while a relative clause on another food (「ひと口大に切る。」「半分に切った大葉」) or in
+                # the next step (「…炒める。」「2. 炒めた玉ねぎを取り出す」, golden r02b) is a task again
+                tasks = tasks[1:]
                 result = dataclasses.replace(result, tasks=tasks, flat=sequencer.flat(tasks))
             if reason is None and tasks:
                 last_operation = tasks[-1].operation
+                instructed_here = True
+                for task in tasks:
+                    foods_done.setdefault(task.operation, set()).update(_foods(task))
             previous_reason = reason
             sentences.append(SentenceAnalysis(text=text, morphemes=codes.morphemes,
                                               matches=_with_task_verbs(codes.matches, result.tasks),
@@ -127,6 +137,11 @@ def respell(text: str) -> str:
 @functools.lru_cache(maxsize=1)
 def _respellings():
     return default_phrases()["respellings"].rows
+
+
+def _foods(task) -> set[str]:
+    """The words of a task's A and F codes."""
+    return {c.word for c in task.codes if c.type in (CodeType.A, CodeType.F)}
 
 
 def _result_named(task) -> str:

@@ -139,6 +139,7 @@ class _Draft:
     topics: tuple = ()  # (code start, item index) of foods marked with は (鶏肉は…、玉ねぎは…)
     segments: tuple = ()  # (first, end) character spans of parallel を-phrases with their own S (Xを4分、Yを2分)
     result_of: bool = False  # a relative clause of an intransitive result verb (ゆで上がったパスタ): rule 14
+    relative: bool = False  # a relative clause in the past (拭いた鯛, 巻いた卵): restates the act just instructed (rule 13)
 
 
 @dataclass
@@ -172,6 +173,7 @@ class SentenceTasks:
     flat: tuple[Code, ...]
     codes_found: bool
     opening_restatement: str = ""  # operation of a first task from a temporal clause (rule 13: バターが溶けたら)
+    opening_relative: bool = False  # that first task is a past relative clause (拭いた鯛は): it restates an act on its food
 
 
 class Sequencer:
@@ -385,7 +387,8 @@ class Sequencer:
             result_of = item.kind is ItemKind.VERB
             state.drafts.append(_Draft(entry, entry.attribute("operation"), codes, item,
                                        conditional=bool(state.conditional), position=index,
-                                       ending="temporal" if result_of else "", result_of=result_of))
+                                       ending="temporal" if result_of else "", result_of=result_of,
+                                       relative=_in_the_past(items, index)))
             state.pending = [(i, c) for i, c in state.pending if (i, c) not in taken]
         else:
             # A state or other verb modifying a noun (焼き色のついた肉): its subject is not coded.
@@ -465,7 +468,9 @@ class Sequencer:
         survivors = [(i, c) for i, c in state.pending if c.type in FOOD and items[i].particle == "は" and
                      (item.kind is ItemKind.VERB or other_sense) and ending == "connective"]  # 玉ねぎは根元を残して…切る
         if ending in ("until", "time", "negative") and (own_subject or intransitive):
-            survivors += [(i, c) for i, c in state.pending if c.type in FOOD and items[i].particle == "を"]
+            # バナナはフォークで[なめらかになるまで]つぶす, 塩を入れた湯で[色が変わるまで]ゆでる: a topic and a medium
+            # (で) are the main verb's too; a state clause holds neither
+            survivors += [(i, c) for i, c in state.pending if c.type in FOOD and items[i].particle in ("を", "は", "で")]
         elif simultaneous and not own_subject and item.kind is ItemKind.VERB:
             # 牛乳を菜箸に伝わせながら回し入れる, 肉をヘラで押さえながら焼く: a manner of the main action, done
             # to the same food; the food is the main verb's object.
@@ -585,12 +590,13 @@ class Sequencer:
         # the first clause's own ending: ししとうも焼いて、焼けたら is an instruction its temporal clause restates
         own = first.own_ending or first.ending if first is not None else ""
         opening = first.operation if first is not None and not first.complemented and (
-            own == "temporal" or own == "connective" and first.verb_item is not None and
+            own == "temporal" or first.relative or own == "connective" and first.verb_item is not None and
             first.verb_item.kind is ItemKind.VERB) else ""  # バターが溶けて…たら: an intransitive restating
         return SentenceTasks(tasks=tuple(tasks),
                              conditional=all_conditional or (not drafts and state.conditional_seen),
                              commentary=commentary, had_verbs=state.had_verbs, flat=self.flat(tasks),
-                             codes_found=bool(sentence.matches), opening_restatement=opening)
+                             codes_found=bool(sentence.matches), opening_restatement=opening,
+                             opening_relative=bool(opening) and first.relative and not first.result_of)
 
     # ------------------------------------------------------------------
 
@@ -707,9 +713,13 @@ class Sequencer:
             return any(self._is_duration(c) for c in codes)
         if name == "object":
             words = set(argument.split("|"))
+            # the を-object, or, in a clause with none, a topic (泡はすくい取る: は or も marks the object)
+            marks = ("を",) if any(i.particle == "を" or i.kind is ItemKind.PARTICLE and i.surface == "を"
+                                  for i in clause) else ("を", "は", "も")
             for k, i in enumerate(clause):
                 nxt = clause[k + 1] if k + 1 < len(clause) else None
-                marked = i.particle == "を" or (nxt is not None and nxt.surface == "を")
+                marked = i.particle in marks or (nxt is not None and nxt.kind is ItemKind.PARTICLE and
+                                                 nxt.surface in marks)
                 if marked and (i.surface in words or any(c.word in words for c in i.codes) or
                                _names_part_with_its_food(i.surface, words)):
                     return True
@@ -983,6 +993,17 @@ def _explanation_drafts(drafts: list[_Draft], hypothetical_upto: int = 0) -> lis
     return drafts[:last + 1]
 
 
+def _foods_of(codes) -> frozenset[str]:
+    """The words of the A and F codes among ``codes``."""
+    return frozenset(c.word for c in codes if c.type in FOOD)
+
+
+def _in_the_past(items: list[Item], index: int) -> bool:
+    """Whether the verb at ``index`` is followed by the past auxiliary た/だ (拭いた, 巻いた, 炊き上がった)."""
+    following = items[index + 1] if index + 1 < len(items) else None
+    return following is not None and following.kind is ItemKind.AUXILIARY and following.surface in ("た", "だ")
+
+
 def _merge_restatements(drafts: list[_Draft]) -> list[_Draft]:
     """Spec 3a rule 2a: 焼き、焼き目がついたら返す and 焼き色が付くまで焼く hold one bake each.
 
@@ -993,8 +1014,10 @@ def _merge_restatements(drafts: list[_Draft]) -> list[_Draft]:
     merged: list[_Draft] = []
     for draft in drafts:
         previous = merged[-1] if merged else None
-        if draft.result_of and previous is not None and previous.operation == draft.operation:
-            continue  # 茹でて、ゆで上がったパスタを…: its head is coded on the main task, the act was just instructed
+        if previous is not None and previous.operation == draft.operation and (draft.result_of or draft.relative and (
+                _foods_of(draft.codes) <= _foods_of(previous.codes))):
+            continue  # 茹でて、ゆで上がったパスタを…, 鯛を拭き、拭いた鯛を…: its head is coded on the main task, the act
+            # was just instructed on that food (rule 13, webstyle7 NOTES 9)
         new_codes = [c for c in draft.codes if previous is not None and c not in previous.codes]
         adds_nothing = not any(c.type in FOOD or c.type == CodeType.S and c.word[:1].isdigit() for c in new_codes)
         # 湯を沸かし、沸騰したら: a temporal clause of the same operation on nothing new.
