@@ -360,3 +360,60 @@ FOAM_SKIMMED = [
 @pytest.mark.parametrize("sentence, expected", FOAM_SKIMMED)
 def test_foam_taken_off_is_skim(stages, sentence, expected):
     assert tasks_of(stages, sentence) == expected
+
+
+# Sound words of manner in casual writing (spec 3a rule 7, S): one drawn out by marks UniDic splits off (じゅわ〜っと,
+# ふわーっと), one said twice (ざっくざっく) and one UniDic reads as a noun before と and a verb (グワーッと) are each one S
+# code as written; the plain ones (ぎゅっと, さっと) stay as they were.
+
+SOUND_WORDS = [
+    ("じゅわ〜っと焼く。", [("bake", {"S:じゅわ〜っと"})]),
+    ("ふわーっと混ぜる。", [("mix", {"S:ふわーっと"})]),
+    ("ざっくざっく混ぜる。", [("mix", {"S:ざっくざっく"})]),
+    ("グワーッと混ぜる。", [("mix", {"S:グワーッと"})]),
+    ("ぎゅっと絞る。", [("drain", {"S:ぎゅっと"})]),
+    ("さっと炒める。", [("stir_fry", {"S:さっと"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", SOUND_WORDS)
+def test_a_drawn_out_or_doubled_sound_word_is_one_s(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+def test_a_howto_tip_among_steps_joins_the_step_before(tmp_path):
+    """A HowToTip written between HowToSteps (schema.org: a note in the instructions, shown unnumbered) is a sentence
+    of the step before it, not a step of its own; a tip before any step stays a step."""
+    document = {"@context": "https://schema.org", "@type": "Recipe", "name": "玉ねぎ炒め",
+                "recipeIngredient": ["玉ねぎ 1個", "塩 少々"],
+                "recipeInstructions": [
+                    {"@type": "HowToTip", "text": "玉ねぎは新玉ねぎでもよい。"},
+                    {"@type": "HowToStep", "text": "玉ねぎを薄切りにする。"},
+                    {"@type": "HowToTip", "text": "繊維に沿って切ると食感が残ります。"},
+                    {"@type": "HowToStep", "text": "鍋で玉ねぎを炒める。"},
+                    {"@type": "HowToSection", "name": "仕上げ", "itemListElement": [
+                        {"@type": "HowToStep", "text": "塩をふる。"},
+                        {"@type": "HowToTip", "text": "塩はお好みで調整してください。"}]}]}
+    path = tmp_path / "tamanegi.json"
+    path.write_text(json.dumps(document, ensure_ascii=False), encoding="utf-8")
+    steps = read_recipe(path).steps
+    assert [s.text for s in steps] == ["玉ねぎは新玉ねぎでもよい。", "玉ねぎを薄切りにする。\n繊維に沿って切ると食感が残ります。",
+                                       "鍋で玉ねぎを炒める。", "塩をふる。\n塩はお好みで調整してください。"]
+
+
+# Listed verbs in another sense (rule 15, webstyle7 NOTES 11a): splitting a food in halves (縦半分に割る, V row 725) is a
+# cut, as 小房に分ける; separating the solids from their liquid (実とシロップに分ける, V row 726) drains the liquid off.
+# 卵を割る stays crack and 小房に分ける cut.
+
+SPLIT_AND_SEPARATED = [
+    ("ごぼうは5cm長さに切って縦半分に割る。", [("cut", {"F:牛蒡"}), ("cut", set())]),
+    ("パンを半分に割って焼く。", [("cut", {"F:パン"}), ("bake", set())]),
+    ("卵を割って混ぜる。", [("crack", {"F:卵"}), ("mix", set())]),
+    ("フルーツ缶は実とシロップに分けておく。", [("drain", {"F:フルーツ缶"})]),
+    ("ブロッコリーを小房に分ける。", [("cut", {"F:ブロッコリー"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", SPLIT_AND_SEPARATED)
+def test_split_in_halves_is_cut_and_separated_from_syrup_is_drain(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected

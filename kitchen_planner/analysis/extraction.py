@@ -163,6 +163,7 @@ _DIGIT = re.compile(r"\d")  # the S-number, quantity and step-reference patterns
 _GODAN_FROM_RENYOU = {"い": "う", "き": "く", "ぎ": "ぐ", "し": "す", "ち": "つ", "に": "ぬ", "び": "ぶ", "み": "む", "り": "る"}
 _RENYOU_ENDINGS = set(_GODAN_FROM_RENYOU) | set("えけげせてねべめれぜでじ")
 _HALF = "半"
+_DRAWN_OUT = ("〜", "～", "~", "ー", "っ", "ッ")  # marks that draw out a sound word (じゅわ〜っと), split off by UniDic
 # A step reference's parts: its label (手順2), a number no other number, date or word runs into, and the particle
 # after it (2の鍋, 1〜3を).
 _STEP_LABEL = r"(?:手順|工程|ステップ)"
@@ -698,6 +699,8 @@ class Extractor:
         if morpheme.pos1 in ("動詞", "副詞"):
             return True
         key, surface = morpheme.key, morpheme.surface
+        if morpheme.pos1 == "名詞" and surface.endswith(("ッ", "っ")):
+            return True  # グワーッ(と): a sound word read as a noun may be an adverb
         found = self._starts.get((key, surface))  # the rest depends on key and surface only: once per recipe
         if found is None:
             found = self._starts[key, surface] = surface in self._renyou or \
@@ -791,6 +794,13 @@ class Extractor:
         # an adverb when a verb follows it directly (ように, ような are followed by their endings).
         if morpheme.pos2 == "助動詞語幹" and morpheme.pos1 == "形状詞" and not candidates and \
                 start + 1 < len(morphemes) and morphemes[start + 1].pos1 == "動詞":
+            adverb = self._adverb_item(morphemes, start)
+            if adverb is not None:
+                candidates.append((adverb.last - start, 0, adverb))
+        if morpheme.pos1 == "名詞" and not candidates and morpheme.surface.endswith(("ッ", "っ")) and \
+                start + 2 < len(morphemes) and morphemes[start + 1].surface == "と" and \
+                morphemes[start + 2].pos1 == "動詞":
+            # グワーッと混ぜる: a sound word UniDic reads as a noun, with と before a verb, is an adverb of manner
             adverb = self._adverb_item(morphemes, start)
             if adverb is not None:
                 candidates.append((adverb.last - start, 0, adverb))
@@ -904,12 +914,18 @@ class Extractor:
         return ()
 
     def _adverb_item(self, morphemes, start) -> Item | None:
-        """An inferred S code for an adverb no table lists (id -1); ぎゅっ + と is one word."""
+        """An inferred S code for an adverb no table lists (id -1); ぎゅっ + と is one word, and so are a sound word
+        said twice (ざっくざっく) and one drawn out by marks UniDic splits off (じゅわ + 〜 + っ + と)."""
         morpheme = morphemes[start]
-        size = 1
-        if morpheme.surface.endswith(("っ", "ッ", "ー")) and start + 1 < len(morphemes) and \
-                morphemes[start + 1].surface == "と":
-            size = 2
+        end = start + 1
+        if end < len(morphemes) and morphemes[end].surface == morpheme.surface and morphemes[end].pos1 == "副詞":
+            end += 1  # ざっくざっく
+        while end < len(morphemes) and morphemes[end].pos1 == "補助記号" and morphemes[end].surface in _DRAWN_OUT:
+            end += 1  # じゅわ〜っ, ふわーっ
+        if morphemes[end - 1].surface.endswith(("っ", "ッ", "ー")) and end < len(morphemes) and \
+                morphemes[end].surface == "と":
+            end += 1
+        size = end - start
         surface = "".join(m.surface for m in morphemes[start:start + size])
         if morpheme.surface in _rules().not_s_adverbs or surface in _rules().not_s_adverbs:
             return None

@@ -753,7 +753,14 @@ def _instruction_texts(node) -> list[str]:
         text = _plain(node)
         return [line.strip() for line in re.split(r"\n+", text) if line.strip()]
     if isinstance(node, list):
-        return [t for item in node for t in _instruction_texts(item)]
+        texts: list[str] = []
+        for item in node:
+            found = _instruction_texts(item)
+            if texts and found and _is_tip(item):
+                texts[-1] = "\n".join([texts[-1], *found])  # a HowToTip among steps: a note on the step before it
+            else:
+                texts.extend(found)
+        return texts
     if isinstance(node, dict):
         kind = node.get("@type")
         kinds = kind if isinstance(kind, list) else [kind]
@@ -769,6 +776,13 @@ def _instruction_texts(node) -> list[str]:
 
 
 _STEP_PARTS = frozenset({"HowToDirection", "HowToTip"})
+
+
+def _is_tip(item) -> bool:
+    """True when ITEM is a schema.org HowToTip (a note in the instructions, shown unnumbered, no step of its own)."""
+    kind = item.get("@type") if isinstance(item, dict) else None
+    kinds = kind if isinstance(kind, list) else [kind]
+    return any(isinstance(k, str) and k.split("/")[-1] == "HowToTip" for k in kinds)
 
 
 def _is_step_parts(items) -> bool:
