@@ -163,6 +163,7 @@ _DIGIT = re.compile(r"\d")  # the S-number, quantity and step-reference patterns
 _GODAN_FROM_RENYOU = {"い": "う", "き": "く", "ぎ": "ぐ", "し": "す", "ち": "つ", "に": "ぬ", "び": "ぶ", "み": "む", "り": "る"}
 _RENYOU_ENDINGS = set(_GODAN_FROM_RENYOU) | set("えけげせてねべめれぜでじ")
 _HALF = "半"
+_DRAWN_OUT = ("〜", "～", "~", "ー", "っ", "ッ")  # marks that draw out a sound word (じゅわ〜っと), split off by UniDic
 # A step reference's parts: its label (手順2), a number no other number, date or word runs into, and the particle
 # after it (2の鍋, 1〜3を).
 _STEP_LABEL = r"(?:手順|工程|ステップ)"
@@ -469,6 +470,16 @@ def _intransitive_verbs() -> frozenset[str]:
 
 
 @functools.lru_cache(maxsize=1)
+def _absent_words() -> frozenset[str]:
+    return frozenset(default_phrases()["not_objects"].patterns("absent"))
+
+
+@functools.lru_cache(maxsize=1)
+def _aspect_tails() -> frozenset[str]:
+    return frozenset(default_phrases()["aspect_tails"].patterns("aspect"))
+
+
+@functools.lru_cache(maxsize=1)
 def _own_compounds() -> frozenset[str]:
     return frozenset(default_phrases()["own_compounds"].patterns("word"))
 
@@ -655,6 +666,9 @@ class Extractor:
             if item.kind is ItemKind.CODE and item.codes[0].type in (CodeType.A, CodeType.F) and \
                     item.last < len(morphemes) and morphemes[item.last].surface in not_objects:
                 item = dataclasses.replace(item, kind=ItemKind.WORD, codes=())  # 缶汁ごと, 長ねぎ以外: no object
+            elif item.kind is ItemKind.CODE and item.codes[0].type not in (CodeType.S, CodeType.C) and \
+                    item.last < len(morphemes) and morphemes[item.last].surface in _absent_words():
+                item = dataclasses.replace(item, kind=ItemKind.WORD, codes=())  # ラップなしで: named as not used
             elif item.kind is ItemKind.CODE and item.last + 1 < len(morphemes) and \
                     morphemes[item.last].surface == "の" and \
                     self._sentence_text.startswith(_measure_words(), morphemes[item.last + 1].start):
@@ -685,6 +699,8 @@ class Extractor:
         if morpheme.pos1 in ("動詞", "副詞"):
             return True
         key, surface = morpheme.key, morpheme.surface
+        if morpheme.pos1 == "名詞" and surface.endswith(("ッ", "っ")):
+            return True  # グワーッ(と): a sound word read as a noun may be an adverb
         found = self._starts.get((key, surface))  # the rest depends on key and surface only: once per recipe
         if found is None:
             found = self._starts[key, surface] = surface in self._renyou or \
@@ -699,6 +715,10 @@ class Extractor:
                 morphemes[start - 1].surface in ("て", "で") and morphemes[start - 1].pos2 == "接続助詞" and \
                 morphemes[start].surface in _aux_verbs():
             return 0, None  # 晒しておいた, 入れている: an auxiliary verb, not 置く or 居る
+        if start and morphemes[start].pos1 == "動詞" and morphemes[start].pos2 == "非自立可能" and \
+                morphemes[start - 1].pos1 == "動詞" and morphemes[start - 1].conj_form.startswith("連用形") and \
+                morphemes[start].key in _aspect_tails():
+            return 0, None  # 食べきる, 焼きすぎる: the second verb adds aspect, the first is the compound (rule 4)
         candidates = []  # (length, priority, item)
         # The recipe's own ingredients, by keys then by spelling; then short mentions of one (肉 for 鶏もも肉).
         full, partial = self._food_mentions(morphemes, keys, surfaces, start)
@@ -774,6 +794,13 @@ class Extractor:
         # an adverb when a verb follows it directly (ように, ような are followed by their endings).
         if morpheme.pos2 == "助動詞語幹" and morpheme.pos1 == "形状詞" and not candidates and \
                 start + 1 < len(morphemes) and morphemes[start + 1].pos1 == "動詞":
+            adverb = self._adverb_item(morphemes, start)
+            if adverb is not None:
+                candidates.append((adverb.last - start, 0, adverb))
+        if morpheme.pos1 == "名詞" and not candidates and morpheme.surface.endswith(("ッ", "っ")) and \
+                start + 2 < len(morphemes) and morphemes[start + 1].surface == "と" and \
+                morphemes[start + 2].pos1 == "動詞":
+            # グワーッと混ぜる: a sound word UniDic reads as a noun, with と before a verb, is an adverb of manner
             adverb = self._adverb_item(morphemes, start)
             if adverb is not None:
                 candidates.append((adverb.last - start, 0, adverb))
@@ -887,12 +914,18 @@ class Extractor:
         return ()
 
     def _adverb_item(self, morphemes, start) -> Item | None:
-        """An inferred S code for an adverb no table lists (id -1); ぎゅっ + と is one word."""
+        """An inferred S code for an adverb no table lists (id -1); ぎゅっ + と is one word, and so are a sound word
+        said twice (ざっくざっく) and one drawn out by marks UniDic splits off (じゅわ + 〜 + っ + と)."""
         morpheme = morphemes[start]
-        size = 1
-        if morpheme.surface.endswith(("っ", "ッ", "ー")) and start + 1 < len(morphemes) and \
-                morphemes[start + 1].surface == "と":
-            size = 2
+        end = start + 1
+        if end < len(morphemes) and morphemes[end].surface == morpheme.surface and morphemes[end].pos1 == "副詞":
+            end += 1  # ざっくざっく
+        while end < len(morphemes) and morphemes[end].pos1 == "補助記号" and morphemes[end].surface in _DRAWN_OUT:
+            end += 1  # じゅわ〜っ, ふわーっ
+        if morphemes[end - 1].surface.endswith(("っ", "ッ", "ー")) and end < len(morphemes) and \
+                morphemes[end].surface == "と":
+            end += 1
+        size = end - start
         surface = "".join(m.surface for m in morphemes[start:start + size])
         if morpheme.surface in _rules().not_s_adverbs or surface in _rules().not_s_adverbs:
             return None
@@ -1134,11 +1167,12 @@ def _merged_loanword(morpheme: Morpheme) -> bool:
 def _compound_adjective_tail(morphemes, first, special) -> bool:
     """彩りよく, 色よく, バランスよく: an adjective written right after a common noun, with no particle between,
     is the second half of a compound adjective (noun + 良い: colourfully, evenly), not the S adverb it spells
-    (spec 3a rule 7 codes よく, 軽く as manner or degree of the act)."""
+    (spec 3a rule 7 codes よく, 軽く as manner or degree of the act).  A noun UniDic marks as adverbial (副詞可能:
+    まま, うち) ends its own phrase: 袋のまま軽くもむ codes 軽く."""
     if first == 0 or morphemes[first].pos1 != "形容詞" or (first - 1) in special:
         return False
     before = morphemes[first - 1]
-    return before.pos1 == "名詞" and before.pos2 == "普通名詞"
+    return before.pos1 == "名詞" and before.pos2 == "普通名詞" and before.pos3 != "副詞可能"
 
 
 def _content_span(morphemes, start, size) -> bool:
