@@ -68,3 +68,20 @@ def test_a_held_object_is_measured_against_the_table_after_it_has_rested(kitchen
         else:
             assert table == []
     model.set_state(HOME, dict(model.rest_poses))
+
+
+def test_the_hand_and_its_fingers_are_not_paired_in_the_query(kitchen):
+    """The hand's body and its two fingers share one place in the chain: the verifier reports no pair of them, so
+    SceneGraph's query must not compute one either (every query paid for the finger pair and dropped it).  With
+    the fingers nearly closed and a query reaching 0.2 m, no returned pair has both shapes on the hand."""
+    _, verifier, _ = kitchen
+    model = verifier.model
+    model.set_state(HOME, dict(model.rest_poses))
+    model.set_opening(0.004)
+    hand = {g for body in (model.plant.GetBodyByName("body", model.gripper), *model.finger_bodies)
+            for g in model.plant.GetCollisionGeometriesForBody(body)}
+    query = model.scene_graph.get_query_output_port().Eval(model.sg_context)
+    pairs = query.ComputeSignedDistancePairwiseClosestPoints(0.2)
+    assert pairs  # the arm's own links and the table are within reach of the query
+    assert not [p for p in pairs if p.id_A in hand and p.id_B in hand]
+    model.set_opening(model.finger_opening_m)

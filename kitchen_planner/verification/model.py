@@ -180,11 +180,13 @@ class KitchenModel:
             plant.GetBodyByName("body", plant.GetModelInstanceByName(name)))]
         self._environment_ids = environment
         manager.Apply(CollisionFilterDeclaration().ExcludeWithin(GeometrySet(environment)))
-        # robot bodies close in the chain overlap by design: never measured against each other
+        # robot bodies close in the chain overlap by design: never measured against each other (the hand's body and
+        # its two fingers share one chain index, so the fingers are not measured against each other either: every
+        # query paid for that pair and dropped it)
         chain_bodies = {index: plant.get_body(index) for index in self._chain_index}
         for ia, ba in chain_bodies.items():
             for ib, bb in chain_bodies.items():
-                if self._chain_index[ia] < self._chain_index[ib] < self._chain_index[ia] + SELF_PAIR_CHAIN_GAP:
+                if ia < ib and abs(self._chain_index[ia] - self._chain_index[ib]) < SELF_PAIR_CHAIN_GAP:
                     manager.Apply(CollisionFilterDeclaration().ExcludeBetween(
                         GeometrySet(plant.GetCollisionGeometriesForBody(ba)),
                         GeometrySet(plant.GetCollisionGeometriesForBody(bb))))
