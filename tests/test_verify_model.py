@@ -85,3 +85,63 @@ def test_the_hand_and_its_fingers_are_not_paired_in_the_query(kitchen):
     assert pairs  # the arm's own links and the table are within reach of the query
     assert not [p for p in pairs if p.id_A in hand and p.id_B in hand]
     model.set_opening(model.finger_opening_m)
+
+
+def _wrist_bent(k: int) -> np.ndarray:
+    """Configurations near home with the wrist folded 20 deg further (the hand 20-45 mm from link4)."""
+    rng = np.random.default_rng(k)
+    return HOME + np.radians([0.0, 0.0, 0.0, 0.0, -20.0, 0.0]) + rng.uniform(-0.08, 0.08, 6)
+
+
+def test_a_robot_pair_moves_apart_by_no_more_than_the_sweep(kitchen):
+    """The bound the verifier's step rests on for the robot's own pairs, unhalved: along a straight joint move q ->
+    q + dq, the distance between two of the robot's bodies changes by at most s * sum_k |dq_k| R_k (the lever radii
+    that bound a moving body against the kitchen), since only the joints between the two bodies move one in the
+    frame of the other.  Checked on every robot pair within 0.3 m at 20 folded-wrist configurations and random moves."""
+    _, verifier, _ = kitchen
+    model = verifier.model
+    radii = model.lever_radii(None, None)
+    poses = dict(model.rest_poses)
+    checked = 0
+    for k in range(20):
+        q0 = _wrist_bent(k)
+        dq = np.random.default_rng(100 + k).uniform(-0.25, 0.25, 6)
+        sweep = float(np.abs(dq) @ radii)
+
+        def robot_pairs(q):
+            model.set_state(q, poses)
+            return {(c.moving, c.other): c.distance_m for c in model.contacts(None, 0.3) if c.other_is_robot}
+
+        start = robot_pairs(q0)
+        for s in np.linspace(0.05, 1.0, 20):
+            now = robot_pairs(q0 + s * dq)
+            for pair, d0 in start.items():
+                if pair in now:
+                    assert abs(now[pair] - d0) <= s * sweep + 1e-9, (pair, d0, now[pair], s * sweep)
+                    checked += 1
+    assert checked > 100
+    model.set_state(HOME, dict(model.rest_poses))
+
+
+def test_the_slack_of_a_robot_pair_is_its_gap_to_the_self_margin(kitchen):
+    """A measured configuration's slack is the least of its pairs' gaps to their bounds, the robot's own pairs
+    included at their full gap (not halved: the previous test's bound), capped by the measuring distance."""
+    from kitchen_planner.verification.path import SegmentLabel
+
+    _, verifier, _ = kitchen
+    model, s = verifier.model, verifier.settings
+    walk = verifier.walker((SegmentLabel(1, "move", "move"),))
+    found = 0
+    for k in range(20):
+        q = _wrist_bent(k)
+        walk.start(q, float(k), 0)
+        slack = walk.point_budget[0][0]
+        model.set_state(q, dict(model.rest_poses))
+        contacts = model.contacts(None, s.measure_within_m)
+        gaps = [c.distance_m - (s.self_margin_m if c.other_is_robot else s.margin_m) for c in contacts]
+        assert slack == min(gaps + [s.measure_within_m - s.margin_m])
+        least = min(contacts, key=lambda c: c.distance_m - (s.self_margin_m if c.other_is_robot else s.margin_m),
+                    default=None)
+        found += least is not None and least.other_is_robot
+    assert found  # some of the configurations are bound by a robot pair
+    model.set_state(HOME, dict(model.rest_poses))

@@ -715,7 +715,10 @@ class Walk:
         return max(entry.bound_m, s.contact_margin_m), True
 
     def _measure(self, q, label, t):
-        """slack (m) at q: min over pairs of distance - threshold (halved for pairs where both sides move).
+        """slack (m) at q: min over pairs of distance - threshold.  A pair whose both sides move (the robot's own
+        bodies, the held object and the arm) is not halved: its distance changes by at most the travel of the later
+        body in the frame of the earlier, which only the joints between them cause, each by at most its lever radius,
+        so by no more than the sweep that bounds a moving body against the kitchen (as :meth:`_reach_of` reads it).
 
         A configuration measured before in the same state (the same q, time, segment, events and food events so
         far: a chord's start is the previous chord's end, and the exporter's trial chords share their start and
@@ -758,8 +761,6 @@ class Walk:
             if threshold == -math.inf:
                 continue  # a pair the food table leaves unmeasured (the blade sliding in under the food body)
             gap = c.distance_m - threshold
-            if c.other_is_robot:
-                gap *= 0.5
             st.note(c, is_contact, label, t)
             food = bool(self.foods) and (c.other_object in self.foods or c.moving.split("::")[0] in self.foods)
             if food:
