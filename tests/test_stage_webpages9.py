@@ -13,9 +13,9 @@ import pytest
 from tests.test_stage_tables import stages, tasks_of  # noqa: F401 (a fixture)
 
 # --------------------------------------------------------------------------
-# Cloths and mats typed by use (spec section 1; sheets.tsv rows ふきん, ぬれぶきん, 巻きす): a fabric cloth or a rolling
-# mat that wraps, covers or lines something is U; a cloth that wipes (the tool, で, of wipe) stays T, and a paper
-# cloth that wraps a food to blot it stays T.
+# Cloths and mats typed by use (spec section 1; sheets.tsv rows ふきん, ぬれぶきん (kind fabric), 巻きす (sheet)): a
+# fabric cloth or a rolling mat that wraps, covers or lines something is U; a cloth that wipes, or that a hot pan is
+# set on, stays T, and a paper cloth that wraps a food to blot it stays T.
 
 CLOTHS_BY_USE = [
     ("ふきんで包んだふたをして、弱火で10分蒸す。", [("wrap", {"U:ふきん"}), ("cover", set()),
@@ -23,6 +23,7 @@ CLOTHS_BY_USE = [
     ("鍋の底にふきんを敷いて、器を並べる。", [("transfer", {"E:鍋", "U:ふきん"}), ("transfer", {"U:皿"})]),
     ("巻きすで包んで、形を整える。", [("wrap", {"U:巻きす"}), ("shape", set())]),
     ("ふきんでテーブルを拭く。", [("wipe", {"T:ふきん"})]),
+    ("ぬれぶきんの上にフライパンを置く。", [("transfer", {"T:ぬれぶきん", "E:フライパン"})]),
     ("豆腐をキッチンペーパーで包む。", [("wrap", {"F:豆腐", "T:キッチンペーパー"})]),
 ]
 

@@ -49,7 +49,7 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
                                         "deep_fry", "stir_fry", "mix"})),
     "sentence_breaks": ("break",),
     "tips": ("label",),
-    "sheets": ("sheet", "cloth", "mould"),
+    "sheets": ("sheet", "cloth", "fabric", "mould"),
     "continuations": ("continued",),
     "grips": ("grip",),
     "orientations": ("facing",),

@@ -775,8 +775,11 @@ class Sequencer:
         kind = _rules().sheets.get(code.word)
         if code.type not in (CodeType.U, CodeType.T) or kind is None:
             return code
-        if kind == "cloth":  # ふきん, キッチンペーパー: T (it wipes, blots or holds: 包む, 敷いたバット), unless it covers
+        if kind == "cloth":  # キッチンペーパー: T (it wipes, blots or holds: 包む, 敷いたバット), unless it covers
             as_tool = operation != "cover"
+        elif kind == "fabric":  # ふきん: U when it covers, wraps or is laid in (ふきんで包んだふた, ふきんを敷いた鍋);
+            # T when it wipes or is the pad a hot pan is set on (ぬれぶきんの上にフライパンを置く)
+            as_tool = not (operation in ("cover", "wrap") or operation == "transfer" and code.role == Role.OBJECT)
         elif kind == "mould":  # 型: U (it holds what is poured or baked in it), T as the cutter (で) of a cut
             as_tool = code.role in (Role.TOOL, Role.PLACE) and operation == "cut"
         else:  # ラップ, アルミ箔: U, unless it is the tool (で) of another operation
