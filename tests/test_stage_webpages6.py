@@ -455,12 +455,13 @@ def test_raising_to_a_temperature_and_kana_ageru(stages, sentence, expected):
 
 
 # --------------------------------------------------------------------------
-# Boiling off what is not wanted: 酸味/水気を飛ばす is boil like アルコールを飛ばす (spec section 3; V row 174
-# objects). Negative: a 飛ばす with another object (粉を飛ばす, blowing off flour) gives no task.
+# Boiling off what is not wanted: 酸味を飛ばす is boil like アルコールを飛ばす (spec section 3; V row 174
+# objects). Negative: a 飛ばす with another object (粉を飛ばす, blowing off flour; 水気を飛ばす, drying on the heat:
+# session 9, webstyle9 NOTES 12 and tests/test_stage_webpages9.py) gives no task.
 
 BOILING_OFF = [
     ("1分ほど煮詰めて酸味を飛ばす。", [("simmer", {"S:1分"}), ("boil", set())]),
-    ("強火で水気を飛ばす。", [("boil", {"C:high"})]),
+    ("強火で水気を飛ばす。", []),
     ("粉を飛ばす。", []),
 ]
 

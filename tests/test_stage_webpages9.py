@@ -31,3 +31,53 @@ CLOTHS_BY_USE = [
 @pytest.mark.parametrize("sentence, expected", CLOTHS_BY_USE)
 def test_cloths_and_mats_are_typed_by_use(stages, sentence, expected):
     assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# 戻す / もどす in the sense of rehydrating (水で戻す) or of room temperature (室温に戻す) is the listed 戻す as written
+# (spec section 3: transfer; webstyle9 NOTES 10; V row 315 removed, 室温に戻す moved out of row 300). A soaking verb
+# before it (水につけて戻す) is one marinate (result_verbs.tsv), and 室温に置く stays rest (置く for a time).
+
+RETURNED_TO = [
+    ("干ししいたけは水でもどして、軸を取る。", [("transfer", {"F:干し椎茸", "A:水"}), ("trim", set())]),
+    ("卵とバターは常温に戻しておく。", [("transfer", {"F:卵", "A:バター"})]),
+    ("干ししいたけはぬるま湯につけて戻す。", [("marinate", {"F:干し椎茸", "A:ぬるま湯"})]),
+    ("バターは室温に置いてやわらかくする。", [("rest", {"A:バター"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", RETURNED_TO)
+def test_modosu_is_the_listed_transfer(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# 水分を飛ばす (drying a food on the heat) is no boiling off: spec section 3 lists (アルコールを) 飛ばす under boil, and
+# V row 174 keeps アルコール, 酒 and 酸味 as its objects (webstyle6 m06), not 水分 / 水気 (webstyle9 NOTES 12).
+
+DRYING_ON_THE_HEAT = [
+    ("湯を切り、鍋を弱火にかけて水分をとばす。", [("drain", set()), ("heat", {"E:鍋", "C:low"})]),
+    ("ふたを取って水分を飛ばし、皿に取る。", [("cover", set()), ("transfer", {"U:皿"})]),
+    ("酒を加えてアルコールを飛ばす。", [("add", {"A:酒"}), ("boil", set())]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", DRYING_ON_THE_HEAT)
+def test_drying_off_moisture_is_no_boil(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# うぶ毛 / 産毛 (the fuzz of edamame or peaches) is a part removed like ヘタ or 筋: 取る with it is trim (V row 144
+# objects; spec section 3 "(ヘタ・芯・種・筋・背ワタ・石づきを) 取る", not exhaustive; webstyle9 NOTES 11).
+
+FUZZ_REMOVED = [
+    ("キャベツは塩で揉み、うぶ毛を取る。", [("knead", {"F:キャベツ", "A:塩"}), ("trim", set())]),
+    ("じゃがいもは産毛を取る。", [("trim", {"F:じゃがいも"})]),
+    ("アクを取る。", [("skim", set())]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", FUZZ_REMOVED)
+def test_removing_the_fuzz_is_trim(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected

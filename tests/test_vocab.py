@@ -487,7 +487,7 @@ OPERATION_FORMS = [
     ("落とし蓋をして弱火で煮る。", "cover"),
     ("耐熱皿にのせて電子レンジに2分かける。", "microwave"),
     ("材料をミキサーにかける。", "mix"),
-    ("干ししいたけを水で戻す。", "marinate"),
+    ("干ししいたけを水で戻す。", "transfer"),  # the listed 戻す as written (webstyle7 s03, webstyle9 g03)
     ("乾燥わかめを水につける。", "marinate"),
     ("ご飯を弁当箱に詰める。", "add"),
     ("全体に酢をかけ回す。", "pour"),
@@ -504,7 +504,8 @@ OPERATION_FORMS = [
     ("ラップをかぶせて冷蔵庫で冷やす。", "cover"),
     ("重しをのせて一晩置く。", "cover"),
     ("仕上げにごま油をたらす。", "pour"),
-    ("バターは室温に戻しておく。", "rest"),
+    ("バターは室温に戻しておく。", "transfer"),  # the listed 戻す (webstyle6 m03, webstyle9 q07)
+    ("バターは室温に置いておく。", "rest"),
     ("型で生地を抜く。", "cut"),
     ("ゼラチンを煮溶かす。", "simmer"),
     ("出てきた脂をキッチンペーパーで吸い取る。", "wipe"),
