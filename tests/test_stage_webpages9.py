@@ -52,6 +52,25 @@ def test_modosu_is_the_listed_transfer(stages, sentence, expected):
 
 
 # --------------------------------------------------------------------------
+# Dividing a mass into portions to shape them (生地を8等分して丸める, 6等分して…にぎる) is part of the shaping
+# (portion_verbs.tsv row 等分): one shape on the division's codes. With another operation between (4等分し、手に油を
+# 塗って…) or alone (かぼちゃを4等分する), 等分する stays cut (V row 415); 4等分に切る is the cut 切る.
+
+PORTIONED_TO_SHAPE = [
+    ("生地を8等分して丸め、手で平らにのばす。", [("shape", {"F:生地"}), ("shape", set())]),
+    ("6等分して、両手で空気を抜きながら小判形にまとめる。", [("shape", set())]),
+    ("タネを4等分し、手にサラダ油を塗ってから丸める。", [("cut", {"F:タネ"}), ("spread", {"A:サラダ油"}),
+                                                  ("shape", set())]),
+    ("かぼちゃを4等分する。", [("cut", {"F:かぼちゃ"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", PORTIONED_TO_SHAPE)
+def test_portions_divided_for_shaping_are_one_shape(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
 # 水分を飛ばす (drying a food on the heat) is no boiling off: spec section 3 lists (アルコールを) 飛ばす under boil, and
 # V row 174 keeps アルコール, 酒 and 酸味 as its objects (webstyle6 m06), not 水分 / 水気 (webstyle9 NOTES 12).
 

@@ -54,6 +54,7 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
     "grips": ("grip",),
     "orientations": ("facing",),
     "result_verbs": ("marinate", "rest", "parboil", "simmer", "bake", "steam", "boil"),
+    "portion_verbs": ("shape",),
     "respellings": (),  # the meaning is the spelling to write instead (see RESPELLING_TABLES)
     "making_words": ("making",),
     "own_compounds": ("word",),

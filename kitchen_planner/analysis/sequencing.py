@@ -69,9 +69,10 @@ class _Rules:
     intransitive: dict[str, str]  # UniDic key -> operation (rule 14)
     word_durations: frozenset[str]
     tips: re.Pattern  # POINT, コツ: a tips line
-    sheets: dict[str, str]  # word -> sheet | cloth
+    sheets: dict[str, str]  # word -> sheet | cloth | fabric | mould
     grips: frozenset[str]  # V headwords that, with a hand tool, hold for the next operation (挟む)
     result_verbs: dict[str, str]  # V headword -> the operation whose result it names (戻す -> marinate)
+    portion_verbs: dict[str, str]  # V headword without する -> the operation it portions for (等分 -> shape)
     facing_nouns: frozenset[str]  # 下, 上: 皮目を下にして (which side faces where) is a manner of the next verb
     food_parts: frozenset[str]  # 皮目, 軸: parts of a food (皮目から入れる: the side first, not an object)
     object_senses: dict[str, frozenset[str]]  # V headword -> objects that give it another sense (時間をかける)
@@ -115,6 +116,7 @@ def _rules() -> _Rules:
         sheets={r.pattern: r.meaning for r in book["sheets"].rows},
         grips=frozenset(book["grips"].patterns()),
         result_verbs={r.pattern: r.meaning for r in book["result_verbs"].rows},
+        portion_verbs={r.pattern: r.meaning for r in book["portion_verbs"].rows},
         facing_nouns=frozenset(book["orientations"].patterns("facing")),
         food_parts=frozenset(book["food_parts"].patterns("part")),
         object_senses={verb: frozenset(r.pattern for r in book["object_senses"].rows if r.meaning == verb)
@@ -980,6 +982,15 @@ def _merge_restatements(drafts: list[_Draft]) -> list[_Draft]:
             previous.codes.extend(c for c in draft.codes if c not in previous.codes)
             previous.own_ending = previous.own_ending or previous.ending
             previous.ending = draft.ending
+            continue
+        # 生地を8等分して丸める: dividing a mass into portions, with the shaping as the next operation of its
+        # て-chain, is part of that act (vocab/phrases/portion_verbs.tsv): one task, the later one's, on both
+        # clauses' codes.  Another operation between (4等分し、手に油を塗って…整える) leaves the division a task.
+        if previous is not None and previous.ending == "connective" and previous.entry is not None and \
+                not previous.complemented and not draft.complemented and \
+                _rules().portion_verbs.get(previous.entry.word.removesuffix("する")) == draft.operation:
+            draft.codes[:0] = [c for c in previous.codes if c not in draft.codes]
+            merged[-1] = draft
             continue
         merged.append(draft)
     return merged
