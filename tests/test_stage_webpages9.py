@@ -87,6 +87,52 @@ def test_drying_off_moisture_is_no_boil(stages, sentence, expected):
 
 
 # --------------------------------------------------------------------------
+# A relative clause of the operation just instructed restates it (spec 3a rules 2a, 13; webstyle9 NOTES 13):
+# 玉ねぎを切り、切った玉ねぎを… is one cut, also across a sentence of its step (「…切る。肉を切ったまな板は…」), when
+# its foods are those of that operation (or, where it named none, foods named before). With another operation
+# between, on a food named for the first time, or opening a new step (the earlier step's product: webstyle/frozen
+# a14 4 codes it, webstyle9 q04 6 does not), it is a task again (rule 12).
+
+RELATIVE_RESTATING = [
+    ("玉ねぎを切り、切った玉ねぎをボウルに入れる。", [("cut", {"F:玉ねぎ"}), ("add", {"F:玉ねぎ", "U:ボウル"})]),
+    ("玉ねぎを炒め、切ったトマトを加える。", [("stir_fry", {"F:玉ねぎ"}), ("cut", {"F:トマト"}),
+                                            ("add", {"F:トマト"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", RELATIVE_RESTATING)
+def test_a_relative_clause_of_the_operation_just_instructed_restates_it(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+def _recipe_tasks(steps: list[str]) -> list[list[tuple[str, set[str]]]]:
+    from kitchen_planner.analysis.pipeline import analyze_recipe
+    from kitchen_planner.analysis.reader import parse_recipe_text
+
+    text = "テスト\n[ingredients]\n卵 3個\n豚肉 200g\n玉ねぎ 1個\n[steps]\n" + \
+        "".join(f"{n}. {s}\n" for n, s in enumerate(steps, 1))
+    analysis = analyze_recipe(parse_recipe_text(text, "<relative restating>"))
+    return [[(t.operation, {f"{c.type.value}:{c.word}" for c in t.codes}) for s in step.sentences for t in s.tasks]
+            for step in analysis.steps]
+
+
+def test_a_relative_clause_restates_across_sentences_of_its_step():
+    tasks = _recipe_tasks(["卵焼き器に卵液を流し、手前に巻く。巻いた卵を奥に寄せ、残りの卵液を流す。",
+                           "豚肉を切る。豚肉を切った包丁を洗う。"])
+    assert [op for op, _ in tasks[0]] == ["pour", "wrap", "transfer", "pour"]
+    assert [op for op, _ in tasks[1]] == ["cut", "wash"]
+    # opening a new step, it names the earlier step's product: a task (webstyle/frozen a14 4, 「2回目以降巻いた卵を」)
+    next_step = _recipe_tasks(["卵焼き器に卵液を流し、手前に巻く。", "巻いた卵を奥に寄せる。"])
+    assert [op for op, _ in next_step[1]] == ["wrap", "transfer"]
+    # another operation in between: the relative clause is a task again
+    again = _recipe_tasks(["卵を巻き、油をひく。巻いた卵を奥に寄せる。"])
+    assert [op for op, _ in again[0]] == ["wrap", "add", "wrap", "transfer"]
+    # a food named for the first time was not the object of the cut just instructed: a cut of its own
+    first_named = _recipe_tasks(["豚肉を広げる。ひと口大に切る。", "半分に切った大葉を豚肉の上にのせる。"])
+    assert [op for op, _ in first_named[1]] == ["cut", "transfer"]
+
+
+# --------------------------------------------------------------------------
 # うぶ毛 / 産毛 (the fuzz of edamame or peaches) is a part removed like ヘタ or 筋: 取る with it is trim (V row 144
 # objects; spec section 3 "(ヘタ・芯・種・筋・背ワタ・石づきを) 取る", not exhaustive; webstyle9 NOTES 11).
 

@@ -18,7 +18,7 @@ from kitchen_planner.analysis.extraction import Extractor
 from kitchen_planner.analysis.morphology import tokenize
 from kitchen_planner.analysis.phrases import default_phrases
 from kitchen_planner.analysis.reader import parse_recipe_text, read_recipe
-from kitchen_planner.analysis.sequencing import Sequencer, decide_exclusion
+from kitchen_planner.analysis.sequencing import Sequencer, decide_exclusion, restates_foods
 from kitchen_planner.analysis.textnorm import fold_width, split_sentences
 from kitchen_planner.types import CodeMatch, CodeType, Exclusion, Recipe, RecipeAnalysis, SentenceAnalysis, StepAnalysis
 from kitchen_planner.analysis.vocabulary import Vocabulary, load_vocabulary
@@ -50,8 +50,11 @@ def analyze_recipe(recipe: Recipe, vocabulary: Vocabulary | None = None) -> Reci
     sequencer = _sequencer(vocabulary)
     steps = []
     last_operation = ""  # the operation instructed last, across sentences and steps (spec 3a rule 13)
+    last_codes: tuple = ()  # its codes, and the foods of every task before (a relative clause restating it)
+    seen_foods: list = []
     for step in recipe.steps:
         sentences = []
+        instructed_in_step = False  # a relative clause restates only within its step (a new step's 巻いた卵 is a product)
         analysed, results, heading = split_heading(split_sentences(step.text), extractor, sequencer)
         quoted = _quoted_run(text for text, _, _ in analysed)
         previous_reason = None
@@ -72,11 +75,17 @@ def analyze_recipe(recipe: Recipe, vocabulary: Vocabulary | None = None) -> Reci
                 reason, note = Exclusion.COMMENT, "the cook's words in quotes"
             tasks = result.tasks
             if reason is None and result.opening_restatement and tasks and len(tasks) > 1 and last_operation and \
-                    last_operation in (result.opening_restatement, _result_named(tasks[0])):
-                tasks = tasks[1:]  # 「…煮る。」「煮えたら器に盛る」: one simmer (spec 3a rule 13)
+                    last_operation in (result.opening_restatement, _result_named(tasks[0])) and \
+                    (not result.opening_relative or instructed_in_step and
+                     restates_foods(tasks[0].codes, last_codes, tuple(seen_foods))):
+                # 「…煮る。」「煮えたら器に盛る」: one simmer; 「…切る。」「肉を切ったまな板は」: one cut (rule 13)
+                tasks = tasks[1:]
                 result = dataclasses.replace(result, tasks=tasks, flat=sequencer.flat(tasks))
             if reason is None and tasks:
                 last_operation = tasks[-1].operation
+                last_codes = tasks[-1].codes
+                instructed_in_step = True
+                seen_foods.extend(c for t in tasks for c in t.codes if c.type in (CodeType.A, CodeType.F))
             previous_reason = reason
             sentences.append(SentenceAnalysis(text=text, morphemes=codes.morphemes,
                                               matches=_with_task_verbs(codes.matches, result.tasks),

@@ -141,6 +141,7 @@ class _Draft:
     topics: tuple = ()  # (code start, item index) of foods marked with は (鶏肉は…、玉ねぎは…)
     segments: tuple = ()  # (first, end) character spans of parallel を-phrases with their own S (Xを4分、Yを2分)
     result_of: bool = False  # a relative clause of an intransitive result verb (ゆで上がったパスタ): rule 14
+    relative: bool = False  # a relative clause of an operation (切った玉ねぎ): rule 12, restating per rule 13
 
 
 @dataclass
@@ -174,6 +175,7 @@ class SentenceTasks:
     flat: tuple[Code, ...]
     codes_found: bool
     opening_restatement: str = ""  # operation of a first task from a temporal clause (rule 13: バターが溶けたら)
+    opening_relative: bool = False  # that first task is a relative clause (肉を切ったまな板): its foods must match
 
 
 class Sequencer:
@@ -378,7 +380,8 @@ class Sequencer:
             result_of = item.kind is ItemKind.VERB
             state.drafts.append(_Draft(entry, entry.attribute("operation"), codes, item,
                                        conditional=bool(state.conditional), position=index,
-                                       ending="temporal" if result_of else "", result_of=result_of))
+                                       ending="temporal" if result_of else "", result_of=result_of,
+                                       relative=not result_of))
             state.pending = [(i, c) for i, c in state.pending if (i, c) not in taken]
         else:
             # A state or other verb modifying a noun (焼き色のついた肉): its subject is not coded.
@@ -551,12 +554,13 @@ class Sequencer:
         # the first clause's own ending: ししとうも焼いて、焼けたら is an instruction its temporal clause restates
         own = first.own_ending or first.ending if first is not None else ""
         opening = first.operation if first is not None and not first.complemented and (
-            own == "temporal" or own == "connective" and first.verb_item is not None and
+            own == "temporal" or first.relative or own == "connective" and first.verb_item is not None and
             first.verb_item.kind is ItemKind.VERB) else ""  # バターが溶けて…たら: an intransitive restating
         return SentenceTasks(tasks=tuple(tasks),
                              conditional=all_conditional or (not drafts and state.conditional_seen),
                              commentary=commentary, had_verbs=state.had_verbs, flat=self.flat(tasks),
-                             codes_found=bool(sentence.matches), opening_restatement=opening)
+                             codes_found=bool(sentence.matches), opening_restatement=opening,
+                             opening_relative=bool(opening) and first.relative)
 
     # ------------------------------------------------------------------
 
@@ -950,6 +954,19 @@ def _explanation_drafts(drafts: list[_Draft], hypothetical_upto: int = 0) -> lis
     return drafts[:last + 1]
 
 
+def _same_food(code: Code, other: Code) -> bool:
+    return code.word == other.word or code.surface in other.surface or other.surface in code.surface
+
+
+def restates_foods(codes, previous_codes, seen: tuple = ()) -> bool:
+    """Whether a relative clause's foods can be those of the operation just instructed (rule 13): each is one of
+    its foods (肉を切る。肉を切ったまな板), or, where that operation named none, a food named before (卵を…巻く。
+    巻いた卵を): a food named for the first time (ひと口大に切る。半分に切った大葉を) was not its object."""
+    foods = [c for c in codes if c.type in FOOD]
+    earlier = [c for c in previous_codes if c.type in FOOD] or list(seen)
+    return all(any(_same_food(c, o) for o in earlier) for c in foods) and (bool(earlier) or not foods)
+
+
 def _merge_restatements(drafts: list[_Draft]) -> list[_Draft]:
     """Spec 3a rule 2a: 焼き、焼き目がついたら返す and 焼き色が付くまで焼く hold one bake each.
 
@@ -960,7 +977,10 @@ def _merge_restatements(drafts: list[_Draft]) -> list[_Draft]:
     merged: list[_Draft] = []
     for draft in drafts:
         previous = merged[-1] if merged else None
-        if draft.result_of and previous is not None and previous.operation == draft.operation:
+        # 玉ねぎを切り、切った玉ねぎを…: a relative clause of the operation just instructed, on its foods, restates
+        # it (rule 13); 肉を焼き、切ったねぎをのせる is a cut of its own.
+        if previous is not None and previous.operation == draft.operation and (draft.result_of or draft.relative and
+                                                                             restates_foods(draft.codes, previous.codes)):
             continue  # 茹でて、ゆで上がったパスタを…: its head is coded on the main task, the act was just instructed
         new_codes = [c for c in draft.codes if previous is not None and c not in previous.codes]
         adds_nothing = not any(c.type in FOOD or c.type == CodeType.S and c.word[:1].isdigit() for c in new_codes)
