@@ -133,6 +133,23 @@ def test_a_relative_clause_restates_across_sentences_of_its_step():
 
 
 # --------------------------------------------------------------------------
+# A topic written as a list (薄力粉とベーキングパウダーは…, 小麦粉、砂糖、塩は…) before a verb in no table (ふるう) is the
+# next operation's object, every food of the list, as a single topic is (rules 2b, 5; webstyle9 NOTES 14). A
+# cookware topic (ボウルと泡立て器は) is no food and goes with its own clause.
+
+LISTED_TOPICS = [
+    ("薄力粉とベーキングパウダーはふるってから入れる。", [("add", {"F:薄力粉", "F:ベーキングパウダー"})]),
+    ("小麦粉、砂糖、塩はふるってから加える。", [("add", {"F:小麦粉", "A:砂糖", "A:塩"})]),
+    ("小麦粉はふるってから加える。", [("add", {"F:小麦粉"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", LISTED_TOPICS)
+def test_a_listed_topic_before_an_unlisted_verb_goes_to_the_next_operation(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
 # うぶ毛 / 産毛 (the fuzz of edamame or peaches) is a part removed like ヘタ or 筋: 取る with it is trim (V row 144
 # objects; spec section 3 "(ヘタ・芯・種・筋・背ワタ・石づきを) 取る", not exhaustive; webstyle9 NOTES 11).
 

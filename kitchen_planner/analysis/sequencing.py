@@ -458,8 +458,11 @@ class Sequencer:
         own_subject = any(items[i].particle == "が" for i, _ in state.pending)
         intransitive = item.kind is ItemKind.VERB or (item.first < len(state.morphemes) and
                                                       state.morphemes[item.first].key in _rules().intransitive)
-        survivors = [(i, c) for i, c in state.pending if c.type in FOOD and items[i].particle == "は" and
-                     (item.kind is ItemKind.VERB or other_sense) and ending == "connective"]  # 玉ねぎは根元を残して…切る
+        # 玉ねぎは根元を残して…切る, 薄力粉とベーキングパウダーはふるってから入れる: a topic (with the foods listed
+        # before it) is the next operation's
+        topic_list = _coordinated_with_object(items, state.pending, "は")
+        survivors = [(i, c) for i, c in state.pending if c.type in FOOD and (items[i].particle == "は" or i in topic_list)
+                     and (item.kind is ItemKind.VERB or other_sense) and ending == "connective"]
         if ending in ("until", "time", "negative") and (own_subject or intransitive):
             survivors += [(i, c) for i, c in state.pending if c.type in FOOD and items[i].particle == "を"]
         elif simultaneous and not own_subject and item.kind is ItemKind.VERB:
@@ -837,8 +840,9 @@ def _elided_before_topics(items: list[Item], start: int, first_topic: int) -> bo
     return False
 
 
-def _coordinated_with_object(items: list[Item], own: list[tuple[int, Code]]) -> set[int]:
-    """Item indices of foods joined by 、/と/や to a later を-marked food of the same clause (酢、しょうゆ、ラー油を)."""
+def _coordinated_with_object(items: list[Item], own: list[tuple[int, Code]], marker: str = "を") -> set[int]:
+    """Item indices of foods joined by 、/と/や to a later を-marked food of the same clause (酢、しょうゆ、ラー油を);
+    with ``marker`` は, to a later topic (薄力粉とベーキングパウダーは)."""
     listed: set[int] = set()
     indices = sorted({i for i, c in own if c.type in FOOD})
     run: list[int] = []
@@ -846,7 +850,7 @@ def _coordinated_with_object(items: list[Item], own: list[tuple[int, Code]]) -> 
         if run and any(items[k].kind not in (ItemKind.PARTICLE, ItemKind.PUNCTUATION) for k in range(run[-1] + 1, i)):
             run = []  # something other than a list mark stands between: a new phrase
         run.append(i)
-        if items[i].particle == "を":
+        if items[i].particle == marker:
             listed.update(run[:-1])
             run = []
         elif items[i].particle not in _COORDINATING and not (
