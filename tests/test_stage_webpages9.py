@@ -133,6 +133,20 @@ def test_a_relative_clause_restates_across_sentences_of_its_step():
 
 
 # --------------------------------------------------------------------------
+# A transcript's video timestamp opening a step ([03:10] …, ［05:40］…, (1:02:30) …) is a step opener like a step number:
+# no sentence of the step (reader._without_timestamp; webstyle9 NOTES 2). A time inside the text stays.
+
+def test_a_timestamp_opening_a_step_is_no_sentence():
+    from kitchen_planner.analysis.reader import parse_recipe_text
+
+    text = "テスト\n[材料]\n玉ねぎ 1個\n[作り方]\n[03:10] 玉ねぎは薄切りにします。\n［05:40］ 鍋で炒めます。\n" \
+        "(1:02:30) 3:00になったら火を止めます。\n"
+    steps = parse_recipe_text(text, "<timestamps>").steps
+    assert [s.text for s in steps] == ["玉ねぎは薄切りにします。", "鍋で炒めます。", "3:00になったら火を止めます。"]
+    assert [s.n for s in steps] == [1, 2, 3]
+
+
+# --------------------------------------------------------------------------
 # A topic written as a list (薄力粉とベーキングパウダーは…, 小麦粉、砂糖、塩は…) before a verb in no table (ふるう) is the
 # next operation's object, every food of the list, as a single topic is (rules 2b, 5; webstyle9 NOTES 14). A
 # cookware topic (ボウルと泡立て器は) is no food and goes with its own clause.

@@ -155,6 +155,16 @@ _LEADING_LETTER = re.compile(r"^\s*([A-Za-zＡ-Ｚａ-ｚ])(?:[\s\u3000]+|\s*[:�
 # A step label (STEP1, Step 2:, ステップ3, 手順4, 工程5) is a step number too, unless a particle follows (手順1の…).
 _STEP_NUMBER = re.compile(r"^\s*(?:(?:[Ss][Tt][Ee][Pp]|ステップ|手順|工程)\s*(\d+)(?!\d)\s*[\.．:：)）]?(?![のをにへでとはもがや])|\(\s*(\d+)\s*\)|（\s*(\d+)\s*）|([\u2460-\u2473\u2776-\u277f])|(\d+)\s*[\.．](?!\d)|(\d+)\s*[\)）:：、]|(\d+)[\s\u3000]+)\s*")
 
+# A video timestamp opening a step ([03:10], [1:02:30], (05:40)): a transcript's step opener like a step number,
+# no sentence of the step (webstyle9 NOTES 2; spec 3a rule 1 names no such bracket).
+_TIMESTAMP = re.compile(r"^\s*[\[(]\s*(?:\d{1,2}:)?\d{1,2}:\d{2}\s*[\])][\s\u3000]*")
+
+
+def _without_timestamp(text: str) -> str:
+    """The step text without a leading video timestamp (fold_width keeps the length of these characters)."""
+    match = _TIMESTAMP.match(fold_width(text))
+    return text[match.end():] if match and match.end() < len(text) else text
+
 
 def parse_recipe_data(text: str, source: str = "<text>") -> Recipe:
     """Parse the recipe data format (spec/recipe-format.md)."""
@@ -510,6 +520,7 @@ def _parse_step_lines(lines: list[str], start: int, stop: int, source: str) -> t
                 blocks.append((-1, None, []))
             continue
         number, text = _step_number(line) if numbered else (None, line.strip())
+        text = _without_timestamp(text)
         if numbered and number is not None:
             blocks.append((index + 1, number, [text]))
         elif blocks and (numbered or has_blank) and blocks[-1][0] != -1:
@@ -703,7 +714,7 @@ def parse_json_ld(text: str, source: str = "<text>", line_offset: int = 0) -> Re
     for text_item in _instruction_texts(recipe.get("recipeInstructions")):
         _check_line(text_item, source, line_offset or None, limit=max(MAX_LINE_CHARS, MAX_STEP_CHARS))
         number, body = _step_number(text_item)
-        steps.append(Step(n=len(steps) + 1, text=body if number is not None else text_item, line=0))
+        steps.append(Step(n=len(steps) + 1, text=_without_timestamp(body if number is not None else text_item), line=0))
         if len(steps) > MAX_STEPS:
             break
     if not steps:
