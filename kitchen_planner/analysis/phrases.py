@@ -50,11 +50,12 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
                                         "deep_fry", "stir_fry", "mix"})),
     "sentence_breaks": ("break",),
     "tips": ("label",),
-    "sheets": ("sheet", "cloth", "mould"),
+    "sheets": ("sheet", "cloth", "fabric", "mould"),
     "continuations": ("continued",),
     "grips": ("grip",),
     "orientations": ("facing",),
     "result_verbs": ("marinate", "rest", "parboil", "simmer", "bake", "steam", "boil"),
+    "portion_verbs": ("shape",),
     "respellings": (),  # the meaning is the spelling to write instead (see RESPELLING_TABLES)
     "making_words": ("making",),
     "own_compounds": ("word",),

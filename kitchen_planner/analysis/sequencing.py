@@ -69,9 +69,10 @@ class _Rules:
     intransitive: dict[str, str]  # UniDic key -> operation (rule 14)
     word_durations: frozenset[str]
     tips: re.Pattern  # POINT, コツ: a tips line
-    sheets: dict[str, str]  # word -> sheet | cloth
+    sheets: dict[str, str]  # word -> sheet | cloth | fabric | mould
     grips: frozenset[str]  # V headwords that, with a hand tool, hold for the next operation (挟む)
     result_verbs: dict[str, str]  # V headword -> the operation whose result it names (戻す -> marinate)
+    portion_verbs: dict[str, str]  # V headword without する -> the operation it portions for (等分 -> shape)
     facing_nouns: frozenset[str]  # 下, 上: 皮目を下にして (which side faces where) is a manner of the next verb
     food_parts: frozenset[str]  # 皮目, 軸: parts of a food (皮目から入れる: the side first, not an object)
     object_senses: dict[str, frozenset[str]]  # V headword -> objects that give it another sense (時間をかける)
@@ -115,6 +116,7 @@ def _rules() -> _Rules:
         sheets={r.pattern: r.meaning for r in book["sheets"].rows},
         grips=frozenset(book["grips"].patterns()),
         result_verbs={r.pattern: r.meaning for r in book["result_verbs"].rows},
+        portion_verbs={r.pattern: r.meaning for r in book["portion_verbs"].rows},
         facing_nouns=frozenset(book["orientations"].patterns("facing")),
         food_parts=frozenset(book["food_parts"].patterns("part")),
         object_senses={verb: frozenset(r.pattern for r in book["object_senses"].rows if r.meaning == verb)
@@ -139,7 +141,7 @@ class _Draft:
     topics: tuple = ()  # (code start, item index) of foods marked with は (鶏肉は…、玉ねぎは…)
     segments: tuple = ()  # (first, end) character spans of parallel を-phrases with their own S (Xを4分、Yを2分)
     result_of: bool = False  # a relative clause of an intransitive result verb (ゆで上がったパスタ): rule 14
-    relative: bool = False  # a relative clause in the past (拭いた鯛, 巻いた卵): restates the act just instructed (rule 13)
+    relative: bool = False  # a relative clause of an operation (切った玉ねぎ): rule 12, restating per rule 13
 
 
 @dataclass
@@ -173,7 +175,7 @@ class SentenceTasks:
     flat: tuple[Code, ...]
     codes_found: bool
     opening_restatement: str = ""  # operation of a first task from a temporal clause (rule 13: バターが溶けたら)
-    opening_relative: bool = False  # that first task is a past relative clause (拭いた鯛は): it restates an act on its food
+    opening_relative: bool = False  # that first task is a relative clause (肉を切ったまな板): its foods must match
 
 
 class Sequencer:
@@ -388,7 +390,7 @@ class Sequencer:
             state.drafts.append(_Draft(entry, entry.attribute("operation"), codes, item,
                                        conditional=bool(state.conditional), position=index,
                                        ending="temporal" if result_of else "", result_of=result_of,
-                                       relative=_in_the_past(items, index)))
+                                       relative=not result_of))
             state.pending = [(i, c) for i, c in state.pending if (i, c) not in taken]
         else:
             # A state or other verb modifying a noun (焼き色のついた肉): its subject is not coded.
@@ -465,8 +467,11 @@ class Sequencer:
         own_subject = any(items[i].particle == "が" for i, _ in state.pending)
         intransitive = item.kind is ItemKind.VERB or (item.first < len(state.morphemes) and
                                                       state.morphemes[item.first].key in _rules().intransitive)
-        survivors = [(i, c) for i, c in state.pending if c.type in FOOD and items[i].particle == "は" and
-                     (item.kind is ItemKind.VERB or other_sense) and ending == "connective"]  # 玉ねぎは根元を残して…切る
+        # 玉ねぎは根元を残して…切る, 薄力粉とベーキングパウダーはふるってから入れる: a topic (with the foods listed
+        # before it) is the next operation's
+        topic_list = _coordinated_with_object(items, state.pending, "は")
+        survivors = [(i, c) for i, c in state.pending if c.type in FOOD and (items[i].particle == "は" or i in topic_list)
+                     and (item.kind is ItemKind.VERB or other_sense) and ending == "connective"]
         if ending in ("until", "time", "negative") and (own_subject or intransitive):
             # バナナはフォークで[なめらかになるまで]つぶす, 塩を入れた湯で[色が変わるまで]ゆでる: a topic and a medium
             # (で) are the main verb's too; a state clause holds neither
@@ -597,7 +602,7 @@ class Sequencer:
                              conditional=all_conditional or (not drafts and state.conditional_seen),
                              commentary=commentary, had_verbs=state.had_verbs, flat=self.flat(tasks),
                              codes_found=bool(sentence.matches), opening_restatement=opening,
-                             opening_relative=bool(opening) and first.relative and not first.result_of)
+                             opening_relative=bool(opening) and first.relative)
 
     # ------------------------------------------------------------------
 
@@ -822,8 +827,11 @@ class Sequencer:
         kind = _rules().sheets.get(code.word)
         if code.type not in (CodeType.U, CodeType.T) or kind is None:
             return code
-        if kind == "cloth":  # ふきん, キッチンペーパー: T (it wipes, blots or holds: 包む, 敷いたバット), unless it covers
+        if kind == "cloth":  # キッチンペーパー: T (it wipes, blots or holds: 包む, 敷いたバット), unless it covers
             as_tool = operation != "cover"
+        elif kind == "fabric":  # ふきん: U when it covers, wraps or is laid in (ふきんで包んだふた, ふきんを敷いた鍋);
+            # T when it wipes or is the pad a hot pan is set on (ぬれぶきんの上にフライパンを置く)
+            as_tool = not (operation in ("cover", "wrap") or operation == "transfer" and code.role == Role.OBJECT)
         elif kind == "mould":  # 型: U (it holds what is poured or baked in it), T as the cutter (で) of a cut
             as_tool = code.role in (Role.TOOL, Role.PLACE) and operation == "cut"
         else:  # ラップ, アルミ箔: U, unless it is the tool (で) of another operation
@@ -875,8 +883,9 @@ def _elided_before_topics(items: list[Item], start: int, first_topic: int) -> bo
     return False
 
 
-def _coordinated_with_object(items: list[Item], own: list[tuple[int, Code]]) -> set[int]:
-    """Item indices of foods joined by 、/と/や to a later を-marked food of the same clause (酢、しょうゆ、ラー油を)."""
+def _coordinated_with_object(items: list[Item], own: list[tuple[int, Code]], marker: str = "を") -> set[int]:
+    """Item indices of foods joined by 、/と/や to a later を-marked food of the same clause (酢、しょうゆ、ラー油を);
+    with ``marker`` は, to a later topic (薄力粉とベーキングパウダーは)."""
     listed: set[int] = set()
     indices = sorted({i for i, c in own if c.type in FOOD})
     run: list[int] = []
@@ -884,7 +893,7 @@ def _coordinated_with_object(items: list[Item], own: list[tuple[int, Code]]) -> 
         if run and any(items[k].kind not in (ItemKind.PARTICLE, ItemKind.PUNCTUATION) for k in range(run[-1] + 1, i)):
             run = []  # something other than a list mark stands between: a new phrase
         run.append(i)
-        if items[i].particle == "を":
+        if items[i].particle == marker:
             listed.update(run[:-1])
             run = []
         elif items[i].particle not in _COORDINATING and not (
@@ -994,15 +1003,17 @@ def _explanation_drafts(drafts: list[_Draft], hypothetical_upto: int = 0) -> lis
     return drafts[:last + 1]
 
 
-def _foods_of(codes) -> frozenset[str]:
-    """The words of the A and F codes among ``codes``."""
-    return frozenset(c.word for c in codes if c.type in FOOD)
+def _same_food(code: Code, other: Code) -> bool:
+    return code.word == other.word or code.surface in other.surface or other.surface in code.surface
 
 
-def _in_the_past(items: list[Item], index: int) -> bool:
-    """Whether the verb at ``index`` is followed by the past auxiliary た/だ (拭いた, 巻いた, 炊き上がった)."""
-    following = items[index + 1] if index + 1 < len(items) else None
-    return following is not None and following.kind is ItemKind.AUXILIARY and following.surface in ("た", "だ")
+def restates_foods(codes, previous_codes, seen: tuple = ()) -> bool:
+    """Whether a relative clause's foods can be those of the operation just instructed (rule 13): each is one of
+    its foods (肉を切る。肉を切ったまな板), or, where that operation named none, a food named before (卵を…巻く。
+    巻いた卵を): a food named for the first time (ひと口大に切る。半分に切った大葉を) was not its object."""
+    foods = [c for c in codes if c.type in FOOD]
+    earlier = [c for c in previous_codes if c.type in FOOD] or list(seen)
+    return all(any(_same_food(c, o) for o in earlier) for c in foods) and (bool(earlier) or not foods)
 
 
 def _merge_restatements(drafts: list[_Draft]) -> list[_Draft]:
@@ -1015,10 +1026,11 @@ def _merge_restatements(drafts: list[_Draft]) -> list[_Draft]:
     merged: list[_Draft] = []
     for draft in drafts:
         previous = merged[-1] if merged else None
-        if previous is not None and previous.operation == draft.operation and (draft.result_of or draft.relative and (
-                _foods_of(draft.codes) <= _foods_of(previous.codes))):
-            continue  # 茹でて、ゆで上がったパスタを…, 鯛を拭き、拭いた鯛を…: its head is coded on the main task, the act
-            # was just instructed on that food (rule 13, webstyle7 NOTES 9)
+        # 玉ねぎを切り、切った玉ねぎを…: a relative clause of the operation just instructed, on its foods, restates
+        # it (rule 13); 肉を焼き、切ったねぎをのせる is a cut of its own.
+        if previous is not None and previous.operation == draft.operation and (draft.result_of or draft.relative and
+                                                                             restates_foods(draft.codes, previous.codes)):
+            continue  # 茹でて、ゆで上がったパスタを…: its head is coded on the main task, the act was just instructed
         new_codes = [c for c in draft.codes if previous is not None and c not in previous.codes]
         adds_nothing = not any(c.type in FOOD or c.type == CodeType.S and c.word[:1].isdigit() for c in new_codes)
         # 湯を沸かし、沸騰したら: a temporal clause of the same operation on nothing new.
@@ -1039,6 +1051,15 @@ def _merge_restatements(drafts: list[_Draft]) -> list[_Draft]:
             previous.codes.extend(c for c in draft.codes if c not in previous.codes)
             previous.own_ending = previous.own_ending or previous.ending
             previous.ending = draft.ending
+            continue
+        # 生地を8等分して丸める: dividing a mass into portions, with the shaping as the next operation of its
+        # て-chain, is part of that act (vocab/phrases/portion_verbs.tsv): one task, the later one's, on both
+        # clauses' codes.  Another operation between (4等分し、手に油を塗って…整える) leaves the division a task.
+        if previous is not None and previous.ending == "connective" and previous.entry is not None and \
+                not previous.complemented and not draft.complemented and \
+                _rules().portion_verbs.get(previous.entry.word.removesuffix("する")) == draft.operation:
+            draft.codes[:0] = [c for c in previous.codes if c not in draft.codes]
+            merged[-1] = draft
             continue
         merged.append(draft)
     return merged
