@@ -47,3 +47,54 @@ def test_a_bracketed_title_is_still_a_heading():
     sentences = _first_step("[下ごしらえ] じゃがいもは皮をむいて、一口大に切ってください。")
     assert sentences[0].excluded is Exclusion.NOT_PROCEDURE
     assert [t.operation for t in sentences[1].tasks] == ["peel", "cut"]
+
+
+# --------------------------------------------------------------------------
+# A check of the food's state (rule 8, as tasting: no-cooking): a probe in a て-clause, then what is seen under a
+# conditional form with its own subject, then a noun naming the state found.  A temporal clause of an operation
+# (湯が沸いたら) keeps its task; a state with no probe (竹串がすっと通ればOK) is a guide, a comment.
+CHECKS = [
+    ("菜箸の先に卵液を少しつけて、ジュッと音がすれば適温です。", Exclusion.NO_COOKING),
+    ("竹串を刺して、澄んだ汁が出てきたら蒸し上がりです。", Exclusion.NO_COOKING),
+    ("菜箸を油に入れて、細かい泡が出たら170℃くらいの合図。", Exclusion.NO_COOKING),
+    ("竹串がすっと通ればOK。", Exclusion.COMMENT),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", CHECKS)
+def test_a_check_of_the_state_is_no_cooking(sentence, expected):
+    assert _reason(sentence) is expected
+
+
+def test_a_temporal_clause_after_a_probe_keeps_its_tasks():
+    sentence = second_sentence(_RECIPE, "卵を割り入れて、白身が固まったら火を止める。")
+    assert sentence.excluded is None
+    assert [t.operation for t in sentence.tasks] == ["crack", "heat_off"]
+
+
+# --------------------------------------------------------------------------
+# Clean-up after the dish is eaten or served is after the fact (rule 8, remark_shapes.tsv aftermeal): after 試食
+# (a class tasting what it cooked) whatever it names, and washing up with no food right after the dish is served; the
+# same wash before the dish is done is no such thing, and a wash of a food after serving is kept.
+
+def test_clean_up_after_tasting_is_a_comment():
+    assert _reason("試食がすんだら、使った道具を洗って、ふきんでふいて元の場所に戻す。") is Exclusion.COMMENT
+    assert _reason("使った道具を洗って、ふきんでふいて元の場所に戻す。") is not Exclusion.COMMENT  # no meal named
+
+
+def test_washing_up_after_serving_is_a_comment():
+    sentences = _first_step("器に盛り付ける。フライパンは冷めてから洗う。")
+    assert [s.excluded for s in sentences] == [None, Exclusion.COMMENT]
+    kept = _first_step("鍋に水を入れる。フライパンは冷めてから洗う。")  # nothing served yet
+    assert kept[1].excluded is not Exclusion.COMMENT
+    food = _first_step("器に盛り付ける。キャベツを水で洗う。")  # a food washed: an instruction
+    assert food[1].excluded is None
+
+
+def test_a_state_seen_with_no_probe_is_no_check():
+    assert _reason("白っぽくなって、ボウルにくっつくくらいの粘りが出たらOKです。") is not Exclusion.NO_COOKING
+
+
+def test_washing_with_no_cookware_named_after_no_serving_is_kept():
+    sentences = _first_step("キャベツを冷水にとる。指で血合いをていねいに洗い流し、キッチンペーパーで水気を拭き取る。")
+    assert sentences[1].excluded is None

@@ -85,6 +85,9 @@ _STATEMENT_POS = ("名詞", "代名詞", "形状詞", "形容詞", "副詞", "�
 _NOT_STATEMENT_PARTICLES = ("接続助詞", "終助詞")
 _CLOSING_BRACKETS = "】]］>＞》〉"
 _FOOD_TYPES = (CodeType.A, CodeType.F)
+# What washing up after serving the dish (盛る into a 皿 or 器, 添える) does (洗う, ふく, 冷ます before washing): clean-up
+# after the fact, spec 3a rule 8.
+_CLEANS = ("wash", "wipe", "rest")
 # Marks that decorate a label at a line's start (★ポイント★, ■コツ, ◆MEMO); a group mark before an ingredient
 # (★を加える) is no label, and a tips label is no ingredient.
 _DECORATIONS = "★☆■□●○◆◇▼▽▲△♦◎＊*※♪・"
@@ -200,13 +203,17 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
         return ExclusionDecision(Exclusion.COMMENT, "an allergy, nutrition or cost note (アレルギー, kcal), no action")
     if reason in (None, Exclusion.NO_COOKING) and any(p in text for p in shapes.after_meal):
         return ExclusionDecision(Exclusion.COMMENT, "care or advice after the meal (食べ終わった鍋は…), after the fact")
+    if reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT) and not text.lstrip().startswith("「") and \
+            _tests_a_state(morphemes, result):  # 「…」: the cook's words quoted stay a comment
+        return ExclusionDecision(Exclusion.NO_COOKING, "a check of the state (竹串を刺して…出れば適温です), as tasting")
     if reason is None and _suggests_a_use(text, result):
         return ExclusionDecision(Exclusion.COMMENT, "suggests another use of the dish (お弁当にも入れてね), no food acted on")
     if reason is None:
         if not result.tasks:
             return decision
         if any(word in text for word in _shapes().cleanup) and \
-                not any(c.type in _FOOD_TYPES for t in result.tasks for c in t.codes):
+                not any(c.type in _FOOD_TYPES for t in result.tasks for c in t.codes) and \
+            any(c.type is CodeType.E and not c.inferred for t in result.tasks for c in t.codes):  # the pan washed
             return ExclusionDecision(Exclusion.NO_COOKING, "cleaning the cook's hands or tools, no food acted on")
         final_reason = _final_reason_start(morphemes)
         if final_reason >= 0:  # …固まってしまうけんね explains; …20分ほど煮るけん。 instructs (its verb is a task)
@@ -518,6 +525,35 @@ def _explains_a_consequence(morphemes: tuple[Morpheme, ...], result: SentenceTas
     return not _carries_a_task(result.tasks, head)
 
 
+def _tests_a_state(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+    """A check of the food's state (rule 8, as tasting): a probe put in, in a て-clause with a を-object (竹串を刺して,
+    菜箸の先に卵液をつけて),
+    then what is seen under a conditional form with its own subject (音がすれば, 汁が出てきたら), then a noun that names
+    the state found, with no verb after it (適温です, 170℃くらいの合図, 蒸し上がりです): every task lies in the probe."""
+    end = _predicate_end(morphemes)
+    while end > 0 and morphemes[end - 1].pos1 == "助動詞" and morphemes[end - 1].lemma in ("です", "だ"):
+        end -= 1  # the copula
+    if end == 0 or morphemes[end - 1].pos1 != "名詞":
+        return False
+    conditional = -1
+    for i in range(1, end):
+        m, before = morphemes[i], morphemes[i - 1]
+        if before.pos1 in ("動詞", "助動詞") and (m.surface == "ば" and m.pos2 == "接続助詞" or
+                                                m.surface == "たら" and m.pos1 == "助動詞"):
+            conditional = i
+    if conditional < 0 or any(m.pos1 == "動詞" for m in morphemes[conditional + 1:end]):
+        return False
+    start = max((i for i in range(conditional) if morphemes[i].surface in ("て", "で") and
+                 morphemes[i].pos2 == "接続助詞" and morphemes[i + 1].pos2 != "非自立可能"),
+                default=-1)  # 出てきたら: the て of an auxiliary verb is no clause's end
+    if start < 0 or not any(morphemes[i].pos1 == "動詞" for i in range(start)) or \
+            not any(m.surface == "を" and m.pos2 == "格助詞" for m in morphemes[:start]):
+        return False  # 白っぽくなって、…出たらOK: a state seen, no probe put in
+    if not any(m.surface == "が" and m.pos2 == "格助詞" for m in morphemes[start + 1:conditional]):
+        return False
+    return all(t.verb is not None and t.verb.start < morphemes[start].start for t in result.tasks)
+
+
 def _carries_a_task(tasks, token: Morpheme) -> bool:
     """Whether ``token`` lies inside the words of a task's verb (火にかける: かける)."""
     return any(t.verb is not None and t.verb.start <= token.start < t.verb.start + len(t.verb.surface) for t in tasks)
@@ -590,6 +626,11 @@ def refine_in_context(morphemes: tuple[Morpheme, ...], result: SentenceTasks, re
     if previous.excluded is None and previous.tasks and _reason_spans_any(morphemes) and \
             _repeats(result.tasks, previous.tasks):
         return Exclusion.COMMENT, "repeats the instruction before with its reason: an explanation"
+    if previous.excluded is None and any(t.operation == "serve" or t.operation == "transfer" and any(
+            c.type is CodeType.U and not c.inferred for c in t.codes) for t in previous.tasks) and \
+            any(t.operation == "wash" for t in result.tasks) and all(t.operation in _CLEANS for t in result.tasks) and \
+            not any(c.type in _FOOD_TYPES for t in result.tasks for c in t.codes):
+        return Exclusion.COMMENT, "washes up after the dish is served (皿に盛る。フライパンは冷めてから洗う。): after the fact"
     if previous.excluded is not None and any(m.surface == "ば" and m.pos2 == "接続助詞" for m in previous.morphemes):
         text = "".join(m.surface for m in morphemes)
         opening = next((m.end for m in morphemes if m.surface in ("たら", "だら") and m.pos1 == "助動詞"), -1)
