@@ -98,3 +98,19 @@ def test_a_state_seen_with_no_probe_is_no_check():
 def test_washing_with_no_cookware_named_after_no_serving_is_kept():
     sentences = _first_step("キャベツを冷水にとる。指で血合いをていねいに洗い流し、キッチンペーパーで水気を拭き取る。")
     assert sentences[1].excluded is None
+
+
+# --------------------------------------------------------------------------
+# An embedded question (a か after a verb, with a verb after it): what is asked about is not instructed.  With every
+# task inside it, the sentence is read by its main predicate: an act that is no cooking (班で話し合おう) is no-cooking,
+# what varies (〜によって分かれます) a comment.  A task after the question (確かめてから、皿に盛る) is kept.
+
+def test_every_task_in_an_embedded_question():
+    assert _reason("焼く前と焼いた後で大きさがどう変わったか、班で話し合おう。") is Exclusion.NO_COOKING
+    assert _reason("キャベツを入れるかどうかは家庭によって分かれますね。") is Exclusion.COMMENT
+
+
+def test_a_task_after_an_embedded_question_is_kept():
+    sentence = second_sentence(_RECIPE, "火が通ったか確かめてから、皿に盛る。")
+    assert sentence.excluded is None
+    assert [t.operation for t in sentence.tasks] == ["transfer"]

@@ -68,6 +68,7 @@ tokens against ``vocab/phrases/remark_shapes.tsv``, and settles what that first 
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import re
 from dataclasses import dataclass
@@ -211,9 +212,13 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
     if reason is None:
         if not result.tasks:
             return decision
+        asked = _embedded_question_end(morphemes)
+        if asked >= 0 and all(t.verb is not None and t.verb.start < asked for t in result.tasks):
+            return refine_exclusion(text, morphemes, dataclasses.replace(result, tasks=()), ExclusionDecision(
+                Exclusion.NO_COOKING, "every action lies in an embedded question (〜かどうかは…), none instructed"),
+                matches)
         if any(word in text for word in _shapes().cleanup) and \
-                not any(c.type in _FOOD_TYPES for t in result.tasks for c in t.codes) and \
-            any(c.type is CodeType.E and not c.inferred for t in result.tasks for c in t.codes):  # the pan washed
+                not any(c.type in _FOOD_TYPES for t in result.tasks for c in t.codes):
             return ExclusionDecision(Exclusion.NO_COOKING, "cleaning the cook's hands or tools, no food acted on")
         final_reason = _final_reason_start(morphemes)
         if final_reason >= 0:  # …固まってしまうけんね explains; …20分ほど煮るけん。 instructs (its verb is a task)
@@ -554,6 +559,19 @@ def _tests_a_state(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bo
     return all(t.verb is not None and t.verb.start < morphemes[start].start for t in result.tasks)
 
 
+def _embedded_question_end(morphemes: tuple[Morpheme, ...]) -> int:
+    """The character offset after the last embedded question, a か after a verb or its auxiliary with a verb after
+    it (「りんごを入れるかどうかは家庭によって分かれます」, 「大きさがどう変わったか、班で話し合おう」), or -1: what is
+    asked about is not instructed."""
+    found = -1
+    for i in range(1, len(morphemes) - 1):
+        m, before = morphemes[i], morphemes[i - 1]
+        if m.surface == "か" and m.pos1 == "助詞" and before.pos1 in ("動詞", "助動詞") and \
+                any(later.pos1 == "動詞" for later in morphemes[i + 1:]):
+            found = m.end
+    return found
+
+
 def _carries_a_task(tasks, token: Morpheme) -> bool:
     """Whether ``token`` lies inside the words of a task's verb (火にかける: かける)."""
     return any(t.verb is not None and t.verb.start <= token.start < t.verb.start + len(t.verb.surface) for t in tasks)
@@ -629,7 +647,8 @@ def refine_in_context(morphemes: tuple[Morpheme, ...], result: SentenceTasks, re
     if previous.excluded is None and any(t.operation == "serve" or t.operation == "transfer" and any(
             c.type is CodeType.U and not c.inferred for c in t.codes) for t in previous.tasks) and \
             any(t.operation == "wash" for t in result.tasks) and all(t.operation in _CLEANS for t in result.tasks) and \
-            not any(c.type in _FOOD_TYPES for t in result.tasks for c in t.codes):
+            not any(c.type in _FOOD_TYPES for t in result.tasks for c in t.codes) and \
+            any(c.type is CodeType.E and not c.inferred for t in result.tasks for c in t.codes):  # the pan washed
         return Exclusion.COMMENT, "washes up after the dish is served (皿に盛る。フライパンは冷めてから洗う。): after the fact"
     if previous.excluded is not None and any(m.surface == "ば" and m.pos2 == "接続助詞" for m in previous.morphemes):
         text = "".join(m.surface for m in morphemes)
