@@ -63,7 +63,13 @@ tokens against ``vocab/phrases/remark_shapes.tsv``, and settles what that first 
   よけてください」, remark_shapes.tsv eating);
 - care after the meal (「食べ終わったスキレットは、…油を塗っておく」, remark_shapes.tsv aftermeal) is after the fact
   (rule 8), and a use of the dish suggested, its tasks acting on no food but putting it into a food marked 〜にも
-  (「お弁当にも入れてね」, remark_shapes.tsv also), is no step: both ``comment``, whatever operations they name.
+  (「お弁当にも入れてね」, remark_shapes.tsv also), is no step: both ``comment``, whatever operations they name;
+  after a class's tasting (試食がすんだら, aftermeal) too, and washing the pan right after the dish is served into a
+  皿 or 器 (in context: 「皿に盛り付ける。」「フライパンは冷めてから洗う。」);
+- a check of the food's state, a probe with a を-object in a て-clause, then what is seen under 〜ば/〜たら with its own
+  subject, then a noun (「菜箸の先に卵液をつけて、ジュッと音がすれば適温です」), is ``no-cooking`` as tasting (rule 8);
+- a sentence whose every task lies inside an embedded question (「りんごを入れるかどうかは家庭によって分かれます」,
+  「大きさがどう変わったか、班で話し合おう」) instructs none of them: it is read as a sentence with no operation.
 """
 
 from __future__ import annotations
