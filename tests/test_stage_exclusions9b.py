@@ -114,3 +114,17 @@ def test_a_task_after_an_embedded_question_is_kept():
     sentence = second_sentence(_RECIPE, "火が通ったか確かめてから、皿に盛る。")
     assert sentence.excluded is None
     assert [t.operation for t in sentence.tasks] == ["transfer"]
+
+
+# --------------------------------------------------------------------------
+# A bracketed label over remarks only (「【昔の分量】…でした。…といわれます。」, a note) heads no step it carries out:
+# the step is a comment, the label too.  A bracketed title over an instruction is still a heading (rule 9).
+
+def test_a_label_over_remarks_only_is_a_comment():
+    sentences = _first_step("【昔の分量】砂糖 2合が一家のぶんでした。この料理は祖母の味だといわれます。")
+    assert [s.excluded for s in sentences] == [Exclusion.COMMENT] * 3
+
+
+def test_a_title_over_an_instruction_stays_a_heading():
+    sentences = _first_step("【下ごしらえ】キャベツはざく切りにする。この料理は祖母の味だといわれます。")
+    assert [s.excluded for s in sentences] == [Exclusion.NOT_PROCEDURE, None, Exclusion.COMMENT]

@@ -82,6 +82,11 @@ def analyze_recipe(recipe: Recipe, vocabulary: Vocabulary | None = None) -> Reci
                                               matches=_with_task_verbs(codes.matches, result.tasks),
                                               tasks=result.tasks, excluded=reason,
                                               flat=result.flat if reason is None else (), note=note))
+        if heading and len(sentences) > 1 and _BRACKETED_LABEL.match(sentences[0].text) and \
+                all(s.excluded is Exclusion.COMMENT for s in sentences[1:]):
+            # 「【昔の分量】…でした。…といわれます。」: a label over remarks only heads a note, no step it carries out
+            sentences[0] = dataclasses.replace(sentences[0], excluded=Exclusion.COMMENT,
+                                               note="the label of a note whose every sentence is a comment")
         steps.append(StepAnalysis(n=step.n, sentences=tuple(sentences)))
     return RecipeAnalysis(recipe=recipe, steps=tuple(steps), elapsed_s=time.perf_counter() - started)
 
@@ -188,6 +193,8 @@ _ENUMERATOR = re.compile(r"^\s*(?:\d{1,2}[.．)）](?!\d)|[(（]\d{1,2}[)）]|[�
 # A clock time opening a transcribed step (「[03:10] じゃがいもは…」): where the video is, like a step number no
 # sentence of its own and no heading (spec 3a rule 9 is about titles the step carries out).
 _TIMESTAMP = re.compile(r"^\s*[\[［]\d{1,2}:\d{2}(?::\d{2})?[\]］]\s*")
+# A heading in brackets alone (【昔の分量】, ＜メモ＞): over remarks only it labels a note.
+_BRACKETED_LABEL = re.compile(r"^\s*[【＜<\[［〈《〔][^】＞>\]］〉》〕]{1,20}[】＞>\]］〉》〕]\s*$")
 _SPACE = re.compile(r"[ \u3000\t]+")
 _HEADING_MARKS = "：:】」』"
 _HEADING_DECORATIONS = "■□●○◆◇▼▽▲△♦・"  # a mark before a heading word (■仕上げ); ★ and ☆ are group marks too
