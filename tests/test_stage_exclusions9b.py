@@ -128,3 +128,18 @@ def test_a_label_over_remarks_only_is_a_comment():
 def test_a_title_over_an_instruction_stays_a_heading():
     sentences = _first_step("【下ごしらえ】キャベツはざく切りにする。この料理は祖母の味だといわれます。")
     assert [s.excluded for s in sentences] == [Exclusion.NOT_PROCEDURE, None, Exclusion.COMMENT]
+
+
+# --------------------------------------------------------------------------
+# The writer as the topic (私は, 僕も: remark_shapes.tsv writer) with no request tells of the writer's own habit, a
+# comment (spec section 2: 今回は冷凍のものを使った) whatever it names; a request keeps its task, and so does the
+# same sentence with no first person.
+
+def test_what_the_writer_does_is_a_comment():
+    assert _reason("私はここで皮までむいちゃいます。") is Exclusion.COMMENT
+    assert _reason("僕もいつも最後に卵を入れます。") is Exclusion.COMMENT
+
+
+def test_a_request_or_no_first_person_keeps_its_task():
+    assert [t.operation for t in second_sentence(_RECIPE, "ここで皮までむいちゃいます。").tasks] == ["peel"]
+    assert second_sentence(_RECIPE, "私は、卵を入れてください。").excluded is None

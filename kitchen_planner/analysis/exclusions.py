@@ -139,6 +139,7 @@ class _Shapes:
     events: frozenset[str]  # 〜たら, 〜ば, 〜場合は after a verb: what is seen happening
     after_meal: tuple[str, ...]  # 食べ終わった: after the fact
     also: tuple[str, ...]  # にも after a food the dish goes into: another use suggested
+    writers: frozenset[str]  # 私, 僕: the first person as the topic
     step_label: re.Pattern  # 「STEP 3」, 「手順2」 alone on a line
     headings: frozenset[str]  # headings.tsv: 下準備, 仕上げ
     requests: tuple[str, ...]
@@ -166,7 +167,7 @@ def _shapes() -> _Shapes:
                    depends=table.patterns("depends"), alternatives=frozenset(table.patterns("alternative")),
                    potential=frozenset(table.patterns("potential")), leftovers=table.patterns("leftover"),
                    events=frozenset(table.patterns("event")), after_meal=table.patterns("aftermeal"),
-                   also=table.patterns("also"),
+                   also=table.patterns("also"), writers=frozenset(table.patterns("writer")),
                    step_label=re.compile(rf"^\s*(?:{table.alternation('steplabel')})[\s\d.．:：#＃\-－)）]*$"),
                    headings=frozenset(default_phrases()["headings"].patterns()),
                    requests=table.patterns("consequence"),
@@ -218,6 +219,8 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
     if reason is None:
         if not result.tasks:
             return decision
+        if _tells_of_the_writer(morphemes, result):
+            return ExclusionDecision(Exclusion.COMMENT, "what the writer does (私は…しちゃいます): a habit, no instruction")
         asked = _embedded_question_end(morphemes)
         if asked >= 0 and all(t.verb is not None and t.verb.start < asked for t in result.tasks):
             return refine_exclusion(text, morphemes, dataclasses.replace(result, tasks=()), ExclusionDecision(
@@ -563,6 +566,20 @@ def _tests_a_state(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bo
     if not any(m.surface == "が" and m.pos2 == "格助詞" for m in morphemes[start + 1:conditional]):
         return False
     return all(t.verb is not None and t.verb.start < morphemes[start].start for t in result.tasks)
+
+
+def _tells_of_the_writer(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+    """The first person is the topic (私は, 僕も; remark_shapes.tsv writer) before the first task's verb and the
+    sentence ends on no request (〜てください, 〜てね): it tells what the writer does, not what the reader is to do."""
+    first_verb = min((t.verb.start for t in result.tasks if t.verb is not None), default=-1)
+    if first_verb < 0:
+        return False
+    writers = _shapes().writers
+    if not any(m.pos1 == "代名詞" and m.surface in writers and following.surface in ("は", "も") and
+               following.pos1 == "助詞" and m.start < first_verb for m, following in zip(morphemes, morphemes[1:])):
+        return False
+    ending = "".join(m.surface for m in morphemes[:_predicate_end(morphemes)])
+    return not ending.endswith(_shapes().requests) and morphemes[_predicate_end(morphemes) - 1].conj_form[:2] != "命令"
 
 
 def _embedded_question_end(morphemes: tuple[Morpheme, ...]) -> int:
