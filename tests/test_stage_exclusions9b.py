@@ -143,3 +143,18 @@ def test_what_the_writer_does_is_a_comment():
 def test_a_request_or_no_first_person_keeps_its_task():
     assert [t.operation for t in second_sentence(_RECIPE, "ここで皮までむいちゃいます。").tasks] == ["peel"]
     assert second_sentence(_RECIPE, "私は、卵を入れてください。").excluded is None
+
+
+# --------------------------------------------------------------------------
+# A storage note under its label (保存：…, tips.tsv) is after the fact (rule 8), a comment whatever it names; a
+# sentence that starts with the word in a compound (保存容器に移す) is an instruction.
+
+def test_a_storage_note_under_its_label_is_a_comment():
+    assert _reason("保存：1個ずつラップで包み、冷凍で1か月。") is Exclusion.COMMENT
+    assert _reason("保存方法：粗熱を取ってから容器に入れ、冷蔵で3日。") is Exclusion.COMMENT
+
+
+def test_a_storage_container_opening_an_instruction_is_kept():
+    sentence = second_sentence(_RECIPE, "保存容器に移し、冷蔵庫で冷やす。")
+    assert sentence.excluded is None
+    assert [t.operation for t in sentence.tasks] == ["transfer", "rest"]
