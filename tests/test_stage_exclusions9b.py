@@ -158,3 +158,20 @@ def test_a_storage_container_opening_an_instruction_is_kept():
     sentence = second_sentence(_RECIPE, "保存容器に移し、冷蔵庫で冷やす。")
     assert sentence.excluded is None
     assert [t.operation for t in sentence.tasks] == ["transfer", "rest"]
+
+
+# --------------------------------------------------------------------------
+# With no operation, a sentence whose every verb is negated or a manner (〜ないで, 〜ずに, 〜ように) says how, or what
+# not to do, and asks for no act: a comment, as 「混ぜないでください！」 in earlier gold.  A verb asked for (とっておいて,
+# 確かめて) keeps the sentence an action that is no cooking.
+HOW = [
+    ("ぐるぐる混ぜないで、下からすくうように、そうそう、上手！", Exclusion.COMMENT),
+    ("鍋から目を離さないで。", Exclusion.COMMENT),
+    ("戻し汁は捨てずにとっておいてくださいね！", Exclusion.NO_COOKING),
+    ("指で触って確かめてね。", Exclusion.NO_COOKING),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", HOW)
+def test_only_negated_or_manner_verbs_is_advice(sentence, expected):
+    assert _reason(sentence) is expected

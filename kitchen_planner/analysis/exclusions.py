@@ -316,6 +316,8 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
             return ExclusionDecision(Exclusion.COMMENT, "an account in the past tense (〜た), no action")
         if any(word in text for word in shapes.warnings):
             return ExclusionDecision(Exclusion.COMMENT, "a warning (〜ないように), no cooking operation")
+        if _only_negated_or_manner_verbs(morphemes):
+            return ExclusionDecision(Exclusion.COMMENT, "advice on how, every verb negated or a manner (〜ないで、〜ように)")
     return decision
 
 
@@ -580,6 +582,23 @@ def _tells_of_the_writer(morphemes: tuple[Morpheme, ...], result: SentenceTasks)
         return False
     ending = "".join(m.surface for m in morphemes[:_predicate_end(morphemes)])
     return not ending.endswith(_shapes().requests) and morphemes[_predicate_end(morphemes) - 1].conj_form[:2] != "命令"
+
+
+def _only_negated_or_manner_verbs(morphemes: tuple[Morpheme, ...]) -> bool:
+    """Every verb is negated (混ぜないで, 触らずに) or a manner (すくうように), at least one of them: the sentence
+    says how, or what not to do, and asks for no act (「ぐるぐる混ぜないで、下からすくうように、そうそう、上手！」)."""
+    verbs = [i for i, m in enumerate(morphemes) if m.pos1 == "動詞" and m.pos2 != "非自立可能"]
+    if not verbs:
+        return False
+    for i in verbs:
+        j = i + 1
+        while j < len(morphemes) and morphemes[j].pos1 == "動詞" and morphemes[j].pos2 == "非自立可能":
+            j += 1  # 〜させ, 〜すぎ: auxiliary verbs after the verb
+        following = morphemes[j] if j < len(morphemes) else None
+        if following is None or not (following.pos1 == "助動詞" and following.lemma in ("ない", "ず", "ぬ") or
+                                     following.surface == "よう" and following.pos1 == "形状詞"):
+            return False
+    return True
 
 
 def _embedded_question_end(morphemes: tuple[Morpheme, ...]) -> int:
