@@ -175,3 +175,20 @@ HOW = [
 @pytest.mark.parametrize("sentence, expected", HOW)
 def test_only_negated_or_manner_verbs_is_advice(sentence, expected):
     assert _reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# A top-up after something runs out (〜がなくなったら…足す; remark_shapes.tsv shortage, topup) is a remedy that hangs
+# on what is seen: conditional (rule 8), as 少なくなったら.  Another action after the same clause is a temporal clause
+# and kept (水分がなくなったらふたを取る), and so is a top-up with no shortage before it.
+SHORTAGES = [
+    ("途中で水がなくなったら、熱湯を少し足す。", Exclusion.CONDITIONAL),
+    ("水分がほとんどなくなったら、ふたを取る。", None),
+    ("煮汁がなくなったら火を止める。", None),
+    ("熱湯を少し足す。", None),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", SHORTAGES)
+def test_a_top_up_after_a_shortage_is_conditional(sentence, expected):
+    assert _reason(sentence) is expected

@@ -140,6 +140,8 @@ class _Shapes:
     after_meal: tuple[str, ...]  # 食べ終わった: after the fact
     also: tuple[str, ...]  # にも after a food the dish goes into: another use suggested
     writers: frozenset[str]  # 私, 僕: the first person as the topic
+    shortages: tuple[str, ...]  # なくな: something running out
+    topups: frozenset[str]  # 足す: adding more of it
     step_label: re.Pattern  # 「STEP 3」, 「手順2」 alone on a line
     headings: frozenset[str]  # headings.tsv: 下準備, 仕上げ
     requests: tuple[str, ...]
@@ -168,6 +170,7 @@ def _shapes() -> _Shapes:
                    potential=frozenset(table.patterns("potential")), leftovers=table.patterns("leftover"),
                    events=frozenset(table.patterns("event")), after_meal=table.patterns("aftermeal"),
                    also=table.patterns("also"), writers=frozenset(table.patterns("writer")),
+                   shortages=table.patterns("shortage"), topups=frozenset(table.patterns("topup")),
                    step_label=re.compile(rf"^\s*(?:{table.alternation('steplabel')})[\s\d.．:：#＃\-－)）]*$"),
                    headings=frozenset(default_phrases()["headings"].patterns()),
                    requests=table.patterns("consequence"),
@@ -219,6 +222,8 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
     if reason is None:
         if not result.tasks:
             return decision
+        if _tops_up_a_shortage(morphemes, result):
+            return ExclusionDecision(Exclusion.CONDITIONAL, "tops up if something runs out (〜がなくなったら足す)")
         if _tells_of_the_writer(morphemes, result):
             return ExclusionDecision(Exclusion.COMMENT, "what the writer does (私は…しちゃいます): a habit, no instruction")
         asked = _embedded_question_end(morphemes)
@@ -568,6 +573,18 @@ def _tests_a_state(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bo
     if not any(m.surface == "が" and m.pos2 == "格助詞" for m in morphemes[start + 1:conditional]):
         return False
     return all(t.verb is not None and t.verb.start < morphemes[start].start for t in result.tasks)
+
+
+def _tops_up_a_shortage(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+    """Every task adds more (足す; remark_shapes.tsv topup) after a conditional form of a verb of running out
+    (〜がなくなったら; shortage): a remedy that hangs on what is seen, not a step that always comes."""
+    shapes = _shapes()
+    ends = [following.end for m, following in zip(morphemes, morphemes[1:]) if m.pos1 == "動詞" and
+            m.surface.startswith(shapes.shortages) and (following.surface == "たら" and following.pos1 == "助動詞" or
+                                             following.surface == "ば" and following.pos2 == "接続助詞")]
+    return bool(ends) and all(t.verb is not None and t.verb.start >= ends[0] and
+                              any(m.lemma in shapes.topups for m in morphemes if m.start == t.verb.start)
+                              for t in result.tasks)
 
 
 def _tells_of_the_writer(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:

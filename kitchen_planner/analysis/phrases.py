@@ -67,7 +67,8 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
                       "address", "tip", "nominal", "proverb", "state", "more", "use", "make", "question",
                       "hearsay", "depends", "alternative", "potential", "leftover",
                       "steplabel",
-                      "consequence", "event", "aftermeal", "also", "writer"),
+                      "consequence", "event", "aftermeal", "also", "writer", "shortage",
+                      "topup"),
 }
 
 # Tables whose meaning is free text: the spelling that replaces the pattern, of the same length (offsets
