@@ -69,7 +69,12 @@ tokens against ``vocab/phrases/remark_shapes.tsv``, and settles what that first 
 - a check of the food's state, a probe with a を-object in a て-clause, then what is seen under 〜ば/〜たら with its own
   subject, then a noun (「菜箸の先に卵液をつけて、ジュッと音がすれば適温です」), is ``no-cooking`` as tasting (rule 8);
 - a sentence whose every task lies inside an embedded question (「りんごを入れるかどうかは家庭によって分かれます」,
-  「大きさがどう変わったか、班で話し合おう」) instructs none of them: it is read as a sentence with no operation.
+  「大きさがどう変わったか、班で話し合おう」) instructs none of them: it is read as a sentence with no operation;
+- the writer as the topic (「私はここで面取りまでしちゃいます」, remark_shapes.tsv writer) with no request is the writer's
+  habit, a ``comment``; a top-up after something runs out (「途中で水がなくなったら、熱湯を少し足す」, shortage and
+  topup) is ``conditional``; with no operation, every verb negated or a manner (「ぐるぐる混ぜないで、下からすくうように」)
+  is advice, a ``comment``.  A storage note under its label (保存：…) is a tips line (tips.tsv); a bracketed label
+  over remarks only (【昔の分量】) is settled in the pipeline.
 """
 
 from __future__ import annotations
