@@ -63,11 +63,23 @@ tokens against ``vocab/phrases/remark_shapes.tsv``, and settles what that first 
   よけてください」, remark_shapes.tsv eating);
 - care after the meal (「食べ終わったスキレットは、…油を塗っておく」, remark_shapes.tsv aftermeal) is after the fact
   (rule 8), and a use of the dish suggested, its tasks acting on no food but putting it into a food marked 〜にも
-  (「お弁当にも入れてね」, remark_shapes.tsv also), is no step: both ``comment``, whatever operations they name.
+  (「お弁当にも入れてね」, remark_shapes.tsv also), is no step: both ``comment``, whatever operations they name;
+  after a class's tasting (試食がすんだら, aftermeal) too, and washing the pan right after the dish is served into a
+  皿 or 器 (in context: 「皿に盛り付ける。」「フライパンは冷めてから洗う。」);
+- a check of the food's state, a probe with a を-object in a て-clause, then what is seen under 〜ば/〜たら with its own
+  subject, then a noun (「菜箸の先に卵液をつけて、ジュッと音がすれば適温です」), is ``no-cooking`` as tasting (rule 8);
+- a sentence whose every task lies inside an embedded question (「りんごを入れるかどうかは家庭によって分かれます」,
+  「大きさがどう変わったか、班で話し合おう」) instructs none of them: it is read as a sentence with no operation;
+- the writer as the topic (「私はここで面取りまでしちゃいます」, remark_shapes.tsv writer) with no request is the writer's
+  habit, a ``comment``; a top-up after something runs out (「途中で水がなくなったら、熱湯を少し足す」, shortage and
+  topup) is ``conditional``; with no operation, every verb negated or a manner (「ぐるぐる混ぜないで、下からすくうように」)
+  is advice, a ``comment``.  A storage note under its label (保存：…) is a tips line (tips.tsv); a bracketed label
+  over remarks only (【昔の分量】) is settled in the pipeline.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import re
 from dataclasses import dataclass
@@ -85,6 +97,9 @@ _STATEMENT_POS = ("名詞", "代名詞", "形状詞", "形容詞", "副詞", "�
 _NOT_STATEMENT_PARTICLES = ("接続助詞", "終助詞")
 _CLOSING_BRACKETS = "】]］>＞》〉"
 _FOOD_TYPES = (CodeType.A, CodeType.F)
+# What washing up after serving the dish (盛る into a 皿 or 器, 添える) does (洗う, ふく, 冷ます before washing): clean-up
+# after the fact, spec 3a rule 8.
+_CLEANS = ("wash", "wipe", "rest")
 # Marks that decorate a label at a line's start (★ポイント★, ■コツ, ◆MEMO); a group mark before an ingredient
 # (★を加える) is no label, and a tips label is no ingredient.
 _DECORATIONS = "★☆■□●○◆◇▼▽▲△♦◎＊*※♪・"
@@ -129,6 +144,9 @@ class _Shapes:
     events: frozenset[str]  # 〜たら, 〜ば, 〜場合は after a verb: what is seen happening
     after_meal: tuple[str, ...]  # 食べ終わった: after the fact
     also: tuple[str, ...]  # にも after a food the dish goes into: another use suggested
+    writers: frozenset[str]  # 私, 僕: the first person as the topic
+    shortages: tuple[str, ...]  # なくな: something running out
+    topups: frozenset[str]  # 足す: adding more of it
     step_label: re.Pattern  # 「STEP 3」, 「手順2」 alone on a line
     headings: frozenset[str]  # headings.tsv: 下準備, 仕上げ
     requests: tuple[str, ...]
@@ -156,7 +174,8 @@ def _shapes() -> _Shapes:
                    depends=table.patterns("depends"), alternatives=frozenset(table.patterns("alternative")),
                    potential=frozenset(table.patterns("potential")), leftovers=table.patterns("leftover"),
                    events=frozenset(table.patterns("event")), after_meal=table.patterns("aftermeal"),
-                   also=table.patterns("also"),
+                   also=table.patterns("also"), writers=frozenset(table.patterns("writer")),
+                   shortages=table.patterns("shortage"), topups=frozenset(table.patterns("topup")),
                    step_label=re.compile(rf"^\s*(?:{table.alternation('steplabel')})[\s\d.．:：#＃\-－)）]*$"),
                    headings=frozenset(default_phrases()["headings"].patterns()),
                    requests=table.patterns("consequence"),
@@ -200,11 +219,23 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
         return ExclusionDecision(Exclusion.COMMENT, "an allergy, nutrition or cost note (アレルギー, kcal), no action")
     if reason in (None, Exclusion.NO_COOKING) and any(p in text for p in shapes.after_meal):
         return ExclusionDecision(Exclusion.COMMENT, "care or advice after the meal (食べ終わった鍋は…), after the fact")
+    if reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT) and not text.lstrip().startswith("「") and \
+            _tests_a_state(morphemes, result):  # 「…」: the cook's words quoted stay a comment
+        return ExclusionDecision(Exclusion.NO_COOKING, "a check of the state (竹串を刺して…出れば適温です), as tasting")
     if reason is None and _suggests_a_use(text, result):
         return ExclusionDecision(Exclusion.COMMENT, "suggests another use of the dish (お弁当にも入れてね), no food acted on")
     if reason is None:
         if not result.tasks:
             return decision
+        if _tops_up_a_shortage(morphemes, result):
+            return ExclusionDecision(Exclusion.CONDITIONAL, "tops up if something runs out (〜がなくなったら足す)")
+        if _tells_of_the_writer(morphemes, result):
+            return ExclusionDecision(Exclusion.COMMENT, "what the writer does (私は…しちゃいます): a habit, no instruction")
+        asked = _embedded_question_end(morphemes)
+        if asked >= 0 and all(t.verb is not None and t.verb.start < asked for t in result.tasks):
+            return refine_exclusion(text, morphemes, dataclasses.replace(result, tasks=()), ExclusionDecision(
+                Exclusion.NO_COOKING, "every action lies in an embedded question (〜かどうかは…), none instructed"),
+                matches)
         if any(word in text for word in _shapes().cleanup) and \
                 not any(c.type in _FOOD_TYPES for t in result.tasks for c in t.codes):
             return ExclusionDecision(Exclusion.NO_COOKING, "cleaning the cook's hands or tools, no food acted on")
@@ -295,6 +326,8 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
             return ExclusionDecision(Exclusion.COMMENT, "an account in the past tense (〜た), no action")
         if any(word in text for word in shapes.warnings):
             return ExclusionDecision(Exclusion.COMMENT, "a warning (〜ないように), no cooking operation")
+        if _only_negated_or_manner_verbs(morphemes):
+            return ExclusionDecision(Exclusion.COMMENT, "advice on how, every verb negated or a manner (〜ないで、〜ように)")
     return decision
 
 
@@ -518,6 +551,91 @@ def _explains_a_consequence(morphemes: tuple[Morpheme, ...], result: SentenceTas
     return not _carries_a_task(result.tasks, head)
 
 
+def _tests_a_state(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+    """A check of the food's state (rule 8, as tasting): a probe put in, in a て-clause with a を-object (竹串を刺して,
+    菜箸の先に卵液をつけて),
+    then what is seen under a conditional form with its own subject (音がすれば, 汁が出てきたら), then a noun that names
+    the state found, with no verb after it (適温です, 170℃くらいの合図, 蒸し上がりです): every task lies in the probe."""
+    end = _predicate_end(morphemes)
+    while end > 0 and morphemes[end - 1].pos1 == "助動詞" and morphemes[end - 1].lemma in ("です", "だ"):
+        end -= 1  # the copula
+    if end == 0 or morphemes[end - 1].pos1 != "名詞":
+        return False
+    conditional = -1
+    for i in range(1, end):
+        m, before = morphemes[i], morphemes[i - 1]
+        if before.pos1 in ("動詞", "助動詞") and (m.surface == "ば" and m.pos2 == "接続助詞" or
+                                                m.surface == "たら" and m.pos1 == "助動詞"):
+            conditional = i
+    if conditional < 0 or any(m.pos1 == "動詞" for m in morphemes[conditional + 1:end]):
+        return False
+    start = max((i for i in range(conditional) if morphemes[i].surface in ("て", "で") and
+                 morphemes[i].pos2 == "接続助詞" and morphemes[i + 1].pos2 != "非自立可能"),
+                default=-1)  # 出てきたら: the て of an auxiliary verb is no clause's end
+    if start < 0 or not any(morphemes[i].pos1 == "動詞" for i in range(start)) or \
+            not any(m.surface == "を" and m.pos2 == "格助詞" for m in morphemes[:start]):
+        return False  # 白っぽくなって、…出たらOK: a state seen, no probe put in
+    if not any(m.surface == "が" and m.pos2 == "格助詞" for m in morphemes[start + 1:conditional]):
+        return False
+    return all(t.verb is not None and t.verb.start < morphemes[start].start for t in result.tasks)
+
+
+def _tops_up_a_shortage(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+    """Every task adds more (足す; remark_shapes.tsv topup) after a conditional form of a verb of running out
+    (〜がなくなったら; shortage): a remedy that hangs on what is seen, not a step that always comes."""
+    shapes = _shapes()
+    ends = [following.end for m, following in zip(morphemes, morphemes[1:]) if m.pos1 == "動詞" and
+            m.surface.startswith(shapes.shortages) and (following.surface == "たら" and following.pos1 == "助動詞" or
+                                             following.surface == "ば" and following.pos2 == "接続助詞")]
+    return bool(ends) and all(t.verb is not None and t.verb.start >= ends[0] and
+                              any(m.lemma in shapes.topups for m in morphemes if m.start == t.verb.start)
+                              for t in result.tasks)
+
+
+def _tells_of_the_writer(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+    """The first person is the topic (私は, 僕も; remark_shapes.tsv writer) before the first task's verb and the
+    sentence ends on no request (〜てください, 〜てね): it tells what the writer does, not what the reader is to do."""
+    first_verb = min((t.verb.start for t in result.tasks if t.verb is not None), default=-1)
+    if first_verb < 0:
+        return False
+    writers = _shapes().writers
+    if not any(m.pos1 == "代名詞" and m.surface in writers and following.surface in ("は", "も") and
+               following.pos1 == "助詞" and m.start < first_verb for m, following in zip(morphemes, morphemes[1:])):
+        return False
+    ending = "".join(m.surface for m in morphemes[:_predicate_end(morphemes)])
+    return not ending.endswith(_shapes().requests) and morphemes[_predicate_end(morphemes) - 1].conj_form[:2] != "命令"
+
+
+def _only_negated_or_manner_verbs(morphemes: tuple[Morpheme, ...]) -> bool:
+    """Every verb is negated (混ぜないで, 触らずに) or a manner (すくうように), at least one of them: the sentence
+    says how, or what not to do, and asks for no act (「ぐるぐる混ぜないで、下からすくうように、そうそう、上手！」)."""
+    verbs = [i for i, m in enumerate(morphemes) if m.pos1 == "動詞" and m.pos2 != "非自立可能"]
+    if not verbs:
+        return False
+    for i in verbs:
+        j = i + 1
+        while j < len(morphemes) and morphemes[j].pos1 == "動詞" and morphemes[j].pos2 == "非自立可能":
+            j += 1  # 〜させ, 〜すぎ: auxiliary verbs after the verb
+        following = morphemes[j] if j < len(morphemes) else None
+        if following is None or not (following.pos1 == "助動詞" and following.lemma in ("ない", "ず", "ぬ") or
+                                     following.surface == "よう" and following.pos1 == "形状詞"):
+            return False
+    return True
+
+
+def _embedded_question_end(morphemes: tuple[Morpheme, ...]) -> int:
+    """The character offset after the last embedded question, a か after a verb or its auxiliary with a verb after
+    it (「りんごを入れるかどうかは家庭によって分かれます」, 「大きさがどう変わったか、班で話し合おう」), or -1: what is
+    asked about is not instructed."""
+    found = -1
+    for i in range(1, len(morphemes) - 1):
+        m, before = morphemes[i], morphemes[i - 1]
+        if m.surface == "か" and m.pos1 == "助詞" and before.pos1 in ("動詞", "助動詞") and \
+                any(later.pos1 == "動詞" for later in morphemes[i + 1:]):
+            found = m.end
+    return found
+
+
 def _carries_a_task(tasks, token: Morpheme) -> bool:
     """Whether ``token`` lies inside the words of a task's verb (火にかける: かける)."""
     return any(t.verb is not None and t.verb.start <= token.start < t.verb.start + len(t.verb.surface) for t in tasks)
@@ -590,6 +708,12 @@ def refine_in_context(morphemes: tuple[Morpheme, ...], result: SentenceTasks, re
     if previous.excluded is None and previous.tasks and _reason_spans_any(morphemes) and \
             _repeats(result.tasks, previous.tasks):
         return Exclusion.COMMENT, "repeats the instruction before with its reason: an explanation"
+    if previous.excluded is None and any(t.operation == "serve" or t.operation == "transfer" and any(
+            c.type is CodeType.U and not c.inferred for c in t.codes) for t in previous.tasks) and \
+            any(t.operation == "wash" for t in result.tasks) and all(t.operation in _CLEANS for t in result.tasks) and \
+            not any(c.type in _FOOD_TYPES for t in result.tasks for c in t.codes) and \
+            any(c.type is CodeType.E and not c.inferred for t in result.tasks for c in t.codes):  # the pan washed
+        return Exclusion.COMMENT, "washes up after the dish is served (皿に盛る。フライパンは冷めてから洗う。): after the fact"
     if previous.excluded is not None and any(m.surface == "ば" and m.pos2 == "接続助詞" for m in previous.morphemes):
         text = "".join(m.surface for m in morphemes)
         opening = next((m.end for m in morphemes if m.surface in ("たら", "だら") and m.pos1 == "助動詞"), -1)
