@@ -1167,3 +1167,16 @@ def test_a_part_of_a_listed_food_named_alone_moves_that_food_from_where_it_is():
     unlisted = analysis("r", ["大葉"], [[["transfer", "F:梅肉", "U:皿"]]])
     resolved, _ = composed_resolution(unlisted)
     assert not resolved[-1].executable and "梅肉" in resolved[-1].reason, resolved[-1]
+
+
+def test_a_food_mixed_alone_in_its_ingredient_container_is_put_in_the_mixing_bowl_first():
+    """「白身を切る」 with 卵 listed (卵白 part of 卵, food_wholes.tsv), then 「顆粒だしを入れる」: the eggs are mixed in the
+    mixing bowl, put in first, not in the small container the mise-en-place left them in (which would make that
+    container the current mixture, every later add refused as 'already in' it); the dashi then goes into the bowl."""
+    recipe = analysis("r", ["卵", "顆粒だし"], [[["mix", "F:卵白"]], [["add", "A:顆粒だし"], ["mix"]]])
+    resolved, snapshots = composed_resolution(recipe)
+    assert all(task.executable for task in resolved), resolved
+    cut, add, mix = resolved
+    assert cut.target == "mixing_bowl" and cut.foods == ("卵",) and cut.sources and cut.sources != ("mixing_bowl",)
+    assert add.target == "mixing_bowl" and mix.target == "mixing_bowl", (add, mix)
+    assert set(snapshots[-1].object("mixing_bowl").contents) == {"卵", "顆粒だし"}

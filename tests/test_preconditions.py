@@ -51,16 +51,25 @@ def test_a_plate_holding_food_is_not_a_mixing_container(layout):
     assert not mix.executable and "not a container food can be mixed in" in mix.reason
 
 
+def _without_mixing_bowl(layout):
+    return replace(layout, objects=tuple(o for o in layout.objects if o.name != "mixing_bowl"))
+
+
 def test_rice_is_not_added_into_the_eggs_container(layout):
+    """The eggs beaten in the mixing bowl (put in first), the rice goes into that mixture; with no bowl to beat them
+    in they are beaten in their own ingredient container, which accepts no other food: the add is refused."""
     recipe = analysis("r", ["卵", "ご飯"], [[["mix", "F:卵"]], [["add", "F:ご飯"]]])
     beat, add = resolve(layout, recipe)
+    assert beat.executable and beat.target == "mixing_bowl" and beat.sources == ("ingredient_bowl_1",)
+    assert add.executable and add.target == "mixing_bowl", add
+    beat, add = resolve(_without_mixing_bowl(layout), recipe)
     assert beat.executable and beat.target == "ingredient_bowl_1"  # beaten in its own container
     assert not add.executable and "ingredient container of 卵 does not accept other food" in add.reason
 
 
 def test_pour_needs_a_target_that_accepts_food(layout):
     recipe = analysis("r", ["牛乳", "卵"], [[["mix", "F:卵"]], [["pour", "F:牛乳"]]])
-    _, pour = resolve(layout, recipe)
+    _, pour = resolve(_without_mixing_bowl(layout), recipe)
     assert not pour.executable and "does not accept" in pour.reason
 
 

@@ -1685,13 +1685,15 @@ class _Resolver:
                 (not heated or self.db.heater_for(current) is not None) and self.mixable(current):
             self.filled.append(f"container = {current} (current container)")
             return current
+        if not heated and raw and not cooking and self.op in MIXING_OPERATIONS:
+            # 「白身を切る」 of eggs still in their ingredient container, 「混ぜ合わせた☆」 after serving: a mixture is
+            # made in a bowl (they are put in first), not in the small container the mise-en-place left them in
+            bowl = self.free_bowl()
+            if bowl is not None:
+                return bowl
         if not heated and len(set(raw)) == 1 and not cooking:
             self.filled.append(f"container = {raw[0]} (holds {pairs[0][0]})")
             return raw[0]
-        if not heated and raw and not cooking and self.op in MIXING_OPERATIONS:
-            bowl = self.free_bowl()  # 「混ぜ合わせた☆」 after serving: the seasonings are mixed in a bowl
-            if bowl is not None:
-                return bowl
         implied = self.implied_cookware(on_heater=heated)
         return implied.name if implied is not None else None
 
