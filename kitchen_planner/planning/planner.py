@@ -41,7 +41,7 @@ from kitchen_planner.types import Plan, PlanSegment, RecipeAnalysis, SkippedTask
 from kitchen_planner.planning import motion_library as library
 from kitchen_planner.planning.clearance import TASK_CONTACT_PRIMITIVES, apply_pair_bounds
 from kitchen_planner.planning.food import FoodTracker, onto_blade
-from kitchen_planner.planning.ik import AngleConstraint, IkOptions, IkTarget, solve_ik
+from kitchen_planner.planning.ik import BUDGET_CODE, AngleConstraint, IkOptions, IkTarget, solve_ik
 from kitchen_planner.planning.layout import Layout
 from kitchen_planner.planning.scene import KitchenScene, build_scene, validate_layout
 from kitchen_planner.planning.trajectory import (TrajectoryOptions, check_polyline, clearance_bound,
@@ -603,17 +603,45 @@ class RecipePlanner:
         return dataclasses.replace(options, clearance=dataclasses.replace(
             clearance, min_distance_m=min(clearance.min_distance_m, clearance.contact_distance_m)))
 
-    def motion(self, step, task, operation, primitive: library.Primitive, held_code, context: str):
+    def motion(self, step, task, operation, primitive: library.Primitive, held_code, context: str,
+               then: library.Primitive | None = None):
+        """Plan ``primitive``'s key poses and paths; ``then`` is the primitive after it (its end is where that starts)."""
         scene = self.scene_for(primitive.held)
         if primitive.under_food is None:
-            return self._motion(scene, step, task, operation, primitive, held_code, context)
+            return self._motion(scene, step, task, operation, primitive, held_code, context, then)
         scene.filter_food_contact(primitive.under_food, True)  # the blade slides in under it: a task contact
         try:
-            return self._motion(scene, step, task, operation, primitive, held_code, context)
+            return self._motion(scene, step, task, operation, primitive, held_code, context, then)
         finally:
             scene.filter_food_contact(primitive.under_food, False)
 
-    def _motion(self, scene, step, task, operation, primitive: library.Primitive, held_code, context: str):
+    def _clear_for(self, scene, primitive: library.Primitive, then: library.Primitive | None, target: IkTarget,
+                   q_next: np.ndarray, hints, where: str, deadline) -> np.ndarray:
+        """``q_next``, the last key pose of a primitive with task contacts, or the same key pose solved again at the
+        bounds of the free transit ``then`` that starts there (its margin), when ``q_next`` does not keep them and
+        such a pose exists: a task contact lasts during its primitive only, and a transit that starts inside the
+        margin has no valid start (the pour's end 7 mm from the bowl poured into, E602 putting the bowl back)."""
+        if then is None or then.name != "move" or then.held != primitive.held \
+                or primitive.name not in TASK_CONTACT_PRIMITIVES:
+            return q_next
+        clearance = self.options.trajectory.clearance
+        apply_pair_bounds(scene, then, clearance)
+        try:
+            if scene.checker.CheckConfigCollisionFree(q_next):
+                return q_next
+            options = dataclasses.replace(self.options.ik, extra_seeds=2, wide_seeds=0, retry_wide_seeds=0)
+            try:
+                return solve_ik(scene, target, q_next, self.rng, options, context=where, hints=hints,
+                                deadline=deadline)
+            except PlanningError as error:
+                if error.code == BUDGET_CODE:
+                    raise
+                return q_next  # none keeps the margin: the transit's own retries decide
+        finally:
+            apply_pair_bounds(scene, primitive, clearance)
+
+    def _motion(self, scene, step, task, operation, primitive: library.Primitive, held_code, context: str,
+                then: library.Primitive | None = None):
         apply_pair_bounds(scene, primitive, self.options.trajectory.clearance)  # margin and this primitive's contacts
         times_all: list[np.ndarray] = []
         pieces: list[tuple[np.ndarray, np.ndarray, bool]] = []  # (times from 0, positions, a straight line)
@@ -631,6 +659,8 @@ class RecipePlanner:
             q_next = solve_ik(scene, target, q, self.rng, self._ik_options(primitive, key), context=where, hints=hints,
                               prefer_hints=primitive.held is not None and key.reference == primitive.held,
                               deadline=deadline)
+            if key is primitive.key_poses[-1]:
+                q_next = self._clear_for(scene, primitive, then, target, q_next, hints, where, deadline)
             try:
                 times, positions = self._path(scene, q, q_next, key.fine, primitive.held, upright_limit, where,
                                               deadline=deadline)
@@ -908,7 +938,7 @@ def _plan_task(planner: RecipePlanner, motion: library.TaskMotion, codes: dict, 
 
 def _plan_primitives(planner: RecipePlanner, motion: library.TaskMotion, codes: dict, report, context: str) -> None:
     held: str | None = None
-    for primitive in motion.primitives:
+    for k, primitive in enumerate(motion.primitives):
         started = time.perf_counter()
         try:
             if primitive.name == "grab":
@@ -923,7 +953,8 @@ def _plan_primitives(planner: RecipePlanner, motion: library.TaskMotion, codes: 
                 planner.food_event(primitive)
             elif primitive.key_poses:
                 planner.motion(motion.step, motion.task, motion.operation, primitive,
-                               codes.get(primitive.held) if primitive.held else None, context)
+                               codes.get(primitive.held) if primitive.held else None, context,
+                               then=motion.primitives[k + 1] if k + 1 < len(motion.primitives) else None)
             else:
                 planner._event(motion.step, motion.task, motion.operation, primitive, None)
         except PlanningError as error:
