@@ -228,8 +228,10 @@ def pair_bounds(scene, primitive_name: str, grasped: frozenset[str] = frozenset(
             else:
                 mover, other = (a, b) if moving_a else (b, a)
                 other_role = objects.get(owner[other], (None, None))[0]
-                contact = task_contact_bound(primitive_name, "held" if owner[mover] in carried | {held} else "gripper",
-                                             held_role, held_model, other_role, owner[other] in grasped)
+                # the hand (gripper model) or the held object; the arm's links keep the margin, as the verifier has it
+                side = "held" if owner[mover] in carried | {held} else "gripper" if owner[mover] == gripper_name else None
+                contact = None if side is None else task_contact_bound(primitive_name, side, held_role, held_model,
+                                                                       other_role, owner[other] in grasped)
                 if contact is not None:
                     value = contact.bound_m + (clearance.allowance_m if contact.allowance_m is None
                                                else min(contact.allowance_m, clearance.allowance_m))
