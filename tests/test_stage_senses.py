@@ -564,7 +564,10 @@ def test_a_part_of_a_food_is_coded_only_where_it_is_what_is_handled(stages, sent
 @pytest.mark.parametrize("sentence, expected", [
     ("生地を型に等分に流し入れる。", [("pour", {"F:生地", "U:型"})]),
     ("じゃがいもを4等分に切る。", [("cut", {"F:じゃがいも"})]),  # negative: one cut
-    ("生地を4等分し、丸める。", [("cut", {"F:生地"}), ("shape", set())]),  # negative: 等分する is the cut
+    # 等分する directly before the operation it portions is part of it (session 9, vocab/phrases/portion_verbs.tsv:
+    # gold devset 03, webstyle6 b05, webstyle7 h03, webstyle9); with another operation between it stays a cut
+    # (tests/test_stage_webpages9.py)
+    ("生地を4等分し、丸める。", [("shape", {"F:生地"})]),
 ])
 def test_a_division_before_another_operation_is_its_manner(stages, sentence, expected):
     assert tasks_of(stages, sentence) == expected
