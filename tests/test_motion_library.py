@@ -430,61 +430,6 @@ def test_a_held_container_is_carried_level_rising_first_onto_a_tall_pot_and_lowe
     assert [k.label for k in way_back("ingredient_1", "mixing_bowl")] == ["above ingredient_1 place"]
 
 
-class _RoundFrames(_HeightFrames):
-    """_HeightFrames with positions round the robot's base (m): a cup behind the robot on the left (135 deg, 0.30 m
-    out), the pot in front on the right (-30 deg, 0.30 m), the mixing bowl in front on the left (60 deg)."""
-
-    POSITIONS = {("ingredient_1", "spout"): (0.30 * math.cos(math.radians(135)), 0.30 * math.sin(math.radians(135))),
-                 ("pot", "rim"): (0.30 * math.cos(math.radians(-30)), 0.30 * math.sin(math.radians(-30))),
-                 ("mixing_bowl", "rim"): (0.25 * math.cos(math.radians(60)), 0.25 * math.sin(math.radians(60))),
-                 ("plate", "rim"): (0.30 * math.cos(math.radians(-150)), 0.30 * math.sin(math.radians(-150)))}
-
-    def position(self, obj, frame):
-        xy = self.POSITIONS.get((obj, frame))
-        return None if xy is None else (*xy, self.height(obj, frame) or 0.0)
-
-    def objects_near(self, x, y, radius_m):
-        return tuple(dict.fromkeys(obj for (obj, _), xy in self.POSITIONS.items()
-                                   if math.hypot(xy[0] - x, xy[1] - y) <= radius_m))
-
-
-def test_a_container_carried_far_round_the_base_goes_through_a_waypoint_halfway_round_and_back_the_same_way():
-    """A cup behind the robot carried to the pot in front (165 deg round the base) goes through the point halfway
-    round at the carry height (the mean angle, 52.5 deg: in front, never behind the robot; the low mixing bowl there
-    does not raise it), and back through it; a carry within 90 deg round the base (the cup to the mixing bowl, 75
-    deg) has none; a point halfway that lies over the pot is above the pot's rim."""
-    from kitchen_planner.types import ResolvedTask
-
-    def motion(target):
-        return library.task_motion(ResolvedTask(1, 0, "add", sources=("ingredient_1",), foods=("x",), target=target),
-                                   _RoundFrames())
-
-    onto_pot = motion("pot")
-    carry = next(p for p in onto_pot.primitives if p.name == "move" and p.held == "ingredient_1" and p.keep_upright)
-    raised, round_key, final = carry.key_poses
-    assert round_key.reference == "pot" and round_key.frame == "rim" and round_key.moving == "spout"
-    assert round_key.orientation == "upright" and not round_key.fine
-    x = _RoundFrames.POSITIONS["pot", "rim"][0] + round_key.offset_m[0]
-    y = _RoundFrames.POSITIONS["pot", "rim"][1] + round_key.offset_m[1]
-    assert math.degrees(math.atan2(y, x)) == pytest.approx(52.5) and math.hypot(x, y) == pytest.approx(0.30)
-    assert 0.135 + round_key.offset_m[2] == pytest.approx(0.135 + final.offset_m[2])  # level with the pour
-    names = [p.name for p in onto_pot.primitives]
-    back = [k for p in onto_pot.primitives[names.index("add") + 1:] if p.name == "move" and p.held == "ingredient_1"
-            for k in p.key_poses]
-    assert back[0].offset_m == round_key.offset_m and back[0].reference == "pot" and not back[0].fine
-    assert back[1].offset_m == raised.offset_m and back[1].reference == "ingredient_1"
-    carry = next(p for p in motion("mixing_bowl").primitives if p.name == "move" and p.keep_upright)
-    assert not any("round the base" in k.label for k in carry.key_poses)
-    # the cup to the plate behind the robot on the right (285 deg round the front; behind is past joint 1's reach):
-    # halfway is in front at -7.5 deg, 0.12 m from the pot, so it goes over the pot's rim as a pour over it would
-    carry = next(p for p in motion("plate").primitives if p.name == "move" and p.keep_upright)
-    round_key = next(k for k in carry.key_poses if "round the base" in k.label)
-    x = _RoundFrames.POSITIONS["plate", "rim"][0] + round_key.offset_m[0]
-    y = _RoundFrames.POSITIONS["plate", "rim"][1] + round_key.offset_m[1]
-    assert math.degrees(math.atan2(y, x)) == pytest.approx(-7.5)
-    assert 0.016 + round_key.offset_m[2] == pytest.approx(0.135 + library.ABOVE_RIM_M)
-
-
 def test_a_full_ladle_out_of_a_tall_pot_is_carried_across_at_its_height_then_lowered_over_the_plate():
     from kitchen_planner.types import ResolvedTask
 

@@ -352,15 +352,6 @@ class FrameQuery:  # pragma: no cover - protocol
         """The model stem of ``obj`` (``hot_plate``), None when unknown."""
         return None
 
-    def position(self, obj: str, frame: str) -> tuple[float, float, float] | None:
-        """Where ``frame`` of ``obj`` is (m, world axes, the robot's base axis through the origin), None when it has
-        no such frame."""
-        return None
-
-    def objects_near(self, x: float, y: float, radius_m: float) -> tuple[str, ...]:
-        """The objects whose model frame stands within ``radius_m`` (m) of the point (x, y) (m, world axes)."""
-        return ()
-
     def food_on(self, surface: str) -> str | None:
         """The food body resting on ``surface``, None when there is none (food tracked as contents only)."""
         return None
@@ -432,49 +423,10 @@ def _carry_keys(source: str, target: str, frames: FrameQuery | None, above: floa
         keys.append(KeyPose(f"{source} raised to its carry height", source, "spout",
                             offset_m=(0.0, 0.0, carry - lifted + LIFT_M), moving="spout", orientation="upright",
                             fine=True))
-    halfway = _halfway_round(frames, source, target)
-    if halfway is not None:  # over what stands there as a pour over it would go, else at the carry height
-        dx, dy, below = halfway
-        height = carry if below is None else max(carry, below + above)
-        keys.append(KeyPose(f"{source} carried round the base towards {target}", target, "rim",
-                            offset_m=(dx, dy, height - rim), moving="spout", orientation="upright"))
     if carry - pour > CARRY_LEVEL_STEP_M:
         keys.append(KeyPose(f"{source} carried level over {target}", target, "rim", offset_m=(0.0, 0.0, carry - rim),
                             moving="spout", orientation="upright"))
     return tuple(keys)
-
-
-#: A held container's carry goes through a waypoint halfway round the robot's base when its place and the target
-#: lie more than this far apart round the base axis (rad): one joint move from a cup behind the robot to the pot in
-#: front keeps the cup upright only through a constrained search (E607, four adds of ../shared/recipes/puripuri-4 in
-#: its composed kitchen), two half turns are each near a joint-1 rotation.
-ROUND_TURN_RAD = math.radians(90.0)
-#: What stands within this distance (m) of the halfway point (its model frame) is passed over: a pot's 0.11 m radius
-#: and a carried cup's (in puripuri-4's kitchen the point halfway from a cup behind the robot to the frying pan lay
-#: over the pot, and no configuration reached it at the carry height).
-PASS_OVER_RADIUS_M = 0.17
-
-
-def _halfway_round(frames: FrameQuery | None, source: str, target: str) \
-        -> tuple[float, float, float | None] | None:
-    """(dx, dy, below): the horizontal offset (m, world axes) from ``target``'s rim to the point halfway round the
-    robot's base between ``source``'s spout and that rim (the mean of their angles round the base axis and of their
-    distances from it, so the turn never passes behind the robot, where joint 1 cannot go), and the height (m) of
-    the highest rim or grasp frame of what stands within PASS_OVER_RADIUS_M of it (None: nothing); None when they
-    lie within ROUND_TURN_RAD of each other round the base or their positions are unknown."""
-    start = frames.position(source, "spout") if frames is not None else None
-    end = frames.position(target, "rim") if frames is not None else None
-    if start is None or end is None:
-        return None
-    a0, a1 = math.atan2(start[1], start[0]), math.atan2(end[1], end[0])
-    if abs(a1 - a0) <= ROUND_TURN_RAD:
-        return None
-    angle = 0.5 * (a0 + a1)
-    radius = 0.5 * (math.hypot(start[0], start[1]) + math.hypot(end[0], end[1]))
-    x, y = radius * math.cos(angle), radius * math.sin(angle)
-    heights = [h for name in frames.objects_near(x, y, PASS_OVER_RADIUS_M) if name != source
-               for h in (frames.height(name, "rim"), frames.height(name, "grasp")) if h is not None]
-    return x - end[0], y - end[1], max(heights) if heights else None
 
 
 def _return_keys(source: str, target: str, frames: FrameQuery | None, above: float) -> tuple[KeyPose, ...]:
@@ -484,10 +436,7 @@ def _return_keys(source: str, target: str, frames: FrameQuery | None, above: flo
     keys = _carry_keys(source, target, frames, above)
     back = []
     for key in reversed(keys):
-        if key.offset_m[:2] != (0.0, 0.0):  # it came round the base: back the same way
-            back.append(KeyPose(f"{source} back round the base", key.reference, key.frame, offset_m=key.offset_m,
-                                moving=key.moving, orientation="upright"))
-        elif key.reference == target:  # it came down over the target: up there first
+        if key.reference == target:  # it came down over the target: up there first
             back.append(KeyPose(f"{source} up over {target}", target, key.frame, offset_m=key.offset_m,
                                 moving=key.moving, orientation="upright", fine=True))
         else:  # it went up above its place: across at that height

@@ -143,13 +143,6 @@ class _FrameQuery(library.FrameQuery):
     def height(self, obj: str, frame: str) -> float | None:
         return float(self.scene.frame_pose(obj, frame).translation()[2]) if self.has_frame(obj, frame) else None
 
-    def position(self, obj: str, frame: str) -> tuple[float, float, float] | None:
-        return tuple(float(v) for v in self.scene.frame_pose(obj, frame).translation()) \
-            if self.has_frame(obj, frame) else None
-
-    def objects_near(self, x: float, y: float, radius_m: float) -> tuple[str, ...]:
-        return tuple(o.name for o in self.scene.layout.objects if math.hypot(o.pose[0] - x, o.pose[1] - y) <= radius_m)
-
     def horizontal_distance(self, obj: str, frame_a: str, frame_b: str) -> float | None:
         if not (self.has_frame(obj, frame_a) and self.has_frame(obj, frame_b)):
             return None
