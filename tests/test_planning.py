@@ -362,10 +362,10 @@ def test_a_task_that_cannot_be_planned_is_skipped_with_its_reason_when_allowed(m
     recipe = analysis("r", ["水", "塩"], [[["add", "A:水", "U:ボウル"]], [["add", "A:塩", "U:ボウル"]]])
     real_motion = planner_module.RecipePlanner.motion
 
-    def failing_motion(self, step, task, operation, primitive, held_code, context):
+    def failing_motion(self, step, task, operation, primitive, held_code, context, *rest, **keywords):
         if step == 1 and primitive.held is not None:
             raise PlanningError(f"{context}: no joint configuration (test)", code="E601")
-        return real_motion(self, step, task, operation, primitive, held_code, context)
+        return real_motion(self, step, task, operation, primitive, held_code, context, *rest, **keywords)
 
     monkeypatch.setattr(planner_module.RecipePlanner, "motion", failing_motion)
     with pytest.raises(PlanningError, match="E601"):
