@@ -199,9 +199,6 @@ def _carried_out_later(heading_result, later_results) -> bool:
 # -- step headings (spec 3a rule 9) ---------------------------------------------
 
 _ENUMERATOR = re.compile(r"^\s*(?:\d{1,2}[.．)）](?!\d)|[(（]\d{1,2}[)）]|[①-⑳])\s*(?![のをにへでとはもがや、])")
-# A clock time opening a transcribed step (「[03:10] じゃがいもは…」): where the video is, like a step number no
-# sentence of its own and no heading (spec 3a rule 9 is about titles the step carries out).
-_TIMESTAMP = re.compile(r"^\s*[\[［]\d{1,2}:\d{2}(?::\d{2})?[\]］]\s*")
 # A heading in brackets alone (【昔の分量】, ＜メモ＞): over remarks only it labels a note.
 _BRACKETED_LABEL = re.compile(r"^\s*[【＜<\[［〈《〔][^】＞>\]］〉》〕]{1,20}[】＞>\]］〉》〕]\s*$")
 _SPACE = re.compile(r"[ \u3000\t]+")
@@ -228,7 +225,7 @@ def split_heading(pieces, extractor, sequencer):
     analysed = [(text, ended, extractor.extract(text)) for text, ended in pieces[1:]]
     later_results = [sequencer.sequence(codes) for _, _, codes in analysed]
     text, ended = pieces[0]
-    stripped = _TIMESTAMP.sub("", _ENUMERATOR.sub("", text, count=1), count=1)
+    stripped = _ENUMERATOR.sub("", text, count=1)
     if stripped != text and stripped:
         text = stripped
     first: list = []  # the whole first sentence's (codes, result), once asked for

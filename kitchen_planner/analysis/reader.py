@@ -789,23 +789,23 @@ def _instruction_texts(node) -> list[str]:
 _STEP_PARTS = frozenset({"HowToDirection", "HowToTip"})
 
 
-def _is_tip(item) -> bool:
-    """True when ITEM is a schema.org HowToTip (a note in the instructions, shown unnumbered, no step of its own)."""
+def _short_types(item) -> set[str]:
+    """ITEM's schema.org @type names without their vocabulary prefix (https://schema.org/HowToTip: HowToTip)."""
     kind = item.get("@type") if isinstance(item, dict) else None
     kinds = kind if isinstance(kind, list) else [kind]
-    return any(isinstance(k, str) and k.split("/")[-1] == "HowToTip" for k in kinds)
+    return {k.split("/")[-1] for k in kinds if isinstance(k, str)}
+
+
+def _is_tip(item) -> bool:
+    """True when ITEM is a schema.org HowToTip (a note in the instructions, shown unnumbered, no step of its own)."""
+    return "HowToTip" in _short_types(item)
 
 
 def _is_step_parts(items) -> bool:
     """True when ITEMS (a HowToStep's itemListElement) are all HowToDirection / HowToTip parts of that one step."""
     if not isinstance(items, list) or not items:
         return False
-    for item in items:
-        kind = item.get("@type") if isinstance(item, dict) else None
-        kinds = kind if isinstance(kind, list) else [kind]
-        if not any(isinstance(k, str) and k.split("/")[-1] in _STEP_PARTS for k in kinds):
-            return False
-    return True
+    return all(_short_types(item) & _STEP_PARTS for item in items)
 
 
 def _plain(value) -> str:
