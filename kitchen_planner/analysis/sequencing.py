@@ -272,7 +272,7 @@ class Sequencer:
         items = state.items
         state.had_verbs = True
         verb_index = index
-        if _first_verb_of_iru_compound(items, index):
+        if _first_verb_of_compound(items, index):
             verb_index = index + 1  # 溶かし入れる, ふり入れる: the first verb is the operation (rule 4)
             state.skip_until = index + 2
         if _cut_style_before_verb(items, index):
@@ -936,7 +936,7 @@ def _condition_clause_drafts(state: _ClauseState, marker: int) -> None:
             draft.conditional = True
 
 
-def _first_verb_of_iru_compound(items: list[Item], index: int) -> bool:
+def _first_verb_of_compound(items: list[Item], index: int) -> bool:
     """A compound verb written as two operation items, the first in its 連用形 and nothing between (溶かし入れる,
     ふり入れる, 揉み混ぜる): one task, the first verb's operation (rule 4).  入れる is the second verb of its
     compounds (rule 4's 〜入れる); a 入れ before another verb is a chain with its comma left out (鍋に入れ混ぜながら)."""
