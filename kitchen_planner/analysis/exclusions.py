@@ -564,8 +564,7 @@ def _tests_a_state(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bo
     conditional = -1
     for i in range(1, end):
         m, before = morphemes[i], morphemes[i - 1]
-        if before.pos1 in ("動詞", "助動詞") and (m.surface == "ば" and m.pos2 == "接続助詞" or
-                                                m.surface == "たら" and m.pos1 == "助動詞"):
+        if before.pos1 in ("動詞", "助動詞") and _is_conditional_ending(m):
             conditional = i
     if conditional < 0 or any(m.pos1 == "動詞" for m in morphemes[conditional + 1:end]):
         return False
@@ -580,13 +579,17 @@ def _tests_a_state(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bo
     return all(t.verb is not None and t.verb.start < morphemes[start].start for t in result.tasks)
 
 
+def _is_conditional_ending(m: Morpheme) -> bool:
+    """The ending that makes a verb conditional: the particle ば (すれば) or the auxiliary たら (出たら)."""
+    return m.surface == "ば" and m.pos2 == "接続助詞" or m.surface == "たら" and m.pos1 == "助動詞"
+
+
 def _tops_up_a_shortage(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
     """Every task adds more (足す; remark_shapes.tsv topup) after a conditional form of a verb of running out
     (〜がなくなったら; shortage): a remedy that hangs on what is seen, not a step that always comes."""
     shapes = _shapes()
     ends = [following.end for m, following in zip(morphemes, morphemes[1:]) if m.pos1 == "動詞" and
-            m.surface.startswith(shapes.shortages) and (following.surface == "たら" and following.pos1 == "助動詞" or
-                                             following.surface == "ば" and following.pos2 == "接続助詞")]
+            m.surface.startswith(shapes.shortages) and _is_conditional_ending(following)]
     return bool(ends) and all(t.verb is not None and t.verb.start >= ends[0] and
                               any(m.lemma in shapes.topups for m in morphemes if m.start == t.verb.start)
                               for t in result.tasks)
