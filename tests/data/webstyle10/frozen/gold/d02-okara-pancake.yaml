@@ -26,7 +26,7 @@ steps:
       - [spread, "A:ココナッツオイル", "T:キッチンペーパー"]   # 塗る; 薄く: not S
   - n: 6
     tasks:
-      - [pour, "F:生地", "T:お玉"]    # 流し入れる; 1/4量: a quantity
+      - [pour, "E:フライパン", "C:heated", "F:生地", "T:お玉"]   # 熱した before the pan: C:heated on the task that uses it (rule 5); 1/4量: a quantity
   - n: 7
     tasks:
       - [cover]

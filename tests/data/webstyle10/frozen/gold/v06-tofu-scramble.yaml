@@ -17,8 +17,8 @@ steps:
       - [cut, "F:ほうれん草"]
   - n: 4
     tasks:
-      - [heat, "E:フライパン", "A:植物油", "C:medium"]
-      - [stir_fry, "F:玉ねぎ"]
+      - [heat, "A:植物油", "E:フライパン", "C:medium"]   # 油を熱したフライパン: its own object, a separate heat task (rule 5)
+      - [stir_fry, "E:フライパン", "F:玉ねぎ"]   # the head noun also on the main verb's task (rule 12)
   - n: 5
     tasks:
       - [add, "F:ほうれん草"]         # 玉ねぎが透き通ったら: a state
