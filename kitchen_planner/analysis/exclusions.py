@@ -106,6 +106,7 @@ _DECORATIONS = "★☆■□●○◆◇▼▽▲△♦◎＊*※♪・"
 _OPENING_BRACKETS = "＜<《〈［[〔"  # ＜POINT＞: a tips label in brackets other than 【】 (tips.tsv lists 【ポイント】)
 _LABEL_SEPARATORS = "：:"
 _LABEL_MAX_CHARS = 12
+_NOTE_MARKS = ("※", "★", "☆", "*", "＊")  # a note line, as sequencing reads it (spec 3a rule 8)
 
 
 @dataclass(frozen=True)
@@ -145,8 +146,11 @@ class _Shapes:
     after_meal: tuple[str, ...]  # 食べ終わった: after the fact
     also: tuple[str, ...]  # にも after a food the dish goes into: another use suggested
     writers: frozenset[str]  # 私, 僕: the first person as the topic
-    shortages: tuple[str, ...]  # なくな: something running out
+    shortages: tuple[str, ...]  # なくなっ, 減っ: something running out, the text before たら/ば
     topups: frozenset[str]  # 足す: adding more of it
+    excess: frozenset[str]  # 過ぎる: a degree, too much
+    approvals: frozenset[str]  # OK, 大丈夫: a state approved
+    accounts: frozenset[str]  # 今回, 昔, 母: a topic placing the sentence in the past or another kitchen
     step_label: re.Pattern  # 「STEP 3」, 「手順2」 alone on a line
     headings: frozenset[str]  # headings.tsv: 下準備, 仕上げ
     requests: tuple[str, ...]
@@ -176,6 +180,8 @@ def _shapes() -> _Shapes:
                    events=frozenset(table.patterns("event")), after_meal=table.patterns("aftermeal"),
                    also=table.patterns("also"), writers=frozenset(table.patterns("writer")),
                    shortages=table.patterns("shortage"), topups=frozenset(table.patterns("topup")),
+                   excess=frozenset(table.patterns("excess")), approvals=frozenset(table.patterns("approval")),
+                   accounts=frozenset(table.patterns("account")),
                    step_label=re.compile(rf"^\s*(?:{table.alternation('steplabel')})[\s\d.．:：#＃\-－)）]*$"),
                    headings=frozenset(default_phrases()["headings"].patterns()),
                    requests=table.patterns("consequence"),
@@ -222,6 +228,9 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
     if reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT) and not text.lstrip().startswith("「") and \
             _tests_a_state(morphemes, result):  # 「…」: the cook's words quoted stay a comment
         return ExclusionDecision(Exclusion.NO_COOKING, "a check of the state (竹串を刺して…出れば適温です), as tasting")
+    if reason is Exclusion.COMMENT and result.tasks and text.lstrip().startswith(_NOTE_MARKS) and \
+            _tops_up_a_shortage(morphemes, result):  # a note's remedy under a condition, as sequencing's note rule
+        return ExclusionDecision(Exclusion.CONDITIONAL, "a note that tops up if something runs out (※…減ってきたら足す)")
     if reason is None and _suggests_a_use(text, result):
         return ExclusionDecision(Exclusion.COMMENT, "suggests another use of the dish (お弁当にも入れてね), no food acted on")
     if reason is None:
@@ -229,6 +238,10 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
             return decision
         if _tops_up_a_shortage(morphemes, result):
             return ExclusionDecision(Exclusion.CONDITIONAL, "tops up if something runs out (〜がなくなったら足す)")
+        if _excess_judged(morphemes, result):
+            return ExclusionDecision(Exclusion.CONDITIONAL, "a remedy if there is too much (〜すぎたら…)")
+        if _is_an_account(morphemes, result):
+            return ExclusionDecision(Exclusion.COMMENT, "the writer's account (今回は…しました), no instruction")
         if _tells_of_the_writer(morphemes, result):
             return ExclusionDecision(Exclusion.COMMENT, "what the writer does (私は…しちゃいます): a habit, no instruction")
         asked = _embedded_question_end(morphemes)
@@ -313,6 +326,10 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
         return ExclusionDecision(Exclusion.NO_COOKING, "tasting on its own (spec 3a rule 8)")
     if reason is Exclusion.NO_COOKING and any(m.pos1 == "動詞" and m.key in shapes.eating for m in morphemes):
         return ExclusionDecision(Exclusion.COMMENT, "advice on eating (食べないで, 食べさせる前に), no cooking operation")
+    if reason in (Exclusion.NO_COOKING, Exclusion.CONDITIONAL) and _approves_a_state(morphemes):
+        return ExclusionDecision(Exclusion.COMMENT, "approves a state to look for (〜があればOK), no action")
+    if reason is Exclusion.NO_COOKING and _remedies_a_shortage(morphemes):
+        return ExclusionDecision(Exclusion.CONDITIONAL, "a top-up if something runs out (〜が減ったら差し水をする)")
     if reason is Exclusion.NO_COOKING and _asks_to_act_on_an_event(morphemes):
         return ExclusionDecision(Exclusion.CONDITIONAL, "asks to act if something is seen (〜たら、…待て), no operation")
     if reason is Exclusion.NO_COOKING and has_japanese(text):
@@ -588,11 +605,90 @@ def _tops_up_a_shortage(morphemes: tuple[Morpheme, ...], result: SentenceTasks) 
     """Every task adds more (足す; remark_shapes.tsv topup) after a conditional form of a verb of running out
     (〜がなくなったら; shortage): a remedy that hangs on what is seen, not a step that always comes."""
     shapes = _shapes()
-    ends = [following.end for m, following in zip(morphemes, morphemes[1:]) if m.pos1 == "動詞" and
-            m.surface.startswith(shapes.shortages) and _is_conditional_ending(following)]
+    ends = _shortage_ends(morphemes)
     return bool(ends) and all(t.verb is not None and t.verb.start >= ends[0] and
                               any(m.lemma in shapes.topups for m in morphemes if m.start == t.verb.start)
                               for t in result.tasks)
+
+
+def _shortage_ends(morphemes: tuple[Morpheme, ...]) -> list[int]:
+    """The character offsets after each conditional ending (たら, ば) whose clause ends on running out
+    (remark_shapes.tsv shortage: 〜がなくなったら, 〜が少なくなったら, 〜が減ってきたら)."""
+    shortages = _shapes().shortages
+    ends, text = [], ""
+    for m, following in zip(morphemes, morphemes[1:]):
+        text += m.surface
+        if m.pos1 in ("動詞", "助動詞") and _is_conditional_ending(following) and text.endswith(shortages):
+            ends.append(following.end)
+    return ends
+
+
+def _remedies_a_shortage(morphemes: tuple[Morpheme, ...]) -> bool:
+    """With no task: after a shortage's conditional (〜が減ってきたら), the predicate is a top-up written as a verbal
+    noun with する (差し水をする; remark_shapes.tsv topup): the remedy, conditional."""
+    ends = _shortage_ends(morphemes)
+    head = _predicate_head(morphemes)
+    if head is not None and head.key == "為る":
+        index = morphemes.index(head)
+        if index >= 2 and morphemes[index - 1].surface == "を" and morphemes[index - 2].pos1 == "名詞":
+            head = morphemes[index - 2]  # 差し水|を|する: the verbal noun is the act
+    return bool(ends) and head is not None and head.start >= ends[0] and \
+        bool(_spelled(morphemes, head) & _shapes().topups)
+
+
+def _excess_judged(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+    """A degree judged, too much (過ぎる after a verb's or adjective's stem; remark_shapes.tsv excess) in a conditional
+    form (煮詰まりすぎたら, 焼きすぎれば, 減りすぎていたら), and every task the remedy in the clause after it, or the
+    verb of the state itself (煮詰まり|すぎたら): the remedy hangs on a judgement, conditional (rule 8)."""
+    if not result.tasks:
+        return False
+    excess = _shapes().excess
+    for i in range(1, len(morphemes) - 1):
+        m = morphemes[i]
+        if not (m.pos1 == "動詞" and m.lemma in excess and morphemes[i - 1].pos1 in ("動詞", "形容詞", "形状詞") and
+                morphemes[i - 1].end == m.start):
+            continue
+        j = i + 1
+        if j + 1 < len(morphemes) and morphemes[j].surface in ("て", "で") and morphemes[j].pos2 == "接続助詞" and \
+                morphemes[j + 1].pos2 == "非自立可能":
+            j += 2  # 減りすぎ|て|い|たら, すぎ|て|しまっ|たら
+        if j >= len(morphemes) or not (_is_conditional_ending(morphemes[j]) or
+                                       morphemes[j].surface == "なら" and morphemes[j].pos1 == "助動詞"):
+            continue
+        judged = morphemes[j].end
+        clause_start = max((c.end for c in morphemes[:i] if c.surface in ("、", ",")), default=0)
+        clause_end = _clause_end(morphemes, judged)
+        return all(t.verb is not None and (judged <= t.verb.start < clause_end or
+                                           clause_start <= t.verb.start < m.start) for t in result.tasks) and \
+            any(t.verb.start >= judged for t in result.tasks)
+    return False
+
+
+def _approves_a_state(morphemes: tuple[Morpheme, ...]) -> bool:
+    """The sentence ends on a word that approves a state (remark_shapes.tsv approval: OK, 大丈夫), before only the
+    copula, right after a conditional form (表面にツヤがあればOKです, 粉っぽさがなくなればOK): what to look for."""
+    end = _predicate_end(morphemes)
+    while end > 0 and morphemes[end - 1].pos1 == "助動詞" and morphemes[end - 1].lemma in ("です", "だ"):
+        end -= 1
+    if end < 3 or morphemes[end - 1].surface not in _shapes().approvals:
+        return False
+    before = morphemes[end - 2]
+    return _is_conditional_ending(before) and morphemes[end - 3].pos1 in ("動詞", "助動詞")
+
+
+def _is_an_account(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+    """A topic that places the sentence in the past or in another person's kitchen (今回は, 昔は, 母は;
+    remark_shapes.tsv account) before the first task's verb, and a predicate in the past tense (…加熱しました,
+    …足していました): the writer's account, not an instruction (spec section 2, 今回は冷凍のものを使った)."""
+    first_verb = min((t.verb.start for t in result.tasks if t.verb is not None), default=-1)
+    if first_verb < 0:
+        return False
+    accounts = _shapes().accounts
+    if not any(m.pos1 == "名詞" and m.surface in accounts and following.surface in ("は", "も") and
+               following.pos1 == "助詞" and m.start < first_verb for m, following in zip(morphemes, morphemes[1:])):
+        return False
+    end = _predicate_end(morphemes)
+    return end > 0 and morphemes[end - 1].pos1 == "助動詞" and morphemes[end - 1].lemma == "た"
 
 
 def _tells_of_the_writer(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:

@@ -1,0 +1,119 @@
+"""Exclusions, session 10: sentence shapes whose reason the gold files of two or more development corpora agree on
+and that written variants showed the analysis missed (spec section 2, 3a rule 8).  The grouping of every exclusion
+error of the development corpora, and the shapes left alone as gold disagreements, are in
+docs/analysis-exclusions-session10.md.
+
+Every sentence here was written for these tests in the pattern (no recipe line copied).  Each block names its shape
+and has negative cases beside the positive ones.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from kitchen_planner.types import Exclusion  # noqa: E402
+from sentence_cases import second_sentence  # noqa: E402
+
+_INGREDIENTS = ("テスト\n[材料]\n卵 2個\n塩 少々\n水 200ml\nじゃがいも 2個\n鶏もも肉 1枚\nキャベツ 1/4個\n"
+                "砂糖 大さじ1\nしょうゆ 大さじ1\nみりん 大さじ1\n牛乳 100ml\n")
+_RECIPE = _INGREDIENTS + "[作り方]\n1. 鍋に水を入れる。{}\n"
+
+
+def _sentence(sentence: str):
+    return second_sentence(_RECIPE, sentence)
+
+
+def _reason(sentence: str) -> Exclusion | None:
+    return _sentence(sentence).excluded
+
+
+# --------------------------------------------------------------------------
+# A remedy for too much (remark_shapes.tsv excess: 過ぎる after a verb's or adjective's stem, in a conditional form)
+# hangs on a judgement of the state: conditional (rule 8), as 〜すぎるようなら and 〜すぎた場合は already were (gold
+# webstyle/dev b07, webstyle/frozen a09 b06 b08 b11, webstyle5/dev n07).  An excess with no remedy after it is a
+# consequence (a comment), an excess that is no condition (焼きすぎないように) keeps its tasks, and another action
+# beside the remedy keeps the sentence (an optional clause in a sentence with another action, rule 8).
+EXCESS = [
+    ("煮汁が少なくなりすぎたら、水を足してください。", Exclusion.CONDITIONAL),
+    ("煮詰まりすぎたら、水を少し加えてのばす。", Exclusion.CONDITIONAL),
+    ("とろみがつきすぎたら、牛乳を加えてのばしてください。", Exclusion.CONDITIONAL),
+    ("生地が固くなりすぎれば、牛乳を足してください。", Exclusion.CONDITIONAL),
+    ("水分が減りすぎていたら、水を100mlほど足す。", Exclusion.CONDITIONAL),
+    ("混ぜすぎると固くなるので注意してください。", Exclusion.COMMENT),  # negative: no remedy, a warning
+    ("焼きすぎないように、弱火で3分焼く。", None),  # negative: no condition
+    ("少し煮詰めすぎたら、水を足して、じゃがいもを加えて煮る。", None),  # negative: another action follows
+]
+
+
+@pytest.mark.parametrize("sentence, expected", EXCESS)
+def test_a_remedy_for_too_much_is_conditional(sentence, expected):
+    assert _reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# A shortage (remark_shapes.tsv shortage, moved from conditionals.tsv: 〜が少なくなったら, 〜が減ってきたら,
+# 〜が足りなくなったら) makes a top-up conditional (gold webstyle4/dev m02, webstyle6/dev m03 and b05, webstyle9/dev
+# e07), in a ※ note too; any other action after it is a temporal clause (spec section 2: 煮汁が少なくなったら火を
+# 止める is heat_off, as 煮詰まったら火を止める in webstyle/frozen a07 and b09).
+SHORTAGES = [
+    ("途中で煮汁が少なくなったら、水を少し足す。", Exclusion.CONDITIONAL),
+    ("湯が減ってきたら、熱湯を加えてください。", Exclusion.CONDITIONAL),
+    ("※油が足りなくなったら、少しずつ足してください。", Exclusion.CONDITIONAL),
+    ("水が減ってきたら、差し水をする。", Exclusion.CONDITIONAL),  # a verbal noun with する, no task
+    ("汁気が少なくなったら火を止める。", None),  # negative: another operation, a temporal clause
+    ("煮汁が減ってきたら、じゃがいもを加えて煮る。", None),  # negative: the next step of the procedure
+    ("煮汁が少なくなるまで煮る。", None),  # negative: until
+]
+
+
+@pytest.mark.parametrize("sentence, expected", SHORTAGES)
+def test_only_a_top_up_after_a_shortage_is_conditional(sentence, expected):
+    assert _reason(sentence) is expected
+
+
+def test_the_temporal_clause_of_a_shortage_keeps_its_task():
+    assert [t.operation for t in _sentence("汁気が少なくなったら火を止める。").tasks] == ["heat_off"]
+
+
+# --------------------------------------------------------------------------
+# A state approved (remark_shapes.tsv approval: 〜ばOK, 〜たら大丈夫), with no operation, tells the reader what to look
+# for: a comment (gold webstyle/dev 粉っぽさがなくなればOKです, webstyle7/dev h06), also where the state is 〜があれば
+# (no option 「あれば」, something you may have); an action after it keeps its reason.
+APPROVALS = [
+    ("表面にツヤがあればOKです。", Exclusion.COMMENT),
+    ("指で押して弾力があればOK！", Exclusion.COMMENT),
+    ("ツノが立てばオッケー。", Exclusion.COMMENT),
+    ("中まで火が通っていれば大丈夫です。", Exclusion.COMMENT),
+    ("まだ赤い部分があれば、もう1分焼いてください。", Exclusion.CONDITIONAL),  # negative: an action under the state
+    ("あれば青ねぎを散らす。", Exclusion.CONDITIONAL),  # negative: an option (rule 8)
+]
+
+
+@pytest.mark.parametrize("sentence, expected", APPROVALS)
+def test_a_state_approved_is_a_comment(sentence, expected):
+    assert _reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# The writer's account (remark_shapes.tsv account: a topic placing the sentence in the past or another person's
+# kitchen, 今回は, 昔は, 母は, with a predicate in the past tense) is a comment whatever operations it names (spec
+# section 2: 今回は冷凍のものを使った; gold webstyle9/dev g03 g04 昔は…, webstyle/frozen a07 祖母は…).  The same
+# topic with an instruction, and a past-tense sentence with no such topic, are no account.
+ACCOUNTS = [
+    ("今回は時短のため、レンジで加熱しました。", Exclusion.COMMENT),
+    ("前回はしょうゆを入れすぎてしまいました。", Exclusion.COMMENT),
+    ("母はいつもここでみりんを足していました。", Exclusion.COMMENT),
+    ("昔は大鍋でじゃがいもを煮ていました。", Exclusion.COMMENT),
+    ("今回はキャベツを使うので、ざく切りにしてください。", None),  # negative: an instruction, not past
+    ("じゃがいもを切って、鍋に入れました。", None),  # negative: no account's topic (a step told in the past)
+]
+
+
+@pytest.mark.parametrize("sentence, expected", ACCOUNTS)
+def test_the_writers_account_is_a_comment(sentence, expected):
+    assert _reason(sentence) is expected
