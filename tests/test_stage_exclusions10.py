@@ -56,10 +56,10 @@ def test_a_remedy_for_too_much_is_conditional(sentence, expected):
 
 
 # --------------------------------------------------------------------------
-# A shortage (remark_shapes.tsv shortage, moved from conditionals.tsv: 〜が少なくなったら, 〜が減ってきたら,
-# 〜が足りなくなったら) makes a top-up conditional (gold webstyle4/dev m02, webstyle6/dev m03 and b05, webstyle9/dev
-# e07), in a ※ note too; any other action after it is a temporal clause (spec section 2: 煮汁が少なくなったら火を
-# 止める is heat_off, as 煮詰まったら火を止める in webstyle/frozen a07 and b09).
+# A shortage (remark_shapes.tsv shortage; conditionals.tsv 〜が少なくなったら, 〜が減ってきたら, 〜が足りなくなったら)
+# makes a top-up conditional (gold webstyle4/dev m02, webstyle6/dev m03 and b05, webstyle9/dev e07), in a ※ note too;
+# where the shortage is the sentence's only condition, any other action after it is a temporal clause (spec section 2:
+# 煮汁が少なくなったら火を止める is heat_off, as 煮詰まったら火を止める in webstyle/frozen a07 and b09).
 SHORTAGES = [
     ("途中で煮汁が少なくなったら、水を少し足す。", Exclusion.CONDITIONAL),
     ("湯が減ってきたら、熱湯を加えてください。", Exclusion.CONDITIONAL),
@@ -116,4 +116,24 @@ ACCOUNTS = [
 
 @pytest.mark.parametrize("sentence, expected", ACCOUNTS)
 def test_the_writers_account_is_a_comment(sentence, expected):
+    assert _reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# An option (お好みで, あれば) over an operation, then an invitation to eat tried (〜て食べてみてください): the
+# invitation is a serving suggestion, so the sentence's only action is the option, conditional (rule 8), as with
+# 〜て召し上がれ (gold devset and webstyle5/dev keep such options beside a transfer; webstyle/frozen a03 alone is
+# conditional).  A suggestion to try with no option, or an option whose predicate is no eating, stays a remark.
+OPTIONS_TO_EAT_WITH = [
+    ("お好みで卵黄をのせて、食べてみてください。", Exclusion.CONDITIONAL),
+    ("お好みでごまを散らして、食べてみてね。", Exclusion.CONDITIONAL),
+    ("あればのりをのせて召し上がってみてください。", Exclusion.CONDITIONAL),
+    ("キャベツをのせて焼いてみてね。", Exclusion.COMMENT),  # negative: no option, a suggestion to try
+    ("お好みの具材で作ってみてね。", Exclusion.COMMENT),  # negative: no operation named, no eating
+    ("ぜひ熱いうちに食べてみてください。", Exclusion.COMMENT),  # negative: no option
+]
+
+
+@pytest.mark.parametrize("sentence, expected", OPTIONS_TO_EAT_WITH)
+def test_an_option_before_an_invitation_to_eat_is_conditional(sentence, expected):
     assert _reason(sentence) is expected

@@ -106,7 +106,8 @@ _DECORATIONS = "★☆■□●○◆◇▼▽▲△♦◎＊*※♪・"
 _OPENING_BRACKETS = "＜<《〈［[〔"  # ＜POINT＞: a tips label in brackets other than 【】 (tips.tsv lists 【ポイント】)
 _LABEL_SEPARATORS = "：:"
 _LABEL_MAX_CHARS = 12
-_NOTE_MARKS = ("※", "★", "☆", "*", "＊")  # a note line, as sequencing reads it (spec 3a rule 8)
+# Words that make a condition besides the conditionals table's rows (sequencing._conditional_marker reads them too).
+_OTHER_CONDITION_WORDS = ("あれば", "なければ", "ければ", "場合", "なら")
 
 
 @dataclass(frozen=True)
@@ -155,6 +156,7 @@ class _Shapes:
     headings: frozenset[str]  # headings.tsv: 下準備, 仕上げ
     requests: tuple[str, ...]
     options: tuple[str, ...]  # conditionals.tsv clause and framing markers (お好みで, あれば)
+    conditions: tuple[str, ...]  # conditionals.tsv sentence, clause and framing markers
     marked_tips: re.Pattern  # a tips.tsv label after decoration marks (★ポイント★, ■コツ)
 
 
@@ -186,6 +188,7 @@ def _shapes() -> _Shapes:
                    headings=frozenset(default_phrases()["headings"].patterns()),
                    requests=table.patterns("consequence"),
                    options=default_phrases()["conditionals"].patterns("clause", "framing"),
+                   conditions=default_phrases()["conditionals"].patterns("sentence", "clause", "framing"),
                    marked_tips=re.compile(rf"^[{re.escape(_DECORATIONS + _OPENING_BRACKETS)}\s]+(?:{default_phrases()['tips'].alternation()})"
                                           r"(?![A-Za-z\u3040-\u30ff\u4e00-\u9fff])"))
 
@@ -228,9 +231,9 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
     if reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT) and not text.lstrip().startswith("「") and \
             _tests_a_state(morphemes, result):  # 「…」: the cook's words quoted stay a comment
         return ExclusionDecision(Exclusion.NO_COOKING, "a check of the state (竹串を刺して…出れば適温です), as tasting")
-    if reason is Exclusion.COMMENT and result.tasks and text.lstrip().startswith(_NOTE_MARKS) and \
-            _tops_up_a_shortage(morphemes, result):  # a note's remedy under a condition, as sequencing's note rule
-        return ExclusionDecision(Exclusion.CONDITIONAL, "a note that tops up if something runs out (※…減ってきたら足す)")
+    if reason is Exclusion.CONDITIONAL and result.tasks and not _tops_up_a_shortage(morphemes, result) and \
+            _conditional_only_by_a_shortage(text, morphemes):
+        return ExclusionDecision(None, "")  # 煮汁が少なくなったら火を止める: a temporal clause (spec section 2)
     if reason is None and _suggests_a_use(text, result):
         return ExclusionDecision(Exclusion.COMMENT, "suggests another use of the dish (お弁当にも入れてね), no food acted on")
     if reason is None:
@@ -316,6 +319,8 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
         return ExclusionDecision(Exclusion.COMMENT, "advice on what is left, after the fact (残ったら…)")
     if reason is Exclusion.NO_COOKING and _nominal_statement(morphemes):
         return ExclusionDecision(Exclusion.COMMENT, "a statement with a noun predicate (〜のが基本)")
+    if reason is Exclusion.COMMENT and result.conditional and _offers_an_option_to_eat_with(text, morphemes, matches):
+        return ExclusionDecision(Exclusion.CONDITIONAL, "an optional action, then an invitation to eat (お好みで…のせて食べてみて)")
     if reason is Exclusion.COMMENT and not result.had_verbs and any(m.surface in shapes.serving for m in morphemes) and \
             any(p in text for p in shapes.options) and any(m.code.type in _FOOD_TYPES for m in matches):
         return ExclusionDecision(Exclusion.CONDITIONAL, "a named food offered as an option (〜はお好みでどうぞ)")
@@ -623,6 +628,24 @@ def _shortage_ends(morphemes: tuple[Morpheme, ...]) -> list[int]:
     return ends
 
 
+def _conditional_only_by_a_shortage(text: str, morphemes: tuple[Morpheme, ...]) -> bool:
+    """Every condition the sentence names (conditionals.tsv rows, and あれば, 場合, なら) is a shortage's conditional
+    ending (〜が少なくなったら, 〜が減ってきたら; remark_shapes.tsv shortage): conditionals.tsv makes the sentence an
+    option, but only a top-up after it hangs on what is seen; any other operation follows it as a temporal clause
+    (「汁気が少なくなったら火を止める」 is heat_off, as 「煮汁が煮詰まったら火を止める」)."""
+    ends = set(_shortage_ends(morphemes))
+    if not ends or _judgement_end(morphemes) >= 0:
+        return False
+    patterns = _shapes().conditions + _OTHER_CONDITION_WORDS
+    for pattern in patterns:
+        start = text.find(pattern)
+        while start >= 0:
+            if start + len(pattern) not in ends:
+                return False
+            start = text.find(pattern, start + 1)
+    return True
+
+
 def _remedies_a_shortage(morphemes: tuple[Morpheme, ...]) -> bool:
     """With no task: after a shortage's conditional (〜が減ってきたら), the predicate is a top-up written as a verbal
     noun with する (差し水をする; remark_shapes.tsv topup): the remedy, conditional."""
@@ -689,6 +712,20 @@ def _is_an_account(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bo
         return False
     end = _predicate_end(morphemes)
     return end > 0 and morphemes[end - 1].pos1 == "助動詞" and morphemes[end - 1].lemma == "た"
+
+
+def _offers_an_option_to_eat_with(text: str, morphemes: tuple[Morpheme, ...], matches: tuple[CodeMatch, ...]) -> bool:
+    """An option (conditionals.tsv clause or framing: お好みで, あれば) over an operation the sentence names, and a
+    predicate that invites the reader to eat (remark_shapes.tsv eating), tried or not (「お好みで卵黄をのせて、崩しながら
+    食べてみてください」): the invitation is a serving suggestion, so the sentence's only action is the option, conditional
+    (rule 8), not a remark because of 〜てみて; with no option (「チーズをのせて焼いてみてね」) it stays a remark."""
+    head = _predicate_head(morphemes)
+    if head is None or head.key not in _shapes().eating:
+        return False
+    option = min((text.find(p) for p in _shapes().options if p in text), default=-1)
+    return option >= 0 and any(m.code.type is CodeType.V and m.first < len(morphemes) and
+                               option < morphemes[m.first].start < head.start and morphemes[m.first].key != head.key
+                               for m in matches)
 
 
 def _tells_of_the_writer(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
