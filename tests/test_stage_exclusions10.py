@@ -137,3 +137,28 @@ OPTIONS_TO_EAT_WITH = [
 @pytest.mark.parametrize("sentence, expected", OPTIONS_TO_EAT_WITH)
 def test_an_option_before_an_invitation_to_eat_is_conditional(sentence, expected):
     assert _reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# A conditionals.tsv pattern is whole words (sequencing._conditional_marker): 「もし」 is the adverb, not the particle
+# も before a word starting with し (玉ねぎ|も|しっかり, 鶏肉|も|しょうが), which made a plain instruction
+# conditional and dropped its tasks.  The options and conditions themselves still count.
+WHOLE_WORD_CONDITIONS = [
+    ("玉ねぎもしっかり炒める。", None),
+    ("鶏肉もしょうがと一緒に焼く。", None),
+    ("卵もしっかり溶いておく。", None),
+    ("もし味が薄ければ、塩を少し足す。", Exclusion.CONDITIONAL),  # the spec's own conditional
+    ("もしも固ければ、水を少し足してください。", Exclusion.CONDITIONAL),
+    ("お好みでごまを散らす。", Exclusion.CONDITIONAL),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", WHOLE_WORD_CONDITIONS)
+def test_a_condition_word_is_a_whole_word(sentence, expected):
+    assert _reason(sentence) is expected
+
+
+def test_a_particle_before_a_word_keeps_the_tasks_codes():
+    tasks = _sentence("玉ねぎもしっかり炒める。").tasks
+    assert [(t.operation, sorted(f"{c.type.value}:{c.word}" for c in t.codes)) for t in tasks] == \
+        [("stir_fry", ["F:玉ねぎ", "S:しっかり"])]

@@ -1189,6 +1189,8 @@ def _conditional_marker(items: list[Item], index: int, text: str) -> str:
     if not item.surface or item.surface[0] in rules.conditional_starts:
         rest = item.surface + "".join(i.surface for i in items[index + 1:index + 4])
         row = rules.conditionals.longest_prefix(rest)
+        if row is not None and not _ends_on_an_item(items, index, len(row.pattern)):
+            row = None  # 玉ねぎ|も|しっかり: も and the start of しっかり spell no もし
     if row is not None:
         if row.meaning == "framing":  # セロリがあれば、筋を取って切る: with a comma, the rest of the sentence
             return "framing" if _comma_after(items, index, len(row.pattern)) else "clause"
@@ -1205,6 +1207,17 @@ def _conditional_marker(items: list[Item], index: int, text: str) -> str:
     if item.surface == "なら" and index > 0 and item.kind is not ItemKind.VERB:  # 固くならないように: the verb なる
         return "sentence"
     return ""
+
+
+def _ends_on_an_item(items: list[Item], index: int, width: int) -> bool:
+    """Whether the items from ``index`` on end exactly ``width`` characters on (a conditionals.tsv pattern is whole
+    words: お|好み|で is お好みで, but も|しっかり holds no もし)."""
+    length = 0
+    for item in items[index:]:
+        length += len(item.surface)
+        if length >= width:
+            return length == width
+    return False
 
 
 def _names_part_with_its_food(surface: str, words: set[str]) -> bool:
