@@ -162,3 +162,23 @@ def test_a_particle_before_a_word_keeps_the_tasks_codes():
     tasks = _sentence("玉ねぎもしっかり炒める。").tasks
     assert [(t.operation, sorted(f"{c.type.value}:{c.word}" for c in t.codes)) for t in tasks] == \
         [("stir_fry", ["F:玉ねぎ", "S:しっかり"])]
+
+
+# --------------------------------------------------------------------------
+# The writer's household as the topic (remark_shapes.tsv household: 我が家では, うちでは opening the sentence), with no
+# request, tells the writer's habit as 私は does (gold webstyle9/dev 私はここで面取りまでしちゃいます; webstyle6/dev
+# b05 …うちはうるち米を少し混ぜるんよ; webstyle7/dev …うちの定番です): a comment.  A request keeps it an instruction,
+# and 〜うちは after a verb or adjective is a time (熱いうちは), no household.
+HOUSEHOLDS = [
+    ("我が家ではいつもしょうゆを少し足します。", Exclusion.COMMENT),
+    ("うちではここでバターを加えます。", Exclusion.COMMENT),
+    ("わが家では最後にみりんを回しかけます。", Exclusion.COMMENT),
+    ("うちではここでバターを加えてください。", None),  # negative: a request
+    ("熱いうちは、ふたをしたまま10分置く。", None),  # negative: a time, not a household
+    ("しょうゆを少し足します。", None),  # negative: no topic
+]
+
+
+@pytest.mark.parametrize("sentence, expected", HOUSEHOLDS)
+def test_the_writers_household_as_the_topic_is_a_habit(sentence, expected):
+    assert _reason(sentence) is expected

@@ -147,6 +147,7 @@ class _Shapes:
     after_meal: tuple[str, ...]  # 食べ終わった: after the fact
     also: tuple[str, ...]  # にも after a food the dish goes into: another use suggested
     writers: frozenset[str]  # 私, 僕: the first person as the topic
+    households: frozenset[str]  # 我が家, うち: the writer's household as the topic
     shortages: tuple[str, ...]  # なくなっ, 減っ: something running out, the text before たら/ば
     topups: frozenset[str]  # 足す: adding more of it
     excess: frozenset[str]  # 過ぎる: a degree, too much
@@ -181,6 +182,7 @@ def _shapes() -> _Shapes:
                    potential=frozenset(table.patterns("potential")), leftovers=table.patterns("leftover"),
                    events=frozenset(table.patterns("event")), after_meal=table.patterns("aftermeal"),
                    also=table.patterns("also"), writers=frozenset(table.patterns("writer")),
+                   households=frozenset(table.patterns("household")),
                    shortages=table.patterns("shortage"), topups=frozenset(table.patterns("topup")),
                    excess=frozenset(table.patterns("excess")), approvals=frozenset(table.patterns("approval")),
                    accounts=frozenset(table.patterns("account")),
@@ -728,15 +730,29 @@ def _offers_an_option_to_eat_with(text: str, morphemes: tuple[Morpheme, ...], ma
                                for m in matches)
 
 
+def _is_the_writers_topic(morphemes: tuple[Morpheme, ...], i: int) -> bool:
+    """Token ``i`` is the writer, or the writer's household, as the topic: a first-person pronoun before は or も
+    (私は, 僕も; remark_shapes.tsv writer), or a household noun (我が家, うち; household) opening a clause before は,
+    も, では (「うちでは玉ねぎを多めに入れます」; 「熱いうちは」 after a verb is a time, no household)."""
+    m = morphemes[i]
+    following = morphemes[i + 1:i + 3]
+    if not following or following[0].pos1 != "助詞":
+        return False
+    topic = following[0].surface in ("は", "も") or \
+        following[0].surface == "で" and len(following) > 1 and following[1].surface in ("は", "も")
+    if m.pos1 == "代名詞" and m.surface in _shapes().writers:
+        return following[0].surface in ("は", "も")
+    opens = i == 0 or morphemes[i - 1].pos1 in _SYMBOLS
+    return topic and opens and m.pos1 == "名詞" and m.surface in _shapes().households
+
+
 def _tells_of_the_writer(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
     """The first person is the topic (私は, 僕も; remark_shapes.tsv writer) before the first task's verb and the
     sentence ends on no request (〜てください, 〜てね): it tells what the writer does, not what the reader is to do."""
     first_verb = min((t.verb.start for t in result.tasks if t.verb is not None), default=-1)
     if first_verb < 0:
         return False
-    writers = _shapes().writers
-    if not any(m.pos1 == "代名詞" and m.surface in writers and following.surface in ("は", "も") and
-               following.pos1 == "助詞" and m.start < first_verb for m, following in zip(morphemes, morphemes[1:])):
+    if not any(m.start < first_verb and _is_the_writers_topic(morphemes, i) for i, m in enumerate(morphemes)):
         return False
     ending = "".join(m.surface for m in morphemes[:_predicate_end(morphemes)])
     return not ending.endswith(_shapes().requests) and morphemes[_predicate_end(morphemes) - 1].conj_form[:2] != "命令"
