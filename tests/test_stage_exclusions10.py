@@ -182,3 +182,24 @@ HOUSEHOLDS = [
 @pytest.mark.parametrize("sentence, expected", HOUSEHOLDS)
 def test_the_writers_household_as_the_topic_is_a_habit(sentence, expected):
     assert _reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# Q&A answers' voice (the writer answering a reader): the writer's own case (remark_shapes.tsv hypothetical: 私なら,
+# 僕だったら, 私の場合は) opens an opinion, a comment, not an option judged on the food (なら made it conditional); a
+# wish that the text helps (helpful: 参考になれば幸いです) points to no recipe: a comment, not a reference (rule 16).
+# A request after 私なら, a pointer with 参考に, and a condition on the food stay as they were.
+QA_VOICE = [
+    ("私なら、ここで少しみりんを足しますね。", Exclusion.COMMENT),
+    ("僕だったら、ここで火を止めます。", Exclusion.COMMENT),
+    ("私の場合は、ここで一度ざるにあげてしまいます。", Exclusion.COMMENT),
+    ("参考になれば幸いです。", Exclusion.COMMENT),
+    ("少しでもお役に立てれば嬉しいです。", Exclusion.COMMENT),
+    ("焼き方は前回のレシピを参考にしてください。", Exclusion.REFERENCE),  # negative: a pointer
+    ("甘いのが好きなら、砂糖を少し足してください。", Exclusion.CONDITIONAL),  # negative: no writer
+]
+
+
+@pytest.mark.parametrize("sentence, expected", QA_VOICE)
+def test_the_writers_own_case_and_a_wish_to_help_are_comments(sentence, expected):
+    assert _reason(sentence) is expected

@@ -107,6 +107,7 @@ _OPENING_BRACKETS = "＜<《〈［[〔"  # ＜POINT＞: a tips label in brackets
 _LABEL_SEPARATORS = "：:"
 _LABEL_MAX_CHARS = 12
 # Words that make a condition besides the conditionals table's rows (sequencing._conditional_marker reads them too).
+_POINTERS = ("レシピ", "こちら", "ページ", "記事", "リンク", "動画")  # what a reference points to (references.tsv)
 _OTHER_CONDITION_WORDS = ("あれば", "なければ", "ければ", "場合", "なら")
 
 
@@ -148,6 +149,8 @@ class _Shapes:
     also: tuple[str, ...]  # にも after a food the dish goes into: another use suggested
     writers: frozenset[str]  # 私, 僕: the first person as the topic
     households: frozenset[str]  # 我が家, うち: the writer's household as the topic
+    helpful: tuple[str, ...]  # 参考になれば: a wish that the text helps, no pointer
+    hypothetical: frozenset[str]  # 私なら: the writer's own case
     shortages: tuple[str, ...]  # なくなっ, 減っ: something running out, the text before たら/ば
     topups: frozenset[str]  # 足す: adding more of it
     excess: frozenset[str]  # 過ぎる: a degree, too much
@@ -182,7 +185,8 @@ def _shapes() -> _Shapes:
                    potential=frozenset(table.patterns("potential")), leftovers=table.patterns("leftover"),
                    events=frozenset(table.patterns("event")), after_meal=table.patterns("aftermeal"),
                    also=table.patterns("also"), writers=frozenset(table.patterns("writer")),
-                   households=frozenset(table.patterns("household")),
+                   households=frozenset(table.patterns("household")), helpful=table.patterns("helpful"),
+                   hypothetical=frozenset(table.patterns("hypothetical")),
                    shortages=table.patterns("shortage"), topups=frozenset(table.patterns("topup")),
                    excess=frozenset(table.patterns("excess")), approvals=frozenset(table.patterns("approval")),
                    accounts=frozenset(table.patterns("account")),
@@ -215,6 +219,11 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
         return ExclusionDecision(Exclusion.COMMENT, "a question to the reader with no verb (卵はとろとろ派？)")
     if reason in (None, Exclusion.NO_COOKING) and _nominal_predicate(morphemes, result):
         return ExclusionDecision(Exclusion.COMMENT, "a statement with a noun predicate after its subject (〜くらいがベスト)")
+    if reason is Exclusion.REFERENCE and any(p in text for p in shapes.helpful) and \
+            not any(p in text for p in _POINTERS) and "http" not in text:
+        return ExclusionDecision(Exclusion.COMMENT, "a wish that the text helps (参考になれば幸いです), no pointer")
+    if reason in (None, Exclusion.CONDITIONAL) and _supposes_the_writer(morphemes):
+        return ExclusionDecision(Exclusion.COMMENT, "the writer's own case (私なら…), an opinion")
     if reason is Exclusion.REFERENCE and any(p in text for p in shapes.byline):
         return ExclusionDecision(Exclusion.COMMENT, "a byline, a credit (spec 3a rule 16)")
     if reason is not Exclusion.COMMENT and text.lstrip().startswith(_shapes().bracketed_tips):
@@ -744,6 +753,22 @@ def _is_the_writers_topic(morphemes: tuple[Morpheme, ...], i: int) -> bool:
         return following[0].surface in ("は", "も")
     opens = i == 0 or morphemes[i - 1].pos1 in _SYMBOLS
     return topic and opens and m.pos1 == "名詞" and m.surface in _shapes().households
+
+
+def _supposes_the_writer(morphemes: tuple[Morpheme, ...]) -> bool:
+    """A first-person pronoun (remark_shapes.tsv writer) then a conditional of the copula (hypothetical: 私なら,
+    僕だったら) opens the sentence, and it ends on no request: the writer's own case, an opinion (a Q&A answer's
+    「私なら、ここで少しみりんを足しますね」), not an option hanging on the food's state."""
+    shapes = _shapes()
+    for i, m in enumerate(morphemes[:3]):
+        if m.pos1 == "代名詞" and m.surface in shapes.writers:
+            following = "".join(x.surface for x in morphemes[i + 1:i + 3])
+            if not any(following.startswith(p) for p in shapes.hypothetical):
+                return False
+            end = _predicate_end(morphemes)
+            ending = "".join(x.surface for x in morphemes[:end])
+            return end > 0 and not ending.endswith(shapes.requests) and morphemes[end - 1].conj_form[:2] != "命令"
+    return False
 
 
 def _tells_of_the_writer(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
