@@ -203,3 +203,23 @@ QA_VOICE = [
 @pytest.mark.parametrize("sentence, expected", QA_VOICE)
 def test_the_writers_own_case_and_a_wish_to_help_are_comments(sentence, expected):
     assert _reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# Foods chosen by a judgement of their state (remark_shapes.tsv selection: an adjective or a negated verb, then もの
+# or の, then は: 大きいものは, 火が通っていないものは) are as 大きければ (gold conditional in webstyle/dev b18,
+# webstyle/frozen a07; a state chosen, webstyle8/dev c02): a sentence whose every task is done to them is conditional.
+# An adjective on a named food (大きいじゃがいもは) is a description, and another action keeps the sentence.
+SELECTIONS = [
+    ("大きいものは、半分に切ってください。", Exclusion.CONDITIONAL),
+    ("火が通っていないものは、さらに1分焼く。", Exclusion.CONDITIONAL),
+    ("固いのは、もう少し煮てください。", Exclusion.CONDITIONAL),
+    ("大きいじゃがいもは半分に切る。", None),  # negative: a named food
+    ("じゃがいもは皮をむいて、大きいものは半分に切る。", None),  # negative: another action before it
+    ("やわらかいものから順に鍋に入れる。", None),  # negative: an order, no topic
+]
+
+
+@pytest.mark.parametrize("sentence, expected", SELECTIONS)
+def test_foods_chosen_by_their_state_make_a_conditional(sentence, expected):
+    assert _reason(sentence) is expected

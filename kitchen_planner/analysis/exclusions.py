@@ -149,6 +149,7 @@ class _Shapes:
     also: tuple[str, ...]  # にも after a food the dish goes into: another use suggested
     writers: frozenset[str]  # 私, 僕: the first person as the topic
     households: frozenset[str]  # 我が家, うち: the writer's household as the topic
+    selections: frozenset[str]  # もの, の: the formal noun of a selection by state (大きいものは)
     helpful: tuple[str, ...]  # 参考になれば: a wish that the text helps, no pointer
     hypothetical: frozenset[str]  # 私なら: the writer's own case
     shortages: tuple[str, ...]  # なくなっ, 減っ: something running out, the text before たら/ば
@@ -185,7 +186,8 @@ def _shapes() -> _Shapes:
                    potential=frozenset(table.patterns("potential")), leftovers=table.patterns("leftover"),
                    events=frozenset(table.patterns("event")), after_meal=table.patterns("aftermeal"),
                    also=table.patterns("also"), writers=frozenset(table.patterns("writer")),
-                   households=frozenset(table.patterns("household")), helpful=table.patterns("helpful"),
+                   households=frozenset(table.patterns("household")),
+                   selections=frozenset(table.patterns("selection")), helpful=table.patterns("helpful"),
                    hypothetical=frozenset(table.patterns("hypothetical")),
                    shortages=table.patterns("shortage"), topups=frozenset(table.patterns("topup")),
                    excess=frozenset(table.patterns("excess")), approvals=frozenset(table.patterns("approval")),
@@ -287,6 +289,8 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
                             for t in result.tasks):  # ふわふわに焼くコツは…: the relative clause of the topic
             return ExclusionDecision(Exclusion.COMMENT, "a tip named as the topic (〜のコツは…)")
         judged = _judgement_end(morphemes)
+        if judged < 0:
+            judged = _selection_end(morphemes)  # 大きいものは半分に切る: as 大きければ
         if judged >= 0 and all(t.verb is None or judged <= t.verb.start < _clause_end(morphemes, judged)
                                for t in result.tasks):
             return ExclusionDecision(Exclusion.CONDITIONAL, "every action follows a judgement of a state (〜かったら, 〜ければ)")
@@ -531,6 +535,21 @@ def _judgement_end(morphemes: tuple[Morpheme, ...]) -> int:
         if after is not None and any(after.surface.startswith(p) for p in shapes.obligation):
             continue
         return following.end
+    return -1
+
+
+def _selection_end(morphemes: tuple[Morpheme, ...]) -> int:
+    """The character offset after a selection of the foods by their state, an adjective or a negated verb before
+    the formal noun もの or の and the topic は (remark_shapes.tsv selection: 大きいものは, 火が通っていないものは,
+    大きいのは), or -1: what follows is done to some foods only, as after 大きければ (rule 8)."""
+    selections = _shapes().selections
+    for i in range(len(morphemes) - 2):
+        m, noun, topic = morphemes[i], morphemes[i + 1], morphemes[i + 2]
+        if not (m.pos1 == "形容詞" or m.pos1 == "助動詞" and m.lemma in ("ない", "ぬ")):
+            continue
+        if noun.surface in selections and noun.pos1 in ("名詞", "助詞") and topic.surface == "は" and \
+                topic.pos1 == "助詞" and m.end == noun.start:
+            return topic.end
     return -1
 
 

@@ -70,7 +70,7 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
                       "hearsay", "depends", "alternative", "potential", "leftover",
                       "steplabel",
                       "consequence", "event", "aftermeal", "also", "writer", "shortage",
-                      "topup", "excess", "approval", "account", "household", "helpful", "hypothetical"),
+                      "topup", "excess", "approval", "account", "household", "helpful", "hypothetical", "selection"),
 }
 
 # Tables whose meaning is free text: the spelling that replaces the pattern, of the same length (offsets
