@@ -74,7 +74,16 @@ tokens against ``vocab/phrases/remark_shapes.tsv``, and settles what that first 
   habit, a ``comment``; a top-up after something runs out (「途中で水がなくなったら、熱湯を少し足す」, shortage and
   topup) is ``conditional``; with no operation, every verb negated or a manner (「ぐるぐる混ぜないで、下からすくうように」)
   is advice, a ``comment``.  A storage note under its label (保存：…) is a tips line (tips.tsv); a bracketed label
-  over remarks only (【昔の分量】) is settled in the pipeline.
+  over remarks only (【昔の分量】) is settled in the pipeline;
+- (session 10) a remedy after too much (「煮詰まりすぎたら、水を足す」, remark_shapes.tsv excess) and a sentence whose
+  every task is done to foods chosen by their state (「大きいものは半分に切る」, selection) are ``conditional``, as after
+  a judgement; where a shortage is the sentence's only condition (conditionals.tsv 少なくなったら), only a top-up stays
+  conditional (「汁気が少なくなったら火を止める」 is a temporal clause, kept); a state approved with no operation
+  (「表面にツヤがあればOK」, approval) is a ``comment``; the writer's account in the past (「今回は…しました」, account),
+  the writer's household as the topic (「うちでは…加えます」, household) and the writer's own case (「私なら…」,
+  hypothetical) are ``comment``; a wish that the text helps (「参考になれば幸いです」, helpful) is a ``comment``, not a
+  reference; an option over an operation before an invitation to eat tried (「お好みで卵黄をのせて、食べてみて」) is
+  ``conditional``.
 """
 
 from __future__ import annotations
