@@ -223,3 +223,23 @@ SELECTIONS = [
 @pytest.mark.parametrize("sentence, expected", SELECTIONS)
 def test_foods_chosen_by_their_state_make_a_conditional(sentence, expected):
     assert _reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# A tips label alone in Latin letters (tips.tsv: POINT, Tips), cut off by 「!」 (rule 1), labels a note as 【ポイント】
+# alone does: a comment, not a line with no Japanese and no cooking.  Other Latin text stays as it was.
+def _step_reasons(step_text: str):
+    from kitchen_planner.analysis.pipeline import analyze_text
+    recipe = _INGREDIENTS + "[作り方]\n" + step_text + "\n"
+    return [(s.text, s.excluded) for s in analyze_text(recipe).steps[0].sentences]
+
+
+def test_a_latin_tips_label_alone_is_a_comment():
+    assert _step_reasons("1. 鍋に水を入れる。Point! 卵は常温に戻しておくとよい。")[1] == ("Point!", Exclusion.COMMENT)
+    assert _step_reasons("1. 鍋に水を入れる。\n★TIPS★\n卵は常温に戻しておくとよい。")[1] == ("★TIPS★", Exclusion.COMMENT)
+
+
+def test_other_latin_text_alone_is_no_label():
+    from kitchen_planner.analysis.pipeline import analyze_text
+    sentence = analyze_text(_INGREDIENTS + "[作り方]\n1. 鍋に水を入れる。\nOK!\n").steps[0].sentences[1]
+    assert sentence.text == "OK!" and "tips label" not in sentence.note

@@ -131,6 +131,7 @@ class _Shapes:
     cleanup: tuple[str, ...]
     reader_labels: tuple[str, ...]
     bracketed_tips: tuple[str, ...]  # tips.tsv labels written in brackets (【ポイント】): text may follow at once
+    tips_labels: frozenset[str]  # every tips.tsv label (POINT, Tips): alone in Latin letters, still a label
     judgement: frozenset[str]
     obligation: frozenset[str]
     adjust: frozenset[str]
@@ -182,6 +183,7 @@ def _shapes() -> _Shapes:
                    warnings=table.patterns("warning"), concessions=table.patterns("concession"),
                    cleanup=table.patterns("cleanup"), reader_labels=table.patterns("reader"),
                    bracketed_tips=tuple(p for p in default_phrases()["tips"].patterns() if p[-1:] in _CLOSING_BRACKETS),
+                   tips_labels=frozenset(default_phrases()["tips"].patterns()),
                    judgement=frozenset(table.patterns("judgement")), obligation=frozenset(table.patterns("obligation")),
                    adjust=frozenset(table.patterns("adjust")), eating=frozenset(table.patterns("eating")),
                    serving=frozenset(table.patterns("serving")), editorial=table.patterns("editorial"),
@@ -218,6 +220,9 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
     shapes = _shapes()
     if reason is Exclusion.NO_COOKING and not has_japanese(text) and any(p in text for p in shapes.editorial):
         return ExclusionDecision(Exclusion.COMMENT, "a copyright or credit line (spec 3a rule 16)")
+    if reason is Exclusion.NO_COOKING and not has_japanese(text) and \
+            text.strip().strip(_DECORATIONS + _OPENING_BRACKETS + _CLOSING_BRACKETS + "!！:： 　") in shapes.tips_labels:
+        return ExclusionDecision(Exclusion.COMMENT, "a tips label on its own (Point!), as 【ポイント】")
     if reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT) and all(t.complemented for t in result.tasks) and \
             shapes.step_label.match(fold_width(text)):  # 手順2: read as a step reference, a complemented add
         return ExclusionDecision(Exclusion.NOT_PROCEDURE, "a step label on its own (STEP 3): a heading")
