@@ -74,7 +74,16 @@ tokens against ``vocab/phrases/remark_shapes.tsv``, and settles what that first 
   habit, a ``comment``; a top-up after something runs out (「途中で水がなくなったら、熱湯を少し足す」, shortage and
   topup) is ``conditional``; with no operation, every verb negated or a manner (「ぐるぐる混ぜないで、下からすくうように」)
   is advice, a ``comment``.  A storage note under its label (保存：…) is a tips line (tips.tsv); a bracketed label
-  over remarks only (【昔の分量】) is settled in the pipeline.
+  over remarks only (【昔の分量】) is settled in the pipeline;
+- (session 10) a remedy after too much (「煮詰まりすぎたら、水を足す」, remark_shapes.tsv excess) and a sentence whose
+  every task is done to foods chosen by their state (「大きいものは半分に切る」, selection) are ``conditional``, as after
+  a judgement; where a shortage is the sentence's only condition (conditionals.tsv 少なくなったら), only a top-up stays
+  conditional (「汁気が少なくなったら火を止める」 is a temporal clause, kept); a state approved with no operation
+  (「表面にツヤがあればOK」, approval) is a ``comment``; the writer's account in the past (「今回は…しました」, account),
+  the writer's household as the topic (「うちでは…加えます」, household) and the writer's own case (「私なら…」,
+  hypothetical) are ``comment``; a wish that the text helps (「参考になれば幸いです」, helpful) is a ``comment``, not a
+  reference; an option over an operation before an invitation to eat tried (「お好みで卵黄をのせて、食べてみて」) is
+  ``conditional``.
 """
 
 from __future__ import annotations
@@ -106,6 +115,9 @@ _DECORATIONS = "★☆■□●○◆◇▼▽▲△♦◎＊*※♪・"
 _OPENING_BRACKETS = "＜<《〈［[〔"  # ＜POINT＞: a tips label in brackets other than 【】 (tips.tsv lists 【ポイント】)
 _LABEL_SEPARATORS = "：:"
 _LABEL_MAX_CHARS = 12
+# Words that make a condition besides the conditionals table's rows (sequencing._conditional_marker reads them too).
+_POINTERS = ("レシピ", "こちら", "ページ", "記事", "リンク", "動画")  # what a reference points to (references.tsv)
+_OTHER_CONDITION_WORDS = ("あれば", "なければ", "ければ", "場合", "なら")
 
 
 @dataclass(frozen=True)
@@ -119,6 +131,7 @@ class _Shapes:
     cleanup: tuple[str, ...]
     reader_labels: tuple[str, ...]
     bracketed_tips: tuple[str, ...]  # tips.tsv labels written in brackets (【ポイント】): text may follow at once
+    tips_labels: frozenset[str]  # every tips.tsv label (POINT, Tips): alone in Latin letters, still a label
     judgement: frozenset[str]
     obligation: frozenset[str]
     adjust: frozenset[str]
@@ -145,12 +158,20 @@ class _Shapes:
     after_meal: tuple[str, ...]  # 食べ終わった: after the fact
     also: tuple[str, ...]  # にも after a food the dish goes into: another use suggested
     writers: frozenset[str]  # 私, 僕: the first person as the topic
-    shortages: tuple[str, ...]  # なくな: something running out
+    households: frozenset[str]  # 我が家, うち: the writer's household as the topic
+    selections: frozenset[str]  # もの, の: the formal noun of a selection by state (大きいものは)
+    helpful: tuple[str, ...]  # 参考になれば: a wish that the text helps, no pointer
+    hypothetical: frozenset[str]  # 私なら: the writer's own case
+    shortages: tuple[str, ...]  # なくなっ, 減っ: something running out, the text before たら/ば
     topups: frozenset[str]  # 足す: adding more of it
+    excess: frozenset[str]  # 過ぎる: a degree, too much
+    approvals: frozenset[str]  # OK, 大丈夫: a state approved
+    accounts: frozenset[str]  # 今回, 昔, 母: a topic placing the sentence in the past or another kitchen
     step_label: re.Pattern  # 「STEP 3」, 「手順2」 alone on a line
     headings: frozenset[str]  # headings.tsv: 下準備, 仕上げ
     requests: tuple[str, ...]
     options: tuple[str, ...]  # conditionals.tsv clause and framing markers (お好みで, あれば)
+    conditions: tuple[str, ...]  # conditionals.tsv sentence, clause and framing markers
     marked_tips: re.Pattern  # a tips.tsv label after decoration marks (★ポイント★, ■コツ)
 
 
@@ -162,6 +183,7 @@ def _shapes() -> _Shapes:
                    warnings=table.patterns("warning"), concessions=table.patterns("concession"),
                    cleanup=table.patterns("cleanup"), reader_labels=table.patterns("reader"),
                    bracketed_tips=tuple(p for p in default_phrases()["tips"].patterns() if p[-1:] in _CLOSING_BRACKETS),
+                   tips_labels=frozenset(default_phrases()["tips"].patterns()),
                    judgement=frozenset(table.patterns("judgement")), obligation=frozenset(table.patterns("obligation")),
                    adjust=frozenset(table.patterns("adjust")), eating=frozenset(table.patterns("eating")),
                    serving=frozenset(table.patterns("serving")), editorial=table.patterns("editorial"),
@@ -175,11 +197,17 @@ def _shapes() -> _Shapes:
                    potential=frozenset(table.patterns("potential")), leftovers=table.patterns("leftover"),
                    events=frozenset(table.patterns("event")), after_meal=table.patterns("aftermeal"),
                    also=table.patterns("also"), writers=frozenset(table.patterns("writer")),
+                   households=frozenset(table.patterns("household")),
+                   selections=frozenset(table.patterns("selection")), helpful=table.patterns("helpful"),
+                   hypothetical=frozenset(table.patterns("hypothetical")),
                    shortages=table.patterns("shortage"), topups=frozenset(table.patterns("topup")),
+                   excess=frozenset(table.patterns("excess")), approvals=frozenset(table.patterns("approval")),
+                   accounts=frozenset(table.patterns("account")),
                    step_label=re.compile(rf"^\s*(?:{table.alternation('steplabel')})[\s\d.．:：#＃\-－)）]*$"),
                    headings=frozenset(default_phrases()["headings"].patterns()),
                    requests=table.patterns("consequence"),
                    options=default_phrases()["conditionals"].patterns("clause", "framing"),
+                   conditions=default_phrases()["conditionals"].patterns("sentence", "clause", "framing"),
                    marked_tips=re.compile(rf"^[{re.escape(_DECORATIONS + _OPENING_BRACKETS)}\s]+(?:{default_phrases()['tips'].alternation()})"
                                           r"(?![A-Za-z\u3040-\u30ff\u4e00-\u9fff])"))
 
@@ -192,6 +220,9 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
     shapes = _shapes()
     if reason is Exclusion.NO_COOKING and not has_japanese(text) and any(p in text for p in shapes.editorial):
         return ExclusionDecision(Exclusion.COMMENT, "a copyright or credit line (spec 3a rule 16)")
+    if reason is Exclusion.NO_COOKING and not has_japanese(text) and \
+            text.strip().strip(_DECORATIONS + _OPENING_BRACKETS + _CLOSING_BRACKETS + "!！:： 　") in shapes.tips_labels:
+        return ExclusionDecision(Exclusion.COMMENT, "a tips label on its own (Point!), as 【ポイント】")
     if reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT) and all(t.complemented for t in result.tasks) and \
             shapes.step_label.match(fold_width(text)):  # 手順2: read as a step reference, a complemented add
         return ExclusionDecision(Exclusion.NOT_PROCEDURE, "a step label on its own (STEP 3): a heading")
@@ -204,6 +235,11 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
         return ExclusionDecision(Exclusion.COMMENT, "a question to the reader with no verb (卵はとろとろ派？)")
     if reason in (None, Exclusion.NO_COOKING) and _nominal_predicate(morphemes, result):
         return ExclusionDecision(Exclusion.COMMENT, "a statement with a noun predicate after its subject (〜くらいがベスト)")
+    if reason is Exclusion.REFERENCE and any(p in text for p in shapes.helpful) and \
+            not any(p in text for p in _POINTERS) and "http" not in text:
+        return ExclusionDecision(Exclusion.COMMENT, "a wish that the text helps (参考になれば幸いです), no pointer")
+    if reason in (None, Exclusion.CONDITIONAL) and _supposes_the_writer(morphemes):
+        return ExclusionDecision(Exclusion.COMMENT, "the writer's own case (私なら…), an opinion")
     if reason is Exclusion.REFERENCE and any(p in text for p in shapes.byline):
         return ExclusionDecision(Exclusion.COMMENT, "a byline, a credit (spec 3a rule 16)")
     if reason is not Exclusion.COMMENT and text.lstrip().startswith(_shapes().bracketed_tips):
@@ -222,6 +258,9 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
     if reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT) and not text.lstrip().startswith("「") and \
             _tests_a_state(morphemes, result):  # 「…」: the cook's words quoted stay a comment
         return ExclusionDecision(Exclusion.NO_COOKING, "a check of the state (竹串を刺して…出れば適温です), as tasting")
+    if reason is Exclusion.CONDITIONAL and result.tasks and not _tops_up_a_shortage(morphemes, result) and \
+            _conditional_only_by_a_shortage(text, morphemes):
+        return ExclusionDecision(None, "")  # 煮汁が少なくなったら火を止める: a temporal clause (spec section 2)
     if reason is None and _suggests_a_use(text, result):
         return ExclusionDecision(Exclusion.COMMENT, "suggests another use of the dish (お弁当にも入れてね), no food acted on")
     if reason is None:
@@ -229,6 +268,10 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
             return decision
         if _tops_up_a_shortage(morphemes, result):
             return ExclusionDecision(Exclusion.CONDITIONAL, "tops up if something runs out (〜がなくなったら足す)")
+        if _excess_judged(morphemes, result):
+            return ExclusionDecision(Exclusion.CONDITIONAL, "a remedy if there is too much (〜すぎたら…)")
+        if _is_an_account(morphemes, result):
+            return ExclusionDecision(Exclusion.COMMENT, "the writer's account (今回は…しました), no instruction")
         if _tells_of_the_writer(morphemes, result):
             return ExclusionDecision(Exclusion.COMMENT, "what the writer does (私は…しちゃいます): a habit, no instruction")
         asked = _embedded_question_end(morphemes)
@@ -260,6 +303,8 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
                             for t in result.tasks):  # ふわふわに焼くコツは…: the relative clause of the topic
             return ExclusionDecision(Exclusion.COMMENT, "a tip named as the topic (〜のコツは…)")
         judged = _judgement_end(morphemes)
+        if judged < 0:
+            judged = _selection_end(morphemes)  # 大きいものは半分に切る: as 大きければ
         if judged >= 0 and all(t.verb is None or judged <= t.verb.start < _clause_end(morphemes, judged)
                                for t in result.tasks):
             return ExclusionDecision(Exclusion.CONDITIONAL, "every action follows a judgement of a state (〜かったら, 〜ければ)")
@@ -303,6 +348,8 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
         return ExclusionDecision(Exclusion.COMMENT, "advice on what is left, after the fact (残ったら…)")
     if reason is Exclusion.NO_COOKING and _nominal_statement(morphemes):
         return ExclusionDecision(Exclusion.COMMENT, "a statement with a noun predicate (〜のが基本)")
+    if reason is Exclusion.COMMENT and result.conditional and _offers_an_option_to_eat_with(text, morphemes, matches):
+        return ExclusionDecision(Exclusion.CONDITIONAL, "an optional action, then an invitation to eat (お好みで…のせて食べてみて)")
     if reason is Exclusion.COMMENT and not result.had_verbs and any(m.surface in shapes.serving for m in morphemes) and \
             any(p in text for p in shapes.options) and any(m.code.type in _FOOD_TYPES for m in matches):
         return ExclusionDecision(Exclusion.CONDITIONAL, "a named food offered as an option (〜はお好みでどうぞ)")
@@ -313,6 +360,10 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
         return ExclusionDecision(Exclusion.NO_COOKING, "tasting on its own (spec 3a rule 8)")
     if reason is Exclusion.NO_COOKING and any(m.pos1 == "動詞" and m.key in shapes.eating for m in morphemes):
         return ExclusionDecision(Exclusion.COMMENT, "advice on eating (食べないで, 食べさせる前に), no cooking operation")
+    if reason in (Exclusion.NO_COOKING, Exclusion.CONDITIONAL) and _approves_a_state(morphemes):
+        return ExclusionDecision(Exclusion.COMMENT, "approves a state to look for (〜があればOK), no action")
+    if reason is Exclusion.NO_COOKING and _remedies_a_shortage(morphemes):
+        return ExclusionDecision(Exclusion.CONDITIONAL, "a top-up if something runs out (〜が減ったら差し水をする)")
     if reason is Exclusion.NO_COOKING and _asks_to_act_on_an_event(morphemes):
         return ExclusionDecision(Exclusion.CONDITIONAL, "asks to act if something is seen (〜たら、…待て), no operation")
     if reason is Exclusion.NO_COOKING and has_japanese(text):
@@ -501,6 +552,21 @@ def _judgement_end(morphemes: tuple[Morpheme, ...]) -> int:
     return -1
 
 
+def _selection_end(morphemes: tuple[Morpheme, ...]) -> int:
+    """The character offset after a selection of the foods by their state, an adjective or a negated verb before
+    the formal noun もの or の and the topic は (remark_shapes.tsv selection: 大きいものは, 火が通っていないものは,
+    大きいのは), or -1: what follows is done to some foods only, as after 大きければ (rule 8)."""
+    selections = _shapes().selections
+    for i in range(len(morphemes) - 2):
+        m, noun, topic = morphemes[i], morphemes[i + 1], morphemes[i + 2]
+        if not (m.pos1 == "形容詞" or m.pos1 == "助動詞" and m.lemma in ("ない", "ぬ")):
+            continue
+        if noun.surface in selections and noun.pos1 in ("名詞", "助詞") and topic.surface == "は" and \
+                topic.pos1 == "助詞" and m.end == noun.start:
+            return topic.end
+    return -1
+
+
 def _clause_end(morphemes: tuple[Morpheme, ...], start: int) -> int:
     """The character offset of the first comma after the first verb from ``start`` on (the judged clause:
     豚肉は大きければ一口大に切り、塩をふる judges the cut only), or past the sentence's end."""
@@ -588,11 +654,154 @@ def _tops_up_a_shortage(morphemes: tuple[Morpheme, ...], result: SentenceTasks) 
     """Every task adds more (足す; remark_shapes.tsv topup) after a conditional form of a verb of running out
     (〜がなくなったら; shortage): a remedy that hangs on what is seen, not a step that always comes."""
     shapes = _shapes()
-    ends = [following.end for m, following in zip(morphemes, morphemes[1:]) if m.pos1 == "動詞" and
-            m.surface.startswith(shapes.shortages) and _is_conditional_ending(following)]
+    ends = _shortage_ends(morphemes)
     return bool(ends) and all(t.verb is not None and t.verb.start >= ends[0] and
                               any(m.lemma in shapes.topups for m in morphemes if m.start == t.verb.start)
                               for t in result.tasks)
+
+
+def _shortage_ends(morphemes: tuple[Morpheme, ...]) -> list[int]:
+    """The character offsets after each conditional ending (たら, ば) whose clause ends on running out
+    (remark_shapes.tsv shortage: 〜がなくなったら, 〜が少なくなったら, 〜が減ってきたら)."""
+    shortages = _shapes().shortages
+    ends, text = [], ""
+    for m, following in zip(morphemes, morphemes[1:]):
+        text += m.surface
+        if m.pos1 in ("動詞", "助動詞") and _is_conditional_ending(following) and text.endswith(shortages):
+            ends.append(following.end)
+    return ends
+
+
+def _conditional_only_by_a_shortage(text: str, morphemes: tuple[Morpheme, ...]) -> bool:
+    """Every condition the sentence names (conditionals.tsv rows, and あれば, 場合, なら) is a shortage's conditional
+    ending (〜が少なくなったら, 〜が減ってきたら; remark_shapes.tsv shortage): conditionals.tsv makes the sentence an
+    option, but only a top-up after it hangs on what is seen; any other operation follows it as a temporal clause
+    (「汁気が少なくなったら火を止める」 is heat_off, as 「煮汁が煮詰まったら火を止める」)."""
+    ends = set(_shortage_ends(morphemes))
+    if not ends or _judgement_end(morphemes) >= 0:
+        return False
+    patterns = _shapes().conditions + _OTHER_CONDITION_WORDS
+    for pattern in patterns:
+        start = text.find(pattern)
+        while start >= 0:
+            if start + len(pattern) not in ends:
+                return False
+            start = text.find(pattern, start + 1)
+    return True
+
+
+def _remedies_a_shortage(morphemes: tuple[Morpheme, ...]) -> bool:
+    """With no task: after a shortage's conditional (〜が減ってきたら), the predicate is a top-up written as a verbal
+    noun with する (差し水をする; remark_shapes.tsv topup): the remedy, conditional."""
+    ends = _shortage_ends(morphemes)
+    head = _predicate_head(morphemes)
+    if head is not None and head.key == "為る":
+        index = morphemes.index(head)
+        if index >= 2 and morphemes[index - 1].surface == "を" and morphemes[index - 2].pos1 == "名詞":
+            head = morphemes[index - 2]  # 差し水|を|する: the verbal noun is the act
+    return bool(ends) and head is not None and head.start >= ends[0] and \
+        bool(_spelled(morphemes, head) & _shapes().topups)
+
+
+def _excess_judged(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+    """A degree judged, too much (過ぎる after a verb's or adjective's stem; remark_shapes.tsv excess) in a conditional
+    form (煮詰まりすぎたら, 焼きすぎれば, 減りすぎていたら), and every task the remedy in the clause after it, or the
+    verb of the state itself (煮詰まり|すぎたら): the remedy hangs on a judgement, conditional (rule 8)."""
+    if not result.tasks:
+        return False
+    excess = _shapes().excess
+    for i in range(1, len(morphemes) - 1):
+        m = morphemes[i]
+        if not (m.pos1 == "動詞" and m.lemma in excess and morphemes[i - 1].pos1 in ("動詞", "形容詞", "形状詞") and
+                morphemes[i - 1].end == m.start):
+            continue
+        j = i + 1
+        if j + 1 < len(morphemes) and morphemes[j].surface in ("て", "で") and morphemes[j].pos2 == "接続助詞" and \
+                morphemes[j + 1].pos2 == "非自立可能":
+            j += 2  # 減りすぎ|て|い|たら, すぎ|て|しまっ|たら
+        if j >= len(morphemes) or not (_is_conditional_ending(morphemes[j]) or
+                                       morphemes[j].surface == "なら" and morphemes[j].pos1 == "助動詞"):
+            continue
+        judged = morphemes[j].end
+        clause_start = max((c.end for c in morphemes[:i] if c.surface in ("、", ",")), default=0)
+        clause_end = _clause_end(morphemes, judged)
+        return all(t.verb is not None and (judged <= t.verb.start < clause_end or
+                                           clause_start <= t.verb.start < m.start) for t in result.tasks) and \
+            any(t.verb.start >= judged for t in result.tasks)
+    return False
+
+
+def _approves_a_state(morphemes: tuple[Morpheme, ...]) -> bool:
+    """The sentence ends on a word that approves a state (remark_shapes.tsv approval: OK, 大丈夫), before only the
+    copula, right after a conditional form (表面にツヤがあればOKです, 粉っぽさがなくなればOK): what to look for."""
+    end = _predicate_end(morphemes)
+    while end > 0 and morphemes[end - 1].pos1 == "助動詞" and morphemes[end - 1].lemma in ("です", "だ"):
+        end -= 1
+    if end < 3 or morphemes[end - 1].surface not in _shapes().approvals:
+        return False
+    before = morphemes[end - 2]
+    return _is_conditional_ending(before) and morphemes[end - 3].pos1 in ("動詞", "助動詞")
+
+
+def _is_an_account(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+    """A topic that places the sentence in the past or in another person's kitchen (今回は, 昔は, 母は;
+    remark_shapes.tsv account) before the first task's verb, and a predicate in the past tense (…加熱しました,
+    …足していました): the writer's account, not an instruction (spec section 2, 今回は冷凍のものを使った)."""
+    first_verb = min((t.verb.start for t in result.tasks if t.verb is not None), default=-1)
+    if first_verb < 0:
+        return False
+    accounts = _shapes().accounts
+    if not any(m.pos1 == "名詞" and m.surface in accounts and following.surface in ("は", "も") and
+               following.pos1 == "助詞" and m.start < first_verb for m, following in zip(morphemes, morphemes[1:])):
+        return False
+    end = _predicate_end(morphemes)
+    return end > 0 and morphemes[end - 1].pos1 == "助動詞" and morphemes[end - 1].lemma == "た"
+
+
+def _offers_an_option_to_eat_with(text: str, morphemes: tuple[Morpheme, ...], matches: tuple[CodeMatch, ...]) -> bool:
+    """An option (conditionals.tsv clause or framing: お好みで, あれば) over an operation the sentence names, and a
+    predicate that invites the reader to eat (remark_shapes.tsv eating), tried or not (「お好みで卵黄をのせて、崩しながら
+    食べてみてください」): the invitation is a serving suggestion, so the sentence's only action is the option, conditional
+    (rule 8), not a remark because of 〜てみて; with no option (「チーズをのせて焼いてみてね」) it stays a remark."""
+    head = _predicate_head(morphemes)
+    if head is None or head.key not in _shapes().eating:
+        return False
+    option = min((text.find(p) for p in _shapes().options if p in text), default=-1)
+    return option >= 0 and any(m.code.type is CodeType.V and m.first < len(morphemes) and
+                               option < morphemes[m.first].start < head.start and morphemes[m.first].key != head.key
+                               for m in matches)
+
+
+def _is_the_writers_topic(morphemes: tuple[Morpheme, ...], i: int) -> bool:
+    """Token ``i`` is the writer, or the writer's household, as the topic: a first-person pronoun before は or も
+    (私は, 僕も; remark_shapes.tsv writer), or a household noun (我が家, うち; household) opening a clause before は,
+    も, では (「うちでは玉ねぎを多めに入れます」; 「熱いうちは」 after a verb is a time, no household)."""
+    m = morphemes[i]
+    following = morphemes[i + 1:i + 3]
+    if not following or following[0].pos1 != "助詞":
+        return False
+    topic = following[0].surface in ("は", "も") or \
+        following[0].surface == "で" and len(following) > 1 and following[1].surface in ("は", "も")
+    if m.pos1 == "代名詞" and m.surface in _shapes().writers:
+        return following[0].surface in ("は", "も")
+    opens = i == 0 or morphemes[i - 1].pos1 in _SYMBOLS
+    return topic and opens and m.pos1 == "名詞" and m.surface in _shapes().households
+
+
+def _supposes_the_writer(morphemes: tuple[Morpheme, ...]) -> bool:
+    """A first-person pronoun (remark_shapes.tsv writer) then a conditional of the copula (hypothetical: 私なら,
+    僕だったら) opens the sentence, and it ends on no request: the writer's own case, an opinion (a Q&A answer's
+    「私なら、ここで少しみりんを足しますね」), not an option hanging on the food's state."""
+    shapes = _shapes()
+    for i, m in enumerate(morphemes[:3]):
+        if m.pos1 == "代名詞" and m.surface in shapes.writers:
+            following = "".join(x.surface for x in morphemes[i + 1:i + 3])
+            if not any(following.startswith(p) for p in shapes.hypothetical):
+                return False
+            end = _predicate_end(morphemes)
+            ending = "".join(x.surface for x in morphemes[:end])
+            return end > 0 and not ending.endswith(shapes.requests) and morphemes[end - 1].conj_form[:2] != "命令"
+    return False
 
 
 def _tells_of_the_writer(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
@@ -601,9 +810,7 @@ def _tells_of_the_writer(morphemes: tuple[Morpheme, ...], result: SentenceTasks)
     first_verb = min((t.verb.start for t in result.tasks if t.verb is not None), default=-1)
     if first_verb < 0:
         return False
-    writers = _shapes().writers
-    if not any(m.pos1 == "代名詞" and m.surface in writers and following.surface in ("は", "も") and
-               following.pos1 == "助詞" and m.start < first_verb for m, following in zip(morphemes, morphemes[1:])):
+    if not any(m.start < first_verb and _is_the_writers_topic(morphemes, i) for i, m in enumerate(morphemes)):
         return False
     ending = "".join(m.surface for m in morphemes[:_predicate_end(morphemes)])
     return not ending.endswith(_shapes().requests) and morphemes[_predicate_end(morphemes) - 1].conj_form[:2] != "命令"
