@@ -206,8 +206,8 @@ SEQUENCING = [
     # 2回に分けて: the verb only says how the next one is done
     ("卵白に砂糖を2回に分けて加える。", [("add", {"F:卵白", "A:砂糖", "S:2回"})]),
     ("卵は卵黄と卵白に分ける。", []),
-    # a purpose clause's foods belong to the main verb
-    ("菜箸で卵白を切るように混ぜる。", [("mix", {"T:菜箸", "F:卵白"})]),
+    # a manner clause of a listed operation keeps its を-object (test_stage_webpages10: 白身を切るように)
+    ("菜箸で卵白を切るように混ぜる。", [("mix", {"T:菜箸"})]),
     # a topic (は) survives a clause whose verb is no operation
     ("玉ねぎは根元を残してくし形切りにする。", [("cut", {"F:玉ねぎ"})]),
     # a food word followed by て is the verb it spells (ふりかけ + て)

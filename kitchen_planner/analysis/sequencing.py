@@ -336,6 +336,13 @@ class Sequencer:
             simultaneous = any(items[k].surface == "ながら" for k in range(index + 1, min(end_index + 1, len(items))))
             survivors = self._on_other_verb(state, item, ending, _clause_has_subject(state, index), other_sense,
                                             simultaneous)
+            if _manner_keeps_its_object(items, index, state.morphemes, ending, end_index):
+                # 白身を切るように溶く, 卵をくずさないように混ぜる, ご飯を押さえつけるように、卵とご飯を混ぜる: the
+                # を-object of a manner clause is the image's or what not to harm, not the main verb's object
+                adverbs = {i for i, c in state.pending if c.type is CodeType.S}
+                survivors = [(i, c) for i, c in survivors if not (
+                    items[i].particle == "を" and i >= state.clause_start and
+                    all(items[k].kind in (ItemKind.PARTICLE, ItemKind.WORD) or k in adverbs for k in range(i + 1, index)))]
             if item.kind is ItemKind.VERB and ending == "connective" and not subjects:
                 # ふたを少しずらしてのせる: the を-object of an unlisted verb chained before an operation is what
                 # that operation acts on too; it chooses the operation's row (のせる with 蓋 is cover), as a state's
@@ -906,6 +913,30 @@ def _qualifies_a_noun(items: list[Item], index: int) -> bool:
     """The code at ``index`` is followed by の and a plain noun (鍋のふち, フライパンの温度): it qualifies that noun."""
     return items[index].particle == "の" and index + 2 < len(items) and items[index + 1].surface == "の" and \
         items[index + 2].kind is ItemKind.WORD and items[index + 2].noun_like
+
+
+def _manner_keeps_its_object(items: list[Item], index: int, morphemes: tuple, ending: str, end_index: int) -> bool:
+    """Whether the verb at ``index`` ends a manner clause 〜ように (a purpose noun of clause_endings.tsv) whose
+    を-object stays in it: the verb is a listed operation used as an image of the motion (白身を切るように溶く,
+    粉を切るように混ぜる), or a negated transitive verb (卵をくずさないように混ぜる: what not to harm; 肉を重ならない
+    ように並べる keeps 肉, 重なる takes no を-object), or the main clause names its own を-object (ご飯を押さえつける
+    ように、卵とご飯を混ぜる). An unlisted verb's object with none after it is the main verb's (4をすべらせるように
+    のせる); so is a を-object that another argument parts from the clause's verb (豚肉をトングで重ならないように
+    並べる: the caller drops only one next to it, adverbs aside)."""
+    if ending not in ("purpose", "negative") or end_index >= len(items) or \
+            items[end_index].surface not in _rules().purpose_nouns | {"ように"}:
+        return False
+    item = items[index]
+    if item.kind is ItemKind.OPERATION:
+        return True
+    if ending == "negative":  # a 五段サ行 verb takes a を-object (くずす, 焦がす); 重なる, くっつく take none
+        return item.first < len(morphemes) and morphemes[item.first].conj_type.startswith("五段-サ行")
+    for k in range(end_index + 1, len(items)):
+        if items[k].kind in (ItemKind.OPERATION, ItemKind.VERB):
+            return False
+        if items[k].kind is ItemKind.CODE and items[k].particle == "を":
+            return True
+    return False
 
 
 def _later_object(items: list[Item], index: int, verb_first: int) -> bool:
