@@ -36,3 +36,34 @@ MANNER_CLAUSE_OBJECTS = [
 @pytest.mark.parametrize("sentence, expected", MANNER_CLAUSE_OBJECTS)
 def test_manner_clause_keeps_its_object(stages, sentence, expected):
     assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# A rest of a stated length (10分置き, 5分置きます) and a cooling temporal clause after it (粗熱が取れたら, 冷めたら) are two
+# rests: the wait for a state is not a restatement of the timed wait (devset 08 step 8, webstyle7 h02 step 7; spec 3a
+# rules 13, 14). A cooling verb then its own state (冷まし、冷めたら; webstyle/frozen a02, a14) stays one rest, and so does
+# a boil restated (沸かし、沸騰したら).
+
+TIMED_REST_THEN_COOL = [
+    ("火を止めて5分置き、粗熱が取れたら器に盛る。", [("heat_off", set()), ("rest", {"S:5分"}), ("rest", set()),
+                                                 ("transfer", {"U:皿"})]),
+    ("そのまま冷まし、冷めたら食べやすく切る。", [("rest", set()), ("cut", set())]),
+    ("湯を沸かし、沸騰したら塩を入れる。", [("boil", {"A:湯"}), ("add", {"A:塩"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", TIMED_REST_THEN_COOL)
+def test_timed_rest_then_cooling_clause_is_two_rests(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected
+
+
+def test_timed_rest_then_cooling_sentence_is_two_rests():
+    """Across sentences too: 「…10分置く。」「冷めたら切る。」 keeps the second rest; 「…冷ます。」「冷めたら切る。」 does not."""
+    from kitchen_planner.analysis.pipeline import analyze_text
+
+    def operations(steps: str) -> list[str]:
+        analysis = analyze_text("テスト\n[ingredients]\n卵 2個\n[steps]\n" + steps)
+        return [t.operation for step in analysis.steps for t in step.tasks]
+
+    assert operations("1. 卵をゆでて10分置く。\n2. 冷めたら殻をむく。\n") == ["parboil", "rest", "rest", "peel"]
+    assert operations("1. 卵をゆでて冷ます。\n2. 冷めたら殻をむく。\n") == ["parboil", "rest", "peel"]

@@ -18,7 +18,7 @@ from kitchen_planner.analysis.extraction import Extractor
 from kitchen_planner.analysis.morphology import tokenize
 from kitchen_planner.analysis.phrases import default_phrases
 from kitchen_planner.analysis.reader import parse_recipe_text, read_recipe
-from kitchen_planner.analysis.sequencing import Sequencer, decide_exclusion, restates_foods
+from kitchen_planner.analysis.sequencing import Sequencer, decide_exclusion, restates_foods, timed_rest
 from kitchen_planner.analysis.textnorm import fold_width, split_sentences
 from kitchen_planner.types import CodeMatch, CodeType, Exclusion, Recipe, RecipeAnalysis, SentenceAnalysis, StepAnalysis
 from kitchen_planner.analysis.vocabulary import Vocabulary, load_vocabulary
@@ -76,6 +76,7 @@ def analyze_recipe(recipe: Recipe, vocabulary: Vocabulary | None = None) -> Reci
             tasks = result.tasks
             if reason is None and result.opening_restatement and tasks and len(tasks) > 1 and last_operation and \
                     last_operation in (result.opening_restatement, _result_named(tasks[0])) and \
+                    not timed_rest(last_operation, last_codes) and \
                     (not result.opening_relative or instructed_in_step and
                      restates_foods(tasks[0].codes, last_codes, tuple(seen_foods))):
                 # 「…煮る。」「煮えたら器に盛る」: one simmer; 「…切る。」「肉を切ったまな板は」: one cut (rule 13)

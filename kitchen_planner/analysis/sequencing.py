@@ -1038,6 +1038,12 @@ def _same_food(code: Code, other: Code) -> bool:
     return code.word == other.word or code.surface in other.surface or other.surface in code.surface
 
 
+def timed_rest(operation: str, codes) -> bool:
+    """A rest of a stated length (10分置き, 5分置きます): a temporal clause of cooling after it (粗熱が取れたら,
+    冷めたら) waits on its own, a second rest, not a restatement (rule 13); 冷まし、冷めたら is one rest."""
+    return operation == "rest" and any(c.type == CodeType.S and c.word[:1].isdigit() for c in codes)
+
+
 def restates_foods(codes, previous_codes, seen: tuple = ()) -> bool:
     """Whether a relative clause's foods can be those of the operation just instructed (rule 13): each is one of
     its foods (肉を切る。肉を切ったまな板), or, where that operation named none, a food named before (卵を…巻く。
@@ -1065,7 +1071,8 @@ def _merge_restatements(drafts: list[_Draft]) -> list[_Draft]:
         new_codes = [c for c in draft.codes if previous is not None and c not in previous.codes]
         adds_nothing = not any(c.type in FOOD or c.type == CodeType.S and c.word[:1].isdigit() for c in new_codes)
         # 湯を沸かし、沸騰したら: a temporal clause of the same operation on nothing new.
-        restates = previous is not None and adds_nothing and draft.ending == "temporal"
+        restates = previous is not None and adds_nothing and draft.ending == "temporal" and \
+            not timed_rest(previous.operation, previous.codes)
         # ザルにあげて水気を切る: the next clause of a て-chain names the same operation on nothing new.
         restates = restates or (previous is not None and adds_nothing and previous.ending == "connective" and
                                 previous.operation in _ONE_ACT_IN_A_CHAIN)
