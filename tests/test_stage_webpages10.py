@@ -67,3 +67,21 @@ def test_timed_rest_then_cooling_sentence_is_two_rests():
 
     assert operations("1. 卵をゆでて10分置く。\n2. 冷めたら殻をむく。\n") == ["parboil", "rest", "rest", "peel"]
     assert operations("1. 卵をゆでて冷ます。\n2. 冷めたら殻をむく。\n") == ["parboil", "rest", "peel"]
+
+
+# --------------------------------------------------------------------------
+# A katakana cookware word that ends a katakana compound noun done with する (キャッチボールをするように, キャッチボール
+# するように; webstyle3 c07, webstyle9 e04) names the activity: no U:ボウル from ボール. ラップをする with no noun before
+# it stays the sheet, and ボウル on its own stays the bowl.
+
+ACTIVITY_COMPOUNDS = [
+    ("両手でキャッチボールをするように空気を抜き、形を整える。", [("shape", set())]),
+    ("手のひらでキャッチボールするように形を整える。", [("shape", set())]),
+    ("ふんわりとラップをして冷蔵庫に入れる。", [("cover", {"U:ラップ", "S:ふんわり"}), ("add", {"E:冷蔵庫"})]),
+    ("生地をボールに入れる。", [("add", {"F:生地", "U:ボウル"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", ACTIVITY_COMPOUNDS)
+def test_cookware_word_inside_an_activity_compound(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected

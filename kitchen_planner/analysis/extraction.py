@@ -947,6 +947,9 @@ class Extractor:
             # ガラス (glass, the material) and グラス (a glass) are one UniDic lemma: a loanword names a row
             # only as that row spells it
             others = [e for e in others if self.vocabulary.spelled(e, surface)]
+        if others and others[0].type in (CodeType.E, CodeType.U, CodeType.T) and \
+                _activity_compound(morphemes, start, size):
+            others = []
         if not others and not verbs:
             return None
         if others:
@@ -1156,6 +1159,25 @@ def _fitting_word_class(entries: tuple[VocabEntry, ...], morphemes, start, size)
             return ()  # 割れた豆: the intransitive 割れる (broken), which UniDic gives 割る's lemma; no crack
         return tuple(e for e in entries if e.type not in _THING_TYPES)
     return entries
+
+
+def _activity_compound(morphemes, start, size) -> bool:
+    """キャッチボール(を)する: a katakana cookware or tool word that ends a katakana compound noun done with する names
+    the activity, not the thing (ボール is no ボウル there; ラップをする, with no noun before, stays the sheet)."""
+    after = start + size
+    if start == 0 or after >= len(morphemes):
+        return False
+    before = morphemes[start - 1]
+    if before.pos1 != "名詞" or not _is_katakana(before.surface) or \
+            not all(_is_katakana(m.surface) for m in morphemes[start:after]):
+        return False
+    if morphemes[after].surface == "を" and morphemes[after].pos1 == "助詞":
+        after += 1
+    return after < len(morphemes) and morphemes[after].key == "為る"
+
+
+def _is_katakana(text: str) -> bool:
+    return bool(text) and all("\u30a0" <= ch <= "\u30ff" for ch in text)
 
 
 def _merged_loanword(morpheme: Morpheme) -> bool:
