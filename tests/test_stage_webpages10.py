@@ -85,3 +85,21 @@ ACTIVITY_COMPOUNDS = [
 @pytest.mark.parametrize("sentence, expected", ACTIVITY_COMPOUNDS)
 def test_cookware_word_inside_an_activity_compound(stages, sentence, expected):
     assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# A topic divided into foods named with に (卵は黄身と白身に分けて、それぞれ…; webstyle/dev a12; 白菜は芯と葉に分けて、
+# 芯は…; webstyle7 h07) is those parts now: the whole is not the next operation's object. A topic that an unlisted verb
+# leaves whole stays the next operation's (玉ねぎは根元を残して…切る), and so does one moved to a container.
+
+DIVIDED_TOPIC = [
+    ("卵は黄身と白身に分けて、それぞれボウルに入れる。", [("add", {"U:ボウル"})]),
+    ("キャベツは芯と葉に分けて、芯は薄切りにする。", [("cut", set())]),
+    ("玉ねぎは根元を残してくし形切りにする。", [("cut", {"F:玉ねぎ"})]),
+    ("キャベツは芯を残してざく切りにする。", [("cut", {"F:キャベツ"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", DIVIDED_TOPIC)
+def test_topic_divided_into_parts_is_not_carried(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected

@@ -477,8 +477,12 @@ class Sequencer:
         # 玉ねぎは根元を残して…切る, 薄力粉とベーキングパウダーはふるってから入れる: a topic (with the foods listed
         # before it) is the next operation's
         topic_list = _coordinated_with_object(items, state.pending, "は")
+        # 卵は黄身と白身に分けて、それぞれ…: a topic divided into foods named with に is those parts now, not the
+        # whole the next operation acts on
+        divided = any(c.type in FOOD and items[i].particle == "に" for i, c in state.pending)
         survivors = [(i, c) for i, c in state.pending if c.type in FOOD and (items[i].particle == "は" or i in topic_list)
-                     and (item.kind is ItemKind.VERB or other_sense) and ending == "connective"]
+                     and (item.kind is ItemKind.VERB or other_sense) and ending == "connective" and
+                     not (divided and item.kind is ItemKind.VERB)]
         if ending in ("until", "time", "negative") and (own_subject or intransitive):
             # バナナはフォークで[なめらかになるまで]つぶす, 塩を入れた湯で[色が変わるまで]ゆでる: a topic and a medium
             # (で) are the main verb's too; a state clause holds neither
