@@ -88,15 +88,17 @@ def test_cookware_word_inside_an_activity_compound(stages, sentence, expected):
 
 
 # --------------------------------------------------------------------------
-# A topic divided into foods named with に (卵は黄身と白身に分けて、それぞれ…; webstyle/dev a12; 白菜は芯と葉に分けて、
+# A topic divided into parts listed with と…に (卵は黄身と白身に分けて、それぞれ…; webstyle/dev a12; 白菜は芯と葉に分けて、
 # 芯は…; webstyle7 h07) is those parts now: the whole is not the next operation's object. A topic that an unlisted verb
-# leaves whole stays the next operation's (玉ねぎは根元を残して…切る), and so does one moved to a container.
+# leaves whole stays the next operation's (玉ねぎは根元を残して…切る), and so does one a single part guides (しいたけは
+# 軸に沿って切る).
 
 DIVIDED_TOPIC = [
     ("卵は黄身と白身に分けて、それぞれボウルに入れる。", [("add", {"U:ボウル"})]),
     ("キャベツは芯と葉に分けて、芯は薄切りにする。", [("cut", set())]),
     ("玉ねぎは根元を残してくし形切りにする。", [("cut", {"F:玉ねぎ"})]),
     ("キャベツは芯を残してざく切りにする。", [("cut", {"F:キャベツ"})]),
+    ("しいたけは軸に沿って切る。", [("cut", {"F:しいたけ"})]),
 ]
 
 

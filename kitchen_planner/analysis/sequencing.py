@@ -477,9 +477,10 @@ class Sequencer:
         # 玉ねぎは根元を残して…切る, 薄力粉とベーキングパウダーはふるってから入れる: a topic (with the foods listed
         # before it) is the next operation's
         topic_list = _coordinated_with_object(items, state.pending, "は")
-        # 卵は黄身と白身に分けて、それぞれ…: a topic divided into foods named with に is those parts now, not the
-        # whole the next operation acts on
-        divided = any(c.type in FOOD and items[i].particle == "に" for i, c in state.pending)
+        # 卵は黄身と白身に分けて、それぞれ…: a topic divided into parts listed with と…に is those parts now, not the
+        # whole the next operation acts on (しいたけは軸に沿って切る names one part: no division)
+        divided = any(c.type in FOOD and items[i].particle == "に" and i > 0 and items[i - 1].kind is ItemKind.PARTICLE
+                      and items[i - 1].surface == "と" for i, c in state.pending)
         survivors = [(i, c) for i, c in state.pending if c.type in FOOD and (items[i].particle == "は" or i in topic_list)
                      and (item.kind is ItemKind.VERB or other_sense) and ending == "connective" and
                      not (divided and item.kind is ItemKind.VERB)]
