@@ -105,3 +105,22 @@ DIVIDED_TOPIC = [
 @pytest.mark.parametrize("sentence, expected", DIVIDED_TOPIC)
 def test_topic_divided_into_parts_is_not_carried(stages, sentence, expected):
     assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# A verb before a sentence-final こと (洗剤で洗うこと。: the school-handout voice, webstyle9 e03 and e07) is the sentence's
+# final verb, and takes the topic that a time clause passed on (まな板と包丁は、…使う前に…洗うこと). 火を止めたことを確認する
+# (こと as an object) is no final こと. A compound adjective 〜やすい before a reason particle (脂が出やすいので) ends a
+# reason clause, whose subject is not coded on the main verb; 食べやすい大きさ still describes its noun.
+
+FINAL_KOTO = [
+    ("使ったまな板と包丁は、次に使う前に洗剤で洗うこと。", [("wash", {"U:まな板", "T:包丁"})]),
+    ("脂が出やすいので、豚肉は弱火で焼くこと。", [("bake", {"F:豚肉", "C:low"})]),
+    ("豚肉を食べやすい大きさに切る。", [("cut", {"F:豚肉"})]),
+    ("火を止めたことを確かめる。", [("heat_off", set())]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", FINAL_KOTO)
+def test_sentence_final_koto_and_reason_adjective(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected

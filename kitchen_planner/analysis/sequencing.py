@@ -1136,6 +1136,10 @@ def _ending(items: list[Item], index: int) -> tuple[str, int]:
         return "negative", j
     if nxt is not None and not chain and nxt.kind in (ItemKind.WORD, ItemKind.AUXILIARY) and \
             nxt.surface.startswith(_rules().modifier_prefixes):
+        reasons = _rules().reason_particles
+        after = [item.surface for item in items[j + 1:j + 3]]
+        if after[:1] and after[0] in reasons or len(after) == 2 and after[0] + after[1] in reasons:
+            return "reason", j + 2 + (after[0] not in reasons)  # 脂が出やすいので: a reason, no noun described
         return "modifier", j
     if any(c in ("たら", "だら") for c in chain):
         return "temporal", j
@@ -1156,6 +1160,9 @@ def _ending(items: list[Item], index: int) -> tuple[str, int]:
         return "comment", j
     if nxt.kind is ItemKind.PARTICLE and nxt.surface == "と" and not chain[-1:] in (["て"], ["で"], ["た"], ["だ"]):
         return "hypothetical", j + 1  # 小さめに切ると火の通りが早い: an instruction only if one follows
+    if nxt.surface == "こと" and not chain and (j + 1 == len(items) or items[j + 1].kind is ItemKind.PUNCTUATION and
+                                               items[j + 1].surface in ("。", "！", "!")):
+        return "final", j + 1  # 洗剤で洗うこと。: a handout's instruction, the sentence's last verb (webstyle9 NOTES)
     if nxt.surface == "こと" and j + 1 < len(items) and items[j + 1].surface in ("で", "により", "によって"):
         return "hypothetical", j + 2  # 焼きつけることで…生まれます
     if nxt.kind in (ItemKind.WORD, ItemKind.AUXILIARY) and nxt.surface in _rules().comment_words:
