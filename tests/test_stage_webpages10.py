@@ -124,3 +124,26 @@ FINAL_KOTO = [
 @pytest.mark.parametrize("sentence, expected", FINAL_KOTO)
 def test_sentence_final_koto_and_reason_adjective(stages, sentence, expected):
     assert tasks_of(stages, sentence) == expected
+
+
+# --------------------------------------------------------------------------
+# A skim done while the operation goes on (アクが出たらすくう) leaves that operation the one instructed last: the next
+# step's temporal clause of it restates it (「…20分ゆでる。」「アクをすくい取る。」「ゆで上がったら火を止める」 is one
+# parboil; webstyle/frozen a02, webstyle6 b05 with 煮る/煮えたら; spec 3a rule 13). Another operation between (切る) still
+# makes the temporal clause a task of its own.
+
+def _operations(steps: str) -> list[str]:
+    from kitchen_planner.analysis.pipeline import analyze_text
+
+    analysis = analyze_text("テスト\n[ingredients]\n豚肉 200g\n[steps]\n" + steps)
+    return [t.operation for step in analysis.steps for t in step.tasks]
+
+
+def test_skim_in_between_keeps_the_restatement():
+    assert _operations("1. 豚肉を20分ゆでる。途中でアクが出たら、お玉ですくい取る。\n2. ゆで上がったら火を止める。\n") == \
+        ["parboil", "skim", "heat_off"]
+
+
+def test_another_operation_in_between_keeps_the_temporal_task():
+    assert _operations("1. 豚肉を20分ゆでる。ねぎを切る。\n2. ゆで上がったら火を止める。\n") == \
+        ["parboil", "cut", "parboil", "heat_off"]

@@ -41,6 +41,11 @@ def load_default_vocabulary() -> Vocabulary:
     return _cached_vocabulary(None)
 
 
+# Operations done while another goes on (アクが出たらすくう while it simmers): a sentence of only these leaves the
+# operation instructed last as it was, so 「…煮る。」「アクをすくう。」「煮えたら…」 is one simmer (rule 13).
+_DURING_ANOTHER = ("skim",)
+
+
 @collector_paused
 def analyze_recipe(recipe: Recipe, vocabulary: Vocabulary | None = None) -> RecipeAnalysis:
     """Analyse a parsed recipe into tasks, step by step and sentence by sentence."""
@@ -83,8 +88,9 @@ def analyze_recipe(recipe: Recipe, vocabulary: Vocabulary | None = None) -> Reci
                 tasks = tasks[1:]
                 result = dataclasses.replace(result, tasks=tasks, flat=sequencer.flat(tasks))
             if reason is None and tasks:
-                last_operation = tasks[-1].operation
-                last_codes = tasks[-1].codes
+                if not all(t.operation in _DURING_ANOTHER for t in tasks):
+                    last_operation = tasks[-1].operation
+                    last_codes = tasks[-1].codes
                 instructed_in_step = True
                 seen_foods.extend(c for t in tasks for c in t.codes if c.type in (CodeType.A, CodeType.F))
             previous_reason = reason
