@@ -147,3 +147,20 @@ def test_skim_in_between_keeps_the_restatement():
 def test_another_operation_in_between_keeps_the_temporal_task():
     assert _operations("1. 豚肉を20分ゆでる。ねぎを切る。\n2. ゆで上がったら火を止める。\n") == \
         ["parboil", "cut", "parboil", "heat_off"]
+
+
+# --------------------------------------------------------------------------
+# A を-food before a kept-state clause with its own subject (枝豆を[塩がついたまま]入れる; webstyle9 g07) is the main
+# verb's object: the state is the subject's. With no subject and no own を-object the clause keeps nothing for the
+# next verb (ラップをしたまま置く), and a を-food before the clause's own を-object is the next verb's as before.
+
+KEPT_STATE_SUBJECT = [
+    ("じゃがいもを皮がついたまま鍋に入れる。", [("add", {"F:じゃがいも", "E:鍋"})]),
+    ("キャベツを芯をつけたまま切る。", [("cut", {"F:キャベツ"})]),
+    ("ラップをしたまま5分置く。", [("rest", {"S:5分"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", KEPT_STATE_SUBJECT)
+def test_food_before_a_kept_state_with_its_own_subject(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected

@@ -468,9 +468,11 @@ class Sequencer:
         items = state.items
         if ending == "kept":  # ラップをしたまま: the sheet stays where it is; the clause names nothing the next act
             # uses but a topic (キャベツは芯をつけたまま切る) or a を-food before its own を-object (キャベツを芯を
-            # つけたまま切る: a clause has one を-object)
+            # つけたまま切る: a clause has one を-object), or a を-food before the clause's own subject (枝豆を[塩が
+            # ついたまま]入れる: the state is the subject's)
             return [(i, c) for i, c in state.pending if c.type in FOOD and (items[i].particle == "は" or
-                    items[i].particle == "を" and _later_object(items, i, item.first))]
+                    items[i].particle == "を" and (_later_object(items, i, item.first) or
+                                                  _subject_before(items, i, item.first)))]
         own_subject = any(items[i].particle == "が" for i, _ in state.pending)
         intransitive = item.kind is ItemKind.VERB or (item.first < len(state.morphemes) and
                                                       state.morphemes[item.first].key in _rules().intransitive)
@@ -942,6 +944,13 @@ def _manner_keeps_its_object(items: list[Item], index: int, morphemes: tuple, en
         if items[k].kind is ItemKind.CODE and items[k].particle == "を":
             return True
     return False
+
+
+def _subject_before(items: list[Item], index: int, verb_first: int) -> bool:
+    """Whether a が-marked phrase stands between the item at ``index`` and the verb starting at token ``verb_first``
+    (塩が in 枝豆を塩がついたまま)."""
+    return any(item.first < verb_first and (item.particle == "が" or item.kind is ItemKind.PARTICLE and
+                                            item.surface == "が") for item in items[index + 1:])
 
 
 def _later_object(items: list[Item], index: int, verb_first: int) -> bool:
