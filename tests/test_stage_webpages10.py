@@ -111,11 +111,13 @@ def test_topic_divided_into_parts_is_not_carried(stages, sentence, expected):
 # A verb before a sentence-final こと (洗剤で洗うこと。: the school-handout voice, webstyle9 e03 and e07) is the sentence's
 # final verb, and takes the topic that a time clause passed on (まな板と包丁は、…使う前に…洗うこと). 火を止めたことを確認する
 # (こと as an object) is no final こと. A compound adjective 〜やすい before a reason particle (脂が出やすいので) ends a
-# reason clause, whose subject is not coded on the main verb; 食べやすい大きさ still describes its noun.
+# reason clause, whose が-subject is not coded on the main verb (a は-topic is: 卵は焦げやすいので、弱火で焼く);
+# 食べやすい大きさ still describes its noun.
 
 FINAL_KOTO = [
     ("使ったまな板と包丁は、次に使う前に洗剤で洗うこと。", [("wash", {"U:まな板", "T:包丁"})]),
     ("脂が出やすいので、豚肉は弱火で焼くこと。", [("bake", {"F:豚肉", "C:low"})]),
+    ("卵は焦げやすいので、弱火で焼く。", [("bake", {"F:卵", "C:low"})]),  # a topic spans the reason and the main clause
     ("豚肉を食べやすい大きさに切る。", [("cut", {"F:豚肉"})]),
     ("火を止めたことを確かめる。", [("heat_off", set())]),
 ]

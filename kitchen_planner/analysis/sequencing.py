@@ -486,6 +486,8 @@ class Sequencer:
         survivors = [(i, c) for i, c in state.pending if c.type in FOOD and (items[i].particle == "は" or i in topic_list)
                      and (item.kind is ItemKind.VERB or other_sense) and ending == "connective" and
                      not (divided and item.kind is ItemKind.VERB)]
+        if ending == "reason":  # 卵は焦げやすいので、弱火で焼く: a topic is the main clause's too; a が-subject is not
+            survivors += [(i, c) for i, c in state.pending if c.type in FOOD and items[i].particle == "は"]
         if ending in ("until", "time", "negative") and (own_subject or intransitive):
             # バナナはフォークで[なめらかになるまで]つぶす, 塩を入れた湯で[色が変わるまで]ゆでる: a topic and a medium
             # (で) are the main verb's too; a state clause holds neither
