@@ -18,7 +18,7 @@ from kitchen_planner.analysis.extraction import Extractor
 from kitchen_planner.analysis.morphology import tokenize
 from kitchen_planner.analysis.phrases import default_phrases
 from kitchen_planner.analysis.reader import parse_recipe_text, read_recipe
-from kitchen_planner.analysis.sequencing import Sequencer, decide_exclusion, restates_foods
+from kitchen_planner.analysis.sequencing import Sequencer, decide_exclusion, restates_foods, timed_rest
 from kitchen_planner.analysis.textnorm import fold_width, split_sentences
 from kitchen_planner.types import CodeMatch, CodeType, Exclusion, Recipe, RecipeAnalysis, SentenceAnalysis, StepAnalysis
 from kitchen_planner.analysis.vocabulary import Vocabulary, load_vocabulary
@@ -39,6 +39,11 @@ def _sequencer(vocabulary: Vocabulary) -> Sequencer:
 def load_default_vocabulary() -> Vocabulary:
     """The bundled motion code database (loaded once per process)."""
     return _cached_vocabulary(None)
+
+
+# Operations done while another goes on (アクが出たらすくう while it simmers): a sentence of only these leaves the
+# operation instructed last as it was, so 「…煮る。」「アクをすくう。」「煮えたら…」 is one simmer (rule 13).
+_DURING_ANOTHER = ("skim",)
 
 
 @collector_paused
@@ -76,14 +81,16 @@ def analyze_recipe(recipe: Recipe, vocabulary: Vocabulary | None = None) -> Reci
             tasks = result.tasks
             if reason is None and result.opening_restatement and tasks and len(tasks) > 1 and last_operation and \
                     last_operation in (result.opening_restatement, _result_named(tasks[0])) and \
+                    not timed_rest(last_operation, last_codes) and \
                     (not result.opening_relative or instructed_in_step and
                      restates_foods(tasks[0].codes, last_codes, tuple(seen_foods))):
                 # 「…煮る。」「煮えたら器に盛る」: one simmer; 「…切る。」「肉を切ったまな板は」: one cut (rule 13)
                 tasks = tasks[1:]
                 result = dataclasses.replace(result, tasks=tasks, flat=sequencer.flat(tasks))
             if reason is None and tasks:
-                last_operation = tasks[-1].operation
-                last_codes = tasks[-1].codes
+                if not all(t.operation in _DURING_ANOTHER for t in tasks):
+                    last_operation = tasks[-1].operation
+                    last_codes = tasks[-1].codes
                 instructed_in_step = True
                 seen_foods.extend(c for t in tasks for c in t.codes if c.type in (CodeType.A, CodeType.F))
             previous_reason = reason

@@ -336,6 +336,13 @@ class Sequencer:
             simultaneous = any(items[k].surface == "ながら" for k in range(index + 1, min(end_index + 1, len(items))))
             survivors = self._on_other_verb(state, item, ending, _clause_has_subject(state, index), other_sense,
                                             simultaneous)
+            if _manner_keeps_its_object(items, index, state.morphemes, ending, end_index):
+                # 白身を切るように溶く, 卵をくずさないように混ぜる, ご飯を押さえつけるように、卵とご飯を混ぜる: the
+                # を-object of a manner clause is the image's or what not to harm, not the main verb's object
+                adverbs = {i for i, c in state.pending if c.type is CodeType.S}
+                survivors = [(i, c) for i, c in survivors if not (
+                    items[i].particle == "を" and i >= state.clause_start and
+                    all(items[k].kind in (ItemKind.PARTICLE, ItemKind.WORD) or k in adverbs for k in range(i + 1, index)))]
             if item.kind is ItemKind.VERB and ending == "connective" and not subjects:
                 # ふたを少しずらしてのせる: the を-object of an unlisted verb chained before an operation is what
                 # that operation acts on too; it chooses the operation's row (のせる with 蓋 is cover), as a state's
@@ -461,17 +468,26 @@ class Sequencer:
         items = state.items
         if ending == "kept":  # ラップをしたまま: the sheet stays where it is; the clause names nothing the next act
             # uses but a topic (キャベツは芯をつけたまま切る) or a を-food before its own を-object (キャベツを芯を
-            # つけたまま切る: a clause has one を-object)
+            # つけたまま切る: a clause has one を-object), or a を-food before the clause's own subject (枝豆を[塩が
+            # ついたまま]入れる: the state is the subject's)
             return [(i, c) for i, c in state.pending if c.type in FOOD and (items[i].particle == "は" or
-                    items[i].particle == "を" and _later_object(items, i, item.first))]
+                    items[i].particle == "を" and (_later_object(items, i, item.first) or
+                                                  _subject_before(items, i, item.first)))]
         own_subject = any(items[i].particle == "が" for i, _ in state.pending)
         intransitive = item.kind is ItemKind.VERB or (item.first < len(state.morphemes) and
                                                       state.morphemes[item.first].key in _rules().intransitive)
         # 玉ねぎは根元を残して…切る, 薄力粉とベーキングパウダーはふるってから入れる: a topic (with the foods listed
         # before it) is the next operation's
         topic_list = _coordinated_with_object(items, state.pending, "は")
+        # 卵は黄身と白身に分けて、それぞれ…: a topic divided into parts listed with と…に is those parts now, not the
+        # whole the next operation acts on (しいたけは軸に沿って切る names one part: no division)
+        divided = any(c.type in FOOD and items[i].particle == "に" and i > 0 and items[i - 1].kind is ItemKind.PARTICLE
+                      and items[i - 1].surface == "と" for i, c in state.pending)
         survivors = [(i, c) for i, c in state.pending if c.type in FOOD and (items[i].particle == "は" or i in topic_list)
-                     and (item.kind is ItemKind.VERB or other_sense) and ending == "connective"]
+                     and (item.kind is ItemKind.VERB or other_sense) and ending == "connective" and
+                     not (divided and item.kind is ItemKind.VERB)]
+        if ending == "reason":  # 卵は焦げやすいので、弱火で焼く: a topic is the main clause's too; a が-subject is not
+            survivors += [(i, c) for i, c in state.pending if c.type in FOOD and items[i].particle == "は"]
         if ending in ("until", "time", "negative") and (own_subject or intransitive):
             # バナナはフォークで[なめらかになるまで]つぶす, 塩を入れた湯で[色が変わるまで]ゆでる: a topic and a medium
             # (で) are the main verb's too; a state clause holds neither
@@ -908,6 +924,37 @@ def _qualifies_a_noun(items: list[Item], index: int) -> bool:
         items[index + 2].kind is ItemKind.WORD and items[index + 2].noun_like
 
 
+def _manner_keeps_its_object(items: list[Item], index: int, morphemes: tuple, ending: str, end_index: int) -> bool:
+    """Whether the verb at ``index`` ends a manner clause 〜ように (a purpose noun of clause_endings.tsv) whose
+    を-object stays in it: the verb is a listed operation used as an image of the motion (白身を切るように溶く,
+    粉を切るように混ぜる), or a negated transitive verb (卵をくずさないように混ぜる: what not to harm; 肉を重ならない
+    ように並べる keeps 肉, 重なる takes no を-object), or the main clause names its own を-object (ご飯を押さえつける
+    ように、卵とご飯を混ぜる). An unlisted verb's object with none after it is the main verb's (4をすべらせるように
+    のせる); so is a を-object that another argument parts from the clause's verb (豚肉をトングで重ならないように
+    並べる: the caller drops only one next to it, adverbs aside)."""
+    if ending not in ("purpose", "negative") or end_index >= len(items) or \
+            items[end_index].surface not in _rules().purpose_nouns | {"ように"}:
+        return False
+    item = items[index]
+    if item.kind is ItemKind.OPERATION:
+        return True
+    if ending == "negative":  # a 五段サ行 verb takes a を-object (くずす, 焦がす); 重なる, くっつく take none
+        return item.first < len(morphemes) and morphemes[item.first].conj_type.startswith("五段-サ行")
+    for k in range(end_index + 1, len(items)):
+        if items[k].kind in (ItemKind.OPERATION, ItemKind.VERB):
+            return False
+        if items[k].kind is ItemKind.CODE and items[k].particle == "を":
+            return True
+    return False
+
+
+def _subject_before(items: list[Item], index: int, verb_first: int) -> bool:
+    """Whether a が-marked phrase stands between the item at ``index`` and the verb starting at token ``verb_first``
+    (塩が in 枝豆を塩がついたまま)."""
+    return any(item.first < verb_first and (item.particle == "が" or item.kind is ItemKind.PARTICLE and
+                                            item.surface == "が") for item in items[index + 1:])
+
+
 def _later_object(items: list[Item], index: int, verb_first: int) -> bool:
     """Whether another を-marked phrase stands between the item at ``index`` and the verb starting at token
     ``verb_first`` (間隔を in しゅうまいを間隔をあけて)."""
@@ -1007,6 +1054,12 @@ def _same_food(code: Code, other: Code) -> bool:
     return code.word == other.word or code.surface in other.surface or other.surface in code.surface
 
 
+def timed_rest(operation: str, codes) -> bool:
+    """A rest of a stated length (10分置き, 5分置きます): a temporal clause of cooling after it (粗熱が取れたら,
+    冷めたら) waits on its own, a second rest, not a restatement (rule 13); 冷まし、冷めたら is one rest."""
+    return operation == "rest" and any(c.type == CodeType.S and c.word[:1].isdigit() for c in codes)
+
+
 def restates_foods(codes, previous_codes, seen: tuple = ()) -> bool:
     """Whether a relative clause's foods can be those of the operation just instructed (rule 13): each is one of
     its foods (肉を切る。肉を切ったまな板), or, where that operation named none, a food named before (卵を…巻く。
@@ -1034,7 +1087,8 @@ def _merge_restatements(drafts: list[_Draft]) -> list[_Draft]:
         new_codes = [c for c in draft.codes if previous is not None and c not in previous.codes]
         adds_nothing = not any(c.type in FOOD or c.type == CodeType.S and c.word[:1].isdigit() for c in new_codes)
         # 湯を沸かし、沸騰したら: a temporal clause of the same operation on nothing new.
-        restates = previous is not None and adds_nothing and draft.ending == "temporal"
+        restates = previous is not None and adds_nothing and draft.ending == "temporal" and \
+            not timed_rest(previous.operation, previous.codes)
         # ザルにあげて水気を切る: the next clause of a て-chain names the same operation on nothing new.
         restates = restates or (previous is not None and adds_nothing and previous.ending == "connective" and
                                 previous.operation in _ONE_ACT_IN_A_CHAIN)
@@ -1093,6 +1147,10 @@ def _ending(items: list[Item], index: int) -> tuple[str, int]:
         return "negative", j
     if nxt is not None and not chain and nxt.kind in (ItemKind.WORD, ItemKind.AUXILIARY) and \
             nxt.surface.startswith(_rules().modifier_prefixes):
+        reasons = _rules().reason_particles
+        after = [item.surface for item in items[j + 1:j + 3]]
+        if after[:1] and after[0] in reasons or len(after) == 2 and after[0] + after[1] in reasons:
+            return "reason", j + 2 + (after[0] not in reasons)  # 脂が出やすいので: a reason, no noun described
         return "modifier", j
     if any(c in ("たら", "だら") for c in chain):
         return "temporal", j
@@ -1113,6 +1171,9 @@ def _ending(items: list[Item], index: int) -> tuple[str, int]:
         return "comment", j
     if nxt.kind is ItemKind.PARTICLE and nxt.surface == "と" and not chain[-1:] in (["て"], ["で"], ["た"], ["だ"]):
         return "hypothetical", j + 1  # 小さめに切ると火の通りが早い: an instruction only if one follows
+    if nxt.surface == "こと" and not chain and (j + 1 == len(items) or items[j + 1].kind is ItemKind.PUNCTUATION and
+                                               items[j + 1].surface in ("。", "！", "!")):
+        return "final", j + 1  # 洗剤で洗うこと。: a handout's instruction, the sentence's last verb (webstyle9 NOTES)
     if nxt.surface == "こと" and j + 1 < len(items) and items[j + 1].surface in ("で", "により", "によって"):
         return "hypothetical", j + 2  # 焼きつけることで…生まれます
     if nxt.kind in (ItemKind.WORD, ItemKind.AUXILIARY) and nxt.surface in _rules().comment_words:
