@@ -2,17 +2,21 @@
 cannot disturb.
 
     cd /work/main && python3 benchmarks/bench_instructions.py        # about 4 CPU minutes (valgrind)
+    cd /work/main && python3 benchmarks/bench_instructions.py --every 12   # every 12th recipe: a few minutes
 
 Runs itself under ``valgrind --tool=callgrind``: loads the corpus of ``bench_analysis.py`` (recipes of 200 to
 2,000 step characters), warms the analysis and the tagger with one pass, then counts the instructions of one
 pass of ``analyze_file`` over the corpus and of one pass of bare fugashi over the same step texts (the
 reference of ``bench_analysis.py``), each between two ``callgrind_control --dump`` calls.  Prints both counts
 and their ratio, the instruction counterpart of ``bench_analysis.py``'s speed ratio (target >= 0.5); the exit
-status is 1 below the target, 2 when valgrind is missing.
+status is 1 below the target, 2 when valgrind is missing.  ``--every N`` measures every Nth recipe of the corpus
+only (on a loaded machine a whole pass takes an hour of wall time); a subset's ratio is comparable only with the
+same subset's.
 """
 
 from __future__ import annotations
 
+import argparse
 import os
 import re
 import shutil
@@ -29,13 +33,15 @@ TARGET = 0.5
 _CHILD = "--under-callgrind"
 
 
-def _child() -> None:
-    """The measured process: warm-up, then one analysis pass and one fugashi pass between dumps."""
+def _child(every: int) -> None:
+    """The measured process: warm-up, then one analysis pass and one fugashi pass between dumps, over every
+    ``every``-th recipe of the corpus."""
     import bench_analysis
     from kitchen_planner.analysis.batch import worker_vocabulary
     from kitchen_planner.analysis.pipeline import analyze_file
 
     corpus, _ = bench_analysis.load_corpus()
+    corpus = corpus[::every]
     worker_vocabulary()
     tokenise = bench_analysis.make_bare_tokeniser()
     for item in corpus:
@@ -70,14 +76,19 @@ def _counts(folder: Path) -> dict[str, int]:
 
 def main() -> int:
     if len(sys.argv) > 1 and sys.argv[1] == _CHILD:
-        _child()
+        _child(int(sys.argv[2]))
         return 0
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--every", type=int, default=1, help="measure every Nth recipe of the corpus (default 1: all)")
+    every = parser.parse_args().every
+    if every < 1:
+        parser.error("--every takes a whole number of 1 or more")
     if not shutil.which("valgrind") or not shutil.which("callgrind_control"):
         print("valgrind (callgrind) is not installed")
         return 2
     with tempfile.TemporaryDirectory() as folder:
         run = subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={folder}/callgrind.out.%p",
-                              sys.executable, __file__, _CHILD], capture_output=True, text=True)
+                              sys.executable, __file__, _CHILD, str(every)], capture_output=True, text=True)
         if run.returncode != 0:
             print(run.stdout + run.stderr)
             return 1

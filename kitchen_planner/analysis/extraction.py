@@ -518,6 +518,7 @@ class Extractor:
         self._sentence_text = ""
         self._longest_name = max((len(surface_key(w.name)) for w in self.lexicon.words), default=0)
         self._starts: dict[tuple[str, str], bool] = {}  # (key, surface) -> _may_start_code, past its part of speech
+        self._names_start: dict[tuple[str, str], bool] = {}  # (key, surface) -> a recipe name may start there
 
     def _food_mentions(self, morphemes, keys, surfaces, start):
         """The longest run of tokens from ``start`` (at most as long as the longest ingredient name) that
@@ -525,6 +526,13 @@ class Extractor:
         (tokens, word) or None.  A name is found by its key sequence, else by its folded spelling; runs
         stop growing as soon as no name starts with them, so the search is short at every token."""
         limit = self._longest_name
+        opens = self._names_start.get((keys[start], surfaces[start]))
+        if opens is None:  # whether a name's keys or spelling can start with this token, once per (key, surface)
+            surface = surfaces[start]
+            opens = self._names_start[keys[start], surface] = len(surface) <= limit and (
+                (keys[start],) in self._key_prefixes or surface_key(surface) in self._spelling_prefixes)
+        if not opens:
+            return None, None  # the search below would stop at its first token (most tokens)
         full = partial = None
         key_run: tuple[str, ...] = ()
         joined = ""
