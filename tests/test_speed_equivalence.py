@@ -6,6 +6,8 @@
   what it learnt of each run of surfaces, finds what looking up every run of every length finds;
 - the Sequencer's per-row tables (made once from the vocabulary) answer as parsing the rows did, and its
   conditional-marker pre-filter skips only items that have no marker;
+- (session 10) ``matches_at``'s automaton (spanautomaton.py) answers as ``search_at``'s walks at every start of
+  real sentences, warm or cold, cut short by the sentence's end, and after it starts afresh;
 - (session 8) the sentence-ending tables' particle-tail memo, the digit gate of the number patterns, the
   per-name walks of ingredient names and ``lookup_word``'s per-word answers give what computing afresh gives.
 """
@@ -55,13 +57,13 @@ class _SaysYes(dict):
 
 
 def _full_search(vocabulary: Vocabulary, keys, surfaces, start):
-    """matches_at without its shortcut: the same search on a vocabulary whose may_start_at, and the cache of its
-    answers, always say yes."""
+    """matches_at without its shortcut: the same walks (search_at) on a vocabulary whose may_start_at, and the cache
+    of its answers, always say yes."""
     original, answers = vocabulary.may_start_at, vocabulary._starts
     object.__setattr__(vocabulary, "may_start_at", lambda key, surface: True)
     object.__setattr__(vocabulary, "_starts", _SaysYes())
     try:
-        return vocabulary.matches_at(keys, surfaces, start)
+        return vocabulary.search_at(keys, surfaces, start)
     finally:
         object.__delattr__(vocabulary, "may_start_at")
         object.__setattr__(vocabulary, "_starts", answers)
@@ -263,3 +265,78 @@ def test_lookup_word_answers_once_per_word_as_looking_up_afresh():
         assert vocabulary.lookup_word(word) == vocabulary._lookup_word(word)
     assert any(vocabulary.lookup_word(word) for word in words) and not vocabulary.lookup_word("存在しない語")
     assert "_words" not in pickle.loads(pickle.dumps(vocabulary)).__getstate__()
+
+
+# -- session 10: the span search's automaton ---------------------------------------------------------------------
+
+def _dev_sentences(count: int) -> list[str]:
+    """Step sentences of the development recipes (../shared/recipes and tests/data/devset), ``count`` at most."""
+    from kitchen_planner.analysis.reader import read_recipe
+    from kitchen_planner.analysis.textnorm import split_sentences
+    from kitchen_planner.errors import KitchenPlannerError
+
+    root = Path(__file__).resolve().parents[1]
+    sentences: list[str] = []
+    for folder in (root.parent / "shared/recipes", root / "tests/data/devset"):
+        for path in sorted(folder.glob("*.txt")) if folder.is_dir() else ():
+            try:
+                recipe = read_recipe(path)
+            except KitchenPlannerError:
+                continue
+            sentences.extend(text for step in recipe.steps for text, _ in split_sentences(step.text))
+            if len(sentences) >= count:
+                return sentences[:count]
+    return sentences
+
+
+def _compare_automaton(vocabulary: Vocabulary, sentences) -> int:
+    """Assert matches_at == search_at at every start (and past the end) of each sentence, and of each sentence
+    cut before its last two tokens (a walk stopped by the end); returns how many starts found something."""
+    found = 0
+    for sentence in sentences:
+        morphemes = tokenize(sentence)
+        keys, surfaces = [m.key for m in morphemes], [m.surface for m in morphemes]
+        for cut in (len(keys), max(0, len(keys) - 2)):
+            for start in range(cut + 1):
+                fast = vocabulary.matches_at(keys[:cut], surfaces[:cut], start)
+                assert fast == vocabulary.search_at(keys[:cut], surfaces[:cut], start), (sentence, cut, start)
+                found += bool(fast)
+    return found
+
+
+def test_span_automaton_answers_as_the_walks():
+    from kitchen_planner.analysis.spanautomaton import SpanAutomaton
+
+    vocabulary = load_default_vocabulary()
+    sentences = list(_SENTENCES) + _dev_sentences(150)
+    object.__setattr__(vocabulary, "_automaton", SpanAutomaton(vocabulary))  # cold: every state made here
+    cold = _compare_automaton(vocabulary, sentences)
+    warm = _compare_automaton(vocabulary, sentences)  # warm: from the states the first pass made
+    assert cold == warm > 200
+    assert vocabulary._automaton._states > 100  # the answers came from the automaton's states
+
+
+def test_span_automaton_starts_afresh_past_its_limit(monkeypatch):
+    from kitchen_planner.analysis import spanautomaton
+
+    vocabulary = load_default_vocabulary()
+    monkeypatch.setattr(spanautomaton, "STATES_LIMIT", 7)
+    automaton = spanautomaton.SpanAutomaton(vocabulary)
+    object.__setattr__(vocabulary, "_automaton", automaton)
+    try:
+        assert _compare_automaton(vocabulary, _SENTENCES) > 10
+        assert 1 <= automaton._states <= 7 and len(automaton._starts) <= 7  # memory bounded
+    finally:
+        object.__setattr__(vocabulary, "_automaton", None)
+
+
+def test_span_automaton_returns_a_list_of_the_callers_own():
+    vocabulary = load_default_vocabulary()
+    morphemes = tokenize("フライパンにサラダ油を熱する。")
+    keys, surfaces = [m.key for m in morphemes], [m.surface for m in morphemes]
+    first = vocabulary.matches_at(keys, surfaces, 0)
+    assert first
+    first.clear()  # a caller changing its answer changes no later answer
+    assert vocabulary.matches_at(keys, surfaces, 0) == vocabulary.search_at(keys, surfaces, 0) != []
+    # keys and surfaces of unequal lengths (no sentence gives them) take the walks
+    assert vocabulary.matches_at(keys, surfaces[:2], 0) == vocabulary.search_at(keys, surfaces[:2], 0)

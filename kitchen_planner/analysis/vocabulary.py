@@ -43,6 +43,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from kitchen_planner.analysis.morphology import kanji_in, word_keys
+from kitchen_planner.analysis.spanautomaton import SpanAutomaton
 from kitchen_planner.analysis.textnorm import fold_width
 from kitchen_planner.errors import KitchenPlannerError, VocabularyError
 from kitchen_planner.paths import default_vocab_dir
@@ -89,7 +90,7 @@ def surface_key(text: str) -> str:
 #: What a Vocabulary caches (rows and shards decoded, rows made into entries, answers about starts of
 #: forms): never pickled.
 _ENTRY_CACHES = ("_blocks", "_opened", "_made", "_by_type", "_by_id", "_starts", "_begins", "_spellings",
-                 "_entries_of", "_words")
+                 "_entries_of", "_words", "_automaton")
 _STARTS_LIMIT = 200_000  # distinct tokens or texts answered; then started afresh
 
 #: One table row as the compiled index keeps it: (code type, id, word, variants, attributes, source).
@@ -146,6 +147,7 @@ class Vocabulary:
         object.__setattr__(self, "_spellings", {})
         object.__setattr__(self, "_entries_of", {})  # rows of one match -> their entries
         object.__setattr__(self, "_words", {})  # word -> lookup_word's answer
+        object.__setattr__(self, "_automaton", None)  # matches_at's automaton (spanautomaton.py), made when first asked
 
     def _row(self, row: int) -> RowTuple:
         """Row number ``row`` as a plain tuple (its block decoded once)."""
@@ -226,6 +228,18 @@ class Vocabulary:
 
     def matches_at(self, keys: list[str], surfaces: list[str], start: int) -> list[tuple[int, tuple[VocabEntry, ...]]]:
         """Every match starting at token ``start``, longest first: (number of tokens, entries).
+
+        :meth:`search_at`'s answer, from the automaton that makes each of its walks once per sequence of
+        tokens (spanautomaton.py).
+        """
+        automaton = self.__dict__.get("_automaton")
+        if automaton is None:
+            automaton = SpanAutomaton(self)
+            object.__setattr__(self, "_automaton", automaton)
+        return automaton.matches_at(keys, surfaces, start)
+
+    def search_at(self, keys: list[str], surfaces: list[str], start: int) -> list[tuple[int, tuple[VocabEntry, ...]]]:
+        """Every match starting at token ``start``, longest first: (number of tokens, entries), by walking.
 
         Compares UniDic lemma keys through the key index, and the folded spelling
         of the joined surfaces (so a word tokenised differently still meets).
