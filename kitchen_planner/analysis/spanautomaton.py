@@ -13,8 +13,9 @@ stays flat over any number of recipes); the answers are those of ``search_at``, 
 
 from __future__ import annotations
 
-#: States kept before the automaton starts afresh (each a few hundred bytes: some tens of MB at most).
-STATES_LIMIT = 200_000
+#: States kept before the automaton starts afresh (about 360 bytes each: 18 MB at most; one pass over the
+#: 219 development recipes makes about 6,500).
+STATES_LIMIT = 50_000
 
 
 class _State:
@@ -97,7 +98,7 @@ class SpanAutomaton:
         """Both walks of ``search_at`` one token further (the key walk first, then the spelling walk)."""
         vocabulary = self._vocabulary
         depth = state.depth + 1
-        by_length = dict(state.by_length)
+        by_length = state.by_length  # copied before a length is added (a state's own is never changed after)
         key_run = state.key_run
         if key_run is not None and depth <= vocabulary.max_tokens:
             key_run = key_run + (key,)
@@ -105,6 +106,7 @@ class SpanAutomaton:
             if ending is None:
                 key_run = None  # no form's key sequence starts with this run
             elif ending:
+                by_length = dict(by_length)
                 by_length[depth] = list(ending)
         else:
             key_run = None
@@ -117,7 +119,9 @@ class SpanAutomaton:
                     joined = None  # no form is spelled starting with this text
             else:
                 bucket = by_length.get(depth)
-                bucket = by_length[depth] = [] if bucket is None else bucket
+                if bucket is None:  # (else the key walk's list of this length, already this state's own)
+                    by_length = dict(by_length)
+                    bucket = by_length[depth] = []
                 bucket.extend(row for row in hits if row not in bucket)
         else:
             joined = None
