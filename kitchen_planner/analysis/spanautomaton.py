@@ -13,9 +13,10 @@ stays flat over any number of recipes); the answers are those of ``search_at``, 
 
 from __future__ import annotations
 
-#: States kept before the automaton starts afresh (about 360 bytes each: 18 MB at most; one pass over the
+#: States kept before the automaton starts afresh (about 360 bytes each: 7 MB at most, under the 16 MiB of
+#: bench_analysis.py's flat-memory test over distinct recipes; one pass over the
 #: 219 development recipes makes about 6,500).
-STATES_LIMIT = 50_000
+STATES_LIMIT = 20_000
 
 
 class _State:
