@@ -50,10 +50,13 @@ def test_library_matches_the_spec_table():
     rows = re.findall(r"^\| ([a-z_]+) \| .* \| ([^|]+) \|$", section, re.M)
     spec = {op: motion.strip() for op, motion in rows if op != "id"}
     assert spec, "no operation rows found in the spec"
-    # issue 10 gives cover (spec: none) a motion where a lid exists: the lid on or off
-    assert {op for op, motion in spec.items() if motion == "none"} == set(OPERATIONS_WITHOUT_MOTION) | {"cover"}
+    # issue 10 gives cover (spec: none) a motion where a lid exists: the lid on or off; season one where the task
+    # names its seasonings (planning/seasoning.py: they are sprinkled into the food's container); skim one where the
+    # kitchen has a ladle and a discard bowl (planning/skimming.py: the pot's surface ladled off into the bowl)
+    assert {op for op, motion in spec.items() if motion == "none"} == \
+        set(OPERATIONS_WITHOUT_MOTION) | {"cover", "season", "skim"}
     assert {op for op, motion in spec.items() if motion != "none"} == WITH_MOTION
-    assert "cover" in library.library_operations()
+    assert {"cover", "season", "skim"} <= library.library_operations()
 
 
 def test_pancake_primitives():

@@ -209,6 +209,17 @@ def small_bowl() -> Model:
         frames=bowl_frames(radius, height, wall, bottom, grasp_depth=0.015))
 
 
+def discard_bowl() -> Model:
+    """The bowl skimmed scum (アク) is emptied into: a wide, shallow bowl the ladle's cup pours into from above."""
+    radius, height, wall, bottom = 0.065, 0.05, 0.005, 0.005
+    return Model(
+        "discard_bowl", "Discard bowl for skimmed scum (アク): 0.13 m wide, 0.05 m deep; no vocabulary word, so "
+        "no recipe task puts food in it.",
+        [Link("body", container_shapes(radius, height, wall, segments=10, bottom=bottom),
+              (0.55, 0.55, 0.55, 1.0), mass=0.15)],
+        frames=bowl_frames(radius, height, wall, bottom, grasp_depth=0.015))
+
+
 #: The prep cup (m): narrower than the small bowl, for one or two prepared ingredients on an ingredient tray.
 PREP_CUP_RADIUS, PREP_CUP_HEIGHT, PREP_CUP_WALL = 0.035, 0.045, 0.005
 
@@ -701,7 +712,7 @@ def microwave() -> Model:
 
 
 MODELS = [vp6242, gripper, gripper_fingers, table, hot_plate, frying_pan, pot, mixing_bowl, small_bowl, prep_cup,
-          ingredient_tray, plate, whisk, ladle, turner, tongs, rubber_spatula, spoon, pot_lid, pan_lid, pancake,
+          discard_bowl, ingredient_tray, plate, whisk, ladle, turner, tongs, rubber_spatula, spoon, pot_lid, pan_lid, pancake,
           heatproof_dish, mug, ramekin, colander, baking_tray, microwave]
 
 

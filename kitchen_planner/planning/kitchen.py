@@ -33,7 +33,7 @@ from kitchen_planner.types import RecipeAnalysis
 BURNER_SURFACE_M = 0.035
 #: Distance ranges (m) from the robot's base axis for each model's reference point.
 PLACEMENT_RADIUS = {"hot_plate": (0.27, 0.33), "mixing_bowl": (0.21, 0.34), "plate": (0.21, 0.34),
-                    "small_bowl": (0.19, 0.42), "whisk": (0.24, 0.32), "ladle": (0.24, 0.32),
+                    "small_bowl": (0.19, 0.42), "discard_bowl": (0.21, 0.36), "whisk": (0.24, 0.32), "ladle": (0.24, 0.32),
                     "turner": (0.24, 0.32), "tongs": (0.24, 0.32), "rubber_spatula": (0.24, 0.32),
                     "spoon": (0.24, 0.32), "pot_lid": (0.30, 0.38), "pan_lid": (0.30, 0.38),
                     "prep_cup": (0.21, 0.42), "ingredient_tray": (0.22, 0.40),
@@ -80,10 +80,10 @@ CUP_MAX_INGREDIENTS = 2
 #: front.  (Measured, seed 0, 10 greedy placements each: the one-pot tests/data/fixtures/twenty_ingredients.txt fits
 #: everything 6 times with the tools first, never with them last; a two-burner twenty-ingredient kitchen gets
 #: further with them last.)
-CROWDED_ORDERS = ({"heater": 0, "appliance": 0, "tool": 1, "plate": 2, "lid": 2, "cookware": 2, "tray": 3,
-                   "ingredient_bowl": 4},
-                  {"heater": 0, "appliance": 0, "plate": 1, "lid": 1, "cookware": 1, "tray": 2, "ingredient_bowl": 3,
-                   "tool": 4})
+CROWDED_ORDERS = ({"heater": 0, "appliance": 0, "tool": 1, "plate": 2, "lid": 2, "cookware": 2, "discard": 2,
+                   "tray": 3, "ingredient_bowl": 4},
+                  {"heater": 0, "appliance": 0, "plate": 1, "lid": 1, "cookware": 1, "discard": 1, "tray": 2,
+                   "ingredient_bowl": 3, "tool": 4})
 #: Ingredient containers fill the table in sectors of this angle, the front one first (rad).
 RING_SECTOR_RAD = math.radians(60.0)
 
@@ -128,6 +128,7 @@ VIRTUAL_PIECES = (
     _Piece("spoon", "spoon"),
     _Piece("pot_lid", "pot_lid"),
     _Piece("pan_lid", "pan_lid"),
+    _Piece("discard_bowl", "discard_bowl"),  # skimmed scum is emptied into it (planning/skimming.py)
     # a second pot, for a step done while the first pot cooks on (煮込んでいる間に…ゆでる; objects.ObjectDatabase.entering)
     _Piece("pot_2", "pot", on="hot_plate"),
     # side-handled containers (a microwave is loaded with them) and the appliance the robot loads
@@ -253,6 +254,7 @@ def ingredient_groups_by_step(analysis: RecipeAnalysis, groups) -> tuple[tuple[s
 def needed_pieces(analysis: RecipeAnalysis, groups) -> tuple[_Piece, ...]:
     """The virtual kitchen's pieces the recipe names (its E, U and T words), those some executable task
     uses (implied cookware, default tools), and the burners under used cookware."""
+    from kitchen_planner.planning.skimming import task_uses
     from kitchen_planner.types import CodeType
 
     layout = _virtual_layout(VIRTUAL_PIECES, groups)
@@ -260,7 +262,7 @@ def needed_pieces(analysis: RecipeAnalysis, groups) -> tuple[_Piece, ...]:
     used: set[str] = set()
     for task in resolved:
         if task.executable:
-            used.update(n for n in (task.target, task.tool, task.heater, *task.sources) if n)
+            used.update(n for n in (task.target, task.tool, task.heater, *task.sources, *task_uses(task)) if n)
     database = snapshots[0]
     for _, task in analysis.tasks:
         default_tool = database.default_tool_for(task.operation)

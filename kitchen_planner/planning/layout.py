@@ -87,6 +87,8 @@ MODEL_ROLES = {
     "spoon": "tool",
     "pot_lid": "lid",
     "pan_lid": "lid",
+    # where skimmed scum goes (planning/skimming.py): no vocabulary word, so no task puts food in it
+    "discard_bowl": "discard",
     # side-handled containers (grasped from the side: they go into an appliance's front opening)
     "heatproof_dish": "cookware",
     "mug": "cookware",
@@ -107,6 +109,7 @@ FOOTPRINTS = {
     "pot": ((0.0, 0.0, 0.08), (0.13, 0.0, 0.03), (0.19, 0.0, 0.03)),
     "mixing_bowl": ((0.0, 0.0, 0.089),),
     "small_bowl": ((0.0, 0.0, 0.044),),
+    "discard_bowl": ((0.0, 0.0, 0.069),),
     "prep_cup": ((0.0, 0.0, 0.038),),
     "plate": ((0.0, 0.0, 0.094),),
     "whisk": ((-0.09, 0.0, 0.03), (-0.03, 0.0, 0.03), (0.03, 0.0, 0.03), (0.09, 0.0, 0.03),

@@ -21,8 +21,9 @@ import math
 from dataclasses import dataclass
 
 from kitchen_planner.planning.objects import (COVER_OPERATIONS, FLIP_OPERATIONS, HEATER_OPERATIONS, MIXING_OPERATIONS,
-                                             MOVING_OPERATIONS, OPERATIONS_WITHOUT_MOTION, TRANSFER_OPERATIONS,
-                                             WAIT_OPERATIONS, ResolvedTask, is_prerequisite, lid_moves, planning_table)
+                                             MOVING_OPERATIONS, OPERATIONS_WITHOUT_MOTION, SEASONING_OPERATIONS,
+                                             TRANSFER_OPERATIONS, WAIT_OPERATIONS, ResolvedTask, is_prerequisite, lid_moves, planning_table)
+from kitchen_planner.planning.skimming import SKIM_OPERATIONS
 from kitchen_planner.types import SkippedTask
 
 #: Held liquid containers stay within this tilt of upright until they pour (rad).
@@ -171,6 +172,8 @@ DEFAULT_WAIT_S = {"bake": 60.0, "boil": 120.0, "simmer": 300.0, "parboil": 180.0
 #: clearance bound (a set-down is not a task contact of clearance.py; the lid drops onto the rim when released).
 LID_ABOVE_RIM_M = 0.06
 LID_SEAT_M = 0.008
+#: Operations whose seasonings are shaken out of their tilted containers (a seasoning task sprinkles them).
+SHAKEN_OPERATIONS = frozenset({"sprinkle"}) | SEASONING_OPERATIONS
 #: Sprinkling: to-and-fro moves of the tilted container over the target, and their amplitude (m).
 SHAKE_COUNT = 4
 SHAKE_AMPLITUDE_M = 0.015
@@ -376,7 +379,7 @@ def _add_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primi
         ), held=source, keep_upright=True))
         tilt = KeyPose(f"tilt {source} over {target}", target, "rim", offset_m=(0.0, 0.0, 0.05), moving="spout",
                        orientation="tilt", angle_rad=POUR_TILT_RAD, fine=True, position_tolerance_m=0.02)
-        shakes = _shakes(source, target) if resolved.operation == "sprinkle" else ()
+        shakes = _shakes(source, target) if resolved.operation in SHAKEN_OPERATIONS else ()
         riding = frames.food_on(source) if frames is not None else None  # a body in the source slides out
         primitives.append(Primitive(pour_name, (tilt,) + shakes + (
             KeyPose(f"right {source}", target, "rim", offset_m=(0.0, 0.0, above), moving="spout",
@@ -525,35 +528,73 @@ def _ladle_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Pri
     primitives = list(_pick(tool))
     primitives.append(_lift(tool, upright=False))
     for source in resolved.sources:
-        primitives.append(Primitive("scoop", (  # into the pot, dip, out: a task contact of the ladle and the pot
-            KeyPose(f"{tool} above {source}", source, "rim", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="tip",
-                    orientation="flat", angle_rad=LADLE_HANDLE_ELEVATION_RAD),
-            KeyPose(f"{tool} dip in {source}", source, "centre", offset_m=(0.0, 0.0, LADLE_DIP_M), moving="tip",
-                    orientation="flat", angle_rad=LADLE_HANDLE_ELEVATION_RAD, fine=True,
-                    position_tolerance_m=_dip_tolerance_m(frames, source)),
-            KeyPose(f"{tool} out of {source}", source, "rim", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="tip",
-                    orientation="flat", angle_rad=LADLE_CARRY_TILT_RAD, fine=True),
-        ), held=tool))
-        out_of = frames.height(source, "rim") if frames is not None else None
-        over = frames.height(target, "centre") if frames is not None else None
-        level = ()
-        if out_of is not None and over is not None and out_of - over > LADLE_LEVEL_STEP_M:
-            # out of a tall pot: across at the height it came out at, then down (not diagonally past the bowls)
-            level = (KeyPose(f"{tool} carried level over {target}", target, "centre",
-                             offset_m=(0.0, 0.0, out_of - over + ABOVE_RIM_M), moving="tip", orientation="flat",
-                             angle_rad=LADLE_CARRY_TILT_RAD),)
-        primitives.append(Primitive("move", level + (  # full: the cup level as a held container is upright
-            KeyPose(f"{tool} over {target}", target, "centre", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="tip",
-                    orientation="flat", angle_rad=LADLE_CARRY_TILT_RAD),
-        ), held=tool, keep_upright=True, upright_limit_rad=UPRIGHT_LIMIT_RAD))
-        primitives.append(Primitive("pour", (
-            KeyPose(f"tilt {tool} over {target}", target, "centre", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="tip",
-                    orientation="tool_tilt", angle_rad=math.radians(80.0), fine=True, position_tolerance_m=0.02),
-            KeyPose(f"right {tool}", target, "centre", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="tip",
-                    orientation="flat", angle_rad=LADLE_HANDLE_ELEVATION_RAD, fine=True, position_tolerance_m=0.02),
-        ), held=tool))
+        dip = KeyPose(f"{tool} dip in {source}", source, "centre", offset_m=(0.0, 0.0, LADLE_DIP_M), moving="tip",
+                      orientation="flat", angle_rad=LADLE_HANDLE_ELEVATION_RAD, fine=True,
+                      position_tolerance_m=_dip_tolerance_m(frames, source))
+        primitives.extend(_ladled_over(tool, source, dip, target, frames))
     primitives.extend(_put_back(tool))
     primitives.extend(_food_appears(resolved, frames))
+    return primitives
+
+
+def _ladled_over(tool: str, source: str, dip: KeyPose, target: str, frames: FrameQuery | None) -> list[Primitive]:
+    """The held ladle into ``source`` to ``dip``, out, carried with its cup level over ``target`` (across at the
+    height it came out at first, out of a tall pot), tilted there and righted."""
+    primitives = [Primitive("scoop", (  # into the pot, dip, out: a task contact of the ladle and the pot
+        KeyPose(f"{tool} above {source}", source, "rim", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="tip",
+                orientation="flat", angle_rad=LADLE_HANDLE_ELEVATION_RAD),
+        dip,
+        KeyPose(f"{tool} out of {source}", source, "rim", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="tip",
+                orientation="flat", angle_rad=LADLE_CARRY_TILT_RAD, fine=True),
+    ), held=tool)]
+    out_of = frames.height(source, "rim") if frames is not None else None
+    over = frames.height(target, "centre") if frames is not None else None
+    level = ()
+    if out_of is not None and over is not None and out_of - over > LADLE_LEVEL_STEP_M:
+        # out of a tall pot: across at the height it came out at, then down (not diagonally past the bowls)
+        level = (KeyPose(f"{tool} carried level over {target}", target, "centre",
+                         offset_m=(0.0, 0.0, out_of - over + ABOVE_RIM_M), moving="tip", orientation="flat",
+                         angle_rad=LADLE_CARRY_TILT_RAD),)
+    primitives.append(Primitive("move", level + (  # full: the cup level as a held container is upright
+        KeyPose(f"{tool} over {target}", target, "centre", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="tip",
+                orientation="flat", angle_rad=LADLE_CARRY_TILT_RAD),
+    ), held=tool, keep_upright=True, upright_limit_rad=UPRIGHT_LIMIT_RAD))
+    primitives.append(Primitive("pour", (
+        KeyPose(f"tilt {tool} over {target}", target, "centre", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="tip",
+                orientation="tool_tilt", angle_rad=math.radians(80.0), fine=True, position_tolerance_m=0.02),
+        KeyPose(f"right {tool}", target, "centre", offset_m=(0.0, 0.0, ABOVE_RIM_M), moving="tip",
+                orientation="flat", angle_rad=LADLE_HANDLE_ELEVATION_RAD, fine=True, position_tolerance_m=0.02),
+    ), held=tool))
+    return primitives
+
+
+#: A skimming ladle's cup (its tip frame) dips this far below the rim of the container it skims (m): at the
+#: surface of a pot filled to about three quarters (the model pot is 0.094 m deep inside: 25 mm under its rim is
+#: 69 mm above its floor, about where the scooping dip LADLE_DIP_M goes, so the same reach and tolerance serve).
+SKIM_BELOW_RIM_M = 0.025
+
+
+def skim_dip_height_m(frames: FrameQuery | None, container: str) -> float:
+    """Height (m) of a skimming ladle's tip above ``container``'s centre frame (its inner floor): SKIM_BELOW_RIM_M
+    under the rim, never below the scooping dip LADLE_DIP_M; LADLE_DIP_M when the depth is unknown."""
+    depth = frames.vertical_distance(container, "centre", "rim") if frames is not None else None
+    return LADLE_DIP_M if depth is None else max(LADLE_DIP_M, depth - SKIM_BELOW_RIM_M)
+
+
+def _skim_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primitive]:
+    """アクを取る: grab the ladle, dip its cup at the surface of the container's liquid, carry it level over the
+    discard bowl, empty it there, put the ladle back (planning/skimming.py)."""
+    tool, container, discard = resolved.tool, resolved.target, getattr(resolved, "discard", None)
+    if discard is None:
+        raise ValueError(f"step {resolved.step}: skim has no bowl to empty the scum into")
+    primitives = list(_pick(tool))
+    primitives.append(_lift(tool, upright=False))
+    dip = KeyPose(f"{tool} skims the surface in {container}", container, "centre",
+                  offset_m=(0.0, 0.0, skim_dip_height_m(frames, container)), moving="tip", orientation="flat",
+                  angle_rad=LADLE_HANDLE_ELEVATION_RAD, fine=True,
+                  position_tolerance_m=_dip_tolerance_m(frames, container))
+    primitives.extend(_ladled_over(tool, container, dip, discard, frames))
+    primitives.extend(_put_back(tool))
     return primitives
 
 
@@ -724,7 +765,7 @@ def task_motion(resolved: ResolvedTask, frames: FrameQuery | None = None) -> Tas
     if op in COVER_OPERATIONS:
         if not lid_off and not lid_on:
             raise ValueError(f"step {resolved.step}: {op} moves no lid")
-    elif op in MOVING_OPERATIONS:
+    elif op in MOVING_OPERATIONS or op in SEASONING_OPERATIONS:
         if resolved.heat is not None and resolved.heater is not None:
             primitives.append(Primitive("change", change=f"{resolved.heater}={resolved.heat}"))
         if resolved.tool is not None and frames is not None and frames.has_frame(resolved.tool, "tip"):
@@ -738,6 +779,8 @@ def task_motion(resolved: ResolvedTask, frames: FrameQuery | None = None) -> Tas
         primitives.extend(_mix_motion(resolved, frames))
     elif op in FLIP_OPERATIONS:
         primitives.extend(_flip_motion(resolved, frames))
+    elif op in SKIM_OPERATIONS:
+        primitives.extend(_skim_motion(resolved, frames))
     elif op in TRANSFER_OPERATIONS:
         if _scoops(resolved.tool, frames):  # served out with a ladle: scooped, carried level, poured
             primitives.extend(_ladle_motion(resolved, frames))
@@ -757,7 +800,7 @@ def task_motion(resolved: ResolvedTask, frames: FrameQuery | None = None) -> Tas
 
 def library_operations() -> frozenset[str]:
     """Operation ids the library has a motion for (every spec operation whose motion is not `none`)."""
-    return (MOVING_OPERATIONS | MIXING_OPERATIONS | FLIP_OPERATIONS | TRANSFER_OPERATIONS | HEATER_OPERATIONS
+    return (MOVING_OPERATIONS | SEASONING_OPERATIONS | SKIM_OPERATIONS | MIXING_OPERATIONS | FLIP_OPERATIONS | TRANSFER_OPERATIONS | HEATER_OPERATIONS
             | WAIT_OPERATIONS | COVER_OPERATIONS)
 
 

@@ -85,9 +85,12 @@ if TYPE_CHECKING:  # pragma: no cover
 
 #: Operations whose spec motion (section 3) is ``none``: recognised, never executed.
 OPERATIONS_WITHOUT_MOTION = frozenset({
-    "microwave", "deep_fry", "drain", "skim", "cut", "trim", "wipe", "spread",
-    "shape", "peel", "grate", "crush", "knead", "wash", "crack", "wrap", "season",
+    "microwave", "deep_fry", "drain", "cut", "trim", "wipe", "spread",
+    "shape", "peel", "grate", "crush", "knead", "wash", "crack", "wrap",
 })
+#: Operations that put the seasonings they name into the food's container (planning/seasoning.py: season, whose
+#: spec motion is none, done by the robot when the task names its seasonings, a person's task otherwise).
+SEASONING_OPERATIONS = frozenset({"season"})
 #: Operations that move food from sources into a target.
 MOVING_OPERATIONS = frozenset({"add", "pour", "sprinkle"})
 #: Operations that work a container's contents with a tool.
@@ -127,6 +130,7 @@ PLANNING_TABLES = {
     "content_parts.tsv": ("word", "part", "example", "source"),
     "food_wholes.tsv": ("word", "whole", "example", "source"),
     "loaded_appliances.tsv": ("word", "model", "operations", "containers", "power", "example", "source"),
+    "skimming.tsv": ("container", "tool", "discard", "example", "source"),
 }
 #: Which part of a cooked dish's contents a word names (content_parts.tsv): the ``solid`` pieces (具材: the foods,
 #: F codes) or the ``liquid`` they cooked in (煮汁, スープ: water, stock and seasonings, A codes).
@@ -271,7 +275,7 @@ def _upcoming_heater_operations(analysis: RecipeAnalysis) -> tuple[tuple[tuple[i
 
 
 #: Operations that put a seasoning they name into something (a heater operation puts in the oil it heats).
-_PUTTING_IN = MOVING_OPERATIONS | (HEATER_OPERATIONS - {"heat_off"})
+_PUTTING_IN = MOVING_OPERATIONS | SEASONING_OPERATIONS | (HEATER_OPERATIONS - {"heat_off"})
 
 
 def _seasonings_put_in_twice(analysis: RecipeAnalysis, ingredient_of) -> tuple[str, ...]:
@@ -897,7 +901,7 @@ class ObjectDatabase:
             database = database.set_heat(resolved.heater, resolved.heat)
         if resolved.sources and (op in MIXING_OPERATIONS or op in HEATER_OPERATIONS):
             database = database.move_contents(resolved.sources, resolved.target, resolved.foods, op, parts_of(resolved))
-        if op in MOVING_OPERATIONS or op in TRANSFER_OPERATIONS:
+        if op in MOVING_OPERATIONS or op in TRANSFER_OPERATIONS or op in SEASONING_OPERATIONS:
             database = database.move_contents(resolved.sources, resolved.target, resolved.foods, op, parts_of(resolved))
             if resolved.tool:
                 database = database.mark(resolved.tool, op)
@@ -1344,7 +1348,7 @@ class _Resolver:
         op = resolved.operation
         reached = []
         if op in MOVING_OPERATIONS or op in MIXING_OPERATIONS or op in FLIP_OPERATIONS or op in TRANSFER_OPERATIONS \
-                or ((op in HEATER_OPERATIONS or op in WAIT_OPERATIONS) and resolved.sources):
+                or op in SEASONING_OPERATIONS or ((op in HEATER_OPERATIONS or op in WAIT_OPERATIONS) and resolved.sources):
             reached = [n for n in (*resolved.sources, resolved.target) if n]
         pairs = tuple(dict.fromkeys((lid, n) for n in reached if (lid := self.db.lid_covering(n)) is not None))
         if not pairs:
@@ -1476,6 +1480,14 @@ class _Resolver:
             if op in ("heat", "heat_off") and not self.task.of_type(CodeType.A, CodeType.F):
                 return self.fail(f"{why}; a person sets it: {DURING_COOKING}")  # オーブンを予熱する: the appliance alone
             return self.resolve_prerequisite(why, place=appliance)
+        if op in SEASONING_OPERATIONS:
+            from kitchen_planner.planning.seasoning import resolve_season
+
+            return resolve_season(self)
+        if op == "skim":  # planning/skimming.py: the ladle at the pot's surface, emptied into the discard bowl
+            from kitchen_planner.planning.skimming import resolve_skim
+
+            return resolve_skim(self)
         if op in OPERATIONS_WITHOUT_MOTION:
             return self.resolve_prerequisite()
         if op in MOVING_OPERATIONS:

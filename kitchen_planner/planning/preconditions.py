@@ -29,7 +29,7 @@ if TYPE_CHECKING:  # pragma: no cover
 TOOL_USES = {
     "turner": frozenset({"flip", "transfer", "serve", "stir_fry", "mix", "dissolve"}),
     "whisk": frozenset({"mix", "whisk", "dissolve"}),
-    "ladle": frozenset({"add", "pour", "transfer", "serve", "mix", "dissolve", "stir_fry", "simmer"}),
+    "ladle": frozenset({"add", "pour", "transfer", "serve", "mix", "dissolve", "stir_fry", "simmer", "skim"}),
     "tongs": frozenset({"mix", "stir_fry", "transfer", "serve", "flip"}),
     "rubber_spatula": frozenset({"mix", "dissolve", "stir_fry", "transfer", "serve"}),
     "spoon": frozenset({"mix", "dissolve", "add", "pour", "sprinkle", "serve"}),
@@ -133,6 +133,36 @@ def _moving(database, task):
     return None
 
 
+def _season(database, task):
+    """Named seasonings (A-coded ingredients, each from a container of its own) into a container already holding
+    the food they season (planning/seasoning.py)."""
+    reason = _holds_food(database, task.target, "season")
+    if reason:
+        return reason
+    codes = dict(database.ingredient_codes)
+    unseasoning = [food for food in task.foods if not codes.get(food, "F").startswith("A")]
+    if unseasoning:
+        return f"{', '.join(unseasoning)} {'is' if len(unseasoning) == 1 else 'are'} not a seasoning (A) to season with"
+    return _moving(database, task)
+
+
+def _skim(database, task):
+    """A container on a heater that is on, holding food with the liquid it cooks in (an A-coded ingredient), not
+    covered; a tool that scoops; a discard bowl for the scum (planning/skimming.py)."""
+    reason = _holds_food(database, task.target, "skim") or _heated_on(database, task)
+    if reason:
+        return reason
+    codes = dict(database.ingredient_codes)
+    if not any(codes.get(food, "F").startswith("A") for food in database.object(task.target).contents):
+        return f"{_label(database, task.target)} holds no liquid to skim (only {', '.join(database.object(task.target).contents)})"
+    if database.lid_covering(task.target) is not None:
+        return f"{_label(database, task.target)} is covered: its surface cannot be skimmed"
+    discard = getattr(task, "discard", None)
+    if discard is None or discard not in {o.name for o in database.objects}:
+        return "skim needs a bowl for the scum and none is given"
+    return _tool_check(database, task, "a ladle")
+
+
 def _transfer(database, task):
     reason = _moving(database, task)
     if reason:
@@ -185,8 +215,9 @@ _CHECKS = {
     "flip": _flip,
     "mix": _mix, "whisk": _mix, "dissolve": _mix,
     "stir_fry": _stir_fry,
-    "add": _moving, "pour": _moving, "sprinkle": _moving,
+    "add": _moving, "pour": _moving, "sprinkle": _moving, "season": _season,
     "transfer": _transfer, "serve": _transfer,
+    "skim": _skim,
     "bake": _heater, "boil": _heater, "simmer": _heater, "parboil": _heater, "steam": _heater,
     "heat": _heater, "heat_off": _heater,
 }
