@@ -506,12 +506,13 @@ def test_a_food_part_named_alone_is_of_the_food_the_step_just_prepared():
 
 
 def test_an_operation_without_motion_on_food_cooking_is_skipped_as_a_persons_task_during_cooking():
-    """「煮立ったらアクを取る」 names no food: it is the pot's; a person skims during cooking, never before."""
-    recipe = analysis("r", ["水", "人参"], [[["add", "A:水", "F:人参", "E:鍋"], ["boil"], ["skim"]]])
+    """「煮えたらつぶす」 names no food: it is the pot's; a person crushes it during cooking, never before (skim, the
+    example here before session 10, is a robot motion now: tests/test_skim.py)."""
+    recipe = analysis("r", ["水", "人参"], [[["add", "A:水", "F:人参", "E:鍋"], ["boil"], ["crush"]]])
     resolved, _ = composed_resolution(recipe)
-    skim = resolved[-1]
-    assert not skim.executable and not is_prerequisite(skim)
-    assert "already in pot" in skim.reason and "during cooking" in skim.reason
+    crush = resolved[-1]
+    assert not crush.executable and not is_prerequisite(crush)
+    assert "already in pot" in crush.reason and "during cooking" in crush.reason
 
 
 def test_a_mix_naming_no_container_after_something_was_plated_works_the_pot_not_the_plate():
