@@ -454,30 +454,6 @@ def pan_lid() -> Model:
                0.108)
 
 
-def hot_plate_lid() -> Model:
-    """The hot plate's domed lid (ホットプレートの蓋): a top over four walls that stand on the griddle's lip (the walls
-    0.008 m thick, centred on the lip's boxes), 0.035 m tall inside, so the food on the griddle (a 0.01 m pancake)
-    is well under it; a bar knob on top.  The ``rim`` frame (the seat, the walls' bottom centre) goes on the hot
-    plate's ``rim`` frame (the lip's top) to cover it; grasped from above across the knob (along body x)."""
-    length, width, wall, height, top = 0.26, 0.22, 0.008, 0.035, 0.006
-    knob_height, knob_radius, knob_half = height + top + 0.025, 0.008, 0.02
-    z = CLEARANCE + height / 2
-    shapes = []
-    for sign in (-1, 1):
-        shapes.append(Shape("box", (length, wall, height), (0, sign * (width / 2 - wall / 2), z, 0, 0, 0)))
-        shapes.append(Shape("box", (wall, width - 2 * wall, height), (sign * (length / 2 - wall / 2), 0, z, 0, 0, 0)))
-    shapes.append(Shape("box", (length, width, top), (0, 0, CLEARANCE + height + top / 2, 0, 0, 0)))
-    shapes.append(capsule_between((0, 0, CLEARANCE + height + top), (0, 0, knob_height - knob_radius), 0.006))
-    shapes.append(capsule_between((-knob_half, 0, knob_height), (knob_half, 0, knob_height), knob_radius))
-    return Model(
-        "hot_plate_lid", "Lid of the hot plate (ホットプレートの蓋): 0.26 x 0.22 m, walls 0.035 m tall on the "
-        "griddle's lip, a bar knob on top.",
-        [Link("body", shapes, (0.70, 0.72, 0.76, 1.0), mass=0.5)],
-        frames={"rim": ("body", (0, 0, 0, 0, 0, 0)),  # the seat: on the hot plate's rim frame when it covers it
-                "handle": ("body", (0, 0, knob_height, 0, 0, 0)),
-                "grasp": ("body", (0, 0, knob_height, PI, 0, 0))})
-
-
 def table() -> Model:
     size, thickness = 1.0, 0.04
     return Model(
@@ -736,7 +712,7 @@ def microwave() -> Model:
 
 
 MODELS = [vp6242, gripper, gripper_fingers, table, hot_plate, frying_pan, pot, mixing_bowl, small_bowl, prep_cup,
-          discard_bowl, ingredient_tray, plate, whisk, ladle, turner, tongs, rubber_spatula, spoon, pot_lid, pan_lid, hot_plate_lid, pancake,
+          discard_bowl, ingredient_tray, plate, whisk, ladle, turner, tongs, rubber_spatula, spoon, pot_lid, pan_lid, pancake,
           heatproof_dish, mug, ramekin, colander, baking_tray, microwave]
 
 

@@ -36,7 +36,6 @@ PLACEMENT_RADIUS = {"hot_plate": (0.27, 0.33), "mixing_bowl": (0.21, 0.34), "pla
                     "small_bowl": (0.19, 0.42), "discard_bowl": (0.21, 0.36), "whisk": (0.24, 0.32), "ladle": (0.24, 0.32),
                     "turner": (0.24, 0.32), "tongs": (0.24, 0.32), "rubber_spatula": (0.24, 0.32),
                     "spoon": (0.24, 0.32), "pot_lid": (0.30, 0.38), "pan_lid": (0.30, 0.38),
-                    "hot_plate_lid": (0.30, 0.38),
                     "prep_cup": (0.21, 0.42), "ingredient_tray": (0.22, 0.40),
                     "heatproof_dish": (0.35, 0.39), "mug": (0.32, 0.40), "ramekin": (0.32, 0.40),
                     "colander": (0.21, 0.34), "baking_tray": (0.24, 0.32), "microwave": (0.36, 0.38)}
@@ -129,7 +128,6 @@ VIRTUAL_PIECES = (
     _Piece("spoon", "spoon"),
     _Piece("pot_lid", "pot_lid"),
     _Piece("pan_lid", "pan_lid"),
-    _Piece("hot_plate_lid", "hot_plate_lid"),
     _Piece("discard_bowl", "discard_bowl"),  # skimmed scum is emptied into it (planning/skimming.py)
     # a second pot, for a step done while the first pot cooks on (煮込んでいる間に…ゆでる; objects.ObjectDatabase.entering)
     _Piece("pot_2", "pot", on="hot_plate"),

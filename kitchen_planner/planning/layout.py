@@ -87,7 +87,6 @@ MODEL_ROLES = {
     "spoon": "tool",
     "pot_lid": "lid",
     "pan_lid": "lid",
-    "hot_plate_lid": "lid",
     # where skimmed scum goes (planning/skimming.py): no vocabulary word, so no task puts food in it
     "discard_bowl": "discard",
     # side-handled containers (grasped from the side: they go into an appliance's front opening)
@@ -122,7 +121,6 @@ FOOTPRINTS = {
     "spoon": ((-0.09, 0.0, 0.03), (-0.03, 0.0, 0.03), (0.03, 0.0, 0.03), (0.07, 0.0, 0.03)),
     "pot_lid": ((0.0, 0.0, 0.092),),
     "pan_lid": ((0.0, 0.0, 0.112),),
-    "hot_plate_lid": ((-0.065, -0.055, 0.086), (-0.065, 0.055, 0.086), (0.065, -0.055, 0.086), (0.065, 0.055, 0.086)),
     "heatproof_dish": ((0.0, 0.0, 0.079), (-0.095, 0.0, 0.025)),
     "mug": ((0.0, 0.0, 0.047), (-0.06, 0.0, 0.022)),
     "ramekin": ((0.0, 0.0, 0.044), (-0.058, 0.0, 0.022)),
