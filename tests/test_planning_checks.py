@@ -267,3 +267,32 @@ def test_a_polyline_that_fails_the_dense_check_is_explored_again_at_the_check_st
     assert steps == [options.rrt_step_rad, options.check_step_rad]
     assert checks == [options.check_step_rad, options.check_step_rad]
     assert result.method == "rrt-path" and result.waypoints[1][0] == pytest.approx(0.25 + 0.2)
+
+
+def test_a_layout_that_passed_validation_is_not_checked_again_and_a_refused_one_is(monkeypatch):
+    """validate_layout remembers the layouts it passed (the composer's and the planner's checks of one kitchen):
+    an equal layout is passed without its checks; a layout that fails is refused every time."""
+    from kitchen_planner.errors import SceneError
+    from kitchen_planner.planning import scene as scene_module
+
+    checked = []
+    monkeypatch.setattr(scene_module, "_VALID_LAYOUTS", set())
+    monkeypatch.setattr(scene_module, "_check_layout", lambda layout: checked.append(layout))
+    layout = load_layout()
+    scene_module.validate_layout(layout)
+    scene_module.validate_layout(load_layout())  # equal, not the same object
+    assert checked == [layout]
+    moved = layout.with_poses({"mixing_bowl": (*layout.object("mixing_bowl").pose[:2], 0.3, 0.0)})
+    scene_module.validate_layout(moved)  # another kitchen: checked
+    assert checked == [layout, moved]
+
+    def refuse(layout):
+        checked.append(layout)
+        raise SceneError("refused", code="E510")
+
+    monkeypatch.setattr(scene_module, "_check_layout", refuse)
+    other = layout.with_poses({"mixing_bowl": (*layout.object("mixing_bowl").pose[:2], 0.4, 0.0)})
+    for _ in range(2):
+        with pytest.raises(SceneError):
+            scene_module.validate_layout(other)
+    assert checked[-2:] == [other, other]

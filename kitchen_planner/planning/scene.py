@@ -600,6 +600,13 @@ def reach_targets(layout: Layout, scene: KitchenScene) -> list[tuple[str, str, R
     return targets + loading_reach_targets(layout, scene)
 
 
+#: Layouts :func:`validate_layout` has passed in this process (the kitchen composer validates the layout it composes,
+#: then the planner validates it again before planning: a second scene build and every reach solve again).
+_VALID_LAYOUTS: set[Layout] = set()
+#: How many passed layouts are remembered (cleared when full).
+VALID_LAYOUTS_KEPT = 64
+
+
 def validate_layout(layout: Layout) -> None:
     """Refuse a layout that cannot be planned in, naming the object (SceneError E510..E513).
 
@@ -607,8 +614,24 @@ def validate_layout(layout: Layout) -> None:
     E512); the robot colliding at home (E512); every object's grasp frame, and the point
     WORKING_HEIGHT above each container's / heater's centre with the tool pointing down, reachable
     by the arm (a reach bound from spec/robot.md, then an IK solve; E511); and every grasp
-    reachable without collision (E514: a neighbour in the fingers' way).
+    reachable without collision (E514: a neighbour in the fingers' way).  A layout equal to one that passed
+    before in this process (the same objects, models, poses and gripper: the checks depend on nothing else) is
+    not checked again; a refused one is checked each time.
     """
+    try:
+        if layout in _VALID_LAYOUTS:
+            return
+    except TypeError:  # an unhashable layout (a list where a tuple belongs): checked, not remembered
+        _check_layout(layout)
+        return
+    _check_layout(layout)
+    if len(_VALID_LAYOUTS) >= VALID_LAYOUTS_KEPT:
+        _VALID_LAYOUTS.clear()
+    _VALID_LAYOUTS.add(layout)
+
+
+def _check_layout(layout: Layout) -> None:
+    """:func:`validate_layout`'s checks."""
     _check_overlaps(layout)
     scene = build_scene(layout)
     if not scene.is_collision_free(scene.q_home):
