@@ -61,6 +61,8 @@ GRIP_TIME_S = 0.5
 #: Objects are set down this far above where they stood, so that IK tolerance never presses them into
 #: their support (m).
 PLACE_CLEARANCE_M = 0.003
+#: Scenes with nothing held kept for kitchen states met again (RecipePlanner._rebuild_scenes; cleared when full).
+BASE_SCENES_KEPT = 8
 #: Poses a second of a carried food body's track (Plan.foods, drawn by the viewer).
 FOOD_SAMPLES_PER_S = 10
 #: A held object is set down within this rotation of where it stood (rad).
@@ -264,6 +266,7 @@ class RecipePlanner:
         self.food = FoodTracker()  # food bodies: a pancake poured on the hot plate, turned over, served
         self.frames = _FrameQuery(self.reference, planner=self)
         self._held_scenes: dict[str, KitchenScene] = {}
+        self._base_scenes: dict[tuple, KitchenScene] = {}  # kitchen state -> its scene with nothing held
         self._placements: dict[str, _Placement] = {}
         self._released: dict[str, RigidTransform] = {}  # object -> X_WO where the gripper last let go of it
         self.task_deadline: float | None = None  # time.perf_counter() at which the task being planned runs out
@@ -333,9 +336,20 @@ class RecipePlanner:
         self._rebuild_scenes()
 
     def _rebuild_scenes(self) -> None:
-        """The collision scenes again, with the food bodies where they are now."""
-        self.base = build_scene(self.current_layout, collision_padding=self.options.collision_padding_m,
-                                foods=self.food.scene_bodies(None))
+        """The collision scenes again, with the food bodies where they are now.  The scene with nothing held is
+        kept for each state of the kitchen (objects and food bodies where they are): a state met again (a task
+        abandoned at its checkpoint, a food body taken up and set back) takes the scene built for it."""
+        foods = self.food.scene_bodies(None)
+        key = (self.current_layout, tuple((f.name, f.model_url, _pose_bytes(f.X_WF), f.carried_by, _pose_bytes(f.X_HF))
+                                          for f in foods))
+        kept = self._base_scenes
+        scene = kept.get(key)
+        if scene is None:
+            scene = build_scene(self.current_layout, collision_padding=self.options.collision_padding_m, foods=foods)
+            if len(kept) >= BASE_SCENES_KEPT:
+                kept.clear()
+            kept[key] = scene
+        self.base = scene
         self._held_scenes.clear()
 
     def scene_for(self, held: str | None) -> KitchenScene:
@@ -789,6 +803,11 @@ def _retime_within_limits(scene, path, options: TrajectoryOptions) -> tuple[np.n
             continue
         return times, positions
     return None
+
+
+def _pose_bytes(X: RigidTransform | None) -> bytes | None:
+    """A pose's 4 x 4 matrix as bytes (a key: equal exactly when the poses are), None for None."""
+    return None if X is None else X.GetAsMatrix4().tobytes()
 
 
 def _readonly(array: np.ndarray) -> np.ndarray:
