@@ -296,3 +296,22 @@ def test_a_layout_that_passed_validation_is_not_checked_again_and_a_refused_one_
         with pytest.raises(SceneError):
             scene_module.validate_layout(other)
     assert checked[-2:] == [other, other]
+
+
+def test_the_scene_with_nothing_held_is_taken_again_for_a_kitchen_state_met_before():
+    """RecipePlanner._rebuild_scenes: the same objects and food bodies where they were take the scene built for them;
+    an object set down elsewhere gets a scene of its own, with the object where it now is."""
+    planner = RecipePlanner(load_layout(), PlannerOptions())
+    planner._rebuild_scenes()
+    first = planner.base
+    planner._rebuild_scenes()
+    assert planner.base is first
+    layout = planner.current_layout
+    x, y, z, yaw = layout.object("mixing_bowl").pose
+    planner._use_layout(layout.with_poses({"mixing_bowl": (x + 0.01, y, z, yaw)}))
+    moved = planner.base
+    assert moved is not first
+    assert moved.frame_pose("mixing_bowl", "body").translation()[0] == pytest.approx(
+        first.frame_pose("mixing_bowl", "body").translation()[0] + 0.01)
+    planner._use_layout(layout)
+    assert planner.base is first
