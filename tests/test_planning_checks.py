@@ -267,3 +267,51 @@ def test_a_polyline_that_fails_the_dense_check_is_explored_again_at_the_check_st
     assert steps == [options.rrt_step_rad, options.check_step_rad]
     assert checks == [options.check_step_rad, options.check_step_rad]
     assert result.method == "rrt-path" and result.waypoints[1][0] == pytest.approx(0.25 + 0.2)
+
+
+def test_a_layout_that_passed_validation_is_not_checked_again_and_a_refused_one_is(monkeypatch):
+    """validate_layout remembers the layouts it passed (the composer's and the planner's checks of one kitchen):
+    an equal layout is passed without its checks; a layout that fails is refused every time."""
+    from kitchen_planner.errors import SceneError
+    from kitchen_planner.planning import scene as scene_module
+
+    checked = []
+    monkeypatch.setattr(scene_module, "_VALID_LAYOUTS", set())
+    monkeypatch.setattr(scene_module, "_check_layout", lambda layout: checked.append(layout))
+    layout = load_layout()
+    scene_module.validate_layout(layout)
+    scene_module.validate_layout(load_layout())  # equal, not the same object
+    assert checked == [layout]
+    moved = layout.with_poses({"mixing_bowl": (*layout.object("mixing_bowl").pose[:2], 0.3, 0.0)})
+    scene_module.validate_layout(moved)  # another kitchen: checked
+    assert checked == [layout, moved]
+
+    def refuse(layout):
+        checked.append(layout)
+        raise SceneError("refused", code="E510")
+
+    monkeypatch.setattr(scene_module, "_check_layout", refuse)
+    other = layout.with_poses({"mixing_bowl": (*layout.object("mixing_bowl").pose[:2], 0.4, 0.0)})
+    for _ in range(2):
+        with pytest.raises(SceneError):
+            scene_module.validate_layout(other)
+    assert checked[-2:] == [other, other]
+
+
+def test_the_scene_with_nothing_held_is_taken_again_for_a_kitchen_state_met_before():
+    """RecipePlanner._rebuild_scenes: the same objects and food bodies where they were take the scene built for them;
+    an object set down elsewhere gets a scene of its own, with the object where it now is."""
+    planner = RecipePlanner(load_layout(), PlannerOptions())
+    planner._rebuild_scenes()
+    first = planner.base
+    planner._rebuild_scenes()
+    assert planner.base is first
+    layout = planner.current_layout
+    x, y, z, yaw = layout.object("mixing_bowl").pose
+    planner._use_layout(layout.with_poses({"mixing_bowl": (x + 0.01, y, z, yaw)}))
+    moved = planner.base
+    assert moved is not first
+    assert moved.frame_pose("mixing_bowl", "body").translation()[0] == pytest.approx(
+        first.frame_pose("mixing_bowl", "body").translation()[0] + 0.01)
+    planner._use_layout(layout)
+    assert planner.base is first
