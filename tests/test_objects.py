@@ -363,12 +363,12 @@ def test_an_intermediate_poured_into_the_pan_in_use_is_the_other_mixture():
     recipe = analysis("r", ["卵", "玉ねぎ", "油"], [
         [["add", "F:卵", "U:ボウル"], ["mix"]],
         [["add", "A:油", "E:フライパン"], ["heat"], ["stir_fry", "F:玉ねぎ"]],
-        [["pour", "F:溶き卵"]],
+        [["pour", "F:生地"]],
     ])
     kitchen = compose_kitchen(recipe, validate=False)
     pour = resolve_recipe(ObjectDatabase.from_layout(kitchen.layout, recipe), recipe)[0][-1]
     assert pour.executable and pour.sources == ("mixing_bowl",) and pour.target == "frying_pan"
-    assert pour.foods == ("卵",) and "溶き卵 = contents of mixing_bowl" in pour.filled
+    assert pour.foods == ("卵",) and "生地 = contents of mixing_bowl" in pour.filled
     assert not any(line.endswith("= contents of frying_pan") for line in pour.filled)
 
 

@@ -551,6 +551,7 @@ class ObjectDatabase:
 
     objects: tuple[ObjectState, ...]
     current_container: str | None = None
+    previous_container: str | None = None  # the container in use before the current one (the dish a sauce goes on)
     step_results: tuple[tuple[int, str], ...] = ()
     ingredient_codes: tuple[tuple[str, str], ...] = ()
     missing_ingredients: tuple[str, ...] = ()
@@ -848,7 +849,10 @@ class ObjectDatabase:
         results = self.step_results
         if step is not None and container is not None:
             results = tuple((n, c) for n, c in results if n != step) + ((step, container),)
-        return replace(self, current_container=container, step_results=results)
+        previous = self.previous_container
+        if container != self.current_container and self.current_container is not None:
+            previous = self.current_container
+        return replace(self, current_container=container, step_results=results, previous_container=previous)
 
     # ---------------------------------------------------------------- resolution
 
@@ -1206,7 +1210,7 @@ class _Resolver:
                 return pairs, f"{code.word} is not in the recipe's ingredient list, so no ingredient bowl holds it"
             whole = whole_of(code.word)
             whole_name = self.db.ingredient_named(whole) if whole is not None else None
-            whole_holder = self.db.holding(whole_name) if whole_name in ingredient_names else None
+            whole_holder = self.portion_holder(code, whole_name) if whole_name in ingredient_names else None
             if whole_holder is not None:  # 白身を切る with 卵 listed: the eggs, where they are
                 self.filled.append(f"{code.word} = part of {whole_name} (in {whole_holder.name})")
                 pairs.append((whole_name, whole_holder.name))
@@ -1421,6 +1425,10 @@ class _Resolver:
         pairs, reason = self.foods(media=self.op not in WAIT_OPERATIONS, parts=False)
         if not reason and not pairs and self.db.prerequisites and self.db.prerequisites[-1][0] == self.step:
             pairs = self.db.prerequisite_pairs[-1] if self.db.prerequisite_pairs else []
+            # 「しらたきは切って、さっと下茹でし、ザルにあげる」: a food the robot has since put into cookware is worked
+            # where it is now, not in the ingredient container it was prepared in
+            pairs = [(f, s) if food_in(self.db, f, s) else (f, holder.name) for f, s in pairs
+                     if food_in(self.db, f, s) or (holder := self.db.holding(f)) is not None]
             if pairs:
                 self.filled.append("foods = those of the step's previous preparation")
         if not reason and not pairs and self.db.current_container is not None \
@@ -1600,6 +1608,7 @@ class _Resolver:
                     return self.fail("nothing to put in: every ingredient is used and no mixture is ready")
                 return self.fail(f"{self.task.operation} names no food, and no food was just worked on in another "
                                  f"container than {target_name}")
+        named_foods = list(pairs)
         pairs = [(f, s) for f, s in pairs if s != target_name]
         if not pairs and named[2]:
             # 「溶き卵を流し入れる」 into the pan in use: the beaten egg is the other mixture, not the pan's contents
@@ -1609,6 +1618,13 @@ class _Resolver:
             first_guess = f"= contents of {target_name}"
             self.filled[:] = saved if not pairs else \
                 [line for line in self.filled if not line.endswith(first_guess) or line not in saved]
+        if not pairs and target is None and named_foods:
+            dish = self.dish_before(target_name)
+            if dish is not None:  # 「器に盛り、混ぜ合わせた☆をかける」: the dressing just mixed goes onto the dish
+                self.filled[:] = [line for line in self.filled if line != f"target = {target_name} (current container)"]
+                self.filled.append(f"target = {dish} (in use before {', '.join(dict.fromkeys(f for f, _ in named_foods))}"
+                                   f" were mixed in {target_name})")
+                pairs, target_name = named_foods, dish
         if not pairs:
             return self.fail(f"the food is already in {target_name}")
         sources = tuple(dict.fromkeys(s for _, s in pairs))
@@ -1631,6 +1647,19 @@ class _Resolver:
                             tool=tool.name if tool else None, heat=self.heat(self._heater_name(target_name)),
                             heater=self._heater_name(target_name), duration_s=self.duration(),
                             modifiers=self.modifiers(), filled=tuple(self.filled))
+
+    def dish_before(self, mixture: str) -> str | None:
+        """The container in use before ``mixture`` (a bowl on no heater where foods named by a put-in task were just
+        mixed, with no container named): the dish or cookware it goes into, when that still holds food and accepts
+        more (preconditions.ACCEPTING_ROLES), else None."""
+        from kitchen_planner.planning.preconditions import ACCEPTING_ROLES
+
+        previous = self.db.previous_container
+        if previous is None or previous == mixture or self.db.heater_for(mixture) is not None \
+                or self.db.object(mixture).last_operation not in MIXING_OPERATIONS:
+            return None
+        obj = self.db.object(previous)
+        return previous if obj.contents and obj.role in ACCEPTING_ROLES else None
 
     def _heater_name(self, name: str | None) -> str | None:
         if name is None:
@@ -1894,6 +1923,20 @@ class _Resolver:
         if isinstance(named, ResolvedTask):
             return named
         destination, tool, pairs = named
+        if destination is None and any(c.role == Role.TARGET for c in self.task.of_type(CodeType.A, CodeType.F)):
+            # 「盛ったご飯の上にのせる」: a food the task puts things on (a に complement) names the destination, the
+            # container holding it; what moves is the other food named, else the food on the heater
+            saved = list(self.filled)
+            onto, reason = self.foods(media=True)
+            moved, _ = self.foods(media=False)
+            self.filled[:] = saved
+            receiving = [s for pair in onto if pair not in moved for s in (pair[1],)
+                         if self.db.object(s).role != "ingredient_bowl"]
+            if not reason and receiving:
+                destination = self.db.object(receiving[0])
+                pairs = moved
+                self.filled.append(f"destination = {destination.name} (holds "
+                                   f"{', '.join(f for f, s in onto if s == destination.name)})")
         current = self.db.current_container
         if pairs and transfer_sense(_verb(self.task)) == "into" and current is not None \
                 and all(s == current for _, s in pairs) and (destination is None or destination.name == current):

@@ -1,0 +1,160 @@
+"""Session 10: tasks the resolver skipped for a wrong reason (issue 10), each rule with the case it must still refuse."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import pytest
+
+from kitchen_planner.planning.kitchen import compose_kitchen
+from kitchen_planner.planning.layout import load_layout
+from kitchen_planner.planning.objects import DURING_COOKING, ObjectDatabase, is_prerequisite, resolve_recipe
+from kitchen_planner.types import Role
+from planning_cases import analysis
+
+
+def resolve(recipe, layout=None):
+    layout = layout if layout is not None else compose_kitchen(recipe, validate=False).layout
+    resolved, snapshots = resolve_recipe(ObjectDatabase.from_layout(layout, recipe), recipe)
+    return resolved, snapshots
+
+
+def as_target(recipe, step: int, task: int, code: int):
+    """``recipe`` with one code's role set to target (a に complement: 「ご飯の上にのせる」)."""
+    steps = list(recipe.steps)
+    sentence = steps[step - 1].sentences[0]
+    tasks = list(sentence.tasks)
+    codes = list(tasks[task].codes)
+    codes[code] = replace(codes[code], role=Role.TARGET)
+    tasks[task] = replace(tasks[task], codes=tuple(codes))
+    steps[step - 1] = replace(steps[step - 1], sentences=(replace(sentence, tasks=tuple(tasks)),))
+    return replace(recipe, steps=tuple(steps))
+
+
+# ------------------------------------------------------------------ a dressing mixed in a bowl goes onto the dish
+
+
+def test_a_dressing_just_mixed_in_a_bowl_is_poured_onto_the_dish_served_before():
+    """「器に盛り、混ぜ合わせた☆をかける」: ☆ is mixed in the bowl (now the container in use), then poured, naming no
+    container, onto the plate in use before it, not refused as already in the bowl."""
+    recipe = analysis("r", ["ほうれん草", "めんつゆ", "水"], [
+        [["parboil", "F:ほうれん草", "E:鍋"]],
+        [["transfer", "U:皿"], ["mix", "A:めんつゆ", "A:水"], ["pour", "A:めんつゆ", "A:水"]]])
+    resolved, snapshots = resolve(recipe)
+    _, serve, mix, pour = resolved
+    assert serve.executable and serve.target == "plate"
+    assert mix.executable and mix.target == "mixing_bowl"
+    assert pour.executable, pour.reason
+    assert pour.sources == ("mixing_bowl",) and pour.target == "plate" and set(pour.foods) == {"めんつゆ", "水"}
+    assert {"ほうれん草", "めんつゆ", "水"} <= set(snapshots[-1].object("plate").contents)
+
+
+def test_a_mixture_with_no_dish_before_it_is_still_refused_as_already_there():
+    """Nothing was in use before the bowl: the put-in restates the mix and stays refused."""
+    recipe = analysis("r", ["めんつゆ", "水"], [[["mix", "A:めんつゆ", "A:水"], ["pour", "A:めんつゆ", "A:水"]]])
+    (mix, pour), _ = resolve(recipe)
+    assert mix.executable and mix.target == "mixing_bowl"
+    assert not pour.executable and "already in mixing_bowl" in pour.reason
+
+
+def test_food_already_in_the_pan_on_the_heater_is_not_sent_back_to_the_dish():
+    """Only a mixture made on no heater goes to the container used before: a restated put-in in the pan is refused."""
+    recipe = analysis("r", ["玉ねぎ", "ご飯"], [
+        [["transfer", "F:ご飯", "U:皿"]],
+        [["add", "F:玉ねぎ", "E:フライパン"], ["stir_fry"], ["add", "F:玉ねぎ"]]])
+    resolved, _ = resolve(recipe)
+    again = resolved[-1]
+    assert not again.executable and "already in frying_pan" in again.reason
+
+
+# ------------------------------------------------------------------ a food the task puts things on names the destination
+
+
+def test_a_transfer_onto_a_served_food_takes_the_food_on_the_heater_there():
+    """「丼に盛ったご飯の上にのせる」: ご飯 (a に complement) is where the food goes, the container holding it; what
+    moves is the food cooking on the heater, not the rice onto its own plate."""
+    recipe = analysis("r", ["鶏肉", "だし汁", "ご飯"], [
+        [["add", "A:だし汁", "F:鶏肉", "E:フライパン"], ["simmer"]],
+        [["transfer", "F:ご飯", "U:丼"], ["transfer", "F:ご飯"]]])
+    recipe = as_target(recipe, 2, 1, 0)
+    resolved, _ = resolve(recipe)
+    serve, onto = resolved[2:]
+    assert serve.executable and serve.target == "plate" and serve.foods == ("ご飯",)
+    assert onto.executable, onto.reason
+    assert onto.sources == ("frying_pan",) and onto.target == "plate" and set(onto.foods) == {"鶏肉", "だし汁"}
+
+
+def test_a_food_still_in_its_ingredient_container_does_not_name_a_destination():
+    """「大葉をむね肉の上に乗せる」 with the chicken still in its ingredient container (which accepts no food): the
+    container holding it is not taken as the destination."""
+    recipe = as_target(analysis("r", ["鶏肉", "大葉"], [[["transfer", "F:大葉", "F:鶏肉"]]]), 1, 0, 1)
+    (onto,), _ = resolve(recipe)
+    assert not (onto.executable and onto.target and onto.target.startswith("ingredient"))
+
+
+# ------------------------------------------------------------------ 溶き卵: the eggs where they are
+
+
+def test_beaten_egg_names_the_eggs_beaten_earlier_in_their_bowl():
+    """「溶き卵を回し入れる」 with 卵 listed and beaten in the bowl earlier: the eggs from that bowl (food_wholes.tsv),
+    not the pan's own contents (refused before as already in the pan)."""
+    recipe = analysis("r", ["卵", "玉ねぎ"], [
+        [["mix", "F:卵", "U:ボウル"]],
+        [["add", "F:玉ねぎ", "E:フライパン"], ["stir_fry"], ["pour", "F:溶き卵"]]])
+    resolved, _ = resolve(recipe)
+    pour = resolved[-1]
+    assert pour.executable, pour.reason
+    assert pour.sources == ("mixing_bowl",) and pour.foods == ("卵",) and pour.target == "frying_pan"
+
+
+def test_beaten_egg_with_no_egg_listed_is_still_an_unknown_intermediate_product():
+    recipe = analysis("r", ["玉ねぎ"], [[["pour", "F:溶き卵", "E:フライパン"]]])
+    (pour,), _ = resolve(recipe)
+    assert not pour.executable and "溶き卵" in pour.reason
+
+
+# ------------------------------------------------------------------ a preparation's food since put into cookware
+
+
+def test_a_drain_after_the_robot_parboiled_the_prepared_food_is_not_mise_en_place():
+    """「しらたきは切って、さっと下茹でし、ザルにあげる」: the drain names no food; it acts on the food the step prepared,
+    which the robot has since put into the pot, so it is a person's task during cooking (not before starting on
+    the now empty ingredient container)."""
+    recipe = analysis("r", ["しらたき"], [[["cut", "F:しらたき"], ["parboil"], ["drain", "U:ザル"]]])
+    (cut, parboil, drain), _ = resolve(recipe)
+    assert is_prerequisite(cut)
+    assert parboil.executable and parboil.target == "pot" and parboil.foods == ("しらたき",)
+    assert not is_prerequisite(drain) and not drain.executable
+    assert "pot" in drain.reason and drain.reason.endswith(DURING_COOKING)
+
+
+def test_a_drain_of_a_prepared_food_still_in_its_container_stays_mise_en_place():
+    recipe = analysis("r", ["米"], [[["wash", "F:米"], ["drain", "U:ザル"]]])
+    (wash, drain), _ = resolve(recipe)
+    assert is_prerequisite(wash) and is_prerequisite(drain) and "ingredient" in drain.reason
+
+
+# ------------------------------------------------------------------ the issue's three nonsense cases stay refused
+
+
+@pytest.fixture(scope="module")
+def default_layout():
+    return load_layout()
+
+
+def test_the_three_nonsense_cases_of_issue_10_stay_refused(default_layout):
+    """「flip food on ボウル」 (no hot plate), 「mix 皿」 (an empty plate), 「add ご飯 -> 卵」 (rice into the eggs' own
+    container) are refused with their reasons after this session's rules."""
+    no_heater = replace(default_layout, objects=tuple(o for o in default_layout.objects if o.role != "heater"))
+    recipe = analysis("r", ["ホットケーキミックス", "水"], [
+        [["add", "F:ホットケーキミックス", "A:水", "U:ボウル"], ["mix", "T:泡立て器"]], [["flip"]]])
+    (_, _, flip), _ = resolve(recipe, no_heater)
+    assert not flip.executable and "not on a heater" in flip.reason
+
+    (mix,), _ = resolve(analysis("r", ["卵"], [[["mix", "U:皿", "T:泡立て器"]]]), default_layout)
+    assert not mix.executable and "holds no food" in mix.reason
+
+    no_bowl = replace(default_layout, objects=tuple(o for o in default_layout.objects if o.name != "mixing_bowl"))
+    (beat, add), _ = resolve(analysis("r", ["卵", "ご飯"], [[["mix", "F:卵"]], [["add", "F:ご飯"]]]), no_bowl)
+    assert beat.executable and beat.target == "ingredient_bowl_1"
+    assert not add.executable and "does not accept other food" in add.reason
