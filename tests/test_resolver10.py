@@ -158,3 +158,56 @@ def test_the_three_nonsense_cases_of_issue_10_stay_refused(default_layout):
     (beat, add), _ = resolve(analysis("r", ["卵", "ご飯"], [[["mix", "F:卵"]], [["add", "F:ご飯"]]]), no_bowl)
     assert beat.executable and beat.target == "ingredient_bowl_1"
     assert not add.executable and "does not accept other food" in add.reason
+
+
+# ------------------------------------------------------------------ a kind of food (野菜, きのこ): its listed members
+
+
+def test_a_kind_of_food_names_the_listed_ingredients_of_that_kind():
+    """「きのこを全部加える」: the listed しめじ, エリンギ and しいたけ (MEXT group 08 in their F rows:
+    food_categories.tsv), not the pan's own contents (refused before as already in the pan); the butter is not one."""
+    recipe = analysis("r", ["しめじ", "エリンギ", "生しいたけ", "バター"], [
+        [["add", "A:バター", "E:フライパン"], ["heat"], ["add", "F:きのこ"], ["stir_fry"]]])
+    resolved, _ = resolve(recipe)
+    add = resolved[2]
+    assert add.executable, add.reason
+    assert set(add.foods) == {"しめじ", "エリンギ", "生しいたけ"} and add.target == "frying_pan"
+
+
+def test_vegetables_named_with_a_step_reference_are_that_step_s_vegetables_not_a_sauce_in_the_bowl():
+    """「(1)の野菜とシーフードミックスを加える」 into the batter: the listed vegetables (MEXT 06), not the sauce mixed in
+    step 1, and no starch (片栗粉, MEXT 02) with them."""
+    recipe = analysis("r", ["にら", "玉ねぎ", "えび", "片栗粉", "しょうゆ", "酢"], [
+        [["cut", "F:にら"], ["cut", "F:玉ねぎ"], ["mix", "A:しょうゆ", "A:酢"]],
+        [["add", "A:片栗粉", "U:ボウル"], ["add", "F:@1|野菜", "F:えび"]]])
+    resolved, _ = resolve(recipe)
+    add = resolved[-1]
+    assert add.executable, add.reason
+    assert set(add.foods) == {"にら", "玉ねぎ", "えび"}
+
+
+def test_a_kind_with_no_listed_member_is_not_guessed():
+    recipe = analysis("r", ["豚肉", "しょうゆ"], [[["add", "F:豚肉", "E:フライパン"], ["add", "F:きのこ"]]])
+    resolved, _ = resolve(recipe)
+    assert not resolved[-1].executable
+
+
+def test_beaten_eggs_mixed_with_seasonings_are_poured_as_that_mixture():
+    """「卵液を流し入れる」 with the eggs beaten with ☆ in the bowl: the bowl's mixture, not the eggs alone."""
+    recipe = analysis("r", ["卵", "砂糖", "しょうゆ"], [
+        [["add", "F:卵", "A:砂糖", "A:しょうゆ", "U:ボウル"], ["mix"]],
+        [["heat", "E:フライパン"], ["pour", "F:溶き卵"]]])
+    resolved, _ = resolve(recipe)
+    pour = resolved[-1]
+    assert pour.executable and pour.sources == ("mixing_bowl",) and set(pour.foods) == {"卵", "砂糖", "しょうゆ"}
+
+
+def test_the_food_categories_table_refuses_a_group_that_is_not_a_mext_number(tmp_path):
+    from kitchen_planner.errors import VocabularyError
+    from kitchen_planner.planning.objects import PLANNING_TABLES, _read_planning_table
+
+    bad = tmp_path / "food_categories.tsv"
+    bad.write_text("word\tgroups\texample\tsource\n野菜\tvegetables\t野菜を炒める\twritten\n", encoding="utf-8")
+    with pytest.raises(VocabularyError) as error:
+        _read_planning_table(str(bad), PLANNING_TABLES["food_categories.tsv"])
+    assert error.value.code == "E225"

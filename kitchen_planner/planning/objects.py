@@ -49,7 +49,14 @@ database"):
 - food is taken out of a pot with the ladle (default_tools.tsv ``from:pot``), not the full pot carried over the
   plate; 「器に盛り、煮汁をかける」 serves the solid pieces and leaves the liquid for the pour (content_parts.tsv);
 - a drain a person does during cooking pours away the container's liquid (drained_liquids.tsv);
-- a part of a food listed whole (梅肉 of 梅干し: food_wholes.tsv), named alone, is that ingredient where it is;
+- a part of a food listed whole (梅肉 of 梅干し: food_wholes.tsv), named alone, is that ingredient where it is; a food
+  named as a step prepared it (溶き卵) is that ingredient too, or the mixture it was beaten into (卵液 with ☆);
+- a kind of food (野菜, きのこ: food_categories.tsv) is the listed ingredients of that kind (by the MEXT food group of
+  their F rows), where they are;
+- a mixture just made in a bowl, put in with no container named (「器に盛り、混ぜ合わせた☆をかける」), goes into the
+  container in use before it (``previous_container``: the dish), not refused as already in the bowl;
+- a transfer onto a food (「盛ったご飯の上にのせる」) goes to the container holding that food and moves the food on
+  the heater;
 - an add, pour or sprinkle naming a tool that cannot do it (菜箸 in 「箸がささるようになったら…入れる」), or one with no
   model (竹串 in 「竹串がすっと通るようになったら…加え」), pours the source without the tool (noted), rather than
   being refused.
@@ -126,6 +133,7 @@ PLANNING_TABLES = {
     "drained_liquids.tsv": ("word", "example", "source"),
     "content_parts.tsv": ("word", "part", "example", "source"),
     "food_wholes.tsv": ("word", "whole", "example", "source"),
+    "food_categories.tsv": ("word", "groups", "example", "source"),
     "loaded_appliances.tsv": ("word", "model", "operations", "containers", "power", "example", "source"),
 }
 #: Which part of a cooked dish's contents a word names (content_parts.tsv): the ``solid`` pieces (具材: the foods,
@@ -187,6 +195,9 @@ def _read_planning_table(path: str, columns: tuple[str, ...]) -> tuple[dict[str,
                                       f" in {line!r}", path=path, line=number, code="E225")
         if row.get("where", "any") not in TOOL_PLACES and not row.get("where", "").startswith(TOOL_FROM_PREFIX):
             raise VocabularyError(f"where must be {' or '.join(TOOL_PLACES)} in {line!r}", path=path, line=number,
+                                  code="E225")
+        if "groups" in row and not re.fullmatch(r"\d\d(\|\d\d)*", row["groups"]):
+            raise VocabularyError(f"groups must be MEXT food group numbers (06|02) in {line!r}", path=path, line=number,
                                   code="E225")
         if row.get("part", "solid") not in CONTENT_PARTS:
             raise VocabularyError(f"part must be {' or '.join(CONTENT_PARTS)} in {line!r}", path=path, line=number,
@@ -452,6 +463,31 @@ def whole_of(word: str) -> str | None:
     """The headword of the food ``word`` (an F headword) is a part of (卵白: 卵, 梅肉: 梅干し:
     vocab/planning/food_wholes.tsv), else None."""
     return _column_of("food_wholes.tsv", word, "whole")
+
+
+def category_groups(word: str) -> frozenset[str]:
+    """The MEXT food groups the F headword ``word`` names as a kind of food (野菜: 06, きのこ: 08:
+    vocab/planning/food_categories.tsv), else an empty set."""
+    groups = _column_of("food_categories.tsv", word, "groups")
+    return frozenset(groups.split("|")) if groups else frozenset()
+
+
+@functools.lru_cache(maxsize=None)
+def _food_groups() -> dict[str, str]:
+    """Each F headword and written form -> the MEXT food group of its row (the source column's "MEXT 06153")."""
+    groups: dict[str, str] = {}
+    for entry in load_tables(None, (CodeType.F,))[CodeType.F]:
+        match = re.search(r"MEXT (\d\d)\d{3}", entry.attribute("source") or "")
+        if match:
+            for form in (entry.word, *entry.variants):
+                groups.setdefault(form, match.group(1))
+    return groups
+
+
+def food_group(name: str) -> str | None:
+    """The MEXT food group of the ingredient ``name`` (compared also without its bracketed notes), else None."""
+    groups = _food_groups()
+    return groups.get(name) or groups.get(_without_notes(name))
 
 
 def _column_of(table: str, word: str, column: str) -> str | None:
@@ -1153,6 +1189,14 @@ class _Resolver:
         codes = tuple(c for c in codes if (self.step, self.index, c.start) not in self.db.container_refs)
         for code in sorted(codes, key=lambda c: c.start):  # text order
             starts.append((len(pairs), code))
+            kind = category_groups(code.word) if code.word not in ingredient_names else frozenset()
+            members = [(name, holder.name) for name, _ in self.db.ingredient_codes if name not in self.db.unlisted
+                       and food_group(name) in kind and (holder := self.portion_holder(code, name)) is not None] \
+                if kind else []
+            if members:  # 「きのこを全部加える」, 「(1)の野菜を加える」: the listed foods of that kind, where they are
+                self.filled.append(f"{code.word} = {', '.join(f for f, _ in members)} (the listed {code.word})")
+                pairs.extend(members)
+                continue
             if code.ref is not None or code.word.startswith("@"):
                 ref = code.ref if code.ref is not None else _ref_number(code.word)
                 containers = [c for c in self.db.step_result_containers(ref) if self.db.object(c).contents] \
@@ -1211,6 +1255,11 @@ class _Resolver:
             whole = whole_of(code.word)
             whole_name = self.db.ingredient_named(whole) if whole is not None else None
             whole_holder = self.portion_holder(code, whole_name) if whole_name in ingredient_names else None
+            if whole_holder is not None and whole_holder.role != "ingredient_bowl":
+                # 「卵液を流し入れる」 with the eggs beaten with ☆ in the bowl: the mixture holding them
+                self.filled.append(f"{code.word} = contents of {whole_holder.name} (holds {whole_name})")
+                pairs.extend((food, whole_holder.name) for food in whole_holder.contents)
+                continue
             if whole_holder is not None:  # 白身を切る with 卵 listed: the eggs, where they are
                 self.filled.append(f"{code.word} = part of {whole_name} (in {whole_holder.name})")
                 pairs.append((whole_name, whole_holder.name))
