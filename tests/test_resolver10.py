@@ -211,3 +211,56 @@ def test_the_food_categories_table_refuses_a_group_that_is_not_a_mext_number(tmp
     with pytest.raises(VocabularyError) as error:
         _read_planning_table(str(bad), PLANNING_TABLES["food_categories.tsv"])
     assert error.value.code == "E225"
+
+
+# ------------------------------------------------------------------ drained into a colander: out of the pot
+
+
+def test_food_drained_into_a_colander_leaves_the_pot_and_is_put_in_again_later():
+    """「しらたきは切って下茹でし、ザルにあげる」 then 「鍋に油を熱し…しらたきを加える」: the drain (a person's, during
+    cooking) empties the pot, the しらたき waiting in its own container, so the later add is done, not refused as
+    already in the pot, and the oil is not heated with the boiled food in it."""
+    recipe = analysis("r", ["しらたき", "牛肉", "油"], [
+        [["cut", "F:しらたき"], ["parboil"], ["drain", "U:ザル"]],
+        [["heat", "A:油", "E:鍋"], ["add", "F:牛肉"], ["add", "F:しらたき"]]])
+    resolved, snapshots = resolve(recipe)
+    drain = resolved[2]
+    assert not drain.executable and "drains しらたき out of pot" in drain.reason
+    assert "しらたき" not in snapshots[3].object("pot").contents
+    add = resolved[-1]
+    assert add.executable and add.target == "pot" and add.foods == ("しらたき",) and add.sources[0].startswith("ingr")
+
+
+def test_food_drained_into_a_colander_is_what_the_next_task_naming_no_food_puts_in():
+    """「スパゲッティはザルで湯を切り、フライパンに加える」: the add names no food: the pasta just drained."""
+    recipe = analysis("r", ["スパゲッティ", "塩", "ベーコン"], [
+        [["parboil", "F:スパゲッティ", "A:塩", "E:鍋"]],
+        [["add", "F:ベーコン", "E:フライパン"], ["stir_fry"]],
+        [["drain", "F:スパゲッティ", "U:ザル"], ["add", "E:フライパン"]]])
+    resolved, _ = resolve(recipe)
+    drain, add = resolved[-2:]
+    assert not drain.executable and "塩" in drain.reason and "poured away" in drain.reason
+    assert add.executable and add.foods == ("スパゲッティ",) and add.target == "frying_pan"
+
+
+def test_a_drain_with_no_colander_named_keeps_the_food_in_the_pot():
+    """「湯を切る」 with no vessel named: the water is poured away, the food stays where it is (drained_liquids.tsv)."""
+    recipe = analysis("r", ["ほうれん草", "湯"], [[["parboil", "F:ほうれん草", "A:湯", "E:鍋"], ["drain"]]])
+    resolved, snapshots = resolve(recipe)
+    assert snapshots[-1].object("pot").contents == ("ほうれん草",)
+
+
+# ------------------------------------------------------------------ a name listed as an の-phrase
+
+
+def test_a_food_listed_as_the_first_part_of_a_no_phrase_names_that_line():
+    """「ぶりを入れる」 with 「ぶりのあら」 listed: that ingredient, not an unknown intermediate product."""
+    recipe = analysis("r", ["ぶりのあら", "大根"], [[["add", "F:大根", "E:鍋"], ["add", "F:ぶり"]]])
+    resolved, _ = resolve(recipe)
+    assert resolved[-1].executable and resolved[-1].foods == ("ぶりのあら",)
+
+
+def test_a_no_phrase_matching_two_listed_lines_is_not_guessed():
+    recipe = analysis("r", ["鶏の胸肉", "鶏のもも肉"], [[["add", "F:鶏", "E:鍋"]]])
+    (add,), _ = resolve(recipe)
+    assert not add.executable

@@ -523,6 +523,7 @@ class DrainedTask(ResolvedTask):
     boiling water does not)."""
 
     drained: tuple[tuple[str, str], ...] = ()
+    out: tuple[tuple[str, str, str], ...] = ()  # (container, food, home): drained into a colander, waiting at home
 
 
 @dataclass(frozen=True)
@@ -588,6 +589,9 @@ class ObjectDatabase:
     objects: tuple[ObjectState, ...]
     current_container: str | None = None
     previous_container: str | None = None  # the container in use before the current one (the dish a sauce goes on)
+    homes: tuple[tuple[str, str], ...] = ()  # (food, the ingredient container it started in)
+    drained_out: tuple[int, int, tuple[tuple[str, str], ...]] | None = None  # (step, index, (food, home)) of the last
+    # drain into a colander: the food waits at home for the next task (「ザルで湯を切り、フライパンに加える」)
     step_results: tuple[tuple[int, str], ...] = ()
     ingredient_codes: tuple[tuple[str, str], ...] = ()
     missing_ingredients: tuple[str, ...] = ()
@@ -658,6 +662,8 @@ class ObjectDatabase:
         missing = tuple(name for name in names if name not in placed_foods)
         model_names = tuple((o.name, o.model_name) for o in layout.objects)
         database = cls(objects=tuple(objects), ingredient_codes=tuple(codes), missing_ingredients=missing,
+                       homes=tuple((food, bowl.name) for bowl in ingredient_bowls
+                                   for food in assignment.get(bowl.name, ())),
                        cookware_rows=rows, model_names=model_names, code_portions=_code_portions(analysis),
                        set_aside=tuple((n, index) for n, index, task in _indexed_tasks(analysis)
                                        if task.operation == "transfer" and transfer_sense(_verb(task)) == "aside"),
@@ -782,8 +788,15 @@ class ObjectDatabase:
     def ingredient_of(self, code) -> str:
         """The ingredient a food code names: :meth:`ingredient_named`, except that a code written as a group's mark
         (「Bを加える」: surface ``B``) names that group's line of an ingredient listed in several groups (酒 in 【A】
-        and 【B】: ``酒（B）``, :func:`listed_entries`)."""
+        and 【B】: ``酒（B）``, :func:`listed_entries`), and a word listed only as the first part of an の-phrase names
+        that line (ぶり for ``ぶりのあら``, the one listed name so written)."""
         name = self.ingredient_named(code.word)
+        names = tuple(n for n, _ in self.ingredient_codes)
+        if name not in names and code.surface:
+            phrased = [n for n in names for form in dict.fromkeys((code.surface, code.word))
+                       if _without_notes(n).startswith(form + "の") and len(_without_notes(n)) > len(form) + 1]
+            if len(set(phrased)) == 1:
+                name = phrased[0]
         for entry, listed, groups in self.grouped_entries:
             if code.surface in groups and (listed == name or _without_notes(listed) == _without_notes(name)):
                 return entry
@@ -922,6 +935,11 @@ class ObjectDatabase:
             for container, liquid in getattr(resolved, "drained", ()):  # a person drained it: the liquid is gone
                 obj = database.object(container)
                 database = database._replace_object(container, contents=tuple(f for f in obj.contents if f != liquid))
+            for container, food, home in getattr(resolved, "out", ()):  # drained into a colander: it waits at home
+                database = database.move_contents((container,), home, (food,), "drain")
+            if getattr(resolved, "out", ()):
+                database = replace(database, drained_out=(resolved.step, resolved.index,
+                                                          tuple((food, home) for _, food, home in resolved.out)))
             if resolved.step in self.skipped_steps:
                 return database
             return replace(database, skipped_steps=self.skipped_steps + (resolved.step,))
@@ -1493,6 +1511,22 @@ class _Resolver:
             # it cannot be done before starting (its food is cooked or mixed by then): a person does it during
             # cooking, so the robot's plan skips it with this reason rather than listing it as mise-en-place
             failed = self.fail(f"{no_motion}, and it acts on food already in {', '.join(cooking)}: {DURING_COOKING}")
+            vessel = self.named_cookware() if self.op == "drain" else None
+            if self.op == "drain" and self.task.of_type(CodeType.E, CodeType.U) and vessel not in cooking:
+                # 「下茹でし、ザルにあげる」: the cookware is emptied into the colander, its liquid goes down the sink and
+                # the food waits, drained, in the ingredient container it started in (for 「しらたきを加える」 later)
+                homes = dict(self.db.homes)
+                out = tuple((c, f, homes[f]) for c in cooking for f in self.db.object(c).contents
+                            if self.is_solid(f) and f in homes)
+                gone = tuple((c, f) for c in cooking for f in self.db.object(c).contents
+                             if not any(o[:2] == (c, f) for o in out))
+                if out:
+                    values = {f.name: getattr(failed, f.name) for f in fields(ResolvedTask)}
+                    values["reason"] = (f"{no_motion}, and it drains {', '.join(f for _, f, _ in out)} out of "
+                                        f"{', '.join(cooking)} (they wait in {', '.join(dict.fromkeys(h for *_, h in out))}"
+                                        f"{'; ' + ', '.join(f for _, f in gone) + ' poured away' if gone else ''}): "
+                                        f"{DURING_COOKING}")
+                    return DrainedTask(**values, drained=gone, out=out)
             drained = tuple((c, f) for c in cooking for f in self.db.object(c).contents if drained_liquid(f)) \
                 if self.op == "drain" else ()
             if drained and len(drained) < sum(len(self.db.object(c).contents) for c in cooking):
@@ -1635,6 +1669,11 @@ class _Resolver:
                 and self.db.object(stirred[2]).contents and stirred[2] != target_name:
             pairs = [(f, stirred[2]) for f in self.db.object(stirred[2]).contents]  # what was stirred just before
             self.filled.append(f"objects = contents of {stirred[2]} (stirred just before)")
+        drained = self.db.drained_out
+        if not pairs and drained is not None and drained[:2] == (self.step, self.index - 1):
+            pairs = [(f, home) for f, home in drained[2] if food_in(self.db, f, home) and home != target_name]
+            if pairs:  # 「ザルで湯を切り、フライパンに加える」: the food just drained
+                self.filled.append("objects = " + ", ".join(f for f, _ in pairs) + " (drained just before)")
         if not pairs and self.db.prerequisites and self.db.prerequisites[-1][0] == self.step \
                 and self.db.prerequisite_pairs and self.db.prerequisite_pairs[-1]:
             # 「えびは背ワタを取り、ボウルに入れる」: what the step has just prepared
