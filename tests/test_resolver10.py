@@ -264,3 +264,61 @@ def test_a_no_phrase_matching_two_listed_lines_is_not_guessed():
     recipe = analysis("r", ["鶏の胸肉", "鶏のもも肉"], [[["add", "F:鶏", "E:鍋"]]])
     (add,), _ = resolve(recipe)
     assert not add.executable
+
+
+# ------------------------------------------------------------------ the food a step reference names, where it is
+
+
+def test_a_step_reference_finds_its_food_where_the_robot_put_it_in_that_step():
+    """「牛肉は切り、ボウルに入れて下味を加え…ピーマンは切る」 then 「1の牛肉を入れる」: the beef is in the bowl, though the
+    step's later preparations left their results in other containers (was: names no food)."""
+    recipe = analysis("r", ["牛肉", "酒", "ピーマン", "油"], [
+        [["cut", "F:牛肉"], ["add", "U:ボウル"], ["add", "A:酒"], ["cut", "F:ピーマン"]],
+        [["heat", "A:油", "E:フライパン"], ["add", "F:@1|牛肉"]]])
+    resolved, _ = resolve(recipe)
+    add = resolved[-1]
+    assert add.executable, add.reason
+    assert add.foods == ("牛肉",) and add.sources == ("mixing_bowl",) and add.target == "frying_pan"
+
+
+# ------------------------------------------------------------------ stirred again in its bowl, then poured into the pan
+
+
+def test_a_sauce_stirred_again_in_its_bowl_is_poured_into_the_pan_cooking_on():
+    """「合わせ調味料をもう一度混ぜてから回し入れる」 with the sauce in the bowl and the pan cooking: the pour takes the
+    bowl's sauce into the pan (was: names no food, the bowl taken as the target), and the stir-fry after it is
+    in the pan."""
+    recipe = analysis("r", ["豚肉", "しょうゆ", "砂糖"], [
+        [["mix", "A:しょうゆ", "A:砂糖", "U:ボウル"]],
+        [["add", "F:豚肉", "E:フライパン"], ["stir_fry"]],
+        [["mix", "A:しょうゆ", "A:砂糖"], ["pour"], ["stir_fry"]]])
+    resolved, _ = resolve(recipe)
+    mix, pour, stir = resolved[-3:]
+    assert mix.executable and mix.target == "mixing_bowl"
+    assert pour.executable and pour.sources == ("mixing_bowl",) and pour.target == "frying_pan", pour
+    assert stir.executable and stir.target == "frying_pan"
+
+
+# ------------------------------------------------------------------ a sauce warmed again and poured over the dish
+
+
+def test_a_pour_naming_no_food_after_warming_the_sauce_goes_over_the_dish_served_before():
+    """「器に盛り、(3)のあんを温め直してかける」: the pour names no food: the pot's sauce, over the plate."""
+    recipe = analysis("r", ["卵", "水", "片栗粉"], [
+        [["add", "A:水", "A:片栗粉", "E:鍋"], ["simmer"]],
+        [["add", "F:卵", "E:フライパン"], ["bake"]],
+        [["transfer", "U:皿"], ["heat", "E:鍋"], ["pour"]]])
+    resolved, snapshots = resolve(recipe)
+    pour = resolved[-1]
+    assert pour.executable, pour.reason
+    assert pour.sources == ("pot",) and pour.target == "plate" and set(pour.foods) == {"水", "片栗粉"}
+
+
+def test_an_add_naming_no_food_is_not_sent_over_the_dish():
+    """Only a pour is poured over the dish; an add naming no food with nothing else worked on stays refused."""
+    recipe = analysis("r", ["卵", "水"], [
+        [["add", "A:水", "E:鍋"], ["simmer"]],
+        [["add", "F:卵", "E:フライパン"], ["bake"]],
+        [["transfer", "U:皿"], ["heat", "E:鍋"], ["add"]]])
+    resolved, _ = resolve(recipe)
+    assert not resolved[-1].executable and "names no food" in resolved[-1].reason

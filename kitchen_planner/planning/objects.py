@@ -969,9 +969,12 @@ class ObjectDatabase:
         for name in (resolved.tool, resolved.target):
             if name:
                 database = database.mark(name, op)
+        cooking_on = self.current_container is not None and self.heater_for(self.current_container) is not None
         if (resolved.step, resolved.index) in self.stirred_first and resolved.target is not None \
-                and self.object(resolved.target).role == "ingredient_bowl":
-            # stirred in its own container for the next task to put in: the cookware in use stays the one in use
+                and (self.object(resolved.target).role == "ingredient_bowl"
+                     or (cooking_on and self.heater_for(resolved.target) is None)):
+            # stirred in its own container (or a bowl, while the pan cooks: 「合わせ調味料をもう一度混ぜてから回し入れる」)
+            # for the next task to put in: the cookware in use stays the one in use
             return replace(database, stirred=(resolved.step, resolved.index, resolved.target))
         if resolved.target:
             return database.with_current(resolved.target, resolved.step)
@@ -1222,10 +1225,17 @@ class _Resolver:
                 if len(containers) > 1:  # a mise-en-place step: its foods in their own containers
                     named = self.db.ingredient_named(code.word) \
                         if code.ref is not None and not code.word.startswith("@") else None
+                    found = len(pairs)
                     for container in containers:
                         for food in self.db.object(container).contents:
                             if named is None or food == named:
                                 pairs.append((food, container))
+                    if len(pairs) == found and named is not None and self.db.holding(named) is not None:
+                        # 「1の牛肉を入れる」, the beef marinated in the bowl before the step's other preparations: that
+                        # food where the tracked state has it
+                        holder = self.portion_holder(code, named).name
+                        self.filled.append(f"{code.surface or code.word}: {named} is in {holder}")
+                        pairs.append((named, holder))
                     continue
                 container = containers[0] if containers else None
                 named = self.db.ingredient_named(code.word) if not code.word.startswith("@") else None
@@ -1691,6 +1701,15 @@ class _Resolver:
                 current = self.db.current_container
                 pairs = [(f, current) for f in self.db.object(current).contents]
                 self.filled.append(f"objects = contents of {current} (current mixture)")
+            previous = self.db.previous_container
+            if not pairs and target is None and self.op == "pour" and previous is not None \
+                    and self.db.object(previous).role == "plate" and self.db.object(previous).contents \
+                    and self.db.object(target_name).contents and target_name != previous:
+                # 「器に盛り、(3)のあんを温め直してかける」: what the cookware in use holds is poured over the dish
+                pairs = [(f, target_name) for f in self.db.object(target_name).contents]
+                self.filled[:] = [line for line in self.filled if line != f"target = {target_name} (current container)"]
+                self.filled.append(f"objects = contents of {target_name}; target = {previous} (the dish served before)")
+                target_name = previous
             if not pairs:
                 if collective:
                     return self.fail("nothing to put in: every ingredient is used and no mixture is ready")
