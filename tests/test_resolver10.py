@@ -322,3 +322,16 @@ def test_an_add_naming_no_food_is_not_sent_over_the_dish():
         [["transfer", "U:皿"], ["heat", "E:鍋"], ["add"]]])
     resolved, _ = resolve(recipe)
     assert not resolved[-1].executable and "names no food" in resolved[-1].reason
+
+
+def test_vegetables_drained_together_are_moved_together_by_the_next_transfer():
+    """「ザルで湯を切り、ボウルに移す」 after boiling じゃがいも and にんじん: the transfer names no food: both, drained just
+    before and waiting in one container (was: no food is on a heater)."""
+    recipe = analysis("r", ["じゃがいも", "にんじん", "水"], [
+        [["parboil", "F:じゃがいも", "F:にんじん", "A:水", "E:鍋"]],
+        [["drain", "U:ザル"], ["transfer", "U:ボウル"]]])
+    resolved, _ = resolve(recipe)
+    drain, move = resolved[-2:]
+    assert not drain.executable and "水 poured away" in drain.reason
+    assert move.executable, move.reason
+    assert set(move.foods) == {"じゃがいも", "にんじん"} and move.target == "mixing_bowl" and len(move.sources) == 1

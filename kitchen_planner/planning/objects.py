@@ -1526,8 +1526,9 @@ class _Resolver:
                 # 「下茹でし、ザルにあげる」: the cookware is emptied into the colander, its liquid goes down the sink and
                 # the food waits, drained, in the ingredient container it started in (for 「しらたきを加える」 later)
                 homes = dict(self.db.homes)
-                out = tuple((c, f, homes[f]) for c in cooking for f in self.db.object(c).contents
-                            if self.is_solid(f) and f in homes)
+                solids = [(c, f) for c in cooking for f in self.db.object(c).contents if self.is_solid(f) and f in homes]
+                # drained together, they wait together (in the first one's container), as in the colander
+                out = tuple((c, f, homes[solids[0][1]]) for c, f in solids)
                 gone = tuple((c, f) for c in cooking for f in self.db.object(c).contents
                              if not any(o[:2] == (c, f) for o in out))
                 if out:
@@ -2064,6 +2065,12 @@ class _Resolver:
                 # 「取り出しておいた卵を戻し入れる」: the food was taken out before; it waits in a container on no heater
                 return self.fail(f"{', '.join(f for f, s in pairs if s == source)} is out already: it waits in "
                                  f"{source}, on no heater (taken out before), so there is nothing to take it out of")
+        elif self.db.drained_out is not None and self.db.drained_out[:2] == (self.step, self.index - 1) \
+                and all(food_in(self.db, f, h) for f, h in self.db.drained_out[2]):
+            # 「ザルで湯を切り、ボウルに移す」: the food just drained, waiting in its container
+            pairs = list(self.db.drained_out[2])
+            source = pairs[0][1]
+            self.filled.append("food = " + ", ".join(f for f, _ in pairs) + " (drained just before)")
         else:
             source, reason = self.food_on_heater()
             if reason:
