@@ -1522,8 +1522,10 @@ class _Resolver:
             # cooking, so the robot's plan skips it with this reason rather than listing it as mise-en-place
             failed = self.fail(f"{no_motion}, and it acts on food already in {', '.join(cooking)}: {DURING_COOKING}")
             vessel = self.named_cookware() if self.op == "drain" else None
-            if self.op == "drain" and self.task.of_type(CodeType.E, CodeType.U) and vessel not in cooking:
-                # 「下茹でし、ザルにあげる」: the cookware is emptied into the colander, its liquid goes down the sink and
+            if self.op == "drain" and self.task.of_type(CodeType.E, CodeType.U) and vessel not in cooking \
+                    and all(self.db.heater_for(c) is not None for c in cooking):
+                # 「下茹でし、ザルにあげる」: the cookware on the heater is emptied into the colander (a dish out of the
+                # microwave keeps its food: 「水気を切る」 in it), its liquid goes down the sink and
                 # the food waits, drained, in the ingredient container it started in (for 「しらたきを加える」 later)
                 homes = dict(self.db.homes)
                 solids = [(c, f) for c in cooking for f in self.db.object(c).contents if self.is_solid(f) and f in homes]
