@@ -49,7 +49,14 @@ database"):
 - food is taken out of a pot with the ladle (default_tools.tsv ``from:pot``), not the full pot carried over the
   plate; 「器に盛り、煮汁をかける」 serves the solid pieces and leaves the liquid for the pour (content_parts.tsv);
 - a drain a person does during cooking pours away the container's liquid (drained_liquids.tsv);
-- a part of a food listed whole (梅肉 of 梅干し: food_wholes.tsv), named alone, is that ingredient where it is;
+- a part of a food listed whole (梅肉 of 梅干し: food_wholes.tsv), named alone, is that ingredient where it is; a food
+  named as a step prepared it (溶き卵) is that ingredient too, or the mixture it was beaten into (卵液 with ☆);
+- a kind of food (野菜, きのこ: food_categories.tsv) is the listed ingredients of that kind (by the MEXT food group of
+  their F rows), where they are;
+- a mixture just made in a bowl, put in with no container named (「器に盛り、混ぜ合わせた☆をかける」), goes into the
+  container in use before it (``previous_container``: the dish), not refused as already in the bowl;
+- a transfer onto a food (「盛ったご飯の上にのせる」) goes to the container holding that food and moves the food on
+  the heater;
 - an add, pour or sprinkle naming a tool that cannot do it (菜箸 in 「箸がささるようになったら…入れる」), or one with no
   model (竹串 in 「竹串がすっと通るようになったら…加え」), pours the source without the tool (noted), rather than
   being refused.
@@ -129,6 +136,7 @@ PLANNING_TABLES = {
     "drained_liquids.tsv": ("word", "example", "source"),
     "content_parts.tsv": ("word", "part", "example", "source"),
     "food_wholes.tsv": ("word", "whole", "example", "source"),
+    "food_categories.tsv": ("word", "groups", "example", "source"),
     "loaded_appliances.tsv": ("word", "model", "operations", "containers", "power", "example", "source"),
     "skimming.tsv": ("container", "tool", "discard", "example", "source"),
 }
@@ -191,6 +199,9 @@ def _read_planning_table(path: str, columns: tuple[str, ...]) -> tuple[dict[str,
                                       f" in {line!r}", path=path, line=number, code="E225")
         if row.get("where", "any") not in TOOL_PLACES and not row.get("where", "").startswith(TOOL_FROM_PREFIX):
             raise VocabularyError(f"where must be {' or '.join(TOOL_PLACES)} in {line!r}", path=path, line=number,
+                                  code="E225")
+        if "groups" in row and not re.fullmatch(r"\d\d(\|\d\d)*", row["groups"]):
+            raise VocabularyError(f"groups must be MEXT food group numbers (06|02) in {line!r}", path=path, line=number,
                                   code="E225")
         if row.get("part", "solid") not in CONTENT_PARTS:
             raise VocabularyError(f"part must be {' or '.join(CONTENT_PARTS)} in {line!r}", path=path, line=number,
@@ -458,6 +469,31 @@ def whole_of(word: str) -> str | None:
     return _column_of("food_wholes.tsv", word, "whole")
 
 
+def category_groups(word: str) -> frozenset[str]:
+    """The MEXT food groups the F headword ``word`` names as a kind of food (野菜: 06, きのこ: 08:
+    vocab/planning/food_categories.tsv), else an empty set."""
+    groups = _column_of("food_categories.tsv", word, "groups")
+    return frozenset(groups.split("|")) if groups else frozenset()
+
+
+@functools.lru_cache(maxsize=None)
+def _food_groups() -> dict[str, str]:
+    """Each F headword and written form -> the MEXT food group of its row (the source column's "MEXT 06153")."""
+    groups: dict[str, str] = {}
+    for entry in load_tables(None, (CodeType.F,))[CodeType.F]:
+        match = re.search(r"MEXT (\d\d)\d{3}", entry.attribute("source") or "")
+        if match:
+            for form in (entry.word, *entry.variants):
+                groups.setdefault(form, match.group(1))
+    return groups
+
+
+def food_group(name: str) -> str | None:
+    """The MEXT food group of the ingredient ``name`` (compared also without its bracketed notes), else None."""
+    groups = _food_groups()
+    return groups.get(name) or groups.get(_without_notes(name))
+
+
 def _column_of(table: str, word: str, column: str) -> str | None:
     """``column`` of the first row of the planning table ``table`` whose word is ``word``, else None."""
     return next((row[column] for row in planning_table(table) if row["word"] == word), None)
@@ -491,6 +527,7 @@ class DrainedTask(ResolvedTask):
     boiling water does not)."""
 
     drained: tuple[tuple[str, str], ...] = ()
+    out: tuple[tuple[str, str, str], ...] = ()  # (container, food, home): drained into a colander, waiting at home
 
 
 @dataclass(frozen=True)
@@ -555,6 +592,10 @@ class ObjectDatabase:
 
     objects: tuple[ObjectState, ...]
     current_container: str | None = None
+    previous_container: str | None = None  # the container in use before the current one (the dish a sauce goes on)
+    homes: tuple[tuple[str, str], ...] = ()  # (food, the ingredient container it started in)
+    drained_out: tuple[int, int, tuple[tuple[str, str], ...]] | None = None  # (step, index, (food, home)) of the last
+    # drain into a colander: the food waits at home for the next task (「ザルで湯を切り、フライパンに加える」)
     step_results: tuple[tuple[int, str], ...] = ()
     ingredient_codes: tuple[tuple[str, str], ...] = ()
     missing_ingredients: tuple[str, ...] = ()
@@ -625,6 +666,8 @@ class ObjectDatabase:
         missing = tuple(name for name in names if name not in placed_foods)
         model_names = tuple((o.name, o.model_name) for o in layout.objects)
         database = cls(objects=tuple(objects), ingredient_codes=tuple(codes), missing_ingredients=missing,
+                       homes=tuple((food, bowl.name) for bowl in ingredient_bowls
+                                   for food in assignment.get(bowl.name, ())),
                        cookware_rows=rows, model_names=model_names, code_portions=_code_portions(analysis),
                        set_aside=tuple((n, index) for n, index, task in _indexed_tasks(analysis)
                                        if task.operation == "transfer" and transfer_sense(_verb(task)) == "aside"),
@@ -749,8 +792,15 @@ class ObjectDatabase:
     def ingredient_of(self, code) -> str:
         """The ingredient a food code names: :meth:`ingredient_named`, except that a code written as a group's mark
         (「Bを加える」: surface ``B``) names that group's line of an ingredient listed in several groups (酒 in 【A】
-        and 【B】: ``酒（B）``, :func:`listed_entries`)."""
+        and 【B】: ``酒（B）``, :func:`listed_entries`), and a word listed only as the first part of an の-phrase names
+        that line (ぶり for ``ぶりのあら``, the one listed name so written)."""
         name = self.ingredient_named(code.word)
+        names = tuple(n for n, _ in self.ingredient_codes)
+        if name not in names and code.surface:
+            phrased = [n for n in names for form in dict.fromkeys((code.surface, code.word))
+                       if _without_notes(n).startswith(form + "の") and len(_without_notes(n)) > len(form) + 1]
+            if len(set(phrased)) == 1:
+                name = phrased[0]
         for entry, listed, groups in self.grouped_entries:
             if code.surface in groups and (listed == name or _without_notes(listed) == _without_notes(name)):
                 return entry
@@ -852,7 +902,10 @@ class ObjectDatabase:
         results = self.step_results
         if step is not None and container is not None:
             results = tuple((n, c) for n, c in results if n != step) + ((step, container),)
-        return replace(self, current_container=container, step_results=results)
+        previous = self.previous_container
+        if container != self.current_container and self.current_container is not None:
+            previous = self.current_container
+        return replace(self, current_container=container, step_results=results, previous_container=previous)
 
     # ---------------------------------------------------------------- resolution
 
@@ -886,6 +939,11 @@ class ObjectDatabase:
             for container, liquid in getattr(resolved, "drained", ()):  # a person drained it: the liquid is gone
                 obj = database.object(container)
                 database = database._replace_object(container, contents=tuple(f for f in obj.contents if f != liquid))
+            for container, food, home in getattr(resolved, "out", ()):  # drained into a colander: it waits at home
+                database = database.move_contents((container,), home, (food,), "drain")
+            if getattr(resolved, "out", ()):
+                database = replace(database, drained_out=(resolved.step, resolved.index,
+                                                          tuple((food, home) for _, food, home in resolved.out)))
             if resolved.step in self.skipped_steps:
                 return database
             return replace(database, skipped_steps=self.skipped_steps + (resolved.step,))
@@ -915,9 +973,12 @@ class ObjectDatabase:
         for name in (resolved.tool, resolved.target):
             if name:
                 database = database.mark(name, op)
+        cooking_on = self.current_container is not None and self.heater_for(self.current_container) is not None
         if (resolved.step, resolved.index) in self.stirred_first and resolved.target is not None \
-                and self.object(resolved.target).role == "ingredient_bowl":
-            # stirred in its own container for the next task to put in: the cookware in use stays the one in use
+                and (self.object(resolved.target).role == "ingredient_bowl"
+                     or (cooking_on and self.heater_for(resolved.target) is None)):
+            # stirred in its own container (or a bowl, while the pan cooks: 「合わせ調味料をもう一度混ぜてから回し入れる」)
+            # for the next task to put in: the cookware in use stays the one in use
             return replace(database, stirred=(resolved.step, resolved.index, resolved.target))
         if resolved.target:
             return database.with_current(resolved.target, resolved.step)
@@ -1153,6 +1214,14 @@ class _Resolver:
         codes = tuple(c for c in codes if (self.step, self.index, c.start) not in self.db.container_refs)
         for code in sorted(codes, key=lambda c: c.start):  # text order
             starts.append((len(pairs), code))
+            kind = category_groups(code.word) if code.word not in ingredient_names else frozenset()
+            members = [(name, holder.name) for name, _ in self.db.ingredient_codes if name not in self.db.unlisted
+                       and food_group(name) in kind and (holder := self.portion_holder(code, name)) is not None] \
+                if kind else []
+            if members:  # 「きのこを全部加える」, 「(1)の野菜を加える」: the listed foods of that kind, where they are
+                self.filled.append(f"{code.word} = {', '.join(f for f, _ in members)} (the listed {code.word})")
+                pairs.extend(members)
+                continue
             if code.ref is not None or code.word.startswith("@"):
                 ref = code.ref if code.ref is not None else _ref_number(code.word)
                 containers = [c for c in self.db.step_result_containers(ref) if self.db.object(c).contents] \
@@ -1160,10 +1229,17 @@ class _Resolver:
                 if len(containers) > 1:  # a mise-en-place step: its foods in their own containers
                     named = self.db.ingredient_named(code.word) \
                         if code.ref is not None and not code.word.startswith("@") else None
+                    found = len(pairs)
                     for container in containers:
                         for food in self.db.object(container).contents:
                             if named is None or food == named:
                                 pairs.append((food, container))
+                    if len(pairs) == found and named is not None and self.db.holding(named) is not None:
+                        # 「1の牛肉を入れる」, the beef marinated in the bowl before the step's other preparations: that
+                        # food where the tracked state has it
+                        holder = self.portion_holder(code, named).name
+                        self.filled.append(f"{code.surface or code.word}: {named} is in {holder}")
+                        pairs.append((named, holder))
                     continue
                 container = containers[0] if containers else None
                 named = self.db.ingredient_named(code.word) if not code.word.startswith("@") else None
@@ -1210,7 +1286,12 @@ class _Resolver:
                 return pairs, f"{code.word} is not in the recipe's ingredient list, so no ingredient bowl holds it"
             whole = whole_of(code.word)
             whole_name = self.db.ingredient_named(whole) if whole is not None else None
-            whole_holder = self.db.holding(whole_name) if whole_name in ingredient_names else None
+            whole_holder = self.portion_holder(code, whole_name) if whole_name in ingredient_names else None
+            if whole_holder is not None and whole_holder.role != "ingredient_bowl":
+                # 「卵液を流し入れる」 with the eggs beaten with ☆ in the bowl: the mixture holding them
+                self.filled.append(f"{code.word} = contents of {whole_holder.name} (holds {whole_name})")
+                pairs.extend((food, whole_holder.name) for food in whole_holder.contents)
+                continue
             if whole_holder is not None:  # 白身を切る with 卵 listed: the eggs, where they are
                 self.filled.append(f"{code.word} = part of {whole_name} (in {whole_holder.name})")
                 pairs.append((whole_name, whole_holder.name))
@@ -1425,6 +1506,10 @@ class _Resolver:
         pairs, reason = self.foods(media=self.op not in WAIT_OPERATIONS, parts=False)
         if not reason and not pairs and self.db.prerequisites and self.db.prerequisites[-1][0] == self.step:
             pairs = self.db.prerequisite_pairs[-1] if self.db.prerequisite_pairs else []
+            # 「しらたきは切って、さっと下茹でし、ザルにあげる」: a food the robot has since put into cookware is worked
+            # where it is now, not in the ingredient container it was prepared in
+            pairs = [(f, s) if food_in(self.db, f, s) else (f, holder.name) for f, s in pairs
+                     if food_in(self.db, f, s) or (holder := self.db.holding(f)) is not None]
             if pairs:
                 self.filled.append("foods = those of the step's previous preparation")
         if not reason and not pairs and self.db.current_container is not None \
@@ -1440,6 +1525,25 @@ class _Resolver:
             # it cannot be done before starting (its food is cooked or mixed by then): a person does it during
             # cooking, so the robot's plan skips it with this reason rather than listing it as mise-en-place
             failed = self.fail(f"{no_motion}, and it acts on food already in {', '.join(cooking)}: {DURING_COOKING}")
+            vessel = self.named_cookware() if self.op == "drain" else None
+            if self.op == "drain" and self.task.of_type(CodeType.E, CodeType.U) and vessel not in cooking \
+                    and all(self.db.heater_for(c) is not None for c in cooking):
+                # 「下茹でし、ザルにあげる」: the cookware on the heater is emptied into the colander (a dish out of the
+                # microwave keeps its food: 「水気を切る」 in it), its liquid goes down the sink and
+                # the food waits, drained, in the ingredient container it started in (for 「しらたきを加える」 later)
+                homes = dict(self.db.homes)
+                solids = [(c, f) for c in cooking for f in self.db.object(c).contents if self.is_solid(f) and f in homes]
+                # drained together, they wait together (in the first one's container), as in the colander
+                out = tuple((c, f, homes[solids[0][1]]) for c, f in solids)
+                gone = tuple((c, f) for c in cooking for f in self.db.object(c).contents
+                             if not any(o[:2] == (c, f) for o in out))
+                if out:
+                    values = {f.name: getattr(failed, f.name) for f in fields(ResolvedTask)}
+                    values["reason"] = (f"{no_motion}, and it drains {', '.join(f for _, f, _ in out)} out of "
+                                        f"{', '.join(cooking)} (they wait in {', '.join(dict.fromkeys(h for *_, h in out))}"
+                                        f"{'; ' + ', '.join(f for _, f in gone) + ' poured away' if gone else ''}): "
+                                        f"{DURING_COOKING}")
+                    return DrainedTask(**values, drained=gone, out=out)
             drained = tuple((c, f) for c in cooking for f in self.db.object(c).contents if drained_liquid(f)) \
                 if self.op == "drain" else ()
             if drained and len(drained) < sum(len(self.db.object(c).contents) for c in cooking):
@@ -1590,6 +1694,11 @@ class _Resolver:
                 and self.db.object(stirred[2]).contents and stirred[2] != target_name:
             pairs = [(f, stirred[2]) for f in self.db.object(stirred[2]).contents]  # what was stirred just before
             self.filled.append(f"objects = contents of {stirred[2]} (stirred just before)")
+        drained = self.db.drained_out
+        if not pairs and drained is not None and drained[:2] == (self.step, self.index - 1):
+            pairs = [(f, home) for f, home in drained[2] if food_in(self.db, f, home) and home != target_name]
+            if pairs:  # 「ザルで湯を切り、フライパンに加える」: the food just drained
+                self.filled.append("objects = " + ", ".join(f for f, _ in pairs) + " (drained just before)")
         if not pairs and self.db.prerequisites and self.db.prerequisites[-1][0] == self.step \
                 and self.db.prerequisite_pairs and self.db.prerequisite_pairs[-1]:
             # 「えびは背ワタを取り、ボウルに入れる」: what the step has just prepared
@@ -1607,11 +1716,21 @@ class _Resolver:
                 current = self.db.current_container
                 pairs = [(f, current) for f in self.db.object(current).contents]
                 self.filled.append(f"objects = contents of {current} (current mixture)")
+            previous = self.db.previous_container
+            if not pairs and target is None and self.op == "pour" and previous is not None \
+                    and self.db.object(previous).role == "plate" and self.db.object(previous).contents \
+                    and self.db.object(target_name).contents and target_name != previous:
+                # 「器に盛り、(3)のあんを温め直してかける」: what the cookware in use holds is poured over the dish
+                pairs = [(f, target_name) for f in self.db.object(target_name).contents]
+                self.filled[:] = [line for line in self.filled if line != f"target = {target_name} (current container)"]
+                self.filled.append(f"objects = contents of {target_name}; target = {previous} (the dish served before)")
+                target_name = previous
             if not pairs:
                 if collective:
                     return self.fail("nothing to put in: every ingredient is used and no mixture is ready")
                 return self.fail(f"{self.task.operation} names no food, and no food was just worked on in another "
                                  f"container than {target_name}")
+        named_foods = list(pairs)
         pairs = [(f, s) for f, s in pairs if s != target_name]
         if not pairs and named[2]:
             # 「溶き卵を流し入れる」 into the pan in use: the beaten egg is the other mixture, not the pan's contents
@@ -1621,6 +1740,13 @@ class _Resolver:
             first_guess = f"= contents of {target_name}"
             self.filled[:] = saved if not pairs else \
                 [line for line in self.filled if not line.endswith(first_guess) or line not in saved]
+        if not pairs and target is None and named_foods:
+            dish = self.dish_before(target_name)
+            if dish is not None:  # 「器に盛り、混ぜ合わせた☆をかける」: the dressing just mixed goes onto the dish
+                self.filled[:] = [line for line in self.filled if line != f"target = {target_name} (current container)"]
+                self.filled.append(f"target = {dish} (in use before {', '.join(dict.fromkeys(f for f, _ in named_foods))}"
+                                   f" were mixed in {target_name})")
+                pairs, target_name = named_foods, dish
         if not pairs:
             return self.fail(f"the food is already in {target_name}")
         sources = tuple(dict.fromkeys(s for _, s in pairs))
@@ -1643,6 +1769,19 @@ class _Resolver:
                             tool=tool.name if tool else None, heat=self.heat(self._heater_name(target_name)),
                             heater=self._heater_name(target_name), duration_s=self.duration(),
                             modifiers=self.modifiers(), filled=tuple(self.filled))
+
+    def dish_before(self, mixture: str) -> str | None:
+        """The container in use before ``mixture`` (a bowl on no heater where foods named by a put-in task were just
+        mixed, with no container named): the dish or cookware it goes into, when that still holds food and accepts
+        more (preconditions.ACCEPTING_ROLES), else None."""
+        from kitchen_planner.planning.preconditions import ACCEPTING_ROLES
+
+        previous = self.db.previous_container
+        if previous is None or previous == mixture or self.db.heater_for(mixture) is not None \
+                or self.db.object(mixture).last_operation not in MIXING_OPERATIONS:
+            return None
+        obj = self.db.object(previous)
+        return previous if obj.contents and obj.role in ACCEPTING_ROLES else None
 
     def _heater_name(self, name: str | None) -> str | None:
         if name is None:
@@ -1906,6 +2045,20 @@ class _Resolver:
         if isinstance(named, ResolvedTask):
             return named
         destination, tool, pairs = named
+        if destination is None and any(c.role == Role.TARGET for c in self.task.of_type(CodeType.A, CodeType.F)):
+            # 「盛ったご飯の上にのせる」: a food the task puts things on (a に complement) names the destination, the
+            # container holding it; what moves is the other food named, else the food on the heater
+            saved = list(self.filled)
+            onto, reason = self.foods(media=True)
+            moved, _ = self.foods(media=False)
+            self.filled[:] = saved
+            receiving = [s for pair in onto if pair not in moved for s in (pair[1],)
+                         if self.db.object(s).role != "ingredient_bowl"]
+            if not reason and receiving:
+                destination = self.db.object(receiving[0])
+                pairs = moved
+                self.filled.append(f"destination = {destination.name} (holds "
+                                   f"{', '.join(f for f, s in onto if s == destination.name)})")
         current = self.db.current_container
         if pairs and transfer_sense(_verb(self.task)) == "into" and current is not None \
                 and all(s == current for _, s in pairs) and (destination is None or destination.name == current):
@@ -1926,6 +2079,12 @@ class _Resolver:
                 # 「取り出しておいた卵を戻し入れる」: the food was taken out before; it waits in a container on no heater
                 return self.fail(f"{', '.join(f for f, s in pairs if s == source)} is out already: it waits in "
                                  f"{source}, on no heater (taken out before), so there is nothing to take it out of")
+        elif self.db.drained_out is not None and self.db.drained_out[:2] == (self.step, self.index - 1) \
+                and all(food_in(self.db, f, h) for f, h in self.db.drained_out[2]):
+            # 「ザルで湯を切り、ボウルに移す」: the food just drained, waiting in its container
+            pairs = list(self.db.drained_out[2])
+            source = pairs[0][1]
+            self.filled.append("food = " + ", ".join(f for f, _ in pairs) + " (drained just before)")
         else:
             source, reason = self.food_on_heater()
             if reason:
