@@ -182,13 +182,15 @@ def _layout_bomb() -> str:
     "directives: " + "[" * 1000 + "]" * 1000,
     "directives:\n  - add_model: {name: " + "9" * 5000 + "}\n",
 ], ids=["alias bomb", "nested 1000 deep", "5000 digits"])
-def test_layout_limits_refuse_before_any_work(text):
-    from kitchen_planner.planning.layout import parse_layout
+def test_layout_limits_refuse_before_any_work(text, monkeypatch):
+    from kitchen_planner.planning import layout
 
-    started = time.perf_counter()
+    composed = []
+    monkeypatch.setattr(layout.yaml, "compose", lambda *args, **kwargs: composed.append(args))
     with pytest.raises(SceneError) as raised:
-        parse_layout(text, "bomb.dmd.yaml")
-    assert raised.value.code == "E520" and time.perf_counter() - started < 2.0
+        layout.parse_layout(text, "bomb.dmd.yaml")
+    # refused by the text limits, before the YAML parser builds anything (behaviour, not a wall-clock bound)
+    assert raised.value.code == "E520" and composed == []
 
 
 def test_procedure_with_a_nested_layout_is_one_coded_line(invoke, tmp_path):

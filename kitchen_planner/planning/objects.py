@@ -1198,6 +1198,18 @@ class _Resolver:
             return self.fail(reason)
         return target, tool, pairs
 
+    def foods_put_on(self) -> tuple[list[tuple[str, str]], list[tuple[str, str]], list[str], str | None]:
+        """A food the task puts things on (a に complement, 「ご飯に卵をかける」, 「盛ったご飯の上にのせる」): every
+        food named with where it is, the foods named to move, the containers (not ingredient bowls) holding a food
+        that is not moved, and why the foods could not be found; the resolution log is left as it was."""
+        saved = list(self.filled)
+        onto, reason = self.foods(media=True)
+        moved, _ = self.foods(media=False)
+        self.filled[:] = saved
+        receiving = [s for pair in onto if pair not in moved for s in (pair[1],)
+                     if self.db.object(s).role != "ingredient_bowl"]
+        return onto, moved, receiving, reason
+
     def foods(self, media: bool = True, avoid: str | None = None,
               parts: bool = True) -> tuple[list[tuple[str, str]], str | None]:
         """(food, source object) pairs for the task's A/F codes, or a reason.  ``media=False`` leaves out the
@@ -1645,12 +1657,7 @@ class _Resolver:
         target, tool, pairs = named
         if target is None and self.task.of_type(CodeType.A, CodeType.F):
             # 「ご飯に卵をかける」: a food the task puts things on (a に complement) names the target, its container
-            saved = list(self.filled)
-            onto, reason = self.foods(media=True)
-            moved, _ = self.foods(media=False)
-            self.filled[:] = saved
-            receiving = [s for pair in onto if pair not in moved for s in (pair[1],)
-                         if self.db.object(s).role != "ingredient_bowl"]
+            onto, moved, receiving, reason = self.foods_put_on()
             if not reason and moved and receiving:
                 target = self.db.object(receiving[0])
                 pairs = moved
@@ -2048,12 +2055,7 @@ class _Resolver:
         if destination is None and any(c.role == Role.TARGET for c in self.task.of_type(CodeType.A, CodeType.F)):
             # 「盛ったご飯の上にのせる」: a food the task puts things on (a に complement) names the destination, the
             # container holding it; what moves is the other food named, else the food on the heater
-            saved = list(self.filled)
-            onto, reason = self.foods(media=True)
-            moved, _ = self.foods(media=False)
-            self.filled[:] = saved
-            receiving = [s for pair in onto if pair not in moved for s in (pair[1],)
-                         if self.db.object(s).role != "ingredient_bowl"]
+            onto, moved, receiving, reason = self.foods_put_on()
             if not reason and receiving:
                 destination = self.db.object(receiving[0])
                 pairs = moved
