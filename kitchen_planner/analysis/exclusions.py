@@ -798,9 +798,7 @@ def _supposes_the_writer(morphemes: tuple[Morpheme, ...]) -> bool:
             following = "".join(x.surface for x in morphemes[i + 1:i + 3])
             if not any(following.startswith(p) for p in shapes.hypothetical):
                 return False
-            end = _predicate_end(morphemes)
-            ending = "".join(x.surface for x in morphemes[:end])
-            return end > 0 and not ending.endswith(shapes.requests) and morphemes[end - 1].conj_form[:2] != "命令"
+            return _predicate_end(morphemes) > 0 and _ends_on_no_request(morphemes)
     return False
 
 
@@ -812,8 +810,15 @@ def _tells_of_the_writer(morphemes: tuple[Morpheme, ...], result: SentenceTasks)
         return False
     if not any(m.start < first_verb and _is_the_writers_topic(morphemes, i) for i, m in enumerate(morphemes)):
         return False
-    ending = "".join(m.surface for m in morphemes[:_predicate_end(morphemes)])
-    return not ending.endswith(_shapes().requests) and morphemes[_predicate_end(morphemes) - 1].conj_form[:2] != "命令"
+    return _ends_on_no_request(morphemes)
+
+
+def _ends_on_no_request(morphemes: tuple[Morpheme, ...]) -> bool:
+    """The sentence's predicate asks nothing of the reader: no request ending (〜てください, 〜てね; remark_shapes.tsv
+    consequence) and no imperative form."""
+    end = _predicate_end(morphemes)
+    ending = "".join(m.surface for m in morphemes[:end])
+    return not ending.endswith(_shapes().requests) and morphemes[end - 1].conj_form[:2] != "命令"
 
 
 def _only_negated_or_manner_verbs(morphemes: tuple[Morpheme, ...]) -> bool:

@@ -1191,7 +1191,7 @@ def _is_katakana(text: str) -> bool:
 def _merged_loanword(morpheme: Morpheme) -> bool:
     """A katakana loanword token (its UniDic lemma glossed: ガラス-glass): UniDic files loanwords of one origin under
     one lemma (グラス, a glass, under ガラス, the material), so the lemma alone may name another thing."""
-    return "-" in morpheme.lemma and all("\u30a0" <= ch <= "\u30ff" for ch in morpheme.surface)
+    return "-" in morpheme.lemma and _is_katakana(morpheme.surface)
 
 
 def _compound_adjective_tail(morphemes, first, special) -> bool:

@@ -22,7 +22,8 @@ from dataclasses import dataclass
 
 from kitchen_planner.planning.objects import (COVER_OPERATIONS, FLIP_OPERATIONS, HEATER_OPERATIONS, MIXING_OPERATIONS,
                                              MOVING_OPERATIONS, OPERATIONS_WITHOUT_MOTION, SEASONING_OPERATIONS,
-                                             TRANSFER_OPERATIONS, WAIT_OPERATIONS, ResolvedTask, is_prerequisite, lid_moves, planning_table)
+                                             TRANSFER_OPERATIONS, WAIT_OPERATIONS, ResolvedTask, is_prerequisite,
+                                             lid_moves, planning_table)
 from kitchen_planner.planning.skimming import SKIM_OPERATIONS
 from kitchen_planner.types import SkippedTask
 
@@ -800,8 +801,8 @@ def task_motion(resolved: ResolvedTask, frames: FrameQuery | None = None) -> Tas
 
 def library_operations() -> frozenset[str]:
     """Operation ids the library has a motion for (every spec operation whose motion is not `none`)."""
-    return (MOVING_OPERATIONS | SEASONING_OPERATIONS | SKIM_OPERATIONS | MIXING_OPERATIONS | FLIP_OPERATIONS | TRANSFER_OPERATIONS | HEATER_OPERATIONS
-            | WAIT_OPERATIONS | COVER_OPERATIONS)
+    return (MOVING_OPERATIONS | SEASONING_OPERATIONS | SKIM_OPERATIONS | MIXING_OPERATIONS | FLIP_OPERATIONS
+            | TRANSFER_OPERATIONS | HEATER_OPERATIONS | WAIT_OPERATIONS | COVER_OPERATIONS)
 
 
 def recipe_motions(resolved_tasks, frames: FrameQuery | None = None

@@ -729,6 +729,10 @@ class ObjectDatabase:
                        and self.model_of(o.name) == self.model_of(first.name))
         return (first,) + others
 
+    def is_a_coded(self, food: str) -> bool:
+        """Whether the recipe's ingredient ``food`` is coded A (seasonings, oils, water and stock), not F."""
+        return dict(self.ingredient_codes).get(food, "F").startswith("A")
+
     def holding(self, food: str) -> ObjectState | None:
         """The object whose contents include ``food`` (its ingredient bowl first)."""
         for obj in self.objects:
@@ -1701,9 +1705,9 @@ class _Resolver:
                 and self.db.object(stirred[2]).contents and stirred[2] != target_name:
             pairs = [(f, stirred[2]) for f in self.db.object(stirred[2]).contents]  # what was stirred just before
             self.filled.append(f"objects = contents of {stirred[2]} (stirred just before)")
-        drained = self.db.drained_out
-        if not pairs and drained is not None and drained[:2] == (self.step, self.index - 1):
-            pairs = [(f, home) for f, home in drained[2] if food_in(self.db, f, home) and home != target_name]
+        drained = self.drained_just_before()
+        if not pairs and drained:
+            pairs = [(f, home) for f, home in drained if food_in(self.db, f, home) and home != target_name]
             if pairs:  # 「ザルで湯を切り、フライパンに加える」: the food just drained
                 self.filled.append("objects = " + ", ".join(f for f, _ in pairs) + " (drained just before)")
         if not pairs and self.db.prerequisites and self.db.prerequisites[-1][0] == self.step \
@@ -1729,7 +1733,7 @@ class _Resolver:
                     and self.db.object(target_name).contents and target_name != previous:
                 # 「器に盛り、(3)のあんを温め直してかける」: what the cookware in use holds is poured over the dish
                 pairs = [(f, target_name) for f in self.db.object(target_name).contents]
-                self.filled[:] = [line for line in self.filled if line != f"target = {target_name} (current container)"]
+                self.forget_current_guess(target_name)
                 self.filled.append(f"objects = contents of {target_name}; target = {previous} (the dish served before)")
                 target_name = previous
             if not pairs:
@@ -1750,7 +1754,7 @@ class _Resolver:
         if not pairs and target is None and named_foods:
             dish = self.dish_before(target_name)
             if dish is not None:  # 「器に盛り、混ぜ合わせた☆をかける」: the dressing just mixed goes onto the dish
-                self.filled[:] = [line for line in self.filled if line != f"target = {target_name} (current container)"]
+                self.forget_current_guess(target_name)
                 self.filled.append(f"target = {dish} (in use before {', '.join(dict.fromkeys(f for f, _ in named_foods))}"
                                    f" were mixed in {target_name})")
                 pairs, target_name = named_foods, dish
@@ -1776,6 +1780,16 @@ class _Resolver:
                             tool=tool.name if tool else None, heat=self.heat(self._heater_name(target_name)),
                             heater=self._heater_name(target_name), duration_s=self.duration(),
                             modifiers=self.modifiers(), filled=tuple(self.filled))
+
+    def forget_current_guess(self, target_name: str) -> None:
+        """Take back the resolution log's guess that ``target_name``, the container in use, is the target."""
+        self.filled[:] = [line for line in self.filled if line != f"target = {target_name} (current container)"]
+
+    def drained_just_before(self) -> tuple[tuple[str, str], ...]:
+        """(food, home) of the foods the task just before this one drained into a colander (they wait at home), or
+        () when it drained none."""
+        drained = self.db.drained_out
+        return drained[2] if drained is not None and drained[:2] == (self.step, self.index - 1) else ()
 
     def dish_before(self, mixture: str) -> str | None:
         """The container in use before ``mixture`` (a bowl on no heater where foods named by a put-in task were just
@@ -2081,10 +2095,9 @@ class _Resolver:
                 # 「取り出しておいた卵を戻し入れる」: the food was taken out before; it waits in a container on no heater
                 return self.fail(f"{', '.join(f for f, s in pairs if s == source)} is out already: it waits in "
                                  f"{source}, on no heater (taken out before), so there is nothing to take it out of")
-        elif self.db.drained_out is not None and self.db.drained_out[:2] == (self.step, self.index - 1) \
-                and all(food_in(self.db, f, h) for f, h in self.db.drained_out[2]):
+        elif (drained := self.drained_just_before()) and all(food_in(self.db, f, h) for f, h in drained):
             # 「ザルで湯を切り、ボウルに移す」: the food just drained, waiting in its container
-            pairs = list(self.db.drained_out[2])
+            pairs = list(drained)
             source = pairs[0][1]
             self.filled.append("food = " + ", ".join(f for f, _ in pairs) + " (drained just before)")
         else:

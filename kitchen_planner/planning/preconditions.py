@@ -139,8 +139,7 @@ def _season(database, task):
     reason = _holds_food(database, task.target, "season")
     if reason:
         return reason
-    codes = dict(database.ingredient_codes)
-    unseasoning = [food for food in task.foods if not codes.get(food, "F").startswith("A")]
+    unseasoning = [food for food in task.foods if not database.is_a_coded(food)]
     if unseasoning:
         return f"{', '.join(unseasoning)} {'is' if len(unseasoning) == 1 else 'are'} not a seasoning (A) to season with"
     return _moving(database, task)
@@ -152,8 +151,7 @@ def _skim(database, task):
     reason = _holds_food(database, task.target, "skim") or _heated_on(database, task)
     if reason:
         return reason
-    codes = dict(database.ingredient_codes)
-    if not any(codes.get(food, "F").startswith("A") for food in database.object(task.target).contents):
+    if not any(database.is_a_coded(food) for food in database.object(task.target).contents):
         return f"{_label(database, task.target)} holds no liquid to skim (only {', '.join(database.object(task.target).contents)})"
     if database.lid_covering(task.target) is not None:
         return f"{_label(database, task.target)} is covered: its surface cannot be skimmed"

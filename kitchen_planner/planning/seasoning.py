@@ -15,7 +15,7 @@ already holds the food being seasoned (seasoning an empty pan is not seasoning).
   (下味: 「鶏肉に塩、こしょうで下味をつける」): a prerequisite a person does before cooking, as before;
 - naming no seasoning, the task stays a person's (:data:`NAMES_NO_SEASONING`).
 
-Drake-free; called by objects.py's resolver for the operations in :data:`SEASONING_OPERATIONS`.
+Drake-free; called by objects.py's resolver for the operations in ``objects.SEASONING_OPERATIONS``.
 """
 
 from __future__ import annotations
@@ -27,17 +27,10 @@ from kitchen_planner.types import CodeType, ResolvedTask
 if TYPE_CHECKING:  # pragma: no cover
     from kitchen_planner.planning.objects import _Resolver
 
-#: Operations that put the seasonings they name into the food's container (spec section 3: season).
-SEASONING_OPERATIONS = frozenset({"season"})
 #: Why a season task naming no seasoning is not the robot's (the start of its skip or prerequisite reason).
 NAMES_NO_SEASONING = "season names no seasoning to put in (味を調える alone: a person tastes and adjusts)"
 #: Why a season task on food not yet in cookware is its preparation (the start of its reason).
 SEASONED_AS_PREPARATION = "season of food still in its ingredient container is part of its preparation"
-
-
-def is_seasoning(database, food: str) -> bool:
-    """Whether ``food`` is a seasoning: an ingredient the database codes A (salt, pepper, soy sauce, oil)."""
-    return dict(database.ingredient_codes).get(food, "F").startswith("A")
 
 
 def resolve_season(resolver: "_Resolver") -> ResolvedTask:
@@ -50,10 +43,10 @@ def resolve_season(resolver: "_Resolver") -> ResolvedTask:
     if isinstance(named, ResolvedTask):
         return named
     target, tool, pairs = named
-    seasonings = [(f, s) for f, s in pairs if is_seasoning(db, f)]
+    seasonings = [(f, s) for f, s in pairs if db.is_a_coded(f)]  # 塩, こしょう, しょうゆ: A codes
     if not seasonings:
         return resolver.resolve_prerequisite(NAMES_NO_SEASONING)
-    seasoned = [(f, s) for f, s in pairs if not is_seasoning(db, f)]
+    seasoned = [(f, s) for f, s in pairs if not db.is_a_coded(f)]
     if target is None:
         holders = tuple(dict.fromkeys(s for _, s in seasoned))
         if any(db.object(s).role == "ingredient_bowl" for s in holders):

@@ -38,9 +38,7 @@ def task_uses(task: ResolvedTask) -> tuple[str, ...]:
 
 def skimming_row(container_model: str) -> dict[str, str] | None:
     """The skimming.tsv row of a container model, None when the robot does not skim that model."""
-    from kitchen_planner.planning.objects import planning_table
-
-    return next((row for row in planning_table("skimming.tsv") if row["container"] == container_model), None)
+    return next((row for row in _rows() if row["container"] == container_model), None)
 
 
 def resolve_skim(resolver) -> ResolvedTask:
