@@ -73,12 +73,14 @@ READER_CASES = {
 @pytest.mark.parametrize("name", sorted(READER_CASES))
 def test_reader_refuses_with_a_code(name):
     text, code = READER_CASES[name]
-    started = time.perf_counter()
+    started = time.process_time()
     with pytest.raises(RecipeError) as raised:
         parse_recipe_text(text, "hostile.txt")
     assert raised.value.code == code, str(raised.value)
     assert str(raised.value).startswith(f"[{code}] hostile.txt") and "\n" not in str(raised.value)
-    assert time.perf_counter() - started < 2.0  # refused before any work
+    # refused before any work: a guard against super-linear scanning (CPU seconds of this process, so the
+    # machine's load does not enter; the pathological inputs took 7-19 s before the limits existed)
+    assert time.process_time() - started < 2.0
 
 
 def test_the_largest_accepted_recipe_is_read():
@@ -92,10 +94,10 @@ def test_a_long_ingredient_within_the_limit_analyses_quickly():
     """The fuzz finding's shape at the limit: an ingredient of MAX_INGREDIENT_CHARS brackets."""
     from kitchen_planner.analysis.pipeline import analyze_text
 
-    started = time.perf_counter()
+    started = time.process_time()  # CPU seconds of this process: load on the machine does not enter
     analyze_text("x\n[材料]\n豚ひき肉" + "[" * (MAX_INGREDIENT_CHARS - 10) + " 100g\n[作り方]\n1. 豚ひき肉を炒める。\n",
                  "long.txt")
-    assert time.perf_counter() - started < 5.0
+    assert time.process_time() - started < 5.0  # the unlimited shape took 14 s
 
 
 def test_a_number_at_the_digit_limit_is_finite_json(invoke, tmp_path):
@@ -358,7 +360,7 @@ FUZZ_FINDINGS = {
 
 @pytest.mark.parametrize("name", sorted(FUZZ_FINDINGS))
 def test_fuzz_findings_stay_fixed(name):
-    started = time.perf_counter()
+    started = time.process_time()  # CPU seconds of this process: load on the machine does not enter
     with pytest.raises(RecipeError) as raised:
         read_recipe(ROOT / "tests" / "data" / "fuzz" / name)
-    assert raised.value.code == FUZZ_FINDINGS[name] and time.perf_counter() - started < 1.0
+    assert raised.value.code == FUZZ_FINDINGS[name] and time.process_time() - started < 1.0
