@@ -20,7 +20,7 @@ steps:
       - [add, "F:玉ねぎ|玉ねぎ スライス（具材パック）", "F:鶏肉|鶏もも肉 角切り（具材パック）"]
       - [flip, "S:時々"]              # 返しながら
       - [simmer, "S:5分"]
-    dropped: [comment]                # ? 中までしっかり火を通してください: a safety reminder of the simmer just done, no new act
+      - [heat, "F:鶏肉|鶏もも肉", "S:しっかり"]   # ? 中までしっかり火を通してください: a safety reminder worded as an instruction outside a ※ note; 火を通す is heat (rule 2), comment the other candidate; 中まで: no code
   - n: 4
     tasks:
       - [pour, "F:溶き卵|卵"]         # 2/3量: a quantity
