@@ -475,6 +475,17 @@ def _absent_words() -> frozenset[str]:
 
 
 @functools.lru_cache(maxsize=1)
+def _unused_verbs() -> tuple[str, ...]:
+    return tuple(default_phrases()["not_objects"].patterns("unused"))
+
+
+def _negated_use(morphemes: list[Morpheme], after: int, text: str) -> bool:
+    """は/を and a negated verb of not_objects.tsv (unused) right after a thing (ラップはしないで, ホイルをかけずに)."""
+    return after + 1 < len(morphemes) and morphemes[after].surface in ("は", "を") and \
+        morphemes[after].pos1 == "助詞" and text.startswith(_unused_verbs(), morphemes[after + 1].start)
+
+
+@functools.lru_cache(maxsize=1)
 def _aspect_tails() -> frozenset[str]:
     return frozenset(default_phrases()["aspect_tails"].patterns("aspect"))
 
@@ -611,6 +622,19 @@ class Extractor:
         self._made = frozenset(made)
         return self._made
 
+    def _made_here(self, surface: str) -> bool:
+        """The recipe says it makes this word (黒みつを作る, ドレッシング作り: vocab/phrases/making_words.tsv) and
+        no ingredient line is named by it: the word is the recipe's own intermediate product (spec section 1)."""
+        made = self.__dict__.setdefault("_made_words", {})
+        if surface not in made:
+            texts = self.__dict__.get("_step_texts")
+            if texts is None:
+                texts = self._step_texts = [fold_width(step.text) for step in self.recipe.steps]
+            named = any(surface_key(w.name) == surface_key(surface) for w in self.lexicon.words)
+            made[surface] = len(surface) > 1 and not named and \
+                any(surface + ending in text for text in texts for ending in _making_words())
+        return made[surface]
+
     # -- public ------------------------------------------------------------
 
     def extract(self, sentence: str) -> SentenceCodes:
@@ -677,6 +701,14 @@ class Extractor:
             elif item.kind is ItemKind.CODE and item.codes[0].type not in (CodeType.S, CodeType.C) and \
                     item.last < len(morphemes) and morphemes[item.last].surface in _absent_words():
                 item = dataclasses.replace(item, kind=ItemKind.WORD, codes=())  # ラップなしで: named as not used
+            elif item.kind is ItemKind.CODE and item.via != "ingredient" and \
+                    all(c.type is CodeType.A for c in item.codes) and self._made_here(item.surface):
+                # 黒みつを作る … 黒みつをかける: a sauce or syrup the recipe makes is its intermediate product (F)
+                item = dataclasses.replace(item, codes=tuple(dataclasses.replace(c, type=CodeType.F)
+                                                             for c in item.codes))
+            elif item.kind is ItemKind.CODE and item.codes[0].type in (CodeType.E, CodeType.U, CodeType.T) and \
+                    _negated_use(morphemes, item.last, self._sentence_text):
+                item = dataclasses.replace(item, kind=ItemKind.WORD, codes=())  # ラップはしないで: not used either
             elif item.kind is ItemKind.CODE and item.last + 1 < len(morphemes) and \
                     morphemes[item.last].surface == "の" and \
                     self._sentence_text.startswith(_measure_words(), morphemes[item.last + 1].start):
@@ -1272,9 +1304,24 @@ def _drop_measure_bases(items: list[Item]) -> list[Item]:
     return result
 
 
+_LIST_MARKS = ("、", "と", "・", ",")
+
+
+def _continues_a_referenced_list(done: list[Item]) -> bool:
+    """The items before a reference end in a food named with another reference and a list mark (「1の玉ねぎ、」)."""
+    for item in reversed(done):
+        if item.kind in (ItemKind.PARTICLE, ItemKind.PUNCTUATION) and item.surface in _LIST_MARKS:
+            continue
+        return item.kind is ItemKind.CODE and item.particle in _LIST_MARKS and \
+            any(c.ref is not None and not c.word.startswith("@") for c in item.codes)
+    return False
+
+
 def _attach_references(items: list[Item]) -> list[Item]:
     """Spec 3a rule 10: 「②のキャベツ、にんじん」 is F:@2|キャベツ and F:@2|にんじん, one code each;
-    「（１）のボウル」 keeps the container's code and F:@1."""
+    「（１）のボウル」 keeps the container's code and F:@1. A reference inside a list that another reference opened
+    (「1の玉ねぎ、2のパン粉、卵」) names its own food only: the foods after it are the list's plain members (webstyle9
+    dev e04, webstyle10 dev k03)."""
     result: list[Item] = []
     index = 0
     while index < len(items):
@@ -1294,11 +1341,11 @@ def _attach_references(items: list[Item]) -> list[Item]:
         while scan < len(items) and items[scan].kind is ItemKind.CODE and \
                 all(c.type in (CodeType.A, CodeType.F) and c.ref is None for c in items[scan].codes):
             foods.append(scan)
-            if items[scan].particle not in ("、", "と", "・", ","):
+            if items[scan].particle not in _LIST_MARKS or _continues_a_referenced_list(result):
                 break
             scan += 1
             while scan < len(items) and items[scan].kind in (ItemKind.PARTICLE, ItemKind.PUNCTUATION) and \
-                    items[scan].surface in ("、", "と", "・", ","):
+                    items[scan].surface in _LIST_MARKS:
                 scan += 1
         if not foods:
             result.append(item)  # a container or nothing after it: the reference stays a code of its own

@@ -60,7 +60,7 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
     "making_words": ("making",),
     "own_compounds": ("word",),
     "aspect_tails": ("aspect",),
-    "not_objects": ("along", "except", "purpose", "measure", "absent"),
+    "not_objects": ("along", "except", "purpose", "measure", "absent", "unused"),
     "group_mark_neighbours": ("neighbour",),
     "object_senses": (),  # the meaning is the V headword whose operation the object cancels (see FREE_TABLES)
     "intransitive_forms": ("intransitive",),

@@ -349,7 +349,9 @@ class Sequencer:
                 # subject does (rule 2b: the unlisted verb itself gives no task)
                 subjects = [items[k] for k in range(state.clause_start, index) if items[k].kind is not ItemKind.PARTICLE
                             and (items[k].particle == "を" or k + 1 < index and items[k + 1].surface == "を")]
-            state.state_subjects = subjects if ending in ("temporal", "connective") else []
+            # 背ワタがあれば取る: the subject of a hypothetical (〜があれば) is what the clause after it acts on, as
+            # a temporal clause's (アクが出たら取る)
+            state.state_subjects = subjects if ending in ("temporal", "connective", "hypothetical") else []
         state.pending = survivors
         state.clause_start = end_index
         state.relative_anchor = -1
@@ -487,6 +489,10 @@ class Sequencer:
                      and (item.kind is ItemKind.VERB or other_sense) and ending == "connective" and
                      not (divided and item.kind is ItemKind.VERB)]
         if ending == "reason":  # 卵は焦げやすいので、弱火で焼く: a topic is the main clause's too; a が-subject is not
+            survivors += [(i, c) for i, c in state.pending if c.type in FOOD and items[i].particle == "は"]
+        elif ending == "time" and not (own_subject or intransitive):
+            # 片栗粉は加える直前に混ぜ直す: a topic is the main clause's too; the time clause's own を-object (肉を焼く
+            # 前に塩をふる) is not
             survivors += [(i, c) for i, c in state.pending if c.type in FOOD and items[i].particle == "は"]
         if ending in ("until", "time", "negative") and (own_subject or intransitive):
             # バナナはフォークで[なめらかになるまで]つぶす, 塩を入れた湯で[色が変わるまで]ゆでる: a topic and a medium
