@@ -701,8 +701,8 @@ class Extractor:
             elif item.kind is ItemKind.CODE and item.codes[0].type not in (CodeType.S, CodeType.C) and \
                     item.last < len(morphemes) and morphemes[item.last].surface in _absent_words():
                 item = dataclasses.replace(item, kind=ItemKind.WORD, codes=())  # ラップなしで: named as not used
-            elif item.kind is ItemKind.CODE and item.via != "ingredient" and \
-                    all(c.type is CodeType.A for c in item.codes) and self._made_here(item.surface):
+            elif item.kind is ItemKind.CODE and item.via not in ("ingredient", "group") and len(item.codes) == 1 and \
+                    item.codes[0].type is CodeType.A and self._made_here(item.surface):
                 # 黒みつを作る … 黒みつをかける: a sauce or syrup the recipe makes is its intermediate product (F)
                 item = dataclasses.replace(item, codes=tuple(dataclasses.replace(c, type=CodeType.F)
                                                              for c in item.codes))
