@@ -164,3 +164,26 @@ def test_cookware_codes_keep_the_word_as_written():
     """The scorer matches a code by its word or its surface: 寸胴鍋 is E:鍋 written 寸胴鍋, not a 鍋 inside it."""
     steps = _steps(["しらたき 300g"], ["しらたきは寸胴鍋で3分下茹でする。"])
     assert steps[0] == [("parboil", {"F:しらたき", "E:寸胴鍋", "S:3分"})]
+
+
+# --------------------------------------------------------------------------
+# An adverb of manner or degree before the food is an S code of the operation (spec 3a rule 7 codes it wherever it
+# stands): 薄くごま油を塗る, ときどき煮汁をかける (webstyle/dev a13 step 4, webstyle7 h03 step 3, webstyle9 q01 step 5). The
+# paper's sorting rule 1, which dropped every S written before an A or F, is not applied; what it kept out stays out
+# by the spec's own lines: a quantity of the food (ひたひたの水, ひたひたになるぐらいの水: rule 7's quantities, rule 11's
+# adverbs of a description) and an S word outside the operations it qualifies (適当に of an add: vocab/S.tsv ops).
+
+ADVERBS_BEFORE_FOODS = [
+    ("薄くごま油を塗る。", [("spread", {"A:ごま油", "S:薄く"})]),
+    ("ときどき煮汁をかける。", [("pour", {"F:煮汁", "S:時々"})]),
+    ("軽く塩をふる。", [("sprinkle", {"A:塩", "S:軽く"})]),
+    # negatives: a quantity or description of the food, and an S word of another operation
+    ("ひたひたの水で煮る。", [("simmer", {"A:水"})]),
+    ("キャベツとひたひたになるぐらいの水を鍋に入れる。", [("add", {"F:キャベツ", "A:水", "E:鍋"})]),
+    ("適当に紹興酒も入れる。", [("add", {"A:紹興酒"})]),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", ADVERBS_BEFORE_FOODS)
+def test_adverb_before_a_food_is_an_s_code(stages, sentence, expected):
+    assert tasks_of(stages, sentence) == expected

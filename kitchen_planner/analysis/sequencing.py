@@ -8,8 +8,8 @@ cookware, tools, heat and numbers move on to the next task (rule 5).  A
 relative clause (切った玉ねぎ) takes its own codes and its head noun, which
 also stays for the main clause.  The paper's sorting rules then order each
 sentence into its flat form: E and U codes, C codes, then each V with the
-A, F, S and T codes that it depends on; rule 1 drops an adverb S written
-before an A or F.  A sentence with codes but no operation gets the
+A, F, S and T codes that it depends on (rule 1, dropping an adverb S written
+before an A or F, gives way to spec 3a rule 7: see Sequencer._finish).  A sentence with codes but no operation gets the
 complement V' the vocabulary names for its code types (「◎の調味料を。」 -> add).
 
 The phrases these rules look for (clause endings, conditional markers, comment endings, what drain
@@ -261,6 +261,10 @@ class Sequencer:
         following = items[index + 1] if index + 1 < len(items) else None
         if following is not None and following.surface.startswith("目") and item.codes[0].type == CodeType.S:
             return  # 2回目, 3枚目: an ordinal, not a count
+        if self._is_adverb(item.codes[0]) and following is not None and following.kind is ItemKind.PARTICLE and \
+                following.surface == "の" and index + 2 < len(items) and items[index + 2].kind is ItemKind.CODE and \
+                all(c.type in FOOD for c in items[index + 2].codes):
+            return  # ひたひたの水: how much of the food, a quantity (rule 7), not a manner of the operation
         if item.via == "part" and index >= 2 and items[index - 1].kind is ItemKind.PARTICLE and \
                 items[index - 1].surface == "の" and items[index - 2].kind is ItemKind.CODE and \
                 all(c.type in FOOD for c in items[index - 2].codes):
@@ -289,7 +293,11 @@ class Sequencer:
         ending, end_index = _ending(items, verb_index)
         state.hypothetical_seen = state.hypothetical_seen or ending == "hypothetical"
         if ending == "modifier":
-            return  # 食べやすい大きさ: the verb only describes a noun
+            # 食べやすい大きさ: the verb only describes a noun; an adverb right before it (ひたひたになるぐらいの水,
+            # カリッとなる程度) is that description's, not a manner of an operation (rule 11)
+            state.pending = [(i, c) for i, c in state.pending if not (
+                self._is_adverb(c) and _right_before(items, i, index))]
+            return
         entry, other_sense = None, False
         if item.kind is ItemKind.OPERATION and ending not in ("negative", "purpose", "time", "comment", "nominal", "kept"):
             entry = self._resolve(item, items, state.clause_start, index, state.pending, state.carried,
@@ -780,11 +788,11 @@ class Sequencer:
         codes = [c for c in codes if not (c.type in FOOD and (c.word in removed or c.surface in removed))]
         # S codes limited to some operations (vocab S `ops`).
         codes = [c for c in codes if self._s_allowed(c, operation)]
-        # The paper's sorting rule 1: an adverb S written before an A or F (of the clause, before its verb)
-        # is removed: 適当に紹興酒も入れる.
-        verb_start = draft.verb_start if draft.verb_start >= 0 else 1 << 30
-        food_starts = [c.start for c in codes if c.type in FOOD and c.start < verb_start and c.role == Role.OBJECT]
-        codes = [c for c in codes if not (self._is_adverb(c) and any(start > c.start for start in food_starts))]
+        # The paper's sorting rule 1 (an S written before an A or F is removed: 適当に紹興酒も入れる) is not applied:
+        # spec 3a rule 7 codes an adverb of manner or degree wherever it stands (薄くごま油を塗る, ときどき煮汁を
+        # かける: webstyle/dev a13, webstyle7 h03, webstyle9 q01), and what the rule served is settled otherwise:
+        # a quantity is no S (rule 7), an S word names the operations it qualifies (vocab/S.tsv ops: 適当に of a
+        # mix only), and an adverb of a clause that describes a noun is not coded (_on_verb, ひたひたになる水).
         # A part of a food (皮目, 軸) as the place where the food itself is coded only locates on it:
         # さばは皮目に切り込みを入れる.
         parts = _rules().food_parts
@@ -987,6 +995,13 @@ def _condition_clause_drafts(state: _ClauseState, marker: int) -> None:
     for draft in state.drafts:
         if draft.position > start:
             draft.conditional = True
+
+
+def _right_before(items: list[Item], code_index: int, verb_index: int) -> bool:
+    """The code at ``code_index`` stands right before the verb, or before it and a に or と (ひたひたになる)."""
+    between = items[code_index + 1:verb_index]
+    return not between or len(between) == 1 and between[0].kind in (ItemKind.PARTICLE, ItemKind.AUXILIARY) and \
+        between[0].surface in ("に", "と")
 
 
 def _first_verb_of_compound(items: list[Item], index: int) -> bool:
