@@ -169,9 +169,10 @@ def test_cookware_codes_keep_the_word_as_written():
 # --------------------------------------------------------------------------
 # An adverb of manner or degree before the food is an S code of the operation (spec 3a rule 7 codes it wherever it
 # stands): 薄くごま油を塗る, ときどき煮汁をかける (webstyle/dev a13 step 4, webstyle7 h03 step 3, webstyle9 q01 step 5). The
-# paper's sorting rule 1, which dropped every S written before an A or F, is not applied; what it kept out stays out
-# by the spec's own lines: a quantity of the food (ひたひたの水, ひたひたになるぐらいの水: rule 7's quantities, rule 11's
-# adverbs of a description) and an S word outside the operations it qualifies (適当に of an add: vocab/S.tsv ops).
+# paper's sorting rule 1, which dropped every S written before an A or F, now drops only an adverb no table lists
+# (inferred: どっさり塩を足す); what it kept out of the S table's words stays out by the spec's own lines: a quantity of
+# the food (ひたひたの水, ひたひたになるぐらいの水: rule 7's quantities, rule 11's adverbs of a description) and an S word
+# outside the operations it qualifies (適当に of an add: vocab/S.tsv ops).
 
 ADVERBS_BEFORE_FOODS = [
     ("薄くごま油を塗る。", [("spread", {"A:ごま油", "S:薄く"})]),
@@ -181,6 +182,8 @@ ADVERBS_BEFORE_FOODS = [
     ("ひたひたの水で煮る。", [("simmer", {"A:水"})]),
     ("キャベツとひたひたになるぐらいの水を鍋に入れる。", [("add", {"F:キャベツ", "A:水", "E:鍋"})]),
     ("適当に紹興酒も入れる。", [("add", {"A:紹興酒"})]),
+    # an adverb no table lists, before the food: the paper's sorting rule 1 still drops it
+    ("どっさり塩を足す。", [("add", {"A:塩"})]),
 ]
 
 

@@ -8,8 +8,8 @@ cookware, tools, heat and numbers move on to the next task (rule 5).  A
 relative clause (切った玉ねぎ) takes its own codes and its head noun, which
 also stays for the main clause.  The paper's sorting rules then order each
 sentence into its flat form: E and U codes, C codes, then each V with the
-A, F, S and T codes that it depends on (rule 1, dropping an adverb S written
-before an A or F, gives way to spec 3a rule 7: see Sequencer._finish).  A sentence with codes but no operation gets the
+A, F, S and T codes that it depends on; rule 1 drops an adverb S written
+before an A or F that no table lists (an S-table adverb is S wherever it stands, spec 3a rule 7).  A sentence with codes but no operation gets the
 complement V' the vocabulary names for its code types (「◎の調味料を。」 -> add).
 
 The phrases these rules look for (clause endings, conditional markers, comment endings, what drain
@@ -788,11 +788,17 @@ class Sequencer:
         codes = [c for c in codes if not (c.type in FOOD and (c.word in removed or c.surface in removed))]
         # S codes limited to some operations (vocab S `ops`).
         codes = [c for c in codes if self._s_allowed(c, operation)]
-        # The paper's sorting rule 1 (an S written before an A or F is removed: 適当に紹興酒も入れる) is not applied:
-        # spec 3a rule 7 codes an adverb of manner or degree wherever it stands (薄くごま油を塗る, ときどき煮汁を
-        # かける: webstyle/dev a13, webstyle7 h03, webstyle9 q01), and what the rule served is settled otherwise:
-        # a quantity is no S (rule 7), an S word names the operations it qualifies (vocab/S.tsv ops: 適当に of a
-        # mix only), and an adverb of a clause that describes a noun is not coded (_on_verb, ひたひたになる水).
+        # The paper's sorting rule 1: an adverb S written before an A or F (of the clause, before its verb) is
+        # removed (もし塩を足すなら) -- for an adverb no table lists (inferred, id -1) only. An adverb of the S table is
+        # of manner or degree, an S code wherever it stands (spec 3a rule 7: 薄くごま油を塗る, ときどき煮汁をかける;
+        # webstyle/dev a13, webstyle7 h03, webstyle9 q01); what the rule kept out of those stays out by the spec's
+        # own lines: an S word names the operations it qualifies (vocab/S.tsv ops: 適当に of a mix only), a
+        # quantity is no S (ひたひたの水, _on_code) and an adverb of a clause describing a noun is not coded
+        # (ひたひたになるぐらいの水, _on_verb).
+        verb_start = draft.verb_start if draft.verb_start >= 0 else 1 << 30
+        food_starts = [c.start for c in codes if c.type in FOOD and c.start < verb_start and c.role == Role.OBJECT]
+        codes = [c for c in codes if not (self._is_adverb(c) and c.id < 0 and
+                                          any(start > c.start for start in food_starts))]
         # A part of a food (皮目, 軸) as the place where the food itself is coded only locates on it:
         # さばは皮目に切り込みを入れる.
         parts = _rules().food_parts
