@@ -9,7 +9,7 @@ relative clause (切った玉ねぎ) takes its own codes and its head noun, whic
 also stays for the main clause.  The paper's sorting rules then order each
 sentence into its flat form: E and U codes, C codes, then each V with the
 A, F, S and T codes that it depends on; rule 1 drops an adverb S written
-before an A or F.  A sentence with codes but no operation gets the
+before an A or F that no table lists (an S-table adverb is S wherever it stands, spec 3a rule 7).  A sentence with codes but no operation gets the
 complement V' the vocabulary names for its code types (「◎の調味料を。」 -> add).
 
 The phrases these rules look for (clause endings, conditional markers, comment endings, what drain
@@ -261,6 +261,10 @@ class Sequencer:
         following = items[index + 1] if index + 1 < len(items) else None
         if following is not None and following.surface.startswith("目") and item.codes[0].type == CodeType.S:
             return  # 2回目, 3枚目: an ordinal, not a count
+        if self._is_adverb(item.codes[0]) and following is not None and following.kind is ItemKind.PARTICLE and \
+                following.surface == "の" and index + 2 < len(items) and items[index + 2].kind is ItemKind.CODE and \
+                all(c.type in FOOD for c in items[index + 2].codes):
+            return  # ひたひたの水: how much of the food, a quantity (rule 7), not a manner of the operation
         if item.via == "part" and index >= 2 and items[index - 1].kind is ItemKind.PARTICLE and \
                 items[index - 1].surface == "の" and items[index - 2].kind is ItemKind.CODE and \
                 all(c.type in FOOD for c in items[index - 2].codes):
@@ -289,7 +293,11 @@ class Sequencer:
         ending, end_index = _ending(items, verb_index)
         state.hypothetical_seen = state.hypothetical_seen or ending == "hypothetical"
         if ending == "modifier":
-            return  # 食べやすい大きさ: the verb only describes a noun
+            # 食べやすい大きさ: the verb only describes a noun; an adverb right before it (ひたひたになるぐらいの水,
+            # カリッとなる程度) is that description's, not a manner of an operation (rule 11)
+            state.pending = [(i, c) for i, c in state.pending if not (
+                self._is_adverb(c) and _right_before(items, i, index))]
+            return
         entry, other_sense = None, False
         if item.kind is ItemKind.OPERATION and ending not in ("negative", "purpose", "time", "comment", "nominal", "kept"):
             entry = self._resolve(item, items, state.clause_start, index, state.pending, state.carried,
@@ -349,7 +357,9 @@ class Sequencer:
                 # subject does (rule 2b: the unlisted verb itself gives no task)
                 subjects = [items[k] for k in range(state.clause_start, index) if items[k].kind is not ItemKind.PARTICLE
                             and (items[k].particle == "を" or k + 1 < index and items[k + 1].surface == "を")]
-            state.state_subjects = subjects if ending in ("temporal", "connective") else []
+            # 背ワタがあれば取る: the subject of a hypothetical (〜があれば) is what the clause after it acts on, as
+            # a temporal clause's (アクが出たら取る)
+            state.state_subjects = subjects if ending in ("temporal", "connective", "hypothetical") else []
         state.pending = survivors
         state.clause_start = end_index
         state.relative_anchor = -1
@@ -487,6 +497,10 @@ class Sequencer:
                      and (item.kind is ItemKind.VERB or other_sense) and ending == "connective" and
                      not (divided and item.kind is ItemKind.VERB)]
         if ending == "reason":  # 卵は焦げやすいので、弱火で焼く: a topic is the main clause's too; a が-subject is not
+            survivors += [(i, c) for i, c in state.pending if c.type in FOOD and items[i].particle == "は"]
+        elif ending == "time" and not (own_subject or intransitive):
+            # 片栗粉は加える直前に混ぜ直す: a topic is the main clause's too; the time clause's own を-object (肉を焼く
+            # 前に塩をふる) is not
             survivors += [(i, c) for i, c in state.pending if c.type in FOOD and items[i].particle == "は"]
         if ending in ("until", "time", "negative") and (own_subject or intransitive):
             # バナナはフォークで[なめらかになるまで]つぶす, 塩を入れた湯で[色が変わるまで]ゆでる: a topic and a medium
@@ -774,11 +788,17 @@ class Sequencer:
         codes = [c for c in codes if not (c.type in FOOD and (c.word in removed or c.surface in removed))]
         # S codes limited to some operations (vocab S `ops`).
         codes = [c for c in codes if self._s_allowed(c, operation)]
-        # The paper's sorting rule 1: an adverb S written before an A or F (of the clause, before its verb)
-        # is removed: 適当に紹興酒も入れる.
+        # The paper's sorting rule 1: an adverb S written before an A or F (of the clause, before its verb) is
+        # removed (もし塩を足すなら) -- for an adverb no table lists (inferred, id -1) only. An adverb of the S table is
+        # of manner or degree, an S code wherever it stands (spec 3a rule 7: 薄くごま油を塗る, ときどき煮汁をかける;
+        # webstyle/dev a13, webstyle7 h03, webstyle9 q01); what the rule kept out of those stays out by the spec's
+        # own lines: an S word names the operations it qualifies (vocab/S.tsv ops: 適当に of a mix only), a
+        # quantity is no S (ひたひたの水, _on_code) and an adverb of a clause describing a noun is not coded
+        # (ひたひたになるぐらいの水, _on_verb).
         verb_start = draft.verb_start if draft.verb_start >= 0 else 1 << 30
         food_starts = [c.start for c in codes if c.type in FOOD and c.start < verb_start and c.role == Role.OBJECT]
-        codes = [c for c in codes if not (self._is_adverb(c) and any(start > c.start for start in food_starts))]
+        codes = [c for c in codes if not (self._is_adverb(c) and c.id < 0 and
+                                          any(start > c.start for start in food_starts))]
         # A part of a food (皮目, 軸) as the place where the food itself is coded only locates on it:
         # さばは皮目に切り込みを入れる.
         parts = _rules().food_parts
@@ -981,6 +1001,13 @@ def _condition_clause_drafts(state: _ClauseState, marker: int) -> None:
     for draft in state.drafts:
         if draft.position > start:
             draft.conditional = True
+
+
+def _right_before(items: list[Item], code_index: int, verb_index: int) -> bool:
+    """The code at ``code_index`` stands right before the verb, or before it and a に or と (ひたひたになる)."""
+    between = items[code_index + 1:verb_index]
+    return not between or len(between) == 1 and between[0].kind in (ItemKind.PARTICLE, ItemKind.AUXILIARY) and \
+        between[0].surface in ("に", "と")
 
 
 def _first_verb_of_compound(items: list[Item], index: int) -> bool:
