@@ -115,9 +115,6 @@ _DECORATIONS = "★☆■□●○◆◇▼▽▲△♦◎＊*※♪・"
 _OPENING_BRACKETS = "＜<《〈［[〔"  # ＜POINT＞: a tips label in brackets other than 【】 (tips.tsv lists 【ポイント】)
 _LABEL_SEPARATORS = "：:"
 _LABEL_MAX_CHARS = 12
-# Words that make a condition besides the conditionals table's rows (sequencing._conditional_marker reads them too).
-_POINTERS = ("レシピ", "こちら", "ページ", "記事", "リンク", "動画")  # what a reference points to (references.tsv)
-_OTHER_CONDITION_WORDS = ("あれば", "なければ", "ければ", "場合", "なら")
 
 
 @dataclass(frozen=True)
@@ -171,7 +168,8 @@ class _Shapes:
     headings: frozenset[str]  # headings.tsv: 下準備, 仕上げ
     requests: tuple[str, ...]
     options: tuple[str, ...]  # conditionals.tsv clause and framing markers (お好みで, あれば)
-    conditions: tuple[str, ...]  # conditionals.tsv sentence, clause and framing markers
+    conditions: tuple[str, ...]  # conditionals.tsv sentence, clause and framing markers, and condition_words.tsv
+    pointers: tuple[str, ...]  # pointers.tsv: what a reference points to (レシピ, ページ)
     marked_tips: re.Pattern  # a tips.tsv label after decoration marks (★ポイント★, ■コツ)
 
 
@@ -207,7 +205,9 @@ def _shapes() -> _Shapes:
                    headings=frozenset(default_phrases()["headings"].patterns()),
                    requests=table.patterns("consequence"),
                    options=default_phrases()["conditionals"].patterns("clause", "framing"),
-                   conditions=default_phrases()["conditionals"].patterns("sentence", "clause", "framing"),
+                   conditions=default_phrases()["conditionals"].patterns("sentence", "clause", "framing") +
+                   default_phrases()["condition_words"].patterns(),
+                   pointers=default_phrases()["pointers"].patterns(),
                    marked_tips=re.compile(rf"^[{re.escape(_DECORATIONS + _OPENING_BRACKETS)}\s]+(?:{default_phrases()['tips'].alternation()})"
                                           r"(?![A-Za-z\u3040-\u30ff\u4e00-\u9fff])"))
 
@@ -236,7 +236,7 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
     if reason in (None, Exclusion.NO_COOKING) and _nominal_predicate(morphemes, result):
         return ExclusionDecision(Exclusion.COMMENT, "a statement with a noun predicate after its subject (〜くらいがベスト)")
     if reason is Exclusion.REFERENCE and any(p in text for p in shapes.helpful) and \
-            not any(p in text for p in _POINTERS) and "http" not in text:
+            not any(p in text for p in shapes.pointers) and "http" not in text:
         return ExclusionDecision(Exclusion.COMMENT, "a wish that the text helps (参考になれば幸いです), no pointer")
     if reason in (None, Exclusion.CONDITIONAL) and _supposes_the_writer(morphemes):
         return ExclusionDecision(Exclusion.COMMENT, "the writer's own case (私なら…), an opinion")
@@ -680,7 +680,7 @@ def _conditional_only_by_a_shortage(text: str, morphemes: tuple[Morpheme, ...]) 
     ends = set(_shortage_ends(morphemes))
     if not ends or _judgement_end(morphemes) >= 0:
         return False
-    patterns = _shapes().conditions + _OTHER_CONDITION_WORDS
+    patterns = _shapes().conditions
     for pattern in patterns:
         start = text.find(pattern)
         while start >= 0:

@@ -71,6 +71,8 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
                       "steplabel",
                       "consequence", "event", "aftermeal", "also", "writer", "shortage",
                       "topup", "excess", "approval", "account", "household", "helpful", "hypothetical", "selection"),
+    "condition_words": ("word", "ending"),
+    "pointers": ("pointer",),
 }
 
 # Tables whose meaning is free text: the spelling that replaces the pattern, of the same length (offsets
