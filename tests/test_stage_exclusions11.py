@@ -1,6 +1,6 @@
 """Exclusions, session 11: sentence shapes whose reason the gold files of two or more development corpora (or the
 spec) agree on, found among the exclusion errors of webstyle10/dev and the other development corpora (spec section
-2, 3a rules 8, 9, 16).  The grouping of every error, and the shapes left alone as gold disagreements, are in
+2, 3a rules 8, 16).  The grouping of every error, and the shapes left alone as gold disagreements, are in
 docs/analysis-exclusions-session11.md.
 
 Every sentence here was written for these tests in the pattern (no recipe line copied).  Each block names its shape
@@ -72,4 +72,119 @@ POINTERS = [
 
 @pytest.mark.parametrize("sentence, expected", POINTERS)
 def test_a_wish_to_help_is_a_comment_unless_it_points_somewhere(sentence, expected):
+    assert _reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# Repeating the steps before (remark_shapes.tsv repeat: 繰り返す as the predicate of a sentence with no operation) is
+# no new action: a comment, not no-cooking (gold webstyle9/dev l07 6, webstyle10/dev k06 6 and NOTES 5).  The verb
+# as an adverb beside an operation (繰り返し焼く) keeps the sentence.
+REPEAT = [
+    ("これを3回繰り返す。", Exclusion.COMMENT),
+    ("生地がなくなるまでくり返してください。", Exclusion.COMMENT),
+    ("同じ作業を2回繰返す。", Exclusion.COMMENT),
+    ("同じように繰り返し焼く。", None),  # negative: an operation instructed
+]
+
+
+@pytest.mark.parametrize("sentence, expected", REPEAT)
+def test_repeating_the_steps_before_is_a_comment(sentence, expected):
+    assert _reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# What is left (remark_shapes.tsv leftover, 残りは as the topic) with no operation is advice after the fact, a
+# comment, under a condition word too (〜にでもして: gold webstyle10/dev s07 2, s06 6; webstyle/frozen b06 3).  An
+# instruction on the rest of a food (残りの卵を加える, 残りは鍋に加えて混ぜる) is kept.
+LEFTOVER = [
+    ("残りは翌朝のスープにでもしてね。", Exclusion.COMMENT),
+    ("残りはお弁当にでもどうぞ。", Exclusion.COMMENT),
+    ("残りは冷凍して保存してください。", Exclusion.COMMENT),
+    ("残りの卵を加える。", None),  # negative: an operation on the rest
+    ("残りは鍋に加えて混ぜる。", None),  # negative
+]
+
+
+@pytest.mark.parametrize("sentence, expected", LEFTOVER)
+def test_what_is_left_is_advice_after_the_fact(sentence, expected):
+    assert _reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# An option's ば (あれば, なければ: conditionals.tsv framing) opens no consequence: 「…し、背ワタがあれば取る」 is an
+# optional clause in a sentence with another action, kept (spec 3a rule 8; gold webstyle10/dev d05 1), not a
+# consequence explained (〜ば, then no operation).  A hypothetical ば (切れば) still explains one; an option alone is
+# still conditional.
+OPTION_CLAUSE = [
+    ("鶏もも肉は水気を拭き、余分な脂があれば除く。", None),
+    ("えびは殻をむき、背ワタがあれば取る。", None),
+    ("よく冷やしてから切れば、きれいに切れます。", Exclusion.COMMENT),  # negative: a consequence
+    ("パセリがあれば散らす。", Exclusion.CONDITIONAL),  # negative: the only action optional
+]
+
+
+@pytest.mark.parametrize("sentence, expected", OPTION_CLAUSE)
+def test_an_options_ba_opens_no_consequence(sentence, expected):
+    assert _reason(sentence) is expected
+
+
+def test_the_action_beside_an_optional_clause_keeps_its_task():
+    sentence = _sentence("鶏もも肉は水気を拭き、余分な脂があれば除く。")
+    assert sentence.excluded is None and sentence.tasks[0].operation == "wipe"
+
+
+# --------------------------------------------------------------------------
+# A check of the state with a probe (竹串を刺して…出ればOK) is no-cooking, as tasting (gold webstyle6/dev b02,
+# webstyle8/dev b03, webstyle10/dev d03 8, s07 7 and NOTES 7): also where the probe names its tool with で (竹串で
+# 刺して) and where what is seen is 何も (何もついてこなければ), in a sentence with no task.  A state approved with no
+# probe is a comment (session 10); a task in a clause before the probe keeps the sentence (gold webstyle10 NOTES 7:
+# a skewer check inside a sentence with an action is kept).
+PROBE = [
+    ("竹串で刺して、何もついてこなければOK。", Exclusion.NO_COOKING),
+    ("レンジを止めて、つまようじで刺して生地がつかなければOKです。", Exclusion.NO_COOKING),
+    ("竹串を刺して、何もついてこなければ蒸し上がりです。", Exclusion.NO_COOKING),
+    ("表面にツヤがあればOKです。", Exclusion.COMMENT),  # negative: no probe
+    ("フライパンで焼いて、焼き色がつけばOK。", None),  # negative: で names the pan of a task
+    ("ふたをして3分蒸し、竹串を刺して何もついてこなければ蒸し上がり。", None),  # negative: tasks before the probe
+]
+
+
+@pytest.mark.parametrize("sentence, expected", PROBE)
+def test_a_probe_check_is_no_cooking(sentence, expected):
+    assert _reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# A description of what happens (〜が…します, no operation) may open on a て-clause with its own subject that has
+# a を-object (パン粉が牛乳を吸って、タネがしっとりします): the object is the subject's, no act of the cook's, so the
+# sentence is a comment (gold webstyle10/dev v01 3; the shape of session 7's descriptions).  A て-clause with no
+# subject of its own (指で押して、…) is the cook's act: not read as a description.
+DESCRIPTION = [
+    ("パン粉が牛乳を吸って、タネがしっとりします。", Exclusion.COMMENT),
+    ("片栗粉が水分を吸って、生地が少しもちっとします。", Exclusion.COMMENT),
+    ("指で押して、弾力が出てきます。", Exclusion.NO_COOKING),  # negative: the cook's act, no description
+]
+
+
+@pytest.mark.parametrize("sentence, expected", DESCRIPTION)
+def test_a_clause_with_its_own_subject_is_no_act_of_the_cook(sentence, expected):
+    assert _reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# A variant for some readers: a topic or case naming an allergy (remark_shapes.tsv information) before a comma, then
+# a verb predicate (〜に代えてください, 〜を選んでください, 〜を使うこともできます) is an action that hangs on their
+# case, conditional (spec section 2; gold webstyle10/dev v01 2, v02 10, v07 10), not an allergy note.  An allergy
+# label line, or a request whose allergy word is not in the opening topic, stays a comment.
+VARIANT = [
+    ("卵アレルギーのお子さんには、卵を同量の豆腐に代えてください。", Exclusion.CONDITIONAL),
+    ("乳アレルギーの場合は、牛乳を豆乳にしてください。", Exclusion.CONDITIONAL),
+    ("小麦アレルギーのある方は、しょうゆの代わりにたまりしょうゆを使うこともできます。", Exclusion.CONDITIONAL),
+    ("アレルギー表示：卵、乳、小麦", Exclusion.COMMENT),  # negative: a label line
+    ("しょうゆの原材料については、各メーカーのアレルギー表示をご確認ください。", Exclusion.COMMENT),  # negative
+]
+
+
+@pytest.mark.parametrize("sentence, expected", VARIANT)
+def test_a_variant_for_readers_with_an_allergy_is_conditional(sentence, expected):
     assert _reason(sentence) is expected

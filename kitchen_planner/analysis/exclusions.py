@@ -83,7 +83,14 @@ tokens against ``vocab/phrases/remark_shapes.tsv``, and settles what that first 
   the writer's household as the topic (「うちでは…加えます」, household) and the writer's own case (「私なら…」,
   hypothetical) are ``comment``; a wish that the text helps (「参考になれば幸いです」, helpful) is a ``comment``, not a
   reference; an option over an operation before an invitation to eat tried (「お好みで卵黄をのせて、食べてみて」) is
-  ``conditional``.
+  ``conditional``;
+- (session 11) repeating the steps before (「これを4〜5回繰り返す」, remark_shapes.tsv repeat) and what is left with no
+  operation, under a condition too (「残りは卵焼きにでもして」, leftover) are ``comment``; an option's ば (あれば) opens
+  no consequence (「…解凍し、背ワタがあれば取る」 is kept); a probe check with its tool marked で or 何も seen
+  (「竹串で刺して生地がつかなければOK」) is ``no-cooking``, and a task in a clause before the probe keeps the
+  sentence; a て-clause with its own subject (「米粉が水分を吸って、生地が…」) is no act of the cook's, so the sentence
+  describes (``comment``); a variant for readers named by an allergy in the opening topic (「大豆アレルギーの方は、
+  …に代えてください」) is ``conditional``.
 """
 
 from __future__ import annotations
@@ -157,6 +164,7 @@ class _Shapes:
     writers: frozenset[str]  # 私, 僕: the first person as the topic
     households: frozenset[str]  # 我が家, うち: the writer's household as the topic
     selections: frozenset[str]  # もの, の: the formal noun of a selection by state (大きいものは)
+    repeats: frozenset[str]  # 繰り返す: the steps before done again
     helpful: tuple[str, ...]  # 参考になれば: a wish that the text helps, no pointer
     hypothetical: frozenset[str]  # 私なら: the writer's own case
     shortages: tuple[str, ...]  # なくなっ, 減っ: something running out, the text before たら/ば
@@ -197,6 +205,7 @@ def _shapes() -> _Shapes:
                    also=table.patterns("also"), writers=frozenset(table.patterns("writer")),
                    households=frozenset(table.patterns("household")),
                    selections=frozenset(table.patterns("selection")), helpful=table.patterns("helpful"),
+                   repeats=frozenset(table.patterns("repeat")),
                    hypothetical=frozenset(table.patterns("hypothetical")),
                    shortages=table.patterns("shortage"), topups=frozenset(table.patterns("topup")),
                    excess=frozenset(table.patterns("excess")), approvals=frozenset(table.patterns("approval")),
@@ -250,13 +259,16 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
         return ExclusionDecision(Exclusion.COMMENT, "a tips line under a decorated label (★ポイント★)")
     if reason in (None, Exclusion.NO_COOKING) and _is_information_line(text, morphemes, result, matches):
         return ExclusionDecision(Exclusion.COMMENT, "an information line under a label (使う道具：…), no action")
+    if reason in (None, Exclusion.NO_COOKING, Exclusion.CONDITIONAL, Exclusion.COMMENT) and \
+            all(t.complemented for t in result.tasks) and _offers_a_variant_to_some(text, morphemes):
+        return ExclusionDecision(Exclusion.CONDITIONAL, "a variant for some readers (〜アレルギーの方は、…に代えて)")
     if reason in (None, Exclusion.NO_COOKING, Exclusion.CONDITIONAL) and any(p in text for p in shapes.information) \
             and all(t.complemented for t in result.tasks):
         return ExclusionDecision(Exclusion.COMMENT, "an allergy, nutrition or cost note (アレルギー, kcal), no action")
     if reason in (None, Exclusion.NO_COOKING) and any(p in text for p in shapes.after_meal):
         return ExclusionDecision(Exclusion.COMMENT, "care or advice after the meal (食べ終わった鍋は…), after the fact")
-    if reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT) and not text.lstrip().startswith("「") and \
-            _tests_a_state(morphemes, result):  # 「…」: the cook's words quoted stay a comment
+    if reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT, Exclusion.CONDITIONAL) and \
+            not text.lstrip().startswith("「") and _tests_a_state(morphemes, result, matches):  # 「…」: quoted words
         return ExclusionDecision(Exclusion.NO_COOKING, "a check of the state (竹串を刺して…出れば適温です), as tasting")
     if reason is Exclusion.CONDITIONAL and result.tasks and not _tops_up_a_shortage(morphemes, result) and \
             _conditional_only_by_a_shortage(text, morphemes):
@@ -344,8 +356,10 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
             morphemes[i - 1].pos1 == "名詞" and morphemes[i].pos2 == "格助詞" and
             morphemes[i].surface + morphemes[i + 1].surface in shapes.alternatives for i in range(1, len(morphemes) - 1)):
         return ExclusionDecision(Exclusion.COMMENT, "an alternative remarked on (〜でも…), no action")
-    if reason is Exclusion.NO_COOKING and any(p in text for p in shapes.leftovers):
-        return ExclusionDecision(Exclusion.COMMENT, "advice on what is left, after the fact (残ったら…)")
+    if reason in (Exclusion.NO_COOKING, Exclusion.CONDITIONAL) and any(p in text for p in shapes.leftovers):
+        return ExclusionDecision(Exclusion.COMMENT, "advice on what is left, after the fact (残ったら…, 残りは…)")
+    if reason is Exclusion.NO_COOKING and head is not None and _spelled(morphemes, head) & shapes.repeats:
+        return ExclusionDecision(Exclusion.COMMENT, "repeats the steps before (これを繰り返す), no new action")
     if reason is Exclusion.NO_COOKING and _nominal_statement(morphemes):
         return ExclusionDecision(Exclusion.COMMENT, "a statement with a noun predicate (〜のが基本)")
     if reason is Exclusion.COMMENT and result.conditional and _offers_an_option_to_eat_with(text, morphemes, matches):
@@ -426,7 +440,8 @@ def _ends_in_the_past(morphemes: tuple[Morpheme, ...]) -> bool:
 def _describes_a_subject(morphemes: tuple[Morpheme, ...]) -> bool:
     """The last clause ends on a verb whose subject is marked が and that has no を-object, and no action (a
     て-form verb) comes before it: a description of what happens (仕上がりが全然違います, 味が決まります), not an
-    instruction to the cook (濃さを確かめます) nor a check (指で押して、火が通っとるよ)."""
+    instruction to the cook (濃さを確かめます) nor a check (指で押して、火が通っとるよ); a て-form verb with its own
+    subject (米粉が水分を吸って、…) is no action of the cook's."""
     end = _content_end(morphemes)
     if end == 0 or morphemes[end - 1].pos1 not in ("動詞", "助動詞", "助詞"):
         return False
@@ -436,9 +451,17 @@ def _describes_a_subject(morphemes: tuple[Morpheme, ...]) -> bool:
         return False
     particles = [m.surface for m in clause if m.pos1 == "助詞" and m.pos2 == "格助詞"]
     acted = any(morphemes[i].pos1 == "動詞" and morphemes[i + 1].surface in ("て", "で") and
-                morphemes[i + 1].pos2 == "接続助詞" and not _is_degree(morphemes, i)
+                morphemes[i + 1].pos2 == "接続助詞" and not _is_degree(morphemes, i) and
+                not _has_own_subject(morphemes, i)
                 for i in range(start - 1))  # 指で押して、…通っとるよ: a check; 温度が高すぎて、…: a degree
     return "が" in particles and "を" not in particles and not acted
+
+
+def _has_own_subject(morphemes: tuple[Morpheme, ...], index: int) -> bool:
+    """The clause that ends on the verb at ``index`` (from the comma before it) has its own subject marked が: what
+    it tells is that subject's doing, not the cook's (「米粉が水分を吸って、生地がもったりします」)."""
+    start = max((i + 1 for i in range(index) if morphemes[i].surface in ("、", ",")), default=0)
+    return any(m.surface == "が" and m.pos2 == "格助詞" for m in morphemes[start:index])
 
 
 def _reason_spans(morphemes: tuple[Morpheme, ...]):
@@ -595,15 +618,17 @@ def _past_statement(morphemes: tuple[Morpheme, ...]) -> bool:
 def _explains_a_consequence(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
     """A hypothetical clause (〜と, 〜ば after a verb) and then a predicate verb that is no task, with no を-object
     after the clause and no request at the end (remark_shapes.tsv consequence): 「よく冷やしてから切ると、きれいに
-    切れます」, 「固めに握っとくと、焼いてる途中で崩れへんよ」."""
+    切れます」, 「固めに握っとくと、焼いてる途中で崩れへんよ」; an option's ば (あれば, なければ; conditionals.tsv) opens
+    no consequence (「…解凍し、背ワタがあれば取る」: an optional clause in a sentence with another action, rule 8)."""
     end = _content_end(morphemes)
     connective = -1
     for i in range(1, end):
         m, before = morphemes[i], morphemes[i - 1]
         if m.pos2 == "接続助詞" and (m.surface == "と" and before.pos1 in ("動詞", "助動詞") and
                                      before.surface not in ("て", "で", "た", "だ") or
-                                     m.surface == "ば" and before.conj_form.startswith("仮定形")):
-            connective = i
+                                     m.surface == "ば" and before.conj_form.startswith("仮定形") and
+                                     before.surface + m.surface not in _shapes().options):
+            connective = i  # 背ワタがあれば取る: あれば is an option (conditionals.tsv framing), no consequence
     if connective < 0:
         return False
     if any(m.surface == "を" and m.pos2 == "格助詞" for m in morphemes[connective + 1:end]):
@@ -617,11 +642,15 @@ def _explains_a_consequence(morphemes: tuple[Morpheme, ...], result: SentenceTas
     return not _carries_a_task(result.tasks, head)
 
 
-def _tests_a_state(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+def _tests_a_state(morphemes: tuple[Morpheme, ...], result: SentenceTasks,
+                   matches: tuple[CodeMatch, ...] = ()) -> bool:
     """A check of the food's state (rule 8, as tasting): a probe put in, in a て-clause with a を-object (竹串を刺して,
-    菜箸の先に卵液をつけて),
-    then what is seen under a conditional form with its own subject (音がすれば, 汁が出てきたら), then a noun that names
-    the state found, with no verb after it (適温です, 170℃くらいの合図, 蒸し上がりです): every task lies in the probe."""
+    菜箸の先に卵液をつけて), then what is seen under a conditional form with its own subject (音がすれば, 汁が出てきたら,
+    何もついてこなければ), then a noun that names the state found, with no verb after it (適温です, 170℃くらいの合図,
+    蒸し上がりです): every task lies in the probe's clause.  With no task at all, the probe may name its tool (a T
+    code, ``matches``) with で instead (「…止めて、竹串で刺して生地がつかなければOK」; 指で押して names no tool: a state
+    approved, a comment); a task in a clause before the probe's (「ふたをして2分焼き、竹串を刺して…焼き上がりです」) is an
+    action: kept."""
     end = _predicate_end(morphemes)
     while end > 0 and morphemes[end - 1].pos1 == "助動詞" and morphemes[end - 1].lemma in ("です", "だ"):
         end -= 1  # the copula
@@ -638,11 +667,16 @@ def _tests_a_state(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bo
                  morphemes[i].pos2 == "接続助詞" and morphemes[i + 1].pos2 != "非自立可能"),
                 default=-1)  # 出てきたら: the て of an auxiliary verb is no clause's end
     if start < 0 or not any(morphemes[i].pos1 == "動詞" for i in range(start)) or \
-            not any(m.surface == "を" and m.pos2 == "格助詞" for m in morphemes[:start]):
-        return False  # 白っぽくなって、…出たらOK: a state seen, no probe put in
-    if not any(m.surface == "が" and m.pos2 == "格助詞" for m in morphemes[start + 1:conditional]):
-        return False
-    return all(t.verb is not None and t.verb.start < morphemes[start].start for t in result.tasks)
+            not any(m.surface == "を" and m.pos2 == "格助詞" or
+                    not result.tasks and m.surface == "で" and m.pos2 == "格助詞" and
+                    any(c.code.type is CodeType.T and c.last == i for c in matches)
+                    for i, m in enumerate(morphemes[:start])):
+        return False  # 白っぽくなって、…出たらOK: a state seen, no probe put in; 竹串で刺して: the probe as a tool
+    if not any(m.surface == "が" and m.pos2 == "格助詞" or m.surface == "も" and before.surface == "何"
+               for before, m in zip(morphemes[start:conditional], morphemes[start + 1:conditional])):
+        return False  # 汁が出れば, 何もついてこなければ: what is seen has its own subject
+    probe_from = max((m.end for m in morphemes[:start] if m.surface in ("、", ",")), default=0)
+    return all(t.verb is not None and probe_from <= t.verb.start < morphemes[start].start for t in result.tasks)
 
 
 def _is_conditional_ending(m: Morpheme) -> bool:
@@ -854,6 +888,18 @@ def _embedded_question_end(morphemes: tuple[Morpheme, ...]) -> int:
 def _carries_a_task(tasks, token: Morpheme) -> bool:
     """Whether ``token`` lies inside the words of a task's verb (火にかける: かける)."""
     return any(t.verb is not None and t.verb.start <= token.start < t.verb.start + len(t.verb.surface) for t in tasks)
+
+
+def _offers_a_variant_to_some(text: str, morphemes: tuple[Morpheme, ...]) -> bool:
+    """The sentence opens on a topic or case before a comma that names an allergy or another information word
+    (remark_shapes.tsv information: 「大豆アレルギーの方は、」, 「小麦アレルギーの場合は、」, 「…のお子さんには、」) and its
+    predicate is a verb (代えてください, 選んでください, 使うこともできます): a variant of the recipe for those readers, an
+    action that hangs on their case (spec section 2: conditional), not an information line."""
+    head, comma, _ = text.partition("、")
+    if not comma or not head.rstrip().endswith("は") or not any(p in head for p in _shapes().information):
+        return False
+    predicate = _predicate_head(morphemes)
+    return predicate is not None and predicate.pos1 == "動詞" and predicate.start > len(head)
 
 
 def _is_information_line(text: str, morphemes: tuple[Morpheme, ...], result: SentenceTasks,

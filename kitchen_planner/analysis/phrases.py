@@ -70,7 +70,8 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
                       "hearsay", "depends", "alternative", "potential", "leftover",
                       "steplabel",
                       "consequence", "event", "aftermeal", "also", "writer", "shortage",
-                      "topup", "excess", "approval", "account", "household", "helpful", "hypothetical", "selection"),
+                      "topup", "excess", "approval", "account", "household", "helpful", "hypothetical", "selection",
+                      "repeat"),
     "condition_words": ("word", "ending"),
     "pointers": ("pointer",),
 }

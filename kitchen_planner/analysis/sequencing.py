@@ -1231,7 +1231,8 @@ def _evaluation_follows(items: list[Item], j: int) -> bool:
 #: these kinds is never a marker, and a word is one only when it is, or ends with, one of these.
 _NEVER_MARKERS = (ItemKind.CODE, ItemKind.OPERATION, ItemKind.PUNCTUATION)
 _OTHER_MARKERS = frozenset(p.removesuffix("ば") for p in default_phrases()["condition_words"].patterns("word"))
-_MARKER_ENDINGS = tuple(f for p in default_phrases()["condition_words"].patterns("ending") for f in (p, p.removesuffix("ば")))
+_MARKER_ENDINGS = tuple(form for p in default_phrases()["condition_words"].patterns("ending")
+                        for form in (p, p.removesuffix("ば")))
 
 
 def _conditional_marker(items: list[Item], index: int, text: str) -> str:
