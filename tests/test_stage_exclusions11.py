@@ -1,6 +1,6 @@
 """Exclusions, session 11: sentence shapes whose reason the gold files of two or more development corpora (or the
 spec) agree on, found among the exclusion errors of webstyle10/dev and the other development corpora (spec section
-2, 3a rules 8, 16).  The grouping of every error, and the shapes left alone as gold disagreements, are in
+2, 3a rules 8, 9, 16).  The grouping of every error, and the shapes left alone as gold disagreements, are in
 docs/analysis-exclusions-session11.md.
 
 Every sentence here was written for these tests in the pattern (no recipe line copied).  Each block names its shape
@@ -18,6 +18,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from kitchen_planner.analysis import sequencing  # noqa: E402
 from kitchen_planner.analysis.phrases import default_phrases  # noqa: E402
+from kitchen_planner.analysis.pipeline import analyze_text  # noqa: E402
 from kitchen_planner.types import Exclusion  # noqa: E402
 from sentence_cases import second_sentence  # noqa: E402
 
@@ -188,3 +189,31 @@ VARIANT = [
 @pytest.mark.parametrize("sentence, expected", VARIANT)
 def test_a_variant_for_readers_with_an_allergy_is_conditional(sentence, expected):
     assert _reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# A note's label opens a sentence and ends none (webstyle8, webstyle9 and webstyle10 NOTES; spec 3a rule 8's ※
+# notes): a ※ mark, or a tips.tsv label in brackets (【注意】, 【ポイント】, 【メモ】), is no step title (rule 9); the
+# sentence is judged by its content (【注意】…加えること keeps its add; a ※ remark is a comment).  A heading in
+# brackets (【下ごしらえ】) is still split off as not-procedure.
+def _first_step(text: str):
+    return analyze_text(_INGREDIENTS + "[作り方]\n1. " + text + "\n").steps[0].sentences
+
+
+NOTE_LABELS = [
+    ("【注意】卵は常温に戻してから加えること。", [None]),
+    ("※使用するしょうゆには、小麦を含むものがあります。", [Exclusion.COMMENT]),
+    ("【メモ】冷凍で2週間保存できます。", [Exclusion.COMMENT]),
+    ("【ポイント】強火で一気に焼くと香ばしく仕上がります。", [Exclusion.COMMENT]),
+    ("【下ごしらえ】じゃがいもは皮をむいて切る。", [Exclusion.NOT_PROCEDURE, None]),  # negative: a heading
+]
+
+
+@pytest.mark.parametrize("text, expected", NOTE_LABELS)
+def test_a_notes_label_opens_a_sentence_and_ends_none(text, expected):
+    assert [s.excluded for s in _first_step(text)] == expected
+
+
+def test_the_instruction_under_a_caution_label_keeps_its_task():
+    (sentence,) = _first_step("【注意】卵は常温に戻してから加えること。")
+    assert "add" in [t.operation for t in sentence.tasks]

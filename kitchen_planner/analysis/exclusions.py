@@ -90,7 +90,8 @@ tokens against ``vocab/phrases/remark_shapes.tsv``, and settles what that first 
   (「竹串で刺して生地がつかなければOK」) is ``no-cooking``, and a task in a clause before the probe keeps the
   sentence; a て-clause with its own subject (「米粉が水分を吸って、生地が…」) is no act of the cook's, so the sentence
   describes (``comment``); a variant for readers named by an allergy in the opening topic (「大豆アレルギーの方は、
-  …に代えてください」) is ``conditional``.
+  …に代えてください」) is ``conditional``; a ※ mark or a bracketed tips label (【注意】) opens a note, never a step
+  title (:func:`opens_a_note`, read by the pipeline's heading split).
 """
 
 from __future__ import annotations
@@ -1024,6 +1025,24 @@ def _is_bare_heading(text: str) -> bool:
             return 2 <= len(inner) <= 20 and has_japanese(inner) and inner not in tips and \
                 not line.startswith(_shapes().bracketed_tips + _shapes().reader_labels)
     return line.lstrip(_DECORATIONS + " 　") in _shapes().headings
+
+
+_NOTE_MARKS = "※"  # a mark that opens a note (spec 3a rule 8: advice in a ※ note); ★ and ☆ are group marks too
+
+
+def opens_a_note(text: str) -> bool:
+    """The text opens a note, never a step's title (spec 3a rules 8, 9): a ※ mark (「※使用する米粉は…」), or a
+    bracketed label that is a tips.tsv label (「【注意】片栗粉は…」, 【ポイント】, 【メモ】).  The label opens a sentence
+    judged by its content; it ends none (webstyle8, webstyle9 and webstyle10 NOTES).  A longer label (【月齢メモ】) is
+    still split off, then read with the note it heads (pipeline.analyze_recipe)."""
+    line = text.lstrip(" 　")
+    if line.startswith(_NOTE_MARKS):
+        return True
+    for opening, closing in _BRACKETS:
+        if line.startswith(opening) and closing in line:
+            inner = line[len(opening):line.index(closing)].strip()
+            return inner in _shapes().tips_labels
+    return False
 
 
 def _asks(morphemes: tuple[Morpheme, ...]) -> bool:

@@ -13,7 +13,7 @@ import time
 from pathlib import Path
 
 from kitchen_planner.analysis.collector import collector_paused
-from kitchen_planner.analysis.exclusions import refine_exclusion, refine_in_context
+from kitchen_planner.analysis.exclusions import opens_a_note, refine_exclusion, refine_in_context
 from kitchen_planner.analysis.extraction import Extractor
 from kitchen_planner.analysis.morphology import tokenize
 from kitchen_planner.analysis.phrases import default_phrases
@@ -269,6 +269,8 @@ _BRACKETED_HEADING = re.compile(
 def _heading_candidates(text: str, codes_of):
     """(head, tail, by_form) splits of a first sentence, most certain first; ``codes_of()`` gives the
     sentence's codes, asked for only after the splits its text alone shows."""
+    if opens_a_note(text):
+        return  # 「※使用する米粉は…」, 「【注意】片栗粉は…」: a note's label opens a sentence, no title (rules 8, 9)
     bracketed = _BRACKETED_HEADING.match(text)
     if bracketed and text[bracketed.end():].strip():
         # 【下ごしらえ】玉ねぎは…, <たれを作る>ボウルに…, ★下味をつける★肉に…: a heading in brackets or
