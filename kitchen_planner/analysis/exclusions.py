@@ -83,7 +83,15 @@ tokens against ``vocab/phrases/remark_shapes.tsv``, and settles what that first 
   the writer's household as the topic (「うちでは…加えます」, household) and the writer's own case (「私なら…」,
   hypothetical) are ``comment``; a wish that the text helps (「参考になれば幸いです」, helpful) is a ``comment``, not a
   reference; an option over an operation before an invitation to eat tried (「お好みで卵黄をのせて、食べてみて」) is
-  ``conditional``.
+  ``conditional``;
+- (session 11) repeating the steps before (「これを4〜5回繰り返す」, remark_shapes.tsv repeat) and what is left with no
+  operation, under a condition too (「残りは卵焼きにでもして」, leftover) are ``comment``; an option's ば (あれば) opens
+  no consequence (「…解凍し、背ワタがあれば取る」 is kept); a probe check with its tool marked で or 何も seen
+  (「竹串で刺して生地がつかなければOK」) is ``no-cooking``, and a task in a clause before the probe keeps the
+  sentence; a て-clause with its own subject (「米粉が水分を吸って、生地が…」) is no act of the cook's, so the sentence
+  describes (``comment``); a variant for readers named by an allergy in the opening topic (「大豆アレルギーの方は、
+  …に代えてください」) is ``conditional``; a ※ mark or a bracketed tips label (【注意】) opens a note, never a step
+  title (:func:`opens_a_note`, read by the pipeline's heading split).
 """
 
 from __future__ import annotations
@@ -115,9 +123,6 @@ _DECORATIONS = "★☆■□●○◆◇▼▽▲△♦◎＊*※♪・"
 _OPENING_BRACKETS = "＜<《〈［[〔"  # ＜POINT＞: a tips label in brackets other than 【】 (tips.tsv lists 【ポイント】)
 _LABEL_SEPARATORS = "：:"
 _LABEL_MAX_CHARS = 12
-# Words that make a condition besides the conditionals table's rows (sequencing._conditional_marker reads them too).
-_POINTERS = ("レシピ", "こちら", "ページ", "記事", "リンク", "動画")  # what a reference points to (references.tsv)
-_OTHER_CONDITION_WORDS = ("あれば", "なければ", "ければ", "場合", "なら")
 
 
 @dataclass(frozen=True)
@@ -160,6 +165,7 @@ class _Shapes:
     writers: frozenset[str]  # 私, 僕: the first person as the topic
     households: frozenset[str]  # 我が家, うち: the writer's household as the topic
     selections: frozenset[str]  # もの, の: the formal noun of a selection by state (大きいものは)
+    repeats: frozenset[str]  # 繰り返す: the steps before done again
     helpful: tuple[str, ...]  # 参考になれば: a wish that the text helps, no pointer
     hypothetical: frozenset[str]  # 私なら: the writer's own case
     shortages: tuple[str, ...]  # なくなっ, 減っ: something running out, the text before たら/ば
@@ -171,7 +177,8 @@ class _Shapes:
     headings: frozenset[str]  # headings.tsv: 下準備, 仕上げ
     requests: tuple[str, ...]
     options: tuple[str, ...]  # conditionals.tsv clause and framing markers (お好みで, あれば)
-    conditions: tuple[str, ...]  # conditionals.tsv sentence, clause and framing markers
+    conditions: tuple[str, ...]  # conditionals.tsv sentence, clause and framing markers, and condition_words.tsv
+    pointers: tuple[str, ...]  # pointers.tsv: what a reference points to (レシピ, ページ)
     marked_tips: re.Pattern  # a tips.tsv label after decoration marks (★ポイント★, ■コツ)
 
 
@@ -199,6 +206,7 @@ def _shapes() -> _Shapes:
                    also=table.patterns("also"), writers=frozenset(table.patterns("writer")),
                    households=frozenset(table.patterns("household")),
                    selections=frozenset(table.patterns("selection")), helpful=table.patterns("helpful"),
+                   repeats=frozenset(table.patterns("repeat")),
                    hypothetical=frozenset(table.patterns("hypothetical")),
                    shortages=table.patterns("shortage"), topups=frozenset(table.patterns("topup")),
                    excess=frozenset(table.patterns("excess")), approvals=frozenset(table.patterns("approval")),
@@ -207,7 +215,9 @@ def _shapes() -> _Shapes:
                    headings=frozenset(default_phrases()["headings"].patterns()),
                    requests=table.patterns("consequence"),
                    options=default_phrases()["conditionals"].patterns("clause", "framing"),
-                   conditions=default_phrases()["conditionals"].patterns("sentence", "clause", "framing"),
+                   conditions=default_phrases()["conditionals"].patterns("sentence", "clause", "framing") +
+                   default_phrases()["condition_words"].patterns(),
+                   pointers=default_phrases()["pointers"].patterns(),
                    marked_tips=re.compile(rf"^[{re.escape(_DECORATIONS + _OPENING_BRACKETS)}\s]+(?:{default_phrases()['tips'].alternation()})"
                                           r"(?![A-Za-z\u3040-\u30ff\u4e00-\u9fff])"))
 
@@ -236,7 +246,7 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
     if reason in (None, Exclusion.NO_COOKING) and _nominal_predicate(morphemes, result):
         return ExclusionDecision(Exclusion.COMMENT, "a statement with a noun predicate after its subject (〜くらいがベスト)")
     if reason is Exclusion.REFERENCE and any(p in text for p in shapes.helpful) and \
-            not any(p in text for p in _POINTERS) and "http" not in text:
+            not any(p in text for p in shapes.pointers) and "http" not in text:
         return ExclusionDecision(Exclusion.COMMENT, "a wish that the text helps (参考になれば幸いです), no pointer")
     if reason in (None, Exclusion.CONDITIONAL) and _supposes_the_writer(morphemes):
         return ExclusionDecision(Exclusion.COMMENT, "the writer's own case (私なら…), an opinion")
@@ -250,13 +260,16 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
         return ExclusionDecision(Exclusion.COMMENT, "a tips line under a decorated label (★ポイント★)")
     if reason in (None, Exclusion.NO_COOKING) and _is_information_line(text, morphemes, result, matches):
         return ExclusionDecision(Exclusion.COMMENT, "an information line under a label (使う道具：…), no action")
+    if reason in (None, Exclusion.NO_COOKING, Exclusion.CONDITIONAL, Exclusion.COMMENT) and \
+            all(t.complemented for t in result.tasks) and _offers_a_variant_to_some(text, morphemes):
+        return ExclusionDecision(Exclusion.CONDITIONAL, "a variant for some readers (〜アレルギーの方は、…に代えて)")
     if reason in (None, Exclusion.NO_COOKING, Exclusion.CONDITIONAL) and any(p in text for p in shapes.information) \
             and all(t.complemented for t in result.tasks):
         return ExclusionDecision(Exclusion.COMMENT, "an allergy, nutrition or cost note (アレルギー, kcal), no action")
     if reason in (None, Exclusion.NO_COOKING) and any(p in text for p in shapes.after_meal):
         return ExclusionDecision(Exclusion.COMMENT, "care or advice after the meal (食べ終わった鍋は…), after the fact")
-    if reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT) and not text.lstrip().startswith("「") and \
-            _tests_a_state(morphemes, result):  # 「…」: the cook's words quoted stay a comment
+    if reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT, Exclusion.CONDITIONAL) and \
+            not text.lstrip().startswith("「") and _tests_a_state(morphemes, result, matches):  # 「…」: quoted words
         return ExclusionDecision(Exclusion.NO_COOKING, "a check of the state (竹串を刺して…出れば適温です), as tasting")
     if reason is Exclusion.CONDITIONAL and result.tasks and not _tops_up_a_shortage(morphemes, result) and \
             _conditional_only_by_a_shortage(text, morphemes):
@@ -344,8 +357,10 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
             morphemes[i - 1].pos1 == "名詞" and morphemes[i].pos2 == "格助詞" and
             morphemes[i].surface + morphemes[i + 1].surface in shapes.alternatives for i in range(1, len(morphemes) - 1)):
         return ExclusionDecision(Exclusion.COMMENT, "an alternative remarked on (〜でも…), no action")
-    if reason is Exclusion.NO_COOKING and any(p in text for p in shapes.leftovers):
-        return ExclusionDecision(Exclusion.COMMENT, "advice on what is left, after the fact (残ったら…)")
+    if reason in (Exclusion.NO_COOKING, Exclusion.CONDITIONAL) and any(p in text for p in shapes.leftovers):
+        return ExclusionDecision(Exclusion.COMMENT, "advice on what is left, after the fact (残ったら…, 残りは…)")
+    if reason is Exclusion.NO_COOKING and head is not None and _spelled(morphemes, head) & shapes.repeats:
+        return ExclusionDecision(Exclusion.COMMENT, "repeats the steps before (これを繰り返す), no new action")
     if reason is Exclusion.NO_COOKING and _nominal_statement(morphemes):
         return ExclusionDecision(Exclusion.COMMENT, "a statement with a noun predicate (〜のが基本)")
     if reason is Exclusion.COMMENT and result.conditional and _offers_an_option_to_eat_with(text, morphemes, matches):
@@ -426,7 +441,8 @@ def _ends_in_the_past(morphemes: tuple[Morpheme, ...]) -> bool:
 def _describes_a_subject(morphemes: tuple[Morpheme, ...]) -> bool:
     """The last clause ends on a verb whose subject is marked が and that has no を-object, and no action (a
     て-form verb) comes before it: a description of what happens (仕上がりが全然違います, 味が決まります), not an
-    instruction to the cook (濃さを確かめます) nor a check (指で押して、火が通っとるよ)."""
+    instruction to the cook (濃さを確かめます) nor a check (指で押して、火が通っとるよ); a て-form verb with its own
+    subject (米粉が水分を吸って、…) is no action of the cook's."""
     end = _content_end(morphemes)
     if end == 0 or morphemes[end - 1].pos1 not in ("動詞", "助動詞", "助詞"):
         return False
@@ -436,9 +452,17 @@ def _describes_a_subject(morphemes: tuple[Morpheme, ...]) -> bool:
         return False
     particles = [m.surface for m in clause if m.pos1 == "助詞" and m.pos2 == "格助詞"]
     acted = any(morphemes[i].pos1 == "動詞" and morphemes[i + 1].surface in ("て", "で") and
-                morphemes[i + 1].pos2 == "接続助詞" and not _is_degree(morphemes, i)
+                morphemes[i + 1].pos2 == "接続助詞" and not _is_degree(morphemes, i) and
+                not _has_own_subject(morphemes, i)
                 for i in range(start - 1))  # 指で押して、…通っとるよ: a check; 温度が高すぎて、…: a degree
     return "が" in particles and "を" not in particles and not acted
+
+
+def _has_own_subject(morphemes: tuple[Morpheme, ...], index: int) -> bool:
+    """The clause that ends on the verb at ``index`` (from the comma before it) has its own subject marked が: what
+    it tells is that subject's doing, not the cook's (「米粉が水分を吸って、生地がもったりします」)."""
+    start = max((i + 1 for i in range(index) if morphemes[i].surface in ("、", ",")), default=0)
+    return any(m.surface == "が" and m.pos2 == "格助詞" for m in morphemes[start:index])
 
 
 def _reason_spans(morphemes: tuple[Morpheme, ...]):
@@ -595,15 +619,17 @@ def _past_statement(morphemes: tuple[Morpheme, ...]) -> bool:
 def _explains_a_consequence(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
     """A hypothetical clause (〜と, 〜ば after a verb) and then a predicate verb that is no task, with no を-object
     after the clause and no request at the end (remark_shapes.tsv consequence): 「よく冷やしてから切ると、きれいに
-    切れます」, 「固めに握っとくと、焼いてる途中で崩れへんよ」."""
+    切れます」, 「固めに握っとくと、焼いてる途中で崩れへんよ」; an option's ば (あれば, なければ; conditionals.tsv) opens
+    no consequence (「…解凍し、背ワタがあれば取る」: an optional clause in a sentence with another action, rule 8)."""
     end = _content_end(morphemes)
     connective = -1
     for i in range(1, end):
         m, before = morphemes[i], morphemes[i - 1]
         if m.pos2 == "接続助詞" and (m.surface == "と" and before.pos1 in ("動詞", "助動詞") and
                                      before.surface not in ("て", "で", "た", "だ") or
-                                     m.surface == "ば" and before.conj_form.startswith("仮定形")):
-            connective = i
+                                     m.surface == "ば" and before.conj_form.startswith("仮定形") and
+                                     before.surface + m.surface not in _shapes().options):
+            connective = i  # 背ワタがあれば取る: あれば is an option (conditionals.tsv framing), no consequence
     if connective < 0:
         return False
     if any(m.surface == "を" and m.pos2 == "格助詞" for m in morphemes[connective + 1:end]):
@@ -617,11 +643,15 @@ def _explains_a_consequence(morphemes: tuple[Morpheme, ...], result: SentenceTas
     return not _carries_a_task(result.tasks, head)
 
 
-def _tests_a_state(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+def _tests_a_state(morphemes: tuple[Morpheme, ...], result: SentenceTasks,
+                   matches: tuple[CodeMatch, ...] = ()) -> bool:
     """A check of the food's state (rule 8, as tasting): a probe put in, in a て-clause with a を-object (竹串を刺して,
-    菜箸の先に卵液をつけて),
-    then what is seen under a conditional form with its own subject (音がすれば, 汁が出てきたら), then a noun that names
-    the state found, with no verb after it (適温です, 170℃くらいの合図, 蒸し上がりです): every task lies in the probe."""
+    菜箸の先に卵液をつけて), then what is seen under a conditional form with its own subject (音がすれば, 汁が出てきたら,
+    何もついてこなければ), then a noun that names the state found, with no verb after it (適温です, 170℃くらいの合図,
+    蒸し上がりです): every task lies in the probe's clause.  With no task at all, the probe may name its tool (a T
+    code, ``matches``) with で instead (「…止めて、竹串で刺して生地がつかなければOK」; 指で押して names no tool: a state
+    approved, a comment); a task in a clause before the probe's (「ふたをして2分焼き、竹串を刺して…焼き上がりです」) is an
+    action: kept."""
     end = _predicate_end(morphemes)
     while end > 0 and morphemes[end - 1].pos1 == "助動詞" and morphemes[end - 1].lemma in ("です", "だ"):
         end -= 1  # the copula
@@ -638,11 +668,16 @@ def _tests_a_state(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bo
                  morphemes[i].pos2 == "接続助詞" and morphemes[i + 1].pos2 != "非自立可能"),
                 default=-1)  # 出てきたら: the て of an auxiliary verb is no clause's end
     if start < 0 or not any(morphemes[i].pos1 == "動詞" for i in range(start)) or \
-            not any(m.surface == "を" and m.pos2 == "格助詞" for m in morphemes[:start]):
-        return False  # 白っぽくなって、…出たらOK: a state seen, no probe put in
-    if not any(m.surface == "が" and m.pos2 == "格助詞" for m in morphemes[start + 1:conditional]):
-        return False
-    return all(t.verb is not None and t.verb.start < morphemes[start].start for t in result.tasks)
+            not any(m.surface == "を" and m.pos2 == "格助詞" or
+                    not result.tasks and m.surface == "で" and m.pos2 == "格助詞" and
+                    any(c.code.type is CodeType.T and c.last == i for c in matches)
+                    for i, m in enumerate(morphemes[:start])):
+        return False  # 白っぽくなって、…出たらOK: a state seen, no probe put in; 竹串で刺して: the probe as a tool
+    if not any(m.surface == "が" and m.pos2 == "格助詞" or m.surface == "も" and before.surface == "何"
+               for before, m in zip(morphemes[start:conditional], morphemes[start + 1:conditional])):
+        return False  # 汁が出れば, 何もついてこなければ: what is seen has its own subject
+    probe_from = max((m.end for m in morphemes[:start] if m.surface in ("、", ",")), default=0)
+    return all(t.verb is not None and probe_from <= t.verb.start < morphemes[start].start for t in result.tasks)
 
 
 def _is_conditional_ending(m: Morpheme) -> bool:
@@ -680,7 +715,7 @@ def _conditional_only_by_a_shortage(text: str, morphemes: tuple[Morpheme, ...]) 
     ends = set(_shortage_ends(morphemes))
     if not ends or _judgement_end(morphemes) >= 0:
         return False
-    patterns = _shapes().conditions + _OTHER_CONDITION_WORDS
+    patterns = _shapes().conditions
     for pattern in patterns:
         start = text.find(pattern)
         while start >= 0:
@@ -856,6 +891,18 @@ def _carries_a_task(tasks, token: Morpheme) -> bool:
     return any(t.verb is not None and t.verb.start <= token.start < t.verb.start + len(t.verb.surface) for t in tasks)
 
 
+def _offers_a_variant_to_some(text: str, morphemes: tuple[Morpheme, ...]) -> bool:
+    """The sentence opens on a topic or case before a comma that names an allergy or another information word
+    (remark_shapes.tsv information: 「大豆アレルギーの方は、」, 「小麦アレルギーの場合は、」, 「…のお子さんには、」) and its
+    predicate is a verb (代えてください, 選んでください, 使うこともできます): a variant of the recipe for those readers, an
+    action that hangs on their case (spec section 2: conditional), not an information line."""
+    head, comma, _ = text.partition("、")
+    if not comma or not head.rstrip().endswith("は") or not any(p in head for p in _shapes().information):
+        return False
+    predicate = _predicate_head(morphemes)
+    return predicate is not None and predicate.pos1 == "動詞" and predicate.start > len(head)
+
+
 def _is_information_line(text: str, morphemes: tuple[Morpheme, ...], result: SentenceTasks,
                          matches: tuple[CodeMatch, ...]) -> bool:
     """「使う道具：フライパン、菜箸」, 「アレルギー表示：卵、乳」: a short label and a colon, then no verb, and no task but
@@ -978,6 +1025,24 @@ def _is_bare_heading(text: str) -> bool:
             return 2 <= len(inner) <= 20 and has_japanese(inner) and inner not in tips and \
                 not line.startswith(_shapes().bracketed_tips + _shapes().reader_labels)
     return line.lstrip(_DECORATIONS + " 　") in _shapes().headings
+
+
+_NOTE_MARKS = "※"  # a mark that opens a note (spec 3a rule 8: advice in a ※ note); ★ and ☆ are group marks too
+
+
+def opens_a_note(text: str) -> bool:
+    """The text opens a note, never a step's title (spec 3a rules 8, 9): a ※ mark (「※使用する米粉は…」), or a
+    bracketed label that is a tips.tsv label (「【注意】片栗粉は…」, 【ポイント】, 【メモ】).  The label opens a sentence
+    judged by its content; it ends none (webstyle8, webstyle9 and webstyle10 NOTES).  A longer label (【月齢メモ】) is
+    still split off, then read with the note it heads (pipeline.analyze_recipe)."""
+    line = text.lstrip(" 　")
+    if line.startswith(_NOTE_MARKS):
+        return True
+    for opening, closing in _BRACKETS:
+        if line.startswith(opening) and closing in line:
+            inner = line[len(opening):line.index(closing)].strip()
+            return inner in _shapes().tips_labels
+    return False
 
 
 def _asks(morphemes: tuple[Morpheme, ...]) -> bool:
