@@ -98,10 +98,11 @@ def test_raw_food_in_its_ingredient_container_stays_a_persons_task_before_starti
     assert not isinstance(resolved[0], LoadedTask) and "before starting" in resolved[0].reason
 
 
-def test_the_oven_and_the_fridge_are_not_loaded():
-    """Only the appliances loaded_appliances.tsv names are loaded; the oven and the fridge stay a person's."""
-    assert loaded_row("電子レンジ") is not None
-    assert loaded_row("オーブン") is None and loaded_row("冷蔵庫") is None
+def test_the_fridge_is_not_loaded():
+    """Only the appliances loaded_appliances.tsv names are loaded (the microwave, the oven: tests/test_oven11.py);
+    the fridge stays a person's."""
+    assert loaded_row("電子レンジ") is not None and loaded_row("オーブン") is not None
+    assert loaded_row("冷蔵庫") is None
     recipe = analysis("r", ["卵"], [[["add", "F:卵", "U:耐熱容器"]], [["rest", "E:冷蔵庫", "S:30分"]]])
     _, resolved = _resolved(recipe)
     assert not resolved[1].executable and "closed appliance the robot does not load" in resolved[1].reason

@@ -40,12 +40,13 @@ EXPECTED_FRAMES = [
     ("mug", {"grasp", "centre", "rim", "spout", "handle"}),
     ("ramekin", {"grasp", "centre", "rim", "spout", "handle"}),
     ("colander", {"grasp", "centre", "rim", "spout"}),
-    ("baking_tray", {"grasp", "centre", "rim"}),
+    ("baking_tray", {"grasp", "centre", "rim", "handle"}),
     ("microwave", {"centre", "load_grasp", "opening", "rim"}),
+    ("oven", {"centre", "load_grasp", "opening", "rim"}),
 ]
 #: Containers held by a side handle (the robot loads them into an appliance): their grasp approaches from the side
 #: and above (tests/test_appliances.py checks it), not straight down.
-SIDE_GRASPED = ("heatproof_dish", "mug", "ramekin")
+SIDE_GRASPED = ("heatproof_dish", "mug", "ramekin", "baking_tray")
 
 # spec/robot.md: joint origin (m), axis, lower, upper (rad)
 PUBLISHED_JOINTS = {
@@ -185,7 +186,7 @@ def _collision_points(model_name):
 
 
 @pytest.mark.parametrize("model_name", ["prep_cup", "ingredient_tray", "small_bowl", "heatproof_dish", "mug", "ramekin",
-                                        "colander", "baking_tray", "microwave"])
+                                        "colander", "baking_tray", "microwave", "oven"])
 def test_layout_footprints_enclose_the_collision_geometry(model_name):
     """layout.FOOTPRINTS (the composed kitchen's table areas) hold every collision shape seen from above."""
     from kitchen_planner.planning.layout import FOOTPRINTS

@@ -872,10 +872,10 @@ def test_a_seasoning_sharing_the_prepared_foods_container_seasons_it_there():
 
 
 def test_a_task_in_a_closed_appliance_is_a_persons_before_starting_or_during_cooking():
-    """The robot does not load an oven, microwave or fridge (vocab/planning/appliances.tsv): 「バターを冷蔵庫で冷やす」
-    on a raw ingredient is mise-en-place; 「生地をオーブンで焼く」 after mixing is a person's task during cooking, and
-    「オーブンを予熱する」 too; nothing is executed on other cookware in their place."""
-    from kitchen_planner.planning.objects import DURING_COOKING
+    """The robot does not load a fridge (vocab/planning/appliances.tsv): 「バターを冷蔵庫で冷やす」 on a raw ingredient is
+    mise-en-place.  The oven it loads (planning/appliances.py, since session 11): 「オーブンを予熱する」 sets it, and
+    「生地をオーブンで焼く」 with the dough in the mixing bowl is refused (a top-grasped bowl does not go in); nothing is
+    executed on other cookware in their place."""
 
     recipe = analysis("r", ["バター", "小麦粉", "砂糖"], [
         [["rest", "A:バター", "E:冷蔵庫"]],
@@ -885,11 +885,9 @@ def test_a_task_in_a_closed_appliance_is_a_persons_before_starting_or_during_coo
     resolved, _ = composed_resolution(recipe)
     chill, preheat, add, mix, bake = resolved
     assert is_prerequisite(chill) and chill.reason.startswith("before starting: rest バター in 冷蔵庫")
-    assert not preheat.executable and not is_prerequisite(preheat) and preheat.reason.endswith(DURING_COOKING)
-    assert "closed appliance" in preheat.reason
+    assert preheat.executable and preheat.heater == "oven" and preheat.heat == "180C" and preheat.sources == ()
     assert add.executable and mix.executable
-    assert not bake.executable and not is_prerequisite(bake) and "オーブン" in bake.reason
-    assert bake.reason.endswith(DURING_COOKING)
+    assert not bake.executable and not is_prerequisite(bake) and "cannot go into oven" in bake.reason
 
 
 def test_a_mixture_stirred_again_then_poured_is_stirred_in_its_container_and_poured_into_the_pan():

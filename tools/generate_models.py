@@ -653,19 +653,32 @@ def colander() -> Model:
         frames=bowl_frames(radius, height, wall, bottom))
 
 
+#: The baking tray (m): a toaster oven's 天板, small enough for the oven's cavity with its handle tab inside the
+#: opening (OVEN_DEPTH): length along x (the loading axis), width, sheet thickness, lip height.
+BAKING_TRAY_LENGTH, BAKING_TRAY_WIDTH, BAKING_TRAY_THICKNESS, BAKING_TRAY_LIP = 0.20, 0.16, 0.004, 0.015
+#: The tray's handle tab rises above the lip (m, its centre over the table): a side grasp this low keeps the fingers
+#: clear of the table and of the oven's rack (a ramekin's handle height).
+BAKING_TRAY_HANDLE_Z = 0.034
+
+
 def baking_tray() -> Model:
-    """An oven's baking tray: a flat sheet with a low lip, grasped from above on its -x lip."""
-    length, width, thickness, lip = 0.26, 0.20, 0.004, 0.015
+    """An oven's baking tray: a flat sheet with a low lip and a vertical handle tab at -x, grasped from the side
+    (:func:`side_grasp_pose`) so that it goes through an oven's front opening with the wrist outside.  A sheet laid
+    on it (アルミ箔, クッキングシート: vocab/planning/models.tsv) is its lining, not a body of its own."""
+    length, width, thickness, lip = BAKING_TRAY_LENGTH, BAKING_TRAY_WIDTH, BAKING_TRAY_THICKNESS, BAKING_TRAY_LIP
     shapes = [Shape("box", (length, width, thickness), (0, 0, CLEARANCE + thickness / 2, 0, 0, 0))]
     for sign in (-1, 1):
         shapes.append(Shape("box", (length, 0.006, lip), (0, sign * (width / 2 - 0.003), CLEARANCE + lip / 2, 0, 0, 0)))
         shapes.append(Shape("box", (0.006, width, lip), (sign * (length / 2 - 0.003), 0, CLEARANCE + lip / 2, 0, 0, 0)))
+    shapes += side_handle_shapes(length / 2, lip, BAKING_TRAY_HANDLE_Z)
     return Model(
-        "baking_tray", f"Baking tray (U 天板): {length:.2f} x {width:.2f} m, a {lip:.3f} m lip.",
+        "baking_tray", f"Baking tray (U 天板): {length:.2f} x {width:.2f} m, a {lip:.3f} m lip, a handle tab at -x "
+        "grasped from the side (it goes into the oven).",
         [Link("body", shapes, (0.40, 0.40, 0.42, 1.0), mass=0.5)],
         frames={"centre": ("body", (0, 0, CLEARANCE + thickness, 0, 0, 0)),
                 "rim": ("body", (0, 0, CLEARANCE + lip, 0, 0, 0)),
-                "grasp": ("body", (-(length / 2 - 0.003), 0, CLEARANCE + lip + 0.005, PI, 0, PI / 2))})
+                "grasp": ("body", side_grasp_pose(length / 2, BAKING_TRAY_HANDLE_Z)),
+                "handle": ("body", (-(length / 2 + 0.0175), 0, BAKING_TRAY_HANDLE_Z, 0, 0, PI))})
 
 
 #: The microwave (m): a compact counter-top model, its front opening at -x facing the robot.  Outer box, wall
@@ -711,9 +724,48 @@ def microwave() -> Model:
                 "rim": ("body", (cx, 0, h - t, 0, 0, 0))})
 
 
+#: The oven (m): a counter-top oven (オーブン, オーブントースター), its front opening at -x facing the robot.  Outer box,
+#: wall and floor thickness, the rack's thickness over the floor.  0.30 m deep: the tray (BAKING_TRAY_LENGTH) stands on
+#: the rack with its grasp 0.03 m inside the opening and its back 0.03 m from the back wall; its footprint is about
+#: the microwave's (0.30 x 0.30 against 0.26 x 0.34 m), which the composed kitchen finds room for.
+OVEN_DEPTH, OVEN_WIDTH, OVEN_HEIGHT = 0.30, 0.30, 0.32
+OVEN_WALL, OVEN_FLOOR, OVEN_RACK = 0.02, 0.025, 0.005
+
+
+def oven() -> Model:
+    """A counter-top oven (E オーブン, トースター) whose door is open: the microwave's shell (floor, top, back, two
+    sides round a cavity open at -x) with a rack on the floor instead of a turntable.  The door is not a body: a
+    person or the appliance opens it before the robot loads and closes it to bake; opened (a drop-down door) it is
+    assumed clear of the arm.  The heating elements are not modelled.  Frames as the microwave's: ``centre`` on the
+    rack's top where a tray or dish stands (the cavity's centre along x less half the back wall), ``load_grasp`` there with a side grasp's axes, ``opening`` the front opening's centre (z into the
+    cavity), ``rim`` the cavity's ceiling over the rack."""
+    d, w, h = OVEN_DEPTH, OVEN_WIDTH, OVEN_HEIGHT
+    t, f = OVEN_WALL, OVEN_FLOOR
+    inner_h = h - t - f
+    rack_top = CLEARANCE + f + OVEN_RACK
+    cx = 0.0
+    shapes = [Shape("box", (d, w, f), (0, 0, CLEARANCE + f / 2, 0, 0, 0)),  # floor
+              Shape("box", (d, w, t), (0, 0, h - t / 2, 0, 0, 0)),  # top
+              Shape("box", (t, w, h - CLEARANCE), (d / 2 - t / 2, 0, CLEARANCE + (h - CLEARANCE) / 2, 0, 0, 0)),
+              # the rack: a plate over the floor, inside the walls
+              Shape("box", (d - t - 0.01, w - 2 * t - 0.01, OVEN_RACK),
+                    (-t / 2, 0, CLEARANCE + f + OVEN_RACK / 2, 0, 0, 0))]
+    for sign in (-1, 1):
+        shapes.append(Shape("box", (d, t, h - CLEARANCE), (0, sign * (w / 2 - t / 2), CLEARANCE + (h - CLEARANCE) / 2,
+                                                            0, 0, 0)))
+    return Model(
+        "oven", f"Counter-top oven (E オーブン, オーブントースター), door open: {d:.2f} x {w:.2f} x {h:.2f} m outside, a "
+        f"cavity {d - t:.2f} deep, {w - 2 * t:.2f} wide, {inner_h:.3f} high open at -x, a rack on its floor; the door "
+        "is opened and closed by a person or the appliance, not by the robot.",
+        [Link("body", shapes, (0.30, 0.30, 0.32, 1.0), mass=15.0)],
+        frames={"centre": ("body", (cx, 0, rack_top, 0, 0, 0)),
+                "load_grasp": ("body", (cx, 0, rack_top, 0, PI / 2 + SIDE_GRASP_DOWN, 0)),
+                "opening": ("body", (-d / 2, 0, rack_top + inner_h / 2, 0, PI / 2, 0)),
+                "rim": ("body", (cx, 0, h - t, 0, 0, 0))})
+
 MODELS = [vp6242, gripper, gripper_fingers, table, hot_plate, frying_pan, pot, mixing_bowl, small_bowl, prep_cup,
           discard_bowl, ingredient_tray, plate, whisk, ladle, turner, tongs, rubber_spatula, spoon, pot_lid, pan_lid, pancake,
-          heatproof_dish, mug, ramekin, colander, baking_tray, microwave]
+          heatproof_dish, mug, ramekin, colander, baking_tray, microwave, oven]
 
 
 PACKAGE_XML = """<?xml version="1.0"?>

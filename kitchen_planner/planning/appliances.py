@@ -1,4 +1,4 @@
-"""Appliances the robot loads (a microwave): the container goes in, the appliance heats, the container comes out.
+"""Appliances the robot loads (a microwave, an oven): the container goes in, the appliance heats, it comes out.
 
 ``vocab/planning/loaded_appliances.tsv`` names each appliance the robot loads (its E headword, its model, the
 operations done in it, the containers that go in, the power when the recipe gives none).  A task in such an
@@ -13,8 +13,21 @@ door); the model is the appliance with its door open and out of the arm's way, a
 commands mark when it is closed and run.  Only containers held from the side (a side handle: 耐熱容器, マグカップ,
 プリンカップ) go in: a top grasp puts the wrist 0.17 m above the rim, which no cavity admits.
 
-Appliances in ``appliances.tsv`` that this table does not name (the oven, the fridge, the rice cooker), or a
-kitchen without the model, stay a person's task (objects.py).  Drake-free.
+The oven (オーブン, オーブントースター) is loaded the same way, onto its rack, with the baking tray (天板, held by its
+handle tab) or a side-handled dish.  Its row ``holds`` its setting: a preheat (「オーブンを200度に予熱する」: a verb of
+the row's ``set_verbs``, naming no food) is a task of its own, the appliance set (a ``change`` to its temperature,
+no wait: the robot goes on while it heats, as the recipe does), and a bake in it after that only waits (a
+``change`` first when the bake names another temperature, none after: the oven stays at its setting for the next
+bake).  The preheat is the robot's act, not a person's: the oven's setting is a job command (``change``), as the
+hot plate's heat is; the dial is not turned by the hand.  The microwave's row does not hold: each load runs it
+(``change`` to its power, ``wait``, ``change`` to off).  A sheet laid on the tray (アルミ箔, クッキングシート) is the
+tray's lining (vocab/planning/models.tsv): food put on the sheet is on the tray, and goes in on it.
+
+What must hold before a load (:func:`loading_unmet`, preconditions.py): the container holds food, is of a model
+the row lets in (a top-grasped bowl is refused with the reason), stands on no heater.
+
+Appliances in ``appliances.tsv`` that this table does not name (the fridge, the rice cooker), or a kitchen
+without the model, stay a person's task (objects.py).  Drake-free.
 """
 
 from __future__ import annotations
@@ -29,6 +42,8 @@ from kitchen_planner.types import CodeType, ResolvedTask
 TABLE = "loaded_appliances.tsv"
 #: A power (W) written among a task's modifiers (600W, 500Ｗ after normalisation).
 POWER_PATTERN = re.compile(r"^(\d{3,4})\s*[WＷ]$")
+#: A temperature (degrees Celsius) written among a task's modifiers (200度, 170℃, 180°C).
+TEMPERATURE_PATTERN = re.compile(r"^(\d{2,3})\s*(?:度|℃|°C|°|ﾟC)$")
 #: A container goes in this far above the turntable (m, its model frame over the turntable's top; its bottom then keeps the
 #: 10 mm margin with the 3 mm tolerance of the key pose), is set down
 #: from there; the carry through the opening keeps it at this height.
@@ -55,9 +70,13 @@ LOAD_GRASP_DOWN_RAD = math.pi / 3
 @dataclass(frozen=True)
 class LoadedTask(ResolvedTask):
     """A task done in an appliance the robot loads: ``target`` (the container holding the food) goes into
-    ``appliance``, which runs at ``heat`` (its power, e.g. ``600W``) for ``duration_s``, then comes out."""
+    ``appliance``, which runs at ``heat`` (its power, e.g. ``600W``, or temperature, ``200C``) for ``duration_s``,
+    then comes out.  ``set_before``: the appliance is at that setting already (preheated), so the job sets it not
+    again; ``holds``: the appliance keeps its setting after the load (an oven), else it is switched off."""
 
     appliance: str = ""
+    set_before: bool = False
+    holds: bool = False
 
 
 def loaded_row(word: str) -> dict[str, str] | None:
@@ -65,12 +84,28 @@ def loaded_row(word: str) -> dict[str, str] | None:
     return next((row for row in _rows() if row["word"] == word), None)
 
 
-def _power(resolver, row: dict[str, str]) -> str:
+def _power(resolver, row: dict[str, str], appliance=None) -> str:
+    """The setting the task names (a power, ``600W``, or a temperature, ``200C``), else the one an appliance that
+    holds its setting is at (preheated), else the row's."""
     for word in resolver.modifiers():
         match = POWER_PATTERN.match(word.strip())
         if match:
             return f"{match.group(1)}W"
+        match = TEMPERATURE_PATTERN.match(word.strip())
+        if match:
+            return f"{match.group(1)}C"
+    if appliance is not None and row["holds"] == "yes" and appliance.heat not in (None, "off"):
+        return appliance.heat
     return row["power"]
+
+
+def _sets_alone(resolver, row: dict[str, str]) -> bool:
+    """Whether the task sets the appliance with no food (「オーブンを200度に予熱する」): its verb is one of the row's
+    ``set_verbs``, or its heat is ``preheat`` (C 予熱, spec section 3), and it names no food and no container."""
+    verb = resolver.task.verb.word if resolver.task.verb is not None else None
+    preheat = any(code.word == "preheat" for code in resolver.task.of_type(CodeType.C))
+    return (verb in row["set_verbs"].split("|") or preheat) \
+        and not resolver.task.of_type(CodeType.A, CodeType.F, CodeType.U)
 
 
 def _container(resolver):
@@ -100,9 +135,10 @@ def _container(resolver):
 
 
 def resolve_loading(resolver, word: str) -> ResolvedTask | None:
-    """The task of ``resolver`` in the appliance with E headword ``word`` as a :class:`LoadedTask`, a refusal
-    with the reason, or None when the robot does not load it here (no row, no model in the kitchen, an operation
-    not done in it, food still raw in its ingredient containers: objects.py's person's task)."""
+    """The task of ``resolver`` in the appliance with E headword ``word`` as a :class:`LoadedTask` (its
+    preconditions are :func:`loading_unmet`'s), the appliance set alone (a preheat: a heat task on it), a refusal
+    with the reason, or None when the robot does not load it here (no row, no model in the kitchen, an operation not
+    done in it, food still raw in its ingredient containers: objects.py's person's task)."""
     row = loaded_row(word)
     if row is None or resolver.task.operation not in row["operations"].split("|"):
         return None
@@ -110,22 +146,64 @@ def resolve_loading(resolver, word: str) -> ResolvedTask | None:
                       and resolver.db.model_of(o.name) == row["model"]), None)
     if appliance is None:
         return None
+    power = _power(resolver, row, appliance)
+    if _sets_alone(resolver, row):
+        resolver.filled.append(f"{appliance.name} set to {power} (no food: a preheat)")
+        return ResolvedTask(resolver.step, resolver.index, "heat", heater=appliance.name,
+                            heat=power, duration_s=0.0, modifiers=resolver.modifiers(), filled=tuple(resolver.filled))
     container, reason = _container(resolver)
     if container is None:
         return resolver.fail(f"{resolver.task.operation} in {word}: {reason}") if reason else None
-    model = resolver.db.model_of(container.name)
-    if model not in row["containers"].split("|"):
-        return resolver.fail(
-            f"{container.name} ({container.vocab_word}) cannot go into {appliance.name}: the gripper holds it from "
-            f"above, and the wrist would not pass the opening; a side-handled container goes in "
-            f"({', '.join(row['containers'].split('|'))})")
-    if resolver.db.heater_for(container.name) is not None:
-        return resolver.fail(f"{container.name} is on a heater: it does not go into {appliance.name}")
-    power = _power(resolver, row)
-    resolver.filled.append(f"{container.name} into {appliance.name} at {power}")
+    holds = row["holds"] == "yes"
+    set_before = holds and appliance.heat == power
+    resolver.filled.append(f"{container.name} into {appliance.name} at {power}"
+                           + (" (set before)" if set_before else ""))
     return LoadedTask(resolver.step, resolver.index, resolver.task.operation, foods=container.contents,
                       target=container.name, heater=appliance.name, heat=power, duration_s=resolver.duration(),
-                      modifiers=resolver.modifiers(), filled=tuple(resolver.filled), appliance=appliance.name)
+                      modifiers=resolver.modifiers(), filled=tuple(resolver.filled), appliance=appliance.name,
+                      set_before=set_before, holds=holds)
+
+
+def implied_appliance(resolver) -> str | None:
+    """The E headword of the appliance a task naming none is done in, or None: 「アルミ箔を被せてさらに7〜8分焼く」
+    after a bake in the oven bakes on in it.  The task's operation is one of the row's, the appliance is in the
+    kitchen, holds its setting and is on (set by an earlier task), and the container the task works (the one it
+    names, else the one in use) is of a model that goes in and stands on no heater."""
+    if resolver.task.of_type(CodeType.E):
+        return None
+    db = resolver.db
+    for row in _rows():
+        if row["holds"] != "yes" or resolver.task.operation not in row["operations"].split("|"):
+            continue
+        appliance = next((o for o in db.objects if o.role == "appliance" and db.model_of(o.name) == row["model"]),
+                         None)
+        if appliance is None or appliance.heat in (None, "off"):
+            continue
+        named = next((db.find_word("U", code.word) for code in resolver.task.of_type(CodeType.U)), None)
+        container = named if named is not None else \
+            (db.object(db.current_container) if db.current_container is not None else None)
+        if container is not None and db.model_of(container.name) in row["containers"].split("|") \
+                and db.heater_for(container.name) is None and container.contents:
+            resolver.filled.append(f"in {appliance.name} (on at {appliance.heat}: the task names no heater)")
+            return row["word"]
+    return None
+
+
+def loading_unmet(database, task: LoadedTask) -> str | None:
+    """The first precondition of a load that ``database`` does not meet, or None: the container holds food, is of a
+    model the appliance lets in (side-handled: a top grasp's wrist would not pass the opening), stands on no heater."""
+    container, appliance = task.target, task.appliance
+    if container is None or not database.object(container).contents:
+        return f"{task.operation} in {appliance}: {container or 'no container'} holds no food to load"
+    rows = [row for row in _rows() if row["model"] == database.model_of(appliance)]
+    admitted = [model for row in rows for model in row["containers"].split("|")]
+    obj = database.object(container)
+    if database.model_of(container) not in admitted:
+        return (f"{container} ({obj.vocab_word}) cannot go into {appliance}: the gripper holds it from above, and "
+                f"the wrist would not pass the opening; a side-handled container goes in ({', '.join(admitted)})")
+    if database.heater_for(container) is not None:
+        return f"{container} is on a heater: it does not go into {appliance}"
+    return None
 
 
 #: Waits when the recipe gives no time (s): a microwave task names its time almost always.
@@ -133,8 +211,9 @@ DEFAULT_RUN_S = 60.0
 
 
 def loading_motion(resolved: LoadedTask, frames) -> list:
-    """Pick the container by its side handle, carry it in through the opening onto the turntable, let go and back
-    out; the appliance runs at its power for the task's time and stops; pick the container again, slide it out,
+    """Pick the container by its side handle, carry it in through the opening onto the turntable (the rack), let go
+    and back out; the appliance runs at its setting for the task's time (set first unless it is set already; off
+    after unless it holds its setting); pick the container again, slide it out,
     set it down where it stood.
 
     Every pose in and at the appliance is the gripper's at the appliance's ``load_grasp`` frame (a side grasp's
@@ -143,8 +222,7 @@ def loading_motion(resolved: LoadedTask, frames) -> list:
     give where its grasp is (``grasp`` from ``centre`` along the table, from ``body`` up).  The full container is
     carried upright the whole way, at the planner's limit for held food, back to the table too (the library's
     put-back carries a container it has emptied: without the constraint the verifier refused it at 16.0 deg, E735)."""
-    from kitchen_planner.planning.motion_library import APPROACH_M, KeyPose, Primitive, _lift, _pick, _put_back, \
-        rim_radius_m
+    from kitchen_planner.planning.motion_library import APPROACH_M, KeyPose, Primitive, _lift, _pick, _put_back
 
     container, appliance = resolved.target, resolved.appliance
     reach = frames.horizontal_distance(container, "centre", "grasp") if frames is not None else None
@@ -152,7 +230,7 @@ def loading_motion(resolved: LoadedTask, frames) -> list:
     depth = frames.horizontal_distance(appliance, "centre", "opening") if frames is not None else None
     if reach is None or height is None:
         raise ValueError(f"{container} has no side grasp the appliance's frames can place")
-    front = LOAD_FRONT_M if depth is None else depth + rim_radius_m(frames, container) + LOAD_FRONT_GAP_M
+    front = LOAD_FRONT_M if depth is None else depth + _extent_m(frames, container, reach) + LOAD_FRONT_GAP_M
     down = LOAD_GRASP_DOWN_RAD
 
     def at(label: str, out_m: float, up_m: float, fine: bool = True) -> KeyPose:
@@ -176,10 +254,12 @@ def loading_motion(resolved: LoadedTask, frames) -> list:
     primitives.append(Primitive("release", grip="open", grasp_object=container))
     primitives.append(Primitive("leave", (KeyPose(f"leave {container}", container, "grasp", approach_m=APPROACH_M,
                                                   fine=True),)))
-    primitives.append(Primitive("change", change=f"{appliance}={resolved.heat}"))
+    if not resolved.set_before:  # a preheated oven is at its setting already
+        primitives.append(Primitive("change", change=f"{appliance}={resolved.heat}"))
     wait = resolved.duration_s if resolved.duration_s is not None else DEFAULT_RUN_S
     primitives.append(Primitive("wait", wait_s=wait))
-    primitives.append(Primitive("change", change=f"{appliance}=off"))
+    if not resolved.holds:  # the microwave stops; the oven keeps its setting for the next bake
+        primitives.append(Primitive("change", change=f"{appliance}=off"))
     primitives.extend(_pick(container))
     # off the turntable: relative to the appliance (a held object's own frames are where it stood on the table)
     primitives.append(Primitive("lift", (at(f"lift {container} off the turntable", 0.0, LOAD_SET_DOWN_M + LOAD_LIFT_M),),
@@ -191,6 +271,17 @@ def loading_motion(resolved: LoadedTask, frames) -> list:
     back[0] = Primitive("move", back[0].key_poses, held=container, keep_upright=True)
     primitives.extend(back)
     return primitives
+
+
+def _extent_m(frames, container: str, reach: float) -> float:
+    """How far (m) the container reaches beyond its centre away from its handle: its rim radius where it has a spout
+    opposite the handle (a dish, a mug), else (a tray, no spout) its centre-to-grasp distance, the grasp being on
+    its edge."""
+    from kitchen_planner.planning.motion_library import rim_radius_m
+
+    if frames is not None and frames.has_frame(container, "spout"):
+        return rim_radius_m(frames, container)
+    return reach
 
 
 def loading_reach_targets(layout, scene) -> list:

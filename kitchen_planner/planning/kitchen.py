@@ -38,7 +38,8 @@ PLACEMENT_RADIUS = {"hot_plate": (0.27, 0.33), "mixing_bowl": (0.21, 0.34), "pla
                     "spoon": (0.24, 0.32), "pot_lid": (0.30, 0.38), "pan_lid": (0.30, 0.38),
                     "prep_cup": (0.21, 0.42), "ingredient_tray": (0.22, 0.40),
                     "heatproof_dish": (0.35, 0.39), "mug": (0.32, 0.40), "ramekin": (0.32, 0.40),
-                    "colander": (0.21, 0.34), "baking_tray": (0.24, 0.32), "microwave": (0.36, 0.38)}
+                    "colander": (0.21, 0.34), "baking_tray": (0.33, 0.39), "microwave": (0.36, 0.38),
+                    "oven": (0.36, 0.38)}
 #: Largest |angle| from the front (rad) for heaters, and for everything else (joint1 turns +-160 deg).
 HEATER_ANGLE_RAD = math.radians(45.0)
 OTHER_ANGLE_RAD = math.radians(155.0)
@@ -54,6 +55,10 @@ TABLE_HALF_M = 0.5
 #: nor set down inside it within the arm's reach; turned aside by 60 deg, the container slides in along the table
 #: with the gripper 0.31-0.33 m from the base (planning/appliances.py).
 APPLIANCE_TURN_RAD = math.radians(60.0)
+#: The turn of an appliance whose loaded container is deeper, by model: the oven's tray (0.20 m, held at its front
+#: edge) waits in front of the opening 0.40 m from the oven's centre, beyond the arm turned 60 deg aside; at 45 deg
+#: the loading poses are reached (tests/test_oven11.py).
+APPLIANCE_TURNS_RAD = {"oven": math.radians(45.0)}
 #: Largest |angle| from the front (rad) of an appliance's reference point: its opening turned aside, the pose in front
 #: of it lies up to about 35 deg farther round, which must stay within joint1's +-160 deg (placed at 178 deg, the
 #: webstyle dev a22 microwave's front pose had no IK).
@@ -136,6 +141,10 @@ VIRTUAL_PIECES = (
     _Piece("mug", "mug"),
     _Piece("ramekin", "ramekin"),  # (the colander has a model for a given layout, no piece: the robot does not drain)
     _Piece("microwave", "microwave", "E", "電子レンジ"),
+    # the oven the robot loads (its E words オーブン, トースター: vocab/planning/models.tsv) and the tray that goes in
+    # (天板; a sheet laid on it, アルミ箔 or クッキングシート, is its lining)
+    _Piece("baking_tray", "baking_tray", "U", "天板"),
+    _Piece("oven", "oven"),
 )
 
 
@@ -587,7 +596,8 @@ def _arrange(pieces, groups, vocab, rng: random.Random, trays: bool = False,
         chosen = None
         poses = _candidates(obj, rng, limit, packed, side)
         if obj.role == "appliance":  # its opening turned aside: the arm loads it along the table, not from the base
-            poses = [(x, y, z, yaw + turn) for x, y, z, yaw in poses for turn in (APPLIANCE_TURN_RAD, -APPLIANCE_TURN_RAD)]
+            aside = APPLIANCE_TURNS_RAD.get(obj.model_name, APPLIANCE_TURN_RAD)
+            poses = [(x, y, z, yaw + turn) for x, y, z, yaw in poses for turn in (aside, -aside)]
         for pose in poses:
             if not table.fits(obj.name, obj.model_name, pose):
                 continue

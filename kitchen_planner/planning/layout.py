@@ -97,6 +97,7 @@ MODEL_ROLES = {
     "baking_tray": "cookware",
     # an appliance the robot loads (planning/appliances.py): not a heater under cookware, not grasped
     "microwave": "appliance",
+    "oven": "appliance",
 }
 ROOT_LINK = {"vp6242": "base_link"}  # every other model's root link is "body"
 
@@ -125,8 +126,10 @@ FOOTPRINTS = {
     "mug": ((0.0, 0.0, 0.047), (-0.06, 0.0, 0.022)),
     "ramekin": ((0.0, 0.0, 0.044), (-0.058, 0.0, 0.022)),
     "colander": ((0.0, 0.0, 0.094),),
-    "baking_tray": ((-0.065, -0.05, 0.085), (-0.065, 0.05, 0.085), (0.065, -0.05, 0.085), (0.065, 0.05, 0.085)),
+    "baking_tray": ((-0.05, -0.04, 0.065), (-0.05, 0.04, 0.065), (0.05, -0.04, 0.065), (0.05, 0.04, 0.065),
+                    (-0.117, 0.0, 0.025)),
     "microwave": ((-0.065, -0.085, 0.108), (-0.065, 0.085, 0.108), (0.065, -0.085, 0.108), (0.065, 0.085, 0.108)),
+    "oven": ((-0.075, -0.075, 0.107), (-0.075, 0.075, 0.107), (0.075, -0.075, 0.107), (0.075, 0.075, 0.107)),
 }
 
 # The ingredient tray's slots (tools/generate_models.py ingredient_tray; its slot_k frames): the (x, y) of each slot
@@ -168,11 +171,11 @@ GRASP_ZONES = {
     "mug": (-0.095, 0.0, 0.045),
     "ramekin": (-0.093, 0.0, 0.045),
     "colander": (-0.087, 0.0, 0.045),
-    "baking_tray": (-0.127, 0.0, 0.045),
+    "baking_tray": (-0.165, 0.0, 0.045),
 }
 #: Room the arm needs in front of an appliance it loads (planning/appliances.py): a circle (x, y, radius) in the
 #: model frame (m) before its opening at -x, where the container waits and the gripper reaches in.
-LOADING_ROOMS = {"microwave": (-0.19, 0.0, 0.07)}
+LOADING_ROOMS = {"microwave": (-0.19, 0.0, 0.07), "oven": (-0.21, 0.0, 0.07)}
 #: The open fingers at a grasp (tools/generate_models.py gripper): each finger's axis lies this far (m) to either
 #: side of the grasp frame along the direction the fingers close (the grasp frame's y axis), a capsule of
 #: GRIPPER_FINGER_RADIUS_M.  Either finger keeps the planner's 10 mm margin plus its 2.5 mm allowance
@@ -182,8 +185,7 @@ GRIPPER_FINGER_RADIUS_M = 0.008
 FINGER_ROOM_M = GRIPPER_FINGER_RADIUS_M + 0.010 + 0.0025
 #: The model axis (of the object's own frame) along which the fingers close at its grasp frame: across a container's
 #: rim radially (``x``: rim_grasp_pose), across a handle or a knob (``y``).
-GRASP_CLOSING_AXIS = {"mixing_bowl": "x", "small_bowl": "x", "prep_cup": "x", "plate": "x", "colander": "x",
-                      "baking_tray": "x"}
+GRASP_CLOSING_AXIS = {"mixing_bowl": "x", "small_bowl": "x", "prep_cup": "x", "plate": "x", "colander": "x"}
 
 
 @dataclass(frozen=True)

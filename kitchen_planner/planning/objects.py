@@ -137,8 +137,10 @@ PLANNING_TABLES = {
     "content_parts.tsv": ("word", "part", "example", "source"),
     "food_wholes.tsv": ("word", "whole", "example", "source"),
     "food_categories.tsv": ("word", "groups", "example", "source"),
-    "loaded_appliances.tsv": ("word", "model", "operations", "containers", "power", "example", "source"),
+    "loaded_appliances.tsv": ("word", "model", "operations", "containers", "power", "holds", "set_verbs", "example",
+                              "source"),
     "skimming.tsv": ("container", "tool", "discard", "example", "source"),
+    "sheets.tsv": ("word", "lines", "example", "source"),
 }
 #: Which part of a cooked dish's contents a word names (content_parts.tsv): the ``solid`` pieces (具材: the foods,
 #: F codes) or the ``liquid`` they cooked in (煮汁, スープ: water, stock and seasonings, A codes).
@@ -384,6 +386,9 @@ def planned_model(code_type: str, word: str, model: str) -> str:
     for row in planning_table("models.tsv"):
         if row["type"] == code_type and row["word"] == word:
             return f"package://kitchen_planner/{row['model']}.sdf"
+    for row in planning_table("sheets.tsv") if code_type == "U" else ():  # a sheet: the container it lines
+        if row["word"] == word:
+            return f"package://kitchen_planner/{row['lines']}.sdf"
     return model
 
 
@@ -614,6 +619,7 @@ class ObjectDatabase:
     unlisted: tuple[str, ...] = ()  # ingredients only the steps name (水, 油), not in the recipe's list
     parallel_steps: tuple[int, ...] = ()  # steps done while the previous cooking goes on (煮込んでいる間に)
     busy: str | None = None  # the cookware cooking on while a parallel step uses other cookware
+    lined: tuple[str, ...] = ()  # containers a sheet was laid in (planning/sheets.py): food with no destination goes there
     upcoming: tuple[tuple[tuple[int, int], str], ...] = ()  # ((step, index), the step's next heater operation)
     covered_later: tuple[tuple[int, int], ...] = ()  # (step, index) of tasks a later 蓋をする of their step follows
     container_refs: tuple[tuple[int, int, int], ...] = ()  # (step, index, offset) of @N codes naming a container (2の鍋)
@@ -935,7 +941,9 @@ class ObjectDatabase:
         """The database after ``resolved`` was carried out (contents, heat, last operation, current container)."""
         self = self.entering(resolved.step)
         if isinstance(resolved, PrerequisiteTask):
-            return self._after_prerequisite(resolved)
+            lined = getattr(resolved, "lined", "")  # a sheet laid (planning/sheets.py): the lined container is in use
+            database = self._after_prerequisite(resolved)
+            return replace(database, current_container=lined, lined=database.lined + (lined,)) if lined else database
         if not resolved.executable:
             database = self
             if resolved.target is not None and resolved.target != self.current_container:
@@ -1587,7 +1595,12 @@ class _Resolver:
 
     def resolve_operation(self) -> ResolvedTask:
         op = self.op
-        appliance = self.appliance()
+        from kitchen_planner.planning import sheets
+        from kitchen_planner.planning.appliances import implied_appliance
+
+        if sheets.is_laying(self):  # 「天板にクッキングシートを敷く」: a person lines it before starting
+            return sheets.resolve_laying(self)
+        appliance = self.appliance() or implied_appliance(self)
         if appliance is not None:
             from kitchen_planner.planning.appliances import resolve_loading
 
@@ -2130,6 +2143,9 @@ class _Resolver:
                 and current != source and self.db.object(current).role != "ingredient_bowl":
             destination = self.db.object(current)  # 肉を並べる, 戻し入れる: into the cookware in use
             self.filled.append(f"destination = {current} (current container)")
+        if destination is None and current in self.db.lined and current != source and sense != "aside":
+            destination = self.db.object(current)  # 「アルミ箔を広げ…平におく」: onto the sheet laid (planning/sheets.py)
+            self.filled.append(f"destination = {current} (the sheet laid in it)")
         if destination is None:
             plate = next((o for o in self.db.objects if o.role == "plate"), None)
             if plate is None:

@@ -45,6 +45,10 @@ HEAT_ON = frozenset({"high", "medium", "low", "simmer", "heated", "preheat"})
 
 def unmet(database: "ObjectDatabase", task: ResolvedTask) -> str | None:
     """The first precondition of ``task`` that the state in ``database`` does not meet, or None."""
+    if getattr(task, "appliance", ""):  # into an appliance the robot loads (planning/appliances.py)
+        from kitchen_planner.planning.appliances import loading_unmet
+
+        return loading_unmet(database, task)
     check = _CHECKS.get(task.operation)
     return check(database, task) if check is not None else None
 
