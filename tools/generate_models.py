@@ -654,8 +654,10 @@ def colander() -> Model:
 
 
 #: The baking tray (m): a toaster oven's 天板, small enough for the oven's cavity with its handle tab inside the
-#: opening (OVEN_DEPTH): length along x (the loading axis), width, sheet thickness, lip height.
-BAKING_TRAY_LENGTH, BAKING_TRAY_WIDTH, BAKING_TRAY_THICKNESS, BAKING_TRAY_LIP = 0.20, 0.16, 0.004, 0.015
+#: opening (OVEN_DEPTH): length along x (the loading axis), width, sheet thickness, lip height.  0.18 m long: on the
+#: table its handle must be 0.26 m or more from the robot's base for the side grasp's approach (0.20 m long, its
+#: centre 0.36 m out, the pose above the handle had no IK) while its far edge stays on the table (0.48 m).
+BAKING_TRAY_LENGTH, BAKING_TRAY_WIDTH, BAKING_TRAY_THICKNESS, BAKING_TRAY_LIP = 0.18, 0.14, 0.004, 0.015
 #: The tray's handle tab rises above the lip (m, its centre over the table): a side grasp this low keeps the fingers
 #: clear of the table and of the oven's rack (a ramekin's handle height).
 BAKING_TRAY_HANDLE_Z = 0.034
@@ -726,7 +728,7 @@ def microwave() -> Model:
 
 #: The oven (m): a counter-top oven (オーブン, オーブントースター), its front opening at -x facing the robot.  Outer box,
 #: wall and floor thickness, the rack's thickness over the floor.  0.30 m deep: the tray (BAKING_TRAY_LENGTH) stands on
-#: the rack with its grasp 0.03 m inside the opening and its back 0.03 m from the back wall; its footprint is about
+#: the rack with its grasp 0.04 m inside the opening and its back 0.04 m from the back wall; its footprint is about
 #: the microwave's (0.30 x 0.30 against 0.26 x 0.34 m), which the composed kitchen finds room for.
 OVEN_DEPTH, OVEN_WIDTH, OVEN_HEIGHT = 0.30, 0.30, 0.32
 OVEN_WALL, OVEN_FLOOR, OVEN_RACK = 0.02, 0.025, 0.005

@@ -38,7 +38,7 @@ PLACEMENT_RADIUS = {"hot_plate": (0.27, 0.33), "mixing_bowl": (0.21, 0.34), "pla
                     "spoon": (0.24, 0.32), "pot_lid": (0.30, 0.38), "pan_lid": (0.30, 0.38),
                     "prep_cup": (0.21, 0.42), "ingredient_tray": (0.22, 0.40),
                     "heatproof_dish": (0.35, 0.39), "mug": (0.32, 0.40), "ramekin": (0.32, 0.40),
-                    "colander": (0.21, 0.34), "baking_tray": (0.33, 0.39), "microwave": (0.36, 0.38),
+                    "colander": (0.21, 0.34), "baking_tray": (0.365, 0.375), "microwave": (0.36, 0.38),
                     "oven": (0.36, 0.38)}
 #: Largest |angle| from the front (rad) for heaters, and for everything else (joint1 turns +-160 deg).
 HEATER_ANGLE_RAD = math.radians(45.0)
@@ -263,6 +263,7 @@ def ingredient_groups_by_step(analysis: RecipeAnalysis, groups) -> tuple[tuple[s
 def needed_pieces(analysis: RecipeAnalysis, groups) -> tuple[_Piece, ...]:
     """The virtual kitchen's pieces the recipe names (its E, U and T words), those some executable task
     uses (implied cookware, default tools), and the burners under used cookware."""
+    from kitchen_planner.planning.sheets import sheet_of
     from kitchen_planner.planning.skimming import task_uses
     from kitchen_planner.types import CodeType
 
@@ -278,6 +279,8 @@ def needed_pieces(analysis: RecipeAnalysis, groups) -> tuple[_Piece, ...]:
         if default_tool is not None:
             used.add(default_tool.name)
         for code in task.of_type(CodeType.E, CodeType.U, CodeType.T):
+            if code.type is CodeType.U and sheet_of(database, code.word) is not None:
+                continue  # a sheet needs its tray only where an executable task works on it (planning/sheets.py)
             named = database.find_word(code.type.value, code.word)
             if named is not None:
                 used.add(named.name)

@@ -1480,7 +1480,9 @@ class _Resolver:
         operation without a motion."""
         verb = self.task.verb.word if self.task.verb is not None else None
         sense = cover_sense(verb)
-        if sense == "none":
+        from kitchen_planner.planning.sheets import covers_with_sheet
+
+        if sense == "none" or covers_with_sheet(self):  # film, cloth, a weight, a sheet of foil: no model
             return self.resolve_prerequisite()
         target, reason = self.cookware((CodeType.E, CodeType.U))
         if reason:

@@ -10,7 +10,9 @@ Laying the sheet (「天板にクッキングシートを敷く」, 「アルミ
 motion of the library: the robot does not unroll or cut foil.  It needs no food, so a person does it before
 starting (a prerequisite, :func:`resolve_laying`); the lined container is the one in use after it (objects.py
 ``apply``), so an add naming no container (「サラダ油を引く」) goes onto the sheet, not into the pot.  A sheet laid over
-food (被せる) is a cover with no model (cover_senses.tsv: none).  Drake-free.
+food (「アルミ箔をかぶせる」) is a cover with no model (:func:`covers_with_sheet`): a person's, as film is; a sheet word
+alone does not bring its tray into the composed kitchen (kitchen.needed_pieces), only a task the robot does on it.
+Drake-free.
 """
 
 from __future__ import annotations
@@ -47,8 +49,18 @@ def is_laying(resolver) -> bool:
 
 
 def _headword(resolver, word: str) -> dict[str, str] | None:
-    row = resolver.db._row("U", word)
+    return sheet_of(resolver.db, word)
+
+
+def sheet_of(database, word: str) -> dict[str, str] | None:
+    """The sheets.tsv row of the U word ``word`` (a headword or a variant: アルミホイル), None when it is no sheet."""
+    row = database._row("U", word)
     return sheet_row(row.word if row is not None else word)
+
+
+def covers_with_sheet(resolver) -> bool:
+    """Whether a cover task's cover is a sheet (「アルミ箔を被せる」): no lid, no model; the task is a person's."""
+    return any(sheet_of(resolver.db, code.word) is not None for code in resolver.task.of_type(CodeType.U))
 
 
 def resolve_laying(resolver) -> ResolvedTask:
