@@ -131,7 +131,7 @@ def test_the_bake_primitive_sequence_carries_the_tray_in_waits_and_carries_it_ou
     motion = library.task_motion(resolved[3], frames)
     names = [p.name for p in motion.primitives]
     assert names == ["move", "approach", "grab", "lift", "move", "move", "move", "place", "release", "leave", "wait",
-                     "move", "approach", "grab", "lift", "move", "move", "place", "release", "leave"], names
+                     "move", "approach", "grab", "lift", "move", "move", "move", "place", "release", "leave"], names
     assert next(p for p in motion.primitives if p.name == "wait").wait_s == 600.0
     placed = motion.primitives[names.index("place")]
     assert placed.key_poses[0].reference == "oven" and placed.key_poses[0].frame == "load_grasp"
@@ -223,3 +223,18 @@ def test_a_sheet_laid_over_food_is_a_cover_with_no_model_and_brings_no_tray_into
     assert "baking_tray" not in kitchen.pieces
     cover = resolved[1]
     assert not cover.executable and "no model for" in cover.reason and "mug" in cover.reason
+
+
+def test_a_bake_naming_no_oven_is_in_the_oven_only_for_what_was_baked_in_it_last():
+    """After the oven is preheated, a bake naming no heater of a dish that was never in the oven is not put into it
+    (the dish is on no heater: refused as before), while the tray baked just before bakes on in it."""
+    recipe = analysis("r", ["食パン", "チーズ"], [
+        [["heat", "E:オーブン", "C:preheat", "S:200度"]],
+        [["transfer", "F:食パン", "U:天板"], ["bake", "E:オーブン", "S:5分"]],
+        [["add", "F:チーズ", "U:耐熱容器"], ["bake", "S:3分"]],
+        [["bake", "U:天板", "S:3分"]],
+    ])
+    _, resolved = _resolved(recipe)
+    dish_bake, tray_bake = resolved[-2], resolved[-1]
+    assert not isinstance(dish_bake, LoadedTask) and not dish_bake.executable
+    assert isinstance(tray_bake, LoadedTask) and tray_bake.target == "baking_tray" and tray_bake.set_before

@@ -728,10 +728,13 @@ def microwave() -> Model:
 
 #: The oven (m): a counter-top oven (オーブン, オーブントースター), its front opening at -x facing the robot.  Outer box,
 #: wall and floor thickness, the rack's thickness over the floor.  0.30 m deep: the tray (BAKING_TRAY_LENGTH) stands on
-#: the rack with its grasp 0.04 m inside the opening and its back 0.04 m from the back wall; its footprint is about
-#: the microwave's (0.30 x 0.30 against 0.26 x 0.34 m), which the composed kitchen finds room for.
-OVEN_DEPTH, OVEN_WIDTH, OVEN_HEIGHT = 0.30, 0.30, 0.32
+#: the rack 0.015 m in front of the cavity's centre (OVEN_RACK_X), the tray's grasp 0.0275 m inside the opening (as the
+#: dish's in the microwave: with the rack at the centre, 0.0425 m inside, the held tray's pose on the rack had no IK,
+#: E601) and its back 0.055 m from the back wall; 0.34 m tall (0.02 m more than the microwave: the wrist passes
+#: under the top's front edge).  Its footprint is about the microwave's (0.30 x 0.30 against 0.26 x 0.34 m).
+OVEN_DEPTH, OVEN_WIDTH, OVEN_HEIGHT = 0.30, 0.30, 0.34
 OVEN_WALL, OVEN_FLOOR, OVEN_RACK = 0.02, 0.025, 0.005
+OVEN_RACK_X = -0.015
 
 
 def oven() -> Model:
@@ -739,13 +742,13 @@ def oven() -> Model:
     sides round a cavity open at -x) with a rack on the floor instead of a turntable.  The door is not a body: a
     person or the appliance opens it before the robot loads and closes it to bake; opened (a drop-down door) it is
     assumed clear of the arm.  The heating elements are not modelled.  Frames as the microwave's: ``centre`` on the
-    rack's top where a tray or dish stands (the cavity's centre along x less half the back wall), ``load_grasp`` there with a side grasp's axes, ``opening`` the front opening's centre (z into the
-    cavity), ``rim`` the cavity's ceiling over the rack."""
+    rack's top where a tray or dish stands (OVEN_RACK_X), ``load_grasp`` there with a side grasp's axes,
+    ``opening`` the front opening's centre (z into the cavity), ``rim`` the cavity's ceiling over the rack."""
     d, w, h = OVEN_DEPTH, OVEN_WIDTH, OVEN_HEIGHT
     t, f = OVEN_WALL, OVEN_FLOOR
     inner_h = h - t - f
     rack_top = CLEARANCE + f + OVEN_RACK
-    cx = 0.0
+    cx = OVEN_RACK_X
     shapes = [Shape("box", (d, w, f), (0, 0, CLEARANCE + f / 2, 0, 0, 0)),  # floor
               Shape("box", (d, w, t), (0, 0, h - t / 2, 0, 0, 0)),  # top
               Shape("box", (t, w, h - CLEARANCE), (d / 2 - t / 2, 0, CLEARANCE + (h - CLEARANCE) / 2, 0, 0, 0)),

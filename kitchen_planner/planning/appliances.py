@@ -168,7 +168,8 @@ def implied_appliance(resolver) -> str | None:
     """The E headword of the appliance a task naming none is done in, or None: 「アルミ箔を被せてさらに7〜8分焼く」
     after a bake in the oven bakes on in it.  The task's operation is one of the row's, the appliance is in the
     kitchen, holds its setting and is on (set by an earlier task), and the container the task works (the one it
-    names, else the one in use) is of a model that goes in and stands on no heater."""
+    names, else the one in use) is of a model that goes in, stands on no heater, holds food and was last baked
+    (its last operation one of the row's: what came out of the oven goes back in, not a dish that never was in)."""
     if resolver.task.of_type(CodeType.E):
         return None
     db = resolver.db
@@ -183,7 +184,8 @@ def implied_appliance(resolver) -> str | None:
         container = named if named is not None else \
             (db.object(db.current_container) if db.current_container is not None else None)
         if container is not None and db.model_of(container.name) in row["containers"].split("|") \
-                and db.heater_for(container.name) is None and container.contents:
+                and db.heater_for(container.name) is None and container.contents \
+                and container.last_operation in row["operations"].split("|"):
             resolver.filled.append(f"in {appliance.name} (on at {appliance.heat}: the task names no heater)")
             return row["word"]
     return None
@@ -266,6 +268,11 @@ def loading_motion(resolved: LoadedTask, frames) -> list:
                                 held=container, keep_upright=True))
     primitives.append(Primitive("move", (at(f"{container} out of {appliance}", front, LOAD_SET_DOWN_M + LOAD_LIFT_M,
                                             False),), held=container, keep_upright=True))
+    # up in open space before the carry back, as on the way in (the oven's tray, carried from in front of the
+    # opening straight to the table, found no upright path: E602)
+    primitives.append(Primitive("move", (at(f"{container} above the front of {appliance} again", front,
+                                            LOAD_SET_DOWN_M + LOAD_LIFT_M + LOAD_ABOVE_FRONT_M, False),),
+                                held=container, keep_upright=True))
     # back where it stood, full: carried upright (motion_library's put-back carries a container it has emptied)
     back = list(_put_back(container))
     back[0] = Primitive("move", back[0].key_poses, held=container, keep_upright=True)

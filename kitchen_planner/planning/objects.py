@@ -619,7 +619,7 @@ class ObjectDatabase:
     unlisted: tuple[str, ...] = ()  # ingredients only the steps name (水, 油), not in the recipe's list
     parallel_steps: tuple[int, ...] = ()  # steps done while the previous cooking goes on (煮込んでいる間に)
     busy: str | None = None  # the cookware cooking on while a parallel step uses other cookware
-    lined: tuple[str, ...] = ()  # containers a sheet was laid in (planning/sheets.py): food with no destination goes there
+    lined: tuple[str, ...] = ()  # containers a sheet was laid in (planning/sheets.py): food put nowhere goes there
     upcoming: tuple[tuple[tuple[int, int], str], ...] = ()  # ((step, index), the step's next heater operation)
     covered_later: tuple[tuple[int, int], ...] = ()  # (step, index) of tasks a later 蓋をする of their step follows
     container_refs: tuple[tuple[int, int, int], ...] = ()  # (step, index, offset) of @N codes naming a container (2の鍋)
