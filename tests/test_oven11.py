@@ -191,14 +191,18 @@ def test_a_sheet_word_resolves_to_the_tray_it_lines_and_oil_and_food_go_onto_it(
 
 
 def test_a_sheet_with_no_tray_in_the_kitchen_is_refused():
-    """Given a layout without the tray, laying the sheet is refused naming what it lines."""
+    """Given a layout without the tray, laying the sheet in it (「天板にクッキングシートを敷く」) is refused naming the
+    tray; a sheet laid with no container named is refused naming the model it lines."""
     from dataclasses import replace
 
     kitchen = compose_kitchen(TOAST, validate=False)
     layout = replace(kitchen.layout, objects=tuple(o for o in kitchen.layout.objects if o.name != "baking_tray"))
     resolved, _ = resolve_recipe(ObjectDatabase.from_layout(layout, TOAST), TOAST)
     assert not resolved[0].executable and not is_prerequisite(resolved[0])
-    assert "lines baking_tray" in resolved[0].reason
+    assert "laid in 天板, and the kitchen has none" in resolved[0].reason
+    alone = analysis("r", ["食パン"], [[["transfer", "U:アルミ箔"]], [["transfer", "F:食パン"]]])
+    resolved, _ = resolve_recipe(ObjectDatabase.from_layout(layout, alone), alone)
+    assert not resolved[0].executable and "lines baking_tray" in resolved[0].reason
 
 
 @pytest.mark.slow
@@ -241,3 +245,11 @@ def test_a_bake_naming_no_oven_is_in_the_oven_only_for_what_was_baked_in_it_last
     dish_bake, tray_bake = resolved[-2], resolved[-1]
     assert not isinstance(dish_bake, LoadedTask) and not dish_bake.executable
     assert isinstance(tray_bake, LoadedTask) and tray_bake.target == "baking_tray" and tray_bake.set_before
+
+
+def test_a_sheet_laid_in_a_named_container_the_kitchen_lacks_is_refused_not_laid_on_the_tray():
+    """「ダッチオーブンの底にアルミホイルを敷く」: the foil lines the Dutch oven (no model), not the baking tray."""
+    recipe = analysis("r", ["チーズ"], [[["transfer", "E:ホーロー鍋", "U:アルミ箔"]], [["add", "F:チーズ"]]])
+    kitchen, resolved = _resolved(recipe)
+    assert not resolved[0].executable and not isinstance(resolved[0], SheetLaid)
+    assert "ホーロー鍋" in resolved[0].reason and "baking_tray" not in kitchen.pieces

@@ -68,12 +68,14 @@ def resolve_laying(resolver) -> ResolvedTask:
     task before starting (:class:`SheetLaid`), or refused when the kitchen has no such container."""
     db = resolver.db
     sheet = next(code.word for code in resolver.task.of_type(CodeType.U) if _headword(resolver, code.word))
-    lined = None
-    for code in resolver.task.of_type(CodeType.E, CodeType.U):
-        if _headword(resolver, code.word) is None:
-            lined = db.find_word(code.type.value, code.word)
-            break
-    if lined is None:
+    named = [code for code in resolver.task.of_type(CodeType.E, CodeType.U) if _headword(resolver, code.word) is None]
+    if named:  # 「ダッチオーブンの底にアルミホイルを敷く」: the sheet lines that container, or none the kitchen has
+        lined = db.find_word(named[0].type.value, named[0].word)
+        if lined is None:
+            row = db._row(named[0].type.value, named[0].word)
+            return resolver.fail(f"{sheet} is laid in {named[0].word}, and the kitchen has none"
+                                 + ("" if row is not None and row.model else " (no model)"))
+    else:
         lined = db.find_word("U", sheet)
     if lined is None or lined.role not in ("cookware", "plate"):
         return resolver.fail(f"{sheet} lines {_headword(resolver, sheet)['lines']} and the kitchen has none")
