@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from kitchen_planner.planning import motion_library as library
-from kitchen_planner.planning.appliances import LOAD_GRASP_DOWN_RAD, LoadedTask, loaded_row
+from kitchen_planner.planning.appliances import LoadedTask, loaded_row
 from kitchen_planner.planning.kitchen import TABLE_HALF_M, compose_kitchen
 from kitchen_planner.planning.layout import footprint_circles_at, package_xml_path
 from kitchen_planner.planning.objects import ObjectDatabase, is_prerequisite, resolve_recipe
@@ -159,10 +159,10 @@ def test_a_container_that_does_not_go_into_the_oven_is_refused_with_the_reason()
     assert "baking_tray" in bake.reason
 
 
-def test_loading_unmet_refuses_an_empty_tray_and_a_dish_on_a_heater():
+def test_loading_unmet_refuses_an_empty_tray_and_admits_it_with_food_on_it():
     from kitchen_planner.planning.appliances import loading_unmet
 
-    kitchen, resolved = _resolved(TOAST)
+    kitchen = compose_kitchen(TOAST, validate=False)
     database = ObjectDatabase.from_layout(kitchen.layout, TOAST)
     empty = LoadedTask(4, 0, "bake", target="baking_tray", heater="oven", heat="200C", appliance="oven")
     assert "holds no food" in loading_unmet(database, empty)
