@@ -20,6 +20,7 @@ from kitchen_planner.analysis.phrases import default_phrases
 from kitchen_planner.analysis.reader import parse_recipe_text, read_recipe
 from kitchen_planner.analysis.sequencing import Sequencer, decide_exclusion, restates_foods, timed_rest
 from kitchen_planner.analysis.textnorm import fold_width, split_sentences
+from kitchen_planner.analysis.variants import normalise_recipe
 from kitchen_planner.types import CodeMatch, CodeType, Exclusion, Recipe, RecipeAnalysis, SentenceAnalysis, StepAnalysis
 from kitchen_planner.analysis.vocabulary import Vocabulary, load_vocabulary
 
@@ -51,6 +52,7 @@ def analyze_recipe(recipe: Recipe, vocabulary: Vocabulary | None = None) -> Reci
     """Analyse a parsed recipe into tasks, step by step and sentence by sentence."""
     started = time.perf_counter()
     vocabulary = vocabulary or load_default_vocabulary()
+    recipe = normalise_recipe(recipe)  # furigana, old kanji, kanji numerals, broken lines (analysis/variants.py)
     extractor = _RespellingExtractor(Extractor(vocabulary, recipe))
     sequencer = _sequencer(vocabulary)
     steps = []
