@@ -22,7 +22,8 @@ from pathlib import Path
 
 from kitchen_planner.analysis.inference import NOT_THINGS, default_heads, infer_noun
 from kitchen_planner.analysis.measures import SUnits, s_units, step_quantity_pattern
-from kitchen_planner.analysis.morphology import tokenize, tokenize_word, word_keys
+from kitchen_planner.analysis.kana_verbs import homophone_verbs
+from kitchen_planner.analysis.morphology import reading_fits, spelled_in_kana, tokenize, tokenize_word, word_keys
 from kitchen_planner.analysis.namecache import food_tails, mention_runs
 from kitchen_planner.analysis.phrases import default_phrases
 from kitchen_planner.analysis.reader import LEADING_MARKS
@@ -736,15 +737,16 @@ class Extractor:
         after_heat = previous_item is not None and previous_item.kind is ItemKind.CODE and \
             previous_item.codes[0].type == CodeType.C
         for length, entries in self._matches_at(morphemes, start):
-            entries = _fitting_word_class(entries, morphemes, start, length)
+            entries = reading_fits(_fitting_word_class(entries, morphemes, start, length), morphemes, start, length)
             if not entries:
                 continue
             needs_heat = [e for e in entries if "after:C" in e.attribute("when")]
             if needs_heat and len(needs_heat) == len(entries):
                 if not after_heat:
                     continue  # 弱火にする / 中火にかける: only right after a heat level
-            elif not _content_span(morphemes, start, length):
-                continue
+            elif not _content_span(morphemes, start, length) and \
+                    not spelled_in_kana(entries, [m.surface for m in morphemes[start:start + length]]):
+                continue  # (a kana spelling UniDic split into function words, ちゅう|び: the word; morphology.py)
             item = self._vocab_item(entries, morphemes, start, length)
             if item is not None:
                 candidates.append((length, 2, item))
@@ -773,7 +775,7 @@ class Extractor:
         # A compound verb the database lacks takes its first verb, else its second (spec 3a rule 4:
         # 割りほぐす -> 割る, 切り落とす -> 切る, すくい取る -> 取る).
         if morpheme.pos1 == "動詞" and not any(c[0] >= 1 and c[2].kind is ItemKind.OPERATION for c in candidates):
-            entries = self._compound_entries(morpheme)
+            entries = self._compound_entries(morpheme) or homophone_verbs(self.vocabulary, morpheme)  # kana_verbs.py
             if entries:
                 candidates.append((1, 0, _item(kind=ItemKind.OPERATION, first=start, last=start + 1, surface=morpheme.surface,
                                               entries=entries, via="compound", conj_form=morpheme.conj_form)))

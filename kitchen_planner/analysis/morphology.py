@@ -110,3 +110,120 @@ def tokenize_word(word: str) -> tuple[Morpheme, ...]:
 def word_keys(word: str) -> tuple[str, ...]:
     """The key sequence of a dictionary word, for building the matcher."""
     return tuple(m.key for m in tokenize_word(word))
+
+
+_KANJI_CHARACTERS = ("\u4e00", "\u9fff"), ("\u3400", "\u4dbf"), ("\uf900", "\ufaff")
+
+
+def _has_kanji(text: str) -> bool:
+    return any(low <= ch <= high for ch in text for low, high in _KANJI_CHARACTERS) or "々" in text
+
+
+@functools.lru_cache(maxsize=65536)
+def kana_spelling(word: str) -> str:
+    """``word`` with each of its kanji words written in hiragana by UniDic's reading (玉ねぎ → たまねぎ,
+    サラダ油 → サラダあぶら, 中火 → ちゅうび): how a recipe for children writes it.  Katakana stays katakana
+    (カラメル is not からめる).  "" when the word has no kanji or a kanji word has no reading."""
+    if not _has_kanji(word):
+        return ""
+    parts = []
+    for morpheme in tokenize_word(word):
+        if _has_kanji(morpheme.surface):
+            if not morpheme.reading or morpheme.reading == "*":
+                return ""
+            parts.append(morpheme.reading.translate(_KATAKANA_TO_HIRAGANA))
+        else:
+            parts.append(morpheme.surface)
+    return "".join(parts)
+
+
+_KATAKANA_TO_HIRAGANA = {code_point: code_point - 0x60 for code_point in range(0x30A1, 0x30F7)}
+
+
+#: Code types whose words get a kana spelling in the index: nouns, adverbs and heat words.  Verbs only as verbal
+#: nouns with する (かねつする, かねつし): other kana verbs are conjugated, and UniDic reads them by their lemma
+#: (いため → 炒める; a homophone lemma is kana_verbs.py's).
+_READ_TYPES = frozenset("EUTAFCS")
+#: Shortest kana spelling indexed: a one-kana word (ゆ, す, み) is a particle or a syllable of another word.
+MIN_KANA_SPELLING = 2
+
+
+_GODAN_CONTINUATIVE = dict(zip("くぐすつぬぶむるう", "きぎしちにびみりい"))
+
+
+def _verb_phrase_spellings(form: str) -> tuple[str, ...]:
+    """Kana spellings of a verb form that UniDic splits when written in kana: a verbal noun with する (加熱する:
+    かね|つ|する) and a phrase with a noun and a particle (火を止める: ひ|を|とめる, ひ read as 碑), in dictionary
+    form and 連用形 (かねつし, ひをとめ).  Other kana verbs are left to their lemma."""
+    if not _has_kanji(form):
+        return ()
+    tokens = tokenize_word(form)
+    if len(tokens) < 2 and not form.endswith("する"):
+        return ()
+    if not form.endswith("する") and not any(m.pos1 == "助詞" for m in tokens):
+        return ()
+    spelling = kana_spelling(form)
+    if not spelling or tokens[-1].pos1 != "動詞":
+        return ()
+    last = tokens[-1]
+    if spelling.endswith("する"):
+        return spelling, spelling[:-2] + "し"
+    if last.conj_type.startswith(("上一段", "下一段")) and spelling.endswith("る"):
+        return spelling, spelling[:-1]
+    if last.conj_type.startswith("五段") and spelling[-1] in _GODAN_CONTINUATIVE:
+        return spelling, spelling[:-1] + _GODAN_CONTINUATIVE[spelling[-1]]
+    return (spelling,)
+
+
+def reading_spellings(entry) -> tuple[str, ...]:
+    """The kana spellings a vocabulary entry is also matched on (spec section 1: 玉ねぎ/たまねぎ are one
+    word): :func:`kana_spelling` of each written form, for nouns, adverbs and heat words, two kana or more, and
+    for a verbal noun with する or a verb phrase with a particle its dictionary form and 連用形 (かねつする,
+    かねつし, ひをとめる, ひをとめ), three kana or more."""
+    forms = (entry.word, *entry.variants)
+    if entry.type.value == "V":
+        spellings = []
+        for form in forms:
+            for written in _verb_phrase_spellings(form):
+                if len(written) >= 3 and written not in forms and written not in spellings:
+                    spellings.append(written)
+        return tuple(spellings)
+    if entry.type.value not in _READ_TYPES:
+        return ()
+    spellings = []
+    for form in forms:
+        spelling = kana_spelling(form)
+        if len(spelling) >= MIN_KANA_SPELLING and spelling not in forms and spelling not in spellings:
+            spellings.append(spelling)
+    return tuple(spellings)
+
+
+def spelled_in_kana(entries, surfaces: list[str]) -> bool:
+    """Whether tokens ``surfaces`` (two or more, three kana or more in all) spell one of the entries in kana:
+    UniDic splits a kana word it does not know into function words (ちゅうび → ちゅう|び, よわび → よ|わび),
+    which no code may start on, unless they spell a vocabulary word's reading whole."""
+    joined = "".join(surfaces)
+    return len(surfaces) >= 2 and len(joined) >= 3 and any(joined in reading_spellings(entry) for entry in entries)
+
+
+def reading_fits(entries, morphemes, start: int, size: int) -> tuple:
+    """The entries a span may be, where some match it only by a kana spelling (:func:`reading_spellings`).
+
+    Several tokens are UniDic's split of a kana word it did not know (ちゅう|び, かね|つ|する, でん|し|レンジ): kept
+    when they spell three kana or more (し|た is did, not 舌).  One token is a word UniDic
+    knows: kept when UniDic's lemma for it shares a kanji with the entry's forms or has none, so a homophone
+    stays itself (ラップなし: 無し, no 梨)."""
+    tokens = morphemes[start:start + size]
+    surface = "".join(token.surface for token in tokens)
+    lemma_kanji = kanji_in(tokens[0].lemma or "") if size == 1 else set()
+    if size == 1 and not lemma_kanji:
+        return entries
+
+    def fits(entry) -> bool:
+        if surface not in reading_spellings(entry) or surface in (entry.word, *entry.variants):
+            return True  # matched as written
+        if size == 1:
+            return bool(lemma_kanji & kanji_in("".join((entry.word, *entry.variants))))
+        return len(surface) >= 3
+
+    return tuple(entry for entry in entries if fits(entry))

@@ -42,7 +42,7 @@ import zlib
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from kitchen_planner.analysis.morphology import kanji_in, word_keys
+from kitchen_planner.analysis.morphology import kanji_in, reading_spellings, word_keys
 from kitchen_planner.analysis.spanautomaton import SpanAutomaton
 from kitchen_planner.analysis.textnorm import fold_width
 from kitchen_planner.errors import KitchenPlannerError, VocabularyError
@@ -860,7 +860,7 @@ def _index(tables: tuple[tuple[CodeType, tuple[VocabEntry, ...]], ...], director
             rows.append((entry.type.value, entry.id, entry.word, entry.variants, entry.attributes, entry.source))
             if code_type == CodeType.S and entry.attribute("kind") in ("duration", "temperature", "count"):
                 continue  # units: matched with their numbers by the extractor, never alone
-            for form in (entry.word, *entry.variants):
+            for form in (entry.word, *entry.variants, *reading_spellings(entry)):
                 bucket = by_surface.setdefault(surface_key(form), [])
                 if row not in bucket:
                     bucket.append(row)
