@@ -180,3 +180,15 @@ def test_perturbation_is_seeded_and_the_gold_follows():
     assert perturb.politeness("豚肉を炒める。", "polite") == "豚肉を炒めます。"
     assert perturb.politeness("豚肉を炒めます。", "request") == "豚肉を炒めてください。"
     assert perturb.hiragana("玉ねぎを炒める。") == "たまねぎをいためる。"
+
+
+def test_a_step_broken_after_a_comma_stays_one_step():
+    """One step a line (no numbers), and a JSON-LD instruction text: a line ending in 、 continues the step; a line
+    ending in 。 still ends it."""
+    from kitchen_planner.analysis.reader import parse_json_ld, parse_recipe_text
+
+    text = "テスト\n[材料]\n豚肉 200g\n[作り方]\n鍋に油を熱し、\n豚肉を炒める。\n火を止める。\n"
+    assert [step.text for step in parse_recipe_text(text).steps] == ["鍋に油を熱し、\n豚肉を炒める。", "火を止める。"]
+    data = ('{"@type": "Recipe", "name": "テスト", "recipeIngredient": ["豚肉 200g"], '
+            '"recipeInstructions": "鍋に油を熱し、\\n豚肉を炒める。\\n火を止める。"}')
+    assert [step.text for step in parse_json_ld(data).steps] == ["鍋に油を熱し、\n豚肉を炒める。", "火を止める。"]

@@ -31,6 +31,7 @@ from pathlib import Path
 from kitchen_planner.errors import RecipeError
 from kitchen_planner.analysis.measures import QUANTITY_UNITS, SPOON_UNITS
 from kitchen_planner.analysis.textnorm import fold_width
+from kitchen_planner.analysis.variants import continues_line
 from kitchen_planner.files import MAX_NUMBER_DIGITS, check_json_nesting
 from kitchen_planner.types import Ingredient, Quantity, Recipe, Step
 
@@ -523,7 +524,7 @@ def _parse_step_lines(lines: list[str], start: int, stop: int, source: str) -> t
         text = _without_timestamp(text)
         if numbered and number is not None:
             blocks.append((index + 1, number, [text]))
-        elif blocks and (numbered or has_blank) and blocks[-1][0] != -1:
+        elif blocks and (numbered or has_blank or continues_line(blocks[-1][2])) and blocks[-1][0] != -1:
             blocks[-1][2].append(text)
         else:
             if blocks and blocks[-1][0] == -1:
@@ -762,7 +763,7 @@ def _instruction_texts(node) -> list[str]:
         return []
     if isinstance(node, str):
         text = _plain(node)
-        return [line.strip() for line in re.split(r"\n+", text) if line.strip()]
+        return [line.strip() for line in re.split(r"(?<![、，,])\n+", text) if line.strip()]  # 、\n: one sentence
     if isinstance(node, list):
         texts: list[str] = []
         for item in node:

@@ -48,6 +48,12 @@ def normalise_step(text: str) -> str:
 _BROKEN_LINE = re.compile(r"([、，,])[ \t\u3000]*\r?\n[ \t\u3000]*(?=\S)")
 
 
+def continues_line(texts: list[str]) -> bool:
+    """Whether the line after ``texts`` (a step's lines so far) continues it: the last one ends in a comma.
+    The reader asks this where a line would otherwise start a step of its own (one step a line)."""
+    return bool(texts) and texts[-1].rstrip().endswith(("、", "，", ","))
+
+
 def join_broken_lines(text: str) -> str:
     """A line ending in a comma (、，,) joined to the next: no sentence ends at a comma."""
     return _BROKEN_LINE.sub(r"\1", text) if "\n" in text else text
