@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 from pydrake.geometry import (Box, Capsule, CollisionFilterDeclaration, Cylinder, Ellipsoid, GeometryInstance, GeometrySet,
@@ -67,6 +68,33 @@ def finger_model_url(gripper_url: str) -> str:
     return f"{stem}{FINGER_MODEL_SUFFIX}.sdf"
 
 
+#: SDF texts of model files read so far (path -> text, None: let Drake read the file itself).
+_MODEL_TEXTS: dict[str, str | None] = {}
+
+
+def _add_model_file(parser, path) -> list:
+    """The model instances of the SDF file ``path``, parsed from its text (read once per process): Drake parses a
+    model given as text in a few ms and the same file given by name in about 80 ms, and the verifier's model holds
+    a dozen.  A file with references to other files (``<include>``, ``<uri>``), or one Drake refuses as text, is
+    parsed by name (the error then names the file)."""
+    key = str(path)
+    if key not in _MODEL_TEXTS:
+        try:
+            text = Path(key).read_text(encoding="utf-8")
+        except (OSError, ValueError):
+            text = None
+        if text is not None and ("<include" in text or "uri>" in text or not key.endswith(".sdf")):
+            text = None
+        _MODEL_TEXTS[key] = text
+    text = _MODEL_TEXTS[key]
+    if text is not None:
+        try:
+            return parser.AddModels(file_contents=text, file_type="sdf")
+        except RuntimeError:
+            pass
+    return parser.AddModels(key)
+
+
 def _bounding_radius(shape) -> float:
     if isinstance(shape, Box):
         return 0.5 * math.sqrt(shape.width() ** 2 + shape.depth() ** 2 + shape.height() ** 2)
@@ -94,14 +122,14 @@ class KitchenModel:
         parser = Parser(plant)
         parser.package_map().AddPackageXml(str(package_xml_path()))
         robot = layout.robot
-        (self.robot,) = parser.AddModels(str(model_file(robot.model_url)))
+        (self.robot,) = _add_model_file(parser, model_file(robot.model_url))
         plant.RenameModelInstance(self.robot, "arm")
         plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("base_link", self.robot), _pose(robot.pose))
         fingered = model_file(finger_model_url(layout.gripper_model_url))
         if not fingered.is_file():
             raise ExportError(f"the verifier needs the gripper's articulated model {fingered.name} beside "
                               f"{layout.gripper_model_url}", code="E738")
-        (self.gripper,) = parser.AddModels(str(fingered))
+        (self.gripper,) = _add_model_file(parser, fingered)
         plant.RenameModelInstance(self.gripper, "hand")
         plant.WeldFrames(plant.GetFrameByName("link6", self.robot), plant.GetFrameByName("body", self.gripper))
         self.objects: dict[str, object] = {}
@@ -110,7 +138,7 @@ class KitchenModel:
         for placed in layout.objects:
             if placed.role == "robot":
                 continue
-            (instance,) = parser.AddModels(str(model_file(placed.model_url)))
+            (instance,) = _add_model_file(parser, model_file(placed.model_url))
             plant.RenameModelInstance(instance, placed.name)
             body_name = "body" if plant.HasBodyNamed("body", instance) else plant.get_body(
                 plant.GetBodyIndices(instance)[0]).name()
@@ -128,7 +156,7 @@ class KitchenModel:
             path = model_file(url)
             if not path.is_file():
                 raise ExportError(f"food body {name!r}: its model {url} is not in the package", code="E730")
-            (instance,) = parser.AddModels(str(path))
+            (instance,) = _add_model_file(parser, path)
             plant.RenameModelInstance(instance, name)
             if not plant.HasBodyNamed("body", instance):
                 raise ExportError(f"food body {name!r}: its model {url} has no link 'body'", code="E730")
