@@ -112,8 +112,7 @@ def _add_constraints(ik: InverseKinematics, scene, target: IkTarget) -> None:
 
 def _solve_once(scene, target: IkTarget, seed: np.ndarray, q_nominal: np.ndarray,
                 collision: bool, options: IkOptions, deadline: float | None = None):
-    context = scene.diagram.CreateDefaultContext()
-    plant_context = scene.plant.GetMyMutableContextFromRoot(context)
+    plant_context = scene.plant.GetMyMutableContextFromRoot(scene.solve_context())
     ik = InverseKinematics(scene.plant, plant_context)
     _add_constraints(ik, scene, target)
     if collision:

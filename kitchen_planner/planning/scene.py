@@ -170,6 +170,16 @@ class KitchenScene:
     clearance_context: object = field(default=None, repr=False)
     #: The food bodies in the scene (resting, or carried on the held object).
     foods: tuple = ()
+    #: A diagram context kept for the scene's solves (:meth:`solve_context`).
+    _solve_context: object = field(default=None, repr=False)
+
+    def solve_context(self):
+        """A context of :attr:`diagram` kept for this scene's IK solves, one after another: a solve sets the arm's
+        positions in it wherever it evaluates a constraint (as each solve in a fresh context), and making a context
+        costs about 3 ms, a plan has some 130 solves."""
+        if self._solve_context is None:
+            self._solve_context = self.diagram.CreateDefaultContext()
+        return self._solve_context
 
     @property
     def carried_foods(self) -> tuple[str, ...]:
