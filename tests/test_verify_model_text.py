@@ -1,6 +1,7 @@
-"""The verifier's model reads each model file's text once and parses the text (Drake parses an SDF given as text in
-a few ms, the same file by name in about 80 ms): the plant it builds is the one parsing by name builds, and a file
-Drake refuses as text still fails with an error that names the file."""
+"""The verifier's model reads each model file's text once and parses the text without its visual elements (Drake
+parses an SDF given as text in a few ms, the same file by name in about 80 ms): the bodies and collision shapes
+are those parsing the file by name gives, and a file Drake refuses as text still fails with an error that names
+the file."""
 
 from __future__ import annotations
 
@@ -41,6 +42,12 @@ def test_a_model_parsed_from_its_text_is_the_model_parsed_by_name(url):
     by_name = _collision_shapes(lambda parser: parser.AddModels(str(path)))
     from_text = _collision_shapes(lambda parser: verifier_model._add_model_file(parser, path))
     assert by_name and from_text == by_name
+
+
+def test_the_verifiers_model_has_no_visual_shapes(kitchen):
+    _, verifier, _ = kitchen
+    inspector = verifier.model.scene_graph.model_inspector()
+    assert inspector.GetAllGeometryIds(Role.kProximity) and not inspector.GetAllGeometryIds(Role.kIllustration)
 
 
 def test_a_file_read_as_text_is_read_once(tmp_path, monkeypatch):

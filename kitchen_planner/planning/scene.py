@@ -124,11 +124,11 @@ class FoodBody:
     X_HF: RigidTransform | None = None
 
 
-def _add_foods(plant, parser, foods, free_objects: bool) -> None:
+def _add_foods(plant, parser, foods, free_objects: bool, visuals: bool = True) -> None:
     """Each food body from its model text: welded where it rests (a free body with ``free_objects``), or to the
-    body of the held object carrying it."""
+    body of the held object carrying it (``visuals`` as in :func:`make_builder`)."""
     for food in foods:
-        text = _model_text(food.model_url)
+        text = _model_text(food.model_url, visuals)
         if text is None:
             raise SceneError(f"food model {food.model_url!r} cannot be read", code="E505")
         instance = _add_model(parser, text, food.name)
@@ -301,24 +301,29 @@ def _body_label(plant, body_index) -> str:
     return f"{plant.GetModelInstanceName(body.model_instance())}::{body.name()}"
 
 
-def make_builder(layout: Layout, held=None, free_objects: bool = False, foods=()) -> RobotDiagramBuilder:
+def make_builder(layout: Layout, held=None, free_objects: bool = False, foods=(), *,
+                 visuals: bool = True) -> RobotDiagramBuilder:
     """A finalized RobotDiagramBuilder holding the layout (objects welded, or floating when
     ``free_objects``; ``held`` as in build_scene) and the food bodies ``foods``, not yet built.
 
     Each model is parsed from its file's text, read once per process (:func:`_model_text`): Drake parses an SDF
     text in a few ms, the same file by name in about 50 ms, and a plan builds a scene for every object it holds
-    and every object it sets down.  A model whose file cannot be read that way goes through model directives."""
+    and every object it sets down.  A model whose file cannot be read that way goes through model directives.
+    ``visuals``: False leaves the models' ``<visual>`` elements out (a scene only for collision and kinematics:
+    SceneGraph registers every shape it is given, and the visual ones were half of a scene build's time; bodies,
+    frames, joints and collision shapes are the same)."""
     builder = RobotDiagramBuilder(time_step=0.0)
     parser = builder.parser()
     parser.package_map().AddPackageXml(str(package_xml_path()))
     plant = builder.plant()
     try:
-        texts = {url: _model_text(url) for url in {o.model_url for o in layout.objects} | {layout.gripper_model_url}}
+        texts = {url: _model_text(url, visuals)
+                 for url in {o.model_url for o in layout.objects} | {layout.gripper_model_url}}
         if any(text is None for text in texts.values()):
             ProcessModelDirectives(_directives(layout, held, free_objects), plant, parser)
         else:
             _add_models(layout, held, free_objects, plant, parser, texts)
-        _add_foods(plant, parser, foods, free_objects)
+        _add_foods(plant, parser, foods, free_objects, visuals)
     except RuntimeError as exc:  # Drake's parser: a broken model file, a bad frame name
         raise SceneError(f"Drake could not load the layout: {exc}", path=layout.path, code="E505") from None
     plant.Finalize()
@@ -326,11 +331,20 @@ def make_builder(layout: Layout, held=None, free_objects: bool = False, foods=()
 
 
 _MODEL_NAME = re.compile(r'(<model\s+name\s*=\s*)(["\'])[^"\']*\2')
+#: An SDF ``<visual>`` element (empty, or up to its end tag: visual elements do not nest).
+_VISUAL = re.compile(r"<visual\b[^>]*?(?:/>|>.*?</visual>)", re.S)
 _MODEL_TEXTS: dict[str, str | None] = {}
+_COLLISION_TEXTS: dict[str, str | None] = {}
 
 
-def _model_text(model_url: str) -> str | None:
-    """The SDF text of a ``package://kitchen_planner/`` model with one top-level model (None otherwise)."""
+def _model_text(model_url: str, visuals: bool = True) -> str | None:
+    """The SDF text of a ``package://kitchen_planner/`` model with one top-level model (None otherwise); without
+    its ``<visual>`` elements unless ``visuals``."""
+    if not visuals:
+        if model_url not in _COLLISION_TEXTS:
+            text = _model_text(model_url)
+            _COLLISION_TEXTS[model_url] = None if text is None else _VISUAL.sub("", text)
+        return _COLLISION_TEXTS[model_url]
     if model_url not in _MODEL_TEXTS:
         text = None
         if model_url.startswith(PACKAGE_PREFIX) and model_url.endswith(".sdf"):
@@ -401,7 +415,7 @@ def build_scene(layout: Layout, object_poses: Mapping[str, tuple] | None = None,
         if food.carried_by is not None and food.carried_by != (held[0] if held else None):
             raise SceneError(f"food {food.name!r} rides on {food.carried_by!r}, which the gripper does not hold",
                              path=layout.path, code="E513")
-    builder = make_builder(layout, held, foods=foods)
+    builder = make_builder(layout, held, foods=foods, visuals=False)
     plant = builder.plant()
     robot_instances = [plant.GetModelInstanceByName(ROBOT_NAME), plant.GetModelInstanceByName(GRIPPER_NAME)]
     if held is not None:
@@ -478,7 +492,7 @@ def _line_of(layout: Layout, name: str) -> int | None:
 
 def _check_overlaps(layout: Layout) -> None:
     """Objects (free bodies here, so that no weld filters their collisions) must not overlap."""
-    builder = make_builder(layout, None, free_objects=True)
+    builder = make_builder(layout, None, free_objects=True, visuals=False)
     plant, scene_graph = builder.plant(), builder.scene_graph()
     diagram = builder.Build()
     context = diagram.CreateDefaultContext()

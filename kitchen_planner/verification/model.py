@@ -21,6 +21,7 @@ Lengths m, angles rad.
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -68,15 +69,19 @@ def finger_model_url(gripper_url: str) -> str:
     return f"{stem}{FINGER_MODEL_SUFFIX}.sdf"
 
 
-#: SDF texts of model files read so far (path -> text, None: let Drake read the file itself).
+#: SDF texts of model files read so far, without their visual elements (path -> text, None: let Drake read the
+#: file itself).
 _MODEL_TEXTS: dict[str, str | None] = {}
+#: An SDF ``<visual>`` element (empty, or up to its end tag: visual elements do not nest).
+_VISUAL = re.compile(r"<visual\b[^>]*?(?:/>|>.*?</visual>)", re.S)
 
 
 def _add_model_file(parser, path) -> list:
-    """The model instances of the SDF file ``path``, parsed from its text (read once per process): Drake parses a
-    model given as text in a few ms and the same file given by name in about 80 ms, and the verifier's model holds
-    a dozen.  A file with references to other files (``<include>``, ``<uri>``), or one Drake refuses as text, is
-    parsed by name (the error then names the file)."""
+    """The model instances of the SDF file ``path``, parsed from its text (read once per process) without its
+    ``<visual>`` elements: Drake parses a model given as text in a few ms and the same file given by name in about
+    80 ms, the verifier's model holds a dozen, and it measures collision shapes only (SceneGraph registers every
+    shape it is given).  A file with references to other files (``<include>``, ``<uri>``), or one Drake refuses as
+    text, is parsed by name (the error then names the file)."""
     key = str(path)
     if key not in _MODEL_TEXTS:
         try:
@@ -85,7 +90,7 @@ def _add_model_file(parser, path) -> list:
             text = None
         if text is not None and ("<include" in text or "uri>" in text or not key.endswith(".sdf")):
             text = None
-        _MODEL_TEXTS[key] = text
+        _MODEL_TEXTS[key] = None if text is None else _VISUAL.sub("", text)
     text = _MODEL_TEXTS[key]
     if text is not None:
         try:
