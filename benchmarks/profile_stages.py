@@ -7,16 +7,17 @@
 
 ``analysis`` times every recipe of tests/data/webstyle/dev/ once, then profiles ``analyze_file`` on the
 ``--recipes`` slowest (per recipe), ``--repeat`` times each after a warm-up.  ``plan`` profiles
-``kitchen-planner plan examples/pancake.txt -o /tmp/p.job`` in this process (main process only).
+``kitchen-planner plan examples/pancake.txt -o /tmp/p.job --html /tmp/p.html`` (the README's main command) in this
+process (main process only).
 Both print the share of each stage (cumulative time of the functions that make it up; sub-stages are
 indented) and the functions with the most own time, on the CPU clock by default (``--timer wall``
 otherwise).  cProfile slows pure-Python code more than compiled calls, so the Python shares are upper
-bounds.  ``plan-stages`` times the command's top-level stages in CPU without a profiler, with the verifier's
-signed-distance queries of each (``kitchen-planner plan --profile`` prints the same stages' CPU seconds);
-``--save`` keeps the plan and its layout (pickle).  ``verify-stages`` times verification and the job file's point
-selection and check on a saved plan, ``--repeat`` times in one process with one verifier, so that a change to the
-verifier can be compared without planning again (on this shared machine compare runs of one process, interleaved:
-CPU seconds move by 15 % with the other sessions' load).
+bounds.  ``plan-stages`` times the command's top-level stages (the recording included) in CPU without a profiler,
+with the verifier's signed-distance queries of each (``kitchen-planner plan --profile`` prints the same stages' CPU
+seconds); ``--save`` keeps the plan and its layout (pickle).  ``verify-stages`` times verification and the job
+file's point selection and check on a saved plan, ``--repeat`` times in one process with one verifier, so that a
+change to the verifier can be compared without planning again (on this shared machine compare runs of one process,
+interleaved: CPU seconds move by 15 % with the other sessions' load).
 benchmarks/PROFILE.md reads these figures.
 """
 
@@ -65,10 +66,15 @@ PLAN_STAGES = (
     ("all CheckConfigsCollisionFree batches", 2, ("~", "<built-in method pydrake.planning.CheckConfigsCollisionFree>")),
     ("blends (RecipePlanner._blend)", 1, ("planning/planner.py", "_blend")),
     ("verification (verify.verify_plan)", 0, ("planning/verify.py", "verify_plan")),
+    ("the verifier's model (KitchenModel.__init__)", 1, ("verification/model.py", "__init__")),
+    ("signed-distance queries (KitchenModel.contacts)", 1, ("verification/model.py", "contacts")),
     ("export (export.write_job_file)", 0, ("export/job_file.py", "write_job_file")),
     ("point selection, chords checked as written (sparse.sparse_points)", 1, ("export/sparse.py", "sparse_points")),
     ("corridor test (sparse._deviation_limit)", 2, ("export/sparse.py", "_deviation_limit")),
     ("check of the written text (program.verify_written)", 1, ("export/program.py", "verify_written")),
+    ("Meshcat recording (viewer.record_html)", 0, ("planning/viewer.py", "record_html")),
+    ("keyframe search (viewer._keyframe_ticks)", 1, ("planning/viewer.py", "_keyframe_ticks")),
+    ("held objects' tracks (verify.held_object_tracks)", 0, ("planning/verify.py", "held_object_tracks")),
     ("all Solve calls (SNOPT/IPOPT)", 0, ("~", "<built-in method pydrake.solvers.Solve>")),
     ("all CheckConfigCollisionFree calls", 0, ("~", "<built-in method pydrake.planning.CheckConfigCollisionFree>")),
 )
@@ -138,7 +144,8 @@ def profile_analysis(count: int, repeat: int) -> None:
 def profile_plan(cli_arguments: list[str]) -> None:
     from kitchen_planner.cli import main as cli_main
 
-    arguments = cli_arguments or ["plan", str(ROOT / "examples/pancake.txt"), "-o", "/tmp/p.job"]
+    arguments = cli_arguments or ["plan", str(ROOT / "examples/pancake.txt"), "-o", "/tmp/p.job",
+                                  "--html", "/tmp/p.html"]
     profile = _profiler()
     started = time.process_time()
     profile.enable()
@@ -229,6 +236,11 @@ def time_plan_stages(save: str | None = None) -> None:
                 pickle.dump((plan, layout), stream)
         stage("verification", lambda: verify_plan(plan, layout))
         stage("export (job file)", lambda: export.write_job_file(plan, "/tmp/p.job"))
+        from kitchen_planner.planning import viewer
+        from kitchen_planner.planning.verify import held_object_tracks
+
+        stage("Meshcat recording", lambda: viewer.record_html(
+            layout, plan, "/tmp/p.html", object_tracks=held_object_tracks(plan, layout)))
     except KitchenPlannerError as error:
         print(f"(stopped: {error})")
     total = sum(seconds for _, seconds, _ in rows)
