@@ -500,6 +500,11 @@ def _making_words() -> tuple[str, ...]:
     return default_phrases()["making_words"].patterns("making")
 
 
+@functools.lru_cache(maxsize=1)
+def _own_product_words() -> frozenset[str]:
+    return frozenset(default_phrases()["making_words"].patterns("own"))
+
+
 class Extractor:
     """Finds codes in sentences for one recipe (its lexicon) against one vocabulary."""
 
@@ -631,8 +636,15 @@ class Extractor:
             if texts is None:
                 texts = self._step_texts = [fold_width(step.text) for step in self.recipe.steps]
             named = any(surface_key(w.name) == surface_key(surface) for w in self.lexicon.words)
+            # a step headed by the word alone (「5. ソース」 then 「…ソースをかける」) makes it too (making_words.tsv)
+            heads = {line.strip(" \u3000.．:：") for text in texts for line in text.splitlines()[:1]}
+            # a generic sauce word no ingredient line holds (ソース, with no ソース among the ingredients) can only be
+            # the recipe's own product (making_words.tsv, kind own)
+            unlisted = surface in _own_product_words() and \
+                not any(surface_key(surface) in surface_key(w.name) for w in self.lexicon.words)
             made[surface] = len(surface) > 1 and not named and \
-                any(surface + ending in text for text in texts for ending in _making_words())
+                (unlisted or surface in heads or
+                 any(surface + ending in text for text in texts for ending in _making_words()))
         return made[surface]
 
     # -- public ------------------------------------------------------------

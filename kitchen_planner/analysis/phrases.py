@@ -57,7 +57,7 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
     "result_verbs": ("marinate", "rest", "parboil", "simmer", "bake", "steam", "boil"),
     "portion_verbs": ("shape",),
     "respellings": (),  # the meaning is the spelling to write instead (see RESPELLING_TABLES)
-    "making_words": ("making",),
+    "making_words": ("making", "own"),
     "own_compounds": ("word",),
     "aspect_tails": ("aspect",),
     "not_objects": ("along", "except", "purpose", "measure", "absent", "unused"),
