@@ -798,7 +798,7 @@ def _entry_key_sequences(entry: VocabEntry) -> list[tuple[str, ...]]:
             continue
         form_kanji = kanji_in(folded)
         kanji_chars |= form_kanji
-        for keys in (word_keys(folded), _context_keys(folded)):
+        for keys in (word_keys(folded), _context_keys(folded), _polite_keys(folded)):
             # 揚げる alone comes back as 上げる: a reading that loses every kanji of the form is another word.
             if keys and keys not in written and (not form_kanji or form_kanji & kanji_in("".join(keys)) or
                                                  "".join(keys) in forms):
@@ -813,6 +813,22 @@ def _entry_key_sequences(entry: VocabEntry) -> list[tuple[str, ...]]:
                     (not kanji_chars and not written and keys == _context_keys(folded)):
                 accepted.append(keys)
     return accepted
+
+
+def _polite_keys(form: str) -> tuple[str, ...]:
+    """The lemma keys of a verb form ending in る read through its polite stem (休める alone and after 肉を comes back
+    as 休む's potential; 休めます is 休める), so the form is matched however it is inflected (spec section 1: a word
+    is matched on its dictionary form, 入れ/入れて/入れます are one word).  () for other forms."""
+    if not form.endswith("る") or len(form) < 2:
+        return ()
+    keys = word_keys(_CONTEXT + form[:-1] + "ます")
+    prefix = word_keys(_CONTEXT)
+    if keys[:len(prefix)] != prefix or len(keys) < len(prefix) + 2 or keys[-1] != "ます" or \
+            not keys[-2].endswith("る"):
+        return ()  # 切ます, 盛ます: a godan verb's stem is not this one's
+    keys = keys[len(prefix):-1]
+    # every kanji of the reading is written in the form: きる read as 来る is another word
+    return keys if kanji_in("".join(keys)) <= kanji_in(form) else ()
 
 
 def _context_keys(form: str) -> tuple[str, ...]:
