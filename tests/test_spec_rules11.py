@@ -637,6 +637,14 @@ CASES = [
      [[["cut", "F:玉ねぎ"]], [["cut", "F:キャベツ"]], [["add", "F:@2", "F:@1"]]]),
     ("3a.10 references", ["玉ねぎを切る。", "キャベツを切る。", "1.の玉ねぎを入れる。"],
      [[["cut", "F:玉ねぎ"]], [["cut", "F:キャベツ"]], [["add", "F:@1|玉ねぎ"]]]),
+    # the parts a trim removes, beyond the spec's own list (ヘタ・芯・種・筋・背ワタ・石づき): shells, bones, sprouts
+    ("3 trim", "えびの殻を取る。", [["trim", "F:えび"]]),
+    ("3 trim", "えびは殻を取ります。", [["trim", "F:えび"]]),
+    ("3 trim", "鮭の骨を取り除く。", [["trim", "F:鮭"]]),
+    ("3 trim", "じゃがいもの芽を取る。", [["trim", "F:じゃがいも"]]),
+    ("3 peel", "卵の殻をむく。", [["peel", "F:卵"]]),
+    # negative: 取る of a thing into a container stays transfer
+    ("3 trim", "えびを皿に取る。", [["transfer", "F:えび", "U:皿"]]),
     # ==== fourth pass: the spec's own examples verbatim, and their near neighbours
     ("1 sheets and cloths", "アルミホイルでごぼうの皮をこそげる。", [["peel", "T:アルミホイル", "F:ごぼう"]]),
     ("1 sheets and cloths", "キッチンペーパーで鶏肉の余分な脂を拭く。", [["wipe", "T:キッチンペーパー", "F:鶏肉"]]),
@@ -677,9 +685,6 @@ CASES = [
 # Cases that still fail, keyed by their (last) step text, with the reason: strict, so a fix turns them into failures
 # to be moved back among the passing cases (docs/analysis-spec-audit-session11.md lists them).
 XFAIL: dict[str, str] = {
-    "ゆでた卵の殻をむく。": "F.tsv holds 卵の殻 (eggshell, a food where a recipe cooks with it: webstyle8 dev c04 simmers "
-                         "エビの殻), so the shell a peel removes is coded as the object instead of the egg; the part "
-                         "words of removed.tsv (皮) apply only to nouns no table matched",
     "アルミホイルをかぶせて焼く。": "rule 15 (かぶせる means cover) and section 1 (foil that covers is U) give "
                               "[cover, U:アルミホイル], but the gold of ../shared/recipes puripuri-6 step 4 "
                               "(アルミ箔を被せてさらに焼く) says the verb is not in the table and the foil attaches to "
