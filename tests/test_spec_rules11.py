@@ -642,6 +642,8 @@ CASES = [
     ("3 trim", "えびは殻を取ります。", [["trim", "F:えび"]]),
     ("3 trim", "鮭の骨を取り除く。", [["trim", "F:鮭"]]),
     ("3 trim", "じゃがいもの芽を取る。", [["trim", "F:じゃがいも"]]),
+    ("3 trim", "えびの尾を取る。", [["trim", "F:えび"]]),
+    ("3 trim", "えびの頭と殻を外します。", [["trim", "F:えび"]]),
     ("3 peel", "卵の殻をむく。", [["peel", "F:卵"]]),
     # negative: 取る of a thing into a container stays transfer
     ("3 trim", "えびを皿に取る。", [["transfer", "F:えび", "U:皿"]]),
