@@ -52,11 +52,12 @@ def test_library_matches_the_spec_table():
     assert spec, "no operation rows found in the spec"
     # issue 10 gives cover (spec: none) a motion where a lid exists: the lid on or off; season one where the task
     # names its seasonings (planning/seasoning.py: they are sprinkled into the food's container); skim one where the
-    # kitchen has a ladle and a discard bowl (planning/skimming.py: the pot's surface ladled off into the bowl)
+    # kitchen has a ladle and a discard bowl (planning/skimming.py: the pot's surface ladled off into the bowl); drain
+    # one where it has a colander standing in a bowl (planning/drain.py: the pot poured out into the colander)
     assert {op for op, motion in spec.items() if motion == "none"} == \
-        set(OPERATIONS_WITHOUT_MOTION) | {"cover", "season", "skim"}
+        set(OPERATIONS_WITHOUT_MOTION) | {"cover", "season", "skim", "drain"}
     assert {op for op, motion in spec.items() if motion != "none"} == WITH_MOTION
-    assert {"cover", "season", "skim"} <= library.library_operations()
+    assert {"cover", "season", "skim", "drain"} <= library.library_operations()
 
 
 def test_pancake_primitives():
@@ -101,7 +102,7 @@ def test_every_motion_key_pose_names_an_object_frame():
 def test_not_executable_tasks_are_reported_and_the_rest_plans():
     recipe = analysis("r", ["玉ねぎ", "水"], [[["cut", "F:玉ねぎ"]], [["add", "A:水", "U:ボウル"], ["mix"], ["drain"]]])
     tasks, skipped = motions(recipe)  # cut is a prerequisite: neither planned nor skipped
-    assert [(s.step, s.operation) for s in skipped] == [(2, "drain")] and "none" in skipped[0].reason
+    assert [(s.step, s.operation) for s in skipped] == [(2, "drain")] and "drains only pot" in skipped[0].reason
     assert [t.operation for t in tasks] == ["add", "mix"]
 
 

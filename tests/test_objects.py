@@ -1053,10 +1053,10 @@ def test_raw_foods_mixed_in_a_sentence_that_stir_fries_them_next_are_mixed_in_th
     assert {"豚肉", "酒", "片栗粉"} <= set(snapshots[-1].object("frying_pan").contents)
 
 
-def test_a_drain_done_by_a_person_leaves_the_liquid_behind_and_the_food_goes_on_alone():
-    """「スパゲッティはザルで湯を切り、フライパンに加える」: the drain is a person's task during cooking (skipped, the reason
-    says what it pours away); after it the pot's 湯 (drained_liquids.tsv) is gone, so the add moves the pasta alone,
-    never the boiling water into the pan.  A drain of food with no drained liquid changes nothing."""
+def test_a_drain_leaves_the_liquid_behind_and_the_food_goes_on_alone():
+    """「スパゲッティはザルで湯を切り、フライパンに加える」: after the drain the pot's 湯 (drained_liquids.tsv) is gone, so
+    the add moves the pasta alone, never the boiling water into the pan.  A drain of food with no drained liquid (a
+    person's: the robot drains only the pot) changes nothing."""
     from kitchen_planner.planning.objects import drained_liquid
 
     recipe = analysis("r", ["湯", "スパゲッティ", "油"], [
@@ -1066,9 +1066,9 @@ def test_a_drain_done_by_a_person_leaves_the_liquid_behind_and_the_food_goes_on_
     ])
     resolved, snapshots = composed_resolution(recipe)
     drain, add = resolved[-2:]
-    from kitchen_planner.planning.objects import DURING_COOKING
-
-    assert not drain.executable and "pours away 湯" in drain.reason and drain.reason.endswith(DURING_COOKING), drain
+    # the robot drains it (planning/drain.py: the pot poured out into the colander in its bowl; a person where the
+    # kitchen has none, tests/test_drain11.py), the 湯 poured away the same
+    assert drain.executable and drain.drained == (("pot", "湯"),), drain
     assert add.executable and "湯" not in add.foods and "スパゲッティ" in add.foods, add
     assert "湯" not in snapshots[-1].object("frying_pan").contents
     assert drained_liquid("湯") and drained_liquid("水") and not drained_liquid("スパゲッティ")

@@ -118,12 +118,17 @@ def test_beaten_egg_with_no_egg_listed_is_still_an_unknown_intermediate_product(
 
 def test_a_drain_after_the_robot_parboiled_the_prepared_food_is_not_mise_en_place():
     """「しらたきは切って、さっと下茹でし、ザルにあげる」: the drain names no food; it acts on the food the step prepared,
-    which the robot has since put into the pot, so it is a person's task during cooking (not before starting on
-    the now empty ingredient container)."""
+    which the robot has since put into the pot, so it is not done before starting on the now empty ingredient
+    container: the robot pours the pot out into the colander (planning/drain.py), or without a colander in its bowl
+    a person does it during cooking."""
     recipe = analysis("r", ["しらたき"], [[["cut", "F:しらたき"], ["parboil"], ["drain", "U:ザル"]]])
     (cut, parboil, drain), _ = resolve(recipe)
     assert is_prerequisite(cut)
     assert parboil.executable and parboil.target == "pot" and parboil.foods == ("しらたき",)
+    assert not is_prerequisite(drain) and drain.executable and drain.sources == ("pot",), drain
+    layout = compose_kitchen(recipe, validate=False).layout
+    layout = replace(layout, objects=tuple(o for o in layout.objects if o.model_name != "drain_bowl"))
+    (_, _, drain), _ = resolve(recipe, layout)
     assert not is_prerequisite(drain) and not drain.executable
     assert "pot" in drain.reason and drain.reason.endswith(DURING_COOKING)
 
@@ -131,7 +136,8 @@ def test_a_drain_after_the_robot_parboiled_the_prepared_food_is_not_mise_en_plac
 def test_a_drain_of_a_prepared_food_still_in_its_container_stays_mise_en_place():
     recipe = analysis("r", ["米"], [[["wash", "F:米"], ["drain", "U:ザル"]]])
     (wash, drain), _ = resolve(recipe)
-    assert is_prerequisite(wash) and is_prerequisite(drain) and "ingredient" in drain.reason
+    # a person drains the washed rice into the kitchen's colander before starting (it waits there)
+    assert is_prerequisite(wash) and is_prerequisite(drain) and drain.sources[0].startswith("ingredient")
 
 
 # ------------------------------------------------------------------ the issue's three nonsense cases stay refused
@@ -217,18 +223,18 @@ def test_the_food_categories_table_refuses_a_group_that_is_not_a_mext_number(tmp
 
 
 def test_food_drained_into_a_colander_leaves_the_pot_and_is_put_in_again_later():
-    """「しらたきは切って下茹でし、ザルにあげる」 then 「鍋に油を熱し…しらたきを加える」: the drain (a person's, during
-    cooking) empties the pot, the しらたき waiting in its own container, so the later add is done, not refused as
-    already in the pot, and the oil is not heated with the boiled food in it."""
+    """「しらたきは切って下茹でし、ザルにあげる」 then 「鍋に油を熱し…しらたきを加える」: the drain (the robot's: the pot
+    poured out into the colander, planning/drain.py) empties the pot, the しらたき waiting in the colander, so the
+    later add is done, not refused as already in the pot, and the oil is not heated with the boiled food in it."""
     recipe = analysis("r", ["しらたき", "牛肉", "油"], [
         [["cut", "F:しらたき"], ["parboil"], ["drain", "U:ザル"]],
         [["heat", "A:油", "E:鍋"], ["add", "F:牛肉"], ["add", "F:しらたき"]]])
     resolved, snapshots = resolve(recipe)
     drain = resolved[2]
-    assert not drain.executable and "drains しらたき out of pot" in drain.reason
+    assert drain.executable and drain.foods == ("しらたき",) and drain.target == "colander"
     assert "しらたき" not in snapshots[3].object("pot").contents
     add = resolved[-1]
-    assert add.executable and add.target == "pot" and add.foods == ("しらたき",) and add.sources[0].startswith("ingr")
+    assert add.executable and add.target == "pot" and add.foods == ("しらたき",) and add.sources == ("colander",)
 
 
 def test_food_drained_into_a_colander_is_what_the_next_task_naming_no_food_puts_in():
@@ -239,14 +245,19 @@ def test_food_drained_into_a_colander_is_what_the_next_task_naming_no_food_puts_
         [["drain", "F:スパゲッティ", "U:ザル"], ["add", "E:フライパン"]]])
     resolved, _ = resolve(recipe)
     drain, add = resolved[-2:]
-    assert not drain.executable and "塩" in drain.reason and "poured away" in drain.reason
+    assert drain.executable and ("pot", "塩") in drain.drained  # poured away with the water
     assert add.executable and add.foods == ("スパゲッティ",) and add.target == "frying_pan"
 
 
 def test_a_drain_with_no_colander_named_keeps_the_food_in_the_pot():
-    """「湯を切る」 with no vessel named: the water is poured away, the food stays where it is (drained_liquids.tsv)."""
+    """「湯を切る」 with no vessel named: the water is poured away, the food stays (drained_liquids.tsv): in the pot
+    when a person drains it (no colander in its bowl), in the colander the robot poured the pot out into."""
     recipe = analysis("r", ["ほうれん草", "湯"], [[["parboil", "F:ほうれん草", "A:湯", "E:鍋"], ["drain"]]])
     resolved, snapshots = resolve(recipe)
+    assert snapshots[-1].object("colander").contents == ("ほうれん草",) and not snapshots[-1].object("pot").contents
+    layout = compose_kitchen(recipe, validate=False).layout
+    layout = replace(layout, objects=tuple(o for o in layout.objects if o.model_name not in ("drain_bowl", "colander")))
+    resolved, snapshots = resolve(recipe, layout)
     assert snapshots[-1].object("pot").contents == ("ほうれん草",)
 
 
@@ -332,6 +343,6 @@ def test_vegetables_drained_together_are_moved_together_by_the_next_transfer():
         [["drain", "U:ザル"], ["transfer", "U:ボウル"]]])
     resolved, _ = resolve(recipe)
     drain, move = resolved[-2:]
-    assert not drain.executable and "水 poured away" in drain.reason
+    assert drain.executable and drain.drained == (("pot", "水"),)
     assert move.executable, move.reason
     assert set(move.foods) == {"じゃがいも", "にんじん"} and move.target == "mixing_bowl" and len(move.sources) == 1

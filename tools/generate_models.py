@@ -644,13 +644,39 @@ def ramekin() -> Model:
 
 
 def colander() -> Model:
-    """A colander: a bowl of wall boxes with a rim grasp (its holes are not modelled: the robot does not drain)."""
+    """A colander: a bowl of wall boxes with a rim grasp (its holes are not modelled); the robot drains into it
+    standing in a drain bowl (planning/drain.py)."""
     radius, height, wall, bottom = 0.09, 0.07, 0.006, 0.006
     return Model(
         "colander", "Colander (U ザル): 0.18 m wide, 0.07 m deep; the holes are not modelled.",
         [Link("body", container_shapes(radius, height, wall, bottom=bottom, segments=12, bottom_radius=0.065),
               (0.80, 0.82, 0.70, 1.0), mass=0.2)],
         frames=bowl_frames(radius, height, wall, bottom))
+
+
+#: The bowl a colander stands in to drain (m): the colander's model frame stands on its feet at this height, the height
+#: cookware stands at on a burner (kitchen.BURNER_SURFACE_M), so the composed kitchen seats it as it seats a pan.
+DRAIN_BOWL_SEAT = 0.035
+
+
+def drain_bowl() -> Model:
+    """The bowl under a colander (ザルとボウル): the drained water goes into it; three feet inside hold the colander's
+    bottom DRAIN_BOWL_SEAT above the table (its collision shapes start 4 mm above that) clear of the bowl's floor."""
+    radius, height, wall, bottom = 0.11, 0.05, 0.006, 0.006
+    shapes = container_shapes(radius, height, wall, bottom=bottom, segments=12, bottom_radius=0.09)
+    foot_bottom = CLEARANCE + bottom
+    for k in range(3):
+        angle = 2 * PI * k / 3
+        shapes.append(Shape("box", (0.02, 0.02, DRAIN_BOWL_SEAT - foot_bottom),
+                            (0.05 * math.cos(angle), 0.05 * math.sin(angle),
+                             foot_bottom + (DRAIN_BOWL_SEAT - foot_bottom) / 2, 0, 0, angle)))
+    return Model(
+        "drain_bowl", f"Bowl a colander stands in to drain (ザルとボウル): {2 * radius:.2f} m wide, {height:.2f} m deep, "
+        f"three feet seating the colander {DRAIN_BOWL_SEAT:.3f} m above the table; no vocabulary word, so no recipe "
+        "task puts food in it; the robot does not move it.",
+        [Link("body", shapes, (0.50, 0.62, 0.70, 1.0), mass=0.3)],
+        frames={"centre": ("body", (0, 0, DRAIN_BOWL_SEAT, 0, 0, 0)),  # where the colander's model frame stands
+                "rim": ("body", (0, 0, height, 0, 0, 0))})
 
 
 def baking_tray() -> Model:
@@ -713,7 +739,7 @@ def microwave() -> Model:
 
 MODELS = [vp6242, gripper, gripper_fingers, table, hot_plate, frying_pan, pot, mixing_bowl, small_bowl, prep_cup,
           discard_bowl, ingredient_tray, plate, whisk, ladle, turner, tongs, rubber_spatula, spoon, pot_lid, pan_lid, pancake,
-          heatproof_dish, mug, ramekin, colander, baking_tray, microwave]
+          heatproof_dish, mug, ramekin, colander, drain_bowl, baking_tray, microwave]
 
 
 PACKAGE_XML = """<?xml version="1.0"?>

@@ -38,7 +38,8 @@ PLACEMENT_RADIUS = {"hot_plate": (0.27, 0.33), "mixing_bowl": (0.21, 0.34), "pla
                     "spoon": (0.24, 0.32), "pot_lid": (0.30, 0.38), "pan_lid": (0.30, 0.38),
                     "prep_cup": (0.21, 0.42), "ingredient_tray": (0.22, 0.40),
                     "heatproof_dish": (0.35, 0.39), "mug": (0.32, 0.40), "ramekin": (0.32, 0.40),
-                    "colander": (0.21, 0.34), "baking_tray": (0.24, 0.32), "microwave": (0.36, 0.38)}
+                    "colander": (0.21, 0.34), "drain_bowl": (0.23, 0.34), "baking_tray": (0.24, 0.32),
+                    "microwave": (0.36, 0.38)}
 #: Largest |angle| from the front (rad) for heaters, and for everything else (joint1 turns +-160 deg).
 HEATER_ANGLE_RAD = math.radians(45.0)
 OTHER_ANGLE_RAD = math.radians(155.0)
@@ -134,7 +135,10 @@ VIRTUAL_PIECES = (
     # side-handled containers (a microwave is loaded with them) and the appliance the robot loads
     _Piece("heatproof_dish", "heatproof_dish"),
     _Piece("mug", "mug"),
-    _Piece("ramekin", "ramekin"),  # (the colander has a model for a given layout, no piece: the robot does not drain)
+    _Piece("ramekin", "ramekin"),
+    # a colander standing in the bowl that catches the water: food boiled in a pot is drained into it (drain.py)
+    _Piece("drain_bowl", "drain_bowl"),
+    _Piece("colander", "colander", on="drain_bowl"),
     _Piece("microwave", "microwave", "E", "電子レンジ"),
 )
 
@@ -369,12 +373,14 @@ def roomier(analysis: RecipeAnalysis, pieces, groups):
     from kitchen_planner.planning.layout import FOOTPRINTS
 
     full = _executable_tasks(analysis, pieces, groups)
-    burners = {p.on for p in pieces if p.on}
+    models = {p.name: p.model for p in pieces}
     choices = []
     for piece in pieces:
-        if piece.on is not None or piece.name in burners or piece.model == "hot_plate":
+        if piece.model == "hot_plate" or (piece.on is not None and models.get(piece.on) == "hot_plate"):
             continue
-        rest = tuple(p for p in pieces if p is not piece)
+        # a stand goes with what stands on it (the colander in its drain bowl), and that with its stand
+        gone = {piece.name, piece.on} | {p.name for p in pieces if p.on == piece.name}
+        rest = tuple(p for p in pieces if p.name not in gone)
         kept = _executable_tasks(analysis, rest, groups)
         area = sum(r * r for _, _, r in FOOTPRINTS.get(piece.model, ()))
         choices.append((len(full - kept), -area, piece.name, rest, kept & full))  # tasks lost, not net change
@@ -527,8 +533,12 @@ class _Table:
 def _on_burner(cookware: PlacedObject, burner: PlacedObject, rng: random.Random, table: _Table) -> PlacedObject | None:
     """Cookware centred on its burner, handle turned along the table's edge (either way) so the arm reaches it."""
     x, y, _, yaw = burner.pose
-    outward = math.copysign(math.pi / 2, yaw) if abs(yaw) > 1e-6 else rng.choice((math.pi / 2, -math.pi / 2))
-    for turn in (outward, -outward):  # the handle away from the front first
+    if burner.role != "heater":  # a colander in its drain bowl: its rim grasp (-x) faces the robot, as the bowl's does
+        turns = (0.0,)
+    else:
+        outward = math.copysign(math.pi / 2, yaw) if abs(yaw) > 1e-6 else rng.choice((math.pi / 2, -math.pi / 2))
+        turns = (outward, -outward)
+    for turn in turns:  # the handle away from the front first
         pose = (x, y, BURNER_SURFACE_M, yaw + turn)
         if table.fits(cookware.name, cookware.model_name, pose, ignore=(burner.name,)):
             return replace(cookware, pose=pose)

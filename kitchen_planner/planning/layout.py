@@ -94,6 +94,8 @@ MODEL_ROLES = {
     "mug": "cookware",
     "ramekin": "cookware",
     "colander": "cookware",
+    # the bowl a colander stands in to drain (planning/drain.py): the drained water goes into it, no task's food
+    "drain_bowl": "discard",
     "baking_tray": "cookware",
     # an appliance the robot loads (planning/appliances.py): not a heater under cookware, not grasped
     "microwave": "appliance",
@@ -125,6 +127,7 @@ FOOTPRINTS = {
     "mug": ((0.0, 0.0, 0.047), (-0.06, 0.0, 0.022)),
     "ramekin": ((0.0, 0.0, 0.044), (-0.058, 0.0, 0.022)),
     "colander": ((0.0, 0.0, 0.094),),
+    "drain_bowl": ((0.0, 0.0, 0.114),),
     "baking_tray": ((-0.065, -0.05, 0.085), (-0.065, 0.05, 0.085), (0.065, -0.05, 0.085), (0.065, 0.05, 0.085)),
     "microwave": ((-0.065, -0.085, 0.108), (-0.065, 0.085, 0.108), (0.065, -0.085, 0.108), (0.065, 0.085, 0.108)),
 }

@@ -18,12 +18,14 @@ Angles are radians.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from kitchen_planner.planning.objects import (COVER_OPERATIONS, FLIP_OPERATIONS, HEATER_OPERATIONS, MIXING_OPERATIONS,
                                              MOVING_OPERATIONS, OPERATIONS_WITHOUT_MOTION, SEASONING_OPERATIONS,
                                              TRANSFER_OPERATIONS, WAIT_OPERATIONS, ResolvedTask, is_prerequisite,
                                              lid_moves, planning_table)
+from kitchen_planner.planning.drain import DRAIN_OPERATIONS, drain_motion
+from kitchen_planner.planning.emptying import SLIDE_TILT_RAD, emptying_way, pouring_frame, slide_height_m
 from kitchen_planner.planning.skimming import SKIM_OPERATIONS
 from kitchen_planner.types import SkippedTask
 
@@ -373,17 +375,23 @@ def _add_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primi
     for source in resolved.sources:
         primitives.extend(_pick(source))
         primitives.append(_lift(source, upright=True))
+        # over its spout, or (a plate: no spout) slid off tilted with its rim centre over the target (emptying.tsv)
+        way = emptying_way(frames.model_name(source)) if frames is not None else None
+        lip, tilted, angle = pouring_frame(way), 0.05, POUR_TILT_RAD
         above = spout_above_rim_m(frames, source)
+        if way == "slide":
+            tilted = above = slide_height_m(frames, source)
+            angle = SLIDE_TILT_RAD
         primitives.append(Primitive("move", _carry_keys(source, target, frames, above) + (
-            KeyPose(f"{source} spout above {target}", target, "rim", offset_m=(0.0, 0.0, above),
-                    moving="spout", orientation="upright"),
+            KeyPose(f"{source} {lip} above {target}", target, "rim", offset_m=(0.0, 0.0, above),
+                    moving=lip, orientation="upright"),
         ), held=source, keep_upright=True))
-        tilt = KeyPose(f"tilt {source} over {target}", target, "rim", offset_m=(0.0, 0.0, 0.05), moving="spout",
-                       orientation="tilt", angle_rad=POUR_TILT_RAD, fine=True, position_tolerance_m=0.02)
-        shakes = _shakes(source, target) if resolved.operation in SHAKEN_OPERATIONS else ()
+        tilt = KeyPose(f"tilt {source} over {target}", target, "rim", offset_m=(0.0, 0.0, tilted), moving=lip,
+                       orientation="tilt", angle_rad=angle, fine=True, position_tolerance_m=0.02)
+        shakes = _shakes(source, target, tilt) if resolved.operation in SHAKEN_OPERATIONS else ()
         riding = frames.food_on(source) if frames is not None else None  # a body in the source slides out
         primitives.append(Primitive(pour_name, (tilt,) + shakes + (
-            KeyPose(f"right {source}", target, "rim", offset_m=(0.0, 0.0, above), moving="spout",
+            KeyPose(f"right {source}", target, "rim", offset_m=(0.0, 0.0, above), moving=lip,
                     orientation="upright", fine=True, position_tolerance_m=0.02),
         ), held=source))
         if riding is not None:  # it rode in the source through the tilt and lands on the target
@@ -474,14 +482,13 @@ def _food_appears(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Pri
     return [Primitive("food", food_event=FoodEvent("appear", name, surface=resolved.target, model=model))]
 
 
-def _shakes(source: str, target: str) -> tuple[KeyPose, ...]:
-    """Sprinkling: the tilted container moved to and fro over the target, SHAKE_COUNT times."""
+def _shakes(source: str, target: str, tilt: KeyPose) -> tuple[KeyPose, ...]:
+    """Sprinkling: the container, tilted as at ``tilt``, moved to and fro over the target, SHAKE_COUNT times."""
     keys = []
     for k in range(SHAKE_COUNT):
         dx = SHAKE_AMPLITUDE_M if k % 2 == 0 else -SHAKE_AMPLITUDE_M
-        keys.append(KeyPose(f"shake {source} over {target} {k + 1}", target, "rim", offset_m=(dx, 0.0, 0.05),
-                            moving="spout", orientation="tilt", angle_rad=POUR_TILT_RAD, fine=True,
-                            position_tolerance_m=0.02))
+        keys.append(replace(tilt, label=f"shake {source} over {target} {k + 1}",
+                            offset_m=(tilt.offset_m[0] + dx, tilt.offset_m[1], tilt.offset_m[2])))
     return tuple(keys)
 
 
@@ -782,6 +789,8 @@ def task_motion(resolved: ResolvedTask, frames: FrameQuery | None = None) -> Tas
         primitives.extend(_flip_motion(resolved, frames))
     elif op in SKIM_OPERATIONS:
         primitives.extend(_skim_motion(resolved, frames))
+    elif op in DRAIN_OPERATIONS:  # the pot poured out into the colander in its bowl (planning/drain.py)
+        primitives.extend(drain_motion(resolved, frames))
     elif op in TRANSFER_OPERATIONS:
         if _scoops(resolved.tool, frames):  # served out with a ladle: scooped, carried level, poured
             primitives.extend(_ladle_motion(resolved, frames))
@@ -801,8 +810,8 @@ def task_motion(resolved: ResolvedTask, frames: FrameQuery | None = None) -> Tas
 
 def library_operations() -> frozenset[str]:
     """Operation ids the library has a motion for (every spec operation whose motion is not `none`)."""
-    return (MOVING_OPERATIONS | SEASONING_OPERATIONS | SKIM_OPERATIONS | MIXING_OPERATIONS | FLIP_OPERATIONS
-            | TRANSFER_OPERATIONS | HEATER_OPERATIONS | WAIT_OPERATIONS | COVER_OPERATIONS)
+    return (MOVING_OPERATIONS | SEASONING_OPERATIONS | SKIM_OPERATIONS | DRAIN_OPERATIONS | MIXING_OPERATIONS
+            | FLIP_OPERATIONS | TRANSFER_OPERATIONS | HEATER_OPERATIONS | WAIT_OPERATIONS | COVER_OPERATIONS)
 
 
 def recipe_motions(resolved_tasks, frames: FrameQuery | None = None

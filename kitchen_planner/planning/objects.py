@@ -48,7 +48,8 @@ database"):
   its group's line (``酒（B）``); raw foods named together and mixed while a pot cooks are mixed apart from it;
 - food is taken out of a pot with the ladle (default_tools.tsv ``from:pot``), not the full pot carried over the
   plate; 「器に盛り、煮汁をかける」 serves the solid pieces and leaves the liquid for the pour (content_parts.tsv);
-- a drain a person does during cooking pours away the container's liquid (drained_liquids.tsv);
+- a drain pours away the container's liquid (drained_liquids.tsv): the robot's (planning/drain.py: the pot poured out
+  into the colander standing in its bowl, the food then in the colander) or a person's during cooking;
 - a part of a food listed whole (梅肉 of 梅干し: food_wholes.tsv), named alone, is that ingredient where it is; a food
   named as a step prepared it (溶き卵) is that ingredient too, or the mixture it was beaten into (卵液 with ☆);
 - a kind of food (野菜, きのこ: food_categories.tsv) is the listed ingredients of that kind (by the MEXT food group of
@@ -92,7 +93,7 @@ if TYPE_CHECKING:  # pragma: no cover
 
 #: Operations whose spec motion (section 3) is ``none``: recognised, never executed.
 OPERATIONS_WITHOUT_MOTION = frozenset({
-    "microwave", "deep_fry", "drain", "cut", "trim", "wipe", "spread",
+    "microwave", "deep_fry", "cut", "trim", "wipe", "spread",
     "shape", "peel", "grate", "crush", "knead", "wash", "crack", "wrap",
 })
 #: Operations that put the seasonings they name into the food's container (planning/seasoning.py: season, whose
@@ -139,6 +140,8 @@ PLANNING_TABLES = {
     "food_categories.tsv": ("word", "groups", "example", "source"),
     "loaded_appliances.tsv": ("word", "model", "operations", "containers", "power", "example", "source"),
     "skimming.tsv": ("container", "tool", "discard", "example", "source"),
+    "draining.tsv": ("container", "colander", "stand", "example", "source"),
+    "emptying.tsv": ("model", "way", "example", "source"),
 }
 #: Which part of a cooked dish's contents a word names (content_parts.tsv): the ``solid`` pieces (具材: the foods,
 #: F codes) or the ``liquid`` they cooked in (煮汁, スープ: water, stock and seasonings, A codes).
@@ -193,6 +196,8 @@ def _read_planning_table(path: str, columns: tuple[str, ...]) -> tuple[dict[str,
             except re.error as error:
                 raise VocabularyError(f"pattern {row['pattern']!r} is not a regular expression: {error}",
                                       path=path, line=number, code="E225") from None
+        if "way" in row and row["way"] not in ("spout", "slide"):  # emptying.tsv (planning/emptying.py WAYS)
+            raise VocabularyError(f"way must be spout or slide in {line!r}", path=path, line=number, code="E225")
         if "portion" in row:
             if row["portion"] not in PORTIONS or row["side"] not in PORTION_SIDES:
                 raise VocabularyError(f"side must be {' or '.join(PORTION_SIDES)} and portion {' or '.join(PORTIONS)}"
@@ -522,9 +527,9 @@ def drained_liquid(food: str) -> bool:
 
 @dataclass(frozen=True)
 class DrainedTask(ResolvedTask):
-    """A drain the robot cannot do (spec section 3: ``none``), done by a person during cooking: ``drained`` lists the
-    (container, liquid) pairs it pours away, which the tracked state leaves out after it (the pasta goes on, its
-    boiling water does not)."""
+    """A drain the robot does not do (planning/drain.py: no colander in its bowl, food not in a pot), done by a person
+    during cooking: ``drained`` lists the (container, liquid) pairs it pours away, which the tracked state leaves out
+    after it (the pasta goes on, its boiling water does not)."""
 
     drained: tuple[tuple[str, str], ...] = ()
     out: tuple[tuple[str, str, str], ...] = ()  # (container, food, home): drained into a colander, waiting at home
@@ -961,6 +966,10 @@ class ObjectDatabase:
                 database = database.mark(lid, op)
         if resolved.heat is not None and resolved.heater is not None:
             database = database.set_heat(resolved.heater, resolved.heat)
+        if op == "drain":  # planning/drain.py: the food in the colander, the liquid gone
+            from kitchen_planner.planning.drain import applied
+
+            return applied(database, resolved)
         if resolved.sources and (op in MIXING_OPERATIONS or op in HEATER_OPERATIONS):
             database = database.move_contents(resolved.sources, resolved.target, resolved.foods, op, parts_of(resolved))
         if op in MOVING_OPERATIONS or op in TRANSFER_OPERATIONS or op in SEASONING_OPERATIONS:
@@ -1608,6 +1617,10 @@ class _Resolver:
             from kitchen_planner.planning.skimming import resolve_skim
 
             return resolve_skim(self)
+        if op == "drain":  # planning/drain.py: the pot poured out into the colander standing in its bowl
+            from kitchen_planner.planning.drain import resolve_drain
+
+            return resolve_drain(self)
         if op in OPERATIONS_WITHOUT_MOTION:
             return self.resolve_prerequisite()
         if op in MOVING_OPERATIONS:

@@ -125,6 +125,14 @@ def _moving(database, task):
     for source in task.sources:
         if not database.object(source).contents:
             return f"{_label(database, source)} is empty: nothing to {task.operation}"
+    if task.tool is None:  # each source is picked and emptied over the target (vocab/planning/emptying.tsv)
+        from kitchen_planner.planning.emptying import emptying_way
+
+        for source in task.sources:
+            model = database.model_of(source)
+            if model and emptying_way(model) is None:
+                return (f"{_label(database, source)} ({model}) cannot be poured out: no way to empty it in "
+                        "vocab/planning/emptying.tsv")
     reason = _accepts(database, task)
     if reason:
         return reason
@@ -159,6 +167,21 @@ def _skim(database, task):
     if discard is None or discard not in {o.name for o in database.objects}:
         return "skim needs a bowl for the scum and none is given"
     return _tool_check(database, task, "a ladle")
+
+
+def _drain(database, task):
+    """The pot holds solid food to drain (the liquid alone is not drained into a colander), the colander accepts it,
+    a bowl stands under it for the liquid (planning/drain.py)."""
+    if not task.sources:
+        return "drain needs the container the food cooked in and none is given"
+    pot = database.object(task.sources[0])
+    if not task.foods:
+        what = f"only {', '.join(pot.contents)}" if pot.contents else "it is empty"
+        return f"{_label(database, pot.name)} holds no solid food to drain ({what})"
+    discard = getattr(task, "discard", None)
+    if discard is None or discard not in {o.name for o in database.objects}:
+        return "drain needs a bowl under the colander and none is given"
+    return _accepts(database, task)
 
 
 def _transfer(database, task):
@@ -216,6 +239,7 @@ _CHECKS = {
     "add": _moving, "pour": _moving, "sprinkle": _moving, "season": _season,
     "transfer": _transfer, "serve": _transfer,
     "skim": _skim,
+    "drain": _drain,
     "bake": _heater, "boil": _heater, "simmer": _heater, "parboil": _heater, "steam": _heater,
     "heat": _heater, "heat_off": _heater,
 }

@@ -15,6 +15,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from kitchen_planner.planning.objects import ObjectDatabase, is_prerequisite, lid_moves, resolve_recipe
+from kitchen_planner.planning.skimming import task_uses
 from kitchen_planner.types import RecipeAnalysis, ResolvedTask, SkippedTask
 
 #: The statuses of a task in the executability report.
@@ -131,17 +132,22 @@ def task_lines(database: ObjectDatabase, resolved: ResolvedTask) -> tuple[Proced
     set_line(resolved.tool)
     for source in resolved.sources:
         set_line(source)
+    uses = task_uses(resolved)  # what it uses beyond them (a skim's discard bowl, the bowl under a drain's colander)
     if op == "flip":
         set_line(resolved.target)
         execute(f"food on {target_word}{suffix}")
     elif resolved.sources:
         set_line(resolved.target)
+        for name in uses:
+            set_line(name)
         execute(f"{foods} -> {target_word}{suffix}".strip())
     elif resolved.heater and not resolved.tool:
         set_line(resolved.heater)
         execute(f"{target_word}{suffix}".strip())
     else:
         set_line(resolved.target)
+        for name in uses:
+            set_line(name)
         execute(f"{target_word}{suffix}".strip())
     for lid, container in lid_on:  # a covered container that cooks on is closed again
         set_line(lid)
