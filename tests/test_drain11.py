@@ -123,6 +123,7 @@ def test_without_a_colander_in_its_bowl_the_drain_stays_a_persons_and_the_liquid
     assert "needs a colander (colander) standing in a bowl (drain_bowl)" in drain.reason
     assert drain.reason.endswith(DURING_COOKING)
     assert "水" not in snapshots[resolved.index(drain) + 1].object("pot").contents
+    assert drain.target != "colander"  # the empty colander is not the container in use after it
 
 
 def test_raw_food_drained_in_its_ingredient_container_stays_a_mise_en_place_step():
@@ -130,6 +131,8 @@ def test_raw_food_drained_in_its_ingredient_container_stays_a_mise_en_place_step
     _, resolved, _ = _resolved(recipe)
     drain = _task(resolved, 1, "drain")
     assert not drain.executable and drain.reason.startswith("before starting"), drain
+    # the person leaves it drained in its own container, not in the colander (which stays free for the robot)
+    assert drain.target is None and "colander" not in drain.reason
 
 
 def test_a_recipe_that_drains_nothing_gets_no_drain_bowl():

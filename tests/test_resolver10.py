@@ -136,8 +136,7 @@ def test_a_drain_after_the_robot_parboiled_the_prepared_food_is_not_mise_en_plac
 def test_a_drain_of_a_prepared_food_still_in_its_container_stays_mise_en_place():
     recipe = analysis("r", ["米"], [[["wash", "F:米"], ["drain", "U:ザル"]]])
     (wash, drain), _ = resolve(recipe)
-    # a person drains the washed rice into the kitchen's colander before starting (it waits there)
-    assert is_prerequisite(wash) and is_prerequisite(drain) and drain.sources[0].startswith("ingredient")
+    assert is_prerequisite(wash) and is_prerequisite(drain) and "ingredient" in drain.reason
 
 
 # ------------------------------------------------------------------ the three nonsense cases stay refused

@@ -61,7 +61,10 @@ def resolve_drain(resolver) -> ResolvedTask:
 
     def persons(why: str) -> ResolvedTask:
         resolver.filled[:] = saved
-        return resolver.resolve_prerequisite(f"drain {why}")
+        task = resolver.resolve_prerequisite(f"drain {why}")
+        if task.target is not None and db.model_of(task.target) in {r["colander"] for r in _rows()}:
+            task = replace(task, target=None)  # a colander a person drains into is not the container in use
+        return task
 
     named, _ = resolver.cookware((CodeType.E, CodeType.U))
     pot = named if named is not None and draining_row(db.model_of(named.name)) is not None else None

@@ -373,10 +373,10 @@ def _add_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primi
     target = resolved.target
     pour_name = "pour" if resolved.operation == "pour" else "add"
     for source in resolved.sources:
-        primitives.extend(_pick(source))
-        primitives.append(_lift(source, upright=True))
         # over its spout, or (a plate: no spout) slid off tilted with its rim centre over the target (emptying.tsv)
         way = emptying_way(frames.model_name(source)) if frames is not None else None
+        primitives.extend(_pick(source))
+        primitives.append(_lift(source, upright=True))
         lip, tilted, angle = pouring_frame(way), 0.05, POUR_TILT_RAD
         above = spout_above_rim_m(frames, source)
         if way == "slide":

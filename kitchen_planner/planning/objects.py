@@ -1582,6 +1582,8 @@ class _Resolver:
         sources = tuple(dict.fromkeys(s for _, s in pairs))
         foods = tuple(dict.fromkeys(f for f, _ in pairs))
         target, _ = self.cookware((CodeType.E, CodeType.U))
+        if self.op == "drain":  # 「米は研いでザルにあげる」: drained, the food waits in its container, not in the colander
+            target = None
         if target is not None and target.role in ("cookware", "plate") and self.db.heater_for(target.name) is None \
                 and all(self.db.object(s).role == "ingredient_bowl" for s in sources) \
                 and target.last_operation in (None, PREPARED):
