@@ -150,10 +150,25 @@ def _eggs_beaten_in_a_dish():
     ])
 
 
-def test_a_plate_is_emptied_by_sliding_its_contents_off_never_over_a_spout():
-    layout, resolved, _ = _resolved(_eggs_beaten_in_a_dish())
+def test_a_plate_is_never_poured_over_a_spout_it_does_not_have():
+    """The eggs beaten in the 器 (the plate): the plate's emptying.tsv way is ``none`` (its grasp is refused by the
+    verifier, E736), so the pour is refused with the reason at resolution, not planned to fail with E605."""
+    _, resolved, _ = _resolved(_eggs_beaten_in_a_dish())
     pour = _task(resolved, 2, "pour")
-    assert pour.executable and pour.sources == ("plate",) and pour.target == "frying_pan", pour
+    assert not pour.executable and "plate (皿) cannot be poured out" in pour.reason, pour
+    assert "no spout" in pour.reason
+
+
+def test_a_container_without_a_spout_is_emptied_by_sliding_its_contents_off(monkeypatch):
+    """A container whose way is ``slide``: tilted SLIDE_TILT_RAD with its rim centre over the target, its low edge
+    above the target's rim; no key pose moves a spout (the plate taken as slid, its grasp aside)."""
+    from kitchen_planner.planning import emptying
+
+    layout, resolved, snapshots = _resolved(_eggs_beaten_in_a_dish())
+    pour = dataclasses.replace(_task(resolved, 2, "add"), operation="pour", sources=("plate",), foods=("卵",),
+                               target="frying_pan")
+    real = emptying.emptying_way
+    monkeypatch.setattr(library, "emptying_way", lambda model: "slide" if model == "plate" else real(model))
     motion = library.task_motion(pour, _Frames(layout))
     poses = [k for p in motion.primitives for k in p.key_poses if p.held == "plate"]
     assert poses and not [k for k in poses if k.moving == "spout"]
@@ -173,23 +188,24 @@ def test_a_bowl_is_still_poured_over_its_spout():
 
 
 def test_a_container_with_no_way_to_empty_it_is_not_poured_from():
-    layout, resolved, snapshots = _resolved(_eggs_beaten_in_a_dish())
-    pour = _task(resolved, 2, "pour")
-    before = snapshots[resolved.index(pour)]
-    assert unmet(before, pour) is None
-    models = tuple((n, "hot_plate" if n == "plate" else m) for n, m in before.model_names)
-    assert "cannot be poured out" in unmet(dataclasses.replace(before, model_names=models), pour)
+    layout, resolved, snapshots = _resolved(_boiled_and_drained())
+    add = _task(resolved, 1, "add")
+    before = snapshots[resolved.index(add)]
+    assert unmet(before, add) is None
+    source = add.sources[0]
+    models = tuple((n, "hot_plate" if n == source else m) for n, m in before.model_names)
+    assert "cannot be poured out: no way to empty it" in unmet(dataclasses.replace(before, model_names=models), add)
 
 
 def test_the_emptying_table_agrees_with_the_models_frames():
-    """A container emptied over its spout has a spout frame; one slid off has none (so none is poured over it)."""
+    """A container emptied over its spout has a spout frame; one slid off or not poured from has none."""
     rows = planning_table("emptying.tsv")
-    assert {r["way"] for r in rows} == {"spout", "slide"}
+    assert {r["way"] for r in rows} <= {"spout", "slide", "none"}
     for row in rows:
         text = (SDF_DIR / f"{row['model']}.sdf").read_text(encoding="utf-8")
         has_spout = re.search(r'<frame name="spout"', text) is not None
         assert has_spout == (row["way"] == "spout"), row["model"]
-    assert emptying_way("plate") == "slide" and emptying_way("hot_plate") is None
+    assert emptying_way("pot") == "spout" and emptying_way("plate") is None and emptying_way("hot_plate") is None
 
 
 def test_the_procedure_sets_the_bowl_a_skim_or_a_drain_uses_beyond_its_target():

@@ -196,8 +196,8 @@ def _read_planning_table(path: str, columns: tuple[str, ...]) -> tuple[dict[str,
             except re.error as error:
                 raise VocabularyError(f"pattern {row['pattern']!r} is not a regular expression: {error}",
                                       path=path, line=number, code="E225") from None
-        if "way" in row and row["way"] not in ("spout", "slide"):  # emptying.tsv (planning/emptying.py WAYS)
-            raise VocabularyError(f"way must be spout or slide in {line!r}", path=path, line=number, code="E225")
+        if "way" in row and row["way"] not in ("spout", "slide", "none"):  # emptying.tsv (planning/emptying.py WAYS)
+            raise VocabularyError(f"way must be spout, slide or none in {line!r}", path=path, line=number, code="E225")
         if "portion" in row:
             if row["portion"] not in PORTIONS or row["side"] not in PORTION_SIDES:
                 raise VocabularyError(f"side must be {' or '.join(PORTION_SIDES)} and portion {' or '.join(PORTIONS)}"

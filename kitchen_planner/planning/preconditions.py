@@ -126,13 +126,12 @@ def _moving(database, task):
         if not database.object(source).contents:
             return f"{_label(database, source)} is empty: nothing to {task.operation}"
     if task.tool is None:  # each source is picked and emptied over the target (vocab/planning/emptying.tsv)
-        from kitchen_planner.planning.emptying import emptying_way
+        from kitchen_planner.planning.emptying import emptying_way, why_not_poured
 
         for source in task.sources:
             model = database.model_of(source)
             if model and emptying_way(model) is None:
-                return (f"{_label(database, source)} ({model}) cannot be poured out: no way to empty it in "
-                        "vocab/planning/emptying.tsv")
+                return f"{_label(database, source)} cannot be poured out: {why_not_poured(model)}"
     reason = _accepts(database, task)
     if reason:
         return reason
