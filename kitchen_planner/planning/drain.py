@@ -96,8 +96,11 @@ def resolve_drain(resolver) -> ResolvedTask:
     if colander is None or stand is None:
         return persons(f"needs a colander ({row['colander']}) standing in a bowl ({row['stand']}) and the kitchen "
                        "has none")
-    resolver.filled.append(f"poured from {pot.name} into {colander.name} (standing in {stand.name})")
     solids = tuple(f for f in pot.contents if resolver.is_solid(f))
+    if not solids:  # nothing the robot would leave in the colander: as a person's (the food may be elsewhere)
+        return persons(f"finds no solid food in {pot.name} to pour out into {colander.name} "
+                       f"(only {', '.join(pot.contents) or 'nothing'})")
+    resolver.filled.append(f"poured from {pot.name} into {colander.name} (standing in {stand.name})")
     drained = tuple((pot.name, f) for f in pot.contents if f not in solids)
     heater = db.heater_for(pot.name)
     from kitchen_planner.planning.preconditions import HEAT_ON
