@@ -937,7 +937,9 @@ def test_food_taken_out_before_is_not_taken_out_again_and_goes_back_into_the_pan
     assert aside.executable and aside.target == "plate"
     assert tomato.executable and tomato.target == "frying_pan", tomato.reason
     assert not again.executable and "out already" in again.reason
-    assert back.executable and back.sources == ("plate",) and back.target == "frying_pan", back.reason
+    # 戻し入れる from the plate: refused with the reason, the plate is not poured from (vocab/planning/emptying.tsv:
+    # no spout, no grasp the verifier accepts; planned, it failed with E605), never put into the plate's place
+    assert not back.executable and "plate (皿) cannot be poured out" in back.reason, back
     assert off.executable and off.target == "frying_pan"
 
 
