@@ -119,6 +119,9 @@ DURING_COOKING = "a person must do it during cooking, not before starting"
 
 #: ``last_operation`` of a container that a prerequisite filled (a person, before cooking).
 PREPARED = "prepared"
+#: ``last_operation`` of an ingredient's container that cooked food was put back into by a person (drained into a
+#: colander, taken into cold water): the food waits there cooked, so a task on it is done during cooking.
+WAITING = "drain"
 
 #: The planning tables (vocab/planning/*.tsv): their columns, each row with an example and its source.
 PLANNING_TABLES = {
@@ -622,6 +625,11 @@ class ObjectDatabase:
     liquid_after: tuple[tuple[int, int], ...] = ()  # (step, index) of servings whose liquid is poured after them
     grouped_entries: tuple[tuple[str, str, tuple[str, ...]], ...] = ()  # (kitchen name, listed name, groups) of the
     # lines of a name listed in several groups (listed_entries)
+    product_words: tuple[tuple[tuple[int, int], tuple[str, ...]], ...] = ()  # ((step, index), the words naming a
+    # food the list does not, 生地 or ハンバーグ, that the task moves)
+    products: tuple[tuple[str, str], ...] = ()  # (such a word, the container a task last moved the food it names to)
+    noted_entries: tuple[tuple[str, str, tuple[str, ...]], ...] = ()  # (kitchen name, listed name, groups) of the
+    # lines listing again, with a note, a food listed plainly too (水 and 水（片栗粉用）)
 
     # ---------------------------------------------------------------- building
 
@@ -674,7 +682,10 @@ class ObjectDatabase:
                        collective=_collective_tasks(analysis), parallel_steps=_parallel_steps(analysis),
                        unlisted=tuple(n for n in names if n not in {e for e, _, _ in entries}),
                        grouped_entries=tuple(e for e in entries if sum(1 for o in entries if o[1] == e[1]) > 1),
+                       noted_entries=tuple(e for e in entries if e[1] != _without_notes(e[1])
+                                           and any(o[1] == _without_notes(e[1]) for o in entries)),
                        liquid_after=_liquid_poured_after(analysis),
+                       product_words=_product_words(analysis, tuple(name for name, _, _ in entries)),
                        upcoming=_upcoming_heater_operations(analysis), container_refs=_container_refs(analysis),
                        stirred_first=_stirred_then_put_in(analysis),
                        covered_later=tuple((n, index) for n, index, _ in _indexed_tasks(analysis)
@@ -793,12 +804,17 @@ class ObjectDatabase:
             return word
         return _listed_name(word, names) or word
 
-    def ingredient_of(self, code) -> str:
+    def ingredient_of(self, code, task_words: Iterable[str] = ()) -> str:
         """The ingredient a food code names: :meth:`ingredient_named`, except that a code written as a group's mark
         (「Bを加える」: surface ``B``) names that group's line of an ingredient listed in several groups (酒 in 【A】
-        and 【B】: ``酒（B）``, :func:`listed_entries`), and a word listed only as the first part of an の-phrase names
-        that line (ぶり for ``ぶりのあら``, the one listed name so written)."""
+        and 【B】: ``酒（B）``, :func:`listed_entries`), a word listed again with a note (水 and ``水（黒みつ用）``) names
+        the noted line when written as that line's group mark or when the task names the food of its note
+        (:meth:`noted_line`), and a word listed only as the first part of an の-phrase names that line (ぶり for
+        ``ぶりのあら``, the one listed name so written)."""
         name = self.ingredient_named(code.word)
+        noted = self.noted_line(name, code.surface, task_words)
+        if noted is not None:
+            return noted
         names = tuple(n for n, _ in self.ingredient_codes)
         if name not in names and code.surface:
             phrased = [n for n in names for form in dict.fromkeys((code.surface, code.word))
@@ -809,6 +825,23 @@ class ObjectDatabase:
             if code.surface in groups and (listed == name or _without_notes(listed) == _without_notes(name)):
                 return entry
         return name
+
+    def noted_line(self, name: str, surface: str, task_words: Iterable[str]) -> str | None:
+        """The other listed line of the food ``name`` written with a note (水 and ``水（片栗粉用）``, ``水（黒みつ用）``):
+        the one line in the group the code's ``surface`` marks (「Aを入れ」 with 【A】 黒砂糖, 水（黒みつ用）), else the
+        one line whose note names a food the task also names (``task_words``: 「片栗粉を水で溶く」: 水（片栗粉用）),
+        else None (the plain line)."""
+        base = _without_notes(name)
+        lines = [(entry, groups) for entry, listed, groups in self.noted_entries
+                 if entry != name and _without_notes(listed) == base]
+        if not lines:
+            return None
+        in_group = [entry for entry, groups in lines if surface and surface in groups]
+        if len(in_group) == 1:
+            return in_group[0]
+        words = {w for w in task_words if w and w != base}
+        for_food = [entry for entry, _ in lines if _note_food(entry) in words]
+        return for_food[0] if len(for_food) == 1 else None
 
     def step_result(self, step: int) -> str | None:
         for n, name in self.step_results:
@@ -944,7 +977,7 @@ class ObjectDatabase:
                 obj = database.object(container)
                 database = database._replace_object(container, contents=tuple(f for f in obj.contents if f != liquid))
             for container, food, home in getattr(resolved, "out", ()):  # drained into a colander: it waits at home
-                database = database.move_contents((container,), home, (food,), "drain")
+                database = database.move_contents((container,), home, (food,), WAITING)
             if getattr(resolved, "out", ()):
                 database = replace(database, drained_out=(resolved.step, resolved.index,
                                                           tuple((food, home) for _, food, home in resolved.out)))
@@ -965,6 +998,10 @@ class ObjectDatabase:
             database = database.move_contents(resolved.sources, resolved.target, resolved.foods, op, parts_of(resolved))
         if op in MOVING_OPERATIONS or op in TRANSFER_OPERATIONS or op in SEASONING_OPERATIONS:
             database = database.move_contents(resolved.sources, resolved.target, resolved.foods, op, parts_of(resolved))
+            words = dict(self.product_words).get((resolved.step, resolved.index), ())
+            if words and resolved.target is not None:  # 「ハンバーグを器に盛る」: ハンバーグ now names the food on the plate
+                database = replace(database, products=tuple(p for p in database.products if p[0] not in words)
+                                   + tuple((word, resolved.target) for word in words))
             if resolved.tool:
                 database = database.mark(resolved.tool, op)
             database = database.with_current(resolved.target, resolved.step)
@@ -1008,6 +1045,22 @@ class ObjectDatabase:
         return replace(database, step_results=results,
                        prerequisites=self.prerequisites + ((resolved.step, resolved.index, resolved.reason),),
                        prerequisite_pairs=self.prerequisite_pairs + (pairs,))
+
+
+def _product_words(analysis: RecipeAnalysis, names: tuple[str, ...]) -> tuple[tuple[tuple[int, int], tuple[str, ...]], ...]:
+    """((step, index), words) of the tasks moving a food by a word the ingredient list does not name (ハンバーグ, タネ:
+    an F code, not a step reference, not a part, kind or whole of a listed food, not the task's target)."""
+    found = []
+    for n, index, task in _indexed_tasks(analysis):
+        if task.operation not in MOVING_OPERATIONS | TRANSFER_OPERATIONS:
+            continue
+        words = tuple(dict.fromkeys(
+            c.word for c in task.of_type(CodeType.F) if c.role != Role.TARGET and c.ref is None
+            and not c.word.startswith("@") and c.word not in names and _listed_name(c.word, names) is None
+            and whole_of(c.word) is None and content_part(c.word) is None and not category_groups(c.word)))
+        if words:
+            found.append(((n, index), words))
+    return tuple(found)
 
 
 def listed_entries(analysis: RecipeAnalysis) -> tuple[tuple[str, str, tuple[str, ...]], ...]:
@@ -1287,7 +1340,8 @@ class _Resolver:
                 for food in self.db.object(container).contents or (code.word,):
                     pairs.append((food, container))
                 continue
-            word = self.db.ingredient_of(code)
+            word = self.db.ingredient_of(code, [w for c in self.task.of_type(CodeType.A, CodeType.F) if c is not code
+                                                for w in (c.word, c.surface)])
             if word != code.word:
                 self.filled.append(f"{code.word} = {word} (the ingredient list's name)")
             if word in self.db.missing_ingredients:
@@ -1320,7 +1374,13 @@ class _Resolver:
                 self.filled.append(f"{code.word} = the {part} part of {found[0][1]}")
                 pairs.extend(found)
                 continue
-            # an intermediate product (生地): the current mixture (the latest other one when that is the target)
+            # an intermediate product (生地): where a task moved the food this word named (ハンバーグ served), else the
+            # current mixture (the latest other one when that is the target)
+            moved_to = dict(self.db.products).get(code.word)
+            if moved_to is not None and moved_to != avoid and self.db.object(moved_to).contents:
+                self.filled.append(f"{code.word} = contents of {moved_to} (where it was put)")
+                pairs.extend((food, moved_to) for food in self.db.object(moved_to).contents)
+                continue
             container = self.db.current_container
             if avoid is not None and container == avoid:
                 container = self.db.latest_mixture(exclude=avoid)
@@ -1528,6 +1588,12 @@ class _Resolver:
                      if food_in(self.db, f, s) or (holder := self.db.holding(f)) is not None]
             if pairs:
                 self.filled.append("foods = those of the step's previous preparation")
+        drained = self.db.drained_out
+        if not reason and not pairs and drained is not None and drained[0] == self.step:
+            # 「冷水にとって冷まし、水気を絞る」: the food a person took out of the pot earlier in the step, where it waits
+            pairs = [(f, home) for f, home in drained[2] if food_in(self.db, f, home)]
+            if pairs:
+                self.filled.append("foods = " + ", ".join(f for f, _ in pairs) + " (taken out earlier in the step)")
         if not reason and not pairs and self.db.current_container is not None \
                 and self.db.object(self.db.current_container).role != "ingredient_bowl" \
                 and self.db.object(self.db.current_container).contents:
@@ -1536,7 +1602,8 @@ class _Resolver:
             self.filled.append(f"foods = contents of {current} (current container)")
         if reason or not pairs:
             return self.fail(f"{no_motion}; {reason or 'it names no food'}")
-        cooking = sorted({s for _, s in pairs if self.db.object(s).role != "ingredient_bowl"})
+        cooking = sorted({s for _, s in pairs if self.db.object(s).role != "ingredient_bowl"
+                          or self.db.object(s).last_operation == WAITING})  # cooked food waiting in its container
         if cooking:
             # it cannot be done before starting (its food is cooked or mixed by then): a person does it during
             # cooking, so the robot's plan skips it with this reason rather than listing it as mise-en-place
@@ -1780,6 +1847,31 @@ class _Resolver:
                             tool=tool.name if tool else None, heat=self.heat(self._heater_name(target_name)),
                             heater=self._heater_name(target_name), duration_s=self.duration(),
                             modifiers=self.modifiers(), filled=tuple(self.filled))
+
+    def waiting_for_the_pan(self, destination) -> str | None:
+        """For a transfer naming no food whose verb puts food into the cookware in use (並べる: transfer_senses.tsv
+        ``into``), when that is on a heater holding no solid food (only the oil it heats): the latest mixture made
+        on no heater that still holds food (the patties shaped in the bowl), else None."""
+        current = self.db.current_container
+        if transfer_sense(_verb(self.task)) != "into" or current is None or self.db.heater_for(current) is None \
+                or (destination is not None and destination.name != current) \
+                or any(self.is_solid(f) for f in self.db.object(current).contents):
+            return None
+        mixture = self.db.latest_mixture(exclude=current)
+        if mixture is None or self.db.heater_for(mixture) is not None:
+            return None
+        return mixture
+
+    def prepared_just_before(self) -> list[tuple[str, str]]:
+        """(food, container) of the foods the latest preparation left in their ingredient containers, when it is of
+        this step or the robot has put nothing anywhere yet (「鶏むね肉は皮を取り除く。…耐熱皿にのせ」), else []."""
+        db = self.db
+        if not db.prerequisites or not db.prerequisite_pairs or not db.prerequisite_pairs[-1]:
+            return []
+        if db.prerequisites[-1][0] != self.step and db.current_container is not None:
+            return []
+        return [(f, s) for f, s in db.prerequisite_pairs[-1]
+                if food_in(db, f, s) and db.object(s).role == "ingredient_bowl"]
 
     def forget_current_guess(self, target_name: str) -> None:
         """Take back the resolution log's guess that ``target_name``, the container in use, is the target."""
@@ -2075,6 +2167,10 @@ class _Resolver:
                 pairs = moved
                 self.filled.append(f"destination = {destination.name} (holds "
                                    f"{', '.join(f for f, s in onto if s == destination.name)})")
+        if destination is None:
+            taken = self.taken_into_liquid()
+            if taken is not None:
+                return taken
         current = self.db.current_container
         if pairs and transfer_sense(_verb(self.task)) == "into" and current is not None \
                 and all(s == current for _, s in pairs) and (destination is None or destination.name == current):
@@ -2100,6 +2196,19 @@ class _Resolver:
             pairs = list(drained)
             source = pairs[0][1]
             self.filled.append("food = " + ", ".join(f for f, _ in pairs) + " (drained just before)")
+        elif prepared := self.prepared_just_before():
+            # 「豆腐はキッチンペーパーで包み、耐熱皿にのせ」, 「鶏肉は…切って、そのまま上にのせる」: the food a person has just
+            # prepared, not the food on the heater
+            pairs = prepared
+            source = pairs[0][1]
+            self.filled.append("food = " + ", ".join(f for f, _ in pairs) + " (the step's previous preparation)")
+        elif (waiting := self.waiting_for_the_pan(destination)) is not None:
+            # 「フライパンに油を熱して並べる」: the pan holds only what it was heated with (oil); what goes in is the
+            # mixture made before (the patties), not the oil onto the plate
+            pairs = [(f, waiting) for f in self.db.object(waiting).contents]
+            source = waiting
+            self.filled.append(f"food = contents of {waiting} (the mixture made before; "
+                               f"{self.db.current_container} holds no solid food)")
         else:
             source, reason = self.food_on_heater()
             if reason:
@@ -2166,6 +2275,34 @@ class _Resolver:
                             modifiers=self.modifiers(), filled=tuple(self.filled))
 
 
+    def taken_into_liquid(self) -> ResolvedTask | None:
+        """「茹でて冷水にとる」: a transfer onto a liquid still in its ingredient container (冷水, 氷水: an A-coded food
+        the task names as its target) takes the food cooking in cookware on a heater out into that container.  An
+        ingredient's container accepts no food from the robot (preconditions.ACCEPTING_ROLES), so a person does it
+        during cooking; the tracked state has the solid food waiting in the liquid's container (the next tasks work
+        it there), the cookware keeping the rest.  None when the task names no such liquid."""
+        onto, moved, _, reason = self.foods_put_on()
+        liquids = [(f, s) for f, s in onto if (f, s) not in moved and self.db.is_a_coded(f)
+                   and self.db.object(s).role == "ingredient_bowl"]
+        if reason or len({s for _, s in liquids}) != 1:
+            return None
+        into = liquids[0][1]
+        cooking = [(f, s) for f, s in moved if self.db.object(s).role != "ingredient_bowl"]
+        if not cooking and not moved:
+            source, _ = self.food_on_heater()
+            cooking = [(f, source) for f in self.db.object(source).contents] if source is not None else []
+        cooking = [(f, s) for f, s in cooking if self.db.heater_for(s) is not None and self.is_solid(f)]
+        if not cooking:
+            return None
+        out = tuple((s, f, into) for f, s in cooking)
+        foods = ", ".join(f for f, _ in cooking)
+        reason = (f"{self.task.operation} of {foods} out of {', '.join(dict.fromkeys(s for _, s in cooking))} into "
+                  f"{liquids[0][0]} (in {into}): an ingredient's container accepts no food from the robot, so a person "
+                  f"does it: {DURING_COOKING}")
+        return DrainedTask(self.step, self.index, self.task.operation, executable=False, reason=reason,
+                           modifiers=self.modifiers(), filled=tuple(self.filled), out=out)
+
+
 @functools.lru_cache(maxsize=1)
 def _food_part_words() -> frozenset[str]:
     """Parts of a food a step names alone (軸, かさ, 身: vocab/phrases/food_parts.tsv)."""
@@ -2181,6 +2318,12 @@ _NAME_NOTE = re.compile(r"[（(［\[【][^）)］\]】]*[）)］\]】]")
 def _without_notes(name: str) -> str:
     """An ingredient's listed name without its bracketed notes (牛すね肉（カレー・シチュー用）: 牛すね肉)."""
     return _NAME_NOTE.sub("", name).strip() or name
+
+
+def _note_food(name: str) -> str | None:
+    """The food a listed name's note says the line is for (水（片栗粉用）: 片栗粉; 水（黒みつ用）: 黒みつ), else None."""
+    match = re.search(r"[（(]([^（()）]+?)用[）)]", name)
+    return match.group(1) if match else None
 
 
 def _voiced(character: str) -> str:

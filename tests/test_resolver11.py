@@ -1,0 +1,193 @@
+"""Session 11: tasks the resolver skipped for a wrong reason or resolved to nonsense (issue 10), each rule with the
+case it must still refuse (docs/resolver-skips-session11.md)."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+from kitchen_planner.planning.kitchen import compose_kitchen
+from kitchen_planner.planning.objects import DURING_COOKING, ObjectDatabase, is_prerequisite, resolve_recipe
+from kitchen_planner.types import Code, CodeType, Role
+from planning_cases import analysis
+
+
+def resolve(recipe, layout=None):
+    layout = layout if layout is not None else compose_kitchen(recipe, validate=False).layout
+    return resolve_recipe(ObjectDatabase.from_layout(layout, recipe), recipe)
+
+
+def with_code(recipe, step: int, task: int, code: int, **changes):
+    """``recipe`` with one code changed (its role: a に complement, or its surface: a group's mark)."""
+    steps = list(recipe.steps)
+    sentence = steps[step - 1].sentences[0]
+    tasks = list(sentence.tasks)
+    codes = list(tasks[task].codes)
+    codes[code] = replace(codes[code], **changes)
+    tasks[task] = replace(tasks[task], codes=tuple(codes))
+    steps[step - 1] = replace(steps[step - 1], sentences=(replace(sentence, tasks=tuple(tasks)),))
+    return replace(recipe, steps=tuple(steps))
+
+
+def with_verb(recipe, step: int, task: int, verb: str):
+    """``recipe`` with one task's V headword set (並べる: transfer_senses.tsv ``into``)."""
+    steps = list(recipe.steps)
+    sentence = steps[step - 1].sentences[0]
+    tasks = list(sentence.tasks)
+    tasks[task] = replace(tasks[task], verb=Code(type=CodeType.V, id=-1, word=verb, surface=verb))
+    steps[step - 1] = replace(steps[step - 1], sentences=(replace(sentence, tasks=tuple(tasks)),))
+    return replace(recipe, steps=tuple(steps))
+
+
+def with_groups(recipe, groups: dict[str, tuple[str, ...]]):
+    """``recipe`` with ingredient lines put in groups (【A】 黒砂糖, 水（黒みつ用）)."""
+    ingredients = tuple(replace(i, groups=groups.get(i.name, ())) for i in recipe.recipe.ingredients)
+    return replace(recipe, recipe=replace(recipe.recipe, ingredients=ingredients))
+
+
+# ------------------------------------------------------------------ a food listed again with a note
+
+
+def test_water_with_the_food_it_dissolves_is_the_line_noted_for_that_food():
+    """「片栗粉を水で溶く」 with 水 and 水（片栗粉用） listed: the water for the starch, not the soup's water already in the
+    pot (which put the starch into the soup)."""
+    recipe = analysis("r", ["鶏ささみ", "水", "片栗粉", "水（片栗粉用）"], [
+        [["add", "A:水", "E:鍋"], ["boil"], ["add", "F:鶏ささみ"]],
+        [["mix", "F:片栗粉", "A:水"], ["pour"]]])
+    resolved, snapshots = resolve(recipe)
+    mix, pour = resolved[-2:]
+    assert mix.executable, mix.reason
+    assert mix.target != "pot" and "水（片栗粉用）" in snapshots[-3].object(mix.target).contents + mix.foods
+    assert pour.executable, pour.reason
+    assert pour.target == "pot" and {"片栗粉", "水（片栗粉用）"} <= set(pour.foods)
+
+
+def test_a_group_mark_names_the_noted_line_in_that_group():
+    """「小鍋にAを入れる」 with 【A】 黒砂糖, 水（黒みつ用） and a plain 水 listed before: A's water."""
+    recipe = analysis("r", ["粉寒天", "水", "黒砂糖", "水（黒みつ用）"], [
+        [["add", "A:水", "F:粉寒天", "E:鍋"]],
+        [["add", "A:黒砂糖", "A:水"]]])
+    recipe = with_groups(with_code(recipe, 2, 0, 1, surface="A"), {"黒砂糖": ("A",), "水（黒みつ用）": ("A",)})
+    resolved, _ = resolve(recipe)
+    assert resolved[-1].executable, resolved[-1].reason
+    assert set(resolved[-1].foods) == {"黒砂糖", "水（黒みつ用）"}
+
+
+def test_the_plain_line_stays_when_the_task_names_no_food_of_a_note():
+    """「鍋に水を入れる」 with 水 and 水（片栗粉用） listed: the plain water."""
+    recipe = analysis("r", ["水", "片栗粉", "水（片栗粉用）"], [[["add", "A:水", "E:鍋"]]])
+    (add,), _ = resolve(recipe)
+    assert add.executable and add.foods == ("水",)
+
+
+# ------------------------------------------------------------------ cooked food taken into cold water
+
+
+def _cold_water_recipe(more=()):
+    recipe = analysis("r", ["さやいんげん", "冷水", "しょうゆ"], [
+        [["cut", "F:さやいんげん"], ["parboil", "E:鍋"], ["transfer", "A:冷水"], *more],
+        [["add", "A:しょうゆ", "E:鍋"], ["boil"]],
+        [["sprinkle", "F:さやいんげん"]]])
+    return with_code(recipe, 1, 2, 0, role=Role.TARGET)
+
+
+def test_food_taken_into_cold_water_leaves_the_pot_and_waits_there():
+    """「茹でて冷水にとる」: the beans go out of the pot into the cold water's container (a person's task: an
+    ingredient's container accepts no food from the robot), not the cold water into the pot."""
+    resolved, snapshots = resolve(_cold_water_recipe())
+    take = resolved[2]
+    assert not take.executable and not is_prerequisite(take) and DURING_COOKING in take.reason
+    after = snapshots[3]
+    assert "さやいんげん" not in after.object("pot").contents and "冷水" not in after.object("pot").contents
+    assert "さやいんげん" in after.holding("冷水").contents
+    sprinkle = resolved[-1]
+    assert sprinkle.executable and sprinkle.sources == (after.holding("冷水").name,) and sprinkle.target == "pot"
+
+
+def test_food_waiting_in_the_cold_water_is_worked_during_cooking_not_before_starting():
+    """「冷水にとって水気を絞る」: the squeeze acts on the cooked beans where they wait: a person's task during cooking,
+    never a mise-en-place line."""
+    resolved, snapshots = resolve(_cold_water_recipe(more=(["drain"],)))
+    squeeze = resolved[3]
+    waiting = snapshots[3].holding("さやいんげん").name
+    assert snapshots[3].object(waiting).role == "ingredient_bowl"  # out of the pot, in the cold water's container
+    assert not is_prerequisite(squeeze) and DURING_COOKING in squeeze.reason and waiting in squeeze.reason
+
+
+def test_a_transfer_onto_cold_water_with_nothing_cooking_is_not_a_take_out():
+    """Nothing is in cookware on a heater: the rule does not apply (the old resolution stands)."""
+    recipe = with_code(analysis("r", ["さやいんげん", "冷水"], [[["transfer", "A:冷水"]]]), 1, 0, 0, role=Role.TARGET)
+    (take,), _ = resolve(recipe)
+    assert "out of" not in take.reason
+
+
+# ------------------------------------------------------------------ a transfer naming no food after a preparation
+
+
+def test_a_transfer_naming_no_food_moves_the_food_just_prepared():
+    """「豆腐はキッチンペーパーで包み、耐熱皿にのせ」: the tofu, not "no food is on a heater"."""
+    recipe = analysis("r", ["豆腐"], [[["wrap", "F:豆腐"], ["transfer", "U:耐熱容器"]]])
+    (wrap, put), _ = resolve(recipe)
+    assert is_prerequisite(wrap)
+    assert put.executable, put.reason
+    assert put.foods == ("豆腐",) and put.target == "heatproof_dish"
+
+
+def test_a_transfer_naming_no_food_after_cooking_still_takes_the_food_on_the_heater():
+    """A preparation of an earlier step, with the pan cooking since: the pan's food is served, not the prepared one."""
+    recipe = analysis("r", ["玉ねぎ", "パセリ"], [
+        [["cut", "F:パセリ"]],
+        [["add", "F:玉ねぎ", "E:フライパン"], ["stir_fry"]],
+        [["transfer", "U:皿"]]])
+    resolved, _ = resolve(recipe)
+    serve = resolved[-1]
+    assert serve.executable and serve.sources == ("frying_pan",) and "パセリ" not in serve.foods
+
+
+# ------------------------------------------------------------------ 並べる into the pan heated with oil
+
+
+def test_arranging_naming_no_food_in_a_pan_holding_only_oil_puts_the_mixture_in():
+    """「フライパンに油を熱して並べ、焼く」: the patties mixed in the bowl go into the pan, not the oil onto the plate."""
+    recipe = analysis("r", ["ひき肉", "玉ねぎ", "植物油"], [
+        [["add", "F:ひき肉", "F:玉ねぎ", "U:ボウル"], ["mix"]],
+        [["heat", "E:フライパン", "A:植物油"], ["transfer"], ["bake"]]])
+    resolved, _ = resolve(with_verb(recipe, 2, 1, "並べる"))
+    arrange, bake = resolved[-2:]
+    assert arrange.executable, arrange.reason
+    assert arrange.sources == ("mixing_bowl",) and arrange.target == "frying_pan" and "ひき肉" in arrange.foods
+    assert bake.executable and bake.target == "frying_pan"
+
+
+def test_arranging_in_a_pan_already_holding_food_is_not_redirected():
+    """The pan holds the onions stir-fried: 並べる naming no food is not given the bowl's mixture."""
+    recipe = analysis("r", ["ひき肉", "玉ねぎ"], [
+        [["add", "F:ひき肉", "U:ボウル"], ["mix"]],
+        [["add", "F:玉ねぎ", "E:フライパン"], ["stir_fry"], ["transfer"]]])
+    resolved, _ = resolve(with_verb(recipe, 2, 2, "並べる"))
+    assert "mixing_bowl" not in resolved[-1].sources
+
+
+# ------------------------------------------------------------------ a name for a food the list does not name
+
+
+def test_a_dish_named_again_is_where_the_task_naming_it_put_it():
+    """「ハンバーグを器に盛り、同じフライパンにAを入れて煮立てる。ハンバーグに大根おろしをのせ」: ハンバーグ is on the
+    plate now, not the sauce in the pan."""
+    recipe = analysis("r", ["ひき肉", "大根おろし", "しょうゆ"], [
+        [["add", "F:ひき肉", "E:フライパン"], ["bake"]],
+        [["transfer", "F:ハンバーグ", "U:皿"], ["add", "A:しょうゆ", "E:フライパン"], ["boil"]],
+        [["transfer", "F:ハンバーグ", "F:大根おろし"]]])
+    recipe = with_code(recipe, 3, 0, 0, role=Role.TARGET)
+    resolved, _ = resolve(recipe)
+    top = resolved[-1]
+    assert top.executable, top.reason
+    assert top.foods == ("大根おろし",) and top.target == "plate"
+
+
+def test_a_name_never_moved_before_is_still_the_current_mixture():
+    """生地 with no task moving it before: the mixture in use, as before."""
+    recipe = analysis("r", ["薄力粉", "牛乳"], [
+        [["add", "F:薄力粉", "F:牛乳", "U:ボウル"], ["mix"]],
+        [["pour", "F:生地", "E:フライパン"]]])
+    resolved, _ = resolve(recipe)
+    assert resolved[-1].executable and resolved[-1].sources == ("mixing_bowl",)
