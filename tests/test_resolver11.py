@@ -191,3 +191,78 @@ def test_a_name_never_moved_before_is_still_the_current_mixture():
         [["pour", "F:生地", "E:フライパン"]]])
     resolved, _ = resolve(recipe)
     assert resolved[-1].executable and resolved[-1].sources == ("mixing_bowl",)
+
+
+# ------------------------------------------------------------------ beaten in its container, then put where named
+
+
+def test_an_egg_beaten_then_put_into_a_named_container_is_beaten_in_its_own():
+    """「卵をよく溶いて、マグに入れる」 after oil went into the mug: the egg is beaten where it is, then put in, not
+    beaten in the mug with the oil and the add refused."""
+    recipe = analysis("r", ["サラダ油", "卵", "牛乳"], [
+        [["add", "A:サラダ油", "U:マグカップ"]],
+        [["mix", "F:卵"], ["add", "U:マグカップ"]]])
+    resolved, _ = resolve(recipe)
+    mix, add = resolved[-2:]
+    assert mix.executable and mix.target != "mug"
+    assert add.executable, add.reason
+    assert add.foods == ("卵",) and add.target == "mug"
+
+
+def test_a_mix_naming_no_food_before_a_put_in_naming_a_container_mixes_where_it_is():
+    """「よく混ぜてから鍋に入れる」 naming no food: the rule needs the mix to name its foods; the mix works the bowl in use."""
+    recipe = analysis("r", ["卵", "牛乳"], [
+        [["add", "F:卵", "F:牛乳", "U:ボウル"]],
+        [["mix"], ["add", "E:鍋"]]])
+    resolved, _ = resolve(recipe)
+    mix = resolved[-2]
+    assert mix.executable and mix.target == "mixing_bowl"
+
+
+# ------------------------------------------------------------------ 水溶き片栗粉 mixed in its own container
+
+
+def test_starch_dissolved_in_its_container_is_that_mixture_later():
+    """「片栗粉は水で溶いておく…水溶き片栗粉を加える」 with 片栗粉 and 水 listed (水溶き片栗粉 not): the starch and its
+    water, not the pot's contents (food_wholes.tsv 水溶き片栗粉 -> 片栗粉)."""
+    recipe = analysis("r", ["だし", "片栗粉", "水"], [
+        [["mix", "F:片栗粉", "A:水"]],
+        [["add", "A:だし", "E:鍋"], ["boil"]],
+        [["add", "F:水溶き片栗粉"]]])
+    resolved, _ = resolve(recipe)
+    add = resolved[-1]
+    assert add.executable, add.reason
+    assert set(add.foods) == {"片栗粉", "水"} and add.target == "pot"
+
+
+# ------------------------------------------------------------------ the closed appliance in use
+
+
+def _rice_cooker_recipe():
+    return analysis("r", ["米", "しょうゆ", "水", "鶏肉", "バター"], [
+        [["add", "F:米", "E:炊飯器"], ["add", "A:しょうゆ"], ["pour", "A:水"]],
+        [["cut", "F:鶏肉"], ["transfer"]],
+        [["simmer"]],
+        [["add", "A:バター"], ["mix"], ["transfer", "U:皿"]]])
+
+
+def test_tasks_after_food_went_into_the_rice_cooker_are_done_in_it_by_a_person():
+    """「炊飯器に米を入れ、しょうゆを加え、水を注ぐ…鶏肉を切ってのせる…炊く」: every task naming no other container is
+    in the rice cooker (a person's: mise-en-place while the food is raw), never put into the kitchen's bowl or pot;
+    after it cooked, the butter, the stir and the serving are a person's during cooking."""
+    resolved, _ = resolve(_rice_cooker_recipe())
+    assert not any(t.executable for t in resolved), [(t.operation, t.target) for t in resolved if t.executable]
+    assert all(is_prerequisite(t) for t in resolved[:6]), [t.reason for t in resolved[:6]]
+    assert all("炊飯器" in t.reason for t in resolved[:6] if t.operation != "cut")
+    after = resolved[6:]
+    assert all(not is_prerequisite(t) and DURING_COOKING in t.reason and "炊飯器" in t.reason for t in after)
+
+
+def test_a_task_naming_cookware_after_the_rice_cooker_is_the_robot_s_again():
+    """「炊飯器に米を入れて炊く。フライパンにバターを入れ」: the frying pan is named; the robot does it."""
+    recipe = analysis("r", ["米", "バター"], [
+        [["add", "F:米", "E:炊飯器"], ["simmer"]],
+        [["add", "A:バター", "E:フライパン"], ["heat"]]])
+    resolved, _ = resolve(recipe)
+    assert resolved[2].executable and resolved[2].target == "frying_pan"
+    assert resolved[3].executable and resolved[3].target == "frying_pan"

@@ -309,15 +309,18 @@ def _seasonings_put_in_twice(analysis: RecipeAnalysis, ingredient_of) -> tuple[s
 
 def _stirred_then_put_in(analysis: RecipeAnalysis) -> tuple[tuple[int, int], ...]:
     """(step, task index) of each mix followed in its sentence by an add or pour naming no food and no container
-    (「水溶き片栗粉をもう一度混ぜてから回し入れる」, 「Aを混ぜてから加える」): what is mixed is stirred where it is, then
-    put in by that next task."""
+    (「水溶き片栗粉をもう一度混ぜてから回し入れる」, 「Aを混ぜてから加える」), or naming only a container after a mix that
+    names its foods (「卵をよく溶いて、マグに入れる」): what is mixed is stirred where it is, then put in by that next
+    task."""
     found = []
     for n, first, sentence in _kept_sentences(analysis):
         tasks = sentence.tasks
         for k in range(len(tasks) - 1):
             later = tasks[k + 1]
+            # 「卵をよく溶いて、半分だけマグに入れる」: a mix naming its foods, then a put-in naming only where
             if tasks[k].operation == "mix" and later.operation in MOVING_OPERATIONS \
-                    and not later.of_type(CodeType.A, CodeType.F, CodeType.E, CodeType.U):
+                    and not later.of_type(CodeType.A, CodeType.F) \
+                    and (not later.of_type(CodeType.E, CodeType.U) or tasks[k].of_type(CodeType.A, CodeType.F)):
                 found.append((n, first + k))
     return tuple(found)
 
@@ -542,6 +545,23 @@ class PrerequisiteTask(ResolvedTask):
     """
 
 
+@dataclass(frozen=True)
+class InApplianceTask(ResolvedTask):
+    """A person's task in a closed appliance the robot does not load (炊飯器に米を入れ、◎を加えて…炊く): ``appliance`` is
+    its word; ``putting_in`` marks the task that put food into it (the appliance in use after it)."""
+
+    appliance: str = ""
+    putting_in: bool = False
+
+
+@dataclass(frozen=True)
+class InAppliancePrerequisite(PrerequisiteTask):
+    """:class:`InApplianceTask` done before cooking starts (its food raw): a line of the mise-en-place."""
+
+    appliance: str = ""
+    putting_in: bool = False
+
+
 def is_prerequisite(task: ResolvedTask) -> bool:
     """Whether ``task`` is done by a person before cooking starts."""
     return isinstance(task, PrerequisiteTask)
@@ -628,6 +648,9 @@ class ObjectDatabase:
     product_words: tuple[tuple[tuple[int, int], tuple[str, ...]], ...] = ()  # ((step, index), the words naming a
     # food the list does not, 生地 or ハンバーグ, that the task moves)
     products: tuple[tuple[str, str], ...] = ()  # (such a word, the container a task last moved the food it names to)
+    appliance_in_use: tuple[str, bool] | None = None  # (word, cooked) of the closed appliance a person put food
+    # into (炊飯器に米を入れる): tasks naming no other container work in it; cooked after a heater task in it
+    appliance_foods: tuple[str, ...] = ()  # the foods put into it
     noted_entries: tuple[tuple[str, str, tuple[str, ...]], ...] = ()  # (kitchen name, listed name, groups) of the
     # lines listing again, with a note, a food listed plainly too (水 and 水（片栗粉用）)
 
@@ -966,7 +989,7 @@ class ObjectDatabase:
 
     def apply(self, resolved: ResolvedTask) -> "ObjectDatabase":
         """The database after ``resolved`` was carried out (contents, heat, last operation, current container)."""
-        self = self.entering(resolved.step)
+        self = self.entering(resolved.step)._appliance_after(resolved)
         if isinstance(resolved, PrerequisiteTask):
             return self._after_prerequisite(resolved)
         if not resolved.executable:
@@ -1025,6 +1048,26 @@ class ObjectDatabase:
             return database.with_current(resolved.target, resolved.step)
         return database
 
+
+    def _appliance_after(self, resolved: ResolvedTask) -> "ObjectDatabase":
+        """The closed appliance in use after ``resolved``: a person put food into it (炊飯器に米を入れる), it cooked
+        (炊く in it), the food was served out of it (no longer in use), or the robot worked elsewhere (no longer in use)."""
+        word = getattr(resolved, "appliance", "")
+        if not word:
+            if resolved.executable or (self.appliance_in_use is not None and resolved.target is not None):
+                return replace(self, appliance_in_use=None, appliance_foods=()) if self.appliance_in_use else self
+            return self
+        state = self.appliance_in_use if self.appliance_in_use is not None and self.appliance_in_use[0] == word \
+            else None
+        if getattr(resolved, "putting_in", False):
+            state = (word, state[1] if state is not None else False)
+        if state is None:
+            return self
+        if resolved.operation in TRANSFER_OPERATIONS and state[1]:
+            return replace(self, appliance_in_use=None, appliance_foods=())  # served out of it
+        cooked = state[1] or resolved.operation in HEATER_OPERATIONS or resolved.operation == "microwave"
+        foods = self.appliance_foods + tuple(f for f in resolved.foods if f not in self.appliance_foods)
+        return replace(self, appliance_in_use=(word, cooked), appliance_foods=foods)
 
     def _after_prerequisite(self, resolved: "PrerequisiteTask") -> "ObjectDatabase":
         """A person did it before cooking: its foods stay in their containers, which hold the step's result."""
@@ -1362,6 +1405,11 @@ class _Resolver:
                 self.filled.append(f"{code.word} = contents of {whole_holder.name} (holds {whole_name})")
                 pairs.extend((food, whole_holder.name) for food in whole_holder.contents)
                 continue
+            if whole_holder is not None and whole_holder.last_operation in MIXING_OPERATIONS:
+                # 「片栗粉は水で溶いておく…水溶き片栗粉を加える」: mixed in its own container, that mixture
+                self.filled.append(f"{code.word} = contents of {whole_holder.name} ({whole_name}, mixed there)")
+                pairs.extend((food, whole_holder.name) for food in whole_holder.contents)
+                continue
             if whole_holder is not None:  # 白身を切る with 卵 listed: the eggs, where they are
                 self.filled.append(f"{code.word} = part of {whole_name} (in {whole_holder.name})")
                 pairs.append((whole_name, whole_holder.name))
@@ -1574,9 +1622,11 @@ class _Resolver:
             return f"{self.task.operation} ({verb}) covers with something the kitchen has no model for"
         return f"{self.task.operation} before cooking starts"
 
-    def resolve_prerequisite(self, no_motion: str | None = None, place: str | None = None) -> ResolvedTask:
+    def resolve_prerequisite(self, no_motion: str | None = None, place: str | None = None,
+                             default: list[tuple[str, str]] | None = None) -> ResolvedTask:
         """An operation without a motion (or in an appliance: ``no_motion`` says why): a prerequisite when it acts
-        only on foods still in their containers, else a person's task during cooking."""
+        only on foods still in their containers, else a person's task during cooking.  ``default``: the (food,
+        container) pairs it acts on when it names no food and the step prepared none (what is in the appliance)."""
         if no_motion is None:
             no_motion = self.no_motion_reason()
         pairs, reason = self.foods(media=self.op not in WAIT_OPERATIONS, parts=False)
@@ -1588,6 +1638,9 @@ class _Resolver:
                      if food_in(self.db, f, s) or (holder := self.db.holding(f)) is not None]
             if pairs:
                 self.filled.append("foods = those of the step's previous preparation")
+        if not reason and not pairs and default:
+            pairs = list(default)
+            self.filled.append(f"foods = those in {place}")
         drained = self.db.drained_out
         if not reason and not pairs and drained is not None and drained[0] == self.step:
             # 「冷水にとって冷まし、水気を絞る」: the food a person took out of the pot earlier in the step, where it waits
@@ -1652,9 +1705,43 @@ class _Resolver:
         return PrerequisiteTask(self.step, self.index, self.task.operation, sources=sources, foods=foods,
                                 modifiers=self.modifiers(), executable=False, reason=line)
 
+    #: Operations that work in the closed appliance in use when they name no other container (the rice cooker's
+    #: 「◎を加え、水を注ぎ…炊く」); 炒める never happens in one.
+    IN_APPLIANCE = (MOVING_OPERATIONS | TRANSFER_OPERATIONS | MIXING_OPERATIONS | HEATER_OPERATIONS
+                    | WAIT_OPERATIONS | SEASONING_OPERATIONS) - {"stir_fry"}
+
+    def in_appliance_in_use(self) -> str | None:
+        """The closed appliance in use (a person put food into it: ``appliance_in_use``) when this task works in it:
+        it names no other container (a transfer: no food, or a food put in the appliance as where it goes,
+        「具材を米の上にのせる」), else None."""
+        state = self.db.appliance_in_use
+        if state is None or self.op not in self.IN_APPLIANCE or self.task.of_type(CodeType.E):
+            return None
+        if self.op in TRANSFER_OPERATIONS:
+            named = [c for c in self.task.of_type(CodeType.A, CodeType.F) if c.role != Role.TARGET]
+            onto = {self.db.ingredient_named(c.word) for c in self.task.of_type(CodeType.A, CodeType.F)
+                    if c.role == Role.TARGET}
+            return state[0] if not named or onto & set(self.db.appliance_foods) else None
+        return None if self.task.of_type(CodeType.U) else state[0]
+
+    def in_appliance(self, resolved: ResolvedTask, appliance: str, putting_in: bool) -> ResolvedTask:
+        """``resolved`` (a person's task) marked as done in ``appliance``."""
+        values = {f.name: getattr(resolved, f.name) for f in fields(ResolvedTask)}
+        kind = InAppliancePrerequisite if is_prerequisite(resolved) else InApplianceTask
+        return kind(**values, appliance=appliance, putting_in=putting_in)
+
     def resolve_operation(self) -> ResolvedTask:
         op = self.op
         appliance = self.appliance()
+        inherited = self.in_appliance_in_use() if appliance is None else None
+        if inherited is not None:  # 「◎を加えて水を注ぐ」 after 「炊飯器に米を入れ」: in the rice cooker too
+            why = (f"{self.task.operation} in {inherited} (the appliance in use: food was put in it before), a closed "
+                   f"appliance the robot does not load (vocab/planning/appliances.tsv)")
+            if self.db.appliance_in_use[1]:  # 「炊けたらバターを入れて混ぜる」, 「器に盛る」 out of it
+                return self.in_appliance(self.fail(f"{why}, after it cooked: {DURING_COOKING}"), inherited, False)
+            default = [(f, holder.name) for f in self.db.appliance_foods if (holder := self.db.holding(f)) is not None]
+            return self.in_appliance(self.resolve_prerequisite(why, place=inherited, default=default), inherited,
+                                     False)
         if appliance is not None:
             from kitchen_planner.planning.appliances import resolve_loading
 
@@ -1666,7 +1753,13 @@ class _Resolver:
                   f"(vocab/planning/appliances.tsv)"
             if op in ("heat", "heat_off") and not self.task.of_type(CodeType.A, CodeType.F):
                 return self.fail(f"{why}; a person sets it: {DURING_COOKING}")  # オーブンを予熱する: the appliance alone
-            return self.resolve_prerequisite(why, place=appliance)
+            resolved = self.resolve_prerequisite(why, place=appliance)
+            if op in MOVING_OPERATIONS | TRANSFER_OPERATIONS and any(
+                    c.role == Role.TARGET for c in self.task.of_type(CodeType.E) if c.word == appliance) \
+                    or self.db.appliance_in_use is not None and self.db.appliance_in_use[0] == appliance:
+                # 「炊飯器に米を入れる」: the appliance in use for the tasks after it (or a task in it again: 炊飯器で炊く)
+                return self.in_appliance(resolved, appliance, putting_in=op in MOVING_OPERATIONS | TRANSFER_OPERATIONS)
+            return resolved
         if op in SEASONING_OPERATIONS:
             from kitchen_planner.planning.seasoning import resolve_season
 
