@@ -266,3 +266,49 @@ def test_a_task_naming_cookware_after_the_rice_cooker_is_the_robot_s_again():
     resolved, _ = resolve(recipe)
     assert resolved[2].executable and resolved[2].target == "frying_pan"
     assert resolved[3].executable and resolved[3].target == "frying_pan"
+
+
+# ------------------------------------------------------------------ a batter left to rest, a ladleful of it
+
+
+def test_a_batter_left_to_rest_is_still_the_mixture_a_later_pour_names():
+    """「なめらかになるまで混ぜます。5分ほど置きます。フライパンを熱し…生地を流し入れます」: the bowl's last operation is
+    the rest, not a mix; 生地 is still its batter, not "nothing has been prepared"."""
+    recipe = analysis("r", ["米粉", "豆乳"], [
+        [["add", "F:米粉", "F:豆乳", "U:ボウル"], ["mix"]],
+        [["rest", "S:5分"]],
+        [["heat", "E:フライパン"], ["pour", "F:生地"]]])
+    resolved, _ = resolve(recipe)
+    pour = resolved[-1]
+    assert pour.executable, pour.reason
+    assert pour.sources == ("mixing_bowl",) and pour.target == "frying_pan"
+
+
+def test_a_ladleful_of_batter_leaves_the_rest_in_the_bowl():
+    """「卵液をお玉1杯流し入れ…卵液を流して」 (portions.tsv): part of the egg moves; the second pour takes the rest."""
+    recipe = analysis("r", ["卵", "だし"], [
+        [["add", "F:卵", "A:だし", "U:ボウル"], ["mix"]],
+        [["pour", "F:溶き卵", "E:卵焼き器"]],
+        [["pour", "F:溶き卵"]]])
+    steps = list(recipe.steps)
+    steps[1] = replace(steps[1], sentences=(replace(steps[1].sentences[0], text="卵液をお玉1杯流し入れる"),))
+    first = replace(steps[1].sentences[0].tasks[0].codes[0], surface="卵液", start=0)
+    steps[1] = replace(steps[1], sentences=(replace(steps[1].sentences[0], tasks=(replace(
+        steps[1].sentences[0].tasks[0], codes=(first,) + steps[1].sentences[0].tasks[0].codes[1:]),)),))
+    resolved, _ = resolve(replace(recipe, steps=tuple(steps)))
+    first_pour, second_pour = resolved[-2:]
+    assert first_pour.executable and "卵" in getattr(first_pour, "parts", ())
+    assert second_pour.executable, second_pour.reason
+    assert second_pour.sources == ("mixing_bowl",)
+
+
+def test_returning_the_heat_moves_no_batter():
+    """「弱火に戻し」 read as a transfer with a heat level: no food is moved by it (the pour after it does)."""
+    recipe = analysis("r", ["米粉", "豆乳"], [
+        [["add", "F:米粉", "F:豆乳", "U:ボウル"], ["mix"]],
+        [["heat", "E:フライパン"], ["transfer", "C:low"], ["pour", "F:生地"]]])
+    recipe = with_verb(recipe, 2, 1, "戻す")
+    resolved, _ = resolve(recipe)
+    back, pour = resolved[-2:]
+    assert not back.executable
+    assert pour.executable and pour.sources == ("mixing_bowl",)

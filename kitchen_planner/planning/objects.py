@@ -1468,13 +1468,14 @@ class _Resolver:
 
     def mixed_elsewhere(self, current: str | None) -> str | None:
         """For an intermediate product (生地, タネ) while the cookware in use was not mixed in (a pan with oil just
-        heated): the latest container food was mixed in that still holds food, else None (the current one)."""
+        heated): the latest container food was mixed in (or mixed and left to rest: 「5分ほど置きます」) that still
+        holds food, else None (the current one)."""
         if current is None or self.db.object(current).last_operation in MIXING_OPERATIONS:
             return None
         for _, name in reversed(self.db.step_results):
             obj = self.db.object(name)
             if name != current and obj.contents and obj.role != "ingredient_bowl" \
-                    and obj.last_operation in MIXING_OPERATIONS:
+                    and obj.last_operation in MIXING_OPERATIONS | WAIT_OPERATIONS:  # mixed, or left to rest after it
                 return name
         return None
 
@@ -1944,9 +1945,11 @@ class _Resolver:
     def waiting_for_the_pan(self, destination) -> str | None:
         """For a transfer naming no food whose verb puts food into the cookware in use (並べる: transfer_senses.tsv
         ``into``), when that is on a heater holding no solid food (only the oil it heats): the latest mixture made
-        on no heater that still holds food (the patties shaped in the bowl), else None."""
+        on no heater that still holds food (the patties shaped in the bowl), else None; not for one naming a heat
+        level (「弱火に戻す」 returns the heat, not food)."""
         current = self.db.current_container
         if transfer_sense(_verb(self.task)) != "into" or current is None or self.db.heater_for(current) is None \
+                or self.task.of_type(CodeType.C) \
                 or (destination is not None and destination.name != current) \
                 or any(self.is_solid(f) for f in self.db.object(current).contents):
             return None
