@@ -83,21 +83,22 @@ def test_the_plain_line_stays_when_the_task_names_no_food_of_a_note():
 
 
 def _cold_water_recipe(more=()):
-    recipe = analysis("r", ["さやいんげん", "冷水", "しょうゆ"], [
-        [["cut", "F:さやいんげん"], ["parboil", "E:鍋"], ["transfer", "A:冷水"], *more],
+    recipe = analysis("r", ["さやいんげん", "冷水", "しょうゆ", "湯"], [
+        [["cut", "F:さやいんげん"], ["parboil", "F:さやいんげん", "A:湯", "E:鍋"], ["transfer", "A:冷水"], *more],
         [["add", "A:しょうゆ", "E:鍋"], ["boil"]],
         [["sprinkle", "F:さやいんげん"]]])
     return with_code(recipe, 1, 2, 0, role=Role.TARGET)
 
 
 def test_food_taken_into_cold_water_leaves_the_pot_and_waits_there():
-    """「茹でて冷水にとる」: the beans go out of the pot into the cold water's container (a person's task: an
-    ingredient's container accepts no food from the robot), not the cold water into the pot."""
+    """「湯で茹でて冷水にとる」: the beans go out of the pot into the cold water's container (a person's task: an
+    ingredient's container accepts no food from the robot), not the cold water into the pot; the water they boiled in
+    is poured away with them (the soy sauce later goes into an empty pot)."""
     resolved, snapshots = resolve(_cold_water_recipe())
     take = resolved[2]
     assert not take.executable and not is_prerequisite(take) and DURING_COOKING in take.reason
     after = snapshots[3]
-    assert "さやいんげん" not in after.object("pot").contents and "冷水" not in after.object("pot").contents
+    assert after.object("pot").contents == ()
     assert "さやいんげん" in after.holding("冷水").contents
     sprinkle = resolved[-1]
     assert sprinkle.executable and sprinkle.sources == (after.holding("冷水").name,) and sprinkle.target == "pot"

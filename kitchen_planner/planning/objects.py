@@ -2376,7 +2376,8 @@ class _Resolver:
         the task names as its target) takes the food cooking in cookware on a heater out into that container.  An
         ingredient's container accepts no food from the robot (preconditions.ACCEPTING_ROLES), so a person does it
         during cooking; the tracked state has the solid food waiting in the liquid's container (the next tasks work
-        it there), the cookware keeping the rest.  None when the task names no such liquid."""
+        it there) and what it cooked in poured away (as draining into a colander does).  None when the task names no
+        such liquid."""
         onto, moved, _, reason = self.foods_put_on()
         liquids = [(f, s) for f, s in onto if (f, s) not in moved and self.db.is_a_coded(f)
                    and self.db.object(s).role == "ingredient_bowl"]
@@ -2392,11 +2393,14 @@ class _Resolver:
             return None
         out = tuple((s, f, into) for f, s in cooking)
         foods = ", ".join(f for f, _ in cooking)
+        # what it cooked in (the salted water) is poured away with it, as a drain into a colander pours it
+        gone = tuple((s, f) for s in dict.fromkeys(s for _, s in cooking) for f in self.db.object(s).contents
+                     if not self.is_solid(f))
         reason = (f"{self.task.operation} of {foods} out of {', '.join(dict.fromkeys(s for _, s in cooking))} into "
-                  f"{liquids[0][0]} (in {into}): an ingredient's container accepts no food from the robot, so a person "
-                  f"does it: {DURING_COOKING}")
+                  f"{liquids[0][0]} (in {into}; {', '.join(f for _, f in gone) or 'nothing'} poured away): an "
+                  f"ingredient's container accepts no food from the robot, so a person does it: {DURING_COOKING}")
         return DrainedTask(self.step, self.index, self.task.operation, executable=False, reason=reason,
-                           modifiers=self.modifiers(), filled=tuple(self.filled), out=out)
+                           modifiers=self.modifiers(), filled=tuple(self.filled), out=out, drained=gone)
 
 
 @functools.lru_cache(maxsize=1)
