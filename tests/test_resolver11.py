@@ -313,3 +313,42 @@ def test_returning_the_heat_moves_no_batter():
     back, pour = resolved[-2:]
     assert not back.executable
     assert pour.executable and pour.sources == ("mixing_bowl",)
+
+
+def test_taking_food_out_of_the_appliance_ends_its_use():
+    """「オーブンに入れて焼く…オーブンから取り出し、そのまま冷ます」: the cooling after the take-out is not in the oven."""
+    recipe = analysis("r", ["生地"], [
+        [["add", "F:生地", "U:ボウル"], ["mix"]],
+        [["transfer", "E:オーブン"], ["bake", "E:オーブン"]],
+        [["transfer", "E:オーブン"], ["rest"]]])
+    recipe = with_verb(recipe, 3, 0, "取り出す")
+    resolved, _ = resolve(recipe)
+    cool = resolved[-1]
+    assert "オーブン" not in cool.reason
+
+
+# ------------------------------------------------------------------ the food waiting after a take-out
+
+
+def test_food_taken_into_cold_water_is_what_the_next_step_serves():
+    """「冷水にとって水気を絞る。器に盛り」: nothing cooks; the spinach waiting in the cold water is served, not
+    "no food is on a heater"."""
+    recipe = analysis("r", ["ほうれん草", "湯", "冷水"], [
+        [["parboil", "F:ほうれん草", "A:湯", "E:鍋"], ["transfer", "A:冷水"], ["drain"]],
+        [["transfer", "U:皿"]]])
+    recipe = with_code(recipe, 1, 1, 0, role=Role.TARGET)
+    resolved, snapshots = resolve(recipe)
+    serve = resolved[-1]
+    assert serve.executable, serve.reason
+    assert serve.foods == ("ほうれん草",) and serve.target == "plate"
+    assert "冷水" not in serve.foods
+
+
+def test_food_waiting_is_not_served_while_something_cooks():
+    """Drained food waits while a pan cooks on: 盛る naming no food serves the pan's food."""
+    recipe = analysis("r", ["ほうれん草", "湯", "冷水", "玉ねぎ"], [
+        [["parboil", "F:ほうれん草", "A:湯", "E:鍋"], ["transfer", "A:冷水"]],
+        [["add", "F:玉ねぎ", "E:フライパン"], ["stir_fry"], ["transfer", "U:皿"]]])
+    recipe = with_code(recipe, 1, 1, 0, role=Role.TARGET)
+    resolved, _ = resolve(recipe)
+    assert resolved[-1].sources == ("frying_pan",)

@@ -1063,8 +1063,9 @@ class ObjectDatabase:
             state = (word, state[1] if state is not None else False)
         if state is None:
             return self
-        if resolved.operation in TRANSFER_OPERATIONS and state[1]:
-            return replace(self, appliance_in_use=None, appliance_foods=())  # served out of it
+        if resolved.operation in TRANSFER_OPERATIONS and not getattr(resolved, "putting_in", False) \
+                and (state[1] or not is_prerequisite(resolved)):
+            return replace(self, appliance_in_use=None, appliance_foods=())  # served or taken out of it
         cooked = state[1] or resolved.operation in HEATER_OPERATIONS or resolved.operation == "microwave"
         foods = self.appliance_foods + tuple(f for f in resolved.foods if f not in self.appliance_foods)
         return replace(self, appliance_in_use=(word, cooked), appliance_foods=foods)
@@ -1648,6 +1649,9 @@ class _Resolver:
             pairs = [(f, home) for f, home in drained[2] if food_in(self.db, f, home)]
             if pairs:
                 self.filled.append("foods = " + ", ".join(f for f, _ in pairs) + " (taken out earlier in the step)")
+        if not reason and not pairs and (waiting := self.waiting_after_take_out()):
+            pairs = waiting  # 「(絞ったら) 4cm長さに切って」 in the next step: nothing cooks, the food waits
+            self.filled.append("foods = " + ", ".join(f for f, _ in pairs) + " (taken out before, waiting)")
         if not reason and not pairs and self.db.current_container is not None \
                 and self.db.object(self.db.current_container).role != "ingredient_bowl" \
                 and self.db.object(self.db.current_container).contents:
@@ -1755,6 +1759,10 @@ class _Resolver:
             if op in ("heat", "heat_off") and not self.task.of_type(CodeType.A, CodeType.F):
                 return self.fail(f"{why}; a person sets it: {DURING_COOKING}")  # オーブンを予熱する: the appliance alone
             resolved = self.resolve_prerequisite(why, place=appliance)
+            taking_out = op in TRANSFER_OPERATIONS and transfer_sense(_verb(self.task)) in ("aside", "out")
+            if taking_out:  # 「天板ごとオーブンから取り出し」: no longer in use after it
+                return self.in_appliance(resolved, appliance, putting_in=False) \
+                    if self.db.appliance_in_use is not None and self.db.appliance_in_use[0] == appliance else resolved
             if op in MOVING_OPERATIONS | TRANSFER_OPERATIONS and any(
                     c.role == Role.TARGET for c in self.task.of_type(CodeType.E) if c.word == appliance) \
                     or self.db.appliance_in_use is not None and self.db.appliance_in_use[0] == appliance:
@@ -1957,6 +1965,19 @@ class _Resolver:
         if mixture is None or self.db.heater_for(mixture) is not None:
             return None
         return mixture
+
+    def waiting_after_take_out(self) -> list[tuple[str, str]]:
+        """(food, container) of the foods the last drain or take-out left waiting in their containers (drained into a
+        colander, taken into cold water), when no cookware on a heater holds food and the container in use holds none
+        (the pot was emptied with them) or is an ingredient's container (a dressing mixed in its own), else []."""
+        drained = self.db.drained_out
+        current = self.db.current_container
+        if drained is None or (current is not None and self.db.object(current).contents
+                               and self.db.object(current).role != "ingredient_bowl") \
+                or any(o.contents and o.role != "ingredient_bowl" and self.db.heater_for(o.name) is not None
+                       for o in self.db.objects):
+            return []
+        return [(f, home) for f, home in drained[2] if food_in(self.db, f, home)]
 
     def prepared_just_before(self) -> list[tuple[str, str]]:
         """(food, container) of the foods the latest preparation left in their ingredient containers, when it is of
@@ -2305,6 +2326,11 @@ class _Resolver:
             source = waiting
             self.filled.append(f"food = contents of {waiting} (the mixture made before; "
                                f"{self.db.current_container} holds no solid food)")
+        elif (waiting_out := self.waiting_after_take_out()):
+            # 「冷水にとって…絞る。…器に盛り」: nothing cooks; the food a person took out is what is served
+            pairs = waiting_out
+            source = pairs[0][1]
+            self.filled.append("food = " + ", ".join(f for f, _ in pairs) + " (taken out before, waiting)")
         else:
             source, reason = self.food_on_heater()
             if reason:
