@@ -352,3 +352,31 @@ def test_food_waiting_is_not_served_while_something_cooks():
     recipe = with_code(recipe, 1, 1, 0, role=Role.TARGET)
     resolved, _ = resolve(recipe)
     assert resolved[-1].sources == ("frying_pan",)
+
+
+# ------------------------------------------------------------------ the food a person worked on during cooking
+
+
+def test_an_add_naming_no_food_after_a_person_s_task_of_the_step_takes_that_food():
+    """「(電子レンジで加熱した)豆腐は手でちぎって同じフライパンに入れ」: the tear is a person's (the tofu is in the dish
+    out of the microwave), and the add takes the tofu from that dish, not "names no food"."""
+    recipe = analysis("r", ["木綿豆腐", "サラダ油"], [
+        [["transfer", "F:木綿豆腐", "U:耐熱容器"]],
+        [["add", "A:サラダ油", "E:フライパン"], ["heat"]],
+        [["cut", "F:木綿豆腐"], ["add", "E:フライパン"]]])
+    resolved, _ = resolve(recipe)
+    tear, add = resolved[-2:]
+    assert not tear.executable and DURING_COOKING in tear.reason
+    assert add.executable, add.reason
+    assert add.foods == ("木綿豆腐",) and add.sources == ("heatproof_dish",) and add.target == "frying_pan"
+
+
+def test_a_person_s_task_of_an_earlier_step_does_not_name_the_food_of_a_later_add():
+    """The tear was in the step before: the rule does not name the food of 「フライパンに入れる」 in the next step (the
+    older fallback, the current mixture, does what it did)."""
+    recipe = analysis("r", ["木綿豆腐", "サラダ油"], [
+        [["transfer", "F:木綿豆腐", "U:耐熱容器"]],
+        [["cut", "F:木綿豆腐"]],
+        [["add", "E:フライパン"]]])
+    resolved, _ = resolve(recipe)
+    assert not any("a person's task" in line for line in resolved[-1].filled)

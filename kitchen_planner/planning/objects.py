@@ -648,6 +648,8 @@ class ObjectDatabase:
     product_words: tuple[tuple[tuple[int, int], tuple[str, ...]], ...] = ()  # ((step, index), the words naming a
     # food the list does not, 生地 or ハンバーグ, that the task moves)
     products: tuple[tuple[str, str], ...] = ()  # (such a word, the container a task last moved the food it names to)
+    person_worked: tuple[int, tuple[tuple[str, str], ...]] | None = None  # (step, (food, container)) of the latest
+    # task a person did during cooking on food (ちぎる of the tofu out of the microwave)
     appliance_in_use: tuple[str, bool] | None = None  # (word, cooked) of the closed appliance a person put food
     # into (炊飯器に米を入れる): tasks naming no other container work in it; cooked after a heater task in it
     appliance_foods: tuple[str, ...] = ()  # the foods put into it
@@ -994,6 +996,9 @@ class ObjectDatabase:
             return self._after_prerequisite(resolved)
         if not resolved.executable:
             database = self
+            if resolved.foods and resolved.sources:
+                database = replace(database, person_worked=(resolved.step, tuple(
+                    (f, c) for c in resolved.sources for f in resolved.foods if f in self.object(c).contents)))
             if resolved.target is not None and resolved.target != self.current_container:
                 database = replace(database, current_container=resolved.target)  # the container it names is in use
             for container, liquid in getattr(resolved, "drained", ()):  # a person drained it: the liquid is gone
@@ -1666,6 +1671,9 @@ class _Resolver:
             # it cannot be done before starting (its food is cooked or mixed by then): a person does it during
             # cooking, so the robot's plan skips it with this reason rather than listing it as mise-en-place
             failed = self.fail(f"{no_motion}, and it acts on food already in {', '.join(cooking)}: {DURING_COOKING}")
+            # what a person worked on (for 「豆腐は手でちぎって同じフライパンに入れ」: the add naming no food takes it)
+            failed = replace(failed, sources=tuple(dict.fromkeys(s for _, s in pairs)),
+                             foods=tuple(dict.fromkeys(f for f, _ in pairs)))
             vessel = self.named_cookware() if self.op == "drain" else None
             if self.op == "drain" and self.task.of_type(CodeType.E, CodeType.U) and vessel not in cooking \
                     and all(self.db.heater_for(c) is not None for c in cooking):
@@ -1885,6 +1893,13 @@ class _Resolver:
             pairs = [(f, s) for f, s in self.db.prerequisite_pairs[-1] if food_in(self.db, f, s)]
             if pairs:
                 self.filled.append("objects = " + ", ".join(f for f, _ in pairs) + " (the step's previous preparation)")
+        worked = self.db.person_worked
+        if not pairs and worked is not None and worked[0] == self.step:
+            # 「豆腐は手で大きめにちぎって同じフライパンに入れ」: the food a person has just worked on in this step
+            pairs = [(f, s) for f, s in worked[1] if food_in(self.db, f, s) and s != target_name]
+            if pairs:
+                self.filled.append("objects = " + ", ".join(f for f, _ in pairs) + " (a person's task of the step "
+                                   "worked them)")
         if not pairs:
             # naming no food, a task takes every ingredient not yet used only when its sentence says so (規定量,
             # 材料をすべて: collective_words.tsv); else the food just worked on, the current mixture
