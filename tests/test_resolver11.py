@@ -380,3 +380,39 @@ def test_a_person_s_task_of_an_earlier_step_does_not_name_the_food_of_a_later_ad
         [["add", "E:フライパン"]]])
     resolved, _ = resolve(recipe)
     assert not any("a person's task" in line for line in resolved[-1].filled)
+
+
+# ------------------------------------------------------------------ into the pan heated with oil; what the sentence named
+
+
+def test_an_add_naming_no_food_into_the_oiled_pan_takes_the_food_prepared_before():
+    """「フライパンにサラダ油を入れて温めて、(ぶりを)…入れて焼きます」 with the object dropped: the salted, floured fish
+    waiting in the bowl goes in, not "names no food" (and everything after it no longer works an empty pan)."""
+    recipe = analysis("r", ["ぶり", "塩", "サラダ油"], [
+        [["sprinkle", "A:塩", "F:ぶり", "U:ボウル"]],
+        [["add", "A:サラダ油", "E:フライパン"], ["heat"], ["add"], ["bake"], ["flip"]]])
+    resolved, _ = resolve(recipe)
+    add, bake, flip = resolved[-3:]
+    assert add.executable, add.reason
+    assert add.sources == ("mixing_bowl",) and "ぶり" in add.foods and add.target == "frying_pan"
+    assert bake.executable and flip.executable
+
+
+def test_an_add_naming_no_food_into_a_pan_already_cooking_food_is_still_refused():
+    """The pan holds the onions: the bowl's fish is not guessed into it."""
+    recipe = analysis("r", ["ぶり", "玉ねぎ"], [
+        [["add", "F:ぶり", "U:ボウル"], ["mix"]],
+        [["add", "F:玉ねぎ", "E:フライパン"], ["stir_fry"], ["add"]]])
+    resolved, _ = resolve(recipe)
+    assert "mixing_bowl" not in resolved[-1].sources
+
+
+def test_a_take_out_naming_no_food_takes_what_its_sentence_just_named():
+    """「ししとうもすき間で一緒に焼いて、焼けたら先に取り出し」: the peppers, not the fish cooking beside them."""
+    recipe = analysis("r", ["ぶり", "ししとう"], [
+        [["add", "F:ぶり", "E:フライパン"], ["bake"]],
+        [["bake", "F:ししとう"], ["transfer"]]])
+    resolved, snapshots = resolve(with_verb(recipe, 2, 1, "取り出す"))
+    out = resolved[-1]
+    assert out.executable, out.reason
+    assert out.foods == ("ししとう",) and "ぶり" in snapshots[-1].object("frying_pan").contents

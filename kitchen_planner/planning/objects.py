@@ -648,6 +648,8 @@ class ObjectDatabase:
     product_words: tuple[tuple[tuple[int, int], tuple[str, ...]], ...] = ()  # ((step, index), the words naming a
     # food the list does not, 生地 or ハンバーグ, that the task moves)
     products: tuple[tuple[str, str], ...] = ()  # (such a word, the container a task last moved the food it names to)
+    named_before: tuple[tuple[tuple[int, int], tuple[str, ...]], ...] = ()  # ((step, index), foods) of transfers
+    # naming no food whose sentence named foods in an earlier task (ししとうも…焼いて、焼けたら先に取り出し)
     person_worked: tuple[int, tuple[tuple[str, str], ...]] | None = None  # (step, (food, container)) of the latest
     # task a person did during cooking on food (ちぎる of the tofu out of the microwave)
     appliance_in_use: tuple[str, bool] | None = None  # (word, cooked) of the closed appliance a person put food
@@ -711,6 +713,7 @@ class ObjectDatabase:
                                            and any(o[1] == _without_notes(e[1]) for o in entries)),
                        liquid_after=_liquid_poured_after(analysis),
                        product_words=_product_words(analysis, tuple(name for name, _, _ in entries)),
+                       named_before=_named_before_transfers(analysis),
                        upcoming=_upcoming_heater_operations(analysis), container_refs=_container_refs(analysis),
                        stirred_first=_stirred_then_put_in(analysis),
                        covered_later=tuple((n, index) for n, index, _ in _indexed_tasks(analysis)
@@ -1109,6 +1112,22 @@ def _product_words(analysis: RecipeAnalysis, names: tuple[str, ...]) -> tuple[tu
             and whole_of(c.word) is None and content_part(c.word) is None and not category_groups(c.word)))
         if words:
             found.append(((n, index), words))
+    return tuple(found)
+
+
+def _named_before_transfers(analysis: RecipeAnalysis) -> tuple[tuple[tuple[int, int], tuple[str, ...]], ...]:
+    """((step, index), words) of each transfer naming no food whose sentence named foods (A/F codes, not targets)
+    in the latest task before it (「ししとうもすき間で一緒に焼いて、焼けたら先に取り出し」: the ししとう)."""
+    found = []
+    for n, first, sentence in _kept_sentences(analysis):
+        for k, task in enumerate(sentence.tasks):
+            if task.operation not in TRANSFER_OPERATIONS or task.of_type(CodeType.A, CodeType.F):
+                continue
+            earlier = next((t for t in reversed(sentence.tasks[:k])
+                            if [c for c in t.of_type(CodeType.A, CodeType.F) if c.role != Role.TARGET]), None)
+            if earlier is not None:
+                found.append(((n, first + k), tuple(c.word for c in earlier.of_type(CodeType.A, CodeType.F)
+                                                    if c.role != Role.TARGET and not c.word.startswith("@"))))
     return tuple(found)
 
 
@@ -1900,6 +1919,11 @@ class _Resolver:
             if pairs:
                 self.filled.append("objects = " + ", ".join(f for f, _ in pairs) + " (a person's task of the step "
                                    "worked them)")
+        if not pairs and self.op == "add" and (waiting := self.waiting_for_the_pan(None, into=target_name)):
+            # 「フライパンにサラダ油を入れて温めて、…入れて焼きます」: into the pan holding only its oil, the food waiting
+            pairs = [(f, waiting) for f in self.db.object(waiting).contents]
+            self.filled.append(f"objects = contents of {waiting} (the food prepared before; {target_name} holds no "
+                               f"solid food)")
         if not pairs:
             # naming no food, a task takes every ingredient not yet used only when its sentence says so (規定量,
             # 材料をすべて: collective_words.tsv); else the food just worked on, the current mixture
@@ -1965,14 +1989,15 @@ class _Resolver:
                             heater=self._heater_name(target_name), duration_s=self.duration(),
                             modifiers=self.modifiers(), filled=tuple(self.filled))
 
-    def waiting_for_the_pan(self, destination) -> str | None:
+    def waiting_for_the_pan(self, destination, into: str | None = None) -> str | None:
         """For a transfer naming no food whose verb puts food into the cookware in use (並べる: transfer_senses.tsv
         ``into``), when that is on a heater holding no solid food (only the oil it heats): the latest mixture made
         on no heater that still holds food (the patties shaped in the bowl), else None; not for one naming a heat
-        level (「弱火に戻す」 returns the heat, not food)."""
-        current = self.db.current_container
-        if transfer_sense(_verb(self.task)) != "into" or current is None or self.db.heater_for(current) is None \
-                or self.task.of_type(CodeType.C) \
+        level (「弱火に戻す」 returns the heat, not food).  ``into``: for an add naming no food, the pan it goes into
+        (「…油を入れて温めて、…から入れて焼きます」)."""
+        current = into if into is not None else self.db.current_container
+        if (into is None and transfer_sense(_verb(self.task)) != "into") or current is None \
+                or self.db.heater_for(current) is None or self.task.of_type(CodeType.C) \
                 or (destination is not None and destination.name != current) \
                 or any(self.is_solid(f) for f in self.db.object(current).contents):
             return None
@@ -2357,6 +2382,13 @@ class _Resolver:
                                  f"is on no heater: it is taken out of an appliance in its container, nothing to move")
             self.filled.append(f"food = contents of {source}")
             pairs = [(f, source) for f in self.db.object(source).contents]
+            before = {self.db.ingredient_named(w) for w in dict(self.db.named_before).get((self.step, self.index), ())}
+            some = [(f, s) for f, s in pairs if f in before]
+            if some and len(some) < len(pairs):
+                # 「ししとうも一緒に焼いて、焼けたら先に取り出し」: the food its sentence just named, not the whole pan
+                pairs = some
+                self.filled[-1] = f"food = {', '.join(f for f, _ in some)} (named before in the sentence) from {source}"
+
         current = self.db.current_container
         sense = transfer_sense(self.task.verb.word if self.task.verb is not None else None)
         if sense == "within" and (destination is None or destination.name == source) \
