@@ -416,3 +416,15 @@ def test_a_take_out_naming_no_food_takes_what_its_sentence_just_named():
     out = resolved[-1]
     assert out.executable, out.reason
     assert out.foods == ("ししとう",) and "ぶり" in snapshots[-1].object("frying_pan").contents
+
+
+def test_cooking_in_the_rice_cooker_names_everything_put_in_it():
+    """「塩こしょうを振って、普通モードで炊く」: the checklist line of the cooking names every food in the rice cooker,
+    not only the seasoning sprinkled just before."""
+    recipe = analysis("r", ["米", "水", "塩"], [
+        [["add", "F:米", "E:炊飯器"], ["pour", "A:水"]],
+        [["sprinkle", "A:塩"], ["simmer"]]])
+    resolved, _ = resolve(recipe)
+    cook = resolved[-1]
+    assert cook.operation == "simmer" and is_prerequisite(cook)
+    assert {"米", "水", "塩"} <= set(cook.foods)

@@ -1656,6 +1656,9 @@ class _Resolver:
         if no_motion is None:
             no_motion = self.no_motion_reason()
         pairs, reason = self.foods(media=self.op not in WAIT_OPERATIONS, parts=False)
+        if not reason and not pairs and default and self.op not in MOVING_OPERATIONS | TRANSFER_OPERATIONS:
+            pairs = list(default)  # 「普通モードで炊く」 in the rice cooker: everything in it
+            self.filled.append(f"foods = those in {place}")
         if not reason and not pairs and self.db.prerequisites and self.db.prerequisites[-1][0] == self.step:
             pairs = self.db.prerequisite_pairs[-1] if self.db.prerequisite_pairs else []
             # 「しらたきは切って、さっと下茹でし、ザルにあげる」: a food the robot has since put into cookware is worked
