@@ -428,3 +428,12 @@ def test_cooking_in_the_rice_cooker_names_everything_put_in_it():
     cook = resolved[-1]
     assert cook.operation == "simmer" and is_prerequisite(cook)
     assert {"米", "水", "塩"} <= set(cook.foods)
+
+
+def test_a_take_out_after_seasoning_takes_the_food_not_the_seasoning():
+    """「塩、こしょうをふって取り出す」: the seasonings named before are on the meat; the meat is taken out with them."""
+    recipe = analysis("r", ["豚ひき肉", "塩"], [
+        [["add", "F:豚ひき肉", "E:フライパン"], ["stir_fry"], ["sprinkle", "A:塩"], ["transfer"]]])
+    resolved, _ = resolve(with_verb(recipe, 1, 3, "取り出す"))
+    out = resolved[-1]
+    assert out.executable and "豚ひき肉" in out.foods

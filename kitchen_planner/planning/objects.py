@@ -2386,7 +2386,7 @@ class _Resolver:
             self.filled.append(f"food = contents of {source}")
             pairs = [(f, source) for f in self.db.object(source).contents]
             before = {self.db.ingredient_named(w) for w in dict(self.db.named_before).get((self.step, self.index), ())}
-            some = [(f, s) for f, s in pairs if f in before]
+            some = [(f, s) for f, s in pairs if f in before and self.is_solid(f)]  # not the salt sprinkled on it
             if some and len(some) < len(pairs):
                 # 「ししとうも一緒に焼いて、焼けたら先に取り出し」: the food its sentence just named, not the whole pan
                 pairs = some
