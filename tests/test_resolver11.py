@@ -437,3 +437,4 @@ def test_a_take_out_after_seasoning_takes_the_food_not_the_seasoning():
     resolved, _ = resolve(with_verb(recipe, 1, 3, "取り出す"))
     out = resolved[-1]
     assert out.executable and "豚ひき肉" in out.foods
+

@@ -650,6 +650,8 @@ class ObjectDatabase:
     products: tuple[tuple[str, str], ...] = ()  # (such a word, the container a task last moved the food it names to)
     named_before: tuple[tuple[tuple[int, int], tuple[str, ...]], ...] = ()  # ((step, index), foods) of transfers
     # naming no food whose sentence named foods in an earlier task (ししとうも…焼いて、焼けたら先に取り出し)
+    waiting: tuple[str, ...] = ()  # foods a person put back, cooked, into an ingredient's container (drained, taken
+    # into cold water): what is done to them is during cooking (not the raw foods sharing that container)
     person_worked: tuple[int, tuple[tuple[str, str], ...]] | None = None  # (step, (food, container)) of the latest
     # task a person did during cooking on food (ちぎる of the tofu out of the microwave)
     appliance_in_use: tuple[str, bool] | None = None  # (word, cooked) of the closed appliance a person put food
@@ -1009,6 +1011,7 @@ class ObjectDatabase:
                 database = database._replace_object(container, contents=tuple(f for f in obj.contents if f != liquid))
             for container, food, home in getattr(resolved, "out", ()):  # drained into a colander: it waits at home
                 database = database.move_contents((container,), home, (food,), WAITING)
+                database = replace(database, waiting=database.waiting + (food,))
             if getattr(resolved, "out", ()):
                 database = replace(database, drained_out=(resolved.step, resolved.index,
                                                           tuple((food, home) for _, food, home in resolved.out)))
@@ -1687,8 +1690,8 @@ class _Resolver:
             self.filled.append(f"foods = contents of {current} (current container)")
         if reason or not pairs:
             return self.fail(f"{no_motion}; {reason or 'it names no food'}")
-        cooking = sorted({s for _, s in pairs if self.db.object(s).role != "ingredient_bowl"
-                          or self.db.object(s).last_operation == WAITING})  # cooked food waiting in its container
+        cooking = sorted({s for f, s in pairs if self.db.object(s).role != "ingredient_bowl"
+                          or f in self.db.waiting})  # cooked food waiting in an ingredient's container
         if cooking:
             # it cannot be done before starting (its food is cooked or mixed by then): a person does it during
             # cooking, so the robot's plan skips it with this reason rather than listing it as mise-en-place
