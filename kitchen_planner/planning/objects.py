@@ -120,6 +120,9 @@ DURING_COOKING = "a person must do it during cooking, not before starting"
 
 #: ``last_operation`` of a container that a prerequisite filled (a person, before cooking).
 PREPARED = "prepared"
+#: ``last_operation`` of an ingredient's container that cooked food was put back into by a person (drained into a
+#: colander, taken into cold water): the food waits there cooked, so a task on it is done during cooking.
+WAITING = "drain"
 
 #: The planning tables (vocab/planning/*.tsv): their columns, each row with an example and its source.
 PLANNING_TABLES = {
@@ -313,15 +316,18 @@ def _seasonings_put_in_twice(analysis: RecipeAnalysis, ingredient_of) -> tuple[s
 
 def _stirred_then_put_in(analysis: RecipeAnalysis) -> tuple[tuple[int, int], ...]:
     """(step, task index) of each mix followed in its sentence by an add or pour naming no food and no container
-    (「水溶き片栗粉をもう一度混ぜてから回し入れる」, 「Aを混ぜてから加える」): what is mixed is stirred where it is, then
-    put in by that next task."""
+    (「水溶き片栗粉をもう一度混ぜてから回し入れる」, 「Aを混ぜてから加える」), or naming only a container after a mix that
+    names its foods (「卵をよく溶いて、マグに入れる」): what is mixed is stirred where it is, then put in by that next
+    task."""
     found = []
     for n, first, sentence in _kept_sentences(analysis):
         tasks = sentence.tasks
         for k in range(len(tasks) - 1):
             later = tasks[k + 1]
+            # 「卵をよく溶いて、半分だけマグに入れる」: a mix naming its foods, then a put-in naming only where
             if tasks[k].operation == "mix" and later.operation in MOVING_OPERATIONS \
-                    and not later.of_type(CodeType.A, CodeType.F, CodeType.E, CodeType.U):
+                    and not later.of_type(CodeType.A, CodeType.F) \
+                    and (not later.of_type(CodeType.E, CodeType.U) or tasks[k].of_type(CodeType.A, CodeType.F)):
                 found.append((n, first + k))
     return tuple(found)
 
@@ -549,6 +555,23 @@ class PrerequisiteTask(ResolvedTask):
     """
 
 
+@dataclass(frozen=True)
+class InApplianceTask(ResolvedTask):
+    """A person's task in a closed appliance the robot does not load (炊飯器に米を入れ、◎を加えて…炊く): ``appliance`` is
+    its word; ``putting_in`` marks the task that put food into it (the appliance in use after it)."""
+
+    appliance: str = ""
+    putting_in: bool = False
+
+
+@dataclass(frozen=True)
+class InAppliancePrerequisite(PrerequisiteTask):
+    """:class:`InApplianceTask` done before cooking starts (its food raw): a line of the mise-en-place."""
+
+    appliance: str = ""
+    putting_in: bool = False
+
+
 def is_prerequisite(task: ResolvedTask) -> bool:
     """Whether ``task`` is done by a person before cooking starts."""
     return isinstance(task, PrerequisiteTask)
@@ -633,6 +656,20 @@ class ObjectDatabase:
     liquid_after: tuple[tuple[int, int], ...] = ()  # (step, index) of servings whose liquid is poured after them
     grouped_entries: tuple[tuple[str, str, tuple[str, ...]], ...] = ()  # (kitchen name, listed name, groups) of the
     # lines of a name listed in several groups (listed_entries)
+    product_words: tuple[tuple[tuple[int, int], tuple[str, ...]], ...] = ()  # ((step, index), the words naming a
+    # food the list does not, 生地 or ハンバーグ, that the task moves)
+    products: tuple[tuple[str, str], ...] = ()  # (such a word, the container a task last moved the food it names to)
+    named_before: tuple[tuple[tuple[int, int], tuple[str, ...]], ...] = ()  # ((step, index), foods) of transfers
+    # naming no food whose sentence named foods in an earlier task (ししとうも…焼いて、焼けたら先に取り出し)
+    waiting: tuple[str, ...] = ()  # foods a person put back, cooked, into an ingredient's container (drained, taken
+    # into cold water): what is done to them is during cooking (not the raw foods sharing that container)
+    person_worked: tuple[int, tuple[tuple[str, str], ...]] | None = None  # (step, (food, container)) of the latest
+    # task a person did during cooking on food (ちぎる of the tofu out of the microwave)
+    appliance_in_use: tuple[str, bool] | None = None  # (word, cooked) of the closed appliance a person put food
+    # into (炊飯器に米を入れる): tasks naming no other container work in it; cooked after a heater task in it
+    appliance_foods: tuple[str, ...] = ()  # the foods put into it
+    noted_entries: tuple[tuple[str, str, tuple[str, ...]], ...] = ()  # (kitchen name, listed name, groups) of the
+    # lines listing again, with a note, a food listed plainly too (水 and 水（片栗粉用）)
 
     # ---------------------------------------------------------------- building
 
@@ -685,7 +722,11 @@ class ObjectDatabase:
                        collective=_collective_tasks(analysis), parallel_steps=_parallel_steps(analysis),
                        unlisted=tuple(n for n in names if n not in {e for e, _, _ in entries}),
                        grouped_entries=tuple(e for e in entries if sum(1 for o in entries if o[1] == e[1]) > 1),
+                       noted_entries=tuple(e for e in entries if e[1] != _without_notes(e[1])
+                                           and any(o[1] == _without_notes(e[1]) for o in entries)),
                        liquid_after=_liquid_poured_after(analysis),
+                       product_words=_product_words(analysis, tuple(name for name, _, _ in entries)),
+                       named_before=_named_before_transfers(analysis),
                        upcoming=_upcoming_heater_operations(analysis), container_refs=_container_refs(analysis),
                        stirred_first=_stirred_then_put_in(analysis),
                        covered_later=tuple((n, index) for n, index, _ in _indexed_tasks(analysis)
@@ -804,12 +845,17 @@ class ObjectDatabase:
             return word
         return _listed_name(word, names) or word
 
-    def ingredient_of(self, code) -> str:
+    def ingredient_of(self, code, task_words: Iterable[str] = ()) -> str:
         """The ingredient a food code names: :meth:`ingredient_named`, except that a code written as a group's mark
         (「Bを加える」: surface ``B``) names that group's line of an ingredient listed in several groups (酒 in 【A】
-        and 【B】: ``酒（B）``, :func:`listed_entries`), and a word listed only as the first part of an の-phrase names
-        that line (ぶり for ``ぶりのあら``, the one listed name so written)."""
+        and 【B】: ``酒（B）``, :func:`listed_entries`), a word listed again with a note (水 and ``水（黒みつ用）``) names
+        the noted line when written as that line's group mark or when the task names the food of its note
+        (:meth:`noted_line`), and a word listed only as the first part of an の-phrase names that line (ぶり for
+        ``ぶりのあら``, the one listed name so written)."""
         name = self.ingredient_named(code.word)
+        noted = self.noted_line(name, code.surface, task_words)
+        if noted is not None:
+            return noted
         names = tuple(n for n, _ in self.ingredient_codes)
         if name not in names and code.surface:
             phrased = [n for n in names for form in dict.fromkeys((code.surface, code.word))
@@ -820,6 +866,23 @@ class ObjectDatabase:
             if code.surface in groups and (listed == name or _without_notes(listed) == _without_notes(name)):
                 return entry
         return name
+
+    def noted_line(self, name: str, surface: str, task_words: Iterable[str]) -> str | None:
+        """The other listed line of the food ``name`` written with a note (水 and ``水（片栗粉用）``, ``水（黒みつ用）``):
+        the one line in the group the code's ``surface`` marks (「Aを入れ」 with 【A】 黒砂糖, 水（黒みつ用）), else the
+        one line whose note names a food the task also names (``task_words``: 「片栗粉を水で溶く」: 水（片栗粉用）),
+        else None (the plain line)."""
+        base = _without_notes(name)
+        lines = [(entry, groups) for entry, listed, groups in self.noted_entries
+                 if entry != name and _without_notes(listed) == base]
+        if not lines:
+            return None
+        in_group = [entry for entry, groups in lines if surface and surface in groups]
+        if len(in_group) == 1:
+            return in_group[0]
+        words = {w for w in task_words if w and w != base}
+        for_food = [entry for entry, _ in lines if _note_food(entry) in words]
+        return for_food[0] if len(for_food) == 1 else None
 
     def step_result(self, step: int) -> str | None:
         for n, name in self.step_results:
@@ -944,20 +1007,24 @@ class ObjectDatabase:
 
     def apply(self, resolved: ResolvedTask) -> "ObjectDatabase":
         """The database after ``resolved`` was carried out (contents, heat, last operation, current container)."""
-        self = self.entering(resolved.step)
+        self = self.entering(resolved.step)._appliance_after(resolved)
         if isinstance(resolved, PrerequisiteTask):
             lined = getattr(resolved, "lined", "")  # a sheet laid (planning/sheets.py): the lined container is in use
             database = self._after_prerequisite(resolved)
             return replace(database, current_container=lined, lined=database.lined + (lined,)) if lined else database
         if not resolved.executable:
             database = self
+            if resolved.foods and resolved.sources:
+                database = replace(database, person_worked=(resolved.step, tuple(
+                    (f, c) for c in resolved.sources for f in resolved.foods if f in self.object(c).contents)))
             if resolved.target is not None and resolved.target != self.current_container:
                 database = replace(database, current_container=resolved.target)  # the container it names is in use
             for container, liquid in getattr(resolved, "drained", ()):  # a person drained it: the liquid is gone
                 obj = database.object(container)
                 database = database._replace_object(container, contents=tuple(f for f in obj.contents if f != liquid))
             for container, food, home in getattr(resolved, "out", ()):  # drained into a colander: it waits at home
-                database = database.move_contents((container,), home, (food,), "drain")
+                database = database.move_contents((container,), home, (food,), WAITING)
+                database = replace(database, waiting=database.waiting + (food,))
             if getattr(resolved, "out", ()):
                 database = replace(database, drained_out=(resolved.step, resolved.index,
                                                           tuple((food, home) for _, food, home in resolved.out)))
@@ -982,6 +1049,10 @@ class ObjectDatabase:
             database = database.move_contents(resolved.sources, resolved.target, resolved.foods, op, parts_of(resolved))
         if op in MOVING_OPERATIONS or op in TRANSFER_OPERATIONS or op in SEASONING_OPERATIONS:
             database = database.move_contents(resolved.sources, resolved.target, resolved.foods, op, parts_of(resolved))
+            words = dict(self.product_words).get((resolved.step, resolved.index), ())
+            if words and resolved.target is not None:  # 「ハンバーグを器に盛る」: ハンバーグ now names the food on the plate
+                database = replace(database, products=tuple(p for p in database.products if p[0] not in words)
+                                   + tuple((word, resolved.target) for word in words))
             if resolved.tool:
                 database = database.mark(resolved.tool, op)
             database = database.with_current(resolved.target, resolved.step)
@@ -1006,6 +1077,27 @@ class ObjectDatabase:
         return database
 
 
+    def _appliance_after(self, resolved: ResolvedTask) -> "ObjectDatabase":
+        """The closed appliance in use after ``resolved``: a person put food into it (炊飯器に米を入れる), it cooked
+        (炊く in it), the food was served out of it (no longer in use), or the robot worked elsewhere (no longer in use)."""
+        word = getattr(resolved, "appliance", "")
+        if not word:
+            if resolved.executable or (self.appliance_in_use is not None and resolved.target is not None):
+                return replace(self, appliance_in_use=None, appliance_foods=()) if self.appliance_in_use else self
+            return self
+        state = self.appliance_in_use if self.appliance_in_use is not None and self.appliance_in_use[0] == word \
+            else None
+        if getattr(resolved, "putting_in", False):
+            state = (word, state[1] if state is not None else False)
+        if state is None:
+            return self
+        if resolved.operation in TRANSFER_OPERATIONS and not getattr(resolved, "putting_in", False) \
+                and (state[1] or not is_prerequisite(resolved)):
+            return replace(self, appliance_in_use=None, appliance_foods=())  # served or taken out of it
+        cooked = state[1] or resolved.operation in HEATER_OPERATIONS or resolved.operation == "microwave"
+        foods = self.appliance_foods + tuple(f for f in resolved.foods if f not in self.appliance_foods)
+        return replace(self, appliance_in_use=(word, cooked), appliance_foods=foods)
+
     def _after_prerequisite(self, resolved: "PrerequisiteTask") -> "ObjectDatabase":
         """A person did it before cooking: its foods stay in their containers, which hold the step's result."""
         # the step's earlier preparations stay among its results (「皮をむいて切り、…玉ねぎは…」: each one's
@@ -1025,6 +1117,38 @@ class ObjectDatabase:
         return replace(database, step_results=results,
                        prerequisites=self.prerequisites + ((resolved.step, resolved.index, resolved.reason),),
                        prerequisite_pairs=self.prerequisite_pairs + (pairs,))
+
+
+def _product_words(analysis: RecipeAnalysis, names: tuple[str, ...]) -> tuple[tuple[tuple[int, int], tuple[str, ...]], ...]:
+    """((step, index), words) of the tasks moving a food by a word the ingredient list does not name (ハンバーグ, タネ:
+    an F code, not a step reference, not a part, kind or whole of a listed food, not the task's target)."""
+    found = []
+    for n, index, task in _indexed_tasks(analysis):
+        if task.operation not in MOVING_OPERATIONS | TRANSFER_OPERATIONS:
+            continue
+        words = tuple(dict.fromkeys(
+            c.word for c in task.of_type(CodeType.F) if c.role != Role.TARGET and c.ref is None
+            and not c.word.startswith("@") and c.word not in names and _listed_name(c.word, names) is None
+            and whole_of(c.word) is None and content_part(c.word) is None and not category_groups(c.word)))
+        if words:
+            found.append(((n, index), words))
+    return tuple(found)
+
+
+def _named_before_transfers(analysis: RecipeAnalysis) -> tuple[tuple[tuple[int, int], tuple[str, ...]], ...]:
+    """((step, index), words) of each transfer naming no food whose sentence named foods (A/F codes, not targets)
+    in the latest task before it (「ししとうもすき間で一緒に焼いて、焼けたら先に取り出し」: the ししとう)."""
+    found = []
+    for n, first, sentence in _kept_sentences(analysis):
+        for k, task in enumerate(sentence.tasks):
+            if task.operation not in TRANSFER_OPERATIONS or task.of_type(CodeType.A, CodeType.F):
+                continue
+            earlier = next((t for t in reversed(sentence.tasks[:k])
+                            if [c for c in t.of_type(CodeType.A, CodeType.F) if c.role != Role.TARGET]), None)
+            if earlier is not None:
+                found.append(((n, first + k), tuple(c.word for c in earlier.of_type(CodeType.A, CodeType.F)
+                                                    if c.role != Role.TARGET and not c.word.startswith("@"))))
+    return tuple(found)
 
 
 def listed_entries(analysis: RecipeAnalysis) -> tuple[tuple[str, str, tuple[str, ...]], ...]:
@@ -1304,7 +1428,8 @@ class _Resolver:
                 for food in self.db.object(container).contents or (code.word,):
                     pairs.append((food, container))
                 continue
-            word = self.db.ingredient_of(code)
+            word = self.db.ingredient_of(code, [w for c in self.task.of_type(CodeType.A, CodeType.F) if c is not code
+                                                for w in (c.word, c.surface)])
             if word != code.word:
                 self.filled.append(f"{code.word} = {word} (the ingredient list's name)")
             if word in self.db.missing_ingredients:
@@ -1325,6 +1450,11 @@ class _Resolver:
                 self.filled.append(f"{code.word} = contents of {whole_holder.name} (holds {whole_name})")
                 pairs.extend((food, whole_holder.name) for food in whole_holder.contents)
                 continue
+            if whole_holder is not None and whole_holder.last_operation in MIXING_OPERATIONS:
+                # 「片栗粉は水で溶いておく…水溶き片栗粉を加える」: mixed in its own container, that mixture
+                self.filled.append(f"{code.word} = contents of {whole_holder.name} ({whole_name}, mixed there)")
+                pairs.extend((food, whole_holder.name) for food in whole_holder.contents)
+                continue
             if whole_holder is not None:  # 白身を切る with 卵 listed: the eggs, where they are
                 self.filled.append(f"{code.word} = part of {whole_name} (in {whole_holder.name})")
                 pairs.append((whole_name, whole_holder.name))
@@ -1337,7 +1467,13 @@ class _Resolver:
                 self.filled.append(f"{code.word} = the {part} part of {found[0][1]}")
                 pairs.extend(found)
                 continue
-            # an intermediate product (生地): the current mixture (the latest other one when that is the target)
+            # an intermediate product (生地): where a task moved the food this word named (ハンバーグ served), else the
+            # current mixture (the latest other one when that is the target)
+            moved_to = dict(self.db.products).get(code.word)
+            if moved_to is not None and moved_to != avoid and self.db.object(moved_to).contents:
+                self.filled.append(f"{code.word} = contents of {moved_to} (where it was put)")
+                pairs.extend((food, moved_to) for food in self.db.object(moved_to).contents)
+                continue
             container = self.db.current_container
             if avoid is not None and container == avoid:
                 container = self.db.latest_mixture(exclude=avoid)
@@ -1377,13 +1513,14 @@ class _Resolver:
 
     def mixed_elsewhere(self, current: str | None) -> str | None:
         """For an intermediate product (生地, タネ) while the cookware in use was not mixed in (a pan with oil just
-        heated): the latest container food was mixed in that still holds food, else None (the current one)."""
+        heated): the latest container food was mixed in (or mixed and left to rest: 「5分ほど置きます」) that still
+        holds food, else None (the current one)."""
         if current is None or self.db.object(current).last_operation in MIXING_OPERATIONS:
             return None
         for _, name in reversed(self.db.step_results):
             obj = self.db.object(name)
             if name != current and obj.contents and obj.role != "ingredient_bowl" \
-                    and obj.last_operation in MIXING_OPERATIONS:
+                    and obj.last_operation in MIXING_OPERATIONS | WAIT_OPERATIONS:  # mixed, or left to rest after it
                 return name
         return None
 
@@ -1533,12 +1670,17 @@ class _Resolver:
             return f"{self.task.operation} ({verb}) covers with something the kitchen has no model for"
         return f"{self.task.operation} before cooking starts"
 
-    def resolve_prerequisite(self, no_motion: str | None = None, place: str | None = None) -> ResolvedTask:
+    def resolve_prerequisite(self, no_motion: str | None = None, place: str | None = None,
+                             default: list[tuple[str, str]] | None = None) -> ResolvedTask:
         """An operation without a motion (or in an appliance: ``no_motion`` says why): a prerequisite when it acts
-        only on foods still in their containers, else a person's task during cooking."""
+        only on foods still in their containers, else a person's task during cooking.  ``default``: the (food,
+        container) pairs it acts on when it names no food and the step prepared none (what is in the appliance)."""
         if no_motion is None:
             no_motion = self.no_motion_reason()
         pairs, reason = self.foods(media=self.op not in WAIT_OPERATIONS, parts=False)
+        if not reason and not pairs and default and self.op not in MOVING_OPERATIONS | TRANSFER_OPERATIONS:
+            pairs = list(default)  # 「普通モードで炊く」 in the rice cooker: everything in it
+            self.filled.append(f"foods = those in {place}")
         if not reason and not pairs and self.db.prerequisites and self.db.prerequisites[-1][0] == self.step:
             pairs = self.db.prerequisite_pairs[-1] if self.db.prerequisite_pairs else []
             # 「しらたきは切って、さっと下茹でし、ザルにあげる」: a food the robot has since put into cookware is worked
@@ -1547,6 +1689,18 @@ class _Resolver:
                      if food_in(self.db, f, s) or (holder := self.db.holding(f)) is not None]
             if pairs:
                 self.filled.append("foods = those of the step's previous preparation")
+        if not reason and not pairs and default:
+            pairs = list(default)
+            self.filled.append(f"foods = those in {place}")
+        drained = self.db.drained_out
+        if not reason and not pairs and drained is not None and drained[0] == self.step:
+            # 「冷水にとって冷まし、水気を絞る」: the food a person took out of the pot earlier in the step, where it waits
+            pairs = [(f, home) for f, home in drained[2] if food_in(self.db, f, home)]
+            if pairs:
+                self.filled.append("foods = " + ", ".join(f for f, _ in pairs) + " (taken out earlier in the step)")
+        if not reason and not pairs and (waiting := self.waiting_after_take_out()):
+            pairs = waiting  # 「(絞ったら) 4cm長さに切って」 in the next step: nothing cooks, the food waits
+            self.filled.append("foods = " + ", ".join(f for f, _ in pairs) + " (taken out before, waiting)")
         if not reason and not pairs and self.db.current_container is not None \
                 and self.db.object(self.db.current_container).role != "ingredient_bowl" \
                 and self.db.object(self.db.current_container).contents:
@@ -1555,11 +1709,15 @@ class _Resolver:
             self.filled.append(f"foods = contents of {current} (current container)")
         if reason or not pairs:
             return self.fail(f"{no_motion}; {reason or 'it names no food'}")
-        cooking = sorted({s for _, s in pairs if self.db.object(s).role != "ingredient_bowl"})
+        cooking = sorted({s for f, s in pairs if self.db.object(s).role != "ingredient_bowl"
+                          or f in self.db.waiting})  # cooked food waiting in an ingredient's container
         if cooking:
             # it cannot be done before starting (its food is cooked or mixed by then): a person does it during
             # cooking, so the robot's plan skips it with this reason rather than listing it as mise-en-place
             failed = self.fail(f"{no_motion}, and it acts on food already in {', '.join(cooking)}: {DURING_COOKING}")
+            # what a person worked on (for 「豆腐は手でちぎって同じフライパンに入れ」: the add naming no food takes it)
+            failed = replace(failed, sources=tuple(dict.fromkeys(s for _, s in pairs)),
+                             foods=tuple(dict.fromkeys(f for f, _ in pairs)))
             vessel = self.named_cookware() if self.op == "drain" else None
             if self.op == "drain" and self.task.of_type(CodeType.E, CodeType.U) and vessel not in cooking \
                     and all(self.db.heater_for(c) is not None for c in cooking):
@@ -1606,6 +1764,31 @@ class _Resolver:
         return PrerequisiteTask(self.step, self.index, self.task.operation, sources=sources, foods=foods,
                                 modifiers=self.modifiers(), executable=False, reason=line)
 
+    #: Operations that work in the closed appliance in use when they name no other container (the rice cooker's
+    #: 「◎を加え、水を注ぎ…炊く」); 炒める never happens in one.
+    IN_APPLIANCE = (MOVING_OPERATIONS | TRANSFER_OPERATIONS | MIXING_OPERATIONS | HEATER_OPERATIONS
+                    | WAIT_OPERATIONS | SEASONING_OPERATIONS) - {"stir_fry"}
+
+    def in_appliance_in_use(self) -> str | None:
+        """The closed appliance in use (a person put food into it: ``appliance_in_use``) when this task works in it:
+        it names no other container (a transfer: no food, or a food put in the appliance as where it goes,
+        「具材を米の上にのせる」), else None."""
+        state = self.db.appliance_in_use
+        if state is None or self.op not in self.IN_APPLIANCE or self.task.of_type(CodeType.E):
+            return None
+        if self.op in TRANSFER_OPERATIONS:
+            named = [c for c in self.task.of_type(CodeType.A, CodeType.F) if c.role != Role.TARGET]
+            onto = {self.db.ingredient_named(c.word) for c in self.task.of_type(CodeType.A, CodeType.F)
+                    if c.role == Role.TARGET}
+            return state[0] if not named or onto & set(self.db.appliance_foods) else None
+        return None if self.task.of_type(CodeType.U) else state[0]
+
+    def in_appliance(self, resolved: ResolvedTask, appliance: str, putting_in: bool) -> ResolvedTask:
+        """``resolved`` (a person's task) marked as done in ``appliance``."""
+        values = {f.name: getattr(resolved, f.name) for f in fields(ResolvedTask)}
+        kind = InAppliancePrerequisite if is_prerequisite(resolved) else InApplianceTask
+        return kind(**values, appliance=appliance, putting_in=putting_in)
+
     def resolve_operation(self) -> ResolvedTask:
         op = self.op
         from kitchen_planner.planning import sheets
@@ -1614,6 +1797,15 @@ class _Resolver:
         if sheets.is_laying(self):  # 「天板にクッキングシートを敷く」: a person lines it before starting
             return sheets.resolve_laying(self)
         appliance = self.appliance() or implied_appliance(self)
+        inherited = self.in_appliance_in_use() if appliance is None else None
+        if inherited is not None:  # 「◎を加えて水を注ぐ」 after 「炊飯器に米を入れ」: in the rice cooker too
+            why = (f"{self.task.operation} in {inherited} (the appliance in use: food was put in it before), a closed "
+                   f"appliance the robot does not load (vocab/planning/appliances.tsv)")
+            if self.db.appliance_in_use[1]:  # 「炊けたらバターを入れて混ぜる」, 「器に盛る」 out of it
+                return self.in_appliance(self.fail(f"{why}, after it cooked: {DURING_COOKING}"), inherited, False)
+            default = [(f, holder.name) for f in self.db.appliance_foods if (holder := self.db.holding(f)) is not None]
+            return self.in_appliance(self.resolve_prerequisite(why, place=inherited, default=default), inherited,
+                                     False)
         if appliance is not None:
             from kitchen_planner.planning.appliances import resolve_loading
 
@@ -1625,7 +1817,17 @@ class _Resolver:
                   f"(vocab/planning/appliances.tsv)"
             if op in ("heat", "heat_off") and not self.task.of_type(CodeType.A, CodeType.F):
                 return self.fail(f"{why}; a person sets it: {DURING_COOKING}")  # オーブンを予熱する: the appliance alone
-            return self.resolve_prerequisite(why, place=appliance)
+            resolved = self.resolve_prerequisite(why, place=appliance)
+            taking_out = op in TRANSFER_OPERATIONS and transfer_sense(_verb(self.task)) in ("aside", "out")
+            if taking_out:  # 「天板ごとオーブンから取り出し」: no longer in use after it
+                return self.in_appliance(resolved, appliance, putting_in=False) \
+                    if self.db.appliance_in_use is not None and self.db.appliance_in_use[0] == appliance else resolved
+            if op in MOVING_OPERATIONS | TRANSFER_OPERATIONS and any(
+                    c.role == Role.TARGET for c in self.task.of_type(CodeType.E) if c.word == appliance) \
+                    or self.db.appliance_in_use is not None and self.db.appliance_in_use[0] == appliance:
+                # 「炊飯器に米を入れる」: the appliance in use for the tasks after it (or a task in it again: 炊飯器で炊く)
+                return self.in_appliance(resolved, appliance, putting_in=op in MOVING_OPERATIONS | TRANSFER_OPERATIONS)
+            return resolved
         if op in SEASONING_OPERATIONS:
             from kitchen_planner.planning.seasoning import resolve_season
 
@@ -1746,6 +1948,18 @@ class _Resolver:
             pairs = [(f, s) for f, s in self.db.prerequisite_pairs[-1] if food_in(self.db, f, s)]
             if pairs:
                 self.filled.append("objects = " + ", ".join(f for f, _ in pairs) + " (the step's previous preparation)")
+        worked = self.db.person_worked
+        if not pairs and worked is not None and worked[0] == self.step:
+            # 「豆腐は手で大きめにちぎって同じフライパンに入れ」: the food a person has just worked on in this step
+            pairs = [(f, s) for f, s in worked[1] if food_in(self.db, f, s) and s != target_name]
+            if pairs:
+                self.filled.append("objects = " + ", ".join(f for f, _ in pairs) + " (a person's task of the step "
+                                   "worked them)")
+        if not pairs and self.op == "add" and (waiting := self.waiting_for_the_pan(None, into=target_name)):
+            # 「フライパンにサラダ油を入れて温めて、…入れて焼きます」: into the pan holding only its oil, the food waiting
+            pairs = [(f, waiting) for f in self.db.object(waiting).contents]
+            self.filled.append(f"objects = contents of {waiting} (the food prepared before; {target_name} holds no "
+                               f"solid food)")
         if not pairs:
             # naming no food, a task takes every ingredient not yet used only when its sentence says so (規定量,
             # 材料をすべて: collective_words.tsv); else the food just worked on, the current mixture
@@ -1810,6 +2024,47 @@ class _Resolver:
                             tool=tool.name if tool else None, heat=self.heat(self._heater_name(target_name)),
                             heater=self._heater_name(target_name), duration_s=self.duration(),
                             modifiers=self.modifiers(), filled=tuple(self.filled))
+
+    def waiting_for_the_pan(self, destination, into: str | None = None) -> str | None:
+        """For a transfer naming no food whose verb puts food into the cookware in use (並べる: transfer_senses.tsv
+        ``into``), when that is on a heater holding no solid food (only the oil it heats): the latest mixture made
+        on no heater that still holds food (the patties shaped in the bowl), else None; not for one naming a heat
+        level (「弱火に戻す」 returns the heat, not food).  ``into``: for an add naming no food, the pan it goes into
+        (「…油を入れて温めて、…から入れて焼きます」)."""
+        current = into if into is not None else self.db.current_container
+        if (into is None and transfer_sense(_verb(self.task)) != "into") or current is None \
+                or self.db.heater_for(current) is None or self.task.of_type(CodeType.C) \
+                or (destination is not None and destination.name != current) \
+                or any(self.is_solid(f) for f in self.db.object(current).contents):
+            return None
+        mixture = self.db.latest_mixture(exclude=current)
+        if mixture is None or self.db.heater_for(mixture) is not None:
+            return None
+        return mixture
+
+    def waiting_after_take_out(self) -> list[tuple[str, str]]:
+        """(food, container) of the foods the last drain or take-out left waiting in their containers (drained into a
+        colander, taken into cold water), when no cookware on a heater holds food and the container in use holds none
+        (the pot was emptied with them) or is an ingredient's container (a dressing mixed in its own), else []."""
+        drained = self.db.drained_out
+        current = self.db.current_container
+        if drained is None or (current is not None and self.db.object(current).contents
+                               and self.db.object(current).role != "ingredient_bowl") \
+                or any(o.contents and o.role != "ingredient_bowl" and self.db.heater_for(o.name) is not None
+                       for o in self.db.objects):
+            return []
+        return [(f, home) for f, home in drained[2] if food_in(self.db, f, home)]
+
+    def prepared_just_before(self) -> list[tuple[str, str]]:
+        """(food, container) of the foods the latest preparation left in their ingredient containers, when it is of
+        this step or the robot has put nothing anywhere yet (「鶏むね肉は皮を取り除く。…耐熱皿にのせ」), else []."""
+        db = self.db
+        if not db.prerequisites or not db.prerequisite_pairs or not db.prerequisite_pairs[-1]:
+            return []
+        if db.prerequisites[-1][0] != self.step and db.current_container is not None:
+            return []
+        return [(f, s) for f, s in db.prerequisite_pairs[-1]
+                if food_in(db, f, s) and db.object(s).role == "ingredient_bowl"]
 
     def forget_current_guess(self, target_name: str) -> None:
         """Take back the resolution log's guess that ``target_name``, the container in use, is the target."""
@@ -2105,6 +2360,10 @@ class _Resolver:
                 pairs = moved
                 self.filled.append(f"destination = {destination.name} (holds "
                                    f"{', '.join(f for f, s in onto if s == destination.name)})")
+        if destination is None:
+            taken = self.taken_into_liquid()
+            if taken is not None:
+                return taken
         current = self.db.current_container
         if pairs and transfer_sense(_verb(self.task)) == "into" and current is not None \
                 and all(s == current for _, s in pairs) and (destination is None or destination.name == current):
@@ -2130,6 +2389,24 @@ class _Resolver:
             pairs = list(drained)
             source = pairs[0][1]
             self.filled.append("food = " + ", ".join(f for f, _ in pairs) + " (drained just before)")
+        elif prepared := self.prepared_just_before():
+            # 「豆腐はキッチンペーパーで包み、耐熱皿にのせ」, 「鶏肉は…切って、そのまま上にのせる」: the food a person has just
+            # prepared, not the food on the heater
+            pairs = prepared
+            source = pairs[0][1]
+            self.filled.append("food = " + ", ".join(f for f, _ in pairs) + " (the step's previous preparation)")
+        elif (waiting := self.waiting_for_the_pan(destination)) is not None:
+            # 「フライパンに油を熱して並べる」: the pan holds only what it was heated with (oil); what goes in is the
+            # mixture made before (the patties), not the oil onto the plate
+            pairs = [(f, waiting) for f in self.db.object(waiting).contents]
+            source = waiting
+            self.filled.append(f"food = contents of {waiting} (the mixture made before; "
+                               f"{self.db.current_container} holds no solid food)")
+        elif (waiting_out := self.waiting_after_take_out()):
+            # 「冷水にとって…絞る。…器に盛り」: nothing cooks; the food a person took out is what is served
+            pairs = waiting_out
+            source = pairs[0][1]
+            self.filled.append("food = " + ", ".join(f for f, _ in pairs) + " (taken out before, waiting)")
         else:
             source, reason = self.food_on_heater()
             if reason:
@@ -2141,6 +2418,13 @@ class _Resolver:
                                  f"is on no heater: it is taken out of an appliance in its container, nothing to move")
             self.filled.append(f"food = contents of {source}")
             pairs = [(f, source) for f in self.db.object(source).contents]
+            before = {self.db.ingredient_named(w) for w in dict(self.db.named_before).get((self.step, self.index), ())}
+            some = [(f, s) for f, s in pairs if f in before and self.is_solid(f)]  # not the salt sprinkled on it
+            if some and len(some) < len(pairs):
+                # 「ししとうも一緒に焼いて、焼けたら先に取り出し」: the food its sentence just named, not the whole pan
+                pairs = some
+                self.filled[-1] = f"food = {', '.join(f for f, _ in some)} (named before in the sentence) from {source}"
+
         current = self.db.current_container
         sense = transfer_sense(self.task.verb.word if self.task.verb is not None else None)
         if sense == "within" and (destination is None or destination.name == source) \
@@ -2199,6 +2483,38 @@ class _Resolver:
                             modifiers=self.modifiers(), filled=tuple(self.filled))
 
 
+    def taken_into_liquid(self) -> ResolvedTask | None:
+        """「茹でて冷水にとる」: a transfer onto a liquid still in its ingredient container (冷水, 氷水: an A-coded food
+        the task names as its target) takes the food cooking in cookware on a heater out into that container.  An
+        ingredient's container accepts no food from the robot (preconditions.ACCEPTING_ROLES), so a person does it
+        during cooking; the tracked state has the solid food waiting in the liquid's container (the next tasks work
+        it there) and what it cooked in poured away (as draining into a colander does).  None when the task names no
+        such liquid."""
+        onto, moved, _, reason = self.foods_put_on()
+        liquids = [(f, s) for f, s in onto if (f, s) not in moved and self.db.is_a_coded(f)
+                   and self.db.object(s).role == "ingredient_bowl"]
+        if reason or len({s for _, s in liquids}) != 1:
+            return None
+        into = liquids[0][1]
+        cooking = [(f, s) for f, s in moved if self.db.object(s).role != "ingredient_bowl"]
+        if not cooking and not moved:
+            source, _ = self.food_on_heater()
+            cooking = [(f, source) for f in self.db.object(source).contents] if source is not None else []
+        cooking = [(f, s) for f, s in cooking if self.db.heater_for(s) is not None and self.is_solid(f)]
+        if not cooking:
+            return None
+        out = tuple((s, f, into) for f, s in cooking)
+        foods = ", ".join(f for f, _ in cooking)
+        # what it cooked in (the salted water) is poured away with it, as a drain into a colander pours it
+        gone = tuple((s, f) for s in dict.fromkeys(s for _, s in cooking) for f in self.db.object(s).contents
+                     if not self.is_solid(f))
+        reason = (f"{self.task.operation} of {foods} out of {', '.join(dict.fromkeys(s for _, s in cooking))} into "
+                  f"{liquids[0][0]} (in {into}; {', '.join(f for _, f in gone) or 'nothing'} poured away): an "
+                  f"ingredient's container accepts no food from the robot, so a person does it: {DURING_COOKING}")
+        return DrainedTask(self.step, self.index, self.task.operation, executable=False, reason=reason,
+                           modifiers=self.modifiers(), filled=tuple(self.filled), out=out, drained=gone)
+
+
 @functools.lru_cache(maxsize=1)
 def _food_part_words() -> frozenset[str]:
     """Parts of a food a step names alone (軸, かさ, 身: vocab/phrases/food_parts.tsv)."""
@@ -2214,6 +2530,12 @@ _NAME_NOTE = re.compile(r"[（(［\[【][^）)］\]】]*[）)］\]】]")
 def _without_notes(name: str) -> str:
     """An ingredient's listed name without its bracketed notes (牛すね肉（カレー・シチュー用）: 牛すね肉)."""
     return _NAME_NOTE.sub("", name).strip() or name
+
+
+def _note_food(name: str) -> str | None:
+    """The food a listed name's note says the line is for (水（片栗粉用）: 片栗粉; 水（黒みつ用）: 黒みつ), else None."""
+    match = re.search(r"[（(]([^（()）]+?)用[）)]", name)
+    return match.group(1) if match else None
 
 
 def _voiced(character: str) -> str:
