@@ -715,6 +715,19 @@ MICROWAVE_WALL, MICROWAVE_FLOOR = 0.02, 0.025
 TURNTABLE_RADIUS, TURNTABLE_THICKNESS = 0.11, 0.005
 
 
+def appliance_shell(depth: float, width: float, height: float, wall: float, floor: float) -> list[Shape]:
+    """A counter-top appliance's shell round a cavity open at -x (m): floor, top, back wall, then the two side
+    walls, as the microwave and the oven share it."""
+    d, w, h, t, f = depth, width, height, wall, floor
+    shapes = [Shape("box", (d, w, f), (0, 0, CLEARANCE + f / 2, 0, 0, 0)),  # floor
+              Shape("box", (d, w, t), (0, 0, h - t / 2, 0, 0, 0)),  # top
+              Shape("box", (t, w, h - CLEARANCE), (d / 2 - t / 2, 0, CLEARANCE + (h - CLEARANCE) / 2, 0, 0, 0))]
+    for sign in (-1, 1):
+        shapes.append(Shape("box", (d, t, h - CLEARANCE), (0, sign * (w / 2 - t / 2), CLEARANCE + (h - CLEARANCE) / 2,
+                                                            0, 0, 0)))
+    return shapes
+
+
 def microwave() -> Model:
     """A counter-top microwave (E 電子レンジ) whose door is open: a shell of boxes (floor, top, back, two sides)
     round a cavity open at -x, and a turntable on the floor.  The door is not a body: a person or the appliance
@@ -728,12 +741,7 @@ def microwave() -> Model:
     inner_h = h - t - f
     table_top = CLEARANCE + f + TURNTABLE_THICKNESS
     cx = -t / 2  # the cavity's centre along x (the back wall is at +x)
-    shapes = [Shape("box", (d, w, f), (0, 0, CLEARANCE + f / 2, 0, 0, 0)),  # floor
-              Shape("box", (d, w, t), (0, 0, h - t / 2, 0, 0, 0)),  # top
-              Shape("box", (t, w, h - CLEARANCE), (d / 2 - t / 2, 0, CLEARANCE + (h - CLEARANCE) / 2, 0, 0, 0))]
-    for sign in (-1, 1):
-        shapes.append(Shape("box", (d, t, h - CLEARANCE), (0, sign * (w / 2 - t / 2), CLEARANCE + (h - CLEARANCE) / 2,
-                                                            0, 0, 0)))
+    shapes = appliance_shell(d, w, h, t, f)
     side = 2 * TURNTABLE_RADIUS * math.cos(PI / 8)
     for angle in (0.0, PI / 4):
         shapes.append(Shape("box", (side * 0.77, side * 0.77, TURNTABLE_THICKNESS),
@@ -774,15 +782,10 @@ def oven() -> Model:
     inner_h = h - t - f
     rack_top = CLEARANCE + f + OVEN_RACK
     cx = OVEN_RACK_X
-    shapes = [Shape("box", (d, w, f), (0, 0, CLEARANCE + f / 2, 0, 0, 0)),  # floor
-              Shape("box", (d, w, t), (0, 0, h - t / 2, 0, 0, 0)),  # top
-              Shape("box", (t, w, h - CLEARANCE), (d / 2 - t / 2, 0, CLEARANCE + (h - CLEARANCE) / 2, 0, 0, 0)),
-              # the rack: a plate over the floor, inside the walls
-              Shape("box", (d - t - 0.01, w - 2 * t - 0.01, OVEN_RACK),
-                    (-t / 2, 0, CLEARANCE + f + OVEN_RACK / 2, 0, 0, 0))]
-    for sign in (-1, 1):
-        shapes.append(Shape("box", (d, t, h - CLEARANCE), (0, sign * (w / 2 - t / 2), CLEARANCE + (h - CLEARANCE) / 2,
-                                                            0, 0, 0)))
+    shapes = appliance_shell(d, w, h, t, f)
+    # the rack: a plate over the floor, inside the walls
+    shapes.insert(3, Shape("box", (d - t - 0.01, w - 2 * t - 0.01, OVEN_RACK),
+                           (-t / 2, 0, CLEARANCE + f + OVEN_RACK / 2, 0, 0, 0)))
     return Model(
         "oven", f"Counter-top oven (E オーブン, オーブントースター), door open: {d:.2f} x {w:.2f} x {h:.2f} m outside, a "
         f"cavity {d - t:.2f} deep, {w - 2 * t:.2f} wide, {inner_h:.3f} high open at -x, a rack on its floor; the door "
