@@ -155,3 +155,64 @@ def test_a_move_out_of_its_work_budget_fails_at_the_same_point_at_any_load(monke
         assert [s.status for s in stats.statuses] == ["skipped"]
         reasons.append(plan.skipped[0].reason)
     assert reasons[0] == reasons[1] and "E607" in reasons[0] and "move's work budget (30 units)" in reasons[0]
+
+
+# --------------------------------------------------------------------------
+# The planner and the verifier: the same pairs in a task contact
+
+
+def test_the_verifier_grants_the_fingers_contact_in_a_zone_that_contains_the_planners():
+    """The gripper's contact with the object it grasps holds, for the verifier, while its TCP is within
+    contact_zone_m of that object's grasp frame; the planner reads the same constant and keeps its paths strictly
+    inside it, so every configuration the planner plans at the contact's bound is one the verifier grants it at."""
+    from kitchen_planner.planning.clearance import CONTACT_ZONE_M, ZONE_SLACK_M
+    from kitchen_planner.verification.verifier import VerifierSettings
+
+    assert VerifierSettings().contact_zone_m == CONTACT_ZONE_M and ZONE_SLACK_M > 0.0
+
+
+def test_only_the_primitives_with_the_fingers_contact_restrict_their_paths_to_its_zone():
+    from kitchen_planner.planning import motion_library as library
+    from kitchen_planner.planning.clearance import zone_objects
+
+    approach = library.Primitive("approach", (library.KeyPose("at turner grasp", "turner", "grasp", fine=True),))
+    leave = library.Primitive("leave", (library.KeyPose("leave turner", "turner", "grasp",
+                                                        approach_m=library.APPROACH_M, fine=True),))
+    move = library.Primitive("move", (library.KeyPose("above turner", "turner", "grasp",
+                                                      approach_m=library.APPROACH_M),))
+    pour = library.Primitive("pour", (library.KeyPose("over bowl", "mixing_bowl", "rim"),), held="ingredient_bowl_1")
+    assert zone_objects(approach) == zone_objects(leave) == frozenset({"turner"})
+    assert zone_objects(move) == zone_objects(pour) == frozenset() == zone_objects("home")
+
+
+def test_a_path_to_a_grasp_that_leaves_the_contact_zone_is_refused_by_the_planner():
+    """From home to the turner's grasp the TCP starts far outside the turner's zone: with the turner the approach's
+    grasped object the planner refuses that path (the verifier would hold the fingers to the margin there), while
+    the grasp itself and a path from 60 mm above it pass; outside such a primitive the zone is not checked."""
+    from kitchen_planner.planning.clearance import CONTACT_ZONE_M, ZONE_SLACK_M, in_contact_zone
+    from kitchen_planner.planning.planner import RecipePlanner
+    from kitchen_planner.planning.trajectory import straight_segment
+
+    planner = RecipePlanner(load_layout(), PlannerOptions(seed=0, validate=False))
+    scene = planner.base
+    X_WG = scene.frame_pose("turner", "grasp")
+    q_grasp = scene.inverse_kinematics(X_WG)
+    assert q_grasp is not None
+    home = np.asarray(scene.q_home, float)
+    grasp_point = np.asarray(X_WG.translation())
+    assert np.linalg.norm(np.asarray(scene.tcp_pose(home).translation()) - grasp_point) > CONTACT_ZONE_M
+    assert in_contact_zone(scene, {"turner"}, q_grasp[None, :])
+    assert not in_contact_zone(scene, {"turner"}, np.array([home, q_grasp]))
+    _, far = straight_segment(home, q_grasp, scene.v_max, scene.a_max, planner.options.trajectory)
+    planner.contact_zone = frozenset({"turner"})
+    assert not planner._in_zone(scene, far)
+    from pydrake.math import RigidTransform
+
+    above = scene.inverse_kinematics(X_WG @ RigidTransform([0.0, 0.0, -0.06]), True)  # the approach's start
+    assert above is not None
+    distance = np.linalg.norm(np.asarray(scene.tcp_pose(above).translation()) - grasp_point)
+    assert distance < CONTACT_ZONE_M - ZONE_SLACK_M
+    _, near = straight_segment(above, q_grasp, scene.v_max, scene.a_max, planner.options.trajectory)
+    assert planner._in_zone(scene, near)
+    planner.contact_zone = frozenset()
+    assert planner._in_zone(scene, far)
