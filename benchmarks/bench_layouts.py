@@ -10,6 +10,11 @@ when ``plan_recipe_with_stats`` and ``verify_plan`` both succeed; each failure's
 ``--compose`` instead measures composing kitchens (``kitchen.compose_kitchen``, with its reach and collision check):
 CPU seconds for tests/data/fixtures/twenty_ingredients.txt and for test_kitchen's two-burner twenty-ingredient
 recipe, and which pieces each left out.
+
+``--budget-rates`` measures what a unit of the planner's work budget (``ik.WorkBudget``) costs in CPU time (load
+does not change it much; wall time it does): one distance query with its gradient (one unit; about 1,000 a CPU
+second, what ``PlannerOptions.move_budget_units`` = 90 CPU seconds is set from) and one RRT-Connect iteration of a
+search that cannot succeed (their ratio is ``ik.RRT_ITERATION_UNITS``), in the default layout.
 """
 
 from __future__ import annotations
@@ -83,6 +88,46 @@ def _compose() -> None:
               f"left out: {', '.join(name for name, _ in kitchen.left_out) or 'nothing'}")
 
 
+def _unit_costs() -> float:
+    """CPU ms of a distance query (with its gradient) and of an RRT-Connect iteration in the default layout, and
+    the units a CPU second; returns their ratio."""
+    import numpy as np
+    from pydrake.autodiffutils import InitializeAutoDiff
+
+    from kitchen_planner.errors import PlanningError
+    from kitchen_planner.planning.clearance import apply_pair_bounds, distance_constraint
+    from kitchen_planner.planning.ik import RRT_ITERATION_UNITS, WorkBudget
+    from kitchen_planner.planning.layout import load_layout
+    from kitchen_planner.planning.scene import build_scene
+    from kitchen_planner.planning.trajectory import rrt_connect_path
+
+    scene = build_scene(load_layout())
+    apply_pair_bounds(scene, "move")
+    constraint = distance_constraint(scene)
+    rng = np.random.default_rng(0)
+    configurations = [np.asarray(scene.q_home, float) + rng.uniform(-0.3, 0.3, 6) for _ in range(300)]
+    started = time.process_time()
+    for q in configurations:
+        constraint.Eval(InitializeAutoDiff(q))
+    query_ms = 1e3 * (time.process_time() - started) / len(configurations)
+    q0 = np.asarray(scene.q_home, float)
+    q1 = q0.copy()
+    q1[0] += 0.6
+    wall = q0[0] + 0.3  # a wall of invalid states between the ends: the search cannot succeed
+    budget = WorkBudget()
+    started = time.process_time()
+    try:
+        rrt_connect_path(scene.collision_checker(), q0, q1, scene.q_lower, scene.q_upper, seed=3, max_iterations=3000,
+                         extra_valid=lambda q: abs(q[0] - wall) > 0.05, deadline=budget)
+    except PlanningError:
+        pass
+    iterations = budget.used / RRT_ITERATION_UNITS
+    iteration_ms = 1e3 * (time.process_time() - started) / iterations
+    print(f"distance query {query_ms:.2f} ms CPU ({1e3 / query_ms:.0f} units a CPU second), RRT-Connect iteration "
+          f"{iteration_ms:.2f} ms CPU: ratio {iteration_ms / query_ms:.1f} (RRT_ITERATION_UNITS = {RRT_ITERATION_UNITS})")
+    return iteration_ms / query_ms
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--layouts", type=int, default=100, help="random layouts")
@@ -90,9 +135,13 @@ def main() -> None:
     parser.add_argument("--jobs", type=int, default=2, help="worker processes")
     parser.add_argument("--seed", type=int, default=0, help="planner seed")
     parser.add_argument("--compose", action="store_true", help="time composing the twenty-ingredient kitchens")
+    parser.add_argument("--budget-rates", action="store_true",
+                        help="what a unit of the planner's work budget costs (CPU ms)")
     arguments = parser.parse_args()
     logging.getLogger("drake").setLevel(logging.WARNING)
-    if arguments.compose:
+    if arguments.budget_rates:
+        _unit_costs()
+    elif arguments.compose:
         _compose()
     else:
         _random_layouts(arguments)
