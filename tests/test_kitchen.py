@@ -390,38 +390,3 @@ def test_a_two_burner_twenty_ingredient_kitchen_fits_with_its_plate():
     containers = [o for o in kitchen.layout.objects if o.role == "ingredient_bowl"]
     assert sorted(f for o in containers for f in o.contents) == sorted(kitchen_ingredients(recipe))
     assert layout_needs(recipe, kitchen.layout) == ()
-
-
-def test_each_ingredient_container_stands_beside_the_cookware_its_food_goes_into():
-    """Containers for the pot and for the pan stand near their own cookware round the base (filled from the front,
-    seed 0 put the pan's oil 163 deg round from the pan), and the kitchen still resolves every task."""
-    import math
-
-    recipe = analysis("two pans", ["水", "人参", "油", "玉ねぎ", "塩"], [
-        [["add", "A:水", "E:鍋"], ["add", "F:人参"], ["boil"]],
-        [["add", "A:油", "E:フライパン"], ["heat"], ["add", "F:玉ねぎ"], ["stir_fry"]],
-        [["add", "A:塩", "E:鍋"]]])
-    goes_into = {"水": "pot", "人参": "pot", "塩": "pot", "油": "frying_pan", "玉ねぎ": "frying_pan"}
-    for seed in range(4):
-        layout = compose_kitchen(recipe, seed=seed, validate=False).layout
-
-        def angle(obj):
-            return math.degrees(math.atan2(obj.pose[1], obj.pose[0]))
-
-        bowls = [o for o in layout.objects if o.role == "ingredient_bowl"]
-        assert len(bowls) == 5
-        for bowl in bowls:
-            turn = abs(angle(bowl) - angle(layout.object(goes_into[bowl.contents[0]])))
-            assert turn <= 90.0, (seed, bowl.name, bowl.contents, turn)
-        assert all(s == "planned" for *_, s in statuses(layout, recipe))
-
-
-def test_cups_going_into_one_cookware_share_a_tray_standing_beside_it():
-    from kitchen_planner.planning.kitchen import _container_units
-
-    groups = (("a",), ("b",), ("c",), ("d",), ("e",))
-    into = {"ingredient_1": "pot", "ingredient_2": "frying_pan", "ingredient_3": "pot", "ingredient_4": "frying_pan",
-            "ingredient_5": "pot"}
-    units = _container_units(groups, trays=True, destinations=into)
-    held = [[into[c.name] for c in cups] for tray, cups in units if tray is not None]
-    assert held[0] == ["pot", "pot", "pot"] and held[1] == ["frying_pan", "frying_pan"]  # TRAY_SLOTS: 3 a tray

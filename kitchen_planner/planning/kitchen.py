@@ -91,11 +91,6 @@ CROWDED_ORDERS = ({"heater": 0, "appliance": 0, "tool": 1, "plate": 2, "lid": 2,
                    "ingredient_bowl": 3, "tool": 4})
 #: Ingredient containers fill the table in sectors of this angle, the front one first (rad).
 RING_SECTOR_RAD = math.radians(60.0)
-#: An ingredient container whose food goes into a piece already placed (the pan, the pot, the mixing bowl) fills the
-#: sectors of this angle either side of that piece instead, the nearest first, each from the inside out: its carry
-#: to the piece stays short (filled from the front, a pot's containers stood up to 179 deg round from it, and the
-#: upright carry round the base failed: E602/E607 'ingredient_k spout above pot' in the shared puripuri recipes).
-NEAR_SECTOR_RAD = math.radians(30.0)
 
 _ROBOT_PARTS = (
     PlacedObject("vp6242", PACKAGE_PREFIX + "vp6242.sdf", None, None, (0.0, 0.0, 0.0, 0.0), "robot"),
@@ -268,21 +263,6 @@ def ingredient_groups_by_step(analysis: RecipeAnalysis, groups) -> tuple[tuple[s
     return tuple(ordered)
 
 
-def ingredient_destinations(analysis: RecipeAnalysis, pieces, groups) -> dict[str, str]:
-    """Where each ingredient container's food goes first: ``ingredient_k`` -> the target of the first executable task
-    that takes food out of it (a pan, a pot, the mixing bowl ...), resolved in the virtual kitchen of ``pieces``;
-    containers no executable task empties are left out."""
-    resolved, _ = _resolve(_virtual_layout(pieces, groups), analysis)
-    containers = {f"ingredient_{k}" for k in range(1, len(groups) + 1)}
-    destination: dict[str, str] = {}
-    for task in resolved:
-        if task.executable and task.target:
-            for source in task.sources:
-                if source in containers and source != task.target:
-                    destination.setdefault(source, task.target)
-    return destination
-
-
 def needed_pieces(analysis: RecipeAnalysis, groups) -> tuple[_Piece, ...]:
     """The virtual kitchen's pieces the recipe names (its E, U and T words), those some executable task
     uses (implied cookware, default tools), and the burners under used cookware."""
@@ -431,14 +411,12 @@ def _placed_kitchen(analysis: RecipeAnalysis, pieces, groups, seed: int, validat
     in ``tries`` greedy placements); ``trays``: small groups in prep cups on ingredient trays."""
     rng = random.Random(seed)
     vocab = _vocab()
-    destinations = ingredient_destinations(analysis, pieces, groups)
     last_error: SceneError | None = None
     checked = 0
     for attempt in range(tries):
         if checked == ARRANGEMENTS:
             break
-        objects = _arrange(pieces, groups, vocab, rng, trays, CROWDED_ORDERS[attempt % len(CROWDED_ORDERS)],
-                           destinations)
+        objects = _arrange(pieces, groups, vocab, rng, trays, CROWDED_ORDERS[attempt % len(CROWDED_ORDERS)])
         if objects is None:
             continue
         checked += 1
@@ -469,12 +447,10 @@ def _reloaded(layout: Layout) -> Layout:
 
 
 def _candidates(obj: PlacedObject, rng: random.Random, limit: float, packed: str | None,
-                side: float = 1.0, toward: float | None = None) -> list[tuple[float, float, float, float]]:
+                side: float = 1.0) -> list[tuple[float, float, float, float]]:
     """Poses (x, y, z, yaw) on a polar grid (radius step GRID_STEP_M, arc step GRID_STEP_M) within ``limit`` of the
     front, facing the robot.  ``packed``: ``"rings"`` sector by sector of RING_SECTOR_RAD from the front, each from
-    the inside out (ingredient containers fill the table densely, the first ones near the heaters in front), or,
-    with ``toward`` (an angle round the base, rad), sector by sector of NEAR_SECTOR_RAD either side of it, the
-    nearest first, each from the inside out (a container beside the piece its food goes into);
+    the inside out (ingredient containers fill the table densely, the first ones near the heaters in front);
     ``"sweep"`` angle first from ``side`` (-1: the right, +1: the left; burners side by side); None: random
     order (pieces spread differently per seed)."""
     low, high = PLACEMENT_RADIUS[obj.model_name]
@@ -487,10 +463,7 @@ def _candidates(obj: PlacedObject, rng: random.Random, limit: float, packed: str
             angle = -limit + 2 * limit * min(1.0, (k + offset) / max(count, 1))
             poses.append((radius, angle))
         radius += GRID_STEP_M
-    if packed == "rings" and toward is not None:
-        poses.sort(key=lambda pose: (int(abs(pose[1] - toward) / NEAR_SECTOR_RAD), round(pose[0], 4),
-                                     abs(pose[1] - toward), side * pose[1]))
-    elif packed == "rings":
+    if packed == "rings":
         poses.sort(key=lambda pose: (int(abs(pose[1]) / RING_SECTOR_RAD), round(pose[0], 4), side * pose[1]))
     elif packed == "sweep":
         poses.sort(key=lambda pose: (round(-side * pose[1], 2), pose[0]))
@@ -583,23 +556,16 @@ def _on_burner(cookware: PlacedObject, burner: PlacedObject, rng: random.Random,
     return None
 
 
-def _container_units(groups, trays: bool, destinations=None) -> list[tuple[_Piece | None, tuple[_Piece, ...]]]:
+def _container_units(groups, trays: bool) -> list[tuple[_Piece | None, tuple[_Piece, ...]]]:
     """(tray or None, the containers it holds) for the ingredient groups: ``ingredient_k`` holds group k.
 
     Without ``trays`` each group has a small bowl of its own; with them, the groups of at most
     CUP_MAX_INGREDIENTS ingredients go into prep cups, in recipe order, a tray of len(TRAY_SLOTS) slots at a time,
-    and the larger groups keep a small bowl.  With ``destinations`` (container -> the piece its food goes into) the
-    cups going into one piece come together (pieces in the order their first cup comes), so that a tray can stand
-    beside the piece most of its cups go into."""
+    and the larger groups keep a small bowl."""
     bowls = [_Piece(f"ingredient_{k}", "small_bowl") for k, group in enumerate(groups, start=1)
              if not trays or len(group) > CUP_MAX_INGREDIENTS]
     cups = [_Piece(f"ingredient_{k}", "prep_cup") for k, group in enumerate(groups, start=1)
             if trays and len(group) <= CUP_MAX_INGREDIENTS]
-    if destinations:
-        first = {}
-        for cup in cups:
-            first.setdefault(destinations.get(cup.name), len(first))
-        cups.sort(key=lambda cup: first[destinations.get(cup.name)])  # stable: recipe order within a piece
     slots = len(TRAY_SLOTS)
     units: list[tuple[_Piece | None, tuple[_Piece, ...]]] = [
         (_Piece(f"tray_{n + 1}", "ingredient_tray"), tuple(cups[n * slots:(n + 1) * slots]))
@@ -619,18 +585,16 @@ def _on_tray(tray: PlacedObject, cups, table: _Table) -> list[PlacedObject] | No
 
 
 def _arrange(pieces, groups, vocab, rng: random.Random, trays: bool = False,
-             order: dict[str, int] = CROWDED_ORDERS[0], destinations=None) -> list[PlacedObject] | None:
+             order: dict[str, int] = CROWDED_ORDERS[0]) -> list[PlacedObject] | None:
     """Greedy placement: each burner together with the cookware standing on it, then the other pieces,
-    then the ingredient containers packed ring by ring, beside the piece their food goes into where
-    ``destinations`` (:func:`ingredient_destinations`) names one already placed; with ``trays`` (prep cups on
-    ingredient trays, a crowded table) in ``order`` (one of CROWDED_ORDERS), everything packed ring by ring.  None
-    when something finds no place."""
+    then the ingredient containers packed ring by ring; with ``trays`` (prep cups on ingredient trays, a
+    crowded table) in ``order`` (one of CROWDED_ORDERS), everything packed ring by ring.  None when something finds no place."""
     placed: list[PlacedObject] = []
     table = _Table()
     on_burner = {piece.on: piece for piece in pieces if piece.on is not None}
     contents = {f"ingredient_{k}": group for k, group in enumerate(groups, start=1)}
     units: list[tuple[_Piece, object]] = [(piece, on_burner.get(piece.name)) for piece in pieces if piece.on is None]
-    for tray, held in _container_units(groups, trays, destinations):
+    for tray, held in _container_units(groups, trays):
         units.append((tray, held) if tray is not None else (held[0], None))
     if trays:  # a crowded table: the large round pieces first, then the containers, the thin tools last (in the gaps)
         units.sort(key=lambda unit: order[MODEL_ROLES[unit[0].model]])
@@ -642,15 +606,7 @@ def _arrange(pieces, groups, vocab, rng: random.Random, trays: bool = False,
         packed = "sweep" if obj.role == "heater" else \
             ("rings" if trays or piece.name in contents else None)
         chosen = None
-        toward = None
-        goes_into = (destinations or {}).get(piece.name)
-        if obj.role == "tray":  # beside the piece most of its cups go into (the first of them on a tie)
-            into = [(destinations or {}).get(cup.name) for cup in standing]
-            goes_into = max(into, key=into.count) if into else None
-        where = next((p.pose for p in placed if p.name == goes_into), None)
-        if packed == "rings" and where is not None:
-            toward = math.atan2(where[1], where[0])
-        poses = _candidates(obj, rng, limit, packed, side, toward)
+        poses = _candidates(obj, rng, limit, packed, side)
         if obj.role == "appliance":  # its opening turned aside: the arm loads it along the table, not from the base
             aside = APPLIANCE_TURNS_RAD.get(obj.model_name, APPLIANCE_TURN_RAD)
             poses = [(x, y, z, yaw + turn) for x, y, z, yaw in poses for turn in (aside, -aside)]
