@@ -728,6 +728,19 @@ def appliance_shell(depth: float, width: float, height: float, wall: float, floo
     return shapes
 
 
+def loading_frames(centre_x: float, stand_z: float, depth: float, height: float, wall: float,
+                   inner_height: float) -> dict:
+    """The frames of an appliance the robot loads (m): ``centre`` where a container stands (``stand_z`` high on the
+    turntable or the rack, ``centre_x`` along the loading axis), ``load_grasp`` there with a side grasp's orientation
+    (SIDE_GRASP_DOWN below horizontal, the handle towards the opening: the gripper holds a container standing there
+    and slides it in and out with these axes), ``opening`` the front opening's centre (z into the cavity), ``rim``
+    the cavity's ceiling over ``centre``."""
+    return {"centre": ("body", (centre_x, 0, stand_z, 0, 0, 0)),
+            "load_grasp": ("body", (centre_x, 0, stand_z, 0, PI / 2 + SIDE_GRASP_DOWN, 0)),
+            "opening": ("body", (-depth / 2, 0, stand_z + inner_height / 2, 0, PI / 2, 0)),
+            "rim": ("body", (centre_x, 0, height - wall, 0, 0, 0))}
+
+
 def microwave() -> Model:
     """A counter-top microwave (E 電子レンジ) whose door is open: a shell of boxes (floor, top, back, two sides)
     round a cavity open at -x, and a turntable on the floor.  The door is not a body: a person or the appliance
@@ -751,12 +764,7 @@ def microwave() -> Model:
         f"{d - t:.2f} deep, {w - 2 * t:.2f} wide, {inner_h:.3f} high open at -x, a turntable {2 * TURNTABLE_RADIUS:.2f} m "
         "across; the door is opened and closed by a person or the appliance, not by the robot.",
         [Link("body", shapes, (0.88, 0.88, 0.86, 1.0), mass=12.0)],
-        frames={"centre": ("body", (cx, 0, table_top, 0, 0, 0)),
-                # a side grasp's orientation (SIDE_GRASP_DOWN) over the turntable's centre, the handle towards the
-                # opening: the gripper holds a container standing there, and slides it in and out, with these axes
-                "load_grasp": ("body", (cx, 0, table_top, 0, PI / 2 + SIDE_GRASP_DOWN, 0)),
-                "opening": ("body", (-d / 2, 0, table_top + inner_h / 2, 0, PI / 2, 0)),
-                "rim": ("body", (cx, 0, h - t, 0, 0, 0))})
+        frames=loading_frames(cx, table_top, d, h, t, inner_h))
 
 
 #: The oven (m): a counter-top oven (オーブン, オーブントースター), its front opening at -x facing the robot.  Outer box,
@@ -791,10 +799,7 @@ def oven() -> Model:
         f"cavity {d - t:.2f} deep, {w - 2 * t:.2f} wide, {inner_h:.3f} high open at -x, a rack on its floor; the door "
         "is opened and closed by a person or the appliance, not by the robot.",
         [Link("body", shapes, (0.30, 0.30, 0.32, 1.0), mass=15.0)],
-        frames={"centre": ("body", (cx, 0, rack_top, 0, 0, 0)),
-                "load_grasp": ("body", (cx, 0, rack_top, 0, PI / 2 + SIDE_GRASP_DOWN, 0)),
-                "opening": ("body", (-d / 2, 0, rack_top + inner_h / 2, 0, PI / 2, 0)),
-                "rim": ("body", (cx, 0, h - t, 0, 0, 0))})
+        frames=loading_frames(cx, rack_top, d, h, t, inner_h))
 
 MODELS = [vp6242, gripper, gripper_fingers, table, hot_plate, frying_pan, pot, mixing_bowl, small_bowl, prep_cup,
           discard_bowl, ingredient_tray, plate, whisk, ladle, turner, tongs, rubber_spatula, spoon, pot_lid, pan_lid, pancake,
