@@ -73,9 +73,8 @@ BUDGET_CODE = "E607"
 #: one per collision point.
 DISTANCE_QUERY_UNITS = 1
 #: Work units of one RRT-Connect iteration (one extension of each tree, its edge checked state by state at the
-#: exploration step): about as much CPU as 16 to 24 distance queries (0.55-0.93 ms a query, 13-16 ms an iteration of
-#: a search that cannot succeed, in the default layout at load 10-14; benchmarks/bench_layouts.py
-#: ``--budget-rates``).
+#: exploration step): about as much CPU as 16 distance queries (0.9 ms a query, 16 ms an iteration of a search
+#: that cannot succeed, in the default layout; benchmarks/bench_layouts.py ``--budget-rates``).
 RRT_ITERATION_UNITS = 16
 
 

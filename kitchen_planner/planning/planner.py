@@ -92,8 +92,7 @@ class PlannerOptions:
     #: would run for many minutes (a collision solve that cannot succeed from any seed): spent, the move fails with
     #: E607 and its reason, and with ``skip_unplannable`` its task is skipped.  A count, so the same recipe gives the
     #: same plan at any load.  The default is about what the old 90 s wall-clock budget allowed on a quiet machine
-    #: (1,000 to 1,800 units a CPU second: benchmarks/bench_layouts.py --budget-rates; on a loaded machine it takes
-    #: longer than 90 s of wall time, and gives the same answer).
+    #: (about 1,000 units a CPU second: benchmarks/bench_layouts.py --budget-rates).
     move_budget_units: int | None = 90_000
     #: ... and of one task, all its moves together: a stir of a dozen key poses, each just inside the move budget,
     #: would otherwise run for a quarter of an hour (the old 240 s).
