@@ -23,8 +23,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import numpy as np
-
 #: The margin a kitchen needs between the arm, the gripper, held objects and everything else (m): the target.
 KITCHEN_MARGIN_TARGET_M = 0.010
 #: The margin the verifier demands by default outside task contacts (m): the target.
@@ -48,15 +46,6 @@ LIFT_ALLOWANCE_M = 0.0005
 #: The bound the planner solves against outside task contacts (m).
 PLANNER_MARGIN_M = KITCHEN_MARGIN_M + PLANNER_ALLOWANCE_M
 
-#: The gripper's task contact with the object it closes on or lets go of (:data:`GRASPED`) holds only while the TCP
-#: is within this distance of that object's grasp frame (m): the verifier decides by this zone which object the
-#: fingers are at (``VerifierSettings.contact_zone_m`` defaults to it), so the planner grants that contact only
-#: inside it too (:func:`in_contact_zone`).
-CONTACT_ZONE_M = 0.08
-#: The planner keeps a path that relies on the gripper's contact with the object it grasps this much inside the
-#: zone (m): the object stands where each side computed its set-down (the planner's and the verifier's own poses
-#: differ by IK tolerance, a few mm at most), so the verifier's zone always contains the planner's.
-ZONE_SLACK_M = 0.01
 #: Roles of objects that hold food (what is poured into, scooped from, mixed in).
 CONTAINERS = ("cookware", "ingredient_bowl", "plate")
 #: Held-object tokens of :class:`TaskContact`: a role, a model name, or ``*`` (anything held).
@@ -187,32 +176,6 @@ def grasped_objects(primitive) -> frozenset[str]:
     held = getattr(primitive, "held", None)
     return frozenset(n for n in names if n != held) if getattr(primitive, "name", "") not in ("lift", "place") \
         else frozenset(names)
-
-
-def zone_objects(primitive, table: tuple[TaskContact, ...] = TASK_CONTACTS) -> frozenset[str]:
-    """The objects the gripper is in a task contact with during ``primitive`` only near their grasp frame (the
-    fingers round the object they reach, close on, let go of or back off: the :data:`GRASPED` rows)."""
-    name = primitive if isinstance(primitive, str) else primitive.name
-    if isinstance(primitive, str) or not any(c.primitive == name and c.moving == "gripper" and GRASPED in c.others
-                                             for c in table):
-        return frozenset()
-    return grasped_objects(primitive)
-
-
-def in_contact_zone(scene, names, positions, zone_m: float = CONTACT_ZONE_M - ZONE_SLACK_M) -> bool:
-    """Whether at every configuration of ``positions`` (N x 6, rad) the TCP is within ``zone_m`` of the grasp frame
-    of each object in ``names``: where the planner's padding (the gripper at the contact's bound from them) is
-    what the verifier grants too.  Outside it the verifier keeps the margin, so a path of a primitive with such
-    contacts (an approach or a back-off that the straight line cannot make, sampled round an obstacle) must stay
-    inside it (the finger at 9.99 mm from the turner it went to grasp, far from its grasp frame: E731)."""
-    if not names:
-        return True
-    centres = [np.asarray(scene.frame_pose(name, "grasp").translation()) for name in names]
-    for q in np.atleast_2d(np.asarray(positions, float)):
-        p = np.asarray(scene.tcp_pose(q).translation())
-        if any(float(np.linalg.norm(p - c)) > zone_m for c in centres):
-            return False
-    return True
 
 
 def pair_bounds(scene, primitive_name: str, grasped: frozenset[str] = frozenset(),

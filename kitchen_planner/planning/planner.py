@@ -41,8 +41,7 @@ from kitchen_planner.planning.procedure import TaskStatus, task_statuses
 from kitchen_planner.verification.timing import check_timed_samples
 from kitchen_planner.types import Plan, PlanSegment, RecipeAnalysis, SkippedTask
 from kitchen_planner.planning import motion_library as library
-from kitchen_planner.planning.clearance import (TASK_CONTACT_PRIMITIVES, apply_pair_bounds, in_contact_zone,
-                                                zone_objects)
+from kitchen_planner.planning.clearance import TASK_CONTACT_PRIMITIVES, apply_pair_bounds
 from kitchen_planner.planning.food import FoodTracker, onto_blade
 from kitchen_planner.planning.ik import BUDGET_CODE, AngleConstraint, IkOptions, IkTarget, WorkBudget, solve_ik
 from kitchen_planner.planning.layout import Layout
@@ -283,9 +282,6 @@ class RecipePlanner:
         self._base_scenes: dict[tuple, KitchenScene] = {}  # kitchen state -> its scene with nothing held
         self._placements: dict[str, _Placement] = {}
         self._released: dict[str, RigidTransform] = {}  # object -> X_WO where the gripper last let go of it
-        #: objects the primitive being planned has the gripper in a task contact with only near their grasp frame:
-        #: each of its paths keeps the TCP inside that zone (clearance.in_contact_zone), where the verifier grants it
-        self.contact_zone: frozenset[str] = frozenset()
         self.task_budget: WorkBudget | None = None  # the work the task being planned may still do
         self.plan_budget: WorkBudget | None = None  # ... and the whole plan
         self.q = np.asarray(self.base.q_home, float).copy()
@@ -534,8 +530,6 @@ class RecipePlanner:
         dense = densify(positions, math.radians(1.0))
         if not collision_free(scene.collision_checker(), dense, options.check_step_rad):
             return False
-        if not self._in_zone(scene, positions):
-            return False
         if upright_limit is not None and held is not None and self.tilt_along(held, dense) > upright_limit:
             return False
         if options.clearance.min_distance_m <= 0.0:
@@ -543,13 +537,6 @@ class RecipePlanner:
         influence = clearance_influence_m(options.clearance)
         bound = clearance_bound(options, min(scene.min_distance(q, influence) for q in reference))
         return all(scene.min_distance(q, influence) >= bound for q in dense)
-
-    def _in_zone(self, scene, positions: np.ndarray) -> bool:
-        """The TCP within the contact zone of :attr:`contact_zone`'s objects along ``positions``, checked at the dense
-        check step (always true outside such a primitive)."""
-        if not self.contact_zone:
-            return True
-        return in_contact_zone(scene, self.contact_zone, densify(positions, self.options.trajectory.check_step_rad))
 
     def _samples_ok(self, scene, timed: tuple[np.ndarray, np.ndarray], check) -> bool:
         """Timed samples as exported (joined straight): within the verifier's velocity, acceleration and jerk
@@ -620,12 +607,6 @@ class RecipePlanner:
             extra = self.upright_path_constraints(scene, held, planned_limit)
             check = lambda positions: self.tilt_along(held, positions) <= planned_limit + 1e-3  # noqa: E731
             valid = lambda q: self.tilt_along(held, q[None, :]) <= planned_limit  # noqa: E731
-        if self.contact_zone:  # a sampled path of a contact primitive stays where the contact holds for the verifier
-            upright_check, upright_valid = check, valid
-            check = lambda positions: self._in_zone(scene, positions) and (  # noqa: E731
-                upright_check is None or upright_check(positions))
-            valid = lambda q: in_contact_zone(scene, self.contact_zone, q[None, :]) and (  # noqa: E731
-                upright_valid is None or upright_valid(q))
         result = optimise_path(scene, q0, q1, self.rng, options, checker=scene.collision_checker(), label=label,
                                extra_path_constraint=extra, extra_check=check, extra_valid=valid, deadline=deadline)
         method, timed = self._timed_result(scene, result, check, label)
@@ -652,17 +633,13 @@ class RecipePlanner:
                then: library.Primitive | None = None):
         """Plan ``primitive``'s key poses and paths; ``then`` is the primitive after it (its end is where that starts)."""
         scene = self.scene_for(primitive.held)
-        self.contact_zone = zone_objects(primitive)
+        if primitive.under_food is None:
+            return self._motion(scene, step, task, operation, primitive, held_code, context, then)
+        scene.filter_food_contact(primitive.under_food, True)  # the blade slides in under it: a task contact
         try:
-            if primitive.under_food is None:
-                return self._motion(scene, step, task, operation, primitive, held_code, context, then)
-            scene.filter_food_contact(primitive.under_food, True)  # the blade slides in under it: a task contact
-            try:
-                return self._motion(scene, step, task, operation, primitive, held_code, context, then)
-            finally:
-                scene.filter_food_contact(primitive.under_food, False)
+            return self._motion(scene, step, task, operation, primitive, held_code, context, then)
         finally:
-            self.contact_zone = frozenset()
+            scene.filter_food_contact(primitive.under_food, False)
 
     def _clear_for(self, scene, primitive: library.Primitive, then: library.Primitive | None, target: IkTarget,
                    q_next: np.ndarray, hints, where: str, deadline) -> np.ndarray:

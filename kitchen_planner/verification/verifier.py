@@ -78,8 +78,8 @@ import numpy as np
 from pydrake.math import RigidTransform
 
 from kitchen_planner.errors import ExportError
-from kitchen_planner.planning.clearance import (CONTACT_ZONE_M, KITCHEN_MARGIN_M, KITCHEN_MARGIN_TARGET_M, SELF_MARGIN_M,
-                                                TASK_CONTACTS, ANY, TaskContact, task_contact_bound)
+from kitchen_planner.planning.clearance import (KITCHEN_MARGIN_M, KITCHEN_MARGIN_TARGET_M, SELF_MARGIN_M, TASK_CONTACTS,
+                                                ANY, TaskContact, task_contact_bound)
 from kitchen_planner.verification.food import FoodBodyTrack, food_intervals, pose_deviation_m
 from kitchen_planner.verification.model import FOOD_ROLE, Contact, KitchenModel
 from kitchen_planner.verification.path import ExecutedPath, SegmentLabel
@@ -112,7 +112,7 @@ class VerifierSettings:
     margin_m: float = KITCHEN_MARGIN_M
     self_margin_m: float = SELF_MARGIN_M  # between the robot's own bodies (and the held object against the arm)
     contact_margin_m: float = 0.0  # the least any task contact keeps, whatever the table says
-    contact_zone_m: float = CONTACT_ZONE_M  # the gripper's task contacts: with the object whose grasp frame is this near the TCP
+    contact_zone_m: float = 0.08  # the gripper's task contacts: with the object whose grasp frame is this near the TCP
     task_contacts: tuple[TaskContact, ...] = TASK_CONTACTS  # pairs close on purpose, per primitive (clearance.py)
     measure_within_m: float = 0.06  # pairs farther apart are not measured (slack capped there)
     min_advance_m: float = 0.0002  # smallest advance between checks (the swept bound may undershoot by this)
