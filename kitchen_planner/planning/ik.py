@@ -65,107 +65,30 @@ class IkOptions:
     collision_major_iterations: int = 100
 
 
-#: Code of a move (a key pose's IK, a path) that found nothing within its budget.
+#: Code of a move (a key pose's IK, a path) that found nothing within its wall-clock budget.
 BUDGET_CODE = "E607"
-
-#: Work units of one evaluation of a collision-constrained program at one configuration (an IK solve's SNOPT
-#: evaluation: the minimum-distance constraint with its gradient); a trajectory optimisation's evaluation costs
-#: one per collision point.
-DISTANCE_QUERY_UNITS = 1
-#: Work units of one RRT-Connect iteration (one extension of each tree, its edge checked state by state at the
-#: exploration step): about as much CPU as 16 distance queries (0.9 ms a query, 16 ms an iteration of a search
-#: that cannot succeed, in the default layout; benchmarks/bench_layouts.py ``--budget-rates``).
-RRT_ITERATION_UNITS = 16
-
-
-class WorkBudget:
-    """The work a move (or a task, or a whole plan) may still do, counted, never timed.
-
-    Each solver evaluation and each RRT-Connect iteration charges its units (:data:`DISTANCE_QUERY_UNITS`,
-    :data:`RRT_ITERATION_UNITS`) to this budget and every ``parent`` (the task's, the plan's); the move is out of
-    budget once any of them has spent its ``limit`` (None: no limit).  The units are counts of what the search did
-    (SNOPT's evaluations, RRT-Connect's iterations), which the same input repeats exactly, so the same recipe gives
-    the same plan, or the same E607, on a quiet or a loaded machine.  ``wall_deadline`` (a ``time.perf_counter()``
-    value, None: none) is a safety stop only, set far above what the count allows (PlannerOptions.*_budget_s): the
-    one check that depends on the machine's load.
-    """
-
-    def __init__(self, limit: int | None = None, parent: "WorkBudget | None" = None,
-                 wall_deadline: float | None = None, name: str = "move"):
-        self.limit = limit
-        self.parent = parent
-        self.wall_deadline = wall_deadline
-        self.name = name
-        self.used = 0
-
-    def charge(self, units: int) -> None:
-        """Count ``units`` of work here and in every parent."""
-        budget = self
-        while budget is not None:
-            budget.used += units
-            budget = budget.parent
-
-    def spent(self) -> bool:
-        """Whether this budget or a parent has spent its limit, or passed its safety wall clock."""
-        budget = self
-        while budget is not None:
-            if budget.limit is not None and budget.used >= budget.limit:
-                return True
-            if budget.wall_deadline is not None and time.perf_counter() > budget.wall_deadline:
-                return True
-            budget = budget.parent
-        return False
-
-    def spent_by(self) -> str:
-        """Which limit stopped the move (for its E607 message)."""
-        budget = self
-        while budget is not None:
-            if budget.limit is not None and budget.used >= budget.limit:
-                return f"the {budget.name}'s work budget ({budget.limit} units)"
-            budget = budget.parent
-        return "the move's time budget (safety wall clock)"
-
-
-def as_budget(deadline) -> WorkBudget | None:
-    """``deadline`` as a WorkBudget: a WorkBudget itself, a ``time.perf_counter()`` value (a wall clock only), or
-    None (no budget)."""
-    if deadline is None or isinstance(deadline, WorkBudget):
-        return deadline
-    return WorkBudget(wall_deadline=float(deadline))
 
 
 class _OutOfTime(Exception):
-    """Raised inside a solve (its visualization callback) once the move's budget is spent."""
+    """Raised inside a solve (its visualization callback) once the move's deadline has passed."""
 
 
-def stop_at(prog, deadline, units_per_evaluation: int = DISTANCE_QUERY_UNITS) -> None:
-    """Charge ``deadline`` (a :class:`WorkBudget`, a ``time.perf_counter()`` value, or None: never) with
-    ``units_per_evaluation`` at every evaluation of ``prog``'s costs and stop SNOPT once it is spent: the callback
-    raises, Drake stops SNOPT and ``Solve`` raises RuntimeError (:func:`past`)."""
-    budget = as_budget(deadline)
-    if budget is None:
+def stop_at(prog, deadline: float | None) -> None:
+    """Make SNOPT stop ``prog``'s solve once ``time.perf_counter()`` passes ``deadline`` (None: never): a callback
+    evaluated with its costs raises, Drake stops SNOPT and ``Solve`` raises RuntimeError (:func:`past`)."""
+    if deadline is None:
         return
 
     def callback(_values) -> None:
-        budget.charge(units_per_evaluation)
-        if budget.spent():
-            raise _OutOfTime("the move's budget is spent")
+        if time.perf_counter() > deadline:
+            raise _OutOfTime("the move's time budget is spent")
 
     prog.AddVisualizationCallback(callback, prog.decision_variables()[:1])
 
 
-def past(deadline) -> bool:
-    """Whether ``deadline`` (a :class:`WorkBudget`, a ``time.perf_counter()`` value, or None: none) is spent."""
-    if deadline is None:
-        return False
-    if isinstance(deadline, WorkBudget):
-        return deadline.spent()
-    return time.perf_counter() > deadline
-
-
-def budget_reason(deadline) -> str:
-    """What stopped a move out of budget, for its E607 message."""
-    return deadline.spent_by() if isinstance(deadline, WorkBudget) else "the move's time budget"
+def past(deadline: float | None) -> bool:
+    """Whether ``deadline`` (a ``time.perf_counter()`` value, None: none) has passed."""
+    return deadline is not None and time.perf_counter() > deadline
 
 
 def _add_constraints(ik: InverseKinematics, scene, target: IkTarget) -> None:
@@ -188,7 +111,7 @@ def _add_constraints(ik: InverseKinematics, scene, target: IkTarget) -> None:
 
 
 def _solve_once(scene, target: IkTarget, seed: np.ndarray, q_nominal: np.ndarray,
-                collision: bool, options: IkOptions, deadline=None):
+                collision: bool, options: IkOptions, deadline: float | None = None):
     plant_context = scene.plant.GetMyMutableContextFromRoot(scene.solve_context())
     ik = InverseKinematics(scene.plant, plant_context)
     _add_constraints(ik, scene, target)
@@ -239,7 +162,7 @@ def _structured_seeds(scene, target: IkTarget, q_previous: np.ndarray) -> list[n
 def solve_ik(scene, target: IkTarget, q_previous: np.ndarray, rng: np.random.Generator,
              options: IkOptions = IkOptions(), *, collision: bool = True, context: str = "",
              hints: tuple[np.ndarray, ...] = (), prefer_hints: bool = False, retry: bool = False,
-             deadline=None) -> np.ndarray:
+             deadline: float | None = None) -> np.ndarray:
     """A configuration (rad) reaching ``target`` close to ``q_previous``; PlanningError naming the violated constraints.
 
     Seeds: the previous configuration, the ``hints`` (e.g. the configuration
@@ -252,8 +175,8 @@ def solve_ik(scene, target: IkTarget, q_previous: np.ndarray, rng: np.random.Gen
     more over the whole joint range, each solved without collision staying near its own seed (another
     branch of the arm), then, unless already clear, with collision from there.  Solutions stay within ``scene.q_lower``
     .. ``scene.q_upper`` (the controller's ranges).  Seeds whose solution without collision is one already tried
-    (within :data:`SAME_SOLUTION_RAD`) are not solved with collision again.  ``deadline`` (a :class:`WorkBudget`,
-    or a ``time.perf_counter()`` value) bounds the work: spent, PlanningError E607.
+    (within :data:`SAME_SOLUTION_RAD`) are not solved with collision again.  ``deadline`` (a
+    ``time.perf_counter()`` value) bounds the wall time: past it, PlanningError E607 (:func:`check_deadline`).
     """
     q_previous = np.asarray(q_previous, float)
     hint_seeds = [np.asarray(h, float) for h in hints]
@@ -321,7 +244,7 @@ def solve_ik(scene, target: IkTarget, q_previous: np.ndarray, rng: np.random.Gen
         except Exception:  # pragma: no cover - solver without that information
             names = []
     where = f"{context}: " if context else ""
-    budget = f" within {budget_reason(deadline)}" if out_of_time else ""
+    budget = " within the move's time budget" if out_of_time else ""
     raise PlanningError(f"{where}no joint configuration reaches {target.label}{budget} "
                         f"(violated: {', '.join(sorted(set(names))) or 'unknown'})",
                         code=BUDGET_CODE if out_of_time else "E601")

@@ -15,11 +15,9 @@ collision check.
 Deterministic: every random choice comes from one generator seeded with
 ``PlannerOptions.seed`` and every budget is a count (solver iterations,
 RRT-Connect iterations, seeds, retries), never a time: the same analysis,
-layout and options give identical arrays on a quiet or a loaded machine.  The rare search that would run for many
-minutes is bounded by a count too: the work budget of a move, of a task and of the whole plan
-(``PlannerOptions.move_budget_units``, ``task_budget_units``, ``plan_budget_units``; ik.WorkBudget, charged per
-solver evaluation and RRT-Connect iteration); a move that spends it fails with E607 and its reason, at the same
-point under any load.  Wall clocks far above them (``*_budget_s``) stay as a safety stop only.
+layout and options give identical arrays on a quiet or a loaded machine.  One exception bounds the rare search
+that would run for many minutes: a wall-clock budget per move and per task (``PlannerOptions.move_budget_s``,
+``task_budget_s``); a move that runs out of it fails with E607 and its reason.
 """
 
 from __future__ import annotations
@@ -43,7 +41,7 @@ from kitchen_planner.types import Plan, PlanSegment, RecipeAnalysis, SkippedTask
 from kitchen_planner.planning import motion_library as library
 from kitchen_planner.planning.clearance import TASK_CONTACT_PRIMITIVES, apply_pair_bounds
 from kitchen_planner.planning.food import FoodTracker, onto_blade
-from kitchen_planner.planning.ik import BUDGET_CODE, AngleConstraint, IkOptions, IkTarget, WorkBudget, solve_ik
+from kitchen_planner.planning.ik import BUDGET_CODE, AngleConstraint, IkOptions, IkTarget, solve_ik
 from kitchen_planner.planning.layout import Layout
 from kitchen_planner.planning.scene import KitchenScene, build_scene, validate_layout
 from kitchen_planner.planning.trajectory import (TrajectoryOptions, check_polyline, clearance_bound,
@@ -85,29 +83,18 @@ class PlannerOptions:
     collision_padding_m: float = 0.001  # the planner's checks keep this margin; verification uses none
     skip_unplannable: bool = False  # a task that cannot be planned is skipped (its reason given), not fatal
     blend_key_poses: bool = True  # a primitive's straight moves joined into one, at rest only at its ends, if it checks
-    #: Work budget of one move (a key pose's IK and the path to it) (ik.WorkBudget units: one a distance query of a
-    #: solver evaluation, RRT_ITERATION_UNITS an RRT-Connect iteration; None: none).  The count budgets (seeds,
-    #: solver and RRT-Connect iterations) decide every move of a normal plan; this one bounds the rare search that
-    #: would run for many minutes (a collision solve that cannot succeed from any seed): spent, the move fails with
-    #: E607 and its reason, and with ``skip_unplannable`` its task is skipped.  A count, so the same recipe gives the
-    #: same plan at any load.  The default is about what the old 90 s wall-clock budget allowed on a quiet machine
-    #: (about 1,000 units a CPU second: benchmarks/bench_layouts.py --budget-rates).
-    move_budget_units: int | None = 90_000
-    #: ... and of one task, all its moves together: a stir of a dozen key poses, each just inside the move budget,
-    #: would otherwise run for a quarter of an hour (the old 240 s).
-    task_budget_units: int | None = 240_000
-    #: ... and of the whole plan: a recipe of many tasks, each just inside its budget, would otherwise run for hours
-    #: (the old 1200 s).  Spent, the move being planned fails with E607 naming its step, task, primitive and key
-    #: pose, and the plan ends there with that error, ``skip_unplannable`` or not (the later tasks have no budget
-    #: left).
-    plan_budget_units: int | None = 1_200_000
-    #: Safety wall clocks of a move, a task and the whole plan (s; None: none), ten times what the count budgets
-    #: take on a quiet machine: they only stop a search on a machine so loaded that the count would take hours,
-    #: and are the one check that depends on the load (a run that hits one is not reproducible; its E607 says "time
-    #: budget").
-    move_budget_s: float | None = 900.0
-    task_budget_s: float | None = 2400.0
-    plan_budget_s: float | None = 12000.0
+    #: Wall-clock budget of one move (a key pose's IK and the path to it) (s; None: none).  The count budgets
+    #: (seeds, solver and RRT-Connect iterations) decide every move of a normal plan, the same under any load; this
+    #: one bounds the rare search that would run for many minutes (a collision solve that cannot succeed from any
+    #: seed): past it the move fails with E607 and its reason, and with ``skip_unplannable`` its task is skipped.
+    move_budget_s: float | None = 90.0
+    #: ... and of one task, all its moves together (s; None: none): a stir of a dozen key poses, each just inside the
+    #: move budget, would otherwise run for a quarter of an hour.
+    task_budget_s: float | None = 240.0
+    #: ... and of the whole plan (s; None: none): a recipe of many tasks, each just inside its budget, would otherwise
+    #: run for hours.  Past it the move being planned fails with E607 naming its step, task, primitive and key pose,
+    #: and the plan ends there with that error, ``skip_unplannable`` or not (the later tasks have no time left).
+    plan_budget_s: float | None = 1200.0
 
 
 @dataclass(frozen=True, eq=False)
@@ -282,8 +269,8 @@ class RecipePlanner:
         self._base_scenes: dict[tuple, KitchenScene] = {}  # kitchen state -> its scene with nothing held
         self._placements: dict[str, _Placement] = {}
         self._released: dict[str, RigidTransform] = {}  # object -> X_WO where the gripper last let go of it
-        self.task_budget: WorkBudget | None = None  # the work the task being planned may still do
-        self.plan_budget: WorkBudget | None = None  # ... and the whole plan
+        self.task_deadline: float | None = None  # time.perf_counter() at which the task being planned runs out
+        self.plan_deadline: float | None = None  # ... and the whole plan
         self.q = np.asarray(self.base.q_home, float).copy()
         self.t = 0.0
         self.segments: list[PlanSegment] = []
@@ -573,13 +560,14 @@ class RecipePlanner:
             method = "rrt-path"
         return method, timed
 
-    def _deadline(self) -> WorkBudget:
-        """The budget of a move started now: its own work budget and safety wall clock, charged also to the task's
-        and the plan's."""
-        parent = self.task_budget if self.task_budget is not None else self.plan_budget
-        seconds = self.options.move_budget_s
-        return WorkBudget(self.options.move_budget_units, parent,
-                          None if seconds is None else time.perf_counter() + seconds, "move")
+    def _deadline(self) -> float | None:
+        """The ``time.perf_counter()`` value at which a move started now runs out of its budget (None: no budget)."""
+        budget = self.options.move_budget_s
+        deadline = None if budget is None else time.perf_counter() + budget
+        for limit in (self.task_deadline, self.plan_deadline):
+            if limit is not None:
+                deadline = limit if deadline is None else min(deadline, limit)
+        return deadline
 
     def _path(self, scene, q0, q1, fine: bool, held: str | None, upright_limit: float | None, label: str,
               deadline: float | None = None):
@@ -876,8 +864,8 @@ def plan_recipe_with_stats(analysis: RecipeAnalysis, layout: Layout, options: Pl
     started_all = time.perf_counter()
     database, first_pass = prepare(analysis, layout, validate=options.validate)
     planner = RecipePlanner(layout, options)
-    planner.plan_budget = WorkBudget(options.plan_budget_units, None, None if options.plan_budget_s is None
-                                     else started_all + options.plan_budget_s, "plan")
+    if options.plan_budget_s is not None:
+        planner.plan_deadline = started_all + options.plan_budget_s
     estimate = sum(len(library.task_motion(r, planner.frames).primitives) for r in first_pass if r.executable)
     total = estimate + 2
     done = 0
@@ -941,8 +929,10 @@ def plan_recipe_with_stats(analysis: RecipeAnalysis, layout: Layout, options: Pl
 
 
 def _plan_out_of_time(planner: RecipePlanner, error: PlanningError) -> bool:
-    """Whether ``error`` is a move that ran out of budget because the whole plan's budget is spent."""
-    return error.code == BUDGET_CODE and planner.plan_budget is not None and planner.plan_budget.spent()
+    """Whether ``error`` is a move that ran out of time because the whole plan's budget is spent."""
+    from kitchen_planner.planning.ik import BUDGET_CODE, past
+
+    return error.code == BUDGET_CODE and planner.plan_deadline is not None and past(planner.plan_deadline)
 
 
 def _contents_only(resolved, motion: library.TaskMotion, planner: RecipePlanner) -> library.TaskMotion | None:
@@ -955,15 +945,14 @@ def _contents_only(resolved, motion: library.TaskMotion, planner: RecipePlanner)
 
 def _plan_task(planner: RecipePlanner, motion: library.TaskMotion, codes: dict, report) -> None:
     """Plan one task's primitives; a PlanningError becomes _TaskFailed (the caller decides).  Every move of the
-    task shares ``options.task_budget_units`` (and its safety wall clock ``task_budget_s``)."""
+    task ends by ``options.task_budget_s`` after it starts."""
     context = f"step {motion.step} task {motion.task + 1} ({motion.operation})"
-    seconds = planner.options.task_budget_s
-    planner.task_budget = WorkBudget(planner.options.task_budget_units, planner.plan_budget,
-                                     None if seconds is None else time.perf_counter() + seconds, "task")
+    budget = planner.options.task_budget_s
+    planner.task_deadline = None if budget is None else time.perf_counter() + budget
     try:
         _plan_primitives(planner, motion, codes, report, context)
     finally:
-        planner.task_budget = None
+        planner.task_deadline = None
 
 
 def _plan_primitives(planner: RecipePlanner, motion: library.TaskMotion, codes: dict, report, context: str) -> None:

@@ -22,9 +22,8 @@
 
 Deterministic: every budget is a count (SNOPT's major iterations, RRT-Connect's
 iterations, OMPL's seed), never a wall-clock time, so the same input gives the
-same path however loaded the machine is; a move's optional ``deadline`` (the planner's
-:class:`~kitchen_planner.planning.ik.WorkBudget`, charged per solver evaluation and per RRT-Connect iteration) ends
-a search that would otherwise run for minutes (E607), at the same point under any load.
+same path however loaded the machine is; a move's optional ``deadline`` (the planner's wall-clock budget) only
+ends a search that would otherwise run for minutes (E607).
 
 All angles rad, times s, distances m.
 """
@@ -47,8 +46,7 @@ from pydrake.trajectories import BsplineTrajectory, PathParameterizedTrajectory
 
 from kitchen_planner.errors import PlanningError
 from kitchen_planner.planning.clearance import DEFAULT_CLEARANCE, Clearance, distance_constraint
-from kitchen_planner.planning.ik import (DISTANCE_QUERY_UNITS, RRT_ITERATION_UNITS, as_budget, budget_reason,
-                                         past, stop_at)
+from kitchen_planner.planning.ik import past, stop_at
 from kitchen_planner.planning.sweep import swept_checker
 
 #: Code of a path that was not found within its move's wall-clock budget (as ik.BUDGET_CODE).
@@ -106,7 +104,7 @@ def _straight_guess(q0, q1, n):
 
 
 def _kto(scene, q0, q1, guess_points: np.ndarray, options: TrajectoryOptions, n_collision: int,
-         extra_path_constraint=None, deadline=None):
+         extra_path_constraint=None, deadline: float | None = None):
     plant = scene.plant
     n = plant.num_positions()
     trajopt = KinematicTrajectoryOptimization(n, guess_points.shape[1], options.spline_order, 1.0)
@@ -134,9 +132,7 @@ def _kto(scene, q0, q1, guess_points: np.ndarray, options: TrajectoryOptions, n_
     trajopt.SetInitialGuess(initial)
     solver_options = SolverOptions()
     solver_options.SetOption(SnoptSolver.id(), "Major iterations limit", int(options.solver_major_iterations))
-    # one solve can run for minutes in a crowded scene: each evaluation charges the move's budget, one distance
-    # query per collision point, and the solve stops once it is spent
-    stop_at(prog, deadline, n_collision * DISTANCE_QUERY_UNITS)
+    stop_at(prog, deadline)  # one solve can run for minutes in a crowded scene: it stops at the move's deadline
     try:
         result = Solve(prog, None, solver_options)
     except RuntimeError:
@@ -176,7 +172,7 @@ def _fit_guess(waypoints: np.ndarray, num_control_points: int) -> np.ndarray:
 
 def optimise_path(scene, q0, q1, rng: np.random.Generator, options: TrajectoryOptions = TrajectoryOptions(),
                   *, checker=None, label: str = "", extra_path_constraint=None, extra_check=None,
-                  extra_valid=None, deadline=None) -> PathResult:
+                  extra_valid=None, deadline: float | None = None) -> PathResult:
     """A collision-free path from q0 to q1 (rad) when the straight joint line is not, with the retry policy.
 
     With ``options.optimise_first``, and always for a transit with an extra
@@ -196,9 +192,9 @@ def optimise_path(scene, q0, q1, rng: np.random.Generator, options: TrajectoryOp
     bool`` before it is accepted.  Raises PlanningError (E602) naming ``label``
     and what the last attempts violated.  ``extra_path_constraint`` is a
     (constraint, context) pair added at every collision point of an
-    optimisation (upright held containers).  ``deadline`` (the move's WorkBudget, a ``time.perf_counter()``
-    value, or None: none) bounds the work: no optimisation starts once it is spent and an optimisation or
-    RRT-Connect stops when it runs out; then PlanningError E607 naming what the attempts so far violated.
+    optimisation (upright held containers).  ``deadline`` (a ``time.perf_counter()`` value, None: none) bounds
+    the wall time: no optimisation starts after it and RRT-Connect stops at it; past it, PlanningError E607
+    naming what the attempts so far violated.
     """
     q0 = np.asarray(q0, float)
     q1 = np.asarray(q1, float)
@@ -219,7 +215,7 @@ def optimise_path(scene, q0, q1, rng: np.random.Generator, options: TrajectoryOp
 
     def out_of_time() -> None:
         if past(deadline):
-            raise PlanningError(f"{where}no collision-free path within {budget_reason(deadline)} after {attempts} "
+            raise PlanningError(f"{where}no collision-free path within the move's time budget after {attempts} "
                                 f"attempts (violated: {', '.join(sorted(set(infeasible))[:8]) or 'unknown'})",
                                 code=BUDGET_CODE)
 
@@ -434,7 +430,7 @@ def collision_free(checker, positions: np.ndarray, max_step_rad: float = math.ra
 
 def rrt_connect_path(checker, q0, q1, lower, upper, *, seed: int = 1, max_iterations: int = 20000,
                      simplify: bool = True, shortcut_rounds: int = 8, max_step_rad: float = math.radians(1.0),
-                     extra_valid=None, deadline=None) -> np.ndarray:
+                     extra_valid=None, deadline: float | None = None) -> np.ndarray:
     """An RRT-Connect path (K x 6, rad) from OMPL, with ``checker`` as validity check; simplified.
 
     OMPL checks each edge at ``max_step_rad`` (converted to its resolution, a
@@ -444,9 +440,9 @@ def rrt_connect_path(checker, q0, q1, lower, upper, *, seed: int = 1, max_iterat
     and OMPL's generator is seeded with ``seed`` for every call: the same
     problem gives the same path in any process and under any load.  The
     simplification is at most ``shortcut_rounds`` rounds of OMPL's shortcutting
-    (``reduceVertices`` + ``collapseCloseVertices``), until nothing changes.  ``deadline`` (the
-    move's WorkBudget, charged ``RRT_ITERATION_UNITS`` an iteration, or a ``time.perf_counter()`` value) also ends
-    the search: PlanningError E607 when it does (it bounds a search that would otherwise run for minutes).
+    (``reduceVertices`` + ``collapseCloseVertices``), until nothing changes.  ``deadline`` (a
+    ``time.perf_counter()`` value) also ends the search: PlanningError E607 when it does (the only budget that
+    depends on the machine's load; it bounds a search that would otherwise run for minutes).
     """
     try:
         from ompl import base as ob, geometric as og, util as ou  # imported when a retry needs it
@@ -479,21 +475,16 @@ def rrt_connect_path(checker, q0, q1, lower, upper, *, seed: int = 1, max_iterat
 
     timed_out = [False]
 
-    budget = as_budget(deadline)
-
     def budget_spent() -> bool:  # OMPL asks once per iteration of RRT-Connect's loop
         iterations[0] += 1
-        if budget is not None:
-            budget.charge(RRT_ITERATION_UNITS)
-            if budget.spent():
-                timed_out[0] = True
+        if deadline is not None and iterations[0] % 64 == 0 and time.perf_counter() > deadline:
+            timed_out[0] = True
         return iterations[0] > max_iterations or timed_out[0]
 
     solved = setup.solve(ob.PlannerTerminationCondition(budget_spent))
     if not solved or not setup.haveExactSolutionPath():
         if timed_out[0]:
-            raise PlanningError(f"RRT-Connect found no path within {budget_reason(budget)} ({iterations[0]} "
-                                "iterations)",
+            raise PlanningError(f"RRT-Connect found no path in the move's time budget ({iterations[0]} iterations)",
                                 code=BUDGET_CODE)
         raise PlanningError(f"RRT-Connect found no path in {max_iterations} iterations", code="E603")
     path = og.PathGeometric(setup.getSolutionPath())
