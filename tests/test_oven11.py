@@ -215,11 +215,7 @@ def test_a_bake_in_the_oven_plans_and_verifies():
     from kitchen_planner.planning.verify import verify_plan
 
     kitchen = compose_kitchen(TOAST, seed=1)
-    # no budget, as written on the oven's branch when the budgets were wall clocks: the default work budget of a move
-    # (90,000 units) stops the carry of the bread over the tray (E607 after 4,916 RRT-Connect iterations), a limit of
-    # the planner's search the test does not hide
-    unbounded = PlannerOptions(move_budget_s=None, task_budget_s=None, move_budget_units=None, task_budget_units=None)
-    plan, stats = plan_recipe_with_stats(TOAST, kitchen.layout, unbounded)
+    plan, stats = plan_recipe_with_stats(TOAST, kitchen.layout, PlannerOptions(move_budget_s=None, task_budget_s=None))
     assert [s.status for s in stats.statuses] == ["prerequisite", "planned", "planned", "planned"]
     assert [seg.change for seg in plan.segments if getattr(seg, "change", None)] == ["oven=200C"]  # preheated once
     report = verify_plan(plan, kitchen.layout)
