@@ -10,14 +10,14 @@ operations share is no answer (the reading alone cannot choose).
 
 from __future__ import annotations
 
-from kitchen_planner.analysis.morphology import kana_spelling
+from kitchen_planner.analysis.morphology import is_hiragana_only, kana_spelling
 from kitchen_planner.types import CodeType, Morpheme, VocabEntry
 
 _INDEXES: dict[int, tuple[object, dict[str, tuple[VocabEntry, ...]]]] = {}
 
 
 def _is_kana(text: str) -> bool:
-    return bool(text) and all("\u3041" <= ch <= "\u309f" or ch == "ー" for ch in text)
+    return bool(text) and is_hiragana_only(text)
 
 
 def _reading_index(vocabulary) -> dict[str, tuple[VocabEntry, ...]]:

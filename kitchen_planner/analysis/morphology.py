@@ -115,7 +115,13 @@ def word_keys(word: str) -> tuple[str, ...]:
 _KANJI_CHARACTERS = ("\u4e00", "\u9fff"), ("\u3400", "\u4dbf"), ("\uf900", "\ufaff")
 
 
-def _has_kanji(text: str) -> bool:
+def is_hiragana_only(text: str) -> bool:
+    """Whether every character of ``text`` is hiragana or the long-vowel mark ー (True for an empty text)."""
+    return all("\u3040" <= ch <= "\u309f" or ch == "ー" for ch in text)
+
+
+def has_kanji(text: str) -> bool:
+    """Whether ``text`` has a kanji (CJK ideographs, extension A, compatibility ideographs, or 々)."""
     return any(low <= ch <= high for ch in text for low, high in _KANJI_CHARACTERS) or "々" in text
 
 
@@ -124,11 +130,11 @@ def kana_spelling(word: str) -> str:
     """``word`` with each of its kanji words written in hiragana by UniDic's reading (玉ねぎ → たまねぎ,
     サラダ油 → サラダあぶら, 中火 → ちゅうび): how a recipe for children writes it.  Katakana stays katakana
     (カラメル is not からめる).  "" when the word has no kanji or a kanji word has no reading."""
-    if not _has_kanji(word):
+    if not has_kanji(word):
         return ""
     parts = []
     for morpheme in tokenize_word(word):
-        if _has_kanji(morpheme.surface):
+        if has_kanji(morpheme.surface):
             if not morpheme.reading or morpheme.reading == "*":
                 return ""
             parts.append(morpheme.reading.translate(_KATAKANA_TO_HIRAGANA))
@@ -155,7 +161,7 @@ def _verb_phrase_spellings(form: str) -> tuple[str, ...]:
     """Kana spellings of a verb form that UniDic splits when written in kana: a verbal noun with する (加熱する:
     かね|つ|する) and a phrase with a noun and a particle (火を止める: ひ|を|とめる, ひ read as 碑), in dictionary
     form and 連用形 (かねつし, ひをとめ).  Other kana verbs are left to their lemma."""
-    if not _has_kanji(form):
+    if not has_kanji(form):
         return ()
     tokens = tokenize_word(form)
     if len(tokens) < 2 and not form.endswith("する"):

@@ -31,7 +31,7 @@ from pathlib import Path
 from kitchen_planner.errors import RecipeError
 from kitchen_planner.analysis.measures import QUANTITY_UNITS, SPOON_UNITS
 from kitchen_planner.analysis.textnorm import fold_width
-from kitchen_planner.analysis.variants import continues_line
+from kitchen_planner.analysis.variants import CONTINUING_COMMAS, continues_line
 from kitchen_planner.files import MAX_NUMBER_DIGITS, check_json_nesting
 from kitchen_planner.types import Ingredient, Quantity, Recipe, Step
 
@@ -763,7 +763,7 @@ def _instruction_texts(node) -> list[str]:
         return []
     if isinstance(node, str):
         text = _plain(node)
-        return [line.strip() for line in re.split(r"(?<![、，,])\n+", text) if line.strip()]  # 、\n: one sentence
+        return [line.strip() for line in re.split(rf"(?<![{CONTINUING_COMMAS}])\n+", text) if line.strip()]  # 、\n: one sentence
     if isinstance(node, list):
         texts: list[str] = []
         for item in node:

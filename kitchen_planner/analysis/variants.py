@@ -18,7 +18,7 @@ import dataclasses
 import functools
 import re
 
-from kitchen_planner.analysis.morphology import tokenize
+from kitchen_planner.analysis.morphology import has_kanji, tokenize
 from kitchen_planner.analysis.textnorm import katakana_to_hiragana
 from kitchen_planner.paths import REPOSITORY_ROOT
 from kitchen_planner.types import Recipe
@@ -45,13 +45,15 @@ def normalise_step(text: str) -> str:
 # --------------------------------------------------------------------------
 # Lines
 
-_BROKEN_LINE = re.compile(r"([、，,])[ \t\u3000]*\r?\n[ \t\u3000]*(?=\S)")
+#: The commas a sentence does not end at: a line ending in one continues on the next (the reader's JSON-LD split too).
+CONTINUING_COMMAS = "、，,"
+_BROKEN_LINE = re.compile(rf"([{CONTINUING_COMMAS}])[ \t\u3000]*\r?\n[ \t\u3000]*(?=\S)")
 
 
 def continues_line(texts: list[str]) -> bool:
     """Whether the line after ``texts`` (a step's lines so far) continues it: the last one ends in a comma.
     The reader asks this where a line would otherwise start a step of its own (one step a line)."""
-    return bool(texts) and texts[-1].rstrip().endswith(("、", "，", ","))
+    return bool(texts) and texts[-1].rstrip().endswith(tuple(CONTINUING_COMMAS))
 
 
 def join_broken_lines(text: str) -> str:
@@ -63,11 +65,6 @@ def join_broken_lines(text: str) -> str:
 # Furigana
 
 _KANA_IN_BRACKETS = re.compile(r"[（(]([\u3041-\u3096\u30a1-\u30faー]+)[）)]")
-_KANJI = re.compile("[\u3400-\u4dbf\u4e00-\u9fff\u3005\uf900-\ufaff]")
-
-
-def _hiragana(text: str) -> str:
-    return katakana_to_hiragana(text)
 
 
 def drop_furigana(text: str) -> str:
@@ -82,7 +79,7 @@ def drop_furigana(text: str) -> str:
     position = 0
     for match in _KANA_IN_BRACKETS.finditer(text):
         before = text[position:match.start()]
-        if _reads(text[:match.start()], _hiragana(match.group(1))):
+        if _reads(text[:match.start()], katakana_to_hiragana(match.group(1))):
             out.append(before)
         else:
             out.append(text[position:match.end()])
@@ -93,7 +90,7 @@ def drop_furigana(text: str) -> str:
 
 def _reads(before: str, reading: str) -> bool:
     """Whether ``reading`` is the reading of the last one to three words of ``before``, with a kanji in them."""
-    if not before or not _KANJI.search(before[-6:]):
+    if not before or not has_kanji(before[-6:]):
         return False
     tokens = tokenize(before[-12:])
     spelled = ""
@@ -102,9 +99,9 @@ def _reads(before: str, reading: str) -> bool:
         if not token.reading:
             return False
         spelled = token.surface + spelled
-        read = _hiragana(token.reading) + read
+        read = katakana_to_hiragana(token.reading) + read
         if read == reading:
-            return bool(_KANJI.search(spelled))
+            return has_kanji(spelled)
         if len(read) >= len(reading):
             return False
     return False

@@ -42,7 +42,7 @@ import zlib
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from kitchen_planner.analysis.morphology import kanji_in, reading_spellings, word_keys
+from kitchen_planner.analysis.morphology import is_hiragana_only, kanji_in, reading_spellings, word_keys
 from kitchen_planner.analysis.spanautomaton import SpanAutomaton
 from kitchen_planner.analysis.textnorm import fold_width
 from kitchen_planner.errors import KitchenPlannerError, VocabularyError
@@ -776,10 +776,6 @@ def _validate_entry(entry: VocabEntry, path: Path, line: int) -> None:
 _CONTEXT = "肉を"  # a verb-priming context: いれる alone is 居る, 肉をいれる is 入れる
 
 
-def _is_hiragana_only(text: str) -> bool:
-    return all("\u3040" <= ch <= "\u309f" or ch in "ー" for ch in text)
-
-
 def _entry_key_sequences(entry: VocabEntry) -> list[tuple[str, ...]]:
     """Lemma-key sequences to index an entry under, from each form alone and in a verb context.
 
@@ -793,7 +789,7 @@ def _entry_key_sequences(entry: VocabEntry) -> list[tuple[str, ...]]:
     forms = {fold_width(f) for f in (entry.word, *entry.variants)}
     for form in (entry.word, *entry.variants):
         folded = fold_width(form)
-        if _is_hiragana_only(folded):
+        if is_hiragana_only(folded):
             kana_forms.append(folded)
             continue
         form_kanji = kanji_in(folded)
