@@ -13,7 +13,8 @@ import pytest
 
 from kitchen_planner.paths import SDF_DIR
 from kitchen_planner.planning import motion_library as library
-from kitchen_planner.planning.drain import DRAIN_TILT_RAD, DrainTask
+from kitchen_planner.planning.drain import DrainTask
+from kitchen_planner.planning.motion_library import POUR_TILT_RAD as DRAIN_TILT_RAD  # a pot drains as a bowl pours
 from kitchen_planner.planning.emptying import SLIDE_TILT_RAD, emptying_way
 from kitchen_planner.planning.objects import DURING_COOKING, ObjectDatabase, planning_table, resolve_recipe
 from kitchen_planner.planning.preconditions import unmet

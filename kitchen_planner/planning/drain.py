@@ -34,8 +34,6 @@ STAND_ROLE = "discard"
 #: A colander stands in its stand when their model frames are this close on the table (m; the composed kitchen
 #: centres it there: kitchen._on_burner).
 STANDS_IN_M = 0.02
-#: The pot is tilted this far over the colander to empty it (rad): as a bowl pours (motion_library.POUR_TILT_RAD).
-DRAIN_TILT_RAD = math.radians(95.0)
 
 
 @dataclass(frozen=True)
@@ -147,23 +145,7 @@ def drain_motion(resolved: ResolvedTask, frames) -> list:
     primitives = []
     if resolved.heat is not None and resolved.heater is not None:
         primitives.append(lib.Primitive("change", change=f"{resolved.heater}={resolved.heat}"))
-    primitives.extend(lib._pick(pot))
-    primitives.append(lib._lift(pot, upright=True))
-    above = lib.spout_above_rim_m(frames, pot)
-    primitives.append(lib.Primitive("move", lib._carry_keys(pot, colander, frames, above) + (
-        lib.KeyPose(f"{pot} spout above {colander}", colander, "rim", offset_m=(0.0, 0.0, above), moving="spout",
-                    orientation="upright"),
-    ), held=pot, keep_upright=True))
-    primitives.append(lib.Primitive("pour", (
-        lib.KeyPose(f"tilt {pot} over {colander}", colander, "rim", offset_m=(0.0, 0.0, 0.05), moving="spout",
-                    orientation="tilt", angle_rad=DRAIN_TILT_RAD, fine=True, position_tolerance_m=0.02),
-        lib.KeyPose(f"right {pot}", colander, "rim", offset_m=(0.0, 0.0, above), moving="spout",
-                    orientation="upright", fine=True, position_tolerance_m=0.02),
-    ), held=pot))
-    back = lib._return_keys(pot, colander, frames, above)
-    if back:
-        primitives.append(lib.Primitive("move", back, held=pot))
-    primitives.extend(lib._put_back(pot))
+    primitives.extend(lib.poured_over(pot, colander, frames, "pour", bodies_ride=False))
     return primitives
 
 

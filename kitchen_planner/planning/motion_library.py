@@ -375,32 +375,42 @@ def _add_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primi
     for source in resolved.sources:
         # over its spout, or (a plate: no spout) slid off tilted with its rim centre over the target (emptying.tsv)
         way = emptying_way(frames.model_name(source)) if frames is not None else None
-        primitives.extend(_pick(source))
-        primitives.append(_lift(source, upright=True))
-        lip, tilted, angle = pouring_frame(way), 0.05, POUR_TILT_RAD
-        above = spout_above_rim_m(frames, source)
-        if way == "slide":
-            tilted = above = slide_height_m(frames, source)
-            angle = SLIDE_TILT_RAD
-        primitives.append(Primitive("move", _carry_keys(source, target, frames, above) + (
-            KeyPose(f"{source} {lip} above {target}", target, "rim", offset_m=(0.0, 0.0, above),
-                    moving=lip, orientation="upright"),
-        ), held=source, keep_upright=True))
-        tilt = KeyPose(f"tilt {source} over {target}", target, "rim", offset_m=(0.0, 0.0, tilted), moving=lip,
-                       orientation="tilt", angle_rad=angle, fine=True, position_tolerance_m=0.02)
-        shakes = _shakes(source, target, tilt) if resolved.operation in SHAKEN_OPERATIONS else ()
-        riding = frames.food_on(source) if frames is not None else None  # a body in the source slides out
-        primitives.append(Primitive(pour_name, (tilt,) + shakes + (
-            KeyPose(f"right {source}", target, "rim", offset_m=(0.0, 0.0, above), moving=lip,
-                    orientation="upright", fine=True, position_tolerance_m=0.02),
-        ), held=source))
-        if riding is not None:  # it rode in the source through the tilt and lands on the target
-            primitives.append(Primitive("food", held=source, food_event=FoodEvent("land", riding, surface=target)))
-        back = _return_keys(source, target, frames, above)
-        if back:  # back the way it came: level at the carry height, not diagonally through the pot's wall
-            primitives.append(Primitive("move", back, held=source))
-        primitives.extend(_put_back(source))
+        primitives.extend(poured_over(source, target, frames, pour_name, way,
+                                      shaken=resolved.operation in SHAKEN_OPERATIONS))
     primitives.extend(_food_appears(resolved, frames))
+    return primitives
+
+
+def poured_over(source: str, target: str, frames: FrameQuery | None, name: str, way: str | None = None,
+                shaken: bool = False, bodies_ride: bool = True) -> list[Primitive]:
+    """``source`` picked, carried upright over ``target``, tilted (POUR_TILT_RAD over its spout, or slid off at
+    SLIDE_TILT_RAD when ``way`` is ``slide``), shaken when ``shaken``, righted, carried back and put back; a food
+    body riding in the source lands on the target when ``bodies_ride``.  The pour of add/pour/sprinkle and drain."""
+    primitives: list[Primitive] = list(_pick(source))
+    primitives.append(_lift(source, upright=True))
+    lip, tilted, angle = pouring_frame(way), 0.05, POUR_TILT_RAD
+    above = spout_above_rim_m(frames, source)
+    if way == "slide":
+        tilted = above = slide_height_m(frames, source)
+        angle = SLIDE_TILT_RAD
+    primitives.append(Primitive("move", _carry_keys(source, target, frames, above) + (
+        KeyPose(f"{source} {lip} above {target}", target, "rim", offset_m=(0.0, 0.0, above),
+                moving=lip, orientation="upright"),
+    ), held=source, keep_upright=True))
+    tilt = KeyPose(f"tilt {source} over {target}", target, "rim", offset_m=(0.0, 0.0, tilted), moving=lip,
+                   orientation="tilt", angle_rad=angle, fine=True, position_tolerance_m=0.02)
+    shakes = _shakes(source, target, tilt) if shaken else ()
+    riding = frames.food_on(source) if frames is not None and bodies_ride else None  # a body slides out
+    primitives.append(Primitive(name, (tilt,) + shakes + (
+        KeyPose(f"right {source}", target, "rim", offset_m=(0.0, 0.0, above), moving=lip,
+                orientation="upright", fine=True, position_tolerance_m=0.02),
+    ), held=source))
+    if riding is not None:  # it rode in the source through the tilt and lands on the target
+        primitives.append(Primitive("food", held=source, food_event=FoodEvent("land", riding, surface=target)))
+    back = _return_keys(source, target, frames, above)
+    if back:  # back the way it came: level at the carry height, not diagonally through the pot's wall
+        primitives.append(Primitive("move", back, held=source))
+    primitives.extend(_put_back(source))
     return primitives
 
 
