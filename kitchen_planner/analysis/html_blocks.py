@@ -17,8 +17,7 @@ class _LdJsonExtractor(HTMLParser):
         self._buffer: list[str] = []
 
     def handle_starttag(self, tag, attrs):
-        if tag == "script" and any(k == "type" and (v or "").strip().lower() == "application/ld+json"
-                                   for k, v in attrs):
+        if tag == "script" and any(k == "type" and _media_type(v) == "application/ld+json" for k, v in attrs):
             self._inside = True
             self._line = self.getpos()[0]
             self._buffer = []
@@ -31,6 +30,11 @@ class _LdJsonExtractor(HTMLParser):
     def handle_data(self, data):
         if self._inside:
             self._buffer.append(data)
+
+
+def _media_type(value: str | None) -> str:
+    """A type attribute's media type without its parameters (``application/ld+json; charset=utf-8``)."""
+    return (value or "").split(";")[0].strip().lower()
 
 
 def ld_json_blocks(text: str) -> list[tuple[int, str]]:

@@ -1,21 +1,27 @@
 """Recipe data (spec/recipe-format.md) and schema.org Recipe (JSON-LD, HTML) -> Recipe.
 
-Files are read as bytes and decoded as UTF-8 (with or without BOM),
-Shift_JIS/CP932 or EUC-JP; anything else, binary data, empty files and files
-over :data:`MAX_RECIPE_BYTES` are refused with a coded :class:`RecipeError`.
+Files are read as bytes and decoded as UTF-8 (with or without BOM), else in the charset an HTML page declares
+(``<meta charset>``, ``http-equiv``), else as Shift_JIS/CP932 or EUC-JP told by the text; anything else, binary
+data, empty files and files over :data:`MAX_RECIPE_BYTES` are refused with a coded :class:`RecipeError`.
+
+An HTML page is read from its ``application/ld+json`` blocks, else its microdata or RDFa Recipe item, else the
+lists under its visible 材料 / 作り方 headings; JSON-LD is read as pages ship it (raw line breaks in strings, an
+HTML comment or CDATA wrapper, trailing commas, HTML tags and entities inside texts).  Recipe text with no
+``[材料]``/``[作り方]`` brackets is read under heading lines such as 「材料（2人分）」「作り方」
+(vocab/reader/section_headings.tsv), the steps ending at 「コツ・ポイント」 and the like.
 
 Limits bound the analysis's work, not only the bytes, and are checked before it starts
 (README, bad input): :data:`MAX_STEPS`, :data:`MAX_STEP_CHARS`, :data:`MAX_LINE_CHARS`,
 :data:`MAX_INGREDIENTS`, :data:`MAX_INGREDIENT_CHARS`, :data:`~kitchen_planner.files.MAX_NUMBER_DIGITS` and
-:data:`~kitchen_planner.files.MAX_NESTING_DEPTH` (JSON-LD).
+:data:`~kitchen_planner.files.MAX_NESTING_DEPTH` (JSON-LD, microdata/RDFa items).
 
 Errors:
     E101 empty file            E102 binary data            E103 file too large
-    E104 unknown encoding      E105 no [steps] section     E106 no steps
-    E107 bad JSON-LD / no Recipe in it                     E108 file not found
+    E104 unknown encoding      E105 no [steps] section (nor a 作り方 heading line)    E106 no steps
+    E107 bad JSON-LD / no Recipe in the file or page (saying where it was looked for)  E108 file not found
     E109 too many steps        E110 a step too long        E111 a line too long
-    E112 JSON nested too deep  E113 a number too long      E114 an ingredient line too long
-    E115 too many ingredients
+    E112 JSON or microdata nested too deep                 E113 a number too long
+    E114 an ingredient line too long                       E115 too many ingredients
 
 A recipe data file (``.txt``) needs neither the JSON decoder nor the HTML parser: they are imported by
 the JSON-LD and HTML readers, when a file turns out to be one.
@@ -26,6 +32,7 @@ from __future__ import annotations
 import functools
 import re
 import unicodedata
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from kitchen_planner.errors import RecipeError
@@ -69,27 +76,57 @@ def decode_recipe_bytes(data: bytes, source: str) -> str:
     if b"\x00" in data[:65536]:
         raise RecipeError("the file holds binary data (NUL bytes), not recipe text "
                           "(UTF-16 is not supported: save it as UTF-8)", path=source, code="E102")
+    declared = _declared_encoding(data[:4096])
+    if declared == "iso2022_jp" and b"\x1b$" in data:  # 7-bit: it would read as UTF-8 with escape codes in it
+        try:
+            return _checked_text(data.decode(declared), source)
+        except UnicodeDecodeError:
+            pass
     candidates = []
-    for encoding in ("utf-8", "cp932", "euc_jp"):
+    try:
+        return _checked_text(data.decode("utf-8"), source)  # valid UTF-8 is never a coincidence for Japanese text
+    except UnicodeDecodeError:
+        pass
+    if declared in ("cp932", "euc_jp"):
+        try:  # the page's own <meta charset>: pages of mostly markup have too little Japanese to tell by
+            return _checked_text(data.decode(declared), source)
+        except UnicodeDecodeError:
+            pass  # a declaration the bytes contradict: tell by the text, as for an undeclared file
+    for encoding in ("cp932", "euc_jp"):
         try:
             text = data.decode(encoding)
         except UnicodeDecodeError:
             continue
-        if encoding == "utf-8":
-            candidates.append((1.0, encoding, text))
-            break  # valid UTF-8 is never a coincidence for Japanese text
         if _plausible_legacy().search(text) is None and _japanese_score(text) > 0.05:
             candidates.append((_japanese_score(text), encoding, text))
     if not candidates:
         raise RecipeError("the file is not UTF-8, Shift_JIS/CP932 or EUC-JP text; "
                           "re-save it in UTF-8", path=source, code="E104")
     candidates.sort(key=lambda c: -c[0])
-    text = candidates[0][2]
+    return _checked_text(candidates[0][2], source)
+
+
+def _checked_text(text: str, source: str) -> str:
     control = sum(1 for ch in text if ord(ch) < 32 and ch not in "\r\n\t\f")
     if control > max(8, len(text) // 100):
         raise RecipeError("the file holds binary data (control characters), not recipe text",
                           path=source, code="E102")
     return text
+
+
+# <meta charset="Shift_JIS">, <meta http-equiv="Content-Type" content="text/html; charset=EUC-JP">, <?xml encoding=?>
+_DECLARED_CHARSET = re.compile(rb"""<(?:meta\b[^>]*?charset|\?xml\b[^>]*?encoding)\s*=\s*["']?\s*([A-Za-z0-9_.:-]+)""",
+                               re.IGNORECASE)
+_CHARSET_CODECS = {"shift_jis": "cp932", "shift-jis": "cp932", "sjis": "cp932", "x-sjis": "cp932", "ms_kanji": "cp932",
+                   "windows-31j": "cp932", "cp932": "cp932", "ms932": "cp932", "euc-jp": "euc_jp", "euc_jp": "euc_jp",
+                   "x-euc-jp": "euc_jp", "eucjp": "euc_jp", "iso-2022-jp": "iso2022_jp", "utf-8": "utf-8",
+                   "utf8": "utf-8"}
+
+
+def _declared_encoding(head: bytes) -> str | None:
+    """The Python codec of the charset an HTML or XML head declares (Shift_JIS is read as its superset CP932)."""
+    match = _DECLARED_CHARSET.search(head)
+    return _CHARSET_CODECS.get(match.group(1).decode("ascii").lower()) if match else None
 
 
 @functools.cache
@@ -136,7 +173,9 @@ def parse_recipe_text(text: str, source: str = "<text>") -> Recipe:
         if not _looks_like_recipe_data(stripped):
             return parse_json_ld(stripped, source)
     head = stripped[:20000]
-    if "<" in head and re.search(r"<(html|script|head|body|!doctype)\b", head, re.IGNORECASE):
+    # A page, or a page's recipe part saved alone (<div itemscope ...>, <article>, <ul>); no recipe data line starts so.
+    if "<" in head and re.search(r"<(html|script|head|body|!doctype|meta|div|article|section|main|ul|ol|table)\b",
+                                 head, re.IGNORECASE):
         return parse_html(stripped, source)
     return parse_recipe_data(text, source)
 
@@ -183,8 +222,12 @@ def parse_recipe_data(text: str, source: str = "<text>") -> Recipe:
                                   line=index + 1, code="E105")
             sections[kind] = index
     if "steps" not in sections:
-        raise RecipeError("no [steps] (or [作り方]) section: the recipe data format needs one",
-                          path=source, code="E105")
+        found = _heading_sections(lines)
+        if found is None:
+            raise RecipeError("no [steps] (or [作り方]) section, nor a 作り方 heading line: the recipe data format "
+                              "needs one", path=source, code="E105")
+        head = [line.strip() for line in lines[:found.head_end] if line.strip()]
+        return _recipe_from_sections(head[0] if head else "", lines, found, source, "\n".join(head[1:]))
     head_end = min(sections.values())
     head = [(i, line.strip()) for i, line in enumerate(lines[:head_end]) if line.strip()]
     name = head[0][1] if head else ""
@@ -203,6 +246,92 @@ def parse_recipe_data(text: str, source: str = "<text>") -> Recipe:
     steps = _parse_step_lines(lines, steps_start, steps_stop, source)
     if not steps:
         raise RecipeError("the [steps] section is empty", path=source, line=sections["steps"] + 1, code="E106")
+    _check_counts(steps, ingredients, source)
+    return Recipe(name=name, description=description, ingredients=ingredients, steps=steps, source=source)
+
+
+@dataclass(frozen=True)
+class _Sections:
+    """Where a page's sections are, as line indices: the head ends where the first heading is; the ingredients run
+    from ``ingredients`` to ``ingredients_end`` (no list: both 0), the steps from ``steps`` to ``steps_end``."""
+
+    head_end: int
+    ingredients: int
+    ingredients_end: int
+    steps: int
+    steps_end: int
+
+
+@functools.cache
+def _section_headings() -> dict[str, str]:
+    """Heading word -> section (ingredients, steps, after) from vocab/reader/section_headings.tsv."""
+    from kitchen_planner.analysis.phrases import _read_table
+    from kitchen_planner.paths import REPOSITORY_ROOT, default_vocab_dir
+
+    path = default_vocab_dir() / "reader" / "section_headings.tsv"
+    if not path.is_file():
+        path = REPOSITORY_ROOT / "vocab" / "reader" / "section_headings.tsv"
+    return {row.pattern: row.meaning for row in _read_table(path, ("ingredients", "steps", "after"))}
+
+
+_SECTION_HEADING_MARKS = "■□●○◆◇▼▽▲△★☆◎◉・*#＃♦❖✿"
+_WRAPPED = re.compile(r"^[【\[［<＜《〈「『(（]\s*([^】\]］>＞》〉」』)）]+?)\s*[】\]］>＞》〉」』)）](.*)$")
+_NOTE_TAIL = re.compile(r"\s*[(（\[［【<＜《〈][^)）\]］】>＞》〉]*[)）\]］】>＞》〉]$")
+
+
+def _heading_kind(line: str) -> str | None:
+    """The section a heading line opens (ingredients, steps, after), or None: the whole line is a heading word
+    of vocab/reader/section_headings.tsv with its marks, brackets and servings note taken away
+    (「■材料（2人分）」「＜作り方＞」「【材料】2人前」「コツ・ポイント」)."""
+    label = fold_width(line).strip()
+    if not label or len(label) > 40:
+        return None
+    label = label.lstrip(_SECTION_HEADING_MARKS + " \u3000")
+    wrapped = _WRAPPED.match(label)
+    if wrapped:
+        label = f"{wrapped.group(1)} {wrapped.group(2)}".strip()
+    label = _NOTE_TAIL.sub("", label).strip(" \u3000:")
+    words = re.split(r"[ \u3000]+", label)
+    if len(words) > 1 and _SERVINGS.match(words[-1]):
+        label = " ".join(words[:-1])
+    return _section_headings().get(label)
+
+
+def _heading_sections(lines: list[str], levels: list[int] | None = None, need_ingredients: bool = False):
+    """The sections of a text or page whose headings are lines (「材料（2人分）」 … 「作り方」 …), or None.
+
+    The steps heading is the first one after the ingredients heading (if any).  The steps end at an "after" heading
+    (コツ・ポイント, このレシピの生い立ち) or, on a page, at the next heading element of the steps heading's level
+    or above (an h3 inside an h2's steps is a sub-heading).  With ``need_ingredients`` both headings must be there.
+    """
+    kinds = [_heading_kind(line) for line in lines]
+    ingredients = next((i for i, kind in enumerate(kinds) if kind == "ingredients"), None)
+    steps = next((i for i, kind in enumerate(kinds) if kind == "steps" and (ingredients is None or i > ingredients)),
+                 None)
+    if steps is None or (need_ingredients and ingredients is None):
+        return None
+    level = levels[steps] if levels else 0
+    steps_end = len(lines)
+    for index in range(steps + 1, len(lines)):
+        heading = levels[index] if levels else 0
+        if kinds[index] == "after" or (levels and heading and (not level or heading <= level)):
+            steps_end = index
+            break
+    if ingredients is None:
+        return _Sections(steps, 0, 0, steps + 1, steps_end)
+    return _Sections(ingredients, ingredients + 1, steps, steps + 1, steps_end)
+
+
+def _recipe_from_sections(name: str, lines: list[str], sections: _Sections, source: str,
+                          description: str = "") -> Recipe:
+    """A Recipe from lines whose sections :func:`_heading_sections` found (line numbers: index + 1)."""
+    for index in range(sections.ingredients, sections.steps_end):
+        _check_line(lines[index], source, index + 1)
+    _check_ingredient_lines(lines, sections.ingredients, sections.ingredients_end, source)
+    ingredients = _parse_ingredient_lines(lines, sections.ingredients, sections.ingredients_end)
+    steps = _parse_step_lines(lines, sections.steps, sections.steps_end, source)
+    if not steps:
+        raise RecipeError("nothing under the 作り方 heading", path=source, line=sections.steps, code="E106")
     _check_counts(steps, ingredients, source)
     return Recipe(name=name, description=description, ingredients=ingredients, steps=steps, source=source)
 
@@ -344,6 +473,32 @@ def _header_label(line: str) -> str | None:
     return None
 
 
+#: Marks that open a heading line in an ingredient list (■合わせ調味料: a site's heading), not an item's group mark
+#: (★砂糖 大さじ1): box, diamond and triangle marks.
+HEADING_MARKS = "■□◆◇▼▽"
+
+
+def _marked_heading(lines: list[str], index: int, start: int, stop: int) -> str | None:
+    """The label of a heading written as a mark and a name (■合わせ調味料, ◆ タレ): a heading mark, no quantity, a
+    mark that starts no item with a quantity, and an item with a quantity on the next line."""
+    line = _item_text(lines[index])[0]
+    if not line or line[0] not in HEADING_MARKS:
+        return None
+    rest = line[1:].strip(" \t\u3000")
+    if not rest or _split_name_quantity(rest)[1]:
+        return None
+    following = index + 1
+    if following >= stop or not lines[following].strip() or _header_label(lines[following]) is not None:
+        return None
+    if not _split_name_quantity(_item_text(lines[following])[0])[1]:
+        return None
+    for other in range(start, stop):
+        text = _item_text(lines[other])[0]
+        if other != index and text[:1] == line[0] and _split_name_quantity(text[1:].strip(" \t\u3000"))[1]:
+            return None  # the mark of items (■豚肉 200g), not of headings
+    return line
+
+
 def _item_text(raw: str) -> tuple[str, bool]:
     """An item line without its indentation, tree drawing and bullet; and whether it was drawn (├/└)."""
     line = raw.strip(" \t\u3000")
@@ -403,6 +558,8 @@ def _parse_ingredient_lines(lines: list[str], start: int, stop: int) -> tuple[In
             group = ()
             continue
         label = _header_label(raw)
+        if label is None:
+            label = _marked_heading(lines, index, start, stop)
         if label is not None:
             # A servings line names no group; any header ends the group before it (members belong to one).
             group = () if _SERVINGS.match(fold_width(label).strip()) else _group_names(label)
@@ -550,9 +707,56 @@ def _last_content(body: list[tuple[int, str]]) -> int:
 
 
 _CIRCLED = re.compile(r"^\s*([\u2460-\u2473\u2776-\u277f\u24f5-\u24fe])\s*")
+#: A step number alone on its line, the step's text on the next (「1」 then 「玉ねぎを切る。」, as pages are copied).
+_NUMBER_ALONE = re.compile(r"^\s*(\d{1,3})\s*$")
+
+
+def _with_number_lines_joined(lines: list[str]) -> list[str]:
+    """Lines with each step number alone on its line joined to the text after it (「1」「切る」 -> 「1 切る」)."""
+    joined: list[str] = []
+    for line in lines:
+        if joined and _is_number_alone(joined[-1]) and not _is_number_alone(line):
+            joined[-1] = f"{joined[-1]} {line}"
+        else:
+            joined.append(line)
+    return joined
+
+
+# A step number after a sentence's end inside one line (「1. 切る。2. 炒める。」「①切る。②炒める。」), not a reference to a
+# step (「。②の卵を」: a particle follows).
+_INLINE_NUMBER = re.compile(r"(?<=[。．.！!？?）)])[\s\u3000]*(?:([0-9０-９]{1,2})\s*[.．)）]|([\u2460-\u2473]))\s*"
+                            r"(?![のをにへでとはもがや])")
+
+
+def _inline_numbered_steps(line: str) -> list[str]:
+    """A line that numbers its steps inside it, 1 to n in order from its start, as the n steps; else the line.
+
+    Instructions flattened into one string by a site's plugin write 「1. 切る。 2. 炒める。 3. 煮る。」."""
+    number, _ = _step_number(line)
+    if number != 1:
+        return [line]
+    cuts = []
+    expected = 2
+    for match in _INLINE_NUMBER.finditer(line):
+        found = int(match.group(1)) if match.group(1) else ord(match.group(2)) - 0x2460 + 1
+        if found == expected:
+            cuts.append(match.start())
+            expected += 1
+    if not cuts:
+        return [line]
+    bounds = [0, *cuts, len(line)]
+    return [line[a:b].strip() for a, b in zip(bounds, bounds[1:]) if line[a:b].strip()]
+
+
+def _is_number_alone(line: str) -> bool:
+    number, rest = _step_number(line)
+    return number is not None and not rest
 
 
 def _step_number(line: str) -> tuple[int | None, str]:
+    alone = _NUMBER_ALONE.match(fold_width(line))
+    if alone:
+        return int(alone.group(1)), ""
     circled = _CIRCLED.match(line)
     if circled:  # ①鶏肉は…: a circled number needs no space after it
         return int(fold_width(circled.group(1))), line[circled.end():].strip()
@@ -658,30 +862,137 @@ def parse_quantity(text: str) -> Quantity:
 
 
 def parse_html(text: str, source: str = "<text>") -> Recipe:
-    """Find the schema.org Recipe in an HTML page's ``application/ld+json`` blocks."""
+    """Find the schema.org Recipe of an HTML page: in its ``application/ld+json`` blocks, else in its microdata
+    or RDFa attributes (:mod:`~kitchen_planner.analysis.html_items`), else under its visible 材料 / 作り方
+    headings (:mod:`~kitchen_planner.analysis.html_text`).  The first that gives a recipe is read; when none
+    does, the error of the first that found something (a JSON-LD syntax error, a Recipe without steps) is raised,
+    saying what else was looked for."""
     from kitchen_planner.analysis.html_blocks import ld_json_blocks
 
+    errors: list[RecipeError] = []
     blocks = ld_json_blocks(text)
-    if not blocks:
-        raise RecipeError('the HTML page has no <script type="application/ld+json"> block with a Recipe',
-                          path=source, code="E107")
-    errors = []
     for line, block in blocks:
         try:
             return parse_json_ld(block, source, line_offset=line)
         except RecipeError as error:
             errors.append(error)
-    first = errors[0]
-    raise RecipeError(first.message, path=source, line=first.line, code=first.code)
+    try:
+        return _recipe_from_markup(text, source)
+    except RecipeError as error:
+        errors.append(error)
+    try:
+        return _recipe_from_visible_text(text, source)
+    except RecipeError as error:
+        errors.append(error)
+    looked = (f'{len(blocks)} <script type="application/ld+json"> block(s), microdata (itemscope/itemprop) '
+              'and RDFa (typeof/property) items, and visible 材料 / 作り方 headings')
+    found = [error for error in errors if not isinstance(error, _NothingFound)]
+    if found:
+        first = found[0]
+        raise RecipeError(f"{first.message} (looked in {looked})", path=source, line=first.line, code=first.code)
+    raise RecipeError(f"the HTML page has no schema.org Recipe: looked in {looked}", path=source, code="E107")
 
 
-def parse_json_ld(text: str, source: str = "<text>", line_offset: int = 0) -> Recipe:
-    """Parse a schema.org ``Recipe`` from JSON-LD (object, list, or ``@graph``)."""
+class _NothingFound(RecipeError):
+    """E107 for a place of a page that holds no recipe at all (not a recipe that is wrong)."""
+
+    code = "E107"
+
+
+def _recipe_from_markup(text: str, source: str) -> Recipe:
+    """The first microdata or RDFa Recipe item of an HTML page."""
+    from kitchen_planner.analysis.html_items import ItemNestingError, schema_items
+
+    try:
+        items = schema_items(text)
+    except ItemNestingError as error:
+        raise RecipeError("microdata/RDFa items nested too deep", path=source, line=error.line,
+                          code="E112") from None
+    for line, item in items:
+        if "Recipe" in _short_types(item):
+            return _recipe_from_node(item, source, line)
+    raise _NothingFound("no schema.org Recipe in the microdata/RDFa items", path=source)
+
+
+def _recipe_from_visible_text(text: str, source: str) -> Recipe:
+    """The recipe under an HTML page's visible 材料 / 作り方 headings (no structured data)."""
+    from kitchen_planner.analysis.html_text import visible_lines
+
+    name, lines = visible_lines(text)
+    texts = [line.text for line in lines]
+    sections = _heading_sections(texts, [line.heading for line in lines], need_ingredients=True)
+    if sections is None:
+        raise _NothingFound("no 材料 / 作り方 headings in the page's text", path=source)
+    title = next((i for i, line in enumerate(lines) if line.heading == 1), None)
+    description = "\n".join(texts[title + 1:sections.head_end]) if title is not None else ""
+    recipe = _recipe_from_sections(name, texts, sections, source, description)
+    html_line = [line.line for line in lines]
+    return Recipe(name=recipe.name, description=recipe.description,
+                  ingredients=tuple(replace(i, line=html_line[i.line - 1]) for i in recipe.ingredients),
+                  steps=tuple(replace(s, line=html_line[s.line - 1]) for s in recipe.steps), source=source)
+
+
+_SCRIPT_WRAPPER_HEAD = re.compile(r"^\s*(?:/\*\s*)?(?://\s*)?(?:<!--|<!\[CDATA\[)(?:\s*\*/)?")
+_SCRIPT_WRAPPER_TAIL = re.compile(r"(?:/\*\s*)?(?://\s*)?(?:-->|\]\]>)(?:\s*\*/)?\s*$")
+
+
+def _without_script_wrappers(text: str) -> str:
+    """A script's JSON without the HTML comment or CDATA wrapper old pages put round it (``<!-- ... -->``,
+    ``//<![CDATA[ ... //]]>``), the wrapper blanked so that line and column numbers stay those of the page."""
+    for pattern in (_SCRIPT_WRAPPER_HEAD, _SCRIPT_WRAPPER_TAIL):
+        match = pattern.search(text)
+        if match:
+            text = text[:match.start()] + re.sub(r"\S", " ", match.group(0)) + text[match.end():]
+    return text
+
+
+def _without_trailing_commas(text: str) -> str:
+    """JSON with the commas before a closing ``}`` or ``]`` blanked (``["塩 少々",]``), strings left alone."""
+    out = list(text)
+    inside, escaped, comma = False, False, -1
+    for position, ch in enumerate(text):
+        if inside:
+            if escaped:
+                escaped = False
+            elif ch == "\\":
+                escaped = True
+            elif ch == '"':
+                inside = False
+            continue
+        if ch == '"':
+            inside, comma = True, -1
+        elif ch == ",":
+            comma = position
+        elif ch in "}]":
+            if comma >= 0:
+                out[comma] = " "
+            comma = -1
+        elif not ch.isspace():
+            comma = -1
+    return "".join(out)
+
+
+def _load_json(text: str, source: str, line_offset: int):
+    """JSON as pages ship it: raw line breaks and tabs inside strings, an HTML comment or CDATA wrapper, and
+    trailing commas are read (the last only when the text is no valid JSON as it stands)."""
     import json
 
+    def load(candidate: str):
+        return json.loads(candidate, strict=False, parse_int=_json_integer, parse_constant=lambda name: None)
+
+    text = _without_script_wrappers(text)
     check_json_nesting(text, source, RecipeError, "E112", line_offset)
     try:
-        data = json.loads(text, parse_int=_json_integer, parse_constant=lambda name: None)
+        try:
+            return load(text)
+        except json.JSONDecodeError as error:
+            repaired = _without_trailing_commas(text)
+            if repaired == text:
+                raise
+            try:
+                return load(repaired)
+            except json.JSONDecodeError:
+                raise error from None
     except RecipeError as error:
         raise RecipeError(error.message, path=source, line=line_offset or None, code=error.code) from None
     except json.JSONDecodeError as error:
@@ -689,12 +1000,21 @@ def parse_json_ld(text: str, source: str = "<text>", line_offset: int = 0) -> Re
                           line=error.lineno + max(0, line_offset - 1), code="E107") from None
     except ValueError as error:  # a number json cannot convert
         raise RecipeError(f"invalid JSON: {error}", path=source, line=line_offset or None, code="E107") from None
+
+
+def parse_json_ld(text: str, source: str = "<text>", line_offset: int = 0) -> Recipe:
+    """Parse a schema.org ``Recipe`` from JSON-LD (object, list, ``@graph``, or inside a page's or list's item)."""
+    data = _load_json(text, source, line_offset)
     recipe = _find_recipe_node(data)
     if recipe is None:
-        raise RecipeError('no object with "@type": "Recipe" in the JSON-LD', path=source,
-                          line=line_offset or None, code="E107")
-    name = _plain(recipe.get("name", ""))
-    description = _plain(recipe.get("description", ""))
+        raise _NothingFound('no object with "@type": "Recipe" in the JSON-LD', path=source, line=line_offset or None)
+    return _recipe_from_node(recipe, source, line_offset)
+
+
+def _recipe_from_node(recipe: dict, source: str, line_offset: int) -> Recipe:
+    """A Recipe from a schema.org Recipe object (JSON-LD, or a microdata/RDFa item in the same shape)."""
+    name = _plain(_first_text(recipe.get("name", "")))
+    description = _plain(_joined_text(recipe.get("description", "")))
     raw_ingredients = recipe.get("recipeIngredient") or recipe.get("ingredients") or []
     if isinstance(raw_ingredients, str):
         raw_ingredients = [raw_ingredients]
@@ -715,14 +1035,30 @@ def parse_json_ld(text: str, source: str = "<text>", line_offset: int = 0) -> Re
     for text_item in _instruction_texts(recipe.get("recipeInstructions")):
         _check_line(text_item, source, line_offset or None, limit=max(MAX_LINE_CHARS, MAX_STEP_CHARS))
         number, body = _step_number(text_item)
-        steps.append(Step(n=len(steps) + 1, text=_without_timestamp(body if number is not None else text_item), line=0))
+        text_item = _without_timestamp(body if number is not None and body else text_item)
+        steps.append(Step(n=len(steps) + 1, text=text_item, line=0))
         if len(steps) > MAX_STEPS:
             break
     if not steps:
-        raise RecipeError("the Recipe has no recipeInstructions", path=source, code="E106")
+        raise RecipeError("the Recipe has no recipeInstructions", path=source, line=line_offset or None,
+                          code="E106")
     _check_counts(tuple(steps), ingredients, source)
     return Recipe(name=name, description=description, ingredients=ingredients, steps=tuple(steps),
                   source=source)
+
+
+def _first_text(value) -> str:
+    """A text property's value: the text, or the first text of several (a page that repeats its name)."""
+    if isinstance(value, list):
+        return next((v for v in value if isinstance(v, str)), "")
+    return value if isinstance(value, str) else ""
+
+
+def _joined_text(value) -> str:
+    """A text property's value: the text, or several texts one a line."""
+    if isinstance(value, list):
+        return "\n".join(v for v in value if isinstance(v, str))
+    return value if isinstance(value, str) else ""
 
 
 def _json_integer(text: str) -> int:
@@ -746,11 +1082,10 @@ def _find_recipe_node(data):
         return None
     if not isinstance(data, dict):
         return None
-    kind = data.get("@type")
-    kinds = kind if isinstance(kind, list) else [kind]
-    if any(isinstance(k, str) and k.split("/")[-1] == "Recipe" for k in kinds):
+    if "Recipe" in _short_types(data):
         return data
-    for key in ("@graph", "mainEntity", "itemListElement"):
+    # Where pages nest their Recipe: a graph, a WebPage's mainEntity, an ItemList's ListItem (item), a part.
+    for key in ("@graph", "mainEntity", "itemListElement", "item", "hasPart"):
         if key in data:
             found = _find_recipe_node(data[key])
             if found is not None:
@@ -763,7 +1098,8 @@ def _instruction_texts(node) -> list[str]:
         return []
     if isinstance(node, str):
         text = _plain(node)
-        return [line.strip() for line in re.split(rf"(?<![{CONTINUING_COMMAS}])\n+", text) if line.strip()]  # 、\n: one sentence
+        lines = [line.strip() for line in re.split(rf"(?<![{CONTINUING_COMMAS}])\n+", text) if line.strip()]  # 、\n: one sentence
+        return [step for line in _with_number_lines_joined(lines) for step in _inline_numbered_steps(line)]
     if isinstance(node, list):
         texts: list[str] = []
         for item in node:
@@ -774,16 +1110,15 @@ def _instruction_texts(node) -> list[str]:
                 texts.extend(found)
         return texts
     if isinstance(node, dict):
-        kind = node.get("@type")
-        kinds = kind if isinstance(kind, list) else [kind]
+        kinds = _short_types(node)
         if "HowToStep" in kinds and "text" not in node and _is_step_parts(node.get("itemListElement")):
             # schema.org: a HowToStep's itemListElement holds its HowToDirection and HowToTip parts, one step
             parts = _instruction_texts(node.get("itemListElement"))
             return ["\n".join(parts)] if parts else []
         if "HowToSection" in kinds or ("itemListElement" in node and "text" not in node):
             return _instruction_texts(node.get("itemListElement"))
-        text = node.get("text") or node.get("name") or ""
-        return [_plain(text)] if _plain(text) else []
+        text = _plain(_joined_text(node.get("text"))) or _plain(_first_text(node.get("name")))  # name: a summary
+        return [text] if text else []
     return []
 
 
@@ -791,10 +1126,10 @@ _STEP_PARTS = frozenset({"HowToDirection", "HowToTip"})
 
 
 def _short_types(item) -> set[str]:
-    """ITEM's schema.org @type names without their vocabulary prefix (https://schema.org/HowToTip: HowToTip)."""
+    """ITEM's schema.org @type names without their vocabulary (https://schema.org/HowToTip, schema:HowToTip: HowToTip)."""
     kind = item.get("@type") if isinstance(item, dict) else None
     kinds = kind if isinstance(kind, list) else [kind]
-    return {k.split("/")[-1] for k in kinds if isinstance(k, str)}
+    return {re.split(r"[/#:]", k)[-1] for k in kinds if isinstance(k, str)}
 
 
 def _is_tip(item) -> bool:
@@ -809,12 +1144,23 @@ def _is_step_parts(items) -> bool:
     return all(_short_types(item) & _STEP_PARTS for item in items)
 
 
+_BLOCK_TAG = re.compile(r"<br\s*/?>|</?(?:p|div|li|ol|ul|h[1-6]|tr|dd|dt|dl|section|table|blockquote)(?:\s[^<>]*)?/?>",
+                        re.IGNORECASE)
+# An HTML tag or comment; not a bracketed group name of the recipe format (<タレ>, <A>: spec, group headers).
+_TAG = re.compile(r"<!--.*?-->|<(?![A-Z]>)/?[A-Za-z][A-Za-z0-9]*(?:\s[^<>]*)?/?>", re.DOTALL)
+_ENTITY = re.compile(r"&(?:[A-Za-z][A-Za-z0-9]{1,31}|#[0-9]{1,7}|#[xX][0-9A-Fa-f]{1,6});")
+
+
 def _plain(value) -> str:
+    """A JSON-LD text as plain text: a block tag or <br> ends a line, other tags go, entities are decoded (also
+    when written twice, ``&amp;nbsp;``), and a no-break space is a space."""
     import html
 
     if not isinstance(value, str):
         return ""
     value = re.sub(r"[\ud800-\udfff]", "\ufffd", value)  # "\\ud800" in JSON is no character: it cannot be written out
-    text = re.sub(r"<br\s*/?>", "\n", value, flags=re.IGNORECASE)
-    text = re.sub(r"<[^>]+>", "", text)
-    return html.unescape(text).strip()
+    text = _TAG.sub("", _BLOCK_TAG.sub("\n", value))
+    text = html.unescape(text)
+    if _ENTITY.search(text):
+        text = html.unescape(text)
+    return text.replace("\u00a0", " ").strip()
