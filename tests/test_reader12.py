@@ -381,3 +381,35 @@ def test_a_page_fragment_saved_alone_is_read_as_html(tmp_path):
     path.write_text('<div itemscope itemtype="https://schema.org/Recipe"><h2 itemprop="name">焼きいも</h2>'
                     '<p itemprop="recipeInstructions">さつまいもをオーブンで焼く。</p></div>', encoding="utf-8")
     assert read_recipe(path).name == "焼きいも"
+
+
+def test_every_section_heading_row_reads_its_own_example():
+    from kitchen_planner.analysis.phrases import _read_table
+    from kitchen_planner.analysis.reader import _heading_kind
+
+    path = Path(__file__).parents[1] / "vocab" / "reader" / "section_headings.tsv"
+    rows = _read_table(path, ("ingredients", "steps", "after"))
+    assert len(rows) >= 20
+    for row in rows:
+        assert _heading_kind(row.example) == row.meaning, (row.line, row.example)
+
+
+def test_visible_headings_are_read_when_the_json_ld_holds_no_recipe():
+    page = _page("<h1>ゆで卵</h1><h2>材料</h2><ul><li>卵 2個</li></ul><h2>作り方</h2><ol><li>卵を8分ゆでる。</li></ol>",
+                 head='<script type="application/ld+json">{"@type": "BreadcrumbList", "itemListElement": []}</script>')
+    recipe = parse_html(page, "crumbs.html")
+    assert recipe.name == "ゆで卵" and _steps(recipe) == ["卵を8分ゆでる。"]
+
+
+def test_step_numbers_given_as_list_items_of_their_own():
+    text = json.dumps({"@type": "Recipe", "recipeInstructions": ["1", "米を研ぐ。", "2", "30分浸水させて炊く。"]},
+                      ensure_ascii=False)
+    assert _steps(parse_json_ld(text, "items.json")) == ["米を研ぐ。", "30分浸水させて炊く。"]
+
+
+def test_an_item_whose_end_tag_is_omitted_ends_at_its_next_sibling_even_with_inline_elements_open():
+    page = _page('<div itemscope itemtype="https://schema.org/Recipe"><h1 itemprop="name">冷しゃぶ</h1><ul>'
+                 '<li itemprop="recipeIngredient">豚しゃぶ用肉 <b>200g'
+                 '<li itemprop="recipeIngredient">レタス 4枚</ul>'
+                 '<div itemprop="recipeInstructions">肉をゆでて冷ます。</div></div>')
+    assert _items(parse_html(page, "omitted.html")) == [("豚しゃぶ用肉", "200g", ()), ("レタス", "4枚", ())]

@@ -30,19 +30,40 @@ MULTILINE_PROPERTIES = frozenset({"recipeInstructions", "text", "description", "
 #: Most items and property elements open inside each other (real pages nest about 5): the JSON-LD limit.
 MAX_ITEM_DEPTH = MAX_NESTING_DEPTH
 
-VOID_ELEMENTS = frozenset({"area", "base", "br", "col", "embed", "hr", "img", "input", "link", "meta", "source", "track",
-                   "wbr", "param", "keygen"})
-BLOCK_ELEMENTS = frozenset({"address", "article", "aside", "blockquote", "dd", "div", "dl", "dt", "fieldset", "figcaption",
-                    "figure", "footer", "form", "h1", "h2", "h3", "h4", "h5", "h6", "header", "hr", "li", "main",
-                    "nav", "ol", "p", "pre", "section", "table", "tbody", "thead", "tfoot", "tr", "ul", "caption"})
+VOID_ELEMENTS = frozenset({"area", "base", "br", "col", "embed", "hr", "img", "input", "link", "meta", "source",
+                           "track", "wbr", "param", "keygen"})
+BLOCK_ELEMENTS = frozenset({"address", "article", "aside", "blockquote", "dd", "div", "dl", "dt", "fieldset",
+                            "figcaption", "figure", "footer", "form", "h1", "h2", "h3", "h4", "h5", "h6", "header", "hr",
+                            "li", "main", "nav", "ol", "p", "pre", "section", "table", "tbody", "thead", "tfoot", "tr",
+                            "ul", "caption"})
 #: Elements inside a word (<b>鶏</b>肉): no space at their edges.
-PHRASING_ELEMENTS = frozenset({"b", "i", "em", "strong", "u", "s", "small", "big", "font", "mark", "ruby", "rb", "sub", "sup",
-                       "abbr", "q", "code", "kbd", "var", "cite", "dfn", "time", "data", "bdi", "bdo", "ins", "del",
-                       "nobr", "tt"})
+PHRASING_ELEMENTS = frozenset({"b", "i", "em", "strong", "u", "s", "small", "big", "font", "mark", "ruby", "rb", "sub",
+                               "sup", "abbr", "q", "code", "kbd", "var", "cite", "dfn", "time", "data", "bdi", "bdo",
+                               "ins", "del", "nobr", "tt"})
 #: Elements whose content is no text of the page.
 HIDDEN_ELEMENTS = frozenset({"script", "style", "rt", "rp", "template", "noscript", "title"})
-#: Elements closed by the start of a sibling of the same kind when the page omits the end tag.
-SELF_CLOSING_SIBLINGS = frozenset({"li", "p", "dt", "dd", "tr", "td", "th", "option"})
+#: Elements whose end tag a page may omit: the start of a sibling of the same kind ends them (HTML's optional end
+#: tags), looked for up to the element that holds the siblings (a <li> closes the open <li> of its own <ul>).
+IMPLIED_ENDS = {"li": frozenset({"ul", "ol"}), "dt": frozenset({"dl"}), "dd": frozenset({"dl"}),
+                "tr": frozenset({"table", "tbody", "thead", "tfoot"}), "td": frozenset({"tr"}),
+                "th": frozenset({"tr"}), "option": frozenset({"select", "datalist"}), "p": BLOCK_ELEMENTS}
+_IMPLIED_END_REACH = 16  # open elements looked through for the sibling (each start tag costs at most this)
+
+
+def implied_end(open_tags: list[str], tag: str) -> int | None:
+    """The depth of the open element that the start of ``tag`` ends by HTML's optional end tags, or None."""
+    holders = IMPLIED_ENDS.get(tag)
+    if holders is None:
+        return None
+    siblings = ("dt", "dd") if tag in ("dt", "dd") else ("td", "th") if tag in ("td", "th") else (tag,)
+    for depth in range(len(open_tags) - 1, max(-1, len(open_tags) - 1 - _IMPLIED_END_REACH), -1):
+        if open_tags[depth] in siblings:
+            return depth
+        if open_tags[depth] in holders:
+            return None
+    return None
+
+
 _URL_ATTRIBUTE = {"a": "href", "area": "href", "link": "href", "img": "src", "audio": "src", "video": "src",
                   "source": "src", "embed": "src", "iframe": "src", "track": "src", "object": "data"}
 
@@ -57,7 +78,7 @@ class ItemNestingError(ValueError):
         self.line = line
 
 
-@dataclass
+@dataclass(frozen=True)
 class _Open:
     """An open element that matters: it starts an item, names properties, or both."""
 
@@ -66,7 +87,6 @@ class _Open:
     item: dict | None
     fixed_value: str | None  # content / href / src / datetime, when the element gives one
     text_start: int  # index into the collector's text pieces where this element's text begins
-    line: int
 
 
 class _Collector(HTMLParser):
@@ -82,8 +102,9 @@ class _Collector(HTMLParser):
     # -- elements
 
     def handle_starttag(self, tag, attrs):
-        if tag in SELF_CLOSING_SIBLINGS and self._tags and self._tags[-1] == tag:
-            self._close(len(self._tags) - 1)
+        ended = implied_end(self._tags, tag)
+        if ended is not None:
+            self._close(ended)
         attributes = {name.lower(): (value if value is not None else "") for name, value in attrs}
         self._edge(tag)
         if tag == "br":
@@ -148,7 +169,7 @@ class _Collector(HTMLParser):
         line = self.getpos()[0]
         if item is not None:
             self.items.append((line, item))
-        return _Open(tag, properties, item, fixed, len(self._pieces), line)
+        return _Open(tag, properties, item, fixed, len(self._pieces))
 
     def _close(self, depth: int) -> None:
         """Close the open element at ``depth`` and every element opened inside it."""

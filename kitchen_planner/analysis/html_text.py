@@ -13,8 +13,8 @@ import re
 from dataclasses import dataclass
 from html.parser import HTMLParser
 
-from kitchen_planner.analysis.html_items import (BLOCK_ELEMENTS, HIDDEN_ELEMENTS, PHRASING_ELEMENTS, SELF_CLOSING_SIBLINGS,
-                                                 SOFT_BREAK, VOID_ELEMENTS, visible_text)
+from kitchen_planner.analysis.html_items import (BLOCK_ELEMENTS, HIDDEN_ELEMENTS, PHRASING_ELEMENTS, SOFT_BREAK,
+                                                 VOID_ELEMENTS, implied_end, visible_text)
 
 #: Elements around a page's recipe rather than in it: their text is skipped.
 FURNITURE = frozenset({"nav", "header", "footer", "aside", "form", "button", "select", "iframe", "svg", "noscript",
@@ -52,8 +52,9 @@ class _Lines(HTMLParser):
         self._title_pieces: list[str] = []
 
     def handle_starttag(self, tag, attrs):
-        if tag in SELF_CLOSING_SIBLINGS and self._open and self._open[-1] == tag:
-            self.handle_endtag(tag)
+        ended = implied_end(self._open, tag)
+        if ended is not None:
+            self.handle_endtag(self._open[ended])
         if tag == "br" or tag == "hr":
             self._break()
             return

@@ -1108,7 +1108,7 @@ def _instruction_texts(node) -> list[str]:
                 texts[-1] = "\n".join([texts[-1], *found])  # a HowToTip among steps: a note on the step before it
             else:
                 texts.extend(found)
-        return texts
+        return _with_number_lines_joined(texts)  # ["1", "切る。", "2", ...]: a number and its step
     if isinstance(node, dict):
         kinds = _short_types(node)
         if "HowToStep" in kinds and "text" not in node and _is_step_parts(node.get("itemListElement")):
