@@ -413,3 +413,14 @@ def test_an_item_whose_end_tag_is_omitted_ends_at_its_next_sibling_even_with_inl
                  '<li itemprop="recipeIngredient">レタス 4枚</ul>'
                  '<div itemprop="recipeInstructions">肉をゆでて冷ます。</div></div>')
     assert _items(parse_html(page, "omitted.html")) == [("豚しゃぶ用肉", "200g", ()), ("レタス", "4枚", ())]
+
+
+@pytest.mark.parametrize("line", ["2人分", "4〜5人前", "作りやすい分量", "材料（2人分）", "＜材料＞"])
+def test_servings_or_ingredients_heading_copied_into_the_list_is_no_ingredient(line):
+    recipe = parse_recipe_text(f"湯豆腐\n[材料]\n{line}\n豆腐 1丁\n[作り方]\n豆腐を煮る。\n", "servings.txt")
+    assert _items(recipe) == [("豆腐", "1丁", ())]
+
+
+def test_a_servings_line_ends_the_group_before_it():
+    recipe = parse_recipe_text("丼\n[材料]\n【A】\nしょうゆ 大さじ1\n2人分\nごはん 2杯\n[作り方]\n盛る。\n", "end.txt")
+    assert _items(recipe) == [("しょうゆ", "大さじ1", ("A",)), ("ごはん", "2杯", ())]

@@ -499,6 +499,13 @@ def _marked_heading(lines: list[str], index: int, start: int, stop: int) -> str 
     return line
 
 
+def _is_list_heading(raw: str) -> bool:
+    """A line of an ingredient list that heads it rather than names an ingredient: the servings alone (2人分,
+    4〜5人前, 作りやすい分量) or an ingredients heading copied with the list (材料（2人分）, ＜材料＞)."""
+    line = fold_width(raw).strip()
+    return bool(_SERVINGS.match(line)) or _heading_kind(line) == "ingredients"
+
+
 def _item_text(raw: str) -> tuple[str, bool]:
     """An item line without its indentation, tree drawing and bullet; and whether it was drawn (├/└)."""
     line = raw.strip(" \t\u3000")
@@ -556,6 +563,9 @@ def _parse_ingredient_lines(lines: list[str], start: int, stop: int) -> tuple[In
             bare_group = ()
         if not raw.strip():
             group = ()
+            continue
+        if _is_list_heading(raw):
+            group = ()  # 「2人分」「材料（2人分）」 copied with the list: no ingredient, and the end of a group
             continue
         label = _header_label(raw)
         if label is None:
