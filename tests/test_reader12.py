@@ -2,7 +2,8 @@
 legacy encodings, pages with no structured data, and recipe text pasted from a page.
 
 The pages in tests/fixtures/pages12/ were written for these tests (README there); each test says what shape of
-page it stands for.  Every one of these pages was refused or misread by the reader before session 12.
+page it stands for.  Each of the 13 readable pages was refused (11) or misread (2) by the reader before session 12;
+the other four stand for what cannot be read and the coded error it gets.
 """
 
 from __future__ import annotations
@@ -424,3 +425,11 @@ def test_servings_or_ingredients_heading_copied_into_the_list_is_no_ingredient(l
 def test_a_servings_line_ends_the_group_before_it():
     recipe = parse_recipe_text("丼\n[材料]\n【A】\nしょうゆ 大さじ1\n2人分\nごはん 2杯\n[作り方]\n盛る。\n", "end.txt")
     assert _items(recipe) == [("しょうゆ", "大さじ1", ("A",)), ("ごはん", "2杯", ())]
+
+
+def test_a_visible_ingredient_line_too_long_names_the_page_line():
+    page = ("<html><body>\n<h1>汁</h1>\n<h2>材料</h2>\n<ul>\n<li>水 1l</li>\n<li>" + "塩" * 150 + " 少々</li>\n</ul>\n"
+            "<h2>作り方</h2>\n<ol><li>煮る。</li></ol></body></html>")
+    with pytest.raises(RecipeError) as raised:
+        parse_html(page, "long.html")
+    assert raised.value.code == "E114" and raised.value.line == 6

@@ -935,8 +935,12 @@ def _recipe_from_visible_text(text: str, source: str) -> Recipe:
         raise _NothingFound("no 材料 / 作り方 headings in the page's text", path=source)
     title = next((i for i, line in enumerate(lines) if line.heading == 1), None)
     description = "\n".join(texts[title + 1:sections.head_end]) if title is not None else ""
-    recipe = _recipe_from_sections(name, texts, sections, source, description)
     html_line = [line.line for line in lines]
+    try:
+        recipe = _recipe_from_sections(name, texts, sections, source, description)
+    except RecipeError as error:  # its line is one of the visible lines: name the page's
+        line = html_line[error.line - 1] if error.line and error.line <= len(lines) else None
+        raise RecipeError(error.message, path=source, line=line, code=error.code) from None
     return Recipe(name=recipe.name, description=recipe.description,
                   ingredients=tuple(replace(i, line=html_line[i.line - 1]) for i in recipe.ingredients),
                   steps=tuple(replace(s, line=html_line[s.line - 1]) for s in recipe.steps), source=source)
