@@ -129,7 +129,9 @@ def test_an_alternative_for_a_missing_tool_is_conditional(sentence, expected):
 DIALECT_REMARKS = [
     ("ここは混ぜんでええよ。", Exclusion.COMMENT),
     ("ラップをかけといたら、乾かんでええよ。", Exclusion.COMMENT),
-    ("仕上げに塩をふってもええよ。", Exclusion.COMMENT),
+    # session 12: a permitted operation (〜てもええ, 〜てもいい) is optional, conditional (remark_shapes.tsv
+    # permission; gold in webstyle6, 8, 9, 10 and 11), no longer a remark
+    ("仕上げに塩をふってもええよ。", Exclusion.CONDITIONAL),
     ("ラップをかけといてな。", None),  # negative: an instruction
 ]
 

@@ -421,7 +421,9 @@ def test_a_group_mark_over_its_foods_is_no_information_line():
 
 ALTERNATIVES = [
     ("魚焼きグリルでも焼けます。", Exclusion.COMMENT),
-    ("冷凍のいんげんでも大丈夫。", Exclusion.COMMENT),
+    # session 12: a substitute permitted (〜でも大丈夫) is an optional action, conditional (remark_shapes.tsv
+    # permission; gold in webstyle6, 9 and 10, comment in webstyle/frozen a19 only)
+    ("冷凍のいんげんでも大丈夫。", Exclusion.CONDITIONAL),
     ("手を水でぬらしておきます。", Exclusion.NO_COOKING),  # negative: で without も, an act
 ]
 

@@ -91,7 +91,16 @@ tokens against ``vocab/phrases/remark_shapes.tsv``, and settles what that first 
   sentence; a て-clause with its own subject (「米粉が水分を吸って、生地が…」) is no act of the cook's, so the sentence
   describes (``comment``); a variant for readers named by an allergy in the opening topic (「大豆アレルギーの方は、
   …に代えてください」) is ``conditional``; a ※ mark or a bracketed tips label (【注意】) opens a note, never a step
-  title (:func:`opens_a_note`, read by the pipeline's heading split).
+  title (:func:`opens_a_note`, read by the pipeline's heading split);
+- (session 12) an operation or a substitute permitted (「仕上げに粉チーズを振ってもよい」, 「塩でも大丈夫です」,
+  「…でも代用できます」, remark_shapes.tsv permission), every task inside the permitted clause, is ``conditional`` (an
+  optional action); not after a negation (〜なくても), a tool used (〜を使っても, no operation), a food left out
+  (omission), in a ※ note, a quotation, brackets, after the meal or in the writer's account; a safety reminder or an
+  adult's help with no operation (「大人の人と一緒にやろう」, safety, read by dictionary form so hiragana おとな counts), a
+  plain verb and よ with no operation (「遠足にも持っていけるよ」), a prohibition noun as the predicate (「焦がすは禁物
+  なり」, prohibition) and work already done (「カット済みです」, done) are ``comment``; a sentence whose every clause
+  ends on a verb that works an appliance (「…を本体に取り付け、内鍋をセットする」, appliance) is ``no-cooking``, whatever a
+  compound noun inside it reads as.
 """
 
 from __future__ import annotations
@@ -102,6 +111,7 @@ import re
 from dataclasses import dataclass
 
 from kitchen_planner.analysis.phrases import default_phrases
+from kitchen_planner.analysis.sequencing import _NOTE_MARKS as _NOTE_LINE_MARKS  # ※, ★, ☆, *, ＊: a note line
 from kitchen_planner.analysis.sequencing import ExclusionDecision, SentenceTasks
 from kitchen_planner.analysis.textnorm import fold_width, has_japanese
 from kitchen_planner.types import CodeMatch, CodeType, Exclusion, Morpheme, Role
@@ -180,6 +190,12 @@ class _Shapes:
     conditions: tuple[str, ...]  # conditionals.tsv sentence, clause and framing markers, and condition_words.tsv
     pointers: tuple[str, ...]  # pointers.tsv: what a reference points to (レシピ, ページ)
     marked_tips: re.Pattern  # a tips.tsv label after decoration marks (★ポイント★, ■コツ)
+    permissions: frozenset[str]  # よい, OK, 大丈夫, 代用 after 〜ても/〜でも: an operation or substitute permitted
+    safety: frozenset[str]  # 大人, 約束, 火傷: a safety reminder
+    prohibitions: frozenset[str]  # 禁物, 厳禁: the act named is forbidden
+    done: frozenset[str]  # 済み: the operation is already done
+    appliance: frozenset[str]  # 取り付ける, セット, 押す: a clause that works an appliance
+    omissions: frozenset[str]  # 抜く, 省く: leaving a food out, permitted (no optional act)
 
 
 @functools.lru_cache(maxsize=1)
@@ -219,7 +235,10 @@ def _shapes() -> _Shapes:
                    default_phrases()["condition_words"].patterns(),
                    pointers=default_phrases()["pointers"].patterns(),
                    marked_tips=re.compile(rf"^[{re.escape(_DECORATIONS + _OPENING_BRACKETS)}\s]+(?:{default_phrases()['tips'].alternation()})"
-                                          r"(?![A-Za-z\u3040-\u30ff\u4e00-\u9fff])"))
+                                          r"(?![A-Za-z\u3040-\u30ff\u4e00-\u9fff])"),
+                   permissions=frozenset(table.patterns("permission")), safety=frozenset(table.patterns("safety")),
+                   prohibitions=frozenset(table.patterns("prohibition")), done=frozenset(table.patterns("done")),
+                   appliance=frozenset(table.patterns("appliance")), omissions=frozenset(table.patterns("omission")))
 
 
 def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: SentenceTasks,
@@ -243,6 +262,14 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
     if reason in (None, Exclusion.NO_COOKING) and all(t.complemented for t in result.tasks) and \
             text.rstrip(" 　").endswith(("？", "?")):
         return ExclusionDecision(Exclusion.COMMENT, "a question to the reader with no verb (卵はとろとろ派？)")
+    if reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT) and _permits_an_option(text, morphemes, result, matches):
+        return ExclusionDecision(Exclusion.CONDITIONAL, "an operation or a substitute permitted (〜てもよい, 〜でもOK): optional")
+    if reason in (None, Exclusion.NO_COOKING) and _forbids(morphemes):
+        return ExclusionDecision(Exclusion.COMMENT, "forbids the act it names (〜は禁物, 〜のは厳禁): a warning")
+    if reason is None and _tells_what_is_done(morphemes, result):
+        return ExclusionDecision(Exclusion.COMMENT, "says an operation is already done (カット済みです): information")
+    if reason is None and result.tasks and _works_an_appliance(morphemes):
+        return ExclusionDecision(Exclusion.NO_COOKING, "works an appliance (取り付ける, セットする, 押す): no cooking motion")
     if reason in (None, Exclusion.NO_COOKING) and _nominal_predicate(morphemes, result):
         return ExclusionDecision(Exclusion.COMMENT, "a statement with a noun predicate after its subject (〜くらいがベスト)")
     if reason is Exclusion.REFERENCE and any(p in text for p in shapes.helpful) and \
@@ -339,6 +366,10 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
             return ExclusionDecision(Exclusion.COMMENT, "the author's account: a noun or adjective in the past (〜でした)")
         return decision
     head = _predicate_head(morphemes)
+    if reason is Exclusion.NO_COOKING and _reminds_of_safety(morphemes):
+        return ExclusionDecision(Exclusion.COMMENT, "a safety reminder or an adult's help (大人と一緒に, 約束), no operation")
+    if reason is Exclusion.NO_COOKING and _states_to_the_reader(morphemes):
+        return ExclusionDecision(Exclusion.COMMENT, "a statement to the reader ending on a verb and よ, no operation")
     if reason in (Exclusion.NO_COOKING, Exclusion.CONDITIONAL) and head is not None and head.key in shapes.adjust:
         return ExclusionDecision(Exclusion.COMMENT, "changes an amount to taste: a remark on the quantities")
     if reason in (Exclusion.NO_COOKING, Exclusion.CONDITIONAL) and head is not None and head.key in shapes.eating:
@@ -730,6 +761,9 @@ def _remedies_a_shortage(morphemes: tuple[Morpheme, ...]) -> bool:
     noun with する (差し水をする; remark_shapes.tsv topup): the remedy, conditional."""
     ends = _shortage_ends(morphemes)
     head = _predicate_head(morphemes)
+    if head is not None and head.key == "事" and morphemes.index(head) > 0 and \
+            morphemes[morphemes.index(head) - 1].pos1 == "動詞":
+        head = morphemes[morphemes.index(head) - 1]  # 差し水をすること: an instruction written with こと
     if head is not None and head.key == "為る":
         index = morphemes.index(head)
         if index >= 2 and morphemes[index - 1].surface == "を" and morphemes[index - 2].pos1 == "名詞":
@@ -1163,3 +1197,150 @@ def _suggests_a_use(text: str, result: SentenceTasks) -> bool:
         return False
     return any(c.type in _FOOD_TYPES and c.role is Role.TARGET and
                text.startswith(_shapes().also, c.start + len(c.surface)) for t in result.tasks for c in t.codes)
+
+
+# --------------------------------------------------------------------------
+# Session 12: permissions and substitutes, safety reminders, prohibitions, work already done, appliance control
+
+_OPENERS = "（(「『【［["
+_CLOSERS = "）)」』】］]"
+_CONCESSIVE = ("けど", "けれど", "けれども", "が", "し")  # 〜でもいいけど、…: what follows is done for the alternative
+
+
+def _outside_brackets(morphemes: tuple[Morpheme, ...]) -> list[bool]:
+    """For each token, whether it stands outside every bracket (an aside in brackets gives nothing, rule 1)."""
+    depth, outside = 0, []
+    for m in morphemes:
+        if m.surface in _CLOSERS:
+            depth = max(0, depth - 1)
+        outside.append(depth == 0 and m.surface not in _OPENERS)
+        if m.surface in _OPENERS:
+            depth += 1
+    return outside
+
+
+def _permitted_clause(morphemes: tuple[Morpheme, ...], matches: tuple[CodeMatch, ...]) -> tuple[int, bool] | None:
+    """The last permission outside brackets (remark_shapes.tsv permission): 〜てもよい after a clause that names an
+    operation (a V code), or a noun with でも and then よい/大丈夫/代用 (a substitute).  Returns (the character
+    offset of its も, whether a concessive connective follows it: 〜でもいいけど、…), or ``None``.  A negation before
+    〜ても (混ぜなくても大丈夫) permits leaving an act out, no act: ``None``."""
+    shapes = _shapes()
+    outside = _outside_brackets(morphemes)
+    found = None
+    for i in range(2, len(morphemes) - 1):
+        also, joint, before = morphemes[i], morphemes[i - 1], morphemes[i - 2]
+        if also.surface != "も" or also.pos1 != "助詞" or not outside[i]:
+            continue
+        permission = morphemes[i + 1]
+        if not ({permission.surface, permission.key} & shapes.permissions):
+            continue
+        if joint.surface in ("て", "で") and joint.pos2 == "接続助詞":
+            if before.pos1 == "助動詞" and before.lemma in ("ない", "ず", "ぬ"):
+                continue  # 取らなくても大丈夫: nothing to do
+            clause_start = max((m.end for m in morphemes[:i] if m.surface in ("、", ",")), default=0)
+            if not any(c.code.type is CodeType.V and morphemes[c.first].start >= clause_start and c.last <= i
+                       for c in matches):
+                continue  # ブレンダーを使ってもOK: a tool used, no operation of section 3
+            if before.key in shapes.omissions:
+                continue  # 辛子は抜いても大丈夫: leaving a food out, no act (gold differs, webstyle/frozen a02 and webstyle10 d04)
+        elif not (joint.surface == "で" and joint.pos2 == "格助詞" and before.pos1 == "名詞"):
+            continue
+        k = i + 2
+        while k < len(morphemes) and (morphemes[k].pos1 in ("助動詞",) + _SYMBOLS or morphemes[k].pos2 == "終助詞" or
+                                      morphemes[k].pos2 == "非自立可能" and morphemes[k].pos1 == "動詞"):
+            k += 1  # です, よ, できます
+        if k < len(morphemes) and morphemes[k].surface == "、" and k + 1 < len(morphemes):
+            k += 1
+        concessive = k < len(morphemes) and morphemes[k].surface in _CONCESSIVE and morphemes[k].pos2 == "接続助詞"
+        if k < len(morphemes) and not concessive and morphemes[k].pos1 not in _SYMBOLS:
+            continue  # …炒めてもよい香りが…: no predicate
+        found = (also.start, concessive and joint.pos2 == "格助詞")
+    return found
+
+
+def _permits_an_option(text: str, morphemes: tuple[Morpheme, ...], result: SentenceTasks,
+                       matches: tuple[CodeMatch, ...]) -> bool:
+    """An operation or a substitute permitted (〜てもよい, 〜でもOK, 〜でも代用できます) and every task inside the permitted
+    clause, or a substitute permitted and then instructions for it (「チューブでもいいけど、最後に入れてね」): the action
+    is optional (spec section 2, 3a rule 8), not a remark.  A ※ note stays advice, a quotation the cook's words."""
+    if text.lstrip().startswith(_NOTE_LINE_MARKS + ("「",)):
+        return False
+    if any(p in text for p in _shapes().after_meal + _shapes().leftovers):
+        return False  # 翌日は…してもいい, 残りは…にしてもいい: after the fact (rule 8), a comment
+    permitted = _permitted_clause(morphemes, matches)
+    if permitted is None:
+        return False
+    accounts = _shapes().accounts
+    if any(m.surface in accounts and following.surface in ("は", "も") and m.start < permitted[0]
+           for m, following in zip(morphemes, morphemes[1:])):
+        return False  # 今回は冷凍のえびを使いましたが、生のえびでも大丈夫です: the writer's account (spec section 2)
+    also, for_the_substitute = permitted
+    return for_the_substitute or all(t.verb is None or t.verb.start < also for t in result.tasks)
+
+
+def _reminds_of_safety(morphemes: tuple[Morpheme, ...]) -> bool:
+    """A word of a safety reminder or of an adult's help (remark_shapes.tsv safety: 大人, 約束, 火傷), by its surface or
+    dictionary form, so that おとな and やくそく are read as 大人 and 約束."""
+    safety = _shapes().safety
+    return any({m.surface, m.key} & safety for m in morphemes)
+
+
+def _forbids(morphemes: tuple[Morpheme, ...]) -> bool:
+    """The predicate is a noun that forbids the act named before it (remark_shapes.tsv prohibition: 焦がすは禁物なり,
+    強火で炒めるのは厳禁です)."""
+    end = _predicate_end(morphemes)
+    while end > 0 and morphemes[end - 1].pos1 == "助動詞":
+        end -= 1  # です, なり
+    return end > 1 and morphemes[end - 1].key in _shapes().prohibitions
+
+
+def _tells_what_is_done(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+    """Every task's verb carries a suffix that says it is already done (remark_shapes.tsv done: カット済みです,
+    下茹で済みの大根): information about the food, no instruction."""
+    done = _shapes().done
+    if not result.tasks:
+        return False
+    for task in result.tasks:
+        k = _after_verb(morphemes, task)
+        if not (0 <= k < len(morphemes) and {morphemes[k].key, morphemes[k].surface} & done):
+            return False
+    return True
+
+
+def _clause_predicates(morphemes: tuple[Morpheme, ...]) -> list[Morpheme]:
+    """The last verb of each clause (a verb before a comma, 〜て, an auxiliary or the sentence's end; for a verbal
+    noun with する, the noun): まぜ技ユニットを本体に取り付け、内鍋をセットする gives 取り付け and セット, not the まぜ
+    fused into the noun まぜ技."""
+    predicates = []
+    for i, m in enumerate(morphemes):
+        if m.pos1 != "動詞":
+            continue
+        following = morphemes[i + 1] if i + 1 < len(morphemes) else None
+        if following is not None and not (following.pos1 in ("助動詞",) + _SYMBOLS or following.pos2 == "接続助詞"):
+            continue
+        if m.key == "為る" and i > 0 and morphemes[i - 1].pos1 == "名詞":
+            predicates.append(morphemes[i - 1])  # セットする: the verbal noun
+        elif m.pos2 != "非自立可能" or m.key == "為る":
+            predicates.append(m)  # ふたをして, 「密封」にし: する itself, no appliance verb
+    return predicates
+
+
+def _works_an_appliance(morphemes: tuple[Morpheme, ...]) -> bool:
+    """Every clause ends on a verb that works an appliance (remark_shapes.tsv appliance: 取り付ける, セットする, 押す,
+    選ぶ, 設定する): a person's act on the appliance, no cooking motion of spec section 3."""
+    predicates = _clause_predicates(morphemes)
+    appliance = _shapes().appliance
+    return bool(predicates) and all(m.key in appliance or m.surface in appliance for m in predicates)
+
+
+def _states_to_the_reader(morphemes: tuple[Morpheme, ...]) -> bool:
+    """The predicate is a verb in its plain form and then the final particle よ (remark_shapes.tsv final): 「遠足にも
+    持っていけるよ」, 「ふっくらふくらむよ」 tell the reader what can be done or what happens, no instruction (a request
+    ends on 〜て, 〜てね, an imperative or 〜よう)."""
+    end = _content_end(morphemes)
+    while end > 0 and morphemes[end - 1].surface in ("ね", "な") and morphemes[end - 1].pos2 == "終助詞":
+        end -= 1  # 〜よね
+    if end < 2 or morphemes[end - 1].surface != "よ" or morphemes[end - 1].pos2 != "終助詞":
+        return False
+    verb = morphemes[end - 2]
+    return verb.pos1 == "動詞" and verb.conj_form.startswith("終止形")
