@@ -17,6 +17,7 @@ import pytest
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from kitchen_planner.analysis.phrases import default_phrases  # noqa: E402
+from kitchen_planner.analysis.pipeline import analyze_text  # noqa: E402
 from kitchen_planner.types import Exclusion  # noqa: E402
 from sentence_cases import second_sentence  # noqa: E402
 
@@ -163,3 +164,45 @@ def test_the_session12_rows_are_read_from_remark_shapes():
     assert {"取り付ける", "セット", "押す"} <= set(table.patterns("appliance"))
     assert {"抜く", "省く"} <= set(table.patterns("omission"))
     assert "減つ" in table.patterns("shortage")
+
+
+# --------------------------------------------------------------------------
+# A note label on a line of its own (附記。, メモ。; tips.tsv) opens a note: the sentences after it in the step are
+# advice, comment (rule 8), whatever they name.  A label inside a sentence (メモ用紙) is no label line.
+def test_the_sentences_after_a_label_line_are_a_note():
+    analysis = analyze_text(_RECIPE.format("附記。卵を落としても宜しい。仕上げに塩を少しふる。"))
+    reasons = [s.excluded for s in analysis.steps[0].sentences]
+    assert reasons == [None, Exclusion.COMMENT, Exclusion.COMMENT, Exclusion.COMMENT]
+
+
+def test_a_label_word_inside_a_sentence_opens_no_note():
+    analysis = analyze_text(_RECIPE.format("メモの通りに塩を少しふる。"))
+    assert [s.excluded for s in analysis.steps[0].sentences] == [None, None]
+
+
+# --------------------------------------------------------------------------
+# A sentence of marks only after another sentence of the step (a stray 』 left by a scanned page after a 。) has
+# no words: nothing is left out, and no task comes of it.  A step of marks only (♪♪♪, the golden case
+# nojp_symbols) stays excluded as no-cooking, and a line in Latin letters only is still read (no Japanese).
+def test_a_sentence_of_marks_only_is_not_left_out():
+    analysed = _sentence("』")
+    assert analysed.excluded is None and not analysed.tasks
+    assert _reason("Enjoy!") is Exclusion.NO_COOKING
+    alone = analyze_text(_RECIPE.format("") + "2. ♪♪♪\n")
+    assert alone.steps[1].excluded is Exclusion.NO_COOKING
+
+
+# --------------------------------------------------------------------------
+# Conditions and options written in hiragana (conditionals.tsv, condition_words.tsv: ばあい, おこのみで, このみで),
+# as children's pages write 場合 and お好みで; the concession ばあいでも stays no condition.
+HIRAGANA_CONDITIONS = [
+    ("やわらかい ばあいは、こむぎこを すこし たす。", Exclusion.CONDITIONAL),
+    ("おこのみで パセリを ちらしてね。", Exclusion.CONDITIONAL),
+    ("このみで しおを ふる。", Exclusion.CONDITIONAL),
+    ("さめた ばあいでも、なべに もどして あたためる。", None),  # negative: even if, the action is instructed
+]
+
+
+@pytest.mark.parametrize("sentence, expected", HIRAGANA_CONDITIONS)
+def test_conditions_in_hiragana(sentence, expected):
+    assert _reason(sentence) is expected

@@ -108,6 +108,7 @@ from __future__ import annotations
 import dataclasses
 import functools
 import re
+import unicodedata
 from dataclasses import dataclass
 
 from kitchen_planner.analysis.phrases import default_phrases
@@ -999,6 +1000,12 @@ def refine_in_context(morphemes: tuple[Morpheme, ...], result: SentenceTasks, re
                       previous) -> tuple[Exclusion | None, str]:
     """The exclusion of a sentence settled by the sentence before it in the step (``previous``, a
     :class:`kitchen_planner.types.SentenceAnalysis` or ``None``): see the module's rules."""
+    if previous is not None and reason is Exclusion.NO_COOKING and \
+            not any(unicodedata.category(c)[0] in "LN" for m in morphemes for c in m.surface):
+        return None, "only marks after a sentence (a stray 』 of a scanned page): no words, nothing to exclude"
+    if previous is not None and reason is not Exclusion.REFERENCE and \
+            (_is_label_line(previous.text) or previous.note == _UNDER_A_LABEL):
+        return Exclusion.COMMENT, _UNDER_A_LABEL  # 「附記。」「…添えるがよい。」: the note the label opens (rule 8)
     if reason is not None or not result.tasks or previous is None:
         return reason, note
     if previous.excluded is None and previous.tasks and _reason_spans_any(morphemes) and \
@@ -1344,3 +1351,13 @@ def _states_to_the_reader(morphemes: tuple[Morpheme, ...]) -> bool:
         return False
     verb = morphemes[end - 2]
     return verb.pos1 == "動詞" and verb.conj_form.startswith("終止形")
+
+
+_UNDER_A_LABEL = "a note under a label line of its own (附記。, メモ), advice"
+
+
+def _is_label_line(text: str) -> bool:
+    """A sentence that is only a tips or note label (tips.tsv: 附記。, メモ：, 【ポイント】), decoration marks and closing
+    marks aside: what follows it in the step is the note."""
+    line = text.strip().strip(_DECORATIONS + _OPENING_BRACKETS + _CLOSING_BRACKETS + "【。．.！!：: 　")
+    return bool(line) and line in _shapes().tips_labels
