@@ -206,3 +206,19 @@ HIRAGANA_CONDITIONS = [
 @pytest.mark.parametrize("sentence, expected", HIRAGANA_CONDITIONS)
 def test_conditions_in_hiragana(sentence, expected):
     assert _reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# A food chosen by a negated state (a selection, remark_shapes.tsv selection, session 10's 大きいものは, now with the
+# food named): every task done to it is conditional (rule 8).  A negation with a を-object is the cook's own
+# choice, no state judged.
+SELECTIONS = [
+    ("殻が開かないはまぐりは、取り除く。", Exclusion.CONDITIONAL),
+    ("中まで火の通らないじゃがいもは、もう少し煮る。", Exclusion.CONDITIONAL),
+    ("皮をむかないじゃがいもは、たわしでよく洗う。", None),  # negative: a を-object, the cook's choice
+]
+
+
+@pytest.mark.parametrize("sentence, expected", SELECTIONS)
+def test_a_food_chosen_by_a_negated_state(sentence, expected):
+    assert _reason(sentence) is expected

@@ -345,7 +345,7 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
             return ExclusionDecision(Exclusion.COMMENT, "a tip named as the topic (〜のコツは…)")
         judged = _judgement_end(morphemes)
         if judged < 0:
-            judged = _selection_end(morphemes)  # 大きいものは半分に切る: as 大きければ
+            judged = _selection_end(morphemes, matches)  # 大きいものは半分に切る: as 大きければ
         if judged >= 0 and all(t.verb is None or judged <= t.verb.start < _clause_end(morphemes, judged)
                                for t in result.tasks):
             return ExclusionDecision(Exclusion.CONDITIONAL, "every action follows a judgement of a state (〜かったら, 〜ければ)")
@@ -608,10 +608,11 @@ def _judgement_end(morphemes: tuple[Morpheme, ...]) -> int:
     return -1
 
 
-def _selection_end(morphemes: tuple[Morpheme, ...]) -> int:
+def _selection_end(morphemes: tuple[Morpheme, ...], matches: tuple[CodeMatch, ...] = ()) -> int:
     """The character offset after a selection of the foods by their state, an adjective or a negated verb before
     the formal noun もの or の and the topic は (remark_shapes.tsv selection: 大きいものは, 火が通っていないものは,
-    大きいのは), or -1: what follows is done to some foods only, as after 大きければ (rule 8)."""
+    大きいのは), or before a food named by its code (``matches``) and は (session 12: 口が開かないあさりは), or -1: what
+    follows is done to some foods only, as after 大きければ (rule 8)."""
     selections = _shapes().selections
     for i in range(len(morphemes) - 2):
         m, noun, topic = morphemes[i], morphemes[i + 1], morphemes[i + 2]
@@ -620,6 +621,14 @@ def _selection_end(morphemes: tuple[Morpheme, ...]) -> int:
         if noun.surface in selections and noun.pos1 in ("名詞", "助詞") and topic.surface == "は" and \
                 topic.pos1 == "助詞" and m.end == noun.start:
             return topic.end
+        clause_start = max((k + 1 for k in range(i) if morphemes[k].surface in ("、", ",")), default=0)
+        if m.pos1 == "助動詞" and m.end == noun.start and \
+                not any(x.surface == "を" and x.pos2 == "格助詞" for x in morphemes[clause_start:i]):
+            # a negated state only (口が開かない, 火の通らない); 皮をむかないじゃがいもは is the cook's choice
+            food = next((c for c in matches if c.code.type in _FOOD_TYPES and c.first == i + 1 and
+                         c.last < len(morphemes) and morphemes[c.last].surface == "は"), None)
+            if food is not None:
+                return morphemes[food.last].end
     return -1
 
 
