@@ -16,8 +16,10 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
+from kitchen_planner.analysis import exclusions  # noqa: E402
 from kitchen_planner.analysis.phrases import default_phrases  # noqa: E402
 from kitchen_planner.analysis.pipeline import analyze_text  # noqa: E402
+from kitchen_planner.analysis.sequencing import SentenceTasks  # noqa: E402
 from kitchen_planner.types import Exclusion  # noqa: E402
 from sentence_cases import second_sentence  # noqa: E402
 
@@ -221,4 +223,46 @@ SELECTIONS = [
 
 @pytest.mark.parametrize("sentence, expected", SELECTIONS)
 def test_a_food_chosen_by_a_negated_state(sentence, expected):
+    assert _reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# A verb's 〜ては and then a word that forbids it (〜てはいけない, 〜てはダメ, 〜てはならない): a warning, comment, even
+# though the verb names an operation (the robot must not do it).  〜なくてはならない is an obligation, not this.
+FORBIDDEN_ACTS = [
+    ("焼いている間は、ふたを開けてはいけません。", Exclusion.COMMENT),
+    ("ここでかき混ぜてはダメ！", Exclusion.COMMENT),
+    ("生地を強くこねてはならない。", Exclusion.COMMENT),
+]
+
+
+@pytest.mark.parametrize("sentence, expected", FORBIDDEN_ACTS)
+def test_a_forbidden_act_is_a_warning(sentence, expected):
+    assert _reason(sentence) is expected
+
+
+def test_te_wa_with_no_prohibition_keeps_the_instruction():
+    assert _reason("卵を割ってボウルに入れてください。") is None  # negative: an instruction with て
+    assert _reason("煮立ってはじめて火を弱める。") is None  # negative: 〜てはじめて, no prohibition word
+
+
+def test_an_obligation_is_not_read_as_a_prohibition():
+    # the shape alone (the sequencer drops the negated verb's task, so the sentence's reason is decided elsewhere)
+    no_tasks = SentenceTasks(tasks=(), conditional=False, commentary=False, had_verbs=True, flat=(), codes_found=True)
+    assert not exclusions._forbids(_sentence("生地をこねなくてはならない。").morphemes, no_tasks)
+    assert exclusions._forbids(_sentence("生地をこねてはならない。").morphemes, no_tasks)
+
+
+# --------------------------------------------------------------------------
+# A page number pointed to (→P.23, p.45) with no operation: a reference (rule 16); a step label (STEP.1) and a
+# pointer in brackets inside an instruction are not.
+PAGE_POINTERS = [
+    ("ソースの作り方は→P.23", Exclusion.REFERENCE),
+    ("たれは p.48 を見てね。", Exclusion.REFERENCE),
+    ("鍋に水を入れる（→P.12）。", None),  # negative: the instruction is kept
+]
+
+
+@pytest.mark.parametrize("sentence, expected", PAGE_POINTERS)
+def test_a_page_pointer_is_a_reference(sentence, expected):
     assert _reason(sentence) is expected

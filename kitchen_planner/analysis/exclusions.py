@@ -134,6 +134,9 @@ _DECORATIONS = "★☆■□●○◆◇▼▽▲△♦◎＊*※♪・"
 _OPENING_BRACKETS = "＜<《〈［[〔"  # ＜POINT＞: a tips label in brackets other than 【】 (tips.tsv lists 【ポイント】)
 _LABEL_SEPARATORS = "：:"
 _LABEL_MAX_CHARS = 12
+# A page number pointed to (→P.23, 作り方はp.45, （→P12）): a reference to another page (spec 3a rule 16); STEP.1 is
+# no pointer (a Latin letter before the P).
+_PAGE_POINTER = re.compile(r"(?:→\s*|(?<![A-Za-zＡ-Ｚａ-ｚ]))[PpＰｐ]\s*[.．]\s*[0-9０-９]|→\s*[PpＰｐ]\s*[0-9０-９]")
 
 
 @dataclass(frozen=True)
@@ -258,6 +261,9 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
         return ExclusionDecision(Exclusion.NOT_PROCEDURE, "a step label on its own (STEP 3): a heading")
     if reason is not Exclusion.NOT_PROCEDURE and all(t.complemented for t in result.tasks) and _is_bare_heading(text):
         return ExclusionDecision(Exclusion.NOT_PROCEDURE, "a heading on its own (【仕上げ】, 下準備): a heading")
+    if reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT) and all(t.complemented for t in result.tasks) and \
+            _PAGE_POINTER.search(text):
+        return ExclusionDecision(Exclusion.REFERENCE, "points to a page (→P.23), no action (spec 3a rule 16)")
     if reason in (None, Exclusion.NO_COOKING, Exclusion.CONDITIONAL) and _asks(morphemes):
         return ExclusionDecision(Exclusion.COMMENT, "a question to the reader (〜のか, 〜ませんか)")
     if reason in (None, Exclusion.NO_COOKING) and all(t.complemented for t in result.tasks) and \
@@ -265,7 +271,7 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
         return ExclusionDecision(Exclusion.COMMENT, "a question to the reader with no verb (卵はとろとろ派？)")
     if reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT) and _permits_an_option(text, morphemes, result, matches):
         return ExclusionDecision(Exclusion.CONDITIONAL, "an operation or a substitute permitted (〜てもよい, 〜でもOK): optional")
-    if reason in (None, Exclusion.NO_COOKING) and _forbids(morphemes):
+    if reason in (None, Exclusion.NO_COOKING) and _forbids(morphemes, result):
         return ExclusionDecision(Exclusion.COMMENT, "forbids the act it names (〜は禁物, 〜のは厳禁): a warning")
     if reason is None and _tells_what_is_done(morphemes, result):
         return ExclusionDecision(Exclusion.COMMENT, "says an operation is already done (カット済みです): information")
@@ -1301,13 +1307,24 @@ def _reminds_of_safety(morphemes: tuple[Morpheme, ...]) -> bool:
     return any({m.surface, m.key} & safety for m in morphemes)
 
 
-def _forbids(morphemes: tuple[Morpheme, ...]) -> bool:
+def _forbids(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
     """The predicate is a noun that forbids the act named before it (remark_shapes.tsv prohibition: 焦がすは禁物なり,
-    強火で炒めるのは厳禁です)."""
+    強火で炒めるのは厳禁です), or a verb's 〜ては and then a word that forbids it (混ぜてはいけません, 開けてはダメ,
+    触ってはならない) after which no task comes; 〜なくてはならない (a negation before て) is an obligation, no
+    prohibition."""
+    prohibitions = _shapes().prohibitions
     end = _predicate_end(morphemes)
     while end > 0 and morphemes[end - 1].pos1 == "助動詞":
         end -= 1  # です, なり
-    return end > 1 and morphemes[end - 1].key in _shapes().prohibitions
+    if end > 1 and morphemes[end - 1].key in prohibitions:
+        return True
+    for i in range(1, len(morphemes) - 2):
+        joint, topic, word = morphemes[i], morphemes[i + 1], morphemes[i + 2]
+        if joint.surface in ("て", "で") and joint.pos2 == "接続助詞" and topic.surface == "は" and \
+                topic.pos1 == "助詞" and word.surface in prohibitions and \
+                not (morphemes[i - 1].pos1 == "助動詞" and morphemes[i - 1].lemma in ("ない", "ず", "ぬ")):
+            return all(t.verb is None or t.verb.start < joint.start for t in result.tasks)
+    return False
 
 
 def _tells_what_is_done(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
