@@ -200,6 +200,7 @@ class _Shapes:
     done: frozenset[str]  # 済み: the operation is already done
     appliance: frozenset[str]  # 取り付ける, セット, 押す: a clause that works an appliance
     omissions: frozenset[str]  # 抜く, 省く: leaving a food out, permitted (no optional act)
+    controls: frozenset[str]  # スイッチ, 電源, ボタン: an appliance's control, the object of a clause that works it
 
 
 @functools.lru_cache(maxsize=1)
@@ -242,7 +243,8 @@ def _shapes() -> _Shapes:
                                           r"(?![A-Za-z\u3040-\u30ff\u4e00-\u9fff])"),
                    permissions=frozenset(table.patterns("permission")), safety=frozenset(table.patterns("safety")),
                    prohibitions=frozenset(table.patterns("prohibition")), done=frozenset(table.patterns("done")),
-                   appliance=frozenset(table.patterns("appliance")), omissions=frozenset(table.patterns("omission")))
+                   appliance=frozenset(table.patterns("appliance")), omissions=frozenset(table.patterns("omission")),
+                   controls=frozenset(table.patterns("appliance_control")))
 
 
 def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: SentenceTasks,
@@ -1351,19 +1353,34 @@ def _clause_predicates(morphemes: tuple[Morpheme, ...]) -> list[Morpheme]:
         following = morphemes[i + 1] if i + 1 < len(morphemes) else None
         if following is not None and not (following.pos1 in ("助動詞",) + _SYMBOLS or following.pos2 == "接続助詞"):
             continue
+        bound = m.pos2 == "非自立可能" and i > 0 and morphemes[i - 1].surface in ("て", "で") and \
+            morphemes[i - 1].pos2 == "接続助詞"
         if m.key == "為る" and i > 0 and morphemes[i - 1].pos1 == "名詞":
             predicates.append(morphemes[i - 1])  # セットする: the verbal noun
-        elif m.pos2 != "非自立可能" or m.key == "為る":
-            predicates.append(m)  # ふたをして, 「密封」にし: する itself, no appliance verb
+        elif not bound:
+            predicates.append(m)  # ふたをして, 「密封」にし: する itself, no appliance verb; 〜ておく, 〜てください: bound
     return predicates
 
 
 def _works_an_appliance(morphemes: tuple[Morpheme, ...]) -> bool:
     """Every clause ends on a verb that works an appliance (remark_shapes.tsv appliance: 取り付ける, セットする, 押す,
-    選ぶ, 設定する): a person's act on the appliance, no cooking motion of spec section 3."""
+    選ぶ, 設定する) or acts on a control of it (appliance_control: スイッチを入れる, 電源を切る): a person's act on the
+    appliance, no cooking motion of spec section 3."""
     predicates = _clause_predicates(morphemes)
-    appliance = _shapes().appliance
-    return bool(predicates) and all(m.key in appliance or m.surface in appliance for m in predicates)
+    appliance, controls = _shapes().appliance, _shapes().controls
+    if not predicates:
+        return False
+    for predicate in predicates:
+        if predicate.key in appliance or predicate.surface in appliance:
+            continue
+        index = morphemes.index(predicate)
+        start = max((i + 1 for i in range(index) if morphemes[i].surface in ("、", ",") or
+                     morphemes[i].surface in ("て", "で") and morphemes[i].pos2 == "接続助詞"), default=0)
+        objects = [morphemes[i - 1] for i in range(start + 1, index)
+                   if morphemes[i].surface == "を" and morphemes[i].pos2 == "格助詞"]
+        if not any(o.key in controls or o.surface in controls for o in objects):
+            return False  # スイッチを入れる, スタートボタンを押す: a control acted on
+    return True
 
 
 def _states_to_the_reader(morphemes: tuple[Morpheme, ...]) -> bool:

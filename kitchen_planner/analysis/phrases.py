@@ -71,7 +71,7 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
                       "steplabel",
                       "consequence", "event", "aftermeal", "also", "writer", "shortage",
                       "topup", "excess", "approval", "account", "household", "helpful", "hypothetical", "selection",
-                      "repeat", "permission", "safety", "prohibition", "done", "appliance", "omission"),
+                      "repeat", "permission", "safety", "prohibition", "done", "appliance", "omission", "appliance_control"),
     "condition_words": ("word", "ending"),
     "pointers": ("pointer",),
 }
