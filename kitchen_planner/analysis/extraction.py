@@ -23,7 +23,8 @@ from pathlib import Path
 from kitchen_planner.analysis.inference import NOT_THINGS, default_heads, infer_noun
 from kitchen_planner.analysis.measures import SUnits, s_units, step_quantity_pattern
 from kitchen_planner.analysis.kana_verbs import homophone_verbs
-from kitchen_planner.analysis.morphology import reading_fits, spelled_in_kana, tokenize, tokenize_word, word_keys
+from kitchen_planner.analysis.morphology import (is_hiragana_only, reading_fits, reading_spellings, spelled_in_kana,
+                                                 tokenize, tokenize_word, word_keys)
 from kitchen_planner.analysis.namecache import food_tails, mention_runs
 from kitchen_planner.analysis.phrases import default_phrases
 from kitchen_planner.analysis.reader import LEADING_MARKS
@@ -142,7 +143,31 @@ def build_lexicon(recipe: Recipe, vocabulary: Vocabulary) -> Lexicon:
                                 index=index, groups=ingredient.groups))
         for group in ingredient.groups:
             groups.setdefault(fold_width(group), []).append(index)
+    for label, indexes in _packet_labels(recipe).items():
+        if len(indexes) == 1 and label not in groups and indexes[0] < len(words):
+            groups[label] = indexes  # 白袋 for しょうが・にんにくペースト（白袋）: a group of one (spec section 2)
     return Lexicon(words=tuple(words), groups=tuple((k, tuple(v)) for k, v in groups.items()))
+
+
+#: A packet label in an ingredient's brackets (meal kits: 回鍋肉のたれ（赤袋）, ブロッコリー（冷凍・緑袋）): a word ending
+#: in 袋 or パック, a number or circled number after it allowed (具材パック①, folded to 具材パック1).
+_PACKET_LABEL = re.compile(r"^[^\s()（）]{1,6}(?:袋|パック)\d?$")
+_BRACKETED = re.compile(r"[(（]([^()（）]+)[)）]")
+
+
+def _packet_labels(recipe: Recipe) -> dict[str, list[int]]:
+    """Packet labels of the ingredient list, each with the indexes (among the named ingredients) that carry it."""
+    labels: dict[str, list[int]] = {}
+    index = 0
+    for ingredient in recipe.ingredients:
+        if not clean_ingredient_name(ingredient.name):
+            continue
+        for inner in _BRACKETED.findall(fold_width(ingredient.name)):
+            for part in re.split(r"[・、,/]", inner):
+                if _PACKET_LABEL.match(part.strip()):
+                    labels.setdefault(part.strip(), []).append(index)
+        index += 1
+    return labels
 
 
 # ---------------------------------------------------------------------------
@@ -160,10 +185,15 @@ def _separate_circled(text: str) -> str:
 _ASIDE = re.compile(r"\(([^()]*)\)")
 _LENTICULAR = re.compile(r"【([^】]+)】")
 _QUANTITY = step_quantity_pattern()
+#: Amounts that are no duration though they hold 分 (spec 3a rule 7: quantities and sizes are not S): a fraction
+#: (3分の1, 三分の一: a third of it) and an old length (1寸5分, 2寸角: 寸 and its tenth 分, old cookbooks' cut sizes).
+_FRACTION_OR_LENGTH = re.compile(r"(?<![\d.])\d+\s*分\s*の\s*(?:\d+|[一二三四五六七八九十]+)|(?<![\d.])\d+寸(?:\d+分)?")
 _DIGIT = re.compile(r"\d")  # the S-number, quantity and step-reference patterns all need one (\d, as they write it)
 _GODAN_FROM_RENYOU = {"い": "う", "き": "く", "ぎ": "ぐ", "し": "す", "ち": "つ", "に": "ぬ", "び": "ぶ", "み": "む", "り": "る"}
 _RENYOU_ENDINGS = set(_GODAN_FROM_RENYOU) | set("えけげせてねべめれぜでじ")
 _HALF = "半"
+#: After a duration, these make it a point in time (1時間前に冷蔵庫から出す: an hour before), no S code (rule 7).
+_BEFOREHAND = ("前に", "まえに", "前から", "まえから")
 _DRAWN_OUT = ("〜", "～", "~", "ー", "っ", "ッ")  # marks that draw out a sound word (じゅわ〜っと), split off by UniDic
 # A step reference's parts: its label (手順2), a number no other number, date or word runs into, and the particle
 # after it (2の鍋, 1〜3を).
@@ -220,7 +250,8 @@ class _Span:
     via: str = ""
 
 
-def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits) -> list[_Span]:
+def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits,
+                   cookware_readings: dict[str, VocabEntry] | None = None) -> list[_Span]:
     spans: list[_Span] = []
     numbered = text if _DIGIT.search(text) else ""  # what the number patterns search: each needs a digit
 
@@ -233,8 +264,10 @@ def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits) 
             ref = int(inner)
             return _Span(match.start(), match.end(), "ref",
                          (_code(CodeType.F, -1, f"@{ref}", match.group(0), ref=ref, start=match.start()),), "reference")
-        if lexicon.group(inner) is not None:
-            members, end = _left_out_of_group(text, match.end(), lexicon.group(inner))
+        members = lexicon.group(inner)
+        if members is not None and not (len(members) == 1 and text[:match.start()].endswith(members[0].name)):
+            # (a group of one right after its member's name, グラニュー糖（黄袋）, is the list's label repeated)
+            members, end = _left_out_of_group(text, match.end(), members)
             members, end = _named_members(text, end, members)
             end = _after_group_tail(text, end)
             codes = tuple(_code(w.code_type, w.vocab_id, w.name, match.group(0), start=match.start()) for w in members)
@@ -249,6 +282,8 @@ def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits) 
             continue
         inner = fold_width(match.group(1).strip())  # 【3】の豚肉: a step reference in lenticular brackets
         spans.append(bracketed(match, inner, inner.isdigit() and 1 <= int(inner) <= max(step_count, 1)))
+    for match in _FRACTION_OR_LENGTH.finditer(numbered):
+        spans.append(_Span(match.start(), match.end(), "quantity"))
     for match in units.compound_duration_pattern.finditer(numbered):  # 1分30秒: one duration, not 30秒 alone
         parts = units.compound_duration(match.group(0))
         if parts and free(match.start(), match.end()) and not _rules().quantity_before.search(text[:match.start()]):
@@ -264,6 +299,9 @@ def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits) 
         end = match.end()
         if text.startswith(_HALF, end) and units.seconds(unit) is not None:
             word, end = word + _HALF, end + len(_HALF)  # 1分半: a duration and a half
+        if units.seconds(unit) is not None and text.startswith(_BEFOREHAND, end + (text[end:end + 1] in " \u3000")):
+            spans.append(_Span(match.start(), end, "quantity"))  # 1時間前に出す: a point in time, not how long
+            continue
         spans.append(_Span(match.start(), end, "number",
                            (_code(CodeType.S, -1, word, text[match.start():end], role=Role.MODIFIER,
                                  start=match.start()),), "number"))
@@ -295,6 +333,8 @@ def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits) 
                            "reference"))
     spans.extend(_group_spans(text, lexicon, free))
     spans.extend(_hiragana_ingredient_spans(text, lexicon, free))
+    if cookware_readings:
+        spans.extend(_kana_cookware_spans(text, cookware_readings, free))
     spans.sort(key=lambda s: s.start)
     return spans
 
@@ -319,6 +359,47 @@ def _hiragana_ingredient_spans(text: str, lexicon: Lexicon, free) -> list[_Span]
                 spans.append(_Span(start, end, "ingredient", (code,), "ingredient"))
             start = text.find(word.name, end)
     return spans
+
+
+#: A kana word begins a phrase after these (or at the sentence's start): a space, a comma, a bracket.
+_PHRASE_OPENERS = " \u3000、，,。（(「『【・"
+_KANA_RUN = re.compile(r"[\u3041-\u309fー]{3,}")
+
+
+def _kana_cookware_spans(text: str, readings: dict[str, VocabEntry], free) -> list[_Span]:
+    """Cookware and tools written in hiragana at the start of a phrase, by their reading (spec section 1:
+    天板/てんぱん, お皿/おさら are one word), where UniDic splits the kana otherwise (て|ん|ぱん, お|さらに):
+    the longest reading the phrase begins with, followed by a particle, a comma or the phrase's end."""
+    spans = []
+    longest = max(map(len, readings))
+    for run in _KANA_RUN.finditer(text):
+        start = run.start()
+        if start and text[start - 1] not in _PHRASE_OPENERS:
+            continue  # after a kanji or katakana: okurigana or the tail of another word
+        for size in range(min(longest, len(run.group(0))), 2, -1):
+            entry = readings.get(text[start:start + size])
+            end = start + size
+            after = text[end] if end < len(text) else ""
+            if entry is not None and (after in _PARTICLE_AFTER or after in " \u3000。") and free(start, end):
+                code = _code(entry.type, entry.id, entry.word, text[start:end], start=start)
+                spans.append(_Span(start, end, "ingredient", (code,), "vocab"))
+                break
+    return spans
+
+
+@functools.lru_cache(maxsize=8)
+def _cookware_readings(vocabulary: Vocabulary) -> dict[str, VocabEntry]:
+    """Hiragana spellings (three kana or more) of the E, U and T words, as written (てんぱん) or by UniDic's
+    reading of a kanji form (お皿 → おさら), each naming one entry; a spelling two entries share names none."""
+    found: dict[str, list[VocabEntry]] = {}
+    for code_type in (CodeType.E, CodeType.U, CodeType.T):
+        for entry in vocabulary.entries(code_type):
+            for spelling in (entry.word, *entry.variants, *reading_spellings(entry)):
+                if len(spelling) >= 3 and is_hiragana_only(spelling):
+                    bucket = found.setdefault(spelling, [])
+                    if entry not in bucket:
+                        bucket.append(entry)
+    return {spelling: entries[0] for spelling, entries in found.items() if len(entries) == 1}
 
 
 def _group_codes(lexicon: Lexicon, name: str, match) -> tuple[Code, ...]:
@@ -375,8 +456,9 @@ def _left_out_of_group(text: str, end: int, members):
 
 def _named_members(text: str, end: int, members):
     """Aのグラニュー糖と水: a group mark, の and the names of some of its members names those members only, not
-    the whole group (spec section 2); the members and the span's new end, else both unchanged."""
-    if len(members) < 2 or not text.startswith("の", end):
+    the whole group (spec section 2); the members and the span's new end, else both unchanged.  A group of one
+    (a packet label, 黄袋の片栗粉) and its member's name after の are one mention."""
+    if not members or not text.startswith("の", end):
         return members, end
     spellings = _member_spellings(members)
     named, position, new_end = [], end + 1, end
@@ -516,6 +598,7 @@ class Extractor:
         self.s_units = vocabulary_s_units(vocabulary)
         self.step_count = max((s.n for s in recipe.steps), default=0)
         self._renyou = _renyou_index(vocabulary)
+        self._cookware_readings = _cookware_readings(vocabulary)
         # Index the recipe's words by their key sequences and by spelling.
         self._ingredient_by_keys: dict[tuple[str, ...], RecipeWord] = {}
         self._ingredient_by_spelling: dict[str, RecipeWord] = {}
@@ -652,7 +735,7 @@ class Extractor:
 
     def extract(self, sentence: str) -> SentenceCodes:
         text = fold_width(_separate_circled(sentence))
-        spans = _special_spans(text, self.lexicon, self.step_count, self.s_units)
+        spans = _special_spans(text, self.lexicon, self.step_count, self.s_units, self._cookware_readings)
         morphemes: list[Morpheme] = []
         special: dict[int, _Span] = {}
         position = 0
@@ -711,6 +794,9 @@ class Extractor:
             if item.kind is ItemKind.CODE and item.codes[0].type in (CodeType.A, CodeType.F) and \
                     item.last < len(morphemes) and morphemes[item.last].surface in not_objects:
                 item = dataclasses.replace(item, kind=ItemKind.WORD, codes=())  # 缶汁ごと, 長ねぎ以外: no object
+            if item.kind is ItemKind.CODE and item.codes[0].type == CodeType.T and item.last < len(morphemes) and \
+                    morphemes[item.last].surface in _NOT_TOOL_AFTER:
+                item = dataclasses.replace(item, kind=ItemKind.WORD, codes=())  # はしから (端, the edge): no tool
             elif item.kind is ItemKind.CODE and item.codes[0].type not in (CodeType.S, CodeType.C) and \
                     item.last < len(morphemes) and morphemes[item.last].surface in _absent_words():
                 item = dataclasses.replace(item, kind=ItemKind.WORD, codes=())  # ラップなしで: named as not used
@@ -769,7 +855,8 @@ class Extractor:
                 morphemes[start].surface in _aux_verbs():
             return 0, None  # 晒しておいた, 入れている: an auxiliary verb, not 置く or 居る
         if start and morphemes[start].pos1 == "動詞" and morphemes[start].pos2 == "非自立可能" and \
-                morphemes[start - 1].pos1 == "動詞" and morphemes[start - 1].conj_form.startswith("連用形") and \
+                (morphemes[start - 1].pos1 == "動詞" and morphemes[start - 1].conj_form.startswith("連用形") or
+                 _is_verb_stem_noun(morphemes[start - 1].surface, morphemes[start - 1].pos1)) and \
                 morphemes[start].key in _aspect_tails():
             return 0, None  # 食べきる, 焼きすぎる: the second verb adds aspect, the first is the compound (rule 4)
         candidates = []  # (length, priority, item)
@@ -1143,17 +1230,69 @@ def _with_codes(item: Item, codes: tuple[Code, ...], particle: str) -> Item:
 
 
 _NOUN_CONTEXT = "肉"
+_CONTENT_WORDS = ("動詞", "名詞", "形容詞", "副詞", "形状詞", "接頭辞", "代名詞")  # what a phrase begins with
+_ABOUT = "程"  # after a quantity: about (十分程, 3分程), as ほど
+#: A tool is what an act is done with (で, を使って); a word of a tool's spelling followed by these names a place
+#: (はしから巻く: from the edge, 端, not 箸).
+_NOT_TOOL_AFTER = ("から", "より")
+_PHRASE_SPACE = re.compile("[ \u3000]")
+_PHRASE = re.compile("[^ \u3000]+")  # a phrase of a text written with spaces between phrases
 
 
 def _tokenize_piece(piece: str, offset: int, after_noun: bool) -> list[Morpheme]:
     """Tokenise the text between special spans.  After a noun-like span (a reference, a group, a
     number, an ingredient) the piece is read behind a neutral noun, so that はいちょう切り is
-    は + いちょう切り and not はい + ..."""
+    は + いちょう切り and not はい + ...
+
+    A space starts a phrase (children's recipes write なべに あぶらを いれて): a phrase that UniDic, reading the
+    text around it, begins with a particle or an auxiliary is read again on its own, so that its first kana
+    start a word (12ふん やきます is 焼きます, not や + 来ます; 30ぷん やすませます is 休ませます, not や + 済ませます)."""
+    if after_noun and piece.startswith(_ABOUT) and len(piece) > len(_ABOUT):
+        # 3分程よく炒める: 程 after a number is "about" (ほど), then the adverb よく, not 程よく (moderately)
+        return list(tokenize(_ABOUT, offset)) + _tokenize_piece(piece[len(_ABOUT):], offset + len(_ABOUT), False)
+    morphemes = _tokenize_in_context(piece, offset, after_noun)
+    if not _PHRASE_SPACE.search(piece):
+        return morphemes
+    for phrase in _PHRASE.finditer(piece):
+        start, end = offset + phrase.start(), offset + phrase.end()
+        position = next((k for k, m in enumerate(morphemes) if m.start >= start), None)
+        if phrase.start() == 0 or position is None or morphemes[position].start != start or \
+                not _leans_on_word_before(morphemes[position], morphemes[position - 1] if position else None):
+            continue
+        alone = tokenize(phrase.group(0), start)
+        if alone and alone[0].pos1 in _CONTENT_WORDS and \
+                not _leans_on_word_before(alone[0], morphemes[position - 1] if position else None):
+            morphemes = [m for m in morphemes if m.end <= start] + list(alone) + \
+                [m for m in morphemes if m.start >= end]
+    return morphemes
+
+
+def _leans_on_word_before(morpheme: Morpheme, before: Morpheme | None) -> bool:
+    """Whether a token can only follow a word: a particle, an auxiliary, or, after a て-form, a verb UniDic read
+    as its auxiliary (わけて いれ read as 分けている's いる; ふたを して stays する)."""
+    return morpheme.pos1 in ("助詞", "助動詞") or morpheme.pos1 == "動詞" and morpheme.pos2 == "非自立可能" and \
+        before is not None and before.surface in ("て", "で") and before.pos1 == "助詞"
+
+
+def _tokenize_in_context(piece: str, offset: int, after_noun: bool) -> list[Morpheme]:
+    """The piece's tokens, read behind a neutral noun after a noun-like span (:func:`_tokenize_piece`)."""
     if after_noun:
         primed = tokenize(_NOUN_CONTEXT + piece, offset - len(_NOUN_CONTEXT))
         if primed and primed[0].surface == _NOUN_CONTEXT:
             return list(primed[1:])
     return list(tokenize(piece, offset))
+
+
+@functools.lru_cache(maxsize=4096)
+def _is_verb_stem_noun(surface: str, pos1: str) -> bool:
+    """Whether a noun token is a verb's 連用形 that UniDic read as its noun (色の変わり|かけた: 変わる), so that the
+    verb after it is the second verb of a compound."""
+    if pos1 != "名詞" or len(surface) < 2 or surface[-1] not in _RENYOU_ENDINGS:
+        return False
+    forms = [surface + "る"]
+    if surface[-1] in _GODAN_FROM_RENYOU:
+        forms.append(surface[:-1] + _GODAN_FROM_RENYOU[surface[-1]])
+    return any(len(tokens) == 1 and tokens[0].pos1 == "動詞" for tokens in map(tokenize_word, forms))
 
 
 @functools.lru_cache(maxsize=8)

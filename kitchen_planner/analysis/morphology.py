@@ -8,6 +8,7 @@ call (house style, item 1).
 from __future__ import annotations
 
 import functools
+import re
 import threading
 
 from kitchen_planner.analysis.fastvalues import builder
@@ -202,6 +203,18 @@ def reading_spellings(entry) -> tuple[str, ...]:
         if len(spelling) >= MIN_KANA_SPELLING and spelling not in forms and spelling not in spellings:
             spellings.append(spelling)
     return tuple(spellings)
+
+
+#: Okurigana a compound noun may be written without (卵焼き鍋/卵焼鍋, 溶き卵/溶卵, 切り身/切身): one kana between
+#: two kanji, never a particle (鍋に油 is two words).
+_OKURIGANA_IN_COMPOUND = re.compile("(?<=[\u3400-\u9fff])[きしりちみいげけえめびぎじひ](?=[\u3400-\u9fff])")
+
+
+def without_okurigana(form: str) -> str:
+    """``form`` with the okurigana inside its compound left out, as old cookbooks and some writers spell it
+    (卵焼き鍋 → 卵焼鍋, 干し椎茸 → 干椎茸); "" when it has none or too little would be left."""
+    folded = _OKURIGANA_IN_COMPOUND.sub("", form)
+    return folded if folded != form and len(folded) >= 3 else ""
 
 
 def spelled_in_kana(entries, surfaces: list[str]) -> bool:

@@ -138,10 +138,12 @@ def respell(text: str) -> str:
             covering = [m for m in tokens if m.start < end and m.end > start]
             before = [m for m in tokens if m.end == start]
             after_noun = bool(before) and before[-1].pos1 == "名詞"  # 一度きり (only once): a noun's suffix
-            if start in starts and end in ends and not after_noun and \
-                    not (len(covering) == 1 and covering[0].pos1 == "動詞"):
+            read_as_verb = bool(covering) and covering[0].start == start and covering[0].pos1 == "動詞"
+            if start in starts and end in ends and not after_noun and not read_as_verb:
                 candidate = text[:start] + row.meaning + text[end:]
-                if any(m.start == start and m.pos1 == "動詞" and m.end >= end for m in tokenize(candidate)):
+                respelled = tokenize(candidate)
+                if any(m.start == start and m.pos1 == "動詞" for m in respelled) and \
+                        any(m.end == end for m in respelled):  # 敷い|て: the verb, then its ending
                     text = candidate
             start = text.find(row.pattern, end)
     return text

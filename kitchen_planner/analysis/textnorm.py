@@ -68,10 +68,11 @@ def split_sentences(text: str) -> list[tuple[str, bool]]:
         if ch in _SENTENCE_END and depth == 0:
             flush(True)
     flush(False)
-    # Glue runs of terminal punctuation (出来上がり!!) and lone marks to the sentence before.
+    # Glue runs of terminal punctuation (出来上がり!!) and lone marks to the sentence before, and a closing bracket
+    # whose opening one is not there (…置く。』 of an OCR'd page) too.
     merged: list[tuple[str, bool]] = []
     for sentence, ended in sentences:
-        if merged and all(c in _SENTENCE_END for c in sentence):
+        if merged and all(c in _SENTENCE_END or c in _CLOSE for c in sentence):
             merged[-1] = (merged[-1][0] + sentence, True)
         else:
             merged.append((sentence, ended))

@@ -5,8 +5,10 @@ quantities in a step are not codes.  Recipes written for children, old cookbooks
 steps differently; each function here folds one such way of writing:
 
 * a line that ends inside a sentence (after 、) continues on the next line (print wraps a long sentence);
-* furigana, a reading in brackets right after the kanji it reads (包丁（ほうちょう）), is dropped;
+* furigana, a reading in brackets right after the kanji it reads (包丁（ほうちょう）), is dropped, and so are ruby
+  readings in 《》 and the bars OCR leaves inside a word (火｜から);
 * pre-1946 kanji forms (燒く, 鹽) are written in their current forms (vocab/variants/old_kanji.tsv);
+* pre-1946 kana spellings (歴史的仮名遣い: 洗ひ, 調へ, 合はせ, 切つて, さつと, やゝ) are written as today;
 * kanji numerals and full-width digits of a quantity (十五分, 一〇分, 大さじ二, ２分) are written in digits.
 
 :func:`normalise_recipe` applies them to every step before sentence splitting.
@@ -17,6 +19,7 @@ from __future__ import annotations
 import dataclasses
 import functools
 import re
+import unicodedata
 
 from kitchen_planner.analysis.morphology import has_kanji, tokenize
 from kitchen_planner.analysis.textnorm import katakana_to_hiragana
@@ -35,10 +38,13 @@ def normalise_recipe(recipe: Recipe) -> Recipe:
 
 
 def normalise_step(text: str) -> str:
-    """One step's text with broken lines joined, furigana dropped, old kanji and kanji quantities folded."""
+    """One step's text with broken lines joined, furigana dropped, old kanji, old kana spellings and kanji
+    quantities folded."""
     text = join_broken_lines(text)
+    text = drop_ruby_marks(text)
     text = drop_furigana(text)
     text = fold_old_kanji(text)
+    text = fold_historical_kana(text)
     return digits_in_quantities(text)
 
 
@@ -107,6 +113,22 @@ def _reads(before: str, reading: str) -> bool:
     return False
 
 
+#: Aozora-style ruby: ｜ opens the base, 《》 hold the reading (｜鍋《なべ》, 玉葱《たまねぎ》); a ｜ or | left between
+#: two Japanese characters by OCR is a rule line, not a character (火｜から下ろす).
+_RUBY_BASE_BAR = re.compile(r"[｜|](?=[^《》｜|\s]{1,20}《)")
+_RUBY_READING = re.compile(r"《[\u3041-\u3096\u30a1-\u30faー]+》")
+_STRAY_BAR = re.compile(r"(?<=[\u3041-\u30ff\u3400-\u9fff々])[｜|](?=[\u3041-\u30ff\u3400-\u9fff々])")
+
+
+def drop_ruby_marks(text: str) -> str:
+    """Ruby readings in 《》 and the bars that open their bases or that OCR left inside a word, dropped
+    (玉葱《たまねぎ》を → 玉葱を, 火｜から下ろす → 火から下ろす)."""
+    if "《" in text:
+        text = _RUBY_BASE_BAR.sub("", text)
+        text = _RUBY_READING.sub("", text)
+    return _STRAY_BAR.sub("", text) if "｜" in text or "|" in text else text
+
+
 # --------------------------------------------------------------------------
 # Old kanji
 
@@ -129,6 +151,66 @@ def fold_old_kanji(text: str) -> str:
 
 
 # --------------------------------------------------------------------------
+# Old kana spellings
+
+#: Kana iteration marks: ゝ repeats the kana before, ゞ repeats it voiced (やゝ → やや, くゞる → くぐる).
+_ITERATION = re.compile("([\u3041-\u3096])([ゝゞ])")
+#: Kana of the old spelling written otherwise today, everywhere (ゐ, ゑ) or only where UniDic then reads a word
+#: (hiragana after a kanji: 洗ひ → 洗い, 洗ふ → 洗う, 調へ → 調え, 合はせ → 合わせ, 切つて → 切って; さつと → さっと).
+_ALWAYS_MODERN = str.maketrans({"ゐ": "い", "ゑ": "え"})
+_OLD_KANA = re.compile("(?<=[\u3400-\u9fff々])(?:[ひふへほ]|は(?=せ)|つ(?=[てた]))"
+                       "|(?<=[\u3041-\u3096])つ(?=[てたとぷぱ]|く[りら])")
+_MODERN_KANA = {"ひ": "い", "ふ": "う", "へ": "え", "ほ": "お", "は": "わ", "つ": "っ"}
+_WORD_CLASSES = ("動詞", "形容詞", "副詞")
+
+
+def fold_historical_kana(text: str) -> str:
+    """Kana of the old spelling (歴史的仮名遣い) written as today: iteration marks spelled out and ゐ/ゑ as い/え
+    always; ひ ふ へ ほ after a kanji as い う え お and はせ as わせ where UniDic then reads a verb, adjective or
+    adverb through that kana and did not before (洗ひ → 洗い, 味を調へ → 調え; 鍋へ stays: 鍋え reads no word);
+    つ after a kanji before て/た, or second in a kana adverb (さつと, たつぷり), as っ where UniDic then reads a word
+    through it (切つて → 切って, 煮詰まつたら → 煮詰まったら; 立つ stays)."""
+    if "ゝ" in text or "ゞ" in text:
+        text = _ITERATION.sub(lambda m: m.group(1) + (m.group(1) if m.group(2) == "ゝ" else _voiced(m.group(1))),
+                              text)
+    text = text.translate(_ALWAYS_MODERN)
+    found = [m.start() for m in _OLD_KANA.finditer(text)]
+    if not found:
+        return text
+    tokens = tokenize(text)
+    for position in found:
+        old = text[position]
+        written = _token_at(tokens, position)
+        if old == "つ":
+            if written is not None and written.start < position and written.end > position + 1:
+                continue  # a word spelled through the つ as written (まつたけ, かつて)
+            if written is not None and written.pos1 == "動詞" and written.end == position + 1 and \
+                    written.conj_form.startswith(("終止形", "連体形")) and text[position + 1:position + 2] == "と":
+                continue  # a verb ending in つ before the conditional と (時間がたつと)
+            if position >= 3 and text[position - 3:position - 1] == text[position - 1:position + 1]:
+                continue  # a doubled sound word (ぷつぷつと, ふつふつ)
+        elif written is not None and written.pos1 in _WORD_CLASSES and written.start < position:
+            continue  # read as a word already (補ふ is UniDic's 補う)
+        candidate = text[:position] + _MODERN_KANA[old] + text[position + 1:]
+        respelled = tokenize(candidate)
+        word = _token_at(respelled, position)
+        if word is not None and word.pos1 in _WORD_CLASSES and word.start < position:
+            text, tokens = candidate, respelled
+    return text
+
+
+def _token_at(tokens, position: int):
+    """The token that covers character ``position``, or None."""
+    return next((token for token in tokens if token.start <= position < token.end), None)
+
+
+def _voiced(kana: str) -> str:
+    """The voiced kana of ``kana`` (く → ぐ), or ``kana`` itself when it has none."""
+    voiced = chr(ord(kana) + 1)
+    return voiced if unicodedata.normalize("NFD", voiced) != voiced else kana
+
+
+# --------------------------------------------------------------------------
 # Numerals
 
 _KANJI_DIGITS = {ch: value for value, ch in enumerate("〇一二三四五六七八九")}
@@ -138,9 +220,11 @@ _NUMERAL = "[〇零一二三四五六七八九十百千]+"
 #: Units and counters a quantity's number comes before (a duration, temperature or count is an S code).
 #: A counter that a kana continues into another word is not one: 一回し (a swirl, 回す), 一分け, 一片付け, 一合わせ,
 #: 一杯に (full).
-_AFTER = (r"(?=分(?![けかき])|秒|時間|度|℃|個|本(?!当)|枚|回(?![しすさせ])|切れ|片(?!付)|粒|杯(?!に)|合(?![わいう])"
+_AFTER = (r"(?=分(?![けかき])|秒|時間|度|℃|個|本(?!当)|枚|回(?![しすさせ])|切れ|片(?!付)|粒|杯(?!に)|合(?![わいう])|寸"
           r"|グラム|ミリ|センチ|キロ|cc|CC|g|ml|mL|〜)")
 _QUANTITY = re.compile(rf"(?:(?<=大さじ)|(?<=小さじ)|(?<=カップ)|(?<=約))({_NUMERAL})|({_NUMERAL}){_AFTER}")
+#: 一寸 followed by these is a length (one sun, about 3 cm: 一寸角, 一寸五分位に切る), not ちょっと (a little).
+_LENGTH_AFTER_ISSUN = re.compile(r"角|[〇一二三四五六七八九\d]分|位|程|くらい|ぐらい|ばかり|の(?:長さ|厚さ|幅|大きさ)|長さ|厚さ|幅|に切")
 #: 十分 followed by these is ten minutes (十分ほど煮る); otherwise it is じゅうぶん (enough: 十分に冷ます).
 _TEN_MINUTES_AFTER = ("ほど", "程", "くらい", "ぐらい", "位", "前後", "間", "〜", "~")
 
@@ -183,6 +267,8 @@ def digits_in_quantities(text: str) -> str:
         if match.group(2):
             if after.startswith("度") and value < 10 or numeral == "一" and after.startswith("回"):
                 return numeral  # 一度, 一回 (once) are adverbs; a temperature of one digit is no oven's
+            if numeral == "一" and after.startswith("寸") and not _LENGTH_AFTER_ISSUN.match(after, 1):
+                return numeral  # 一寸 is also ちょっと (a little): a length only before 角, 五分, 位, の長さ ...
             if numeral == "十" and after.startswith("分") and not after[1:].startswith(_TEN_MINUTES_AFTER) \
                     and text[max(0, match.start() - 1):match.start()] not in ("約", "〜", "~"):
                 return numeral

@@ -42,7 +42,8 @@ import zlib
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from kitchen_planner.analysis.morphology import is_hiragana_only, kanji_in, reading_spellings, word_keys
+from kitchen_planner.analysis.morphology import (is_hiragana_only, kanji_in, reading_spellings, without_okurigana,
+                                                 word_keys)
 from kitchen_planner.analysis.spanautomaton import SpanAutomaton
 from kitchen_planner.analysis.textnorm import fold_width
 from kitchen_planner.errors import KitchenPlannerError, VocabularyError
@@ -872,7 +873,10 @@ def _index(tables: tuple[tuple[CodeType, tuple[VocabEntry, ...]], ...], director
             rows.append((entry.type.value, entry.id, entry.word, entry.variants, entry.attributes, entry.source))
             if code_type == CodeType.S and entry.attribute("kind") in ("duration", "temperature", "count"):
                 continue  # units: matched with their numbers by the extractor, never alone
-            for form in (entry.word, *entry.variants, *reading_spellings(entry)):
+            forms = (entry.word, *entry.variants)
+            unwritten = tuple(folded for form in forms if (folded := without_okurigana(form))) \
+                if code_type.value in "EUTAF" else ()  # 卵焼鍋 for 卵焼き鍋 (spec section 1: one word)
+            for form in (*forms, *reading_spellings(entry), *unwritten):
                 bucket = by_surface.setdefault(surface_key(form), [])
                 if row not in bucket:
                     bucket.append(row)
