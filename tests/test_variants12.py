@@ -58,6 +58,19 @@ SAME_AS_PLAIN = [
     # 〜かける after a verb is "about to" (rule 2b: a state clause), not the pour of ソースをかける
     ("豚肉の色が変わりかけたら裏返す。", "豚肉の色が変わったら裏返す。"),
     ("豚肉の色の変りかけた所で裏返す。", "豚肉の色が変わったら裏返す。"),
+    # compound verbs written in hiragana (まわし|いれる, わりい|れる as UniDic splits them)
+    ("しょうゆをまわしいれる。", "醤油を回し入れる。"),
+    ("ボウルにたまごをわりいれて、まぜる。", "ボウルに卵を割り入れて、混ぜる。"),
+    ("たまねぎをながしいれます。", "玉ねぎを流し入れます。"),
+    # 煮 written in kana at the start of a clause, where UniDic reads a particle に
+    ("みずをいれ、にたったらたまねぎをいれる。", "水を入れ、煮立ったら玉ねぎを入れる。"),
+    ("よわびで20ぷんほどにます。", "弱火で20分ほど煮ます。"),
+    ("たまねぎを3分にる。", "玉ねぎを3分煮る。"),
+    # row conditions and phrase tables read in hiragana too: へた/たね as the objects of a trim, ふたたび no S
+    ("たまねぎはへたとたねをとる。", "玉ねぎはヘタと種を取る。"),
+    ("ふたたびたまねぎをいためる。", "再び玉ねぎを炒める。"),
+    # a particle before a listed ingredient is not the start of another word's reading (に|たまご, not 煮卵)
+    ("ボウルにたまごをいれる。", "ボウルに卵を入れる。"),
     # rule 15: ふたを閉める is 蓋をする in the same sense
     ("鍋のふたを閉めて5分煮る。", "鍋に蓋をして5分煮る。"),
 ]
@@ -99,6 +112,13 @@ def test_okurigana_left_out_of_a_compound():
     assert without_okurigana("干し椎茸") == "干椎茸"
     assert without_okurigana("鍋に油") == ""  # に is a particle: two words
     assert without_okurigana("玉ねぎ") == ""
+
+
+def test_kana_ni_stays_a_particle_where_no_verb_of_ni_follows():
+    assert normalise_step("10分にする") == "10分にする"  # 煮|する is no verb form
+    assert normalise_step("5分ごとにまぜる") == "5分ごとにまぜる"
+    assert normalise_step("これくらいになると") == "これくらいになると"
+    assert normalise_step("、にんじんを切る") == "、にんじんを切る"
 
 
 def test_a_tool_spelling_before_kara_is_a_place():

@@ -23,7 +23,8 @@ from pathlib import Path
 from kitchen_planner.analysis.inference import NOT_THINGS, default_heads, infer_noun
 from kitchen_planner.analysis.measures import SUnits, s_units, step_quantity_pattern
 from kitchen_planner.analysis.kana_verbs import homophone_verbs
-from kitchen_planner.analysis.morphology import (is_hiragana_only, reading_fits, reading_spellings, spelled_in_kana,
+from kitchen_planner.analysis.morphology import (compound_verb_spellings, is_hiragana_only, kana_spelling, reading_fits,
+                                                 reading_spellings, spelled_in_kana,
                                                  tokenize, tokenize_word, word_keys)
 from kitchen_planner.analysis.namecache import food_tails, mention_runs
 from kitchen_planner.analysis.phrases import default_phrases
@@ -231,7 +232,7 @@ def _rules() -> _Rules:
                   group_tails=book["group_tails"].patterns(),
                   places_on_food=frozenset(book["places_on_food"].patterns()),
                   sequence_verbs=frozenset(book["sequence_verbs"].patterns()),
-                  not_s_adverbs=frozenset(book["not_s_adverbs"].patterns()),
+                  not_s_adverbs=_with_kana_spellings(book["not_s_adverbs"].patterns()),
                   food_parts=frozenset(book["food_parts"].patterns("part")),
                   not_parts=book["food_parts"].patterns("not_part"),
                   part_regions=frozenset(book["food_parts"].patterns("region")),
@@ -251,7 +252,8 @@ class _Span:
 
 
 def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits,
-                   cookware_readings: dict[str, VocabEntry] | None = None) -> list[_Span]:
+                   cookware_readings: dict[str, VocabEntry] | None = None,
+                   kana_compounds: dict[str, str] | None = None) -> list[_Span]:
     spans: list[_Span] = []
     numbered = text if _DIGIT.search(text) else ""  # what the number patterns search: each needs a digit
 
@@ -335,6 +337,8 @@ def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits,
     spans.extend(_hiragana_ingredient_spans(text, lexicon, free))
     if cookware_readings:
         spans.extend(_kana_cookware_spans(text, cookware_readings, free))
+    if kana_compounds and _KANA_RUN.search(text):
+        spans.extend(_kana_compound_spans(text, kana_compounds, free))
     spans.sort(key=lambda s: s.start)
     return spans
 
@@ -385,6 +389,41 @@ def _kana_cookware_spans(text: str, readings: dict[str, VocabEntry], free) -> li
                 spans.append(_Span(start, end, "ingredient", (code,), "vocab"))
                 break
     return spans
+
+
+def _with_kana_spellings(words) -> frozenset[str]:
+    """``words`` and the hiragana spelling of each that has kanji (再び → ふたたび, 一旦 → いったん): a phrase
+    table's word written in hiragana is the same word (spec section 1)."""
+    return frozenset((*words, *(spelled for word in words if len(spelled := kana_spelling(word)) >= 2)))
+
+
+def _kana_compound_spans(text: str, compounds: dict[str, str], free) -> list[_Span]:
+    """Compound verbs of the V table written in hiragana (まわしいれる, わりいれて, ながしいれ): UniDic splits them
+    into other words (まわし|いれる, わりい|れる), so each is found in the text, longest first, and read as the
+    kanji form it spells (spec section 1: script variants are one word)."""
+    spans = []
+    for spelling in sorted((s for s in compounds if s in text), key=len, reverse=True):
+        start = text.find(spelling)
+        while start >= 0:
+            end = start + len(spelling)
+            if free(start, end) and not any(s.start < end and start < s.end for s in spans):
+                spans.append(_Span(start, end, "verb", via=compounds[spelling]))
+            start = text.find(spelling, end)
+    return spans
+
+
+@functools.lru_cache(maxsize=8)
+def _kana_compounds(vocabulary: Vocabulary) -> dict[str, str]:
+    """Hiragana spelling -> kanji form, for the compound verbs of the V table (回し入れる: まわしいれる and its 連用形
+    まわしいれ -> 回し入れ), where the kanji form UniDic reads as one verb."""
+    found: dict[str, str] = {}
+    for entry in vocabulary.entries(CodeType.V):
+        for form in (entry.word, *entry.variants):
+            spellings = compound_verb_spellings(form)
+            if len(spellings) == 2:
+                found.setdefault(spellings[0][0], spellings[0][1])
+                found.setdefault(spellings[1][0], spellings[1][1])
+    return found
 
 
 @functools.lru_cache(maxsize=8)
@@ -599,6 +638,7 @@ class Extractor:
         self.step_count = max((s.n for s in recipe.steps), default=0)
         self._renyou = _renyou_index(vocabulary)
         self._cookware_readings = _cookware_readings(vocabulary)
+        self._kana_compounds = _kana_compounds(vocabulary)
         # Index the recipe's words by their key sequences and by spelling.
         self._ingredient_by_keys: dict[tuple[str, ...], RecipeWord] = {}
         self._ingredient_by_spelling: dict[str, RecipeWord] = {}
@@ -735,7 +775,8 @@ class Extractor:
 
     def extract(self, sentence: str) -> SentenceCodes:
         text = fold_width(_separate_circled(sentence))
-        spans = _special_spans(text, self.lexicon, self.step_count, self.s_units, self._cookware_readings)
+        spans = _special_spans(text, self.lexicon, self.step_count, self.s_units, self._cookware_readings,
+                               self._kana_compounds)
         morphemes: list[Morpheme] = []
         special: dict[int, _Span] = {}
         position = 0
@@ -743,6 +784,12 @@ class Extractor:
         for span in spans:
             if span.start > position:
                 morphemes.extend(_tokenize_piece(text[position:span.start], position, after_span))
+            if span.kind == "verb":  # a kana compound verb, read as the kanji form it spells
+                following = next((s for s in spans if s.start >= span.end), None)
+                end = following.start if following is not None else len(text)
+                morphemes.extend(_kana_verb_tokens(span, text[span.start:end]))
+                position, after_span = end, False
+                continue
             if span.kind != "aside":
                 special[len(morphemes)] = span
                 morphemes.append(_morpheme(surface=text[span.start:span.end], key=f"<{span.kind}>", lemma="",
@@ -953,6 +1000,10 @@ class Extractor:
             return 0, None
         candidates.sort(key=lambda c: (-c[0], -c[1]))
         size, _, item = candidates[0]
+        if item.kind is ItemKind.CODE and item.via == "vocab" and size > 1 and morpheme.pos1 == "助詞" and \
+                item.entries and item.surface not in (item.entries[0].word, *item.entries[0].variants) and \
+                self._food_mentions(morphemes, keys, surfaces, start + 1)[0] is not None:
+            return 0, None  # ボウルにたまご: に + the listed たまご, not 煮卵 read as にたまご
         after = morphemes[start + size] if start + size < len(morphemes) else None
         if item.kind is ItemKind.CODE and item.codes[0].type in (CodeType.A, CodeType.F) and after is not None and \
                 after.pos1 == "接尾辞" and after.pos2 in ("形容詞的", "形状詞的"):
@@ -1239,7 +1290,28 @@ _PHRASE_SPACE = re.compile("[ \u3000]")
 _PHRASE = re.compile("[^ \u3000]+")  # a phrase of a text written with spaces between phrases
 
 
-def _tokenize_piece(piece: str, offset: int, after_noun: bool) -> list[Morpheme]:
+def _kana_verb_tokens(span: _Span, written: str) -> list[Morpheme]:
+    """The tokens of a kana compound verb and the text after it up to the next span (まわしいれて、…): read with
+    the verb in its kanji form (回し入れて、…), so that its ending (て, よう, ます) is read as the verb's; each token
+    keeps the text's surface and offsets."""
+    stem = written[:span.end - span.start]
+    tokens = tokenize(span.via + written[len(stem):])
+    if not tokens or not tokens[0].surface.startswith(span.via) or tokens[0].pos1 != "動詞":
+        return [_as_written(tokenize_word(span.via)[0], stem, span.start)]
+    shift = len(stem) - len(span.via)  # the kana spelling is longer than the kanji form (まわし: 回し)
+    verb_end = len(tokens[0].surface) + shift
+    result = [_as_written(tokens[0], written[:verb_end], span.start)]
+    result.extend(dataclasses.replace(token, start=token.start + shift + span.start,
+                                      end=token.end + shift + span.start) for token in tokens[1:])
+    return result
+
+
+def _as_written(token: Morpheme, surface: str, start: int) -> Morpheme:
+    """``token`` (UniDic's reading of a kanji spelling) as the text wrote it: its surface and offsets."""
+    return dataclasses.replace(token, surface=surface, start=start, end=start + len(surface))
+
+
+def _tokenize_piece(piece: str, offset: int, after_noun: bool, context: str = "") -> list[Morpheme]:
     """Tokenise the text between special spans.  After a noun-like span (a reference, a group, a
     number, an ingredient) the piece is read behind a neutral noun, so that はいちょう切り is
     は + いちょう切り and not はい + ...
@@ -1250,7 +1322,7 @@ def _tokenize_piece(piece: str, offset: int, after_noun: bool) -> list[Morpheme]
     if after_noun and piece.startswith(_ABOUT) and len(piece) > len(_ABOUT):
         # 3分程よく炒める: 程 after a number is "about" (ほど), then the adverb よく, not 程よく (moderately)
         return list(tokenize(_ABOUT, offset)) + _tokenize_piece(piece[len(_ABOUT):], offset + len(_ABOUT), False)
-    morphemes = _tokenize_in_context(piece, offset, after_noun)
+    morphemes = _tokenize_in_context(piece, offset, context or (_NOUN_CONTEXT if after_noun else ""))
     if not _PHRASE_SPACE.search(piece):
         return morphemes
     for phrase in _PHRASE.finditer(piece):
@@ -1274,11 +1346,12 @@ def _leans_on_word_before(morpheme: Morpheme, before: Morpheme | None) -> bool:
         before is not None and before.surface in ("て", "で") and before.pos1 == "助詞"
 
 
-def _tokenize_in_context(piece: str, offset: int, after_noun: bool) -> list[Morpheme]:
-    """The piece's tokens, read behind a neutral noun after a noun-like span (:func:`_tokenize_piece`)."""
-    if after_noun:
-        primed = tokenize(_NOUN_CONTEXT + piece, offset - len(_NOUN_CONTEXT))
-        if primed and primed[0].surface == _NOUN_CONTEXT:
+def _tokenize_in_context(piece: str, offset: int, context: str) -> list[Morpheme]:
+    """The piece's tokens, read behind ``context``: a neutral noun after a noun-like span, the kanji form of a
+    kana compound verb after one (まわしいれ|て: the て of 回し入れて), or nothing (:func:`_tokenize_piece`)."""
+    if context:
+        primed = tokenize(context + piece, offset - len(context))
+        if primed and primed[0].surface == context:
             return list(primed[1:])
     return list(tokenize(piece, offset))
 

@@ -156,18 +156,23 @@ MIN_KANA_SPELLING = 2
 
 
 _GODAN_CONTINUATIVE = dict(zip("くぐすつぬぶむるう", "きぎしちにびみりい"))
+_COMPOUND_VERB = re.compile("^[\u3400-\u9fff]+[\u3041-\u3096]+[\u3400-\u9fff]+[\u3041-\u3096]+$")  # 回し入れる
 
 
 def _verb_phrase_spellings(form: str) -> tuple[str, ...]:
     """Kana spellings of a verb form that UniDic splits when written in kana: a verbal noun with する (加熱する:
-    かね|つ|する) and a phrase with a noun and a particle (火を止める: ひ|を|とめる, ひ read as 碑), in dictionary
-    form and 連用形 (かねつし, ひをとめ).  Other kana verbs are left to their lemma."""
+    かね|つ|する), a phrase with a noun and a particle (火を止める: ひ|を|とめる, ひ read as 碑) and a compound verb
+    (回し入れる: まわし|いれる), in dictionary form and 連用形 (かねつし, ひをとめ, まわしいれ).  Other kana verbs are
+    left to their lemma."""
     if not has_kanji(form):
         return ()
     tokens = tokenize_word(form)
-    if len(tokens) < 2 and not form.endswith("する"):
+    # a compound verb (回し入れる, 割り入れる): UniDic reads its kana spelling as two verbs or worse (まわし|いれる,
+    # わりい|れる), so it is matched on the joined kana
+    compound = len(tokens) == 1 and tokens[0].pos1 == "動詞" and bool(_COMPOUND_VERB.match(form))
+    if len(tokens) < 2 and not form.endswith("する") and not compound:
         return ()
-    if not form.endswith("する") and not any(m.pos1 == "助詞" for m in tokens):
+    if not form.endswith("する") and not any(m.pos1 == "助詞" for m in tokens) and not compound:
         return ()
     spelling = kana_spelling(form)
     if not spelling or tokens[-1].pos1 != "動詞":
@@ -180,6 +185,26 @@ def _verb_phrase_spellings(form: str) -> tuple[str, ...]:
     if last.conj_type.startswith("五段") and spelling[-1] in _GODAN_CONTINUATIVE:
         return spelling, spelling[:-1] + _GODAN_CONTINUATIVE[spelling[-1]]
     return (spelling,)
+
+
+def compound_verb_spellings(form: str) -> tuple[tuple[str, str], ...]:
+    """For a compound verb written with kanji (回し入れる) that UniDic reads as one verb: (kana spelling, kanji
+    form) of its dictionary form and of its 連用形 ((まわしいれる, 回し入れる), (まわしいれ, 回し入れ)); () otherwise."""
+    if not _COMPOUND_VERB.match(form):
+        return ()
+    tokens = tokenize_word(form)
+    if len(tokens) != 1 or tokens[0].pos1 != "動詞":
+        return ()
+    spellings = _verb_phrase_spellings(form)
+    if len(spellings) != 2:
+        return ()
+    stem = form[:-1] + spellings[1][-1] if spellings[1][-1] != spellings[0][-1] else form[:-1]
+    if tokens[0].conj_type.startswith(("上一段", "下一段")):
+        stem = form[:-1]
+    stem_tokens = tokenize_word(stem)
+    if len(stem_tokens) != 1 or stem_tokens[0].pos1 != "動詞":
+        return ()
+    return (spellings[0], form), (spellings[1], stem)
 
 
 def reading_spellings(entry) -> tuple[str, ...]:

@@ -28,6 +28,8 @@ from dataclasses import dataclass, field
 from kitchen_planner.types import Item, ItemKind, SentenceCodes, Code, CodeType, Exclusion, Role, Task, VocabEntry
 from kitchen_planner.analysis.phrases import CLOSING_MARKS, TABLE_MEANINGS, PhraseTable, default_phrases
 from kitchen_planner.analysis.vocabulary import Vocabulary
+from kitchen_planner.analysis.morphology import kana_spelling
+from kitchen_planner.analysis.textnorm import katakana_to_hiragana
 
 FOOD = (CodeType.A, CodeType.F)
 _CARRIED = (CodeType.E, CodeType.U, CodeType.T, CodeType.C)
@@ -749,6 +751,7 @@ class Sequencer:
             return any(self._is_duration(c) for c in codes)
         if name == "object":
             words = set(argument.split("|"))
+            spelled = _in_any_script(argument)  # a noun written in hiragana names the same object (へた, たね)
             # the を-object, or, in a clause with none, a topic (泡はすくい取る: は or も marks the object)
             marks = ("を",) if any(i.particle == "を" or i.kind is ItemKind.PARTICLE and i.surface == "を"
                                   for i in clause) else ("を", "は", "も")
@@ -757,7 +760,7 @@ class Sequencer:
                 marked = i.particle in marks or (nxt is not None and nxt.kind is ItemKind.PARTICLE and
                                                  nxt.surface in marks)
                 if marked and (i.surface in words or any(c.word in words for c in i.codes) or
-                               _names_part_with_its_food(i.surface, words)):
+                               i.noun_like and i.surface in spelled or _names_part_with_its_food(i.surface, words)):
                     return True
             return False
         if name == "object-type":
@@ -1144,6 +1147,18 @@ def _merge_restatements(drafts: list[_Draft]) -> list[_Draft]:
             continue
         merged.append(draft)
     return merged
+
+
+@functools.lru_cache(maxsize=1024)
+def _in_any_script(argument: str) -> frozenset[str]:
+    """The words of a row condition (ヘタ|芯|種) with their hiragana spellings (へた, しん, たね): a recipe written in
+    hiragana names the same object (spec section 1: script variants are one word)."""
+    words = set(argument.split("|"))
+    for word in tuple(words):
+        spelled = kana_spelling(word) or katakana_to_hiragana(word)
+        if len(spelled) >= 2:
+            words.add(spelled)
+    return frozenset(words)
 
 
 def _ending(items: list[Item], index: int) -> tuple[str, int]:

@@ -45,7 +45,8 @@ def normalise_step(text: str) -> str:
     text = drop_furigana(text)
     text = fold_old_kanji(text)
     text = fold_historical_kana(text)
-    return digits_in_quantities(text)
+    text = digits_in_quantities(text)
+    return kanji_for_kana_ni(text)
 
 
 # --------------------------------------------------------------------------
@@ -208,6 +209,46 @@ def _voiced(kana: str) -> str:
     """The voiced kana of ``kana`` (く → ぐ), or ``kana`` itself when it has none."""
     voiced = chr(ord(kana) + 1)
     return voiced if unicodedata.normalize("NFD", voiced) != voiced else kana
+
+
+# --------------------------------------------------------------------------
+# 煮 written in kana
+
+#: Where a clause or an adverbial of time ends, so that a に after it cannot be a particle: the start, a comma,
+#: a space, ほど/くらい (about), a duration's unit (2分にる, 30秒ほどにたら, 、にたったら).
+_BEFORE_CLAUSE_NI = re.compile("(?:^|(?<=[、，,。 \u3000])|(?<=ほど)|(?<=くらい)|(?<=ぐらい)|(?<=程)|(?<=\\d分)|(?<=\\d秒)"
+                               "|(?<=時間)|(?<=ふん)|(?<=ぷん)|(?<=びょう))に(?=[\u3041-\u3096])")
+
+
+_AFTER_PARTICLE_NI = ("な", "す", "し", "さ", "せ")
+
+
+def kanji_for_kana_ni(text: str) -> str:
+    """煮 of 煮る, 煮立つ, 煮込む written in kana at the start of a clause (、にたったら, 2分にる, 10ぷんほどにます),
+    where UniDic may read the に as a particle: written 煮 where UniDic then reads a verb of 煮 starting there,
+    followed by its ending (not 10分にする: 煮|する is no verb form)."""
+    if "に" not in text:
+        return text
+    found = [m.start() for m in _BEFORE_CLAUSE_NI.finditer(text)]
+    if not found:
+        return text
+    tokens = tokenize(text)
+    for position in found:
+        if text.startswith(_AFTER_PARTICLE_NI, position + 1):
+            continue  # これくらいになる, 10分にする: the particle に before なる/する
+        written = _token_at(tokens, position)
+        if written is None or written.start != position or \
+                written.pos1 not in ("助詞", "助動詞") and not written.lemma.startswith("煮"):
+            continue  # (read as 煮る here, it is written 煮 too: the extractor reads the text after a number alone)
+        candidate = text[:position] + "煮" + text[position + 1:]
+        respelled = tokenize(candidate)
+        verb = _token_at(respelled, position)
+        if verb is None or verb.start != position or verb.pos1 != "動詞" or not verb.lemma.startswith("煮"):
+            continue
+        after = _token_at(respelled, verb.end)
+        if verb.end - verb.start >= 2 or after is not None and (after.pos1 == "助動詞" or after.surface in ("て", "で")):
+            text, tokens = candidate, respelled  # 煮る, 煮立っ|たら, 煮|ます; not 煮|する (10分にする)
+    return text
 
 
 # --------------------------------------------------------------------------
