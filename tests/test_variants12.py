@@ -71,6 +71,12 @@ SAME_AS_PLAIN = [
     ("ふたたびたまねぎをいためる。", "再び玉ねぎを炒める。"),
     # a particle before a listed ingredient is not the start of another word's reading (に|たまご, not 煮卵)
     ("ボウルにたまごをいれる。", "ボウルに卵を入れる。"),
+    # an adverb written inside a multi-word operation (火を弱める): the operation, the adverb its S
+    ("火をぐっと弱めて、玉ねぎを炒める。", "ぐっと火を弱めて、玉ねぎを炒める。"),
+    # a sound word closed by っと that UniDic splits off as the particle と
+    ("ぶたにくを ぎゅっぎゅっと にぎる。", "豚肉をぎゅっぎゅっと握る。"),
+    # the quoted name of an appliance's key is no verb (「まぜる」キー)
+    ("「まぜる」キーを押して5分加熱する。", "5分加熱する。"),
     # rule 15: ふたを閉める is 蓋をする in the same sense
     ("鍋のふたを閉めて5分煮る。", "鍋に蓋をして5分煮る。"),
 ]
@@ -145,3 +151,9 @@ def test_a_duration_before_mae_ni_is_a_point_in_time():
 ])
 def test_modern_tsu_stays(text):
     assert fold_historical_kana(text) == text
+
+
+def test_compounds_of_their_own_meaning_give_no_task():
+    # 切り替える (switch a mode) and 取り付ける (fit a part) are words of their own, not cut or transfer (rule 15)
+    assert _operations("バターが溶けたら保温に切り替える。") == ["dissolve"]
+    assert _operations("パドルを本体に取り付け、バターを入れる。") == ["add"]

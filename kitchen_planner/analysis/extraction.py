@@ -184,6 +184,7 @@ def _separate_circled(text: str) -> str:
 
 
 _ASIDE = re.compile(r"\(([^()]*)\)")
+_QUOTED = re.compile(r"「[^「」]{1,15}」")
 _LENTICULAR = re.compile(r"【([^】]+)】")
 _QUANTITY = step_quantity_pattern()
 #: Amounts that are no duration though they hold 分 (spec 3a rule 7: quantities and sizes are not S): a fraction
@@ -276,6 +277,10 @@ def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits,
             return _Span(match.start(), end, "group", codes, "group")
         return _Span(match.start(), match.end(), "aside")
 
+    if "「" in text:
+        for match in _QUOTED.finditer(text):  # 「まぜる」キー: the name of a control, no code
+            if text.startswith(_control_names(), match.end()):
+                spans.append(_Span(match.start(), match.end(), "aside"))
     for match in _ASIDE.finditer(text):
         inner = match.group(1).strip()
         spans.append(bracketed(match, inner, inner.isdigit()))
@@ -534,6 +539,12 @@ def _except_patterns() -> tuple[re.Pattern, ...]:
     """Per word of not_objects.tsv (except), the pattern of 〜の<member><word> after a group mark, compiled once."""
     return tuple(re.compile(r"の([^、。\s]{1,12}?)" + re.escape(word))
                  for word in default_phrases()["not_objects"].patterns("except"))
+
+
+@functools.lru_cache(maxsize=1)
+def _control_names() -> tuple[str, ...]:
+    """Words after a quoted name that make it an appliance control's name (vocab/phrases/control_names.tsv)."""
+    return tuple(default_phrases()["control_names"].patterns())
 
 
 @functools.lru_cache(maxsize=1)
@@ -929,6 +940,10 @@ class Extractor:
             if item is not None:
                 candidates.append((length, 2, item))
                 break
+        if not any(c[2].kind is ItemKind.OPERATION for c in candidates):
+            gapped = self._phrase_around_adverb(morphemes, keys, surfaces, start)
+            if gapped is not None:
+                candidates.append((gapped.last - start, 2, gapped))
         if partial is not None:
             size, word = partial
             candidates.append((size, 1, self._food_item(word, morphemes, start, size, "ingredient")))
@@ -1105,6 +1120,29 @@ class Extractor:
                 return rows
         return ()
 
+    def _phrase_around_adverb(self, morphemes, keys, surfaces, start) -> Item | None:
+        """A multi-word operation of the V table with an adverb written inside it (火をやや弱める, 火を少し強める: 火を
+        弱める with やや): the operation over the whole run, the adverb its S code (spec 3a rule 7), or None."""
+        adverb = start + 2
+        if adverb + 1 >= len(morphemes) or morphemes[start].pos1 != "名詞" or \
+                morphemes[start + 1].pos1 != "助詞" or morphemes[adverb].pos1 != "副詞":
+            return None
+        modifier = self._adverb_item(morphemes, adverb)  # (ぐっ + と is one adverb)
+        after = modifier.last if modifier is not None else adverb + 1
+        without = [*keys[:adverb], *keys[after:]], [*surfaces[:adverb], *surfaces[after:]]
+        for length, entries in self.vocabulary.matches_at(*without, start):
+            verbs = tuple(e for e in entries if e.type == CodeType.V)
+            if length < 3 or not verbs:
+                continue
+            last = start + length + after - adverb
+            codes = self._embedded_codes(morphemes, start, last - start)  # ラップをふんわりかける: U:ラップ, S:ふんわり
+            if modifier is not None and not any(c.start == modifier.codes[0].start for c in codes):
+                codes = tuple(sorted((*codes, *modifier.codes), key=lambda c: c.start))
+            return _item(kind=ItemKind.OPERATION, first=start, last=last,
+                         surface="".join(m.surface for m in morphemes[start:last]), entries=verbs, via="vocab",
+                         codes=codes, conj_form=morphemes[last - 1].conj_form)
+        return None
+
     def _adverb_item(self, morphemes, start) -> Item | None:
         """An inferred S code for an adverb no table lists (id -1); ぎゅっ + と is one word, and so are a sound word
         said twice (ざっくざっく) and one drawn out by marks UniDic splits off (じゅわ + 〜 + っ + と)."""
@@ -1117,6 +1155,8 @@ class Extractor:
         if morphemes[end - 1].surface.endswith(("っ", "ッ", "ー")) and end < len(morphemes) and \
                 morphemes[end].surface == "と":
             end += 1
+        elif end < len(morphemes) and morphemes[end].surface in ("っと", "ッと") and morphemes[end].pos1 == "助詞":
+            end += 1  # ぎゅっぎゅ|っと: UniDic reads the sound word's closing っと as the particle と
         size = end - start
         surface = "".join(m.surface for m in morphemes[start:start + size])
         if morpheme.surface in _rules().not_s_adverbs or surface in _rules().not_s_adverbs:

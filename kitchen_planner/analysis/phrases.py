@@ -59,6 +59,7 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
     "respellings": (),  # the meaning is the spelling to write instead (see RESPELLING_TABLES)
     "making_words": ("making", "own"),
     "own_compounds": ("word",),
+    "control_names": ("control",),
     "aspect_tails": ("aspect",),
     "not_objects": ("along", "except", "purpose", "measure", "absent", "unused"),
     "group_mark_neighbours": ("neighbour",),
