@@ -16,7 +16,7 @@ from kitchen_planner.analysis.morphology import without_okurigana
 from kitchen_planner.analysis.pipeline import analyze_text
 from kitchen_planner.analysis.variants import fold_historical_kana, normalise_step
 
-INGREDIENTS = "豚肉 200g\n玉ねぎ 1個\n卵 2個\n塩 少々\nサラダ油 大さじ1\nさとう 大さじ2\nバター 20g\nだいこん 1/4本\n"
+INGREDIENTS = "豚肉 200g\n玉ねぎ 1個\n卵 2個\n塩 少々\nサラダ油 大さじ1\nさとう 大さじ2\nバター 20g\nだいこん 1/4本\n酒 大さじ1\n"
 
 
 def _tasks(step: str) -> list[tuple[str, tuple[tuple[str, str], ...]]]:
@@ -73,6 +73,12 @@ SAME_AS_PLAIN = [
     ("ボウルにたまごをいれる。", "ボウルに卵を入れる。"),
     # an adverb written inside a multi-word operation (火を弱める): the operation, the adverb its S
     ("火をぐっと弱めて、玉ねぎを炒める。", "ぐっと火を弱めて、玉ねぎを炒める。"),
+    # the idiom 水気を切る in hiragana, in its て-form, with an adverb inside (みず|け|を|よく|きっ|て)
+    ("たまねぎはみずけをよくきって、ボウルにいれる。", "玉ねぎは水気をよく切って、ボウルに入れる。"),
+    # a reading that would swallow the particle after a word (みずに: 水 + に, not 水煮)
+    ("たまねぎをみずにさらす。", "玉ねぎを水にさらす。"),
+    # a listed ingredient written in hiragana is the listed one (さけ: the 酒 of the list, not 鮭)
+    ("ぶたにくにさけをふる。", "豚肉に酒をふる。"),
     # a sound word closed by っと that UniDic splits off as the particle と
     ("ぶたにくを ぎゅっぎゅっと にぎる。", "豚肉をぎゅっぎゅっと握る。"),
     # the quoted name of an appliance's key is no verb (「まぜる」キー)

@@ -657,6 +657,10 @@ class Extractor:
         for word in self.lexicon.words:
             self._ingredient_by_keys.setdefault(word.keys, word)
             self._ingredient_by_spelling.setdefault(surface_key(word.name), word)
+        for word in self.lexicon.words:  # 酒 written さけ: the listed 酒, not 鮭 (spec section 1: one word)
+            spelled = kana_spelling(word.name)
+            if len(spelled) >= 2 and is_hiragana_only(spelled):
+                self._ingredient_by_spelling.setdefault(spelled, word)
             for entry in vocabulary.lookup_word(word.name):
                 if entry.type in (CodeType.A, CodeType.F):
                     self._ingredient_by_entry.setdefault((entry.type, entry.id), word)
@@ -937,6 +941,8 @@ class Extractor:
                     not spelled_in_kana(entries, [m.surface for m in morphemes[start:start + length]]):
                 continue  # (a kana spelling UniDic split into function words, ちゅう|び: the word; morphology.py)
             item = self._vocab_item(entries, morphemes, start, length)
+            if item is not None and self._reading_swallows_particle(item, morphemes, start, length):
+                continue  # みずにさらす: 水 + に, not 水煮 read as みずに (the word ends before the particle)
             if item is not None:
                 candidates.append((length, 2, item))
                 break
@@ -1019,6 +1025,7 @@ class Extractor:
                 item.entries and item.surface not in (item.entries[0].word, *item.entries[0].variants) and \
                 self._food_mentions(morphemes, keys, surfaces, start + 1)[0] is not None:
             return 0, None  # ボウルにたまご: に + the listed たまご, not 煮卵 read as にたまご
+
         after = morphemes[start + size] if start + size < len(morphemes) else None
         if item.kind is ItemKind.CODE and item.codes[0].type in (CodeType.A, CodeType.F) and after is not None and \
                 after.pos1 == "接尾辞" and after.pos2 in ("形容詞的", "形状詞的"):
@@ -1120,12 +1127,24 @@ class Extractor:
                 return rows
         return ()
 
+    def _reading_swallows_particle(self, item: Item, morphemes, start: int, size: int) -> bool:
+        """Whether a code matched only by a kana reading ends in a particle while the tokens before it are a word
+        of their own (みず|に: 水 and に, not 水煮): the reading is a coincidence of spelling."""
+        if item.kind is not ItemKind.CODE or size < 2 or morphemes[start + size - 1].pos1 != "助詞" or \
+                not item.entries or item.surface in (item.entries[0].word, *item.entries[0].variants):
+            return False
+        return any(length == size - 1 for length, _ in self._matches_at(morphemes, start))
+
     def _phrase_around_adverb(self, morphemes, keys, surfaces, start) -> Item | None:
         """A multi-word operation of the V table with an adverb written inside it (火をやや弱める, 火を少し強める: 火を
         弱める with やや): the operation over the whole run, the adverb its S code (spec 3a rule 7), or None."""
-        adverb = start + 2
-        if adverb + 1 >= len(morphemes) or morphemes[start].pos1 != "名詞" or \
-                morphemes[start + 1].pos1 != "助詞" or morphemes[adverb].pos1 != "副詞":
+        if morphemes[start].pos1 in ("助詞", "助動詞", "補助記号", "副詞"):
+            return None
+        # the object's tokens (one noun, or the kana UniDic splits: み|ず|け), its particle, then the adverb
+        adverb = next((k for k in range(start + 2, min(start + 5, len(morphemes)))
+                       if morphemes[k].pos1 == "副詞" and morphemes[k - 1].pos1 == "助詞"), None)
+        if adverb is None or adverb + 1 >= len(morphemes) or \
+                any(m.pos1 in ("助詞", "補助記号") for m in morphemes[start:adverb - 1]):
             return None
         modifier = self._adverb_item(morphemes, adverb)  # (ぐっ + と is one adverb)
         after = modifier.last if modifier is not None else adverb + 1

@@ -156,6 +156,8 @@ MIN_KANA_SPELLING = 2
 
 
 _GODAN_CONTINUATIVE = dict(zip("くぐすつぬぶむるう", "きぎしちにびみりい"))
+#: The stem of a godan verb's て/た form (音便): 切る → 切っ(て), 揉む → 揉ん(で), 焼く → 焼い(て).
+_GODAN_EUPHONIC = dict(zip("るつうむぶぬくぐ", "っっっんんんいい"))
 _COMPOUND_VERB = re.compile("^[\u3400-\u9fff]+[\u3041-\u3096]+[\u3400-\u9fff]+[\u3041-\u3096]+$")  # 回し入れる
 
 
@@ -183,7 +185,9 @@ def _verb_phrase_spellings(form: str) -> tuple[str, ...]:
     if last.conj_type.startswith(("上一段", "下一段")) and spelling.endswith("る"):
         return spelling, spelling[:-1]
     if last.conj_type.startswith("五段") and spelling[-1] in _GODAN_CONTINUATIVE:
-        return spelling, spelling[:-1] + _GODAN_CONTINUATIVE[spelling[-1]]
+        euphonic = spelling[:-1] + _GODAN_EUPHONIC[spelling[-1]] if spelling[-1] in _GODAN_EUPHONIC else ""
+        forms = (spelling, spelling[:-1] + _GODAN_CONTINUATIVE[spelling[-1]])
+        return forms + (euphonic,) if euphonic and not compound else forms  # みずけをきっ|て: the te-form's stem
     return (spelling,)
 
 
