@@ -23,7 +23,9 @@ from pathlib import Path
 from kitchen_planner.analysis.inference import NOT_THINGS, default_heads, infer_noun
 from kitchen_planner.analysis.measures import SUnits, s_units, step_quantity_pattern
 from kitchen_planner.analysis.kana_verbs import homophone_verbs
-from kitchen_planner.analysis.morphology import reading_fits, spelled_in_kana, tokenize, tokenize_word, word_keys
+from kitchen_planner.analysis.morphology import (compound_verb_spellings, is_hiragana_only, kana_spelling, reading_fits,
+                                                 reading_spellings, spelled_in_kana,
+                                                 tokenize, tokenize_word, word_keys)
 from kitchen_planner.analysis.namecache import food_tails, mention_runs
 from kitchen_planner.analysis.phrases import default_phrases
 from kitchen_planner.analysis.reader import LEADING_MARKS
@@ -142,7 +144,31 @@ def build_lexicon(recipe: Recipe, vocabulary: Vocabulary) -> Lexicon:
                                 index=index, groups=ingredient.groups))
         for group in ingredient.groups:
             groups.setdefault(fold_width(group), []).append(index)
+    for label, indexes in _packet_labels(recipe).items():
+        if len(indexes) == 1 and label not in groups and indexes[0] < len(words):
+            groups[label] = indexes  # 白袋 for しょうが・にんにくペースト（白袋）: a group of one (spec section 2)
     return Lexicon(words=tuple(words), groups=tuple((k, tuple(v)) for k, v in groups.items()))
+
+
+#: A packet label in an ingredient's brackets (meal kits: 回鍋肉のたれ（赤袋）, ブロッコリー（冷凍・緑袋）): a word ending
+#: in 袋 or パック, a number or circled number after it allowed (具材パック①, folded to 具材パック1).
+_PACKET_LABEL = re.compile(r"^[^\s()（）]{1,6}(?:袋|パック)\d?$")
+_BRACKETED = re.compile(r"[(（]([^()（）]+)[)）]")
+
+
+def _packet_labels(recipe: Recipe) -> dict[str, list[int]]:
+    """Packet labels of the ingredient list, each with the indexes (among the named ingredients) that carry it."""
+    labels: dict[str, list[int]] = {}
+    index = 0
+    for ingredient in recipe.ingredients:
+        if not clean_ingredient_name(ingredient.name):
+            continue
+        for inner in _BRACKETED.findall(fold_width(ingredient.name)):
+            for part in re.split(r"[・、,/]", inner):
+                if _PACKET_LABEL.match(part.strip()):
+                    labels.setdefault(part.strip(), []).append(index)
+        index += 1
+    return labels
 
 
 # ---------------------------------------------------------------------------
@@ -158,12 +184,18 @@ def _separate_circled(text: str) -> str:
 
 
 _ASIDE = re.compile(r"\(([^()]*)\)")
+_QUOTED = re.compile(r"「[^「」]{1,15}」")
 _LENTICULAR = re.compile(r"【([^】]+)】")
 _QUANTITY = step_quantity_pattern()
+#: Amounts that are no duration though they hold 分 (spec 3a rule 7: quantities and sizes are not S): a fraction
+#: (3分の1, 三分の一: a third of it) and an old length (1寸5分, 2寸角: 寸 and its tenth 分, old cookbooks' cut sizes).
+_FRACTION_OR_LENGTH = re.compile(r"(?<![\d.])\d+\s*分\s*の\s*(?:\d+|[一二三四五六七八九十]+)|(?<![\d.])\d+寸(?:\d+分)?")
 _DIGIT = re.compile(r"\d")  # the S-number, quantity and step-reference patterns all need one (\d, as they write it)
 _GODAN_FROM_RENYOU = {"い": "う", "き": "く", "ぎ": "ぐ", "し": "す", "ち": "つ", "に": "ぬ", "び": "ぶ", "み": "む", "り": "る"}
 _RENYOU_ENDINGS = set(_GODAN_FROM_RENYOU) | set("えけげせてねべめれぜでじ")
 _HALF = "半"
+#: After a duration, these make it a point in time (1時間前に冷蔵庫から出す: an hour before), no S code (rule 7).
+_BEFOREHAND = ("前に", "まえに", "前から", "まえから")
 _DRAWN_OUT = ("〜", "～", "~", "ー", "っ", "ッ")  # marks that draw out a sound word (じゅわ〜っと), split off by UniDic
 # A step reference's parts: its label (手順2), a number no other number, date or word runs into, and the particle
 # after it (2の鍋, 1〜3を).
@@ -201,7 +233,7 @@ def _rules() -> _Rules:
                   group_tails=book["group_tails"].patterns(),
                   places_on_food=frozenset(book["places_on_food"].patterns()),
                   sequence_verbs=frozenset(book["sequence_verbs"].patterns()),
-                  not_s_adverbs=frozenset(book["not_s_adverbs"].patterns()),
+                  not_s_adverbs=_with_kana_spellings(book["not_s_adverbs"].patterns()),
                   food_parts=frozenset(book["food_parts"].patterns("part")),
                   not_parts=book["food_parts"].patterns("not_part"),
                   part_regions=frozenset(book["food_parts"].patterns("region")),
@@ -220,7 +252,9 @@ class _Span:
     via: str = ""
 
 
-def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits) -> list[_Span]:
+def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits,
+                   cookware_readings: dict[str, VocabEntry] | None = None,
+                   kana_compounds: dict[str, str] | None = None) -> list[_Span]:
     spans: list[_Span] = []
     numbered = text if _DIGIT.search(text) else ""  # what the number patterns search: each needs a digit
 
@@ -233,14 +267,20 @@ def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits) 
             ref = int(inner)
             return _Span(match.start(), match.end(), "ref",
                          (_code(CodeType.F, -1, f"@{ref}", match.group(0), ref=ref, start=match.start()),), "reference")
-        if lexicon.group(inner) is not None:
-            members, end = _left_out_of_group(text, match.end(), lexicon.group(inner))
+        members = lexicon.group(inner)
+        if members is not None and not (len(members) == 1 and text[:match.start()].endswith(members[0].name)):
+            # (a group of one right after its member's name, グラニュー糖（黄袋）, is the list's label repeated)
+            members, end = _left_out_of_group(text, match.end(), members)
             members, end = _named_members(text, end, members)
             end = _after_group_tail(text, end)
             codes = tuple(_code(w.code_type, w.vocab_id, w.name, match.group(0), start=match.start()) for w in members)
             return _Span(match.start(), end, "group", codes, "group")
         return _Span(match.start(), match.end(), "aside")
 
+    if "「" in text:
+        for match in _QUOTED.finditer(text):  # 「まぜる」キー: the name of a control, no code
+            if text.startswith(_control_names(), match.end()):
+                spans.append(_Span(match.start(), match.end(), "aside"))
     for match in _ASIDE.finditer(text):
         inner = match.group(1).strip()
         spans.append(bracketed(match, inner, inner.isdigit()))
@@ -249,6 +289,8 @@ def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits) 
             continue
         inner = fold_width(match.group(1).strip())  # 【3】の豚肉: a step reference in lenticular brackets
         spans.append(bracketed(match, inner, inner.isdigit() and 1 <= int(inner) <= max(step_count, 1)))
+    for match in _FRACTION_OR_LENGTH.finditer(numbered):
+        spans.append(_Span(match.start(), match.end(), "quantity"))
     for match in units.compound_duration_pattern.finditer(numbered):  # 1分30秒: one duration, not 30秒 alone
         parts = units.compound_duration(match.group(0))
         if parts and free(match.start(), match.end()) and not _rules().quantity_before.search(text[:match.start()]):
@@ -264,6 +306,9 @@ def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits) 
         end = match.end()
         if text.startswith(_HALF, end) and units.seconds(unit) is not None:
             word, end = word + _HALF, end + len(_HALF)  # 1分半: a duration and a half
+        if units.seconds(unit) is not None and text.startswith(_BEFOREHAND, end + (text[end:end + 1] in " \u3000")):
+            spans.append(_Span(match.start(), end, "quantity"))  # 1時間前に出す: a point in time, not how long
+            continue
         spans.append(_Span(match.start(), end, "number",
                            (_code(CodeType.S, -1, word, text[match.start():end], role=Role.MODIFIER,
                                  start=match.start()),), "number"))
@@ -295,6 +340,10 @@ def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits) 
                            "reference"))
     spans.extend(_group_spans(text, lexicon, free))
     spans.extend(_hiragana_ingredient_spans(text, lexicon, free))
+    if cookware_readings:
+        spans.extend(_kana_cookware_spans(text, cookware_readings, free))
+    if kana_compounds and _KANA_RUN.search(text):
+        spans.extend(_kana_compound_spans(text, kana_compounds, free))
     spans.sort(key=lambda s: s.start)
     return spans
 
@@ -319,6 +368,82 @@ def _hiragana_ingredient_spans(text: str, lexicon: Lexicon, free) -> list[_Span]
                 spans.append(_Span(start, end, "ingredient", (code,), "ingredient"))
             start = text.find(word.name, end)
     return spans
+
+
+#: A kana word begins a phrase after these (or at the sentence's start): a space, a comma, a bracket.
+_PHRASE_OPENERS = " \u3000、，,。（(「『【・"
+_KANA_RUN = re.compile(r"[\u3041-\u309fー]{3,}")
+
+
+def _kana_cookware_spans(text: str, readings: dict[str, VocabEntry], free) -> list[_Span]:
+    """Cookware and tools written in hiragana at the start of a phrase, by their reading (spec section 1:
+    天板/てんぱん, お皿/おさら are one word), where UniDic splits the kana otherwise (て|ん|ぱん, お|さらに):
+    the longest reading the phrase begins with, followed by a particle, a comma or the phrase's end."""
+    spans = []
+    longest = max(map(len, readings))
+    for run in _KANA_RUN.finditer(text):
+        start = run.start()
+        if start and text[start - 1] not in _PHRASE_OPENERS:
+            continue  # after a kanji or katakana: okurigana or the tail of another word
+        for size in range(min(longest, len(run.group(0))), 2, -1):
+            entry = readings.get(text[start:start + size])
+            end = start + size
+            after = text[end] if end < len(text) else ""
+            if entry is not None and (after in _PARTICLE_AFTER or after in " \u3000。") and free(start, end):
+                code = _code(entry.type, entry.id, entry.word, text[start:end], start=start)
+                spans.append(_Span(start, end, "ingredient", (code,), "vocab"))
+                break
+    return spans
+
+
+def _with_kana_spellings(words) -> frozenset[str]:
+    """``words`` and the hiragana spelling of each that has kanji (再び → ふたたび, 一旦 → いったん): a phrase
+    table's word written in hiragana is the same word (spec section 1)."""
+    return frozenset((*words, *(spelled for word in words if len(spelled := kana_spelling(word)) >= 2)))
+
+
+def _kana_compound_spans(text: str, compounds: dict[str, str], free) -> list[_Span]:
+    """Compound verbs of the V table written in hiragana (まわしいれる, わりいれて, ながしいれ): UniDic splits them
+    into other words (まわし|いれる, わりい|れる), so each is found in the text, longest first, and read as the
+    kanji form it spells (spec section 1: script variants are one word)."""
+    spans = []
+    for spelling in sorted((s for s in compounds if s in text), key=len, reverse=True):
+        start = text.find(spelling)
+        while start >= 0:
+            end = start + len(spelling)
+            if free(start, end) and not any(s.start < end and start < s.end for s in spans):
+                spans.append(_Span(start, end, "verb", via=compounds[spelling]))
+            start = text.find(spelling, end)
+    return spans
+
+
+@functools.lru_cache(maxsize=8)
+def _kana_compounds(vocabulary: Vocabulary) -> dict[str, str]:
+    """Hiragana spelling -> kanji form, for the compound verbs of the V table (回し入れる: まわしいれる and its 連用形
+    まわしいれ -> 回し入れ), where the kanji form UniDic reads as one verb."""
+    found: dict[str, str] = {}
+    for entry in vocabulary.entries(CodeType.V):
+        for form in (entry.word, *entry.variants):
+            spellings = compound_verb_spellings(form)
+            if len(spellings) == 2:
+                found.setdefault(spellings[0][0], spellings[0][1])
+                found.setdefault(spellings[1][0], spellings[1][1])
+    return found
+
+
+@functools.lru_cache(maxsize=8)
+def _cookware_readings(vocabulary: Vocabulary) -> dict[str, VocabEntry]:
+    """Hiragana spellings (three kana or more) of the E, U and T words, as written (てんぱん) or by UniDic's
+    reading of a kanji form (お皿 → おさら), each naming one entry; a spelling two entries share names none."""
+    found: dict[str, list[VocabEntry]] = {}
+    for code_type in (CodeType.E, CodeType.U, CodeType.T):
+        for entry in vocabulary.entries(code_type):
+            for spelling in (entry.word, *entry.variants, *reading_spellings(entry)):
+                if len(spelling) >= 3 and is_hiragana_only(spelling):
+                    bucket = found.setdefault(spelling, [])
+                    if entry not in bucket:
+                        bucket.append(entry)
+    return {spelling: entries[0] for spelling, entries in found.items() if len(entries) == 1}
 
 
 def _group_codes(lexicon: Lexicon, name: str, match) -> tuple[Code, ...]:
@@ -375,8 +500,9 @@ def _left_out_of_group(text: str, end: int, members):
 
 def _named_members(text: str, end: int, members):
     """Aのグラニュー糖と水: a group mark, の and the names of some of its members names those members only, not
-    the whole group (spec section 2); the members and the span's new end, else both unchanged."""
-    if len(members) < 2 or not text.startswith("の", end):
+    the whole group (spec section 2); the members and the span's new end, else both unchanged.  A group of one
+    (a packet label, 黄袋の片栗粉) and its member's name after の are one mention."""
+    if not members or not text.startswith("の", end):
         return members, end
     spellings = _member_spellings(members)
     named, position, new_end = [], end + 1, end
@@ -413,6 +539,12 @@ def _except_patterns() -> tuple[re.Pattern, ...]:
     """Per word of not_objects.tsv (except), the pattern of 〜の<member><word> after a group mark, compiled once."""
     return tuple(re.compile(r"の([^、。\s]{1,12}?)" + re.escape(word))
                  for word in default_phrases()["not_objects"].patterns("except"))
+
+
+@functools.lru_cache(maxsize=1)
+def _control_names() -> tuple[str, ...]:
+    """Words after a quoted name that make it an appliance control's name (vocab/phrases/control_names.tsv)."""
+    return tuple(default_phrases()["control_names"].patterns())
 
 
 @functools.lru_cache(maxsize=1)
@@ -516,6 +648,8 @@ class Extractor:
         self.s_units = vocabulary_s_units(vocabulary)
         self.step_count = max((s.n for s in recipe.steps), default=0)
         self._renyou = _renyou_index(vocabulary)
+        self._cookware_readings = _cookware_readings(vocabulary)
+        self._kana_compounds = _kana_compounds(vocabulary)
         # Index the recipe's words by their key sequences and by spelling.
         self._ingredient_by_keys: dict[tuple[str, ...], RecipeWord] = {}
         self._ingredient_by_spelling: dict[str, RecipeWord] = {}
@@ -523,6 +657,10 @@ class Extractor:
         for word in self.lexicon.words:
             self._ingredient_by_keys.setdefault(word.keys, word)
             self._ingredient_by_spelling.setdefault(surface_key(word.name), word)
+        for word in self.lexicon.words:  # 酒 written さけ: the listed 酒, not 鮭 (spec section 1: one word)
+            spelled = kana_spelling(word.name)
+            if len(spelled) >= 2 and is_hiragana_only(spelled):
+                self._ingredient_by_spelling.setdefault(spelled, word)
             for entry in vocabulary.lookup_word(word.name):
                 if entry.type in (CodeType.A, CodeType.F):
                     self._ingredient_by_entry.setdefault((entry.type, entry.id), word)
@@ -652,7 +790,8 @@ class Extractor:
 
     def extract(self, sentence: str) -> SentenceCodes:
         text = fold_width(_separate_circled(sentence))
-        spans = _special_spans(text, self.lexicon, self.step_count, self.s_units)
+        spans = _special_spans(text, self.lexicon, self.step_count, self.s_units, self._cookware_readings,
+                               self._kana_compounds)
         morphemes: list[Morpheme] = []
         special: dict[int, _Span] = {}
         position = 0
@@ -660,6 +799,12 @@ class Extractor:
         for span in spans:
             if span.start > position:
                 morphemes.extend(_tokenize_piece(text[position:span.start], position, after_span))
+            if span.kind == "verb":  # a kana compound verb, read as the kanji form it spells
+                following = next((s for s in spans if s.start >= span.end), None)
+                end = following.start if following is not None else len(text)
+                morphemes.extend(_kana_verb_tokens(span, text[span.start:end]))
+                position, after_span = end, False
+                continue
             if span.kind != "aside":
                 special[len(morphemes)] = span
                 morphemes.append(_morpheme(surface=text[span.start:span.end], key=f"<{span.kind}>", lemma="",
@@ -711,6 +856,9 @@ class Extractor:
             if item.kind is ItemKind.CODE and item.codes[0].type in (CodeType.A, CodeType.F) and \
                     item.last < len(morphemes) and morphemes[item.last].surface in not_objects:
                 item = dataclasses.replace(item, kind=ItemKind.WORD, codes=())  # 缶汁ごと, 長ねぎ以外: no object
+            if item.kind is ItemKind.CODE and item.codes[0].type == CodeType.T and item.last < len(morphemes) and \
+                    morphemes[item.last].surface in _NOT_TOOL_AFTER:
+                item = dataclasses.replace(item, kind=ItemKind.WORD, codes=())  # はしから (端, the edge): no tool
             elif item.kind is ItemKind.CODE and item.codes[0].type not in (CodeType.S, CodeType.C) and \
                     item.last < len(morphemes) and morphemes[item.last].surface in _absent_words():
                 item = dataclasses.replace(item, kind=ItemKind.WORD, codes=())  # ラップなしで: named as not used
@@ -769,7 +917,8 @@ class Extractor:
                 morphemes[start].surface in _aux_verbs():
             return 0, None  # 晒しておいた, 入れている: an auxiliary verb, not 置く or 居る
         if start and morphemes[start].pos1 == "動詞" and morphemes[start].pos2 == "非自立可能" and \
-                morphemes[start - 1].pos1 == "動詞" and morphemes[start - 1].conj_form.startswith("連用形") and \
+                (morphemes[start - 1].pos1 == "動詞" and morphemes[start - 1].conj_form.startswith("連用形") or
+                 _is_verb_stem_noun(morphemes[start - 1].surface, morphemes[start - 1].pos1)) and \
                 morphemes[start].key in _aspect_tails():
             return 0, None  # 食べきる, 焼きすぎる: the second verb adds aspect, the first is the compound (rule 4)
         candidates = []  # (length, priority, item)
@@ -792,9 +941,15 @@ class Extractor:
                     not spelled_in_kana(entries, [m.surface for m in morphemes[start:start + length]]):
                 continue  # (a kana spelling UniDic split into function words, ちゅう|び: the word; morphology.py)
             item = self._vocab_item(entries, morphemes, start, length)
+            if item is not None and self._reading_swallows_particle(item, morphemes, start, length):
+                continue  # みずにさらす: 水 + に, not 水煮 read as みずに (the word ends before the particle)
             if item is not None:
                 candidates.append((length, 2, item))
                 break
+        if not any(c[2].kind is ItemKind.OPERATION for c in candidates):
+            gapped = self._phrase_around_adverb(morphemes, keys, surfaces, start)
+            if gapped is not None:
+                candidates.append((gapped.last - start, 2, gapped))
         if partial is not None:
             size, word = partial
             candidates.append((size, 1, self._food_item(word, morphemes, start, size, "ingredient")))
@@ -866,6 +1021,11 @@ class Extractor:
             return 0, None
         candidates.sort(key=lambda c: (-c[0], -c[1]))
         size, _, item = candidates[0]
+        if item.kind is ItemKind.CODE and item.via == "vocab" and size > 1 and morpheme.pos1 == "助詞" and \
+                item.entries and item.surface not in (item.entries[0].word, *item.entries[0].variants) and \
+                self._food_mentions(morphemes, keys, surfaces, start + 1)[0] is not None:
+            return 0, None  # ボウルにたまご: に + the listed たまご, not 煮卵 read as にたまご
+
         after = morphemes[start + size] if start + size < len(morphemes) else None
         if item.kind is ItemKind.CODE and item.codes[0].type in (CodeType.A, CodeType.F) and after is not None and \
                 after.pos1 == "接尾辞" and after.pos2 in ("形容詞的", "形状詞的"):
@@ -967,6 +1127,41 @@ class Extractor:
                 return rows
         return ()
 
+    def _reading_swallows_particle(self, item: Item, morphemes, start: int, size: int) -> bool:
+        """Whether a code matched only by a kana reading ends in a particle while the tokens before it are a word
+        of their own (みず|に: 水 and に, not 水煮): the reading is a coincidence of spelling."""
+        if item.kind is not ItemKind.CODE or size < 2 or morphemes[start + size - 1].pos1 != "助詞" or \
+                not item.entries or item.surface in (item.entries[0].word, *item.entries[0].variants):
+            return False
+        return any(length == size - 1 for length, _ in self._matches_at(morphemes, start))
+
+    def _phrase_around_adverb(self, morphemes, keys, surfaces, start) -> Item | None:
+        """A multi-word operation of the V table with an adverb written inside it (火をやや弱める, 火を少し強める: 火を
+        弱める with やや): the operation over the whole run, the adverb its S code (spec 3a rule 7), or None."""
+        if morphemes[start].pos1 in ("助詞", "助動詞", "補助記号", "副詞"):
+            return None
+        # the object's tokens (one noun, or the kana UniDic splits: み|ず|け), its particle, then the adverb
+        adverb = next((k for k in range(start + 2, min(start + 5, len(morphemes)))
+                       if morphemes[k].pos1 == "副詞" and morphemes[k - 1].pos1 == "助詞"), None)
+        if adverb is None or adverb + 1 >= len(morphemes) or \
+                any(m.pos1 in ("助詞", "補助記号") for m in morphemes[start:adverb - 1]):
+            return None
+        modifier = self._adverb_item(morphemes, adverb)  # (ぐっ + と is one adverb)
+        after = modifier.last if modifier is not None else adverb + 1
+        without = [*keys[:adverb], *keys[after:]], [*surfaces[:adverb], *surfaces[after:]]
+        for length, entries in self.vocabulary.matches_at(*without, start):
+            verbs = tuple(e for e in entries if e.type == CodeType.V)
+            if length < 3 or not verbs:
+                continue
+            last = start + length + after - adverb
+            codes = self._embedded_codes(morphemes, start, last - start)  # ラップをふんわりかける: U:ラップ, S:ふんわり
+            if modifier is not None and not any(c.start == modifier.codes[0].start for c in codes):
+                codes = tuple(sorted((*codes, *modifier.codes), key=lambda c: c.start))
+            return _item(kind=ItemKind.OPERATION, first=start, last=last,
+                         surface="".join(m.surface for m in morphemes[start:last]), entries=verbs, via="vocab",
+                         codes=codes, conj_form=morphemes[last - 1].conj_form)
+        return None
+
     def _adverb_item(self, morphemes, start) -> Item | None:
         """An inferred S code for an adverb no table lists (id -1); ぎゅっ + と is one word, and so are a sound word
         said twice (ざっくざっく) and one drawn out by marks UniDic splits off (じゅわ + 〜 + っ + と)."""
@@ -979,6 +1174,8 @@ class Extractor:
         if morphemes[end - 1].surface.endswith(("っ", "ッ", "ー")) and end < len(morphemes) and \
                 morphemes[end].surface == "と":
             end += 1
+        elif end < len(morphemes) and morphemes[end].surface in ("っと", "ッと") and morphemes[end].pos1 == "助詞":
+            end += 1  # ぎゅっぎゅ|っと: UniDic reads the sound word's closing っと as the particle と
         size = end - start
         surface = "".join(m.surface for m in morphemes[start:start + size])
         if morpheme.surface in _rules().not_s_adverbs or surface in _rules().not_s_adverbs:
@@ -1143,17 +1340,91 @@ def _with_codes(item: Item, codes: tuple[Code, ...], particle: str) -> Item:
 
 
 _NOUN_CONTEXT = "肉"
+_CONTENT_WORDS = ("動詞", "名詞", "形容詞", "副詞", "形状詞", "接頭辞", "代名詞")  # what a phrase begins with
+_ABOUT = "程"  # after a quantity: about (十分程, 3分程), as ほど
+#: A tool is what an act is done with (で, を使って); a word of a tool's spelling followed by these names a place
+#: (はしから巻く: from the edge, 端, not 箸).
+_NOT_TOOL_AFTER = ("から", "より")
+_PHRASE_SPACE = re.compile("[ \u3000]")
+_PHRASE = re.compile("[^ \u3000]+")  # a phrase of a text written with spaces between phrases
 
 
-def _tokenize_piece(piece: str, offset: int, after_noun: bool) -> list[Morpheme]:
+def _kana_verb_tokens(span: _Span, written: str) -> list[Morpheme]:
+    """The tokens of a kana compound verb and the text after it up to the next span (まわしいれて、…): read with
+    the verb in its kanji form (回し入れて、…), so that its ending (て, よう, ます) is read as the verb's; each token
+    keeps the text's surface and offsets."""
+    stem = written[:span.end - span.start]
+    tokens = tokenize(span.via + written[len(stem):])
+    if not tokens or not tokens[0].surface.startswith(span.via) or tokens[0].pos1 != "動詞":
+        return [_as_written(tokenize_word(span.via)[0], stem, span.start)]
+    shift = len(stem) - len(span.via)  # the kana spelling is longer than the kanji form (まわし: 回し)
+    verb_end = len(tokens[0].surface) + shift
+    result = [_as_written(tokens[0], written[:verb_end], span.start)]
+    result.extend(dataclasses.replace(token, start=token.start + shift + span.start,
+                                      end=token.end + shift + span.start) for token in tokens[1:])
+    return result
+
+
+def _as_written(token: Morpheme, surface: str, start: int) -> Morpheme:
+    """``token`` (UniDic's reading of a kanji spelling) as the text wrote it: its surface and offsets."""
+    return dataclasses.replace(token, surface=surface, start=start, end=start + len(surface))
+
+
+def _tokenize_piece(piece: str, offset: int, after_noun: bool, context: str = "") -> list[Morpheme]:
     """Tokenise the text between special spans.  After a noun-like span (a reference, a group, a
     number, an ingredient) the piece is read behind a neutral noun, so that はいちょう切り is
-    は + いちょう切り and not はい + ..."""
-    if after_noun:
-        primed = tokenize(_NOUN_CONTEXT + piece, offset - len(_NOUN_CONTEXT))
-        if primed and primed[0].surface == _NOUN_CONTEXT:
+    は + いちょう切り and not はい + ...
+
+    A space starts a phrase (children's recipes write なべに あぶらを いれて): a phrase that UniDic, reading the
+    text around it, begins with a particle or an auxiliary is read again on its own, so that its first kana
+    start a word (12ふん やきます is 焼きます, not や + 来ます; 30ぷん やすませます is 休ませます, not や + 済ませます)."""
+    if after_noun and piece.startswith(_ABOUT) and len(piece) > len(_ABOUT):
+        # 3分程よく炒める: 程 after a number is "about" (ほど), then the adverb よく, not 程よく (moderately)
+        return list(tokenize(_ABOUT, offset)) + _tokenize_piece(piece[len(_ABOUT):], offset + len(_ABOUT), False)
+    morphemes = _tokenize_in_context(piece, offset, context or (_NOUN_CONTEXT if after_noun else ""))
+    if not _PHRASE_SPACE.search(piece):
+        return morphemes
+    for phrase in _PHRASE.finditer(piece):
+        start, end = offset + phrase.start(), offset + phrase.end()
+        position = next((k for k, m in enumerate(morphemes) if m.start >= start), None)
+        if phrase.start() == 0 or position is None or morphemes[position].start != start or \
+                not _leans_on_word_before(morphemes[position], morphemes[position - 1] if position else None):
+            continue
+        alone = tokenize(phrase.group(0), start)
+        if alone and alone[0].pos1 in _CONTENT_WORDS and \
+                not _leans_on_word_before(alone[0], morphemes[position - 1] if position else None):
+            morphemes = [m for m in morphemes if m.end <= start] + list(alone) + \
+                [m for m in morphemes if m.start >= end]
+    return morphemes
+
+
+def _leans_on_word_before(morpheme: Morpheme, before: Morpheme | None) -> bool:
+    """Whether a token can only follow a word: a particle, an auxiliary, or, after a て-form, a verb UniDic read
+    as its auxiliary (わけて いれ read as 分けている's いる; ふたを して stays する)."""
+    return morpheme.pos1 in ("助詞", "助動詞") or morpheme.pos1 == "動詞" and morpheme.pos2 == "非自立可能" and \
+        before is not None and before.surface in ("て", "で") and before.pos1 == "助詞"
+
+
+def _tokenize_in_context(piece: str, offset: int, context: str) -> list[Morpheme]:
+    """The piece's tokens, read behind ``context``: a neutral noun after a noun-like span, the kanji form of a
+    kana compound verb after one (まわしいれ|て: the て of 回し入れて), or nothing (:func:`_tokenize_piece`)."""
+    if context:
+        primed = tokenize(context + piece, offset - len(context))
+        if primed and primed[0].surface == context:
             return list(primed[1:])
     return list(tokenize(piece, offset))
+
+
+@functools.lru_cache(maxsize=4096)
+def _is_verb_stem_noun(surface: str, pos1: str) -> bool:
+    """Whether a noun token is a verb's 連用形 that UniDic read as its noun (色の変わり|かけた: 変わる), so that the
+    verb after it is the second verb of a compound."""
+    if pos1 != "名詞" or len(surface) < 2 or surface[-1] not in _RENYOU_ENDINGS:
+        return False
+    forms = [surface + "る"]
+    if surface[-1] in _GODAN_FROM_RENYOU:
+        forms.append(surface[:-1] + _GODAN_FROM_RENYOU[surface[-1]])
+    return any(len(tokens) == 1 and tokens[0].pos1 == "動詞" for tokens in map(tokenize_word, forms))
 
 
 @functools.lru_cache(maxsize=8)
