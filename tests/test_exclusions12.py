@@ -188,11 +188,12 @@ def test_a_label_word_inside_a_sentence_opens_no_note():
 
 
 # --------------------------------------------------------------------------
-# A sentence of marks only after another sentence of the step (a stray 』 left by a scanned page after a 。) has
-# no words: nothing is left out, and no task comes of it.  A step of marks only (♪♪♪, the golden case
-# nojp_symbols) stays excluded as no-cooking, and a line in Latin letters only is still read (no Japanese).
+# A sentence of marks only after another sentence of the step (marks a page leaves after a 。; a stray closing 』
+# of a scanned page now stays with the sentence it closes, test_variants12) has no words: nothing is left out, and
+# no task comes of it.  A step of marks only (♪♪♪, the golden case nojp_symbols) stays excluded as no-cooking, and
+# a line in Latin letters only is still read (no Japanese).
 def test_a_sentence_of_marks_only_is_not_left_out():
-    analysed = _sentence("』")
+    analysed = _sentence("♪♪")
     assert analysed.excluded is None and not analysed.tasks
     assert _reason("Enjoy!") is Exclusion.NO_COOKING
     alone = analyze_text(_RECIPE.format("") + "2. ♪♪♪\n")
