@@ -328,3 +328,75 @@ def test_the_swept_bound_skips_no_refusal(kitchen, monkeypatch):
                 verifier.verify_path(plan_polyline(plan))
             messages.append(str(error.value))
         assert messages[0] == messages[1]
+
+
+def _near_and_whole(verifier, run, monkeypatch):
+    """(what ``run()`` returns with near-first measurements, and asking every pair within measure_within_m at once;
+    how many measurements asked near, and how many of them the near query decided)."""
+    from kitchen_planner.verification import verifier as verifier_module
+
+    decided = []
+    near_measurement = verifier_module.Walk._near_measurement
+
+    def counted(self, *arguments):
+        result = near_measurement(self, *arguments)
+        decided.append(result is not None)
+        return result
+
+    monkeypatch.setattr(verifier_module.Walk, "_near_measurement", counted)
+    monkeypatch.setattr(verifier_module, "NEAR_ATTEMPT_SLACK_M", 1.0)  # asked near wherever the minima allow
+    # (these short paths keep the robot's own bodies 53.6 mm apart at the closest: near is within that)
+    monkeypatch.setattr(verifier_module, "NEAR_WITHIN_M", 0.055)
+    near = run()
+    monkeypatch.setattr(verifier_module, "NEAR_WITHIN_M", 0.0)
+    whole = run()
+    return near, whole, (len(decided), sum(decided))
+
+
+def test_near_first_measurements_report_what_asking_every_pair_reports(kitchen, monkeypatch):
+    """A measurement first asks SceneGraph for the pairs within a nearer distance, and within 60 mm only when those may
+    not decide it: the report (every minimum and where it is, configurations measured and covered, budgets, tilt) is the same,
+    and some measurements were decided by the near query alone."""
+    layout, verifier, scene = kitchen
+    for plan in (_pick_and_place(scene, "ingredient_bowl_1"),
+                 _pick_and_place(scene, "ladle", then_pour=True, swing_rad=math.radians(-15.0))):
+        path = plan_polyline(plan)
+        near, whole, (_, decided) = _near_and_whole(verifier, lambda: verifier.verify_path(path, measure_blends=True),
+                                                    monkeypatch)
+        assert near == whole
+        assert decided > 0
+
+
+def test_near_first_measurements_refuse_as_asking_every_pair(kitchen, monkeypatch):
+    """A path refused asking every pair within 60 mm is refused with the same message when measurements ask near."""
+    layout, verifier, scene = kitchen
+    for plan in (_pick_and_place(scene, "ingredient_bowl_1", grasp_offset=(0.0, 0.0, 0.005)),
+                 _pick_and_place(scene, "ladle", tilt=math.radians(30.0), then_pour=True,
+                                 swing_rad=math.radians(-15.0))):
+        def refusal():
+            with pytest.raises(ExportError) as error:
+                verifier.verify_path(plan_polyline(plan))
+            return str(error.value)
+
+        near, whole, (asked, _) = _near_and_whole(verifier, refusal, monkeypatch)
+        assert near == whole
+        assert asked > 0
+
+
+def test_pairs_within_a_nearer_distance_are_the_same_pairs_at_the_same_distances(kitchen):
+    """What the near-first measurement rests on: SceneGraph's pairs within 30 mm are exactly those of its answer
+    within 60 mm closer than 30 mm, with the same distances to the bit (each pair is computed alone)."""
+    layout, verifier, scene = kitchen
+    model = verifier.model
+    rng = np.random.default_rng(12)
+    compared = 0
+    bowl = grasp_configuration(scene, "ingredient_bowl_1")
+    for k in range(40):
+        q = bowl + rng.normal(0.0, 0.05, 6) if k % 2 else rng.uniform(model.q_lower * 0.6, model.q_upper * 0.6)
+        model.set_state(q, dict(model.rest_poses))
+        query = model.scene_graph.get_query_output_port().Eval(model.sg_context)
+        whole = {(p.id_A, p.id_B): p.distance for p in query.ComputeSignedDistancePairwiseClosestPoints(0.06)}
+        near = {(p.id_A, p.id_B): p.distance for p in query.ComputeSignedDistancePairwiseClosestPoints(0.03)}
+        assert near == {ids: d for ids, d in whole.items() if d <= 0.03}
+        compared += len(near)
+    assert compared > 20

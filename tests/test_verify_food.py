@@ -167,3 +167,31 @@ def test_a_resting_disc_that_moves_is_refused(pancake):
     with pytest.raises(ExportError, match="pancake_2_1 moves .* while it rests on hot_plate") as error:
         _verify(verifier, _with_poses(plan, track, slide))
     assert error.value.code == "E730"
+
+
+def test_near_first_measurements_leave_the_pancakes_report_and_job_file_as_they_were(pancake, monkeypatch):
+    """The planned pancake, its food body and all: with near-first measurements (verifier.NEAR_WITHIN_M) the report of
+    the plan's samples (every minimum and where, configurations measured and covered, blend budgets) and the job file
+    (its text, and the report of the path written) are those of asking every pair within 60 mm, and the near query
+    decided many of the measurements."""
+    from kitchen_planner.export import program
+    from kitchen_planner.export.job_file import job_file_text
+    from kitchen_planner.verification import verifier as verifier_module
+
+    plan, _, verifier = pancake
+    decided = []
+    near_measurement = verifier_module.Walk._near_measurement
+
+    def counted(self, *arguments):
+        result = near_measurement(self, *arguments)
+        decided.append(result is not None)
+        return result
+
+    monkeypatch.setattr(verifier_module.Walk, "_near_measurement", counted)
+    results = []
+    for near in (verifier_module.NEAR_WITHIN_M, 0.0):
+        monkeypatch.setattr(verifier_module, "NEAR_WITHIN_M", near)
+        program._CACHE.pop(plan, None)  # select the job file's points again
+        results.append((_verify(verifier, plan), job_file_text(plan, verify=verifier)))
+    assert results[0] == results[1]
+    assert sum(decided) > 100

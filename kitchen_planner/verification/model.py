@@ -22,8 +22,8 @@ from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 from pydrake.geometry import (Box, Capsule, CollisionFilterDeclaration, Cylinder, Ellipsoid, GeometryInstance, GeometrySet,
@@ -51,9 +51,10 @@ FOOD_PARKING_Z_M = -50.0
 SELF_PAIR_CHAIN_GAP = 3
 
 
-@dataclass(frozen=True)
-class Contact:
-    """One measured pair: the moving body (arm link, gripper or held object), the other body, distance (m)."""
+class Contact(NamedTuple):
+    """One measured pair: the moving body (arm link, gripper or held object), the other body, distance (m).  A named
+    tuple (immutable, like the stages' frozen dataclasses): a walk makes several for every query, and a named tuple
+    is made in a fifth of the time."""
 
     moving: str
     other: str
@@ -176,6 +177,7 @@ class KitchenModel:
         self._arm_set: bytes | None = None  # the arm's joints last set (bytes of the float array)
         self._fingers_set: tuple[float, float] | None = None  # the finger positions last set (m)
         self.sg_context = scene_graph.GetMyContextFromRoot(self.context)
+        self._query_port = scene_graph.get_query_output_port()
         self.joints = [plant.GetJointByName(n, self.robot) for n in ARM_JOINTS]
         self.q_lower = np.array([j.position_lower_limits()[0] for j in self.joints])
         self.q_upper = np.array([j.position_upper_limits()[0] for j in self.joints])
@@ -422,7 +424,7 @@ class KitchenModel:
         """Every body pair closer than ``within_m`` with a moving side (arm, gripper, held object and the food
         bodies ``carried`` on it), at the set state, with the smallest distance between their shapes."""
         self._hold(held, carried)
-        query = self.scene_graph.get_query_output_port().Eval(self.sg_context)
+        query = self._query_port.Eval(self.sg_context)
         roles = self._pair_roles.get(self._held_name)
         if roles is None:
             if len(self._pair_roles) >= 64:
@@ -438,13 +440,11 @@ class KitchenModel:
                 role = roles[ids] = self._pair_role(pair.id_A, pair.id_B, held, carried)
             if role is False:
                 continue
-            distance = float(pair.distance)
+            distance = pair.distance
             known = best.get(role[0])
-            if known is not None and known[1] <= distance:
-                continue
-            best[role[0]] = (role, distance)
-        return [Contact(moving=role[0][0], other=role[0][1], distance_m=distance, moving_is_held=role[1],
-                        other_is_robot=role[2], other_object=role[3]) for role, distance in best.values()]
+            if known is None or distance < known[1]:
+                best[role[0]] = (role, distance)
+        return [Contact(role[0][0], role[0][1], distance, role[1], role[2], role[3]) for role, distance in best.values()]
 
     def _pair_role(self, id_A, id_B, held: str | None, carried: tuple[str, ...]):
         """What a measured geometry pair is, given what is held: False when it is not reported, else ((moving body

@@ -100,6 +100,12 @@ FOOD_CONTACTS: tuple[TaskContact, ...] = (
 #: How many measured configurations a walk remembers (to not measure one twice); cleared when full; 0: none.
 #: (The exporter's point selection and the check of what it wrote share one table: about 7,600 for the pancake.)
 MEASURED_KEPT = 32768
+#: A measurement close to something asks SceneGraph for the pairs within this distance first (m; 0: never), and
+#: for every pair within ``measure_within_m`` only when those do not decide it exactly (Walk._near_measurement):
+#: the query's cost grows with the distance it searches (about 0.07 ms at 20 mm, 0.18 at 60, same state).
+NEAR_WITHIN_M = 0.03
+#: ... when the walk's last measured slack was at most this (m).
+NEAR_ATTEMPT_SLACK_M = 0.02
 #: Whether path points the swept bound of a measured configuration covers are left unmeasured (Walk._reach_of);
 #: False measures every one (the same verdicts and reported minima, more signed-distance queries).
 BOUND_SKIPS = True
@@ -468,6 +474,10 @@ class Walk:
             self._measured = memo.table((id(self.model), self.settings, labels, tuple(sorted(self.foods)), spans))
         self._noted: set[tuple] = set()  # keys of the configurations this walk has counted as checked
         self._state = (0, self._fingerprint())  # grip events so far and what they left (part of a measurement's key)
+        self._threshold_rows: dict[tuple, tuple[float, bool]] = {}  # Walk._thresholds of task-contact candidates
+        self._grasp_points: dict[str, tuple] = {}  # object -> (its pose object, its grasp point in the world, m)
+        self._last_slack = math.inf  # the slack (m) of the walk's last measurement (Walk._near_within)
+        self.near_queries = [0, 0]  # near-first measurements (Walk._near_measurement) asked again, decided near
         self._kept = self.stats  # the walk's own statistics (a trial chord notes into its own until committed)
         # the swept bound from the last measured configuration: (segment, metres of sweep it still covers), None
         self._reach: tuple[int, float] | None = None
@@ -696,18 +706,39 @@ class Walk:
             moving = "gripper"
         else:
             return s.margin_m, False  # the arm's links are never in a task contact
+        grasped = moving == "gripper" and self._grasped(obj, p_WT)
+        key = (moving, obj, grasped, label.primitive, self._segment, self.hold.name if self.hold is not None else None)
+        known = self._threshold_rows.get(key)
+        if known is None:
+            known = self._threshold_rows[key] = self._task_threshold(moving, obj, grasped, label)
+        return known
+
+    def _grasped(self, obj: str, p_WT) -> bool:
+        """Whether object ``obj``'s grasp frame is within ``contact_zone_m`` of the TCP (``p_WT()``, m); its grasp
+        point in the world is kept while the object lies at the same pose (object)."""
         m = self.model
+        if obj not in m.objects:
+            return False
+        X_BG = m.object_frame_in_body(obj, "grasp")
+        if X_BG is None:
+            return False
+        pose = self.poses[obj]
+        known = self._grasp_points.get(obj)
+        if known is None or known[0] is not pose:
+            known = self._grasp_points[obj] = (pose, (pose @ X_BG).translation())
+        offset = known[1] - p_WT()
+        return math.sqrt(float(offset.dot(offset))) <= self.settings.contact_zone_m  # np.linalg.norm's sum
+
+    def _task_threshold(self, moving: str, obj: str, grasped: bool, label: SegmentLabel) -> tuple[float, bool]:
+        """:meth:`_thresholds` of the held object or the gripper (``moving``) against object ``obj``, in the
+        segment being walked, with what is held now."""
+        s, m = self.settings, self.model
         held = self.hold.name if self.hold is not None else None
         if m.roles.get(obj) == FOOD_ROLE and moving == "held" and self._taken_on(obj, self._segment):
             for row in s.food_contacts:
                 if row.primitive == label.primitive and row.moving == "held" and TAKEN_ON in row.others and (
                         ANY in row.held or m.roles.get(held) in row.held or m.model_names.get(held) in row.held):
                     return max(row.bound_m, s.contact_margin_m) if math.isfinite(row.bound_m) else -math.inf, True
-        grasped = False
-        if moving == "gripper" and obj in m.objects:
-            X_BG = m.object_frame_in_body(obj, "grasp")
-            grasped = X_BG is not None and float(np.linalg.norm(
-                (self.poses[obj] @ X_BG).translation() - p_WT())) <= s.contact_zone_m
         entry = task_contact_bound(label.primitive, moving, m.roles.get(held), m.model_names.get(held),
                                    m.roles.get(obj), grasped, table=s.task_contacts)
         if entry is None:
@@ -730,8 +761,11 @@ class Walk:
         key = (np.asarray(q, float).tobytes(), t, self._segment, self._state, self._food_state(),
                hold.poured if hold is not None else None)
         known = self._measured.get(key)
+        if known is not None and known[3] is not None and not self._kinds_within(known[3], label):
+            known = None  # its pairs were asked for within a distance this walk's minima do not allow: again
         if known is not None:
-            slack, notes, reach = known
+            slack, notes, reach, _ = known
+            self._last_slack = slack
             if key not in self._noted:  # measured by an earlier walk sharing the memo: checked here all the same
                 self._noted.add(key)
                 self.stats.checked += 1
@@ -752,10 +786,23 @@ class Walk:
                 tcp.append(m.tcp_pose().translation())
             return tcp[0]
 
-        contacts = m.contacts(hold.name if hold else None, s.measure_within_m, tuple(self.food_carried))
-        slack = s.measure_within_m - s.margin_m
+        held, carried = (hold.name if hold else None), tuple(self.food_carried)
         st = self.stats
         st.checked += 1
+        near = self._near_within(label)
+        measured = None
+        if near is not None:
+            measured = self._near_measurement(m.contacts(held, near, carried), label, p_WT, near)
+            self.near_queries[measured is not None] += 1
+        if measured is not None:
+            slack, notes, reach = measured
+            for c, is_contact, food in notes:
+                st.note(c, is_contact, label, t)
+                if food:
+                    st.note_food(c, is_contact, label, t)
+            return self._keep_measurement(key, slack, notes, reach, near)
+        contacts = m.contacts(held, s.measure_within_m, carried)
+        slack = s.measure_within_m - s.margin_m
         for c in contacts:
             threshold, is_contact = self._thresholds(c, label, p_WT)
             if threshold == -math.inf:
@@ -771,17 +818,79 @@ class Walk:
                                   f"({kind} {threshold * 1000:.1f} mm)", code="E731")
             notes.append((c, is_contact, food))
             slack = min(slack, gap)
-        reach = self._reach_of(notes, label)
+        return self._keep_measurement(key, slack, notes, self._reach_of(notes, label), None)
+
+    def _keep_measurement(self, key, slack: float, notes, reach: float, near: float | None) -> float:
+        """Remember a measurement (slack m, notes, reach m, the distance its pairs were asked within when less than
+        ``measure_within_m``, else None) under its state key; returns the slack."""
         self._reach = (self._segment, reach)
+        self._last_slack = slack
         if len(self._measured) >= MEASURED_KEPT:
             self._measured.clear()
         if MEASURED_KEPT:
-            self._measured[key] = (slack, tuple(notes), reach)
+            self._measured[key] = (slack, tuple(notes), reach, near)
             self._noted.add(key)
         return slack
 
+    def _kinds_within(self, near: float, label: SegmentLabel) -> bool:
+        """Whether the walk's closest pair of every kind a pair may be of here (outside task contacts, the robot's
+        own bodies, a task contact in a primitive with some, a food body once one is in the kitchen) is at most
+        ``near`` (m) apart: then a pair farther than ``near`` can change none of them (a pair replaces the closest of
+        its kind only when it is closer), nor the minima :meth:`_reach_of` reads."""
+        kept = self._kept
+        kinds = [kept.margin_pair, kept.self_pair]
+        if label.primitive in self._contact_primitives:
+            kinds.append(kept.contact_pair)
+        if self.foods and self.food_interval:
+            kinds.append(kept.food_pair)
+        return all(pair is not None and pair.distance_m <= near for pair in kinds)
+
+    def _near_within(self, label: SegmentLabel) -> float | None:
+        """The distance (m) to ask the pairs within first (:meth:`_near_measurement`), None: ask within
+        ``measure_within_m`` at once.  Near only where the last measurement was close to something (else the near
+        answer rarely decides, and the query is paid twice) and the walk's minima allow it."""
+        near = NEAR_WITHIN_M
+        if not near or near >= self.settings.measure_within_m or self._last_slack > NEAR_ATTEMPT_SLACK_M:
+            return None
+        return near if self._kinds_within(near, label) else None
+
+    def _near_measurement(self, contacts, label: SegmentLabel, p_WT, near: float):
+        """(slack m, notes, reach m) from ``contacts``, the pairs within ``near`` (m) only, when they decide the
+        measurement exactly as every pair within ``measure_within_m`` would; None otherwise (ask again within
+        ``measure_within_m``).  A pair not among them is farther than ``near``, so its gap is more than ``near`` less
+        the largest bound a pair may have, and its term of the reach more than ``near`` less the largest need
+        (:meth:`_reach_terms`): when the slack and the reach found are at most those, no such pair changes them;
+        :meth:`_kinds_within` (checked before asking) makes sure none changes a minimum.  A pair within its bound
+        (refused: the whole query names the first in its order) or two pairs at the same distance (which is noted
+        first decides which the report names) are left to the whole query as well."""
+        s = self.settings
+        slack = s.measure_within_m - s.margin_m
+        notes, distances = [], set()
+        foods = self.foods
+        for c in contacts:
+            threshold, is_contact = self._thresholds(c, label, p_WT)
+            if threshold == -math.inf:
+                continue
+            if c.distance_m < threshold or c.distance_m in distances:
+                return None
+            distances.add(c.distance_m)
+            food = bool(foods) and (c.other_object in foods or c.moving.split("::")[0] in foods)
+            notes.append((c, is_contact, food))
+            slack = min(slack, c.distance_m - threshold)
+        if slack > near - max(s.self_margin_m, self._object_bound_max):
+            return None
+        raw, need_max = self._reach_terms(notes, label)
+        if raw > 0.0 and raw > near - need_max:
+            return None
+        return slack, notes, max(raw, 0.0)
+
     def _reach_of(self, notes, label: SegmentLabel) -> float:
-        """How far (m of swept motion, :meth:`KitchenModel.lever_radii`) from the configuration just measured every
+        """The reach (m) of :meth:`_reach_terms`, at least 0."""
+        return max(self._reach_terms(notes, label)[0], 0.0)
+
+    def _reach_terms(self, notes, label: SegmentLabel) -> tuple[float, float]:
+        """(the reach before it is taken at least 0, the largest need a pair's term may have: its distance less
+        that is its term; m).  How far (m of swept motion, :meth:`KitchenModel.lever_radii`) from the configuration just measured every
         pair provably stays at or above both its bound and the closest distance of its kind noted so far (outside
         task contacts, in one, the robot's own bodies, a food body), within the same primitive and hold state.
 
@@ -814,7 +923,7 @@ class Walk:
             if is_food:
                 need = max(need, food)
             reach = min(reach, c.distance_m - need)
-        return max(reach, 0.0)
+        return reach, max(own, either, food)
 
     def _bounded(self, qa, qb, tb: float, segment: int):
         """The chord qa -> qb covered by the swept bound of the last measured configuration (:meth:`_cover`), when
