@@ -4,6 +4,7 @@
     cd /work/main && python3 benchmarks/profile_stages.py plan [-- kitchen-planner plan arguments]
     cd /work/main && python3 benchmarks/profile_stages.py plan-stages [--save /tmp/pancake.pkl]
     cd /work/main && python3 benchmarks/profile_stages.py verify-stages /tmp/pancake.pkl [--repeat 3]
+    cd /work/main && python3 benchmarks/profile_stages.py verify-instructions /tmp/pancake.pkl
 
 ``analysis`` times every recipe of tests/data/webstyle/dev/ once, then profiles ``analyze_file`` on the
 ``--recipes`` slowest (per recipe), ``--repeat`` times each after a warm-up.  ``plan`` profiles
@@ -17,7 +18,10 @@ with the verifier's signed-distance queries of each (``kitchen-planner plan --pr
 seconds); ``--save`` keeps the plan and its layout (pickle).  ``verify-stages`` times verification and the job
 file's point selection and check on a saved plan, ``--repeat`` times in one process with one verifier, so that a
 change to the verifier can be compared without planning again (on this shared machine compare runs of one process,
-interleaved: CPU seconds move by 15 % with the other sessions' load).
+interleaved: CPU seconds move by 15 % with the other sessions' load); it also counts the measurements the
+near-first query decided (verifier.NEAR_WITHIN_M).  ``verify-instructions`` counts the CPU instructions of one
+verification and one job file on a saved plan under valgrind's callgrind (the load cannot disturb them; about
+30 G instructions, 10 to 20 minutes of wall time here), the signed-distance query's share included.
 benchmarks/PROFILE.md reads these figures.
 """
 
@@ -173,8 +177,26 @@ def _count_queries(counts: list[int]) -> None:
     KitchenModel.contacts = counted
 
 
-def time_verify_stages(path: str, repeat: int) -> None:
-    """Verification and the job file's selection and check of a saved plan (plan-stages --save), ``repeat`` times."""
+def _count_near(counts: list[int]) -> None:
+    """Count the near-first measurements (verifier.Walk._near_measurement): counts[0] asked near, counts[1] decided."""
+    from kitchen_planner.verification import verifier
+
+    near_measurement = getattr(verifier.Walk, "_near_measurement", None)
+    if near_measurement is None:  # code from before the near-first query (compared side by side)
+        return
+
+    def counted(self, *args):
+        result = near_measurement(self, *args)
+        counts[0] += 1
+        counts[1] += result is not None
+        return result
+
+    verifier.Walk._near_measurement = counted
+
+
+def _verify_and_export(path: str):
+    """(run(): verification and the job file's selection and check of the plan saved at ``path``, each timed, with
+    the verifier's queries and near-first counts of each)."""
     import logging
     import pickle
 
@@ -187,18 +209,82 @@ def time_verify_stages(path: str, repeat: int) -> None:
     with open(path, "rb") as stream:
         plan, layout = pickle.load(stream)
     verifier = Verifier(layout, VerifierSettings(), foods=plan.foods)
-    queries = [0]
+    queries, near = [0], [0, 0]
     _count_queries(queries)
+    _count_near(near)
+
+    def verification():
+        return verify_plan(plan, layout, verifier=verifier)
+
+    def job_file():
+        program._CACHE.clear()  # the job file's selection is cached per plan: select again
+        return job_file_text(plan, verify=verifier)
+
+    return verification, job_file, queries, near
+
+
+def count_verify_instructions(path: str, child: bool = False) -> int:
+    """Instructions (callgrind) of verification and of the job file on the saved plan; 2 without valgrind.
+    ``child``: the process measured (under valgrind)."""
+    import os
+    import shutil
+    import subprocess
+    import tempfile
+
+    if child:
+        verification, job_file, queries, near = _verify_and_export(path)
+
+        def dump(label: str) -> None:
+            subprocess.run(["callgrind_control", f"--dump={label}", str(os.getpid())], check=True,
+                           stdout=subprocess.DEVNULL)
+
+        dump("setup")
+        report = verification()
+        dump("verification")
+        counts = queries[0], near[1]
+        job_file()
+        dump("jobfile")
+        print(f"{counts[0]} {counts[1]} {queries[0] - counts[0]} {near[1] - counts[1]}")
+        print(report.describe())
+        return 0
+    if not shutil.which("valgrind") or not shutil.which("callgrind_control"):
+        print("valgrind (callgrind) is not installed")
+        return 2
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    from bench_instructions import _counts
+
+    with tempfile.TemporaryDirectory() as folder:
+        run = subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={folder}/callgrind.out.%p",
+                              sys.executable, __file__, "verify-instructions", path, _CALLGRIND_CHILD],
+                             capture_output=True, text=True)
+        if run.returncode != 0:
+            print(run.stdout + run.stderr)
+            return 1
+        counts = _counts(Path(folder))
+    lines = run.stdout.strip().splitlines()
+    v_queries, v_near, j_queries, j_near = (int(x) for x in lines[-3].split())
+    print(lines[-2])
+    print(f"verification {counts['verification'] / 1e9:.3f} G instructions ({v_queries} queries, {v_near} decided "
+          f"near), job file {counts['jobfile'] / 1e9:.3f} G ({j_queries} queries, {j_near} decided near)")
+    return 0
+
+
+_CALLGRIND_CHILD = "--under-callgrind"
+
+
+def time_verify_stages(path: str, repeat: int) -> None:
+    """Verification and the job file's selection and check of a saved plan (plan-stages --save), ``repeat`` times."""
+    verification, job_file, queries, near = _verify_and_export(path)
     rows = []
     for run in range(repeat):
-        program._CACHE.clear()  # the job file's selection is cached per plan: select again
-        started, before = time.process_time(), queries[0]
-        verify_plan(plan, layout, verifier=verifier)
-        middle, between = time.process_time(), queries[0]
-        job_file_text(plan, verify=verifier)
+        started, before, near_before = time.process_time(), queries[0], near[1]
+        verification()
+        middle, between, near_between = time.process_time(), queries[0], near[1]
+        job_file()
         rows.append((middle - started, between - before, time.process_time() - middle, queries[0] - between))
-        print(f"run {run + 1}: verification {rows[-1][0]:6.2f} s CPU ({rows[-1][1]} queries), "
-              f"job file {rows[-1][2]:6.2f} s CPU ({rows[-1][3]} queries)", flush=True)
+        print(f"run {run + 1}: verification {rows[-1][0]:6.2f} s CPU ({rows[-1][1]} queries, "
+              f"{near_between - near_before} decided near), job file {rows[-1][2]:6.2f} s CPU ({rows[-1][3]} queries, "
+              f"{near[1] - near_between} decided near)", flush=True)
     print(f"least: verification {min(r[0] for r in rows):.2f} s, job file {min(r[2] for r in rows):.2f} s")
 
 
@@ -251,8 +337,10 @@ def time_plan_stages(save: str | None = None) -> None:
 
 
 def main() -> None:
+    if len(sys.argv) == 4 and sys.argv[1] == "verify-instructions" and sys.argv[3] == _CALLGRIND_CHILD:
+        sys.exit(count_verify_instructions(sys.argv[2], child=True))
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("what", choices=("analysis", "plan", "plan-stages", "verify-stages"))
+    parser.add_argument("what", choices=("analysis", "plan", "plan-stages", "verify-stages", "verify-instructions"))
     parser.add_argument("--save", default=None, help="plan-stages: keep the plan and layout in this file (pickle)")
     parser.add_argument("--recipes", type=int, default=4, help="analysis: how many of the slowest dev recipes")
     parser.add_argument("--repeat", type=int, default=None,
@@ -266,6 +354,10 @@ def main() -> None:
         profile_analysis(arguments.recipes, arguments.repeat or 15)
     elif arguments.what == "plan-stages":
         time_plan_stages(arguments.save)
+    elif arguments.what == "verify-instructions":
+        if not arguments.cli:
+            parser.error("verify-instructions needs the file plan-stages --save wrote")
+        sys.exit(count_verify_instructions(arguments.cli[0]))
     elif arguments.what == "verify-stages":
         if len(arguments.cli) != 1:
             parser.error("verify-stages needs the file plan-stages --save wrote")

@@ -330,9 +330,10 @@ def test_the_swept_bound_skips_no_refusal(kitchen, monkeypatch):
         assert messages[0] == messages[1]
 
 
-def _near_and_whole(verifier, run, monkeypatch):
+def _near_and_whole(run, monkeypatch, *, near_m: float | None = None, attempt_m: float | None = None):
     """(what ``run()`` returns with near-first measurements, and asking every pair within measure_within_m at once;
-    how many measurements asked near, and how many of them the near query decided)."""
+    how many measurements asked near, and how many of them the near query decided).  ``near_m``,
+    ``attempt_m``: verifier.NEAR_WITHIN_M and NEAR_ATTEMPT_SLACK_M for the first run (None: as they are)."""
     from kitchen_planner.verification import verifier as verifier_module
 
     decided = []
@@ -344,13 +345,19 @@ def _near_and_whole(verifier, run, monkeypatch):
         return result
 
     monkeypatch.setattr(verifier_module.Walk, "_near_measurement", counted)
-    monkeypatch.setattr(verifier_module, "NEAR_ATTEMPT_SLACK_M", 1.0)  # asked near wherever the minima allow
-    # (these short paths keep the robot's own bodies 53.6 mm apart at the closest: near is within that)
-    monkeypatch.setattr(verifier_module, "NEAR_WITHIN_M", 0.055)
+    if attempt_m is not None:
+        monkeypatch.setattr(verifier_module, "NEAR_ATTEMPT_SLACK_M", attempt_m)
+    if near_m is not None:
+        monkeypatch.setattr(verifier_module, "NEAR_WITHIN_M", near_m)
     near = run()
     monkeypatch.setattr(verifier_module, "NEAR_WITHIN_M", 0.0)
     whole = run()
     return near, whole, (len(decided), sum(decided))
+
+
+#: Near-first settings for the short paths here: asked near wherever the minima allow, within 55 mm (these paths
+#: keep the robot's own bodies 53.6 mm apart at the closest).
+SHORT_PATHS_NEAR = {"near_m": 0.055, "attempt_m": 1.0}
 
 
 def test_near_first_measurements_report_what_asking_every_pair_reports(kitchen, monkeypatch):
@@ -361,8 +368,8 @@ def test_near_first_measurements_report_what_asking_every_pair_reports(kitchen, 
     for plan in (_pick_and_place(scene, "ingredient_bowl_1"),
                  _pick_and_place(scene, "ladle", then_pour=True, swing_rad=math.radians(-15.0))):
         path = plan_polyline(plan)
-        near, whole, (_, decided) = _near_and_whole(verifier, lambda: verifier.verify_path(path, measure_blends=True),
-                                                    monkeypatch)
+        near, whole, (_, decided) = _near_and_whole(lambda: verifier.verify_path(path, measure_blends=True),
+                                                    monkeypatch, **SHORT_PATHS_NEAR)
         assert near == whole
         assert decided > 0
 
@@ -378,7 +385,7 @@ def test_near_first_measurements_refuse_as_asking_every_pair(kitchen, monkeypatc
                 verifier.verify_path(plan_polyline(plan))
             return str(error.value)
 
-        near, whole, (asked, _) = _near_and_whole(verifier, refusal, monkeypatch)
+        near, whole, (asked, _) = _near_and_whole(refusal, monkeypatch, **SHORT_PATHS_NEAR)
         assert near == whole
         assert asked > 0
 

@@ -176,22 +176,14 @@ def test_near_first_measurements_leave_the_pancakes_report_and_job_file_as_they_
     decided many of the measurements."""
     from kitchen_planner.export import program
     from kitchen_planner.export.job_file import job_file_text
-    from kitchen_planner.verification import verifier as verifier_module
+    from test_verify import _near_and_whole
 
     plan, _, verifier = pancake
-    decided = []
-    near_measurement = verifier_module.Walk._near_measurement
 
-    def counted(self, *arguments):
-        result = near_measurement(self, *arguments)
-        decided.append(result is not None)
-        return result
-
-    monkeypatch.setattr(verifier_module.Walk, "_near_measurement", counted)
-    results = []
-    for near in (verifier_module.NEAR_WITHIN_M, 0.0):
-        monkeypatch.setattr(verifier_module, "NEAR_WITHIN_M", near)
+    def run():
         program._CACHE.pop(plan, None)  # select the job file's points again
-        results.append((_verify(verifier, plan), job_file_text(plan, verify=verifier)))
-    assert results[0] == results[1]
-    assert sum(decided) > 100
+        return _verify(verifier, plan), job_file_text(plan, verify=verifier)
+
+    near, whole, (_, decided) = _near_and_whole(run, monkeypatch)
+    assert near == whole
+    assert decided > 100
