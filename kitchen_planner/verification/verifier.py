@@ -22,7 +22,9 @@ E731 clearance
     segment, the moving side (held object or gripper), the held object's role or model and the other object's
     role; the object the fingers close on or let go of is the one whose grasp frame the verifier finds within
     ``contact_zone_m`` of the TCP.  The report gives the true minimum over everything checked and the closest pair
-    outside task contacts.
+    outside task contacts.  A measurement asks for every pair within ``measure_within_m``; close to something it
+    asks within :data:`NEAR_WITHIN_M` first and keeps that answer only where it provably decides the measurement as
+    the whole one would (``Walk._near_measurement``: the same slack, reach, minima and refusals).
 E732 / E733 / E734 velocity, acceleration, jerk of timed samples (finite differences) within the joint limits
     (jerk: ``jerk_limit`` rad/s^3), up to ``limit_tolerance`` (relative, 1e-6: float rounding, not a margin).
     For a trajectory whose velocity stays within V and whose acceleration within A, the finite differences of any
