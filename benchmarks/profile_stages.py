@@ -244,8 +244,8 @@ def count_verify_instructions(path: str, child: bool = False) -> int:
         counts = queries[0], near[1]
         job_file()
         dump("jobfile")
-        print(f"{counts[0]} {counts[1]} {queries[0] - counts[0]} {near[1] - counts[1]}")
         print(report.describe())
+        print(f"{counts[0]} {counts[1]} {queries[0] - counts[0]} {near[1] - counts[1]}")  # last: the parent reads it
         return 0
     if not shutil.which("valgrind") or not shutil.which("callgrind_control"):
         print("valgrind (callgrind) is not installed")
@@ -262,8 +262,8 @@ def count_verify_instructions(path: str, child: bool = False) -> int:
             return 1
         counts = _counts(Path(folder))
     lines = run.stdout.strip().splitlines()
-    v_queries, v_near, j_queries, j_near = (int(x) for x in lines[-3].split())
-    print(lines[-2])
+    v_queries, v_near, j_queries, j_near = (int(x) for x in lines[-1].split())
+    print("\n".join(lines[:-1]))  # the verification report
     print(f"verification {counts['verification'] / 1e9:.3f} G instructions ({v_queries} queries, {v_near} decided "
           f"near), job file {counts['jobfile'] / 1e9:.3f} G ({j_queries} queries, {j_near} decided near)")
     return 0
