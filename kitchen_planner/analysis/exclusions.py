@@ -109,6 +109,7 @@ import dataclasses
 import functools
 import re
 import unicodedata
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 from kitchen_planner.analysis.phrases import default_phrases
@@ -253,22 +254,23 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
     ``matches`` are the sentence's codes (to see whether it names a food)."""
     reason = decision.reason
     shapes = _shapes()
+    all_complemented = all(t.complemented for t in result.tasks)  # (no task, or each a complemented add)
     if reason is Exclusion.NO_COOKING and not has_japanese(text) and any(p in text for p in shapes.editorial):
         return ExclusionDecision(Exclusion.COMMENT, "a copyright or credit line (spec 3a rule 16)")
     if reason is Exclusion.NO_COOKING and not has_japanese(text) and \
             text.strip().strip(_DECORATIONS + _OPENING_BRACKETS + _CLOSING_BRACKETS + "!！:： 　") in shapes.tips_labels:
         return ExclusionDecision(Exclusion.COMMENT, "a tips label on its own (Point!), as 【ポイント】")
-    if reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT) and all(t.complemented for t in result.tasks) and \
+    if reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT) and all_complemented and \
             shapes.step_label.match(fold_width(text)):  # 手順2: read as a step reference, a complemented add
         return ExclusionDecision(Exclusion.NOT_PROCEDURE, "a step label on its own (STEP 3): a heading")
-    if reason is not Exclusion.NOT_PROCEDURE and all(t.complemented for t in result.tasks) and _is_bare_heading(text):
+    if reason is not Exclusion.NOT_PROCEDURE and all_complemented and _is_bare_heading(text):
         return ExclusionDecision(Exclusion.NOT_PROCEDURE, "a heading on its own (【仕上げ】, 下準備): a heading")
-    if reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT) and all(t.complemented for t in result.tasks) and \
+    if reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT) and all_complemented and \
             _PAGE_POINTER.search(text):
         return ExclusionDecision(Exclusion.REFERENCE, "points to a page (→P.23), no action (spec 3a rule 16)")
     if reason in (None, Exclusion.NO_COOKING, Exclusion.CONDITIONAL) and _asks(morphemes):
         return ExclusionDecision(Exclusion.COMMENT, "a question to the reader (〜のか, 〜ませんか)")
-    if reason in (None, Exclusion.NO_COOKING) and all(t.complemented for t in result.tasks) and \
+    if reason in (None, Exclusion.NO_COOKING) and all_complemented and \
             text.rstrip(" 　").endswith(("？", "?")):
         return ExclusionDecision(Exclusion.COMMENT, "a question to the reader with no verb (卵はとろとろ派？)")
     if reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT) and _permits_an_option(text, morphemes, result, matches):
@@ -297,10 +299,10 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
     if reason in (None, Exclusion.NO_COOKING) and _is_information_line(text, morphemes, result, matches):
         return ExclusionDecision(Exclusion.COMMENT, "an information line under a label (使う道具：…), no action")
     if reason in (None, Exclusion.NO_COOKING, Exclusion.CONDITIONAL, Exclusion.COMMENT) and \
-            all(t.complemented for t in result.tasks) and _offers_a_variant_to_some(text, morphemes):
+            all_complemented and _offers_a_variant_to_some(text, morphemes):
         return ExclusionDecision(Exclusion.CONDITIONAL, "a variant for some readers (〜アレルギーの方は、…に代えて)")
     if reason in (None, Exclusion.NO_COOKING, Exclusion.CONDITIONAL) and any(p in text for p in shapes.information) \
-            and all(t.complemented for t in result.tasks):
+            and all_complemented:
         return ExclusionDecision(Exclusion.COMMENT, "an allergy, nutrition or cost note (アレルギー, kcal), no action")
     if reason in (None, Exclusion.NO_COOKING) and any(p in text for p in shapes.after_meal):
         return ExclusionDecision(Exclusion.COMMENT, "care or advice after the meal (食べ終わった鍋は…), after the fact")
@@ -1249,11 +1251,15 @@ def _permitted_clause(morphemes: tuple[Morpheme, ...], matches: tuple[CodeMatch,
     offset of its も, whether a concessive connective follows it: 〜でもいいけど、…), or ``None``.  A negation before
     〜ても (混ぜなくても大丈夫) permits leaving an act out, no act: ``None``."""
     shapes = _shapes()
-    outside = _outside_brackets(morphemes)
+    outside = None  # (read at the first も: most sentences have none)
     found = None
     for i in range(2, len(morphemes) - 1):
         also, joint, before = morphemes[i], morphemes[i - 1], morphemes[i - 2]
-        if also.surface != "も" or also.pos1 != "助詞" or not outside[i]:
+        if also.surface != "も" or also.pos1 != "助詞":
+            continue
+        if outside is None:
+            outside = _outside_brackets(morphemes)
+        if not outside[i]:
             continue
         permission = morphemes[i + 1]
         if not ({permission.surface, permission.key} & shapes.permissions):
@@ -1289,11 +1295,11 @@ def _permits_an_option(text: str, morphemes: tuple[Morpheme, ...], result: Sente
     is optional (spec section 2, 3a rule 8), not a remark.  A ※ note stays advice, a quotation the cook's words."""
     if text.lstrip().startswith(_NOTE_LINE_MARKS + ("「",)):
         return False
-    if any(p in text for p in _shapes().after_meal + _shapes().leftovers):
-        return False  # 翌日は…してもいい, 残りは…にしてもいい: after the fact (rule 8), a comment
     permitted = _permitted_clause(morphemes, matches)
     if permitted is None:
         return False
+    if any(p in text for p in _shapes().after_meal + _shapes().leftovers):
+        return False  # 翌日は…してもいい, 残りは…にしてもいい: after the fact (rule 8), a comment
     accounts = _shapes().accounts
     if any(m.surface in accounts and following.surface in ("は", "も") and m.start < permitted[0]
            for m, following in zip(morphemes, morphemes[1:])):
@@ -1342,11 +1348,10 @@ def _tells_what_is_done(morphemes: tuple[Morpheme, ...], result: SentenceTasks) 
     return True
 
 
-def _clause_predicates(morphemes: tuple[Morpheme, ...]) -> list[Morpheme]:
+def _clause_predicates(morphemes: tuple[Morpheme, ...]) -> Iterator[Morpheme]:
     """The last verb of each clause (a verb before a comma, 〜て, an auxiliary or the sentence's end; for a verbal
-    noun with する, the noun): まぜ技ユニットを本体に取り付け、内鍋をセットする gives 取り付け and セット, not the まぜ
-    fused into the noun まぜ技."""
-    predicates = []
+    noun with する, the noun), in order, found as they are asked for: まぜ技ユニットを本体に取り付け、内鍋をセットする
+    gives 取り付け and セット, not the まぜ fused into the noun まぜ技."""
     for i, m in enumerate(morphemes):
         if m.pos1 != "動詞":
             continue
@@ -1356,21 +1361,19 @@ def _clause_predicates(morphemes: tuple[Morpheme, ...]) -> list[Morpheme]:
         bound = m.pos2 == "非自立可能" and i > 0 and morphemes[i - 1].surface in ("て", "で") and \
             morphemes[i - 1].pos2 == "接続助詞"
         if m.key == "為る" and i > 0 and morphemes[i - 1].pos1 == "名詞":
-            predicates.append(morphemes[i - 1])  # セットする: the verbal noun
+            yield morphemes[i - 1]  # セットする: the verbal noun
         elif not bound:
-            predicates.append(m)  # ふたをして, 「密封」にし: する itself, no appliance verb; 〜ておく, 〜てください: bound
-    return predicates
+            yield m  # ふたをして, 「密封」にし: する itself, no appliance verb; 〜ておく, 〜てください: bound
 
 
 def _works_an_appliance(morphemes: tuple[Morpheme, ...]) -> bool:
     """Every clause ends on a verb that works an appliance (remark_shapes.tsv appliance: 取り付ける, セットする, 押す,
     選ぶ, 設定する) or acts on a control of it (appliance_control: スイッチを入れる, 電源を切る): a person's act on the
     appliance, no cooking motion of spec section 3."""
-    predicates = _clause_predicates(morphemes)
     appliance, controls = _shapes().appliance, _shapes().controls
-    if not predicates:
-        return False
-    for predicate in predicates:
+    predicates = 0
+    for predicate in _clause_predicates(morphemes):  # (the first clause that works no appliance ends the search)
+        predicates += 1
         if predicate.key in appliance or predicate.surface in appliance:
             continue
         index = morphemes.index(predicate)
@@ -1380,7 +1383,7 @@ def _works_an_appliance(morphemes: tuple[Morpheme, ...]) -> bool:
                    if morphemes[i].surface == "を" and morphemes[i].pos2 == "格助詞"]
         if not any(o.key in controls or o.surface in controls for o in objects):
             return False  # スイッチを入れる, スタートボタンを押す: a control acted on
-    return True
+    return predicates > 0
 
 
 def _states_to_the_reader(morphemes: tuple[Morpheme, ...]) -> bool:

@@ -253,7 +253,7 @@ class _Span:
 
 
 def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits,
-                   cookware_readings: dict[str, VocabEntry] | None = None,
+                   cookware_readings: _KanaReadings | None = None,
                    kana_compounds: dict[str, str] | None = None) -> list[_Span]:
     spans: list[_Span] = []
     numbered = text if _DIGIT.search(text) else ""  # what the number patterns search: each needs a digit
@@ -340,7 +340,7 @@ def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits,
                            "reference"))
     spans.extend(_group_spans(text, lexicon, free))
     spans.extend(_hiragana_ingredient_spans(text, lexicon, free))
-    if cookware_readings:
+    if cookware_readings and cookware_readings.entries:
         spans.extend(_kana_cookware_spans(text, cookware_readings, free))
     if kana_compounds and _KANA_RUN.search(text):
         spans.extend(_kana_compound_spans(text, kana_compounds, free))
@@ -375,18 +375,19 @@ _PHRASE_OPENERS = " \u3000、，,。（(「『【・"
 _KANA_RUN = re.compile(r"[\u3041-\u309fー]{3,}")
 
 
-def _kana_cookware_spans(text: str, readings: dict[str, VocabEntry], free) -> list[_Span]:
+def _kana_cookware_spans(text: str, readings: _KanaReadings, free) -> list[_Span]:
     """Cookware and tools written in hiragana at the start of a phrase, by their reading (spec section 1:
     天板/てんぱん, お皿/おさら are one word), where UniDic splits the kana otherwise (て|ん|ぱん, お|さらに):
     the longest reading the phrase begins with, followed by a particle, a comma or the phrase's end."""
     spans = []
-    longest = max(map(len, readings))
     for run in _KANA_RUN.finditer(text):
         start = run.start()
         if start and text[start - 1] not in _PHRASE_OPENERS:
             continue  # after a kanji or katakana: okurigana or the tail of another word
-        for size in range(min(longest, len(run.group(0))), 2, -1):
-            entry = readings.get(text[start:start + size])
+        if text[start:start + 3] not in readings.openings:
+            continue  # (no spelling begins so: every one has three kana or more)
+        for size in range(min(readings.longest, len(run.group(0))), 2, -1):
+            entry = readings.entries.get(text[start:start + size])
             end = start + size
             after = text[end] if end < len(text) else ""
             if entry is not None and (after in _PARTICLE_AFTER or after in " \u3000。") and free(start, end):
@@ -431,8 +432,18 @@ def _kana_compounds(vocabulary: Vocabulary) -> dict[str, str]:
     return found
 
 
+@dataclass(frozen=True)
+class _KanaReadings:
+    """Hiragana spellings of cookware and tools -> the one entry each names, with the longest spelling's length
+    (characters) and every spelling's first three kana, so that a phrase start no spelling begins with is passed
+    over at once."""
+    entries: dict[str, VocabEntry]
+    longest: int
+    openings: frozenset[str]
+
+
 @functools.lru_cache(maxsize=8)
-def _cookware_readings(vocabulary: Vocabulary) -> dict[str, VocabEntry]:
+def _cookware_readings(vocabulary: Vocabulary) -> _KanaReadings:
     """Hiragana spellings (three kana or more) of the E, U and T words, as written (てんぱん) or by UniDic's
     reading of a kanji form (お皿 → おさら), each naming one entry; a spelling two entries share names none."""
     found: dict[str, list[VocabEntry]] = {}
@@ -443,7 +454,8 @@ def _cookware_readings(vocabulary: Vocabulary) -> dict[str, VocabEntry]:
                     bucket = found.setdefault(spelling, [])
                     if entry not in bucket:
                         bucket.append(entry)
-    return {spelling: entries[0] for spelling, entries in found.items() if len(entries) == 1}
+    named = {spelling: entries[0] for spelling, entries in found.items() if len(entries) == 1}
+    return _KanaReadings(named, max(map(len, named), default=0), frozenset(spelling[:3] for spelling in named))
 
 
 def _group_codes(lexicon: Lexicon, name: str, match) -> tuple[Code, ...]:
@@ -670,6 +682,7 @@ class Extractor:
         self._key_prefixes = _prefixes(tuple(self._ingredient_by_keys) + tuple(self._partials))
         self._spelling_prefixes = _prefixes(tuple(self._ingredient_by_spelling) + tuple(self._partial_spellings))
         self._sentence: tuple = ((), [], [], {})
+        self._sentence_has_adverb = False  # whether a token of self._sentence's is an adverb (副詞)
         self._sentence_text = ""
         self._longest_name = max((len(surface_key(w.name)) for w in self.lexicon.words), default=0)
         self._starts: dict[tuple[str, str], bool] = {}  # (key, surface) -> _may_start_code, past its part of speech
@@ -824,6 +837,7 @@ class Extractor:
         keys = [m.key for m in morphemes]
         surfaces = [m.surface for m in morphemes]
         self._sentence = (morphemes, keys, surfaces, {})  # the vocabulary's matches by start, found once
+        self._sentence_has_adverb = "副詞" in {m.pos1 for m in morphemes}
         items: list[Item] = []
         matches: list[CodeMatch] = []
         not_objects = _not_object_words()
@@ -946,7 +960,8 @@ class Extractor:
             if item is not None:
                 candidates.append((length, 2, item))
                 break
-        if not any(c[2].kind is ItemKind.OPERATION for c in candidates):
+        if (self._sentence_has_adverb or morphemes is not self._sentence[0]) and \
+                not any(c[2].kind is ItemKind.OPERATION for c in candidates):
             gapped = self._phrase_around_adverb(morphemes, keys, surfaces, start)
             if gapped is not None:
                 candidates.append((gapped.last - start, 2, gapped))

@@ -102,6 +102,27 @@ def tokenize(text: str, offset: int = 0) -> tuple[Morpheme, ...]:
     return tuple(result)
 
 
+def token_at(text: str, position: int) -> Morpheme | None:
+    """The token of ``tokenize(text)`` that covers character ``position`` of ``text``, or None: the same token,
+    found without building the others (the text's tokens are walked up to it, their starts never decrease)."""
+    end = 0
+    for node in _tagger()(text):
+        surface = node.surface
+        start = text.find(surface, end) if surface else end
+        if start < 0:
+            start = end
+        if start > position:
+            return None
+        end = start + len(surface)
+        if position < end:
+            fields = (_FIELDS.get((surface, node.feature_raw)) or _fields(surface, node)).copy()
+            fields["start"], fields["end"] = start, end
+            morpheme = _new(Morpheme)
+            _set_dict(morpheme, "__dict__", fields)
+            return morpheme
+    return None
+
+
 @functools.lru_cache(maxsize=65536)
 def tokenize_word(word: str) -> tuple[Morpheme, ...]:
     """Tokenise a short dictionary word or ingredient name, cached (the values are immutable)."""
@@ -211,11 +232,13 @@ def compound_verb_spellings(form: str) -> tuple[tuple[str, str], ...]:
     return (spellings[0], form), (spellings[1], stem)
 
 
+@functools.lru_cache(maxsize=65536)
 def reading_spellings(entry) -> tuple[str, ...]:
     """The kana spellings a vocabulary entry is also matched on (spec section 1: 玉ねぎ/たまねぎ are one
     word): :func:`kana_spelling` of each written form, for nouns, adverbs and heat words, two kana or more, and
     for a verbal noun with する or a verb phrase with a particle its dictionary form and 連用形 (かねつする,
-    かねつし, ひをとめる, ひをとめ), three kana or more."""
+    かねつし, ひをとめる, ひをとめ), three kana or more.  Cached per entry (a frozen row; the matcher asks for the
+    same rows' spellings at every kana match)."""
     forms = (entry.word, *entry.variants)
     if entry.type.value == "V":
         spellings = []

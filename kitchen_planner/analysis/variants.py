@@ -21,7 +21,7 @@ import functools
 import re
 import unicodedata
 
-from kitchen_planner.analysis.morphology import has_kanji, tokenize
+from kitchen_planner.analysis.morphology import has_kanji, token_at, tokenize
 from kitchen_planner.analysis.textnorm import katakana_to_hiragana
 from kitchen_planner.paths import REPOSITORY_ROOT
 from kitchen_planner.types import Recipe
@@ -178,25 +178,26 @@ def fold_historical_kana(text: str) -> str:
     found = [m.start() for m in _OLD_KANA.finditer(text)]
     if not found:
         return text
-    tokens = tokenize(text)
+    # The respelling is tried first and the text as written read only when UniDic reads a word through the
+    # modern kana: most candidates (分ほど → 分おど) read none, and then the written reading cannot matter.
     for position in found:
         old = text[position]
-        written = _token_at(tokens, position)
+        if old == "つ" and position >= 3 and text[position - 3:position - 1] == text[position - 1:position + 1]:
+            continue  # a doubled sound word (ぷつぷつと, ふつふつ)
+        candidate = text[:position] + _MODERN_KANA[old] + text[position + 1:]
+        word = token_at(candidate, position)
+        if word is None or word.pos1 not in _WORD_CLASSES or word.start >= position:
+            continue
+        written = token_at(text, position)
         if old == "つ":
             if written is not None and written.start < position and written.end > position + 1:
                 continue  # a word spelled through the つ as written (まつたけ, かつて)
             if written is not None and written.pos1 == "動詞" and written.end == position + 1 and \
                     written.conj_form.startswith(("終止形", "連体形")) and text[position + 1:position + 2] == "と":
                 continue  # a verb ending in つ before the conditional と (時間がたつと)
-            if position >= 3 and text[position - 3:position - 1] == text[position - 1:position + 1]:
-                continue  # a doubled sound word (ぷつぷつと, ふつふつ)
         elif written is not None and written.pos1 in _WORD_CLASSES and written.start < position:
             continue  # read as a word already (補ふ is UniDic's 補う)
-        candidate = text[:position] + _MODERN_KANA[old] + text[position + 1:]
-        respelled = tokenize(candidate)
-        word = _token_at(respelled, position)
-        if word is not None and word.pos1 in _WORD_CLASSES and word.start < position:
-            text, tokens = candidate, respelled
+        text = candidate
     return text
 
 
@@ -232,11 +233,10 @@ def kanji_for_kana_ni(text: str) -> str:
     found = [m.start() for m in _BEFORE_CLAUSE_NI.finditer(text)]
     if not found:
         return text
-    tokens = tokenize(text)
     for position in found:
         if text.startswith(_AFTER_PARTICLE_NI, position + 1):
             continue  # これくらいになる, 10分にする: the particle に before なる/する
-        written = _token_at(tokens, position)
+        written = token_at(text, position)
         if written is None or written.start != position or \
                 written.pos1 not in ("助詞", "助動詞") and not written.lemma.startswith("煮"):
             continue  # (read as 煮る here, it is written 煮 too: the extractor reads the text after a number alone)
@@ -247,7 +247,7 @@ def kanji_for_kana_ni(text: str) -> str:
             continue
         after = _token_at(respelled, verb.end)
         if verb.end - verb.start >= 2 or after is not None and (after.pos1 == "助動詞" or after.surface in ("て", "で")):
-            text, tokens = candidate, respelled  # 煮る, 煮立っ|たら, 煮|ます; not 煮|する (10分にする)
+            text = candidate  # 煮る, 煮立っ|たら, 煮|ます; not 煮|する (10分にする)
     return text
 
 
