@@ -961,7 +961,7 @@ class Extractor:
                 candidates.append((length, 2, item))
                 break
         if (self._sentence_has_adverb or morphemes is not self._sentence[0]) and \
-                not any(c[2].kind is ItemKind.OPERATION for c in candidates):
+                ItemKind.OPERATION not in {c[2].kind for c in candidates}:
             gapped = self._phrase_around_adverb(morphemes, keys, surfaces, start)
             if gapped is not None:
                 candidates.append((gapped.last - start, 2, gapped))
