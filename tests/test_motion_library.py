@@ -8,7 +8,8 @@ import re
 
 import pytest
 
-from kitchen_planner.planning.objects import OPERATIONS_WITHOUT_MOTION, ObjectDatabase, resolve_recipe
+from kitchen_planner.planning.objects import (OPERATIONS_WITHOUT_MOTION, TOOL_WORK_OPERATIONS, ObjectDatabase,
+                                             resolve_recipe)
 from kitchen_planner.planning import motion_library as library
 from kitchen_planner.planning.layout import load_layout
 from planning_cases import analysis, pancake_analysis
@@ -53,9 +54,10 @@ def test_library_matches_the_spec_table():
     # issue 10 gives cover (spec: none) a motion where a lid exists: the lid on or off; season one where the task
     # names its seasonings (planning/seasoning.py: they are sprinkled into the food's container); skim one where the
     # kitchen has a ladle and a discard bowl (planning/skimming.py: the pot's surface ladled off into the bowl); drain
-    # one where it has a colander standing in a bowl (planning/drain.py: the pot poured out into the colander)
+    # one where it has a colander standing in a bowl (planning/drain.py: the pot poured out into the colander); knead
+    # and crush one where a tool works food in a container (planning/tool_work.py: the mixing circles, or presses)
     assert {op for op, motion in spec.items() if motion == "none"} == \
-        set(OPERATIONS_WITHOUT_MOTION) | {"cover", "season", "skim", "drain"}
+        set(OPERATIONS_WITHOUT_MOTION) | {"cover", "season", "skim", "drain"} | TOOL_WORK_OPERATIONS
     assert {op for op, motion in spec.items() if motion != "none"} == WITH_MOTION
     assert {"cover", "season", "skim", "drain"} <= library.library_operations()
 

@@ -131,7 +131,7 @@ def test_unrealisable_cookware_and_no_motion_operations_are_not_executable(layou
 
 
 def test_an_operation_without_motion_on_food_being_cooked_is_skipped_not_a_prerequisite(layout):
-    recipe = analysis("r", ["鶏肉"], [[["add", "F:鶏肉", "U:ボウル"]], [["knead", "F:鶏肉"]]])
+    recipe = analysis("r", ["鶏肉"], [[["add", "F:鶏肉", "U:ボウル"]], [["shape", "F:鶏肉"]]])
     resolved, _ = resolve_recipe(database_for(layout, recipe), recipe)
     assert resolved[0].executable
     assert not is_prerequisite(resolved[1]) and "no motion" in resolved[1].reason and "mixing_bowl" in resolved[1].reason
@@ -506,13 +506,14 @@ def test_a_food_part_named_alone_is_of_the_food_the_step_just_prepared():
 
 
 def test_an_operation_without_motion_on_food_cooking_is_skipped_as_a_persons_task_during_cooking():
-    """「煮えたらつぶす」 names no food: it is the pot's; a person crushes it during cooking, never before (skim, the
-    example here before session 10, is a robot motion now: tests/test_skim.py)."""
-    recipe = analysis("r", ["水", "人参"], [[["add", "A:水", "F:人参", "E:鍋"], ["boil"], ["crush"]]])
+    """「煮えたら皮をむく」 names no food: it is the pot's; a person peels it during cooking, never before (skim, the
+    example here before session 10, and crush, before session 12, are robot motions now: tests/test_skim.py,
+    tests/test_tool_work12.py)."""
+    recipe = analysis("r", ["水", "人参"], [[["add", "A:水", "F:人参", "E:鍋"], ["boil"], ["peel"]]])
     resolved, _ = composed_resolution(recipe)
-    crush = resolved[-1]
-    assert not crush.executable and not is_prerequisite(crush)
-    assert "already in pot" in crush.reason and "during cooking" in crush.reason
+    peel = resolved[-1]
+    assert not peel.executable and not is_prerequisite(peel)
+    assert "already in pot" in peel.reason and "during cooking" in peel.reason
 
 
 def test_a_mix_naming_no_container_after_something_was_plated_works_the_pot_not_the_plate():
@@ -798,13 +799,14 @@ def test_food_spread_in_the_pan_stays_there_and_is_baked_and_turned_there():
     assert flip.executable and flip.target == "hot_plate", flip.reason
 
 
-def test_a_within_verb_naming_the_container_the_food_is_in_is_refused_not_served():
-    """「玉ねぎを鍋の端に寄せる」: the destination named is where the onion is; nothing moves."""
+def test_a_within_verb_naming_the_container_the_food_is_in_works_it_there_not_served():
+    """「玉ねぎを鍋の端に寄せる」: the destination named is where the onion is; nothing moves out of it (since session 12
+    the turner works it there: planning/within.py, tests/test_within12.py)."""
     recipe = _with_verbs(analysis("r", ["玉ねぎ"], [
         [["add", "F:玉ねぎ", "E:鍋"], ["simmer"], ["transfer", "F:玉ねぎ", "E:鍋"]],
     ]), {(1, 2): "寄せる"})
     resolved, snapshots = composed_resolution(recipe)
-    assert not resolved[2].executable and "within pot" in resolved[2].reason
+    assert resolved[2].executable and resolved[2].target == "pot" and resolved[2].sources == (), resolved[2].reason
     assert snapshots[-1].object("pot").contents == ("玉ねぎ",)
 
 

@@ -27,6 +27,7 @@ from kitchen_planner.planning.objects import (COVER_OPERATIONS, FLIP_OPERATIONS,
 from kitchen_planner.planning.drain import DRAIN_OPERATIONS, drain_motion
 from kitchen_planner.planning.emptying import SLIDE_TILT_RAD, emptying_way, pouring_frame, slide_height_m
 from kitchen_planner.planning.skimming import SKIM_OPERATIONS
+from kitchen_planner.planning.tool_work import ToolWork, tool_work
 from kitchen_planner.types import SkippedTask
 
 #: Held liquid containers stay within this tilt of upright until they pour (rad).
@@ -103,6 +104,13 @@ MIX_RADIUS_FRACTION = 0.4
 MIX_HEIGHT_M = 0.026
 #: A tool's axis stays within this angle of vertical while mixing (rad).
 MIX_TOOL_TILT_RAD = math.radians(15.0)
+#: Tools whose flat head reaches past their tip frame (the head's centre): (length beyond it along the tool's axis,
+#: half the head's width), m, from tools/generate_models.py (the rubber spatula's 0.06 x 0.045 m blade, the turner's
+#: 0.08 x 0.07 m one).  Worked upright in a bowl, such a tool's tip is held high enough that the head's end, the
+#: tool tilted by up to TOOL_VERTICAL_LIMIT_RAD, stays HEAD_FLOOR_MARGIN_M above the floor: at MIX_HEIGHT_M the
+#: rubber spatula's blade went through the mixing bowl's floor and no configuration reached the first key pose.
+HEAD_BEYOND_TIP_M = {"rubber_spatula": (0.030, 0.0225), "turner": (0.040, 0.035)}
+HEAD_FLOOR_MARGIN_M = 0.004
 #: A tool stirring a pan (stir_fry) leans this far from vertical (rad), within STIR_LEAN_TOLERANCE_RAD: a turner
 #: is worked leaning over, its blade's width level (within STIR_BLADE_ROLL_RAD).  Not upright: a vertical turner's
 #: blade end reaches 0.04 m below its centre (the tip frame), through the pan's bottom, and from there the
@@ -182,6 +190,9 @@ SHAKE_COUNT = 4
 SHAKE_AMPLITUDE_M = 0.015
 #: Whisking (泡立てる) is mixing with this many more turns.
 WHISK_EXTRA_TURNS = 2
+#: A pressing tool (つぶす: vocab/planning/tool_work.tsv ``presses``) is raised this far above its working height
+#: between presses (m): clear of the food it pressed, still inside the container's walls.
+PRESS_RISE_M = 0.03
 #: Number of clockwise turns of the mixing motion for a strong modifier (よく, しっかり...).
 STRONG_MIX_WORDS = frozenset({"よく", "しっかり", "十分に", "丁寧に"})
 
@@ -502,17 +513,23 @@ def _shakes(source: str, target: str, tilt: KeyPose) -> tuple[KeyPose, ...]:
     return tuple(keys)
 
 
-def _mix_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primitive]:
-    """Grab the tool, tip down inside the rim, clockwise circles, lift, put the tool back."""
+def _mix_motion(resolved: ResolvedTask, frames: FrameQuery | None, work: ToolWork | None = None) -> list[Primitive]:
+    """Grab the tool, tip down inside the rim, clockwise circles (or, for a tool_work.tsv ``presses`` operation,
+    the tip lowered and raised at points of the circle; for ``strokes``, drawn from the centre outwards), lift,
+    put the tool back."""
     tool, container = resolved.tool, resolved.target
-    turns = 2 if any(m in STRONG_MIX_WORDS for m in resolved.modifiers) else 1
+    strong = any(m in STRONG_MIX_WORDS for m in resolved.modifiers)
+    turns = 2 if strong else 1
     if resolved.operation == "whisk":
         turns += WHISK_EXTRA_TURNS
+    work = work if work is not None else tool_work(resolved.operation)
+    if work is not None and work.work == "circles":  # 練る: the mixing circles, longer
+        turns = work.count + (1 if strong else 0)
     depth_frame = "centre"
     # cookware on a heater is stirred with the tool leaning (a turner's blade is worked at a slant), whether the
     # recipe says 炒める or 混ぜる there; a bowl off the heat is mixed with the tool upright
     stirring = resolved.operation == "stir_fry" or resolved.heater is not None
-    work = "lean" if stirring else "tip_down"
+    orientation = "lean" if stirring else "tip_down"
     radius = mix_circle_radius_m(frames, container, stirring)
     stir_lean, stir_height = stir_lean_and_height(frames, container)
     into_tilt, circle_tilt = (stir_lean, stir_lean) if stirring \
@@ -521,23 +538,74 @@ def _mix_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primi
     primitives.append(_lift(tool, upright=False))
     primitives.append(Primitive("move", (
         KeyPose(f"{tool} tip above {container}", container, "rim", offset_m=(0.0, 0.0, TIP_ABOVE_RIM_M), moving="tip",
-                orientation=work, angle_rad=into_tilt if stirring else TOOL_VERTICAL_LIMIT_RAD),
+                orientation=orientation, angle_rad=into_tilt if stirring else TOOL_VERTICAL_LIMIT_RAD),
     ), held=tool))
-    height = stir_height if stirring else MIX_HEIGHT_M
-    circle = [KeyPose(f"{tool} tip into {container}", container, depth_frame, offset_m=(0.0, 0.0, height),
-                      moving="tip", orientation=work, angle_rad=into_tilt, fine=True)]
-    for turn in range(turns):
-        for k in range(MIX_CIRCLE_POINTS + 1):
-            angle = -2.0 * math.pi * k / MIX_CIRCLE_POINTS  # clockwise seen from above
-            circle.append(KeyPose(f"mix {container} turn {turn + 1} point {k}", container, depth_frame,
-                                  offset_m=(radius * math.cos(angle), radius * math.sin(angle), height),
-                                  moving="tip", orientation=work, angle_rad=circle_tilt,
-                                  fine=True, position_tolerance_m=0.006))
+    height = stir_height if stirring else upright_work_height_m(frames, tool)
+    if work is not None and work.work == "presses":
+        circle = [KeyPose(f"{tool} tip into {container}", container, depth_frame,
+                          offset_m=(0.0, 0.0, height + PRESS_RISE_M), moving="tip", orientation=orientation,
+                          angle_rad=into_tilt, fine=True)]
+        circle.extend(_press_keys(tool, container, depth_frame, radius, height, work.count, orientation, circle_tilt))
+    elif work is not None and work.work == "strokes":
+        circle = [KeyPose(f"{tool} tip into {container}", container, depth_frame, offset_m=(0.0, 0.0, height),
+                          moving="tip", orientation=orientation, angle_rad=into_tilt, fine=True)]
+        circle.extend(_stroke_keys(container, depth_frame, radius, height, work.count, orientation, circle_tilt))
+    else:
+        circle = [KeyPose(f"{tool} tip into {container}", container, depth_frame, offset_m=(0.0, 0.0, height),
+                          moving="tip", orientation=orientation, angle_rad=into_tilt, fine=True)]
+        for turn in range(turns):
+            for k in range(MIX_CIRCLE_POINTS + 1):
+                angle = -2.0 * math.pi * k / MIX_CIRCLE_POINTS  # clockwise seen from above
+                circle.append(KeyPose(f"mix {container} turn {turn + 1} point {k}", container, depth_frame,
+                                      offset_m=(radius * math.cos(angle), radius * math.sin(angle), height),
+                                      moving="tip", orientation=orientation, angle_rad=circle_tilt,
+                                      fine=True, position_tolerance_m=0.006))
     circle.append(KeyPose(f"{tool} tip out of {container}", container, "rim", offset_m=(0.0, 0.0, TIP_ABOVE_RIM_M),
-                          moving="tip", orientation=work, angle_rad=into_tilt, fine=True))
+                          moving="tip", orientation=orientation, angle_rad=into_tilt, fine=True))
     primitives.append(Primitive("mix", tuple(circle), held=tool))
     primitives.extend(_put_back(tool))
     return primitives
+
+
+def upright_work_height_m(frames: "FrameQuery | None", tool: str | None) -> float:
+    """Height (m) of a tool's tip above a container's centre frame (its inner floor) when it works upright:
+    MIX_HEIGHT_M, or higher for a tool whose head reaches past its tip (HEAD_BEYOND_TIP_M)."""
+    model = frames.model_name(tool) if frames is not None and tool is not None else None
+    if model not in HEAD_BEYOND_TIP_M:
+        return MIX_HEIGHT_M
+    beyond, half_width = HEAD_BEYOND_TIP_M[model]
+    return max(MIX_HEIGHT_M, beyond + half_width * math.sin(TOOL_VERTICAL_LIMIT_RAD) + HEAD_FLOOR_MARGIN_M)
+
+
+def _press_keys(tool: str, container: str, frame: str, radius: float, height: float, count: int,
+                orientation: str, tilt: float) -> list[KeyPose]:
+    """The tip pressed down to ``height`` above ``container``'s ``frame`` and raised PRESS_RISE_M again at ``count``
+    points: the centre, then points spaced round the mixing circle of ``radius`` (m)."""
+    keys: list[KeyPose] = []
+    for k in range(count):
+        angle = -2.0 * math.pi * (k - 1) / max(count - 1, 1)
+        x, y = (0.0, 0.0) if k == 0 else (radius * math.cos(angle), radius * math.sin(angle))
+        for depth, what in ((PRESS_RISE_M, "over"), (0.0, "press"), (PRESS_RISE_M, "off")):
+            keys.append(KeyPose(f"{what} {container} point {k + 1}", container, frame,
+                                offset_m=(x, y, height + depth), moving="tip", orientation=orientation,
+                                angle_rad=tilt, fine=True, position_tolerance_m=0.006))
+    return keys
+
+
+def _stroke_keys(container: str, frame: str, radius: float, height: float, count: int, orientation: str,
+                 tilt: float) -> list[KeyPose]:
+    """The tip drawn at ``height`` above ``container``'s ``frame`` from the centre out to a point of the mixing
+    circle of ``radius`` (m), raised PRESS_RISE_M, carried back over the centre and lowered, ``count`` times round."""
+    keys: list[KeyPose] = []
+    for k in range(count):
+        angle = -2.0 * math.pi * k / count
+        x, y = radius * math.cos(angle), radius * math.sin(angle)
+        for (px, py, dz), what in (((x, y, 0.0), "out"), ((x, y, PRESS_RISE_M), "lift"),
+                                   ((0.0, 0.0, PRESS_RISE_M), "back"), ((0.0, 0.0, 0.0), "down")):
+            keys.append(KeyPose(f"stroke {container} {k + 1} {what}", container, frame, offset_m=(px, py, height + dz),
+                                moving="tip", orientation=orientation, angle_rad=tilt, fine=True,
+                                position_tolerance_m=0.006))
+    return keys
 
 
 def _ladle_motion(resolved: ResolvedTask, frames: FrameQuery | None) -> list[Primitive]:
@@ -772,9 +840,16 @@ def task_motion(resolved: ResolvedTask, frames: FrameQuery | None = None) -> Tas
     if not resolved.executable:
         raise ValueError(f"step {resolved.step}: {resolved.operation} is not executable: {resolved.reason}")
     from kitchen_planner.planning.appliances import LoadedTask, loading_motion
+    from kitchen_planner.planning.within import STROKE_COUNT, WithinTask
+    from kitchen_planner.planning.folding import FoldTask
 
     if isinstance(resolved, LoadedTask):  # into an appliance, run it, out (planning/appliances.py)
         return TaskMotion(resolved.step, resolved.index, resolved.operation, tuple(loading_motion(resolved, frames)))
+    if isinstance(resolved, FoldTask):  # rolled over where it cooks (planning/folding.py): the flip motion
+        return TaskMotion(resolved.step, resolved.index, resolved.operation, tuple(_flip_motion(resolved, frames)))
+    if isinstance(resolved, WithinTask):  # the food worked where it is (planning/within.py): strokes of the tool
+        work = ToolWork(resolved.operation, "strokes", STROKE_COUNT)
+        return TaskMotion(resolved.step, resolved.index, resolved.operation, tuple(_mix_motion(resolved, frames, work)))
     op = {"serve": "transfer", "dissolve": "mix"}.get(resolved.operation, resolved.operation)
     lid_off, lid_on = lid_moves(resolved)
     primitives: list[Primitive] = []

@@ -94,15 +94,18 @@ if TYPE_CHECKING:  # pragma: no cover
 #: Operations whose spec motion (section 3) is ``none``: recognised, never executed.
 OPERATIONS_WITHOUT_MOTION = frozenset({
     "microwave", "deep_fry", "cut", "trim", "wipe", "spread",
-    "shape", "peel", "grate", "crush", "knead", "wash", "crack", "wrap",
+    "shape", "peel", "grate", "wash", "crack", "wrap",
 })
+#: Operations whose spec motion is none that the robot does with a held tool in a container, as it mixes
+#: (vocab/planning/tool_work.tsv, planning/tool_work.py): 練る (knead) turns the tool round, つぶす (crush) presses.
+TOOL_WORK_OPERATIONS = frozenset({"knead", "crush"})
 #: Operations that put the seasonings they name into the food's container (planning/seasoning.py: season, whose
 #: spec motion is none, done by the robot when the task names its seasonings, a person's task otherwise).
 SEASONING_OPERATIONS = frozenset({"season"})
 #: Operations that move food from sources into a target.
 MOVING_OPERATIONS = frozenset({"add", "pour", "sprinkle"})
 #: Operations that work a container's contents with a tool.
-MIXING_OPERATIONS = frozenset({"mix", "whisk", "stir_fry", "dissolve"})
+MIXING_OPERATIONS = frozenset({"mix", "whisk", "stir_fry", "dissolve"}) | TOOL_WORK_OPERATIONS
 #: Operations carried out by the heater (change heat and/or wait).
 HEATER_OPERATIONS = frozenset({"bake", "boil", "simmer", "parboil", "heat", "heat_off", "steam"})
 #: Operations that are only a wait.
@@ -147,7 +150,11 @@ PLANNING_TABLES = {
     "sheets.tsv": ("word", "lines", "example", "source"),
     "draining.tsv": ("container", "colander", "stand", "example", "source"),
     "emptying.tsv": ("model", "way", "example", "source"),
+    "tool_work.tsv": ("operation", "work", "count", "example", "source"),
+    "folds.tsv": ("verb", "example", "source"),
 }
+#: How a tool_work.tsv row's tool works the container: turned round it, or pressed down at points.
+TOOL_WORKS = ("circles", "presses")
 #: Which part of a cooked dish's contents a word names (content_parts.tsv): the ``solid`` pieces (具材: the foods,
 #: F codes) or the ``liquid`` they cooked in (煮汁, スープ: water, stock and seasonings, A codes).
 CONTENT_PARTS = ("solid", "liquid")
@@ -201,6 +208,11 @@ def _read_planning_table(path: str, columns: tuple[str, ...]) -> tuple[dict[str,
             except re.error as error:
                 raise VocabularyError(f"pattern {row['pattern']!r} is not a regular expression: {error}",
                                       path=path, line=number, code="E225") from None
+        if "work" in row and (row["work"] not in TOOL_WORKS or not row["count"].isdigit() or int(row["count"]) < 1
+                              or row["operation"] not in TOOL_WORK_OPERATIONS):
+            raise VocabularyError(f"work must be {' or '.join(TOOL_WORKS)}, count a positive whole number and operation "
+                                  f"one of {', '.join(sorted(TOOL_WORK_OPERATIONS))} in {line!r}", path=path,
+                                  line=number, code="E225")
         if "way" in row and row["way"] not in ("spout", "slide", "none"):  # emptying.tsv (planning/emptying.py WAYS)
             raise VocabularyError(f"way must be spout, slide or none in {line!r}", path=path, line=number, code="E225")
         if "portion" in row:
@@ -1840,6 +1852,10 @@ class _Resolver:
             from kitchen_planner.planning.drain import resolve_drain
 
             return resolve_drain(self)
+        from kitchen_planner.planning import folding
+
+        if op == "wrap" and folding.is_fold(self):  # 卵を巻く in the pan: done with the flip motion
+            return folding.resolve_fold(self)
         if op in OPERATIONS_WITHOUT_MOTION:
             return self.resolve_prerequisite()
         if op in MOVING_OPERATIONS:
@@ -2429,10 +2445,11 @@ class _Resolver:
         sense = transfer_sense(self.task.verb.word if self.task.verb is not None else None)
         if sense == "within" and (destination is None or destination.name == source) \
                 and (source == current or destination is not None or self.db.heater_for(source) is not None):
-            # 「生地を丸く広げる」, 「卵を奥に寄せる」: the food is moved inside the container it is in, not served
-            return self.fail(f"{_verb(self.task) or self.task.operation} moves {', '.join(f for f, _ in pairs)} "
-                             f"within {source}, where it already is: no motion of the library moves food inside "
-                             f"a container")
+            # 「具を広げる」, 「野菜を端に寄せる」: the food is worked inside the container it is in with the tool, not
+            # served (planning/within.py)
+            from kitchen_planner.planning.within import resolve_within
+
+            return resolve_within(self, source, pairs)
         # not listed: an ingredient, or a mixture not yet cooked (from no heater) into the cookware in use when
         # that is on a heater (生地をお玉で落とす: into the pan); cooked food onto the plate
         uncooked = self.db.object(source).role != "ingredient_bowl" and self.db.heater_for(source) is None \

@@ -25,19 +25,21 @@ if TYPE_CHECKING:  # pragma: no cover
 #: Operations each tool model is made for (models/sdf/<model>.sdf): a turner's flat blade goes under
 #: food and stirs a pan; a whisk's wire head beats and mixes; a ladle's cup scoops and pours liquids; tongs
 #: (菜箸 too) stir a pan, turn food over and lift it out; a rubber spatula folds and scrapes; a spoon stirs
-#: and spoons small amounts.
+#: and spoons small amounts.  Kneading (練る, こねる: planning/tool_work.py) works a paste or minced meat with a
+#: solid head (a blade, a spatula, a spoon; a whisk beats butter soft, 泡立て器で練る); crushing (つぶす) presses
+#: it with a flat back (a turner's blade, a spoon's or a ladle's back); tongs' two thin tips do neither.
 TOOL_USES = {
-    "turner": frozenset({"flip", "transfer", "serve", "stir_fry", "mix", "dissolve"}),
-    "whisk": frozenset({"mix", "whisk", "dissolve"}),
-    "ladle": frozenset({"add", "pour", "transfer", "serve", "mix", "dissolve", "stir_fry", "simmer", "skim"}),
+    "turner": frozenset({"flip", "transfer", "serve", "stir_fry", "mix", "dissolve", "knead", "crush"}),
+    "whisk": frozenset({"mix", "whisk", "dissolve", "knead"}),
+    "ladle": frozenset({"add", "pour", "transfer", "serve", "mix", "dissolve", "stir_fry", "simmer", "skim", "crush"}),
     "tongs": frozenset({"mix", "stir_fry", "transfer", "serve", "flip"}),
-    "rubber_spatula": frozenset({"mix", "dissolve", "stir_fry", "transfer", "serve"}),
-    "spoon": frozenset({"mix", "dissolve", "add", "pour", "sprinkle", "serve"}),
+    "rubber_spatula": frozenset({"mix", "dissolve", "stir_fry", "transfer", "serve", "knead", "crush"}),
+    "spoon": frozenset({"mix", "dissolve", "add", "pour", "sprinkle", "serve", "knead", "crush"}),
 }
 #: Object roles that accept food put into them (an ingredient container is a source only: it holds one
 #: prepared ingredient or group, as the mise-en-place left it).
 ACCEPTING_ROLES = frozenset({"cookware", "plate", "heater"})
-#: Object roles whose contents a tool can work (mix, whisk, dissolve); a plate is flat.
+#: Object roles whose contents a tool can work (mix, whisk, dissolve, knead, crush); a plate is flat.
 MIXING_ROLES = frozenset({"cookware", "ingredient_bowl", "heater"})
 #: Heat ids that mean a heater is on.
 HEAT_ON = frozenset({"high", "medium", "low", "simmer", "heated", "preheat"})
@@ -49,6 +51,14 @@ def unmet(database: "ObjectDatabase", task: ResolvedTask) -> str | None:
         from kitchen_planner.planning.appliances import loading_unmet
 
         return loading_unmet(database, task)
+    if getattr(task, "folded", False):  # rolled over with the flip (planning/folding.py)
+        from kitchen_planner.planning.folding import fold_unmet
+
+        return fold_unmet(database, task)
+    if getattr(task, "moved_within", False):  # food worked where it is (planning/within.py)
+        from kitchen_planner.planning.within import within_unmet
+
+        return within_unmet(database, task)
     check = _CHECKS.get(task.operation)
     return check(database, task) if check is not None else None
 
@@ -92,9 +102,22 @@ def _holds_food(database: "ObjectDatabase", name: str | None, operation: str,
     return None
 
 
+def flip_unmet(database, task, operation: str | None = None) -> str | None:
+    """Food on a heated surface and a tool made for ``operation`` (the task's own; a fold is checked as the flip it
+    is done with: planning/folding.py)."""
+    operation = operation or task.operation
+    reason = _holds_food(database, task.target, operation) or _heated_surface(database, task.target)
+    if reason:
+        return reason
+    if task.tool is None:
+        return f"{task.operation} needs a turner and none is given"
+    if not tool_can(database, task.tool, operation):
+        return f"{_label(database, task.tool)} is not a turner: it cannot {operation}"
+    return None
+
+
 def _flip(database, task):
-    return (_holds_food(database, task.target, "flip") or _heated_surface(database, task.target)
-            or _tool_check(database, task, "a turner"))
+    return flip_unmet(database, task)
 
 
 def _mix(database, task):
@@ -237,7 +260,7 @@ def _cover(database, task):
 _CHECKS = {
     "cover": _cover,
     "flip": _flip,
-    "mix": _mix, "whisk": _mix, "dissolve": _mix,
+    "mix": _mix, "whisk": _mix, "dissolve": _mix, "knead": _mix, "crush": _mix,
     "stir_fry": _stir_fry,
     "add": _moving, "pour": _moving, "sprinkle": _moving, "season": _season,
     "transfer": _transfer, "serve": _transfer,
