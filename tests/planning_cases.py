@@ -60,3 +60,13 @@ def planned(layout_name: str = "default", seed: int = 0):
         plan, stats = plan_recipe_with_stats(pancake_analysis(), layout, PlannerOptions(seed=seed))
         _PLANS[key] = (plan, stats, layout)
     return _PLANS[key]
+
+
+def composed_kitchen_resolution(recipe: RecipeAnalysis):
+    """(kitchen, resolved tasks, database snapshots) of ``recipe`` in the kitchen composed for it (placement only)."""
+    from kitchen_planner.planning.kitchen import compose_kitchen
+    from kitchen_planner.planning.objects import ObjectDatabase, resolve_recipe
+
+    kitchen = compose_kitchen(recipe, validate=False)
+    resolved, snapshots = resolve_recipe(ObjectDatabase.from_layout(kitchen.layout, recipe), recipe)
+    return kitchen, resolved, snapshots

@@ -7,17 +7,9 @@ import logging
 
 from kitchen_planner.planning import motion_library as library
 from kitchen_planner.planning.folding import FoldTask
-from kitchen_planner.planning.objects import ObjectDatabase, is_prerequisite, resolve_recipe
-from planning_cases import analysis
+from kitchen_planner.planning.objects import is_prerequisite
+from planning_cases import analysis, composed_kitchen_resolution
 from test_resolver11 import with_verb
-
-
-def _resolved(recipe):
-    from kitchen_planner.planning.kitchen import compose_kitchen
-
-    kitchen = compose_kitchen(recipe, validate=False)
-    resolved, snapshots = resolve_recipe(ObjectDatabase.from_layout(kitchen.layout, recipe), recipe)
-    return kitchen, resolved, snapshots
 
 
 def _rolled(*wrap_codes, verb="巻く"):
@@ -28,7 +20,7 @@ def _rolled(*wrap_codes, verb="巻く"):
 
 
 def test_an_omelette_rolled_in_the_pan_on_the_burner_is_the_robots_with_the_turner():
-    kitchen, resolved, snapshots = _resolved(_rolled())
+    kitchen, resolved, snapshots = composed_kitchen_resolution(_rolled())
     roll = resolved[-1]
     assert isinstance(roll, FoldTask) and roll.executable, roll.reason
     assert roll.target == "frying_pan" and roll.tool == "turner" and roll.heater is not None
@@ -37,7 +29,7 @@ def test_an_omelette_rolled_in_the_pan_on_the_burner_is_the_robots_with_the_turn
 
 
 def test_the_roll_is_the_flip_motion_of_the_turner():
-    _, resolved, _ = _resolved(_rolled())
+    _, resolved, _ = composed_kitchen_resolution(_rolled())
     roll = resolved[-1]
     primitives = library.task_motion(roll, None).primitives
     flip = library._flip_motion(roll, None)
@@ -47,10 +39,10 @@ def test_the_roll_is_the_flip_motion_of_the_turner():
 
 def test_a_wrap_in_film_or_with_another_verb_or_off_the_heater_stays_a_persons_task():
     for recipe in (_rolled("U:ラップ"), _rolled(verb="包む")):
-        _, resolved, _ = _resolved(recipe)
+        _, resolved, _ = composed_kitchen_resolution(recipe)
         assert not resolved[-1].executable and "no motion" in resolved[-1].reason, resolved[-1]
     cold = with_verb(analysis("r", ["卵"], [[["add", "F:卵", "U:ボウル"], ["wrap", "F:卵"]]]), 1, 1, "巻く")
-    _, resolved, _ = _resolved(cold)
+    _, resolved, _ = composed_kitchen_resolution(cold)
     assert not resolved[-1].executable and not isinstance(resolved[-1], FoldTask)
     assert "no motion" in resolved[-1].reason and not is_prerequisite(resolved[-1])
 
@@ -58,7 +50,7 @@ def test_a_wrap_in_film_or_with_another_verb_or_off_the_heater_stays_a_persons_t
 def test_a_roll_on_a_switched_off_burner_is_refused_by_the_flip_preconditions():
     recipe = analysis("r", ["卵", "油"], [[["add", "A:油", "F:卵", "E:フライパン", "C:medium"], ["bake"],
                                           ["heat_off"], ["wrap"]]])
-    _, resolved, _ = _resolved(with_verb(recipe, 1, 3, "巻く"))
+    _, resolved, _ = composed_kitchen_resolution(with_verb(recipe, 1, 3, "巻く"))
     roll = resolved[-1]
     assert not roll.executable and "not switched on" in roll.reason
 

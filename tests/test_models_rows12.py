@@ -6,17 +6,12 @@ from __future__ import annotations
 
 import pytest
 
-from kitchen_planner.planning.objects import ObjectDatabase, resolve_recipe
-from planning_cases import analysis
+from planning_cases import analysis, composed_kitchen_resolution
 
 
 def _resolved(recipe):
-    from kitchen_planner.planning.kitchen import compose_kitchen
-
-    kitchen = compose_kitchen(recipe, validate=False)
-    database = ObjectDatabase.from_layout(kitchen.layout, recipe)
-    resolved, _ = resolve_recipe(database, recipe)
-    return database, resolved
+    kitchen, resolved, snapshots = composed_kitchen_resolution(recipe)
+    return snapshots[0], resolved
 
 
 def test_batter_poured_into_the_mould_goes_into_the_heatproof_dish():

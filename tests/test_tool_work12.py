@@ -13,18 +13,9 @@ import pytest
 from kitchen_planner.errors import VocabularyError
 from kitchen_planner.planning import motion_library as library
 from kitchen_planner.planning.objects import (MIXING_OPERATIONS, OPERATIONS_WITHOUT_MOTION, TOOL_WORK_OPERATIONS,
-                                             ObjectDatabase, _read_planning_table, is_prerequisite, resolve_recipe)
+                                             _read_planning_table, is_prerequisite)
 from kitchen_planner.planning.tool_work import tool_work
-from planning_cases import analysis
-
-
-def _resolved(recipe):
-    from kitchen_planner.planning.kitchen import compose_kitchen
-
-    kitchen = compose_kitchen(recipe, validate=False)
-    database = ObjectDatabase.from_layout(kitchen.layout, recipe)
-    resolved, snapshots = resolve_recipe(database, recipe)
-    return kitchen, resolved, snapshots
+from planning_cases import analysis, composed_kitchen_resolution
 
 
 def _kneaded(*codes):
@@ -52,7 +43,7 @@ def test_a_row_with_an_unknown_work_or_count_is_refused_naming_its_line(tmp_path
 
 
 def test_kneading_minced_meat_in_the_bowl_is_the_robots_with_the_rubber_spatula():
-    kitchen, resolved, snapshots = _resolved(_kneaded("S:よく"))
+    kitchen, resolved, snapshots = composed_kitchen_resolution(_kneaded("S:よく"))
     knead = resolved[-1]
     assert knead.executable, knead.reason
     assert knead.target == "mixing_bowl" and knead.tool == "rubber_spatula"
@@ -74,7 +65,7 @@ def test_kneading_turns_the_mixing_circle_the_rows_count_of_times():
         def model_name(self, obj):
             return None
 
-    _, resolved, _ = _resolved(_kneaded())
+    _, resolved, _ = composed_kitchen_resolution(_kneaded())
     knead = resolved[-1]
     circle = next(p for p in library.task_motion(knead, Frames()).primitives if p.name == "mix")
     turns = tool_work("knead").count
@@ -88,7 +79,7 @@ def test_kneading_turns_the_mixing_circle_the_rows_count_of_times():
 
 def test_crushing_presses_the_tip_down_at_points_of_the_mixing_circle_and_raises_it_between():
     recipe = analysis("r", ["じゃがいも"], [[["add", "F:じゃがいも", "U:ボウル"], ["crush", "T:スプーン"]]])
-    _, resolved, _ = _resolved(recipe)
+    _, resolved, _ = composed_kitchen_resolution(recipe)
     crush = resolved[-1]
     assert crush.executable and crush.tool == "spoon" and crush.target == "mixing_bowl", crush.reason
     primitives = library.task_motion(crush, None).primitives
@@ -111,7 +102,7 @@ def test_crushing_presses_the_tip_down_at_points_of_the_mixing_circle_and_raises
 def test_a_tool_not_made_for_crushing_is_refused_by_the_preconditions():
     """菜箸でつぶす: the chopsticks (the tongs model) have two thin tips, no flat back to press with."""
     recipe = analysis("r", ["じゃがいも"], [[["add", "F:じゃがいも", "U:ボウル"], ["crush", "T:菜箸"]]])
-    kitchen, resolved, _ = _resolved(recipe)
+    kitchen, resolved, _ = composed_kitchen_resolution(recipe)
     crush = resolved[-1]
     assert "tongs" in {o.name for o in kitchen.layout.objects}
     assert not crush.executable and "cannot crush" in crush.reason
@@ -119,7 +110,7 @@ def test_a_tool_not_made_for_crushing_is_refused_by_the_preconditions():
 
 def test_crushing_on_the_flat_plate_is_refused_with_the_reason():
     recipe = analysis("r", ["じゃがいも"], [[["add", "F:じゃがいも", "U:皿"], ["crush", "F:じゃがいも", "U:皿"]]])
-    _, resolved, _ = _resolved(recipe)
+    _, resolved, _ = composed_kitchen_resolution(recipe)
     crush = resolved[-1]
     assert not crush.executable and not is_prerequisite(crush)
     assert "is not a container food can be mixed in" in crush.reason
@@ -152,7 +143,7 @@ def test_crush_in_the_pot_on_the_burner_plans_and_verifies():
     recipe = analysis("r", ["じゃがいも", "水"], [[["add", "F:じゃがいも", "A:水", "E:鍋"], ["boil"], ["heat_off"]],
                                                [["crush", "F:じゃがいも"]]])
     kitchen = compose_kitchen(recipe)
-    _, resolved, _ = _resolved(recipe)
+    _, resolved, _ = composed_kitchen_resolution(recipe)
     crush = resolved[-1]
     assert crush.executable and crush.target == "pot" and crush.tool == "turner", crush.reason
     plan, _ = plan_recipe_with_stats(recipe, kitchen.layout, PlannerOptions())

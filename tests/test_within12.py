@@ -11,18 +11,10 @@ import math
 import pytest
 
 from kitchen_planner.planning import motion_library as library
-from kitchen_planner.planning.objects import ObjectDatabase, is_prerequisite, resolve_recipe
+from kitchen_planner.planning.objects import is_prerequisite
 from kitchen_planner.planning.within import STROKE_COUNT, WithinTask
-from planning_cases import analysis
+from planning_cases import analysis, composed_kitchen_resolution
 from test_resolver11 import with_verb
-
-
-def _resolved(recipe):
-    from kitchen_planner.planning.kitchen import compose_kitchen
-
-    kitchen = compose_kitchen(recipe, validate=False)
-    resolved, snapshots = resolve_recipe(ObjectDatabase.from_layout(kitchen.layout, recipe), recipe)
-    return kitchen, resolved, snapshots
 
 
 def _pushed_aside():
@@ -33,7 +25,7 @@ def _pushed_aside():
 
 
 def test_food_pushed_aside_in_the_pan_is_worked_there_by_the_turner_and_stays_in_it():
-    _, resolved, snapshots = _resolved(_pushed_aside())
+    _, resolved, snapshots = composed_kitchen_resolution(_pushed_aside())
     push = resolved[-1]
     assert isinstance(push, WithinTask) and push.executable, push.reason
     assert push.target == "frying_pan" and push.sources == () and push.tool == "turner"
@@ -43,7 +35,7 @@ def test_food_pushed_aside_in_the_pan_is_worked_there_by_the_turner_and_stays_in
 
 
 def test_the_strokes_run_from_the_centre_out_to_the_mixing_circle_and_lift_back():
-    _, resolved, _ = _resolved(_pushed_aside())
+    _, resolved, _ = composed_kitchen_resolution(_pushed_aside())
     primitives = library.task_motion(resolved[-1], None).primitives
     assert [p.grasp_object for p in primitives if p.name == "grab"] == ["turner"]
     work = next(p for p in primitives if p.name == "mix")
@@ -63,7 +55,7 @@ def test_the_strokes_run_from_the_centre_out_to_the_mixing_circle_and_lift_back(
 
 def test_food_moved_within_the_flat_plate_is_refused_with_the_reason():
     recipe = analysis("r", ["キャベツ"], [[["add", "F:キャベツ", "U:皿"], ["transfer", "F:キャベツ", "U:皿"]]])
-    _, resolved, _ = _resolved(with_verb(recipe, 1, 1, "広げる"))
+    _, resolved, _ = composed_kitchen_resolution(with_verb(recipe, 1, 1, "広げる"))
     spread = resolved[-1]
     assert not spread.executable and not is_prerequisite(spread)
     assert "within plate" in spread.reason and "flat" in spread.reason
@@ -75,7 +67,7 @@ def test_a_batter_spread_on_the_hot_plate_is_a_food_body_and_is_refused():
         [["add", "F:お好み焼き粉", "A:水", "U:ボウル"], ["mix"]],
         [["pour", "F:@1", "E:ホットプレート", "C:heated"], ["transfer", "F:@1"]],
     ])
-    _, resolved, _ = _resolved(with_verb(recipe, 2, 1, "広げる"))
+    _, resolved, _ = composed_kitchen_resolution(with_verb(recipe, 2, 1, "広げる"))
     pour, spread = resolved[-2:]
     assert pour.executable, pour.reason
     assert not spread.executable and "food body" in spread.reason and "pancake" in spread.reason

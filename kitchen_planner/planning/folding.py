@@ -12,7 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
-from kitchen_planner.planning.preconditions import flip_unmet
+from kitchen_planner.planning.preconditions import flip_unmet, tool_can
 from kitchen_planner.types import CodeType, ResolvedTask
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -51,20 +51,14 @@ def resolve_fold(resolver) -> ResolvedTask:
     tool, reason = resolver.tool() if resolver.task.of_type(CodeType.T) else (None, None)
     if reason:
         return resolver.fail(reason)
-    if tool is None or not _turns_food(resolver.db, tool.name):
+    if tool is None or not tool_can(resolver.db, tool.name, "flip"):
         tool = resolver.default_tool(on_heater=True)  # none in the kitchen: the preconditions say so
         if tool is not None:
             resolver.filled.append(f"tool = {tool.name}")
-    return FoldTask(resolver.step, resolver.index, resolver.task.operation, foods=resolver.db.object(container).contents,
-                    target=container, tool=tool.name if tool is not None else None,
-                    heater=resolver._heater_name(container), modifiers=resolver.modifiers(),
-                    filled=tuple(resolver.filled))
-
-
-def _turns_food(database: "ObjectDatabase", tool: str) -> bool:
-    from kitchen_planner.planning.preconditions import tool_can
-
-    return tool_can(database, tool, "flip")
+    return FoldTask(resolver.step, resolver.index, resolver.task.operation,
+                    foods=resolver.db.object(container).contents, target=container,
+                    tool=tool.name if tool is not None else None, heater=resolver._heater_name(container),
+                    modifiers=resolver.modifiers(), filled=tuple(resolver.filled))
 
 
 def fold_unmet(database: "ObjectDatabase", task: ResolvedTask) -> str | None:

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from kitchen_planner.planning.objects import TOOL_WORKS, planning_table
+from kitchen_planner.planning.objects import planning_table
 
 
 @dataclass(frozen=True)
