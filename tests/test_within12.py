@@ -86,3 +86,12 @@ def test_a_push_within_the_pan_plans_and_verifies_in_the_composed_kitchen():
     verify_plan(plan, kitchen.layout)  # raises E731-E739 on any violation
     push = [s.primitive for s in plan.segments if s.operation == "transfer"]
     assert "mix" in push and "grab" in push
+
+
+def test_food_stacked_within_its_container_is_not_stroked_and_is_refused():
+    """重ねる (transfer_senses.tsv within) is not in strokes.tsv: no motion of the library stacks food."""
+    recipe = analysis("r", ["キャベツ", "油"], [[["add", "A:油", "F:キャベツ", "E:フライパン"], ["stir_fry"],
+                                              ["transfer", "F:キャベツ"]]])
+    _, resolved, _ = composed_kitchen_resolution(with_verb(recipe, 1, 2, "重ねる"))
+    stack = resolved[-1]
+    assert not stack.executable and "within frying_pan" in stack.reason and "strokes.tsv" in stack.reason

@@ -152,6 +152,7 @@ PLANNING_TABLES = {
     "emptying.tsv": ("model", "way", "example", "source"),
     "tool_work.tsv": ("operation", "work", "count", "example", "source"),
     "folds.tsv": ("verb", "example", "source"),
+    "strokes.tsv": ("verb", "example", "source"),
 }
 #: How a tool_work.tsv row's tool works the container: turned round it, or pressed down at points.
 TOOL_WORKS = ("circles", "presses")

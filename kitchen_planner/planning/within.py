@@ -1,8 +1,9 @@
 """Food moved within the container it is in (広げる, 寄せる: vocab/planning/transfer_senses.tsv ``within``).
 
-No food changes container: the robot works it where it is with a held tool (the recipe's, else the transfer's
-default tool, the turner: default_tools.tsv), its tip drawn across the container's floor from the centre outwards
-in :data:`STROKE_COUNT` strokes and lifted back between them (motion_library._mix_motion, work ``strokes``): the
+For the verbs of vocab/planning/strokes.tsv (not 重ねる, food stacked on food: refused) no food changes container:
+the robot works it where it is with a held tool (the recipe's, else the transfer's default tool, the turner:
+default_tools.tsv), its tip drawn across the container's floor from the centre outwards in :data:`STROKE_COUNT`
+strokes and lifted back between them (motion_library._mix_motion, work ``strokes``): the
 food is spread over the surface, or pushed away from the centre.  Preconditions (:func:`within_unmet`): the
 container holds food, a tool can work in it (not the flat plate), the tool is made for moving food (a transfer
 tool), and what it holds is not a food body (a batter poured onto a flat surface, vocab/planning/food_bodies.tsv:
@@ -59,9 +60,14 @@ def within_unmet(database: "ObjectDatabase", task: ResolvedTask) -> str | None:
 def resolve_within(resolver, source: str, pairs) -> ResolvedTask:
     """「野菜を端に寄せる」, 「具を広げる」: the food in ``source`` worked where it is with the tool, or refused with the
     reason (the foods of ``pairs`` named)."""
+    from kitchen_planner.planning.objects import planning_table
+
     foods = tuple(dict.fromkeys(f for f, _ in pairs))
-    refused = (f"{resolver.task.verb.word if resolver.task.verb is not None else resolver.task.operation} moves "
-               f"{', '.join(foods)} within {source}, where it already is")
+    verb = resolver.task.verb.word if resolver.task.verb is not None else None
+    refused = f"{verb or resolver.task.operation} moves {', '.join(foods)} within {source}, where it already is"
+    if verb not in {row["verb"] for row in planning_table("strokes.tsv")}:  # 重ねる: food stacked on food
+        return resolver.fail(f"{refused}: no motion of the library moves food inside a container that way "
+                             f"(vocab/planning/strokes.tsv)")
     tool, reason = resolver.tool() if resolver.task.of_type(CodeType.T) else (None, None)
     if reason:
         return resolver.fail(f"{refused}: {reason}")
