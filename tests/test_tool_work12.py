@@ -150,3 +150,15 @@ def test_crush_in_the_pot_on_the_burner_plans_and_verifies():
     assert plan.skipped == ()
     verify_plan(plan, kitchen.layout)
     assert "mix" in [s.primitive for s in plan.segments if s.operation == "crush"]
+
+
+def test_a_crush_the_robot_cannot_place_on_raw_food_is_a_persons_task_before_starting():
+    """「梅干しから種を外して細かく潰す」: the crush names no food and no container; the plum, trimmed by a person, is
+    still in its ingredient container and no container holds food, so a person crushes it before starting too (as
+    before tool_work), not skipped."""
+    recipe = analysis("r", ["梅干し", "鶏肉"], [[["trim", "F:梅干し"], ["crush", "S:細かく"]],
+                                              [["add", "F:鶏肉", "E:フライパン"]]])
+    _, resolved, _ = composed_kitchen_resolution(recipe)
+    trim, crush = resolved[:2]
+    assert is_prerequisite(trim)
+    assert not crush.executable and is_prerequisite(crush) and "梅干し" in crush.reason, crush.reason

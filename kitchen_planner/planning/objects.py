@@ -1594,10 +1594,10 @@ class _Resolver:
     def resolve(self) -> ResolvedTask:
         resolved = self.resolve_operation()
         if not resolved.executable:
-            return resolved
+            return self.before_starting_instead(resolved)
         reason = unmet(self.db, resolved)
         if reason:
-            return self.fail(reason)
+            return self.before_starting_instead(self.fail(reason))
         parts = tuple(f for f in self.parts if f in resolved.foods)
         if parts and not parts_of(resolved):
             self.filled.extend(f"part of {food} (the rest stays in its container)" for food in parts)
@@ -1605,6 +1605,15 @@ class _Resolver:
             values.update(filled=tuple(self.filled), parts=parts)
             resolved = (type(resolved) if isinstance(resolved, PortionedTask) else PortionedTask)(**values)
         return self.uncovering(resolved)
+
+    def before_starting_instead(self, refused: ResolvedTask) -> ResolvedTask:
+        """For a tool-work operation the robot cannot do (planning/tool_work.py: 「梅干しを細かく潰す」 naming no
+        container): the prerequisite a person does before starting when its foods are still raw in their containers,
+        as for an operation without motion; else ``refused``."""
+        if self.op not in TOOL_WORK_OPERATIONS:
+            return refused
+        person = _Resolver(self.db, self.step, self.index, self.task).resolve_prerequisite()
+        return person if is_prerequisite(person) else refused
 
     def uncovering(self, resolved: ResolvedTask) -> ResolvedTask:
         """``resolved`` taking off first the lids of the covered containers it works in (a heater operation
