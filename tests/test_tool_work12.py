@@ -42,13 +42,13 @@ def test_a_row_with_an_unknown_work_or_count_is_refused_naming_its_line(tmp_path
         _read_planning_table(str(table), columns)
 
 
-def test_kneading_minced_meat_in_the_bowl_is_the_robots_with_the_rubber_spatula():
+def test_kneading_minced_meat_put_in_the_bowl_is_the_robots_with_the_turner():
     kitchen, resolved, snapshots = composed_kitchen_resolution(_kneaded("S:よく"))
     knead = resolved[-1]
     assert knead.executable, knead.reason
-    assert knead.target == "mixing_bowl" and knead.tool == "rubber_spatula"
+    assert knead.target == "mixing_bowl" and knead.tool == "turner"  # default_tools.tsv: no piece added for it
     assert set(snapshots[-1].object("mixing_bowl").contents) == {"ひき肉", "塩"}
-    assert "rubber_spatula" in {o.name for o in kitchen.layout.objects}
+    assert "turner" in {o.name for o in kitchen.layout.objects}
 
 
 def test_kneading_turns_the_mixing_circle_the_rows_count_of_times():
@@ -116,10 +116,9 @@ def test_crushing_on_the_flat_plate_is_refused_with_the_reason():
     assert "is not a container food can be mixed in" in crush.reason
 
 
-def test_knead_and_crush_plan_and_verify_in_the_composed_kitchen():
-    """ボウルにひき肉と塩を入れてこねる; じゃがいもを鍋でゆで、火を止めてつぶす: planned with Drake in the composed
-    kitchen (the rubber spatula circling in the bowl, the turner pressing in the pot on the burner) and accepted by
-    the independent verifier."""
+def test_knead_plans_and_verifies_in_the_composed_kitchen():
+    """ボウルにひき肉と塩を入れてこねる: planned with Drake in the composed kitchen (the turner upright, circling in the
+    bowl) and accepted by the independent verifier."""
     from kitchen_planner.planning.kitchen import compose_kitchen
     from kitchen_planner.planning.planner import PlannerOptions, plan_recipe_with_stats
     from kitchen_planner.planning.verify import verify_plan
@@ -154,11 +153,26 @@ def test_crush_in_the_pot_on_the_burner_plans_and_verifies():
 
 def test_a_crush_the_robot_cannot_place_on_raw_food_is_a_persons_task_before_starting():
     """「梅干しから種を外して細かく潰す」: the crush names no food and no container; the plum, trimmed by a person, is
-    still in its ingredient container and no container holds food, so a person crushes it before starting too (as
-    before tool_work), not skipped."""
+    still raw in its ingredient container, so a person crushes it before starting too (mise-en-place, as before
+    tool_work), not the robot in that small container nor skipped."""
     recipe = analysis("r", ["梅干し", "鶏肉"], [[["trim", "F:梅干し"], ["crush", "S:細かく"]],
                                               [["add", "F:鶏肉", "E:フライパン"]]])
     _, resolved, _ = composed_kitchen_resolution(recipe)
     trim, crush = resolved[:2]
     assert is_prerequisite(trim)
     assert not crush.executable and is_prerequisite(crush) and "梅干し" in crush.reason, crush.reason
+
+
+def test_crush_with_the_spoon_in_the_bowl_plans_and_verifies():
+    """じゃがいもをボウルに入れ、スプーンでつぶす: the spoon's back pressed at five points of the bowl."""
+    from kitchen_planner.planning.kitchen import compose_kitchen
+    from kitchen_planner.planning.planner import PlannerOptions, plan_recipe_with_stats
+    from kitchen_planner.planning.verify import verify_plan
+
+    logging.getLogger("drake").setLevel(logging.WARNING)
+    recipe = analysis("r", ["じゃがいも"], [[["add", "F:じゃがいも", "U:ボウル"], ["crush", "T:スプーン"]]])
+    kitchen = compose_kitchen(recipe)
+    plan, _ = plan_recipe_with_stats(recipe, kitchen.layout, PlannerOptions())
+    assert plan.skipped == ()
+    verify_plan(plan, kitchen.layout)
+    assert "mix" in [s.primitive for s in plan.segments if s.operation == "crush"]

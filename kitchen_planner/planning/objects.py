@@ -1594,10 +1594,10 @@ class _Resolver:
     def resolve(self) -> ResolvedTask:
         resolved = self.resolve_operation()
         if not resolved.executable:
-            return self.before_starting_instead(resolved)
+            return resolved
         reason = unmet(self.db, resolved)
         if reason:
-            return self.before_starting_instead(self.fail(reason))
+            return self.fail(reason)
         parts = tuple(f for f in self.parts if f in resolved.foods)
         if parts and not parts_of(resolved):
             self.filled.extend(f"part of {food} (the rest stays in its container)" for food in parts)
@@ -1605,15 +1605,6 @@ class _Resolver:
             values.update(filled=tuple(self.filled), parts=parts)
             resolved = (type(resolved) if isinstance(resolved, PortionedTask) else PortionedTask)(**values)
         return self.uncovering(resolved)
-
-    def before_starting_instead(self, refused: ResolvedTask) -> ResolvedTask:
-        """For a tool-work operation the robot cannot do (planning/tool_work.py: 「梅干しを細かく潰す」 naming no
-        container): the prerequisite a person does before starting when its foods are still raw in their containers,
-        as for an operation without motion; else ``refused``."""
-        if self.op not in TOOL_WORK_OPERATIONS:
-            return refused
-        person = _Resolver(self.db, self.step, self.index, self.task).resolve_prerequisite()
-        return person if is_prerequisite(person) else refused
 
     def uncovering(self, resolved: ResolvedTask) -> ResolvedTask:
         """``resolved`` taking off first the lids of the covered containers it works in (a heater operation
@@ -1870,6 +1861,12 @@ class _Resolver:
             return self.resolve_prerequisite()
         if op in MOVING_OPERATIONS:
             return self.resolve_moving()
+        if op in TOOL_WORK_OPERATIONS:  # planning/tool_work.py
+            person = _Resolver(self.db, self.step, self.index, self.task).resolve_prerequisite()
+            if is_prerequisite(person):
+                # 「にんにくを潰す」, 「鶏肉に塩を揉み込む」 on food still raw in its container: mise-en-place, a person's
+                # before starting as for an operation without motion; the robot works food already in cookware
+                return person
         if op in MIXING_OPERATIONS:
             return self.resolve_mixing()
         if op in HEATER_OPERATIONS:

@@ -2,10 +2,11 @@
 
 vocab/planning/tool_work.tsv names them and how the tool's tip works: ``circles`` (練る, こねる, 揉み込む: the mixing
 motion's circles, more turns) or ``presses`` (つぶす: the tip lowered onto the food and raised again at points of the
-mixing circle).  They are resolved as mixing tasks (objects.py: the container holding the food, the recipe's tool
-when its model is made for the operation, else the default tool of default_tools.tsv) and checked by the mixing
-preconditions (preconditions.py: food in a container a tool can work, a tool made for it); the motion library
-builds their key poses (motion_library._mix_motion).  Drake-free.
+mixing circle).  On food still raw in its ingredient container they stay a person's before starting (mise-en-place);
+on food in cookware they are resolved as mixing tasks (objects.py: the container holding the food, the recipe's
+tool when its model is made for the operation, else the default tool of default_tools.tsv, the turner) and
+checked by the mixing preconditions (preconditions.py: food in a container a tool can work, a tool made for it);
+the motion library builds their key poses (motion_library._mix_motion).  Drake-free.
 """
 
 from __future__ import annotations
