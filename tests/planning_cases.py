@@ -70,3 +70,20 @@ def composed_kitchen_resolution(recipe: RecipeAnalysis):
     kitchen = compose_kitchen(recipe, validate=False)
     resolved, snapshots = resolve_recipe(ObjectDatabase.from_layout(kitchen.layout, recipe), recipe)
     return kitchen, resolved, snapshots
+
+
+def planned_and_verified(recipe: RecipeAnalysis):
+    """The plan of ``recipe`` in the kitchen composed for it, every task planned (none skipped), accepted by the
+    independent verifier (raises E731-E739 on any violation)."""
+    import logging
+
+    from kitchen_planner.planning.kitchen import compose_kitchen
+    from kitchen_planner.planning.planner import PlannerOptions, plan_recipe_with_stats
+    from kitchen_planner.planning.verify import verify_plan
+
+    logging.getLogger("drake").setLevel(logging.WARNING)
+    kitchen = compose_kitchen(recipe)
+    plan, _ = plan_recipe_with_stats(recipe, kitchen.layout, PlannerOptions())
+    assert plan.skipped == ()
+    verify_plan(plan, kitchen.layout)
+    return plan

@@ -3,12 +3,11 @@
 
 from __future__ import annotations
 
-import logging
 
 from kitchen_planner.planning import motion_library as library
 from kitchen_planner.planning.folding import FoldTask
 from kitchen_planner.planning.objects import is_prerequisite
-from planning_cases import analysis, composed_kitchen_resolution
+from planning_cases import analysis, composed_kitchen_resolution, planned_and_verified
 from test_resolver11 import with_verb
 
 
@@ -56,15 +55,7 @@ def test_a_roll_on_a_switched_off_burner_is_refused_by_the_flip_preconditions():
 
 
 def test_a_roll_plans_and_verifies_in_the_composed_kitchen():
-    from kitchen_planner.planning.kitchen import compose_kitchen
-    from kitchen_planner.planning.planner import PlannerOptions, plan_recipe_with_stats
-    from kitchen_planner.planning.verify import verify_plan
-
-    logging.getLogger("drake").setLevel(logging.WARNING)
     recipe = _rolled()
-    kitchen = compose_kitchen(recipe)
-    plan, _ = plan_recipe_with_stats(recipe, kitchen.layout, PlannerOptions())
-    assert plan.skipped == ()
-    verify_plan(plan, kitchen.layout)  # raises E731-E739 on any violation
+    plan = planned_and_verified(recipe)
     roll = [s.primitive for s in plan.segments if s.operation == "wrap"]
     assert "flip" in roll and "grab" in roll

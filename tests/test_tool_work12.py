@@ -5,7 +5,6 @@ longer, or pressed at points of it; planned and verified in the composed kitchen
 from __future__ import annotations
 
 import dataclasses
-import logging
 import math
 
 import pytest
@@ -15,7 +14,7 @@ from kitchen_planner.planning import motion_library as library
 from kitchen_planner.planning.objects import (MIXING_OPERATIONS, OPERATIONS_WITHOUT_MOTION, TOOL_WORK_OPERATIONS,
                                              _read_planning_table, is_prerequisite)
 from kitchen_planner.planning.tool_work import tool_work
-from planning_cases import analysis, composed_kitchen_resolution
+from planning_cases import analysis, composed_kitchen_resolution, planned_and_verified
 
 
 def _kneaded(*codes):
@@ -119,35 +118,19 @@ def test_crushing_on_the_flat_plate_is_refused_with_the_reason():
 def test_knead_plans_and_verifies_in_the_composed_kitchen():
     """ボウルにひき肉と塩を入れてこねる: planned with Drake in the composed kitchen (the turner upright, circling in the
     bowl) and accepted by the independent verifier."""
-    from kitchen_planner.planning.kitchen import compose_kitchen
-    from kitchen_planner.planning.planner import PlannerOptions, plan_recipe_with_stats
-    from kitchen_planner.planning.verify import verify_plan
-
-    logging.getLogger("drake").setLevel(logging.WARNING)
     recipe = analysis("r", ["ひき肉", "塩"], [[["add", "F:ひき肉", "A:塩", "U:ボウル"], ["knead", "S:よく"]]])
-    kitchen = compose_kitchen(recipe)
-    plan, _ = plan_recipe_with_stats(recipe, kitchen.layout, PlannerOptions())
-    assert plan.skipped == ()
-    verify_plan(plan, kitchen.layout)  # raises E731-E739 on any violation
+    plan = planned_and_verified(recipe)
     knead = [s.primitive for s in plan.segments if s.operation == "knead"]
     assert "mix" in knead and "grab" in knead
 
 
 def test_crush_in_the_pot_on_the_burner_plans_and_verifies():
-    from kitchen_planner.planning.kitchen import compose_kitchen
-    from kitchen_planner.planning.planner import PlannerOptions, plan_recipe_with_stats
-    from kitchen_planner.planning.verify import verify_plan
-
-    logging.getLogger("drake").setLevel(logging.WARNING)
     recipe = analysis("r", ["じゃがいも", "水"], [[["add", "F:じゃがいも", "A:水", "E:鍋"], ["boil"], ["heat_off"]],
                                                [["crush", "F:じゃがいも"]]])
-    kitchen = compose_kitchen(recipe)
     _, resolved, _ = composed_kitchen_resolution(recipe)
     crush = resolved[-1]
     assert crush.executable and crush.target == "pot" and crush.tool == "turner", crush.reason
-    plan, _ = plan_recipe_with_stats(recipe, kitchen.layout, PlannerOptions())
-    assert plan.skipped == ()
-    verify_plan(plan, kitchen.layout)
+    plan = planned_and_verified(recipe)
     assert "mix" in [s.primitive for s in plan.segments if s.operation == "crush"]
 
 
@@ -165,14 +148,6 @@ def test_a_crush_the_robot_cannot_place_on_raw_food_is_a_persons_task_before_sta
 
 def test_crush_with_the_spoon_in_the_bowl_plans_and_verifies():
     """じゃがいもをボウルに入れ、スプーンでつぶす: the spoon's back pressed at five points of the bowl."""
-    from kitchen_planner.planning.kitchen import compose_kitchen
-    from kitchen_planner.planning.planner import PlannerOptions, plan_recipe_with_stats
-    from kitchen_planner.planning.verify import verify_plan
-
-    logging.getLogger("drake").setLevel(logging.WARNING)
     recipe = analysis("r", ["じゃがいも"], [[["add", "F:じゃがいも", "U:ボウル"], ["crush", "T:スプーン"]]])
-    kitchen = compose_kitchen(recipe)
-    plan, _ = plan_recipe_with_stats(recipe, kitchen.layout, PlannerOptions())
-    assert plan.skipped == ()
-    verify_plan(plan, kitchen.layout)
+    plan = planned_and_verified(recipe)
     assert "mix" in [s.primitive for s in plan.segments if s.operation == "crush"]

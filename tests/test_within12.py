@@ -5,7 +5,6 @@ kitchen."""
 
 from __future__ import annotations
 
-import logging
 import math
 
 import pytest
@@ -13,7 +12,7 @@ import pytest
 from kitchen_planner.planning import motion_library as library
 from kitchen_planner.planning.objects import is_prerequisite
 from kitchen_planner.planning.within import STROKE_COUNT, WithinTask
-from planning_cases import analysis, composed_kitchen_resolution
+from planning_cases import analysis, composed_kitchen_resolution, planned_and_verified
 from test_resolver11 import with_verb
 
 
@@ -74,16 +73,8 @@ def test_a_batter_spread_on_the_hot_plate_is_a_food_body_and_is_refused():
 
 
 def test_a_push_within_the_pan_plans_and_verifies_in_the_composed_kitchen():
-    from kitchen_planner.planning.kitchen import compose_kitchen
-    from kitchen_planner.planning.planner import PlannerOptions, plan_recipe_with_stats
-    from kitchen_planner.planning.verify import verify_plan
-
-    logging.getLogger("drake").setLevel(logging.WARNING)
     recipe = _pushed_aside()
-    kitchen = compose_kitchen(recipe)
-    plan, _ = plan_recipe_with_stats(recipe, kitchen.layout, PlannerOptions())
-    assert plan.skipped == ()
-    verify_plan(plan, kitchen.layout)  # raises E731-E739 on any violation
+    plan = planned_and_verified(recipe)
     push = [s.primitive for s in plan.segments if s.operation == "transfer"]
     assert "mix" in push and "grab" in push
 
