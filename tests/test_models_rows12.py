@@ -1,6 +1,6 @@
-"""vocab/planning/models.tsv rows of session 12: a mould (型) is realised by the side-handled heatproof dish, a rice
-bowl (茶碗) by the plate, a wok (中華鍋) by the frying pan, a deep-frying pot (天ぷら鍋) by the pot; a task naming
-them is planned on those models (it was refused: no model)."""
+"""vocab/planning/models.tsv rows of session 12: a mould (型) is realised by the side-handled heatproof dish, a wok
+(中華鍋) by the frying pan, a deep-frying pot (天ぷら鍋) by the pot; a task naming them is planned on those models (it
+was refused: no model)."""
 
 from __future__ import annotations
 
@@ -31,12 +31,3 @@ def test_a_wok_and_a_frying_pot_are_realised_by_the_pan_and_the_pot(code, model)
     add, heat = resolved
     assert add.executable and heat.executable, (add.reason, heat.reason)
     assert database.model_of(add.target) == model and heat.heater is not None
-
-
-def test_food_served_into_a_rice_bowl_goes_onto_the_plate():
-    """ご飯を茶碗に盛る (out of the pot, with the ladle)."""
-    recipe = analysis("r", ["米", "水"], [[["add", "F:米", "A:水", "E:鍋"], ["boil"]], [["serve", "U:茶碗"]]])
-    database, resolved = _resolved(recipe)
-    serve = resolved[-1]
-    assert serve.executable, serve.reason
-    assert database.model_of(serve.target) == "plate" and serve.sources == ("pot",)
