@@ -179,8 +179,7 @@ def test_a_microwave_whose_inside_the_arm_cannot_reach_is_refused_before_plannin
     recipe = analysis("r", ["鶏肉"], [[["add", "F:鶏肉", "U:耐熱容器"]], [["microwave", "E:電子レンジ", "S:3分"]]])
     kitchen = compose_kitchen(recipe)  # validated, the loading poses among the targets
     layout = kitchen.layout
-    loading = [what for name, what, _, exact in reach_targets(layout, build_scene(layout))
-               if name == "microwave" and exact]
+    loading = [t.what for t in reach_targets(layout, build_scene(layout)) if t.name == "microwave" and t.exact]
     assert any("on the turntable" in what for what in loading) and any("in front of" in what for what in loading)
     x, y, z, yaw = layout.object("microwave").pose
     turned = layout.with_poses({"microwave": (x, y, z, yaw + math.pi)})

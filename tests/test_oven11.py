@@ -101,8 +101,8 @@ def test_the_composed_oven_stands_on_the_table_turned_aside_and_its_loading_pose
         assert max(abs(cx), abs(cy)) + r <= TABLE_HALF_M
     x, y, _, yaw = oven.pose
     assert abs(math.remainder(yaw - math.atan2(y, x), 2 * math.pi)) == pytest.approx(math.radians(45.0), abs=1e-3)
-    loading = [what for name, what, _, exact in reach_targets(kitchen.layout, build_scene(kitchen.layout))
-               if name == "oven" and exact]
+    loading = [t.what for t in reach_targets(kitchen.layout, build_scene(kitchen.layout))
+               if t.name == "oven" and t.exact]
     assert any("on the turntable" in what for what in loading) and any("in front of" in what for what in loading)
 
 
@@ -253,3 +253,32 @@ def test_a_sheet_laid_in_a_named_container_the_kitchen_lacks_is_refused_not_laid
     kitchen, resolved = _resolved(recipe)
     assert not resolved[0].executable and not isinstance(resolved[0], SheetLaid)
     assert "ホーロー鍋" in resolved[0].reason and "baking_tray" not in kitchen.pieces
+
+
+def test_a_neighbour_under_the_held_tray_in_front_of_the_oven_is_refused_before_planning_naming_the_oven():
+    """The loading poses are checked with the container held (scene.ReachTarget.held, at the primitive's pair
+    bounds), not with the gripper alone: a pot standing where the tray waits in front of the opening leaves the
+    gripper's own pose reachable (the old check passed it, and the bake was skipped during planning, E601), but
+    the held tray meets the pot, so validate_layout refuses the layout with E514 naming the oven and the pot."""
+    from dataclasses import replace
+
+    from kitchen_planner.errors import SceneError
+    from kitchen_planner.planning.layout import PACKAGE_PREFIX, PlacedObject
+    from kitchen_planner.planning.scene import _solve_reach, build_scene, reach_targets, validate_layout
+
+    layout = compose_kitchen(TOAST).layout  # validated with the tray held: its loading poses are clear
+    scene = build_scene(layout)
+    front = next(t for t in reach_targets(layout, scene) if t.name == "oven" and "'baking_tray in front of" in t.what)
+    assert front.held == "baking_tray"
+    tray = scene.plant.GetBodyByName("body", scene.plant.GetModelInstanceByName("baking_tray"))
+    X_WO = tray.EvalPoseInWorld(scene.plant_context())
+    X_TO = scene.frame_pose("baking_tray", "grasp").inverse() @ X_WO
+    x, y, _ = (front.X_WT @ X_TO).translation()  # the held tray's origin while it waits in front of the opening
+    sideways = math.atan2(-y, -x) + math.pi / 2  # its handle (grasp at +x) across the way to the base: reachable
+    pot = PlacedObject("pot", PACKAGE_PREFIX + "pot.sdf", "U", "鍋", (float(x), float(y), 0.0, sideways), "cookware")
+    crowded = replace(layout, objects=layout.objects + (pot,))
+    crowded_scene = build_scene(crowded)
+    q, _ = _solve_reach(crowded_scene, front.X_WT, True, collision_free=True)
+    assert q is not None  # the gripper alone reaches the pose: only the held tray finds the pot in its way
+    with pytest.raises(SceneError, match=r"E514.*'oven'.*'baking_tray' held.*pot"):
+        validate_layout(crowded)

@@ -292,15 +292,18 @@ def _extent_m(frames, container: str, reach: float) -> float:
 
 
 def loading_reach_targets(layout, scene) -> list:
-    """(appliance, what, X_WT, exact) TCP poses inside and in front of each appliance the robot loads, for every
-    container in ``layout`` that goes into it: the poses of :func:`loading_motion` at the appliance (the container
-    set on the turntable, in front of the opening), for ``scene.validate_layout``'s reach and collision check (the
-    gripper alone: the poses where it holds the container's handle).  An appliance placed where the arm reaches
-    its outside but not into it is refused before planning, naming it."""
+    """The TCP poses (scene.ReachTarget) inside and in front of each appliance the robot loads, for every container
+    in ``layout`` that goes into it: the poses of :func:`loading_motion` at the appliance (the container set on the
+    turntable, in front of the opening), for ``scene.validate_layout``'s reach and collision check with the container
+    held, at the pair bounds of the primitive that reaches each pose (the tray waiting in front of the oven's opening
+    met the pot on the burner beside it, and the bake was skipped during planning, E601).  An appliance placed where
+    the arm reaches its outside but not into it, or where the held container meets a neighbour, is refused before
+    planning, naming it."""
     import numpy as np
     from pydrake.math import RigidTransform
 
     from kitchen_planner.planning.planner import _FrameQuery
+    from kitchen_planner.planning.scene import ReachTarget
 
     frames = _FrameQuery(scene)
     targets = []
@@ -322,8 +325,9 @@ def loading_reach_targets(layout, scene) -> list:
                         continue
                     seen.add(key.label)
                     p = X_WF.translation() + np.asarray(key.offset_m) - key.approach_m * X_WF.rotation().matrix()[:, 2]
-                    targets.append((appliance.name, f"loading pose '{key.label}'", RigidTransform(X_WF.rotation(), p),
-                                    True))
+                    targets.append(ReachTarget(appliance.name, f"loading pose '{key.label}'",
+                                               RigidTransform(X_WF.rotation(), p), True, held=container.name,
+                                               primitive=primitive))
     return targets
 
 

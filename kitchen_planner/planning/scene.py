@@ -14,7 +14,8 @@ collides at home, or an object's grasp or working position is out of reach (Scen
 
     E510 objects overlap                E511 an object is out of reach
     E512 the robot collides at home     E513 unknown object or frame / bad held object
-    E514 an object's grasp always collides (no room for the gripper)
+    E514 an object's grasp always collides (no room for the gripper), or a pose where the gripper holds an
+         object (a container in front of an appliance's opening) always collides
 """
 
 from __future__ import annotations
@@ -603,8 +604,25 @@ def _solve_reach(scene: KitchenScene, X_WT: RigidTransform, exact_orientation: b
     return None, scene.collisions(solutions[0])
 
 
-def reach_targets(layout: Layout, scene: KitchenScene) -> list[tuple[str, str, RigidTransform, bool]]:
-    """(object, what, X_WT, exact orientation) poses the robot must reach for each object."""
+@dataclass(frozen=True, eq=False)
+class ReachTarget:
+    """A TCP pose a plan needs at a placed object, for :func:`validate_layout`: the object (named in the refusal),
+    what the pose is (for the message), the pose ``X_WT``, whether its orientation is exact (else the tool axis within
+    WORKING_TILT of down), and, for a pose where the gripper holds an object, that object and the motion_library
+    primitive whose pair bounds (clearance.apply_pair_bounds: the kitchen margin, or its task contacts) the pose keeps
+    there: the held object is part of the check, as it is of the planner's."""
+
+    name: str
+    what: str
+    X_WT: RigidTransform
+    exact: bool
+    held: str | None = None
+    primitive: object = None
+
+
+def reach_targets(layout: Layout, scene: KitchenScene) -> list[ReachTarget]:
+    """The poses the robot must reach for each object: its grasp frame, the working position above a container's or
+    heater's centre, and the poses where a held container is loaded into an appliance (appliances.py)."""
     targets = []
     down = RotationMatrix.MakeXRotation(math.pi)
     for placed in layout.objects:
@@ -612,16 +630,20 @@ def reach_targets(layout: Layout, scene: KitchenScene) -> list[tuple[str, str, R
             continue
         instance = scene.object_instance(placed.name)
         if scene.plant.HasFrameNamed("grasp", instance):
-            targets.append((placed.name, "grasp frame", scene.frame_pose(placed.name, "grasp"), True))
+            targets.append(ReachTarget(placed.name, "grasp frame", scene.frame_pose(placed.name, "grasp"), True))
         if placed.role in ("heater", "cookware", "ingredient_bowl", "plate") and \
                 scene.plant.HasFrameNamed("centre", instance):
             X_WC = scene.frame_pose(placed.name, "centre")
             p = X_WC.translation() + np.array([0.0, 0.0, WORKING_HEIGHT])
-            targets.append((placed.name, f"working position {WORKING_HEIGHT:.2f} m above its centre",
-                            RigidTransform(down, p), False))
+            targets.append(ReachTarget(placed.name, f"working position {WORKING_HEIGHT:.2f} m above its centre",
+                                       RigidTransform(down, p), False))
     from kitchen_planner.planning.appliances import loading_reach_targets  # into an appliance the robot loads
 
     return targets + loading_reach_targets(layout, scene)
+
+
+#: Position tolerance (m) of a pose checked with an object held: a loading key pose's (appliances.py).
+HELD_REACH_TOLERANCE_M = 0.003
 
 
 #: Layouts :func:`validate_layout` has passed in this process (the kitchen composer validates the layout it composes,
@@ -662,7 +684,9 @@ def _check_layout(layout: Layout) -> None:
         hits = scene.collisions(scene.q_home)
         what = ", ".join(f"{a} with {b}" for a, b, _ in hits[:3]) or "unknown bodies"
         raise SceneError(f"the robot collides at its home pose ({what})", path=layout.path, code="E512")
-    for name, what, X_WT, exact in reach_targets(layout, scene):
+    held_scenes: dict[str, KitchenScene] = {}
+    for target in reach_targets(layout, scene):
+        name, what, X_WT, exact = target.name, target.what, target.X_WT, target.exact
         p = X_WT.translation()
         where = f"({p[0]:.3f}, {p[1]:.3f}, {p[2]:.3f}) m"
         needed = _wrist_distance(X_WT)
@@ -671,6 +695,11 @@ def _check_layout(layout: Layout) -> None:
                              f"{needed:.3f} m from the shoulder (the VP-6242 reaches {MAX_SHOULDER_TO_WRIST} m); "
                              "move it closer to the robot", path=layout.path, line=_line_of(layout, name),
                              code="E511")
+        if target.held is not None:
+            if target.held not in held_scenes:
+                held_scenes[target.held] = _held_at_grasp(layout, scene, target.held)
+            _check_held_reach(layout, held_scenes[target.held], target, where)
+            continue
         q, blocking = _solve_reach(scene, X_WT, exact, collision_free=exact)
         if q is None and not blocking:
             advice = ("move it farther from the robot's base" if math.hypot(p[0], p[1]) < 0.22
@@ -684,3 +713,35 @@ def _check_layout(layout: Layout) -> None:
             raise SceneError(f"object {name!r} cannot be grasped: at its {what} {where} the robot always "
                              f"collides (with {hit}); give it more room", path=layout.path,
                              line=_line_of(layout, name), code="E514")
+
+
+def _held_at_grasp(layout: Layout, scene: KitchenScene, held: str) -> KitchenScene:
+    """The scene of ``layout`` with ``held`` in the gripper, its grasp frame at the TCP (as the planner grasps it)."""
+    instance = scene.plant.GetModelInstanceByName(held)
+    X_WO = scene.plant.GetBodyByName("body", instance).EvalPoseInWorld(scene.plant_context())
+    return build_scene(layout, held=(held, scene.frame_pose(held, "grasp").inverse() @ X_WO))
+
+
+def _check_held_reach(layout: Layout, held_scene: KitchenScene, target: ReachTarget, where: str) -> None:
+    """SceneError E514 naming ``target.name`` unless the planner's own inverse kinematics (ik.solve_ik: its seeds
+    and clearance constraint, at the pair bounds of ``target.primitive``) finds a pose at ``target.X_WT`` with
+    ``target.held`` in the gripper; the refusal names what the held object or the arm meets there."""
+    from kitchen_planner.errors import PlanningError
+    from kitchen_planner.planning.clearance import apply_pair_bounds
+    from kitchen_planner.planning.ik import IkTarget, solve_ik
+
+    apply_pair_bounds(held_scene, target.primitive if target.primitive is not None else "move")
+    ik_target = IkTarget(target.what, target.X_WT.translation(), np.zeros(3), HELD_REACH_TOLERANCE_M,
+                         target.X_WT.rotation() if target.exact else None)
+    try:
+        solve_ik(held_scene, ik_target, np.asarray(held_scene.q_home, float), np.random.default_rng(0))
+        return
+    except PlanningError:
+        pass
+    q, _ = _solve_reach(held_scene, target.X_WT, target.exact)
+    hits = held_scene.collisions(q) if q is not None else []  # the checker's distances less each pair's bound
+    others = sorted({other.split("::")[0] for _, other, _ in hits} - {target.held})
+    hit = f" (with {', '.join(others)})" if others else ""
+    raise SceneError(f"object {target.name!r} cannot be reached with {target.held!r} held: at its {target.what} "
+                     f"{where} the arm or {target.held!r} always collides{hit}; give it more room",
+                     path=layout.path, line=_line_of(layout, target.name), code="E514")
