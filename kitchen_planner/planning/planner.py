@@ -41,7 +41,7 @@ from kitchen_planner.types import Plan, PlanSegment, RecipeAnalysis, SkippedTask
 from kitchen_planner.planning import motion_library as library
 from kitchen_planner.planning.clearance import TASK_CONTACT_PRIMITIVES, apply_pair_bounds
 from kitchen_planner.planning.food import FoodTracker, onto_blade
-from kitchen_planner.planning.ik import BUDGET_CODE, AngleConstraint, IkOptions, IkTarget, solve_ik
+from kitchen_planner.planning.ik import BUDGET_CODE, AngleConstraint, IkOptions, IkTarget, past, solve_ik
 from kitchen_planner.planning.layout import Layout
 from kitchen_planner.planning.scene import KitchenScene, build_scene, validate_layout
 from kitchen_planner.planning.trajectory import (TrajectoryOptions, check_polyline, clearance_bound,
@@ -65,6 +65,18 @@ PLACE_CLEARANCE_M = 0.003
 BASE_SCENES_KEPT = 8
 #: Poses a second of a carried food body's track (Plan.foods, drawn by the viewer).
 FOOD_SAMPLES_PER_S = 10
+#: Heights (m) above the higher end of an upright carry at which :meth:`RecipePlanner._raised_turn` tries to turn the
+#: arm round the base, lowest first: above a pot's rim (0.135 m on its burner) with a held cup hanging below the TCP,
+#: up to over the oven's top (0.38 m) with its tray held by the handle (puripuri-6's tray, carried from behind the
+#: robot the long way round to the oven's opening: clear at 0.24 m above the lift, not at 0.18 m).
+RAISED_TURN_HEIGHTS_M = (0.06, 0.12, 0.18, 0.24)
+#: Position (m) and orientation (rad) tolerances of the raised poses: waypoints in open space, not contacts.
+RAISED_TURN_TOLERANCE_M = 0.004
+RAISED_TURN_THETA_RAD = 0.02
+#: ... and of the goal's TCP pose solved again on the raised route's branch (m, rad): the same pose as the key
+#: pose's own solution to well inside a key pose's tolerance (4 mm at a free transit's end).
+RAISED_TURN_END_TOLERANCE_M = 0.0005
+RAISED_TURN_END_THETA_RAD = 0.002
 #: A held object is set down within this rotation of where it stood (rad).
 SET_DOWN_ORIENTATION_TOLERANCE_RAD = 0.003
 
@@ -586,6 +598,14 @@ class RecipePlanner:
                 self.transits.append(Transit(held, np.array(q0), np.array(q1), time.perf_counter() - started,
                                              float(times[-1]), "straight"))
             return times, positions
+        if upright_limit is not None and held is not None:
+            raised = self._raised_turn(scene, q0, q1, held, upright_limit, label, deadline, free_end=not fine)
+            if raised is not None:
+                self.methods.append("raised-turn")
+                if not fine:
+                    self.transits.append(Transit(held, np.array(q0), np.array(q1), time.perf_counter() - started,
+                                                 float(raised[0][-1]), "raised-turn"))
+                return raised
         extra = check = valid = None
         if upright_limit is not None and held is not None:
             planned_limit = max(0.0, upright_limit - UPRIGHT_PLANNING_MARGIN_RAD)  # as the key poses
@@ -604,6 +624,79 @@ class RecipePlanner:
         self.transits.append(Transit(held, np.array(q0), np.array(q1), time.perf_counter() - started,
                                      float(times[-1]), method))
         return times, positions
+
+    def _raised_turn(self, scene, q0: np.ndarray, q1: np.ndarray, held: str, upright_limit: float, label: str,
+                     deadline: float | None, free_end: bool = False):
+        """(times, positions) of an upright carry whose straight joint line is not clear, by way of open space above
+        the kitchen, or None.  The TCP is lifted RAISED_TURN_HEIGHTS_M (each in turn) above the higher end with its
+        orientation kept; the arm turns there about joint1 alone to the goal's side (joint1's axis is vertical: the
+        held container stays exactly as upright as it was, on a circle round the base); then the TCP goes over the
+        goal at the same height, with the goal's orientation, solved from the turned arm (its branch), and down onto
+        the goal: ``q1``, or, with ``free_end`` (a free transit's end, not a contact), the goal's TCP pose solved
+        from the pose above it when ``q1`` is on another branch of the arm (a wrist turned over: no upright joint
+        line joins them).  Each leg is a straight joint line passing the checks of a straight move.
+
+        A long carry round the base (a tray from behind the robot to the oven's opening, a cup from beside the base
+        to over the pot with the wrist on its other branch) otherwise leaves RRT-Connect and trajectory optimisation
+        a thin upright set round the base, and ran out of the move's safety stop (E607).  The inverse kinematics here
+        draws nothing from the planner's generator (plans where the route is not taken stay as they were)."""
+        X0, X1 = scene.tcp_pose(q0), scene.tcp_pose(q1)
+        top = max(X0.translation()[2], X1.translation()[2])
+        options = dataclasses.replace(self.options.ik, extra_seeds=0, wide_seeds=0, retry_wide_seeds=0)
+        rng = np.random.default_rng(0)  # solve_ik draws from it only for random seeds: there are none
+        turn = math.remainder(math.atan2(X1.translation()[1], X1.translation()[0])
+                              - math.atan2(X0.translation()[1], X0.translation()[0]), 2 * math.pi)
+
+        def reach(X, p, seed, tolerance, theta):
+            target = IkTarget(f"{label} (by way of open space)", p, np.zeros(3), tolerance, X.rotation(), theta)
+            return solve_ik(scene, target, seed, rng, options, deadline=deadline)
+
+        for rise in RAISED_TURN_HEIGHTS_M:
+            if past(deadline):
+                return None
+            try:
+                up = reach(X0, X0.translation() + [0.0, 0.0, top + rise - X0.translation()[2]], q0,
+                           RAISED_TURN_TOLERANCE_M, RAISED_TURN_THETA_RAD)
+                turned = up.copy()
+                for whole in (0.0, -2 * math.pi, 2 * math.pi):  # joint1 turns the short way round, within its range
+                    turned[0] = up[0] + turn + whole
+                    if scene.q_lower[0] <= turned[0] <= scene.q_upper[0]:
+                        break
+                else:
+                    return None
+                above = X1.translation() + [0.0, 0.0, top + rise - X1.translation()[2]]
+                over = reach(X1, above, turned, RAISED_TURN_TOLERANCE_M, RAISED_TURN_THETA_RAD)
+            except PlanningError as error:
+                if error.code == BUDGET_CODE:
+                    return None
+                continue
+            route = [np.asarray(q0, float), up, turned, over]
+            if not self._straight_legs_pass(scene, route, held, upright_limit):
+                continue
+            ends = [np.asarray(q1, float)]
+            if free_end:
+                try:
+                    ends.append(reach(X1, X1.translation(), over, RAISED_TURN_END_TOLERANCE_M,
+                                      RAISED_TURN_END_THETA_RAD))
+                except PlanningError:
+                    pass
+            for end in ends:
+                if self._straight_legs_pass(scene, [over, end], held, upright_limit):
+                    waypoints = [route[0]]
+                    for q in route[1:] + [end]:
+                        if np.max(np.abs(q - waypoints[-1])) > 1e-9:  # a leg of no length (no turn) left out
+                            waypoints.append(q)
+                    return _join_straight(np.array(waypoints), scene, self.options.trajectory)
+        return None
+
+    def _straight_legs_pass(self, scene, route, held: str | None, upright_limit: float | None) -> bool:
+        """Whether the straight joint lines through ``route`` (rad) each pass the checks of a straight move."""
+        for a, b in zip(route, route[1:]):
+            if np.max(np.abs(b - a)) > 1e-9:
+                _, positions = straight_segment(a, b, scene.v_max, scene.a_max, self.options.trajectory)
+                if not self._passes_path_checks(scene, positions, held, upright_limit, [positions[0], positions[-1]]):
+                    return False
+        return True
 
     def _ik_options(self, primitive: library.Primitive, key: library.KeyPose) -> IkOptions:
         """The key pose's clearance: the contact bound for a task contact (the grasp frame itself: grasping or
@@ -682,7 +775,8 @@ class RecipePlanner:
                 raise PlanningError(error.message if error.message.startswith(context) else f"{where}: {error.message}",
                                     code=error.code) from None
             pieces.append((times, positions, self.methods[-1] == "straight"))
-            q = q_next
+            # a raised turn may end on the arm's other branch at the same key pose (_raised_turn's free end)
+            q = positions[-1].copy() if self.methods[-1] == "raised-turn" else q_next
         if self.options.blend_key_poses:
             pieces = self._blend_straight_runs(scene, pieces, primitive.held, upright_limit)
         times_all: list[np.ndarray] = []
