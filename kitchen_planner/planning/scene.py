@@ -659,8 +659,10 @@ def validate_layout(layout: Layout) -> None:
     Checks, in order: objects overlapping each other, the table or the robot at home (E510,
     E512); the robot colliding at home (E512); every object's grasp frame, and the point
     WORKING_HEIGHT above each container's / heater's centre with the tool pointing down, reachable
-    by the arm (a reach bound from spec/robot.md, then an IK solve; E511); and every grasp
-    reachable without collision (E514: a neighbour in the fingers' way).  A layout equal to one that passed
+    by the arm (a reach bound from spec/robot.md, then an IK solve; E511); every grasp
+    reachable without collision (E514: a neighbour in the fingers' way); and every pose where the gripper holds
+    an object (a container loaded into an appliance) reached with that object held, at its primitive's pair bounds
+    (E514: the held container meets a neighbour).  A layout equal to one that passed
     before in this process (the same objects, models, poses and gripper: the checks depend on nothing else) is
     not checked again; a refused one is checked each time.
     """
