@@ -77,6 +77,9 @@ RAISED_TURN_THETA_RAD = 0.02
 #: pose's own solution to well inside a key pose's tolerance (4 mm at a free transit's end).
 RAISED_TURN_END_TOLERANCE_M = 0.0005
 RAISED_TURN_END_THETA_RAD = 0.002
+#: ... which is another branch of the arm, not the goal's configuration with a joint turned a whole turn, when some
+#: joint differs by more than this modulo 2 pi (rad).
+RAISED_TURN_SAME_ARM_RAD = 0.05
 #: A held object is set down within this rotation of where it stood (rad).
 SET_DOWN_ORIENTATION_TOLERANCE_RAD = 0.003
 
@@ -634,7 +637,7 @@ class RecipePlanner:
         goal at the same height, with the goal's orientation, solved from the turned arm (its branch), and down onto
         the goal: ``q1``, or, with ``free_end`` (a free transit's end, not a contact), the goal's TCP pose solved
         from the pose above it when ``q1`` is on another branch of the arm (a wrist turned over: no upright joint
-        line joins them).  Each leg is a straight joint line passing the checks of a straight move.
+        line joins them; not ``q1`` itself with a joint a whole turn away, RAISED_TURN_SAME_ARM_RAD).  Each leg is a straight joint line passing the checks of a straight move.
 
         A long carry round the base (a tray from behind the robot to the oven's opening, a cup from beside the base
         to over the pot with the wrist on its other branch) otherwise leaves RRT-Connect and trajectory optimisation
@@ -676,10 +679,15 @@ class RecipePlanner:
             ends = [np.asarray(q1, float)]
             if free_end:
                 try:
-                    ends.append(reach(X1, X1.translation(), over, RAISED_TURN_END_TOLERANCE_M,
-                                      RAISED_TURN_END_THETA_RAD))
+                    end = reach(X1, X1.translation(), over, RAISED_TURN_END_TOLERANCE_M, RAISED_TURN_END_THETA_RAD)
                 except PlanningError:
-                    pass
+                    end = None
+                # not ``q1`` with a joint a whole turn away (joint6's +-360 deg): the same arm, which the next key
+                # poses, solved from the grasp's configuration, would turn back (a dish set down from it spun
+                # through a full turn, 16 deg tilted: E735)
+                if end is not None and np.max(np.abs(np.remainder(end - q1 + math.pi, 2 * math.pi) - math.pi)) \
+                        > RAISED_TURN_SAME_ARM_RAD:
+                    ends.append(end)
             for end in ends:
                 if self._straight_legs_pass(scene, [over, end], held, upright_limit):
                     waypoints = [route[0]]
