@@ -70,9 +70,12 @@ FOOD_SAMPLES_PER_S = 10
 #: up to over the oven's top (0.38 m) with its tray held by the handle (puripuri-6's tray, carried from behind the
 #: robot the long way round to the oven's opening: clear at 0.24 m above the lift, not at 0.18 m).
 RAISED_TURN_HEIGHTS_M = (0.06, 0.12, 0.18, 0.24)
-#: Position (m) and orientation (rad) tolerances of the raised poses: waypoints in open space, not contacts.
+#: Position (m) and orientation (rad, tightest first) tolerances of the raised poses: waypoints in open space, not
+#: contacts, but a carry's start is often at the planner's upright limit less its margin (14.5 deg): at 0.02 rad the
+#: raised pose tilted the cup 15.6 deg, past the limit (puripuri-4's cups to over the pot), at 0.002 rad 14.6-14.7
+#: deg; the tray raised 0.24 m over the oven has a pose at 0.02 rad only.
 RAISED_TURN_TOLERANCE_M = 0.004
-RAISED_TURN_THETA_RAD = 0.02
+RAISED_TURN_THETAS_RAD = (0.002, 0.02)
 #: ... and of the goal's TCP pose solved again on the raised route's branch (m, rad): the same pose as the key
 #: pose's own solution to well inside a key pose's tolerance (4 mm at a free transit's end).
 RAISED_TURN_END_TOLERANCE_M = 0.0005
@@ -654,12 +657,12 @@ class RecipePlanner:
             target = IkTarget(f"{label} (by way of open space)", p, np.zeros(3), tolerance, X.rotation(), theta)
             return solve_ik(scene, target, seed, rng, options, deadline=deadline)
 
-        for rise in RAISED_TURN_HEIGHTS_M:
+        for rise, theta in ((r, t) for r in RAISED_TURN_HEIGHTS_M for t in RAISED_TURN_THETAS_RAD):
             if past(deadline):
                 return None
             try:
                 up = reach(X0, X0.translation() + [0.0, 0.0, top + rise - X0.translation()[2]], q0,
-                           RAISED_TURN_TOLERANCE_M, RAISED_TURN_THETA_RAD)
+                           RAISED_TURN_TOLERANCE_M, theta)
                 turned = up.copy()
                 for whole in (0.0, -2 * math.pi, 2 * math.pi):  # joint1 turns the short way round, within its range
                     turned[0] = up[0] + turn + whole
@@ -668,7 +671,7 @@ class RecipePlanner:
                 else:
                     return None
                 above = X1.translation() + [0.0, 0.0, top + rise - X1.translation()[2]]
-                over = reach(X1, above, turned, RAISED_TURN_TOLERANCE_M, RAISED_TURN_THETA_RAD)
+                over = reach(X1, above, turned, RAISED_TURN_TOLERANCE_M, theta)
             except PlanningError as error:
                 if error.code == BUDGET_CODE:
                     return None
