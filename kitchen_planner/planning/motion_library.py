@@ -541,18 +541,15 @@ def _mix_motion(resolved: ResolvedTask, frames: FrameQuery | None, work: ToolWor
                 orientation=orientation, angle_rad=into_tilt if stirring else TOOL_VERTICAL_LIMIT_RAD),
     ), held=tool))
     height = stir_height if stirring else upright_work_height_m(frames, tool)
-    if work is not None and work.work == "presses":
-        circle = [KeyPose(f"{tool} tip into {container}", container, depth_frame,
-                          offset_m=(0.0, 0.0, height + PRESS_RISE_M), moving="tip", orientation=orientation,
-                          angle_rad=into_tilt, fine=True)]
+    pressing = work is not None and work.work == "presses"
+    entry_height = height + PRESS_RISE_M if pressing else height  # a press starts over the food
+    circle = [KeyPose(f"{tool} tip into {container}", container, depth_frame, offset_m=(0.0, 0.0, entry_height),
+                      moving="tip", orientation=orientation, angle_rad=into_tilt, fine=True)]
+    if pressing:
         circle.extend(_press_keys(tool, container, depth_frame, radius, height, work.count, orientation, circle_tilt))
     elif work is not None and work.work == "strokes":
-        circle = [KeyPose(f"{tool} tip into {container}", container, depth_frame, offset_m=(0.0, 0.0, height),
-                          moving="tip", orientation=orientation, angle_rad=into_tilt, fine=True)]
         circle.extend(_stroke_keys(container, depth_frame, radius, height, work.count, orientation, circle_tilt))
     else:
-        circle = [KeyPose(f"{tool} tip into {container}", container, depth_frame, offset_m=(0.0, 0.0, height),
-                          moving="tip", orientation=orientation, angle_rad=into_tilt, fine=True)]
         for turn in range(turns):
             for k in range(MIX_CIRCLE_POINTS + 1):
                 angle = -2.0 * math.pi * k / MIX_CIRCLE_POINTS  # clockwise seen from above

@@ -84,11 +84,14 @@ def _heated_surface(database: "ObjectDatabase", name: str) -> str | None:
     return None
 
 
-def _tool_check(database: "ObjectDatabase", task: ResolvedTask, needed: str) -> str | None:
+def _tool_check(database: "ObjectDatabase", task: ResolvedTask, needed: str,
+                operation: str | None = None) -> str | None:
+    """Why ``task`` has no tool made for ``operation`` (the task's own unless given), or None."""
+    operation = operation or task.operation
     if task.tool is None:
         return f"{task.operation} needs {needed} and none is given"
-    if not tool_can(database, task.tool, task.operation):
-        return f"{_label(database, task.tool)} is not {needed}: it cannot {task.operation}"
+    if not tool_can(database, task.tool, operation):
+        return f"{_label(database, task.tool)} is not {needed}: it cannot {operation}"
     return None
 
 
@@ -106,14 +109,8 @@ def flip_unmet(database, task, operation: str | None = None) -> str | None:
     """Food on a heated surface and a tool made for ``operation`` (the task's own; a fold is checked as the flip it
     is done with: planning/folding.py)."""
     operation = operation or task.operation
-    reason = _holds_food(database, task.target, operation) or _heated_surface(database, task.target)
-    if reason:
-        return reason
-    if task.tool is None:
-        return f"{task.operation} needs a turner and none is given"
-    if not tool_can(database, task.tool, operation):
-        return f"{_label(database, task.tool)} is not a turner: it cannot {operation}"
-    return None
+    return (_holds_food(database, task.target, operation) or _heated_surface(database, task.target)
+            or _tool_check(database, task, "a turner", operation))
 
 
 def _flip(database, task):
