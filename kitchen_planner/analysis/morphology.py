@@ -82,7 +82,22 @@ def _fields(surface: str, node) -> dict:
 
 def tokenize(text: str, offset: int = 0) -> tuple[Morpheme, ...]:
     """Tokenise one sentence; offsets index ``text``, plus ``offset`` (the text's place in a longer one)."""
-    result = []
+    return tuple(_morphemes(text, offset))
+
+
+def token_at(text: str, position: int) -> Morpheme | None:
+    """The token of ``tokenize(text)`` that covers character ``position`` of ``text``, or None (the tokens after it
+    are not built: their starts never decrease)."""
+    for morpheme in _morphemes(text):
+        if morpheme.start > position:
+            return None
+        if position < morpheme.end:
+            return morpheme
+    return None
+
+
+def _morphemes(text: str, offset: int = 0):
+    """The morphemes of ``text`` in order, each as it is read (offsets index ``text``, plus ``offset``)."""
     position = 0
     fields_of = _FIELDS.get
     for node in _tagger()(text):
@@ -98,29 +113,7 @@ def tokenize(text: str, offset: int = 0) -> tuple[Morpheme, ...]:
         fields["end"] = position + offset
         morpheme = _new(Morpheme)
         _set_dict(morpheme, "__dict__", fields)
-        result.append(morpheme)
-    return tuple(result)
-
-
-def token_at(text: str, position: int) -> Morpheme | None:
-    """The token of ``tokenize(text)`` that covers character ``position`` of ``text``, or None: the same token,
-    found without building the others (the text's tokens are walked up to it, their starts never decrease)."""
-    end = 0
-    for node in _tagger()(text):
-        surface = node.surface
-        start = text.find(surface, end) if surface else end
-        if start < 0:
-            start = end
-        if start > position:
-            return None
-        end = start + len(surface)
-        if position < end:
-            fields = (_FIELDS.get((surface, node.feature_raw)) or _fields(surface, node)).copy()
-            fields["start"], fields["end"] = start, end
-            morpheme = _new(Morpheme)
-            _set_dict(morpheme, "__dict__", fields)
-            return morpheme
-    return None
+        yield morpheme
 
 
 @functools.lru_cache(maxsize=65536)
