@@ -58,7 +58,7 @@ def lemma_key(lemma: str | None, surface: str, written_base: str | None = None) 
 _FIELDS: dict[tuple[str, str], dict] = {}
 _FIELDS_LIMIT = 200_000  # distinct token readings kept (a few tens of MB at most); then started afresh
 _new, _set_dict = object.__new__, object.__setattr__
-_morpheme = builder(Morpheme)  # the template of a reading's fields (one per reading, not per token)
+_reading_template = builder(Morpheme)  # the template of a reading's fields (one per reading, not per token)
 
 
 def _fields(surface: str, node) -> dict:
@@ -71,7 +71,7 @@ def _fields(surface: str, node) -> dict:
         feature = node.feature
         lemma = getattr(feature, "lemma", None) or ""
         written_base = getattr(feature, "orthBase", None) or ""
-        found = _morpheme(surface, lemma_key(lemma, surface, written_base), lemma, feature.pos1 or "",
+        found = _reading_template(surface, lemma_key(lemma, surface, written_base), lemma, feature.pos1 or "",
                           feature.pos2 or "", feature.pos3 or "", feature.cType or "", feature.cForm or "",
                           getattr(feature, "kana", None) or "", 0, 0).__dict__
         if len(_FIELDS) >= _FIELDS_LIMIT:
@@ -86,34 +86,44 @@ def tokenize(text: str, offset: int = 0) -> tuple[Morpheme, ...]:
 
 
 def token_at(text: str, position: int) -> Morpheme | None:
-    """The token of ``tokenize(text)`` that covers character ``position`` of ``text``, or None (the tokens after it
-    are not built: their starts never decrease)."""
-    for morpheme in _morphemes(text):
-        if morpheme.start > position:
+    """The token of ``tokenize(text)`` that covers character ``position`` of ``text``, or None.  Only that token is
+    built: the nodes before it are read for their offsets alone, the nodes after it not at all (their starts never
+    decrease)."""
+    for node, surface, start, end in _nodes(text):
+        if start > position:
             return None
-        if position < morpheme.end:
-            return morpheme
+        if position < end:
+            return _morpheme(node, surface, start, end)
     return None
 
 
 def _morphemes(text: str, offset: int = 0):
     """The morphemes of ``text`` in order, each as it is read (offsets index ``text``, plus ``offset``)."""
+    for node, surface, start, end in _nodes(text):
+        yield _morpheme(node, surface, start + offset, end + offset)
+
+
+def _nodes(text: str):
+    """(node, surface, start, end) of the tagger's nodes for ``text`` in order, offsets indexing ``text``."""
     position = 0
-    fields_of = _FIELDS.get
     for node in _tagger()(text):
         surface = node.surface
         start = text.find(surface, position) if surface else position
         if start < 0:
             start = position
         position = start + len(surface)
-        # The reading's fields copied (a dict copy in C), then the two positional ones: the same value as
-        # Morpheme(...), without a call per field.
-        fields = (fields_of((surface, node.feature_raw)) or _fields(surface, node)).copy()
-        fields["start"] = start + offset
-        fields["end"] = position + offset
-        morpheme = _new(Morpheme)
-        _set_dict(morpheme, "__dict__", fields)
-        yield morpheme
+        yield node, surface, start, position
+
+
+def _morpheme(node, surface: str, start: int, end: int) -> Morpheme:
+    """The node's Morpheme at ``start``..``end``: its reading's fields copied (a dict copy in C), then the two
+    positional ones, the same value as Morpheme(...) without a call per field."""
+    fields = (_FIELDS.get((surface, node.feature_raw)) or _fields(surface, node)).copy()
+    fields["start"] = start
+    fields["end"] = end
+    morpheme = _new(Morpheme)
+    _set_dict(morpheme, "__dict__", fields)
+    return morpheme
 
 
 @functools.lru_cache(maxsize=65536)
