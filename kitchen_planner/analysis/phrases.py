@@ -174,7 +174,7 @@ class PhraseEnding:
         ends = [len(text)]
         if text.endswith("\n"):  # `$` also matches before a final line break
             ends.append(len(text) - 1)
-        tags = _HASHTAG_TAIL.search(text)
+        tags = _HASHTAG_TAIL.search(text) if "#" in text or "＃" in text else None  # (the tail has a mark)
         if tags is not None and tags.start() > 0:  # 卵を入れる #簡単: the tags are no part of the ending
             ends = [tags.start()]
         phrases = self.phrases or ("",)  # no phrase: the empty alternation, which always matches
