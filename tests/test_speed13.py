@@ -1,7 +1,9 @@
 """Session 13's speed shortcuts give the answers of the slower code they replace.
 
 - ``PhraseEnding.search`` looks for closing hashtags (卵を入れる #簡単) only in a text with a # or ＃: the tag
-  pattern cannot match a text without one, and with one the answer is the one the pattern gives.
+  pattern cannot match a text without one, and with one the answer is the one the pattern gives;
+- ``phrases._tail_starts`` tries the final particles at a position only when one of them ends there: the positions
+  found are those of trying every particle everywhere.
 """
 
 from __future__ import annotations
@@ -43,3 +45,36 @@ def test_hashtag_gate_answers_as_the_ungated_search():
         assert ending.search(text) == _search_ungated(ending, text), text
     assert tagged > 500 and untagged > 500
     assert ending.search("卵を焼く #簡単") and not ending.search("卵を焼く #簡単 ね。です美味")
+
+
+def _tail_starts_every_particle(text: str, end: int) -> list[int]:
+    """phrases._tail_starts as it was before the gate: every particle tried at every position found."""
+    start = end
+    while start > 0 and phrases._is_closing(text[start - 1]):
+        start -= 1
+    found = list(range(start, end + 1))
+    pending = list(found)
+    while pending:
+        position = pending.pop()
+        for particle in phrases._FINAL_PARTICLES:
+            before = position - len(particle)
+            if before >= 0 and text.startswith(particle, before) and before not in found:
+                found.append(before)
+                pending.append(before)
+    return found
+
+
+def test_tail_starts_gate_finds_what_trying_every_particle_finds():
+    """_tail_starts tries the particles at a position only when one of them ends there: the same positions, in the
+    same order, on random texts of particles, closing marks and words."""
+    pieces = [*phrases._FINAL_PARTICLES, "。", "！", "♪", "🎉", " ", "\n", "焼く", "す", "で", "ねえ", "よね"]
+    randomness = random.Random(1313)
+    with_particles = 0
+    for _ in range(4000):
+        text = "".join(randomness.choice(pieces) for _ in range(randomness.randint(0, 7)))
+        for end in {len(text), max(0, len(text) - 1)}:
+            expected = _tail_starts_every_particle(text, end)
+            assert phrases._tail_starts(text, end) == expected, (text, end)
+            closing = end - next(k for k in range(end, -1, -1) if k == 0 or not phrases._is_closing(text[k - 1]))
+            with_particles += len(expected) > closing + 1
+    assert with_particles > 500  # texts where a particle was stepped over, not only closing marks

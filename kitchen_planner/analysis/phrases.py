@@ -223,6 +223,8 @@ def _tail_starts(text: str, end: int) -> list[int]:
     pending = list(found)
     while pending:  # step back over one more particle before a position already found
         position = pending.pop()
+        if not text.endswith(_FINAL_PARTICLES, 0, position):
+            continue  # no particle ends here (most positions): the loop below would add none
         for particle in _FINAL_PARTICLES:
             before = position - len(particle)
             if before >= 0 and text.startswith(particle, before) and before not in found:
