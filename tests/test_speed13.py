@@ -3,7 +3,9 @@
 - ``PhraseEnding.search`` looks for closing hashtags (卵を入れる #簡単) only in a text with a # or ＃: the tag
   pattern cannot match a text without one, and with one the answer is the one the pattern gives;
 - ``phrases._tail_starts`` tries the final particles at a position only when one of them ends there: the positions
-  found are those of trying every particle everywhere.
+  found are those of trying every particle everywhere;
+- ``exclusions._spans`` joins tokens for a pattern only from a token whose surface the pattern starts with: the
+  spans found are those of joining every pattern from every particle.
 """
 
 from __future__ import annotations
@@ -78,3 +80,40 @@ def test_tail_starts_gate_finds_what_trying_every_particle_finds():
             closing = end - next(k for k in range(end, -1, -1) if k == 0 or not phrases._is_closing(text[k - 1]))
             with_particles += len(expected) > closing + 1
     assert with_particles > 500  # texts where a particle was stepped over, not only closing marks
+
+
+def _spans_every_pattern(morphemes, patterns):
+    """exclusions._spans as it was before the gate: every pattern joined from every particle or auxiliary."""
+    for i, first in enumerate(morphemes):
+        if first.pos1 not in ("助詞", "助動詞"):
+            continue
+        for pattern in patterns:
+            joined, k = "", i
+            while k < len(morphemes) and len(joined) < len(pattern):
+                joined += morphemes[k].surface
+                k += 1
+            if joined == pattern and all(m.pos2 != "格助詞" and m.pos1 in ("助詞", "助動詞") for m in morphemes[i:k]):
+                yield i, k
+                break
+
+
+def test_span_gate_finds_what_joining_every_pattern_finds():
+    """exclusions._spans joins a pattern's tokens only from a token its pattern starts with: the same spans, on
+    random sentences of reasons, concessions and other endings, with the tables' patterns and the test's own
+    (an empty one included)."""
+    from kitchen_planner.analysis import exclusions
+    from kitchen_planner.analysis.morphology import tokenize
+
+    shapes = exclusions._shapes()
+    pattern_sets = (shapes.reasons, shapes.concessions, ("ので", "から", "けん", "ても", ""), ("", "ので"))
+    pieces = ["焼く", "ので", "から", "炒めてから", "けん", "ね", "煮ても", "いいよ", "、", "。", "でも", "のでね", "ます",
+              "ですから", "固まってしまう", "なので", "で"]
+    randomness = random.Random(131313)
+    found = 0
+    for _ in range(600):
+        tokens = tokenize("".join(randomness.choice(pieces) for _ in range(randomness.randint(1, 6))))
+        for patterns in pattern_sets:
+            expected = list(_spans_every_pattern(tokens, patterns))
+            assert list(exclusions._spans(tokens, patterns)) == expected, ([t.surface for t in tokens], patterns)
+            found += len(expected)
+    assert found > 300

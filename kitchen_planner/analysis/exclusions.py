@@ -519,6 +519,8 @@ def _spans(morphemes: tuple[Morpheme, ...], patterns: tuple[str, ...]):
         if first.pos1 not in ("助詞", "助動詞"):
             continue
         for pattern in patterns:
+            if pattern and not pattern.startswith(first.surface):
+                continue  # a run read from here begins with this token's surface: it cannot spell the pattern
             joined, k = "", i
             while k < len(morphemes) and len(joined) < len(pattern):
                 joined += morphemes[k].surface
