@@ -91,6 +91,13 @@ class Morpheme:
     start: int
     end: int
 
+    def __eq__(self, other):
+        """The comparison dataclass writes, field by field, made by the two ``__dict__`` in C (a Morpheme's holds
+        exactly its fields, however it was made): ``tokens.index(token)`` compares every token before it."""
+        if other.__class__ is self.__class__:
+            return self.__dict__ == other.__dict__
+        return NotImplemented
+
 
 # --------------------------------------------------------------------------
 # The motion code database (the paper's Table 1 and Table 2)

@@ -5,7 +5,8 @@
 - ``phrases._tail_starts`` tries the final particles at a position only when one of them ends there: the positions
   found are those of trying every particle everywhere;
 - ``exclusions._spans`` joins tokens for a pattern only from a token whose surface the pattern starts with: the
-  spans found are those of joining every pattern from every particle.
+  spans found are those of joining every pattern from every particle;
+- ``Morpheme.__eq__`` compares the two instances' dicts (in C): the answer of the generated field-by-field one.
 """
 
 from __future__ import annotations
@@ -117,3 +118,33 @@ def test_span_gate_finds_what_joining_every_pattern_finds():
             assert list(exclusions._spans(tokens, patterns)) == expected, ([t.surface for t in tokens], patterns)
             found += len(expected)
     assert found > 300
+
+
+def test_morpheme_equality_is_the_field_by_field_comparison():
+    """Morpheme.__eq__ compares the instances' dicts: the answer of comparing every field in order, for tokens of
+    a sentence (built by the tagger's fast path), their dataclasses.replace copies (built by __init__), pickled
+    copies and copies differing in one field; not equal to another type; equal values hash alike."""
+    import dataclasses
+    import pickle
+
+    from kitchen_planner.analysis.morphology import tokenize
+    from kitchen_planner.types import Morpheme
+
+    def fields(m):
+        return tuple(getattr(m, f.name) for f in dataclasses.fields(Morpheme))
+
+    tokens = list(tokenize("鍋に油を熱し、玉ねぎを弱火で炒める。"))
+    values = tokens + [dataclasses.replace(m) for m in tokens] + [pickle.loads(pickle.dumps(m)) for m in tokens]
+    for m in tokens:
+        for name in ("surface", "key", "pos1", "conj_form", "reading", "start", "end"):
+            value = getattr(m, name)
+            values.append(dataclasses.replace(m, **{name: value + 1 if isinstance(value, int) else value + "x"}))
+    equal = 0
+    for a in values:
+        for b in values:
+            assert (a == b) is (fields(a) == fields(b)) and (a != b) is (fields(a) != fields(b))
+            if a == b:
+                assert hash(a) == hash(b)
+                equal += 1
+    assert equal >= 3 * 3 * len(tokens)  # each token equals its two copies and itself
+    assert tokens[0] != fields(tokens[0]) and tokens[0].__eq__("鍋") is NotImplemented
