@@ -82,7 +82,7 @@ def _fields(surface: str, node) -> dict:
 
 def tokenize(text: str, offset: int = 0) -> tuple[Morpheme, ...]:
     """Tokenise one sentence; offsets index ``text``, plus ``offset`` (the text's place in a longer one)."""
-    return tuple(_morphemes(text, offset))
+    return tuple([_morpheme(node, surface, start + offset, end + offset) for node, surface, start, end in _nodes(text)])
 
 
 def token_at(text: str, position: int) -> Morpheme | None:
@@ -95,12 +95,6 @@ def token_at(text: str, position: int) -> Morpheme | None:
         if position < end:
             return _morpheme(node, surface, start, end)
     return None
-
-
-def _morphemes(text: str, offset: int = 0):
-    """The morphemes of ``text`` in order, each as it is read (offsets index ``text``, plus ``offset``)."""
-    for node, surface, start, end in _nodes(text):
-        yield _morpheme(node, surface, start + offset, end + offset)
 
 
 def _nodes(text: str):
