@@ -228,15 +228,18 @@ class StepAnalysis:
 
     @property
     def excluded(self) -> Exclusion | None:
-        """The step's exclusion: set when no sentence of it was kept."""
-        kept = [s for s in self.sentences if s.excluded is None]
-        if kept or not self.sentences:
+        """The step's exclusion: set when no sentence of it was kept and all share one reason (spec section 5:
+        ``excluded`` is the reason of the whole step; a sentence left out for another reason is a ``dropped``
+        entry, spec section 2 giving each sentence its own reason)."""
+        reasons = {s.excluded for s in self.sentences}
+        if len(reasons) != 1 or None in reasons:
             return None
         return self.sentences[0].excluded
 
     @property
     def dropped(self) -> tuple[Exclusion, ...]:
-        """Reasons of the sentences left out of a step that kept others."""
+        """Reasons of the sentences left out of a step that is not excluded as a whole (one that kept others, or
+        whose sentences were left out for different reasons), in order."""
         if self.excluded is not None:
             return ()
         return tuple(s.excluded for s in self.sentences if s.excluded is not None)

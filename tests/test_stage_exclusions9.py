@@ -47,11 +47,13 @@ def _measures(gold_steps, predicted_steps) -> tuple[float, float]:
 
 
 def test_a_step_excluded_whole_counts_each_sentence_with_its_reason():
-    # gold lists each sentence of a step with no action; the analysis excludes the step (first reason shown once)
+    # gold lists each sentence of a step with no action; the analysis lists them too (session 13: mixed reasons
+    # give the step no single reason, spec section 5)
     gold_steps = [GoldStep(1, (), None, ("conditional", "conditional", "reference"))]
     predicted = [StepAnalysis(1, (_sentence(Exclusion.CONDITIONAL), _sentence(Exclusion.CONDITIONAL),
                                   _sentence(Exclusion.REFERENCE)))]
-    assert predicted[0].excluded is Exclusion.CONDITIONAL and predicted[0].dropped == ()
+    assert predicted[0].excluded is None
+    assert predicted[0].dropped == (Exclusion.CONDITIONAL, Exclusion.CONDITIONAL, Exclusion.REFERENCE)
     assert _measures(gold_steps, predicted) == (1.0, 1.0)
 
 

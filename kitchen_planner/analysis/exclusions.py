@@ -101,6 +101,15 @@ tokens against ``vocab/phrases/remark_shapes.tsv``, and settles what that first 
   なり」, prohibition) and work already done (「カット済みです」, done) are ``comment``; a sentence whose every clause
   ends on a verb that works an appliance (「…を本体に取り付け、内鍋をセットする」, appliance) is ``no-cooking``, whatever a
   compound noun inside it reads as.
+- (session 13, vocab/phrases/exclusion_predicates.tsv: the final predicate by kind) with no operation, a copula
+  after a noun or a verb of state as the predicate (「…何よりの修行でございます」, 「…雨の音にも似ております」) states,
+  a ``comment``; a verb's 〜たら/〜ては/〜ちゃ/〜と then only a word that forbids it (「混ぜすぎたらあかんで」,
+  forbidding; not after a negation, 〜ないとダメ) is a warning, and every task before a 〜たら whose predicate is a
+  result (「これ入れたら、ふわっふわになんねん」, result) tells what comes of it: both ``comment``; an operation named
+  only by a verbal noun as the topic of a copula (「栗の皮むきは…仕事です」) is talked about, a ``comment``; a line that
+  is a markdown heading (「**卵液を作る**」, 「## 生地を作る」) is ``not-procedure`` (rule 9), not a note; a sentence that
+  ends on どうぞ with every task in a relative clause (「キンキンに冷えたビールと一緒にどうぞ」) is a serving
+  suggestion, a ``comment``.
 """
 
 from __future__ import annotations
@@ -277,6 +286,8 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
         return ExclusionDecision(Exclusion.CONDITIONAL, "an operation or a substitute permitted (〜てもよい, 〜でもOK): optional")
     if reason in (None, Exclusion.NO_COOKING) and _forbids(morphemes, result):
         return ExclusionDecision(Exclusion.COMMENT, "forbids the act it names (〜は禁物, 〜のは厳禁): a warning")
+    if reason in (None, Exclusion.NO_COOKING) and _forbids_after_a_condition(morphemes, result):
+        return ExclusionDecision(Exclusion.COMMENT, "forbids the act before 〜たら/〜ては (〜たらあかん, 〜ちゃダメ): a warning")
     if reason is None and _tells_what_is_done(morphemes, result):
         return ExclusionDecision(Exclusion.COMMENT, "says an operation is already done (カット済みです): information")
     if reason is None and result.tasks and _works_an_appliance(morphemes):
@@ -312,6 +323,8 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
     if reason is Exclusion.CONDITIONAL and result.tasks and not _tops_up_a_shortage(morphemes, result) and \
             _conditional_only_by_a_shortage(text, morphemes):
         return ExclusionDecision(None, "")  # 煮汁が少なくなったら火を止める: a temporal clause (spec section 2)
+    if reason is None and _invites_to_eat_with(morphemes, result):
+        return ExclusionDecision(Exclusion.COMMENT, "invites the reader to eat it with a food (〜と一緒にどうぞ): serving")
     if reason is None and _suggests_a_use(text, result):
         return ExclusionDecision(Exclusion.COMMENT, "suggests another use of the dish (お弁当にも入れてね), no food acted on")
     if reason is None:
@@ -369,6 +382,10 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
             return ExclusionDecision(Exclusion.COMMENT, "advice on an operation instructed before (〜した状態で行う)")
         if _explains_a_consequence(morphemes, result):
             return ExclusionDecision(Exclusion.COMMENT, "a consequence explained (〜と/〜ば, then no operation)")
+        if _tells_a_result(morphemes, result):
+            return ExclusionDecision(Exclusion.COMMENT, "a result told after 〜たら (〜たら…になる), no instruction")
+        if _evaluates_an_operation_named(morphemes, result):
+            return ExclusionDecision(Exclusion.COMMENT, "an operation named as the topic and evaluated (〜の皮むきは…です)")
         if _eats_what_its_clauses_describe(morphemes, result):
             return ExclusionDecision(Exclusion.COMMENT, "tells the reader to eat the food its clauses describe")
         return decision
@@ -428,6 +445,8 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
             return ExclusionDecision(Exclusion.COMMENT, "gives a reason, no cooking operation")
         if _is_statement(morphemes):
             return ExclusionDecision(Exclusion.COMMENT, "a statement to the reader, no action")
+        if _states_by_its_predicate(morphemes):
+            return ExclusionDecision(Exclusion.COMMENT, "a statement: a copula or a verb of state ends it, no action")
         if _describes_a_subject(morphemes):
             return ExclusionDecision(Exclusion.COMMENT, "describes what happens to a subject (〜が…), no action")
         if _ends_in_the_past(morphemes):
@@ -1071,13 +1090,21 @@ def _chooses_what_to_use(morphemes: tuple[Morpheme, ...], result: SentenceTasks)
     return bool(result.tasks) and all(relative(t) for t in result.tasks)
 
 
+# A markdown heading line: the whole line in bold (**…**, __…__) or after one to six # and a space.
+_MARKDOWN_HEADING = re.compile(r"\*\*([^*]+)\*\*|__([^_]+)__|#{1,6}[ 　]+(.+)")
 _BRACKETS = (("【", "】"), ("＜", "＞"), ("<", ">"), ("［", "］"), ("[", "]"), ("《", "》"), ("〈", "〉"), ("〔", "〕"))
 
 
 def _is_bare_heading(text: str) -> bool:
     """A line that is only a heading: bracketed words with Japanese in them (【仕上げ】, ＜ソースを作る＞; not a
-    tips label, handled before), or a heading word of headings.tsv after a decoration mark or alone (■下準備)."""
+    tips label, handled before), a markdown heading (session 13: the whole line in bold, 「**卵液を作る**」, or after
+    #: 「## 生地を作る」), or a heading word of headings.tsv after a decoration mark or alone (■下準備)."""
     line = text.strip().rstrip("。.！!：:")
+    markdown = _MARKDOWN_HEADING.fullmatch(line)
+    if markdown is not None:
+        inner = next(group for group in markdown.groups() if group is not None).strip()
+        return 2 <= len(inner) <= 20 and has_japanese(inner) and not inner.startswith(_shapes().bracketed_tips) and \
+            inner.rstrip("：: ") not in _shapes().tips_labels
     for opening, closing in _BRACKETS:
         if line.startswith(opening) and line.endswith(closing) and line.count(closing) == 1:
             inner = line[len(opening):-len(closing)].strip()
@@ -1325,7 +1352,10 @@ def _forbids(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
     while end > 0 and morphemes[end - 1].pos1 == "助動詞":
         end -= 1  # です, なり
     if end > 1 and morphemes[end - 1].key in prohibitions:
-        return True
+        # 混ぜないとダメ, 入れなければダメ: after a negation and its connective, an obligation (session 13)
+        joint = morphemes[end - 2]
+        return not (joint.pos2 == "接続助詞" or joint.pos1 == "助動詞" and joint.lemma == "た") or \
+            _forbids_after_a_condition(morphemes, result)
     for i in range(1, len(morphemes) - 2):
         joint, topic, word = morphemes[i], morphemes[i + 1], morphemes[i + 2]
         if joint.surface in ("て", "で") and joint.pos2 == "接続助詞" and topic.surface == "は" and \
@@ -1407,3 +1437,158 @@ def _is_label_line(text: str) -> bool:
     marks aside: what follows it in the step is the note."""
     line = text.strip().strip(_DECORATIONS + _OPENING_BRACKETS + _CLOSING_BRACKETS + "【。．.！!：: 　")
     return bool(line) and line in _shapes().tips_labels
+
+
+# --------------------------------------------------------------------------
+# Session 13: the final predicate by kind (vocab/phrases/exclusion_predicates.tsv): a statement by a copula or a verb
+# of state, a result after 〜たら, an act forbidden after 〜たら/〜ては/〜と, an operation named as the topic
+
+
+@dataclass(frozen=True)
+class _PredicateKinds:
+    copula: frozenset[str]
+    stative: frozenset[str]
+    result: frozenset[str]
+    forbidding: tuple[str, ...]  # longest first
+
+
+@functools.lru_cache(maxsize=1)
+def _predicate_kinds() -> _PredicateKinds:
+    table = default_phrases()["exclusion_predicates"]
+    return _PredicateKinds(copula=frozenset(table.patterns("copula")), stative=frozenset(table.patterns("stative")),
+                           result=frozenset(table.patterns("result")), forbidding=table.patterns("forbidding"))
+
+
+_NEGATIONS = ("ない", "ず", "ぬ")  # 混ぜないとダメ, 入れなかったら: a negation before the connective, an obligation
+
+
+def _copula_start(morphemes: tuple[Morpheme, ...]) -> int:
+    """The token index of the copula that ends the sentence after a noun, adjectival noun or pronoun (…お手伝いです,
+    …修行でございます, …時間でもあります, …宝物だよ; exclusion_predicates.tsv copula), or -1."""
+    copula = _predicate_kinds().copula
+    end = _predicate_end(morphemes)
+    k = end
+    while k > 0 and morphemes[k - 1].pos1 == "助動詞" and morphemes[k - 1].lemma in ("ます", "です", "だ"):
+        k -= 1  # です, だ, ます after ござい/あり
+    if k < end and k > 0 and morphemes[k].lemma in copula and morphemes[k].surface != "で" and \
+            morphemes[k - 1].pos1 in ("名詞", "形状詞", "代名詞"):
+        return k  # …お手伝いです, …宝物だ
+    if k > 1 and morphemes[k - 1].pos1 == "動詞" and morphemes[k - 1].surface in copula:
+        joint = k - 2  # ござい|ます, あり|ます, ある: the verb after the copula's で (and も)
+        if morphemes[joint].surface == "も" and morphemes[joint].pos1 == "助詞":
+            joint -= 1
+        if joint > 0 and morphemes[joint].surface == "で" and morphemes[joint - 1].pos1 in ("名詞", "形状詞", "代名詞"):
+            return joint
+    if end > 1 and morphemes[end - 1].surface in copula and morphemes[end - 1].pos1 == "助動詞" and \
+            morphemes[end - 1].lemma == "なり" and morphemes[end - 2].pos1 in ("名詞", "形状詞"):
+        return end - 1  # …楽しみなり
+    return -1
+
+
+def _states_by_its_predicate(morphemes: tuple[Morpheme, ...]) -> bool:
+    """With no operation: the predicate is a copula after a noun (「…何よりの修行でございます」) or a verb of state
+    (「…雨の音にも似ております」, 「…根気が要ります」; exclusion_predicates.tsv copula and stative): the sentence states,
+    a comment, not an act the robot cannot do (no-cooking is for an instruction: 「心を込めて祈る」)."""
+    if _copula_start(morphemes) >= 0:
+        return True
+    head = _predicate_head(morphemes)
+    if head is None or head.pos1 != "動詞" or head.key not in _predicate_kinds().stative:
+        return False
+    after = morphemes[morphemes.index(head) + 1:_predicate_end(morphemes)]
+    return not any(m.pos1 == "助動詞" and m.lemma in _NEGATIONS + ("た",) for m in after)  # 似ていない, 違った: left
+
+
+def _conditional_connective(morphemes: tuple[Morpheme, ...], i: int) -> int:
+    """The token count of the connective at ``i`` right after a verb or its auxiliary that opens a clause of
+    consequence: 〜たら (the auxiliary た in its conditional form), 〜ては/〜では, 〜ちゃ/〜じゃ, 〜と; 0 if none, or if a
+    negation comes before it (混ぜないとダメ: an obligation)."""
+    if i == 0 or morphemes[i - 1].pos1 not in ("動詞", "助動詞"):
+        return 0
+    before, m = morphemes[i - 1], morphemes[i]
+    if before.pos1 == "助動詞" and before.lemma in _NEGATIONS:
+        return 0
+    if m.pos1 == "助動詞" and m.lemma == "た" and m.conj_form.startswith("仮定形"):
+        return 1
+    if m.pos2 == "接続助詞" and m.surface in ("て", "で") and i + 1 < len(morphemes) and \
+            morphemes[i + 1].surface == "は" and morphemes[i + 1].pos1 == "助詞":
+        return 2
+    if m.surface in ("ちゃ", "じゃ") and m.pos1 == "助詞":
+        return 1
+    if m.surface == "と" and m.pos2 == "接続助詞" and before.surface not in ("て", "で", "た", "だ"):
+        return 1
+    return 0
+
+
+def _forbids_after_a_condition(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+    """A verb's 〜たら, 〜ては, 〜ちゃ or 〜と, then only a word that forbids it and particles, auxiliaries or marks
+    (「混ぜすぎたらあかんで！」, 「捨てたらいかんよ」, 「開けちゃダメ」; exclusion_predicates.tsv forbidding), and every task
+    before it: a warning, the act is not to be done (a comment, as 〜てはいけない in :func:`_forbids`)."""
+    forbidding = _predicate_kinds().forbidding
+    end = _content_end(morphemes)
+    for i in range(1, end):
+        width = _conditional_connective(morphemes, i)
+        if not width:
+            continue
+        tail, k = "", i + width
+        while k < end and len(tail) < max(map(len, forbidding), default=0):
+            tail += morphemes[k].surface
+            k += 1
+            if tail in forbidding:
+                break
+        if tail in forbidding and all(m.pos1 in ("助詞", "助動詞") + _SYMBOLS for m in morphemes[k:end]):
+            return all(t.verb is None or t.verb.start < morphemes[i].start for t in result.tasks)
+    return False
+
+
+def _tells_a_result(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+    """Every task before a verb's 〜たら, then a predicate of a result (「これ入れたら、ふわっふわになんねん」, 「…休ませと
+    いたら、よりトロっとなるで」: なる, exclusion_predicates.tsv result) with no を-object and no request after it: the
+    sentence tells what comes of the act, a comment; a temporal clause before an instruction (「煮立ったら弱火にする」,
+    its predicate an operation) is kept."""
+    if not result.tasks:
+        return False
+    end = _content_end(morphemes)
+    opening = max((i for i in range(1, end) if morphemes[i].pos1 == "助動詞" and
+                   _conditional_connective(morphemes, i) == 1), default=-1)  # the last 〜たら
+    if opening < 0 or any(t.verb is None or t.verb.start >= morphemes[opening].start for t in result.tasks):
+        return False
+    after = morphemes[opening + 1:end]
+    if any(m.surface == "を" and m.pos2 == "格助詞" for m in after) or \
+            "".join(m.surface for m in after).endswith(_shapes().requests):
+        return False
+    results = _predicate_kinds().result
+    head = _predicate_head(morphemes)
+    if head is not None and head.pos1 == "動詞" and head.surface in results and head.start > morphemes[opening].start:
+        return not _carries_a_task(result.tasks, head)
+    turned = [k for k, m in enumerate(after[:-1]) if m.surface in ("に", "と") and m.pos1 == "助詞"]
+    return bool(turned) and after[turned[-1] + 1].surface in results and \
+        all(m.pos1 in ("助詞", "助動詞") + _SYMBOLS for m in after[turned[-1] + 2:])  # …になんねん
+
+
+def _evaluates_an_operation_named(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+    """Every task's operation is named only by a verbal noun that is a topic or subject (は, が right after it),
+    and the sentence ends on a copula (「栗の皮むきは根気の要る仕事ですが、…良い時間でもあります」): the operation is
+    talked about, not instructed, a comment."""
+    if not result.tasks or _copula_start(morphemes) < 0:
+        return False
+    for task in result.tasks:
+        if task.verb is None:
+            return False
+        end = task.verb.start + len(task.verb.surface)
+        covered = [i for i, m in enumerate(morphemes) if m.end > task.verb.start and m.start < end]
+        after = covered[-1] + 1 if covered else len(morphemes)
+        if not covered or morphemes[covered[0]].pos1 != "名詞" or \
+                any(morphemes[i].pos1 not in ("名詞", "接尾辞") for i in covered) or after >= len(morphemes) or \
+                morphemes[after].surface not in ("は", "が") or morphemes[after].pos1 != "助詞":
+            return False  # 皮むき|は, みじん|切り|は: the verbal noun, whole, then the topic
+    return True
+
+
+def _invites_to_eat_with(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+    """The sentence ends on a word that invites the reader to take it (remark_shapes.tsv serving: どうぞ) and every
+    task's verb ends a relative clause (「キンキンに冷えたビールと一緒にどうぞ」, 「焼いたパンと一緒にどうぞ」): a serving
+    suggestion, a comment; a task in a clause of its own (「器に盛って、熱いうちにどうぞ」) is an instruction, kept."""
+    end = _predicate_end(morphemes)
+    if not result.tasks or end == 0 or morphemes[end - 1].surface not in _shapes().serving:
+        return False
+    return all(_relative_head(morphemes, task) >= 0 for task in result.tasks)
