@@ -165,3 +165,33 @@ SERVING = [
 @pytest.mark.parametrize("sentence, expected", SERVING)
 def test_a_serving_suggestion_over_relative_clauses_is_a_comment(sentence, expected):
     assert reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# Writers' styles (held back, written before running): a Kansai result through 〜てまう, a reason that holds the
+# 〜たら before a warning, a non-person subject acting on an object, a practice told in humble 〜てまいります, a
+# handout's advice on the work (作業), an emoji before a heading word.
+
+STYLES = [
+    ("焼きすぎたら固なってまうで。", Exclusion.COMMENT),  # held back: result (なっ, then てまう read as fillers)
+    ("焦がしたら苦うなるけん、気いつけてな。", Exclusion.COMMENT),  # held back: the たら is the reason's, no event
+    ("このひと手間が味を左右いたします。", Exclusion.COMMENT),  # held back: a subject that is no person
+    ("精進料理では、肉や魚を使わずに旨みを引き出してまいります。", Exclusion.COMMENT),  # held back: progressive
+    ("班で協力して作業を進めること。", Exclusion.COMMENT),  # held back: work
+    ("🥣 下ごしらえ", Exclusion.NOT_PROCEDURE),  # held back: a pictograph as a decoration mark
+    ("この寺では、毎朝この粥を炊いております。", None),  # 炊く is an operation: the sentence keeps its task
+    ("大人が包丁で野菜の皮をむきます。", None),  # negative: a person as the subject, the task kept
+    ("生地がくっついたら、無理にはがさずに少し待ってね。", Exclusion.CONDITIONAL),  # negative: an event, no reason
+    ("心を込めて祈ります。", Exclusion.NO_COOKING),  # negative: an act of no cooking, instructed
+]
+
+
+@pytest.mark.parametrize("sentence, expected", STYLES)
+def test_writer_styles_keep_their_reasons(sentence, expected):
+    assert reason(sentence) is expected
+
+
+def test_an_evaluation_after_tero_is_a_comment_under_an_option_too():
+    # held back: the option (お好みの) names no operation to make optional; the predicate evaluates (spec section 2)
+    assert reason("お好みの野菜でアレンジしても楽しいですよ。") is Exclusion.COMMENT
+    assert reason("お好みでレモンを絞ってください。") is Exclusion.CONDITIONAL  # negative: an optional operation

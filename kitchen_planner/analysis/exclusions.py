@@ -109,7 +109,11 @@ tokens against ``vocab/phrases/remark_shapes.tsv``, and settles what that first 
   only by a verbal noun as the topic of a copula (「栗の皮むきは…仕事です」) is talked about, a ``comment``; a line that
   is a markdown heading (「**卵液を作る**」, 「## 生地を作る」) is ``not-procedure`` (rule 9), not a note; a sentence that
   ends on どうぞ with every task in a relative clause (「キンキンに冷えたビールと一緒にどうぞ」) is a serving
-  suggestion, a ``comment``.
+  suggestion, a ``comment``; with no operation, a practice told (〜ております, 〜てまいります, progressive), a subject
+  that is no person acting on an object (「このひと手間が味を左右いたします」, person) and advice on the work (「…作業
+  すること」, work) are ``comment``, and an evaluation after 〜ても (「お好みの野菜でアレンジしても楽しい」) is a
+  ``comment`` under an option too; a 〜たら inside a reason clause (「焦がしたら苦うなるけん、気いつけてな」) opens no
+  event; a pictograph before a heading word (「🥣 下ごしらえ」) decorates it as ■ does.
 """
 
 from __future__ import annotations
@@ -427,6 +431,8 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
     if reason is Exclusion.COMMENT and not result.had_verbs and any(m.surface in shapes.serving for m in morphemes) and \
             any(p in text for p in shapes.options) and any(m.code.type in _FOOD_TYPES for m in matches):
         return ExclusionDecision(Exclusion.CONDITIONAL, "a named food offered as an option (〜はお好みでどうぞ)")
+    if reason is Exclusion.CONDITIONAL and _evaluates_an_alternative(morphemes):  # (no task: see above)
+        return ExclusionDecision(Exclusion.COMMENT, "evaluates an option, no operation (お好みの…でアレンジしても楽しい)")
     if reason is Exclusion.CONDITIONAL and _framed_by_an_act(morphemes):
         return ExclusionDecision(Exclusion.COMMENT, "advice on doing an act (〜するときは), no option judged")
     if (reason is Exclusion.NO_COOKING or reason is Exclusion.COMMENT and not result.commentary) and \
@@ -447,6 +453,12 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
             return ExclusionDecision(Exclusion.COMMENT, "a statement to the reader, no action")
         if _states_by_its_predicate(morphemes):
             return ExclusionDecision(Exclusion.COMMENT, "a statement: a copula or a verb of state ends it, no action")
+        if _tells_a_practice(morphemes):
+            return ExclusionDecision(Exclusion.COMMENT, "a state or a practice going on (〜ております, 〜てまいります), no action")
+        if _tells_what_a_subject_does(morphemes):
+            return ExclusionDecision(Exclusion.COMMENT, "tells what its subject does (このひと手間が味を左右します), no action")
+        if _advises_on_the_work(morphemes):
+            return ExclusionDecision(Exclusion.COMMENT, "advice on how to work (〜しながら作業すること), no cooking operation")
         if _describes_a_subject(morphemes):
             return ExclusionDecision(Exclusion.COMMENT, "describes what happens to a subject (〜が…), no action")
         if _ends_in_the_past(morphemes):
@@ -1111,7 +1123,16 @@ def _is_bare_heading(text: str) -> bool:
             tips = default_phrases()["tips"].patterns()
             return 2 <= len(inner) <= 20 and has_japanese(inner) and inner not in tips and \
                 not line.startswith(_shapes().bracketed_tips + _shapes().reader_labels)
-    return line.lstrip(_DECORATIONS + " 　") in _shapes().headings
+    return _without_leading_marks(line) in _shapes().headings
+
+
+def _without_leading_marks(line: str) -> str:
+    """The line without the decoration marks, pictographs and spaces before its first word (■下準備, 🥣 下ごしらえ:
+    an emoji, Unicode category So, decorates a heading as ■ does; session 13)."""
+    k = 0
+    while k < len(line) and (line[k] in _DECORATIONS + " 　\ufe0f\u200d" or unicodedata.category(line[k]) == "So"):
+        k += 1
+    return line[k:]
 
 
 _NOTE_MARKS = "※"  # a mark that opens a note (spec 3a rule 8: advice in a ※ note); ★ and ☆ are group marks too
@@ -1204,7 +1225,8 @@ def _asks_to_act_on_an_event(morphemes: tuple[Morpheme, ...]) -> bool:
     if head is None or head.pos1 not in ("動詞", "名詞"):
         return False
     events = _shapes().events
-    seen = any(m.surface in events and m.start < head.start and morphemes[i - 1].pos1 in ("動詞", "助動詞") and
+    reason_end = _last_reason_end(morphemes)  # 焦がしたら苦うなるけん、気いつけてな: the 〜たら is the reason's (session 13)
+    seen = any(m.surface in events and reason_end <= m.start < head.start and morphemes[i - 1].pos1 in ("動詞", "助動詞") and
                (m.pos1 == "助動詞" and m.conj_form.startswith("仮定形") or m.pos2 == "接続助詞" or m.pos1 == "名詞")
                for i, m in enumerate(morphemes) if i > 0)
     if not seen:
@@ -1450,13 +1472,18 @@ class _PredicateKinds:
     stative: frozenset[str]
     result: frozenset[str]
     forbidding: tuple[str, ...]  # longest first
+    progressive: frozenset[str]  # いる, おり, まいり after 〜て: a state or a practice going on
+    persons: frozenset[str]  # 大人, 子ども: a subject the sentence may instruct
+    work: frozenset[str]  # 作業: the work at hand
 
 
 @functools.lru_cache(maxsize=1)
 def _predicate_kinds() -> _PredicateKinds:
     table = default_phrases()["exclusion_predicates"]
     return _PredicateKinds(copula=frozenset(table.patterns("copula")), stative=frozenset(table.patterns("stative")),
-                           result=frozenset(table.patterns("result")), forbidding=table.patterns("forbidding"))
+                           result=frozenset(table.patterns("result")), forbidding=table.patterns("forbidding"),
+                           progressive=frozenset(table.patterns("progressive")),
+                           persons=frozenset(table.patterns("person")), work=frozenset(table.patterns("work")))
 
 
 _NEGATIONS = ("ない", "ず", "ぬ")  # 混ぜないとダメ, 入れなかったら: a negation before the connective, an obligation
@@ -1556,13 +1583,13 @@ def _tells_a_result(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> b
     if any(m.surface == "を" and m.pos2 == "格助詞" for m in after) or \
             "".join(m.surface for m in after).endswith(_shapes().requests):
         return False
-    results = _predicate_kinds().result
-    head = _predicate_head(morphemes)
-    if head is not None and head.pos1 == "動詞" and head.surface in results and head.start > morphemes[opening].start:
-        return not _carries_a_task(result.tasks, head)
-    turned = [k for k, m in enumerate(after[:-1]) if m.surface in ("に", "と") and m.pos1 == "助詞"]
-    return bool(turned) and after[turned[-1] + 1].surface in results and \
-        all(m.pos1 in ("助詞", "助動詞") + _SYMBOLS for m in after[turned[-1] + 2:])  # …になんねん
+    k = len(after)
+    while k > 0 and (after[k - 1].pos1 in ("助詞", "助動詞", "感動詞") + _SYMBOLS or
+                     after[k - 1].pos2 == "非自立可能" and k > 1 and after[k - 2].surface in ("て", "で")):
+        k -= 1  # なっ|て|しまう|よ; Kansai なっ|て|ま|う|で (UniDic reads まう as fillers); なん|ねん
+    return k > 0 and after[k - 1].surface in _predicate_kinds().result and \
+        (after[k - 1].pos1 == "動詞" or k > 1 and after[k - 2].surface in ("に", "と")) and \
+        not _carries_a_task(result.tasks, after[k - 1])
 
 
 def _evaluates_an_operation_named(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
@@ -1592,3 +1619,72 @@ def _invites_to_eat_with(morphemes: tuple[Morpheme, ...], result: SentenceTasks)
     if not result.tasks or end == 0 or morphemes[end - 1].surface not in _shapes().serving:
         return False
     return all(_relative_head(morphemes, task) >= 0 for task in result.tasks)
+
+
+def _evaluates_an_alternative(morphemes: tuple[Morpheme, ...]) -> bool:
+    """The predicate is an evaluation (evaluations.tsv: 美味しい, 楽しい, おすすめ) right after a verb's 〜ても, then
+    only auxiliaries, final particles and marks: 「お好みの野菜でアレンジしても楽しいですよ」 remarks on an alternative
+    (the spec's 〜かけても美味しい), whatever option it names."""
+    evaluations = default_phrases()["evaluations"].patterns()
+    end = _content_end(morphemes)
+    for i in range(1, end - 2):
+        joint, also, word = morphemes[i], morphemes[i + 1], morphemes[i + 2]
+        if joint.surface in ("て", "で") and joint.pos2 == "接続助詞" and also.surface == "も" and \
+                morphemes[i - 1].pos1 in ("動詞", "助動詞") and word.surface.startswith(evaluations) and \
+                all(m.pos1 in ("助動詞", "助詞") + _SYMBOLS for m in morphemes[i + 3:end]):
+            return True
+    return False
+
+
+def _tells_a_practice(morphemes: tuple[Morpheme, ...]) -> bool:
+    """The predicate's verb is followed by 〜て and a bound verb of a state or a practice going on (exclusion_predicates
+    .tsv progressive: 〜ている, 〜ております, 〜てまいります), then only auxiliaries that are not a request, and final
+    particles: 「精進料理では、…旨みを引き出してまいります」 tells, it does not instruct (〜ておく, 〜てください do)."""
+    end = _predicate_end(morphemes)
+    k = end
+    while k > 0 and morphemes[k - 1].pos1 == "助動詞" and morphemes[k - 1].lemma in ("ます", "です", "だ"):
+        k -= 1
+    return k >= 3 and morphemes[k - 1].pos1 == "動詞" and morphemes[k - 1].pos2 == "非自立可能" and \
+        morphemes[k - 1].surface in _predicate_kinds().progressive and morphemes[k - 2].surface in ("て", "で") and \
+        morphemes[k - 2].pos2 == "接続助詞" and morphemes[k - 3].pos1 in ("動詞", "助動詞")
+
+
+def _tells_what_a_subject_does(morphemes: tuple[Morpheme, ...]) -> bool:
+    """The final clause (after the last comma) has its own subject marked が that is no person (exclusion_predicates
+    .tsv person: 大人, 子ども), a を-object after it, and ends on a verb in a plain or polite statement (no 〜て, no
+    request, no volitional or imperative form): 「このひと手間が味を左右いたします」 tells what that subject does to
+    something, not what the cook is to do (as :func:`_describes_a_subject`, which takes no を-object)."""
+    end = _predicate_end(morphemes)
+    start = max((i + 1 for i in range(end) if morphemes[i].surface in ("、", ",")), default=0)
+    clause = morphemes[start:end]
+    subject = next((i for i, m in enumerate(clause) if m.surface == "が" and m.pos2 == "格助詞"), -1)
+    if subject < 1 or clause[subject - 1].key in _predicate_kinds().persons or \
+            clause[subject - 1].surface in _predicate_kinds().persons:
+        return False
+    if not any(m.surface == "を" and m.pos2 == "格助詞" for m in clause[subject + 1:]):
+        return False
+    if any(m.pos1 == "助動詞" and m.conj_form.startswith("仮定形") or m.pos2 == "接続助詞" for m in clause[subject + 1:]):
+        return False  # 火が通ったら塩を…: the が is a subordinate clause's
+    last = clause[-1] if clause else None
+    return last is not None and (last.pos1 == "助動詞" and last.lemma in ("ます", "た") or
+                                 last.pos1 == "動詞" and last.conj_form.startswith("終止形")) and \
+        not "".join(m.surface for m in clause).endswith(_shapes().requests)
+
+
+def _advises_on_the_work(morphemes: tuple[Morpheme, ...]) -> bool:
+    """The predicate is the work at hand (exclusion_predicates.tsv work: 作業する, 作業を進める): with no operation,
+    「手に水をつけながら作業すること」 advises on how to work, not an act of no cooking."""
+    work = _predicate_kinds().work
+    head = _predicate_head(morphemes)
+    if head is None:
+        return False
+    index = morphemes.index(head)
+    if head.surface == "こと" and index > 0 and morphemes[index - 1].pos1 == "動詞":
+        index -= 1  # 作業を進めること: a handout's instruction, its verb before こと
+        head = morphemes[index]
+        if head.key == "為る" and index > 0:
+            index -= 1  # 作業すること
+            head = morphemes[index]
+    if head.key in work or head.surface in work:
+        return True
+    return index >= 2 and morphemes[index - 1].surface == "を" and morphemes[index - 2].surface in work
