@@ -195,3 +195,22 @@ def test_an_evaluation_after_tero_is_a_comment_under_an_option_too():
     # held back: the option (お好みの) names no operation to make optional; the predicate evaluates (spec section 2)
     assert reason("お好みの野菜でアレンジしても楽しいですよ。") is Exclusion.COMMENT
     assert reason("お好みでレモンを絞ってください。") is Exclusion.CONDITIONAL  # negative: an optional operation
+
+
+# --------------------------------------------------------------------------
+# Every held-back sentence of session 13 that the analysis reads as written (tests/data/exclusions13_sentences.tsv:
+# seven sets, each written before the rules it probes were built or run on it), as a regression check.
+
+def _held_back_sentences():
+    from pathlib import Path
+
+    path = Path(__file__).parent / "data" / "exclusions13_sentences.tsv"
+    for line in path.read_text(encoding="utf-8").splitlines():
+        if line and not line.startswith("#"):
+            expected, sentence, _set = line.split("\t")
+            yield sentence, None if expected == "KEPT" else Exclusion(expected)
+
+
+@pytest.mark.parametrize("sentence, expected", list(_held_back_sentences()))
+def test_held_back_sentences_keep_their_reasons(sentence, expected):
+    assert reason(sentence) is expected

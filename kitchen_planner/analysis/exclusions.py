@@ -449,20 +449,9 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
     if reason is Exclusion.NO_COOKING and has_japanese(text):
         if _last_reason_end(morphemes) >= 0:
             return ExclusionDecision(Exclusion.COMMENT, "gives a reason, no cooking operation")
-        if _is_statement(morphemes):
-            return ExclusionDecision(Exclusion.COMMENT, "a statement to the reader, no action")
-        if _states_by_its_predicate(morphemes):
-            return ExclusionDecision(Exclusion.COMMENT, "a statement: a copula or a verb of state ends it, no action")
-        if _tells_a_practice(morphemes):
-            return ExclusionDecision(Exclusion.COMMENT, "a state or a practice going on (〜ております, 〜てまいります), no action")
-        if _tells_what_a_subject_does(morphemes):
-            return ExclusionDecision(Exclusion.COMMENT, "tells what its subject does (このひと手間が味を左右します), no action")
-        if _advises_on_the_work(morphemes):
-            return ExclusionDecision(Exclusion.COMMENT, "advice on how to work (〜しながら作業すること), no cooking operation")
-        if _describes_a_subject(morphemes):
-            return ExclusionDecision(Exclusion.COMMENT, "describes what happens to a subject (〜が…), no action")
-        if _ends_in_the_past(morphemes):
-            return ExclusionDecision(Exclusion.COMMENT, "an account in the past tense (〜た), no action")
+        for shape, note in _NO_ACTION_STATEMENTS:  # in this order
+            if shape(morphemes):
+                return ExclusionDecision(Exclusion.COMMENT, note)
         if any(word in text for word in shapes.warnings):
             return ExclusionDecision(Exclusion.COMMENT, "a warning (〜ないように), no cooking operation")
         if _only_negated_or_manner_verbs(morphemes):
@@ -1688,3 +1677,16 @@ def _advises_on_the_work(morphemes: tuple[Morpheme, ...]) -> bool:
     if head.key in work or head.surface in work:
         return True
     return index >= 2 and morphemes[index - 1].surface == "を" and morphemes[index - 2].surface in work
+
+
+# The shapes of a sentence with no operation that states rather than instructs (a comment, not no-cooking), tried in
+# this order by :func:`refine_exclusion`, each with the note it leaves.
+_NO_ACTION_STATEMENTS = (
+    (_is_statement, "a statement to the reader, no action"),
+    (_states_by_its_predicate, "a statement: a copula or a verb of state ends it, no action"),
+    (_tells_a_practice, "a state or a practice going on (〜ております, 〜てまいります), no action"),
+    (_tells_what_a_subject_does, "tells what its subject does (このひと手間が味を左右します), no action"),
+    (_advises_on_the_work, "advice on how to work (〜しながら作業すること), no cooking operation"),
+    (_describes_a_subject, "describes what happens to a subject (〜が…), no action"),
+    (_ends_in_the_past, "an account in the past tense (〜た), no action"),
+)
