@@ -214,3 +214,26 @@ def _held_back_sentences():
 @pytest.mark.parametrize("sentence, expected", list(_held_back_sentences()))
 def test_held_back_sentences_keep_their_reasons(sentence, expected):
     assert reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# Naming and inviting (exclusion_predicates.tsv saying; sets 8 and 9): a verb of saying after a quotative と names
+# or reports (a comment, also where a task hides in a noun, この切り方); a volitional form and か (焼こうか, Kansai
+# 混ぜよか, 焼いてこか) invites to act (kept), while 〜ませんか and 〜ようかな stay questions; an opening pronoun and
+# なら (ほんなら, それなら: 'well then') conditions nothing.
+
+NAMING_AND_INVITING = [
+    ("この料理を京都では「おばんざい」と呼びます。", Exclusion.COMMENT),
+    ("この切り方を「桂むき」と言います。", Exclusion.COMMENT),
+    ("この形を地元では「茶巾」と申します。", Exclusion.COMMENT),
+    ("ほな、キャベツ入れて混ぜよか。", None),
+    ("さあ、生地を丸めて焼こうか。", None),
+    ("作ってみませんか？", Exclusion.COMMENT),  # negative: an invitation to the dish, a question
+    ("ほんなら、ひっくり返そか。", None),
+    ("それなら、お好みで塩をふってね。", Exclusion.CONDITIONAL),  # negative: お好みで is a condition
+]
+
+
+@pytest.mark.parametrize("sentence, expected", NAMING_AND_INVITING)
+def test_naming_and_inviting(sentence, expected):
+    assert reason(sentence) is expected

@@ -281,7 +281,8 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
     if reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT) and all_complemented and \
             _PAGE_POINTER.search(text):
         return ExclusionDecision(Exclusion.REFERENCE, "points to a page (→P.23), no action (spec 3a rule 16)")
-    if reason in (None, Exclusion.NO_COOKING, Exclusion.CONDITIONAL) and _asks(morphemes):
+    if reason in (None, Exclusion.NO_COOKING, Exclusion.CONDITIONAL) and _asks(morphemes) and \
+            not _invites_to_act(morphemes, result):
         return ExclusionDecision(Exclusion.COMMENT, "a question to the reader (〜のか, 〜ませんか)")
     if reason in (None, Exclusion.NO_COOKING) and all_complemented and \
             text.rstrip(" 　").endswith(("？", "?")):
@@ -327,8 +328,12 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
     if reason is Exclusion.CONDITIONAL and result.tasks and not _tops_up_a_shortage(morphemes, result) and \
             _conditional_only_by_a_shortage(text, morphemes):
         return ExclusionDecision(None, "")  # 煮汁が少なくなったら火を止める: a temporal clause (spec section 2)
+    if reason is None and _names_or_reports(morphemes) and not _carries_a_task(result.tasks, _predicate_head(morphemes)):
+        return ExclusionDecision(Exclusion.COMMENT, "names or reports what is said (この切り方を「…」と言います)")
     if reason is None and _invites_to_eat_with(morphemes, result):
         return ExclusionDecision(Exclusion.COMMENT, "invites the reader to eat it with a food (〜と一緒にどうぞ): serving")
+    if reason is Exclusion.CONDITIONAL and result.tasks and _conditional_only_by_a_connective(morphemes):
+        return ExclusionDecision(None, "")  # ほんなら、ひっくり返そか: 'well then', no condition (spec section 2)
     if reason is None and _suggests_a_use(text, result):
         return ExclusionDecision(Exclusion.COMMENT, "suggests another use of the dish (お弁当にも入れてね), no food acted on")
     if reason is None:
@@ -1464,6 +1469,7 @@ class _PredicateKinds:
     progressive: frozenset[str]  # いる, おり, まいり after 〜て: a state or a practice going on
     persons: frozenset[str]  # 大人, 子ども: a subject the sentence may instruct
     work: frozenset[str]  # 作業: the work at hand
+    saying: frozenset[str]  # 言う, 申す, 呼ぶ after a quotative と
 
 
 @functools.lru_cache(maxsize=1)
@@ -1472,10 +1478,12 @@ def _predicate_kinds() -> _PredicateKinds:
     return _PredicateKinds(copula=frozenset(table.patterns("copula")), stative=frozenset(table.patterns("stative")),
                            result=frozenset(table.patterns("result")), forbidding=table.patterns("forbidding"),
                            progressive=frozenset(table.patterns("progressive")),
-                           persons=frozenset(table.patterns("person")), work=frozenset(table.patterns("work")))
+                           persons=frozenset(table.patterns("person")), work=frozenset(table.patterns("work")),
+                           saying=frozenset(table.patterns("saying")))
 
 
-_NEGATIONS = ("ない", "ず", "ぬ")  # 混ぜないとダメ, 入れなかったら: a negation before the connective, an obligation
+_NEGATIONS = ("ない", "ず", "ぬ")
+_SUFFICIENT = ("良い", "善い")  # 〜たらいい, 〜たらええ: 'just do it', an instruction (comments.tsv sufficient)  # 混ぜないとダメ, 入れなかったら: a negation before the connective, an obligation
 
 
 def _copula_start(morphemes: tuple[Morpheme, ...]) -> int:
@@ -1576,9 +1584,12 @@ def _tells_a_result(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> b
     while k > 0 and (after[k - 1].pos1 in ("助詞", "助動詞", "感動詞") + _SYMBOLS or
                      after[k - 1].pos2 == "非自立可能" and k > 1 and after[k - 2].surface in ("て", "で")):
         k -= 1  # なっ|て|しまう|よ; Kansai なっ|て|ま|う|で (UniDic reads まう as fillers); なん|ねん
-    return k > 0 and after[k - 1].surface in _predicate_kinds().result and \
-        (after[k - 1].pos1 == "動詞" or k > 1 and after[k - 2].surface in ("に", "と")) and \
-        not _carries_a_task(result.tasks, after[k - 1])
+    last = after[k - 1] if k > 0 else None
+    if last is not None and last.pos1 == "形容詞" and last.key not in _SUFFICIENT:
+        return True  # きれいに焼けたら、めっちゃ嬉しいで: an evaluation of what comes; 混ぜたらええねん instructs
+    return last is not None and last.surface in _predicate_kinds().result and \
+        (last.pos1 == "動詞" or k > 1 and after[k - 2].surface in ("に", "と")) and \
+        not _carries_a_task(result.tasks, last)
 
 
 def _evaluates_an_operation_named(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
@@ -1679,6 +1690,43 @@ def _advises_on_the_work(morphemes: tuple[Morpheme, ...]) -> bool:
     return index >= 2 and morphemes[index - 1].surface == "を" and morphemes[index - 2].surface in work
 
 
+def _names_or_reports(morphemes: tuple[Morpheme, ...]) -> bool:
+    """The predicate is a verb of saying or naming right after a quotative と (exclusion_predicates.tsv saying:
+    「これを「胡麻の香りを立てる」と申します」, 「この切り方を桂むきと言います」): with no operation, a name or a report."""
+    head = _predicate_head(morphemes)
+    if head is None or head.pos1 != "動詞" or head.key not in _predicate_kinds().saying:
+        return False
+    index = morphemes.index(head)
+    return index > 0 and morphemes[index - 1].surface == "と" and morphemes[index - 1].pos2 == "格助詞"
+
+
+def _invites_to_act(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+    """The sentence ends on か right after a volitional form (焼こうか, 混ぜましょうか) or the Kansai contraction of one,
+    a verb's 未然形 (混ぜよか, 焼いてこか), and its predicate carries a task: an invitation to do it, an instruction, not
+    a question to the reader (作ってみませんか, 作ろうかな stay questions)."""
+    end = _content_end(morphemes)
+    if end < 2 or morphemes[end - 1].surface != "か" or not result.tasks:
+        return False
+    before = morphemes[end - 2]
+    volitional = before.conj_form.startswith(("意志推量形", "命令形")) or \
+        before.pos1 == "動詞" and before.conj_form.startswith("未然形")  # 混ぜよか (UniDic: 命令形), 焼いてこか
+    head = _predicate_head(morphemes)
+    return volitional and head is not None and (_carries_a_task(result.tasks, head) or any(
+        t.verb is not None and t.verb.start < before.start for t in result.tasks) and before.pos2 == "非自立可能")
+
+
+def _conditional_only_by_a_connective(morphemes: tuple[Morpheme, ...]) -> bool:
+    """The sentence opens on a pronoun and the copula's なら before a comma (それなら, Kansai ほんなら, そんなら: 'well
+    then', a connective to the sentence before) and no condition marker (conditionals.tsv, condition_words.tsv) comes
+    after it: the なら conditions nothing."""
+    start = next((i for i, m in enumerate(morphemes) if m.pos1 not in _SYMBOLS), len(morphemes))
+    if start + 2 >= len(morphemes) or morphemes[start].pos1 != "代名詞" or morphemes[start + 1].surface != "なら" or \
+            morphemes[start + 2].surface not in ("、", ","):
+        return False
+    rest = "".join(m.surface for m in morphemes[start + 3:])
+    return not any(marker in rest for marker in _shapes().conditions)
+
+
 # The shapes of a sentence with no operation that states rather than instructs (a comment, not no-cooking), tried in
 # this order by :func:`refine_exclusion`, each with the note it leaves.
 _NO_ACTION_STATEMENTS = (
@@ -1687,6 +1735,7 @@ _NO_ACTION_STATEMENTS = (
     (_tells_a_practice, "a state or a practice going on (〜ております, 〜てまいります), no action"),
     (_tells_what_a_subject_does, "tells what its subject does (このひと手間が味を左右します), no action"),
     (_advises_on_the_work, "advice on how to work (〜しながら作業すること), no cooking operation"),
+    (_names_or_reports, "names or reports what is said (〜と申します, 〜と呼びます), no action"),
     (_describes_a_subject, "describes what happens to a subject (〜が…), no action"),
     (_ends_in_the_past, "an account in the past tense (〜た), no action"),
 )

@@ -75,7 +75,7 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
                       "repeat", "permission", "safety", "prohibition", "done", "appliance", "omission", "appliance_control"),
     "condition_words": ("word", "ending"),
     "pointers": ("pointer",),
-    "exclusion_predicates": ("copula", "stative", "result", "forbidding", "progressive", "person", "work"),
+    "exclusion_predicates": ("copula", "stative", "result", "forbidding", "progressive", "person", "work", "saying"),
 }
 
 # Tables whose meaning is free text: the spelling that replaces the pattern, of the same length (offsets
