@@ -237,3 +237,23 @@ NAMING_AND_INVITING = [
 @pytest.mark.parametrize("sentence, expected", NAMING_AND_INVITING)
 def test_naming_and_inviting(sentence, expected):
     assert reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# Every row of exclusion_predicates.tsv whose rule is a comment has an example that the analysis reads as one (the
+# row's own claim); a person row's example is not read as a subject's description.
+
+def _table_rows():
+    from kitchen_planner.analysis.phrases import default_phrases
+
+    return default_phrases()["exclusion_predicates"].rows
+
+
+@pytest.mark.parametrize("row", [r for r in _table_rows() if r.rule == "2 comment"], ids=lambda r: r.pattern)
+def test_each_comment_row_example_is_a_comment(row):
+    assert reason(row.example) is Exclusion.COMMENT
+
+
+@pytest.mark.parametrize("row", [r for r in _table_rows() if r.meaning == "person"], ids=lambda r: r.pattern)
+def test_a_person_as_the_subject_is_not_described(row):
+    assert reason(row.example) is not Exclusion.COMMENT

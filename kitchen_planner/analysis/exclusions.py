@@ -1580,15 +1580,17 @@ def _tells_a_result(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> b
     if any(m.surface == "を" and m.pos2 == "格助詞" for m in after) or \
             "".join(m.surface for m in after).endswith(_shapes().requests):
         return False
+    results = _predicate_kinds().result
     k = len(after)
-    while k > 0 and (after[k - 1].pos1 in ("助詞", "助動詞", "感動詞") + _SYMBOLS or
-                     after[k - 1].pos2 == "非自立可能" and k > 1 and after[k - 2].surface in ("て", "で")):
-        k -= 1  # なっ|て|しまう|よ; Kansai なっ|て|ま|う|で (UniDic reads まう as fillers); なん|ねん
+    while k > 0 and after[k - 1].surface not in results and (
+            after[k - 1].pos1 in ("助詞", "助動詞", "感動詞") + _SYMBOLS or
+            after[k - 1].pos2 == "非自立可能" and k > 1 and after[k - 2].surface in ("て", "で")):
+        k -= 1  # なっ|て|しまう|よ; Kansai なっ|て|ま|う|で (UniDic reads まう as fillers); なん|ねん; しっとり|なる (なり)
     last = after[k - 1] if k > 0 else None
     if last is not None and last.pos1 == "形容詞" and last.key not in _SUFFICIENT:
         return True  # きれいに焼けたら、めっちゃ嬉しいで: an evaluation of what comes; 混ぜたらええねん instructs
-    return last is not None and last.surface in _predicate_kinds().result and \
-        (last.pos1 == "動詞" or k > 1 and after[k - 2].surface in ("に", "と")) and \
+    return last is not None and last.surface in results and \
+        (last.pos1 in ("動詞", "助動詞") or k > 1 and after[k - 2].surface in ("に", "と")) and \
         not _carries_a_task(result.tasks, last)
 
 
