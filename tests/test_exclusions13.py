@@ -38,10 +38,6 @@ STATEMENTS = [
 ]
 
 
-@pytest.mark.parametrize("sentence, expected", STATEMENTS)
-def test_a_copula_or_a_verb_of_state_makes_a_statement(sentence, expected):
-    assert reason(sentence) is expected
-
 
 # --------------------------------------------------------------------------
 # An act forbidden after a condition (forbidding): a verb's 〜たら, 〜ちゃ or 〜と and then only a word that forbids
@@ -58,10 +54,6 @@ FORBIDDING = [
     ("色が変わったら、ボウルに移す。", None),  # held back; negative
 ]
 
-
-@pytest.mark.parametrize("sentence, expected", FORBIDDING)
-def test_an_act_forbidden_after_a_condition_is_a_warning(sentence, expected):
-    assert reason(sentence) is expected
 
 
 def test_a_negation_before_the_forbidding_word_is_no_prohibition():
@@ -85,10 +77,6 @@ RESULTS = [
 ]
 
 
-@pytest.mark.parametrize("sentence, expected", RESULTS)
-def test_a_result_after_a_condition_is_a_comment(sentence, expected):
-    assert reason(sentence) is expected
-
 
 # --------------------------------------------------------------------------
 # An operation named as the topic and evaluated (copula): every task named only by a verbal noun before は or が,
@@ -100,10 +88,6 @@ NAMED = [
     ("じゃがいもの皮をむき、水にさらします。", None),  # negative: the verbs instruct
 ]
 
-
-@pytest.mark.parametrize("sentence, expected", NAMED)
-def test_an_operation_named_as_the_topic_is_evaluated(sentence, expected):
-    assert reason(sentence) is expected
 
 
 # --------------------------------------------------------------------------
@@ -146,10 +130,6 @@ MARKDOWN = [
 ]
 
 
-@pytest.mark.parametrize("sentence, expected", MARKDOWN)
-def test_a_markdown_heading_line_is_a_heading(sentence, expected):
-    assert reason(sentence) is expected
-
 
 # --------------------------------------------------------------------------
 # A serving suggestion (remark_shapes.tsv serving): a sentence that ends on どうぞ, whose every task lies in a
@@ -161,10 +141,6 @@ SERVING = [
     ("器に盛って、熱いうちにどうぞ。", None),  # held back; negative
 ]
 
-
-@pytest.mark.parametrize("sentence, expected", SERVING)
-def test_a_serving_suggestion_over_relative_clauses_is_a_comment(sentence, expected):
-    assert reason(sentence) is expected
 
 
 # --------------------------------------------------------------------------
@@ -185,10 +161,6 @@ STYLES = [
     ("心を込めて祈ります。", Exclusion.NO_COOKING),  # negative: an act of no cooking, instructed
 ]
 
-
-@pytest.mark.parametrize("sentence, expected", STYLES)
-def test_writer_styles_keep_their_reasons(sentence, expected):
-    assert reason(sentence) is expected
 
 
 def test_an_evaluation_after_tero_is_a_comment_under_an_option_too():
@@ -234,10 +206,6 @@ NAMING_AND_INVITING = [
 ]
 
 
-@pytest.mark.parametrize("sentence, expected", NAMING_AND_INVITING)
-def test_naming_and_inviting(sentence, expected):
-    assert reason(sentence) is expected
-
 
 # --------------------------------------------------------------------------
 # Every row of exclusion_predicates.tsv whose rule is a comment has an example that the analysis reads as one (the
@@ -257,3 +225,25 @@ def test_each_comment_row_example_is_a_comment(row):
 @pytest.mark.parametrize("row", [r for r in _table_rows() if r.meaning == "person"], ids=lambda r: r.pattern)
 def test_a_person_as_the_subject_is_not_described(row):
     assert reason(row.example) is not Exclusion.COMMENT
+
+
+# --------------------------------------------------------------------------
+# Each table above, one case a sentence, named by its shape.
+
+SHAPES = {
+    "a_copula_or_a_verb_of_state_makes_a_statement": STATEMENTS,
+    "an_act_forbidden_after_a_condition_is_a_warning": FORBIDDING,
+    "a_result_after_a_condition_is_a_comment": RESULTS,
+    "an_operation_named_as_the_topic_is_evaluated": NAMED,
+    "a_markdown_heading_line_is_a_heading": MARKDOWN,
+    "a_serving_suggestion_over_relative_clauses_is_a_comment": SERVING,
+    "writer_styles_keep_their_reasons": STYLES,
+    "naming_and_inviting": NAMING_AND_INVITING,
+}
+
+
+@pytest.mark.parametrize("sentence, expected", [pytest.param(sentence, expected, id=f"{shape}-{i}")
+                                                for shape, table in SHAPES.items()
+                                                for i, (sentence, expected) in enumerate(table)])
+def test_a_shape_gives_its_reason(sentence, expected):
+    assert reason(sentence) is expected
