@@ -101,6 +101,19 @@ tokens against ``vocab/phrases/remark_shapes.tsv``, and settles what that first 
   なり」, prohibition) and work already done (「カット済みです」, done) are ``comment``; a sentence whose every clause
   ends on a verb that works an appliance (「…を本体に取り付け、内鍋をセットする」, appliance) is ``no-cooking``, whatever a
   compound noun inside it reads as.
+- (session 13, vocab/phrases/exclusion_predicates.tsv: the final predicate by kind) with no operation, a copula
+  after a noun or a verb of state as the predicate (「…何よりの修行でございます」, 「…雨の音にも似ております」) states,
+  a ``comment``; a verb's 〜たら/〜ては/〜ちゃ/〜と then only a word that forbids it (「混ぜすぎたらあかんで」,
+  forbidding; not after a negation, 〜ないとダメ) is a warning, and every task before a 〜たら whose predicate is a
+  result (「これ入れたら、ふわっふわになんねん」, result) tells what comes of it: both ``comment``; an operation named
+  only by a verbal noun as the topic of a copula (「栗の皮むきは…仕事です」) is talked about, a ``comment``; a line that
+  is a markdown heading (「**卵液を作る**」, 「## 生地を作る」) is ``not-procedure`` (rule 9), not a note; a sentence that
+  ends on どうぞ with every task in a relative clause (「キンキンに冷えたビールと一緒にどうぞ」) is a serving
+  suggestion, a ``comment``; with no operation, a practice told (〜ております, 〜てまいります, progressive), a subject
+  that is no person acting on an object (「このひと手間が味を左右いたします」, person) and advice on the work (「…作業
+  すること」, work) are ``comment``, and an evaluation after 〜ても (「お好みの野菜でアレンジしても楽しい」) is a
+  ``comment`` under an option too; a 〜たら inside a reason clause (「焦がしたら苦うなるけん、気いつけてな」) opens no
+  event; a pictograph before a heading word (「🥣 下ごしらえ」) decorates it as ■ does.
 """
 
 from __future__ import annotations
@@ -268,7 +281,8 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
     if reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT) and all_complemented and \
             _PAGE_POINTER.search(text):
         return ExclusionDecision(Exclusion.REFERENCE, "points to a page (→P.23), no action (spec 3a rule 16)")
-    if reason in (None, Exclusion.NO_COOKING, Exclusion.CONDITIONAL) and _asks(morphemes):
+    if reason in (None, Exclusion.NO_COOKING, Exclusion.CONDITIONAL) and _asks(morphemes) and \
+            not _invites_to_act(morphemes, result):
         return ExclusionDecision(Exclusion.COMMENT, "a question to the reader (〜のか, 〜ませんか)")
     if reason in (None, Exclusion.NO_COOKING) and all_complemented and \
             text.rstrip(" 　").endswith(("？", "?")):
@@ -277,6 +291,8 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
         return ExclusionDecision(Exclusion.CONDITIONAL, "an operation or a substitute permitted (〜てもよい, 〜でもOK): optional")
     if reason in (None, Exclusion.NO_COOKING) and _forbids(morphemes, result):
         return ExclusionDecision(Exclusion.COMMENT, "forbids the act it names (〜は禁物, 〜のは厳禁): a warning")
+    if reason in (None, Exclusion.NO_COOKING) and _forbids_after_a_condition(morphemes, result):
+        return ExclusionDecision(Exclusion.COMMENT, "forbids the act before 〜たら/〜ては (〜たらあかん, 〜ちゃダメ): a warning")
     if reason is None and _tells_what_is_done(morphemes, result):
         return ExclusionDecision(Exclusion.COMMENT, "says an operation is already done (カット済みです): information")
     if reason is None and result.tasks and _works_an_appliance(morphemes):
@@ -312,6 +328,12 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
     if reason is Exclusion.CONDITIONAL and result.tasks and not _tops_up_a_shortage(morphemes, result) and \
             _conditional_only_by_a_shortage(text, morphemes):
         return ExclusionDecision(None, "")  # 煮汁が少なくなったら火を止める: a temporal clause (spec section 2)
+    if reason is None and _names_or_reports(morphemes) and not _carries_a_task(result.tasks, _predicate_head(morphemes)):
+        return ExclusionDecision(Exclusion.COMMENT, "names or reports what is said (この切り方を「…」と言います)")
+    if reason is None and _invites_to_eat_with(morphemes, result):
+        return ExclusionDecision(Exclusion.COMMENT, "invites the reader to eat it with a food (〜と一緒にどうぞ): serving")
+    if reason is Exclusion.CONDITIONAL and result.tasks and _conditional_only_by_a_connective(morphemes):
+        return ExclusionDecision(None, "")  # ほんなら、ひっくり返そか: 'well then', no condition (spec section 2)
     if reason is None and _suggests_a_use(text, result):
         return ExclusionDecision(Exclusion.COMMENT, "suggests another use of the dish (お弁当にも入れてね), no food acted on")
     if reason is None:
@@ -369,6 +391,10 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
             return ExclusionDecision(Exclusion.COMMENT, "advice on an operation instructed before (〜した状態で行う)")
         if _explains_a_consequence(morphemes, result):
             return ExclusionDecision(Exclusion.COMMENT, "a consequence explained (〜と/〜ば, then no operation)")
+        if _tells_a_result(morphemes, result):
+            return ExclusionDecision(Exclusion.COMMENT, "a result told after 〜たら (〜たら…になる), no instruction")
+        if _evaluates_an_operation_named(morphemes, result):
+            return ExclusionDecision(Exclusion.COMMENT, "an operation named as the topic and evaluated (〜の皮むきは…です)")
         if _eats_what_its_clauses_describe(morphemes, result):
             return ExclusionDecision(Exclusion.COMMENT, "tells the reader to eat the food its clauses describe")
         return decision
@@ -410,6 +436,8 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
     if reason is Exclusion.COMMENT and not result.had_verbs and any(m.surface in shapes.serving for m in morphemes) and \
             any(p in text for p in shapes.options) and any(m.code.type in _FOOD_TYPES for m in matches):
         return ExclusionDecision(Exclusion.CONDITIONAL, "a named food offered as an option (〜はお好みでどうぞ)")
+    if reason is Exclusion.CONDITIONAL and _evaluates_an_alternative(morphemes):  # (no task: see above)
+        return ExclusionDecision(Exclusion.COMMENT, "evaluates an option, no operation (お好みの…でアレンジしても楽しい)")
     if reason is Exclusion.CONDITIONAL and _framed_by_an_act(morphemes):
         return ExclusionDecision(Exclusion.COMMENT, "advice on doing an act (〜するときは), no option judged")
     if (reason is Exclusion.NO_COOKING or reason is Exclusion.COMMENT and not result.commentary) and \
@@ -426,12 +454,9 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
     if reason is Exclusion.NO_COOKING and has_japanese(text):
         if _last_reason_end(morphemes) >= 0:
             return ExclusionDecision(Exclusion.COMMENT, "gives a reason, no cooking operation")
-        if _is_statement(morphemes):
-            return ExclusionDecision(Exclusion.COMMENT, "a statement to the reader, no action")
-        if _describes_a_subject(morphemes):
-            return ExclusionDecision(Exclusion.COMMENT, "describes what happens to a subject (〜が…), no action")
-        if _ends_in_the_past(morphemes):
-            return ExclusionDecision(Exclusion.COMMENT, "an account in the past tense (〜た), no action")
+        for shape, note in _NO_ACTION_STATEMENTS:  # in this order
+            if shape(morphemes):
+                return ExclusionDecision(Exclusion.COMMENT, note)
         if any(word in text for word in shapes.warnings):
             return ExclusionDecision(Exclusion.COMMENT, "a warning (〜ないように), no cooking operation")
         if _only_negated_or_manner_verbs(morphemes):
@@ -1073,20 +1098,37 @@ def _chooses_what_to_use(morphemes: tuple[Morpheme, ...], result: SentenceTasks)
     return bool(result.tasks) and all(relative(t) for t in result.tasks)
 
 
+# A markdown heading line: the whole line in bold (**…**, __…__) or after one to six # and a space.
+_MARKDOWN_HEADING = re.compile(r"\*\*([^*]+)\*\*|__([^_]+)__|#{1,6}[ 　]+(.+)")
 _BRACKETS = (("【", "】"), ("＜", "＞"), ("<", ">"), ("［", "］"), ("[", "]"), ("《", "》"), ("〈", "〉"), ("〔", "〕"))
 
 
 def _is_bare_heading(text: str) -> bool:
     """A line that is only a heading: bracketed words with Japanese in them (【仕上げ】, ＜ソースを作る＞; not a
-    tips label, handled before), or a heading word of headings.tsv after a decoration mark or alone (■下準備)."""
+    tips label, handled before), a markdown heading (session 13: the whole line in bold, 「**卵液を作る**」, or after
+    #: 「## 生地を作る」), or a heading word of headings.tsv after a decoration mark or alone (■下準備)."""
     line = text.strip().rstrip("。.！!：:")
+    markdown = _MARKDOWN_HEADING.fullmatch(line)
+    if markdown is not None:
+        inner = next(group for group in markdown.groups() if group is not None).strip()
+        return 2 <= len(inner) <= 20 and has_japanese(inner) and not inner.startswith(_shapes().bracketed_tips) and \
+            inner.rstrip("：: ") not in _shapes().tips_labels
     for opening, closing in _BRACKETS:
         if line.startswith(opening) and line.endswith(closing) and line.count(closing) == 1:
             inner = line[len(opening):-len(closing)].strip()
             tips = default_phrases()["tips"].patterns()
             return 2 <= len(inner) <= 20 and has_japanese(inner) and inner not in tips and \
                 not line.startswith(_shapes().bracketed_tips + _shapes().reader_labels)
-    return line.lstrip(_DECORATIONS + " 　") in _shapes().headings
+    return _without_leading_marks(line) in _shapes().headings
+
+
+def _without_leading_marks(line: str) -> str:
+    """The line without the decoration marks, pictographs and spaces before its first word (■下準備, 🥣 下ごしらえ:
+    an emoji, Unicode category So, decorates a heading as ■ does; session 13)."""
+    k = 0
+    while k < len(line) and (line[k] in _DECORATIONS + " 　\ufe0f\u200d" or unicodedata.category(line[k]) == "So"):
+        k += 1
+    return line[k:]
 
 
 _NOTE_MARKS = "※"  # a mark that opens a note (spec 3a rule 8: advice in a ※ note); ★ and ☆ are group marks too
@@ -1179,7 +1221,8 @@ def _asks_to_act_on_an_event(morphemes: tuple[Morpheme, ...]) -> bool:
     if head is None or head.pos1 not in ("動詞", "名詞"):
         return False
     events = _shapes().events
-    seen = any(m.surface in events and m.start < head.start and morphemes[i - 1].pos1 in ("動詞", "助動詞") and
+    reason_end = _last_reason_end(morphemes)  # 焦がしたら苦うなるけん、気いつけてな: the 〜たら is the reason's (session 13)
+    seen = any(m.surface in events and reason_end <= m.start < head.start and morphemes[i - 1].pos1 in ("動詞", "助動詞") and
                (m.pos1 == "助動詞" and m.conj_form.startswith("仮定形") or m.pos2 == "接続助詞" or m.pos1 == "名詞")
                for i, m in enumerate(morphemes) if i > 0)
     if not seen:
@@ -1327,7 +1370,10 @@ def _forbids(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
     while end > 0 and morphemes[end - 1].pos1 == "助動詞":
         end -= 1  # です, なり
     if end > 1 and morphemes[end - 1].key in prohibitions:
-        return True
+        # 混ぜないとダメ, 入れなければダメ: after a negation and its connective, an obligation (session 13)
+        joint = morphemes[end - 2]
+        return not (joint.pos2 == "接続助詞" or joint.pos1 == "助動詞" and joint.lemma == "た") or \
+            _forbids_after_a_condition(morphemes, result)
     for i in range(1, len(morphemes) - 2):
         joint, topic, word = morphemes[i], morphemes[i + 1], morphemes[i + 2]
         if joint.surface in ("て", "で") and joint.pos2 == "接続助詞" and topic.surface == "は" and \
@@ -1409,3 +1455,291 @@ def _is_label_line(text: str) -> bool:
     marks aside: what follows it in the step is the note."""
     line = text.strip().strip(_DECORATIONS + _OPENING_BRACKETS + _CLOSING_BRACKETS + "【。．.！!：: 　")
     return bool(line) and line in _shapes().tips_labels
+
+
+# --------------------------------------------------------------------------
+# Session 13: the final predicate by kind (vocab/phrases/exclusion_predicates.tsv): a statement by a copula or a verb
+# of state, a result after 〜たら, an act forbidden after 〜たら/〜ては/〜と, an operation named as the topic
+
+
+@dataclass(frozen=True)
+class _PredicateKinds:
+    copula: frozenset[str]
+    stative: frozenset[str]
+    result: frozenset[str]
+    forbidding: tuple[str, ...]  # longest first
+    progressive: frozenset[str]  # いる, おり, まいり after 〜て: a state or a practice going on
+    persons: frozenset[str]  # 大人, 子ども: a subject the sentence may instruct
+    work: frozenset[str]  # 作業: the work at hand
+    saying: frozenset[str]  # 言う, 申す, 呼ぶ after a quotative と
+
+
+@functools.lru_cache(maxsize=1)
+def _predicate_kinds() -> _PredicateKinds:
+    table = default_phrases()["exclusion_predicates"]
+    return _PredicateKinds(copula=frozenset(table.patterns("copula")), stative=frozenset(table.patterns("stative")),
+                           result=frozenset(table.patterns("result")), forbidding=table.patterns("forbidding"),
+                           progressive=frozenset(table.patterns("progressive")),
+                           persons=frozenset(table.patterns("person")), work=frozenset(table.patterns("work")),
+                           saying=frozenset(table.patterns("saying")))
+
+
+_NEGATIONS = ("ない", "ず", "ぬ")
+_SUFFICIENT = ("良い", "善い")  # 〜たらいい, 〜たらええ: 'just do it', an instruction (comments.tsv sufficient)  # 混ぜないとダメ, 入れなかったら: a negation before the connective, an obligation
+
+
+def _copula_start(morphemes: tuple[Morpheme, ...]) -> int:
+    """The token index of the copula that ends the sentence after a noun, adjectival noun or pronoun (…お手伝いです,
+    …修行でございます, …時間でもあります, …宝物だよ; exclusion_predicates.tsv copula), or -1."""
+    copula = _predicate_kinds().copula
+    end = _predicate_end(morphemes)
+    k = end
+    while k > 0 and morphemes[k - 1].pos1 == "助動詞" and morphemes[k - 1].lemma in ("ます", "です", "だ"):
+        k -= 1  # です, だ, ます after ござい/あり
+    if k < end and k > 0 and morphemes[k].lemma in copula and morphemes[k].surface != "で" and \
+            morphemes[k - 1].pos1 in ("名詞", "形状詞", "代名詞"):
+        return k  # …お手伝いです, …宝物だ
+    if k > 1 and morphemes[k - 1].pos1 == "動詞" and morphemes[k - 1].surface in copula:
+        joint = k - 2  # ござい|ます, あり|ます, ある: the verb after the copula's で (and も)
+        if morphemes[joint].surface == "も" and morphemes[joint].pos1 == "助詞":
+            joint -= 1
+        if joint > 0 and morphemes[joint].surface == "で" and morphemes[joint - 1].pos1 in ("名詞", "形状詞", "代名詞"):
+            return joint
+    if end > 1 and morphemes[end - 1].surface in copula and morphemes[end - 1].pos1 == "助動詞" and \
+            morphemes[end - 1].lemma == "なり" and morphemes[end - 2].pos1 in ("名詞", "形状詞"):
+        return end - 1  # …楽しみなり
+    return -1
+
+
+def _states_by_its_predicate(morphemes: tuple[Morpheme, ...]) -> bool:
+    """With no operation: the predicate is a copula after a noun (「…何よりの修行でございます」) or a verb of state
+    (「…雨の音にも似ております」, 「…根気が要ります」; exclusion_predicates.tsv copula and stative): the sentence states,
+    a comment, not an act the robot cannot do (no-cooking is for an instruction: 「心を込めて祈る」)."""
+    if _copula_start(morphemes) >= 0:
+        return True
+    head = _predicate_head(morphemes)
+    if head is None or head.pos1 != "動詞" or head.key not in _predicate_kinds().stative:
+        return False
+    after = morphemes[morphemes.index(head) + 1:_predicate_end(morphemes)]
+    return not any(m.pos1 == "助動詞" and m.lemma in _NEGATIONS + ("た",) for m in after)  # 似ていない, 違った: left
+
+
+def _conditional_connective(morphemes: tuple[Morpheme, ...], i: int) -> int:
+    """The token count of the connective at ``i`` right after a verb or its auxiliary that opens a clause of
+    consequence: 〜たら (the auxiliary た in its conditional form), 〜ては/〜では, 〜ちゃ/〜じゃ, 〜と; 0 if none, or if a
+    negation comes before it (混ぜないとダメ: an obligation)."""
+    if i == 0 or morphemes[i - 1].pos1 not in ("動詞", "助動詞"):
+        return 0
+    before, m = morphemes[i - 1], morphemes[i]
+    if before.pos1 == "助動詞" and before.lemma in _NEGATIONS:
+        return 0
+    if m.pos1 == "助動詞" and m.lemma == "た" and m.conj_form.startswith("仮定形"):
+        return 1
+    if m.pos2 == "接続助詞" and m.surface in ("て", "で") and i + 1 < len(morphemes) and \
+            morphemes[i + 1].surface == "は" and morphemes[i + 1].pos1 == "助詞":
+        return 2
+    if m.surface in ("ちゃ", "じゃ") and m.pos1 == "助詞":
+        return 1
+    if m.surface == "と" and m.pos2 == "接続助詞" and before.surface not in ("て", "で", "た", "だ"):
+        return 1
+    return 0
+
+
+def _forbids_after_a_condition(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+    """A verb's 〜たら, 〜ては, 〜ちゃ or 〜と, then only a word that forbids it and particles, auxiliaries or marks
+    (「混ぜすぎたらあかんで！」, 「捨てたらいかんよ」, 「開けちゃダメ」; exclusion_predicates.tsv forbidding), and every task
+    before it: a warning, the act is not to be done (a comment, as 〜てはいけない in :func:`_forbids`)."""
+    forbidding = _predicate_kinds().forbidding
+    end = _content_end(morphemes)
+    for i in range(1, end):
+        width = _conditional_connective(morphemes, i)
+        if not width:
+            continue
+        tail, k = "", i + width
+        while k < end and len(tail) < max(map(len, forbidding), default=0):
+            tail += morphemes[k].surface
+            k += 1
+            if tail in forbidding:
+                break
+        if tail in forbidding and all(m.pos1 in ("助詞", "助動詞") + _SYMBOLS for m in morphemes[k:end]):
+            return all(t.verb is None or t.verb.start < morphemes[i].start for t in result.tasks)
+    return False
+
+
+def _tells_a_result(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+    """Every task before a verb's 〜たら, then a predicate of a result (「これ入れたら、ふわっふわになんねん」, 「…休ませと
+    いたら、よりトロっとなるで」: なる, exclusion_predicates.tsv result) with no を-object and no request after it: the
+    sentence tells what comes of the act, a comment; a temporal clause before an instruction (「煮立ったら弱火にする」,
+    its predicate an operation) is kept."""
+    if not result.tasks:
+        return False
+    end = _content_end(morphemes)
+    opening = max((i for i in range(1, end) if morphemes[i].pos1 == "助動詞" and
+                   _conditional_connective(morphemes, i) == 1), default=-1)  # the last 〜たら
+    if opening < 0 or any(t.verb is None or t.verb.start >= morphemes[opening].start for t in result.tasks):
+        return False
+    after = morphemes[opening + 1:end]
+    if any(m.surface == "を" and m.pos2 == "格助詞" for m in after) or \
+            "".join(m.surface for m in after).endswith(_shapes().requests):
+        return False
+    results = _predicate_kinds().result
+    k = len(after)
+    while k > 0 and after[k - 1].surface not in results and (
+            after[k - 1].pos1 in ("助詞", "助動詞", "感動詞") + _SYMBOLS or
+            after[k - 1].pos2 == "非自立可能" and k > 1 and after[k - 2].surface in ("て", "で")):
+        k -= 1  # なっ|て|しまう|よ; Kansai なっ|て|ま|う|で (UniDic reads まう as fillers); なん|ねん; しっとり|なる (なり)
+    last = after[k - 1] if k > 0 else None
+    if last is not None and last.pos1 == "形容詞" and last.key not in _SUFFICIENT:
+        return True  # きれいに焼けたら、めっちゃ嬉しいで: an evaluation of what comes; 混ぜたらええねん instructs
+    return last is not None and last.surface in results and \
+        (last.pos1 in ("動詞", "助動詞") or k > 1 and after[k - 2].surface in ("に", "と")) and \
+        not _carries_a_task(result.tasks, last)
+
+
+def _evaluates_an_operation_named(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+    """Every task's operation is named only by a verbal noun that is a topic or subject (は, が right after it),
+    and the sentence ends on a copula (「栗の皮むきは根気の要る仕事ですが、…良い時間でもあります」): the operation is
+    talked about, not instructed, a comment."""
+    if not result.tasks or _copula_start(morphemes) < 0:
+        return False
+    for task in result.tasks:
+        if task.verb is None:
+            return False
+        end = task.verb.start + len(task.verb.surface)
+        covered = [i for i, m in enumerate(morphemes) if m.end > task.verb.start and m.start < end]
+        after = covered[-1] + 1 if covered else len(morphemes)
+        if not covered or morphemes[covered[0]].pos1 != "名詞" or \
+                any(morphemes[i].pos1 not in ("名詞", "接尾辞") for i in covered) or after >= len(morphemes) or \
+                morphemes[after].surface not in ("は", "が") or morphemes[after].pos1 != "助詞":
+            return False  # 皮むき|は, みじん|切り|は: the verbal noun, whole, then the topic
+    return True
+
+
+def _invites_to_eat_with(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+    """The sentence ends on a word that invites the reader to take it (remark_shapes.tsv serving: どうぞ) and every
+    task's verb ends a relative clause (「キンキンに冷えたビールと一緒にどうぞ」, 「焼いたパンと一緒にどうぞ」): a serving
+    suggestion, a comment; a task in a clause of its own (「器に盛って、熱いうちにどうぞ」) is an instruction, kept."""
+    end = _predicate_end(morphemes)
+    if not result.tasks or end == 0 or morphemes[end - 1].surface not in _shapes().serving:
+        return False
+    return all(_relative_head(morphemes, task) >= 0 for task in result.tasks)
+
+
+def _evaluates_an_alternative(morphemes: tuple[Morpheme, ...]) -> bool:
+    """The predicate is an evaluation (evaluations.tsv: 美味しい, 楽しい, おすすめ) right after a verb's 〜ても, then
+    only auxiliaries, final particles and marks: 「お好みの野菜でアレンジしても楽しいですよ」 remarks on an alternative
+    (the spec's 〜かけても美味しい), whatever option it names."""
+    evaluations = default_phrases()["evaluations"].patterns()
+    end = _content_end(morphemes)
+    for i in range(1, end - 2):
+        joint, also, word = morphemes[i], morphemes[i + 1], morphemes[i + 2]
+        if joint.surface in ("て", "で") and joint.pos2 == "接続助詞" and also.surface == "も" and \
+                morphemes[i - 1].pos1 in ("動詞", "助動詞") and word.surface.startswith(evaluations) and \
+                all(m.pos1 in ("助動詞", "助詞") + _SYMBOLS for m in morphemes[i + 3:end]):
+            return True
+    return False
+
+
+def _tells_a_practice(morphemes: tuple[Morpheme, ...]) -> bool:
+    """The predicate's verb is followed by 〜て and a bound verb of a state or a practice going on (exclusion_predicates
+    .tsv progressive: 〜ている, 〜ております, 〜てまいります), then only auxiliaries that are not a request, and final
+    particles: 「精進料理では、…旨みを引き出してまいります」 tells, it does not instruct (〜ておく, 〜てください do)."""
+    end = _predicate_end(morphemes)
+    k = end
+    while k > 0 and morphemes[k - 1].pos1 == "助動詞" and morphemes[k - 1].lemma in ("ます", "です", "だ"):
+        k -= 1
+    return k >= 3 and morphemes[k - 1].pos1 == "動詞" and morphemes[k - 1].pos2 == "非自立可能" and \
+        morphemes[k - 1].surface in _predicate_kinds().progressive and morphemes[k - 2].surface in ("て", "で") and \
+        morphemes[k - 2].pos2 == "接続助詞" and morphemes[k - 3].pos1 in ("動詞", "助動詞")
+
+
+def _tells_what_a_subject_does(morphemes: tuple[Morpheme, ...]) -> bool:
+    """The final clause (after the last comma) has its own subject marked が that is no person (exclusion_predicates
+    .tsv person: 大人, 子ども), a を-object after it, and ends on a verb in a plain or polite statement (no 〜て, no
+    request, no volitional or imperative form): 「このひと手間が味を左右いたします」 tells what that subject does to
+    something, not what the cook is to do (as :func:`_describes_a_subject`, which takes no を-object)."""
+    end = _predicate_end(morphemes)
+    start = max((i + 1 for i in range(end) if morphemes[i].surface in ("、", ",")), default=0)
+    clause = morphemes[start:end]
+    subject = next((i for i, m in enumerate(clause) if m.surface == "が" and m.pos2 == "格助詞"), -1)
+    if subject < 1 or clause[subject - 1].key in _predicate_kinds().persons or \
+            clause[subject - 1].surface in _predicate_kinds().persons:
+        return False
+    if not any(m.surface == "を" and m.pos2 == "格助詞" for m in clause[subject + 1:]):
+        return False
+    if any(m.pos1 == "助動詞" and m.conj_form.startswith("仮定形") or m.pos2 == "接続助詞" for m in clause[subject + 1:]):
+        return False  # 火が通ったら塩を…: the が is a subordinate clause's
+    last = clause[-1] if clause else None
+    return last is not None and (last.pos1 == "助動詞" and last.lemma in ("ます", "た") or
+                                 last.pos1 == "動詞" and last.conj_form.startswith("終止形")) and \
+        not "".join(m.surface for m in clause).endswith(_shapes().requests)
+
+
+def _advises_on_the_work(morphemes: tuple[Morpheme, ...]) -> bool:
+    """The predicate is the work at hand (exclusion_predicates.tsv work: 作業する, 作業を進める): with no operation,
+    「手に水をつけながら作業すること」 advises on how to work, not an act of no cooking."""
+    work = _predicate_kinds().work
+    head = _predicate_head(morphemes)
+    if head is None:
+        return False
+    index = morphemes.index(head)
+    if head.surface == "こと" and index > 0 and morphemes[index - 1].pos1 == "動詞":
+        index -= 1  # 作業を進めること: a handout's instruction, its verb before こと
+        head = morphemes[index]
+        if head.key == "為る" and index > 0:
+            index -= 1  # 作業すること
+            head = morphemes[index]
+    if head.key in work or head.surface in work:
+        return True
+    return index >= 2 and morphemes[index - 1].surface == "を" and morphemes[index - 2].surface in work
+
+
+def _names_or_reports(morphemes: tuple[Morpheme, ...]) -> bool:
+    """The predicate is a verb of saying or naming right after a quotative と (exclusion_predicates.tsv saying:
+    「これを「胡麻の香りを立てる」と申します」, 「この切り方を桂むきと言います」): with no operation, a name or a report."""
+    head = _predicate_head(morphemes)
+    if head is None or head.pos1 != "動詞" or head.key not in _predicate_kinds().saying:
+        return False
+    index = morphemes.index(head)
+    return index > 0 and morphemes[index - 1].surface == "と" and morphemes[index - 1].pos2 == "格助詞"
+
+
+def _invites_to_act(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:
+    """The sentence ends on か right after a volitional form (焼こうか, 混ぜましょうか) or the Kansai contraction of one,
+    a verb's 未然形 (混ぜよか, 焼いてこか), and its predicate carries a task: an invitation to do it, an instruction, not
+    a question to the reader (作ってみませんか, 作ろうかな stay questions)."""
+    end = _content_end(morphemes)
+    if end < 2 or morphemes[end - 1].surface != "か" or not result.tasks:
+        return False
+    before = morphemes[end - 2]
+    volitional = before.conj_form.startswith(("意志推量形", "命令形")) or \
+        before.pos1 == "動詞" and before.conj_form.startswith("未然形")  # 混ぜよか (UniDic: 命令形), 焼いてこか
+    head = _predicate_head(morphemes)
+    return volitional and head is not None and (_carries_a_task(result.tasks, head) or any(
+        t.verb is not None and t.verb.start < before.start for t in result.tasks) and before.pos2 == "非自立可能")
+
+
+def _conditional_only_by_a_connective(morphemes: tuple[Morpheme, ...]) -> bool:
+    """The sentence opens on a pronoun and the copula's なら before a comma (それなら, Kansai ほんなら, そんなら: 'well
+    then', a connective to the sentence before) and no condition marker (conditionals.tsv, condition_words.tsv) comes
+    after it: the なら conditions nothing."""
+    start = next((i for i, m in enumerate(morphemes) if m.pos1 not in _SYMBOLS), len(morphemes))
+    if start + 2 >= len(morphemes) or morphemes[start].pos1 != "代名詞" or morphemes[start + 1].surface != "なら" or \
+            morphemes[start + 2].surface not in ("、", ","):
+        return False
+    rest = "".join(m.surface for m in morphemes[start + 3:])
+    return not any(marker in rest for marker in _shapes().conditions)
+
+
+# The shapes of a sentence with no operation that states rather than instructs (a comment, not no-cooking), tried in
+# this order by :func:`refine_exclusion`, each with the note it leaves.
+_NO_ACTION_STATEMENTS = (
+    (_is_statement, "a statement to the reader, no action"),
+    (_states_by_its_predicate, "a statement: a copula or a verb of state ends it, no action"),
+    (_tells_a_practice, "a state or a practice going on (〜ております, 〜てまいります), no action"),
+    (_tells_what_a_subject_does, "tells what its subject does (このひと手間が味を左右します), no action"),
+    (_advises_on_the_work, "advice on how to work (〜しながら作業すること), no cooking operation"),
+    (_names_or_reports, "names or reports what is said (〜と申します, 〜と呼びます), no action"),
+    (_describes_a_subject, "describes what happens to a subject (〜が…), no action"),
+    (_ends_in_the_past, "an account in the past tense (〜た), no action"),
+)
