@@ -50,11 +50,14 @@ class Ingredient:
 
 @dataclass(frozen=True)
 class Step:
-    """One step as the recipe numbers it; ``line`` is its first line in the file."""
+    """One step as the recipe numbers it; ``line`` is its first line in the file; ``section`` the heading of the
+    group of steps it is in, where the page names one (a schema.org HowToSection: 「下ごしらえ」, nested ones
+    joined with " / "), else ""."""
 
     n: int
     text: str
     line: int = 0
+    section: str = ""
 
 
 @dataclass(frozen=True)

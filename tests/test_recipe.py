@@ -160,7 +160,7 @@ BAD_INPUTS = {
     "only-whitespace": (b"  \n\n", "E101"),
     "no-steps": ("ホットケーキ\n[ingredients]\n水 100cc\n".encode(), "E105"),
     "binary": (bytes(range(256)) * 4, "E102"),
-    "utf16": (PANCAKE.encode("utf-16"), "E102"),
+    "utf16-cut-short": (PANCAKE.encode("utf-16")[:-1], "E104"),  # UTF-16 is read (test_reader13); half a character is not
     "unknown-encoding": ("café crème brûlée\n[steps]\nmélanger à la cuillère\n".encode("latin-1") + b"\xff\xfe\x80",
                          "E104"),
     "empty-steps": ("汁\n[steps]\n\n".encode(), "E106"),

@@ -10,7 +10,7 @@ import math
 
 from kitchen_planner.errors import printable
 from kitchen_planner.files import write_text_atomically
-from kitchen_planner.types import Code, CodeType, Quantity, RecipeAnalysis, Task
+from kitchen_planner.types import Code, CodeType, Quantity, RecipeAnalysis, Step, Task
 
 SCHEMA = "kitchen_planner.analysis/1"
 
@@ -39,6 +39,13 @@ def _quantity_json(quantity: Quantity | None) -> dict | None:
 def _finite(value: float | None) -> float | None:
     """JSON has no Infinity or NaN: a value too large for a float is written null (its text is kept)."""
     return value if value is None or math.isfinite(value) else None
+
+
+def _recipe_step_json(step: Step) -> dict:
+    document = {"n": step.n, "text": step.text, "line": step.line}
+    if step.section:  # the page's heading of the step's group (a HowToSection's name)
+        document["section"] = step.section
+    return document
 
 
 def analysis_json(analysis: RecipeAnalysis) -> dict:
@@ -75,7 +82,7 @@ def analysis_json(analysis: RecipeAnalysis) -> dict:
             "description": recipe.description,
             "ingredients": [{"name": i.name, "quantity": _quantity_json(i.quantity), "groups": list(i.groups),
                              "line": i.line} for i in recipe.ingredients],
-            "steps": [{"n": s.n, "text": s.text, "line": s.line} for s in recipe.steps],
+            "steps": [_recipe_step_json(s) for s in recipe.steps],
         },
         "steps": steps,
         "motion_codes": motion_codes,

@@ -13,8 +13,13 @@ line structure where it has one: a block element (``p``, ``li``, ``div``, ``h2``
 the values of :data:`MULTILINE_PROPERTIES` (instructions, a step's text, descriptions); every other value is one
 line.  Source white space collapses as a browser shows it; neighbouring elements such as
 ``<span>玉ねぎ</span><span>1/2個</span>`` are kept apart by a space (name and amount), phrasing elements such as
-``<b>`` are not; ruby readings (``<rt>``), scripts and styles are no text.  Not read: ``itemref`` and RDFa's
-``rel``/``rev``/``about`` (the recipe properties are written inline on real pages).
+``<b>`` are not; ruby readings (``<rt>``), scripts and styles are no text.  In those multi-line values a line
+holding a metadata property (:data:`METADATA_PROPERTIES`: 「調理時間：<time itemprop="totalTime">…」) and only labels
+is no line, nor a ``<figcaption>`` among other lines.  A text with no itemprop between an item's recipeIngredient
+values (「【A】」, an h3) is kept before the next one as a :class:`~kitchen_planner.analysis.reader.ListHeading`.
+RDFa 1.1 beyond Lite: ``rel`` makes the typed nodes inside its element values of its properties, and ``about``
+(or ``resource`` on a typed element) names a subject whose properties may be written anywhere on the page.  Not
+read: ``itemref`` and RDFa's ``rev``.
 """
 
 from __future__ import annotations
@@ -23,6 +28,7 @@ import re
 from dataclasses import dataclass
 from html.parser import HTMLParser
 
+from kitchen_planner.analysis.reader import ListHeading
 from kitchen_planner.files import MAX_NESTING_DEPTH
 
 #: Properties whose text keeps its lines (one a step, as the page shows them).
@@ -68,6 +74,22 @@ _URL_ATTRIBUTE = {"a": "href", "area": "href", "link": "href", "img": "src", "au
                   "source": "src", "embed": "src", "iframe": "src", "track": "src", "object": "data"}
 
 LINE_BREAK, SOFT_BREAK = "\x01", "\x02"
+#: Around the text of a metadata property (METADATA_PROPERTIES) and of a <figcaption>, in the collected text.
+METADATA_START, METADATA_END, CAPTION_START, CAPTION_END = "\x03", "\x04", "\x05", "\x06"
+_MARKED = re.compile("\x03[^\x04]*\x04|\x05[^\x06]*\x06")
+_MARKS = re.compile("[\x03-\x06]")
+#: A Recipe's properties that say something about the recipe, not a step of it: written inside an instructions
+#: element (「調理時間：<time itemprop="totalTime">70分</time>」), the line that holds them is no step.
+METADATA_PROPERTIES = frozenset({"totalTime", "cookTime", "prepTime", "performTime", "recipeYield", "yield",
+                                 "nutrition", "calories", "author", "datePublished", "dateModified", "recipeCategory",
+                                 "recipeCuisine", "keywords", "aggregateRating", "ratingValue", "review",
+                                 "suitableForDiet", "estimatedCost", "image", "video", "thumbnailUrl"})
+#: Elements whose text, with no itemprop of its own, may head a group of an item's properties (a list item
+#: 「【A】」 or an h3 「仕上げ用」 among the recipeIngredient items): a :class:`~kitchen_planner.analysis.reader.ListHeading`.
+HEADING_CANDIDATES = frozenset({"li", "dt", "dd", "p", "div", "span", "th", "td", "tr", "caption", "strong", "b",
+                                "h2", "h3", "h4", "h5", "h6"})
+#: Properties whose values a page groups under headings with no itemprop.
+GROUPED_PROPERTIES = frozenset({"recipeIngredient"})
 
 
 class ItemNestingError(ValueError):
@@ -87,6 +109,7 @@ class _Open:
     item: dict | None
     fixed_value: str | None  # content / href / src / datetime, when the element gives one
     text_start: int  # index into the collector's text pieces where this element's text begins
+    chain: bool = False  # RDFa rel: the items started inside it are its properties' values, not its text
 
 
 class _Collector(HTMLParser):
@@ -98,6 +121,11 @@ class _Collector(HTMLParser):
         self._frames: list[tuple[int, _Open]] = []  # (depth in _tags, frame)
         self._pieces: list[str] = []
         self._hidden = 0
+        self._subjects: dict[str, dict] = {}  # RDFa resource/about names -> their item
+        self._listed: set[int] = set()  # id() of the items in self.items
+        self._candidates: dict[int, tuple[int, int]] = {}  # depth -> (text start, values finished before it)
+        self._finished = 0  # property values finished so far
+        self._pending: dict[int, tuple[dict, str]] = {}  # id(item) -> (item, the heading text last seen in it)
 
     # -- elements
 
@@ -118,6 +146,10 @@ class _Collector(HTMLParser):
         self._tag_counts[tag] = self._tag_counts.get(tag, 0) + 1
         if tag in HIDDEN_ELEMENTS:
             self._hidden += 1
+        if tag == "figcaption":
+            self._pieces.append(CAPTION_START)
+        if frame is None and tag in HEADING_CANDIDATES:
+            self._candidates[len(self._tags) - 1] = (len(self._pieces), self._finished)
         if frame is not None:
             if len(self._frames) >= MAX_ITEM_DEPTH:
                 raise ItemNestingError(self.getpos()[0])
@@ -152,11 +184,22 @@ class _Collector(HTMLParser):
 
     def _frame_for(self, tag: str, attributes: dict[str, str]) -> _Open | None:
         names = attributes.get("itemprop", "") + " " + attributes.get("property", "")
-        properties = tuple(dict.fromkeys(_current_name(_short_name(n)) for n in names.split() if _short_name(n)))
+        properties = _property_names(names)
+        chained = _property_names(attributes.get("rel", "")) if "rel" in attributes and tag not in ("a", "link") else ()
         item = None
-        if "itemscope" in attributes or "typeof" in attributes:
+        starts_item = "itemscope" in attributes or "typeof" in attributes
+        if starts_item:
             kinds = (attributes.get("itemtype", "") + " " + attributes.get("typeof", "")).split()
-            item = {"@type": [_short_name(k) for k in kinds if _short_name(k)]}
+            item = self._subject(attributes.get("about") or attributes.get("resource") or attributes.get("itemid"))
+            item["@type"] = [*item["@type"], *(_short_name(k) for k in kinds if _short_name(k))]
+            properties = tuple(dict.fromkeys((*properties, *chained)))  # rel with typeof: the new item is the value
+            chained = ()
+            if not properties and self._frames and self._frames[-1][1].chain:
+                properties = self._frames[-1][1].properties  # a typed node inside a rel element: its value
+        elif "about" in attributes:
+            item = self._subject(attributes["about"])  # RDFa about: the properties inside are that subject's
+        if chained:
+            return _Open(tag, chained, None, None, len(self._pieces), chain=True)
         if not properties and item is None:
             return None
         fixed = None
@@ -167,9 +210,16 @@ class _Collector(HTMLParser):
         elif tag in ("time", "data", "meter") and (attributes.get("datetime") or attributes.get("value")):
             fixed = attributes.get("datetime") or attributes.get("value")
         line = self.getpos()[0]
-        if item is not None:
+        if item is not None and starts_item and id(item) not in self._listed:
+            self._listed.add(id(item))
             self.items.append((line, item))
         return _Open(tag, properties, item, fixed, len(self._pieces))
+
+    def _subject(self, name: str | None) -> dict:
+        """The item an RDFa resource / about name (or a microdata itemid) stands for: one item for one name."""
+        if not name:
+            return {"@type": []}
+        return self._subjects.setdefault(name.strip(), {"@type": []})
 
     def _close(self, depth: int) -> None:
         """Close the open element at ``depth`` and every element opened inside it."""
@@ -178,13 +228,30 @@ class _Collector(HTMLParser):
             self._tag_counts[tag] -= 1
             if tag in HIDDEN_ELEMENTS:
                 self._hidden -= 1
+            if tag == "figcaption":
+                self._pieces.append(CAPTION_END)
+            candidate = self._candidates.pop(len(self._tags), None)
+            if candidate is not None:
+                self._heading_seen(*candidate)
             if self._frames and self._frames[-1][0] == len(self._tags):
                 _, frame = self._frames.pop()
                 self._finish(frame, None)
 
-    def _finish(self, frame: _Open, fixed: str | None) -> None:
-        if not frame.properties:
+    def _heading_seen(self, text_start: int, finished_before: int) -> None:
+        """An element with no itemprop closed: its text is a possible heading of its item's next values when no
+        property value was inside it and it is inside an item but in none of its properties."""
+        if finished_before != self._finished or not self._frames:
             return
+        innermost = self._frames[-1][1]
+        if innermost.item is None or innermost.properties:
+            return
+        text = _one_line(visible_text("".join(self._pieces[text_start:])))
+        if text and len(text) <= 40:
+            self._pending[id(innermost.item)] = (innermost.item, text)
+
+    def _finish(self, frame: _Open, fixed: str | None) -> None:
+        if not frame.properties or frame.chain:
+            return  # an RDFa rel element's values are the items inside it, which added themselves
         if frame.item is not None:
             value: object = frame.item
         elif fixed is not None or frame.fixed_value is not None:
@@ -192,11 +259,18 @@ class _Collector(HTMLParser):
         else:
             text = "".join(self._pieces[frame.text_start:])
             multiline = any(p in MULTILINE_PROPERTIES for p in frame.properties)
-            value = visible_text(text) if multiline else _one_line(visible_text(text))
+            value = visible_text(text, item_lines=True) if multiline else _one_line(visible_text(text))
+            if any(p in METADATA_PROPERTIES for p in frame.properties) and text.strip():
+                self._pieces.insert(frame.text_start, METADATA_START)
+                self._pieces.append(METADATA_END)
         owner = next((f.item for _, f in reversed(self._frames) if f.item is not None and f is not frame), None)
         if owner is None:
             return  # a property outside any item (RDFa on the page itself): nothing of a recipe
+        self._finished += 1
+        pending = self._pending.pop(id(owner), None)
         for name in frame.properties:
+            if pending is not None and name in GROUPED_PROPERTIES:
+                owner.setdefault(name, []).append(ListHeading(pending[1]))
             owner.setdefault(name, []).append(value)
 
     def _edge(self, tag: str) -> None:
@@ -205,6 +279,10 @@ class _Collector(HTMLParser):
             self._pieces.append(LINE_BREAK)
         elif tag not in PHRASING_ELEMENTS and tag not in HIDDEN_ELEMENTS:
             self._pieces.append(SOFT_BREAK)
+
+
+def _property_names(names: str) -> tuple[str, ...]:
+    return tuple(dict.fromkeys(_current_name(_short_name(n)) for n in names.split() if _short_name(n)))
 
 
 def _short_name(name: str) -> str:
@@ -224,8 +302,15 @@ def _current_name(name: str) -> str:
 _SPACES = re.compile(r"[ \t\r\n\f\v\u00a0]+")
 
 
-def visible_text(text: str) -> str:
-    """Collapse source white space as a browser does; line breaks where the page ends a line."""
+def visible_text(text: str, item_lines: bool = False) -> str:
+    """Collapse source white space as a browser does; line breaks where the page ends a line.
+
+    With ``item_lines`` (an item's multi-line property), a line that holds a metadata property's text and
+    otherwise only labels (「調理時間：70分　分量：2人分」) is no line, nor is a figure's caption among other lines."""
+    if item_lines and _MARKS.search(text):
+        text = _without_marked_lines(text)
+    elif _MARKS.search(text):
+        text = _MARKS.sub("", text)
     lines = []
     for raw in text.split(LINE_BREAK):
         pieces = [_SPACES.sub(" ", piece) for piece in raw.split(SOFT_BREAK)]
@@ -238,6 +323,31 @@ def visible_text(text: str) -> str:
         if line:
             lines.append(line)
     return "\n".join(lines)
+
+
+def _without_marked_lines(text: str) -> str:
+    lines = text.split(LINE_BREAK)
+    visible = [_SPACES.sub("", _MARKS.sub("", line.replace(SOFT_BREAK, ""))) for line in lines]
+    rest = [_SPACES.sub(" ", _MARKED.sub(" ", line.replace(SOFT_BREAK, " "))).strip() for line in lines]
+    captions = [bool(v) and CAPTION_START in line and not r for line, v, r in zip(lines, visible, rest)]
+    others = any(v and not c for v, c in zip(visible, captions))
+    kept = []
+    for line, shown, remainder, caption in zip(lines, visible, rest, captions):
+        if caption and others:
+            continue  # a figure's caption among the property's lines: no text of it
+        if METADATA_START in line and all(_is_label(word) for word in remainder.split()):
+            continue  # 「調理時間：<time itemprop="totalTime">70分</time>」
+        kept.append(_MARKS.sub("", line))
+    return LINE_BREAK.join(kept)
+
+
+_HIRAGANA = re.compile(r"[\u3041-\u309f]")
+
+
+def _is_label(word: str) -> bool:
+    """A word that labels a value (調理時間：, 分量, Yield:) rather than says something: it ends with a colon, or
+    it is short and has no kana ending and no sentence end."""
+    return word.endswith((":", "：")) or (len(word) <= 8 and not _HIRAGANA.search(word) and "。" not in word)
 
 
 def _one_line(text: str) -> str:

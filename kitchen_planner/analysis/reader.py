@@ -1,12 +1,21 @@
 """Recipe data (spec/recipe-format.md) and schema.org Recipe (JSON-LD, HTML) -> Recipe.
 
-Files are read as bytes and decoded as UTF-8 (with or without BOM), else in the charset an HTML page declares
-(``<meta charset>``, ``http-equiv``), else as Shift_JIS/CP932 or EUC-JP told by the text; anything else, binary
-data, empty files and files over :data:`MAX_RECIPE_BYTES` are refused with a coded :class:`RecipeError`.
+Files are read as bytes and decoded as UTF-8 (with or without BOM), UTF-16 (told by its BOM or where its NUL bytes
+are), else in the charset an HTML page declares (``<meta charset>``, ``http-equiv``), else as Shift_JIS/CP932 or
+EUC-JP told by the text; anything else, binary data, empty files and files over :data:`MAX_RECIPE_BYTES` are
+refused with a coded :class:`RecipeError`.
 
 An HTML page is read from its ``application/ld+json`` blocks, else its microdata or RDFa Recipe item, else the
-lists under its visible 材料 / 作り方 headings; JSON-LD is read as pages ship it (raw line breaks in strings, an
-HTML comment or CDATA wrapper, trailing commas, HTML tags and entities inside texts).  Recipe text with no
+lists under its visible 材料 / 作り方 headings (JSON-LD wins where both have steps: it is what the page publishes
+as data); JSON-LD is read as pages ship it (raw line breaks in strings, an HTML comment or CDATA wrapper, trailing
+commas, HTML tags and entities inside texts, also written escaped, ``&lt;li&gt;``).  Of several Recipes on a page
+(a "goes well with" list, a plugin's stub, a menu) the one the page marks as its own (a WebPage's ``mainEntity``,
+inline or by ``@id``; ``mainEntityOfPage``) is read, else the first in page order that has recipeInstructions
+(:func:`_recipe_candidates`).  Steps may be HowToSteps (text, else name; or HowToDirection/HowToTip parts),
+HowToSections (their names become :attr:`Step.section`, nested ones joined by " / "), ItemList/ListItems (in their
+positions), ``{"@id": ...}`` references to nodes anywhere in the page's JSON-LD, or one text of numbered lines or
+HTML (a ``<p>``/``<li>`` a step, a ``<br>`` inside one a line of it); media objects among them are no steps.
+Ingredients may be text, written amount first (「200g 豚肉」), or HowToSupply/PropertyValue objects.  Recipe text with no
 ``[材料]``/``[作り方]`` brackets is read under heading lines such as 「材料（2人分）」「作り方」
 (vocab/reader/section_headings.tsv), the steps ending at 「コツ・ポイント」 and the like.
 
@@ -17,8 +26,9 @@ Limits bound the analysis's work, not only the bytes, and are checked before it 
 
 Errors:
     E101 empty file            E102 binary data            E103 file too large
-    E104 unknown encoding      E105 no [steps] section (nor a 作り方 heading line)    E106 no steps
-    E107 bad JSON-LD / no Recipe in the file or page (saying where it was looked for)  E108 file not found
+    E104 unknown encoding (or UTF-16 cut short)     E105 no [steps] section (nor a 作り方 heading line)    E106 no steps
+    E107 bad JSON-LD / no Recipe in the file or page (saying where it was looked for), an ingredient object with no
+         name, a step @id the JSON-LD does not hold                                  E108 file not found
     E109 too many steps        E110 a step too long        E111 a line too long
     E112 JSON or microdata nested too deep                 E113 a number too long
     E114 an ingredient line too long                       E115 too many ingredients
@@ -57,6 +67,12 @@ MAX_INGREDIENTS = 100
 #: cost per ingredient grows faster than its length.
 MAX_INGREDIENT_CHARS = 100
 
+class ListHeading(str):
+    """A text a page writes among an item's values of a property with no itemprop of its own (「【A】」 between two
+    recipeIngredient items): a heading of the values after it, which :func:`_group_heading_line` may take as a
+    group header (made by :mod:`~kitchen_planner.analysis.html_items`)."""
+
+
 _LONG_DIGITS = re.compile(rf"\d{{{MAX_NUMBER_DIGITS + 1},}}")
 
 # ---------------------------------------------------------------------------
@@ -73,9 +89,11 @@ def decode_recipe_bytes(data: bytes, source: str) -> str:
                           f"{MAX_RECIPE_BYTES // (1024 * 1024)} MiB", path=source, code="E103")
     if data.startswith(b"\xef\xbb\xbf"):
         data = data[3:]
+    utf16 = _utf16_codec(data)
+    if utf16 is not None:
+        return _checked_text(_decoded_utf16(data, utf16, source), source)
     if b"\x00" in data[:65536]:
-        raise RecipeError("the file holds binary data (NUL bytes), not recipe text "
-                          "(UTF-16 is not supported: save it as UTF-8)", path=source, code="E102")
+        raise RecipeError("the file holds binary data (NUL bytes), not recipe text", path=source, code="E102")
     declared = _declared_encoding(data[:4096])
     if declared == "iso2022_jp" and b"\x1b$" in data:  # 7-bit: it would read as UTF-8 with escape codes in it
         try:
@@ -104,6 +122,32 @@ def decode_recipe_bytes(data: bytes, source: str) -> str:
                           "re-save it in UTF-8", path=source, code="E104")
     candidates.sort(key=lambda c: -c[0])
     return _checked_text(candidates[0][2], source)
+
+
+def _utf16_codec(data: bytes) -> str | None:
+    """The codec of UTF-16 text: by its BOM, else by where its NUL bytes are.  Recipe files and pages always hold
+    ASCII (markup, JSON punctuation, line ends, digits), whose UTF-16 code units have one NUL byte, all on the same
+    side (odd positions: little-endian; even: big-endian); binary data has NULs on both sides."""
+    if data.startswith((b"\xff\xfe", b"\xfe\xff")):
+        return "utf-16"  # the BOM says which, and Python's codec reads it and takes it off
+    head = data[:4096]
+    if len(head) < 8:
+        return None
+    even, odd = head[0::2].count(0), head[1::2].count(0)
+    if odd >= len(head) // 8 and even == 0:
+        return "utf-16-le"
+    if even >= len(head) // 8 and odd == 0:
+        return "utf-16-be"
+    return None
+
+
+def _decoded_utf16(data: bytes, codec: str, source: str) -> str:
+    try:
+        return data.decode(codec)
+    except UnicodeDecodeError as error:
+        cut = " (an odd number of bytes: the file was cut short)" if len(data) % 2 else ""
+        raise RecipeError(f"the file is UTF-16 but byte {error.start:,} is no UTF-16 character{cut}; "
+                          "re-save it in UTF-8", path=source, code="E104") from None
 
 
 def _checked_text(text: str, source: str) -> str:
@@ -222,12 +266,15 @@ def parse_recipe_data(text: str, source: str = "<text>") -> Recipe:
                                   line=index + 1, code="E105")
             sections[kind] = index
     if "steps" not in sections:
-        found = _heading_sections(lines)
+        kept = [index for index, line in enumerate(lines) if not _is_fact_line(line)]  # 調理時間：40分: no line
+        texts = [lines[index] for index in kept]
+        found = _heading_sections(texts)
         if found is None:
             raise RecipeError("no [steps] (or [作り方]) section, nor a 作り方 heading line: the recipe data format "
                               "needs one", path=source, code="E105")
-        head = [line.strip() for line in lines[:found.head_end] if line.strip()]
-        return _recipe_from_sections(head[0] if head else "", lines, found, source, "\n".join(head[1:]))
+        head = [line.strip() for line in texts[:found.head_end] if line.strip()]
+        return _renumbered(lambda: _recipe_from_sections(head[0] if head else "", texts, found, source,
+                                                         "\n".join(head[1:])), [index + 1 for index in kept], source)
     head_end = min(sections.values())
     head = [(i, line.strip()) for i, line in enumerate(lines[:head_end]) if line.strip()]
     name = head[0][1] if head else ""
@@ -272,6 +319,25 @@ def _section_headings() -> dict[str, str]:
     if not path.is_file():
         path = REPOSITORY_ROOT / "vocab" / "reader" / "section_headings.tsv"
     return {row.pattern: row.meaning for row in _read_table(path, ("ingredients", "steps", "after"))}
+
+
+@functools.cache
+def _fact_line() -> re.Pattern:
+    """A line of a recipe's facts (調理時間：40分, 難易度：★★☆): a label of vocab/reader/recipe_facts.tsv at its start
+    (after marks), then a colon, or white space and a value."""
+    from kitchen_planner.analysis.phrases import _read_table
+    from kitchen_planner.paths import REPOSITORY_ROOT, default_vocab_dir
+
+    path = default_vocab_dir() / "reader" / "recipe_facts.tsv"
+    if not path.is_file():
+        path = REPOSITORY_ROOT / "vocab" / "reader" / "recipe_facts.tsv"
+    labels = sorted((row.pattern for row in _read_table(path, ("fact",))), key=len, reverse=True)
+    return re.compile(rf"^[{re.escape(_SECTION_HEADING_MARKS)}\s]*(?:{'|'.join(map(re.escape, labels))})"
+                      r"(?:\s*[:：]|\s+(?=\S))")
+
+
+def _is_fact_line(line: str) -> bool:
+    return bool(_fact_line().match(fold_width(line).strip()))
 
 
 _SECTION_HEADING_MARKS = "■□●○◆◇▼▽▲△★☆◎◉・*#＃♦❖✿"
@@ -638,9 +704,57 @@ def _split_outside_brackets(text: str, separators: str) -> list[str]:
     return pieces
 
 
+_SPACE_RUN = re.compile(r"[ \t\u3000]+")
+
+
+def _amount_first(line: str) -> tuple[str, str] | None:
+    """(name, quantity) of an ingredient line that gives its amount first, or None.
+
+    Recipe plugins join amount, unit and name in that order (「200g 豚肉」「1/2個 玉ねぎ」「大さじ 2 カレー粉」「少々 塩」):
+    the first one or two words are a whole quantity (a number with a unit, a spoon measure, a named vague amount,
+    or a bare number) and what follows names no amount of its own, so it is the name."""
+    stripped = line.strip(" \t\u3000")
+    first = fold_width(stripped[:1])
+    if not (first.isdigit() or stripped.startswith(_amount_openers())):
+        return None
+    words = _SPACE_RUN.split(stripped, maxsplit=2)
+    for width in (2, 1):
+        if len(words) <= width:
+            continue
+        amount = " ".join(words[:width])
+        name = " ".join(words[width:])
+        if _is_whole_quantity(amount) and not _names_an_amount(name):
+            return name, amount
+    return None
+
+
+@functools.cache
+def _amount_openers() -> tuple[str, ...]:
+    """How a quantity written before its name can begin, besides a digit: a spoon or cup word, a vague amount."""
+    return ("大さじ", "小さじ", "大匙", "小匙", "カップ", *VAGUE_AMOUNTS)
+
+
+def _is_whole_quantity(text: str) -> bool:
+    quantity = parse_quantity(text)
+    if quantity.note is not None:
+        return False
+    if quantity.vague is not None:
+        return True
+    return quantity.value is not None and (quantity.unit is not None or bool(re.fullmatch(r"[\d./０-９]+", text)))
+
+
+def _names_an_amount(text: str) -> bool:
+    quantity = parse_quantity(text)
+    return quantity.value is not None or quantity.vague is not None
+
+
 def _split_name_quantity(line: str) -> tuple[str, str]:
     """Split a name from its quantity: at a leader (…, ……, ・・・, ：) or else the last white space outside
-    brackets (卵(60g 程度) 2個); a quantity in closing brackets (豚肉（200g）) when there is no other."""
+    brackets (卵(60g 程度) 2個); a quantity in closing brackets (豚肉（200g）) when there is no other; or, on a line
+    written amount first (「200g 豚肉」「大さじ2 しょうゆ」「400 g 鶏もも肉」), the amount before the first space."""
+    amount_first = _amount_first(line)
+    if amount_first is not None:
+        return amount_first
     depth = 0
     split_at = -1
     leader: tuple[int, int] | None = None
@@ -721,14 +835,15 @@ _CIRCLED = re.compile(r"^\s*([\u2460-\u2473\u2776-\u277f\u24f5-\u24fe])\s*")
 _NUMBER_ALONE = re.compile(r"^\s*(\d{1,3})\s*$")
 
 
-def _with_number_lines_joined(lines: list[str]) -> list[str]:
-    """Lines with each step number alone on its line joined to the text after it (「1」「切る」 -> 「1 切る」)."""
-    joined: list[str] = []
-    for line in lines:
-        if joined and _is_number_alone(joined[-1]) and not _is_number_alone(line):
-            joined[-1] = f"{joined[-1]} {line}"
+def _with_number_lines_joined(lines: list[tuple[str, str]]) -> list[tuple[str, str]]:
+    """(text, section) lines with each step number alone on its line joined to the text after it (「1」「切る」 ->
+    「1 切る」), in the number's section."""
+    joined: list[tuple[str, str]] = []
+    for line, section in lines:
+        if joined and _is_number_alone(joined[-1][0]) and not _is_number_alone(line):
+            joined[-1] = (f"{joined[-1][0]} {line}", joined[-1][1])
         else:
-            joined.append(line)
+            joined.append((line, section))
     return joined
 
 
@@ -881,9 +996,20 @@ def parse_html(text: str, source: str = "<text>") -> Recipe:
 
     errors: list[RecipeError] = []
     blocks = ld_json_blocks(text)
+    documents = []
     for line, block in blocks:
         try:
-            return parse_json_ld(block, source, line_offset=line)
+            documents.append(_LdDocument(_load_json(block, source, line), line))
+        except RecipeError as error:
+            errors.append(error)
+    ids: dict[str, dict] = {}
+    for document in documents:  # a Recipe may name its steps by @id in another block
+        for ident, node in document.ids.items():
+            ids.setdefault(ident, node)
+    candidates = _recipe_candidates(documents)
+    if candidates:
+        try:
+            return _first_readable(candidates, source, ids)
         except RecipeError as error:
             errors.append(error)
     try:
@@ -929,21 +1055,28 @@ def _recipe_from_visible_text(text: str, source: str) -> Recipe:
     from kitchen_planner.analysis.html_text import visible_lines
 
     name, lines = visible_lines(text)
+    lines = [line for line in lines if not _is_fact_line(line.text)]  # 調理時間：40分 beside a heading: no line
     texts = [line.text for line in lines]
     sections = _heading_sections(texts, [line.heading for line in lines], need_ingredients=True)
     if sections is None:
         raise _NothingFound("no 材料 / 作り方 headings in the page's text", path=source)
     title = next((i for i, line in enumerate(lines) if line.heading == 1), None)
     description = "\n".join(texts[title + 1:sections.head_end]) if title is not None else ""
-    html_line = [line.line for line in lines]
+    return _renumbered(lambda: _recipe_from_sections(name, texts, sections, source, description),
+                       [line.line for line in lines], source)
+
+
+def _renumbered(read, numbers: list[int], source: str) -> Recipe:
+    """The recipe READ gives from a list of lines, its (and its error's) line numbers those of the file: line
+    ``n`` of the list is line ``numbers[n - 1]`` (a page's visible lines, a text's lines without its fact lines)."""
     try:
-        recipe = _recipe_from_sections(name, texts, sections, source, description)
-    except RecipeError as error:  # its line is one of the visible lines: name the page's
-        line = html_line[error.line - 1] if error.line and error.line <= len(lines) else None
+        recipe = read()
+    except RecipeError as error:
+        line = numbers[error.line - 1] if error.line and error.line <= len(numbers) else None
         raise RecipeError(error.message, path=source, line=line, code=error.code) from None
     return Recipe(name=recipe.name, description=recipe.description,
-                  ingredients=tuple(replace(i, line=html_line[i.line - 1]) for i in recipe.ingredients),
-                  steps=tuple(replace(s, line=html_line[s.line - 1]) for s in recipe.steps), source=source)
+                  ingredients=tuple(replace(i, line=numbers[i.line - 1]) for i in recipe.ingredients),
+                  steps=tuple(replace(s, line=numbers[s.line - 1]) for s in recipe.steps), source=source)
 
 
 _SCRIPT_WRAPPER_HEAD = re.compile(r"^\s*(?:/\*\s*)?(?://\s*)?(?:<!--|<!\[CDATA\[)(?:\s*\*/)?")
@@ -1017,16 +1150,95 @@ def _load_json(text: str, source: str, line_offset: int):
 
 
 def parse_json_ld(text: str, source: str = "<text>", line_offset: int = 0) -> Recipe:
-    """Parse a schema.org ``Recipe`` from JSON-LD (object, list, ``@graph``, or inside a page's or list's item)."""
-    data = _load_json(text, source, line_offset)
-    recipe = _find_recipe_node(data)
-    if recipe is None:
+    """Parse a schema.org ``Recipe`` from JSON-LD (object, list, ``@graph``, or inside a page's or list's item);
+    of several Recipes, the one :func:`_recipe_candidates` puts first."""
+    document = _LdDocument(_load_json(text, source, line_offset), line_offset)
+    candidates = _recipe_candidates([document])
+    if not candidates:
         raise _NothingFound('no object with "@type": "Recipe" in the JSON-LD', path=source, line=line_offset or None)
-    return _recipe_from_node(recipe, source, line_offset)
+    return _first_readable(candidates, source, document.ids)
 
 
-def _recipe_from_node(recipe: dict, source: str, line_offset: int) -> Recipe:
-    """A Recipe from a schema.org Recipe object (JSON-LD, or a microdata/RDFa item in the same shape)."""
+def _first_readable(candidates: list[tuple[dict, _LdDocument]], source: str, ids: dict[str, dict]) -> Recipe:
+    """The first of CANDIDATES that reads as a recipe; else the error of the first."""
+    first_error = None
+    for recipe, document in candidates:
+        try:
+            return _recipe_from_node(recipe, source, document.line, ids)
+        except RecipeError as error:
+            first_error = first_error or error
+    raise first_error
+
+
+class _LdDocument:
+    """One JSON-LD document (a file, or a page's ld+json block): its data, its first line, and its nodes by @id."""
+
+    def __init__(self, data, line: int) -> None:
+        self.data = data
+        self.line = line
+        self.ids: dict[str, dict] = {}
+        self.recipes: list[dict] = []
+        self.main_ids: set[str] = set()
+        self.main: list[dict] = []
+        self._walk(data, False, 0)
+        _index_ids(data, self.ids)
+
+    def _walk(self, node, main: bool, depth: int) -> None:
+        if isinstance(node, list):
+            for item in node:
+                self._walk(item, main, depth + 1)
+            return
+        if not isinstance(node, dict):
+            return
+        if "Recipe" in _short_types(node):
+            self.recipes.append(node)
+            if main or node.get("mainEntityOfPage"):
+                self.main.append(node)
+            return
+        entity = node.get("mainEntity")
+        if isinstance(entity, dict) and isinstance(entity.get("@id"), str):
+            self.main_ids.add(entity["@id"])
+        # Where pages nest their Recipe: a graph, a WebPage's mainEntity, an ItemList's ListItem (item), a part.
+        for key in ("@graph", "mainEntity", "itemListElement", "item", "hasPart"):
+            if key in node:
+                self._walk(node[key], key == "mainEntity", depth + 1)
+
+
+def _index_ids(node, ids: dict[str, dict]) -> None:
+    """Every node of NODE that has an @id and more than a reference's keys, by its @id (the first of a name)."""
+    if isinstance(node, list):
+        for item in node:
+            _index_ids(item, ids)
+    elif isinstance(node, dict):
+        ident = node.get("@id")
+        if isinstance(ident, str) and not set(node) <= {"@id", "@type"}:
+            ids.setdefault(ident, node)
+        for value in node.values():
+            if isinstance(value, (list, dict)):
+                _index_ids(value, ids)
+
+
+def _recipe_candidates(documents: list[_LdDocument]) -> list[tuple[dict, _LdDocument]]:
+    """The Recipes of a page's (or file's) JSON-LD documents that may be its own, in the order to read them, each
+    with the document it is in.
+
+    Pages also carry other Recipes (a "goes well with" list, a plugin's stub of the same recipe, a menu).  The
+    page's own is the one it marks so (a WebPage's mainEntity, inline or by @id; a Recipe with mainEntityOfPage)
+    when it marks one, else any; of those, the first in page order that has recipeInstructions is read, the
+    others only when it cannot be."""
+    everything = [(recipe, document) for document in documents for recipe in document.recipes]
+    main_ids = {ident for document in documents for ident in document.main_ids}
+    marked = [(recipe, document) for recipe, document in everything
+              if any(recipe is main for main in document.main) or recipe.get("@id") in main_ids]
+    candidates = marked or everything
+    return ([(r, d) for r, d in candidates if r.get("recipeInstructions")] +
+            [(r, d) for r, d in candidates if not r.get("recipeInstructions")])
+
+
+def _recipe_from_node(recipe: dict, source: str, line_offset: int, ids: dict[str, dict] | None = None) -> Recipe:
+    """A Recipe from a schema.org Recipe object (JSON-LD, or a microdata/RDFa item in the same shape); IDS are the
+    nodes its {"@id": ...} references may name."""
+    ids = ids or {}
     name = _plain(_first_text(recipe.get("name", "")))
     description = _plain(_joined_text(recipe.get("description", "")))
     raw_ingredients = recipe.get("recipeIngredient") or recipe.get("ingredients") or []
@@ -1037,6 +1249,13 @@ def _recipe_from_node(recipe: dict, source: str, line_offset: int) -> Recipe:
                           path=source, line=line_offset or None, code="E107")
     lines: list[str] = []
     for position, item in enumerate(raw_ingredients, start=1):
+        if isinstance(item, ListHeading):  # a page's heading with no itemprop among its ingredient items
+            heading = _group_heading_line(item, first=not lines)
+            if heading is not None:
+                lines.append(heading)
+            continue
+        if isinstance(item, dict):
+            item = _ingredient_object_text(item, position, source, line_offset)
         if not isinstance(item, str):
             raise RecipeError(f"recipeIngredient item {position} must be text, not {_json_kind(item)}",
                               path=source, line=line_offset or None, code="E107")
@@ -1046,11 +1265,16 @@ def _recipe_from_node(recipe: dict, source: str, line_offset: int) -> Recipe:
     _check_ingredient_lines(lines, 0, len(lines), source, line_offset)
     ingredients = _parse_ingredient_lines(lines, 0, len(lines))
     steps = []
-    for text_item in _instruction_texts(recipe.get("recipeInstructions")):
+    try:
+        instructions = _instruction_texts(recipe.get("recipeInstructions"), ids)
+    except _MissingReference as missing:
+        raise RecipeError(f'recipeInstructions refers to {{"@id": "{missing}"}}, which the JSON-LD does not hold',
+                          path=source, line=line_offset or None, code="E107") from None
+    for text_item, section in instructions:
         _check_line(text_item, source, line_offset or None, limit=max(MAX_LINE_CHARS, MAX_STEP_CHARS))
         number, body = _step_number(text_item)
         text_item = _without_timestamp(body if number is not None and body else text_item)
-        steps.append(Step(n=len(steps) + 1, text=text_item, line=0))
+        steps.append(Step(n=len(steps) + 1, text=text_item, line=0, section=section))
         if len(steps) > MAX_STEPS:
             break
     if not steps:
@@ -1059,6 +1283,52 @@ def _recipe_from_node(recipe: dict, source: str, line_offset: int) -> Recipe:
     _check_counts(tuple(steps), ingredients, source)
     return Recipe(name=name, description=description, ingredients=ingredients, steps=tuple(steps),
                   source=source)
+
+
+def _group_heading_line(text: str, first: bool) -> str | None:
+    """The group header line (spec: 【X】) for a heading a page writes with no itemprop among its ingredient items
+    (「【A】」, 「仕上げ用」), or None for what heads no group: the list's own heading (材料（2人分）), a note (※…),
+    a sentence, text with an amount.  Before the first item only a header by its own form (【A】, ■たれ) is one:
+    the page's other text there (a lead, a time) is no heading of the list."""
+    text = text.strip()
+    if not text or _is_list_heading(text) or text[0] in "※＊*" or text.endswith(("。", "．")):
+        return None
+    if _header_label(text) is not None:
+        return text
+    if text[0] in HEADING_MARKS and not _split_name_quantity(text[1:].strip())[1]:
+        return f"【{text[1:].strip()}】"
+    if first or _names_an_amount(text):
+        return None
+    return f"【{text}】"
+
+
+#: Where an ingredient object (schema.org HowToSupply, PropertyValue) gives its amount, in the order looked at.
+_AMOUNT_PROPERTIES = ("requiredQuantity", "amount", "value", "quantity")
+
+
+def _ingredient_object_text(item: dict, position: int, source: str, line_offset: int) -> str:
+    """An ingredient written as an object, as a line 「name amount」: a HowToSupply's requiredQuantity (text, or a
+    QuantitativeValue's value and unitText), a PropertyValue's value."""
+    name = _plain(_first_text(item.get("name")))
+    if not name:
+        raise RecipeError(f"recipeIngredient item {position} is an object with no name", path=source,
+                          line=line_offset or None, code="E107")
+    amount = next((item[key] for key in _AMOUNT_PROPERTIES if item.get(key) not in (None, "")), "")
+    if isinstance(amount, dict):
+        value = amount.get("value")
+        unit = amount.get("unitText") or amount.get("unitCode") or ""
+        amount = f"{_number_text(value)}{unit}" if value is not None else ""
+    elif isinstance(amount, (int, float)) and not isinstance(amount, bool):
+        amount = _number_text(amount)
+    amount = _plain(amount) if isinstance(amount, str) else ""
+    return f"{name} {amount}".strip()
+
+
+def _number_text(value) -> str:
+    """A JSON number as a recipe writes it (150, not 150.0)."""
+    if isinstance(value, float) and value.is_integer():
+        return str(int(value))
+    return str(value) if not isinstance(value, (dict, list)) else ""
 
 
 def _first_text(value) -> str:
@@ -1087,53 +1357,81 @@ def _json_kind(value) -> str:
             type(None): "null"}.get(type(value), "text")
 
 
-def _find_recipe_node(data):
-    if isinstance(data, list):
-        for item in data:
-            found = _find_recipe_node(item)
-            if found is not None:
-                return found
-        return None
-    if not isinstance(data, dict):
-        return None
-    if "Recipe" in _short_types(data):
-        return data
-    # Where pages nest their Recipe: a graph, a WebPage's mainEntity, an ItemList's ListItem (item), a part.
-    for key in ("@graph", "mainEntity", "itemListElement", "item", "hasPart"):
-        if key in data:
-            found = _find_recipe_node(data[key])
-            if found is not None:
-                return found
-    return None
+class _MissingReference(ValueError):
+    """A {"@id": ...} reference in the instructions to a node the JSON-LD does not hold."""
 
 
-def _instruction_texts(node) -> list[str]:
+#: schema.org types that are media, not instructions (https://schema.org/MediaObject and its kinds; a Clip of a
+#: video): pages put a video of the method or a step's photo among the steps; they are no step.
+MEDIA_TYPES = frozenset({"MediaObject", "ImageObject", "VideoObject", "AudioObject", "Clip", "VideoGameClip",
+                         "MovieClip", "Photograph", "3DModel", "DataDownload"})
+
+
+def _instruction_texts(node, ids: dict[str, dict], section: str = "", seen: frozenset = frozenset()
+                       ) -> list[tuple[str, str]]:
+    """(text, section) of each step in a recipeInstructions value: text (numbered lines, HTML), a list, a
+    HowToStep (its text, else its name; or its HowToDirection/HowToTip parts), a HowToSection (its steps, under
+    its name), an ItemList of ListItems (in their positions), a reference to a node by @id (IDS); media go."""
     if node is None:
         return []
     if isinstance(node, str):
-        text = _plain(node)
-        lines = [line.strip() for line in re.split(rf"(?<![{CONTINUING_COMMAS}])\n+", text) if line.strip()]  # 、\n: one sentence
-        return [step for line in _with_number_lines_joined(lines) for step in _inline_numbered_steps(line)]
+        text = _plain(node, breaks_in_blocks=True)
+        lines = [(line.strip(), section) for line in re.split(rf"(?<![{CONTINUING_COMMAS}])\n+", text)
+                 if line.strip()]  # 、\n: one sentence
+        return [(step, section) for line, _ in _with_number_lines_joined(lines) for block in _block_steps(line)
+                for step in _inline_numbered_steps(block)]
     if isinstance(node, list):
-        texts: list[str] = []
-        for item in node:
-            found = _instruction_texts(item)
-            if texts and found and _is_tip(item):
-                texts[-1] = "\n".join([texts[-1], *found])  # a HowToTip among steps: a note on the step before it
+        texts: list[tuple[str, str]] = []
+        for item in _in_positions(node):
+            found = _instruction_texts(item, ids, section, seen)
+            if texts and found and _is_tip(item):  # a HowToTip among steps: a note on the step before it
+                texts[-1] = ("\n".join([texts[-1][0], *(text for text, _ in found)]), texts[-1][1])
             else:
                 texts.extend(found)
         return _with_number_lines_joined(texts)  # ["1", "切る。", "2", ...]: a number and its step
-    if isinstance(node, dict):
-        kinds = _short_types(node)
-        if "HowToStep" in kinds and "text" not in node and _is_step_parts(node.get("itemListElement")):
-            # schema.org: a HowToStep's itemListElement holds its HowToDirection and HowToTip parts, one step
-            parts = _instruction_texts(node.get("itemListElement"))
-            return ["\n".join(parts)] if parts else []
-        if "HowToSection" in kinds or ("itemListElement" in node and "text" not in node):
-            return _instruction_texts(node.get("itemListElement"))
-        text = _plain(_joined_text(node.get("text"))) or _plain(_first_text(node.get("name")))  # name: a summary
-        return [text] if text else []
-    return []
+    if not isinstance(node, dict):
+        return []
+    if set(node) <= {"@id", "@type"} and isinstance(node.get("@id"), str):
+        ident = node["@id"]
+        if ident not in ids:
+            raise _MissingReference(ident)
+        if ident in seen:
+            return []  # a node that refers back to itself: read once
+        return _instruction_texts(ids[ident], ids, section, seen | {ident})
+    kinds = _short_types(node)
+    if kinds & MEDIA_TYPES:
+        return []
+    if "HowToStep" in kinds and "text" not in node and _is_step_parts(node.get("itemListElement")):
+        # schema.org: a HowToStep's itemListElement holds its HowToDirection and HowToTip parts, one step
+        parts = _instruction_texts(node.get("itemListElement"), ids, section, seen)
+        return [("\n".join(text for text, _ in parts), section)] if parts else []
+    if "ListItem" in kinds and "item" in node:
+        return _instruction_texts(node["item"], ids, section, seen)
+    if "HowToSection" in kinds or ("itemListElement" in node and "text" not in node):
+        name = _plain(_first_text(node.get("name"))) if "HowToSection" in kinds else ""
+        inner = " / ".join(part for part in (section, name) if part)
+        return _instruction_texts(node.get("itemListElement"), ids, inner, seen)
+    text = _plain(_joined_text(node.get("text"))) or _plain(_first_text(node.get("name")))  # name: a summary
+    return [(text, section)] if text else []
+
+
+def _in_positions(items: list) -> list:
+    """A list's items in the order of their schema.org ``position`` when every item gives one as a number (an
+    ItemList's ListItems), else as listed."""
+    positions = [item.get("position") if isinstance(item, dict) else None for item in items]
+    if len(items) < 2 or not all(isinstance(p, (int, float)) or (isinstance(p, str) and p.strip().isdigit())
+                                 for p in positions):
+        return items
+    return [item for _, item in sorted(zip((float(p) for p in positions), items), key=lambda pair: pair[0])]
+
+
+def _block_steps(block: str) -> list[str]:
+    """The steps of one block of an instructions string (a <p> or <li>): one step, its <br> lines kept as lines,
+    unless those lines are numbered (「<p>1. 切る<br>2. 焼く</p>」: one step a line)."""
+    lines = [line.strip() for line in block.split(LINE_IN_BLOCK) if line.strip()]
+    if any(_step_number(line)[0] is not None for line in lines[1:]):
+        return lines
+    return ["\n".join(lines)] if lines else []
 
 
 _STEP_PARTS = frozenset({"HowToDirection", "HowToTip"})
@@ -1158,23 +1456,35 @@ def _is_step_parts(items) -> bool:
     return all(_short_types(item) & _STEP_PARTS for item in items)
 
 
-_BLOCK_TAG = re.compile(r"<br\s*/?>|</?(?:p|div|li|ol|ul|h[1-6]|tr|dd|dt|dl|section|table|blockquote)(?:\s[^<>]*)?/?>",
+_BREAK_TAG = re.compile(r"<br\s*/?>", re.IGNORECASE)
+_BLOCK_TAG = re.compile(r"</?(?:p|div|li|ol|ul|h[1-6]|tr|dd|dt|dl|section|table|blockquote)(?:\s[^<>]*)?/?>",
                         re.IGNORECASE)
 # An HTML tag or comment; not a bracketed group name of the recipe format (<タレ>, <A>: spec, group headers).
 _TAG = re.compile(r"<!--.*?-->|<(?![A-Z]>)/?[A-Za-z][A-Za-z0-9]*(?:\s[^<>]*)?/?>", re.DOTALL)
 _ENTITY = re.compile(r"&(?:[A-Za-z][A-Za-z0-9]{1,31}|#[0-9]{1,7}|#[xX][0-9A-Fa-f]{1,6});")
+#: A <br> inside a block (<p>…<br>…</p>) in a text read with ``breaks_in_blocks``: a line of the block, not a block.
+LINE_IN_BLOCK = "\x0b"
 
 
-def _plain(value) -> str:
+def _without_markup(text: str, breaks_in_blocks: bool) -> str:
+    """TEXT with each block tag a line end and other tags gone; a <br> is LINE_IN_BLOCK when asked for and the text
+    has blocks."""
+    line_break = LINE_IN_BLOCK if breaks_in_blocks and _BLOCK_TAG.search(text) else "\n"
+    return _TAG.sub("", _BLOCK_TAG.sub("\n", _BREAK_TAG.sub(line_break, text)))
+
+
+def _plain(value, breaks_in_blocks: bool = False) -> str:
     """A JSON-LD text as plain text: a block tag or <br> ends a line, other tags go, entities are decoded (also
-    when written twice, ``&amp;nbsp;``), and a no-break space is a space."""
+    when written twice, ``&amp;nbsp;``), HTML written escaped (``&lt;li&gt;``, a CMS field copied into JSON) is
+    HTML too, and a no-break space is a space."""
     import html
 
     if not isinstance(value, str):
         return ""
     value = re.sub(r"[\ud800-\udfff]", "\ufffd", value)  # "\\ud800" in JSON is no character: it cannot be written out
-    text = _TAG.sub("", _BLOCK_TAG.sub("\n", value))
-    text = html.unescape(text)
+    text = html.unescape(_without_markup(value, breaks_in_blocks))
     if _ENTITY.search(text):
         text = html.unescape(text)
+    if "<" in text and _TAG.search(text):
+        text = _without_markup(text, breaks_in_blocks)
     return text.replace("\u00a0", " ").strip()
