@@ -277,3 +277,61 @@ def test_every_recipe_fact_row_reads_its_own_example():
     for row in rows:
         assert _is_fact_line(row.example), (row.line, row.example)
     assert not _is_fact_line("時間をかけてじっくり煮る。") and not _is_fact_line("分量外の塩 少々")
+
+
+@pytest.mark.parametrize("line, expected", [
+    ("鶏肉 200g、玉ねぎ 1個", [("鶏肉", "200g"), ("玉ねぎ", "1個")]),    # items joined by 、, each its amount
+    ("塩、こしょう 各少々", [("塩", "少々"), ("こしょう", "少々")]),      # one amount for both: as before
+    ("牛乳 1,000ml", [("牛乳", "1,000ml")]),                              # a comma inside a number
+    ("【たれ】みそ 大さじ2", [("みそ", "大さじ2")]),                       # a bracketed group opens the item
+    ("（冷凍）えび 100g", [("（冷凍）えび", "100g")]),                     # round brackets are a note
+])
+def test_items_joined_on_one_line_and_groups_named_at_an_items_start(line, expected):
+    recipe = parse_recipe_text(f"試作\n[材料]\n{line}\n[作り方]\n1. 混ぜる。\n", "items.txt")
+    assert [(i.name, i.quantity.text) for i in recipe.ingredients] == expected
+    if line.startswith("【"):
+        assert recipe.ingredients[0].groups == ("たれ",)
+
+
+def test_a_single_step_that_numbers_every_step_is_split_and_one_that_does_not_is_kept():
+    split = parse_recipe_text(_ld(_recipe(recipeInstructions=[{"@type": "HowToStep", "text": "1. 洗う。\n2. 切る。"}])))
+    assert [s.text for s in split.steps] == ["洗う。", "切る。"]
+    kept = parse_recipe_text(_ld(_recipe(recipeInstructions=[{"@type": "HowToStep", "text": "洗う。\n切る。"}])))
+    assert [s.text for s in kept.steps] == ["洗う。\n切る。"]
+    two = parse_recipe_text(_ld(_recipe(recipeInstructions=[{"@type": "HowToStep", "text": "1. 洗う。\n2. 切る。"},
+                                                            {"@type": "HowToStep", "text": "煮る。"}])))
+    assert len(two.steps) == 2  # a step of several lines among other steps stays one step
+
+
+def test_a_step_label_is_no_text_and_the_description_is():
+    recipe = parse_recipe_text(_ld(_recipe(recipeInstructions=[
+        {"@type": "HowToStep", "name": "Step 1", "description": "洗う。"},
+        {"@type": "HowToStep", "name": "皮をむく"},  # a name that says what to do is the step
+        {"@type": "HowToStep", "name": "手順3"}])))
+    assert [s.text for s in recipe.steps] == ["洗う。", "皮をむく"]
+
+
+def test_howto_step_and_supply_stand_for_instructions_and_ingredients():
+    recipe = parse_recipe_text(_ld({"@type": "Recipe", "name": "試作", "supply": ["米 2合"], "step": ["炊く。"]}))
+    assert [i.name for i in recipe.ingredients] == ["米"] and [s.text for s in recipe.steps] == ["炊く。"]
+
+
+def test_a_json_ld_recipe_without_ingredients_takes_the_pages_own_list():
+    recipe = _recipe(recipeInstructions=["ゆでる。"])
+    del recipe["recipeIngredient"]
+    script = f'<script type="application/ld+json">{_ld(recipe)}</script>'
+    visible = "<h2>材料</h2><ul><li>そうめん 2束</li></ul><h2>作り方</h2><ol><li>ゆでる。</li></ol>"
+    assert [i.name for i in parse_recipe_text(_page(visible, script)).ingredients] == ["そうめん"]
+    assert parse_recipe_text(_page("<p>今日のおすすめ</p>", script)).ingredients == ()  # nothing to take: none
+    listed = _ld(_recipe(recipeIngredient=["ひやむぎ 2束"], recipeInstructions=["ゆでる。"]))
+    page = _page(visible, f'<script type="application/ld+json">{listed}</script>')
+    assert [i.name for i in parse_recipe_text(page).ingredients] == ["ひやむぎ"]  # the JSON-LD's own list wins
+
+
+def test_a_marked_section_that_is_not_cdata_is_a_bogus_comment_not_a_traceback():
+    """Python's HTML parser stops with an AssertionError on 「<![if !IE]>」 (old conditional markup) and on a
+    mistyped 「<![DOCTYPE」; browsers read both as comments."""
+    page = ('<html><![DOCTYPE html]><body><![if !IE]><p>新しいブラウザでご覧ください</p><![endif]>'
+            '<h2>材料</h2><ul><li>卵 1個</li></ul><h2>作り方</h2><ol><li>焼く。</li></ol></body></html>')
+    recipe = parse_recipe_text(page, "conditional.html")
+    assert [s.text for s in recipe.steps] == ["焼く。"] and [i.name for i in recipe.ingredients] == ["卵"]

@@ -5,7 +5,12 @@ A module of its own so that :mod:`html.parser` is imported for HTML input only, 
 
 from __future__ import annotations
 
+import re
 from html.parser import HTMLParser
+
+#: A marked section other than CDATA (``<![if !IE]>``, ``<![DOCTYPE``): browsers read it as a bogus comment, while
+#: Python's parser stops with an AssertionError on it.
+_MARKED_SECTION = re.compile(r"<!\[(?!CDATA\[)")
 
 
 class _LdJsonExtractor(HTMLParser):
@@ -37,9 +42,15 @@ def _media_type(value: str | None) -> str:
     return (value or "").split(";")[0].strip().lower()
 
 
+def feed_page(parser: HTMLParser, page: str) -> None:
+    """Give PAGE to PARSER whole and close it, with each non-CDATA marked section read as browsers read it
+    (a bogus comment ``<!…>``), the page's lines unchanged."""
+    parser.feed(_MARKED_SECTION.sub("<!", page) if "<![" in page else page)
+    parser.close()
+
+
 def ld_json_blocks(text: str) -> list[tuple[int, str]]:
     """(first line, text) of every ``<script type="application/ld+json">`` block of the page, in order."""
     extractor = _LdJsonExtractor()
-    extractor.feed(text)
-    extractor.close()
+    feed_page(extractor, text)
     return extractor.blocks

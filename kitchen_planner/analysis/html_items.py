@@ -28,6 +28,7 @@ import re
 from dataclasses import dataclass
 from html.parser import HTMLParser
 
+from kitchen_planner.analysis.html_blocks import feed_page
 from kitchen_planner.analysis.reader import ListHeading
 from kitchen_planner.files import MAX_NESTING_DEPTH
 
@@ -372,6 +373,5 @@ def schema_items(page: str) -> list[tuple[int, dict]]:
     Raises :class:`ItemNestingError` when items or property elements nest over :data:`MAX_ITEM_DEPTH` deep.
     """
     collector = _Collector()
-    collector.feed(page)
-    collector.close()
+    feed_page(collector, page)
     return [(line, _as_json_ld(item)) for line, item in collector.items]

@@ -13,6 +13,7 @@ import re
 from dataclasses import dataclass
 from html.parser import HTMLParser
 
+from kitchen_planner.analysis.html_blocks import feed_page
 from kitchen_planner.analysis.html_items import (BLOCK_ELEMENTS, HIDDEN_ELEMENTS, PHRASING_ELEMENTS, SOFT_BREAK,
                                                  VOID_ELEMENTS, implied_end, visible_text)
 
@@ -135,8 +136,7 @@ _SITE_SEPARATOR = re.compile(r"\s*(?:[｜|]|\s[-–—]\s).*$")
 def visible_lines(page: str) -> tuple[str, list[VisibleLine]]:
     """(recipe name, lines) of the page's visible text, in reading order."""
     parser = _Lines()
-    parser.feed(page)
-    parser.close()
+    feed_page(parser, page)
     name = parser.first_h1 or _SITE_SEPARATOR.sub("", parser.title).strip() or parser.title
     return name, parser.lines
 

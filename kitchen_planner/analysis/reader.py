@@ -5,19 +5,24 @@ are), else in the charset an HTML page declares (``<meta charset>``, ``http-equi
 EUC-JP told by the text; anything else, binary data, empty files and files over :data:`MAX_RECIPE_BYTES` are
 refused with a coded :class:`RecipeError`.
 
-An HTML page is read from its ``application/ld+json`` blocks, else its microdata or RDFa Recipe item, else the
-lists under its visible 材料 / 作り方 headings (JSON-LD wins where both have steps: it is what the page publishes
-as data); JSON-LD is read as pages ship it (raw line breaks in strings, an HTML comment or CDATA wrapper, trailing
-commas, HTML tags and entities inside texts, also written escaped, ``&lt;li&gt;``).  Of several Recipes on a page
-(a "goes well with" list, a plugin's stub, a menu) the one the page marks as its own (a WebPage's ``mainEntity``,
-inline or by ``@id``; ``mainEntityOfPage``) is read, else the first in page order that has recipeInstructions
-(:func:`_recipe_candidates`).  Steps may be HowToSteps (text, else name; or HowToDirection/HowToTip parts),
-HowToSections (their names become :attr:`Step.section`, nested ones joined by " / "), ItemList/ListItems (in their
-positions), ``{"@id": ...}`` references to nodes anywhere in the page's JSON-LD, or one text of numbered lines or
-HTML (a ``<p>``/``<li>`` a step, a ``<br>`` inside one a line of it); media objects among them are no steps.
-Ingredients may be text, written amount first (「200g 豚肉」), or HowToSupply/PropertyValue objects.  Recipe text with no
-``[材料]``/``[作り方]`` brackets is read under heading lines such as 「材料（2人分）」「作り方」
-(vocab/reader/section_headings.tsv), the steps ending at 「コツ・ポイント」 and the like.
+An HTML page is read from its ``application/ld+json`` blocks, else its microdata or RDFa Recipe item, else the lists
+under its visible 材料 / 作り方 headings (JSON-LD wins where both have steps: it is what the page publishes as data; a
+JSON-LD Recipe that lists no ingredients takes the page's microdata or visible list); JSON-LD is read as pages ship
+it (raw line breaks in strings, an HTML comment or CDATA wrapper, trailing commas, HTML tags and entities inside
+texts, also written escaped, ``&lt;li&gt;``).  Of several Recipes on a page (a "goes well with" list, a plugin's
+stub, a menu) the one the page marks as its own (a WebPage's ``mainEntity``, inline or by ``@id``;
+``mainEntityOfPage``) is read, else the first in page order that has recipeInstructions
+(:func:`_recipe_candidates`).  Steps may be HowToSteps (text, else description, else a name that is no mere label
+like 手順1; or HowToDirection/HowToTip parts; a lone one that numbers every step is split), HowToSections (their names
+become :attr:`Step.section`, nested ones joined by " / "), ItemList/ListItems (in their positions), ``{"@id": ...}``
+references to nodes anywhere in the page's JSON-LD, or one text of numbered lines or HTML (a ``<p>``/``<li>`` a
+step, a ``<br>`` inside one a line of it); media objects among them are no steps.  HowTo's own ``step`` and
+``supply`` stand in for recipeInstructions and recipeIngredient.  Ingredients may be text, written amount first
+(「200g 豚肉」), several on a line each with its amount (「豚肉 150g、キャベツ 1/4個」), a group named at an item's start
+(「【下味】しょうゆ 大さじ1」), or HowToSupply/PropertyValue objects.  Recipe text with no ``[材料]``/``[作り方]`` brackets is read
+under heading lines such as 「材料（2人分）」「作り方」 (vocab/reader/section_headings.tsv), the steps ending at 「コツ・ポイント」 and
+the like; there, and on pages read by their visible headings, a line of the recipe's facts (「調理時間：40分」,
+vocab/reader/recipe_facts.tsv) is no ingredient and no step.
 
 Limits bound the analysis's work, not only the bytes, and are checked before it starts
 (README, bad input): :data:`MAX_STEPS`, :data:`MAX_STEP_CHARS`, :data:`MAX_LINE_CHARS`,
@@ -26,9 +31,10 @@ Limits bound the analysis's work, not only the bytes, and are checked before it 
 
 Errors:
     E101 empty file            E102 binary data            E103 file too large
-    E104 unknown encoding (or UTF-16 cut short)     E105 no [steps] section (nor a 作り方 heading line)    E106 no steps
-    E107 bad JSON-LD / no Recipe in the file or page (saying where it was looked for), an ingredient object with no
-         name, a step @id the JSON-LD does not hold                                  E108 file not found
+    E104 unknown encoding, or UTF-16 cut short             E105 no [steps] section (nor a 作り方 heading line)
+    E106 no steps              E108 file not found
+    E107 bad JSON-LD / no Recipe in the file or page (saying where it was looked for); an ingredient object with no
+         name; a step {"@id": ...} the JSON-LD does not hold
     E109 too many steps        E110 a step too long        E111 a line too long
     E112 JSON or microdata nested too deep                 E113 a number too long
     E114 an ingredient line too long                       E115 too many ingredients
@@ -309,29 +315,28 @@ class _Sections:
     steps_end: int
 
 
-@functools.cache
-def _section_headings() -> dict[str, str]:
-    """Heading word -> section (ingredients, steps, after) from vocab/reader/section_headings.tsv."""
+def _reader_table(name: str, meanings: tuple[str, ...]):
+    """The rows of vocab/reader/NAME.tsv (the configured vocabulary's, else the repository's)."""
     from kitchen_planner.analysis.phrases import _read_table
     from kitchen_planner.paths import REPOSITORY_ROOT, default_vocab_dir
 
-    path = default_vocab_dir() / "reader" / "section_headings.tsv"
+    path = default_vocab_dir() / "reader" / f"{name}.tsv"
     if not path.is_file():
-        path = REPOSITORY_ROOT / "vocab" / "reader" / "section_headings.tsv"
-    return {row.pattern: row.meaning for row in _read_table(path, ("ingredients", "steps", "after"))}
+        path = REPOSITORY_ROOT / "vocab" / "reader" / f"{name}.tsv"
+    return _read_table(path, meanings)
+
+
+@functools.cache
+def _section_headings() -> dict[str, str]:
+    """Heading word -> section (ingredients, steps, after) from vocab/reader/section_headings.tsv."""
+    return {row.pattern: row.meaning for row in _reader_table("section_headings", ("ingredients", "steps", "after"))}
 
 
 @functools.cache
 def _fact_line() -> re.Pattern:
     """A line of a recipe's facts (調理時間：40分, 難易度：★★☆): a label of vocab/reader/recipe_facts.tsv at its start
     (after marks), then a colon, or white space and a value."""
-    from kitchen_planner.analysis.phrases import _read_table
-    from kitchen_planner.paths import REPOSITORY_ROOT, default_vocab_dir
-
-    path = default_vocab_dir() / "reader" / "recipe_facts.tsv"
-    if not path.is_file():
-        path = REPOSITORY_ROOT / "vocab" / "reader" / "recipe_facts.tsv"
-    labels = sorted((row.pattern for row in _read_table(path, ("fact",))), key=len, reverse=True)
+    labels = sorted((row.pattern for row in _reader_table("recipe_facts", ("fact",))), key=len, reverse=True)
     return re.compile(rf"^[{re.escape(_SECTION_HEADING_MARKS)}\s]*(?:{'|'.join(map(re.escape, labels))})"
                       r"(?:\s*[:：]|\s+(?=\S))")
 
@@ -477,6 +482,10 @@ _ITEM_OPENERS = "(（【[［〈＜<《〔"
 _LETTER_IN_BRACKETS = _RarePattern(r"^[(（【\[［〈＜<《〔]\s*([A-Za-zＡ-Ｚａ-ｚ])\s*[)）】\]］〉＞>》〕]\s*", first=_ITEM_OPENERS)
 #: A group mark in brackets at the start of an item line (【☆】しょうゆ, [★]酒): the mark is the group.
 _MARK_IN_BRACKETS = _RarePattern(r"^[(（【\[［〈＜<《〔]\s*(\S)\s*[)）】\]］〉＞>》〕]\s*(?=\S)", first=_ITEM_OPENERS)
+#: A group named in square or angle brackets at the start of an item line with an amount (「【下味】しょうゆ 大さじ1」:
+#: the line's group, as a 【下味】 header over it would be); round brackets are notes (（冷凍）えび).
+_NAME_IN_BRACKETS = _RarePattern(r"^(?:【([^】\d]{2,10})】|［([^］\d]{2,10})］|\[([^\]\d]{2,10})\]|＜([^＞\d]{2,10})＞|"
+                                 r"《([^》\d]{2,10})》|〔([^〕\d]{2,10})〕)\s*(?=\S)", first="【［[＜《〔")
 _LEADER = re.compile(r"[…‥]+|[・･.．]{2,}|[:：]")
 _EACH = re.compile(r"^(?:各々|各|それぞれ)\s*")
 _BRACKET_TAIL = _RarePattern(r"^(.+?)\s*[(（\[［【]([^()（）\[\]［］【】]+)[)）\]］】]$")
@@ -653,6 +662,10 @@ def _parse_ingredient_lines(lines: list[str], start: int, stop: int) -> tuple[In
                           _is_symbol_mark(bracketed.group(1))):
             groups.append(fold_width(bracketed.group(1)))
             line = line[bracketed.end():]
+        named = _NAME_IN_BRACKETS.match(line)
+        if named and _split_name_quantity(line[named.end():])[1]:
+            groups.extend(_group_names(next(g for g in named.groups() if g)))
+            line = line[named.end():]
         mark = _LEADING_MARK.match(line)
         letter = _LEADING_LETTER.match(line) or _LETTER_IN_BRACKETS.match(line)
         if mark:
@@ -673,7 +686,11 @@ def _parse_ingredient_lines(lines: list[str], start: int, stop: int) -> tuple[In
 
 
 def _split_items(line: str) -> list[tuple[str, str]]:
-    """(name, quantity text) of each item on a line: 「塩、こしょう 各少々」 -> 塩 少々, こしょう 少々."""
+    """(name, quantity text) of each item on a line: 「塩、こしょう 各少々」 -> 塩 少々, こしょう 少々; items joined
+    by 、 each with its own amount (「豚肉 150g、キャベツ 1/4個」, a site's one-string list) are read one by one."""
+    joined = _split_outside_brackets(line, "、，,")
+    if len(joined) > 1 and all(_has_own_amount(piece) for piece in joined):
+        return [item for piece in joined for item in _split_items(piece.strip())]
     name, quantity_text = _split_name_quantity(line)
     if not name:
         return []
@@ -686,6 +703,12 @@ def _split_items(line: str) -> list[tuple[str, str]]:
     if len(names) < 2:
         return [(name, quantity_text)]
     return [(n, quantity_text) for n in names]
+
+
+def _has_own_amount(piece: str) -> bool:
+    """True when PIECE of a line is an item with a name and an amount of its own (not 「1,000g」's 000g)."""
+    name, quantity = _split_name_quantity(piece.strip())
+    return bool(name) and not fold_width(name[:1]).isdigit() and bool(quantity) and _names_an_amount(quantity)
 
 
 def _split_outside_brackets(text: str, separators: str) -> list[str]:
@@ -1009,7 +1032,8 @@ def parse_html(text: str, source: str = "<text>") -> Recipe:
     candidates = _recipe_candidates(documents)
     if candidates:
         try:
-            return _first_readable(candidates, source, ids)
+            recipe = _first_readable(candidates, source, ids)
+            return recipe if recipe.ingredients else replace(recipe, ingredients=_page_ingredients(text, source))
         except RecipeError as error:
             errors.append(error)
     try:
@@ -1027,6 +1051,22 @@ def parse_html(text: str, source: str = "<text>") -> Recipe:
         first = found[0]
         raise RecipeError(f"{first.message} (looked in {looked})", path=source, line=first.line, code=first.code)
     raise RecipeError(f"the HTML page has no schema.org Recipe: looked in {looked}", path=source, code="E107")
+
+
+def _page_ingredients(text: str, source: str) -> tuple[Ingredient, ...]:
+    """The ingredients a page shows where its JSON-LD Recipe lists none (JSON-LD and page disagree): those of its
+    microdata/RDFa Recipe item, else the list under its visible 材料 heading; none when neither reads."""
+    from kitchen_planner.analysis.html_items import ItemNestingError, schema_items
+
+    try:
+        for line, item in schema_items(text):
+            if "Recipe" in _short_types(item):
+                found = _node_ingredients(item, source, line)
+                if found:
+                    return found
+        return _recipe_from_visible_text(text, source).ingredients
+    except (RecipeError, ItemNestingError):
+        return ()
 
 
 class _NothingFound(RecipeError):
@@ -1241,7 +1281,36 @@ def _recipe_from_node(recipe: dict, source: str, line_offset: int, ids: dict[str
     ids = ids or {}
     name = _plain(_first_text(recipe.get("name", "")))
     description = _plain(_joined_text(recipe.get("description", "")))
-    raw_ingredients = recipe.get("recipeIngredient") or recipe.get("ingredients") or []
+    ingredients = _node_ingredients(recipe, source, line_offset)
+    steps = []
+    try:
+        instructions = _instruction_texts(recipe.get("recipeInstructions") or recipe.get("step"), ids)
+        if len(instructions) == 1 and _numbered_from_one(instructions[0][0]):
+            # one HowToStep that holds every step, numbered line by line (a plugin's single step box)
+            instructions = _instruction_texts(instructions[0][0], ids, instructions[0][1])
+    except _MissingReference as missing:
+        raise RecipeError(f'recipeInstructions refers to {{"@id": "{missing}"}}, which the JSON-LD does not hold',
+                          path=source, line=line_offset or None, code="E107") from None
+    for text_item, section in instructions:
+        _check_line(text_item, source, line_offset or None, limit=max(MAX_LINE_CHARS, MAX_STEP_CHARS))
+        number, body = _step_number(text_item)
+        text_item = _without_timestamp(body if number is not None and body else text_item)
+        steps.append(Step(n=len(steps) + 1, text=text_item, line=0, section=section))
+        if len(steps) > MAX_STEPS:
+            break
+    if not steps:
+        raise RecipeError("the Recipe has no recipeInstructions", path=source, line=line_offset or None,
+                          code="E106")
+    _check_counts(tuple(steps), ingredients, source)
+    return Recipe(name=name, description=description, ingredients=ingredients, steps=tuple(steps),
+                  source=source)
+
+
+def _node_ingredients(recipe: dict, source: str, line_offset: int) -> tuple[Ingredient, ...]:
+    """The ingredients of a schema.org Recipe object: text lines (group headers among them), ingredient objects,
+    and a page's headings with no itemprop (:class:`ListHeading`)."""
+    # HowTo's own properties (a Recipe is a HowTo): supply for the ingredients, step for the instructions
+    raw_ingredients = recipe.get("recipeIngredient") or recipe.get("ingredients") or recipe.get("supply") or []
     if isinstance(raw_ingredients, str):
         raw_ingredients = [raw_ingredients]
     if not isinstance(raw_ingredients, list):
@@ -1263,26 +1332,7 @@ def _recipe_from_node(recipe: dict, source: str, line_offset: int, ids: dict[str
             _check_line(line, source, line_offset or None)
             lines.append(line)
     _check_ingredient_lines(lines, 0, len(lines), source, line_offset)
-    ingredients = _parse_ingredient_lines(lines, 0, len(lines))
-    steps = []
-    try:
-        instructions = _instruction_texts(recipe.get("recipeInstructions"), ids)
-    except _MissingReference as missing:
-        raise RecipeError(f'recipeInstructions refers to {{"@id": "{missing}"}}, which the JSON-LD does not hold',
-                          path=source, line=line_offset or None, code="E107") from None
-    for text_item, section in instructions:
-        _check_line(text_item, source, line_offset or None, limit=max(MAX_LINE_CHARS, MAX_STEP_CHARS))
-        number, body = _step_number(text_item)
-        text_item = _without_timestamp(body if number is not None and body else text_item)
-        steps.append(Step(n=len(steps) + 1, text=text_item, line=0, section=section))
-        if len(steps) > MAX_STEPS:
-            break
-    if not steps:
-        raise RecipeError("the Recipe has no recipeInstructions", path=source, line=line_offset or None,
-                          code="E106")
-    _check_counts(tuple(steps), ingredients, source)
-    return Recipe(name=name, description=description, ingredients=ingredients, steps=tuple(steps),
-                  source=source)
+    return _parse_ingredient_lines(lines, 0, len(lines))
 
 
 def _group_heading_line(text: str, first: bool) -> str | None:
@@ -1411,8 +1461,18 @@ def _instruction_texts(node, ids: dict[str, dict], section: str = "", seen: froz
         name = _plain(_first_text(node.get("name"))) if "HowToSection" in kinds else ""
         inner = " / ".join(part for part in (section, name) if part)
         return _instruction_texts(node.get("itemListElement"), ids, inner, seen)
-    text = _plain(_joined_text(node.get("text"))) or _plain(_first_text(node.get("name")))  # name: a summary
+    text = _plain(_joined_text(node.get("text"))) or _plain(_joined_text(node.get("description")))
+    if not text:
+        name = _plain(_first_text(node.get("name")))  # a summary; not a label alone (手順1, STEP 2)
+        text = "" if _is_number_alone(name) else name
     return [(text, section)] if text else []
+
+
+def _numbered_from_one(text: str) -> bool:
+    """True when TEXT's lines number two or more steps, the first 1 (「1. 割る\n2. 焼く」)."""
+    numbers = [_step_number(line)[0] for line in text.splitlines() if line.strip()]
+    found = [n for n in numbers if n is not None]
+    return len(found) >= 2 and found[0] == 1 and numbers[0] == 1
 
 
 def _in_positions(items: list) -> list:
