@@ -335,3 +335,37 @@ def test_a_marked_section_that_is_not_cdata_is_a_bogus_comment_not_a_traceback()
             '<h2>材料</h2><ul><li>卵 1個</li></ul><h2>作り方</h2><ol><li>焼く。</li></ol></body></html>')
     recipe = parse_recipe_text(page, "conditional.html")
     assert [s.text for s in recipe.steps] == ["焼く。"] and [i.name for i in recipe.ingredients] == ["卵"]
+
+
+def test_a_metadata_property_with_a_content_attribute_inside_the_instructions():
+    page = _page('<div itemscope itemtype="https://schema.org/Recipe"><h1 itemprop="name">試作</h1>'
+                 '<ol itemprop="recipeInstructions"><li>調理時間 <span itemprop="totalTime" content="PT30M">30分</span>'
+                 '</li><li>オーブンで<span itemprop="cookTime" content="PT20M">20分</span>焼く。</li>'
+                 '<li>冷ます。<meta itemprop="image" content="x.jpg"></li></ol></div>')
+    recipe = parse_recipe_text(page)
+    # a <span> is a neighbour element, kept apart by a space (html_items: name and amount spans)
+    assert [s.text for s in recipe.steps] == ["オーブンで 20分 焼く。", "冷ます。"]
+
+
+def test_a_long_chain_of_step_references_is_a_coded_error_not_a_recursion_error():
+    nodes = [{"@type": "HowToSection", "@id": f"#s{n}", "name": "x", "itemListElement": [{"@id": f"#s{n + 1}"}]}
+             for n in range(5000)]
+    graph = {"@graph": [_recipe(recipeInstructions=[{"@id": "#s0"}]), *nodes]}
+    with pytest.raises(RecipeError) as raised:
+        parse_recipe_text(_ld(graph), "chain.json")
+    assert raised.value.code == "E112" and "chain.json" in str(raised.value)
+
+
+def test_a_step_named_twice_is_read_once_so_shared_references_cannot_multiply():
+    nodes = [{"@type": "HowToSection", "@id": f"#s{n}", "name": "x",
+              "itemListElement": [{"@id": f"#s{n + 1}"}, {"@id": f"#s{n + 1}"}]} for n in range(40)]
+    nodes.append({"@type": "HowToStep", "@id": "#s40", "text": "煮る。"})
+    recipe = parse_recipe_text(_ld({"@graph": [_recipe(recipeInstructions=[{"@id": "#s0"}]), *nodes]}))
+    assert [s.text for s in recipe.steps] == ["煮る。"]  # 2**40 paths, one node
+
+
+def test_rdfa_subjects_that_contain_each_other_are_read_without_recursing_forever():
+    page = _page('<div vocab="https://schema.org/" typeof="Recipe" resource="#r"><h1 property="name">試作</h1>'
+                 '<div property="hasPart" typeof="Recipe" resource="#r"></div>'
+                 '<ol><li property="recipeInstructions">焼く。</li></ol></div>')
+    assert [s.text for s in parse_recipe_text(page).steps] == ["焼く。"]

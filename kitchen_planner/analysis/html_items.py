@@ -25,7 +25,7 @@ read: ``itemref`` and RDFa's ``rev``.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from html.parser import HTMLParser
 
 from kitchen_planner.analysis.html_blocks import feed_page
@@ -89,6 +89,7 @@ METADATA_PROPERTIES = frozenset({"totalTime", "cookTime", "prepTime", "performTi
 #: 「【A】」 or an h3 「仕上げ用」 among the recipeIngredient items): a :class:`~kitchen_planner.analysis.reader.ListHeading`.
 HEADING_CANDIDATES = frozenset({"li", "dt", "dd", "p", "div", "span", "th", "td", "tr", "caption", "strong", "b",
                                 "h2", "h3", "h4", "h5", "h6"})
+_MAX_HEADING_PIECES = 64  # text pieces in an element beyond which it is a block of the page, not a heading
 #: Properties whose values a page groups under headings with no itemprop.
 GROUPED_PROPERTIES = frozenset({"recipeIngredient"})
 
@@ -111,6 +112,7 @@ class _Open:
     fixed_value: str | None  # content / href / src / datetime, when the element gives one
     text_start: int  # index into the collector's text pieces where this element's text begins
     chain: bool = False  # RDFa rel: the items started inside it are its properties' values, not its text
+    marked: bool = False  # a metadata property's element: its text is between METADATA_START and METADATA_END
 
 
 class _Collector(HTMLParser):
@@ -151,6 +153,9 @@ class _Collector(HTMLParser):
             self._pieces.append(CAPTION_START)
         if frame is None and tag in HEADING_CANDIDATES:
             self._candidates[len(self._tags) - 1] = (len(self._pieces), self._finished)
+        if frame is not None and frame.item is None and any(p in METADATA_PROPERTIES for p in frame.properties):
+            self._pieces.append(METADATA_START)  # its own value starts after the mark
+            frame = replace(frame, text_start=len(self._pieces), marked=True)
         if frame is not None:
             if len(self._frames) >= MAX_ITEM_DEPTH:
                 raise ItemNestingError(self.getpos()[0])
@@ -244,7 +249,7 @@ class _Collector(HTMLParser):
         if finished_before != self._finished or not self._frames:
             return
         innermost = self._frames[-1][1]
-        if innermost.item is None or innermost.properties:
+        if innermost.item is None or innermost.properties or len(self._pieces) - text_start > _MAX_HEADING_PIECES:
             return
         text = _one_line(visible_text("".join(self._pieces[text_start:])))
         if text and len(text) <= 40:
@@ -261,9 +266,8 @@ class _Collector(HTMLParser):
             text = "".join(self._pieces[frame.text_start:])
             multiline = any(p in MULTILINE_PROPERTIES for p in frame.properties)
             value = visible_text(text, item_lines=True) if multiline else _one_line(visible_text(text))
-            if any(p in METADATA_PROPERTIES for p in frame.properties) and text.strip():
-                self._pieces.insert(frame.text_start, METADATA_START)
-                self._pieces.append(METADATA_END)
+        if frame.marked:
+            self._pieces.append(METADATA_END)
         owner = next((f.item for _, f in reversed(self._frames) if f.item is not None and f is not frame), None)
         if owner is None:
             return  # a property outside any item (RDFa on the page itself): nothing of a recipe
@@ -355,14 +359,20 @@ def _one_line(text: str) -> str:
     return " ".join(line.strip() for line in text.splitlines() if line.strip())
 
 
-def _as_json_ld(item: dict) -> dict:
-    """Single values as values, several as lists, nested items likewise (the JSON-LD shapes)."""
+def _as_json_ld(item: dict, shaped_once: set[int] | None = None) -> dict:
+    """Single values as values, several as lists, nested items likewise (the JSON-LD shapes).  An item that is a
+    value in several places (one RDFa subject named again, or inside itself) is shaped in full once, elsewhere as its
+    types only: the result is a tree no larger than the page's items."""
+    shaped_once = set() if shaped_once is None else shaped_once
+    if id(item) in shaped_once:
+        return {"@type": item["@type"]}
+    shaped_once.add(id(item))
     shaped: dict = {}
     for key, value in item.items():
         if key == "@type":
             shaped[key] = value
             continue
-        values = [_as_json_ld(v) if isinstance(v, dict) else v for v in value]
+        values = [_as_json_ld(v, shaped_once) if isinstance(v, dict) else v for v in value]
         shaped[key] = values[0] if len(values) == 1 else values
     return shaped
 

@@ -55,7 +55,7 @@ from kitchen_planner.errors import RecipeError
 from kitchen_planner.analysis.measures import QUANTITY_UNITS, SPOON_UNITS
 from kitchen_planner.analysis.textnorm import fold_width
 from kitchen_planner.analysis.variants import CONTINUING_COMMAS, continues_line
-from kitchen_planner.files import MAX_NUMBER_DIGITS, check_json_nesting
+from kitchen_planner.files import MAX_NESTING_DEPTH, MAX_NUMBER_DIGITS, check_json_nesting
 from kitchen_planner.types import Ingredient, Quantity, Recipe, Step
 
 MAX_RECIPE_BYTES = 5 * 1024 * 1024  # a real recipe is a few kB; refuse anything over 5 MiB
@@ -1220,13 +1220,13 @@ class _LdDocument:
         self.recipes: list[dict] = []
         self.main_ids: set[str] = set()
         self.main: list[dict] = []
-        self._walk(data, False, 0)
+        self._walk(data, False)
         _index_ids(data, self.ids)
 
-    def _walk(self, node, main: bool, depth: int) -> None:
+    def _walk(self, node, main: bool) -> None:
         if isinstance(node, list):
             for item in node:
-                self._walk(item, main, depth + 1)
+                self._walk(item, main)
             return
         if not isinstance(node, dict):
             return
@@ -1241,7 +1241,7 @@ class _LdDocument:
         # Where pages nest their Recipe: a graph, a WebPage's mainEntity, an ItemList's ListItem (item), a part.
         for key in ("@graph", "mainEntity", "itemListElement", "item", "hasPart"):
             if key in node:
-                self._walk(node[key], key == "mainEntity", depth + 1)
+                self._walk(node[key], key == "mainEntity")
 
 
 def _index_ids(node, ids: dict[str, dict]) -> None:
@@ -1291,6 +1291,9 @@ def _recipe_from_node(recipe: dict, source: str, line_offset: int, ids: dict[str
     except _MissingReference as missing:
         raise RecipeError(f'recipeInstructions refers to {{"@id": "{missing}"}}, which the JSON-LD does not hold',
                           path=source, line=line_offset or None, code="E107") from None
+    except _DeepReferences as deep:
+        raise RecipeError(f'recipeInstructions refer through over {MAX_NESTING_DEPTH} nodes by @id (at "{deep}")',
+                          path=source, line=line_offset or None, code="E112") from None
     for text_item, section in instructions:
         _check_line(text_item, source, line_offset or None, limit=max(MAX_LINE_CHARS, MAX_STEP_CHARS))
         number, body = _step_number(text_item)
@@ -1411,19 +1414,25 @@ class _MissingReference(ValueError):
     """A {"@id": ...} reference in the instructions to a node the JSON-LD does not hold."""
 
 
+class _DeepReferences(ValueError):
+    """{"@id": ...} references in the instructions that lead through over MAX_NESTING_DEPTH nodes."""
+
+
 #: schema.org types that are media, not instructions (https://schema.org/MediaObject and its kinds; a Clip of a
 #: video): pages put a video of the method or a step's photo among the steps; they are no step.
 MEDIA_TYPES = frozenset({"MediaObject", "ImageObject", "VideoObject", "AudioObject", "Clip", "VideoGameClip",
                          "MovieClip", "Photograph", "3DModel", "DataDownload"})
 
 
-def _instruction_texts(node, ids: dict[str, dict], section: str = "", seen: frozenset = frozenset()
-                       ) -> list[tuple[str, str]]:
+def _instruction_texts(node, ids: dict[str, dict], section: str = "", seen: set[str] | None = None,
+                       depth: int = 0) -> list[tuple[str, str]]:
     """(text, section) of each step in a recipeInstructions value: text (numbered lines, HTML), a list, a
     HowToStep (its text, else its name; or its HowToDirection/HowToTip parts), a HowToSection (its steps, under
-    its name), an ItemList of ListItems (in their positions), a reference to a node by @id (IDS); media go."""
+    its name), an ItemList of ListItems (in their positions), a reference to a node by @id (IDS; each node read
+    once: SEEN, DEPTH references deep at most MAX_NESTING_DEPTH); media go."""
     if node is None:
         return []
+    seen = set() if seen is None else seen
     if isinstance(node, str):
         text = _plain(node, breaks_in_blocks=True)
         lines = [(line.strip(), section) for line in re.split(rf"(?<![{CONTINUING_COMMAS}])\n+", text)
@@ -1433,7 +1442,7 @@ def _instruction_texts(node, ids: dict[str, dict], section: str = "", seen: froz
     if isinstance(node, list):
         texts: list[tuple[str, str]] = []
         for item in _in_positions(node):
-            found = _instruction_texts(item, ids, section, seen)
+            found = _instruction_texts(item, ids, section, seen, depth)
             if texts and found and _is_tip(item):  # a HowToTip among steps: a note on the step before it
                 texts[-1] = ("\n".join([texts[-1][0], *(text for text, _ in found)]), texts[-1][1])
             else:
@@ -1446,21 +1455,24 @@ def _instruction_texts(node, ids: dict[str, dict], section: str = "", seen: froz
         if ident not in ids:
             raise _MissingReference(ident)
         if ident in seen:
-            return []  # a node that refers back to itself: read once
-        return _instruction_texts(ids[ident], ids, section, seen | {ident})
+            return []  # a node named again, or inside itself: read once
+        if depth >= MAX_NESTING_DEPTH:
+            raise _DeepReferences(ident)
+        seen.add(ident)
+        return _instruction_texts(ids[ident], ids, section, seen, depth + 1)
     kinds = _short_types(node)
     if kinds & MEDIA_TYPES:
         return []
     if "HowToStep" in kinds and "text" not in node and _is_step_parts(node.get("itemListElement")):
         # schema.org: a HowToStep's itemListElement holds its HowToDirection and HowToTip parts, one step
-        parts = _instruction_texts(node.get("itemListElement"), ids, section, seen)
+        parts = _instruction_texts(node.get("itemListElement"), ids, section, seen, depth)
         return [("\n".join(text for text, _ in parts), section)] if parts else []
     if "ListItem" in kinds and "item" in node:
-        return _instruction_texts(node["item"], ids, section, seen)
+        return _instruction_texts(node["item"], ids, section, seen, depth)
     if "HowToSection" in kinds or ("itemListElement" in node and "text" not in node):
         name = _plain(_first_text(node.get("name"))) if "HowToSection" in kinds else ""
         inner = " / ".join(part for part in (section, name) if part)
-        return _instruction_texts(node.get("itemListElement"), ids, inner, seen)
+        return _instruction_texts(node.get("itemListElement"), ids, inner, seen, depth)
     text = _plain(_joined_text(node.get("text"))) or _plain(_joined_text(node.get("description")))
     if not text:
         name = _plain(_first_text(node.get("name")))  # a summary; not a label alone (手順1, STEP 2)
