@@ -128,7 +128,7 @@ class _Collector(HTMLParser):
         self._listed: set[int] = set()  # id() of the items in self.items
         self._candidates: dict[int, tuple[int, int]] = {}  # depth -> (text start, values finished before it)
         self._finished = 0  # property values finished so far
-        self._pending: dict[int, tuple[dict, str]] = {}  # id(item) -> (item, the heading text last seen in it)
+        self._pending: dict[int, str] = {}  # id(item) -> the heading text last seen in it, for its next value
 
     # -- elements
 
@@ -253,7 +253,7 @@ class _Collector(HTMLParser):
             return
         text = _one_line(visible_text("".join(self._pieces[text_start:])))
         if text and len(text) <= 40:
-            self._pending[id(innermost.item)] = (innermost.item, text)
+            self._pending[id(innermost.item)] = text
 
     def _finish(self, frame: _Open, fixed: str | None) -> None:
         if not frame.properties or frame.chain:
@@ -275,7 +275,7 @@ class _Collector(HTMLParser):
         pending = self._pending.pop(id(owner), None)
         for name in frame.properties:
             if pending is not None and name in GROUPED_PROPERTIES:
-                owner.setdefault(name, []).append(ListHeading(pending[1]))
+                owner.setdefault(name, []).append(ListHeading(pending))
             owner.setdefault(name, []).append(value)
 
     def _edge(self, tag: str) -> None:
@@ -287,6 +287,7 @@ class _Collector(HTMLParser):
 
 
 def _property_names(names: str) -> tuple[str, ...]:
+    """The property names of an itemprop / property / rel value, once each, without their vocabulary."""
     return tuple(dict.fromkeys(_current_name(_short_name(n)) for n in names.split() if _short_name(n)))
 
 
@@ -331,13 +332,14 @@ def visible_text(text: str, item_lines: bool = False) -> str:
 
 
 def _without_marked_lines(text: str) -> str:
+    """TEXT (collected pieces) without its metadata lines and, when it has other lines, its caption lines."""
     lines = text.split(LINE_BREAK)
     visible = [_SPACES.sub("", _MARKS.sub("", line.replace(SOFT_BREAK, ""))) for line in lines]
     rest = [_SPACES.sub(" ", _MARKED.sub(" ", line.replace(SOFT_BREAK, " "))).strip() for line in lines]
     captions = [bool(v) and CAPTION_START in line and not r for line, v, r in zip(lines, visible, rest)]
     others = any(v and not c for v, c in zip(visible, captions))
     kept = []
-    for line, shown, remainder, caption in zip(lines, visible, rest, captions):
+    for line, remainder, caption in zip(lines, rest, captions):
         if caption and others:
             continue  # a figure's caption among the property's lines: no text of it
         if METADATA_START in line and all(_is_label(word) for word in remainder.split()):
@@ -351,7 +353,7 @@ _HIRAGANA = re.compile(r"[\u3041-\u309f]")
 
 def _is_label(word: str) -> bool:
     """A word that labels a value (調理時間：, 分量, Yield:) rather than says something: it ends with a colon, or
-    it is short and has no kana ending and no sentence end."""
+    it is short, with no hiragana (no verb or particle) and no sentence end."""
     return word.endswith((":", "：")) or (len(word) <= 8 and not _HIRAGANA.search(word) and "。" not in word)
 
 

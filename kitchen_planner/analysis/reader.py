@@ -52,7 +52,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 from kitchen_planner.errors import RecipeError
-from kitchen_planner.analysis.measures import QUANTITY_UNITS, SPOON_UNITS
+from kitchen_planner.analysis.measures import MEASURE_WORDS, QUANTITY_UNITS, SPOON_UNITS
 from kitchen_planner.analysis.textnorm import fold_width
 from kitchen_planner.analysis.variants import CONTINUING_COMMAS, continues_line
 from kitchen_planner.files import MAX_NESTING_DEPTH, MAX_NUMBER_DIGITS, check_json_nesting
@@ -753,8 +753,9 @@ def _amount_first(line: str) -> tuple[str, str] | None:
 
 @functools.cache
 def _amount_openers() -> tuple[str, ...]:
-    """How a quantity written before its name can begin, besides a digit: a spoon or cup word, a vague amount."""
-    return ("大さじ", "小さじ", "大匙", "小匙", "カップ", *VAGUE_AMOUNTS)
+    """How a quantity written before its name can begin, besides a digit: a spoon measure, a measuring container
+    (measures.py), a named vague amount (VAGUE_AMOUNTS, defined with the quantities below)."""
+    return (*SPOON_UNITS, *MEASURE_WORDS, *VAGUE_AMOUNTS)
 
 
 def _is_whole_quantity(text: str) -> bool:
@@ -1022,7 +1023,7 @@ def parse_html(text: str, source: str = "<text>") -> Recipe:
     documents = []
     for line, block in blocks:
         try:
-            documents.append(_LdDocument(_load_json(block, source, line), line))
+            documents.append(_ld_document(_load_json(block, source, line), line))
         except RecipeError as error:
             errors.append(error)
     ids: dict[str, dict] = {}
@@ -1192,7 +1193,7 @@ def _load_json(text: str, source: str, line_offset: int):
 def parse_json_ld(text: str, source: str = "<text>", line_offset: int = 0) -> Recipe:
     """Parse a schema.org ``Recipe`` from JSON-LD (object, list, ``@graph``, or inside a page's or list's item);
     of several Recipes, the one :func:`_recipe_candidates` puts first."""
-    document = _LdDocument(_load_json(text, source, line_offset), line_offset)
+    document = _ld_document(_load_json(text, source, line_offset), line_offset)
     candidates = _recipe_candidates([document])
     if not candidates:
         raise _NothingFound('no object with "@type": "Recipe" in the JSON-LD', path=source, line=line_offset or None)
@@ -1210,38 +1211,48 @@ def _first_readable(candidates: list[tuple[dict, _LdDocument]], source: str, ids
     raise first_error
 
 
+@dataclass(frozen=True)
 class _LdDocument:
-    """One JSON-LD document (a file, or a page's ld+json block): its data, its first line, and its nodes by @id."""
+    """One JSON-LD document (a file, or a page's ld+json block): its first line, its Recipes in order, those it
+    marks as the page's own (found under a mainEntity, or with mainEntityOfPage), the @ids its WebPages name as
+    their mainEntity, and its nodes by @id."""
 
-    def __init__(self, data, line: int) -> None:
-        self.data = data
-        self.line = line
-        self.ids: dict[str, dict] = {}
-        self.recipes: list[dict] = []
-        self.main_ids: set[str] = set()
-        self.main: list[dict] = []
-        self._walk(data, False)
-        _index_ids(data, self.ids)
+    line: int
+    recipes: tuple[dict, ...]
+    main: tuple[dict, ...]
+    main_ids: frozenset[str]
+    ids: dict[str, dict]
 
-    def _walk(self, node, main: bool) -> None:
+
+def _ld_document(data, line: int) -> _LdDocument:
+    recipes: list[dict] = []
+    main: list[dict] = []
+    main_ids: set[str] = set()
+
+    def walk(node, under_main: bool) -> None:
         if isinstance(node, list):
             for item in node:
-                self._walk(item, main)
+                walk(item, under_main)
             return
         if not isinstance(node, dict):
             return
         if "Recipe" in _short_types(node):
-            self.recipes.append(node)
-            if main or node.get("mainEntityOfPage"):
-                self.main.append(node)
+            recipes.append(node)
+            if under_main or node.get("mainEntityOfPage"):
+                main.append(node)
             return
         entity = node.get("mainEntity")
         if isinstance(entity, dict) and isinstance(entity.get("@id"), str):
-            self.main_ids.add(entity["@id"])
+            main_ids.add(entity["@id"])
         # Where pages nest their Recipe: a graph, a WebPage's mainEntity, an ItemList's ListItem (item), a part.
         for key in ("@graph", "mainEntity", "itemListElement", "item", "hasPart"):
             if key in node:
-                self._walk(node[key], key == "mainEntity")
+                walk(node[key], key == "mainEntity")
+
+    walk(data, False)
+    ids: dict[str, dict] = {}
+    _index_ids(data, ids)
+    return _LdDocument(line, tuple(recipes), tuple(main), frozenset(main_ids), ids)
 
 
 def _index_ids(node, ids: dict[str, dict]) -> None:
