@@ -2,7 +2,7 @@
 # usage: tools/measure_variants.sh TREE OUTFILE TRANSFORM...
 # Rewrites the 10 development corpora together with tools/perturb_corpus.py (one transformation at a time, into
 # /tmp) and appends "TRANSFORM: recipes-correct task-F1 exclusion-P exclusion-R" to OUTFILE for each; "none"
-# copies the corpora unchanged (the baseline). docs/analysis-variants-session11.md has the table.
+# copies the corpora unchanged (the baseline). docs/analysis-variants-session11.md and -session13.md have the tables.
 T=$1; OUT=$2; shift 2; cd "$T" || exit 1
 C="tests/data/devset tests/data/webstyle/dev tests/data/webstyle3/dev tests/data/webstyle4/dev tests/data/webstyle5/dev tests/data/webstyle6/dev tests/data/webstyle7/dev tests/data/webstyle8/dev tests/data/webstyle9/dev tests/data/webstyle10/dev"
 for t in "$@"; do

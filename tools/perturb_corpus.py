@@ -25,6 +25,17 @@ Transformations (``--transform``, one per run):
 * ``old-spelling``: 〜ておく as 〜て置く and kanji in their pre-1946 forms (燒く for 焼く) where UniDic reads the
   old form as the same lemma.
 * ``line-breaks``: a sentence broken across lines after a 、.
+* ``kansai``: a 関西弁 blogger's endings: sentence-final verbs as 〜といてな / 〜するで / 〜したらええねん /
+  〜せなあかん (by the seed), ワ行 te-forms as 使うて, similes 〜ように kept.
+* ``hakata``: a 博多弁 blogger's: を after a noun as ば, sentence-final verbs as 〜するとよ / 〜するばい / 〜しとくと /
+  〜するったい, similes 〜するように as 〜するごと.
+* ``humble``: a temple column's register: 〜します of a verbal noun as 〜いたします, other sentence-final verbs
+  as 〜てまいります or お〜いたします, です as でございます.
+* ``markdown``: a chatbot's decoration pasted inside a step: the first noun before a particle of each sentence
+  in **bold**, an emoji after each sentence's end.
+* ``obligation``: sentence-final verbs as an obligation (〜なければなりません / 〜ないといけません).
+* ``drawn-out``: kana adverbs closed by っと drawn out as bloggers write them (さっと → さ〜っと, ぎゅっと → ぎゅーっと).
+* ``emphatic``: doubled sound words said with emphasis (ふわふわ → ふわっふわ, もちもち → もっちもち).
 
 Usage: python3 tools/perturb_corpus.py OUT CORPUS... --transform NAME [--seed N]  (``none`` copies as is)
 """
@@ -49,7 +60,8 @@ from kitchen_planner.analysis.reader import read_recipe  # noqa: E402
 from kitchen_planner.analysis.textnorm import katakana_to_hiragana  # noqa: E402
 
 TRANSFORMS = ("hiragana", "wakachi", "furigana", "kanji-numerals", "fullwidth", "plain", "polite", "request",
-              "old-spelling", "line-breaks")
+              "old-spelling", "line-breaks", "kansai", "hakata", "humble", "markdown", "obligation", "drawn-out",
+              "emphatic")
 
 _TAGGER = fugashi.Tagger()
 _KANJI = re.compile("[\u3400-\u4dbf\u4e00-\u9fff\u3005]")
@@ -277,6 +289,155 @@ def line_breaks(text: str, seed: int) -> str:
 
 
 # --------------------------------------------------------------------------
+# (f) registers: dialect, humble speech, obligation, markdown decoration
+
+_GODAN_A = dict(zip("くぐすつぬぶむるう", "かがさたなばまらわ"))
+
+
+def _negative_stem(base: str, ctype: str) -> str | None:
+    """The 未然形 before ない (切ら, 混ぜ, 加熱し) of a verb from its dictionary form, or None."""
+    if not base:
+        return None
+    if ctype.startswith("サ行変格") and base.endswith("する"):
+        return base[:-2] + "し"
+    if ctype.startswith(("上一段", "下一段")) and base.endswith("る"):
+        return base[:-1]
+    if ctype.startswith("五段") and base[-1] in _GODAN_A:
+        return base[:-1] + _GODAN_A[base[-1]]
+    return None
+
+
+def _final_verbs(tokens: list[_Token]):
+    """(index, tokens to blank after it) of each sentence-final verb, plain or polite (as :func:`politeness`)."""
+    for index, token in enumerate(tokens):
+        if token.pos1 != "動詞":
+            continue
+        after = [t.surface for t in tokens[index + 1:index + 3]]
+        nxt = after[0] if after else ""
+        if nxt == "ます" and (after[1] if len(after) > 1 else "") in _FINAL:
+            yield index, 1
+        elif token.cform.startswith("終止形") and nxt in _FINAL:
+            yield index, 0
+
+
+def _te_ending(te: str, dialect_te: str, dialect_de: str) -> str:
+    """A te-form's て/で replaced by the contracted ending (切って → 切っと…, 煮込んで → 煮込んど…)."""
+    return te[:-1] + (dialect_de if te.endswith("で") else dialect_te)
+
+
+def registers(text: str, name: str, seed: int) -> str:
+    """Sentence-final verbs (and a few words inside) rewritten in register ``name``: ``kansai``, ``hakata``,
+    ``humble`` or ``obligation``."""
+    tokens = _tokens(text)
+    out = [token.surface for token in tokens]
+    for index, blank in _final_verbs(tokens):
+        token = tokens[index]
+        forms = _stem_forms(token.base, token.ctype)
+        if forms is None:
+            continue
+        continuative, te = forms
+        base = token.base
+        pick = _choice(seed, text + str(index), 4)
+        if name == "kansai":
+            options = (_te_ending(te, "といてな", "どいてな"), base + "で", te[:-1] + ("だらええねん" if te.endswith("で") else "たらええねん"),
+                       (_negative_stem(base, token.ctype) or continuative) + "なあかん")
+        elif name == "hakata":
+            options = (base + "とよ", base + "ばい", _te_ending(te, "とくと", "どくと"), base + "ったい")
+        elif name == "humble":
+            sahen = token.ctype.startswith("サ行変格") and index and tokens[index - 1].pos1 == "名詞"
+            honorific = "お" + continuative + "いたします" if len(continuative) > 1 else te + "まいります"
+            options = ((base[:-2] + "いたします") if sahen else te + "まいります",) * 2 + (
+                (base[:-2] + "いたします") if sahen else honorific,) * 2
+        elif name == "obligation":
+            stem = _negative_stem(base, token.ctype)
+            if stem is None:
+                continue
+            options = (stem + "なければなりません", stem + "ないといけません") * 2
+        else:
+            raise ValueError(name)
+        out[index] = options[pick]
+        for later in range(index + 1, index + 1 + blank):
+            out[later] = ""
+    for index, token in enumerate(tokens):
+        previous = tokens[index - 1] if index else None
+        if name == "hakata" and token.surface == "を" and token.pos1 == "助詞" and previous and previous.pos1 == "名詞":
+            out[index] = "ば"
+        elif (name == "hakata" and token.surface == "よう" and previous and previous.pos1 == "動詞"
+              and previous.cform.startswith(("終止形", "連体形")) and index + 1 < len(tokens)
+              and tokens[index + 1].surface == "に"):
+            out[index], out[index + 1] = "ごと", ""
+        elif (name == "kansai" and token.pos1 == "動詞" and token.ctype.startswith("五段-ワア") and index + 1 < len(tokens)
+              and tokens[index + 1].surface in ("て", "た") and token.surface.endswith("っ")):
+            out[index] = token.surface[:-1] + "う"
+        elif (name == "humble" and token.surface == "です" and previous and previous.pos1 in ("名詞", "助詞")
+              and index + 1 < len(tokens) and tokens[index + 1].surface in _FINAL):
+            out[index] = "でございます"
+    return _join(tokens, out)
+
+
+_DRAWN_OUT = re.compile("^([\u3041-\u3096\u30a1-\u30fa]+)([っッ]と?)$")
+
+
+def drawn_out(text: str, seed: int) -> str:
+    """Kana adverbs closed by っと drawn out by 〜 or ー before the っと (chosen by the seed): さっと → さ〜っと,
+    カリッと → カリーッと (UniDic reads them whole or as さっ + と)."""
+    tokens = _tokens(text)
+    out = []
+    for index, token in enumerate(tokens):
+        match = _DRAWN_OUT.match(token.surface) if token.pos1 == "副詞" else None
+        closed = match and (match.group(2).endswith("と") or
+                            index + 1 < len(tokens) and tokens[index + 1].surface == "と")
+        if closed and len(match.group(1)) <= 4:
+            out.append(match.group(1) + "〜ー"[_choice(seed, token.surface, 2)] + match.group(2))
+        else:
+            out.append(token.surface)
+    return _join(tokens, out)
+
+
+_DOUBLED = re.compile("^([\u3041-\u3096\u30a1-\u30fa]{2})\\1$")
+
+
+def emphatic(text: str, seed: int) -> str:
+    """Doubled sound words (four kana, the half said twice) said with emphasis: ふわふわ → ふわっふわ or (by the seed)
+    もちもち → もっちもち."""
+    tokens = _tokens(text)
+    out = []
+    for token in tokens:
+        match = _DOUBLED.match(token.surface)
+        if match and not any(ch in "っッーんンゃゅょャュョ" for ch in match.group(1)):
+            half = match.group(1)
+            small_tsu = "ッ" if "\u30a1" <= half[0] <= "\u30fa" else "っ"
+            out.append(half + small_tsu + half if _choice(seed, half, 2) else half[0] + small_tsu + half[1] + half)
+        else:
+            out.append(token.surface)
+    return _join(tokens, out)
+
+
+_EMOJI = ("✨", "👍", "😋", "🔥", "‼️", "🍳")
+
+
+def markdown(text: str, seed: int) -> str:
+    """A chatbot's decoration inside a step: the first noun before a particle of each sentence in **bold**, an
+    emoji after each sentence's end mark (chosen by the seed).  The step's number is left to the reader."""
+    out = []
+    for sentence in re.split(r"(?<=[。！？])", text):
+        if not sentence:
+            continue
+        tokens = _tokens(sentence)
+        surfaces = [token.surface for token in tokens]
+        for index, token in enumerate(tokens[:-1]):
+            if token.pos1 == "名詞" and token.pos2 != "数詞" and tokens[index + 1].pos1 == "助詞" and \
+                    not (index and tokens[index - 1].pos2 == "数詞"):
+                surfaces[index] = f"**{token.surface}**"
+                break
+        sentence = _join(tokens, surfaces)
+        if sentence.endswith(("。", "！", "？")):
+            sentence += _EMOJI[_choice(seed, sentence, len(_EMOJI))]
+        out.append(sentence)
+    return "".join(out)
+
+
+# --------------------------------------------------------------------------
 # Driving
 
 
@@ -303,12 +464,21 @@ def _transform_line(line: str, name: str, seed: int) -> str:
         return politeness(line, name)
     if name == "old-spelling":
         return old_spelling(line)
+    if name in ("kansai", "hakata", "humble", "obligation"):
+        return registers(line, name, seed)
+    if name == "markdown":
+        return markdown(line, seed)
+    if name == "drawn-out":
+        return drawn_out(line, seed)
+    if name == "emphatic":
+        return emphatic(line, seed)
     raise ValueError(name)
 
 
 def _gold_alternative(word: str, name: str, seed: int) -> str | None:
     """The rewritten form of a gold word, when the transformation changes a word written on its own."""
-    if word.startswith("@") or name in ("line-breaks", "plain", "polite", "request", "furigana"):
+    if word.startswith("@") or name in ("line-breaks", "plain", "polite", "request", "furigana", "kansai", "hakata",
+                                         "humble", "markdown", "obligation"):
         return None
     rewritten = _transform_line(word, "hiragana" if name == "wakachi" else name, seed).strip()
     return rewritten if rewritten and rewritten != word else None

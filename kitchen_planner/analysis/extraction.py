@@ -197,6 +197,24 @@ _HALF = "半"
 #: After a duration, these make it a point in time (1時間前に冷蔵庫から出す: an hour before), no S code (rule 7).
 _BEFOREHAND = ("前に", "まえに", "前から", "まえから")
 _DRAWN_OUT = ("〜", "～", "~", "ー", "っ", "ッ")  # marks that draw out a sound word (じゅわ〜っと), split off by UniDic
+_DRAWN_MARKS = ("〜", "～", "~", "ー")
+_KANA_WORD = re.compile("[\u3041-\u3096\u30a1-\u30fa]+[〜～~ー]*")
+
+
+def _drawn_out_sound_word(morphemes, start: int) -> bool:
+    """Whether a kana word drawn out by a mark and closed by っと starts at ``start``: kana (ジュワ, じゅ, さ〜), then
+    〜/ー (in the word or after it), っ/ッ and と (ジュワ|〜|っ|と, さ〜|っ|と)."""
+    morpheme = morphemes[start]
+    surface = morpheme.surface
+    if not _KANA_WORD.fullmatch(surface) or morpheme.pos1 not in ("名詞", "記号", "助詞", "感動詞") or \
+            morpheme.pos1 == "助詞" and morpheme.pos2 not in ("終助詞", "間投助詞"):
+        return False  # (not a case particle drawn out: 玉ねぎを〜っと)
+    end = start + 1
+    drawn = surface.endswith(_DRAWN_MARKS)
+    while end < len(morphemes) and morphemes[end].surface in _DRAWN_MARKS:
+        drawn, end = True, end + 1
+    return drawn and end + 1 < len(morphemes) and morphemes[end].surface in ("っ", "ッ") and \
+        morphemes[end + 1].surface == "と"
 # A step reference's parts: its label (手順2), a number no other number, date or word runs into, and the particle
 # after it (2の鍋, 1〜3を).
 _STEP_LABEL = r"(?:手順|工程|ステップ)"
@@ -857,6 +875,8 @@ class Extractor:
             may_start = morpheme.pos1 in ("動詞", "副詞") or starts.get((morpheme.key, morpheme.surface))
             if may_start is None:
                 may_start = self._may_start_code(morpheme)
+            if not may_start and index + 1 < len(morphemes) and morphemes[index + 1].surface in _DRAWN_MARKS:
+                may_start = _drawn_out_sound_word(morphemes, index)  # ジュワ|〜|っ|と
             if not may_start and not _thing_noun(morpheme):
                 length, item = 1, self._plain(morphemes, index)  # a particle, a mark: nothing starts here
             else:
@@ -916,6 +936,8 @@ class Extractor:
         key, surface = morpheme.key, morpheme.surface
         if morpheme.pos1 == "名詞" and surface.endswith(("ッ", "っ")):
             return True  # グワーッ(と): a sound word read as a noun may be an adverb
+        if surface.endswith(_DRAWN_MARKS) or morpheme.pos1 == "記号":
+            return True  # さ〜(っと), じゅ(ーっと): the start of a drawn-out sound word
         found = self._starts.get((key, surface))  # the rest depends on key and surface only: once per recipe
         if found is None:
             found = self._starts[key, surface] = surface in self._renyou or \
@@ -1025,6 +1047,12 @@ class Extractor:
                 start + 2 < len(morphemes) and morphemes[start + 1].surface == "と" and \
                 morphemes[start + 2].pos1 == "動詞":
             # グワーッと混ぜる: a sound word UniDic reads as a noun, with と before a verb, is an adverb of manner
+            adverb = self._adverb_item(morphemes, start)
+            if adverb is not None:
+                candidates.append((adverb.last - start, 0, adverb))
+        if not candidates and _drawn_out_sound_word(morphemes, start):
+            # ジュワ〜っと, じゅーっと, さ〜っと: a kana word drawn out by marks and closed by っと is a sound word, an
+            # adverb of manner whatever UniDic tags its pieces (名詞, 記号, 助詞)
             adverb = self._adverb_item(morphemes, start)
             if adverb is not None:
                 candidates.append((adverb.last - start, 0, adverb))

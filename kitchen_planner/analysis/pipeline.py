@@ -209,7 +209,8 @@ def _carried_out_later(heading_result, later_results) -> bool:
 
 # -- step headings (spec 3a rule 9) ---------------------------------------------
 
-_ENUMERATOR = re.compile(r"^\s*(?:\d{1,2}[.．)）](?!\d)|[(（]\d{1,2}[)）]|[①-⑳])\s*(?![のをにへでとはもがや、])")
+# (❶, ➀, ➊: dingbat numbers as chatbot answers write them; width folding would glue one to the word after it, 1玉)
+_ENUMERATOR = re.compile(r"^\s*(?:\d{1,2}[.．)）](?!\d)|[(（]\d{1,2}[)）]|[①-⑳❶-❿➀-➓])\s*(?![のをにへでとはもがや、])")
 # A heading in brackets alone (【昔の分量】, ＜メモ＞): over remarks only it labels a note.
 _BRACKETED_LABEL = re.compile(r"^\s*[【＜<\[［〈《〔][^】＞>\]］〉》〕]{1,20}[】＞>\]］〉》〕]\s*$")
 _SPACE = re.compile(r"[ \u3000\t]+")

@@ -55,7 +55,15 @@ def split_sentences(text: str) -> list[tuple[str, bool]]:
             sentences.append((sentence, ended))
         current.clear()
 
+    decorating = False  # right after a sentence's end mark: emoji there decorate it (…完成！🎉 次は…)
     for ch in text:
+        if decorating:
+            if _is_pictograph(ch) and sentences:
+                sentences[-1] = (sentences[-1][0] + ch, True)
+                continue
+            if ch in " \u3000" and sentences:
+                continue
+            decorating = False
         if ch in _OPEN:
             depth += 1
         elif ch in _CLOSE and depth:
@@ -67,6 +75,7 @@ def split_sentences(text: str) -> list[tuple[str, bool]]:
         current.append(ch)
         if ch in _SENTENCE_END and depth == 0:
             flush(True)
+            decorating = True
     flush(False)
     # Glue runs of terminal punctuation (出来上がり!!) and lone marks to the sentence before, and a closing bracket
     # whose opening one is not there (…置く。』 of an OCR'd page) too.
@@ -77,6 +86,14 @@ def split_sentences(text: str) -> list[tuple[str, bool]]:
         else:
             merged.append((sentence, ended))
     return merged
+
+
+def _is_pictograph(ch: str) -> bool:
+    """An emoji or pictograph, or a joiner or selector inside one; not the marks recipes use for groups and tips
+    (★, ◆, ■, ●: the geometric shapes and stars), nor ©, ® and ™ (credits)."""
+    if ch in "\u200d\ufe0e\ufe0f\u20e3" or "\U0001F3FB" <= ch <= "\U0001F3FF":
+        return True
+    return ch >= "\u2300" and unicodedata.category(ch) == "So" and not ("\u25a0" <= ch <= "\u25ff" or ch in "★☆")
 
 
 def has_japanese(text: str) -> bool:

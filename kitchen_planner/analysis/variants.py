@@ -9,7 +9,11 @@ steps differently; each function here folds one such way of writing:
   readings in 《》 and the bars OCR leaves inside a word (火｜から);
 * pre-1946 kanji forms (燒く, 鹽) are written in their current forms (vocab/variants/old_kanji.tsv);
 * pre-1946 kana spellings (歴史的仮名遣い: 洗ひ, 調へ, 合はせ, 切つて, さつと, やゝ) are written as today;
-* kanji numerals and full-width digits of a quantity (十五分, 一〇分, 大さじ二, ２分) are written in digits.
+* kanji numerals and full-width digits of a quantity (十五分, 一〇分, 大さじ二, ２分) are written in digits;
+* dialect endings and particles, humble auxiliaries and obligations are written in the standard plain form
+  (炒めるとよ, 水ば入れて, 加熱いたします, 入れなければならない), and inline markdown emphasis and emoji
+  selectors are dropped (**強火**で → 強火で), emphatic doubled sound words written plainly (もっちもち → もちもち:
+  analysis/registers.py).
 
 :func:`normalise_recipe` applies them to every step before sentence splitting.
 """
@@ -22,6 +26,7 @@ import re
 import unicodedata
 
 from kitchen_planner.analysis.morphology import has_kanji, token_at, tokenize
+from kitchen_planner.analysis.registers import fold_decoration, fold_emphatic_doubling, fold_registers
 from kitchen_planner.analysis.textnorm import katakana_to_hiragana
 from kitchen_planner.paths import REPOSITORY_ROOT
 from kitchen_planner.types import Recipe
@@ -46,6 +51,7 @@ def normalise_step(text: str) -> str:
     text = fold_old_kanji(text)
     text = fold_historical_kana(text)
     text = digits_in_quantities(text)
+    text = fold_registers(fold_emphatic_doubling(fold_decoration(text)))
     return kanji_for_kana_ni(text)
 
 
