@@ -937,9 +937,11 @@ def test_food_taken_out_before_is_not_taken_out_again_and_goes_back_into_the_pan
     assert aside.executable and aside.target == "plate"
     assert tomato.executable and tomato.target == "frying_pan", tomato.reason
     assert not again.executable and "out already" in again.reason
-    # 戻し入れる from the plate: refused with the reason, the plate is not poured from (vocab/planning/emptying.tsv:
-    # no spout, no grasp the verifier accepts; planned, it failed with E605), never put into the plate's place
-    assert not back.executable and "plate (皿) cannot be poured out" in back.reason, back
+    # 戻し入れる from the plate: the plate is not poured from (vocab/planning/emptying.tsv: no spout, no grasp the
+    # verifier accepts; planned, it failed with E605); the egg set aside on it is lifted back with the turner
+    # (planning/lifting.py), into the pan, never into the plate's place
+    assert back.executable and getattr(back, "lifted", False), back
+    assert back.sources == ("plate",) and back.target == "frying_pan" and back.tool == "turner"
     assert off.executable and off.target == "frying_pan"
 
 

@@ -422,6 +422,29 @@ def spoon() -> Model:
                 0.12, head, 0.068, (0.80, 0.80, 0.82, 1.0), axis, handle_radius=0.007, tip_z=0.018 + CLEARANCE)
 
 
+#: A folded kitchen paper (T キッチンペーパー) the robot wipes a pan with (m): a flat pad, its top pinched up into a ridge
+#: the fingers hold (16 mm across, narrower than the open fingers' 50 mm) on a thin neck, high enough that the
+#: closed fingers' ends stay clear of the pad.  Pad length (x), width (y), thickness; the ridge's height and radius.
+PAPER_PAD = (0.06, 0.05, 0.010)
+PAPER_RIDGE_Z, PAPER_RIDGE_RADIUS = 0.040, 0.008
+
+
+def paper_towel() -> Model:
+    """A wad of kitchen paper for wiping (planning/wiping.py): the pad's underside is the ``tip`` (z up, as a turner's
+    blade: held ``flat`` it lies on a pan's floor), the ridge on top is grasped from above (fingers closing along y)."""
+    length, width, thickness = PAPER_PAD
+    pad_top = CLEARANCE + thickness
+    shapes = [Shape("box", (length, width, thickness), (0, 0, CLEARANCE + thickness / 2, 0, 0, 0)),
+              Shape("box", (0.04, 0.006, PAPER_RIDGE_Z - pad_top), (0, 0, (pad_top + PAPER_RIDGE_Z) / 2, 0, 0, 0)),
+              capsule_between((-0.02, 0, PAPER_RIDGE_Z), (0.02, 0, PAPER_RIDGE_Z), PAPER_RIDGE_RADIUS)]
+    return Model(
+        "paper_towel", f"Folded kitchen paper (T キッチンペーパー, ペーパータオル): a {length:.2f} x {width:.2f} m pad, its top "
+        "pinched into a ridge grasped from above; its tip frame is the pad's underside (z up).",
+        [Link("body", shapes, (0.96, 0.96, 0.93, 1.0), mass=0.01)],
+        frames={"grasp": ("body", (0, 0, PAPER_RIDGE_Z, PI, 0, 0)),
+                "tip": ("body", (0, 0, CLEARANCE, 0, 0, 0))})
+
+
 def lid(name, description, radius) -> Model:
     """A flat lid with a bar knob on top: it rests on a container's rim with its ``rim`` frame (the seat, its
     bottom centre) on the container's ``rim`` frame; grasped from above across the knob (along body x)."""
@@ -802,7 +825,7 @@ def oven() -> Model:
         frames=loading_frames(cx, rack_top, d, h, t, inner_h))
 
 MODELS = [vp6242, gripper, gripper_fingers, table, hot_plate, frying_pan, pot, mixing_bowl, small_bowl, prep_cup,
-          discard_bowl, ingredient_tray, plate, whisk, ladle, turner, tongs, rubber_spatula, spoon, pot_lid, pan_lid, pancake,
+          discard_bowl, ingredient_tray, plate, whisk, ladle, turner, tongs, rubber_spatula, spoon, paper_towel, pot_lid, pan_lid, pancake,
           heatproof_dish, mug, ramekin, colander, drain_bowl, baking_tray, microwave, oven]
 
 

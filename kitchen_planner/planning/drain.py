@@ -2,7 +2,9 @@
 
 Spec section 3 gives ``drain`` no motion; the paper's primitives make one where the kitchen has what it needs
 (vocab/planning/draining.tsv): the food cooks in a container of a model the table lists (the pot, carried by its
-handle), and the kitchen has a colander of the row's model standing in its stand, the bowl that catches the liquid
+handle, standing on a heater: the row's ``where`` is ``heater``; the side-handled heatproof dish out of the microwave,
+anywhere, when the task names the colander: ``any``, 「耐熱ボウルに入れて…電子レンジで2分加熱する。ザルにあげて」; 「重しを
+して…水気を切る」 in it is pressed out, a person's), and the kitchen has a colander of the row's model standing in its stand, the bowl that catches the liquid
 (``drain_bowl``, role ``discard``: no task puts food in it; both placed in the composed kitchen).  The robot switches
 the heater under the pot off when it is on (a pot is not lifted off a burner left on), grabs the pot by its handle,
 carries it upright over the colander, tilts it there (its spout over the colander's rim), rights it and puts it back.
@@ -84,10 +86,14 @@ def resolve_drain(resolver) -> ResolvedTask:
                 return persons(f"has nothing to drain: {reason}")
             pot = db.object(name)
     row = draining_row(db.model_of(pot.name))
-    if row is None or db.heater_for(pot.name) is None:
+    if row is None or (row["where"] == "heater" and db.heater_for(pot.name) is None):
         return persons(f"of food in {pot.name} ({db.model_of(pot.name) or 'no model'}): the robot drains only "
-                       f"{', '.join(r['container'] for r in _rows())} standing on a heater "
-                       "(vocab/planning/draining.tsv)")
+                       + ", ".join(r["container"] + (" standing on a heater" if r["where"] == "heater" else "")
+                                   for r in _rows()) + " (vocab/planning/draining.tsv)")
+    if row["where"] == "any" and (colander is None or db.model_of(colander.name) != row["colander"]):
+        # 「重しをして…水気を切る」 in the dish: pressed out, not poured; a dish is poured only into the colander named
+        return persons(f"of food in {pot.name} ({db.model_of(pot.name)}): the robot pours it out only into the "
+                       f"colander the task names (ザルにあげる: vocab/planning/draining.tsv)")
     if colander is None or db.model_of(colander.name) != row["colander"]:
         colander = next((o for o in db.objects if db.model_of(o.name) == row["colander"]), None)
     stand = _stand_under(db, colander, row["stand"]) if colander is not None else None
@@ -106,12 +112,12 @@ def resolve_drain(resolver) -> ResolvedTask:
     lid = db.lid_covering(pot.name)
     if lid is not None:
         resolver.filled.append(f"first takes {lid} off {pot.name}")
-    heat = resolver.heat(heater.name)
-    if heat is None and heater.heat in HEAT_ON:
+    heat = resolver.heat(heater.name) if heater is not None else None
+    if heat is None and heater is not None and heater.heat in HEAT_ON:
         heat = "off"
         resolver.filled.append(f"{heater.name} off (the pot is lifted off it)")
     return DrainTask(resolver.step, resolver.index, resolver.task.operation, sources=(pot.name,), foods=solids,
-                     target=colander.name, heater=heater.name, heat=heat, modifiers=resolver.modifiers(),
+                     target=colander.name, heater=heater.name if heater is not None else None, heat=heat, modifiers=resolver.modifiers(),
                      filled=tuple(resolver.filled), lid_off=((lid, pot.name),) if lid is not None else (),
                      drained=drained, discard=stand.name)
 

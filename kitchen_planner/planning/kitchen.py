@@ -35,7 +35,7 @@ BURNER_SURFACE_M = 0.035
 PLACEMENT_RADIUS = {"hot_plate": (0.27, 0.33), "mixing_bowl": (0.21, 0.34), "plate": (0.21, 0.34),
                     "small_bowl": (0.19, 0.42), "discard_bowl": (0.21, 0.36), "whisk": (0.24, 0.32), "ladle": (0.24, 0.32),
                     "turner": (0.24, 0.32), "tongs": (0.24, 0.32), "rubber_spatula": (0.24, 0.32),
-                    "spoon": (0.24, 0.32), "pot_lid": (0.30, 0.38), "pan_lid": (0.30, 0.38),
+                    "spoon": (0.24, 0.32), "paper_towel": (0.24, 0.32), "pot_lid": (0.30, 0.38), "pan_lid": (0.30, 0.38),
                     "prep_cup": (0.21, 0.42), "ingredient_tray": (0.22, 0.40),
                     "heatproof_dish": (0.35, 0.39), "mug": (0.32, 0.40), "ramekin": (0.32, 0.40),
                     "colander": (0.21, 0.34), "drain_bowl": (0.23, 0.34), "baking_tray": (0.365, 0.375),
@@ -131,6 +131,7 @@ VIRTUAL_PIECES = (
     _Piece("tongs", "tongs"),
     _Piece("rubber_spatula", "rubber_spatula"),
     _Piece("spoon", "spoon"),
+    _Piece("paper_towel", "paper_towel"),  # a pan wiped with folded kitchen paper (planning/wiping.py)
     _Piece("pot_lid", "pot_lid"),
     _Piece("pan_lid", "pan_lid"),
     _Piece("discard_bowl", "discard_bowl"),  # skimmed scum is emptied into it (planning/skimming.py)

@@ -85,6 +85,7 @@ MODEL_ROLES = {
     "tongs": "tool",
     "rubber_spatula": "tool",
     "spoon": "tool",
+    "paper_towel": "tool",  # folded kitchen paper the robot wipes a pan with (planning/wiping.py)
     "pot_lid": "lid",
     "pan_lid": "lid",
     # where skimmed scum goes (planning/skimming.py): no vocabulary word, so no task puts food in it
@@ -122,6 +123,7 @@ FOOTPRINTS = {
     "tongs": ((-0.09, 0.0, 0.03), (-0.03, 0.0, 0.03), (0.03, 0.0, 0.03), (0.09, 0.0, 0.03)),
     "rubber_spatula": ((-0.09, 0.0, 0.03), (-0.03, 0.0, 0.03), (0.04, 0.0, 0.035), (0.08, 0.0, 0.035)),
     "spoon": ((-0.09, 0.0, 0.03), (-0.03, 0.0, 0.03), (0.03, 0.0, 0.03), (0.07, 0.0, 0.03)),
+    "paper_towel": ((0.0, 0.0, 0.040),),
     "pot_lid": ((0.0, 0.0, 0.092),),
     "pan_lid": ((0.0, 0.0, 0.112),),
     "heatproof_dish": ((0.0, 0.0, 0.079), (-0.095, 0.0, 0.025)),
@@ -167,6 +169,7 @@ GRASP_ZONES = {
     "tongs": (-0.066, 0.0, 0.045),
     "rubber_spatula": (-0.066, 0.0, 0.045),
     "spoon": (-0.066, 0.0, 0.045),
+    "paper_towel": (0.0, 0.0, 0.045),
     "pot_lid": (0.0, 0.0, 0.045),
     "pan_lid": (0.0, 0.0, 0.045),
     # a side grasp: the room is behind the handle, where the fingers come from (along the model's -x)

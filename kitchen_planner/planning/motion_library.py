@@ -590,9 +590,10 @@ def _press_keys(tool: str, container: str, frame: str, radius: float, height: fl
 
 
 def _stroke_keys(container: str, frame: str, radius: float, height: float, count: int, orientation: str,
-                 tilt: float) -> list[KeyPose]:
+                 tilt: float, tolerance_m: float = 0.006) -> list[KeyPose]:
     """The tip drawn at ``height`` above ``container``'s ``frame`` from the centre out to a point of the mixing
-    circle of ``radius`` (m), raised PRESS_RISE_M, carried back over the centre and lowered, ``count`` times round."""
+    circle of ``radius`` (m), raised PRESS_RISE_M, carried back over the centre and lowered, ``count`` times round
+    (each key pose within ``tolerance_m``)."""
     keys: list[KeyPose] = []
     for k in range(count):
         angle = -2.0 * math.pi * k / count
@@ -601,7 +602,7 @@ def _stroke_keys(container: str, frame: str, radius: float, height: float, count
                                    ((0.0, 0.0, PRESS_RISE_M), "back"), ((0.0, 0.0, 0.0), "down")):
             keys.append(KeyPose(f"stroke {container} {k + 1} {what}", container, frame, offset_m=(px, py, height + dz),
                                 moving="tip", orientation=orientation, angle_rad=tilt, fine=True,
-                                position_tolerance_m=0.006))
+                                position_tolerance_m=tolerance_m))
     return keys
 
 
@@ -839,9 +840,13 @@ def task_motion(resolved: ResolvedTask, frames: FrameQuery | None = None) -> Tas
     from kitchen_planner.planning.appliances import LoadedTask, loading_motion
     from kitchen_planner.planning.within import STROKE_COUNT, WithinTask
     from kitchen_planner.planning.folding import FoldTask
+    from kitchen_planner.planning.lifting import is_lifted
+    from kitchen_planner.planning.wiping import WipeTask, wipe_motion
 
     if isinstance(resolved, LoadedTask):  # into an appliance, run it, out (planning/appliances.py)
         return TaskMotion(resolved.step, resolved.index, resolved.operation, tuple(loading_motion(resolved, frames)))
+    if isinstance(resolved, WipeTask):  # the paper drawn over the container's floor (planning/wiping.py)
+        return TaskMotion(resolved.step, resolved.index, resolved.operation, tuple(wipe_motion(resolved, frames)))
     if isinstance(resolved, FoldTask):  # rolled over where it cooks (planning/folding.py): the flip motion
         return TaskMotion(resolved.step, resolved.index, resolved.operation, tuple(_flip_motion(resolved, frames)))
     if isinstance(resolved, WithinTask):  # the food worked where it is (planning/within.py): strokes of the tool
@@ -858,7 +863,9 @@ def task_motion(resolved: ResolvedTask, frames: FrameQuery | None = None) -> Tas
     elif op in MOVING_OPERATIONS or op in SEASONING_OPERATIONS:
         if resolved.heat is not None and resolved.heater is not None:
             primitives.append(Primitive("change", change=f"{resolved.heater}={resolved.heat}"))
-        if resolved.tool is not None and frames is not None and frames.has_frame(resolved.tool, "tip"):
+        if is_lifted(resolved):  # off a flat plate with the turner's blade (planning/lifting.py)
+            primitives.extend(_transfer_motion(resolved, frames))
+        elif resolved.tool is not None and frames is not None and frames.has_frame(resolved.tool, "tip"):
             primitives.extend(_ladle_motion(resolved, frames))
         else:
             primitives.extend(_add_motion(resolved, frames))

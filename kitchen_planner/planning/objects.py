@@ -148,7 +148,7 @@ PLANNING_TABLES = {
                               "source"),
     "skimming.tsv": ("container", "tool", "discard", "example", "source"),
     "sheets.tsv": ("word", "lines", "example", "source"),
-    "draining.tsv": ("container", "colander", "stand", "example", "source"),
+    "draining.tsv": ("container", "where", "colander", "stand", "example", "source"),
     "emptying.tsv": ("model", "way", "example", "source"),
     "tool_work.tsv": ("operation", "work", "count", "example", "source"),
     "folds.tsv": ("verb", "example", "source"),
@@ -1592,7 +1592,9 @@ class _Resolver:
 
     # -- operations
     def resolve(self) -> ResolvedTask:
-        resolved = self.resolve_operation()
+        from kitchen_planner.planning.lifting import lifting
+
+        resolved = lifting(self.db, self.resolve_operation())  # off a flat plate: lifted with the turner
         if not resolved.executable:
             return resolved
         reason = unmet(self.db, resolved)
@@ -1630,9 +1632,11 @@ class _Resolver:
                         and (resolved.heat if resolved.heat is not None else heater.heat) in HEAT_ON)
         self.filled.extend(f"puts {lid} back on {container} (it cooks on covered)" for lid, container in back_on)
         lid_off, lid_on = lid_moves(resolved)
-        values = {f.name: getattr(resolved, f.name) for f in fields(ResolvedTask)}
-        values["filled"] = tuple(self.filled)
-        return LiddedTask(**values, lid_off=pairs + lid_off, lid_on=lid_on + back_on, parts=parts_of(resolved))
+        kind = type(resolved) if isinstance(resolved, LiddedTask) else LiddedTask  # a lifted task stays one
+        values = {f.name: getattr(resolved, f.name) for f in fields(resolved)}
+        values.update(filled=tuple(self.filled), lid_off=pairs + lid_off, lid_on=lid_on + back_on,
+                      parts=parts_of(resolved))
+        return kind(**values)
 
     def resolve_cover(self) -> ResolvedTask:
         """蓋をする: the container's lid goes on; 蓋を取る: it comes off; film, cloth or a weight (no model): as an
@@ -1853,6 +1857,10 @@ class _Resolver:
             from kitchen_planner.planning.drain import resolve_drain
 
             return resolve_drain(self)
+        if op == "wipe":  # planning/wiping.py: folded kitchen paper drawn over the pan's floor
+            from kitchen_planner.planning.wiping import resolve_wipe
+
+            return resolve_wipe(self)
         from kitchen_planner.planning import folding
 
         if op == "wrap" and folding.is_fold(self):  # 卵を巻く in the pan: done with the flip motion

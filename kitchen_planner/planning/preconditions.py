@@ -35,6 +35,7 @@ TOOL_USES = {
     "tongs": frozenset({"mix", "stir_fry", "transfer", "serve", "flip"}),
     "rubber_spatula": frozenset({"mix", "dissolve", "stir_fry", "transfer", "serve", "knead", "crush"}),
     "spoon": frozenset({"mix", "dissolve", "add", "pour", "sprinkle", "serve", "knead", "crush"}),
+    "paper_towel": frozenset({"wipe"}),  # folded kitchen paper: its pad wipes a pan's floor (planning/wiping.py)
 }
 #: Object roles that accept food put into them (an ingredient container is a source only: it holds one
 #: prepared ingredient or group, as the mise-en-place left it).
@@ -59,6 +60,14 @@ def unmet(database: "ObjectDatabase", task: ResolvedTask) -> str | None:
         from kitchen_planner.planning.within import within_unmet
 
         return within_unmet(database, task)
+    if getattr(task, "wiped", False):  # the paper drawn over a container's floor (planning/wiping.py)
+        from kitchen_planner.planning.wiping import wipe_unmet
+
+        return wipe_unmet(database, task)
+    if getattr(task, "lifted", False):  # lifted off a flat container with the turner (planning/lifting.py)
+        from kitchen_planner.planning.lifting import lifting_unmet
+
+        return lifting_unmet(database, task)
     check = _CHECKS.get(task.operation)
     return check(database, task) if check is not None else None
 
