@@ -266,6 +266,27 @@ def _kept_sentences(analysis: RecipeAnalysis):
                 index += len(sentence.tasks)
 
 
+def _covered_later(analysis: RecipeAnalysis) -> tuple[tuple[int, int], ...]:
+    """(step, task index) of the tasks a later 蓋をする covers after: one later in their step, or the next step's
+    first task when only heater changes and waits naming no food come between (「残りの溶き卵を回し入れ、火を止める。」
+    「蓋をして30秒ほど蒸らす」: the lid goes on there, not back on after the pour)."""
+    def covers(task) -> bool:
+        return task.operation in COVER_OPERATIONS and cover_sense(_verb(task)) == "on"
+
+    steps = list(analysis.steps)
+    found = []
+    for k, step in enumerate(steps):
+        following = steps[k + 1].tasks[:1] if k + 1 < len(steps) else ()
+        for index in range(len(step.tasks)):
+            rest = step.tasks[index + 1:]
+            if any(covers(t) for t in rest) or (
+                    following and covers(following[0])
+                    and all(t.operation in HEATER_OPERATIONS | WAIT_OPERATIONS and not t.of_type(CodeType.A, CodeType.F)
+                            for t in rest)):
+                found.append((step.n, index))
+    return tuple(found)
+
+
 def _collective_tasks(analysis: RecipeAnalysis) -> tuple[tuple[int, int], ...]:
     """(step, task index) of the tasks in a sentence that names the ingredients together (規定量, 材料をすべて:
     vocab/planning/collective_words.tsv)."""
@@ -742,9 +763,7 @@ class ObjectDatabase:
                        named_before=_named_before_transfers(analysis),
                        upcoming=_upcoming_heater_operations(analysis), container_refs=_container_refs(analysis),
                        stirred_first=_stirred_then_put_in(analysis),
-                       covered_later=tuple((n, index) for n, index, _ in _indexed_tasks(analysis)
-                                           if any(t.operation in COVER_OPERATIONS and cover_sense(_verb(t)) == "on" for t in
-                                                  next(s for s in analysis.steps if s.n == n).tasks[index + 1:])))
+                       covered_later=_covered_later(analysis))
         in_parts = tuple(dict.fromkeys(database.ingredient_named(word) for (_, _, _, word), portion
                                        in database.code_portions if portion == "rest"))
         in_parts += tuple(name for name in _seasonings_put_in_twice(analysis, database.ingredient_of)
