@@ -72,7 +72,9 @@ def test_the_preconditions_refuse_a_covered_pan_and_a_tool_not_made_for_wiping()
     assert "is not made for wiping" in unmet(before, replace(wipe, tool="turner"))
     assert "needs kitchen paper" in unmet(before, replace(wipe, tool=None))
     with_pork = before._replace_object("frying_pan", contents=("油", "豚肉"))
-    assert "would push the food about" in unmet(with_pork, wipe)
+    assert "wipes up only oil and fat" in unmet(with_pork, wipe)
+    with_water = before._replace_object("frying_pan", contents=("油", "水"))
+    assert "wipes up only oil and fat" in unmet(with_water, wipe)  # water is poured out, not wiped
 
 
 def test_the_paper_model_is_grasped_on_a_ridge_narrower_than_the_open_fingers_above_its_pad():

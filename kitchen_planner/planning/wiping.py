@@ -8,7 +8,8 @@ turner), lifts it out and lays it back where it lay (where a person takes the us
 in the container: a thin film is what the wipe leaves.
 
 Preconditions (:func:`wipe_unmet`): cookware or a cooking surface (not an ingredient's container, not the plate),
-uncovered, holding no food pieces (only A codes: oil, fat, water; strokes through food would push it about), a tool
+uncovered, holding no food pieces and no water (only A codes that are not drained liquids: oil, fat; strokes through
+food would push it about, and a bowl of water is poured out), a tool
 made for wiping.  A wipe naming a food (「えびの水気を拭き取る」: patting food dry) or of a container holding food
 pieces stays a person's (objects._Resolver.resolve_prerequisite), with the reason.  Drake-free.
 """
@@ -92,8 +93,11 @@ def resolve_wipe(resolver) -> ResolvedTask:
 
 
 def food_pieces(database: "ObjectDatabase", container: str) -> tuple[str, ...]:
-    """The foods in ``container`` that are not A-coded (pieces, not oil, fat or water)."""
-    return tuple(f for f in database.object(container).contents if not database.is_a_coded(f))
+    """The foods in ``container`` paper does not wipe up: those not A-coded (pieces) and the liquids draining pours
+    away (湯, 水: vocab/planning/drained_liquids.tsv; a bowl of water is poured out, not wiped), leaving oil and fat."""
+    from kitchen_planner.planning.objects import drained_liquid
+
+    return tuple(f for f in database.object(container).contents if not database.is_a_coded(f) or drained_liquid(f))
 
 
 def wipe_unmet(database: "ObjectDatabase", task: ResolvedTask) -> str | None:
@@ -107,7 +111,7 @@ def wipe_unmet(database: "ObjectDatabase", task: ResolvedTask) -> str | None:
         return f"{container} is covered"
     pieces = food_pieces(database, container)
     if pieces:
-        return f"{container} holds {', '.join(pieces)}: the paper's strokes would push the food about"
+        return f"{container} holds {', '.join(pieces)}: the paper wipes up only oil and fat"
     if task.tool is None:
         return "wipe needs kitchen paper and the kitchen has none"
     if not tool_can(database, task.tool, "wipe"):
