@@ -148,7 +148,7 @@ PLANNING_TABLES = {
                               "source"),
     "skimming.tsv": ("container", "tool", "discard", "example", "source"),
     "sheets.tsv": ("word", "lines", "example", "source"),
-    "draining.tsv": ("container", "colander", "stand", "example", "source"),
+    "draining.tsv": ("container", "where", "colander", "stand", "example", "source"),
     "emptying.tsv": ("model", "way", "example", "source"),
     "tool_work.tsv": ("operation", "work", "count", "example", "source"),
     "folds.tsv": ("verb", "example", "source"),
@@ -264,6 +264,27 @@ def _kept_sentences(analysis: RecipeAnalysis):
             if sentence.excluded is None:
                 yield step.n, index, sentence
                 index += len(sentence.tasks)
+
+
+def _covered_later(analysis: RecipeAnalysis) -> tuple[tuple[int, int], ...]:
+    """(step, task index) of the tasks a later 蓋をする covers after: one later in their step, or the next step's
+    first task when only heater changes and waits naming no food come between (「残りの溶き卵を回し入れ、火を止める。」
+    「蓋をして30秒ほど蒸らす」: the lid goes on there, not back on after the pour)."""
+    def covers(task) -> bool:
+        return task.operation in COVER_OPERATIONS and cover_sense(_verb(task)) == "on"
+
+    steps = list(analysis.steps)
+    found = []
+    for k, step in enumerate(steps):
+        following = steps[k + 1].tasks[:1] if k + 1 < len(steps) else ()
+        for index in range(len(step.tasks)):
+            rest = step.tasks[index + 1:]
+            if any(covers(t) for t in rest) or (
+                    following and covers(following[0])
+                    and all(t.operation in HEATER_OPERATIONS | WAIT_OPERATIONS and not t.of_type(CodeType.A, CodeType.F)
+                            for t in rest)):
+                found.append((step.n, index))
+    return tuple(found)
 
 
 def _collective_tasks(analysis: RecipeAnalysis) -> tuple[tuple[int, int], ...]:
@@ -742,9 +763,7 @@ class ObjectDatabase:
                        named_before=_named_before_transfers(analysis),
                        upcoming=_upcoming_heater_operations(analysis), container_refs=_container_refs(analysis),
                        stirred_first=_stirred_then_put_in(analysis),
-                       covered_later=tuple((n, index) for n, index, _ in _indexed_tasks(analysis)
-                                           if any(t.operation in COVER_OPERATIONS and cover_sense(_verb(t)) == "on" for t in
-                                                  next(s for s in analysis.steps if s.n == n).tasks[index + 1:])))
+                       covered_later=_covered_later(analysis))
         in_parts = tuple(dict.fromkeys(database.ingredient_named(word) for (_, _, _, word), portion
                                        in database.code_portions if portion == "rest"))
         in_parts += tuple(name for name in _seasonings_put_in_twice(analysis, database.ingredient_of)
@@ -1592,7 +1611,9 @@ class _Resolver:
 
     # -- operations
     def resolve(self) -> ResolvedTask:
-        resolved = self.resolve_operation()
+        from kitchen_planner.planning.lifting import lifting
+
+        resolved = lifting(self.db, self.resolve_operation())  # off a flat plate: lifted with the turner
         if not resolved.executable:
             return resolved
         reason = unmet(self.db, resolved)
@@ -1630,9 +1651,11 @@ class _Resolver:
                         and (resolved.heat if resolved.heat is not None else heater.heat) in HEAT_ON)
         self.filled.extend(f"puts {lid} back on {container} (it cooks on covered)" for lid, container in back_on)
         lid_off, lid_on = lid_moves(resolved)
-        values = {f.name: getattr(resolved, f.name) for f in fields(ResolvedTask)}
-        values["filled"] = tuple(self.filled)
-        return LiddedTask(**values, lid_off=pairs + lid_off, lid_on=lid_on + back_on, parts=parts_of(resolved))
+        kind = type(resolved) if isinstance(resolved, LiddedTask) else LiddedTask  # a lifted task stays one
+        values = {f.name: getattr(resolved, f.name) for f in fields(resolved)}
+        values.update(filled=tuple(self.filled), lid_off=pairs + lid_off, lid_on=lid_on + back_on,
+                      parts=parts_of(resolved))
+        return kind(**values)
 
     def resolve_cover(self) -> ResolvedTask:
         """蓋をする: the container's lid goes on; 蓋を取る: it comes off; film, cloth or a weight (no model): as an
@@ -1853,6 +1876,10 @@ class _Resolver:
             from kitchen_planner.planning.drain import resolve_drain
 
             return resolve_drain(self)
+        if op == "wipe":  # planning/wiping.py: folded kitchen paper drawn over the pan's floor
+            from kitchen_planner.planning.wiping import resolve_wipe
+
+            return resolve_wipe(self)
         from kitchen_planner.planning import folding
 
         if op == "wrap" and folding.is_fold(self):  # 卵を巻く in the pan: done with the flip motion
