@@ -87,18 +87,17 @@ def procedure_statuses(path: Path):
 
 def plan_statuses(path: Path, seed: int):
     """Statuses after motion planning and verification in the composed kitchen (checked by IK and collision),
-    and the verdict: ``"verified"`` or the coded error that stopped planning or verification."""
+    and the verdict: ``"verified"`` or the coded error that stopped planning or verification (a task the verifier
+    refuses is skipped with the refusal and the rest planned again: planner.plan_verified)."""
     from kitchen_planner.analysis.pipeline import analyze_file
     from kitchen_planner.errors import KitchenPlannerError
     from kitchen_planner.planning.kitchen import compose_kitchen
-    from kitchen_planner.planning.planner import PlannerOptions, plan_recipe_with_stats
-    from kitchen_planner.planning.verify import verify_plan
+    from kitchen_planner.planning.planner import PlannerOptions, plan_verified
 
     analysis = analyze_file(path)
     try:
         layout = compose_kitchen(analysis, seed=seed).layout
-        plan, stats = plan_recipe_with_stats(analysis, layout, PlannerOptions(skip_unplannable=True))
-        verify_plan(plan, layout)
+        _, stats, _ = plan_verified(analysis, layout, PlannerOptions(skip_unplannable=True))
     except KitchenPlannerError as error:
         return (), str(error)[:200]
     return stats.statuses, "verified"

@@ -275,9 +275,10 @@ def test_plan_command_refuses_a_broken_plan_and_writes_nothing(tmp_path, monkeyp
     segments = list(plan.segments)
     segments[index] = dataclasses.replace(segments[index], positions=positions)
     broken = dataclasses.replace(plan, segments=tuple(segments))
-    monkeypatch.setattr(planner_module, "plan_recipe_with_stats", lambda *args, **kwargs: (broken, stats))
+    monkeypatch.setattr(planner_module._RecipeRun, "plan_from", lambda self, position: None)
+    monkeypatch.setattr(planner_module._RecipeRun, "finish", lambda self: (broken, stats))
     job = tmp_path / "job.txt"
-    result = CliRunner().invoke(plan_command, [str(_recipe_file(tmp_path)), "-o", str(job),
+    result = CliRunner().invoke(plan_command, [str(_recipe_file(tmp_path)), "-o", str(job), "--strict",
                                                "--layout", str(Path(layout.path))])
     assert result.exit_code == 1
     # the independent verifier's codes (E73x: here the jump's velocity or the joint limit), not the old E701
@@ -295,7 +296,7 @@ def test_plan_command_checks_every_output_before_planning_and_keeps_the_old_file
     def must_not_plan(*args, **kwargs):
         raise AssertionError("planning started although an output path is bad")
 
-    monkeypatch.setattr(planner_module, "plan_recipe_with_stats", must_not_plan)
+    monkeypatch.setattr(planner_module, "plan_verified", must_not_plan)
     recipe = tmp_path / "small.txt"
     recipe.write_text("材料\n水 100ml\n作り方\n1. ボウルに水を入れる。\n", encoding="utf-8")
     old_job = tmp_path / "old.job"

@@ -157,8 +157,9 @@ def layout_command(recipe: str, output_path: str, kitchen_seed: int) -> None:
               help="Joint stream sampled every 8 ms (b-CAP slave mode).")
 @click.option("--report", "report_path", type=click.Path(dir_okay=False), default=None,
               help="Executability report of the planned result (JSON, as procedure --format json).")
-@click.option("--allow-partial", is_flag=True, default=False,
-              help="Skip a task that cannot be planned (its reason reported) and plan the rest.")
+@click.option("--allow-partial/--strict", default=True, show_default=True,
+              help="--allow-partial: a task that cannot be planned, or that the verifier refuses, is skipped (its "
+                   "coded reason reported) and the rest planned; --strict: the first such task stops the plan.")
 @click.option("--seed", type=SEED_RANGE, default=0, show_default=True, help="Seed of the planner's retries.")
 @click.option("--kitchen-seed", type=SEED_RANGE, default=0, show_default=True, help=SEED_HELP)
 @click.option("--margin-mm", type=click.FloatRange(min=0.0, max=50.0), default=KITCHEN_MARGIN_M * 1000.0,
@@ -184,10 +185,11 @@ def _plan(clock, recipe, job_path, layout_path, json_path, html_path, pcs_path, 
 
     from kitchen_planner.errors import PlanningError
     from kitchen_planner.planning.objects import ObjectDatabase
-    from kitchen_planner.planning.planner import plan_recipe_with_stats
+    from kitchen_planner.planning.planner import plan_verified
     from kitchen_planner.planning.procedure import PLANNED, build_procedure, executability_report
-    from kitchen_planner.planning.verify import held_object_tracks, verify_plan
+    from kitchen_planner.planning.verify import held_object_tracks
     from kitchen_planner.files import OutputSet
+    from kitchen_planner.verification import VerifierSettings
 
     # every output path is checked before any work (E714/E715); all are written together or none
     outputs = OutputSet([p for p in (job_path, json_path, pcs_path, stream_path, html_path, report_path) if p])
@@ -197,22 +199,18 @@ def _plan(clock, recipe, job_path, layout_path, json_path, html_path, pcs_path, 
         before = build_procedure(analysis, ObjectDatabase.from_layout(layout, analysis))
     if not any(s.status == PLANNED for s in before.statuses):
         raise PlanningError(_nothing_executable(before.statuses), path=recipe, code="E606")
-    with clock.stage("planning"), tqdm(total=1, unit="primitive", file=sys.stderr, leave=False,
-                                       desc="planning") as bar:
+    with clock.stage("planning and verification"), tqdm(total=1, unit="primitive", file=sys.stderr, leave=False,
+                                                        desc="planning") as bar:
         def progress(done: int, total: int, label: str) -> None:
             bar.total = total
             bar.n = done
             bar.set_postfix_str(label[:40])
             bar.refresh()
 
-        plan, stats = plan_recipe_with_stats(analysis, layout, _planner_options(seed, allow_partial, margin_mm),
-                                             progress=progress)
+        plan, stats, report = plan_verified(analysis, layout, _planner_options(seed, allow_partial, margin_mm),
+                                            settings=VerifierSettings(margin_m=margin_mm / 1000.0), progress=progress)
     if not any(s.status == PLANNED for s in stats.statuses):
         raise PlanningError(_nothing_executable(stats.statuses), path=recipe, code="E606")
-    from kitchen_planner.verification import VerifierSettings
-
-    with clock.stage("verification"):
-        report = verify_plan(plan, layout, settings=VerifierSettings(margin_m=margin_mm / 1000.0))
     from kitchen_planner import export
 
     with outputs:

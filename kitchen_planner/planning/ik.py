@@ -65,8 +65,16 @@ class IkOptions:
     collision_major_iterations: int = 100
 
 
-#: Code of a move (a key pose's IK, a path) that found nothing within its wall-clock budget.
+#: Code of a move (a key pose's IK, a path) that found nothing within its budget.
 BUDGET_CODE = "E607"
+
+
+def budget_clock() -> float:
+    """The clock (s) every planning budget and deadline runs on: the CPU time of the planning thread.  Wall time
+    stretches with the machine's load (eight sessions on two cores made a 90 s move budget about 20 s of work, and
+    whether a hard carry was planned depended on what else ran: E607 moving with load); this thread's CPU time
+    counts the planner's own work only (the collision checks and solves run in it: Parallelism(1))."""
+    return time.thread_time()
 
 
 class _OutOfTime(Exception):
@@ -74,21 +82,21 @@ class _OutOfTime(Exception):
 
 
 def stop_at(prog, deadline: float | None) -> None:
-    """Make SNOPT stop ``prog``'s solve once ``time.perf_counter()`` passes ``deadline`` (None: never): a callback
+    """Make SNOPT stop ``prog``'s solve once :func:`budget_clock` passes ``deadline`` (None: never): a callback
     evaluated with its costs raises, Drake stops SNOPT and ``Solve`` raises RuntimeError (:func:`past`)."""
     if deadline is None:
         return
 
     def callback(_values) -> None:
-        if time.perf_counter() > deadline:
+        if budget_clock() > deadline:
             raise _OutOfTime("the move's time budget is spent")
 
     prog.AddVisualizationCallback(callback, prog.decision_variables()[:1])
 
 
 def past(deadline: float | None) -> bool:
-    """Whether ``deadline`` (a ``time.perf_counter()`` value, None: none) has passed."""
-    return deadline is not None and time.perf_counter() > deadline
+    """Whether ``deadline`` (a :func:`budget_clock` value, None: none) has passed."""
+    return deadline is not None and budget_clock() > deadline
 
 
 def _add_constraints(ik: InverseKinematics, scene, target: IkTarget) -> None:
@@ -176,7 +184,7 @@ def solve_ik(scene, target: IkTarget, q_previous: np.ndarray, rng: np.random.Gen
     branch of the arm), then, unless already clear, with collision from there.  Solutions stay within ``scene.q_lower``
     .. ``scene.q_upper`` (the controller's ranges).  Seeds whose solution without collision is one already tried
     (within :data:`SAME_SOLUTION_RAD`) are not solved with collision again.  ``deadline`` (a
-    ``time.perf_counter()`` value) bounds the wall time: past it, PlanningError E607 (:func:`check_deadline`).
+    budget_clock() value) bounds the planning thread's CPU time: past it, PlanningError E607 (:func:`check_deadline`).
     """
     q_previous = np.asarray(q_previous, float)
     hint_seeds = [np.asarray(h, float) for h in hints]

@@ -16,8 +16,12 @@ Deterministic: every random choice comes from one generator seeded with
 ``PlannerOptions.seed`` and every budget is a count (solver iterations,
 RRT-Connect iterations, seeds, retries), never a time: the same analysis,
 layout and options give identical arrays on a quiet or a loaded machine.  One exception bounds the rare search
-that would run for many minutes: a wall-clock budget per move and per task (``PlannerOptions.move_budget_s``,
-``task_budget_s``); a move that runs out of it fails with E607 and its reason.
+that would run for many minutes: a budget per move, per task and per plan (``PlannerOptions.move_budget_s``,
+``task_budget_s``, ``plan_budget_s``) in CPU seconds of the planning thread (ik.budget_clock), which the machine's
+load does not stretch; a move that runs out of it fails with E607 and its reason.
+
+:func:`plan_verified` plans and verifies; with ``skip_unplannable`` a task the verifier refuses is skipped with the
+refusal's coded reason and the tasks after it planned again from where it began (:class:`_RecipeRun`).
 """
 
 from __future__ import annotations
@@ -41,7 +45,8 @@ from kitchen_planner.types import Plan, PlanSegment, RecipeAnalysis, SkippedTask
 from kitchen_planner.planning import motion_library as library
 from kitchen_planner.planning.clearance import TASK_CONTACT_PRIMITIVES, apply_pair_bounds
 from kitchen_planner.planning.food import FoodTracker, onto_blade
-from kitchen_planner.planning.ik import BUDGET_CODE, AngleConstraint, IkOptions, IkTarget, past, solve_ik
+from kitchen_planner.planning.ik import (BUDGET_CODE, AngleConstraint, IkOptions, IkTarget, budget_clock, past,
+                                         solve_ik)
 from kitchen_planner.planning.layout import Layout
 from kitchen_planner.planning.scene import KitchenScene, build_scene, validate_layout
 from kitchen_planner.planning.trajectory import (TrajectoryOptions, check_polyline, clearance_bound,
@@ -101,10 +106,11 @@ class PlannerOptions:
     collision_padding_m: float = 0.001  # the planner's checks keep this margin; verification uses none
     skip_unplannable: bool = False  # a task that cannot be planned is skipped (its reason given), not fatal
     blend_key_poses: bool = True  # a primitive's straight moves joined into one, at rest only at its ends, if it checks
-    #: Wall-clock budget of one move (a key pose's IK and the path to it) (s; None: none).  The count budgets
-    #: (seeds, solver and RRT-Connect iterations) decide every move of a normal plan, the same under any load; this
-    #: one bounds the rare search that would run for many minutes (a collision solve that cannot succeed from any
-    #: seed): past it the move fails with E607 and its reason, and with ``skip_unplannable`` its task is skipped.
+    #: Budget of one move (a key pose's IK and the path to it) (CPU s of the planning thread, ik.budget_clock, as
+    #: every budget below; None: none).  The count budgets (seeds, solver and RRT-Connect iterations) decide every
+    #: move of a normal plan, the same under any load; this one bounds the rare search that would run for many
+    #: minutes (a collision solve that cannot succeed from any seed): past it the move fails with E607 and its reason,
+    #: and with ``skip_unplannable`` its task is skipped.
     move_budget_s: float | None = 90.0
     #: ... and of one task, all its moves together (s; None: none): a stir of a dozen key poses, each just inside the
     #: move budget, would otherwise run for a quarter of an hour.
@@ -287,7 +293,7 @@ class RecipePlanner:
         self._base_scenes: dict[tuple, KitchenScene] = {}  # kitchen state -> its scene with nothing held
         self._placements: dict[str, _Placement] = {}
         self._released: dict[str, RigidTransform] = {}  # object -> X_WO where the gripper last let go of it
-        self.task_deadline: float | None = None  # time.perf_counter() at which the task being planned runs out
+        self.task_deadline: float | None = None  # budget_clock() at which the task being planned runs out
         self.plan_deadline: float | None = None  # ... and the whole plan
         self.q = np.asarray(self.base.q_home, float).copy()
         self.t = 0.0
@@ -579,9 +585,9 @@ class RecipePlanner:
         return method, timed
 
     def _deadline(self) -> float | None:
-        """The ``time.perf_counter()`` value at which a move started now runs out of its budget (None: no budget)."""
+        """The :func:`budget_clock` value at which a move started now runs out of its budget (None: no budget)."""
         budget = self.options.move_budget_s
-        deadline = None if budget is None else time.perf_counter() + budget
+        deadline = None if budget is None else budget_clock() + budget
         for limit in (self.task_deadline, self.plan_deadline):
             if limit is not None:
                 deadline = limit if deadline is None else min(deadline, limit)
@@ -966,71 +972,157 @@ class _TaskFailed(Exception):
 def plan_recipe_with_stats(analysis: RecipeAnalysis, layout: Layout, options: PlannerOptions = PlannerOptions(),
                            progress: Progress | None = None) -> tuple[Plan, PlanningStats]:
     """:func:`plan_recipe` plus timings and task statuses (for reports and benchmarks)."""
-    started_all = time.perf_counter()
-    database, first_pass = prepare(analysis, layout, validate=options.validate)
-    planner = RecipePlanner(layout, options)
-    if options.plan_budget_s is not None:
-        planner.plan_deadline = started_all + options.plan_budget_s
-    estimate = sum(len(library.task_motion(r, planner.frames).primitives) for r in first_pass if r.executable)
-    total = estimate + 2
-    done = 0
+    run = _RecipeRun(analysis, layout, options, progress)
+    run.plan_from(0)
+    return run.finish()
 
-    def report(label: str) -> None:
-        nonlocal done
-        done += 1
-        if progress:
-            progress(done, max(total, done), label)
 
-    planner._event(0, 0, "home", library.Primitive("home"), None)
-    report("home")
-    codes = {obj.name: obj.code for obj in database.objects}
-    resolved_all: list = []
-    food_fallbacks: list[str] = []
-    skipped: list[SkippedTask] = []
-    failed: list[SkippedTask] = []
-    for step in analysis.steps:
-        for index, task in enumerate(step.tasks):
-            resolved = database.resolve(step.n, index, task)
-            resolved_all.append(resolved)
+def plan_verified(analysis: RecipeAnalysis, layout: Layout, options: PlannerOptions = PlannerOptions(), *,
+                  settings=None, progress: Progress | None = None):
+    """(plan, stats, verification report): :func:`plan_recipe_with_stats`, then
+    :func:`~kitchen_planner.planning.verify.verify_plan` (``settings``: its VerifierSettings).
+
+    With ``options.skip_unplannable`` a refusal of the verifier does not lose the plan: the task whose primitive it
+    names is skipped with the refusal as its reason (``refused by the verifier: [E7xx] ...``), the plan planned again
+    from where that task began (the tasks before it as they were), and verified again, until the verifier accepts
+    it.  A refusal in no task (the return home) and any refusal without ``skip_unplannable`` raise the
+    ExportError."""
+    from kitchen_planner.planning.verify import verify_plan
+    from kitchen_planner.verification.path import refused_segment
+
+    run = _RecipeRun(analysis, layout, options, progress)
+    run.plan_from(0)
+    while True:
+        plan, stats = run.finish()
+        try:
+            return plan, stats, verify_plan(plan, layout, settings=settings)
+        except ExportError as error:
+            index = refused_segment(error)
+            key = None if index is None else (plan.segments[index].step, plan.segments[index].task)
+            if not options.skip_unplannable or key not in run.marks:
+                raise
+            run.refuse(key, f"refused by the verifier: {error}")
+
+
+@dataclass(frozen=True, eq=False)
+class _TaskMark:
+    """A run's state just before one executable task was planned: the task's place in the run's list, the object
+    database, the planner's checkpoint and generator state, and the lengths of the lists the run appends to."""
+
+    position: int
+    database: ObjectDatabase
+    checkpoint: tuple
+    rng_state: dict
+    lengths: tuple[int, ...]
+
+
+class _RecipeRun:
+    """A recipe planned task after task, which can go back to the start of any executable task it planned
+    (:meth:`refuse`) and plan on from there without it."""
+
+    def __init__(self, analysis: RecipeAnalysis, layout: Layout, options: PlannerOptions, progress: Progress | None):
+        self.started = time.perf_counter()
+        self.analysis, self.layout, self.options, self.progress = analysis, layout, options, progress
+        self.database, first_pass = prepare(analysis, layout, validate=options.validate)
+        self.planner = planner = RecipePlanner(layout, options)
+        if options.plan_budget_s is not None:
+            planner.plan_deadline = budget_clock() + options.plan_budget_s
+        self.total = sum(len(library.task_motion(r, planner.frames).primitives) for r in first_pass if r.executable) + 2
+        self.done = 0
+        self.codes = {obj.name: obj.code for obj in self.database.objects}
+        self.tasks = [(step.n, index, task) for step in analysis.steps for index, task in enumerate(step.tasks)]
+        self.resolved: list = []
+        self.food_fallbacks: list[str] = []
+        self.skipped: list[SkippedTask] = []
+        self.failed: list[SkippedTask] = []
+        self.marks: dict[tuple[int, int], _TaskMark] = {}  # (step, task index) -> the state before it was planned
+        planner._event(0, 0, "home", library.Primitive("home"), None)
+        self.report("home")
+
+    def report(self, label: str) -> None:
+        self.done += 1
+        if self.progress:
+            self.progress(self.done, max(self.total, self.done), label)
+
+    def _lengths(self) -> tuple[int, ...]:
+        p = self.planner
+        return (len(self.resolved), len(self.food_fallbacks), len(self.skipped), len(self.failed),
+                len(p.primitive_times), len(p.methods), len(p.transits))
+
+    def plan_from(self, position: int) -> None:
+        """Resolve and plan the tasks from ``position`` in the run's list on."""
+        planner, options = self.planner, self.options
+        for offset, (step, index, task) in enumerate(self.tasks[position:]):
+            resolved = self.database.resolve(step, index, task)
             if not resolved.executable:
+                self.resolved.append(resolved)
                 if not is_prerequisite(resolved):
-                    skipped.append(library.skipped_task(resolved))
-                database = database.apply(resolved)
+                    self.skipped.append(library.skipped_task(resolved))
+                self.database = self.database.apply(resolved)
                 continue
-            motion = library.task_motion(resolved, planner.frames)
             checkpoint = planner.checkpoint()
+            # its own checkpoint: the one above is restored (and its food tracker planned on) when the task fails
+            self.marks[(step, index)] = _TaskMark(position + offset, self.database, planner.checkpoint(),
+                                                  planner.rng.bit_generator.state, self._lengths())
+            self.resolved.append(resolved)
+            motion = library.task_motion(resolved, planner.frames)
             try:
                 try:
-                    _plan_task(planner, motion, codes, report)
+                    _plan_task(planner, motion, self.codes, self.report)
                 except _TaskFailed as failure:
                     fallback = _contents_only(resolved, motion, planner)
                     if fallback is None:
                         raise
                     planner.restore(checkpoint)
-                    _plan_task(planner, fallback, codes, report)
-                    food_fallbacks.append(f"step {resolved.step} {resolved.operation}: the blade could not go under "
-                                          f"the food body ({failure.error.message}); planned over its contents, "
-                                          "the body left as it lay")
+                    _plan_task(planner, fallback, self.codes, self.report)
+                    self.food_fallbacks.append(
+                        f"step {resolved.step} {resolved.operation}: the blade could not go under the food body "
+                        f"({failure.error.message}); planned over its contents, the body left as it lay")
             except _TaskFailed as failure:
                 if not options.skip_unplannable or _plan_out_of_time(planner, failure.error):
                     raise failure.error from None
                 planner.restore(checkpoint)
-                entry = SkippedTask(resolved.step, resolved.index, resolved.operation,
-                                    f"could not be planned: {failure.error}")
-                skipped.append(entry)
-                failed.append(entry)
+                self._skip(resolved, f"could not be planned: {failure.error}")
                 continue
-            database = database.apply(resolved)
-    started = time.perf_counter()
-    planner.home(0, 0, "return home")
-    planner.primitive_times.append(("home", time.perf_counter() - started))
-    report("home")
-    plan = Plan(recipe=analysis.recipe.name, layout=layout.path, joint_names=tuple(planner.base.joint_names),
-                segments=tuple(planner.segments), skipped=tuple(skipped), foods=planner.food.tracks())
-    stats = PlanningStats(tuple(planner.primitive_times), tuple(planner.methods), time.perf_counter() - started_all,
-                          tuple(planner.transits), task_statuses(tuple(resolved_all), tuple(failed)),
-                          tuple(food_fallbacks))
-    return plan, stats
+            self.database = self.database.apply(resolved)
+
+    def _skip(self, resolved, reason: str) -> None:
+        entry = SkippedTask(resolved.step, resolved.index, resolved.operation, reason)
+        self.skipped.append(entry)
+        self.failed.append(entry)
+
+    def refuse(self, key: tuple[int, int], reason: str) -> None:
+        """Go back to where task ``key`` (step, task index) began, skip it with ``reason`` and plan the rest again."""
+        mark = self.marks[key]
+        self.marks = {k: m for k, m in self.marks.items() if m.position < mark.position}
+        planner = self.planner
+        planner.restore(mark.checkpoint)
+        planner.rng.bit_generator.state = mark.rng_state
+        resolved_n, fallbacks_n, skipped_n, failed_n, times_n, methods_n, transits_n = mark.lengths
+        del self.resolved[resolved_n:], self.food_fallbacks[fallbacks_n:], self.skipped[skipped_n:]
+        del self.failed[failed_n:], planner.primitive_times[times_n:], planner.methods[methods_n:]
+        del planner.transits[transits_n:]
+        self.database = mark.database
+        step, index, task = self.tasks[mark.position]
+        resolved = self.database.resolve(step, index, task)
+        self.resolved.append(resolved)
+        self._skip(resolved, reason)
+        self.plan_from(mark.position + 1)
+
+    def finish(self) -> tuple[Plan, PlanningStats]:
+        """The plan so far with the return home (planned again after a :meth:`refuse`), and its statistics."""
+        planner = self.planner
+        started = time.perf_counter()
+        planner.home(0, 0, "return home")
+        planner.primitive_times.append(("home", time.perf_counter() - started))
+        self.report("home")
+        plan = Plan(recipe=self.analysis.recipe.name, layout=self.layout.path,
+                    joint_names=tuple(planner.base.joint_names), segments=tuple(planner.segments),
+                    skipped=tuple(self.skipped), foods=planner.food.tracks())
+        stats = PlanningStats(tuple(planner.primitive_times), tuple(planner.methods), time.perf_counter() - self.started,
+                              tuple(planner.transits), task_statuses(tuple(self.resolved), tuple(self.failed)),
+                              tuple(self.food_fallbacks))
+        return plan, stats
 
 
 def _plan_out_of_time(planner: RecipePlanner, error: PlanningError) -> bool:
@@ -1053,7 +1145,7 @@ def _plan_task(planner: RecipePlanner, motion: library.TaskMotion, codes: dict, 
     task ends by ``options.task_budget_s`` after it starts."""
     context = f"step {motion.step} task {motion.task + 1} ({motion.operation})"
     budget = planner.options.task_budget_s
-    planner.task_deadline = None if budget is None else time.perf_counter() + budget
+    planner.task_deadline = None if budget is None else budget_clock() + budget
     try:
         _plan_primitives(planner, motion, codes, report, context)
     finally:

@@ -22,8 +22,8 @@
 
 Deterministic: every budget is a count (SNOPT's major iterations, RRT-Connect's
 iterations, OMPL's seed), never a wall-clock time, so the same input gives the
-same path however loaded the machine is; a move's optional ``deadline`` (the planner's wall-clock budget) only
-ends a search that would otherwise run for minutes (E607).
+same path however loaded the machine is; a move's optional ``deadline`` (the planner's budget, on
+ik.budget_clock: CPU time) only ends a search that would otherwise run for minutes (E607).
 
 All angles rad, times s, distances m.
 """
@@ -33,7 +33,6 @@ from __future__ import annotations
 import dataclasses
 import logging
 import math
-import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -46,10 +45,10 @@ from pydrake.trajectories import BsplineTrajectory, PathParameterizedTrajectory
 
 from kitchen_planner.errors import PlanningError
 from kitchen_planner.planning.clearance import DEFAULT_CLEARANCE, Clearance, distance_constraint
-from kitchen_planner.planning.ik import past, stop_at
+from kitchen_planner.planning.ik import budget_clock, past, stop_at
 from kitchen_planner.planning.sweep import swept_checker
 
-#: Code of a path that was not found within its move's wall-clock budget (as ik.BUDGET_CODE).
+#: Code of a path that was not found within its move's budget (as ik.BUDGET_CODE).
 BUDGET_CODE = "E607"
 
 
@@ -192,8 +191,8 @@ def optimise_path(scene, q0, q1, rng: np.random.Generator, options: TrajectoryOp
     bool`` before it is accepted.  Raises PlanningError (E602) naming ``label``
     and what the last attempts violated.  ``extra_path_constraint`` is a
     (constraint, context) pair added at every collision point of an
-    optimisation (upright held containers).  ``deadline`` (a ``time.perf_counter()`` value, None: none) bounds
-    the wall time: no optimisation starts after it and RRT-Connect stops at it; past it, PlanningError E607
+    optimisation (upright held containers).  ``deadline`` (an ik.budget_clock value, None: none) bounds
+    the planning thread's CPU time: no optimisation starts after it and RRT-Connect stops at it; past it, PlanningError E607
     naming what the attempts so far violated.
     """
     q0 = np.asarray(q0, float)
@@ -440,9 +439,9 @@ def rrt_connect_path(checker, q0, q1, lower, upper, *, seed: int = 1, max_iterat
     and OMPL's generator is seeded with ``seed`` for every call: the same
     problem gives the same path in any process and under any load.  The
     simplification is at most ``shortcut_rounds`` rounds of OMPL's shortcutting
-    (``reduceVertices`` + ``collapseCloseVertices``), until nothing changes.  ``deadline`` (a
-    ``time.perf_counter()`` value) also ends the search: PlanningError E607 when it does (the only budget that
-    depends on the machine's load; it bounds a search that would otherwise run for minutes).
+    (``reduceVertices`` + ``collapseCloseVertices``), until nothing changes.  ``deadline`` (an
+    ik.budget_clock value: CPU time, not stretched by the machine's load) also ends the search: PlanningError E607
+    when it does (it bounds a search that would otherwise run for minutes).
     """
     try:
         from ompl import base as ob, geometric as og, util as ou  # imported when a retry needs it
@@ -477,7 +476,7 @@ def rrt_connect_path(checker, q0, q1, lower, upper, *, seed: int = 1, max_iterat
 
     def budget_spent() -> bool:  # OMPL asks once per iteration of RRT-Connect's loop
         iterations[0] += 1
-        if deadline is not None and iterations[0] % 64 == 0 and time.perf_counter() > deadline:
+        if deadline is not None and iterations[0] % 64 == 0 and budget_clock() > deadline:
             timed_out[0] = True
         return iterations[0] > max_iterations or timed_out[0]
 

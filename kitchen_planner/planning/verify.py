@@ -6,7 +6,8 @@ objects taken from where the gripper was when it closed, clearance margin, tilt 
 tools whose contents spill, grasp widths) on the plan's stored samples joined by straight joint moves, and the
 timing checks (velocity, acceleration, jerk) on each primitive's timed samples.  The exporters verify again what
 they write (the sparse points the controller executes).  The first violation raises ExportError (E73x) naming
-step, primitive and time; E705 is a malformed plan.
+step, primitive and time, and carries the index of the plan segment it refuses (verification.path.refused_segment); E705 is
+a malformed plan.
 
 :func:`held_object_tracks` (for the viewer) follows held objects with the planner's own scene.
 """
@@ -67,15 +68,45 @@ def _where(segment: PlanSegment, t: float) -> str:
     return f"step {segment.step}, {segment.operation}, primitive {segment.primitive}, t={t:.2f} s"
 
 
+def _check_segment(segment: PlanSegment, previous: list, v) -> dict:
+    """One primitive's samples well formed (E705: N x 6, finite, times increasing, joined to ``previous`` = [the
+    previous primitive's last configuration rad, its last time s], updated here) and within the timing limits;
+    the velocity, acceleration and jerk peaks found."""
+    from kitchen_planner.verification import check_timed_samples
+    from kitchen_planner.verification.path import SegmentLabel
+    from kitchen_planner.verification.verifier import where
+
+    times = np.asarray(segment.times, float)
+    positions = np.asarray(segment.positions, float)
+    previous_end, previous_time = previous
+    if positions.ndim != 2 or positions.shape[1] != 6 or len(times) != len(positions) or len(times) == 0:
+        raise ExportError(f"{_where(segment, float(times[0]) if len(times) else 0.0)}: positions must be N x 6 "
+                          f"with one time each (got {positions.shape}, {len(times)} times)", code="E705")
+    if not (np.all(np.isfinite(times)) and np.all(np.isfinite(positions))):
+        raise ExportError(f"{_where(segment, float(times[0]))}: non-finite time or joint value", code="E705")
+    if np.any(np.diff(times) <= 0.0) or times[0] < previous_time - 1e-9:
+        bad = int(np.argmax(np.diff(times) <= 0.0)) if np.any(np.diff(times) <= 0.0) else 0
+        raise ExportError(f"{_where(segment, float(times[bad]))}: times must increase", code="E705")
+    if previous_end is not None:
+        jump = float(np.max(np.abs(positions[0] - previous_end)))
+        if jump > 1e-6:
+            raise ExportError(f"{_where(segment, float(times[0]))}: the path jumps {math.degrees(jump):.2f} deg "
+                              "from the end of the previous primitive", code="E705")
+    label = SegmentLabel(segment.step, segment.operation, segment.primitive)
+    found = check_timed_samples(times, positions, v.model.v_max, v.model.a_max, settings=v.settings,
+                                label=lambda t: where(label, t))
+    previous[:] = [positions[-1], float(times[-1])]
+    return found
+
+
 def verify_plan(plan: Plan, layout: Layout, *, settings=None, verifier=None) -> VerificationReport:
     """Check ``plan`` in ``layout`` independently of the planner; ExportError (E70x/E73x) at the first violation.
 
     ``settings``: :class:`~kitchen_planner.verification.VerifierSettings` (default: clearance.KITCHEN_MARGIN_M);
     ``verifier``: a :class:`~kitchen_planner.verification.Verifier` already built for ``layout``.
     """
-    from kitchen_planner.verification import Verifier, VerifierSettings, check_timed_samples, plan_polyline
-    from kitchen_planner.verification.verifier import where
-    from kitchen_planner.verification.path import SegmentLabel
+    from kitchen_planner.verification import Verifier, VerifierSettings, plan_polyline
+    from kitchen_planner.verification.path import note_segment
 
     v = verifier
     if v is None:
@@ -86,31 +117,14 @@ def verify_plan(plan: Plan, layout: Layout, *, settings=None, verifier=None) -> 
             v = Verifier(layout, settings or VerifierSettings())
     if tuple(plan.joint_names) != ("joint1", "joint2", "joint3", "joint4", "joint5", "joint6"):
         raise ExportError(f"plan joints {plan.joint_names} do not match the robot's joint1..joint6", code="E705")
-    previous_end = None
-    previous_time = -math.inf
     peaks = {"velocity": 0.0, "acceleration": 0.0, "jerk": 0.0}
-    for segment in plan.segments:
-        times = np.asarray(segment.times, float)
-        positions = np.asarray(segment.positions, float)
-        if positions.ndim != 2 or positions.shape[1] != 6 or len(times) != len(positions) or len(times) == 0:
-            raise ExportError(f"{_where(segment, float(times[0]) if len(times) else 0.0)}: positions must be N x 6 "
-                              f"with one time each (got {positions.shape}, {len(times)} times)", code="E705")
-        if not (np.all(np.isfinite(times)) and np.all(np.isfinite(positions))):
-            raise ExportError(f"{_where(segment, float(times[0]))}: non-finite time or joint value", code="E705")
-        if np.any(np.diff(times) <= 0.0) or times[0] < previous_time - 1e-9:
-            bad = int(np.argmax(np.diff(times) <= 0.0)) if np.any(np.diff(times) <= 0.0) else 0
-            raise ExportError(f"{_where(segment, float(times[bad]))}: times must increase", code="E705")
-        if previous_end is not None:
-            jump = float(np.max(np.abs(positions[0] - previous_end)))
-            if jump > 1e-6:
-                raise ExportError(f"{_where(segment, float(times[0]))}: the path jumps {math.degrees(jump):.2f} deg "
-                                  "from the end of the previous primitive", code="E705")
-        label = SegmentLabel(segment.step, segment.operation, segment.primitive)
-        found = check_timed_samples(times, positions, v.model.v_max, v.model.a_max, settings=v.settings,
-                                    label=lambda t, label=label: where(label, t))
+    previous: list = [None, -math.inf]  # the previous primitive's last configuration (rad) and time (s)
+    for index, segment in enumerate(plan.segments):
+        try:
+            found = _check_segment(segment, previous, v)
+        except ExportError as error:
+            raise note_segment(error, index)
         peaks = {k: max(peaks[k], found[k]) for k in peaks}
-        previous_end = positions[-1]
-        previous_time = float(times[-1])
     report = v.verify_path(plan_polyline(plan), measure_blends=True)
     from kitchen_planner.export.program import remember_verifier
 

@@ -58,6 +58,19 @@ class ExecutedPath:
     foods: tuple = ()
 
 
+def note_segment(error: Exception, segment: int) -> Exception:
+    """``error`` (a refusal) marked as refusing primitive ``segment`` of the path (:func:`refused_segment`); a mark
+    already there is kept (the innermost place that raised)."""
+    if getattr(error, "segment", None) is None:
+        error.segment = segment
+    return error
+
+
+def refused_segment(error: Exception) -> int | None:
+    """The index of the primitive (plan segment) a verifier refusal names, None when it names none."""
+    return getattr(error, "segment", None)
+
+
 def segment_labels(plan: Plan) -> tuple[SegmentLabel, ...]:
     return tuple(SegmentLabel(s.step, s.operation, s.primitive) for s in plan.segments)
 

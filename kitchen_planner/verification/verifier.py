@@ -84,7 +84,7 @@ from kitchen_planner.planning.clearance import (KITCHEN_MARGIN_M, KITCHEN_MARGIN
                                                 ANY, TaskContact, task_contact_bound)
 from kitchen_planner.verification.food import FoodBodyTrack, food_intervals, pose_deviation_m
 from kitchen_planner.verification.model import FOOD_ROLE, Contact, KitchenModel
-from kitchen_planner.verification.path import ExecutedPath, SegmentLabel
+from kitchen_planner.verification.path import ExecutedPath, SegmentLabel, note_segment
 
 #: The ``others`` token of :data:`FOOD_CONTACTS`: the food body the held tool takes on at the end of the primitive.
 TAKEN_ON = "taken on"
@@ -352,9 +352,10 @@ class Verifier:
             high = p.q > m.q_upper + s.position_tolerance_rad
             if np.any(low | high):
                 j = int(np.argmax(low | high))
-                raise ExportError(f"{where(path.segments[p.segment], p.time_s)}: joint{j + 1} at "
-                                  f"{math.degrees(p.q[j]):.2f} deg is outside [{math.degrees(m.q_lower[j]):.1f}, "
-                                  f"{math.degrees(m.q_upper[j]):.1f}] deg", code="E737")
+                raise note_segment(ExportError(
+                    f"{where(path.segments[p.segment], p.time_s)}: joint{j + 1} at {math.degrees(p.q[j]):.2f} deg is "
+                    f"outside [{math.degrees(m.q_lower[j]):.1f}, {math.degrees(m.q_upper[j]):.1f}] deg", code="E737"),
+                    p.segment)
         events_at: dict[int, list] = {}
         for e in path.events:
             events_at.setdefault(e.at_point, []).append(e)
@@ -365,19 +366,22 @@ class Verifier:
         walk = Walk(self, path.segments, self.use_foods(getattr(path, "foods", ())), spans, memo)
         walk.start(points[0].q, points[0].time_s, points[0].segment)
         for k, p in enumerate(points):
-            if k > 0:
-                walk.commit(points[k - 1].q, p.q, points[k - 1].time_s, p.time_s, p.segment)
-            for e in events_at.get(k, []):
-                release_q = next((points[x.at_point].q for x in path.events
-                                  if x.action == "open" and x.at_point >= k), None)
-                walk.event(e, p.q, release_q)
+            try:
+                if k > 0:
+                    walk.commit(points[k - 1].q, p.q, points[k - 1].time_s, p.time_s, p.segment)
+                for e in events_at.get(k, []):
+                    release_q = next((points[x.at_point].q for x in path.events
+                                      if x.action == "open" and x.at_point >= k), None)
+                    walk.event(e, p.q, release_q)
+            except ExportError as error:
+                raise note_segment(error, p.segment)
         budgets = self.blend_budgets(path, walk.point_budget)
         if not measure_blends:
             for k, p in enumerate(points):
                 if p.blend and budgets[k] < 0.0:
-                    raise ExportError(f"{where(path.segments[p.segment], p.time_s)}: the controller may not blend "
-                                      f"through point {k}: the corner it may cut leaves the checked clearance or "
-                                      "tilt budget", code="E731")
+                    raise note_segment(ExportError(
+                        f"{where(path.segments[p.segment], p.time_s)}: the controller may not blend through point {k}: "
+                        "the corner it may cut leaves the checked clearance or tilt budget", code="E731"), p.segment)
         st = walk.stats
         return PathReport(checked_configurations=st.checked, min_clearance_m=st.min_distance,
                           closest_margin_pair=st.margin_pair, closest_contact_pair=st.contact_pair,
