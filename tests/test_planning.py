@@ -378,14 +378,20 @@ def test_a_task_that_cannot_be_planned_is_skipped_with_its_reason_when_allowed(m
 
 
 def test_a_plan_past_its_whole_budget_ends_with_a_coded_error_naming_the_primitive():
-    """The whole plan's wall-clock budget (PlannerOptions.plan_budget_s) ends it with E607 at the move that runs out,
-    naming step, task and primitive, even when tasks that cannot be planned would be skipped."""
+    """The whole plan's budget (PlannerOptions.plan_budget_s) ends it with E607 at the move that runs out, naming
+    step, task and primitive; with skip_unplannable that task and every later one are skipped with that reason and
+    the plan so far is kept (here: nothing but home)."""
     from planning_cases import analysis
 
     recipe = analysis("r", ["水", "塩"], [[["add", "A:水", "U:ボウル"]], [["add", "A:塩", "U:ボウル"]]])
-    for skip in (False, True):
-        with pytest.raises(PlanningError) as error:
-            plan_recipe(recipe, load_layout(), PlannerOptions(seed=0, validate=False, skip_unplannable=skip,
-                                                              plan_budget_s=0.0))
-        message = str(error.value)
-        assert message.startswith("[E607]") and "step 1 task 1 (add)" in message and "primitive" in message
+    with pytest.raises(PlanningError) as error:
+        plan_recipe(recipe, load_layout(), PlannerOptions(seed=0, validate=False, plan_budget_s=0.0))
+    message = str(error.value)
+    assert message.startswith("[E607]") and "step 1 task 1 (add)" in message and "primitive" in message
+    plan, stats = plan_recipe_with_stats(recipe, load_layout(), PlannerOptions(seed=0, validate=False,
+                                                                               skip_unplannable=True, plan_budget_s=0.0))
+    assert [(s.step, s.status) for s in stats.statuses] == [(1, "skipped"), (2, "skipped")]
+    first, second = plan.skipped
+    assert first.reason.startswith("could not be planned: [E607]") and "step 1 task 1 (add)" in first.reason
+    assert second.reason.startswith("not planned: the plan's time budget was spent ([E607]")
+    assert {s.operation for s in plan.segments} == {"home"}

@@ -116,8 +116,9 @@ class PlannerOptions:
     #: move budget, would otherwise run for a quarter of an hour.
     task_budget_s: float | None = 240.0
     #: ... and of the whole plan (s; None: none): a recipe of many tasks, each just inside its budget, would otherwise
-    #: run for hours.  Past it the move being planned fails with E607 naming its step, task, primitive and key pose,
-    #: and the plan ends there with that error, ``skip_unplannable`` or not (the later tasks have no time left).
+    #: run for hours.  Past it the move being planned fails with E607 naming its step, task, primitive and key pose:
+    #: without ``skip_unplannable`` the plan ends with that error; with it, that task and every later executable task
+    #: are skipped with that reason and the plan so far is kept (the robot does the recipe's first part).
     plan_budget_s: float | None = 1200.0
 
 
@@ -1036,6 +1037,7 @@ class _RecipeRun:
         self.skipped: list[SkippedTask] = []
         self.failed: list[SkippedTask] = []
         self.marks: dict[tuple[int, int], _TaskMark] = {}  # (step, task index) -> the state before it was planned
+        self.spent: PlanningError | None = None  # the E607 of the move that found the whole plan's budget spent
         planner._event(0, 0, "home", library.Primitive("home"), None)
         self.report("home")
 
@@ -1060,6 +1062,10 @@ class _RecipeRun:
                     self.skipped.append(library.skipped_task(resolved))
                 self.database = self.database.apply(resolved)
                 continue
+            if self.spent is not None:  # no time left for any task: skipped, the plan so far kept
+                self.resolved.append(resolved)
+                self._skip(resolved, f"not planned: the plan's time budget was spent ({self.spent})")
+                continue
             checkpoint = planner.checkpoint()
             # its own checkpoint: the one above is restored (and its food tracker planned on) when the task fails
             self.marks[(step, index)] = _TaskMark(position + offset, self.database, planner.checkpoint(),
@@ -1079,9 +1085,11 @@ class _RecipeRun:
                         f"step {resolved.step} {resolved.operation}: the blade could not go under the food body "
                         f"({failure.error.message}); planned over its contents, the body left as it lay")
             except _TaskFailed as failure:
-                if not options.skip_unplannable or _plan_out_of_time(planner, failure.error):
+                if not options.skip_unplannable:
                     raise failure.error from None
                 planner.restore(checkpoint)
+                if _plan_out_of_time(planner, failure.error):
+                    self.spent = failure.error
                 self._skip(resolved, f"could not be planned: {failure.error}")
                 continue
             self.database = self.database.apply(resolved)
@@ -1103,6 +1111,7 @@ class _RecipeRun:
         del self.failed[failed_n:], planner.primitive_times[times_n:], planner.methods[methods_n:]
         del planner.transits[transits_n:]
         self.database = mark.database
+        self.spent = None  # planned again from here: the budget decides again (it runs on from where it stood)
         step, index, task = self.tasks[mark.position]
         resolved = self.database.resolve(step, index, task)
         self.resolved.append(resolved)
