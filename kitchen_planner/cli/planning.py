@@ -277,11 +277,16 @@ def view_command(recipe, layout_path, seed, kitchen_seed) -> None:
     """Plan RECIPE and animate it in Meshcat in the browser."""
     with _coded_errors():
         from kitchen_planner.planning import viewer
-        from kitchen_planner.planning.planner import PlannerOptions, plan_recipe
-        from kitchen_planner.planning.verify import held_object_tracks, verify_plan
+        from kitchen_planner.errors import PlanningError
+        from kitchen_planner.planning.planner import PlannerOptions, plan_verified
+        from kitchen_planner.planning.procedure import PLANNED
+        from kitchen_planner.planning.verify import held_object_tracks
 
         layout, analysis = _load(recipe, layout_path, kitchen_seed)
-        plan = plan_recipe(analysis, layout, PlannerOptions(seed=seed))
-        verify_plan(plan, layout)
+        plan, stats, _ = plan_verified(analysis, layout, PlannerOptions(seed=seed, skip_unplannable=True))
+        if not any(s.status == PLANNED for s in stats.statuses):
+            raise PlanningError(_nothing_executable(stats.statuses), path=recipe, code="E606")
+        for skipped in plan.skipped:
+            click.echo(f"not executable: step {skipped.step} {skipped.operation}: {skipped.reason}")
         url = viewer.view(layout, plan, open_browser=True, object_tracks=held_object_tracks(plan, layout))
         click.echo(f"Meshcat: {url} (Ctrl-C to stop)")
