@@ -114,9 +114,8 @@ def test_straight_move_check_keeps_the_clearance_bound_it_no_longer_measures(pla
 def test_rrt_connect_that_cannot_succeed_stops_at_its_deadline_with_a_coded_failure(planner):
     """An impossible search (a wall of invalid states between the ends) ends at the move's deadline, E607, however
     many iterations its count budget would still allow."""
-    import time
-
     from kitchen_planner.errors import PlanningError
+    from kitchen_planner.planning.ik import budget_clock
     from kitchen_planner.planning.trajectory import rrt_connect_path
 
     scene = planner.base
@@ -124,13 +123,13 @@ def test_rrt_connect_that_cannot_succeed_stops_at_its_deadline_with_a_coded_fail
     q1 = q0.copy()
     q1[0] += 0.6
     wall = q0[0] + 0.3
-    started = time.perf_counter()
+    started = budget_clock()  # the planning thread's CPU time: what the deadline counts, under any load
     with pytest.raises(PlanningError) as failure:
         rrt_connect_path(scene.collision_checker(), q0, q1, scene.q_lower, scene.q_upper, seed=3,
                          max_iterations=10**9, extra_valid=lambda q: abs(q[0] - wall) > 0.05,
                          deadline=started + 1.0)
     assert failure.value.code == "E607" and "time budget" in failure.value.message
-    assert time.perf_counter() - started < 30.0
+    assert budget_clock() - started < 30.0
 
 
 def test_a_move_out_of_its_time_budget_fails_with_its_reason_and_its_task_is_skipped_when_allowed():
@@ -156,22 +155,20 @@ def test_a_move_out_of_its_time_budget_fails_with_its_reason_and_its_task_is_ski
 
 def test_a_solve_stops_at_the_moves_deadline():
     """stop_at ends a long SNOPT solve (a 200-variable Rosenbrock chain, about 10 s here) at its deadline."""
-    import time
-
     from pydrake.solvers import MathematicalProgram, Solve
 
-    from kitchen_planner.planning.ik import past, stop_at
+    from kitchen_planner.planning.ik import budget_clock, past, stop_at
 
     prog = MathematicalProgram()
     x = prog.NewContinuousVariables(200)
     prog.AddCost(sum(100.0 * (x[i + 1] - x[i] ** 2) ** 2 + (1.0 - x[i]) ** 2 for i in range(199)))
     prog.SetInitialGuess(x, np.full(200, -1.2))
-    started = time.perf_counter()
+    started = budget_clock()  # the planning thread's CPU time: what the deadline counts, under any load
     deadline = started + 0.3
     stop_at(prog, deadline)
     with pytest.raises(RuntimeError):
         Solve(prog)
-    assert past(deadline) and time.perf_counter() - started < 5.0
+    assert past(deadline) and budget_clock() - started < 5.0
 
 
 def test_a_held_object_keeps_only_a_small_allowance_from_what_it_is_lifted_off(planner):
