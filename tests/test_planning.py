@@ -275,9 +275,10 @@ def test_plan_command_refuses_a_broken_plan_and_writes_nothing(tmp_path, monkeyp
     segments = list(plan.segments)
     segments[index] = dataclasses.replace(segments[index], positions=positions)
     broken = dataclasses.replace(plan, segments=tuple(segments))
-    monkeypatch.setattr(planner_module, "plan_recipe_with_stats", lambda *args, **kwargs: (broken, stats))
+    monkeypatch.setattr(planner_module._RecipeRun, "plan_from", lambda self, position: None)
+    monkeypatch.setattr(planner_module._RecipeRun, "finish", lambda self: (broken, stats))
     job = tmp_path / "job.txt"
-    result = CliRunner().invoke(plan_command, [str(_recipe_file(tmp_path)), "-o", str(job),
+    result = CliRunner().invoke(plan_command, [str(_recipe_file(tmp_path)), "-o", str(job), "--strict",
                                                "--layout", str(Path(layout.path))])
     assert result.exit_code == 1
     # the independent verifier's codes (E73x: here the jump's velocity or the joint limit), not the old E701
@@ -295,7 +296,7 @@ def test_plan_command_checks_every_output_before_planning_and_keeps_the_old_file
     def must_not_plan(*args, **kwargs):
         raise AssertionError("planning started although an output path is bad")
 
-    monkeypatch.setattr(planner_module, "plan_recipe_with_stats", must_not_plan)
+    monkeypatch.setattr(planner_module, "plan_verified", must_not_plan)
     recipe = tmp_path / "small.txt"
     recipe.write_text("材料\n水 100ml\n作り方\n1. ボウルに水を入れる。\n", encoding="utf-8")
     old_job = tmp_path / "old.job"
@@ -377,14 +378,20 @@ def test_a_task_that_cannot_be_planned_is_skipped_with_its_reason_when_allowed(m
 
 
 def test_a_plan_past_its_whole_budget_ends_with_a_coded_error_naming_the_primitive():
-    """The whole plan's wall-clock budget (PlannerOptions.plan_budget_s) ends it with E607 at the move that runs out,
-    naming step, task and primitive, even when tasks that cannot be planned would be skipped."""
+    """The whole plan's budget (PlannerOptions.plan_budget_s) ends it with E607 at the move that runs out, naming
+    step, task and primitive; with skip_unplannable that task and every later one are skipped with that reason and
+    the plan so far is kept (here: nothing but home)."""
     from planning_cases import analysis
 
     recipe = analysis("r", ["水", "塩"], [[["add", "A:水", "U:ボウル"]], [["add", "A:塩", "U:ボウル"]]])
-    for skip in (False, True):
-        with pytest.raises(PlanningError) as error:
-            plan_recipe(recipe, load_layout(), PlannerOptions(seed=0, validate=False, skip_unplannable=skip,
-                                                              plan_budget_s=0.0))
-        message = str(error.value)
-        assert message.startswith("[E607]") and "step 1 task 1 (add)" in message and "primitive" in message
+    with pytest.raises(PlanningError) as error:
+        plan_recipe(recipe, load_layout(), PlannerOptions(seed=0, validate=False, plan_budget_s=0.0))
+    message = str(error.value)
+    assert message.startswith("[E607]") and "step 1 task 1 (add)" in message and "primitive" in message
+    plan, stats = plan_recipe_with_stats(recipe, load_layout(), PlannerOptions(seed=0, validate=False,
+                                                                               skip_unplannable=True, plan_budget_s=0.0))
+    assert [(s.step, s.status) for s in stats.statuses] == [(1, "skipped"), (2, "skipped")]
+    first, second = plan.skipped
+    assert first.reason.startswith("could not be planned: [E607]") and "step 1 task 1 (add)" in first.reason
+    assert second.reason.startswith("not planned: the plan's time budget was spent ([E607]")
+    assert {s.operation for s in plan.segments} == {"home"}
