@@ -5,7 +5,7 @@
 PATH: recipe files or directories (default: the development corpora, ../shared/recipes, tests/data/devset,
 tests/data/webstyle/dev, tests/data/webstyle/frozen, tests/data/webstyle3/dev, tests/data/webstyle4/dev,
 tests/data/webstyle5/dev, and examples/pancake.txt; missing ones are left out).  Each recipe is analysed,
-its kitchen composed (``kitchen.compose_kitchen``; placement only, without the IK and collision check,
+its kitchen composed (``kitchen.compose_kitchen`` with ``--kitchen-seed``; placement only, without the IK and collision check,
 which does not change a task's status), and its procedure built: every task is planned (executable),
 prerequisite (done by a person before cooking) or skipped with a reason.
 
@@ -72,15 +72,15 @@ def reason_template(reason: str, names) -> str:
     return re.sub(r"\s+", " ", text).strip()
 
 
-def procedure_statuses(path: Path):
-    """(analysis, kitchen, statuses) of one recipe in its composed kitchen (placement only)."""
+def procedure_statuses(path: Path, seed: int = 0):
+    """(analysis, kitchen, statuses) of one recipe in its composed kitchen of ``seed`` (placement only)."""
     from kitchen_planner.analysis.pipeline import analyze_file
     from kitchen_planner.planning.kitchen import compose_kitchen
     from kitchen_planner.planning.objects import ObjectDatabase
     from kitchen_planner.planning.procedure import build_procedure
 
     analysis = analyze_file(path)
-    kitchen = compose_kitchen(analysis, validate=False)
+    kitchen = compose_kitchen(analysis, seed=seed, validate=False)
     procedure = build_procedure(analysis, ObjectDatabase.from_layout(kitchen.layout, analysis))
     return analysis, kitchen, procedure.statuses
 
@@ -140,7 +140,7 @@ def main(argv=None) -> int:
     for path in files:
         label = f"{path.parent.name}/{path.name}"
         try:
-            analysis, kitchen, statuses = procedure_statuses(path)
+            analysis, kitchen, statuses = procedure_statuses(path, args.kitchen_seed)
         except KitchenPlannerError as error:
             print(f"{label:44s} ERROR {str(error)[:120]}")
             reasons[f"(recipe) {error.code}"] += 1
@@ -160,8 +160,9 @@ def main(argv=None) -> int:
         names |= {i.name for i in analysis.recipe.ingredients}
         names |= {code.word for _, task in analysis.tasks for code in task.codes}
         share = f"{100.0 * done / total:5.1f} %" if total else "   - "
+        left_out = f"; left out: {', '.join(name for name, _ in kitchen.left_out)}" if kitchen.left_out else ""
         print(f"{label:44s} {done:3d}/{total:3d} {share}  ({len(kitchen.ingredient_groups)} containers, "
-              f"{len(kitchen.pieces)} pieces)", flush=True)
+              f"{len(kitchen.pieces)} pieces{left_out})", flush=True)
         for status in statuses:
             if status.status != SKIPPED:
                 continue

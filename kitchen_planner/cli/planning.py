@@ -78,7 +78,10 @@ def _load(recipe: str, layout_path: str | None, kitchen_seed: int = 0):
     from kitchen_planner.planning.kitchen import compose_kitchen
 
     analysis = _analyse(recipe)
-    return compose_kitchen(analysis, seed=kitchen_seed).layout, analysis
+    kitchen = compose_kitchen(analysis, seed=kitchen_seed)
+    for line in kitchen.left_out_lines():  # a piece the table had no room for is said, never dropped silently
+        click.echo(line, err=True)
+    return kitchen.layout, analysis
 
 
 def _report_lacks(analysis, layout, layout_path: str | None) -> None:
@@ -139,6 +142,9 @@ def layout_command(recipe: str, output_path: str, kitchen_seed: int) -> None:
                   "Edit positions (metres, yaw in degrees) and pass it back with --layout; the contents",
                   "comments say what each ingredient container holds when cooking starts.", ""]
         header += list(procedure.checklist) or ["nothing to prepare before starting"]
+        header += kitchen.left_out_lines()
+        for line in kitchen.left_out_lines():
+            click.echo(line, err=True)
         write_text_atomically(output_path, kitchen.yaml("\n".join(header)))
         click.echo(f"wrote {output_path}: {len(kitchen.pieces)} pieces, "
                    f"{len(kitchen.ingredient_groups)} ingredient containers")

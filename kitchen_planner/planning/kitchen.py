@@ -160,10 +160,22 @@ class Kitchen:
     ingredient_groups: tuple[tuple[str, ...], ...]
     seed: int
     left_out: tuple[tuple[str, str], ...] = ()  # (piece, why) left out because the table had no room
+    lost_tasks: tuple[tuple[int, str], ...] = ()  # (step, operation) executable with every piece, not in this kitchen
 
     def yaml(self, header: str = "") -> str:
         """The kitchen as model directives (``kitchen-planner layout``)."""
         return layout_to_yaml(self.layout, header)
+
+    def left_out_lines(self) -> tuple[str, ...]:
+        """What the table had no room for, and the steps skipped for it, as lines for the user (none when every
+        piece the recipe needs is placed)."""
+        if not self.left_out:
+            return ()
+        lines = [f"the composed kitchen (seed {self.seed}) leaves out {name}: {why}" for name, why in self.left_out]
+        if self.lost_tasks:
+            lines.append("skipped for want of room: " + ", ".join(f"step {step} ({operation})"
+                                                                   for step, operation in self.lost_tasks))
+        return tuple(lines)
 
 
 def _placed(piece: _Piece, vocab: dict, pose=(0.0, 0.0, 0.0, 0.0), contents=()) -> PlacedObject:
@@ -313,16 +325,30 @@ def compose_kitchen(analysis: RecipeAnalysis, seed: int = 0, *, validate: bool =
     ``Kitchen.left_out`` says which pieces went and why.  E515, with the first arrangement's reason, when no
     kitchen either way fits."""
     first_error: SceneError | None = None
+    whole = None
     for groups, pieces, left_out in _smaller_kitchens(analysis):
+        whole = whole or (pieces, groups)
         modes = (False, True) if len(groups) <= FREE_CONTAINERS_MAX else (True, False)  # trays: prep cups on trays
         for trays in modes:
             try:
                 kitchen = _placed_kitchen(analysis, pieces, groups, seed, validate,
                                           PLACEMENT_TRIES if not left_out else SHRINK_TRIES, trays=trays)
-                return replace(kitchen, left_out=tuple(left_out))
             except SceneError as error:
                 first_error = first_error or error
+                continue
+            if not left_out:
+                return kitchen
+            return replace(kitchen, left_out=tuple(left_out), lost_tasks=_lost_tasks(analysis, whole, pieces, groups))
     raise first_error
+
+
+def _lost_tasks(analysis: RecipeAnalysis, whole, pieces, groups) -> tuple[tuple[int, str], ...]:
+    """(step, operation) of the tasks executable in the kitchen of every needed piece (``whole``: its pieces and
+    ingredient groups) but not in the kitchen of ``pieces`` and ``groups``, in recipe order."""
+    kept = _executable_tasks(analysis, pieces, groups)
+    resolved, _ = _resolve(_virtual_layout(*whole), analysis)
+    return tuple((task.step, task.operation) for task in resolved
+                 if task.executable and (task.step, task.index) not in kept)
 
 
 def _smaller_kitchens(analysis: RecipeAnalysis):
@@ -413,11 +439,13 @@ def _placed_kitchen(analysis: RecipeAnalysis, pieces, groups, seed: int, validat
     vocab = _vocab()
     last_error: SceneError | None = None
     checked = 0
+    homeless: dict[str, int] = {}  # piece -> greedy placements in which it found no place
     for attempt in range(tries):
         if checked == ARRANGEMENTS:
             break
         objects = _arrange(pieces, groups, vocab, rng, trays, CROWDED_ORDERS[attempt % len(CROWDED_ORDERS)])
-        if objects is None:
+        if isinstance(objects, str):
+            homeless[objects] = homeless.get(objects, 0) + 1
             continue
         checked += 1
         layout = Layout(path=f"composed:{analysis.recipe.name}:{seed}", objects=tuple(_ROBOT_PARTS) + tuple(objects),
@@ -434,6 +462,10 @@ def _placed_kitchen(analysis: RecipeAnalysis, pieces, groups, seed: int, validat
             continue
         return Kitchen(layout, tuple(p.name for p in pieces), groups, seed)
     why = f" (last check: {last_error.message})" if last_error else ""
+    if homeless:
+        name = max(homeless, key=homeless.get)
+        why += (f"; {name} found no place clear of the rest in {homeless[name]} of "
+                f"{sum(homeless.values())} greedy placements that failed")
     how = " (small groups in prep cups on ingredient trays)" if trays else ""
     raise SceneError(f"no arrangement of the {len(pieces)} pieces and {len(groups)} ingredient containers{how} that "
                      f"{analysis.recipe.name} needs fits round the robot{why}", path=f"composed:{seed}", code="E515")
@@ -585,10 +617,11 @@ def _on_tray(tray: PlacedObject, cups, table: _Table) -> list[PlacedObject] | No
 
 
 def _arrange(pieces, groups, vocab, rng: random.Random, trays: bool = False,
-             order: dict[str, int] = CROWDED_ORDERS[0]) -> list[PlacedObject] | None:
+             order: dict[str, int] = CROWDED_ORDERS[0]) -> list[PlacedObject] | str:
     """Greedy placement: each burner together with the cookware standing on it, then the other pieces,
     then the ingredient containers packed ring by ring; with ``trays`` (prep cups on ingredient trays, a
-    crowded table) in ``order`` (one of CROWDED_ORDERS), everything packed ring by ring.  None when something finds no place."""
+    crowded table) in ``order`` (one of CROWDED_ORDERS), everything packed ring by ring.  The name of the first
+    piece that finds no place when one does not."""
     placed: list[PlacedObject] = []
     table = _Table()
     on_burner = {piece.on: piece for piece in pieces if piece.on is not None}
@@ -629,7 +662,7 @@ def _arrange(pieces, groups, vocab, rng: random.Random, trays: bool = False,
                 chosen = (candidate, cookware)
                 break
         if chosen is None:
-            return None
+            return piece.name
         placed.extend(chosen)
         for item in chosen:
             table.add(item)
