@@ -188,14 +188,13 @@ def crowded_recipe():
     ]), {(4, 0): "蓋をする"})
 
 
-def test_a_kitchen_of_thirteen_pieces_leaves_out_more_than_three_rather_than_failing():
-    """Two burners (pan, lid, pot), a microwave with its heat-proof dish, a ladle, tongs, a rubber spatula, a
-    whisk, a turner, a bowl, a plate and ten ingredients: leaving out three pieces is not enough, and the recipe
-    must still get a kitchen (E515 for the whole recipe loses every task), each piece left out with its reason."""
+def crowded_thirteen_pieces_recipe():
+    """Two burners (pan, lid, pot), a microwave with its heat-proof dish, a ladle, tongs, a rubber spatula, a whisk,
+    a turner, a bowl, a plate and ten ingredients: more than the table holds (also used by test_kitchen_layout13)."""
     from test_objects import _with_verbs
 
     names = [f"材料{k}" for k in range(10)]
-    recipe = _with_verbs(analysis("crowded13", names, [
+    return _with_verbs(analysis("crowded13", names, [
         [["add", f"F:{name}", "U:ボウル"] for name in names[:3]] + [["mix", "T:泡立て器"]],
         [["add", f"F:{name}", "E:鍋"] for name in names[3:6]] + [["simmer", "C:low"], ["mix", "T:お玉"]],
         [["add", f"F:{name}", "E:フライパン"] for name in names[6:9]]
@@ -204,6 +203,13 @@ def test_a_kitchen_of_thirteen_pieces_leaves_out_more_than_three_rather_than_fai
         [["add", f"F:{names[9]}", "U:耐熱容器"], ["microwave", "E:電子レンジ", "S:3分"]],
         [["transfer", "U:皿"]],
     ]), {(3, 0): "蓋をする"})
+
+
+def test_a_kitchen_of_thirteen_pieces_leaves_out_more_than_three_rather_than_failing():
+    """Two burners (pan, lid, pot), a microwave with its heat-proof dish, a ladle, tongs, a rubber spatula, a
+    whisk, a turner, a bowl, a plate and ten ingredients: leaving out three pieces is not enough, and the recipe
+    must still get a kitchen (E515 for the whole recipe loses every task), each piece left out with its reason."""
+    recipe = crowded_thirteen_pieces_recipe()
     kitchen = compose_kitchen(recipe, validate=False)
     left = [name for name, _ in kitchen.left_out]
     assert len(left) > 3, "this kitchen fits with three left out: the test no longer needs more"

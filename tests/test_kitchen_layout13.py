@@ -31,18 +31,9 @@ def test_a_table_that_cannot_hold_the_kitchen_refuses_naming_the_piece_that_foun
 def test_pieces_left_out_are_said_with_the_steps_skipped_for_them():
     """A kitchen too crowded for every piece (test_kitchen's thirteen pieces and ten ingredients) states each piece
     it leaves out, and the steps that lose their task for it are exactly steps the procedure skips."""
-    from test_objects import _with_verbs
+    from test_kitchen import crowded_thirteen_pieces_recipe
 
-    names = [f"材料{k}" for k in range(10)]
-    recipe = _with_verbs(analysis("crowded13", names, [
-        [["add", f"F:{name}", "U:ボウル"] for name in names[:3]] + [["mix", "T:泡立て器"]],
-        [["add", f"F:{name}", "E:鍋"] for name in names[3:6]] + [["simmer", "C:low"], ["mix", "T:お玉"]],
-        [["add", f"F:{name}", "E:フライパン"] for name in names[6:9]]
-        + [["stir_fry", "C:medium", "T:フライ返し"], ["mix", "T:ゴムベラ"], ["mix", "T:菜箸"]],
-        [["cover", "E:フライパン"], ["bake", "C:low", "S:2分"]],
-        [["add", f"F:{names[9]}", "U:耐熱容器"], ["microwave", "E:電子レンジ", "S:3分"]],
-        [["transfer", "U:皿"]],
-    ]), {(3, 0): "蓋をする"})
+    recipe = crowded_thirteen_pieces_recipe()
     kitchen = compose_kitchen(recipe, validate=False)
     assert kitchen.left_out, "this kitchen now fits whole: the test needs a more crowded one"
     lines = kitchen.left_out_lines()
