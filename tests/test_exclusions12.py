@@ -193,8 +193,11 @@ def test_a_label_word_inside_a_sentence_opens_no_note():
 # no task comes of it.  A step of marks only (♪♪♪, the golden case nojp_symbols) stays excluded as no-cooking, and
 # a line in Latin letters only is still read (no Japanese).
 def test_a_sentence_of_marks_only_is_not_left_out():
-    analysed = _sentence("♪♪")
-    assert analysed.excluded is None and not analysed.tasks
+    # Marks right after a sentence's end mark stay with that sentence (textnorm.split_sentences, session 13), so
+    # nothing is left out and the instruction keeps its task.
+    step = analyze_text(_RECIPE.format("♪♪")).steps[0]
+    assert step.excluded is None and all(sentence.excluded is None for sentence in step.sentences)
+    assert [sentence.text for sentence in step.sentences] == ["鍋に水を入れる。♪♪"] and step.sentences[0].tasks
     assert _reason("Enjoy!") is Exclusion.NO_COOKING
     alone = analyze_text(_RECIPE.format("") + "2. ♪♪♪\n")
     assert alone.steps[1].excluded is Exclusion.NO_COOKING
