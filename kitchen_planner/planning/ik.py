@@ -99,6 +99,17 @@ def past(deadline: float | None) -> bool:
     return deadline is not None and budget_clock() > deadline
 
 
+#: What Drake's geometry query says when FCL's narrow phase fails on one configuration (GJK/EPA on a nearly
+#: touching capsule pair: "The origin is outside of the polytope"); SNOPT's solve then raises RuntimeError.
+_GEOMETRY_QUERY_FAILURE = "Error with configuration"
+
+
+def geometry_query_failed(error: RuntimeError) -> bool:
+    """Whether a solve stopped because the distance query failed at one of its iterates: that start fails (the
+    caller tries the next one), it is no error of the recipe or the kitchen."""
+    return _GEOMETRY_QUERY_FAILURE in str(error)
+
+
 def _add_constraints(ik: InverseKinematics, scene, target: IkTarget) -> None:
     plant = scene.plant
     world = plant.world_frame()
@@ -137,9 +148,9 @@ def _solve_once(scene, target: IkTarget, seed: np.ndarray, q_nominal: np.ndarray
     stop_at(prog, deadline)
     try:
         result = Solve(prog, None, solver_options)
-    except RuntimeError:
-        if past(deadline):
-            return None, prog, None  # stopped at the deadline: the caller reports the budget
+    except RuntimeError as error:
+        if past(deadline) or geometry_query_failed(error):
+            return None, prog, None  # stopped at the deadline (the caller reports the budget), or this start failed
         raise
     if not result.is_success():
         return result, prog, None

@@ -45,7 +45,7 @@ from pydrake.trajectories import BsplineTrajectory, PathParameterizedTrajectory
 
 from kitchen_planner.errors import PlanningError
 from kitchen_planner.planning.clearance import DEFAULT_CLEARANCE, Clearance, distance_constraint
-from kitchen_planner.planning.ik import budget_clock, past, stop_at
+from kitchen_planner.planning.ik import budget_clock, geometry_query_failed, past, stop_at
 from kitchen_planner.planning.sweep import swept_checker
 
 #: Code of a path that was not found within its move's budget (as ik.BUDGET_CODE).
@@ -134,8 +134,8 @@ def _kto(scene, q0, q1, guess_points: np.ndarray, options: TrajectoryOptions, n_
     stop_at(prog, deadline)  # one solve can run for minutes in a crowded scene: it stops at the move's deadline
     try:
         result = Solve(prog, None, solver_options)
-    except RuntimeError:
-        if past(deadline):
+    except RuntimeError as error:
+        if past(deadline) or geometry_query_failed(error):
             return trajopt, prog, None, named
         raise
     return trajopt, prog, result, named
@@ -226,6 +226,9 @@ def optimise_path(scene, q0, q1, rng: np.random.Generator, options: TrajectoryOp
                 attempts += 1
                 trajopt, prog, result, named = _kto(scene, q0, q1, guess, kto_options, n_collision,
                                                     extra_path_constraint, deadline)
+                if result is None and not past(deadline):  # the distance query failed at an iterate
+                    infeasible = ["the distance query failed at an iterate of trajectory optimisation"]
+                    break
                 if result is None:
                     infeasible.append("trajectory optimisation stopped at the deadline")
                     out_of_time()
