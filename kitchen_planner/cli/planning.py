@@ -79,9 +79,17 @@ def _load(recipe: str, layout_path: str | None, kitchen_seed: int = 0):
 
     analysis = _analyse(recipe)
     kitchen = compose_kitchen(analysis, seed=kitchen_seed)
-    for line in kitchen.left_out_lines():  # a piece the table had no room for is said, never dropped silently
-        click.echo(line, err=True)
+    _say_left_out(kitchen)
     return kitchen.layout, analysis
+
+
+def _say_left_out(kitchen) -> tuple[str, ...]:
+    """Echo on stderr, and return, the lines saying what the composed kitchen had no room for: a piece left out is
+    said, never dropped silently."""
+    lines = kitchen.left_out_lines()
+    for line in lines:
+        click.echo(line, err=True)
+    return lines
 
 
 def _report_lacks(analysis, layout, layout_path: str | None) -> None:
@@ -142,9 +150,7 @@ def layout_command(recipe: str, output_path: str, kitchen_seed: int) -> None:
                   "Edit positions (metres, yaw in degrees) and pass it back with --layout; the contents",
                   "comments say what each ingredient container holds when cooking starts.", ""]
         header += list(procedure.checklist) or ["nothing to prepare before starting"]
-        header += kitchen.left_out_lines()
-        for line in kitchen.left_out_lines():
-            click.echo(line, err=True)
+        header += _say_left_out(kitchen)
         write_text_atomically(output_path, kitchen.yaml("\n".join(header)))
         click.echo(f"wrote {output_path}: {len(kitchen.pieces)} pieces, "
                    f"{len(kitchen.ingredient_groups)} ingredient containers")

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from kitchen_planner.planning.emptying import emptying_way
+from kitchen_planner.planning.motion_library import SCOOPING_MODELS  # a cup head ladles, it does not lift
 from kitchen_planner.planning.objects import LiddedTask, TRANSFER_OPERATIONS
 from kitchen_planner.planning.preconditions import tool_can
 from kitchen_planner.types import ResolvedTask
@@ -34,8 +35,6 @@ PIECES_AFTER = TRANSFER_OPERATIONS | frozenset({"sprinkle", "season"})
 LIFTED_ROLES = frozenset({"plate"})
 #: The motion a lifting tool must be made for (preconditions.TOOL_USES): the turner's transfer.
 LIFTING_USE = "transfer"
-#: Tool models whose head is a cup (motion_library.SCOOPING_MODELS): they ladle, they do not lift.
-SCOOPING_MODELS = frozenset({"ladle"})
 
 
 @dataclass(frozen=True)
