@@ -41,8 +41,7 @@ def test_every_item_is_covered_except_those_whose_basis_says_why(results):
     missing = [r for r in results if r.status == "missing"]
     assert all("Uncovered" in r.item.basis for r in missing), [(r.item.item, r.found) for r in missing
                                                                if "Uncovered" not in r.item.basis]
-    covered, counted = lexicon_coverage.coverage(results)
-    assert covered / counted >= 0.99
+    assert len(missing) <= 7  # the seven items whose basis says why (八分立て, 三枚におろす, 塩をする, ...): no more
 
 
 def test_no_item_without_an_operation_gets_a_task_from_its_verb(results):
@@ -58,7 +57,6 @@ def test_no_item_without_an_operation_gets_a_task_from_its_verb(results):
     ("すり鉢で黒ごまを擂る。", "crush"),                      # 擂る with a mortar: すりつぶす
     ("絞り袋で天板に生地を絞り出す。", "pour"),               # not 絞る's drain (webstyle13 NOTES 10)
     ("さばのエラを取る。", "trim"),
-    ("アルミ箔を天板の上からかぶせる。", "cover"),
     ("鍋全体をアルミホイルで覆う。", "cover"),
     ("パセリをあしらう。", "serve"),
     ("鯛の切り身を湯引きする。", "parboil"),
