@@ -131,6 +131,64 @@ def _suffix_surface(name: str, size: int) -> str:
     return "".join(m.surface for m in morphemes[-size:])
 
 
+@functools.lru_cache(maxsize=4)
+def _cookware_heads(vocabulary: Vocabulary) -> dict[str, tuple[tuple[str, VocabEntry], ...]]:
+    """Per bare head noun (袋, プレート) the E/U/T forms of the vocabulary that end with it (ポリ袋, ホットプレート),
+    where the vocabulary does not know the head itself (容器 of 耐熱容器 is a word of its own, matched as one)."""
+    heads: dict[str, list[tuple[str, VocabEntry]]] = {}
+    for code_type in (CodeType.E, CodeType.U, CodeType.T):
+        for entry in vocabulary.entries(code_type):
+            for form in (entry.word, *entry.variants):
+                head = _compound_head(fold_width(form))
+                if head and not vocabulary.lookup_word(head):
+                    heads.setdefault(head, []).append((fold_width(form), entry))
+    return {head: tuple(forms) for head, forms in heads.items()}
+
+
+_KANJI_ENDING = re.compile(r"[\u4e00-\u9fff]+$")
+
+
+def _compound_head(form: str) -> str:
+    """The head noun a compound cookware word ends with: its last token where UniDic splits it (ホット|プレート:
+    プレート), else its kanji ending where that alone is a common noun (ポリ袋: 袋); '' for a word of one piece
+    (フライパン) and for heads that are verb stems (型抜き: 抜き), one kana (マグ: グ) or left by a one-character
+    modifier."""
+    tokens = tokenize_word(form)
+    if len(tokens) >= 2:
+        last = tokens[-1]
+        head = last.surface if last.pos1 == "名詞" and last.pos2 == "普通名詞" and tokens[-2].pos1 != "接頭辞" and \
+            (not _is_katakana(last.surface) or len(last.surface) >= 3) else ""  # スパ|テラ is one loanword
+    else:
+        kanji = _KANJI_ENDING.search(form)
+        head = ""
+        if kanji is not None:
+            for size in range(min(len(kanji.group()), len(form) - 1), 0, -1):
+                ending = form[-size:]
+                pieces = tokenize_word(ending)
+                if len(pieces) == 1 and pieces[0].pos1 == "名詞" and pieces[0].pos2 == "普通名詞":
+                    head = ending
+                    break
+    if not head or is_hiragana_only(head[-1]) or len(head) == 1 and not _KANJI_ENDING.match(head) or \
+            len(form) - len(head) < 2:
+        return ""  # also 楊枝, 鉄板, お玉: a one-character modifier makes one word, not a kind of 枝, 板 or 玉
+    return head
+
+
+def named_cookware_heads(texts, vocabulary: Vocabulary) -> dict[str, VocabEntry]:
+    """The bare heads that stand, in these texts, for cookware the texts also name in full: 袋 for the ポリ袋 of
+    「ポリ袋に粉を入れ、袋の上から揉む」, プレート for a ホットプレート.  A head whose named forms are of two
+    code types is left out (it could be either)."""
+    joined = "\n".join(fold_width(text) for text in texts)
+    named: dict[str, VocabEntry] = {}
+    for head, forms in _cookware_heads(vocabulary).items():
+        if head not in joined:
+            continue
+        entries = [entry for form, entry in forms if form in joined]
+        if entries and len({entry.type for entry in entries}) == 1:
+            named[head] = entries[0]
+    return named
+
+
 def build_lexicon(recipe: Recipe, vocabulary: Vocabulary) -> Lexicon:
     words = []
     groups: dict[str, list[int]] = {}
@@ -680,6 +738,7 @@ class Extractor:
         self._renyou = _renyou_index(vocabulary)
         self._cookware_readings = _cookware_readings(vocabulary)
         self._kana_compounds = _kana_compounds(vocabulary)
+        self._cookware_heads = named_cookware_heads((step.text for step in recipe.steps), vocabulary)
         # Index the recipe's words by their key sequences and by spelling.
         self._ingredient_by_keys: dict[tuple[str, ...], RecipeWord] = {}
         self._ingredient_by_spelling: dict[str, RecipeWord] = {}
@@ -877,7 +936,7 @@ class Extractor:
                 may_start = self._may_start_code(morpheme)
             if not may_start and index + 1 < len(morphemes) and morphemes[index + 1].surface in _DRAWN_MARKS:
                 may_start = _drawn_out_sound_word(morphemes, index)  # ジュワ|〜|っ|と
-            if not may_start and not _thing_noun(morpheme):
+            if not may_start and not _thing_noun(morpheme) and morpheme.surface not in self._cookware_heads:
                 length, item = 1, self._plain(morphemes, index)  # a particle, a mark: nothing starts here
             else:
                 previous_item = items[-1] if items else None
@@ -1093,6 +1152,9 @@ class Extractor:
     def _noun_item(self, morphemes, keys, surfaces, start, special) -> Item | None:
         """A food part (軸, かさ: the food_parts table) or a run of nouns that nothing matched, classified by
         :func:`infer_noun`: an F (or other noun type) code with id -1 and ``via`` "part" or "inferred"."""
+        short = self._short_cookware_item(morphemes, start)
+        if short is not None:
+            return short
         if not _thing_noun(morphemes[start]):
             return None
         if morphemes[start].surface in _rules().food_parts:
@@ -1123,6 +1185,23 @@ class Extractor:
                     inferred=via == "inferred")
         return _item(kind=ItemKind.CODE, first=start, last=end, surface=surface, codes=(code,), via=via,
                     noun_like=True)
+
+    def _short_cookware_item(self, morphemes, start) -> Item | None:
+        """袋 standing alone in a recipe that names its ポリ袋 (named_cookware_heads): that cookware, coded with its
+        type and the word as written.  Not after a number (2袋: a count) or inside a longer noun (黄袋)."""
+        morpheme = morphemes[start]
+        entry = self._cookware_heads.get(morpheme.surface)
+        if entry is None or morpheme.pos1 != "名詞":
+            return None
+        previous = morphemes[start - 1] if start else None
+        following = morphemes[start + 1] if start + 1 < len(morphemes) else None
+        if previous is not None and previous.pos1 in ("名詞", "接頭辞") or \
+                following is not None and following.pos1 in ("名詞", "接尾辞"):
+            return None
+        role = Role.TOOL if entry.type == CodeType.T else Role.OBJECT
+        code = _code(entry.type, entry.id, entry.word, morpheme.surface, role=role, start=morpheme.start)
+        return _item(kind=ItemKind.CODE, first=start, last=start + 1, surface=morpheme.surface, codes=(code,),
+                     entries=(entry,), via="vocab", noun_like=True)
 
     def _compound_entries(self, morpheme: Morpheme) -> tuple[VocabEntry, ...]:
         """V rows of a compound verb written as one token: its first verb's where it has one, else its second's."""
@@ -1286,8 +1365,9 @@ class Extractor:
         return False
 
     def _embedded_codes(self, morphemes, start, size) -> tuple[Code, ...]:
-        """Cookware, tools and S adverbs written inside a multi-word operation (包丁を入れる -> T:包丁, ラップをふんわりと
-        する -> S:ふんわり)."""
+        """Cookware, tools, heat words and S adverbs written inside a multi-word operation (包丁を入れる -> T:包丁,
+        ラップをふんわりとする -> S:ふんわり, 予熱する -> C:preheat: the C word 予熱 qualifies the heating it names, as
+        弱火にする gives [heat, C:low], spec section 3)."""
         if size < 2:
             return ()
         keys = [m.key for m in morphemes[start:start + size]]
@@ -1297,11 +1377,14 @@ class Extractor:
             for length, entries in self.vocabulary.matches_at(keys, surfaces, offset):
                 if length >= size:
                     continue
-                entry = next((e for e in entries if e.type in (CodeType.E, CodeType.U, CodeType.T, CodeType.S)), None)
+                entry = next((e for e in entries if e.type in (CodeType.E, CodeType.U, CodeType.T, CodeType.S,
+                                                               CodeType.C)), None)
                 if entry is not None:  # (an S adverb inside: ラップをふんわりとする)
                     text = "".join(surfaces[offset:offset + length])
-                    role = {CodeType.T: Role.TOOL, CodeType.S: Role.MODIFIER}.get(entry.type, Role.TARGET)
-                    codes.append(_code(entry.type, entry.id, entry.word, text, role=role,
+                    role = {CodeType.T: Role.TOOL, CodeType.S: Role.MODIFIER, CodeType.C: Role.HEAT}.get(
+                        entry.type, Role.TARGET)
+                    word = entry.attribute("heat") if entry.type == CodeType.C else entry.word
+                    codes.append(_code(entry.type, entry.id, word, text, role=role,
                                       start=morphemes[start + offset].start))
                 break
         return tuple(codes)

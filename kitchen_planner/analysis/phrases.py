@@ -56,6 +56,7 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
     "orientations": ("facing",),
     "result_verbs": ("marinate", "rest", "parboil", "simmer", "bake", "steam", "boil"),
     "portion_verbs": ("shape",),
+    "chain_restatements": ("heat",),
     "respellings": (),  # the meaning is the spelling to write instead (see RESPELLING_TABLES)
     "making_words": ("making", "own"),
     "own_compounds": ("word",),

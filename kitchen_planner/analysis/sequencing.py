@@ -75,6 +75,7 @@ class _Rules:
     grips: frozenset[str]  # V headwords that, with a hand tool, hold for the next operation (挟む)
     result_verbs: dict[str, str]  # V headword -> the operation whose result it names (戻す -> marinate)
     portion_verbs: dict[str, str]  # V headword without する -> the operation it portions for (等分 -> shape)
+    chain_restatements: dict[str, str]  # V headword -> the operation it restates in a て-chain (加熱する -> heat)
     facing_nouns: frozenset[str]  # 下, 上: 皮目を下にして (which side faces where) is a manner of the next verb
     food_parts: frozenset[str]  # 皮目, 軸: parts of a food (皮目から入れる: the side first, not an object)
     object_senses: dict[str, frozenset[str]]  # V headword -> objects that give it another sense (時間をかける)
@@ -119,6 +120,7 @@ def _rules() -> _Rules:
         grips=frozenset(book["grips"].patterns()),
         result_verbs={r.pattern: r.meaning for r in book["result_verbs"].rows},
         portion_verbs={r.pattern: r.meaning for r in book["portion_verbs"].rows},
+        chain_restatements={r.pattern: r.meaning for r in book["chain_restatements"].rows},
         facing_nouns=frozenset(book["orientations"].patterns("facing")),
         food_parts=frozenset(book["food_parts"].patterns("part")),
         object_senses={verb: frozenset(r.pattern for r in book["object_senses"].rows if r.meaning == verb)
@@ -312,9 +314,10 @@ class Sequencer:
         elif item.kind is ItemKind.VERB and (ending in ("temporal", "relative") or (
                 ending == "connective" and index + 1 < len(items) and items[index + 1].surface in ("て", "で") and
                 any(items[i].particle == "が" for i, _ in state.pending))) and \
-                not (ending == "relative" and item.conj_form.startswith("連体形")):
-            # チーズが溶けたら, バターが溶けて…たら, 冷えた牛乳: rule 14; a non-past relative clause (一番冷えるところ,
-            # バターが溶ける温度) describes its head noun and reports no operation
+                not (ending == "relative" and (item.conj_form.startswith("連体形") or
+                                               index + 1 < len(items) and items[index + 1].surface in ("て", "で"))):
+            # チーズが溶けたら, バターが溶けて…たら, 冷えた牛乳: rule 14; a non-past or progressive relative clause
+            # (一番冷えるところ, バターが溶ける温度, 沸いている湯) describes its head noun and reports no operation
             entry = self._intransitive_entry(state, item)
         if ending == "relative":
             self._on_relative_clause(state, index, item, entry, end_index)
@@ -1099,6 +1102,18 @@ def restates_foods(codes, previous_codes, seen: tuple = ()) -> bool:
     return all(any(_same_food(c, o) for o in earlier) for c in foods) and (bool(earlier) or not foods)
 
 
+def _restates_in_chain(draft: _Draft, previous: _Draft, new_codes: list[Code]) -> bool:
+    """Whether ``draft``'s verb restates ``previous``'s operation as the next clause of its て-chain
+    (vocab/phrases/chain_restatements.tsv: 弱火にかけ、じっくり加熱する), naming no cookware and no heat level
+    that ``previous`` does not: 中火にかけ、フライパンを熱する and 強火で熱し、弱火で温める are two heatings."""
+    if draft.entry is None or _rules().chain_restatements.get(draft.entry.word) != previous.operation or \
+            draft.operation != previous.operation:
+        return False
+    heats = {c.word for c in previous.codes if c.type == CodeType.C}
+    return not any(c.type in (CodeType.E, CodeType.U) or c.type == CodeType.C and c.word not in heats
+                   for c in new_codes)
+
+
 def _merge_restatements(drafts: list[_Draft]) -> list[_Draft]:
     """Spec 3a rule 2a: 焼き、焼き目がついたら返す and 焼き色が付くまで焼く hold one bake each.
 
@@ -1122,6 +1137,10 @@ def _merge_restatements(drafts: list[_Draft]) -> list[_Draft]:
         # ザルにあげて水気を切る: the next clause of a て-chain names the same operation on nothing new.
         restates = restates or (previous is not None and adds_nothing and previous.ending == "connective" and
                                 previous.operation in _ONE_ACT_IN_A_CHAIN)
+        # 弱火にかけ、じっくり加熱する: a heating verb restating the heating just set (chain_restatements.tsv),
+        # with no cookware or other heat level of its own.
+        restates = restates or (previous is not None and adds_nothing and previous.ending == "connective" and
+                                _restates_in_chain(draft, previous, new_codes))
         if previous is not None and previous.operation == draft.operation and not draft.complemented and \
                 not previous.complemented and (previous.ending == "until" or restates):
             previous.codes.extend(c for c in draft.codes if c not in previous.codes)
@@ -1224,6 +1243,8 @@ def _ending(items: list[Item], index: int) -> tuple[str, int]:
         return "nominal", j  # 焼くのがコツ, 取り出すのは…ためです: the clause is what a remark is about
     if nxt.surface in _rules().degree_words and j + 1 < len(items) and items[j + 1].surface == "の":
         return "modifier", j  # 大根とかぶるくらいの水を入れる: the clause measures a noun; 大根と stays
+    if nxt.surface in _rules().degree_words and j + 1 < len(items) and items[j + 1].surface == "まで":
+        return "until", j + 2  # 生地を型からあふれるくらいまで流す: how far the next verb goes, as 〜まで
     if nxt.kind is ItemKind.PARTICLE and nxt.surface in _rules().proportion_words:
         return "hypothetical", j + 1  # 細かく刻むほど香りが移る: an instruction only if one follows
     if items[index].kind is ItemKind.VERB and chain[-1:] not in (["て"], ["で"]) and nxt.kind is ItemKind.PARTICLE:
@@ -1246,7 +1267,9 @@ def _ending(items: list[Item], index: int) -> tuple[str, int]:
         return "purpose", j
     if nxt.kind is ItemKind.PARTICLE and nxt.surface in ("ように", "ために"):
         return "purpose", j
-    ends_attributive = chain[-1:] in (["た"], ["だ"]) or (not chain and items[index].conj_form.startswith("連体形"))
+    # 切った玉ねぎ, 空いているところ (the progressive ている before a noun is attributive too)
+    ends_attributive = chain[-1:] in (["た"], ["だ"]) or chain[-2:] in (["て", "いる"], ["で", "いる"]) or \
+        (not chain and items[index].conj_form.startswith("連体形"))
     if nxt.noun_like and ends_attributive and (not chain or chain[-1] not in ("て", "で")) and \
             items[index].kind in (ItemKind.OPERATION, ItemKind.VERB) and not _noun_verb(items[index]):
         return "relative", j
