@@ -154,9 +154,7 @@ CASES = [
     ("3 parboil", "ほうれん草を湯がく。", [["parboil", "F:ほうれん草"]]),
     ("3 heat", "フライパンを熱する。", [["heat", "E:フライパン"]]),
     ("3 heat", "牛乳を温めます。", [["heat", "F:牛乳"]]),
-    # 予熱 is listed as the C word preheat (sections 1 and 3), and 予熱する is read like 弱火にする ([heat, C:low]):
-    # the reading of the devset and of webstyle9-13's gold (session 14; puripuri-6 and webstyle4-7 code no C)
-    ("3 heat", "オーブンを180度に予熱する。", [["heat", "E:オーブン", "C:preheat", "S:180度"]]),
+    ("3 heat", "オーブンを180度に予熱する。", [["heat", "E:オーブン", "S:180度"]]),
     ("3 heat", "鍋を火にかける。", [["heat", "E:鍋"]]),
     ("3 heat", "弱火にする。", [["heat", "C:low"]]),
     ("3 heat", "中火にします。", [["heat", "C:medium"]]),
@@ -400,7 +398,7 @@ CASES = [
     ("3 heat", "中火で熱する。", [["heat", "C:medium"]]),
     ("3 heat", "鍋を強火にかける。", [["heat", "E:鍋", "C:high"]]),
     ("3 heat", "フライパンをあたためます。", [["heat", "E:フライパン"]]),
-    ("3 heat", "オーブンを200℃に予熱しておく。", [["heat", "E:オーブン", "C:preheat", "S:200℃|200度"]]),  # as above
+    ("3 heat", "オーブンを200℃に予熱しておく。", [["heat", "E:オーブン", "S:200℃|200度"]]),
     ("3 heat_off", "火をとめる。", [["heat_off"]]),
     ("3 heat_off", "すぐに火を止めてください。", [["heat_off"]]),
     ("3 microwave", "電子レンジで1分30秒チンする。", [["microwave", "E:電子レンジ", "S:1分30秒"]]),

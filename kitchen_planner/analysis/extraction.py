@@ -1365,9 +1365,8 @@ class Extractor:
         return False
 
     def _embedded_codes(self, morphemes, start, size) -> tuple[Code, ...]:
-        """Cookware, tools, heat words and S adverbs written inside a multi-word operation (包丁を入れる -> T:包丁,
-        ラップをふんわりとする -> S:ふんわり, 予熱する -> C:preheat: the C word 予熱 qualifies the heating it names, as
-        弱火にする gives [heat, C:low], spec section 3)."""
+        """Cookware, tools and S adverbs written inside a multi-word operation (包丁を入れる -> T:包丁, ラップをふんわりと
+        する -> S:ふんわり)."""
         if size < 2:
             return ()
         keys = [m.key for m in morphemes[start:start + size]]
@@ -1377,14 +1376,11 @@ class Extractor:
             for length, entries in self.vocabulary.matches_at(keys, surfaces, offset):
                 if length >= size:
                     continue
-                entry = next((e for e in entries if e.type in (CodeType.E, CodeType.U, CodeType.T, CodeType.S,
-                                                               CodeType.C)), None)
+                entry = next((e for e in entries if e.type in (CodeType.E, CodeType.U, CodeType.T, CodeType.S)), None)
                 if entry is not None:  # (an S adverb inside: ラップをふんわりとする)
                     text = "".join(surfaces[offset:offset + length])
-                    role = {CodeType.T: Role.TOOL, CodeType.S: Role.MODIFIER, CodeType.C: Role.HEAT}.get(
-                        entry.type, Role.TARGET)
-                    word = entry.attribute("heat") if entry.type == CodeType.C else entry.word
-                    codes.append(_code(entry.type, entry.id, word, text, role=role,
+                    role = {CodeType.T: Role.TOOL, CodeType.S: Role.MODIFIER}.get(entry.type, Role.TARGET)
+                    codes.append(_code(entry.type, entry.id, entry.word, text, role=role,
                                       start=morphemes[start + offset].start))
                 break
         return tuple(codes)
