@@ -246,7 +246,8 @@ def _shapes() -> _Shapes:
                    shortages=table.patterns("shortage"), topups=frozenset(table.patterns("topup")),
                    excess=frozenset(table.patterns("excess")), approvals=frozenset(table.patterns("approval")),
                    accounts=frozenset(table.patterns("account")),
-                   step_label=re.compile(rf"^\s*(?:{table.alternation('steplabel')})[\s\d.．:：#＃\-－)）]*$"),
+                   step_label=re.compile(rf"^\s*(?:{table.alternation('steplabel')})[\s\d.．:：#＃\-－)）]*"
+                                         r"(?:(?<=\d)(?:です|だ)?[\s。！!]*)?$"),  # ステップ3。, 手順3です。
                    headings=frozenset(default_phrases()["headings"].patterns()),
                    requests=table.patterns("consequence"),
                    options=default_phrases()["conditionals"].patterns("clause", "framing"),
@@ -281,6 +282,11 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
     if reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT) and all_complemented and \
             _PAGE_POINTER.search(text):
         return ExclusionDecision(Exclusion.REFERENCE, "points to a page (→P.23), no action (spec 3a rule 16)")
+    if reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT) and _asks_to_say(morphemes) and \
+            not _carries_a_task(result.tasks, _predicate_head(morphemes)):
+        return ExclusionDecision(Exclusion.NO_COOKING, "asks the reader to say something (「次」と言ってください): an act, no cooking")
+    if reason in (None, Exclusion.NO_COOKING) and _asks(morphemes) and _works_an_appliance(morphemes):
+        return ExclusionDecision(Exclusion.NO_COOKING, "offers to work an appliance (タイマーをセットしますか？): no cooking motion")
     if reason in (None, Exclusion.NO_COOKING, Exclusion.CONDITIONAL) and _asks(morphemes) and \
             not _invites_to_act(morphemes, result):
         return ExclusionDecision(Exclusion.COMMENT, "a question to the reader (〜のか, 〜ませんか)")
@@ -322,7 +328,7 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
         return ExclusionDecision(Exclusion.COMMENT, "an allergy, nutrition or cost note (アレルギー, kcal), no action")
     if reason in (None, Exclusion.NO_COOKING) and any(p in text for p in shapes.after_meal):
         return ExclusionDecision(Exclusion.COMMENT, "care or advice after the meal (食べ終わった鍋は…), after the fact")
-    if reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT, Exclusion.CONDITIONAL) and \
+    if reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT, Exclusion.CONDITIONAL, Exclusion.NOT_PROCEDURE) and \
             not text.lstrip().startswith("「") and _tests_a_state(morphemes, result, matches):  # 「…」: quoted words
         return ExclusionDecision(Exclusion.NO_COOKING, "a check of the state (竹串を刺して…出れば適温です), as tasting")
     if reason is Exclusion.CONDITIONAL and result.tasks and not _tops_up_a_shortage(morphemes, result) and \
@@ -698,7 +704,9 @@ def _explains_a_consequence(morphemes: tuple[Morpheme, ...], result: SentenceTas
     """A hypothetical clause (〜と, 〜ば after a verb) and then a predicate verb that is no task, with no を-object
     after the clause and no request at the end (remark_shapes.tsv consequence): 「よく冷やしてから切ると、きれいに
     切れます」, 「固めに握っとくと、焼いてる途中で崩れへんよ」; an option's ば (あれば, なければ; conditionals.tsv) opens
-    no consequence (「…解凍し、背ワタがあれば取る」: an optional clause in a sentence with another action, rule 8)."""
+    no consequence (「…解凍し、背ワタがあれば取る」: an optional clause in a sentence with another action, rule 8), and
+    a completion word as the predicate (出来上がり, which UniDic reads as a verb) names the end of the operations before
+    it (「ねぎを散らして、香りが立てば出来上がり」: kept, the spec's 完成 with an action)."""
     end = _content_end(morphemes)
     connective = -1
     for i in range(1, end):
@@ -716,7 +724,8 @@ def _explains_a_consequence(morphemes: tuple[Morpheme, ...], result: SentenceTas
     if ending.endswith(_shapes().requests):
         return False
     head = _predicate_head(morphemes)
-    if head is None or head.pos1 != "動詞" or head.start < morphemes[connective].end:
+    if head is None or head.pos1 != "動詞" or head.start < morphemes[connective].end or \
+            head.surface in _completion_words():  # …汁気がなくなれば出来上がり: an operation, then its completion
         return False
     return not _carries_a_task(result.tasks, head)
 
@@ -725,37 +734,72 @@ def _tests_a_state(morphemes: tuple[Morpheme, ...], result: SentenceTasks,
                    matches: tuple[CodeMatch, ...] = ()) -> bool:
     """A check of the food's state (rule 8, as tasting): a probe put in, in a て-clause with a を-object (竹串を刺して,
     菜箸の先に卵液をつけて), then what is seen under a conditional form with its own subject (音がすれば, 汁が出てきたら,
-    何もついてこなければ), then a noun that names the state found, with no verb after it (適温です, 170℃くらいの合図,
-    蒸し上がりです): every task lies in the probe's clause.  With no task at all, the probe may name its tool (a T
-    code, ``matches``) with で instead (「…止めて、竹串で刺して生地がつかなければOK」; 指で押して names no tool: a state
-    approved, a comment); a task in a clause before the probe's (「ふたをして2分焼き、竹串を刺して…焼き上がりです」) is an
-    action: kept."""
+    何もついてこなければ) or in a clause of degree before が (浮いてくるくらいが; exclusion_predicates.tsv degree), then a
+    noun that names the state found, with no verb after it (適温です, 170℃くらいの合図, 蒸し上がりです, 目安です; a verb's
+    stem fused into it, 揚げ|頃, gives no task of its own).  A completion noun there (焼き上がり, できあがり) names the
+    state the probe finds, not the dish: the check is no-cooking, not not-procedure (session 14).  With no task at
+    all, the probe may name its tool (a T code, ``matches``) with で instead (「…止めて、竹串で刺して生地がつかなければ
+    OK」; 指で押して names no tool: a state approved, a comment); a task in a clause before the probe's
+    (「ふたをして2分焼き、竹串を刺して…焼き上がりです」), or, before a completion word, a task in the probe's clause
+    that puts in no tool or acts on a food (「卵を回し入れて、全体が固まれば完成です」, 「ふたを取って、…なくなれば出来上が
+    り」: an operation, then its completion), is an action: kept."""
     end = _predicate_end(morphemes)
     while end > 0 and morphemes[end - 1].pos1 == "助動詞" and morphemes[end - 1].lemma in ("です", "だ"):
         end -= 1  # the copula
-    if end == 0 or morphemes[end - 1].pos1 != "名詞":
+    if end == 0 or not (morphemes[end - 1].pos1 == "名詞" or _is_nominal_stem(morphemes[end - 1])):
         return False
-    conditional = -1
+    fused = end - 2 if end > 1 and morphemes[end - 2].pos1 == "動詞" and \
+        morphemes[end - 2].end == morphemes[end - 1].start and morphemes[end - 2].conj_form.startswith("連用形") else -1
+    seen = -1
+    by_degree = False
+    degrees = _predicate_kinds().degree
     for i in range(1, end):
         m, before = morphemes[i], morphemes[i - 1]
         if before.pos1 in ("動詞", "助動詞") and _is_conditional_ending(m):
-            conditional = i
-    if conditional < 0 or any(m.pos1 == "動詞" for m in morphemes[conditional + 1:end]):
+            seen, by_degree = i, False
+        elif before.pos1 in ("動詞", "助動詞") and m.surface in degrees and i + 1 < end and \
+                morphemes[i + 1].surface == "が" and morphemes[i + 1].pos2 == "格助詞":
+            seen, by_degree = i, True  # …浮いてくるくらいが目安: the state to look for, as a degree
+    if seen < 0 or any(m.pos1 == "動詞" for k, m in enumerate(morphemes[seen + 1:end - 1], seen + 1) if k != fused):
         return False
-    start = max((i for i in range(conditional) if morphemes[i].surface in ("て", "で") and
-                 morphemes[i].pos2 == "接続助詞" and morphemes[i + 1].pos2 != "非自立可能"),
-                default=-1)  # 出てきたら: the て of an auxiliary verb is no clause's end
+    start = max((i for i in range(seen) if morphemes[i].surface in ("て", "で") and
+                 morphemes[i].pos2 == "接続助詞" and morphemes[i + 1].pos2 != "非自立可能" and
+                 morphemes[i + 1].surface not in ("も", "は")),
+                default=-1)  # 出てきたら: the て of an auxiliary verb is no clause's end; 逆さにしても: a concession
     if start < 0 or not any(morphemes[i].pos1 == "動詞" for i in range(start)) or \
             not any(m.surface == "を" and m.pos2 == "格助詞" or
                     not result.tasks and m.surface == "で" and m.pos2 == "格助詞" and
                     any(c.code.type is CodeType.T and c.last == i for c in matches)
                     for i, m in enumerate(morphemes[:start])):
         return False  # 白っぽくなって、…出たらOK: a state seen, no probe put in; 竹串で刺して: the probe as a tool
-    if not any(m.surface == "が" and m.pos2 == "格助詞" or m.surface == "も" and before.surface == "何"
-               for before, m in zip(morphemes[start:conditional], morphemes[start + 1:conditional])):
+    if not by_degree and not any(m.surface == "が" and m.pos2 == "格助詞" or m.surface == "も" and before.surface == "何"
+                                 for before, m in zip(morphemes[start:seen], morphemes[start + 1:seen])):
         return False  # 汁が出れば, 何もついてこなければ: what is seen has its own subject
     probe_from = max((m.end for m in morphemes[:start] if m.surface in ("、", ",")), default=0)
-    return all(t.verb is not None and probe_from <= t.verb.start < morphemes[start].start for t in result.tasks)
+    completion = morphemes[end - 1].surface in _completion_words()  # …焼き上がり, …完成です
+    return all(t.verb is not None and (probe_from <= t.verb.start < morphemes[start].start and
+                                       (not completion or _puts_in_a_probe(t)) or
+                                       fused >= 0 and t.verb.start == morphemes[fused].start)
+               for t in result.tasks)  # 卵を回し入れて、…固まれば完成です: kept; 菜箸の先に卵液をつけて…適温です: a check
+
+
+def _puts_in_a_probe(task) -> bool:
+    """A task that puts a tool in and acts on no food (菜箸を入れて: an add of T:菜箸 only): before a completion word
+    (…出れば焼き上がり) the clause is a probe; a task on a food (卵を回し入れて) or with no tool (ふたを取って) is an
+    operation whose completion the sentence names."""
+    return any(c.type is CodeType.T for c in task.codes) and not any(c.type in _FOOD_TYPES for c in task.codes)
+
+
+@functools.lru_cache(maxsize=1)
+def _completion_words() -> frozenset[str]:
+    """The words that name the dish's completion at a sentence's end (not_procedure.tsv end: 完成, 焼き上がり)."""
+    return frozenset(default_phrases()["not_procedure"].patterns("end"))
+
+
+def _is_nominal_stem(m: Morpheme) -> bool:
+    """A verb's 連用形 that ends the sentence with nothing after it is used as a noun (…なければ出来上がり。: UniDic
+    reads 出来上がり as the verb 出来上がる)."""
+    return m.pos1 == "動詞" and m.conj_form == "連用形-一般"
 
 
 def _is_conditional_ending(m: Morpheme) -> bool:
@@ -1472,6 +1516,7 @@ class _PredicateKinds:
     persons: frozenset[str]  # 大人, 子ども: a subject the sentence may instruct
     work: frozenset[str]  # 作業: the work at hand
     saying: frozenset[str]  # 言う, 申す, 呼ぶ after a quotative と
+    degree: frozenset[str]  # くらい, 程度 before が: a state told as a degree (…浮いてくるくらいが目安です)
 
 
 @functools.lru_cache(maxsize=1)
@@ -1481,7 +1526,7 @@ def _predicate_kinds() -> _PredicateKinds:
                            result=frozenset(table.patterns("result")), forbidding=table.patterns("forbidding"),
                            progressive=frozenset(table.patterns("progressive")),
                            persons=frozenset(table.patterns("person")), work=frozenset(table.patterns("work")),
-                           saying=frozenset(table.patterns("saying")))
+                           saying=frozenset(table.patterns("saying")), degree=frozenset(table.patterns("degree")))
 
 
 _NEGATIONS = ("ない", "ず", "ぬ")
@@ -1702,6 +1747,13 @@ def _names_or_reports(morphemes: tuple[Morpheme, ...]) -> bool:
         return False
     index = morphemes.index(head)
     return index > 0 and morphemes[index - 1].surface == "と" and morphemes[index - 1].pos2 == "格助詞"
+
+
+def _asks_to_say(morphemes: tuple[Morpheme, ...]) -> bool:
+    """A verb of saying after a quotative と (exclusion_predicates.tsv saying) in a request or imperative
+    (「次のステップに進むには「次」と言ってください」): the reader is asked to act, an act that is no cooking (spec section
+    2's 念じる), not a name or a report (「これを「茶巾」と申します」, a comment)."""
+    return _names_or_reports(morphemes) and not _ends_on_no_request(morphemes)
 
 
 def _invites_to_act(morphemes: tuple[Morpheme, ...], result: SentenceTasks) -> bool:

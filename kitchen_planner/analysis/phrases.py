@@ -75,7 +75,8 @@ TABLE_MEANINGS: dict[str, tuple[str, ...]] = {
                       "repeat", "permission", "safety", "prohibition", "done", "appliance", "omission", "appliance_control"),
     "condition_words": ("word", "ending"),
     "pointers": ("pointer",),
-    "exclusion_predicates": ("copula", "stative", "result", "forbidding", "progressive", "person", "work", "saying"),
+    "exclusion_predicates": ("copula", "stative", "result", "forbidding", "progressive", "person", "work", "saying",
+                             "degree"),
 }
 
 # Tables whose meaning is free text: the spelling that replaces the pattern, of the same length (offsets
