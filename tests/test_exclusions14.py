@@ -102,3 +102,28 @@ VOICE = [
 @pytest.mark.parametrize("sentence,expected", VOICE)
 def test_asked_to_say_or_to_work_a_device_is_no_cooking(sentence, expected):
     assert reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# A device's report that it set itself (タイマーを…にセットしました), with no task: every clause works an appliance and
+# the last has a を-object and no negation: no-cooking, not the writer's account; a negated press forbids (a comment).
+
+APPLIANCE_REPORTS = [
+    ("タイマーを15分にセットしました。", Exclusion.NO_COOKING),
+    ("タイマーを20分に設定しました。", Exclusion.NO_COOKING),
+    ("強く押さないで←ここ大事", Exclusion.COMMENT),  # a negated verb works nothing
+]
+
+
+@pytest.mark.parametrize("sentence,expected", APPLIANCE_REPORTS)
+def test_a_device_report_of_a_setting_is_no_cooking(sentence, expected):
+    assert reason(sentence) is expected
+
+
+# --------------------------------------------------------------------------
+# A heading word decorated on both sides (◆下ごしらえ◆, as ★ポイント★ decorates a tips label) is a heading (rule 9).
+
+@pytest.mark.parametrize("sentence", ["◆下ごしらえ◆", "★仕上げ★", "■仕上げ"])
+def test_a_heading_word_decorated_on_both_sides_is_a_heading(sentence):
+    assert reason(sentence) is Exclusion.NOT_PROCEDURE
+

@@ -303,6 +303,8 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
         return ExclusionDecision(Exclusion.COMMENT, "says an operation is already done (カット済みです): information")
     if reason is None and result.tasks and _works_an_appliance(morphemes):
         return ExclusionDecision(Exclusion.NO_COOKING, "works an appliance (取り付ける, セットする, 押す): no cooking motion")
+    if reason in (Exclusion.NO_COOKING, Exclusion.COMMENT) and not result.tasks and _sets_an_appliance(morphemes):
+        return ExclusionDecision(Exclusion.NO_COOKING, "sets an appliance (タイマーを15分にセットしました): no cooking motion")
     if reason in (None, Exclusion.NO_COOKING) and _nominal_predicate(morphemes, result):
         return ExclusionDecision(Exclusion.COMMENT, "a statement with a noun predicate after its subject (〜くらいがベスト)")
     if reason is Exclusion.REFERENCE and any(p in text for p in shapes.helpful) and \
@@ -1150,7 +1152,8 @@ _BRACKETS = (("【", "】"), ("＜", "＞"), ("<", ">"), ("［", "］"), ("[", "
 def _is_bare_heading(text: str) -> bool:
     """A line that is only a heading: bracketed words with Japanese in them (【仕上げ】, ＜ソースを作る＞; not a
     tips label, handled before), a markdown heading (session 13: the whole line in bold, 「**卵液を作る**」, or after
-    #: 「## 生地を作る」), or a heading word of headings.tsv after a decoration mark or alone (■下準備)."""
+    #: 「## 生地を作る」), or a heading word of headings.tsv after a decoration mark or alone (■下準備), also with
+    the mark repeated after it (session 14: ◆下ごしらえ◆, as ★ポイント★ decorates a tips label)."""
     line = text.strip().rstrip("。.！!：:")
     markdown = _MARKDOWN_HEADING.fullmatch(line)
     if markdown is not None:
@@ -1163,7 +1166,7 @@ def _is_bare_heading(text: str) -> bool:
             tips = default_phrases()["tips"].patterns()
             return 2 <= len(inner) <= 20 and has_japanese(inner) and inner not in tips and \
                 not line.startswith(_shapes().bracketed_tips + _shapes().reader_labels)
-    return _without_leading_marks(line) in _shapes().headings
+    return _without_leading_marks(line).rstrip(_DECORATIONS + " 　") in _shapes().headings  # ◆下ごしらえ◆ too
 
 
 def _without_leading_marks(line: str) -> str:
@@ -1476,6 +1479,22 @@ def _works_an_appliance(morphemes: tuple[Morpheme, ...]) -> bool:
         if not any(o.key in controls or o.surface in controls for o in objects):
             return False  # スイッチを入れる, スタートボタンを押す: a control acted on
     return predicates > 0
+
+
+def _sets_an_appliance(morphemes: tuple[Morpheme, ...]) -> bool:
+    """With no task: every clause works an appliance (:func:`_works_an_appliance`), the last one has a を-object and
+    no negation (「タイマーを15分にセットしました」, a device's report, 「予約キーで時刻を設定する」): an act on the
+    appliance, no-cooking, not the writer's account; 「強く押さないで」 forbids, it works nothing (session 14)."""
+    if not _works_an_appliance(morphemes):
+        return False
+    head = _predicate_head(morphemes)
+    if head is None:
+        return False
+    index = morphemes.index(head)
+    clause_start = max((i + 1 for i in range(index) if morphemes[i].surface in ("、", ",")), default=0)
+    after = morphemes[index + 1:_predicate_end(morphemes)]
+    return any(m.surface == "を" and m.pos2 == "格助詞" for m in morphemes[clause_start:index]) and \
+        not any(m.pos1 == "助動詞" and m.lemma in _NEGATIONS for m in after)
 
 
 def _states_to_the_reader(morphemes: tuple[Morpheme, ...]) -> bool:
