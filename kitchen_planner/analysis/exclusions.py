@@ -114,6 +114,13 @@ tokens against ``vocab/phrases/remark_shapes.tsv``, and settles what that first 
   すること」, work) are ``comment``, and an evaluation after 〜ても (「お好みの野菜でアレンジしても楽しい」) is a
   ``comment`` under an option too; a 〜たら inside a reason clause (「焦がしたら苦うなるけん、気いつけてな」) opens no
   event; a pictograph before a heading word (「🥣 下ごしらえ」) decorates it as ■ does.
+- (session 14, docs/analysis-exclusions-session14.md) a probe check that ends on a completion word (「竹串を刺して、
+  …出れば焼き上がり」) or tells the sign as a degree (「…浮いてくるくらいが目安です」, exclusion_predicates.tsv degree) is
+  ``no-cooking``, as tasting; before a completion word, a task on a food or with no tool put in keeps the sentence
+  (「卵を回し入れて、…固まれば完成です」); a step label said alone (「ステップ4。」, 「手順5です。」) is ``not-procedure``;
+  a saying verb in a request (「「次」と言ってください」), a question that works an appliance (「タイマーをセットします
+  か？」) and, with no task, a report of a setting (「タイマーを15分にセットしました」) are ``no-cooking``; a heading word
+  decorated on both sides (「◆下ごしらえ◆」) is a heading.
 """
 
 from __future__ import annotations
