@@ -337,7 +337,7 @@ def refine_exclusion(text: str, morphemes: tuple[Morpheme, ...], result: Sentenc
         return ExclusionDecision(Exclusion.COMMENT, "an allergy, nutrition or cost note (アレルギー, kcal), no action")
     if reason in (None, Exclusion.NO_COOKING) and any(p in text for p in shapes.after_meal):
         return ExclusionDecision(Exclusion.COMMENT, "care or advice after the meal (食べ終わった鍋は…), after the fact")
-    if reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT, Exclusion.CONDITIONAL, Exclusion.NOT_PROCEDURE) and \
+    if reason in (None, Exclusion.NO_COOKING, Exclusion.COMMENT, Exclusion.CONDITIONAL) and \
             not text.lstrip().startswith("「") and _tests_a_state(morphemes, result, matches):  # 「…」: quoted words
         return ExclusionDecision(Exclusion.NO_COOKING, "a check of the state (竹串を刺して…出れば適温です), as tasting")
     if reason is Exclusion.CONDITIONAL and result.tasks and not _tops_up_a_shortage(morphemes, result) and \
