@@ -81,8 +81,27 @@ def _fields(surface: str, node) -> dict:
 
 
 def tokenize(text: str, offset: int = 0) -> tuple[Morpheme, ...]:
-    """Tokenise one sentence; offsets index ``text``, plus ``offset`` (the text's place in a longer one)."""
-    return tuple([_morpheme(node, surface, start + offset, end + offset) for node, surface, start, end in _nodes(text)])
+    """Tokenise one sentence; offsets index ``text``, plus ``offset`` (the text's place in a longer one).
+
+    The loop of :func:`_nodes` and :func:`_morpheme` written out in one (the same values, without a generator
+    step and two calls per token: tokenising is most of the analysis's calls)."""
+    tagger = getattr(_local, "tagger", None) or _tagger()
+    find, known, new, set_dict = text.find, _FIELDS.get, _new, _set_dict
+    morphemes = []
+    append = morphemes.append
+    position = 0
+    for node in tagger(text):
+        surface = node.surface
+        start = find(surface, position) if surface else position
+        if start < 0:
+            start = position
+        position = start + len(surface)
+        fields = known((surface, node.feature_raw)) or _fields(surface, node)
+        fields = {**fields, "start": start + offset, "end": position + offset}
+        morpheme = new(Morpheme)
+        set_dict(morpheme, "__dict__", fields)
+        append(morpheme)
+    return tuple(morphemes)
 
 
 def token_at(text: str, position: int) -> Morpheme | None:
@@ -266,12 +285,36 @@ def without_okurigana(form: str) -> str:
     return folded if folded != form and len(folded) >= 3 else ""
 
 
+#: id(entry) -> (entry, its kana spellings, its written forms, the kanji of those): what :func:`reading_fits` reads
+#: of a vocabulary row, made once per row.  A pure function of the row (the row itself is held in the value, so
+#: its id cannot be reused while it is here); hashing a row (all its fields) cost more than the test itself.
+_ENTRY_FORMS: dict[int, tuple] = {}
+_ENTRY_FORMS_LIMIT = 100_000  # rows kept; then started afresh
+
+
+def _entry_forms(entry) -> tuple:
+    found = _ENTRY_FORMS.get(id(entry))
+    if found is None or found[0] is not entry:
+        forms = (entry.word, *entry.variants)
+        found = (entry, reading_spellings(entry), forms, frozenset(kanji_in("".join(forms))))
+        if len(_ENTRY_FORMS) >= _ENTRY_FORMS_LIMIT:
+            _ENTRY_FORMS.clear()
+        _ENTRY_FORMS[id(entry)] = found
+    return found
+
+
+@functools.lru_cache(maxsize=65536)
+def _lemma_kanji(lemma: str) -> frozenset[str]:
+    """:func:`kanji_in` of a token's lemma, once per lemma (a pure function of the word)."""
+    return frozenset(kanji_in(lemma))
+
+
 def spelled_in_kana(entries, surfaces: list[str]) -> bool:
     """Whether tokens ``surfaces`` (two or more, three kana or more in all) spell one of the entries in kana:
     UniDic splits a kana word it does not know into function words (ちゅうび → ちゅう|び, よわび → よ|わび),
     which no code may start on, unless they spell a vocabulary word's reading whole."""
     joined = "".join(surfaces)
-    return len(surfaces) >= 2 and len(joined) >= 3 and any(joined in reading_spellings(entry) for entry in entries)
+    return len(surfaces) >= 2 and len(joined) >= 3 and any(joined in _entry_forms(entry)[1] for entry in entries)
 
 
 def reading_fits(entries, morphemes, start: int, size: int) -> tuple:
@@ -281,17 +324,21 @@ def reading_fits(entries, morphemes, start: int, size: int) -> tuple:
     when they spell three kana or more (し|た is did, not 舌).  One token is a word UniDic
     knows: kept when UniDic's lemma for it shares a kanji with the entry's forms or has none, so a homophone
     stays itself (ラップなし: 無し, no 梨)."""
-    tokens = morphemes[start:start + size]
-    surface = "".join(token.surface for token in tokens)
-    lemma_kanji = kanji_in(tokens[0].lemma or "") if size == 1 else set()
-    if size == 1 and not lemma_kanji:
-        return entries
-
-    def fits(entry) -> bool:
-        if surface not in reading_spellings(entry) or surface in (entry.word, *entry.variants):
-            return True  # matched as written
-        if size == 1:
-            return bool(lemma_kanji & kanji_in("".join((entry.word, *entry.variants))))
-        return len(surface) >= 3
-
-    return tuple(entry for entry in entries if fits(entry))
+    if size == 1:
+        token = morphemes[start]
+        lemma_kanji = _lemma_kanji(token.lemma or "")
+        if not lemma_kanji:
+            return entries
+        surface = token.surface
+    else:
+        lemma_kanji = frozenset()
+        surface = "".join([token.surface for token in morphemes[start:start + size]])
+    long_enough = len(surface) >= 3
+    kept = []
+    for entry in entries:
+        _, spellings, forms, form_kanji = _ENTRY_FORMS.get(id(entry)) or _entry_forms(entry)
+        if surface not in spellings or surface in forms:
+            kept.append(entry)  # matched as written
+        elif lemma_kanji & form_kanji if size == 1 else long_enough:
+            kept.append(entry)
+    return entries if type(entries) is tuple and len(kept) == len(entries) else tuple(kept)

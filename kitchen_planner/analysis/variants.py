@@ -263,6 +263,7 @@ def kanji_for_kana_ni(text: str) -> str:
 _KANJI_DIGITS = {ch: value for value, ch in enumerate("〇一二三四五六七八九")}
 _KANJI_DIGITS["零"] = 0
 _KANJI_UNITS = {"十": 10, "百": 100, "千": 1000}
+_NUMERAL_CHARACTERS = frozenset(_KANJI_DIGITS) | frozenset(_KANJI_UNITS)
 _NUMERAL = "[〇零一二三四五六七八九十百千]+"
 #: Units and counters a quantity's number comes before (a duration, temperature or count is an S code).
 #: A counter that a kana continues into another word is not one: 一回し (a swirl, 回す), 一分け, 一片付け, 一合わせ,
@@ -302,7 +303,7 @@ def digits_in_quantities(text: str) -> str:
     Words that begin with a numeral stay as written: 一口大 has no unit after it, 一度 and 一回 are once, 二度揚げ
     and a single-digit 度 are not temperatures, and 十分 is ten minutes only before ほど/くらい/間 or after 約.
     """
-    if not any(ch in _KANJI_DIGITS or ch in _KANJI_UNITS for ch in text):
+    if _NUMERAL_CHARACTERS.isdisjoint(text):  # (a set look-up per character, not a generator step)
         return text
 
     def replace(match: re.Match) -> str:
