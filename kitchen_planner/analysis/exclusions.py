@@ -150,7 +150,8 @@ _LABEL_SEPARATORS = "：:"
 _LABEL_MAX_CHARS = 12
 # A page number pointed to (→P.23, 作り方はp.45, （→P12）): a reference to another page (spec 3a rule 16); STEP.1 is
 # no pointer (a Latin letter before the P).
-_PAGE_POINTER = re.compile(r"(?:→\s*|(?<![A-Za-zＡ-Ｚａ-ｚ]))[PpＰｐ]\s*[.．]\s*[0-9０-９]|→\s*[PpＰｐ]\s*[0-9０-９]")
+# (the lookahead first is the same pattern, every match starting so: it lets the engine leave other positions at once)
+_PAGE_POINTER = re.compile(r"(?=[→PpＰｐ])(?:(?:→\s*|(?<![A-Za-zＡ-Ｚａ-ｚ]))[PpＰｐ]\s*[.．]\s*[0-9０-９]|→\s*[PpＰｐ]\s*[0-9０-９])")
 
 
 @dataclass(frozen=True)

@@ -189,7 +189,8 @@ _LENTICULAR = re.compile(r"【([^】]+)】")
 _QUANTITY = step_quantity_pattern()
 #: Amounts that are no duration though they hold 分 (spec 3a rule 7: quantities and sizes are not S): a fraction
 #: (3分の1, 三分の一: a third of it) and an old length (1寸5分, 2寸角: 寸 and its tenth 分, old cookbooks' cut sizes).
-_FRACTION_OR_LENGTH = re.compile(r"(?<![\d.])\d+\s*分\s*の\s*(?:\d+|[一二三四五六七八九十]+)|(?<![\d.])\d+寸(?:\d+分)?")
+# (the lookahead first is the same pattern, every match starting so: it lets the engine leave other positions at once)
+_FRACTION_OR_LENGTH = re.compile(r"(?=\d)(?:(?<![\d.])\d+\s*分\s*の\s*(?:\d+|[一二三四五六七八九十]+)|(?<![\d.])\d+寸(?:\d+分)?)")
 _DIGIT = re.compile(r"\d")  # the S-number, quantity and step-reference patterns all need one (\d, as they write it)
 _GODAN_FROM_RENYOU = {"い": "う", "き": "く", "ぎ": "ぐ", "し": "す", "ち": "つ", "に": "ぬ", "び": "ぶ", "み": "む", "り": "る"}
 _RENYOU_ENDINGS = set(_GODAN_FROM_RENYOU) | set("えけげせてねべめれぜでじ")
@@ -220,9 +221,10 @@ def _drawn_out_sound_word(morphemes, start: int) -> bool:
 _STEP_LABEL = r"(?:手順|工程|ステップ)"
 _STEP_NUMBER_START = r"(?<![\d./:〜\-a-zA-Z])"
 _STEP_FOLLOWER = r"(?=\s*(?:の|を|に|へ|で|と|は|も|が|、|,|$))"
-_STEP_RANGE = re.compile(_STEP_LABEL + "?" + _STEP_NUMBER_START + r"(\d{1,2})\s*[〜～~]\s*(\d{1,2})"
+# (the lookahead first is the same pattern, every match starting so: it lets the engine leave other positions at once)
+_STEP_RANGE = re.compile(r"(?=[手工ス]|\d)" + _STEP_LABEL + "?" + _STEP_NUMBER_START + r"(\d{1,2})\s*[〜～~]\s*(\d{1,2})"
                          + _STEP_FOLLOWER)  # 1〜3を: steps 1, 2 and 3
-_STEP_REF = re.compile(r"(?:" + _STEP_LABEL + r"\s*(\d{1,2})|" + _STEP_NUMBER_START + r"(\d{1,2})" + _STEP_FOLLOWER
+_STEP_REF = re.compile(r"(?=[手工ス]|\d)(?:" + _STEP_LABEL + r"\s*(\d{1,2})|" + _STEP_NUMBER_START + r"(\d{1,2})" + _STEP_FOLLOWER
                        + ")")
 
 

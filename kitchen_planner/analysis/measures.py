@@ -44,7 +44,7 @@ class SUnits:
         """A number (or a range 2〜3) followed by one of the units: 3分, 180度, 2回, 1〜2時間."""
         forms = sorted((form for form, _ in self.headword_by_form), key=len, reverse=True)
         alternatives = "|".join(re.escape(form) for form in forms) or r"(?!)"
-        return re.compile(rf"(?<![\d./])(\d+(?:\.\d+)?)(?:\s*[〜\-]\s*(\d+(?:\.\d+)?))?\s*({alternatives})(?!の\d|\d)")
+        return re.compile(rf"(?=\d)(?<![\d./])(\d+(?:\.\d+)?)(?:\s*[〜\-]\s*(\d+(?:\.\d+)?))?\s*({alternatives})(?!の\d|\d)")
 
     @functools.cached_property
     def duration_part_pattern(self) -> re.Pattern[str]:
@@ -57,7 +57,7 @@ class SUnits:
     def compound_duration_pattern(self) -> re.Pattern[str]:
         """Durations written as one, each number with its unit: 1分30秒, 1時間30分, 1時間20分30秒."""
         part = self.duration_part_pattern.pattern
-        return re.compile(rf"(?<![\d./]){part}(?:\s*{part})+(?!\d)")
+        return re.compile(rf"(?=\d)(?<![\d./]){part}(?:\s*{part})+(?!\d)")
 
     def compound_duration(self, text: str) -> tuple[tuple[str, str], ...] | None:
         """(number, unit headword) of each part of a compound duration, larger units first; None otherwise."""

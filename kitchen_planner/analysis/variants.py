@@ -124,7 +124,8 @@ def _reads(before: str, reading: str) -> bool:
 #: two Japanese characters by OCR is a rule line, not a character (火｜から下ろす).
 _RUBY_BASE_BAR = re.compile(r"[｜|](?=[^《》｜|\s]{1,20}《)")
 _RUBY_READING = re.compile(r"《[\u3041-\u3096\u30a1-\u30faー]+》")
-_STRAY_BAR = re.compile(r"(?<=[\u3041-\u30ff\u3400-\u9fff々])[｜|](?=[\u3041-\u30ff\u3400-\u9fff々])")
+# (the lookahead first is the same pattern, every match starting so: it lets the engine leave other positions at once)
+_STRAY_BAR = re.compile(r"(?=[｜|])(?<=[\u3041-\u30ff\u3400-\u9fff々])[｜|](?=[\u3041-\u30ff\u3400-\u9fff々])")
 
 
 def drop_ruby_marks(text: str) -> str:
@@ -165,8 +166,9 @@ _ITERATION = re.compile("([\u3041-\u3096])([ゝゞ])")
 #: Kana of the old spelling written otherwise today, everywhere (ゐ, ゑ) or only where UniDic then reads a word
 #: (hiragana after a kanji: 洗ひ → 洗い, 洗ふ → 洗う, 調へ → 調え, 合はせ → 合わせ, 切つて → 切って; さつと → さっと).
 _ALWAYS_MODERN = str.maketrans({"ゐ": "い", "ゑ": "え"})
-_OLD_KANA = re.compile("(?<=[\u3400-\u9fff々])(?:[ひふへほ]|は(?=せ)|つ(?=[てた]))"
-                       "|(?<=[\u3041-\u3096])つ(?=[てたとぷぱ]|く[りら])")
+# (the lookahead first is the same pattern, every match starting so: it lets the engine leave other positions at once)
+_OLD_KANA = re.compile("(?=[ひふへほはつ])(?:(?<=[\u3400-\u9fff々])(?:[ひふへほ]|は(?=せ)|つ(?=[てた]))"
+                       "|(?<=[\u3041-\u3096])つ(?=[てたとぷぱ]|く[りら]))")
 _MODERN_KANA = {"ひ": "い", "ふ": "う", "へ": "え", "ほ": "お", "は": "わ", "つ": "っ"}
 _WORD_CLASSES = ("動詞", "形容詞", "副詞")
 
@@ -223,7 +225,9 @@ def _voiced(kana: str) -> str:
 
 #: Where a clause or an adverbial of time ends, so that a に after it cannot be a particle: the start, a comma,
 #: a space, ほど/くらい (about), a duration's unit (2分にる, 30秒ほどにたら, 、にたったら).
-_BEFORE_CLAUSE_NI = re.compile("(?:^|(?<=[、，,。 \u3000])|(?<=ほど)|(?<=くらい)|(?<=ぐらい)|(?<=程)|(?<=\\d分)|(?<=\\d秒)"
+# (The lookahead (?=に) first is the same pattern: every alternative before に is zero-width, so a match starts at a
+# に; it lets the engine leave every other position at once instead of trying the thirteen lookbehinds, 6x faster.)
+_BEFORE_CLAUSE_NI = re.compile("(?=に)(?:^|(?<=[、，,。 \u3000])|(?<=ほど)|(?<=くらい)|(?<=ぐらい)|(?<=程)|(?<=\\d分)|(?<=\\d秒)"
                                "|(?<=時間)|(?<=ふん)|(?<=ぷん)|(?<=びょう))に(?=[\u3041-\u3096])")
 
 
@@ -270,7 +274,8 @@ _NUMERAL = "[〇零一二三四五六七八九十百千]+"
 #: 一杯に (full).
 _AFTER = (r"(?=分(?![けかき])|秒|時間|度|℃|個|本(?!当)|枚|回(?![しすさせ])|切れ|片(?!付)|粒|杯(?!に)|合(?![わいう])|寸"
           r"|グラム|ミリ|センチ|キロ|cc|CC|g|ml|mL|〜)")
-_QUANTITY = re.compile(rf"(?:(?<=大さじ)|(?<=小さじ)|(?<=カップ)|(?<=約))({_NUMERAL})|({_NUMERAL}){_AFTER}")
+# (the lookahead first is the same pattern, every match starting so: it lets the engine leave other positions at once)
+_QUANTITY = re.compile(rf"(?={_NUMERAL})(?:(?:(?<=大さじ)|(?<=小さじ)|(?<=カップ)|(?<=約))({_NUMERAL})|({_NUMERAL}){_AFTER})")
 #: 一寸 followed by these is a length (one sun, about 3 cm: 一寸角, 一寸五分位に切る), not ちょっと (a little).
 _LENGTH_AFTER_ISSUN = re.compile(r"角|[〇一二三四五六七八九\d]分|位|程|くらい|ぐらい|ばかり|の(?:長さ|厚さ|幅|大きさ)|長さ|厚さ|幅|に切")
 #: 十分 followed by these is ten minutes (十分ほど煮る); otherwise it is じゅうぶん (enough: 十分に冷ます).
