@@ -427,6 +427,8 @@ def _kana_compound_spans(text: str, compounds: dict[str, str], free) -> list[_Sp
     """Compound verbs of the V table written in hiragana (まわしいれる, わりいれて, ながしいれ): UniDic splits them
     into other words (まわし|いれる, わりい|れる), so each is found in the text, longest first, and read as the
     kanji form it spells (spec section 1: script variants are one word)."""
+    if not _spelling_search(compounds)(text):
+        return []  # no spelling in the text (most sentences): one scan, not a substring search per spelling
     spans = []
     for spelling in sorted((s for s in compounds if s in text), key=len, reverse=True):
         start = text.find(spelling)
@@ -436,6 +438,19 @@ def _kana_compound_spans(text: str, compounds: dict[str, str], free) -> list[_Sp
                 spans.append(_Span(start, end, "verb", via=compounds[spelling]))
             start = text.find(spelling, end)
     return spans
+
+
+_SPELLING_SEARCH: list = [(None, None)]  # (the spellings' dict, the search of their alternation), the last asked for
+
+
+def _spelling_search(spellings: dict[str, str]):
+    """The ``search`` of an alternation of ``spellings``' keys (a match wherever one occurs), made once per dict
+    (replaced whole, so no thread reads one dict's search for another's)."""
+    found = _SPELLING_SEARCH[0]
+    if found[0] is not spellings:
+        alternation = "|".join(re.escape(s) for s in sorted(spellings, key=len, reverse=True)) or "(?!)"
+        found = _SPELLING_SEARCH[0] = (spellings, re.compile(alternation).search)
+    return found[1]
 
 
 @functools.lru_cache(maxsize=8)

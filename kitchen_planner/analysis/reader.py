@@ -156,8 +156,11 @@ def _decoded_utf16(data: bytes, codec: str, source: str) -> str:
                           "re-save it in UTF-8", path=source, code="E104") from None
 
 
+_CONTROL_CHARACTER = re.compile("[\x00-\x08\x0b\x0e-\x1f]")  # below 32, but not \r \n \t \f
+
+
 def _checked_text(text: str, source: str) -> str:
-    control = sum(1 for ch in text if ord(ch) < 32 and ch not in "\r\n\t\f")
+    control = len(_CONTROL_CHARACTER.findall(text))  # (a character-class scan, not a generator step per character)
     if control > max(8, len(text) // 100):
         raise RecipeError("the file holds binary data (control characters), not recipe text",
                           path=source, code="E102")

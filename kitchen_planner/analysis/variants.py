@@ -155,7 +155,15 @@ def old_kanji() -> dict[int, str]:
 
 def fold_old_kanji(text: str) -> str:
     """Kanji in their pre-1946 forms written in the current forms (燒く → 焼く, 鹽 → 塩)."""
+    if not _old_kanji_search()(text):
+        return text  # (most texts have none: a character-class scan, not a table look-up per character)
     return text.translate(old_kanji())
+
+
+@functools.lru_cache(maxsize=1)
+def _old_kanji_search():
+    """The ``search`` of a character class of every old form of :func:`old_kanji`."""
+    return re.compile("[" + "".join(re.escape(chr(code)) for code in sorted(old_kanji())) + "]").search
 
 
 # --------------------------------------------------------------------------
