@@ -119,6 +119,10 @@ def step_quantity_pattern() -> re.Pattern[str]:
                    key=len, reverse=True)
     unit_alternatives = "|".join(re.escape(u) for u in units)
     measures = "|".join(re.escape(m) for m in sorted(MEASURE_WORDS, key=len, reverse=True))
+    # every match starts with a spoon's or measure word's first character or a digit: the lookahead of those first
+    # is the same pattern, and lets the engine leave other positions at once (the second part opens with a lookbehind)
+    first = "".join(re.escape(c) for c in sorted({s[0] for s in SPOON_UNITS if len(s) > 1} |
+                                                  {m[0] for m in MEASURE_WORDS}))
     return re.compile(
-        rf"(?:(?:{spoons}|{measures})\s*\d+(?:\.\d+)?(?:/\d+)?(?:\s*[〜\-]\s*\d+(?:/\d+)?)?(?:杯)?"
+        rf"(?=[{first}]|\d)(?:(?:{spoons}|{measures})\s*\d+(?:\.\d+)?(?:/\d+)?(?:\s*[〜\-]\s*\d+(?:/\d+)?)?(?:杯)?"
         rf"|(?<![\d.])\d+(?:\.\d+)?(?:/\d+)?(?:\s*[〜\-]\s*\d+(?:\.\d+)?)?\s*(?:{unit_alternatives}))")
