@@ -538,13 +538,32 @@ def _reason_spans(morphemes: tuple[Morpheme, ...]):
     return _spans(morphemes, _shapes().reasons)
 
 
+_BY_FIRST_CHARACTER: dict[int, tuple] = {}  # id(patterns) -> (patterns, the index): the tuple is held, so its id stays
+
+
+def _patterns_by_first_character(patterns: tuple[str, ...]) -> tuple[dict[str, tuple[str, ...]], tuple[str, ...]]:
+    """(first character -> the patterns beginning with it and the empty ones, in their order; the empty ones), made
+    once per table (a pure function of the tuple, keyed by its identity)."""
+    found = _BY_FIRST_CHARACTER.get(id(patterns))
+    if found is None or found[0] is not patterns:
+        empty = tuple(p for p in patterns if not p)
+        index = {ch: tuple(p for p in patterns if not p or p[0] == ch) for ch in {p[0] for p in patterns if p}}
+        if len(_BY_FIRST_CHARACTER) >= 256:
+            _BY_FIRST_CHARACTER.clear()
+        found = _BY_FIRST_CHARACTER[id(patterns)] = (patterns, (index, empty))
+    return found[1]
+
+
 def _spans(morphemes: tuple[Morpheme, ...], patterns: tuple[str, ...]):
     """(first token, end token) of each run of whole particle or auxiliary tokens spelling one of ``patterns``
     (longest first), none of them a case particle (炒めてから: から is 'after', no reason)."""
+    by_first, unwritten = _patterns_by_first_character(patterns)
     for i, first in enumerate(morphemes):
         if first.pos1 not in ("助詞", "助動詞"):
             continue
-        for pattern in patterns:
+        surface = first.surface
+        # (only the patterns that begin with the token's first character, in their order, can pass the test below)
+        for pattern in by_first.get(surface[0], unwritten) if surface else patterns:
             if pattern and not pattern.startswith(first.surface):
                 continue  # a run read from here begins with this token's surface: it cannot spell the pattern
             joined, k = "", i
