@@ -26,6 +26,7 @@ import re
 from dataclasses import dataclass, field
 
 from kitchen_planner.types import Item, ItemKind, SentenceCodes, Code, CodeType, Exclusion, Role, Task, VocabEntry
+from kitchen_planner.analysis.fastvalues import builder
 from kitchen_planner.analysis.phrases import CLOSING_MARKS, TABLE_MEANINGS, PhraseTable, default_phrases
 from kitchen_planner.analysis.vocabulary import Vocabulary
 from kitchen_planner.analysis.morphology import kana_spelling
@@ -178,6 +179,10 @@ class SentenceTasks:
     codes_found: bool
     opening_restatement: str = ""  # operation of a first task from a temporal clause (rule 13: バターが溶けたら)
     opening_relative: bool = False  # that first task is a relative clause (肉を切ったまな板): its foods must match
+
+
+# The values each sentence makes, built as their dataclasses' __init__ would, at a third of the cost (fastvalues.py).
+_code, _task, _sentence_tasks = builder(Code), builder(Task), builder(SentenceTasks)
 
 
 class Sequencer:
@@ -630,11 +635,11 @@ class Sequencer:
         opening = first.operation if first is not None and not first.complemented and (
             own == "temporal" or first.relative or own == "connective" and first.verb_item is not None and
             first.verb_item.kind is ItemKind.VERB) else ""  # バターが溶けて…たら: an intransitive restating
-        return SentenceTasks(tasks=tuple(tasks),
-                             conditional=all_conditional or (not drafts and state.conditional_seen),
-                             commentary=commentary, had_verbs=state.had_verbs, flat=self.flat(tasks),
-                             codes_found=bool(sentence.matches), opening_restatement=opening,
-                             opening_relative=bool(opening) and first.relative)
+        return _sentence_tasks(tasks=tuple(tasks),
+                               conditional=all_conditional or (not drafts and state.conditional_seen),
+                               commentary=commentary, had_verbs=state.had_verbs, flat=self.flat(tasks),
+                               codes_found=bool(sentence.matches), opening_restatement=opening,
+                               opening_relative=bool(opening) and first.relative)
 
     # ------------------------------------------------------------------
 
@@ -814,8 +819,8 @@ class Sequencer:
             codes = [c for c in codes if not (c.type == CodeType.C and c.word == "off")]
         verb = None
         if draft.verb_item is not None and draft.entry is not None:
-            verb = Code(CodeType.V, draft.entry.id, draft.entry.word, draft.verb_item.surface,
-                        role=Role.OPERATION, start=max(draft.verb_start, 0))
+            verb = _code(CodeType.V, draft.entry.id, draft.entry.word, draft.verb_item.surface,
+                         role=Role.OPERATION, start=max(draft.verb_start, 0))
         # Rule 4: a parallel construction with an elided verb gives one task per food (鶏肉は…、玉ねぎは…).
         phrases: dict[int, list[Code]] = {}  # item index -> its foods (a group mark is one phrase)
         starts = dict(draft.topics)
@@ -825,14 +830,14 @@ class Sequencer:
         if len(draft.segments) >= 2:
             inside = [[c for c in codes if first <= c.start < end] for first, end in draft.segments]
             shared = [c for c in codes if not any(c in part for part in inside)]
-            return [Task(operation, tuple(sorted(part + shared, key=lambda c: c.start)), draft.complemented, verb)
+            return [_task(operation, tuple(sorted(part + shared, key=lambda c: c.start)), draft.complemented, verb)
                     for part in inside]
         if len(phrases) >= 2:
             topical = [c for foods in phrases.values() for c in foods]
             others = [c for c in codes if c not in topical]
-            return [Task(operation, tuple(sorted(foods + others, key=lambda c: c.start)), draft.complemented, verb)
+            return [_task(operation, tuple(sorted(foods + others, key=lambda c: c.start)), draft.complemented, verb)
                     for foods in phrases.values()]
-        return [Task(operation, tuple(codes), draft.complemented, verb)]
+        return [_task(operation, tuple(codes), draft.complemented, verb)]
 
     def _parallel_object_phrases(self, state: _ClauseState, index: int) -> tuple:
         """にんじんを4分、いんげんを2分ほど茹でる: を-phrases set off by 、 that each carry their own S code are a
