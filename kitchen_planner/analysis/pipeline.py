@@ -15,6 +15,7 @@ from pathlib import Path
 from kitchen_planner.analysis.collector import collector_paused
 from kitchen_planner.analysis.exclusions import opens_a_note, refine_exclusion, refine_in_context
 from kitchen_planner.analysis.extraction import Extractor
+from kitchen_planner.analysis.fastvalues import builder
 from kitchen_planner.analysis.morphology import tokenize
 from kitchen_planner.analysis.phrases import default_phrases
 from kitchen_planner.analysis.reader import parse_recipe_text, read_recipe
@@ -23,6 +24,9 @@ from kitchen_planner.analysis.textnorm import fold_width, split_sentences
 from kitchen_planner.analysis.variants import normalise_recipe
 from kitchen_planner.types import CodeMatch, CodeType, Exclusion, Recipe, RecipeAnalysis, SentenceAnalysis, StepAnalysis
 from kitchen_planner.analysis.vocabulary import Vocabulary, load_vocabulary
+
+# Each sentence's values, built as their dataclasses' __init__ would, at a third of the cost (fastvalues.py).
+_code_match, _sentence_analysis = builder(CodeMatch), builder(SentenceAnalysis)
 
 _TITLE_MAX_CHARS = 20  # a step heading is short
 
@@ -96,10 +100,10 @@ def analyze_recipe(recipe: Recipe, vocabulary: Vocabulary | None = None) -> Reci
                 instructed_in_step = True
                 seen_foods.extend(c for t in tasks for c in t.codes if c.type in (CodeType.A, CodeType.F))
             previous_reason = reason
-            sentences.append(SentenceAnalysis(text=text, morphemes=codes.morphemes,
-                                              matches=_with_task_verbs(codes.matches, result.tasks),
-                                              tasks=result.tasks, excluded=reason,
-                                              flat=result.flat if reason is None else (), note=note))
+            sentences.append(_sentence_analysis(text=text, morphemes=codes.morphemes,
+                                                matches=_with_task_verbs(codes.matches, result.tasks),
+                                                tasks=result.tasks, excluded=reason,
+                                                flat=result.flat if reason is None else (), note=note))
         if heading and len(sentences) > 1 and _BRACKETED_LABEL.match(sentences[0].text) and \
                 all(s.excluded is Exclusion.COMMENT for s in sentences[1:]):
             # 「【昔の分量】…でした。…といわれます。」: a label over remarks only heads a note, no step it carries out
@@ -170,7 +174,7 @@ def _result_verbs() -> dict[str, str]:
 def _with_task_verbs(matches, tasks):
     """V matches carry the row each task resolved to (取る is trim or skim by its object)."""
     verbs = {(t.verb.start, t.verb.surface): t.verb for t in tasks if t.verb is not None}
-    return tuple(CodeMatch(verbs.get((m.code.start, m.code.surface), m.code), m.first, m.last, m.via)
+    return tuple(_code_match(verbs.get((m.code.start, m.code.surface), m.code), m.first, m.last, m.via)
                  if m.code.type == CodeType.V else m for m in matches)
 
 
