@@ -3,7 +3,7 @@
 - the regular expressions given a lookahead of their first character find what they found without it;
 - ``tokenize`` in one loop builds the Morphemes of ``_nodes`` + ``_morpheme``;
 - ``reading_fits`` and ``spelled_in_kana`` with each row's forms read once answer as reading them afresh;
-- ``exclusions._spans`` with its first-character index finds the spans of trying every pattern;
+- (``exclusions._spans`` with its first-character index: test_speed13's span-gate test, which joins every pattern);
 - ``fold_old_kanji``'s gate, the reader's control-character count and the kana compound-verb gate answer as the
   scans they skip.
 """
@@ -132,37 +132,6 @@ def test_reading_fits_answers_as_reading_every_row_afresh():
                      any("".join(joined) in reading_spellings(e) for e in entries))
                 spans += 1
     assert spans > 20
-
-
-def _spans_afresh(morphemes, patterns):
-    """exclusions._spans as it was: every pattern tried at every particle."""
-    for i, first in enumerate(morphemes):
-        if first.pos1 not in ("助詞", "助動詞"):
-            continue
-        for pattern in patterns:
-            if pattern and not pattern.startswith(first.surface):
-                continue
-            joined, k = "", i
-            while k < len(morphemes) and len(joined) < len(pattern):
-                joined += morphemes[k].surface
-                k += 1
-            if joined == pattern and all(m.pos2 != "格助詞" and m.pos1 in ("助詞", "助動詞") for m in morphemes[i:k]):
-                yield i, k
-                break
-
-
-def test_spans_by_first_character_find_what_trying_every_pattern_finds():
-    tables = (exclusions._shapes().reasons, exclusions._shapes().concessions, ("ので", "から", "", "けん"), ())
-    sentences = ("焦げやすいので、弱火で焼く。", "冷めてからでも美味しいです。", "固くなるけん、すぐ食べる。",
-                 "やってもやっても形がまとまらない。", "炒めてから加える。", "煮ても焼いてもよいので、どちらでも。")
-    found = 0
-    for text in sentences:
-        morphemes = tokenize(text)
-        for patterns in tables:
-            expected = list(_spans_afresh(morphemes, patterns))
-            assert list(exclusions._spans(morphemes, patterns)) == expected
-            found += len(expected)
-    assert found >= 4
 
 
 def test_the_whole_text_gates_answer_as_the_scans_they_skip():
