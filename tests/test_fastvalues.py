@@ -68,33 +68,3 @@ def test_only_plain_frozen_dataclasses_are_accepted():
     for cls in (Mutable, Checked, Listed):
         with pytest.raises(TypeError):
             builder(cls)
-
-
-def test_enum_members_read_without_the_311_fallback_are_the_same_members():
-    """fast_enum_members (Python 3.11: EnumType.__getattr__ gone, as in 3.12): every member of every enum of
-    kitchen_planner.types, and an enum written here with members named like Enum's own properties, is still
-    read by attribute, by name, by value and by iteration; unknown names and dunders still raise AttributeError."""
-    import enum
-
-    from kitchen_planner.analysis.fastvalues import fast_enum_members
-    from kitchen_planner import types
-
-    fast_enum_members()  # (idempotent: already done at import)
-    assert "__getattr__" not in vars(enum.EnumType) or sys.version_info[:2] != (3, 11)
-
-    class Shadowing(str, enum.Enum):  # members named like Enum's own name/value properties
-        name = "n"
-        value = "v"
-        PLAIN = "p"
-
-    enums = [v for v in vars(types).values() if isinstance(v, type) and issubclass(v, enum.Enum)] + [Shadowing]
-    assert len(enums) >= 5
-    for cls in enums:
-        for member_name, member in cls.__members__.items():
-            assert getattr(cls, member_name) is member is cls[member_name] is cls(member.value)
-        assert list(cls) == list(cls.__members__.values())
-        with pytest.raises(AttributeError):
-            getattr(cls, "NO_SUCH_MEMBER")
-        assert not hasattr(cls, "__no_such_dunder__")
-    assert Shadowing.name.value == "n" and Shadowing.value.name == "value"
-    assert ItemKind.CODE.value == "code" and CodeType.A.name == "A"

@@ -10,8 +10,6 @@ dataclasses whose ``__init__`` does nothing more (no ``__post_init__``, no ``Ini
 from __future__ import annotations
 
 import dataclasses
-import enum
-import sys
 
 
 def builder(cls):
@@ -47,23 +45,3 @@ def sentence_builders():
 
         _SENTENCE_BUILDERS.extend((builder(Morpheme), builder(SentenceAnalysis)))
     return _SENTENCE_BUILDERS[0], _SENTENCE_BUILDERS[1]
-
-
-def fast_enum_members() -> bool:
-    """Make ``SomeEnum.MEMBER`` a plain class-attribute read on Python 3.11, as it is from 3.12 on.
-
-    Python 3.11's ``enum.EnumType`` defines ``__getattr__``, a fallback to ``_member_map_`` that 3.12 removed
-    (CPython gh-106762): every member is in its class's ``__dict__`` (or behind an ``enum.property`` that finds
-    it), so the fallback answers nothing that the ordinary look-up does not.  Its mere presence makes every
-    attribute read on an enum class go through a generic hook that calls ``type.__getattribute__`` as a
-    Python-level method, about five times the cost of a plain class attribute, and the analysis reads
-    ``ItemKind.CODE``, ``CodeType.A``, ``Role.OBJECT`` … millions of times (7 % of a warm analysis, measured with
-    and without it).  Removing the fallback is 3.12's behaviour exactly; only ``EnumType.__getattr__`` itself (an
-    undocumented name since 3.12) stops existing.  Returns whether it was removed now; a no-op elsewhere."""
-    if sys.version_info[:2] != (3, 11) or "__getattr__" not in vars(enum.EnumType):
-        return False
-    del enum.EnumType.__getattr__
-    return True
-
-
-fast_enum_members()
