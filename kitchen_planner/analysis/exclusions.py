@@ -157,7 +157,8 @@ _LABEL_SEPARATORS = "：:"
 _LABEL_MAX_CHARS = 12
 # A page number pointed to (→P.23, 作り方はp.45, （→P12）): a reference to another page (spec 3a rule 16); STEP.1 is
 # no pointer (a Latin letter before the P).
-_PAGE_POINTER = re.compile(r"(?:→\s*|(?<![A-Za-zＡ-Ｚａ-ｚ]))[PpＰｐ]\s*[.．]\s*[0-9０-９]|→\s*[PpＰｐ]\s*[0-9０-９]")
+# (the lookahead first is the same pattern, every match starting so: it lets the engine leave other positions at once)
+_PAGE_POINTER = re.compile(r"(?=[→PpＰｐ])(?:(?:→\s*|(?<![A-Za-zＡ-Ｚａ-ｚ]))[PpＰｐ]\s*[.．]\s*[0-9０-９]|→\s*[PpＰｐ]\s*[0-9０-９])")
 
 
 @dataclass(frozen=True)
@@ -552,13 +553,32 @@ def _reason_spans(morphemes: tuple[Morpheme, ...]):
     return _spans(morphemes, _shapes().reasons)
 
 
+_BY_FIRST_CHARACTER: dict[int, tuple] = {}  # id(patterns) -> (patterns, the index): the tuple is held, so its id stays
+
+
+def _patterns_by_first_character(patterns: tuple[str, ...]) -> tuple[dict[str, tuple[str, ...]], tuple[str, ...]]:
+    """(first character -> the patterns beginning with it and the empty ones, in their order; the empty ones), made
+    once per table (a pure function of the tuple, keyed by its identity)."""
+    found = _BY_FIRST_CHARACTER.get(id(patterns))
+    if found is None or found[0] is not patterns:
+        empty = tuple(p for p in patterns if not p)
+        index = {ch: tuple(p for p in patterns if not p or p[0] == ch) for ch in {p[0] for p in patterns if p}}
+        if len(_BY_FIRST_CHARACTER) >= 256:
+            _BY_FIRST_CHARACTER.clear()
+        found = _BY_FIRST_CHARACTER[id(patterns)] = (patterns, (index, empty))
+    return found[1]
+
+
 def _spans(morphemes: tuple[Morpheme, ...], patterns: tuple[str, ...]):
     """(first token, end token) of each run of whole particle or auxiliary tokens spelling one of ``patterns``
     (longest first), none of them a case particle (炒めてから: から is 'after', no reason)."""
+    by_first, unwritten = _patterns_by_first_character(patterns)
     for i, first in enumerate(morphemes):
         if first.pos1 not in ("助詞", "助動詞"):
             continue
-        for pattern in patterns:
+        surface = first.surface
+        # (only the patterns that begin with the token's first character, in their order, can pass the test below)
+        for pattern in by_first.get(surface[0], unwritten) if surface else patterns:
             if pattern and not pattern.startswith(first.surface):
                 continue  # a run read from here begins with this token's surface: it cannot spell the pattern
             joined, k = "", i

@@ -44,7 +44,7 @@ class SUnits:
         """A number (or a range 2〜3) followed by one of the units: 3分, 180度, 2回, 1〜2時間."""
         forms = sorted((form for form, _ in self.headword_by_form), key=len, reverse=True)
         alternatives = "|".join(re.escape(form) for form in forms) or r"(?!)"
-        return re.compile(rf"(?<![\d./])(\d+(?:\.\d+)?)(?:\s*[〜\-]\s*(\d+(?:\.\d+)?))?\s*({alternatives})(?!の\d|\d)")
+        return re.compile(rf"(?=\d)(?<![\d./])(\d+(?:\.\d+)?)(?:\s*[〜\-]\s*(\d+(?:\.\d+)?))?\s*({alternatives})(?!の\d|\d)")
 
     @functools.cached_property
     def duration_part_pattern(self) -> re.Pattern[str]:
@@ -57,7 +57,7 @@ class SUnits:
     def compound_duration_pattern(self) -> re.Pattern[str]:
         """Durations written as one, each number with its unit: 1分30秒, 1時間30分, 1時間20分30秒."""
         part = self.duration_part_pattern.pattern
-        return re.compile(rf"(?<![\d./]){part}(?:\s*{part})+(?!\d)")
+        return re.compile(rf"(?=\d)(?<![\d./]){part}(?:\s*{part})+(?!\d)")
 
     def compound_duration(self, text: str) -> tuple[tuple[str, str], ...] | None:
         """(number, unit headword) of each part of a compound duration, larger units first; None otherwise."""
@@ -119,6 +119,10 @@ def step_quantity_pattern() -> re.Pattern[str]:
                    key=len, reverse=True)
     unit_alternatives = "|".join(re.escape(u) for u in units)
     measures = "|".join(re.escape(m) for m in sorted(MEASURE_WORDS, key=len, reverse=True))
+    # every match starts with a spoon's or measure word's first character or a digit: the lookahead of those first
+    # is the same pattern, and lets the engine leave other positions at once (the second part opens with a lookbehind)
+    first = "".join(re.escape(c) for c in sorted({s[0] for s in SPOON_UNITS if len(s) > 1} |
+                                                  {m[0] for m in MEASURE_WORDS}))
     return re.compile(
-        rf"(?:(?:{spoons}|{measures})\s*\d+(?:\.\d+)?(?:/\d+)?(?:\s*[〜\-]\s*\d+(?:/\d+)?)?(?:杯)?"
+        rf"(?=[{first}]|\d)(?:(?:{spoons}|{measures})\s*\d+(?:\.\d+)?(?:/\d+)?(?:\s*[〜\-]\s*\d+(?:/\d+)?)?(?:杯)?"
         rf"|(?<![\d.])\d+(?:\.\d+)?(?:/\d+)?(?:\s*[〜\-]\s*\d+(?:\.\d+)?)?\s*(?:{unit_alternatives}))")
