@@ -10,49 +10,22 @@ was run on them (README there).  ``PYTHONPATH=. python3 tests/test_reader13.py``
 from __future__ import annotations
 
 import json
-import sys
 from pathlib import Path
 
 import pytest
+from fixture_pages import expectations, print_counts, verdict
 
 from kitchen_planner.analysis.reader import parse_quantity, parse_recipe_text, read_recipe
 from kitchen_planner.errors import RecipeError
 
 PAGES = Path(__file__).parent / "fixtures" / "pages13"
-EXPECTED = json.loads((PAGES / "expected.json").read_text(encoding="utf-8"))
-
-
-def _reading(recipe) -> dict:
-    reading = {"name": recipe.name,
-               "ingredients": [[i.name, i.quantity.text if i.quantity else None, list(i.groups)]
-                               for i in recipe.ingredients],
-               "steps": [s.text for s in recipe.steps]}
-    reading["sections"] = [getattr(s, "section", "") for s in recipe.steps]
-    reading["description"] = recipe.description
-    return reading
-
-
-def _verdict(name: str) -> tuple[str, str]:
-    """(read | refused | misread, what differs) of one fixture page against expected.json."""
-    expected = EXPECTED[name]
-    try:
-        recipe = read_recipe(PAGES / name)
-    except RecipeError as error:
-        if "error" in expected and error.code == expected["error"] and expected["says"] in str(error):
-            return "read", ""
-        return "refused", str(error)
-    if "error" in expected:
-        return "misread", f"read, but should be refused with {expected['error']}"
-    reading = _reading(recipe)
-    differs = [key for key in ("name", "ingredients", "steps", "sections", "description")
-               if key in expected and reading[key] != expected[key]]
-    return ("misread", "; ".join(f"{k}: {reading[k]!r}" for k in differs)) if differs else ("read", "")
+EXPECTED = expectations(PAGES)
 
 
 @pytest.mark.parametrize("name", sorted(EXPECTED))
 def test_fixture_page_reads_as_expected(name):
-    verdict, detail = _verdict(name)
-    assert verdict == "read", detail
+    result, detail = verdict(PAGES, EXPECTED, name)
+    assert result == "read", detail
 
 
 def test_every_fixture_page_has_an_expectation():
@@ -61,13 +34,7 @@ def test_every_fixture_page_has_an_expectation():
 
 
 if __name__ == "__main__":
-    counts: dict[str, int] = {}
-    for page in sorted(EXPECTED):
-        verdict, detail = _verdict(page)
-        counts[verdict] = counts.get(verdict, 0) + 1
-        print(f"{verdict:8} {page}  {detail[:300]}")
-    print(" ".join(f"{k} {v}" for k, v in sorted(counts.items())), f"of {len(EXPECTED)}")
-    sys.exit(0)
+    print_counts(PAGES, EXPECTED)
 
 
 # ---------------------------------------------------------------------------

@@ -13,27 +13,33 @@ from html.parser import HTMLParser
 _MARKED_SECTION = re.compile(r"<!\[(?!CDATA\[)")
 
 
-class _LdJsonExtractor(HTMLParser):
-    def __init__(self) -> None:
+class _ScriptExtractor(HTMLParser):
+    """(first line, media type, text) of each ``<script>`` of a page whose type is one of KINDS ("" for a script
+    with no type)."""
+
+    def __init__(self, kinds: frozenset[str]) -> None:
         super().__init__(convert_charrefs=True)
-        self.blocks: list[tuple[int, str]] = []
-        self._inside = False
+        self.kinds = kinds
+        self.blocks: list[tuple[int, str, str]] = []
+        self._kind: str | None = None
         self._line = 0
         self._buffer: list[str] = []
 
     def handle_starttag(self, tag, attrs):
-        if tag == "script" and any(k == "type" and _media_type(v) == "application/ld+json" for k, v in attrs):
-            self._inside = True
-            self._line = self.getpos()[0]
-            self._buffer = []
+        if tag == "script":
+            kind = _media_type(next((v for k, v in attrs if k == "type"), None))
+            if kind in self.kinds:
+                self._kind = kind
+                self._line = self.getpos()[0]
+                self._buffer = []
 
     def handle_endtag(self, tag):
-        if tag == "script" and self._inside:
-            self.blocks.append((self._line, "".join(self._buffer)))
-            self._inside = False
+        if tag == "script" and self._kind is not None:
+            self.blocks.append((self._line, self._kind, "".join(self._buffer)))
+            self._kind = None
 
     def handle_data(self, data):
-        if self._inside:
+        if self._kind is not None:
             self._buffer.append(data)
 
 
@@ -51,6 +57,31 @@ def feed_page(parser: HTMLParser, page: str) -> None:
 
 def ld_json_blocks(text: str) -> list[tuple[int, str]]:
     """(first line, text) of every ``<script type="application/ld+json">`` block of the page, in order."""
-    extractor = _LdJsonExtractor()
+    extractor = _ScriptExtractor(frozenset({"application/ld+json"}))
     feed_page(extractor, text)
-    return extractor.blocks
+    return [(line, block) for line, _, block in extractor.blocks]
+
+
+#: The types a script of code has (HTML: no type, or a JavaScript MIME type).
+_SCRIPT_TYPES = frozenset({"", "text/javascript", "application/javascript", "module"})
+#: A script that only assigns one object literal to a name (a server-rendered app's state:
+#: ``window.__INITIAL_STATE__ = {...};``), the literal its group 1.
+_STATE_ASSIGNMENT = re.compile(r"^\s*(?:(?:var|let|const)\s+)?[A-Za-z_$][\w$]*(?:\.[A-Za-z_$][\w$]*|\[\s*[\"'][^\"']+[\"']\s*\])*"
+                               r"\s*=\s*(\{.*\})\s*;?\s*$", re.DOTALL)
+
+
+def data_blocks(text: str) -> list[tuple[int, str]]:
+    """(first line, JSON text) of the page's data scripts, in order: ``<script type="application/json">`` (a
+    Next.js page's ``__NEXT_DATA__``, a CMS's embedded data) and scripts of code that only assign one object
+    literal to a name (an app's state blob), the literal's text padded so its lines stay those of the page."""
+    extractor = _ScriptExtractor(frozenset({"application/json"}) | _SCRIPT_TYPES)
+    feed_page(extractor, text)
+    blocks = []
+    for line, kind, block in extractor.blocks:
+        if kind == "application/json":
+            blocks.append((line, block))
+            continue
+        assigned = _STATE_ASSIGNMENT.match(block)
+        if assigned:
+            blocks.append((line, "\n" * block.count("\n", 0, assigned.start(1)) + assigned.group(1)))
+    return blocks

@@ -1042,11 +1042,15 @@ def parse_html(text: str, source: str = "<text>") -> Recipe:
     except RecipeError as error:
         errors.append(error)
     try:
+        return _recipe_from_data_scripts(text, source)
+    except RecipeError as error:
+        errors.append(error)
+    try:
         return _recipe_from_visible_text(text, source)
     except RecipeError as error:
         errors.append(error)
     looked = (f'{len(blocks)} <script type="application/ld+json"> block(s), microdata (itemscope/itemprop) '
-              'and RDFa (typeof/property) items, and visible 材料 / 作り方 headings')
+              'and RDFa (typeof/property) items, the page\'s JSON data scripts, and visible 材料 / 作り方 headings')
     found = [error for error in errors if not isinstance(error, _NothingFound)]
     if found:
         first = found[0]
@@ -1089,6 +1093,25 @@ def _recipe_from_markup(text: str, source: str) -> Recipe:
         if "Recipe" in _short_types(item):
             return _recipe_from_node(item, source, line)
     raise _NothingFound("no schema.org Recipe in the microdata/RDFa items", path=source)
+
+
+def _recipe_from_data_scripts(text: str, source: str) -> Recipe:
+    """The Recipe inside a page's JSON data scripts (``<script id="__NEXT_DATA__" type="application/json">``, an
+    app's ``window.__INITIAL_STATE__ = {...}``: tests/fixtures/pages14 next-data, initial-state), at any depth.
+    A script that is no JSON is code, not a fault of the page: it is passed over."""
+    from kitchen_planner.analysis.html_blocks import data_blocks
+
+    documents = []
+    for line, block in data_blocks(text):
+        try:
+            documents.append(_ld_document(_load_json(block, source, line), line))
+        except RecipeError:
+            continue
+    ids = {ident: node for document in reversed(documents) for ident, node in document.ids.items()}
+    candidates = _recipe_candidates(documents)
+    if not candidates:
+        raise _NothingFound("no Recipe in the page's JSON data scripts", path=source)
+    return _first_readable(candidates, source, ids)
 
 
 def _recipe_from_visible_text(text: str, source: str) -> Recipe:
@@ -1160,27 +1183,74 @@ def _without_trailing_commas(text: str) -> str:
     return "".join(out)
 
 
+#: A JSON string (kept as it is), or a JavaScript comment outside one (``// to the line end``, ``/* ... */``).
+_STRING_OR_COMMENT = re.compile(r'"(?:\\.|[^"\\])*"|//[^\n]*|/\*.*?\*/', re.DOTALL)
+
+
+def _without_comments(text: str) -> str:
+    """JSON with JavaScript comments outside its strings blanked, a comment's line ends kept so that line numbers
+    stay the page's; an unclosed ``/*`` is left for the parser to refuse."""
+    def blank(match: re.Match) -> str:
+        found = match.group(0)
+        return found if found.startswith('"') else re.sub(r"[^\r\n]", " ", found)
+
+    return _STRING_OR_COMMENT.sub(blank, text) if "/" in text else text
+
+
+def _json_values_in_sequence(text: str, load):
+    """The JSON values of a text that writes several one after another (``{...}\n{...}``, two objects pasted into
+    one script), as a list; None when the text is no such sequence."""
+    import json
+
+    decoder = json.JSONDecoder(strict=False, parse_int=_json_integer, parse_constant=lambda name: None)
+    values, position = [], 0
+    while True:
+        while position < len(text) and text[position] in " \t\r\n,;":
+            position += 1
+        if position >= len(text):
+            break
+        if text[position] not in "{[":
+            return None
+        try:
+            value, position = decoder.raw_decode(text, position)
+        except json.JSONDecodeError:
+            return None
+        values.append(value)
+    return values if len(values) > 1 else None
+
+
 def _load_json(text: str, source: str, line_offset: int):
-    """JSON as pages ship it: raw line breaks and tabs inside strings, an HTML comment or CDATA wrapper, and
-    trailing commas are read (the last only when the text is no valid JSON as it stands)."""
+    """JSON as pages ship it: raw line breaks and tabs inside strings, an HTML comment or CDATA wrapper and a
+    byte-order mark are read; JavaScript comments, trailing commas and several values one after another are read
+    when the text is no valid JSON as it stands (tests/fixtures/pages14 ld-comments, ld-concatenated-objects).
+    A JSON string that is itself JSON-LD (a CMS field serialized twice) is read as that JSON."""
     import json
 
     def load(candidate: str):
         return json.loads(candidate, strict=False, parse_int=_json_integer, parse_constant=lambda name: None)
 
     text = _without_script_wrappers(text)
+    if text.lstrip().startswith("\ufeff"):
+        text = text.replace("\ufeff", " ", 1)
     check_json_nesting(text, source, RecipeError, "E112", line_offset)
     try:
         try:
-            return load(text)
+            data = load(text)
         except json.JSONDecodeError as error:
-            repaired = _without_trailing_commas(text)
-            if repaired == text:
-                raise
+            repaired = _without_trailing_commas(_without_comments(text))
             try:
-                return load(repaired)
+                data = load(repaired)
             except json.JSONDecodeError:
-                raise error from None
+                data = _json_values_in_sequence(repaired, load)
+                if data is None:
+                    raise error from None
+        if isinstance(data, str) and data.strip()[:1] in ("{", "["):
+            try:
+                data = load(data)
+            except json.JSONDecodeError as error:
+                raise RecipeError(f"invalid JSON in the JSON string the block holds: {error.msg}", path=source,
+                                  line=line_offset or None, code="E107") from None
+        return data
     except RecipeError as error:
         raise RecipeError(error.message, path=source, line=line_offset or None, code=error.code) from None
     except json.JSONDecodeError as error:
@@ -1225,6 +1295,7 @@ class _LdDocument:
 
 
 def _ld_document(data, line: int) -> _LdDocument:
+    data = _without_value_objects(data)
     recipes: list[dict] = []
     main: list[dict] = []
     main_ids: set[str] = set()
@@ -1250,9 +1321,52 @@ def _ld_document(data, line: int) -> _LdDocument:
                 walk(node[key], key == "mainEntity")
 
     walk(data, False)
+    if not recipes:
+        recipes = _nested_recipes(data)
     ids: dict[str, dict] = {}
     _index_ids(data, ids)
     return _LdDocument(line, tuple(recipes), tuple(main), frozenset(main_ids), ids)
+
+
+def _nested_recipes(data) -> list[dict]:
+    """The Recipes anywhere in DATA, in document order, for JSON that does not nest its Recipe where JSON-LD does
+    (a site's API answer, a list of posts, a page's ``__NEXT_DATA__`` or state blob: tests/fixtures/pages14
+    api-nested-keys, next-data): objects typed Recipe under any key; else objects with no @type that carry both
+    schema.org's recipeIngredient and recipeInstructions (a headless CMS's export: cms-no-type)."""
+    typed: list[dict] = []
+    untyped: list[dict] = []
+
+    def walk(node) -> None:
+        if isinstance(node, list):
+            for item in node:
+                walk(item)
+        elif isinstance(node, dict):
+            if "Recipe" in _short_types(node):
+                typed.append(node)
+                return
+            if "@type" not in node and "recipeIngredient" in node and "recipeInstructions" in node:
+                untyped.append(node)
+                return
+            for value in node.values():
+                walk(value)
+
+    walk(data)
+    return typed or untyped
+
+
+#: The keys of a JSON-LD value object ({"@value": "塩 少々", "@language": "ja"}: https://www.w3.org/TR/json-ld11/#value-objects).
+_VALUE_OBJECT_KEYS = frozenset({"@value", "@language", "@type", "@direction", "@index"})
+
+
+def _without_value_objects(node):
+    """NODE with each JSON-LD value object replaced by its value (tests/fixtures/pages14 ld-value-objects)."""
+    if isinstance(node, list):
+        return [_without_value_objects(item) for item in node]
+    if isinstance(node, dict):
+        if "@value" in node and set(node) <= _VALUE_OBJECT_KEYS:
+            return node["@value"]
+        return {key: _without_value_objects(value) for key, value in node.items()}
+    return node
 
 
 def _index_ids(node, ids: dict[str, dict]) -> None:
@@ -1327,6 +1441,9 @@ def _node_ingredients(recipe: dict, source: str, line_offset: int) -> tuple[Ingr
     raw_ingredients = recipe.get("recipeIngredient") or recipe.get("ingredients") or recipe.get("supply") or []
     if isinstance(raw_ingredients, str):
         raw_ingredients = [raw_ingredients]
+    if isinstance(raw_ingredients, list) and any(isinstance(item, list) for item in raw_ingredients):
+        # a list per ingredient group (tests/fixtures/pages14 ld-ingredients-list-of-lists): its items in order
+        raw_ingredients = _flattened(raw_ingredients)
     if not isinstance(raw_ingredients, list):
         raise RecipeError(f"recipeIngredient must be a list of text, not {_json_kind(raw_ingredients)}",
                           path=source, line=line_offset or None, code="E107")
@@ -1349,6 +1466,17 @@ def _node_ingredients(recipe: dict, source: str, line_offset: int) -> tuple[Ingr
     return _parse_ingredient_lines(lines, 0, len(lines))
 
 
+def _flattened(items: list) -> list:
+    """ITEMS with each list among them replaced by its own items, at any depth, in order."""
+    flat: list = []
+    for item in items:
+        if isinstance(item, list):
+            flat.extend(_flattened(item))
+        else:
+            flat.append(item)
+    return flat
+
+
 def _group_heading_line(text: str, first: bool) -> str | None:
     """The group header line (spec: 【X】) for a heading a page writes with no itemprop among its ingredient items
     (「【A】」, 「仕上げ用」), or None for what heads no group: the list's own heading (材料（2人分）), a note (※…),
@@ -1368,6 +1496,9 @@ def _group_heading_line(text: str, first: bool) -> str | None:
 
 #: Where an ingredient object (schema.org HowToSupply, PropertyValue) gives its amount, in the order looked at.
 _AMOUNT_PROPERTIES = ("requiredQuantity", "amount", "value", "quantity")
+#: Where an ingredient object gives the unit of a bare number amount (a recipe API's {"amount": "100", "unit": "g"};
+#: schema.org's unitText on PropertyValue): tests/fixtures/pages14 ld-ingredients-unit-field.
+_UNIT_PROPERTIES = ("unit", "unitText", "unitName")
 
 
 def _ingredient_object_text(item: dict, position: int, source: str, line_offset: int) -> str:
@@ -1385,6 +1516,10 @@ def _ingredient_object_text(item: dict, position: int, source: str, line_offset:
     elif isinstance(amount, (int, float)) and not isinstance(amount, bool):
         amount = _number_text(amount)
     amount = _plain(amount) if isinstance(amount, str) else ""
+    unit = next((_plain(item[key]) for key in _UNIT_PROPERTIES if isinstance(item.get(key), str)), "")
+    if amount and unit and re.fullmatch(r"[\d./]+", amount):
+        # a spoon measure is written before its number (大さじ2), any other unit after it (100g)
+        amount = f"{unit}{amount}" if SPOON_UNITS.get(unit) and len(unit) > 1 else f"{amount}{unit}"
     return f"{name} {amount}".strip()
 
 
@@ -1480,10 +1615,11 @@ def _instruction_texts(node, ids: dict[str, dict], section: str = "", seen: set[
         return [("\n".join(text for text, _ in parts), section)] if parts else []
     if "ListItem" in kinds and "item" in node:
         return _instruction_texts(node["item"], ids, section, seen, depth)
-    if "HowToSection" in kinds or ("itemListElement" in node and "text" not in node):
+    if "HowToSection" in kinds or (("itemListElement" in node or "steps" in node) and "text" not in node):
         name = _plain(_first_text(node.get("name"))) if "HowToSection" in kinds else ""
         inner = " / ".join(part for part in (section, name) if part)
-        return _instruction_texts(node.get("itemListElement"), ids, inner, seen, depth)
+        # schema.org's superseded HowToSection.steps (tests/fixtures/pages14 ld-section-old-steps) is read too
+        return _instruction_texts(node.get("itemListElement", node.get("steps")), ids, inner, seen, depth)
     text = _plain(_joined_text(node.get("text"))) or _plain(_joined_text(node.get("description")))
     if not text:
         name = _plain(_first_text(node.get("name")))  # a summary; not a label alone (手順1, STEP 2)
