@@ -158,3 +158,65 @@ def test_english_plugin_headings_head_the_steps_and_what_follows_them():
     page = _page("<h1>試作</h1><h3>Ingredients</h3><ul><li>卵 2個</li></ul><h3>Method</h3><ol><li>溶く。</li></ol>"
                  "<h3>Notes</h3><p>冷やす。</p>")
     assert [s.text for s in parse_recipe_text(page, "e.html").steps] == ["溶く。"]
+
+
+def test_type_names_the_reader_knows_are_matched_in_any_case_and_others_are_not_recipes():
+    assert parse_recipe_text(_ld({**_recipe(name="小文字"), "@type": "RECIPE"})).name == "小文字"
+    with pytest.raises(RecipeError) as raised:
+        parse_recipe_text(_ld({**_recipe(), "@type": "RecipeCollection"}), "c.json")
+    assert raised.value.code == "E107"
+
+
+def test_objects_with_numbered_keys_are_lists_in_key_order():
+    recipe = parse_recipe_text(_ld(_recipe(recipeIngredient={"1": "卵 2個", "0": "塩 少々"},
+                                           recipeInstructions={"10": "焼く。", "2": "溶く。"})))
+    assert [i.name for i in recipe.ingredients] == ["塩", "卵"]
+    assert [s.text for s in recipe.steps] == ["溶く。", "焼く。"]
+
+
+def test_null_ingredient_items_are_passed_over_and_other_kinds_still_refused():
+    assert [i.name for i in parse_recipe_text(_ld(_recipe(recipeIngredient=[None, "卵 2個"]))).ingredients] == ["卵"]
+    with pytest.raises(RecipeError) as raised:
+        parse_recipe_text(_ld(_recipe(recipeIngredient=[True])), "t.json")
+    assert raised.value.code == "E107" and "item 1" in str(raised.value)
+
+
+def test_a_string_holding_json_ld_anywhere_is_read_and_other_strings_are_left():
+    held = {"seo": {"raw": _ld(_recipe(name="文字列"))}, "note": '{"@type": "not closed'}
+    assert parse_recipe_text(_ld(held), "h.json").name == "文字列"
+
+
+def test_headings_in_rich_text_are_sections_of_steps_and_groups_of_ingredients():
+    recipe = parse_recipe_text(_ld(_recipe(
+        recipeIngredient="<h3>材料（2人分）</h3><ul><li>卵 2個</li></ul><h4>たれ</h4><ul><li>酢 大さじ1</li></ul>",
+        recipeInstructions="<ol><li>溶く。</li></ol><h3>仕上げ</h3><ol><li>焼く。</li></ol>")))
+    assert [(i.name, i.groups) for i in recipe.ingredients] == [("卵", ()), ("酢", ("たれ",))]
+    assert [(s.text, s.section) for s in recipe.steps] == [("溶く。", ""), ("焼く。", "仕上げ")]
+
+
+def test_a_blank_line_in_a_plain_ingredient_string_still_ends_its_group():
+    recipe = parse_recipe_text(_ld(_recipe(recipeIngredient="【たれ】\n酢 大さじ1\n\n卵 2個")))
+    assert [(i.name, i.groups) for i in recipe.ingredients] == [("酢", ("たれ",)), ("卵", ())]
+
+
+def test_bullets_go_only_when_every_line_has_the_same_one():
+    bulleted = parse_recipe_text(_ld(_recipe(recipeInstructions="・溶く。\n・焼く。")))
+    assert [s.text for s in bulleted.steps] == ["溶く。", "焼く。"]
+    mixed = parse_recipe_text(_ld(_recipe(recipeInstructions="-18℃で凍らせる。\n切る。")))
+    assert [s.text for s in mixed.steps] == ["-18℃で凍らせる。", "切る。"]
+
+
+def test_a_headline_names_a_recipe_with_no_name():
+    document = _recipe()
+    del document["name"]
+    assert parse_recipe_text(_ld({**document, "headline": "見出し"})).name == "見出し"
+
+
+def test_a_posts_rendered_html_in_a_sites_json_is_read_under_the_posts_title():
+    html = "<h2>材料</h2><ul><li>卵 2個</li></ul><h2>作り方</h2><ol><li>溶く。</li></ol>"
+    posts = [{"title": {"rendered": "一つ目"}, "content": {"rendered": "<p>お知らせです。</p>"}},
+             {"title": {"rendered": "二つ目"}, "content": {"rendered": html}}]
+    assert parse_recipe_text(_ld(posts), "posts.json").name == "二つ目"
+    with pytest.raises(RecipeError) as raised:
+        parse_recipe_text(_ld(posts[:1]), "news.json")
+    assert raised.value.code == "E107" and "news.json" in str(raised.value)

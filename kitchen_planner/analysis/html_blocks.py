@@ -70,15 +70,20 @@ _STATE_ASSIGNMENT = re.compile(r"^\s*(?:(?:var|let|const)\s+)?[A-Za-z_$][\w$]*(?
                                r"\s*=\s*(\{.*\})\s*;?\s*$", re.DOTALL)
 
 
+#: Script types that hold JSON data: JSON itself (a Next.js page's __NEXT_DATA__), and JSON-LD's media type
+#: mistyped with its halves swapped or under text/ (tests/fixtures/pages14 ld-script-type-mistyped).
+_DATA_TYPES = frozenset({"application/json", "application/json+ld", "text/ld+json", "text/json"})
+
+
 def data_blocks(text: str) -> list[tuple[int, str]]:
-    """(first line, JSON text) of the page's data scripts, in order: ``<script type="application/json">`` (a
+    """(first line, JSON text) of the page's data scripts, in order: scripts of a JSON type (_DATA_TYPES: a
     Next.js page's ``__NEXT_DATA__``, a CMS's embedded data) and scripts of code that only assign one object
     literal to a name (an app's state blob), the literal's text padded so its lines stay those of the page."""
-    extractor = _ScriptExtractor(frozenset({"application/json"}) | _SCRIPT_TYPES)
+    extractor = _ScriptExtractor(_DATA_TYPES | _SCRIPT_TYPES)
     feed_page(extractor, text)
     blocks = []
     for line, kind, block in extractor.blocks:
-        if kind == "application/json":
+        if kind in _DATA_TYPES:
             blocks.append((line, block))
             continue
         assigned = _STATE_ASSIGNMENT.match(block)

@@ -1263,11 +1263,52 @@ def _load_json(text: str, source: str, line_offset: int):
 def parse_json_ld(text: str, source: str = "<text>", line_offset: int = 0) -> Recipe:
     """Parse a schema.org ``Recipe`` from JSON-LD (object, list, ``@graph``, or inside a page's or list's item);
     of several Recipes, the one :func:`_recipe_candidates` puts first."""
-    document = _ld_document(_load_json(text, source, line_offset), line_offset)
+    data = _load_json(text, source, line_offset)
+    document = _ld_document(data, line_offset)
     candidates = _recipe_candidates([document])
     if not candidates:
+        recipe = _recipe_in_html_fields(data, source)
+        if recipe is not None:
+            return recipe
         raise _NothingFound('no object with "@type": "Recipe" in the JSON-LD', path=source, line=line_offset or None)
     return _first_readable(candidates, source, document.ids)
+
+
+#: Where an object of a site's JSON names what it is (a post's title; WordPress: {"title": {"rendered": ...}}).
+_TITLE_PROPERTIES = ("title", "name", "headline")
+#: A string that holds HTML: a block element's start tag.
+_HTML_FIELD = re.compile(r"<(?:h[1-6]|p|ul|ol|li|div|table|section|article)\b", re.IGNORECASE)
+
+
+def _recipe_in_html_fields(data, source: str) -> Recipe | None:
+    """The recipe in the first HTML string of a site's JSON with no Recipe object that reads as one, named by the
+    nearest object's title where the HTML names none: a CMS's API answer holding each post's rendered HTML
+    (WordPress REST: content.rendered; tests/fixtures/pages14 wp-rest-post).  None when no field reads."""
+    def title(node: dict, inherited: str) -> str:
+        for key in _TITLE_PROPERTIES:
+            value = node.get(key)
+            if isinstance(value, dict):
+                value = next((v for v in value.values() if isinstance(v, str)), "")
+            text = _plain(_first_text(value))
+            if text:
+                return text
+        return inherited
+
+    def walk(node, name: str) -> Recipe | None:
+        if isinstance(node, list):
+            return next((found for item in node if (found := walk(item, name)) is not None), None)
+        if isinstance(node, dict):
+            name = title(node, name)
+            return next((found for value in node.values() if (found := walk(value, name)) is not None), None)
+        if isinstance(node, str) and _HTML_FIELD.search(node):
+            try:
+                recipe = parse_html(node, source)
+            except RecipeError:
+                return None
+            return recipe if recipe.name else replace(recipe, name=name)
+        return None
+
+    return walk(data, "")
 
 
 def _first_readable(candidates: list[tuple[dict, _LdDocument]], source: str, ids: dict[str, dict]) -> Recipe:
@@ -1295,7 +1336,7 @@ class _LdDocument:
 
 
 def _ld_document(data, line: int) -> _LdDocument:
-    data = _without_value_objects(data)
+    data = _normalized_ld(data)
     recipes: list[dict] = []
     main: list[dict] = []
     main_ids: set[str] = set()
@@ -1356,17 +1397,38 @@ def _nested_recipes(data) -> list[dict]:
 
 #: The keys of a JSON-LD value object ({"@value": "塩 少々", "@language": "ja"}: https://www.w3.org/TR/json-ld11/#value-objects).
 _VALUE_OBJECT_KEYS = frozenset({"@value", "@language", "@type", "@direction", "@index"})
+#: A string that holds JSON-LD written as JSON (a headless CMS's SEO field: {"schema": {"raw": "{\"@type\": ...}"}}).
+_JSON_LD_STRING = re.compile(r'^\s*[\[{].*"@type"\s*:.*[\]}]\s*$', re.DOTALL)
 
 
-def _without_value_objects(node):
-    """NODE with each JSON-LD value object replaced by its value (tests/fixtures/pages14 ld-value-objects)."""
+def _normalized_ld(node):
+    """NODE with what sites write for JSON-LD's own forms replaced by those forms (tests/fixtures/pages14):
+    a value object by its value (ld-value-objects); an object whose keys are all numbers by the list of its
+    values in that order, as PHP's json_encode writes an array (ld-php-numbered-keys); a string that holds JSON-LD
+    as JSON by that JSON (graphql-seo-raw)."""
     if isinstance(node, list):
-        return [_without_value_objects(item) for item in node]
+        return [_normalized_ld(item) for item in node]
     if isinstance(node, dict):
         if "@value" in node and set(node) <= _VALUE_OBJECT_KEYS:
-            return node["@value"]
-        return {key: _without_value_objects(value) for key, value in node.items()}
+            return _normalized_ld(node["@value"])
+        if node and all(isinstance(key, str) and key.isdigit() for key in node):
+            return [_normalized_ld(node[key]) for key in sorted(node, key=int)]
+        return {key: _normalized_ld(value) for key, value in node.items()}
+    if isinstance(node, str) and len(node) > 20 and _JSON_LD_STRING.match(node):
+        held = _json_held_in_string(node)
+        return node if held is None else _normalized_ld(held)
     return node
+
+
+def _json_held_in_string(text: str):
+    """The JSON a string value holds, or None when it holds none (or JSON nested too deep to read)."""
+    import json
+
+    try:
+        check_json_nesting(text, "<string>", RecipeError, "E112")
+        return json.loads(text, strict=False, parse_int=_json_integer, parse_constant=lambda name: None)
+    except (RecipeError, ValueError):
+        return None
 
 
 def _index_ids(node, ids: dict[str, dict]) -> None:
@@ -1404,7 +1466,8 @@ def _recipe_from_node(recipe: dict, source: str, line_offset: int, ids: dict[str
     """A Recipe from a schema.org Recipe object (JSON-LD, or a microdata/RDFa item in the same shape); IDS are the
     nodes its {"@id": ...} references may name."""
     ids = ids or {}
-    name = _plain(_first_text(recipe.get("name", "")))
+    # a Recipe is a CreativeWork: with no name, its headline names it (tests/fixtures/pages14 ld-headline-no-name)
+    name = _plain(_first_text(recipe.get("name", ""))) or _plain(_first_text(recipe.get("headline", "")))
     description = _plain(_joined_text(recipe.get("description", "")))
     ingredients = _node_ingredients(recipe, source, line_offset)
     steps = []
@@ -1449,6 +1512,8 @@ def _node_ingredients(recipe: dict, source: str, line_offset: int) -> tuple[Ingr
                           path=source, line=line_offset or None, code="E107")
     lines: list[str] = []
     for position, item in enumerate(raw_ingredients, start=1):
+        if item is None:  # a CMS's empty repeater row (tests/fixtures/pages14 ld-null-items)
+            continue
         if isinstance(item, ListHeading):  # a page's heading with no itemprop among its ingredient items
             heading = _group_heading_line(item, first=not lines)
             if heading is not None:
@@ -1459,11 +1524,32 @@ def _node_ingredients(recipe: dict, source: str, line_offset: int) -> tuple[Ingr
         if not isinstance(item, str):
             raise RecipeError(f"recipeIngredient item {position} must be text, not {_json_kind(item)}",
                               path=source, line=line_offset or None, code="E107")
-        for line in (_plain(item).splitlines() or [""]):
+        lines_of_item = _plain(_headings_as_group_headers(item)).splitlines()
+        if _BLOCK_TAG.search(item) or _BREAK_TAG.search(item):  # rich text: its blank lines are the markup's
+            lines_of_item = [line for line in lines_of_item if line.strip()]
+        for line in (lines_of_item or [""]):
             _check_line(line, source, line_offset or None)
             lines.append(line)
     _check_ingredient_lines(lines, 0, len(lines), source, line_offset)
     return _parse_ingredient_lines(lines, 0, len(lines))
+
+
+#: An HTML heading element and its text (group 2); also as written escaped (&lt;h4&gt;…&lt;/h4&gt;).
+_HTML_HEADING = re.compile(r"(?:<|&lt;)h([1-6])\b[^<>]*?(?:>|&gt;)(.*?)(?:<|&lt;)/h\1\s*(?:>|&gt;)",
+                           re.IGNORECASE | re.DOTALL)
+
+
+def _headings_as_group_headers(text: str) -> str:
+    """An ingredient rich-text string with each heading in it a group header line (<h4>たれ</h4>: 【たれ】), the
+    list's own heading (<h3>材料（2人分）</h3>) none (tests/fixtures/pages14 ld-ingredients-html-headings)."""
+    if "h" not in text or not _HTML_HEADING.search(text):
+        return text
+
+    def header(match: re.Match) -> str:
+        line = _group_heading_line(_plain(match.group(2)), first=False)
+        return f"<br>{line}<br>" if line else "<br>"
+
+    return _HTML_HEADING.sub(header, text)
 
 
 def _flattened(items: list) -> list:
@@ -1580,9 +1666,12 @@ def _instruction_texts(node, ids: dict[str, dict], section: str = "", seen: set[
         return []
     seen = set() if seen is None else seen
     if isinstance(node, str):
+        if "h" in node and _HTML_HEADING.search(node):
+            return _sectioned_instruction_texts(node, ids, section)
         text = _plain(node, breaks_in_blocks=True)
         lines = [(line.strip(), section) for line in re.split(rf"(?<![{CONTINUING_COMMAS}])\n+", text)
                  if line.strip()]  # 、\n: one sentence
+        lines = _without_shared_bullet(lines)
         return [(step, section) for line, _ in _with_number_lines_joined(lines) for block in _block_steps(line)
                 for step in _inline_numbered_steps(block)]
     if isinstance(node, list):
@@ -1627,6 +1716,33 @@ def _instruction_texts(node, ids: dict[str, dict], section: str = "", seen: set[
     return [(text, section)] if text else []
 
 
+def _sectioned_instruction_texts(text: str, ids: dict[str, dict], section: str) -> list[tuple[str, str]]:
+    """The steps of an instructions rich-text string with headings in it (<h3>下ごしらえ</h3><ol>…</ol>), each
+    heading the section of the steps after it (tests/fixtures/pages14 ld-instructions-html-headings)."""
+    found: list[tuple[str, str]] = []
+    position, current = 0, section
+    for match in _HTML_HEADING.finditer(text):
+        found.extend(_instruction_texts(text[position:match.start()], ids, current))
+        name = _plain(match.group(2))
+        current = " / ".join(part for part in (section, name) if part)
+        position = match.end()
+    found.extend(_instruction_texts(text[position:], ids, current))
+    return found
+
+
+#: Marks a list of steps may be bulleted with (「・切る。」); a hyphen only where every line has it.
+_STEP_BULLETS = "・･•‐-–"
+
+
+def _without_shared_bullet(lines: list[tuple[str, str]]) -> list[tuple[str, str]]:
+    """LINES without their leading bullet when two or more lines all begin with the same one (an instructions
+    string written as a bulleted list: tests/fixtures/pages14 ld-instructions-bullets)."""
+    marks = {line[:1] for line, _ in lines}
+    if len(lines) < 2 or len(marks) != 1 or not marks <= set(_STEP_BULLETS) or any(line[1:2] in _STEP_BULLETS for line, _ in lines):
+        return lines
+    return [(line[1:].strip(), section) for line, section in lines]
+
+
 def _numbered_from_one(text: str) -> bool:
     """True when TEXT's lines number two or more steps, the first 1 (「1. 割る\n2. 焼く」)."""
     numbers = [_step_number(line)[0] for line in text.splitlines() if line.strip()]
@@ -1660,7 +1776,14 @@ def _short_types(item) -> set[str]:
     """ITEM's schema.org @type names without their vocabulary (https://schema.org/HowToTip, schema:HowToTip: HowToTip)."""
     kind = item.get("@type") if isinstance(item, dict) else None
     kinds = kind if isinstance(kind, list) else [kind]
-    return {re.split(r"[/#:]", k)[-1] for k in kinds if isinstance(k, str)}
+    names = {re.split(r"[/#:]", k.strip())[-1] for k in kinds if isinstance(k, str)}
+    # a type the reader knows, written in another case ("recipe": tests/fixtures/pages14 ld-type-lowercase)
+    return {_KNOWN_TYPES.get(name.casefold(), name) for name in names}
+
+
+#: The schema.org types the reader acts on, by their case-folded names.
+_KNOWN_TYPES = {name.casefold(): name for name in ("Recipe", "HowToStep", "HowToSection", "HowToDirection",
+                                                    "HowToTip", "ListItem", "ItemList", *MEDIA_TYPES)}
 
 
 def _is_tip(item) -> bool:
