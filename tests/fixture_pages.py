@@ -11,6 +11,8 @@ import json
 import sys
 from pathlib import Path
 
+import pytest
+
 from kitchen_planner.analysis.reader import read_recipe
 from kitchen_planner.errors import RecipeError
 
@@ -57,3 +59,19 @@ def print_counts(pages: Path, expected: dict) -> None:
         print(f"{result:8} {page}  {detail[:300]}")
     print(" ".join(f"{k} {v}" for k, v in sorted(counts.items())), f"of {len(expected)}")
     sys.exit(0)
+
+
+def fixture_page_tests(pages: Path):
+    """The two tests of a fixture folder, to bind at a test module's top level: each page reads as its
+    expected.json entry says, and every page has an entry."""
+    expected = expectations(pages)
+
+    @pytest.mark.parametrize("name", sorted(expected))
+    def test_fixture_page_reads_as_expected(name):
+        result, detail = verdict(pages, expected, name)
+        assert result == "read", detail
+
+    def test_every_fixture_page_has_an_expectation():
+        assert {p.name for p in pages.iterdir() if p.name not in ("README.md", "expected.json")} == set(expected)
+
+    return test_fixture_page_reads_as_expected, test_every_fixture_page_has_an_expectation

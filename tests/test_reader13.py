@@ -13,7 +13,7 @@ import json
 from pathlib import Path
 
 import pytest
-from fixture_pages import expectations, print_counts, verdict
+from fixture_pages import expectations, fixture_page_tests, print_counts
 
 from kitchen_planner.analysis.reader import parse_quantity, parse_recipe_text, read_recipe
 from kitchen_planner.errors import RecipeError
@@ -22,15 +22,7 @@ PAGES = Path(__file__).parent / "fixtures" / "pages13"
 EXPECTED = expectations(PAGES)
 
 
-@pytest.mark.parametrize("name", sorted(EXPECTED))
-def test_fixture_page_reads_as_expected(name):
-    result, detail = verdict(PAGES, EXPECTED, name)
-    assert result == "read", detail
-
-
-def test_every_fixture_page_has_an_expectation():
-    pages = {p.name for p in PAGES.iterdir() if p.name not in ("README.md", "expected.json")}
-    assert pages == set(EXPECTED)
+test_fixture_page_reads_as_expected, test_every_fixture_page_has_an_expectation = fixture_page_tests(PAGES)
 
 
 if __name__ == "__main__":

@@ -15,7 +15,7 @@ import json
 from pathlib import Path
 
 import pytest
-from fixture_pages import expectations, print_counts, verdict
+from fixture_pages import expectations, fixture_page_tests, print_counts
 
 from kitchen_planner.analysis.reader import parse_recipe_text
 from kitchen_planner.errors import RecipeError
@@ -24,15 +24,7 @@ PAGES = Path(__file__).parent / "fixtures" / "pages14"
 EXPECTED = expectations(PAGES)
 
 
-@pytest.mark.parametrize("name", sorted(EXPECTED))
-def test_fixture_page_reads_as_expected(name):
-    result, detail = verdict(PAGES, EXPECTED, name)
-    assert result == "read", detail
-
-
-def test_every_fixture_page_has_an_expectation():
-    pages = {p.name for p in PAGES.iterdir() if p.name not in ("README.md", "expected.json")}
-    assert pages == set(EXPECTED)
+test_fixture_page_reads_as_expected, test_every_fixture_page_has_an_expectation = fixture_page_tests(PAGES)
 
 
 if __name__ == "__main__":
@@ -220,3 +212,63 @@ def test_a_posts_rendered_html_in_a_sites_json_is_read_under_the_posts_title():
     with pytest.raises(RecipeError) as raised:
         parse_recipe_text(_ld(posts[:1]), "news.json")
     assert raised.value.code == "E107" and "news.json" in str(raised.value)
+
+
+def test_an_amount_alone_on_the_line_after_its_name_is_that_ingredients_amount():
+    recipe = parse_recipe_text("試作\n[材料]\n卵\n2個\n塩 少々\n砂糖\n[作り方]\n1. 混ぜる。\n", "cells.txt")
+    assert [(i.name, i.quantity.text if i.quantity else None) for i in recipe.ingredients] == [
+        ("卵", "2個"), ("塩", "少々"), ("砂糖", None)]
+
+
+def test_an_amount_line_after_a_line_with_its_own_amount_stays_apart():
+    recipe = parse_recipe_text("試作\n[材料]\n卵 2個\n少々\n[作り方]\n1. 混ぜる。\n", "own.txt")
+    assert [i.name for i in recipe.ingredients] == ["卵", "少々"]
+
+
+def test_a_step_text_that_is_a_list_is_its_items_and_one_item_stays_one_step():
+    listed = parse_recipe_text(_ld(_recipe(recipeInstructions=[{"@type": "HowToStep", "text": "<ul><li>洗う。</li><li>切る。</li></ul>"}])))
+    assert [s.text for s in listed.steps] == ["洗う。", "切る。"]
+    single = parse_recipe_text(_ld(_recipe(recipeInstructions=[{"@type": "HowToStep", "text": "<ul><li>洗う。</li></ul>"}])))
+    assert [s.text for s in single.steps] == ["洗う。"]
+
+
+def test_microformat_classes_are_read_as_the_recipe_properties_they_stand_for():
+    page = _page('<div class="card h-recipe"><h2 class="p-name">小さな</h2><ul><li class="p-ingredient">卵 2個</li></ul>'
+                 '<ol class="e-instructions"><li>溶く。</li><li>焼く。</li></ol></div>')
+    recipe = parse_recipe_text(page, "mf.html")
+    assert (recipe.name, [i.name for i in recipe.ingredients], [s.text for s in recipe.steps]) == (
+        "小さな", ["卵"], ["溶く。", "焼く。"])
+
+
+def test_property_classes_outside_a_microformat_root_are_no_recipe():
+    page = _page('<ul><li class="ingredient">卵 2個</li></ul><ol class="instructions"><li>溶く。</li></ol>')
+    with pytest.raises(RecipeError) as raised:
+        parse_recipe_text(page, "classes.html")
+    assert raised.value.code == "E107"
+
+
+def test_a_devalue_payload_is_decoded_and_an_ordinary_list_of_numbers_is_not():
+    from kitchen_planner.analysis.reader import _devalued
+
+    payload = [["Reactive", 1], {"r": 2}, {"@type": 3, "name": 4}, "Recipe", "名", ]
+    assert _devalued(payload) == {"r": {"@type": "Recipe", "name": "名"}}
+    numbers = [{"a": 1}, "x"]
+    assert _devalued(numbers) == {"a": "x"}
+    assert _devalued([1, 2, 3]) == [1, 2, 3]  # a list of numbers, not objects: as it is
+    assert _devalued([{"self": 0}, 1]) == {"self": None}  # an index that leads round to itself
+
+
+def test_an_image_heading_is_read_by_its_alt_text_and_other_images_are_no_text():
+    page = _page('<h1>試作</h1><img src="a.jpg" alt="完成写真"><h2><img src="h.png" alt="材料"></h2><ul><li>卵 2個</li></ul>'
+                 '<h2><img src="s.png" alt="作り方"></h2><ol><li>溶く。<img src="p.jpg" alt="溶いた卵"></li></ol>')
+    recipe = parse_recipe_text(page, "img.html")
+    assert ([i.name for i in recipe.ingredients], [s.text for s in recipe.steps]) == (["卵"], ["溶く。"])
+
+
+def test_data_vocabulary_names_read_as_recipe_properties():
+    page = _page('<div itemscope itemtype="http://data-vocabulary.org/Recipe"><h1 itemprop="name">旧</h1>'
+                 '<span itemprop="ingredient" itemscope><span itemprop="name">卵</span> <span itemprop="amount">2個</span></span>'
+                 '<div itemprop="instructions"><p>溶く。</p><p>焼く。</p></div></div>')
+    recipe = parse_recipe_text(page, "dv.html")
+    assert ([(i.name, i.quantity.text) for i in recipe.ingredients], [s.text for s in recipe.steps]) == (
+        [("卵", "2個")], ["溶く。", "焼く。"])

@@ -33,7 +33,8 @@ from kitchen_planner.analysis.reader import ListHeading
 from kitchen_planner.files import MAX_NESTING_DEPTH
 
 #: Properties whose text keeps its lines (one a step, as the page shows them).
-MULTILINE_PROPERTIES = frozenset({"recipeInstructions", "text", "description", "itemListElement", "step"})
+MULTILINE_PROPERTIES = frozenset({"recipeInstructions", "text", "description", "itemListElement", "step",
+                                  "instructions"})  # data-vocabulary.org's name of recipeInstructions
 #: Most items and property elements open inside each other (real pages nest about 5): the JSON-LD limit.
 MAX_ITEM_DEPTH = MAX_NESTING_DEPTH
 
@@ -387,3 +388,33 @@ def schema_items(page: str) -> list[tuple[int, dict]]:
     collector = _Collector()
     feed_page(collector, page)
     return [(line, _as_json_ld(item)) for line, item in collector.items]
+
+
+#: Microformat class names and the schema.org Recipe properties they stand for: microformats2 h-recipe
+#: (https://microformats.org/wiki/h-recipe) and the classic hRecipe (https://microformats.org/wiki/hrecipe).
+MICROFORMAT_PROPERTIES = {"p-name": "name", "fn": "name", "p-ingredient": "recipeIngredient",
+                          "ingredient": "recipeIngredient", "e-instructions": "recipeInstructions",
+                          "instructions": "recipeInstructions", "p-summary": "description", "summary": "description"}
+_MICROFORMAT_ROOTS = frozenset({"h-recipe", "hrecipe"})
+_CLASS_ATTRIBUTE = re.compile(r"""(<[A-Za-z][A-Za-z0-9-]*\b[^<>]*?\sclass\s*=\s*)(["'])([^"'<>]*)\2""", re.IGNORECASE)
+
+
+def microformats_as_microdata(page: str) -> str | None:
+    """PAGE with its microformat recipe marked as the microdata it stands for (the root's element an itemscope
+    Recipe, each property class an itemprop: MICROFORMAT_PROPERTIES), so that the microdata reader reads it;
+    None when the page has no h-recipe / hrecipe root (tests/fixtures/pages14 microformats-*)."""
+    if "recipe" not in page or not any(root in match.group(3).split() for match in _CLASS_ATTRIBUTE.finditer(page)
+                                       for root in _MICROFORMAT_ROOTS):
+        return None
+
+    def marked(match: re.Match) -> str:
+        classes = match.group(3).split()
+        added = ""
+        if _MICROFORMAT_ROOTS & set(classes):
+            added += ' itemscope itemtype="https://schema.org/Recipe"'
+        properties = [MICROFORMAT_PROPERTIES[name] for name in classes if name in MICROFORMAT_PROPERTIES]
+        if properties:
+            added += f' itemprop="{" ".join(dict.fromkeys(properties))}"'
+        return match.group(0) + added
+
+    return _CLASS_ATTRIBUTE.sub(marked, page)

@@ -60,6 +60,8 @@ class _Lines(HTMLParser):
             self._break()
             return
         if tag in VOID_ELEMENTS:
+            if tag == "img" and self._heading and not (self._skipped or self._hidden):
+                self._image_heading(attrs)
             self._soft(tag)
             return
         if len(self._open) > 4096:
@@ -109,6 +111,16 @@ class _Lines(HTMLParser):
             self._piece_line = self.getpos()[0] + data[:len(data) - len(data.lstrip())].count("\n")
             self._line_started = True
         self._pieces.append(data)
+
+    def _image_heading(self, attrs) -> None:
+        """A heading drawn as an image: its alt text is the heading's text (<h2><img alt="材料"></h2>;
+        tests/fixtures/pages14 visible-image-headings)."""
+        alt = next((value for name, value in attrs if name == "alt" and value), "")
+        if alt.strip():
+            if not self._line_started:
+                self._piece_line = self.getpos()[0]
+                self._line_started = True
+            self._pieces.append(alt)
 
     def close(self):
         super().close()

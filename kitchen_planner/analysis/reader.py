@@ -632,7 +632,10 @@ def _parse_ingredient_lines(lines: list[str], start: int, stop: int) -> tuple[In
     marks = _consistent_marks(lines, start, stop)
     bare_group: tuple[str, ...] = ()
     bare_end = -1
+    amount_lines: set[int] = set()
     for index in range(start, stop):
+        if index in amount_lines:
+            continue
         raw = lines[index]
         if index >= bare_end:
             bare_group = ()
@@ -678,11 +681,26 @@ def _parse_ingredient_lines(lines: list[str], start: int, stop: int) -> tuple[In
         elif letter and len(line) > letter.end():
             groups.append(fold_width(letter.group(1)).upper())
             line = line[letter.end():]
+        amount_line = _amount_on_next_line(lines, index, stop, line)
+        if amount_line is not None:
+            line = f"{line} {lines[amount_line].strip()}"
+            amount_lines.add(amount_line)
         for name, quantity_text in _split_items(line):
             quantity = parse_quantity(quantity_text) if quantity_text else None
             result.append(Ingredient(name=name, quantity=quantity, groups=tuple(dict.fromkeys(groups)),
                                      line=index + 1))
     return tuple(result)
+
+
+def _amount_on_next_line(lines: list[str], index: int, stop: int, line: str) -> int | None:
+    """The index of the line after LINES[INDEX] when that line is only the amount of this one's ingredient (a
+    page's name and amount cells shown side by side by its style sheet, one a line in its text: 「じゃがいも」
+    「2個」; tests/fixtures/pages14 visible-div-cells), else None."""
+    following = index + 1
+    if following >= stop or not line or _split_name_quantity(line)[1] or _names_an_amount(line):
+        return None
+    amount = lines[following].strip()
+    return following if amount and _is_whole_quantity(amount) else None
 
 
 def _split_items(line: str) -> list[tuple[str, str]]:
@@ -1082,7 +1100,7 @@ class _NothingFound(RecipeError):
 
 def _recipe_from_markup(text: str, source: str) -> Recipe:
     """The first microdata or RDFa Recipe item of an HTML page."""
-    from kitchen_planner.analysis.html_items import ItemNestingError, schema_items
+    from kitchen_planner.analysis.html_items import ItemNestingError, microformats_as_microdata, schema_items
 
     try:
         items = schema_items(text)
@@ -1092,6 +1110,9 @@ def _recipe_from_markup(text: str, source: str) -> Recipe:
     for line, item in items:
         if "Recipe" in _short_types(item):
             return _recipe_from_node(item, source, line)
+    as_microdata = microformats_as_microdata(text)
+    if as_microdata is not None:
+        return _recipe_from_markup(as_microdata, source)
     raise _NothingFound("no schema.org Recipe in the microdata/RDFa items", path=source)
 
 
@@ -1104,14 +1125,58 @@ def _recipe_from_data_scripts(text: str, source: str) -> Recipe:
     documents = []
     for line, block in data_blocks(text):
         try:
-            documents.append(_ld_document(_load_json(block, source, line), line))
+            data = _load_json(block, source, line)
         except RecipeError:
             continue
+        documents.append(_ld_document(_devalued(data), line))
     ids = {ident: node for document in reversed(documents) for ident, node in document.ids.items()}
     candidates = _recipe_candidates(documents)
     if not candidates:
         raise _NothingFound("no Recipe in the page's JSON data scripts", path=source)
     return _first_readable(candidates, source, ids)
+
+
+#: The wrappers devalue writes round a value (["Reactive", 5]): Vue's reactive kinds.
+_DEVALUE_WRAPPERS = frozenset({"Reactive", "ShallowReactive", "Ref", "ShallowRef", "EmptyRef", "EmptyShallowRef"})
+
+
+def _devalued(data):
+    """DATA decoded from devalue's flat form when it is in that form (a Nuxt 3 page's __NUXT_DATA__: one list
+    whose objects' values and lists' items are indices into it; tests/fixtures/pages14 nuxt-data-payload), else
+    DATA.  Indices that are negative (devalue's undefined, NaN, ...) or lead round to themselves are None."""
+    def is_index(value) -> bool:
+        return isinstance(value, int) and not isinstance(value, bool)
+
+    def flat(value) -> bool:
+        if isinstance(value, dict):
+            return all(is_index(v) for v in value.values())
+        if isinstance(value, list):
+            wrapped = len(value) == 2 and value[0] in _DEVALUE_WRAPPERS and is_index(value[1])
+            return wrapped or all(is_index(v) for v in value)
+        return True
+
+    if not (isinstance(data, list) and len(data) > 1 and isinstance(data[0], (list, dict)) and data[0]
+            and all(flat(value) for value in data)):
+        return data
+    resolving: set[int] = set()
+
+    def value_at(index, depth: int):
+        if not is_index(index) or not 0 <= index < len(data) or index in resolving or depth > MAX_NESTING_DEPTH:
+            return None
+        value = data[index]
+        resolving.add(index)
+        try:
+            if isinstance(value, dict):
+                return {key: value_at(v, depth + 1) for key, v in value.items()}
+            if isinstance(value, list):
+                if len(value) == 2 and value[0] in _DEVALUE_WRAPPERS:
+                    return value_at(value[1], depth + 1)
+                return [value_at(v, depth + 1) for v in value]
+            return value
+        finally:
+            resolving.discard(index)
+
+    return value_at(0, 0)
 
 
 def _recipe_from_visible_text(text: str, source: str) -> Recipe:
@@ -1472,7 +1537,8 @@ def _recipe_from_node(recipe: dict, source: str, line_offset: int, ids: dict[str
     ingredients = _node_ingredients(recipe, source, line_offset)
     steps = []
     try:
-        instructions = _instruction_texts(recipe.get("recipeInstructions") or recipe.get("step"), ids)
+        instructions = _instruction_texts(recipe.get("recipeInstructions") or recipe.get("step")
+                                          or recipe.get("instructions"), ids)
         if len(instructions) == 1 and _numbered_from_one(instructions[0][0]):
             # one HowToStep that holds every step, numbered line by line (a plugin's single step box)
             instructions = _instruction_texts(instructions[0][0], ids, instructions[0][1])
@@ -1501,8 +1567,10 @@ def _node_ingredients(recipe: dict, source: str, line_offset: int) -> tuple[Ingr
     """The ingredients of a schema.org Recipe object: text lines (group headers among them), ingredient objects,
     and a page's headings with no itemprop (:class:`ListHeading`)."""
     # HowTo's own properties (a Recipe is a HowTo): supply for the ingredients, step for the instructions
-    raw_ingredients = recipe.get("recipeIngredient") or recipe.get("ingredients") or recipe.get("supply") or []
-    if isinstance(raw_ingredients, str):
+    # and data-vocabulary.org's ingredient (tests/fixtures/pages14 microdata-data-vocabulary)
+    raw_ingredients = (recipe.get("recipeIngredient") or recipe.get("ingredients") or recipe.get("supply")
+                       or recipe.get("ingredient") or [])
+    if isinstance(raw_ingredients, (str, dict)):  # one item, written without its list
         raw_ingredients = [raw_ingredients]
     if isinstance(raw_ingredients, list) and any(isinstance(item, list) for item in raw_ingredients):
         # a list per ingredient group (tests/fixtures/pages14 ld-ingredients-list-of-lists): its items in order
@@ -1709,7 +1777,11 @@ def _instruction_texts(node, ids: dict[str, dict], section: str = "", seen: set[
         inner = " / ".join(part for part in (section, name) if part)
         # schema.org's superseded HowToSection.steps (tests/fixtures/pages14 ld-section-old-steps) is read too
         return _instruction_texts(node.get("itemListElement", node.get("steps")), ids, inner, seen, depth)
-    text = _plain(_joined_text(node.get("text"))) or _plain(_joined_text(node.get("description")))
+    markup = _joined_text(node.get("text"))
+    if len(_LIST_ITEM_TAG.findall(markup)) >= 2:
+        # a step's text that is a list of steps (one rich-text box: tests/fixtures/pages14 ld-one-step-html-list)
+        return _instruction_texts(markup, ids, section, seen, depth)
+    text = _plain(markup) or _plain(_joined_text(node.get("description")))
     if not text:
         name = _plain(_first_text(node.get("name")))  # a summary; not a label alone (手順1, STEP 2)
         text = "" if _is_number_alone(name) else name
@@ -1741,6 +1813,9 @@ def _without_shared_bullet(lines: list[tuple[str, str]]) -> list[tuple[str, str]
     if len(lines) < 2 or len(marks) != 1 or not marks <= set(_STEP_BULLETS) or any(line[1:2] in _STEP_BULLETS for line, _ in lines):
         return lines
     return [(line[1:].strip(), section) for line, section in lines]
+
+
+_LIST_ITEM_TAG = re.compile(r"(?:<|&lt;)li\b", re.IGNORECASE)
 
 
 def _numbered_from_one(text: str) -> bool:
