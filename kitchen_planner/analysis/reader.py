@@ -24,6 +24,13 @@ under heading lines such as 「材料（2人分）」「作り方」 (vocab/read
 the like; there, and on pages read by their visible headings, a line of the recipe's facts (「調理時間：40分」,
 vocab/reader/recipe_facts.tsv) is no ingredient and no step.
 
+Sites publish more than pages' JSON-LD (session 14, tests/fixtures/pages14): a Recipe is also found at any depth of
+a site's JSON (an API answer, a list of posts; an untyped object with recipeIngredient and recipeInstructions), in a
+page's JSON data scripts (``__NEXT_DATA__``, ``window.X = {...}``, a Nuxt devalue payload), in a string that holds
+JSON-LD, in microformat classes (h-recipe, hRecipe), or in the rendered HTML field of a post (WordPress REST).  Loose
+JSON (comments, a BOM, objects one after another, a JSON string of JSON, numbered-key objects for lists, value
+objects) is read where its intent is plain; what is not JSON stays E107 with the file and line.
+
 Limits bound the analysis's work, not only the bytes, and are checked before it starts
 (README, bad input): :data:`MAX_STEPS`, :data:`MAX_STEP_CHARS`, :data:`MAX_LINE_CHARS`,
 :data:`MAX_INGREDIENTS`, :data:`MAX_INGREDIENT_CHARS`, :data:`~kitchen_planner.files.MAX_NUMBER_DIGITS` and
@@ -1460,7 +1467,8 @@ def _nested_recipes(data) -> list[dict]:
     return typed or untyped
 
 
-#: The keys of a JSON-LD value object ({"@value": "塩 少々", "@language": "ja"}: https://www.w3.org/TR/json-ld11/#value-objects).
+#: The keys of a JSON-LD value object ({"@value": "塩 少々", "@language": "ja"}:
+#: https://www.w3.org/TR/json-ld11/#value-objects).
 _VALUE_OBJECT_KEYS = frozenset({"@value", "@language", "@type", "@direction", "@index"})
 #: A string that holds JSON-LD written as JSON (a headless CMS's SEO field: {"schema": {"raw": "{\"@type\": ...}"}}).
 _JSON_LD_STRING = re.compile(r'^\s*[\[{].*"@type"\s*:.*[\]}]\s*$', re.DOTALL)
@@ -1810,7 +1818,8 @@ def _without_shared_bullet(lines: list[tuple[str, str]]) -> list[tuple[str, str]
     """LINES without their leading bullet when two or more lines all begin with the same one (an instructions
     string written as a bulleted list: tests/fixtures/pages14 ld-instructions-bullets)."""
     marks = {line[:1] for line, _ in lines}
-    if len(lines) < 2 or len(marks) != 1 or not marks <= set(_STEP_BULLETS) or any(line[1:2] in _STEP_BULLETS for line, _ in lines):
+    doubled = any(line[1:2] in _STEP_BULLETS for line, _ in lines)  # 「--」「・・」: a rule or an ellipsis
+    if len(lines) < 2 or len(marks) != 1 or not marks <= set(_STEP_BULLETS) or doubled:
         return lines
     return [(line[1:].strip(), section) for line, section in lines]
 
