@@ -24,6 +24,13 @@ under heading lines such as 「材料（2人分）」「作り方」 (vocab/read
 the like; there, and on pages read by their visible headings, a line of the recipe's facts (「調理時間：40分」,
 vocab/reader/recipe_facts.tsv) is no ingredient and no step.
 
+Sites publish more than pages' JSON-LD (session 14, tests/fixtures/pages14): a Recipe is also found at any depth of
+a site's JSON (an API answer, a list of posts; an untyped object with recipeIngredient and recipeInstructions), in a
+page's JSON data scripts (``__NEXT_DATA__``, ``window.X = {...}``, a Nuxt devalue payload), in a string that holds
+JSON-LD, in microformat classes (h-recipe, hRecipe), or in the rendered HTML field of a post (WordPress REST).  Loose
+JSON (comments, a BOM, objects one after another, a JSON string of JSON, numbered-key objects for lists, value
+objects) is read where its intent is plain; what is not JSON stays E107 with the file and line.
+
 Limits bound the analysis's work, not only the bytes, and are checked before it starts
 (README, bad input): :data:`MAX_STEPS`, :data:`MAX_STEP_CHARS`, :data:`MAX_LINE_CHARS`,
 :data:`MAX_INGREDIENTS`, :data:`MAX_INGREDIENT_CHARS`, :data:`~kitchen_planner.files.MAX_NUMBER_DIGITS` and
@@ -635,7 +642,10 @@ def _parse_ingredient_lines(lines: list[str], start: int, stop: int) -> tuple[In
     marks = _consistent_marks(lines, start, stop)
     bare_group: tuple[str, ...] = ()
     bare_end = -1
+    amount_lines: set[int] = set()
     for index in range(start, stop):
+        if index in amount_lines:
+            continue
         raw = lines[index]
         if index >= bare_end:
             bare_group = ()
@@ -681,11 +691,26 @@ def _parse_ingredient_lines(lines: list[str], start: int, stop: int) -> tuple[In
         elif letter and len(line) > letter.end():
             groups.append(fold_width(letter.group(1)).upper())
             line = line[letter.end():]
+        amount_line = _amount_on_next_line(lines, index, stop, line)
+        if amount_line is not None:
+            line = f"{line} {lines[amount_line].strip()}"
+            amount_lines.add(amount_line)
         for name, quantity_text in _split_items(line):
             quantity = parse_quantity(quantity_text) if quantity_text else None
             result.append(Ingredient(name=name, quantity=quantity, groups=tuple(dict.fromkeys(groups)),
                                      line=index + 1))
     return tuple(result)
+
+
+def _amount_on_next_line(lines: list[str], index: int, stop: int, line: str) -> int | None:
+    """The index of the line after LINES[INDEX] when that line is only the amount of this one's ingredient (a
+    page's name and amount cells shown side by side by its style sheet, one a line in its text: 「じゃがいも」
+    「2個」; tests/fixtures/pages14 visible-div-cells), else None."""
+    following = index + 1
+    if following >= stop or not line or _split_name_quantity(line)[1] or _names_an_amount(line):
+        return None
+    amount = lines[following].strip()
+    return following if amount and _is_whole_quantity(amount) else None
 
 
 def _split_items(line: str) -> list[tuple[str, str]]:
@@ -1045,11 +1070,15 @@ def parse_html(text: str, source: str = "<text>") -> Recipe:
     except RecipeError as error:
         errors.append(error)
     try:
+        return _recipe_from_data_scripts(text, source)
+    except RecipeError as error:
+        errors.append(error)
+    try:
         return _recipe_from_visible_text(text, source)
     except RecipeError as error:
         errors.append(error)
     looked = (f'{len(blocks)} <script type="application/ld+json"> block(s), microdata (itemscope/itemprop) '
-              'and RDFa (typeof/property) items, and visible 材料 / 作り方 headings')
+              'and RDFa (typeof/property) items, the page\'s JSON data scripts, and visible 材料 / 作り方 headings')
     found = [error for error in errors if not isinstance(error, _NothingFound)]
     if found:
         first = found[0]
@@ -1081,7 +1110,7 @@ class _NothingFound(RecipeError):
 
 def _recipe_from_markup(text: str, source: str) -> Recipe:
     """The first microdata or RDFa Recipe item of an HTML page."""
-    from kitchen_planner.analysis.html_items import ItemNestingError, schema_items
+    from kitchen_planner.analysis.html_items import ItemNestingError, microformats_as_microdata, schema_items
 
     try:
         items = schema_items(text)
@@ -1091,7 +1120,73 @@ def _recipe_from_markup(text: str, source: str) -> Recipe:
     for line, item in items:
         if "Recipe" in _short_types(item):
             return _recipe_from_node(item, source, line)
+    as_microdata = microformats_as_microdata(text)
+    if as_microdata is not None:
+        return _recipe_from_markup(as_microdata, source)
     raise _NothingFound("no schema.org Recipe in the microdata/RDFa items", path=source)
+
+
+def _recipe_from_data_scripts(text: str, source: str) -> Recipe:
+    """The Recipe inside a page's JSON data scripts (``<script id="__NEXT_DATA__" type="application/json">``, an
+    app's ``window.__INITIAL_STATE__ = {...}``: tests/fixtures/pages14 next-data, initial-state), at any depth.
+    A script that is no JSON is code, not a fault of the page: it is passed over."""
+    from kitchen_planner.analysis.html_blocks import data_blocks
+
+    documents = []
+    for line, block in data_blocks(text):
+        try:
+            data = _load_json(block, source, line)
+        except RecipeError:
+            continue
+        documents.append(_ld_document(_devalued(data), line))
+    ids = {ident: node for document in reversed(documents) for ident, node in document.ids.items()}
+    candidates = _recipe_candidates(documents)
+    if not candidates:
+        raise _NothingFound("no Recipe in the page's JSON data scripts", path=source)
+    return _first_readable(candidates, source, ids)
+
+
+#: The wrappers devalue writes round a value (["Reactive", 5]): Vue's reactive kinds.
+_DEVALUE_WRAPPERS = frozenset({"Reactive", "ShallowReactive", "Ref", "ShallowRef", "EmptyRef", "EmptyShallowRef"})
+
+
+def _devalued(data):
+    """DATA decoded from devalue's flat form when it is in that form (a Nuxt 3 page's __NUXT_DATA__: one list
+    whose objects' values and lists' items are indices into it; tests/fixtures/pages14 nuxt-data-payload), else
+    DATA.  Indices that are negative (devalue's undefined, NaN, ...) or lead round to themselves are None."""
+    def is_index(value) -> bool:
+        return isinstance(value, int) and not isinstance(value, bool)
+
+    def flat(value) -> bool:
+        if isinstance(value, dict):
+            return all(is_index(v) for v in value.values())
+        if isinstance(value, list):
+            wrapped = len(value) == 2 and value[0] in _DEVALUE_WRAPPERS and is_index(value[1])
+            return wrapped or all(is_index(v) for v in value)
+        return True
+
+    if not (isinstance(data, list) and len(data) > 1 and isinstance(data[0], (list, dict)) and data[0]
+            and all(flat(value) for value in data)):
+        return data
+    resolving: set[int] = set()
+
+    def value_at(index, depth: int):
+        if not is_index(index) or not 0 <= index < len(data) or index in resolving or depth > MAX_NESTING_DEPTH:
+            return None
+        value = data[index]
+        resolving.add(index)
+        try:
+            if isinstance(value, dict):
+                return {key: value_at(v, depth + 1) for key, v in value.items()}
+            if isinstance(value, list):
+                if len(value) == 2 and value[0] in _DEVALUE_WRAPPERS:
+                    return value_at(value[1], depth + 1)
+                return [value_at(v, depth + 1) for v in value]
+            return value
+        finally:
+            resolving.discard(index)
+
+    return value_at(0, 0)
 
 
 def _recipe_from_visible_text(text: str, source: str) -> Recipe:
@@ -1163,27 +1258,74 @@ def _without_trailing_commas(text: str) -> str:
     return "".join(out)
 
 
+#: A JSON string (kept as it is), or a JavaScript comment outside one (``// to the line end``, ``/* ... */``).
+_STRING_OR_COMMENT = re.compile(r'"(?:\\.|[^"\\])*"|//[^\n]*|/\*.*?\*/', re.DOTALL)
+
+
+def _without_comments(text: str) -> str:
+    """JSON with JavaScript comments outside its strings blanked, a comment's line ends kept so that line numbers
+    stay the page's; an unclosed ``/*`` is left for the parser to refuse."""
+    def blank(match: re.Match) -> str:
+        found = match.group(0)
+        return found if found.startswith('"') else re.sub(r"[^\r\n]", " ", found)
+
+    return _STRING_OR_COMMENT.sub(blank, text) if "/" in text else text
+
+
+def _json_values_in_sequence(text: str, load):
+    """The JSON values of a text that writes several one after another (``{...}\n{...}``, two objects pasted into
+    one script), as a list; None when the text is no such sequence."""
+    import json
+
+    decoder = json.JSONDecoder(strict=False, parse_int=_json_integer, parse_constant=lambda name: None)
+    values, position = [], 0
+    while True:
+        while position < len(text) and text[position] in " \t\r\n,;":
+            position += 1
+        if position >= len(text):
+            break
+        if text[position] not in "{[":
+            return None
+        try:
+            value, position = decoder.raw_decode(text, position)
+        except json.JSONDecodeError:
+            return None
+        values.append(value)
+    return values if len(values) > 1 else None
+
+
 def _load_json(text: str, source: str, line_offset: int):
-    """JSON as pages ship it: raw line breaks and tabs inside strings, an HTML comment or CDATA wrapper, and
-    trailing commas are read (the last only when the text is no valid JSON as it stands)."""
+    """JSON as pages ship it: raw line breaks and tabs inside strings, an HTML comment or CDATA wrapper and a
+    byte-order mark are read; JavaScript comments, trailing commas and several values one after another are read
+    when the text is no valid JSON as it stands (tests/fixtures/pages14 ld-comments, ld-concatenated-objects).
+    A JSON string that is itself JSON-LD (a CMS field serialized twice) is read as that JSON."""
     import json
 
     def load(candidate: str):
         return json.loads(candidate, strict=False, parse_int=_json_integer, parse_constant=lambda name: None)
 
     text = _without_script_wrappers(text)
+    if text.lstrip().startswith("\ufeff"):
+        text = text.replace("\ufeff", " ", 1)
     check_json_nesting(text, source, RecipeError, "E112", line_offset)
     try:
         try:
-            return load(text)
+            data = load(text)
         except json.JSONDecodeError as error:
-            repaired = _without_trailing_commas(text)
-            if repaired == text:
-                raise
+            repaired = _without_trailing_commas(_without_comments(text))
             try:
-                return load(repaired)
+                data = load(repaired)
             except json.JSONDecodeError:
-                raise error from None
+                data = _json_values_in_sequence(repaired, load)
+                if data is None:
+                    raise error from None
+        if isinstance(data, str) and data.strip()[:1] in ("{", "["):
+            try:
+                data = load(data)
+            except json.JSONDecodeError as error:
+                raise RecipeError(f"invalid JSON in the JSON string the block holds: {error.msg}", path=source,
+                                  line=line_offset or None, code="E107") from None
+        return data
     except RecipeError as error:
         raise RecipeError(error.message, path=source, line=line_offset or None, code=error.code) from None
     except json.JSONDecodeError as error:
@@ -1196,11 +1338,52 @@ def _load_json(text: str, source: str, line_offset: int):
 def parse_json_ld(text: str, source: str = "<text>", line_offset: int = 0) -> Recipe:
     """Parse a schema.org ``Recipe`` from JSON-LD (object, list, ``@graph``, or inside a page's or list's item);
     of several Recipes, the one :func:`_recipe_candidates` puts first."""
-    document = _ld_document(_load_json(text, source, line_offset), line_offset)
+    data = _load_json(text, source, line_offset)
+    document = _ld_document(data, line_offset)
     candidates = _recipe_candidates([document])
     if not candidates:
+        recipe = _recipe_in_html_fields(data, source)
+        if recipe is not None:
+            return recipe
         raise _NothingFound('no object with "@type": "Recipe" in the JSON-LD', path=source, line=line_offset or None)
     return _first_readable(candidates, source, document.ids)
+
+
+#: Where an object of a site's JSON names what it is (a post's title; WordPress: {"title": {"rendered": ...}}).
+_TITLE_PROPERTIES = ("title", "name", "headline")
+#: A string that holds HTML: a block element's start tag.
+_HTML_FIELD = re.compile(r"<(?:h[1-6]|p|ul|ol|li|div|table|section|article)\b", re.IGNORECASE)
+
+
+def _recipe_in_html_fields(data, source: str) -> Recipe | None:
+    """The recipe in the first HTML string of a site's JSON with no Recipe object that reads as one, named by the
+    nearest object's title where the HTML names none: a CMS's API answer holding each post's rendered HTML
+    (WordPress REST: content.rendered; tests/fixtures/pages14 wp-rest-post).  None when no field reads."""
+    def title(node: dict, inherited: str) -> str:
+        for key in _TITLE_PROPERTIES:
+            value = node.get(key)
+            if isinstance(value, dict):
+                value = next((v for v in value.values() if isinstance(v, str)), "")
+            text = _plain(_first_text(value))
+            if text:
+                return text
+        return inherited
+
+    def walk(node, name: str) -> Recipe | None:
+        if isinstance(node, list):
+            return next((found for item in node if (found := walk(item, name)) is not None), None)
+        if isinstance(node, dict):
+            name = title(node, name)
+            return next((found for value in node.values() if (found := walk(value, name)) is not None), None)
+        if isinstance(node, str) and _HTML_FIELD.search(node):
+            try:
+                recipe = parse_html(node, source)
+            except RecipeError:
+                return None
+            return recipe if recipe.name else replace(recipe, name=name)
+        return None
+
+    return walk(data, "")
 
 
 def _first_readable(candidates: list[tuple[dict, _LdDocument]], source: str, ids: dict[str, dict]) -> Recipe:
@@ -1228,6 +1411,7 @@ class _LdDocument:
 
 
 def _ld_document(data, line: int) -> _LdDocument:
+    data = _normalized_ld(data)
     recipes: list[dict] = []
     main: list[dict] = []
     main_ids: set[str] = set()
@@ -1253,9 +1437,74 @@ def _ld_document(data, line: int) -> _LdDocument:
                 walk(node[key], key == "mainEntity")
 
     walk(data, False)
+    if not recipes:
+        recipes = _nested_recipes(data)
     ids: dict[str, dict] = {}
     _index_ids(data, ids)
     return _LdDocument(line, tuple(recipes), tuple(main), frozenset(main_ids), ids)
+
+
+def _nested_recipes(data) -> list[dict]:
+    """The Recipes anywhere in DATA, in document order, for JSON that does not nest its Recipe where JSON-LD does
+    (a site's API answer, a list of posts, a page's ``__NEXT_DATA__`` or state blob: tests/fixtures/pages14
+    api-nested-keys, next-data): objects typed Recipe under any key; else objects with no @type that carry both
+    schema.org's recipeIngredient and recipeInstructions (a headless CMS's export: cms-no-type)."""
+    typed: list[dict] = []
+    untyped: list[dict] = []
+
+    def walk(node) -> None:
+        if isinstance(node, list):
+            for item in node:
+                walk(item)
+        elif isinstance(node, dict):
+            if "Recipe" in _short_types(node):
+                typed.append(node)
+                return
+            if "@type" not in node and "recipeIngredient" in node and "recipeInstructions" in node:
+                untyped.append(node)
+                return
+            for value in node.values():
+                walk(value)
+
+    walk(data)
+    return typed or untyped
+
+
+#: The keys of a JSON-LD value object ({"@value": "塩 少々", "@language": "ja"}:
+#: https://www.w3.org/TR/json-ld11/#value-objects).
+_VALUE_OBJECT_KEYS = frozenset({"@value", "@language", "@type", "@direction", "@index"})
+#: A string that holds JSON-LD written as JSON (a headless CMS's SEO field: {"schema": {"raw": "{\"@type\": ...}"}}).
+_JSON_LD_STRING = re.compile(r'^\s*[\[{].*"@type"\s*:.*[\]}]\s*$', re.DOTALL)
+
+
+def _normalized_ld(node):
+    """NODE with what sites write for JSON-LD's own forms replaced by those forms (tests/fixtures/pages14):
+    a value object by its value (ld-value-objects); an object whose keys are all numbers by the list of its
+    values in that order, as PHP's json_encode writes an array (ld-php-numbered-keys); a string that holds JSON-LD
+    as JSON by that JSON (graphql-seo-raw)."""
+    if isinstance(node, list):
+        return [_normalized_ld(item) for item in node]
+    if isinstance(node, dict):
+        if "@value" in node and set(node) <= _VALUE_OBJECT_KEYS:
+            return _normalized_ld(node["@value"])
+        if node and all(isinstance(key, str) and key.isdigit() for key in node):
+            return [_normalized_ld(node[key]) for key in sorted(node, key=int)]
+        return {key: _normalized_ld(value) for key, value in node.items()}
+    if isinstance(node, str) and len(node) > 20 and _JSON_LD_STRING.match(node):
+        held = _json_held_in_string(node)
+        return node if held is None else _normalized_ld(held)
+    return node
+
+
+def _json_held_in_string(text: str):
+    """The JSON a string value holds, or None when it holds none (or JSON nested too deep to read)."""
+    import json
+
+    try:
+        check_json_nesting(text, "<string>", RecipeError, "E112")
+        return json.loads(text, strict=False, parse_int=_json_integer, parse_constant=lambda name: None)
+    except (RecipeError, ValueError):
+        return None
 
 
 def _index_ids(node, ids: dict[str, dict]) -> None:
@@ -1293,12 +1542,14 @@ def _recipe_from_node(recipe: dict, source: str, line_offset: int, ids: dict[str
     """A Recipe from a schema.org Recipe object (JSON-LD, or a microdata/RDFa item in the same shape); IDS are the
     nodes its {"@id": ...} references may name."""
     ids = ids or {}
-    name = _plain(_first_text(recipe.get("name", "")))
+    # a Recipe is a CreativeWork: with no name, its headline names it (tests/fixtures/pages14 ld-headline-no-name)
+    name = _plain(_first_text(recipe.get("name", ""))) or _plain(_first_text(recipe.get("headline", "")))
     description = _plain(_joined_text(recipe.get("description", "")))
     ingredients = _node_ingredients(recipe, source, line_offset)
     steps = []
     try:
-        instructions = _instruction_texts(recipe.get("recipeInstructions") or recipe.get("step"), ids)
+        instructions = _instruction_texts(recipe.get("recipeInstructions") or recipe.get("step")
+                                          or recipe.get("instructions"), ids)
         if len(instructions) == 1 and _numbered_from_one(instructions[0][0]):
             # one HowToStep that holds every step, numbered line by line (a plugin's single step box)
             instructions = _instruction_texts(instructions[0][0], ids, instructions[0][1])
@@ -1327,14 +1578,21 @@ def _node_ingredients(recipe: dict, source: str, line_offset: int) -> tuple[Ingr
     """The ingredients of a schema.org Recipe object: text lines (group headers among them), ingredient objects,
     and a page's headings with no itemprop (:class:`ListHeading`)."""
     # HowTo's own properties (a Recipe is a HowTo): supply for the ingredients, step for the instructions
-    raw_ingredients = recipe.get("recipeIngredient") or recipe.get("ingredients") or recipe.get("supply") or []
-    if isinstance(raw_ingredients, str):
+    # and data-vocabulary.org's ingredient (tests/fixtures/pages14 microdata-data-vocabulary)
+    raw_ingredients = (recipe.get("recipeIngredient") or recipe.get("ingredients") or recipe.get("supply")
+                       or recipe.get("ingredient") or [])
+    if isinstance(raw_ingredients, (str, dict)):  # one item, written without its list
         raw_ingredients = [raw_ingredients]
+    if isinstance(raw_ingredients, list) and any(isinstance(item, list) for item in raw_ingredients):
+        # a list per ingredient group (tests/fixtures/pages14 ld-ingredients-list-of-lists): its items in order
+        raw_ingredients = _flattened(raw_ingredients)
     if not isinstance(raw_ingredients, list):
         raise RecipeError(f"recipeIngredient must be a list of text, not {_json_kind(raw_ingredients)}",
                           path=source, line=line_offset or None, code="E107")
     lines: list[str] = []
     for position, item in enumerate(raw_ingredients, start=1):
+        if item is None:  # a CMS's empty repeater row (tests/fixtures/pages14 ld-null-items)
+            continue
         if isinstance(item, ListHeading):  # a page's heading with no itemprop among its ingredient items
             heading = _group_heading_line(item, first=not lines)
             if heading is not None:
@@ -1345,11 +1603,43 @@ def _node_ingredients(recipe: dict, source: str, line_offset: int) -> tuple[Ingr
         if not isinstance(item, str):
             raise RecipeError(f"recipeIngredient item {position} must be text, not {_json_kind(item)}",
                               path=source, line=line_offset or None, code="E107")
-        for line in (_plain(item).splitlines() or [""]):
+        lines_of_item = _plain(_headings_as_group_headers(item)).splitlines()
+        if _BLOCK_TAG.search(item) or _BREAK_TAG.search(item):  # rich text: its blank lines are the markup's
+            lines_of_item = [line for line in lines_of_item if line.strip()]
+        for line in (lines_of_item or [""]):
             _check_line(line, source, line_offset or None)
             lines.append(line)
     _check_ingredient_lines(lines, 0, len(lines), source, line_offset)
     return _parse_ingredient_lines(lines, 0, len(lines))
+
+
+#: An HTML heading element and its text (group 2); also as written escaped (&lt;h4&gt;…&lt;/h4&gt;).
+_HTML_HEADING = re.compile(r"(?:<|&lt;)h([1-6])\b[^<>]*?(?:>|&gt;)(.*?)(?:<|&lt;)/h\1\s*(?:>|&gt;)",
+                           re.IGNORECASE | re.DOTALL)
+
+
+def _headings_as_group_headers(text: str) -> str:
+    """An ingredient rich-text string with each heading in it a group header line (<h4>たれ</h4>: 【たれ】), the
+    list's own heading (<h3>材料（2人分）</h3>) none (tests/fixtures/pages14 ld-ingredients-html-headings)."""
+    if "h" not in text or not _HTML_HEADING.search(text):
+        return text
+
+    def header(match: re.Match) -> str:
+        line = _group_heading_line(_plain(match.group(2)), first=False)
+        return f"<br>{line}<br>" if line else "<br>"
+
+    return _HTML_HEADING.sub(header, text)
+
+
+def _flattened(items: list) -> list:
+    """ITEMS with each list among them replaced by its own items, at any depth, in order."""
+    flat: list = []
+    for item in items:
+        if isinstance(item, list):
+            flat.extend(_flattened(item))
+        else:
+            flat.append(item)
+    return flat
 
 
 def _group_heading_line(text: str, first: bool) -> str | None:
@@ -1371,6 +1661,9 @@ def _group_heading_line(text: str, first: bool) -> str | None:
 
 #: Where an ingredient object (schema.org HowToSupply, PropertyValue) gives its amount, in the order looked at.
 _AMOUNT_PROPERTIES = ("requiredQuantity", "amount", "value", "quantity")
+#: Where an ingredient object gives the unit of a bare number amount (a recipe API's {"amount": "100", "unit": "g"};
+#: schema.org's unitText on PropertyValue): tests/fixtures/pages14 ld-ingredients-unit-field.
+_UNIT_PROPERTIES = ("unit", "unitText", "unitName")
 
 
 def _ingredient_object_text(item: dict, position: int, source: str, line_offset: int) -> str:
@@ -1388,6 +1681,10 @@ def _ingredient_object_text(item: dict, position: int, source: str, line_offset:
     elif isinstance(amount, (int, float)) and not isinstance(amount, bool):
         amount = _number_text(amount)
     amount = _plain(amount) if isinstance(amount, str) else ""
+    unit = next((_plain(item[key]) for key in _UNIT_PROPERTIES if isinstance(item.get(key), str)), "")
+    if amount and unit and re.fullmatch(r"[\d./]+", amount):
+        # a spoon measure is written before its number (大さじ2), any other unit after it (100g)
+        amount = f"{unit}{amount}" if SPOON_UNITS.get(unit) and len(unit) > 1 else f"{amount}{unit}"
     return f"{name} {amount}".strip()
 
 
@@ -1448,9 +1745,12 @@ def _instruction_texts(node, ids: dict[str, dict], section: str = "", seen: set[
         return []
     seen = set() if seen is None else seen
     if isinstance(node, str):
+        if "h" in node and _HTML_HEADING.search(node):
+            return _sectioned_instruction_texts(node, ids, section)
         text = _plain(node, breaks_in_blocks=True)
         lines = [(line.strip(), section) for line in re.split(rf"(?<![{CONTINUING_COMMAS}])\n+", text)
                  if line.strip()]  # 、\n: one sentence
+        lines = _without_shared_bullet(lines)
         return [(step, section) for line, _ in _with_number_lines_joined(lines) for block in _block_steps(line)
                 for step in _inline_numbered_steps(block)]
     if isinstance(node, list):
@@ -1483,15 +1783,51 @@ def _instruction_texts(node, ids: dict[str, dict], section: str = "", seen: set[
         return [("\n".join(text for text, _ in parts), section)] if parts else []
     if "ListItem" in kinds and "item" in node:
         return _instruction_texts(node["item"], ids, section, seen, depth)
-    if "HowToSection" in kinds or ("itemListElement" in node and "text" not in node):
+    if "HowToSection" in kinds or (("itemListElement" in node or "steps" in node) and "text" not in node):
         name = _plain(_first_text(node.get("name"))) if "HowToSection" in kinds else ""
         inner = " / ".join(part for part in (section, name) if part)
-        return _instruction_texts(node.get("itemListElement"), ids, inner, seen, depth)
-    text = _plain(_joined_text(node.get("text"))) or _plain(_joined_text(node.get("description")))
+        # schema.org's superseded HowToSection.steps (tests/fixtures/pages14 ld-section-old-steps) is read too
+        return _instruction_texts(node.get("itemListElement", node.get("steps")), ids, inner, seen, depth)
+    markup = _joined_text(node.get("text"))
+    if len(_LIST_ITEM_TAG.findall(markup)) >= 2:
+        # a step's text that is a list of steps (one rich-text box: tests/fixtures/pages14 ld-one-step-html-list)
+        return _instruction_texts(markup, ids, section, seen, depth)
+    text = _plain(markup) or _plain(_joined_text(node.get("description")))
     if not text:
         name = _plain(_first_text(node.get("name")))  # a summary; not a label alone (手順1, STEP 2)
         text = "" if _is_number_alone(name) else name
     return [(text, section)] if text else []
+
+
+def _sectioned_instruction_texts(text: str, ids: dict[str, dict], section: str) -> list[tuple[str, str]]:
+    """The steps of an instructions rich-text string with headings in it (<h3>下ごしらえ</h3><ol>…</ol>), each
+    heading the section of the steps after it (tests/fixtures/pages14 ld-instructions-html-headings)."""
+    found: list[tuple[str, str]] = []
+    position, current = 0, section
+    for match in _HTML_HEADING.finditer(text):
+        found.extend(_instruction_texts(text[position:match.start()], ids, current))
+        name = _plain(match.group(2))
+        current = " / ".join(part for part in (section, name) if part)
+        position = match.end()
+    found.extend(_instruction_texts(text[position:], ids, current))
+    return found
+
+
+#: Marks a list of steps may be bulleted with (「・切る。」); a hyphen only where every line has it.
+_STEP_BULLETS = "・･•‐-–"
+
+
+def _without_shared_bullet(lines: list[tuple[str, str]]) -> list[tuple[str, str]]:
+    """LINES without their leading bullet when two or more lines all begin with the same one (an instructions
+    string written as a bulleted list: tests/fixtures/pages14 ld-instructions-bullets)."""
+    marks = {line[:1] for line, _ in lines}
+    doubled = any(line[1:2] in _STEP_BULLETS for line, _ in lines)  # 「--」「・・」: a rule or an ellipsis
+    if len(lines) < 2 or len(marks) != 1 or not marks <= set(_STEP_BULLETS) or doubled:
+        return lines
+    return [(line[1:].strip(), section) for line, section in lines]
+
+
+_LIST_ITEM_TAG = re.compile(r"(?:<|&lt;)li\b", re.IGNORECASE)
 
 
 def _numbered_from_one(text: str) -> bool:
@@ -1527,7 +1863,14 @@ def _short_types(item) -> set[str]:
     """ITEM's schema.org @type names without their vocabulary (https://schema.org/HowToTip, schema:HowToTip: HowToTip)."""
     kind = item.get("@type") if isinstance(item, dict) else None
     kinds = kind if isinstance(kind, list) else [kind]
-    return {re.split(r"[/#:]", k)[-1] for k in kinds if isinstance(k, str)}
+    names = {re.split(r"[/#:]", k.strip())[-1] for k in kinds if isinstance(k, str)}
+    # a type the reader knows, written in another case ("recipe": tests/fixtures/pages14 ld-type-lowercase)
+    return {_KNOWN_TYPES.get(name.casefold(), name) for name in names}
+
+
+#: The schema.org types the reader acts on, by their case-folded names.
+_KNOWN_TYPES = {name.casefold(): name for name in ("Recipe", "HowToStep", "HowToSection", "HowToDirection",
+                                                    "HowToTip", "ListItem", "ItemList", *MEDIA_TYPES)}
 
 
 def _is_tip(item) -> bool:
