@@ -10,6 +10,7 @@ import sys
 import pytest
 
 from kitchen_planner.analysis.pipeline import analyze_text
+from kitchen_planner.errors import VocabularyError
 from kitchen_planner.paths import REPOSITORY_ROOT
 
 _SPEC = importlib.util.spec_from_file_location("lexicon_coverage", REPOSITORY_ROOT / "tools" / "lexicon_coverage.py")
@@ -102,7 +103,7 @@ def test_a_malformed_checklist_row_names_its_line(tmp_path):
     path = tmp_path / "checklist.tsv"
     header = "\t".join(lexicon_coverage.COLUMNS)
     path.write_text(f"{header}\n1\theating\t焼く\t焼く\tV:bake\t焼く。\tspec 3\n", encoding="utf-8")
-    with pytest.raises(ValueError, match=r"checklist.tsv:2: 7 columns"):
+    with pytest.raises(VocabularyError, match=r"checklist.tsv:2: 7 cells, expected 8 .*column 8 \(basis\) is missing"):
         lexicon_coverage.read_checklist(path)
     path.write_text(f"{header}\n1\theating\t焼く\t焼か\tV:bake\t焼く。\tspec 3\tspec 3\n", encoding="utf-8")
     with pytest.raises(ValueError, match=r"checklist.tsv:2: form '焼か' is not written"):

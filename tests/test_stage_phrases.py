@@ -56,7 +56,7 @@ def test_the_header_is_the_documented_one():
 @pytest.mark.parametrize("fields, code", [
     (("ても最高", "ending", "2 comment", "焼いても美味しい。", "written"), "E223"),  # example lacks the pattern
     (("ても最高", "sometimes", "2 comment", "焼いても最高。", "written"), "E222"),  # unknown meaning
-    (("ても最高", "ending", "2 comment", "焼いても最高。"), "E221"),  # a column missing
+    (("ても最高", "ending", "2 comment", "焼いても最高。"), "E202"),  # a column missing (vocab_tables.py)
     (("ても最高", "ending", "2 comment", "焼いても最高。", ""), "E223"),  # no source
 ])
 def test_a_bad_row_names_file_and_line(copied, fields, code):

@@ -36,6 +36,7 @@ if str(REPOSITORY) not in sys.path:
 from kitchen_planner.analysis.textnorm import fold_width
 from kitchen_planner.analysis.vocabulary import parse_row_id
 from kitchen_planner.errors import KitchenPlannerError, VocabularyError
+from kitchen_planner.vocab_tables import read_table
 
 MEXT_PACKAGE = "fooddb-jp"
 MEXT_DATA_FILE = "data/en_aliases.jsonl"
@@ -144,19 +145,10 @@ def _read_text(path: Path) -> str:
 
 def read_rules(path: Path) -> Rules:
     rules = Rules()
-    header = None
-    for number, line in enumerate(_read_text(path).splitlines(), start=1):
-        if not line.strip() or line.startswith("#"):
-            continue
-        cells = line.split("\t")
-        if header is None:
-            header = cells
-            if cells[:3] != ["rule", "value", "type"]:
-                raise BuildError("the header must be rule, value, type, reason", path=str(path), line=number)
-            continue
-        if len(cells) != 4 or not cells[3].strip():
+    for row in read_table(path, ("rule", "value", "type", "reason")).rows:  # E202: unreadable, header, cells
+        number, (rule, value, code_type, reason) = row.line, row.cells
+        if not reason:
             raise BuildError("a rule has 4 tab-separated columns and a reason", path=str(path), line=number)
-        rule, value, code_type, _ = cells
         if rule in ("group", "category", "suffix") and code_type not in BUILT_TYPES:
             raise BuildError(f"a {rule} rule types A or F, not {code_type!r}", path=str(path), line=number)
         if rule == "group":
@@ -184,27 +176,13 @@ def read_rules(path: Path) -> Rules:
 
 def read_curated(path: Path) -> tuple[list[str], list[Row]]:
     """The comment lines and rows of a curated source table (id, word, variants, source)."""
-    comments: list[str] = []
+    table = read_table(path, ("id", "word", "variants", "source"))  # E202: unreadable, header, number of cells
+    comments = [line for line in _read_text(path).splitlines() if line.startswith("#")]
     rows: list[Row] = []
     ids: dict[int, int] = {}
     forms: dict[str, int] = {}
-    header = None
-    for number, line in enumerate(_read_text(path).splitlines(), start=1):
-        if line.startswith("#"):
-            comments.append(line)
-            continue
-        if not line.strip():
-            continue
-        cells = [c.strip() for c in line.split("\t")]
-        if header is None:
-            header = cells
-            if cells != ["id", "word", "variants", "source"]:
-                raise VocabularyError("the header must be id / word / variants / source (tab-separated)",
-                                      path=str(path), line=number, code="E202")
-            continue
-        if len(cells) != 4:
-            raise VocabularyError(f"{len(cells)} columns; a curated row has 4 (id, word, variants, source)",
-                                  path=str(path), line=number, code="E202")
+    for table_row in table.rows:
+        number, cells = table_row.line, table_row.cells
         entry_id = parse_row_id(cells[0], path, number)
         if entry_id in ids:
             raise VocabularyError(f"duplicate id {entry_id} (first on line {ids[entry_id]})", path=str(path),

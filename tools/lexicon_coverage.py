@@ -32,6 +32,7 @@ sys.path.insert(0, str(ROOT))
 
 from kitchen_planner.analysis.pipeline import analyze_text  # noqa: E402
 from kitchen_planner.types import SentenceAnalysis  # noqa: E402
+from kitchen_planner.vocab_tables import read_table  # noqa: E402
 
 CHECKLIST = ROOT / "vocab/sources/coverage_checklist.tsv"
 COLUMNS = ("id", "family", "item", "form", "expected", "example", "source", "basis")
@@ -64,27 +65,20 @@ class ItemResult:
 
 
 def read_checklist(path: Path = CHECKLIST) -> list[ChecklistItem]:
-    """The checklist rows, checked: a malformed row raises ValueError naming its line."""
+    """The checklist rows, checked: a malformed table raises VocabularyError E202 (file, line, column), a malformed
+    row ValueError naming its line."""
     items = []
-    with path.open(encoding="utf-8") as handle:
-        for number, line in enumerate(handle, 1):
-            if not line.strip() or line.startswith("#"):
-                continue
-            fields = line.rstrip("\n").split("\t")
-            if fields == list(COLUMNS):
-                continue
-            if len(fields) != len(COLUMNS):
-                raise ValueError(f"{path}:{number}: {len(fields)} columns, expected {len(COLUMNS)} ({', '.join(COLUMNS)})")
-            row = dict(zip(COLUMNS, fields))
-            expected = row["expected"]
-            kind = expected.split(":", 1)[0]
-            if not (expected == "none" or kind in ("V", "ops", "excluded") or kind in CODE_TYPES):
-                raise ValueError(f"{path}:{number}: expected {expected!r} is none, V:op, TYPE[:word], ops:… or excluded:…")
-            if expected not in ("none",) and not kind.startswith(("ops", "excluded")) and row["form"] not in row["example"]:
-                raise ValueError(f"{path}:{number}: form {row['form']!r} is not written in the example")
-            items.append(ChecklistItem(id=int(row["id"]), family=row["family"], item=row["item"], form=row["form"],
-                                       expected=expected, example=row["example"], source=row["source"],
-                                       basis=row["basis"], line=number))
+    for table_row in read_table(path, COLUMNS).rows:
+        number, row = table_row.line, dict(zip(COLUMNS, table_row.cells))
+        expected = row["expected"]
+        kind = expected.split(":", 1)[0]
+        if not (expected == "none" or kind in ("V", "ops", "excluded") or kind in CODE_TYPES):
+            raise ValueError(f"{path}:{number}: expected {expected!r} is none, V:op, TYPE[:word], ops:… or excluded:…")
+        if expected not in ("none",) and not kind.startswith(("ops", "excluded")) and row["form"] not in row["example"]:
+            raise ValueError(f"{path}:{number}: form {row['form']!r} is not written in the example")
+        items.append(ChecklistItem(id=int(row["id"]), family=row["family"], item=row["item"], form=row["form"],
+                                   expected=expected, example=row["example"], source=row["source"],
+                                   basis=row["basis"], line=number))
     return items
 
 

@@ -58,6 +58,7 @@ sys.path.insert(0, str(ROOT))
 
 from kitchen_planner.analysis.reader import read_recipe  # noqa: E402
 from kitchen_planner.analysis.textnorm import katakana_to_hiragana  # noqa: E402
+from kitchen_planner.vocab_tables import read_table  # noqa: E402
 
 TRANSFORMS = ("hiragana", "wakachi", "furigana", "kanji-numerals", "fullwidth", "plain", "polite", "request",
               "old-spelling", "line-breaks", "kansai", "hakata", "humble", "markdown", "obligation", "drawn-out",
@@ -243,12 +244,7 @@ def politeness(text: str, form: str) -> str:
 
 
 def _old_forms() -> dict[str, str]:
-    table = {}
-    for line in _OLD_FORMS_FILE.read_text(encoding="utf-8").splitlines():
-        if line.strip() and not line.startswith("#"):
-            new, old = line.split("\t")[:2]
-            table[new] = old
-    return table
+    return {row.cells[0]: row.cells[1] for row in read_table(_OLD_FORMS_FILE, ("new", "old")).rows}
 
 
 def old_spelling(text: str) -> str:

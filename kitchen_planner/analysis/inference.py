@@ -27,6 +27,7 @@ from kitchen_planner.analysis.textnorm import fold_width
 from kitchen_planner.analysis.vocabulary import Vocabulary, surface_key
 from kitchen_planner.errors import VocabularyError
 from kitchen_planner.types import CodeType
+from kitchen_planner.vocab_tables import read_table
 
 #: Code types a noun can be inferred as (operations, heat levels and modifiers are never guessed).
 NOUN_TYPES = (CodeType.E, CodeType.U, CodeType.T, CodeType.A, CodeType.F)
@@ -136,24 +137,11 @@ def read_heads(path: str | Path) -> tuple[tuple[str, CodeType], ...]:
     """The head table (head, type, example), longest head first; E2xx errors name file and line (E202 a
     malformed row, E211 a head listed twice)."""
     path = Path(path)
-    try:
-        lines = path.read_text(encoding="utf-8").splitlines()
-    except (OSError, UnicodeDecodeError) as error:
-        raise VocabularyError(f"cannot read the head table: {error}", path=str(path), code="E201") from None
     heads: list[tuple[str, CodeType]] = []
     numbers: list[int] = []  # the line of each head
-    header = None
-    for number, line in enumerate(lines, start=1):
-        if not line.strip() or line.startswith("#"):
-            continue
-        cells = [c.strip() for c in line.split("\t")]
-        if header is None:
-            header = cells
-            if cells != ["head", "type", "example"]:
-                raise VocabularyError("the header must be head / type / example", path=str(path), line=number,
-                                      code="E202")
-            continue
-        if len(cells) != 3 or not cells[0] or cells[1] not in {t.value for t in NOUN_TYPES}:
+    for row in read_table(path, ("head", "type", "example")).rows:  # E202: unreadable, header, number of cells
+        number, cells = row.line, row.cells
+        if not cells[0] or cells[1] not in {t.value for t in NOUN_TYPES}:
             raise VocabularyError("a head row is head, a type of E U T A F, and an example", path=str(path),
                                   line=number, code="E202")
         earlier = next((n for n, (h, _) in zip(numbers, heads) if h == cells[0]), None)

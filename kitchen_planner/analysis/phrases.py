@@ -7,7 +7,8 @@ means to the rule (a value from the table's own list), the spec section, a
 sentence it occurs in and where that sentence came from.  Patterns and
 examples are width-folded on loading, as sentences are before analysis, and
 every example must contain its pattern: a row that cannot be checked is
-refused with a coded error naming file and line (E220-E224).
+refused with a coded error naming file and line (E220-E224; E202 a malformed table:
+kitchen_planner/vocab_tables.py).
 
 The tables are read once per process from ``$KITCHEN_PLANNER_VOCAB/phrases``
 when that folder exists, else from the bundled ``vocab/phrases``.
@@ -21,6 +22,7 @@ import unicodedata
 from dataclasses import dataclass
 from pathlib import Path
 
+from kitchen_planner import vocab_tables
 from kitchen_planner.analysis.textnorm import fold_width
 from kitchen_planner.errors import VocabularyError
 from kitchen_planner.paths import REPOSITORY_ROOT, default_vocab_dir
@@ -273,14 +275,15 @@ def _cached_book(directory: str, stamps: tuple) -> PhraseBook:
 
     def digest_of_bytes() -> str | None:
         try:
-            parts = [directory, Path(__file__).read_bytes()]
+            parts = [directory, Path(__file__).read_bytes(), Path(vocab_tables.__file__).read_bytes()]
             for path in tables:
                 parts += [path.name, path.read_bytes()]
             return content_digest(*parts)
         except OSError:
             return None  # unreadable: the uncached read reports it with its code
 
-    digest = stamped_digest("phrases", [Path(__file__), *tables], directory, digest_of_bytes)
+    digest = stamped_digest("phrases", [Path(__file__), Path(vocab_tables.__file__), *tables], directory,
+                            digest_of_bytes)
     return cached_derivation("phrases", digest, lambda: _read_book(directory))
 
 
@@ -304,22 +307,10 @@ def _read_table(path: Path, meanings: tuple[str, ...]) -> tuple[PhraseRow, ...]:
     name = path.stem
     rows: list[PhraseRow] = []
     seen: dict[tuple[str, str], int] = {}
-    header_seen = False
-    for number, raw in enumerate(path.read_text(encoding="utf-8").splitlines(), start=1):
-        if not raw.strip() or raw.startswith("#"):
-            continue
-        fields = raw.split("\t")
-        if not header_seen:
-            if tuple(fields) != COLUMNS:
-                raise VocabularyError(f"the header must be {' | '.join(COLUMNS)}", path=str(path), line=number,
-                                      code="E221")
-            header_seen = True
-            continue
-        if len(fields) != len(COLUMNS):
-            raise VocabularyError(f"{len(fields)} columns, expected {len(COLUMNS)} ({', '.join(COLUMNS)})",
-                                  path=str(path), line=number, code="E221")
-        pattern, meaning, rule, example, source = (fold_width(f.strip()) if i in (0, 3) else f.strip()
-                                                   for i, f in enumerate(fields))
+    for table_row in vocab_tables.read_table(path, COLUMNS).rows:  # E202: unreadable, header, number of cells
+        number = table_row.line
+        pattern, meaning, rule, example, source = (fold_width(cell) if i in (0, 3) else cell
+                                                   for i, cell in enumerate(table_row.cells))
         if name in RESPELLING_TABLES:
             if len(meaning) != len(pattern) or meaning == pattern:
                 raise VocabularyError(f"the respelling {meaning!r} must differ from {pattern!r} and have its length",
@@ -347,8 +338,6 @@ def _read_table(path: Path, meanings: tuple[str, ...]) -> tuple[PhraseRow, ...]:
                                   path=str(path), line=number, code="E224")
         seen[(pattern, meaning)] = number
         rows.append(PhraseRow(pattern, meaning, rule, example, source, number))
-    if not header_seen:
-        raise VocabularyError("no header row", path=str(path), code="E221")
     return tuple(rows)
 
 

@@ -22,6 +22,7 @@ from dataclasses import dataclass
 from kitchen_planner.analysis.morphology import tokenize
 from kitchen_planner.errors import VocabularyError
 from kitchen_planner.paths import REPOSITORY_ROOT
+from kitchen_planner.vocab_tables import read_table
 
 REGISTER_TABLE = REPOSITORY_ROOT / "vocab" / "variants" / "registers.tsv"
 CONTEXTS = ("final", "particle", "humble", "honorific", "predicate", "anywhere", "after-verb", "obligation",
@@ -59,23 +60,12 @@ class RegisterRow:
 
 @functools.lru_cache(maxsize=1)
 def register_rows() -> tuple[RegisterRow, ...]:
-    """The rows of vocab/variants/registers.tsv, longest written form first (E226 names a bad row's file and line)."""
+    """The rows of vocab/variants/registers.tsv, longest written form first (E226 names a bad row's file and line;
+    E202 a malformed table, kitchen_planner/vocab_tables.py)."""
     rows = []
-    header_seen = False
-    for number, line in enumerate(REGISTER_TABLE.read_text(encoding="utf-8").splitlines(), start=1):
-        if not line.strip() or line.startswith("#"):
-            continue
-        fields = line.split("\t")
-        if not header_seen:
-            header_seen = True
-            if tuple(fields) != _COLUMNS:
-                raise VocabularyError(f"columns must be {', '.join(_COLUMNS)}", path=str(REGISTER_TABLE), line=number,
-                                      code="E226")
-            continue
-        if len(fields) != len(_COLUMNS):
-            raise VocabularyError(f"{len(fields)} columns, expected {len(_COLUMNS)}", path=str(REGISTER_TABLE),
-                                  line=number, code="E226")
-        row = RegisterRow(*fields, line=number)
+    for table_row in read_table(REGISTER_TABLE, _COLUMNS).rows:
+        number = table_row.line
+        row = RegisterRow(*table_row.cells, line=number)
         if row.context not in CONTEXTS:
             raise VocabularyError(f"context {row.context!r} is none of {', '.join(CONTEXTS)}",
                                   path=str(REGISTER_TABLE), line=number, code="E226")

@@ -28,8 +28,10 @@ import unicodedata
 from kitchen_planner.analysis.morphology import has_kanji, token_at, tokenize
 from kitchen_planner.analysis.registers import fold_decoration, fold_emphatic_doubling, fold_registers
 from kitchen_planner.analysis.textnorm import katakana_to_hiragana
+from kitchen_planner.errors import VocabularyError
 from kitchen_planner.paths import REPOSITORY_ROOT
 from kitchen_planner.types import Recipe
+from kitchen_planner.vocab_tables import read_table
 
 OLD_KANJI_TABLE = REPOSITORY_ROOT / "vocab" / "variants" / "old_kanji.tsv"
 
@@ -142,12 +144,14 @@ def drop_ruby_marks(text: str) -> str:
 
 @functools.lru_cache(maxsize=1)
 def old_kanji() -> dict[int, str]:
-    """The old-form -> current-form table (vocab/variants/old_kanji.tsv: current, old), for str.translate."""
+    """The old-form -> current-form table (vocab/variants/old_kanji.tsv: new, old), for str.translate (E202 a
+    malformed table, E226 an old form that is not one character)."""
     table: dict[int, str] = {}
-    for line in OLD_KANJI_TABLE.read_text(encoding="utf-8").splitlines():
-        if not line.strip() or line.startswith("#"):
-            continue
-        current, old = line.split("\t")[:2]
+    for row in read_table(OLD_KANJI_TABLE, ("new", "old")).rows:
+        current, old = row.cells
+        if len(old) != 1 or not current:
+            raise VocabularyError(f"column 2 (old) must be one character and column 1 (new) its current form, not "
+                                  f"{row.text!r}", path=str(OLD_KANJI_TABLE), line=row.line, code="E226")
         table[ord(old)] = current
     return table
 

@@ -6,7 +6,8 @@ comments; the first other line names the columns.  Every table has ``id``,
 columns are the type's own (see each file's header).  Loading validates the
 tables and raises :class:`VocabularyError` naming file and line:
 
-    E201 unreadable file / missing table      E202 bad header or column count
+    E201 missing table / directory            E202 unreadable or not UTF-8, bad header or column count
+                                               (kitchen_planner/vocab_tables.py, the reader of every table)
     E203 duplicate ID in a table               E204 non-integer ID / empty word
     E205 unknown table (file name not a code type)
     E206 V row without a known operation id, or with unknown depends/when
@@ -42,6 +43,7 @@ import zlib
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from kitchen_planner import vocab_tables
 from kitchen_planner.analysis.morphology import (is_hiragana_only, kanji_in, reading_spellings, without_okurigana,
                                                  word_keys)
 from kitchen_planner.analysis.spanautomaton import SpanAutomaton
@@ -399,7 +401,7 @@ def tables_digest(directory: str | Path) -> str | None:
     try:
         for path in sorted(directory.glob("*.tsv")):
             digest.update(path.name.encode() + b"\0" + path.read_bytes() + b"\0")
-        for module in (__file__, _morphology_file(), _textnorm_file(), _types_file()):
+        for module in (__file__, _morphology_file(), _textnorm_file(), _types_file(), vocab_tables.__file__):
             digest.update(Path(module).read_bytes())
         digest.update(_dictionary_identity().encode())
     except OSError:
@@ -410,7 +412,7 @@ def tables_digest(directory: str | Path) -> str | None:
 def _stamped_tables_digest(directory: Path) -> str | None:
     """:func:`tables_digest`, taken from the stamp of an earlier process when no file it reads has changed."""
     files = [*sorted(directory.glob("*.tsv")), Path(__file__), Path(_morphology_file()), Path(_textnorm_file()),
-             Path(_types_file())]
+             Path(_types_file()), Path(vocab_tables.__file__)]
     return stamped_digest("vocab-index", files, f"{_INDEX_ENCODING}; {_dictionary_identity()}",
                           lambda: tables_digest(directory))
 
@@ -650,34 +652,14 @@ def _cached_tables(directory: str, code_types: tuple[CodeType, ...], stamps: tup
 
 
 def _load_table(path: Path, code_type: CodeType) -> tuple[VocabEntry, ...]:
-    try:
-        lines = path.read_text(encoding="utf-8").splitlines()
-    except (OSError, UnicodeDecodeError) as error:
-        raise VocabularyError(f"cannot read the table: {error}", path=str(path), code="E201") from None
-    header: tuple[str, ...] | None = None
     rows: list[VocabEntry] = []
     seen_ids: dict[int, int] = {}
     seen_forms: dict[str, list[tuple[int, VocabEntry]]] = {}
-    expected = _COLUMNS[code_type]
-    for number, line in enumerate(lines, start=1):
-        if not line.strip() or line.lstrip().startswith("#"):
-            continue
-        cells = [c.strip() for c in line.split("\t")]
-        if header is None:
-            header = tuple(cells)
-            if header == _LEGACY_COLUMNS.get(code_type):
-                expected = header
-            elif header != expected:
-                raise VocabularyError(f"the header must be {' / '.join(expected)} (tab-separated), "
-                                      f"not {' / '.join(header)}", path=str(path), line=number, code="E202")
-            continue
-        if len(cells) < 3:
-            raise VocabularyError(f"{len(cells)} columns; the table has {len(expected)} "
-                                  "(separate columns with tabs)", path=str(path), line=number, code="E202")
-        if len(cells) > len(expected):
-            raise VocabularyError(f"{len(cells)} columns; the table has {len(expected)}", path=str(path),
-                                  line=number, code="E202")
-        cells += [""] * (len(expected) - len(cells))
+    legacy = (_LEGACY_COLUMNS[code_type],) if code_type in _LEGACY_COLUMNS else ()
+    table = vocab_tables.read_table(path, _COLUMNS[code_type], also=legacy, least=3)  # E202: unreadable, header, cells
+    expected = table.header
+    for row in table.rows:
+        number, cells = row.line, row.cells
         entry_id = parse_row_id(cells[0], path, number)
         if entry_id in seen_ids:
             raise VocabularyError(f"duplicate id {entry_id} (first on line {seen_ids[entry_id]})", path=str(path),
@@ -694,8 +676,6 @@ def _load_table(path: Path, code_type: CodeType) -> tuple[VocabEntry, ...]:
         _validate_entry(entry, path, number)
         _check_repeated_forms(entry, seen_forms, path, number)
         rows.append(entry)
-    if header is None:
-        raise VocabularyError("the table has no header line", path=str(path), code="E202")
     return tuple(rows)
 
 

@@ -86,6 +86,7 @@ from kitchen_planner.errors import VocabularyError
 from kitchen_planner.paths import REPOSITORY_ROOT, default_vocab_dir
 from kitchen_planner.planning.preconditions import tool_can, unmet
 from kitchen_planner.types import CodeType, ObjectState, Pose, RecipeAnalysis, ResolvedTask, Role, Task
+from kitchen_planner.vocab_tables import read_table
 
 if TYPE_CHECKING:  # pragma: no cover
     from kitchen_planner.planning.layout import Layout, PlacedObject
@@ -174,7 +175,8 @@ PORTION_SIDES = ("before", "after")
 
 
 def planning_table(name: str, vocab_dir: pathlib.Path | None = None) -> tuple[dict[str, str], ...]:
-    """The rows of ``vocab/planning/<name>`` as dicts by column (VocabularyError E225 naming file and line)."""
+    """The rows of ``vocab/planning/<name>`` as dicts by column (VocabularyError naming file and line: E202 a
+    malformed table, vocab_tables.py; E225 a bad cell)."""
     directory = pathlib.Path(vocab_dir) if vocab_dir is not None else default_vocab_dir()
     path = directory / "planning" / name
     if not path.is_file() and vocab_dir is None:
@@ -184,25 +186,14 @@ def planning_table(name: str, vocab_dir: pathlib.Path | None = None) -> tuple[di
 
 @functools.lru_cache(maxsize=None)
 def _read_planning_table(path: str, columns: tuple[str, ...]) -> tuple[dict[str, str], ...]:
-    try:
-        lines = pathlib.Path(path).read_text(encoding="utf-8").splitlines()
-    except OSError as error:
-        raise VocabularyError(f"cannot read the planning table: {error.strerror}", path=path, code="E225") from None
     rows: list[dict[str, str]] = []
-    header_seen = False
-    for number, line in enumerate(lines, start=1):
-        if not line.strip() or line.startswith("#"):
-            continue
-        cells = line.split("\t")
-        if not header_seen:
-            if tuple(cells) != columns:
-                raise VocabularyError(f"header must be {' '.join(columns)}", path=path, line=number, code="E225")
-            header_seen = True
-            continue
-        if len(cells) != len(columns) or any(not cell.strip() for cell in cells):
-            raise VocabularyError(f"a row needs {len(columns)} non-empty cells ({', '.join(columns)})",
-                                  path=path, line=number, code="E225")
-        row = dict(zip(columns, (cell.strip() for cell in cells)))
+    for table_row in read_table(path, columns).rows:  # E202: unreadable, header, number of cells
+        number, line = table_row.line, table_row.text
+        empty = next((index for index, cell in enumerate(table_row.cells) if not cell), None)
+        if empty is not None:
+            raise VocabularyError(f"column {empty + 1} ({columns[empty]}) is empty; a row needs {len(columns)} "
+                                  f"non-empty cells ({', '.join(columns)})", path=path, line=number, code="E225")
+        row = dict(zip(columns, table_row.cells))
         if "pattern" in row:
             try:
                 re.compile(row["pattern"])
