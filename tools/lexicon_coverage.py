@@ -3,6 +3,7 @@
     python3 tools/lexicon_coverage.py                    # summary per family, then every item not covered
     python3 tools/lexicon_coverage.py --family heating   # only one family
     python3 tools/lexicon_coverage.py --status OUT.tsv   # also write every item's status (id, item, status, found)
+    python3 tools/lexicon_coverage.py --checklist vocab/sources/construction_checklist.tsv   # another checklist
 
 Each checklist item has an example sentence written for the checklist (not taken from a corpus) and what the
 analysis should make of it (the ``expected`` column):
@@ -10,6 +11,9 @@ analysis should make of it (the ``expected`` column):
     V:op           a task of operation ``op`` whose verb is written at ``form`` in the example
     TYPE[:word]    a code of TYPE (E U T A F C S) written at ``form``, whose canonical word is ``word`` (C: the heat id)
     ops:a,b        the example's tasks have exactly these operations, in order
+    task:op,T:w,…  one of the example's tasks has operation ``op`` and exactly these codes (as ``TYPE:word``, any
+                   order): for constructions, where what matters is which codes a task gets
+    no:TYPE        the example gives a task, and no code of TYPE is written at ``form`` (a number that is no S code)
     excluded:why   the example is left out for this reason (spec section 2)
     none           the spec gives no operation or code for it (the ``basis`` column says why); the item is listed
                    apart and flagged only if the analysis makes a task from the verb at ``form``
@@ -78,9 +82,11 @@ def read_checklist(path: Path = CHECKLIST) -> list[ChecklistItem]:
             row = dict(zip(COLUMNS, fields))
             expected = row["expected"]
             kind = expected.split(":", 1)[0]
-            if not (expected == "none" or kind in ("V", "ops", "excluded") or kind in CODE_TYPES):
-                raise ValueError(f"{path}:{number}: expected {expected!r} is none, V:op, TYPE[:word], ops:… or excluded:…")
-            if expected not in ("none",) and not kind.startswith(("ops", "excluded")) and row["form"] not in row["example"]:
+            if not (expected == "none" or kind in ("V", "ops", "excluded", "task") or kind in CODE_TYPES
+                    or kind == "no" and expected[3:] in CODE_TYPES):
+                raise ValueError(f"{path}:{number}: expected {expected!r} is none, V:op, TYPE[:word], ops:…, task:…, "
+                                 "no:TYPE or excluded:…")
+            if expected not in ("none",) and kind not in ("ops", "excluded", "task") and row["form"] not in row["example"]:
                 raise ValueError(f"{path}:{number}: form {row['form']!r} is not written in the example")
             items.append(ChecklistItem(id=int(row["id"]), family=row["family"], item=row["item"], form=row["form"],
                                        expected=expected, example=row["example"], source=row["source"],
@@ -130,6 +136,17 @@ def check_item(item: ChecklistItem) -> ItemResult:
     if kind == "ops":
         operations = [task.operation for s in kept for task in s.tasks]
         return ItemResult(item, "covered" if operations == value.split(",") else "missing", found)
+    if kind == "task":
+        operation, *codes = value.split(",")
+        wanted = sorted(codes)
+        match = any(task.operation == operation and sorted(f"{c.type.value}:{c.word}" for c in task.codes) == wanted
+                    for s in kept for task in s.tasks)
+        return ItemResult(item, "covered" if match else "missing", found)
+    if kind == "no":
+        tasks = [(s, task) for s in kept for task in s.tasks]
+        coded = any(code.type.value == value and _overlaps(code.start, len(code.surface), _span(s, item.form))
+                    for s, task in tasks for code in task.codes)
+        return ItemResult(item, "covered" if tasks and not coded else "missing", found)
     if kind == "excluded":
         reasons = {s.excluded.value if s.excluded else None for s in sentences}
         return ItemResult(item, "covered" if reasons == {value} else "missing", found)
