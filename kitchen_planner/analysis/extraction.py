@@ -288,7 +288,9 @@ _STEP_REF = re.compile(r"(?:" + _STEP_LABEL + r"\s*(\d{1,2})|" + _STEP_NUMBER_ST
 class _Rules:
     """The phrase tables extraction reads (vocab/phrases), turned into matchers once."""
 
-    word_duration: re.Pattern  # 一晩, 半日: S codes without a number
+    word_duration: re.Pattern  # 一晩, 半日, 数回: S codes without a number (durations and counts)
+    tenths: re.Pattern  # 8分立て, 7分目: a number of tenths before 分, no duration
+    counted_verbs: re.Pattern  # 3枚におろす, 2度揚げ: a verb that holds its number
     quantity_before: re.Pattern  # 大さじ before a number: a quantity, not S
     group_tails: tuple[str, ...]  # Aの調味料: still the group
     places_on_food: frozenset[str]  # 豆腐の上に: a destination
@@ -304,7 +306,11 @@ class _Rules:
 @functools.lru_cache(maxsize=1)
 def _rules() -> _Rules:
     book = default_phrases()
-    return _Rules(word_duration=re.compile(f"(?:{book['word_durations'].alternation()})"),
+    word_s = f"{book['word_durations'].alternation()}|{book['word_counts'].alternation()}"
+    return _Rules(word_duration=re.compile(f"(?:{word_s})"),
+                  counted_verbs=re.compile(rf"(?<![\d.])\d+(?:{book['counted_verbs'].alternation()})"),
+                  tenths=re.compile(rf"(?<![\d.])\d+(?:\s*[〜\-]\s*\d+)?(?!{book['tenths_words'].alternation('minutes')})"
+                                    rf"(?={book['tenths_words'].alternation('degree', 'fill')})"),
                   quantity_before=re.compile(rf"(?:{book['quantity_prefixes'].alternation()})\s*$"),
                   group_tails=book["group_tails"].patterns(),
                   places_on_food=frozenset(book["places_on_food"].patterns()),
@@ -365,8 +371,13 @@ def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits,
             continue
         inner = fold_width(match.group(1).strip())  # 【3】の豚肉: a step reference in lenticular brackets
         spans.append(bracketed(match, inner, inner.isdigit() and 1 <= int(inner) <= max(step_count, 1)))
+    for match in _rules().counted_verbs.finditer(numbered):  # 3枚におろす: read as words (a V form), no number span
+        spans.append(_Span(match.start(), match.end(), "verb-number"))
     for match in _FRACTION_OR_LENGTH.finditer(numbered):
         spans.append(_Span(match.start(), match.end(), "quantity"))
+    for match in _rules().tenths.finditer(numbered):  # 8分立て, 7分目まで: tenths, not minutes (the number only:
+        if free(match.start(), match.end()):  # 分立てにする stays a V form)
+            spans.append(_Span(match.start(), match.end(), "quantity"))
     for match in units.compound_duration_pattern.finditer(numbered):  # 1分30秒: one duration, not 30秒 alone
         parts = units.compound_duration(match.group(0))
         if parts and free(match.start(), match.end()) and not _rules().quantity_before.search(text[:match.start()]):
@@ -420,6 +431,7 @@ def _special_spans(text: str, lexicon: Lexicon, step_count: int, units: SUnits,
         spans.extend(_kana_cookware_spans(text, cookware_readings, free))
     if kana_compounds and _KANA_RUN.search(text):
         spans.extend(_kana_compound_spans(text, kana_compounds, free))
+    spans = [span for span in spans if span.kind != "verb-number"] if numbered else spans
     spans.sort(key=lambda s: s.start)
     return spans
 
@@ -1343,7 +1355,8 @@ class Extractor:
         if verbs:
             return _item(kind=ItemKind.OPERATION, first=start, last=start + size, surface=surface, entries=verbs, via="vocab",
                         noun_like=morphemes[start + size - 1].pos1 in ("名詞", "接尾辞"),
-                        codes=self._embedded_codes(morphemes, start, size),
+                        codes=self._embedded_codes(morphemes, start, size,
+                                                   any(v.attribute("operation") == "sprinkle" for v in verbs)),
                         conj_form=morphemes[start + size - 1].conj_form)
         return None
 
@@ -1364,24 +1377,32 @@ class Extractor:
                 return True
         return False
 
-    def _embedded_codes(self, morphemes, start, size) -> tuple[Code, ...]:
+    def _embedded_codes(self, morphemes, start, size, sprinkles: bool = False) -> tuple[Code, ...]:
         """Cookware, tools and S adverbs written inside a multi-word operation (包丁を入れる -> T:包丁, ラップをふんわりと
-        する -> S:ふんわり)."""
+        する -> S:ふんわり); with ``sprinkles`` (a sprinkle row), also the seasoning or flour it names, its
+        object (塩こしょうする -> A:塩こしょう, as 塩こしょうをふる; 打ち粉をする -> F:打ち粉); a seasoning inside
+        another verb (塩ゆでする) stays uncoded."""
         if size < 2:
             return ()
         keys = [m.key for m in morphemes[start:start + size]]
         surfaces = [m.surface for m in morphemes[start:start + size]]
+        types = (CodeType.E, CodeType.U, CodeType.T, CodeType.S, CodeType.A, CodeType.F) if sprinkles else \
+            (CodeType.E, CodeType.U, CodeType.T, CodeType.S)
         codes = []
+        covered = 0  # (the tokens of an embedded seasoning already coded: 塩|こしょう is one A:塩こしょう)
         for offset in range(size - 1):
             for length, entries in self.vocabulary.matches_at(keys, surfaces, offset):
-                if length >= size:
+                if length >= size or offset < covered:
                     continue
-                entry = next((e for e in entries if e.type in (CodeType.E, CodeType.U, CodeType.T, CodeType.S)), None)
+                entry = next((e for e in entries if e.type in types), None)
                 if entry is not None:  # (an S adverb inside: ラップをふんわりとする)
                     text = "".join(surfaces[offset:offset + length])
-                    role = {CodeType.T: Role.TOOL, CodeType.S: Role.MODIFIER}.get(entry.type, Role.TARGET)
+                    role = {CodeType.T: Role.TOOL, CodeType.S: Role.MODIFIER, CodeType.A: Role.OBJECT,
+                            CodeType.F: Role.OBJECT}.get(entry.type, Role.TARGET)
                     codes.append(_code(entry.type, entry.id, entry.word, text, role=role,
                                       start=morphemes[start + offset].start))
+                    if entry.type in (CodeType.A, CodeType.F):
+                        covered = offset + length
                 break
         return tuple(codes)
 

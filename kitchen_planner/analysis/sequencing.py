@@ -41,6 +41,10 @@ _SHEET_COVERING_OPERATIONS = ("cover", "wrap", "shape")  # spec section 1: a she
 _ONE_ACT_IN_A_CHAIN = ("drain", "wipe", "skim")
 
 
+#: Code types of things one of which a sentence may offer instead of another (肉たたきかめん棒, 塩か醤油).
+_ALTERNATIVE_TYPES = frozenset({CodeType.E, CodeType.U, CodeType.T, CodeType.A, CodeType.F})
+
+
 @dataclass(frozen=True)
 class _Rules:
     """The phrase tables sequencing and exclusion read (vocab/phrases), turned into matchers once."""
@@ -70,6 +74,8 @@ class _Rules:
     reference: re.Pattern
     intransitive: dict[str, str]  # UniDic key -> operation (rule 14)
     word_durations: frozenset[str]
+    word_counts: frozenset[str]  # 数回: a count without a number (an S code, no adverb)
+    alternative_marks: frozenset[str]  # か, または: the code after one is an alternative, no code (rule 1)
     tips: re.Pattern  # POINT, コツ: a tips line
     sheets: dict[str, str]  # word -> sheet | cloth | fabric | mould
     grips: frozenset[str]  # V headwords that, with a hand tool, hold for the next operation (挟む)
@@ -115,6 +121,8 @@ def _rules() -> _Rules:
         reference=re.compile(book["references"].alternation()),
         intransitive={r.pattern: r.meaning for r in book["intransitive_verbs"].rows},
         word_durations=frozenset(book["word_durations"].patterns()),
+        word_counts=frozenset(book["word_counts"].patterns()),
+        alternative_marks=frozenset(book["alternative_marks"].patterns()),
         tips=re.compile(rf"^(?:{book['tips'].alternation()})(?![A-Za-z\u3040-\u30ff\u4e00-\u9fff])"),
         sheets={r.pattern: r.meaning for r in book["sheets"].rows},
         grips=frozenset(book["grips"].patterns()),
@@ -263,8 +271,9 @@ class Sequencer:
         if item.particle == "より" and item.codes[0].type in (CodeType.E, CodeType.U, CodeType.T):
             return  # フライパンよりひと回り大きい皿: a comparison names no cookware of the task
         following = items[index + 1] if index + 1 < len(items) else None
-        if following is not None and following.surface.startswith("目") and item.codes[0].type == CodeType.S:
-            return  # 2回目, 3枚目: an ordinal, not a count
+        if following is not None and following.surface.startswith("目") and not following.surface.startswith("目安") \
+                and item.codes[0].type == CodeType.S:
+            return  # 2回目, 3枚目: an ordinal, not a count (15分目安: a duration, 目安 a guideline)
         if self._is_adverb(item.codes[0]) and following is not None and following.kind is ItemKind.PARTICLE and \
                 following.surface == "の" and index + 2 < len(items) and items[index + 2].kind is ItemKind.CODE and \
                 all(c.type in FOOD for c in items[index + 2].codes):
@@ -273,7 +282,31 @@ class Sequencer:
                 items[index - 1].surface == "の" and items[index - 2].kind is ItemKind.CODE and \
                 all(c.type in FOOD for c in items[index - 2].codes):
             return  # チンゲン菜の茎 (vocab/phrases/food_parts.tsv): one food, named by the food before の
+        if self._offered_alternative(items, index):
+            return  # 肉たたきかめん棒で: one tool, the first named (vocab/phrases/alternative_marks.tsv)
         state.pending.extend((index, code) for code in item.codes)
+
+    @staticmethod
+    def _offered_alternative(items: list[Item], index: int) -> bool:
+        """Whether the thing (E/U/T/A/F code) at ``index`` follows か/または (one or two tokens: また|は; an optional
+        、 before it) right after a code of the same type: the alternative to that thing, which spec 3a rule 1 codes
+        not (as it does (または…) in brackets).  Numbers and heat are no things: 71度以上で3分、もしくは75度以上で1分
+        offers two conditions, both coded (gold ../shared/recipes puripuri-1 step 5)."""
+        if not all(c.type in _ALTERNATIVE_TYPES for c in items[index].codes):
+            return False
+        for width in (1, 2):
+            mark = index - width
+            if mark < 1 or any(items[k].kind is ItemKind.PUNCTUATION for k in range(mark, index)) or \
+                    "".join(items[k].surface for k in range(mark, index)) not in _rules().alternative_marks:
+                continue
+            first = mark - 1
+            if first >= 1 and items[first].kind is ItemKind.PUNCTUATION and items[first].surface in ("、", ","):
+                first -= 1
+            named = items[first]
+            return named.kind is ItemKind.CODE and bool(named.codes) and \
+                named.particle in ("", "、", ",", items[mark].surface) and \
+                {c.type for c in items[index].codes} <= {c.type for c in named.codes}
+        return False
 
     def _on_verb(self, state: _ClauseState, index: int, item: Item) -> None:
         """A verb closes a clause: as a relative clause, an operation, or another verb (rules 2-5)."""
@@ -663,7 +696,8 @@ class Sequencer:
         if code.type != CodeType.S:
             return False
         if code.id < 0:  # inferred: an adverb UniDic tags as one, not a number or a word duration
-            return not code.word[:1].isdigit() and code.word not in _rules().word_durations
+            return not code.word[:1].isdigit() and code.word not in _rules().word_durations \
+                and code.word not in _rules().word_counts
         kind = self._s_kind.get(code.id)
         if kind is None:
             self.vocabulary.entry(CodeType.S, code.id)  # an id no S row has: the KeyError it always gave
@@ -690,7 +724,8 @@ class Sequencer:
         """A count with に right before the verb (2回に分けて): the verb is a manner of the next one."""
         previous = items[index - 2] if index >= 2 and items[index - 1].kind is ItemKind.PARTICLE else None
         return previous is not None and previous.kind is ItemKind.CODE and previous.particle == "に" and \
-            any(c.type == CodeType.S and self._count_units.search(c.word) for c in previous.codes)
+            any(c.type == CodeType.S and (self._count_units.search(c.word) or c.word in _rules().word_counts)
+                for c in previous.codes)
 
     def _is_duration(self, code: Code) -> bool:
         """3分, 1〜2時間, 1分半, 一晩, しばらく: an S code naming a time span (rule 11)."""

@@ -267,7 +267,7 @@ _NUMERAL = "[〇零一二三四五六七八九十百千]+"
 #: Units and counters a quantity's number comes before (a duration, temperature or count is an S code).
 #: A counter that a kana continues into another word is not one: 一回し (a swirl, 回す), 一分け, 一片付け, 一合わせ,
 #: 一杯に (full).
-_AFTER = (r"(?=分(?![けかき])|秒|時間|度|℃|個|本(?!当)|枚|回(?![しすさせ])|切れ|片(?!付)|粒|杯(?!に)|合(?![わいう])|寸"
+_AFTER = (r"(?=分(?![けかき])|秒|時間|度|℃|個|本(?!当)|枚(?!肉)|回(?![しすさせ])|切れ|片(?!付)|粒|杯(?!に)|合(?![わいう])|寸"
           r"|グラム|ミリ|センチ|キロ|cc|CC|g|ml|mL|〜)")
 _QUANTITY = re.compile(rf"(?:(?<=大さじ)|(?<=小さじ)|(?<=カップ)|(?<=約))({_NUMERAL})|({_NUMERAL}){_AFTER}")
 #: 一寸 followed by these is a length (one sun, about 3 cm: 一寸角, 一寸五分位に切る), not ちょっと (a little).
