@@ -104,6 +104,11 @@ def test_salt_and_pepper_fused_with_suru_codes_the_seasoning_once():
     assert tasks[0][0] == "sprinkle" and {c for c in tasks[0][1] if c.startswith("A:")} == {"A:塩こしょう"}
 
 
+def test_salt_then_pepper_with_suru_codes_both():
+    tasks = _tasks("豚肉に塩、胡椒をする。")
+    assert tasks == [("sprinkle", {"F:豚肉", "A:塩", "A:こしょう"})]
+
+
 def test_a_seasoning_inside_another_verb_stays_uncoded():
     assert _tasks("かぶを塩ゆでする。") == [("parboil", {"F:かぶ"})]
 
@@ -119,6 +124,8 @@ def test_a_cut_noun_with_nisuru_is_still_cut():
     ("天板またはバットに並べる。", ("transfer", {"U:天板"})),
     ("フライパン、または鍋で炒める。", ("stir_fry", {"E:フライパン"})),
     ("塩か醤油で味を調える。", ("season", {"A:塩"})),
+    ("揚げたなすをバットかペーパータオルの上に取り出す。", ("transfer", {"F:茄子", "U:バット"})),  # a U, then a T
+    ("牛乳か水を少しずつ加える。", ("add", {"F:牛乳", "S:少しずつ"})),  # an F, then an A
 ])
 def test_the_alternative_after_ka_or_matawa_gives_no_code(text, expected):
     assert _tasks(text)[-1] == expected

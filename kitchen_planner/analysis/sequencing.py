@@ -41,8 +41,9 @@ _SHEET_COVERING_OPERATIONS = ("cover", "wrap", "shape")  # spec section 1: a she
 _ONE_ACT_IN_A_CHAIN = ("drain", "wipe", "skim")
 
 
-#: Code types of things one of which a sentence may offer instead of another (肉たたきかめん棒, 塩か醤油).
-_ALTERNATIVE_TYPES = frozenset({CodeType.E, CodeType.U, CodeType.T, CodeType.A, CodeType.F})
+#: Kinds of things one of which a sentence may offer instead of another: cookware and tools (肉たたきかめん棒,
+#: ざるかキッチンペーパー), foods and seasonings (塩か醤油, 牛乳か水).
+_ALTERNATIVE_KINDS = (frozenset({CodeType.E, CodeType.U, CodeType.T}), frozenset({CodeType.A, CodeType.F}))
 
 
 @dataclass(frozen=True)
@@ -288,11 +289,13 @@ class Sequencer:
 
     @staticmethod
     def _offered_alternative(items: list[Item], index: int) -> bool:
-        """Whether the thing (E/U/T/A/F code) at ``index`` follows か/または (one or two tokens: また|は; an optional
-        、 before it) right after a code of the same type: the alternative to that thing, which spec 3a rule 1 codes
-        not (as it does (または…) in brackets).  Numbers and heat are no things: 71度以上で3分、もしくは75度以上で1分
-        offers two conditions, both coded (gold ../shared/recipes puripuri-1 step 5)."""
-        if not all(c.type in _ALTERNATIVE_TYPES for c in items[index].codes):
+        """Whether the thing at ``index`` follows か/または (one or two tokens: また|は; an optional 、 before it) right
+        after a thing of the same kind (both cookware or tools, both foods): the alternative to that thing, which
+        spec 3a rule 1 codes not (as it does (または…) in brackets).  Numbers and heat are no things: 71度以上で3分、
+        もしくは75度以上で1分 offers two conditions, both coded (gold ../shared/recipes puripuri-1 step 5)."""
+        kind = next((k for k in _ALTERNATIVE_KINDS if items[index].codes and
+                     all(c.type in k for c in items[index].codes)), None)
+        if kind is None:
             return False
         for width in (1, 2):
             mark = index - width
@@ -304,8 +307,7 @@ class Sequencer:
                 first -= 1
             named = items[first]
             return named.kind is ItemKind.CODE and bool(named.codes) and \
-                named.particle in ("", "、", ",", items[mark].surface) and \
-                {c.type for c in items[index].codes} <= {c.type for c in named.codes}
+                named.particle in ("", "、", ",", items[mark].surface) and all(c.type in kind for c in named.codes)
         return False
 
     def _on_verb(self, state: _ClauseState, index: int, item: Item) -> None:
