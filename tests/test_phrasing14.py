@@ -72,6 +72,7 @@ def test_frying_twice_is_deep_fry_with_no_temperature():
     tasks = _tasks("油の温度を上げて2度揚げする。")
     assert tasks[-1][0] == "deep_fry" and not any(code.startswith("S:") for code in tasks[-1][1])
     assert _s_codes("揚げ油を170度に熱する。") == {"S:170度"}  # a real temperature
+    assert _s_codes("170度揚げ油で揚げる。") == {"S:170度"}  # 揚げ after a temperature of three digits
 
 
 def test_pork_belly_written_with_a_numeral_stays_one_food():

@@ -308,7 +308,8 @@ def _rules() -> _Rules:
     book = default_phrases()
     word_s = f"{book['word_durations'].alternation()}|{book['word_counts'].alternation()}"
     return _Rules(word_duration=re.compile(f"(?:{word_s})"),
-                  counted_verbs=re.compile(rf"(?<![\d.])\d+(?:{book['counted_verbs'].alternation()})"),
+                  counted_verbs=re.compile(rf"(?<![\d.])\d(?:{book['counted_verbs'].alternation()})"),  # (one digit:
+                  # 180度揚げ油 is a temperature)
                   tenths=re.compile(rf"(?<![\d.])\d+(?:\s*[〜\-]\s*\d+)?(?!{book['tenths_words'].alternation('minutes')})"
                                     rf"(?={book['tenths_words'].alternation('degree', 'fill')})"),
                   quantity_before=re.compile(rf"(?:{book['quantity_prefixes'].alternation()})\s*$"),
