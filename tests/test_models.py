@@ -35,6 +35,8 @@ EXPECTED_FRAMES = [
     ("turner", {"grasp", "handle", "tip"}),
     ("pot_lid", {"grasp", "handle", "rim"}),
     ("pan_lid", {"grasp", "handle", "rim"}),
+    ("hot_plate_lid", {"grasp", "handle", "rim"}),
+    ("bag_stand", {"grasp", "centre", "rim", "spout"}),
     ("pancake", {"centre", "rim", "edge"}),
     ("heatproof_dish", {"grasp", "centre", "rim", "spout", "handle"}),
     ("mug", {"grasp", "centre", "rim", "spout", "handle"}),
@@ -186,7 +188,7 @@ def _collision_points(model_name):
 
 
 @pytest.mark.parametrize("model_name", ["prep_cup", "ingredient_tray", "small_bowl", "heatproof_dish", "mug", "ramekin",
-                                        "colander", "baking_tray", "microwave", "oven"])
+                                        "colander", "baking_tray", "microwave", "oven", "hot_plate_lid", "bag_stand"])
 def test_layout_footprints_enclose_the_collision_geometry(model_name):
     """layout.FOOTPRINTS (the composed kitchen's table areas) hold every collision shape seen from above."""
     from kitchen_planner.planning.layout import FOOTPRINTS

@@ -200,6 +200,19 @@ def mixing_bowl() -> Model:
         frames=bowl_frames(radius, height, wall, bottom))
 
 
+def bag_stand() -> Model:
+    """A food bag held open in its stand (U ポリ袋, 保存袋): the stand's ring keeps the bag's mouth open and round, so
+    the robot treats it as a deep narrow bowl: food is put in over its rim, worked in it with a tool and poured out
+    over its mouth (the spout frame at +x), grasped on the stand's ring at -x.  Closing the bag (口を閉じる) and
+    massaging it from outside stay a person's."""
+    radius, height, wall, bottom = 0.075, 0.085, 0.005, 0.005
+    return Model(
+        "bag_stand", "Food bag in its stand (U ポリ袋): 0.15 m wide, 0.085 m deep, held open by the stand's ring.",
+        [Link("body", container_shapes(radius, height, wall, bottom=bottom, segments=10),
+              (0.92, 0.94, 0.96, 1.0), mass=0.15)],
+        frames=bowl_frames(radius, height, wall, bottom))
+
+
 def small_bowl() -> Model:
     radius, height, wall, bottom = 0.04, 0.045, 0.005, 0.005
     return Model(
@@ -475,6 +488,14 @@ def pot_lid() -> Model:
 def pan_lid() -> Model:
     return lid("pan_lid", "Lid of the frying pan (蓋): 0.216 m wide, a bar knob 0.03 m high; rests on the pan's rim.",
                0.108)
+
+
+def hot_plate_lid() -> Model:
+    """The hot plate's lid (蓋 on the griddle): a flat round lid 0.25 m across, wider than the 0.204 m between the
+    lip's long sides, so that it rests on the lip round the griddle, its plate 12 mm above the lip as the round lids
+    are let go over a pan's rim (and so above a pancake body, 0.01 m thick, and pieces laid on the griddle)."""
+    return lid("hot_plate_lid", "Lid of the hot plate (蓋 on ホットプレート): 0.25 m wide, a bar knob 0.03 m high; rests "
+               "on the griddle's lip.", 0.125)
 
 
 def table() -> Model:
@@ -825,7 +846,7 @@ def oven() -> Model:
         frames=loading_frames(cx, rack_top, d, h, t, inner_h))
 
 MODELS = [vp6242, gripper, gripper_fingers, table, hot_plate, frying_pan, pot, mixing_bowl, small_bowl, prep_cup,
-          discard_bowl, ingredient_tray, plate, whisk, ladle, turner, tongs, rubber_spatula, spoon, paper_towel, pot_lid, pan_lid, pancake,
+          discard_bowl, bag_stand, ingredient_tray, plate, whisk, ladle, turner, tongs, rubber_spatula, spoon, paper_towel, pot_lid, pan_lid, hot_plate_lid, pancake,
           heatproof_dish, mug, ramekin, colander, drain_bowl, baking_tray, microwave, oven]
 
 

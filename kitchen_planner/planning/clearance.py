@@ -105,8 +105,8 @@ TASK_CONTACTS: tuple[TaskContact, ...] = (
                 "the whisk in the bowl; a turner, tongs or spatula stirring the pan"),
     TaskContact("wipe", "held", ("paper_towel",), CONTAINERS + ("heater",), 0.0,
                 "folded kitchen paper held level on the floor of the pan it wipes (planning/wiping.py)"),
-    TaskContact("cover", "held", ("lid",), ("cookware",), 0.0,
-                "a lid lowered onto (or lifted off) the rim of the pot or pan it covers"),
+    TaskContact("cover", "held", ("lid",), ("cookware", "heater"), 0.0,
+                "a lid lowered onto (or lifted off) the rim of the pot or pan it covers, or the hot plate's lip"),
 )
 
 

@@ -32,10 +32,11 @@ from kitchen_planner.types import RecipeAnalysis
 #: Height of a burner's cooking surface, where cookware on it stands (m; hot_plate.sdf).
 BURNER_SURFACE_M = 0.035
 #: Distance ranges (m) from the robot's base axis for each model's reference point.
-PLACEMENT_RADIUS = {"hot_plate": (0.27, 0.33), "mixing_bowl": (0.21, 0.34), "plate": (0.21, 0.34),
+PLACEMENT_RADIUS = {"hot_plate": (0.27, 0.33), "mixing_bowl": (0.21, 0.34), "bag_stand": (0.21, 0.34), "plate": (0.21, 0.34),
                     "small_bowl": (0.19, 0.42), "discard_bowl": (0.21, 0.36), "whisk": (0.24, 0.32), "ladle": (0.24, 0.32),
                     "turner": (0.24, 0.32), "tongs": (0.24, 0.32), "rubber_spatula": (0.24, 0.32),
                     "spoon": (0.24, 0.32), "paper_towel": (0.24, 0.32), "pot_lid": (0.30, 0.38), "pan_lid": (0.30, 0.38),
+                    "hot_plate_lid": (0.28, 0.34),
                     "prep_cup": (0.21, 0.42), "ingredient_tray": (0.22, 0.40),
                     "heatproof_dish": (0.35, 0.39), "mug": (0.32, 0.40), "ramekin": (0.32, 0.40),
                     "colander": (0.21, 0.34), "drain_bowl": (0.23, 0.34), "baking_tray": (0.365, 0.375),
@@ -123,6 +124,7 @@ VIRTUAL_PIECES = (
     _Piece("frying_pan", "frying_pan", on="burner_1"),
     _Piece("pot", "pot", on="burner_2"),
     _Piece("mixing_bowl", "mixing_bowl"),
+    _Piece("bag_stand", "bag_stand"),  # a food bag held open in its stand (ポリ袋)
     _Piece("small_dish", "small_bowl", "U", "小鉢"),
     _Piece("plate", "plate"),
     _Piece("whisk", "whisk"),
@@ -134,6 +136,7 @@ VIRTUAL_PIECES = (
     _Piece("paper_towel", "paper_towel"),  # a pan wiped with folded kitchen paper (planning/wiping.py)
     _Piece("pot_lid", "pot_lid"),
     _Piece("pan_lid", "pan_lid"),
+    _Piece("hot_plate_lid", "hot_plate_lid"),  # covers the hot plate (蓋をして焼く on the griddle)
     _Piece("discard_bowl", "discard_bowl"),  # skimmed scum is emptied into it (planning/skimming.py)
     # a second pot, for a step done while the first pot cooks on (煮込んでいる間に…ゆでる; objects.ObjectDatabase.entering)
     _Piece("pot_2", "pot", on="hot_plate"),

@@ -75,6 +75,7 @@ MODEL_ROLES = {
     "frying_pan": "cookware",
     "pot": "cookware",
     "mixing_bowl": "cookware",
+    "bag_stand": "cookware",  # a food bag held open in its stand (U ポリ袋: vocab/planning/models.tsv)
     "small_bowl": "ingredient_bowl",
     "prep_cup": "ingredient_bowl",
     "ingredient_tray": "tray",
@@ -88,6 +89,7 @@ MODEL_ROLES = {
     "paper_towel": "tool",  # folded kitchen paper the robot wipes a pan with (planning/wiping.py)
     "pot_lid": "lid",
     "pan_lid": "lid",
+    "hot_plate_lid": "lid",  # rests on the griddle's lip (vocab/planning/lids.tsv)
     # where skimmed scum goes (planning/skimming.py): no vocabulary word, so no task puts food in it
     "discard_bowl": "discard",
     # side-handled containers (grasped from the side: they go into an appliance's front opening)
@@ -112,6 +114,7 @@ FOOTPRINTS = {
     "frying_pan": ((0.0, 0.0, 0.10), (0.16, 0.0, 0.03), (0.22, 0.0, 0.03)),
     "pot": ((0.0, 0.0, 0.08), (0.13, 0.0, 0.03), (0.19, 0.0, 0.03)),
     "mixing_bowl": ((0.0, 0.0, 0.089),),
+    "bag_stand": ((0.0, 0.0, 0.079),),
     "small_bowl": ((0.0, 0.0, 0.044),),
     "discard_bowl": ((0.0, 0.0, 0.069),),
     "prep_cup": ((0.0, 0.0, 0.038),),
@@ -126,6 +129,7 @@ FOOTPRINTS = {
     "paper_towel": ((0.0, 0.0, 0.040),),
     "pot_lid": ((0.0, 0.0, 0.092),),
     "pan_lid": ((0.0, 0.0, 0.112),),
+    "hot_plate_lid": ((0.0, 0.0, 0.130),),
     "heatproof_dish": ((0.0, 0.0, 0.079), (-0.095, 0.0, 0.025)),
     "mug": ((0.0, 0.0, 0.047), (-0.06, 0.0, 0.022)),
     "ramekin": ((0.0, 0.0, 0.044), (-0.058, 0.0, 0.022)),
@@ -160,6 +164,7 @@ GRASP_ZONES = {
     "frying_pan": (0.178, 0.0, 0.045),
     "pot": (0.1515, 0.0, 0.045),
     "mixing_bowl": (-0.082, 0.0, 0.045),
+    "bag_stand": (-0.0725, 0.0, 0.045),
     "small_bowl": (-0.0375, 0.0, 0.045),
     "prep_cup": (-0.0325, 0.0, 0.045),
     "plate": (-0.087, 0.0, 0.045),
@@ -172,6 +177,7 @@ GRASP_ZONES = {
     "paper_towel": (0.0, 0.0, 0.045),
     "pot_lid": (0.0, 0.0, 0.045),
     "pan_lid": (0.0, 0.0, 0.045),
+    "hot_plate_lid": (0.0, 0.0, 0.045),
     # a side grasp: the room is behind the handle, where the fingers come from (along the model's -x)
     "heatproof_dish": (-0.13, 0.0, 0.045),
     "mug": (-0.095, 0.0, 0.045),
@@ -191,7 +197,7 @@ GRIPPER_FINGER_RADIUS_M = 0.008
 FINGER_ROOM_M = GRIPPER_FINGER_RADIUS_M + 0.010 + 0.0025
 #: The model axis (of the object's own frame) along which the fingers close at its grasp frame: across a container's
 #: rim radially (``x``: rim_grasp_pose), across a handle or a knob (``y``).
-GRASP_CLOSING_AXIS = {"mixing_bowl": "x", "small_bowl": "x", "prep_cup": "x", "plate": "x", "colander": "x"}
+GRASP_CLOSING_AXIS = {"mixing_bowl": "x", "bag_stand": "x", "small_bowl": "x", "prep_cup": "x", "plate": "x", "colander": "x"}
 
 
 @dataclass(frozen=True)
