@@ -80,6 +80,9 @@ def resolve_drain(resolver) -> ResolvedTask:
             return persons(f"of food in {', '.join(holders)}: more than one container to drain")
         if holders:
             pot = db.object(holders[0])
+            shaken = _shaken_colander(resolver, pot)
+            if shaken is not None:  # 「水気をよく切った」 food already in the colander: shaken dry (planning/shaking.py)
+                return shaken
         else:
             name, reason = resolver.food_on_heater()
             if name is None:
@@ -122,6 +125,21 @@ def resolve_drain(resolver) -> ResolvedTask:
                      drained=drained, discard=stand.name)
 
 
+def _shaken_colander(resolver, holder) -> ResolvedTask | None:
+    """The drain of food already in ``holder`` as the colander shaken dry over its bowl (planning/shaking.py), when
+    ``holder`` is a colander of a draining.tsv row standing in that row's stand and the verb is one of shaking.tsv;
+    else None."""
+    from kitchen_planner.planning.shaking import resolve_shake, shakes_out
+
+    db = resolver.db
+    row = next((r for r in _rows() if r["colander"] == db.model_of(holder.name)), None)
+    verb = resolver.task.verb.word if resolver.task.verb is not None else None
+    if row is None or not shakes_out(verb):
+        return None
+    stand = _stand_under(db, holder, row["stand"])
+    return resolve_shake(resolver, holder, stand) if stand is not None else None
+
+
 def _stand_under(db, colander, stand_model: str):
     """The object of model ``stand_model`` the colander stands in (their model frames within STANDS_IN_M), or None."""
     x, y = colander.pose[:2]
@@ -133,12 +151,14 @@ def applied(database, resolved: DrainTask):
     """The object database after the drain ``resolved`` (objects.ObjectDatabase): the solid foods in the colander, the
     poured-away ones in no container, the colander the container in use."""
     pot = resolved.sources[0]
-    if resolved.foods:
+    if resolved.foods and pot != resolved.target:  # shaken in the colander (planning/shaking.py): the food stays
         database = database.move_contents((pot,), resolved.target, resolved.foods, resolved.operation)
     gone = {f for c, f in resolved.drained if c == pot}
     left = tuple(f for f in database.object(pot).contents if f not in gone)
     database = database._replace_object(pot, contents=left, last_operation=resolved.operation)
     database = replace(database, drained_out=None)
+    if pot == resolved.target:  # shaken dry in the colander: the food waits there, the container in use stays
+        return database
     return database.with_current(resolved.target, resolved.step)
 
 
@@ -147,6 +167,10 @@ def drain_motion(resolved: ResolvedTask, frames) -> list:
     and righted, carried back and put down where it stood (motion_library primitives)."""
     from kitchen_planner.planning import motion_library as lib
 
+    from kitchen_planner.planning.shaking import ShakeTask, shake_motion
+
+    if isinstance(resolved, ShakeTask):  # food already in the colander, shaken dry over its bowl
+        return shake_motion(resolved)
     pot, colander = resolved.sources[0], resolved.target
     primitives = []
     if resolved.heat is not None and resolved.heater is not None:

@@ -153,6 +153,7 @@ PLANNING_TABLES = {
     "tool_work.tsv": ("operation", "work", "count", "example", "source"),
     "folds.tsv": ("verb", "example", "source"),
     "strokes.tsv": ("verb", "example", "source"),
+    "shaking.tsv": ("verb", "example", "source"),
 }
 #: How a tool_work.tsv row's tool works the container: turned round it, or pressed down at points.
 TOOL_WORKS = ("circles", "presses")
@@ -704,6 +705,8 @@ class ObjectDatabase:
     appliance_foods: tuple[str, ...] = ()  # the foods put into it
     noted_entries: tuple[tuple[str, str, tuple[str, ...]], ...] = ()  # (kitchen name, listed name, groups) of the
     # lines listing again, with a note, a food listed plainly too (水 and 水（片栗粉用）)
+    mixed_in: tuple[tuple[int, str], ...] = ()  # (step, container) of the robot's mixes, oldest first: a product word
+    # (ドレッシング) names the mixture made earlier in its step after a serving made the plate the step's result
 
     # ---------------------------------------------------------------- building
 
@@ -1097,6 +1100,8 @@ class ObjectDatabase:
         for name in (resolved.tool, resolved.target):
             if name:
                 database = database.mark(name, op)
+        if op in MIXING_OPERATIONS and resolved.target:
+            database = replace(database, mixed_in=database.mixed_in + ((resolved.step, resolved.target),))
         cooking_on = self.current_container is not None and self.heater_for(self.current_container) is not None
         if (resolved.step, resolved.index) in self.stirred_first and resolved.target is not None \
                 and (self.object(resolved.target).role == "ingredient_bowl"
@@ -1499,6 +1504,9 @@ class _Resolver:
                 self.filled.append(f"{code.word} = the {part} part of {found[0][1]}")
                 pairs.extend(found)
                 continue
+            if self.makes(code, codes, ingredient_names):  # 「酢、しょうゆ、ラー油を合わせたたれ」: what the mix makes
+                self.filled.append(f"{code.word} = what this {self.op} makes of the foods it names")
+                continue
             # an intermediate product (生地): where a task moved the food this word named (ハンバーグ served), else the
             # current mixture (the latest other one when that is the target)
             moved_to = dict(self.db.products).get(code.word)
@@ -1525,6 +1533,14 @@ class _Resolver:
                 unique.append(pair)
         return unique, None
 
+    def makes(self, code, codes, ingredient_names) -> bool:
+        """Whether the product word ``code`` (a food the list does not name) of a mixing task names what the task
+        makes, not a food it takes: it follows the verb it is the head of (連体修飾: 「合わせたたれ」, 「混ぜたソース」)
+        and the task names listed foods to mix; a product word before the verb (「生地に牛乳を混ぜる」) is an input."""
+        verb = self.task.verb
+        return self.op in MIXING_OPERATIONS and verb is not None and code.start > verb.start \
+            and any(c is not code and self.db.ingredient_named(c.word) in ingredient_names for c in codes)
+
     def is_solid(self, food: str) -> bool:
         """Whether ``food`` is one of a dish's solid pieces (an F-coded ingredient; water, stock and seasonings,
         A codes, are its liquid)."""
@@ -1549,7 +1565,11 @@ class _Resolver:
         holds food, else None (the current one)."""
         if current is None or self.db.object(current).last_operation in MIXING_OPERATIONS:
             return None
-        for _, name in reversed(self.db.step_results):
+        # 「ボウルに●を入れて混ぜ、ドレッシングを作る。器にトマトを盛り、ドレッシングをかける」: the mixture made earlier
+        # in this step, though the plate served onto since is the step's result
+        step = self.step
+        earlier = [name for n, name in reversed(self.db.mixed_in) if n == step]
+        for name in (*earlier, *(name for _, name in reversed(self.db.step_results))):
             obj = self.db.object(name)
             if name != current and obj.contents and obj.role != "ingredient_bowl" \
                     and obj.last_operation in MIXING_OPERATIONS | WAIT_OPERATIONS:  # mixed, or left to rest after it

@@ -137,7 +137,8 @@ def task_lines(database: ObjectDatabase, resolved: ResolvedTask) -> tuple[Proced
         set_line(resolved.target)
         execute(f"food on {target_word}{suffix}")
     elif resolved.sources:
-        set_line(resolved.target)
+        if resolved.target not in resolved.sources:  # a colander shaken dry is its own target (planning/shaking.py)
+            set_line(resolved.target)
         for name in uses:
             set_line(name)
         execute(f"{foods} -> {target_word}{suffix}".strip())
