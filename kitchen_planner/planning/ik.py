@@ -14,7 +14,7 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
-from pydrake.math import RotationMatrix
+from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.multibody.inverse_kinematics import InverseKinematics
 from pydrake.solvers import SnoptSolver, Solve, SolverOptions
 
@@ -267,3 +267,47 @@ def solve_ik(scene, target: IkTarget, q_previous: np.ndarray, rng: np.random.Gen
     raise PlanningError(f"{where}no joint configuration reaches {target.label}{budget} "
                         f"(violated: {', '.join(sorted(set(names))) or 'unknown'})",
                         code=BUDGET_CODE if out_of_time else "E601")
+
+
+#: A Cartesian chain (:func:`cartesian_chain`) moves the TCP at most this far (m) and turns it at most this much
+#: (rad) from one solved configuration to the next.
+CHAIN_STEP_M = 0.01
+CHAIN_STEP_RAD = 0.05
+#: A chain step whose solution moves a joint further than this (rad) has left the arm's branch (a solve that
+#: jumped across the wrist singularity): the chain fails there.
+CHAIN_JUMP_RAD = 0.35
+#: Each chain configuration reaches its TCP pose within these bounds (m, rad).
+CHAIN_TOLERANCE_M = 0.0005
+CHAIN_THETA_RAD = 0.002
+
+
+def cartesian_chain(scene, q_start: np.ndarray, X_goal: RigidTransform, label: str = "",
+                    deadline: float | None = None) -> np.ndarray | None:
+    """Configurations (K x 6, rad) from ``q_start`` that move the TCP along the straight line to ``X_goal``, its
+    orientation turned evenly on the way (slerp), each solved without collision from the one before and staying
+    near it (the same branch of the arm); None when a step has no solution, jumps more than CHAIN_JUMP_RAD in a
+    joint, or ``deadline`` passes.  Collision and a held object's tilt are left to the caller's check of the
+    polyline.
+
+    The straight joint line between two configurations of one TCP line is not that line: near the wrist
+    singularity (joint5 near 0) joints 4 and 6 swing against each other, and a ladle lowered 0.11 m onto its pour
+    over the frying pan, its cup level at both ends, tilted 23 deg on the way (webstyle/dev a12-souffle-pancake)."""
+    q = np.asarray(q_start, float)
+    X0 = scene.tcp_pose(q)
+    p0, p1 = X0.translation(), X_goal.translation()
+    quat0, quat1 = X0.rotation().ToQuaternion(), X_goal.rotation().ToQuaternion()
+    turn = X0.rotation().inverse().multiply(X_goal.rotation()).ToAngleAxis().angle()
+    steps = max(1, int(np.ceil(max(np.linalg.norm(p1 - p0) / CHAIN_STEP_M, turn / CHAIN_STEP_RAD))))
+    chain = [q]
+    for k in range(1, steps + 1):
+        if past(deadline):
+            return None
+        s = k / steps
+        R = RotationMatrix(quat0.slerp(s, quat1))
+        target = IkTarget(f"{label} (straight line, {k}/{steps})", p0 + s * (p1 - p0), np.zeros(3),
+                          CHAIN_TOLERANCE_M, R, CHAIN_THETA_RAD)
+        _, _, q_next = _solve_once(scene, target, chain[-1], chain[-1], False, IkOptions())
+        if q_next is None or np.max(np.abs(q_next - chain[-1])) > CHAIN_JUMP_RAD:
+            return None
+        chain.append(q_next)
+    return np.array(chain)

@@ -45,8 +45,8 @@ from kitchen_planner.types import Plan, PlanSegment, RecipeAnalysis, SkippedTask
 from kitchen_planner.planning import motion_library as library
 from kitchen_planner.planning.clearance import TASK_CONTACT_PRIMITIVES, apply_pair_bounds
 from kitchen_planner.planning.food import FoodTracker, onto_blade
-from kitchen_planner.planning.ik import (BUDGET_CODE, AngleConstraint, IkOptions, IkTarget, budget_clock, past,
-                                         solve_ik)
+from kitchen_planner.planning.ik import (BUDGET_CODE, AngleConstraint, IkOptions, IkTarget, budget_clock,
+                                         cartesian_chain, past, solve_ik)
 from kitchen_planner.planning.layout import Layout
 from kitchen_planner.planning.scene import KitchenScene, build_scene, validate_layout
 from kitchen_planner.planning.trajectory import (TrajectoryOptions, check_polyline, clearance_bound,
@@ -699,13 +699,33 @@ class RecipePlanner:
                         > RAISED_TURN_SAME_ARM_RAD:
                     ends.append(end)
             for end in ends:
-                if self._straight_legs_pass(scene, [over, end], held, upright_limit):
+                down = self._way_down(scene, over, end, held, upright_limit, label, deadline, exact=not free_end)
+                if down is not None:
                     waypoints = [route[0]]
-                    for q in route[1:] + [end]:
+                    for q in route[1:] + down:
                         if np.max(np.abs(q - waypoints[-1])) > 1e-9:  # a leg of no length (no turn) left out
                             waypoints.append(q)
                     return _join_straight(np.array(waypoints), scene, self.options.trajectory)
         return None
+
+    def _way_down(self, scene, over: np.ndarray, end: np.ndarray, held: str, upright_limit: float, label: str,
+                  deadline: float | None, exact: bool) -> list[np.ndarray] | None:
+        """The raised turn's last leg from ``over`` down onto ``end`` (rad) as configurations after ``over``: the
+        straight joint line when it passes the checks of a straight move, else the TCP's straight line down
+        (:func:`~kitchen_planner.planning.ik.cartesian_chain` to ``end``'s TCP pose) when each of its steps passes
+        them, ending on ``end`` itself when ``exact`` (a fine move) or on the chain's branch otherwise; None when
+        neither passes."""
+        if self._straight_legs_pass(scene, [over, end], held, upright_limit):
+            return [end]
+        chain = cartesian_chain(scene, over, scene.tcp_pose(end), label, deadline)
+        if chain is None:
+            return None
+        chain = list(chain)
+        if exact:
+            if np.max(np.abs(chain[-1] - end)) > RAISED_TURN_SAME_ARM_RAD:
+                return None
+            chain[-1] = np.asarray(end, float)
+        return chain[1:] if self._straight_legs_pass(scene, chain, held, upright_limit) else None
 
     def _straight_legs_pass(self, scene, route, held: str | None, upright_limit: float | None) -> bool:
         """Whether the straight joint lines through ``route`` (rad) each pass the checks of a straight move."""
