@@ -1,4 +1,4 @@
-"""A held carry whose last leg goes down near the wrist singularity (ik.cartesian_chain, planner._way_down).
+"""A held carry whose last leg goes down near the wrist singularity (ik.cartesian_chain, planner._line_leg).
 
 The cases are two upright carries that failed with session 14's start code (E602, CARRIES): webstyle/dev
 a12-souffle-pancake's full ladle from the mixing bowl to over the frying pan, and ../shared/recipes puripuri-4's cup

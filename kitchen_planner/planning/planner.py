@@ -670,6 +670,11 @@ class RecipePlanner:
             try:
                 up = reach(X0, X0.translation() + [0.0, 0.0, top + rise - X0.translation()[2]], q0,
                            RAISED_TURN_TOLERANCE_M, theta)
+                lift = self._line_leg(scene, np.asarray(q0, float), up, held, upright_limit, label, deadline,
+                                      exact=False)
+                if lift is None:
+                    continue
+                up = lift[-1]  # on the lift's own branch when it went by the TCP's line
                 turned = up.copy()
                 for whole in (0.0, -2 * math.pi, 2 * math.pi):  # joint1 turns the short way round, within its range
                     turned[0] = up[0] + turn + whole
@@ -683,8 +688,8 @@ class RecipePlanner:
                 if error.code == BUDGET_CODE:
                     return None
                 continue
-            route = [np.asarray(q0, float), up, turned, over]
-            if not self._straight_legs_pass(scene, route, held, upright_limit):
+            route = [np.asarray(q0, float)] + lift + [turned, over]
+            if not self._straight_legs_pass(scene, [up, turned, over], held, upright_limit):
                 continue
             ends = [np.asarray(q1, float)]
             if free_end:
@@ -699,7 +704,7 @@ class RecipePlanner:
                         > RAISED_TURN_SAME_ARM_RAD:
                     ends.append(end)
             for end in ends:
-                down = self._way_down(scene, over, end, held, upright_limit, label, deadline, exact=not free_end)
+                down = self._line_leg(scene, over, end, held, upright_limit, label, deadline, exact=not free_end)
                 if down is not None:
                     waypoints = [route[0]]
                     for q in route[1:] + down:
@@ -708,16 +713,18 @@ class RecipePlanner:
                     return _join_straight(np.array(waypoints), scene, self.options.trajectory)
         return None
 
-    def _way_down(self, scene, over: np.ndarray, end: np.ndarray, held: str, upright_limit: float, label: str,
+    def _line_leg(self, scene, start: np.ndarray, end: np.ndarray, held: str, upright_limit: float, label: str,
                   deadline: float | None, exact: bool) -> list[np.ndarray] | None:
-        """The raised turn's last leg from ``over`` down onto ``end`` (rad) as configurations after ``over``: the
-        straight joint line when it passes the checks of a straight move, else the TCP's straight line down
-        (:func:`~kitchen_planner.planning.ik.cartesian_chain` to ``end``'s TCP pose) when each of its steps passes
-        them, ending on ``end`` itself when ``exact`` (a fine move) or on the chain's branch otherwise; None when
-        neither passes."""
-        if self._straight_legs_pass(scene, [over, end], held, upright_limit):
+        """A raised turn's vertical leg from ``start`` to ``end`` (rad: up from the carry's start, down onto its key
+        pose) as configurations after ``start``: the straight joint line when it passes the checks of a straight
+        move, else the TCP's straight line (:func:`~kitchen_planner.planning.ik.cartesian_chain` to ``end``'s TCP
+        pose) when each of its steps passes them, ending on ``end`` itself when ``exact`` (a fine move's end) or on
+        the chain's branch otherwise; None when neither passes.  Near the wrist singularity the joint line between
+        two configurations of one vertical TCP line swings joints 4 and 6 against each other (a full ladle lowered
+        onto its pour over the frying pan tilted 23 deg, a cup onto the pot 66 deg)."""
+        if self._straight_legs_pass(scene, [start, end], held, upright_limit):
             return [end]
-        chain = cartesian_chain(scene, over, scene.tcp_pose(end), label, deadline)
+        chain = cartesian_chain(scene, start, scene.tcp_pose(end), label, deadline)
         if chain is None:
             return None
         chain = list(chain)
