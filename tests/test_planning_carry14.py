@@ -25,6 +25,7 @@ from kitchen_planner.planning.ik import CHAIN_JUMP_RAD, CHAIN_STEP_M, CHAIN_TOLE
 from kitchen_planner.planning.layout import load_layout
 from kitchen_planner.planning.planner import PlannerOptions, RecipePlanner
 from kitchen_planner.planning.trajectory import collision_free, densify
+from kitchen_planner.verification.timing import check_timed_samples
 
 pytestmark = pytest.mark.slow
 
@@ -97,6 +98,7 @@ def test_the_carry_goes_down_onto_its_pour_upright_and_clear(carry):
     assert collision_free(scene.collision_checker(), dense, planner.options.trajectory.check_step_rad)
     assert planner.tilt_along(held, dense) <= limit
     assert np.all(positions >= scene.q_lower - 1e-9) and np.all(positions <= scene.q_upper + 1e-9)
+    check_timed_samples(times, positions, scene.v_max, scene.a_max)  # the verifier's velocity, acceleration, jerk
     X_end, X_goal = scene.tcp_pose(positions[-1]), scene.tcp_pose(q1)  # at the key pose's TCP pose
     assert np.linalg.norm(X_end.translation() - X_goal.translation()) < 0.001
     assert X_end.rotation().inverse().multiply(X_goal.rotation()).ToAngleAxis().angle() < 0.005

@@ -647,7 +647,9 @@ class RecipePlanner:
         goal at the same height, with the goal's orientation, solved from the turned arm (its branch), and down onto
         the goal: ``q1``, or, with ``free_end`` (a free transit's end, not a contact), the goal's TCP pose solved
         from the pose above it when ``q1`` is on another branch of the arm (a wrist turned over: no upright joint
-        line joins them; not ``q1`` itself with a joint a whole turn away, RAISED_TURN_SAME_ARM_RAD).  Each leg is a straight joint line passing the checks of a straight move.
+        line joins them; not ``q1`` itself with a joint a whole turn away, RAISED_TURN_SAME_ARM_RAD).  Each leg is a
+        straight joint line passing the checks of a straight move, or, but the turn, the TCP's straight line
+        (:meth:`_line_leg`).
 
         A long carry round the base (a tray from behind the robot to the oven's opening, a cup from beside the base
         to over the pot with the wrist on its other branch) otherwise leaves RRT-Connect and trajectory optimisation
@@ -688,9 +690,13 @@ class RecipePlanner:
                 if error.code == BUDGET_CODE:
                     return None
                 continue
-            route = [np.asarray(q0, float)] + lift + [turned, over]
-            if not self._straight_legs_pass(scene, [up, turned, over], held, upright_limit):
+            if not self._straight_legs_pass(scene, [up, turned], held, upright_limit):
                 continue
+            across = self._line_leg(scene, turned, over, held, upright_limit, label, deadline, exact=False)
+            if across is None:
+                continue
+            over = across[-1]
+            route = [np.asarray(q0, float)] + lift + [turned] + across
             ends = [np.asarray(q1, float)]
             if free_end:
                 try:
@@ -715,8 +721,8 @@ class RecipePlanner:
 
     def _line_leg(self, scene, start: np.ndarray, end: np.ndarray, held: str, upright_limit: float, label: str,
                   deadline: float | None, exact: bool) -> list[np.ndarray] | None:
-        """A raised turn's vertical leg from ``start`` to ``end`` (rad: up from the carry's start, down onto its key
-        pose) as configurations after ``start``: the straight joint line when it passes the checks of a straight
+        """A raised turn's leg from ``start`` to ``end`` (rad: up from the carry's start, across to above the goal
+        after the turn, down onto its key pose) as configurations after ``start``: the straight joint line when it passes the checks of a straight
         move, else the TCP's straight line (:func:`~kitchen_planner.planning.ik.cartesian_chain` to ``end``'s TCP
         pose) when each of its steps passes them, ending on ``end`` itself when ``exact`` (a fine move's end) or on
         the chain's branch otherwise; None when neither passes.  Near the wrist singularity the joint line between
