@@ -69,7 +69,12 @@ CARRIES = {
 
 @pytest.fixture(scope="module", params=sorted(CARRIES))
 def carry(request):
-    case = CARRIES[request.param]
+    return carry_setup(CARRIES[request.param])
+
+
+def carry_setup(case: Carry):
+    """(planner, the held object's scene at its move's bounds, held, q_from, q_to) of ``case``: the planner in the
+    case's layout holding the object where it was grasped."""
     layout = load_layout(FIXTURES / case.layout)
     planner = RecipePlanner(layout, PlannerOptions())
     body = planner.base.plant.GetBodyByName("body", planner.base.plant.GetModelInstanceByName(case.held))

@@ -12,37 +12,18 @@ checks are asserted, never its joint values.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 import pytest
 from pydrake.math import RigidTransform
 
 from kitchen_planner.planning import motion_library as library
-from kitchen_planner.planning.clearance import apply_pair_bounds
 from kitchen_planner.planning.ik import CHAIN_JUMP_RAD, CHAIN_STEP_M, CHAIN_TOLERANCE_M, cartesian_chain
-from kitchen_planner.planning.layout import load_layout
-from kitchen_planner.planning.planner import PlannerOptions, RecipePlanner
 from kitchen_planner.planning.trajectory import collision_free, densify
 from kitchen_planner.verification.timing import check_timed_samples
+from test_planning_carry12 import Carry, carry_setup
 
 pytestmark = pytest.mark.slow
-
-FIXTURES = Path(__file__).parent / "data" / "fixtures"
-
-
-@dataclass(frozen=True)
-class Carry:
-    """A carry the planner met: the layout at that moment, the held object, where it sits in the TCP frame as
-    grasped (4x4), the carry's ends (rad), from the planner at the failing move."""
-
-    layout: str
-    held: str
-    X_TO: list
-    q_from: list
-    q_to: list
-
 
 CARRIES = {
     # a12-souffle-pancake step 5: the ladle out of the mixing bowl (joint1 -127 deg) to over the frying pan (-4 deg)
@@ -73,16 +54,7 @@ CARRIES = {
 
 @pytest.fixture(scope="module", params=sorted(CARRIES))
 def carry(request):
-    case = CARRIES[request.param]
-    layout = load_layout(FIXTURES / case.layout)
-    planner = RecipePlanner(layout, PlannerOptions())
-    body = planner.base.plant.GetBodyByName("body", planner.base.plant.GetModelInstanceByName(case.held))
-    X_WO = body.EvalPoseInWorld(planner.base.plant_context())
-    planner._placements[case.held] = planner._placement_from(case.held,
-                                                             X_WO @ RigidTransform(np.array(case.X_TO)).inverse())
-    scene = planner.scene_for(case.held)
-    apply_pair_bounds(scene, "move")
-    return planner, scene, case.held, np.array(case.q_from), np.array(case.q_to)
+    return carry_setup(CARRIES[request.param])
 
 
 def test_the_carry_goes_down_onto_its_pour_upright_and_clear(carry):
