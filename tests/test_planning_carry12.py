@@ -94,20 +94,27 @@ def test_the_cup_carried_round_the_base_goes_by_way_of_open_space_upright_and_cl
     assert planner.tilt_along(held, densify(straight, math.radians(1.0))) > limit  # the joint line spills it
     route = planner._raised_turn(scene, q0, q1, held, limit, "carry", None, free_end=True)
     assert route is not None
+    assert_upright_route(planner, scene, held, q0, q1, route, limit)
+    positions = route[1]
+    top = max(scene.tcp_pose(q0).translation()[2], scene.tcp_pose(q1).translation()[2])
+    assert max(scene.tcp_pose(q).translation()[2] for q in positions[::10]) > top + 0.05  # up in open space
+
+
+def assert_upright_route(planner, scene, held: str, q0, q1, route, limit: float) -> None:
+    """``route`` (times, positions) of a raised turn from ``q0``: timed forwards, collision-free at the dense check
+    step, ``held`` within ``limit`` (rad), within the joint ranges, ending at ``q1``'s TCP pose (on the branch it
+    turned on), and the same route when planned again (counts, no clock)."""
     times, positions = route
     assert np.all(np.diff(times) >= 0.0) and np.allclose(positions[0], q0)
     dense = densify(positions, math.radians(1.0))
     assert collision_free(scene.collision_checker(), dense, planner.options.trajectory.check_step_rad)
     assert planner.tilt_along(held, dense) <= limit
     assert np.all(positions >= scene.q_lower - 1e-9) and np.all(positions <= scene.q_upper + 1e-9)
-    top = max(scene.tcp_pose(q0).translation()[2], scene.tcp_pose(q1).translation()[2])
-    assert max(scene.tcp_pose(q).translation()[2] for q in positions[::10]) > top + 0.05  # up in open space
-    # it ends at the key pose (the same TCP pose as the planner's solution, on the branch it turned on)
     X_end, X_goal = scene.tcp_pose(positions[-1]), scene.tcp_pose(q1)
     assert np.linalg.norm(X_end.translation() - X_goal.translation()) < 0.001
     assert X_end.rotation().inverse().multiply(X_goal.rotation()).ToAngleAxis().angle() < 0.005
     again = planner._raised_turn(scene, q0, q1, held, limit, "carry", None, free_end=True)
-    np.testing.assert_array_equal(again[1], positions)  # counts, no clock: the same route every time
+    np.testing.assert_array_equal(again[1], positions)
 
 
 def test_a_raised_turn_that_must_end_at_the_given_configuration_keeps_it_or_gives_none(carry):

@@ -11,17 +11,14 @@ checks are asserted, never its joint values.
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import pytest
 from pydrake.math import RigidTransform
 
 from kitchen_planner.planning import motion_library as library
 from kitchen_planner.planning.ik import CHAIN_JUMP_RAD, CHAIN_STEP_M, CHAIN_TOLERANCE_M, cartesian_chain
-from kitchen_planner.planning.trajectory import collision_free, densify
 from kitchen_planner.verification.timing import check_timed_samples
-from test_planning_carry12 import Carry, carry_setup
+from test_planning_carry12 import Carry, assert_upright_route, carry_setup
 
 pytestmark = pytest.mark.slow
 
@@ -64,18 +61,8 @@ def test_the_carry_goes_down_onto_its_pour_upright_and_clear(carry):
     assert not planner._straight_legs_pass(scene, [q0, q1], held, limit)  # the joint line fails
     route = planner._raised_turn(scene, q0, q1, held, limit, "carry", None, free_end=True)
     assert route is not None
-    times, positions = route
-    assert np.all(np.diff(times) >= 0.0) and np.allclose(positions[0], q0)
-    dense = densify(positions, math.radians(1.0))
-    assert collision_free(scene.collision_checker(), dense, planner.options.trajectory.check_step_rad)
-    assert planner.tilt_along(held, dense) <= limit
-    assert np.all(positions >= scene.q_lower - 1e-9) and np.all(positions <= scene.q_upper + 1e-9)
-    check_timed_samples(times, positions, scene.v_max, scene.a_max)  # the verifier's velocity, acceleration, jerk
-    X_end, X_goal = scene.tcp_pose(positions[-1]), scene.tcp_pose(q1)  # at the key pose's TCP pose
-    assert np.linalg.norm(X_end.translation() - X_goal.translation()) < 0.001
-    assert X_end.rotation().inverse().multiply(X_goal.rotation()).ToAngleAxis().angle() < 0.005
-    again = planner._raised_turn(scene, q0, q1, held, limit, "carry", None, free_end=True)
-    np.testing.assert_array_equal(again[1], positions)  # counts, no clock: the same route every time
+    assert_upright_route(planner, scene, held, q0, q1, route, limit)
+    check_timed_samples(*route, scene.v_max, scene.a_max)  # the verifier's velocity, acceleration and jerk bounds
 
 
 def test_a_way_down_that_must_end_at_the_given_configuration_keeps_it_or_gives_none(carry):
