@@ -45,8 +45,8 @@ from kitchen_planner.types import Plan, PlanSegment, RecipeAnalysis, SkippedTask
 from kitchen_planner.planning import motion_library as library
 from kitchen_planner.planning.clearance import TASK_CONTACT_PRIMITIVES, apply_pair_bounds
 from kitchen_planner.planning.food import FoodTracker, onto_blade
-from kitchen_planner.planning.ik import (BUDGET_CODE, AngleConstraint, IkOptions, IkTarget, budget_clock, past,
-                                         solve_ik)
+from kitchen_planner.planning.ik import (BUDGET_CODE, AngleConstraint, IkOptions, IkTarget, budget_clock,
+                                         cartesian_chain, past, solve_ik)
 from kitchen_planner.planning.layout import Layout
 from kitchen_planner.planning.scene import KitchenScene, build_scene, validate_layout
 from kitchen_planner.planning.trajectory import (TrajectoryOptions, check_polyline, clearance_bound,
@@ -647,7 +647,9 @@ class RecipePlanner:
         goal at the same height, with the goal's orientation, solved from the turned arm (its branch), and down onto
         the goal: ``q1``, or, with ``free_end`` (a free transit's end, not a contact), the goal's TCP pose solved
         from the pose above it when ``q1`` is on another branch of the arm (a wrist turned over: no upright joint
-        line joins them; not ``q1`` itself with a joint a whole turn away, RAISED_TURN_SAME_ARM_RAD).  Each leg is a straight joint line passing the checks of a straight move.
+        line joins them; not ``q1`` itself with a joint a whole turn away, RAISED_TURN_SAME_ARM_RAD).  Each leg is a
+        straight joint line passing the checks of a straight move, or, but the turn, the TCP's straight line
+        (:meth:`_line_leg`).
 
         A long carry round the base (a tray from behind the robot to the oven's opening, a cup from beside the base
         to over the pot with the wrist on its other branch) otherwise leaves RRT-Connect and trajectory optimisation
@@ -670,6 +672,11 @@ class RecipePlanner:
             try:
                 up = reach(X0, X0.translation() + [0.0, 0.0, top + rise - X0.translation()[2]], q0,
                            RAISED_TURN_TOLERANCE_M, theta)
+                lift = self._line_leg(scene, np.asarray(q0, float), up, held, upright_limit, label, deadline,
+                                      exact=False)
+                if lift is None:
+                    continue
+                up = lift[-1]  # on the lift's own branch when it went by the TCP's line
                 turned = up.copy()
                 for whole in (0.0, -2 * math.pi, 2 * math.pi):  # joint1 turns the short way round, within its range
                     turned[0] = up[0] + turn + whole
@@ -683,9 +690,13 @@ class RecipePlanner:
                 if error.code == BUDGET_CODE:
                     return None
                 continue
-            route = [np.asarray(q0, float), up, turned, over]
-            if not self._straight_legs_pass(scene, route, held, upright_limit):
+            if not self._straight_legs_pass(scene, [up, turned], held, upright_limit):
                 continue
+            across = self._line_leg(scene, turned, over, held, upright_limit, label, deadline, exact=False)
+            if across is None:
+                continue
+            over = across[-1]
+            route = [np.asarray(q0, float)] + lift + [turned] + across
             ends = [np.asarray(q1, float)]
             if free_end:
                 try:
@@ -699,13 +710,35 @@ class RecipePlanner:
                         > RAISED_TURN_SAME_ARM_RAD:
                     ends.append(end)
             for end in ends:
-                if self._straight_legs_pass(scene, [over, end], held, upright_limit):
+                down = self._line_leg(scene, over, end, held, upright_limit, label, deadline, exact=not free_end)
+                if down is not None:
                     waypoints = [route[0]]
-                    for q in route[1:] + [end]:
+                    for q in route[1:] + down:
                         if np.max(np.abs(q - waypoints[-1])) > 1e-9:  # a leg of no length (no turn) left out
                             waypoints.append(q)
                     return _join_straight(np.array(waypoints), scene, self.options.trajectory)
         return None
+
+    def _line_leg(self, scene, start: np.ndarray, end: np.ndarray, held: str, upright_limit: float, label: str,
+                  deadline: float | None, exact: bool) -> list[np.ndarray] | None:
+        """A raised turn's leg from ``start`` to ``end`` (rad: up from the carry's start, across to above the goal
+        after the turn, down onto its key pose) as configurations after ``start``: the straight joint line when it passes the checks of a straight
+        move, else the TCP's straight line (:func:`~kitchen_planner.planning.ik.cartesian_chain` to ``end``'s TCP
+        pose) when each of its steps passes them, ending on ``end`` itself when ``exact`` (a fine move's end) or on
+        the chain's branch otherwise; None when neither passes.  Near the wrist singularity the joint line between
+        two configurations of one vertical TCP line swings joints 4 and 6 against each other (a full ladle lowered
+        onto its pour over the frying pan tilted 23 deg, a cup onto the pot 66 deg)."""
+        if self._straight_legs_pass(scene, [start, end], held, upright_limit):
+            return [end]
+        chain = cartesian_chain(scene, start, scene.tcp_pose(end), label, deadline)
+        if chain is None:
+            return None
+        chain = list(chain)
+        if exact:
+            if np.max(np.abs(chain[-1] - end)) > RAISED_TURN_SAME_ARM_RAD:
+                return None
+            chain[-1] = np.asarray(end, float)
+        return chain[1:] if self._straight_legs_pass(scene, chain, held, upright_limit) else None
 
     def _straight_legs_pass(self, scene, route, held: str | None, upright_limit: float | None) -> bool:
         """Whether the straight joint lines through ``route`` (rad) each pass the checks of a straight move."""
