@@ -1,6 +1,6 @@
 """How much of real recipes the robot can do: every task's status in the kitchen composed for its recipe.
 
-    cd /work/main && python3 benchmarks/bench_coverage.py [PATH ...] [--plan N] [--show-tasks] [--kitchen-seed 0]
+    cd /work/main && python3 benchmarks/bench_coverage.py [PATH ...] [--plan N [--jobs J]] [--show-tasks] [--kitchen-seed 0]
 
 PATH: recipe files or directories (default: the development corpora, ../shared/recipes, tests/data/devset,
 tests/data/webstyle/dev, tests/data/webstyle/frozen, tests/data/webstyle3/dev, tests/data/webstyle4/dev,
@@ -14,9 +14,12 @@ non-prerequisite tasks, and the skip reasons as templates (objects, foods and nu
 placeholders) with counts, most frequent first.
 
 ``--plan N`` also motion-plans and verifies the first N recipes in their composed kitchens (checked by IK and
-collision; slow: one to three minutes each): a task counts as planned and verified when the planner planned
-it and the independent verifier accepted the whole plan.  Their planned+verified share is printed beside the
-procedure-level share of the same recipes.
+collision; slow: one to three minutes each): a task counts as planned and verified when the planner planned it, the
+independent verifier accepted the whole plan and the job file's check accepted what it writes.  Their
+planned+verified share is printed beside the procedure-level share of the same recipes.  ``--jobs J`` plans them in
+a pool of J processes, one recipe a process; the lines are printed in the same order and with the same figures as
+with one job (every planning budget is CPU time of the planning thread, ``ik.budget_clock``, so a process sharing
+the machine plans the same).
 """
 
 from __future__ import annotations
@@ -27,6 +30,7 @@ import re
 import sys
 import time
 from collections import Counter
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -86,21 +90,46 @@ def procedure_statuses(path: Path, seed: int = 0):
 
 
 def plan_statuses(path: Path, seed: int):
-    """Statuses after motion planning and verification in the composed kitchen (checked by IK and collision),
-    and the verdict: ``"verified"`` or the coded error that stopped planning or verification (a task the verifier
-    refuses is skipped with the refusal and the rest planned again: planner.plan_verified)."""
+    """Statuses after motion planning, verification and the job file's check of what it writes (as ``plan`` does)
+    in the composed kitchen (checked by IK and collision), and the verdict: ``"verified"`` or the coded error that
+    stopped planning or verification (a task the verifier or the job file's check refuses is skipped with the
+    refusal and the rest planned again: planner.plan_verified)."""
     from kitchen_planner.analysis.pipeline import analyze_file
     from kitchen_planner.errors import KitchenPlannerError
+    from kitchen_planner.export import job_file_text
     from kitchen_planner.planning.kitchen import compose_kitchen
     from kitchen_planner.planning.planner import PlannerOptions, plan_verified
 
     analysis = analyze_file(path)
     try:
         layout = compose_kitchen(analysis, seed=seed).layout
-        _, stats, _ = plan_verified(analysis, layout, PlannerOptions(skip_unplannable=True))
+        _, stats, _ = plan_verified(analysis, layout, PlannerOptions(skip_unplannable=True),
+                                    exports=(("job file", job_file_text),))
     except KitchenPlannerError as error:
         return (), str(error)[:200]
     return stats.statuses, "verified"
+
+
+def _timed_plan(job: tuple[Path, int]):
+    """(statuses, verdict, wall s) of :func:`plan_statuses` for ``job`` = (recipe, seed); runs in a pool worker."""
+    logging.getLogger("drake").setLevel(logging.WARNING)
+    started = time.perf_counter()
+    statuses, verdict = plan_statuses(*job)
+    return statuses, verdict, time.perf_counter() - started
+
+
+def planned_in_order(paths, seed: int, jobs: int = 1):
+    """(path, statuses, verdict, wall s) of each recipe in ``paths`` planned in the kitchen of ``seed``, in the order
+    of ``paths``, as each becomes known: in this process (``jobs`` 1) or a pool of ``jobs`` processes, one recipe a
+    process (a fresh process each, so no recipe inherits another's state)."""
+    work = [(path, seed) for path in paths]
+    if jobs <= 1:
+        for job in work:
+            yield (job[0], *_timed_plan(job))
+        return
+    with ProcessPoolExecutor(max_workers=jobs, max_tasks_per_child=1) as pool:
+        for job, result in zip(work, pool.map(_timed_plan, work)):
+            yield (job[0], *result)
 
 
 def count(statuses) -> tuple[int, int]:
@@ -115,6 +144,8 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("paths", nargs="*", default=list(DEFAULT_PATHS))
     parser.add_argument("--plan", type=int, default=0, metavar="N", help="also plan and verify the first N recipes")
+    parser.add_argument("--jobs", type=int, default=1, metavar="J",
+                        help="plan --plan's recipes in J processes, one recipe a process (same results as 1)")
     parser.add_argument("--kitchen-seed", type=int, default=0)
     parser.add_argument("--show-tasks", action="store_true", help="print every skipped task with its reason")
     parser.add_argument("--top", type=int, default=25, help="skip reasons shown")
@@ -194,16 +225,15 @@ def main(argv=None) -> int:
     if args.plan:
         print()
         planned_total = robot_total = procedure_done = 0
-        for path in list(per_recipe)[:args.plan]:
+        for path, statuses, verdict, seconds in planned_in_order(list(per_recipe)[:args.plan], args.kitchen_seed,
+                                                                 args.jobs):
             label = f"{path.parent.name}/{path.name}"
-            t0 = time.perf_counter()
-            statuses, verdict = plan_statuses(path, args.kitchen_seed)
             done, total = count(statuses) if statuses else (0, per_recipe[path][1])
             planned_total += done
             robot_total += per_recipe[path][1]
             procedure_done += per_recipe[path][0]
             print(f"planned+verified {label:44s} {done:3d}/{per_recipe[path][1]:3d}  {verdict[:90]}  "
-                  f"({time.perf_counter() - t0:.0f} s)", flush=True)
+                  f"({seconds:.0f} s)", flush=True)
             for status in statuses:
                 if status.status == SKIPPED:
                     print(f"    skip step {status.step} {status.operation}: {status.reason[:160]}", flush=True)

@@ -33,21 +33,34 @@ def _coded_errors():
 
 
 class _StageClock:
-    """CPU seconds (user + system, this process) per stage of a command, for ``--profile``; off: no output."""
+    """CPU seconds (user + system, this process) per stage of a command, for ``--profile``; off: no output.  A stage
+    entered inside another (the export checks inside planning and verification) is counted for itself only, and a
+    stage entered again adds to its row."""
 
     def __init__(self, on: bool):
         self.on = on
-        self.rows: list[tuple[str, float, float]] = []  # (stage, CPU s, wall s)
+        self.rows: list[tuple[str, float, float]] = []  # (stage, CPU s, wall s), in the order first entered
+        self._inner: list[list[float]] = []  # per open stage: [CPU s, wall s] of the stages entered inside it
 
     @contextlib.contextmanager
     def stage(self, label: str):
         import time
 
+        if all(row[0] != label for row in self.rows):
+            self.rows.append((label, 0.0, 0.0))
         cpu, wall = time.process_time(), time.perf_counter()
+        self._inner.append([0.0, 0.0])
         try:
             yield
         finally:
-            self.rows.append((label, time.process_time() - cpu, time.perf_counter() - wall))
+            cpu, wall = time.process_time() - cpu, time.perf_counter() - wall
+            inner_cpu, inner_wall = self._inner.pop()
+            if self._inner:
+                self._inner[-1][0] += cpu
+                self._inner[-1][1] += wall
+            k = next(k for k, row in enumerate(self.rows) if row[0] == label)
+            _, total_cpu, total_wall = self.rows[k]
+            self.rows[k] = (label, total_cpu + cpu - inner_cpu, total_wall + wall - inner_wall)
 
     def report(self) -> None:
         if not self.on or not self.rows:
@@ -219,21 +232,21 @@ def _plan(clock, recipe, job_path, layout_path, json_path, html_path, pcs_path, 
             bar.set_postfix_str(label[:40])
             bar.refresh()
 
+        texts = _ExportTexts(clock, job_path, pcs_path)
         plan, stats, report = plan_verified(analysis, layout, _planner_options(seed, allow_partial, margin_mm),
-                                            settings=VerifierSettings(margin_m=margin_mm / 1000.0), progress=progress)
+                                            settings=VerifierSettings(margin_m=margin_mm / 1000.0), progress=progress,
+                                            exports=texts.checks())
     if not any(s.status == PLANNED for s in stats.statuses):
         raise PlanningError(_nothing_executable(stats.statuses), path=recipe, code="E606")
     from kitchen_planner import export
 
     with outputs:
-        with clock.stage("job file (sparse, verified)"):
-            export.write_job_file(plan, outputs.temporary(job_path))
+        outputs.write_text(job_path, texts.job)
         if json_path:
             with clock.stage("trajectory JSON"):
                 export.write_trajectory_json(plan, outputs.temporary(json_path))
         if pcs_path:
-            with clock.stage("PacScript (verified)"):
-                export.write_pacscript(plan, outputs.temporary(pcs_path))
+            outputs.write_text(pcs_path, texts.pacscript, encoding="ascii")
         if stream_path:
             with clock.stage("joint stream"):
                 export.write_joint_stream(plan, outputs.temporary(stream_path), period_s=0.008)
@@ -255,6 +268,34 @@ def _plan(clock, recipe, job_path, layout_path, json_path, html_path, pcs_path, 
     for skipped in plan.skipped:
         click.echo(f"not executable: step {skipped.step} {skipped.operation}: {skipped.reason}")
     click.echo("wrote " + ", ".join(written))
+
+
+class _ExportTexts:
+    """The job file's and PacScript's texts of the plan being verified, built (and verified as written) as
+    plan_verified's export checks, so that an exporter's refusal skips the task it names like the verifier's does;
+    the texts of the plan finally accepted are the ones written."""
+
+    def __init__(self, clock, job_path, pcs_path):
+        self.clock, self.job_path, self.pcs_path = clock, job_path, pcs_path
+        self.job = self.pacscript = None
+
+    def checks(self):
+        checks = [("job file", self._job_file)]
+        if self.pcs_path:
+            checks.append(("PacScript program", self._pacscript))
+        return tuple(checks)
+
+    def _job_file(self, plan) -> None:
+        from kitchen_planner.export import job_file_text
+
+        with self.clock.stage("job file (sparse, verified)"):
+            self.job, _ = job_file_text(plan, source=str(self.job_path))
+
+    def _pacscript(self, plan) -> None:
+        from kitchen_planner.export import pacscript_text
+
+        with self.clock.stage("PacScript (verified)"):
+            self.pacscript, _ = pacscript_text(plan)
 
 
 def _planner_options(seed: int, allow_partial: bool, margin_mm: float):

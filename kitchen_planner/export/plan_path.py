@@ -17,6 +17,7 @@ import numpy as np
 from kitchen_planner.errors import ExportError
 from kitchen_planner.types import Plan, PlanSegment, SkippedTask
 from kitchen_planner.export.joint_map import CONTROLLER_AXES, JointMap, _joint_map
+from kitchen_planner.verification.path import note_segment
 
 
 VERIFIER_STEP_DEG = 1.0  # the verifier's largest joint motion between checked configurations, deg
@@ -139,10 +140,10 @@ def _check_limits(plan: Plan, joint_map: JointMap) -> list[np.ndarray]:
         if violation is not None:
             row, axis, angle = violation
             a = joint_map.axes[CONTROLLER_AXES.index(axis)]
-            raise ExportError(
+            raise note_segment(ExportError(
                 f"{_segment_label(i, seg)} at t = {float(seg.times[row]):.3f} s: {axis} = {angle:.3f} deg is outside "
                 f"the controller limits [{a.lower_deg:g}, {a.upper_deg:g}] deg; check the joint map",
-                path=joint_map.source, code="E713")
+                path=joint_map.source, code="E713"), i)
         mapped.append(degrees)
     return mapped
 

@@ -37,7 +37,7 @@ import numpy as np
 
 from kitchen_planner.errors import KitchenPlannerError
 from kitchen_planner.types import Plan
-from kitchen_planner.verification.path import ExecutedPath, GripEvent, PathPoint, segment_labels
+from kitchen_planner.verification.path import ExecutedPath, GripEvent, PathPoint, note_segment, segment_labels
 
 DEFAULT_CORRIDOR_DEG = 3.0
 
@@ -172,7 +172,10 @@ def sparse_points(plan: Plan, verifier, *, corridor_deg: float = DEFAULT_CORRIDO
             event_at.setdefault(index, []).append(GripEvent(index, seg.gripper, i, float(seg.times[0])))
     chosen = [0]
     walker = verifier.walker(labels, memo=memo)
-    walker.start(walked[0], times[0], segments[0])
+    try:
+        walker.start(walked[0], times[0], segments[0])
+    except KitchenPlannerError as error:
+        raise note_segment(error, segments[0])
     opens = sorted(k for k, es in event_at.items() for e in es if e.action == "open")
 
     def release_q(k: int):
@@ -181,26 +184,40 @@ def sparse_points(plan: Plan, verifier, *, corridor_deg: float = DEFAULT_CORRIDO
 
     widths: dict[int, float] = {}
 
+    def do_event(k: int, e: GripEvent) -> None:
+        if e.action == "close" and written_width is not None:
+            # the opening the text will command (the object's width between the fingers at the planned
+            # configuration), closed to as written
+            width = verifier.closing_width_m(walker, positions[k], labels[e.segment], e.time_s)
+            walker.event(GripEvent(e.at_point, e.action, e.segment, e.time_s, written_width(width)), walked[k],
+                         release_q(k))
+            widths[e.segment] = width
+            return
+        walker.event(e, walked[k], release_q(k))
+        widths[e.segment] = verifier.last_grip_width_m if e.action == "close" else verifier.model.finger_opening_m
+
     def do_events(k: int) -> None:
         for e in event_at.get(k, []):
-            if e.action == "close" and written_width is not None:
-                # the opening the text will command (the object's width between the fingers at the planned
-                # configuration), closed to as written
-                width = verifier.closing_width_m(walker, positions[k], labels[e.segment], e.time_s)
-                walker.event(GripEvent(e.at_point, e.action, e.segment, e.time_s, written_width(width)), walked[k],
-                             release_q(k))
-                widths[e.segment] = width
-                continue
-            walker.event(e, walked[k], release_q(k))
-            widths[e.segment] = verifier.last_grip_width_m if e.action == "close" else verifier.model.finger_opening_m
+            try:
+                do_event(k, e)
+            except KitchenPlannerError as error:
+                raise note_segment(error, e.segment)
 
+    # each refusal names the primitive it refuses (verification.path.refused_segment), as the verifier's own do: the
+    # planner skips that task and plans the rest again (planner.plan_verified)
     do_events(0)
     for a_stop, b_stop in zip(stops[:-1], stops[1:]):
         i = a_stop
         while i < b_stop:
             limit = min(b_stop, i + 1 + _deviation_limit(positions[i:b_stop + 1], 0, corridor) - 1)
-            j = _farthest_passing(walker, walked, times, segments, i, limit)
-            walker.commit(walked[i], walked[j], times[i], times[j], segments[j])
+            try:
+                j = _farthest_passing(walker, walked, times, segments, i, limit)
+            except KitchenPlannerError as error:
+                raise note_segment(error, segments[i + 1])
+            try:
+                walker.commit(walked[i], walked[j], times[i], times[j], segments[j])
+            except KitchenPlannerError as error:
+                raise note_segment(error, segments[j])
             chosen.append(j)
             i = j
         do_events(b_stop)

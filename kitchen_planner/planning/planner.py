@@ -979,15 +979,17 @@ def plan_recipe_with_stats(analysis: RecipeAnalysis, layout: Layout, options: Pl
 
 
 def plan_verified(analysis: RecipeAnalysis, layout: Layout, options: PlannerOptions = PlannerOptions(), *,
-                  settings=None, progress: Progress | None = None):
+                  settings=None, progress: Progress | None = None, exports=()):
     """(plan, stats, verification report): :func:`plan_recipe_with_stats`, then
-    :func:`~kitchen_planner.planning.verify.verify_plan` (``settings``: its VerifierSettings).
+    :func:`~kitchen_planner.planning.verify.verify_plan` (``settings``: its VerifierSettings), then each of
+    ``exports`` (name, check): ``check(plan)`` re-checks what an exporter would write (the job file's or PacScript's
+    sparse points as written: ``job_file_text``), raising its ExportError when it refuses.
 
-    With ``options.skip_unplannable`` a refusal of the verifier does not lose the plan: the task whose primitive it
-    names is skipped with the refusal as its reason (``refused by the verifier: [E7xx] ...``), the plan planned again
-    from where that task began (the tasks before it as they were), and verified again, until the verifier accepts
-    it.  A refusal in no task (the return home) and any refusal without ``skip_unplannable`` raise the
-    ExportError."""
+    With ``options.skip_unplannable`` a refusal of the verifier or of an export's check does not lose the plan: the
+    task whose primitive it names is skipped with the refusal as its reason (``refused by the verifier: [E7xx] ...``,
+    ``refused by the job file's check: [E7xx] ...``), the plan planned again from where that task began (the tasks
+    before it as they were), and verified and checked again, until all accept it.  A refusal in no task (the return
+    home) and any refusal without ``skip_unplannable`` raise the ExportError."""
     from kitchen_planner.planning.verify import verify_plan
     from kitchen_planner.verification.path import refused_segment
 
@@ -995,14 +997,19 @@ def plan_verified(analysis: RecipeAnalysis, layout: Layout, options: PlannerOpti
     run.plan_from(0)
     while True:
         plan, stats = run.finish()
+        who = "the verifier"
         try:
-            return plan, stats, verify_plan(plan, layout, settings=settings)
+            report = verify_plan(plan, layout, settings=settings)
+            for name, check in exports:
+                who = f"the {name}'s check"
+                check(plan)
+            return plan, stats, report
         except ExportError as error:
             index = refused_segment(error)
             key = None if index is None else (plan.segments[index].step, plan.segments[index].task)
             if not options.skip_unplannable or key not in run.marks:
                 raise
-            run.refuse(key, f"refused by the verifier: {error}")
+            run.refuse(key, f"refused by {who}: {error}")
 
 
 @dataclass(frozen=True, eq=False)
