@@ -37,7 +37,7 @@ from pydrake.multibody.parsing import (AddModel, AddWeld, ModelDirective, ModelD
 from pydrake.planning import RobotDiagramBuilder, SceneGraphCollisionChecker
 from pydrake.solvers import Solve
 
-from kitchen_planner.errors import SceneError
+from kitchen_planner.errors import PlanningError, SceneError
 from kitchen_planner.planning.layout import (GRIPPER_NAME, PACKAGE_PREFIX, ROBOT_NAME, ROOT_LINK, Layout,
                                              PlacedObject, model_file, package_xml_path)
 
@@ -53,6 +53,13 @@ SHOULDER_HEIGHT = 0.280  # m
 MAX_SHOULDER_TO_WRIST = 0.433  # m
 FLANGE_TO_WRIST = 0.070  # m, J5 centre to flange along link6 z
 TCP_OFFSET = 0.100  # m, flange to tcp along link6 z (gripper.sdf)
+
+#: Joint offsets (rad) at which a clearance query is asked again when FCL's narrow phase fails at a configuration
+#: (GJK/EPA on a nearly touching capsule pair), and a bound (m per rad of any joint) on how far a point of the arm,
+#: the gripper or a held object moves per radian (the arm reaches about 0.8 m, a held pan's handle 0.4 m more).
+CLEARANCE_NUDGES_RAD = tuple(scale * np.array(signs, float) for scale in (1e-9, 1e-7, 1e-5)
+                             for signs in ((1, -1, 1, -1, 1, -1), (-1, 1, -1, 1, -1, 1)))
+NUDGE_LEVER_M = 2.0
 
 # How far above a container's / heater's centre frame the TCP must be able to point down for
 # the working-position reach test (m) and how far it may tilt from vertical (rad).
@@ -281,17 +288,43 @@ class KitchenScene:
         Pairs farther apart than ``influence_distance`` are not measured; when none is closer
         the result is ``influence_distance``.  Negative means penetration.
         """
-        clearance = self.checker.CalcRobotClearance(np.asarray(q, dtype=float), influence_distance)
-        distances = clearance.distances()
+        _, _, distances = self._clearance(q, influence_distance)
         return float(np.min(distances)) if len(distances) else float(influence_distance)
+
+    def _clearance(self, q, influence_distance: float):
+        """(robot body indices, other body indices, distances m) of the checker's robot clearance at q.  Where FCL's
+        narrow phase fails on a nearly touching pair ('Error with configuration', :func:`ik.geometry_query_failed`)
+        the query is asked again at q nudged by :data:`CLEARANCE_NUDGES_RAD`, its distances lowered by what the
+        nudge can move any point (:data:`NUDGE_LEVER_M` per rad); PlanningError E602 naming q when every nudge
+        fails too (the configuration is not known to be clear: the move it belongs to fails, not the plan)."""
+        q = np.asarray(q, dtype=float)
+        try:
+            clearance = self.checker.CalcRobotClearance(q, influence_distance)
+            return clearance.robot_indices(), clearance.other_indices(), clearance.distances()
+        except RuntimeError as error:
+            from kitchen_planner.planning.ik import geometry_query_failed
+
+            if not geometry_query_failed(error):
+                raise
+            failure = error
+        for nudge in CLEARANCE_NUDGES_RAD:
+            try:
+                clearance = self.checker.CalcRobotClearance(q + nudge, influence_distance)
+            except RuntimeError as error:
+                if not geometry_query_failed(error):
+                    raise
+                continue
+            bound = NUDGE_LEVER_M * float(np.sum(np.abs(nudge)))
+            return clearance.robot_indices(), clearance.other_indices(), np.asarray(clearance.distances()) - bound
+        raise PlanningError(f"the distance query fails at q = {np.round(np.degrees(q), 3).tolist()} deg and at every "
+                            f"nudge of it (FCL's narrow phase: {str(failure).splitlines()[0][:120]})", code="E602")
 
     def collisions(self, q, padding: float = 0.0) -> list[tuple[str, str, float]]:
         """Body pairs closer than ``padding`` (m) at q: (robot body, other body, distance m), closest first."""
-        clearance = self.checker.CalcRobotClearance(np.asarray(q, dtype=float), max(padding, 0.0) + 0.05)
+        robot_indices, other_indices, distances = self._clearance(q, max(padding, 0.0) + 0.05)
         plant = self.plant
         pairs = []
-        for robot_index, other_index, distance in zip(clearance.robot_indices(), clearance.other_indices(),
-                                                      clearance.distances()):
+        for robot_index, other_index, distance in zip(robot_indices, other_indices, distances):
             if distance < padding:
                 pairs.append((_body_label(plant, robot_index), _body_label(plant, other_index), float(distance)))
         return sorted(pairs, key=lambda pair: pair[2])

@@ -433,7 +433,7 @@ class KitchenModel:
         elif len(roles) >= 16384:  # resting objects' copies get new ids each time they are set down
             roles.clear()
         best: dict[tuple[str, str], tuple] = {}
-        for pair in query.ComputeSignedDistancePairwiseClosestPoints(within_m):
+        for pair in self._pairs_within(query, within_m):
             ids = (pair.id_A, pair.id_B)
             role = roles.get(ids)
             if role is None:
@@ -445,6 +445,39 @@ class KitchenModel:
             if known is None or distance < known[1]:
                 best[role[0]] = (role, distance)
         return [Contact(role[0][0], role[0][1], distance, role[1], role[2], role[3]) for role, distance in best.values()]
+
+    def _pairs_within(self, query, within_m: float):
+        """Every unfiltered geometry pair closer than ``within_m`` with its signed distance.  Where FCL's narrow phase
+        fails on one pair (GJK/EPA on nearly touching shapes: 'Error with configuration'), every candidate pair is
+        measured on its own, and the pair that fails is refused (:meth:`_pair_closest`): a configuration the
+        verifier cannot measure is not accepted."""
+        try:
+            return query.ComputeSignedDistancePairwiseClosestPoints(within_m)
+        except RuntimeError as error:
+            from kitchen_planner.planning.ik import geometry_query_failed
+
+            if not geometry_query_failed(error):
+                raise
+        pairs = []
+        for id_A, id_B in query.inspector().GetCollisionCandidates():
+            pair = self._pair_closest(query, id_A, id_B)
+            if pair.distance <= within_m:
+                pairs.append(pair)
+        return pairs
+
+    def _pair_closest(self, query, id_A, id_B):
+        """The signed distance pair of two geometries at the set state; ExportError E731 naming both bodies when
+        FCL's narrow phase cannot measure them (they nearly touch: the verifier does not know by how much)."""
+        try:
+            return query.ComputeSignedDistancePairClosestPoints(id_A, id_B)
+        except RuntimeError as error:
+            from kitchen_planner.planning.ik import geometry_query_failed
+
+            if not geometry_query_failed(error):
+                raise
+            raise ExportError(f"the distance between {self._geometry_info(id_A)[1]} and {self._geometry_info(id_B)[1]} "
+                              "cannot be measured at this configuration (FCL's narrow phase fails on the nearly "
+                              f"touching pair: {str(error).splitlines()[0][:100]}): not accepted", code="E731") from None
 
     def _pair_role(self, id_A, id_B, held: str | None, carried: tuple[str, ...]):
         """What a measured geometry pair is, given what is held: False when it is not reported, else ((moving body
@@ -474,9 +507,9 @@ class KitchenModel:
 
     def finger_distances(self, name: str) -> tuple[float, float]:
         """Signed distance (m) from each finger (left, right) to object ``name`` at the set state."""
-        query = self.scene_graph.get_query_output_port().Eval(self.sg_context)
+        query = self._query_port.Eval(self.sg_context)
         own = self.shape_ids(name)
-        return tuple(min(query.ComputeSignedDistancePairClosestPoints(f, g).distance for f in fingers for g in own)
+        return tuple(min(self._pair_closest(query, f, g).distance for f in fingers for g in own)
                      for fingers in self._finger_geometries())
 
     def finger_contact(self, name: str, *, tolerance_m: float = 1e-5) -> tuple[float, float] | None:
@@ -600,8 +633,8 @@ class KitchenModel:
         """Signed distance (m) between objects ``a`` and ``b`` at the set state (a query of those shapes alone:
         objects are otherwise never measured against each other); negative: they intersect by that depth."""
         ids_a, ids_b = self.shape_ids(a), self.shape_ids(b)
-        query = self.scene_graph.get_query_output_port().Eval(self.sg_context)
-        return float(min(query.ComputeSignedDistancePairClosestPoints(ga, gb).distance for ga in ids_a for gb in ids_b))
+        query = self._query_port.Eval(self.sg_context)
+        return float(min(self._pair_closest(query, ga, gb).distance for ga in ids_a for gb in ids_b))
 
     def _geometry_ids(self, name: str) -> list:
         body = self.objects.get(name) or self.plant.GetBodyByName("body", self.plant.GetModelInstanceByName(name))
