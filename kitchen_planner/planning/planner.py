@@ -453,9 +453,11 @@ class RecipePlanner:
                 dict(self._placements), self.current_layout, self.food.copy())
 
     def restore(self, checkpoint) -> None:
+        """Return to ``checkpoint``; it stays as it was, so it can be restored again (a task's first motion and its
+        contents-only fallback both fail, a task refused after others were planned from it)."""
         q, t, segments, grasps, released, placements, layout, food = checkpoint
         had_food = bool(self.food.names())
-        self.food = food
+        self.food = food.copy()  # planning on mutates the tracker: the checkpoint's own must not follow it
         self._use_layout(layout)
         if had_food or food.names():
             self._rebuild_scenes()
@@ -1073,9 +1075,8 @@ class _RecipeRun:
                 self.resolved.append(resolved)
                 self._skip(resolved, f"not planned: the plan's time budget was spent ({self.spent})")
                 continue
-            checkpoint = planner.checkpoint()
-            # its own checkpoint: the one above is restored (and its food tracker planned on) when the task fails
-            self.marks[(step, index)] = _TaskMark(position + offset, self.database, planner.checkpoint(),
+            checkpoint = planner.checkpoint()  # restored when the task fails, and by refuse: restore leaves it as it is
+            self.marks[(step, index)] = _TaskMark(position + offset, self.database, checkpoint,
                                                   planner.rng.bit_generator.state, self._lengths())
             self.resolved.append(resolved)
             motion = library.task_motion(resolved, planner.frames)
