@@ -1127,10 +1127,29 @@ class _RecipeRun:
         self.plan_from(mark.position + 1)
 
     def finish(self) -> tuple[Plan, PlanningStats]:
-        """The plan so far with the return home (planned again after a :meth:`refuse`), and its statistics."""
+        """The plan so far with the return home (planned again after a :meth:`refuse`), and its statistics.
+
+        The way home has its move's budget even when the plan's is spent (the plan so far is kept, so it must end at
+        home).  With ``skip_unplannable``, when no way home is found from where the last planned task left the arm,
+        that task is refused (skipped with the reason, the rest planned again from where it began: :meth:`refuse`)
+        and the way home sought again, so a kitchen where one pose strands the arm loses that task, not the plan."""
         planner = self.planner
-        started = time.perf_counter()
-        planner.home(0, 0, "return home")
+        while True:
+            started = time.perf_counter()
+            plan_deadline, planner.plan_deadline = planner.plan_deadline, None
+            try:
+                planner.home(0, 0, "return home")
+                break
+            except PlanningError as error:
+                failed = {(entry.step, entry.task) for entry in self.failed}
+                planned = [key for key in self.marks if key not in failed]
+                if not self.options.skip_unplannable or not planned:
+                    raise
+                failure = error
+            finally:
+                planner.plan_deadline = plan_deadline
+            last = max(planned, key=lambda key: self.marks[key].position)
+            self.refuse(last, f"planned, but then no way home was found from where it left the arm: {failure}")
         planner.primitive_times.append(("home", time.perf_counter() - started))
         self.report("home")
         plan = Plan(recipe=self.analysis.recipe.name, layout=self.layout.path,
