@@ -59,7 +59,10 @@ E730 food bodies (``ExecutedPath.foods``, from Plan.foods: :mod:`kitchen_planner
     turner sliding in under the body it takes on at the end of that primitive: not measured, as the planner leaves
     it out).  Carried (its surface ``""``), it rides rigidly on the held object at the pose it had relative to it
     at the pick-up, in the verifier's own held-object pose, and is checked as part of it (its task contacts, the
-    margin; against the hand at the self margin); every carried sample of the track must lie within
+    margin; against the hand at the self margin).  A body whose carried interval starts at the very instant the
+    gripper closes (a container lifted with the food resting in it: the planner's pick-up and the grip share one
+    time) is taken on by that close, which must grasp the object it rested on; a carried interval starting with
+    nothing held and no close at that instant is refused.  Every carried sample of the track must lie within
     ``food_track_tolerance_m`` of that pose (else it "jumps away" from the tool).  Each time it comes to rest (poured
     or let go) it must lie on its surface: at most ``food_rest_float_m`` above it and no more than
     ``food_rest_sink_m`` into it, measured between its shapes and the surface's, and lie on one of its faces (its z
@@ -468,6 +471,9 @@ class Walk:
         self.food_next = 0  # index of the next pending food event
         self.food_interval: dict[str, int] = {}  # the interval each food body is in (absent: not there yet)
         self.food_carried: dict[str, tuple[str, RigidTransform]] = {}  # carried: (by, its pose in the flange frame)
+        # carried intervals that began with nothing held, for a close at that same instant to take on:
+        # name -> (time s, the surface it rested on, its first carried pose)
+        self.food_awaiting: dict[str, tuple[float, str, RigidTransform]] = {}
         self.pickups = {f.name: [iv.start_s for iv in f.intervals if iv.carried] for f in foods}
         self.food_radius = {name: self.model.body_radius(name) for name in self.foods}
         self._events = 0  # grip events so far (part of the state a measurement depends on)
@@ -496,12 +502,35 @@ class Walk:
     # ------------------------------------------------------------------ food bodies
 
     def _food_snapshot(self):
-        return self.food_next, dict(self.food_interval), dict(self.food_carried), {n: self.poses[n] for n in self.foods}
+        return (self.food_next, dict(self.food_interval), dict(self.food_carried),
+                {n: self.poses[n] for n in self.foods}, dict(self.food_awaiting))
 
     def _food_restore(self, snapshot) -> None:
         self.food_next, self.food_interval, self.food_carried, poses = snapshot[0], dict(snapshot[1]), \
             dict(snapshot[2]), snapshot[3]
+        self.food_awaiting = dict(snapshot[4])
         self.poses.update(poses)
+
+    def _take_on_awaiting(self, q, label: SegmentLabel, t: float) -> None:
+        """The gripper has closed at q: the food bodies whose carried interval began at this instant ride on what
+        it holds, which must be the object they rested on (E730 otherwise)."""
+        m = self.model
+        for name, (start, surface, first) in list(self.food_awaiting.items()):
+            if abs(start - t) > 1e-7:
+                continue
+            if self.hold.name != surface:
+                raise ExportError(f"{where(label, t)}: food body {name}, resting on {surface}, is taken on when the "
+                                  f"gripper closes on {self.hold.name}", code="E730")
+            del self.food_awaiting[name]
+            self.food_carried[name] = (self.hold.name, m.flange_pose(q).inverse() @ first)
+            self.poses[name] = first
+
+    def _no_food_awaiting_by(self, label: SegmentLabel, t: float) -> None:
+        """E730 for a body whose carried interval began before ``t`` with nothing closing on it at that instant."""
+        for name, (start, _, _) in self.food_awaiting.items():
+            if t > start + 1e-7:
+                raise ExportError(f"{where(label, t)}: food body {name} is carried (from t={start:.2f} s) while the "
+                                  "gripper holds nothing", code="E730")
 
     def _next_food_time(self) -> float:
         return self.food_pending[self.food_next][0] if self.food_next < len(self.food_pending) else math.inf
@@ -509,6 +538,8 @@ class Walk:
     def _food_events(self, q, label: SegmentLabel, t: float) -> None:
         """Apply every food event due by time ``t`` with the arm at q (the chord stops at each event's time)."""
         s, m = self.settings, self.model
+        if self.food_awaiting:
+            self._no_food_awaiting_by(label, t)
         while self.food_next < len(self.food_pending) and self.food_pending[self.food_next][0] <= t + 1e-7:
             _, kind, name, k, index = self.food_pending[self.food_next]
             self.food_next += 1
@@ -528,8 +559,12 @@ class Walk:
             first = track.pose(interval.samples[0])
             if interval.carried:
                 if self.hold is None:
-                    raise ExportError(f"{where(label, t)}: food body {name} is carried while the gripper holds "
-                                      "nothing", code="E730")
+                    if k == 0 or abs(interval.start_s - t) > 1e-7:
+                        raise ExportError(f"{where(label, t)}: food body {name} is carried while the gripper holds "
+                                          "nothing", code="E730")
+                    # at this instant: a close at the same time may take it on (Walk._take_on_awaiting)
+                    self.food_awaiting[name] = (interval.start_s, track.intervals[k - 1].surface, first)
+                    continue
                 self.food_carried[name] = (self.hold.name, m.flange_pose(q).inverse() @ first)
                 self.poses[name] = first
                 continue
@@ -591,6 +626,9 @@ class Walk:
     def _food_state(self) -> tuple:
         """What the food bodies' state depends on: the food events applied, and where each carried body rides (a
         pick-up's pose in the flange frame comes from the arm's configuration when the chord reached it)."""
+        if self.food_awaiting:
+            return (self.food_next, tuple(sorted(self.food_awaiting)),
+                    *((name, by, X.GetAsMatrix34().tobytes()) for name, (by, X) in sorted(self.food_carried.items())))
         if not self.food_carried:
             return (self.food_next,)
         return (self.food_next, *((name, by, X.GetAsMatrix34().tobytes())
@@ -666,6 +704,8 @@ class Walk:
             release = m.tcp_pose(release_q).translation() if release_q is not None else None
             self.hold = _Hold(name, X_6O, axis, rule, m.tcp_pose(q).translation(), release)
             self.opening_m = closed
+            if self.food_awaiting:
+                self._take_on_awaiting(q, label, e.time_s)
         else:
             opening = m.finger_opening_m if e.width_m is None else e.width_m
             if not 0.0 <= opening <= m.finger_opening_m + 1e-9:
