@@ -74,3 +74,41 @@ def test_no_way_home_skips_the_last_planned_task_not_the_plan(tmp_path, monkeypa
     assert len(calls) == 2 and not np.allclose(calls[0], calls[1])  # sought again from where the first task ended
     assert plan.segments[-1].primitive == "home"
     verify_plan(plan, layout)
+
+
+@pytest.mark.slow
+def test_a_refused_way_home_skips_the_last_planned_task_not_the_plan(tmp_path, monkeypatch):
+    """PLANNING (a two-task recipe, about a minute): the verifier refuses the return home once; the last planned
+    task is skipped with that refusal and the plan verified without it (before, the refusal ended the plan)."""
+    from kitchen_planner.analysis.pipeline import analyze_file
+    from kitchen_planner.errors import ExportError
+    from kitchen_planner.planning import verify as verify_module
+    from kitchen_planner.planning.kitchen import compose_kitchen
+    from kitchen_planner.planning.planner import PlannerOptions, plan_verified
+    from kitchen_planner.verification.path import note_segment
+
+    recipe = tmp_path / "whisk.txt"
+    recipe.write_text(WHISK, encoding="utf-8")
+    analysis = analyze_file(recipe)
+    layout = compose_kitchen(analysis).layout
+    real = verify_module.verify_plan
+    calls = []
+
+    def verify_plan(plan, layout, **kwargs):
+        calls.append(plan)
+        if len(calls) == 1:
+            index = len(plan.segments) - 1
+            assert plan.segments[index].operation == "home"
+            raise note_segment(ExportError("step 0, home, primitive home: link3 is 9.9 mm from the pot (test)",
+                                           code="E731"), index)
+        return real(plan, layout, **kwargs)
+
+    monkeypatch.setattr(verify_module, "verify_plan", verify_plan)
+    plan, stats, report = plan_verified(analysis, layout, PlannerOptions(seed=0, skip_unplannable=True))
+    planned = [s for s in stats.statuses if s.status == "planned"]
+    skipped = [s for s in stats.statuses if s.status == "skipped"]
+    assert len(calls) == 2 and len(planned) == 1 and len(skipped) == 1
+    assert skipped[0].reason.startswith("planned, but the way home from where it left the arm was refused by the "
+                                        "verifier: [E731]")
+    assert (skipped[0].step, skipped[0].task) > (planned[0].step, planned[0].task)
+    assert plan.segments[-1].operation == "home" and report.checked_configurations > 0

@@ -990,8 +990,9 @@ def plan_verified(analysis: RecipeAnalysis, layout: Layout, options: PlannerOpti
     With ``options.skip_unplannable`` a refusal of the verifier or of an export's check does not lose the plan: the
     task whose primitive it names is skipped with the refusal as its reason (``refused by the verifier: [E7xx] ...``,
     ``refused by the job file's check: [E7xx] ...``), the plan planned again from where that task began (the tasks
-    before it as they were), and verified and checked again, until all accept it.  A refusal in no task (the return
-    home) and any refusal without ``skip_unplannable`` raise the ExportError."""
+    before it as they were), and verified and checked again, until all accept it.  A refusal of the way home skips the
+    last planned task (which left the arm where that way began) the same way.  A refusal naming no primitive and any
+    refusal without ``skip_unplannable`` raise the ExportError."""
     from kitchen_planner.planning.verify import verify_plan
     from kitchen_planner.verification.path import refused_segment
 
@@ -1009,9 +1010,13 @@ def plan_verified(analysis: RecipeAnalysis, layout: Layout, options: PlannerOpti
         except ExportError as error:
             index = refused_segment(error)
             key = None if index is None else (plan.segments[index].step, plan.segments[index].task)
+            reason = f"refused by {who}: {error}"
+            if key not in run.marks and index is not None and plan.segments[index].operation == "home":
+                key = run.last_planned()  # the way home: the task that left the arm where it began goes
+                reason = f"planned, but the way home from where it left the arm was refused by {who}: {error}"
             if not options.skip_unplannable or key not in run.marks:
                 raise
-            run.refuse(key, f"refused by {who}: {error}")
+            run.refuse(key, reason)
 
 
 @dataclass(frozen=True, eq=False)
@@ -1126,6 +1131,12 @@ class _RecipeRun:
         self._skip(resolved, reason)
         self.plan_from(mark.position + 1)
 
+    def last_planned(self) -> tuple[int, int] | None:
+        """(step, task index) of the last task planned (not failed) so far, None when there is none."""
+        failed = {(entry.step, entry.task) for entry in self.failed}
+        planned = [key for key in self.marks if key not in failed]
+        return max(planned, key=lambda key: self.marks[key].position) if planned else None
+
     def finish(self) -> tuple[Plan, PlanningStats]:
         """The plan so far with the return home (planned again after a :meth:`refuse`), and its statistics.
 
@@ -1141,14 +1152,12 @@ class _RecipeRun:
                 planner.home(0, 0, "return home")
                 break
             except PlanningError as error:
-                failed = {(entry.step, entry.task) for entry in self.failed}
-                planned = [key for key in self.marks if key not in failed]
-                if not self.options.skip_unplannable or not planned:
+                last = self.last_planned()
+                if not self.options.skip_unplannable or last is None:
                     raise
                 failure = error
             finally:
                 planner.plan_deadline = plan_deadline
-            last = max(planned, key=lambda key: self.marks[key].position)
             self.refuse(last, f"planned, but then no way home was found from where it left the arm: {failure}")
         planner.primitive_times.append(("home", time.perf_counter() - started))
         self.report("home")
