@@ -1010,11 +1010,13 @@ def plan_verified(analysis: RecipeAnalysis, layout: Layout, options: PlannerOpti
         except ExportError as error:
             index = refused_segment(error)
             key = None if index is None else (plan.segments[index].step, plan.segments[index].task)
+            if not options.skip_unplannable:
+                raise
             reason = f"refused by {who}: {error}"
             if key not in run.marks and index is not None and plan.segments[index].operation == "home":
                 key = run.last_planned()  # the way home: the task that left the arm where it began goes
                 reason = f"planned, but the way home from where it left the arm was refused by {who}: {error}"
-            if not options.skip_unplannable or key not in run.marks:
+            if key not in run.marks:
                 raise
             run.refuse(key, reason)
 
