@@ -453,9 +453,11 @@ class RecipePlanner:
                 dict(self._placements), self.current_layout, self.food.copy())
 
     def restore(self, checkpoint) -> None:
+        """Return to ``checkpoint``; it stays as it was, so it can be restored again (a task's first motion and its
+        contents-only fallback both fail, a task refused after others were planned from it)."""
         q, t, segments, grasps, released, placements, layout, food = checkpoint
         had_food = bool(self.food.names())
-        self.food = food
+        self.food = food.copy()  # planning on mutates the tracker: the checkpoint's own must not follow it
         self._use_layout(layout)
         if had_food or food.names():
             self._rebuild_scenes()
@@ -1012,15 +1014,18 @@ def plan_recipe_with_stats(analysis: RecipeAnalysis, layout: Layout, options: Pl
 
 
 def plan_verified(analysis: RecipeAnalysis, layout: Layout, options: PlannerOptions = PlannerOptions(), *,
-                  settings=None, progress: Progress | None = None):
+                  settings=None, progress: Progress | None = None, exports=()):
     """(plan, stats, verification report): :func:`plan_recipe_with_stats`, then
-    :func:`~kitchen_planner.planning.verify.verify_plan` (``settings``: its VerifierSettings).
+    :func:`~kitchen_planner.planning.verify.verify_plan` (``settings``: its VerifierSettings), then each of
+    ``exports`` (name, check): ``check(plan)`` re-checks what an exporter would write (the job file's or PacScript's
+    sparse points as written: ``job_file_text``), raising its ExportError when it refuses.
 
-    With ``options.skip_unplannable`` a refusal of the verifier does not lose the plan: the task whose primitive it
-    names is skipped with the refusal as its reason (``refused by the verifier: [E7xx] ...``), the plan planned again
-    from where that task began (the tasks before it as they were), and verified again, until the verifier accepts
-    it.  A refusal in no task (the return home) and any refusal without ``skip_unplannable`` raise the
-    ExportError."""
+    With ``options.skip_unplannable`` a refusal of the verifier or of an export's check does not lose the plan: the
+    task whose primitive it names is skipped with the refusal as its reason (``refused by the verifier: [E7xx] ...``,
+    ``refused by the job file's check: [E7xx] ...``), the plan planned again from where that task began (the tasks
+    before it as they were), and verified and checked again, until all accept it.  A refusal of the way home skips the
+    last planned task (which left the arm where that way began) the same way.  A refusal naming no primitive and any
+    refusal without ``skip_unplannable`` raise the ExportError."""
     from kitchen_planner.planning.verify import verify_plan
     from kitchen_planner.verification.path import refused_segment
 
@@ -1028,14 +1033,25 @@ def plan_verified(analysis: RecipeAnalysis, layout: Layout, options: PlannerOpti
     run.plan_from(0)
     while True:
         plan, stats = run.finish()
+        who = "the verifier"
         try:
-            return plan, stats, verify_plan(plan, layout, settings=settings)
+            report = verify_plan(plan, layout, settings=settings)
+            for name, check in exports:
+                who = f"the {name}'s check"
+                check(plan)
+            return plan, stats, report
         except ExportError as error:
             index = refused_segment(error)
             key = None if index is None else (plan.segments[index].step, plan.segments[index].task)
-            if not options.skip_unplannable or key not in run.marks:
+            if not options.skip_unplannable:
                 raise
-            run.refuse(key, f"refused by the verifier: {error}")
+            reason = f"refused by {who}: {error}"
+            if key not in run.marks and index is not None and plan.segments[index].operation == "home":
+                key = run.last_planned()  # the way home: the task that left the arm where it began goes
+                reason = f"planned, but the way home from where it left the arm was refused by {who}: {error}"
+            if key not in run.marks:
+                raise
+            run.refuse(key, reason)
 
 
 @dataclass(frozen=True, eq=False)
@@ -1099,9 +1115,8 @@ class _RecipeRun:
                 self.resolved.append(resolved)
                 self._skip(resolved, f"not planned: the plan's time budget was spent ({self.spent})")
                 continue
-            checkpoint = planner.checkpoint()
-            # its own checkpoint: the one above is restored (and its food tracker planned on) when the task fails
-            self.marks[(step, index)] = _TaskMark(position + offset, self.database, planner.checkpoint(),
+            checkpoint = planner.checkpoint()  # restored when the task fails, and by refuse: restore leaves it as it is
+            self.marks[(step, index)] = _TaskMark(position + offset, self.database, checkpoint,
                                                   planner.rng.bit_generator.state, self._lengths())
             self.resolved.append(resolved)
             motion = library.task_motion(resolved, planner.frames)
@@ -1151,11 +1166,34 @@ class _RecipeRun:
         self._skip(resolved, reason)
         self.plan_from(mark.position + 1)
 
+    def last_planned(self) -> tuple[int, int] | None:
+        """(step, task index) of the last task planned (not failed) so far, None when there is none."""
+        failed = {(entry.step, entry.task) for entry in self.failed}
+        planned = [key for key in self.marks if key not in failed]
+        return max(planned, key=lambda key: self.marks[key].position) if planned else None
+
     def finish(self) -> tuple[Plan, PlanningStats]:
-        """The plan so far with the return home (planned again after a :meth:`refuse`), and its statistics."""
+        """The plan so far with the return home (planned again after a :meth:`refuse`), and its statistics.
+
+        The way home has its move's budget even when the plan's is spent (the plan so far is kept, so it must end at
+        home).  With ``skip_unplannable``, when no way home is found from where the last planned task left the arm,
+        that task is refused (skipped with the reason, the rest planned again from where it began: :meth:`refuse`)
+        and the way home sought again, so a kitchen where one pose strands the arm loses that task, not the plan."""
         planner = self.planner
-        started = time.perf_counter()
-        planner.home(0, 0, "return home")
+        while True:
+            started = time.perf_counter()
+            plan_deadline, planner.plan_deadline = planner.plan_deadline, None
+            try:
+                planner.home(0, 0, "return home")
+                break
+            except PlanningError as error:
+                last = self.last_planned()
+                if not self.options.skip_unplannable or last is None:
+                    raise
+                failure = error
+            finally:
+                planner.plan_deadline = plan_deadline
+            self.refuse(last, f"planned, but then no way home was found from where it left the arm: {failure}")
         planner.primitive_times.append(("home", time.perf_counter() - started))
         self.report("home")
         plan = Plan(recipe=self.analysis.recipe.name, layout=self.layout.path,
