@@ -39,8 +39,9 @@ def test_every_construction_of_the_checklist_is_covered():
 
 def test_the_checklist_reader_refuses_an_unknown_expectation(tmp_path):
     bad = tmp_path / "bad.tsv"
-    bad.write_text("1\tnumber\tx\t切る\tno:Q\t切る。\tsrc\tbasis\n", encoding="utf-8")
-    with pytest.raises(ValueError, match="bad.tsv:1"):
+    header = "\t".join(lexicon_coverage.COLUMNS)
+    bad.write_text(header + "\n1\tnumber\tx\t切る\tno:Q\t切る。\tsrc\tbasis\n", encoding="utf-8")
+    with pytest.raises(ValueError, match="bad.tsv:2"):
         lexicon_coverage.read_checklist(bad)
 
 

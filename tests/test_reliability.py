@@ -52,7 +52,8 @@ READER_CASES = {
     # item 3: recipeIngredient of the wrong type
     "recipeIngredient a number": (_json_ld(recipeIngredient=5), "E107"),
     "recipeIngredient an object": (_json_ld(recipeIngredient={"a": 1}), "E107"),
-    "recipeIngredient item a list": (_json_ld(recipeIngredient=["水 100cc", ["塩"]]), "E107"),
+    # (a list of lists of text is a shape CMSs write, read flat since session 14: tests/fixtures/pages14)
+    "recipeIngredient item a list holding a number": (_json_ld(recipeIngredient=["水 100cc", [5]]), "E107"),
     # item 7: a quantity of 400 digits
     "quantity of 400 digits": ("x\n[材料]\n水 " + "9" * 400 + "cc\n[steps]\n1. 混ぜる\n", "E113"),
     # limits that bound work
