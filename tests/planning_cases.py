@@ -87,3 +87,16 @@ def planned_and_verified(recipe: RecipeAnalysis):
     assert plan.skipped == ()
     verify_plan(plan, kitchen.layout)
     return plan
+
+
+def replay_cached_plan(monkeypatch, reference, stats, verify=None):
+    """Make planner._RecipeRun hand back the pancake's cached plan (no planning) and, when given, make the verifier
+    ``verify``: for tests of what plan_verified does with a refusal under --strict."""
+    from kitchen_planner.planning import planner as planner_module
+    from kitchen_planner.planning import verify as verify_module
+
+    monkeypatch.setattr(planner_module._RecipeRun, "__init__", lambda self, *args: None)
+    monkeypatch.setattr(planner_module._RecipeRun, "plan_from", lambda self, position: None)
+    monkeypatch.setattr(planner_module._RecipeRun, "finish", lambda self: (reference, stats))
+    if verify is not None:
+        monkeypatch.setattr(verify_module, "verify_plan", verify)

@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from planning_cases import pancake_analysis, planned
+from planning_cases import pancake_analysis, planned, replay_cached_plan
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -96,14 +96,10 @@ def test_without_skip_unplannable_an_export_refusal_stops_the_plan(monkeypatch):
     """--strict: the export check's refusal is raised as it is."""
     from kitchen_planner.errors import ExportError
     from kitchen_planner.planning import planner as planner_module
-    from kitchen_planner.planning import verify as verify_module
 
     reference, stats, layout = planned("default")
     refused = next((s.step, s.task) for s in stats.statuses if s.status == "planned")
-    monkeypatch.setattr(planner_module._RecipeRun, "__init__", lambda self, *args: None)
-    monkeypatch.setattr(planner_module._RecipeRun, "plan_from", lambda self, position: None)
-    monkeypatch.setattr(planner_module._RecipeRun, "finish", lambda self: (reference, stats))
-    monkeypatch.setattr(verify_module, "verify_plan", lambda plan, layout, **kwargs: "report")
+    replay_cached_plan(monkeypatch, reference, stats, verify=lambda plan, layout, **kwargs: "report")
     with pytest.raises(ExportError, match=r"\[E731\]"):
         planner_module.plan_verified(pancake_analysis(), layout, planner_module.PlannerOptions(skip_unplannable=False),
                                      exports=(("job file", _job_file_refusing_once(*refused, [])),))

@@ -8,7 +8,7 @@ import time
 import numpy as np
 import pytest
 
-from planning_cases import pancake_analysis, planned
+from planning_cases import pancake_analysis, planned, replay_cached_plan
 
 
 def _refusing_once(refuse_step: int, refuse_task: int, calls: list):
@@ -63,14 +63,10 @@ def test_without_skip_unplannable_a_refusal_stops_the_plan(monkeypatch):
     """--strict: the verifier's refusal is raised, no task skipped for it (the pancake's plan is the cached one)."""
     from kitchen_planner.errors import ExportError
     from kitchen_planner.planning import planner as planner_module
-    from kitchen_planner.planning import verify as verify_module
 
     reference, stats, layout = planned("default")
     refused = next((s.step, s.task) for s in stats.statuses if s.status == "planned")
-    monkeypatch.setattr(planner_module._RecipeRun, "__init__", lambda self, *args: None)
-    monkeypatch.setattr(planner_module._RecipeRun, "plan_from", lambda self, position: None)
-    monkeypatch.setattr(planner_module._RecipeRun, "finish", lambda self: (reference, stats))
-    monkeypatch.setattr(verify_module, "verify_plan", _refusing_once(*refused, []))
+    replay_cached_plan(monkeypatch, reference, stats, verify=_refusing_once(*refused, []))
     with pytest.raises(ExportError, match=r"\[E735\]"):
         planner_module.plan_verified(pancake_analysis(), layout, planner_module.PlannerOptions(skip_unplannable=False))
 
