@@ -42,7 +42,8 @@ def test_every_item_is_covered_except_those_whose_basis_says_why(results):
     missing = [r for r in results if r.status == "missing"]
     assert all("Uncovered" in r.item.basis for r in missing), [(r.item.item, r.found) for r in missing
                                                                if "Uncovered" not in r.item.basis]
-    assert len(missing) <= 7  # the seven items whose basis says why (八分立て, 三枚におろす, 塩をする, ...): no more
+    assert len(missing) <= 3  # the three items whose basis says why (はたく, the foil cover, さらし): no more (seven
+    # before phrasing14 covered 八分立て, 三枚におろす, 塩をする and 打ち粉をする)
 
 
 def test_no_item_without_an_operation_gets_a_task_from_its_verb(results):
