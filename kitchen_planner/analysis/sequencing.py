@@ -77,6 +77,7 @@ class _Rules:
     intransitive: dict[str, str]  # UniDic key -> operation (rule 14)
     word_durations: frozenset[str]
     word_counts: frozenset[str]  # 数回: a count without a number (an S code, no adverb)
+    duration_tails: tuple[str, ...]  # 目安 of 15分目安: after a duration, a word that keeps it one (tenths_words.tsv)
     alternative_marks: frozenset[str]  # か, または: the code after one is an alternative, no code (rule 1)
     tips: re.Pattern  # POINT, コツ: a tips line
     sheets: dict[str, str]  # word -> sheet | cloth | fabric | mould
@@ -123,6 +124,7 @@ def _rules() -> _Rules:
         reference=re.compile(book["references"].alternation()),
         intransitive={r.pattern: r.meaning for r in book["intransitive_verbs"].rows},
         word_durations=frozenset(book["word_durations"].patterns()),
+        duration_tails=tuple(pattern.removeprefix("分") for pattern in book["tenths_words"].patterns("minutes")),
         word_counts=frozenset(book["word_counts"].patterns()),
         alternative_marks=frozenset(book["alternative_marks"].patterns()),
         tips=re.compile(rf"^(?:{book['tips'].alternation()})(?![A-Za-z\u3040-\u30ff\u4e00-\u9fff])"),
@@ -277,9 +279,9 @@ class Sequencer:
         if item.particle == "より" and item.codes[0].type in (CodeType.E, CodeType.U, CodeType.T):
             return  # フライパンよりひと回り大きい皿: a comparison names no cookware of the task
         following = items[index + 1] if index + 1 < len(items) else None
-        if following is not None and following.surface.startswith("目") and not following.surface.startswith("目安") \
-                and item.codes[0].type == CodeType.S:
-            return  # 2回目, 3枚目: an ordinal, not a count (15分目安: a duration, 目安 a guideline)
+        if following is not None and following.surface.startswith("目") and \
+                not following.surface.startswith(_rules().duration_tails) and item.codes[0].type == CodeType.S:
+            return  # 2回目, 3枚目: an ordinal, not a count (15分目安: a duration, tenths_words.tsv's minutes rows)
         if self._is_adverb(item.codes[0]) and following is not None and following.kind is ItemKind.PARTICLE and \
                 following.surface == "の" and index + 2 < len(items) and items[index + 2].kind is ItemKind.CODE and \
                 all(c.type in FOOD for c in items[index + 2].codes):
